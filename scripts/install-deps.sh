@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# The one place lightlab's Debian 12 dependencies are listed and installed.
+# Installs only what is missing (apt-get, as root); prints nothing when all is present.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config git
+  libglm-dev             # math (GLSL-spelled vectors and matrices)
+  nlohmann-json3-dev     # scene / lighting-state JSON
+  libcli11-dev           # command line
+  libfmt-dev             # formatting (g++ 12 has no <format>)
+  libgtest-dev libgmock-dev  # unit tests
+  libosmesa6-dev         # the reference: Mesa's OSMesa (llvmpipe) for differential tests
+  libgl-dev              # GL/gl.h
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "install-deps: installing ${missing[*]}" >&2
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install-deps: these Debian packages are missing and installing them needs root:" >&2
+  echo "  apt-get install ${missing[*]}" >&2
+  exit 1
+fi
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,456 @@
+// Closed-form checks of every term of the lighting equation (GL 2.1 §2.14.1).
+#include "lightlab/lighting/shade.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "lightlab/lighting/normals.h"
+#include "lightlab/lighting/placement.h"
+
+namespace lightlab {
+namespace {
+
+constexpr float kEps = 1e-6f;
+const float kPi = std::numbers::pi_v<float>;
+
+float radians(float degrees) {
+  return degrees * kPi / 180.0f;
+}
+
+// A state with one white light 0 of the given position, a white diffuse material and every
+// other contribution (ambient, specular, emission) zero: only Lambert's term remains.
+LightingState diffuseOnly(const glm::vec4& lightPosition) {
+  LightingState s;
+  s.model.setAmbient(glm::vec4(0, 0, 0, 1));
+  s.front.setAmbient(glm::vec4(0, 0, 0, 1));
+  s.front.setDiffuse(glm::vec4(1));
+  s.lights[0].setPosition(lightPosition);
+  s.lights[0].setEnabled(true);
+  return s;
+}
+
+TEST(Shade, OpenGLDefaultsGiveTheClassicGrey) {
+  // Defaults: global ambient 0.2 × material ambient 0.2, plus light 0 (white, along +z) ×
+  // material diffuse 0.8 × n·L = 1. Material specular is black by default.
+  LightingState s;
+  s.lights[0].setEnabled(true);
+  const ShadeResult r = shade(s, glm::vec3(3, -2, -5), glm::vec3(0, 0, 1));
+  EXPECT_NEAR(r.front.primary.r, 0.04f + 0.8f, kEps);
+  EXPECT_NEAR(r.front.primary.g, 0.84f, kEps);
+  EXPECT_NEAR(r.front.primary.b, 0.84f, kEps);
+  EXPECT_FLOAT_EQ(r.front.primary.a, 1.0f);
+  EXPECT_EQ(r.front.secondary, glm::vec4(0.0f));
+}
+
+TEST(Shade, NoEnabledLightLeavesEmissionPlusGlobalAmbient) {
+  LightingState s;  // every light disabled by default
+  s.front.setEmission(glm::vec4(0.1f, 0.2f, 0.3f, 1));
+  const ShadeResult r = shade(s, glm::vec3(0), glm::vec3(0, 0, 1));
+  EXPECT_NEAR(r.front.primary.r, 0.1f + 0.04f, kEps);
+  EXPECT_NEAR(r.front.primary.g, 0.2f + 0.04f, kEps);
+  EXPECT_NEAR(r.front.primary.b, 0.3f + 0.04f, kEps);
+}
+
+TEST(Shade, LambertAt60DegreesGivesHalf) {
+  const float a = radians(60.0f);
+  LightingState s = diffuseOnly(glm::vec4(std::sin(a), 0, std::cos(a), 0));
+  const ShadeResult r = shade(s, glm::vec3(0, 0, -4), glm::vec3(0, 0, 1));
+  EXPECT_NEAR(r.front.primary.r, 0.5f, kEps);
+  EXPECT_NEAR(r.front.primary.g, 0.5f, kEps);
+}
+
+TEST(Shade, LambertClampsBackLitToZero) {
+  LightingState s = diffuseOnly(glm::vec4(0, 0, -1, 0));  // light behind the surface
+  EXPECT_EQ(glm::vec3(shade(s, glm::vec3(0), glm::vec3(0, 0, 1)).front.primary), glm::vec3(0));
+}
+
+TEST(Shade, NormalLengthIsUsedAsGiven) {
+  // Without GL_NORMALIZE, OpenGL lights with the normal as it is: twice the length, twice n·L.
+  LightingState s = diffuseOnly(glm::vec4(0, 0, 1, 0));
+  s.front.setDiffuse(glm::vec4(0.25f, 0.25f, 0.25f, 1));
+  EXPECT_NEAR(shade(s, glm::vec3(0), glm::vec3(0, 0, 2)).front.primary.r, 0.5f, kEps);
+}
+
+TEST(Shade, AttenuationAtKnownDistances) {
+  LightingState s = diffuseOnly(glm::vec4(0, 0, 0, 1));  // point light at the eye
+  Light& l = s.lights[0];
+  l.setConstantAttenuation(1.0f);
+  l.setLinearAttenuation(0.5f);
+  l.setQuadraticAttenuation(0.25f);
+  for (float d : {1.0f, 2.0f, 4.0f}) {
+    const ShadeBreakdown b = explainShade(s, glm::vec3(0, 0, -d), glm::vec3(0, 0, 1));
+    ASSERT_EQ(b.front.lights.size(), 1u);
+    EXPECT_NEAR(b.front.lights[0].distance, d, kEps);
+    const float expected = 1.0f / (1.0f + 0.5f * d + 0.25f * d * d);
+    EXPECT_NEAR(b.front.lights[0].attenuation, expected, kEps) << "d = " << d;
+    EXPECT_NEAR(b.front.colors.primary.r, expected, kEps);
+  }
+}
+
+TEST(Shade, OpenGLAttenuationIsUnclampedAndTextbookClampsToOne) {
+  LightingState s = diffuseOnly(glm::vec4(0, 0, 0, 1));
+  s.lights[0].setConstantAttenuation(0.25f);  // 1/0.25 = 4
+  s.front.setDiffuse(glm::vec4(0.1f, 0.1f, 0.1f, 1));
+  const glm::vec3 p(0, 0, -3), n(0, 0, 1);
+  const auto gl = explainShade(s, p, n, kDefaultVertexColor, LightingVariant::OpenGL);
+  const auto tb = explainShade(s, p, n, kDefaultVertexColor, LightingVariant::Textbook);
+  EXPECT_NEAR(gl.front.lights[0].attenuation, 4.0f, kEps);
+  EXPECT_NEAR(gl.front.colors.primary.r, 0.4f, kEps);
+  EXPECT_NEAR(tb.front.lights[0].attenuation, 1.0f, kEps);
+  EXPECT_NEAR(tb.front.colors.primary.r, 0.1f, kEps);
+}
+
+TEST(Shade, DirectionalLightsAreNotAttenuated) {
+  LightingState s = diffuseOnly(glm::vec4(0, 0, 1, 0));
+  s.lights[0].setConstantAttenuation(4.0f);
+  EXPECT_NEAR(shade(s, glm::vec3(0, 0, -10), glm::vec3(0, 0, 1)).front.primary.r, 1.0f, kEps);
+}
+
+TEST(Shade, HomogeneousPositionIsDividedByW) {
+  LightingState a = diffuseOnly(glm::vec4(1, 2, 3, 1));
+  LightingState b = diffuseOnly(glm::vec4(2, 4, 6, 2));
+  a.lights[0].setLinearAttenuation(0.3f);
+  b.lights[0].setLinearAttenuation(0.3f);
+  const glm::vec3 p(0.5f, -1, -2), n = glm::normalize(glm::vec3(1, 1, 1));
+  EXPECT_EQ(shade(a, p, n).front.primary, shade(b, p, n).front.primary);
+}
+
+// A spot light at the eye looking down −z with a 30° cutoff and exponent 2.
+LightingState spotState() {
+  LightingState s = diffuseOnly(glm::vec4(0, 0, 0, 1));
+  s.lights[0].setSpotDirection(glm::vec3(0, 0, -1));
+  s.lights[0].setSpotCutoff(30.0f);
+  s.lights[0].setSpotExponent(2.0f);
+  return s;
+}
+
+TEST(Shade, SpotIsCosPowerInsideTheCone) {
+  const LightingState s = spotState();
+  const float a = radians(20.0f);
+  const glm::vec3 p(std::sin(a), 0, -std::cos(a));  // 20° off the axis, at distance 1
+  const ShadeBreakdown b = explainShade(s, p, -glm::normalize(p));
+  EXPECT_NEAR(b.front.lights[0].spot, std::pow(std::cos(a), 2.0f), kEps);
+  EXPECT_NEAR(b.front.colors.primary.r, std::pow(std::cos(a), 2.0f), kEps);
+}
+
+TEST(Shade, SpotIsZeroOutsideTheCone) {
+  const LightingState s = spotState();
+  const float a = radians(40.0f);
+  const glm::vec3 p(std::sin(a), 0, -std::cos(a));
+  const ShadeBreakdown b = explainShade(s, p, -glm::normalize(p));
+  EXPECT_EQ(b.front.lights[0].spot, 0.0f);
+  EXPECT_EQ(glm::vec3(b.front.colors.primary), glm::vec3(0));
+}
+
+TEST(Shade, SpotAppliesToDirectionalLights) {
+  // GL 2.1 §2.14.1 applies the spot factor whatever w is; a directional light along +z seen
+  // through a spot aimed along +x is outside its 45° cone.
+  LightingState s = diffuseOnly(glm::vec4(0, 0, 1, 0));
+  s.lights[0].setSpotDirection(glm::vec3(1, 0, 0));
+  s.lights[0].setSpotCutoff(45.0f);
+  EXPECT_EQ(glm::vec3(shade(s, glm::vec3(0), glm::vec3(0, 0, 1)).front.primary), glm::vec3(0));
+  // Aimed against the light's travel (−z), the light is on axis: spot factor 1.
+  s.lights[0].setSpotDirection(glm::vec3(0, 0, -1));
+  EXPECT_NEAR(shade(s, glm::vec3(0), glm::vec3(0, 0, 1)).front.primary.r, 1.0f, kEps);
+}
+
+TEST(Shade, AttenuationAndSpotScaleTheLightsAmbientTerm) {
+  LightingState s;
+  s.model.setAmbient(glm::vec4(0, 0, 0, 1));
+  s.front.setAmbient(glm::vec4(1));
+  s.front.setDiffuse(glm::vec4(0, 0, 0, 1));
+  Light& l = s.lights[0];
+  l.setEnabled(true);
+  l.setAmbient(glm::vec4(0.5f, 0.5f, 0.5f, 1));
+  l.setPosition(glm::vec4(0, 0, 0, 1));
+  l.setConstantAttenuation(2.0f);  // attenuation 1/2
+  EXPECT_NEAR(shade(s, glm::vec3(0, 0, -1), glm::vec3(0, 0, 1)).front.primary.r, 0.25f, kEps);
+  l.setSpotDirection(glm::vec3(0, 0, 1));  // pointing away from the vertex: spot 0
+  l.setSpotCutoff(10.0f);
+  EXPECT_EQ(shade(s, glm::vec3(0, 0, -1), glm::vec3(0, 0, 1)).front.primary.r, 0.0f);
+}
+
+// Specular only: white light, black diffuse and ambient, white specular, shininess s.
+LightingState specularOnly(const glm::vec4& lightPosition, float shininess) {
+  LightingState s = diffuseOnly(lightPosition);
+  s.front.setDiffuse(glm::vec4(0, 0, 0, 1));
+  s.front.setSpecular(glm::vec4(1));
+  s.front.setShininess(shininess);
+  return s;
+}
+
+TEST(Shade, InfiniteViewerUsesHalfVectorWithZAxis) {
+  // L at 45° in the xz plane, viewer along +z: ĥ is at 22.5°, n·ĥ = cos 22.5°.
+  const LightingState s = specularOnly(glm::vec4(1, 0, 1, 0), 8.0f);
+  const float expected = std::pow(std::cos(radians(22.5f)), 8.0f);
+  EXPECT_NEAR(shade(s, glm::vec3(5, 5, -5), glm::vec3(0, 0, 1)).front.primary.r, expected, 1e-5f);
+}
+
+TEST(Shade, LocalViewerUsesDirectionToTheEye) {
+  // Light along +z; vertex at (1, 0, −1) sees the eye at 45°: ĥ at 22.5° from n = +z.
+  LightingState s = specularOnly(glm::vec4(0, 0, 1, 0), 8.0f);
+  s.model.localViewer = true;
+  const float expected = std::pow(std::cos(radians(22.5f)), 8.0f);
+  EXPECT_NEAR(shade(s, glm::vec3(1, 0, -1), glm::vec3(0, 0, 1)).front.primary.r, expected, 1e-5f);
+  s.model.localViewer = false;  // infinite viewer: ĥ = n, full highlight
+  EXPECT_NEAR(shade(s, glm::vec3(1, 0, -1), glm::vec3(0, 0, 1)).front.primary.r, 1.0f, 1e-6f);
+}
+
+TEST(Shade, TextbookUsesReflectionVector) {
+  // L at 45°: R at −45°, viewer along +z: R·V = cos 45°.
+  const LightingState s = specularOnly(glm::vec4(1, 0, 1, 0), 8.0f);
+  const auto b = explainShade(s, glm::vec3(0), glm::vec3(0, 0, 1), kDefaultVertexColor,
+                              LightingVariant::Textbook);
+  EXPECT_NEAR(b.front.lights[0].specularDot, std::cos(radians(45.0f)), 1e-6f);
+  EXPECT_NEAR(b.front.colors.primary.r, std::pow(std::cos(radians(45.0f)), 8.0f), 1e-6f);
+}
+
+TEST(Shade, NoSpecularWhenTheLightIsBehindTheSurface) {
+  // f_i = 0 when n·L ≤ 0, even where n·ĥ > 0.
+  const LightingState s = specularOnly(glm::vec4(1, 0, -0.2f, 0), 1.0f);
+  const auto b = explainShade(s, glm::vec3(0), glm::vec3(0, 0, 1));
+  EXPECT_GT(glm::dot(glm::vec3(0, 0, 1), glm::normalize(glm::vec3(1, 0, 0.8f))), 0.0f);
+  EXPECT_EQ(b.front.lights[0].specularFactor, 0.0f);
+}
+
+TEST(Shade, ShininessZeroMeansFactorOneWhereLit) {
+  // 0^0 = 1 (the spec's limit): n·ĥ ≤ 0 but n·L > 0 still gives the full specular colour.
+  LightingState s = specularOnly(glm::vec4(1, 0, 0.05f, 0), 0.0f);
+  s.model.localViewer = true;
+  const glm::vec3 p(-100, 0, -0.1f);  // the eye is far off along +x: ĥ leans to −n
+  const auto b = explainShade(s, p, glm::vec3(0, 0, 1));
+  EXPECT_GT(b.front.lights[0].nDotL, 0.0f);
+  EXPECT_EQ(b.front.lights[0].specularFactor, 1.0f);
+}
+
+TEST(Shade, SeparateSpecularGoesToSecondaryColor) {
+  LightingState s = specularOnly(glm::vec4(0, 0, 1, 0), 10.0f);
+  s.front.setDiffuse(glm::vec4(0.5f, 0.25f, 0.0f, 0.7f));
+  const glm::vec3 p(0), n(0, 0, 1);
+  const ShadeResult single = shade(s, p, n);
+  EXPECT_NEAR(single.front.primary.r, 1.0f, kEps);  // 0.5 diffuse + 1 specular, clamped
+  EXPECT_NEAR(single.front.primary.g, 1.0f, kEps);
+  EXPECT_EQ(single.front.secondary, glm::vec4(0.0f));
+  s.model.colorControl = ColorControl::SeparateSpecularColor;
+  const ShadeResult separate = shade(s, p, n);
+  EXPECT_NEAR(separate.front.primary.r, 0.5f, kEps);
+  EXPECT_NEAR(separate.front.primary.g, 0.25f, kEps);
+  EXPECT_NEAR(separate.front.primary.a, 0.7f, kEps);
+  EXPECT_EQ(separate.front.secondary, glm::vec4(1, 1, 1, 0));
+}
+
+TEST(Shade, ResultsAreClampedButInputsAreNot) {
+  LightingState s = diffuseOnly(glm::vec4(0, 0, 1, 0));
+  s.lights[0].setDiffuse(glm::vec4(2.0f, -1.0f, 0.25f, 1));  // legal: OpenGL clamps results
+  s.front.setEmission(glm::vec4(0, 0.5f, 0, 1));
+  const glm::vec4 c = shade(s, glm::vec3(0), glm::vec3(0, 0, 1)).front.primary;
+  EXPECT_EQ(c.r, 1.0f);  // 2 → 1
+  EXPECT_EQ(c.g, 0.0f);  // 0.5 − 1 → 0
+  EXPECT_NEAR(c.b, 0.25f, kEps);
+  const auto b = explainShade(s, glm::vec3(0), glm::vec3(0, 0, 1));
+  EXPECT_NEAR(b.front.sumPrimary.r, 2.0f, kEps);  // the breakdown keeps the unclamped sum
+  EXPECT_NEAR(b.front.sumPrimary.g, -0.5f, kEps);
+}
+
+TEST(Shade, AlphaIsTheDiffuseAlpha) {
+  LightingState s;
+  s.front.setDiffuse(glm::vec4(0.8f, 0.8f, 0.8f, 0.3f));
+  s.front.setAmbient(glm::vec4(0.2f, 0.2f, 0.2f, 0.9f));
+  EXPECT_NEAR(shade(s, glm::vec3(0), glm::vec3(0, 0, 1)).front.primary.a, 0.3f, kEps);
+}
+
+TEST(Shade, TwoSidedLightsBackWithNegatedNormalAndBackMaterial) {
+  LightingState s = diffuseOnly(glm::vec4(0, 0, -1, 0));  // light behind the front face
+  s.back.setAmbient(glm::vec4(0, 0, 0, 1));
+  s.back.setDiffuse(glm::vec4(0, 0.5f, 0, 1));
+  const glm::vec3 p(0), n(0, 0, 1);
+  ShadeResult r = shade(s, p, n);
+  EXPECT_EQ(r.back.primary, r.front.primary) << "two-side off: back faces get the front colour";
+  EXPECT_EQ(glm::vec3(r.front.primary), glm::vec3(0));
+  s.model.twoSide = true;
+  r = shade(s, p, n);
+  EXPECT_EQ(glm::vec3(r.front.primary), glm::vec3(0));
+  EXPECT_NEAR(r.back.primary.g, 0.5f, kEps);
+  EXPECT_EQ(r.back.primary.r, 0.0f);
+  const auto b = explainShade(s, p, n);
+  ASSERT_TRUE(b.back.has_value());
+  EXPECT_EQ(b.back->normal, -n);
+}
+
+struct ColorMaterialCase {
+  ColorMaterialMode mode;
+  glm::vec3 expected;  // with vertex colour (0.1, 0.2, 0.3, 0.4)
+};
+
+TEST(Shade, EachColorMaterialModeTracksTheVertexColor) {
+  // Material: ambient 0.25, diffuse 0.125, specular 0.0625, emission 0.03125 (grey); light 0 white
+  // along n (ambient 1): each term then equals its material value (n·L = n·ĥ = 1).
+  LightingState s;
+  s.model.setAmbient(glm::vec4(0, 0, 0, 1));
+  s.front.setAmbient(glm::vec4(glm::vec3(0.25f), 1));
+  s.front.setDiffuse(glm::vec4(glm::vec3(0.125f), 1));
+  s.front.setSpecular(glm::vec4(glm::vec3(0.0625f), 1));
+  s.front.setEmission(glm::vec4(glm::vec3(0.03125f), 1));
+  s.front.setShininess(1.0f);
+  s.lights[0].setEnabled(true);
+  s.lights[0].setAmbient(glm::vec4(1));
+  const glm::vec4 color(0.1f, 0.2f, 0.3f, 0.4f);
+  const glm::vec3 c(color);
+  const float base = 0.25f + 0.125f + 0.0625f + 0.03125f;  // sums stay below 1: no clamping
+  const ColorMaterialCase cases[] = {
+      {ColorMaterialMode::Emission, c + glm::vec3(base - 0.03125f)},
+      {ColorMaterialMode::Ambient, c + glm::vec3(base - 0.25f)},
+      {ColorMaterialMode::Diffuse, c + glm::vec3(base - 0.125f)},
+      {ColorMaterialMode::Specular, c + glm::vec3(base - 0.0625f)},
+      {ColorMaterialMode::AmbientAndDiffuse, 2.0f * c + glm::vec3(base - 0.375f)},
+  };
+  for (const auto& k : cases) {
+    s.colorMaterial = {true, Face::FrontAndBack, k.mode};
+    const glm::vec4 r = shade(s, glm::vec3(0), glm::vec3(0, 0, 1), color).front.primary;
+    EXPECT_NEAR(r.r, k.expected.r, 1e-6f) << int(k.mode);
+    EXPECT_NEAR(r.g, k.expected.g, 1e-6f) << int(k.mode);
+    EXPECT_NEAR(r.b, k.expected.b, 1e-6f) << int(k.mode);
+    const bool tracksDiffuse =
+        k.mode == ColorMaterialMode::Diffuse || k.mode == ColorMaterialMode::AmbientAndDiffuse;
+    EXPECT_FLOAT_EQ(r.a, tracksDiffuse ? 0.4f : 1.0f) << "alpha follows the diffuse alpha";
+  }
+  s.colorMaterial.enabled = false;  // disabled: the colour is ignored
+  EXPECT_NEAR(shade(s, glm::vec3(0), glm::vec3(0, 0, 1), color).front.primary.r, base, 1e-6f);
+}
+
+TEST(Shade, ColorMaterialFaceSelectsTheSide) {
+  LightingState s;
+  s.model.twoSide = true;
+  s.colorMaterial = {true, Face::Back, ColorMaterialMode::Emission};
+  const glm::vec4 color(0.5f, 0.0f, 0.0f, 1.0f);
+  const MaterialColors front = effectiveMaterial(s, Face::Front, color);
+  const MaterialColors back = effectiveMaterial(s, Face::Back, color);
+  EXPECT_EQ(front.emission, s.front.emission());
+  EXPECT_EQ(back.emission, color);
+}
+
+TEST(Shade, ThirtyTwoLightsAllContribute) {
+  LightingState s(32);
+  s.model.setAmbient(glm::vec4(0, 0, 0, 1));
+  s.front.setAmbient(glm::vec4(0, 0, 0, 1));
+  s.front.setDiffuse(glm::vec4(1));
+  for (Light& l : s.lights) {
+    l.setDiffuse(glm::vec4(0.01f, 0.02f, 0.03f, 1));
+    l.setEnabled(true);
+  }
+  const ShadeBreakdown b = explainShade(s, glm::vec3(0), glm::vec3(0, 0, 1));
+  EXPECT_EQ(b.front.lights.size(), 32u);
+  EXPECT_NEAR(b.front.colors.primary.r, 0.32f, 1e-5f);
+  EXPECT_NEAR(b.front.colors.primary.b, 0.96f, 1e-5f);
+}
+
+TEST(Shade, BatchEqualsScalarBitForBit) {
+  LightingState s;
+  s.model.twoSide = true;
+  s.model.localViewer = true;
+  s.model.colorControl = ColorControl::SeparateSpecularColor;
+  s.colorMaterial = {true, Face::Front, ColorMaterialMode::Diffuse};
+  s.front.setSpecular(glm::vec4(0.7f));
+  s.front.setShininess(20.0f);
+  s.back.setDiffuse(glm::vec4(0.1f, 0.9f, 0.4f, 1));
+  s.lights[0].setEnabled(true);
+  s.lights[1].setEnabled(true);
+  s.lights[1].setPosition(glm::vec4(1, 2, 0, 1));
+  s.lights[1].setDiffuse(glm::vec4(0.5f, 0.2f, 0.9f, 1));
+  s.lights[1].setSpecular(glm::vec4(1));
+  s.lights[1].setSpotCutoff(60.0f);
+  s.lights[1].setSpotDirection(glm::vec3(0, -1, -1));
+  s.lights[1].setLinearAttenuation(0.2f);
+
+  constexpr std::size_t n = 37;  // not a multiple of any lane width
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-1, 1);
+  std::vector<float> in[10], out[16];
+  for (auto& v : in) v.resize(n);
+  for (auto& v : out) v.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int k = 0; k < 6; ++k) in[k][i] = u(rng) * (k < 3 ? 3.0f : 1.0f);
+    for (int k = 6; k < 10; ++k) in[k][i] = 0.5f + 0.5f * u(rng);
+  }
+  VertexBatch batch{n,
+                    in[0].data(),
+                    in[1].data(),
+                    in[2].data(),
+                    in[3].data(),
+                    in[4].data(),
+                    in[5].data(),
+                    in[6].data(),
+                    in[7].data(),
+                    in[8].data(),
+                    in[9].data()};
+  auto planes = [&](int k) {
+    return ColorPlanes{out[k].data(), out[k + 1].data(), out[k + 2].data(), out[k + 3].data()};
+  };
+  shadeBatch(s, batch, {planes(0), planes(4), planes(8), planes(12)});
+  for (std::size_t i = 0; i < n; ++i) {
+    const ShadeResult r = shade(s, {in[0][i], in[1][i], in[2][i]}, {in[3][i], in[4][i], in[5][i]},
+                                {in[6][i], in[7][i], in[8][i], in[9][i]});
+    const glm::vec4 expected[4] = {r.front.primary, r.back.primary, r.front.secondary,
+                                   r.back.secondary};
+    for (int p = 0; p < 4; ++p) {
+      for (int c = 0; c < 4; ++c) {
+        EXPECT_EQ(out[std::size_t(4 * p + c)][i], expected[p][c]) << "vertex " << i;
+      }
+    }
+  }
+}
+
+TEST(Shade, DegenerateInputsNeverGiveNaN) {
+  LightingState s = specularOnly(glm::vec4(0, 0, 0, 1), 10.0f);  // light at the vertex
+  s.model.localViewer = true;
+  const glm::vec4 c = shade(s, glm::vec3(0), glm::vec3(0)).front.primary;  // eye there too
+  for (int i = 0; i < 4; ++i) EXPECT_FALSE(std::isnan(c[i]));
+}
+
+TEST(Normals, InverseTransposeUnderNonUniformScale) {
+  // Scale x by 2: a 45° normal in the xy plane tilts towards y (the surface got flatter).
+  const glm::mat4 m = glm::scale(glm::mat4(1.0f), glm::vec3(2, 1, 1));
+  const NormalTransform t = makeNormalTransform(m, false, false);
+  const glm::vec3 n = transformNormal(t, glm::normalize(glm::vec3(1, 1, 0)));
+  EXPECT_NEAR(n.x, 0.5f * std::sqrt(0.5f), kEps);
+  EXPECT_NEAR(n.y, std::sqrt(0.5f), kEps);
+}
+
+TEST(Normals, RescaleUndoesUniformScaleAndNormalizeMakesUnit) {
+  const glm::mat4 m = glm::rotate(glm::scale(glm::mat4(1.0f), glm::vec3(3)), 0.7f,
+                                  glm::normalize(glm::vec3(1, 2, 3)));
+  const glm::vec3 nObject = glm::normalize(glm::vec3(0.3f, -0.5f, 0.8f));
+  EXPECT_NEAR(glm::length(transformNormal(makeNormalTransform(m, false, false), nObject)),
+              1.0f / 3.0f, 1e-6f);
+  EXPECT_NEAR(glm::length(transformNormal(makeNormalTransform(m, false, true), nObject)), 1.0f,
+              1e-6f);
+  const glm::mat4 skew = glm::scale(glm::mat4(1.0f), glm::vec3(1, 2, 5));
+  EXPECT_NEAR(glm::length(transformNormal(makeNormalTransform(skew, true, false), nObject)), 1.0f,
+              1e-6f);
+  EXPECT_EQ(transformNormal(makeNormalTransform(m, true, false), glm::vec3(0)), glm::vec3(0));
+}
+
+TEST(Placement, EyeWorldAndObjectSpaces) {
+  const glm::mat4 view = glm::lookAt(glm::vec3(0, 0, 5), glm::vec3(0), glm::vec3(0, 1, 0));
+  const glm::mat4 model = glm::translate(glm::mat4(1.0f), glm::vec3(1, 0, 0));
+  Light l;
+  placeLight(l, glm::vec4(0, 0, 0, 1), glm::vec3(0, 0, -1), LightSpace::Eye, view, model);
+  EXPECT_EQ(l.position(), glm::vec4(0, 0, 0, 1));  // moves with the eye
+  placeLight(l, glm::vec4(0, 0, 0, 1), glm::vec3(0, 0, -1), LightSpace::World, view, model);
+  EXPECT_EQ(l.position(), glm::vec4(0, 0, -5, 1));  // the world origin, 5 in front of the eye
+  placeLight(l, glm::vec4(0, 0, 0, 1), glm::vec3(1, 0, 0), LightSpace::Object, view, model);
+  EXPECT_EQ(l.position(), glm::vec4(1, 0, -5, 1));  // rides with the object
+  EXPECT_EQ(l.spotDirection(), glm::vec3(1, 0, 0));
+  // Directions (w = 0) ignore the translation.
+  placeLight(l, glm::vec4(0, 1, 0, 0), glm::vec3(0, 0, -1), LightSpace::Object, view, model);
+  EXPECT_EQ(l.position(), glm::vec4(0, 1, 0, 0));
+}
+
+}  // namespace
+}  // namespace lightlab

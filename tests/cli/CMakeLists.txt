@@ -1,0 +1,11 @@
+# End-to-end tests of the lightlab binary: run it on the files in data/ (as the working
+# directory) and check exit statuses, printed numbers and error messages.
+add_executable(cli_test cli_test.cpp)
+target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json fmt::fmt GTest::gtest_main
+                                       lightlab_warnings)
+target_compile_definitions(cli_test PRIVATE
+  LIGHTLAB_BINARY="$<TARGET_FILE:lightlab>"
+  LIGHTLAB_CLI_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  LIGHTLAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+add_dependencies(cli_test lightlab)
+gtest_discover_tests(cli_test DISCOVERY_TIMEOUT 60)
