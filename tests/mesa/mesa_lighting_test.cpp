@@ -17,6 +17,7 @@
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_precision.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "lightlab/lighting/normals.h"
@@ -278,6 +279,42 @@ std::vector<std::vector<FeedbackVertex>> drawFeedback(const Case& c) {
   return polygons;
 }
 
+// Each vertex drawn as a one-pixel point at pixel (k, 0): the framebuffer holds the colour sum
+// primary + secondary (GL 2.1 §3.9), which is how the secondary colour is checked (feedback
+// returns the primary colour only). The projection, which lighting never sees, is chosen per
+// vertex to move its eye position onto that pixel's centre.
+std::vector<glm::u8vec4> drawPoints(const Case& c, const testing::OsMesaContext& context) {
+  glClearColor(0, 0, 0, 0);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadMatrixf(glm::value_ptr(c.drawModelview));
+  const glm::mat4 ortho = glm::ortho(-kOrtho, kOrtho, -kOrtho, kOrtho, -kOrtho, kOrtho);
+  for (std::size_t k = 0; k < c.vertices.size(); ++k) {
+    const Vertex& v = c.vertices[k];
+    const glm::vec4 clip = ortho * c.drawModelview * glm::vec4(v.pObject, 1.0f);
+    const glm::vec2 target((float(k) + 0.5f) / (0.5f * kViewport) - 1.0f,
+                           0.5f / (0.5f * kViewport) - 1.0f);
+    const glm::mat4 shift =
+        glm::translate(glm::mat4(1.0f), glm::vec3(target - glm::vec2(clip) / clip.w, 0.0f));
+    glMatrixMode(GL_PROJECTION);
+    glLoadMatrixf(glm::value_ptr(shift * ortho));
+    glBegin(GL_POINTS);
+    glColor4fv(glm::value_ptr(v.color));
+    glNormal3fv(glm::value_ptr(v.nObject));
+    glVertex3fv(glm::value_ptr(v.pObject));
+    glEnd();
+  }
+  glFinish();
+  glMatrixMode(GL_PROJECTION);
+  glLoadMatrixf(glm::value_ptr(ortho));
+  std::vector<glm::u8vec4> out(c.vertices.size());
+  const unsigned char* row = context.pixels().data();  // bottom row first
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    out[k] = glm::u8vec4(row[4 * k], row[4 * k + 1], row[4 * k + 2], row[4 * k + 3]);
+  }
+  return out;
+}
+
 glm::vec3 toWindow(const glm::vec3& pEye) {
   const glm::vec3 ndc(pEye.x / kOrtho, pEye.y / kOrtho, -pEye.z / kOrtho);
   return {(ndc.x + 1.0f) * 0.5f * kViewport, (ndc.y + 1.0f) * 0.5f * kViewport,
@@ -363,6 +400,7 @@ TEST(MesaLighting, FeedbackColorsMatchShadeOnRandomStates) {
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
   glOrtho(-kOrtho, kOrtho, -kOrtho, kOrtho, -kOrtho, kOrtho);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glEnable(GL_LIGHTING);
   glShadeModel(GL_SMOOTH);
 
@@ -372,7 +410,7 @@ TEST(MesaLighting, FeedbackColorsMatchShadeOnRandomStates) {
   const int kConfigs = configsEnv != nullptr ? std::atoi(configsEnv) : 120;
   const char* drawsEnv = std::getenv("LIGHTLAB_MESA_DRAWS");
   const int kDrawsPerConfig = drawsEnv != nullptr ? std::atoi(drawsEnv) : 100;
-  int compared = 0, excluded = 0, failures = 0;
+  int compared = 0, comparedPixels = 0, excluded = 0, failures = 0;
   std::map<std::string, int> exclusions;
   float maxError = 0.0f;
   for (int ci = 0; ci < kConfigs; ++ci) {
@@ -380,6 +418,23 @@ TEST(MesaLighting, FeedbackColorsMatchShadeOnRandomStates) {
     for (int di = 0; di < kDrawsPerConfig; ++di) {
       const Case c = makeCase(cfg, r);
       const NormalTransform nt = makeNormalTransform(c.drawModelview, cfg.normalize, cfg.rescale);
+      auto check = [&](const ShadeResult&, const glm::vec4& expected, const glm::vec4& mesa,
+                       const char* what, const glm::vec3& pEye, const glm::vec3& nEye) {
+        const glm::vec4 d = glm::abs(expected - mesa);
+        const float err = std::max({d.r, d.g, d.b, d.a});
+        maxError = std::max(maxError, err);
+        ++compared;
+        if (err > kTolerance && ++failures <= 10) {
+          ADD_FAILURE() << "seed " << seed << " config " << ci << " draw " << di << " " << what
+                        << ": lightlab (" << expected.r << ", " << expected.g << ", " << expected.b
+                        << ", " << expected.a << ") vs Mesa (" << mesa.r << ", " << mesa.g << ", "
+                        << mesa.b << ", " << mesa.a << ") local_viewer " << cfg.localViewer
+                        << " two_side " << cfg.twoSide << " separate " << cfg.separateSpecular
+                        << " color_material " << cfg.colorMaterial << " face " << int(cfg.cmFace)
+                        << " mode " << int(cfg.cmMode) << " normalize " << cfg.normalize
+                        << " rescale " << cfg.rescale << debugLights(c.state, pEye, nEye);
+        }
+      };
       const auto polygons = drawFeedback(c);
       ASSERT_EQ(polygons.size(), c.vertices.size() / 3) << "seed " << seed;
       for (std::size_t t = 0; t < polygons.size(); ++t) {
@@ -411,35 +466,44 @@ TEST(MesaLighting, FeedbackColorsMatchShadeOnRandomStates) {
             continue;
           }
           const ShadeResult ours = shade(c.state, pEye, nEye, v.color);
-          const glm::vec4 expected = backFacing ? ours.back.primary : ours.front.primary;
-          const float err =
-              glm::length(glm::vec4(1.0f)) *
-              std::max({std::abs(expected.r - fv.color.r), std::abs(expected.g - fv.color.g),
-                        std::abs(expected.b - fv.color.b), std::abs(expected.a - fv.color.a)}) /
-              2.0f;
-          maxError = std::max(maxError, err);
-          ++compared;
-          if (err > kTolerance && ++failures <= 10) {
-            ADD_FAILURE() << "seed " << seed << " config " << ci << " draw " << di
-                          << (backFacing ? " back" : " front") << "-facing vertex: lightlab ("
-                          << expected.r << ", " << expected.g << ", " << expected.b << ", "
-                          << expected.a << ") vs Mesa (" << fv.color.r << ", " << fv.color.g << ", "
-                          << fv.color.b << ", " << fv.color.a << ")"
-                          << " lv" << cfg.localViewer << " ts" << cfg.twoSide << " sep"
-                          << cfg.separateSpecular << " cm" << cfg.colorMaterial << " face"
-                          << int(cfg.cmFace) << " mode" << int(cfg.cmMode) << " norm"
-                          << cfg.normalize << " resc" << cfg.rescale << " nu" << cfg.nonUniform
-                          << " kinds " << int(cfg.kinds[0]) << int(cfg.kinds[1])
-                          << int(cfg.kinds[2]) << int(cfg.kinds[3]) << int(cfg.kinds[4])
-                          << int(cfg.kinds[5]) << int(cfg.kinds[6]) << int(cfg.kinds[7])
-                          << debugLights(c.state, pEye, nEye);
-          }
+          check(ours, backFacing ? ours.back.primary : ours.front.primary, fv.color,
+                backFacing ? "back-facing primary" : "front-facing primary", pEye, nEye);
+        }
+      }
+      // The colour sum, in 8 bits: llvmpipe rounds to nearest when storing; allow 1 step for
+      // float noise at the rounding boundary.
+      if (di % 4 != 0) continue;  // a quarter of the draws: points are slow to draw one by one
+      const auto pixels = drawPoints(c, context);
+      for (std::size_t k = 0; k < c.vertices.size(); ++k) {
+        const Vertex& v = c.vertices[k];
+        const glm::vec3 pEye = glm::vec3(c.drawModelview * glm::vec4(v.pObject, 1.0f));
+        const glm::vec3 nEye = transformNormal(nt, v.nObject);
+        if (const char* reason = exclusionReason(c.state, pEye, nEye, false)) {
+          ++excluded;
+          ++exclusions[reason];
+          continue;
+        }
+        const ShadeResult ours = shade(c.state, pEye, nEye, v.color);
+        const glm::vec4 sum = glm::clamp(
+            ours.front.primary + glm::vec4(glm::vec3(ours.front.secondary), 0.0f), 0.0f, 1.0f);
+        const glm::vec4 expected = glm::round(sum * 255.0f);
+        const glm::vec4 mesa(pixels[k]);
+        const glm::vec4 d = glm::abs(expected - mesa);
+        ++comparedPixels;
+        if (std::max({d.r, d.g, d.b, d.a}) > 1.0f && ++failures <= 10) {
+          ADD_FAILURE() << "seed " << seed << " config " << ci << " draw " << di
+                        << " point colour sum (8 bit): lightlab " << expected.r << " " << expected.g
+                        << " " << expected.b << " " << expected.a << " vs Mesa " << mesa.r << " "
+                        << mesa.g << " " << mesa.b << " " << mesa.a << " separate "
+                        << cfg.separateSpecular;
         }
       }
     }
   }
-  std::printf("compared %d vertices, excluded %d, failures %d, max error %.3g\n", compared,
-              excluded, failures, double(maxError));
+  std::printf(
+      "compared %d feedback colours (max error %.3g) and %d point pixels; excluded %d;"
+      " failures %d\n",
+      compared, double(maxError), comparedPixels, excluded, failures);
   for (const auto& [reason, count] : exclusions)
     std::printf("  excluded: %s: %d\n", reason.c_str(), count);
   EXPECT_EQ(failures, 0);
