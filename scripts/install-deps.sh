@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev  # unit tests
   libosmesa6-dev         # the reference: Mesa's OSMesa (llvmpipe) for differential tests
   libgl-dev              # GL/gl.h
+  libstb-dev             # PNG read/write (stb_image, stb_image_write)
 )
 
 missing=()

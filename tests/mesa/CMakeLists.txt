@@ -6,3 +6,8 @@ add_executable(mesa_lighting_test mesa_lighting_test.cpp)
 target_link_libraries(mesa_lighting_test PRIVATE lightlab::lighting PkgConfig::OSMESA
                       GTest::gtest_main lightlab_warnings)
 gtest_discover_tests(mesa_lighting_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+add_executable(mesa_raster_test mesa_raster_test.cpp)
+target_link_libraries(mesa_raster_test PRIVATE lightlab::raster lightlab::image PkgConfig::OSMESA
+                      GTest::gtest_main lightlab_warnings)
+gtest_discover_tests(mesa_raster_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -1,0 +1,11 @@
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+lightlab_add_module(image
+  SOURCES image.cpp png.cpp diff.cpp
+  DEPS glm::glm fmt::fmt
+  TESTS image_test.cpp png_test.cpp diff_test.cpp
+  TEST_DEPS PkgConfig::STB)
+# stb is an implementation detail: no public header includes it. The test writes grey and 16-bit
+# PNGs with stb_image_write directly, to check readPng's conversions.
+target_link_libraries(lightlab_image PRIVATE PkgConfig::STB)

@@ -1,0 +1,31 @@
+// The CPU renderer: draws a Scene the way OpenGL's fixed-function pipeline does — vertex stage
+// (transform + per-vertex lighting through the lighting core), clipping, fixed-point setup,
+// binning into 64×64 tiles owned by worker threads, depth test, and the four shading models
+// (flat, interpolated, Gouraud, and per-pixel Phong, which OpenGL lacks). Out comes an RGBA8
+// image, bit-identical for any thread count.
+#pragma once
+
+#include <cstddef>
+
+#include "lightlab/image/image.h"
+#include "lightlab/scene/scene.h"
+
+namespace lightlab::raster {
+
+struct RenderOptions {
+  int threads = 0;  ///< worker threads; 0 = every hardware thread
+};
+
+struct RenderStats {
+  std::size_t trianglesIn = 0;      ///< submitted
+  std::size_t trianglesDrawn = 0;   ///< after culling, clipping and zero-area rejection
+  std::size_t fragmentsShaded = 0;  ///< pixels that passed coverage (before the depth test)
+};
+
+/// Renders `scene` into a scene.width × scene.height image (top row first). Throws
+/// std::invalid_argument for a bad size (each in [1, 16384]) or a mesh whose indices or
+/// attribute arrays are inconsistent (naming the object and the problem). Triangles with
+/// non-finite coordinates are skipped; a zero-length normal lights as a zero normal.
+Image render(const Scene& scene, const RenderOptions& options = {}, RenderStats* stats = nullptr);
+
+}  // namespace lightlab::raster

@@ -1,0 +1,175 @@
+#include "lightlab/raster/raster.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "lightlab/raster/setup.h"
+#include "lightlab/raster/test_shapes.h"
+
+namespace lightlab::raster {
+namespace {
+
+Scene sphereScene(Shading shading, int size = 96) {
+  Scene s;
+  s.width = s.height = size;
+  s.camera.viewFromWorld = glm::lookAt(glm::vec3(0, 0, 3), glm::vec3(0), glm::vec3(0, 1, 0));
+  s.shading = shading;
+  s.lighting.lights[0].setEnabled(true);
+  s.lighting.lights[0].setPosition(glm::vec4(1, 1, 1, 0));
+  s.lighting.lights[1].setEnabled(true);
+  s.lighting.lights[1].setPosition(glm::vec4(-2, 0, 1, 1));
+  s.lighting.lights[1].setDiffuse(glm::vec4(0.3f, 0.3f, 0.8f, 1));
+  Object o;
+  o.mesh = testing::uvSphere(1.0f, 24, 12);
+  o.front.setSpecular(glm::vec4(0.8f));
+  o.front.setShininess(24.0f);
+  s.objects.push_back(o);
+  return s;
+}
+
+TEST(Raster, OutputIsIdenticalForAnyThreadCount) {
+  for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
+    const Scene s = sphereScene(shading, 150);  // several tiles, partial ones at the border
+    const Image one = render(s, {1});
+    for (int threads : {2, 3, 8}) EXPECT_EQ(render(s, {threads}), one) << threads << " threads";
+  }
+}
+
+TEST(Raster, FacingQuadHasTheAnalyticColour) {
+  // A square filling the view, light 0 along +z, default material: 0.2·0.2 + 0.8 = 0.84 grey.
+  Scene s;
+  s.width = s.height = 16;
+  s.camera.projection = Projection::Orthographic;
+  s.camera.nearPlane = -1.0f;
+  s.camera.farPlane = 1.0f;
+  s.lighting.lights[0].setEnabled(true);
+  Object o;
+  o.mesh = testing::grid(1.0f, 2);
+  s.objects.push_back(o);
+  for (Shading shading : {Shading::Flat, Shading::Interpolated, Shading::Gouraud, Shading::Phong}) {
+    s.shading = shading;
+    const Image img = render(s);
+    for (int y = 0; y < 16; ++y) {
+      for (int x = 0; x < 16; ++x) {
+        ASSERT_EQ(img.at(x, y), glm::u8vec4(214, 214, 214, 255)) << x << "," << y;  // 0.84·255
+      }
+    }
+  }
+}
+
+TEST(Raster, SharedEdgesCoverEachPixelExactlyOnce) {
+  // A random triangulated fan around each interior point of a jittered grid: every pixel centre
+  // inside the hull is covered exactly once, never twice.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> jitter(-0.45f, 0.45f);
+  constexpr int n = 9, size = 64;
+  std::vector<glm::vec2> pts;
+  for (int j = 0; j <= n; ++j) {
+    for (int i = 0; i <= n; ++i) {
+      const bool border = i == 0 || j == 0 || i == n || j == n;
+      // Some points exactly on pixel centres and sub-pixel grid lines, to exercise ties.
+      const float jx = border ? 0.0f : (i % 3 == 0 ? 0.5f : jitter(rng));
+      const float jy = border ? 0.0f : (j % 3 == 0 ? 0.5f : jitter(rng));
+      pts.emplace_back((float(i) + jx) * size / n, (float(j) + jy) * size / n);
+    }
+  }
+  std::vector<int> count(size * size, 0);
+  auto cover = [&](int a, int b, int c) {
+    const std::int64_t x[3] = {toFixed(pts[a].x), toFixed(pts[b].x), toFixed(pts[c].x)};
+    const std::int64_t y[3] = {toFixed(pts[a].y), toFixed(pts[b].y), toFixed(pts[c].y)};
+    FixedTriangle t;
+    bool flipped;
+    if (!setupTriangle(x, y, t, flipped)) return;
+    forEachCoveredPixel(t, 0, 0, size - 1, size - 1,
+                        [&](int px, int py, auto, auto, auto) { ++count[py * size + px]; });
+  };
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const int a = j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
+      if ((i + j) % 2) {
+        cover(a, b, c), cover(a, c, d);
+      } else {
+        cover(a, b, d), cover(b, c, d);
+      }
+    }
+  }
+  for (int i = 0; i < size * size; ++i)
+    ASSERT_EQ(count[i], 1) << "pixel " << i % size << "," << i / size;
+}
+
+TEST(Raster, TopLeftRuleOwnsLeftAndBottomEdgesInWindowCoordinates) {
+  // A 2×2-pixel square split along its diagonal, edges exactly through pixel centres.
+  const float c[4][2] = {{0.5f, 0.5f}, {2.5f, 0.5f}, {2.5f, 2.5f}, {0.5f, 2.5f}};
+  std::vector<int> count(9, 0);
+  for (auto [a, b, d] : {std::array{0, 1, 2}, std::array{0, 2, 3}}) {
+    const std::int64_t x[3] = {toFixed(c[a][0]), toFixed(c[b][0]), toFixed(c[d][0])};
+    const std::int64_t y[3] = {toFixed(c[a][1]), toFixed(c[b][1]), toFixed(c[d][1])};
+    FixedTriangle t;
+    bool flipped;
+    ASSERT_TRUE(setupTriangle(x, y, t, flipped));
+    forEachCoveredPixel(t, 0, 0, 2, 2,
+                        [&](int px, int py, auto, auto, auto) { ++count[py * 3 + px]; });
+  }
+  // Pixels (0..1, 0..1) centres at 0.5, 1.5 are inside or on the left/bottom edges; the right
+  // (x = 2.5) and top (y = 2.5) edges do not own their centres.
+  const std::vector<int> expected = {1, 1, 0, 1, 1, 0, 0, 0, 0};
+  EXPECT_EQ(count, expected);
+}
+
+TEST(Raster, NearPlaneClippingKeepsVisiblePixels) {
+  // A floor grid running from behind the camera to far ahead: clipped at the near plane, the
+  // visible part still reaches the bottom of the image.
+  Scene s;
+  s.width = s.height = 64;
+  s.camera.viewFromWorld = glm::lookAt(glm::vec3(0, 1, 0), glm::vec3(0, 1, -1), glm::vec3(0, 1, 0));
+  s.lighting.lights[0].setEnabled(true);
+  s.lighting.lights[0].setPosition(glm::vec4(0, 1, 0, 0));
+  Object o;
+  o.mesh = testing::grid(20.0f, 4);
+  o.worldFromObject = glm::rotate(glm::mat4(1.0f), -glm::half_pi<float>(), glm::vec3(1, 0, 0));
+  s.objects.push_back(o);
+  const Image img = render(s);
+  EXPECT_NE(img.at(32, 63), glm::u8vec4(0, 0, 0, 255)) << "floor under the camera is drawn";
+  EXPECT_EQ(img.at(32, 0), glm::u8vec4(0, 0, 0, 255)) << "sky stays clear";
+}
+
+TEST(Raster, BadInputIsRejectedOrDefined) {
+  Scene s = sphereScene(Shading::Gouraud, 32);
+  s.width = 0;
+  EXPECT_THROW(
+      {
+        try {
+          render(s);
+        } catch (const std::invalid_argument& e) {
+          EXPECT_STREQ(e.what(), "scene width = 0 is invalid: expected [1, 16384]");
+          throw;
+        }
+      },
+      std::invalid_argument);
+  s = sphereScene(Shading::Gouraud, 32);
+  auto bad = std::make_shared<Mesh>(*s.objects[0].mesh);
+  bad->indices.push_back(999999);
+  bad->indices.push_back(0);
+  bad->indices.push_back(1);
+  s.objects[0].mesh = bad;
+  EXPECT_THROW(render(s), std::invalid_argument);
+  // NaN positions and zero normals: a defined picture, no crash.
+  s = sphereScene(Shading::Phong, 32);
+  auto odd = std::make_shared<Mesh>(*s.objects[0].mesh);
+  odd->positions[5] = glm::vec3(std::nanf(""), 0, 0);
+  odd->normals[7] = glm::vec3(0);
+  s.objects[0].mesh = odd;
+  const Image img = render(s);
+  EXPECT_EQ(img.width(), 32);
+  // An empty scene is the clear colour.
+  Scene empty;
+  empty.width = empty.height = 8;
+  empty.clearColor = glm::vec4(0, 0, 1, 1);
+  EXPECT_EQ(render(empty).at(3, 3), glm::u8vec4(0, 0, 255, 255));
+}
+
+}  // namespace
+}  // namespace lightlab::raster

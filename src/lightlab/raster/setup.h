@@ -1,0 +1,109 @@
+// Triangle setup and coverage in fixed point, OpenGL's rasterization rules: window coordinates
+// (y up) snapped to 1/256 pixel (8 sub-pixel bits, as llvmpipe), pixel centres at (x+½, y+½),
+// and a tie-breaking rule so that an edge shared by two triangles covers each pixel exactly once.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include <glm/vec2.hpp>
+
+namespace lightlab::raster {
+
+inline constexpr int kSubpixelBits = 8;
+inline constexpr std::int64_t kSubpixelOne = std::int64_t{1} << kSubpixelBits;
+
+/// Window coordinate → fixed point, rounding to nearest (llvmpipe's subpixel_snap).
+inline std::int64_t toFixed(float w) {
+  return std::llrint(double{w} * double(kSubpixelOne));
+}
+
+/// A counter-clockwise (positive area) triangle in fixed-point window coordinates, y up.
+struct FixedTriangle {
+  std::int64_t x[3], y[3];
+  std::int64_t area2;  ///< twice the signed area, > 0
+  // Edge k runs from vertex (k+1)%3 to (k+2)%3: it is opposite vertex k.
+  std::int64_t bias[3];        ///< 0 for edges that own their pixels, −1 for the others
+  int minX, minY, maxX, maxY;  ///< pixel bounds (inclusive), before any clamping
+};
+
+/// Tie-breaking for pixel centres exactly on an edge. With y up and counter-clockwise winding
+/// the interior lies left of each directed edge; an edge "owns" a pixel centre lying on it when
+/// it is a left edge (going down, dy < 0) or a horizontal edge with the interior above it
+/// (dx > 0) — the top-left rule as seen in a y-down image, which is Mesa's choice for GL
+/// window coordinates (verified by the pixel tests against Mesa).
+inline bool ownsEdge(std::int64_t dx, std::int64_t dy) {
+  return dy < 0 || (dy == 0 && dx > 0);
+}
+
+/// Builds the fixed-point triangle from snapped coordinates; returns false for zero area.
+/// Reorders to counter-clockwise; `flipped` tells whether it did (the caller's vertex order is
+/// then 0, 2, 1).
+inline bool setupTriangle(const std::int64_t (&x)[3], const std::int64_t (&y)[3], FixedTriangle& t,
+                          bool& flipped) {
+  const std::int64_t a = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
+  if (a == 0) return false;
+  flipped = a < 0;
+  const int order[3] = {0, flipped ? 2 : 1, flipped ? 1 : 2};
+  for (int i = 0; i < 3; ++i) {
+    t.x[i] = x[order[i]];
+    t.y[i] = y[order[i]];
+  }
+  t.area2 = flipped ? -a : a;
+  for (int k = 0; k < 3; ++k) {
+    const int j = (k + 1) % 3, l = (k + 2) % 3;
+    t.bias[k] = ownsEdge(t.x[l] - t.x[j], t.y[l] - t.y[j]) ? 0 : -1;
+  }
+  const auto [mnx, mxx] = std::minmax({t.x[0], t.x[1], t.x[2]});
+  const auto [mny, mxy] = std::minmax({t.y[0], t.y[1], t.y[2]});
+  // Pixels whose centre (p + ½) can lie inside: ceil((min − ½)) .. floor((max − ½)).
+  auto lo = [](std::int64_t v) {
+    return int((v - kSubpixelOne / 2 + kSubpixelOne - 1) >> kSubpixelBits);
+  };
+  auto hi = [](std::int64_t v) { return int((v - kSubpixelOne / 2) >> kSubpixelBits); };
+  t.minX = lo(mnx);
+  t.maxX = hi(mxx);
+  t.minY = lo(mny);
+  t.maxY = hi(mxy);
+  return true;
+}
+
+/// Edge k's function at a fixed-point point: twice the area of the sub-triangle opposite vertex
+/// k, ≥ 0 inside. Exact in 64-bit integers.
+inline std::int64_t edgeValue(const FixedTriangle& t, int k, std::int64_t px, std::int64_t py) {
+  const int j = (k + 1) % 3, l = (k + 2) % 3;
+  return (t.x[l] - t.x[j]) * (py - t.y[j]) - (t.y[l] - t.y[j]) * (px - t.x[j]);
+}
+
+/// Calls f(x, y, e0, e1, e2) for every pixel of [x0, x1] × [y0, y1] whose centre the triangle
+/// covers, row by row, with the three edge values at that centre.
+template <class F>
+void forEachCoveredPixel(const FixedTriangle& t, int x0, int y0, int x1, int y1, F&& f) {
+  x0 = std::max(x0, t.minX);
+  y0 = std::max(y0, t.minY);
+  x1 = std::min(x1, t.maxX);
+  y1 = std::min(y1, t.maxY);
+  if (x0 > x1 || y0 > y1) return;
+  const std::int64_t half = kSubpixelOne / 2;
+  for (int y = y0; y <= y1; ++y) {
+    const std::int64_t py = (std::int64_t{y} << kSubpixelBits) + half;
+    std::int64_t px = (std::int64_t{x0} << kSubpixelBits) + half;
+    std::int64_t e[3];
+    for (int k = 0; k < 3; ++k) e[k] = edgeValue(t, k, px, py);
+    // Stepping one pixel right changes edge k by −dy_k · 256.
+    std::int64_t step[3];
+    for (int k = 0; k < 3; ++k) {
+      const int j = (k + 1) % 3, l = (k + 2) % 3;
+      step[k] = -(t.y[l] - t.y[j]) * kSubpixelOne;
+    }
+    for (int x = x0; x <= x1; ++x) {
+      if (e[0] + t.bias[0] >= 0 && e[1] + t.bias[1] >= 0 && e[2] + t.bias[2] >= 0) {
+        f(x, y, e[0], e[1], e[2]);
+      }
+      for (int k = 0; k < 3; ++k) e[k] += step[k];
+    }
+  }
+}
+
+}  // namespace lightlab::raster

@@ -1,0 +1,87 @@
+// Scene: plain data that every renderer draws — camera, viewport, the lighting state (lights in
+// eye space, as OpenGL stores them), objects (mesh + transform + materials), shading model and
+// the fixed-function raster state. No renderer mutates it; each builds its own structures.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "lightlab/lighting/lighting_state.h"
+
+namespace lightlab {
+
+/// The lecture's shading models (DESIGN.md §1.7).
+enum class Shading {
+  Flat,          ///< one colour per triangle: its provoking (last) vertex's lit colour (OpenGL)
+  Interpolated,  ///< per-vertex lighting with the triangle's own face normal, colour interpolated
+  Gouraud,       ///< per-vertex lighting with the mesh's vertex normals, colour interpolated
+  Phong,         ///< normal and eye position interpolated, renormalized, lit per pixel
+};
+
+enum class Projection { Perspective, Orthographic };
+
+struct Camera {
+  glm::mat4 viewFromWorld{1.0f};
+  Projection projection = Projection::Perspective;
+  float fovyDegrees = 45.0f;     ///< perspective: vertical field of view, (0, 180)
+  float orthoHalfHeight = 1.0f;  ///< orthographic: half the view height in eye units
+  float nearPlane = 0.1f;        ///< > 0 for perspective
+  float farPlane = 100.0f;       ///< > nearPlane
+
+  /// gluPerspective / glOrtho for this camera at the given width/height aspect.
+  glm::mat4 clipFromView(float aspect) const;
+};
+
+/// An indexed triangle mesh in object space. normals has one entry per position; texcoords and
+/// colors are either empty or one per position. Counter-clockwise triangles face front.
+struct Mesh {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;
+  std::vector<glm::vec2> texcoords;
+  std::vector<glm::vec4> colors;
+  std::vector<std::uint32_t> indices;  ///< 3 per triangle
+};
+
+struct Object {
+  std::shared_ptr<const Mesh> mesh;
+  glm::mat4 worldFromObject{1.0f};
+  Material front;
+  Material back;
+  ColorMaterial colorMaterial;
+  glm::vec4 color{1.0f};  ///< the current colour when the mesh has no per-vertex colours
+};
+
+enum class CullMode { None, Back, Front, FrontAndBack };
+enum class FrontFace { CounterClockwise, Clockwise };
+enum class DepthFunc { Never, Less, Equal, LessEqual, Greater, NotEqual, GreaterEqual, Always };
+
+struct RasterState {
+  CullMode cull = CullMode::None;
+  FrontFace frontFace = FrontFace::CounterClockwise;
+  bool depthTest = true;
+  DepthFunc depthFunc = DepthFunc::Less;
+  bool normalize = true;       ///< GL_NORMALIZE
+  bool rescaleNormal = false;  ///< GL_RESCALE_NORMAL
+};
+
+struct Scene {
+  int width = 256;
+  int height = 256;
+  glm::vec4 clearColor{0.0f, 0.0f, 0.0f, 1.0f};
+  Camera camera;
+  /// Lights (eye space), light model. Its materials and colour material are unused: each object
+  /// carries its own.
+  LightingState lighting;
+  LightingVariant variant = LightingVariant::OpenGL;
+  Shading shading = Shading::Gouraud;
+  RasterState raster;
+  std::vector<Object> objects;
+};
+
+}  // namespace lightlab

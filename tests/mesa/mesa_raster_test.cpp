@@ -1,0 +1,354 @@
+// Image differential tests of the CPU rasterizer against Mesa's fixed-function pipeline: each
+// scene is drawn by lightlab::raster::render and, through the OpenGL 1.x API, by OSMesa
+// (llvmpipe); the images must agree in coverage and colour (tolerances below).
+#include <GL/gl.h>
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <string>
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "lightlab/image/diff.h"
+#include "lightlab/image/png.h"
+#include "lightlab/raster/raster.h"
+#include "lightlab/raster/test_shapes.h"
+#include "osmesa_context.h"
+
+namespace lightlab {
+namespace {
+
+GLenum glFace(Face f) {
+  return f == Face::Front ? GL_FRONT : f == Face::Back ? GL_BACK : GL_FRONT_AND_BACK;
+}
+GLenum glMode(ColorMaterialMode m) {
+  switch (m) {
+    case ColorMaterialMode::Emission:
+      return GL_EMISSION;
+    case ColorMaterialMode::Ambient:
+      return GL_AMBIENT;
+    case ColorMaterialMode::Diffuse:
+      return GL_DIFFUSE;
+    case ColorMaterialMode::Specular:
+      return GL_SPECULAR;
+    case ColorMaterialMode::AmbientAndDiffuse:
+      return GL_AMBIENT_AND_DIFFUSE;
+  }
+  return GL_AMBIENT_AND_DIFFUSE;
+}
+
+void setMaterial(GLenum face, const Material& m) {
+  glMaterialfv(face, GL_AMBIENT, glm::value_ptr(m.ambient()));
+  glMaterialfv(face, GL_DIFFUSE, glm::value_ptr(m.diffuse()));
+  glMaterialfv(face, GL_SPECULAR, glm::value_ptr(m.specular()));
+  glMaterialfv(face, GL_EMISSION, glm::value_ptr(m.emission()));
+  glMaterialf(face, GL_SHININESS, m.shininess());
+}
+
+// The same scene through OpenGL 1.x calls, as a student's program would draw it.
+Image renderWithMesa(const Scene& s) {
+  testing::OsMesaContext context(s.width, s.height);
+  glViewport(0, 0, s.width, s.height);
+  glClearColor(s.clearColor.r, s.clearColor.g, s.clearColor.b, s.clearColor.a);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glMatrixMode(GL_PROJECTION);
+  glLoadMatrixf(glm::value_ptr(s.camera.clipFromView(float(s.width) / float(s.height))));
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();  // lightlab keeps lights in eye space: set them under the identity
+  glEnable(GL_LIGHTING);
+  for (std::size_t i = 0; i < s.lighting.lights.size(); ++i) {
+    const Light& l = s.lighting.lights[i];
+    const GLenum id = GLenum(GL_LIGHT0 + i);
+    glLightfv(id, GL_AMBIENT, glm::value_ptr(l.ambient()));
+    glLightfv(id, GL_DIFFUSE, glm::value_ptr(l.diffuse()));
+    glLightfv(id, GL_SPECULAR, glm::value_ptr(l.specular()));
+    glLightfv(id, GL_POSITION, glm::value_ptr(l.position()));
+    glLightfv(id, GL_SPOT_DIRECTION, glm::value_ptr(l.spotDirection()));
+    glLightf(id, GL_SPOT_EXPONENT, l.spotExponent());
+    glLightf(id, GL_SPOT_CUTOFF, l.spotCutoff());
+    glLightf(id, GL_CONSTANT_ATTENUATION, l.constantAttenuation());
+    glLightf(id, GL_LINEAR_ATTENUATION, l.linearAttenuation());
+    glLightf(id, GL_QUADRATIC_ATTENUATION, l.quadraticAttenuation());
+    if (l.enabled())
+      glEnable(id);
+    else
+      glDisable(id);
+  }
+  const LightModel& lm = s.lighting.model;
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, glm::value_ptr(lm.ambient()));
+  glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, lm.localViewer);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, lm.twoSide);
+  glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, lm.colorControl == ColorControl::SingleColor
+                                                  ? GL_SINGLE_COLOR
+                                                  : GL_SEPARATE_SPECULAR_COLOR);
+  glShadeModel(s.shading == Shading::Flat ? GL_FLAT : GL_SMOOTH);
+  if (s.raster.depthTest)
+    glEnable(GL_DEPTH_TEST);
+  else
+    glDisable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  if (s.raster.cull != CullMode::None) {
+    glEnable(GL_CULL_FACE);
+    glCullFace(s.raster.cull == CullMode::Back    ? GL_BACK
+               : s.raster.cull == CullMode::Front ? GL_FRONT
+                                                  : GL_FRONT_AND_BACK);
+  }
+  glFrontFace(s.raster.frontFace == FrontFace::CounterClockwise ? GL_CCW : GL_CW);
+  if (s.raster.normalize) glEnable(GL_NORMALIZE);
+  if (s.raster.rescaleNormal) glEnable(GL_RESCALE_NORMAL);
+
+  for (const Object& o : s.objects) {
+    glDisable(GL_COLOR_MATERIAL);
+    setMaterial(GL_FRONT, o.front);
+    setMaterial(GL_BACK, o.back);
+    glColorMaterial(glFace(o.colorMaterial.face), glMode(o.colorMaterial.mode));
+    if (o.colorMaterial.enabled) glEnable(GL_COLOR_MATERIAL);
+    glLoadMatrixf(glm::value_ptr(s.camera.viewFromWorld * o.worldFromObject));
+    const Mesh& m = *o.mesh;
+    glBegin(GL_TRIANGLES);
+    for (std::size_t t = 0; t < m.indices.size(); t += 3) {
+      const glm::vec3 face =
+          glm::normalize(glm::cross(m.positions[m.indices[t + 1]] - m.positions[m.indices[t]],
+                                    m.positions[m.indices[t + 2]] - m.positions[m.indices[t]]));
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t i = m.indices[t + std::size_t(k)];
+        glColor4fv(glm::value_ptr(m.colors.empty() ? o.color : m.colors[i]));
+        glNormal3fv(glm::value_ptr(s.shading == Shading::Interpolated ? face : m.normals[i]));
+        glVertex3fv(glm::value_ptr(m.positions[i]));
+      }
+    }
+    glEnd();
+  }
+  glFinish();
+  return Image::fromBottomUp(context.pixels().data(), s.width, s.height);
+}
+
+// ---- the scenes ----------------------------------------------------------------------------
+
+Scene base(Shading shading) {
+  Scene s;
+  s.width = s.height = 128;
+  s.clearColor = glm::vec4(0, 0, 0, 0);  // alpha 0 marks uncovered pixels
+  s.camera.viewFromWorld = glm::lookAt(glm::vec3(0, 0.5f, 3.5f), glm::vec3(0), glm::vec3(0, 1, 0));
+  s.shading = shading;
+  s.lighting.lights[0].setEnabled(true);
+  s.lighting.lights[0].setPosition(glm::vec4(1, 1, 1, 0));
+  return s;
+}
+
+Object sphere(int slices, int stacks, glm::vec3 at = glm::vec3(0), float r = 1.0f) {
+  Object o;
+  o.mesh = testing::uvSphere(r, slices, stacks);
+  o.worldFromObject = glm::translate(glm::mat4(1.0f), at);
+  o.front.setDiffuse(glm::vec4(0.7f, 0.5f, 0.3f, 1));
+  o.front.setSpecular(glm::vec4(0.6f, 0.6f, 0.6f, 1));
+  o.front.setShininess(30.0f);
+  o.back.setDiffuse(glm::vec4(0.2f, 0.6f, 0.9f, 1));
+  return o;
+}
+
+struct NamedScene {
+  std::string name;
+  std::function<Scene()> make;
+};
+
+std::vector<NamedScene> scenes() {
+  std::vector<NamedScene> v;
+  auto add = [&](std::string name, std::function<Scene()> f) { v.push_back({name, f}); };
+  for (auto [shading, name] :
+       {std::pair{Shading::Flat, "flat"}, std::pair{Shading::Interpolated, "interpolated"},
+        std::pair{Shading::Gouraud, "gouraud"}}) {
+    const std::string n = name;
+    add(n + "_directional_coarse", [=] {
+      Scene s = base(shading);
+      s.objects.push_back(sphere(12, 6));
+      return s;
+    });
+    add(n + "_directional_fine", [=] {
+      Scene s = base(shading);
+      s.objects.push_back(sphere(48, 24));
+      return s;
+    });
+  }
+  add("gouraud_point_attenuated", [] {
+    Scene s = base(Shading::Gouraud);
+    Light& l = s.lighting.lights[0];
+    l.setPosition(glm::vec4(1.5f, 1.0f, 0.5f, 1));
+    l.setConstantAttenuation(0.5f);
+    l.setLinearAttenuation(0.3f);
+    l.setQuadraticAttenuation(0.1f);
+    s.objects.push_back(sphere(32, 16));
+    return s;
+  });
+  add("gouraud_spot", [] {
+    Scene s = base(Shading::Gouraud);
+    Light& l = s.lighting.lights[0];
+    l.setPosition(glm::vec4(0, 0, 0, 1));
+    l.setSpotDirection(glm::vec3(0, -0.05f, -1));
+    l.setSpotCutoff(12.0f);
+    l.setSpotExponent(8.0f);
+    Object floor;
+    floor.mesh = testing::grid(3.0f, 24);
+    floor.worldFromObject = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -4));
+    s.objects.push_back(floor);
+    return s;
+  });
+  add("gouraud_eight_lights", [] {
+    Scene s = base(Shading::Gouraud);
+    const glm::vec4 colors[8] = {{1, 0, 0, 1},          {0, 1, 0, 1},   {0, 0, 1, 1},
+                                 {1, 1, 0, 1},          {0, 1, 1, 1},   {1, 0, 1, 1},
+                                 {0.5f, 0.5f, 0.5f, 1}, {1, 0.5f, 0, 1}};
+    for (int i = 0; i < 8; ++i) {
+      Light& l = s.lighting.lights[std::size_t(i)];
+      l.setEnabled(true);
+      const float a = float(i) * 0.785f;
+      l.setPosition(i % 2 ? glm::vec4(std::cos(a), std::sin(a), 1, 0)
+                          : glm::vec4(2 * std::cos(a), 2 * std::sin(a), 0, 1));
+      l.setDiffuse(colors[i] * 0.5f);
+      l.setSpecular(colors[i]);
+    }
+    s.objects.push_back(sphere(40, 20));
+    return s;
+  });
+  add("gouraud_local_viewer", [] {
+    Scene s = base(Shading::Gouraud);
+    s.lighting.model.localViewer = true;
+    s.objects.push_back(sphere(40, 20));
+    return s;
+  });
+  add("gouraud_two_sided_open", [] {
+    // The upper hemisphere, its opening turned towards the viewer: the inside is back-facing.
+    Scene s = base(Shading::Gouraud);
+    s.lighting.model.twoSide = true;
+    Object o = sphere(32, 16);
+    o.worldFromObject = glm::rotate(glm::mat4(1.0f), -1.2f, glm::vec3(1, 0, 0));
+    auto open = std::make_shared<Mesh>(*o.mesh);
+    open->indices.resize(open->indices.size() / 2);  // half the sphere: the inside shows
+    o.mesh = open;
+    s.objects.push_back(o);
+    return s;
+  });
+  add("gouraud_two_sided_culled", [] {
+    Scene s = base(Shading::Gouraud);
+    s.lighting.model.twoSide = true;
+    s.raster.cull = CullMode::Back;
+    Object o = sphere(32, 16);
+    o.worldFromObject = glm::rotate(glm::mat4(1.0f), -1.2f, glm::vec3(1, 0, 0));
+    auto open = std::make_shared<Mesh>(*o.mesh);
+    open->indices.resize(open->indices.size() / 2);
+    o.mesh = open;
+    s.objects.push_back(o);
+    return s;
+  });
+  add("gouraud_color_material", [] {
+    Scene s = base(Shading::Gouraud);
+    Object o = sphere(32, 16);
+    auto colored = std::make_shared<Mesh>(*o.mesh);
+    for (const glm::vec3& p : colored->positions) {
+      colored->colors.emplace_back(0.5f + 0.5f * p.x, 0.5f + 0.5f * p.y, 0.5f - 0.5f * p.z, 1);
+    }
+    o.mesh = colored;
+    o.colorMaterial = {true, Face::FrontAndBack, ColorMaterialMode::AmbientAndDiffuse};
+    s.objects.push_back(o);
+    return s;
+  });
+  add("gouraud_separate_specular", [] {
+    Scene s = base(Shading::Gouraud);
+    s.lighting.model.colorControl = ColorControl::SeparateSpecularColor;
+    s.objects.push_back(sphere(40, 20));
+    return s;
+  });
+  add("gouraud_near_plane_clip", [] {
+    Scene s = base(Shading::Gouraud);
+    s.camera.viewFromWorld =
+        glm::lookAt(glm::vec3(0, 0.3f, 0), glm::vec3(0, 0.3f, -1), glm::vec3(0, 1, 0));
+    Object floor;
+    floor.mesh = testing::grid(10.0f, 8);
+    floor.worldFromObject = glm::rotate(glm::mat4(1.0f), -1.5707963f, glm::vec3(1, 0, 0));
+    s.lighting.lights[0].setPosition(glm::vec4(0.2f, 1, 0.3f, 0));
+    s.objects.push_back(floor);
+    return s;
+  });
+  add("gouraud_wide_fov", [] {
+    Scene s = base(Shading::Gouraud);
+    s.camera.fovyDegrees = 110.0f;
+    s.camera.viewFromWorld =
+        glm::lookAt(glm::vec3(0, 0.3f, 1.2f), glm::vec3(0), glm::vec3(0, 1, 0));
+    s.objects.push_back(sphere(32, 16, glm::vec3(-0.9f, 0, 0), 0.7f));
+    s.objects.push_back(sphere(32, 16, glm::vec3(0.9f, 0, 0), 0.7f));
+    return s;
+  });
+  add("gouraud_narrow_fov", [] {
+    Scene s = base(Shading::Gouraud);
+    s.camera.fovyDegrees = 12.0f;
+    s.objects.push_back(sphere(64, 32, glm::vec3(0), 0.3f));
+    return s;
+  });
+  add("flat_overlapping_depth", [] {
+    Scene s = base(Shading::Flat);
+    s.objects.push_back(sphere(16, 8, glm::vec3(-0.4f, 0, 0), 0.9f));
+    s.objects.push_back(sphere(16, 8, glm::vec3(0.5f, 0.1f, -0.3f), 0.9f));
+    return s;
+  });
+  add("gouraud_orthographic", [] {
+    Scene s = base(Shading::Gouraud);
+    s.camera.projection = Projection::Orthographic;
+    s.camera.orthoHalfHeight = 1.3f;
+    s.camera.nearPlane = 0.5f;
+    s.camera.farPlane = 10.0f;
+    s.objects.push_back(sphere(32, 16));
+    return s;
+  });
+  add("gouraud_rescale_normal", [] {
+    Scene s = base(Shading::Gouraud);
+    s.raster.normalize = false;
+    s.raster.rescaleNormal = true;
+    Object o = sphere(32, 16);
+    o.worldFromObject = glm::scale(glm::mat4(1.0f), glm::vec3(0.6f));
+    s.objects.push_back(o);
+    return s;
+  });
+  return v;
+}
+
+class MesaRaster : public ::testing::TestWithParam<NamedScene> {};
+
+TEST_P(MesaRaster, MatchesMesa) {
+  const Scene s = GetParam().make();
+  const Image ours = raster::render(s);
+  const Image mesa = renderWithMesa(s);
+  // Coverage: the alpha channel (clear alpha 0, every material alpha 1).
+  long covered = 0, coverageDiffers = 0;
+  std::vector<bool> both(std::size_t(s.width) * std::size_t(s.height));
+  for (int y = 0; y < s.height; ++y) {
+    for (int x = 0; x < s.width; ++x) {
+      const bool a = ours.at(x, y).a != 0, b = mesa.at(x, y).a != 0;
+      covered += a || b;
+      coverageDiffers += a != b;
+      both[std::size_t(y * s.width + x)] = a && b;
+    }
+  }
+  const ImageDiff d = compareImages(ours, mesa, 1, both);
+  if (const char* dir = std::getenv("LIGHTLAB_MESA_IMAGES")) {
+    writePng(ours, fmt::format("{}/{}_lightlab.png", dir, GetParam().name));
+    writePng(mesa, fmt::format("{}/{}_mesa.png", dir, GetParam().name));
+    writePng(diffImage(ours, mesa), fmt::format("{}/{}_diff.png", dir, GetParam().name));
+  }
+  RecordProperty("covered", int(covered));
+  std::printf("%-28s covered %6ld, coverage differs %3ld, %s\n", GetParam().name.c_str(), covered,
+              coverageDiffers, describe(d).c_str());
+  // Identical coverage up to 0.01% of covered pixels (edge pixels only).
+  EXPECT_LE(coverageDiffers * 10000, covered) << coverageDiffers << " of " << covered;
+  EXPECT_LE(d.maxError, 1) << describe(d);
+  EXPECT_GE(d.fractionExact, 0.999) << describe(d);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, MesaRaster, ::testing::ValuesIn(scenes()),
+                         [](const auto& p) { return p.param.name; });
+
+}  // namespace
+}  // namespace lightlab
