@@ -16,6 +16,7 @@
 #include "lightlab/image/png.h"
 #include "lightlab/raster/raster.h"
 #include "lightlab/raster/test_shapes.h"
+#include "lightlab/raster/texture.h"
 #include "osmesa_context.h"
 
 namespace lightlab {
@@ -101,7 +102,31 @@ Image renderWithMesa(const Scene& s) {
   if (s.raster.normalize) glEnable(GL_NORMALIZE);
   if (s.raster.rescaleNormal) glEnable(GL_RESCALE_NORMAL);
 
-  for (const Object& o : s.objects) {
+  std::vector<GLuint> textures(s.objects.size(), 0);
+  glGenTextures(GLsizei(textures.size()), textures.data());
+  for (std::size_t oi = 0; oi < s.objects.size(); ++oi) {
+    const Object& o = s.objects[oi];
+    if (o.texture) {
+      const Texture& t = *o.texture;
+      glBindTexture(GL_TEXTURE_2D, textures[oi]);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, t.width, t.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                   t.texels.data());
+      const GLint filter = t.filter == TextureFilter::Nearest ? GL_NEAREST : GL_LINEAR;
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+      auto wrap = [](TextureWrap w) {
+        return w == TextureWrap::Repeat ? GL_REPEAT : GL_CLAMP_TO_EDGE;
+      };
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap(t.wrapS));
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap(t.wrapT));
+      glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE,
+                o.texEnv == TexEnvMode::Modulate  ? GL_MODULATE
+                : o.texEnv == TexEnvMode::Replace ? GL_REPLACE
+                                                  : GL_DECAL);
+      glEnable(GL_TEXTURE_2D);
+    } else {
+      glDisable(GL_TEXTURE_2D);
+    }
     glDisable(GL_COLOR_MATERIAL);
     setMaterial(GL_FRONT, o.front);
     setMaterial(GL_BACK, o.back);
@@ -117,6 +142,7 @@ Image renderWithMesa(const Scene& s) {
       for (int k = 0; k < 3; ++k) {
         const std::uint32_t i = m.indices[t + std::size_t(k)];
         glColor4fv(glm::value_ptr(m.colors.empty() ? o.color : m.colors[i]));
+        if (!m.texcoords.empty()) glTexCoord2fv(glm::value_ptr(m.texcoords[i]));
         glNormal3fv(glm::value_ptr(s.shading == Shading::Interpolated ? face : m.normals[i]));
         glVertex3fv(glm::value_ptr(m.positions[i]));
       }
@@ -312,6 +338,55 @@ std::vector<NamedScene> scenes() {
     s.objects.push_back(o);
     return s;
   });
+  auto checker = [](TextureFilter f, TextureWrap w) {
+    auto t = std::make_shared<Texture>(raster::checkerTexture(16, 4, glm::u8vec4(230, 200, 60, 255),
+                                                              glm::u8vec4(40, 90, 200, 128)));
+    t->filter = f;
+    t->wrapS = t->wrapT = w;
+    return t;
+  };
+  auto texturedFloor = [=](TextureFilter f, TextureWrap w, TexEnvMode mode, float repeat) {
+    Scene s = base(Shading::Gouraud);
+    s.lighting.lights[0].setPosition(glm::vec4(0.3f, 1, 0.5f, 0));
+    Object floor;
+    auto mesh = std::make_shared<Mesh>(*testing::grid(3.0f, 6));
+    for (glm::vec2& uv : mesh->texcoords) uv = uv * repeat - glm::vec2(0.1f);
+    floor.mesh = mesh;
+    floor.worldFromObject = glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(0, -0.8f, -1)),
+                                        -1.2f, glm::vec3(1, 0, 0));
+    floor.texture = checker(f, w);
+    floor.texEnv = mode;
+    s.objects.push_back(floor);
+    return s;
+  };
+  add("texture_nearest_repeat_modulate", [=] {
+    return texturedFloor(TextureFilter::Nearest, TextureWrap::Repeat, TexEnvMode::Modulate, 3);
+  });
+  add("texture_linear_repeat_modulate", [=] {
+    return texturedFloor(TextureFilter::Linear, TextureWrap::Repeat, TexEnvMode::Modulate, 3);
+  });
+  add("texture_linear_clamp_replace", [=] {
+    return texturedFloor(TextureFilter::Linear, TextureWrap::ClampToEdge, TexEnvMode::Replace,
+                         1.4f);
+  });
+  add("texture_nearest_clamp_decal", [=] {
+    return texturedFloor(TextureFilter::Nearest, TextureWrap::ClampToEdge, TexEnvMode::Decal, 1);
+  });
+  for (auto [control, name] :
+       {std::pair{ColorControl::SingleColor, "single_color"},
+        std::pair{ColorControl::SeparateSpecularColor, "separate_specular"}}) {
+    // The lecture's COLOR_CONTROL slide: separate specular keeps highlights white over a texture.
+    add(std::string("texture_sphere_") + name, [=] {
+      Scene s = base(Shading::Gouraud);
+      s.lighting.model.colorControl = control;
+      Object o = sphere(48, 24);
+      o.front.setDiffuse(glm::vec4(1));
+      o.front.setSpecular(glm::vec4(1));
+      o.texture = checker(TextureFilter::Linear, TextureWrap::Repeat);
+      s.objects.push_back(o);
+      return s;
+    });
+  }
   return v;
 }
 

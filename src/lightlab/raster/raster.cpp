@@ -13,6 +13,7 @@
 #include "lightlab/lighting/normals.h"
 #include "lightlab/lighting/shade.h"
 #include "lightlab/raster/setup.h"
+#include "lightlab/raster/texture.h"
 
 namespace lightlab::raster {
 namespace {
@@ -30,13 +31,14 @@ struct ClipVertex {
   glm::vec4 color;              // vertex colour (colour material input, for Phong)
   glm::vec4 front, back;        // lit primary colours
   glm::vec3 frontSec, backSec;  // lit secondary colours
+  glm::vec2 uv;                 // texture coordinates
 };
 
 ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, float t) {
   auto mix = [t](const auto& u, const auto& v) { return u + (v - u) * t; };
-  return {mix(a.clip, b.clip),         mix(a.pEye, b.pEye),      mix(a.nEye, b.nEye),
-          mix(a.color, b.color),       mix(a.front, b.front),    mix(a.back, b.back),
-          mix(a.frontSec, b.frontSec), mix(a.backSec, b.backSec)};
+  return {mix(a.clip, b.clip),         mix(a.pEye, b.pEye),       mix(a.nEye, b.nEye),
+          mix(a.color, b.color),       mix(a.front, b.front),     mix(a.back, b.back),
+          mix(a.frontSec, b.frontSec), mix(a.backSec, b.backSec), mix(a.uv, b.uv)};
 }
 
 // Sutherland–Hodgman against one plane d(v) ≥ 0.
@@ -62,7 +64,8 @@ struct Triangle {
   float z[3];       // window depth, linear in screen space
   float invW[3];    // 1/w for perspective correction
   bool backFacing;
-  glm::vec4 flatColor;  // flat shading: the provoking vertex's colour sum
+  glm::vec4 flatPrimary;  // flat shading: the provoking vertex's colours
+  glm::vec3 flatSecondary;
   std::size_t object;
 };
 
@@ -116,6 +119,21 @@ void validate(const Scene& scene) {
       throw std::invalid_argument(
           fmt::format("object {}: {} colors for {} positions (expected none or one per position)",
                       o, m.colors.size(), n));
+    }
+    if (!m.texcoords.empty() && m.texcoords.size() != n) {
+      throw std::invalid_argument(fmt::format(
+          "object {}: {} texcoords for {} positions (expected none or one per position)", o,
+          m.texcoords.size(), n));
+    }
+    if (obj.texture) {
+      const Texture& t = *obj.texture;
+      if (t.width < 1 || t.height < 1 || t.width > 16384 || t.height > 16384 ||
+          t.texels.size() != std::size_t(t.width) * std::size_t(t.height)) {
+        throw std::invalid_argument(fmt::format(
+            "object {}: texture {}x{} with {} texels is invalid: expected sizes in [1, 16384] "
+            "and width*height texels",
+            o, t.width, t.height, t.texels.size()));
+      }
     }
     if (m.indices.size() % 3 != 0) {
       throw std::invalid_argument(fmt::format(
@@ -192,6 +210,7 @@ class Renderer {
       v.clip = clipFromView * pEye;
       v.nEye = transformNormal(nt, nObject);
       v.color = mesh.colors.empty() ? obj.color : mesh.colors[i];
+      v.uv = mesh.texcoords.empty() ? glm::vec2(0.0f) : mesh.texcoords[i];
       if (scene_.shading != Shading::Phong) {
         const ShadeResult r = shade(lighting, v.pEye, v.nEye, v.color, scene_.variant);
         v.front = r.front.primary;
@@ -267,8 +286,6 @@ class Renderer {
     }
     const bool twoSide = scene_.lighting.model.twoSide;
     const bool useBack = backFacing && twoSide;
-    const glm::vec4 flat = (useBack ? provoking.back : provoking.front) +
-                           glm::vec4(useBack ? provoking.backSec : provoking.frontSec, 0.0f);
 
     for (std::size_t i = 1; i + 1 < poly_.size(); ++i) {
       const std::size_t idx[3] = {0, i, i + 1};
@@ -288,7 +305,8 @@ class Renderer {
         t.invW[k] = 1.0f / poly_[order[k]].clip.w;
       }
       t.backFacing = useBack;
-      t.flatColor = flat;
+      t.flatPrimary = useBack ? provoking.back : provoking.front;
+      t.flatSecondary = useBack ? provoking.backSec : provoking.frontSec;
       t.object = objectIndex;
       triangles_.push_back(t);
     }
@@ -372,15 +390,17 @@ class Renderer {
     auto interp = [&](auto member) {
       return t.v[0].*member * b0 + t.v[1].*member * b1 + t.v[2].*member * b2;
     };
-    glm::vec4 c;
+    glm::vec4 primary(0.0f);
+    glm::vec3 secondary(0.0f);
     switch (scene_.shading) {
       case Shading::Flat:
-        c = t.flatColor;
+        primary = t.flatPrimary;
+        secondary = t.flatSecondary;
         break;
       case Shading::Interpolated:
       case Shading::Gouraud:
-        c = t.backFacing ? interp(&ClipVertex::back) + glm::vec4(interp(&ClipVertex::backSec), 0)
-                         : interp(&ClipVertex::front) + glm::vec4(interp(&ClipVertex::frontSec), 0);
+        primary = t.backFacing ? interp(&ClipVertex::back) : interp(&ClipVertex::front);
+        secondary = t.backFacing ? interp(&ClipVertex::backSec) : interp(&ClipVertex::frontSec);
         break;
       case Shading::Phong: {
         const glm::vec3 n = interp(&ClipVertex::nEye);
@@ -389,10 +409,19 @@ class Renderer {
             shade(objectLighting_[t.object], interp(&ClipVertex::pEye), len > 0.0f ? n / len : n,
                   interp(&ClipVertex::color), scene_.variant);
         const SideColors& side = t.backFacing ? r.back : r.front;
-        c = side.primary + glm::vec4(glm::vec3(side.secondary), 0.0f);
+        primary = side.primary;
+        secondary = glm::vec3(side.secondary);
         break;
       }
     }
+    // Texturing combines with the primary colour; the secondary colour is added after it
+    // (GL 2.1 §3.9: colour sum), which keeps highlights white over a texture.
+    const Object& obj = scene_.objects[t.object];
+    if (obj.texture) {
+      primary =
+          applyTexEnv(obj.texEnv, primary, sampleTexture(*obj.texture, interp(&ClipVertex::uv)));
+    }
+    const glm::vec4 c = primary + glm::vec4(secondary, 0.0f);
     if (scene_.raster.depthTest) depth_[p] = z;
     color_[p] = {toUnorm8(c.r), toUnorm8(c.g), toUnorm8(c.b), toUnorm8(c.a)};
   }

@@ -2,10 +2,17 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <filesystem>
 #include <random>
+#include <tuple>
+
+#include <fmt/format.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "lightlab/image/diff.h"
+#include "lightlab/image/png.h"
 #include "lightlab/raster/setup.h"
 #include "lightlab/raster/test_shapes.h"
 
@@ -169,6 +176,39 @@ TEST(Raster, BadInputIsRejectedOrDefined) {
   empty.width = empty.height = 8;
   empty.clearColor = glm::vec4(0, 0, 1, 1);
   EXPECT_EQ(render(empty).at(3, 3), glm::u8vec4(0, 0, 255, 255));
+}
+
+}  // namespace
+}  // namespace lightlab::raster
+
+namespace lightlab::raster {
+namespace {
+
+// Golden images of the four shading models on a coarse and a fine sphere (tests/golden/raster,
+// 96×96). Flat, interpolated and Gouraud are also held equal to Mesa by tests/mesa; the golden
+// files catch any change, Phong included. After an intended change, regenerate with
+// LIGHTLAB_UPDATE_GOLDEN=1 and review every updated picture before committing it.
+TEST(RasterGolden, ShadingModelsOnCoarseAndFineSpheres) {
+  const bool update = std::getenv("LIGHTLAB_UPDATE_GOLDEN") != nullptr;
+  for (auto [shading, name] :
+       {std::pair{Shading::Flat, "flat"}, std::pair{Shading::Interpolated, "interpolated"},
+        std::pair{Shading::Gouraud, "gouraud"}, std::pair{Shading::Phong, "phong"}}) {
+    for (auto [slices, stacks, res] : {std::tuple{10, 5, "coarse"}, std::tuple{48, 24, "fine"}}) {
+      Scene s = sphereScene(shading, 96);
+      s.objects[0].mesh = testing::uvSphere(1.0f, slices, stacks);
+      const Image img = render(s);
+      const std::filesystem::path path =
+          std::filesystem::path(LIGHTLAB_GOLDEN_DIR) / fmt::format("{}_{}.png", name, res);
+      if (update) {
+        writePng(img, path);
+        continue;
+      }
+      ASSERT_TRUE(std::filesystem::exists(path))
+          << path << " missing: run with LIGHTLAB_UPDATE_GOLDEN=1";
+      const Image golden = readPng(path);
+      EXPECT_TRUE(img == golden) << path << ": " << describe(compareImages(img, golden, 0));
+    }
+  }
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include <glm/gtc/type_precision.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -48,6 +49,23 @@ struct Mesh {
   std::vector<std::uint32_t> indices;  ///< 3 per triangle
 };
 
+enum class TextureFilter { Nearest, Linear };
+enum class TextureWrap { Repeat, ClampToEdge };
+/// glTexEnv(GL_TEXTURE_ENV_MODE) for an RGBA texture (GL 2.1 table 3.22).
+enum class TexEnvMode { Modulate, Replace, Decal };
+
+/// A 2D RGBA8 texture as glTexImage2D stores it: texels[j·width + i] is at s = (i+½)/width,
+/// t = (j+½)/height — row 0 is t = 0, the bottom of an image. No mipmaps: one filter serves
+/// minification and magnification.
+struct Texture {
+  int width = 0;
+  int height = 0;
+  std::vector<glm::u8vec4> texels;
+  TextureFilter filter = TextureFilter::Linear;
+  TextureWrap wrapS = TextureWrap::Repeat;
+  TextureWrap wrapT = TextureWrap::Repeat;
+};
+
 struct Object {
   std::shared_ptr<const Mesh> mesh;
   glm::mat4 worldFromObject{1.0f};
@@ -55,6 +73,8 @@ struct Object {
   Material back;
   ColorMaterial colorMaterial;
   glm::vec4 color{1.0f};  ///< the current colour when the mesh has no per-vertex colours
+  std::shared_ptr<const Texture> texture;  ///< null: texturing off (glDisable(GL_TEXTURE_2D))
+  TexEnvMode texEnv = TexEnvMode::Modulate;
 };
 
 enum class CullMode { None, Back, Front, FrontAndBack };

@@ -1,0 +1,104 @@
+#include "lightlab/raster/texture.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace lightlab::raster {
+namespace {
+
+int wrapIndex(int i, int size, TextureWrap wrap) {
+  if (wrap == TextureWrap::ClampToEdge) return std::clamp(i, 0, size - 1);
+  const int m = i % size;
+  return m < 0 ? m + size : m;
+}
+
+glm::vec4 texel(const Texture& t, int i, int j) {
+  return glm::vec4(t.texels[std::size_t(j) * std::size_t(t.width) + std::size_t(i)]) / 255.0f;
+}
+
+// A coordinate scaled to texels, kept in a range where the float → int conversion is defined
+// (repeat is periodic, so reducing it first changes nothing).
+float scaled(float c, int size, TextureWrap wrap) {
+  if (!std::isfinite(c)) return 0.0f;
+  if (wrap == TextureWrap::Repeat) c -= std::floor(c);
+  return std::clamp(c, -1.0f, 2.0f) * float(size);
+}
+
+}  // namespace
+
+glm::vec4 sampleTexture(const Texture& t, glm::vec2 st) {
+  const float u = scaled(st.x, t.width, t.wrapS), v = scaled(st.y, t.height, t.wrapT);
+  if (t.filter == TextureFilter::Nearest) {
+    return texel(t, wrapIndex(int(std::floor(u)), t.width, t.wrapS),
+                 wrapIndex(int(std::floor(v)), t.height, t.wrapT));
+  }
+  // GL 2.1 eq. 3.25: i0 = floor(u − ½), α = frac(u − ½); likewise j0, β. The blend runs in
+  // 8-bit fixed point with α, β rounded to 1/256, as llvmpipe's sampler for RGBA8 textures does
+  // (the exact formula differs from it by at most 1/255, on ~20% of pixels).
+  const float uu = u - 0.5f, vv = v - 0.5f;
+  const float fu = std::floor(uu), fv = std::floor(vv);
+  const int wu = int(std::lrint((uu - fu) * 256.0f)), wv = int(std::lrint((vv - fv) * 256.0f));
+  const int i0 = wrapIndex(int(fu), t.width, t.wrapS),
+            i1 = wrapIndex(int(fu) + 1, t.width, t.wrapS);
+  const int j0 = wrapIndex(int(fv), t.height, t.wrapT),
+            j1 = wrapIndex(int(fv) + 1, t.height, t.wrapT);
+  auto at = [&](int i, int j) {
+    return glm::ivec4(t.texels[std::size_t(j) * std::size_t(t.width) + std::size_t(i)]);
+  };
+  auto lerp8 = [](const glm::ivec4& x, const glm::ivec4& y, int w) {
+    return (x * (256 - w) + y * w + 128) >> 8;
+  };
+  const glm::ivec4 c =
+      lerp8(lerp8(at(i0, j0), at(i1, j0), wu), lerp8(at(i0, j1), at(i1, j1), wu), wv);
+  return glm::vec4(c) / 255.0f;
+}
+
+glm::vec4 applyTexEnv(TexEnvMode mode, const glm::vec4& cf, const glm::vec4& ct) {
+  switch (mode) {
+    case TexEnvMode::Modulate:
+      return cf * ct;
+    case TexEnvMode::Replace:
+      return ct;
+    case TexEnvMode::Decal:
+      return {glm::vec3(cf) * (1.0f - ct.a) + glm::vec3(ct) * ct.a, cf.a};
+  }
+  return cf;
+}
+
+Texture checkerTexture(int size, int squares, glm::u8vec4 a, glm::u8vec4 b) {
+  if (size < 1 || size > 4096 || squares < 1 || squares > size) {
+    throw std::invalid_argument(fmt::format(
+        "checker texture size {} with {} squares is invalid: expected 1 <= squares <= size <= "
+        "4096",
+        size, squares));
+  }
+  Texture t;
+  t.width = t.height = size;
+  t.texels.resize(std::size_t(size) * std::size_t(size));
+  for (int j = 0; j < size; ++j) {
+    for (int i = 0; i < size; ++i) {
+      const bool odd = ((i * squares / size) + (j * squares / size)) % 2 != 0;
+      t.texels[std::size_t(j) * std::size_t(size) + std::size_t(i)] = odd ? b : a;
+    }
+  }
+  return t;
+}
+
+Texture textureFromImage(const Image& image) {
+  Texture t;
+  t.width = image.width();
+  t.height = image.height();
+  t.texels.resize(std::size_t(t.width) * std::size_t(t.height));
+  for (int y = 0; y < t.height; ++y) {
+    for (int x = 0; x < t.width; ++x) {
+      t.texels[std::size_t(t.height - 1 - y) * std::size_t(t.width) + std::size_t(x)] =
+          image.at(x, y);
+    }
+  }
+  return t;
+}
+
+}  // namespace lightlab::raster

@@ -1,0 +1,73 @@
+#include "lightlab/raster/texture.h"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+namespace lightlab::raster {
+namespace {
+
+// A 2×2 texture: black, red / green, white (bottom row first).
+Texture quad(TextureFilter filter, TextureWrap wrap) {
+  Texture t;
+  t.width = t.height = 2;
+  t.texels = {{0, 0, 0, 255}, {255, 0, 0, 255}, {0, 255, 0, 255}, {255, 255, 255, 255}};
+  t.filter = filter;
+  t.wrapS = t.wrapT = wrap;
+  return t;
+}
+
+TEST(Texture, NearestPicksTheTexelContainingThePoint) {
+  const Texture t = quad(TextureFilter::Nearest, TextureWrap::Repeat);
+  EXPECT_EQ(sampleTexture(t, {0.25f, 0.25f}), glm::vec4(0, 0, 0, 1));
+  EXPECT_EQ(sampleTexture(t, {0.75f, 0.25f}), glm::vec4(1, 0, 0, 1));
+  EXPECT_EQ(sampleTexture(t, {0.25f, 0.75f}), glm::vec4(0, 1, 0, 1));
+  EXPECT_EQ(sampleTexture(t, {1.75f, -0.25f}), glm::vec4(1, 1, 1, 1)) << "repeat wraps";
+}
+
+TEST(Texture, BilinearBlendsTheFourNearestTexels) {
+  const Texture t = quad(TextureFilter::Linear, TextureWrap::ClampToEdge);
+  // Equal weights (128/256) in 8-bit fixed point: (0·128 + 255·128 + 128) >> 8 = 128 for red
+  // in each row, then 128 between the rows; blue is 255 only at the top right: 64, then 32.
+  const glm::vec4 centre = sampleTexture(t, {0.5f, 0.5f});
+  EXPECT_FLOAT_EQ(centre.r, 128.0f / 255.0f);
+  EXPECT_FLOAT_EQ(centre.g, 128.0f / 255.0f);
+  EXPECT_FLOAT_EQ(centre.b, 64.0f / 255.0f);
+  EXPECT_EQ(sampleTexture(t, {0.25f, 0.25f}), glm::vec4(0, 0, 0, 1)) << "texel centre";
+  EXPECT_EQ(sampleTexture(t, {0.0f, 0.0f}), glm::vec4(0, 0, 0, 1)) << "clamped to the edge";
+  const Texture r = quad(TextureFilter::Linear, TextureWrap::Repeat);
+  EXPECT_FLOAT_EQ(sampleTexture(r, {0.0f, 0.25f}).r, 128.0f / 255.0f)
+      << "repeat blends across the seam";
+}
+
+TEST(Texture, NonFiniteCoordinatesAreDefined) {
+  const Texture t = quad(TextureFilter::Linear, TextureWrap::Repeat);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const glm::vec4 c = sampleTexture(t, {nan, 1e30f});
+  for (int i = 0; i < 4; ++i) EXPECT_FALSE(std::isnan(c[i]));
+}
+
+TEST(Texture, EnvironmentModes) {
+  const glm::vec4 cf(0.5f, 0.5f, 1.0f, 0.8f), ct(1.0f, 0.0f, 0.5f, 0.25f);
+  EXPECT_EQ(applyTexEnv(TexEnvMode::Modulate, cf, ct), glm::vec4(0.5f, 0.0f, 0.5f, 0.2f));
+  EXPECT_EQ(applyTexEnv(TexEnvMode::Replace, cf, ct), ct);
+  const glm::vec4 d = applyTexEnv(TexEnvMode::Decal, cf, ct);
+  EXPECT_FLOAT_EQ(d.r, 0.5f * 0.75f + 1.0f * 0.25f);
+  EXPECT_FLOAT_EQ(d.b, 1.0f * 0.75f + 0.5f * 0.25f);
+  EXPECT_FLOAT_EQ(d.a, 0.8f) << "decal keeps the fragment's alpha";
+}
+
+TEST(Texture, CheckerAndImageLayout) {
+  const Texture c = checkerTexture(4, 2, {255, 255, 255, 255}, {0, 0, 0, 255});
+  EXPECT_EQ(c.texels[0], glm::u8vec4(255, 255, 255, 255));
+  EXPECT_EQ(c.texels[2], glm::u8vec4(0, 0, 0, 255));
+  EXPECT_EQ(c.texels[2 * 4], glm::u8vec4(0, 0, 0, 255));
+  EXPECT_THROW(checkerTexture(4, 5, {}, {}), std::invalid_argument);
+  Image img(2, 2);
+  img.at(0, 0) = {9, 9, 9, 255};  // top-left of the picture
+  const Texture t = textureFromImage(img);
+  EXPECT_EQ(t.texels[2], glm::u8vec4(9, 9, 9, 255)) << "the top row is t = 1";
+}
+
+}  // namespace
+}  // namespace lightlab::raster

@@ -1,0 +1,504 @@
+// Image differential tests of the CPU rasterizer's per-pixel Phong shading against Mesa: each
+// scene is drawn by lightlab::raster::render with Shading::Phong and by OSMesa (llvmpipe) with a
+// GLSL 1.20 program that interpolates the eye-space position and normal and evaluates the GL 2.1
+// §2.14.1 equation per fragment exactly as lighting/shade.cpp does. Out come per-scene coverage
+// and colour comparisons (tolerances below).
+#define GL_GLEXT_PROTOTYPES 1  // libOSMesa exports the GL 2.0 shader entry points
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "lightlab/image/diff.h"
+#include "lightlab/image/png.h"
+#include "lightlab/raster/raster.h"
+#include "lightlab/raster/test_shapes.h"
+#include "osmesa_context.h"
+
+namespace lightlab {
+namespace {
+
+// The vertex stage: eye-space position and normal out as (perspective-correct) varyings. The
+// normal is transformed as the fixed-function pipeline does (GL 2.1 §2.11.3): the normal matrix,
+// then GL_RESCALE_NORMAL's factor, then GL_NORMALIZE (a zero normal stays zero).
+constexpr const char* kVertexShader = R"(#version 120
+uniform bool normalizeNormal;
+uniform bool rescaleNormal;
+varying vec3 pEye;
+varying vec3 nEye;
+varying vec4 color;
+void main() {
+  vec4 p = gl_ModelViewMatrix * gl_Vertex;
+  pEye = p.xyz;
+  vec3 n = gl_NormalMatrix * gl_Normal;
+  if (rescaleNormal) n *= gl_NormalScale;
+  if (normalizeNormal) {
+    float len = length(n);
+    if (len > 0.0) n /= len;
+  }
+  nEye = n;
+  color = gl_Color;
+  gl_Position = gl_ProjectionMatrix * p;
+}
+)";
+
+// The fragment stage: lighting/shade.cpp line for line (same operation order, so the float
+// results agree up to llvmpipe's own pow/rsqrt/division approximations).
+constexpr const char* kFragmentShader = R"(#version 120
+uniform bool lightEnabled[8];
+uniform bool localViewer;
+uniform bool twoSide;
+uniform bool separateSpecular;
+uniform bool colorMaterialFront;  // colour material enabled and tracking the front material
+uniform bool colorMaterialBack;
+uniform int colorMaterialMode;    // 0 emission, 1 ambient, 2 diffuse, 3 specular, 4 both
+varying vec3 pEye;
+varying vec3 nEye;
+varying vec4 color;
+
+struct Mat {
+  vec4 ambient;
+  vec4 diffuse;
+  vec4 specular;
+  vec4 emission;
+  float shininess;
+};
+
+// NaN fails both comparisons and becomes 0, as clamp01 in shade.cpp.
+float clamp01(float v) { return v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0; }
+vec3 clamp01(vec3 v) { return vec3(clamp01(v.x), clamp01(v.y), clamp01(v.z)); }
+
+vec3 safeNormalize(vec3 v) {
+  float len = length(v);
+  return len > 0.0 ? v / len : vec3(0.0);
+}
+
+// x^e with the spec's limit 0^0 = 1; GLSL leaves pow(0, 0) (and pow of x <= 0) undefined.
+float powLimit(float x, float e) {
+  if (e == 0.0) return 1.0;
+  return x > 0.0 ? pow(x, e) : 0.0;
+}
+
+Mat material(bool front) {
+  Mat m;
+  if (front) {
+    m = Mat(gl_FrontMaterial.ambient, gl_FrontMaterial.diffuse, gl_FrontMaterial.specular,
+            gl_FrontMaterial.emission, gl_FrontMaterial.shininess);
+  } else {
+    m = Mat(gl_BackMaterial.ambient, gl_BackMaterial.diffuse, gl_BackMaterial.specular,
+            gl_BackMaterial.emission, gl_BackMaterial.shininess);
+  }
+  // GL_COLOR_MATERIAL (GL 2.1 §2.14.3): the interpolated colour replaces the tracked terms.
+  if (front ? colorMaterialFront : colorMaterialBack) {
+    if (colorMaterialMode == 0) m.emission = color;
+    if (colorMaterialMode == 1 || colorMaterialMode == 4) m.ambient = color;
+    if (colorMaterialMode == 2 || colorMaterialMode == 4) m.diffuse = color;
+    if (colorMaterialMode == 3) m.specular = color;
+  }
+  return m;
+}
+
+// One side's primary + secondary colour, each clamped, the sum clamped.
+vec4 lightSide(Mat m, vec3 n) {
+  vec3 primary = m.emission.rgb + m.ambient.rgb * gl_LightModel.ambient.rgb;
+  vec3 secondary = vec3(0.0);
+  for (int i = 0; i < 8; ++i) {
+    if (!lightEnabled[i]) continue;
+    vec4 lp = gl_LightSource[i].position;
+    vec3 vp;
+    float att = 1.0;
+    if (lp.w == 0.0) {
+      vp = safeNormalize(lp.xyz);
+    } else {
+      vec3 toLight = lp.xyz / lp.w - pEye;
+      float d = length(toLight);
+      vp = d > 0.0 ? toLight / d : vec3(0.0);
+      att = 1.0 / (gl_LightSource[i].constantAttenuation +
+                   gl_LightSource[i].linearAttenuation * d +
+                   gl_LightSource[i].quadraticAttenuation * d * d);
+    }
+    float spot = 1.0;
+    if (gl_LightSource[i].spotCutoff != 180.0) {  // directional lights too
+      float cosAngle = dot(-vp, safeNormalize(gl_LightSource[i].spotDirection));
+      spot = cosAngle >= gl_LightSource[i].spotCosCutoff
+                 ? powLimit(max(cosAngle, 0.0), gl_LightSource[i].spotExponent)
+                 : 0.0;
+    }
+    float nDotL = max(dot(n, vp), 0.0);
+    vec3 toEye = localViewer ? safeNormalize(-pEye) : vec3(0.0, 0.0, 1.0);
+    float specularDot = max(dot(n, safeNormalize(vp + toEye)), 0.0);
+    float f = nDotL != 0.0 ? powLimit(specularDot, m.shininess) : 0.0;
+    float scale = att * spot;
+    if (scale == 0.0) continue;  // contributes nothing, not even 0 * inf
+    primary += scale * m.ambient.rgb * gl_LightSource[i].ambient.rgb;
+    primary += scale * nDotL * m.diffuse.rgb * gl_LightSource[i].diffuse.rgb;
+    vec3 s = scale * f * m.specular.rgb * gl_LightSource[i].specular.rgb;
+    if (separateSpecular) secondary += s; else primary += s;
+  }
+  return vec4(clamp01(clamp01(primary) + clamp01(secondary)), clamp01(m.diffuse.a));
+}
+
+void main() {
+  float len = length(nEye);
+  vec3 n = len > 0.0 ? nEye / len : nEye;
+  bool back = twoSide && !gl_FrontFacing;
+  gl_FragColor = back ? lightSide(material(false), -n) : lightSide(material(true), n);
+}
+)";
+
+GLuint compile(GLenum type, const char* source) {
+  const GLuint shader = glCreateShader(type);
+  glShaderSource(shader, 1, &source, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    std::array<char, 4096> log{};
+    glGetShaderInfoLog(shader, GLsizei(log.size()), nullptr, log.data());
+    throw std::runtime_error(fmt::format("shader compile failed: {}", log.data()));
+  }
+  return shader;
+}
+
+GLuint makeProgram() {
+  // The compatibility built-ins (gl_LightSource[], gl_FrontMaterial, ...) need GLSL 1.20+.
+  const auto* glsl = reinterpret_cast<const char*>(glGetString(GL_SHADING_LANGUAGE_VERSION));
+  int major = 0, minor = 0;
+  if (glsl == nullptr || std::sscanf(glsl, "%d.%d", &major, &minor) != 2 ||
+      major * 100 + minor < 120) {
+    throw std::runtime_error(fmt::format("need GLSL 1.20, have {}", glsl ? glsl : "none"));
+  }
+  const GLuint program = glCreateProgram();
+  glAttachShader(program, compile(GL_VERTEX_SHADER, kVertexShader));
+  glAttachShader(program, compile(GL_FRAGMENT_SHADER, kFragmentShader));
+  glLinkProgram(program);
+  GLint ok = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    std::array<char, 4096> log{};
+    glGetProgramInfoLog(program, GLsizei(log.size()), nullptr, log.data());
+    throw std::runtime_error(fmt::format("program link failed: {}", log.data()));
+  }
+  return program;
+}
+
+void setMaterial(GLenum face, const Material& m) {
+  glMaterialfv(face, GL_AMBIENT, glm::value_ptr(m.ambient()));
+  glMaterialfv(face, GL_DIFFUSE, glm::value_ptr(m.diffuse()));
+  glMaterialfv(face, GL_SPECULAR, glm::value_ptr(m.specular()));
+  glMaterialfv(face, GL_EMISSION, glm::value_ptr(m.emission()));
+  glMaterialf(face, GL_SHININESS, m.shininess());
+}
+
+int modeIndex(ColorMaterialMode m) {
+  switch (m) {
+    case ColorMaterialMode::Emission:
+      return 0;
+    case ColorMaterialMode::Ambient:
+      return 1;
+    case ColorMaterialMode::Diffuse:
+      return 2;
+    case ColorMaterialMode::Specular:
+      return 3;
+    case ColorMaterialMode::AmbientAndDiffuse:
+      return 4;
+  }
+  return 4;
+}
+
+// The GL state is set as mesa_raster_test's renderWithMesa sets it (lights in eye space under an
+// identity modelview); the program reads it through the compatibility built-ins. Colour material
+// stays disabled in GL (it would overwrite the material with each glColor) and is applied in the
+// shader instead.
+Image renderWithMesa(const Scene& s) {
+  testing::OsMesaContext context(s.width, s.height);
+  if (s.lighting.lights.size() > 8) throw std::invalid_argument("the shader handles 8 lights");
+  const GLuint program = makeProgram();
+  glViewport(0, 0, s.width, s.height);
+  glClearColor(s.clearColor.r, s.clearColor.g, s.clearColor.b, s.clearColor.a);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glMatrixMode(GL_PROJECTION);
+  glLoadMatrixf(glm::value_ptr(s.camera.clipFromView(float(s.width) / float(s.height))));
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  std::array<GLint, 8> enabled{};
+  for (std::size_t i = 0; i < s.lighting.lights.size(); ++i) {
+    const Light& l = s.lighting.lights[i];
+    const GLenum id = GLenum(GL_LIGHT0 + i);
+    glLightfv(id, GL_AMBIENT, glm::value_ptr(l.ambient()));
+    glLightfv(id, GL_DIFFUSE, glm::value_ptr(l.diffuse()));
+    glLightfv(id, GL_SPECULAR, glm::value_ptr(l.specular()));
+    glLightfv(id, GL_POSITION, glm::value_ptr(l.position()));
+    glLightfv(id, GL_SPOT_DIRECTION, glm::value_ptr(l.spotDirection()));
+    glLightf(id, GL_SPOT_EXPONENT, l.spotExponent());
+    glLightf(id, GL_SPOT_CUTOFF, l.spotCutoff());
+    glLightf(id, GL_CONSTANT_ATTENUATION, l.constantAttenuation());
+    glLightf(id, GL_LINEAR_ATTENUATION, l.linearAttenuation());
+    glLightf(id, GL_QUADRATIC_ATTENUATION, l.quadraticAttenuation());
+    enabled[i] = l.enabled();
+  }
+  const LightModel& lm = s.lighting.model;
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, glm::value_ptr(lm.ambient()));
+  if (s.raster.depthTest)
+    glEnable(GL_DEPTH_TEST);
+  else
+    glDisable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  if (s.raster.cull != CullMode::None) {
+    glEnable(GL_CULL_FACE);
+    glCullFace(s.raster.cull == CullMode::Back    ? GL_BACK
+               : s.raster.cull == CullMode::Front ? GL_FRONT
+                                                  : GL_FRONT_AND_BACK);
+  }
+  glFrontFace(s.raster.frontFace == FrontFace::CounterClockwise ? GL_CCW : GL_CW);
+
+  glUseProgram(program);
+  auto uniform = [&](const char* name, GLint v) {
+    glUniform1i(glGetUniformLocation(program, name), v);
+  };
+  glUniform1iv(glGetUniformLocation(program, "lightEnabled"), 8, enabled.data());
+  uniform("normalizeNormal", s.raster.normalize);
+  uniform("rescaleNormal", s.raster.rescaleNormal);
+  uniform("localViewer", lm.localViewer);
+  uniform("twoSide", lm.twoSide);
+  uniform("separateSpecular", lm.colorControl == ColorControl::SeparateSpecularColor);
+
+  for (const Object& o : s.objects) {
+    setMaterial(GL_FRONT, o.front);
+    setMaterial(GL_BACK, o.back);
+    const ColorMaterial& cm = o.colorMaterial;
+    uniform("colorMaterialFront", cm.enabled && cm.face != Face::Back);
+    uniform("colorMaterialBack", cm.enabled && cm.face != Face::Front);
+    uniform("colorMaterialMode", modeIndex(cm.mode));
+    glLoadMatrixf(glm::value_ptr(s.camera.viewFromWorld * o.worldFromObject));
+    const Mesh& m = *o.mesh;
+    glBegin(GL_TRIANGLES);
+    for (const std::uint32_t i : m.indices) {
+      glColor4fv(glm::value_ptr(m.colors.empty() ? o.color : m.colors[i]));
+      glNormal3fv(glm::value_ptr(m.normals[i]));
+      glVertex3fv(glm::value_ptr(m.positions[i]));
+    }
+    glEnd();
+  }
+  glFinish();
+  if (const GLenum e = glGetError(); e != GL_NO_ERROR) {
+    throw std::runtime_error(fmt::format("GL error {:#x}", e));
+  }
+  return Image::fromBottomUp(context.pixels().data(), s.width, s.height);
+}
+
+// ---- the scenes ----------------------------------------------------------------------------
+
+Scene base() {
+  Scene s;
+  s.width = s.height = 128;
+  s.clearColor = glm::vec4(0, 0, 0, 0);  // alpha 0 marks uncovered pixels
+  s.camera.viewFromWorld = glm::lookAt(glm::vec3(0, 0.5f, 3.5f), glm::vec3(0), glm::vec3(0, 1, 0));
+  s.shading = Shading::Phong;
+  s.lighting.lights[0].setEnabled(true);
+  s.lighting.lights[0].setPosition(glm::vec4(1, 1, 1, 0));
+  return s;
+}
+
+Object sphere(int slices, int stacks, glm::vec3 at = glm::vec3(0), float r = 1.0f) {
+  Object o;
+  o.mesh = testing::uvSphere(r, slices, stacks);
+  o.worldFromObject = glm::translate(glm::mat4(1.0f), at);
+  o.front.setDiffuse(glm::vec4(0.7f, 0.5f, 0.3f, 1));
+  o.front.setSpecular(glm::vec4(0.6f, 0.6f, 0.6f, 1));
+  o.front.setShininess(30.0f);
+  o.back.setDiffuse(glm::vec4(0.2f, 0.6f, 0.9f, 1));
+  return o;
+}
+
+// The upper half of a sphere turned so that its opening faces the viewer: the inside shows.
+Object openHemisphere() {
+  Object o = sphere(32, 16);
+  o.worldFromObject = glm::rotate(glm::mat4(1.0f), -1.2f, glm::vec3(1, 0, 0));
+  auto open = std::make_shared<Mesh>(*o.mesh);
+  open->indices.resize(open->indices.size() / 2);
+  o.mesh = open;
+  return o;
+}
+
+struct NamedScene {
+  std::string name;
+  std::function<Scene()> make;
+};
+
+std::vector<NamedScene> scenes() {
+  std::vector<NamedScene> v;
+  auto add = [&](std::string name, std::function<Scene()> f) { v.push_back({name, f}); };
+  add("phong_directional_coarse", [] {
+    Scene s = base();
+    s.objects.push_back(sphere(12, 6));
+    return s;
+  });
+  add("phong_directional_fine", [] {
+    Scene s = base();
+    s.objects.push_back(sphere(48, 24));
+    return s;
+  });
+  add("phong_point_attenuated", [] {
+    Scene s = base();
+    Light& l = s.lighting.lights[0];
+    l.setPosition(glm::vec4(1.5f, 1.0f, 0.5f, 1));
+    l.setConstantAttenuation(0.5f);
+    l.setLinearAttenuation(0.3f);
+    l.setQuadraticAttenuation(0.1f);
+    s.objects.push_back(sphere(32, 16));
+    return s;
+  });
+  add("phong_spot", [] {
+    // A 12° spot from the eye on a coarse floor: the disc falls between the vertices, so only
+    // per-pixel lighting shows it.
+    Scene s = base();
+    Light& l = s.lighting.lights[0];
+    l.setPosition(glm::vec4(0, 0, 0, 1));
+    l.setSpotDirection(glm::vec3(0, -0.05f, -1));
+    l.setSpotCutoff(12.0f);
+    l.setSpotExponent(8.0f);
+    Object floor;
+    floor.mesh = testing::grid(3.0f, 24);
+    floor.worldFromObject = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -4));
+    s.objects.push_back(floor);
+    return s;
+  });
+  add("phong_eight_lights", [] {
+    Scene s = base();
+    const glm::vec4 colors[8] = {{1, 0, 0, 1},          {0, 1, 0, 1},   {0, 0, 1, 1},
+                                 {1, 1, 0, 1},          {0, 1, 1, 1},   {1, 0, 1, 1},
+                                 {0.5f, 0.5f, 0.5f, 1}, {1, 0.5f, 0, 1}};
+    for (int i = 0; i < 8; ++i) {
+      Light& l = s.lighting.lights[std::size_t(i)];
+      l.setEnabled(true);
+      const float a = float(i) * 0.785f;
+      l.setPosition(i % 2 ? glm::vec4(std::cos(a), std::sin(a), 1, 0)
+                          : glm::vec4(2 * std::cos(a), 2 * std::sin(a), 0, 1));
+      l.setDiffuse(colors[i] * 0.5f);
+      l.setSpecular(colors[i]);
+      if (i == 3) {  // one spot among them, directional: the spot applies to it too
+        l.setSpotDirection(glm::vec3(-0.2f, -0.1f, -1));
+        l.setSpotCutoff(60.0f);
+        l.setSpotExponent(2.0f);
+      }
+    }
+    s.objects.push_back(sphere(40, 20));
+    return s;
+  });
+  add("phong_local_viewer", [] {
+    Scene s = base();
+    s.lighting.model.localViewer = true;
+    s.objects.push_back(sphere(40, 20));
+    return s;
+  });
+  add("phong_two_sided_open", [] {
+    Scene s = base();
+    s.lighting.model.twoSide = true;
+    s.objects.push_back(openHemisphere());
+    return s;
+  });
+  add("phong_one_sided_open", [] {
+    // One-sided: the inside is lit with the front material and the outward normal.
+    Scene s = base();
+    s.objects.push_back(openHemisphere());
+    return s;
+  });
+  add("phong_color_material", [] {
+    Scene s = base();
+    Object o = sphere(32, 16);
+    auto colored = std::make_shared<Mesh>(*o.mesh);
+    for (const glm::vec3& p : colored->positions) {
+      colored->colors.emplace_back(0.5f + 0.5f * p.x, 0.5f + 0.5f * p.y, 0.5f - 0.5f * p.z, 1);
+    }
+    o.mesh = colored;
+    o.colorMaterial = {true, Face::FrontAndBack, ColorMaterialMode::AmbientAndDiffuse};
+    s.objects.push_back(o);
+    return s;
+  });
+  add("phong_separate_specular", [] {
+    Scene s = base();
+    s.lighting.model.colorControl = ColorControl::SeparateSpecularColor;
+    s.objects.push_back(sphere(40, 20));
+    return s;
+  });
+  add("phong_wide_fov", [] {
+    Scene s = base();
+    s.camera.fovyDegrees = 110.0f;
+    s.camera.viewFromWorld =
+        glm::lookAt(glm::vec3(0, 0.3f, 1.2f), glm::vec3(0), glm::vec3(0, 1, 0));
+    s.objects.push_back(sphere(32, 16, glm::vec3(-0.9f, 0, 0), 0.7f));
+    s.objects.push_back(sphere(32, 16, glm::vec3(0.9f, 0, 0), 0.7f));
+    return s;
+  });
+  add("phong_rescale_normal", [] {
+    Scene s = base();
+    s.raster.normalize = false;
+    s.raster.rescaleNormal = true;
+    Object o = sphere(32, 16);
+    o.worldFromObject = glm::scale(glm::mat4(1.0f), glm::vec3(0.6f));
+    s.objects.push_back(o);
+    return s;
+  });
+  return v;
+}
+
+class MesaPhong : public ::testing::TestWithParam<NamedScene> {};
+
+TEST_P(MesaPhong, MatchesMesa) {
+  const Scene s = GetParam().make();
+  const Image ours = raster::render(s);
+  const Image mesa = renderWithMesa(s);
+  // Coverage: the alpha channel (clear alpha 0, every material alpha 1).
+  long covered = 0, coverageDiffers = 0;
+  std::vector<bool> both(std::size_t(s.width) * std::size_t(s.height));
+  for (int y = 0; y < s.height; ++y) {
+    for (int x = 0; x < s.width; ++x) {
+      const bool a = ours.at(x, y).a != 0, b = mesa.at(x, y).a != 0;
+      covered += a || b;
+      coverageDiffers += a != b;
+      both[std::size_t(y * s.width + x)] = a && b;
+    }
+  }
+  // 2/255: both sides evaluate the same float equation in the same order, but llvmpipe's
+  // GLSL uses its own approximations (rsqrt for length/normalize, pow as exp2(e·log2 x) with
+  // polynomial exp2/log2, rcp for divisions), so a colour near a rounding boundary lands one
+  // level off, and the steep (n·ĥ)^30 highlight amplifies pow's relative error. Measured with
+  // Mesa's llvmpipe: max error 1 in every scene, at least 99.9% of pixels exact; the 99% floor
+  // below catches a systematic difference that stays within the tolerance.
+  constexpr int kTolerance = 2;
+  const ImageDiff d = compareImages(ours, mesa, kTolerance, both);
+  if (const char* dir = std::getenv("LIGHTLAB_MESA_IMAGES")) {
+    writePng(ours, fmt::format("{}/{}_lightlab.png", dir, GetParam().name));
+    writePng(mesa, fmt::format("{}/{}_mesa.png", dir, GetParam().name));
+    writePng(diffImage(ours, mesa), fmt::format("{}/{}_diff.png", dir, GetParam().name));
+  }
+  RecordProperty("covered", int(covered));
+  std::printf("%-28s covered %6ld, coverage differs %3ld, %s\n", GetParam().name.c_str(), covered,
+              coverageDiffers, describe(d).c_str());
+  // Identical coverage up to 0.01% of covered pixels (edge pixels only).
+  EXPECT_GT(covered, 0);
+  EXPECT_LE(coverageDiffers * 10000, covered) << coverageDiffers << " of " << covered;
+  EXPECT_LE(d.maxError, kTolerance) << describe(d);
+  EXPECT_GE(d.fractionExact, 0.99) << describe(d);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, MesaPhong, ::testing::ValuesIn(scenes()),
+                         [](const auto& p) { return p.param.name; });
+
+}  // namespace
+}  // namespace lightlab
