@@ -54,7 +54,7 @@ Image renderWithMesa(const Scene& s) {
   testing::OsMesaContext context(s.width, s.height);
   glViewport(0, 0, s.width, s.height);
   glClearColor(s.clearColor.r, s.clearColor.g, s.clearColor.b, s.clearColor.a);
-  glClearDepth(1.0);
+  glClearDepth(double{s.raster.clearDepth});
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glMatrixMode(GL_PROJECTION);
   glLoadMatrixf(glm::value_ptr(s.camera.clipFromView(float(s.width) / float(s.height))));
@@ -91,7 +91,9 @@ Image renderWithMesa(const Scene& s) {
     glEnable(GL_DEPTH_TEST);
   else
     glDisable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
+  constexpr GLenum kDepthFuncs[] = {GL_NEVER,   GL_LESS,     GL_EQUAL,  GL_LEQUAL,
+                                    GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS};
+  glDepthFunc(kDepthFuncs[int(s.raster.depthFunc)]);
   if (s.raster.cull != CullMode::None) {
     glEnable(GL_CULL_FACE);
     glCullFace(s.raster.cull == CullMode::Back    ? GL_BACK
@@ -335,6 +337,29 @@ std::vector<NamedScene> scenes() {
     s.raster.rescaleNormal = true;
     Object o = sphere(32, 16);
     o.worldFromObject = glm::scale(glm::mat4(1.0f), glm::vec3(0.6f));
+    s.objects.push_back(o);
+    return s;
+  });
+  add("flat_depth_greater", [] {
+    // glDepthFunc(GL_GREATER) with glClearDepth(0): the farthest surface wins.
+    Scene s = base(Shading::Flat);
+    s.raster.depthFunc = DepthFunc::Greater;
+    s.raster.clearDepth = 0.0f;
+    s.objects.push_back(sphere(16, 8, glm::vec3(-0.4f, 0, 0), 0.9f));
+    s.objects.push_back(sphere(16, 8, glm::vec3(0.5f, 0.1f, -0.3f), 0.9f));
+    return s;
+  });
+  add("gouraud_triangle_through_near_plane", [] {
+    // One large triangle from behind the eye to far in front: clipped at the near plane.
+    Scene s = base(Shading::Gouraud);
+    s.camera.viewFromWorld = glm::mat4(1.0f);
+    s.lighting.lights[0].setPosition(glm::vec4(0, 1, 0.5f, 0));
+    auto m = std::make_shared<Mesh>();
+    m->positions = {{-3, -1, 2}, {3, -1, 2}, {0, -1, -12}};
+    m->normals = {{-0.5f, 1, 0.6f}, {0.6f, 1, 0}, {0, 0.3f, 1}};
+    m->indices = {0, 1, 2};
+    Object o;
+    o.mesh = m;
     s.objects.push_back(o);
     return s;
   });

@@ -4,3 +4,4 @@ lightlab_add_module(raster
   TESTS raster_test.cpp texture_test.cpp)
 target_compile_definitions(raster_test PRIVATE
   LIGHTLAB_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden/raster")
+target_compile_definitions(raster_test PRIVATE LIGHTLAB_GALLERY_DIR="${PROJECT_SOURCE_DIR}/docs/gallery")

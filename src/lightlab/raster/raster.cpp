@@ -163,7 +163,7 @@ class Renderer {
     for (std::size_t o = 0; o < scene_.objects.size(); ++o) processObject(o);
     bin();
     color_.assign(std::size_t(width_) * std::size_t(height_), clearColor());
-    depth_.assign(color_.size(), 1.0f);
+    depth_.assign(color_.size(), std::clamp(scene_.raster.clearDepth, 0.0f, 1.0f));
     rasterizeTiles();
     if (stats != nullptr) {
       stats->trianglesIn = trianglesIn_;

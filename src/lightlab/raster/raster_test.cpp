@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <random>
+#include <string_view>
 #include <tuple>
 
 #include <fmt/format.h>
@@ -15,6 +18,7 @@
 #include "lightlab/image/png.h"
 #include "lightlab/raster/setup.h"
 #include "lightlab/raster/test_shapes.h"
+#include "lightlab/raster/texture.h"
 
 namespace lightlab::raster {
 namespace {
@@ -187,9 +191,14 @@ namespace {
 // Golden images of the four shading models on a coarse and a fine sphere (tests/golden/raster,
 // 96×96). Flat, interpolated and Gouraud are also held equal to Mesa by tests/mesa; the golden
 // files catch any change, Phong included. After an intended change, regenerate with
-// LIGHTLAB_UPDATE_GOLDEN=1 and review every updated picture before committing it.
+// LIGHTLAB_UPDATE_GOLDEN=1 and review every updated picture before committing it:
+//   LIGHTLAB_UPDATE_GOLDEN=1 build/release/src/lightlab/raster/raster_test
+//   --gtest_filter='RasterGolden*'
 TEST(RasterGolden, ShadingModelsOnCoarseAndFineSpheres) {
   const bool update = std::getenv("LIGHTLAB_UPDATE_GOLDEN") != nullptr;
+  // The README's picture: the eight images in a 4 × 2 sheet (docs/gallery/shading-models.png).
+  Image sheet(4 * 96, 2 * 96);
+  int column = 0;
   for (auto [shading, name] :
        {std::pair{Shading::Flat, "flat"}, std::pair{Shading::Interpolated, "interpolated"},
         std::pair{Shading::Gouraud, "gouraud"}, std::pair{Shading::Phong, "phong"}}) {
@@ -197,6 +206,10 @@ TEST(RasterGolden, ShadingModelsOnCoarseAndFineSpheres) {
       Scene s = sphereScene(shading, 96);
       s.objects[0].mesh = testing::uvSphere(1.0f, slices, stacks);
       const Image img = render(s);
+      const int row = std::string_view(res) == "coarse" ? 0 : 1;
+      for (int y = 0; y < 96; ++y) {
+        for (int x = 0; x < 96; ++x) sheet.at(column * 96 + x, row * 96 + y) = img.at(x, y);
+      }
       const std::filesystem::path path =
           std::filesystem::path(LIGHTLAB_GOLDEN_DIR) / fmt::format("{}_{}.png", name, res);
       if (update) {
@@ -208,7 +221,128 @@ TEST(RasterGolden, ShadingModelsOnCoarseAndFineSpheres) {
       const Image golden = readPng(path);
       EXPECT_TRUE(img == golden) << path << ": " << describe(compareImages(img, golden, 0));
     }
+    ++column;
   }
+  const std::filesystem::path sheetPath = LIGHTLAB_GALLERY_DIR "/shading-models.png";
+  if (update) {
+    writePng(sheet, sheetPath);
+  } else {
+    EXPECT_TRUE(readPng(sheetPath) == sheet) << sheetPath << " is stale: regenerate it";
+  }
+}
+
+}  // namespace
+}  // namespace lightlab::raster
+
+namespace lightlab::raster {
+namespace {
+
+// Random meshes with hostile values (NaN, ±Inf, 1e30, zero-area and enormous triangles, zero
+// normals), random shading, culling, textures and thread counts: render must return an image of
+// the right size and never crash. Bounded in time (≤ 4 s, or LIGHTLAB_FUZZ_SECONDS); the CI runs
+// it under ASan and UBSan. Replay with LIGHTLAB_FUZZ_SEED.
+TEST(RasterFuzz, RandomHostileMeshesNeverCrash) {
+  const char* seedEnv = std::getenv("LIGHTLAB_FUZZ_SEED");
+  const char* secondsEnv = std::getenv("LIGHTLAB_FUZZ_SECONDS");
+  const unsigned seed = seedEnv != nullptr ? unsigned(std::strtoul(seedEnv, nullptr, 10)) : 1213u;
+  const double seconds = secondsEnv != nullptr ? std::atof(secondsEnv) : 4.0;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(-1, 1);
+  auto pick = [&](int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng); };
+  auto value = [&]() -> float {
+    switch (pick(12)) {
+      case 0:
+        return std::numeric_limits<float>::quiet_NaN();
+      case 1:
+        return std::numeric_limits<float>::infinity();
+      case 2:
+        return -std::numeric_limits<float>::infinity();
+      case 3:
+        return 1e30f * u(rng);
+      case 4:
+        return 0.0f;
+      case 5:
+        return 1e4f * u(rng);
+      default:
+        return 3.0f * u(rng);
+    }
+  };
+  const auto start = std::chrono::steady_clock::now();
+  int iterations = 0;
+  while (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() <
+             seconds &&
+         iterations < 20000) {
+    ++iterations;
+    Scene s;
+    s.width = 1 + pick(48);
+    s.height = 1 + pick(48);
+    s.shading = Shading(pick(4));
+    s.raster.cull = CullMode(pick(4));
+    s.raster.depthFunc = DepthFunc(pick(8));
+    s.lighting.model.twoSide = pick(2) != 0;
+    s.lighting.lights[0].setEnabled(true);
+    s.lighting.lights[1].setEnabled(pick(2) != 0);
+    s.lighting.lights[1].setPosition(glm::vec4(u(rng), u(rng), u(rng), float(pick(2))));
+    s.camera.viewFromWorld = glm::lookAt(glm::vec3(0, 0, 3), glm::vec3(0), glm::vec3(0, 1, 0));
+    s.camera.projection = Projection(pick(2));
+    auto m = std::make_shared<Mesh>();
+    const int n = pick(200);
+    for (int i = 0; i < n; ++i) {
+      m->positions.emplace_back(value(), value(), value());
+      m->normals.emplace_back(value(), value(), value());
+      m->texcoords.emplace_back(value(), value());
+    }
+    if (n > 0) {
+      for (int i = pick(600); i > 0; --i) m->indices.push_back(std::uint32_t(pick(n)));
+      m->indices.resize(m->indices.size() / 3 * 3);
+    }
+    Object o;
+    o.mesh = m;
+    if (pick(3) == 0) {
+      o.texture = std::make_shared<Texture>(checkerTexture(4, 2, {255, 0, 0, 255}, {0, 0, 255, 0}));
+      o.texEnv = TexEnvMode(pick(3));
+    }
+    s.objects.push_back(o);
+    const Image img = render(s, {1 + pick(3)});
+    ASSERT_EQ(img.width(), s.width) << "iteration " << iterations << ", seed " << seed;
+    ASSERT_EQ(img.height(), s.height);
+  }
+  std::printf("fuzzed %d random scenes in %.1f s (seed %u)\n", iterations,
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+              seed);
+  EXPECT_GT(iterations, 10);
+}
+
+TEST(Raster, OversizedAndEnormousInput) {
+  Scene s = sphereScene(Shading::Gouraud, 16);
+  s.height = 16385;
+  EXPECT_THROW(render(s), std::invalid_argument);
+  // A huge triangle covering the view: clipped to the guard band, every pixel lit.
+  s = sphereScene(Shading::Gouraud, 16);
+  auto m = std::make_shared<Mesh>();
+  m->positions = {{-1e5f, -1e5f, 0}, {1e5f, -1e5f, 0}, {0, 1e5f, 0}};
+  m->normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+  m->indices = {0, 1, 2};
+  s.objects[0].mesh = m;
+  const Image img = render(s);
+  for (int y = 0; y < 16; ++y) {
+    for (int x = 0; x < 16; ++x)
+      ASSERT_NE(img.at(x, y), glm::u8vec4(0, 0, 0, 255)) << x << "," << y;
+  }
+  // Near float's limit the clipped vertices lose all precision (as in any float pipeline): the
+  // result is whatever survives clipping, but defined — no overflow in the fixed-point setup.
+  m = std::make_shared<Mesh>(*m);
+  m->positions = {{-1e30f, -1e30f, 0}, {1e30f, -1e30f, 0}, {0, 1e30f, 0}};
+  s.objects[0].mesh = m;
+  EXPECT_EQ(render(s).width(), 16);
+  // Zero-area triangles draw nothing.
+  m = std::make_shared<Mesh>(*m);
+  m->positions = {{0, 0, 0}, {1, 1, 0}, {2, 2, 0}};
+  s.objects[0].mesh = m;
+  RenderStats stats;
+  render(s, {}, &stats);
+  EXPECT_EQ(stats.trianglesIn, 1u);
+  EXPECT_EQ(stats.trianglesDrawn, 0u);
 }
 
 }  // namespace

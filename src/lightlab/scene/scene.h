@@ -86,6 +86,7 @@ struct RasterState {
   FrontFace frontFace = FrontFace::CounterClockwise;
   bool depthTest = true;
   DepthFunc depthFunc = DepthFunc::Less;
+  float clearDepth = 1.0f;     ///< glClearDepth, in [0, 1]
   bool normalize = true;       ///< GL_NORMALIZE
   bool rescaleNormal = false;  ///< GL_RESCALE_NORMAL
 };
