@@ -94,6 +94,7 @@ Image renderWithMesa(const Scene& s) {
   constexpr GLenum kDepthFuncs[] = {GL_NEVER,   GL_LESS,     GL_EQUAL,  GL_LEQUAL,
                                     GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS};
   glDepthFunc(kDepthFuncs[int(s.raster.depthFunc)]);
+  glDepthRange(double{s.raster.depthNear}, double{s.raster.depthFar});
   if (s.raster.cull != CullMode::None) {
     glEnable(GL_CULL_FACE);
     glCullFace(s.raster.cull == CullMode::Back    ? GL_BACK
@@ -345,6 +346,17 @@ std::vector<NamedScene> scenes() {
     Scene s = base(Shading::Flat);
     s.raster.depthFunc = DepthFunc::Greater;
     s.raster.clearDepth = 0.0f;
+    s.objects.push_back(sphere(16, 8, glm::vec3(-0.4f, 0, 0), 0.9f));
+    s.objects.push_back(sphere(16, 8, glm::vec3(0.5f, 0.1f, -0.3f), 0.9f));
+    return s;
+  });
+  add("flat_depth_range_reversed", [] {
+    // glDepthRange(1, 0) with GL_GREATER: the nearest surface wins again.
+    Scene s = base(Shading::Flat);
+    s.raster.depthFunc = DepthFunc::Greater;
+    s.raster.clearDepth = 0.0f;
+    s.raster.depthNear = 1.0f;
+    s.raster.depthFar = 0.0f;
     s.objects.push_back(sphere(16, 8, glm::vec3(-0.4f, 0, 0), 0.9f));
     s.objects.push_back(sphere(16, 8, glm::vec3(0.5f, 0.1f, -0.3f), 0.9f));
     return s;

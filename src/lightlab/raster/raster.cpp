@@ -315,7 +315,7 @@ class Renderer {
   glm::vec3 toWindow(const glm::vec4& clip) const {
     const glm::vec3 ndc = glm::vec3(clip) / clip.w;
     return {(ndc.x * 0.5f + 0.5f) * float(width_), (ndc.y * 0.5f + 0.5f) * float(height_),
-            ndc.z * 0.5f + 0.5f};
+            depthNear_ + (depthFar_ - depthNear_) * (ndc.z * 0.5f + 0.5f)};
   }
 
   void bin() {
@@ -428,6 +428,9 @@ class Renderer {
 
   const Scene& scene_;
   int width_, height_, tilesX_, tilesY_, threads_;
+  // glDepthRange clamps both to [0, 1] (GL 2.1 §2.11.1).
+  float depthNear_ = std::clamp(scene_.raster.depthNear, 0.0f, 1.0f);
+  float depthFar_ = std::clamp(scene_.raster.depthFar, 0.0f, 1.0f);
   std::vector<LightingState> objectLighting_;
   std::vector<Triangle> triangles_;
   std::vector<std::vector<std::uint32_t>> bins_;

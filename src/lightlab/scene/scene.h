@@ -86,7 +86,10 @@ struct RasterState {
   FrontFace frontFace = FrontFace::CounterClockwise;
   bool depthTest = true;
   DepthFunc depthFunc = DepthFunc::Less;
-  float clearDepth = 1.0f;     ///< glClearDepth, in [0, 1]
+  float clearDepth = 1.0f;  ///< glClearDepth, in [0, 1]
+  /// glDepthRange(near, far): window z = near + (far − near)·(z_ndc + 1)/2, each clamped to [0, 1]
+  float depthNear = 0.0f;
+  float depthFar = 1.0f;
   bool normalize = true;       ///< GL_NORMALIZE
   bool rescaleNormal = false;  ///< GL_RESCALE_NORMAL
 };
