@@ -24,6 +24,7 @@ include(GoogleTest)
 
 add_subdirectory(src/lightlab/lighting)
 add_subdirectory(src/lightlab/image)
+add_subdirectory(src/lightlab/geometry)
 add_subdirectory(src/lightlab/scene)
 add_subdirectory(src/lightlab/raster)
 add_subdirectory(apps/lightlab)

@@ -13,6 +13,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "lightlab/geometry/mesh.h"
 #include "lightlab/lighting/lighting_state.h"
 
 namespace lightlab {
@@ -37,16 +38,6 @@ struct Camera {
 
   /// gluPerspective / glOrtho for this camera at the given width/height aspect.
   glm::mat4 clipFromView(float aspect) const;
-};
-
-/// An indexed triangle mesh in object space. normals has one entry per position; texcoords and
-/// colors are either empty or one per position. Counter-clockwise triangles face front.
-struct Mesh {
-  std::vector<glm::vec3> positions;
-  std::vector<glm::vec3> normals;
-  std::vector<glm::vec2> texcoords;
-  std::vector<glm::vec4> colors;
-  std::vector<std::uint32_t> indices;  ///< 3 per triangle
 };
 
 enum class TextureFilter { Nearest, Linear };

@@ -1,0 +1,3 @@
+lightlab_add_module(geometry
+  SOURCES geometry.cpp
+  DEPS glm::glm fmt::fmt)

@@ -1,0 +1,1 @@
+#include "lightlab/geometry/mesh.h"
