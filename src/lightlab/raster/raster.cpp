@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -157,7 +158,8 @@ class Renderer {
         tilesX_((scene.width + kTileSize - 1) / kTileSize),
         tilesY_((scene.height + kTileSize - 1) / kTileSize),
         threads_(options.threads > 0 ? options.threads
-                                     : int(std::max(1u, std::thread::hardware_concurrency()))) {}
+                                     : int(std::max(1u, std::thread::hardware_concurrency()))),
+        progress_(options.progress) {}
 
   Image run(RenderStats* stats) {
     for (std::size_t o = 0; o < scene_.objects.size(); ++o) processObject(o);
@@ -335,8 +337,17 @@ class Renderer {
   void rasterizeTiles() {
     std::atomic<int> next{0};
     const int tileCount = tilesX_ * tilesY_;
+    std::atomic<int> done{0};
+    std::mutex progressMutex;
     auto worker = [&] {
-      for (int tile; (tile = next.fetch_add(1)) < tileCount;) rasterizeTile(tile);
+      for (int tile; (tile = next.fetch_add(1)) < tileCount;) {
+        rasterizeTile(tile);
+        const int finished = ++done;
+        if (progress_) {
+          const std::lock_guard<std::mutex> lock(progressMutex);
+          progress_(finished, tileCount);
+        }
+      }
     };
     const int n = std::min(threads_, tileCount);
     std::vector<std::thread> pool;
@@ -428,6 +439,7 @@ class Renderer {
 
   const Scene& scene_;
   int width_, height_, tilesX_, tilesY_, threads_;
+  std::function<void(int, int)> progress_;
   // glDepthRange clamps both to [0, 1] (GL 2.1 §2.11.1).
   float depthNear_ = std::clamp(scene_.raster.depthNear, 0.0f, 1.0f);
   float depthFar_ = std::clamp(scene_.raster.depthFar, 0.0f, 1.0f);

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 
 #include "lightlab/image/image.h"
 #include "lightlab/scene/scene.h"
@@ -14,6 +15,9 @@ namespace lightlab::raster {
 
 struct RenderOptions {
   int threads = 0;  ///< worker threads; 0 = every hardware thread
+  /// Called after each finished tile with (tiles done, tiles in all), from worker threads,
+  /// never concurrently. Empty: no reports.
+  std::function<void(int done, int total)> progress;
 };
 
 struct RenderStats {

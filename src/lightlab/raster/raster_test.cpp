@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -44,8 +45,9 @@ Scene sphereScene(Shading shading, int size = 96) {
 TEST(Raster, OutputIsIdenticalForAnyThreadCount) {
   for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
     const Scene s = sphereScene(shading, 150);  // several tiles, partial ones at the border
-    const Image one = render(s, {1});
-    for (int threads : {2, 3, 8}) EXPECT_EQ(render(s, {threads}), one) << threads << " threads";
+    const Image one = render(s, {.threads = 1, .progress = {}});
+    for (int threads : {2, 3, 8})
+      EXPECT_EQ(render(s, {.threads = threads, .progress = {}}), one) << threads << " threads";
   }
 }
 
@@ -303,7 +305,7 @@ TEST(RasterFuzz, RandomHostileMeshesNeverCrash) {
       o.texEnv = TexEnvMode(pick(3));
     }
     s.objects.push_back(o);
-    const Image img = render(s, {1 + pick(3)});
+    const Image img = render(s, {.threads = 1 + pick(3), .progress = {}});
     ASSERT_EQ(img.width(), s.width) << "iteration " << iterations << ", seed " << seed;
     ASSERT_EQ(img.height(), s.height);
   }
@@ -343,6 +345,26 @@ TEST(Raster, OversizedAndEnormousInput) {
   render(s, {}, &stats);
   EXPECT_EQ(stats.trianglesIn, 1u);
   EXPECT_EQ(stats.trianglesDrawn, 0u);
+}
+
+}  // namespace
+}  // namespace lightlab::raster
+
+namespace lightlab::raster {
+namespace {
+
+TEST(Raster, ProgressReportsEveryTileOnce) {
+  const Scene s = sphereScene(Shading::Gouraud, 150);  // 3 × 3 tiles
+  std::vector<int> seen;
+  int total = 0;
+  render(s, {.threads = 2, .progress = [&](int done, int all) {
+               seen.push_back(done);
+               total = all;
+             }});
+  EXPECT_EQ(total, 9);
+  ASSERT_EQ(seen.size(), 9u);
+  std::sort(seen.begin(), seen.end());
+  for (int i = 0; i < 9; ++i) EXPECT_EQ(seen[std::size_t(i)], i + 1);
 }
 
 }  // namespace
