@@ -12,7 +12,10 @@ packages=(
   libgtest-dev libgmock-dev  # unit tests
   libosmesa6-dev         # the reference: Mesa's OSMesa (llvmpipe) for differential tests
   libgl-dev              # GL/gl.h
+  fonts-dejavu-core      # labels on contact sheets and figures (DejaVu Sans)
   libstb-dev             # PNG read/write (stb_image, stb_image_write)
+  libassimp-dev          # model import (OBJ, PLY, STL, glTF, COLLADA, ...)
+  clang libclang-rt-14-dev  # fuzzing: libFuzzer and the sanitizer runtimes (tests/fuzz)
 )
 
 missing=()

@@ -20,5 +20,15 @@ struct Command {
 
 /// `lightlab shade [state.json] [--json] [--variant ...] [--point ... --normal ... [--color ...]]`
 Command addShadeCommand(CLI::App& parent);
+/// `lightlab render [scene.json] -o out.png [--size WxH] [--shading ...] [--set k=v] [--json]`
+Command addRenderCommand(CLI::App& parent);
+/// `lightlab compare [scene.json] -o out.png`: one panel per shading model, coarse and fine
+Command addCompareCommand(CLI::App& parent);
+/// `lightlab materials -o sheet.png [--shape ...]`: every material preset, labelled
+Command addMaterialsCommand(CLI::App& parent);
+/// `lightlab info [scene.json] [--json]`: what a scene holds
+Command addInfoCommand(CLI::App& parent);
+/// `lightlab profile [scene.json] --row Y -o out.png`: intensity along a scan line
+Command addProfileCommand(CLI::App& parent);
 
 }  // namespace lightlab::cli

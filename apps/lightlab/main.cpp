@@ -17,8 +17,8 @@ int main(int argc, char** argv) {
   using namespace lightlab::cli;
 
   CLI::App app{
-      "lightlab: OpenGL's fixed-function lighting (GL 2.1 section 2.14.1), computed and "
-      "explained term by term.",
+      "lightlab: OpenGL's fixed-function lighting (GL 2.1 section 2.14.1) computed, explained "
+      "term by term, and rendered.",
       "lightlab"};
   app.set_version_flag("--version", std::string("lightlab ") + LIGHTLAB_VERSION,
                        "Print the version and exit");
@@ -35,7 +35,9 @@ int main(int argc, char** argv) {
     return fmt::format("lightlab: {}\nRun '{}' for usage.\n", e.what(), help);
   });
 
-  const std::vector<Command> commands{addShadeCommand(app)};
+  const std::vector<Command> commands{addShadeCommand(app),   addRenderCommand(app),
+                                      addCompareCommand(app), addMaterialsCommand(app),
+                                      addInfoCommand(app),    addProfileCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -88,6 +88,14 @@ json parseDocument(std::string_view text, const std::string& fileName) {
       }
     }
     throw InputError(fileName, 0, 0, std::string(w));
+  } catch (const json::exception& e) {
+    // Not a syntax error but a value nlohmann cannot hold (e.g. out_of_range.406: a number too
+    // large for a double). It gives no position; drop its "[json.exception...] " prefix.
+    std::string_view w = e.what();
+    if (const std::size_t close = w.find("] "); close != std::string_view::npos) {
+      w.remove_prefix(close + 2);
+    }
+    throw InputError(fileName, 0, 0, std::string(w));
   }
 }
 

@@ -26,19 +26,8 @@ constexpr std::string_view kPosition = "an array of 4 numbers [x, y, z, w] (w = 
 constexpr auto kDocumentKeys = std::to_array<std::string_view>(
     {"variant", "light_model", "material", "front_material", "back_material", "color_material",
      "view", "lights", "points"});
-constexpr auto kLightModelKeys =
-    std::to_array<std::string_view>({"ambient", "local_viewer", "two_side", "color_control"});
-constexpr auto kMaterialKeys = std::to_array<std::string_view>(
-    {"ambient", "diffuse", "specular", "emission", "ambient_and_diffuse", "shininess"});
-constexpr auto kColorMaterialKeys = std::to_array<std::string_view>({"enabled", "face", "mode"});
 constexpr auto kViewKeys = std::to_array<std::string_view>({"look_at", "matrix"});
 constexpr auto kLookAtKeys = std::to_array<std::string_view>({"eye", "center", "up"});
-constexpr auto kLightKeys = std::to_array<std::string_view>(
-    {"enabled", "position", "space", "object_transform", "ambient", "diffuse", "specular",
-     "spot_direction", "spot_exponent", "spot_cutoff", "constant_attenuation", "linear_attenuation",
-     "quadratic_attenuation"});
-constexpr auto kTransformKeys = std::to_array<std::string_view>({"translate", "rotate", "scale"});
-constexpr auto kRotateKeys = std::to_array<std::string_view>({"angle_degrees", "axis"});
 constexpr auto kPointKeys =
     std::to_array<std::string_view>({"position", "normal", "color", "label"});
 
@@ -50,6 +39,8 @@ bool isFinite(const glm::mat4& m) {
   }
   return true;
 }
+
+}  // namespace
 
 void readLightModel(const JsonReader& r, const Pointer& p, LightModel& m) {
   r.expectObject(p, kLightModelKeys);
@@ -85,6 +76,8 @@ void readColorMaterial(const JsonReader& r, const Pointer& p, ColorMaterial& cm)
   r.member(p, "mode", [&](const Pointer& v) { cm.mode = r.oneOf(v, kColorMaterialModeNames); });
 }
 
+namespace {
+
 // viewFromWorld: gluLookAt's matrix, or one given as glLoadMatrixf reads it.
 glm::mat4 readView(const JsonReader& r, const Pointer& p) {
   r.expectObject(p, kViewKeys);
@@ -111,6 +104,8 @@ glm::mat4 readView(const JsonReader& r, const Pointer& p) {
   return viewFromWorld;
 }
 
+}  // namespace
+
 // worldFromObject: 16 numbers, or translate · rotate · scale (glTranslate, glRotate, glScale
 // called in that order, so the scale applies first).
 glm::mat4 readTransform(const JsonReader& r, const Pointer& p) {
@@ -132,6 +127,8 @@ glm::mat4 readTransform(const JsonReader& r, const Pointer& p) {
            [&](const Pointer& v) { scale = glm::scale(glm::mat4(1.0f), r.vec3(v, kXyz)); });
   return translate * rotate * scale;
 }
+
+namespace {
 
 Light readLight(const JsonReader& r, const Pointer& p, std::size_t index,
                 const glm::mat4& viewFromWorld) {
@@ -219,6 +216,8 @@ LightingDocument readDocument(const JsonReader& r) {
   return doc;
 }
 
+}  // namespace
+
 json saveMaterial(const Material& m) {
   return {{"ambient", toJson(m.ambient())},
           {"diffuse", toJson(m.diffuse())},
@@ -241,6 +240,8 @@ json saveLight(const Light& l) {
           {"quadratic_attenuation", toJson(l.quadraticAttenuation())}};
 }
 
+namespace {
+
 std::string str(std::string_view n) {
   return std::string(n);
 }
@@ -252,7 +253,7 @@ LightingDocument loadLightingState(std::string_view text, std::string_view fileN
   return readDocument(reader);
 }
 
-LightingDocument loadLightingStateFile(const std::filesystem::path& path) {
+std::string readInputFile(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
@@ -266,7 +267,11 @@ LightingDocument loadLightingStateFile(const std::filesystem::path& path) {
     text.append(buffer, static_cast<std::size_t>(in.gcount()));
   }
   if (in.bad()) throw InputError(name, 0, 0, "cannot read file");
-  return loadLightingState(text, name);
+  return text;
+}
+
+LightingDocument loadLightingStateFile(const std::filesystem::path& path) {
+  return loadLightingState(readInputFile(path), path.string());
 }
 
 json saveLightingState(const LightingDocument& doc) {

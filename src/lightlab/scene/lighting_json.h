@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 #include <nlohmann/json.hpp>
@@ -85,5 +86,40 @@ LightingDocument loadLightingStateFile(const std::filesystem::path& path);
 /// no "space"). Trailing lights equal to their GL_LIGHTi defaults are left out unless the state
 /// holds more than 8 lights.
 nlohmann::json saveLightingState(const LightingDocument& doc);
+
+/// Pieces shared with the scene format (scene_json.h): the key lists and readers of the objects
+/// both formats hold, and their savers. Each reader validates as loadLightingState does and
+/// throws InputError at the offending value.
+inline constexpr auto kLightModelKeys =
+    std::to_array<std::string_view>({"ambient", "local_viewer", "two_side", "color_control"});
+inline constexpr auto kMaterialKeys = std::to_array<std::string_view>(
+    {"ambient", "diffuse", "specular", "emission", "ambient_and_diffuse", "shininess"});
+inline constexpr auto kColorMaterialKeys =
+    std::to_array<std::string_view>({"enabled", "face", "mode"});
+inline constexpr auto kLightKeys = std::to_array<std::string_view>(
+    {"enabled", "position", "space", "object_transform", "ambient", "diffuse", "specular",
+     "spot_direction", "spot_exponent", "spot_cutoff", "constant_attenuation", "linear_attenuation",
+     "quadratic_attenuation"});
+inline constexpr auto kTransformKeys =
+    std::to_array<std::string_view>({"translate", "rotate", "scale"});
+inline constexpr auto kRotateKeys = std::to_array<std::string_view>({"angle_degrees", "axis"});
+
+/// glLightModel state at p.
+void readLightModel(const JsonReader& r, const JsonReader::Pointer& p, LightModel& m);
+/// Applies the material keys given at p on top of m, as glMaterial calls change only what they
+/// name.
+void readMaterial(const JsonReader& r, const JsonReader::Pointer& p, Material& m);
+/// glColorMaterial state at p; listing the object enables it unless "enabled": false.
+void readColorMaterial(const JsonReader& r, const JsonReader::Pointer& p, ColorMaterial& cm);
+/// worldFromObject: 16 numbers (column-major), or {"translate", "rotate", "scale"} composed as
+/// translate · rotate · scale.
+glm::mat4 readTransform(const JsonReader& r, const JsonReader::Pointer& p);
+/// Every material key (ambient, diffuse, specular, emission, shininess).
+nlohmann::json saveMaterial(const Material& m);
+/// Every light key but "space" (eye space).
+nlohmann::json saveLight(const Light& l);
+/// The bytes of the file at path; throws InputError naming the path as given (no line) when it
+/// cannot be read.
+std::string readInputFile(const std::filesystem::path& path);
 
 }  // namespace lightlab

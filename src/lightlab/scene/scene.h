@@ -3,8 +3,11 @@
 // the fixed-function raster state. No renderer mutates it; each builds its own structures.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include <glm/gtc/type_precision.hpp>
@@ -14,6 +17,7 @@
 #include <glm/vec4.hpp>
 
 #include "lightlab/geometry/mesh.h"
+#include "lightlab/geometry/shapes.h"
 #include "lightlab/lighting/lighting_state.h"
 
 namespace lightlab {
@@ -35,6 +39,14 @@ struct Camera {
   float orthoHalfHeight = 1.0f;  ///< orthographic: half the view height in eye units
   float nearPlane = 0.1f;        ///< > 0 for perspective
   float farPlane = 100.0f;       ///< > nearPlane
+  /// The gluLookAt arguments viewFromWorld was made from, when a scene file gave them (world
+  /// space); saveScene writes them back when they still give viewFromWorld.
+  struct LookAt {
+    glm::vec3 eye{0.0f};
+    glm::vec3 center{0.0f, 0.0f, -1.0f};
+    glm::vec3 up{0.0f, 1.0f, 0.0f};
+  };
+  std::optional<LookAt> lookAt;
 
   /// gluPerspective / glOrtho for this camera at the given width/height aspect.
   glm::mat4 clipFromView(float aspect) const;
@@ -57,6 +69,26 @@ struct Texture {
   TextureWrap wrapT = TextureWrap::Repeat;
 };
 
+/// What a scene file said an object's mesh is (scene_json.h), so that saveScene can write the
+/// object back as it came: a shape with its parameters, or one part of a model file.
+struct ObjectSource {
+  std::string shape;   ///< "shape": a shapeNames() entry; "" when the mesh is not a shape
+  ShapeParams params;  ///< "params", ShapeParams' defaults where not given
+  std::string model;   ///< "model": the path as written, relative to the scene file's directory
+  std::size_t modelPart = 0;       ///< which part of the model this object is (one Object per part)
+  glm::mat4 worldFromModel{1.0f};  ///< a model's "transform"; worldFromObject = it · the part's
+  bool materialGiven = false;  ///< the model object named materials (else parts keep the model's)
+  std::vector<std::size_t> modelLights;  ///< part 0: the model's lights, as lighting.lights indices
+};
+
+/// How a scene file made an object's texture, so that saveScene can write it back.
+struct TextureSource {
+  std::string file;  ///< "file": a PNG path as written, relative to the scene file; "" = checker
+  int checkerSize = 64;    ///< checker: width = height in texels
+  int checkerSquares = 8;  ///< checker: squares along each side
+  glm::vec4 checkerColors[2] = {glm::vec4(1.0f), glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)};
+};
+
 struct Object {
   std::shared_ptr<const Mesh> mesh;
   glm::mat4 worldFromObject{1.0f};
@@ -66,6 +98,9 @@ struct Object {
   glm::vec4 color{1.0f};  ///< the current colour when the mesh has no per-vertex colours
   std::shared_ptr<const Texture> texture;  ///< null: texturing off (glDisable(GL_TEXTURE_2D))
   TexEnvMode texEnv = TexEnvMode::Modulate;
+  std::string name;             ///< "name" in a scene file; may be empty
+  ObjectSource source;          ///< where the mesh came from (empty for meshes built in code)
+  TextureSource textureSource;  ///< where the texture came from, when there is one
 };
 
 enum class CullMode { None, Back, Front, FrontAndBack };

@@ -1,0 +1,88 @@
+// `lightlab profile [scene.json] --row Y -o out.png`: the picture with an intensity plot along
+// one scan line under it — the lecture's Mach bands: a flat-shaded surface is a staircase of
+// constant intensities, and the eye exaggerates each step; Gouraud turns the staircase into a
+// polyline whose kinks still show as bands; Phong smooths it.
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "command.h"
+#include "lightlab/image/png.h"
+#include "lightlab/image/text.h"
+#include "lightlab/scene/input_error.h"
+#include "scene_source.h"
+
+namespace lightlab::cli {
+namespace {
+
+void line(Image& img, int x0, int y0, int x1, int y1, glm::u8vec4 c) {
+  const int dx = std::abs(x1 - x0), dy = -std::abs(y1 - y0);
+  const int sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1;
+  for (int err = dx + dy;;) {
+    if (x0 >= 0 && y0 >= 0 && x0 < img.width() && y0 < img.height()) img.at(x0, y0) = c;
+    if (x0 == x1 && y0 == y1) break;
+    const int e2 = 2 * err;
+    if (e2 >= dy) err += dy, x0 += sx;
+    if (e2 <= dx) err += dx, y0 += sy;
+  }
+}
+
+}  // namespace
+
+Command addProfileCommand(CLI::App& parent) {
+  struct Options {
+    SceneOptions scene;
+    std::string output = "profile.png";
+    int row = -1;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* app = parent.add_subcommand(
+      "profile", "Render a scene and plot the intensity along one image row (Mach bands)");
+  addSceneOptions(*app, o->scene);
+  app->add_option("-o,--output", o->output, "Output PNG, written atomically")
+      ->capture_default_str();
+  app->add_option("--row", o->row, "Image row to plot, from the top (default: the middle)");
+  return {app, [o] {
+            const Scene s = loadCliScene(o->scene);
+            const Image img = renderCliScene(s, o->scene);
+            const int row = o->row < 0 ? img.height() / 2 : o->row;
+            if (row >= img.height()) {
+              throw InputError("--row", 0, 0,
+                               fmt::format("row {} is outside the image: expected [0, {}]", row,
+                                           img.height() - 1));
+            }
+            const int plotHeight = 160, margin = 24;
+            Image out(img.width(), img.height() + plotHeight + margin, {255, 255, 255, 255});
+            for (int y = 0; y < img.height(); ++y) {
+              for (int x = 0; x < img.width(); ++x) {
+                glm::u8vec4 c = img.at(x, y);
+                for (int k = 0; k < 3; ++k)
+                  c[k] = std::uint8_t((c[k] * c.a + 255 * (255 - c.a)) / 255);
+                c.a = 255;
+                out.at(x, y) = c;
+              }
+            }
+            // Mark the row, and plot luminance (Rec. 601 weights) of each pixel along it.
+            for (int x = 0; x < img.width(); x += 2) out.at(x, row) = {255, 0, 0, 255};
+            const int top = img.height() + margin, bottom = top + plotHeight - 1;
+            line(out, 0, bottom, img.width() - 1, bottom, {0, 0, 0, 255});
+            line(out, 0, top, 0, bottom, {0, 0, 0, 255});
+            int px = -1, py = -1;
+            for (int x = 0; x < img.width(); ++x) {
+              const glm::u8vec4 c = img.at(x, row);
+              const float lum = (0.299f * c.r + 0.587f * c.g + 0.114f * c.b) / 255.0f;
+              const int y = bottom - int(std::lround(lum * float(plotHeight - 1)));
+              if (px >= 0) line(out, px, py, x, y, {200, 30, 30, 255});
+              px = x, py = y;
+            }
+            drawText(out, 4, img.height() + 4, fmt::format("intensity along row {}", row), 14.0f,
+                     {0, 0, 0, 255});
+            writePng(out, o->output);
+            return kExitOk;
+          }};
+}
+
+}  // namespace lightlab::cli

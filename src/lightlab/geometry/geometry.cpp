@@ -1,1 +1,0 @@
-#include "lightlab/geometry/mesh.h"

@@ -1,0 +1,920 @@
+#include "lightlab/scene/scene_json.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <utility>
+
+#include <fmt/format.h>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "default_scene.h"
+#include "lightlab/geometry/shapes.h"
+#include "lightlab/image/png.h"
+#include "lightlab/lighting/placement.h"
+#include "lightlab/scene/json_writer.h"
+#include "lightlab/scene/lighting_json.h"
+#include "lightlab/scene/materials.h"
+#if LIGHTLAB_HAVE_MODEL_IMPORT
+#include "lightlab/scene/model_import.h"
+#endif
+
+namespace lightlab {
+namespace {
+
+using json = nlohmann::json;
+using Pointer = JsonReader::Pointer;
+
+constexpr std::string_view kXyz = "an array of 3 numbers [x, y, z]";
+constexpr std::string_view kPosition = "an array of 4 numbers [x, y, z, w] (w = 0: directional)";
+constexpr int kMaxSize = 16384;
+// GL_MAX_LIGHTS is at least 8 in every OpenGL; the state always holds that many.
+constexpr std::size_t kMinLights = 8;
+
+constexpr auto kSceneKeys = std::to_array<std::string_view>(
+    {"width", "height", "clear_color", "camera", "variant", "shading", "light_model", "raster",
+     "lights", "materials", "objects"});
+constexpr auto kCameraKeys =
+    std::to_array<std::string_view>({"projection", "eye", "center", "up", "view_matrix",
+                                     "fovy_degrees", "ortho_half_height", "near", "far"});
+constexpr auto kRasterKeys =
+    std::to_array<std::string_view>({"cull", "front_face", "depth_test", "depth_func",
+                                     "clear_depth", "depth_range", "normalize", "rescale_normal"});
+constexpr auto kSceneLightKeys = std::to_array<std::string_view>(
+    {"enabled", "position", "space", "object", "ambient", "diffuse", "specular", "spot_direction",
+     "spot_exponent", "spot_cutoff", "constant_attenuation", "linear_attenuation",
+     "quadratic_attenuation"});
+constexpr auto kObjectKeys = std::to_array<std::string_view>(
+    {"name", "shape", "params", "model", "transform", "material", "front_material", "back_material",
+     "color_material", "color", "texture"});
+constexpr auto kParamKeys = std::to_array<std::string_view>(
+    {"radius", "size", "height", "inner_radius", "outer_radius", "width", "depth", "slices",
+     "stacks", "subdivisions", "sides", "rings", "grid", "divisions_x", "divisions_z", "caps"});
+constexpr auto kTextureKeys =
+    std::to_array<std::string_view>({"checker", "file", "filter", "wrap_s", "wrap_t", "env"});
+constexpr auto kCheckerKeys = std::to_array<std::string_view>({"size", "squares", "colors"});
+
+// ShapeParams' members by their snake_case keys.
+struct FloatParam {
+  std::string_view key;
+  float ShapeParams::*member;
+};
+struct IntParam {
+  std::string_view key;
+  int ShapeParams::*member;
+};
+constexpr std::array<FloatParam, 7> kFloatParams{{
+    {"radius", &ShapeParams::radius},
+    {"size", &ShapeParams::size},
+    {"height", &ShapeParams::height},
+    {"inner_radius", &ShapeParams::innerRadius},
+    {"outer_radius", &ShapeParams::outerRadius},
+    {"width", &ShapeParams::width},
+    {"depth", &ShapeParams::depth},
+}};
+constexpr std::array<IntParam, 8> kIntParams{{
+    {"slices", &ShapeParams::slices},
+    {"stacks", &ShapeParams::stacks},
+    {"subdivisions", &ShapeParams::subdivisions},
+    {"sides", &ShapeParams::sides},
+    {"rings", &ShapeParams::rings},
+    {"grid", &ShapeParams::grid},
+    {"divisions_x", &ShapeParams::divisionsX},
+    {"divisions_z", &ShapeParams::divisionsZ},
+}};
+
+const SceneKeyList kKeyLists[] = {
+    {"", kSceneKeys},
+    {"/$defs/camera", kCameraKeys},
+    {"/$defs/raster", kRasterKeys},
+    {"/$defs/light_model", kLightModelKeys},
+    {"/$defs/light", kSceneLightKeys},
+    {"/$defs/material", kMaterialKeys},
+    {"/$defs/color_material", kColorMaterialKeys},
+    {"/$defs/object", kObjectKeys},
+    {"/$defs/shape_params", kParamKeys},
+    {"/$defs/transform_trs", kTransformKeys},
+    {"/$defs/rotate", kRotateKeys},
+    {"/$defs/texture", kTextureKeys},
+    {"/$defs/checker", kCheckerKeys},
+};
+
+std::string str(std::string_view n) {
+  return std::string(n);
+}
+
+bool isFinite(const glm::mat4& m) {
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 4; ++r) {
+      if (!std::isfinite(m[c][r])) return false;
+    }
+  }
+  return true;
+}
+
+std::string quotedList(std::span<const std::string_view> names) {
+  std::string out;
+  for (const std::string_view n : names) {
+    out += out.empty() ? "" : ", ";
+    out += fmt::format("\"{}\"", n);
+  }
+  return out;
+}
+
+// JsonReader::expectObject, first suggesting a key that a given one abbreviates or extends
+// ("fovy" → "fovy_degrees"), which edit distance alone finds too far away.
+void expectKeys(const JsonReader& r, const Pointer& p, std::span<const std::string_view> allowed) {
+  const json& v = r.at(p);
+  if (v.is_object()) {
+    for (const auto& [key, value] : v.items()) {
+      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+      if (!closestName(key, allowed).empty() || key.size() < 3) break;  // expectObject says it
+      for (const std::string_view a : allowed) {
+        if (a.starts_with(key) || std::string_view(key).starts_with(a)) {
+          r.failKey(
+              p / key,
+              fmt::format("unknown key \"{}\" {} (did you mean \"{}\"?)", key,
+                          p.empty() ? "at the top level" : "in " + JsonReader::describe(p), a));
+        }
+      }
+      break;
+    }
+  }
+  r.expectObject(p, allowed);
+}
+
+// An integer in [lo, hi], given as a JSON number with no fractional part.
+int integer(const JsonReader& r, const Pointer& p, int lo, int hi) {
+  const float f = r.number(p);
+  if (std::floor(f) != f || f < static_cast<float>(lo) || f > static_cast<float>(hi)) {
+    r.failValue(p, fmt::format("expected an integer in [{}, {}], got {}", lo, hi, r.at(p).dump()));
+  }
+  return static_cast<int>(f);
+}
+
+// A number in [lo, hi].
+float numberIn(const JsonReader& r, const Pointer& p, float lo, float hi) {
+  const float f = r.number(p);
+  if (!(f >= lo && f <= hi)) {
+    r.failValue(p, fmt::format("expected a number in [{}, {}], got {}", lo, hi, r.at(p).dump()));
+  }
+  return f;
+}
+
+// Everything loading needs besides the reader.
+struct Context {
+  const JsonReader& r;
+  std::filesystem::path baseDir;
+  std::map<std::string, Material, std::less<>> namedMaterials;
+  struct FileObject {
+    std::string name;
+    glm::mat4 worldFromObject{1.0f};
+  };
+  std::vector<FileObject> fileObjects;  // one per "objects" element
+  struct PendingLight {
+    Light light;  // model space
+    glm::mat4 worldFromModel{1.0f};
+    std::size_t object;  // index into scene.objects of the model's part 0
+  };
+  std::vector<PendingLight> modelLights;
+};
+
+void readCamera(const JsonReader& r, const Pointer& p, Camera& cam) {
+  expectKeys(r, p, kCameraKeys);
+  r.member(p, "projection",
+           [&](const Pointer& v) { cam.projection = r.oneOf(v, kProjectionNames); });
+  const bool lookAtGiven = r.has(p, "eye") || r.has(p, "center") || r.has(p, "up");
+  if (lookAtGiven && r.has(p, "view_matrix")) {
+    r.failKey(p / "view_matrix",
+              "camera takes either \"view_matrix\" or \"eye\"/\"center\"/\"up\", not both");
+  }
+  if (lookAtGiven) {
+    Camera::LookAt la;
+    r.member(p, "eye", [&](const Pointer& v) { la.eye = r.vec3(v, kXyz); });
+    r.member(p, "center", [&](const Pointer& v) { la.center = r.vec3(v, kXyz); });
+    r.member(p, "up", [&](const Pointer& v) { la.up = r.vec3(v, kXyz); });
+    // glm::lookAt is gluLookAt (right-handed); a zero forward or an up along it gives NaNs.
+    cam.viewFromWorld = glm::lookAt(la.eye, la.center, la.up);
+    if (!isFinite(cam.viewFromWorld)) {
+      r.failValue(p,
+                  "eye, center and up give no view (expected center != eye and up not "
+                  "parallel to center - eye)");
+    }
+    cam.lookAt = la;
+  }
+  r.member(p, "view_matrix", [&](const Pointer& v) { cam.viewFromWorld = r.matrix(v); });
+  r.member(p, "fovy_degrees", [&](const Pointer& v) {
+    const float f = r.number(v);
+    if (!(f > 0.0f && f < 180.0f)) {
+      r.failValue(v, fmt::format("expected degrees in (0, 180), got {}", r.at(v).dump()));
+    }
+    cam.fovyDegrees = f;
+  });
+  r.member(p, "ortho_half_height", [&](const Pointer& v) {
+    const float f = r.number(v);
+    if (!(f > 0.0f)) r.failValue(v, fmt::format("expected a number > 0, got {}", r.at(v).dump()));
+    cam.orthoHalfHeight = f;
+  });
+  r.member(p, "near", [&](const Pointer& v) { cam.nearPlane = r.number(v); });
+  r.member(p, "far", [&](const Pointer& v) { cam.farPlane = r.number(v); });
+  const bool perspective = cam.projection == Projection::Perspective;
+  if (perspective && !(cam.nearPlane > 0.0f)) {
+    r.failValue(
+        r.has(p, "near") ? p / "near" : p,
+        fmt::format("near = {} is invalid for a perspective camera (expected > 0)", cam.nearPlane));
+  }
+  if (!(cam.farPlane > cam.nearPlane)) {
+    r.failValue(
+        r.has(p, "far") ? p / "far" : p / "near",
+        fmt::format("far = {} is invalid (expected > near = {})", cam.farPlane, cam.nearPlane));
+  }
+}
+
+void readRaster(const JsonReader& r, const Pointer& p, RasterState& rs) {
+  expectKeys(r, p, kRasterKeys);
+  r.member(p, "cull", [&](const Pointer& v) { rs.cull = r.oneOf(v, kCullNames); });
+  r.member(p, "front_face", [&](const Pointer& v) { rs.frontFace = r.oneOf(v, kFrontFaceNames); });
+  r.member(p, "depth_test", [&](const Pointer& v) { rs.depthTest = r.boolean(v); });
+  r.member(p, "depth_func", [&](const Pointer& v) { rs.depthFunc = r.oneOf(v, kDepthFuncNames); });
+  r.member(p, "clear_depth", [&](const Pointer& v) { rs.clearDepth = numberIn(r, v, 0.0f, 1.0f); });
+  r.member(p, "depth_range", [&](const Pointer& v) {
+    if (!r.at(v).is_array() || r.at(v).size() != 2) {
+      r.failValue(
+          v, fmt::format("expected an array of 2 numbers [near, far], got {}",
+                         r.at(v).is_array() ? fmt::format("an array of {} values", r.at(v).size())
+                                            : std::string("a non-array")));
+    }
+    rs.depthNear = numberIn(r, v / 0, 0.0f, 1.0f);
+    rs.depthFar = numberIn(r, v / 1, 0.0f, 1.0f);
+  });
+  r.member(p, "normalize", [&](const Pointer& v) { rs.normalize = r.boolean(v); });
+  r.member(p, "rescale_normal", [&](const Pointer& v) { rs.rescaleNormal = r.boolean(v); });
+}
+
+// "material", "front_material", "back_material": a name (a material of "materials", else a
+// preset), which replaces m, or an object, whose keys change m.
+void readMaterialRef(Context& ctx, const Pointer& p, Material& m) {
+  const JsonReader& r = ctx.r;
+  if (!r.at(p).is_string()) {
+    readMaterial(r, p, m);
+    return;
+  }
+  const std::string name = r.string(p);
+  if (const auto it = ctx.namedMaterials.find(name); it != ctx.namedMaterials.end()) {
+    m = it->second;
+    return;
+  }
+  if (const MaterialPreset* preset = findMaterialPreset(name)) {
+    m = preset->material;
+    return;
+  }
+  std::vector<std::string_view> names;
+  for (const auto& [n, mat] : ctx.namedMaterials) names.push_back(n);
+  for (const std::string_view n : materialPresetNames()) names.push_back(n);
+  const std::string_view close = closestName(name, names);
+  r.failValue(p,
+              fmt::format("unknown material \"{}\" (expected a preset such as \"brass\" or a "
+                          "name from \"materials\"{})",
+                          name, close.empty() ? "" : fmt::format("; did you mean \"{}\"?", close)));
+}
+
+ShapeParams readParams(const JsonReader& r, const Pointer& p) {
+  expectKeys(r, p, kParamKeys);
+  ShapeParams params;
+  for (const FloatParam& f : kFloatParams) {
+    r.member(p, f.key, [&](const Pointer& v) { params.*f.member = r.number(v); });
+  }
+  for (const IntParam& i : kIntParams) {
+    r.member(p, i.key, [&](const Pointer& v) {
+      // Any integer: makeShape checks each shape's own range and says what it is.
+      const float f = r.number(v);
+      if (std::floor(f) != f || std::fabs(f) > 1e9f) {
+        r.failValue(v, fmt::format("expected an integer, got {}", r.at(v).dump()));
+      }
+      params.*i.member = static_cast<int>(f);
+    });
+  }
+  r.member(p, "caps", [&](const Pointer& v) { params.caps = r.boolean(v); });
+  return params;
+}
+
+glm::u8vec4 toBytes(const glm::vec4& c) {
+  glm::u8vec4 out;
+  for (int i = 0; i < 4; ++i) {
+    out[i] = static_cast<std::uint8_t>(std::lround(std::clamp(c[i], 0.0f, 1.0f) * 255.0f));
+  }
+  return out;
+}
+
+// Image rows run top-down, Texture rows bottom-up (row 0 is t = 0, glTexImage2D's first row).
+Texture toTexture(const Image& image) {
+  Texture t;
+  t.width = image.width();
+  t.height = image.height();
+  t.texels.resize(std::size_t(t.width) * std::size_t(t.height));
+  for (int y = 0; y < t.height; ++y) {
+    for (int x = 0; x < t.width; ++x) {
+      t.texels[std::size_t(t.height - 1 - y) * std::size_t(t.width) + std::size_t(x)] =
+          image.at(x, y);
+    }
+  }
+  return t;
+}
+
+Texture checkerTexture(const TextureSource& src) {
+  Texture t;
+  t.width = t.height = src.checkerSize;
+  t.texels.resize(std::size_t(src.checkerSize) * std::size_t(src.checkerSize));
+  const glm::u8vec4 colors[2] = {toBytes(src.checkerColors[0]), toBytes(src.checkerColors[1])};
+  for (int j = 0; j < t.height; ++j) {
+    for (int i = 0; i < t.width; ++i) {
+      const int square = i * src.checkerSquares / t.width + j * src.checkerSquares / t.height;
+      t.texels[std::size_t(j) * std::size_t(t.width) + std::size_t(i)] = colors[square % 2];
+    }
+  }
+  return t;
+}
+
+void readTexture(Context& ctx, const Pointer& p, Object& o) {
+  const JsonReader& r = ctx.r;
+  expectKeys(r, p, kTextureKeys);
+  const bool checker = r.has(p, "checker");
+  if (checker && r.has(p, "file")) {
+    r.failKey(p / "file", fmt::format("{} takes either \"checker\" or \"file\", not both",
+                                      JsonReader::describe(p)));
+  }
+  if (!checker && !r.has(p, "file")) {
+    r.failValue(p, "missing key \"checker\" or \"file\" (expected a checker object or a PNG path)");
+  }
+  TextureSource src;
+  Texture t;
+  if (checker) {
+    const Pointer c = p / "checker";
+    expectKeys(r, c, kCheckerKeys);
+    r.member(c, "size", [&](const Pointer& v) { src.checkerSize = integer(r, v, 1, kMaxSize); });
+    r.member(c, "squares",
+             [&](const Pointer& v) { src.checkerSquares = integer(r, v, 1, kMaxSize); });
+    r.member(c, "colors", [&](const Pointer& v) {
+      if (r.arraySize(v) != 2) {
+        r.failValue(v, fmt::format("expected 2 colours [[r, g, b, a], [r, g, b, a]], got {} ",
+                                   r.at(v).size()) +
+                           "values");
+      }
+      for (std::size_t k = 0; k < 2; ++k) {
+        const glm::vec4 col = r.color(v / k);
+        for (int i = 0; i < 4; ++i) {
+          if (!(col[i] >= 0.0f && col[i] <= 1.0f)) {
+            r.failValue(v / k / static_cast<std::size_t>(i),
+                        fmt::format("expected a number in [0, 1], got {}", col[i]));
+          }
+        }
+        src.checkerColors[k] = col;
+      }
+    });
+    t = checkerTexture(src);
+  } else {
+    src.file = r.string(p / "file");
+    const std::filesystem::path path = ctx.baseDir / src.file;
+    try {
+      t = toTexture(readPng(path));
+    } catch (const std::runtime_error& e) {
+      r.failValue(p / "file", e.what());
+    }
+  }
+  r.member(p, "filter", [&](const Pointer& v) { t.filter = r.oneOf(v, kTextureFilterNames); });
+  r.member(p, "wrap_s", [&](const Pointer& v) { t.wrapS = r.oneOf(v, kTextureWrapNames); });
+  r.member(p, "wrap_t", [&](const Pointer& v) { t.wrapT = r.oneOf(v, kTextureWrapNames); });
+  r.member(p, "env", [&](const Pointer& v) { o.texEnv = r.oneOf(v, kTexEnvNames); });
+  o.texture = std::make_shared<const Texture>(std::move(t));
+  o.textureSource = std::move(src);
+}
+
+void readObject(Context& ctx, const Pointer& p, Scene& scene) {
+  const JsonReader& r = ctx.r;
+  expectKeys(r, p, kObjectKeys);
+  const bool isShape = r.has(p, "shape");
+  if (isShape && r.has(p, "model")) {
+    r.failKey(p / "model", fmt::format("{} takes either \"shape\" or \"model\", not both",
+                                       JsonReader::describe(p)));
+  }
+  if (!isShape && !r.has(p, "model")) {
+    r.failValue(p, "missing key \"shape\" or \"model\" (expected a shape name or a model path)");
+  }
+  if (!isShape && r.has(p, "params")) {
+    r.failKey(p / "params",
+              fmt::format("\"params\" in {} applies only with \"shape\"", JsonReader::describe(p)));
+  }
+
+  // The settings every part of the object shares.
+  Object o;
+  r.member(p, "name", [&](const Pointer& v) { o.name = r.string(v); });
+  glm::mat4 transform(1.0f);
+  r.member(p, "transform", [&](const Pointer& v) { transform = readTransform(r, v); });
+  // "material" is glMaterial(GL_FRONT_AND_BACK, ...); front_ and back_material then change one
+  // face each, as the lighting format's keys do.
+  r.member(p, "material", [&](const Pointer& v) {
+    readMaterialRef(ctx, v, o.front);
+    o.back = o.front;
+  });
+  r.member(p, "front_material", [&](const Pointer& v) { readMaterialRef(ctx, v, o.front); });
+  r.member(p, "back_material", [&](const Pointer& v) { readMaterialRef(ctx, v, o.back); });
+  r.member(p, "color_material",
+           [&](const Pointer& v) { readColorMaterial(r, v, o.colorMaterial); });
+  r.member(p, "color", [&](const Pointer& v) { o.color = r.color(v); });
+  r.member(p, "texture", [&](const Pointer& v) { readTexture(ctx, v, o); });
+  ctx.fileObjects.push_back({o.name, transform});
+
+  if (isShape) {
+    const Pointer sp = p / "shape";
+    o.source.shape = r.string(sp);
+    const std::vector<std::string> names = shapeNames();
+    if (std::find(names.begin(), names.end(), o.source.shape) == names.end()) {
+      const std::vector<std::string_view> views(names.begin(), names.end());
+      const std::string_view close = closestName(o.source.shape, views);
+      r.failValue(sp,
+                  fmt::format("\"{}\" is not one of {}{}", o.source.shape, quotedList(views),
+                              close.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", close)));
+    }
+    r.member(p, "params", [&](const Pointer& v) { o.source.params = readParams(r, v); });
+    try {
+      o.mesh = std::make_shared<const Mesh>(makeShape(o.source.shape, o.source.params));
+    } catch (const std::invalid_argument& e) {
+      r.failValue(r.has(p, "params") ? p / "params" : sp, e.what());
+    }
+    o.worldFromObject = transform;
+    scene.objects.push_back(std::move(o));
+    return;
+  }
+
+  const Pointer mp = p / "model";
+  o.source.model = r.string(mp);
+  o.source.worldFromModel = transform;
+  o.source.materialGiven =
+      r.has(p, "material") || r.has(p, "front_material") || r.has(p, "back_material");
+#if LIGHTLAB_HAVE_MODEL_IMPORT
+  const std::filesystem::path path = ctx.baseDir / o.source.model;
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    r.failValue(mp, fmt::format("cannot find model file \"{}\"", path.string()));
+  }
+  const ImportedModel model = importModel(path);
+  const std::size_t first = scene.objects.size();
+  for (std::size_t i = 0; i < model.parts.size(); ++i) {
+    const ImportedPart& part = model.parts[i];
+    Object partObject = o;
+    partObject.mesh = part.mesh;
+    partObject.worldFromObject = transform * part.worldFromObject;
+    partObject.source.modelPart = i;
+    if (!o.source.materialGiven && part.material) {
+      partObject.front = partObject.back = *part.material;
+    }
+    scene.objects.push_back(std::move(partObject));
+  }
+  for (const ImportedLight& l : model.lights)
+    ctx.modelLights.push_back({l.light, transform, first});
+#else
+  r.failValue(mp, "model import not available in this build (expected a \"shape\")");
+#endif
+}
+
+Light readLight(Context& ctx, const Pointer& p, std::size_t index, const glm::mat4& viewFromWorld) {
+  const JsonReader& r = ctx.r;
+  expectKeys(r, p, kSceneLightKeys);
+  Light light = Light::makeDefault(static_cast<int>(index));
+  light.setEnabled(true);
+
+  LightSpace space = LightSpace::World;
+  r.member(p, "space", [&](const Pointer& v) { space = r.oneOf(v, kLightSpaceNames); });
+  glm::mat4 worldFromObject(1.0f);
+  if (space == LightSpace::Object && !r.has(p, "object")) {
+    r.failValue(p,
+                "missing key \"object\" (expected the index or name of the object the light "
+                "rides on)");
+  }
+  r.member(p, "object", [&](const Pointer& v) {
+    if (space != LightSpace::Object) {
+      r.failKey(v, fmt::format("\"object\" in {} applies only with \"space\": \"object\"",
+                               JsonReader::describe(p)));
+    }
+    const std::size_t n = ctx.fileObjects.size();
+    if (r.at(v).is_string()) {
+      const std::string name = r.string(v);
+      std::vector<std::string_view> names;
+      for (const auto& fo : ctx.fileObjects) {
+        if (fo.name == name) {
+          worldFromObject = fo.worldFromObject;
+          return;
+        }
+        if (!fo.name.empty()) names.push_back(fo.name);
+      }
+      const std::string_view close = closestName(name, names);
+      r.failValue(v,
+                  fmt::format("no object named \"{}\"{}", name,
+                              close.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", close)));
+    }
+    if (n == 0) r.failValue(v, "there are no objects to ride on");
+    const int i = integer(r, v, 0, static_cast<int>(n) - 1);
+    worldFromObject = ctx.fileObjects[static_cast<std::size_t>(i)].worldFromObject;
+  });
+  // The modelview glLightfv would see; position and spot direction not given keep their
+  // defaults, which OpenGL never transforms.
+  const glm::mat4 eyeFromSpace = eyeFromLightSpace(space, viewFromWorld, worldFromObject);
+  r.member(p, "position",
+           [&](const Pointer& v) { light.setPosition(r.vec4(v, kPosition), eyeFromSpace); });
+  r.member(p, "spot_direction",
+           [&](const Pointer& v) { light.setSpotDirection(r.vec3(v, kXyz), eyeFromSpace); });
+
+  r.member(p, "enabled", [&](const Pointer& v) { light.setEnabled(r.boolean(v)); });
+  r.member(p, "ambient", [&](const Pointer& v) { light.setAmbient(r.color(v)); });
+  r.member(p, "diffuse", [&](const Pointer& v) { light.setDiffuse(r.color(v)); });
+  r.member(p, "specular", [&](const Pointer& v) { light.setSpecular(r.color(v)); });
+  r.member(p, "spot_exponent", [&](const Pointer& v) { light.setSpotExponent(r.number(v)); });
+  r.member(p, "spot_cutoff", [&](const Pointer& v) { light.setSpotCutoff(r.number(v)); });
+  r.member(p, "constant_attenuation",
+           [&](const Pointer& v) { light.setConstantAttenuation(r.number(v)); });
+  r.member(p, "linear_attenuation",
+           [&](const Pointer& v) { light.setLinearAttenuation(r.number(v)); });
+  r.member(p, "quadratic_attenuation",
+           [&](const Pointer& v) { light.setQuadraticAttenuation(r.number(v)); });
+  return light;
+}
+
+Scene readScene(const JsonReader& r, const std::filesystem::path& baseDir) {
+  const Pointer root;
+  expectKeys(r, root, kSceneKeys);
+  Context ctx{r, baseDir, {}, {}, {}};
+  Scene scene;
+  scene.width = 512;
+  scene.height = 384;
+  r.member(root, "width", [&](const Pointer& v) { scene.width = integer(r, v, 1, kMaxSize); });
+  r.member(root, "height", [&](const Pointer& v) { scene.height = integer(r, v, 1, kMaxSize); });
+  r.member(root, "clear_color", [&](const Pointer& v) { scene.clearColor = r.color(v); });
+  r.member(root, "variant", [&](const Pointer& v) { scene.variant = r.oneOf(v, kVariantNames); });
+  r.member(root, "shading", [&](const Pointer& v) { scene.shading = r.oneOf(v, kShadingNames); });
+  r.member(root, "light_model",
+           [&](const Pointer& v) { readLightModel(r, v, scene.lighting.model); });
+  r.member(root, "camera", [&](const Pointer& v) { readCamera(r, v, scene.camera); });
+  r.member(root, "raster", [&](const Pointer& v) { readRaster(r, v, scene.raster); });
+  r.member(root, "materials", [&](const Pointer& v) {
+    if (!r.at(v).is_object()) r.failValue(v, "expected an object {name: material}");
+    for (const auto& [name, value] : r.at(v).items()) {
+      Material m;
+      readMaterial(r, v / name, m);
+      ctx.namedMaterials.emplace(name, m);
+    }
+  });
+  r.member(root, "objects", [&](const Pointer& v) {
+    const std::size_t n = r.arraySize(v);
+    for (std::size_t i = 0; i < n; ++i) readObject(ctx, v / i, scene);
+  });
+
+  std::vector<Light>& lights = scene.lighting.lights;
+  std::size_t listed = 0;
+  r.member(root, "lights", [&](const Pointer& v) {
+    listed = r.arraySize(v);
+    lights = LightingState(std::max(kMinLights, listed)).lights;
+    for (std::size_t i = 0; i < listed; ++i) {
+      lights[i] = readLight(ctx, v / i, i, scene.camera.viewFromWorld);
+    }
+  });
+  // A model's lights follow the listed ones, placed as lights in the model's space would be.
+  for (const Context::PendingLight& pl : ctx.modelLights) {
+    Light l = pl.light;
+    const glm::mat4 eyeFromModel = scene.camera.viewFromWorld * pl.worldFromModel;
+    l.setPosition(l.position(), eyeFromModel);
+    l.setSpotDirection(l.spotDirection(), eyeFromModel);
+    if (listed < lights.size()) {
+      lights[listed] = l;
+    } else {
+      lights.push_back(l);
+    }
+    scene.objects[pl.object].source.modelLights.push_back(listed);
+    ++listed;
+  }
+  return scene;
+}
+
+// --- overrides ---
+
+struct OverrideStep {
+  std::string key;                   // an object member, when index is empty
+  std::optional<std::size_t> index;  // an array element ([n])
+};
+
+struct Override {
+  std::string text;  // as given, for messages
+  std::vector<OverrideStep> steps;
+  Pointer pointer;  // the same path
+  json value;
+};
+
+[[noreturn]] void failOverride(const std::string& text, std::string message) {
+  throw InputError("--set " + text, 0, 0, std::move(message));
+}
+
+Override parseOverride(const std::string& text) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    failOverride(text, "expected key=value, e.g. camera.fovy_degrees=30");
+  }
+  Override o{text, {}, Pointer(), json()};
+  const std::string_view path = std::string_view(text).substr(0, eq);
+  const auto isKeyChar = [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-' || c == ' ';
+  };
+  const std::string badPath = fmt::format(
+      "bad path \"{}\" (expected keys separated by '.', with [n] for array elements)", path);
+  std::size_t i = 0;
+  while (i < path.size()) {
+    if (path[i] == '[') {
+      const std::size_t close = path.find(']', i);
+      const std::string_view digits =
+          close == std::string_view::npos ? std::string_view() : path.substr(i + 1, close - i - 1);
+      if (digits.empty() || digits.size() > 9 ||
+          !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+        failOverride(text, badPath);
+      }
+      const std::size_t index = std::stoul(std::string(digits));
+      o.steps.push_back({"", index});
+      o.pointer /= index;
+      i = close + 1;
+      continue;
+    }
+    if (!o.steps.empty()) {
+      if (path[i] != '.') failOverride(text, badPath);
+      ++i;
+    }
+    std::size_t end = i;
+    while (end < path.size() && isKeyChar(path[end])) ++end;
+    if (end == i) failOverride(text, badPath);
+    o.steps.push_back({std::string(path.substr(i, end - i)), std::nullopt});
+    o.pointer /= o.steps.back().key;
+    i = end;
+  }
+  const std::string value = text.substr(eq + 1);
+  try {
+    o.value = json::parse(value);
+  } catch (const json::parse_error&) {
+    o.value = value;  // not JSON: a plain string, so that shading=phong works
+  }
+  return o;
+}
+
+// Sets the value at the override's path: missing members are created (as objects, or as an
+// array for a missing member followed by [0]); an index may name an element or append one (n =
+// the array's length), never leave a gap.
+void applyOverride(json& doc, const Override& o) {
+  json* node = &doc;
+  Pointer at;
+  for (const OverrideStep& step : o.steps) {
+    if (step.index) {
+      if (node->is_null()) *node = json::array();
+      if (!node->is_array()) {
+        failOverride(o.text, fmt::format("{} is not an array (cannot take element [{}])",
+                                         JsonReader::describe(at), *step.index));
+      }
+      if (*step.index > node->size()) {
+        failOverride(o.text,
+                     fmt::format("{}[{}] is out of range: {} has {} element{}",
+                                 JsonReader::describe(at), *step.index, JsonReader::describe(at),
+                                 node->size(), node->size() == 1 ? "" : "s"));
+      }
+      if (*step.index == node->size()) node->push_back(json());
+      node = &(*node)[*step.index];
+      at /= *step.index;
+    } else {
+      if (node->is_null()) *node = json::object();
+      if (!node->is_object()) {
+        failOverride(o.text, fmt::format("{} is not an object (cannot set \"{}\" in it)",
+                                         JsonReader::describe(at), step.key));
+      }
+      node = &(*node)[step.key];
+      at /= step.key;
+    }
+  }
+  *node = o.value;
+}
+
+bool startsWith(const Pointer& p, const Pointer& prefix) {
+  const std::string a = p.to_string(), b = prefix.to_string();
+  return a == b || (a.size() > b.size() && a.compare(0, b.size(), b) == 0 && a[b.size()] == '/');
+}
+
+void collectPointers(const json& v, const Pointer& p, std::vector<Pointer>& out) {
+  out.push_back(p);
+  if (v.is_object()) {
+    for (const auto& [k, child] : v.items()) collectPointers(child, p / k, out);
+  } else if (v.is_array()) {
+    for (std::size_t i = 0; i < v.size(); ++i) collectPointers(v[i], p / i, out);
+  }
+}
+
+// Loads a document changed by overrides. It is validated as a compact one-line dump; an error's
+// column there tells which value it is about, which is then reported where it came from: the
+// override that set it, or its place in the original text.
+Scene loadOverridden(std::string_view text, std::string_view fileName, const json& original,
+                     const std::vector<Override>& overrides, const std::filesystem::path& baseDir) {
+  json doc = original;
+  for (const Override& o : overrides) applyOverride(doc, o);
+  const std::string dumped = doc.dump();
+  try {
+    const JsonReader r(dumped, std::string(fileName));
+    return readScene(r, baseDir);
+  } catch (const InputError& e) {
+    if (e.file() != fileName || e.line() == 0) throw;
+    const JsonLocations inDump(dumped);
+    std::vector<Pointer> pointers;
+    collectPointers(doc, Pointer(), pointers);
+    std::optional<Pointer> about;
+    bool atKey = false;
+    for (const Pointer& p : pointers) {
+      const SourceLocation here{e.line(), e.column()};
+      if (inDump.key(p) == here) {
+        about = p;
+        atKey = true;
+        break;
+      }
+      if (inDump.value(p) == here) about = p;  // the deepest value starting here
+    }
+    if (about) {
+      for (auto it = overrides.rbegin(); it != overrides.rend(); ++it) {
+        if (startsWith(*about, it->pointer)) failOverride(it->text, e.message());
+      }
+      const JsonLocations inText(text);
+      const auto loc = atKey ? inText.key(*about) : inText.value(*about);
+      if (loc) throw InputError(std::string(fileName), loc->line, loc->column, e.message());
+      for (auto it = overrides.rbegin(); it != overrides.rend(); ++it) {
+        if (startsWith(it->pointer, *about)) failOverride(it->text, e.message());
+      }
+    }
+    throw InputError(std::string(fileName), 0, 0, e.message());
+  }
+}
+
+// --- saving ---
+
+json toJson(const glm::mat4& m) {
+  json out = json::array();
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 4; ++r) out.push_back(lightlab::toJson(m[c][r]));
+  }
+  return out;
+}
+
+json saveParams(const ShapeParams& params) {
+  json out = json::object();
+  for (const FloatParam& f : kFloatParams) out[str(f.key)] = lightlab::toJson(params.*f.member);
+  for (const IntParam& i : kIntParams) out[str(i.key)] = params.*i.member;
+  out["caps"] = params.caps;
+  return out;
+}
+
+json saveObject(const Object& o, std::size_t index) {
+  json out;
+  out["name"] = o.name;
+  const bool isModel = !o.source.model.empty();
+  if (isModel) {
+    out["model"] = o.source.model;
+    out["transform"] = toJson(o.source.worldFromModel);
+  } else if (!o.source.shape.empty()) {
+    out["shape"] = o.source.shape;
+    out["params"] = saveParams(o.source.params);
+    out["transform"] = toJson(o.worldFromObject);
+  } else {
+    throw std::invalid_argument(fmt::format(
+        "saveScene: objects[{}] has no shape or model source (a mesh built in code)", index));
+  }
+  if (!isModel || o.source.materialGiven) {
+    if (o.front == o.back) {
+      out["material"] = saveMaterial(o.front);
+    } else {
+      out["front_material"] = saveMaterial(o.front);
+      out["back_material"] = saveMaterial(o.back);
+    }
+  }
+  out["color_material"] = {{"enabled", o.colorMaterial.enabled},
+                           {"face", str(nameOf(kFaceNames, o.colorMaterial.face))},
+                           {"mode", str(nameOf(kColorMaterialModeNames, o.colorMaterial.mode))}};
+  out["color"] = lightlab::toJson(o.color);
+  if (o.texture) {
+    json t;
+    const TextureSource& src = o.textureSource;
+    if (!src.file.empty()) {
+      t["file"] = src.file;
+    } else {
+      t["checker"] = {
+          {"size", src.checkerSize},
+          {"squares", src.checkerSquares},
+          {"colors",
+           {lightlab::toJson(src.checkerColors[0]), lightlab::toJson(src.checkerColors[1])}}};
+    }
+    t["filter"] = str(nameOf(kTextureFilterNames, o.texture->filter));
+    t["wrap_s"] = str(nameOf(kTextureWrapNames, o.texture->wrapS));
+    t["wrap_t"] = str(nameOf(kTextureWrapNames, o.texture->wrapT));
+    t["env"] = str(nameOf(kTexEnvNames, o.texEnv));
+    out["texture"] = std::move(t);
+  }
+  return out;
+}
+
+}  // namespace
+
+Scene loadScene(std::string_view text, std::string_view fileName,
+                const std::vector<std::string>& overrides, const std::filesystem::path& baseDir) {
+  const JsonReader reader(text, std::string(fileName));
+  if (overrides.empty()) return readScene(reader, baseDir);
+  std::vector<Override> parsed;
+  for (const std::string& o : overrides) parsed.push_back(parseOverride(o));
+  return loadOverridden(text, fileName, reader.root(), parsed, baseDir);
+}
+
+Scene loadSceneFile(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
+  return loadScene(readInputFile(path), path.string(), overrides, path.parent_path());
+}
+
+json saveScene(const Scene& scene) {
+  json out;
+  out["width"] = scene.width;
+  out["height"] = scene.height;
+  out["clear_color"] = toJson(scene.clearColor);
+  const Camera& cam = scene.camera;
+  json camera;
+  camera["projection"] = str(nameOf(kProjectionNames, cam.projection));
+  if (cam.lookAt &&
+      glm::lookAt(cam.lookAt->eye, cam.lookAt->center, cam.lookAt->up) == cam.viewFromWorld) {
+    camera["eye"] = toJson(cam.lookAt->eye);
+    camera["center"] = toJson(cam.lookAt->center);
+    camera["up"] = toJson(cam.lookAt->up);
+  } else {
+    camera["view_matrix"] = toJson(cam.viewFromWorld);
+  }
+  camera["fovy_degrees"] = toJson(cam.fovyDegrees);
+  camera["ortho_half_height"] = toJson(cam.orthoHalfHeight);
+  camera["near"] = toJson(cam.nearPlane);
+  camera["far"] = toJson(cam.farPlane);
+  out["camera"] = std::move(camera);
+  out["variant"] = str(nameOf(kVariantNames, scene.variant));
+  out["shading"] = str(nameOf(kShadingNames, scene.shading));
+  const LightModel& m = scene.lighting.model;
+  out["light_model"] = {{"ambient", toJson(m.ambient())},
+                        {"local_viewer", m.localViewer},
+                        {"two_side", m.twoSide},
+                        {"color_control", str(nameOf(kColorControlNames, m.colorControl))}};
+  const RasterState& rs = scene.raster;
+  out["raster"] = {{"cull", str(nameOf(kCullNames, rs.cull))},
+                   {"front_face", str(nameOf(kFrontFaceNames, rs.frontFace))},
+                   {"depth_test", rs.depthTest},
+                   {"depth_func", str(nameOf(kDepthFuncNames, rs.depthFunc))},
+                   {"clear_depth", toJson(rs.clearDepth)},
+                   {"depth_range", {toJson(rs.depthNear), toJson(rs.depthFar)}},
+                   {"normalize", rs.normalize},
+                   {"rescale_normal", rs.rescaleNormal}};
+
+  // Lights a model brought come back with the model; the rest are written in eye space, up to
+  // the last one that differs from its GL_LIGHTi default.
+  std::vector<bool> fromModel(scene.lighting.lights.size(), false);
+  for (const Object& o : scene.objects) {
+    for (const std::size_t i : o.source.modelLights) {
+      if (i < fromModel.size()) fromModel[i] = true;
+    }
+  }
+  std::vector<const Light*> own;
+  for (std::size_t i = 0; i < scene.lighting.lights.size(); ++i) {
+    if (!fromModel[i]) own.push_back(&scene.lighting.lights[i]);
+  }
+  std::size_t count = own.size();
+  if (scene.lighting.lights.size() <= kMinLights) {
+    while (count > 0 && *own[count - 1] == Light::makeDefault(static_cast<int>(count - 1))) --count;
+  }
+  out["lights"] = json::array();
+  for (std::size_t i = 0; i < count; ++i) {
+    json l = saveLight(*own[i]);
+    l["space"] = "eye";
+    out["lights"].push_back(std::move(l));
+  }
+
+  out["objects"] = json::array();
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const Object& o = scene.objects[i];
+    if (!o.source.model.empty() && o.source.modelPart != 0) continue;
+    out["objects"].push_back(saveObject(o, i));
+  }
+  return out;
+}
+
+Scene defaultScene() {
+  return loadScene(kDefaultSceneJson, kDefaultSceneName);
+}
+
+Scene loadDefaultScene(const std::vector<std::string>& overrides) {
+  return loadScene(kDefaultSceneJson, kDefaultSceneName, overrides);
+}
+
+std::span<const SceneKeyList> sceneFormatKeys() {
+  return kKeyLists;
+}
+
+}  // namespace lightlab

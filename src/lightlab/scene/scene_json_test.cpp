@@ -1,0 +1,527 @@
+#include "lightlab/scene/scene_json.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "lightlab/image/png.h"
+#include "lightlab/scene/lighting_json.h"
+#include "lightlab/scene/materials.h"
+
+namespace lightlab {
+namespace {
+
+const std::filesystem::path kExamples = LIGHTLAB_EXAMPLES_DIR;
+const std::filesystem::path kDocs = LIGHTLAB_DOCS_DIR;
+
+Scene load(std::string_view text, const std::vector<std::string>& overrides = {}) {
+  return loadScene(text, "scene.json", overrides);
+}
+
+// The message of the InputError that loading `text` throws.
+std::string errorOf(std::string_view text, const std::vector<std::string>& overrides = {}) {
+  try {
+    load(text, overrides);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+void expectNear(const glm::vec4& a, const glm::vec4& b, float eps = 1e-5f) {
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(a[i], b[i], eps) << "component " << i;
+}
+void expectNear(const glm::vec3& a, const glm::vec3& b, float eps = 1e-5f) {
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(a[i], b[i], eps) << "component " << i;
+}
+
+void expectSameScene(const Scene& a, const Scene& b) {
+  EXPECT_EQ(saveScene(a), saveScene(b));
+  EXPECT_EQ(a.width, b.width);
+  EXPECT_EQ(a.height, b.height);
+  EXPECT_EQ(a.camera.viewFromWorld, b.camera.viewFromWorld);
+  EXPECT_EQ(a.lighting, b.lighting);
+  EXPECT_EQ(a.shading, b.shading);
+  ASSERT_EQ(a.objects.size(), b.objects.size());
+  for (std::size_t i = 0; i < a.objects.size(); ++i) {
+    const Object& x = a.objects[i];
+    const Object& y = b.objects[i];
+    EXPECT_EQ(x.worldFromObject, y.worldFromObject);
+    EXPECT_EQ(x.front, y.front);
+    EXPECT_EQ(x.back, y.back);
+    EXPECT_EQ(x.colorMaterial, y.colorMaterial);
+    EXPECT_EQ(x.color, y.color);
+    EXPECT_EQ(x.name, y.name);
+    ASSERT_TRUE(x.mesh && y.mesh);
+    EXPECT_EQ(x.mesh->positions, y.mesh->positions);
+    EXPECT_EQ(x.mesh->indices, y.mesh->indices);
+    EXPECT_EQ(bool(x.texture), bool(y.texture));
+    if (x.texture && y.texture) {
+      EXPECT_EQ(x.texture->texels, y.texture->texels);
+    }
+  }
+}
+
+constexpr std::string_view kSphere = R"({"objects": [{"shape": "uvSphere"}]})";
+
+TEST(SceneJson, EmptyDocumentHasDefaults) {
+  const Scene s = load("{}");
+  EXPECT_EQ(s.width, 512);
+  EXPECT_EQ(s.height, 384);
+  EXPECT_EQ(s.clearColor, glm::vec4(0, 0, 0, 1));
+  EXPECT_EQ(s.camera.viewFromWorld, glm::mat4(1.0f));
+  EXPECT_EQ(s.camera.projection, Projection::Perspective);
+  EXPECT_EQ(s.camera.fovyDegrees, 45.0f);
+  EXPECT_FALSE(s.camera.lookAt);
+  EXPECT_EQ(s.variant, LightingVariant::OpenGL);
+  EXPECT_EQ(s.shading, Shading::Gouraud);
+  EXPECT_EQ(s.lighting, LightingState());
+  EXPECT_EQ(s.raster.cull, CullMode::None);
+  EXPECT_TRUE(s.raster.depthTest);
+  EXPECT_TRUE(s.objects.empty());
+}
+
+TEST(SceneJson, TopLevelKeys) {
+  const Scene s = load(R"({"width": 64, "height": 32, "clear_color": [0.5, 0.25, 0],
+    "variant": "textbook", "shading": "phong",
+    "light_model": {"ambient": [0.1, 0.1, 0.1], "two_side": true,
+                    "color_control": "separate_specular_color", "local_viewer": true}})");
+  EXPECT_EQ(s.width, 64);
+  EXPECT_EQ(s.height, 32);
+  EXPECT_EQ(s.clearColor, glm::vec4(0.5f, 0.25f, 0.0f, 1.0f));
+  EXPECT_EQ(s.variant, LightingVariant::Textbook);
+  EXPECT_EQ(s.shading, Shading::Phong);
+  EXPECT_EQ(s.lighting.model.ambient(), glm::vec4(0.1f, 0.1f, 0.1f, 1.0f));
+  EXPECT_TRUE(s.lighting.model.twoSide);
+  EXPECT_TRUE(s.lighting.model.localViewer);
+  EXPECT_EQ(s.lighting.model.colorControl, ColorControl::SeparateSpecularColor);
+  for (const auto& [name, value] : kShadingNames) {
+    EXPECT_EQ(load(fmt::format(R"({{"shading": "{}"}})", name)).shading, value);
+  }
+}
+
+TEST(SceneJson, Camera) {
+  const Scene s = load(R"({"camera": {"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0],
+    "fovy_degrees": 30, "near": 1, "far": 10}})");
+  EXPECT_EQ(s.camera.viewFromWorld,
+            glm::lookAt(glm::vec3(0, 0, 5), glm::vec3(0.0f), glm::vec3(0, 1, 0)));
+  ASSERT_TRUE(s.camera.lookAt);
+  EXPECT_EQ(s.camera.lookAt->eye, glm::vec3(0, 0, 5));
+  EXPECT_EQ(s.camera.fovyDegrees, 30.0f);
+  EXPECT_EQ(s.camera.nearPlane, 1.0f);
+  EXPECT_EQ(s.camera.farPlane, 10.0f);
+
+  const Scene o = load(R"({"camera": {"projection": "orthographic", "ortho_half_height": 3,
+    "near": -5, "far": 5, "view_matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 1,2,3,1]}})");
+  EXPECT_EQ(o.camera.projection, Projection::Orthographic);
+  EXPECT_EQ(o.camera.orthoHalfHeight, 3.0f);
+  EXPECT_EQ(o.camera.nearPlane, -5.0f);
+  EXPECT_EQ(o.camera.viewFromWorld[3], glm::vec4(1, 2, 3, 1));
+  EXPECT_FALSE(o.camera.lookAt);
+}
+
+TEST(SceneJson, Raster) {
+  const Scene s = load(R"({"raster": {"cull": "back", "front_face": "cw", "depth_test": false,
+    "depth_func": "lequal", "clear_depth": 0.5, "depth_range": [0.25, 0.75], "normalize": false,
+    "rescale_normal": true}})");
+  EXPECT_EQ(s.raster.cull, CullMode::Back);
+  EXPECT_EQ(s.raster.frontFace, FrontFace::Clockwise);
+  EXPECT_FALSE(s.raster.depthTest);
+  EXPECT_EQ(s.raster.depthFunc, DepthFunc::LessEqual);
+  EXPECT_EQ(s.raster.clearDepth, 0.5f);
+  EXPECT_EQ(s.raster.depthNear, 0.25f);
+  EXPECT_EQ(s.raster.depthFar, 0.75f);
+  EXPECT_FALSE(s.raster.normalize);
+  EXPECT_TRUE(s.raster.rescaleNormal);
+  for (const auto& [name, value] : kDepthFuncNames) {
+    EXPECT_EQ(load(fmt::format(R"({{"raster": {{"depth_func": "{}"}}}})", name)).raster.depthFunc,
+              value);
+  }
+}
+
+TEST(SceneJson, ObjectShapeTransformAndMaterials) {
+  const Scene s = load(R"({"materials": {"shiny": {"specular": [1, 1, 1, 1], "shininess": 100}},
+    "objects": [
+      {"name": "ball", "shape": "uvSphere", "params": {"radius": 2, "slices": 8, "stacks": 4},
+       "transform": {"translate": [1, 2, 3], "rotate": {"angle_degrees": 90, "axis": [0, 0, 1]},
+                     "scale": [2, 2, 2]},
+       "material": "Polished_Gold", "back_material": "shiny",
+       "color_material": {"mode": "diffuse"}, "color": [1, 0, 0]},
+      {"shape": "cube", "transform": [1,0,0,0, 0,1,0,0, 0,0,1,0, 5,0,0,1],
+       "material": {"diffuse": [0, 0, 1, 1]}, "front_material": {"shininess": 7}}]})");
+  ASSERT_EQ(s.objects.size(), 2u);
+  const Object& a = s.objects[0];
+  EXPECT_EQ(a.name, "ball");
+  EXPECT_EQ(a.source.shape, "uvSphere");
+  EXPECT_EQ(a.source.params.radius, 2.0f);
+  EXPECT_EQ(a.source.params.slices, 8);
+  ASSERT_TRUE(a.mesh);
+  EXPECT_FALSE(a.mesh->positions.empty());
+  const glm::mat4 trs = glm::translate(glm::mat4(1.0f), glm::vec3(1, 2, 3)) *
+                        glm::rotate(glm::mat4(1.0f), glm::radians(90.0f), glm::vec3(0, 0, 1)) *
+                        glm::scale(glm::mat4(1.0f), glm::vec3(2.0f));
+  EXPECT_EQ(a.worldFromObject, trs);
+  EXPECT_EQ(a.front, findMaterialPreset("polished gold")->material);
+  EXPECT_EQ(a.back.specular(), glm::vec4(1.0f));
+  EXPECT_EQ(a.back.shininess(), 100.0f);
+  EXPECT_EQ(a.back.diffuse(), Material().diffuse());
+  EXPECT_TRUE(a.colorMaterial.enabled);
+  EXPECT_EQ(a.colorMaterial.mode, ColorMaterialMode::Diffuse);
+  EXPECT_EQ(a.color, glm::vec4(1, 0, 0, 1));
+  EXPECT_FALSE(a.texture);
+
+  const Object& b = s.objects[1];
+  EXPECT_EQ(b.worldFromObject[3], glm::vec4(5, 0, 0, 1));
+  EXPECT_EQ(b.front.diffuse(), glm::vec4(0, 0, 1, 1));
+  EXPECT_EQ(b.front.shininess(), 7.0f);
+  EXPECT_EQ(b.back.diffuse(), glm::vec4(0, 0, 1, 1));
+  EXPECT_EQ(b.back.shininess(), 0.0f);
+}
+
+TEST(SceneJson, NamedMaterialShadowsPreset) {
+  const Scene s = load(R"({"materials": {"gold": {"diffuse": [0, 1, 0, 1]}},
+    "objects": [{"shape": "cube", "material": "gold"}]})");
+  EXPECT_EQ(s.objects[0].front.diffuse(), glm::vec4(0, 1, 0, 1));
+}
+
+TEST(SceneJson, CheckerTexture) {
+  const Scene s = load(R"({"objects": [{"shape": "cube", "texture": {"checker": {"size": 4,
+    "squares": 2, "colors": [[1, 0, 0, 1], [0, 0, 1, 1]]}, "filter": "nearest",
+    "wrap_s": "clamp_to_edge", "env": "replace"}}]})");
+  const Object& o = s.objects[0];
+  ASSERT_TRUE(o.texture);
+  EXPECT_EQ(o.texture->width, 4);
+  EXPECT_EQ(o.texture->height, 4);
+  EXPECT_EQ(o.texture->filter, TextureFilter::Nearest);
+  EXPECT_EQ(o.texture->wrapS, TextureWrap::ClampToEdge);
+  EXPECT_EQ(o.texture->wrapT, TextureWrap::Repeat);
+  EXPECT_EQ(o.texEnv, TexEnvMode::Replace);
+  EXPECT_EQ(o.texture->texels[0], glm::u8vec4(255, 0, 0, 255));   // (0, 0)
+  EXPECT_EQ(o.texture->texels[2], glm::u8vec4(0, 0, 255, 255));   // (2, 0)
+  EXPECT_EQ(o.texture->texels[10], glm::u8vec4(255, 0, 0, 255));  // (2, 2)
+}
+
+TEST(SceneJson, PngTextureIsFlippedToBottomUp) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "scene_json_test";
+  std::filesystem::create_directories(dir);
+  Image image(1, 2);
+  image.at(0, 0) = {255, 0, 0, 255};  // top
+  image.at(0, 1) = {0, 255, 0, 255};  // bottom
+  writePng(image, dir / "tex.png");
+  const Scene s = loadScene(R"({"objects": [{"shape": "cube", "texture": {"file": "tex.png"}}]})",
+                            "scene.json", {}, dir);
+  const Texture& t = *s.objects[0].texture;
+  EXPECT_EQ(t.texels[0], glm::u8vec4(0, 255, 0, 255));  // row 0 is t = 0, the bottom
+  EXPECT_EQ(t.texels[1], glm::u8vec4(255, 0, 0, 255));
+  EXPECT_EQ(s.objects[0].textureSource.file, "tex.png");
+}
+
+// Light placement: world space uses the camera's view, eye space none, object space the view
+// times the object's transform (glLightfv with that modelview).
+TEST(SceneJson, LightPlacement) {
+  const Scene s = load(R"({"camera": {"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0]},
+    "objects": [{"name": "lamp", "shape": "cube",
+                 "transform": {"translate": [1, 0, 0], "rotate": {"angle_degrees": 90,
+                                                                  "axis": [0, 1, 0]}}}],
+    "lights": [
+      {"position": [0, 0, 0, 1], "spot_direction": [0, -1, 0]},
+      {"space": "eye", "position": [0, 0, 0, 1]},
+      {"space": "object", "object": "lamp", "position": [0, 0, 1, 1], "spot_direction": [0, 0, 1]},
+      {"space": "object", "object": 0, "position": [0, 0, 1, 0]},
+      {"space": "world", "position": [1, 0, 0, 0]}]})");
+  const auto& L = s.lighting.lights;
+  ASSERT_EQ(L.size(), 8u);
+  expectNear(L[0].position(), {0, 0, -5, 1});  // the world origin, 5 in front of the eye
+  expectNear(L[0].spotDirection(), {0, -1, 0});
+  expectNear(L[1].position(), {0, 0, 0, 1});
+  // Object (0, 0, 1) turned 90° about y is (1, 0, 0), moved to (2, 0, 0); in eye (2, 0, -5).
+  expectNear(L[2].position(), {2, 0, -5, 1});
+  expectNear(L[2].spotDirection(), {1, 0, 0});
+  expectNear(L[3].position(), {1, 0, 0, 0});  // a direction: rotated, not moved
+  expectNear(L[4].position(), {1, 0, 0, 0});
+  for (int i = 0; i < 5; ++i) EXPECT_TRUE(L[static_cast<std::size_t>(i)].enabled());
+  EXPECT_FALSE(L[5].enabled());
+}
+
+TEST(SceneJson, Errors) {
+  // file:line:column and the exact message for each path.
+  EXPECT_EQ(errorOf("{\n  \"widht\": 3}"),
+            "scene.json:2:3: unknown key \"widht\" at the top level (did you mean \"width\"?)");
+  EXPECT_EQ(errorOf(R"({"width": 0})"),
+            "scene.json:1:11: width: expected an integer in [1, 16384], got 0");
+  EXPECT_EQ(errorOf(R"({"height": 2.5})"),
+            "scene.json:1:12: height: expected an integer in [1, 16384], got 2.5");
+  EXPECT_EQ(errorOf(R"({"width": 1, "width": 2})"),
+            "scene.json:1:14: duplicate key \"width\" at the top level (first given at line 1, "
+            "column 2)");
+  EXPECT_EQ(errorOf(R"({"shading": "phnog"})"),
+            "scene.json:1:13: shading: \"phnog\" is not one of \"flat\", \"interpolated\", "
+            "\"gouraud\", \"phong\" (did you mean \"phong\"?)");
+  EXPECT_EQ(errorOf(R"({"camera": {"fovy": 3}})"),
+            "scene.json:1:13: unknown key \"fovy\" in camera (did you mean \"fovy_degrees\"?)");
+  EXPECT_EQ(errorOf(R"({"camera": {"fovy_degrees": 180}})"),
+            "scene.json:1:29: camera.fovy_degrees: expected degrees in (0, 180), got 180");
+  EXPECT_EQ(errorOf(R"({"camera": {"near": 0}})"),
+            "scene.json:1:21: camera.near: near = 0 is invalid for a perspective camera "
+            "(expected > 0)");
+  EXPECT_EQ(errorOf(R"({"camera": {"near": 2, "far": 1}})"),
+            "scene.json:1:31: camera.far: far = 1 is invalid (expected > near = 2)");
+  EXPECT_EQ(errorOf(R"({"camera": {"eye": [0, 0, 0], "view_matrix": []}})"),
+            "scene.json:1:31: camera takes either \"view_matrix\" or \"eye\"/\"center\"/\"up\", "
+            "not both");
+  EXPECT_EQ(errorOf(R"({"camera": {"eye": [0, 0, 0], "center": [0, 0, 0]}})"),
+            "scene.json:1:12: camera: eye, center and up give no view (expected center != eye "
+            "and up not parallel to center - eye)");
+  EXPECT_EQ(errorOf(R"({"raster": {"depth_range": [0, 2]}})"),
+            "scene.json:1:32: raster.depth_range[1]: expected a number in [0, 1], got 2");
+  EXPECT_EQ(errorOf(R"({"raster": {"depth_func": "lessequal"}})"),
+            "scene.json:1:27: raster.depth_func: \"lessequal\" is not one of \"never\", \"less\", "
+            "\"equal\", \"lequal\", \"greater\", \"notequal\", \"gequal\", \"always\"");
+  EXPECT_EQ(errorOf(R"({"objects": [{}]})"),
+            "scene.json:1:14: objects[0]: missing key \"shape\" or \"model\" (expected a shape "
+            "name or a model path)");
+  EXPECT_EQ(errorOf(R"({"objects": [{"shape": "sphere"}]})"),
+            "scene.json:1:24: objects[0].shape: \"sphere\" is not one of \"uvSphere\", "
+            "\"icosphere\", \"cube\", \"cylinder\", \"cone\", \"torus\", \"planeGrid\", "
+            "\"teapot\", \"tetrahedron\", \"octahedron\", \"dodecahedron\", \"icosahedron\" "
+            "(did you mean \"uvSphere\"?)");
+  EXPECT_EQ(errorOf(R"({"objects": [{"shape": "cube", "params": {"sizee": 2}}]})"),
+            "scene.json:1:43: unknown key \"sizee\" in objects[0].params (did you mean \"size\"?)");
+  EXPECT_EQ(errorOf(R"({"objects": [{"shape": "cube", "params": {"slices": 2.5}}]})"),
+            "scene.json:1:53: objects[0].params.slices: expected an integer, got 2.5");
+  EXPECT_EQ(errorOf(R"({"objects": [{"shape": "cube", "material": "glod"}]})"),
+            "scene.json:1:44: objects[0].material: unknown material \"glod\" (expected a preset "
+            "such as \"brass\" or a name from \"materials\"; did you mean \"gold\"?)");
+  EXPECT_EQ(errorOf(R"({"objects": [{"shape": "cube", "material": {"shininess": 200}}]})"),
+            "scene.json:1:58: objects[0].material.shininess: GL_SHININESS = 200 is invalid: "
+            "expected [0, 128]");
+  EXPECT_EQ(errorOf(R"({"objects": [{"model": "x.obj", "params": {}}]})"),
+            "scene.json:1:33: \"params\" in objects[0] applies only with \"shape\"");
+  EXPECT_EQ(errorOf(R"({"objects": [{"shape": "cube", "texture": {}}]})"),
+            "scene.json:1:43: objects[0].texture: missing key \"checker\" or \"file\" (expected a "
+            "checker object or a PNG path)");
+  EXPECT_EQ(errorOf(R"({"objects": [{"shape": "cube", "texture": {"file": "no.png"}}]})"),
+            "scene.json:1:52: objects[0].texture.file: readPng: 'no.png': cannot open: No such "
+            "file or directory");
+  EXPECT_EQ(errorOf(R"({"lights": [{"space": "object"}]})"),
+            "scene.json:1:13: lights[0]: missing key \"object\" (expected the index or name of "
+            "the object the light rides on)");
+  EXPECT_EQ(errorOf(R"({"lights": [{"object": 0}]})"),
+            "scene.json:1:14: \"object\" in lights[0] applies only with \"space\": \"object\"");
+  EXPECT_EQ(errorOf(R"({"objects": [{"name": "lamp", "shape": "cube"}],
+    "lights": [{"space": "object", "object": "lmap"}]})"),
+            "scene.json:2:46: lights[0].object: no object named \"lmap\" (did you mean "
+            "\"lamp\"?)");
+  EXPECT_EQ(errorOf(R"({"objects": [{"shape": "cube"}],
+    "lights": [{"space": "object", "object": 1}]})"),
+            "scene.json:2:46: lights[0].object: expected an integer in [0, 0], got 1");
+  EXPECT_EQ(errorOf(R"({"lights": [{"spot_cutoff": 95}]})"),
+            "scene.json:1:29: lights[0].spot_cutoff: GL_SPOT_CUTOFF = 95 is invalid: expected "
+            "[0, 90] or 180");
+}
+
+TEST(SceneJson, MoreErrors) {
+  EXPECT_EQ(errorOf(R"({"objects": [{"shape": "cube", "model": "a.obj"}]})"),
+            "scene.json:1:32: objects[0] takes either \"shape\" or \"model\", not both");
+  EXPECT_EQ(errorOf(R"({"objects": [{"shape": "cube", "texture": {"checker": {}, "file": "a"}}]})"),
+            "scene.json:1:59: objects[0].texture takes either \"checker\" or \"file\", not both");
+  EXPECT_EQ(
+      errorOf(
+          R"({"objects": [{"shape": "cube", "texture": {"checker": {"colors": [[1, 1, 1]]}}}]})"),
+      "scene.json:1:66: objects[0].texture.checker.colors: expected 2 colours [[r, g, b, a], "
+      "[r, g, b, a]], got 1 values");
+  EXPECT_EQ(errorOf(R"({"raster": {"depth_range": [0]}})"),
+            "scene.json:1:28: raster.depth_range: expected an array of 2 numbers [near, far], got "
+            "an array of 1 values");
+  EXPECT_EQ(errorOf(R"({"materials": []})"),
+            "scene.json:1:15: materials: expected an object {name: material}");
+  EXPECT_EQ(errorOf(R"({"lights": [{"space": "object", "object": 0}]})"),
+            "scene.json:1:43: lights[0].object: there are no objects to ride on");
+  EXPECT_EQ(errorOf(R"({"lights": [{"object_transform": [], "space": "object"}]})"),
+            "scene.json:1:14: unknown key \"object_transform\" in lights[0] (did you mean "
+            "\"object\"?)");
+  EXPECT_EQ(
+      errorOf(
+          R"({"objects": [{"shape": "cube", "transform": {"rotate": {"angle_degrees": 1, "axis": [0, 0, 0]}}}]})"),
+      "scene.json:1:85: objects[0].transform.rotate.axis: expected a non-zero axis");
+  EXPECT_EQ(errorOf(R"({"camera": {"projection": "ortho"}})"),
+            "scene.json:1:27: camera.projection: \"ortho\" is not one of \"perspective\", "
+            "\"orthographic\"");
+  EXPECT_EQ(errorOf(R"({"objects": [{"shape": "cube", "material": "gold",
+                                     "material": "jade"}]})"),
+            "scene.json:2:38: duplicate key \"material\" in objects[0] (first given at line 1, "
+            "column 32)");
+}
+
+TEST(SceneJson, BadShapeParameterReportsMakeShapesMessage) {
+  const std::string e = errorOf(R"({"objects": [{"shape": "cube", "params": {"size": -1}}]})");
+  EXPECT_EQ(e.rfind("scene.json:1:42: objects[0].params: ", 0), 0u) << e;
+}
+
+TEST(SceneJson, ModelPath) {
+  const std::string e = errorOf(R"({"objects": [{"model": "missing.obj"}]})");
+#if LIGHTLAB_HAVE_MODEL_IMPORT
+  EXPECT_EQ(e, "scene.json:1:24: objects[0].model: cannot find model file \"missing.obj\"");
+#else
+  EXPECT_EQ(e,
+            "scene.json:1:24: objects[0].model: model import not available in this build "
+            "(expected a \"shape\")");
+#endif
+}
+
+#if LIGHTLAB_HAVE_MODEL_IMPORT
+// A model becomes one Object per part, placed by the object's transform times the part's; its
+// lights follow the listed ones, placed as lights in the model's space.
+TEST(SceneJson, ModelPartsAndLights) {
+  const std::filesystem::path models = kExamples.parent_path() / "tests" / "data" / "models";
+  const std::string text = R"({"objects": [
+      {"name": "lamp", "model": "lamp.dae", "transform": {"translate": [1, 0, 0]}},
+      {"name": "box", "model": "cube.obj", "material": "jade"}],
+    "lights": [{"position": [0, 0, 1, 0]}]})";
+  const Scene s = loadScene(text, "scene.json", {}, models);
+  ASSERT_GE(s.objects.size(), 2u);
+  EXPECT_EQ(s.objects[0].name, "lamp");
+  EXPECT_EQ(s.objects[0].source.model, "lamp.dae");
+  EXPECT_EQ(s.objects[0].worldFromObject[3], glm::vec4(1, 0, 0, 1));
+  ASSERT_EQ(s.objects[0].source.modelLights, (std::vector<std::size_t>{1, 2}));
+  expectNear(s.lighting.lights[1].position(), {1, 0, 5, 1});
+  expectNear(s.lighting.lights[2].position(), {1, 4, 0, 1});
+  EXPECT_TRUE(s.lighting.lights[2].isSpot());
+  const Object& box = s.objects.back();
+  EXPECT_EQ(box.name, "box");
+  EXPECT_EQ(box.front, findMaterialPreset("jade")->material);
+
+  const nlohmann::json saved = saveScene(s);
+  EXPECT_EQ(saved["lights"].size(), 1u);  // the model's lights come back with the model
+  EXPECT_EQ(saved["objects"].size(), 2u);
+  expectSameScene(s, loadScene(saved.dump(), "saved.json", {}, models));
+}
+#endif
+
+TEST(SceneJson, Overrides) {
+  const Scene s = load(R"({"objects": [{"shape": "uvSphere"}], "lights": [{}, {}]})",
+                       {"camera.fovy_degrees=30", "shading=phong", "lights[1].diffuse=[1,0,0,1]",
+                        "objects[0].material=gold", "width=100"});
+  EXPECT_EQ(s.camera.fovyDegrees, 30.0f);
+  EXPECT_EQ(s.shading, Shading::Phong);
+  EXPECT_EQ(s.width, 100);
+  EXPECT_EQ(s.lighting.lights[1].diffuse(), glm::vec4(1, 0, 0, 1));
+  EXPECT_TRUE(s.lighting.lights[1].enabled());
+  EXPECT_EQ(s.objects[0].front, findMaterialPreset("gold")->material);
+  // Later overrides win.
+  EXPECT_EQ(load("{}", {"width=10", "width=20"}).width, 20);
+}
+
+TEST(SceneJson, OverrideErrors) {
+  EXPECT_EQ(errorOf(kSphere, {"camera.fovy=3"}),
+            "--set camera.fovy=3: unknown key \"fovy\" in camera (did you mean \"fovy_degrees\"?)");
+  EXPECT_EQ(errorOf(kSphere, {"camera.fovy_degrees=300"}),
+            "--set camera.fovy_degrees=300: camera.fovy_degrees: expected degrees in (0, 180), "
+            "got 300");
+  EXPECT_EQ(errorOf(kSphere, {"shading=phnog"}),
+            "--set shading=phnog: shading: \"phnog\" is not one of \"flat\", \"interpolated\", "
+            "\"gouraud\", \"phong\" (did you mean \"phong\"?)");
+  EXPECT_EQ(errorOf(kSphere, {"nothing"}),
+            "--set nothing: expected key=value, e.g. camera.fovy_degrees=30");
+  EXPECT_EQ(errorOf(kSphere, {"lights[3].diffuse=[1,0,0]"}),
+            "--set lights[3].diffuse=[1,0,0]: lights[3] is out of range: lights has 0 elements");
+  EXPECT_EQ(errorOf(kSphere, {"shading.x=1"}),
+            "--set shading.x=1: shading: expected a string, got an object");
+  EXPECT_EQ(errorOf(R"({"shading": "flat"})", {"shading.x=1"}),
+            "--set shading.x=1: shading is not an object (cannot set \"x\" in it)");
+  EXPECT_EQ(errorOf(kSphere, {"objects.x=1"}),
+            "--set objects.x=1: objects is not an object (cannot set \"x\" in it)");
+  EXPECT_EQ(errorOf(kSphere, {"objects[1]={\"shape\": \"cub\"}"}),
+            "--set objects[1]={\"shape\": \"cub\"}: objects[1].shape: \"cub\" is not one of "
+            "\"uvSphere\", \"icosphere\", \"cube\", \"cylinder\", \"cone\", \"torus\", "
+            "\"planeGrid\", \"teapot\", \"tetrahedron\", \"octahedron\", \"dodecahedron\", "
+            "\"icosahedron\" (did you mean \"cube\"?)");
+  EXPECT_EQ(load(kSphere, {"objects[1]={\"shape\": \"cube\"}"}).objects.size(), 2u);
+  EXPECT_EQ(errorOf(kSphere, {"a..b=1"}),
+            "--set a..b=1: bad path \"a..b\" (expected keys separated by '.', with [n] for array "
+            "elements)");
+  // An error in the file itself still points into the file.
+  EXPECT_EQ(errorOf("{\"objects\": [{\"shape\": \"cube\",\n \"color\": [1]}]}", {"width=5"}),
+            "scene.json:2:11: objects[0].color: expected an array of 4 numbers [r, g, b, a] (or "
+            "3: alpha = 1), got an array of 1 value");
+}
+
+TEST(SceneJson, RoundTrip) {
+  const Scene a = defaultScene();
+  const Scene b = load(saveScene(a).dump(2));
+  expectSameScene(a, b);
+  const Scene c = load(R"({"camera": {"projection": "orthographic", "near": -1,
+    "view_matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,-3,1]},
+    "raster": {"cull": "front_and_back", "depth_range": [0.1, 0.9]},
+    "objects": [{"shape": "torus", "front_material": "jade", "back_material": "ruby",
+                 "params": {"inner_radius": 0.1, "sides": 5, "rings": 7}}],
+    "lights": [{}, {"enabled": false}, {"space": "eye", "diffuse": [1, 0, 0]}]})");
+  expectSameScene(c, load(saveScene(c).dump()));
+}
+
+TEST(SceneJson, DefaultScene) {
+  const Scene s = defaultScene();
+  ASSERT_GE(s.objects.size(), 4u);
+  EXPECT_EQ(s.objects[0].source.shape, "teapot");
+  int enabled = 0, directional = 0, spots = 0;
+  for (const Light& l : s.lighting.lights) {
+    if (!l.enabled()) continue;
+    ++enabled;
+    directional += l.isDirectional() ? 1 : 0;
+    spots += l.isSpot() ? 1 : 0;
+  }
+  EXPECT_EQ(enabled, 3);
+  EXPECT_EQ(directional, 1);
+  EXPECT_EQ(spots, 1);
+  EXPECT_EQ(loadDefaultScene({"width=64"}).width, 64);
+  EXPECT_EQ(saveScene(loadDefaultScene()), saveScene(s));
+}
+
+TEST(SceneJson, ExamplesLoad) {
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kExamples / "scenes")) {
+    if (entry.path().extension() != ".json") continue;
+    SCOPED_TRACE(entry.path().string());
+    const Scene s = loadSceneFile(entry.path());
+    EXPECT_FALSE(s.objects.empty());
+    ++count;
+  }
+  EXPECT_GE(count, 2);
+}
+
+TEST(SceneJson, LoadFileErrors) {
+  try {
+    loadSceneFile("/nonexistent/scene.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent/scene.json: cannot open file: No such file or directory");
+  }
+}
+
+TEST(SceneJson, SchemaListsEveryKey) {
+  std::ifstream in(kDocs / "scene.schema.json");
+  ASSERT_TRUE(in);
+  const nlohmann::json schema = nlohmann::json::parse(in);
+  EXPECT_EQ(schema.at("$schema"), "https://json-schema.org/draft/2020-12/schema");
+  std::set<std::string> seen;
+  for (const SceneKeyList& list : sceneFormatKeys()) {
+    const nlohmann::json::json_pointer where{std::string(list.schemaPointer)};
+    ASSERT_TRUE(schema.contains(where)) << list.schemaPointer;
+    const nlohmann::json& props = schema.at(where).at("properties");
+    for (const std::string_view key : list.keys) {
+      EXPECT_TRUE(props.contains(std::string(key))) << list.schemaPointer << ": " << key;
+    }
+    EXPECT_EQ(props.size(), list.keys.size()) << list.schemaPointer;
+    EXPECT_EQ(schema.at(where).value("additionalProperties", true), false) << list.schemaPointer;
+  }
+  // The examples validate in spirit: every key they use is known (the loader checked that).
+}
+
+}  // namespace
+}  // namespace lightlab
