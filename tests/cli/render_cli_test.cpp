@@ -1,0 +1,144 @@
+// End-to-end tests of the drawing commands (render, compare, materials, info, profile): the real
+// binary on real files, checking exit statuses, the images written and the exact error messages.
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "lightlab/image/png.h"
+#include "run_lightlab.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// A fresh output directory per test.
+class Drawing : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("lightlab-cli-" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string out(const std::string& name) const { return (dir_ / name).string(); }
+  fs::path dir_;
+};
+
+TEST_F(Drawing, RenderDefaultSceneWritesAPng) {
+  const Outcome r = lightlab({"render", "-o", out("default.png"), "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const lightlab::Image img = lightlab::readPng(out("default.png"));
+  EXPECT_EQ(img.width(), 512);
+  EXPECT_EQ(img.height(), 384);
+  const nlohmann::json stats = nlohmann::json::parse(r.out);
+  EXPECT_EQ(stats["width"], 512);
+  EXPECT_GT(stats["triangles_in"].get<int>(), 5000) << "the teapot and the spheres";
+  // Something is lit: not one colour everywhere.
+  EXPECT_NE(img.at(10, 10), img.at(256, 150));
+}
+
+TEST_F(Drawing, RenderedQuadHasTheHandComputedColour) {
+  // quad.json: a plane facing the eye, light 0 along +z, OpenGL's default material: every pixel
+  // is 0.2·0.2 (global ambient × ambient) + 0.8 (diffuse, n·L = 1) = 0.84 → 214.
+  for (const char* shading : {"flat", "interpolated", "gouraud", "phong"}) {
+    const Outcome r = lightlab({"render", "quad.json", "--shading", shading, "-o", out("q.png")});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const lightlab::Image img = lightlab::readPng(out("q.png"));
+    ASSERT_EQ(img.width(), 32);
+    EXPECT_EQ(img.at(16, 12), glm::u8vec4(214, 214, 214, 255)) << shading;
+    EXPECT_EQ(img.at(0, 0), glm::u8vec4(214, 214, 214, 255)) << shading;
+  }
+  // The textbook variant differs only in the specular term: same colour here.
+  const Outcome t = lightlab({"render", "quad.json", "--variant", "textbook", "-o", out("t.png")});
+  ASSERT_EQ(t.status, 0) << t.err;
+  EXPECT_EQ(lightlab::readPng(out("t.png")).at(5, 5), glm::u8vec4(214, 214, 214, 255));
+}
+
+TEST_F(Drawing, SizeAndSetOverrideTheFile) {
+  const Outcome r = lightlab({"render", "quad.json", "--size", "20x10", "--set",
+                              "lights[0].diffuse=[0.5, 0.5, 0.5, 1]", "-o", out("s.png")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const lightlab::Image img = lightlab::readPng(out("s.png"));
+  EXPECT_EQ(img.width(), 20);
+  EXPECT_EQ(img.height(), 10);
+  EXPECT_EQ(img.at(10, 5), glm::u8vec4(112, 112, 112, 255));  // 0.04 + 0.8·0.5 = 0.44 → 112
+}
+
+TEST_F(Drawing, CompareMaterialsInfoAndProfile) {
+  Outcome r = lightlab({"compare", "quad.json", "--size", "40x30", "-o", out("c.png"),
+                        "--coarse-set", "objects[0].params.divisions_x=1"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  lightlab::Image img = lightlab::readPng(out("c.png"));
+  EXPECT_EQ(img.width(), 8 + 4 * (40 + 8));  // four panels a row, two rows
+  EXPECT_EQ(img.height(), 30 + 8 + 2 * (30 + 22 + 8));
+
+  r = lightlab({"materials", "--cell", "32", "--columns", "6", "-o", out("m.png")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  img = lightlab::readPng(out("m.png"));
+  EXPECT_EQ(img.width(), 8 + 6 * (32 + 8));
+  EXPECT_EQ(img.height(), 30 + 8 + 5 * (32 + 22 + 8));  // 29 presets in 5 rows
+
+  r = lightlab({"info", "quad.json", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json info = nlohmann::json::parse(r.out);
+  EXPECT_EQ(info["triangles"], 8);
+  EXPECT_EQ(info["lights_by_type"]["directional"], 1);
+
+  r = lightlab({"profile", "quad.json", "-o", out("p.png")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(lightlab::readPng(out("p.png")).height(), 24 + 24 + 160);
+}
+
+TEST_F(Drawing, ErrorsNameThePlaceAndLeaveNoFile) {
+  struct Case {
+    std::vector<std::string> args;
+    int status;
+    std::string message;
+  };
+  const Case cases[] = {
+      {{"render", "quad.json", "--size", "12"},
+       2,
+       "lightlab: --size: \"12\" is not a size: expected WIDTHxHEIGHT, e.g. 800x600\n"},
+      {{"render", "bad_scene_key.json"},
+       2,
+       "lightlab: bad_scene_key.json:2:3: unknown key \"widht\" at the top level (did you mean "
+       "\"width\"?)\n"},
+      {{"render", "bad_scene_range.json"},
+       2,
+       "lightlab: bad_scene_range.json:6:31: objects[0].material.shininess: GL_SHININESS = 200 is "
+       "invalid: expected [0, 128]\n"},
+      {{"render", "quad.json", "--set", "camera.fovy=3"},
+       2,
+       "lightlab: --set camera.fovy=3: unknown key \"fovy\" in camera (did you mean "
+       "\"fovy_degrees\"?)\n"},
+      {{"render", "bad_scene_model.json"},
+       2,
+       "lightlab: bad_scene_model.json:1:22: objects[0].model: cannot find model file "
+       "\"nothere.obj\"\n"},
+      {{"render", "no_such_scene.json"},
+       2,
+       "lightlab: no_such_scene.json: cannot open file: No such file or directory\n"},
+      {{"profile", "quad.json", "--row", "9999"},
+       2,
+       "lightlab: --row: row 9999 is outside the image: expected [0, 23]\n"},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> args = c.args;
+    args.insert(args.end(), {"-o", out("x.png")});
+    const Outcome r = lightlab(args);
+    EXPECT_EQ(r.status, c.status) << args[1];
+    EXPECT_EQ(r.err, c.message);
+    EXPECT_FALSE(fs::exists(out("x.png"))) << "no output on error";
+  }
+  // An unwritable output: exit 1, nothing left behind.
+  const Outcome r = lightlab({"render", "quad.json", "-o", out("missing/dir/x.png")});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("cannot create"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+}  // namespace
