@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # lightlab's one entry point for people and CI.
-#   ./build.sh run    install missing packages, build (release), run the main job on the default
+#   ./build.sh run    install missing packages, build (release), render the default scene to
+#                     lightlab.png
 #   ./build.sh test   install missing packages, build (release) from scratch, run every test (ctest)
 #   ./build.sh asan   the same tests in the AddressSanitizer + UndefinedBehaviorSanitizer build
 set -euo pipefail
@@ -20,7 +21,8 @@ case "$cmd" in
   run)
     scripts/install-deps.sh
     build release
-    build/release/apps/lightlab/lightlab shade
+    build/release/apps/lightlab/lightlab render -o lightlab.png
+    echo "wrote lightlab.png (the built-in default scene; see README.md for more)"
     ;;
   test)
     scripts/install-deps.sh

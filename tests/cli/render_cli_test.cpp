@@ -142,3 +142,20 @@ TEST_F(Drawing, ErrorsNameThePlaceAndLeaveNoFile) {
 }
 
 }  // namespace
+
+namespace {
+
+// Every lecture figure's scene loads and renders (docs/gallery is made from them).
+TEST_F(Drawing, EveryLectureSceneRenders) {
+  int scenes = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(LIGHTLAB_EXAMPLES_DIR) / "lecture")) {
+    if (entry.path().extension() != ".json") continue;
+    ++scenes;
+    const Outcome r =
+        lightlab({"render", entry.path().string(), "--size", "64x48", "-o", out("l.png")});
+    EXPECT_EQ(r.status, 0) << entry.path() << ": " << r.err;
+  }
+  EXPECT_GE(scenes, 20);
+}
+
+}  // namespace

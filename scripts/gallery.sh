@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Regenerates docs/gallery: the lecture's figures (examples/lecture/*.json) and the teaching
+# sheets, all rendered by lightlab itself. Run after ./build.sh run (or set LIGHTLAB=path).
+#   scripts/gallery.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+lightlab=${LIGHTLAB:-build/release/apps/lightlab/lightlab}
+[ -x "$lightlab" ] || { echo "gallery: $lightlab not built (run ./build.sh run first)" >&2; exit 2; }
+out=docs/gallery
+mkdir -p "$out/lecture"
+
+for scene in examples/lecture/*.json; do
+  name=$(basename "$scene" .json)
+  "$lightlab" render "$scene" -o "$out/lecture/$name.png"
+done
+# Flat, interpolated, Gouraud and Phong on a fine and a coarse sphere: facets, Mach bands, the
+# highlight Gouraud smears, and the silhouette that stays polygonal whatever the shading.
+"$lightlab" compare examples/lecture/08_shading_models.json --size 240x180 \
+  --coarse-set 'objects[0].params.slices=10' --coarse-set 'objects[0].params.stacks=5' \
+  -o "$out/lecture/08_shading_models_compare.png"
+# A highlight inside one large polygon: Gouraud (vertex lighting) misses it, Phong catches it.
+"$lightlab" compare examples/lecture/10_highlight_inside_a_polygon.json --size 240x180 \
+  -o "$out/lecture/10_highlight_inside_a_polygon_compare.png"
+# Mach bands: the intensity along a scan line across the flat-shaded facets is a staircase.
+"$lightlab" profile examples/lecture/09_mach_bands.json --row 120 \
+  -o "$out/lecture/09_mach_bands_profile.png"
+"$lightlab" profile examples/lecture/09_mach_bands.json --row 120 --shading gouraud \
+  -o "$out/lecture/09_mach_bands_profile_gouraud.png"
+"$lightlab" materials --cell 96 --columns 8 -o "$out/materials.png"
+"$lightlab" render -o "$out/default.png"
+echo "gallery: wrote $(find "$out" -name '*.png' | wc -l) images under $out"
