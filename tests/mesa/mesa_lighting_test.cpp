@@ -20,6 +20,7 @@
 #include <glm/gtc/type_precision.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "gl_state.h"
 #include "lightlab/lighting/normals.h"
 #include "lightlab/lighting/shade.h"
 #include "osmesa_context.h"
@@ -102,24 +103,8 @@ Config randomConfig(Random& r) {
   return c;
 }
 
-GLenum glFace(Face f) {
-  return f == Face::Front ? GL_FRONT : f == Face::Back ? GL_BACK : GL_FRONT_AND_BACK;
-}
-GLenum glMode(ColorMaterialMode m) {
-  switch (m) {
-    case ColorMaterialMode::Emission:
-      return GL_EMISSION;
-    case ColorMaterialMode::Ambient:
-      return GL_AMBIENT;
-    case ColorMaterialMode::Diffuse:
-      return GL_DIFFUSE;
-    case ColorMaterialMode::Specular:
-      return GL_SPECULAR;
-    case ColorMaterialMode::AmbientAndDiffuse:
-      return GL_AMBIENT_AND_DIFFUSE;
-  }
-  return GL_AMBIENT_AND_DIFFUSE;
-}
+using testing::glFace;
+using testing::glMode;
 
 struct Vertex {
   glm::vec3 pObject, nObject;
@@ -141,14 +126,6 @@ Material randomMaterial(Random& r) {
   m.setEmission(r.chance(0.5) ? r.color() * 0.3f : glm::vec4(0, 0, 0, 1));
   m.setShininess(r.chance(0.04) ? 0.0f : r.uniform(0.0f, 128.0f));
   return m;
-}
-
-void glMaterial(GLenum face, const Material& m) {
-  glMaterialfv(face, GL_AMBIENT, glm::value_ptr(m.ambient()));
-  glMaterialfv(face, GL_DIFFUSE, glm::value_ptr(m.diffuse()));
-  glMaterialfv(face, GL_SPECULAR, glm::value_ptr(m.specular()));
-  glMaterialfv(face, GL_EMISSION, glm::value_ptr(m.emission()));
-  glMaterialf(face, GL_SHININESS, m.shininess());
 }
 
 Case makeCase(const Config& cfg, Random& r) {
@@ -205,8 +182,8 @@ Case makeCase(const Config& cfg, Random& r) {
 
   s.front = randomMaterial(r);
   s.back = randomMaterial(r);
-  glMaterial(GL_FRONT, s.front);
-  glMaterial(GL_BACK, s.back);
+  testing::setMaterial(GL_FRONT, s.front);
+  testing::setMaterial(GL_BACK, s.back);
 
   s.model.setAmbient(r.color() * 0.5f);
   s.model.localViewer = cfg.localViewer;

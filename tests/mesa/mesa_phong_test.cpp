@@ -22,6 +22,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "gl_state.h"
 #include "lightlab/image/diff.h"
 #include "lightlab/image/png.h"
 #include "lightlab/raster/raster.h"
@@ -195,13 +196,7 @@ GLuint makeProgram() {
   return program;
 }
 
-void setMaterial(GLenum face, const Material& m) {
-  glMaterialfv(face, GL_AMBIENT, glm::value_ptr(m.ambient()));
-  glMaterialfv(face, GL_DIFFUSE, glm::value_ptr(m.diffuse()));
-  glMaterialfv(face, GL_SPECULAR, glm::value_ptr(m.specular()));
-  glMaterialfv(face, GL_EMISSION, glm::value_ptr(m.emission()));
-  glMaterialf(face, GL_SHININESS, m.shininess());
-}
+using testing::setMaterial;
 
 int modeIndex(ColorMaterialMode m) {
   switch (m) {
@@ -227,44 +222,13 @@ Image renderWithMesa(const Scene& s) {
   testing::OsMesaContext context(s.width, s.height);
   if (s.lighting.lights.size() > 8) throw std::invalid_argument("the shader handles 8 lights");
   const GLuint program = makeProgram();
-  glViewport(0, 0, s.width, s.height);
-  glClearColor(s.clearColor.r, s.clearColor.g, s.clearColor.b, s.clearColor.a);
-  glClearDepth(1.0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glMatrixMode(GL_PROJECTION);
-  glLoadMatrixf(glm::value_ptr(s.camera.clipFromView(float(s.width) / float(s.height))));
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
+  testing::setFrame(s);
+  testing::setLighting(s.lighting);
+  // Lights are switched by a uniform (the program reads gl_LightSource[] whatever is enabled).
   std::array<GLint, 8> enabled{};
-  for (std::size_t i = 0; i < s.lighting.lights.size(); ++i) {
-    const Light& l = s.lighting.lights[i];
-    const GLenum id = GLenum(GL_LIGHT0 + i);
-    glLightfv(id, GL_AMBIENT, glm::value_ptr(l.ambient()));
-    glLightfv(id, GL_DIFFUSE, glm::value_ptr(l.diffuse()));
-    glLightfv(id, GL_SPECULAR, glm::value_ptr(l.specular()));
-    glLightfv(id, GL_POSITION, glm::value_ptr(l.position()));
-    glLightfv(id, GL_SPOT_DIRECTION, glm::value_ptr(l.spotDirection()));
-    glLightf(id, GL_SPOT_EXPONENT, l.spotExponent());
-    glLightf(id, GL_SPOT_CUTOFF, l.spotCutoff());
-    glLightf(id, GL_CONSTANT_ATTENUATION, l.constantAttenuation());
-    glLightf(id, GL_LINEAR_ATTENUATION, l.linearAttenuation());
-    glLightf(id, GL_QUADRATIC_ATTENUATION, l.quadraticAttenuation());
-    enabled[i] = l.enabled();
-  }
+  for (std::size_t i = 0; i < s.lighting.lights.size(); ++i)
+    enabled[i] = s.lighting.lights[i].enabled();
   const LightModel& lm = s.lighting.model;
-  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, glm::value_ptr(lm.ambient()));
-  if (s.raster.depthTest)
-    glEnable(GL_DEPTH_TEST);
-  else
-    glDisable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  if (s.raster.cull != CullMode::None) {
-    glEnable(GL_CULL_FACE);
-    glCullFace(s.raster.cull == CullMode::Back    ? GL_BACK
-               : s.raster.cull == CullMode::Front ? GL_FRONT
-                                                  : GL_FRONT_AND_BACK);
-  }
-  glFrontFace(s.raster.frontFace == FrontFace::CounterClockwise ? GL_CCW : GL_CW);
 
   glUseProgram(program);
   auto uniform = [&](const char* name, GLint v) {
@@ -463,38 +427,13 @@ TEST_P(MesaPhong, MatchesMesa) {
   const Scene s = GetParam().make();
   const Image ours = raster::render(s);
   const Image mesa = renderWithMesa(s);
-  // Coverage: the alpha channel (clear alpha 0, every material alpha 1).
-  long covered = 0, coverageDiffers = 0;
-  std::vector<bool> both(std::size_t(s.width) * std::size_t(s.height));
-  for (int y = 0; y < s.height; ++y) {
-    for (int x = 0; x < s.width; ++x) {
-      const bool a = ours.at(x, y).a != 0, b = mesa.at(x, y).a != 0;
-      covered += a || b;
-      coverageDiffers += a != b;
-      both[std::size_t(y * s.width + x)] = a && b;
-    }
-  }
   // 2/255: both sides evaluate the same float equation in the same order, but llvmpipe's
   // GLSL uses its own approximations (rsqrt for length/normalize, pow as exp2(e·log2 x) with
   // polynomial exp2/log2, rcp for divisions), so a colour near a rounding boundary lands one
   // level off, and the steep (n·ĥ)^30 highlight amplifies pow's relative error. Measured with
   // Mesa's llvmpipe: max error 1 in every scene, at least 99.9% of pixels exact; the 99% floor
   // below catches a systematic difference that stays within the tolerance.
-  constexpr int kTolerance = 2;
-  const ImageDiff d = compareImages(ours, mesa, kTolerance, both);
-  if (const char* dir = std::getenv("LIGHTLAB_MESA_IMAGES")) {
-    writePng(ours, fmt::format("{}/{}_lightlab.png", dir, GetParam().name));
-    writePng(mesa, fmt::format("{}/{}_mesa.png", dir, GetParam().name));
-    writePng(diffImage(ours, mesa), fmt::format("{}/{}_diff.png", dir, GetParam().name));
-  }
-  RecordProperty("covered", int(covered));
-  std::printf("%-28s covered %6ld, coverage differs %3ld, %s\n", GetParam().name.c_str(), covered,
-              coverageDiffers, describe(d).c_str());
-  // Identical coverage up to 0.01% of covered pixels (edge pixels only).
-  EXPECT_GT(covered, 0);
-  EXPECT_LE(coverageDiffers * 10000, covered) << coverageDiffers << " of " << covered;
-  EXPECT_LE(d.maxError, kTolerance) << describe(d);
-  EXPECT_GE(d.fractionExact, 0.99) << describe(d);
+  testing::expectImagesMatch(GetParam().name, ours, mesa, 2, 0.99);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, MesaPhong, ::testing::ValuesIn(scenes()),

@@ -12,6 +12,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "gl_state.h"
 #include "lightlab/image/diff.h"
 #include "lightlab/image/png.h"
 #include "lightlab/raster/raster.h"
@@ -22,89 +23,17 @@
 namespace lightlab {
 namespace {
 
-GLenum glFace(Face f) {
-  return f == Face::Front ? GL_FRONT : f == Face::Back ? GL_BACK : GL_FRONT_AND_BACK;
-}
-GLenum glMode(ColorMaterialMode m) {
-  switch (m) {
-    case ColorMaterialMode::Emission:
-      return GL_EMISSION;
-    case ColorMaterialMode::Ambient:
-      return GL_AMBIENT;
-    case ColorMaterialMode::Diffuse:
-      return GL_DIFFUSE;
-    case ColorMaterialMode::Specular:
-      return GL_SPECULAR;
-    case ColorMaterialMode::AmbientAndDiffuse:
-      return GL_AMBIENT_AND_DIFFUSE;
-  }
-  return GL_AMBIENT_AND_DIFFUSE;
-}
-
-void setMaterial(GLenum face, const Material& m) {
-  glMaterialfv(face, GL_AMBIENT, glm::value_ptr(m.ambient()));
-  glMaterialfv(face, GL_DIFFUSE, glm::value_ptr(m.diffuse()));
-  glMaterialfv(face, GL_SPECULAR, glm::value_ptr(m.specular()));
-  glMaterialfv(face, GL_EMISSION, glm::value_ptr(m.emission()));
-  glMaterialf(face, GL_SHININESS, m.shininess());
-}
+using testing::glFace;
+using testing::glMode;
+using testing::setMaterial;
 
 // The same scene through OpenGL 1.x calls, as a student's program would draw it.
 Image renderWithMesa(const Scene& s) {
   testing::OsMesaContext context(s.width, s.height);
-  glViewport(0, 0, s.width, s.height);
-  glClearColor(s.clearColor.r, s.clearColor.g, s.clearColor.b, s.clearColor.a);
-  glClearDepth(double{s.raster.clearDepth});
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glMatrixMode(GL_PROJECTION);
-  glLoadMatrixf(glm::value_ptr(s.camera.clipFromView(float(s.width) / float(s.height))));
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();  // lightlab keeps lights in eye space: set them under the identity
+  testing::setFrame(s);
+  testing::setLighting(s.lighting);
   glEnable(GL_LIGHTING);
-  for (std::size_t i = 0; i < s.lighting.lights.size(); ++i) {
-    const Light& l = s.lighting.lights[i];
-    const GLenum id = GLenum(GL_LIGHT0 + i);
-    glLightfv(id, GL_AMBIENT, glm::value_ptr(l.ambient()));
-    glLightfv(id, GL_DIFFUSE, glm::value_ptr(l.diffuse()));
-    glLightfv(id, GL_SPECULAR, glm::value_ptr(l.specular()));
-    glLightfv(id, GL_POSITION, glm::value_ptr(l.position()));
-    glLightfv(id, GL_SPOT_DIRECTION, glm::value_ptr(l.spotDirection()));
-    glLightf(id, GL_SPOT_EXPONENT, l.spotExponent());
-    glLightf(id, GL_SPOT_CUTOFF, l.spotCutoff());
-    glLightf(id, GL_CONSTANT_ATTENUATION, l.constantAttenuation());
-    glLightf(id, GL_LINEAR_ATTENUATION, l.linearAttenuation());
-    glLightf(id, GL_QUADRATIC_ATTENUATION, l.quadraticAttenuation());
-    if (l.enabled())
-      glEnable(id);
-    else
-      glDisable(id);
-  }
-  const LightModel& lm = s.lighting.model;
-  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, glm::value_ptr(lm.ambient()));
-  glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, lm.localViewer);
-  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, lm.twoSide);
-  glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, lm.colorControl == ColorControl::SingleColor
-                                                  ? GL_SINGLE_COLOR
-                                                  : GL_SEPARATE_SPECULAR_COLOR);
   glShadeModel(s.shading == Shading::Flat ? GL_FLAT : GL_SMOOTH);
-  if (s.raster.depthTest)
-    glEnable(GL_DEPTH_TEST);
-  else
-    glDisable(GL_DEPTH_TEST);
-  constexpr GLenum kDepthFuncs[] = {GL_NEVER,   GL_LESS,     GL_EQUAL,  GL_LEQUAL,
-                                    GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS};
-  glDepthFunc(kDepthFuncs[int(s.raster.depthFunc)]);
-  glDepthRange(double{s.raster.depthNear}, double{s.raster.depthFar});
-  if (s.raster.cull != CullMode::None) {
-    glEnable(GL_CULL_FACE);
-    glCullFace(s.raster.cull == CullMode::Back    ? GL_BACK
-               : s.raster.cull == CullMode::Front ? GL_FRONT
-                                                  : GL_FRONT_AND_BACK);
-  }
-  glFrontFace(s.raster.frontFace == FrontFace::CounterClockwise ? GL_CCW : GL_CW);
-  if (s.raster.normalize) glEnable(GL_NORMALIZE);
-  if (s.raster.rescaleNormal) glEnable(GL_RESCALE_NORMAL);
-
   std::vector<GLuint> textures(s.objects.size(), 0);
   glGenTextures(GLsizei(textures.size()), textures.data());
   for (std::size_t oi = 0; oi < s.objects.size(); ++oi) {
@@ -376,7 +305,7 @@ std::vector<NamedScene> scenes() {
     return s;
   });
   auto checker = [](TextureFilter f, TextureWrap w) {
-    auto t = std::make_shared<Texture>(raster::checkerTexture(16, 4, glm::u8vec4(230, 200, 60, 255),
+    auto t = std::make_shared<Texture>(checkerTexture(16, 4, glm::u8vec4(230, 200, 60, 255),
                                                               glm::u8vec4(40, 90, 200, 128)));
     t->filter = f;
     t->wrapS = t->wrapT = w;
@@ -433,30 +362,7 @@ TEST_P(MesaRaster, MatchesMesa) {
   const Scene s = GetParam().make();
   const Image ours = raster::render(s);
   const Image mesa = renderWithMesa(s);
-  // Coverage: the alpha channel (clear alpha 0, every material alpha 1).
-  long covered = 0, coverageDiffers = 0;
-  std::vector<bool> both(std::size_t(s.width) * std::size_t(s.height));
-  for (int y = 0; y < s.height; ++y) {
-    for (int x = 0; x < s.width; ++x) {
-      const bool a = ours.at(x, y).a != 0, b = mesa.at(x, y).a != 0;
-      covered += a || b;
-      coverageDiffers += a != b;
-      both[std::size_t(y * s.width + x)] = a && b;
-    }
-  }
-  const ImageDiff d = compareImages(ours, mesa, 1, both);
-  if (const char* dir = std::getenv("LIGHTLAB_MESA_IMAGES")) {
-    writePng(ours, fmt::format("{}/{}_lightlab.png", dir, GetParam().name));
-    writePng(mesa, fmt::format("{}/{}_mesa.png", dir, GetParam().name));
-    writePng(diffImage(ours, mesa), fmt::format("{}/{}_diff.png", dir, GetParam().name));
-  }
-  RecordProperty("covered", int(covered));
-  std::printf("%-28s covered %6ld, coverage differs %3ld, %s\n", GetParam().name.c_str(), covered,
-              coverageDiffers, describe(d).c_str());
-  // Identical coverage up to 0.01% of covered pixels (edge pixels only).
-  EXPECT_LE(coverageDiffers * 10000, covered) << coverageDiffers << " of " << covered;
-  EXPECT_LE(d.maxError, 1) << describe(d);
-  EXPECT_GE(d.fractionExact, 0.999) << describe(d);
+  testing::expectImagesMatch(GetParam().name, ours, mesa, 1, 0.999);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, MesaRaster, ::testing::ValuesIn(scenes()),

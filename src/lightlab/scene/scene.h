@@ -18,6 +18,7 @@
 
 #include "lightlab/geometry/mesh.h"
 #include "lightlab/geometry/shapes.h"
+#include "lightlab/image/image.h"
 #include "lightlab/lighting/lighting_state.h"
 
 namespace lightlab {
@@ -88,6 +89,13 @@ struct TextureSource {
   int checkerSquares = 8;  ///< checker: squares along each side
   glm::vec4 checkerColors[2] = {glm::vec4(1.0f), glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)};
 };
+
+/// A checkerboard of `squares` × `squares` cells over `size` × `size` texels, starting with `a`
+/// at (0, 0). Throws std::invalid_argument unless 1 ≤ squares ≤ size ≤ 16384.
+Texture checkerTexture(int size, int squares, glm::u8vec4 a, glm::u8vec4 b);
+
+/// An image (top row first) as a texture (bottom row first, as glTexImage2D takes it).
+Texture textureFromImage(const Image& image);
 
 struct Object {
   std::shared_ptr<const Mesh> mesh;

@@ -308,33 +308,9 @@ glm::u8vec4 toBytes(const glm::vec4& c) {
   return out;
 }
 
-// Image rows run top-down, Texture rows bottom-up (row 0 is t = 0, glTexImage2D's first row).
-Texture toTexture(const Image& image) {
-  Texture t;
-  t.width = image.width();
-  t.height = image.height();
-  t.texels.resize(std::size_t(t.width) * std::size_t(t.height));
-  for (int y = 0; y < t.height; ++y) {
-    for (int x = 0; x < t.width; ++x) {
-      t.texels[std::size_t(t.height - 1 - y) * std::size_t(t.width) + std::size_t(x)] =
-          image.at(x, y);
-    }
-  }
-  return t;
-}
-
-Texture checkerTexture(const TextureSource& src) {
-  Texture t;
-  t.width = t.height = src.checkerSize;
-  t.texels.resize(std::size_t(src.checkerSize) * std::size_t(src.checkerSize));
-  const glm::u8vec4 colors[2] = {toBytes(src.checkerColors[0]), toBytes(src.checkerColors[1])};
-  for (int j = 0; j < t.height; ++j) {
-    for (int i = 0; i < t.width; ++i) {
-      const int square = i * src.checkerSquares / t.width + j * src.checkerSquares / t.height;
-      t.texels[std::size_t(j) * std::size_t(t.width) + std::size_t(i)] = colors[square % 2];
-    }
-  }
-  return t;
+Texture checkerFromSource(const TextureSource& src) {
+  return checkerTexture(src.checkerSize, src.checkerSquares, toBytes(src.checkerColors[0]),
+                        toBytes(src.checkerColors[1]));
 }
 
 void readTexture(Context& ctx, const Pointer& p, Object& o) {
@@ -373,12 +349,16 @@ void readTexture(Context& ctx, const Pointer& p, Object& o) {
         src.checkerColors[k] = col;
       }
     });
-    t = checkerTexture(src);
+    try {
+      t = checkerFromSource(src);
+    } catch (const std::invalid_argument& e) {
+      r.failValue(c, e.what());  // e.g. more squares than texels
+    }
   } else {
     src.file = r.string(p / "file");
     const std::filesystem::path path = ctx.baseDir / src.file;
     try {
-      t = toTexture(readPng(path));
+      t = textureFromImage(readPng(path));
     } catch (const std::runtime_error& e) {
       r.failValue(p / "file", e.what());
     }

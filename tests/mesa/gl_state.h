@@ -1,0 +1,144 @@
+// Shared by the Mesa differential tests: lightlab's state handed to OpenGL 1.x as a program would
+// hand it (enums, materials, lights in eye space under an identity modelview, the light model,
+// the frame and raster state), and the image comparison every image test applies.
+#pragma once
+
+#include <GL/gl.h>
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "lightlab/image/diff.h"
+#include "lightlab/image/png.h"
+#include "lightlab/scene/scene.h"
+
+namespace lightlab::testing {
+
+inline GLenum glFace(Face f) {
+  return f == Face::Front ? GL_FRONT : f == Face::Back ? GL_BACK : GL_FRONT_AND_BACK;
+}
+
+inline GLenum glMode(ColorMaterialMode m) {
+  switch (m) {
+    case ColorMaterialMode::Emission:
+      return GL_EMISSION;
+    case ColorMaterialMode::Ambient:
+      return GL_AMBIENT;
+    case ColorMaterialMode::Diffuse:
+      return GL_DIFFUSE;
+    case ColorMaterialMode::Specular:
+      return GL_SPECULAR;
+    case ColorMaterialMode::AmbientAndDiffuse:
+      return GL_AMBIENT_AND_DIFFUSE;
+  }
+  return GL_AMBIENT_AND_DIFFUSE;
+}
+
+inline void setMaterial(GLenum face, const Material& m) {
+  glMaterialfv(face, GL_AMBIENT, glm::value_ptr(m.ambient()));
+  glMaterialfv(face, GL_DIFFUSE, glm::value_ptr(m.diffuse()));
+  glMaterialfv(face, GL_SPECULAR, glm::value_ptr(m.specular()));
+  glMaterialfv(face, GL_EMISSION, glm::value_ptr(m.emission()));
+  glMaterialf(face, GL_SHININESS, m.shininess());
+}
+
+/// Every light (already in eye space: set under the identity modelview) and the light model.
+inline void setLighting(const LightingState& s) {
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  for (std::size_t i = 0; i < s.lights.size(); ++i) {
+    const Light& l = s.lights[i];
+    const GLenum id = GLenum(GL_LIGHT0 + i);
+    glLightfv(id, GL_AMBIENT, glm::value_ptr(l.ambient()));
+    glLightfv(id, GL_DIFFUSE, glm::value_ptr(l.diffuse()));
+    glLightfv(id, GL_SPECULAR, glm::value_ptr(l.specular()));
+    glLightfv(id, GL_POSITION, glm::value_ptr(l.position()));
+    glLightfv(id, GL_SPOT_DIRECTION, glm::value_ptr(l.spotDirection()));
+    glLightf(id, GL_SPOT_EXPONENT, l.spotExponent());
+    glLightf(id, GL_SPOT_CUTOFF, l.spotCutoff());
+    glLightf(id, GL_CONSTANT_ATTENUATION, l.constantAttenuation());
+    glLightf(id, GL_LINEAR_ATTENUATION, l.linearAttenuation());
+    glLightf(id, GL_QUADRATIC_ATTENUATION, l.quadraticAttenuation());
+    if (l.enabled())
+      glEnable(id);
+    else
+      glDisable(id);
+  }
+  const LightModel& lm = s.model;
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, glm::value_ptr(lm.ambient()));
+  glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, lm.localViewer);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, lm.twoSide);
+  glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, lm.colorControl == ColorControl::SingleColor
+                                                  ? GL_SINGLE_COLOR
+                                                  : GL_SEPARATE_SPECULAR_COLOR);
+}
+
+/// Viewport, clear, projection and the raster state of the scene.
+inline void setFrame(const Scene& s) {
+  glViewport(0, 0, s.width, s.height);
+  glClearColor(s.clearColor.r, s.clearColor.g, s.clearColor.b, s.clearColor.a);
+  glClearDepth(double{s.raster.clearDepth});
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glMatrixMode(GL_PROJECTION);
+  glLoadMatrixf(glm::value_ptr(s.camera.clipFromView(float(s.width) / float(s.height))));
+  if (s.raster.depthTest)
+    glEnable(GL_DEPTH_TEST);
+  else
+    glDisable(GL_DEPTH_TEST);
+  constexpr GLenum kDepthFuncs[] = {GL_NEVER,   GL_LESS,     GL_EQUAL,  GL_LEQUAL,
+                                    GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS};
+  glDepthFunc(kDepthFuncs[int(s.raster.depthFunc)]);
+  glDepthRange(double{s.raster.depthNear}, double{s.raster.depthFar});
+  if (s.raster.cull != CullMode::None) {
+    glEnable(GL_CULL_FACE);
+    glCullFace(s.raster.cull == CullMode::Back    ? GL_BACK
+               : s.raster.cull == CullMode::Front ? GL_FRONT
+                                                  : GL_FRONT_AND_BACK);
+  }
+  glFrontFace(s.raster.frontFace == FrontFace::CounterClockwise ? GL_CCW : GL_CW);
+  if (s.raster.normalize)
+    glEnable(GL_NORMALIZE);
+  else
+    glDisable(GL_NORMALIZE);
+  if (s.raster.rescaleNormal)
+    glEnable(GL_RESCALE_NORMAL);
+  else
+    glDisable(GL_RESCALE_NORMAL);
+}
+
+/// The image test's verdict: coverage from the alpha channel (clear alpha 0, every material
+/// alpha 1) identical up to 0.01% of covered pixels; on pixels both cover, every channel within
+/// `maxError` and at least `minExact` of them exactly equal. With LIGHTLAB_MESA_IMAGES=<dir>,
+/// writes both pictures and the amplified difference there.
+inline void expectImagesMatch(const std::string& name, const Image& ours, const Image& mesa,
+                              int maxError, double minExact) {
+  long covered = 0, coverageDiffers = 0;
+  std::vector<bool> both(std::size_t(ours.width()) * std::size_t(ours.height()));
+  for (int y = 0; y < ours.height(); ++y) {
+    for (int x = 0; x < ours.width(); ++x) {
+      const bool a = ours.at(x, y).a != 0, b = mesa.at(x, y).a != 0;
+      covered += a || b;
+      coverageDiffers += a != b;
+      both[std::size_t(y * ours.width() + x)] = a && b;
+    }
+  }
+  const ImageDiff d = compareImages(ours, mesa, maxError, both);
+  if (const char* dir = std::getenv("LIGHTLAB_MESA_IMAGES")) {
+    writePng(ours, fmt::format("{}/{}_lightlab.png", dir, name));
+    writePng(mesa, fmt::format("{}/{}_mesa.png", dir, name));
+    writePng(diffImage(ours, mesa), fmt::format("{}/{}_diff.png", dir, name));
+  }
+  std::printf("%-34s covered %6ld, coverage differs %3ld, %s\n", name.c_str(), covered,
+              coverageDiffers, describe(d).c_str());
+  EXPECT_LE(coverageDiffers * 10000, covered) << coverageDiffers << " of " << covered;
+  EXPECT_LE(d.maxError, maxError) << describe(d);
+  EXPECT_GE(d.fractionExact, minExact) << describe(d);
+}
+
+}  // namespace lightlab::testing
