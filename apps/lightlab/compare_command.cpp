@@ -30,7 +30,8 @@ Command addCompareCommand(CLI::App& parent) {
   app->add_option("--coarse-set", o->coarse,
                   "Overrides for a second, coarse row (e.g. --coarse-set "
                   "objects[0].params.slices=10); repeatable. Without it: one row")
-      ->type_name("KEY=VALUE");
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);  // one KEY=VALUE per --set: never swallow the scene file
   app->add_option("--fine-label", o->fineLabel, "Caption suffix of the first row")
       ->capture_default_str();
   app->add_option("--coarse-label", o->coarseLabel, "Caption suffix of the coarse row")

@@ -21,7 +21,8 @@ void addSceneOptions(CLI::App& app, SceneOptions& o, bool withShading) {
   app.add_option("--set", o.overrides,
                  "Override any scene parameter: a dotted path and a JSON value, e.g. --set "
                  "camera.fovy_degrees=30 --set 'lights[1].diffuse=[1,0,0,1]' (repeatable)")
-      ->type_name("KEY=VALUE");
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);  // one KEY=VALUE per --set: never swallow the scene file
   app.add_option("--size", o.size, "Image size in pixels, e.g. 800x600 (each in [1, 16384])")
       ->type_name("WxH");
   if (withShading) {

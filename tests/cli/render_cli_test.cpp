@@ -59,8 +59,9 @@ TEST_F(Drawing, RenderedQuadHasTheHandComputedColour) {
 }
 
 TEST_F(Drawing, SizeAndSetOverrideTheFile) {
-  const Outcome r = lightlab({"render", "quad.json", "--size", "20x10", "--set",
-                              "lights[0].diffuse=[0.5, 0.5, 0.5, 1]", "-o", out("s.png")});
+  // --set before the scene file: each --set takes exactly one KEY=VALUE.
+  const Outcome r = lightlab({"render", "--set", "lights[0].diffuse=[0.5, 0.5, 0.5, 1]",
+                              "quad.json", "--size", "20x10", "-o", out("s.png")});
   ASSERT_EQ(r.status, 0) << r.err;
   const lightlab::Image img = lightlab::readPng(out("s.png"));
   EXPECT_EQ(img.width(), 20);
