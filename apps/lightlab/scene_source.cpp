@@ -3,7 +3,7 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <regex>
+#include <string_view>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -44,15 +44,20 @@ void addSceneOptions(CLI::App& app, SceneOptions& o, bool withShading) {
 Scene loadCliScene(const SceneOptions& o) {
   std::vector<std::string> overrides;
   if (!o.size.empty()) {
-    static const std::regex re(R"((\d{1,5})[xX](\d{1,5}))");
-    std::smatch m;
-    if (!std::regex_match(o.size, m, re)) {
-      throw InputError(
-          "--size", 0, 0,
-          fmt::format("\"{}\" is not a size: expected WIDTHxHEIGHT, e.g. 800x600", o.size));
+    // WIDTHxHEIGHT, each 1 to 5 digits (the loader then checks [1, 16384]).
+    const std::size_t x = o.size.find_first_of("xX");
+    auto digits = [](std::string_view v) {
+      return !v.empty() && v.size() <= 5 &&
+             v.find_first_not_of("0123456789") == std::string_view::npos;
+    };
+    const std::string_view all(o.size);
+    if (x == std::string::npos || !digits(all.substr(0, x)) || !digits(all.substr(x + 1))) {
+      throw InputError("--size", 0, 0,
+                       fmt::format("\"{}\" is not a size: expected WIDTHxHEIGHT, e.g. 800x600",
+                                   o.size));
     }
-    overrides.push_back("width=" + m[1].str());
-    overrides.push_back("height=" + m[2].str());
+    overrides.push_back("width=" + o.size.substr(0, x));
+    overrides.push_back("height=" + o.size.substr(x + 1));
   }
   if (!o.shading.empty()) overrides.push_back("shading=\"" + o.shading + "\"");
   if (!o.variant.empty()) overrides.push_back("variant=\"" + o.variant + "\"");
