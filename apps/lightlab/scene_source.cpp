@@ -3,8 +3,8 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <string_view>
 #include <stdexcept>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -52,9 +52,9 @@ Scene loadCliScene(const SceneOptions& o) {
     };
     const std::string_view all(o.size);
     if (x == std::string::npos || !digits(all.substr(0, x)) || !digits(all.substr(x + 1))) {
-      throw InputError("--size", 0, 0,
-                       fmt::format("\"{}\" is not a size: expected WIDTHxHEIGHT, e.g. 800x600",
-                                   o.size));
+      throw InputError(
+          "--size", 0, 0,
+          fmt::format("\"{}\" is not a size: expected WIDTHxHEIGHT, e.g. 800x600", o.size));
     }
     overrides.push_back("width=" + o.size.substr(0, x));
     overrides.push_back("height=" + o.size.substr(x + 1));

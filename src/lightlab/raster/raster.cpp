@@ -273,6 +273,13 @@ class Renderer {
     // Facing from the whole (clipped) polygon's window-space signed area, as GL 2.1 §2.14.1.
     std::vector<glm::vec3> window(poly_.size());
     for (std::size_t i = 0; i < poly_.size(); ++i) window[i] = toWindow(poly_[i].clip);
+    // Clipping keeps well-formed triangles inside the guard band; where float precision was lost
+    // (coordinates near 1e30, w near 0) a vertex can still land far outside or be non-finite.
+    // Such a triangle is dropped, so the fixed-point setup never overflows.
+    const float limit = 2.0f * kGuardBand * float(std::max(width_, height_)) + 16.0f;
+    for (const glm::vec3& w : window) {
+      if (!(std::abs(w.x) <= limit && std::abs(w.y) <= limit && std::isfinite(w.z))) return;
+    }
     float area = 0.0f;
     for (std::size_t i = 0; i < window.size(); ++i) {
       const glm::vec3& a = window[i];
