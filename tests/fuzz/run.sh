@@ -21,10 +21,19 @@ mkdir -p "$build/artifacts"
 # Leaks inside Debian's libassimp itself are not ours to fix (lsan.supp says which).
 export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 pids=()
+budgets=()
 for t in "${targets[@]}"; do
   cp -r "tests/fuzz/corpus/$t" "$work/$t"
   # -timeout: an input that takes longer than 10 s counts as a hang (a bug).
-  "$build/tests/fuzz/$t" -max_total_time="$seconds" -timeout=10 -print_final_stats=1 \
+  budget=(-max_total_time="$seconds")
+  # LIGHTLAB_FUZZ_IMPORT=corpus (CI): run the model importer on its seed corpus only. Debian's
+  # libassimp is not instrumented and has hangs of its own (a PLY input read forever was found
+  # on 2026-12-13), which would make a time-bounded CI run flaky; fuzz it locally instead.
+  if [ "$t" = fuzz_model_import ] && [ "${LIGHTLAB_FUZZ_IMPORT:-fuzz}" = corpus ]; then
+    budget=(-runs=0)
+  fi
+  budgets+=("${budget[*]}")
+  "$build/tests/fuzz/$t" "${budget[@]}" -timeout=10 -print_final_stats=1 \
     -artifact_prefix="$build/artifacts/$t-" "$work/$t" >"$work/$t.log" 2>&1 &
   pids+=($!)
 done
@@ -32,7 +41,7 @@ status=0
 for i in "${!targets[@]}"; do
   t=${targets[$i]}
   if wait "${pids[$i]}"; then
-    echo "fuzz: $t: no crash in ${seconds} s ($(grep -o 'stat::number_of_executed_units: *[0-9]*' \
+    echo "fuzz: $t: no crash (${budgets[$i]}, $(grep -o 'stat::number_of_executed_units: *[0-9]*' \
       "$work/$t.log" | grep -o '[0-9]*$') runs)"
   else
     echo "fuzz: $t FAILED; its log ends:" >&2
