@@ -1,5 +1,6 @@
 #include "lightlab/scene/scene.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -13,6 +14,33 @@ glm::mat4 Camera::clipFromView(float aspect) const {
     return glm::ortho(-w, w, -h, h, nearPlane, farPlane);
   }
   return glm::perspective(glm::radians(fovyDegrees), aspect, nearPlane, farPlane);
+}
+
+glm::mat4 eyeFromLightPlacement(const Scene& scene, std::size_t light) {
+  if (light >= scene.lightPlacements.size()) return glm::mat4(1.0f);
+  const LightPlacement& p = scene.lightPlacements[light];
+  glm::mat4 worldFromObject(1.0f);
+  if (p.space == LightSpace::Object) {
+    if (p.object >= scene.objects.size()) {
+      throw std::invalid_argument(fmt::format(
+          "light {} rides on object {}, but the scene has {} object(s)", light, p.object,
+          scene.objects.size()));
+    }
+    const Object& o = scene.objects[p.object];
+    worldFromObject = o.source.model.empty() ? o.worldFromObject : o.source.worldFromModel;
+  }
+  return eyeFromLightSpace(p.space, scene.camera.viewFromWorld, worldFromObject);
+}
+
+void placeLights(Scene& scene) {
+  const std::size_t n = std::min(scene.lightPlacements.size(), scene.lighting.lights.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const LightPlacement& p = scene.lightPlacements[i];
+    Light& l = scene.lighting.lights[i];
+    const glm::mat4 eyeFromSpace = eyeFromLightPlacement(scene, i);
+    l.setPosition(p.position, eyeFromSpace);
+    l.setSpotDirection(p.spotDirection, eyeFromSpace);
+  }
 }
 
 Texture checkerTexture(int size, int squares, glm::u8vec4 a, glm::u8vec4 b) {

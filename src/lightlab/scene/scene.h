@@ -20,6 +20,7 @@
 #include "lightlab/geometry/shapes.h"
 #include "lightlab/image/image.h"
 #include "lightlab/lighting/lighting_state.h"
+#include "lightlab/lighting/placement.h"
 
 namespace lightlab {
 
@@ -128,6 +129,18 @@ struct RasterState {
   bool rescaleNormal = false;  ///< GL_RESCALE_NORMAL
 };
 
+/// Where light i's glLightfv(GL_POSITION / GL_SPOT_DIRECTION) calls stand — the lecture's
+/// light-positioning lesson: before gluLookAt (eye), after it (world), or after the model
+/// transform of one object (object). The light itself is always stored in eye space
+/// (Scene::lighting.lights); a placement lets a renderer or the studio move the camera or the
+/// object and place the light again, and lets saveScene write it back as it was given.
+struct LightPlacement {
+  LightSpace space = LightSpace::Eye;
+  glm::vec4 position{0.0f, 0.0f, 1.0f, 0.0f};  ///< in `space`; w = 0: a direction
+  glm::vec3 spotDirection{0.0f, 0.0f, -1.0f};  ///< in `space`
+  std::size_t object = 0;  ///< space Object: index into Scene::objects (a model's part 0)
+};
+
 struct Scene {
   int width = 256;
   int height = 256;
@@ -140,6 +153,20 @@ struct Scene {
   Shading shading = Shading::Gouraud;
   RasterState raster;
   std::vector<Object> objects;
+  /// Placement of lighting.lights[i] for i < lightPlacements.size(); lights past the end are
+  /// eye-space as stored. Renderers read only lighting.lights: call placeLights after changing
+  /// the camera, an object's transform or a placement.
+  std::vector<LightPlacement> lightPlacements;
 };
+
+/// The modelview in force at light i's glLightfv, from its placement (identity for eye space or
+/// no placement). A model's object space is the model's "transform" (ObjectSource).
+/// Throws std::invalid_argument when an object placement names no object of the scene.
+glm::mat4 eyeFromLightPlacement(const Scene& scene, std::size_t light);
+
+/// Sets every placed light's eye-space position and spot direction from its placement and the
+/// scene's current camera and object transforms (glLightfv after the same modelview).
+/// Throws std::invalid_argument as eyeFromLightPlacement does.
+void placeLights(Scene& scene);
 
 }  // namespace lightlab

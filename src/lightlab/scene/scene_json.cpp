@@ -171,6 +171,7 @@ struct Context {
   struct FileObject {
     std::string name;
     glm::mat4 worldFromObject{1.0f};
+    std::size_t sceneIndex = 0;  // its (first) Object in scene.objects
   };
   std::vector<FileObject> fileObjects;  // one per "objects" element
   struct PendingLight {
@@ -404,7 +405,7 @@ void readObject(Context& ctx, const Pointer& p, Scene& scene) {
            [&](const Pointer& v) { readColorMaterial(r, v, o.colorMaterial); });
   r.member(p, "color", [&](const Pointer& v) { o.color = r.color(v); });
   r.member(p, "texture", [&](const Pointer& v) { readTexture(ctx, v, o); });
-  ctx.fileObjects.push_back({o.name, transform});
+  ctx.fileObjects.push_back({o.name, transform, scene.objects.size()});
 
   if (isShape) {
     const Pointer sp = p / "shape";
@@ -459,7 +460,8 @@ void readObject(Context& ctx, const Pointer& p, Scene& scene) {
 #endif
 }
 
-Light readLight(Context& ctx, const Pointer& p, std::size_t index, const glm::mat4& viewFromWorld) {
+Light readLight(Context& ctx, const Pointer& p, std::size_t index, const glm::mat4& viewFromWorld,
+                LightPlacement& placement) {
   const JsonReader& r = ctx.r;
   expectKeys(r, p, kSceneLightKeys);
   Light light = Light::makeDefault(static_cast<int>(index));
@@ -485,6 +487,7 @@ Light readLight(Context& ctx, const Pointer& p, std::size_t index, const glm::ma
       for (const auto& fo : ctx.fileObjects) {
         if (fo.name == name) {
           worldFromObject = fo.worldFromObject;
+          placement.object = fo.sceneIndex;
           return;
         }
         if (!fo.name.empty()) names.push_back(fo.name);
@@ -497,6 +500,7 @@ Light readLight(Context& ctx, const Pointer& p, std::size_t index, const glm::ma
     if (n == 0) r.failValue(v, "there are no objects to ride on");
     const int i = integer(r, v, 0, static_cast<int>(n) - 1);
     worldFromObject = ctx.fileObjects[static_cast<std::size_t>(i)].worldFromObject;
+    placement.object = ctx.fileObjects[static_cast<std::size_t>(i)].sceneIndex;
   });
   // The modelview glLightfv would see; position and spot direction not given keep their
   // defaults, which OpenGL never transforms.
@@ -505,6 +509,15 @@ Light readLight(Context& ctx, const Pointer& p, std::size_t index, const glm::ma
            [&](const Pointer& v) { light.setPosition(r.vec4(v, kPosition), eyeFromSpace); });
   r.member(p, "spot_direction",
            [&](const Pointer& v) { light.setSpotDirection(r.vec3(v, kXyz), eyeFromSpace); });
+  // The placement, in `space`: a value not given is its eye-space default carried back, so that
+  // placing the light again (placeLights) keeps it.
+  placement.space = space;
+  const glm::mat4 spaceFromEye = glm::inverse(eyeFromSpace);
+  placement.position = r.has(p, "position") ? r.vec4(p / "position", kPosition)
+                                            : spaceFromEye * light.position();
+  placement.spotDirection = r.has(p, "spot_direction")
+                                ? r.vec3(p / "spot_direction", kXyz)
+                                : glm::mat3(spaceFromEye) * light.spotDirection();
 
   r.member(p, "enabled", [&](const Pointer& v) { light.setEnabled(r.boolean(v)); });
   r.member(p, "ambient", [&](const Pointer& v) { light.setAmbient(r.color(v)); });
@@ -555,8 +568,9 @@ Scene readScene(const JsonReader& r, const std::filesystem::path& baseDir) {
   r.member(root, "lights", [&](const Pointer& v) {
     listed = r.arraySize(v);
     lights = LightingState(std::max(kMinLights, listed)).lights;
+    scene.lightPlacements.assign(listed, LightPlacement{});
     for (std::size_t i = 0; i < listed; ++i) {
-      lights[i] = readLight(ctx, v / i, i, scene.camera.viewFromWorld);
+      lights[i] = readLight(ctx, v / i, i, scene.camera.viewFromWorld, scene.lightPlacements[i]);
     }
   });
   // A model's lights follow the listed ones, placed as lights in the model's space would be.
@@ -752,6 +766,32 @@ json saveParams(const ShapeParams& params) {
   return out;
 }
 
+// Light i's placement when it is one to write: not eye space, and placing the light again from
+// it gives the light as stored (else the light was changed after placing, and eye space is what
+// it is).
+std::optional<LightPlacement> placementToSave(const Scene& scene, std::size_t i) {
+  if (i >= scene.lightPlacements.size()) return std::nullopt;
+  const LightPlacement& p = scene.lightPlacements[i];
+  if (p.space == LightSpace::Eye) return std::nullopt;
+  if (p.space == LightSpace::Object && p.object >= scene.objects.size()) return std::nullopt;
+  Light again = scene.lighting.lights[i];
+  const glm::mat4 eyeFromSpace = eyeFromLightPlacement(scene, i);
+  again.setPosition(p.position, eyeFromSpace);
+  again.setSpotDirection(p.spotDirection, eyeFromSpace);
+  const Light& stored = scene.lighting.lights[i];
+  auto close = [](const auto& a, const auto& b) {
+    for (int c = 0; c < a.length(); ++c) {
+      if (std::abs(a[c] - b[c]) > 1e-5f * std::max(1.0f, std::abs(b[c]))) return false;
+    }
+    return true;
+  };
+  if (!close(again.position(), stored.position()) ||
+      !close(again.spotDirection(), stored.spotDirection())) {
+    return std::nullopt;
+  }
+  return p;
+}
+
 json saveObject(const Object& o, std::size_t index) {
   json out;
   out["name"] = o.name;
@@ -861,18 +901,36 @@ json saveScene(const Scene& scene) {
       if (i < fromModel.size()) fromModel[i] = true;
     }
   }
-  std::vector<const Light*> own;
+  std::vector<std::size_t> own;
   for (std::size_t i = 0; i < scene.lighting.lights.size(); ++i) {
-    if (!fromModel[i]) own.push_back(&scene.lighting.lights[i]);
+    if (!fromModel[i]) own.push_back(i);
   }
   std::size_t count = own.size();
   if (scene.lighting.lights.size() <= kMinLights) {
-    while (count > 0 && *own[count - 1] == Light::makeDefault(static_cast<int>(count - 1))) --count;
+    while (count > 0 && scene.lighting.lights[own[count - 1]] ==
+                            Light::makeDefault(static_cast<int>(count - 1))) {
+      --count;
+    }
+  }
+  // An object-space light names its object by its index among the objects written.
+  std::vector<std::size_t> fileIndex(scene.objects.size(), 0);
+  for (std::size_t i = 0, n = 0; i < scene.objects.size(); ++i) {
+    const ObjectSource& src = scene.objects[i].source;
+    fileIndex[i] = n;
+    if (src.model.empty() || src.modelPart == 0) ++n;
   }
   out["lights"] = json::array();
-  for (std::size_t i = 0; i < count; ++i) {
-    json l = saveLight(*own[i]);
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t i = own[k];
+    const Light& light = scene.lighting.lights[i];
+    json l = saveLight(light);
     l["space"] = "eye";
+    if (const std::optional<LightPlacement> p = placementToSave(scene, i)) {
+      l["space"] = str(nameOf(kLightSpaceNames, p->space));
+      l["position"] = toJson(p->position);
+      l["spot_direction"] = toJson(p->spotDirection);
+      if (p->space == LightSpace::Object) l["object"] = fileIndex[p->object];
+    }
     out["lights"].push_back(std::move(l));
   }
 

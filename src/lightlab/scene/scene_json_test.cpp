@@ -465,6 +465,56 @@ TEST(SceneJson, RoundTrip) {
   expectSameScene(c, load(saveScene(c).dump()));
 }
 
+// Light placements survive load → save → load, and placeLights moves each light with what it was
+// fixed to: a world light stays in the world when the camera moves, an eye light stays with the
+// eye, an object light follows its object.
+TEST(SceneJson, LightPlacements) {
+  const std::string text = R"({"camera": {"eye": [0, 0, 5], "center": [0, 0, 0]},
+    "objects": [{"name": "ball", "shape": "uvSphere", "transform": {"translate": [1, 0, 0]}},
+                {"name": "box", "shape": "cube", "transform": {"translate": [0, 2, 0]}}],
+    "lights": [{"space": "eye", "position": [0, 0, 1, 0]},
+               {"space": "world", "position": [0, 3, 0, 1], "spot_direction": [0, -1, 0],
+                "spot_cutoff": 30},
+               {"space": "object", "object": "box", "position": [0, 1, 0, 1]},
+               {"space": "world", "position": [1, 1, 1, 0]}]})";
+  Scene a = load(text);
+  ASSERT_EQ(a.lightPlacements.size(), 4u);
+  EXPECT_EQ(a.lightPlacements[1].space, LightSpace::World);
+  EXPECT_EQ(a.lightPlacements[2].space, LightSpace::Object);
+  EXPECT_EQ(a.lightPlacements[2].object, 1u);
+  // The world spot's eye-space position: the eye at z = 5 sees (0, 3, 0) at (0, 3, -5).
+  EXPECT_NEAR(a.lighting.lights[1].position().z, -5.0f, 1e-5f);
+  const Scene b = load(saveScene(a).dump(2));
+  expectSameScene(a, b);
+  ASSERT_EQ(b.lightPlacements.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(b.lightPlacements[i].space, a.lightPlacements[i].space) << i;
+    EXPECT_EQ(b.lightPlacements[i].position, a.lightPlacements[i].position) << i;
+  }
+  EXPECT_EQ(b.lightPlacements[3].spotDirection, a.lightPlacements[3].spotDirection);
+
+  // Move the camera back by 5 and the box up by 1, then place the lights again.
+  a.camera.viewFromWorld = glm::lookAt(glm::vec3(0, 0, 10), glm::vec3(0), glm::vec3(0, 1, 0));
+  a.objects[1].worldFromObject = glm::translate(glm::mat4(1.0f), glm::vec3(0, 3, 0));
+  placeLights(a);
+  EXPECT_EQ(a.lighting.lights[0].position(), glm::vec4(0, 0, 1, 0));  // with the eye
+  EXPECT_NEAR(a.lighting.lights[1].position().z, -10.0f, 1e-5f);      // in the world
+  EXPECT_NEAR(a.lighting.lights[1].spotDirection().y, -1.0f, 1e-6f);
+  EXPECT_NEAR(a.lighting.lights[2].position().y, 4.0f, 1e-5f);  // on the box: 3 + 1
+  EXPECT_NEAR(a.lighting.lights[2].position().z, -10.0f, 1e-5f);
+
+  // A light changed after placing is no longer what its placement says: saved in eye space.
+  a.lighting.lights[1].setPosition(glm::vec4(7, 7, 7, 1));
+  const nlohmann::json saved = saveScene(a);
+  EXPECT_EQ(saved["lights"][1]["space"], "eye");
+  EXPECT_EQ(saved["lights"][2]["space"], "object");
+  EXPECT_EQ(saved["lights"][2]["object"], 1);
+
+  Scene bad = a;
+  bad.lightPlacements[2].object = 9;
+  EXPECT_THROW(placeLights(bad), std::invalid_argument);
+}
+
 TEST(SceneJson, DefaultScene) {
   const Scene s = defaultScene();
   ASSERT_GE(s.objects.size(), 4u);
