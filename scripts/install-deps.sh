@@ -16,6 +16,11 @@ packages=(
   libstb-dev             # PNG read/write (stb_image, stb_image_write)
   libassimp-dev          # model import (OBJ, PLY, STL, glTF, COLLADA, ...)
   clang libclang-rt-14-dev  # fuzzing: libFuzzer and the sanitizer runtimes (tests/fuzz)
+  libepoxy-dev libegl-dev libgles-dev  # the GPU renderer: GL/EGL function loading, GLES headers
+  libegl-mesa0 libgl1-mesa-dri libglx-mesa0  # Mesa's EGL, llvmpipe and GLX (headless GPU tests)
+  libglu1-mesa-dev       # gluPerspective / gluLookAt in the generated C programs (lightlab code)
+  libimgui-dev libglfw3-dev  # the studio: Dear ImGui (with its GLFW/OpenGL3 backends), windows
+  xvfb xauth             # the studio's tests run it on their own X server (xvfb-run)
 )
 
 missing=()

@@ -41,7 +41,7 @@ Command addInfoCommand(CLI::App& parent) {
   auto o = std::make_shared<Options>();
   CLI::App* app =
       parent.add_subcommand("info", "Describe a scene: size, objects, triangles, lights");
-  addSceneOptions(*app, o->scene);
+  addSceneOptions(*app, o->scene, /*withShading=*/true, DrawOptions::None);
   app->add_flag("--json", o->json, "Print the description as JSON");
   return {app, [o] {
             const Scene s = loadCliScene(o->scene);

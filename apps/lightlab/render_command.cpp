@@ -1,5 +1,7 @@
-// `lightlab render [scene.json] -o out.png`: draws a scene with the CPU rasterizer.
+// `lightlab render [scene.json] -o out.png`: draws a scene with the CPU rasterizer, or with
+// `--renderer gpu` through OpenGL 3.3 in a headless EGL context (lightlab::gpu).
 #include <chrono>
+#include <cstdio>
 #include <memory>
 #include <string>
 #include <thread>
@@ -8,6 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "command.h"
+#include "lightlab/gpu/context.h"
+#include "lightlab/gpu/renderer.h"
 #include "lightlab/image/png.h"
 #include "scene_source.h"
 
@@ -22,7 +26,7 @@ Command addRenderCommand(CLI::App& parent) {
   auto o = std::make_shared<Options>();
   CLI::App* app = parent.add_subcommand(
       "render", "Render a scene (or the built-in default scene) to a PNG image");
-  addSceneOptions(*app, o->scene);
+  addSceneOptions(*app, o->scene, /*withShading=*/true, DrawOptions::CpuAndGpu);
   app->add_option("-o,--output", o->output, "Output PNG, written atomically")
       ->capture_default_str();
   app->add_flag("--json", o->json,
@@ -31,12 +35,31 @@ Command addRenderCommand(CLI::App& parent) {
       "Examples:\n"
       "  lightlab render -o default.png\n"
       "  lightlab render examples/scenes/default.json --shading phong --size 800x600 -o p.png\n"
-      "  lightlab render scene.json --set camera.fovy_degrees=30 --set shading=flat");
+      "  lightlab render scene.json --set camera.fovy_degrees=30 --set shading=flat\n"
+      "  lightlab render scene.json --renderer gpu -o gpu.png");
   return {app, [o] {
             const Scene scene = loadCliScene(o->scene);
             raster::RenderStats stats;
+            const bool gpu = o->scene.renderer == "gpu";
+            std::unique_ptr<gpu::HeadlessContext> context;
+            if (gpu) {
+              std::string whyNot;
+              context = gpu::HeadlessContext::create(&whyNot);
+              if (!context) {
+                std::fprintf(stderr, "lightlab render: --renderer gpu: %s\n", whyNot.c_str());
+                return kExitFailure;
+              }
+            }
             const auto start = std::chrono::steady_clock::now();
-            const Image image = renderCliScene(scene, o->scene, &stats, o->json);
+            Image image(1, 1);
+            if (gpu) {
+              gpu::Renderer renderer;
+              image = renderer.render(scene);
+              for (const Object& obj : scene.objects)
+                stats.trianglesIn += obj.mesh->indices.size() / 3;
+            } else {
+              image = renderCliScene(scene, o->scene, &stats, o->json);
+            }
             const double ms =
                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                     .count();
@@ -45,15 +68,23 @@ Command addRenderCommand(CLI::App& parent) {
               const int threads = o->scene.threads > 0
                                       ? o->scene.threads
                                       : int(std::max(1u, std::thread::hardware_concurrency()));
-              const nlohmann::json j = {{"output", o->output},
-                                        {"width", image.width()},
-                                        {"height", image.height()},
-                                        {"milliseconds", ms},
-                                        {"threads", threads},
-                                        {"triangles_in", stats.trianglesIn},
-                                        {"triangles_drawn", stats.trianglesDrawn},
-                                        {"fragments_shaded", stats.fragmentsShaded},
-                                        {"pixels", image.width() * image.height()}};
+              nlohmann::json j = {{"output", o->output},
+                                  {"renderer", o->scene.renderer},
+                                  {"width", image.width()},
+                                  {"height", image.height()},
+                                  {"milliseconds", ms},
+                                  {"threads", threads},
+                                  {"triangles_in", stats.trianglesIn},
+                                  {"triangles_drawn", stats.trianglesDrawn},
+                                  {"fragments_shaded", stats.fragmentsShaded},
+                                  {"pixels", image.width() * image.height()}};
+              if (gpu) {
+                // The GPU does not report these; the device's description does instead.
+                j["threads"] = nullptr;
+                j["triangles_drawn"] = nullptr;
+                j["fragments_shaded"] = nullptr;
+                j["device"] = context->description();
+              }
               fmt::print("{}\n", j.dump(2));
             }
             return kExitOk;

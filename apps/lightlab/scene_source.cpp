@@ -13,7 +13,7 @@
 
 namespace lightlab::cli {
 
-void addSceneOptions(CLI::App& app, SceneOptions& o, bool withShading) {
+void addSceneOptions(CLI::App& app, SceneOptions& o, bool withShading, DrawOptions draw) {
   app.add_option("scene", o.file,
                  "Scene file (format: docs/scene-format.md). Default: the built-in scene, a copy "
                  "of examples/scenes/default.json")
@@ -33,12 +33,16 @@ void addSceneOptions(CLI::App& app, SceneOptions& o, bool withShading) {
                  "Lighting equation: opengl (GL 2.1, half vector) or textbook (the lecture's "
                  "reflection vector and attenuation min(..., 1))")
       ->check(CLI::IsMember({"opengl", "textbook"}));
+  if (draw == DrawOptions::None) return;
   app.add_option("--threads", o.threads, "Render threads (0 = every core)")
       ->check(CLI::Range(0, 1024));
-  app.add_option("--renderer", o.renderer,
-                 "Renderer: cpu (the software rasterizer). gpu and raytrace are planned, not yet "
-                 "available")
-      ->check(CLI::IsMember({"cpu"}));
+  if (draw == DrawOptions::CpuAndGpu) {
+    app.add_option("--renderer", o.renderer,
+                   "Renderer: cpu (the software rasterizer) or gpu (OpenGL 3.3 core in a "
+                   "headless EGL context, e.g. Mesa's llvmpipe; exit status 1 when no context "
+                   "can be made)")
+        ->check(CLI::IsMember({"cpu", "gpu"}));
+  }
 }
 
 Scene loadCliScene(const SceneOptions& o) {

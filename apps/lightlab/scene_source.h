@@ -24,8 +24,16 @@ struct SceneOptions {
   std::string renderer = "cpu";        ///< --renderer
 };
 
-/// Registers [scene.json] --set --size --shading --variant --threads --renderer on `app`.
-void addSceneOptions(CLI::App& app, SceneOptions& options, bool withShading = true);
+/// Which drawing options a command takes besides the scene's.
+enum class DrawOptions {
+  None,       ///< the command draws nothing (info, code)
+  Cpu,        ///< --threads for the CPU renderer
+  CpuAndGpu,  ///< --threads and --renderer cpu|gpu
+};
+
+/// Registers [scene.json] --set --size [--shading] --variant and the DrawOptions on `app`.
+void addSceneOptions(CLI::App& app, SceneOptions& options, bool withShading = true,
+                     DrawOptions draw = DrawOptions::Cpu);
 
 /// Loads the scene with every override applied (--size, --shading, --variant become --set
 /// overrides, so the loader validates them). Throws InputError.

@@ -1,7 +1,13 @@
 // End-to-end tests of the drawing commands (render, compare, materials, info, profile): the real
 // binary on real files, checking exit statuses, the images written and the exact error messages.
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
+
+#include <glm/common.hpp>
+#include <glm/vec4.hpp>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -157,6 +163,67 @@ TEST_F(Drawing, EveryLectureSceneRenders) {
     EXPECT_EQ(r.status, 0) << entry.path() << ": " << r.err;
   }
   EXPECT_GE(scenes, 20);
+}
+
+}  // namespace
+
+namespace {
+
+// --renderer gpu: the same scenes through OpenGL (headless EGL). Where no context can be made
+// the command fails with exit status 1 and says why; the test then skips, unless
+// LIGHTLAB_REQUIRE_GPU=1 (CI) makes that a failure.
+bool gpuUnavailable(const Outcome& r) {
+  if (r.status != 1 || r.err.find("--renderer gpu: no OpenGL") == std::string::npos) return false;
+  const char* require = std::getenv("LIGHTLAB_REQUIRE_GPU");
+  return require == nullptr || std::string(require).empty() || std::string(require) == "0";
+}
+
+TEST_F(Drawing, RenderWithTheGpuRendererMatchesTheCpuRenderer) {
+  for (const char* shading : {"flat", "interpolated", "gouraud", "phong"}) {
+    const Outcome r = lightlab(
+        {"render", "quad.json", "--renderer", "gpu", "--shading", shading, "-o", out("q.png")});
+    if (gpuUnavailable(r)) GTEST_SKIP() << r.err;
+    ASSERT_EQ(r.status, 0) << r.err;
+    const lightlab::Image img = lightlab::readPng(out("q.png"));
+    ASSERT_EQ(img.width(), 32);
+    EXPECT_EQ(img.at(16, 12), glm::u8vec4(214, 214, 214, 255)) << shading;
+    EXPECT_EQ(img.at(0, 0), glm::u8vec4(214, 214, 214, 255)) << shading;
+  }
+  // The default scene (teapot, spheres, texture) by both renderers: the same picture up to
+  // llvmpipe's float approximations (colours within 2/255) and a few edge pixels.
+  const Outcome g = lightlab({"render", "--renderer", "gpu", "--json", "-o", out("gpu.png")});
+  ASSERT_EQ(g.status, 0) << g.err;
+  const nlohmann::json stats = nlohmann::json::parse(g.out);
+  EXPECT_EQ(stats["renderer"], "gpu");
+  EXPECT_GT(stats["triangles_in"].get<int>(), 5000);
+  EXPECT_NE(stats["device"].get<std::string>().find("EGL"), std::string::npos);
+  const Outcome c = lightlab({"render", "-o", out("cpu.png")});
+  ASSERT_EQ(c.status, 0) << c.err;
+  const lightlab::Image gpu = lightlab::readPng(out("gpu.png"));
+  const lightlab::Image cpu = lightlab::readPng(out("cpu.png"));
+  ASSERT_EQ(gpu.width(), cpu.width());
+  ASSERT_EQ(gpu.height(), cpu.height());
+  long over = 0, exact = 0;
+  int maxError = 0;
+  for (int y = 0; y < gpu.height(); ++y) {
+    for (int x = 0; x < gpu.width(); ++x) {
+      const glm::ivec4 d = glm::abs(glm::ivec4(gpu.at(x, y)) - glm::ivec4(cpu.at(x, y)));
+      const int e = std::max({d.r, d.g, d.b, d.a});
+      over += e > 2;
+      exact += e == 0;
+      maxError = std::max(maxError, e);
+    }
+  }
+  std::printf("default scene, gpu vs cpu: max error %d, %ld pixels over 2, %ld of %d exact\n",
+              maxError, over, exact, gpu.width() * gpu.height());
+  EXPECT_LE(over * 1000, long(gpu.width()) * gpu.height()) << over << " pixels differ by > 2";
+}
+
+TEST_F(Drawing, UnknownRendererIsABadUsage) {
+  const Outcome r = lightlab({"render", "--renderer", "vulkan", "-o", out("x.png")});
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("--renderer"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out("x.png")));
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
 // Image differential tests of the CPU rasterizer's per-pixel Phong shading against Mesa: each
-// scene is drawn by lightlab::raster::render with Shading::Phong and by OSMesa (llvmpipe) with a
-// GLSL 1.20 program that interpolates the eye-space position and normal and evaluates the GL 2.1
-// §2.14.1 equation per fragment exactly as lighting/shade.cpp does. Out come per-scene coverage
-// and colour comparisons (tolerances below).
+// scene (tests/scenes: phongScenes(), shared with gpu_test) is drawn by lightlab::raster::render
+// with Shading::Phong and by OSMesa (llvmpipe) with a GLSL 1.20 program that interpolates the
+// eye-space position and normal and evaluates the GL 2.1 §2.14.1 equation per fragment exactly as
+// lighting/shade.cpp does. Out come per-scene coverage and colour comparisons (tolerances below).
 #define GL_GLEXT_PROTOTYPES 1  // libOSMesa exports the GL 2.0 shader entry points
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -12,21 +12,19 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
-#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "differential_scenes.h"
 #include "gl_state.h"
 #include "lightlab/image/diff.h"
 #include "lightlab/image/png.h"
 #include "lightlab/raster/raster.h"
-#include "lightlab/raster/test_shapes.h"
 #include "osmesa_context.h"
 
 namespace lightlab {
@@ -265,161 +263,7 @@ Image renderWithMesa(const Scene& s) {
   return Image::fromBottomUp(context.pixels().data(), s.width, s.height);
 }
 
-// ---- the scenes ----------------------------------------------------------------------------
-
-Scene base() {
-  Scene s;
-  s.width = s.height = 128;
-  s.clearColor = glm::vec4(0, 0, 0, 0);  // alpha 0 marks uncovered pixels
-  s.camera.viewFromWorld = glm::lookAt(glm::vec3(0, 0.5f, 3.5f), glm::vec3(0), glm::vec3(0, 1, 0));
-  s.shading = Shading::Phong;
-  s.lighting.lights[0].setEnabled(true);
-  s.lighting.lights[0].setPosition(glm::vec4(1, 1, 1, 0));
-  return s;
-}
-
-Object sphere(int slices, int stacks, glm::vec3 at = glm::vec3(0), float r = 1.0f) {
-  Object o;
-  o.mesh = testing::uvSphere(r, slices, stacks);
-  o.worldFromObject = glm::translate(glm::mat4(1.0f), at);
-  o.front.setDiffuse(glm::vec4(0.7f, 0.5f, 0.3f, 1));
-  o.front.setSpecular(glm::vec4(0.6f, 0.6f, 0.6f, 1));
-  o.front.setShininess(30.0f);
-  o.back.setDiffuse(glm::vec4(0.2f, 0.6f, 0.9f, 1));
-  return o;
-}
-
-// The upper half of a sphere turned so that its opening faces the viewer: the inside shows.
-Object openHemisphere() {
-  Object o = sphere(32, 16);
-  o.worldFromObject = glm::rotate(glm::mat4(1.0f), -1.2f, glm::vec3(1, 0, 0));
-  auto open = std::make_shared<Mesh>(*o.mesh);
-  open->indices.resize(open->indices.size() / 2);
-  o.mesh = open;
-  return o;
-}
-
-struct NamedScene {
-  std::string name;
-  std::function<Scene()> make;
-};
-
-std::vector<NamedScene> scenes() {
-  std::vector<NamedScene> v;
-  auto add = [&](std::string name, std::function<Scene()> f) { v.push_back({name, f}); };
-  add("phong_directional_coarse", [] {
-    Scene s = base();
-    s.objects.push_back(sphere(12, 6));
-    return s;
-  });
-  add("phong_directional_fine", [] {
-    Scene s = base();
-    s.objects.push_back(sphere(48, 24));
-    return s;
-  });
-  add("phong_point_attenuated", [] {
-    Scene s = base();
-    Light& l = s.lighting.lights[0];
-    l.setPosition(glm::vec4(1.5f, 1.0f, 0.5f, 1));
-    l.setConstantAttenuation(0.5f);
-    l.setLinearAttenuation(0.3f);
-    l.setQuadraticAttenuation(0.1f);
-    s.objects.push_back(sphere(32, 16));
-    return s;
-  });
-  add("phong_spot", [] {
-    // A 12° spot from the eye on a coarse floor: the disc falls between the vertices, so only
-    // per-pixel lighting shows it.
-    Scene s = base();
-    Light& l = s.lighting.lights[0];
-    l.setPosition(glm::vec4(0, 0, 0, 1));
-    l.setSpotDirection(glm::vec3(0, -0.05f, -1));
-    l.setSpotCutoff(12.0f);
-    l.setSpotExponent(8.0f);
-    Object floor;
-    floor.mesh = testing::grid(3.0f, 24);
-    floor.worldFromObject = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -4));
-    s.objects.push_back(floor);
-    return s;
-  });
-  add("phong_eight_lights", [] {
-    Scene s = base();
-    const glm::vec4 colors[8] = {{1, 0, 0, 1},          {0, 1, 0, 1},   {0, 0, 1, 1},
-                                 {1, 1, 0, 1},          {0, 1, 1, 1},   {1, 0, 1, 1},
-                                 {0.5f, 0.5f, 0.5f, 1}, {1, 0.5f, 0, 1}};
-    for (int i = 0; i < 8; ++i) {
-      Light& l = s.lighting.lights[std::size_t(i)];
-      l.setEnabled(true);
-      const float a = float(i) * 0.785f;
-      l.setPosition(i % 2 ? glm::vec4(std::cos(a), std::sin(a), 1, 0)
-                          : glm::vec4(2 * std::cos(a), 2 * std::sin(a), 0, 1));
-      l.setDiffuse(colors[i] * 0.5f);
-      l.setSpecular(colors[i]);
-      if (i == 3) {  // one spot among them, directional: the spot applies to it too
-        l.setSpotDirection(glm::vec3(-0.2f, -0.1f, -1));
-        l.setSpotCutoff(60.0f);
-        l.setSpotExponent(2.0f);
-      }
-    }
-    s.objects.push_back(sphere(40, 20));
-    return s;
-  });
-  add("phong_local_viewer", [] {
-    Scene s = base();
-    s.lighting.model.localViewer = true;
-    s.objects.push_back(sphere(40, 20));
-    return s;
-  });
-  add("phong_two_sided_open", [] {
-    Scene s = base();
-    s.lighting.model.twoSide = true;
-    s.objects.push_back(openHemisphere());
-    return s;
-  });
-  add("phong_one_sided_open", [] {
-    // One-sided: the inside is lit with the front material and the outward normal.
-    Scene s = base();
-    s.objects.push_back(openHemisphere());
-    return s;
-  });
-  add("phong_color_material", [] {
-    Scene s = base();
-    Object o = sphere(32, 16);
-    auto colored = std::make_shared<Mesh>(*o.mesh);
-    for (const glm::vec3& p : colored->positions) {
-      colored->colors.emplace_back(0.5f + 0.5f * p.x, 0.5f + 0.5f * p.y, 0.5f - 0.5f * p.z, 1);
-    }
-    o.mesh = colored;
-    o.colorMaterial = {true, Face::FrontAndBack, ColorMaterialMode::AmbientAndDiffuse};
-    s.objects.push_back(o);
-    return s;
-  });
-  add("phong_separate_specular", [] {
-    Scene s = base();
-    s.lighting.model.colorControl = ColorControl::SeparateSpecularColor;
-    s.objects.push_back(sphere(40, 20));
-    return s;
-  });
-  add("phong_wide_fov", [] {
-    Scene s = base();
-    s.camera.fovyDegrees = 110.0f;
-    s.camera.viewFromWorld =
-        glm::lookAt(glm::vec3(0, 0.3f, 1.2f), glm::vec3(0), glm::vec3(0, 1, 0));
-    s.objects.push_back(sphere(32, 16, glm::vec3(-0.9f, 0, 0), 0.7f));
-    s.objects.push_back(sphere(32, 16, glm::vec3(0.9f, 0, 0), 0.7f));
-    return s;
-  });
-  add("phong_rescale_normal", [] {
-    Scene s = base();
-    s.raster.normalize = false;
-    s.raster.rescaleNormal = true;
-    Object o = sphere(32, 16);
-    o.worldFromObject = glm::scale(glm::mat4(1.0f), glm::vec3(0.6f));
-    s.objects.push_back(o);
-    return s;
-  });
-  return v;
-}
+using testing::NamedScene;
 
 class MesaPhong : public ::testing::TestWithParam<NamedScene> {};
 
@@ -436,7 +280,7 @@ TEST_P(MesaPhong, MatchesMesa) {
   testing::expectImagesMatch(GetParam().name, ours, mesa, 2, 0.99);
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, MesaPhong, ::testing::ValuesIn(scenes()),
+INSTANTIATE_TEST_SUITE_P(Scenes, MesaPhong, ::testing::ValuesIn(testing::phongScenes()),
                          [](const auto& p) { return p.param.name; });
 
 }  // namespace

@@ -171,6 +171,12 @@ void writePng(const Image& image, const std::filesystem::path& path) {
   writeFileAtomically("writePng", path, bytes);
 }
 
+void writeFileAtomically(const std::filesystem::path& path, std::string_view bytes) {
+  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+  writeFileAtomically("writeFileAtomically", path,
+                      std::vector<unsigned char>(data, data + bytes.size()));
+}
+
 Image readPng(const std::filesystem::path& path) {
   const std::vector<unsigned char> bytes = readFile("readPng", path);
   if (bytes.size() < kPngSignature.size() ||

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string_view>
 #include <vector>
 
 #include "lightlab/image/image.h"
@@ -22,6 +23,10 @@ std::vector<unsigned char> encodePng(const Image& image);
 /// any failure (missing directory, no permission, disk full, path is a directory) the temporary
 /// file is removed, path is untouched, and std::runtime_error names path and the errno text.
 void writePng(const Image& image, const std::filesystem::path& path);
+
+/// Writes bytes (any file: text, JSON, C source) to path atomically, as writePng does, with the
+/// same failure behaviour; std::runtime_error messages start with "writeFileAtomically".
+void writeFileAtomically(const std::filesystem::path& path, std::string_view bytes);
 
 /// Reads the PNG at path, converted to RGBA8 (grey → (g,g,g), no alpha → 255, 16-bit → the high
 /// byte). Throws std::runtime_error naming path and the reason: the file cannot be read (errno

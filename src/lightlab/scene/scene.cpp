@@ -22,9 +22,9 @@ glm::mat4 eyeFromLightPlacement(const Scene& scene, std::size_t light) {
   glm::mat4 worldFromObject(1.0f);
   if (p.space == LightSpace::Object) {
     if (p.object >= scene.objects.size()) {
-      throw std::invalid_argument(fmt::format(
-          "light {} rides on object {}, but the scene has {} object(s)", light, p.object,
-          scene.objects.size()));
+      throw std::invalid_argument(
+          fmt::format("light {} rides on object {}, but the scene has {} object(s)", light,
+                      p.object, scene.objects.size()));
     }
     const Object& o = scene.objects[p.object];
     worldFromObject = o.source.model.empty() ? o.worldFromObject : o.source.worldFromModel;

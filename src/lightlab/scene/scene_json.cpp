@@ -513,8 +513,8 @@ Light readLight(Context& ctx, const Pointer& p, std::size_t index, const glm::ma
   // placing the light again (placeLights) keeps it.
   placement.space = space;
   const glm::mat4 spaceFromEye = glm::inverse(eyeFromSpace);
-  placement.position = r.has(p, "position") ? r.vec4(p / "position", kPosition)
-                                            : spaceFromEye * light.position();
+  placement.position =
+      r.has(p, "position") ? r.vec4(p / "position", kPosition) : spaceFromEye * light.position();
   placement.spotDirection = r.has(p, "spot_direction")
                                 ? r.vec3(p / "spot_direction", kXyz)
                                 : glm::mat3(spaceFromEye) * light.spotDirection();

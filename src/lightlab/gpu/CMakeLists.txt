@@ -1,0 +1,10 @@
+# gpu: GLSL generated for the lighting state, std140 uniform mirrors, a headless EGL context and
+# an OpenGL 3.3 core / ES 3.0 renderer of Scenes. GL and EGL come through libepoxy.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+
+lightlab_add_module(gpu
+  SOURCES glsl.cpp uniforms.cpp context.cpp renderer.cpp
+  DEPS lightlab::scene lightlab::lighting lightlab::image PkgConfig::EPOXY fmt::fmt ${CMAKE_DL_LIBS}
+  TESTS glsl_test.cpp gpu_render_test.cpp gpu_shade_test.cpp gpu_es_test.cpp
+  TEST_DEPS lightlab::raster lightlab_test_scenes)
