@@ -8,11 +8,11 @@ configure_file(default_state.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_
 
 add_executable(lightlab main.cpp shade_command.cpp shade_report.cpp scene_source.cpp sheet.cpp
                         render_command.cpp compare_command.cpp materials_command.cpp
-                        info_command.cpp profile_command.cpp)
+                        info_command.cpp profile_command.cpp code_command.cpp)
 target_include_directories(lightlab PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                             ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(lightlab PRIVATE LIGHTLAB_VERSION="${PROJECT_VERSION}")
 target_link_libraries(lightlab PRIVATE lightlab::scene lightlab::lighting lightlab::raster
-                                       lightlab::gpu lightlab::image lightlab::geometry
+                                       lightlab::gpu lightlab::codegen lightlab::image lightlab::geometry
                                        CLI11::CLI11 fmt::fmt
                                        nlohmann_json::nlohmann_json lightlab_warnings)

@@ -30,5 +30,8 @@ Command addMaterialsCommand(CLI::App& parent);
 Command addInfoCommand(CLI::App& parent);
 /// `lightlab profile [scene.json] --row Y -o out.png`: intensity along a scan line
 Command addProfileCommand(CLI::App& parent);
+/// `lightlab code [scene.json] [-o out.c] [--calls-only] [--all] [--exact-matrices]`: OpenGL 1.x C
+/// code
+Command addCodeCommand(CLI::App& parent);
 
 }  // namespace lightlab::cli

@@ -37,7 +37,8 @@ int main(int argc, char** argv) {
 
   const std::vector<Command> commands{addShadeCommand(app),   addRenderCommand(app),
                                       addCompareCommand(app), addMaterialsCommand(app),
-                                      addInfoCommand(app),    addProfileCommand(app)};
+                                      addInfoCommand(app),    addProfileCommand(app),
+                                      addCodeCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,73 @@
+// `lightlab code [scene.json] [-o out.c] [--calls-only]`: the OpenGL 1.x C code of a scene — a
+// whole OSMesa program that draws it and writes a PNG, or only its lighting calls (what the
+// studio shows beside the picture). Written atomically; what OpenGL 1.x cannot draw is noted on
+// stderr and in the code.
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "command.h"
+#include "lightlab/codegen/codegen.h"
+#include "lightlab/image/png.h"
+#include "scene_source.h"
+
+namespace lightlab::cli {
+
+/// `lightlab code [scene.json] [-o out.c] [--calls-only] [--all] [--exact-matrices]` (until
+/// command.h declares it).
+Command addCodeCommand(CLI::App& parent);
+
+Command addCodeCommand(CLI::App& parent) {
+  struct Options {
+    SceneOptions scene;
+    std::string output = "-";
+    bool callsOnly = false;
+    bool allParameters = false;
+    bool exactMatrices = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* app = parent.add_subcommand(
+      "code",
+      "Write the OpenGL 1.x C code of a scene: an OSMesa program that draws it, or only "
+      "its lighting calls");
+  addSceneOptions(*app, o->scene, /*withShading=*/true, DrawOptions::None);
+  app->add_option("-o,--output", o->output, "Output C file, written atomically; - is stdout")
+      ->capture_default_str();
+  app->add_flag("--calls-only", o->callsOnly,
+                "Only the lighting calls (glLightModel, glLightfv, glMaterialfv, ...), as the "
+                "studio shows them, not a whole program");
+  app->add_flag("--all", o->allParameters,
+                "Every parameter, not only those that differ from OpenGL's defaults");
+  app->add_flag("--exact-matrices", o->exactMatrices,
+                "The renderer's float matrices (glLoadMatrixf/glMultMatrixf) instead of "
+                "gluPerspective/gluLookAt; the program then needs no GLU");
+  app->footer(
+      "Examples:\n"
+      "  lightlab code examples/lecture/13c_spot_light.json -o spot.c\n"
+      "  cc -std=c99 spot.c $(pkg-config --cflags --libs osmesa glu) -lm -o spot && ./spot s.png\n"
+      "  lightlab code scene.json --calls-only --set shading=flat");
+  return {app, [o] {
+            const Scene scene = loadCliScene(o->scene);
+            codegen::ProgramOptions options;
+            options.calls.allParameters = o->allParameters;
+            options.calls.glu = !o->exactMatrices;
+            const std::string text = o->callsOnly ? codegen::lightingCalls(scene, options.calls)
+                                                  : codegen::cProgram(scene, options);
+            for (const std::string& note : codegen::substitutions(scene)) {
+              fmt::print(stderr, "lightlab: note: {}\n", note);
+            }
+            if (o->output == "-") {
+              if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size()) {
+                throw std::runtime_error("cannot write to standard output");
+              }
+            } else {
+              writeFileAtomically(o->output, text);
+            }
+            return kExitOk;
+          }};
+}
+
+}  // namespace lightlab::cli
