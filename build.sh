@@ -4,6 +4,7 @@
 #                     lightlab.png
 #   ./build.sh test   install missing packages, build (release) from scratch, run every test (ctest)
 #   ./build.sh asan   the same tests in the AddressSanitizer + UndefinedBehaviorSanitizer build
+#   ./build.sh studio install missing packages, build (release), start lightlab-studio (the demos)
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -30,6 +31,12 @@ case "$cmd" in
     build release
     ctest --preset release -j "$jobs"
     ;;
+  studio)
+    scripts/install-deps.sh
+    build release
+    shift
+    exec build/release/apps/studio/lightlab-studio "$@"
+    ;;
   asan)
     scripts/install-deps.sh
     [ "${CI:-}" = "true" ] && rm -rf build/asan-ubsan
@@ -37,7 +44,7 @@ case "$cmd" in
     ctest --preset asan-ubsan -j "$jobs"
     ;;
   *)
-    echo "usage: ./build.sh [run|test|asan]" >&2
+    echo "usage: ./build.sh [run|test|asan|studio]" >&2
     exit 2
     ;;
 esac

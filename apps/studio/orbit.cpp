@@ -1,0 +1,35 @@
+#include "orbit.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace lightlab::studio {
+
+glm::vec3 OrbitCamera::eye() const {
+  const float yaw = glm::radians(yawDegrees), pitch = glm::radians(pitchDegrees);
+  const glm::vec3 back(std::sin(yaw) * std::cos(pitch), std::sin(pitch),
+                       std::cos(yaw) * std::cos(pitch));
+  return target + distance * back;
+}
+
+void OrbitCamera::apply(Camera& camera) const {
+  Camera::LookAt l;
+  l.eye = eye();
+  l.center = target;
+  l.up = glm::vec3(0.0f, 1.0f, 0.0f);
+  camera.lookAt = l;
+  camera.viewFromWorld = glm::lookAt(l.eye, l.center, l.up);
+}
+
+void OrbitCamera::drag(float dx, float dy) {
+  yawDegrees = std::fmod(yawDegrees - 0.4f * dx, 360.0f);
+  pitchDegrees = std::clamp(pitchDegrees + 0.4f * dy, -89.0f, 89.0f);
+}
+
+void OrbitCamera::zoom(float notches) {
+  distance = std::clamp(distance * std::pow(0.9f, notches), 0.2f, 500.0f);
+}
+
+}  // namespace lightlab::studio

@@ -1,0 +1,28 @@
+// The orbit camera every demo view uses: yaw and pitch about a target at a distance, turned
+// into the gluLookAt arguments of a Camera. Dragging a view changes yaw and pitch, the wheel
+// changes the distance.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include "lightlab/scene/scene.h"
+
+namespace lightlab::studio {
+
+struct OrbitCamera {
+  float yawDegrees = 25.0f;    ///< about +y, 0 looks down −z
+  float pitchDegrees = 20.0f;  ///< above the horizon, clamped to (−89, 89)
+  float distance = 4.0f;       ///< from the target, clamped to [0.2, 500]
+  glm::vec3 target{0.0f};
+
+  /// The eye position in world space.
+  glm::vec3 eye() const;
+  /// Sets camera.viewFromWorld and camera.lookAt (so saveScene writes eye/center/up).
+  void apply(Camera& camera) const;
+  /// A drag of (dx, dy) pixels: 0.4° per pixel.
+  void drag(float dx, float dy);
+  /// A wheel step: each notch moves 10 % closer (positive) or farther.
+  void zoom(float notches);
+};
+
+}  // namespace lightlab::studio

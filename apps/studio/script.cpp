@@ -1,0 +1,79 @@
+#include "script.h"
+
+#include "lightlab/scene/input_error.h"
+
+namespace lightlab::studio {
+
+std::vector<ScriptCommand> parseScript(std::string_view text, std::string_view fileName) {
+  std::vector<ScriptCommand> out;
+  int line = 1;
+  std::size_t i = 0;
+  while (i <= text.size()) {
+    const std::size_t end = std::min(text.find('\n', i), text.size());
+    const std::string_view row = text.substr(i, end - i);
+    ScriptCommand cmd;
+    cmd.line = line;
+    std::size_t k = 0;
+    while (k < row.size()) {
+      const char c = row[k];
+      if (c == ' ' || c == '\t' || c == '\r') {
+        ++k;
+        continue;
+      }
+      if (c == '#') break;
+      std::string token;
+      if (c == '"') {
+        const std::size_t close = row.find('"', k + 1);
+        if (close == std::string_view::npos) {
+          throw InputError(std::string(fileName), line, static_cast<int>(k) + 1,
+                           "unterminated quote (expected a closing \")");
+        }
+        token = std::string(row.substr(k + 1, close - k - 1));
+        k = close + 1;
+      } else {
+        while (k < row.size() && row[k] != ' ' && row[k] != '\t' && row[k] != '\r' &&
+               row[k] != '#') {
+          token += row[k++];
+        }
+      }
+      cmd.tokens.push_back(std::move(token));
+    }
+    if (!cmd.tokens.empty()) out.push_back(std::move(cmd));
+    if (end == text.size()) break;
+    i = end + 1;
+    ++line;
+  }
+  return out;
+}
+
+std::string scriptHelp() {
+  return R"(Script commands (one per line; # starts a comment; "quotes" keep blanks):
+  demo lights|positioning|shading     switch to a demo
+  renderer gpu|cpu                    which renderer draws the views
+  difference on|off                   show |CPU - GPU| x 16 instead of the picture
+  set PATH VALUE...                   set a parameter as its widget does, e.g.
+                                        set lights[0].diffuse 1 0 0 1
+                                        set objects[0].front_material.shininess 64
+                                        set shading phong
+  preset front|back|both NAME         a material preset ("polished gold": quote names)
+  shape NAME [KEY=VALUE...]           the model (lights demo, shading demo): torus, teapot,
+                                        uvSphere, cube, planeGrid, ... with shape params
+  model FILE                          load a model file as the lit model (lights demo)
+  orbit YAW PITCH DISTANCE            the view's orbit camera (degrees, degrees, units)
+  space eye|world|object              positioning demo: where glLightfv(GL_POSITION) stands
+  eye-angle DEGREES                   positioning demo: move the eye around the scene
+  object-angle DEGREES                positioning demo: turn the object
+  tessellation N                      shading demo: slices of the sphere (stacks = N / 2)
+  overlay wireframe|normals on|off    shading demo overlays
+  scanline ROW                        shading demo: the row of the intensity plot
+  frames N                            let N frames pass (default 1)
+  screenshot view|window FILE [N]     write view N (default 0) or the whole window as PNG
+  save-scene FILE                     the demo's scene as a scene file (lightlab render)
+  save-code FILE                      the equivalent OpenGL C program (lightlab code)
+  print PATH                          print a parameter's value to stdout
+  reset                               the demo's defaults
+  quit                                close the studio (exit status 0)
+)";
+}
+
+}  // namespace lightlab::studio

@@ -1,0 +1,44 @@
+#include "script.h"
+
+#include <gtest/gtest.h>
+
+#include "lightlab/scene/input_error.h"
+
+namespace lightlab::studio {
+namespace {
+
+TEST(StudioScript, SplitsLinesTokensQuotesAndComments) {
+  const auto cmds = parseScript(
+      "# a comment\n\ndemo lights\nset lights[0].diffuse 1 0 0 1  # red\n"
+      "preset front \"polished gold\"\r\n  quit",
+      "s.txt");
+  ASSERT_EQ(cmds.size(), 4u);
+  EXPECT_EQ(cmds[0].line, 3);
+  EXPECT_EQ(cmds[0].tokens, (std::vector<std::string>{"demo", "lights"}));
+  EXPECT_EQ(cmds[1].tokens.size(), 6u);
+  EXPECT_EQ(cmds[2].tokens, (std::vector<std::string>{"preset", "front", "polished gold"}));
+  EXPECT_EQ(cmds[3].line, 6);
+  EXPECT_EQ(cmds[3].tokens, (std::vector<std::string>{"quit"}));
+}
+
+TEST(StudioScript, UnterminatedQuoteIsAnErrorAtItsPosition) {
+  try {
+    parseScript("demo lights\nsave-scene \"a b.json\n", "s.txt");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "s.txt:2:12: unterminated quote (expected a closing \")");
+  }
+}
+
+TEST(StudioScript, HelpListsEveryCommand) {
+  const std::string help = scriptHelp();
+  for (const char* c :
+       {"demo",   "renderer",   "difference", "set",          "preset",       "shape",   "model",
+        "orbit",  "space",      "eye-angle",  "object-angle", "tessellation", "overlay", "scanline",
+        "frames", "screenshot", "save-scene", "save-code",    "print",        "reset",   "quit"}) {
+    EXPECT_NE(help.find(std::string("\n  ") + c + " "), std::string::npos) << c;
+  }
+}
+
+}  // namespace
+}  // namespace lightlab::studio

@@ -1,0 +1,288 @@
+#include "studio.h"
+
+#include <cstdio>
+#include <stdexcept>
+
+#include <epoxy/gl.h>
+#include <fmt/format.h>
+#include <imgui.h>
+
+#include "lightlab/codegen/codegen.h"
+#include "lightlab/image/png.h"
+#include "lightlab/scene/scene_json.h"
+
+namespace lightlab::studio {
+namespace {
+
+std::size_t indexArg(const std::vector<std::string>& t, std::size_t at, std::size_t count) {
+  if (t.size() <= at) return 0;
+  const int i = std::stoi(t[at]);
+  if (i < 0 || static_cast<std::size_t>(i) >= count) {
+    throw std::invalid_argument(fmt::format("{}: view {} is outside [0, {}]", t[0], i, count - 1));
+  }
+  return static_cast<std::size_t>(i);
+}
+
+}  // namespace
+
+Studio::Studio(StudioOptions options) : options_(std::move(options)) {
+  try {
+    gpu_ = std::make_unique<gpu::Renderer>();
+  } catch (const std::exception& e) {
+    context_.say(
+        fmt::format("GPU renderer unavailable ({}); drawing with the CPU renderer", e.what()),
+        true);
+    options_.renderer = RendererKind::Cpu;
+  }
+  context_.renderers.gpu = gpu_.get();
+  context_.renderers.kind = options_.renderer;
+  demos_.push_back(makeLightsMaterialsDemo());
+  demos_.push_back(makeLightPositioningDemo());
+  demos_.push_back(makeShadingModelsDemo());
+  execute({"demo", options_.demo});
+}
+
+Studio::~Studio() {
+  demos_.clear();  // views free their GL objects while the context is current
+  gpu_.reset();
+}
+
+void Studio::execute(const std::vector<std::string>& t) {
+  const std::string& c = t[0];
+  auto onOff = [&](std::size_t at) {
+    if (t.size() != at + 1 || (t[at] != "on" && t[at] != "off")) {
+      throw std::invalid_argument(fmt::format("{}: expected on or off", c));
+    }
+    return t[at] == "on";
+  };
+  framesSinceChange_ = 0;
+  if (c == "demo") {
+    if (t.size() != 2) throw std::invalid_argument("demo: expected lights, positioning or shading");
+    for (std::size_t i = 0; i < demos_.size(); ++i) {
+      if (demos_[i]->id() == t[1]) {
+        current_ = i;
+        demos_[i]->markDirty();
+        return;
+      }
+    }
+    throw std::invalid_argument(
+        fmt::format("demo: \"{}\" is not lights, positioning or shading", t[1]));
+  }
+  if (c == "renderer") {
+    if (t.size() != 2 || (t[1] != "gpu" && t[1] != "cpu")) {
+      throw std::invalid_argument("renderer: expected gpu or cpu");
+    }
+    if (t[1] == "gpu" && gpu_ == nullptr) {
+      throw std::invalid_argument("renderer: the GPU renderer is unavailable in this session");
+    }
+    context_.renderers.kind = t[1] == "gpu" ? RendererKind::Gpu : RendererKind::Cpu;
+    for (auto& d : demos_) d->markDirty();
+    return;
+  }
+  if (c == "difference") {
+    const bool on = onOff(1);
+    if (on && gpu_ == nullptr) {
+      throw std::invalid_argument("difference: needs the GPU renderer, unavailable here");
+    }
+    context_.renderers.difference = on;
+    for (auto& d : demos_) d->markDirty();
+    return;
+  }
+  if (c == "set") {
+    if (t.size() < 3) throw std::invalid_argument("set: expected PATH VALUE...");
+    const std::vector<Param> ps = demo().params();
+    const Param* p = findParam(ps, t[1]);
+    if (p == nullptr) {
+      throw std::invalid_argument(
+          fmt::format("set: the {} demo has no parameter \"{}\"", demo().id(), t[1]));
+    }
+    setFromTokens(demo().paramScene(), *p, std::span<const std::string>(t).subspan(2));
+    demo().markDirty();
+    return;
+  }
+  if (c == "print") {
+    if (t.size() != 2) throw std::invalid_argument("print: expected PATH");
+    const std::vector<Param> ps = demo().params();
+    const Param* p = findParam(ps, t[1]);
+    if (p == nullptr) throw std::invalid_argument(fmt::format("print: no parameter \"{}\"", t[1]));
+    std::printf("%s = %s\n", p->path.c_str(), formatValue(demo().paramScene(), *p).c_str());
+    std::fflush(stdout);
+    return;
+  }
+  if (c == "frames") {
+    waitFrames_ = t.size() > 1 ? std::max(0, std::stoi(t[1])) : 1;
+    return;
+  }
+  if (c == "reset") {
+    demo().reset();
+    return;
+  }
+  if (c == "quit") {
+    quit_ = true;
+    return;
+  }
+  if (c == "screenshot") {
+    if (t.size() < 3) throw std::invalid_argument("screenshot: expected view|window FILE [N]");
+    if (t[1] == "window") {
+      pendingWindowShot_ = t[2];
+    } else if (t[1] == "view") {
+      screenshotView(t[2], indexArg(t, 3, demo().viewCount()));
+    } else {
+      throw std::invalid_argument("screenshot: expected view or window");
+    }
+    return;
+  }
+  if (c == "save-scene") {
+    if (t.size() < 2) throw std::invalid_argument("save-scene: expected FILE [N]");
+    const Scene& s = demo().sceneOfView(indexArg(t, 2, demo().viewCount()));
+    writeFileAtomically(t[1], saveScene(s).dump(2) + "\n");
+    return;
+  }
+  if (c == "save-code") {
+    if (t.size() < 2) throw std::invalid_argument("save-code: expected FILE [N]");
+    const Scene& s = demo().sceneOfView(indexArg(t, 2, demo().viewCount()));
+    writeFileAtomically(t[1], codegen::cProgram(s));
+    return;
+  }
+  if (!demo().command(t)) {
+    throw std::invalid_argument(
+        fmt::format("unknown command \"{}\" for the {} demo (see lightlab-studio --help-script)", c,
+                    demo().id()));
+  }
+  demo().markDirty();
+}
+
+void Studio::screenshotView(const std::string& file, std::size_t index) {
+  writePng(demo().view(index).image(), file);
+}
+
+void Studio::runScript() {
+  if (waitFrames_ > 0) {
+    --waitFrames_;
+    return;
+  }
+  while (next_ < options_.script.size() && !quit_) {
+    const ScriptCommand& cmd = options_.script[next_];
+    // Screenshots wait until two frames have drawn the state the commands before them set
+    // (ImGui lays out new widgets on their first frame).
+    if (cmd.tokens[0] == "screenshot" && framesSinceChange_ < 2) return;
+    try {
+      const int since = framesSinceChange_;
+      execute(cmd.tokens);
+      if (cmd.tokens[0] == "screenshot") framesSinceChange_ = since;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s:%d: %s\n", options_.scriptName.c_str(), cmd.line, e.what());
+      exitCode_ = 2;
+      quit_ = true;
+      return;
+    }
+    ++next_;
+    if (waitFrames_ > 0 || pendingWindowShot_) return;
+  }
+  if (next_ >= options_.script.size() && options_.quitAfterScript && !options_.script.empty() &&
+      !pendingWindowShot_) {
+    quit_ = true;
+  }
+}
+
+void Studio::toolbar() {
+  for (std::size_t i = 0; i < demos_.size(); ++i) {
+    if (i > 0) ImGui::SameLine();
+    const bool active = i == current_;
+    if (active)
+      ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+    if (ImGui::Button(std::string(demos_[i]->title()).c_str()))
+      execute({"demo", std::string(demos_[i]->id())});
+    if (active) ImGui::PopStyleColor();
+  }
+  ImGui::SameLine(0, 30);
+  int kind = context_.renderers.kind == RendererKind::Gpu ? 0 : 1;
+  ImGui::BeginDisabled(gpu_ == nullptr);
+  if (ImGui::RadioButton("GPU", &kind, 0)) execute({"renderer", "gpu"});
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (ImGui::RadioButton("CPU", &kind, 1)) execute({"renderer", "cpu"});
+  ImGui::SameLine();
+  bool diff = context_.renderers.difference;
+  ImGui::BeginDisabled(gpu_ == nullptr);
+  if (ImGui::Checkbox("difference |CPU - GPU|", &diff))
+    execute({"difference", diff ? "on" : "off"});
+  ImGui::EndDisabled();
+  ImGui::SameLine(0, 30);
+  if (ImGui::Button("Reset")) execute({"reset"});
+  ImGui::SameLine();
+  if (ImGui::Button("Screenshot")) {
+    const std::string view = fmt::format("studio-{}-{}.png", demo().id(), shotCounter_);
+    const std::string window = fmt::format("studio-{}-{}-window.png", demo().id(), shotCounter_);
+    ++shotCounter_;
+    try {
+      screenshotView(view, 0);
+      pendingWindowShot_ = window;
+      context_.say(fmt::format("wrote {} (the view) and {} (the window)", view, window));
+    } catch (const std::exception& e) {
+      context_.say(e.what(), true);
+    }
+  }
+  ImGui::SameLine(0, 30);
+  ImGui::TextDisabled("frame %.1f ms", frameMs_);
+}
+
+void Studio::frame(int windowWidth, int windowHeight) {
+  const auto now = std::chrono::steady_clock::now();
+  if (lastFrame_.time_since_epoch().count() != 0) {
+    frameMs_ = std::chrono::duration<double, std::milli>(now - lastFrame_).count();
+  }
+  lastFrame_ = now;
+  runScript();
+  // While a script runs, the pointer (wherever the X server left it) must not hover widgets:
+  // screenshots show the state the script set, not a tooltip.
+  ImGuiIO& io = ImGui::GetIO();
+  if (next_ < options_.script.size()) {
+    io.ConfigFlags |= ImGuiConfigFlags_NoMouse;
+  } else {
+    io.ConfigFlags &= ~ImGuiConfigFlags_NoMouse;
+  }
+  ImGui::SetNextWindowPos(ImVec2(0, 0));
+  ImGui::SetNextWindowSize(
+      ImVec2(static_cast<float>(windowWidth), static_cast<float>(windowHeight)));
+  ImGui::Begin("lightlab studio", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                   ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoSavedSettings);
+  toolbar();
+  ImGui::Separator();
+  if (!context_.status.empty()) {
+    if (context_.statusIsError) {
+      ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", context_.status.c_str());
+    } else {
+      ImGui::TextDisabled("%s", context_.status.c_str());
+    }
+  }
+  try {
+    demo().ui(context_);
+  } catch (const std::exception& e) {
+    context_.say(e.what(), true);
+  }
+  ImGui::End();
+  ++framesSinceChange_;
+}
+
+void Studio::afterRender(int framebufferWidth, int framebufferHeight) {
+  if (!pendingWindowShot_) return;
+  std::vector<unsigned char> rgba(static_cast<std::size_t>(framebufferWidth) *
+                                  static_cast<std::size_t>(framebufferHeight) * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_BACK);
+  glReadPixels(0, 0, framebufferWidth, framebufferHeight, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  Image shot = Image::fromBottomUp(rgba.data(), framebufferWidth, framebufferHeight);
+  for (glm::u8vec4& p : shot.pixels()) p.a = 255;
+  try {
+    writePng(shot, *pendingWindowShot_);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", options_.scriptName.c_str(), e.what());
+    exitCode_ = 2;
+    quit_ = true;
+  }
+  pendingWindowShot_.reset();
+}
+
+}  // namespace lightlab::studio

@@ -1,0 +1,347 @@
+// lightlab-studio end to end, under Xvfb with Mesa: scripted parameter changes go through the
+// same code paths as the widgets, and the screenshots must show the expected change (pixel
+// probes with the tolerances stated at each check). Also: a saved scene rendered by
+// `lightlab render` equals the studio's view, the generated C program run through Mesa draws
+// it, and the GPU view agrees with the CPU view. With LIGHTLAB_UPDATE_DOCS=1 the window
+// screenshots are copied to docs/studio/ (review them before committing).
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include <fmt/format.h>
+#include <glm/common.hpp>
+#include <glm/vec4.hpp>
+
+#include "lightlab/image/diff.h"
+#include "lightlab/image/png.h"
+
+namespace lightlab {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int status = -1;
+  std::string err, out;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path workDir(const std::string& test) {
+  const fs::path dir = fs::path(LIGHTLAB_STUDIO_WORK_DIR) / test;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// Runs a shell command line with stdout and stderr to files in dir.
+Outcome shell(const fs::path& dir, const std::string& command) {
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string line = fmt::format("cd '{}' && {} > '{}' 2> '{}'", dir.string(), command,
+                                       out.string(), err.string());
+  const int raw = std::system(line.c_str());
+  Outcome r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+// The studio on its own X server: a distinct starting display per test, -a moves past busy ones.
+Outcome studio(const fs::path& dir, const std::string& script, int display) {
+  std::ofstream(dir / "script.txt") << script;
+  return shell(dir, fmt::format("xvfb-run -a -n {} -s '-screen 0 1600x1000x24' '{}' --script "
+                                "script.txt --quit-after-script --timeout 300",
+                                display, LIGHTLAB_STUDIO_BINARY));
+}
+
+void haveXvfb() {
+  ASSERT_EQ(std::system("command -v xvfb-run > /dev/null"), 0)
+      << "xvfb-run is missing: scripts/install-deps.sh installs xvfb and xauth";
+}
+
+glm::ivec4 px(const Image& img, int x, int y) {
+  return glm::ivec4(img.at(x, y));
+}
+
+double meanAbsDiff(const Image& a, const Image& b, int x0, int y0, int x1, int y1) {
+  double sum = 0;
+  long n = 0;
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) {
+      const glm::ivec4 d = glm::abs(px(a, x, y) - px(b, x, y));
+      sum += d.r + d.g + d.b;
+      ++n;
+    }
+  }
+  return sum / (3.0 * static_cast<double>(n));
+}
+
+void copyToDocs(const fs::path& from, const std::string& name) {
+  const char* update = std::getenv("LIGHTLAB_UPDATE_DOCS");
+  if (update == nullptr || std::string(update) != "1") return;
+  const fs::path to = fs::path(LIGHTLAB_DOCS_DIR) / "studio" / name;
+  fs::create_directories(to.parent_path());
+  fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+}
+
+// Demo 1: each kind of call changes the picture as the equation says.
+TEST(StudioE2E, LightsAndMaterialsDemoFollowsTheCalls) {
+  haveXvfb();
+  const fs::path dir = workDir("lights");
+  const Outcome r = studio(dir, R"(demo lights
+renderer cpu
+screenshot view base.png
+screenshot window window.png
+set lights[0].diffuse 1 0 0 1
+set lights[0].specular 0 0 0 1
+screenshot view red.png
+set lights[0].enabled off
+screenshot view ambient_only.png
+set light_model.ambient 0 0 0 1
+screenshot view black.png
+set lights[0].enabled on
+set lights[0].diffuse 1 1 1 1
+preset both "polished silver"
+set objects[0].front_material.shininess 128
+screenshot view silver.png
+print objects[0].front_material.shininess
+)",
+                           120);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "objects[0].front_material.shininess = 128\n");
+  const Image base = readPng(dir / "base.png"), red = readPng(dir / "red.png");
+  const Image amb = readPng(dir / "ambient_only.png"), black = readPng(dir / "black.png");
+  ASSERT_EQ(base.width(), 640);
+  ASSERT_EQ(base.height(), 480);
+  // (320, 260) is on the teapot's body; (10, 10) is background.
+  const glm::ivec4 lit = px(base, 320, 260);
+  EXPECT_GT(lit.r, 120) << "brass under a white light";
+  const glm::ivec4 r0 = px(red, 320, 260);
+  EXPECT_GT(r0.r, 100);
+  EXPECT_LE(r0.g, 12) << "a red light on brass: only the global ambient's green is left";
+  // Light 0 off: emission (0) + global ambient 0.2 × brass ambient (0.329412, 0.223529,
+  // 0.027451) = (16.8, 11.4, 1.4) in 8 bits: every teapot pixel the same, within 1.
+  const glm::ivec4 a0 = px(amb, 320, 260);
+  EXPECT_NEAR(a0.r, 17, 1);
+  EXPECT_NEAR(a0.g, 11, 1);
+  EXPECT_NEAR(a0.b, 1, 1);
+  EXPECT_EQ(px(amb, 250, 200), a0);
+  // No light at all: the teapot is black on the clear colour (0.12, 0.12, 0.14).
+  EXPECT_EQ(px(black, 320, 260), glm::ivec4(0, 0, 0, 255));
+  EXPECT_EQ(px(black, 10, 10), glm::ivec4(31, 31, 36, 255));
+  // Silver with the tightest highlight is grey-ish: r ≈ g ≈ b wherever lit.
+  const glm::ivec4 s = px(readPng(dir / "silver.png"), 320, 260);
+  EXPECT_NEAR(s.r, s.g, 3);
+  EXPECT_NEAR(s.g, s.b, 3);
+  copyToDocs(dir / "window.png", "lights-materials.png");
+}
+
+// The saved scene renders identically with `lightlab render`; the C program run through Mesa
+// draws the same picture; the GPU renderer agrees with the CPU renderer.
+TEST(StudioE2E, SavedSceneCodeAndGpuMatchTheView) {
+  haveXvfb();
+  const fs::path dir = workDir("save");
+  std::string script = R"(demo lights
+renderer cpu
+shape torus
+preset front "polished gold"
+preset back ruby
+set light_model.two_side on
+set lights[1].enabled on
+set lights[1].diffuse 0 0.4 1 1
+set lights[1].position -3 1 2 1
+set lights[1].linear_attenuation 0.1
+orbit 40 25 4
+screenshot view gouraud_cpu.png
+save-scene gouraud.json
+save-code gouraud.c
+renderer gpu
+screenshot view gouraud_gpu.png
+set shading phong
+screenshot view phong_gpu.png
+renderer cpu
+screenshot view phong_cpu.png
+save-scene phong.json
+model "@MODELS@/cube.obj"
+orbit 30 30 5
+screenshot view model_cpu.png
+save-scene model.json
+)";
+  script.replace(script.find("@MODELS@"), 8, LIGHTLAB_MODELS_DIR);
+  const Outcome r = studio(dir, script, 130);
+  ASSERT_EQ(r.status, 0) << r.err;
+
+  // lightlab render of the saved files: the same CPU renderer, the same pixels.
+  for (const char* name : {"gouraud", "phong", "model"}) {
+    SCOPED_TRACE(name);
+    const Outcome render = shell(
+        dir, fmt::format("'{}' render {}.json -o {}_render.png", LIGHTLAB_BINARY, name, name));
+    ASSERT_EQ(render.status, 0) << render.err;
+    const ImageDiff d = compareImages(readPng(dir / fmt::format("{}_cpu.png", name)),
+                                      readPng(dir / fmt::format("{}_render.png", name)), 0);
+    EXPECT_EQ(d.maxError, 0) << describe(d);
+  }
+
+  // The generated C program, compiled and run through OSMesa: Mesa's fixed-function pipeline
+  // against our CPU renderer, the rasterizer's tolerance (max error 1/255).
+  const Outcome cc = shell(dir,
+                           "cc -std=c99 -O1 gouraud.c -o gouraud_prog "
+                           "$(pkg-config --cflags --libs osmesa glu) -lm");
+  ASSERT_EQ(cc.status, 0) << cc.err;
+  const Outcome prog = shell(dir, "./gouraud_prog gouraud_mesa.png");
+  ASSERT_EQ(prog.status, 0) << prog.err;
+  const ImageDiff mesa =
+      compareImages(readPng(dir / "gouraud_cpu.png"), readPng(dir / "gouraud_mesa.png"), 1);
+  EXPECT_TRUE(mesa.withinTolerance()) << describe(mesa);
+  std::printf("studio view vs its C program through Mesa: %s\n", describe(mesa).c_str());
+
+  // GPU vs CPU: llvmpipe's GLSL pow/rsqrt are approximations: 2/255, as in gpu_test.
+  for (const char* name : {"gouraud", "phong"}) {
+    SCOPED_TRACE(name);
+    const ImageDiff d = compareImages(readPng(dir / fmt::format("{}_cpu.png", name)),
+                                      readPng(dir / fmt::format("{}_gpu.png", name)), 2);
+    EXPECT_TRUE(d.withinTolerance()) << describe(d);
+    std::printf("%s: studio GPU view vs CPU view: %s\n", name, describe(d).c_str());
+  }
+}
+
+// Demo 2: a light after gluLookAt stays in the world when the eye moves; before it, it moves
+// with the eye; after the model transform, it turns with the object. Seen in the world view,
+// whose observer camera does not move.
+TEST(StudioE2E, LightPositioningDemoMovesLightsWithWhatTheyAreFixedTo) {
+  haveXvfb();
+  const fs::path dir = workDir("positioning");
+  const Outcome r = studio(dir, R"(demo positioning
+renderer cpu
+space world
+screenshot view world_0.png 0
+screenshot window window.png
+eye-angle 90
+screenshot view world_90.png 0
+space eye
+eye-angle 0
+screenshot view eye_0.png 0
+eye-angle 90
+screenshot view eye_90.png 0
+space object
+eye-angle 0
+object-angle 0
+screenshot view object_0.png 0
+object-angle 120
+screenshot view object_120.png 0
+space world
+set lights[0].type directional
+screenshot window directional.png
+)",
+                           140);
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto img = [&](const char* n) { return readPng(dir / n); };
+  // The floor, seen from the observer: x in [180, 500), y in [150, 350) of 520 × 400.
+  auto floorDiff = [&](const char* a, const char* b) {
+    return meanAbsDiff(img(a), img(b), 180, 150, 500, 350);
+  };
+  const double world = floorDiff("world_0.png", "world_90.png");
+  const double eye = floorDiff("eye_0.png", "eye_90.png");
+  const double object = floorDiff("object_0.png", "object_120.png");
+  std::printf(
+      "floor change when the eye turns 90 degrees: world light %.3f, eye light %.3f; "
+      "when the object turns 120 degrees: object light %.3f (mean levels)\n",
+      world, eye, object);
+  EXPECT_LT(world, 0.05) << "a world light must not move with the eye";
+  EXPECT_GT(eye, 2.0) << "an eye light must move with the eye";
+  EXPECT_GT(object, 2.0) << "an object light must turn with the object";
+  // The light's gizmo (yellow) is drawn over the world view.
+  const Image w = img("window.png");
+  int yellow = 0;
+  for (int y = 40; y < 480; ++y) {
+    for (int x = 0; x < 530; ++x) {
+      const glm::ivec4 c = px(w, x, y);
+      yellow += (c.r > 220 && c.g > 190 && c.b < 120) ? 1 : 0;
+    }
+  }
+  EXPECT_GT(yellow, 30) << "no light gizmo in the world view";
+  copyToDocs(dir / "window.png", "light-positioning.png");
+  copyToDocs(dir / "directional.png", "light-positioning-directional.png");
+}
+
+// Demo 3: flat shading has one colour per triangle; finer tessellation brings Gouraud towards
+// Phong (the Mach bands fade).
+TEST(StudioE2E, ShadingModelsDemoShowsFacetsAndMachBands) {
+  haveXvfb();
+  const fs::path dir = workDir("shading");
+  const Outcome r = studio(dir, R"(demo shading
+renderer cpu
+tessellation 8
+screenshot view flat_8.png 0
+screenshot view gouraud_8.png 2
+screenshot view phong_8.png 3
+tessellation 64
+screenshot view gouraud_64.png 2
+screenshot view phong_64.png 3
+tessellation 12
+overlay wireframe on
+screenshot window window.png
+)",
+                           150);
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto img = [&](const std::string& n) { return readPng(dir / n); };
+  auto colours = [](const Image& i) {
+    std::set<std::uint32_t> s;
+    for (const glm::u8vec4& p : i.pixels()) s.insert(p.r | (p.g << 8u) | (p.b << 16u));
+    return s.size();
+  };
+  const std::size_t flat = colours(img("flat_8.png")), gouraud = colours(img("gouraud_8.png"));
+  // 8 slices × 4 stacks: 48 triangles, about half of them facing the camera, + background.
+  EXPECT_LE(flat, 49u);
+  EXPECT_GT(gouraud, 20 * flat);
+  const double coarse = meanAbsDiff(img("gouraud_8.png"), img("phong_8.png"), 0, 0, 300, 300);
+  const double fine = meanAbsDiff(img("gouraud_64.png"), img("phong_64.png"), 0, 0, 300, 300);
+  std::printf(
+      "mean |Gouraud - Phong|: %.3f levels at 8 slices, %.3f at 64; flat shows %zu "
+      "colours, Gouraud %zu\n",
+      coarse, fine, flat, gouraud);
+  EXPECT_GT(coarse, 4.0 * fine);
+  copyToDocs(dir / "window.png", "shading-models.png");
+}
+
+TEST(StudioE2E, ScriptErrorsSayWhereAndWhat) {
+  haveXvfb();
+  const fs::path dir = workDir("errors");
+  Outcome r = studio(dir, "demo lights\n\nset lights[0].spot_cutoff 95\nquit\n", 160);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("script.txt:3: lights[0].spot_cutoff: GL_SPOT_CUTOFF = 95 is invalid: "
+                       "expected [0, 90] or 180"),
+            std::string::npos)
+      << r.err;
+  r = studio(dir, "demo shading\ntessellation 2\n", 165);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("script.txt:2: tessellation: 2 is outside [3, 128]"), std::string::npos)
+      << r.err;
+  r = studio(dir, "dmeo lights\n", 170);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("script.txt:1: unknown command \"dmeo\""), std::string::npos) << r.err;
+  // No X server: a clear message, exit status 1.
+  r = shell(dir, fmt::format("env -u DISPLAY -u WAYLAND_DISPLAY '{}' --timeout 5",
+                             LIGHTLAB_STUDIO_BINARY));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("lightlab-studio: cannot open a window"), std::string::npos) << r.err;
+  r = shell(dir, fmt::format("'{}' --script missing.txt", LIGHTLAB_STUDIO_BINARY));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("missing.txt"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace lightlab
