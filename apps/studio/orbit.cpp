@@ -1,7 +1,10 @@
 #include "orbit.h"
 
+#include "script.h"
+
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -26,6 +29,13 @@ void OrbitCamera::apply(Camera& camera) const {
 void OrbitCamera::drag(float dx, float dy) {
   yawDegrees = std::fmod(yawDegrees - 0.4f * dx, 360.0f);
   pitchDegrees = std::clamp(pitchDegrees + 0.4f * dy, -89.0f, 89.0f);
+}
+
+void OrbitCamera::setFromCommand(std::span<const std::string> t) {
+  if (t.size() != 4) throw std::invalid_argument("orbit: expected YAW PITCH DISTANCE");
+  yawDegrees = scriptNumber("orbit", t[1]);
+  pitchDegrees = std::clamp(scriptNumber("orbit", t[2]), -89.0f, 89.0f);
+  distance = std::clamp(scriptNumber("orbit", t[3]), 0.2f, 500.0f);
 }
 
 void OrbitCamera::zoom(float notches) {

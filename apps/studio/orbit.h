@@ -3,6 +3,9 @@
 // changes the distance.
 #pragma once
 
+#include <span>
+#include <string>
+
 #include <glm/vec3.hpp>
 
 #include "lightlab/scene/scene.h"
@@ -21,6 +24,9 @@ struct OrbitCamera {
   void apply(Camera& camera) const;
   /// A drag of (dx, dy) pixels: 0.4° per pixel.
   void drag(float dx, float dy);
+  /// The script command "orbit YAW PITCH DISTANCE" (tokens[0] == "orbit"); pitch and distance
+  /// are clamped as drag and zoom clamp them. Throws std::invalid_argument.
+  void setFromCommand(std::span<const std::string> tokens);
   /// A wheel step: each notch moves 10 % closer (positive) or farther.
   void zoom(float notches);
 };

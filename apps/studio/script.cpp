@@ -1,5 +1,11 @@
 #include "script.h"
 
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
 #include "lightlab/scene/input_error.h"
 
 namespace lightlab::studio {
@@ -44,6 +50,26 @@ std::vector<ScriptCommand> parseScript(std::string_view text, std::string_view f
     ++line;
   }
   return out;
+}
+
+float scriptNumber(std::string_view command, const std::string& token) {
+  float v = 0.0f;
+  const char* end = token.data() + token.size();
+  const auto [ptr, ec] = std::from_chars(token.data(), end, v);
+  if (ec != std::errc() || ptr != end || !std::isfinite(v)) {
+    throw std::invalid_argument(fmt::format("{}: \"{}\" is not a number", command, token));
+  }
+  return v;
+}
+
+int scriptInteger(std::string_view command, const std::string& token) {
+  int v = 0;
+  const char* end = token.data() + token.size();
+  const auto [ptr, ec] = std::from_chars(token.data(), end, v);
+  if (ec != std::errc() || ptr != end) {
+    throw std::invalid_argument(fmt::format("{}: \"{}\" is not an integer", command, token));
+  }
+  return v;
 }
 
 std::string scriptHelp() {

@@ -19,6 +19,11 @@ struct ScriptCommand {
 /// unterminated quote.
 std::vector<ScriptCommand> parseScript(std::string_view text, std::string_view fileName);
 
+/// A script argument as a finite number / an integer. Throws std::invalid_argument
+/// "COMMAND: \"TOKEN\" is not a number" (or "not an integer").
+float scriptNumber(std::string_view command, const std::string& token);
+int scriptInteger(std::string_view command, const std::string& token);
+
 /// One line per command: its syntax and what it does.
 std::string scriptHelp();
 

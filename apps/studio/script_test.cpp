@@ -42,3 +42,27 @@ TEST(StudioScript, HelpListsEveryCommand) {
 
 }  // namespace
 }  // namespace lightlab::studio
+
+namespace lightlab::studio {
+namespace {
+
+TEST(StudioScript, NumbersAreCheckedWithTheCommandNamed) {
+  EXPECT_EQ(scriptNumber("orbit", "-12.5"), -12.5f);
+  EXPECT_EQ(scriptInteger("frames", "3"), 3);
+  try {
+    scriptNumber("orbit", "4x");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "orbit: \"4x\" is not a number");
+  }
+  EXPECT_THROW(scriptNumber("orbit", "inf"), std::invalid_argument);
+  try {
+    scriptInteger("tessellation", "2.5");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "tessellation: \"2.5\" is not an integer");
+  }
+}
+
+}  // namespace
+}  // namespace lightlab::studio

@@ -16,7 +16,7 @@ namespace {
 
 std::size_t indexArg(const std::vector<std::string>& t, std::size_t at, std::size_t count) {
   if (t.size() <= at) return 0;
-  const int i = std::stoi(t[at]);
+  const int i = scriptInteger(t[0], t[at]);
   if (i < 0 || static_cast<std::size_t>(i) >= count) {
     throw std::invalid_argument(fmt::format("{}: view {} is outside [0, {}]", t[0], i, count - 1));
   }
@@ -110,7 +110,7 @@ void Studio::execute(const std::vector<std::string>& t) {
     return;
   }
   if (c == "frames") {
-    waitFrames_ = t.size() > 1 ? std::max(0, std::stoi(t[1])) : 1;
+    waitFrames_ = t.size() > 1 ? std::max(0, scriptInteger("frames", t[1])) : 1;
     return;
   }
   if (c == "reset") {

@@ -13,6 +13,7 @@
 #include "demos/widgets.h"
 #include "lightlab/geometry/shapes.h"
 #include "overlay.h"
+#include "script.h"
 
 namespace lightlab::studio {
 namespace {
@@ -91,7 +92,7 @@ class LightPositioningDemo final : public Demo {
   bool command(std::span<const std::string> t) override {
     auto number = [&](const char* what) {
       if (t.size() != 2) throw std::invalid_argument(fmt::format("{}: expected DEGREES", what));
-      return std::stof(t[1]);
+      return scriptNumber(t[0], t[1]);
     };
     if (t[0] == "space") {
       if (t.size() != 2) throw std::invalid_argument("space: expected eye, world or object");
@@ -114,10 +115,7 @@ class LightPositioningDemo final : public Demo {
       return true;
     }
     if (t[0] == "orbit") {
-      if (t.size() != 4) throw std::invalid_argument("orbit: expected YAW PITCH DISTANCE");
-      observer_.yawDegrees = std::stof(t[1]);
-      observer_.pitchDegrees = std::clamp(std::stof(t[2]), -89.0f, 89.0f);
-      observer_.distance = std::clamp(std::stof(t[3]), 0.2f, 500.0f);
+      observer_.setFromCommand(t);
       update();
       return true;
     }

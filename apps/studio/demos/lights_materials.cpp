@@ -17,6 +17,7 @@
 #include "lightlab/scene/materials.h"
 #include "lightlab/scene/model_import.h"
 #include "lightlab/scene/scene_json.h"
+#include "script.h"
 
 namespace lightlab::studio {
 namespace {
@@ -100,10 +101,7 @@ class LightsMaterialsDemo final : public Demo {
       return true;
     }
     if (t[0] == "orbit") {
-      if (t.size() != 4) throw std::invalid_argument("orbit: expected YAW PITCH DISTANCE");
-      orbit_.yawDegrees = std::stof(t[1]);
-      orbit_.pitchDegrees = std::clamp(std::stof(t[2]), -89.0f, 89.0f);
-      orbit_.distance = std::clamp(std::stof(t[3]), 0.2f, 500.0f);
+      orbit_.setFromCommand(t);
       updateCamera();
       return true;
     }
@@ -148,7 +146,7 @@ class LightsMaterialsDemo final : public Demo {
       throw std::invalid_argument(fmt::format("shape: \"{}\" is not KEY=VALUE", kv));
     }
     const std::string k = kv.substr(0, eq);
-    const float v = std::stof(kv.substr(eq + 1));
+    const float v = scriptNumber("shape", kv.substr(eq + 1));
     const int n = static_cast<int>(v);
     if (k == "grid")
       p.grid = n;

@@ -12,6 +12,7 @@
 #include "demos/widgets.h"
 #include "lightlab/geometry/shapes.h"
 #include "overlay.h"
+#include "script.h"
 
 namespace lightlab::studio {
 namespace {
@@ -71,7 +72,7 @@ class ShadingModelsDemo final : public Demo {
     };
     if (t[0] == "tessellation") {
       if (t.size() != 2) throw std::invalid_argument("tessellation: expected N in [3, 128]");
-      const int n = std::stoi(t[1]);
+      const int n = scriptInteger(t[0], t[1]);
       if (n < 3 || n > 128) {
         throw std::invalid_argument(fmt::format("tessellation: {} is outside [3, 128]", n));
       }
@@ -104,7 +105,7 @@ class ShadingModelsDemo final : public Demo {
     }
     if (t[0] == "scanline") {
       if (t.size() != 2) throw std::invalid_argument("scanline: expected ROW");
-      const int row = std::stoi(t[1]);
+      const int row = scriptInteger(t[0], t[1]);
       if (row < 0 || row >= base_.height) {
         throw std::invalid_argument(
             fmt::format("scanline: {} is outside [0, {}]", row, base_.height - 1));
@@ -113,10 +114,7 @@ class ShadingModelsDemo final : public Demo {
       return true;
     }
     if (t[0] == "orbit") {
-      if (t.size() != 4) throw std::invalid_argument("orbit: expected YAW PITCH DISTANCE");
-      orbit_.yawDegrees = std::stof(t[1]);
-      orbit_.pitchDegrees = std::clamp(std::stof(t[2]), -89.0f, 89.0f);
-      orbit_.distance = std::clamp(std::stof(t[3]), 0.2f, 500.0f);
+      orbit_.setFromCommand(t);
       updateCamera();
       return true;
     }
