@@ -16,6 +16,58 @@ glm::mat4 Camera::clipFromView(float aspect) const {
   return glm::perspective(glm::radians(fovyDegrees), aspect, nearPlane, farPlane);
 }
 
+void validateScene(const Scene& scene) {
+  auto checkSize = [](const char* name, int v) {
+    if (v < 1 || v > Image::kMaxSize) {
+      throw std::invalid_argument(
+          fmt::format("scene {} = {} is invalid: expected [1, {}]", name, v, Image::kMaxSize));
+    }
+  };
+  checkSize("width", scene.width);
+  checkSize("height", scene.height);
+  for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+    const Object& obj = scene.objects[o];
+    if (!obj.mesh) throw std::invalid_argument(fmt::format("object {}: no mesh", o));
+    const Mesh& m = *obj.mesh;
+    const std::size_t n = m.positions.size();
+    if (m.normals.size() != n) {
+      throw std::invalid_argument(
+          fmt::format("object {}: {} normals for {} positions (expected one per position)", o,
+                      m.normals.size(), n));
+    }
+    if (!m.colors.empty() && m.colors.size() != n) {
+      throw std::invalid_argument(
+          fmt::format("object {}: {} colors for {} positions (expected none or one per position)",
+                      o, m.colors.size(), n));
+    }
+    if (!m.texcoords.empty() && m.texcoords.size() != n) {
+      throw std::invalid_argument(fmt::format(
+          "object {}: {} texcoords for {} positions (expected none or one per position)", o,
+          m.texcoords.size(), n));
+    }
+    if (obj.texture) {
+      const Texture& t = *obj.texture;
+      if (t.width < 1 || t.height < 1 || t.width > Image::kMaxSize || t.height > Image::kMaxSize ||
+          t.texels.size() != std::size_t(t.width) * std::size_t(t.height)) {
+        throw std::invalid_argument(fmt::format(
+            "object {}: texture {}x{} with {} texels is invalid: expected sizes in [1, 16384] "
+            "and width*height texels",
+            o, t.width, t.height, t.texels.size()));
+      }
+    }
+    if (m.indices.size() % 3 != 0) {
+      throw std::invalid_argument(fmt::format(
+          "object {}: {} indices is not a multiple of 3 (triangles)", o, m.indices.size()));
+    }
+    for (std::size_t i = 0; i < m.indices.size(); ++i) {
+      if (m.indices[i] >= n) {
+        throw std::invalid_argument(fmt::format(
+            "object {}: index {} at position {} is out of range [0, {})", o, m.indices[i], i, n));
+      }
+    }
+  }
+}
+
 glm::mat4 eyeFromLightPlacement(const Scene& scene, std::size_t light) {
   if (light >= scene.lightPlacements.size()) return glm::mat4(1.0f);
   const LightPlacement& p = scene.lightPlacements[light];

@@ -159,6 +159,13 @@ struct Scene {
   std::vector<LightPlacement> lightPlacements;
 };
 
+/// Checks what every renderer relies on: width and height in [1, Image::kMaxSize]; each object
+/// has a mesh whose normals (and colours, texcoords when present) number one per position,
+/// whose index count is a multiple of 3 and whose indices are in range; each texture's size is
+/// in range and matches its texels. Throws std::invalid_argument naming the object and the
+/// problem.
+void validateScene(const Scene& scene);
+
 /// The modelview in force at light i's glLightfv, from its placement (identity for eye space or
 /// no placement). A model's object space is the model's "transform" (ObjectSource).
 /// Throws std::invalid_argument when an object placement names no object of the scene.

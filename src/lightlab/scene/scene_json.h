@@ -67,12 +67,13 @@ inline constexpr std::array<NamedValue<TexEnvMode>, 3> kTexEnvNames{{
 
 /// Parses a scene document. Keys left out keep OpenGL's defaults (and 512 × 384 pixels); lights
 /// default to "world" space (placed with the camera's view, as glLightfv after gluLookAt) and
-/// are stored in eye space, with their placement in Scene::lightPlacements. Each override is `path=value`: a dotted path with [i] indices into
-/// the document (`camera.fovy_degrees=30`, `lights[1].diffuse=[1,0,0,1]`), its value JSON or,
-/// failing that, a plain string; overrides are applied in order to the parsed document before it
-/// is validated. Model, texture paths are relative to baseDir (the scene file's directory).
-/// fileName is used only in messages. Throws InputError at "file:line:column" for every problem
-/// in the text, and at "--set <override>" (no position) for a problem in an override's value.
+/// are stored in eye space, with their placement in Scene::lightPlacements. Each override is
+/// `path=value`: a dotted path with [i] indices into the document (`camera.fovy_degrees=30`,
+/// `lights[1].diffuse=[1,0,0,1]`), its value JSON or, failing that, a plain string; overrides are
+/// applied in order to the parsed document before it is validated. Model, texture paths are
+/// relative to baseDir (the scene file's directory). fileName is used only in messages. Throws
+/// InputError at "file:line:column" for every problem in the text, and at "--set <override>" (no
+/// position) for a problem in an override's value.
 Scene loadScene(std::string_view text, std::string_view fileName,
                 const std::vector<std::string>& overrides = {},
                 const std::filesystem::path& baseDir = {});
@@ -84,11 +85,12 @@ Scene loadSceneFile(const std::filesystem::path& path,
 
 /// The scene in the same format with every key written out: lights in the space of their
 /// placement (Scene::lightPlacements) when placing them again from it gives the stored light,
-/// else in eye space ("space": "eye"), the camera as eye/center/up when it came from them (else view_matrix), each object's
-/// transform as 16 numbers, materials inline (preset and named materials are written as their
-/// values), meshes as the shape + params or model they came from (Object::source), textures as
-/// their checker or file. Loading the result (with the same baseDir) gives an equal scene.
-/// Throws std::invalid_argument for an object without a source (a mesh built in code).
+/// else in eye space ("space": "eye"), the camera as eye/center/up when it came from them (else
+/// view_matrix), each object's transform as 16 numbers, materials inline (preset and named
+/// materials are written as their values), meshes as the shape + params or model they came from
+/// (Object::source), textures as their checker or file. Loading the result (with the same baseDir)
+/// gives an equal scene. Throws std::invalid_argument for an object without a source (a mesh built
+/// in code).
 nlohmann::json saveScene(const Scene& scene);
 
 /// The built-in scene (examples/scenes/default.json, embedded at configure time): a lit teapot

@@ -575,3 +575,35 @@ TEST(SceneJson, SchemaListsEveryKey) {
 
 }  // namespace
 }  // namespace lightlab
+
+namespace lightlab {
+namespace {
+
+TEST(Scene, ValidateNamesTheObjectAndTheProblem) {
+  Scene s = defaultScene();
+  EXPECT_NO_THROW(validateScene(s));
+  auto message = [](const Scene& bad) {
+    try {
+      validateScene(bad);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  Scene wide = s;
+  wide.width = 20000;
+  EXPECT_EQ(message(wide), "scene width = 20000 is invalid: expected [1, 16384]");
+  Scene noMesh = s;
+  noMesh.objects[1].mesh.reset();
+  EXPECT_EQ(message(noMesh), "object 1: no mesh");
+  Scene badIndex = s;
+  Mesh m = *s.objects[0].mesh;
+  m.indices[4] = static_cast<std::uint32_t>(m.positions.size());
+  badIndex.objects[0].mesh = std::make_shared<const Mesh>(m);
+  EXPECT_EQ(message(badIndex),
+            fmt::format("object 0: index {} at position 4 is out of range [0, {})",
+                        m.positions.size(), m.positions.size()));
+}
+
+}  // namespace
+}  // namespace lightlab
