@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -174,6 +175,11 @@ struct Case {
   NamedScene scene;
   std::string group;  // "raster", "phong", "gpu": the scene list it comes from
 };
+
+// What ctest and gtest print for a case (else gtest dumps the object's bytes).
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.group << "/" << c.scene.name;
+}
 
 std::vector<Case> allCases() {
   std::vector<Case> v;

@@ -1,7 +1,18 @@
 lightlab_add_module(raster
-  SOURCES raster.cpp texture.cpp
+  SOURCES pipeline.cpp raster.cpp texture.cpp
   DEPS lightlab::lighting lightlab::scene lightlab::image fmt::fmt Threads::Threads
-  TESTS raster_test.cpp texture_test.cpp)
+  TESTS pipeline_test.cpp raster_test.cpp texture_test.cpp)
 target_compile_definitions(raster_test PRIVATE
   LIGHTLAB_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden/raster")
 target_compile_definitions(raster_test PRIVATE LIGHTLAB_GALLERY_DIR="${PROJECT_SOURCE_DIR}/docs/gallery")
+
+# Lines and points against Mesa llvmpipe (OSMesa), the reference OpenGL.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIGHTLAB_RASTER_OSMESA IMPORTED_TARGET osmesa)
+if(LIGHTLAB_RASTER_OSMESA_FOUND)
+  add_executable(raster_mesa_test pipeline_mesa_test.cpp)
+  target_include_directories(raster_mesa_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/mesa)
+  target_link_libraries(raster_mesa_test PRIVATE lightlab_raster PkgConfig::LIGHTLAB_RASTER_OSMESA
+                        GTest::gtest_main lightlab_warnings)
+  gtest_discover_tests(raster_mesa_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endif()

@@ -1,0 +1,927 @@
+#include "lightlab/raster/pipeline.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <condition_variable>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+
+#include "lightlab/lighting/shade.h"
+#include "lightlab/raster/setup.h"
+#include "lightlab/raster/texture.h"
+
+namespace lightlab::raster {
+namespace {
+
+constexpr int kTileSize = 64;
+// Guard band: triangles are clipped against |x|, |y| ≤ kGuardBand · w, so window coordinates
+// stay within a few viewports of the screen and the 64-bit edge functions cannot overflow.
+constexpr float kGuardBand = 4.0f;
+constexpr int kMaxViewportSize = 16384;
+constexpr int kMaxViewportOffset = 32768;
+
+using Vertex = PipelineVertex;
+
+Vertex lerp(const Vertex& a, const Vertex& b, float t) {
+  auto mix = [t](const auto& u, const auto& v) { return u + (v - u) * t; };
+  return {mix(a.clip, b.clip),
+          mix(a.pEye, b.pEye),
+          mix(a.nEye, b.nEye),
+          mix(a.color, b.color),
+          mix(a.front, b.front),
+          mix(a.back, b.back),
+          mix(a.frontSecondary, b.frontSecondary),
+          mix(a.backSecondary, b.backSecondary),
+          mix(a.st, b.st)};
+}
+
+// Sutherland–Hodgman against one plane d(v) ≥ 0.
+template <class Dist>
+void clipPolygon(std::vector<Vertex>& poly, std::vector<Vertex>& scratch, Dist dist) {
+  scratch.clear();
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Vertex& a = poly[i];
+    const Vertex& b = poly[(i + 1) % poly.size()];
+    const float da = dist(a.clip), db = dist(b.clip);
+    if (da >= 0.0f) scratch.push_back(a);
+    if ((da >= 0.0f) != (db >= 0.0f)) scratch.push_back(lerp(a, b, da / (da - db)));
+  }
+  poly.swap(scratch);
+}
+
+// The six planes of the view volume, d(v) ≥ 0 inside (GL 2.1 §2.12).
+float viewVolumeDistance(const glm::vec4& c, int plane) {
+  switch (plane) {
+    case 0:
+      return c.w + c.z;
+    case 1:
+      return c.w - c.z;
+    case 2:
+      return c.w - c.x;
+    case 3:
+      return c.w + c.x;
+    case 4:
+      return c.w - c.y;
+    default:
+      return c.w + c.y;
+  }
+}
+
+std::uint8_t toUnorm8(float c) {
+  // Clamp then round to nearest, as GL 2.1 §2.14.9 converts colours to fixed point.
+  return static_cast<std::uint8_t>(std::lrint(std::clamp(c, 0.0f, 1.0f) * 255.0f));
+}
+
+bool depthPasses(DepthFunc f, float z, float stored) {
+  switch (f) {
+    case DepthFunc::Never:
+      return false;
+    case DepthFunc::Less:
+      return z < stored;
+    case DepthFunc::Equal:
+      return z == stored;
+    case DepthFunc::LessEqual:
+      return z <= stored;
+    case DepthFunc::Greater:
+      return z > stored;
+    case DepthFunc::NotEqual:
+      return z != stored;
+    case DepthFunc::GreaterEqual:
+      return z >= stored;
+    case DepthFunc::Always:
+      return true;
+  }
+  return true;
+}
+
+bool validViewport(const PixelRect& v) {
+  return v.width >= 1 && v.height >= 1 && v.width <= kMaxViewportSize &&
+         v.height <= kMaxViewportSize && std::abs(v.x) <= kMaxViewportOffset &&
+         std::abs(v.y) <= kMaxViewportOffset;
+}
+
+// A triangle ready to rasterize: fixed-point edges plus what its fragments interpolate.
+struct Triangle {
+  FixedTriangle fixed;
+  Vertex v[3];      // in the (counter-clockwise) order of `fixed`
+  glm::vec2 xy[3];  // unsnapped window position: attributes interpolate from these, as
+                    // llvmpipe's setup does (coverage uses the snapped `fixed`)
+  float z[3];       // window depth, linear in screen space
+  float invW[3];    // 1/w for perspective correction
+  bool backFacing;
+  glm::vec4 flatPrimary;  // flat shading: the provoking vertex's colours
+  glm::vec3 flatSecondary;
+  std::uint32_t state;
+};
+
+// A 1-pixel line as llvmpipe draws it (lp_setup_line.c): a parallelogram one pixel across the
+// minor axis, its ends moved so that the diamond-exit rule of GL 2.1 §3.4.1 decides the end
+// pixels, rasterized with the triangle fill rule. Coordinates are llvmpipe's: y down (gallium
+// framebuffers put row 0 at the top), in 1/256 pixel, shifted by half a pixel so that pixel
+// (i, j) is sampled at (i, j)·256.
+struct Line {
+  std::int64_t c[4], dcdx[4], dcdy[4];  // edge k: c − dcdx·X + dcdy·Y > 0 inside
+  int minX, minY, maxX, maxY;           // GL pixel bounds (y up), inclusive
+  Vertex v[2];
+  bool xMajor;
+  float major[2];  // the endpoints' major-axis coordinate (x; or y down), unsnapped
+  float z[2];
+  float invW[2];
+  std::uint32_t state;
+};
+
+struct Point {
+  int x, y;  // the GL pixel
+  Vertex v;
+  float z;
+  std::uint32_t state;
+};
+
+// Bin entries: primitive index in the low 30 bits, kind in the top two.
+constexpr std::uint32_t kKindShift = 30;
+constexpr std::uint32_t kIndexMask = (std::uint32_t{1} << kKindShift) - 1;
+enum Kind : std::uint32_t { kTriangle = 0, kLine = 1, kPoint = 2 };
+
+// Worker threads that live as long as the pipeline: run(f) calls f on every worker and on the
+// caller, and returns when all have returned.
+class WorkerPool {
+ public:
+  explicit WorkerPool(int workers) {
+    for (int i = 0; i < workers; ++i) threads_.emplace_back([this] { loop(); });
+  }
+  ~WorkerPool() {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    for (std::thread& t : threads_) t.join();
+  }
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
+
+  void run(const std::function<void()>& f) {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      job_ = &f;
+      running_ = int(threads_.size());
+      ++generation_;
+    }
+    wake_.notify_all();
+    f();
+    std::unique_lock<std::mutex> lock(mutex_);
+    done_.wait(lock, [this] { return running_ == 0; });
+    job_ = nullptr;
+  }
+
+ private:
+  void loop() {
+    std::uint64_t seen = 0;
+    for (;;) {
+      const std::function<void()>* job = nullptr;
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
+        if (stop_) return;
+        seen = generation_;
+        job = job_;
+      }
+      (*job)();
+      {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        --running_;
+      }
+      done_.notify_one();
+    }
+  }
+
+  std::vector<std::thread> threads_;
+  std::mutex mutex_;
+  std::condition_variable wake_, done_;
+  const std::function<void()>* job_ = nullptr;
+  std::uint64_t generation_ = 0;
+  int running_ = 0;
+  bool stop_ = false;
+};
+
+}  // namespace
+
+Framebuffer::Framebuffer(int w, int h) : width(w), height(h) {
+  if (w < 1 || h < 1 || w > 16384 || h > 16384) {
+    throw std::invalid_argument(
+        fmt::format("framebuffer {}x{} is invalid: expected sizes in [1, 16384]", w, h));
+  }
+  color.assign(std::size_t(w) * std::size_t(h), glm::u8vec4(0));
+  depth.assign(color.size(), 1.0f);
+}
+
+namespace {
+// rect ∩ the framebuffer as [x0, x1) × [y0, y1).
+struct Span {
+  int x0, y0, x1, y1;
+};
+Span clampRect(const Framebuffer& fb, const std::optional<PixelRect>& rect) {
+  if (!rect) return {0, 0, fb.width, fb.height};
+  const PixelRect& r = *rect;
+  const auto x1 = std::int64_t{r.x} + std::max(r.width, 0);
+  const auto y1 = std::int64_t{r.y} + std::max(r.height, 0);
+  return {std::clamp(r.x, 0, fb.width), std::clamp(r.y, 0, fb.height),
+          int(std::clamp<std::int64_t>(x1, 0, fb.width)),
+          int(std::clamp<std::int64_t>(y1, 0, fb.height))};
+}
+}  // namespace
+
+void Framebuffer::clearColor(const glm::vec4& rgba, std::optional<PixelRect> rect,
+                             glm::bvec4 mask) {
+  const glm::u8vec4 c(toUnorm8(rgba.r), toUnorm8(rgba.g), toUnorm8(rgba.b), toUnorm8(rgba.a));
+  const Span s = clampRect(*this, rect);
+  for (int y = s.y0; y < s.y1; ++y) {
+    for (int x = s.x0; x < s.x1; ++x) {
+      glm::u8vec4& p = color[std::size_t(y) * std::size_t(width) + std::size_t(x)];
+      for (int k = 0; k < 4; ++k) {
+        if (mask[k]) p[k] = c[k];
+      }
+    }
+  }
+}
+
+void Framebuffer::clearDepth(float value, std::optional<PixelRect> rect, bool mask) {
+  if (!mask) return;
+  const float d = std::clamp(value, 0.0f, 1.0f);
+  const Span s = clampRect(*this, rect);
+  for (int y = s.y0; y < s.y1; ++y) {
+    std::fill_n(
+        depth.begin() + std::ptrdiff_t(std::size_t(y) * std::size_t(width) + std::size_t(s.x0)),
+        std::max(s.x1 - s.x0, 0), d);
+  }
+}
+
+Image Framebuffer::toImage() const {
+  Image image(width, height);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      image.at(x, height - 1 - y) = color[std::size_t(y) * std::size_t(width) + std::size_t(x)];
+    }
+  }
+  return image;
+}
+
+struct Pipeline::Impl {
+  Impl(Framebuffer& framebuffer, const PipelineOptions& options)
+      : fb(framebuffer),
+        tilesX((framebuffer.width + kTileSize - 1) / kTileSize),
+        tilesY((framebuffer.height + kTileSize - 1) / kTileSize),
+        threads(options.threads > 0 ? options.threads
+                                    : int(std::max(1u, std::thread::hardware_concurrency()))),
+        progress(options.progress) {
+    states.push_back(PipelineState{});
+    bins.resize(std::size_t(tilesX) * std::size_t(tilesY));
+  }
+
+  Framebuffer& fb;
+  int tilesX, tilesY, threads;
+  std::function<void(int, int)> progress;
+  std::unique_ptr<WorkerPool> pool;
+
+  // Every distinct state submitted since the last flush; the last one is current.
+  std::vector<PipelineState> states;
+  bool stateUsed = false;  // whether a buffered primitive refers to states.back()
+  std::vector<Triangle> triangles;
+  std::vector<Line> lines;
+  std::vector<Point> points;
+  std::vector<std::vector<std::uint32_t>> bins;
+  std::vector<int> busyTiles;  // tiles with a non-empty bin, in first-use order
+  std::vector<Vertex> poly, scratch;
+  std::vector<glm::vec3> window;
+  PipelineStats stats;
+  std::atomic<std::size_t> fragments{0};
+
+  const PipelineState& current() const { return states.back(); }
+  std::uint32_t currentIndex() {
+    stateUsed = true;
+    return std::uint32_t(states.size() - 1);
+  }
+
+  void binRect(std::uint32_t entry, int minX, int minY, int maxX, int maxY) {
+    if (maxX < 0 || maxY < 0 || minX >= fb.width || minY >= fb.height) return;
+    const int x0 = std::max(minX, 0) / kTileSize, x1 = std::min(maxX, fb.width - 1) / kTileSize;
+    const int y0 = std::max(minY, 0) / kTileSize, y1 = std::min(maxY, fb.height - 1) / kTileSize;
+    for (int ty = y0; ty <= y1; ++ty) {
+      for (int tx = x0; tx <= x1; ++tx) {
+        std::vector<std::uint32_t>& bin = bins[std::size_t(ty * tilesX + tx)];
+        if (bin.empty()) busyTiles.push_back(ty * tilesX + tx);
+        bin.push_back(entry);
+      }
+    }
+  }
+
+  // Window coordinates (y up) as raster::render always computed them.
+  static glm::vec3 toWindow(const PipelineState& s, const glm::vec4& clip) {
+    const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+    // glDepthRange clamps both to [0, 1] (GL 2.1 §2.11.1).
+    const float n = std::clamp(s.depthNear, 0.0f, 1.0f), f = std::clamp(s.depthFar, 0.0f, 1.0f);
+    return {(ndc.x * 0.5f + 0.5f) * float(s.viewport.width) + float(s.viewport.x),
+            (ndc.y * 0.5f + 0.5f) * float(s.viewport.height) + float(s.viewport.y),
+            n + (f - n) * (ndc.z * 0.5f + 0.5f)};
+  }
+
+  void triangle(const Vertex (&tri)[3], int provokingIndex) {
+    ++stats.trianglesIn;
+    const PipelineState& s = current();
+    if (!validViewport(s.viewport)) return;
+    for (const Vertex& v : tri) {
+      for (int k = 0; k < 4; ++k) {
+        if (!std::isfinite(v.clip[k])) return;
+      }
+    }
+    // Keep both sides' colours of the provoking vertex: facing is known only after projection.
+    const Vertex& provoking = tri[std::clamp(provokingIndex, 0, 2)];
+    poly.assign(tri, tri + 3);
+    clipPolygon(poly, scratch, [](const glm::vec4& c) { return c.z + c.w; });  // near
+    clipPolygon(poly, scratch, [](const glm::vec4& c) { return c.w - c.z; });  // far
+    clipPolygon(poly, scratch, [](const glm::vec4& c) { return kGuardBand * c.w - c.x; });
+    clipPolygon(poly, scratch, [](const glm::vec4& c) { return kGuardBand * c.w + c.x; });
+    clipPolygon(poly, scratch, [](const glm::vec4& c) { return kGuardBand * c.w - c.y; });
+    clipPolygon(poly, scratch, [](const glm::vec4& c) { return kGuardBand * c.w + c.y; });
+    if (poly.size() < 3) return;
+
+    // Facing from the whole (clipped) polygon's window-space signed area, as GL 2.1 §2.14.1.
+    window.resize(poly.size());
+    for (std::size_t i = 0; i < poly.size(); ++i) window[i] = toWindow(s, poly[i].clip);
+    // Clipping keeps well-formed triangles inside the guard band; where float precision was lost
+    // (coordinates near 1e30, w near 0) a vertex can still land far outside or be non-finite.
+    // Such a triangle is dropped, so the fixed-point setup never overflows.
+    const float limit =
+        2.0f * kGuardBand * float(std::max(s.viewport.width, s.viewport.height)) + 16.0f;
+    for (const glm::vec3& w : window) {
+      if (!(std::abs(w.x - float(s.viewport.x)) <= limit &&
+            std::abs(w.y - float(s.viewport.y)) <= limit && std::isfinite(w.z))) {
+        return;
+      }
+    }
+    float area = 0.0f;
+    for (std::size_t i = 0; i < window.size(); ++i) {
+      const glm::vec3& a = window[i];
+      const glm::vec3& b = window[(i + 1) % window.size()];
+      area += a.x * b.y - b.x * a.y;
+    }
+    const bool ccw = area > 0.0f;
+    const bool backFacing = s.frontFace == FrontFace::CounterClockwise ? !ccw : ccw;
+    if (s.cull == CullMode::FrontAndBack || (s.cull == CullMode::Back && backFacing) ||
+        (s.cull == CullMode::Front && !backFacing)) {
+      return;
+    }
+    const bool useBack = backFacing && s.twoSide;
+
+    for (std::size_t i = 1; i + 1 < poly.size(); ++i) {
+      const std::size_t idx[3] = {0, i, i + 1};
+      Triangle t;
+      std::int64_t fx[3], fy[3];
+      for (int k = 0; k < 3; ++k) {
+        fx[k] = toFixed(window[idx[k]].x);
+        fy[k] = toFixed(window[idx[k]].y);
+      }
+      bool flipped = false;
+      if (!setupTriangle(fx, fy, t.fixed, flipped)) continue;
+      const std::size_t order[3] = {idx[0], flipped ? idx[2] : idx[1], flipped ? idx[1] : idx[2]};
+      for (int k = 0; k < 3; ++k) {
+        t.v[k] = poly[order[k]];
+        t.xy[k] = glm::vec2(window[order[k]]);
+        t.z[k] = window[order[k]].z;
+        t.invW[k] = 1.0f / poly[order[k]].clip.w;
+      }
+      t.backFacing = useBack;
+      t.flatPrimary = useBack ? provoking.back : provoking.front;
+      t.flatSecondary = useBack ? provoking.backSecondary : provoking.frontSecondary;
+      t.state = currentIndex();
+      const auto index = std::uint32_t(triangles.size());
+      triangles.push_back(t);
+      ++stats.trianglesDrawn;
+      binRect(index | (kTriangle << kKindShift), t.fixed.minX, t.fixed.minY, t.fixed.maxX,
+              t.fixed.maxY);
+    }
+  }
+
+  // Mesa's viewport transform for lines and points into llvmpipe's y-down frame: the state
+  // tracker flips window-system framebuffers (a negative y scale, st_atom_viewport.c) and asks
+  // for the bottom-left fill convention (bottom_edge_rule) so that GL's rules still hold; draw
+  // then computes ndc · scale + translate.
+  glm::vec3 toMesaWindow(const PipelineState& s, const glm::vec4& clip) const {
+    const float invW = 1.0f / clip.w;
+    const float halfW = float(s.viewport.width) * 0.5f, halfH = float(s.viewport.height) * 0.5f;
+    const float n = std::clamp(s.depthNear, 0.0f, 1.0f), f = std::clamp(s.depthFar, 0.0f, 1.0f);
+    const float halfZ = (f - n) * 0.5f;
+    // llvmpipe's draw stage runs JIT code that fuses each multiply-add (FMA); matching that
+    // rounding decides lines whose ends lie on the half-pixel grid.
+    const float tx = float(s.viewport.x) + halfW;
+    const float ty = float(fb.height) - (float(s.viewport.y) + halfH);
+    const float x = std::fma(clip.x * invW, halfW, tx);
+    const float y = std::fma(clip.y * invW, -halfH, ty);
+    return {x, y, std::fma(clip.z * invW, halfZ, n + halfZ)};
+  }
+
+  // Whether a window position (llvmpipe's frame) lies within a few pixels of the viewport.
+  bool nearViewport(const PipelineState& s, const glm::vec3& w) const {
+    const float x0 = float(s.viewport.x) - 16.0f,
+                x1 = float(s.viewport.x + s.viewport.width) + 16.0f;
+    const float y0 = float(fb.height - s.viewport.y - s.viewport.height) - 16.0f;
+    const float y1 = float(fb.height - s.viewport.y) + 16.0f;
+    return w.x >= x0 && w.x <= x1 && w.y >= y0 && w.y <= y1;
+  }
+
+  // Clips the segment to the view volume (GL 2.1 §2.12: lines are clipped, not culled).
+  static bool clipLine(Vertex& a, Vertex& b) {
+    float t0 = 0.0f, t1 = 1.0f;
+    for (int plane = 0; plane < 6; ++plane) {
+      const float da = viewVolumeDistance(a.clip, plane), db = viewVolumeDistance(b.clip, plane);
+      if (da < 0.0f && db < 0.0f) return false;
+      if (da < 0.0f) t0 = std::max(t0, da / (da - db));
+      if (db < 0.0f) t1 = std::min(t1, da / (da - db));
+    }
+    if (t0 > t1) return false;
+    const Vertex a0 = a;
+    if (t0 > 0.0f) a = lerp(a0, b, t0);
+    if (t1 < 1.0f) b = lerp(a0, b, t1);
+    return true;
+  }
+
+  void line(Vertex v1, Vertex v2) {
+    ++stats.linesIn;
+    const PipelineState& s = current();
+    if (!validViewport(s.viewport)) return;
+    for (const Vertex* v : {&v1, &v2}) {
+      for (int k = 0; k < 4; ++k) {
+        if (!std::isfinite(v->clip[k])) return;
+      }
+    }
+    if (!clipLine(v1, v2)) return;
+    const glm::vec3 w1 = toMesaWindow(s, v1.clip), w2 = toMesaWindow(s, v2.clip);
+    // A clipped segment lies in the viewport; one far outside (or not finite) means float
+    // precision was lost (coordinates near 1e30, w near 0): dropped, so fixed point cannot
+    // overflow.
+    if (!nearViewport(s, w1) || !nearViewport(s, w2)) return;
+    Line l;
+    l.v[0] = v1;
+    l.v[1] = v2;
+    l.z[0] = w1.z;
+    l.z[1] = w2.z;
+    l.invW[0] = 1.0f / v1.clip.w;
+    l.invW[1] = 1.0f / v2.clip.w;
+    l.state = currentIndex();
+    // llvmpipe's try_setup_line (Mesa 22.3) for width 1, non-rectangular lines, pixel centres
+    // at ½, in its y-down frame with the bottom-left fill convention. After each end's
+    // diamond-exit decision it asks whether the parallelogram already covers that end pixel
+    // (an end on a pixel boundary counts as covered: Mesa 22.3's sign tests) and, where the two
+    // disagree, moves the end half a pixel along the line. x1diff… keep naming the endpoints as
+    // given, also after the swap that orders them along the major axis.
+    glm::vec2 p1(w1), p2(w2);
+    const float dx = p1.x - p2.x, dy = p1.y - p2.y;
+    if (dx * dx + dy * dy == 0.0f) return;
+    const float x1diff = p1.x - std::floor(p1.x) - 0.5f, y1diff = p1.y - std::floor(p1.y) - 0.5f;
+    float x2diff = p2.x - std::floor(p2.x) - 0.5f, y2diff = p2.y - std::floor(p2.y) - 0.5f;
+    auto sign = [](float v) { return v >= 0.0f; };
+    auto fracf = [](float v) { return v - std::floor(v); };
+    float xOffset = 0.0f, yOffset = 0.0f, xOffsetEnd = 0.0f, yOffsetEnd = 0.0f;
+    std::int64_t x[4], y[4];
+    constexpr std::int64_t halfWidth = kSubpixelOne / 2;
+    bool drawStart = false, drawEnd = false;
+    l.xMajor = std::abs(dx) >= std::abs(dy);
+    if (l.xMajor) {
+      const float dydx = dy / dx;
+      if (y2diff == -0.5f && dy < 0.0f) y2diff = 0.5f;
+      // Diamond exit rule for the starting point.
+      if (std::abs(x1diff) + std::abs(y1diff) < 0.5f) {
+        drawStart = true;
+      } else if (sign(x1diff) == sign(-dx)) {
+        drawStart = false;
+      } else if (sign(-y1diff) != sign(dy)) {
+        drawStart = true;
+      } else {
+        const float yIntersect = fracf(p1.y) + x1diff * dydx;
+        drawStart = yIntersect < 1.0f && yIntersect > 0.0f;
+      }
+      // ... and for the end point.
+      if (std::abs(x2diff) + std::abs(y2diff) < 0.5f) {
+        drawEnd = false;
+      } else if (sign(x2diff) != sign(-dx)) {
+        drawEnd = false;
+      } else if (sign(-y2diff) == sign(dy)) {
+        drawEnd = true;
+      } else {
+        const float yIntersect = fracf(p2.y) + x2diff * dydx;
+        drawEnd = yIntersect < 1.0f && yIntersect > 0.0f;
+      }
+      if (dx < 0.0f) {
+        std::swap(p1, p2);
+        if ((x1diff <= 0.0f) != drawStart) {
+          xOffsetEnd = -x1diff - 0.5f;
+          yOffsetEnd = xOffsetEnd * dydx;
+        }
+        if ((x2diff >= 0.0f) != drawEnd) {
+          xOffset = -x2diff - 0.5f;
+          yOffset = xOffset * dydx;
+        }
+      } else {
+        if ((x1diff > 0.0f) != drawStart) {
+          xOffset = -x1diff + 0.5f;
+          yOffset = xOffset * dydx;
+        }
+        if ((x2diff <= 0.0f) != drawEnd) {
+          xOffsetEnd = -x2diff + 0.5f;
+          yOffsetEnd = xOffsetEnd * dydx;
+        }
+      }
+      x[0] = x[3] = toFixed(p1.x + xOffset - 0.5f);
+      x[1] = x[2] = toFixed(p2.x + xOffsetEnd - 0.5f);
+      const std::int64_t ya = toFixed(p1.y + yOffset - 0.5f);
+      const std::int64_t yb = toFixed(p2.y + yOffsetEnd - 0.5f);
+      y[0] = ya - halfWidth;
+      y[1] = yb - halfWidth;
+      y[2] = yb + halfWidth;
+      y[3] = ya + halfWidth;
+    } else {
+      const float dxdy = dx / dy;
+      if (x2diff == -0.5f && dx < 0.0f) x2diff = 0.5f;
+      if (std::abs(x1diff) + std::abs(y1diff) < 0.5f) {
+        drawStart = true;
+      } else if (sign(-y1diff) == sign(dy)) {
+        drawStart = false;
+      } else if (sign(x1diff) != sign(-dx)) {
+        drawStart = true;
+      } else {
+        const float xIntersect = fracf(p1.x) + y1diff * dxdy;
+        drawStart = xIntersect < 1.0f && xIntersect > 0.0f;
+      }
+      if (std::abs(x2diff) + std::abs(y2diff) < 0.5f) {
+        drawEnd = false;
+      } else if (sign(-y2diff) != sign(dy)) {
+        drawEnd = false;
+      } else if (sign(x2diff) == sign(-dx)) {
+        drawEnd = true;
+      } else {
+        const float xIntersect = fracf(p2.x) + y2diff * dxdy;
+        drawEnd = xIntersect < 1.0f && xIntersect >= 0.0f;
+      }
+      if (dy > 0.0f) {
+        std::swap(p1, p2);
+        if ((y1diff >= 0.0f) != drawStart) {
+          yOffsetEnd = -y1diff + 0.5f;
+          xOffsetEnd = yOffsetEnd * dxdy;
+        }
+        if ((y2diff <= 0.0f) != drawEnd) {
+          yOffset = -y2diff + 0.5f;
+          xOffset = yOffset * dxdy;
+        }
+      } else {
+        if ((y1diff < 0.0f) != drawStart) {
+          yOffset = -y1diff - 0.5f;
+          xOffset = yOffset * dxdy;
+        }
+        if ((y2diff >= 0.0f) != drawEnd) {
+          yOffsetEnd = -y2diff - 0.5f;
+          xOffsetEnd = yOffsetEnd * dxdy;
+        }
+      }
+      const std::int64_t xa = toFixed(p1.x + xOffset - 0.5f);
+      const std::int64_t xb = toFixed(p2.x + xOffsetEnd - 0.5f);
+      x[0] = xa - halfWidth;
+      x[1] = xb - halfWidth;
+      x[2] = xb + halfWidth;
+      x[3] = xa + halfWidth;
+      y[0] = y[3] = toFixed(p1.y + yOffset - 0.5f);
+      y[1] = y[2] = toFixed(p2.y + yOffsetEnd - 0.5f);
+    }
+    l.major[0] = l.xMajor ? w1.x : w1.y;
+    l.major[1] = l.xMajor ? w2.x : w2.y;
+    for (int k = 0; k < 4; ++k) {
+      const int n = (k + 1) % 4;
+      l.dcdx[k] = y[k] - y[n];
+      l.dcdy[k] = x[k] - x[n];
+      l.c[k] = l.dcdx[k] * x[k] - l.dcdy[k] * y[k];
+      // Bottom-left fill convention in the y-down frame: left and bottom edges own their pixels.
+      if (l.dcdx[k] < 0 || (l.dcdx[k] == 0 && l.dcdy[k] < 0)) ++l.c[k];
+    }
+    const auto [mnx, mxx] = std::minmax({x[0], x[1], x[2], x[3]});
+    const auto [mny, mxy] = std::minmax({y[0], y[1], y[2], y[3]});
+    const int gx0 = int((mnx + kSubpixelOne - 1) >> kSubpixelBits);
+    const int gx1 = int((mxx + kSubpixelOne - 1) >> kSubpixelBits) - 1;
+    l.minX = gx0;
+    l.maxX = gx1;
+    // Rows in the y-down frame (with the bottom-edge-rule adjustment), then GL's.
+    const int gy0 = int((mny + kSubpixelOne) >> kSubpixelBits);
+    const int gy1 = int((mxy + kSubpixelOne) >> kSubpixelBits) - 1;
+    l.minY = fb.height - 1 - gy1;
+    l.maxY = fb.height - 1 - gy0;
+    const auto index = std::uint32_t(lines.size());
+    lines.push_back(l);
+    binRect(index | (kLine << kKindShift), l.minX, l.minY, l.maxX, l.maxY);
+  }
+
+  void point(const Vertex& v) {
+    ++stats.pointsIn;
+    const PipelineState& s = current();
+    if (!validViewport(s.viewport)) return;
+    for (int k = 0; k < 4; ++k) {
+      if (!std::isfinite(v.clip[k])) return;
+    }
+    for (int plane = 0; plane < 6; ++plane) {
+      if (viewVolumeDistance(v.clip, plane) < 0.0f) return;
+    }
+    const glm::vec3 w = toMesaWindow(s, v.clip);
+    if (!nearViewport(s, w)) return;
+    // GL 2.1 §3.3.1 for size 1: the pixel (⌊x⌋, ⌊y⌋), as llvmpipe's legacy points compute it
+    // from the snapped position.
+    Point p;
+    p.x = int(toFixed(w.x) >> kSubpixelBits);
+    p.y = fb.height - 1 - int((toFixed(w.y) - 1) >> kSubpixelBits);
+    p.v = v;
+    p.z = w.z;
+    p.state = currentIndex();
+    const auto index = std::uint32_t(points.size());
+    points.push_back(p);
+    binRect(index | (kPoint << kKindShift), p.x, p.y, p.x, p.y);
+  }
+
+  void flush() {
+    // With a progress callback every tile is a job, so that reports reach the total even for an
+    // empty frame (raster::render's contract).
+    if (busyTiles.empty() && !progress) {
+      clearBuffered();
+      return;
+    }
+    std::vector<int> jobs;
+    if (progress) {
+      jobs.resize(std::size_t(tilesX) * std::size_t(tilesY));
+      for (std::size_t i = 0; i < jobs.size(); ++i) jobs[i] = int(i);
+    } else {
+      jobs = busyTiles;
+    }
+    std::atomic<int> next{0};
+    std::atomic<int> done{0};
+    std::mutex progressMutex;
+    const int jobCount = int(jobs.size());
+    const int totalTiles = tilesX * tilesY;
+    const std::function<void()> worker = [&] {
+      for (int j; (j = next.fetch_add(1)) < jobCount;) {
+        rasterizeTile(jobs[std::size_t(j)]);
+        const int finished = ++done;
+        if (progress) {
+          const std::lock_guard<std::mutex> lock(progressMutex);
+          progress(finished, totalTiles);
+        }
+      }
+    };
+    const int workers = std::min(threads, jobCount) - 1;
+    if (workers <= 0) {
+      worker();
+    } else {
+      if (!pool) pool = std::make_unique<WorkerPool>(threads - 1);
+      pool->run(worker);
+    }
+    clearBuffered();
+  }
+
+  void clearBuffered() {
+    for (int tile : busyTiles) bins[std::size_t(tile)].clear();
+    busyTiles.clear();
+    triangles.clear();
+    lines.clear();
+    points.clear();
+    if (states.size() > 1 || stateUsed) {
+      PipelineState keep = std::move(states.back());
+      states.clear();
+      states.push_back(std::move(keep));
+    }
+    stateUsed = false;
+  }
+
+  // Every primitive of the tile in submission order: the result cannot depend on threads.
+  void rasterizeTile(int tile) {
+    const int tx = tile % tilesX, ty = tile / tilesX;
+    const int tileX0 = tx * kTileSize, tileY0 = ty * kTileSize;
+    const int tileX1 = std::min(tileX0 + kTileSize, fb.width) - 1;
+    const int tileY1 = std::min(tileY0 + kTileSize, fb.height) - 1;
+    std::size_t count = 0;
+    for (std::uint32_t entry : bins[std::size_t(tile)]) {
+      const std::uint32_t index = entry & kIndexMask;
+      const Kind kind = Kind(entry >> kKindShift);
+      const std::uint32_t stateIndex = kind == kTriangle ? triangles[index].state
+                                       : kind == kLine   ? lines[index].state
+                                                         : points[index].state;
+      const PipelineState& s = states[stateIndex];
+      int x0 = tileX0, y0 = tileY0, x1 = tileX1, y1 = tileY1;
+      if (s.scissor) {
+        const PixelRect& r = *s.scissor;
+        x0 = std::max(x0, r.x);
+        y0 = std::max(y0, r.y);
+        x1 = int(std::min<std::int64_t>(x1, std::int64_t{r.x} + r.width - 1));
+        y1 = int(std::min<std::int64_t>(y1, std::int64_t{r.y} + r.height - 1));
+        if (x0 > x1 || y0 > y1) continue;
+      }
+      switch (kind) {
+        case kTriangle:
+          count += rasterizeTriangle(triangles[index], s, x0, y0, x1, y1);
+          break;
+        case kLine:
+          count += rasterizeLine(lines[index], s, x0, y0, x1, y1);
+          break;
+        default: {
+          const Point& p = points[index];
+          if (p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1) {
+            ++count;
+            const float w[1] = {1.0f};
+            shadeFragment<1>(s, p.x, p.y, p.z, &p.v, w, p.v.front, p.v.frontSecondary, false);
+          }
+        }
+      }
+    }
+    fragments += count;
+  }
+
+  std::size_t rasterizeTriangle(const Triangle& t, const PipelineState& s, int x0, int y0, int x1,
+                                int y1) {
+    std::size_t count = 0;
+    // Barycentric planes from the unsnapped positions: λ_k(x, y) = a_k·x + b_k·y + c_k.
+    const glm::vec2* v = t.xy;
+    const float area =
+        (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y);
+    glm::vec3 plane[3];
+    for (int k = 0; k < 3; ++k) {
+      const glm::vec2& a = v[(k + 1) % 3];
+      const glm::vec2& b = v[(k + 2) % 3];
+      plane[k] = glm::vec3(a.y - b.y, b.x - a.x, a.x * b.y - b.x * a.y) / area;
+    }
+    // Depth interpolates from the snapped positions (the exact edge values), which is what
+    // matches Mesa's visibility where surfaces nearly touch.
+    const float invArea2 = 1.0f / float(t.fixed.area2);
+    forEachCoveredPixel(
+        t.fixed, x0, y0, x1, y1,
+        [&](int x, int y, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
+          ++count;
+          const float z = (float(e0) * t.z[0] + float(e1) * t.z[1] + float(e2) * t.z[2]) * invArea2;
+          const glm::vec3 c(float(x) + 0.5f, float(y) + 0.5f, 1.0f);
+          // Perspective-correct weights (GL 2.1 eq. 3.6): barycentrics over w, renormalized.
+          float b[3] = {glm::dot(plane[0], c) * t.invW[0], glm::dot(plane[1], c) * t.invW[1],
+                        glm::dot(plane[2], c) * t.invW[2]};
+          const float sum = 1.0f / (b[0] + b[1] + b[2]);
+          b[0] *= sum, b[1] *= sum, b[2] *= sum;
+          shadeFragment<3>(s, x, y, z, t.v, b, t.flatPrimary, t.flatSecondary, t.backFacing);
+        });
+    return count;
+  }
+
+  std::size_t rasterizeLine(const Line& l, const PipelineState& s, int x0, int y0, int x1, int y1) {
+    x0 = std::max(x0, l.minX);
+    y0 = std::max(y0, l.minY);
+    x1 = std::min(x1, l.maxX);
+    y1 = std::min(y1, l.maxY);
+    std::size_t count = 0;
+    const float range = l.major[1] - l.major[0];
+    for (int y = y0; y <= y1; ++y) {
+      const int yDown = fb.height - 1 - y;
+      for (int x = x0; x <= x1; ++x) {
+        bool inside = true;
+        for (int k = 0; k < 4 && inside; ++k) {
+          inside = l.c[k] - l.dcdx[k] * (std::int64_t{x} << kSubpixelBits) +
+                       l.dcdy[k] * (std::int64_t{yDown} << kSubpixelBits) >
+                   0;
+        }
+        if (!inside) continue;
+        ++count;
+        // The fraction along the line from the major-axis coordinate of the pixel centre, as
+        // llvmpipe's line coefficients (attributes vary along the major axis only).
+        const float centre = l.xMajor ? float(x) + 0.5f : float(yDown) + 0.5f;
+        const float f = (centre - l.major[0]) / range;
+        const float z = l.z[0] + (l.z[1] - l.z[0]) * f;
+        float b[2] = {(1.0f - f) * l.invW[0], f * l.invW[1]};
+        const float sum = 1.0f / (b[0] + b[1]);
+        b[0] *= sum, b[1] *= sum;
+        // Flat shading: the segment's second vertex provokes (GL 2.1 table 2.12).
+        shadeFragment<2>(s, x, y, z, l.v, b, l.v[1].front, l.v[1].frontSecondary, false);
+      }
+    }
+    return count;
+  }
+
+  template <int N>
+  void shadeFragment(const PipelineState& s, int x, int y, float z, const Vertex* v, const float* b,
+                     const glm::vec4& flatPrimary, const glm::vec3& flatSecondary,
+                     bool backFacing) {
+    const std::size_t p = std::size_t(y) * std::size_t(fb.width) + std::size_t(x);
+    if (s.depthTest && !depthPasses(s.depthFunc, z, fb.depth[p])) return;
+    auto interp = [&](auto member) {
+      auto r = v[0].*member * b[0];
+      for (int k = 1; k < N; ++k) r = r + v[k].*member * b[k];
+      return r;
+    };
+    glm::vec4 primary(0.0f);
+    glm::vec3 secondary(0.0f);
+    switch (s.shadeMode) {
+      case ShadeMode::Flat:
+        primary = flatPrimary;
+        secondary = flatSecondary;
+        break;
+      case ShadeMode::Smooth:
+        primary = backFacing ? interp(&Vertex::back) : interp(&Vertex::front);
+        secondary = backFacing ? interp(&Vertex::backSecondary) : interp(&Vertex::frontSecondary);
+        break;
+      case ShadeMode::PerPixel: {
+        static const LightingState kDefaultLighting;
+        const glm::vec3 n = interp(&Vertex::nEye);
+        const float len = glm::length(n);
+        const ShadeResult r =
+            shade(s.lighting ? *s.lighting : kDefaultLighting, interp(&Vertex::pEye),
+                  len > 0.0f ? n / len : n, interp(&Vertex::color), s.variant);
+        const SideColors& side = backFacing ? r.back : r.front;
+        primary = side.primary;
+        secondary = glm::vec3(side.secondary);
+        break;
+      }
+    }
+    // Texturing combines with the primary colour; the secondary colour is added after it
+    // (GL 2.1 §3.9: colour sum), which keeps highlights white over a texture.
+    if (s.texture) {
+      primary = applyTexEnv(s.texEnv, primary, sampleTexture(*s.texture, interp(&Vertex::st)));
+    }
+    const glm::vec4 c = s.colorSum ? primary + glm::vec4(secondary, 0.0f) : primary;
+    if (s.depthTest && s.depthMask) fb.depth[p] = z;
+    const glm::u8vec4 rgba(toUnorm8(c.r), toUnorm8(c.g), toUnorm8(c.b), toUnorm8(c.a));
+    if (glm::all(s.colorMask)) {
+      fb.color[p] = rgba;
+    } else {
+      for (int k = 0; k < 4; ++k) {
+        if (s.colorMask[k]) fb.color[p][k] = rgba[k];
+      }
+    }
+  }
+};
+
+Pipeline::Pipeline(Framebuffer& framebuffer, const PipelineOptions& options)
+    : impl_(std::make_unique<Impl>(framebuffer, options)) {}
+
+Pipeline::~Pipeline() = default;
+
+void Pipeline::setState(const PipelineState& state) {
+  Impl& m = *impl_;
+  if (state == m.states.back()) return;
+  if (m.stateUsed) {
+    m.states.push_back(state);
+    m.stateUsed = false;
+  } else {
+    m.states.back() = state;
+  }
+}
+
+const PipelineState& Pipeline::state() const {
+  return impl_->states.back();
+}
+
+void Pipeline::triangle(const PipelineVertex& v0, const PipelineVertex& v1,
+                        const PipelineVertex& v2, int provoking) {
+  const Vertex tri[3] = {v0, v1, v2};
+  impl_->triangle(tri, provoking);
+}
+
+void Pipeline::line(const PipelineVertex& v0, const PipelineVertex& v1) {
+  impl_->line(v0, v1);
+}
+
+void Pipeline::point(const PipelineVertex& v) {
+  impl_->point(v);
+}
+
+void Pipeline::flush() {
+  impl_->flush();
+}
+
+void Pipeline::clearColor(const glm::vec4& rgba, bool useStateMasks) {
+  flush();
+  const PipelineState& s = state();
+  impl_->fb.clearColor(rgba, useStateMasks ? s.scissor : std::nullopt,
+                       useStateMasks ? s.colorMask : glm::bvec4(true));
+}
+
+void Pipeline::clearDepth(float value, bool useStateMasks) {
+  flush();
+  const PipelineState& s = state();
+  impl_->fb.clearDepth(value, useStateMasks ? s.scissor : std::nullopt,
+                       useStateMasks ? s.depthMask : true);
+}
+
+const Framebuffer& Pipeline::framebuffer() {
+  flush();
+  return impl_->fb;
+}
+
+PipelineStats Pipeline::stats() const {
+  PipelineStats s = impl_->stats;
+  s.fragmentsShaded = impl_->fragments.load();
+  return s;
+}
+
+}  // namespace lightlab::raster

@@ -1,0 +1,184 @@
+// The primitive pipeline under raster::render and the GL front-end: vertices already through the
+// vertex stage (clip position, lit colours, eye-space data for per-pixel lighting) come in as
+// triangles, lines and points under a PipelineState; they are clipped, set up in fixed point,
+// binned into 64×64 tiles in submission order and rasterized by worker threads into a
+// Framebuffer (RGBA8 + float depth, row 0 at the bottom), bit-identical for any thread count.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <glm/gtc/type_precision.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "lightlab/lighting/lighting_state.h"
+#include "lightlab/scene/scene.h"
+
+namespace lightlab::raster {
+
+/// A rectangle of window pixels: x, y of its lower-left pixel (GL window coordinates, y up),
+/// width and height in pixels (≤ 0: empty).
+struct PixelRect {
+  int x = 0;
+  int y = 0;
+  int width = 0;
+  int height = 0;
+  bool operator==(const PixelRect&) const = default;
+};
+
+/// The colour and depth buffers a Pipeline draws into, as GL's window-system framebuffer:
+/// colour[y·width + x] and depth[y·width + x] hold pixel (x, y), row 0 at the bottom.
+struct Framebuffer {
+  /// width × height pixels of colour (0, 0, 0, 0) and depth 1. Throws std::invalid_argument
+  /// unless both are in [1, 16384].
+  Framebuffer(int width, int height);
+
+  int width;
+  int height;
+  std::vector<glm::u8vec4> color;
+  std::vector<float> depth;
+
+  /// glClear(GL_COLOR_BUFFER_BIT): sets colour to `rgba` (clamped to [0, 1], rounded to 8 bits)
+  /// inside `rect` ∩ the framebuffer (nullopt: everywhere — the scissor test off), writing only
+  /// the channels `mask` enables (glColorMask).
+  void clearColor(const glm::vec4& rgba, std::optional<PixelRect> rect = std::nullopt,
+                  glm::bvec4 mask = glm::bvec4(true));
+  /// glClear(GL_DEPTH_BUFFER_BIT): sets depth to `value` clamped to [0, 1] inside `rect` ∩ the
+  /// framebuffer; does nothing when `mask` is false (glDepthMask(GL_FALSE)).
+  void clearDepth(float value, std::optional<PixelRect> rect = std::nullopt, bool mask = true);
+
+  /// The colour as an Image (top row first).
+  Image toImage() const;
+};
+
+/// One vertex after the vertex stage: what clipping interpolates (linearly in clip space) and
+/// the fragment stage reads.
+struct PipelineVertex {
+  glm::vec4 clip{0.0f, 0.0f, 0.0f, 1.0f};  ///< clip-space position (projection · modelview · p)
+  glm::vec3 pEye{0.0f};                    ///< eye-space position (per-pixel lighting)
+  glm::vec3 nEye{0.0f};                    ///< eye-space normal, normalized or not (per-pixel)
+  glm::vec4 color{1.0f};  ///< the vertex (current) colour, colour material's input (per-pixel)
+  /// Lit primary colours, front and back (two-sided colour selection picks one); with lighting
+  /// off both are the current colour.
+  glm::vec4 front{1.0f};
+  glm::vec4 back{1.0f};
+  /// Lit secondary colours (the separate specular sum), front and back; zero with lighting off.
+  glm::vec3 frontSecondary{0.0f};
+  glm::vec3 backSecondary{0.0f};
+  glm::vec2 st{0.0f};  ///< texture coordinates (s, t), after any texture matrix
+};
+
+/// How fragments get their primary and secondary colours.
+enum class ShadeMode {
+  Flat,      ///< the provoking vertex's colours (glShadeModel(GL_FLAT))
+  Smooth,    ///< the vertex colours interpolated perspective-correctly (GL_SMOOTH)
+  PerPixel,  ///< pEye, nEye and colour interpolated, nEye renormalized, lit by shade() per pixel
+};
+
+/// Everything that decides how a primitive is drawn, recorded with each primitive.
+struct PipelineState {
+  /// glViewport: window x = viewport.x + (ndc.x + 1)·width/2, likewise y. May be offset or larger
+  /// than the framebuffer (pixels outside are discarded). Width and height in [1, 16384], x and y
+  /// in [−32768, 32768]; a primitive drawn under a viewport outside those is dropped.
+  PixelRect viewport{0, 0, 1, 1};
+  /// glDepthRange: window z = near + (far − near)·(ndc.z + 1)/2, each clamped to [0, 1].
+  float depthNear = 0.0f;
+  float depthFar = 1.0f;
+  bool depthTest = false;  ///< off: depth is neither tested nor written (GL 2.1 §4.1.5)
+  DepthFunc depthFunc = DepthFunc::Less;
+  bool depthMask = true;                    ///< glDepthMask: write depth when the test passes
+  glm::bvec4 colorMask = glm::bvec4(true);  ///< glColorMask
+  std::optional<PixelRect> scissor;         ///< the scissor test: nullopt = off
+  /// Face culling, for triangles only (GL 2.1 §2.14.1): facing from the window-space signed area
+  /// under frontFace, then cull as glCullFace under GL_CULL_FACE (None: disabled).
+  CullMode cull = CullMode::None;
+  FrontFace frontFace = FrontFace::CounterClockwise;
+  /// Two-sided colour selection (GL_LIGHT_MODEL_TWO_SIDE with lighting on): back-facing
+  /// triangles take the back colours (PerPixel: the back side of shade()'s result). Lines and
+  /// points always take the front colours.
+  bool twoSide = false;
+  ShadeMode shadeMode = ShadeMode::Smooth;
+  /// PerPixel only (must then be non-null): the lighting to call shade() with, and its variant.
+  std::shared_ptr<const LightingState> lighting;
+  LightingVariant variant = LightingVariant::OpenGL;
+  /// Texturing (GL_TEXTURE_2D): null = off. A valid texture (sizes ≥ 1, width·height texels).
+  std::shared_ptr<const Texture> texture;
+  TexEnvMode texEnv = TexEnvMode::Modulate;
+  /// Add the secondary colour after texturing (GL 2.1 §3.9); false ignores it.
+  bool colorSum = true;
+
+  bool operator==(const PipelineState&) const = default;
+};
+
+struct PipelineOptions {
+  int threads = 0;  ///< worker threads; 0 = every hardware thread
+  /// Called during flush() after each finished tile with (tiles done, tiles in all), from worker
+  /// threads, never concurrently. Empty: no reports.
+  std::function<void(int done, int total)> progress;
+};
+
+struct PipelineStats {
+  std::size_t trianglesIn = 0;      ///< submitted
+  std::size_t trianglesDrawn = 0;   ///< after culling, clipping and zero-area rejection
+  std::size_t linesIn = 0;          ///< submitted
+  std::size_t pointsIn = 0;         ///< submitted
+  std::size_t fragmentsShaded = 0;  ///< pixels that passed coverage (before the depth test)
+};
+
+/// Draws primitives into a Framebuffer it borrows (which must outlive it and keep its size).
+/// Primitives are buffered and rasterized, in submission order, by flush(); every member that
+/// reads or clears the framebuffer flushes first; destruction discards what was not flushed.
+/// Not thread-safe: one thread submits. Worker threads start once, at the first flush that has
+/// work for them, and stay until destruction.
+class Pipeline {
+ public:
+  explicit Pipeline(Framebuffer& framebuffer, const PipelineOptions& options = {});
+  ~Pipeline();
+  Pipeline(const Pipeline&) = delete;
+  Pipeline& operator=(const Pipeline&) = delete;
+
+  /// The state the following primitives are drawn under. Cheap when `state` equals the current
+  /// one (a comparison); otherwise it is copied once and shared by the primitives that use it.
+  void setState(const PipelineState& state);
+  const PipelineState& state() const;
+
+  /// A filled triangle (GL_TRIANGLES and, split by the caller, strips, fans, quads, polygons).
+  /// `provoking` ∈ {0, 1, 2} names the vertex whose colours flat shading uses (GL 2.1 table 2.12:
+  /// the last of a triangle, the last of a quad, the first of a polygon). Clipped against the
+  /// near and far planes; triangles with non-finite clip coordinates are skipped.
+  void triangle(const PipelineVertex& v0, const PipelineVertex& v1, const PipelineVertex& v2,
+                int provoking = 2);
+  /// A 1-pixel-wide line segment (GL_LINES; strips and loops split by the caller), rasterized as
+  /// Mesa llvmpipe does; clipped to the view volume, never culled. Colours, texture coordinates
+  /// and depth interpolate along it; flat shading takes v1's (the segment's second vertex).
+  void line(const PipelineVertex& v0, const PipelineVertex& v1);
+  /// A 1-pixel point (GL_POINTS, size 1): the pixel containing the window position, if the
+  /// position is inside the view volume (GL 2.1 §2.12: points are clipped as positions).
+  void point(const PipelineVertex& v);
+
+  /// Rasterizes everything submitted so far. Idempotent: a second call has nothing to do.
+  void flush();
+
+  /// Flushes, then clears as Framebuffer::clearColor / clearDepth, under the current state's
+  /// scissor and masks when `useStateMasks` (GL's glClear), everywhere otherwise.
+  void clearColor(const glm::vec4& rgba, bool useStateMasks = true);
+  void clearDepth(float value, bool useStateMasks = true);
+
+  /// Flushes, then gives the framebuffer (to read pixels, or to copy into a client's buffer).
+  const Framebuffer& framebuffer();
+
+  /// Counts since construction; fragmentsShaded counts flushed work only.
+  PipelineStats stats() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lightlab::raster

@@ -1,0 +1,312 @@
+#include "lightlab/raster/pipeline.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <iterator>
+#include <limits>
+#include <random>
+#include <stdexcept>
+
+namespace lightlab::raster {
+namespace {
+
+// A vertex at NDC (x, y, z) with w = 1, lit colour `c` on both sides.
+PipelineVertex at(float x, float y, float z, const glm::vec4& c) {
+  PipelineVertex v;
+  v.clip = {x, y, z, 1.0f};
+  v.front = v.back = v.color = c;
+  return v;
+}
+
+// The NDC square [x0, x1] × [y0, y1] at depth z as two counter-clockwise triangles.
+void quad(Pipeline& p, float x0, float y0, float x1, float y1, float z, const glm::vec4& c) {
+  p.triangle(at(x0, y0, z, c), at(x1, y0, z, c), at(x1, y1, z, c));
+  p.triangle(at(x0, y0, z, c), at(x1, y1, z, c), at(x0, y1, z, c));
+}
+
+glm::u8vec4 pixel(const Framebuffer& fb, int x, int y) {
+  return fb.color[std::size_t(y) * std::size_t(fb.width) + std::size_t(x)];
+}
+
+const glm::vec4 kRed(1, 0, 0, 1), kGreen(0, 1, 0, 1), kBlue(0, 0, 1, 1);
+
+PipelineState stateFor(const Framebuffer& fb) {
+  PipelineState s;
+  s.viewport = {0, 0, fb.width, fb.height};
+  return s;
+}
+
+TEST(Pipeline, FramebufferRejectsBadSizes) {
+  EXPECT_THROW(Framebuffer(0, 4), std::invalid_argument);
+  EXPECT_THROW(Framebuffer(4, 16385), std::invalid_argument);
+  const Framebuffer fb(3, 2);
+  EXPECT_EQ(fb.color.size(), 6u);
+  EXPECT_EQ(fb.depth[5], 1.0f);
+}
+
+TEST(Pipeline, ViewportOffsetPlacesTheFullViewSquare) {
+  Framebuffer fb(32, 32);
+  Pipeline p(fb, {.threads = 2, .progress = {}});
+  PipelineState s = stateFor(fb);
+  s.viewport = {8, 4, 16, 12};
+  p.setState(s);
+  quad(p, -1, -1, 1, 1, 0, kRed);
+  const Framebuffer& out = p.framebuffer();
+  for (int y = 0; y < 32; ++y) {
+    for (int x = 0; x < 32; ++x) {
+      const bool inside = x >= 8 && x < 24 && y >= 4 && y < 16;
+      EXPECT_EQ(pixel(out, x, y).r, inside ? 255 : 0) << x << ", " << y;
+    }
+  }
+}
+
+TEST(Pipeline, ViewportLargerThanTheFramebufferIsCut) {
+  Framebuffer fb(20, 10);
+  Pipeline p(fb);
+  PipelineState s = stateFor(fb);
+  s.viewport = {-20, -10, 60, 30};  // NDC [−1/3, 1/3]² covers the framebuffer exactly
+  p.setState(s);
+  quad(p, -1.0f / 3.0f, -1.0f / 3.0f, 1.0f / 3.0f, 1.0f / 3.0f, 0, kGreen);
+  const Framebuffer& out = p.framebuffer();
+  for (const glm::u8vec4& c : out.color) EXPECT_EQ(c.g, 255);
+}
+
+TEST(Pipeline, ClearHonoursTheRectangleAndTheMasks) {
+  Framebuffer fb(8, 8);
+  fb.clearColor(kRed);
+  fb.clearColor(kGreen, PixelRect{2, 3, 4, 2});
+  for (int y = 0; y < 8; ++y) {
+    for (int x = 0; x < 8; ++x) {
+      const bool inside = x >= 2 && x < 6 && y >= 3 && y < 5;
+      EXPECT_EQ(pixel(fb, x, y),
+                inside ? glm::u8vec4(0, 255, 0, 255) : glm::u8vec4(255, 0, 0, 255));
+    }
+  }
+  fb.clearColor(kBlue, std::nullopt, glm::bvec4(false, false, true, false));
+  EXPECT_EQ(pixel(fb, 0, 0), glm::u8vec4(255, 0, 255, 255));
+  fb.clearColor(kBlue, PixelRect{-5, -5, 100, 0});  // empty: nothing
+  EXPECT_EQ(pixel(fb, 0, 0), glm::u8vec4(255, 0, 255, 255));
+  fb.clearDepth(0.25f, PixelRect{6, 6, 10, 10});
+  EXPECT_EQ(fb.depth[7 * 8 + 7], 0.25f);
+  EXPECT_EQ(fb.depth[0], 1.0f);
+  fb.clearDepth(0.5f, std::nullopt, false);  // depth mask off
+  EXPECT_EQ(fb.depth[0], 1.0f);
+  fb.clearDepth(7.0f);  // clamped to [0, 1]
+  EXPECT_EQ(fb.depth[0], 1.0f);
+}
+
+TEST(Pipeline, ClearThroughThePipelineUsesTheScissorAndFlushesFirst) {
+  Framebuffer fb(8, 8);
+  Pipeline p(fb);
+  PipelineState s = stateFor(fb);
+  p.setState(s);
+  quad(p, -1, -1, 1, 1, 0, kRed);  // buffered: must land before the clear
+  s.scissor = PixelRect{0, 0, 4, 8};
+  p.setState(s);
+  p.clearColor(kGreen);
+  const Framebuffer& out = p.framebuffer();
+  EXPECT_EQ(pixel(out, 1, 1), glm::u8vec4(0, 255, 0, 255));
+  EXPECT_EQ(pixel(out, 6, 1), glm::u8vec4(255, 0, 0, 255));
+  p.clearColor(kBlue, false);  // everywhere
+  EXPECT_EQ(pixel(p.framebuffer(), 6, 1), glm::u8vec4(0, 0, 255, 255));
+}
+
+TEST(Pipeline, DepthMaskOffTestsButDoesNotWrite) {
+  for (bool mask : {true, false}) {
+    Framebuffer fb(8, 8);
+    Pipeline p(fb);
+    PipelineState s = stateFor(fb);
+    s.depthTest = true;
+    s.depthMask = mask;
+    p.setState(s);
+    quad(p, -1, -1, 1, 1, -0.5f, kRed);   // near
+    quad(p, -1, -1, 1, 1, 0.5f, kGreen);  // far: hidden only if the near one wrote depth
+    const Framebuffer& out = p.framebuffer();
+    EXPECT_EQ(pixel(out, 3, 3), mask ? glm::u8vec4(255, 0, 0, 255) : glm::u8vec4(0, 255, 0, 255));
+    EXPECT_EQ(out.depth[0], mask ? 0.25f : 1.0f);
+  }
+}
+
+TEST(Pipeline, SubmissionOrderHoldsAcrossStateChanges) {
+  Framebuffer fb(70, 70);  // several tiles
+  Pipeline p(fb, {.threads = 3, .progress = {}});
+  PipelineState s = stateFor(fb);
+  p.setState(s);
+  quad(p, -1, -1, 1, 1, 0, kRed);
+  s.shadeMode = ShadeMode::Flat;
+  p.setState(s);
+  quad(p, -1, -1, 1, 1, 0, kGreen);
+  s.scissor = PixelRect{60, 60, 10, 10};
+  p.setState(s);
+  quad(p, -1, -1, 1, 1, 0, kBlue);
+  s.scissor.reset();
+  s.colorMask = glm::bvec4(true, false, false, false);
+  p.setState(s);
+  quad(p, -1, -1, 1, -0.5f, 0, kRed);  // adds red over the bottom quarter, keeping green
+  const Framebuffer& out = p.framebuffer();
+  EXPECT_EQ(pixel(out, 10, 40), glm::u8vec4(0, 255, 0, 255));
+  EXPECT_EQ(pixel(out, 65, 62), glm::u8vec4(0, 0, 255, 255));
+  EXPECT_EQ(pixel(out, 10, 5), glm::u8vec4(255, 255, 0, 255));
+  EXPECT_EQ(pixel(out, 65, 5), glm::u8vec4(255, 255, 0, 255));
+}
+
+TEST(Pipeline, ManyTinySubmissionsStayCheapAndExact) {
+  // A GL program drawing quad by quad with glBegin/glEnd: one pixel-sized quad per pixel, each
+  // under a state that differs from the one before, with a flush every 64 quads.
+  Framebuffer fb(64, 64);
+  Pipeline p(fb, {.threads = 4, .progress = {}});
+  PipelineState s = stateFor(fb);
+  const auto start = std::chrono::steady_clock::now();
+  for (int y = 0; y < 64; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      s.texEnv = (x + y) % 2 == 0 ? TexEnvMode::Modulate : TexEnvMode::Replace;
+      p.setState(s);
+      const float x0 = float(x) / 32.0f - 1.0f, y0 = float(y) / 32.0f - 1.0f;
+      const glm::vec4 c(float(x) / 63.0f, float(y) / 63.0f, 0.5f, 1.0f);
+      quad(p, x0, y0, x0 + 1.0f / 32.0f, y0 + 1.0f / 32.0f, 0, c);
+    }
+    p.flush();
+  }
+  const Framebuffer& out = p.framebuffer();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LT(seconds, 2.0);
+  for (int y = 0; y < 64; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      EXPECT_EQ(pixel(out, x, y), glm::u8vec4(std::lrint(float(x) / 63.0f * 255.0f),
+                                              std::lrint(float(y) / 63.0f * 255.0f), 128, 255));
+    }
+  }
+  EXPECT_EQ(p.stats().trianglesIn, 2u * 64u * 64u);
+  EXPECT_EQ(p.stats().fragmentsShaded, 64u * 64u);
+}
+
+TEST(Pipeline, FlushIsIdempotent) {
+  Framebuffer fb(16, 16);
+  Pipeline p(fb);
+  p.setState(stateFor(fb));
+  p.triangle(at(-1, -1, 0, kRed), at(1, -1, 0, kGreen), at(0, 1, 0, kBlue));
+  p.flush();
+  const std::vector<glm::u8vec4> once = fb.color;
+  const std::size_t fragments = p.stats().fragmentsShaded;
+  p.flush();
+  p.flush();
+  EXPECT_EQ(fb.color, once);
+  EXPECT_EQ(p.stats().fragmentsShaded, fragments);
+  EXPECT_GT(fragments, 0u);
+}
+
+TEST(Pipeline, LinesAreNeverCulledAndFlatLinesTakeTheSecondVertex) {
+  Framebuffer fb(16, 16);
+  Pipeline p(fb);
+  PipelineState s = stateFor(fb);
+  s.cull = CullMode::FrontAndBack;
+  s.shadeMode = ShadeMode::Flat;
+  p.setState(s);
+  p.line(at(-1, 1.0f / 16.0f, 0, kRed), at(1, 1.0f / 16.0f, 0, kBlue));    // along row 8's centre
+  p.triangle(at(-1, -1, 0, kRed), at(1, -1, 0, kRed), at(1, 1, 0, kRed));  // culled
+  const Framebuffer& out = p.framebuffer();
+  int covered = 0;
+  for (int y = 0; y < 16; ++y) {
+    for (int x = 0; x < 16; ++x) {
+      if (pixel(out, x, y).a == 0) continue;
+      ++covered;
+      EXPECT_EQ(y, 8);
+      EXPECT_EQ(pixel(out, x, y), glm::u8vec4(0, 0, 255, 255));
+    }
+  }
+  EXPECT_EQ(covered, 16);
+}
+
+TEST(Pipeline, PointsOutsideTheViewVolumeAreClipped) {
+  Framebuffer fb(16, 16);
+  Pipeline p(fb);
+  PipelineState s = stateFor(fb);
+  s.viewport = {4, 4, 8, 8};
+  p.setState(s);
+  p.point(at(1.1f, 0, 0, kRed));       // right of the viewport: clipped although on screen
+  p.point(at(0, 0, 1.5f, kRed));       // beyond the far plane
+  p.point(at(0.1f, 0.1f, 0, kGreen));  // window (8.4, 8.4): pixel (8, 8)
+  const Framebuffer& out = p.framebuffer();
+  int covered = 0;
+  for (const glm::u8vec4& c : out.color) covered += c.a != 0;
+  EXPECT_EQ(covered, 1);
+  EXPECT_EQ(pixel(out, 8, 8), glm::u8vec4(0, 255, 0, 255));
+}
+
+TEST(Pipeline, HostileLinesAndPointsStayDefined) {
+  Framebuffer fb(40, 30);
+  Pipeline p(fb, {.threads = 2, .progress = {}});
+  PipelineState s = stateFor(fb);
+  s.viewport = {-32768, 32768, 16384, 16384};  // the extremes allowed
+  std::mt19937 rng(3);
+  const float specials[] = {0.0f,
+                            -0.0f,
+                            1e-30f,
+                            -1e-30f,
+                            1e30f,
+                            -1e30f,
+                            1.0f,
+                            -1.0f,
+                            0.5f,
+                            std::numeric_limits<float>::infinity(),
+                            std::numeric_limits<float>::quiet_NaN()};
+  std::uniform_int_distribution<std::size_t> pick(0, std::size(specials) - 1);
+  std::uniform_real_distribution<float> u(-3.0f, 3.0f);
+  auto coordinate = [&] { return pick(rng) < 4 ? specials[pick(rng)] : u(rng); };
+  for (int i = 0; i < 4000; ++i) {
+    if (i == 2000) s.viewport = {0, 0, 40, 30};
+    p.setState(s);
+    PipelineVertex a = at(coordinate(), coordinate(), coordinate(), kRed);
+    PipelineVertex b = at(coordinate(), coordinate(), coordinate(), kGreen);
+    a.clip.w = coordinate();
+    b.clip.w = coordinate();
+    p.line(a, b);
+    p.point(a);
+  }
+  p.flush();
+  EXPECT_EQ(p.stats().linesIn, 4000u);
+  EXPECT_EQ(p.stats().pointsIn, 4000u);
+}
+
+TEST(Pipeline, OutputIsIdenticalForAnyThreadCount) {
+  auto draw = [](int threads) {
+    Framebuffer fb(150, 130);
+    Pipeline p(fb, {.threads = threads, .progress = {}});
+    PipelineState s = stateFor(fb);
+    s.depthTest = true;
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(-1.2f, 1.2f), c(0.0f, 1.0f);
+    auto vertex = [&] { return at(u(rng), u(rng), u(rng) * 0.8f, {c(rng), c(rng), c(rng), 1}); };
+    for (int i = 0; i < 600; ++i) {
+      if (i % 50 == 0) {
+        s.depthFunc = i % 100 == 0 ? DepthFunc::Less : DepthFunc::GreaterEqual;
+        s.shadeMode = i % 150 == 0 ? ShadeMode::Flat : ShadeMode::Smooth;
+        p.setState(s);
+      }
+      if (i % 200 == 199) p.flush();
+      switch (i % 3) {
+        case 0:
+          p.triangle(vertex(), vertex(), vertex(), i % 3);
+          break;
+        case 1:
+          p.line(vertex(), vertex());
+          break;
+        default:
+          p.point(vertex());
+      }
+    }
+    p.flush();
+    return fb;
+  };
+  const Framebuffer one = draw(1);
+  for (int threads : {2, 3, 8}) {
+    const Framebuffer n = draw(threads);
+    EXPECT_EQ(n.color, one.color) << threads << " threads";
+    EXPECT_EQ(n.depth, one.depth) << threads << " threads";
+  }
+}
+
+}  // namespace
+}  // namespace lightlab::raster
