@@ -814,9 +814,12 @@ struct Pipeline::Impl {
                      bool backFacing) {
     const std::size_t p = std::size_t(y) * std::size_t(fb.width) + std::size_t(x);
     if (s.depthTest && !depthPasses(s.depthFunc, z, fb.depth[p])) return;
+    // Relative to the first vertex, as llvmpipe's plane equations are (a0 + dadx·x + dady·y):
+    // an attribute equal at every vertex comes out exactly, with no rounding of Σ b_k·a.
     auto interp = [&](auto member) {
-      auto r = v[0].*member * b[0];
-      for (int k = 1; k < N; ++k) r = r + v[k].*member * b[k];
+      const auto a0 = v[0].*member;
+      auto r = a0;
+      for (int k = 1; k < N; ++k) r = r + (v[k].*member - a0) * b[k];
       return r;
     };
     glm::vec4 primary(0.0f);
