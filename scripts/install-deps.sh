@@ -21,6 +21,7 @@ packages=(
   libglu1-mesa-dev       # gluPerspective / gluLookAt in the generated C programs (lightlab code)
   libimgui-dev libglfw3-dev  # the studio: Dear ImGui (with its GLFW/OpenGL3 backends), windows
   xvfb xauth             # the studio's tests run it on their own X server (xvfb-run)
+  freeglut3-dev          # the GLUT solids on the Mesa side of tests/gl (liblightlab-gl's proof)
 )
 
 missing=()

@@ -1,0 +1,37 @@
+# liblightlab-gl: the OpenGL 1.x lighting subset as a C ABI (GL/gl.h, GL/osmesa.h, GLU's
+# gluPerspective/gluLookAt, GLUT's solids) over raster::Pipeline. The sources build once as PIC
+# objects with hidden visibility; the shared library exports exactly the C entry points
+# (lightlab-gl.map), and gl_test links the same objects to test the C++ state machine directly.
+
+# The static modules linked into the shared library must be position independent.
+set_property(TARGET lightlab_lighting lightlab_geometry lightlab_image lightlab_scene
+             lightlab_raster PROPERTY POSITION_INDEPENDENT_CODE ON)
+
+add_library(lightlab_gl_objects OBJECT
+  api.cpp assembly.cpp context.cpp glu_glut.cpp glut_teapot.cpp osmesa.cpp procs.cpp)
+set_target_properties(lightlab_gl_objects PROPERTIES
+  POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_include_directories(lightlab_gl_objects PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(lightlab_gl_objects
+  PUBLIC lightlab::raster lightlab::lighting glm::glm fmt::fmt Threads::Threads
+         lightlab_sanitize
+  PRIVATE lightlab_warnings)
+
+set(gl_map ${CMAKE_CURRENT_SOURCE_DIR}/lightlab-gl.map)
+add_library(lightlab_gl SHARED)
+add_library(lightlab::gl ALIAS lightlab_gl)
+set_target_properties(lightlab_gl PROPERTIES OUTPUT_NAME lightlab-gl LINK_DEPENDS ${gl_map})
+target_link_libraries(lightlab_gl PRIVATE lightlab_gl_objects)
+target_link_options(lightlab_gl PRIVATE -Wl,--version-script=${gl_map})
+# Every symbol resolved at link time — except under the sanitizers, whose runtime a shared
+# library leaves to the executable (Clang links it there only).
+if(NOT LIGHTLAB_SANITIZE AND NOT LIGHTLAB_FUZZ)
+  target_link_options(lightlab_gl PRIVATE -Wl,--no-undefined)
+endif()
+# Programs built against it include the system's GL/gl.h and GL/osmesa.h, and
+# "lightlab/gl/glext_lightlab.h" for the extension.
+target_include_directories(lightlab_gl INTERFACE ${PROJECT_SOURCE_DIR}/src)
+
+add_executable(gl_test gl_test.cpp)
+target_link_libraries(gl_test PRIVATE lightlab_gl_objects GTest::gtest_main lightlab_warnings)
+gtest_discover_tests(gl_test DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,76 @@
+#include "lightlab/gl/assembly.h"
+
+namespace lightlab::gl {
+
+bool isPrimitiveMode(GLenum mode) {
+  switch (mode) {
+    case GL_POINTS:
+    case GL_LINES:
+    case GL_LINE_STRIP:
+    case GL_LINE_LOOP:
+    case GL_TRIANGLES:
+    case GL_TRIANGLE_STRIP:
+    case GL_TRIANGLE_FAN:
+    case GL_QUADS:
+    case GL_QUAD_STRIP:
+    case GL_POLYGON:
+      return true;
+    default:
+      return false;
+  }
+}
+
+std::vector<Primitive> assemble(GLenum mode, std::size_t vertexCount) {
+  std::vector<Primitive> out;
+  const auto n = static_cast<std::uint32_t>(vertexCount);
+  auto tri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, int provoking) {
+    const std::uint32_t v[3] = {a, b, c};
+    out.push_back({{a, b, c}, 3, provoking, v[provoking]});
+  };
+  auto line = [&](std::uint32_t a, std::uint32_t b) { out.push_back({{a, b, 0}, 2, 1, b}); };
+  switch (mode) {
+    case GL_POINTS:
+      for (std::uint32_t i = 0; i < n; ++i) out.push_back({{i, 0, 0}, 1, 0, i});
+      break;
+    case GL_LINES:
+      for (std::uint32_t i = 0; i + 1 < n; i += 2) line(i, i + 1);
+      break;
+    case GL_LINE_STRIP:
+    case GL_LINE_LOOP:
+      for (std::uint32_t i = 0; i + 1 < n; ++i) line(i, i + 1);
+      // GL 2.1 table 2.12: the closing segment's provoking vertex is vertex 1 (the first).
+      if (mode == GL_LINE_LOOP && n >= 2) line(n - 1, 0);
+      break;
+    case GL_TRIANGLES:
+      for (std::uint32_t i = 0; i + 2 < n; i += 3) tri(i, i + 1, i + 2, 2);
+      break;
+    case GL_TRIANGLE_STRIP:
+      // Odd triangles swap their first two vertices to keep the strip's winding.
+      for (std::uint32_t i = 0; i + 2 < n; ++i) tri(i + (i & 1u), i + 1 - (i & 1u), i + 2, 2);
+      break;
+    case GL_TRIANGLE_FAN:
+      for (std::uint32_t i = 0; i + 2 < n; ++i) tri(0, i + 1, i + 2, 2);
+      break;
+    case GL_QUADS:
+      for (std::uint32_t i = 0; i + 3 < n; i += 4) {
+        tri(i, i + 1, i + 2, 2);
+        out.back().flatFrom = i + 3;
+        tri(i, i + 2, i + 3, 2);
+      }
+      break;
+    case GL_QUAD_STRIP:
+      for (std::uint32_t i = 0; i + 3 < n; i += 2) {
+        tri(i + 2, i, i + 3, 2);
+        tri(i, i + 1, i + 3, 2);
+      }
+      break;
+    case GL_POLYGON:
+      for (std::uint32_t i = 0; i + 2 < n; ++i) tri(i + 1, i + 2, 0, 2);
+      break;
+    default:
+      break;
+  }
+  return out;
+}
+
+}  // namespace lightlab::gl

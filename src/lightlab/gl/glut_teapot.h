@@ -1,0 +1,24 @@
+// Internal: glutSolidTeapot's geometry exactly as freeglut 3.x generates it (glut_teapot.cpp),
+// in object space: 32 patches × 8 × 8 vertices, unit normals, texcoords per patch (u, v) in
+// [0, 1]², two counter-clockwise triangles per grid square.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+namespace lightlab::gl {
+
+struct TeapotGeometry {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;
+  std::vector<glm::vec2> texcoords;
+  std::vector<std::uint32_t> indices;  ///< 3 per triangle
+};
+
+/// glutSolidTeapot(scale)'s vertices (scale as freeglut takes it, converted to float).
+TeapotGeometry freeglutTeapot(float scale);
+
+}  // namespace lightlab::gl

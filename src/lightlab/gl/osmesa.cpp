@@ -1,0 +1,350 @@
+// The OSMesa context API (GL/osmesa.h) over lightlab::gl::Context. The pipeline's Framebuffer
+// (RGBA8, bottom row first) is the source of truth for pixels; the caller's buffer receives a
+// converted copy at the flush points — glFlush, glFinish, OSMesaGetColorBuffer, and making
+// another context or buffer current when something was drawn since the last copy — as
+// gallium's OSMesa copies its render target out at flushes. OSMesaDestroyContext writes nothing
+// (programs free the buffer first, as Mesa's osdemo does). Nothing is read back from the buffer.
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <string_view>
+#include <vector>
+
+#include "lightlab/gl/current.h"
+
+struct osmesa_context {
+  osmesa_context(GLenum f, int depthBits, std::shared_ptr<lightlab::gl::SharedObjects> shared)
+      : gl(depthBits, std::move(shared)), format(f) {}
+
+  lightlab::gl::Context gl;
+  GLenum format;
+  void* buffer = nullptr;
+  GLenum type = GL_UNSIGNED_BYTE;
+  int width = 0;
+  int height = 0;
+  int rowLength = 0;               ///< OSMESA_ROW_LENGTH in pixels; 0: width
+  bool yUp = true;                 ///< OSMESA_Y_UP: row 0 of the buffer is the bottom row
+  std::vector<GLuint> depthCopy;   ///< OSMesaGetDepthBuffer's 24-bit values
+  std::uint64_t copiedWrites = 0;  ///< Context::framebufferWrites() at the last copy
+};
+
+namespace {
+
+thread_local osmesa_context* current = nullptr;
+
+int bytesPerPixel(GLenum format) {
+  switch (format) {
+    case OSMESA_RGBA:
+    case OSMESA_BGRA:
+    case OSMESA_ARGB:
+      return 4;
+    case OSMESA_RGB:
+    case OSMESA_BGR:
+      return 3;
+    case OSMESA_RGB_565:
+      return 2;
+    default:
+      return 0;
+  }
+}
+
+// 8 bits to n bits, rounding to nearest (c·(2^n − 1)/255).
+unsigned narrow(unsigned c, unsigned bits) {
+  const unsigned maxValue = (1u << bits) - 1u;
+  return (c * maxValue + 127u) / 255u;
+}
+
+/// Converts the framebuffer into the caller's buffer in the context's format and row order.
+void copyOut(osmesa_context& c) {
+  if (c.buffer == nullptr) return;
+  const lightlab::raster::Framebuffer* fb = c.gl.framebuffer();
+  if (!fb) return;
+  c.copiedWrites = c.gl.framebufferWrites();
+  const int bpp = bytesPerPixel(c.format);
+  const std::size_t rowBytes = static_cast<std::size_t>(c.rowLength > 0 ? c.rowLength : c.width) *
+                               static_cast<std::size_t>(bpp);
+  auto* out = static_cast<unsigned char*>(c.buffer);
+  for (int y = 0; y < fb->height; ++y) {
+    const int row = c.yUp ? y : fb->height - 1 - y;
+    unsigned char* dst = out + static_cast<std::size_t>(row) * rowBytes;
+    const glm::u8vec4* src =
+        fb->color.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(fb->width);
+    for (int x = 0; x < fb->width; ++x, dst += bpp) {
+      const glm::u8vec4 p = src[x];
+      switch (c.format) {
+        case OSMESA_RGBA:
+          dst[0] = p.r, dst[1] = p.g, dst[2] = p.b, dst[3] = p.a;
+          break;
+        case OSMESA_BGRA:
+          dst[0] = p.b, dst[1] = p.g, dst[2] = p.r, dst[3] = p.a;
+          break;
+        case OSMESA_ARGB:
+          dst[0] = p.a, dst[1] = p.r, dst[2] = p.g, dst[3] = p.b;
+          break;
+        case OSMESA_RGB:
+          dst[0] = p.r, dst[1] = p.g, dst[2] = p.b;
+          break;
+        case OSMESA_BGR:
+          dst[0] = p.b, dst[1] = p.g, dst[2] = p.r;
+          break;
+        case OSMESA_RGB_565: {
+          // GL_UNSIGNED_SHORT_5_6_5: red in the top 5 bits, blue in the low 5 (native order).
+          const auto v = static_cast<std::uint16_t>((narrow(p.r, 5) << 11) | (narrow(p.g, 6) << 5) |
+                                                    narrow(p.b, 5));
+          std::memcpy(dst, &v, sizeof(v));
+          break;
+        }
+        default:
+          break;
+      }
+    }
+  }
+}
+
+/// Copies out only when something was drawn or cleared since the last copy.
+void copyOutIfStale(osmesa_context& c) {
+  if (c.gl.framebufferWrites() != c.copiedWrites) copyOut(c);
+}
+
+int threadsFromEnvironment() {
+  // LP_NUM_THREADS, as llvmpipe reads it, so that both renderers run with the same threads.
+  const char* s = std::getenv("LP_NUM_THREADS");
+  if (s == nullptr || *s == '\0') return 0;
+  const long n = std::strtol(s, nullptr, 10);
+  return n > 0 && n <= 256 ? static_cast<int>(n) : 0;
+}
+
+void noOperation() {}
+
+int roundDepthBits(GLint bits) {
+  if (bits <= 0) return 0;
+  return bits <= 16 ? 16 : bits <= 24 ? 24 : 32;
+}
+
+}  // namespace
+
+namespace lightlab::gl {
+
+Context* currentContext() {
+  return current ? &current->gl : nullptr;
+}
+
+}  // namespace lightlab::gl
+
+extern "C" {
+
+OSMesaContext GLAPIENTRY OSMesaCreateContextExt(GLenum format, GLint depthBits, GLint stencilBits,
+                                                GLint accumBits, OSMesaContext sharelist) {
+  (void)stencilBits;
+  (void)accumBits;
+  if (bytesPerPixel(format) == 0) return nullptr;  // colour index and unknown formats
+  auto shared = sharelist ? sharelist->gl.sharedObjects() : nullptr;
+  auto* c = new osmesa_context(format, roundDepthBits(depthBits), std::move(shared));
+  c->gl.setThreads(threadsFromEnvironment());
+  return c;
+}
+
+OSMesaContext GLAPIENTRY OSMesaCreateContext(GLenum format, OSMesaContext sharelist) {
+  // Gallium's OSMesa: a 24-bit depth buffer and 8 stencil bits by default.
+  return OSMesaCreateContextExt(format, 24, 8, 0, sharelist);
+}
+
+OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attribList,
+                                                    OSMesaContext sharelist) {
+  GLenum format = OSMESA_RGBA;
+  GLint depthBits = 24, stencilBits = 8, accumBits = 0;
+  for (int i = 0; attribList && attribList[i] != 0; i += 2) {
+    const int value = attribList[i + 1];
+    switch (attribList[i]) {
+      case OSMESA_FORMAT:
+        format = static_cast<GLenum>(value);
+        break;
+      case OSMESA_DEPTH_BITS:
+        depthBits = value;
+        break;
+      case OSMESA_STENCIL_BITS:
+        stencilBits = value;
+        break;
+      case OSMESA_ACCUM_BITS:
+        accumBits = value;
+        break;
+      case OSMESA_PROFILE:
+        if (value != OSMESA_COMPAT_PROFILE) return nullptr;  // fixed function needs compat
+        break;
+      case OSMESA_CONTEXT_MAJOR_VERSION:
+        if (value > 2) return nullptr;
+        break;
+      case OSMESA_CONTEXT_MINOR_VERSION:
+        break;
+      default:
+        return nullptr;
+    }
+  }
+  return OSMesaCreateContextExt(format, depthBits, stencilBits, accumBits, sharelist);
+}
+
+void GLAPIENTRY OSMesaDestroyContext(OSMesaContext ctx) {
+  if (!ctx) return;
+  if (current == ctx) current = nullptr;
+  delete ctx;
+}
+
+GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext ctx, void* buffer, GLenum type, GLsizei width,
+                                       GLsizei height) {
+  if (!ctx && !buffer) {
+    // Releases the current context (gallium's OSMesa accepts this).
+    if (current) copyOutIfStale(*current);
+    current = nullptr;
+    return GL_TRUE;
+  }
+  if (!ctx || !buffer || width < 1 || height < 1 || width > lightlab::gl::kMaxViewport ||
+      height > lightlab::gl::kMaxViewport) {
+    return GL_FALSE;
+  }
+  const GLenum wanted = ctx->format == OSMESA_RGB_565 ? static_cast<GLenum>(GL_UNSIGNED_SHORT_5_6_5)
+                                                      : static_cast<GLenum>(GL_UNSIGNED_BYTE);
+  if (type != wanted) return GL_FALSE;
+  // Whatever was drawn for the previous binding and not yet flushed reaches its buffer first.
+  if (current) copyOutIfStale(*current);
+  ctx->buffer = buffer;
+  ctx->type = type;
+  ctx->width = width;
+  ctx->height = height;
+  ctx->gl.bindSurface(width, height);
+  osmesa_context* self = ctx;
+  ctx->gl.onFlush = [self] { copyOut(*self); };
+  current = ctx;
+  return GL_TRUE;
+}
+
+OSMesaContext GLAPIENTRY OSMesaGetCurrentContext(void) {
+  return current;
+}
+
+void GLAPIENTRY OSMesaPixelStore(GLint pname, GLint value) {
+  if (!current) return;
+  switch (pname) {
+    case OSMESA_ROW_LENGTH:
+      if (value < 0) {
+        current->gl.error(GL_INVALID_VALUE);
+        return;
+      }
+      current->rowLength = value;
+      return;
+    case OSMESA_Y_UP:
+      current->yUp = value != 0;
+      return;
+    default:
+      current->gl.error(GL_INVALID_ENUM);
+      return;
+  }
+}
+
+void GLAPIENTRY OSMesaGetIntegerv(GLint pname, GLint* value) {
+  if (!value) return;
+  switch (pname) {
+    case OSMESA_WIDTH:
+      *value = current ? current->width : 0;
+      return;
+    case OSMESA_HEIGHT:
+      *value = current ? current->height : 0;
+      return;
+    case OSMESA_FORMAT:
+      *value = current ? static_cast<GLint>(current->format) : 0;
+      return;
+    case OSMESA_TYPE:
+      *value = current ? static_cast<GLint>(current->type) : 0;
+      return;
+    case OSMESA_ROW_LENGTH:
+      *value = current ? current->rowLength : 0;
+      return;
+    case OSMESA_Y_UP:
+      *value = current ? (current->yUp ? 1 : 0) : 0;
+      return;
+    case OSMESA_MAX_WIDTH:
+    case OSMESA_MAX_HEIGHT:
+      *value = lightlab::gl::kMaxViewport;
+      return;
+    default:
+      if (current) current->gl.error(GL_INVALID_ENUM);
+      return;
+  }
+}
+
+GLboolean GLAPIENTRY OSMesaGetDepthBuffer(OSMesaContext c, GLint* width, GLint* height,
+                                          GLint* bytesPerValue, void** buffer) {
+  lightlab::raster::Framebuffer* fb = c ? c->gl.framebuffer() : nullptr;
+  if (!fb || c->gl.depthBits() == 0) {
+    if (width) *width = 0;
+    if (height) *height = 0;
+    if (bytesPerValue) *bytesPerValue = 0;
+    if (buffer) *buffer = nullptr;
+    return GL_FALSE;
+  }
+  // A copy, refreshed per call: 24-bit unsigned depth in 32-bit words, bottom row first.
+  c->depthCopy.resize(fb->depth.size());
+  for (std::size_t i = 0; i < fb->depth.size(); ++i) {
+    c->depthCopy[i] =
+        static_cast<GLuint>(std::lround(static_cast<double>(fb->depth[i]) * 16777215.0));
+  }
+  if (width) *width = fb->width;
+  if (height) *height = fb->height;
+  if (bytesPerValue) *bytesPerValue = 4;
+  if (buffer) *buffer = c->depthCopy.data();
+  return GL_TRUE;
+}
+
+GLboolean GLAPIENTRY OSMesaGetColorBuffer(OSMesaContext c, GLint* width, GLint* height,
+                                          GLint* format, void** buffer) {
+  if (!c || !c->buffer) {
+    if (width) *width = 0;
+    if (height) *height = 0;
+    if (format) *format = 0;
+    if (buffer) *buffer = nullptr;
+    return GL_FALSE;
+  }
+  copyOut(*c);
+  if (width) *width = c->width;
+  if (height) *height = c->height;
+  if (format) *format = static_cast<GLint>(c->format);
+  if (buffer) *buffer = c->buffer;
+  return GL_TRUE;
+}
+
+OSMESAproc GLAPIENTRY OSMesaGetProcAddress(const char* funcName) {
+  if (!funcName) return nullptr;
+  const std::string_view name(funcName);
+  if (name == "OSMesaCreateContext") return reinterpret_cast<OSMESAproc>(&OSMesaCreateContext);
+  if (name == "OSMesaCreateContextExt")
+    return reinterpret_cast<OSMESAproc>(&OSMesaCreateContextExt);
+  if (name == "OSMesaCreateContextAttribs") {
+    return reinterpret_cast<OSMESAproc>(&OSMesaCreateContextAttribs);
+  }
+  if (name == "OSMesaDestroyContext") return reinterpret_cast<OSMESAproc>(&OSMesaDestroyContext);
+  if (name == "OSMesaMakeCurrent") return reinterpret_cast<OSMESAproc>(&OSMesaMakeCurrent);
+  if (name == "OSMesaGetCurrentContext") {
+    return reinterpret_cast<OSMESAproc>(&OSMesaGetCurrentContext);
+  }
+  if (name == "OSMesaPixelStore") return reinterpret_cast<OSMESAproc>(&OSMesaPixelStore);
+  if (name == "OSMesaGetIntegerv") return reinterpret_cast<OSMESAproc>(&OSMesaGetIntegerv);
+  if (name == "OSMesaGetDepthBuffer") return reinterpret_cast<OSMESAproc>(&OSMesaGetDepthBuffer);
+  if (name == "OSMesaGetColorBuffer") return reinterpret_cast<OSMESAproc>(&OSMesaGetColorBuffer);
+  if (name == "OSMesaGetProcAddress") return reinterpret_cast<OSMESAproc>(&OSMesaGetProcAddress);
+  if (name == "OSMesaColorClamp") return reinterpret_cast<OSMESAproc>(&OSMesaColorClamp);
+  if (OSMESAproc p = lightlab::gl::glProcAddress(funcName)) return p;
+  // Mesa's dispatch hands out a stub for any gl-prefixed name, implemented or not; so do we (a
+  // function that does nothing).
+  return name.starts_with("gl") ? &noOperation : nullptr;
+}
+
+void GLAPIENTRY OSMesaColorClamp(GLboolean enable) {
+  // Colours are always clamped to [0, 1] here, as with the default OSMesaColorClamp(GL_TRUE).
+  (void)enable;
+}
+
+}  // extern "C"

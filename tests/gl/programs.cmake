@@ -1,0 +1,101 @@
+# The programs of the proof (programs/<name>.c, run in harness.c) and the examples
+# (examples/gl/<name>.c). Arguments: see gl_program() in CMakeLists.txt.
+#
+# Every image must be within 1 level per channel of Mesa's. MIN_EXACT is relaxed below the
+# default 0.999 only with REASON "rounding ties": the program has flat or smoothly shaded regions
+# whose exact colour is a tie, 255·c = k + 1/2 (c = 0.5, 0.9, 0.3 = 0.5·0.6, 0.1 = 0.2·0.5 — the
+# default global ambient times a 0.5 material —, 1/6 interpolated...). Mesa's float arithmetic
+# lands a hair on either side of the tie, so its pixels there round to k or k + 1 by noise; both
+# are within half a level of the true value. Each value sits a little below the fraction
+# measured on 2026-12-14 (liblightlab-gl of that day), to catch regressions. (Colours equal at
+# all of a triangle's vertices are exact since the pipeline interpolates relative to the first
+# vertex, as llvmpipe does; the programs lit that way went back to the default.)
+
+# primitives and vertex attributes
+gl_program(prim_points)
+gl_program(prim_lines)
+gl_program(prim_line_strip)
+gl_program(prim_line_loop)
+gl_program(prim_triangles MIN_EXACT 0.998 REASON "rounding ties")
+gl_program(prim_triangle_strip)
+gl_program(prim_triangle_fan)
+gl_program(prim_quads MIN_EXACT 0.99 REASON "rounding ties")
+gl_program(prim_quad_strip)
+gl_program(prim_polygon)
+gl_program(vertex_forms)
+gl_program(color_forms)
+gl_program(normal_forms)
+gl_program(shade_model MIN_EXACT 0.997 REASON "rounding ties")
+
+# lighting
+gl_program(light_ambient)
+gl_program(light_lambert)
+gl_program(light_attenuation)
+gl_program(light_specular)
+gl_program(light_spot)
+gl_program(light_eight)
+gl_program(light_model_local_viewer)
+gl_program(light_model_two_side)
+gl_program(light_model_color_control)
+gl_program(light_model_forms)
+gl_program(light_int_forms)
+gl_program(light_eye_space)
+gl_program(light_defaults)
+gl_program(material_forms)
+gl_program(material_defaults)
+gl_program(color_material)
+gl_program(normalize)
+gl_program(rescale_normal)
+
+# raster state, transforms, buffers
+gl_program(depth_func)
+gl_program(cull_face)
+gl_program(matrix_stack)
+gl_program(projection)
+gl_program(viewport)
+gl_program(clear)
+gl_program(read_pixels)
+gl_program(glu_camera)
+
+# arrays, lists, textures
+gl_program(vertex_arrays)
+gl_program(draw_elements)
+gl_program(display_lists)
+gl_program(textures)
+
+# queries and errors
+gl_program(get_state)
+gl_program(get_string)
+gl_program(errors_invalid_enum)
+gl_program(errors_invalid_value)
+gl_program(errors_begin_end)
+gl_program(errors_stack)
+gl_program(osmesa_api)
+
+# GLUT solids
+gl_program(glut_sphere GLUT MIN_EXACT 0.99 REASON "rounding ties")
+gl_program(glut_cube GLUT)
+gl_program(glut_cone GLUT)
+gl_program(glut_torus GLUT MIN_EXACT 0.985 REASON "rounding ties")
+gl_program(glut_teapot GLUT MIN_EXACT 0.99 REASON "rounding ties")
+gl_program(glut_tetrahedron GLUT)
+gl_program(glut_octahedron GLUT MIN_EXACT 0.985 REASON "rounding ties")
+gl_program(glut_dodecahedron GLUT MIN_EXACT 0.98 REASON "rounding ties")
+gl_program(glut_icosahedron GLUT MIN_EXACT 0.98 REASON "rounding ties")
+
+# examples/gl: the lecture's code slide by slide, the teapots, the spot lights
+gl_program(lecture_01_triangle_normals EXAMPLE)
+gl_program(lecture_02_shared_normal EXAMPLE)
+gl_program(lecture_03_materials EXAMPLE GLUT)
+gl_program(lecture_04_color_material EXAMPLE GLUT)
+gl_program(lecture_05_default_material EXAMPLE GLUT)
+gl_program(lecture_06_directional_light EXAMPLE GLUT)
+gl_program(lecture_07_point_light EXAMPLE GLUT)
+gl_program(lecture_08_spot_light EXAMPLE GLUT)
+gl_program(lecture_09_light_model EXAMPLE GLUT)
+gl_program(lecture_10_separate_specular EXAMPLE)
+gl_program(lecture_11_two_side EXAMPLE MIN_EXACT 0.95 REASON "rounding ties")
+gl_program(lecture_12_shininess EXAMPLE GLUT)
+gl_program(lecture_13_shading_models EXAMPLE GLUT)
+gl_program(teapots EXAMPLE GLUT MIN_EXACT 0.994 MAX_OVER 19 REASON "rounding ties; and the teapot's degenerate patch points (lid-knob apex, spout tip): lightlab-gl's normals there differ from freeglut's, 19 of 98304 pixels up to 5 levels (open: issue 6 note)")
+gl_program(spotlight EXAMPLE GLUT)
