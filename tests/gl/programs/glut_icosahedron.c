@@ -1,39 +1,16 @@
 /* glutSolidIcosahedron() (radius 1), drawn lit and smooth-shaded in perspective with depth
  * test and a specular highlight, rotated so three sides show. Mesa side: freeglut 3.4's
  * tessellation; lightlab side: liblightlab-gl's, which must be the same triangles. */
-#include <GL/glu.h>
-
 #include "glut_solids.h"
 #include "harness.h"
+#include "lit_solid.h"
+
+static void solid(void) {
+  glutSolidIcosahedron();
+}
 
 static void draw(void) {
-  const GLfloat pos[4] = {2.0f, 3.0f, 4.0f, 0.0f};
-  const GLfloat diffuse[4] = {0.8f, 0.5f, 0.2f, 1.0f}, specular[4] = {0.7f, 0.7f, 0.7f, 1.0f};
-  glClearColor(0.05f, 0.05f, 0.1f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  gluPerspective(35.0, 1.0, 1.0, 20.0);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  glLightfv(GL_LIGHT0, GL_POSITION, pos);
-  gluLookAt(0.0, 0.0, 5.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0);
-  glRotatef(25.0f, 1.0f, 0.0f, 0.0f);
-  glRotatef(-35.0f, 0.0f, 1.0f, 0.0f);
-  glEnable(GL_DEPTH_TEST);
-  /* closed solid: cull the back faces, so no pixel on the silhouette depends on a depth tie
-   * between a front and a back face */
-  glEnable(GL_CULL_FACE);
-  glEnable(GL_LIGHTING);
-  glEnable(GL_LIGHT0);
-  glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, diffuse);
-  glMaterialfv(GL_FRONT, GL_SPECULAR, specular);
-  glMaterialf(GL_FRONT, GL_SHININESS, 40.0f);
-  glutSolidIcosahedron();
-  glDisable(GL_LIGHTING);
-  glDisable(GL_CULL_FACE);
-  glDisable(GL_DEPTH_TEST);
-  expectError("error", GL_NO_ERROR);
+  drawLitSolid(solid);
 }
 
 int main(int argc, char** argv) {
