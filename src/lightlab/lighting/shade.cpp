@@ -2,121 +2,431 @@
 //   c = e_cm + a_cm·a_cs + Σ_i att_i · spot_i · (a_cm·a_cli + (n⊙VP)·d_cm·d_cli
 //                                               + f_i·(n⊙ĥ)^s·s_cm·s_cli)
 // with x⊙y = max(x·y, 0) and f_i = 1 when n⊙VP ≠ 0. Evaluated in float, as Mesa does.
+//
+// One implementation, in SIMD lanes (Highway, compiled for each x86 target and chosen at run
+// time): shadeBatch runs it over whole vectors of vertices; shade() and explainShade() run the
+// very same code with the one vertex in lane 0, so every entry point gives the same bits. The
+// lanes never interact and the code uses only IEEE-exact operations (+ − × ÷ √, compare,
+// select; no fused multiply-add: the module builds with -ffp-contract=off), so the result does
+// not depend on the target either.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "lightlab/lighting/shade.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+#include <algorithm>
+#include <cstddef>
+
 #include "lightlab/lighting/shade.h"
 
-#include <cmath>
-
-#include <glm/common.hpp>
-#include <glm/geometric.hpp>
-
+HWY_BEFORE_NAMESPACE();
 namespace lightlab {
-namespace {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
 
-// Clamps to [0,1]; NaN becomes 0 so a degenerate input never yields a NaN colour.
-float clamp01(float v) {
-  return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
-}
-glm::vec4 clamp01(const glm::vec4& v) {
-  return {clamp01(v.x), clamp01(v.y), clamp01(v.z), clamp01(v.w)};
-}
+using D = hn::ScalableTag<float>;
+using V = hn::Vec<D>;
+using M = hn::Mask<D>;
+using DI = hn::RebindToSigned<D>;
+using VI = hn::Vec<DI>;
 
-// Unit vector along v, or zero for a zero (or non-finite-length) vector.
-glm::vec3 safeNormalize(const glm::vec3& v) {
-  const float len = glm::length(v);
-  return len > 0.0f ? v / len : glm::vec3(0.0f);
-}
-
-// The specular power with the spec's limit 0^0 = 1 (shininess 0 means "no falloff"):
-// std::pow already returns 1 for pow(x, 0), including x = 0.
-float specularPower(float base, float exponent) {
-  return std::pow(base, exponent);
-}
-
-struct Evaluated {
-  glm::vec3 sumPrimary{0.0f};
-  glm::vec3 sumSecondary{0.0f};
-  SideColors colors;
+struct V3 {
+  V x, y, z;
+};
+struct V4 {
+  V x, y, z, w;
 };
 
-// One light's contribution at eye-space point p with normal n (already negated for the back).
-LightContribution evaluateLight(const Light& light, std::size_t index, const MaterialColors& m,
-                                const glm::vec3& p, const glm::vec3& n, bool localViewer,
-                                LightingVariant variant) {
-  LightContribution c;
-  c.index = index;
-  c.directional = light.isDirectional();
+HWY_INLINE V splat(float c) {
+  return hn::Set(D(), c);
+}
+HWY_INLINE V3 splat3(const glm::vec3& c) {
+  return {splat(c.x), splat(c.y), splat(c.z)};
+}
+HWY_INLINE V4 splat4(const glm::vec4& c) {
+  return {splat(c.x), splat(c.y), splat(c.z), splat(c.w)};
+}
+HWY_INLINE V3 add(const V3& a, const V3& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+HWY_INLINE V3 sub(const V3& a, const V3& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+HWY_INLINE V3 mul(const V3& a, const V3& b) {
+  return {a.x * b.x, a.y * b.y, a.z * b.z};
+}
+HWY_INLINE V3 scale(const V& s, const V3& a) {
+  return {s * a.x, s * a.y, s * a.z};
+}
+HWY_INLINE V3 neg(const V3& a) {
+  return {hn::Neg(a.x), hn::Neg(a.y), hn::Neg(a.z)};
+}
+HWY_INLINE V3 rgb(const V4& a) {
+  return {a.x, a.y, a.z};
+}
+HWY_INLINE V dot(const V3& a, const V3& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+HWY_INLINE V3 zeroUnless(const M& m, const V3& a) {
+  return {hn::IfThenElseZero(m, a.x), hn::IfThenElseZero(m, a.y), hn::IfThenElseZero(m, a.z)};
+}
+// max(a, 0) as std::max(a, 0.0f) computes it: (a < 0) ? 0 : a (NaN stays NaN).
+HWY_INLINE V max0(const V& a) {
+  return hn::IfThenZeroElse(a < hn::Zero(D()), a);
+}
+// Clamps to [0,1]; NaN becomes 0 so a degenerate input never yields a NaN colour.
+HWY_INLINE V clamp01(const V& v) {
+  const V one = splat(1.0f);
+  return hn::IfThenElseZero(v > hn::Zero(D()), hn::IfThenElse(v < one, v, one));
+}
+// Unit vector along v, or zero for a zero (or non-finite-length) vector.
+HWY_INLINE V3 safeNormalize(const V3& v, V& length) {
+  length = hn::Sqrt(dot(v, v));
+  const M ok = length > hn::Zero(D());
+  return zeroUnless(ok, {v.x / length, v.y / length, v.z / length});
+}
+HWY_INLINE V3 safeNormalize(const V3& v) {
+  V length;
+  return safeNormalize(v, length);
+}
+
+// log2 of a positive finite x (subnormals included): exponent plus log2 of the mantissa m in
+// [√½, √2), log(m) = 2·atanh(t) = 2(t + t³/3 + t⁵/5 + t⁷/7 + t⁹/9), t = (m − 1)/(m + 1), |t| <
+// 0.172 (the next term is below 4e-10 relative).
+HWY_INLINE V log2Positive(V x) {
+  const DI di;
+  const M subnormal = x < splat(1.17549435e-38f);
+  x = hn::IfThenElse(subnormal, x * splat(8388608.0f), x);  // × 2^23
+  const VI bits = hn::BitCast(di, x);
+  VI e = hn::ShiftRight<23>(bits) - hn::Set(di, 127);
+  V m = hn::BitCast(D(), hn::Or(hn::And(bits, hn::Set(di, 0x007fffff)), hn::Set(di, 0x3f800000)));
+  const M high = m > splat(1.41421356f);
+  m = hn::IfThenElse(high, m * splat(0.5f), m);
+  e = hn::IfThenElse(hn::RebindMask(di, high), e + hn::Set(di, 1), e);
+  e = hn::IfThenElse(hn::RebindMask(di, subnormal), e - hn::Set(di, 23), e);
+  const V t = (m - splat(1.0f)) / (m + splat(1.0f));
+  const V t2 = t * t;
+  V series = splat(1.0f / 9.0f);
+  series = series * t2 + splat(1.0f / 7.0f);
+  series = series * t2 + splat(1.0f / 5.0f);
+  series = series * t2 + splat(1.0f / 3.0f);
+  series = series * t2 + splat(1.0f);
+  // 2/ln 2 = 2.88539008.
+  return hn::ConvertTo(D(), e) + t * series * splat(2.88539008f);
+}
+
+// 2^z: z = i + f with i = round(z), |f| ≤ ½; 2^f by its Taylor series in u = f·ln 2 to the 7th
+// power (error below 6e-9), times 2^i built in two halves so that results down to 2^-150
+// (subnormal) and up to overflow (∞) come out right. NaN stays NaN.
+HWY_INLINE V exp2(V z) {
+  const DI di;
+  const M nan = hn::IsNaN(z);
+  z = hn::IfThenElse(z < splat(-151.0f), splat(-151.0f), z);
+  z = hn::IfThenElse(z > splat(129.0f), splat(129.0f), z);
+  const VI i = hn::NearestInt(z);
+  const V u = (z - hn::ConvertTo(D(), i)) * splat(0.693147181f);
+  V p = splat(1.0f / 5040.0f);
+  p = p * u + splat(1.0f / 720.0f);
+  p = p * u + splat(1.0f / 120.0f);
+  p = p * u + splat(1.0f / 24.0f);
+  p = p * u + splat(1.0f / 6.0f);
+  p = p * u + splat(0.5f);
+  p = p * u + splat(1.0f);
+  p = p * u + splat(1.0f);
+  const VI i1 = hn::ShiftRight<1>(i);  // arithmetic: floor(i / 2)
+  const VI i2 = i - i1;
+  auto pow2 = [&](const VI& k) {
+    return hn::BitCast(D(), hn::ShiftLeft<23>(k + hn::Set(di, 127)));
+  };
+  return hn::IfThenElse(nan, z, p * pow2(i1) * pow2(i2));
+}
+
+// base^exponent for base ≥ 0 (or NaN) and exponent in [0, 128], with the spec's limit 0^0 = 1
+// (shininess 0 means "no falloff"): 1 when exponent is 0, 0 for base 0, ∞ for base ∞.
+HWY_INLINE V power(const V& base, float exponent) {
+  if (exponent == 0.0f) return splat(1.0f);
+  const V zero = hn::Zero(D());
+  const M positive = base > zero;
+  const V safe = hn::IfThenElse(positive, base, splat(1.0f));
+  V r = exp2(log2Positive(safe) * splat(exponent));
+  r = hn::IfThenElseZero(positive, r);
+  r = hn::IfThenElse(hn::IsInf(base), base, r);
+  return hn::IfThenElse(hn::IsNaN(base), base, r);
+}
+
+struct MaterialV {
+  V4 ambient, diffuse, specular, emission;
+  float shininess;
+};
+
+MaterialV materialFor(const LightingState& s, Face side, const V4& color) {
+  const Material& mat = s.material(side);
+  MaterialV m{splat4(mat.ambient()), splat4(mat.diffuse()), splat4(mat.specular()),
+              splat4(mat.emission()), mat.shininess()};
+  const ColorMaterial& cm = s.colorMaterial;
+  if (cm.enabled && (cm.face == Face::FrontAndBack || cm.face == side)) {
+    switch (cm.mode) {
+      case ColorMaterialMode::Emission:
+        m.emission = color;
+        break;
+      case ColorMaterialMode::Ambient:
+        m.ambient = color;
+        break;
+      case ColorMaterialMode::Diffuse:
+        m.diffuse = color;
+        break;
+      case ColorMaterialMode::Specular:
+        m.specular = color;
+        break;
+      case ColorMaterialMode::AmbientAndDiffuse:
+        m.ambient = color;
+        m.diffuse = color;
+        break;
+    }
+  }
+  return m;
+}
+
+// One light's factors and terms, every lane.
+struct LightTerms {
+  V distance, attenuation, spot, nDotL, specularDot, specularFactor;
+  V3 ambient, diffuse, specular;
+};
+
+// One light's contribution at eye-space points p with normals n (already negated for the back).
+HWY_INLINE LightTerms evaluateLight(const Light& light, const MaterialV& m, const V3& p,
+                                    const V3& n, const V3& toEye, LightingVariant variant) {
+  const V zero = hn::Zero(D());
+  LightTerms c;
+  c.distance = zero;
+  c.attenuation = splat(1.0f);
+  c.spot = splat(1.0f);
   const glm::vec4& lp = light.position();
 
   // VP: unit vector from the vertex to the light (GL 2.1 §2.14.1, homogeneous points: a light
   // with w ≠ 0 is the point (x/w, y/w, z/w); with w = 0 it is the direction (x, y, z)).
-  glm::vec3 vp;
-  if (c.directional) {
-    vp = safeNormalize(glm::vec3(lp));
+  V3 vp;
+  if (light.isDirectional()) {
+    vp = safeNormalize(splat3(glm::vec3(lp)));
   } else {
-    const glm::vec3 toLight = glm::vec3(lp) / lp.w - p;
-    c.distance = glm::length(toLight);
-    vp = c.distance > 0.0f ? toLight / c.distance : glm::vec3(0.0f);
-    const float denom = light.constantAttenuation() + light.linearAttenuation() * c.distance +
-                        light.quadraticAttenuation() * c.distance * c.distance;
-    c.attenuation = 1.0f / denom;
-    if (variant == LightingVariant::Textbook) c.attenuation = std::min(c.attenuation, 1.0f);
+    const V3 toLight = sub(splat3(glm::vec3(lp) / lp.w), p);
+    vp = safeNormalize(toLight, c.distance);
+    const V d = c.distance;
+    const V denom = splat(light.constantAttenuation()) + splat(light.linearAttenuation()) * d +
+                    splat(light.quadraticAttenuation()) * d * d;
+    c.attenuation = splat(1.0f) / denom;
+    if (variant == LightingVariant::Textbook) {
+      c.attenuation = hn::IfThenElse(splat(1.0f) < c.attenuation, splat(1.0f), c.attenuation);
+    }
   }
 
   if (light.isSpot()) {
     // The spot applies to directional lights too (GL 2.1 §2.14.1: P_pli·V is then −VP).
-    const float cosAngle = glm::dot(-vp, safeNormalize(light.spotDirection()));
-    c.spot = cosAngle >= light.cosSpotCutoff()
-                 ? specularPower(std::max(cosAngle, 0.0f), light.spotExponent())
-                 : 0.0f;
+    const V cosAngle = dot(neg(vp), safeNormalize(splat3(light.spotDirection())));
+    c.spot = hn::IfThenElseZero(cosAngle >= splat(light.cosSpotCutoff()),
+                                power(max0(cosAngle), light.spotExponent()));
   }
 
-  c.nDotL = std::max(glm::dot(n, vp), 0.0f);
-  // The viewer direction: towards the eye-space origin, or (0,0,1) for the infinite viewer.
-  const glm::vec3 toEye = localViewer ? safeNormalize(-p) : glm::vec3(0.0f, 0.0f, 1.0f);
+  const V nDotVP = dot(n, vp);
+  c.nDotL = max0(nDotVP);
   if (variant == LightingVariant::OpenGL) {
-    const glm::vec3 h = safeNormalize(vp + toEye);  // Blinn's half vector ĥ
-    c.specularDot = std::max(glm::dot(n, h), 0.0f);
+    const V3 h = safeNormalize(add(vp, toEye));  // Blinn's half vector ĥ
+    c.specularDot = max0(dot(n, h));
   } else {
-    const glm::vec3 r = 2.0f * glm::dot(n, vp) * n - vp;  // Phong's reflection vector R
-    c.specularDot = std::max(glm::dot(r, toEye), 0.0f);
+    const V3 r = sub(scale(splat(2.0f) * nDotVP, n), vp);  // Phong's reflection vector R
+    c.specularDot = max0(dot(r, toEye));
   }
-  c.specularFactor = c.nDotL != 0.0f ? specularPower(c.specularDot, m.shininess) : 0.0f;
+  c.specularFactor = hn::IfThenElseZero(c.nDotL != zero, power(c.specularDot, m.shininess));
 
-  const float scale = c.attenuation * c.spot;
   // A light outside its cone contributes nothing, even where an unnormalized normal makes
   // (n·ĥ)^s overflow to infinity (0·∞ would otherwise be NaN).
-  if (scale == 0.0f) return c;
-  c.ambient = scale * glm::vec3(m.ambient) * glm::vec3(light.ambient());
-  c.diffuse = scale * c.nDotL * glm::vec3(m.diffuse) * glm::vec3(light.diffuse());
-  c.specular = scale * c.specularFactor * glm::vec3(m.specular) * glm::vec3(light.specular());
+  const V s = c.attenuation * c.spot;
+  const M lit = s != zero;
+  c.ambient = zeroUnless(lit, mul(scale(s, rgb(m.ambient)), splat3(glm::vec3(light.ambient()))));
+  c.diffuse =
+      zeroUnless(lit, mul(scale(s * c.nDotL, rgb(m.diffuse)), splat3(glm::vec3(light.diffuse()))));
+  c.specular = zeroUnless(
+      lit, mul(scale(s * c.specularFactor, rgb(m.specular)), splat3(glm::vec3(light.specular()))));
   return c;
 }
 
-// One side's colours. `sink` receives every enabled light's contribution (explainShade keeps
-// them; shade passes a no-op, so both run this same code).
+struct SideV {
+  V3 sumPrimary, sumSecondary;
+  V4 primary, secondary;
+};
+
+// One side's colours. `sink(i, terms)` receives every enabled light's terms (explainShade keeps
+// them; the others pass a no-op, so all run this same code).
 template <class Sink>
-Evaluated evaluateSide(const LightingState& s, const MaterialColors& m, const glm::vec3& p,
-                       const glm::vec3& n, LightingVariant variant, Sink&& sink) {
-  Evaluated e;
+HWY_INLINE SideV evaluateSide(const LightingState& s, const MaterialV& m, const V3& p, const V3& n,
+                              LightingVariant variant, Sink&& sink) {
+  const V zero = hn::Zero(D());
+  SideV e;
   const bool separate = s.model.colorControl == ColorControl::SeparateSpecularColor;
-  e.sumPrimary = glm::vec3(m.emission) + glm::vec3(m.ambient) * glm::vec3(s.model.ambient());
+  e.sumPrimary = add(rgb(m.emission), mul(rgb(m.ambient), splat3(glm::vec3(s.model.ambient()))));
+  e.sumSecondary = {zero, zero, zero};
+  // The viewer direction: towards the eye-space origin, or (0,0,1) for the infinite viewer.
+  const V3 toEye = s.model.localViewer ? safeNormalize(neg(p)) : V3{zero, zero, splat(1.0f)};
   for (std::size_t i = 0; i < s.lights.size(); ++i) {
     const Light& light = s.lights[i];
     if (!light.enabled()) continue;
-    const LightContribution c = evaluateLight(light, i, m, p, n, s.model.localViewer, variant);
-    e.sumPrimary += c.ambient + c.diffuse;
-    (separate ? e.sumSecondary : e.sumPrimary) += c.specular;
-    sink(c);
+    const LightTerms c = evaluateLight(light, m, p, n, toEye, variant);
+    e.sumPrimary = add(e.sumPrimary, add(c.ambient, c.diffuse));
+    if (separate) {
+      e.sumSecondary = add(e.sumSecondary, c.specular);
+    } else {
+      e.sumPrimary = add(e.sumPrimary, c.specular);
+    }
+    sink(i, c);
   }
-  e.colors.primary = clamp01(glm::vec4(e.sumPrimary, m.diffuse.a));
-  e.colors.secondary = separate ? clamp01(glm::vec4(e.sumSecondary, 0.0f)) : glm::vec4(0.0f);
+  e.primary = {clamp01(e.sumPrimary.x), clamp01(e.sumPrimary.y), clamp01(e.sumPrimary.z),
+               clamp01(m.diffuse.w)};
+  e.secondary = separate ? V4{clamp01(e.sumSecondary.x), clamp01(e.sumSecondary.y),
+                              clamp01(e.sumSecondary.z), zero}
+                         : V4{zero, zero, zero, zero};
   return e;
 }
 
 struct NoSink {
-  void operator()(const LightContribution&) const {}
+  void operator()(std::size_t, const LightTerms&) const {}
 };
 
+// Loads lanes [i, i + N) of a plane; past `count` the last element repeats (the lanes are
+// computed and discarded).
+HWY_INLINE V loadPlane(const float* plane, float fallback, std::size_t i, std::size_t count) {
+  const D d;
+  const std::size_t lanes = hn::Lanes(d);
+  if (plane == nullptr) return hn::Set(d, fallback);
+  if (i + lanes <= count) return hn::LoadU(d, plane + i);
+  HWY_ALIGN float buffer[hn::MaxLanes(d)];
+  for (std::size_t k = 0; k < lanes; ++k) buffer[k] = plane[std::min(i + k, count - 1)];
+  return hn::Load(d, buffer);
+}
+
+HWY_INLINE void storePlane(float* plane, const V& v, std::size_t i, std::size_t count) {
+  const D d;
+  const std::size_t lanes = hn::Lanes(d);
+  if (i + lanes <= count) {
+    hn::StoreU(v, d, plane + i);
+    return;
+  }
+  HWY_ALIGN float buffer[hn::MaxLanes(d)];
+  hn::Store(v, d, buffer);
+  for (std::size_t k = 0; i + k < count; ++k) plane[i + k] = buffer[k];
+}
+
+HWY_INLINE void storeColors(const ColorPlanes& planes, const V4& c, std::size_t i,
+                            std::size_t count) {
+  if (planes.r == nullptr) return;
+  storePlane(planes.r, c.x, i, count);
+  storePlane(planes.g, c.y, i, count);
+  storePlane(planes.b, c.z, i, count);
+  storePlane(planes.a, c.w, i, count);
+}
+
+struct Inputs {
+  V3 p, n;
+  V4 color;
+};
+
+HWY_INLINE Inputs loadInputs(const VertexBatch& in, std::size_t i) {
+  const std::size_t n = in.count;
+  const glm::vec4& c = kDefaultVertexColor;
+  return {
+      {loadPlane(in.px, 0.0f, i, n), loadPlane(in.py, 0.0f, i, n), loadPlane(in.pz, 0.0f, i, n)},
+      {loadPlane(in.nx, 0.0f, i, n), loadPlane(in.ny, 0.0f, i, n), loadPlane(in.nz, 0.0f, i, n)},
+      {loadPlane(in.r, c.r, i, n), loadPlane(in.r ? in.g : nullptr, c.g, i, n),
+       loadPlane(in.r ? in.b : nullptr, c.b, i, n), loadPlane(in.r ? in.a : nullptr, c.a, i, n)}};
+}
+
+void ShadeBatchKernel(const LightingState& s, const VertexBatch& in, const ShadedBatch& out,
+                      LightingVariant variant) {
+  const std::size_t lanes = hn::Lanes(D());
+  for (std::size_t i = 0; i < in.count; i += lanes) {
+    const Inputs x = loadInputs(in, i);
+    const SideV front =
+        evaluateSide(s, materialFor(s, Face::Front, x.color), x.p, x.n, variant, NoSink{});
+    storeColors(out.front, front.primary, i, in.count);
+    storeColors(out.frontSecondary, front.secondary, i, in.count);
+    if (s.model.twoSide && (out.back.r != nullptr || out.backSecondary.r != nullptr)) {
+      const SideV back =
+          evaluateSide(s, materialFor(s, Face::Back, x.color), x.p, neg(x.n), variant, NoSink{});
+      storeColors(out.back, back.primary, i, in.count);
+      storeColors(out.backSecondary, back.secondary, i, in.count);
+    } else {
+      // OpenGL colours back-facing polygons with the front colour when two-side is off.
+      storeColors(out.back, front.primary, i, in.count);
+      storeColors(out.backSecondary, front.secondary, i, in.count);
+    }
+  }
+}
+
+glm::vec3 lane0(const V3& v) {
+  return {hn::GetLane(v.x), hn::GetLane(v.y), hn::GetLane(v.z)};
+}
+glm::vec4 lane0(const V4& v) {
+  return {hn::GetLane(v.x), hn::GetLane(v.y), hn::GetLane(v.z), hn::GetLane(v.w)};
+}
+
+// explainShade: the same evaluation for the vertex in lane 0, every term kept.
+void ExplainKernel(const LightingState& s, const VertexBatch& in, LightingVariant variant,
+                   ShadeBreakdown& out) {
+  const Inputs x = loadInputs(in, 0);
+  auto explainSide = [&](Face side, const V3& n) {
+    SideBreakdown b;
+    b.normal = lane0(n);
+    const glm::vec4 color{hn::GetLane(x.color.x), hn::GetLane(x.color.y), hn::GetLane(x.color.z),
+                          hn::GetLane(x.color.w)};
+    b.material = effectiveMaterial(s, side, color);
+    const MaterialV m = materialFor(s, side, x.color);
+    b.emission = lane0(rgb(m.emission));
+    b.globalAmbient = lane0(mul(rgb(m.ambient), splat3(glm::vec3(s.model.ambient()))));
+    const SideV e = evaluateSide(s, m, x.p, n, variant, [&](std::size_t i, const LightTerms& c) {
+      LightContribution l;
+      l.index = i;
+      l.directional = s.lights[i].isDirectional();
+      l.distance = hn::GetLane(c.distance);
+      l.attenuation = hn::GetLane(c.attenuation);
+      l.spot = hn::GetLane(c.spot);
+      l.nDotL = hn::GetLane(c.nDotL);
+      l.specularDot = hn::GetLane(c.specularDot);
+      l.specularFactor = hn::GetLane(c.specularFactor);
+      l.ambient = lane0(c.ambient);
+      l.diffuse = lane0(c.diffuse);
+      l.specular = lane0(c.specular);
+      b.lights.push_back(l);
+    });
+    b.sumPrimary = lane0(e.sumPrimary);
+    b.sumSecondary = lane0(e.sumSecondary);
+    b.colors.primary = lane0(e.primary);
+    b.colors.secondary = lane0(e.secondary);
+    return b;
+  };
+  out.front = explainSide(Face::Front, x.n);
+  if (s.model.twoSide) out.back = explainSide(Face::Back, neg(x.n));
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace lightlab
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace lightlab {
+HWY_EXPORT(ShadeBatchKernel);
+HWY_EXPORT(ExplainKernel);
+
+namespace {
+// One vertex as a batch of one.
+struct OneVertex {
+  float p[3], n[3], c[4];
+  OneVertex(const glm::vec3& pEye, const glm::vec3& nEye, const glm::vec4& color)
+      : p{pEye.x, pEye.y, pEye.z},
+        n{nEye.x, nEye.y, nEye.z},
+        c{color.r, color.g, color.b, color.a} {}
+  VertexBatch batch() const {
+    return {1, &p[0], &p[1], &p[2], &n[0], &n[1], &n[2], &c[0], &c[1], &c[2], &c[3]};
+  }
+};
 }  // namespace
 
 MaterialColors effectiveMaterial(const LightingState& state, Face side, const glm::vec4& color) {
@@ -148,60 +458,29 @@ MaterialColors effectiveMaterial(const LightingState& state, Face side, const gl
 
 ShadeResult shade(const LightingState& state, const glm::vec3& pEye, const glm::vec3& nEye,
                   const glm::vec4& color, LightingVariant variant) {
-  ShadeResult r;
-  r.front = evaluateSide(state, effectiveMaterial(state, Face::Front, color), pEye, nEye, variant,
-                         NoSink{})
-                .colors;
-  r.back = state.model.twoSide ? evaluateSide(state, effectiveMaterial(state, Face::Back, color),
-                                              pEye, -nEye, variant, NoSink{})
-                                     .colors
-                               : r.front;
-  return r;
+  const OneVertex v(pEye, nEye, color);
+  float out[16];
+  auto planes = [&](int k) { return ColorPlanes{&out[k], &out[k + 1], &out[k + 2], &out[k + 3]}; };
+  HWY_DYNAMIC_DISPATCH(ShadeBatchKernel)
+  (state, v.batch(), {planes(0), planes(4), planes(8), planes(12)}, variant);
+  auto color4 = [&](int k) { return glm::vec4(out[k], out[k + 1], out[k + 2], out[k + 3]); };
+  return {{color4(0), color4(8)}, {color4(4), color4(12)}};
 }
 
 ShadeBreakdown explainShade(const LightingState& state, const glm::vec3& pEye,
                             const glm::vec3& nEye, const glm::vec4& color,
                             LightingVariant variant) {
-  auto explainSide = [&](Face side, const glm::vec3& n) {
-    SideBreakdown b;
-    b.normal = n;
-    b.material = effectiveMaterial(state, side, color);
-    b.emission = glm::vec3(b.material.emission);
-    b.globalAmbient = glm::vec3(b.material.ambient) * glm::vec3(state.model.ambient());
-    const Evaluated e = evaluateSide(state, b.material, pEye, n, variant,
-                                     [&](const LightContribution& c) { b.lights.push_back(c); });
-    b.sumPrimary = e.sumPrimary;
-    b.sumSecondary = e.sumSecondary;
-    b.colors = e.colors;
-    return b;
-  };
+  const OneVertex v(pEye, nEye, color);
   ShadeBreakdown out;
-  out.front = explainSide(Face::Front, nEye);
-  if (state.model.twoSide) out.back = explainSide(Face::Back, -nEye);
+  HWY_DYNAMIC_DISPATCH(ExplainKernel)(state, v.batch(), variant, out);
   return out;
 }
 
 void shadeBatch(const LightingState& state, const VertexBatch& in, const ShadedBatch& out,
                 LightingVariant variant) {
-  auto store = [](const ColorPlanes& planes, std::size_t i, const glm::vec4& c) {
-    if (planes.r == nullptr) return;
-    planes.r[i] = c.r;
-    planes.g[i] = c.g;
-    planes.b[i] = c.b;
-    planes.a[i] = c.a;
-  };
-  const bool hasColor = in.r != nullptr;
-  for (std::size_t i = 0; i < in.count; ++i) {
-    const glm::vec3 p(in.px[i], in.py[i], in.pz[i]);
-    const glm::vec3 n(in.nx[i], in.ny[i], in.nz[i]);
-    const glm::vec4 c =
-        hasColor ? glm::vec4(in.r[i], in.g[i], in.b[i], in.a[i]) : kDefaultVertexColor;
-    const ShadeResult r = shade(state, p, n, c, variant);
-    store(out.front, i, r.front.primary);
-    store(out.back, i, r.back.primary);
-    store(out.frontSecondary, i, r.front.secondary);
-    store(out.backSecondary, i, r.back.secondary);
-  }
+  if (in.count == 0) return;
+  HWY_DYNAMIC_DISPATCH(ShadeBatchKernel)(state, in, out, variant);
 }
 
 }  // namespace lightlab
+#endif  // HWY_ONCE

@@ -8,7 +8,10 @@
 #include <cstddef>
 #include <functional>
 
+#include <memory>
+
 #include "lightlab/image/image.h"
+#include "lightlab/raster/pipeline.h"
 #include "lightlab/scene/scene.h"
 
 namespace lightlab::raster {
@@ -24,6 +27,12 @@ struct RenderStats {
   std::size_t trianglesIn = 0;      ///< submitted
   std::size_t trianglesDrawn = 0;   ///< after culling, clipping and zero-area rejection
   std::size_t fragmentsShaded = 0;  ///< pixels that passed coverage (before the depth test)
+  /// Wall-clock seconds of the frame's stages: the vertex stage (transform and per-vertex
+  /// lighting), submission (clipping, setup and binning), and rasterization with fragment
+  /// shading (the pipeline's flushes).
+  double vertexSeconds = 0.0;
+  double setupSeconds = 0.0;
+  double rasterSeconds = 0.0;
 };
 
 /// Renders `scene` into a scene.width × scene.height image (top row first). Throws
@@ -31,5 +40,24 @@ struct RenderStats {
 /// attribute arrays are inconsistent (naming the object and the problem). Triangles with
 /// non-finite coordinates are skipped; a zero-length normal lights as a zero normal.
 Image render(const Scene& scene, const RenderOptions& options = {}, RenderStats* stats = nullptr);
+
+/// The same renderer, kept between frames: its framebuffer, worker threads and scratch buffers
+/// persist, so that rendering a scene again (same size, same meshes) allocates no memory.
+/// Not thread-safe.
+class Renderer {
+ public:
+  explicit Renderer(const RenderOptions& options = {});
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Renders `scene` as render() does, into the renderer's framebuffer (reallocated when the
+  /// scene's size changes), and returns it; valid until the next call. Throws as render().
+  const Framebuffer& render(const Scene& scene, RenderStats* stats = nullptr);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace lightlab::raster
