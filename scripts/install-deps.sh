@@ -22,6 +22,7 @@ packages=(
   libimgui-dev libglfw3-dev  # the studio: Dear ImGui (with its GLFW/OpenGL3 backends), windows
   xvfb xauth             # the studio's tests run it on their own X server (xvfb-run)
   freeglut3-dev          # the GLUT solids on the Mesa side of tests/gl (liblightlab-gl's proof)
+  libbenchmark-dev       # bench/: Google Benchmark microbenchmarks (lightlab-microbench)
   libhwy-dev             # Highway: the SIMD lighting and raster kernels, chosen at run time per CPU
 )
 

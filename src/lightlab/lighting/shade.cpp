@@ -15,6 +15,7 @@
 #include <hwy/highway.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 
 #include "lightlab/lighting/shade.h"
@@ -83,7 +84,8 @@ HWY_INLINE V clamp01(const V& v) {
 HWY_INLINE V3 safeNormalize(const V3& v, V& length) {
   length = hn::Sqrt(dot(v, v));
   const M ok = length > hn::Zero(D());
-  return zeroUnless(ok, {v.x / length, v.y / length, v.z / length});
+  const V inverse = splat(1.0f) / length;
+  return zeroUnless(ok, scale(inverse, v));
 }
 HWY_INLINE V3 safeNormalize(const V3& v) {
   V length;
@@ -187,6 +189,31 @@ MaterialV materialFor(const LightingState& s, Face side, const V4& color) {
   return m;
 }
 
+// What a light contributes that is the same at every vertex, computed once per batch.
+struct LightPrep {
+  const Light* light;
+  glm::vec3 point;          // positional: the light's point (x, y, z)/w
+  glm::vec3 direction;      // directional: unit VP
+  glm::vec3 spotDirection;  // unit spot direction
+};
+
+glm::vec3 safeNormalize(const glm::vec3& v) {
+  const float length = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+  return length > 0.0f ? v * (1.0f / length) : glm::vec3(0.0f);
+}
+
+LightPrep prepare(const Light& light) {
+  LightPrep p{&light, glm::vec3(0.0f), glm::vec3(0.0f), glm::vec3(0.0f)};
+  const glm::vec4& lp = light.position();
+  if (light.isDirectional()) {
+    p.direction = safeNormalize(glm::vec3(lp));
+  } else {
+    p.point = glm::vec3(lp) / lp.w;
+  }
+  p.spotDirection = safeNormalize(light.spotDirection());
+  return p;
+}
+
 // One light's factors and terms, every lane.
 struct LightTerms {
   V distance, attenuation, spot, nDotL, specularDot, specularFactor;
@@ -194,22 +221,22 @@ struct LightTerms {
 };
 
 // One light's contribution at eye-space points p with normals n (already negated for the back).
-HWY_INLINE LightTerms evaluateLight(const Light& light, const MaterialV& m, const V3& p,
+HWY_INLINE LightTerms evaluateLight(const LightPrep& prep, const MaterialV& m, const V3& p,
                                     const V3& n, const V3& toEye, LightingVariant variant) {
+  const Light& light = *prep.light;
   const V zero = hn::Zero(D());
   LightTerms c;
   c.distance = zero;
   c.attenuation = splat(1.0f);
   c.spot = splat(1.0f);
-  const glm::vec4& lp = light.position();
 
   // VP: unit vector from the vertex to the light (GL 2.1 §2.14.1, homogeneous points: a light
   // with w ≠ 0 is the point (x/w, y/w, z/w); with w = 0 it is the direction (x, y, z)).
   V3 vp;
   if (light.isDirectional()) {
-    vp = safeNormalize(splat3(glm::vec3(lp)));
+    vp = splat3(prep.direction);
   } else {
-    const V3 toLight = sub(splat3(glm::vec3(lp) / lp.w), p);
+    const V3 toLight = sub(splat3(prep.point), p);
     vp = safeNormalize(toLight, c.distance);
     const V d = c.distance;
     const V denom = splat(light.constantAttenuation()) + splat(light.linearAttenuation()) * d +
@@ -222,7 +249,7 @@ HWY_INLINE LightTerms evaluateLight(const Light& light, const MaterialV& m, cons
 
   if (light.isSpot()) {
     // The spot applies to directional lights too (GL 2.1 §2.14.1: P_pli·V is then −VP).
-    const V cosAngle = dot(neg(vp), safeNormalize(splat3(light.spotDirection())));
+    const V cosAngle = dot(neg(vp), splat3(prep.spotDirection));
     c.spot = hn::IfThenElseZero(cosAngle >= splat(light.cosSpotCutoff()),
                                 power(max0(cosAngle), light.spotExponent()));
   }
@@ -257,9 +284,24 @@ struct SideV {
 
 // One side's colours. `sink(i, terms)` receives every enabled light's terms (explainShade keeps
 // them; the others pass a no-op, so all run this same code).
+// The enabled lights, prepared (the first kPrepared of them; the rest on the fly).
+struct PreparedLights {
+  static constexpr std::size_t kPrepared = 64;
+  LightPrep first[kPrepared];
+  std::size_t count = 0;  // enabled lights in all
+  explicit PreparedLights(const LightingState& s) {
+    for (std::size_t i = 0; i < s.lights.size(); ++i) {
+      if (!s.lights[i].enabled()) continue;
+      if (count < kPrepared) first[count] = prepare(s.lights[i]);
+      ++count;
+    }
+  }
+};
+
 template <class Sink>
-HWY_INLINE SideV evaluateSide(const LightingState& s, const MaterialV& m, const V3& p, const V3& n,
-                              LightingVariant variant, Sink&& sink) {
+HWY_INLINE SideV evaluateSide(const LightingState& s, const PreparedLights& lights,
+                              const MaterialV& m, const V3& p, const V3& n, LightingVariant variant,
+                              Sink&& sink) {
   const V zero = hn::Zero(D());
   SideV e;
   const bool separate = s.model.colorControl == ColorControl::SeparateSpecularColor;
@@ -267,10 +309,12 @@ HWY_INLINE SideV evaluateSide(const LightingState& s, const MaterialV& m, const 
   e.sumSecondary = {zero, zero, zero};
   // The viewer direction: towards the eye-space origin, or (0,0,1) for the infinite viewer.
   const V3 toEye = s.model.localViewer ? safeNormalize(neg(p)) : V3{zero, zero, splat(1.0f)};
-  for (std::size_t i = 0; i < s.lights.size(); ++i) {
-    const Light& light = s.lights[i];
-    if (!light.enabled()) continue;
-    const LightTerms c = evaluateLight(light, m, p, n, toEye, variant);
+  std::size_t enabled = 0;
+  for (std::size_t i = 0; i < s.lights.size() && enabled < lights.count; ++i) {
+    if (!s.lights[i].enabled()) continue;
+    const std::size_t k = enabled++;
+    const LightPrep prep = k < PreparedLights::kPrepared ? lights.first[k] : prepare(s.lights[i]);
+    const LightTerms c = evaluateLight(prep, m, p, n, toEye, variant);
     e.sumPrimary = add(e.sumPrimary, add(c.ambient, c.diffuse));
     if (separate) {
       e.sumSecondary = add(e.sumSecondary, c.specular);
@@ -342,21 +386,29 @@ HWY_INLINE Inputs loadInputs(const VertexBatch& in, std::size_t i) {
 void ShadeBatchKernel(const LightingState& s, const VertexBatch& in, const ShadedBatch& out,
                       LightingVariant variant) {
   const std::size_t lanes = hn::Lanes(D());
+  const PreparedLights lights(s);
+  const bool wantBack = out.back.r != nullptr || out.backSecondary.r != nullptr;
+  const bool backSide = s.model.twoSide && wantBack;
+  // OpenGL colours back-facing polygons with the front colour when two-side is off.
+  const bool frontSide =
+      out.front.r != nullptr || out.frontSecondary.r != nullptr || (wantBack && !backSide);
   for (std::size_t i = 0; i < in.count; i += lanes) {
     const Inputs x = loadInputs(in, i);
-    const SideV front =
-        evaluateSide(s, materialFor(s, Face::Front, x.color), x.p, x.n, variant, NoSink{});
-    storeColors(out.front, front.primary, i, in.count);
-    storeColors(out.frontSecondary, front.secondary, i, in.count);
-    if (s.model.twoSide && (out.back.r != nullptr || out.backSecondary.r != nullptr)) {
-      const SideV back =
-          evaluateSide(s, materialFor(s, Face::Back, x.color), x.p, neg(x.n), variant, NoSink{});
+    if (frontSide) {
+      const SideV front = evaluateSide(s, lights, materialFor(s, Face::Front, x.color), x.p, x.n,
+                                       variant, NoSink{});
+      storeColors(out.front, front.primary, i, in.count);
+      storeColors(out.frontSecondary, front.secondary, i, in.count);
+      if (!backSide) {
+        storeColors(out.back, front.primary, i, in.count);
+        storeColors(out.backSecondary, front.secondary, i, in.count);
+      }
+    }
+    if (backSide) {
+      const SideV back = evaluateSide(s, lights, materialFor(s, Face::Back, x.color), x.p, neg(x.n),
+                                      variant, NoSink{});
       storeColors(out.back, back.primary, i, in.count);
       storeColors(out.backSecondary, back.secondary, i, in.count);
-    } else {
-      // OpenGL colours back-facing polygons with the front colour when two-side is off.
-      storeColors(out.back, front.primary, i, in.count);
-      storeColors(out.backSecondary, front.secondary, i, in.count);
     }
   }
 }
@@ -372,6 +424,7 @@ glm::vec4 lane0(const V4& v) {
 void ExplainKernel(const LightingState& s, const VertexBatch& in, LightingVariant variant,
                    ShadeBreakdown& out) {
   const Inputs x = loadInputs(in, 0);
+  const PreparedLights lights(s);
   auto explainSide = [&](Face side, const V3& n) {
     SideBreakdown b;
     b.normal = lane0(n);
@@ -381,21 +434,22 @@ void ExplainKernel(const LightingState& s, const VertexBatch& in, LightingVarian
     const MaterialV m = materialFor(s, side, x.color);
     b.emission = lane0(rgb(m.emission));
     b.globalAmbient = lane0(mul(rgb(m.ambient), splat3(glm::vec3(s.model.ambient()))));
-    const SideV e = evaluateSide(s, m, x.p, n, variant, [&](std::size_t i, const LightTerms& c) {
-      LightContribution l;
-      l.index = i;
-      l.directional = s.lights[i].isDirectional();
-      l.distance = hn::GetLane(c.distance);
-      l.attenuation = hn::GetLane(c.attenuation);
-      l.spot = hn::GetLane(c.spot);
-      l.nDotL = hn::GetLane(c.nDotL);
-      l.specularDot = hn::GetLane(c.specularDot);
-      l.specularFactor = hn::GetLane(c.specularFactor);
-      l.ambient = lane0(c.ambient);
-      l.diffuse = lane0(c.diffuse);
-      l.specular = lane0(c.specular);
-      b.lights.push_back(l);
-    });
+    const SideV e =
+        evaluateSide(s, lights, m, x.p, n, variant, [&](std::size_t i, const LightTerms& c) {
+          LightContribution l;
+          l.index = i;
+          l.directional = s.lights[i].isDirectional();
+          l.distance = hn::GetLane(c.distance);
+          l.attenuation = hn::GetLane(c.attenuation);
+          l.spot = hn::GetLane(c.spot);
+          l.nDotL = hn::GetLane(c.nDotL);
+          l.specularDot = hn::GetLane(c.specularDot);
+          l.specularFactor = hn::GetLane(c.specularFactor);
+          l.ambient = lane0(c.ambient);
+          l.diffuse = lane0(c.diffuse);
+          l.specular = lane0(c.specular);
+          b.lights.push_back(l);
+        });
     b.sumPrimary = lane0(e.sumPrimary);
     b.sumSecondary = lane0(e.sumSecondary);
     b.colors.primary = lane0(e.primary);

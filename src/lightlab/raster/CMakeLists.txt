@@ -1,7 +1,11 @@
+find_package(hwy REQUIRED)
+
 lightlab_add_module(raster
-  SOURCES pipeline.cpp raster.cpp texture.cpp
-  DEPS lightlab::lighting lightlab::scene lightlab::image fmt::fmt Threads::Threads
+  SOURCES pipeline.cpp raster.cpp span.cpp texture.cpp
+  DEPS lightlab::lighting lightlab::scene lightlab::image fmt::fmt Threads::Threads hwy::hwy
   TESTS pipeline_test.cpp raster_test.cpp texture_test.cpp)
+# The SIMD span kernel computes exactly what the one-pixel path computes: no fused multiply-add.
+target_compile_options(lightlab_raster PRIVATE -ffp-contract=off)
 target_compile_definitions(raster_test PRIVATE
   LIGHTLAB_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden/raster")
 target_compile_definitions(raster_test PRIVATE LIGHTLAB_GALLERY_DIR="${PROJECT_SOURCE_DIR}/docs/gallery")

@@ -13,6 +13,7 @@
 
 #include "lightlab/lighting/shade.h"
 #include "lightlab/raster/setup.h"
+#include "lightlab/raster/span.h"
 #include "lightlab/raster/texture.h"
 
 namespace lightlab::raster {
@@ -105,18 +106,48 @@ bool validViewport(const PixelRect& v) {
          std::abs(v.y) <= kMaxViewportOffset;
 }
 
-// A triangle ready to rasterize: fixed-point edges plus what its fragments interpolate.
+// Where a pool vertex lies against the planes triangles are clipped to (bit k: outside plane k),
+// or kUnusable for one no triangle can use: non-finite, or projected far outside the viewport
+// where float precision was lost (a triangle using it is dropped, so the fixed-point setup
+// never overflows).
+enum Outcode : std::uint8_t {
+  kOutNear = 1,
+  kOutFar = 2,
+  kOutRight = 4,
+  kOutLeft = 8,
+  kOutTop = 16,
+  kOutBottom = 32,
+  kUnusable = 128,
+};
+
+// A pool vertex in window space (only when its outcode is 0: inside every clip plane).
+struct Projected {
+  glm::vec3 window;     // unsnapped: attributes interpolate from these, as llvmpipe's setup does
+  float invW;           // 1/w for perspective correction
+  std::int64_t fx, fy;  // snapped (coverage)
+  std::uint8_t outcode;
+};
+
+// A triangle ready to rasterize: fixed-point edges, its vertices in the pool, and the
+// barycentric planes λ_k(x, y) = plane[k]·(x, y, 1) from the unsnapped window positions.
 struct Triangle {
   FixedTriangle fixed;
-  Vertex v[3];      // in the (counter-clockwise) order of `fixed`
-  glm::vec2 xy[3];  // unsnapped window position: attributes interpolate from these, as
-                    // llvmpipe's setup does (coverage uses the snapped `fixed`)
-  float z[3];       // window depth, linear in screen space
-  float invW[3];    // 1/w for perspective correction
-  bool backFacing;
-  glm::vec4 flatPrimary;  // flat shading: the provoking vertex's colours
-  glm::vec3 flatSecondary;
+  glm::vec3 plane[3];
+  std::uint32_t v[3];       // pool indices, in the (counter-clockwise) order of `fixed`
+  std::uint32_t provoking;  // pool index of the vertex whose colours flat shading uses
   std::uint32_t state;
+  bool backFacing;  // two-sided colour selection picks the back colours
+};
+
+// Per-pixel lighting shades the covered fragments of a triangle in groups, through the SIMD
+// lighting kernel: the inputs it interpolated and the colours that come back.
+struct FragmentBatch {
+  static constexpr int kSize = 64;
+  int count = 0;
+  std::size_t pixel[kSize];
+  float in[10][kSize];  // pEye, nEye, colour
+  float st[2][kSize];
+  float out[8][kSize];  // primary RGBA, secondary RGBA
 };
 
 // A 1-pixel line as llvmpipe draws it (lp_setup_line.c): a parallelogram one pixel across the
@@ -165,33 +196,47 @@ class WorkerPool {
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
 
-  void run(const std::function<void()>& f) {
+  // Calls f() on every worker and on the caller; returns when all have returned.
+  template <class F>
+  void run(F& f) {
+    run(&invoke<F>, &f);
+  }
+
+ private:
+  template <class F>
+  static void invoke(void* f) {
+    (*static_cast<F*>(f))();
+  }
+
+  void run(void (*job)(void*), void* context) {
     {
       const std::lock_guard<std::mutex> lock(mutex_);
-      job_ = &f;
+      job_ = job;
+      context_ = context;
       running_ = int(threads_.size());
       ++generation_;
     }
     wake_.notify_all();
-    f();
+    job(context);
     std::unique_lock<std::mutex> lock(mutex_);
     done_.wait(lock, [this] { return running_ == 0; });
     job_ = nullptr;
   }
 
- private:
   void loop() {
     std::uint64_t seen = 0;
     for (;;) {
-      const std::function<void()>* job = nullptr;
+      void (*job)(void*) = nullptr;
+      void* context = nullptr;
       {
         std::unique_lock<std::mutex> lock(mutex_);
         wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
         if (stop_) return;
         seen = generation_;
         job = job_;
+        context = context_;
       }
-      (*job)();
+      job(context);
       {
         const std::lock_guard<std::mutex> lock(mutex_);
         --running_;
@@ -203,7 +248,8 @@ class WorkerPool {
   std::vector<std::thread> threads_;
   std::mutex mutex_;
   std::condition_variable wake_, done_;
-  const std::function<void()>* job_ = nullptr;
+  void (*job_)(void*) = nullptr;
+  void* context_ = nullptr;
   std::uint64_t generation_ = 0;
   int running_ = 0;
   bool stop_ = false;
@@ -278,7 +324,8 @@ struct Pipeline::Impl {
         tilesY((framebuffer.height + kTileSize - 1) / kTileSize),
         threads(options.threads > 0 ? options.threads
                                     : int(std::max(1u, std::thread::hardware_concurrency()))),
-        progress(options.progress) {
+        progress(options.progress),
+        simd(options.simd) {
     states.push_back(PipelineState{});
     bins.resize(std::size_t(tilesX) * std::size_t(tilesY));
   }
@@ -286,6 +333,7 @@ struct Pipeline::Impl {
   Framebuffer& fb;
   int tilesX, tilesY, threads;
   std::function<void(int, int)> progress;
+  bool simd;
   std::unique_ptr<WorkerPool> pool;
 
   // Every distinct state submitted since the last flush; the last one is current.
@@ -296,8 +344,16 @@ struct Pipeline::Impl {
   std::vector<Point> points;
   std::vector<std::vector<std::uint32_t>> bins;
   std::vector<int> busyTiles;  // tiles with a non-empty bin, in first-use order
+  // The vertices of buffered triangles: the first poolUsed of vertexPool (which only grows, so
+  // that a frame like the last one reuses the memory without touching it first).
+  std::vector<Vertex> vertexPool;
+  std::size_t poolUsed = 0;
+  std::vector<Projected> projected;  // their window positions, one per pool vertex
+  std::vector<std::uint8_t> staged;  // per triangle of the draw being set up: kDropped, ...
+  std::vector<int> jobs;
+  std::size_t storedBase = 0, storedCount = 0;  // vertexStorage's room in the pool
   std::vector<Vertex> poly, scratch;
-  std::vector<glm::vec3> window;
+  std::vector<std::uint32_t> polygon;
   PipelineStats stats;
   std::atomic<std::size_t> fragments{0};
 
@@ -330,18 +386,170 @@ struct Pipeline::Impl {
             n + (f - n) * (ndc.z * 0.5f + 0.5f)};
   }
 
-  void triangle(const Vertex (&tri)[3], int provokingIndex) {
-    ++stats.trianglesIn;
-    const PipelineState& s = current();
-    if (!validViewport(s.viewport)) return;
-    for (const Vertex& v : tri) {
-      for (int k = 0; k < 4; ++k) {
-        if (!std::isfinite(v.clip[k])) return;
+  // Buffered work is rasterized before it would pass these (bounded memory at any scene size).
+  static constexpr std::size_t kMaxBufferedTriangles = std::size_t{1} << 17;
+  static constexpr std::size_t kMaxPoolVertices = std::size_t{1} << 18;
+  // Below these counts the submitting thread works alone.
+  static constexpr std::size_t kParallelVertices = 4096;
+  static constexpr std::size_t kParallelTriangles = 4096;
+  enum Staged : std::uint8_t { kDropped, kReady, kNeedsClipping };
+  // Triangles at least this many pixels wide (in the tile) go to the SIMD span kernel.
+  static constexpr int kSpanMinWidth = 3;
+
+  // Runs f(begin, end) over [0, count) in chunks, on every thread when count ≥ `parallel`.
+  template <class F>
+  void parallelFor(std::size_t count, std::size_t parallel, F&& f, std::size_t kChunk = 2048) {
+    if (threads <= 1 || count < parallel) {
+      f(std::size_t{0}, count);
+      return;
+    }
+    if (!pool) pool = std::make_unique<WorkerPool>(threads - 1);
+    std::atomic<std::size_t> next{0};
+    auto worker = [&] {
+      for (std::size_t begin; (begin = next.fetch_add(kChunk)) < count;) {
+        f(begin, std::min(begin + kChunk, count));
+      }
+    };
+    pool->run(worker);
+  }
+
+  // `clipped`: a vertex of a clipped polygon, inside the planes up to rounding (no outcode).
+  Projected project(const PipelineState& s, const glm::vec4& c, bool clipped) const {
+    Projected p{};
+    for (int k = 0; k < 4 && !clipped; ++k) {
+      if (!std::isfinite(c[k])) {
+        p.outcode = kUnusable;
+        return p;
       }
     }
-    // Keep both sides' colours of the provoking vertex: facing is known only after projection.
-    const Vertex& provoking = tri[std::clamp(provokingIndex, 0, 2)];
-    poly.assign(tri, tri + 3);
+    // The planes of clipPolygon below, d(v) ≥ 0 inside.
+    if (!clipped) {
+      p.outcode =
+          std::uint8_t((c.z + c.w < 0.0f ? kOutNear : 0) | (c.w - c.z < 0.0f ? kOutFar : 0) |
+                       (kGuardBand * c.w - c.x < 0.0f ? kOutRight : 0) |
+                       (kGuardBand * c.w + c.x < 0.0f ? kOutLeft : 0) |
+                       (kGuardBand * c.w - c.y < 0.0f ? kOutTop : 0) |
+                       (kGuardBand * c.w + c.y < 0.0f ? kOutBottom : 0));
+      if (p.outcode != 0) return p;
+    }
+    p.window = toWindow(s, c);
+    // Clipping keeps well-formed triangles inside the guard band; where float precision was lost
+    // (coordinates near 1e30, w near 0) a vertex can still land far outside or be non-finite.
+    const float limit =
+        2.0f * kGuardBand * float(std::max(s.viewport.width, s.viewport.height)) + 16.0f;
+    if (!(std::abs(p.window.x - float(s.viewport.x)) <= limit &&
+          std::abs(p.window.y - float(s.viewport.y)) <= limit && std::isfinite(p.window.z))) {
+      p.outcode = kUnusable;
+      return p;
+    }
+    p.invW = 1.0f / c.w;
+    p.fx = toFixed(p.window.x);
+    p.fy = toFixed(p.window.y);
+    return p;
+  }
+
+  // Appends vertices to the pool with their window positions; returns the first one's index.
+  std::uint32_t addVertices(const PipelineState& s, const Vertex* v, std::size_t n,
+                            bool clipped = false) {
+    const std::size_t base = reserveVertices(n, false);
+    std::copy(v, v + n, vertexPool.begin() + std::ptrdiff_t(base));
+    projectVertices(s, base, n, clipped);
+    return std::uint32_t(base);
+  }
+
+  // Room for n vertices at the end of the pool (flushing first if the pool is full).
+  std::size_t reserveVertices(std::size_t n, bool mayFlush = true) {
+    if (mayFlush && poolUsed > 0 && poolUsed + n > kMaxPoolVertices) flush();
+    const std::size_t base = poolUsed;
+    poolUsed += n;
+    if (vertexPool.size() < poolUsed) vertexPool.resize(poolUsed);
+    if (projected.size() < poolUsed) projected.resize(poolUsed);
+    return base;
+  }
+
+  void projectVertices(const PipelineState& s, std::size_t base, std::size_t n, bool clipped) {
+    parallelFor(n, kParallelVertices, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        projected[base + i] = project(s, vertexPool[base + i].clip, clipped);
+      }
+    });
+  }
+
+  // Facing and culling from the window-space signed area of a polygon of pool vertices (GL 2.1
+  // §2.14.1); false when culled. `useBack`: back-facing under two-sided colour selection.
+  bool faceAndCull(const PipelineState& s, const std::uint32_t* idx, std::size_t n,
+                   bool& useBack) const {
+    float area = 0.0f;
+    for (std::size_t i = 0; i < n; ++i) {
+      const glm::vec3& a = projected[idx[i]].window;
+      const glm::vec3& b = projected[idx[(i + 1) % n]].window;
+      area += a.x * b.y - b.x * a.y;
+    }
+    const bool ccw = area > 0.0f;
+    const bool backFacing = s.frontFace == FrontFace::CounterClockwise ? !ccw : ccw;
+    if (s.cull == CullMode::FrontAndBack || (s.cull == CullMode::Back && backFacing) ||
+        (s.cull == CullMode::Front && !backFacing)) {
+      return false;
+    }
+    useBack = backFacing && s.twoSide;
+    return true;
+  }
+
+  // The fixed-point setup of pool triangle idx; false for zero area or no pixel to cover.
+  bool setup(const std::uint32_t (&idx)[3], std::uint32_t provoking, bool useBack,
+             std::uint32_t state, Triangle& t) const {
+    std::int64_t fx[3], fy[3];
+    for (int k = 0; k < 3; ++k) {
+      fx[k] = projected[idx[k]].fx;
+      fy[k] = projected[idx[k]].fy;
+    }
+    bool flipped = false;
+    if (!setupTriangle(fx, fy, t.fixed, flipped)) return false;
+    // No pixel centre within the bounds (a sliver or a speck between centres): nothing to draw.
+    if (t.fixed.minX > t.fixed.maxX || t.fixed.minY > t.fixed.maxY) return false;
+    t.v[0] = idx[0];
+    t.v[1] = flipped ? idx[2] : idx[1];
+    t.v[2] = flipped ? idx[1] : idx[2];
+    glm::vec2 v[3];
+    for (int k = 0; k < 3; ++k) v[k] = glm::vec2(projected[t.v[k]].window);
+    const float area =
+        (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y);
+    for (int k = 0; k < 3; ++k) {
+      const glm::vec2& a = v[(k + 1) % 3];
+      const glm::vec2& b = v[(k + 2) % 3];
+      t.plane[k] = glm::vec3(a.y - b.y, b.x - a.x, a.x * b.y - b.x * a.y) / area;
+    }
+    t.provoking = provoking;
+    t.state = state;
+    t.backFacing = useBack;
+    return true;
+  }
+
+  // A triangle whose vertices are all inside the clip planes is set up straight away (any
+  // thread); one that needs clipping waits for the submitting thread.
+  Staged stage(const PipelineState& s, const std::uint32_t (&idx)[3], std::uint32_t provoking,
+               std::uint32_t state, Triangle& t) const {
+    const std::uint8_t o0 = projected[idx[0]].outcode, o1 = projected[idx[1]].outcode,
+                       o2 = projected[idx[2]].outcode;
+    if (((o0 | o1 | o2) & kUnusable) != 0) return kDropped;
+    if ((o0 & o1 & o2) != 0) return kDropped;  // all outside one plane: nothing is left
+    if ((o0 | o1 | o2) != 0) return kNeedsClipping;
+    bool useBack = false;
+    if (!faceAndCull(s, idx, 3, useBack)) return kDropped;
+    return setup(idx, provoking, useBack, state, t) ? kReady : kDropped;
+  }
+
+  void binTriangle(std::uint32_t index) {
+    const FixedTriangle& f = triangles[index].fixed;
+    binRect(index | (kTriangle << kKindShift), f.minX, f.minY, f.maxX, f.maxY);
+  }
+
+  // Clips pool triangle idx against the near and far planes and the guard band
+  // (Sutherland–Hodgman), then sets up and bins the pieces of the polygon left.
+  void clipAndBin(const PipelineState& s, const std::uint32_t (&idx)[3], std::uint32_t provoking,
+                  std::uint32_t state) {
+    poly.clear();
+    for (std::uint32_t i : idx) poly.push_back(vertexPool[i]);
     clipPolygon(poly, scratch, [](const glm::vec4& c) { return c.z + c.w; });  // near
     clipPolygon(poly, scratch, [](const glm::vec4& c) { return c.w - c.z; });  // far
     clipPolygon(poly, scratch, [](const glm::vec4& c) { return kGuardBand * c.w - c.x; });
@@ -349,61 +557,73 @@ struct Pipeline::Impl {
     clipPolygon(poly, scratch, [](const glm::vec4& c) { return kGuardBand * c.w - c.y; });
     clipPolygon(poly, scratch, [](const glm::vec4& c) { return kGuardBand * c.w + c.y; });
     if (poly.size() < 3) return;
-
-    // Facing from the whole (clipped) polygon's window-space signed area, as GL 2.1 §2.14.1.
-    window.resize(poly.size());
-    for (std::size_t i = 0; i < poly.size(); ++i) window[i] = toWindow(s, poly[i].clip);
-    // Clipping keeps well-formed triangles inside the guard band; where float precision was lost
-    // (coordinates near 1e30, w near 0) a vertex can still land far outside or be non-finite.
-    // Such a triangle is dropped, so the fixed-point setup never overflows.
-    const float limit =
-        2.0f * kGuardBand * float(std::max(s.viewport.width, s.viewport.height)) + 16.0f;
-    for (const glm::vec3& w : window) {
-      if (!(std::abs(w.x - float(s.viewport.x)) <= limit &&
-            std::abs(w.y - float(s.viewport.y)) <= limit && std::isfinite(w.z))) {
-        return;
-      }
+    // The clipped polygon's vertices join the pool (interpolated ones are new).
+    const std::uint32_t base = addVertices(s, poly.data(), poly.size(), true);
+    polygon.resize(poly.size());
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      polygon[i] = base + std::uint32_t(i);
+      if (projected[polygon[i]].outcode == kUnusable) return;
     }
-    float area = 0.0f;
-    for (std::size_t i = 0; i < window.size(); ++i) {
-      const glm::vec3& a = window[i];
-      const glm::vec3& b = window[(i + 1) % window.size()];
-      area += a.x * b.y - b.x * a.y;
-    }
-    const bool ccw = area > 0.0f;
-    const bool backFacing = s.frontFace == FrontFace::CounterClockwise ? !ccw : ccw;
-    if (s.cull == CullMode::FrontAndBack || (s.cull == CullMode::Back && backFacing) ||
-        (s.cull == CullMode::Front && !backFacing)) {
-      return;
-    }
-    const bool useBack = backFacing && s.twoSide;
-
-    for (std::size_t i = 1; i + 1 < poly.size(); ++i) {
-      const std::size_t idx[3] = {0, i, i + 1};
+    bool useBack = false;
+    if (!faceAndCull(s, polygon.data(), polygon.size(), useBack)) return;
+    for (std::size_t i = 1; i + 1 < polygon.size(); ++i) {
+      const std::uint32_t piece[3] = {polygon[0], polygon[i], polygon[i + 1]};
       Triangle t;
-      std::int64_t fx[3], fy[3];
-      for (int k = 0; k < 3; ++k) {
-        fx[k] = toFixed(window[idx[k]].x);
-        fy[k] = toFixed(window[idx[k]].y);
-      }
-      bool flipped = false;
-      if (!setupTriangle(fx, fy, t.fixed, flipped)) continue;
-      const std::size_t order[3] = {idx[0], flipped ? idx[2] : idx[1], flipped ? idx[1] : idx[2]};
-      for (int k = 0; k < 3; ++k) {
-        t.v[k] = poly[order[k]];
-        t.xy[k] = glm::vec2(window[order[k]]);
-        t.z[k] = window[order[k]].z;
-        t.invW[k] = 1.0f / poly[order[k]].clip.w;
-      }
-      t.backFacing = useBack;
-      t.flatPrimary = useBack ? provoking.back : provoking.front;
-      t.flatSecondary = useBack ? provoking.backSecondary : provoking.frontSecondary;
-      t.state = currentIndex();
-      const auto index = std::uint32_t(triangles.size());
+      if (!setup(piece, provoking, useBack, state, t)) continue;
       triangles.push_back(t);
       ++stats.trianglesDrawn;
-      binRect(index | (kTriangle << kKindShift), t.fixed.minX, t.fixed.minY, t.fixed.maxX,
-              t.fixed.maxY);
+      binTriangle(std::uint32_t(triangles.size() - 1));
+    }
+  }
+
+  // Triangles over `vertices`: indices, three per triangle, all below vertices.size().
+  void drawTriangles(const Vertex* vertices, std::size_t vertexCount, const std::uint32_t* indices,
+                     std::size_t indexCount, int provokingIndex) {
+    if (indexCount < 3 || !validViewport(current().viewport)) {
+      stats.trianglesIn += indexCount / 3;
+      return;
+    }
+    const std::size_t base = reserveVertices(vertexCount);
+    std::copy(vertices, vertices + vertexCount, vertexPool.begin() + std::ptrdiff_t(base));
+    drawPooled(base, vertexCount, indices, indexCount, provokingIndex);
+  }
+
+  // Triangles over the pool's vertices [base, base + vertexCount), not yet projected.
+  void drawPooled(std::size_t poolBase, std::size_t vertexCount, const std::uint32_t* indices,
+                  std::size_t indexCount, int provokingIndex) {
+    const std::size_t count = indexCount / 3;
+    stats.trianglesIn += count;
+    if (count == 0 || !validViewport(current().viewport)) return;
+    projectVertices(current(), poolBase, vertexCount, false);
+    const auto base = std::uint32_t(poolBase);
+    const int pv = std::clamp(provokingIndex, 0, 2);
+    for (std::size_t first = 0; first < count;) {
+      if (triangles.size() >= kMaxBufferedTriangles) rasterizeBuffered(true);
+      const std::size_t n = std::min(count - first, kMaxBufferedTriangles - triangles.size());
+      const PipelineState& s = current();
+      const std::uint32_t state = currentIndex();
+      const std::size_t start = triangles.size();
+      triangles.resize(start + n);
+      staged.resize(n);
+      parallelFor(n, kParallelTriangles, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+          const std::uint32_t* tri = indices + 3 * (first + i);
+          const std::uint32_t idx[3] = {base + tri[0], base + tri[1], base + tri[2]};
+          staged[i] = stage(s, idx, idx[pv], state, triangles[start + i]);
+        }
+      });
+      // Binning and clipping in submission order.
+      for (std::size_t i = 0; i < n; ++i) {
+        if (staged[i] == kReady) {
+          ++stats.trianglesDrawn;
+          binTriangle(std::uint32_t(start + i));
+        } else if (staged[i] == kNeedsClipping) {
+          const std::uint32_t* tri = indices + 3 * (first + i);
+          const std::uint32_t idx[3] = {base + tri[0], base + tri[1], base + tri[2]};
+          clipAndBin(s, idx, idx[pv], state);
+        }
+      }
+      first += n;
     }
   }
 
@@ -647,51 +867,56 @@ struct Pipeline::Impl {
     binRect(index | (kPoint << kKindShift), p.x, p.y, p.x, p.y);
   }
 
-  void flush() {
+  void flush() { rasterizeBuffered(false); }
+
+  // Rasterizes everything buffered, then forgets it; `keepVertices` keeps the vertex pool (a
+  // draw in progress still refers to it).
+  void rasterizeBuffered(bool keepVertices) {
     // With a progress callback every tile is a job, so that reports reach the total even for an
     // empty frame (raster::render's contract).
-    if (busyTiles.empty() && !progress) {
-      clearBuffered();
-      return;
-    }
-    std::vector<int> jobs;
-    if (progress) {
-      jobs.resize(std::size_t(tilesX) * std::size_t(tilesY));
-      for (std::size_t i = 0; i < jobs.size(); ++i) jobs[i] = int(i);
-    } else {
-      jobs = busyTiles;
-    }
-    std::atomic<int> next{0};
-    std::atomic<int> done{0};
-    std::mutex progressMutex;
-    const int jobCount = int(jobs.size());
-    const int totalTiles = tilesX * tilesY;
-    const std::function<void()> worker = [&] {
-      for (int j; (j = next.fetch_add(1)) < jobCount;) {
-        rasterizeTile(jobs[std::size_t(j)]);
-        const int finished = ++done;
-        if (progress) {
-          const std::lock_guard<std::mutex> lock(progressMutex);
-          progress(finished, totalTiles);
-        }
+    if (!busyTiles.empty() || progress) {
+      jobs.clear();
+      if (progress) {
+        for (int i = 0; i < tilesX * tilesY; ++i) jobs.push_back(i);
+      } else {
+        jobs.assign(busyTiles.begin(), busyTiles.end());
       }
-    };
-    const int workers = std::min(threads, jobCount) - 1;
-    if (workers <= 0) {
-      worker();
-    } else {
-      if (!pool) pool = std::make_unique<WorkerPool>(threads - 1);
-      pool->run(worker);
+      std::atomic<int> next{0};
+      std::atomic<int> done{0};
+      std::mutex progressMutex;
+      const int jobCount = int(jobs.size());
+      const int totalTiles = tilesX * tilesY;
+      auto worker = [&] {
+        for (int j; (j = next.fetch_add(1)) < jobCount;) {
+          rasterizeTile(jobs[std::size_t(j)]);
+          const int finished = ++done;
+          if (progress) {
+            const std::lock_guard<std::mutex> lock(progressMutex);
+            progress(finished, totalTiles);
+          }
+        }
+      };
+      const int workers = std::min(threads, jobCount) - 1;
+      if (workers <= 0) {
+        worker();
+      } else {
+        if (!pool) pool = std::make_unique<WorkerPool>(threads - 1);
+        pool->run(worker);
+      }
     }
-    clearBuffered();
+    clearBuffered(keepVertices);
   }
 
-  void clearBuffered() {
+  void clearBuffered(bool keepVertices) {
     for (int tile : busyTiles) bins[std::size_t(tile)].clear();
     busyTiles.clear();
     triangles.clear();
     lines.clear();
     points.clear();
+    if (!keepVertices) {
+      poolUsed = 0;
+      storedCount = 0;
+    }
     if (states.size() > 1 || stateUsed) {
       PipelineState keep = std::move(states.back());
       states.clear();
@@ -725,7 +950,9 @@ struct Pipeline::Impl {
       }
       switch (kind) {
         case kTriangle:
-          count += rasterizeTriangle(triangles[index], s, x0, y0, x1, y1);
+          count += s.shadeMode == ShadeMode::PerPixel
+                       ? rasterizePerPixel(triangles[index], s, x0, y0, x1, y1)
+                       : rasterizeTriangle(triangles[index], s, x0, y0, x1, y1);
           break;
         case kLine:
           count += rasterizeLine(lines[index], s, x0, y0, x1, y1);
@@ -735,7 +962,8 @@ struct Pipeline::Impl {
           if (p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1) {
             ++count;
             const float w[1] = {1.0f};
-            shadeFragment<1>(s, p.x, p.y, p.z, &p.v, w, p.v.front, p.v.frontSecondary, false);
+            const Vertex* v[1] = {&p.v};
+            shadeFragment<1>(s, p.x, p.y, p.z, v, w, p.v.front, p.v.frontSecondary, false);
           }
         }
       }
@@ -743,35 +971,157 @@ struct Pipeline::Impl {
     fragments += count;
   }
 
+  // Depth at a covered pixel, from the snapped positions (the exact edge values), which is what
+  // matches Mesa's visibility where surfaces nearly touch; and the perspective-correct weights
+  // (GL 2.1 eq. 3.6): barycentrics over w, renormalized.
+  struct PixelWeights {
+    float z;
+    float b[3];
+  };
+  PixelWeights weights(const Triangle& t, const float (&z)[3], const float (&invW)[3],
+                       float invArea2, int x, int y, std::int64_t e0, std::int64_t e1,
+                       std::int64_t e2) const {
+    PixelWeights w;
+    w.z = (float(e0) * z[0] + float(e1) * z[1] + float(e2) * z[2]) * invArea2;
+    const glm::vec3 c(float(x) + 0.5f, float(y) + 0.5f, 1.0f);
+    w.b[0] = glm::dot(t.plane[0], c) * invW[0];
+    w.b[1] = glm::dot(t.plane[1], c) * invW[1];
+    w.b[2] = glm::dot(t.plane[2], c) * invW[2];
+    const float sum = 1.0f / (w.b[0] + w.b[1] + w.b[2]);
+    w.b[0] *= sum, w.b[1] *= sum, w.b[2] *= sum;
+    return w;
+  }
+
+  // A flat or Gouraud triangle over at least a few pixels per row, untextured and without colour
+  // masks, is drawn by the SIMD span kernel (the same arithmetic, several pixels at a time).
+  std::size_t rasterizeSpans(const Triangle& t, const PipelineState& s, int x0, int y0, int x1,
+                             int y1) {
+    const FixedTriangle& f = t.fixed;
+    detail::SpanJob j;
+    j.x0 = std::max(x0, f.minX);
+    j.y0 = std::max(y0, f.minY);
+    j.x1 = std::min(x1, f.maxX);
+    j.y1 = std::min(y1, f.maxY);
+    if (j.x0 > j.x1 || j.y0 > j.y1) return 0;
+    const std::int64_t half = kSubpixelOne / 2;
+    const std::int64_t px = (std::int64_t{j.x0} << kSubpixelBits) + half;
+    const std::int64_t py = (std::int64_t{j.y0} << kSubpixelBits) + half;
+    for (int k = 0; k < 3; ++k) {
+      const int a = (k + 1) % 3, b = (k + 2) % 3;
+      j.edge[k] = double(edgeValue(f, k, px, py));
+      j.stepX[k] = double(-(f.y[b] - f.y[a]) * kSubpixelOne);
+      j.stepY[k] = double((f.x[b] - f.x[a]) * kSubpixelOne);
+      j.bias[k] = double(f.bias[k]);
+      j.z[k] = projected[t.v[k]].window.z;
+      j.invW[k] = projected[t.v[k]].invW;
+      j.plane[k] = t.plane[k];
+    }
+    j.invArea2 = 1.0f / float(f.area2);
+    j.flat = s.shadeMode == ShadeMode::Flat;
+    auto setColors = [&](int k, const Vertex& v) {
+      const glm::vec4& p = t.backFacing ? v.back : v.front;
+      const glm::vec3& q = t.backFacing ? v.backSecondary : v.frontSecondary;
+      for (int c = 0; c < 4; ++c) j.primary[k][c] = p[c];
+      for (int c = 0; c < 3; ++c) j.secondary[k][c] = q[c];
+    };
+    if (j.flat) {
+      for (int k = 0; k < 3; ++k) setColors(k, vertexPool[t.provoking]);
+    } else {
+      for (int k = 0; k < 3; ++k) setColors(k, vertexPool[t.v[k]]);
+    }
+    j.colorSum = s.colorSum;
+    j.depthTest = s.depthTest;
+    j.depthWrite = s.depthTest && s.depthMask;
+    j.depthFunc = s.depthFunc;
+    j.depth = fb.depth.data();
+    static_assert(sizeof(glm::u8vec4) == sizeof(std::uint32_t));
+    j.color = reinterpret_cast<std::uint32_t*>(fb.color.data());
+    j.stride = std::size_t(fb.width);
+    return detail::rasterizeSpan(j);
+  }
+
   std::size_t rasterizeTriangle(const Triangle& t, const PipelineState& s, int x0, int y0, int x1,
                                 int y1) {
-    std::size_t count = 0;
-    // Barycentric planes from the unsnapped positions: λ_k(x, y) = a_k·x + b_k·y + c_k.
-    const glm::vec2* v = t.xy;
-    const float area =
-        (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y);
-    glm::vec3 plane[3];
-    for (int k = 0; k < 3; ++k) {
-      const glm::vec2& a = v[(k + 1) % 3];
-      const glm::vec2& b = v[(k + 2) % 3];
-      plane[k] = glm::vec3(a.y - b.y, b.x - a.x, a.x * b.y - b.x * a.y) / area;
+    if (simd && s.shadeMode != ShadeMode::PerPixel && !s.texture && glm::all(s.colorMask) &&
+        std::min(x1, t.fixed.maxX) - std::max(x0, t.fixed.minX) >= kSpanMinWidth) {
+      return rasterizeSpans(t, s, x0, y0, x1, y1);
     }
-    // Depth interpolates from the snapped positions (the exact edge values), which is what
-    // matches Mesa's visibility where surfaces nearly touch.
+    std::size_t count = 0;
+    const Vertex* v[3] = {&vertexPool[t.v[0]], &vertexPool[t.v[1]], &vertexPool[t.v[2]]};
+    const float z[3] = {projected[t.v[0]].window.z, projected[t.v[1]].window.z,
+                        projected[t.v[2]].window.z};
+    const float invW[3] = {projected[t.v[0]].invW, projected[t.v[1]].invW, projected[t.v[2]].invW};
+    const Vertex& provoking = vertexPool[t.provoking];
+    const glm::vec4& flatPrimary = t.backFacing ? provoking.back : provoking.front;
+    const glm::vec3& flatSecondary =
+        t.backFacing ? provoking.backSecondary : provoking.frontSecondary;
     const float invArea2 = 1.0f / float(t.fixed.area2);
-    forEachCoveredPixel(
-        t.fixed, x0, y0, x1, y1,
-        [&](int x, int y, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
-          ++count;
-          const float z = (float(e0) * t.z[0] + float(e1) * t.z[1] + float(e2) * t.z[2]) * invArea2;
-          const glm::vec3 c(float(x) + 0.5f, float(y) + 0.5f, 1.0f);
-          // Perspective-correct weights (GL 2.1 eq. 3.6): barycentrics over w, renormalized.
-          float b[3] = {glm::dot(plane[0], c) * t.invW[0], glm::dot(plane[1], c) * t.invW[1],
-                        glm::dot(plane[2], c) * t.invW[2]};
-          const float sum = 1.0f / (b[0] + b[1] + b[2]);
-          b[0] *= sum, b[1] *= sum, b[2] *= sum;
-          shadeFragment<3>(s, x, y, z, t.v, b, t.flatPrimary, t.flatSecondary, t.backFacing);
-        });
+    forEachCoveredPixel(t.fixed, x0, y0, x1, y1,
+                        [&](int x, int y, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
+                          ++count;
+                          const PixelWeights w = weights(t, z, invW, invArea2, x, y, e0, e1, e2);
+                          shadeFragment<3>(s, x, y, w.z, v, w.b, flatPrimary, flatSecondary,
+                                           t.backFacing);
+                        });
+    return count;
+  }
+
+  // Per-pixel lighting: fragments that pass the depth test collect in a batch (their depth
+  // written at once: a triangle covers each pixel once) and are lit together by the SIMD kernel.
+  std::size_t rasterizePerPixel(const Triangle& t, const PipelineState& s, int x0, int y0, int x1,
+                                int y1) {
+    static const LightingState kDefaultLighting;
+    const LightingState& lighting = s.lighting ? *s.lighting : kDefaultLighting;
+    std::size_t count = 0;
+    const Vertex* v[3] = {&vertexPool[t.v[0]], &vertexPool[t.v[1]], &vertexPool[t.v[2]]};
+    const float z[3] = {projected[t.v[0]].window.z, projected[t.v[1]].window.z,
+                        projected[t.v[2]].window.z};
+    const float invW[3] = {projected[t.v[0]].invW, projected[t.v[1]].invW, projected[t.v[2]].invW};
+    const float invArea2 = 1.0f / float(t.fixed.area2);
+    FragmentBatch batch;
+    auto shadeBatchNow = [&] {
+      const std::size_t n = std::size_t(batch.count);
+      const VertexBatch vb{n,           batch.in[0], batch.in[1], batch.in[2],
+                           batch.in[3], batch.in[4], batch.in[5], batch.in[6],
+                           batch.in[7], batch.in[8], batch.in[9]};
+      const ColorPlanes primary{batch.out[0], batch.out[1], batch.out[2], batch.out[3]};
+      const ColorPlanes secondary{batch.out[4], batch.out[5], batch.out[6], batch.out[7]};
+      ShadedBatch out;
+      (t.backFacing ? out.back : out.front) = primary;
+      (t.backFacing ? out.backSecondary : out.frontSecondary) = secondary;
+      shadeBatch(lighting, vb, out, s.variant);
+      for (std::size_t i = 0; i < n; ++i) {
+        writeColor(
+            s, batch.pixel[i], {batch.out[0][i], batch.out[1][i], batch.out[2][i], batch.out[3][i]},
+            {batch.out[4][i], batch.out[5][i], batch.out[6][i]}, {batch.st[0][i], batch.st[1][i]});
+      }
+      batch.count = 0;
+    };
+    forEachCoveredPixel(t.fixed, x0, y0, x1, y1,
+                        [&](int x, int y, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
+                          ++count;
+                          const PixelWeights w = weights(t, z, invW, invArea2, x, y, e0, e1, e2);
+                          const std::size_t p =
+                              std::size_t(y) * std::size_t(fb.width) + std::size_t(x);
+                          if (!depthTest(s, p, w.z)) return;
+                          const glm::vec3 pEye = interp<3>(v, w.b, &Vertex::pEye);
+                          glm::vec3 n = interp<3>(v, w.b, &Vertex::nEye);
+                          const float len = glm::length(n);
+                          if (len > 0.0f) n /= len;
+                          const glm::vec4 color = interp<3>(v, w.b, &Vertex::color);
+                          const int i = batch.count++;
+                          batch.pixel[i] = p;
+                          const float values[10] = {pEye.x, pEye.y,  pEye.z,  n.x,     n.y,
+                                                    n.z,    color.r, color.g, color.b, color.a};
+                          for (int k = 0; k < 10; ++k) batch.in[k][i] = values[k];
+                          if (s.texture) {
+                            const glm::vec2 st = interp<3>(v, w.b, &Vertex::st);
+                            batch.st[0][i] = st.x;
+                            batch.st[1][i] = st.y;
+                          }
+                          if (batch.count == FragmentBatch::kSize) shadeBatchNow();
+                        });
+    if (batch.count > 0) shadeBatchNow();
     return count;
   }
 
@@ -802,57 +1152,37 @@ struct Pipeline::Impl {
         const float sum = 1.0f / (b[0] + b[1]);
         b[0] *= sum, b[1] *= sum;
         // Flat shading: the segment's second vertex provokes (GL 2.1 table 2.12).
-        shadeFragment<2>(s, x, y, z, l.v, b, l.v[1].front, l.v[1].frontSecondary, false);
+        const Vertex* v[2] = {&l.v[0], &l.v[1]};
+        shadeFragment<2>(s, x, y, z, v, b, l.v[1].front, l.v[1].frontSecondary, false);
       }
     }
     return count;
   }
 
-  template <int N>
-  void shadeFragment(const PipelineState& s, int x, int y, float z, const Vertex* v, const float* b,
-                     const glm::vec4& flatPrimary, const glm::vec3& flatSecondary,
-                     bool backFacing) {
-    const std::size_t p = std::size_t(y) * std::size_t(fb.width) + std::size_t(x);
-    if (s.depthTest && !depthPasses(s.depthFunc, z, fb.depth[p])) return;
-    // Relative to the first vertex, as llvmpipe's plane equations are (a0 + dadx·x + dady·y):
-    // an attribute equal at every vertex comes out exactly, with no rounding of Σ b_k·a.
-    auto interp = [&](auto member) {
-      const auto a0 = v[0].*member;
-      auto r = a0;
-      for (int k = 1; k < N; ++k) r = r + (v[k].*member - a0) * b[k];
-      return r;
-    };
-    glm::vec4 primary(0.0f);
-    glm::vec3 secondary(0.0f);
-    switch (s.shadeMode) {
-      case ShadeMode::Flat:
-        primary = flatPrimary;
-        secondary = flatSecondary;
-        break;
-      case ShadeMode::Smooth:
-        primary = backFacing ? interp(&Vertex::back) : interp(&Vertex::front);
-        secondary = backFacing ? interp(&Vertex::backSecondary) : interp(&Vertex::frontSecondary);
-        break;
-      case ShadeMode::PerPixel: {
-        static const LightingState kDefaultLighting;
-        const glm::vec3 n = interp(&Vertex::nEye);
-        const float len = glm::length(n);
-        const ShadeResult r =
-            shade(s.lighting ? *s.lighting : kDefaultLighting, interp(&Vertex::pEye),
-                  len > 0.0f ? n / len : n, interp(&Vertex::color), s.variant);
-        const SideColors& side = backFacing ? r.back : r.front;
-        primary = side.primary;
-        secondary = glm::vec3(side.secondary);
-        break;
-      }
-    }
-    // Texturing combines with the primary colour; the secondary colour is added after it
-    // (GL 2.1 §3.9: colour sum), which keeps highlights white over a texture.
-    if (s.texture) {
-      primary = applyTexEnv(s.texEnv, primary, sampleTexture(*s.texture, interp(&Vertex::st)));
-    }
+  // Relative to the first vertex, as llvmpipe's plane equations are (a0 + dadx·x + dady·y):
+  // an attribute equal at every vertex comes out exactly, with no rounding of Σ b_k·a.
+  template <int N, class T>
+  static T interp(const Vertex* const* v, const float* b, T Vertex::*member) {
+    const T a0 = v[0]->*member;
+    T r = a0;
+    for (int k = 1; k < N; ++k) r = r + (v[k]->*member - a0) * b[k];
+    return r;
+  }
+
+  // The depth test at pixel p; writes the depth when it passes (and the mask allows).
+  bool depthTest(const PipelineState& s, std::size_t p, float z) {
+    if (!s.depthTest) return true;
+    if (!depthPasses(s.depthFunc, z, fb.depth[p])) return false;
+    if (s.depthMask) fb.depth[p] = z;
+    return true;
+  }
+
+  // Texturing combines with the primary colour; the secondary colour is added after it
+  // (GL 2.1 §3.9: colour sum), which keeps highlights white over a texture.
+  void writeColor(const PipelineState& s, std::size_t p, glm::vec4 primary,
+                  const glm::vec3& secondary, const glm::vec2& st) {
+    if (s.texture) primary = applyTexEnv(s.texEnv, primary, sampleTexture(*s.texture, st));
     const glm::vec4 c = s.colorSum ? primary + glm::vec4(secondary, 0.0f) : primary;
-    if (s.depthTest && s.depthMask) fb.depth[p] = z;
     const glm::u8vec4 rgba(toUnorm8(c.r), toUnorm8(c.g), toUnorm8(c.b), toUnorm8(c.a));
     if (glm::all(s.colorMask)) {
       fb.color[p] = rgba;
@@ -861,6 +1191,41 @@ struct Pipeline::Impl {
         if (s.colorMask[k]) fb.color[p][k] = rgba[k];
       }
     }
+  }
+
+  template <int N>
+  void shadeFragment(const PipelineState& s, int x, int y, float z, const Vertex* const* v,
+                     const float* b, const glm::vec4& flatPrimary, const glm::vec3& flatSecondary,
+                     bool backFacing) {
+    const std::size_t p = std::size_t(y) * std::size_t(fb.width) + std::size_t(x);
+    if (!depthTest(s, p, z)) return;
+    glm::vec4 primary(0.0f);
+    glm::vec3 secondary(0.0f);
+    switch (s.shadeMode) {
+      case ShadeMode::Flat:
+        primary = flatPrimary;
+        secondary = flatSecondary;
+        break;
+      case ShadeMode::Smooth:
+        primary = backFacing ? interp<N>(v, b, &Vertex::back) : interp<N>(v, b, &Vertex::front);
+        secondary = backFacing ? interp<N>(v, b, &Vertex::backSecondary)
+                               : interp<N>(v, b, &Vertex::frontSecondary);
+        break;
+      case ShadeMode::PerPixel: {
+        static const LightingState kDefaultLighting;
+        const glm::vec3 n = interp<N>(v, b, &Vertex::nEye);
+        const float len = glm::length(n);
+        const ShadeResult r =
+            shade(s.lighting ? *s.lighting : kDefaultLighting, interp<N>(v, b, &Vertex::pEye),
+                  len > 0.0f ? n / len : n, interp<N>(v, b, &Vertex::color), s.variant);
+        const SideColors& side = backFacing ? r.back : r.front;
+        primary = side.primary;
+        secondary = glm::vec3(side.secondary);
+        break;
+      }
+    }
+    writeColor(s, p, primary, secondary,
+               s.texture ? interp<N>(v, b, &Vertex::st) : glm::vec2(0.0f));
   }
 };
 
@@ -887,7 +1252,57 @@ const PipelineState& Pipeline::state() const {
 void Pipeline::triangle(const PipelineVertex& v0, const PipelineVertex& v1,
                         const PipelineVertex& v2, int provoking) {
   const Vertex tri[3] = {v0, v1, v2};
-  impl_->triangle(tri, provoking);
+  constexpr std::uint32_t kIndices[3] = {0, 1, 2};
+  impl_->drawTriangles(tri, 3, kIndices, 3, provoking);
+}
+
+void Pipeline::triangles(std::span<const PipelineVertex> vertices,
+                         std::span<const std::uint32_t> indices, int provoking) {
+  if (indices.size() % 3 != 0) {
+    throw std::invalid_argument(
+        fmt::format("{} triangle indices: expected a multiple of 3", indices.size()));
+  }
+  for (std::size_t i = 0; i < indices.size(); ++i) {
+    if (indices[i] >= vertices.size()) {
+      throw std::invalid_argument(fmt::format("index {} = {} is out of range: expected [0, {})", i,
+                                              indices[i], vertices.size()));
+    }
+  }
+  impl_->drawTriangles(vertices.data(), vertices.size(), indices.data(), indices.size(), provoking);
+}
+
+std::span<PipelineVertex> Pipeline::vertexStorage(std::size_t n) {
+  Impl& m = *impl_;
+  m.storedBase = m.reserveVertices(n);
+  m.storedCount = n;
+  return {m.vertexPool.data() + m.storedBase, n};
+}
+
+void Pipeline::drawStored(std::span<const std::uint32_t> indices, int provoking) {
+  Impl& m = *impl_;
+  const std::size_t n = m.storedCount;
+  m.storedCount = 0;
+  for (std::size_t i = 0; i < indices.size(); ++i) {
+    if (indices[i] >= n) {
+      m.poolUsed = m.storedBase;
+      throw std::invalid_argument(
+          fmt::format("index {} = {} is out of range: expected [0, {})", i, indices[i], n));
+    }
+  }
+  if (indices.size() % 3 != 0) {
+    m.poolUsed = m.storedBase;
+    throw std::invalid_argument(
+        fmt::format("{} triangle indices: expected a multiple of 3", indices.size()));
+  }
+  m.drawPooled(m.storedBase, n, indices.data(), indices.size(), provoking);
+}
+
+void Pipeline::parallelFor(std::size_t count, std::size_t grain,
+                           void (*f)(void* context, std::size_t begin, std::size_t end),
+                           void* context) {
+  impl_->parallelFor(
+      count, 1, [&](std::size_t begin, std::size_t end) { f(context, begin, end); },
+      std::max<std::size_t>(grain, 1));
 }
 
 void Pipeline::line(const PipelineVertex& v0, const PipelineVertex& v1) {

@@ -10,6 +10,8 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
+#include <type_traits>
 #include <vector>
 
 #include <glm/gtc/type_precision.hpp>
@@ -121,11 +123,14 @@ struct PipelineOptions {
   /// Called during flush() after each finished tile with (tiles done, tiles in all), from worker
   /// threads, never concurrently. Empty: no reports.
   std::function<void(int done, int total)> progress;
+  /// false: every pixel goes through the one-pixel path that the SIMD kernels are held equal to
+  /// bit for bit (for tests and for measuring what SIMD gains).
+  bool simd = true;
 };
 
 struct PipelineStats {
   std::size_t trianglesIn = 0;      ///< submitted
-  std::size_t trianglesDrawn = 0;   ///< after culling, clipping and zero-area rejection
+  std::size_t trianglesDrawn = 0;   ///< after culling, clipping, zero-area and no-pixel rejection
   std::size_t linesIn = 0;          ///< submitted
   std::size_t pointsIn = 0;         ///< submitted
   std::size_t fragmentsShaded = 0;  ///< pixels that passed coverage (before the depth test)
@@ -154,6 +159,33 @@ class Pipeline {
   /// near and far planes; triangles with non-finite clip coordinates are skipped.
   void triangle(const PipelineVertex& v0, const PipelineVertex& v1, const PipelineVertex& v2,
                 int provoking = 2);
+  /// Indexed triangles (glDrawElements(GL_TRIANGLES)): triangle t is vertices[indices[3t]],
+  /// vertices[indices[3t + 1]], vertices[indices[3t + 2]], each drawn as triangle() draws it, in
+  /// order; a vertex shared by several triangles is transformed to window space once, and large
+  /// draws are set up on every worker thread. Throws std::invalid_argument (drawing nothing)
+  /// unless indices.size() is a multiple of 3 and every index is below vertices.size().
+  void triangles(std::span<const PipelineVertex> vertices, std::span<const std::uint32_t> indices,
+                 int provoking = 2);
+  /// The same without a copy: vertexStorage(n) gives room for n vertices inside the pipeline,
+  /// which the caller fills (from any thread, e.g. under parallelFor) and then draws with
+  /// drawStored(indices), indices below n. The storage is valid until drawStored or any other
+  /// member call.
+  std::span<PipelineVertex> vertexStorage(std::size_t n);
+  void drawStored(std::span<const std::uint32_t> indices, int provoking = 2);
+
+  /// Runs f(begin, end) over [0, count) in chunks of `grain`, on the pipeline's worker threads
+  /// and the caller (vertex stages feeding this pipeline use it); returns when all are done.
+  template <class F>
+  void parallelFor(std::size_t count, std::size_t grain, F&& f) {
+    parallelFor(
+        count, grain,
+        [](void* context, std::size_t begin, std::size_t end) {
+          (*static_cast<std::remove_reference_t<F>*>(context))(begin, end);
+        },
+        &f);
+  }
+  void parallelFor(std::size_t count, std::size_t grain,
+                   void (*f)(void* context, std::size_t begin, std::size_t end), void* context);
   /// A 1-pixel-wide line segment (GL_LINES; strips and loops split by the caller), rasterized as
   /// Mesa llvmpipe does; clipped to the view volume, never culled. Colours, texture coordinates
   /// and depth interpolate along it; flat shading takes v1's (the segment's second vertex).

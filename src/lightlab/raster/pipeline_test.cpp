@@ -308,5 +308,97 @@ TEST(Pipeline, OutputIsIdenticalForAnyThreadCount) {
   }
 }
 
+// Random triangles in perspective (w from 0.5 to 3, some crossing the near plane) under every
+// depth function, flat and smooth, two-sided colours, secondary colours with and without the
+// colour sum: the SIMD span kernel and the one-pixel path give the same bits.
+TEST(Pipeline, SimdSpansEqualTheOnePixelPath) {
+  auto draw = [](bool simd) {
+    Framebuffer fb(203, 151);
+    Pipeline p(fb, {.threads = 2, .progress = {}, .simd = simd});
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(-1.3f, 1.3f), c(-0.2f, 1.2f), w(0.5f, 3.0f);
+    auto vertex = [&] {
+      PipelineVertex v;
+      const float ww = w(rng);
+      v.clip = {u(rng) * ww, u(rng) * ww, u(rng) * ww, ww};
+      v.front = {c(rng), c(rng), c(rng), c(rng)};
+      v.back = {c(rng), c(rng), c(rng), 1.0f};
+      v.frontSecondary = {c(rng), c(rng), c(rng)};
+      v.backSecondary = {c(rng), c(rng), c(rng)};
+      return v;
+    };
+    PipelineState s = stateFor(fb);
+    fb.clearDepth(0.5f);
+    for (int i = 0; i < 1200; ++i) {
+      if (i % 40 == 0) {
+        s.depthTest = i % 400 != 0;
+        s.depthFunc = DepthFunc((i / 40) % 8);
+        s.depthMask = i % 120 != 40;
+        s.shadeMode = i % 200 < 60 ? ShadeMode::Flat : ShadeMode::Smooth;
+        s.twoSide = i % 80 == 0;
+        s.colorSum = i % 160 != 0;
+        p.setState(s);
+      }
+      p.triangle(vertex(), vertex(), vertex(), i % 3);
+    }
+    p.flush();
+    return fb;
+  };
+  const Framebuffer simd = draw(true), reference = draw(false);
+  EXPECT_EQ(simd.color, reference.color);
+  EXPECT_EQ(simd.depth, reference.depth);
+  std::size_t drawn = 0;
+  for (const glm::u8vec4& c : simd.color) drawn += c != glm::u8vec4(0);
+  EXPECT_GT(drawn, simd.color.size() / 2);  // the test draws, and over most of the frame
+}
+
+// Indexed triangles, copied or written in place, draw what one triangle() call per triangle draws;
+// bad index lists are refused and draw nothing.
+TEST(Pipeline, IndexedTrianglesDrawAsSeparateOnes) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(-1.2f, 1.2f), c(0.0f, 1.0f);
+  std::vector<PipelineVertex> vertices;
+  for (int i = 0; i < 40; ++i) {
+    vertices.push_back(at(u(rng), u(rng), u(rng) * 0.8f, {c(rng), c(rng), c(rng), 1}));
+  }
+  std::vector<std::uint32_t> indices;
+  std::uniform_int_distribution<std::uint32_t> pick(0, 39);
+  for (int i = 0; i < 300; ++i) indices.push_back(pick(rng));
+  auto draw = [&](int how) {
+    Framebuffer fb(97, 83);
+    Pipeline p(fb, {.threads = 2, .progress = {}});
+    PipelineState s = stateFor(fb);
+    s.depthTest = true;
+    p.setState(s);
+    if (how == 0) {
+      for (std::size_t t = 0; t < indices.size(); t += 3) {
+        p.triangle(vertices[indices[t]], vertices[indices[t + 1]], vertices[indices[t + 2]], 1);
+      }
+    } else if (how == 1) {
+      p.triangles(vertices, indices, 1);
+    } else {
+      const std::span<PipelineVertex> room = p.vertexStorage(vertices.size());
+      std::copy(vertices.begin(), vertices.end(), room.begin());
+      p.drawStored(indices, 1);
+    }
+    EXPECT_EQ(p.stats().trianglesIn, indices.size() / 3);
+    return p.framebuffer().color;
+  };
+  const std::vector<glm::u8vec4> separate = draw(0);
+  EXPECT_EQ(draw(1), separate);
+  EXPECT_EQ(draw(2), separate);
+
+  Framebuffer fb(8, 8);
+  Pipeline p(fb);
+  p.setState(stateFor(fb));
+  const std::uint32_t outOfRange[3] = {0, 1, 40};
+  EXPECT_THROW(p.triangles(vertices, outOfRange), std::invalid_argument);
+  const std::uint32_t notTriangles[2] = {0, 1};
+  EXPECT_THROW(p.triangles(vertices, notTriangles), std::invalid_argument);
+  (void)p.vertexStorage(3);
+  EXPECT_THROW(p.drawStored(outOfRange), std::invalid_argument);
+  EXPECT_EQ(p.stats().trianglesIn, 0u);
+}
+
 }  // namespace
 }  // namespace lightlab::raster

@@ -56,15 +56,17 @@ struct Renderer::Impl {
   std::unique_ptr<Pipeline> pipeline;
   std::vector<std::shared_ptr<LightingState>> lighting;  // one per object, reused
   VertexPlanes planes;
-  std::vector<PipelineVertex> vertices;
+  std::vector<std::uint32_t> corners;  // interpolated shading: 0, 1, 2, … (one vertex per corner)
   RenderStats frame;
 
   void prepare(const Scene& scene) {
     if (!framebuffer || framebuffer->width != scene.width || framebuffer->height != scene.height) {
       pipeline.reset();
       framebuffer.emplace(scene.width, scene.height);
-      pipeline = std::make_unique<Pipeline>(
-          *framebuffer, PipelineOptions{.threads = options.threads, .progress = options.progress});
+      pipeline =
+          std::make_unique<Pipeline>(*framebuffer, PipelineOptions{.threads = options.threads,
+                                                                   .progress = options.progress,
+                                                                   .simd = options.simd});
     }
     while (lighting.size() < scene.objects.size()) {
       lighting.push_back(std::make_shared<LightingState>());
@@ -110,67 +112,75 @@ struct Renderer::Impl {
     // Interpolated shading lights each triangle corner with the polygon's own normal (lecture: a
     // continuous surface then still looks faceted); the other models share indexed vertices.
     const bool perCorner = scene.shading == Shading::Interpolated;
+    const bool perVertexLighting = scene.shading != Shading::Phong;
     const std::size_t n = perCorner ? mesh.indices.size() : mesh.positions.size();
     planes.resize(n);
-    float* in[VertexPlanes::kInputs];
-    for (int k = 0; k < VertexPlanes::kInputs; ++k) in[k] = planes.plane(k);
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::uint32_t src = perCorner ? mesh.indices[i] : std::uint32_t(i);
-      glm::vec3 nObject;
-      if (perCorner) {
-        const std::size_t t = i - i % 3;
-        const glm::vec3& p0 = mesh.positions[mesh.indices[t]];
-        const glm::vec3 face = glm::cross(mesh.positions[mesh.indices[t + 1]] - p0,
-                                          mesh.positions[mesh.indices[t + 2]] - p0);
-        const float len = glm::length(face);
-        nObject = len > 0.0f ? face / len : glm::vec3(0.0f);
-      } else {
-        nObject = mesh.normals[src];
+    const std::span<PipelineVertex> out = pipeline->vertexStorage(n);
+    // Chunks of vertices on every thread: transform, then light the chunk in one batch.
+    pipeline->parallelFor(n, 1024, [&](std::size_t begin, std::size_t end) {
+      float* in[VertexPlanes::kInputs];
+      for (int k = 0; k < VertexPlanes::kInputs; ++k) in[k] = planes.plane(k);
+      for (std::size_t i = begin; i < end; ++i) {
+        const std::uint32_t src = perCorner ? mesh.indices[i] : std::uint32_t(i);
+        glm::vec3 nObject;
+        if (perCorner) {
+          const std::size_t t = i - i % 3;
+          const glm::vec3& p0 = mesh.positions[mesh.indices[t]];
+          const glm::vec3 face = glm::cross(mesh.positions[mesh.indices[t + 1]] - p0,
+                                            mesh.positions[mesh.indices[t + 2]] - p0);
+          const float len = glm::length(face);
+          nObject = len > 0.0f ? face / len : glm::vec3(0.0f);
+        } else {
+          nObject = mesh.normals[src];
+        }
+        const glm::vec4 pEye = viewFromObject * glm::vec4(mesh.positions[src], 1.0f);
+        const glm::vec3 nEye = transformNormal(nt, nObject);
+        const glm::vec4 color = mesh.colors.empty() ? obj.color : mesh.colors[src];
+        const float values[VertexPlanes::kInputs] = {pEye.x, pEye.y,  pEye.z,  nEye.x,  nEye.y,
+                                                     nEye.z, color.r, color.g, color.b, color.a};
+        for (int k = 0; k < VertexPlanes::kInputs; ++k) in[k][i] = values[k];
       }
-      const glm::vec4 pEye = viewFromObject * glm::vec4(mesh.positions[src], 1.0f);
-      const glm::vec3 nEye = transformNormal(nt, nObject);
-      const glm::vec4 color = mesh.colors.empty() ? obj.color : mesh.colors[src];
-      const float values[VertexPlanes::kInputs] = {pEye.x, pEye.y,  pEye.z,  nEye.x,  nEye.y,
-                                                   nEye.z, color.r, color.g, color.b, color.a};
-      for (int k = 0; k < VertexPlanes::kInputs; ++k) in[k][i] = values[k];
-    }
-    const bool perVertexLighting = scene.shading != Shading::Phong;
-    if (perVertexLighting) {
-      shadeBatch(state, planes.batch(),
-                 {planes.output(0), planes.output(1), planes.output(2), planes.output(3)},
-                 scene.variant);
-    }
-    vertices.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::uint32_t src = perCorner ? mesh.indices[i] : std::uint32_t(i);
-      PipelineVertex& v = vertices[i];
-      v.pEye = {in[VertexPlanes::Px][i], in[VertexPlanes::Py][i], in[VertexPlanes::Pz][i]};
-      v.nEye = {in[VertexPlanes::Nx][i], in[VertexPlanes::Ny][i], in[VertexPlanes::Nz][i]};
-      v.clip = clipFromView * glm::vec4(v.pEye, 1.0f);
-      v.color = {in[VertexPlanes::R][i], in[VertexPlanes::G][i], in[VertexPlanes::B][i],
-                 in[VertexPlanes::A][i]};
-      v.st = mesh.texcoords.empty() ? glm::vec2(0.0f) : mesh.texcoords[src];
+      const std::size_t count = end - begin;
+      auto at = [&](float* plane) { return plane + begin; };
       if (perVertexLighting) {
-        v.front = planes.color(0, i);
-        v.back = planes.color(1, i);
-        v.frontSecondary = glm::vec3(planes.color(2, i));
-        v.backSecondary = glm::vec3(planes.color(3, i));
-      } else {
-        v.front = v.back = glm::vec4(1.0f);
-        v.frontSecondary = v.backSecondary = glm::vec3(0.0f);
+        auto outputs = [&](int side) {
+          const ColorPlanes o = planes.output(side);
+          return ColorPlanes{at(o.r), at(o.g), at(o.b), at(o.a)};
+        };
+        const VertexBatch batch{count,     at(in[0]), at(in[1]), at(in[2]), at(in[3]), at(in[4]),
+                                at(in[5]), at(in[6]), at(in[7]), at(in[8]), at(in[9])};
+        shadeBatch(state, batch, {outputs(0), outputs(1), outputs(2), outputs(3)}, scene.variant);
       }
-    }
+      for (std::size_t i = begin; i < end; ++i) {
+        const std::uint32_t src = perCorner ? mesh.indices[i] : std::uint32_t(i);
+        PipelineVertex& v = out[i];
+        v.pEye = {in[VertexPlanes::Px][i], in[VertexPlanes::Py][i], in[VertexPlanes::Pz][i]};
+        v.nEye = {in[VertexPlanes::Nx][i], in[VertexPlanes::Ny][i], in[VertexPlanes::Nz][i]};
+        v.clip = clipFromView * glm::vec4(v.pEye, 1.0f);
+        v.color = {in[VertexPlanes::R][i], in[VertexPlanes::G][i], in[VertexPlanes::B][i],
+                   in[VertexPlanes::A][i]};
+        v.st = mesh.texcoords.empty() ? glm::vec2(0.0f) : mesh.texcoords[src];
+        if (perVertexLighting) {
+          v.front = planes.color(0, i);
+          v.back = planes.color(1, i);
+          v.frontSecondary = glm::vec3(planes.color(2, i));
+          v.backSecondary = glm::vec3(planes.color(3, i));
+        } else {
+          v.front = v.back = glm::vec4(1.0f);
+          v.frontSecondary = v.backSecondary = glm::vec3(0.0f);
+        }
+      }
+    });
     const Clock::time_point setup = Clock::now();
     frame.vertexSeconds += std::chrono::duration<double>(setup - start).count();
 
     // OpenGL's flat shading takes the last vertex's colour (the provoking vertex).
-    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-      if (perCorner) {
-        pipeline->triangle(vertices[t], vertices[t + 1], vertices[t + 2], 2);
-      } else {
-        pipeline->triangle(vertices[mesh.indices[t]], vertices[mesh.indices[t + 1]],
-                           vertices[mesh.indices[t + 2]], 2);
-      }
+    if (perCorner) {
+      corners.resize(n);
+      for (std::size_t i = 0; i < n; ++i) corners[i] = std::uint32_t(i);
+      pipeline->drawStored(corners, 2);
+    } else {
+      pipeline->drawStored(mesh.indices, 2);
     }
     frame.setupSeconds += secondsSince(setup);
   }

@@ -21,11 +21,13 @@ struct RenderOptions {
   /// Called after each finished tile with (tiles done, tiles in all), from worker threads,
   /// never concurrently. Empty: no reports.
   std::function<void(int done, int total)> progress;
+  /// false: rasterize one pixel at a time (PipelineOptions::simd; the same image).
+  bool simd = true;
 };
 
 struct RenderStats {
   std::size_t trianglesIn = 0;      ///< submitted
-  std::size_t trianglesDrawn = 0;   ///< after culling, clipping and zero-area rejection
+  std::size_t trianglesDrawn = 0;   ///< after culling, clipping, zero-area and no-pixel rejection
   std::size_t fragmentsShaded = 0;  ///< pixels that passed coverage (before the depth test)
   /// Wall-clock seconds of the frame's stages: the vertex stage (transform and per-vertex
   /// lighting), submission (clipping, setup and binning), and rasterization with fragment

@@ -1,0 +1,57 @@
+// The benchmark scenes shared by lightlab-bench (lightlab against Mesa llvmpipe, side by side)
+// and lightlab-microbench (Google Benchmark): each is a function that builds a lightlab::Scene
+// from a size and a quick flag (small and coarse, for smoke tests). Depth test on, clear colour
+// opaque dark grey; lights in eye space.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "lightlab/scene/scene.h"
+
+namespace lightlab::bench {
+
+struct SceneOptions {
+  /// Image size; 0 = the scene's own (1920×1080, or 320×180 when quick; `default`: its file's).
+  int width = 0;
+  int height = 0;
+  /// Small size and coarse meshes (a 16×8 sphere grid instead of 128×64).
+  bool quick = false;
+};
+
+/// `vertex`: a 10×10 grid of 128×64 UV spheres (1.6M triangles; back faces culled) filling
+/// the screen, 8 coloured lights (2 directional, 3 attenuated point, 3 spot), Gouraud.
+Scene vertexScene(const SceneOptions& o);
+/// `perpixel`: a big sphere in front of a back wall and a floor covering the screen, 8 lights,
+/// Phong. Drawn back to front, so every covered fragment passes the depth test.
+Scene perPixelScene(const SceneOptions& o);
+/// `flat`: vertexScene with Shading::Flat.
+Scene flatScene(const SceneOptions& o);
+/// `lights32`: perPixelScene with 32 lights (intensities scaled by 8/32).
+Scene lights32Scene(const SceneOptions& o);
+/// `overdraw`: 8 full-screen quads (2 triangles each) at depths drawn back to front under
+/// GL_LESS, so every layer passes; 8 lights, Gouraud.
+Scene overdrawScene(const SceneOptions& o);
+/// `default`: lightlab::defaultScene() (scene_json.h) at its own size unless one is given
+/// (quick: its own size halved).
+Scene defaultBenchScene(const SceneOptions& o);
+
+/// `count` lights in eye space for a scene whose content lies around z = centreZ: cycling
+/// directional, point (attenuated) and spot, each coloured, intensities scaled by 8/count.
+std::vector<Light> benchLights(std::size_t count, float centreZ);
+
+struct BenchScene {
+  std::string name;
+  std::string description;
+  std::function<Scene(const SceneOptions&)> make;
+};
+
+/// The six scenes above, in the order the bench prints them.
+const std::vector<BenchScene>& benchScenes();
+
+/// Triangles submitted by a scene (index count / 3 over its objects).
+std::size_t triangleCount(const Scene& s);
+
+}  // namespace lightlab::bench

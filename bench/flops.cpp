@@ -1,0 +1,148 @@
+#include "flops.h"
+
+#include <immintrin.h>
+
+#include <algorithm>
+#include <chrono>
+#include <thread>
+
+#include <fmt/format.h>
+
+namespace lightlab::bench {
+namespace {
+
+// Twelve independent chains: an FMA's latency (4 cycles) times two FMA ports is 8 in flight;
+// 12 leaves slack. Each chain is acc = acc·a + b with a just below 1, so values stay finite.
+constexpr int kChains = 12;
+
+using Clock = std::chrono::steady_clock;
+
+__attribute__((target("avx512f"))) float fmaAvx512(long iterations) {
+  __m512 acc[kChains];
+  for (int c = 0; c < kChains; ++c) acc[c] = _mm512_set1_ps(float(c) * 0.001f);
+  const __m512 a = _mm512_set1_ps(0.9999999f), b = _mm512_set1_ps(1e-7f);
+  for (long i = 0; i < iterations; ++i) {
+#pragma GCC unroll 12
+    for (int c = 0; c < kChains; ++c) acc[c] = _mm512_fmadd_ps(acc[c], a, b);
+  }
+  __m512 sum = acc[0];
+  for (int c = 1; c < kChains; ++c) sum = _mm512_add_ps(sum, acc[c]);
+  alignas(64) float out[16];
+  _mm512_store_ps(out, sum);
+  float s = 0.0f;
+  for (float v : out) s += v;
+  return s;
+}
+
+__attribute__((target("avx2,fma"))) float fmaAvx2(long iterations) {
+  __m256 acc[kChains];
+  for (int c = 0; c < kChains; ++c) acc[c] = _mm256_set1_ps(float(c) * 0.001f);
+  const __m256 a = _mm256_set1_ps(0.9999999f), b = _mm256_set1_ps(1e-7f);
+  for (long i = 0; i < iterations; ++i) {
+#pragma GCC unroll 12
+    for (int c = 0; c < kChains; ++c) acc[c] = _mm256_fmadd_ps(acc[c], a, b);
+  }
+  __m256 sum = acc[0];
+  for (int c = 1; c < kChains; ++c) sum = _mm256_add_ps(sum, acc[c]);
+  alignas(32) float out[8];
+  _mm256_store_ps(out, sum);
+  float s = 0.0f;
+  for (float v : out) s += v;
+  return s;
+}
+
+float fmaScalar(long iterations) {
+  float acc[kChains];
+  for (int c = 0; c < kChains; ++c) acc[c] = float(c) * 0.001f;
+  for (long i = 0; i < iterations; ++i) {
+    for (int c = 0; c < kChains; ++c) acc[c] = acc[c] * 0.9999999f + 1e-7f;
+  }
+  float s = 0.0f;
+  for (float v : acc) s += v;
+  return s;
+}
+
+volatile float gSink = 0.0f;  // keeps the loops' results alive
+
+// GFLOP/s of `loop` (lanes floats per FMA), run in growing batches until `seconds` have passed;
+// the best batch counts.
+template <typename Loop>
+double measure(Loop loop, int lanes, double seconds) {
+  double best = 0.0;
+  const Clock::time_point end = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                   std::chrono::duration<double>(seconds));
+  long iterations = 1 << 14;
+  while (Clock::now() < end) {
+    const Clock::time_point t0 = Clock::now();
+    gSink = gSink + loop(iterations);
+    const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
+    best = std::max(best, double(iterations) * kChains * lanes * 2.0 / dt / 1e9);
+    if (dt < 0.01) iterations *= 2;
+  }
+  return best;
+}
+
+}  // namespace
+
+PeakFlops measurePeakFlops(double seconds) {
+  PeakFlops p;
+  p.cores = int(std::max(1u, std::thread::hardware_concurrency()));
+  __builtin_cpu_init();
+  auto consider = [&](const char* isa, double g) {
+    if (g > p.gflopsPerCore) {
+      p.gflopsPerCore = g;
+      p.isa = isa;
+    }
+  };
+  if (__builtin_cpu_supports("avx512f")) consider("avx512", measure(fmaAvx512, 16, seconds));
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
+    consider("avx2+fma", measure(fmaAvx2, 8, seconds));
+  }
+  if (p.isa.empty()) consider("scalar", measure(fmaScalar, 1, seconds));
+  return p;
+}
+
+double lightFlops(const Light& l) {
+  double f = FlopModel::kLightCommon;
+  if (!l.isDirectional()) f += FlopModel::kLightPositional;
+  if (l.isSpot()) f += FlopModel::kLightSpot;
+  return f;
+}
+
+namespace {
+double perLightSum(const Scene& s) {
+  double f = s.lighting.model.localViewer ? FlopModel::kLocalViewer : 0.0;
+  for (const Light& l : s.lighting.lights) {
+    if (l.enabled()) f += lightFlops(l);
+  }
+  return f;
+}
+}  // namespace
+
+double vertexStageFlops(const Scene& s) {
+  const double perVertex = s.shading == Shading::Phong ? FlopModel::kPhongVertexFixed
+                                                       : FlopModel::kVertexFixed + perLightSum(s);
+  double vertices = 0.0;
+  for (const Object& o : s.objects) vertices += double(o.mesh->positions.size());
+  return vertices * perVertex;
+}
+
+double fragmentStageFlops(const Scene& s, std::size_t fragments) {
+  double perFragment = FlopModel::kFragmentGouraud;
+  if (s.shading == Shading::Flat) perFragment = FlopModel::kFragmentFlat;
+  if (s.shading == Shading::Phong) perFragment = FlopModel::kFragmentPhongFixed + perLightSum(s);
+  return double(fragments) * perFragment;
+}
+
+std::string describeFlopModel() {
+  return fmt::format(
+      "FLOP model (FMA = 2; div, sqrt, pow = 1): per vertex {} fixed (+{} local viewer) + per "
+      "light {} directional / {} point / {} spot; per fragment: flat {}, Gouraud {}, Phong {} + "
+      "the same per-light counts; vertices = mesh vertices per object",
+      FlopModel::kVertexFixed, FlopModel::kLocalViewer, FlopModel::kLightCommon,
+      FlopModel::kLightCommon + FlopModel::kLightPositional,
+      FlopModel::kLightCommon + FlopModel::kLightPositional + FlopModel::kLightSpot,
+      FlopModel::kFragmentFlat, FlopModel::kFragmentGouraud, FlopModel::kFragmentPhongFixed);
+}
+
+}  // namespace lightlab::bench

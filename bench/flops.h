@@ -1,0 +1,52 @@
+// FLOP accounting for lightlab-bench's third table: the machine's peak single-precision FLOP/s,
+// measured with an FMA-throughput loop (independent accumulator chains, the widest vector ISA
+// the CPU runs, chosen at run time), and analytic FLOP counts of lightlab's vertex and fragment
+// stages for a scene, so that stage times become fractions of the peak.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include "lightlab/scene/scene.h"
+
+namespace lightlab::bench {
+
+struct PeakFlops {
+  std::string isa;             ///< the loop that ran fastest: "avx512", "avx2+fma" or "scalar"
+  double gflopsPerCore = 0.0;  ///< one thread, FMA counted as 2 FLOPs
+  int cores = 1;               ///< std::thread::hardware_concurrency()
+  double gflops() const { return gflopsPerCore * cores; }
+};
+
+/// Runs each FMA loop the CPU supports on the calling thread for about `seconds` and keeps the
+/// fastest.
+PeakFlops measurePeakFlops(double seconds);
+
+/// The FLOP model (FMA = 2, add/mul/compare/min/max = 1, div/sqrt/rsqrt/pow = 1 each):
+///   vertex, fixed: 2 mat4·vec4 (eye, clip) 56 + normal mat3·vec3 15 + normalize 9 + emission and
+///     global ambient 6 + clamp 8 = 94, plus 9 for a local viewer's normalize(−p)
+///   vertex, per light: common (N·L 6, half vector 13, N·H 6, pow 1, att·spot 1, ambient 9,
+///     diffuse 10, specular 10) 56; + positional (V−P 3, length 6, divide 4, attenuation 6) 19;
+///     + spot (dot 5, pow 1) 6 — directional 56, point 75, spot 81
+///   fragment, Flat: depth plane 3 + test 1 = 4; Gouraud: + 4 colour planes with 1/w 4·4 + 3 = 23
+///   fragment, Phong: depth 4 + 1/w 3 + pEye and nEye planes 6·4 + renormalize 9 + emission and
+///     ambient 6 + clamp 8 = 54, plus the per-light counts above (and 9 for a local viewer)
+/// Only enabled lights count; Phong's vertex stage does the fixed part without lighting.
+struct FlopModel {
+  static constexpr double kVertexFixed = 94, kLocalViewer = 9;
+  static constexpr double kLightCommon = 56, kLightPositional = 19, kLightSpot = 6;
+  static constexpr double kFragmentFlat = 4, kFragmentGouraud = 23, kFragmentPhongFixed = 54;
+  static constexpr double kPhongVertexFixed = 56 + 15 + 9;
+};
+
+/// FLOPs of one light under the model (per vertex or per Phong fragment).
+double lightFlops(const Light& light);
+/// FLOPs of lightlab's vertex stage for one frame of `scene` (every mesh vertex once per object).
+double vertexStageFlops(const Scene& scene);
+/// FLOPs of the fragment stage for `fragments` shaded fragments of `scene`.
+double fragmentStageFlops(const Scene& scene, std::size_t fragments);
+
+/// The model in one line, for the bench's output.
+std::string describeFlopModel();
+
+}  // namespace lightlab::bench

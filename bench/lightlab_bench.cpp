@@ -1,0 +1,521 @@
+// lightlab-bench: lightlab's CPU renderer against Mesa llvmpipe (OSMesa) on the same scenes
+// (bench_scenes.h), side by side. Every (renderer, scene, threads) measurement runs in a forked
+// child — llvmpipe reads LP_NUM_THREADS once per process, and wait4 then gives each run's own
+// peak RSS — which sends its times, counts and final image back through a temporary file.
+// Out come three tables (speed and agreement, thread scaling, lightlab's stages against the
+// machine's peak FLOP/s), optionally JSON and the images.
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <fmt/format.h>
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "alloc_counter.h"
+#include "bench_scenes.h"
+#include "flops.h"
+#include "lightlab/image/diff.h"
+#include "lightlab/image/png.h"
+#include "lightlab/raster/raster.h"
+#include "mesa_renderer.h"
+
+namespace lightlab::bench {
+namespace {
+
+constexpr int kExitOk = 0, kExitFailure = 1, kExitBadUsage = 2;
+
+using Clock = std::chrono::steady_clock;
+
+enum class Engine { Lightlab, Mesa };
+
+const char* engineName(Engine e) {
+  return e == Engine::Lightlab ? "lightlab" : "llvmpipe";
+}
+
+struct Options {
+  std::vector<std::string> scenes;
+  int frames = 10;
+  int warmup = 2;
+  int threads = 2;
+  int width = 0, height = 0;
+  bool quick = false;
+  bool scaling = true;
+  std::string json;
+  std::string images;
+};
+
+// What a child sends back (plain bytes, then width·height RGBA bytes of its last frame).
+struct RunResult {
+  int ok = 0;
+  int width = 0, height = 0;
+  double medianMs = 0.0, minMs = 0.0;
+  double vertexMs = 0.0, setupMs = 0.0, rasterMs = 0.0;  // lightlab: medians of RenderStats
+  std::uint64_t trianglesIn = 0, trianglesDrawn = 0, fragments = 0;
+  double allocsPerFrame = 0.0;  // lightlab: global operator new calls per timed frame
+  char error[512] = {};
+  char glRenderer[256] = {};
+  char glVersion[256] = {};
+};
+
+struct Run {
+  RunResult r;
+  double peakRssMiB = 0.0;  // the child's ru_maxrss
+  Image image{1, 1};
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+void copyString(char* out, std::size_t size, const std::string& s) {
+  std::snprintf(out, size, "%s", s.c_str());
+}
+
+Scene makeScene(const BenchScene& b, const Options& o) {
+  return b.make(SceneOptions{o.width, o.height, o.quick});
+}
+
+// The child's measurement: warm-up frames, then `frames` timed frames.
+RunResult measure(const BenchScene& b, Engine engine, int threads, const Options& o, Image& image) {
+  RunResult r;
+  const Scene scene = makeScene(b, o);
+  r.width = scene.width;
+  r.height = scene.height;
+  std::vector<double> ms, vertex, setup, raster;
+  auto timed = [&](auto&& frame) {
+    for (int i = 0; i < o.warmup; ++i) frame();
+    for (int i = 0; i < o.frames; ++i) {
+      const Clock::time_point t0 = Clock::now();
+      frame();
+      ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    }
+  };
+  if (engine == Engine::Lightlab) {
+    raster::Renderer renderer(raster::RenderOptions{.threads = threads, .progress = {}});
+    raster::RenderStats stats;
+    const raster::Framebuffer* fb = nullptr;
+    std::uint64_t allocs = 0;
+    int frame = 0;
+    timed([&] {
+      const bool counted = frame++ >= o.warmup;
+      const std::uint64_t before = allocationCount();
+      fb = &renderer.render(scene, &stats);
+      if (counted) {
+        allocs += allocationCount() - before;
+        vertex.push_back(stats.vertexSeconds * 1e3);
+        setup.push_back(stats.setupSeconds * 1e3);
+        raster.push_back(stats.rasterSeconds * 1e3);
+      }
+    });
+    r.trianglesIn = stats.trianglesIn;
+    r.trianglesDrawn = stats.trianglesDrawn;
+    r.fragments = stats.fragmentsShaded;
+    r.allocsPerFrame = double(allocs) / double(o.frames);
+    r.vertexMs = median(vertex);
+    r.setupMs = median(setup);
+    r.rasterMs = median(raster);
+    image = fb->toImage();
+  } else {
+    MesaRenderer mesa(scene);
+    timed([&] { mesa.renderFrame(); });
+    copyString(r.glRenderer, sizeof r.glRenderer, mesa.rendererString());
+    copyString(r.glVersion, sizeof r.glVersion, mesa.versionString());
+    r.trianglesIn = triangleCount(scene);
+    image = mesa.image();
+  }
+  r.medianMs = median(ms);
+  r.minMs = *std::min_element(ms.begin(), ms.end());
+  r.ok = 1;
+  return r;
+}
+
+[[noreturn]] void childMain(const BenchScene& b, Engine engine, int threads, const Options& o,
+                            const std::string& path) {
+  // Before the first OSMesa call: llvmpipe creates its rasterizer threads from it once.
+  setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
+  RunResult r;
+  Image image(1, 1);
+  try {
+    r = measure(b, engine, threads, o, image);
+  } catch (const std::exception& e) {
+    r = RunResult{};
+    copyString(r.error, sizeof r.error, e.what());
+  }
+  int rc = 1;
+  if (std::FILE* f = std::fopen(path.c_str(), "wb")) {
+    const std::size_t bytes = std::size_t(image.width()) * std::size_t(image.height()) * 4;
+    bool good = std::fwrite(&r, sizeof r, 1, f) == 1;
+    if (r.ok) good = good && std::fwrite(image.data(), 1, bytes, f) == bytes;
+    good = std::fclose(f) == 0 && good;
+    rc = good && r.ok ? 0 : 1;
+  }
+  std::_Exit(rc);  // no atexit handlers or static destructors of the parent's copy
+}
+
+Run runInChild(const BenchScene& b, Engine engine, int threads, const Options& o) {
+  char path[] = "/tmp/lightlab-bench-XXXXXX";
+  const int fd = mkstemp(path);
+  if (fd < 0) throw std::runtime_error("mkstemp failed");
+  close(fd);
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) childMain(b, engine, threads, o, path);
+  int status = 0;
+  rusage ru{};
+  if (wait4(pid, &status, 0, &ru) != pid) throw std::runtime_error("wait4 failed");
+  Run run;
+  run.peakRssMiB = double(ru.ru_maxrss) / 1024.0;  // KiB on Linux
+  std::ifstream in(path, std::ios::binary);
+  const bool read = bool(in.read(reinterpret_cast<char*>(&run.r), sizeof run.r));
+  if (read && run.r.ok) {
+    std::vector<unsigned char> bytes(std::size_t(run.r.width) * std::size_t(run.r.height) * 4);
+    if (!in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(bytes.size()))) {
+      run.r.ok = 0;
+      copyString(run.r.error, sizeof run.r.error, "short image");
+    } else {
+      // The child wrote the Image (top row first); fromBottomUp would flip it, so copy texels.
+      run.image = Image(run.r.width, run.r.height);
+      std::memcpy(run.image.data(), bytes.data(), bytes.size());
+    }
+  }
+  in.close();
+  std::filesystem::remove(path);
+  if (!read || !run.r.ok) {
+    const std::string why =
+        read ? run.r.error
+             : (WIFSIGNALED(status) ? fmt::format("killed by signal {}", WTERMSIG(status))
+                                    : fmt::format("exit status {}", WEXITSTATUS(status)));
+    throw std::runtime_error(
+        fmt::format("{} on {} ({} threads): {}", engineName(engine), b.name, threads, why));
+  }
+  return run;
+}
+
+struct SceneResult {
+  std::string name;
+  std::string description;
+  int width = 0, height = 0;
+  std::size_t triangles = 0;
+  // runs[engine][threads]
+  std::map<int, Run> lightlab, mesa;
+  double psnr = 0.0;
+  double percentOver2 = 0.0;
+  double vertexGflop = 0.0, fragmentGflop = 0.0;
+};
+
+std::string cpuModel() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const std::size_t colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(colon + 2);
+    }
+  }
+  return "unknown CPU";
+}
+
+// The 1-minute load average: other work on the machine makes every timing noisy.
+double loadAverage() {
+  double load = -1.0;
+  if (std::FILE* f = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(f, "%lf", &load) != 1) load = -1.0;
+    std::fclose(f);
+  }
+  return load;
+}
+
+std::string fmtPsnr(double p) {
+  return std::isinf(p) ? "inf" : fmt::format("{:.1f}", p);
+}
+std::string fmtRatio(double r) {
+  return fmt::format("{:.2f}\u00d7", r);
+}
+
+std::string pad(const std::string& s, std::size_t width, bool left = false) {
+  // Width in code points (the × sign is 2 bytes).
+  std::size_t n = 0;
+  for (const char c : s) n += (static_cast<unsigned char>(c) & 0xc0) != 0x80;
+  const std::string fill(n < width ? width - n : 0, ' ');
+  return left ? s + fill : fill + s;
+}
+
+void printTable(const std::vector<std::string>& header,
+                const std::vector<std::vector<std::string>>& rows) {
+  std::vector<std::size_t> w(header.size());
+  auto width = [](const std::string& s) {
+    std::size_t n = 0;
+    for (const char c : s) n += (static_cast<unsigned char>(c) & 0xc0) != 0x80;
+    return n;
+  };
+  for (std::size_t c = 0; c < header.size(); ++c) {
+    w[c] = width(header[c]);
+    for (const auto& r : rows) w[c] = std::max(w[c], width(r[c]));
+  }
+  auto line = [&](const std::vector<std::string>& cells) {
+    std::string out;
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      out += (c == 0 ? "" : "  ") + pad(cells[c], w[c], c == 0);
+    }
+    std::printf("%s\n", out.c_str());
+  };
+  line(header);
+  std::size_t total = 0;
+  for (const std::size_t x : w) total += x + 2;
+  std::printf("%s\n", std::string(total - 2, '-').c_str());
+  for (const auto& r : rows) line(r);
+  std::printf("\n");
+}
+
+int run(const Options& o) {
+  const int n = o.threads;
+  std::printf("lightlab-bench: lightlab CPU renderer vs Mesa llvmpipe (OSMesa)\n");
+  std::printf(
+      "CPU: %s, %u hardware threads; measured with %d thread%s (lightlab "
+      "RenderOptions::threads, llvmpipe LP_NUM_THREADS)\n",
+      cpuModel().c_str(), std::thread::hardware_concurrency(), n, n == 1 ? "" : "s");
+  std::printf(
+      "%d warm-up + %d timed frames per run, median ms/frame; each run in its own "
+      "process\n",
+      o.warmup, o.frames);
+  const double loadBefore = loadAverage();
+  std::printf("load average before: %.2f%s\n", loadBefore,
+              loadBefore > 0.5 ? " (the machine is busy: timings will be noisy)" : "");
+  std::fflush(stdout);
+  const PeakFlops peak = measurePeakFlops(o.quick ? 0.05 : 0.3);
+
+  std::vector<int> threadCounts = {n};
+  if (o.scaling && n != 1) threadCounts.insert(threadCounts.begin(), 1);
+  std::vector<SceneResult> results;
+  std::string glRenderer, glVersion;
+  for (const std::string& name : o.scenes) {
+    const BenchScene& b = *std::find_if(benchScenes().begin(), benchScenes().end(),
+                                        [&](const BenchScene& s) { return s.name == name; });
+    SceneResult sr;
+    sr.name = b.name;
+    sr.description = b.description;
+    {
+      const Scene scene = makeScene(b, o);  // the parent's copy for counts; freed before forking
+      sr.width = scene.width;
+      sr.height = scene.height;
+      sr.triangles = triangleCount(scene);
+    }
+    for (const int t : threadCounts) {
+      for (const Engine e : {Engine::Lightlab, Engine::Mesa}) {
+        Run r = runInChild(b, e, t, o);
+        std::fprintf(stderr, "  %-9s %-8s %d thread%s %9.2f ms/frame, peak RSS %6.1f MiB\n",
+                     b.name.c_str(), engineName(e), t, t == 1 ? " " : "s", r.r.medianMs,
+                     r.peakRssMiB);
+        if (e == Engine::Mesa && glRenderer.empty()) {
+          glRenderer = r.r.glRenderer;
+          glVersion = r.r.glVersion;
+        }
+        if (t != n) r.image = Image(1, 1);  // only the n-thread images are compared
+        (e == Engine::Lightlab ? sr.lightlab : sr.mesa)[t] = std::move(r);
+      }
+    }
+    Run& ll = sr.lightlab[n];
+    Run& me = sr.mesa[n];
+    const ImageDiff d = compareImages(ll.image, me.image, 2);
+    sr.psnr = d.psnr;
+    sr.percentOver2 = 100.0 * double(d.pixelsOverTolerance) / double(d.comparedPixels);
+    const Scene scene = makeScene(b, o);
+    sr.vertexGflop = vertexStageFlops(scene) / 1e9;
+    sr.fragmentGflop = fragmentStageFlops(scene, ll.r.fragments) / 1e9;
+    if (!o.images.empty()) {
+      std::filesystem::create_directories(o.images);
+      const std::filesystem::path dir = o.images;
+      writePng(ll.image, dir / (b.name + "_lightlab.png"));
+      writePng(me.image, dir / (b.name + "_llvmpipe.png"));
+      writePng(diffImage(ll.image, me.image), dir / (b.name + "_diff.png"));
+    }
+    ll.image = Image(1, 1);
+    me.image = Image(1, 1);
+    results.push_back(std::move(sr));
+  }
+
+  const double loadAfter = loadAverage();
+  std::printf("load average after: %.2f\n", loadAfter);
+  std::printf("\nMesa: %s, %s\n\n", glRenderer.c_str(), glVersion.c_str());
+  const std::string tn = fmt::format("{}t", n);
+  {
+    std::vector<std::vector<std::string>> rows;
+    for (const SceneResult& s : results) {
+      const Run& ll = s.lightlab.at(n);
+      const Run& me = s.mesa.at(n);
+      const double sec = ll.r.medianMs / 1e3;
+      rows.push_back({s.name, fmt::format("{}x{}", s.width, s.height),
+                      fmt::format("{}", s.triangles), fmt::format("{}", ll.r.fragments),
+                      fmt::format("{:.2f}", ll.r.medianMs), fmt::format("{:.2f}", me.r.medianMs),
+                      fmtRatio(me.r.medianMs / ll.r.medianMs),
+                      fmt::format("{:.1f}", double(s.triangles) / sec / 1e6),
+                      fmt::format("{:.1f}", double(ll.r.fragments) / sec / 1e6), fmtPsnr(s.psnr),
+                      fmt::format("{:.3f}", s.percentOver2),
+                      fmt::format("{:.0f} / {:.0f}", ll.peakRssMiB, me.peakRssMiB),
+                      fmt::format("{:.1f}", ll.r.allocsPerFrame)});
+    }
+    std::printf("Speed and agreement (%s = %d threads)\n", tn.c_str(), n);
+    printTable({"scene", "size", "triangles", "pixels shaded", "lightlab ms " + tn,
+                "llvmpipe ms " + tn, "llvmpipe/lightlab", "Mtri/s", "Mpix/s", "PSNR dB", "% >2/255",
+                "RSS MiB ll/mesa", "allocs/frame"},
+               rows);
+  }
+  if (threadCounts.size() > 1) {
+    std::vector<std::vector<std::string>> rows;
+    for (const SceneResult& s : results) {
+      const double l1 = s.lightlab.at(1).r.medianMs, ln = s.lightlab.at(n).r.medianMs;
+      const double m1 = s.mesa.at(1).r.medianMs, mn = s.mesa.at(n).r.medianMs;
+      rows.push_back({s.name, fmt::format("{:.2f}", l1), fmt::format("{:.2f}", ln),
+                      fmtRatio(l1 / ln), fmt::format("{:.2f}", m1), fmt::format("{:.2f}", mn),
+                      fmtRatio(m1 / mn)});
+    }
+    std::printf("Thread scaling (ms/frame)\n");
+    printTable({"scene", "lightlab 1t", "lightlab " + tn, "speed-up", "llvmpipe 1t",
+                "llvmpipe " + tn, "speed-up"},
+               rows);
+  }
+  {
+    std::vector<std::vector<std::string>> rows;
+    const double peakG = peak.gflops();
+    for (const SceneResult& s : results) {
+      const Run& ll = s.lightlab.at(n);
+      const double vg = ll.r.vertexMs > 0 ? s.vertexGflop / (ll.r.vertexMs / 1e3) : 0.0;
+      const double fg = ll.r.rasterMs > 0 ? s.fragmentGflop / (ll.r.rasterMs / 1e3) : 0.0;
+      rows.push_back({s.name, fmt::format("{:.2f}", ll.r.vertexMs),
+                      fmt::format("{:.2f}", ll.r.setupMs), fmt::format("{:.2f}", ll.r.rasterMs),
+                      fmt::format("{:.3f}", s.vertexGflop), fmt::format("{:.2f}", vg),
+                      fmt::format("{:.2f}", 100.0 * vg / peakG),
+                      fmt::format("{:.3f}", s.fragmentGflop), fmt::format("{:.2f}", fg),
+                      fmt::format("{:.2f}", 100.0 * fg / peakG)});
+    }
+    std::printf("lightlab stages (%s; medians of RenderStats) against peak\n", tn.c_str());
+    printTable({"scene", "vertex ms", "setup ms", "raster ms", "vertex GFLOP", "vertex GFLOP/s",
+                "% peak", "fragment GFLOP", "fragment GFLOP/s", "% peak"},
+               rows);
+    std::printf(
+        "peak: %d cores x %.1f GFLOP/s per core (FMA loop, %s, 12 independent chains, "
+        "single precision) = %.1f GFLOP/s\n",
+        peak.cores, peak.gflopsPerCore, peak.isa.c_str(), peakG);
+    std::printf("%s\n", describeFlopModel().c_str());
+  }
+
+  if (!o.json.empty()) {
+    nlohmann::json j;
+    j["cpu"] = cpuModel();
+    j["hardware_threads"] = std::thread::hardware_concurrency();
+    j["threads"] = n;
+    j["frames"] = o.frames;
+    j["warmup"] = o.warmup;
+    j["load_average"] = {{"before", loadBefore}, {"after", loadAfter}};
+    j["mesa"] = {{"renderer", glRenderer}, {"version", glVersion}};
+    j["peak"] = {{"isa", peak.isa},
+                 {"cores", peak.cores},
+                 {"gflops_per_core", peak.gflopsPerCore},
+                 {"gflops", peak.gflops()}};
+    j["flop_model"] = describeFlopModel();
+    for (const SceneResult& s : results) {
+      nlohmann::json js = {
+          {"name", s.name},
+          {"description", s.description},
+          {"width", s.width},
+          {"height", s.height},
+          {"triangles", s.triangles},
+          {"psnr_db", std::isinf(s.psnr) ? nlohmann::json(nullptr) : nlohmann::json(s.psnr)},
+          {"percent_over_2", s.percentOver2},
+          {"vertex_gflop", s.vertexGflop},
+          {"fragment_gflop", s.fragmentGflop}};
+      for (const auto& [t, r] : s.lightlab) {
+        js["lightlab"][std::to_string(t)] = {
+            {"median_ms", r.r.medianMs},   {"min_ms", r.r.minMs},
+            {"vertex_ms", r.r.vertexMs},   {"setup_ms", r.r.setupMs},
+            {"raster_ms", r.r.rasterMs},   {"triangles_drawn", r.r.trianglesDrawn},
+            {"fragments", r.r.fragments},  {"allocs_per_frame", r.r.allocsPerFrame},
+            {"peak_rss_mib", r.peakRssMiB}};
+      }
+      for (const auto& [t, r] : s.mesa) {
+        js["llvmpipe"][std::to_string(t)] = {
+            {"median_ms", r.r.medianMs}, {"min_ms", r.r.minMs}, {"peak_rss_mib", r.peakRssMiB}};
+      }
+      j["scenes"].push_back(js);
+    }
+    writeFileAtomically(o.json, j.dump(2) + "\n");
+  }
+  return kExitOk;
+}
+
+}  // namespace
+}  // namespace lightlab::bench
+
+int main(int argc, char** argv) {
+  using namespace lightlab::bench;
+  CLI::App app{"lightlab-bench: lightlab's CPU renderer against Mesa llvmpipe, side by side"};
+  Options o;
+  std::string sceneList;
+  std::vector<std::string> names;
+  for (const BenchScene& s : benchScenes()) names.push_back(s.name);
+  app.add_option("--scenes", sceneList,
+                 fmt::format("comma-separated scenes (default all: {})", fmt::join(names, ",")));
+  app.add_option("--frames", o.frames, "timed frames per run (default 10; --quick: 2)")
+      ->check(CLI::Range(1, 100000));
+  app.add_option("--warmup", o.warmup, "warm-up frames per run (default 2; --quick: 1)")
+      ->check(CLI::Range(1, 1000));
+  app.add_option("--threads", o.threads, "threads for both renderers (default 2)")
+      ->check(CLI::Range(1, 256));
+  app.add_option("--width", o.width, "image width for every scene")->check(CLI::Range(1, 16384));
+  app.add_option("--height", o.height, "image height for every scene")->check(CLI::Range(1, 16384));
+  app.add_flag("--quick", o.quick, "320x180, coarse meshes, 1 warm-up + 2 frames (smoke test)");
+  app.add_flag("!--no-scaling", o.scaling, "skip the 1-thread runs of the thread-scaling table");
+  app.add_option("--json", o.json, "write the results as JSON to FILE (atomically)");
+  app.add_option("--images", o.images, "write each scene's two images and their difference here");
+  try {
+    app.parse(argc, argv);
+    if ((app.count("--width") == 0) != (app.count("--height") == 0)) {
+      throw CLI::ValidationError("--width/--height", "give both or neither");
+    }
+    if (o.quick) {
+      if (app.count("--frames") == 0) o.frames = 2;
+      if (app.count("--warmup") == 0) o.warmup = 1;
+    }
+    std::stringstream ss(sceneList);
+    for (std::string name; std::getline(ss, name, ',');) {
+      if (name.empty()) continue;
+      if (std::find(names.begin(), names.end(), name) == names.end()) {
+        throw CLI::ValidationError("--scenes", fmt::format("unknown scene '{}' (expected: {})",
+                                                           name, fmt::join(names, ",")));
+      }
+      o.scenes.push_back(name);
+    }
+    if (o.scenes.empty()) o.scenes = names;
+  } catch (const CLI::ParseError& e) {
+    if (app.exit(e) == 0) return kExitOk;  // --help
+    return kExitBadUsage;
+  }
+  try {
+    return run(o);
+  } catch (const std::exception& e) {
+    std::fflush(stdout);
+    std::fprintf(stderr, "lightlab-bench: %s\n", e.what());
+    return kExitFailure;
+  }
+}

@@ -1,0 +1,210 @@
+// lightlab-microbench: Google Benchmark microbenchmarks of the renderer's stages, each reporting
+// items per second — vertex lighting (shadeBatch, per light type), triangle submission
+// (Pipeline::triangle: clipping, setup, binning), rasterization with fragment shading
+// (Pipeline::flush of a prepared batch) and whole frames (Renderer::render, quick scenes).
+// Run with e.g. --benchmark_min_time=0.01 for a quick pass.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstddef>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include "bench_scenes.h"
+#include "lightlab/lighting/shade.h"
+#include "lightlab/raster/pipeline.h"
+#include "lightlab/raster/raster.h"
+
+namespace lightlab::bench {
+namespace {
+
+constexpr std::size_t kVertices = 4096;
+
+enum LightSet { kDirectional, kPoint, kSpot, kMixed8, kMixed8LocalViewer };
+
+// benchLights cycles point, spot, directional: pick one of each kind, or the first eight.
+LightingState lightingFor(LightSet set) {
+  const std::vector<Light> all = benchLights(8, -5.0f);
+  LightingState s(0);
+  switch (set) {
+    case kPoint:
+      s.lights = {all[0]};
+      break;
+    case kSpot:
+      s.lights = {all[1]};
+      break;
+    case kDirectional:
+      s.lights = {all[2]};
+      break;
+    case kMixed8:
+    case kMixed8LocalViewer:
+      s.lights = all;
+      break;
+  }
+  s.model.localViewer = set == kMixed8LocalViewer;
+  s.front.setDiffuse(glm::vec4(0.7f, 0.5f, 0.3f, 1.0f));
+  s.front.setSpecular(glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
+  s.front.setShininess(40.0f);
+  return s;
+}
+
+void BM_ShadeBatch(benchmark::State& state) {
+  const LightingState lighting = lightingFor(LightSet(state.range(0)));
+  // Points on a unit sphere 5 units in front of the eye, normals outward.
+  std::vector<float> in(kVertices * 6), out(kVertices * 8);
+  for (std::size_t i = 0; i < kVertices; ++i) {
+    const float u = float(i) * 0.618034f, v = float(i) / float(kVertices) * 3.1f;
+    const float nx = std::cos(u) * std::sin(v), ny = std::sin(u) * std::sin(v), nz = std::cos(v);
+    const float values[6] = {nx, ny, nz - 5.0f, nx, ny, nz};
+    for (int k = 0; k < 6; ++k) in[std::size_t(k) * kVertices + i] = values[k];
+  }
+  VertexBatch batch;
+  batch.count = kVertices;
+  batch.px = &in[0 * kVertices];
+  batch.py = &in[1 * kVertices];
+  batch.pz = &in[2 * kVertices];
+  batch.nx = &in[3 * kVertices];
+  batch.ny = &in[4 * kVertices];
+  batch.nz = &in[5 * kVertices];
+  ShadedBatch shaded;
+  shaded.front = {&out[0 * kVertices], &out[1 * kVertices], &out[2 * kVertices],
+                  &out[3 * kVertices]};
+  shaded.back = {&out[4 * kVertices], &out[5 * kVertices], &out[6 * kVertices],
+                 &out[7 * kVertices]};
+  for (auto _ : state) {
+    shadeBatch(lighting, batch, shaded);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(kVertices));
+}
+BENCHMARK(BM_ShadeBatch)
+    ->ArgName("lights")
+    ->Arg(kDirectional)
+    ->Arg(kPoint)
+    ->Arg(kSpot)
+    ->Arg(kMixed8)
+    ->Arg(kMixed8LocalViewer);
+
+constexpr int kWidth = 1920, kHeight = 1080;
+
+// A vertex at window position (x, y) pixels of the kWidth × kHeight viewport, depth 0.5, with
+// eye-space data for per-pixel lighting and lit colours for Gouraud.
+raster::PipelineVertex vertexAt(float x, float y) {
+  raster::PipelineVertex v;
+  const float ndcX = 2.0f * x / float(kWidth) - 1.0f, ndcY = 2.0f * y / float(kHeight) - 1.0f;
+  v.clip = glm::vec4(ndcX, ndcY, 0.0f, 1.0f);
+  v.pEye = glm::vec3(ndcX * 3.0f, ndcY * 1.7f, -5.0f);
+  v.nEye = glm::normalize(glm::vec3(ndcX * 0.5f, ndcY * 0.5f, 1.0f));
+  v.front = v.back = glm::vec4(0.5f + 0.5f * ndcX, 0.5f + 0.5f * ndcY, 0.4f, 1.0f);
+  return v;
+}
+
+// A grid of cellsX × cellsY quads (two triangles each) over the viewport.
+std::vector<raster::PipelineVertex> gridTriangles(int cellsX, int cellsY) {
+  std::vector<raster::PipelineVertex> tris;
+  const float w = float(kWidth) / float(cellsX), h = float(kHeight) / float(cellsY);
+  for (int j = 0; j < cellsY; ++j) {
+    for (int i = 0; i < cellsX; ++i) {
+      const float x0 = float(i) * w, y0 = float(j) * h, x1 = x0 + w, y1 = y0 + h;
+      for (const auto& [x, y] : {std::pair{x0, y0}, std::pair{x1, y0}, std::pair{x1, y1},
+                                 std::pair{x0, y0}, std::pair{x1, y1}, std::pair{x0, y1}}) {
+        tris.push_back(vertexAt(x, y));
+      }
+    }
+  }
+  return tris;
+}
+
+raster::PipelineState stateFor(raster::ShadeMode mode) {
+  raster::PipelineState s;
+  s.viewport = {0, 0, kWidth, kHeight};
+  s.depthTest = false;  // repeated batches draw the same pixels: keep every fragment
+  s.shadeMode = mode;
+  if (mode == raster::ShadeMode::PerPixel) {
+    s.lighting = std::make_shared<const LightingState>(lightingFor(kMixed8LocalViewer));
+  }
+  return s;
+}
+
+void submit(raster::Pipeline& p, const std::vector<raster::PipelineVertex>& tris) {
+  for (std::size_t t = 0; t + 2 < tris.size(); t += 3)
+    p.triangle(tris[t], tris[t + 1], tris[t + 2]);
+}
+
+// Submission alone: clipping, fixed-point setup and binning of 64,800 small triangles
+// (~32 pixels each); the flush that empties the bins is excluded.
+void BM_Submit(benchmark::State& state) {
+  raster::Framebuffer fb(kWidth, kHeight);
+  raster::Pipeline pipeline(fb, {.threads = 1, .progress = {}});
+  pipeline.setState(stateFor(raster::ShadeMode::Smooth));
+  const std::vector<raster::PipelineVertex> tris = gridTriangles(240, 135);
+  submit(pipeline, tris);  // grow the bins once
+  pipeline.flush();
+  for (auto _ : state) {
+    submit(pipeline, tris);
+    state.PauseTiming();
+    pipeline.flush();
+    state.ResumeTiming();
+  }
+  state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(tris.size() / 3));
+}
+BENCHMARK(BM_Submit)->Unit(benchmark::kMillisecond);
+
+enum FlushKind { kSmallGouraud, kLargeGouraud, kLargePerPixel8 };
+
+// Rasterization and fragment shading of a prepared batch: small Gouraud triangles (64,800 of
+// ~32 pixels), or large ones (2 covering the screen) Gouraud (drawn 4 times) or per-pixel with 8
+// lights (once). Items are fragments; range(1) is the thread count.
+void BM_Flush(benchmark::State& state) {
+  const auto kind = FlushKind(state.range(0));
+  raster::Framebuffer fb(kWidth, kHeight);
+  raster::Pipeline pipeline(fb, {.threads = int(state.range(1)), .progress = {}});
+  pipeline.setState(
+      stateFor(kind == kLargePerPixel8 ? raster::ShadeMode::PerPixel : raster::ShadeMode::Smooth));
+  std::vector<raster::PipelineVertex> tris =
+      gridTriangles(kind == kSmallGouraud ? 240 : 1, kind == kSmallGouraud ? 135 : 1);
+  if (kind == kLargeGouraud) {
+    const std::vector<raster::PipelineVertex> one = tris;
+    for (int k = 1; k < 4; ++k) tris.insert(tris.end(), one.begin(), one.end());
+  }
+  submit(pipeline, tris);
+  pipeline.flush();  // start the workers
+  const std::size_t before = pipeline.stats().fragmentsShaded;
+  for (auto _ : state) {
+    state.PauseTiming();
+    submit(pipeline, tris);
+    state.ResumeTiming();
+    pipeline.flush();
+  }
+  state.SetItemsProcessed(std::int64_t(pipeline.stats().fragmentsShaded - before));
+}
+BENCHMARK(BM_Flush)
+    ->ArgNames({"kind", "threads"})
+    ->ArgsProduct({{kSmallGouraud, kLargeGouraud, kLargePerPixel8}, {1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// Whole frames of the bench scenes at --quick size (320×180, coarse meshes); items are
+// triangles. range(0) indexes benchScenes().
+void BM_Frame(benchmark::State& state) {
+  const BenchScene& b = benchScenes()[std::size_t(state.range(0))];
+  const Scene scene = b.make(SceneOptions{0, 0, true});
+  raster::Renderer renderer(raster::RenderOptions{.threads = 2, .progress = {}});
+  raster::RenderStats stats;
+  renderer.render(scene, &stats);
+  for (auto _ : state) benchmark::DoNotOptimize(&renderer.render(scene, &stats));
+  state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(stats.trianglesIn));
+  state.counters["pixels/s"] = benchmark::Counter(
+      double(stats.fragmentsShaded) * double(state.iterations()), benchmark::Counter::kIsRate);
+  state.SetLabel(b.name);
+}
+BENCHMARK(BM_Frame)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace lightlab::bench
+
+BENCHMARK_MAIN();

@@ -1,0 +1,190 @@
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "lightlab/raster/span.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+#include <algorithm>
+#include <cstring>
+
+#include "lightlab/raster/span.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace lightlab::raster::detail {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+// Edge values in double lanes, everything else in float lanes of the same count.
+using DD = hn::ScalableTag<double>;
+using DF = hn::Rebind<float, DD>;
+using DI = hn::Rebind<std::int32_t, DD>;
+using DU = hn::Rebind<std::uint32_t, DD>;
+using VF = hn::Vec<DF>;
+using MF = hn::Mask<DF>;
+
+HWY_INLINE MF depthPasses(DepthFunc f, const VF& z, const VF& stored) {
+  const DF df;
+  switch (f) {
+    case DepthFunc::Never:
+      return hn::FirstN(df, 0);
+    case DepthFunc::Less:
+      return z < stored;
+    case DepthFunc::Equal:
+      return z == stored;
+    case DepthFunc::LessEqual:
+      return z <= stored;
+    case DepthFunc::Greater:
+      return z > stored;
+    case DepthFunc::NotEqual:
+      return z != stored;
+    case DepthFunc::GreaterEqual:
+      return z >= stored;
+    case DepthFunc::Always:
+      break;
+  }
+  return hn::FirstN(df, hn::Lanes(df));
+}
+
+// std::clamp(c, 0, 1) · 255 rounded to nearest even, as toUnorm8's lrint: adding 1.5·2^23 leaves
+// that integer in the low mantissa bits (whose low byte is 0 for 1.5·2^23 itself); NaN stays NaN,
+// whose low byte is 0, as the scalar conversion's.
+HWY_INLINE hn::Vec<DU> unorm8(const VF& c) {
+  const DF df;
+  const VF zero = hn::Zero(df), one = hn::Set(df, 1.0f);
+  const VF clamped = hn::IfThenElse(c < zero, zero, hn::IfThenElse(one < c, one, c));
+  return hn::And(hn::BitCast(DU(), clamped * hn::Set(df, 255.0f) + hn::Set(df, 12582912.0f)),
+                 hn::Set(DU(), 0xffu));
+}
+
+std::size_t SpanKernel(const SpanJob& job) {
+  const DD dd;
+  const DF df;
+  const DI di;
+  const DU du;
+  using VD = hn::Vec<DD>;
+  const std::size_t lanes = hn::Lanes(dd);
+  // Everything loop-invariant in registers (the job is not reread: stores to the buffers could
+  // alias it as far as the compiler knows).
+  const SpanJob j = job;
+  const VD iota = hn::Iota(dd, 0.0);
+  VD stepX[3], stepLanes[3], bias[3];
+  VF zk[3], px[3], pz[3], invW[3];
+  for (int k = 0; k < 3; ++k) {
+    stepX[k] = hn::Set(dd, j.stepX[k]);
+    stepLanes[k] = iota * stepX[k];
+    bias[k] = hn::Set(dd, j.bias[k]);
+    zk[k] = hn::Set(df, j.z[k]);
+    px[k] = hn::Set(df, j.plane[k].x);
+    pz[k] = hn::Set(df, j.plane[k].z * 1.0f);
+    invW[k] = hn::Set(df, j.invW[k]);
+  }
+  const VF invArea2 = hn::Set(df, j.invArea2);
+  // Colours as a0 + (a1 − a0)·b1 + (a2 − a0)·b2, the one-pixel path's order.
+  VF a0[7], d1[7], d2[7];
+  for (int c = 0; c < 7; ++c) {
+    const float v0 = c < 4 ? j.primary[0][c] : j.secondary[0][c - 4];
+    const float v1 = c < 4 ? j.primary[1][c] : j.secondary[1][c - 4];
+    const float v2 = c < 4 ? j.primary[2][c] : j.secondary[2][c - 4];
+    a0[c] = hn::Set(df, v0);
+    d1[c] = hn::Set(df, v1 - v0);
+    d2[c] = hn::Set(df, v2 - v0);
+  }
+  const VF zero = hn::Zero(df), half = hn::Set(df, 0.5f), one = hn::Set(df, 1.0f);
+  // A secondary colour that is zero at every vertex adds exactly zero (up to the sign of a zero
+  // primary channel, which the 8-bit conversion does not see): skip it.
+  bool secondary = false;
+  for (int k = 0; k < 3; ++k) {
+    for (int c = 0; c < 3; ++c) secondary = secondary || j.secondary[k][c] != 0.0f;
+  }
+  const bool colorSum = j.colorSum && secondary;
+  const int channels = colorSum ? 7 : 4;
+  std::size_t count = 0;
+  HWY_ALIGN float depthBuffer[hn::MaxLanes(df)];
+  HWY_ALIGN std::uint32_t colorBuffer[hn::MaxLanes(du)];
+  for (int y = j.y0; y <= j.y1; ++y) {
+    const double dy = double(y - j.y0);
+    const double rowEdge[3] = {j.edge[0] + j.stepY[0] * dy, j.edge[1] + j.stepY[1] * dy,
+                               j.edge[2] + j.stepY[2] * dy};
+    const float cy = float(y) + 0.5f;
+    VF yTerm[3];
+    for (int k = 0; k < 3; ++k) yTerm[k] = hn::Set(df, j.plane[k].y * cy);
+    float* depthRow = j.depth + std::size_t(y) * j.stride;
+    std::uint32_t* colorRow = j.color + std::size_t(y) * j.stride;
+    for (int x = j.x0; x <= j.x1; x += int(lanes)) {
+      const std::size_t n = std::min(lanes, std::size_t(j.x1 - x + 1));
+      const double dx = double(x - j.x0);
+      VD e[3];
+      auto covered = hn::FirstN(dd, n);
+      for (int k = 0; k < 3; ++k) {
+        e[k] = hn::Set(dd, rowEdge[k] + j.stepX[k] * dx) + stepLanes[k];
+        covered = hn::And(covered, e[k] + bias[k] >= hn::Zero(dd));
+      }
+      if (hn::AllFalse(dd, covered)) continue;
+      count += hn::CountTrue(dd, covered);
+      const MF coveredF = hn::DemoteTo(df, hn::IfThenElseZero(covered, hn::Set(dd, 1.0))) > zero;
+      const VF z = (hn::DemoteTo(df, e[0]) * zk[0] + hn::DemoteTo(df, e[1]) * zk[1] +
+                    hn::DemoteTo(df, e[2]) * zk[2]) *
+                   invArea2;
+      float* depthAt = depthRow + x;
+      const bool full = n == lanes;
+      MF pass = coveredF;
+      if (j.depthTest) {
+        if (!full) std::memcpy(depthBuffer, depthAt, n * sizeof(float));
+        const VF stored = full ? hn::LoadU(df, depthAt) : hn::Load(df, depthBuffer);
+        pass = hn::And(pass, depthPasses(j.depthFunc, z, stored));
+        if (hn::AllFalse(df, pass)) continue;
+        if (j.depthWrite) {
+          const VF written = hn::IfThenElse(pass, z, stored);
+          if (full) {
+            hn::StoreU(written, df, depthAt);
+          } else {
+            hn::Store(written, df, depthBuffer);
+            std::memcpy(depthAt, depthBuffer, n * sizeof(float));
+          }
+        }
+      }
+      VF color[7];
+      if (j.flat) {
+        for (int c = 0; c < channels; ++c) color[c] = a0[c];
+      } else {
+        const VF cx = hn::ConvertTo(df, hn::Iota(di, x)) + half;
+        VF b[3];
+        for (int k = 0; k < 3; ++k) b[k] = (px[k] * cx + yTerm[k] + pz[k]) * invW[k];
+        const VF sum = one / (b[0] + b[1] + b[2]);
+        b[1] = b[1] * sum;
+        b[2] = b[2] * sum;
+        for (int c = 0; c < channels; ++c) color[c] = a0[c] + d1[c] * b[1] + d2[c] * b[2];
+      }
+      if (colorSum) {
+        for (int c = 0; c < 3; ++c) color[c] = color[c] + color[4 + c];
+        color[3] = color[3] + zero;
+      }
+      const auto rgba =
+          hn::Or(hn::Or(unorm8(color[0]), hn::ShiftLeft<8>(unorm8(color[1]))),
+                 hn::Or(hn::ShiftLeft<16>(unorm8(color[2])), hn::ShiftLeft<24>(unorm8(color[3]))));
+      std::uint32_t* colorAt = colorRow + x;
+      const auto passU = hn::RebindMask(du, pass);
+      if (full) {
+        hn::StoreU(hn::IfThenElse(passU, rgba, hn::LoadU(du, colorAt)), du, colorAt);
+      } else {
+        std::memcpy(colorBuffer, colorAt, n * sizeof(std::uint32_t));
+        hn::Store(hn::IfThenElse(passU, rgba, hn::Load(du, colorBuffer)), du, colorBuffer);
+        std::memcpy(colorAt, colorBuffer, n * sizeof(std::uint32_t));
+      }
+    }
+  }
+  return count;
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace lightlab::raster::detail
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace lightlab::raster::detail {
+HWY_EXPORT(SpanKernel);
+
+std::size_t rasterizeSpan(const SpanJob& job) {
+  return HWY_DYNAMIC_DISPATCH(SpanKernel)(job);
+}
+}  // namespace lightlab::raster::detail
+#endif  // HWY_ONCE
