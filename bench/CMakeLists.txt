@@ -11,16 +11,14 @@ target_include_directories(lightlab_bench_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(lightlab_bench_scenes PUBLIC lightlab::scene lightlab::geometry fmt::fmt
                       PRIVATE lightlab_warnings)
 
-add_executable(lightlab-bench lightlab_bench.cpp mesa_renderer.cpp alloc_counter.cpp)
+add_executable(lightlab-bench lightlab_bench.cpp mesa_renderer.cpp)
 # tests/mesa's gl_state.h (the scene's GL state, shared with the differential tests) and
-# osmesa_context.h; gl_state.h includes gtest's header, nothing of gtest is linked.
+# osmesa_context.h.
 target_include_directories(lightlab-bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/mesa)
-target_link_libraries(lightlab-bench PRIVATE lightlab_bench_scenes lightlab::raster lightlab::scene
+target_link_libraries(lightlab-bench PRIVATE lightlab_bench_scenes lightlab_alloc_counter lightlab::raster lightlab::scene
                       lightlab::geometry lightlab::image CLI11::CLI11 fmt::fmt
                       nlohmann_json::nlohmann_json PkgConfig::LIGHTLAB_BENCH_OSMESA
                       lightlab_warnings)
-target_include_directories(lightlab-bench SYSTEM PRIVATE
-                           $<TARGET_PROPERTY:GTest::gtest,INTERFACE_INCLUDE_DIRECTORIES>)
 
 add_executable(lightlab-microbench microbench.cpp)
 target_link_libraries(lightlab-microbench PRIVATE lightlab_bench_scenes lightlab::raster

@@ -1,9 +1,11 @@
 // lightlab-bench: lightlab's CPU renderer against Mesa llvmpipe (OSMesa) on the same scenes
 // (bench_scenes.h), side by side. Every (renderer, scene, threads) measurement runs in a forked
 // child — llvmpipe reads LP_NUM_THREADS once per process, and wait4 then gives each run's own
-// peak RSS — which sends its times, counts and final image back through a temporary file.
-// Out come three tables (speed and agreement, thread scaling, lightlab's stages against the
-// machine's peak FLOP/s), optionally JSON and the images.
+// peak RSS — which sends its frame times, counts and final image back through a temporary file.
+// A scene is measured in rounds: each round runs, per thread count, a lightlab child and then an
+// llvmpipe child, so on a noisy machine both renderers see the same stretch of noise, and the
+// llvmpipe/lightlab ratio is taken per round. Out come three tables (speed and agreement, thread
+// scaling, lightlab's stages against the machine's peak FLOP/s), optionally JSON and the images.
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -52,8 +54,9 @@ const char* engineName(Engine e) {
 
 struct Options {
   std::vector<std::string> scenes;
-  int frames = 10;
+  int frames = 5;
   int warmup = 2;
+  int rounds = 3;
   int threads = 2;
   int width = 0, height = 0;
   bool quick = false;
@@ -62,12 +65,13 @@ struct Options {
   std::string images;
 };
 
-// What a child sends back (plain bytes, then width·height RGBA bytes of its last frame).
+// What a child sends back: these plain bytes, then (if ok) `frames` doubles each of the frame
+// times and of lightlab's vertex, setup and raster stage times (zeros for llvmpipe), all in ms,
+// then width·height RGBA bytes of its last frame.
 struct RunResult {
   int ok = 0;
   int width = 0, height = 0;
-  double medianMs = 0.0, minMs = 0.0;
-  double vertexMs = 0.0, setupMs = 0.0, rasterMs = 0.0;  // lightlab: medians of RenderStats
+  int frames = 0;
   std::uint64_t trianglesIn = 0, trianglesDrawn = 0, fragments = 0;
   double allocsPerFrame = 0.0;  // lightlab: global operator new calls per timed frame
   char error[512] = {};
@@ -75,16 +79,77 @@ struct RunResult {
   char glVersion[256] = {};
 };
 
-struct Run {
-  RunResult r;
-  double peakRssMiB = 0.0;  // the child's ru_maxrss
-  Image image{1, 1};
+// Per timed frame, in ms.
+struct FrameTimes {
+  std::vector<double> ms, vertex, setup, raster;  // stages: lightlab's RenderStats
 };
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
   return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// One child's run: one renderer, scene and thread count, one round.
+struct Run {
+  RunResult r;
+  FrameTimes t;
+  double peakRssMiB = 0.0;  // the child's ru_maxrss
+  Image image{1, 1};
+  double medianMs() const { return median(t.ms); }
+};
+
+// Every round of one renderer at one thread count.
+struct Series {
+  std::vector<Run> rounds;
+
+  // The median over every timed frame of every round.
+  double allFrames(std::vector<double> FrameTimes::*what) const {
+    std::vector<double> v;
+    for (const Run& r : rounds) v.insert(v.end(), (r.t.*what).begin(), (r.t.*what).end());
+    return median(std::move(v));
+  }
+  double medianMs() const { return allFrames(&FrameTimes::ms); }
+  // The lowest per-round median.
+  double bestMs() const {
+    double best = rounds.front().medianMs();
+    for (const Run& r : rounds) best = std::min(best, r.medianMs());
+    return best;
+  }
+  double minMs() const {
+    double m = rounds.front().t.ms.front();
+    for (const Run& r : rounds) m = std::min(m, *std::min_element(r.t.ms.begin(), r.t.ms.end()));
+    return m;
+  }
+  double peakRssMiB() const {
+    double m = 0.0;
+    for (const Run& r : rounds) m = std::max(m, r.peakRssMiB);
+    return m;
+  }
+  double allocsPerFrame() const {  // every round times the same number of frames
+    double sum = 0.0;
+    for (const Run& r : rounds) sum += r.r.allocsPerFrame;
+    return sum / double(rounds.size());
+  }
+  const RunResult& first() const { return rounds.front().r; }
+};
+
+// A per-round ratio over the rounds: its median, lowest and highest.
+struct Spread {
+  std::vector<double> values;  // round by round
+  double median = 0.0, min = 0.0, max = 0.0;
+};
+
+// numerator.rounds[i] / denominator.rounds[i], of the per-round medians.
+Spread ratios(const Series& numerator, const Series& denominator) {
+  Spread s;
+  for (std::size_t i = 0; i < numerator.rounds.size(); ++i) {
+    s.values.push_back(numerator.rounds[i].medianMs() / denominator.rounds[i].medianMs());
+  }
+  s.median = median(s.values);
+  s.min = *std::min_element(s.values.begin(), s.values.end());
+  s.max = *std::max_element(s.values.begin(), s.values.end());
+  return s;
 }
 
 void copyString(char* out, std::size_t size, const std::string& s) {
@@ -96,12 +161,16 @@ Scene makeScene(const BenchScene& b, const Options& o) {
 }
 
 // The child's measurement: warm-up frames, then `frames` timed frames.
-RunResult measure(const BenchScene& b, Engine engine, int threads, const Options& o, Image& image) {
+RunResult measure(const BenchScene& b, Engine engine, int threads, const Options& o,
+                  FrameTimes& times, Image& image) {
   RunResult r;
   const Scene scene = makeScene(b, o);
   r.width = scene.width;
   r.height = scene.height;
-  std::vector<double> ms, vertex, setup, raster;
+  std::vector<double>& ms = times.ms;
+  std::vector<double>& vertex = times.vertex;
+  std::vector<double>& setup = times.setup;
+  std::vector<double>& raster = times.raster;
   auto timed = [&](auto&& frame) {
     for (int i = 0; i < o.warmup; ++i) frame();
     for (int i = 0; i < o.frames; ++i) {
@@ -118,10 +187,10 @@ RunResult measure(const BenchScene& b, Engine engine, int threads, const Options
     int frame = 0;
     timed([&] {
       const bool counted = frame++ >= o.warmup;
-      const std::uint64_t before = allocationCount();
+      const std::uint64_t before = testing::allocationCount();
       fb = &renderer.render(scene, &stats);
       if (counted) {
-        allocs += allocationCount() - before;
+        allocs += testing::allocationCount() - before;
         vertex.push_back(stats.vertexSeconds * 1e3);
         setup.push_back(stats.setupSeconds * 1e3);
         raster.push_back(stats.rasterSeconds * 1e3);
@@ -131,9 +200,6 @@ RunResult measure(const BenchScene& b, Engine engine, int threads, const Options
     r.trianglesDrawn = stats.trianglesDrawn;
     r.fragments = stats.fragmentsShaded;
     r.allocsPerFrame = double(allocs) / double(o.frames);
-    r.vertexMs = median(vertex);
-    r.setupMs = median(setup);
-    r.rasterMs = median(raster);
     image = fb->toImage();
   } else {
     MesaRenderer mesa(scene);
@@ -142,9 +208,11 @@ RunResult measure(const BenchScene& b, Engine engine, int threads, const Options
     copyString(r.glVersion, sizeof r.glVersion, mesa.versionString());
     r.trianglesIn = triangleCount(scene);
     image = mesa.image();
+    vertex.assign(ms.size(), 0.0);
+    setup.assign(ms.size(), 0.0);
+    raster.assign(ms.size(), 0.0);
   }
-  r.medianMs = median(ms);
-  r.minMs = *std::min_element(ms.begin(), ms.end());
+  r.frames = int(ms.size());
   r.ok = 1;
   return r;
 }
@@ -154,9 +222,10 @@ RunResult measure(const BenchScene& b, Engine engine, int threads, const Options
   // Before the first OSMesa call: llvmpipe creates its rasterizer threads from it once.
   setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
   RunResult r;
+  FrameTimes times;
   Image image(1, 1);
   try {
-    r = measure(b, engine, threads, o, image);
+    r = measure(b, engine, threads, o, times, image);
   } catch (const std::exception& e) {
     r = RunResult{};
     copyString(r.error, sizeof r.error, e.what());
@@ -165,7 +234,12 @@ RunResult measure(const BenchScene& b, Engine engine, int threads, const Options
   if (std::FILE* f = std::fopen(path.c_str(), "wb")) {
     const std::size_t bytes = std::size_t(image.width()) * std::size_t(image.height()) * 4;
     bool good = std::fwrite(&r, sizeof r, 1, f) == 1;
-    if (r.ok) good = good && std::fwrite(image.data(), 1, bytes, f) == bytes;
+    if (r.ok) {
+      for (const std::vector<double>* v : {&times.ms, &times.vertex, &times.setup, &times.raster}) {
+        good = good && std::fwrite(v->data(), sizeof(double), v->size(), f) == v->size();
+      }
+      good = good && std::fwrite(image.data(), 1, bytes, f) == bytes;
+    }
     good = std::fclose(f) == 0 && good;
     rc = good && r.ok ? 0 : 1;
   }
@@ -189,10 +263,16 @@ Run runInChild(const BenchScene& b, Engine engine, int threads, const Options& o
   std::ifstream in(path, std::ios::binary);
   const bool read = bool(in.read(reinterpret_cast<char*>(&run.r), sizeof run.r));
   if (read && run.r.ok) {
+    bool good = run.r.frames > 0;
+    for (std::vector<double>* v : {&run.t.ms, &run.t.vertex, &run.t.setup, &run.t.raster}) {
+      v->resize(std::size_t(std::max(run.r.frames, 0)));
+      good = good && in.read(reinterpret_cast<char*>(v->data()),
+                             std::streamsize(v->size() * sizeof(double)));
+    }
     std::vector<unsigned char> bytes(std::size_t(run.r.width) * std::size_t(run.r.height) * 4);
-    if (!in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(bytes.size()))) {
+    if (!good || !in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(bytes.size()))) {
       run.r.ok = 0;
-      copyString(run.r.error, sizeof run.r.error, "short image");
+      copyString(run.r.error, sizeof run.r.error, "short result file");
     } else {
       // The child wrote the Image (top row first); fromBottomUp would flip it, so copy texels.
       run.image = Image(run.r.width, run.r.height);
@@ -217,8 +297,10 @@ struct SceneResult {
   std::string description;
   int width = 0, height = 0;
   std::size_t triangles = 0;
-  // runs[engine][threads]
-  std::map<int, Run> lightlab, mesa;
+  // [threads]: every round
+  std::map<int, Series> lightlab, mesa;
+  // Whether each renderer's n-thread image was the same in every round.
+  bool lightlabStable = true, mesaStable = true;
   double psnr = 0.0;
   double percentOver2 = 0.0;
   double vertexGflop = 0.0, fragmentGflop = 0.0;
@@ -251,6 +333,12 @@ std::string fmtPsnr(double p) {
 }
 std::string fmtRatio(double r) {
   return fmt::format("{:.2f}\u00d7", r);
+}
+// "2.90× (2.61–3.12)": the median over the rounds, then the lowest and highest (one round: no
+// range).
+std::string fmtSpread(const Spread& s) {
+  if (s.values.size() < 2) return fmtRatio(s.median);
+  return fmt::format("{} ({:.2f}\u2013{:.2f})", fmtRatio(s.median), s.min, s.max);
 }
 
 std::string pad(const std::string& s, std::size_t width, bool left = false) {
@@ -296,12 +384,20 @@ int run(const Options& o) {
       "RenderOptions::threads, llvmpipe LP_NUM_THREADS)\n",
       cpuModel().c_str(), std::thread::hardware_concurrency(), n, n == 1 ? "" : "s");
   std::printf(
-      "%d warm-up + %d timed frames per run, median ms/frame; each run in its own "
-      "process\n",
-      o.warmup, o.frames);
+      "%d round%s per scene and thread count, each a lightlab then an llvmpipe run, every run "
+      "in its own process: %d warm-up + %d timed frames\n",
+      o.rounds, o.rounds == 1 ? "" : "s", o.warmup, o.frames);
+  std::printf(
+      "ms: median ms/frame over all timed frames of all rounds; best: the lowest per-round "
+      "median; llvmpipe/lightlab: median (min-max) over the rounds of the per-round ratio\n");
   const double loadBefore = loadAverage();
-  std::printf("load average before: %.2f%s\n", loadBefore,
-              loadBefore > 0.5 ? " (the machine is busy: timings will be noisy)" : "");
+  std::printf("load average before: %.2f\n", loadBefore);
+  if (loadBefore > 1.0) {
+    std::printf(
+        "warning: load average %.2f > 1.0: other work shares the CPUs, timings will be noisy "
+        "(compare the per-round ratios, or rerun with more --rounds)\n",
+        loadBefore);
+  }
   std::fflush(stdout);
   const PeakFlops peak = measurePeakFlops(o.quick ? 0.05 : 0.3);
 
@@ -321,37 +417,55 @@ int run(const Options& o) {
       sr.height = scene.height;
       sr.triangles = triangleCount(scene);
     }
-    for (const int t : threadCounts) {
-      for (const Engine e : {Engine::Lightlab, Engine::Mesa}) {
-        Run r = runInChild(b, e, t, o);
-        std::fprintf(stderr, "  %-9s %-8s %d thread%s %9.2f ms/frame, peak RSS %6.1f MiB\n",
-                     b.name.c_str(), engineName(e), t, t == 1 ? " " : "s", r.r.medianMs,
-                     r.peakRssMiB);
-        if (e == Engine::Mesa && glRenderer.empty()) {
-          glRenderer = r.r.glRenderer;
-          glVersion = r.r.glVersion;
+    Image llImage(1, 1), meImage(1, 1);  // the n-thread images of the first round
+    // Rounds outermost: a round is every thread count's pair, so the thread-scaling ratios are
+    // taken per round as well.
+    for (int round = 0; round < o.rounds; ++round) {
+      for (const int t : threadCounts) {
+        for (const Engine e : {Engine::Lightlab, Engine::Mesa}) {
+          Run r = runInChild(b, e, t, o);
+          std::fprintf(stderr,
+                       "  %-9s round %d/%d  %-8s %d thread%s %9.2f ms/frame, peak RSS %6.1f MiB\n",
+                       b.name.c_str(), round + 1, o.rounds, engineName(e), t, t == 1 ? " " : "s",
+                       r.medianMs(), r.peakRssMiB);
+          if (e == Engine::Mesa && glRenderer.empty()) {
+            glRenderer = r.r.glRenderer;
+            glVersion = r.r.glVersion;
+          }
+          if (t == n) {
+            Image& kept = e == Engine::Lightlab ? llImage : meImage;
+            bool& stable = e == Engine::Lightlab ? sr.lightlabStable : sr.mesaStable;
+            if (round == 0) {
+              kept = std::move(r.image);
+            } else if (!(r.image == kept)) {
+              stable = false;
+            }
+          }
+          r.image = Image(1, 1);
+          (e == Engine::Lightlab ? sr.lightlab : sr.mesa)[t].rounds.push_back(std::move(r));
         }
-        if (t != n) r.image = Image(1, 1);  // only the n-thread images are compared
-        (e == Engine::Lightlab ? sr.lightlab : sr.mesa)[t] = std::move(r);
       }
     }
-    Run& ll = sr.lightlab[n];
-    Run& me = sr.mesa[n];
-    const ImageDiff d = compareImages(ll.image, me.image, 2);
+    for (const auto& [engine, stable] :
+         {std::pair{Engine::Lightlab, sr.lightlabStable}, std::pair{Engine::Mesa, sr.mesaStable}}) {
+      if (!stable) {
+        std::fprintf(stderr, "  %s: %s's %d-thread image differs between rounds\n", b.name.c_str(),
+                     engineName(engine), n);
+      }
+    }
+    const ImageDiff d = compareImages(llImage, meImage, 2);
     sr.psnr = d.psnr;
     sr.percentOver2 = 100.0 * double(d.pixelsOverTolerance) / double(d.comparedPixels);
     const Scene scene = makeScene(b, o);
     sr.vertexGflop = vertexStageFlops(scene) / 1e9;
-    sr.fragmentGflop = fragmentStageFlops(scene, ll.r.fragments) / 1e9;
+    sr.fragmentGflop = fragmentStageFlops(scene, sr.lightlab.at(n).first().fragments) / 1e9;
     if (!o.images.empty()) {
       std::filesystem::create_directories(o.images);
       const std::filesystem::path dir = o.images;
-      writePng(ll.image, dir / (b.name + "_lightlab.png"));
-      writePng(me.image, dir / (b.name + "_llvmpipe.png"));
-      writePng(diffImage(ll.image, me.image), dir / (b.name + "_diff.png"));
+      writePng(llImage, dir / (b.name + "_lightlab.png"));
+      writePng(meImage, dir / (b.name + "_llvmpipe.png"));
+      writePng(diffImage(llImage, meImage), dir / (b.name + "_diff.png"));
     }
-    ll.image = Image(1, 1);
-    me.image = Image(1, 1);
     results.push_back(std::move(sr));
   }
 
@@ -362,35 +476,41 @@ int run(const Options& o) {
   {
     std::vector<std::vector<std::string>> rows;
     for (const SceneResult& s : results) {
-      const Run& ll = s.lightlab.at(n);
-      const Run& me = s.mesa.at(n);
-      const double sec = ll.r.medianMs / 1e3;
+      const Series& ll = s.lightlab.at(n);
+      const Series& me = s.mesa.at(n);
+      const double llMs = ll.medianMs();
+      const double sec = llMs / 1e3;
+      const std::uint64_t fragments = ll.first().fragments;
       rows.push_back({s.name, fmt::format("{}x{}", s.width, s.height),
-                      fmt::format("{}", s.triangles), fmt::format("{}", ll.r.fragments),
-                      fmt::format("{:.2f}", ll.r.medianMs), fmt::format("{:.2f}", me.r.medianMs),
-                      fmtRatio(me.r.medianMs / ll.r.medianMs),
+                      fmt::format("{}", s.triangles), fmt::format("{}", fragments),
+                      fmt::format("{:.2f}", llMs), fmt::format("{:.2f}", ll.bestMs()),
+                      fmt::format("{:.2f}", me.medianMs()), fmt::format("{:.2f}", me.bestMs()),
+                      fmtSpread(ratios(me, ll)),
                       fmt::format("{:.1f}", double(s.triangles) / sec / 1e6),
-                      fmt::format("{:.1f}", double(ll.r.fragments) / sec / 1e6), fmtPsnr(s.psnr),
+                      fmt::format("{:.1f}", double(fragments) / sec / 1e6), fmtPsnr(s.psnr),
                       fmt::format("{:.3f}", s.percentOver2),
-                      fmt::format("{:.0f} / {:.0f}", ll.peakRssMiB, me.peakRssMiB),
-                      fmt::format("{:.1f}", ll.r.allocsPerFrame)});
+                      fmt::format("{:.0f} / {:.0f}", ll.peakRssMiB(), me.peakRssMiB()),
+                      fmt::format("{:.1f}", ll.allocsPerFrame())});
     }
     std::printf("Speed and agreement (%s = %d threads)\n", tn.c_str(), n);
-    printTable({"scene", "size", "triangles", "pixels shaded", "lightlab ms " + tn,
-                "llvmpipe ms " + tn, "llvmpipe/lightlab", "Mtri/s", "Mpix/s", "PSNR dB", "% >2/255",
-                "RSS MiB ll/mesa", "allocs/frame"},
+    printTable({"scene", "size", "triangles", "pixels shaded", "lightlab ms " + tn, "best",
+                "llvmpipe ms " + tn, "best", "llvmpipe/lightlab", "Mtri/s", "Mpix/s", "PSNR dB",
+                "% >2/255", "RSS MiB ll/mesa", "allocs/frame"},
                rows);
   }
   if (threadCounts.size() > 1) {
     std::vector<std::vector<std::string>> rows;
     for (const SceneResult& s : results) {
-      const double l1 = s.lightlab.at(1).r.medianMs, ln = s.lightlab.at(n).r.medianMs;
-      const double m1 = s.mesa.at(1).r.medianMs, mn = s.mesa.at(n).r.medianMs;
-      rows.push_back({s.name, fmt::format("{:.2f}", l1), fmt::format("{:.2f}", ln),
-                      fmtRatio(l1 / ln), fmt::format("{:.2f}", m1), fmt::format("{:.2f}", mn),
-                      fmtRatio(m1 / mn)});
+      const Series& l1 = s.lightlab.at(1);
+      const Series& ln = s.lightlab.at(n);
+      const Series& m1 = s.mesa.at(1);
+      const Series& mn = s.mesa.at(n);
+      rows.push_back({s.name, fmt::format("{:.2f}", l1.medianMs()),
+                      fmt::format("{:.2f}", ln.medianMs()), fmtSpread(ratios(l1, ln)),
+                      fmt::format("{:.2f}", m1.medianMs()), fmt::format("{:.2f}", mn.medianMs()),
+                      fmtSpread(ratios(m1, mn))});
     }
-    std::printf("Thread scaling (ms/frame)\n");
+    std::printf("Thread scaling (ms/frame; speed-up: median (min-max) over the rounds)\n");
     printTable({"scene", "lightlab 1t", "lightlab " + tn, "speed-up", "llvmpipe 1t",
                 "llvmpipe " + tn, "speed-up"},
                rows);
@@ -399,17 +519,20 @@ int run(const Options& o) {
     std::vector<std::vector<std::string>> rows;
     const double peakG = peak.gflops();
     for (const SceneResult& s : results) {
-      const Run& ll = s.lightlab.at(n);
-      const double vg = ll.r.vertexMs > 0 ? s.vertexGflop / (ll.r.vertexMs / 1e3) : 0.0;
-      const double fg = ll.r.rasterMs > 0 ? s.fragmentGflop / (ll.r.rasterMs / 1e3) : 0.0;
-      rows.push_back({s.name, fmt::format("{:.2f}", ll.r.vertexMs),
-                      fmt::format("{:.2f}", ll.r.setupMs), fmt::format("{:.2f}", ll.r.rasterMs),
-                      fmt::format("{:.3f}", s.vertexGflop), fmt::format("{:.2f}", vg),
-                      fmt::format("{:.2f}", 100.0 * vg / peakG),
+      const Series& ll = s.lightlab.at(n);
+      const double vertexMs = ll.allFrames(&FrameTimes::vertex);
+      const double setupMs = ll.allFrames(&FrameTimes::setup);
+      const double rasterMs = ll.allFrames(&FrameTimes::raster);
+      const double vg = vertexMs > 0 ? s.vertexGflop / (vertexMs / 1e3) : 0.0;
+      const double fg = rasterMs > 0 ? s.fragmentGflop / (rasterMs / 1e3) : 0.0;
+      rows.push_back({s.name, fmt::format("{:.2f}", vertexMs), fmt::format("{:.2f}", setupMs),
+                      fmt::format("{:.2f}", rasterMs), fmt::format("{:.3f}", s.vertexGflop),
+                      fmt::format("{:.2f}", vg), fmt::format("{:.2f}", 100.0 * vg / peakG),
                       fmt::format("{:.3f}", s.fragmentGflop), fmt::format("{:.2f}", fg),
                       fmt::format("{:.2f}", 100.0 * fg / peakG)});
     }
-    std::printf("lightlab stages (%s; medians of RenderStats) against peak\n", tn.c_str());
+    std::printf("lightlab stages (%s; medians of RenderStats over all rounds) against peak\n",
+                tn.c_str());
     printTable({"scene", "vertex ms", "setup ms", "raster ms", "vertex GFLOP", "vertex GFLOP/s",
                 "% peak", "fragment GFLOP", "fragment GFLOP/s", "% peak"},
                rows);
@@ -425,6 +548,7 @@ int run(const Options& o) {
     j["cpu"] = cpuModel();
     j["hardware_threads"] = std::thread::hardware_concurrency();
     j["threads"] = n;
+    j["rounds"] = o.rounds;
     j["frames"] = o.frames;
     j["warmup"] = o.warmup;
     j["load_average"] = {{"before", loadBefore}, {"after", loadAfter}};
@@ -434,6 +558,43 @@ int run(const Options& o) {
                  {"gflops_per_core", peak.gflopsPerCore},
                  {"gflops", peak.gflops()}};
     j["flop_model"] = describeFlopModel();
+    auto spreadJson = [](const Spread& sp) {
+      return nlohmann::json{
+          {"median", sp.median}, {"min", sp.min}, {"max", sp.max}, {"rounds", sp.values}};
+    };
+    // Per renderer and thread count: the statistics over all rounds, then every round.
+    auto seriesJson = [](const Series& se, bool stages) {
+      nlohmann::json js = {{"median_ms", se.medianMs()},
+                           {"best_ms", se.bestMs()},
+                           {"min_ms", se.minMs()},
+                           {"peak_rss_mib", se.peakRssMiB()}};
+      if (stages) {
+        js["vertex_ms"] = se.allFrames(&FrameTimes::vertex);
+        js["setup_ms"] = se.allFrames(&FrameTimes::setup);
+        js["raster_ms"] = se.allFrames(&FrameTimes::raster);
+        js["triangles_drawn"] = se.first().trianglesDrawn;
+        js["fragments"] = se.first().fragments;
+        js["allocs_per_frame"] = se.allocsPerFrame();
+      }
+      js["rounds"] = nlohmann::json::array();
+      for (const Run& r : se.rounds) {
+        nlohmann::json jr = {{"median_ms", r.medianMs()},
+                             {"min_ms", *std::min_element(r.t.ms.begin(), r.t.ms.end())},
+                             {"frames_ms", r.t.ms},
+                             {"peak_rss_mib", r.peakRssMiB}};
+        if (stages) {
+          jr["vertex_ms"] = median(r.t.vertex);
+          jr["setup_ms"] = median(r.t.setup);
+          jr["raster_ms"] = median(r.t.raster);
+          jr["frames_vertex_ms"] = r.t.vertex;
+          jr["frames_setup_ms"] = r.t.setup;
+          jr["frames_raster_ms"] = r.t.raster;
+          jr["allocs_per_frame"] = r.r.allocsPerFrame;
+        }
+        js["rounds"].push_back(jr);
+      }
+      return js;
+    };
     for (const SceneResult& s : results) {
       nlohmann::json js = {
           {"name", s.name},
@@ -443,19 +604,18 @@ int run(const Options& o) {
           {"triangles", s.triangles},
           {"psnr_db", std::isinf(s.psnr) ? nlohmann::json(nullptr) : nlohmann::json(s.psnr)},
           {"percent_over_2", s.percentOver2},
+          {"images_same_every_round", {{"lightlab", s.lightlabStable}, {"llvmpipe", s.mesaStable}}},
           {"vertex_gflop", s.vertexGflop},
           {"fragment_gflop", s.fragmentGflop}};
-      for (const auto& [t, r] : s.lightlab) {
-        js["lightlab"][std::to_string(t)] = {
-            {"median_ms", r.r.medianMs},   {"min_ms", r.r.minMs},
-            {"vertex_ms", r.r.vertexMs},   {"setup_ms", r.r.setupMs},
-            {"raster_ms", r.r.rasterMs},   {"triangles_drawn", r.r.trianglesDrawn},
-            {"fragments", r.r.fragments},  {"allocs_per_frame", r.r.allocsPerFrame},
-            {"peak_rss_mib", r.peakRssMiB}};
+      for (const auto& [t, se] : s.lightlab) {
+        const std::string key = std::to_string(t);
+        js["lightlab"][key] = seriesJson(se, true);
+        js["llvmpipe"][key] = seriesJson(s.mesa.at(t), false);
+        js["llvmpipe_over_lightlab"][key] = spreadJson(ratios(s.mesa.at(t), se));
       }
-      for (const auto& [t, r] : s.mesa) {
-        js["llvmpipe"][std::to_string(t)] = {
-            {"median_ms", r.r.medianMs}, {"min_ms", r.r.minMs}, {"peak_rss_mib", r.peakRssMiB}};
+      if (threadCounts.size() > 1) {
+        js["speedup"] = {{"lightlab", spreadJson(ratios(s.lightlab.at(1), s.lightlab.at(n)))},
+                         {"llvmpipe", spreadJson(ratios(s.mesa.at(1), s.mesa.at(n)))}};
       }
       j["scenes"].push_back(js);
     }
@@ -476,15 +636,20 @@ int main(int argc, char** argv) {
   for (const BenchScene& s : benchScenes()) names.push_back(s.name);
   app.add_option("--scenes", sceneList,
                  fmt::format("comma-separated scenes (default all: {})", fmt::join(names, ",")));
-  app.add_option("--frames", o.frames, "timed frames per run (default 10; --quick: 2)")
+  app.add_option("--frames", o.frames, "timed frames per run (default 5; --quick: 2)")
       ->check(CLI::Range(1, 100000));
+  app.add_option("--rounds", o.rounds,
+                 "rounds per scene and thread count, each a lightlab then an llvmpipe run "
+                 "(default 3; --quick: 1)")
+      ->check(CLI::Range(1, 1000));
   app.add_option("--warmup", o.warmup, "warm-up frames per run (default 2; --quick: 1)")
       ->check(CLI::Range(1, 1000));
   app.add_option("--threads", o.threads, "threads for both renderers (default 2)")
       ->check(CLI::Range(1, 256));
   app.add_option("--width", o.width, "image width for every scene")->check(CLI::Range(1, 16384));
   app.add_option("--height", o.height, "image height for every scene")->check(CLI::Range(1, 16384));
-  app.add_flag("--quick", o.quick, "320x180, coarse meshes, 1 warm-up + 2 frames (smoke test)");
+  app.add_flag("--quick", o.quick,
+               "320x180, coarse meshes, 1 round of 1 warm-up + 2 frames (smoke test)");
   app.add_flag("!--no-scaling", o.scaling, "skip the 1-thread runs of the thread-scaling table");
   app.add_option("--json", o.json, "write the results as JSON to FILE (atomically)");
   app.add_option("--images", o.images, "write each scene's two images and their difference here");
@@ -496,6 +661,7 @@ int main(int argc, char** argv) {
     if (o.quick) {
       if (app.count("--frames") == 0) o.frames = 2;
       if (app.count("--warmup") == 0) o.warmup = 1;
+      if (app.count("--rounds") == 0) o.rounds = 1;
     }
     std::stringstream ss(sceneList);
     for (std::string name; std::getline(ss, name, ',');) {

@@ -1,5 +1,6 @@
-# bench_smoke: lightlab-bench --quick must exit 0 and print its three tables; a bad option must
-# exit 2 with a message. Run as cmake -DBENCH=<path to lightlab-bench> -P smoke_test.cmake.
+# bench_smoke: lightlab-bench --quick must exit 0 and print its three tables, --quick --rounds 2
+# a ratio range and every round in its JSON; a bad option must exit 2 with a message. Run as
+# cmake -DBENCH=<path to lightlab-bench> -P smoke_test.cmake.
 execute_process(COMMAND ${BENCH} --quick RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}")
 if(NOT rc EQUAL 0)
@@ -18,6 +19,32 @@ foreach(name vertex perpixel flat lights32 overdraw default)
   endif()
 endforeach()
 
+# Rounds: two per thread count, the ratio printed with its range, every round in the JSON.
+set(json "${CMAKE_CURRENT_BINARY_DIR}/bench_smoke_rounds.json")
+execute_process(COMMAND ${BENCH} --quick --rounds 2 --scenes default --json ${json}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "lightlab-bench --quick --rounds 2 exited with ${rc}: ${err}")
+endif()
+if(NOT out MATCHES "2 rounds per scene"
+   OR NOT out MATCHES "\n(default [^\n]*× \\([0-9.]+–[0-9.]+\\))")
+  message(FATAL_ERROR "lightlab-bench --quick --rounds 2 printed no ratio range:\n${out}")
+endif()
+file(READ "${json}" doc)
+file(REMOVE "${json}")
+foreach(engine lightlab llvmpipe)
+  foreach(threads 1 2)
+    string(JSON n LENGTH "${doc}" scenes 0 ${engine} ${threads} rounds)
+    if(NOT n EQUAL 2)
+      message(FATAL_ERROR "JSON: ${engine} at ${threads} threads has ${n} rounds (expected 2)")
+    endif()
+  endforeach()
+endforeach()
+string(JSON n LENGTH "${doc}" scenes 0 llvmpipe_over_lightlab 2 rounds)
+if(NOT n EQUAL 2)
+  message(FATAL_ERROR "JSON: ${n} per-round ratios (expected 2)")
+endif()
+
 execute_process(COMMAND ${BENCH} --scenes vertex,nope RESULT_VARIABLE rc OUTPUT_VARIABLE out
                 ERROR_VARIABLE err)
 if(NOT rc EQUAL 2 OR NOT err MATCHES "unknown scene 'nope'")
@@ -26,4 +53,8 @@ endif()
 execute_process(COMMAND ${BENCH} --frames 0 RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
 if(NOT rc EQUAL 2 OR NOT err MATCHES "frames")
   message(FATAL_ERROR "lightlab-bench --frames 0: exit ${rc}, '${err}' (expected 2)")
+endif()
+execute_process(COMMAND ${BENCH} --rounds 0 RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "rounds")
+  message(FATAL_ERROR "lightlab-bench --rounds 0: exit ${rc}, '${err}' (expected 2)")
 endif()

@@ -1,3 +1,4 @@
+add_subdirectory(support)
 add_subdirectory(scenes)
 if(LIGHTLAB_MESA_TESTS)
   add_subdirectory(mesa)

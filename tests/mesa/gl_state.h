@@ -1,21 +1,13 @@
-// Shared by the Mesa differential tests: lightlab's state handed to OpenGL 1.x as a program would
-// hand it (enums, materials, lights in eye space under an identity modelview, the light model,
-// the frame and raster state), and the image comparison every image test applies.
+// Shared by the Mesa differential tests and bench/: lightlab's state handed to OpenGL 1.x as a
+// program would hand it (enums, materials, lights in eye space under an identity modelview, the
+// light model, the frame and raster state). No test framework here (image_match.h has the image
+// tests' verdict).
 #pragma once
 
 #include <GL/gl.h>
-#include <gtest/gtest.h>
 
-#include <cstdio>
-#include <cstdlib>
-#include <string>
-#include <vector>
-
-#include <fmt/format.h>
 #include <glm/gtc/type_ptr.hpp>
 
-#include "lightlab/image/diff.h"
-#include "lightlab/image/png.h"
 #include "lightlab/scene/scene.h"
 
 namespace lightlab::testing {
@@ -83,7 +75,7 @@ inline void setLighting(const LightingState& s) {
 inline void setFrame(const Scene& s) {
   glViewport(0, 0, s.width, s.height);
   glClearColor(s.clearColor.r, s.clearColor.g, s.clearColor.b, s.clearColor.a);
-  glClearDepth(double{s.raster.clearDepth});
+  glClearDepth(static_cast<double>(s.raster.clearDepth));
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glMatrixMode(GL_PROJECTION);
   glLoadMatrixf(glm::value_ptr(s.camera.clipFromView(float(s.width) / float(s.height))));
@@ -94,7 +86,7 @@ inline void setFrame(const Scene& s) {
   constexpr GLenum kDepthFuncs[] = {GL_NEVER,   GL_LESS,     GL_EQUAL,  GL_LEQUAL,
                                     GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS};
   glDepthFunc(kDepthFuncs[int(s.raster.depthFunc)]);
-  glDepthRange(double{s.raster.depthNear}, double{s.raster.depthFar});
+  glDepthRange(static_cast<double>(s.raster.depthNear), static_cast<double>(s.raster.depthFar));
   if (s.raster.cull != CullMode::None) {
     glEnable(GL_CULL_FACE);
     glCullFace(s.raster.cull == CullMode::Back    ? GL_BACK
@@ -110,35 +102,6 @@ inline void setFrame(const Scene& s) {
     glEnable(GL_RESCALE_NORMAL);
   else
     glDisable(GL_RESCALE_NORMAL);
-}
-
-/// The image test's verdict: coverage from the alpha channel (clear alpha 0, every material
-/// alpha 1) identical up to 0.01% of covered pixels; on pixels both cover, every channel within
-/// `maxError` and at least `minExact` of them exactly equal. With LIGHTLAB_MESA_IMAGES=<dir>,
-/// writes both pictures and the amplified difference there.
-inline void expectImagesMatch(const std::string& name, const Image& ours, const Image& mesa,
-                              int maxError, double minExact) {
-  long covered = 0, coverageDiffers = 0;
-  std::vector<bool> both(std::size_t(ours.width()) * std::size_t(ours.height()));
-  for (int y = 0; y < ours.height(); ++y) {
-    for (int x = 0; x < ours.width(); ++x) {
-      const bool a = ours.at(x, y).a != 0, b = mesa.at(x, y).a != 0;
-      covered += a || b;
-      coverageDiffers += a != b;
-      both[std::size_t(y * ours.width() + x)] = a && b;
-    }
-  }
-  const ImageDiff d = compareImages(ours, mesa, maxError, both);
-  if (const char* dir = std::getenv("LIGHTLAB_MESA_IMAGES")) {
-    writePng(ours, fmt::format("{}/{}_lightlab.png", dir, name));
-    writePng(mesa, fmt::format("{}/{}_mesa.png", dir, name));
-    writePng(diffImage(ours, mesa), fmt::format("{}/{}_diff.png", dir, name));
-  }
-  std::printf("%-34s covered %6ld, coverage differs %3ld, %s\n", name.c_str(), covered,
-              coverageDiffers, describe(d).c_str());
-  EXPECT_LE(coverageDiffers * 10000, covered) << coverageDiffers << " of " << covered;
-  EXPECT_LE(d.maxError, maxError) << describe(d);
-  EXPECT_GE(d.fractionExact, minExact) << describe(d);
 }
 
 }  // namespace lightlab::testing

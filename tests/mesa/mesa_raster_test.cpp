@@ -13,6 +13,7 @@
 
 #include "differential_scenes.h"
 #include "gl_state.h"
+#include "image_match.h"
 #include "lightlab/image/diff.h"
 #include "lightlab/image/png.h"
 #include "lightlab/raster/raster.h"

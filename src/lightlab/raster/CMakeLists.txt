@@ -10,6 +10,11 @@ target_compile_definitions(raster_test PRIVATE
   LIGHTLAB_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden/raster")
 target_compile_definitions(raster_test PRIVATE LIGHTLAB_GALLERY_DIR="${PROJECT_SOURCE_DIR}/docs/gallery")
 
+add_executable(raster_alloc_test alloc_test.cpp)
+target_link_libraries(raster_alloc_test PRIVATE lightlab_raster lightlab_alloc_counter
+                      GTest::gtest_main lightlab_warnings)
+gtest_discover_tests(raster_alloc_test DISCOVERY_TIMEOUT 60)
+
 # Lines and points against Mesa llvmpipe (OSMesa), the reference OpenGL.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIGHTLAB_RASTER_OSMESA IMPORTED_TARGET osmesa)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <mutex>
@@ -179,7 +180,9 @@ constexpr std::uint32_t kIndexMask = (std::uint32_t{1} << kKindShift) - 1;
 enum Kind : std::uint32_t { kTriangle = 0, kLine = 1, kPoint = 2 };
 
 // Worker threads that live as long as the pipeline: run(f) calls f on every worker and on the
-// caller, and returns when all have returned.
+// caller, and returns when all have returned. A frame runs hundreds of short parallel steps, so
+// both sides spin for a few tens of microseconds before they sleep on a condition variable
+// (waking a sleeping thread costs more than many of the steps).
 class WorkerPool {
  public:
   explicit WorkerPool(int workers) {
@@ -188,7 +191,7 @@ class WorkerPool {
   ~WorkerPool() {
     {
       const std::lock_guard<std::mutex> lock(mutex_);
-      stop_ = true;
+      stop_.store(true);
     }
     wake_.notify_all();
     for (std::thread& t : threads_) t.join();
@@ -203,56 +206,67 @@ class WorkerPool {
   }
 
  private:
+  static constexpr int kSpins = 4000;  // about 30 µs of pause instructions
+
   template <class F>
   static void invoke(void* f) {
     (*static_cast<F*>(f))();
   }
 
+  static void pause() {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+  }
+
   void run(void (*job)(void*), void* context) {
+    job_ = job;
+    context_ = context;
+    running_.store(int(threads_.size()), std::memory_order_relaxed);
     {
+      // Under the mutex, so that a worker about to sleep sees the new generation.
       const std::lock_guard<std::mutex> lock(mutex_);
-      job_ = job;
-      context_ = context;
-      running_ = int(threads_.size());
-      ++generation_;
+      generation_.fetch_add(1, std::memory_order_release);
     }
     wake_.notify_all();
     job(context);
-    std::unique_lock<std::mutex> lock(mutex_);
-    done_.wait(lock, [this] { return running_ == 0; });
-    job_ = nullptr;
+    for (int i = 0; i < kSpins && running_.load(std::memory_order_acquire) != 0; ++i) pause();
+    if (running_.load(std::memory_order_acquire) != 0) {
+      std::unique_lock<std::mutex> lock(mutex_);
+      done_.wait(lock, [this] { return running_.load(std::memory_order_acquire) == 0; });
+    }
   }
 
   void loop() {
     std::uint64_t seen = 0;
     for (;;) {
-      void (*job)(void*) = nullptr;
-      void* context = nullptr;
-      {
+      auto changed = [&] {
+        return stop_.load() || generation_.load(std::memory_order_acquire) != seen;
+      };
+      for (int i = 0; i < kSpins && !changed(); ++i) pause();
+      if (!changed()) {
         std::unique_lock<std::mutex> lock(mutex_);
-        wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
-        if (stop_) return;
-        seen = generation_;
-        job = job_;
-        context = context_;
+        wake_.wait(lock, changed);
       }
-      job(context);
-      {
+      if (stop_.load()) return;
+      seen = generation_.load(std::memory_order_acquire);
+      job_(context_);
+      if (running_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
         const std::lock_guard<std::mutex> lock(mutex_);
-        --running_;
+        done_.notify_one();
       }
-      done_.notify_one();
     }
   }
 
   std::vector<std::thread> threads_;
   std::mutex mutex_;
   std::condition_variable wake_, done_;
+  // Written by run() before the release increment of generation_ that publishes them.
   void (*job_)(void*) = nullptr;
   void* context_ = nullptr;
-  std::uint64_t generation_ = 0;
-  int running_ = 0;
-  bool stop_ = false;
+  std::atomic<std::uint64_t> generation_{0};
+  std::atomic<int> running_{0};
+  std::atomic<bool> stop_{false};
 };
 
 }  // namespace
@@ -351,6 +365,11 @@ struct Pipeline::Impl {
   std::vector<Projected> projected;  // their window positions, one per pool vertex
   std::vector<std::uint8_t> staged;  // per triangle of the draw being set up: kDropped, ...
   std::vector<int> jobs;
+  struct ClippedRange {
+    std::uint32_t begin, end;  // the pieces of a clipped triangle in `triangles`
+  };
+  std::vector<ClippedRange> clippedRanges;      // in submission order, for binStaged
+  std::vector<std::vector<int>> bandBusy;       // binStaged's first-used tiles per band
   std::size_t storedBase = 0, storedCount = 0;  // vertexStorage's room in the pool
   std::vector<Vertex> poly, scratch;
   std::vector<std::uint32_t> polygon;
@@ -364,15 +383,64 @@ struct Pipeline::Impl {
   }
 
   void binRect(std::uint32_t entry, int minX, int minY, int maxX, int maxY) {
+    binRect(entry, minX, minY, maxX, maxY, 0, tilesY, busyTiles);
+  }
+
+  // Bins into the tiles of rows [rowBegin, rowEnd) only, noting first uses in `busy`.
+  void binRect(std::uint32_t entry, int minX, int minY, int maxX, int maxY, int rowBegin,
+               int rowEnd, std::vector<int>& busy) {
     if (maxX < 0 || maxY < 0 || minX >= fb.width || minY >= fb.height) return;
     const int x0 = std::max(minX, 0) / kTileSize, x1 = std::min(maxX, fb.width - 1) / kTileSize;
-    const int y0 = std::max(minY, 0) / kTileSize, y1 = std::min(maxY, fb.height - 1) / kTileSize;
+    const int y0 = std::max(std::max(minY, 0) / kTileSize, rowBegin);
+    const int y1 = std::min(std::min(maxY, fb.height - 1) / kTileSize, rowEnd - 1);
     for (int ty = y0; ty <= y1; ++ty) {
       for (int tx = x0; tx <= x1; ++tx) {
         std::vector<std::uint32_t>& bin = bins[std::size_t(ty * tilesX + tx)];
-        if (bin.empty()) busyTiles.push_back(ty * tilesX + tx);
+        if (bin.empty()) busy.push_back(ty * tilesX + tx);
         bin.push_back(entry);
       }
+    }
+  }
+
+  void binTriangle(std::uint32_t index, int rowBegin, int rowEnd, std::vector<int>& busy) {
+    const FixedTriangle& f = triangles[index].fixed;
+    binRect(index | (kTriangle << kKindShift), f.minX, f.minY, f.maxX, f.maxY, rowBegin, rowEnd,
+            busy);
+  }
+
+  // Bins the staged triangles [start, start + n) and the pieces of those that were clipped, in
+  // submission order; bands of tile rows on every thread, each the only writer of its bins.
+  void binStaged(std::size_t start, std::size_t n) {
+    const int bands = threads > 1 && n >= kParallelTriangles ? std::min(threads, tilesY) : 1;
+    if (bandBusy.size() < std::size_t(bands)) bandBusy.resize(std::size_t(bands));  // only grows
+    auto binBand = [&](int band, std::vector<int>& busy) {
+      const int rowBegin = tilesY * band / bands, rowEnd = tilesY * (band + 1) / bands;
+      std::size_t next = 0;  // the next entry of clippedRanges
+      for (std::size_t i = 0; i < n; ++i) {
+        if (staged[i] == kReady) {
+          binTriangle(std::uint32_t(start + i), rowBegin, rowEnd, busy);
+        } else if (staged[i] == kNeedsClipping) {
+          const ClippedRange& r = clippedRanges[next++];
+          for (std::uint32_t t = r.begin; t < r.end; ++t) binTriangle(t, rowBegin, rowEnd, busy);
+        }
+      }
+    };
+    if (bands == 1) {
+      binBand(0, busyTiles);
+      return;
+    }
+    parallelFor(
+        std::size_t(bands), 1,
+        [&](std::size_t begin, std::size_t end) {
+          for (std::size_t b = begin; b < end; ++b) {
+            bandBusy[b].clear();
+            binBand(int(b), bandBusy[b]);
+          }
+        },
+        1);
+    for (int b = 0; b < bands; ++b) {
+      busyTiles.insert(busyTiles.end(), bandBusy[std::size_t(b)].begin(),
+                       bandBusy[std::size_t(b)].end());
     }
   }
 
@@ -539,15 +607,11 @@ struct Pipeline::Impl {
     return setup(idx, provoking, useBack, state, t) ? kReady : kDropped;
   }
 
-  void binTriangle(std::uint32_t index) {
-    const FixedTriangle& f = triangles[index].fixed;
-    binRect(index | (kTriangle << kKindShift), f.minX, f.minY, f.maxX, f.maxY);
-  }
-
   // Clips pool triangle idx against the near and far planes and the guard band
-  // (Sutherland–Hodgman), then sets up and bins the pieces of the polygon left.
-  void clipAndBin(const PipelineState& s, const std::uint32_t (&idx)[3], std::uint32_t provoking,
-                  std::uint32_t state) {
+  // (Sutherland–Hodgman), then sets up the pieces of the polygon left, after the buffered
+  // triangles (the caller bins them).
+  void clip(const PipelineState& s, const std::uint32_t (&idx)[3], std::uint32_t provoking,
+            std::uint32_t state) {
     poly.clear();
     for (std::uint32_t i : idx) poly.push_back(vertexPool[i]);
     clipPolygon(poly, scratch, [](const glm::vec4& c) { return c.z + c.w; });  // near
@@ -572,7 +636,30 @@ struct Pipeline::Impl {
       if (!setup(piece, provoking, useBack, state, t)) continue;
       triangles.push_back(t);
       ++stats.trianglesDrawn;
-      binTriangle(std::uint32_t(triangles.size() - 1));
+    }
+  }
+
+  // Throws std::invalid_argument unless indices are whole triangles, each index below n (checked
+  // on every thread; the first bad one is reported).
+  void checkIndices(std::span<const std::uint32_t> indices, std::size_t n) {
+    if (indices.size() % 3 != 0) {
+      throw std::invalid_argument(
+          fmt::format("{} triangle indices: expected a multiple of 3", indices.size()));
+    }
+    std::atomic<std::size_t> firstBad{indices.size()};
+    parallelFor(indices.size(), kParallelTriangles, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        if (indices[i] < n) continue;
+        std::size_t seen = firstBad.load();
+        while (i < seen && !firstBad.compare_exchange_weak(seen, i)) {
+        }
+        return;
+      }
+    });
+    const std::size_t i = firstBad.load();
+    if (i < indices.size()) {
+      throw std::invalid_argument(
+          fmt::format("index {} = {} is out of range: expected [0, {})", i, indices[i], n));
     }
   }
 
@@ -612,17 +699,20 @@ struct Pipeline::Impl {
           staged[i] = stage(s, idx, idx[pv], state, triangles[start + i]);
         }
       });
-      // Binning and clipping in submission order.
+      // Clipping (rare) on this thread, its pieces after the staged triangles; then binning.
+      clippedRanges.clear();
       for (std::size_t i = 0; i < n; ++i) {
         if (staged[i] == kReady) {
           ++stats.trianglesDrawn;
-          binTriangle(std::uint32_t(start + i));
         } else if (staged[i] == kNeedsClipping) {
           const std::uint32_t* tri = indices + 3 * (first + i);
           const std::uint32_t idx[3] = {base + tri[0], base + tri[1], base + tri[2]};
-          clipAndBin(s, idx, idx[pv], state);
+          const auto begin = std::uint32_t(triangles.size());
+          clip(s, idx, idx[pv], state);
+          clippedRanges.push_back({begin, std::uint32_t(triangles.size())});
         }
       }
+      binStaged(start, n);
       first += n;
     }
   }
@@ -872,6 +962,7 @@ struct Pipeline::Impl {
   // Rasterizes everything buffered, then forgets it; `keepVertices` keeps the vertex pool (a
   // draw in progress still refers to it).
   void rasterizeBuffered(bool keepVertices) {
+    const auto start = std::chrono::steady_clock::now();
     // With a progress callback every tile is a job, so that reports reach the total even for an
     // empty frame (raster::render's contract).
     if (!busyTiles.empty() || progress) {
@@ -905,6 +996,8 @@ struct Pipeline::Impl {
       }
     }
     clearBuffered(keepVertices);
+    stats.rasterSeconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
 
   void clearBuffered(bool keepVertices) {
@@ -925,6 +1018,23 @@ struct Pipeline::Impl {
     stateUsed = false;
   }
 
+  static void prefetchLines(const void* p, std::size_t bytes) {
+    for (std::size_t o = 0; o < bytes; o += 64) __builtin_prefetch(static_cast<const char*>(p) + o);
+  }
+  void prefetchTriangle(std::uint32_t entry) const {
+    if (Kind(entry >> kKindShift) == kTriangle) {
+      prefetchLines(&triangles[entry & kIndexMask], sizeof(Triangle));
+    }
+  }
+  void prefetchVertices(std::uint32_t entry) const {
+    if (Kind(entry >> kKindShift) != kTriangle) return;
+    const Triangle& t = triangles[entry & kIndexMask];
+    for (std::uint32_t v : t.v) {
+      prefetchLines(&vertexPool[v], sizeof(Vertex));
+      __builtin_prefetch(&projected[v]);
+    }
+  }
+
   // Every primitive of the tile in submission order: the result cannot depend on threads.
   void rasterizeTile(int tile) {
     const int tx = tile % tilesX, ty = tile / tilesX;
@@ -932,7 +1042,13 @@ struct Pipeline::Impl {
     const int tileX1 = std::min(tileX0 + kTileSize, fb.width) - 1;
     const int tileY1 = std::min(tileY0 + kTileSize, fb.height) - 1;
     std::size_t count = 0;
-    for (std::uint32_t entry : bins[std::size_t(tile)]) {
+    const std::vector<std::uint32_t>& bin = bins[std::size_t(tile)];
+    for (std::size_t b = 0; b < bin.size(); ++b) {
+      // Small triangles are latency-bound: fetch the triangles a few entries ahead, and the
+      // vertices of those a little closer.
+      if (b + 8 < bin.size()) prefetchTriangle(bin[b + 8]);
+      if (b + 4 < bin.size()) prefetchVertices(bin[b + 4]);
+      const std::uint32_t entry = bin[b];
       const std::uint32_t index = entry & kIndexMask;
       const Kind kind = Kind(entry >> kKindShift);
       const std::uint32_t stateIndex = kind == kTriangle ? triangles[index].state
@@ -1258,16 +1374,7 @@ void Pipeline::triangle(const PipelineVertex& v0, const PipelineVertex& v1,
 
 void Pipeline::triangles(std::span<const PipelineVertex> vertices,
                          std::span<const std::uint32_t> indices, int provoking) {
-  if (indices.size() % 3 != 0) {
-    throw std::invalid_argument(
-        fmt::format("{} triangle indices: expected a multiple of 3", indices.size()));
-  }
-  for (std::size_t i = 0; i < indices.size(); ++i) {
-    if (indices[i] >= vertices.size()) {
-      throw std::invalid_argument(fmt::format("index {} = {} is out of range: expected [0, {})", i,
-                                              indices[i], vertices.size()));
-    }
-  }
+  impl_->checkIndices(indices, vertices.size());
   impl_->drawTriangles(vertices.data(), vertices.size(), indices.data(), indices.size(), provoking);
 }
 
@@ -1282,17 +1389,11 @@ void Pipeline::drawStored(std::span<const std::uint32_t> indices, int provoking)
   Impl& m = *impl_;
   const std::size_t n = m.storedCount;
   m.storedCount = 0;
-  for (std::size_t i = 0; i < indices.size(); ++i) {
-    if (indices[i] >= n) {
-      m.poolUsed = m.storedBase;
-      throw std::invalid_argument(
-          fmt::format("index {} = {} is out of range: expected [0, {})", i, indices[i], n));
-    }
-  }
-  if (indices.size() % 3 != 0) {
-    m.poolUsed = m.storedBase;
-    throw std::invalid_argument(
-        fmt::format("{} triangle indices: expected a multiple of 3", indices.size()));
+  try {
+    m.checkIndices(indices, n);
+  } catch (...) {
+    m.poolUsed = m.storedBase;  // the stored vertices are dropped with the draw
+    throw;
   }
   m.drawPooled(m.storedBase, n, indices.data(), indices.size(), provoking);
 }

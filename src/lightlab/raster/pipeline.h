@@ -134,6 +134,9 @@ struct PipelineStats {
   std::size_t linesIn = 0;          ///< submitted
   std::size_t pointsIn = 0;         ///< submitted
   std::size_t fragmentsShaded = 0;  ///< pixels that passed coverage (before the depth test)
+  /// Wall-clock seconds spent rasterizing and shading buffered primitives (flushes, including
+  /// those a large draw makes on its own to bound its memory).
+  double rasterSeconds = 0.0;
 };
 
 /// Draws primitives into a Framebuffer it borrows (which must outlive it and keep its size).

@@ -308,6 +308,44 @@ TEST(Pipeline, OutputIsIdenticalForAnyThreadCount) {
   }
 }
 
+// A draw large enough to be set up and binned on every thread, with triangles that need clipping
+// among them: the same bits for any thread count.
+TEST(Pipeline, LargeDrawsAreIdenticalForAnyThreadCount) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> jitter(-0.02f, 0.02f), c(0.0f, 1.0f), w(0.2f, 2.0f),
+      z(-1.1f, 1.0f);
+  // A jittered 100 × 90 grid over the view: neighbours make small triangles.
+  std::vector<PipelineVertex> vertices(9000);
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    const float ww = w(rng);
+    const float x = float(i % 100) / 49.5f - 1.0f + jitter(rng);
+    const float y = float(i / 100) / 44.5f - 1.0f + jitter(rng);
+    // About one vertex in twenty lies in front of the near plane (z < −w): clipping.
+    vertices[i].clip = {x * ww, y * ww, z(rng) * ww, ww};
+    vertices[i].front = {c(rng), c(rng), c(rng), 1.0f};
+  }
+  std::vector<std::uint32_t> indices;
+  for (std::uint32_t row = 0; row + 1 < 90; ++row) {
+    for (std::uint32_t col = 0; col + 1 < 100; ++col) {
+      const std::uint32_t i = row * 100 + col;
+      indices.insert(indices.end(), {i, i + 1, i + 101, i, i + 101, i + 100});
+    }
+  }
+  auto draw = [&](int threads) {
+    Framebuffer fb(181, 97);
+    Pipeline p(fb, {.threads = threads, .progress = {}});
+    PipelineState s = stateFor(fb);
+    s.depthTest = true;
+    p.setState(s);
+    p.triangles(vertices, indices);
+    EXPECT_GT(p.stats().trianglesDrawn, indices.size() / 6);
+    return p.framebuffer().color;
+  };
+  const std::vector<glm::u8vec4> one = draw(1);
+  EXPECT_EQ(draw(2), one);
+  EXPECT_EQ(draw(3), one);
+}
+
 // Random triangles in perspective (w from 0.5 to 3, some crossing the near plane) under every
 // depth function, flat and smooth, two-sided colours, secondary colours with and without the
 // colour sum: the SIMD span kernel and the one-pixel path give the same bits.

@@ -1,5 +1,6 @@
 #include "lightlab/raster/raster.h"
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -194,12 +195,14 @@ struct Renderer::Impl {
     framebuffer->clearColor(scene.clearColor);
     framebuffer->clearDepth(scene.raster.clearDepth);
     for (std::size_t o = 0; o < scene.objects.size(); ++o) submitObject(scene, o);
-    const Clock::time_point start = Clock::now();
+    // Large draws rasterize part of their triangles during submission: that counts as raster.
+    const double rasterDuringSetup = pipeline->stats().rasterSeconds - before.rasterSeconds;
     pipeline->flush();
-    frame.rasterSeconds = secondsSince(start);
     if (stats != nullptr) {
       const PipelineStats s = pipeline->stats();
       *stats = frame;
+      stats->rasterSeconds = s.rasterSeconds - before.rasterSeconds;
+      stats->setupSeconds = std::max(0.0, frame.setupSeconds - rasterDuringSetup);
       stats->trianglesIn = s.trianglesIn - before.trianglesIn;
       stats->trianglesDrawn = s.trianglesDrawn - before.trianglesDrawn;
       stats->fragmentsShaded = s.fragmentsShaded - before.fragmentsShaded;

@@ -45,12 +45,12 @@ HWY_INLINE MF depthPasses(DepthFunc f, const VF& z, const VF& stored) {
 }
 
 // std::clamp(c, 0, 1) · 255 rounded to nearest even, as toUnorm8's lrint: adding 1.5·2^23 leaves
-// that integer in the low mantissa bits (whose low byte is 0 for 1.5·2^23 itself); NaN stays NaN,
-// whose low byte is 0, as the scalar conversion's.
+// that integer in the low mantissa bits (whose low byte is 0 for 1.5·2^23 itself). A NaN channel
+// gives 0, as the scalar conversion's low byte: Max(NaN, 0) is 0 on x86, and where a target keeps
+// the NaN, NaN's low mantissa byte is 0 too.
 HWY_INLINE hn::Vec<DU> unorm8(const VF& c) {
   const DF df;
-  const VF zero = hn::Zero(df), one = hn::Set(df, 1.0f);
-  const VF clamped = hn::IfThenElse(c < zero, zero, hn::IfThenElse(one < c, one, c));
+  const VF clamped = hn::Min(hn::Max(c, hn::Zero(df)), hn::Set(df, 1.0f));
   return hn::And(hn::BitCast(DU(), clamped * hn::Set(df, 255.0f) + hn::Set(df, 12582912.0f)),
                  hn::Set(DU(), 0xffu));
 }

@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <new>
 
-namespace lightlab::bench {
+namespace lightlab::testing {
 namespace {
 std::atomic<std::uint64_t> gAllocations{0};
 
@@ -26,10 +26,10 @@ std::uint64_t allocationCount() {
   return gAllocations.load(std::memory_order_relaxed);
 }
 
-}  // namespace lightlab::bench
+}  // namespace lightlab::testing
 
-using lightlab::bench::allocate;
-using lightlab::bench::allocateAligned;
+using lightlab::testing::allocate;
+using lightlab::testing::allocateAligned;
 
 void* operator new(std::size_t n) {
   if (void* p = allocate(n)) return p;
