@@ -140,17 +140,6 @@ struct Triangle {
   bool backFacing;  // two-sided colour selection picks the back colours
 };
 
-// Per-pixel lighting shades the covered fragments of a triangle in groups, through the SIMD
-// lighting kernel: the inputs it interpolated and the colours that come back.
-struct FragmentBatch {
-  static constexpr int kSize = 64;
-  int count = 0;
-  std::size_t pixel[kSize];
-  float in[10][kSize];  // pEye, nEye, colour
-  float st[2][kSize];
-  float out[8][kSize];  // primary RGBA, secondary RGBA
-};
-
 // A 1-pixel line as llvmpipe draws it (lp_setup_line.c): a parallelogram one pixel across the
 // minor axis, its ends moved so that the diamond-exit rule of GL 2.1 §3.4.1 decides the end
 // pixels, rasterized with the triangle fill rule. Coordinates are llvmpipe's: y down (gallium
@@ -1088,17 +1077,19 @@ struct Pipeline::Impl {
   }
 
   // Depth at a covered pixel, from the snapped positions (the exact edge values), which is what
-  // matches Mesa's visibility where surfaces nearly touch; and the perspective-correct weights
-  // (GL 2.1 eq. 3.6): barycentrics over w, renormalized.
-  struct PixelWeights {
-    float z;
+  // matches Mesa's visibility where surfaces nearly touch.
+  static float depthAt(const float (&z)[3], float invArea2, std::int64_t e0, std::int64_t e1,
+                       std::int64_t e2) {
+    return (float(e0) * z[0] + float(e1) * z[1] + float(e2) * z[2]) * invArea2;
+  }
+
+  // The perspective-correct weights at pixel (x, y) (GL 2.1 eq. 3.6): barycentrics over w,
+  // renormalized.
+  struct Weights {
     float b[3];
   };
-  PixelWeights weights(const Triangle& t, const float (&z)[3], const float (&invW)[3],
-                       float invArea2, int x, int y, std::int64_t e0, std::int64_t e1,
-                       std::int64_t e2) const {
-    PixelWeights w;
-    w.z = (float(e0) * z[0] + float(e1) * z[1] + float(e2) * z[2]) * invArea2;
+  static Weights weightsAt(const Triangle& t, const float (&invW)[3], int x, int y) {
+    Weights w;
     const glm::vec3 c(float(x) + 0.5f, float(y) + 0.5f, 1.0f);
     w.b[0] = glm::dot(t.plane[0], c) * invW[0];
     w.b[1] = glm::dot(t.plane[1], c) * invW[1];
@@ -1110,15 +1101,16 @@ struct Pipeline::Impl {
 
   // A flat or Gouraud triangle over at least a few pixels per row, untextured and without colour
   // masks, is drawn by the SIMD span kernel (the same arithmetic, several pixels at a time).
-  std::size_t rasterizeSpans(const Triangle& t, const PipelineState& s, int x0, int y0, int x1,
-                             int y1) {
+  // The coverage and depth part of a span job for the triangle within [x0, x1] × [y0, y1];
+  // false when no pixel is left.
+  bool spanCoverage(const Triangle& t, const PipelineState& s, int x0, int y0, int x1, int y1,
+                    detail::SpanJob& j) {
     const FixedTriangle& f = t.fixed;
-    detail::SpanJob j;
     j.x0 = std::max(x0, f.minX);
     j.y0 = std::max(y0, f.minY);
     j.x1 = std::min(x1, f.maxX);
     j.y1 = std::min(y1, f.maxY);
-    if (j.x0 > j.x1 || j.y0 > j.y1) return 0;
+    if (j.x0 > j.x1 || j.y0 > j.y1) return false;
     const std::int64_t half = kSubpixelOne / 2;
     const std::int64_t px = (std::int64_t{j.x0} << kSubpixelBits) + half;
     const std::int64_t py = (std::int64_t{j.y0} << kSubpixelBits) + half;
@@ -1133,6 +1125,20 @@ struct Pipeline::Impl {
       j.plane[k] = t.plane[k];
     }
     j.invArea2 = 1.0f / float(f.area2);
+    j.depthTest = s.depthTest;
+    j.depthWrite = s.depthTest && s.depthMask;
+    j.depthFunc = s.depthFunc;
+    j.depth = fb.depth.data();
+    static_assert(sizeof(glm::u8vec4) == sizeof(std::uint32_t));
+    j.color = reinterpret_cast<std::uint32_t*>(fb.color.data());
+    j.stride = std::size_t(fb.width);
+    return true;
+  }
+
+  std::size_t rasterizeSpans(const Triangle& t, const PipelineState& s, int x0, int y0, int x1,
+                             int y1) {
+    detail::SpanJob j;
+    if (!spanCoverage(t, s, x0, y0, x1, y1, j)) return 0;
     j.flat = s.shadeMode == ShadeMode::Flat;
     auto setColors = [&](int k, const Vertex& v) {
       const glm::vec4& p = t.backFacing ? v.back : v.front;
@@ -1146,13 +1152,6 @@ struct Pipeline::Impl {
       for (int k = 0; k < 3; ++k) setColors(k, vertexPool[t.v[k]]);
     }
     j.colorSum = s.colorSum;
-    j.depthTest = s.depthTest;
-    j.depthWrite = s.depthTest && s.depthMask;
-    j.depthFunc = s.depthFunc;
-    j.depth = fb.depth.data();
-    static_assert(sizeof(glm::u8vec4) == sizeof(std::uint32_t));
-    j.color = reinterpret_cast<std::uint32_t*>(fb.color.data());
-    j.stride = std::size_t(fb.width);
     return detail::rasterizeSpan(j);
   }
 
@@ -1172,72 +1171,92 @@ struct Pipeline::Impl {
     const glm::vec3& flatSecondary =
         t.backFacing ? provoking.backSecondary : provoking.frontSecondary;
     const float invArea2 = 1.0f / float(t.fixed.area2);
+    // Flat colours need no weights, unless a texture is sampled.
+    const bool weighted = s.shadeMode != ShadeMode::Flat || s.texture;
     forEachCoveredPixel(t.fixed, x0, y0, x1, y1,
                         [&](int x, int y, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
                           ++count;
-                          const PixelWeights w = weights(t, z, invW, invArea2, x, y, e0, e1, e2);
-                          shadeFragment<3>(s, x, y, w.z, v, w.b, flatPrimary, flatSecondary,
-                                           t.backFacing);
+                          const std::size_t p =
+                              std::size_t(y) * std::size_t(fb.width) + std::size_t(x);
+                          if (!depthTest(s, p, depthAt(z, invArea2, e0, e1, e2))) return;
+                          const Weights w = weighted ? weightsAt(t, invW, x, y) : Weights{};
+                          shadeColor<3>(s, p, v, w.b, flatPrimary, flatSecondary, t.backFacing);
                         });
     return count;
   }
 
   // Per-pixel lighting: fragments that pass the depth test collect in a batch (their depth
-  // written at once: a triangle covers each pixel once) and are lit together by the SIMD kernel.
+  // written at once: a triangle covers each pixel once) and are lit together by the SIMD kernel;
+  // the SIMD span kernel finds and interpolates them where the triangle is a few pixels wide.
   std::size_t rasterizePerPixel(const Triangle& t, const PipelineState& s, int x0, int y0, int x1,
                                 int y1) {
     static const LightingState kDefaultLighting;
     const LightingState& lighting = s.lighting ? *s.lighting : kDefaultLighting;
-    std::size_t count = 0;
-    const Vertex* v[3] = {&vertexPool[t.v[0]], &vertexPool[t.v[1]], &vertexPool[t.v[2]]};
-    const float z[3] = {projected[t.v[0]].window.z, projected[t.v[1]].window.z,
-                        projected[t.v[2]].window.z};
-    const float invW[3] = {projected[t.v[0]].invW, projected[t.v[1]].invW, projected[t.v[2]].invW};
-    const float invArea2 = 1.0f / float(t.fixed.area2);
-    FragmentBatch batch;
-    auto shadeBatchNow = [&] {
-      const std::size_t n = std::size_t(batch.count);
-      const VertexBatch vb{n,           batch.in[0], batch.in[1], batch.in[2],
-                           batch.in[3], batch.in[4], batch.in[5], batch.in[6],
-                           batch.in[7], batch.in[8], batch.in[9]};
-      const ColorPlanes primary{batch.out[0], batch.out[1], batch.out[2], batch.out[3]};
-      const ColorPlanes secondary{batch.out[4], batch.out[5], batch.out[6], batch.out[7]};
-      ShadedBatch out;
-      (t.backFacing ? out.back : out.front) = primary;
-      (t.backFacing ? out.backSecondary : out.frontSecondary) = secondary;
-      shadeBatch(lighting, vb, out, s.variant);
+    constexpr std::size_t kCapacity = detail::FragmentSink::kCapacity;
+    detail::FragmentSink sink;
+    float out[8][kCapacity];  // primary RGBA, secondary RGBA
+    auto shadeSink = [&] {
+      const std::size_t n = sink.count;
+      const VertexBatch vb{n,          sink.in[0], sink.in[1], sink.in[2], sink.in[3], sink.in[4],
+                           sink.in[5], sink.in[6], sink.in[7], sink.in[8], sink.in[9]};
+      ShadedBatch shaded;
+      (t.backFacing ? shaded.back : shaded.front) = {out[0], out[1], out[2], out[3]};
+      (t.backFacing ? shaded.backSecondary : shaded.frontSecondary) = {out[4], out[5], out[6],
+                                                                       out[7]};
+      shadeBatch(lighting, vb, shaded, s.variant);
       for (std::size_t i = 0; i < n; ++i) {
-        writeColor(
-            s, batch.pixel[i], {batch.out[0][i], batch.out[1][i], batch.out[2][i], batch.out[3][i]},
-            {batch.out[4][i], batch.out[5][i], batch.out[6][i]}, {batch.st[0][i], batch.st[1][i]});
+        writeColor(s, sink.pixel[i], {out[0][i], out[1][i], out[2][i], out[3][i]},
+                   {out[4][i], out[5][i], out[6][i]}, {sink.st[0][i], sink.st[1][i]});
       }
-      batch.count = 0;
+      sink.count = 0;
     };
-    forEachCoveredPixel(t.fixed, x0, y0, x1, y1,
-                        [&](int x, int y, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
-                          ++count;
-                          const PixelWeights w = weights(t, z, invW, invArea2, x, y, e0, e1, e2);
-                          const std::size_t p =
-                              std::size_t(y) * std::size_t(fb.width) + std::size_t(x);
-                          if (!depthTest(s, p, w.z)) return;
-                          const glm::vec3 pEye = interp<3>(v, w.b, &Vertex::pEye);
-                          glm::vec3 n = interp<3>(v, w.b, &Vertex::nEye);
-                          const float len = glm::length(n);
-                          if (len > 0.0f) n /= len;
-                          const glm::vec4 color = interp<3>(v, w.b, &Vertex::color);
-                          const int i = batch.count++;
-                          batch.pixel[i] = p;
-                          const float values[10] = {pEye.x, pEye.y,  pEye.z,  n.x,     n.y,
-                                                    n.z,    color.r, color.g, color.b, color.a};
-                          for (int k = 0; k < 10; ++k) batch.in[k][i] = values[k];
-                          if (s.texture) {
-                            const glm::vec2 st = interp<3>(v, w.b, &Vertex::st);
-                            batch.st[0][i] = st.x;
-                            batch.st[1][i] = st.y;
-                          }
-                          if (batch.count == FragmentBatch::kSize) shadeBatchNow();
-                        });
-    if (batch.count > 0) shadeBatchNow();
+    sink.full = [](void* context) { (*static_cast<decltype(shadeSink)*>(context))(); };
+    sink.context = &shadeSink;
+    const Vertex* v[3] = {&vertexPool[t.v[0]], &vertexPool[t.v[1]], &vertexPool[t.v[2]]};
+    std::size_t count = 0;
+    if (simd && std::min(x1, t.fixed.maxX) - std::max(x0, t.fixed.minX) >= kSpanMinWidth) {
+      detail::PerPixelJob j;
+      if (!spanCoverage(t, s, x0, y0, x1, y1, j.span)) return 0;
+      for (int k = 0; k < 3; ++k) {
+        const Vertex& u = *v[k];
+        const float a[12] = {u.pEye.x,  u.pEye.y,  u.pEye.z,  u.nEye.x,  u.nEye.y, u.nEye.z,
+                             u.color.r, u.color.g, u.color.b, u.color.a, u.st.x,   u.st.y};
+        std::copy(a, a + 12, j.attributes[k]);
+      }
+      j.textured = s.texture != nullptr;
+      count = detail::rasterizePerPixelSpan(j, sink);
+    } else {
+      const float z[3] = {projected[t.v[0]].window.z, projected[t.v[1]].window.z,
+                          projected[t.v[2]].window.z};
+      const float invW[3] = {projected[t.v[0]].invW, projected[t.v[1]].invW,
+                             projected[t.v[2]].invW};
+      const float invArea2 = 1.0f / float(t.fixed.area2);
+      forEachCoveredPixel(t.fixed, x0, y0, x1, y1,
+                          [&](int x, int y, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
+                            ++count;
+                            const std::size_t p =
+                                std::size_t(y) * std::size_t(fb.width) + std::size_t(x);
+                            if (!depthTest(s, p, depthAt(z, invArea2, e0, e1, e2))) return;
+                            const Weights w = weightsAt(t, invW, x, y);
+                            const glm::vec3 pEye = interp<3>(v, w.b, &Vertex::pEye);
+                            glm::vec3 n = interp<3>(v, w.b, &Vertex::nEye);
+                            const float len = glm::length(n);
+                            if (len > 0.0f) n /= len;
+                            const glm::vec4 color = interp<3>(v, w.b, &Vertex::color);
+                            const std::size_t i = sink.count++;
+                            sink.pixel[i] = std::uint32_t(p);
+                            const float values[10] = {pEye.x, pEye.y,  pEye.z,  n.x,     n.y,
+                                                      n.z,    color.r, color.g, color.b, color.a};
+                            for (int k = 0; k < 10; ++k) sink.in[k][i] = values[k];
+                            if (s.texture) {
+                              const glm::vec2 st = interp<3>(v, w.b, &Vertex::st);
+                              sink.st[0][i] = st.x;
+                              sink.st[1][i] = st.y;
+                            }
+                            if (sink.count == kCapacity) shadeSink();
+                          });
+    }
+    if (sink.count > 0) shadeSink();
     return count;
   }
 
@@ -1315,6 +1334,13 @@ struct Pipeline::Impl {
                      bool backFacing) {
     const std::size_t p = std::size_t(y) * std::size_t(fb.width) + std::size_t(x);
     if (!depthTest(s, p, z)) return;
+    shadeColor<N>(s, p, v, b, flatPrimary, flatSecondary, backFacing);
+  }
+
+  // A fragment's colours at pixel p (which passed the depth test), then the colour write.
+  template <int N>
+  void shadeColor(const PipelineState& s, std::size_t p, const Vertex* const* v, const float* b,
+                  const glm::vec4& flatPrimary, const glm::vec3& flatSecondary, bool backFacing) {
     glm::vec4 primary(0.0f);
     glm::vec3 secondary(0.0f);
     switch (s.shadeMode) {

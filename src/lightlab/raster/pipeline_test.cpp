@@ -347,8 +347,9 @@ TEST(Pipeline, LargeDrawsAreIdenticalForAnyThreadCount) {
 }
 
 // Random triangles in perspective (w from 0.5 to 3, some crossing the near plane) under every
-// depth function, flat and smooth, two-sided colours, secondary colours with and without the
-// colour sum: the SIMD span kernel and the one-pixel path give the same bits.
+// depth function, flat, smooth and per-pixel (lit, textured or not), two-sided colours,
+// secondary colours with and without the colour sum: the SIMD span kernels and the one-pixel
+// path give the same bits.
 TEST(Pipeline, SimdSpansEqualTheOnePixelPath) {
   auto draw = [](bool simd) {
     Framebuffer fb(203, 151);
@@ -363,8 +364,22 @@ TEST(Pipeline, SimdSpansEqualTheOnePixelPath) {
       v.back = {c(rng), c(rng), c(rng), 1.0f};
       v.frontSecondary = {c(rng), c(rng), c(rng)};
       v.backSecondary = {c(rng), c(rng), c(rng)};
+      v.pEye = {u(rng), u(rng), u(rng) - 4.0f};
+      v.nEye = {u(rng), u(rng), u(rng)};  // unnormalized: renormalized per pixel
+      v.color = v.front;
+      v.st = {u(rng), u(rng)};
       return v;
     };
+    auto lighting = std::make_shared<LightingState>();
+    lighting->lights[0].setEnabled(true);
+    lighting->lights[1].setEnabled(true);
+    lighting->lights[1].setPosition({1, 2, 0, 1});
+    lighting->lights[1].setDiffuse({0.5f, 0.4f, 0.9f, 1});
+    lighting->model.twoSide = true;
+    lighting->model.localViewer = true;
+    lighting->colorMaterial.enabled = true;
+    auto texture =
+        std::make_shared<Texture>(checkerTexture(8, 2, {255, 255, 255, 255}, {40, 90, 200, 255}));
     PipelineState s = stateFor(fb);
     fb.clearDepth(0.5f);
     for (int i = 0; i < 1200; ++i) {
@@ -372,8 +387,12 @@ TEST(Pipeline, SimdSpansEqualTheOnePixelPath) {
         s.depthTest = i % 400 != 0;
         s.depthFunc = DepthFunc((i / 40) % 8);
         s.depthMask = i % 120 != 40;
-        s.shadeMode = i % 200 < 60 ? ShadeMode::Flat : ShadeMode::Smooth;
-        s.twoSide = i % 80 == 0;
+        s.shadeMode = i % 200 < 60    ? ShadeMode::Flat
+                      : i % 200 < 120 ? ShadeMode::PerPixel
+                                      : ShadeMode::Smooth;
+        s.lighting = lighting;
+        s.texture = i % 240 == 80 ? texture : nullptr;
+        s.twoSide = i % 80 == 0 || i % 200 == 80;
         s.colorSum = i % 160 != 0;
         p.setState(s);
       }

@@ -39,4 +39,27 @@ struct SpanJob {
 /// Draws the job; returns the number of covered pixels (before the depth test).
 std::size_t rasterizeSpan(const SpanJob& job);
 
+/// Per-pixel lighting: the fragments that pass the depth test (whose depth is written) are
+/// appended to `sink` with their interpolated eye-space position, unit normal (n/|n|, or n when
+/// |n| = 0), vertex colour and (when `textured`) texture coordinates, as the one-pixel path
+/// computes them; `sink.full()` is called whenever fewer than a vector's lanes are left, and the
+/// caller shades and writes what the sink holds.
+struct FragmentSink {
+  static constexpr std::size_t kCapacity = 64;
+  static constexpr std::size_t kPadding = 64;  ///< room a vector store may write past the end
+  std::size_t count = 0;
+  std::uint32_t pixel[kCapacity + kPadding];  ///< y·stride + x
+  float in[10][kCapacity + kPadding];         ///< pEye xyz, nEye xyz, colour rgba
+  float st[2][kCapacity + kPadding];
+  void (*full)(void* context) = nullptr;
+  void* context = nullptr;
+};
+struct PerPixelJob {
+  SpanJob span;  ///< coverage and depth; its colour fields are unused
+  /// Per vertex: pEye (3), nEye (3), colour (4), st (2).
+  float attributes[3][12];
+  bool textured;
+};
+std::size_t rasterizePerPixelSpan(const PerPixelJob& job, FragmentSink& sink);
+
 }  // namespace lightlab::raster::detail
