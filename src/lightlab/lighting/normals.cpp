@@ -24,13 +24,4 @@ NormalTransform makeNormalTransform(const glm::mat4& eyeFromObject, bool normali
   return t;
 }
 
-glm::vec3 transformNormal(const NormalTransform& t, const glm::vec3& nObject) {
-  glm::vec3 n = t.matrix * nObject * t.rescale;
-  if (t.normalize) {
-    const float len = glm::length(n);
-    if (len > 0.0f) n /= len;
-  }
-  return n;
-}
-
 }  // namespace lightlab

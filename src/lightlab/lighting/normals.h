@@ -3,6 +3,7 @@
 // (GL_NORMALIZE). Without either, the lighting equation sees the normal's length as it is.
 #pragma once
 
+#include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
@@ -20,7 +21,15 @@ struct NormalTransform {
 NormalTransform makeNormalTransform(const glm::mat4& eyeFromObject, bool normalize,
                                     bool rescaleNormal);
 
-/// nObject → nEye. A zero normal stays zero under GL_NORMALIZE (it is not made NaN).
-glm::vec3 transformNormal(const NormalTransform& t, const glm::vec3& nObject);
+/// nObject → nEye. A zero normal stays zero under GL_NORMALIZE (it is not made NaN). Inline: the
+/// vertex stage calls it for every vertex.
+inline glm::vec3 transformNormal(const NormalTransform& t, const glm::vec3& nObject) {
+  glm::vec3 n = t.matrix * nObject * t.rescale;
+  if (t.normalize) {
+    const float len = glm::length(n);
+    if (len > 0.0f) n /= len;
+  }
+  return n;
+}
 
 }  // namespace lightlab
