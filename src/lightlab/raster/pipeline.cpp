@@ -129,11 +129,9 @@ struct Projected {
   std::uint8_t outcode;
 };
 
-// A triangle ready to rasterize: fixed-point edges, its vertices in the pool, and the
-// barycentric planes λ_k(x, y) = plane[k]·(x, y, 1) from the unsnapped window positions.
+// A triangle ready to rasterize: fixed-point edges and its vertices in the pool.
 struct Triangle {
   FixedTriangle fixed;
-  glm::vec3 plane[3];
   std::uint32_t v[3];       // pool indices, in the (counter-clockwise) order of `fixed`
   std::uint32_t provoking;  // pool index of the vertex whose colours flat shading uses
   std::uint32_t state;
@@ -342,7 +340,15 @@ struct Pipeline::Impl {
   // Every distinct state submitted since the last flush; the last one is current.
   std::vector<PipelineState> states;
   bool stateUsed = false;  // whether a buffered primitive refers to states.back()
+  // The buffered triangles: the first triangleCount of `triangles` (and of tileRects), which only
+  // grow, so that a frame like the last one neither reallocates nor clears them.
   std::vector<Triangle> triangles;
+  std::size_t triangleCount = 0;
+  // Per triangle, the tiles its bounds touch (what binning reads, kept apart from the triangle).
+  struct TileRect {
+    std::int16_t x0, y0, x1, y1;  // inclusive; x0 > x1 when no tile
+  };
+  std::vector<TileRect> tileRects;
   std::vector<Line> lines;
   std::vector<Point> points;
   std::vector<std::vector<std::uint32_t>> bins;
@@ -391,10 +397,37 @@ struct Pipeline::Impl {
     }
   }
 
+  // Room for n more triangles; returns the first one's index.
+  std::size_t addTriangles(std::size_t n) {
+    const std::size_t first = triangleCount;
+    triangleCount += n;
+    if (triangles.size() < triangleCount) {
+      triangles.resize(triangleCount);
+      tileRects.resize(triangleCount);
+    }
+    return first;
+  }
+
+  // The tiles of the framebuffer that pixel bounds touch.
+  TileRect tileRect(int minX, int minY, int maxX, int maxY) const {
+    if (maxX < 0 || maxY < 0 || minX >= fb.width || minY >= fb.height) return {1, 1, 0, 0};
+    return {std::int16_t(std::max(minX, 0) / kTileSize),
+            std::int16_t(std::max(minY, 0) / kTileSize),
+            std::int16_t(std::min(maxX, fb.width - 1) / kTileSize),
+            std::int16_t(std::min(maxY, fb.height - 1) / kTileSize)};
+  }
+
   void binTriangle(std::uint32_t index, int rowBegin, int rowEnd, std::vector<int>& busy) {
-    const FixedTriangle& f = triangles[index].fixed;
-    binRect(index | (kTriangle << kKindShift), f.minX, f.minY, f.maxX, f.maxY, rowBegin, rowEnd,
-            busy);
+    const TileRect& r = tileRects[index];
+    const std::uint32_t entry = index | (kTriangle << kKindShift);
+    const int y0 = std::max(int(r.y0), rowBegin), y1 = std::min(int(r.y1), rowEnd - 1);
+    for (int ty = y0; ty <= y1; ++ty) {
+      for (int tx = r.x0; tx <= r.x1; ++tx) {
+        std::vector<std::uint32_t>& bin = bins[std::size_t(ty * tilesX + tx)];
+        if (bin.empty()) busy.push_back(ty * tilesX + tx);
+        bin.push_back(entry);
+      }
+    }
   }
 
   // Bins the staged triangles [start, start + n) and the pieces of those that were clipped, in
@@ -567,15 +600,6 @@ struct Pipeline::Impl {
     t.v[0] = idx[0];
     t.v[1] = flipped ? idx[2] : idx[1];
     t.v[2] = flipped ? idx[1] : idx[2];
-    glm::vec2 v[3];
-    for (int k = 0; k < 3; ++k) v[k] = glm::vec2(projected[t.v[k]].window);
-    const float area =
-        (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y);
-    for (int k = 0; k < 3; ++k) {
-      const glm::vec2& a = v[(k + 1) % 3];
-      const glm::vec2& b = v[(k + 2) % 3];
-      t.plane[k] = glm::vec3(a.y - b.y, b.x - a.x, a.x * b.y - b.x * a.y) / area;
-    }
     t.provoking = provoking;
     t.state = state;
     t.backFacing = useBack;
@@ -623,7 +647,9 @@ struct Pipeline::Impl {
       const std::uint32_t piece[3] = {polygon[0], polygon[i], polygon[i + 1]};
       Triangle t;
       if (!setup(piece, provoking, useBack, state, t)) continue;
-      triangles.push_back(t);
+      const std::size_t index = addTriangles(1);
+      triangles[index] = t;
+      tileRects[index] = tileRect(t.fixed.minX, t.fixed.minY, t.fixed.maxX, t.fixed.maxY);
       ++stats.trianglesDrawn;
     }
   }
@@ -674,18 +700,21 @@ struct Pipeline::Impl {
     const auto base = std::uint32_t(poolBase);
     const int pv = std::clamp(provokingIndex, 0, 2);
     for (std::size_t first = 0; first < count;) {
-      if (triangles.size() >= kMaxBufferedTriangles) rasterizeBuffered(true);
-      const std::size_t n = std::min(count - first, kMaxBufferedTriangles - triangles.size());
+      if (triangleCount >= kMaxBufferedTriangles) rasterizeBuffered(true);
+      const std::size_t n = std::min(count - first, kMaxBufferedTriangles - triangleCount);
       const PipelineState& s = current();
       const std::uint32_t state = currentIndex();
-      const std::size_t start = triangles.size();
-      triangles.resize(start + n);
-      staged.resize(n);
+      const std::size_t start = addTriangles(n);
+      if (staged.size() < n) staged.resize(n);
       parallelFor(n, kParallelTriangles, [&](std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i) {
           const std::uint32_t* tri = indices + 3 * (first + i);
           const std::uint32_t idx[3] = {base + tri[0], base + tri[1], base + tri[2]};
-          staged[i] = stage(s, idx, idx[pv], state, triangles[start + i]);
+          Triangle& t = triangles[start + i];
+          staged[i] = stage(s, idx, idx[pv], state, t);
+          if (staged[i] == kReady) {
+            tileRects[start + i] = tileRect(t.fixed.minX, t.fixed.minY, t.fixed.maxX, t.fixed.maxY);
+          }
         }
       });
       // Clipping (rare) on this thread, its pieces after the staged triangles; then binning.
@@ -696,9 +725,9 @@ struct Pipeline::Impl {
         } else if (staged[i] == kNeedsClipping) {
           const std::uint32_t* tri = indices + 3 * (first + i);
           const std::uint32_t idx[3] = {base + tri[0], base + tri[1], base + tri[2]};
-          const auto begin = std::uint32_t(triangles.size());
+          const auto begin = std::uint32_t(triangleCount);
           clip(s, idx, idx[pv], state);
-          clippedRanges.push_back({begin, std::uint32_t(triangles.size())});
+          clippedRanges.push_back({begin, std::uint32_t(triangleCount)});
         }
       }
       binStaged(start, n);
@@ -992,7 +1021,7 @@ struct Pipeline::Impl {
   void clearBuffered(bool keepVertices) {
     for (int tile : busyTiles) bins[std::size_t(tile)].clear();
     busyTiles.clear();
-    triangles.clear();
+    triangleCount = 0;
     lines.clear();
     points.clear();
     if (!keepVertices) {
@@ -1083,17 +1112,32 @@ struct Pipeline::Impl {
     return (float(e0) * z[0] + float(e1) * z[1] + float(e2) * z[2]) * invArea2;
   }
 
+  // The barycentric planes λ_k(x, y) = plane[k]·(x, y, 1) from the unsnapped window positions
+  // (computed where the triangle is rasterized: a small triangle is drawn in one tile, and the
+  // triangle stays small in memory).
+  void planesOf(const Triangle& t, glm::vec3 (&plane)[3]) const {
+    glm::vec2 v[3];
+    for (int k = 0; k < 3; ++k) v[k] = glm::vec2(projected[t.v[k]].window);
+    const float area =
+        (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y);
+    for (int k = 0; k < 3; ++k) {
+      const glm::vec2& a = v[(k + 1) % 3];
+      const glm::vec2& b = v[(k + 2) % 3];
+      plane[k] = glm::vec3(a.y - b.y, b.x - a.x, a.x * b.y - b.x * a.y) / area;
+    }
+  }
+
   // The perspective-correct weights at pixel (x, y) (GL 2.1 eq. 3.6): barycentrics over w,
   // renormalized.
   struct Weights {
     float b[3];
   };
-  static Weights weightsAt(const Triangle& t, const float (&invW)[3], int x, int y) {
+  static Weights weightsAt(const glm::vec3 (&plane)[3], const float (&invW)[3], int x, int y) {
     Weights w;
     const glm::vec3 c(float(x) + 0.5f, float(y) + 0.5f, 1.0f);
-    w.b[0] = glm::dot(t.plane[0], c) * invW[0];
-    w.b[1] = glm::dot(t.plane[1], c) * invW[1];
-    w.b[2] = glm::dot(t.plane[2], c) * invW[2];
+    w.b[0] = glm::dot(plane[0], c) * invW[0];
+    w.b[1] = glm::dot(plane[1], c) * invW[1];
+    w.b[2] = glm::dot(plane[2], c) * invW[2];
     const float sum = 1.0f / (w.b[0] + w.b[1] + w.b[2]);
     w.b[0] *= sum, w.b[1] *= sum, w.b[2] *= sum;
     return w;
@@ -1122,8 +1166,8 @@ struct Pipeline::Impl {
       j.bias[k] = double(f.bias[k]);
       j.z[k] = projected[t.v[k]].window.z;
       j.invW[k] = projected[t.v[k]].invW;
-      j.plane[k] = t.plane[k];
     }
+    planesOf(t, j.plane);
     j.invArea2 = 1.0f / float(f.area2);
     j.depthTest = s.depthTest;
     j.depthWrite = s.depthTest && s.depthMask;
@@ -1173,13 +1217,15 @@ struct Pipeline::Impl {
     const float invArea2 = 1.0f / float(t.fixed.area2);
     // Flat colours need no weights, unless a texture is sampled.
     const bool weighted = s.shadeMode != ShadeMode::Flat || s.texture;
+    glm::vec3 plane[3];
+    if (weighted) planesOf(t, plane);
     forEachCoveredPixel(t.fixed, x0, y0, x1, y1,
                         [&](int x, int y, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
                           ++count;
                           const std::size_t p =
                               std::size_t(y) * std::size_t(fb.width) + std::size_t(x);
                           if (!depthTest(s, p, depthAt(z, invArea2, e0, e1, e2))) return;
-                          const Weights w = weighted ? weightsAt(t, invW, x, y) : Weights{};
+                          const Weights w = weighted ? weightsAt(plane, invW, x, y) : Weights{};
                           shadeColor<3>(s, p, v, w.b, flatPrimary, flatSecondary, t.backFacing);
                         });
     return count;
@@ -1231,13 +1277,15 @@ struct Pipeline::Impl {
       const float invW[3] = {projected[t.v[0]].invW, projected[t.v[1]].invW,
                              projected[t.v[2]].invW};
       const float invArea2 = 1.0f / float(t.fixed.area2);
+      glm::vec3 plane[3];
+      planesOf(t, plane);
       forEachCoveredPixel(t.fixed, x0, y0, x1, y1,
                           [&](int x, int y, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
                             ++count;
                             const std::size_t p =
                                 std::size_t(y) * std::size_t(fb.width) + std::size_t(x);
                             if (!depthTest(s, p, depthAt(z, invArea2, e0, e1, e2))) return;
-                            const Weights w = weightsAt(t, invW, x, y);
+                            const Weights w = weightsAt(plane, invW, x, y);
                             const glm::vec3 pEye = interp<3>(v, w.b, &Vertex::pEye);
                             glm::vec3 n = interp<3>(v, w.b, &Vertex::nEye);
                             const float len = glm::length(n);
