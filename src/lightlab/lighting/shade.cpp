@@ -20,6 +20,38 @@
 
 #include "lightlab/lighting/shade.h"
 
+// Outside the per-target code: this file is compiled once per SIMD target.
+#ifndef LIGHTLAB_SHADE_COLOR_MATERIAL
+#define LIGHTLAB_SHADE_COLOR_MATERIAL
+namespace lightlab {
+// Colour material: the tracked material parameter(s) of `side` become the vertex colour (for the
+// scalar MaterialColors and for the kernel's vectors alike).
+template <class Color, class Materials>
+HWY_INLINE void applyColorMaterial(const ColorMaterial& cm, Face side, const Color& color,
+                                   Materials& m) {
+  if (!cm.enabled || (cm.face != Face::FrontAndBack && cm.face != side)) return;
+  switch (cm.mode) {
+    case ColorMaterialMode::Emission:
+      m.emission = color;
+      break;
+    case ColorMaterialMode::Ambient:
+      m.ambient = color;
+      break;
+    case ColorMaterialMode::Diffuse:
+      m.diffuse = color;
+      break;
+    case ColorMaterialMode::Specular:
+      m.specular = color;
+      break;
+    case ColorMaterialMode::AmbientAndDiffuse:
+      m.ambient = color;
+      m.diffuse = color;
+      break;
+  }
+}
+}  // namespace lightlab
+#endif
+
 HWY_BEFORE_NAMESPACE();
 namespace lightlab {
 namespace HWY_NAMESPACE {
@@ -165,27 +197,7 @@ MaterialV materialFor(const LightingState& s, Face side, const V4& color) {
   const Material& mat = s.material(side);
   MaterialV m{splat4(mat.ambient()), splat4(mat.diffuse()), splat4(mat.specular()),
               splat4(mat.emission()), mat.shininess()};
-  const ColorMaterial& cm = s.colorMaterial;
-  if (cm.enabled && (cm.face == Face::FrontAndBack || cm.face == side)) {
-    switch (cm.mode) {
-      case ColorMaterialMode::Emission:
-        m.emission = color;
-        break;
-      case ColorMaterialMode::Ambient:
-        m.ambient = color;
-        break;
-      case ColorMaterialMode::Diffuse:
-        m.diffuse = color;
-        break;
-      case ColorMaterialMode::Specular:
-        m.specular = color;
-        break;
-      case ColorMaterialMode::AmbientAndDiffuse:
-        m.ambient = color;
-        m.diffuse = color;
-        break;
-    }
-  }
+  applyColorMaterial(s.colorMaterial, side, color, m);
   return m;
 }
 
@@ -486,27 +498,7 @@ struct OneVertex {
 MaterialColors effectiveMaterial(const LightingState& state, Face side, const glm::vec4& color) {
   const Material& mat = state.material(side);
   MaterialColors m{mat.ambient(), mat.diffuse(), mat.specular(), mat.emission(), mat.shininess()};
-  const ColorMaterial& cm = state.colorMaterial;
-  if (cm.enabled && (cm.face == Face::FrontAndBack || cm.face == side)) {
-    switch (cm.mode) {
-      case ColorMaterialMode::Emission:
-        m.emission = color;
-        break;
-      case ColorMaterialMode::Ambient:
-        m.ambient = color;
-        break;
-      case ColorMaterialMode::Diffuse:
-        m.diffuse = color;
-        break;
-      case ColorMaterialMode::Specular:
-        m.specular = color;
-        break;
-      case ColorMaterialMode::AmbientAndDiffuse:
-        m.ambient = color;
-        m.diffuse = color;
-        break;
-    }
-  }
+  applyColorMaterial(state.colorMaterial, side, color, m);
   return m;
 }
 

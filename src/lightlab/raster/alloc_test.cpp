@@ -13,23 +13,14 @@
 namespace lightlab::raster {
 namespace {
 
-Scene sphereScene(Shading shading, int size) {
-  Scene s;
-  s.width = s.height = size;
-  s.camera.viewFromWorld = glm::lookAt(glm::vec3(0, 0, 3), glm::vec3(0), glm::vec3(0, 1, 0));
-  s.shading = shading;
-  s.lighting.lights[0].setEnabled(true);
-  s.lighting.lights[0].setPosition(glm::vec4(1, 1, 1, 0));
-  s.lighting.lights[1].setEnabled(true);
-  s.lighting.lights[1].setPosition(glm::vec4(-2, 0, 1, 1));
-  Object o;
-  o.mesh = testing::uvSphere(1.0f, 96, 48);  // 9,000 triangles: the parallel setup paths
-  o.front.setSpecular(glm::vec4(0.8f));
-  o.front.setShininess(24.0f);
-  s.objects.push_back(o);
-  o.worldFromObject = glm::translate(glm::mat4(1.0f), glm::vec3(0.5f, 0, -1));
-  o.mesh = testing::uvSphere(1.0f, 8, 4);  // a small draw between large ones
-  s.objects.push_back(o);
+// Two large spheres (9,000 triangles each: the parallel setup paths) with a small one between.
+Scene threeSpheres(Shading shading) {
+  Scene s = testing::sphereScene(shading, 200);
+  s.objects[0].mesh = testing::uvSphere(1.0f, 96, 48);
+  Object small = s.objects[0];
+  small.worldFromObject = glm::translate(glm::mat4(1.0f), glm::vec3(0.5f, 0, -1));
+  small.mesh = testing::uvSphere(1.0f, 8, 4);
+  s.objects.push_back(small);
   s.objects.push_back(s.objects[0]);
   return s;
 }
@@ -38,7 +29,7 @@ Scene sphereScene(Shading shading, int size) {
 // (large objects take the parallel setup and binning paths; several shading models).
 TEST(Raster, RenderingAgainAllocatesNothing) {
   for (Shading shading : {Shading::Gouraud, Shading::Flat, Shading::Phong, Shading::Interpolated}) {
-    const Scene s = sphereScene(shading, 200);
+    const Scene s = threeSpheres(shading);
     Renderer renderer({.threads = 2, .progress = {}});
     renderer.render(s);
     renderer.render(s);

@@ -1161,8 +1161,8 @@ struct Pipeline::Impl {
     for (int k = 0; k < 3; ++k) {
       const int a = (k + 1) % 3, b = (k + 2) % 3;
       j.edge[k] = double(edgeValue(f, k, px, py));
-      j.stepX[k] = double(-(f.y[b] - f.y[a]) * kSubpixelOne);
-      j.stepY[k] = double((f.x[b] - f.x[a]) * kSubpixelOne);
+      j.stepX[k] = double(-(std::int64_t{f.y[b]} - f.y[a]) * kSubpixelOne);
+      j.stepY[k] = double((std::int64_t{f.x[b]} - f.x[a]) * kSubpixelOne);
       j.bias[k] = double(f.bias[k]);
       j.z[k] = projected[t.v[k]].window.z;
       j.invW[k] = projected[t.v[k]].invW;

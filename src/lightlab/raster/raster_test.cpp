@@ -24,23 +24,7 @@
 namespace lightlab::raster {
 namespace {
 
-Scene sphereScene(Shading shading, int size = 96) {
-  Scene s;
-  s.width = s.height = size;
-  s.camera.viewFromWorld = glm::lookAt(glm::vec3(0, 0, 3), glm::vec3(0), glm::vec3(0, 1, 0));
-  s.shading = shading;
-  s.lighting.lights[0].setEnabled(true);
-  s.lighting.lights[0].setPosition(glm::vec4(1, 1, 1, 0));
-  s.lighting.lights[1].setEnabled(true);
-  s.lighting.lights[1].setPosition(glm::vec4(-2, 0, 1, 1));
-  s.lighting.lights[1].setDiffuse(glm::vec4(0.3f, 0.3f, 0.8f, 1));
-  Object o;
-  o.mesh = testing::uvSphere(1.0f, 24, 12);
-  o.front.setSpecular(glm::vec4(0.8f));
-  o.front.setShininess(24.0f);
-  s.objects.push_back(o);
-  return s;
-}
+using testing::sphereScene;
 
 TEST(Raster, OutputIsIdenticalForAnyThreadCount) {
   for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {

@@ -19,12 +19,15 @@ inline std::int64_t toFixed(float w) {
   return std::llrint(double{w} * double(kSubpixelOne));
 }
 
-/// A counter-clockwise (positive area) triangle in fixed-point window coordinates, y up.
+/// A counter-clockwise (positive area) triangle in fixed-point window coordinates, y up. The
+/// coordinates fit 32 bits (the pipeline keeps window positions within a few viewports of
+/// ±32768 pixels: below 2^27 in 1/256 pixel); edge functions are evaluated in 64 bits. Small,
+/// because a frame may buffer a hundred thousand of them.
 struct FixedTriangle {
-  std::int64_t x[3], y[3];
+  std::int32_t x[3], y[3];
   std::int64_t area2;  ///< twice the signed area, > 0
   // Edge k runs from vertex (k+1)%3 to (k+2)%3: it is opposite vertex k.
-  std::int64_t bias[3];        ///< 0 for edges that own their pixels, −1 for the others
+  std::int8_t bias[3];         ///< 0 for edges that own their pixels, −1 for the others
   int minX, minY, maxX, maxY;  ///< pixel bounds (inclusive), before any clamping
 };
 
@@ -47,13 +50,13 @@ inline bool setupTriangle(const std::int64_t (&x)[3], const std::int64_t (&y)[3]
   flipped = a < 0;
   const int order[3] = {0, flipped ? 2 : 1, flipped ? 1 : 2};
   for (int i = 0; i < 3; ++i) {
-    t.x[i] = x[order[i]];
-    t.y[i] = y[order[i]];
+    t.x[i] = std::int32_t(x[order[i]]);
+    t.y[i] = std::int32_t(y[order[i]]);
   }
   t.area2 = flipped ? -a : a;
   for (int k = 0; k < 3; ++k) {
     const int j = (k + 1) % 3, l = (k + 2) % 3;
-    t.bias[k] = ownsEdge(t.x[l] - t.x[j], t.y[l] - t.y[j]) ? 0 : -1;
+    t.bias[k] = ownsEdge(std::int64_t{t.x[l]} - t.x[j], std::int64_t{t.y[l]} - t.y[j]) ? 0 : -1;
   }
   const auto [mnx, mxx] = std::minmax({t.x[0], t.x[1], t.x[2]});
   const auto [mny, mxy] = std::minmax({t.y[0], t.y[1], t.y[2]});
@@ -73,7 +76,8 @@ inline bool setupTriangle(const std::int64_t (&x)[3], const std::int64_t (&y)[3]
 /// k, ≥ 0 inside. Exact in 64-bit integers.
 inline std::int64_t edgeValue(const FixedTriangle& t, int k, std::int64_t px, std::int64_t py) {
   const int j = (k + 1) % 3, l = (k + 2) % 3;
-  return (t.x[l] - t.x[j]) * (py - t.y[j]) - (t.y[l] - t.y[j]) * (px - t.x[j]);
+  return (std::int64_t{t.x[l]} - t.x[j]) * (py - t.y[j]) -
+         (std::int64_t{t.y[l]} - t.y[j]) * (px - t.x[j]);
 }
 
 /// Calls f(x, y, e0, e1, e2) for every pixel of [x0, x1] × [y0, y1] whose centre the triangle
@@ -95,7 +99,7 @@ void forEachCoveredPixel(const FixedTriangle& t, int x0, int y0, int x1, int y1,
     std::int64_t step[3];
     for (int k = 0; k < 3; ++k) {
       const int j = (k + 1) % 3, l = (k + 2) % 3;
-      step[k] = -(t.y[l] - t.y[j]) * kSubpixelOne;
+      step[k] = -(std::int64_t{t.y[l]} - t.y[j]) * kSubpixelOne;
     }
     for (int x = x0; x <= x1; ++x) {
       if (e[0] + t.bias[0] >= 0 && e[1] + t.bias[1] >= 0 && e[2] + t.bias[2] >= 0) {

@@ -5,6 +5,8 @@
 #include <memory>
 #include <numbers>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "lightlab/scene/scene.h"
 
 namespace lightlab::testing {
@@ -56,6 +58,26 @@ inline std::shared_ptr<Mesh> grid(float h, int n) {
     }
   }
   return m;
+}
+
+/// A 96-pixel (or `size`) square of one 24 × 12 sphere at the origin, seen from (0, 0, 3), lit by a
+/// directional and a point light: the raster tests' common frame.
+inline Scene sphereScene(Shading shading, int size = 96) {
+  Scene s;
+  s.width = s.height = size;
+  s.camera.viewFromWorld = glm::lookAt(glm::vec3(0, 0, 3), glm::vec3(0), glm::vec3(0, 1, 0));
+  s.shading = shading;
+  s.lighting.lights[0].setEnabled(true);
+  s.lighting.lights[0].setPosition(glm::vec4(1, 1, 1, 0));
+  s.lighting.lights[1].setEnabled(true);
+  s.lighting.lights[1].setPosition(glm::vec4(-2, 0, 1, 1));
+  s.lighting.lights[1].setDiffuse(glm::vec4(0.3f, 0.3f, 0.8f, 1));
+  Object o;
+  o.mesh = uvSphere(1.0f, 24, 12);
+  o.front.setSpecular(glm::vec4(0.8f));
+  o.front.setShininess(24.0f);
+  s.objects.push_back(o);
+  return s;
 }
 
 }  // namespace lightlab::testing
