@@ -21,6 +21,15 @@ find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
 
+# The SIMD kernels (lighting/shade.cpp, raster/span.cpp) are compiled for these Highway targets
+# and pick the best one at run time: AVX-512 (AVX3), AVX2, and the portable one (HWY_SCALAR with
+# GCC 12, any CPU). SSSE3, SSE4 and AVX3_DL are left out: each target is a full copy of the
+# kernels (build time), SSE-only CPUs are over ten years old, and AVX3_DL adds nothing the kernels
+# use. Every target gives the same bits (tests Shade.SameBitsOnEveryTarget and
+# Pipeline.SimdSpansEqualTheOnePixelPath run each one).
+set(LIGHTLAB_HWY_DISABLED_TARGETS "(HWY_SSSE3|HWY_SSE4|HWY_AVX3_DL)")
+add_compile_definitions("HWY_DISABLED_TARGETS=${LIGHTLAB_HWY_DISABLED_TARGETS}")
+
 enable_testing()
 include(GoogleTest)
 

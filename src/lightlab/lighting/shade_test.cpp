@@ -12,6 +12,7 @@
 
 #include "lightlab/lighting/normals.h"
 #include "lightlab/lighting/placement.h"
+#include "lightlab/lighting/simd.h"
 
 namespace lightlab {
 namespace {
@@ -350,52 +351,68 @@ TEST(Shade, ThirtyTwoLightsAllContribute) {
   EXPECT_NEAR(b.front.colors.primary.b, 0.96f, 1e-5f);
 }
 
-TEST(Shade, BatchEqualsScalarBitForBit) {
-  LightingState s;
-  s.model.twoSide = true;
-  s.model.localViewer = true;
-  s.model.colorControl = ColorControl::SeparateSpecularColor;
-  s.colorMaterial = {true, Face::Front, ColorMaterialMode::Diffuse};
-  s.front.setSpecular(glm::vec4(0.7f));
-  s.front.setShininess(20.0f);
-  s.back.setDiffuse(glm::vec4(0.1f, 0.9f, 0.4f, 1));
-  s.lights[0].setEnabled(true);
-  s.lights[1].setEnabled(true);
-  s.lights[1].setPosition(glm::vec4(1, 2, 0, 1));
-  s.lights[1].setDiffuse(glm::vec4(0.5f, 0.2f, 0.9f, 1));
-  s.lights[1].setSpecular(glm::vec4(1));
-  s.lights[1].setSpotCutoff(60.0f);
-  s.lights[1].setSpotDirection(glm::vec3(0, -1, -1));
-  s.lights[1].setLinearAttenuation(0.2f);
+// A state that exercises every branch of the kernel, and random inputs for it.
+struct BatchCase {
+  LightingState state;
+  static constexpr std::size_t n = 37;  // not a multiple of any lane width
+  std::vector<float> in[10];
 
-  constexpr std::size_t n = 37;  // not a multiple of any lane width
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<float> u(-1, 1);
-  std::vector<float> in[10], out[16];
-  for (auto& v : in) v.resize(n);
-  for (auto& v : out) v.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int k = 0; k < 6; ++k) in[k][i] = u(rng) * (k < 3 ? 3.0f : 1.0f);
-    for (int k = 6; k < 10; ++k) in[k][i] = 0.5f + 0.5f * u(rng);
+  BatchCase() {
+    LightingState& s = state;
+    s.model.twoSide = true;
+    s.model.localViewer = true;
+    s.model.colorControl = ColorControl::SeparateSpecularColor;
+    s.colorMaterial = {true, Face::Front, ColorMaterialMode::Diffuse};
+    s.front.setSpecular(glm::vec4(0.7f));
+    s.front.setShininess(20.0f);
+    s.back.setDiffuse(glm::vec4(0.1f, 0.9f, 0.4f, 1));
+    s.lights[0].setEnabled(true);
+    s.lights[1].setEnabled(true);
+    s.lights[1].setPosition(glm::vec4(1, 2, 0, 1));
+    s.lights[1].setDiffuse(glm::vec4(0.5f, 0.2f, 0.9f, 1));
+    s.lights[1].setSpecular(glm::vec4(1));
+    s.lights[1].setSpotCutoff(60.0f);
+    s.lights[1].setSpotDirection(glm::vec3(0, -1, -1));
+    s.lights[1].setLinearAttenuation(0.2f);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(-1, 1);
+    for (auto& v : in) v.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (int k = 0; k < 6; ++k) in[k][i] = u(rng) * (k < 3 ? 3.0f : 1.0f);
+      for (int k = 6; k < 10; ++k) in[k][i] = 0.5f + 0.5f * u(rng);
+    }
   }
-  VertexBatch batch{n,
-                    in[0].data(),
-                    in[1].data(),
-                    in[2].data(),
-                    in[3].data(),
-                    in[4].data(),
-                    in[5].data(),
-                    in[6].data(),
-                    in[7].data(),
-                    in[8].data(),
-                    in[9].data()};
-  auto planes = [&](int k) {
-    return ColorPlanes{out[k].data(), out[k + 1].data(), out[k + 2].data(), out[k + 3].data()};
-  };
-  shadeBatch(s, batch, {planes(0), planes(4), planes(8), planes(12)});
-  for (std::size_t i = 0; i < n; ++i) {
-    const ShadeResult r = shade(s, {in[0][i], in[1][i], in[2][i]}, {in[3][i], in[4][i], in[5][i]},
-                                {in[6][i], in[7][i], in[8][i], in[9][i]});
+
+  // The 16 output planes: front/back primary, front/back secondary, RGBA each.
+  std::vector<std::vector<float>> shadeBatch() const {
+    std::vector<std::vector<float>> out(16, std::vector<float>(n));
+    const VertexBatch batch{n,
+                            in[0].data(),
+                            in[1].data(),
+                            in[2].data(),
+                            in[3].data(),
+                            in[4].data(),
+                            in[5].data(),
+                            in[6].data(),
+                            in[7].data(),
+                            in[8].data(),
+                            in[9].data()};
+    auto planes = [&](int k) {
+      return ColorPlanes{out[k].data(), out[k + 1].data(), out[k + 2].data(), out[k + 3].data()};
+    };
+    lightlab::shadeBatch(state, batch, {planes(0), planes(4), planes(8), planes(12)});
+    return out;
+  }
+};
+
+TEST(Shade, BatchEqualsScalarBitForBit) {
+  const BatchCase b;
+  const std::vector<std::vector<float>> out = b.shadeBatch();
+  for (std::size_t i = 0; i < b.n; ++i) {
+    const auto& in = b.in;
+    const ShadeResult r =
+        shade(b.state, {in[0][i], in[1][i], in[2][i]}, {in[3][i], in[4][i], in[5][i]},
+              {in[6][i], in[7][i], in[8][i], in[9][i]});
     const glm::vec4 expected[4] = {r.front.primary, r.back.primary, r.front.secondary,
                                    r.back.secondary};
     for (int p = 0; p < 4; ++p) {
@@ -403,6 +420,24 @@ TEST(Shade, BatchEqualsScalarBitForBit) {
         EXPECT_EQ(out[std::size_t(4 * p + c)][i], expected[p][c]) << "vertex " << i;
       }
     }
+  }
+}
+
+// Every SIMD target this build runs here (AVX-512, AVX2, the portable scalar one) gives the bits
+// the portable one gives: the kernel uses only correctly rounded operations, no fused multiply-add.
+TEST(Shade, SameBitsOnEveryTarget) {
+  const BatchCase b;
+  const std::vector<std::int64_t> targets = simd::targets();
+  ASSERT_FALSE(targets.empty());
+  std::vector<std::vector<float>> reference;
+  {
+    const simd::ForceTarget portable(targets.back());
+    reference = b.shadeBatch();
+  }
+  for (const std::int64_t t : targets) {
+    const simd::ForceTarget force(t);
+    EXPECT_EQ(simd::chosenTarget(), t);
+    EXPECT_EQ(b.shadeBatch(), reference) << simd::targetName(t);
   }
 }
 

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstring>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -1105,11 +1106,12 @@ struct Pipeline::Impl {
     fragments += count;
   }
 
-  // Depth at a covered pixel, from the snapped positions (the exact edge values), which is what
-  // matches Mesa's visibility where surfaces nearly touch.
-  static float depthAt(const float (&z)[3], float invArea2, std::int64_t e0, std::int64_t e1,
-                       std::int64_t e2) {
-    return (float(e0) * z[0] + float(e1) * z[1] + float(e2) * z[2]) * invArea2;
+  // Every plane of a triangle is evaluated from one reference pixel of the triangle (not of the
+  // tile): a pixel's values do not depend on which tile or path draws it.
+  DepthPlane depthPlaneOf(const Triangle& t) const {
+    const float z[3] = {projected[t.v[0]].window.z, projected[t.v[1]].window.z,
+                        projected[t.v[2]].window.z};
+    return depthPlane(t.fixed, z, t.fixed.minX, t.fixed.minY);
   }
 
   // The barycentric planes λ_k(x, y) = plane[k]·(x, y, 1) from the unsnapped window positions
@@ -1127,8 +1129,99 @@ struct Pipeline::Impl {
     }
   }
 
+  // A smooth triangle's colours as planes (SmoothColors): the barycentrics of the unsnapped
+  // window positions in double, relative to vertex 0, from the depth plane's reference pixel.
+  detail::SmoothColors smoothColorsOf(const Triangle& t, bool colorSum) const {
+    glm::dvec2 v[3];
+    double invW[3];
+    for (int k = 0; k < 3; ++k) {
+      v[k] = glm::dvec2(glm::vec2(projected[t.v[k]].window));
+      invW[k] = projected[t.v[k]].invW;
+    }
+    const double area =
+        (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y);
+    detail::SmoothColors sc;
+    sc.perspective = !(invW[0] == invW[1] && invW[1] == invW[2]);
+    // Affine colours from the pixel origin with float gradients, as llvmpipe's setup computes
+    // them (its rounding decides exact ties such as 127.5); perspective ones in double from the
+    // triangle's corner pixel.
+    sc.refX = sc.perspective ? t.fixed.minX : 0;
+    sc.refY = sc.perspective ? t.fixed.minY : 0;
+    const double cx = double(sc.refX) + 0.5, cy = double(sc.refY) + 0.5;
+    double gx[3], gy[3], at[3];  // λ_k's change per pixel right and up, and its value at ref
+    for (int k = 0; k < 3; ++k) {
+      const glm::dvec2& a = v[(k + 1) % 3];
+      const glm::dvec2& b = v[(k + 2) % 3];
+      gx[k] = (a.y - b.y) / area;
+      gy[k] = (b.x - a.x) / area;
+      at[k] = ((a.y - b.y) * cx + (b.x - a.x) * cy + (a.x * b.y - b.x * a.y)) / area;
+    }
+    const Vertex* u[3] = {&vertexPool[t.v[0]], &vertexPool[t.v[1]], &vertexPool[t.v[2]]};
+    auto channel = [&](const Vertex& w, int c) {
+      const glm::vec4& p = t.backFacing ? w.back : w.front;
+      const glm::vec3& q = t.backFacing ? w.backSecondary : w.frontSecondary;
+      return double(c < 4 ? p[c] : q[c - 4]);
+    };
+    // A secondary colour that is zero at every vertex adds exactly zero (up to the sign of a zero
+    // primary channel, which the 8-bit conversion does not see): it is left out.
+    bool secondary = false;
+    for (int k = 0; k < 3; ++k) {
+      for (int c = 4; c < 7; ++c) secondary = secondary || channel(*u[k], c) != 0.0;
+    }
+    sc.channels = colorSum && secondary ? 7 : 4;
+    // Affine: c = a0 + Σ_{k=1,2} (a_k − a0)·λ_k. Perspective: the same sum with λ_k·invW_k, over
+    // D = Σ_k λ_k·invW_k.
+    const double scale[3] = {sc.perspective ? invW[0] : 1.0, sc.perspective ? invW[1] : 1.0,
+                             sc.perspective ? invW[2] : 1.0};
+    if (!sc.perspective) {
+      // llvmpipe's setup: float gradients from the window positions relative to vertex 0.
+      const glm::vec2 w0(projected[t.v[0]].window), w1(projected[t.v[1]].window),
+          w2(projected[t.v[2]].window);
+      const float dx01 = w0.x - w1.x, dy01 = w0.y - w1.y, dx20 = w2.x - w0.x, dy20 = w2.y - w0.y;
+      const float oneOverArea = 1.0f / (dx01 * dy20 - dx20 * dy01);
+      for (int c = 0; c < sc.channels; ++c) {
+        const float a0 = float(channel(*u[0], c));
+        const float da01 = a0 - float(channel(*u[1], c)), da20 = float(channel(*u[2], c)) - a0;
+        const float dadx = (da01 * dy20 - dy01 * da20) * oneOverArea;
+        const float dady = (da20 * dx01 - dx20 * da01) * oneOverArea;
+        sc.dx[c] = dadx;
+        sc.dy[c] = dady;
+        sc.c[c] = float(double(a0) + double(dadx) * (cx - double(w0.x)) +
+                        double(dady) * (cy - double(w0.y)));
+        sc.base[c] = a0;
+      }
+      return sc;
+    }
+    for (int c = 0; c < sc.channels; ++c) {
+      const double a0 = channel(*u[0], c);
+      double dx = 0.0, dy = 0.0, c0 = 0.0;
+      for (int k = 1; k < 3; ++k) {
+        const double d = (channel(*u[k], c) - a0) * scale[k];
+        dx += d * gx[k];
+        dy += d * gy[k];
+        c0 += d * at[k];
+      }
+      sc.dx[c] = float(dx);
+      sc.dy[c] = float(dy);
+      sc.c[c] = float(sc.perspective ? c0 : a0 + c0);
+      sc.base[c] = float(a0);
+    }
+    if (sc.perspective) {
+      double ddx = 0.0, ddy = 0.0, dc = 0.0;
+      for (int k = 0; k < 3; ++k) {
+        ddx += invW[k] * gx[k];
+        ddy += invW[k] * gy[k];
+        dc += invW[k] * at[k];
+      }
+      sc.ddx = float(ddx);
+      sc.ddy = float(ddy);
+      sc.dc = float(dc);
+    }
+    return sc;
+  }
+
   // The perspective-correct weights at pixel (x, y) (GL 2.1 eq. 3.6): barycentrics over w,
-  // renormalized.
+  // renormalized (per-pixel lighting and texture coordinates).
   struct Weights {
     float b[3];
   };
@@ -1143,32 +1236,20 @@ struct Pipeline::Impl {
     return w;
   }
 
-  // A flat or Gouraud triangle over at least a few pixels per row, untextured and without colour
-  // masks, is drawn by the SIMD span kernel (the same arithmetic, several pixels at a time).
-  // The coverage and depth part of a span job for the triangle within [x0, x1] × [y0, y1];
-  // false when no pixel is left.
-  bool spanCoverage(const Triangle& t, const PipelineState& s, int x0, int y0, int x1, int y1,
-                    detail::SpanJob& j) {
-    const FixedTriangle& f = t.fixed;
-    j.x0 = std::max(x0, f.minX);
-    j.y0 = std::max(y0, f.minY);
-    j.x1 = std::min(x1, f.maxX);
-    j.y1 = std::min(y1, f.maxY);
-    if (j.x0 > j.x1 || j.y0 > j.y1) return false;
-    const std::int64_t half = kSubpixelOne / 2;
-    const std::int64_t px = (std::int64_t{j.x0} << kSubpixelBits) + half;
-    const std::int64_t py = (std::int64_t{j.y0} << kSubpixelBits) + half;
-    for (int k = 0; k < 3; ++k) {
-      const int a = (k + 1) % 3, b = (k + 2) % 3;
-      j.edge[k] = double(edgeValue(f, k, px, py));
-      j.stepX[k] = double(-(std::int64_t{f.y[b]} - f.y[a]) * kSubpixelOne);
-      j.stepY[k] = double((std::int64_t{f.x[b]} - f.x[a]) * kSubpixelOne);
-      j.bias[k] = double(f.bias[k]);
-      j.z[k] = projected[t.v[k]].window.z;
-      j.invW[k] = projected[t.v[k]].invW;
+  // The coverage, depth and weight part of a span job for the triangle within
+  // [x0, x1] × [y0, y1].
+  void spanCoverage(const Triangle& t, const PipelineState& s, int x0, int y0, int x1, int y1,
+                    bool weighted, detail::SpanJob& j) {
+    j.x0 = x0;
+    j.y0 = y0;
+    j.x1 = x1;
+    j.y1 = y1;
+    j.triangle = &t.fixed;
+    j.depthPlane = depthPlaneOf(t);
+    if (weighted) {
+      planesOf(t, j.plane);
+      for (int k = 0; k < 3; ++k) j.invW[k] = projected[t.v[k]].invW;
     }
-    planesOf(t, j.plane);
-    j.invArea2 = 1.0f / float(f.area2);
     j.depthTest = s.depthTest;
     j.depthWrite = s.depthTest && s.depthMask;
     j.depthFunc = s.depthFunc;
@@ -1176,26 +1257,24 @@ struct Pipeline::Impl {
     static_assert(sizeof(glm::u8vec4) == sizeof(std::uint32_t));
     j.color = reinterpret_cast<std::uint32_t*>(fb.color.data());
     j.stride = std::size_t(fb.width);
-    return true;
   }
 
+  // A flat or Gouraud triangle over at least a few pixels per row, untextured and without colour
+  // masks, is drawn by the SIMD span kernel (the same arithmetic, several pixels at a time).
   std::size_t rasterizeSpans(const Triangle& t, const PipelineState& s, int x0, int y0, int x1,
                              int y1) {
     detail::SpanJob j;
-    if (!spanCoverage(t, s, x0, y0, x1, y1, j)) return 0;
+    spanCoverage(t, s, x0, y0, x1, y1, false, j);
     j.flat = s.shadeMode == ShadeMode::Flat;
-    auto setColors = [&](int k, const Vertex& v) {
-      const glm::vec4& p = t.backFacing ? v.back : v.front;
-      const glm::vec3& q = t.backFacing ? v.backSecondary : v.frontSecondary;
-      for (int c = 0; c < 4; ++c) j.primary[k][c] = p[c];
-      for (int c = 0; c < 3; ++c) j.secondary[k][c] = q[c];
-    };
     if (j.flat) {
-      for (int k = 0; k < 3; ++k) setColors(k, vertexPool[t.provoking]);
+      const Vertex& provoking = vertexPool[t.provoking];
+      const glm::u8vec4 rgba =
+          colorBytes(s, t.backFacing ? provoking.back : provoking.front,
+                     t.backFacing ? provoking.backSecondary : provoking.frontSecondary);
+      std::memcpy(&j.flatColor, &rgba, sizeof j.flatColor);
     } else {
-      for (int k = 0; k < 3; ++k) setColors(k, vertexPool[t.v[k]]);
+      j.colors = smoothColorsOf(t, s.colorSum);
     }
-    j.colorSum = s.colorSum;
     return detail::rasterizeSpan(j);
   }
 
@@ -1206,28 +1285,38 @@ struct Pipeline::Impl {
       return rasterizeSpans(t, s, x0, y0, x1, y1);
     }
     std::size_t count = 0;
-    const Vertex* v[3] = {&vertexPool[t.v[0]], &vertexPool[t.v[1]], &vertexPool[t.v[2]]};
-    const float z[3] = {projected[t.v[0]].window.z, projected[t.v[1]].window.z,
-                        projected[t.v[2]].window.z};
-    const float invW[3] = {projected[t.v[0]].invW, projected[t.v[1]].invW, projected[t.v[2]].invW};
+    const DepthPlane depth = depthPlaneOf(t);
     const Vertex& provoking = vertexPool[t.provoking];
     const glm::vec4& flatPrimary = t.backFacing ? provoking.back : provoking.front;
     const glm::vec3& flatSecondary =
         t.backFacing ? provoking.backSecondary : provoking.frontSecondary;
-    const float invArea2 = 1.0f / float(t.fixed.area2);
-    // Flat colours need no weights, unless a texture is sampled.
-    const bool weighted = s.shadeMode != ShadeMode::Flat || s.texture;
+    const bool smooth = s.shadeMode != ShadeMode::Flat;
+    detail::SmoothColors colors;
+    if (smooth) colors = smoothColorsOf(t, s.colorSum);
+    // Texture coordinates interpolate with the perspective weights.
     glm::vec3 plane[3];
-    if (weighted) planesOf(t, plane);
-    forEachCoveredPixel(t.fixed, x0, y0, x1, y1,
-                        [&](int x, int y, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
-                          ++count;
-                          const std::size_t p =
-                              std::size_t(y) * std::size_t(fb.width) + std::size_t(x);
-                          if (!depthTest(s, p, depthAt(z, invArea2, e0, e1, e2))) return;
-                          const Weights w = weighted ? weightsAt(plane, invW, x, y) : Weights{};
-                          shadeColor<3>(s, p, v, w.b, flatPrimary, flatSecondary, t.backFacing);
-                        });
+    if (s.texture) planesOf(t, plane);
+    const float invW[3] = {projected[t.v[0]].invW, projected[t.v[1]].invW, projected[t.v[2]].invW};
+    const Vertex* v[3] = {&vertexPool[t.v[0]], &vertexPool[t.v[1]], &vertexPool[t.v[2]]};
+    forEachCoveredRow(t.fixed, x0, y0, x1, y1, [&](int y, int first, int last) {
+      count += std::size_t(last - first + 1);
+      const std::size_t row = std::size_t(y) * std::size_t(fb.width);
+      for (int x = first; x <= last; ++x) {
+        const std::size_t p = row + std::size_t(x);
+        if (!depthTest(s, p, depthAt(depth, x, y))) continue;
+        glm::vec4 primary = flatPrimary;
+        glm::vec3 secondary = flatSecondary;
+        if (smooth) {
+          float c[detail::SmoothColors::kMaxChannels] = {};
+          colors.at(x - colors.refX, y - colors.refY, c);
+          primary = {c[0], c[1], c[2], c[3]};
+          secondary = colors.channels > 4 ? glm::vec3(c[4], c[5], c[6]) : glm::vec3(0.0f);
+        }
+        glm::vec2 st(0.0f);
+        if (s.texture) st = interp<3>(v, weightsAt(plane, invW, x, y).b, &Vertex::st);
+        writeColor(s, p, primary, secondary, st);
+      }
+    });
     return count;
   }
 
@@ -1262,7 +1351,7 @@ struct Pipeline::Impl {
     std::size_t count = 0;
     if (simd && std::min(x1, t.fixed.maxX) - std::max(x0, t.fixed.minX) >= kSpanMinWidth) {
       detail::PerPixelJob j;
-      if (!spanCoverage(t, s, x0, y0, x1, y1, j.span)) return 0;
+      spanCoverage(t, s, x0, y0, x1, y1, true, j.span);
       for (int k = 0; k < 3; ++k) {
         const Vertex& u = *v[k];
         const float a[12] = {u.pEye.x,  u.pEye.y,  u.pEye.z,  u.nEye.x,  u.nEye.y, u.nEye.z,
@@ -1272,37 +1361,35 @@ struct Pipeline::Impl {
       j.textured = s.texture != nullptr;
       count = detail::rasterizePerPixelSpan(j, sink);
     } else {
-      const float z[3] = {projected[t.v[0]].window.z, projected[t.v[1]].window.z,
-                          projected[t.v[2]].window.z};
+      const DepthPlane depth = depthPlaneOf(t);
       const float invW[3] = {projected[t.v[0]].invW, projected[t.v[1]].invW,
                              projected[t.v[2]].invW};
-      const float invArea2 = 1.0f / float(t.fixed.area2);
       glm::vec3 plane[3];
       planesOf(t, plane);
-      forEachCoveredPixel(t.fixed, x0, y0, x1, y1,
-                          [&](int x, int y, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
-                            ++count;
-                            const std::size_t p =
-                                std::size_t(y) * std::size_t(fb.width) + std::size_t(x);
-                            if (!depthTest(s, p, depthAt(z, invArea2, e0, e1, e2))) return;
-                            const Weights w = weightsAt(plane, invW, x, y);
-                            const glm::vec3 pEye = interp<3>(v, w.b, &Vertex::pEye);
-                            glm::vec3 n = interp<3>(v, w.b, &Vertex::nEye);
-                            const float len = glm::length(n);
-                            if (len > 0.0f) n /= len;
-                            const glm::vec4 color = interp<3>(v, w.b, &Vertex::color);
-                            const std::size_t i = sink.count++;
-                            sink.pixel[i] = std::uint32_t(p);
-                            const float values[10] = {pEye.x, pEye.y,  pEye.z,  n.x,     n.y,
-                                                      n.z,    color.r, color.g, color.b, color.a};
-                            for (int k = 0; k < 10; ++k) sink.in[k][i] = values[k];
-                            if (s.texture) {
-                              const glm::vec2 st = interp<3>(v, w.b, &Vertex::st);
-                              sink.st[0][i] = st.x;
-                              sink.st[1][i] = st.y;
-                            }
-                            if (sink.count == kCapacity) shadeSink();
-                          });
+      forEachCoveredRow(t.fixed, x0, y0, x1, y1, [&](int y, int first, int last) {
+        count += std::size_t(last - first + 1);
+        for (int x = first; x <= last; ++x) {
+          const std::size_t p = std::size_t(y) * std::size_t(fb.width) + std::size_t(x);
+          if (!depthTest(s, p, depthAt(depth, x, y))) continue;
+          const Weights w = weightsAt(plane, invW, x, y);
+          const glm::vec3 pEye = interp<3>(v, w.b, &Vertex::pEye);
+          glm::vec3 n = interp<3>(v, w.b, &Vertex::nEye);
+          const float len = glm::length(n);
+          if (len > 0.0f) n /= len;
+          const glm::vec4 color = interp<3>(v, w.b, &Vertex::color);
+          const std::size_t i = sink.count++;
+          sink.pixel[i] = std::uint32_t(p);
+          const float values[10] = {pEye.x, pEye.y,  pEye.z,  n.x,     n.y,
+                                    n.z,    color.r, color.g, color.b, color.a};
+          for (int k = 0; k < 10; ++k) sink.in[k][i] = values[k];
+          if (s.texture) {
+            const glm::vec2 st = interp<3>(v, w.b, &Vertex::st);
+            sink.st[0][i] = st.x;
+            sink.st[1][i] = st.y;
+          }
+          if (sink.count == kCapacity) shadeSink();
+        }
+      });
     }
     if (sink.count > 0) shadeSink();
     return count;
@@ -1360,13 +1447,19 @@ struct Pipeline::Impl {
     return true;
   }
 
+  // The colour sum and the conversion to 8 bits (GL 2.1 §3.9, §2.14.9).
+  static glm::u8vec4 colorBytes(const PipelineState& s, const glm::vec4& primary,
+                                const glm::vec3& secondary) {
+    const glm::vec4 c = s.colorSum ? primary + glm::vec4(secondary, 0.0f) : primary;
+    return {toUnorm8(c.r), toUnorm8(c.g), toUnorm8(c.b), toUnorm8(c.a)};
+  }
+
   // Texturing combines with the primary colour; the secondary colour is added after it
   // (GL 2.1 §3.9: colour sum), which keeps highlights white over a texture.
   void writeColor(const PipelineState& s, std::size_t p, glm::vec4 primary,
                   const glm::vec3& secondary, const glm::vec2& st) {
     if (s.texture) primary = applyTexEnv(s.texEnv, primary, sampleTexture(*s.texture, st));
-    const glm::vec4 c = s.colorSum ? primary + glm::vec4(secondary, 0.0f) : primary;
-    const glm::u8vec4 rgba(toUnorm8(c.r), toUnorm8(c.g), toUnorm8(c.b), toUnorm8(c.a));
+    const glm::u8vec4 rgba = colorBytes(s, primary, secondary);
     if (glm::all(s.colorMask)) {
       fb.color[p] = rgba;
     } else {

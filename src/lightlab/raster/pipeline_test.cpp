@@ -7,6 +7,9 @@
 #include <limits>
 #include <random>
 #include <stdexcept>
+#include <vector>
+
+#include "lightlab/lighting/simd.h"
 
 namespace lightlab::raster {
 namespace {
@@ -401,12 +404,19 @@ TEST(Pipeline, SimdSpansEqualTheOnePixelPath) {
     p.flush();
     return fb;
   };
-  const Framebuffer simd = draw(true), reference = draw(false);
-  EXPECT_EQ(simd.color, reference.color);
-  EXPECT_EQ(simd.depth, reference.depth);
+  const Framebuffer reference = draw(false);
   std::size_t drawn = 0;
-  for (const glm::u8vec4& c : simd.color) drawn += c != glm::u8vec4(0);
-  EXPECT_GT(drawn, simd.color.size() / 2);  // the test draws, and over most of the frame
+  for (const glm::u8vec4& c : reference.color) drawn += c != glm::u8vec4(0);
+  EXPECT_GT(drawn, reference.color.size() / 2);  // the test draws, and over most of the frame
+  // On every SIMD target this build runs here (AVX-512, AVX2, scalar).
+  const std::vector<std::int64_t> targets = simd::targets();
+  ASSERT_FALSE(targets.empty());
+  for (const std::int64_t t : targets) {
+    const simd::ForceTarget force(t);
+    const Framebuffer vectorized = draw(true);
+    EXPECT_EQ(vectorized.color, reference.color) << simd::targetName(t);
+    EXPECT_EQ(vectorized.depth, reference.depth) << simd::targetName(t);
+  }
 }
 
 // Indexed triangles, copied or written in place, draw what one triangle() call per triangle draws;

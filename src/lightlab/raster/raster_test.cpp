@@ -4,12 +4,15 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
 #include <random>
 #include <string_view>
 #include <tuple>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -95,6 +98,67 @@ TEST(Raster, SharedEdgesCoverEachPixelExactlyOnce) {
   }
   for (int i = 0; i < size * size; ++i)
     ASSERT_EQ(count[i], 1) << "pixel " << i % size << "," << i / size;
+}
+
+// The row runs the rasterizer draws are exactly the pixels the per-pixel edge test covers, for
+// random triangles of every size (to far beyond the rectangle) and rectangles cutting them.
+TEST(Raster, CoveredRowsAreThePixelsTheEdgeTestCovers) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  int covered = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const float scale = i % 3 == 0 ? 6.0f : i % 3 == 1 ? 70.0f : 3000.0f;
+    std::int64_t x[3], y[3];
+    for (int k = 0; k < 3; ++k) {
+      // Some vertices on pixel centres and sub-pixel lines, to exercise ties.
+      const float fx = 32.0f + (unit(rng) - 0.5f) * scale, fy = 32.0f + (unit(rng) - 0.5f) * scale;
+      x[k] = toFixed(i % 5 == 0 ? std::floor(fx) + 0.5f : fx);
+      y[k] = toFixed(i % 7 == 0 ? std::floor(fy) + 0.5f : fy);
+    }
+    FixedTriangle t;
+    bool flipped;
+    if (!setupTriangle(x, y, t, flipped)) continue;
+    const int x0 = int(unit(rng) * 40.0f), y0 = int(unit(rng) * 40.0f);
+    const int x1 = x0 + int(unit(rng) * 40.0f), y1 = y0 + int(unit(rng) * 40.0f);
+    std::vector<std::pair<int, int>> byPixel, byRow;
+    forEachCoveredPixel(t, x0, y0, x1, y1,
+                        [&](int px, int py, auto, auto, auto) { byPixel.emplace_back(px, py); });
+    int lastRow = y0 - 1;
+    forEachCoveredRow(t, x0, y0, x1, y1, [&](int py, int first, int last) {
+      EXPECT_GT(py, lastRow);  // rows in order, each once
+      EXPECT_LE(first, last);
+      lastRow = py;
+      for (int px = first; px <= last; ++px) byRow.emplace_back(px, py);
+    });
+    ASSERT_EQ(byRow, byPixel) << "triangle " << i;
+    covered += int(byPixel.size());
+  }
+  EXPECT_GT(covered, 100000);  // the rectangles do cut the triangles
+}
+
+// Depth from the plane through the snapped vertices: a constant depth exactly, a sloped one within
+// float rounding of the exact barycentric interpolation.
+TEST(Raster, DepthPlaneInterpolatesTheSnappedVertices) {
+  const std::int64_t x[3] = {toFixed(3.2f), toFixed(60.7f), toFixed(20.1f)};
+  const std::int64_t y[3] = {toFixed(2.9f), toFixed(10.3f), toFixed(55.5f)};
+  FixedTriangle t;
+  bool flipped;
+  ASSERT_TRUE(setupTriangle(x, y, t, flipped));
+  const float flatZ[3] = {0.3f, 0.3f, 0.3f};
+  const DepthPlane flat = depthPlane(t, flatZ, t.minX, t.minY);
+  const float z[3] = {0.1f, 0.9f, 0.5f};
+  const DepthPlane sloped = depthPlane(t, z, t.minX, t.minY);
+  int pixels = 0;
+  forEachCoveredPixel(
+      t, 0, 0, 63, 63, [&](int px, int py, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
+        ++pixels;
+        EXPECT_EQ(depthAt(flat, px, py), 0.3f);
+        const double a = double(t.area2);
+        const double exact =
+            (double(e0) * double(z[0]) + double(e1) * double(z[1]) + double(e2) * double(z[2])) / a;
+        EXPECT_NEAR(depthAt(sloped, px, py), exact, 2e-7);
+      });
+  EXPECT_GT(pixels, 1000);
 }
 
 TEST(Raster, TopLeftRuleOwnsLeftAndBottomEdgesInWindowCoordinates) {

@@ -110,4 +110,90 @@ void forEachCoveredPixel(const FixedTriangle& t, int x0, int y0, int x1, int y1,
   }
 }
 
+/// Calls f(y, xFirst, xLast) for every row of [x0, x1] × [y0, y1] with covered pixels: exactly
+/// the pixels forEachCoveredPixel visits (a triangle is convex: one run per row), found per row
+/// with one exact integer division for each edge that crosses the rectangle.
+template <class F>
+void forEachCoveredRow(const FixedTriangle& t, int x0, int y0, int x1, int y1, F&& f) {
+  x0 = std::max(x0, t.minX);
+  y0 = std::max(y0, t.minY);
+  x1 = std::min(x1, t.maxX);
+  y1 = std::min(y1, t.maxY);
+  if (x0 > x1 || y0 > y1) return;
+  const std::int64_t half = kSubpixelOne / 2;
+  const std::int64_t px = (std::int64_t{x0} << kSubpixelBits) + half;
+  const std::int64_t py = (std::int64_t{y0} << kSubpixelBits) + half;
+  const std::int64_t width = x1 - x0, height = y1 - y0;
+  // The edges whose sign changes inside the rectangle: value + bias at (x0, y0), per pixel right
+  // (stepX) and per row up (stepY). An edge passing at all four corners passes everywhere.
+  std::int64_t value[3], stepX[3], stepY[3];
+  int active = 0;
+  for (int k = 0; k < 3; ++k) {
+    const int j = (k + 1) % 3, l = (k + 2) % 3;
+    const std::int64_t v = edgeValue(t, k, px, py) + t.bias[k];
+    const std::int64_t sx = -(std::int64_t{t.y[l]} - t.y[j]) * kSubpixelOne;
+    const std::int64_t sy = (std::int64_t{t.x[l]} - t.x[j]) * kSubpixelOne;
+    const std::int64_t lo =
+        v + std::min<std::int64_t>(0, sx * width) + std::min<std::int64_t>(0, sy * height);
+    const std::int64_t hi =
+        v + std::max<std::int64_t>(0, sx * width) + std::max<std::int64_t>(0, sy * height);
+    if (lo >= 0) continue;
+    if (hi < 0) return;
+    value[active] = v;
+    stepX[active] = sx;
+    stepY[active] = sy;
+    ++active;
+  }
+  for (int y = y0; y <= y1; ++y) {
+    std::int64_t first = x0, last = x1;
+    for (int k = 0; k < active; ++k) {
+      const std::int64_t v = value[k], sx = stepX[k];
+      value[k] += stepY[k];
+      // Covered where v + sx·(x − x0) ≥ 0.
+      if (sx > 0) {
+        if (v < 0) first = std::max(first, x0 + (-v + sx - 1) / sx);
+      } else if (sx < 0) {
+        last = v < 0 ? x0 - 1 : std::min(last, x0 + v / -sx);
+      } else if (v < 0) {
+        last = x0 - 1;
+      }
+    }
+    if (first <= last) f(y, int(first), int(last));
+  }
+}
+
+/// Depth over the pixel centres of a triangle: the plane through its snapped vertices (the edge
+/// functions' barycentrics, computed in double relative to vertex 0, so a constant depth comes
+/// out exactly), evaluated in float from the reference pixel (refX, refY):
+/// z = dx·(x − refX) + (dy·(y − refY) + c). Every path that draws a triangle's pixels uses it.
+struct DepthPlane {
+  float dx, dy, c;
+  int refX, refY;
+};
+
+inline DepthPlane depthPlane(const FixedTriangle& t, const float (&z)[3], int refX, int refY) {
+  const std::int64_t half = kSubpixelOne / 2;
+  const std::int64_t px = (std::int64_t{refX} << kSubpixelBits) + half;
+  const std::int64_t py = (std::int64_t{refY} << kSubpixelBits) + half;
+  const double inv = 1.0 / double(t.area2);
+  double dx = 0.0, dy = 0.0, c = 0.0;
+  for (int k = 1; k < 3; ++k) {
+    const int j = (k + 1) % 3, l = (k + 2) % 3;
+    const double dz = double(z[k]) - double(z[0]);
+    dx += dz * double(-(std::int64_t{t.y[l]} - t.y[j]) * kSubpixelOne);
+    dy += dz * double((std::int64_t{t.x[l]} - t.x[j]) * kSubpixelOne);
+    c += dz * double(edgeValue(t, k, px, py));
+  }
+  return {float(dx * inv), float(dy * inv), float(double(z[0]) + c * inv), refX, refY};
+}
+
+/// The row part of depthAt, shared by the one-pixel path and the SIMD kernel.
+inline float depthRow(const DepthPlane& p, int y) {
+  return p.dy * float(y - p.refY) + p.c;
+}
+
+inline float depthAt(const DepthPlane& p, int x, int y) {
+  return p.dx * float(x - p.refX) + depthRow(p, y);
+}
+
 }  // namespace lightlab::raster

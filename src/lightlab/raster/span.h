@@ -1,8 +1,9 @@
-// The inner loop of triangle rasterization in SIMD lanes (Highway, dispatched per CPU): coverage
-// from exact edge values, early depth test, perspective-correct interpolation of per-vertex
-// colours, colour sum and the 8-bit colour write, for flat and Gouraud triangles without
-// texturing or colour masks. It computes exactly what the pipeline's one-pixel path computes
-// (the same IEEE operations in the same order, lane by lane), so either may draw any pixel.
+// The inner loop of triangle rasterization in SIMD lanes (Highway, dispatched per CPU): per-row
+// coverage runs from the exact edge functions, early depth test against the depth plane,
+// perspective-correct colours from per-triangle planes, colour sum and the 8-bit colour write, for
+// flat and Gouraud triangles without texturing or colour masks. It computes exactly what the
+// pipeline's one-pixel path computes (the same IEEE operations in the same order, lane by lane, no
+// fused multiply-add), so either may draw any pixel.
 #pragma once
 
 #include <cstddef>
@@ -10,25 +11,50 @@
 
 #include <glm/vec3.hpp>
 
+#include "lightlab/raster/setup.h"
 #include "lightlab/scene/scene.h"
 
 namespace lightlab::raster::detail {
 
+/// Colours across a smooth-shaded triangle as planes over pixels (x, y), from the reference pixel
+/// (refX, refY) (fx = x − refX, fy = y − refY; row terms row_c = dy_c·fy + c_c):
+///  - affine (the three w equal): colour_c = dx_c·fx + row_c;
+///  - perspective (GL 2.1 eq. 3.6): colour_c = base_c + (dx_c·fx + row_c) · (1 / D),
+///    D = ddx·fx + (ddy·fy + dc), base_c = the channel at vertex 0.
+/// A channel equal at all three vertices comes out exactly. Channels: primary RGBA, then the
+/// secondary RGB when it is added (colour sum).
+struct SmoothColors {
+  static constexpr int kMaxChannels = 7;
+  bool perspective = false;
+  int channels = 4;
+  int refX = 0, refY = 0;
+  float dx[kMaxChannels], dy[kMaxChannels], c[kMaxChannels], base[kMaxChannels];
+  float ddx = 0.0f, ddy = 0.0f, dc = 1.0f;
+
+  float denominatorRow(int fy) const { return ddy * float(fy) + dc; }
+  float row(int channel, int fy) const { return dy[channel] * float(fy) + c[channel]; }
+  /// Channel values at (fx, fy) into out[channels], as the SIMD kernel computes them.
+  void at(int fx, int fy, float* out) const {
+    if (perspective) {
+      const float r = 1.0f / (ddx * float(fx) + denominatorRow(fy));
+      for (int k = 0; k < channels; ++k) out[k] = base[k] + (dx[k] * float(fx) + row(k, fy)) * r;
+    } else {
+      for (int k = 0; k < channels; ++k) out[k] = dx[k] * float(fx) + row(k, fy);
+    }
+  }
+};
+
 struct SpanJob {
-  int x0, y0, x1, y1;  ///< the pixels to visit (inclusive), inside the triangle's bounds
-  /// Edge k at the centre of pixel (x0, y0), and its change per pixel right and per pixel up:
-  /// exact integers (below 2^53) held in doubles. A pixel is covered when every e_k + bias_k ≥ 0.
-  double edge[3], stepX[3], stepY[3], bias[3];
-  /// Depth: (float(e0)·z0 + float(e1)·z1 + float(e2)·z2) · invArea2.
-  float z[3];
-  float invArea2;
-  /// Perspective-correct weights b_k = (plane_k · (x + ½, y + ½, 1)) · invW_k, renormalized.
+  int x0, y0, x1, y1;             ///< the pixels to visit (inclusive)
+  const FixedTriangle* triangle;  ///< coverage (forEachCoveredRow)
+  DepthPlane depthPlane;
+  /// Perspective-correct weights b_k = (plane_k · (x + ½, y + ½, 1)) · invW_k, renormalized
+  /// (per-pixel lighting only).
   glm::vec3 plane[3];
   float invW[3];
-  bool flat;  ///< colours are primary[0], secondary[0] everywhere (no interpolation)
-  float primary[3][4];
-  float secondary[3][3];
-  bool colorSum;
+  bool flat;                ///< every covered pixel gets flatColor
+  std::uint32_t flatColor;  ///< RGBA8, little-endian
+  SmoothColors colors;      ///< when not flat
   bool depthTest, depthWrite;
   DepthFunc depthFunc;
   float* depth;          ///< row y starts at depth + y·stride
@@ -55,7 +81,7 @@ struct FragmentSink {
   void* context = nullptr;
 };
 struct PerPixelJob {
-  SpanJob span;  ///< coverage and depth; its colour fields are unused
+  SpanJob span;  ///< coverage, depth and weights; its colour fields are unused
   /// Per vertex: pEye (3), nEye (3), colour (4), st (2).
   float attributes[3][12];
   bool textured;

@@ -1,0 +1,31 @@
+// The SIMD targets lightlab's kernels (lighting/shade.cpp, raster/span.cpp) are compiled for, the
+// one chosen at run time, and a way to force one (tests check that every target gives the same
+// bits; the benchmark prints which one ran).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace lightlab::simd {
+
+/// Highway target bits (HWY_AVX3, HWY_AVX2, HWY_SCALAR, ...) that were compiled and that this
+/// CPU runs, best first.
+std::vector<std::int64_t> targets();
+
+/// Its name as Highway spells it ("AVX3", "AVX2", "SCALAR").
+std::string targetName(std::int64_t target);
+
+/// The target the kernels dispatch to now.
+std::int64_t chosenTarget();
+
+/// Until the guard goes out of scope, the kernels run `target` (one of targets()).
+class ForceTarget {
+ public:
+  explicit ForceTarget(std::int64_t target);
+  ~ForceTarget();
+  ForceTarget(const ForceTarget&) = delete;
+  ForceTarget& operator=(const ForceTarget&) = delete;
+};
+
+}  // namespace lightlab::simd
