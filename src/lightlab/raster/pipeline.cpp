@@ -289,8 +289,14 @@ void Framebuffer::clearColor(const glm::vec4& rgba, std::optional<PixelRect> rec
   const glm::u8vec4 c(toUnorm8(rgba.r), toUnorm8(rgba.g), toUnorm8(rgba.b), toUnorm8(rgba.a));
   const Span s = clampRect(*this, rect);
   for (int y = s.y0; y < s.y1; ++y) {
+    const std::size_t row = std::size_t(y) * std::size_t(width);
+    if (glm::all(mask)) {
+      std::fill_n(color.begin() + std::ptrdiff_t(row + std::size_t(s.x0)), std::max(s.x1 - s.x0, 0),
+                  c);
+      continue;
+    }
     for (int x = s.x0; x < s.x1; ++x) {
-      glm::u8vec4& p = color[std::size_t(y) * std::size_t(width) + std::size_t(x)];
+      glm::u8vec4& p = color[row + std::size_t(x)];
       for (int k = 0; k < 4; ++k) {
         if (mask[k]) p[k] = c[k];
       }
@@ -1129,94 +1135,74 @@ struct Pipeline::Impl {
     }
   }
 
-  // A smooth triangle's colours as planes (SmoothColors): the barycentrics of the unsnapped
-  // window positions in double, relative to vertex 0, from the depth plane's reference pixel.
+  // A smooth triangle's colours as planes (SmoothColors), from its unsnapped window positions
+  // and the colours of the side it shows.
   detail::SmoothColors smoothColorsOf(const Triangle& t, bool colorSum) const {
-    glm::dvec2 v[3];
+    float a[3][detail::SmoothColors::kMaxChannels];  // per vertex: primary RGBA, secondary RGB
     double invW[3];
-    for (int k = 0; k < 3; ++k) {
-      v[k] = glm::dvec2(glm::vec2(projected[t.v[k]].window));
-      invW[k] = projected[t.v[k]].invW;
-    }
-    const double area =
-        (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y);
-    detail::SmoothColors sc;
-    sc.perspective = !(invW[0] == invW[1] && invW[1] == invW[2]);
-    // Affine colours from the pixel origin with float gradients, as llvmpipe's setup computes
-    // them (its rounding decides exact ties such as 127.5); perspective ones in double from the
-    // triangle's corner pixel.
-    sc.refX = sc.perspective ? t.fixed.minX : 0;
-    sc.refY = sc.perspective ? t.fixed.minY : 0;
-    const double cx = double(sc.refX) + 0.5, cy = double(sc.refY) + 0.5;
-    double gx[3], gy[3], at[3];  // λ_k's change per pixel right and up, and its value at ref
-    for (int k = 0; k < 3; ++k) {
-      const glm::dvec2& a = v[(k + 1) % 3];
-      const glm::dvec2& b = v[(k + 2) % 3];
-      gx[k] = (a.y - b.y) / area;
-      gy[k] = (b.x - a.x) / area;
-      at[k] = ((a.y - b.y) * cx + (b.x - a.x) * cy + (a.x * b.y - b.x * a.y)) / area;
-    }
-    const Vertex* u[3] = {&vertexPool[t.v[0]], &vertexPool[t.v[1]], &vertexPool[t.v[2]]};
-    auto channel = [&](const Vertex& w, int c) {
-      const glm::vec4& p = t.backFacing ? w.back : w.front;
-      const glm::vec3& q = t.backFacing ? w.backSecondary : w.frontSecondary;
-      return double(c < 4 ? p[c] : q[c - 4]);
-    };
-    // A secondary colour that is zero at every vertex adds exactly zero (up to the sign of a zero
-    // primary channel, which the 8-bit conversion does not see): it is left out.
+    glm::vec2 w[3];
     bool secondary = false;
     for (int k = 0; k < 3; ++k) {
-      for (int c = 4; c < 7; ++c) secondary = secondary || channel(*u[k], c) != 0.0;
+      const Vertex& u = vertexPool[t.v[k]];
+      const glm::vec4& p = t.backFacing ? u.back : u.front;
+      const glm::vec3& q = t.backFacing ? u.backSecondary : u.frontSecondary;
+      a[k][0] = p.r, a[k][1] = p.g, a[k][2] = p.b, a[k][3] = p.a;
+      a[k][4] = q.r, a[k][5] = q.g, a[k][6] = q.b;
+      secondary = secondary || q != glm::vec3(0.0f);
+      invW[k] = projected[t.v[k]].invW;
+      w[k] = glm::vec2(projected[t.v[k]].window);
     }
+    detail::SmoothColors sc;
+    // A secondary colour that is zero at every vertex adds exactly zero (up to the sign of a zero
+    // primary channel, which the 8-bit conversion does not see): it is left out.
     sc.channels = colorSum && secondary ? 7 : 4;
-    // Affine: c = a0 + Σ_{k=1,2} (a_k − a0)·λ_k. Perspective: the same sum with λ_k·invW_k, over
-    // D = Σ_k λ_k·invW_k.
-    const double scale[3] = {sc.perspective ? invW[0] : 1.0, sc.perspective ? invW[1] : 1.0,
-                             sc.perspective ? invW[2] : 1.0};
+    sc.perspective = !(invW[0] == invW[1] && invW[1] == invW[2]);
     if (!sc.perspective) {
-      // llvmpipe's setup: float gradients from the window positions relative to vertex 0.
-      const glm::vec2 w0(projected[t.v[0]].window), w1(projected[t.v[1]].window),
-          w2(projected[t.v[2]].window);
-      const float dx01 = w0.x - w1.x, dy01 = w0.y - w1.y, dx20 = w2.x - w0.x, dy20 = w2.y - w0.y;
+      // Affine: from the pixel origin, with llvmpipe's float gradients relative to vertex 0 (its
+      // rounding decides exact ties such as 127.5).
+      const float dx01 = w[0].x - w[1].x, dy01 = w[0].y - w[1].y;
+      const float dx20 = w[2].x - w[0].x, dy20 = w[2].y - w[0].y;
       const float oneOverArea = 1.0f / (dx01 * dy20 - dx20 * dy01);
+      const double ox = 0.5 - double(w[0].x), oy = 0.5 - double(w[0].y);
       for (int c = 0; c < sc.channels; ++c) {
-        const float a0 = float(channel(*u[0], c));
-        const float da01 = a0 - float(channel(*u[1], c)), da20 = float(channel(*u[2], c)) - a0;
+        const float da01 = a[0][c] - a[1][c], da20 = a[2][c] - a[0][c];
         const float dadx = (da01 * dy20 - dy01 * da20) * oneOverArea;
         const float dady = (da20 * dx01 - dx20 * da01) * oneOverArea;
         sc.dx[c] = dadx;
         sc.dy[c] = dady;
-        sc.c[c] = float(double(a0) + double(dadx) * (cx - double(w0.x)) +
-                        double(dady) * (cy - double(w0.y)));
-        sc.base[c] = a0;
+        sc.c[c] = float(double(a[0][c]) + double(dadx) * ox + double(dady) * oy);
+        sc.base[c] = a[0][c];
       }
       return sc;
     }
+    // Perspective (GL 2.1 eq. 3.6): c = a0 + Σ_{k=1,2} (a_k − a0)·invW_k·λ_k / Σ_k invW_k·λ_k,
+    // the barycentrics λ_k of the unsnapped window positions in double, from the triangle's
+    // corner pixel.
+    sc.refX = t.fixed.minX;
+    sc.refY = t.fixed.minY;
+    const double cx = double(sc.refX) + 0.5, cy = double(sc.refY) + 0.5;
+    const double x0 = w[0].x, y0 = w[0].y, x1 = w[1].x, y1 = w[1].y, x2 = w[2].x, y2 = w[2].y;
+    const double inv = 1.0 / ((x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0));
+    // λ_k's change per pixel right (gx) and up (gy), and its value at the reference pixel, each
+    // times invW_k.
+    const double gx[3] = {(y1 - y2) * inv * invW[0], (y2 - y0) * inv * invW[1],
+                          (y0 - y1) * inv * invW[2]};
+    const double gy[3] = {(x2 - x1) * inv * invW[0], (x0 - x2) * inv * invW[1],
+                          (x1 - x0) * inv * invW[2]};
+    const double at[3] = {((x1 - cx) * (y2 - cy) - (x2 - cx) * (y1 - cy)) * inv * invW[0],
+                          ((x2 - cx) * (y0 - cy) - (x0 - cx) * (y2 - cy)) * inv * invW[1],
+                          ((x0 - cx) * (y1 - cy) - (x1 - cx) * (y0 - cy)) * inv * invW[2]};
     for (int c = 0; c < sc.channels; ++c) {
-      const double a0 = channel(*u[0], c);
-      double dx = 0.0, dy = 0.0, c0 = 0.0;
-      for (int k = 1; k < 3; ++k) {
-        const double d = (channel(*u[k], c) - a0) * scale[k];
-        dx += d * gx[k];
-        dy += d * gy[k];
-        c0 += d * at[k];
-      }
-      sc.dx[c] = float(dx);
-      sc.dy[c] = float(dy);
-      sc.c[c] = float(sc.perspective ? c0 : a0 + c0);
-      sc.base[c] = float(a0);
+      const double d1 = double(a[1][c]) - double(a[0][c]);
+      const double d2 = double(a[2][c]) - double(a[0][c]);
+      sc.dx[c] = float(d1 * gx[1] + d2 * gx[2]);
+      sc.dy[c] = float(d1 * gy[1] + d2 * gy[2]);
+      sc.c[c] = float(d1 * at[1] + d2 * at[2]);
+      sc.base[c] = a[0][c];
     }
-    if (sc.perspective) {
-      double ddx = 0.0, ddy = 0.0, dc = 0.0;
-      for (int k = 0; k < 3; ++k) {
-        ddx += invW[k] * gx[k];
-        ddy += invW[k] * gy[k];
-        dc += invW[k] * at[k];
-      }
-      sc.ddx = float(ddx);
-      sc.ddy = float(ddy);
-      sc.dc = float(dc);
-    }
+    sc.ddx = float(gx[0] + gx[1] + gx[2]);
+    sc.ddy = float(gy[0] + gy[1] + gy[2]);
+    sc.dc = float(at[0] + at[1] + at[2]);
     return sc;
   }
 
@@ -1285,20 +1271,25 @@ struct Pipeline::Impl {
       return rasterizeSpans(t, s, x0, y0, x1, y1);
     }
     std::size_t count = 0;
-    const DepthPlane depth = depthPlaneOf(t);
     const Vertex& provoking = vertexPool[t.provoking];
     const glm::vec4& flatPrimary = t.backFacing ? provoking.back : provoking.front;
     const glm::vec3& flatSecondary =
         t.backFacing ? provoking.backSecondary : provoking.frontSecondary;
     const bool smooth = s.shadeMode != ShadeMode::Flat;
+    // The planes are set up at the first covered row: many small triangles cover no pixel centre.
+    bool ready = false;
+    DepthPlane depth;
     detail::SmoothColors colors;
-    if (smooth) colors = smoothColorsOf(t, s.colorSum);
-    // Texture coordinates interpolate with the perspective weights.
-    glm::vec3 plane[3];
-    if (s.texture) planesOf(t, plane);
+    glm::vec3 plane[3];  // texture coordinates interpolate with the perspective weights
     const float invW[3] = {projected[t.v[0]].invW, projected[t.v[1]].invW, projected[t.v[2]].invW};
     const Vertex* v[3] = {&vertexPool[t.v[0]], &vertexPool[t.v[1]], &vertexPool[t.v[2]]};
     forEachCoveredRow(t.fixed, x0, y0, x1, y1, [&](int y, int first, int last) {
+      if (!ready) {
+        ready = true;
+        depth = depthPlaneOf(t);
+        if (smooth) colors = smoothColorsOf(t, s.colorSum);
+        if (s.texture) planesOf(t, plane);
+      }
       count += std::size_t(last - first + 1);
       const std::size_t row = std::size_t(y) * std::size_t(fb.width);
       for (int x = first; x <= last; ++x) {
@@ -1585,18 +1576,42 @@ void Pipeline::flush() {
   impl_->flush();
 }
 
+namespace {
+
+// Calls clear(rect) for bands of rows of `rect` ∩ the framebuffer, on every thread.
+template <class Clear>
+void clearInBands(Pipeline& p, const Framebuffer& fb, const std::optional<PixelRect>& rect,
+                  Clear&& clear) {
+  const Span s = clampRect(fb, rect);
+  if (s.x0 >= s.x1 || s.y0 >= s.y1) return;
+  auto band = [&](std::size_t begin, std::size_t end) {
+    clear(PixelRect{s.x0, s.y0 + int(begin), s.x1 - s.x0, int(end - begin)});
+  };
+  p.parallelFor(std::size_t(s.y1 - s.y0), 16, band);  // a band of rows per job
+}
+
+}  // namespace
+
 void Pipeline::clearColor(const glm::vec4& rgba, bool useStateMasks) {
-  flush();
+  // Only what was drawn before needs rasterizing first (an empty flush would still report
+  // progress).
+  if (!impl_->busyTiles.empty()) flush();
   const PipelineState& s = state();
-  impl_->fb.clearColor(rgba, useStateMasks ? s.scissor : std::nullopt,
-                       useStateMasks ? s.colorMask : glm::bvec4(true));
+  const glm::bvec4 mask = useStateMasks ? s.colorMask : glm::bvec4(true);
+  Framebuffer& fb = impl_->fb;
+  clearInBands(*this, fb, useStateMasks ? s.scissor : std::nullopt,
+               [&](const PixelRect& band) { fb.clearColor(rgba, band, mask); });
 }
 
 void Pipeline::clearDepth(float value, bool useStateMasks) {
-  flush();
+  // Only what was drawn before needs rasterizing first (an empty flush would still report
+  // progress).
+  if (!impl_->busyTiles.empty()) flush();
   const PipelineState& s = state();
-  impl_->fb.clearDepth(value, useStateMasks ? s.scissor : std::nullopt,
-                       useStateMasks ? s.depthMask : true);
+  const bool mask = useStateMasks ? s.depthMask : true;
+  Framebuffer& fb = impl_->fb;
+  clearInBands(*this, fb, useStateMasks ? s.scissor : std::nullopt,
+               [&](const PixelRect& band) { fb.clearDepth(value, band, mask); });
 }
 
 const Framebuffer& Pipeline::framebuffer() {

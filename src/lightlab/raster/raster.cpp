@@ -192,8 +192,8 @@ struct Renderer::Impl {
     frame = {};
     const PipelineStats before = pipeline->stats();
     // The previous frame was flushed: nothing is buffered, so the buffers clear directly.
-    framebuffer->clearColor(scene.clearColor);
-    framebuffer->clearDepth(scene.raster.clearDepth);
+    pipeline->clearColor(scene.clearColor, false);
+    pipeline->clearDepth(scene.raster.clearDepth, false);
     for (std::size_t o = 0; o < scene.objects.size(); ++o) submitObject(scene, o);
     // Large draws rasterize part of their triangles during submission: that counts as raster.
     const double rasterDuringSetup = pipeline->stats().rasterSeconds - before.rasterSeconds;

@@ -112,7 +112,8 @@ void forEachCoveredPixel(const FixedTriangle& t, int x0, int y0, int x1, int y1,
 
 /// Calls f(y, xFirst, xLast) for every row of [x0, x1] × [y0, y1] with covered pixels: exactly
 /// the pixels forEachCoveredPixel visits (a triangle is convex: one run per row), found per row
-/// with one exact integer division for each edge that crosses the rectangle.
+/// with one exact integer division for each edge that crosses the rectangle (stepping along the
+/// row where the rectangle is narrow).
 template <class F>
 void forEachCoveredRow(const FixedTriangle& t, int x0, int y0, int x1, int y1, F&& f) {
   x0 = std::max(x0, t.minX);
@@ -126,7 +127,7 @@ void forEachCoveredRow(const FixedTriangle& t, int x0, int y0, int x1, int y1, F
   const std::int64_t width = x1 - x0, height = y1 - y0;
   // The edges whose sign changes inside the rectangle: value + bias at (x0, y0), per pixel right
   // (stepX) and per row up (stepY). An edge passing at all four corners passes everywhere.
-  std::int64_t value[3], stepX[3], stepY[3];
+  std::int64_t value[3] = {}, stepX[3] = {}, stepY[3] = {};
   int active = 0;
   for (int k = 0; k < 3; ++k) {
     const int j = (k + 1) % 3, l = (k + 2) % 3;
@@ -143,6 +144,30 @@ void forEachCoveredRow(const FixedTriangle& t, int x0, int y0, int x1, int y1, F
     stepX[active] = sx;
     stepY[active] = sy;
     ++active;
+  }
+  if (width < 8) {
+    // Narrow (most triangles of a dense mesh): stepping the edges along the row is cheaper than
+    // dividing.
+    for (int y = y0; y <= y1; ++y) {
+      int first = x1 + 1, last = x0 - 1;
+      std::int64_t e[3] = {value[0], value[1], value[2]};
+      for (int x = x0; x <= x1; ++x) {
+        bool in = true;
+        for (int k = 0; k < active; ++k) {
+          in = in && e[k] >= 0;
+          e[k] += stepX[k];
+        }
+        if (in) {
+          first = std::min(first, x);
+          last = x;
+        } else if (last >= x0) {
+          break;  // past the run: a triangle covers one run per row
+        }
+      }
+      for (int k = 0; k < active; ++k) value[k] += stepY[k];
+      if (first <= last) f(y, first, last);
+    }
+    return;
   }
   for (int y = y0; y <= y1; ++y) {
     std::int64_t first = x0, last = x1;
