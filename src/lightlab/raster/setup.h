@@ -80,15 +80,20 @@ inline std::int64_t edgeValue(const FixedTriangle& t, int k, std::int64_t px, st
          (std::int64_t{t.y[l]} - t.y[j]) * (px - t.x[j]);
 }
 
-/// Calls f(x, y, e0, e1, e2) for every pixel of [x0, x1] × [y0, y1] whose centre the triangle
-/// covers, row by row, with the three edge values at that centre.
-template <class F>
-void forEachCoveredPixel(const FixedTriangle& t, int x0, int y0, int x1, int y1, F&& f) {
+/// Narrows [x0, x1] × [y0, y1] to the triangle's pixel bounds; false when nothing is left.
+inline bool clampToBounds(const FixedTriangle& t, int& x0, int& y0, int& x1, int& y1) {
   x0 = std::max(x0, t.minX);
   y0 = std::max(y0, t.minY);
   x1 = std::min(x1, t.maxX);
   y1 = std::min(y1, t.maxY);
-  if (x0 > x1 || y0 > y1) return;
+  return x0 <= x1 && y0 <= y1;
+}
+
+/// Calls f(x, y, e0, e1, e2) for every pixel of [x0, x1] × [y0, y1] whose centre the triangle
+/// covers, row by row, with the three edge values at that centre.
+template <class F>
+void forEachCoveredPixel(const FixedTriangle& t, int x0, int y0, int x1, int y1, F&& f) {
+  if (!clampToBounds(t, x0, y0, x1, y1)) return;
   const std::int64_t half = kSubpixelOne / 2;
   for (int y = y0; y <= y1; ++y) {
     const std::int64_t py = (std::int64_t{y} << kSubpixelBits) + half;
@@ -116,11 +121,7 @@ void forEachCoveredPixel(const FixedTriangle& t, int x0, int y0, int x1, int y1,
 /// row where the rectangle is narrow).
 template <class F>
 void forEachCoveredRow(const FixedTriangle& t, int x0, int y0, int x1, int y1, F&& f) {
-  x0 = std::max(x0, t.minX);
-  y0 = std::max(y0, t.minY);
-  x1 = std::min(x1, t.maxX);
-  y1 = std::min(y1, t.maxY);
-  if (x0 > x1 || y0 > y1) return;
+  if (!clampToBounds(t, x0, y0, x1, y1)) return;
   const std::int64_t half = kSubpixelOne / 2;
   const std::int64_t px = (std::int64_t{x0} << kSubpixelBits) + half;
   const std::int64_t py = (std::int64_t{y0} << kSubpixelBits) + half;
