@@ -8,3 +8,8 @@ lightlab_add_module(gpu
   DEPS lightlab::scene lightlab::lighting lightlab::image PkgConfig::EPOXY fmt::fmt ${CMAKE_DL_LIBS}
   TESTS glsl_test.cpp gpu_render_test.cpp gpu_shade_test.cpp gpu_es_test.cpp
   TEST_DEPS lightlab::raster lightlab_test_scenes)
+
+# Sanitizer builds keep the driver's libraries loaded to the end (context.cpp: pinDriverLibraries).
+if(LIGHTLAB_SANITIZE)
+  target_compile_definitions(lightlab_gpu PRIVATE LIGHTLAB_SANITIZE=1)
+endif()

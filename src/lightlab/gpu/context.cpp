@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
+#include <link.h>
 
 #include <map>
 #include <mutex>
@@ -59,6 +60,26 @@ void releaseDisplay(EGLDisplay d) {
     eglTerminate(d);
   }
 }
+
+#if LIGHTLAB_SANITIZE
+// Sanitizer builds only: keeps the OpenGL driver's libraries loaded until the process ends. Mesa
+// unloads them at eglTerminate, and LeakSanitizer's exit-time report then cannot name the
+// library of a block the driver keeps for the process (cmake/lsan.supp suppresses those by
+// library name): whether such a block is reported depended on stray pointers, so on the build.
+void pinDriverLibraries() {
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, std::size_t, void*) {
+        const std::string name = info->dlpi_name != nullptr ? info->dlpi_name : "";
+        for (const char* lib : {"libEGL_mesa", "libgallium", "libglapi", "libLLVM", "_dri.so"}) {
+          if (name.find(lib) != std::string::npos) {
+            dlopen(name.c_str(), RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+          }
+        }
+        return 0;
+      },
+      nullptr);
+}
+#endif
 
 std::vector<EGLint> contextAttributes(ContextApi api) {
   if (api == ContextApi::OpenGLES30) {
@@ -207,6 +228,9 @@ std::unique_ptr<HeadlessContext> HeadlessContext::create(std::string* whyNot, Co
           api == ContextApi::OpenGLES30 ? "ES 3.0" : "3.3 core", whySurfaceless, whyPbuffer));
     }
   }
+#if LIGHTLAB_SANITIZE
+  pinDriverLibraries();
+#endif
   std::unique_ptr<HeadlessContext> ctx(new HeadlessContext);
   ctx->display_ = made.display;
   ctx->context_ = made.context;

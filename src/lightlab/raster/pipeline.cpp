@@ -373,6 +373,7 @@ struct Pipeline::Impl {
   std::vector<ClippedRange> clippedRanges;      // in submission order, for binStaged
   std::vector<std::vector<int>> bandBusy;       // binStaged's first-used tiles per band
   std::size_t storedBase = 0, storedCount = 0;  // vertexStorage's room in the pool
+  std::atomic<std::size_t> storedProjected{0};  // of it, vertices projectStored projected
   std::vector<Vertex> poly, scratch;
   std::vector<std::uint32_t> polygon;
   PipelineStats stats;
@@ -697,13 +698,14 @@ struct Pipeline::Impl {
     drawPooled(base, vertexCount, indices, indexCount, provokingIndex);
   }
 
-  // Triangles over the pool's vertices [base, base + vertexCount), not yet projected.
+  // Triangles over the pool's vertices [base, base + vertexCount), projected unless
+  // `preProjected` (then projectStored did it).
   void drawPooled(std::size_t poolBase, std::size_t vertexCount, const std::uint32_t* indices,
-                  std::size_t indexCount, int provokingIndex) {
+                  std::size_t indexCount, int provokingIndex, bool preProjected = false) {
     const std::size_t count = indexCount / 3;
     stats.trianglesIn += count;
     if (count == 0 || !validViewport(current().viewport)) return;
-    projectVertices(current(), poolBase, vertexCount, false);
+    if (!preProjected) projectVertices(current(), poolBase, vertexCount, false);
     const auto base = std::uint32_t(poolBase);
     const int pv = std::clamp(provokingIndex, 0, 2);
     for (std::size_t first = 0; first < count;) {
@@ -1270,6 +1272,7 @@ struct Pipeline::Impl {
         std::min(x1, t.fixed.maxX) - std::max(x0, t.fixed.minX) >= kSpanMinWidth) {
       return rasterizeSpans(t, s, x0, y0, x1, y1);
     }
+    if (t.fixed.maxX - t.fixed.minX < kSpanMinWidth) return rasterizeNarrow(t, s, x0, y0, x1, y1);
     std::size_t count = 0;
     const Vertex& provoking = vertexPool[t.provoking];
     const glm::vec4& flatPrimary = t.backFacing ? provoking.back : provoking.front;
@@ -1308,6 +1311,39 @@ struct Pipeline::Impl {
         writeColor(s, p, primary, secondary, st);
       }
     });
+    return count;
+  }
+
+  // A triangle under kSpanMinWidth pixels wide (most of a dense mesh's; never drawn by the span
+  // kernel, in any tile) skips the planes: their setup would cost more than its few pixels. Its
+  // depth comes from the exact edge values at each pixel, its colours from the perspective
+  // weights (the same quantities in another order of operations).
+  std::size_t rasterizeNarrow(const Triangle& t, const PipelineState& s, int x0, int y0, int x1,
+                              int y1) {
+    std::size_t count = 0;
+    const Vertex* v[3] = {&vertexPool[t.v[0]], &vertexPool[t.v[1]], &vertexPool[t.v[2]]};
+    const float z[3] = {projected[t.v[0]].window.z, projected[t.v[1]].window.z,
+                        projected[t.v[2]].window.z};
+    const float invW[3] = {projected[t.v[0]].invW, projected[t.v[1]].invW, projected[t.v[2]].invW};
+    const Vertex& provoking = vertexPool[t.provoking];
+    const glm::vec4& flatPrimary = t.backFacing ? provoking.back : provoking.front;
+    const glm::vec3& flatSecondary =
+        t.backFacing ? provoking.backSecondary : provoking.frontSecondary;
+    const float invArea2 = 1.0f / float(t.fixed.area2);
+    // Flat colours need no weights, unless a texture is sampled.
+    const bool weighted = s.shadeMode != ShadeMode::Flat || s.texture;
+    glm::vec3 plane[3];
+    if (weighted) planesOf(t, plane);
+    forEachCoveredPixel(
+        t.fixed, x0, y0, x1, y1,
+        [&](int x, int y, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
+          ++count;
+          const std::size_t p = std::size_t(y) * std::size_t(fb.width) + std::size_t(x);
+          const float depth = (float(e0) * z[0] + float(e1) * z[1] + float(e2) * z[2]) * invArea2;
+          if (!depthTest(s, p, depth)) return;
+          const Weights w = weighted ? weightsAt(plane, invW, x, y) : Weights{};
+          shadeColor<3>(s, p, v, w.b, flatPrimary, flatSecondary, t.backFacing);
+        });
     return count;
   }
 
@@ -1540,6 +1576,7 @@ std::span<PipelineVertex> Pipeline::vertexStorage(std::size_t n) {
   Impl& m = *impl_;
   m.storedBase = m.reserveVertices(n);
   m.storedCount = n;
+  m.storedProjected = 0;
   return {m.vertexPool.data() + m.storedBase, n};
 }
 
@@ -1553,7 +1590,19 @@ void Pipeline::drawStored(std::span<const std::uint32_t> indices, int provoking)
     m.poolUsed = m.storedBase;  // the stored vertices are dropped with the draw
     throw;
   }
-  m.drawPooled(m.storedBase, n, indices.data(), indices.size(), provoking);
+  m.drawPooled(m.storedBase, n, indices.data(), indices.size(), provoking,
+               m.storedProjected.exchange(0) == n);
+}
+
+void Pipeline::projectStored(std::size_t begin, std::size_t end) {
+  Impl& m = *impl_;
+  end = std::min(end, m.storedCount);
+  if (begin >= end) return;
+  const PipelineState& s = m.current();
+  for (std::size_t i = m.storedBase + begin; i < m.storedBase + end; ++i) {
+    m.projected[i] = m.project(s, m.vertexPool[i].clip, false);
+  }
+  m.storedProjected += end - begin;
 }
 
 void Pipeline::parallelFor(std::size_t count, std::size_t grain,

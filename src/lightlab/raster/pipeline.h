@@ -174,6 +174,10 @@ class Pipeline {
   /// drawStored(indices), indices below n. The storage is valid until drawStored or any other
   /// member call.
   std::span<PipelineVertex> vertexStorage(std::size_t n);
+  /// Optional, between vertexStorage and drawStored: projects the stored vertices [begin, end)
+  /// (written already) under the current state, from any thread, while they are in the
+  /// caller's cache. When disjoint calls have covered all n, drawStored does not project again.
+  void projectStored(std::size_t begin, std::size_t end);
   void drawStored(std::span<const std::uint32_t> indices, int provoking = 2);
 
   /// Runs f(begin, end) over [0, count) in chunks of `grain`, on the pipeline's worker threads

@@ -171,6 +171,7 @@ struct Renderer::Impl {
           v.frontSecondary = v.backSecondary = glm::vec3(0.0f);
         }
       }
+      pipeline->projectStored(begin, end);
     });
     const Clock::time_point setup = Clock::now();
     frame.vertexSeconds += std::chrono::duration<double>(setup - start).count();
