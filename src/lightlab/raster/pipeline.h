@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <new>
 #include <optional>
 #include <span>
 #include <type_traits>
@@ -34,6 +35,23 @@ struct PixelRect {
   bool operator==(const PixelRect&) const = default;
 };
 
+/// An allocator of cache-line-aligned storage: tiles drawn at once by different threads then
+/// never write the same cache line (a 64-pixel tile row is a whole number of lines).
+template <class T>
+struct CacheLineAllocator {
+  using value_type = T;
+  static constexpr std::align_val_t kAlignment{64};
+  CacheLineAllocator() = default;
+  template <class U>
+  CacheLineAllocator(const CacheLineAllocator<U>&) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), kAlignment)); }
+  void deallocate(T* p, std::size_t) { ::operator delete(p, kAlignment); }
+  template <class U>
+  bool operator==(const CacheLineAllocator<U>&) const {
+    return true;
+  }
+};
+
 /// The colour and depth buffers a Pipeline draws into, as GL's window-system framebuffer:
 /// colour[y·width + x] and depth[y·width + x] hold pixel (x, y), row 0 at the bottom.
 struct Framebuffer {
@@ -43,8 +61,10 @@ struct Framebuffer {
 
   int width;
   int height;
-  std::vector<glm::u8vec4> color;
-  std::vector<float> depth;
+  using ColorBuffer = std::vector<glm::u8vec4, CacheLineAllocator<glm::u8vec4>>;
+  using DepthBuffer = std::vector<float, CacheLineAllocator<float>>;
+  ColorBuffer color;
+  DepthBuffer depth;
 
   /// glClear(GL_COLOR_BUFFER_BIT): sets colour to `rgba` (clamped to [0, 1], rounded to 8 bits)
   /// inside `rect` ∩ the framebuffer (nullopt: everywhere — the scissor test off), writing only

@@ -191,7 +191,7 @@ TEST(Pipeline, FlushIsIdempotent) {
   p.setState(stateFor(fb));
   p.triangle(at(-1, -1, 0, kRed), at(1, -1, 0, kGreen), at(0, 1, 0, kBlue));
   p.flush();
-  const std::vector<glm::u8vec4> once = fb.color;
+  const Framebuffer::ColorBuffer once = fb.color;
   const std::size_t fragments = p.stats().fragmentsShaded;
   p.flush();
   p.flush();
@@ -344,7 +344,7 @@ TEST(Pipeline, LargeDrawsAreIdenticalForAnyThreadCount) {
     EXPECT_GT(p.stats().trianglesDrawn, indices.size() / 6);
     return p.framebuffer().color;
   };
-  const std::vector<glm::u8vec4> one = draw(1);
+  const Framebuffer::ColorBuffer one = draw(1);
   EXPECT_EQ(draw(2), one);
   EXPECT_EQ(draw(3), one);
 }
@@ -451,7 +451,7 @@ TEST(Pipeline, IndexedTrianglesDrawAsSeparateOnes) {
     EXPECT_EQ(p.stats().trianglesIn, indices.size() / 3);
     return p.framebuffer().color;
   };
-  const std::vector<glm::u8vec4> separate = draw(0);
+  const Framebuffer::ColorBuffer separate = draw(0);
   EXPECT_EQ(draw(1), separate);
   EXPECT_EQ(draw(2), separate);
 
