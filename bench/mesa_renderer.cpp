@@ -16,38 +16,15 @@
 
 #include "gl_state.h"
 #include "osmesa_context.h"
+#include "phong_glsl.h"
 
 namespace lightlab::bench {
 namespace {
 
-// Phong's vertex stage: eye-space position and normal out as varyings, the normal transformed as
-// the fixed-function pipeline does (GL 2.1 §2.11.3: normal matrix, rescale, normalize), as
-// tests/mesa/mesa_phong_test.cpp does.
-constexpr const char* kVertexShader = R"(#version 120
-uniform bool normalizeNormal;
-uniform bool rescaleNormal;
-varying vec3 pEye;
-varying vec3 nEye;
-varying vec2 st;
-void main() {
-  vec4 p = gl_ModelViewMatrix * gl_Vertex;
-  pEye = p.xyz;
-  vec3 n = gl_NormalMatrix * gl_Normal;
-  if (rescaleNormal) n *= gl_NormalScale;
-  if (normalizeNormal) {
-    float len = length(n);
-    if (len > 0.0) n /= len;
-  }
-  nEye = n;
-  st = gl_MultiTexCoord0.st;
-  gl_Position = gl_ProjectionMatrix * p;
-}
-)";
-
 // Phong's fragment stage: lighting/shade.cpp's equation (GL 2.1 §2.14.1 per fragment, Blinn
 // half vector) over N_LIGHTS enabled lights held in uniform arrays (the fixed-function
 // gl_LightSource[] stops at 8), then the texture environment and the colour sum as
-// raster/pipeline.cpp applies them. The line-for-line model is mesa_phong_test.cpp's program.
+// raster/pipeline.cpp applies them, after phong_glsl.h (shared with mesa_phong_test.cpp).
 constexpr const char* kFragmentShader = R"(
 uniform vec4 lightPosition[N_LIGHTS];
 uniform vec3 lightAmbient[N_LIGHTS];
@@ -65,35 +42,8 @@ uniform bool separateSpecular;
 uniform bool textured;
 uniform int texEnv;  // 0 modulate, 1 replace, 2 decal
 uniform sampler2D tex;
-
-struct Mat {
-  vec4 ambient;
-  vec4 diffuse;
-  vec4 specular;
-  vec4 emission;
-  float shininess;
-};
 uniform Mat frontMaterial;
 uniform Mat backMaterial;
-
-varying vec3 pEye;
-varying vec3 nEye;
-varying vec2 st;
-
-// NaN fails both comparisons and becomes 0, as clamp01 in shade.cpp.
-float clamp01(float v) { return v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0; }
-vec3 clamp01(vec3 v) { return vec3(clamp01(v.x), clamp01(v.y), clamp01(v.z)); }
-
-vec3 safeNormalize(vec3 v) {
-  float len = length(v);
-  return len > 0.0 ? v / len : vec3(0.0);
-}
-
-// x^e with the spec's limit 0^0 = 1; GLSL leaves pow(0, 0) (and pow of x <= 0) undefined.
-float powLimit(float x, float e) {
-  if (e == 0.0) return 1.0;
-  return x > 0.0 ? pow(x, e) : 0.0;
-}
 
 // Primary (rgb, alpha = diffuse alpha) and secondary colour of one side, each clamped.
 void lightSide(Mat m, vec3 n, out vec4 primaryOut, out vec3 secondaryOut) {
@@ -150,21 +100,6 @@ void main() {
   gl_FragColor = vec4(clamp01(primary.rgb + secondary), clamp01(primary.a));
 }
 )";
-
-GLuint compile(GLenum type, const std::string& source) {
-  const GLuint shader = glCreateShader(type);
-  const char* text = source.c_str();
-  glShaderSource(shader, 1, &text, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    std::array<char, 4096> log{};
-    glGetShaderInfoLog(shader, GLsizei(log.size()), nullptr, log.data());
-    throw std::runtime_error(fmt::format("shader compile failed: {}", log.data()));
-  }
-  return shader;
-}
 
 struct MeshBuffers {
   GLuint positions = 0, normals = 0, texcoords = 0, colors = 0, indices = 0;
@@ -256,19 +191,9 @@ struct MesaRenderer::Impl {
     }
     if (lights.empty()) lights.push_back(Light());
     const int n = int(lights.size());
-    program = glCreateProgram();
-    glAttachShader(program, compile(GL_VERTEX_SHADER, kVertexShader));
-    glAttachShader(
-        program, compile(GL_FRAGMENT_SHADER,
-                         fmt::format("#version 120\n#define N_LIGHTS {}\n{}", n, kFragmentShader)));
-    glLinkProgram(program);
-    GLint ok = 0;
-    glGetProgramiv(program, GL_LINK_STATUS, &ok);
-    if (!ok) {
-      std::array<char, 4096> log{};
-      glGetProgramInfoLog(program, GLsizei(log.size()), nullptr, log.data());
-      throw std::runtime_error(fmt::format("program link failed: {}", log.data()));
-    }
+    program = testing::linkProgram(testing::kPhongVertexShader,
+                                   fmt::format("#version 120\n#define N_LIGHTS {}\n{}\n{}", n,
+                                               testing::kPhongFragmentCommon, kFragmentShader));
     glUseProgram(program);
     auto loc = [&](const std::string& name) { return glGetUniformLocation(program, name.c_str()); };
     std::vector<glm::vec4> position;

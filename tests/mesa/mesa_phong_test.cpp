@@ -27,37 +27,14 @@
 #include "lightlab/image/png.h"
 #include "lightlab/raster/raster.h"
 #include "osmesa_context.h"
+#include "phong_glsl.h"
 
 namespace lightlab {
 namespace {
 
-// The vertex stage: eye-space position and normal out as (perspective-correct) varyings. The
-// normal is transformed as the fixed-function pipeline does (GL 2.1 §2.11.3): the normal matrix,
-// then GL_RESCALE_NORMAL's factor, then GL_NORMALIZE (a zero normal stays zero).
-constexpr const char* kVertexShader = R"(#version 120
-uniform bool normalizeNormal;
-uniform bool rescaleNormal;
-varying vec3 pEye;
-varying vec3 nEye;
-varying vec4 color;
-void main() {
-  vec4 p = gl_ModelViewMatrix * gl_Vertex;
-  pEye = p.xyz;
-  vec3 n = gl_NormalMatrix * gl_Normal;
-  if (rescaleNormal) n *= gl_NormalScale;
-  if (normalizeNormal) {
-    float len = length(n);
-    if (len > 0.0) n /= len;
-  }
-  nEye = n;
-  color = gl_Color;
-  gl_Position = gl_ProjectionMatrix * p;
-}
-)";
-
 // The fragment stage: lighting/shade.cpp line for line (same operation order, so the float
 // results agree up to llvmpipe's own pow/rsqrt/division approximations).
-constexpr const char* kFragmentShader = R"(#version 120
+constexpr const char* kFragmentShader = R"(
 uniform bool lightEnabled[8];
 uniform bool localViewer;
 uniform bool twoSide;
@@ -65,32 +42,6 @@ uniform bool separateSpecular;
 uniform bool colorMaterialFront;  // colour material enabled and tracking the front material
 uniform bool colorMaterialBack;
 uniform int colorMaterialMode;    // 0 emission, 1 ambient, 2 diffuse, 3 specular, 4 both
-varying vec3 pEye;
-varying vec3 nEye;
-varying vec4 color;
-
-struct Mat {
-  vec4 ambient;
-  vec4 diffuse;
-  vec4 specular;
-  vec4 emission;
-  float shininess;
-};
-
-// NaN fails both comparisons and becomes 0, as clamp01 in shade.cpp.
-float clamp01(float v) { return v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0; }
-vec3 clamp01(vec3 v) { return vec3(clamp01(v.x), clamp01(v.y), clamp01(v.z)); }
-
-vec3 safeNormalize(vec3 v) {
-  float len = length(v);
-  return len > 0.0 ? v / len : vec3(0.0);
-}
-
-// x^e with the spec's limit 0^0 = 1; GLSL leaves pow(0, 0) (and pow of x <= 0) undefined.
-float powLimit(float x, float e) {
-  if (e == 0.0) return 1.0;
-  return x > 0.0 ? pow(x, e) : 0.0;
-}
 
 Mat material(bool front) {
   Mat m;
@@ -159,20 +110,6 @@ void main() {
 }
 )";
 
-GLuint compile(GLenum type, const char* source) {
-  const GLuint shader = glCreateShader(type);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    std::array<char, 4096> log{};
-    glGetShaderInfoLog(shader, GLsizei(log.size()), nullptr, log.data());
-    throw std::runtime_error(fmt::format("shader compile failed: {}", log.data()));
-  }
-  return shader;
-}
-
 GLuint makeProgram() {
   // The compatibility built-ins (gl_LightSource[], gl_FrontMaterial, ...) need GLSL 1.20+.
   const auto* glsl = reinterpret_cast<const char*>(glGetString(GL_SHADING_LANGUAGE_VERSION));
@@ -181,17 +118,9 @@ GLuint makeProgram() {
       major * 100 + minor < 120) {
     throw std::runtime_error(fmt::format("need GLSL 1.20, have {}", glsl ? glsl : "none"));
   }
-  const GLuint program = glCreateProgram();
-  glAttachShader(program, compile(GL_VERTEX_SHADER, kVertexShader));
-  glAttachShader(program, compile(GL_FRAGMENT_SHADER, kFragmentShader));
-  glLinkProgram(program);
-  GLint ok = 0;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    std::array<char, 4096> log{};
-    glGetProgramInfoLog(program, GLsizei(log.size()), nullptr, log.data());
-    throw std::runtime_error(fmt::format("program link failed: {}", log.data()));
-  }
+  const GLuint program = testing::linkProgram(
+      testing::kPhongVertexShader,
+      std::string("#version 120\n") + testing::kPhongFragmentCommon + kFragmentShader);
   return program;
 }
 

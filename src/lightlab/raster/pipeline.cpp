@@ -1331,9 +1331,17 @@ struct Pipeline::Impl {
         t.backFacing ? provoking.backSecondary : provoking.frontSecondary;
     const float invArea2 = 1.0f / float(t.fixed.area2);
     // Flat colours need no weights, unless a texture is sampled.
-    const bool weighted = s.shadeMode != ShadeMode::Flat || s.texture;
+    const bool smooth = s.shadeMode == ShadeMode::Smooth;
+    const bool weighted = smooth || s.texture;
     glm::vec3 plane[3];
     if (weighted) planesOf(t, plane);
+    // A secondary colour zero at every vertex interpolates to zero: it is not interpolated.
+    auto secondaryOf = [&](const Vertex& u) -> const glm::vec3& {
+      return t.backFacing ? u.backSecondary : u.frontSecondary;
+    };
+    const bool zeroSecondary = secondaryOf(*v[0]) == glm::vec3(0.0f) &&
+                               secondaryOf(*v[1]) == glm::vec3(0.0f) &&
+                               secondaryOf(*v[2]) == glm::vec3(0.0f);
     forEachCoveredPixel(
         t.fixed, x0, y0, x1, y1,
         [&](int x, int y, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
@@ -1342,7 +1350,17 @@ struct Pipeline::Impl {
           const float depth = (float(e0) * z[0] + float(e1) * z[1] + float(e2) * z[2]) * invArea2;
           if (!depthTest(s, p, depth)) return;
           const Weights w = weighted ? weightsAt(plane, invW, x, y) : Weights{};
-          shadeColor<3>(s, p, v, w.b, flatPrimary, flatSecondary, t.backFacing);
+          if (!smooth) {
+            shadeColor<3>(s, p, v, w.b, flatPrimary, flatSecondary, t.backFacing);
+            return;
+          }
+          const glm::vec4 primary =
+              t.backFacing ? interp<3>(v, w.b, &Vertex::back) : interp<3>(v, w.b, &Vertex::front);
+          const glm::vec3 secondary = zeroSecondary  ? glm::vec3(0.0f)
+                                      : t.backFacing ? interp<3>(v, w.b, &Vertex::backSecondary)
+                                                     : interp<3>(v, w.b, &Vertex::frontSecondary);
+          writeColor(s, p, primary, secondary,
+                     s.texture ? interp<3>(v, w.b, &Vertex::st) : glm::vec2(0.0f));
         });
     return count;
   }
