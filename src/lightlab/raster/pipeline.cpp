@@ -985,6 +985,11 @@ struct Pipeline::Impl {
   }
 
   void flush() { rasterizeBuffered(false); }
+  // Before a clear: only what was drawn needs rasterizing first (an empty flush would still
+  // report progress).
+  void flushIfBuffered() {
+    if (!busyTiles.empty()) flush();
+  }
 
   // Rasterizes everything buffered, then forgets it; `keepVertices` keeps the vertex pool (a
   // draw in progress still refers to it).
@@ -1660,9 +1665,7 @@ void clearInBands(Pipeline& p, const Framebuffer& fb, const std::optional<PixelR
 }  // namespace
 
 void Pipeline::clearColor(const glm::vec4& rgba, bool useStateMasks) {
-  // Only what was drawn before needs rasterizing first (an empty flush would still report
-  // progress).
-  if (!impl_->busyTiles.empty()) flush();
+  impl_->flushIfBuffered();
   const PipelineState& s = state();
   const glm::bvec4 mask = useStateMasks ? s.colorMask : glm::bvec4(true);
   Framebuffer& fb = impl_->fb;
@@ -1671,9 +1674,7 @@ void Pipeline::clearColor(const glm::vec4& rgba, bool useStateMasks) {
 }
 
 void Pipeline::clearDepth(float value, bool useStateMasks) {
-  // Only what was drawn before needs rasterizing first (an empty flush would still report
-  // progress).
-  if (!impl_->busyTiles.empty()) flush();
+  impl_->flushIfBuffered();
   const PipelineState& s = state();
   const bool mask = useStateMasks ? s.depthMask : true;
   Framebuffer& fb = impl_->fb;

@@ -53,9 +53,9 @@ HWY_INLINE hn::Vec<DU> unorm8(const VF& c) {
 }
 
 // The group loop shared by both kernels: the covered run of each row, depth from the plane, the
-// depth test and write, then `shade.group(y, x, pass, fx, b1, b2)` for the pixels from x whose
-// passing lanes are `pass` (fx = x − the depth plane's refX per lane; b1, b2: the renormalized
-// perspective weights, computed when `weighted`). `shade.row(y)` comes before a row's groups.
+// depth test and write, then `shade.group(y, x, pass, b1, b2)` for the pixels from x whose
+// passing lanes are `pass` (b1, b2: the renormalized perspective weights, computed when
+// `weighted`). `shade.row(y)` comes before a row's groups.
 template <class Shade>
 HWY_INLINE std::size_t forEachGroup(const SpanJob& j, bool weighted, Shade& shade) {
   const DF df;
@@ -103,7 +103,7 @@ HWY_INLINE std::size_t forEachGroup(const SpanJob& j, bool weighted, Shade& shad
         b1 = b[1] * sum;
         b2 = b[2] * sum;
       }
-      shade.group(y, x, pass, fx, b1, b2);
+      shade.group(y, x, pass, b1, b2);
     }
   });
   return count;
@@ -127,7 +127,7 @@ struct SmoothShade {
     for (int c = 0; c < s.channels; ++c) rowC[c] = hn::Set(df, s.row(c, fy));
     rowD = hn::Set(df, s.denominatorRow(fy));
   }
-  void group(int y, int x, const MF& pass, const VF&, const VF&, const VF&) {
+  void group(int y, int x, const MF& pass, const VF&, const VF&) {
     const DF df;
     const DU du;
     const VF fx = hn::Set(df, float(x - j.colors.refX)) + hn::Iota(df, 0.0f);
@@ -157,7 +157,7 @@ struct SmoothShade {
 struct FlatShade {
   explicit FlatShade(const SpanJob& job) : j(job), rgba(hn::Set(DU(), job.flatColor)) {}
   void row(int) {}
-  void group(int y, int x, const MF& pass, const VF&, const VF&, const VF&) {
+  void group(int y, int x, const MF& pass, const VF&, const VF&) {
     const DU du;
     hn::BlendedStore(rgba, hn::RebindMask(du, pass), du,
                      j.color + std::size_t(y) * j.stride + std::size_t(x));
@@ -193,7 +193,7 @@ struct PerPixelShade {
     }
   }
   void row(int) {}
-  void group(int y, int x, const MF& pass, const VF&, const VF& b1, const VF& b2) {
+  void group(int y, int x, const MF& pass, const VF& b1, const VF& b2) {
     const DF df;
     const DU du;
     const DI di;
