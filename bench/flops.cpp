@@ -119,12 +119,11 @@ double perLightSum(const Scene& s) {
 }
 }  // namespace
 
-double vertexStageFlops(const Scene& s) {
-  const double perVertex = s.shading == Shading::Phong ? FlopModel::kPhongVertexFixed
-                                                       : FlopModel::kVertexFixed + perLightSum(s);
-  double vertices = 0.0;
-  for (const Object& o : s.objects) vertices += double(o.mesh->positions.size());
-  return vertices * perVertex;
+double vertexStageFlops(const Scene& s, std::size_t verticesIn, std::size_t verticesLit) {
+  const double transform = FlopModel::kPhongVertexFixed;
+  const double lighting = FlopModel::kVertexFixed - transform + perLightSum(s);
+  return double(verticesIn) * transform +
+         (s.shading == Shading::Phong ? 0.0 : double(verticesLit) * lighting);
 }
 
 double fragmentStageFlops(const Scene& s, std::size_t fragments) {
@@ -138,7 +137,8 @@ std::string describeFlopModel() {
   return fmt::format(
       "FLOP model (FMA = 2; div, sqrt, pow = 1): per vertex {} fixed (+{} local viewer) + per "
       "light {} directional / {} point / {} spot; per fragment: flat {}, Gouraud {}, Phong {} + "
-      "the same per-light counts; vertices = mesh vertices per object",
+      "the same per-light counts; lighting counts only the vertices lit (those that triangles "
+      "left after culling use), the transform (80) every vertex",
       FlopModel::kVertexFixed, FlopModel::kLocalViewer, FlopModel::kLightCommon,
       FlopModel::kLightCommon + FlopModel::kLightPositional,
       FlopModel::kLightCommon + FlopModel::kLightPositional + FlopModel::kLightSpot,

@@ -41,8 +41,10 @@ struct FlopModel {
 
 /// FLOPs of one light under the model (per vertex or per Phong fragment).
 double lightFlops(const Light& light);
-/// FLOPs of lightlab's vertex stage for one frame of `scene` (every mesh vertex once per object).
-double vertexStageFlops(const Scene& scene);
+/// FLOPs of lightlab's vertex stage for one frame of `scene`: the transform of `verticesIn`
+/// vertices (the fixed part without lighting), and the lighting of `verticesLit` of them (the
+/// rest of the fixed part and the per-light counts).
+double vertexStageFlops(const Scene& scene, std::size_t verticesIn, std::size_t verticesLit);
 /// FLOPs of the fragment stage for `fragments` shaded fragments of `scene`.
 double fragmentStageFlops(const Scene& scene, std::size_t fragments);
 

@@ -73,6 +73,7 @@ struct RunResult {
   int width = 0, height = 0;
   int frames = 0;
   std::uint64_t trianglesIn = 0, trianglesDrawn = 0, fragments = 0;
+  std::uint64_t verticesIn = 0, verticesLit = 0;  // lightlab: transformed, and lit per vertex
   double allocsPerFrame = 0.0;  // lightlab: global operator new calls per timed frame
   char error[512] = {};
   char glRenderer[256] = {};
@@ -199,6 +200,8 @@ RunResult measure(const BenchScene& b, Engine engine, int threads, const Options
     r.trianglesIn = stats.trianglesIn;
     r.trianglesDrawn = stats.trianglesDrawn;
     r.fragments = stats.fragmentsShaded;
+    r.verticesIn = stats.verticesIn;
+    r.verticesLit = stats.verticesLit;
     r.allocsPerFrame = double(allocs) / double(o.frames);
     image = fb->toImage();
   } else {
@@ -457,7 +460,9 @@ int run(const Options& o) {
     sr.psnr = d.psnr;
     sr.percentOver2 = 100.0 * double(d.pixelsOverTolerance) / double(d.comparedPixels);
     const Scene scene = makeScene(b, o);
-    sr.vertexGflop = vertexStageFlops(scene) / 1e9;
+    sr.vertexGflop = vertexStageFlops(scene, sr.lightlab.at(n).first().verticesIn,
+                                      sr.lightlab.at(n).first().verticesLit) /
+                     1e9;
     sr.fragmentGflop = fragmentStageFlops(scene, sr.lightlab.at(n).first().fragments) / 1e9;
     if (!o.images.empty()) {
       std::filesystem::create_directories(o.images);
@@ -573,6 +578,8 @@ int run(const Options& o) {
         js["setup_ms"] = se.allFrames(&FrameTimes::setup);
         js["raster_ms"] = se.allFrames(&FrameTimes::raster);
         js["triangles_drawn"] = se.first().trianglesDrawn;
+        js["vertices_in"] = se.first().verticesIn;
+        js["vertices_lit"] = se.first().verticesLit;
         js["fragments"] = se.first().fragments;
         js["allocs_per_frame"] = se.allocsPerFrame();
       }

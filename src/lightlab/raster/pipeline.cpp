@@ -174,7 +174,7 @@ enum Kind : std::uint32_t { kTriangle = 0, kLine = 1, kPoint = 2 };
 class WorkerPool {
  public:
   explicit WorkerPool(int workers) {
-    for (int i = 0; i < workers; ++i) threads_.emplace_back([this] { loop(); });
+    for (int i = 0; i < workers; ++i) threads_.emplace_back([this, i] { loop(i + 1); });
   }
   ~WorkerPool() {
     {
@@ -187,18 +187,19 @@ class WorkerPool {
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
 
-  // Calls f() on every worker and on the caller; returns when all have returned.
+  // Calls f(thread) on every worker (thread 1, 2, …) and on the caller (thread 0); returns when
+  // all have returned.
   template <class F>
   void run(F& f) {
     run(&invoke<F>, &f);
   }
 
  private:
-  static constexpr int kSpins = 4000;  // about 30 µs of pause instructions
+  static constexpr int kSpins = 40000;  // about 30 µs of pause instructions
 
   template <class F>
-  static void invoke(void* f) {
-    (*static_cast<F*>(f))();
+  static void invoke(void* f, int thread) {
+    (*static_cast<F*>(f))(thread);
   }
 
   static void pause() {
@@ -207,7 +208,7 @@ class WorkerPool {
 #endif
   }
 
-  void run(void (*job)(void*), void* context) {
+  void run(void (*job)(void*, int), void* context) {
     job_ = job;
     context_ = context;
     running_.store(int(threads_.size()), std::memory_order_relaxed);
@@ -217,7 +218,7 @@ class WorkerPool {
       generation_.fetch_add(1, std::memory_order_release);
     }
     wake_.notify_all();
-    job(context);
+    job(context, 0);
     for (int i = 0; i < kSpins && running_.load(std::memory_order_acquire) != 0; ++i) pause();
     if (running_.load(std::memory_order_acquire) != 0) {
       std::unique_lock<std::mutex> lock(mutex_);
@@ -225,7 +226,7 @@ class WorkerPool {
     }
   }
 
-  void loop() {
+  void loop(int thread) {
     std::uint64_t seen = 0;
     for (;;) {
       auto changed = [&] {
@@ -238,7 +239,7 @@ class WorkerPool {
       }
       if (stop_.load()) return;
       seen = generation_.load(std::memory_order_acquire);
-      job_(context_);
+      job_(context_, thread);
       if (running_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
         const std::lock_guard<std::mutex> lock(mutex_);
         done_.notify_one();
@@ -250,7 +251,7 @@ class WorkerPool {
   std::mutex mutex_;
   std::condition_variable wake_, done_;
   // Written by run() before the release increment of generation_ that publishes them.
-  void (*job_)(void*) = nullptr;
+  void (*job_)(void*, int) = nullptr;
   void* context_ = nullptr;
   std::atomic<std::uint64_t> generation_{0};
   std::atomic<int> running_{0};
@@ -366,6 +367,10 @@ struct Pipeline::Impl {
   std::size_t poolUsed = 0;
   std::vector<Projected> projected;  // their window positions, one per pool vertex
   std::vector<std::uint8_t> staged;  // per triangle of the draw being set up: kDropped, ...
+  // Deferred lighting: per stored vertex of the draw, kUnneeded, kNeeded or kLit; and the
+  // vertices to light next.
+  std::vector<std::uint8_t> lightMarks;
+  std::vector<std::uint32_t> toLight;
   std::vector<int> jobs;
   struct ClippedRange {
     std::uint32_t begin, end;  // the pieces of a clipped triangle in `triangles`
@@ -491,24 +496,42 @@ struct Pipeline::Impl {
   static constexpr std::size_t kParallelVertices = 4096;
   static constexpr std::size_t kParallelTriangles = 4096;
   enum Staged : std::uint8_t { kDropped, kReady, kNeedsClipping };
+  enum LightMark : std::uint8_t { kUnneeded, kNeeded, kLit };
   // Triangles at least this many pixels wide (in the tile) go to the SIMD span kernel.
   static constexpr int kSpanMinWidth = 3;
 
   // Runs f(begin, end) over [0, count) in chunks, on every thread when count ≥ `parallel`.
+  // Thread k starts on the k-th of `threads` equal parts, then helps with the others' rest: the
+  // steps of a draw split their vertices and triangles alike, so a thread mostly reads what it
+  // wrote the step before (from its own cache, not the other core's).
   template <class F>
   void parallelFor(std::size_t count, std::size_t parallel, F&& f, std::size_t kChunk = 2048) {
     if (threads <= 1 || count < parallel) {
       f(std::size_t{0}, count);
       return;
     }
-    if (!pool) pool = std::make_unique<WorkerPool>(threads - 1);
-    std::atomic<std::size_t> next{0};
-    auto worker = [&] {
-      for (std::size_t begin; (begin = next.fetch_add(kChunk)) < count;) {
-        f(begin, std::min(begin + kChunk, count));
+    ensurePool();
+    const auto parts = std::size_t(threads);
+    for (std::size_t p = 0; p < parts; ++p) cursors[p].next.store(0, std::memory_order_relaxed);
+    auto worker = [&](int thread) {
+      for (std::size_t k = 0; k < parts; ++k) {
+        const std::size_t p = (std::size_t(thread) + k) % parts;
+        const std::size_t first = count * p / parts, size = count * (p + 1) / parts - first;
+        for (std::size_t begin; (begin = cursors[p].next.fetch_add(kChunk)) < size;) {
+          f(first + begin, first + std::min(begin + kChunk, size));
+        }
       }
     };
     pool->run(worker);
+  }
+  struct alignas(64) Cursor {
+    std::atomic<std::size_t> next{0};
+  };
+  std::unique_ptr<Cursor[]> cursors;  // parallelFor's, one per part
+  void ensurePool() {
+    if (pool) return;
+    pool = std::make_unique<WorkerPool>(threads - 1);
+    cursors = std::make_unique<Cursor[]>(std::size_t(threads));
   }
 
   // `clipped`: a vertex of a clipped polygon, inside the planes up to rounding (no outcode).
@@ -701,13 +724,26 @@ struct Pipeline::Impl {
   // Triangles over the pool's vertices [base, base + vertexCount), projected unless
   // `preProjected` (then projectStored did it).
   void drawPooled(std::size_t poolBase, std::size_t vertexCount, const std::uint32_t* indices,
-                  std::size_t indexCount, int provokingIndex, bool preProjected = false) {
+                  std::size_t indexCount, int provokingIndex, bool preProjected = false,
+                  const Pipeline::DeferredLighting* deferred = nullptr) {
     const std::size_t count = indexCount / 3;
     stats.trianglesIn += count;
     if (count == 0 || !validViewport(current().viewport)) return;
     if (!preProjected) projectVertices(current(), poolBase, vertexCount, false);
     const auto base = std::uint32_t(poolBase);
     const int pv = std::clamp(provokingIndex, 0, 2);
+    if (deferred != nullptr) {
+      if (lightMarks.size() < vertexCount) lightMarks.resize(vertexCount);  // only grows
+      std::fill_n(lightMarks.begin(), vertexCount, kUnneeded);
+    }
+    // Flat triangles read their provoking vertex's colours only (clipping interpolates all).
+    const bool flat = current().shadeMode == ShadeMode::Flat;
+    auto mark = [&](std::uint32_t v) {
+      std::atomic_ref<std::uint8_t> m(lightMarks[v]);
+      if (m.load(std::memory_order_relaxed) == kUnneeded) {
+        m.store(kNeeded, std::memory_order_relaxed);
+      }
+    };
     for (std::size_t first = 0; first < count;) {
       if (triangleCount >= kMaxBufferedTriangles) rasterizeBuffered(true);
       const std::size_t n = std::min(count - first, kMaxBufferedTriangles - triangleCount);
@@ -724,8 +760,16 @@ struct Pipeline::Impl {
           if (staged[i] == kReady) {
             tileRects[start + i] = tileRect(t.fixed.minX, t.fixed.minY, t.fixed.maxX, t.fixed.maxY);
           }
+          if (deferred != nullptr && staged[i] != kDropped) {
+            if (flat && staged[i] == kReady) {
+              mark(tri[pv]);
+            } else {
+              mark(tri[0]), mark(tri[1]), mark(tri[2]);
+            }
+          }
         }
       });
+      if (deferred != nullptr) lightMarked(*deferred, poolBase, vertexCount);
       // Clipping (rare) on this thread, its pieces after the staged triangles; then binning.
       clippedRanges.clear();
       for (std::size_t i = 0; i < n; ++i) {
@@ -742,6 +786,29 @@ struct Pipeline::Impl {
       binStaged(start, n);
       first += n;
     }
+  }
+
+  // Lights the stored vertices [poolBase, poolBase + n) marked kNeeded, on every thread.
+  void lightMarked(const Pipeline::DeferredLighting& deferred, std::size_t poolBase,
+                   std::size_t n) {
+    toLight.clear();
+    for (std::size_t v = 0; v < n; ++v) {
+      if (lightMarks[v] != kNeeded) continue;
+      toLight.push_back(std::uint32_t(v));
+      lightMarks[v] = kLit;
+    }
+    if (toLight.empty()) return;
+    const auto start = std::chrono::steady_clock::now();
+    const std::span<PipelineVertex> storage(vertexPool.data() + poolBase, n);
+    parallelFor(
+        toLight.size(), kParallelVertices,
+        [&](std::size_t begin, std::size_t end) {
+          deferred.light(deferred.context, storage, {toLight.data() + begin, end - begin});
+        },
+        512);
+    stats.verticesLit += toLight.size();
+    stats.lightingSeconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
 
   // Mesa's viewport transform for lines and points into llvmpipe's y-down frame: the state
@@ -1009,7 +1076,7 @@ struct Pipeline::Impl {
       std::mutex progressMutex;
       const int jobCount = int(jobs.size());
       const int totalTiles = tilesX * tilesY;
-      auto worker = [&] {
+      auto worker = [&](int) {
         for (int j; (j = next.fetch_add(1)) < jobCount;) {
           rasterizeTile(jobs[std::size_t(j)]);
           const int finished = ++done;
@@ -1021,9 +1088,9 @@ struct Pipeline::Impl {
       };
       const int workers = std::min(threads, jobCount) - 1;
       if (workers <= 0) {
-        worker();
+        worker(0);
       } else {
-        if (!pool) pool = std::make_unique<WorkerPool>(threads - 1);
+        ensurePool();
         pool->run(worker);
       }
     }
@@ -1075,6 +1142,13 @@ struct Pipeline::Impl {
     const int tileY1 = std::min(tileY0 + kTileSize, fb.height) - 1;
     std::size_t count = 0;
     const std::vector<std::uint32_t>& bin = bins[std::size_t(tile)];
+    // The tile's colour and depth rows are not in cache when its first primitives arrive.
+    for (int y = tileY0; y <= tileY1; ++y) {
+      const std::size_t row = std::size_t(y) * std::size_t(fb.width) + std::size_t(tileX0);
+      const std::size_t bytes = std::size_t(tileX1 - tileX0 + 1) * 4;
+      prefetchLines(&fb.depth[row], bytes);
+      prefetchLines(&fb.color[row], bytes);
+    }
     for (std::size_t b = 0; b < bin.size(); ++b) {
       // Small triangles are latency-bound: fetch the triangles a few entries ahead, and the
       // vertices of those a little closer.
@@ -1344,7 +1418,7 @@ struct Pipeline::Impl {
     auto secondaryOf = [&](const Vertex& u) -> const glm::vec3& {
       return t.backFacing ? u.backSecondary : u.frontSecondary;
     };
-    const bool zeroSecondary = secondaryOf(*v[0]) == glm::vec3(0.0f) &&
+    const bool zeroSecondary = smooth && secondaryOf(*v[0]) == glm::vec3(0.0f) &&
                                secondaryOf(*v[1]) == glm::vec3(0.0f) &&
                                secondaryOf(*v[2]) == glm::vec3(0.0f);
     forEachCoveredPixel(
@@ -1603,7 +1677,8 @@ std::span<PipelineVertex> Pipeline::vertexStorage(std::size_t n) {
   return {m.vertexPool.data() + m.storedBase, n};
 }
 
-void Pipeline::drawStored(std::span<const std::uint32_t> indices, int provoking) {
+void Pipeline::drawStored(std::span<const std::uint32_t> indices, int provoking,
+                          const DeferredLighting* lighting) {
   Impl& m = *impl_;
   const std::size_t n = m.storedCount;
   m.storedCount = 0;
@@ -1614,7 +1689,7 @@ void Pipeline::drawStored(std::span<const std::uint32_t> indices, int provoking)
     throw;
   }
   m.drawPooled(m.storedBase, n, indices.data(), indices.size(), provoking,
-               m.storedProjected.exchange(0) == n);
+               m.storedProjected.exchange(0) == n, lighting);
 }
 
 void Pipeline::projectStored(std::size_t begin, std::size_t end) {

@@ -154,6 +154,8 @@ struct PipelineStats {
   std::size_t linesIn = 0;          ///< submitted
   std::size_t pointsIn = 0;         ///< submitted
   std::size_t fragmentsShaded = 0;  ///< pixels that passed coverage (before the depth test)
+  std::size_t verticesLit = 0;      ///< stored vertices given to DeferredLighting
+  double lightingSeconds = 0.0;     ///< wall-clock seconds in DeferredLighting calls
   /// Wall-clock seconds spent rasterizing and shading buffered primitives (flushes, including
   /// those a large draw makes on its own to bound its memory).
   double rasterSeconds = 0.0;
@@ -198,7 +200,22 @@ class Pipeline {
   /// (written already) under the current state, from any thread, while they are in the
   /// caller's cache. When disjoint calls have covered all n, drawStored does not project again.
   void projectStored(std::size_t begin, std::size_t end);
-  void drawStored(std::span<const std::uint32_t> indices, int provoking = 2);
+  /// Lighting deferred until culling: the stored vertices' colours (front, back and their
+  /// secondaries) are computed by light(context, storage, vertices) for exactly the vertices
+  /// whose colours a triangle left after culling and the view-volume test can read — the three
+  /// corners of a smooth triangle, the provoking vertex of a flat one; all three of a triangle
+  /// that needs clipping (it is culled after clipping) — each vertex once, before any of those
+  /// triangles is rasterized. `vertices` are
+  /// indices into `storage` (the stored vertices, which the callback may only update: their
+  /// colours); calls come from any thread, several at once, and may be several per draw. The
+  /// colours of the other stored vertices are never read.
+  struct DeferredLighting {
+    void (*light)(void* context, std::span<PipelineVertex> storage,
+                  std::span<const std::uint32_t> vertices);
+    void* context;
+  };
+  void drawStored(std::span<const std::uint32_t> indices, int provoking = 2,
+                  const DeferredLighting* lighting = nullptr);
 
   /// Runs f(begin, end) over [0, count) in chunks of `grain`, on the pipeline's worker threads
   /// and the caller (vertex stages feeding this pipeline use it); returns when all are done.

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <cmath>
 #include <iterator>
 #include <limits>
 #include <random>
@@ -465,6 +468,114 @@ TEST(Pipeline, IndexedTrianglesDrawAsSeparateOnes) {
   (void)p.vertexStorage(3);
   EXPECT_THROW(p.drawStored(outOfRange), std::invalid_argument);
   EXPECT_EQ(p.stats().trianglesIn, 0u);
+}
+
+// Deferred lighting (drawStored with DeferredLighting) lights each vertex at most once, only
+// vertices that triangles left after culling use (flat: provoking vertices, unless clipped),
+// and gives the picture of the same draw with every vertex lit beforehand.
+TEST(Pipeline, DeferredLightingLightsOnlyTheVerticesDrawnTrianglesUse) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(-1.2f, 1.2f), c(0.0f, 1.0f);
+  constexpr std::size_t kVertices = 12000, kTriangles = 6000;  // above the parallel thresholds
+  std::vector<PipelineVertex> lit;
+  for (std::size_t i = 0; i < kVertices; ++i) {
+    PipelineVertex v = at(u(rng), u(rng), u(rng) * 0.9f, {c(rng), c(rng), c(rng), 1});
+    v.back = {c(rng), c(rng), c(rng), 1};
+    v.frontSecondary = {c(rng) * 0.3f, 0, 0};
+    lit.push_back(v);
+  }
+  std::vector<std::uint32_t> indices;
+  std::uniform_int_distribution<std::uint32_t> pick(0, kVertices - 1);
+  for (std::size_t i = 0; i < 3 * kTriangles; ++i) indices.push_back(pick(rng));
+
+  // Triangles with a vertex beyond a depth plane are clipped, and culled after clipping.
+  auto crossesDepth = [&](std::size_t t) {
+    for (int k = 0; k < 3; ++k) {
+      if (std::abs(lit[indices[3 * t + std::size_t(k)]].clip.z) > 1) return true;
+    }
+    return false;
+  };
+  // What any correct pipeline drops before lighting: triangles with every vertex beyond the
+  // same depth plane, and back faces (w = 1: the NDC winding) that need no clipping.
+  auto surelyDropped = [&](std::size_t t) {
+    const glm::vec4 &a = lit[indices[3 * t]].clip, &b = lit[indices[3 * t + 1]].clip,
+                    &d = lit[indices[3 * t + 2]].clip;
+    if ((a.z > 1 && b.z > 1 && d.z > 1) || (a.z < -1 && b.z < -1 && d.z < -1)) return true;
+    const float area = (b.x - a.x) * (d.y - a.y) - (d.x - a.x) * (b.y - a.y);
+    return area <= 0.0f && !crossesDepth(t);
+  };
+
+  for (const ShadeMode mode : {ShadeMode::Smooth, ShadeMode::Flat}) {
+    std::vector<bool> allowed(kVertices, false);
+    for (std::size_t t = 0; t < kTriangles; ++t) {
+      if (surelyDropped(t)) continue;
+      for (int k = 0; k < 3; ++k) {
+        if (mode == ShadeMode::Smooth || k == 2 || crossesDepth(t)) {
+          allowed[indices[3 * t + std::size_t(k)]] = true;
+        }
+      }
+    }
+    for (const int threads : {1, 2}) {
+      auto draw = [&](bool deferred, std::vector<std::atomic<int>>* times) {
+        Framebuffer fb(131, 97);
+        Pipeline p(fb, {.threads = threads, .progress = {}});
+        PipelineState s = stateFor(fb);
+        s.depthTest = true;
+        s.cull = CullMode::Back;
+        s.shadeMode = mode;
+        s.colorSum = true;
+        p.setState(s);
+        const std::span<PipelineVertex> room = p.vertexStorage(kVertices);
+        std::copy(lit.begin(), lit.end(), room.begin());
+        struct Context {
+          const std::vector<PipelineVertex>* lit;
+          std::vector<std::atomic<int>>* times;
+        } context{&lit, times};
+        const Pipeline::DeferredLighting lighting{
+            [](void* ctx, std::span<PipelineVertex> storage,
+               std::span<const std::uint32_t> vertices) {
+              const Context& k = *static_cast<const Context*>(ctx);
+              for (const std::uint32_t v : vertices) {
+                ++(*k.times)[v];
+                PipelineVertex& out = storage[v];
+                out.front = (*k.lit)[v].front;
+                out.back = (*k.lit)[v].back;
+                out.frontSecondary = (*k.lit)[v].frontSecondary;
+                out.backSecondary = (*k.lit)[v].backSecondary;
+              }
+            },
+            &context};
+        if (deferred) {
+          // Unlit: a colour that would show wherever an unlit vertex's colours were read.
+          for (PipelineVertex& v : room) {
+            v.front = v.back = {1, 0, 1, 1};
+            v.frontSecondary = v.backSecondary = {1, 1, 1};
+          }
+        }
+        p.drawStored(indices, 2, deferred ? &lighting : nullptr);
+        EXPECT_EQ(p.stats().verticesLit,
+                  deferred ? std::size_t(std::count_if(times->begin(), times->end(),
+                                                       [](const auto& n) { return n > 0; }))
+                           : 0u);
+        return p.framebuffer().color;
+      };
+      std::vector<std::atomic<int>> times(kVertices);
+      const Framebuffer::ColorBuffer deferredImage = draw(true, &times);
+      EXPECT_EQ(deferredImage, draw(false, nullptr)) << "threads " << threads;
+      int litCount = 0;
+      for (std::size_t v = 0; v < kVertices; ++v) {
+        EXPECT_LE(times[v].load(), 1) << "vertex " << v;
+        if (times[v] > 0) {
+          ++litCount;
+          EXPECT_TRUE(allowed[v]) << "vertex " << v << " lit but no drawn triangle reads it (mode "
+                                  << int(mode) << ", threads " << threads << ")";
+        }
+      }
+      // Back faces are half of the random triangles: far from every vertex is lit.
+      EXPECT_GT(litCount, 100);
+      EXPECT_LT(std::size_t(litCount), kVertices * 9 / 10);
+    }
+  }
 }
 
 }  // namespace

@@ -20,30 +20,51 @@ double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// Structure-of-arrays scratch for one object's vertex stage: eye-space inputs and lit outputs
-// (shadeBatch's layout), reused from object to object and frame to frame.
-struct VertexPlanes {
-  enum Plane { Px, Py, Pz, Nx, Ny, Nz, R, G, B, A, kInputs };
-  static constexpr int kOutputs = 16;  // front, back, front secondary, back secondary × RGBA
-  std::vector<float> data;
-  std::size_t count = 0;
+// Deferred per-vertex lighting (Pipeline::DeferredLighting): the pipeline names the stored
+// vertices that triangles left after culling use; they are lit here in SIMD batches, gathered
+// from and scattered back to the pipeline's storage.
+struct VertexLighting {
+  const LightingState* state;
+  LightingVariant variant;
 
-  void resize(std::size_t n) {
-    count = n;
-    if (data.size() < n * (kInputs + kOutputs)) data.resize(n * (kInputs + kOutputs));
-  }
-  float* plane(int k) { return data.data() + std::size_t(k) * count; }
-  VertexBatch batch() {
-    return {count,     plane(Px), plane(Py), plane(Pz), plane(Nx), plane(Ny),
-            plane(Nz), plane(R),  plane(G),  plane(B),  plane(A)};
-  }
-  ColorPlanes output(int side) {
-    float* p = plane(kInputs + 4 * side);
-    return {p, p + count, p + 2 * count, p + 3 * count};
-  }
-  glm::vec4 color(int side, std::size_t i) {
-    const ColorPlanes o = output(side);
-    return {o.r[i], o.g[i], o.b[i], o.a[i]};
+  static void light(void* context, std::span<PipelineVertex> storage,
+                    std::span<const std::uint32_t> vertices) {
+    const VertexLighting& job = *static_cast<const VertexLighting*>(context);
+    const bool twoSide = job.state->model.twoSide;
+    constexpr std::size_t kBlock = 256;
+    enum Plane { Px, Py, Pz, Nx, Ny, Nz, R, G, B, A, kInputs };
+    float in[kInputs][kBlock];
+    float out[16][kBlock];  // front, back, front secondary, back secondary × RGBA
+    auto planes = [&](int side) {
+      return ColorPlanes{out[4 * side], out[4 * side + 1], out[4 * side + 2], out[4 * side + 3]};
+    };
+    // Without two-sided lighting the back colours are the front ones.
+    const ShadedBatch shaded{planes(0), twoSide ? planes(1) : ColorPlanes{}, planes(2),
+                             twoSide ? planes(3) : ColorPlanes{}};
+    for (std::size_t first = 0; first < vertices.size(); first += kBlock) {
+      const std::size_t n = std::min(kBlock, vertices.size() - first);
+      for (std::size_t i = 0; i < n; ++i) {
+        const PipelineVertex& v = storage[vertices[first + i]];
+        const float values[kInputs] = {v.pEye.x, v.pEye.y,  v.pEye.z,  v.nEye.x,  v.nEye.y,
+                                       v.nEye.z, v.color.r, v.color.g, v.color.b, v.color.a};
+        for (int k = 0; k < kInputs; ++k) in[k][i] = values[k];
+      }
+      const VertexBatch batch{n,      in[Px], in[Py], in[Pz], in[Nx], in[Ny],
+                              in[Nz], in[R],  in[G],  in[B],  in[A]};
+      shadeBatch(*job.state, batch, shaded, job.variant);
+      const int back = twoSide ? 1 : 0, backSecondary = twoSide ? 3 : 2;
+      for (std::size_t i = 0; i < n; ++i) {
+        PipelineVertex& v = storage[vertices[first + i]];
+        auto color = [&](int side) {
+          return glm::vec4(out[4 * side][i], out[4 * side + 1][i], out[4 * side + 2][i],
+                           out[4 * side + 3][i]);
+        };
+        v.front = color(0);
+        v.back = color(back);
+        v.frontSecondary = glm::vec3(color(2));
+        v.backSecondary = glm::vec3(color(backSecondary));
+      }
+    }
   }
 };
 
@@ -56,7 +77,6 @@ struct Renderer::Impl {
   std::optional<Framebuffer> framebuffer;
   std::unique_ptr<Pipeline> pipeline;
   std::vector<std::shared_ptr<LightingState>> lighting;  // one per object, reused
-  VertexPlanes planes;
   std::vector<std::uint32_t> corners;  // interpolated shading: 0, 1, 2, … (one vertex per corner)
   RenderStats frame;
 
@@ -115,12 +135,9 @@ struct Renderer::Impl {
     const bool perCorner = scene.shading == Shading::Interpolated;
     const bool perVertexLighting = scene.shading != Shading::Phong;
     const std::size_t n = perCorner ? mesh.indices.size() : mesh.positions.size();
-    planes.resize(n);
     const std::span<PipelineVertex> out = pipeline->vertexStorage(n);
-    // Chunks of vertices on every thread: transform, then light the chunk in one batch.
+    // Chunks of vertices on every thread: transform and project (lighting waits for culling).
     pipeline->parallelFor(n, 1024, [&](std::size_t begin, std::size_t end) {
-      float* in[VertexPlanes::kInputs];
-      for (int k = 0; k < VertexPlanes::kInputs; ++k) in[k] = planes.plane(k);
       for (std::size_t i = begin; i < end; ++i) {
         const std::uint32_t src = perCorner ? mesh.indices[i] : std::uint32_t(i);
         glm::vec3 nObject;
@@ -134,39 +151,13 @@ struct Renderer::Impl {
         } else {
           nObject = mesh.normals[src];
         }
-        const glm::vec4 pEye = viewFromObject * glm::vec4(mesh.positions[src], 1.0f);
-        const glm::vec3 nEye = transformNormal(nt, nObject);
-        const glm::vec4 color = mesh.colors.empty() ? obj.color : mesh.colors[src];
-        const float values[VertexPlanes::kInputs] = {pEye.x, pEye.y,  pEye.z,  nEye.x,  nEye.y,
-                                                     nEye.z, color.r, color.g, color.b, color.a};
-        for (int k = 0; k < VertexPlanes::kInputs; ++k) in[k][i] = values[k];
-      }
-      const std::size_t count = end - begin;
-      auto at = [&](float* plane) { return plane + begin; };
-      if (perVertexLighting) {
-        auto outputs = [&](int side) {
-          const ColorPlanes o = planes.output(side);
-          return ColorPlanes{at(o.r), at(o.g), at(o.b), at(o.a)};
-        };
-        const VertexBatch batch{count,     at(in[0]), at(in[1]), at(in[2]), at(in[3]), at(in[4]),
-                                at(in[5]), at(in[6]), at(in[7]), at(in[8]), at(in[9])};
-        shadeBatch(state, batch, {outputs(0), outputs(1), outputs(2), outputs(3)}, scene.variant);
-      }
-      for (std::size_t i = begin; i < end; ++i) {
-        const std::uint32_t src = perCorner ? mesh.indices[i] : std::uint32_t(i);
         PipelineVertex& v = out[i];
-        v.pEye = {in[VertexPlanes::Px][i], in[VertexPlanes::Py][i], in[VertexPlanes::Pz][i]};
-        v.nEye = {in[VertexPlanes::Nx][i], in[VertexPlanes::Ny][i], in[VertexPlanes::Nz][i]};
+        v.pEye = glm::vec3(viewFromObject * glm::vec4(mesh.positions[src], 1.0f));
+        v.nEye = transformNormal(nt, nObject);
         v.clip = clipFromView * glm::vec4(v.pEye, 1.0f);
-        v.color = {in[VertexPlanes::R][i], in[VertexPlanes::G][i], in[VertexPlanes::B][i],
-                   in[VertexPlanes::A][i]};
+        v.color = mesh.colors.empty() ? obj.color : mesh.colors[src];
         v.st = mesh.texcoords.empty() ? glm::vec2(0.0f) : mesh.texcoords[src];
-        if (perVertexLighting) {
-          v.front = planes.color(0, i);
-          v.back = planes.color(1, i);
-          v.frontSecondary = glm::vec3(planes.color(2, i));
-          v.backSecondary = glm::vec3(planes.color(3, i));
-        } else {
+        if (!perVertexLighting) {
           v.front = v.back = glm::vec4(1.0f);
           v.frontSecondary = v.backSecondary = glm::vec3(0.0f);
         }
@@ -177,14 +168,18 @@ struct Renderer::Impl {
     frame.vertexSeconds += std::chrono::duration<double>(setup - start).count();
 
     // OpenGL's flat shading takes the last vertex's colour (the provoking vertex).
+    VertexLighting job{&state, scene.variant};
+    const Pipeline::DeferredLighting deferred{&VertexLighting::light, &job};
+    const Pipeline::DeferredLighting* lit = perVertexLighting ? &deferred : nullptr;
     if (perCorner) {
       corners.resize(n);
       for (std::size_t i = 0; i < n; ++i) corners[i] = std::uint32_t(i);
-      pipeline->drawStored(corners, 2);
+      pipeline->drawStored(corners, 2, lit);
     } else {
-      pipeline->drawStored(mesh.indices, 2);
+      pipeline->drawStored(mesh.indices, 2, lit);
     }
     frame.setupSeconds += secondsSince(setup);
+    frame.verticesIn += n;
   }
 
   const Framebuffer& render(const Scene& scene, RenderStats* stats) {
@@ -203,7 +198,11 @@ struct Renderer::Impl {
       const PipelineStats s = pipeline->stats();
       *stats = frame;
       stats->rasterSeconds = s.rasterSeconds - before.rasterSeconds;
-      stats->setupSeconds = std::max(0.0, frame.setupSeconds - rasterDuringSetup);
+      // Deferred lighting runs inside submission: it counts as vertex work.
+      const double lit = s.lightingSeconds - before.lightingSeconds;
+      stats->vertexSeconds = frame.vertexSeconds + lit;
+      stats->setupSeconds = std::max(0.0, frame.setupSeconds - rasterDuringSetup - lit);
+      stats->verticesLit = s.verticesLit - before.verticesLit;
       stats->trianglesIn = s.trianglesIn - before.trianglesIn;
       stats->trianglesDrawn = s.trianglesDrawn - before.trianglesDrawn;
       stats->fragmentsShaded = s.fragmentsShaded - before.fragmentsShaded;

@@ -29,9 +29,14 @@ struct RenderStats {
   std::size_t trianglesIn = 0;      ///< submitted
   std::size_t trianglesDrawn = 0;   ///< after culling, clipping, zero-area and no-pixel rejection
   std::size_t fragmentsShaded = 0;  ///< pixels that passed coverage (before the depth test)
-  /// Wall-clock seconds of the frame's stages: the vertex stage (transform and per-vertex
-  /// lighting), submission (clipping, setup and binning), and rasterization with fragment
-  /// shading (the pipeline's flushes).
+  /// Vertices transformed (mesh vertices; triangle corners under interpolated shading), and of
+  /// them those lit per vertex: only the ones that triangles left after culling and the
+  /// view-volume test use (flat shading: their provoking vertices). Zero lit under Phong shading.
+  std::size_t verticesIn = 0;
+  std::size_t verticesLit = 0;
+  /// Wall-clock seconds of the frame's stages: the vertex stage (transform, and lighting of the
+  /// vertices that need it), submission (culling, clipping, setup and binning), and
+  /// rasterization with fragment shading (the pipeline's flushes).
   double vertexSeconds = 0.0;
   double setupSeconds = 0.0;
   double rasterSeconds = 0.0;
