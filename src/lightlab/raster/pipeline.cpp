@@ -490,11 +490,12 @@ struct Pipeline::Impl {
   }
 
   // Buffered work is rasterized before it would pass these (bounded memory at any scene size).
-  static constexpr std::size_t kMaxBufferedTriangles = std::size_t{1} << 17;
+  static constexpr std::size_t kMaxBufferedTriangles = std::size_t{1} << 19;
   static constexpr std::size_t kMaxPoolVertices = std::size_t{1} << 18;
   // Below these counts the submitting thread works alone.
   static constexpr std::size_t kParallelVertices = 4096;
   static constexpr std::size_t kParallelTriangles = 4096;
+  static constexpr std::size_t kParallelLighting = 256;
   enum Staged : std::uint8_t { kDropped, kReady, kNeedsClipping };
   enum LightMark : std::uint8_t { kUnneeded, kNeeded, kLit };
   // Triangles at least this many pixels wide (in the tile) go to the SIMD span kernel.
@@ -751,7 +752,9 @@ struct Pipeline::Impl {
       const std::uint32_t state = currentIndex();
       const std::size_t start = addTriangles(n);
       if (staged.size() < n) staged.resize(n);
+      std::atomic<std::size_t> ready{0}, needsClipping{0};
       parallelFor(n, kParallelTriangles, [&](std::size_t begin, std::size_t end) {
+        std::size_t readyHere = 0, clippingHere = 0;
         for (std::size_t i = begin; i < end; ++i) {
           const std::uint32_t* tri = indices + 3 * (first + i);
           const std::uint32_t idx[3] = {base + tri[0], base + tri[1], base + tri[2]};
@@ -759,6 +762,9 @@ struct Pipeline::Impl {
           staged[i] = stage(s, idx, idx[pv], state, t);
           if (staged[i] == kReady) {
             tileRects[start + i] = tileRect(t.fixed.minX, t.fixed.minY, t.fixed.maxX, t.fixed.maxY);
+            ++readyHere;
+          } else if (staged[i] == kNeedsClipping) {
+            ++clippingHere;
           }
           if (deferred != nullptr && staged[i] != kDropped) {
             if (flat && staged[i] == kReady) {
@@ -768,14 +774,15 @@ struct Pipeline::Impl {
             }
           }
         }
+        ready += readyHere;
+        needsClipping += clippingHere;
       });
       if (deferred != nullptr) lightMarked(*deferred, poolBase, vertexCount);
       // Clipping (rare) on this thread, its pieces after the staged triangles; then binning.
+      stats.trianglesDrawn += ready.load();
       clippedRanges.clear();
-      for (std::size_t i = 0; i < n; ++i) {
-        if (staged[i] == kReady) {
-          ++stats.trianglesDrawn;
-        } else if (staged[i] == kNeedsClipping) {
+      for (std::size_t i = 0; i < n && needsClipping.load() > 0; ++i) {
+        if (staged[i] == kNeedsClipping) {
           const std::uint32_t* tri = indices + 3 * (first + i);
           const std::uint32_t idx[3] = {base + tri[0], base + tri[1], base + tri[2]};
           const auto begin = std::uint32_t(triangleCount);
@@ -800,8 +807,9 @@ struct Pipeline::Impl {
     if (toLight.empty()) return;
     const auto start = std::chrono::steady_clock::now();
     const std::span<PipelineVertex> storage(vertexPool.data() + poolBase, n);
+    // Lighting costs far more per vertex than projection: worth splitting from fewer vertices.
     parallelFor(
-        toLight.size(), kParallelVertices,
+        toLight.size(), kParallelLighting,
         [&](std::size_t begin, std::size_t end) {
           deferred.light(deferred.context, storage, {toLight.data() + begin, end - begin});
         },

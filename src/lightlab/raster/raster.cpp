@@ -79,6 +79,7 @@ struct Renderer::Impl {
   std::vector<std::shared_ptr<LightingState>> lighting;  // one per object, reused
   std::vector<std::uint32_t> corners;  // interpolated shading: 0, 1, 2, … (one vertex per corner)
   RenderStats frame;
+  double vertexFlushSeconds = 0.0;  // of the frame's raster time, flushes for vertex room
 
   void prepare(const Scene& scene) {
     if (!framebuffer || framebuffer->width != scene.width || framebuffer->height != scene.height) {
@@ -135,7 +136,10 @@ struct Renderer::Impl {
     const bool perCorner = scene.shading == Shading::Interpolated;
     const bool perVertexLighting = scene.shading != Shading::Phong;
     const std::size_t n = perCorner ? mesh.indices.size() : mesh.positions.size();
+    // Room in a full vertex pool comes from a flush: its time is the raster stage's.
+    const double rasterBefore = pipeline->stats().rasterSeconds;
     const std::span<PipelineVertex> out = pipeline->vertexStorage(n);
+    const double flushSeconds = pipeline->stats().rasterSeconds - rasterBefore;
     // Chunks of vertices on every thread: transform and project (lighting waits for culling).
     pipeline->parallelFor(n, 1024, [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i) {
@@ -165,7 +169,8 @@ struct Renderer::Impl {
       pipeline->projectStored(begin, end);
     });
     const Clock::time_point setup = Clock::now();
-    frame.vertexSeconds += std::chrono::duration<double>(setup - start).count();
+    frame.vertexSeconds += std::chrono::duration<double>(setup - start).count() - flushSeconds;
+    vertexFlushSeconds += flushSeconds;
 
     // OpenGL's flat shading takes the last vertex's colour (the provoking vertex).
     VertexLighting job{&state, scene.variant};
@@ -186,13 +191,15 @@ struct Renderer::Impl {
     validateScene(scene);
     prepare(scene);
     frame = {};
+    vertexFlushSeconds = 0.0;
     const PipelineStats before = pipeline->stats();
     // The previous frame was flushed: nothing is buffered, so the buffers clear directly.
     pipeline->clearColor(scene.clearColor, false);
     pipeline->clearDepth(scene.raster.clearDepth, false);
     for (std::size_t o = 0; o < scene.objects.size(); ++o) submitObject(scene, o);
     // Large draws rasterize part of their triangles during submission: that counts as raster.
-    const double rasterDuringSetup = pipeline->stats().rasterSeconds - before.rasterSeconds;
+    const double rasterDuringSetup =
+        pipeline->stats().rasterSeconds - before.rasterSeconds - vertexFlushSeconds;
     pipeline->flush();
     if (stats != nullptr) {
       const PipelineStats s = pipeline->stats();
