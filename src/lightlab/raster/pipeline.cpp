@@ -10,6 +10,10 @@
 #include <stdexcept>
 #include <thread>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 
@@ -260,6 +264,34 @@ class WorkerPool {
 
 }  // namespace
 
+namespace detail {
+namespace {
+constexpr std::size_t kHugePage = std::size_t{2} << 20;
+constexpr std::align_val_t kCacheLine{64}, kHugeAlignment{kHugePage};
+std::size_t hugeRounded(std::size_t bytes) {
+  return (bytes + kHugePage - 1) / kHugePage * kHugePage;
+}
+}  // namespace
+
+void* allocateBuffer(std::size_t bytes) {
+  if (bytes < kHugePage) return ::operator new(bytes, kCacheLine);
+  const std::size_t rounded = hugeRounded(bytes);
+  void* p = ::operator new(rounded, kHugeAlignment);
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  (void)madvise(p, rounded, MADV_HUGEPAGE);  // advice: without it the pages are ordinary ones
+#endif
+  return p;
+}
+
+void freeBuffer(void* p, std::size_t bytes) noexcept {
+  if (bytes < kHugePage) {
+    ::operator delete(p, kCacheLine);
+  } else {
+    ::operator delete(p, kHugeAlignment);
+  }
+}
+}  // namespace detail
+
 Framebuffer::Framebuffer(int w, int h) : width(w), height(h) {
   if (w < 1 || h < 1 || w > 16384 || h > 16384) {
     throw std::invalid_argument(
@@ -350,22 +382,22 @@ struct Pipeline::Impl {
   bool stateUsed = false;  // whether a buffered primitive refers to states.back()
   // The buffered triangles: the first triangleCount of `triangles` (and of tileRects), which only
   // grow, so that a frame like the last one neither reallocates nor clears them.
-  std::vector<Triangle> triangles;
+  std::vector<Triangle, BufferAllocator<Triangle>> triangles;
   std::size_t triangleCount = 0;
   // Per triangle, the tiles its bounds touch (what binning reads, kept apart from the triangle).
   struct TileRect {
     std::int16_t x0, y0, x1, y1;  // inclusive; x0 > x1 when no tile
   };
-  std::vector<TileRect> tileRects;
+  std::vector<TileRect, BufferAllocator<TileRect>> tileRects;
   std::vector<Line> lines;
   std::vector<Point> points;
   std::vector<std::vector<std::uint32_t>> bins;
   std::vector<int> busyTiles;  // tiles with a non-empty bin, in first-use order
   // The vertices of buffered triangles: the first poolUsed of vertexPool (which only grows, so
   // that a frame like the last one reuses the memory without touching it first).
-  std::vector<Vertex> vertexPool;
+  std::vector<Vertex, BufferAllocator<Vertex>> vertexPool;
   std::size_t poolUsed = 0;
-  std::vector<Projected> projected;  // their window positions, one per pool vertex
+  std::vector<Projected, BufferAllocator<Projected>> projected;  // window positions, per vertex
   std::vector<std::uint8_t> staged;  // per triangle of the draw being set up: kDropped, ...
   // Deferred lighting: per stored vertex of the draw, kUnneeded, kNeeded or kLit; and the
   // vertices to light next.

@@ -35,19 +35,26 @@ struct PixelRect {
   bool operator==(const PixelRect&) const = default;
 };
 
-/// An allocator of cache-line-aligned storage: tiles drawn at once by different threads then
-/// never write the same cache line (a 64-pixel tile row is a whole number of lines).
+namespace detail {
+/// Storage for the pipeline's large buffers: 64-byte aligned; from 2 MiB up, 2 MiB aligned and
+/// offered transparent huge pages (madvise on Linux: a frame's random reads of triangles and
+/// vertices then miss the TLB far less). freeBuffer takes the size given to allocateBuffer.
+void* allocateBuffer(std::size_t bytes);
+void freeBuffer(void* p, std::size_t bytes) noexcept;
+}  // namespace detail
+
+/// The allocator of those buffers. Cache-line alignment also means that tiles drawn at once by
+/// different threads never write the same cache line (a 64-pixel tile row is whole lines).
 template <class T>
-struct CacheLineAllocator {
+struct BufferAllocator {
   using value_type = T;
-  static constexpr std::align_val_t kAlignment{64};
-  CacheLineAllocator() = default;
+  BufferAllocator() = default;
   template <class U>
-  CacheLineAllocator(const CacheLineAllocator<U>&) {}
-  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), kAlignment)); }
-  void deallocate(T* p, std::size_t) { ::operator delete(p, kAlignment); }
+  BufferAllocator(const BufferAllocator<U>&) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(detail::allocateBuffer(n * sizeof(T))); }
+  void deallocate(T* p, std::size_t n) noexcept { detail::freeBuffer(p, n * sizeof(T)); }
   template <class U>
-  bool operator==(const CacheLineAllocator<U>&) const {
+  bool operator==(const BufferAllocator<U>&) const {
     return true;
   }
 };
@@ -61,8 +68,8 @@ struct Framebuffer {
 
   int width;
   int height;
-  using ColorBuffer = std::vector<glm::u8vec4, CacheLineAllocator<glm::u8vec4>>;
-  using DepthBuffer = std::vector<float, CacheLineAllocator<float>>;
+  using ColorBuffer = std::vector<glm::u8vec4, BufferAllocator<glm::u8vec4>>;
+  using DepthBuffer = std::vector<float, BufferAllocator<float>>;
   ColorBuffer color;
   DepthBuffer depth;
 
