@@ -462,11 +462,12 @@ struct Pipeline::Impl {
             std::int16_t(std::min(maxY, fb.height - 1) / kTileSize)};
   }
 
-  void binTriangle(std::uint32_t index, int rowBegin, int rowEnd, std::vector<int>& busy) {
+  // Bins into the tile rows ty ≡ band (mod bands) only.
+  void binTriangle(std::uint32_t index, int band, int bands, std::vector<int>& busy) {
     const TileRect& r = tileRects[index];
     const std::uint32_t entry = index | (kTriangle << kKindShift);
-    const int y0 = std::max(int(r.y0), rowBegin), y1 = std::min(int(r.y1), rowEnd - 1);
-    for (int ty = y0; ty <= y1; ++ty) {
+    const int y0 = r.y0 + (band - r.y0 % bands + bands) % bands;
+    for (int ty = y0; ty <= r.y1; ty += bands) {
       for (int tx = r.x0; tx <= r.x1; ++tx) {
         std::vector<std::uint32_t>& bin = bins[std::size_t(ty * tilesX + tx)];
         if (bin.empty()) busy.push_back(ty * tilesX + tx);
@@ -476,19 +477,20 @@ struct Pipeline::Impl {
   }
 
   // Bins the staged triangles [start, start + n) and the pieces of those that were clipped, in
-  // submission order; bands of tile rows on every thread, each the only writer of its bins.
+  // submission order; bands of tile rows on every thread, each the only writer of its bins. The
+  // bands interleave (band k: every k-th tile row), so that an object a few tiles tall still
+  // splits between the threads.
   void binStaged(std::size_t start, std::size_t n) {
     const int bands = threads > 1 && n >= kParallelTriangles ? std::min(threads, tilesY) : 1;
     if (bandBusy.size() < std::size_t(bands)) bandBusy.resize(std::size_t(bands));  // only grows
     auto binBand = [&](int band, std::vector<int>& busy) {
-      const int rowBegin = tilesY * band / bands, rowEnd = tilesY * (band + 1) / bands;
       std::size_t next = 0;  // the next entry of clippedRanges
       for (std::size_t i = 0; i < n; ++i) {
         if (staged[i] == kReady) {
-          binTriangle(std::uint32_t(start + i), rowBegin, rowEnd, busy);
+          binTriangle(std::uint32_t(start + i), band, bands, busy);
         } else if (staged[i] == kNeedsClipping) {
           const ClippedRange& r = clippedRanges[next++];
-          for (std::uint32_t t = r.begin; t < r.end; ++t) binTriangle(t, rowBegin, rowEnd, busy);
+          for (std::uint32_t t = r.begin; t < r.end; ++t) binTriangle(t, band, bands, busy);
         }
       }
     };
@@ -634,10 +636,18 @@ struct Pipeline::Impl {
   bool faceAndCull(const PipelineState& s, const std::uint32_t* idx, std::size_t n,
                    bool& useBack) const {
     float area = 0.0f;
-    for (std::size_t i = 0; i < n; ++i) {
-      const glm::vec3& a = projected[idx[i]].window;
-      const glm::vec3& b = projected[idx[(i + 1) % n]].window;
+    if (n == 3) {  // the same sum, unrolled
+      const glm::vec3 &a = projected[idx[0]].window, &b = projected[idx[1]].window,
+                      &c = projected[idx[2]].window;
       area += a.x * b.y - b.x * a.y;
+      area += b.x * c.y - c.x * b.y;
+      area += c.x * a.y - a.x * c.y;
+    } else {
+      for (std::size_t i = 0; i < n; ++i) {
+        const glm::vec3& a = projected[idx[i]].window;
+        const glm::vec3& b = projected[idx[(i + 1) % n]].window;
+        area += a.x * b.y - b.x * a.y;
+      }
     }
     const bool ccw = area > 0.0f;
     const bool backFacing = s.frontFace == FrontFace::CounterClockwise ? !ccw : ccw;
@@ -681,7 +691,12 @@ struct Pipeline::Impl {
     if ((o0 | o1 | o2) != 0) return kNeedsClipping;
     bool useBack = false;
     if (!faceAndCull(s, idx, 3, useBack)) return kDropped;
-    return setup(idx, provoking, useBack, state, t) ? kReady : kDropped;
+    // Set up on the stack: the buffer is written only for a triangle that stays (many small ones
+    // cover no pixel centre).
+    Triangle local;
+    if (!setup(idx, provoking, useBack, state, local)) return kDropped;
+    t = local;
+    return kReady;
   }
 
   // Clips pool triangle idx against the near and far planes and the guard band
