@@ -6,6 +6,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <cstring>
+#include <limits>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -36,15 +37,17 @@ using Vertex = PipelineVertex;
 
 Vertex lerp(const Vertex& a, const Vertex& b, float t) {
   auto mix = [t](const auto& u, const auto& v) { return u + (v - u) * t; };
-  return {mix(a.clip, b.clip),
-          mix(a.pEye, b.pEye),
-          mix(a.nEye, b.nEye),
-          mix(a.color, b.color),
-          mix(a.front, b.front),
-          mix(a.back, b.back),
-          mix(a.frontSecondary, b.frontSecondary),
-          mix(a.backSecondary, b.backSecondary),
-          mix(a.st, b.st)};
+  Vertex v;
+  v.clip = mix(a.clip, b.clip);
+  v.front = mix(a.front, b.front);
+  v.frontSecondary = mix(a.frontSecondary, b.frontSecondary);
+  v.back = mix(a.back, b.back);
+  v.backSecondary = mix(a.backSecondary, b.backSecondary);
+  v.pEye = mix(a.pEye, b.pEye);
+  v.nEye = mix(a.nEye, b.nEye);
+  v.color = mix(a.color, b.color);
+  v.st = mix(a.st, b.st);
+  return v;
 }
 
 // Sutherland–Hodgman against one plane d(v) ≥ 0.
@@ -130,9 +133,10 @@ enum Outcode : std::uint8_t {
 struct Projected {
   glm::vec3 window;     // unsnapped: attributes interpolate from these, as llvmpipe's setup does
   float invW;           // 1/w for perspective correction
-  std::int64_t fx, fy;  // snapped (coverage)
+  std::int32_t fx, fy;  // snapped (coverage): |window| stays below 2^23 (project's limit)
   std::uint8_t outcode;
 };
+static_assert(sizeof(Projected) == 28);
 
 // A triangle ready to rasterize: fixed-point edges and its vertices in the pool.
 struct Triangle {
@@ -599,8 +603,14 @@ struct Pipeline::Impl {
       return p;
     }
     p.invW = 1.0f / c.w;
-    p.fx = toFixed(p.window.x);
-    p.fy = toFixed(p.window.y);
+    // Within `limit` of the viewport's corner, itself within kMaxViewportOffset: in fixed point
+    // (times 256) |window| fits 32 bits.
+    static_assert((2 * std::int64_t(kGuardBand) * kMaxViewportSize + 16 + kMaxViewportOffset +
+                   kMaxViewportSize) *
+                      kSubpixelOne <
+                  std::numeric_limits<std::int32_t>::max());
+    p.fx = std::int32_t(toFixed(p.window.x));
+    p.fy = std::int32_t(toFixed(p.window.y));
     return p;
   }
 

@@ -88,20 +88,23 @@ struct Framebuffer {
 
 /// One vertex after the vertex stage: what clipping interpolates (linearly in clip space) and
 /// the fragment stage reads.
+/// (The members a smooth triangle's rasterization reads come first and side by side: one side's
+/// primary and secondary colours mostly share a cache line.)
 struct PipelineVertex {
   glm::vec4 clip{0.0f, 0.0f, 0.0f, 1.0f};  ///< clip-space position (projection · modelview · p)
-  glm::vec3 pEye{0.0f};                    ///< eye-space position (per-pixel lighting)
-  glm::vec3 nEye{0.0f};                    ///< eye-space normal, normalized or not (per-pixel)
-  glm::vec4 color{1.0f};  ///< the vertex (current) colour, colour material's input (per-pixel)
   /// Lit primary colours, front and back (two-sided colour selection picks one); with lighting
-  /// off both are the current colour.
+  /// off both are the current colour. Lit secondary colours (the separate specular sum), front
+  /// and back; zero with lighting off.
   glm::vec4 front{1.0f};
-  glm::vec4 back{1.0f};
-  /// Lit secondary colours (the separate specular sum), front and back; zero with lighting off.
   glm::vec3 frontSecondary{0.0f};
+  glm::vec4 back{1.0f};
   glm::vec3 backSecondary{0.0f};
-  glm::vec2 st{0.0f};  ///< texture coordinates (s, t), after any texture matrix
+  glm::vec3 pEye{0.0f};   ///< eye-space position (per-pixel lighting)
+  glm::vec3 nEye{0.0f};   ///< eye-space normal, normalized or not (per-pixel)
+  glm::vec4 color{1.0f};  ///< the vertex (current) colour, colour material's input (per-pixel)
+  glm::vec2 st{0.0f};     ///< texture coordinates (s, t), after any texture matrix
 };
+static_assert(sizeof(PipelineVertex) == 120);
 
 /// How fragments get their primary and secondary colours.
 enum class ShadeMode {
