@@ -761,10 +761,11 @@ struct Pipeline::Impl {
       }
     });
     const std::size_t i = firstBad.load();
-    if (i < indices.size()) {
-      throw std::invalid_argument(
-          fmt::format("index {} = {} is out of range: expected [0, {})", i, indices[i], n));
-    }
+    if (i < indices.size()) throwIndexOutOfRange(i, indices[i], n);
+  }
+  [[noreturn]] static void throwIndexOutOfRange(std::size_t i, std::uint32_t index, std::size_t n) {
+    throw std::invalid_argument(
+        fmt::format("index {} = {} is out of range: expected [0, {})", i, index, n));
   }
 
   // Triangles over `vertices`: indices, three per triangle, all below vertices.size().
@@ -776,17 +777,24 @@ struct Pipeline::Impl {
     }
     const std::size_t base = reserveVertices(vertexCount);
     std::copy(vertices, vertices + vertexCount, vertexPool.begin() + std::ptrdiff_t(base));
-    drawPooled(base, vertexCount, indices, indexCount, provokingIndex);
+    drawPooled(base, vertexCount, indices, indexCount, provokingIndex, false, nullptr, true);
   }
 
   // Triangles over the pool's vertices [base, base + vertexCount), projected unless
   // `preProjected` (then projectStored did it).
+  // `checked`: every index is known to be below vertexCount. Otherwise a draw that fits the
+  // triangle buffer checks its indices while it stages them (one pass less) and, finding a bad
+  // one, throws as checkIndices does, leaving nothing drawn; a larger draw checks first.
   void drawPooled(std::size_t poolBase, std::size_t vertexCount, const std::uint32_t* indices,
-                  std::size_t indexCount, int provokingIndex, bool preProjected = false,
-                  const Pipeline::DeferredLighting* deferred = nullptr) {
+                  std::size_t indexCount, int provokingIndex, bool preProjected,
+                  const Pipeline::DeferredLighting* deferred, bool checked) {
     const std::size_t count = indexCount / 3;
+    const bool drawable = count > 0 && validViewport(current().viewport);
+    const bool checkWhileStaging =
+        !checked && drawable && triangleCount + count <= kMaxBufferedTriangles;
+    if (!checked && !checkWhileStaging) checkIndices({indices, indexCount}, vertexCount);
     stats.trianglesIn += count;
-    if (count == 0 || !validViewport(current().viewport)) return;
+    if (!drawable) return;
     if (!preProjected) projectVertices(current(), poolBase, vertexCount, false);
     const auto base = std::uint32_t(poolBase);
     const int pv = std::clamp(provokingIndex, 0, 2);
@@ -809,11 +817,19 @@ struct Pipeline::Impl {
       const std::uint32_t state = currentIndex();
       const std::size_t start = addTriangles(n);
       if (staged.size() < n) staged.resize(n);
-      std::atomic<std::size_t> ready{0}, needsClipping{0};
+      std::atomic<std::size_t> ready{0}, needsClipping{0}, firstBad{n};
       parallelFor(n, kParallelTriangles, [&](std::size_t begin, std::size_t end) {
         std::size_t readyHere = 0, clippingHere = 0;
         for (std::size_t i = begin; i < end; ++i) {
           const std::uint32_t* tri = indices + 3 * (first + i);
+          if (checkWhileStaging &&
+              (tri[0] >= vertexCount || tri[1] >= vertexCount || tri[2] >= vertexCount)) {
+            std::size_t seen = firstBad.load();
+            while (i < seen && !firstBad.compare_exchange_weak(seen, i)) {
+            }
+            staged[i] = kDropped;
+            continue;
+          }
           const std::uint32_t idx[3] = {base + tri[0], base + tri[1], base + tri[2]};
           Triangle& t = triangles[start + i];
           staged[i] = stage(s, idx, idx[pv], state, t);
@@ -834,6 +850,14 @@ struct Pipeline::Impl {
         ready += readyHere;
         needsClipping += clippingHere;
       });
+      if (const std::size_t bad = firstBad.load(); bad < n) {
+        // Nothing of the draw stays (it is the only piece: nothing was binned yet).
+        triangleCount = start;
+        stats.trianglesIn -= count;
+        const std::uint32_t* tri = indices + 3 * (first + bad);
+        const int k = tri[0] >= vertexCount ? 0 : tri[1] >= vertexCount ? 1 : 2;
+        throwIndexOutOfRange(3 * (first + bad) + std::size_t(k), tri[k], vertexCount);
+      }
       if (deferred != nullptr) lightMarked(*deferred, poolBase, vertexCount);
       // Clipping (rare) on this thread, its pieces after the staged triangles; then binning.
       stats.trianglesDrawn += ready.load();
@@ -1747,14 +1771,15 @@ void Pipeline::drawStored(std::span<const std::uint32_t> indices, int provoking,
   Impl& m = *impl_;
   const std::size_t n = m.storedCount;
   m.storedCount = 0;
+  const bool projected = m.storedProjected.exchange(0) == n;
   try {
-    m.checkIndices(indices, n);
-  } catch (...) {
+    if (indices.size() % 3 != 0) m.checkIndices(indices, n);  // throws
+    m.drawPooled(m.storedBase, n, indices.data(), indices.size(), provoking, projected, lighting,
+                 false);
+  } catch (const std::invalid_argument&) {
     m.poolUsed = m.storedBase;  // the stored vertices are dropped with the draw
     throw;
   }
-  m.drawPooled(m.storedBase, n, indices.data(), indices.size(), provoking,
-               m.storedProjected.exchange(0) == n, lighting);
 }
 
 void Pipeline::projectStored(std::size_t begin, std::size_t end) {

@@ -470,6 +470,51 @@ TEST(Pipeline, IndexedTrianglesDrawAsSeparateOnes) {
   EXPECT_EQ(p.stats().trianglesIn, 0u);
 }
 
+// A large stored draw checks its indices while staging them (on every thread): the first bad
+// index is reported, nothing is drawn, and the pipeline draws the next draw as a fresh one.
+TEST(Pipeline, StoredDrawWithABadIndexDrawsNothing) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f), c(0.0f, 1.0f);
+  std::vector<PipelineVertex> vertices;
+  for (int i = 0; i < 2000; ++i) {
+    vertices.push_back(at(u(rng), u(rng), u(rng) * 0.5f, {c(rng), c(rng), c(rng), 1}));
+  }
+  std::vector<std::uint32_t> good;
+  std::uniform_int_distribution<std::uint32_t> pick(0, 1999);
+  for (int i = 0; i < 3 * 9000; ++i) good.push_back(pick(rng));
+  std::vector<std::uint32_t> bad = good;
+  bad[3 * 7001 + 2] = 2000;  // the first bad index
+  bad[3 * 8000 + 1] = 5000;
+  auto store = [&](Pipeline& p) {
+    const std::span<PipelineVertex> room = p.vertexStorage(vertices.size());
+    std::copy(vertices.begin(), vertices.end(), room.begin());
+  };
+  for (const int threads : {1, 2}) {
+    Framebuffer fb(64, 48), fresh(64, 48);
+    Pipeline p(fb, {.threads = threads, .progress = {}}),
+        q(fresh, {.threads = threads, .progress = {}});
+    PipelineState s = stateFor(fb);
+    s.depthTest = true;
+    p.setState(s);
+    q.setState(s);
+    store(p);
+    try {
+      p.drawStored(bad);
+      ADD_FAILURE() << "no exception";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_STREQ(e.what(), "index 21005 = 2000 is out of range: expected [0, 2000)");
+    }
+    EXPECT_EQ(p.stats().trianglesIn, 0u);
+    EXPECT_EQ(p.framebuffer().color, Framebuffer(64, 48).color);
+    store(p);
+    p.drawStored(good);
+    store(q);
+    q.drawStored(good);
+    EXPECT_EQ(p.framebuffer().color, q.framebuffer().color) << "threads " << threads;
+    EXPECT_EQ(p.stats().trianglesIn, 9000u);
+  }
+}
+
 // Deferred lighting (drawStored with DeferredLighting) lights each vertex at most once, only
 // vertices that triangles left after culling use (flat: provoking vertices, unless clipped),
 // and gives the picture of the same draw with every vertex lit beforehand.

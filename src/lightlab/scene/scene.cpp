@@ -25,6 +25,7 @@ void validateScene(const Scene& scene) {
   };
   checkSize("width", scene.width);
   checkSize("height", scene.height);
+  const Mesh* checked = nullptr;  // objects in a row often share a mesh: it is checked once
   for (std::size_t o = 0; o < scene.objects.size(); ++o) {
     const Object& obj = scene.objects[o];
     if (!obj.mesh) throw std::invalid_argument(fmt::format("object {}: no mesh", o));
@@ -59,12 +60,19 @@ void validateScene(const Scene& scene) {
       throw std::invalid_argument(fmt::format(
           "object {}: {} indices is not a multiple of 3 (triangles)", o, m.indices.size()));
     }
-    for (std::size_t i = 0; i < m.indices.size(); ++i) {
-      if (m.indices[i] >= n) {
-        throw std::invalid_argument(fmt::format(
-            "object {}: index {} at position {} is out of range [0, {})", o, m.indices[i], i, n));
+    if (&m == checked) continue;
+    // The largest index first (a loop the compiler vectorizes), the culprit only if it is bad.
+    std::uint32_t largest = 0;
+    for (const std::uint32_t i : m.indices) largest = std::max(largest, i);
+    if (!m.indices.empty() && largest >= n) {
+      for (std::size_t i = 0; i < m.indices.size(); ++i) {
+        if (m.indices[i] >= n) {
+          throw std::invalid_argument(fmt::format(
+              "object {}: index {} at position {} is out of range [0, {})", o, m.indices[i], i, n));
+        }
       }
     }
+    checked = &m;
   }
 }
 
