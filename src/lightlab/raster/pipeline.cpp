@@ -14,6 +14,9 @@
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -83,8 +86,14 @@ float viewVolumeDistance(const glm::vec4& c, int plane) {
 }
 
 std::uint8_t toUnorm8(float c) {
-  // Clamp then round to nearest, as GL 2.1 §2.14.9 converts colours to fixed point.
-  return static_cast<std::uint8_t>(std::lrint(std::clamp(c, 0.0f, 1.0f) * 255.0f));
+  // Clamp then round to nearest, as GL 2.1 §2.14.9 converts colours to fixed point (ties to
+  // even: lrint in the default rounding mode, which SSE's conversion uses inline).
+  const float scaled = std::clamp(c, 0.0f, 1.0f) * 255.0f;
+#if defined(__SSE2__)
+  return static_cast<std::uint8_t>(_mm_cvtss_si32(_mm_set_ss(scaled)));
+#else
+  return static_cast<std::uint8_t>(std::lrint(scaled));
+#endif
 }
 
 bool depthPasses(DepthFunc f, float z, float stored) {
@@ -1497,22 +1506,30 @@ struct Pipeline::Impl {
     const glm::vec4& flatPrimary = t.backFacing ? provoking.back : provoking.front;
     const glm::vec3& flatSecondary =
         t.backFacing ? provoking.backSecondary : provoking.frontSecondary;
-    const float invArea2 = 1.0f / float(t.fixed.area2);
     // Flat colours need no weights, unless a texture is sampled.
     const bool smooth = s.shadeMode == ShadeMode::Smooth;
     const bool weighted = smooth || s.texture;
+    // Set up at the first covered pixel: in a dense mesh many triangles cover none of a tile's.
+    bool ready = false;
+    float invArea2 = 0.0f;
     glm::vec3 plane[3];
-    if (weighted) planesOf(t, plane);
-    // A secondary colour zero at every vertex interpolates to zero: it is not interpolated.
+    bool zeroSecondary = false;
     auto secondaryOf = [&](const Vertex& u) -> const glm::vec3& {
       return t.backFacing ? u.backSecondary : u.frontSecondary;
     };
-    const bool zeroSecondary = smooth && secondaryOf(*v[0]) == glm::vec3(0.0f) &&
-                               secondaryOf(*v[1]) == glm::vec3(0.0f) &&
-                               secondaryOf(*v[2]) == glm::vec3(0.0f);
     forEachCoveredPixel(
         t.fixed, x0, y0, x1, y1,
         [&](int x, int y, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
+          if (!ready) {
+            ready = true;
+            invArea2 = 1.0f / float(t.fixed.area2);
+            if (weighted) planesOf(t, plane);
+            // A secondary colour zero at every vertex interpolates to zero: it is not
+            // interpolated.
+            zeroSecondary = smooth && secondaryOf(*v[0]) == glm::vec3(0.0f) &&
+                            secondaryOf(*v[1]) == glm::vec3(0.0f) &&
+                            secondaryOf(*v[2]) == glm::vec3(0.0f);
+          }
           ++count;
           const std::size_t p = std::size_t(y) * std::size_t(fb.width) + std::size_t(x);
           const float depth = (float(e0) * z[0] + float(e1) * z[1] + float(e2) * z[2]) * invArea2;
