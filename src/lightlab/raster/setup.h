@@ -9,6 +9,10 @@
 
 #include <glm/vec2.hpp>
 
+#if defined(__x86_64__)
+#include <emmintrin.h>
+#endif
+
 namespace lightlab::raster {
 
 inline constexpr int kSubpixelBits = 8;
@@ -16,7 +20,12 @@ inline constexpr std::int64_t kSubpixelOne = std::int64_t{1} << kSubpixelBits;
 
 /// Window coordinate → fixed point, rounding to nearest (llvmpipe's subpixel_snap).
 inline std::int64_t toFixed(float w) {
+#if defined(__x86_64__)
+  // llrint in the default rounding mode (to nearest, ties to even), inline: SSE2's conversion.
+  return _mm_cvtsd_si64(_mm_set_sd(double{w} * double(kSubpixelOne)));
+#else
   return std::llrint(double{w} * double(kSubpixelOne));
+#endif
 }
 
 /// A counter-clockwise (positive area) triangle in fixed-point window coordinates, y up. The
