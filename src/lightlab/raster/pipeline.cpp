@@ -1220,15 +1220,22 @@ struct Pipeline::Impl {
   }
   void prefetchTriangle(std::uint32_t entry) const {
     if (Kind(entry >> kKindShift) == kTriangle) {
-      prefetchLines(&triangles[entry & kIndexMask], sizeof(Triangle));
+      const Triangle* t = &triangles[entry & kIndexMask];
+      __builtin_prefetch(t);
+      __builtin_prefetch(reinterpret_cast<const char*>(t) + sizeof(Triangle) - 1);
     }
   }
   void prefetchVertices(std::uint32_t entry) const {
     if (Kind(entry >> kKindShift) != kTriangle) return;
+    // The lines a smooth triangle reads: each vertex's front colours and window position (a
+    // whole vertex would be up to 3 lines each, too many misses in flight).
     const Triangle& t = triangles[entry & kIndexMask];
     for (std::uint32_t v : t.v) {
-      prefetchLines(&vertexPool[v], sizeof(Vertex));
+      const Vertex& u = vertexPool[v];
+      __builtin_prefetch(&u.front);
+      __builtin_prefetch(reinterpret_cast<const char*>(&u.frontSecondary) + 11);
       __builtin_prefetch(&projected[v]);
+      __builtin_prefetch(reinterpret_cast<const char*>(&projected[v]) + sizeof(Projected) - 1);
     }
   }
 
