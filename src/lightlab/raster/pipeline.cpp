@@ -411,7 +411,7 @@ struct Pipeline::Impl {
   std::vector<Vertex, BufferAllocator<Vertex>> vertexPool;
   std::size_t poolUsed = 0;
   std::vector<Projected, BufferAllocator<Projected>> projected;  // window positions, per vertex
-  std::vector<std::uint8_t> staged;  // per triangle of the draw being set up: kDropped, ...
+  std::vector<std::uint32_t> chunkKept;  // per staging chunk of a draw: the slots it kept
   // Deferred lighting: per stored vertex of the draw, kUnneeded, kNeeded or kLit; and the
   // vertices to light next.
   std::vector<std::uint8_t> lightMarks;
@@ -489,23 +489,34 @@ struct Pipeline::Impl {
     }
   }
 
-  // Bins the staged triangles [start, start + n) and the pieces of those that were clipped, in
-  // submission order; bands of tile rows on every thread, each the only writer of its bins. The
-  // bands interleave (band k: every k-th tile row), so that an object a few tiles tall still
-  // splits between the threads.
-  void binStaged(std::size_t start, std::size_t n) {
-    const int bands = threads > 1 && n >= kParallelTriangles ? std::min(threads, tilesY) : 1;
+  // f(i) for the triangle slots a draw's staging kept, from `start`, chunk by chunk: in
+  // submission order.
+  template <class F>
+  void forEachKept(std::size_t start, std::size_t chunks, F&& f) const {
+    for (std::size_t c = 0; c < chunks; ++c) {
+      const std::size_t first = start + c * kStageChunk;
+      for (std::size_t i = first; i < first + chunkKept[c]; ++i) f(i);
+    }
+  }
+
+  // Bins the triangles a draw's staging kept from `start` and the pieces of those that were
+  // clipped, in submission order; bands of tile rows on every thread, each the only writer of
+  // its bins. The bands interleave (band k: every k-th tile row), so that an object a few tiles
+  // tall still splits between the threads.
+  void binStaged(std::size_t start, std::size_t chunks) {
+    const int bands =
+        threads > 1 && chunks * kStageChunk >= kParallelTriangles ? std::min(threads, tilesY) : 1;
     if (bandBusy.size() < std::size_t(bands)) bandBusy.resize(std::size_t(bands));  // only grows
     auto binBand = [&](int band, std::vector<int>& busy) {
       std::size_t next = 0;  // the next entry of clippedRanges
-      for (std::size_t i = 0; i < n; ++i) {
-        if (staged[i] == kReady) {
-          binTriangle(std::uint32_t(start + i), band, bands, busy);
-        } else if (staged[i] == kNeedsClipping) {
+      forEachKept(start, chunks, [&](std::size_t i) {
+        if (tileRects[i].y0 != kToClip.y0) {
+          binTriangle(std::uint32_t(i), band, bands, busy);
+        } else {
           const ClippedRange& r = clippedRanges[next++];
           for (std::uint32_t t = r.begin; t < r.end; ++t) binTriangle(t, band, bands, busy);
         }
-      }
+      });
     };
     if (bands == 1) {
       binBand(0, busyTiles);
@@ -544,11 +555,15 @@ struct Pipeline::Impl {
   static constexpr std::size_t kParallelTriangles = 4096;
   static constexpr std::size_t kParallelLighting = 256;
   enum Staged : std::uint8_t { kDropped, kReady, kNeedsClipping };
+  static constexpr std::size_t kStageChunk = 2048;
+  // The tile rectangle of a kept slot whose triangle waits for clipping (real ones have y0 ≥ 0).
+  static constexpr TileRect kToClip{1, -1, 0, -2};
   enum LightMark : std::uint8_t { kUnneeded, kNeeded, kLit };
   // Triangles at least this many pixels wide (in the tile) go to the SIMD span kernel.
   static constexpr int kSpanMinWidth = 3;
 
-  // Runs f(begin, end) over [0, count) in chunks, on every thread when count ≥ `parallel`.
+  // Runs f(begin, end) over [0, count) in chunks (each starting at a multiple of kChunk), on
+  // every thread when count ≥ `parallel`.
   // Thread k starts on the k-th of `threads` equal parts, then helps with the others' rest: the
   // steps of a draw split their vertices and triangles alike, so a thread mostly reads what it
   // wrote the step before (from its own cache, not the other core's).
@@ -559,14 +574,18 @@ struct Pipeline::Impl {
       return;
     }
     ensurePool();
+    // Parts of whole chunks: every chunk starts at a multiple of kChunk.
     const auto parts = std::size_t(threads);
+    const std::size_t chunks = (count + kChunk - 1) / kChunk;
     for (std::size_t p = 0; p < parts; ++p) cursors[p].next.store(0, std::memory_order_relaxed);
     auto worker = [&](int thread) {
       for (std::size_t k = 0; k < parts; ++k) {
         const std::size_t p = (std::size_t(thread) + k) % parts;
-        const std::size_t first = count * p / parts, size = count * (p + 1) / parts - first;
-        for (std::size_t begin; (begin = cursors[p].next.fetch_add(kChunk)) < size;) {
-          f(first + begin, first + std::min(begin + kChunk, size));
+        const std::size_t firstChunk = chunks * p / parts;
+        const std::size_t size = chunks * (p + 1) / parts - firstChunk;
+        for (std::size_t c; (c = cursors[p].next.fetch_add(1)) < size;) {
+          const std::size_t begin = (firstChunk + c) * kChunk;
+          f(begin, std::min(begin + kChunk, count));
         }
       }
     };
@@ -825,40 +844,52 @@ struct Pipeline::Impl {
       const PipelineState& s = current();
       const std::uint32_t state = currentIndex();
       const std::size_t start = addTriangles(n);
-      if (staged.size() < n) staged.resize(n);
+      // Each chunk of kStageChunk triangles keeps what stays — triangles set up, and those to
+      // clip (a marker in tileRects) — in order at the front of its slots, so that binning and
+      // rasterization read dense memory.
+      const std::size_t chunks = (n + kStageChunk - 1) / kStageChunk;
+      if (chunkKept.size() < chunks) chunkKept.resize(chunks);  // only grows
       std::atomic<std::size_t> ready{0}, needsClipping{0}, firstBad{n};
-      parallelFor(n, kParallelTriangles, [&](std::size_t begin, std::size_t end) {
-        std::size_t readyHere = 0, clippingHere = 0;
-        for (std::size_t i = begin; i < end; ++i) {
-          const std::uint32_t* tri = indices + 3 * (first + i);
-          if (checkWhileStaging &&
-              (tri[0] >= vertexCount || tri[1] >= vertexCount || tri[2] >= vertexCount)) {
-            std::size_t seen = firstBad.load();
-            while (i < seen && !firstBad.compare_exchange_weak(seen, i)) {
+      parallelFor(
+          n, kParallelTriangles,
+          [&](std::size_t begin, std::size_t end) {
+            std::size_t kept = start + begin, readyHere = 0, clippingHere = 0;
+            for (std::size_t i = begin; i < end; ++i) {
+              const std::uint32_t* tri = indices + 3 * (first + i);
+              if (checkWhileStaging &&
+                  (tri[0] >= vertexCount || tri[1] >= vertexCount || tri[2] >= vertexCount)) {
+                std::size_t seen = firstBad.load();
+                while (i < seen && !firstBad.compare_exchange_weak(seen, i)) {
+                }
+                continue;
+              }
+              const std::uint32_t idx[3] = {base + tri[0], base + tri[1], base + tri[2]};
+              Triangle& t = triangles[kept];
+              const Staged staged = stage(s, idx, idx[pv], state, t);
+              if (staged == kDropped) continue;
+              if (staged == kReady) {
+                tileRects[kept] = tileRect(t.fixed.minX, t.fixed.minY, t.fixed.maxX, t.fixed.maxY);
+                ++readyHere;
+              } else {
+                std::copy(idx, idx + 3, t.v);  // clipped later, in order, on this thread
+                t.provoking = idx[pv];
+                tileRects[kept] = kToClip;
+                ++clippingHere;
+              }
+              ++kept;
+              if (deferred != nullptr) {
+                if (flat && staged == kReady) {
+                  mark(tri[pv]);
+                } else {
+                  mark(tri[0]), mark(tri[1]), mark(tri[2]);
+                }
+              }
             }
-            staged[i] = kDropped;
-            continue;
-          }
-          const std::uint32_t idx[3] = {base + tri[0], base + tri[1], base + tri[2]};
-          Triangle& t = triangles[start + i];
-          staged[i] = stage(s, idx, idx[pv], state, t);
-          if (staged[i] == kReady) {
-            tileRects[start + i] = tileRect(t.fixed.minX, t.fixed.minY, t.fixed.maxX, t.fixed.maxY);
-            ++readyHere;
-          } else if (staged[i] == kNeedsClipping) {
-            ++clippingHere;
-          }
-          if (deferred != nullptr && staged[i] != kDropped) {
-            if (flat && staged[i] == kReady) {
-              mark(tri[pv]);
-            } else {
-              mark(tri[0]), mark(tri[1]), mark(tri[2]);
-            }
-          }
-        }
-        ready += readyHere;
-        needsClipping += clippingHere;
-      });
+            chunkKept[begin / kStageChunk] = std::uint32_t(kept - start - begin);
+            ready += readyHere;
+            needsClipping += clippingHere;
+          },
+          kStageChunk);
       if (const std::size_t bad = firstBad.load(); bad < n) {
         // Nothing of the draw stays (it is the only piece: nothing was binned yet).
         triangleCount = start;
@@ -871,16 +902,17 @@ struct Pipeline::Impl {
       // Clipping (rare) on this thread, its pieces after the staged triangles; then binning.
       stats.trianglesDrawn += ready.load();
       clippedRanges.clear();
-      for (std::size_t i = 0; i < n && needsClipping.load() > 0; ++i) {
-        if (staged[i] == kNeedsClipping) {
-          const std::uint32_t* tri = indices + 3 * (first + i);
-          const std::uint32_t idx[3] = {base + tri[0], base + tri[1], base + tri[2]};
+      if (needsClipping.load() > 0) {
+        forEachKept(start, chunks, [&](std::size_t i) {
+          if (tileRects[i].y0 != kToClip.y0) return;
+          const Triangle& t = triangles[i];
+          const std::uint32_t idx[3] = {t.v[0], t.v[1], t.v[2]};
           const auto begin = std::uint32_t(triangleCount);
-          clip(s, idx, idx[pv], state);
+          clip(s, idx, t.provoking, state);
           clippedRanges.push_back({begin, std::uint32_t(triangleCount)});
-        }
+        });
       }
-      binStaged(start, n);
+      binStaged(start, chunks);
       first += n;
     }
   }

@@ -424,21 +424,24 @@ TEST(Pipeline, SimdSpansEqualTheOnePixelPath) {
 
 // Indexed triangles, copied or written in place, draw what one triangle() call per triangle draws;
 // bad index lists are refused and draw nothing.
+// Over several staging chunks and threads, some triangles clipped by the depth planes (their
+// pieces binned where the triangle was submitted).
 TEST(Pipeline, IndexedTrianglesDrawAsSeparateOnes) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> u(-1.2f, 1.2f), c(0.0f, 1.0f);
   std::vector<PipelineVertex> vertices;
-  for (int i = 0; i < 40; ++i) {
-    vertices.push_back(at(u(rng), u(rng), u(rng) * 0.8f, {c(rng), c(rng), c(rng), 1}));
+  for (int i = 0; i < 400; ++i) {
+    vertices.push_back(at(u(rng), u(rng), u(rng) * 1.05f, {c(rng), c(rng), c(rng), 1}));
   }
   std::vector<std::uint32_t> indices;
-  std::uniform_int_distribution<std::uint32_t> pick(0, 39);
-  for (int i = 0; i < 300; ++i) indices.push_back(pick(rng));
+  std::uniform_int_distribution<std::uint32_t> pick(0, 399);
+  for (int i = 0; i < 3 * 7000; ++i) indices.push_back(pick(rng));
+  bool depthTest = true;  // off: the order of submission alone decides each pixel
   auto draw = [&](int how) {
     Framebuffer fb(97, 83);
     Pipeline p(fb, {.threads = 2, .progress = {}});
     PipelineState s = stateFor(fb);
-    s.depthTest = true;
+    s.depthTest = depthTest;
     p.setState(s);
     if (how == 0) {
       for (std::size_t t = 0; t < indices.size(); t += 3) {
@@ -454,18 +457,22 @@ TEST(Pipeline, IndexedTrianglesDrawAsSeparateOnes) {
     EXPECT_EQ(p.stats().trianglesIn, indices.size() / 3);
     return p.framebuffer().color;
   };
-  const Framebuffer::ColorBuffer separate = draw(0);
-  EXPECT_EQ(draw(1), separate);
-  EXPECT_EQ(draw(2), separate);
+  for (const bool test : {true, false}) {
+    depthTest = test;
+    const Framebuffer::ColorBuffer separate = draw(0);
+    EXPECT_EQ(draw(1), separate) << "depth test " << test;
+    EXPECT_EQ(draw(2), separate) << "depth test " << test;
+  }
 
   Framebuffer fb(8, 8);
   Pipeline p(fb);
   p.setState(stateFor(fb));
-  const std::uint32_t outOfRange[3] = {0, 1, 40};
-  EXPECT_THROW(p.triangles(vertices, outOfRange), std::invalid_argument);
+  const std::uint32_t outOfRange2[3] = {0, 1, 400};
+  EXPECT_THROW(p.triangles(vertices, outOfRange2), std::invalid_argument);
   const std::uint32_t notTriangles[2] = {0, 1};
   EXPECT_THROW(p.triangles(vertices, notTriangles), std::invalid_argument);
   (void)p.vertexStorage(3);
+  const std::uint32_t outOfRange[3] = {0, 1, 3};
   EXPECT_THROW(p.drawStored(outOfRange), std::invalid_argument);
   EXPECT_EQ(p.stats().trianglesIn, 0u);
 }
