@@ -1548,6 +1548,7 @@ struct Pipeline::Impl {
     // Flat colours need no weights, unless a texture is sampled.
     const bool smooth = s.shadeMode == ShadeMode::Smooth;
     const bool weighted = smooth || s.texture;
+    const bool plainColor = !s.texture && glm::all(s.colorMask);
     // Set up at the first covered pixel: in a dense mesh many triangles cover none of a tile's.
     bool ready = false;
     float invArea2 = 0.0f;
@@ -1583,6 +1584,10 @@ struct Pipeline::Impl {
           const glm::vec3 secondary = zeroSecondary  ? glm::vec3(0.0f)
                                       : t.backFacing ? interp<3>(v, w.b, &Vertex::backSecondary)
                                                      : interp<3>(v, w.b, &Vertex::frontSecondary);
+          if (plainColor) {  // writeColor's common case, inline
+            fb.color[p] = colorBytes(s, primary, secondary);
+            return;
+          }
           writeColor(s, p, primary, secondary,
                      s.texture ? interp<3>(v, w.b, &Vertex::st) : glm::vec2(0.0f));
         });
