@@ -22,6 +22,7 @@
 #include <glm/geometric.hpp>
 
 #include "lightlab/lighting/shade.h"
+#include "lightlab/raster/project.h"
 #include "lightlab/raster/setup.h"
 #include "lightlab/raster/span.h"
 #include "lightlab/raster/texture.h"
@@ -663,10 +664,60 @@ struct Pipeline::Impl {
 
   void projectVertices(const PipelineState& s, std::size_t base, std::size_t n, bool clipped) {
     parallelFor(n, kParallelVertices, [&](std::size_t begin, std::size_t end) {
+      if (!clipped) {
+        projectRange(s, base + begin, end - begin);
+        return;
+      }
       for (std::size_t i = begin; i < end; ++i) {
         projected[base + i] = project(s, vertexPool[base + i].clip, clipped);
       }
     });
+  }
+
+  // project() of the pool vertices [first, first + n) (not clipped ones), by the SIMD kernel
+  // unless SIMD is off: the same results.
+  void projectRange(const PipelineState& s, std::size_t first, std::size_t n) {
+    if (!simd) {
+      for (std::size_t i = first; i < first + n; ++i) {
+        projected[i] = project(s, vertexPool[i].clip, false);
+      }
+      return;
+    }
+    const float nearDepth = std::clamp(s.depthNear, 0.0f, 1.0f);
+    const float farDepth = std::clamp(s.depthFar, 0.0f, 1.0f);
+    const detail::ProjectParams params{
+        kGuardBand,
+        float(s.viewport.width),
+        float(s.viewport.height),
+        float(s.viewport.x),
+        float(s.viewport.y),
+        nearDepth,
+        farDepth - nearDepth,
+        2.0f * kGuardBand * float(std::max(s.viewport.width, s.viewport.height)) + 16.0f,
+        {kOutNear, kOutFar, kOutRight, kOutLeft, kOutTop, kOutBottom},
+        kUnusable};
+    constexpr std::size_t kBlock = 256;  // a multiple of every target's lanes
+    alignas(64) float in[4][kBlock], out[4][kBlock];
+    alignas(64) std::int32_t fixed[2][kBlock], codes[kBlock];
+    const detail::ProjectPlanes planes{in[0],  in[1],  in[2],    in[3],    out[0], out[1],
+                                       out[2], out[3], fixed[0], fixed[1], codes};
+    for (std::size_t done = 0; done < n; done += kBlock) {
+      const std::size_t m = std::min(kBlock, n - done);
+      const std::size_t padded = (m + 15) / 16 * 16;
+      for (std::size_t i = 0; i < padded; ++i) {
+        const glm::vec4 c = i < m ? vertexPool[first + done + i].clip : glm::vec4(0, 0, 0, 1);
+        in[0][i] = c.x, in[1][i] = c.y, in[2][i] = c.z, in[3][i] = c.w;
+      }
+      detail::projectPlanes(params, planes, padded);
+      for (std::size_t i = 0; i < m; ++i) {
+        Projected& p = projected[first + done + i];
+        p.window = {out[0][i], out[1][i], out[2][i]};
+        p.invW = out[3][i];
+        p.fx = fixed[0][i];
+        p.fy = fixed[1][i];
+        p.outcode = std::uint8_t(codes[i]);
+      }
+    }
   }
 
   // Facing and culling from the window-space signed area of a polygon of pool vertices (GL 2.1
@@ -1847,10 +1898,7 @@ void Pipeline::projectStored(std::size_t begin, std::size_t end) {
   Impl& m = *impl_;
   end = std::min(end, m.storedCount);
   if (begin >= end) return;
-  const PipelineState& s = m.current();
-  for (std::size_t i = m.storedBase + begin; i < m.storedBase + end; ++i) {
-    m.projected[i] = m.project(s, m.vertexPool[i].clip, false);
-  }
+  m.projectRange(m.current(), m.storedBase + begin, end - begin);
   m.storedProjected += end - begin;
 }
 

@@ -153,8 +153,9 @@ struct PipelineOptions {
   /// Called during flush() after each finished tile with (tiles done, tiles in all), from worker
   /// threads, never concurrently. Empty: no reports.
   std::function<void(int done, int total)> progress;
-  /// false: every pixel goes through the one-pixel path that the SIMD kernels are held equal to
-  /// bit for bit (for tests and for measuring what SIMD gains).
+  /// false: every pixel goes through the one-pixel path and every vertex through the one-vertex
+  /// projection that the SIMD kernels are held equal to bit for bit (for tests and for measuring
+  /// what SIMD gains).
   bool simd = true;
 };
 

@@ -10,6 +10,7 @@
 #include <limits>
 #include <random>
 #include <stdexcept>
+#include <tuple>
 #include <vector>
 
 #include "lightlab/lighting/simd.h"
@@ -475,6 +476,75 @@ TEST(Pipeline, IndexedTrianglesDrawAsSeparateOnes) {
   const std::uint32_t outOfRange[3] = {0, 1, 3};
   EXPECT_THROW(p.drawStored(outOfRange), std::invalid_argument);
   EXPECT_EQ(p.stats().trianglesIn, 0u);
+}
+
+// The SIMD projection (pool vertices several at a time) gives what the one-vertex projection
+// gives, hostile coordinates included: the same triangles survive and the same pixels result.
+TEST(Pipeline, SimdProjectionEqualsTheScalarOne) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f), c(0.0f, 1.0f);
+  const float kHostile[] = {0.0f,
+                            -0.0f,
+                            1e30f,
+                            -1e30f,
+                            1e-30f,
+                            5.0f,
+                            -5.0f,
+                            std::numeric_limits<float>::infinity(),
+                            std::numeric_limits<float>::quiet_NaN()};
+  std::uniform_int_distribution<int> hostile(0, int(std::size(kHostile)) - 1), kind(0, 9);
+  std::vector<PipelineVertex> vertices;
+  for (int i = 0; i < 3001; ++i) {  // not a multiple of any lane count
+    glm::vec4 clip(u(rng), u(rng), u(rng), 1.0f + 0.5f * u(rng));
+    switch (kind(rng)) {
+      case 0:  // any one coordinate hostile
+        clip[hostile(rng) % 4] = kHostile[hostile(rng)];
+        break;
+      case 1:  // through the near plane, or w ≤ 0
+        clip.w = u(rng) * 0.3f;
+        break;
+      case 2:  // beyond the guard band
+        clip.x *= 9.0f;
+        break;
+      default:
+        break;
+    }
+    PipelineVertex v = at(0, 0, 0, {c(rng), c(rng), c(rng), 1});
+    v.clip = clip;
+    vertices.push_back(v);
+  }
+  std::vector<std::uint32_t> indices;
+  std::uniform_int_distribution<std::uint32_t> pick(0, 3000);
+  for (int i = 0; i < 3 * 6000; ++i) indices.push_back(pick(rng));
+  for (const bool stored : {false, true}) {
+    auto draw = [&](bool simd) {
+      Framebuffer fb(120, 90);
+      Pipeline p(fb, {.threads = 2, .progress = {}, .simd = simd});
+      PipelineState s = stateFor(fb);
+      s.viewport = {-7, 5, 130, 80};
+      s.depthNear = 0.2f;
+      s.depthFar = 0.9f;
+      s.depthTest = true;
+      s.depthFunc = DepthFunc::Always;  // every fragment's depth written: the last one stays
+      p.setState(s);
+      if (stored) {
+        const std::span<PipelineVertex> room = p.vertexStorage(vertices.size());
+        std::copy(vertices.begin(), vertices.end(), room.begin());
+        p.projectStored(0, 1000);
+        p.projectStored(1000, vertices.size());
+        p.drawStored(indices);
+      } else {
+        p.triangles(vertices, indices);
+      }
+      const Framebuffer& out = p.framebuffer();
+      return std::tuple{out.color, out.depth, p.stats().trianglesDrawn};
+    };
+    const auto scalar = draw(false), simd = draw(true);
+    EXPECT_GT(std::get<2>(scalar), 100u);
+    EXPECT_EQ(std::get<2>(simd), std::get<2>(scalar)) << "stored " << stored;
+    EXPECT_EQ(std::get<0>(simd), std::get<0>(scalar)) << "stored " << stored;
+    EXPECT_EQ(std::get<1>(simd), std::get<1>(scalar)) << "stored " << stored;  // every bit
+  }
 }
 
 // A large stored draw checks its indices while staging them (on every thread): the first bad
