@@ -1605,6 +1605,7 @@ struct Pipeline::Impl {
     float invArea2 = 0.0f;
     glm::vec3 plane[3];
     bool zeroSecondary = false;
+    glm::u8vec4 flatBytes(0);  // flat, untextured and unmasked: every pixel's bytes
     auto secondaryOf = [&](const Vertex& u) -> const glm::vec3& {
       return t.backFacing ? u.backSecondary : u.frontSecondary;
     };
@@ -1620,6 +1621,7 @@ struct Pipeline::Impl {
             zeroSecondary = smooth && secondaryOf(*v[0]) == glm::vec3(0.0f) &&
                             secondaryOf(*v[1]) == glm::vec3(0.0f) &&
                             secondaryOf(*v[2]) == glm::vec3(0.0f);
+            if (!smooth && plainColor) flatBytes = colorBytes(s, flatPrimary, flatSecondary);
           }
           ++count;
           const std::size_t p = std::size_t(y) * std::size_t(fb.width) + std::size_t(x);
@@ -1627,7 +1629,11 @@ struct Pipeline::Impl {
           if (!depthTest(s, p, depth)) return;
           const Weights w = weighted ? weightsAt(plane, invW, x, y) : Weights{};
           if (!smooth) {
-            shadeColor<3>(s, p, v, w.b, flatPrimary, flatSecondary, t.backFacing);
+            if (plainColor) {
+              fb.color[p] = flatBytes;
+            } else {
+              shadeColor<3>(s, p, v, w.b, flatPrimary, flatSecondary, t.backFacing);
+            }
             return;
           }
           const glm::vec4 primary =
