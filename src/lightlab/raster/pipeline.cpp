@@ -213,7 +213,7 @@ class WorkerPool {
   }
 
  private:
-  static constexpr int kSpins = 40000;  // about 30 µs of pause instructions
+  static constexpr int kSpins = 40000;  // about half a millisecond of pause instructions
 
   template <class F>
   static void invoke(void* f, int thread) {
@@ -511,7 +511,7 @@ struct Pipeline::Impl {
     auto binBand = [&](int band, std::vector<int>& busy) {
       std::size_t next = 0;  // the next entry of clippedRanges
       forEachKept(start, chunks, [&](std::size_t i) {
-        if (tileRects[i].y0 != kToClip.y0) {
+        if (!toClip(i)) {
           binTriangle(std::uint32_t(i), band, bands, busy);
         } else {
           const ClippedRange& r = clippedRanges[next++];
@@ -559,6 +559,7 @@ struct Pipeline::Impl {
   static constexpr std::size_t kStageChunk = 2048;
   // The tile rectangle of a kept slot whose triangle waits for clipping (real ones have y0 ≥ 0).
   static constexpr TileRect kToClip{1, -1, 0, -2};
+  bool toClip(std::size_t slot) const { return tileRects[slot].y0 == kToClip.y0; }
   enum LightMark : std::uint8_t { kUnneeded, kNeeded, kLit };
   // Triangles at least this many pixels wide (in the tile) go to the SIMD span kernel.
   static constexpr int kSpanMinWidth = 3;
@@ -833,14 +834,18 @@ struct Pipeline::Impl {
     parallelFor(indices.size(), kParallelTriangles, [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i) {
         if (indices[i] < n) continue;
-        std::size_t seen = firstBad.load();
-        while (i < seen && !firstBad.compare_exchange_weak(seen, i)) {
-        }
+        keepLowest(firstBad, i);
         return;
       }
     });
     const std::size_t i = firstBad.load();
     if (i < indices.size()) throwIndexOutOfRange(i, indices[i], n);
+  }
+  // lowest = min(lowest, i), from any thread.
+  static void keepLowest(std::atomic<std::size_t>& lowest, std::size_t i) {
+    std::size_t seen = lowest.load();
+    while (i < seen && !lowest.compare_exchange_weak(seen, i)) {
+    }
   }
   [[noreturn]] static void throwIndexOutOfRange(std::size_t i, std::uint32_t index, std::size_t n) {
     throw std::invalid_argument(
@@ -860,17 +865,18 @@ struct Pipeline::Impl {
   }
 
   // Triangles over the pool's vertices [base, base + vertexCount), projected unless
-  // `preProjected` (then projectStored did it).
-  // `checked`: every index is known to be below vertexCount. Otherwise a draw that fits the
-  // triangle buffer checks its indices while it stages them (one pass less) and, finding a bad
-  // one, throws as checkIndices does, leaving nothing drawn; a larger draw checks first.
+  // `preProjected` (then projectStored did it), lit after culling by `deferred` if given.
+  // `checked`: the indices are known to be whole triangles, each below vertexCount. Otherwise a
+  // draw that fits the triangle buffer checks its indices while it stages them (one pass less)
+  // and, finding a bad one, throws as checkIndices does, leaving nothing drawn; any other draw
+  // is checked first.
   void drawPooled(std::size_t poolBase, std::size_t vertexCount, const std::uint32_t* indices,
                   std::size_t indexCount, int provokingIndex, bool preProjected,
                   const Pipeline::DeferredLighting* deferred, bool checked) {
     const std::size_t count = indexCount / 3;
     const bool drawable = count > 0 && validViewport(current().viewport);
-    const bool checkWhileStaging =
-        !checked && drawable && triangleCount + count <= kMaxBufferedTriangles;
+    const bool checkWhileStaging = !checked && drawable && indexCount % 3 == 0 &&
+                                   triangleCount + count <= kMaxBufferedTriangles;
     if (!checked && !checkWhileStaging) checkIndices({indices, indexCount}, vertexCount);
     stats.trianglesIn += count;
     if (!drawable) return;
@@ -909,9 +915,7 @@ struct Pipeline::Impl {
               const std::uint32_t* tri = indices + 3 * (first + i);
               if (checkWhileStaging &&
                   (tri[0] >= vertexCount || tri[1] >= vertexCount || tri[2] >= vertexCount)) {
-                std::size_t seen = firstBad.load();
-                while (i < seen && !firstBad.compare_exchange_weak(seen, i)) {
-                }
+                keepLowest(firstBad, i);
                 continue;
               }
               const std::uint32_t idx[3] = {base + tri[0], base + tri[1], base + tri[2]};
@@ -955,7 +959,7 @@ struct Pipeline::Impl {
       clippedRanges.clear();
       if (needsClipping.load() > 0) {
         forEachKept(start, chunks, [&](std::size_t i) {
-          if (tileRects[i].y0 != kToClip.y0) return;
+          if (!toClip(i)) return;
           const Triangle& t = triangles[i];
           const std::uint32_t idx[3] = {t.v[0], t.v[1], t.v[2]};
           const auto begin = std::uint32_t(triangleCount);
@@ -1316,7 +1320,7 @@ struct Pipeline::Impl {
     for (std::uint32_t v : t.v) {
       const Vertex& u = vertexPool[v];
       __builtin_prefetch(&u.front);
-      __builtin_prefetch(reinterpret_cast<const char*>(&u.frontSecondary) + 11);
+      __builtin_prefetch(reinterpret_cast<const char*>(&u.frontSecondary + 1) - 1);
       __builtin_prefetch(&projected[v]);
       __builtin_prefetch(reinterpret_cast<const char*>(&projected[v]) + sizeof(Projected) - 1);
     }
@@ -1891,7 +1895,6 @@ void Pipeline::drawStored(std::span<const std::uint32_t> indices, int provoking,
   m.storedCount = 0;
   const bool projected = m.storedProjected.exchange(0) == n;
   try {
-    if (indices.size() % 3 != 0) m.checkIndices(indices, n);  // throws
     m.drawPooled(m.storedBase, n, indices.data(), indices.size(), provoking, projected, lighting,
                  false);
   } catch (const std::invalid_argument&) {

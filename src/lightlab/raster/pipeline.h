@@ -216,10 +216,9 @@ class Pipeline {
   /// whose colours a triangle left after culling and the view-volume test can read — the three
   /// corners of a smooth triangle, the provoking vertex of a flat one; all three of a triangle
   /// that needs clipping (it is culled after clipping) — each vertex once, before any of those
-  /// triangles is rasterized. `vertices` are
-  /// indices into `storage` (the stored vertices, which the callback may only update: their
-  /// colours); calls come from any thread, several at once, and may be several per draw. The
-  /// colours of the other stored vertices are never read.
+  /// triangles is rasterized. `vertices` are indices into `storage` (the stored vertices, which
+  /// the callback may only update: their colours); calls come from any thread, several at once,
+  /// and may be several per draw. The colours of the other stored vertices are never read.
   struct DeferredLighting {
     void (*light)(void* context, std::span<PipelineVertex> storage,
                   std::span<const std::uint32_t> vertices);

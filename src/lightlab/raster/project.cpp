@@ -4,6 +4,7 @@
 #include <hwy/highway.h>
 
 #include "lightlab/raster/project.h"
+#include "lightlab/raster/setup.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace lightlab::raster::detail {
@@ -45,20 +46,20 @@ void ProjectKernel(const ProjectParams& q, const ProjectPlanes& p, std::size_t c
     const VF wy = (ny * half + half) * hn::Set(df, q.height) + vy;
     const VF wz = hn::Set(df, q.depthNear) + hn::Set(df, q.depthSpan) * (nz * half + half);
     const VF limit = hn::Set(df, q.limit);
-    const MF near =
+    const MF close =
         hn::And(hn::And(hn::Abs(wx - vx) <= limit, hn::Abs(wy - vy) <= limit), hn::IsFinite(wz));
-    const MF usable = hn::And(inside, near);
+    const MF usable = hn::And(inside, close);
     const VI unusable = hn::Set(di, q.unusable);
     code = hn::IfThenElse(hn::RebindMask(di, finite), code, unusable);
-    code = hn::IfThenElse(hn::RebindMask(di, hn::AndNot(near, inside)), unusable, code);
+    code = hn::IfThenElse(hn::RebindMask(di, hn::AndNot(close, inside)), unusable, code);
     hn::StoreU(code, di, p.outcode + i);
     hn::StoreU(hn::IfThenElseZero(inside, wx), df, p.wx + i);
     hn::StoreU(hn::IfThenElseZero(inside, wy), df, p.wy + i);
     hn::StoreU(hn::IfThenElseZero(inside, wz), df, p.wz + i);
     hn::StoreU(hn::IfThenElseZero(usable, hn::Set(df, 1.0f) / w), df, p.invW + i);
-    // ×256 is exact in float here (|window| < 2^23): rounding it to the nearest integer, ties to
-    // even, is toFixed's llrint of the same product in double.
-    const VF scale = hn::Set(df, 256.0f);
+    // × kSubpixelOne (256) is exact in float here (|window| < 2^23): rounding it to the nearest
+    // integer, ties to even, is toFixed's llrint of the same product in double.
+    const VF scale = hn::Set(df, float(kSubpixelOne));
     const VF sx = hn::IfThenElseZero(usable, wx * scale),
              sy = hn::IfThenElseZero(usable, wy * scale);
     hn::StoreU(hn::NearestInt(sx), di, p.fx + i);

@@ -172,10 +172,10 @@ struct Renderer::Impl {
     frame.vertexSeconds += std::chrono::duration<double>(setup - start).count() - flushSeconds;
     vertexFlushSeconds += flushSeconds;
 
-    // OpenGL's flat shading takes the last vertex's colour (the provoking vertex).
     VertexLighting job{&state, scene.variant};
     const Pipeline::DeferredLighting deferred{&VertexLighting::light, &job};
     const Pipeline::DeferredLighting* lit = perVertexLighting ? &deferred : nullptr;
+    // OpenGL's flat shading takes the last vertex's colour (the provoking vertex).
     if (perCorner) {
       corners.resize(n);
       for (std::size_t i = 0; i < n; ++i) corners[i] = std::uint32_t(i);

@@ -64,7 +64,7 @@ void validateScene(const Scene& scene) {
     // The largest index first (a loop the compiler vectorizes), the culprit only if it is bad.
     std::uint32_t largest = 0;
     for (const std::uint32_t i : m.indices) largest = std::max(largest, i);
-    if (!m.indices.empty() && largest >= n) {
+    if (largest >= n) {
       for (std::size_t i = 0; i < m.indices.size(); ++i) {
         if (m.indices[i] >= n) {
           throw std::invalid_argument(fmt::format(
