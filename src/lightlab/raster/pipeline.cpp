@@ -148,14 +148,26 @@ struct Projected {
 };
 static_assert(sizeof(Projected) == 28);
 
-// A triangle ready to rasterize: fixed-point edges and its vertices in the pool.
-struct Triangle {
+// A triangle ready to rasterize: fixed-point edges and its vertices in the pool. One cache line
+// (the buffer is line-aligned): staging writes, and rasterization reads, hundreds of thousands.
+struct alignas(64) Triangle {
   FixedTriangle fixed;
-  std::uint32_t v[3];       // pool indices, in the (counter-clockwise) order of `fixed`
-  std::uint32_t provoking;  // pool index of the vertex whose colours flat shading uses
-  std::uint32_t state;
-  bool backFacing;  // two-sided colour selection picks the back colours
+  std::uint32_t v[3];  // pool indices, in the (counter-clockwise) order of `fixed`
+  // The state index (low kStateBits), which of v[] is the vertex whose colours flat shading
+  // uses, and whether two-sided colour selection picks the back colours.
+  std::uint32_t bits;
+
+  static constexpr int kStateBits = 24;
+  static constexpr std::uint32_t kStateMask = (std::uint32_t{1} << kStateBits) - 1;
+  void set(std::uint32_t stateIndex, int provokingSlot, bool back) {
+    bits = stateIndex | std::uint32_t(provokingSlot) << kStateBits |
+           std::uint32_t(back) << (kStateBits + 2);
+  }
+  std::uint32_t state() const { return bits & kStateMask; }
+  std::uint32_t provoking() const { return v[(bits >> kStateBits) & 3]; }
+  bool backFacing() const { return (bits >> (kStateBits + 2) & 1) != 0; }
 };
+static_assert(sizeof(Triangle) == 64);
 
 // A 1-pixel line as llvmpipe draws it (lp_setup_line.c): a parallelogram one pixel across the
 // minor axis, its ends moved so that the diamond-exit rule of GL 2.1 §3.4.1 decides the end
@@ -412,17 +424,24 @@ struct Pipeline::Impl {
   std::vector<Vertex, BufferAllocator<Vertex>> vertexPool;
   std::size_t poolUsed = 0;
   std::vector<Projected, BufferAllocator<Projected>> projected;  // window positions, per vertex
-  std::vector<std::uint32_t> chunkKept;  // per staging chunk of a draw: the slots it kept
-  // Deferred lighting: per stored vertex of the draw, kUnneeded, kNeeded or kLit; and the
-  // vertices to light next.
+  // The staged chunks of triangles not binned yet, in submission order: binning waits for the
+  // flush (or for a line or point), so that it runs once over many draws, in bands of tile rows
+  // that skip the chunks outside them.
+  struct StagedChunk {
+    std::uint32_t first;          // its first slot in `triangles`
+    std::uint32_t kept;           // the slots it kept, from `first`
+    std::uint32_t clippedFirst;   // the clippedRanges entry of its first slot to clip
+    std::int16_t rowMin, rowMax;  // the tile rows its triangles touch (rowMin > rowMax: none)
+  };
+  std::vector<StagedChunk> stagedChunks;
+  // Deferred lighting: per stored vertex of the draw, kUnneeded, kNeeded or kLit.
   std::vector<std::uint8_t> lightMarks;
-  std::vector<std::uint32_t> toLight;
   std::vector<int> jobs;
   struct ClippedRange {
     std::uint32_t begin, end;  // the pieces of a clipped triangle in `triangles`
   };
-  std::vector<ClippedRange> clippedRanges;      // in submission order, for binStaged
-  std::vector<std::vector<int>> bandBusy;       // binStaged's first-used tiles per band
+  std::vector<ClippedRange> clippedRanges;      // in submission order, for binPending
+  std::vector<std::vector<int>> bandBusy;       // binPending's first-used tiles per band
   std::size_t storedBase = 0, storedCount = 0;  // vertexStorage's room in the pool
   std::atomic<std::size_t> storedProjected{0};  // of it, vertices projectStored projected
   std::vector<Vertex> poly, scratch;
@@ -436,21 +455,14 @@ struct Pipeline::Impl {
     return std::uint32_t(states.size() - 1);
   }
 
+  // Bins a line or point (after the triangles staged before it).
   void binRect(std::uint32_t entry, int minX, int minY, int maxX, int maxY) {
-    binRect(entry, minX, minY, maxX, maxY, 0, tilesY, busyTiles);
-  }
-
-  // Bins into the tiles of rows [rowBegin, rowEnd) only, noting first uses in `busy`.
-  void binRect(std::uint32_t entry, int minX, int minY, int maxX, int maxY, int rowBegin,
-               int rowEnd, std::vector<int>& busy) {
-    if (maxX < 0 || maxY < 0 || minX >= fb.width || minY >= fb.height) return;
-    const int x0 = std::max(minX, 0) / kTileSize, x1 = std::min(maxX, fb.width - 1) / kTileSize;
-    const int y0 = std::max(std::max(minY, 0) / kTileSize, rowBegin);
-    const int y1 = std::min(std::min(maxY, fb.height - 1) / kTileSize, rowEnd - 1);
-    for (int ty = y0; ty <= y1; ++ty) {
-      for (int tx = x0; tx <= x1; ++tx) {
+    binPending();
+    const TileRect r = tileRect(minX, minY, maxX, maxY);
+    for (int ty = r.y0; ty <= r.y1; ++ty) {
+      for (int tx = r.x0; tx <= r.x1; ++tx) {
         std::vector<std::uint32_t>& bin = bins[std::size_t(ty * tilesX + tx)];
-        if (bin.empty()) busy.push_back(ty * tilesX + tx);
+        if (bin.empty()) busyTiles.push_back(ty * tilesX + tx);
         bin.push_back(entry);
       }
     }
@@ -476,12 +488,12 @@ struct Pipeline::Impl {
             std::int16_t(std::min(maxY, fb.height - 1) / kTileSize)};
   }
 
-  // Bins into the tile rows ty ≡ band (mod bands) only.
-  void binTriangle(std::uint32_t index, int band, int bands, std::vector<int>& busy) {
+  // Bins triangle `index` into its tiles in rows [rowBegin, rowEnd) only.
+  void binTriangle(std::uint32_t index, int rowBegin, int rowEnd, std::vector<int>& busy) {
     const TileRect& r = tileRects[index];
     const std::uint32_t entry = index | (kTriangle << kKindShift);
-    const int y0 = r.y0 + (band - r.y0 % bands + bands) % bands;
-    for (int ty = y0; ty <= r.y1; ty += bands) {
+    const int y0 = std::max(int(r.y0), rowBegin), y1 = std::min(int(r.y1), rowEnd - 1);
+    for (int ty = y0; ty <= y1; ++ty) {
       for (int tx = r.x0; tx <= r.x1; ++tx) {
         std::vector<std::uint32_t>& bin = bins[std::size_t(ty * tilesX + tx)];
         if (bin.empty()) busy.push_back(ty * tilesX + tx);
@@ -490,52 +502,51 @@ struct Pipeline::Impl {
     }
   }
 
-  // f(i) for the triangle slots a draw's staging kept, from `start`, chunk by chunk: in
-  // submission order.
-  template <class F>
-  void forEachKept(std::size_t start, std::size_t chunks, F&& f) const {
-    for (std::size_t c = 0; c < chunks; ++c) {
-      const std::size_t first = start + c * kStageChunk;
-      for (std::size_t i = first; i < first + chunkKept[c]; ++i) f(i);
-    }
-  }
-
-  // Bins the triangles a draw's staging kept from `start` and the pieces of those that were
-  // clipped, in submission order; bands of tile rows on every thread, each the only writer of
-  // its bins. The bands interleave (band k: every k-th tile row), so that an object a few tiles
-  // tall still splits between the threads.
-  void binStaged(std::size_t start, std::size_t chunks) {
+  // Bins the staged chunks' triangles, and the pieces of those that were clipped, in submission
+  // order; then forgets the chunks. Bands of whole tile rows go to every thread (a few per
+  // thread, for balance), each band the only writer of its bins and reading only the chunks
+  // whose rows reach it.
+  void binPending() {
+    if (stagedChunks.empty()) return;
+    std::size_t slots = 0;
+    for (const StagedChunk& c : stagedChunks) slots += c.kept;
     const int bands =
-        threads > 1 && chunks * kStageChunk >= kParallelTriangles ? std::min(threads, tilesY) : 1;
+        threads > 1 && slots >= kParallelTriangles ? std::min(2 * threads, tilesY) : 1;
     if (bandBusy.size() < std::size_t(bands)) bandBusy.resize(std::size_t(bands));  // only grows
     auto binBand = [&](int band, std::vector<int>& busy) {
-      std::size_t next = 0;  // the next entry of clippedRanges
-      forEachKept(start, chunks, [&](std::size_t i) {
-        if (!toClip(i)) {
-          binTriangle(std::uint32_t(i), band, bands, busy);
-        } else {
-          const ClippedRange& r = clippedRanges[next++];
-          for (std::uint32_t t = r.begin; t < r.end; ++t) binTriangle(t, band, bands, busy);
+      const int rowBegin = tilesY * band / bands, rowEnd = tilesY * (band + 1) / bands;
+      for (const StagedChunk& c : stagedChunks) {
+        if (c.rowMax < rowBegin || c.rowMin >= rowEnd) continue;
+        std::size_t next = c.clippedFirst;
+        for (std::uint32_t i = c.first; i < c.first + c.kept; ++i) {
+          if (!toClip(i)) {
+            binTriangle(i, rowBegin, rowEnd, busy);
+          } else {
+            const ClippedRange& r = clippedRanges[next++];
+            for (std::uint32_t t = r.begin; t < r.end; ++t) binTriangle(t, rowBegin, rowEnd, busy);
+          }
         }
-      });
+      }
     };
     if (bands == 1) {
       binBand(0, busyTiles);
-      return;
+    } else {
+      parallelFor(
+          std::size_t(bands), 1,
+          [&](std::size_t begin, std::size_t end) {
+            for (std::size_t b = begin; b < end; ++b) {
+              bandBusy[b].clear();
+              binBand(int(b), bandBusy[b]);
+            }
+          },
+          1);
+      for (int b = 0; b < bands; ++b) {
+        busyTiles.insert(busyTiles.end(), bandBusy[std::size_t(b)].begin(),
+                         bandBusy[std::size_t(b)].end());
+      }
     }
-    parallelFor(
-        std::size_t(bands), 1,
-        [&](std::size_t begin, std::size_t end) {
-          for (std::size_t b = begin; b < end; ++b) {
-            bandBusy[b].clear();
-            binBand(int(b), bandBusy[b]);
-          }
-        },
-        1);
-    for (int b = 0; b < bands; ++b) {
-      busyTiles.insert(busyTiles.end(), bandBusy[std::size_t(b)].begin(),
-                       bandBusy[std::size_t(b)].end());
-    }
+    stagedChunks.clear();
+    clippedRanges.clear();
   }
 
   // Window coordinates (y up) as raster::render always computed them.
@@ -554,7 +565,8 @@ struct Pipeline::Impl {
   // Below these counts the submitting thread works alone.
   static constexpr std::size_t kParallelVertices = 4096;
   static constexpr std::size_t kParallelTriangles = 4096;
-  static constexpr std::size_t kParallelLighting = 256;
+  // (Stored vertices of a lit draw: lighting costs far more per vertex than projection.)
+  static constexpr std::size_t kParallelLighting = 1024;
   enum Staged : std::uint8_t { kDropped, kReady, kNeedsClipping };
   static constexpr std::size_t kStageChunk = 2048;
   // The tile rectangle of a kept slot whose triangle waits for clipping (real ones have y0 ≥ 0).
@@ -750,8 +762,9 @@ struct Pipeline::Impl {
   }
 
   // The fixed-point setup of pool triangle idx; false for zero area or no pixel to cover.
-  bool setup(const std::uint32_t (&idx)[3], std::uint32_t provoking, bool useBack,
-             std::uint32_t state, Triangle& t) const {
+  // `provoking`: which of idx flat shading takes the colours of.
+  bool setup(const std::uint32_t (&idx)[3], int provoking, bool useBack, std::uint32_t state,
+             Triangle& t) const {
     std::int64_t fx[3], fy[3];
     for (int k = 0; k < 3; ++k) {
       fx[k] = projected[idx[k]].fx;
@@ -764,15 +777,13 @@ struct Pipeline::Impl {
     t.v[0] = idx[0];
     t.v[1] = flipped ? idx[2] : idx[1];
     t.v[2] = flipped ? idx[1] : idx[2];
-    t.provoking = provoking;
-    t.state = state;
-    t.backFacing = useBack;
+    t.set(state, flipped && provoking != 0 ? 3 - provoking : provoking, useBack);
     return true;
   }
 
   // A triangle whose vertices are all inside the clip planes is set up straight away (any
   // thread); one that needs clipping waits for the submitting thread.
-  Staged stage(const PipelineState& s, const std::uint32_t (&idx)[3], std::uint32_t provoking,
+  Staged stage(const PipelineState& s, const std::uint32_t (&idx)[3], int provoking,
                std::uint32_t state, Triangle& t) const {
     const std::uint8_t o0 = projected[idx[0]].outcode, o1 = projected[idx[1]].outcode,
                        o2 = projected[idx[2]].outcode;
@@ -791,7 +802,8 @@ struct Pipeline::Impl {
 
   // Clips pool triangle idx against the near and far planes and the guard band
   // (Sutherland–Hodgman), then sets up the pieces of the polygon left, after the buffered
-  // triangles (the caller bins them).
+  // triangles (the caller bins them). `provoking`: the pool index of the vertex whose colours
+  // flat shading takes; they become every polygon vertex's.
   void clip(const PipelineState& s, const std::uint32_t (&idx)[3], std::uint32_t provoking,
             std::uint32_t state) {
     poly.clear();
@@ -803,6 +815,15 @@ struct Pipeline::Impl {
     clipPolygon(poly, scratch, [](const glm::vec4& c) { return kGuardBand * c.w - c.y; });
     clipPolygon(poly, scratch, [](const glm::vec4& c) { return kGuardBand * c.w + c.y; });
     if (poly.size() < 3) return;
+    if (s.shadeMode == ShadeMode::Flat) {
+      const Vertex& pv = vertexPool[provoking];
+      for (Vertex& u : poly) {
+        u.front = pv.front;
+        u.back = pv.back;
+        u.frontSecondary = pv.frontSecondary;
+        u.backSecondary = pv.backSecondary;
+      }
+    }
     // The clipped polygon's vertices join the pool (interpolated ones are new).
     const std::uint32_t base = addVertices(s, poly.data(), poly.size(), true);
     polygon.resize(poly.size());
@@ -815,7 +836,7 @@ struct Pipeline::Impl {
     for (std::size_t i = 1; i + 1 < polygon.size(); ++i) {
       const std::uint32_t piece[3] = {polygon[0], polygon[i], polygon[i + 1]};
       Triangle t;
-      if (!setup(piece, provoking, useBack, state, t)) continue;
+      if (!setup(piece, 0, useBack, state, t)) continue;
       const std::size_t index = addTriangles(1);
       triangles[index] = t;
       tileRects[index] = tileRect(t.fixed.minX, t.fixed.minY, t.fixed.maxX, t.fixed.maxY);
@@ -905,12 +926,14 @@ struct Pipeline::Impl {
       // clip (a marker in tileRects) — in order at the front of its slots, so that binning and
       // rasterization read dense memory.
       const std::size_t chunks = (n + kStageChunk - 1) / kStageChunk;
-      if (chunkKept.size() < chunks) chunkKept.resize(chunks);  // only grows
+      const std::size_t chunkBase = stagedChunks.size();
+      stagedChunks.resize(chunkBase + chunks);  // reuses the capacity of earlier frames
       std::atomic<std::size_t> ready{0}, needsClipping{0}, firstBad{n};
       parallelFor(
           n, kParallelTriangles,
           [&](std::size_t begin, std::size_t end) {
             std::size_t kept = start + begin, readyHere = 0, clippingHere = 0;
+            int rowMin = tilesY, rowMax = -1;
             for (std::size_t i = begin; i < end; ++i) {
               const std::uint32_t* tri = indices + 3 * (first + i);
               if (checkWhileStaging &&
@@ -920,14 +943,17 @@ struct Pipeline::Impl {
               }
               const std::uint32_t idx[3] = {base + tri[0], base + tri[1], base + tri[2]};
               Triangle& t = triangles[kept];
-              const Staged staged = stage(s, idx, idx[pv], state, t);
+              const Staged staged = stage(s, idx, pv, state, t);
               if (staged == kDropped) continue;
               if (staged == kReady) {
-                tileRects[kept] = tileRect(t.fixed.minX, t.fixed.minY, t.fixed.maxX, t.fixed.maxY);
+                const TileRect r = tileRect(t.fixed.minX, t.fixed.minY, t.fixed.maxX, t.fixed.maxY);
+                tileRects[kept] = r;
+                if (r.x0 <= r.x1)
+                  rowMin = std::min(rowMin, int(r.y0)), rowMax = std::max(rowMax, int(r.y1));
                 ++readyHere;
               } else {
                 std::copy(idx, idx + 3, t.v);  // clipped later, in order, on this thread
-                t.provoking = idx[pv];
+                t.set(state, pv, false);
                 tileRects[kept] = kToClip;
                 ++clippingHere;
               }
@@ -940,7 +966,9 @@ struct Pipeline::Impl {
                 }
               }
             }
-            chunkKept[begin / kStageChunk] = std::uint32_t(kept - start - begin);
+            stagedChunks[chunkBase + begin / kStageChunk] = {
+                std::uint32_t(start + begin), std::uint32_t(kept - start - begin), 0,
+                std::int16_t(rowMin), std::int16_t(rowMax)};
             ready += readyHere;
             needsClipping += clippingHere;
           },
@@ -948,50 +976,68 @@ struct Pipeline::Impl {
       if (const std::size_t bad = firstBad.load(); bad < n) {
         // Nothing of the draw stays (it is the only piece: nothing was binned yet).
         triangleCount = start;
+        stagedChunks.resize(chunkBase);
         stats.trianglesIn -= count;
         const std::uint32_t* tri = indices + 3 * (first + bad);
         const int k = tri[0] >= vertexCount ? 0 : tri[1] >= vertexCount ? 1 : 2;
         throwIndexOutOfRange(3 * (first + bad) + std::size_t(k), tri[k], vertexCount);
       }
       if (deferred != nullptr) lightMarked(*deferred, poolBase, vertexCount);
-      // Clipping (rare) on this thread, its pieces after the staged triangles; then binning.
+      // Clipping (rare) on this thread, its pieces after the buffered triangles; binning waits
+      // for the flush.
       stats.trianglesDrawn += ready.load();
-      clippedRanges.clear();
       if (needsClipping.load() > 0) {
-        forEachKept(start, chunks, [&](std::size_t i) {
-          if (!toClip(i)) return;
-          const Triangle& t = triangles[i];
-          const std::uint32_t idx[3] = {t.v[0], t.v[1], t.v[2]};
-          const auto begin = std::uint32_t(triangleCount);
-          clip(s, idx, t.provoking, state);
-          clippedRanges.push_back({begin, std::uint32_t(triangleCount)});
-        });
+        for (std::size_t c = chunkBase; c < chunkBase + chunks; ++c) {
+          StagedChunk& chunk = stagedChunks[c];
+          chunk.clippedFirst = std::uint32_t(clippedRanges.size());
+          for (std::uint32_t i = chunk.first; i < chunk.first + chunk.kept; ++i) {
+            if (!toClip(i)) continue;
+            const Triangle& t = triangles[i];
+            const std::uint32_t idx[3] = {t.v[0], t.v[1], t.v[2]};
+            const auto begin = std::uint32_t(triangleCount);
+            clip(s, idx, t.provoking(), state);
+            clippedRanges.push_back({begin, std::uint32_t(triangleCount)});
+            for (std::uint32_t piece = begin; piece < triangleCount; ++piece) {
+              const TileRect& r = tileRects[piece];
+              if (r.x0 > r.x1) continue;
+              chunk.rowMin = std::min(chunk.rowMin, r.y0);
+              chunk.rowMax = std::max(chunk.rowMax, r.y1);
+            }
+          }
+        }
       }
-      binStaged(start, chunks);
       first += n;
     }
   }
 
-  // Lights the stored vertices [poolBase, poolBase + n) marked kNeeded, on every thread.
+  // Lights the stored vertices [poolBase, poolBase + n) marked kNeeded, on every thread: each
+  // chunk of vertices collects its own marked ones (the scan is part of the parallel step) and
+  // lights them, so that a thread mostly reads the vertices it transformed.
   void lightMarked(const Pipeline::DeferredLighting& deferred, std::size_t poolBase,
                    std::size_t n) {
-    toLight.clear();
-    for (std::size_t v = 0; v < n; ++v) {
-      if (lightMarks[v] != kNeeded) continue;
-      toLight.push_back(std::uint32_t(v));
-      lightMarks[v] = kLit;
-    }
-    if (toLight.empty()) return;
     const auto start = std::chrono::steady_clock::now();
     const std::span<PipelineVertex> storage(vertexPool.data() + poolBase, n);
-    // Lighting costs far more per vertex than projection: worth splitting from fewer vertices.
+    constexpr std::size_t kChunk = 512;
+    std::atomic<std::size_t> lit{0};
     parallelFor(
-        toLight.size(), kParallelLighting,
+        n, kParallelLighting,
         [&](std::size_t begin, std::size_t end) {
-          deferred.light(deferred.context, storage, {toLight.data() + begin, end - begin});
+          // (One thread alone gets the whole range.)
+          for (std::size_t first = begin; first < end; first += kChunk) {
+            std::uint32_t marked[kChunk];
+            std::size_t count = 0;
+            for (std::size_t v = first; v < std::min(end, first + kChunk); ++v) {
+              if (lightMarks[v] != kNeeded) continue;
+              marked[count++] = std::uint32_t(v);
+              lightMarks[v] = kLit;
+            }
+            if (count == 0) continue;
+            deferred.light(deferred.context, storage, {marked, count});
+            lit.fetch_add(count, std::memory_order_relaxed);
+          }
         },
-        512);
-    stats.verticesLit += toLight.size();
+        kChunk);
+    stats.verticesLit += lit.load();
     stats.lightingSeconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
@@ -1240,13 +1286,16 @@ struct Pipeline::Impl {
   // Before a clear: only what was drawn needs rasterizing first (an empty flush would still
   // report progress).
   void flushIfBuffered() {
-    if (!busyTiles.empty()) flush();
+    if (!busyTiles.empty() || !stagedChunks.empty()) flush();
   }
 
   // Rasterizes everything buffered, then forgets it; `keepVertices` keeps the vertex pool (a
   // draw in progress still refers to it).
   void rasterizeBuffered(bool keepVertices) {
     const auto start = std::chrono::steady_clock::now();
+    binPending();
+    stats.binningSeconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     // With a progress callback every tile is a job, so that reports reach the total even for an
     // empty frame (raster::render's contract).
     if (!busyTiles.empty() || progress) {
@@ -1349,7 +1398,7 @@ struct Pipeline::Impl {
       const std::uint32_t entry = bin[b];
       const std::uint32_t index = entry & kIndexMask;
       const Kind kind = Kind(entry >> kKindShift);
-      const std::uint32_t stateIndex = kind == kTriangle ? triangles[index].state
+      const std::uint32_t stateIndex = kind == kTriangle ? triangles[index].state()
                                        : kind == kLine   ? lines[index].state
                                                          : points[index].state;
       const PipelineState& s = states[stateIndex];
@@ -1417,11 +1466,13 @@ struct Pipeline::Impl {
     bool secondary = false;
     for (int k = 0; k < 3; ++k) {
       const Vertex& u = vertexPool[t.v[k]];
-      const glm::vec4& p = t.backFacing ? u.back : u.front;
-      const glm::vec3& q = t.backFacing ? u.backSecondary : u.frontSecondary;
+      const glm::vec4& p = t.backFacing() ? u.back : u.front;
       a[k][0] = p.r, a[k][1] = p.g, a[k][2] = p.b, a[k][3] = p.a;
-      a[k][4] = q.r, a[k][5] = q.g, a[k][6] = q.b;
-      secondary = secondary || q != glm::vec3(0.0f);
+      if (colorSum) {  // (without the colour sum the secondary colours are not read)
+        const glm::vec3& q = t.backFacing() ? u.backSecondary : u.frontSecondary;
+        a[k][4] = q.r, a[k][5] = q.g, a[k][6] = q.b;
+        secondary = secondary || q != glm::vec3(0.0f);
+      }
       invW[k] = projected[t.v[k]].invW;
       w[k] = glm::vec2(projected[t.v[k]].window);
     }
@@ -1526,10 +1577,10 @@ struct Pipeline::Impl {
     spanCoverage(t, s, x0, y0, x1, y1, false, j);
     j.flat = s.shadeMode == ShadeMode::Flat;
     if (j.flat) {
-      const Vertex& provoking = vertexPool[t.provoking];
+      const Vertex& provoking = vertexPool[t.provoking()];
       const glm::u8vec4 rgba =
-          colorBytes(s, t.backFacing ? provoking.back : provoking.front,
-                     t.backFacing ? provoking.backSecondary : provoking.frontSecondary);
+          colorBytes(s, t.backFacing() ? provoking.back : provoking.front,
+                     t.backFacing() ? provoking.backSecondary : provoking.frontSecondary);
       std::memcpy(&j.flatColor, &rgba, sizeof j.flatColor);
     } else {
       j.colors = smoothColorsOf(t, s.colorSum);
@@ -1545,10 +1596,10 @@ struct Pipeline::Impl {
     }
     if (t.fixed.maxX - t.fixed.minX < kSpanMinWidth) return rasterizeNarrow(t, s, x0, y0, x1, y1);
     std::size_t count = 0;
-    const Vertex& provoking = vertexPool[t.provoking];
-    const glm::vec4& flatPrimary = t.backFacing ? provoking.back : provoking.front;
+    const Vertex& provoking = vertexPool[t.provoking()];
+    const glm::vec4& flatPrimary = t.backFacing() ? provoking.back : provoking.front;
     const glm::vec3& flatSecondary =
-        t.backFacing ? provoking.backSecondary : provoking.frontSecondary;
+        t.backFacing() ? provoking.backSecondary : provoking.frontSecondary;
     const bool smooth = s.shadeMode != ShadeMode::Flat;
     // The planes are set up at the first covered row: many small triangles cover no pixel centre.
     bool ready = false;
@@ -1596,10 +1647,10 @@ struct Pipeline::Impl {
     const float z[3] = {projected[t.v[0]].window.z, projected[t.v[1]].window.z,
                         projected[t.v[2]].window.z};
     const float invW[3] = {projected[t.v[0]].invW, projected[t.v[1]].invW, projected[t.v[2]].invW};
-    const Vertex& provoking = vertexPool[t.provoking];
-    const glm::vec4& flatPrimary = t.backFacing ? provoking.back : provoking.front;
+    const Vertex& provoking = vertexPool[t.provoking()];
+    const glm::vec4& flatPrimary = t.backFacing() ? provoking.back : provoking.front;
     const glm::vec3& flatSecondary =
-        t.backFacing ? provoking.backSecondary : provoking.frontSecondary;
+        t.backFacing() ? provoking.backSecondary : provoking.frontSecondary;
     // Flat colours need no weights, unless a texture is sampled.
     const bool smooth = s.shadeMode == ShadeMode::Smooth;
     const bool weighted = smooth || s.texture;
@@ -1611,7 +1662,7 @@ struct Pipeline::Impl {
     bool zeroSecondary = false;
     glm::u8vec4 flatBytes(0);  // flat, untextured and unmasked: every pixel's bytes
     auto secondaryOf = [&](const Vertex& u) -> const glm::vec3& {
-      return t.backFacing ? u.backSecondary : u.frontSecondary;
+      return t.backFacing() ? u.backSecondary : u.frontSecondary;
     };
     forEachCoveredPixel(
         t.fixed, x0, y0, x1, y1,
@@ -1622,9 +1673,9 @@ struct Pipeline::Impl {
             if (weighted) planesOf(t, plane);
             // A secondary colour zero at every vertex interpolates to zero: it is not
             // interpolated.
-            zeroSecondary = smooth && secondaryOf(*v[0]) == glm::vec3(0.0f) &&
-                            secondaryOf(*v[1]) == glm::vec3(0.0f) &&
-                            secondaryOf(*v[2]) == glm::vec3(0.0f);
+            zeroSecondary = smooth && (!s.colorSum || (secondaryOf(*v[0]) == glm::vec3(0.0f) &&
+                                                       secondaryOf(*v[1]) == glm::vec3(0.0f) &&
+                                                       secondaryOf(*v[2]) == glm::vec3(0.0f)));
             if (!smooth && plainColor) flatBytes = colorBytes(s, flatPrimary, flatSecondary);
           }
           ++count;
@@ -1636,15 +1687,15 @@ struct Pipeline::Impl {
             if (plainColor) {
               fb.color[p] = flatBytes;
             } else {
-              shadeColor<3>(s, p, v, w.b, flatPrimary, flatSecondary, t.backFacing);
+              shadeColor<3>(s, p, v, w.b, flatPrimary, flatSecondary, t.backFacing());
             }
             return;
           }
           const glm::vec4 primary =
-              t.backFacing ? interp<3>(v, w.b, &Vertex::back) : interp<3>(v, w.b, &Vertex::front);
-          const glm::vec3 secondary = zeroSecondary  ? glm::vec3(0.0f)
-                                      : t.backFacing ? interp<3>(v, w.b, &Vertex::backSecondary)
-                                                     : interp<3>(v, w.b, &Vertex::frontSecondary);
+              t.backFacing() ? interp<3>(v, w.b, &Vertex::back) : interp<3>(v, w.b, &Vertex::front);
+          const glm::vec3 secondary = zeroSecondary    ? glm::vec3(0.0f)
+                                      : t.backFacing() ? interp<3>(v, w.b, &Vertex::backSecondary)
+                                                       : interp<3>(v, w.b, &Vertex::frontSecondary);
           if (plainColor) {  // writeColor's common case, inline
             fb.color[p] = colorBytes(s, primary, secondary);
             return;
@@ -1670,9 +1721,9 @@ struct Pipeline::Impl {
       const VertexBatch vb{n,          sink.in[0], sink.in[1], sink.in[2], sink.in[3], sink.in[4],
                            sink.in[5], sink.in[6], sink.in[7], sink.in[8], sink.in[9]};
       ShadedBatch shaded;
-      (t.backFacing ? shaded.back : shaded.front) = {out[0], out[1], out[2], out[3]};
-      (t.backFacing ? shaded.backSecondary : shaded.frontSecondary) = {out[4], out[5], out[6],
-                                                                       out[7]};
+      (t.backFacing() ? shaded.back : shaded.front) = {out[0], out[1], out[2], out[3]};
+      (t.backFacing() ? shaded.backSecondary : shaded.frontSecondary) = {out[4], out[5], out[6],
+                                                                         out[7]};
       shadeBatch(lighting, vb, shaded, s.variant);
       for (std::size_t i = 0; i < n; ++i) {
         writeColor(s, sink.pixel[i], {out[0][i], out[1][i], out[2][i], out[3][i]},
@@ -1855,6 +1906,8 @@ Pipeline::~Pipeline() = default;
 void Pipeline::setState(const PipelineState& state) {
   Impl& m = *impl_;
   if (state == m.states.back()) return;
+  // Triangles name their state in kStateBits: past that many distinct states, flush first.
+  if (m.stateUsed && m.states.size() > Triangle::kStateMask) m.flush();
   if (m.stateUsed) {
     m.states.push_back(state);
     m.stateUsed = false;

@@ -167,9 +167,11 @@ struct PipelineStats {
   std::size_t fragmentsShaded = 0;  ///< pixels that passed coverage (before the depth test)
   std::size_t verticesLit = 0;      ///< stored vertices given to DeferredLighting
   double lightingSeconds = 0.0;     ///< wall-clock seconds in DeferredLighting calls
-  /// Wall-clock seconds spent rasterizing and shading buffered primitives (flushes, including
-  /// those a large draw makes on its own to bound its memory).
+  /// Wall-clock seconds spent binning, rasterizing and shading buffered primitives (flushes,
+  /// including those a large draw makes on its own to bound its memory).
   double rasterSeconds = 0.0;
+  /// Of rasterSeconds, the binning of triangles into tiles (it waits for the flush).
+  double binningSeconds = 0.0;
 };
 
 /// Draws primitives into a Framebuffer it borrows (which must outlive it and keep its size).

@@ -478,6 +478,45 @@ TEST(Pipeline, IndexedTrianglesDrawAsSeparateOnes) {
   EXPECT_EQ(p.stats().trianglesIn, 0u);
 }
 
+// Flat shading takes the provoking vertex's colour (GL 2.1 table 2.12) whichever corner that is,
+// in either winding (setup reorders a clockwise triangle) and through clipping (the pieces of a
+// clipped triangle keep the original vertex's colour, as GL's flat colour is the primitive's).
+TEST(Pipeline, FlatShadingTakesTheProvokingVertexThroughFlipsAndClipping) {
+  const glm::vec4 colors[3] = {kRed, kGreen, kBlue};
+  for (const bool clockwise : {false, true}) {
+    for (const bool clipped : {false, true}) {
+      for (int provoking = 0; provoking < 3; ++provoking) {
+        Framebuffer fb(32, 32);
+        Pipeline p(fb, {.threads = 1, .progress = {}});
+        PipelineState s = stateFor(fb);
+        s.shadeMode = ShadeMode::Flat;
+        p.setState(s);
+        // A vertex behind the near plane (z < −w) makes the triangle need clipping.
+        PipelineVertex v[3] = {at(-0.9f, -0.9f, 0.0f, colors[0]), at(0.9f, -0.9f, 0.0f, colors[1]),
+                               at(0.0f, 0.9f, clipped ? -3.0f : 0.0f, colors[2])};
+        if (clockwise) std::swap(v[1], v[2]);
+        p.triangle(v[0], v[1], v[2], provoking);
+        const Framebuffer& out = p.framebuffer();
+        const glm::vec4& c =
+            clockwise && provoking != 0 ? colors[3 - provoking] : colors[provoking];
+        const glm::u8vec4 expected(glm::round(c * 255.0f));
+        int covered = 0;
+        for (int y = 0; y < 32; ++y) {
+          for (int x = 0; x < 32; ++x) {
+            const glm::u8vec4 got = pixel(out, x, y);
+            if (got == glm::u8vec4(0)) continue;
+            ++covered;
+            ASSERT_EQ(got, expected) << "clockwise " << clockwise << " clipped " << clipped
+                                     << " provoking " << provoking << " at " << x << ", " << y;
+          }
+        }
+        EXPECT_GT(covered, 100) << "clockwise " << clockwise << " clipped " << clipped;
+        EXPECT_EQ(p.stats().trianglesDrawn, clipped ? 2u : 1u) << "clipping splits it in two";
+      }
+    }
+  }
+}
+
 // The SIMD projection (pool vertices several at a time) gives what the one-vertex projection
 // gives, hostile coordinates included: the same triangles survive and the same pixels result.
 TEST(Pipeline, SimdProjectionEqualsTheScalarOne) {

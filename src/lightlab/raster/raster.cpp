@@ -123,6 +123,9 @@ struct Renderer::Impl {
     if (scene.shading == Shading::Phong) ps.lighting = lighting[objectIndex];
     ps.texture = obj.texture;
     ps.texEnv = obj.texEnv;
+    // The secondary colour is zero unless the light model separates the specular term: its sum
+    // would add exactly zero, so the rasterizer need not read it.
+    ps.colorSum = scene.lighting.model.colorControl == ColorControl::SeparateSpecularColor;
     pipeline->setState(ps);
 
     const float aspect = float(scene.width) / float(scene.height);
@@ -204,11 +207,13 @@ struct Renderer::Impl {
     if (stats != nullptr) {
       const PipelineStats s = pipeline->stats();
       *stats = frame;
-      stats->rasterSeconds = s.rasterSeconds - before.rasterSeconds;
+      // Binning runs in the flushes: it counts as setup work.
+      const double binning = s.binningSeconds - before.binningSeconds;
+      stats->rasterSeconds = s.rasterSeconds - before.rasterSeconds - binning;
       // Deferred lighting runs inside submission: it counts as vertex work.
       const double lit = s.lightingSeconds - before.lightingSeconds;
       stats->vertexSeconds = frame.vertexSeconds + lit;
-      stats->setupSeconds = std::max(0.0, frame.setupSeconds - rasterDuringSetup - lit);
+      stats->setupSeconds = std::max(0.0, frame.setupSeconds - rasterDuringSetup - lit) + binning;
       stats->verticesLit = s.verticesLit - before.verticesLit;
       stats->trianglesIn = s.trianglesIn - before.trianglesIn;
       stats->trianglesDrawn = s.trianglesDrawn - before.trianglesDrawn;

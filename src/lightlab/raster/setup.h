@@ -34,11 +34,13 @@ inline std::int64_t toFixed(float w) {
 /// because a frame may buffer a hundred thousand of them.
 struct FixedTriangle {
   std::int32_t x[3], y[3];
-  std::int64_t area2;  ///< twice the signed area, > 0
-  // Edge k runs from vertex (k+1)%3 to (k+2)%3: it is opposite vertex k.
-  std::int8_t bias[3];         ///< 0 for edges that own their pixels, −1 for the others
   int minX, minY, maxX, maxY;  ///< pixel bounds (inclusive), before any clamping
+  std::int64_t area2;          ///< twice the signed area, > 0
+  /// Edge k runs from vertex (k+1)%3 to (k+2)%3 (it is opposite vertex k): 0 when it owns the
+  /// pixel centres on it (ownsEdge), −1 otherwise. Computed, not stored: it costs two compares.
+  int bias(int k) const;
 };
+static_assert(sizeof(FixedTriangle) == 48);
 
 /// Tie-breaking for pixel centres exactly on an edge. With y up and counter-clockwise winding
 /// the interior lies left of each directed edge; an edge "owns" a pixel centre lying on it when
@@ -47,6 +49,11 @@ struct FixedTriangle {
 /// window coordinates (verified by the pixel tests against Mesa).
 inline bool ownsEdge(std::int64_t dx, std::int64_t dy) {
   return dy < 0 || (dy == 0 && dx > 0);
+}
+
+inline int FixedTriangle::bias(int k) const {
+  const int j = (k + 1) % 3, l = (k + 2) % 3;
+  return ownsEdge(std::int64_t{x[l]} - x[j], std::int64_t{y[l]} - y[j]) ? 0 : -1;
 }
 
 /// Builds the fixed-point triangle from snapped coordinates; returns false for zero area.
@@ -63,10 +70,6 @@ inline bool setupTriangle(const std::int64_t (&x)[3], const std::int64_t (&y)[3]
     t.y[i] = std::int32_t(y[order[i]]);
   }
   t.area2 = flipped ? -a : a;
-  for (int k = 0; k < 3; ++k) {
-    const int j = (k + 1) % 3, l = (k + 2) % 3;
-    t.bias[k] = ownsEdge(std::int64_t{t.x[l]} - t.x[j], std::int64_t{t.y[l]} - t.y[j]) ? 0 : -1;
-  }
   const auto [mnx, mxx] = std::minmax({t.x[0], t.x[1], t.x[2]});
   const auto [mny, mxy] = std::minmax({t.y[0], t.y[1], t.y[2]});
   // Pixels whose centre (p + ½) can lie inside: ceil((min − ½)) .. floor((max − ½)).
@@ -104,6 +107,7 @@ template <class F>
 void forEachCoveredPixel(const FixedTriangle& t, int x0, int y0, int x1, int y1, F&& f) {
   if (!clampToBounds(t, x0, y0, x1, y1)) return;
   const std::int64_t half = kSubpixelOne / 2;
+  const int bias[3] = {t.bias(0), t.bias(1), t.bias(2)};
   for (int y = y0; y <= y1; ++y) {
     const std::int64_t py = (std::int64_t{y} << kSubpixelBits) + half;
     std::int64_t px = (std::int64_t{x0} << kSubpixelBits) + half;
@@ -116,7 +120,7 @@ void forEachCoveredPixel(const FixedTriangle& t, int x0, int y0, int x1, int y1,
       step[k] = -(std::int64_t{t.y[l]} - t.y[j]) * kSubpixelOne;
     }
     for (int x = x0; x <= x1; ++x) {
-      if (e[0] + t.bias[0] >= 0 && e[1] + t.bias[1] >= 0 && e[2] + t.bias[2] >= 0) {
+      if (e[0] + bias[0] >= 0 && e[1] + bias[1] >= 0 && e[2] + bias[2] >= 0) {
         f(x, y, e[0], e[1], e[2]);
       }
       for (int k = 0; k < 3; ++k) e[k] += step[k];
@@ -141,7 +145,7 @@ void forEachCoveredRow(const FixedTriangle& t, int x0, int y0, int x1, int y1, F
   int active = 0;
   for (int k = 0; k < 3; ++k) {
     const int j = (k + 1) % 3, l = (k + 2) % 3;
-    const std::int64_t v = edgeValue(t, k, px, py) + t.bias[k];
+    const std::int64_t v = edgeValue(t, k, px, py) + t.bias(k);
     const std::int64_t sx = -(std::int64_t{t.y[l]} - t.y[j]) * kSubpixelOne;
     const std::int64_t sy = (std::int64_t{t.x[l]} - t.x[j]) * kSubpixelOne;
     const std::int64_t lo =
