@@ -762,9 +762,10 @@ struct Pipeline::Impl {
   }
 
   // The fixed-point setup of pool triangle idx; false for zero area or no pixel to cover.
-  // `provoking`: which of idx flat shading takes the colours of.
-  bool setup(const std::uint32_t (&idx)[3], int provoking, bool useBack, std::uint32_t state,
-             Triangle& t) const {
+  // `provoking`: which of idx flat shading takes the colours of. (The per-triangle and per-pixel
+  // helpers are always inlined: the hot loops that call them outgrow GCC's inlining budget.)
+  [[gnu::always_inline]] bool setup(const std::uint32_t (&idx)[3], int provoking, bool useBack,
+                                    std::uint32_t state, Triangle& t) const {
     std::int64_t fx[3], fy[3];
     for (int k = 0; k < 3; ++k) {
       fx[k] = projected[idx[k]].fx;
@@ -783,8 +784,8 @@ struct Pipeline::Impl {
 
   // A triangle whose vertices are all inside the clip planes is set up straight away (any
   // thread); one that needs clipping waits for the submitting thread.
-  Staged stage(const PipelineState& s, const std::uint32_t (&idx)[3], int provoking,
-               std::uint32_t state, Triangle& t) const {
+  [[gnu::always_inline]] Staged stage(const PipelineState& s, const std::uint32_t (&idx)[3],
+                                      int provoking, std::uint32_t state, Triangle& t) const {
     const std::uint8_t o0 = projected[idx[0]].outcode, o1 = projected[idx[1]].outcode,
                        o2 = projected[idx[2]].outcode;
     if (((o0 | o1 | o2) & kUnusable) != 0) return kDropped;
@@ -1445,7 +1446,7 @@ struct Pipeline::Impl {
   // The barycentric planes λ_k(x, y) = plane[k]·(x, y, 1) from the unsnapped window positions
   // (computed where the triangle is rasterized: a small triangle is drawn in one tile, and the
   // triangle stays small in memory).
-  void planesOf(const Triangle& t, glm::vec3 (&plane)[3]) const {
+  [[gnu::always_inline]] void planesOf(const Triangle& t, glm::vec3 (&plane)[3]) const {
     glm::vec2 v[3];
     for (int k = 0; k < 3; ++k) v[k] = glm::vec2(projected[t.v[k]].window);
     const float area =
@@ -1535,7 +1536,8 @@ struct Pipeline::Impl {
   struct Weights {
     float b[3];
   };
-  static Weights weightsAt(const glm::vec3 (&plane)[3], const float (&invW)[3], int x, int y) {
+  [[gnu::always_inline]] static Weights weightsAt(const glm::vec3 (&plane)[3],
+                                                  const float (&invW)[3], int x, int y) {
     Weights w;
     const glm::vec3 c(float(x) + 0.5f, float(y) + 0.5f, 1.0f);
     w.b[0] = glm::dot(plane[0], c) * invW[0];
@@ -1818,7 +1820,8 @@ struct Pipeline::Impl {
   // Relative to the first vertex, as llvmpipe's plane equations are (a0 + dadx·x + dady·y):
   // an attribute equal at every vertex comes out exactly, with no rounding of Σ b_k·a.
   template <int N, class T>
-  static T interp(const Vertex* const* v, const float* b, T Vertex::*member) {
+  [[gnu::always_inline]] static T interp(const Vertex* const* v, const float* b,
+                                         T Vertex::*member) {
     const T a0 = v[0]->*member;
     T r = a0;
     for (int k = 1; k < N; ++k) r = r + (v[k]->*member - a0) * b[k];
@@ -1826,7 +1829,7 @@ struct Pipeline::Impl {
   }
 
   // The depth test at pixel p; writes the depth when it passes (and the mask allows).
-  bool depthTest(const PipelineState& s, std::size_t p, float z) {
+  [[gnu::always_inline]] bool depthTest(const PipelineState& s, std::size_t p, float z) {
     if (!s.depthTest) return true;
     if (!depthPasses(s.depthFunc, z, fb.depth[p])) return false;
     if (s.depthMask) fb.depth[p] = z;
@@ -1834,8 +1837,9 @@ struct Pipeline::Impl {
   }
 
   // The colour sum and the conversion to 8 bits (GL 2.1 §3.9, §2.14.9).
-  static glm::u8vec4 colorBytes(const PipelineState& s, const glm::vec4& primary,
-                                const glm::vec3& secondary) {
+  [[gnu::always_inline]] static glm::u8vec4 colorBytes(const PipelineState& s,
+                                                       const glm::vec4& primary,
+                                                       const glm::vec3& secondary) {
     const glm::vec4 c = s.colorSum ? primary + glm::vec4(secondary, 0.0f) : primary;
     return {toUnorm8(c.r), toUnorm8(c.g), toUnorm8(c.b), toUnorm8(c.a)};
   }
