@@ -568,7 +568,7 @@ struct Pipeline::Impl {
   // (Stored vertices of a lit draw: lighting costs far more per vertex than projection.)
   static constexpr std::size_t kParallelLighting = 1024;
   enum Staged : std::uint8_t { kDropped, kReady, kNeedsClipping };
-  static constexpr std::size_t kStageChunk = 2048;
+  static constexpr std::size_t kStageChunk = 1024;
   // The tile rectangle of a kept slot whose triangle waits for clipping (real ones have y0 ≥ 0).
   static constexpr TileRect kToClip{1, -1, 0, -2};
   bool toClip(std::size_t slot) const { return tileRects[slot].y0 == kToClip.y0; }
@@ -1018,7 +1018,7 @@ struct Pipeline::Impl {
                    std::size_t n) {
     const auto start = std::chrono::steady_clock::now();
     const std::span<PipelineVertex> storage(vertexPool.data() + poolBase, n);
-    constexpr std::size_t kChunk = 512;
+    constexpr std::size_t kChunk = 256;
     std::atomic<std::size_t> lit{0};
     parallelFor(
         n, kParallelLighting,

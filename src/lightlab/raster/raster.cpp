@@ -144,7 +144,7 @@ struct Renderer::Impl {
     const std::span<PipelineVertex> out = pipeline->vertexStorage(n);
     const double flushSeconds = pipeline->stats().rasterSeconds - rasterBefore;
     // Chunks of vertices on every thread: transform and project (lighting waits for culling).
-    pipeline->parallelFor(n, 1024, [&](std::size_t begin, std::size_t end) {
+    pipeline->parallelFor(n, 512, [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i) {
         const std::uint32_t src = perCorner ? mesh.indices[i] : std::uint32_t(i);
         glm::vec3 nObject;
