@@ -220,7 +220,8 @@ class Pipeline {
   /// that needs clipping (it is culled after clipping) — each vertex once, before any of those
   /// triangles is rasterized. `vertices` are indices into `storage` (the stored vertices, which
   /// the callback may only update: their colours); calls come from any thread, several at once,
-  /// and may be several per draw. The colours of the other stored vertices are never read.
+  /// and may be several per draw. The colours of the other stored vertices are never read, nor
+  /// are the back colours without `twoSide` or the secondary colours without `colorSum`.
   struct DeferredLighting {
     void (*light)(void* context, std::span<PipelineVertex> storage,
                   std::span<const std::uint32_t> vertices);

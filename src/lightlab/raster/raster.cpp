@@ -26,6 +26,7 @@ double secondsSince(Clock::time_point start) {
 struct VertexLighting {
   const LightingState* state;
   LightingVariant variant;
+  bool separateSpecular;  // the pipeline's colour sum: whether it reads the secondary colours
 
   static void light(void* context, std::span<PipelineVertex> storage,
                     std::span<const std::uint32_t> vertices) {
@@ -38,9 +39,12 @@ struct VertexLighting {
     auto planes = [&](int side) {
       return ColorPlanes{out[4 * side], out[4 * side + 1], out[4 * side + 2], out[4 * side + 3]};
     };
-    // Without two-sided lighting the back colours are the front ones.
-    const ShadedBatch shaded{planes(0), twoSide ? planes(1) : ColorPlanes{}, planes(2),
-                             twoSide ? planes(3) : ColorPlanes{}};
+    // The rasterizer reads the back colours only under two-sided lighting, the secondary ones
+    // only under the colour sum (a separate specular colour): nothing else is computed.
+    const bool separate = job.separateSpecular;
+    const ShadedBatch shaded{planes(0), twoSide ? planes(1) : ColorPlanes{},
+                             separate ? planes(2) : ColorPlanes{},
+                             twoSide && separate ? planes(3) : ColorPlanes{}};
     for (std::size_t first = 0; first < vertices.size(); first += kBlock) {
       const std::size_t n = std::min(kBlock, vertices.size() - first);
       for (std::size_t i = 0; i < n; ++i) {
@@ -52,7 +56,6 @@ struct VertexLighting {
       const VertexBatch batch{n,      in[Px], in[Py], in[Pz], in[Nx], in[Ny],
                               in[Nz], in[R],  in[G],  in[B],  in[A]};
       shadeBatch(*job.state, batch, shaded, job.variant);
-      const int back = twoSide ? 1 : 0, backSecondary = twoSide ? 3 : 2;
       for (std::size_t i = 0; i < n; ++i) {
         PipelineVertex& v = storage[vertices[first + i]];
         auto color = [&](int side) {
@@ -60,9 +63,11 @@ struct VertexLighting {
                            out[4 * side + 3][i]);
         };
         v.front = color(0);
-        v.back = color(back);
-        v.frontSecondary = glm::vec3(color(2));
-        v.backSecondary = glm::vec3(color(backSecondary));
+        if (separate) v.frontSecondary = glm::vec3(color(2));
+        if (twoSide) {
+          v.back = color(1);
+          if (separate) v.backSecondary = glm::vec3(color(3));
+        }
       }
     }
   }
@@ -175,7 +180,7 @@ struct Renderer::Impl {
     frame.vertexSeconds += std::chrono::duration<double>(setup - start).count() - flushSeconds;
     vertexFlushSeconds += flushSeconds;
 
-    VertexLighting job{&state, scene.variant};
+    VertexLighting job{&state, scene.variant, ps.colorSum};
     const Pipeline::DeferredLighting deferred{&VertexLighting::light, &job};
     const Pipeline::DeferredLighting* lit = perVertexLighting ? &deferred : nullptr;
     // OpenGL's flat shading takes the last vertex's colour (the provoking vertex).
