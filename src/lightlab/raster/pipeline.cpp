@@ -442,6 +442,8 @@ struct Pipeline::Impl {
   };
   std::vector<ClippedRange> clippedRanges;      // in submission order, for binPending
   std::vector<std::vector<int>> bandBusy;       // binPending's first-used tiles per band
+  std::vector<int> bandRows;                    // binPending's band bounds (tile rows)
+  std::vector<std::size_t> rowWork;             // binPending's triangles per tile row
   std::size_t storedBase = 0, storedCount = 0;  // vertexStorage's room in the pool
   std::atomic<std::size_t> storedProjected{0};  // of it, vertices projectStored projected
   std::vector<Vertex> poly, scratch;
@@ -504,8 +506,9 @@ struct Pipeline::Impl {
 
   // Bins the staged chunks' triangles, and the pieces of those that were clipped, in submission
   // order; then forgets the chunks. Bands of whole tile rows go to every thread (a few per
-  // thread, for balance), each band the only writer of its bins and reading only the chunks
-  // whose rows reach it.
+  // thread), each band the only writer of its bins and reading only the chunks whose rows reach
+  // it. The bands split the rows by the triangles that reach them, not evenly: the draws of one
+  // flush often fill a strip of the screen only.
   void binPending() {
     if (stagedChunks.empty()) return;
     std::size_t slots = 0;
@@ -513,8 +516,30 @@ struct Pipeline::Impl {
     const int bands =
         threads > 1 && slots >= kParallelTriangles ? std::min(2 * threads, tilesY) : 1;
     if (bandBusy.size() < std::size_t(bands)) bandBusy.resize(std::size_t(bands));  // only grows
+    // Band b has the rows [bandRows[b], bandRows[b + 1]).
+    bandRows.assign(std::size_t(bands) + 1, tilesY);
+    bandRows[0] = 0;
+    if (bands > 1) {
+      rowWork.assign(std::size_t(tilesY), 0);
+      std::size_t total = 0;
+      for (const StagedChunk& c : stagedChunks) {
+        for (int r = std::max(0, int(c.rowMin)); r <= std::min(tilesY - 1, int(c.rowMax)); ++r) {
+          rowWork[std::size_t(r)] += c.kept;
+          total += c.kept;
+        }
+      }
+      std::size_t sum = 0;
+      int band = 1;
+      for (int r = 0; r < tilesY && band < bands; ++r) {
+        sum += rowWork[std::size_t(r)];
+        while (band < bands && sum * std::size_t(bands) >= total * std::size_t(band)) {
+          bandRows[std::size_t(band++)] = r + 1;
+        }
+      }
+    }
     auto binBand = [&](int band, std::vector<int>& busy) {
-      const int rowBegin = tilesY * band / bands, rowEnd = tilesY * (band + 1) / bands;
+      const int rowBegin = bandRows[std::size_t(band)], rowEnd = bandRows[std::size_t(band) + 1];
+      if (rowBegin >= rowEnd) return;
       for (const StagedChunk& c : stagedChunks) {
         if (c.rowMax < rowBegin || c.rowMin >= rowEnd) continue;
         std::size_t next = c.clippedFirst;
