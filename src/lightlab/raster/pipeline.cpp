@@ -1032,6 +1032,11 @@ struct Pipeline::Impl {
           }
         }
       }
+      // A chunk that kept nothing needs no binning (and leaves nothing for a flush to do).
+      stagedChunks.erase(
+          std::remove_if(stagedChunks.begin() + std::ptrdiff_t(chunkBase), stagedChunks.end(),
+                         [](const StagedChunk& c) { return c.kept == 0; }),
+          stagedChunks.end());
       first += n;
     }
   }

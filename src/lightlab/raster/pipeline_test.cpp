@@ -204,6 +204,30 @@ TEST(Pipeline, FlushIsIdempotent) {
   EXPECT_GT(fragments, 0u);
 }
 
+// A clear flushes only what was drawn: triangles that were all culled leave nothing to
+// rasterize, so no flush runs and no progress is reported.
+TEST(Pipeline, ClearAfterCulledTrianglesOnlyDoesNotFlush) {
+  Framebuffer fb(128, 128);
+  int reports = 0;
+  Pipeline p(fb, {.threads = 2, .progress = [&](int, int) { ++reports; }});
+  PipelineState s = stateFor(fb);
+  s.cull = CullMode::Back;
+  p.setState(s);
+  for (int i = 0; i < 5000; ++i) {  // clockwise: back-facing, culled (and a parallel draw)
+    p.triangle(at(-1, -1, 0, kRed), at(0, 1, 0, kRed), at(1, -1, 0, kRed));
+  }
+  std::vector<PipelineVertex> v = {at(-1, -1, 0, kRed), at(0, 1, 0, kRed), at(1, -1, 0, kRed)};
+  std::vector<std::uint32_t> indices;
+  for (int i = 0; i < 5000; ++i) indices.insert(indices.end(), {0, 1, 2});
+  p.triangles(v, indices);
+  p.clearColor(glm::vec4(0.0f), false);
+  EXPECT_EQ(reports, 0);
+  EXPECT_EQ(p.stats().trianglesDrawn, 0u);
+  quad(p, -0.5f, -0.5f, 0.5f, 0.5f, 0.0f, kGreen);
+  p.clearColor(glm::vec4(0.0f), false);
+  EXPECT_EQ(reports, 4) << "one report per tile of the 2×2";
+}
+
 TEST(Pipeline, LinesAreNeverCulledAndFlatLinesTakeTheSecondVertex) {
   Framebuffer fb(16, 16);
   Pipeline p(fb);
