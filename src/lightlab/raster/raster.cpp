@@ -26,7 +26,6 @@ double secondsSince(Clock::time_point start) {
 struct VertexLighting {
   const LightingState* state;
   LightingVariant variant;
-  bool separateSpecular;  // the pipeline's colour sum: whether it reads the secondary colours
 
   static void light(void* context, std::span<PipelineVertex> storage,
                     std::span<const std::uint32_t> vertices) {
@@ -41,7 +40,7 @@ struct VertexLighting {
     };
     // The rasterizer reads the back colours only under two-sided lighting, the secondary ones
     // only under the colour sum (a separate specular colour): nothing else is computed.
-    const bool separate = job.separateSpecular;
+    const bool separate = job.state->model.colorControl == ColorControl::SeparateSpecularColor;
     const ShadedBatch shaded{planes(0), twoSide ? planes(1) : ColorPlanes{},
                              separate ? planes(2) : ColorPlanes{},
                              twoSide && separate ? planes(3) : ColorPlanes{}};
@@ -180,7 +179,7 @@ struct Renderer::Impl {
     frame.vertexSeconds += std::chrono::duration<double>(setup - start).count() - flushSeconds;
     vertexFlushSeconds += flushSeconds;
 
-    VertexLighting job{&state, scene.variant, ps.colorSum};
+    VertexLighting job{&state, scene.variant};
     const Pipeline::DeferredLighting deferred{&VertexLighting::light, &job};
     const Pipeline::DeferredLighting* lit = perVertexLighting ? &deferred : nullptr;
     // OpenGL's flat shading takes the last vertex's colour (the provoking vertex).
