@@ -1473,19 +1473,27 @@ struct Pipeline::Impl {
     return depthPlane(t.fixed, z, t.fixed.minX, t.fixed.minY);
   }
 
+  // The planes times the area (twice the signed area of the unsnapped triangle): perspective
+  // weights renormalize, so the narrow path's need no division per plane.
+  [[gnu::always_inline]] void edgePlanesOf(const Triangle& t, glm::vec3 (&plane)[3]) const {
+    glm::vec2 v[3];
+    for (int k = 0; k < 3; ++k) v[k] = glm::vec2(projected[t.v[k]].window);
+    for (int k = 0; k < 3; ++k) {
+      const glm::vec2& a = v[(k + 1) % 3];
+      const glm::vec2& b = v[(k + 2) % 3];
+      plane[k] = glm::vec3(a.y - b.y, b.x - a.x, a.x * b.y - b.x * a.y);
+    }
+  }
+
   // The barycentric planes λ_k(x, y) = plane[k]·(x, y, 1) from the unsnapped window positions
   // (computed where the triangle is rasterized: a small triangle is drawn in one tile, and the
   // triangle stays small in memory).
   [[gnu::always_inline]] void planesOf(const Triangle& t, glm::vec3 (&plane)[3]) const {
-    glm::vec2 v[3];
-    for (int k = 0; k < 3; ++k) v[k] = glm::vec2(projected[t.v[k]].window);
-    const float area =
-        (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y);
-    for (int k = 0; k < 3; ++k) {
-      const glm::vec2& a = v[(k + 1) % 3];
-      const glm::vec2& b = v[(k + 2) % 3];
-      plane[k] = glm::vec3(a.y - b.y, b.x - a.x, a.x * b.y - b.x * a.y) / area;
-    }
+    edgePlanesOf(t, plane);
+    const glm::vec2 v0(projected[t.v[0]].window), v1(projected[t.v[1]].window),
+        v2(projected[t.v[2]].window);
+    const float area = (v1.x - v0.x) * (v2.y - v0.y) - (v2.x - v0.x) * (v1.y - v0.y);
+    for (int k = 0; k < 3; ++k) plane[k] /= area;
   }
 
   // A smooth triangle's colours as planes (SmoothColors), from its unsnapped window positions
@@ -1669,9 +1677,9 @@ struct Pipeline::Impl {
   }
 
   // A triangle under kSpanMinWidth pixels wide (most of a dense mesh's; never drawn by the span
-  // kernel, in any tile) skips the planes: their setup would cost more than its few pixels. Its
-  // depth comes from the exact edge values at each pixel, its colours from the perspective
-  // weights (the same quantities in another order of operations).
+  // kernel, in any tile) skips the depth and colour planes: their setup would cost more than its
+  // few pixels. Its depth comes from the exact edge values at each pixel, its colours from the
+  // perspective weights of edgePlanesOf (the same quantities in another order of operations).
   std::size_t rasterizeNarrow(const Triangle& t, const PipelineState& s, int x0, int y0, int x1,
                               int y1) {
     std::size_t count = 0;
@@ -1696,13 +1704,13 @@ struct Pipeline::Impl {
     auto secondaryOf = [&](const Vertex& u) -> const glm::vec3& {
       return t.backFacing() ? u.backSecondary : u.frontSecondary;
     };
-    forEachCoveredPixel(
+    forEachCoveredPixelNarrow(
         t.fixed, x0, y0, x1, y1,
         [&](int x, int y, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
           if (!ready) {
             ready = true;
             invArea2 = 1.0f / float(t.fixed.area2);
-            if (weighted) planesOf(t, plane);
+            if (weighted) edgePlanesOf(t, plane);
             // A secondary colour zero at every vertex interpolates to zero: it is not
             // interpolated.
             zeroSecondary = smooth && (!s.colorSum || (secondaryOf(*v[0]) == glm::vec3(0.0f) &&

@@ -136,6 +136,46 @@ TEST(Raster, CoveredRowsAreThePixelsTheEdgeTestCovers) {
   EXPECT_GT(covered, 100000);  // the rectangles do cut the triangles
 }
 
+// The narrow walk (coverage as bits, four rows at a time) visits exactly the pixels of the
+// per-pixel edge test, in the same order and with the same edge values, for thin triangles of
+// every height (one row to far past the rectangle), with vertices on pixel centres and sub-pixel
+// lines (ties), and rectangles cutting them.
+TEST(Raster, NarrowWalkVisitsThePixelsOfTheEdgeTest) {
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  int tested = 0, covered = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const float width = i % 2 == 0 ? 1.5f : 3.9f;
+    const float height = i % 4 == 0 ? 1.5f : i % 4 == 1 ? 5.0f : i % 4 == 2 ? 12.0f : 300.0f;
+    std::int64_t x[3], y[3];
+    for (int k = 0; k < 3; ++k) {
+      const float fx = 20.0f + unit(rng) * width, fy = 20.0f + (unit(rng) - 0.3f) * height;
+      x[k] = toFixed(i % 5 == 0 ? std::floor(fx) + 0.5f : fx);
+      y[k] = toFixed(i % 7 == 0 ? std::floor(fy) + 0.5f : fy);
+    }
+    FixedTriangle t;
+    bool flipped;
+    if (!setupTriangle(x, y, t, flipped) || t.maxX - t.minX >= 3) continue;
+    ++tested;
+    const int x0 = i % 3 == 0 ? 0 : 20 + int(unit(rng) * 3.0f);
+    const int y0 = i % 3 == 0 ? 0 : 10 + int(unit(rng) * 20.0f);
+    const int x1 = i % 3 == 0 ? 63 : x0 + int(unit(rng) * 3.0f);
+    const int y1 = i % 3 == 0 ? 400 : y0 + int(unit(rng) * 30.0f);
+    using Visit = std::tuple<int, int, std::int64_t, std::int64_t, std::int64_t>;
+    std::vector<Visit> byPixel, narrow;
+    forEachCoveredPixel(t, x0, y0, x1, y1, [&](int px, int py, auto e0, auto e1, auto e2) {
+      byPixel.emplace_back(px, py, e0, e1, e2);
+    });
+    forEachCoveredPixelNarrow(t, x0, y0, x1, y1, [&](int px, int py, auto e0, auto e1, auto e2) {
+      narrow.emplace_back(px, py, e0, e1, e2);
+    });
+    ASSERT_EQ(narrow, byPixel) << "triangle " << i;
+    covered += int(byPixel.size());
+  }
+  EXPECT_GT(tested, 5000);
+  EXPECT_GT(covered, 20000);
+}
+
 // Depth from the plane through the snapped vertices: a constant depth exactly, a sloped one within
 // float rounding of the exact barycentric interpolation.
 TEST(Raster, DepthPlaneInterpolatesTheSnappedVertices) {

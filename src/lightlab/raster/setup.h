@@ -128,6 +128,48 @@ void forEachCoveredPixel(const FixedTriangle& t, int x0, int y0, int x1, int y1,
   }
 }
 
+/// forEachCoveredPixel for a box at most three pixels wide (x1 − x0 < 3), in the same order: the
+/// coverage of four rows at a time comes first, as bits, without a branch per pixel (whether a
+/// tiny triangle covers a pixel centre is as good as random: a branch on it is mispredicted
+/// often).
+template <class F>
+void forEachCoveredPixelNarrow(const FixedTriangle& t, int x0, int y0, int x1, int y1, F&& f) {
+  if (!clampToBounds(t, x0, y0, x1, y1)) return;
+  const std::int64_t half = kSubpixelOne / 2;
+  const std::int64_t px = (std::int64_t{x0} << kSubpixelBits) + half;
+  std::int64_t py = (std::int64_t{y0} << kSubpixelBits) + half;
+  std::int64_t bias[3], stepX[3], stepY[3];
+  for (int k = 0; k < 3; ++k) {
+    const int j = (k + 1) % 3, l = (k + 2) % 3;
+    bias[k] = t.bias(k);
+    stepX[k] = -(std::int64_t{t.y[l]} - t.y[j]) * kSubpixelOne;
+    stepY[k] = (std::int64_t{t.x[l]} - t.x[j]) * kSubpixelOne;
+  }
+  // Bit 4·r + c: pixel (x0 + c, y + r).
+  constexpr std::uint32_t kRows[5] = {0x0, 0x1, 0x11, 0x111, 0x1111};
+  const std::uint32_t columns = (1u << (x1 - x0 + 1)) - 1;
+  for (int y = y0; y <= y1; y += 4, py += 4 * kSubpixelOne) {
+    std::int64_t e[3];
+    for (int k = 0; k < 3; ++k) e[k] = edgeValue(t, k, px, py);
+    std::uint32_t bits = 0;
+    for (int r = 0; r < 4; ++r) {
+      for (int c = 0; c < 3; ++c) {
+        // Inside when every e + bias ≥ 0: when the sign bit of none is set.
+        const std::int64_t any = (e[0] + bias[0] + c * stepX[0] + r * stepY[0]) |
+                                 (e[1] + bias[1] + c * stepX[1] + r * stepY[1]) |
+                                 (e[2] + bias[2] + c * stepX[2] + r * stepY[2]);
+        bits |= std::uint32_t(any >= 0) << (4 * r + c);
+      }
+    }
+    bits &= columns * kRows[std::min(4, y1 - y + 1)];
+    for (; bits != 0; bits &= bits - 1) {
+      const int i = __builtin_ctz(bits), c = i & 3, r = i >> 2;
+      f(x0 + c, y + r, e[0] + c * stepX[0] + r * stepY[0], e[1] + c * stepX[1] + r * stepY[1],
+        e[2] + c * stepX[2] + r * stepY[2]);
+    }
+  }
+}
+
 /// Calls f(y, xFirst, xLast) for every row of [x0, x1] × [y0, y1] with covered pixels: exactly
 /// the pixels forEachCoveredPixel visits (a triangle is convex: one run per row), found per row
 /// with one exact integer division for each edge that crosses the rectangle (stepping along the
