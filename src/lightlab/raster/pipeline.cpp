@@ -139,14 +139,33 @@ enum Outcode : std::uint8_t {
   kUnusable = 128,
 };
 
-// A pool vertex in window space (only when its outcode is 0: inside every clip plane).
+// What staging reads of a pool vertex: its snapped window position (coverage; |window| stays
+// below 2^23, project's limit) and where it lies against the clip planes. The position is only
+// valid when the outcode is 0 (inside every plane).
 struct Projected {
-  glm::vec3 window;     // unsnapped: attributes interpolate from these, as llvmpipe's setup does
-  float invW;           // 1/w for perspective correction
-  std::int32_t fx, fy;  // snapped (coverage): |window| stays below 2^23 (project's limit)
+  std::int32_t fx, fy;
   std::uint8_t outcode;
 };
-static_assert(sizeof(Projected) == 28);
+static_assert(sizeof(Projected) == 12);
+
+// What rasterizing a triangle reads of each vertex, two to a cache line: its unsnapped window
+// position (attributes interpolate from it, as llvmpipe's setup does; staging's facing too), 1/w
+// for perspective correction and its front primary colour (as in the pool, once lit). Tiny
+// triangles, whose vertices a tile visits in scattered order, would otherwise miss two or three
+// lines per vertex (a pool vertex is 120 bytes).
+struct alignas(32) RasterVertex {
+  glm::vec3 window;
+  float invW;
+  glm::vec4 front;
+};
+static_assert(sizeof(RasterVertex) == 32);
+
+// project()'s result, stored apart as Projected and RasterVertex.
+struct Projection {
+  glm::vec3 window;
+  float invW;
+  Projected fixed;
+};
 
 // A triangle ready to rasterize: fixed-point edges and its vertices in the pool. One cache line
 // (the buffer is line-aligned): staging writes, and rasterization reads, hundreds of thousands.
@@ -423,7 +442,8 @@ struct Pipeline::Impl {
   // that a frame like the last one reuses the memory without touching it first).
   std::vector<Vertex, BufferAllocator<Vertex>> vertexPool;
   std::size_t poolUsed = 0;
-  std::vector<Projected, BufferAllocator<Projected>> projected;  // window positions, per vertex
+  std::vector<Projected, BufferAllocator<Projected>> projected;             // per vertex
+  std::vector<RasterVertex, BufferAllocator<RasterVertex>> rasterVertices;  // per vertex
   // The staged chunks of triangles not binned yet, in submission order: binning waits for the
   // flush (or for a line or point), so that it runs once over many draws, in bands of tile rows
   // that skip the chunks outside them.
@@ -641,23 +661,23 @@ struct Pipeline::Impl {
   }
 
   // `clipped`: a vertex of a clipped polygon, inside the planes up to rounding (no outcode).
-  Projected project(const PipelineState& s, const glm::vec4& c, bool clipped) const {
-    Projected p{};
+  Projection project(const PipelineState& s, const glm::vec4& c, bool clipped) const {
+    Projection p{};
     for (int k = 0; k < 4 && !clipped; ++k) {
       if (!std::isfinite(c[k])) {
-        p.outcode = kUnusable;
+        p.fixed.outcode = kUnusable;
         return p;
       }
     }
     // The planes of clipPolygon below, d(v) ≥ 0 inside.
     if (!clipped) {
-      p.outcode =
+      p.fixed.outcode =
           std::uint8_t((c.z + c.w < 0.0f ? kOutNear : 0) | (c.w - c.z < 0.0f ? kOutFar : 0) |
                        (kGuardBand * c.w - c.x < 0.0f ? kOutRight : 0) |
                        (kGuardBand * c.w + c.x < 0.0f ? kOutLeft : 0) |
                        (kGuardBand * c.w - c.y < 0.0f ? kOutTop : 0) |
                        (kGuardBand * c.w + c.y < 0.0f ? kOutBottom : 0));
-      if (p.outcode != 0) return p;
+      if (p.fixed.outcode != 0) return p;
     }
     p.window = toWindow(s, c);
     // Clipping keeps well-formed triangles inside the guard band; where float precision was lost
@@ -666,7 +686,7 @@ struct Pipeline::Impl {
         2.0f * kGuardBand * float(std::max(s.viewport.width, s.viewport.height)) + 16.0f;
     if (!(std::abs(p.window.x - float(s.viewport.x)) <= limit &&
           std::abs(p.window.y - float(s.viewport.y)) <= limit && std::isfinite(p.window.z))) {
-      p.outcode = kUnusable;
+      p.fixed.outcode = kUnusable;
       return p;
     }
     p.invW = 1.0f / c.w;
@@ -676,8 +696,8 @@ struct Pipeline::Impl {
                    kMaxViewportSize) *
                       kSubpixelOne <
                   std::numeric_limits<std::int32_t>::max());
-    p.fx = std::int32_t(toFixed(p.window.x));
-    p.fy = std::int32_t(toFixed(p.window.y));
+    p.fixed.fx = std::int32_t(toFixed(p.window.x));
+    p.fixed.fy = std::int32_t(toFixed(p.window.y));
     return p;
   }
 
@@ -697,6 +717,7 @@ struct Pipeline::Impl {
     poolUsed += n;
     if (vertexPool.size() < poolUsed) vertexPool.resize(poolUsed);
     if (projected.size() < poolUsed) projected.resize(poolUsed);
+    if (rasterVertices.size() < poolUsed) rasterVertices.resize(poolUsed);
     return base;
   }
 
@@ -707,9 +728,15 @@ struct Pipeline::Impl {
         return;
       }
       for (std::size_t i = begin; i < end; ++i) {
-        projected[base + i] = project(s, vertexPool[base + i].clip, clipped);
+        store(base + i, project(s, vertexPool[base + i].clip, clipped));
       }
     });
+  }
+
+  // Pool vertex i's projection, and its colour for the rasterizer.
+  void store(std::size_t i, const Projection& p) {
+    projected[i] = p.fixed;
+    rasterVertices[i] = {p.window, p.invW, vertexPool[i].front};
   }
 
   // project() of the pool vertices [first, first + n) (not clipped ones), by the SIMD kernel
@@ -717,7 +744,7 @@ struct Pipeline::Impl {
   void projectRange(const PipelineState& s, std::size_t first, std::size_t n) {
     if (!simd) {
       for (std::size_t i = first; i < first + n; ++i) {
-        projected[i] = project(s, vertexPool[i].clip, false);
+        store(i, project(s, vertexPool[i].clip, false));
       }
       return;
     }
@@ -748,12 +775,9 @@ struct Pipeline::Impl {
       }
       detail::projectPlanes(params, planes, padded);
       for (std::size_t i = 0; i < m; ++i) {
-        Projected& p = projected[first + done + i];
-        p.window = {out[0][i], out[1][i], out[2][i]};
-        p.invW = out[3][i];
-        p.fx = fixed[0][i];
-        p.fy = fixed[1][i];
-        p.outcode = std::uint8_t(codes[i]);
+        const std::size_t v = first + done + i;
+        projected[v] = {fixed[0][i], fixed[1][i], std::uint8_t(codes[i])};
+        rasterVertices[v] = {{out[0][i], out[1][i], out[2][i]}, out[3][i], vertexPool[v].front};
       }
     }
   }
@@ -764,15 +788,15 @@ struct Pipeline::Impl {
                    bool& useBack) const {
     float area = 0.0f;
     if (n == 3) {  // the same sum, unrolled
-      const glm::vec3 &a = projected[idx[0]].window, &b = projected[idx[1]].window,
-                      &c = projected[idx[2]].window;
+      const glm::vec3 &a = rasterVertices[idx[0]].window, &b = rasterVertices[idx[1]].window,
+                      &c = rasterVertices[idx[2]].window;
       area += a.x * b.y - b.x * a.y;
       area += b.x * c.y - c.x * b.y;
       area += c.x * a.y - a.x * c.y;
     } else {
       for (std::size_t i = 0; i < n; ++i) {
-        const glm::vec3& a = projected[idx[i]].window;
-        const glm::vec3& b = projected[idx[(i + 1) % n]].window;
+        const glm::vec3& a = rasterVertices[idx[i]].window;
+        const glm::vec3& b = rasterVertices[idx[(i + 1) % n]].window;
         area += a.x * b.y - b.x * a.y;
       }
     }
@@ -1064,6 +1088,9 @@ struct Pipeline::Impl {
             }
             if (count == 0) continue;
             deferred.light(deferred.context, storage, {marked, count});
+            for (std::size_t i = 0; i < count; ++i) {
+              rasterVertices[poolBase + marked[i]].front = storage[marked[i]].front;
+            }
             lit.fetch_add(count, std::memory_order_relaxed);
           }
         },
@@ -1394,15 +1421,16 @@ struct Pipeline::Impl {
   }
   void prefetchVertices(std::uint32_t entry) const {
     if (Kind(entry >> kKindShift) != kTriangle) return;
-    // The lines a smooth triangle reads: each vertex's front colours and window position (a
-    // whole vertex would be up to 3 lines each, too many misses in flight).
+    // The line a front-facing smooth triangle reads of each vertex (RasterVertex); a back-facing
+    // one reads the back colours in the pool too.
     const Triangle& t = triangles[entry & kIndexMask];
     for (std::uint32_t v : t.v) {
-      const Vertex& u = vertexPool[v];
-      __builtin_prefetch(&u.front);
-      __builtin_prefetch(reinterpret_cast<const char*>(&u.frontSecondary + 1) - 1);
-      __builtin_prefetch(&projected[v]);
-      __builtin_prefetch(reinterpret_cast<const char*>(&projected[v]) + sizeof(Projected) - 1);
+      __builtin_prefetch(&rasterVertices[v]);
+      if (t.backFacing()) {
+        const Vertex& u = vertexPool[v];
+        __builtin_prefetch(&u.back);
+        __builtin_prefetch(reinterpret_cast<const char*>(&u.back + 1) - 1);
+      }
     }
   }
 
@@ -1468,8 +1496,8 @@ struct Pipeline::Impl {
   // Every plane of a triangle is evaluated from one reference pixel of the triangle (not of the
   // tile): a pixel's values do not depend on which tile or path draws it.
   DepthPlane depthPlaneOf(const Triangle& t) const {
-    const float z[3] = {projected[t.v[0]].window.z, projected[t.v[1]].window.z,
-                        projected[t.v[2]].window.z};
+    const float z[3] = {rasterVertices[t.v[0]].window.z, rasterVertices[t.v[1]].window.z,
+                        rasterVertices[t.v[2]].window.z};
     return depthPlane(t.fixed, z, t.fixed.minX, t.fixed.minY);
   }
 
@@ -1477,7 +1505,7 @@ struct Pipeline::Impl {
   // weights renormalize, so the narrow path's need no division per plane.
   [[gnu::always_inline]] void edgePlanesOf(const Triangle& t, glm::vec3 (&plane)[3]) const {
     glm::vec2 v[3];
-    for (int k = 0; k < 3; ++k) v[k] = glm::vec2(projected[t.v[k]].window);
+    for (int k = 0; k < 3; ++k) v[k] = glm::vec2(rasterVertices[t.v[k]].window);
     for (int k = 0; k < 3; ++k) {
       const glm::vec2& a = v[(k + 1) % 3];
       const glm::vec2& b = v[(k + 2) % 3];
@@ -1490,10 +1518,15 @@ struct Pipeline::Impl {
   // triangle stays small in memory).
   [[gnu::always_inline]] void planesOf(const Triangle& t, glm::vec3 (&plane)[3]) const {
     edgePlanesOf(t, plane);
-    const glm::vec2 v0(projected[t.v[0]].window), v1(projected[t.v[1]].window),
-        v2(projected[t.v[2]].window);
+    const glm::vec2 v0(rasterVertices[t.v[0]].window), v1(rasterVertices[t.v[1]].window),
+        v2(rasterVertices[t.v[2]].window);
     const float area = (v1.x - v0.x) * (v2.y - v0.y) - (v2.x - v0.x) * (v1.y - v0.y);
     for (int k = 0; k < 3; ++k) plane[k] /= area;
+  }
+
+  // The primary colour of vertex v on the side triangle t shows.
+  [[gnu::always_inline]] const glm::vec4& primaryOf(const Triangle& t, std::uint32_t v) const {
+    return t.backFacing() ? vertexPool[v].back : rasterVertices[v].front;
   }
 
   // A smooth triangle's colours as planes (SmoothColors), from its unsnapped window positions
@@ -1505,15 +1538,15 @@ struct Pipeline::Impl {
     bool secondary = false;
     for (int k = 0; k < 3; ++k) {
       const Vertex& u = vertexPool[t.v[k]];
-      const glm::vec4& p = t.backFacing() ? u.back : u.front;
+      const glm::vec4& p = primaryOf(t, t.v[k]);
       a[k][0] = p.r, a[k][1] = p.g, a[k][2] = p.b, a[k][3] = p.a;
       if (colorSum) {  // (without the colour sum the secondary colours are not read)
         const glm::vec3& q = t.backFacing() ? u.backSecondary : u.frontSecondary;
         a[k][4] = q.r, a[k][5] = q.g, a[k][6] = q.b;
         secondary = secondary || q != glm::vec3(0.0f);
       }
-      invW[k] = projected[t.v[k]].invW;
-      w[k] = glm::vec2(projected[t.v[k]].window);
+      invW[k] = rasterVertices[t.v[k]].invW;
+      w[k] = glm::vec2(rasterVertices[t.v[k]].window);
     }
     detail::SmoothColors sc;
     // A secondary colour that is zero at every vertex adds exactly zero (up to the sign of a zero
@@ -1598,7 +1631,7 @@ struct Pipeline::Impl {
     j.depthPlane = depthPlaneOf(t);
     if (weighted) {
       planesOf(t, j.plane);
-      for (int k = 0; k < 3; ++k) j.invW[k] = projected[t.v[k]].invW;
+      for (int k = 0; k < 3; ++k) j.invW[k] = rasterVertices[t.v[k]].invW;
     }
     j.depthTest = s.depthTest;
     j.depthWrite = s.depthTest && s.depthMask;
@@ -1619,7 +1652,7 @@ struct Pipeline::Impl {
     if (j.flat) {
       const Vertex& provoking = vertexPool[t.provoking()];
       const glm::u8vec4 rgba =
-          colorBytes(s, t.backFacing() ? provoking.back : provoking.front,
+          colorBytes(s, primaryOf(t, t.provoking()),
                      t.backFacing() ? provoking.backSecondary : provoking.frontSecondary);
       std::memcpy(&j.flatColor, &rgba, sizeof j.flatColor);
     } else {
@@ -1637,7 +1670,7 @@ struct Pipeline::Impl {
     if (t.fixed.maxX - t.fixed.minX < kSpanMinWidth) return rasterizeNarrow(t, s, x0, y0, x1, y1);
     std::size_t count = 0;
     const Vertex& provoking = vertexPool[t.provoking()];
-    const glm::vec4& flatPrimary = t.backFacing() ? provoking.back : provoking.front;
+    const glm::vec4& flatPrimary = primaryOf(t, t.provoking());
     const glm::vec3& flatSecondary =
         t.backFacing() ? provoking.backSecondary : provoking.frontSecondary;
     const bool smooth = s.shadeMode != ShadeMode::Flat;
@@ -1646,7 +1679,8 @@ struct Pipeline::Impl {
     DepthPlane depth;
     detail::SmoothColors colors;
     glm::vec3 plane[3];  // texture coordinates interpolate with the perspective weights
-    const float invW[3] = {projected[t.v[0]].invW, projected[t.v[1]].invW, projected[t.v[2]].invW};
+    const float invW[3] = {rasterVertices[t.v[0]].invW, rasterVertices[t.v[1]].invW,
+                           rasterVertices[t.v[2]].invW};
     const Vertex* v[3] = {&vertexPool[t.v[0]], &vertexPool[t.v[1]], &vertexPool[t.v[2]]};
     forEachCoveredRow(t.fixed, x0, y0, x1, y1, [&](int y, int first, int last) {
       if (!ready) {
@@ -1684,11 +1718,14 @@ struct Pipeline::Impl {
                               int y1) {
     std::size_t count = 0;
     const Vertex* v[3] = {&vertexPool[t.v[0]], &vertexPool[t.v[1]], &vertexPool[t.v[2]]};
-    const float z[3] = {projected[t.v[0]].window.z, projected[t.v[1]].window.z,
-                        projected[t.v[2]].window.z};
-    const float invW[3] = {projected[t.v[0]].invW, projected[t.v[1]].invW, projected[t.v[2]].invW};
+    const RasterVertex* r[3] = {&rasterVertices[t.v[0]], &rasterVertices[t.v[1]],
+                                &rasterVertices[t.v[2]]};
+    const float z[3] = {rasterVertices[t.v[0]].window.z, rasterVertices[t.v[1]].window.z,
+                        rasterVertices[t.v[2]].window.z};
+    const float invW[3] = {rasterVertices[t.v[0]].invW, rasterVertices[t.v[1]].invW,
+                           rasterVertices[t.v[2]].invW};
     const Vertex& provoking = vertexPool[t.provoking()];
-    const glm::vec4& flatPrimary = t.backFacing() ? provoking.back : provoking.front;
+    const glm::vec4& flatPrimary = primaryOf(t, t.provoking());
     const glm::vec3& flatSecondary =
         t.backFacing() ? provoking.backSecondary : provoking.frontSecondary;
     // Flat colours need no weights, unless a texture is sampled.
@@ -1731,8 +1768,8 @@ struct Pipeline::Impl {
             }
             return;
           }
-          const glm::vec4 primary =
-              t.backFacing() ? interp<3>(v, w.b, &Vertex::back) : interp<3>(v, w.b, &Vertex::front);
+          const glm::vec4 primary = t.backFacing() ? interp<3>(v, w.b, &Vertex::back)
+                                                   : interp<3>(r, w.b, &RasterVertex::front);
           const glm::vec3 secondary = zeroSecondary    ? glm::vec3(0.0f)
                                       : t.backFacing() ? interp<3>(v, w.b, &Vertex::backSecondary)
                                                        : interp<3>(v, w.b, &Vertex::frontSecondary);
@@ -1788,8 +1825,8 @@ struct Pipeline::Impl {
       count = detail::rasterizePerPixelSpan(j, sink);
     } else {
       const DepthPlane depth = depthPlaneOf(t);
-      const float invW[3] = {projected[t.v[0]].invW, projected[t.v[1]].invW,
-                             projected[t.v[2]].invW};
+      const float invW[3] = {rasterVertices[t.v[0]].invW, rasterVertices[t.v[1]].invW,
+                             rasterVertices[t.v[2]].invW};
       glm::vec3 plane[3];
       planesOf(t, plane);
       forEachCoveredRow(t.fixed, x0, y0, x1, y1, [&](int y, int first, int last) {
@@ -1857,9 +1894,8 @@ struct Pipeline::Impl {
 
   // Relative to the first vertex, as llvmpipe's plane equations are (a0 + dadx·x + dady·y):
   // an attribute equal at every vertex comes out exactly, with no rounding of Σ b_k·a.
-  template <int N, class T>
-  [[gnu::always_inline]] static T interp(const Vertex* const* v, const float* b,
-                                         T Vertex::*member) {
+  template <int N, class T, class V>
+  [[gnu::always_inline]] static T interp(const V* const* v, const float* b, T V::*member) {
     const T a0 = v[0]->*member;
     T r = a0;
     for (int k = 1; k < N; ++k) r = r + (v[k]->*member - a0) * b[k];

@@ -210,8 +210,9 @@ class Pipeline {
   /// member call.
   std::span<PipelineVertex> vertexStorage(std::size_t n);
   /// Optional, between vertexStorage and drawStored: projects the stored vertices [begin, end)
-  /// (written already) under the current state, from any thread, while they are in the
-  /// caller's cache. When disjoint calls have covered all n, drawStored does not project again.
+  /// (written already: the rasterizer takes their front colour too, unless deferred lighting
+  /// replaces it) under the current state, from any thread, while they are in the caller's
+  /// cache. When disjoint calls have covered all n, drawStored does not project again.
   void projectStored(std::size_t begin, std::size_t end);
   /// Lighting deferred until culling: the stored vertices' colours (front, back and their
   /// secondaries) are computed by light(context, storage, vertices) for exactly the vertices
