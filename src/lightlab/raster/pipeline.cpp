@@ -1414,9 +1414,7 @@ struct Pipeline::Impl {
   }
   void prefetchTriangle(std::uint32_t entry) const {
     if (Kind(entry >> kKindShift) == kTriangle) {
-      const Triangle* t = &triangles[entry & kIndexMask];
-      __builtin_prefetch(t);
-      __builtin_prefetch(reinterpret_cast<const char*>(t) + sizeof(Triangle) - 1);
+      __builtin_prefetch(&triangles[entry & kIndexMask]);  // one line
     }
   }
   void prefetchVertices(std::uint32_t entry) const {
