@@ -1766,6 +1766,14 @@ struct Pipeline::Impl {
             }
             return;
           }
+#if defined(__SSE2__)
+          if (plainColor && zeroSecondary) {  // the common case: four channels at once
+            const glm::vec4* c[3];
+            for (int k = 0; k < 3; ++k) c[k] = t.backFacing() ? &v[k]->back : &r[k]->front;
+            fb.color[p] = interpBytes(c, w.b);
+            return;
+          }
+#endif
           const glm::vec4 primary = t.backFacing() ? interp<3>(v, w.b, &Vertex::back)
                                                    : interp<3>(r, w.b, &RasterVertex::front);
           const glm::vec3 secondary = zeroSecondary    ? glm::vec3(0.0f)
@@ -1899,6 +1907,24 @@ struct Pipeline::Impl {
     for (int k = 1; k < N; ++k) r = r + (v[k]->*member - a0) * b[k];
     return r;
   }
+
+#if defined(__SSE2__)
+  // interp<3> of an RGBA colour and its 8-bit conversion (toUnorm8) in one SSE vector: the same
+  // IEEE operations per channel. (A NaN channel gives 0 as in toUnorm8: max(NaN, 0) is 0.)
+  [[gnu::always_inline]] static glm::u8vec4 interpBytes(const glm::vec4* const* c, const float* b) {
+    const __m128 a0 = _mm_loadu_ps(&c[0]->x);
+    __m128 r =
+        _mm_add_ps(a0, _mm_mul_ps(_mm_sub_ps(_mm_loadu_ps(&c[1]->x), a0), _mm_set1_ps(b[1])));
+    r = _mm_add_ps(r, _mm_mul_ps(_mm_sub_ps(_mm_loadu_ps(&c[2]->x), a0), _mm_set1_ps(b[2])));
+    const __m128 clamped = _mm_min_ps(_mm_max_ps(r, _mm_setzero_ps()), _mm_set1_ps(1.0f));
+    const __m128i i = _mm_cvtps_epi32(_mm_mul_ps(clamped, _mm_set1_ps(255.0f)));
+    const __m128i bytes = _mm_packus_epi16(_mm_packs_epi32(i, i), _mm_setzero_si128());
+    const auto word = std::uint32_t(_mm_cvtsi128_si32(bytes));
+    glm::u8vec4 rgba;
+    std::memcpy(&rgba, &word, sizeof rgba);
+    return rgba;
+  }
+#endif
 
   // The depth test at pixel p; writes the depth when it passes (and the mask allows).
   [[gnu::always_inline]] bool depthTest(const PipelineState& s, std::size_t p, float z) {

@@ -447,6 +447,43 @@ TEST(Pipeline, SimdSpansEqualTheOnePixelPath) {
   }
 }
 
+// Tiny smooth triangles (the narrow path) in perspective, front- and back-facing, colours beyond
+// [0, 1] and NaN: the four-channel colour write of the unmasked path gives the bytes of the
+// masked one (writeColor, channel by channel) in every channel it writes.
+TEST(Pipeline, NarrowTrianglesWriteTheBytesOfTheMaskedPath) {
+  auto draw = [](bool masked) {
+    Framebuffer fb(97, 71);
+    Pipeline p(fb, {.threads = 2, .progress = {}});
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> at(-1.0f, 1.0f), d(-0.06f, 0.06f), c(-0.3f, 1.3f),
+        w(0.5f, 3.0f);
+    PipelineState s = stateFor(fb);
+    s.twoSide = true;
+    s.colorMask = glm::bvec4(true, true, true, !masked);
+    p.setState(s);
+    for (int i = 0; i < 20000; ++i) {
+      const float x = at(rng), y = at(rng);
+      PipelineVertex v[3];
+      for (PipelineVertex& u : v) {
+        const float ww = w(rng);
+        u.clip = {(x + d(rng)) * ww, (y + d(rng)) * ww, at(rng) * 0.5f * ww, ww};
+        u.front = {c(rng), c(rng), c(rng), c(rng)};
+        u.back = {c(rng), c(rng), c(rng), c(rng)};
+      }
+      if (i % 97 == 0) v[1].front.g = std::numeric_limits<float>::quiet_NaN();
+      p.triangle(v[0], v[1], v[2]);
+    }
+    return p.framebuffer().color;
+  };
+  const auto plain = draw(false), masked = draw(true);
+  std::size_t drawn = 0;
+  for (std::size_t i = 0; i < plain.size(); ++i) {
+    ASSERT_EQ(glm::u8vec3(plain[i]), glm::u8vec3(masked[i])) << "pixel " << i;
+    drawn += plain[i] != glm::u8vec4(0);
+  }
+  EXPECT_GT(drawn, plain.size() / 2);
+}
+
 // Indexed triangles, copied or written in place, draw what one triangle() call per triangle draws;
 // bad index lists are refused and draw nothing.
 // Over several staging chunks and threads, some triangles clipped by the depth planes (their
