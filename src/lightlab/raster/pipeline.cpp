@@ -775,9 +775,9 @@ struct Pipeline::Impl {
       }
       detail::projectPlanes(params, planes, padded);
       for (std::size_t i = 0; i < m; ++i) {
-        const std::size_t v = first + done + i;
-        projected[v] = {fixed[0][i], fixed[1][i], std::uint8_t(codes[i])};
-        rasterVertices[v] = {{out[0][i], out[1][i], out[2][i]}, out[3][i], vertexPool[v].front};
+        store(first + done + i, {{out[0][i], out[1][i], out[2][i]},
+                                 out[3][i],
+                                 {fixed[0][i], fixed[1][i], std::uint8_t(codes[i])}});
       }
     }
   }
@@ -1718,10 +1718,11 @@ struct Pipeline::Impl {
     const Vertex* v[3] = {&vertexPool[t.v[0]], &vertexPool[t.v[1]], &vertexPool[t.v[2]]};
     const RasterVertex* r[3] = {&rasterVertices[t.v[0]], &rasterVertices[t.v[1]],
                                 &rasterVertices[t.v[2]]};
-    const float z[3] = {rasterVertices[t.v[0]].window.z, rasterVertices[t.v[1]].window.z,
-                        rasterVertices[t.v[2]].window.z};
-    const float invW[3] = {rasterVertices[t.v[0]].invW, rasterVertices[t.v[1]].invW,
-                           rasterVertices[t.v[2]].invW};
+    const float z[3] = {r[0]->window.z, r[1]->window.z, r[2]->window.z};
+    const float invW[3] = {r[0]->invW, r[1]->invW, r[2]->invW};
+    // The primary colours of the side shown.
+    const glm::vec4* primaries[3];
+    for (int k = 0; k < 3; ++k) primaries[k] = &primaryOf(t, t.v[k]);
     const Vertex& provoking = vertexPool[t.provoking()];
     const glm::vec4& flatPrimary = primaryOf(t, t.provoking());
     const glm::vec3& flatSecondary =
@@ -1768,9 +1769,7 @@ struct Pipeline::Impl {
           }
 #if defined(__SSE2__)
           if (plainColor && zeroSecondary) {  // the common case: four channels at once
-            const glm::vec4* c[3];
-            for (int k = 0; k < 3; ++k) c[k] = t.backFacing() ? &v[k]->back : &r[k]->front;
-            fb.color[p] = interpBytes(c, w.b);
+            fb.color[p] = interpBytes(primaries, w.b);
             return;
           }
 #endif
