@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <type_traits>
 
 #include "lightlab/lighting/shade.h"
 
@@ -233,6 +234,10 @@ struct LightTerms {
 };
 
 // One light's contribution at eye-space points p with normals n (already negated for the back).
+// Powers and the half vector are skipped where no lane would use them (outside the spot cone,
+// unlit, facing away): their lanes are zeroed by a mask anyway, so the bits are the same.
+// kAllTerms computes every factor regardless, for explainShade.
+template <bool kAllTerms>
 HWY_INLINE LightTerms evaluateLight(const LightPrep& prep, const MaterialV& m, const V3& p,
                                     const V3& n, const V3& toEye, LightingVariant variant) {
   const Light& light = *prep.light;
@@ -262,25 +267,37 @@ HWY_INLINE LightTerms evaluateLight(const LightPrep& prep, const MaterialV& m, c
   if (light.isSpot()) {
     // The spot applies to directional lights too (GL 2.1 §2.14.1: P_pli·V is then −VP).
     const V cosAngle = dot(neg(vp), splat3(prep.spotDirection));
-    c.spot = hn::IfThenElseZero(cosAngle >= splat(light.cosSpotCutoff()),
-                                power(max0(cosAngle), light.spotExponent()));
+    const M inCone = cosAngle >= splat(light.cosSpotCutoff());
+    c.spot = kAllTerms || !hn::AllFalse(D(), inCone)
+                 ? hn::IfThenElseZero(inCone, power(max0(cosAngle), light.spotExponent()))
+                 : zero;
   }
-
-  const V nDotVP = dot(n, vp);
-  c.nDotL = max0(nDotVP);
-  if (variant == LightingVariant::OpenGL) {
-    const V3 h = safeNormalize(add(vp, toEye));  // Blinn's half vector ĥ
-    c.specularDot = max0(dot(n, h));
-  } else {
-    const V3 r = sub(scale(splat(2.0f) * nDotVP, n), vp);  // Phong's reflection vector R
-    c.specularDot = max0(dot(r, toEye));
-  }
-  c.specularFactor = hn::IfThenElseZero(c.nDotL != zero, power(c.specularDot, m.shininess));
 
   // A light outside its cone contributes nothing, even where an unnormalized normal makes
   // (n·ĥ)^s overflow to infinity (0·∞ would otherwise be NaN).
   const V s = c.attenuation * c.spot;
   const M lit = s != zero;
+  if (!kAllTerms && hn::AllFalse(D(), lit)) {
+    c.nDotL = c.specularDot = c.specularFactor = zero;
+    c.ambient = c.diffuse = c.specular = {zero, zero, zero};
+    return c;
+  }
+
+  const V nDotVP = dot(n, vp);
+  c.nDotL = max0(nDotVP);
+  const M facing = c.nDotL != zero;
+  c.specularDot = c.specularFactor = zero;
+  if (kAllTerms || !hn::AllFalse(D(), facing)) {
+    if (variant == LightingVariant::OpenGL) {
+      const V3 h = safeNormalize(add(vp, toEye));  // Blinn's half vector ĥ
+      c.specularDot = max0(dot(n, h));
+    } else {
+      const V3 r = sub(scale(splat(2.0f) * nDotVP, n), vp);  // Phong's reflection vector R
+      c.specularDot = max0(dot(r, toEye));
+    }
+    c.specularFactor = hn::IfThenElseZero(facing, power(c.specularDot, m.shininess));
+  }
+
   c.ambient = zeroUnless(lit, mul(scale(s, rgb(m.ambient)), splat3(glm::vec3(light.ambient()))));
   c.diffuse =
       zeroUnless(lit, mul(scale(s * c.nDotL, rgb(m.diffuse)), splat3(glm::vec3(light.diffuse()))));
@@ -310,6 +327,11 @@ struct PreparedLights {
   }
 };
 
+// What the production kernel passes: no term is kept, so evaluateLight may skip unused ones.
+struct NoSink {
+  void operator()(std::size_t, const LightTerms&) const {}
+};
+
 template <class Sink>
 HWY_INLINE SideV evaluateSide(const LightingState& s, const PreparedLights& lights,
                               const MaterialV& m, const V3& p, const V3& n, LightingVariant variant,
@@ -326,7 +348,8 @@ HWY_INLINE SideV evaluateSide(const LightingState& s, const PreparedLights& ligh
     if (!s.lights[i].enabled()) continue;
     const std::size_t k = enabled++;
     const LightPrep prep = k < PreparedLights::kPrepared ? lights.first[k] : prepare(s.lights[i]);
-    const LightTerms c = evaluateLight(prep, m, p, n, toEye, variant);
+    constexpr bool kAllTerms = !std::is_same_v<std::decay_t<Sink>, NoSink>;
+    const LightTerms c = evaluateLight<kAllTerms>(prep, m, p, n, toEye, variant);
     e.sumPrimary = add(e.sumPrimary, add(c.ambient, c.diffuse));
     if (separate) {
       e.sumSecondary = add(e.sumSecondary, c.specular);
@@ -342,10 +365,6 @@ HWY_INLINE SideV evaluateSide(const LightingState& s, const PreparedLights& ligh
                          : V4{zero, zero, zero, zero};
   return e;
 }
-
-struct NoSink {
-  void operator()(std::size_t, const LightTerms&) const {}
-};
 
 // Loads lanes [i, i + N) of a plane; past `count` the last element repeats (the lanes are
 // computed and discarded).

@@ -441,6 +441,58 @@ TEST(Shade, SameBitsOnEveryTarget) {
   }
 }
 
+// The batch kernel skips a light's powers and half vector where no lane of a batch would use them
+// (all outside the spot cone, or all facing away); explainShade computes every term. Groups of 16
+// vertices (a whole batch on every target) that are all out of the cone, all facing away, all
+// lit, and mixed lanes give the bits explainShade gives.
+TEST(Shade, SkippedTermsGiveTheBitsOfTheFullEvaluation) {
+  LightingState s;
+  s.model.localViewer = true;
+  s.front.setSpecular(glm::vec4(0.8f));
+  s.front.setShininess(30.0f);
+  s.lights[0].setEnabled(true);  // directional, from +z
+  s.lights[1].setEnabled(true);  // a narrow spot at (0, 0, 5) looking down −z
+  s.lights[1].setPosition(glm::vec4(0, 0, 5, 1));
+  s.lights[1].setSpotDirection(glm::vec3(0, 0, -1));
+  s.lights[1].setSpotCutoff(10.0f);
+  s.lights[1].setSpotExponent(4.0f);
+  s.lights[1].setDiffuse(glm::vec4(0.6f, 0.3f, 0.9f, 1));
+  s.lights[1].setSpecular(glm::vec4(1));
+  constexpr std::size_t kGroup = 16, n = 4 * kGroup;
+  std::vector<float> in[6];
+  for (auto& v : in) v.resize(n);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(-1, 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t group = i / kGroup;
+    // Group 0: far off the spot's axis and facing −z (away from both lights). Group 1: on the
+    // axis, facing +z. Group 2: on the axis, facing away. Group 3: every other vertex on the axis,
+    // any normal.
+    const bool onAxis = group == 1 || group == 2 || (group == 3 && i % 2 == 0);
+    const glm::vec3 p = onAxis ? glm::vec3(0.1f * u(rng), 0.1f * u(rng), 0.5f * u(rng))
+                               : glm::vec3(4.0f + u(rng), 4.0f * u(rng), 2.0f * u(rng));
+    glm::vec3 nrm(0.3f * u(rng), 0.3f * u(rng), 1.0f);
+    if (group == 0 || group == 2) nrm.z = -1.0f;
+    if (group == 3) nrm = glm::vec3(u(rng), u(rng), u(rng));
+    const float values[6] = {p.x, p.y, p.z, nrm.x, nrm.y, nrm.z};
+    for (int k = 0; k < 6; ++k) in[k][i] = values[k];
+  }
+  std::vector<float> out[4];
+  for (auto& v : out) v.resize(n);
+  const VertexBatch batch{
+      n,       in[0].data(), in[1].data(), in[2].data(), in[3].data(), in[4].data(), in[5].data(),
+      nullptr, nullptr,      nullptr,      nullptr};
+  shadeBatch(s, batch, {{out[0].data(), out[1].data(), out[2].data(), out[3].data()}, {}, {}, {}});
+  int lit = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const ShadeBreakdown b =
+        explainShade(s, {in[0][i], in[1][i], in[2][i]}, {in[3][i], in[4][i], in[5][i]});
+    for (int c = 0; c < 4; ++c) EXPECT_EQ(out[c][i], b.front.colors.primary[c]) << "vertex " << i;
+    lit += b.front.lights[1].spot > 0.0f && b.front.lights[1].specularFactor > 0.0f;
+  }
+  EXPECT_GT(lit, 0);  // the spot's specular term did show somewhere
+}
+
 TEST(Shade, DegenerateInputsNeverGiveNaN) {
   LightingState s = specularOnly(glm::vec4(0, 0, 0, 1), 10.0f);  // light at the vertex
   s.model.localViewer = true;
