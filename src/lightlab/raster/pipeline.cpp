@@ -173,18 +173,24 @@ struct alignas(64) Triangle {
   FixedTriangle fixed;
   std::uint32_t v[3];  // pool indices, in the (counter-clockwise) order of `fixed`
   // The state index (low kStateBits), which of v[] is the vertex whose colours flat shading
-  // uses, and whether two-sided colour selection picks the back colours.
+  // uses, whether two-sided colour selection picks the back colours, and for a triangle with
+  // small bounds (hasSmallBounds) the pixels it covers (coverageMask, 12 bits) and a flag.
   std::uint32_t bits;
 
-  static constexpr int kStateBits = 24;
+  static constexpr int kStateBits = 16;
   static constexpr std::uint32_t kStateMask = (std::uint32_t{1} << kStateBits) - 1;
-  void set(std::uint32_t stateIndex, int provokingSlot, bool back) {
+  static constexpr int kMaskShift = kStateBits + 3;
+  static constexpr std::uint32_t kHasMask = std::uint32_t{1} << 31;
+  void set(std::uint32_t stateIndex, int provokingSlot, bool back, std::uint32_t mask = 0,
+           bool hasMask = false) {
     bits = stateIndex | std::uint32_t(provokingSlot) << kStateBits |
-           std::uint32_t(back) << (kStateBits + 2);
+           std::uint32_t(back) << (kStateBits + 2) | mask << kMaskShift | (hasMask ? kHasMask : 0);
   }
   std::uint32_t state() const { return bits & kStateMask; }
   std::uint32_t provoking() const { return v[(bits >> kStateBits) & 3]; }
   bool backFacing() const { return (bits >> (kStateBits + 2) & 1) != 0; }
+  bool hasMask() const { return (bits & kHasMask) != 0; }
+  std::uint32_t mask() const { return bits >> kMaskShift & 0xfff; }
 };
 static_assert(sizeof(Triangle) == 64);
 
@@ -824,10 +830,15 @@ struct Pipeline::Impl {
     if (!setupTriangle(fx, fy, t.fixed, flipped)) return false;
     // No pixel centre within the bounds (a sliver or a speck between centres): nothing to draw.
     if (t.fixed.minX > t.fixed.maxX || t.fixed.minY > t.fixed.maxY) return false;
+    // Most triangles of a dense mesh have small bounds: their coverage is found here, once (and
+    // one that covers no pixel centre is not kept).
+    const bool small = hasSmallBounds(t.fixed);
+    const std::uint32_t mask = small ? coverageMask(t.fixed) : 0;
+    if (small && mask == 0) return false;
     t.v[0] = idx[0];
     t.v[1] = flipped ? idx[2] : idx[1];
     t.v[2] = flipped ? idx[1] : idx[2];
-    t.set(state, flipped && provoking != 0 ? 3 - provoking : provoking, useBack);
+    t.set(state, flipped && provoking != 0 ? 3 - provoking : provoking, useBack, mask, small);
     return true;
   }
 
@@ -1740,51 +1751,55 @@ struct Pipeline::Impl {
     auto secondaryOf = [&](const Vertex& u) -> const glm::vec3& {
       return t.backFacing() ? u.backSecondary : u.frontSecondary;
     };
-    forEachCoveredPixelNarrow(
-        t.fixed, x0, y0, x1, y1,
-        [&](int x, int y, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
-          if (!ready) {
-            ready = true;
-            invArea2 = 1.0f / float(t.fixed.area2);
-            if (weighted) edgePlanesOf(t, plane);
-            // A secondary colour zero at every vertex interpolates to zero: it is not
-            // interpolated.
-            zeroSecondary = smooth && (!s.colorSum || (secondaryOf(*v[0]) == glm::vec3(0.0f) &&
-                                                       secondaryOf(*v[1]) == glm::vec3(0.0f) &&
-                                                       secondaryOf(*v[2]) == glm::vec3(0.0f)));
-            if (!smooth && plainColor) flatBytes = colorBytes(s, flatPrimary, flatSecondary);
-          }
-          ++count;
-          const std::size_t p = std::size_t(y) * std::size_t(fb.width) + std::size_t(x);
-          const float depth = (float(e0) * z[0] + float(e1) * z[1] + float(e2) * z[2]) * invArea2;
-          if (!depthTest(s, p, depth)) return;
-          const Weights w = weighted ? weightsAt(plane, invW, x, y) : Weights{};
-          if (!smooth) {
-            if (plainColor) {
-              fb.color[p] = flatBytes;
-            } else {
-              shadeColor<3>(s, p, v, w.b, flatPrimary, flatSecondary, t.backFacing());
-            }
-            return;
-          }
+    auto pixel = [&](int x, int y, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
+      if (!ready) {
+        ready = true;
+        invArea2 = 1.0f / float(t.fixed.area2);
+        if (weighted) edgePlanesOf(t, plane);
+        // A secondary colour zero at every vertex interpolates to zero: it is not
+        // interpolated.
+        zeroSecondary = smooth && (!s.colorSum || (secondaryOf(*v[0]) == glm::vec3(0.0f) &&
+                                                   secondaryOf(*v[1]) == glm::vec3(0.0f) &&
+                                                   secondaryOf(*v[2]) == glm::vec3(0.0f)));
+        if (!smooth && plainColor) flatBytes = colorBytes(s, flatPrimary, flatSecondary);
+      }
+      ++count;
+      const std::size_t p = std::size_t(y) * std::size_t(fb.width) + std::size_t(x);
+      const float depth = (float(e0) * z[0] + float(e1) * z[1] + float(e2) * z[2]) * invArea2;
+      if (!depthTest(s, p, depth)) return;
+      const Weights w = weighted ? weightsAt(plane, invW, x, y) : Weights{};
+      if (!smooth) {
+        if (plainColor) {
+          fb.color[p] = flatBytes;
+        } else {
+          shadeColor<3>(s, p, v, w.b, flatPrimary, flatSecondary, t.backFacing());
+        }
+        return;
+      }
 #if defined(__SSE2__)
-          if (plainColor && zeroSecondary) {  // the common case: four channels at once
-            fb.color[p] = interpBytes(primaries, w.b);
-            return;
-          }
+      if (plainColor && zeroSecondary) {  // the common case: four channels at once
+        fb.color[p] = interpBytes(primaries, w.b);
+        return;
+      }
 #endif
-          const glm::vec4 primary = t.backFacing() ? interp<3>(v, w.b, &Vertex::back)
-                                                   : interp<3>(r, w.b, &RasterVertex::front);
-          const glm::vec3 secondary = zeroSecondary    ? glm::vec3(0.0f)
-                                      : t.backFacing() ? interp<3>(v, w.b, &Vertex::backSecondary)
-                                                       : interp<3>(v, w.b, &Vertex::frontSecondary);
-          if (plainColor) {  // writeColor's common case, inline
-            fb.color[p] = colorBytes(s, primary, secondary);
-            return;
-          }
-          writeColor(s, p, primary, secondary,
-                     s.texture ? interp<3>(v, w.b, &Vertex::st) : glm::vec2(0.0f));
-        });
+      const glm::vec4 primary = t.backFacing() ? interp<3>(v, w.b, &Vertex::back)
+                                               : interp<3>(r, w.b, &RasterVertex::front);
+      const glm::vec3 secondary = zeroSecondary    ? glm::vec3(0.0f)
+                                  : t.backFacing() ? interp<3>(v, w.b, &Vertex::backSecondary)
+                                                   : interp<3>(v, w.b, &Vertex::frontSecondary);
+      if (plainColor) {  // writeColor's common case, inline
+        fb.color[p] = colorBytes(s, primary, secondary);
+        return;
+      }
+      writeColor(s, p, primary, secondary,
+                 s.texture ? interp<3>(v, w.b, &Vertex::st) : glm::vec2(0.0f));
+    };
+    // Staging found the coverage of a triangle with small bounds.
+    if (t.hasMask()) {
+      forEachMaskedPixel(t.fixed, t.mask(), x0, y0, x1, y1, pixel);
+    } else {
+      forEachCoveredPixelNarrow(t.fixed, x0, y0, x1, y1, pixel);
+    }
     return count;
   }
 

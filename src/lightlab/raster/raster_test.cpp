@@ -143,7 +143,7 @@ TEST(Raster, CoveredRowsAreThePixelsTheEdgeTestCovers) {
 TEST(Raster, NarrowWalkVisitsThePixelsOfTheEdgeTest) {
   std::mt19937 rng(12);
   std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-  int tested = 0, covered = 0;
+  int tested = 0, covered = 0, small = 0;
   for (int i = 0; i < 20000; ++i) {
     const float width = i % 2 == 0 ? 1.5f : 3.9f;
     const float height = i % 4 == 0 ? 1.5f : i % 4 == 1 ? 5.0f : i % 4 == 2 ? 12.0f : 300.0f;
@@ -170,10 +170,22 @@ TEST(Raster, NarrowWalkVisitsThePixelsOfTheEdgeTest) {
       narrow.emplace_back(px, py, e0, e1, e2);
     });
     ASSERT_EQ(narrow, byPixel) << "triangle " << i;
+    // A triangle with small bounds: the same visits from its coverage mask.
+    if (hasSmallBounds(t)) {
+      std::vector<Visit> masked;
+      ASSERT_LT(coverageMask(t), 1u << 12);  // what a buffered triangle keeps of it
+      forEachMaskedPixel(t, coverageMask(t), x0, y0, x1, y1,
+                         [&](int px, int py, auto e0, auto e1, auto e2) {
+                           masked.emplace_back(px, py, e0, e1, e2);
+                         });
+      ASSERT_EQ(masked, byPixel) << "triangle " << i;
+      ++small;
+    }
     covered += int(byPixel.size());
   }
   EXPECT_GT(tested, 5000);
   EXPECT_GT(covered, 20000);
+  EXPECT_GT(small, 1000);
 }
 
 // Depth from the plane through the snapped vertices: a constant depth exactly, a sloped one within

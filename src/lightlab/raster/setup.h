@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 
 #include <glm/vec2.hpp>
 
@@ -167,6 +168,112 @@ void forEachCoveredPixelNarrow(const FixedTriangle& t, int x0, int y0, int x1, i
       f(x0 + c, y + r, e[0] + c * stepX[0] + r * stepY[0], e[1] + c * stepX[1] + r * stepY[1],
         e[2] + c * stepX[2] + r * stepY[2]);
     }
+  }
+}
+
+/// Bounds small enough for coverageMask: at most three pixels wide and four tall.
+inline bool hasSmallBounds(const FixedTriangle& t) {
+  return t.maxX - t.minX < 3 && t.maxY - t.minY < 4;
+}
+
+/// The pixel centres within the bounds of a triangle with small bounds (hasSmallBounds) that it
+/// covers, as 12 bits: bit 3·r + c is pixel (minX + c, minY + r). The edge test of
+/// forEachCoveredPixel, in float: the vertices lie within a few pixels of the bounds, so every
+/// edge value is an integer below 2^23 and exact.
+[[gnu::always_inline]] inline std::uint32_t coverageMask(const FixedTriangle& t) {
+  const std::int64_t half = kSubpixelOne / 2;
+  const std::int64_t px = (std::int64_t{t.minX} << kSubpixelBits) + half;
+  const std::int64_t py = (std::int64_t{t.minY} << kSubpixelBits) + half;
+  const int w = t.maxX - t.minX, h = t.maxY - t.minY;
+  constexpr std::uint32_t kRows[4] = {0x1, 0x9, 0x49, 0x249};
+  const std::uint32_t inBounds = ((1u << (w + 1)) - 1) * kRows[h];
+#if defined(__SSE2__)
+  // Lane k of the setup: edge k, from vertex j = (k+1)%3 to l = (k+2)%3.
+  const __m128i x = _mm_setr_epi32(t.x[0], t.x[1], t.x[2], t.x[0]);
+  const __m128i y = _mm_setr_epi32(t.y[0], t.y[1], t.y[2], t.y[0]);
+  const __m128i xj = _mm_shuffle_epi32(x, _MM_SHUFFLE(0, 0, 2, 1));
+  const __m128i xl = _mm_shuffle_epi32(x, _MM_SHUFFLE(0, 1, 0, 2));
+  const __m128i yj = _mm_shuffle_epi32(y, _MM_SHUFFLE(0, 0, 2, 1));
+  const __m128i yl = _mm_shuffle_epi32(y, _MM_SHUFFLE(0, 1, 0, 2));
+  const __m128i dxi = _mm_sub_epi32(xl, xj), dyi = _mm_sub_epi32(yl, yj);
+  // ownsEdge: dy < 0, or dy = 0 and dx > 0; the bias is −1 where the edge does not own.
+  const __m128i zeroi = _mm_setzero_si128();
+  const __m128i owns =
+      _mm_or_si128(_mm_cmplt_epi32(dyi, zeroi),
+                   _mm_and_si128(_mm_cmpeq_epi32(dyi, zeroi), _mm_cmpgt_epi32(dxi, zeroi)));
+  const __m128 bias = _mm_cvtepi32_ps(_mm_xor_si128(owns, _mm_set1_epi32(-1)));
+  const __m128 dx = _mm_cvtepi32_ps(dxi), dy = _mm_cvtepi32_ps(dyi);
+  const __m128 pxj = _mm_cvtepi32_ps(_mm_sub_epi32(_mm_set1_epi32(std::int32_t(px)), xj));
+  const __m128 pyj = _mm_cvtepi32_ps(_mm_sub_epi32(_mm_set1_epi32(std::int32_t(py)), yj));
+  const __m128 at = _mm_add_ps(_mm_sub_ps(_mm_mul_ps(dx, pyj), _mm_mul_ps(dy, pxj)), bias);
+  const __m128 one = _mm_set1_ps(float(kSubpixelOne));
+  const __m128 stepX = _mm_mul_ps(_mm_sub_ps(_mm_setzero_ps(), dy), one);
+  const __m128 stepY = _mm_mul_ps(dx, one);
+  // Now lanes are the columns c = 0..3; each row adds stepY. Covered where e + bias ≥ 0 on all
+  // three edges.
+  const __m128 columns = _mm_setr_ps(0.0f, 1.0f, 2.0f, 3.0f);
+  auto edge = [&](const __m128& v, auto k) {
+    return _mm_shuffle_ps(v, v,
+                          _MM_SHUFFLE(decltype(k)::value, decltype(k)::value, decltype(k)::value,
+                                      decltype(k)::value));
+  };
+  using K0 = std::integral_constant<int, 0>;
+  using K1 = std::integral_constant<int, 1>;
+  using K2 = std::integral_constant<int, 2>;
+  __m128 e0 = _mm_add_ps(edge(at, K0{}), _mm_mul_ps(edge(stepX, K0{}), columns));
+  __m128 e1 = _mm_add_ps(edge(at, K1{}), _mm_mul_ps(edge(stepX, K1{}), columns));
+  __m128 e2 = _mm_add_ps(edge(at, K2{}), _mm_mul_ps(edge(stepX, K2{}), columns));
+  const __m128 s0 = edge(stepY, K0{}), s1 = edge(stepY, K1{}), s2 = edge(stepY, K2{});
+  const __m128 zero = _mm_setzero_ps();
+  std::uint32_t bits = 0;
+  for (int r = 0; r < 4; ++r) {
+    const __m128 in = _mm_and_ps(_mm_and_ps(_mm_cmpge_ps(e0, zero), _mm_cmpge_ps(e1, zero)),
+                                 _mm_cmpge_ps(e2, zero));
+    bits |= (std::uint32_t(_mm_movemask_ps(in)) & 7) << (3 * r);
+    e0 = _mm_add_ps(e0, s0);
+    e1 = _mm_add_ps(e1, s1);
+    e2 = _mm_add_ps(e2, s2);
+  }
+  return bits & inBounds;
+#else
+  std::uint32_t bits = 0;
+  for (int r = 0; r <= h; ++r) {
+    for (int c = 0; c <= w; ++c) {
+      bool in = true;
+      for (int k = 0; k < 3; ++k) {
+        in = in && edgeValue(t, k, px + c * kSubpixelOne, py + r * kSubpixelOne) + t.bias(k) >= 0;
+      }
+      bits |= std::uint32_t(in) << (3 * r + c);
+    }
+  }
+  return bits & inBounds;
+#endif
+}
+
+/// forEachCoveredPixel for a triangle with small bounds, from its coverageMask: the same pixels
+/// within [x0, x1] × [y0, y1], in the same order, with the same edge values.
+template <class F>
+void forEachMaskedPixel(const FixedTriangle& t, std::uint32_t mask, int x0, int y0, int x1, int y1,
+                        F&& f) {
+  if (!clampToBounds(t, x0, y0, x1, y1)) return;
+  constexpr std::uint32_t kRows[5] = {0x0, 0x1, 0x9, 0x49, 0x249};
+  const int c0 = x0 - t.minX, r0 = y0 - t.minY;
+  mask &= (((1u << (x1 - x0 + 1)) - 1) << c0) * (kRows[y1 - y0 + 1] << (3 * r0));
+  if (mask == 0) return;
+  const std::int64_t half = kSubpixelOne / 2;
+  const std::int64_t px = (std::int64_t{t.minX} << kSubpixelBits) + half;
+  const std::int64_t py = (std::int64_t{t.minY} << kSubpixelBits) + half;
+  std::int64_t e[3], stepX[3], stepY[3];
+  for (int k = 0; k < 3; ++k) {
+    const int j = (k + 1) % 3, l = (k + 2) % 3;
+    e[k] = edgeValue(t, k, px, py);
+    stepX[k] = -(std::int64_t{t.y[l]} - t.y[j]) * kSubpixelOne;
+    stepY[k] = (std::int64_t{t.x[l]} - t.x[j]) * kSubpixelOne;
+  }
+  for (; mask != 0; mask &= mask - 1) {
+    const int i = __builtin_ctz(mask), r = i / 3, c = i - 3 * r;
+    f(t.minX + c, t.minY + r, e[0] + c * stepX[0] + r * stepY[0],
+      e[1] + c * stepX[1] + r * stepY[1], e[2] + c * stepX[2] + r * stepY[2]);
   }
 }
 
