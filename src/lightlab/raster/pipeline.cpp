@@ -1723,8 +1723,114 @@ struct Pipeline::Impl {
   // kernel, in any tile) skips the depth and colour planes: their setup would cost more than its
   // few pixels. Its depth comes from the exact edge values at each pixel, its colours from the
   // perspective weights of edgePlanesOf (the same quantities in another order of operations).
+#if defined(__SSE2__)
+  // A triangle with small bounds (its coverage found by staging), flat or smooth without the
+  // colour sum, untextured and unmasked (most of a dense mesh's): its covered pixels a row at a
+  // time, one SSE lane per column, with the narrow path's operations in each lane (the same
+  // bits: its edge values are exact integers in float, its depth, weights and colours are the
+  // same IEEE operations in the same order).
+  std::size_t rasterizeSmall(const Triangle& t, const PipelineState& s, int x0, int y0, int x1,
+                             int y1) {
+    std::uint32_t mask = clipMask(t.fixed, t.mask(), x0, y0, x1, y1);
+    if (mask == 0) return 0;
+    const RasterVertex* r[3] = {&rasterVertices[t.v[0]], &rasterVertices[t.v[1]],
+                                &rasterVertices[t.v[2]]};
+    const bool smooth = s.shadeMode == ShadeMode::Smooth;
+    const SmallEdges e = smallEdges(t.fixed);
+    __m128 e0 = edgeRow<0>(e, e.at), e1 = edgeRow<1>(e, e.at), e2 = edgeRow<2>(e, e.at);
+    const __m128 s0 = broadcastLane<0>(e.stepY), s1 = broadcastLane<1>(e.stepY),
+                 s2 = broadcastLane<2>(e.stepY);
+    const __m128 z0 = _mm_set1_ps(r[0]->window.z), z1 = _mm_set1_ps(r[1]->window.z),
+                 z2 = _mm_set1_ps(r[2]->window.z);
+    const __m128 invArea2 = _mm_set1_ps(1.0f / float(t.fixed.area2));
+    // Smooth: the weights' planes and the colours relative to vertex 0, per channel.
+    __m128 plane[3][3], invW[3], a0[4], d1[4], d2[4];
+    std::uint32_t flatWord = 0;
+    if (smooth) {
+      glm::vec3 p[3];
+      edgePlanesOf(t, p);
+      for (int k = 0; k < 3; ++k) {
+        for (int c = 0; c < 3; ++c) plane[k][c] = _mm_set1_ps(p[k][c]);
+        invW[k] = _mm_set1_ps(r[k]->invW);
+      }
+      const glm::vec4 &c0 = primaryOf(t, t.v[0]), &c1 = primaryOf(t, t.v[1]),
+                      &c2 = primaryOf(t, t.v[2]);
+      for (int c = 0; c < 4; ++c) {
+        a0[c] = _mm_set1_ps(c0[c]);
+        d1[c] = _mm_set1_ps(c1[c] - c0[c]);
+        d2[c] = _mm_set1_ps(c2[c] - c0[c]);
+      }
+    } else {
+      const Vertex& provoking = vertexPool[t.provoking()];
+      const glm::u8vec4 bytes =
+          colorBytes(s, primaryOf(t, t.provoking()),
+                     t.backFacing() ? provoking.backSecondary : provoking.frontSecondary);
+      std::memcpy(&flatWord, &bytes, sizeof flatWord);
+    }
+    const __m128 xs = _mm_add_ps(
+        _mm_cvtepi32_ps(_mm_add_epi32(_mm_set1_epi32(t.fixed.minX), _mm_setr_epi32(0, 1, 2, 3))),
+        _mm_set1_ps(0.5f));
+    std::size_t count = 0;
+    auto* color = reinterpret_cast<std::uint32_t*>(fb.color.data());
+    for (int row = 0; mask != 0; ++row, mask >>= 3) {
+      if ((mask & 7) != 0) {
+        alignas(16) float depth[4];
+        _mm_store_ps(depth,
+                     _mm_mul_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(e0, z0), _mm_mul_ps(e1, z1)),
+                                           _mm_mul_ps(e2, z2)),
+                                invArea2));
+        alignas(16) std::uint32_t words[4] = {flatWord, flatWord, flatWord, flatWord};
+        const int y = t.fixed.minY + row;
+        if (smooth) {
+          const __m128 ys = _mm_set1_ps(float(y) + 0.5f);
+          __m128 b[3];
+          for (int k = 0; k < 3; ++k) {
+            b[k] = _mm_mul_ps(
+                _mm_add_ps(_mm_add_ps(_mm_mul_ps(plane[k][0], xs), _mm_mul_ps(plane[k][1], ys)),
+                           plane[k][2]),
+                invW[k]);
+          }
+          const __m128 sum =
+              _mm_div_ps(_mm_set1_ps(1.0f), _mm_add_ps(_mm_add_ps(b[0], b[1]), b[2]));
+          b[1] = _mm_mul_ps(b[1], sum);
+          b[2] = _mm_mul_ps(b[2], sum);
+          __m128i bytes[4];
+          for (int c = 0; c < 4; ++c) {
+            const __m128 v =
+                _mm_add_ps(_mm_add_ps(a0[c], _mm_mul_ps(d1[c], b[1])), _mm_mul_ps(d2[c], b[2]));
+            const __m128 clamped = _mm_min_ps(_mm_max_ps(v, _mm_setzero_ps()), _mm_set1_ps(1.0f));
+            bytes[c] = _mm_cvtps_epi32(_mm_mul_ps(clamped, _mm_set1_ps(255.0f)));
+          }
+          _mm_store_si128(reinterpret_cast<__m128i*>(words),
+                          _mm_or_si128(_mm_or_si128(bytes[0], _mm_slli_epi32(bytes[1], 8)),
+                                       _mm_or_si128(_mm_slli_epi32(bytes[2], 16),
+                                                    _mm_slli_epi32(bytes[3], 24))));
+        }
+        const std::size_t rowStart =
+            std::size_t(y) * std::size_t(fb.width) + std::size_t(t.fixed.minX);
+        for (std::uint32_t bits = mask & 7; bits != 0; bits &= bits - 1) {
+          const int c = __builtin_ctz(bits);
+          ++count;
+          const std::size_t p = rowStart + std::size_t(c);
+          if (depthTest(s, p, depth[c])) color[p] = words[c];
+        }
+      }
+      e0 = _mm_add_ps(e0, s0);
+      e1 = _mm_add_ps(e1, s1);
+      e2 = _mm_add_ps(e2, s2);
+    }
+    return count;
+  }
+#endif
+
   std::size_t rasterizeNarrow(const Triangle& t, const PipelineState& s, int x0, int y0, int x1,
                               int y1) {
+#if defined(__SSE2__)
+    if (t.hasMask() && !s.texture && glm::all(s.colorMask) &&
+        (s.shadeMode == ShadeMode::Flat || (s.shadeMode == ShadeMode::Smooth && !s.colorSum))) {
+      return rasterizeSmall(t, s, x0, y0, x1, y1);
+    }
+#endif
     std::size_t count = 0;
     const Vertex* v[3] = {&vertexPool[t.v[0]], &vertexPool[t.v[1]], &vertexPool[t.v[2]]};
     const RasterVertex* r[3] = {&rasterVertices[t.v[0]], &rasterVertices[t.v[1]],

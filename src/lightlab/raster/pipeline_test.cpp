@@ -447,41 +447,48 @@ TEST(Pipeline, SimdSpansEqualTheOnePixelPath) {
   }
 }
 
-// Tiny smooth triangles (the narrow path) in perspective, front- and back-facing, colours beyond
-// [0, 1] and NaN: the four-channel colour write of the unmasked path gives the bytes of the
-// masked one (writeColor, channel by channel) in every channel it writes.
+// Tiny smooth and flat triangles (the narrow path) in perspective, front- and back-facing, colours
+// beyond [0, 1] and NaN: the unmasked path (for small bounds, SSE lanes per row) gives the bytes
+// of the masked one (writeColor, one pixel and channel at a time) in every channel it writes, and
+// the same depth.
 TEST(Pipeline, NarrowTrianglesWriteTheBytesOfTheMaskedPath) {
-  auto draw = [](bool masked) {
-    Framebuffer fb(97, 71);
-    Pipeline p(fb, {.threads = 2, .progress = {}});
-    std::mt19937 rng(5);
-    std::uniform_real_distribution<float> at(-1.0f, 1.0f), d(-0.06f, 0.06f), c(-0.3f, 1.3f),
-        w(0.5f, 3.0f);
-    PipelineState s = stateFor(fb);
-    s.twoSide = true;
-    s.colorMask = glm::bvec4(true, true, true, !masked);
-    p.setState(s);
-    for (int i = 0; i < 20000; ++i) {
-      const float x = at(rng), y = at(rng);
-      PipelineVertex v[3];
-      for (PipelineVertex& u : v) {
-        const float ww = w(rng);
-        u.clip = {(x + d(rng)) * ww, (y + d(rng)) * ww, at(rng) * 0.5f * ww, ww};
-        u.front = {c(rng), c(rng), c(rng), c(rng)};
-        u.back = {c(rng), c(rng), c(rng), c(rng)};
+  for (const ShadeMode mode : {ShadeMode::Smooth, ShadeMode::Flat}) {
+    auto draw = [mode](bool masked) {
+      Framebuffer fb(97, 71);
+      Pipeline p(fb, {.threads = 2, .progress = {}});
+      std::mt19937 rng(5);
+      std::uniform_real_distribution<float> at(-1.0f, 1.0f), d(-0.06f, 0.06f), c(-0.3f, 1.3f),
+          w(0.5f, 3.0f);
+      PipelineState s = stateFor(fb);
+      s.shadeMode = mode;
+      s.twoSide = true;
+      s.colorSum = false;  // as raster::render sets it without a separate specular colour
+      s.depthTest = true;
+      s.colorMask = glm::bvec4(true, true, true, !masked);
+      p.setState(s);
+      for (int i = 0; i < 20000; ++i) {
+        const float x = at(rng), y = at(rng);
+        PipelineVertex v[3];
+        for (PipelineVertex& u : v) {
+          const float ww = w(rng);
+          u.clip = {(x + d(rng)) * ww, (y + d(rng)) * ww, at(rng) * 0.5f * ww, ww};
+          u.front = {c(rng), c(rng), c(rng), c(rng)};
+          u.back = {c(rng), c(rng), c(rng), c(rng)};
+        }
+        if (i % 97 == 0) v[1].front.g = std::numeric_limits<float>::quiet_NaN();
+        p.triangle(v[0], v[1], v[2]);
       }
-      if (i % 97 == 0) v[1].front.g = std::numeric_limits<float>::quiet_NaN();
-      p.triangle(v[0], v[1], v[2]);
+      return std::pair(p.framebuffer().color, p.framebuffer().depth);
+    };
+    const auto plain = draw(false), masked = draw(true);
+    EXPECT_EQ(plain.second, masked.second);  // the same depth bits
+    std::size_t drawn = 0;
+    for (std::size_t i = 0; i < plain.first.size(); ++i) {
+      ASSERT_EQ(glm::u8vec3(plain.first[i]), glm::u8vec3(masked.first[i])) << "pixel " << i;
+      drawn += plain.first[i] != glm::u8vec4(0);
     }
-    return p.framebuffer().color;
-  };
-  const auto plain = draw(false), masked = draw(true);
-  std::size_t drawn = 0;
-  for (std::size_t i = 0; i < plain.size(); ++i) {
-    ASSERT_EQ(glm::u8vec3(plain[i]), glm::u8vec3(masked[i])) << "pixel " << i;
-    drawn += plain[i] != glm::u8vec4(0);
+    EXPECT_GT(drawn, plain.first.size() / 2);
   }
-  EXPECT_GT(drawn, plain.size() / 2);
 }
 
 // Indexed triangles, copied or written in place, draw what one triangle() call per triangle draws;

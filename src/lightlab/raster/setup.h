@@ -176,19 +176,21 @@ inline bool hasSmallBounds(const FixedTriangle& t) {
   return t.maxX - t.minX < 3 && t.maxY - t.minY < 4;
 }
 
-/// The pixel centres within the bounds of a triangle with small bounds (hasSmallBounds) that it
-/// covers, as 12 bits: bit 3·r + c is pixel (minX + c, minY + r). The edge test of
-/// forEachCoveredPixel, in float: the vertices lie within a few pixels of the bounds, so every
-/// edge value is an integer below 2^23 and exact.
-[[gnu::always_inline]] inline std::uint32_t coverageMask(const FixedTriangle& t) {
-  const std::int64_t half = kSubpixelOne / 2;
-  const std::int64_t px = (std::int64_t{t.minX} << kSubpixelBits) + half;
-  const std::int64_t py = (std::int64_t{t.minY} << kSubpixelBits) + half;
-  const int w = t.maxX - t.minX, h = t.maxY - t.minY;
-  constexpr std::uint32_t kRows[4] = {0x1, 0x9, 0x49, 0x249};
-  const std::uint32_t inBounds = ((1u << (w + 1)) - 1) * kRows[h];
 #if defined(__SSE2__)
-  // Lane k of the setup: edge k, from vertex j = (k+1)%3 to l = (k+2)%3.
+/// The edge functions of a triangle with small bounds (hasSmallBounds) at the centre of pixel
+/// (minX, minY), lane k for edge k (lane 3 unused): the value, its change per pixel right and per
+/// row up, and the tie-breaking bias (0 or −1, FixedTriangle::bias). In float, and exact: the
+/// vertices lie within a few pixels of the bounds, so each is an integer below 2^23, and so is
+/// the value at any pixel of the bounds.
+struct SmallEdges {
+  __m128 at, stepX, stepY, bias;
+};
+
+[[gnu::always_inline]] inline SmallEdges smallEdges(const FixedTriangle& t) {
+  const std::int64_t half = kSubpixelOne / 2;
+  const auto px = std::int32_t((std::int64_t{t.minX} << kSubpixelBits) + half);
+  const auto py = std::int32_t((std::int64_t{t.minY} << kSubpixelBits) + half);
+  // Edge k runs from vertex j = (k+1)%3 to l = (k+2)%3.
   const __m128i x = _mm_setr_epi32(t.x[0], t.x[1], t.x[2], t.x[0]);
   const __m128i y = _mm_setr_epi32(t.y[0], t.y[1], t.y[2], t.y[0]);
   const __m128i xj = _mm_shuffle_epi32(x, _MM_SHUFFLE(0, 0, 2, 1));
@@ -197,33 +199,47 @@ inline bool hasSmallBounds(const FixedTriangle& t) {
   const __m128i yl = _mm_shuffle_epi32(y, _MM_SHUFFLE(0, 1, 0, 2));
   const __m128i dxi = _mm_sub_epi32(xl, xj), dyi = _mm_sub_epi32(yl, yj);
   // ownsEdge: dy < 0, or dy = 0 and dx > 0; the bias is −1 where the edge does not own.
-  const __m128i zeroi = _mm_setzero_si128();
+  const __m128i zero = _mm_setzero_si128();
   const __m128i owns =
-      _mm_or_si128(_mm_cmplt_epi32(dyi, zeroi),
-                   _mm_and_si128(_mm_cmpeq_epi32(dyi, zeroi), _mm_cmpgt_epi32(dxi, zeroi)));
-  const __m128 bias = _mm_cvtepi32_ps(_mm_xor_si128(owns, _mm_set1_epi32(-1)));
+      _mm_or_si128(_mm_cmplt_epi32(dyi, zero),
+                   _mm_and_si128(_mm_cmpeq_epi32(dyi, zero), _mm_cmpgt_epi32(dxi, zero)));
   const __m128 dx = _mm_cvtepi32_ps(dxi), dy = _mm_cvtepi32_ps(dyi);
-  const __m128 pxj = _mm_cvtepi32_ps(_mm_sub_epi32(_mm_set1_epi32(std::int32_t(px)), xj));
-  const __m128 pyj = _mm_cvtepi32_ps(_mm_sub_epi32(_mm_set1_epi32(std::int32_t(py)), yj));
-  const __m128 at = _mm_add_ps(_mm_sub_ps(_mm_mul_ps(dx, pyj), _mm_mul_ps(dy, pxj)), bias);
+  const __m128 pxj = _mm_cvtepi32_ps(_mm_sub_epi32(_mm_set1_epi32(px), xj));
+  const __m128 pyj = _mm_cvtepi32_ps(_mm_sub_epi32(_mm_set1_epi32(py), yj));
   const __m128 one = _mm_set1_ps(float(kSubpixelOne));
-  const __m128 stepX = _mm_mul_ps(_mm_sub_ps(_mm_setzero_ps(), dy), one);
-  const __m128 stepY = _mm_mul_ps(dx, one);
-  // Now lanes are the columns c = 0..3; each row adds stepY. Covered where e + bias ≥ 0 on all
-  // three edges.
-  const __m128 columns = _mm_setr_ps(0.0f, 1.0f, 2.0f, 3.0f);
-  auto edge = [&](const __m128& v, auto k) {
-    return _mm_shuffle_ps(v, v,
-                          _MM_SHUFFLE(decltype(k)::value, decltype(k)::value, decltype(k)::value,
-                                      decltype(k)::value));
-  };
-  using K0 = std::integral_constant<int, 0>;
-  using K1 = std::integral_constant<int, 1>;
-  using K2 = std::integral_constant<int, 2>;
-  __m128 e0 = _mm_add_ps(edge(at, K0{}), _mm_mul_ps(edge(stepX, K0{}), columns));
-  __m128 e1 = _mm_add_ps(edge(at, K1{}), _mm_mul_ps(edge(stepX, K1{}), columns));
-  __m128 e2 = _mm_add_ps(edge(at, K2{}), _mm_mul_ps(edge(stepX, K2{}), columns));
-  const __m128 s0 = edge(stepY, K0{}), s1 = edge(stepY, K1{}), s2 = edge(stepY, K2{});
+  return {_mm_sub_ps(_mm_mul_ps(dx, pyj), _mm_mul_ps(dy, pxj)),
+          _mm_mul_ps(_mm_sub_ps(_mm_setzero_ps(), dy), one), _mm_mul_ps(dx, one),
+          _mm_cvtepi32_ps(_mm_xor_si128(owns, _mm_set1_epi32(-1)))};
+}
+
+/// Lane k of v in every lane.
+template <int k>
+[[gnu::always_inline]] inline __m128 broadcastLane(const __m128& v) {
+  return _mm_shuffle_ps(v, v, _MM_SHUFFLE(k, k, k, k));
+}
+
+/// Edge k's values along a row of the bounds, lane c for pixel minX + c, from the value at the
+/// row's first pixel (lane k of `at`).
+template <int k>
+[[gnu::always_inline]] inline __m128 edgeRow(const SmallEdges& e, const __m128& at) {
+  return _mm_add_ps(broadcastLane<k>(at),
+                    _mm_mul_ps(broadcastLane<k>(e.stepX), _mm_setr_ps(0.0f, 1.0f, 2.0f, 3.0f)));
+}
+#endif
+
+/// The pixel centres within the bounds of a triangle with small bounds (hasSmallBounds) that it
+/// covers, as 12 bits: bit 3·r + c is pixel (minX + c, minY + r). The edge test of
+/// forEachCoveredPixel (in float: smallEdges).
+[[gnu::always_inline]] inline std::uint32_t coverageMask(const FixedTriangle& t) {
+  const int w = t.maxX - t.minX, h = t.maxY - t.minY;
+  constexpr std::uint32_t kRows[4] = {0x1, 0x9, 0x49, 0x249};
+  const std::uint32_t inBounds = ((1u << (w + 1)) - 1) * kRows[h];
+#if defined(__SSE2__)
+  const SmallEdges e = smallEdges(t);
+  const __m128 at = _mm_add_ps(e.at, e.bias);
+  __m128 e0 = edgeRow<0>(e, at), e1 = edgeRow<1>(e, at), e2 = edgeRow<2>(e, at);
+  const __m128 s0 = broadcastLane<0>(e.stepY), s1 = broadcastLane<1>(e.stepY),
+               s2 = broadcastLane<2>(e.stepY);
   const __m128 zero = _mm_setzero_ps();
   std::uint32_t bits = 0;
   for (int r = 0; r < 4; ++r) {
@@ -236,6 +252,9 @@ inline bool hasSmallBounds(const FixedTriangle& t) {
   }
   return bits & inBounds;
 #else
+  const std::int64_t half = kSubpixelOne / 2;
+  const std::int64_t px = (std::int64_t{t.minX} << kSubpixelBits) + half;
+  const std::int64_t py = (std::int64_t{t.minY} << kSubpixelBits) + half;
   std::uint32_t bits = 0;
   for (int r = 0; r <= h; ++r) {
     for (int c = 0; c <= w; ++c) {
@@ -250,15 +269,21 @@ inline bool hasSmallBounds(const FixedTriangle& t) {
 #endif
 }
 
+/// The bits of a coverageMask within [x0, x1] × [y0, y1].
+inline std::uint32_t clipMask(const FixedTriangle& t, std::uint32_t mask, int x0, int y0, int x1,
+                              int y1) {
+  if (!clampToBounds(t, x0, y0, x1, y1)) return 0;
+  constexpr std::uint32_t kRows[5] = {0x0, 0x1, 0x9, 0x49, 0x249};
+  const int c0 = x0 - t.minX, r0 = y0 - t.minY;
+  return mask & (((1u << (x1 - x0 + 1)) - 1) << c0) * (kRows[y1 - y0 + 1] << (3 * r0));
+}
+
 /// forEachCoveredPixel for a triangle with small bounds, from its coverageMask: the same pixels
 /// within [x0, x1] × [y0, y1], in the same order, with the same edge values.
 template <class F>
 void forEachMaskedPixel(const FixedTriangle& t, std::uint32_t mask, int x0, int y0, int x1, int y1,
                         F&& f) {
-  if (!clampToBounds(t, x0, y0, x1, y1)) return;
-  constexpr std::uint32_t kRows[5] = {0x0, 0x1, 0x9, 0x49, 0x249};
-  const int c0 = x0 - t.minX, r0 = y0 - t.minY;
-  mask &= (((1u << (x1 - x0 + 1)) - 1) << c0) * (kRows[y1 - y0 + 1] << (3 * r0));
+  mask = clipMask(t, mask, x0, y0, x1, y1);
   if (mask == 0) return;
   const std::int64_t half = kSubpixelOne / 2;
   const std::int64_t px = (std::int64_t{t.minX} << kSubpixelBits) + half;
