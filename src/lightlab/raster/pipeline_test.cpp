@@ -158,6 +158,35 @@ TEST(Pipeline, SubmissionOrderHoldsAcrossStateChanges) {
   EXPECT_EQ(pixel(out, 65, 5), glm::u8vec4(255, 255, 0, 255));
 }
 
+// A triangle names its state in 16 bits: past 65,536 distinct states in one flush the pipeline
+// flushes first. 70,000 overlapping triangles under alternating states (flat and smooth, which
+// draw these one-colour triangles alike) give the picture one state gives, in submission order.
+TEST(Pipeline, MoreStatesThanATriangleCanNameFlushInOrder) {
+  auto draw = [](bool alternate) {
+    Framebuffer fb(40, 30);
+    Pipeline p(fb, {.threads = 2, .progress = {}});
+    PipelineState s = stateFor(fb);
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<float> at(-1.0f, 1.0f), c(0.0f, 1.0f);
+    for (int i = 0; i < 70000; ++i) {
+      s.shadeMode = alternate && i % 2 == 1 ? ShadeMode::Flat : ShadeMode::Smooth;
+      p.setState(s);
+      const glm::vec4 colour(c(rng), c(rng), c(rng), 1.0f);
+      PipelineVertex v[3];
+      const float x = at(rng), y = at(rng);
+      for (PipelineVertex& u : v) {
+        u.clip = {x + 0.3f * at(rng), y + 0.3f * at(rng), 0.0f, 1.0f};
+        u.front = u.back = colour;
+      }
+      p.triangle(v[0], v[1], v[2]);
+    }
+    return p.framebuffer().color;
+  };
+  const auto one = draw(false), alternating = draw(true);
+  ASSERT_EQ(one.size(), alternating.size());
+  for (std::size_t i = 0; i < one.size(); ++i) ASSERT_EQ(one[i], alternating[i]) << "pixel " << i;
+}
+
 TEST(Pipeline, ManyTinySubmissionsStayCheapAndExact) {
   // A GL program drawing quad by quad with glBegin/glEnd: one pixel-sized quad per pixel, each
   // under a state that differs from the one before, with a flush every 64 quads.
