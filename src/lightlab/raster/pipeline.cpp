@@ -140,19 +140,21 @@ enum Outcode : std::uint8_t {
 };
 
 // What staging reads of a pool vertex: its snapped window position (coverage; |window| stays
-// below 2^23, project's limit) and where it lies against the clip planes. The position is only
-// valid when the outcode is 0 (inside every plane).
+// below 2^23, project's limit), the unsnapped one's x and y (the facing test's: a copy of
+// RasterVertex's, so that staging reads one line per vertex) and where it lies against the clip
+// planes. The positions are only valid when the outcode is 0 (inside every plane).
 struct Projected {
   std::int32_t fx, fy;
+  float wx, wy;
   std::uint8_t outcode;
 };
-static_assert(sizeof(Projected) == 12);
+static_assert(sizeof(Projected) == 20);
 
 // What rasterizing a triangle reads of each vertex, two to a cache line: its unsnapped window
-// position (attributes interpolate from it, as llvmpipe's setup does; staging's facing too), 1/w
-// for perspective correction and its front primary colour (as in the pool, once lit). Tiny
-// triangles, whose vertices a tile visits in scattered order, would otherwise miss two or three
-// lines per vertex (a pool vertex is 120 bytes).
+// position (attributes interpolate from it, as llvmpipe's setup does), 1/w for perspective
+// correction and its front primary colour (as in the pool, once lit). Tiny triangles, whose
+// vertices a tile visits in scattered order, would otherwise miss two or three lines per vertex
+// (a pool vertex is 120 bytes).
 struct alignas(32) RasterVertex {
   glm::vec3 window;
   float invW;
@@ -742,6 +744,8 @@ struct Pipeline::Impl {
   // Pool vertex i's projection, and its colour for the rasterizer.
   void store(std::size_t i, const Projection& p) {
     projected[i] = p.fixed;
+    projected[i].wx = p.window.x;
+    projected[i].wy = p.window.y;
     rasterVertices[i] = {p.window, p.invW, vertexPool[i].front};
   }
 
@@ -783,7 +787,7 @@ struct Pipeline::Impl {
       for (std::size_t i = 0; i < m; ++i) {
         store(first + done + i, {{out[0][i], out[1][i], out[2][i]},
                                  out[3][i],
-                                 {fixed[0][i], fixed[1][i], std::uint8_t(codes[i])}});
+                                 {fixed[0][i], fixed[1][i], 0.0f, 0.0f, std::uint8_t(codes[i])}});
       }
     }
   }
@@ -793,12 +797,11 @@ struct Pipeline::Impl {
   bool faceAndCull(const PipelineState& s, const std::uint32_t* idx, std::size_t n,
                    bool& useBack) const {
     float area = 0.0f;
-    if (n == 3) {  // the same sum, unrolled
-      const glm::vec3 &a = rasterVertices[idx[0]].window, &b = rasterVertices[idx[1]].window,
-                      &c = rasterVertices[idx[2]].window;
-      area += a.x * b.y - b.x * a.y;
-      area += b.x * c.y - c.x * b.y;
-      area += c.x * a.y - a.x * c.y;
+    if (n == 3) {  // the same sum, unrolled, from the line staging reads anyway
+      const Projected &a = projected[idx[0]], &b = projected[idx[1]], &c = projected[idx[2]];
+      area += a.wx * b.wy - b.wx * a.wy;
+      area += b.wx * c.wy - c.wx * b.wy;
+      area += c.wx * a.wy - a.wx * c.wy;
     } else {
       for (std::size_t i = 0; i < n; ++i) {
         const glm::vec3& a = rasterVertices[idx[i]].window;
