@@ -171,9 +171,10 @@ void forEachCoveredPixelNarrow(const FixedTriangle& t, int x0, int y0, int x1, i
   }
 }
 
-/// Bounds small enough for coverageMask: at most three pixels wide and four tall.
+/// Bounds small enough for coverageMask: not empty, at most three pixels wide and four tall.
 inline bool hasSmallBounds(const FixedTriangle& t) {
-  return t.maxX - t.minX < 3 && t.maxY - t.minY < 4;
+  const int w = t.maxX - t.minX, h = t.maxY - t.minY;
+  return w >= 0 && w < 3 && h >= 0 && h < 4;  // (empty bounds hold no pixel centre)
 }
 
 #if defined(__SSE2__)
