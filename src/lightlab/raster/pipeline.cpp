@@ -1536,6 +1536,18 @@ struct Pipeline::Impl {
     for (int k = 0; k < 3; ++k) plane[k] /= area;
   }
 
+  // A flat triangle's bytes (its provoking vertex's colours on the side it shows, summed and
+  // converted), as one 32-bit word.
+  std::uint32_t flatWordOf(const Triangle& t, const PipelineState& s) const {
+    const Vertex& provoking = vertexPool[t.provoking()];
+    const glm::u8vec4 rgba =
+        colorBytes(s, primaryOf(t, t.provoking()),
+                   t.backFacing() ? provoking.backSecondary : provoking.frontSecondary);
+    std::uint32_t word;
+    std::memcpy(&word, &rgba, sizeof word);
+    return word;
+  }
+
   // The primary colour of vertex v on the side triangle t shows.
   [[gnu::always_inline]] const glm::vec4& primaryOf(const Triangle& t, std::uint32_t v) const {
     return t.backFacing() ? vertexPool[v].back : rasterVertices[v].front;
@@ -1662,11 +1674,7 @@ struct Pipeline::Impl {
     spanCoverage(t, s, x0, y0, x1, y1, false, j);
     j.flat = s.shadeMode == ShadeMode::Flat;
     if (j.flat) {
-      const Vertex& provoking = vertexPool[t.provoking()];
-      const glm::u8vec4 rgba =
-          colorBytes(s, primaryOf(t, t.provoking()),
-                     t.backFacing() ? provoking.backSecondary : provoking.frontSecondary);
-      std::memcpy(&j.flatColor, &rgba, sizeof j.flatColor);
+      j.flatColor = flatWordOf(t, s);
     } else {
       j.colors = smoothColorsOf(t, s.colorSum);
     }
@@ -1764,11 +1772,7 @@ struct Pipeline::Impl {
         d2[c] = _mm_set1_ps(c2[c] - c0[c]);
       }
     } else {
-      const Vertex& provoking = vertexPool[t.provoking()];
-      const glm::u8vec4 bytes =
-          colorBytes(s, primaryOf(t, t.provoking()),
-                     t.backFacing() ? provoking.backSecondary : provoking.frontSecondary);
-      std::memcpy(&flatWord, &bytes, sizeof flatWord);
+      flatWord = flatWordOf(t, s);
     }
     const __m128 xs = _mm_add_ps(
         _mm_cvtepi32_ps(_mm_add_epi32(_mm_set1_epi32(t.fixed.minX), _mm_setr_epi32(0, 1, 2, 3))),

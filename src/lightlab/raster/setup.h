@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <type_traits>
 
 #include <glm/vec2.hpp>
 
@@ -171,6 +170,9 @@ void forEachCoveredPixelNarrow(const FixedTriangle& t, int x0, int y0, int x1, i
   }
 }
 
+/// A coverageMask's bits for rows [0, n) of column 0, n = 0..4 (a row is 3 bits).
+inline constexpr std::uint32_t kMaskRows[5] = {0x0, 0x1, 0x9, 0x49, 0x249};
+
 /// Bounds small enough for coverageMask: not empty, at most three pixels wide and four tall.
 inline bool hasSmallBounds(const FixedTriangle& t) {
   const int w = t.maxX - t.minX, h = t.maxY - t.minY;
@@ -233,8 +235,7 @@ template <int k>
 /// forEachCoveredPixel (in float: smallEdges).
 [[gnu::always_inline]] inline std::uint32_t coverageMask(const FixedTriangle& t) {
   const int w = t.maxX - t.minX, h = t.maxY - t.minY;
-  constexpr std::uint32_t kRows[4] = {0x1, 0x9, 0x49, 0x249};
-  const std::uint32_t inBounds = ((1u << (w + 1)) - 1) * kRows[h];
+  const std::uint32_t inBounds = ((1u << (w + 1)) - 1) * kMaskRows[h + 1];
 #if defined(__SSE2__)
   const SmallEdges e = smallEdges(t);
   const __m128 at = _mm_add_ps(e.at, e.bias);
@@ -274,9 +275,8 @@ template <int k>
 inline std::uint32_t clipMask(const FixedTriangle& t, std::uint32_t mask, int x0, int y0, int x1,
                               int y1) {
   if (!clampToBounds(t, x0, y0, x1, y1)) return 0;
-  constexpr std::uint32_t kRows[5] = {0x0, 0x1, 0x9, 0x49, 0x249};
   const int c0 = x0 - t.minX, r0 = y0 - t.minY;
-  return mask & (((1u << (x1 - x0 + 1)) - 1) << c0) * (kRows[y1 - y0 + 1] << (3 * r0));
+  return mask & (((1u << (x1 - x0 + 1)) - 1) << c0) * (kMaskRows[y1 - y0 + 1] << (3 * r0));
 }
 
 /// forEachCoveredPixel for a triangle with small bounds, from its coverageMask: the same pixels
