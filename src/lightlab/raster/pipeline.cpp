@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstddef>
 #include <cstring>
 #include <limits>
 #include <mutex>
@@ -25,6 +26,7 @@
 #include "lightlab/raster/project.h"
 #include "lightlab/raster/setup.h"
 #include "lightlab/raster/span.h"
+#include "lightlab/raster/stage.h"
 #include "lightlab/raster/texture.h"
 
 namespace lightlab::raster {
@@ -142,13 +144,17 @@ enum Outcode : std::uint8_t {
 // What staging reads of a pool vertex: its snapped window position (coverage; |window| stays
 // below 2^23, project's limit), the unsnapped one's x and y (the facing test's: a copy of
 // RasterVertex's, so that staging reads one line per vertex) and where it lies against the clip
-// planes. The positions are only valid when the outcode is 0 (inside every plane).
-struct Projected {
+// planes. The positions are only valid when the outcode is 0 (inside every plane); otherwise fx
+// is kOutsideFx, which no position snaps to. The SIMD staging (detail::stageSmall) reads the
+// record as three 64-bit words: (fx, fy), (wx, wy) and the outcode.
+struct alignas(8) Projected {
   std::int32_t fx, fy;
   float wx, wy;
-  std::uint8_t outcode;
+  std::uint32_t outcode;
 };
-static_assert(sizeof(Projected) == 20);
+static_assert(sizeof(Projected) == 8 * detail::kProjectedWords && offsetof(Projected, wx) == 8 &&
+              offsetof(Projected, outcode) == 16);
+constexpr std::int32_t kOutsideFx = detail::kOutsideFx;
 
 // What rasterizing a triangle reads of each vertex, two to a cache line: its unsnapped window
 // position (attributes interpolate from it, as llvmpipe's setup does), 1/w for perspective
@@ -744,6 +750,7 @@ struct Pipeline::Impl {
   // Pool vertex i's projection, and its colour for the rasterizer.
   void store(std::size_t i, const Projection& p) {
     projected[i] = p.fixed;
+    if (p.fixed.outcode != 0) projected[i].fx = kOutsideFx;
     projected[i].wx = p.window.x;
     projected[i].wy = p.window.y;
     rasterVertices[i] = {p.window, p.invW, vertexPool[i].front};
@@ -787,7 +794,7 @@ struct Pipeline::Impl {
       for (std::size_t i = 0; i < m; ++i) {
         store(first + done + i, {{out[0][i], out[1][i], out[2][i]},
                                  out[3][i],
-                                 {fixed[0][i], fixed[1][i], 0.0f, 0.0f, std::uint8_t(codes[i])}});
+                                 {fixed[0][i], fixed[1][i], 0.0f, 0.0f, std::uint32_t(codes[i])}});
       }
     }
   }
@@ -849,8 +856,8 @@ struct Pipeline::Impl {
   // thread); one that needs clipping waits for the submitting thread.
   [[gnu::always_inline]] Staged stage(const PipelineState& s, const std::uint32_t (&idx)[3],
                                       int provoking, std::uint32_t state, Triangle& t) const {
-    const std::uint8_t o0 = projected[idx[0]].outcode, o1 = projected[idx[1]].outcode,
-                       o2 = projected[idx[2]].outcode;
+    const std::uint32_t o0 = projected[idx[0]].outcode, o1 = projected[idx[1]].outcode,
+                        o2 = projected[idx[2]].outcode;
     if (((o0 | o1 | o2) & kUnusable) != 0) return kDropped;
     if ((o0 & o1 & o2) != 0) return kDropped;  // all outside one plane: nothing is left
     if ((o0 | o1 | o2) != 0) return kNeedsClipping;
@@ -993,41 +1000,105 @@ struct Pipeline::Impl {
       const std::size_t chunkBase = stagedChunks.size();
       stagedChunks.resize(chunkBase + chunks);  // reuses the capacity of earlier frames
       std::atomic<std::size_t> ready{0}, needsClipping{0}, firstBad{n};
+      const detail::StageParams stageParams{
+          base,
+          std::uint32_t(vertexCount),
+          s.frontFace == FrontFace::CounterClockwise,
+          s.cull == CullMode::Front || s.cull == CullMode::FrontAndBack,
+          s.cull == CullMode::Back || s.cull == CullMode::FrontAndBack,
+          s.twoSide};
+      const auto* projectedWords = reinterpret_cast<const std::int64_t*>(projected.data());
       parallelFor(
           n, kParallelTriangles,
           [&](std::size_t begin, std::size_t end) {
             std::size_t kept = start + begin, readyHere = 0, clippingHere = 0;
             int rowMin = tilesY, rowMax = -1;
-            for (std::size_t i = begin; i < end; ++i) {
-              const std::uint32_t* tri = indices + 3 * (first + i);
-              if (checkWhileStaging &&
-                  (tri[0] >= vertexCount || tri[1] >= vertexCount || tri[2] >= vertexCount)) {
-                keepLowest(firstBad, i);
-                continue;
-              }
-              const std::uint32_t idx[3] = {base + tri[0], base + tri[1], base + tri[2]};
-              Triangle& t = triangles[kept];
-              const Staged staged = stage(s, idx, pv, state, t);
-              if (staged == kDropped) continue;
-              if (staged == kReady) {
-                const TileRect r = tileRect(t.fixed.minX, t.fixed.minY, t.fixed.maxX, t.fixed.maxY);
-                tileRects[kept] = r;
-                if (r.x0 <= r.x1)
-                  rowMin = std::min(rowMin, int(r.y0)), rowMax = std::max(rowMax, int(r.y1));
-                ++readyHere;
-              } else {
-                std::copy(idx, idx + 3, t.v);  // clipped later, in order, on this thread
-                t.set(state, pv, false);
-                tileRects[kept] = kToClip;
-                ++clippingHere;
-              }
+            // A triangle set up in triangles[kept]: its tiles, and the vertices it lights.
+            auto keepReady = [&](const Triangle& t, const std::uint32_t* tri) {
+              const TileRect r = tileRect(t.fixed.minX, t.fixed.minY, t.fixed.maxX, t.fixed.maxY);
+              tileRects[kept] = r;
+              if (r.x0 <= r.x1)
+                rowMin = std::min(rowMin, int(r.y0)), rowMax = std::max(rowMax, int(r.y1));
+              ++readyHere;
               ++kept;
               if (deferred != nullptr) {
-                if (flat && staged == kReady) {
+                if (flat) {
                   mark(tri[pv]);
                 } else {
                   mark(tri[0]), mark(tri[1]), mark(tri[2]);
                 }
+              }
+            };
+            // One triangle at a time.
+            auto one = [&](std::size_t i) {
+              const std::uint32_t* tri = indices + 3 * (first + i);
+              if (checkWhileStaging &&
+                  (tri[0] >= vertexCount || tri[1] >= vertexCount || tri[2] >= vertexCount)) {
+                keepLowest(firstBad, i);
+                return;
+              }
+              const std::uint32_t idx[3] = {base + tri[0], base + tri[1], base + tri[2]};
+              Triangle& t = triangles[kept];
+              const Staged staged = stage(s, idx, pv, state, t);
+              if (staged == kDropped) return;
+              if (staged == kReady) {
+                keepReady(t, tri);
+                return;
+              }
+              std::copy(idx, idx + 3, t.v);  // clipped later, in order, on this thread
+              t.set(state, pv, false);
+              tileRects[kept] = kToClip;
+              ++clippingHere;
+              ++kept;
+              if (deferred != nullptr) mark(tri[0]), mark(tri[1]), mark(tri[2]);
+            };
+            if (!simd) {
+              for (std::size_t i = begin; i < end; ++i) one(i);
+            } else {
+              // Blocks of triangles through the SIMD staging; what it leaves, one at a time.
+              constexpr std::size_t kBlock = 256;
+              alignas(64) std::int32_t plane[12][kBlock];
+              alignas(64) std::int32_t keptList[kBlock + 16];
+              const detail::StagedPlanes planes{keptList, plane[0],  plane[1], plane[2], plane[3],
+                                                plane[4], plane[5],  plane[6], plane[7], plane[8],
+                                                plane[9], plane[10], plane[11]};
+              for (std::size_t i = begin; i < end;) {
+                const std::size_t m = std::min(kBlock, end - i);
+                std::size_t listed = 0;
+                const std::size_t decided = detail::stageSmall(
+                    stageParams, projectedWords, indices + 3 * (first + i), m, planes, listed);
+                for (std::size_t j = 0; j < listed; ++j) {
+                  const auto k = std::size_t(keptList[j]);
+                  const std::int32_t code = planes.code[k];
+                  if (code == detail::kStageSlow) {
+                    one(i + k);
+                    continue;
+                  }
+                  if (code == detail::kStageBad) {
+                    keepLowest(firstBad, i + k);
+                    continue;
+                  }
+                  const std::uint32_t* tri = indices + 3 * (first + i + k);
+                  const bool flipped = (code >> detail::kStageFlippedBit & 1) != 0;
+                  Triangle t;
+                  t.fixed.x[0] = planes.x0[k], t.fixed.x[1] = planes.x1[k];
+                  t.fixed.x[2] = planes.x2[k];
+                  t.fixed.y[0] = planes.y0[k], t.fixed.y[1] = planes.y1[k];
+                  t.fixed.y[2] = planes.y2[k];
+                  t.fixed.minX = planes.minX[k], t.fixed.minY = planes.minY[k];
+                  t.fixed.maxX = planes.maxX[k], t.fixed.maxY = planes.maxY[k];
+                  t.fixed.area2 = planes.area2[k];
+                  t.v[0] = base + tri[0];
+                  t.v[1] = base + (flipped ? tri[2] : tri[1]);
+                  t.v[2] = base + (flipped ? tri[1] : tri[2]);
+                  t.set(state, flipped && pv != 0 ? 3 - pv : pv,
+                        (code >> detail::kStageBackBit & 1) != 0,
+                        std::uint32_t(code) >> detail::kStageMaskShift & 0xfff, true);
+                  triangles[kept] = t;
+                  keepReady(t, tri);
+                }
+                for (std::size_t k = decided; k < m; ++k) one(i + k);
+                i += m;
               }
             }
             stagedChunks[chunkBase + begin / kStageChunk] = {

@@ -10,8 +10,11 @@
 #include <limits>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <tuple>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "lightlab/lighting/simd.h"
 
@@ -473,6 +476,79 @@ TEST(Pipeline, SimdSpansEqualTheOnePixelPath) {
     const Framebuffer vectorized = draw(true);
     EXPECT_EQ(vectorized.color, reference.color) << simd::targetName(t);
     EXPECT_EQ(vectorized.depth, reference.depth) << simd::targetName(t);
+  }
+}
+
+// Tiny triangles over shared vertices — specks, slivers, zero areas, a few large ones and a few
+// crossing the near plane — under every cull mode, both front faces, one- and two-sided colours,
+// smooth and flat with either provoking vertex: the SIMD staging of small triangles keeps exactly
+// the triangles the one-triangle staging keeps, in order, with its vertex order, bounds,
+// coverage and colour selection, on every SIMD target.
+TEST(Pipeline, SimdStagingEqualsTheOneTriangleStaging) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> at(-1.1f, 1.1f), d(-0.06f, 0.06f), c(0.0f, 1.0f),
+      w(0.5f, 2.0f);
+  std::vector<PipelineVertex> vertices;
+  for (int cluster = 0; cluster < 1000; ++cluster) {  // six vertices around each centre
+    const float x = at(rng), y = at(rng);
+    for (int k = 0; k < 6; ++k) {
+      const float ww = w(rng);
+      PipelineVertex v;
+      v.clip = {(x + d(rng)) * ww, (y + d(rng)) * ww, at(rng) * 0.9f * ww, ww};
+      if (k == 5 && cluster % 50 == 0) v.clip.z = -1.5f * ww;  // beyond the near plane
+      v.front = {c(rng), c(rng), c(rng), 1.0f};
+      v.back = {c(rng), c(rng), c(rng), 1.0f};
+      vertices.push_back(v);
+    }
+  }
+  std::vector<std::uint32_t> indices;
+  std::uniform_int_distribution<std::uint32_t> corner(0, 5), cluster(0, 999);
+  for (int i = 0; i < 12000; ++i) {
+    const std::uint32_t base = 6 * cluster(rng);
+    std::uint32_t tri[3] = {base + corner(rng), base + corner(rng), base + corner(rng)};
+    if (i % 40 == 0) tri[2] = 6 * cluster(rng);  // a large triangle
+    indices.insert(indices.end(), tri, tri + 3);
+  }
+  auto draw = [&](bool simd, const PipelineState& state, int provoking) {
+    Framebuffer fb(64, 48);
+    Pipeline p(fb, {.threads = 2, .progress = {}, .simd = simd});
+    p.setState(state);
+    const std::span<PipelineVertex> room = p.vertexStorage(vertices.size());
+    std::copy(vertices.begin(), vertices.end(), room.begin());
+    p.drawStored(indices, provoking);
+    const Framebuffer& out = p.framebuffer();
+    return std::tuple{out.color, out.depth, p.stats().trianglesDrawn};
+  };
+  const std::vector<std::int64_t> targets = simd::targets();
+  ASSERT_FALSE(targets.empty());
+  for (const CullMode cull :
+       {CullMode::None, CullMode::Back, CullMode::Front, CullMode::FrontAndBack}) {
+    for (const FrontFace face : {FrontFace::CounterClockwise, FrontFace::Clockwise}) {
+      for (int variant = 0; variant < 4; ++variant) {
+        Framebuffer sized(64, 48);
+        PipelineState s = stateFor(sized);
+        s.cull = cull;
+        s.frontFace = face;
+        s.twoSide = variant % 2 == 1;
+        s.shadeMode = variant < 2 ? ShadeMode::Smooth : ShadeMode::Flat;
+        s.depthTest = true;
+        s.depthFunc = DepthFunc::Always;  // the last triangle on a pixel decides it: order counts
+        const int provoking = variant == 3 ? 0 : 2;
+        const auto reference = draw(false, s, provoking);
+        if (cull != CullMode::FrontAndBack) {
+          EXPECT_GT(std::get<2>(reference), 1500u);
+        }
+        for (const std::int64_t t : targets) {
+          const simd::ForceTarget force(t);
+          const auto vectorized = draw(true, s, provoking);
+          const std::string what = fmt::format("{} cull {} face {} variant {}", simd::targetName(t),
+                                               int(cull), int(face), variant);
+          EXPECT_EQ(std::get<2>(vectorized), std::get<2>(reference)) << what;
+          EXPECT_EQ(std::get<0>(vectorized), std::get<0>(reference)) << what;
+          EXPECT_EQ(std::get<1>(vectorized), std::get<1>(reference)) << what;
+        }
+      }
+    }
   }
 }
 

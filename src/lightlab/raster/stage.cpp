@@ -1,0 +1,183 @@
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "lightlab/raster/stage.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+#include "lightlab/raster/setup.h"
+#include "lightlab/raster/stage.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace lightlab::raster::detail {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+using DI = hn::ScalableTag<std::int32_t>;
+using DU = hn::RebindToUnsigned<DI>;
+using DF = hn::RebindToFloat<DI>;
+using VI = hn::Vec<DI>;
+using MI = hn::Mask<DI>;
+
+// One lane per triangle. The facing test is faceAndCull's float sum, operation for operation (no
+// fused multiply-add). The rest is exact integer arithmetic: a triangle with small bounds spans
+// less than 4 pixels across and 5 up, so in 1/256 pixel its area and every edge value within its
+// bounds stay below 2^23, and int32 holds what setupTriangle and coverageMask compute in int64.
+std::size_t StageKernel(const StageParams& q, const std::int64_t* projected,
+                        const std::uint32_t* indices, std::size_t n, const StagedPlanes& out,
+                        std::size_t& keptCount) {
+  const DI di;
+  const DU du;
+  const std::size_t lanes = hn::Lanes(di);
+  const auto last = hn::Set(du, q.vertexCount - 1);
+  const VI base = hn::Set(di, std::int32_t(q.base)), zero = hn::Zero(di);
+  const VI one = hn::Set(di, 1), minusOne = hn::Set(di, -1);
+  const MI none = hn::MaskFromVec(zero), all = hn::Not(none);
+  // Words k and k + 1 of each vertex's record: (fx, fy) or (wx, wy), one 64-bit gather per pair
+  // of 32-bit lanes (half as many loads as gathering each 32-bit word).
+#if HWY_TARGET == HWY_SCALAR
+  const auto* words = reinterpret_cast<const std::int32_t*>(projected);
+  auto pair = [&](const VI& v, int k, VI& first, VI& second) {
+    const VI w = v * hn::Set(di, 2 * kProjectedWords) + hn::Set(di, 2 * k);
+    first = hn::GatherIndex(di, words, w);
+    second = hn::GatherIndex(di, words, w + one);
+  };
+#else
+  const hn::Half<DI> dh;
+  const hn::Repartition<std::int64_t, DI> dw;
+  auto pair = [&](const VI& v, int k, VI& first, VI& second) {
+    const VI w = v * hn::Set(di, kProjectedWords) + hn::Set(di, k);
+    const VI lo =
+        hn::BitCast(di, hn::GatherIndex(dw, projected, hn::PromoteTo(dw, hn::LowerHalf(dh, w))));
+    const VI hi =
+        hn::BitCast(di, hn::GatherIndex(dw, projected, hn::PromoteTo(dw, hn::UpperHalf(dh, w))));
+    first = hn::ConcatEven(di, hi, lo);
+    second = hn::ConcatOdd(di, hi, lo);
+  };
+#endif
+  std::size_t i = 0, kept = 0;
+  for (; i + lanes <= n; i += lanes) {
+    hn::Vec<DU> u0, u1, u2;
+    hn::LoadInterleaved3(du, indices + 3 * i, u0, u1, u2);
+    // A bad index is clamped so that the gathers stay inside the pool.
+    const hn::Vec<DU> c0 = hn::Min(u0, last), c1 = hn::Min(u1, last), c2 = hn::Min(u2, last);
+    const MI bad =
+        hn::RebindMask(di, hn::Or(hn::Or(hn::Ne(c0, u0), hn::Ne(c1, u1)), hn::Ne(c2, u2)));
+    const VI v0 = hn::BitCast(di, c0) + base, v1 = hn::BitCast(di, c1) + base;
+    const VI v2 = hn::BitCast(di, c2) + base;
+    VI x0, y0, x1, y1, x2, y2;
+    pair(v0, 0, x0, y0);
+    pair(v1, 0, x1, y1);
+    pair(v2, 0, x2, y2);
+    const VI outside = hn::Set(di, kOutsideFx);
+    const MI clipped =
+        hn::Or(hn::Or(hn::Eq(x0, outside), hn::Eq(x1, outside)), hn::Eq(x2, outside));
+    // setupTriangle's pixel bounds: centres (p + ½) within [min, max] of the vertices.
+    const VI mnx = hn::Min(hn::Min(x0, x1), x2), mxx = hn::Max(hn::Max(x0, x1), x2);
+    const VI mny = hn::Min(hn::Min(y0, y1), y2), mxy = hn::Max(hn::Max(y0, y1), y2);
+    const VI up = hn::Set(di, std::int32_t(kSubpixelOne / 2 - 1));
+    const VI down = hn::Set(di, std::int32_t(kSubpixelOne / 2));
+    const VI minX = hn::ShiftRight<kSubpixelBits>(mnx + up);
+    const VI maxX = hn::ShiftRight<kSubpixelBits>(mxx - down);
+    const VI minY = hn::ShiftRight<kSubpixelBits>(mny + up);
+    const VI maxY = hn::ShiftRight<kSubpixelBits>(mxy - down);
+    const VI w = maxX - minX, h = maxY - minY;
+    const MI empty = hn::Or(hn::Lt(w, zero), hn::Lt(h, zero));
+    const MI small =
+        hn::And(hn::Not(empty), hn::And(hn::Lt(w, hn::Set(di, 3)), hn::Lt(h, hn::Set(di, 4))));
+    // faceAndCull: the window-space signed area, summed as it sums it.
+    VI wx0, wy0, wx1, wy1, wx2, wy2;
+    pair(v0, 1, wx0, wy0);
+    pair(v1, 1, wx1, wy1);
+    pair(v2, 1, wx2, wy2);
+    const DF df;
+    const auto ax = hn::BitCast(df, wx0), ay = hn::BitCast(df, wy0);
+    const auto bx = hn::BitCast(df, wx1), by = hn::BitCast(df, wy1);
+    const auto cx = hn::BitCast(df, wx2), cy = hn::BitCast(df, wy2);
+    auto area = hn::Zero(df) + (ax * by - bx * ay);
+    area = area + (bx * cy - cx * by);
+    area = area + (cx * ay - ax * cy);
+    const MI ccw = hn::RebindMask(di, hn::Gt(area, hn::Zero(df)));
+    const MI backFacing = q.ccwFront ? hn::Not(ccw) : ccw;
+    const MI culled = hn::Or(hn::And(backFacing, q.cullBack ? all : none),
+                             hn::AndNot(backFacing, q.cullFront ? all : none));
+    const MI useBack = q.twoSide ? backFacing : none;
+    // setupTriangle's twice the signed area (exact here for small bounds) and the
+    // counter-clockwise order.
+    const VI a = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
+    const MI flipped = hn::Lt(a, zero);
+    const VI X1 = hn::IfThenElse(flipped, x2, x1), X2 = hn::IfThenElse(flipped, x1, x2);
+    const VI Y1 = hn::IfThenElse(flipped, y2, y1), Y2 = hn::IfThenElse(flipped, y1, y2);
+    // coverageMask: edge k from vertex j = (k+1)%3 to l = (k+2)%3, at the centre of pixel
+    // (minX, minY), plus the tie-breaking bias (−1 where the edge does not own its centres).
+    const VI px = hn::ShiftLeft<kSubpixelBits>(minX) + down;
+    const VI py = hn::ShiftLeft<kSubpixelBits>(minY) + down;
+    auto edge = [&](const VI& xj, const VI& yj, const VI& xl, const VI& yl, VI& stepX, VI& stepY) {
+      const VI dx = xl - xj, dy = yl - yj;
+      const MI owns = hn::Or(hn::Lt(dy, zero), hn::And(hn::Eq(dy, zero), hn::Gt(dx, zero)));
+      stepX = zero - hn::ShiftLeft<kSubpixelBits>(dy);
+      stepY = hn::ShiftLeft<kSubpixelBits>(dx);
+      return dx * (py - yj) - dy * (px - xj) - hn::IfThenZeroElse(owns, one);
+    };
+    VI sx0, sy0, sx1, sy1, sx2, sy2;
+    VI e0 = edge(X1, Y1, X2, Y2, sx0, sy0);
+    VI e1 = edge(X2, Y2, x0, y0, sx1, sy1);
+    VI e2 = edge(x0, y0, X1, Y1, sx2, sy2);
+    // (No test against the bounds: a pixel centre beyond them lies outside the vertices' box, so
+    // outside some edge.)
+    VI mask = zero;
+    for (int r = 0; r < 4; ++r) {
+      VI f0 = e0, f1 = e1, f2 = e2;
+      for (int c = 0; c < 3; ++c) {
+        // Each edge value ≥ 0, that is > −1.
+        const MI in =
+            hn::And(hn::And(hn::Gt(f0, minusOne), hn::Gt(f1, minusOne)), hn::Gt(f2, minusOne));
+        mask = hn::Or(mask, hn::IfThenElseZero(in, hn::Set(di, 1 << (3 * r + c))));
+        f0 = f0 + sx0, f1 = f1 + sx1, f2 = f2 + sx2;
+      }
+      e0 = e0 + sy0, e1 = e1 + sy1, e2 = e2 + sy2;
+    }
+    // The verdict: whatever is clipped, or not small and not culled, is left to the caller.
+    const MI dropped =
+        hn::Or(hn::Or(empty, culled), hn::And(small, hn::Or(hn::Eq(a, zero), hn::Eq(mask, zero))));
+    const VI ready = hn::Set(di, kStageReady) |
+                     hn::IfThenElseZero(flipped, hn::Set(di, 1 << kStageFlippedBit)) |
+                     hn::IfThenElseZero(useBack, hn::Set(di, 1 << kStageBackBit)) |
+                     hn::ShiftLeft<kStageMaskShift>(mask);
+    VI code = hn::IfThenElse(small, ready, hn::Set(di, kStageSlow));
+    code = hn::IfThenElse(dropped, hn::Set(di, kStageDropped), code);
+    code = hn::IfThenElse(clipped, hn::Set(di, kStageSlow), code);
+    code = hn::IfThenElse(bad, hn::Set(di, kStageBad), code);
+    hn::StoreU(code, di, out.code + i);
+    kept +=
+        hn::CompressStore(hn::Iota(di, std::int32_t(i)),
+                          hn::Not(hn::Eq(code, hn::Set(di, kStageDropped))), di, out.kept + kept);
+    hn::StoreU(x0, di, out.x0 + i);
+    hn::StoreU(y0, di, out.y0 + i);
+    hn::StoreU(X1, di, out.x1 + i);
+    hn::StoreU(Y1, di, out.y1 + i);
+    hn::StoreU(X2, di, out.x2 + i);
+    hn::StoreU(Y2, di, out.y2 + i);
+    hn::StoreU(minX, di, out.minX + i);
+    hn::StoreU(minY, di, out.minY + i);
+    hn::StoreU(maxX, di, out.maxX + i);
+    hn::StoreU(maxY, di, out.maxY + i);
+    hn::StoreU(hn::IfThenElse(flipped, zero - a, a), di, out.area2 + i);
+  }
+  keptCount = kept;
+  return i;
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace lightlab::raster::detail
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace lightlab::raster::detail {
+HWY_EXPORT(StageKernel);
+
+std::size_t stageSmall(const StageParams& params, const std::int64_t* projected,
+                       const std::uint32_t* indices, std::size_t n, const StagedPlanes& out,
+                       std::size_t& keptCount) {
+  return HWY_DYNAMIC_DISPATCH(StageKernel)(params, projected, indices, n, out, keptCount);
+}
+}  // namespace lightlab::raster::detail
+#endif  // HWY_ONCE

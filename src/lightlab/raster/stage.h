@@ -1,0 +1,57 @@
+// The SIMD staging of small triangles: for many triangles of one draw at once, the facing test,
+// culling, the fixed-point setup and the coverage mask of the pipeline's one-triangle staging
+// (faceAndCull, setupTriangle, coverageMask), for the triangles that need no clipping and whose
+// pixel bounds are small (hasSmallBounds). Every other triangle is left to the one-triangle
+// staging, which decides it as before.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+
+namespace lightlab::raster::detail {
+
+/// The pool's Projected records, as the kernel reads them: kProjectedWords 64-bit words per
+/// vertex, (fx, fy) first and (wx, wy) as float bits next; fx is kOutsideFx for a vertex outside
+/// a clip plane.
+inline constexpr int kProjectedWords = 3;
+inline constexpr std::int32_t kOutsideFx = std::numeric_limits<std::int32_t>::min();
+
+/// What staging a draw depends on besides its indices.
+struct StageParams {
+  std::uint32_t base;         ///< pool index of the draw's vertex 0 (added to every index)
+  std::uint32_t vertexCount;  ///< indices must be below it (at least 1)
+  bool ccwFront;              ///< counter-clockwise polygons face front
+  bool cullFront, cullBack;   ///< which facing is culled (both for front-and-back)
+  bool twoSide;               ///< back-facing polygons take the back colours
+};
+
+/// A triangle's verdict, in stageSmall's `code`.
+enum StageCode : std::int32_t {
+  kStageSlow = 0,     ///< not decided here: stage it one at a time
+  kStageDropped = 1,  ///< culled, zero area or no pixel centre covered
+  kStageBad = 2,      ///< an index is not below vertexCount
+  kStageReady = 4,    ///< set up: the bits below and the planes hold the triangle
+};
+inline constexpr int kStageFlippedBit = 3;  ///< the vertex order became 0, 2, 1
+inline constexpr int kStageBackBit = 4;     ///< back-facing under two-sided colour selection
+inline constexpr int kStageMaskShift = 8;   ///< 12 bits: coverageMask
+
+/// Per triangle (indexed as in the block): its code and, where ready, its FixedTriangle:
+/// coordinates in counter-clockwise order, pixel bounds and twice the area.
+struct StagedPlanes {
+  std::int32_t* kept;  ///< in order, the triangles not dropped (n + 16 entries of room)
+  std::int32_t* code;
+  std::int32_t *x0, *y0, *x1, *y1, *x2, *y2;
+  std::int32_t *minX, *minY, *maxX, *maxY;
+  std::int32_t* area2;
+};
+
+/// Stages triangles [0, n) of `indices` (three per triangle) against `projected`, the pool's
+/// Projected records (kProjectedWords). Returns how many it decided: a multiple of the lanes, the
+/// rest is left to the caller. `keptCount`: how many of those it did not drop (listed in kept).
+std::size_t stageSmall(const StageParams& params, const std::int64_t* projected,
+                       const std::uint32_t* indices, std::size_t n, const StagedPlanes& out,
+                       std::size_t& keptCount);
+
+}  // namespace lightlab::raster::detail
