@@ -10,6 +10,7 @@
 
 #include "lightlab/lighting/normals.h"
 #include "lightlab/lighting/shade.h"
+#include "lightlab/raster/transform.h"
 
 namespace lightlab::raster {
 namespace {
@@ -73,6 +74,9 @@ struct VertexLighting {
 };
 
 }  // namespace
+
+// The SIMD transform reads positions and normals as packed x, y, z triples.
+static_assert(sizeof(glm::vec3) == 3 * sizeof(float));
 
 struct Renderer::Impl {
   explicit Impl(const RenderOptions& o) : options(o) {}
@@ -147,8 +151,45 @@ struct Renderer::Impl {
     const double rasterBefore = pipeline->stats().rasterSeconds;
     const std::span<PipelineVertex> out = pipeline->vertexStorage(n);
     const double flushSeconds = pipeline->stats().rasterSeconds - rasterBefore;
+    // The SIMD transform's inputs (indexed vertices: one per mesh vertex).
+    detail::TransformParams transform{};
+    std::copy_n(&viewFromObject[0][0], 16, transform.modelview);
+    std::copy_n(&clipFromView[0][0], 16, transform.projection);
+    std::copy_n(&nt.matrix[0][0], 9, transform.normal);
+    transform.rescale = nt.rescale;
+    transform.normalize = nt.normalize;
+    const bool simdTransform = options.simd && !perCorner;
     // Chunks of vertices on every thread: transform and project (lighting waits for culling).
     pipeline->parallelFor(n, 512, [&](std::size_t begin, std::size_t end) {
+      // The rest of a vertex (what the one-vertex code below sets besides positions and normal).
+      auto finish = [&](PipelineVertex& v, std::size_t src) {
+        v.color = mesh.colors.empty() ? obj.color : mesh.colors[src];
+        v.st = mesh.texcoords.empty() ? glm::vec2(0.0f) : mesh.texcoords[src];
+        if (!perVertexLighting) {
+          v.front = v.back = glm::vec4(1.0f);
+          v.frontSecondary = v.backSecondary = glm::vec3(0.0f);
+        }
+      };
+      if (simdTransform) {
+        constexpr std::size_t kBlock = 128;
+        alignas(64) float plane[10][kBlock];
+        const detail::TransformPlanes planes{plane[0], plane[1], plane[2], plane[3], plane[4],
+                                             plane[5], plane[6], plane[7], plane[8], plane[9]};
+        for (std::size_t first = begin; first < end; first += kBlock) {
+          const std::size_t m = std::min(kBlock, end - first);
+          detail::transformVertices(transform, &mesh.positions[first].x, &mesh.normals[first].x, m,
+                                    planes);
+          for (std::size_t k = 0; k < m; ++k) {
+            PipelineVertex& v = out[first + k];
+            v.pEye = {plane[0][k], plane[1][k], plane[2][k]};
+            v.nEye = {plane[3][k], plane[4][k], plane[5][k]};
+            v.clip = {plane[6][k], plane[7][k], plane[8][k], plane[9][k]};
+            finish(v, first + k);
+          }
+        }
+        pipeline->projectStored(begin, end);
+        return;
+      }
       for (std::size_t i = begin; i < end; ++i) {
         const std::uint32_t src = perCorner ? mesh.indices[i] : std::uint32_t(i);
         glm::vec3 nObject;
@@ -166,12 +207,7 @@ struct Renderer::Impl {
         v.pEye = glm::vec3(viewFromObject * glm::vec4(mesh.positions[src], 1.0f));
         v.nEye = transformNormal(nt, nObject);
         v.clip = clipFromView * glm::vec4(v.pEye, 1.0f);
-        v.color = mesh.colors.empty() ? obj.color : mesh.colors[src];
-        v.st = mesh.texcoords.empty() ? glm::vec2(0.0f) : mesh.texcoords[src];
-        if (!perVertexLighting) {
-          v.front = v.back = glm::vec4(1.0f);
-          v.frontSecondary = v.backSecondary = glm::vec3(0.0f);
-        }
+        finish(v, src);
       }
       pipeline->projectStored(begin, end);
     });

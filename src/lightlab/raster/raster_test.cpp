@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -20,9 +21,12 @@
 
 #include "lightlab/image/diff.h"
 #include "lightlab/image/png.h"
+#include "lightlab/lighting/normals.h"
+#include "lightlab/lighting/simd.h"
 #include "lightlab/raster/setup.h"
 #include "lightlab/raster/test_shapes.h"
 #include "lightlab/raster/texture.h"
+#include "lightlab/raster/transform.h"
 
 namespace lightlab::raster {
 namespace {
@@ -35,6 +39,91 @@ TEST(Raster, OutputIsIdenticalForAnyThreadCount) {
     const Image one = render(s, {.threads = 1, .progress = {}});
     for (int threads : {2, 3, 8})
       EXPECT_EQ(render(s, {.threads = threads, .progress = {}}), one) << threads << " threads";
+  }
+}
+
+// The SIMD vertex transform against glm's matrix products and transformNormal, bit for bit, on
+// every SIMD target: random matrices (perspective, rotation, non-uniform scale), positions and
+// normals (some zero), GL_NORMALIZE and GL_RESCALE_NORMAL on and off, a count that leaves a
+// partial batch.
+TEST(Raster, SimdTransformGivesTheBitsOfGlm) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<float> u(-10.0f, 10.0f), a(0.1f, 3.0f);
+  constexpr std::size_t kCount = 1003;
+  std::vector<glm::vec3> positions(kCount), normals(kCount);
+  for (std::size_t i = 0; i < kCount; ++i) {
+    positions[i] = {u(rng), u(rng), u(rng)};
+    normals[i] = i % 97 == 0 ? glm::vec3(0.0f) : glm::vec3(u(rng), u(rng), u(rng));
+  }
+  for (int trial = 0; trial < 8; ++trial) {
+    const glm::mat4 modelview =
+        glm::scale(glm::rotate(glm::translate(glm::mat4(1.0f), {u(rng), u(rng), u(rng) - 30.0f}),
+                               a(rng), glm::vec3(u(rng), u(rng), u(rng))),
+                   {a(rng), a(rng), a(rng)});
+    const glm::mat4 projection = glm::perspective(a(rng) * 0.5f, a(rng), 0.1f, 100.0f);
+    const NormalTransform nt = makeNormalTransform(modelview, trial % 2 == 1, trial % 4 >= 2);
+    detail::TransformParams params{};
+    std::copy_n(&modelview[0][0], 16, params.modelview);
+    std::copy_n(&projection[0][0], 16, params.projection);
+    std::copy_n(&nt.matrix[0][0], 9, params.normal);
+    params.rescale = nt.rescale;
+    params.normalize = nt.normalize;
+    for (const std::int64_t t : simd::targets()) {
+      const simd::ForceTarget force(t);
+      std::vector<float> plane(10 * kCount, -1.0f);
+      auto at = [&](int k) { return plane.data() + std::size_t(k) * kCount; };
+      const detail::TransformPlanes planes{at(0), at(1), at(2), at(3), at(4),
+                                           at(5), at(6), at(7), at(8), at(9)};
+      detail::transformVertices(params, &positions[0].x, &normals[0].x, kCount, planes);
+      std::size_t mismatches = 0;
+      for (std::size_t i = 0; i < kCount; ++i) {
+        const glm::vec3 eye = glm::vec3(modelview * glm::vec4(positions[i], 1.0f));
+        const glm::vec3 n = transformNormal(nt, normals[i]);
+        const glm::vec4 clip = projection * glm::vec4(eye, 1.0f);
+        const float expected[10] = {eye.x, eye.y,  eye.z,  n.x,    n.y,
+                                    n.z,   clip.x, clip.y, clip.z, clip.w};
+        for (int k = 0; k < 10; ++k) {
+          mismatches +=
+              std::bit_cast<std::uint32_t>(at(k)[i]) != std::bit_cast<std::uint32_t>(expected[k]);
+        }
+      }
+      EXPECT_EQ(mismatches, 0u) << simd::targetName(t) << " trial " << trial;
+    }
+  }
+}
+
+// Objects under rotation, non-uniform and uniform scale, with GL_NORMALIZE and
+// GL_RESCALE_NORMAL on and off, lit per vertex and per pixel (which reads the eye-space
+// position and normal of every vertex): the SIMD vertex transform gives the image of the
+// one-vertex glm code, bit for bit, on every SIMD target.
+TEST(Raster, SimdTransformEqualsTheOneVertexTransform) {
+  for (const Shading shading : {Shading::Gouraud, Shading::Phong}) {
+    for (const bool normalize : {false, true}) {
+      for (const bool rescale : {false, true}) {
+        Scene s = sphereScene(shading, 120);
+        s.raster.normalize = normalize;
+        s.raster.rescaleNormal = rescale;
+        s.objects[0].mesh = testing::uvSphere(1.0f, 23, 13);  // 336 vertices: a partial batch
+        s.objects[0].worldFromObject =
+            glm::scale(glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(-0.3f, 0.1f, 0.0f)),
+                                   0.6f, glm::vec3(1.0f, 1.0f, 0.0f)),
+                       glm::vec3(0.9f, 0.5f, 0.7f));
+        Object small = s.objects[0];
+        small.worldFromObject = glm::scale(
+            glm::translate(glm::mat4(1.0f), glm::vec3(0.6f, -0.4f, 0.8f)), glm::vec3(0.35f));
+        s.objects.push_back(small);
+        const Image reference = render(s, {.threads = 2, .progress = {}, .simd = false});
+        std::size_t lit = 0;
+        for (const glm::u8vec4& p : reference.pixels()) lit += p.r + p.g + p.b > 0;
+        EXPECT_GT(lit, reference.pixels().size() / 4);
+        for (const std::int64_t t : simd::targets()) {
+          const simd::ForceTarget force(t);
+          EXPECT_EQ(render(s, {.threads = 2, .progress = {}, .simd = true}), reference)
+              << simd::targetName(t) << " shading " << int(shading) << " normalize " << normalize
+              << " rescale " << rescale;
+        }
+      }
+    }
   }
 }
 
