@@ -20,6 +20,7 @@
 #endif
 
 #include <fmt/format.h>
+#include <hwy/targets.h>
 #include <glm/geometric.hpp>
 
 #include "lightlab/lighting/shade.h"
@@ -425,7 +426,8 @@ struct Pipeline::Impl {
         threads(options.threads > 0 ? options.threads
                                     : int(std::max(1u, std::thread::hardware_concurrency()))),
         progress(options.progress),
-        simd(options.simd) {
+        simd(options.simd),
+        smallIsa(supportedIsa()) {
     states.push_back(PipelineState{});
     bins.resize(std::size_t(tilesX) * std::size_t(tilesY));
   }
@@ -434,6 +436,18 @@ struct Pipeline::Impl {
   int tilesX, tilesY, threads;
   std::function<void(int, int)> progress;
   bool simd;
+  // The instruction sets the scalar hot loops may use (rasterizeSmall): those of the best SIMD
+  // target Highway allows here.
+  enum class Isa { kBase, kV3, kV4 };
+  Isa smallIsa;
+  static Isa supportedIsa() {
+#if defined(__x86_64__)
+    const std::int64_t targets = hwy::SupportedTargets();
+    if ((targets & HWY_AVX3) != 0) return Isa::kV4;
+    if ((targets & HWY_AVX2) != 0) return Isa::kV3;
+#endif
+    return Isa::kBase;
+  }
   std::unique_ptr<WorkerPool> pool;
 
   // Every distinct state submitted since the last flush; the last one is current.
@@ -485,7 +499,9 @@ struct Pipeline::Impl {
   PipelineStats stats;
   std::atomic<std::size_t> fragments{0};
 
-  const PipelineState& current() const { return states.back(); }
+  const PipelineState& current() const {
+    return states.back();
+  }
   std::uint32_t currentIndex() {
     stateUsed = true;
     return std::uint32_t(states.size() - 1);
@@ -630,7 +646,9 @@ struct Pipeline::Impl {
   static constexpr std::size_t kStageChunk = 1024;
   // The tile rectangle of a kept slot whose triangle waits for clipping (real ones have y0 ≥ 0).
   static constexpr TileRect kToClip{1, -1, 0, -2};
-  bool toClip(std::size_t slot) const { return tileRects[slot].y0 == kToClip.y0; }
+  bool toClip(std::size_t slot) const {
+    return tileRects[slot].y0 == kToClip.y0;
+  }
   enum LightMark : std::uint8_t { kUnneeded, kNeeded, kLit };
   // Triangles at least this many pixels wide (in the tile) go to the SIMD span kernel.
   static constexpr int kSpanMinWidth = 3;
@@ -1425,7 +1443,9 @@ struct Pipeline::Impl {
     binRect(index | (kPoint << kKindShift), p.x, p.y, p.x, p.y);
   }
 
-  void flush() { rasterizeBuffered(false); }
+  void flush() {
+    rasterizeBuffered(false);
+  }
   // Before a clear: only what was drawn needs rasterizing first (an empty flush would still
   // report progress).
   void flushIfBuffered() {
@@ -1811,13 +1831,40 @@ struct Pipeline::Impl {
   // time, one SSE lane per column, with the narrow path's operations in each lane (the same
   // bits: its edge values are exact integers in float, its depth, weights and colours are the
   // same IEEE operations in the same order).
+  //
+  // Compiled three times: for x86-64, for AVX2 and for AVX-512 (x86-64-v3, v4: the same
+  // instructions in VEX or EVEX form, whose third operand and, with AVX-512, 32 registers spare
+  // the copies and spills of this loop's many live values), and called as the SIMD targets that
+  // Highway finds (or a test forces) allow. No fused multiply-add: -ffp-contract=off.
+  [[gnu::target("arch=x86-64-v4")]] std::size_t rasterizeSmallV4(const Triangle& t,
+                                                                 const PipelineState& s, int x0,
+                                                                 int y0, int x1, int y1) {
+    return rasterizeSmallBody<true>(t, s, x0, y0, x1, y1);
+  }
+  [[gnu::target("arch=x86-64-v3")]] std::size_t rasterizeSmallV3(const Triangle& t,
+                                                                 const PipelineState& s, int x0,
+                                                                 int y0, int x1, int y1) {
+    return rasterizeSmallBody<true>(t, s, x0, y0, x1, y1);
+  }
   std::size_t rasterizeSmall(const Triangle& t, const PipelineState& s, int x0, int y0, int x1,
                              int y1) {
+    if (s.shadeMode != ShadeMode::Smooth) return rasterizeSmallBody<false>(t, s, x0, y0, x1, y1);
+    switch (smallIsa) {
+      case Isa::kV4:
+        return rasterizeSmallV4(t, s, x0, y0, x1, y1);
+      case Isa::kV3:
+        return rasterizeSmallV3(t, s, x0, y0, x1, y1);
+      default:
+        return rasterizeSmallBody<true>(t, s, x0, y0, x1, y1);
+    }
+  }
+  template <bool smooth>
+  [[gnu::always_inline]] std::size_t rasterizeSmallBody(const Triangle& t, const PipelineState& s,
+                                                        int x0, int y0, int x1, int y1) {
     std::uint32_t mask = clipMask(t.fixed, t.mask(), x0, y0, x1, y1);
     if (mask == 0) return 0;
     const RasterVertex* r[3] = {&rasterVertices[t.v[0]], &rasterVertices[t.v[1]],
                                 &rasterVertices[t.v[2]]};
-    const bool smooth = s.shadeMode == ShadeMode::Smooth;
     const SmallEdges e = smallEdges(t.fixed);
     __m128 e0 = edgeRow<0>(e, e.at), e1 = edgeRow<1>(e, e.at), e2 = edgeRow<2>(e, e.at);
     const __m128 s0 = broadcastLane<0>(e.stepY), s1 = broadcastLane<1>(e.stepY),

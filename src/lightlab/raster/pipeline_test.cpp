@@ -557,42 +557,48 @@ TEST(Pipeline, SimdStagingEqualsTheOneTriangleStaging) {
 // of the masked one (writeColor, one pixel and channel at a time) in every channel it writes, and
 // the same depth.
 TEST(Pipeline, NarrowTrianglesWriteTheBytesOfTheMaskedPath) {
-  for (const ShadeMode mode : {ShadeMode::Smooth, ShadeMode::Flat}) {
-    auto draw = [mode](bool masked) {
-      Framebuffer fb(97, 71);
-      Pipeline p(fb, {.threads = 2, .progress = {}});
-      std::mt19937 rng(5);
-      std::uniform_real_distribution<float> at(-1.0f, 1.0f), d(-0.06f, 0.06f), c(-0.3f, 1.3f),
-          w(0.5f, 3.0f);
-      PipelineState s = stateFor(fb);
-      s.shadeMode = mode;
-      s.twoSide = true;
-      s.colorSum = false;  // as raster::render sets it without a separate specular colour
-      s.depthTest = true;
-      s.colorMask = glm::bvec4(true, true, true, !masked);
-      p.setState(s);
-      for (int i = 0; i < 20000; ++i) {
-        const float x = at(rng), y = at(rng);
-        PipelineVertex v[3];
-        for (PipelineVertex& u : v) {
-          const float ww = w(rng);
-          u.clip = {(x + d(rng)) * ww, (y + d(rng)) * ww, at(rng) * 0.5f * ww, ww};
-          u.front = {c(rng), c(rng), c(rng), c(rng)};
-          u.back = {c(rng), c(rng), c(rng), c(rng)};
+  // (Each SIMD target also picks the instructions of the small-triangle loop: x86-64, AVX2 or
+  // AVX-512.)
+  for (const std::int64_t target : simd::targets()) {
+    const simd::ForceTarget force(target);
+    for (const ShadeMode mode : {ShadeMode::Smooth, ShadeMode::Flat}) {
+      auto draw = [mode](bool masked) {
+        Framebuffer fb(97, 71);
+        Pipeline p(fb, {.threads = 2, .progress = {}});
+        std::mt19937 rng(5);
+        std::uniform_real_distribution<float> at(-1.0f, 1.0f), d(-0.06f, 0.06f), c(-0.3f, 1.3f),
+            w(0.5f, 3.0f);
+        PipelineState s = stateFor(fb);
+        s.shadeMode = mode;
+        s.twoSide = true;
+        s.colorSum = false;  // as raster::render sets it without a separate specular colour
+        s.depthTest = true;
+        s.colorMask = glm::bvec4(true, true, true, !masked);
+        p.setState(s);
+        for (int i = 0; i < 20000; ++i) {
+          const float x = at(rng), y = at(rng);
+          PipelineVertex v[3];
+          for (PipelineVertex& u : v) {
+            const float ww = w(rng);
+            u.clip = {(x + d(rng)) * ww, (y + d(rng)) * ww, at(rng) * 0.5f * ww, ww};
+            u.front = {c(rng), c(rng), c(rng), c(rng)};
+            u.back = {c(rng), c(rng), c(rng), c(rng)};
+          }
+          if (i % 97 == 0) v[1].front.g = std::numeric_limits<float>::quiet_NaN();
+          p.triangle(v[0], v[1], v[2]);
         }
-        if (i % 97 == 0) v[1].front.g = std::numeric_limits<float>::quiet_NaN();
-        p.triangle(v[0], v[1], v[2]);
+        return std::pair(p.framebuffer().color, p.framebuffer().depth);
+      };
+      const auto plain = draw(false), masked = draw(true);
+      EXPECT_EQ(plain.second, masked.second);  // the same depth bits
+      std::size_t drawn = 0;
+      for (std::size_t i = 0; i < plain.first.size(); ++i) {
+        ASSERT_EQ(glm::u8vec3(plain.first[i]), glm::u8vec3(masked.first[i]))
+            << "pixel " << i << " " << simd::targetName(target);
+        drawn += plain.first[i] != glm::u8vec4(0);
       }
-      return std::pair(p.framebuffer().color, p.framebuffer().depth);
-    };
-    const auto plain = draw(false), masked = draw(true);
-    EXPECT_EQ(plain.second, masked.second);  // the same depth bits
-    std::size_t drawn = 0;
-    for (std::size_t i = 0; i < plain.first.size(); ++i) {
-      ASSERT_EQ(glm::u8vec3(plain.first[i]), glm::u8vec3(masked.first[i])) << "pixel " << i;
-      drawn += plain.first[i] != glm::u8vec4(0);
+      EXPECT_GT(drawn, plain.first.size() / 2);
     }
-    EXPECT_GT(drawn, plain.first.size() / 2);
   }
 }
 
