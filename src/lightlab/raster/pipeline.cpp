@@ -430,6 +430,7 @@ struct Pipeline::Impl {
         smallIsa(supportedIsa()) {
     states.push_back(PipelineState{});
     bins.resize(std::size_t(tilesX) * std::size_t(tilesY));
+    tileVotes.assign(bins.size() * kOwners, 0);
   }
 
   Framebuffer& fb;
@@ -480,9 +481,10 @@ struct Pipeline::Impl {
     std::uint32_t kept;           // the slots it kept, from `first`
     std::uint32_t clippedFirst;   // the clippedRanges entry of its first slot to clip
     std::int16_t rowMin, rowMax;  // the tile rows its triangles touch (rowMin > rowMax: none)
+    std::uint32_t owner = 0;      // the thread that staged it (rasterization prefers it)
   };
   std::vector<StagedChunk> stagedChunks;
-  // Deferred lighting: per stored vertex of the draw, kUnneeded, kNeeded or kLit.
+  // Deferred lighting: per pool vertex (of the draws being staged), kUnneeded, kNeeded or kLit.
   std::vector<std::uint8_t> lightMarks;
   std::vector<int> jobs;
   struct ClippedRange {
@@ -541,18 +543,28 @@ struct Pipeline::Impl {
   }
 
   // Bins triangle `index` into its tiles in rows [rowBegin, rowEnd) only.
-  void binTriangle(std::uint32_t index, int rowBegin, int rowEnd, std::vector<int>& busy) {
+  // `owner`: the thread that staged it (a vote for its tiles' rasterizing thread).
+  void binTriangle(std::uint32_t index, int rowBegin, int rowEnd, std::vector<int>& busy,
+                   std::uint32_t owner) {
     const TileRect& r = tileRects[index];
     const std::uint32_t entry = index | (kTriangle << kKindShift);
     const int y0 = std::max(int(r.y0), rowBegin), y1 = std::min(int(r.y1), rowEnd - 1);
     for (int ty = y0; ty <= y1; ++ty) {
       for (int tx = r.x0; tx <= r.x1; ++tx) {
-        std::vector<std::uint32_t>& bin = bins[std::size_t(ty * tilesX + tx)];
-        if (bin.empty()) busy.push_back(ty * tilesX + tx);
+        const auto tile = std::size_t(ty * tilesX + tx);
+        std::vector<std::uint32_t>& bin = bins[tile];
+        if (bin.empty()) busy.push_back(int(tile));
         bin.push_back(entry);
+        if (owner < kOwners) ++tileVotes[tile * kOwners + owner];
       }
     }
   }
+  // Per tile, the triangles binned there that each of the first kOwners threads staged (they
+  // are in its cache): the tile goes to the thread with the most, first.
+  static constexpr std::uint32_t kOwners = 4;
+  std::vector<std::uint32_t> tileVotes;
+  std::vector<int> ownJobs;      // busy tiles, grouped by owner
+  std::vector<int> ownJobStart;  // owner k's tiles: ownJobs[ownJobStart[k], ownJobStart[k + 1])
 
   // Bins the staged chunks' triangles, and the pieces of those that were clipped, in submission
   // order; then forgets the chunks. Bands of whole tile rows go to every thread (a few per
@@ -595,10 +607,12 @@ struct Pipeline::Impl {
         std::size_t next = c.clippedFirst;
         for (std::uint32_t i = c.first; i < c.first + c.kept; ++i) {
           if (!toClip(i)) {
-            binTriangle(i, rowBegin, rowEnd, busy);
+            binTriangle(i, rowBegin, rowEnd, busy, c.owner);
           } else {
             const ClippedRange& r = clippedRanges[next++];
-            for (std::uint32_t t = r.begin; t < r.end; ++t) binTriangle(t, rowBegin, rowEnd, busy);
+            for (std::uint32_t t = r.begin; t < r.end; ++t) {
+              binTriangle(t, rowBegin, rowEnd, busy, kOwners);  // clipped on the submitting thread
+            }
           }
         }
       }
@@ -974,6 +988,202 @@ struct Pipeline::Impl {
     drawPooled(base, vertexCount, indices, indexCount, provokingIndex, false, nullptr, true);
   }
 
+  // What staging a piece of a draw needs — its triangles indices[0, 3n), their slots from
+  // `start`, their chunks from `chunkBase` — and what staging found.
+  struct StageJob {
+    const PipelineState* s = nullptr;
+    std::uint32_t state = 0;
+    const std::uint32_t* indices = nullptr;
+    std::size_t first = 0;  // of the piece's first triangle in the draw (for error messages)
+    std::size_t n = 0, start = 0, chunkBase = 0, chunks = 0;
+    std::uint32_t base = 0;  // pool index of the draw's vertex 0
+    std::size_t vertexCount = 0;
+    int pv = 2;
+    bool flat = false, checkWhileStaging = false, mark = false;
+    detail::StageParams params{};
+    std::atomic<std::size_t> ready{0}, needsClipping{0}, firstBad{0};
+  };
+
+  // Reserves the slots and chunks of a piece of a draw (on the submitting thread).
+  void prepareJob(StageJob& job, const PipelineState& s, std::uint32_t state,
+                  const std::uint32_t* indices, std::size_t first, std::size_t n,
+                  std::uint32_t base, std::size_t vertexCount, int pv, bool checkWhileStaging,
+                  bool mark) {
+    job.s = &s;
+    job.state = state;
+    job.indices = indices + 3 * first;
+    job.first = first;
+    job.n = n;
+    job.start = addTriangles(n);
+    // Each chunk of kStageChunk triangles keeps what stays — triangles set up, and those to
+    // clip (a marker in tileRects) — in order at the front of its slots, so that binning and
+    // rasterization read dense memory.
+    job.chunks = (n + kStageChunk - 1) / kStageChunk;
+    job.chunkBase = stagedChunks.size();
+    stagedChunks.resize(job.chunkBase + job.chunks);  // reuses the capacity of earlier frames
+    job.base = base;
+    job.vertexCount = vertexCount;
+    job.pv = pv;
+    // Flat triangles read their provoking vertex's colours only (clipping interpolates all).
+    job.flat = s.shadeMode == ShadeMode::Flat;
+    job.checkWhileStaging = checkWhileStaging;
+    job.mark = mark;
+    job.params = {base,
+                  std::uint32_t(vertexCount),
+                  s.frontFace == FrontFace::CounterClockwise,
+                  s.cull == CullMode::Front || s.cull == CullMode::FrontAndBack,
+                  s.cull == CullMode::Back || s.cull == CullMode::FrontAndBack,
+                  s.twoSide};
+    job.ready = 0;
+    job.needsClipping = 0;
+    job.firstBad = n;
+  }
+
+  // Stages the job's triangles [begin, end) into its slots from begin (begin a multiple of
+  // kStageChunk; the range's first chunk records what it kept), on any thread. `owner`: the
+  // thread whose cache holds what it read and wrote (rasterization prefers it for their tiles).
+  void stageRange(StageJob& job, std::size_t begin, std::size_t end, std::uint32_t owner) {
+    const PipelineState& s = *job.s;
+    const int pv = job.pv;
+    const auto* projectedWords = reinterpret_cast<const std::int64_t*>(projected.data());
+    auto mark = [&](std::uint32_t v) {
+      std::atomic_ref<std::uint8_t> m(lightMarks[v]);
+      if (m.load(std::memory_order_relaxed) == kUnneeded) {
+        m.store(kNeeded, std::memory_order_relaxed);
+      }
+    };
+    std::size_t kept = job.start + begin, readyHere = 0, clippingHere = 0;
+    int rowMin = tilesY, rowMax = -1;
+    // A triangle set up in triangles[kept]: its tiles, and the vertices it lights.
+    auto keepReady = [&](const Triangle& t, const std::uint32_t* tri) {
+      const TileRect r = tileRect(t.fixed.minX, t.fixed.minY, t.fixed.maxX, t.fixed.maxY);
+      tileRects[kept] = r;
+      if (r.x0 <= r.x1) rowMin = std::min(rowMin, int(r.y0)), rowMax = std::max(rowMax, int(r.y1));
+      ++readyHere;
+      ++kept;
+      if (job.mark) {
+        if (job.flat) {
+          mark(job.base + tri[pv]);
+        } else {
+          mark(job.base + tri[0]), mark(job.base + tri[1]), mark(job.base + tri[2]);
+        }
+      }
+    };
+    // One triangle at a time.
+    auto one = [&](std::size_t i) {
+      const std::uint32_t* tri = job.indices + 3 * i;
+      if (job.checkWhileStaging &&
+          (tri[0] >= job.vertexCount || tri[1] >= job.vertexCount || tri[2] >= job.vertexCount)) {
+        keepLowest(job.firstBad, i);
+        return;
+      }
+      const std::uint32_t idx[3] = {job.base + tri[0], job.base + tri[1], job.base + tri[2]};
+      Triangle& t = triangles[kept];
+      const Staged staged = stage(s, idx, pv, job.state, t);
+      if (staged == kDropped) return;
+      if (staged == kReady) {
+        keepReady(t, tri);
+        return;
+      }
+      std::copy(idx, idx + 3, t.v);  // clipped later, in order, on this thread
+      t.set(job.state, pv, false);
+      tileRects[kept] = kToClip;
+      ++clippingHere;
+      ++kept;
+      if (job.mark) mark(job.base + tri[0]), mark(job.base + tri[1]), mark(job.base + tri[2]);
+    };
+    if (!simd) {
+      for (std::size_t i = begin; i < end; ++i) one(i);
+    } else {
+      // Blocks of triangles through the SIMD staging; what it leaves, one at a time.
+      constexpr std::size_t kBlock = 256;
+      alignas(64) std::int32_t plane[12][kBlock];
+      alignas(64) std::int32_t keptList[kBlock + 16];
+      const detail::StagedPlanes planes{keptList, plane[0],  plane[1], plane[2], plane[3],
+                                        plane[4], plane[5],  plane[6], plane[7], plane[8],
+                                        plane[9], plane[10], plane[11]};
+      for (std::size_t i = begin; i < end;) {
+        const std::size_t m = std::min(kBlock, end - i);
+        std::size_t listed = 0;
+        const std::size_t decided =
+            detail::stageSmall(job.params, projectedWords, job.indices + 3 * i, m, planes, listed);
+        for (std::size_t j = 0; j < listed; ++j) {
+          const auto k = std::size_t(keptList[j]);
+          const std::int32_t code = planes.code[k];
+          if (code == detail::kStageSlow) {
+            one(i + k);
+            continue;
+          }
+          if (code == detail::kStageBad) {
+            keepLowest(job.firstBad, i + k);
+            continue;
+          }
+          const std::uint32_t* tri = job.indices + 3 * (i + k);
+          const bool flipped = (code >> detail::kStageFlippedBit & 1) != 0;
+          Triangle t;
+          t.fixed.x[0] = planes.x0[k], t.fixed.x[1] = planes.x1[k];
+          t.fixed.x[2] = planes.x2[k];
+          t.fixed.y[0] = planes.y0[k], t.fixed.y[1] = planes.y1[k];
+          t.fixed.y[2] = planes.y2[k];
+          t.fixed.minX = planes.minX[k], t.fixed.minY = planes.minY[k];
+          t.fixed.maxX = planes.maxX[k], t.fixed.maxY = planes.maxY[k];
+          t.fixed.area2 = planes.area2[k];
+          t.v[0] = job.base + tri[0];
+          t.v[1] = job.base + (flipped ? tri[2] : tri[1]);
+          t.v[2] = job.base + (flipped ? tri[1] : tri[2]);
+          t.set(job.state, flipped && pv != 0 ? 3 - pv : pv,
+                (code >> detail::kStageBackBit & 1) != 0,
+                std::uint32_t(code) >> detail::kStageMaskShift & 0xfff, true);
+          triangles[kept] = t;
+          keepReady(t, tri);
+        }
+        for (std::size_t k = decided; k < m; ++k) one(i + k);
+        i += m;
+      }
+    }
+    stagedChunks[job.chunkBase + begin / kStageChunk] = {std::uint32_t(job.start + begin),
+                                                         std::uint32_t(kept - job.start - begin),
+                                                         0,
+                                                         std::int16_t(rowMin),
+                                                         std::int16_t(rowMax),
+                                                         owner};
+    job.ready += readyHere;
+    job.needsClipping += clippingHere;
+  }
+
+  // After staging (on the submitting thread): the triangles to clip, in order, their pieces
+  // after the buffered triangles (binning takes them where their triangle was).
+  void finishJob(StageJob& job) {
+    stats.trianglesDrawn += job.ready.load();
+    if (job.needsClipping.load() == 0) return;
+    for (std::size_t c = job.chunkBase; c < job.chunkBase + job.chunks; ++c) {
+      StagedChunk& chunk = stagedChunks[c];
+      chunk.clippedFirst = std::uint32_t(clippedRanges.size());
+      for (std::uint32_t i = chunk.first; i < chunk.first + chunk.kept; ++i) {
+        if (!toClip(i)) continue;
+        const Triangle& t = triangles[i];
+        const std::uint32_t idx[3] = {t.v[0], t.v[1], t.v[2]};
+        const auto begin = std::uint32_t(triangleCount);
+        clip(*job.s, idx, t.provoking(), job.state);
+        clippedRanges.push_back({begin, std::uint32_t(triangleCount)});
+        for (std::uint32_t piece = begin; piece < triangleCount; ++piece) {
+          const TileRect& r = tileRects[piece];
+          if (r.x0 > r.x1) continue;
+          chunk.rowMin = std::min(chunk.rowMin, r.y0);
+          chunk.rowMax = std::max(chunk.rowMax, r.y1);
+        }
+      }
+    }
+  }
+
+  // A chunk that kept nothing needs no binning (and leaves nothing for a flush to do).
+  void dropEmptyChunks(std::size_t from) {
+    stagedChunks.erase(
+        std::remove_if(stagedChunks.begin() + std::ptrdiff_t(from), stagedChunks.end(),
+                       [](const StagedChunk& c) { return c.kept == 0; }),
+        stagedChunks.end());
+  }
+
   // Triangles over the pool's vertices [base, base + vertexCount), projected unless
   // `preProjected` (then projectStored did it), lit after culling by `deferred` if given.
   // `checked`: the indices are known to be whole triangles, each below vertexCount. Otherwise a
@@ -994,178 +1204,218 @@ struct Pipeline::Impl {
     const auto base = std::uint32_t(poolBase);
     const int pv = std::clamp(provokingIndex, 0, 2);
     if (deferred != nullptr) {
-      if (lightMarks.size() < vertexCount) lightMarks.resize(vertexCount);  // only grows
-      std::fill_n(lightMarks.begin(), vertexCount, kUnneeded);
+      // Marks by pool index (only grows).
+      if (lightMarks.size() < poolBase + vertexCount) lightMarks.resize(poolBase + vertexCount);
+      std::fill_n(lightMarks.begin() + std::ptrdiff_t(poolBase), vertexCount, kUnneeded);
     }
-    // Flat triangles read their provoking vertex's colours only (clipping interpolates all).
-    const bool flat = current().shadeMode == ShadeMode::Flat;
-    auto mark = [&](std::uint32_t v) {
-      std::atomic_ref<std::uint8_t> m(lightMarks[v]);
-      if (m.load(std::memory_order_relaxed) == kUnneeded) {
-        m.store(kNeeded, std::memory_order_relaxed);
-      }
-    };
     for (std::size_t first = 0; first < count;) {
       if (triangleCount >= kMaxBufferedTriangles) rasterizeBuffered(true);
       const std::size_t n = std::min(count - first, kMaxBufferedTriangles - triangleCount);
       const PipelineState& s = current();
       const std::uint32_t state = currentIndex();
-      const std::size_t start = addTriangles(n);
-      // Each chunk of kStageChunk triangles keeps what stays — triangles set up, and those to
-      // clip (a marker in tileRects) — in order at the front of its slots, so that binning and
-      // rasterization read dense memory.
-      const std::size_t chunks = (n + kStageChunk - 1) / kStageChunk;
-      const std::size_t chunkBase = stagedChunks.size();
-      stagedChunks.resize(chunkBase + chunks);  // reuses the capacity of earlier frames
-      std::atomic<std::size_t> ready{0}, needsClipping{0}, firstBad{n};
-      const detail::StageParams stageParams{
-          base,
-          std::uint32_t(vertexCount),
-          s.frontFace == FrontFace::CounterClockwise,
-          s.cull == CullMode::Front || s.cull == CullMode::FrontAndBack,
-          s.cull == CullMode::Back || s.cull == CullMode::FrontAndBack,
-          s.twoSide};
-      const auto* projectedWords = reinterpret_cast<const std::int64_t*>(projected.data());
+      StageJob job;
+      prepareJob(job, s, state, indices, first, n, base, vertexCount, pv, checkWhileStaging,
+                 deferred != nullptr);
+      // Thread k starts on the k-th part of the chunks (parallelFor): its tiles' likely owner.
+      const std::size_t parts = std::size_t(threads);
+      auto ownerOf = [&](std::size_t begin) {
+        if (parts <= 1 || n < kParallelTriangles) return std::uint32_t(0);
+        const std::size_t c = begin / kStageChunk;
+        std::size_t p = parts - 1;
+        while (p > 0 && job.chunks * p / parts > c) --p;
+        return std::uint32_t(p);
+      };
       parallelFor(
           n, kParallelTriangles,
-          [&](std::size_t begin, std::size_t end) {
-            std::size_t kept = start + begin, readyHere = 0, clippingHere = 0;
-            int rowMin = tilesY, rowMax = -1;
-            // A triangle set up in triangles[kept]: its tiles, and the vertices it lights.
-            auto keepReady = [&](const Triangle& t, const std::uint32_t* tri) {
-              const TileRect r = tileRect(t.fixed.minX, t.fixed.minY, t.fixed.maxX, t.fixed.maxY);
-              tileRects[kept] = r;
-              if (r.x0 <= r.x1)
-                rowMin = std::min(rowMin, int(r.y0)), rowMax = std::max(rowMax, int(r.y1));
-              ++readyHere;
-              ++kept;
-              if (deferred != nullptr) {
-                if (flat) {
-                  mark(tri[pv]);
-                } else {
-                  mark(tri[0]), mark(tri[1]), mark(tri[2]);
-                }
-              }
-            };
-            // One triangle at a time.
-            auto one = [&](std::size_t i) {
-              const std::uint32_t* tri = indices + 3 * (first + i);
-              if (checkWhileStaging &&
-                  (tri[0] >= vertexCount || tri[1] >= vertexCount || tri[2] >= vertexCount)) {
-                keepLowest(firstBad, i);
-                return;
-              }
-              const std::uint32_t idx[3] = {base + tri[0], base + tri[1], base + tri[2]};
-              Triangle& t = triangles[kept];
-              const Staged staged = stage(s, idx, pv, state, t);
-              if (staged == kDropped) return;
-              if (staged == kReady) {
-                keepReady(t, tri);
-                return;
-              }
-              std::copy(idx, idx + 3, t.v);  // clipped later, in order, on this thread
-              t.set(state, pv, false);
-              tileRects[kept] = kToClip;
-              ++clippingHere;
-              ++kept;
-              if (deferred != nullptr) mark(tri[0]), mark(tri[1]), mark(tri[2]);
-            };
-            if (!simd) {
-              for (std::size_t i = begin; i < end; ++i) one(i);
-            } else {
-              // Blocks of triangles through the SIMD staging; what it leaves, one at a time.
-              constexpr std::size_t kBlock = 256;
-              alignas(64) std::int32_t plane[12][kBlock];
-              alignas(64) std::int32_t keptList[kBlock + 16];
-              const detail::StagedPlanes planes{keptList, plane[0],  plane[1], plane[2], plane[3],
-                                                plane[4], plane[5],  plane[6], plane[7], plane[8],
-                                                plane[9], plane[10], plane[11]};
-              for (std::size_t i = begin; i < end;) {
-                const std::size_t m = std::min(kBlock, end - i);
-                std::size_t listed = 0;
-                const std::size_t decided = detail::stageSmall(
-                    stageParams, projectedWords, indices + 3 * (first + i), m, planes, listed);
-                for (std::size_t j = 0; j < listed; ++j) {
-                  const auto k = std::size_t(keptList[j]);
-                  const std::int32_t code = planes.code[k];
-                  if (code == detail::kStageSlow) {
-                    one(i + k);
-                    continue;
-                  }
-                  if (code == detail::kStageBad) {
-                    keepLowest(firstBad, i + k);
-                    continue;
-                  }
-                  const std::uint32_t* tri = indices + 3 * (first + i + k);
-                  const bool flipped = (code >> detail::kStageFlippedBit & 1) != 0;
-                  Triangle t;
-                  t.fixed.x[0] = planes.x0[k], t.fixed.x[1] = planes.x1[k];
-                  t.fixed.x[2] = planes.x2[k];
-                  t.fixed.y[0] = planes.y0[k], t.fixed.y[1] = planes.y1[k];
-                  t.fixed.y[2] = planes.y2[k];
-                  t.fixed.minX = planes.minX[k], t.fixed.minY = planes.minY[k];
-                  t.fixed.maxX = planes.maxX[k], t.fixed.maxY = planes.maxY[k];
-                  t.fixed.area2 = planes.area2[k];
-                  t.v[0] = base + tri[0];
-                  t.v[1] = base + (flipped ? tri[2] : tri[1]);
-                  t.v[2] = base + (flipped ? tri[1] : tri[2]);
-                  t.set(state, flipped && pv != 0 ? 3 - pv : pv,
-                        (code >> detail::kStageBackBit & 1) != 0,
-                        std::uint32_t(code) >> detail::kStageMaskShift & 0xfff, true);
-                  triangles[kept] = t;
-                  keepReady(t, tri);
-                }
-                for (std::size_t k = decided; k < m; ++k) one(i + k);
-                i += m;
-              }
-            }
-            stagedChunks[chunkBase + begin / kStageChunk] = {
-                std::uint32_t(start + begin), std::uint32_t(kept - start - begin), 0,
-                std::int16_t(rowMin), std::int16_t(rowMax)};
-            ready += readyHere;
-            needsClipping += clippingHere;
-          },
+          [&](std::size_t begin, std::size_t end) { stageRange(job, begin, end, ownerOf(begin)); },
           kStageChunk);
-      if (const std::size_t bad = firstBad.load(); bad < n) {
+      if (const std::size_t bad = job.firstBad.load(); bad < n) {
         // Nothing of the draw stays (it is the only piece: nothing was binned yet).
-        triangleCount = start;
-        stagedChunks.resize(chunkBase);
+        triangleCount = job.start;
+        stagedChunks.resize(job.chunkBase);
         stats.trianglesIn -= count;
         const std::uint32_t* tri = indices + 3 * (first + bad);
         const int k = tri[0] >= vertexCount ? 0 : tri[1] >= vertexCount ? 1 : 2;
         throwIndexOutOfRange(3 * (first + bad) + std::size_t(k), tri[k], vertexCount);
       }
       if (deferred != nullptr) lightMarked(*deferred, poolBase, vertexCount);
-      // Clipping (rare) on this thread, its pieces after the buffered triangles; binning waits
-      // for the flush.
-      stats.trianglesDrawn += ready.load();
-      if (needsClipping.load() > 0) {
-        for (std::size_t c = chunkBase; c < chunkBase + chunks; ++c) {
-          StagedChunk& chunk = stagedChunks[c];
-          chunk.clippedFirst = std::uint32_t(clippedRanges.size());
-          for (std::uint32_t i = chunk.first; i < chunk.first + chunk.kept; ++i) {
-            if (!toClip(i)) continue;
-            const Triangle& t = triangles[i];
-            const std::uint32_t idx[3] = {t.v[0], t.v[1], t.v[2]};
-            const auto begin = std::uint32_t(triangleCount);
-            clip(s, idx, t.provoking(), state);
-            clippedRanges.push_back({begin, std::uint32_t(triangleCount)});
-            for (std::uint32_t piece = begin; piece < triangleCount; ++piece) {
-              const TileRect& r = tileRects[piece];
-              if (r.x0 > r.x1) continue;
-              chunk.rowMin = std::min(chunk.rowMin, r.y0);
-              chunk.rowMax = std::max(chunk.rowMax, r.y1);
-            }
-          }
-        }
-      }
-      // A chunk that kept nothing needs no binning (and leaves nothing for a flush to do).
-      stagedChunks.erase(
-          std::remove_if(stagedChunks.begin() + std::ptrdiff_t(chunkBase), stagedChunks.end(),
-                         [](const StagedChunk& c) { return c.kept == 0; }),
-          stagedChunks.end());
+      // Clipping (rare) on this thread; binning waits for the flush.
+      finishJob(job);
+      dropEmptyChunks(job.chunkBase);
       first += n;
     }
+  }
+
+  void setState(const PipelineState& state) {
+    if (state == states.back()) return;
+    // Triangles name their state in kStateBits: past that many distinct states, flush first.
+    if (stateUsed && states.size() > Triangle::kStateMask) flush();
+    if (stateUsed) {
+      states.push_back(state);
+      stateUsed = false;
+    } else {
+      states.back() = state;
+    }
+  }
+
+  // Pipeline::drawBatch: groups of draws that fit the buffers together.
+  static constexpr std::size_t kMaxGroupDraws = 1024;
+  void drawBatch(std::span<const Pipeline::BatchDraw> draws, Pipeline::FillVertices fill,
+                 void* context) {
+    for (std::size_t i = 0; i < draws.size();) {
+      std::size_t vertices = 0, count = 0, largest = 0, j = i;
+      for (; j < draws.size() && j - i < kMaxGroupDraws; ++j) {
+        const std::size_t v = draws[j].vertexCount, t = draws[j].indices.size() / 3;
+        if (vertices + v > kMaxPoolVertices || count + t > kMaxBufferedTriangles) break;
+        vertices += v, count += t, largest = std::max(largest, t);
+      }
+      // Whole draws per thread pay when each thread gets several and none outweighs the rest.
+      const auto parts = std::size_t(threads);
+      if (parts > 1 && j - i >= 4 * parts && largest * 4 * parts <= count) {
+        drawWhole(draws, i, j, fill, context, vertices, count);
+        i = j;
+      } else {
+        drawSpread(draws, i, fill, context);
+        ++i;
+      }
+    }
+  }
+
+  // One draw over every thread (as the separate calls would draw it).
+  void drawSpread(std::span<const Pipeline::BatchDraw> draws, std::size_t k,
+                  Pipeline::FillVertices fill, void* context) {
+    const Pipeline::BatchDraw& d = draws[k];
+    setState(d.state);
+    const std::size_t n = d.vertexCount;
+    const std::size_t base = reserveVertices(n);
+    const std::span<PipelineVertex> storage(vertexPool.data() + base, n);
+    const PipelineState& s = current();
+    std::atomic<std::int64_t> projectionNs{0};
+    parallelFor(
+        n, 1,
+        [&](std::size_t begin, std::size_t end) {
+          fill(context, k, begin, end, storage);
+          const auto start = std::chrono::steady_clock::now();
+          projectRange(s, base + begin, end - begin);
+          projectionNs.fetch_add((std::chrono::steady_clock::now() - start).count(),
+                                 std::memory_order_relaxed);
+        },
+        512);
+    stats.projectionSeconds += double(projectionNs.load()) * 1e-9 / double(threads);
+    try {
+      drawPooled(base, n, d.indices.data(), d.indices.size(), d.provoking, true, d.lighting, false);
+    } catch (const std::invalid_argument&) {
+      poolUsed = base;  // the stored vertices are dropped with the draw
+      throw;
+    }
+  }
+
+  // Draws [i, j) (together within the buffers), each on one thread from its vertices to its
+  // staged and lit triangles; then clipping, in order, on this thread.
+  std::unique_ptr<StageJob[]> groupJobs;
+  std::size_t groupJobCapacity = 0;
+  std::vector<std::size_t> groupBases;
+  void drawWhole(std::span<const Pipeline::BatchDraw> draws, std::size_t i, std::size_t j,
+                 Pipeline::FillVertices fill, void* context, std::size_t vertices,
+                 std::size_t count) {
+    const std::size_t g = j - i;
+    if (poolUsed + vertices > kMaxPoolVertices || triangleCount + count > kMaxBufferedTriangles ||
+        states.size() + g > Triangle::kStateMask) {
+      flush();
+    }
+    if (groupJobCapacity < g) {  // only grows
+      groupJobs = std::make_unique<StageJob[]>(g);
+      groupJobCapacity = g;
+    }
+    groupBases.resize(g);
+    // States first (the vector may grow), then the room of every draw, in order.
+    for (std::size_t k = 0; k < g; ++k) {
+      setState(draws[i + k].state);
+      groupJobs[k].state = currentIndex();
+      groupBases[k] = reserveVertices(draws[i + k].vertexCount, false);
+    }
+    if (lightMarks.size() < poolUsed) lightMarks.resize(poolUsed);  // only grows
+    const std::size_t firstTriangle = triangleCount, firstChunk = stagedChunks.size();
+    for (std::size_t k = 0; k < g; ++k) {
+      const Pipeline::BatchDraw& d = draws[i + k];
+      const PipelineState& s = states[groupJobs[k].state];
+      const std::size_t n = validViewport(s.viewport) ? d.indices.size() / 3 : 0;
+      prepareJob(groupJobs[k], s, groupJobs[k].state, d.indices.data(), 0, n,
+                 std::uint32_t(groupBases[k]), d.vertexCount, std::clamp(d.provoking, 0, 2), true,
+                 d.lighting != nullptr);
+      stats.trianglesIn += d.indices.size() / 3;
+    }
+    std::atomic<std::size_t> next{0}, lit{0};
+    std::atomic<std::int64_t> lightingNs{0}, projectionNs{0};
+    auto worker = [&](int thread) {
+      for (std::size_t k; (k = next.fetch_add(1)) < g;) {
+        const Pipeline::BatchDraw& d = draws[i + k];
+        StageJob& job = groupJobs[k];
+        const std::size_t base = groupBases[k], n = d.vertexCount;
+        fill(context, i + k, 0, n, {vertexPool.data() + base, n});
+        const auto projecting = std::chrono::steady_clock::now();
+        projectRange(*job.s, base, n);
+        projectionNs.fetch_add((std::chrono::steady_clock::now() - projecting).count(),
+                               std::memory_order_relaxed);
+        if (job.mark) std::fill_n(lightMarks.begin() + std::ptrdiff_t(base), n, kUnneeded);
+        if (job.n > 0) stageRange(job, 0, job.n, std::uint32_t(thread));
+        if (d.lighting != nullptr && job.firstBad.load() == job.n) {
+          const auto start = std::chrono::steady_clock::now();
+          lit.fetch_add(lightRange(*d.lighting, base, n, 0, n), std::memory_order_relaxed);
+          lightingNs.fetch_add((std::chrono::steady_clock::now() - start).count(),
+                               std::memory_order_relaxed);
+        }
+      }
+    };
+    ensurePool();
+    pool->run(worker);
+    for (std::size_t k = 0; k < g; ++k) {
+      StageJob& job = groupJobs[k];
+      if (const std::size_t bad = job.firstBad.load(); bad < job.n) {
+        // Nothing of the group stays (nothing of it was binned yet).
+        triangleCount = firstTriangle;
+        stagedChunks.resize(firstChunk);
+        poolUsed = groupBases[0];
+        for (std::size_t d = k; d < g; ++d) stats.trianglesIn -= draws[i + d].indices.size() / 3;
+        for (std::size_t d = 0; d < k; ++d) stats.trianglesIn -= draws[i + d].indices.size() / 3;
+        const std::uint32_t* tri = job.indices + 3 * bad;
+        const std::size_t vc = job.vertexCount;
+        const int c = tri[0] >= vc ? 0 : tri[1] >= vc ? 1 : 2;
+        throwIndexOutOfRange(3 * bad + std::size_t(c), tri[c], vc);
+      }
+    }
+    for (std::size_t k = 0; k < g; ++k) finishJob(groupJobs[k]);
+    dropEmptyChunks(firstChunk);
+    stats.verticesLit += lit.load();
+    // Thread-seconds over the threads: a wall-clock share, as lightMarked reports.
+    stats.lightingSeconds += double(lightingNs.load()) * 1e-9 / double(threads);
+    stats.projectionSeconds += double(projectionNs.load()) * 1e-9 / double(threads);
+  }
+
+  // Lights the vertices marked kNeeded among [poolBase + begin, poolBase + end) of a draw's
+  // stored vertices [poolBase, poolBase + n), in batches; returns how many it lit.
+  std::size_t lightRange(const Pipeline::DeferredLighting& deferred, std::size_t poolBase,
+                         std::size_t n, std::size_t begin, std::size_t end) {
+    const std::span<PipelineVertex> storage(vertexPool.data() + poolBase, n);
+    constexpr std::size_t kChunk = 256;
+    std::size_t lit = 0;
+    for (std::size_t first = begin; first < end; first += kChunk) {
+      std::uint32_t marked[kChunk];
+      std::size_t count = 0;
+      for (std::size_t v = first; v < std::min(end, first + kChunk); ++v) {
+        std::uint8_t& m = lightMarks[poolBase + v];
+        if (m != kNeeded) continue;
+        marked[count++] = std::uint32_t(v);
+        m = kLit;
+      }
+      if (count == 0) continue;
+      deferred.light(deferred.context, storage, {marked, count});
+      for (std::size_t i = 0; i < count; ++i) {
+        rasterVertices[poolBase + marked[i]].front = storage[marked[i]].front;
+      }
+      lit += count;
+    }
+    return lit;
   }
 
   // Lights the stored vertices [poolBase, poolBase + n) marked kNeeded, on every thread: each
@@ -1174,30 +1424,14 @@ struct Pipeline::Impl {
   void lightMarked(const Pipeline::DeferredLighting& deferred, std::size_t poolBase,
                    std::size_t n) {
     const auto start = std::chrono::steady_clock::now();
-    const std::span<PipelineVertex> storage(vertexPool.data() + poolBase, n);
-    constexpr std::size_t kChunk = 256;
     std::atomic<std::size_t> lit{0};
     parallelFor(
         n, kParallelLighting,
         [&](std::size_t begin, std::size_t end) {
           // (One thread alone gets the whole range.)
-          for (std::size_t first = begin; first < end; first += kChunk) {
-            std::uint32_t marked[kChunk];
-            std::size_t count = 0;
-            for (std::size_t v = first; v < std::min(end, first + kChunk); ++v) {
-              if (lightMarks[v] != kNeeded) continue;
-              marked[count++] = std::uint32_t(v);
-              lightMarks[v] = kLit;
-            }
-            if (count == 0) continue;
-            deferred.light(deferred.context, storage, {marked, count});
-            for (std::size_t i = 0; i < count; ++i) {
-              rasterVertices[poolBase + marked[i]].front = storage[marked[i]].front;
-            }
-            lit.fetch_add(count, std::memory_order_relaxed);
-          }
+          lit.fetch_add(lightRange(deferred, poolBase, n, begin, end), std::memory_order_relaxed);
         },
-        kChunk);
+        256);
     stats.verticesLit += lit.load();
     stats.lightingSeconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -1468,18 +1702,42 @@ struct Pipeline::Impl {
       } else {
         jobs.assign(busyTiles.begin(), busyTiles.end());
       }
-      std::atomic<int> next{0};
       std::atomic<int> done{0};
       std::mutex progressMutex;
       const int jobCount = int(jobs.size());
       const int totalTiles = tilesX * tilesY;
-      auto worker = [&](int) {
-        for (int j; (j = next.fetch_add(1)) < jobCount;) {
-          rasterizeTile(jobs[std::size_t(j)]);
-          const int finished = ++done;
-          if (progress) {
-            const std::lock_guard<std::mutex> lock(progressMutex);
-            progress(finished, totalTiles);
+      // Each thread first rasterizes the tiles whose triangles it mostly staged, then helps with
+      // the others' (the order of tiles does not change a pixel: each is one thread's alone).
+      const int owners = std::min(threads, int(kOwners));
+      ownJobStart.assign(std::size_t(owners) + 1, 0);
+      ownJobs.resize(jobs.size());
+      auto ownerOf = [&](int tile) {
+        std::uint32_t* v = &tileVotes[std::size_t(tile) * kOwners];
+        int best = 0;
+        for (int k = 1; k < owners; ++k) best = v[k] > v[best] ? k : best;
+        return best;
+      };
+      for (int tile : jobs) ++ownJobStart[std::size_t(ownerOf(tile)) + 1];
+      for (int k = 0; k < owners; ++k)
+        ownJobStart[std::size_t(k) + 1] += ownJobStart[std::size_t(k)];
+      {
+        std::size_t fill[kOwners + 1];
+        std::copy(ownJobStart.begin(), ownJobStart.end(), fill);
+        for (int tile : jobs) ownJobs[fill[ownerOf(tile)]++] = tile;
+      }
+      for (int tile : jobs) std::fill_n(&tileVotes[std::size_t(tile) * kOwners], kOwners, 0u);
+      std::atomic<int> cursor[kOwners];
+      for (int k = 0; k < owners; ++k) cursor[k].store(ownJobStart[std::size_t(k)]);
+      auto worker = [&](int thread) {
+        for (int k = 0; k < owners; ++k) {
+          const int owner = (thread + k) % owners;
+          for (int j; (j = cursor[owner].fetch_add(1)) < ownJobStart[std::size_t(owner) + 1];) {
+            rasterizeTile(ownJobs[std::size_t(j)]);
+            const int finished = ++done;
+            if (progress) {
+              const std::lock_guard<std::mutex> lock(progressMutex);
+              progress(finished, totalTiles);
+            }
           }
         }
       };
@@ -2251,16 +2509,7 @@ Pipeline::Pipeline(Framebuffer& framebuffer, const PipelineOptions& options)
 Pipeline::~Pipeline() = default;
 
 void Pipeline::setState(const PipelineState& state) {
-  Impl& m = *impl_;
-  if (state == m.states.back()) return;
-  // Triangles name their state in kStateBits: past that many distinct states, flush first.
-  if (m.stateUsed && m.states.size() > Triangle::kStateMask) m.flush();
-  if (m.stateUsed) {
-    m.states.push_back(state);
-    m.stateUsed = false;
-  } else {
-    m.states.back() = state;
-  }
+  impl_->setState(state);
 }
 
 const PipelineState& Pipeline::state() const {
@@ -2301,6 +2550,10 @@ void Pipeline::drawStored(std::span<const std::uint32_t> indices, int provoking,
     m.poolUsed = m.storedBase;  // the stored vertices are dropped with the draw
     throw;
   }
+}
+
+void Pipeline::drawBatch(std::span<const BatchDraw> draws, FillVertices fill, void* context) {
+  impl_->drawBatch(draws, fill, context);
 }
 
 void Pipeline::projectStored(std::size_t begin, std::size_t end) {

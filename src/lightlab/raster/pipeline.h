@@ -167,6 +167,9 @@ struct PipelineStats {
   std::size_t fragmentsShaded = 0;  ///< pixels that passed coverage (before the depth test)
   std::size_t verticesLit = 0;      ///< stored vertices given to DeferredLighting
   double lightingSeconds = 0.0;     ///< wall-clock seconds in DeferredLighting calls
+  /// Wall-clock seconds projecting drawBatch's vertices (with whole draws per thread, and for
+  /// lightingSeconds there too: thread seconds over the threads).
+  double projectionSeconds = 0.0;
   /// Wall-clock seconds spent binning, rasterizing and shading buffered primitives (flushes,
   /// including those a large draw makes on its own to bound its memory).
   double rasterSeconds = 0.0;
@@ -230,6 +233,26 @@ class Pipeline {
   };
   void drawStored(std::span<const std::uint32_t> indices, int provoking = 2,
                   const DeferredLighting* lighting = nullptr);
+
+  /// Draws in order, each as setState(state), vertexStorage(vertexCount), projectStored and
+  /// drawStored(indices, provoking, lighting) would draw it: the same pixels, bit for bit, for
+  /// any thread count. fill(context, draw, begin, end, storage) writes the stored vertices
+  /// [begin, end) of draws[draw] (storage is all of its vertexCount), from any thread. Many
+  /// small draws go to the threads whole — each thread fills, projects, stages and lights draws
+  /// of its own, so that what it writes it reads from its own cache, and rasterizes mostly the
+  /// tiles it staged — a few large ones each over every thread. Throws std::invalid_argument
+  /// for indices that are not whole triangles below vertexCount (the draws before the one at
+  /// fault, or before its group of whole draws, stay drawn).
+  struct BatchDraw {
+    PipelineState state;
+    std::size_t vertexCount = 0;
+    std::span<const std::uint32_t> indices;
+    int provoking = 2;
+    const DeferredLighting* lighting = nullptr;
+  };
+  using FillVertices = void (*)(void* context, std::size_t draw, std::size_t begin, std::size_t end,
+                                std::span<PipelineVertex> storage);
+  void drawBatch(std::span<const BatchDraw> draws, FillVertices fill, void* context);
 
   /// Runs f(begin, end) over [0, count) in chunks of `grain`, on the pipeline's worker threads
   /// and the caller (vertex stages feeding this pipeline use it); returns when all are done.

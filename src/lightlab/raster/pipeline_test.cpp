@@ -810,6 +810,127 @@ TEST(Pipeline, StoredDrawWithABadIndexDrawsNothing) {
   }
 }
 
+// A batch of draws — many small meshes (whole draws per thread) around a large one (spread over
+// the threads), states that differ in culling, facing, shading and two-sided colours, deferred
+// lighting on most, some vertices beyond the near plane (clipped), more vertices than the pool
+// holds at once (a flush between groups) — draws what the separate calls draw, for any thread
+// count; and a bad index throws, the draws before its group staying drawn.
+TEST(Pipeline, BatchDrawsEqualSeparateDraws) {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f), c(0.0f, 1.0f), d(-0.08f, 0.08f);
+  struct Mesh {
+    std::vector<PipelineVertex> vertices;
+    std::vector<std::uint32_t> indices;
+  };
+  std::vector<Mesh> meshes;
+  for (int m = 0; m < 90; ++m) {
+    Mesh mesh;
+    const std::size_t n = m == 40 ? 30000 : 2000 + 700 * std::size_t(m % 7);
+    const float x = u(rng), y = u(rng);
+    for (std::size_t i = 0; i < n; ++i) {
+      PipelineVertex v =
+          at(x + d(rng) * 4.0f, y + d(rng) * 4.0f, u(rng) * 0.8f, {c(rng), c(rng), c(rng), 1});
+      if (i % 500 == 7) v.clip.z = -1.6f;  // beyond the near plane
+      v.back = {c(rng), c(rng), c(rng), 1};
+      v.nEye = {u(rng), u(rng), u(rng)};
+      mesh.vertices.push_back(v);
+    }
+    std::uniform_int_distribution<std::uint32_t> near(0, 11);
+    for (std::size_t i = 0; i + 12 < n; i += 2) {  // triangles between nearby vertices
+      for (int k = 0; k < 3; ++k) mesh.indices.push_back(std::uint32_t(i) + near(rng));
+    }
+    meshes.push_back(std::move(mesh));
+  }
+  // Deferred lighting: a colour from the eye-space normal.
+  const Pipeline::DeferredLighting lighting{
+      [](void*, std::span<PipelineVertex> storage, std::span<const std::uint32_t> vertices) {
+        for (const std::uint32_t v : vertices) {
+          const glm::vec3 n = storage[v].nEye * 0.5f + 0.5f;
+          storage[v].front = {n, 1.0f};
+          storage[v].back = {1.0f - n, 1.0f};
+        }
+      },
+      nullptr};
+  auto stateOf = [](const Framebuffer& fb, std::size_t m) {
+    PipelineState s = stateFor(fb);
+    s.depthTest = true;
+    s.cull = m % 5 == 1 ? CullMode::Back : m % 5 == 2 ? CullMode::Front : CullMode::None;
+    s.frontFace = m % 3 == 0 ? FrontFace::Clockwise : FrontFace::CounterClockwise;
+    s.shadeMode = m % 4 == 3 ? ShadeMode::Flat : ShadeMode::Smooth;
+    s.twoSide = m % 6 == 4;
+    return s;
+  };
+  std::vector<Pipeline::BatchDraw> draws;
+  const Framebuffer sized(160, 120);
+  for (std::size_t m = 0; m < meshes.size(); ++m) {
+    draws.push_back({stateOf(sized, m), meshes[m].vertices.size(), meshes[m].indices, int(m % 3),
+                     m % 4 == 0 ? nullptr : &lighting});
+  }
+  struct Fill {
+    const std::vector<Mesh>* meshes;
+    static void fill(void* context, std::size_t draw, std::size_t begin, std::size_t end,
+                     std::span<PipelineVertex> storage) {
+      const Mesh& mesh = (*static_cast<const Fill*>(context)->meshes)[draw];
+      std::copy(mesh.vertices.begin() + std::ptrdiff_t(begin),
+                mesh.vertices.begin() + std::ptrdiff_t(end),
+                storage.begin() + std::ptrdiff_t(begin));
+    }
+  } fill{&meshes};
+  auto separate = [&](int threads) {
+    Framebuffer fb(160, 120);
+    Pipeline p(fb, {.threads = threads, .progress = {}});
+    for (const Pipeline::BatchDraw& draw : draws) {
+      p.setState(draw.state);
+      const std::span<PipelineVertex> room = p.vertexStorage(draw.vertexCount);
+      Fill::fill(&fill, std::size_t(&draw - draws.data()), 0, draw.vertexCount, room);
+      p.drawStored(draw.indices, draw.provoking, draw.lighting);
+    }
+    const PipelineStats stats = p.stats();
+    return std::tuple{p.framebuffer().color, p.framebuffer().depth, stats.trianglesDrawn,
+                      stats.verticesLit};
+  };
+  auto batched = [&](int threads) {
+    Framebuffer fb(160, 120);
+    Pipeline p(fb, {.threads = threads, .progress = {}});
+    p.drawBatch(draws, &Fill::fill, &fill);
+    const PipelineStats stats = p.stats();
+    EXPECT_EQ(stats.trianglesIn, [&] {
+      std::size_t n = 0;
+      for (const Mesh& m : meshes) n += m.indices.size() / 3;
+      return n;
+    }());
+    return std::tuple{p.framebuffer().color, p.framebuffer().depth, stats.trianglesDrawn,
+                      stats.verticesLit};
+  };
+  const auto reference = separate(1);
+  EXPECT_GT(std::get<2>(reference), 20000u);
+  EXPECT_GT(std::get<3>(reference), 20000u);
+  for (const int threads : {1, 2, 3}) {
+    EXPECT_EQ(batched(threads), reference) << threads << " threads";
+  }
+  // A bad index in a late small draw: the groups before it stay drawn.
+  std::vector<std::uint32_t> bad = meshes[85].indices;
+  bad[301] = std::uint32_t(meshes[85].vertices.size());
+  draws[85].indices = bad;
+  for (const int threads : {1, 2}) {
+    Framebuffer fb(160, 120);
+    Pipeline p(fb, {.threads = threads, .progress = {}});
+    try {
+      p.drawBatch(draws, &Fill::fill, &fill);
+      ADD_FAILURE() << "no exception";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()),
+                fmt::format("index 301 = {} is out of range: expected [0, {})",
+                            meshes[85].vertices.size(), meshes[85].vertices.size()));
+    }
+    EXPECT_NE(p.framebuffer().color, Framebuffer(160, 120).color);  // earlier groups drawn
+    draws[85].indices = meshes[85].indices;
+    p.drawBatch(draws, &Fill::fill, &fill);  // and the pipeline draws on
+    draws[85].indices = bad;
+    EXPECT_GT(p.stats().trianglesDrawn, std::get<2>(reference));
+  }
+}
+
 // Deferred lighting (drawStored with DeferredLighting) lights each vertex at most once, only
 // vertices that triangles left after culling use (flat: provoking vertices, unless clipped),
 // and gives the picture of the same draw with every vertex lit beforehand.

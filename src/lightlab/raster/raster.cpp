@@ -1,9 +1,12 @@
 #include "lightlab/raster/raster.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <memory>
 #include <optional>
+#include <span>
+#include <thread>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -87,7 +90,6 @@ struct Renderer::Impl {
   std::vector<std::shared_ptr<LightingState>> lighting;  // one per object, reused
   std::vector<std::uint32_t> corners;  // interpolated shading: 0, 1, 2, … (one vertex per corner)
   RenderStats frame;
-  double vertexFlushSeconds = 0.0;  // of the frame's raster time, flushes for vertex room
 
   void prepare(const Scene& scene) {
     if (!framebuffer || framebuffer->width != scene.width || framebuffer->height != scene.height) {
@@ -103,10 +105,23 @@ struct Renderer::Impl {
     }
   }
 
-  // The vertex stage for one object (transform, normals, per-vertex lighting in one batch), then
-  // its triangles into the pipeline.
-  void submitObject(const Scene& scene, std::size_t objectIndex) {
-    const Clock::time_point start = Clock::now();
+  // What the vertex stage of one object needs (built on the rendering thread, read by any).
+  struct ObjectDraw {
+    const Object* obj = nullptr;
+    const Mesh* mesh = nullptr;
+    glm::mat4 viewFromObject{1.0f}, clipFromView{1.0f};
+    NormalTransform nt;
+    detail::TransformParams transform{};
+    bool perCorner = false, perVertexLighting = true, simdTransform = false;
+    VertexLighting lighting{};
+    Pipeline::DeferredLighting deferred{};
+  };
+  std::vector<ObjectDraw> objectDraws;           // one per object, reused
+  std::vector<Pipeline::BatchDraw> batch;        // one per object, reused
+  std::atomic<std::int64_t> fillNanoseconds{0};  // thread time in fill, this frame
+
+  // The pipeline state and vertex-stage inputs of one object; its draw in `batch`.
+  void prepareObject(const Scene& scene, std::size_t objectIndex) {
     const Object& obj = scene.objects[objectIndex];
     const Mesh& mesh = *obj.mesh;
     LightingState& state = *lighting[objectIndex];
@@ -134,66 +149,79 @@ struct Renderer::Impl {
     // The secondary colour is zero unless the light model separates the specular term: its sum
     // would add exactly zero, so the rasterizer need not read it.
     ps.colorSum = scene.lighting.model.colorControl == ColorControl::SeparateSpecularColor;
-    pipeline->setState(ps);
 
+    ObjectDraw& d = objectDraws[objectIndex];
+    d.obj = &obj;
+    d.mesh = &mesh;
     const float aspect = float(scene.width) / float(scene.height);
-    const glm::mat4 viewFromObject = scene.camera.viewFromWorld * obj.worldFromObject;
-    const glm::mat4 clipFromView = scene.camera.clipFromView(aspect);
-    const NormalTransform nt =
-        makeNormalTransform(viewFromObject, scene.raster.normalize, scene.raster.rescaleNormal);
-
+    d.viewFromObject = scene.camera.viewFromWorld * obj.worldFromObject;
+    d.clipFromView = scene.camera.clipFromView(aspect);
+    d.nt =
+        makeNormalTransform(d.viewFromObject, scene.raster.normalize, scene.raster.rescaleNormal);
     // Interpolated shading lights each triangle corner with the polygon's own normal (lecture: a
     // continuous surface then still looks faceted); the other models share indexed vertices.
-    const bool perCorner = scene.shading == Shading::Interpolated;
-    const bool perVertexLighting = scene.shading != Shading::Phong;
-    const std::size_t n = perCorner ? mesh.indices.size() : mesh.positions.size();
-    // Room in a full vertex pool comes from a flush: its time is the raster stage's.
-    const double rasterBefore = pipeline->stats().rasterSeconds;
-    const std::span<PipelineVertex> out = pipeline->vertexStorage(n);
-    const double flushSeconds = pipeline->stats().rasterSeconds - rasterBefore;
+    d.perCorner = scene.shading == Shading::Interpolated;
+    d.perVertexLighting = scene.shading != Shading::Phong;
     // The SIMD transform's inputs (indexed vertices: one per mesh vertex).
-    detail::TransformParams transform{};
-    std::copy_n(&viewFromObject[0][0], 16, transform.modelview);
-    std::copy_n(&clipFromView[0][0], 16, transform.projection);
-    std::copy_n(&nt.matrix[0][0], 9, transform.normal);
-    transform.rescale = nt.rescale;
-    transform.normalize = nt.normalize;
-    const bool simdTransform = options.simd && !perCorner;
-    // Chunks of vertices on every thread: transform and project (lighting waits for culling).
-    pipeline->parallelFor(n, 512, [&](std::size_t begin, std::size_t end) {
-      // The rest of a vertex (what the one-vertex code below sets besides positions and normal).
-      auto finish = [&](PipelineVertex& v, std::size_t src) {
-        v.color = mesh.colors.empty() ? obj.color : mesh.colors[src];
-        v.st = mesh.texcoords.empty() ? glm::vec2(0.0f) : mesh.texcoords[src];
-        if (!perVertexLighting) {
-          v.front = v.back = glm::vec4(1.0f);
-          v.frontSecondary = v.backSecondary = glm::vec3(0.0f);
-        }
-      };
-      if (simdTransform) {
-        constexpr std::size_t kBlock = 128;
-        alignas(64) float plane[10][kBlock];
-        const detail::TransformPlanes planes{plane[0], plane[1], plane[2], plane[3], plane[4],
-                                             plane[5], plane[6], plane[7], plane[8], plane[9]};
-        for (std::size_t first = begin; first < end; first += kBlock) {
-          const std::size_t m = std::min(kBlock, end - first);
-          detail::transformVertices(transform, &mesh.positions[first].x, &mesh.normals[first].x, m,
-                                    planes);
-          for (std::size_t k = 0; k < m; ++k) {
-            PipelineVertex& v = out[first + k];
-            v.pEye = {plane[0][k], plane[1][k], plane[2][k]};
-            v.nEye = {plane[3][k], plane[4][k], plane[5][k]};
-            v.clip = {plane[6][k], plane[7][k], plane[8][k], plane[9][k]};
-            finish(v, first + k);
-          }
-        }
-        pipeline->projectStored(begin, end);
-        return;
+    std::copy_n(&d.viewFromObject[0][0], 16, d.transform.modelview);
+    std::copy_n(&d.clipFromView[0][0], 16, d.transform.projection);
+    std::copy_n(&d.nt.matrix[0][0], 9, d.transform.normal);
+    d.transform.rescale = d.nt.rescale;
+    d.transform.normalize = d.nt.normalize;
+    d.simdTransform = options.simd && !d.perCorner;
+    d.lighting = {&state, scene.variant};
+    d.deferred = {&VertexLighting::light, &d.lighting};
+
+    Pipeline::BatchDraw& draw = batch[objectIndex];
+    draw.state = std::move(ps);
+    draw.vertexCount = d.perCorner ? mesh.indices.size() : mesh.positions.size();
+    // OpenGL's flat shading takes the last vertex's colour (the provoking vertex).
+    draw.provoking = 2;
+    draw.indices = d.perCorner ? std::span<const std::uint32_t>(corners.data(), draw.vertexCount)
+                               : std::span<const std::uint32_t>(mesh.indices);
+    draw.lighting = d.perVertexLighting ? &d.deferred : nullptr;
+  }
+
+  // Pipeline::FillVertices: the vertex stage of object `draw` for its vertices [begin, end):
+  // transform and normals (lighting waits for culling).
+  static void fill(void* context, std::size_t draw, std::size_t begin, std::size_t end,
+                   std::span<PipelineVertex> out) {
+    Impl& self = *static_cast<Impl*>(context);
+    const auto start = Clock::now();
+    const ObjectDraw& d = self.objectDraws[draw];
+    const Object& obj = *d.obj;
+    const Mesh& mesh = *d.mesh;
+    // The rest of a vertex (what the one-vertex code below sets besides positions and normal).
+    auto finish = [&](PipelineVertex& v, std::size_t src) {
+      v.color = mesh.colors.empty() ? obj.color : mesh.colors[src];
+      v.st = mesh.texcoords.empty() ? glm::vec2(0.0f) : mesh.texcoords[src];
+      if (!d.perVertexLighting) {
+        v.front = v.back = glm::vec4(1.0f);
+        v.frontSecondary = v.backSecondary = glm::vec3(0.0f);
       }
+    };
+    if (d.simdTransform) {
+      constexpr std::size_t kBlock = 128;
+      alignas(64) float plane[10][kBlock];
+      const detail::TransformPlanes planes{plane[0], plane[1], plane[2], plane[3], plane[4],
+                                           plane[5], plane[6], plane[7], plane[8], plane[9]};
+      for (std::size_t first = begin; first < end; first += kBlock) {
+        const std::size_t m = std::min(kBlock, end - first);
+        detail::transformVertices(d.transform, &mesh.positions[first].x, &mesh.normals[first].x, m,
+                                  planes);
+        for (std::size_t k = 0; k < m; ++k) {
+          PipelineVertex& v = out[first + k];
+          v.pEye = {plane[0][k], plane[1][k], plane[2][k]};
+          v.nEye = {plane[3][k], plane[4][k], plane[5][k]};
+          v.clip = {plane[6][k], plane[7][k], plane[8][k], plane[9][k]};
+          finish(v, first + k);
+        }
+      }
+    } else {
       for (std::size_t i = begin; i < end; ++i) {
-        const std::uint32_t src = perCorner ? mesh.indices[i] : std::uint32_t(i);
+        const std::uint32_t src = d.perCorner ? mesh.indices[i] : std::uint32_t(i);
         glm::vec3 nObject;
-        if (perCorner) {
+        if (d.perCorner) {
           const std::size_t t = i - i % 3;
           const glm::vec3& p0 = mesh.positions[mesh.indices[t]];
           const glm::vec3 face = glm::cross(mesh.positions[mesh.indices[t + 1]] - p0,
@@ -204,45 +232,53 @@ struct Renderer::Impl {
           nObject = mesh.normals[src];
         }
         PipelineVertex& v = out[i];
-        v.pEye = glm::vec3(viewFromObject * glm::vec4(mesh.positions[src], 1.0f));
-        v.nEye = transformNormal(nt, nObject);
-        v.clip = clipFromView * glm::vec4(v.pEye, 1.0f);
+        v.pEye = glm::vec3(d.viewFromObject * glm::vec4(mesh.positions[src], 1.0f));
+        v.nEye = transformNormal(d.nt, nObject);
+        v.clip = d.clipFromView * glm::vec4(v.pEye, 1.0f);
         finish(v, src);
       }
-      pipeline->projectStored(begin, end);
-    });
-    const Clock::time_point setup = Clock::now();
-    frame.vertexSeconds += std::chrono::duration<double>(setup - start).count() - flushSeconds;
-    vertexFlushSeconds += flushSeconds;
-
-    VertexLighting job{&state, scene.variant};
-    const Pipeline::DeferredLighting deferred{&VertexLighting::light, &job};
-    const Pipeline::DeferredLighting* lit = perVertexLighting ? &deferred : nullptr;
-    // OpenGL's flat shading takes the last vertex's colour (the provoking vertex).
-    if (perCorner) {
-      corners.resize(n);
-      for (std::size_t i = 0; i < n; ++i) corners[i] = std::uint32_t(i);
-      pipeline->drawStored(corners, 2, lit);
-    } else {
-      pipeline->drawStored(mesh.indices, 2, lit);
     }
-    frame.setupSeconds += secondsSince(setup);
-    frame.verticesIn += n;
+    self.fillNanoseconds.fetch_add((Clock::now() - start).count(), std::memory_order_relaxed);
   }
 
   const Framebuffer& render(const Scene& scene, RenderStats* stats) {
     validateScene(scene);
     prepare(scene);
     frame = {};
-    vertexFlushSeconds = 0.0;
     const PipelineStats before = pipeline->stats();
     // The previous frame was flushed: nothing is buffered, so the buffers clear directly.
     pipeline->clearColor(scene.clearColor, false);
     pipeline->clearDepth(scene.raster.clearDepth, false);
-    for (std::size_t o = 0; o < scene.objects.size(); ++o) submitObject(scene, o);
+    // Interpolated shading draws corners 0, 1, 2, … of each object (one vertex per corner).
+    std::size_t cornerCount = 0;
+    if (scene.shading == Shading::Interpolated) {
+      for (const Object& o : scene.objects)
+        cornerCount = std::max(cornerCount, o.mesh->indices.size());
+    }
+    if (corners.size() < cornerCount) {  // only grows
+      const std::size_t had = corners.size();
+      corners.resize(cornerCount);
+      for (std::size_t i = had; i < cornerCount; ++i) corners[i] = std::uint32_t(i);
+    }
+    const std::size_t objects = scene.objects.size();
+    if (objectDraws.size() < objects) objectDraws.resize(objects);  // only grow
+    if (batch.size() < objects) batch.resize(objects);
+    for (std::size_t o = 0; o < objects; ++o) {
+      prepareObject(scene, o);
+      frame.verticesIn += batch[o].vertexCount;
+    }
+    fillNanoseconds = 0;
+    const Clock::time_point start = Clock::now();
+    pipeline->drawBatch({batch.data(), objects}, &Impl::fill, this);
+    const double submitted = secondsSince(start);
+    // The vertex stage's share: its thread time over the threads (fills run on all of them).
+    const int threads = options.threads > 0
+                            ? options.threads
+                            : int(std::max(1u, std::thread::hardware_concurrency()));
+    frame.vertexSeconds = double(fillNanoseconds.load()) * 1e-9 / double(threads);
+    frame.setupSeconds = std::max(0.0, submitted - frame.vertexSeconds);
     // Large draws rasterize part of their triangles during submission: that counts as raster.
-    const double rasterDuringSetup =
-        pipeline->stats().rasterSeconds - before.rasterSeconds - vertexFlushSeconds;
+    const double rasterDuringSetup = pipeline->stats().rasterSeconds - before.rasterSeconds;
     pipeline->flush();
     if (stats != nullptr) {
       const PipelineStats s = pipeline->stats();
@@ -250,8 +286,9 @@ struct Renderer::Impl {
       // Binning runs in the flushes: it counts as setup work.
       const double binning = s.binningSeconds - before.binningSeconds;
       stats->rasterSeconds = s.rasterSeconds - before.rasterSeconds - binning;
-      // Deferred lighting runs inside submission: it counts as vertex work.
-      const double lit = s.lightingSeconds - before.lightingSeconds;
+      // Deferred lighting and projection run inside submission: they count as vertex work.
+      const double lit = s.lightingSeconds - before.lightingSeconds +
+                         (s.projectionSeconds - before.projectionSeconds);
       stats->vertexSeconds = frame.vertexSeconds + lit;
       stats->setupSeconds = std::max(0.0, frame.setupSeconds - rasterDuringSetup - lit) + binning;
       stats->verticesLit = s.verticesLit - before.verticesLit;

@@ -127,6 +127,35 @@ TEST(Raster, SimdTransformEqualsTheOneVertexTransform) {
   }
 }
 
+// Thirty objects: whole objects go to the threads (each transforms, stages and lights its own),
+// and the image is the one thread's, bit for bit, under every shading model.
+TEST(Raster, ManyObjectsRenderTheSameForAnyThreadCount) {
+  for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong, Shading::Interpolated}) {
+    Scene s = sphereScene(shading, 160);
+    const Object sphere = s.objects[0];
+    s.objects.clear();
+    for (int i = 0; i < 30; ++i) {
+      Object o = sphere;
+      o.worldFromObject =
+          glm::scale(glm::translate(glm::mat4(1.0f),
+                                    glm::vec3(float(i % 6) * 0.45f - 1.1f,
+                                              float(i / 6) * 0.45f - 0.9f, 0.1f * float(i % 3))),
+                     glm::vec3(0.3f));
+      o.front.setDiffuse(glm::vec4(float(i % 5) * 0.2f, 0.5f, 1.0f - float(i % 4) * 0.2f, 1.0f));
+      s.objects.push_back(o);
+    }
+    s.raster.cull = shading == Shading::Gouraud ? CullMode::Back : CullMode::None;
+    const Image one = render(s, {.threads = 1, .progress = {}});
+    std::size_t lit = 0;
+    for (const glm::u8vec4& p : one.pixels()) lit += p.r + p.g + p.b > 0;
+    EXPECT_GT(lit, one.pixels().size() / 4);
+    for (int threads : {2, 3, 8}) {
+      EXPECT_EQ(render(s, {.threads = threads, .progress = {}}), one)
+          << threads << " threads, shading " << int(shading);
+    }
+  }
+}
+
 TEST(Raster, FacingQuadHasTheAnalyticColour) {
   // A square filling the view, light 0 along +z, default material: 0.2·0.2 + 0.8 = 0.84 grey.
   Scene s;
