@@ -1345,30 +1345,57 @@ struct Pipeline::Impl {
                  d.lighting != nullptr);
       stats.trianglesIn += d.indices.size() / 3;
     }
-    std::atomic<std::size_t> next{0}, lit{0};
+    std::atomic<std::size_t> lit{0};
     std::atomic<std::int64_t> lightingNs{0}, projectionNs{0};
+    ensurePool();
+    // Thread t starts on the t-th part of the draws, then helps with the others' rest (as
+    // parallelFor): the same draws, pool slots and screen region stay with the same thread from
+    // frame to frame.
+    const auto parts = std::size_t(threads);
+    for (std::size_t p = 0; p < parts; ++p) cursors[p].next.store(0, std::memory_order_relaxed);
     auto worker = [&](int thread) {
-      for (std::size_t k; (k = next.fetch_add(1)) < g;) {
-        const Pipeline::BatchDraw& d = draws[i + k];
-        StageJob& job = groupJobs[k];
-        const std::size_t base = groupBases[k], n = d.vertexCount;
-        fill(context, i + k, 0, n, {vertexPool.data() + base, n});
-        const auto projecting = std::chrono::steady_clock::now();
-        projectRange(*job.s, base, n);
-        projectionNs.fetch_add((std::chrono::steady_clock::now() - projecting).count(),
-                               std::memory_order_relaxed);
-        if (job.mark) std::fill_n(lightMarks.begin() + std::ptrdiff_t(base), n, kUnneeded);
-        if (job.n > 0) stageRange(job, 0, job.n, std::uint32_t(thread));
-        if (d.lighting != nullptr && job.firstBad.load() == job.n) {
-          const auto start = std::chrono::steady_clock::now();
-          lit.fetch_add(lightRange(*d.lighting, base, n, 0, n), std::memory_order_relaxed);
-          lightingNs.fetch_add((std::chrono::steady_clock::now() - start).count(),
-                               std::memory_order_relaxed);
+      for (std::size_t t = 0; t < parts; ++t) {
+        const std::size_t p = (std::size_t(thread) + t) % parts;
+        const std::size_t partBegin = g * p / parts, partSize = g * (p + 1) / parts - partBegin;
+        for (std::size_t c; (c = cursors[p].next.fetch_add(1)) < partSize;) {
+          drawOneWhole(draws, i, partBegin + c, fill, context, thread, lit, lightingNs,
+                       projectionNs);
         }
       }
     };
-    ensurePool();
     pool->run(worker);
+    finishWhole(draws, i, g, firstTriangle, firstChunk, lit, lightingNs, projectionNs);
+  }
+
+  // One draw of a group of whole draws, on thread `thread`.
+  void drawOneWhole(std::span<const Pipeline::BatchDraw> draws, std::size_t i, std::size_t k,
+                    Pipeline::FillVertices fill, void* context, int thread,
+                    std::atomic<std::size_t>& lit, std::atomic<std::int64_t>& lightingNs,
+                    std::atomic<std::int64_t>& projectionNs) {
+    const Pipeline::BatchDraw& d = draws[i + k];
+    StageJob& job = groupJobs[k];
+    const std::size_t base = groupBases[k], n = d.vertexCount;
+    fill(context, i + k, 0, n, {vertexPool.data() + base, n});
+    const auto projecting = std::chrono::steady_clock::now();
+    projectRange(*job.s, base, n);
+    projectionNs.fetch_add((std::chrono::steady_clock::now() - projecting).count(),
+                           std::memory_order_relaxed);
+    if (job.mark) std::fill_n(lightMarks.begin() + std::ptrdiff_t(base), n, kUnneeded);
+    if (job.n > 0) stageRange(job, 0, job.n, std::uint32_t(thread));
+    if (d.lighting != nullptr && job.firstBad.load() == job.n) {
+      const auto start = std::chrono::steady_clock::now();
+      lit.fetch_add(lightRange(*d.lighting, base, n, 0, n), std::memory_order_relaxed);
+      lightingNs.fetch_add((std::chrono::steady_clock::now() - start).count(),
+                           std::memory_order_relaxed);
+    }
+  }
+
+  // After a group of whole draws (on the submitting thread): bad indices, clipping in order,
+  // the statistics.
+  void finishWhole(std::span<const Pipeline::BatchDraw> draws, std::size_t i, std::size_t g,
+                   std::size_t firstTriangle, std::size_t firstChunk,
+                   const std::atomic<std::size_t>& lit, const std::atomic<std::int64_t>& lightingNs,
+                   const std::atomic<std::int64_t>& projectionNs) {
     for (std::size_t k = 0; k < g; ++k) {
       StageJob& job = groupJobs[k];
       if (const std::size_t bad = job.firstBad.load(); bad < job.n) {
@@ -1376,8 +1403,7 @@ struct Pipeline::Impl {
         triangleCount = firstTriangle;
         stagedChunks.resize(firstChunk);
         poolUsed = groupBases[0];
-        for (std::size_t d = k; d < g; ++d) stats.trianglesIn -= draws[i + d].indices.size() / 3;
-        for (std::size_t d = 0; d < k; ++d) stats.trianglesIn -= draws[i + d].indices.size() / 3;
+        for (std::size_t d = 0; d < g; ++d) stats.trianglesIn -= draws[i + d].indices.size() / 3;
         const std::uint32_t* tri = job.indices + 3 * bad;
         const std::size_t vc = job.vertexCount;
         const int c = tri[0] >= vc ? 0 : tri[1] >= vc ? 1 : 2;
