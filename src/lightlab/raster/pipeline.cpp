@@ -1028,12 +1028,20 @@ struct Pipeline::Impl {
     job.flat = s.shadeMode == ShadeMode::Flat;
     job.checkWhileStaging = checkWhileStaging;
     job.mark = mark;
+    Triangle flags, flipped, back;
+    flags.set(state, pv, false, 0, true);
+    flipped.set(state, pv != 0 ? 3 - pv : pv, false, 0, true);
+    back.set(0, 0, true);
     job.params = {base,
                   std::uint32_t(vertexCount),
                   s.frontFace == FrontFace::CounterClockwise,
                   s.cull == CullMode::Front || s.cull == CullMode::FrontAndBack,
                   s.cull == CullMode::Back || s.cull == CullMode::FrontAndBack,
-                  s.twoSide};
+                  s.twoSide,
+                  flags.bits,
+                  flipped.bits,
+                  back.bits,
+                  Triangle::kMaskShift};
     job.ready = 0;
     job.needsClipping = 0;
     job.firstBad = n;
@@ -1098,10 +1106,12 @@ struct Pipeline::Impl {
       // Blocks of triangles through the SIMD staging; what it leaves, one at a time.
       constexpr std::size_t kBlock = 256;
       alignas(64) std::int32_t plane[12][kBlock];
+      alignas(64) std::uint32_t word[4][kBlock];
       alignas(64) std::int32_t keptList[kBlock + 16];
-      const detail::StagedPlanes planes{keptList, plane[0],  plane[1], plane[2], plane[3],
-                                        plane[4], plane[5],  plane[6], plane[7], plane[8],
-                                        plane[9], plane[10], plane[11]};
+      const detail::StagedPlanes planes{keptList, plane[0],  plane[1],  plane[2], plane[3],
+                                        plane[4], plane[5],  plane[6],  plane[7], plane[8],
+                                        plane[9], plane[10], plane[11], word[0],  word[1],
+                                        word[2],  word[3]};
       for (std::size_t i = begin; i < end;) {
         const std::size_t m = std::min(kBlock, end - i);
         std::size_t listed = 0;
@@ -1119,7 +1129,6 @@ struct Pipeline::Impl {
             continue;
           }
           const std::uint32_t* tri = job.indices + 3 * (i + k);
-          const bool flipped = (code >> detail::kStageFlippedBit & 1) != 0;
           Triangle t;
           t.fixed.x[0] = planes.x0[k], t.fixed.x[1] = planes.x1[k];
           t.fixed.x[2] = planes.x2[k];
@@ -1128,12 +1137,8 @@ struct Pipeline::Impl {
           t.fixed.minX = planes.minX[k], t.fixed.minY = planes.minY[k];
           t.fixed.maxX = planes.maxX[k], t.fixed.maxY = planes.maxY[k];
           t.fixed.area2 = planes.area2[k];
-          t.v[0] = job.base + tri[0];
-          t.v[1] = job.base + (flipped ? tri[2] : tri[1]);
-          t.v[2] = job.base + (flipped ? tri[1] : tri[2]);
-          t.set(job.state, flipped && pv != 0 ? 3 - pv : pv,
-                (code >> detail::kStageBackBit & 1) != 0,
-                std::uint32_t(code) >> detail::kStageMaskShift & 0xfff, true);
+          t.v[0] = planes.v0[k], t.v[1] = planes.v1[k], t.v[2] = planes.v2[k];
+          t.bits = planes.flags[k];
           triangles[kept] = t;
           keepReady(t, tri);
         }

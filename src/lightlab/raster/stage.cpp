@@ -138,11 +138,7 @@ std::size_t StageKernel(const StageParams& q, const std::int64_t* projected,
     // The verdict: whatever is clipped, or not small and not culled, is left to the caller.
     const MI dropped =
         hn::Or(hn::Or(empty, culled), hn::And(small, hn::Or(hn::Eq(a, zero), hn::Eq(mask, zero))));
-    const VI ready = hn::Set(di, kStageReady) |
-                     hn::IfThenElseZero(flipped, hn::Set(di, 1 << kStageFlippedBit)) |
-                     hn::IfThenElseZero(useBack, hn::Set(di, 1 << kStageBackBit)) |
-                     hn::ShiftLeft<kStageMaskShift>(mask);
-    VI code = hn::IfThenElse(small, ready, hn::Set(di, kStageSlow));
+    VI code = hn::IfThenElse(small, hn::Set(di, kStageReady), hn::Set(di, kStageSlow));
     code = hn::IfThenElse(dropped, hn::Set(di, kStageDropped), code);
     code = hn::IfThenElse(clipped, hn::Set(di, kStageSlow), code);
     code = hn::IfThenElse(bad, hn::Set(di, kStageBad), code);
@@ -161,6 +157,17 @@ std::size_t StageKernel(const StageParams& q, const std::int64_t* projected,
     hn::StoreU(maxX, di, out.maxX + i);
     hn::StoreU(maxY, di, out.maxY + i);
     hn::StoreU(hn::IfThenElse(flipped, zero - a, a), di, out.area2 + i);
+    const hn::Vec<DU> f1 = hn::BitCast(du, hn::IfThenElse(flipped, v2, v1));
+    const hn::Vec<DU> f2 = hn::BitCast(du, hn::IfThenElse(flipped, v1, v2));
+    hn::StoreU(hn::BitCast(du, v0), du, out.v0 + i);
+    hn::StoreU(f1, du, out.v1 + i);
+    hn::StoreU(f2, du, out.v2 + i);
+    const auto flippedU = hn::RebindMask(du, flipped);
+    const hn::Vec<DU> flags =
+        hn::Or(hn::Or(hn::IfThenElse(flippedU, hn::Set(du, q.flagsFlipped), hn::Set(du, q.flags)),
+                      hn::IfThenElseZero(hn::RebindMask(du, useBack), hn::Set(du, q.backFlag))),
+               hn::ShiftLeftSame(hn::BitCast(du, mask), q.maskShift));
+    hn::StoreU(flags, du, out.flags + i);
   }
   keptCount = kept;
   return i;

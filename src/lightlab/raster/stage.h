@@ -24,6 +24,10 @@ struct StageParams {
   bool ccwFront;              ///< counter-clockwise polygons face front
   bool cullFront, cullBack;   ///< which facing is culled (both for front-and-back)
   bool twoSide;               ///< back-facing polygons take the back colours
+  /// The triangle's flag word (the pipeline's layout): for the vertex order kept and for the
+  /// flipped one, and the bits that a back-facing colour choice and the coverage mask add.
+  std::uint32_t flags, flagsFlipped, backFlag;
+  int maskShift;
 };
 
 /// A triangle's verdict, in stageSmall's `code`.
@@ -31,20 +35,20 @@ enum StageCode : std::int32_t {
   kStageSlow = 0,     ///< not decided here: stage it one at a time
   kStageDropped = 1,  ///< culled, zero area or no pixel centre covered
   kStageBad = 2,      ///< an index is not below vertexCount
-  kStageReady = 4,    ///< set up: the bits below and the planes hold the triangle
+  kStageReady = 4,    ///< set up: the planes hold the triangle
 };
-inline constexpr int kStageFlippedBit = 3;  ///< the vertex order became 0, 2, 1
-inline constexpr int kStageBackBit = 4;     ///< back-facing under two-sided colour selection
-inline constexpr int kStageMaskShift = 8;   ///< 12 bits: coverageMask
 
-/// Per triangle (indexed as in the block): its code and, where ready, its FixedTriangle:
-/// coordinates in counter-clockwise order, pixel bounds and twice the area.
+/// Per triangle (indexed as in the block): its code and, where ready, its FixedTriangle
+/// (coordinates in counter-clockwise order, pixel bounds, twice the area), its pool indices in
+/// that order and its flag word.
 struct StagedPlanes {
   std::int32_t* kept;  ///< in order, the triangles not dropped (n + 16 entries of room)
   std::int32_t* code;
   std::int32_t *x0, *y0, *x1, *y1, *x2, *y2;
   std::int32_t *minX, *minY, *maxX, *maxY;
   std::int32_t* area2;
+  std::uint32_t *v0, *v1, *v2;  ///< pool indices, in the counter-clockwise order
+  std::uint32_t* flags;         ///< the flag word (StageParams' layout)
 };
 
 /// Stages triangles [0, n) of `indices` (three per triangle) against `projected`, the pool's
