@@ -1100,7 +1100,7 @@ struct Pipeline::Impl {
       ++kept;
       if (job.mark) mark(job.base + tri[0]), mark(job.base + tri[1]), mark(job.base + tri[2]);
     };
-    if (!simd) {
+    if (!simd || end - begin < 16) {  // (fewer than a vector of lanes: one at a time)
       for (std::size_t i = begin; i < end; ++i) one(i);
     } else {
       // Blocks of triangles through the SIMD staging; what it leaves, one at a time.
