@@ -994,7 +994,6 @@ struct Pipeline::Impl {
     const PipelineState* s = nullptr;
     std::uint32_t state = 0;
     const std::uint32_t* indices = nullptr;
-    std::size_t first = 0;  // of the piece's first triangle in the draw (for error messages)
     std::size_t n = 0, start = 0, chunkBase = 0, chunks = 0;
     std::uint32_t base = 0;  // pool index of the draw's vertex 0
     std::size_t vertexCount = 0;
@@ -1012,7 +1011,6 @@ struct Pipeline::Impl {
     job.s = &s;
     job.state = state;
     job.indices = indices + 3 * first;
-    job.first = first;
     job.n = n;
     job.start = addTriangles(n);
     // Each chunk of kStageChunk triangles keeps what stays — triangles set up, and those to
@@ -2581,6 +2579,10 @@ void Pipeline::drawStored(std::span<const std::uint32_t> indices, int provoking,
     m.poolUsed = m.storedBase;  // the stored vertices are dropped with the draw
     throw;
   }
+}
+
+int Pipeline::threads() const {
+  return impl_->threads;
 }
 
 void Pipeline::drawBatch(std::span<const BatchDraw> draws, FillVertices fill, void* context) {

@@ -253,6 +253,8 @@ class Pipeline {
   using FillVertices = void (*)(void* context, std::size_t draw, std::size_t begin, std::size_t end,
                                 std::span<PipelineVertex> storage);
   void drawBatch(std::span<const BatchDraw> draws, FillVertices fill, void* context);
+  /// The threads that draw (PipelineOptions::threads, or every hardware thread for 0).
+  int threads() const;
 
   /// Runs f(begin, end) over [0, count) in chunks of `grain`, on the pipeline's worker threads
   /// and the caller (vertex stages feeding this pipeline use it); returns when all are done.

@@ -6,7 +6,6 @@
 #include <memory>
 #include <optional>
 #include <span>
-#include <thread>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -272,9 +271,7 @@ struct Renderer::Impl {
     pipeline->drawBatch({batch.data(), objects}, &Impl::fill, this);
     const double submitted = secondsSince(start);
     // The vertex stage's share: its thread time over the threads (fills run on all of them).
-    const int threads = options.threads > 0
-                            ? options.threads
-                            : int(std::max(1u, std::thread::hardware_concurrency()));
+    const int threads = pipeline->threads();
     frame.vertexSeconds = double(fillNanoseconds.load()) * 1e-9 / double(threads);
     frame.setupSeconds = std::max(0.0, submitted - frame.vertexSeconds);
     // Large draws rasterize part of their triangles during submission: that counts as raster.
