@@ -6,6 +6,7 @@
 // llvmpipe child, so on a noisy machine both renderers see the same stretch of noise, and the
 // llvmpipe/lightlab ratio is taken per round. Out come three tables (speed and agreement, thread
 // scaling, lightlab's stages against the machine's peak FLOP/s), optionally JSON and the images.
+#include <malloc.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -166,6 +167,14 @@ RunResult measure(const BenchScene& b, Engine engine, int threads, const Options
                   FrameTimes& times, Image& image) {
   RunResult r;
   const Scene scene = makeScene(b, o);
+  // llvmpipe's draw module mallocs and frees vertex buffers on every draw. With glibc's default
+  // trim threshold the freed top of the heap often goes back to the kernel (brk) and the next
+  // draw faults it in again; on a virtual machine each trim also costs a TLB shootdown on every
+  // CPU. Whether that happens depends on the allocation history, so llvmpipe's frame on `vertex`
+  // flipped between ~115 and ~300 ms from run to run. Keeping the heap from here on (after the
+  // scene is built) puts it in its fast mode every time. lightlab allocates nothing per frame;
+  // both children get the same setting.
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   r.width = scene.width;
   r.height = scene.height;
   std::vector<double>& ms = times.ms;
