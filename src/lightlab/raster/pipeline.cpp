@@ -26,6 +26,7 @@
 #include "lightlab/lighting/shade.h"
 #include "lightlab/raster/project.h"
 #include "lightlab/raster/setup.h"
+#include "lightlab/raster/small.h"
 #include "lightlab/raster/span.h"
 #include "lightlab/raster/stage.h"
 #include "lightlab/raster/texture.h"
@@ -1839,6 +1840,7 @@ struct Pipeline::Impl {
       prefetchLines(&fb.depth[row], bytes);
       prefetchLines(&fb.color[row], bytes);
     }
+    SmallQueue small;
     for (std::size_t b = 0; b < bin.size(); ++b) {
       // Small triangles are latency-bound: fetch the triangles a few entries ahead, and the
       // vertices of those a little closer.
@@ -1860,6 +1862,11 @@ struct Pipeline::Impl {
         y1 = int(std::min<std::int64_t>(y1, std::int64_t{r.y} + r.height - 1));
         if (x0 > x1 || y0 > y1) continue;
       }
+      if (kind == kTriangle && simd && batchesSmall(triangles[index], s)) {
+        count += queueSmall(small, triangles[index], s, x0, y0, x1, y1);
+        continue;
+      }
+      if (small.n != 0) count += drawSmall(small);
       switch (kind) {
         case kTriangle:
           count += s.shadeMode == ShadeMode::PerPixel
@@ -1880,7 +1887,74 @@ struct Pipeline::Impl {
         }
       }
     }
+    if (small.n != 0) count += drawSmall(small);
     fragments += count;
+  }
+
+  // Triangles that rasterizeSmall would draw, queued in a tile's order: detail::shadeSmall
+  // computes their pixels' depths and colours a batch at a time, drawSmall tests and writes them
+  // in order (the same pixels as one triangle at a time).
+  struct SmallQueue {
+    detail::SmallBatch batch;
+    const PipelineState* state[detail::kSmallBatch];
+    std::size_t n = 0;
+    bool smooth = false;
+    detail::SmallShaded shaded;
+  };
+  static bool batchesSmall(const Triangle& t, const PipelineState& s) {
+    return t.hasMask() && !s.texture && glm::all(s.colorMask) &&
+           (s.shadeMode == ShadeMode::Flat || (s.shadeMode == ShadeMode::Smooth && !s.colorSum));
+  }
+  // Queues t's pixels within [x0, x1] × [y0, y1]; returns the pixels a full batch drew.
+  std::size_t queueSmall(SmallQueue& q, const Triangle& t, const PipelineState& s, int x0, int y0,
+                         int x1, int y1) {
+    const std::uint32_t mask = clipMask(t.fixed, t.mask(), x0, y0, x1, y1);
+    if (mask == 0) return 0;
+    const bool smooth = s.shadeMode == ShadeMode::Smooth;
+    std::size_t count = 0;
+    if (q.n != 0 && q.smooth != smooth) count = drawSmall(q);
+    q.smooth = smooth;
+    detail::SmallBatch& d = q.batch;
+    const std::size_t i = q.n;
+    for (int k = 0; k < 3; ++k) d.x[k][i] = t.fixed.x[k], d.y[k][i] = t.fixed.y[k];
+    d.minX[i] = t.fixed.minX;
+    d.minY[i] = t.fixed.minY;
+    d.area2[i] = std::int32_t(t.fixed.area2);
+    d.mask[i] = mask;
+    for (int k = 0; k < 3; ++k) {
+      const RasterVertex& r = rasterVertices[t.v[k]];
+      d.vertex[k][0][i] = r.window.x;
+      d.vertex[k][1][i] = r.window.y;
+      d.vertex[k][2][i] = r.window.z;
+      d.vertex[k][3][i] = r.invW;
+      if (smooth) {
+        const glm::vec4& c = primaryOf(t, t.v[k]);
+        for (int ch = 0; ch < 4; ++ch) d.vertex[k][4 + ch][i] = c[ch];
+      }
+    }
+    if (!smooth) d.flatWord[i] = flatWordOf(t, s);
+    q.state[q.n] = &s;
+    if (++q.n == detail::kSmallBatch) count += drawSmall(q);
+    return count;
+  }
+  std::size_t drawSmall(SmallQueue& q) {
+    detail::shadeSmall(q.batch, q.n, q.smooth, q.shaded);
+    auto* color = reinterpret_cast<std::uint32_t*>(fb.color.data());
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < q.n; ++i) {
+      const PipelineState& s = *q.state[i];
+      const int minX = q.batch.minX[i], minY = q.batch.minY[i];
+      std::size_t j = i;
+      for (std::uint32_t bits = q.batch.mask[i]; bits != 0;
+           bits &= bits - 1, j += detail::kSmallBatch) {
+        const int b = __builtin_ctz(bits), r = b / 3, c = b - 3 * r;
+        const std::size_t p = std::size_t(minY + r) * std::size_t(fb.width) + std::size_t(minX + c);
+        if (depthTest(s, p, q.shaded.depth[j])) color[p] = q.shaded.word[j];
+        ++count;
+      }
+    }
+    q.n = 0;
+    return count;
   }
 
   // Every plane of a triangle is evaluated from one reference pixel of the triangle (not of the

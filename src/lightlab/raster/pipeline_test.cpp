@@ -8,6 +8,7 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -598,6 +599,66 @@ TEST(Pipeline, NarrowTrianglesWriteTheBytesOfTheMaskedPath) {
         drawn += plain.first[i] != glm::u8vec4(0);
       }
       EXPECT_GT(drawn, plain.first.size() / 2);
+    }
+  }
+}
+
+// Small triangles are shaded a batch at a time (detail::shadeSmall) and tested and written in
+// their order; without SIMD one at a time (rasterizeSmall). Both write the same bytes and depths
+// through state changes within a batch (depth function, depth mask, scissor, flat and smooth
+// shading), larger triangles and colour-masked ones between them, on every target and for one or
+// two threads.
+TEST(Pipeline, SmallTriangleBatchesDrawWhatOneAtATimeDraws) {
+  for (const std::int64_t target : simd::targets()) {
+    const simd::ForceTarget force(target);
+    for (const int threads : {1, 2}) {
+      auto draw = [threads](bool simd) {
+        Framebuffer fb(83, 61);
+        Pipeline p(fb, {.threads = threads, .progress = {}, .simd = simd});
+        std::mt19937 rng(11);
+        std::uniform_real_distribution<float> at(-1.0f, 1.0f), small(-0.05f, 0.05f),
+            large(-0.4f, 0.4f), c(-0.2f, 1.2f), w(0.5f, 2.0f);
+        std::uniform_int_distribution<int> pick(0, 99);
+        const DepthFunc funcs[] = {DepthFunc::Less, DepthFunc::LessEqual, DepthFunc::Greater,
+                                   DepthFunc::Always, DepthFunc::NotEqual};
+        PipelineState s = stateFor(fb);
+        s.depthTest = true;
+        s.colorSum = false;
+        s.twoSide = true;
+        for (int i = 0; i < 12000; ++i) {
+          if (pick(rng) < 4) {  // a state change now and then
+            s.depthFunc = funcs[pick(rng) % 5];
+            s.depthMask = pick(rng) % 4 != 0;
+            s.shadeMode = pick(rng) % 3 == 0 ? ShadeMode::Flat : ShadeMode::Smooth;
+            s.colorMask = glm::bvec4(true, true, true, pick(rng) % 6 != 0);
+            s.scissor = pick(rng) % 3 == 0 ? std::optional<PixelRect>(PixelRect{9, 7, 50, 41})
+                                           : std::nullopt;
+            p.setState(s);
+          }
+          const bool big = pick(rng) < 3;
+          const float x = at(rng), y = at(rng);
+          PipelineVertex v[3];
+          for (PipelineVertex& u : v) {
+            const float ww = w(rng);
+            const float dx = big ? large(rng) : small(rng), dy = big ? large(rng) : small(rng);
+            u.clip = {(x + dx) * ww, (y + dy) * ww, at(rng) * 0.9f * ww, ww};
+            u.front = {c(rng), c(rng), c(rng), c(rng)};
+            u.back = {c(rng), c(rng), c(rng), c(rng)};
+          }
+          p.triangle(v[0], v[1], v[2]);
+        }
+        p.flush();
+        return std::pair(p.framebuffer().color, p.framebuffer().depth);
+      };
+      const auto batched = draw(true), single = draw(false);
+      EXPECT_EQ(batched.second, single.second) << simd::targetName(target) << " " << threads;
+      std::size_t drawn = 0;
+      for (std::size_t i = 0; i < batched.first.size(); ++i) {
+        ASSERT_EQ(batched.first[i], single.first[i])
+            << "pixel " << i << " " << simd::targetName(target) << " " << threads;
+        drawn += batched.first[i] != glm::u8vec4(0);
+      }
+      EXPECT_GT(drawn, batched.first.size() / 2);
     }
   }
 }

@@ -1,0 +1,125 @@
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "lightlab/raster/small.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+#include "lightlab/raster/setup.h"
+#include "lightlab/raster/small.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace lightlab::raster::detail {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+using DI = hn::ScalableTag<std::int32_t>;
+using DF = hn::RebindToFloat<DI>;
+using VI = hn::Vec<DI>;
+using VF = hn::Vec<DF>;
+
+// The edge functions (smallEdges) and every product below are exact integers in float: a
+// triangle with small bounds spans under 4 pixels across and 5 up, so in 1/256 pixel each value
+// within its bounds stays below 2^23. The rest follows rasterizeSmall operation for operation.
+void ShadeSmallKernel(const SmallBatch& batch, std::size_t n, bool smooth, SmallShaded& out) {
+  const DI di;
+  const DF df;
+  const std::size_t lanes = hn::Lanes(di);
+  const VI zero = hn::Zero(di);
+  const VF zeroF = hn::Zero(df), oneF = hn::Set(df, 1.0f), half = hn::Set(df, 0.5f);
+  const VF sub = hn::Set(df, float(kSubpixelOne)), f255 = hn::Set(df, 255.0f);
+  for (std::size_t first = 0; first < n; first += lanes) {
+    const std::size_t here = std::min(lanes, n - first);
+    auto ints = [&](const std::int32_t* p) { return hn::Load(di, p + first); };
+    auto value = [&](int v, int k) { return hn::Load(df, batch.vertex[v][k] + first); };
+    VI x[3], y[3];
+    for (int k = 0; k < 3; ++k) x[k] = ints(batch.x[k]), y[k] = ints(batch.y[k]);
+    const VI minX = ints(batch.minX), minY = ints(batch.minY);
+    // Lanes past n shade nothing.
+    VI mask = hn::IfThenElseZero(
+        hn::FirstN(di, here),
+        hn::BitCast(di, hn::Load(hn::RebindToUnsigned<DI>(), batch.mask + first)));
+    // Edge k from vertex j = (k+1)%3 to l = (k+2)%3 at the centre of pixel (minX, minY), and its
+    // change per pixel right and per row up.
+    const VI px = hn::ShiftLeft<kSubpixelBits>(minX) + hn::Set(di, std::int32_t(kSubpixelOne / 2));
+    const VI py = hn::ShiftLeft<kSubpixelBits>(minY) + hn::Set(di, std::int32_t(kSubpixelOne / 2));
+    VF edge[3], stepX[3], stepY[3], z[3];
+    for (int k = 0; k < 3; ++k) {
+      const int j = (k + 1) % 3, l = (k + 2) % 3;
+      const VF dx = hn::ConvertTo(df, x[l] - x[j]), dy = hn::ConvertTo(df, y[l] - y[j]);
+      edge[k] = hn::ConvertTo(df, py - y[j]) * dx - hn::ConvertTo(df, px - x[j]) * dy;
+      stepX[k] = (zeroF - dy) * sub;
+      stepY[k] = dx * sub;
+      z[k] = value(k, 2);
+    }
+    const VF invArea2 = oneF / hn::ConvertTo(df, ints(batch.area2));
+    // Smooth: the weights' planes (edgePlanesOf), 1/w and the colours relative to vertex 0.
+    VF plane[3][3], invW[3], a0[4], d1[4], d2[4];
+    VI flat = zero;
+    if (smooth) {
+      VF wx[3], wy[3];
+      for (int k = 0; k < 3; ++k) wx[k] = value(k, 0), wy[k] = value(k, 1), invW[k] = value(k, 3);
+      for (int k = 0; k < 3; ++k) {
+        const int a = (k + 1) % 3, b = (k + 2) % 3;
+        plane[k][0] = wy[a] - wy[b];
+        plane[k][1] = wx[b] - wx[a];
+        plane[k][2] = wx[a] * wy[b] - wx[b] * wy[a];
+      }
+      for (int c = 0; c < 4; ++c) {
+        const VF c0 = value(0, 4 + c);
+        a0[c] = c0;
+        d1[c] = value(1, 4 + c) - c0;
+        d2[c] = value(2, 4 + c) - c0;
+      }
+    } else {
+      flat = hn::BitCast(di, hn::Load(hn::RebindToUnsigned<DI>(), batch.flatWord + first));
+    }
+    for (int pass = 0; !hn::AllTrue(di, hn::Eq(mask, zero)); ++pass) {
+      // The lowest bit left: its index from the exponent of its value in float.
+      const VI low = hn::And(mask, zero - mask);
+      mask = hn::AndNot(low, mask);
+      const VI bit = hn::ShiftRight<23>(hn::BitCast(di, hn::ConvertTo(df, low))) - hn::Set(di, 127);
+      const VI row = hn::ShiftRight<5>(bit * hn::Set(di, 11));  // bit / 3 for bit < 12
+      const VI col = bit - row * hn::Set(di, 3);
+      const VF rowF = hn::ConvertTo(df, row), colF = hn::ConvertTo(df, col);
+      VF e[3];
+      for (int k = 0; k < 3; ++k) e[k] = edge[k] + colF * stepX[k] + rowF * stepY[k];
+      const VF depth = (e[0] * z[0] + e[1] * z[1] + e[2] * z[2]) * invArea2;
+      hn::Store(depth, df, out.depth + std::size_t(pass) * kSmallBatch + first);
+      VI words = flat;
+      if (smooth) {
+        const VF xs = hn::ConvertTo(df, minX + col) + half;
+        const VF ys = hn::ConvertTo(df, minY + row) + half;
+        VF b[3];
+        for (int k = 0; k < 3; ++k) {
+          b[k] = (plane[k][0] * xs + plane[k][1] * ys + plane[k][2]) * invW[k];
+        }
+        const VF sum = oneF / (b[0] + b[1] + b[2]);
+        b[1] = b[1] * sum;
+        b[2] = b[2] * sum;
+        VI bytes[4];
+        for (int c = 0; c < 4; ++c) {
+          const VF v = a0[c] + d1[c] * b[1] + d2[c] * b[2];
+          bytes[c] = hn::NearestInt(hn::Min(hn::Max(v, zeroF), oneF) * f255);
+        }
+        words = hn::Or(hn::Or(bytes[0], hn::ShiftLeft<8>(bytes[1])),
+                       hn::Or(hn::ShiftLeft<16>(bytes[2]), hn::ShiftLeft<24>(bytes[3])));
+      }
+      hn::Store(
+          words, di,
+          reinterpret_cast<std::int32_t*>(out.word) + std::size_t(pass) * kSmallBatch + first);
+    }
+  }
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace lightlab::raster::detail
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace lightlab::raster::detail {
+HWY_EXPORT(ShadeSmallKernel);
+
+void shadeSmall(const SmallBatch& batch, std::size_t n, bool smooth, SmallShaded& out) {
+  HWY_DYNAMIC_DISPATCH(ShadeSmallKernel)(batch, n, smooth, out);
+}
+}  // namespace lightlab::raster::detail
+#endif  // HWY_ONCE
