@@ -1104,13 +1104,14 @@ struct Pipeline::Impl {
     } else {
       // Blocks of triangles through the SIMD staging; what it leaves, one at a time.
       constexpr std::size_t kBlock = 256;
-      alignas(64) std::int32_t plane[12][kBlock];
-      alignas(64) std::uint32_t word[4][kBlock];
+      alignas(64) std::int32_t quarter[4][4 * kBlock];
+      alignas(64) std::int32_t code[kBlock];
       alignas(64) std::int32_t keptList[kBlock + 16];
-      const detail::StagedPlanes planes{keptList, plane[0],  plane[1],  plane[2], plane[3],
-                                        plane[4], plane[5],  plane[6],  plane[7], plane[8],
-                                        plane[9], plane[10], plane[11], word[0],  word[1],
-                                        word[2],  word[3]};
+      const detail::StagedPlanes planes{
+          keptList, code, {quarter[0], quarter[1], quarter[2], quarter[3]}};
+      static_assert(sizeof(Triangle) == 4 * detail::kRecordWords &&
+                    offsetof(Triangle, fixed) == 0 && offsetof(FixedTriangle, area2) == 40 &&
+                    offsetof(Triangle, v) == 48 && offsetof(Triangle, bits) == 60);
       for (std::size_t i = begin; i < end;) {
         const std::size_t m = std::min(kBlock, end - i);
         std::size_t listed = 0;
@@ -1118,26 +1119,18 @@ struct Pipeline::Impl {
             detail::stageSmall(job.params, projectedWords, job.indices + 3 * i, m, planes, listed);
         for (std::size_t j = 0; j < listed; ++j) {
           const auto k = std::size_t(keptList[j]);
-          const std::int32_t code = planes.code[k];
-          if (code == detail::kStageSlow) {
+          if (code[k] == detail::kStageSlow) {
             one(i + k);
             continue;
           }
-          if (code == detail::kStageBad) {
+          if (code[k] == detail::kStageBad) {
             keepLowest(job.firstBad, i + k);
             continue;
           }
           const std::uint32_t* tri = job.indices + 3 * (i + k);
           Triangle t;
-          t.fixed.x[0] = planes.x0[k], t.fixed.x[1] = planes.x1[k];
-          t.fixed.x[2] = planes.x2[k];
-          t.fixed.y[0] = planes.y0[k], t.fixed.y[1] = planes.y1[k];
-          t.fixed.y[2] = planes.y2[k];
-          t.fixed.minX = planes.minX[k], t.fixed.minY = planes.minY[k];
-          t.fixed.maxX = planes.maxX[k], t.fixed.maxY = planes.maxY[k];
-          t.fixed.area2 = planes.area2[k];
-          t.v[0] = planes.v0[k], t.v[1] = planes.v1[k], t.v[2] = planes.v2[k];
-          t.bits = planes.flags[k];
+          auto* bytes = reinterpret_cast<unsigned char*>(&t);
+          for (int q = 0; q < 4; ++q) std::memcpy(bytes + 16 * q, quarter[q] + 4 * k, 16);
           triangles[kept] = t;
           keepReady(t, tri);
         }
@@ -1914,25 +1907,21 @@ struct Pipeline::Impl {
     std::size_t count = 0;
     if (q.n != 0 && q.smooth != smooth) count = drawSmall(q);
     q.smooth = smooth;
+    // Whole 16-byte pieces of the triangle's and its vertices' records (SmallBatch's layout).
     detail::SmallBatch& d = q.batch;
-    const std::size_t i = q.n;
-    for (int k = 0; k < 3; ++k) d.x[k][i] = t.fixed.x[k], d.y[k][i] = t.fixed.y[k];
-    d.minX[i] = t.fixed.minX;
-    d.minY[i] = t.fixed.minY;
-    d.area2[i] = std::int32_t(t.fixed.area2);
-    d.mask[i] = mask;
+    const std::size_t i = 4 * q.n;
+    static_assert(offsetof(FixedTriangle, minY) == 28 && offsetof(RasterVertex, invW) == 12 &&
+                  offsetof(RasterVertex, front) == 16);
+    std::memcpy(d.edges[0] + i, &t.fixed, 16);
+    std::memcpy(d.edges[1] + i, t.fixed.y + 1, 16);
+    const std::int32_t rest[4] = {std::int32_t(t.fixed.area2), std::int32_t(mask),
+                                  smooth ? 0 : std::int32_t(flatWordOf(t, s)), 0};
+    std::memcpy(d.rest + i, rest, 16);
     for (int k = 0; k < 3; ++k) {
       const RasterVertex& r = rasterVertices[t.v[k]];
-      d.vertex[k][0][i] = r.window.x;
-      d.vertex[k][1][i] = r.window.y;
-      d.vertex[k][2][i] = r.window.z;
-      d.vertex[k][3][i] = r.invW;
-      if (smooth) {
-        const glm::vec4& c = primaryOf(t, t.v[k]);
-        for (int ch = 0; ch < 4; ++ch) d.vertex[k][4 + ch][i] = c[ch];
-      }
+      std::memcpy(d.vertex[k][0] + i, &r, 16);
+      if (smooth) std::memcpy(d.vertex[k][1] + i, &primaryOf(t, t.v[k]), 16);
     }
-    if (!smooth) d.flatWord[i] = flatWordOf(t, s);
     q.state[q.n] = &s;
     if (++q.n == detail::kSmallBatch) count += drawSmall(q);
     return count;
@@ -1943,9 +1932,9 @@ struct Pipeline::Impl {
     std::size_t count = 0;
     for (std::size_t i = 0; i < q.n; ++i) {
       const PipelineState& s = *q.state[i];
-      const int minX = q.batch.minX[i], minY = q.batch.minY[i];
+      const int minX = q.batch.edges[1][4 * i + 2], minY = q.batch.edges[1][4 * i + 3];
       std::size_t j = i;
-      for (std::uint32_t bits = q.batch.mask[i]; bits != 0;
+      for (auto bits = std::uint32_t(q.batch.rest[4 * i + 1]); bits != 0;
            bits &= bits - 1, j += detail::kSmallBatch) {
         const int b = __builtin_ctz(bits), r = b / 3, c = b - 3 * r;
         const std::size_t p = std::size_t(minY + r) * std::size_t(fb.width) + std::size_t(minX + c);

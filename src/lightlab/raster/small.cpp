@@ -28,49 +28,52 @@ void ShadeSmallKernel(const SmallBatch& batch, std::size_t n, bool smooth, Small
   const VF sub = hn::Set(df, float(kSubpixelOne)), f255 = hn::Set(df, 255.0f);
   for (std::size_t first = 0; first < n; first += lanes) {
     const std::size_t here = std::min(lanes, n - first);
-    auto ints = [&](const std::int32_t* p) { return hn::Load(di, p + first); };
-    auto value = [&](int v, int k) { return hn::Load(df, batch.vertex[v][k] + first); };
-    VI x[3], y[3];
-    for (int k = 0; k < 3; ++k) x[k] = ints(batch.x[k]), y[k] = ints(batch.y[k]);
-    const VI minX = ints(batch.minX), minY = ints(batch.minY);
+    auto quad = [&](const std::int32_t* p, VI& a, VI& b, VI& c, VI& d) {
+      hn::LoadInterleaved4(di, p + 4 * first, a, b, c, d);
+    };
+    VI x[3], y[3], minX, minY, area2, mask, flat, unused;
+    quad(batch.edges[0], x[0], x[1], x[2], y[0]);
+    quad(batch.edges[1], y[1], y[2], minX, minY);
+    quad(batch.rest, area2, mask, flat, unused);
+    (void)unused;
     // Lanes past n shade nothing.
-    VI mask = hn::IfThenElseZero(
-        hn::FirstN(di, here),
-        hn::BitCast(di, hn::Load(hn::RebindToUnsigned<DI>(), batch.mask + first)));
+    mask = hn::IfThenElseZero(hn::FirstN(di, here), mask);
     // Edge k from vertex j = (k+1)%3 to l = (k+2)%3 at the centre of pixel (minX, minY), and its
     // change per pixel right and per row up.
     const VI px = hn::ShiftLeft<kSubpixelBits>(minX) + hn::Set(di, std::int32_t(kSubpixelOne / 2));
     const VI py = hn::ShiftLeft<kSubpixelBits>(minY) + hn::Set(di, std::int32_t(kSubpixelOne / 2));
-    VF edge[3], stepX[3], stepY[3], z[3];
+    VF edge[3], stepX[3], stepY[3];
     for (int k = 0; k < 3; ++k) {
       const int j = (k + 1) % 3, l = (k + 2) % 3;
       const VF dx = hn::ConvertTo(df, x[l] - x[j]), dy = hn::ConvertTo(df, y[l] - y[j]);
       edge[k] = hn::ConvertTo(df, py - y[j]) * dx - hn::ConvertTo(df, px - x[j]) * dy;
       stepX[k] = (zeroF - dy) * sub;
       stepY[k] = dx * sub;
-      z[k] = value(k, 2);
     }
-    const VF invArea2 = oneF / hn::ConvertTo(df, ints(batch.area2));
+    VF wx[3], wy[3], z[3], invW[3];
+    for (int k = 0; k < 3; ++k) {
+      hn::LoadInterleaved4(df, batch.vertex[k][0] + 4 * first, wx[k], wy[k], z[k], invW[k]);
+    }
+    const VF invArea2 = oneF / hn::ConvertTo(df, area2);
     // Smooth: the weights' planes (edgePlanesOf), 1/w and the colours relative to vertex 0.
-    VF plane[3][3], invW[3], a0[4], d1[4], d2[4];
-    VI flat = zero;
+    VF plane[3][3], a0[4], d1[4], d2[4];
     if (smooth) {
-      VF wx[3], wy[3];
-      for (int k = 0; k < 3; ++k) wx[k] = value(k, 0), wy[k] = value(k, 1), invW[k] = value(k, 3);
       for (int k = 0; k < 3; ++k) {
         const int a = (k + 1) % 3, b = (k + 2) % 3;
         plane[k][0] = wy[a] - wy[b];
         plane[k][1] = wx[b] - wx[a];
         plane[k][2] = wx[a] * wy[b] - wx[b] * wy[a];
       }
-      for (int c = 0; c < 4; ++c) {
-        const VF c0 = value(0, 4 + c);
-        a0[c] = c0;
-        d1[c] = value(1, 4 + c) - c0;
-        d2[c] = value(2, 4 + c) - c0;
+      VF color[3][4];
+      for (int k = 0; k < 3; ++k) {
+        hn::LoadInterleaved4(df, batch.vertex[k][1] + 4 * first, color[k][0], color[k][1],
+                             color[k][2], color[k][3]);
       }
-    } else {
-      flat = hn::BitCast(di, hn::Load(hn::RebindToUnsigned<DI>(), batch.flatWord + first));
+      for (int c = 0; c < 4; ++c) {
+        a0[c] = color[0][c];
+        d1[c] = color[1][c] - color[0][c];
+        d2[c] = color[2][c] - color[0][c];
+      }
     }
     for (int pass = 0; !hn::AllTrue(di, hn::Eq(mask, zero)); ++pass) {
       // The lowest bit left: its index from the exponent of its value in float.

@@ -14,18 +14,18 @@ namespace lightlab::raster::detail {
 inline constexpr std::size_t kSmallBatch = 16;  ///< triangles per batch (at most)
 inline constexpr int kSmallPixels = 12;         ///< pixels per triangle (at most)
 
-/// A batch of triangles, lane i for the batch's triangle i, as the pipeline fills it.
+/// A batch of triangles as the pipeline fills it: four 32-bit words per triangle in each
+/// array (triangle i at [4·i, 4·i + 4)), copied whole from the pipeline's records.
 struct SmallBatch {
-  alignas(64) std::int32_t x[3][kSmallBatch];  ///< FixedTriangle's snapped vertices (1/256 px)
-  alignas(64) std::int32_t y[3][kSmallBatch];  ///< (counter-clockwise)
-  /// The pixel bounds' corner: mask bit 3·r + c is pixel (minX + c, minY + r).
-  alignas(64) std::int32_t minX[kSmallBatch];
-  alignas(64) std::int32_t minY[kSmallBatch];
-  alignas(64) std::int32_t area2[kSmallBatch];      ///< FixedTriangle::area2 (exact in int32 here)
-  alignas(64) std::uint32_t mask[kSmallBatch];      ///< the pixels to shade (coverageMask bits)
-  alignas(64) std::uint32_t flatWord[kSmallBatch];  ///< flat: every pixel's RGBA8 word
-  /// Per vertex (in x/y's order): window x, y, z, 1/w, then the primary colour RGBA.
-  alignas(64) float vertex[3][8][kSmallBatch];
+  /// FixedTriangle's first eight words: the snapped vertices x0, x1, x2, y0 | y1, y2 (1/256 px,
+  /// counter-clockwise) and the pixel bounds' corner minX, minY (mask bit 3·r + c is pixel
+  /// (minX + c, minY + r)).
+  alignas(64) std::int32_t edges[2][4 * kSmallBatch];
+  /// FixedTriangle::area2 (exact in int32 here), the pixels to shade (coverageMask bits), the
+  /// flat RGBA8 word (flat only), unused.
+  alignas(64) std::int32_t rest[4 * kSmallBatch];
+  /// Per vertex (in x/y's order): window x, y, z, 1/w | the primary colour RGBA (smooth only).
+  alignas(64) float vertex[3][2][4 * kSmallBatch];
 };
 
 /// For triangle i of the batch and its j-th covered pixel (mask bits ascending):

@@ -146,28 +146,18 @@ std::size_t StageKernel(const StageParams& q, const std::int64_t* projected,
     kept +=
         hn::CompressStore(hn::Iota(di, std::int32_t(i)),
                           hn::Not(hn::Eq(code, hn::Set(di, kStageDropped))), di, out.kept + kept);
-    hn::StoreU(x0, di, out.x0 + i);
-    hn::StoreU(y0, di, out.y0 + i);
-    hn::StoreU(X1, di, out.x1 + i);
-    hn::StoreU(Y1, di, out.y1 + i);
-    hn::StoreU(X2, di, out.x2 + i);
-    hn::StoreU(Y2, di, out.y2 + i);
-    hn::StoreU(minX, di, out.minX + i);
-    hn::StoreU(minY, di, out.minY + i);
-    hn::StoreU(maxX, di, out.maxX + i);
-    hn::StoreU(maxY, di, out.maxY + i);
-    hn::StoreU(hn::IfThenElse(flipped, zero - a, a), di, out.area2 + i);
-    const hn::Vec<DU> f1 = hn::BitCast(du, hn::IfThenElse(flipped, v2, v1));
-    const hn::Vec<DU> f2 = hn::BitCast(du, hn::IfThenElse(flipped, v1, v2));
-    hn::StoreU(hn::BitCast(du, v0), du, out.v0 + i);
-    hn::StoreU(f1, du, out.v1 + i);
-    hn::StoreU(f2, du, out.v2 + i);
+    const VI f1 = hn::IfThenElse(flipped, v2, v1), f2 = hn::IfThenElse(flipped, v1, v2);
     const auto flippedU = hn::RebindMask(du, flipped);
     const hn::Vec<DU> flags =
         hn::Or(hn::Or(hn::IfThenElse(flippedU, hn::Set(du, q.flagsFlipped), hn::Set(du, q.flags)),
                       hn::IfThenElseZero(hn::RebindMask(du, useBack), hn::Set(du, q.backFlag))),
                hn::ShiftLeftSame(hn::BitCast(du, mask), q.maskShift));
-    hn::StoreU(flags, du, out.flags + i);
+    // The records, four words of each at a time (the area's high word is 0: it is positive).
+    hn::StoreInterleaved4(x0, X1, X2, y0, di, out.quarter[0] + 4 * i);
+    hn::StoreInterleaved4(Y1, Y2, minX, minY, di, out.quarter[1] + 4 * i);
+    hn::StoreInterleaved4(maxX, maxY, hn::IfThenElse(flipped, zero - a, a), zero, di,
+                          out.quarter[2] + 4 * i);
+    hn::StoreInterleaved4(v0, f1, f2, hn::BitCast(di, flags), di, out.quarter[3] + 4 * i);
   }
   keptCount = kept;
   return i;

@@ -38,18 +38,17 @@ enum StageCode : std::int32_t {
   kStageReady = 4,    ///< set up: the planes hold the triangle
 };
 
-/// Per triangle (indexed as in the block): its code and, where ready, its FixedTriangle
-/// (coordinates in counter-clockwise order, pixel bounds, twice the area), its pool indices in
-/// that order and its flag word.
+/// Per triangle (indexed as in the block): its code and, where ready, its record as the
+/// pipeline's 64-byte Triangle lays it out, in four quarters of four 32-bit words each
+/// (quarter[q][4·i + k] is word 4q + k of triangle i's record): the FixedTriangle (x0, x1, x2,
+/// y0, y1, y2 in counter-clockwise order; the pixel bounds minX, minY, maxX, maxY; twice the area
+/// as an int64, low word first), its pool indices in that order and its flag word.
 struct StagedPlanes {
   std::int32_t* kept;  ///< in order, the triangles not dropped (n + 16 entries of room)
   std::int32_t* code;
-  std::int32_t *x0, *y0, *x1, *y1, *x2, *y2;
-  std::int32_t *minX, *minY, *maxX, *maxY;
-  std::int32_t* area2;
-  std::uint32_t *v0, *v1, *v2;  ///< pool indices, in the counter-clockwise order
-  std::uint32_t* flags;         ///< the flag word (StageParams' layout)
+  std::int32_t* quarter[4];  ///< 4·n words each
 };
+inline constexpr int kRecordWords = 16;
 
 /// Stages triangles [0, n) of `indices` (three per triangle) against `projected`, the pool's
 /// Projected records (kProjectedWords). Returns how many it decided: a multiple of the lanes, the
