@@ -1901,7 +1901,10 @@ struct Pipeline::Impl {
   // Queues t's pixels within [x0, x1] × [y0, y1]; returns the pixels a full batch drew.
   std::size_t queueSmall(SmallQueue& q, const Triangle& t, const PipelineState& s, int x0, int y0,
                          int x1, int y1) {
-    const std::uint32_t mask = clipMask(t.fixed, t.mask(), x0, y0, x1, y1);
+    // (Most lie inside the tile: their mask stays whole.)
+    const bool inside =
+        t.fixed.minX >= x0 && t.fixed.maxX <= x1 && t.fixed.minY >= y0 && t.fixed.maxY <= y1;
+    const std::uint32_t mask = inside ? t.mask() : clipMask(t.fixed, t.mask(), x0, y0, x1, y1);
     if (mask == 0) return 0;
     const bool smooth = s.shadeMode == ShadeMode::Smooth;
     std::size_t count = 0;
