@@ -1855,7 +1855,7 @@ struct Pipeline::Impl {
         y1 = int(std::min<std::int64_t>(y1, std::int64_t{r.y} + r.height - 1));
         if (x0 > x1 || y0 > y1) continue;
       }
-      if (kind == kTriangle && simd && batchesSmall(triangles[index], s)) {
+      if (kind == kTriangle && simd && takesSmallPath(triangles[index], s)) {
         count += queueSmall(small, triangles[index], s, x0, y0, x1, y1);
         continue;
       }
@@ -1894,7 +1894,9 @@ struct Pipeline::Impl {
     bool smooth = false;
     detail::SmallShaded shaded;
   };
-  static bool batchesSmall(const Triangle& t, const PipelineState& s) {
+  // Whether rasterizeSmall (or, with SIMD, a batch) draws t: small bounds with their coverage
+  // mask, flat or smooth without the colour sum, untextured, unmasked.
+  static bool takesSmallPath(const Triangle& t, const PipelineState& s) {
     return t.hasMask() && !s.texture && glm::all(s.colorMask) &&
            (s.shadeMode == ShadeMode::Flat || (s.shadeMode == ShadeMode::Smooth && !s.colorSum));
   }
@@ -2304,10 +2306,7 @@ struct Pipeline::Impl {
   std::size_t rasterizeNarrow(const Triangle& t, const PipelineState& s, int x0, int y0, int x1,
                               int y1) {
 #if defined(__SSE2__)
-    if (t.hasMask() && !s.texture && glm::all(s.colorMask) &&
-        (s.shadeMode == ShadeMode::Flat || (s.shadeMode == ShadeMode::Smooth && !s.colorSum))) {
-      return rasterizeSmall(t, s, x0, y0, x1, y1);
-    }
+    if (takesSmallPath(t, s)) return rasterizeSmall(t, s, x0, y0, x1, y1);
 #endif
     std::size_t count = 0;
     const Vertex* v[3] = {&vertexPool[t.v[0]], &vertexPool[t.v[1]], &vertexPool[t.v[2]]};
