@@ -37,7 +37,7 @@ namespace {
 constexpr int kTileSize = 64;
 // Guard band: triangles are clipped against |x|, |y| ≤ kGuardBand · w, so window coordinates
 // stay within a few viewports of the screen and the 64-bit edge functions cannot overflow.
-constexpr float kGuardBand = 4.0f;
+constexpr float kGuardBand = kClipGuardBand;
 constexpr int kMaxViewportSize = 16384;
 constexpr int kMaxViewportOffset = 32768;
 
@@ -1000,6 +1000,11 @@ struct Pipeline::Impl {
     std::size_t vertexCount = 0;
     int pv = 2;
     bool flat = false, checkWhileStaging = false, mark = false;
+    // Ranged: only the triangles in `ranges` (of the draw, whose triangle `offset` is this job's
+    // first); a whole draw's job stages them into one chunk, as many slots as they are.
+    bool ranged = false, whole = false;
+    std::size_t offset = 0;
+    std::span<const IndexRange> ranges;
     detail::StageParams params{};
     std::atomic<std::size_t> ready{0}, needsClipping{0}, firstBad{0};
   };
@@ -1008,16 +1013,26 @@ struct Pipeline::Impl {
   void prepareJob(StageJob& job, const PipelineState& s, std::uint32_t state,
                   const std::uint32_t* indices, std::size_t first, std::size_t n,
                   std::uint32_t base, std::size_t vertexCount, int pv, bool checkWhileStaging,
-                  bool mark) {
+                  bool mark, bool ranged = false, std::span<const IndexRange> ranges = {},
+                  bool whole = false) {
     job.s = &s;
     job.state = state;
     job.indices = indices + 3 * first;
     job.n = n;
-    job.start = addTriangles(n);
+    job.ranged = ranged;
+    job.whole = ranged && whole;
+    job.offset = first;
+    job.ranges = ranges;
+    std::size_t slots = n;
+    if (job.whole) {
+      slots = 0;
+      for (const IndexRange& r : ranges) slots += r.end - r.begin;
+    }
+    job.start = addTriangles(slots);
     // Each chunk of kStageChunk triangles keeps what stays — triangles set up, and those to
     // clip (a marker in tileRects) — in order at the front of its slots, so that binning and
-    // rasterization read dense memory.
-    job.chunks = (n + kStageChunk - 1) / kStageChunk;
+    // rasterization read dense memory. (A whole draw's job is one chunk.)
+    job.chunks = job.whole ? 1 : (n + kStageChunk - 1) / kStageChunk;
     job.chunkBase = stagedChunks.size();
     stagedChunks.resize(job.chunkBase + job.chunks);  // reuses the capacity of earlier frames
     job.base = base;
@@ -1099,9 +1114,12 @@ struct Pipeline::Impl {
       ++kept;
       if (job.mark) mark(job.base + tri[0]), mark(job.base + tri[1]), mark(job.base + tri[2]);
     };
-    if (!simd || end - begin < 16) {  // (fewer than a vector of lanes: one at a time)
-      for (std::size_t i = begin; i < end; ++i) one(i);
-    } else {
+    // The triangles [from, to).
+    auto piece = [&](std::size_t from, std::size_t to) {
+      if (!simd || to - from < 16) {  // (fewer than a vector of lanes: one at a time)
+        for (std::size_t i = from; i < to; ++i) one(i);
+        return;
+      }
       // Blocks of triangles through the SIMD staging; what it leaves, one at a time.
       constexpr std::size_t kBlock = 256;
       alignas(64) std::int32_t quarter[4][4 * kBlock];
@@ -1112,8 +1130,8 @@ struct Pipeline::Impl {
       static_assert(sizeof(Triangle) == 4 * detail::kRecordWords &&
                     offsetof(Triangle, fixed) == 0 && offsetof(FixedTriangle, area2) == 40 &&
                     offsetof(Triangle, v) == 48 && offsetof(Triangle, bits) == 60);
-      for (std::size_t i = begin; i < end;) {
-        const std::size_t m = std::min(kBlock, end - i);
+      for (std::size_t i = from; i < to;) {
+        const std::size_t m = std::min(kBlock, to - i);
         std::size_t listed = 0;
         const std::size_t decided =
             detail::stageSmall(job.params, projectedWords, job.indices + 3 * i, m, planes, listed);
@@ -1137,6 +1155,12 @@ struct Pipeline::Impl {
         for (std::size_t k = decided; k < m; ++k) one(i + k);
         i += m;
       }
+    };
+    if (job.ranged) {
+      forEachIn(job.ranges, job.offset + begin, job.offset + end,
+                [&](std::size_t a, std::size_t b) { piece(a - job.offset, b - job.offset); });
+    } else {
+      piece(begin, end);
     }
     stagedChunks[job.chunkBase + begin / kStageChunk] = {std::uint32_t(job.start + begin),
                                                          std::uint32_t(kept - job.start - begin),
@@ -1189,7 +1213,8 @@ struct Pipeline::Impl {
   // is checked first.
   void drawPooled(std::size_t poolBase, std::size_t vertexCount, const std::uint32_t* indices,
                   std::size_t indexCount, int provokingIndex, bool preProjected,
-                  const Pipeline::DeferredLighting* deferred, bool checked) {
+                  const Pipeline::DeferredLighting* deferred, bool checked, bool ranged = false,
+                  std::span<const IndexRange> ranges = {}) {
     const std::size_t count = indexCount / 3;
     const bool drawable = count > 0 && validViewport(current().viewport);
     const bool checkWhileStaging = !checked && drawable && indexCount % 3 == 0 &&
@@ -1212,7 +1237,7 @@ struct Pipeline::Impl {
       const std::uint32_t state = currentIndex();
       StageJob job;
       prepareJob(job, s, state, indices, first, n, base, vertexCount, pv, checkWhileStaging,
-                 deferred != nullptr);
+                 deferred != nullptr, ranged, ranges);
       // Thread k starts on the k-th part of the chunks (parallelFor): its tiles' likely owner.
       const std::size_t parts = std::size_t(threads);
       auto ownerOf = [&](std::size_t begin) {
@@ -1255,10 +1280,43 @@ struct Pipeline::Impl {
     }
   }
 
+  // f(a, b) for each non-empty [a, b) = [begin, end) ∩ a range of `ranges` (ascending), in order.
+  template <class F>
+  static void forEachIn(std::span<const IndexRange> ranges, std::size_t begin, std::size_t end,
+                        F&& f) {
+    auto it = std::partition_point(ranges.begin(), ranges.end(),
+                                   [&](const IndexRange& r) { return r.end <= begin; });
+    for (; it != ranges.end() && it->begin < end; ++it) {
+      const std::size_t a = std::max<std::size_t>(it->begin, begin);
+      const std::size_t b = std::min<std::size_t>(it->end, end);
+      if (a < b) f(a, b);
+    }
+  }
+
+  // A ranged draw's ranges: ascending, disjoint, within its triangles and vertices.
+  static void checkRanges(const Pipeline::BatchDraw& d) {
+    auto check = [](std::span<const IndexRange> ranges, std::size_t limit, const char* what) {
+      std::size_t at = 0;
+      for (const IndexRange& r : ranges) {
+        if (r.begin < at || r.end < r.begin || r.end > limit) {
+          throw std::invalid_argument(
+              fmt::format("drawBatch: {} range [{}, {}) is not ascending within [{}, {})", what,
+                          r.begin, r.end, at, limit));
+        }
+        at = r.end;
+      }
+    };
+    check(d.triangles, d.indices.size() / 3, "triangle");
+    check(d.vertices, d.vertexCount, "vertex");
+  }
+
   // Pipeline::drawBatch: groups of draws that fit the buffers together.
   static constexpr std::size_t kMaxGroupDraws = 1024;
   void drawBatch(std::span<const Pipeline::BatchDraw> draws, Pipeline::FillVertices fill,
                  void* context) {
+    for (const Pipeline::BatchDraw& d : draws) {
+      if (d.ranged) checkRanges(d);  // (before anything is drawn)
+    }
     for (std::size_t i = 0; i < draws.size();) {
       std::size_t vertices = 0, count = 0, largest = 0, j = i;
       for (; j < draws.size() && j - i < kMaxGroupDraws; ++j) {
@@ -1288,19 +1346,27 @@ struct Pipeline::Impl {
     const std::span<PipelineVertex> storage(vertexPool.data() + base, n);
     const PipelineState& s = current();
     std::atomic<std::int64_t> projectionNs{0};
+    auto vertices = [&](std::size_t begin, std::size_t end) {
+      fill(context, k, begin, end, storage);
+      const auto start = std::chrono::steady_clock::now();
+      projectRange(s, base + begin, end - begin);
+      projectionNs.fetch_add((std::chrono::steady_clock::now() - start).count(),
+                             std::memory_order_relaxed);
+    };
     parallelFor(
         n, 1,
         [&](std::size_t begin, std::size_t end) {
-          fill(context, k, begin, end, storage);
-          const auto start = std::chrono::steady_clock::now();
-          projectRange(s, base + begin, end - begin);
-          projectionNs.fetch_add((std::chrono::steady_clock::now() - start).count(),
-                                 std::memory_order_relaxed);
+          if (d.ranged) {
+            forEachIn(d.vertices, begin, end, vertices);
+          } else {
+            vertices(begin, end);
+          }
         },
         512);
     stats.projectionSeconds += double(projectionNs.load()) * 1e-9 / double(threads);
     try {
-      drawPooled(base, n, d.indices.data(), d.indices.size(), d.provoking, true, d.lighting, false);
+      drawPooled(base, n, d.indices.data(), d.indices.size(), d.provoking, true, d.lighting, false,
+                 d.ranged, d.triangles);
     } catch (const std::invalid_argument&) {
       poolUsed = base;  // the stored vertices are dropped with the draw
       throw;
@@ -1339,7 +1405,7 @@ struct Pipeline::Impl {
       const std::size_t n = validViewport(s.viewport) ? d.indices.size() / 3 : 0;
       prepareJob(groupJobs[k], s, groupJobs[k].state, d.indices.data(), 0, n,
                  std::uint32_t(groupBases[k]), d.vertexCount, std::clamp(d.provoking, 0, 2), true,
-                 d.lighting != nullptr);
+                 d.lighting != nullptr, d.ranged && n > 0, d.triangles, true);
       stats.trianglesIn += d.indices.size() / 3;
     }
     std::atomic<std::size_t> lit{0};
@@ -1372,11 +1438,20 @@ struct Pipeline::Impl {
     const Pipeline::BatchDraw& d = draws[i + k];
     StageJob& job = groupJobs[k];
     const std::size_t base = groupBases[k], n = d.vertexCount;
-    fill(context, i + k, 0, n, {vertexPool.data() + base, n});
-    const auto projecting = std::chrono::steady_clock::now();
-    projectRange(*job.s, base, n);
-    projectionNs.fetch_add((std::chrono::steady_clock::now() - projecting).count(),
-                           std::memory_order_relaxed);
+    const std::span<PipelineVertex> storage(vertexPool.data() + base, n);
+    // Only the vertices that the triangles left to stage read, when the draw names them.
+    auto vertices = [&](std::size_t from, std::size_t to) {
+      fill(context, i + k, from, to, storage);
+      const auto projecting = std::chrono::steady_clock::now();
+      projectRange(*job.s, base + from, to - from);
+      projectionNs.fetch_add((std::chrono::steady_clock::now() - projecting).count(),
+                             std::memory_order_relaxed);
+    };
+    if (d.ranged) {
+      for (const IndexRange& r : d.vertices) vertices(r.begin, r.end);
+    } else {
+      vertices(0, n);
+    }
     if (job.mark) std::fill_n(lightMarks.begin() + std::ptrdiff_t(base), n, kUnneeded);
     if (job.n > 0) stageRange(job, 0, job.n, std::uint32_t(thread));
     if (d.lighting != nullptr && job.firstBad.load() == job.n) {

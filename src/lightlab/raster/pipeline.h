@@ -21,6 +21,7 @@
 #include <glm/vec4.hpp>
 
 #include "lightlab/lighting/lighting_state.h"
+#include "lightlab/raster/clusters.h"
 #include "lightlab/scene/scene.h"
 
 namespace lightlab::raster {
@@ -85,6 +86,9 @@ struct Framebuffer {
   /// The colour as an Image (top row first).
   Image toImage() const;
 };
+
+/// Triangles are clipped against |x|, |y| ≤ kClipGuardBand · w (and the near and far planes).
+inline constexpr float kClipGuardBand = 4.0f;
 
 /// One vertex after the vertex stage: what clipping interpolates (linearly in clip space) and
 /// the fragment stage reads.
@@ -243,12 +247,22 @@ class Pipeline {
   /// tiles it staged — a few large ones each over every thread. Throws std::invalid_argument
   /// for indices that are not whole triangles below vertexCount (the draws before the one at
   /// fault, or before its group of whole draws, stay drawn).
+  ///
+  /// With `ranged`, `triangles` and `vertices` (ascending, disjoint ranges) may spare the work of
+  /// triangles that would be dropped anyway: only triangles in `triangles` can be drawn (every
+  /// other one lies outside a clip plane or is culled by its facing) and they read only stored
+  /// vertices in `vertices`. The draw then fills, projects and stages only those (its other
+  /// indices are not checked), and gives the same pixels as without. Ranges past the draw's
+  /// triangles or vertices, or out of order, throw std::invalid_argument.
   struct BatchDraw {
     PipelineState state;
     std::size_t vertexCount = 0;
     std::span<const std::uint32_t> indices;
     int provoking = 2;
     const DeferredLighting* lighting = nullptr;
+    bool ranged = false;
+    std::span<const IndexRange> triangles;
+    std::span<const IndexRange> vertices;
   };
   using FillVertices = void (*)(void* context, std::size_t draw, std::size_t begin, std::size_t end,
                                 std::span<PipelineVertex> storage);

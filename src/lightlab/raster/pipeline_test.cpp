@@ -924,8 +924,14 @@ TEST(Pipeline, BatchDrawsEqualSeparateDraws) {
   std::vector<Pipeline::BatchDraw> draws;
   const Framebuffer sized(160, 120);
   for (std::size_t m = 0; m < meshes.size(); ++m) {
-    draws.push_back({stateOf(sized, m), meshes[m].vertices.size(), meshes[m].indices, int(m % 3),
-                     m % 4 == 0 ? nullptr : &lighting});
+    draws.push_back({stateOf(sized, m),
+                     meshes[m].vertices.size(),
+                     meshes[m].indices,
+                     int(m % 3),
+                     m % 4 == 0 ? nullptr : &lighting,
+                     false,
+                     {},
+                     {}});
   }
   struct Fill {
     const std::vector<Mesh>* meshes;
@@ -968,6 +974,67 @@ TEST(Pipeline, BatchDrawsEqualSeparateDraws) {
   EXPECT_GT(std::get<3>(reference), 20000u);
   for (const int threads : {1, 2, 3}) {
     EXPECT_EQ(batched(threads), reference) << threads << " threads";
+  }
+  // Ranged draws draw the triangles of their ranges, in order, as the same draws of just those
+  // triangles would, reading only the vertices they name (the others keep an earlier frame's).
+  {
+    std::vector<std::vector<IndexRange>> triangleRanges(draws.size()), vertexRanges(draws.size());
+    std::vector<std::vector<std::uint32_t>> kept(draws.size());
+    std::vector<Pipeline::BatchDraw> ranged = draws, compact = draws;
+    for (std::size_t m = 0; m < draws.size(); ++m) {
+      const std::size_t count = meshes[m].indices.size() / 3;
+      std::vector<bool> used(meshes[m].vertices.size());
+      for (std::size_t t = 0; t < count; t += 150) {  // 100 of every 150 triangles
+        const auto end = std::uint32_t(std::min(count, t + 100));
+        triangleRanges[m].push_back({std::uint32_t(t), end});
+        for (std::size_t i = 3 * t; i < 3 * std::size_t(end); ++i) {
+          kept[m].push_back(meshes[m].indices[i]);
+          used[meshes[m].indices[i]] = true;
+        }
+      }
+      for (std::uint32_t v = 0; v < used.size(); ++v) {
+        if (!used[v]) continue;
+        if (!vertexRanges[m].empty() && vertexRanges[m].back().end == v) {
+          ++vertexRanges[m].back().end;
+        } else {
+          vertexRanges[m].push_back({v, v + 1});
+        }
+      }
+      ranged[m].ranged = true;
+      ranged[m].triangles = triangleRanges[m];
+      ranged[m].vertices = vertexRanges[m];
+      compact[m].indices = kept[m];
+    }
+    for (const int threads : {1, 2, 3}) {
+      auto draw = [&](std::span<const Pipeline::BatchDraw> list) {
+        Framebuffer fb(160, 120);
+        Pipeline p(fb, {.threads = threads, .progress = {}});
+        // Storage the ranged draws leave unfilled holds what an earlier frame wrote there.
+        p.drawBatch(draws, &Fill::fill, &fill);
+        p.clearColor(glm::vec4(0.0f), false);
+        p.clearDepth(1.0f, false);
+        const PipelineStats before = p.stats();
+        p.drawBatch(list, &Fill::fill, &fill);
+        return std::tuple{p.framebuffer().color, p.framebuffer().depth,
+                          p.stats().trianglesDrawn - before.trianglesDrawn};
+      };
+      const auto expected = draw(compact);
+      EXPECT_GT(std::get<2>(expected), 10000u);
+      EXPECT_EQ(draw(ranged), expected) << threads << " threads";
+    }
+    // Ranges out of order or past the draw: an exception, and nothing drawn.
+    ranged[3].triangles = {};
+    const IndexRange past[] = {{0, 10}, {5, 20}};
+    ranged[3].vertices = past;
+    Framebuffer fb(160, 120);
+    Pipeline p(fb, {.threads = 2, .progress = {}});
+    EXPECT_THROW(p.drawBatch(ranged, &Fill::fill, &fill), std::invalid_argument);
+    EXPECT_EQ(p.framebuffer().color, Framebuffer(160, 120).color);
+    const IndexRange beyond[] = {{0, std::uint32_t(meshes[3].indices.size() / 3 + 1)}};
+    ranged[3].vertices = {};
+    ranged[3].triangles = beyond;
+    EXPECT_THROW(p.drawBatch(ranged, &Fill::fill, &fill), std::invalid_argument);
+    EXPECT_EQ(p.framebuffer().color, Framebuffer(160, 120).color);
   }
   // A bad index in a late small draw: the groups before it stay drawn.
   std::vector<std::uint32_t> bad = meshes[85].indices;

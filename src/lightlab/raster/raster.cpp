@@ -6,12 +6,14 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <unordered_map>
 #include <vector>
 
 #include <glm/geometric.hpp>
 
 #include "lightlab/lighting/normals.h"
 #include "lightlab/lighting/shade.h"
+#include "lightlab/raster/clusters.h"
 #include "lightlab/raster/transform.h"
 
 namespace lightlab::raster {
@@ -114,7 +116,88 @@ struct Renderer::Impl {
     bool perCorner = false, perVertexLighting = true, simdTransform = false;
     VertexLighting lighting{};
     Pipeline::DeferredLighting deferred{};
+    // Cluster culling: the mesh's clusters (null: not culled), the triangles and vertices left
+    // (capacity kept from frame to frame) and the number of triangles skipped.
+    const MeshClusters* clusters = nullptr;
+    std::vector<IndexRange> triangleRanges, vertexRanges;
+    std::size_t skipped = 0;
   };
+
+  // Cluster culling's clusters of each mesh drawn, kept while the mesh lives and its positions
+  // and indices hash the same (checked once a frame).
+  static constexpr std::size_t kMinClusteredTriangles = 512;
+  static constexpr std::uint32_t kTrianglesPerCluster = 32;
+  struct CachedClusters {
+    std::weak_ptr<const Mesh> mesh;
+    std::uint64_t hash = 0;
+    std::uint64_t checkedFrame = 0;
+    MeshClusters clusters;
+  };
+  std::unordered_map<const Mesh*, CachedClusters> clusterCache;
+  std::uint64_t frameNumber = 0;
+
+  static std::uint64_t hashOf(const Mesh& mesh) {
+    // Four independent multiply–xor lanes over the 32-bit words of positions and indices.
+    std::uint64_t h[4] = {0x243f6a8885a308d3, 0x13198a2e03707344, 0xa4093822299f31d0,
+                          0x082efa98ec4e6c89};
+    auto words = [&](const void* data, std::size_t count) {
+      const auto* w = static_cast<const std::uint32_t*>(data);
+      std::size_t i = 0;
+      for (; i + 4 <= count; i += 4) {
+        for (int k = 0; k < 4; ++k) h[k] = (h[k] ^ w[i + std::size_t(k)]) * 0x9e3779b97f4a7c15;
+      }
+      for (; i < count; ++i) h[0] = (h[0] ^ w[i]) * 0x9e3779b97f4a7c15;
+    };
+    words(mesh.positions.data(), 3 * mesh.positions.size());
+    words(mesh.indices.data(), mesh.indices.size());
+    return (h[0] ^ (h[1] >> 1) ^ (h[2] >> 2) ^ (h[3] >> 3)) + mesh.positions.size();
+  }
+
+  const MeshClusters& clustersOf(const std::shared_ptr<const Mesh>& mesh) {
+    CachedClusters& c = clusterCache[mesh.get()];
+    const bool same = !c.mesh.owner_before(mesh) && !mesh.owner_before(c.mesh) && !c.mesh.expired();
+    if (same && c.checkedFrame == frameNumber) return c.clusters;
+    const std::uint64_t hash = hashOf(*mesh);
+    if (!same || hash != c.hash) {
+      c.mesh = mesh;
+      c.hash = hash;
+      static_assert(sizeof(glm::vec3) == 3 * sizeof(float));
+      c.clusters = buildClusters(mesh->positions, mesh->indices, kTrianglesPerCluster);
+    }
+    c.checkedFrame = frameNumber;
+    return c.clusters;
+  }
+
+  // The triangles and vertices of object `objectIndex` that cluster culling leaves, into its
+  // draw, if d.clusters was set (any thread); returns the triangles skipped.
+  std::size_t cullObject(std::size_t objectIndex) {
+    ObjectDraw& d = objectDraws[objectIndex];
+    Pipeline::BatchDraw& draw = batch[objectIndex];
+    draw.ranged = false;
+    if (d.clusters == nullptr) return 0;
+    const MeshClusters& clusters = *d.clusters;
+    ClusterCullParams q;
+    q.viewFromObject = d.viewFromObject;
+    q.clipFromView = d.clipFromView;
+    q.viewportX = float(draw.state.viewport.x);
+    q.viewportY = float(draw.state.viewport.y);
+    q.viewportWidth = float(draw.state.viewport.width);
+    q.viewportHeight = float(draw.state.viewport.height);
+    q.guardBand = kClipGuardBand;
+    q.cullBack = draw.state.cull == CullMode::Back || draw.state.cull == CullMode::FrontAndBack;
+    q.cullFront = draw.state.cull == CullMode::Front || draw.state.cull == CullMode::FrontAndBack;
+    q.ccwFront = draw.state.frontFace == FrontFace::CounterClockwise;
+    const ClusterCullStats culled = cullClusters(clusters, q, d.triangleRanges, d.vertexRanges);
+    if (d.perCorner) {  // one vertex per corner: triangle t's are 3t, 3t + 1, 3t + 2
+      d.vertexRanges.clear();
+      for (const IndexRange& r : d.triangleRanges)
+        d.vertexRanges.push_back({3 * r.begin, 3 * r.end});
+    }
+    draw.ranged = true;
+    draw.triangles = d.triangleRanges;
+    draw.vertices = d.vertexRanges;
+    return culled.backFacing + culled.outside;
+  }
   std::vector<ObjectDraw> objectDraws;           // one per object, reused
   std::vector<Pipeline::BatchDraw> batch;        // one per object, reused
   std::atomic<std::int64_t> fillNanoseconds{0};  // thread time in fill, this frame
@@ -262,10 +345,23 @@ struct Renderer::Impl {
     const std::size_t objects = scene.objects.size();
     if (objectDraws.size() < objects) objectDraws.resize(objects);  // only grow
     if (batch.size() < objects) batch.resize(objects);
+    ++frameNumber;
     for (std::size_t o = 0; o < objects; ++o) {
       prepareObject(scene, o);
       frame.verticesIn += batch[o].vertexCount;
+      const std::shared_ptr<const Mesh>& mesh = scene.objects[o].mesh;
+      objectDraws[o].clusters =
+          options.cullClusters && mesh->indices.size() / 3 >= kMinClusteredTriangles
+              ? &clustersOf(mesh)
+              : nullptr;
     }
+    // Clusters of meshes gone.
+    std::erase_if(clusterCache, [](const auto& entry) { return entry.second.mesh.expired(); });
+    // Cluster culling, on every thread.
+    pipeline->parallelFor(objects, 4, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t o = begin; o < end; ++o) objectDraws[o].skipped = cullObject(o);
+    });
+    for (std::size_t o = 0; o < objects; ++o) frame.trianglesSkipped += objectDraws[o].skipped;
     fillNanoseconds = 0;
     const Clock::time_point start = Clock::now();
     pipeline->drawBatch({batch.data(), objects}, &Impl::fill, this);
@@ -289,6 +385,7 @@ struct Renderer::Impl {
       stats->vertexSeconds = frame.vertexSeconds + lit;
       stats->setupSeconds = std::max(0.0, frame.setupSeconds - rasterDuringSetup - lit) + binning;
       stats->verticesLit = s.verticesLit - before.verticesLit;
+      stats->trianglesSkipped = frame.trianglesSkipped;
       stats->trianglesIn = s.trianglesIn - before.trianglesIn;
       stats->trianglesDrawn = s.trianglesDrawn - before.trianglesDrawn;
       stats->fragmentsShaded = s.fragmentsShaded - before.fragmentsShaded;

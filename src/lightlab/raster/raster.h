@@ -23,17 +23,23 @@ struct RenderOptions {
   std::function<void(int done, int total)> progress;
   /// false: rasterize one pixel at a time (PipelineOptions::simd; the same image).
   bool simd = true;
+  /// Skip, before the vertex stage, runs of a mesh's triangles that all face away (under the
+  /// scene's culling) or all lie outside one clip plane, with a margin that makes the image the
+  /// same bits as without (clusters.h). false: every triangle goes through.
+  bool cullClusters = true;
 };
 
 struct RenderStats {
   std::size_t trianglesIn = 0;      ///< submitted
   std::size_t trianglesDrawn = 0;   ///< after culling, clipping, zero-area and no-pixel rejection
   std::size_t fragmentsShaded = 0;  ///< pixels that passed coverage (before the depth test)
-  /// Vertices transformed (mesh vertices; triangle corners under interpolated shading), and of
-  /// them those lit per vertex: only the ones that triangles left after culling and the
+  /// Vertices of the draws (mesh vertices; triangle corners under interpolated shading: those
+  /// cluster culling leaves out are not transformed), and of them those lit per vertex: only the ones that triangles left after culling and the
   /// view-volume test use (flat shading: their provoking vertices). Zero lit under Phong shading.
   std::size_t verticesIn = 0;
   std::size_t verticesLit = 0;
+  /// Of trianglesIn, those skipped before the vertex stage by RenderOptions::cullClusters.
+  std::size_t trianglesSkipped = 0;
   /// Wall-clock seconds of the frame's stages: the vertex stage (transform, and lighting of the
   /// vertices that need it), submission (culling, clipping, setup and binning), and
   /// rasterization with fragment shading (the pipeline's flushes).

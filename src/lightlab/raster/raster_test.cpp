@@ -19,6 +19,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "lightlab/geometry/shapes.h"
 #include "lightlab/image/diff.h"
 #include "lightlab/image/png.h"
 #include "lightlab/lighting/normals.h"
@@ -154,6 +155,174 @@ TEST(Raster, ManyObjectsRenderTheSameForAnyThreadCount) {
           << threads << " threads, shading " << int(shading);
     }
   }
+}
+
+// Cluster culling skips only triangles that the pipeline drops: with and without it, the same
+// colour and depth bits, the same triangles drawn and fragments shaded — over closed and open
+// meshes, mirrored transforms, cameras inside objects and through the near plane, orthographic
+// views, every culling mode and front face, every shading model, one thread and two.
+TEST(Raster, ClusterCullingChangesNoPixel) {
+  std::mt19937 rng(20261215);
+  auto uniform = [&](float a, float b) { return std::uniform_real_distribution<float>(a, b)(rng); };
+  auto pick = [&](int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng); };
+  const std::vector<std::shared_ptr<const Mesh>> meshes = {
+      std::make_shared<const Mesh>(uvSphere(0.8f, 64, 32)),
+      std::make_shared<const Mesh>(torus(0.3f, 0.9f, 48, 24)),
+      std::make_shared<const Mesh>(teapot(1.0f, 10)),
+      std::make_shared<const Mesh>(planeGrid(2.0f, 2.0f, 24, 24)),
+      std::make_shared<const Mesh>(cylinder(0.5f, 1.5f, 48, 8))};
+  std::size_t skipped = 0, in = 0;
+  for (int trial = 0; trial < 36; ++trial) {
+    Scene s = sphereScene(Shading(pick(4)), 96);
+    s.width = 120 + pick(80);
+    s.height = 80 + pick(60);
+    s.objects.clear();
+    for (int k = 0; k < 6; ++k) {
+      Object o;
+      o.mesh = meshes[std::size_t(pick(int(meshes.size())))];
+      glm::mat4 m = glm::translate(
+          glm::mat4(1.0f),
+          glm::vec3(uniform(-2.5f, 2.5f), uniform(-2.0f, 2.0f), uniform(-3.0f, 1.0f)));
+      m = glm::rotate(m, uniform(0.0f, 6.3f),
+                      glm::normalize(glm::vec3(uniform(-1, 1), uniform(-1, 1), uniform(0.1f, 1))));
+      const float mirror = pick(4) == 0 ? -1.0f : 1.0f;  // a reflection turns the winding around
+      m = glm::scale(
+          m, glm::vec3(mirror * uniform(0.4f, 1.5f), uniform(0.4f, 1.5f), uniform(0.4f, 1.5f)));
+      o.worldFromObject = m;
+      s.objects.push_back(o);
+    }
+    // Sometimes from inside an object, or close enough that the near plane cuts through.
+    const float distance = trial % 5 == 0 ? uniform(0.0f, 1.0f) : uniform(1.5f, 9.0f);
+    const glm::vec3 eye =
+        distance * glm::normalize(glm::vec3(uniform(-1, 1), uniform(-1, 1), uniform(0.2f, 1)));
+    s.camera.viewFromWorld =
+        glm::lookAt(eye, glm::vec3(uniform(-1, 1), uniform(-1, 1), 0.0f), glm::vec3(0, 1, 0));
+    s.camera.fovyDegrees = uniform(20.0f, 100.0f);
+    s.camera.nearPlane = uniform(0.05f, 1.5f);
+    s.camera.farPlane = s.camera.nearPlane + uniform(2.0f, 20.0f);
+    if (trial % 7 == 3) {
+      s.camera.projection = Projection::Orthographic;
+      s.camera.orthoHalfHeight = uniform(1.0f, 4.0f);
+    }
+    const CullMode culls[] = {CullMode::Back, CullMode::Back, CullMode::Front, CullMode::None,
+                              CullMode::FrontAndBack};
+    s.raster.cull = culls[pick(5)];
+    s.raster.frontFace = pick(3) == 0 ? FrontFace::Clockwise : FrontFace::CounterClockwise;
+    s.lighting.model.twoSide = pick(2) == 0;
+    for (int threads : {1, 2}) {
+      Renderer culling({.threads = threads, .progress = {}, .simd = true, .cullClusters = true});
+      Renderer all({.threads = threads, .progress = {}, .simd = true, .cullClusters = false});
+      RenderStats a, b;
+      const Framebuffer& fa = culling.render(s, &a);
+      const Framebuffer& fb = all.render(s, &b);
+      const auto what = fmt::format("trial {}, {} threads", trial, threads);
+      EXPECT_TRUE(fa.color == fb.color) << what;
+      EXPECT_TRUE(fa.depth == fb.depth) << what;
+      EXPECT_EQ(a.trianglesDrawn, b.trianglesDrawn) << what;
+      EXPECT_EQ(a.fragmentsShaded, b.fragmentsShaded) << what;
+      EXPECT_EQ(b.trianglesSkipped, 0u);
+      skipped += a.trianglesSkipped;
+      in += a.trianglesIn;
+    }
+  }
+  // It does cull: a good share of these scenes' triangles face away or lie outside the view.
+  EXPECT_GT(skipped, in / 10);
+}
+
+// A flat grid turned almost edge-on, facing away by a hair, far from the window's origin: the
+// pipeline's float area calls a few of its slivers front-facing and draws them, so a cluster
+// test without its rounding margin would skip what the pipeline draws (it did, here, with the
+// margin set to zero: 11 triangles at a 0.003 tilt).
+TEST(Raster, ClusterCullingLeavesTheSliversTheFloatAreaDraws) {
+  for (const float tilt : {0.01f, 0.003f, 0.001f, 0.0003f, 0.0001f}) {
+    Scene s;
+    s.width = s.height = 2048;
+    const glm::vec3 eye(0, 0, 5), centre(2.5f, 2.5f, 0.0f);
+    s.camera.viewFromWorld = glm::lookAt(eye, glm::vec3(0), glm::vec3(0, 1, 0));
+    s.camera.fovyDegrees = 60.0f;
+    s.camera.nearPlane = 0.5f;
+    s.camera.farPlane = 20.0f;
+    s.raster.cull = CullMode::Back;
+    s.lighting.lights[0].setEnabled(true);
+    // planeGrid's normal +y becomes n: perpendicular to the line of sight, then tilted away.
+    const glm::vec3 toEye = glm::normalize(eye - centre);
+    const glm::vec3 n =
+        glm::normalize(glm::normalize(glm::cross(toEye, glm::vec3(1, 0, 0))) + tilt * toEye);
+    const glm::vec3 t = glm::normalize(glm::cross(n, glm::vec3(0, 0, 1)));
+    glm::mat4 m(1.0f);
+    m[0] = glm::vec4(t, 0.0f);
+    m[1] = glm::vec4(n, 0.0f);
+    m[2] = glm::vec4(-glm::cross(t, n), 0.0f);
+    m[3] = glm::vec4(centre, 1.0f);
+    Object o;
+    o.mesh = std::make_shared<const Mesh>(planeGrid(1.0f, 1.0f, 64, 64));
+    o.worldFromObject = m;
+    s.objects.push_back(o);
+    RenderStats a, b;
+    const Image culled =
+        render(s, {.threads = 1, .progress = {}, .simd = true, .cullClusters = true}, &a);
+    const Image all =
+        render(s, {.threads = 1, .progress = {}, .simd = true, .cullClusters = false}, &b);
+    EXPECT_EQ(a.trianglesDrawn, b.trianglesDrawn) << "tilt " << tilt;
+    EXPECT_EQ(culled, all) << "tilt " << tilt;
+  }
+}
+
+// On the benchmark's kind of scene, a grid of spheres, a quarter or more of the triangles are
+// skipped before the vertex stage, and the image is the one without.
+TEST(Raster, ClusterCullingSkipsTheBackOfASphereGrid) {
+  Scene s = sphereScene(Shading::Gouraud, 96);
+  s.width = 480;
+  s.height = 270;
+  s.raster.cull = CullMode::Back;
+  s.camera.viewFromWorld = glm::lookAt(glm::vec3(0, 0, 22), glm::vec3(0), glm::vec3(0, 1, 0));
+  s.camera.fovyDegrees = 45.0f;
+  s.camera.nearPlane = 1.0f;
+  s.camera.farPlane = 60.0f;
+  const auto mesh = std::make_shared<const Mesh>(uvSphere(0.9f, 64, 32));
+  s.objects.clear();
+  for (int j = 0; j < 10; ++j) {
+    for (int i = 0; i < 10; ++i) {
+      Object o;
+      o.mesh = mesh;
+      o.worldFromObject = glm::translate(
+          glm::mat4(1.0f), glm::vec3((float(i) - 4.5f) * 3.2f, (float(j) - 4.5f) * 1.8f, 0.0f));
+      s.objects.push_back(o);
+    }
+  }
+  for (int threads : {1, 2}) {
+    RenderStats a, b;
+    const Image culled =
+        render(s, {.threads = threads, .progress = {}, .simd = true, .cullClusters = true}, &a);
+    const Image all =
+        render(s, {.threads = threads, .progress = {}, .simd = true, .cullClusters = false}, &b);
+    EXPECT_EQ(culled, all);
+    EXPECT_EQ(a.trianglesDrawn, b.trianglesDrawn);
+    EXPECT_GT(a.trianglesSkipped, a.trianglesIn / 4) << threads << " threads";
+  }
+}
+
+// A mesh changed in place between frames is culled by its new positions (the clusters of a
+// mesh are rebuilt when its positions or indices change).
+TEST(Raster, ClusterCullingFollowsAMeshChangedInPlace) {
+  Scene s = sphereScene(Shading::Gouraud, 128);
+  s.raster.cull = CullMode::Back;
+  auto mesh = std::make_shared<Mesh>(uvSphere(1.0f, 64, 32));
+  s.objects[0].mesh = mesh;
+  Renderer culling({.threads = 2, .progress = {}, .simd = true, .cullClusters = true});
+  RenderStats before;
+  culling.render(s, &before);
+  EXPECT_GT(before.trianglesSkipped, 0u);
+  // Mirrored through the origin: the back of the sphere now faces the eye (with inverted
+  // winding, what was culled is drawn).
+  for (glm::vec3& p : mesh->positions) p = -p;
+  for (glm::vec3& n : mesh->normals) n = -n;
+  RenderStats after, reference;
+  const Image image = culling.render(s, &after).toImage();
+  const Image expected =
+      render(s, {.threads = 2, .progress = {}, .simd = true, .cullClusters = false}, &reference);
+  EXPECT_EQ(image, expected);
+  EXPECT_EQ(after.trianglesDrawn, reference.trianglesDrawn);
 }
 
 TEST(Raster, FacingQuadHasTheAnalyticColour) {

@@ -1,0 +1,320 @@
+#include "lightlab/raster/clusters.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
+
+namespace lightlab::raster {
+namespace {
+
+// float's unit roundoff: |fl(x) − x| ≤ u·|x|.
+constexpr double kU = 0x1p-24;
+
+glm::dvec4 row(const glm::dmat4& m, int k) {
+  return {m[0][k], m[1][k], m[2][k], m[3][k]};
+}
+glm::dvec3 xyz(const glm::dvec4& v) {
+  return {v.x, v.y, v.z};
+}
+double at(const glm::dvec4& r, const glm::dvec3& p) {
+  return r.x * p.x + r.y * p.y + r.z * p.z + r.w;
+}
+glm::dmat4 absolute(const glm::dmat4& m) {
+  glm::dmat4 a;
+  for (int c = 0; c < 4; ++c) a[c] = glm::abs(m[c]);
+  return a;
+}
+double det3(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+  return glm::dot(a, glm::cross(b, c));
+}
+
+}  // namespace
+
+namespace {
+
+// The bounds of triangles [first, last) of `indices`.
+ClusterBounds boundsOf(std::span<const glm::vec3> positions, std::span<const std::uint32_t> indices,
+                       std::size_t first, std::size_t last) {
+  const double up = 1.0 + 1e-9, down = 1.0 - 1e-9;  // outward rounding of what double computes
+  ClusterBounds c;
+  auto corner = [&](std::size_t t, int k) {
+    return glm::dvec3(positions[indices[3 * t + std::size_t(k)]]);
+  };
+  glm::dvec3 boxMin(INFINITY), boxMax(-INFINITY), normalSum(0.0);
+  c.minNormal = INFINITY;
+  bool degenerate = false;
+  for (std::size_t t = first; t < last; ++t) {
+    const glm::dvec3 p[3] = {corner(t, 0), corner(t, 1), corner(t, 2)};
+    for (int k = 0; k < 3; ++k) {
+      boxMin = glm::min(boxMin, p[k]), boxMax = glm::max(boxMax, p[k]);
+      c.maxEdge = std::max(c.maxEdge, glm::length(p[(k + 1) % 3] - p[k]));
+    }
+    const glm::dvec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
+    const double length = glm::length(n);
+    if (!(length > 0.0) || !std::isfinite(length)) {
+      degenerate = true;
+      continue;
+    }
+    c.minNormal = std::min(c.minNormal, length);
+    normalSum += n / length;
+  }
+  c.center = (boxMin + boxMax) * 0.5;
+  for (std::size_t t = first; t < last; ++t) {
+    for (int k = 0; k < 3; ++k) c.radius = std::max(c.radius, glm::length(corner(t, k) - c.center));
+  }
+  c.radius = c.radius * up + 1e-30;
+  c.maxEdge *= up;
+  c.minNormal *= down;
+  // The cone of the unit normals about their mean direction.
+  const double sumLength = glm::length(normalSum);
+  if (!degenerate && sumLength > 0.0 && std::isfinite(sumLength)) {
+    c.axis = normalSum / sumLength;
+    double cosCone = 1.0;
+    for (std::size_t t = first; t < last; ++t) {
+      const glm::dvec3 p0 = corner(t, 0);
+      const glm::dvec3 n = glm::normalize(glm::cross(corner(t, 1) - p0, corner(t, 2) - p0));
+      cosCone = std::min(cosCone, glm::dot(n, c.axis));
+      c.thickness = std::max(c.thickness, std::abs(glm::dot(n, p0 - c.center)));
+    }
+    c.thickness = c.thickness * up + 1e-12 * c.radius;
+    c.cosCone = cosCone - 1e-9;
+    c.sinCone = std::min(1.0, std::sqrt(std::max(0.0, 1.0 - c.cosCone * c.cosCone)) + 1e-9);
+  }
+  if (degenerate || !(c.cosCone > 0.0) || !std::isfinite(c.radius)) {
+    c.axis = glm::dvec3(0.0);
+    c.cosCone = 0.0;
+    c.sinCone = 1.0;
+    c.minNormal = 0.0;
+  }
+  return c;
+}
+
+// What cullClusters computes once per mesh and frame.
+struct Frame {
+  glm::dvec4 rx, ry, rz, rw;  // rows x, y, z, w of projection · modelview
+  double lx, ly, lw;          // lengths of the x, y, w rows' x, y, z parts
+  double planeLength[6];      // and of the outcode planes' (w ± z, G·w ± x, G·w ± y)
+  glm::dmat4 absolute;        // |projection| · |modelview|: what rounding scales with
+  glm::dvec3 uBar;            // the centre of projection (ū, u₃)
+  double u3;
+  double tau;   // the sign of the area the pipeline culls
+  bool facing;  // facing culling on
+  double W, H, G, vx, vy;
+};
+
+enum class Verdict {
+  kOutside,  // every corner outside one clip plane
+  kCulled,   // inside, and every triangle culled by its facing
+  kKeepAll,  // inside, and no subset can be culled by its facing
+  kInside,   // inside, undecided
+  kStraddle  // neither inside nor outside
+};
+
+// `knownInside`: a group holding these bounds was inside (no plane test needed). The cheap
+// decisions come first: half of a closed mesh faces the eye and is rejected after a few
+// products.
+Verdict test(const Frame& f, const ClusterBounds& c, bool knownInside) {
+  const glm::dvec3& o = c.center;
+  const double r = c.radius;
+  const double x = at(f.rx, o), y = at(f.ry, o), w = at(f.rw, o);
+  const double dx = r * f.lx, dy = r * f.ly, dw = r * f.lw;
+  // What float rounding in the vertex stage (eye = modelview·p, clip = projection·eye: a few
+  // roundings of sums of |terms|) can move clip coordinates by.
+  auto errorOf = [&] {
+    const glm::dvec4 bound = f.absolute * glm::dvec4(glm::abs(o) + r, 1.0);
+    return std::pair{bound, 32.0 * kU * bound};
+  };
+  if (!knownInside) {
+    const auto [bound, err] = errorOf();
+    const double z = at(f.rz, o);
+    // The outcode planes d ≥ 0 (near, far, right, left, top, bottom): centre, spread, error.
+    const double zw = err.z + err.w + 4.0 * kU * (bound.z + bound.w);
+    const double gx = f.G * err.w + err.x + 4.0 * kU * (f.G * bound.w + bound.x);
+    const double gy = f.G * err.w + err.y + 4.0 * kU * (f.G * bound.w + bound.y);
+    const double* l = f.planeLength;
+    const double planes[6][3] = {{z + w, r * l[0], zw},       {w - z, r * l[1], zw},
+                                 {f.G * w - x, r * l[2], gx}, {f.G * w + x, r * l[3], gx},
+                                 {f.G * w - y, r * l[4], gy}, {f.G * w + y, r * l[5], gy}};
+    bool inside = true;
+    for (const auto& p : planes) {
+      if (p[0] + p[1] + p[2] < 0.0) return Verdict::kOutside;
+      if (!(p[0] - p[1] - p[2] > 0.0)) inside = false;
+    }
+    if (!inside) return Verdict::kStraddle;
+  }
+  if (!f.facing || !(c.cosCone > 0.0)) return f.facing ? Verdict::kInside : Verdict::kKeepAll;
+  // n̂·(ū − u₃·p0) on the culled side (τ), over the cone of normals and the sphere of corners:
+  // from `along` the axis and `across` it.
+  const glm::dvec3 v = -f.tau * (f.uBar - f.u3 * o);
+  const double along = glm::dot(c.axis, v);
+  // (ū − u₃·p0 differs from the centre's by u₃·(p0 − centre), of which n̂ sees only the part
+  // along itself: at most the thickness.)
+  const double wobble = std::abs(f.u3) * c.thickness;
+  if (!(along > 0.0)) {
+    // No normal of the cone reaches the culled side: nothing inside can be culled.
+    const double vv = glm::dot(v, v);
+    const double across = std::sqrt(std::max(0.0, vv - along * along) + 1e-12 * vv);
+    return along * c.cosCone + across * c.sinCone + wobble < 0.0 ? Verdict::kKeepAll
+                                                                 : Verdict::kInside;
+  }
+  const double across = glm::length(glm::cross(c.axis, v));
+  const double g = along * c.cosCone - across * c.sinCone - wobble;
+  if (!(g > 0.0) || !(c.minNormal > 0.0)) return Verdict::kInside;
+  const auto [bound, err] = errorOf();
+  const double wMin = w - dw - err.w, wMax = w + dw + err.w;
+  if (!(wMin > 0.0)) return Verdict::kInside;
+  // τ·area ≥ (W·H/4)·|N|·g/w_max³ (the area of cullClusters's identity).
+  const double lower = f.W * f.H * 0.25 * c.minNormal * g;
+  // What the pipeline's float area (faceAndCull: the sum of x_i·y_j − x_j·y_i over window
+  // coordinates) can be off by: 6u·Mx·My + 16u·M·E for |x| ≤ Mx, |y| ≤ My and edges up to E,
+  // plus 6·E·δ for window coordinates off by δ from the exact projection. (Each product is of
+  // an x and a y; second-order terms are far below the 1 % added.)
+  const double invW = 1.0 / wMin;
+  const double ndcX = (std::abs(x) + dx) * invW, ndcY = (std::abs(y) + dy) * invW;
+  const double mx = f.vx + f.W * (ndcX + 1.0) * 0.5, my = f.vy + f.H * (ndcY + 1.0) * 0.5;
+  const double big = std::max(mx, my);
+  const double edge =
+      (f.W * 0.5 * (f.lx + ndcX * f.lw) + f.H * 0.5 * (f.ly + ndcY * f.lw)) * c.maxEdge * invW;
+  const double ndcMax = std::max(ndcX, ndcY);
+  const double ndcError = (std::max(err.x, err.y) + ndcMax * err.w) * invW + 4.0 * kU * ndcMax;
+  const double delta = (f.W + f.H) * 0.5 * ndcError + 8.0 * kU * (f.W + f.H + f.vx + f.vy + big);
+  const double margin = 1.01 * kU * (6.0 * mx * my + 18.0 * big * edge) + 12.0 * edge * delta;
+  if (lower > margin * wMax * wMax * wMax && std::isfinite(lower)) return Verdict::kCulled;
+  return Verdict::kInside;
+}
+
+// Splits a cluster's vertex indices where they leave the widest gap.
+void vertexRangesOf(std::span<const std::uint32_t> indices, std::size_t first, std::size_t last,
+                    std::vector<std::uint32_t>& scratch, IndexRange (&out)[2]) {
+  scratch.assign(indices.begin() + std::ptrdiff_t(3 * first),
+                 indices.begin() + std::ptrdiff_t(3 * last));
+  std::sort(scratch.begin(), scratch.end());
+  std::size_t split = 0;
+  std::uint32_t widest = 0;
+  for (std::size_t i = 1; i < scratch.size(); ++i) {
+    if (scratch[i] - scratch[i - 1] > widest) widest = scratch[i] - scratch[i - 1], split = i;
+  }
+  if (widest > 1) {
+    out[0] = {scratch.front(), scratch[split - 1] + 1};
+    out[1] = {scratch[split], scratch.back() + 1};
+  } else {
+    out[0] = {scratch.front(), scratch.back() + 1};
+    out[1] = {};
+  }
+}
+
+}  // namespace
+
+MeshClusters buildClusters(std::span<const glm::vec3> positions,
+                           std::span<const std::uint32_t> indices, std::uint32_t perCluster,
+                           std::uint32_t perGroup) {
+  MeshClusters m;
+  const std::size_t count = indices.size() / 3;
+  perCluster = std::max<std::uint32_t>(perCluster, 1);
+  perGroup = std::max<std::uint32_t>(perGroup, 1);
+  m.clusters.reserve((count + perCluster - 1) / perCluster);
+  std::vector<std::uint32_t> scratch;
+  for (std::size_t first = 0; first < count; first += perCluster) {
+    const std::size_t last = std::min(count, first + perCluster);
+    TriangleCluster c;
+    c.bounds = boundsOf(positions, indices, first, last);
+    c.triangles = {std::uint32_t(first), std::uint32_t(last)};
+    vertexRangesOf(indices, first, last, scratch, c.vertices);
+    m.clusters.push_back(c);
+  }
+  const std::size_t step = std::size_t(perCluster) * perGroup;
+  for (std::size_t first = 0; first < count; first += step) {
+    const std::size_t last = std::min(count, first + step);
+    ClusterGroup g;
+    g.bounds = boundsOf(positions, indices, first, last);
+    g.firstCluster = std::uint32_t(first / perCluster);
+    g.endCluster = std::uint32_t((last + perCluster - 1) / perCluster);
+    m.groups.push_back(g);
+  }
+  return m;
+}
+
+ClusterCullStats cullClusters(const MeshClusters& m, const ClusterCullParams& q,
+                              std::vector<IndexRange>& triangles,
+                              std::vector<IndexRange>& vertices) {
+  triangles.clear();
+  vertices.clear();
+  ClusterCullStats stats;
+  Frame f;
+  const glm::dmat4 modelview(q.viewFromObject), projection(q.clipFromView);
+  const glm::dmat4 mvp = projection * modelview;
+  f.absolute = absolute(projection) * absolute(modelview);
+  f.rx = row(mvp, 0), f.ry = row(mvp, 1), f.rz = row(mvp, 2), f.rw = row(mvp, 3);
+  const glm::dvec3 ax = xyz(f.rx), ay = xyz(f.ry), aw = xyz(f.rw);
+  f.lx = glm::length(ax), f.ly = glm::length(ay);
+  f.lw = glm::length(aw);
+  const glm::dvec3 az = xyz(f.rz);
+  const double G = q.guardBand;
+  const glm::dvec3 planeRows[6] = {aw + az,     aw - az,     G * aw - ax,
+                                   G * aw + ax, G * aw - ay, G * aw + ay};
+  for (int k = 0; k < 6; ++k) f.planeLength[k] = glm::length(planeRows[k]);
+  // The centre of projection u (A·u = 0 for A the x, y and w rows): the window-space signed
+  // area of object-space triangle p0 p1 p2 is then exactly
+  //   −(W·H/4) · ((p1 − p0) × (p2 − p0)) · (ū − u₃·p0) / (w0·w1·w2),
+  // from Cauchy–Binet on the 3×3 determinant of the corners' clip x, y and w.
+  const glm::dvec3 tr(f.rx.w, f.ry.w, f.rw.w);
+  const glm::dvec3 c0(ax.x, ay.x, aw.x), c1(ax.y, ay.y, aw.y), c2(ax.z, ay.z, aw.z);
+  f.uBar = {-det3(c1, c2, tr), det3(c0, c2, tr), -det3(c0, c1, tr)};
+  f.u3 = det3(c0, c1, c2);
+  f.facing = q.cullBack != q.cullFront;
+  // With counter-clockwise front and back faces culled, the pipeline culls area ≤ 0.
+  f.tau = (q.ccwFront == q.cullBack) ? -1.0 : 1.0;
+  f.W = q.viewportWidth, f.H = q.viewportHeight, f.G = q.guardBand;
+  f.vx = std::abs(double(q.viewportX)), f.vy = std::abs(double(q.viewportY));
+
+  auto keep = [&](const TriangleCluster& c) {
+    if (!triangles.empty() && triangles.back().end == c.triangles.begin) {
+      triangles.back().end = c.triangles.end;
+    } else {
+      triangles.push_back(c.triangles);
+    }
+    // Into the sorted, merged list (the clusters' ranges come nearly in order: a few steps
+    // back at most).
+    for (const IndexRange& v : c.vertices) {
+      if (v.begin >= v.end) continue;
+      std::size_t hi = vertices.size();
+      while (hi > 0 && vertices[hi - 1].begin > v.end) --hi;  // [hi, size): after v
+      std::size_t lo = hi;
+      while (lo > 0 && vertices[lo - 1].end >= v.begin) --lo;  // [lo, hi): touching v
+      if (lo == hi) {
+        vertices.insert(vertices.begin() + std::ptrdiff_t(hi), v);
+      } else {
+        vertices[lo] = {std::min(vertices[lo].begin, v.begin),
+                        std::max(vertices[hi - 1].end, v.end)};
+        vertices.erase(vertices.begin() + std::ptrdiff_t(lo + 1),
+                       vertices.begin() + std::ptrdiff_t(hi));
+      }
+    }
+  };
+  for (const ClusterGroup& g : m.groups) {
+    const Verdict group = test(f, g.bounds, false);
+    ++stats.tests;
+    const auto children =
+        std::span(m.clusters).subspan(g.firstCluster, g.endCluster - g.firstCluster);
+    for (const TriangleCluster& c : children) {
+      Verdict v = group;
+      if (group == Verdict::kInside || group == Verdict::kStraddle) {
+        v = test(f, c.bounds, group == Verdict::kInside);
+        ++stats.tests;
+      }
+      const std::size_t n = c.triangles.end - c.triangles.begin;
+      if (v == Verdict::kOutside) {
+        stats.outside += n;
+      } else if (v == Verdict::kCulled) {
+        stats.backFacing += n;
+      } else {
+        keep(c);
+      }
+    }
+  }
+  return stats;
+}
+
+}  // namespace lightlab::raster
