@@ -178,8 +178,22 @@ HWY_INLINE V exp2(V z) {
 
 // base^exponent for base ≥ 0 (or NaN) and exponent in [0, 128], with the spec's limit 0^0 = 1
 // (shininess 0 means "no falloff"): 1 when exponent is 0, 0 for base 0, ∞ for base ∞.
+// A whole exponent (the usual shininess and spot exponent) by repeated squaring: a few
+// multiplications, each rounded once (at most 7 of them for exponents up to 128, and for 40 a
+// relative error of a few float ulps against the ~1e-7·|exponent·log2 base| of exp2(log2)).
 HWY_INLINE V power(const V& base, float exponent) {
   if (exponent == 0.0f) return splat(1.0f);
+  if (exponent == std::floor(exponent) && exponent <= 128.0f) {
+    auto e = static_cast<unsigned>(exponent);
+    V square = base;
+    while ((e & 1u) == 0) square = square * square, e >>= 1;
+    V r = square;  // the lowest set bit's power
+    for (e >>= 1; e != 0; e >>= 1) {
+      square = square * square;
+      if ((e & 1u) != 0) r = r * square;
+    }
+    return r;
+  }
   const V zero = hn::Zero(D());
   const M positive = base > zero;
   const V safe = hn::IfThenElse(positive, base, splat(1.0f));

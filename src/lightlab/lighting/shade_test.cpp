@@ -220,6 +220,23 @@ TEST(Shade, NoSpecularWhenTheLightIsBehindTheSurface) {
   EXPECT_EQ(b.front.lights[0].specularFactor, 0.0f);
 }
 
+// (n·ĥ)^s for whole and fractional shininess, against pow in double of the same n·ĥ: within the
+// rounding that s multiplications (or exp2 of s·log2) can gather, (s + 2) float ulps.
+TEST(Shade, SpecularPowerIsPowWithinTheExponentsUlps) {
+  for (const float shininess : {1.0f, 2.0f, 3.0f, 7.0f, 8.0f, 24.0f, 40.0f, 64.0f, 101.0f, 128.0f,
+                                0.5f, 12.5f, 99.9f}) {
+    for (int k = 1; k < 40; ++k) {
+      const float a = radians(2.0f * float(k));
+      const LightingState s = specularOnly(glm::vec4(std::sin(a), 0, std::cos(a), 0), shininess);
+      const auto b = explainShade(s, glm::vec3(0), glm::vec3(0, 0, 1));
+      const LightContribution& l = b.front.lights[0];
+      const double expected = std::pow(double(l.specularDot), double(shininess));
+      EXPECT_NEAR(l.specularFactor, expected, (shininess + 2.0) * 0x1p-24 * expected)
+          << "shininess " << shininess << ", n·h " << l.specularDot;
+    }
+  }
+}
+
 TEST(Shade, ShininessZeroMeansFactorOneWhereLit) {
   // 0^0 = 1 (the spec's limit): n·ĥ ≤ 0 but n·L > 0 still gives the full specular colour.
   LightingState s = specularOnly(glm::vec4(1, 0, 0.05f, 0), 0.0f);
