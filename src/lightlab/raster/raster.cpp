@@ -126,7 +126,7 @@ struct Renderer::Impl {
   // Cluster culling's clusters of each mesh drawn, kept while the mesh lives and its positions
   // and indices hash the same (checked once a frame).
   static constexpr std::size_t kMinClusteredTriangles = 512;
-  static constexpr std::uint32_t kTrianglesPerCluster = 32;
+  static constexpr std::uint32_t kTrianglesPerCluster = 16;
   struct CachedClusters {
     std::weak_ptr<const Mesh> mesh;
     std::uint64_t hash = 0;
