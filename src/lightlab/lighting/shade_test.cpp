@@ -231,7 +231,7 @@ TEST(Shade, SpecularPowerIsPowWithinTheExponentsUlps) {
       const auto b = explainShade(s, glm::vec3(0), glm::vec3(0, 0, 1));
       const LightContribution& l = b.front.lights[0];
       const double expected = std::pow(double(l.specularDot), double(shininess));
-      EXPECT_NEAR(l.specularFactor, expected, (shininess + 2.0) * 0x1p-24 * expected)
+      EXPECT_NEAR(l.specularFactor, expected, (double(shininess) + 2.0) * 0x1p-24 * expected)
           << "shininess " << shininess << ", n·h " << l.specularDot;
     }
   }
