@@ -29,8 +29,10 @@ Command addRenderCommand(CLI::App& parent) {
   addSceneOptions(*app, o->scene, /*withShading=*/true, DrawOptions::CpuAndGpu);
   app->add_option("-o,--output", o->output, "Output PNG, written atomically")
       ->capture_default_str();
-  app->add_flag("--json", o->json,
-                "Print statistics as JSON on stdout (time, triangles, pixels); no progress");
+  app->add_flag(
+      "--json", o->json,
+      "Print statistics as JSON on stdout (time, triangles in, drawn and skipped, pixels); no "
+      "progress");
   app->footer(
       "Examples:\n"
       "  lightlab render -o default.png\n"
@@ -76,12 +78,14 @@ Command addRenderCommand(CLI::App& parent) {
                                   {"threads", threads},
                                   {"triangles_in", stats.trianglesIn},
                                   {"triangles_drawn", stats.trianglesDrawn},
+                                  {"triangles_skipped", stats.trianglesSkipped},
                                   {"fragments_shaded", stats.fragmentsShaded},
                                   {"pixels", image.width() * image.height()}};
               if (gpu) {
                 // The GPU does not report these; the device's description does instead.
                 j["threads"] = nullptr;
                 j["triangles_drawn"] = nullptr;
+                j["triangles_skipped"] = nullptr;
                 j["fragments_shaded"] = nullptr;
                 j["device"] = context->description();
               }

@@ -43,8 +43,19 @@ TEST_F(Drawing, RenderDefaultSceneWritesAPng) {
   const nlohmann::json stats = nlohmann::json::parse(r.out);
   EXPECT_EQ(stats["width"], 512);
   EXPECT_GT(stats["triangles_in"].get<int>(), 5000) << "the teapot and the spheres";
+  EXPECT_EQ(stats["triangles_skipped"], 0) << "no culling in the default scene";
   // Something is lit: not one colour everywhere.
   EXPECT_NE(img.at(10, 10), img.at(256, 150));
+  // With back faces culled, cluster culling skips some before the vertex stage: of those the
+  // pipeline would not draw anyway.
+  const Outcome c =
+      lightlab({"render", "-o", out("culled.png"), "--json", "--set", "raster.cull=back"});
+  ASSERT_EQ(c.status, 0) << c.err;
+  const nlohmann::json culled = nlohmann::json::parse(c.out);
+  const int in = culled["triangles_in"], drawn = culled["triangles_drawn"],
+            skipped = culled["triangles_skipped"];
+  EXPECT_GT(skipped, 0);
+  EXPECT_LE(skipped, in - drawn);
 }
 
 TEST_F(Drawing, RenderedQuadHasTheHandComputedColour) {
