@@ -34,18 +34,24 @@ double det3(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
 
 namespace {
 
-// The bounds of triangles [first, last) of `indices`.
+// The bounds of the triangles in `runs` of `indices`.
 ClusterBounds boundsOf(std::span<const glm::vec3> positions, std::span<const std::uint32_t> indices,
-                       std::size_t first, std::size_t last) {
+                       std::span<const IndexRange> runs) {
   const double up = 1.0 + 1e-9, down = 1.0 - 1e-9;  // outward rounding of what double computes
   ClusterBounds c;
   auto corner = [&](std::size_t t, int k) {
     return glm::dvec3(positions[indices[3 * t + std::size_t(k)]]);
   };
+  // Every triangle of the runs, in order.
+  auto each = [&](auto&& f) {
+    for (const IndexRange& r : runs) {
+      for (std::size_t t = r.begin; t < r.end; ++t) f(t);
+    }
+  };
   glm::dvec3 boxMin(INFINITY), boxMax(-INFINITY), normalSum(0.0);
   c.minNormal = INFINITY;
   bool degenerate = false;
-  for (std::size_t t = first; t < last; ++t) {
+  each([&](std::size_t t) {
     const glm::dvec3 p[3] = {corner(t, 0), corner(t, 1), corner(t, 2)};
     for (int k = 0; k < 3; ++k) {
       boxMin = glm::min(boxMin, p[k]), boxMax = glm::max(boxMax, p[k]);
@@ -55,15 +61,15 @@ ClusterBounds boundsOf(std::span<const glm::vec3> positions, std::span<const std
     const double length = glm::length(n);
     if (!(length > 0.0) || !std::isfinite(length)) {
       degenerate = true;
-      continue;
+      return;
     }
     c.minNormal = std::min(c.minNormal, length);
     normalSum += n / length;
-  }
+  });
   c.center = (boxMin + boxMax) * 0.5;
-  for (std::size_t t = first; t < last; ++t) {
+  each([&](std::size_t t) {
     for (int k = 0; k < 3; ++k) c.radius = std::max(c.radius, glm::length(corner(t, k) - c.center));
-  }
+  });
   c.radius = c.radius * up + 1e-30;
   c.maxEdge *= up;
   c.minNormal *= down;
@@ -72,12 +78,12 @@ ClusterBounds boundsOf(std::span<const glm::vec3> positions, std::span<const std
   if (!degenerate && sumLength > 0.0 && std::isfinite(sumLength)) {
     c.axis = normalSum / sumLength;
     double cosCone = 1.0;
-    for (std::size_t t = first; t < last; ++t) {
+    each([&](std::size_t t) {
       const glm::dvec3 p0 = corner(t, 0);
       const glm::dvec3 n = glm::normalize(glm::cross(corner(t, 1) - p0, corner(t, 2) - p0));
       cosCone = std::min(cosCone, glm::dot(n, c.axis));
       c.thickness = std::max(c.thickness, std::abs(glm::dot(n, p0 - c.center)));
-    }
+    });
     c.thickness = c.thickness * up + 1e-12 * c.radius;
     c.cosCone = cosCone - 1e-9;
     c.sinCone = std::min(1.0, std::sqrt(std::max(0.0, 1.0 - c.cosCone * c.cosCone)) + 1e-9);
@@ -219,19 +225,49 @@ MeshClusters buildClusters(std::span<const glm::vec3> positions,
   for (std::size_t first = 0; first < count; first += perCluster) {
     const std::size_t last = std::min(count, first + perCluster);
     TriangleCluster c;
-    c.bounds = boundsOf(positions, indices, first, last);
     c.triangles = {std::uint32_t(first), std::uint32_t(last)};
+    c.bounds = boundsOf(positions, indices, {&c.triangles, 1});
     vertexRangesOf(indices, first, last, scratch, c.vertices);
     m.clusters.push_back(c);
   }
-  const std::size_t step = std::size_t(perCluster) * perGroup;
-  for (std::size_t first = 0; first < count; first += step) {
-    const std::size_t last = std::min(count, first + step);
-    ClusterGroup g;
-    g.bounds = boundsOf(positions, indices, first, last);
-    g.firstCluster = std::uint32_t(first / perCluster);
-    g.endCluster = std::uint32_t((last + perCluster - 1) / perCluster);
-    m.groups.push_back(g);
+  // Groups: the clusters by the direction of their cone's axis, in cells of an octahedral map
+  // (8 × 8 over the sphere of directions; clusters without a cone in a cell of their own), each
+  // cell's in order, perGroup at a time.
+  constexpr int kCells = 8;
+  std::vector<std::vector<std::uint32_t>> cells(kCells * kCells + 1);
+  for (std::uint32_t i = 0; i < m.clusters.size(); ++i) {
+    const ClusterBounds& b = m.clusters[i].bounds;
+    std::size_t cell = kCells * kCells;
+    if (b.cosCone > 0.0) {
+      const glm::dvec3& a = b.axis;
+      const double l1 = std::abs(a.x) + std::abs(a.y) + std::abs(a.z);
+      double u = a.x / l1, v = a.y / l1;
+      if (a.z < 0.0) {  // the lower half folded over the diagonals
+        const double fu = (1.0 - std::abs(v)) * (u < 0.0 ? -1.0 : 1.0);
+        const double fv = (1.0 - std::abs(u)) * (v < 0.0 ? -1.0 : 1.0);
+        u = fu, v = fv;
+      }
+      const int cu = std::clamp(int((u + 1.0) * 0.5 * kCells), 0, kCells - 1);
+      const int cv = std::clamp(int((v + 1.0) * 0.5 * kCells), 0, kCells - 1);
+      cell = std::size_t(cv * kCells + cu);
+    }
+    cells[cell].push_back(i);
+  }
+  std::vector<IndexRange> runs;
+  for (const std::vector<std::uint32_t>& cell : cells) {
+    for (std::size_t first = 0; first < cell.size(); first += perGroup) {
+      const std::size_t last = std::min(cell.size(), first + perGroup);
+      ClusterGroup g;
+      g.firstMember = std::uint32_t(m.members.size());
+      runs.clear();
+      for (std::size_t k = first; k < last; ++k) {
+        m.members.push_back(cell[k]);
+        runs.push_back(m.clusters[cell[k]].triangles);
+      }
+      g.endMember = std::uint32_t(m.members.size());
+      g.bounds = boundsOf(positions, indices, runs);
+      m.groups.push_back(g);
+    }
   }
   return m;
 }
@@ -293,25 +329,32 @@ ClusterCullStats cullClusters(const MeshClusters& m, const ClusterCullParams& q,
       }
     }
   };
+  // Each cluster's verdict (by its group's test where that decides), then the clusters kept in
+  // order. (The scratch only grows, once per thread.)
+  thread_local std::vector<Verdict> verdicts;
+  verdicts.resize(m.clusters.size());
   for (const ClusterGroup& g : m.groups) {
     const Verdict group = test(f, g.bounds, false);
     ++stats.tests;
-    const auto children =
-        std::span(m.clusters).subspan(g.firstCluster, g.endCluster - g.firstCluster);
-    for (const TriangleCluster& c : children) {
+    for (std::uint32_t k = g.firstMember; k < g.endMember; ++k) {
+      const std::uint32_t i = m.members[k];
       Verdict v = group;
       if (group == Verdict::kInside || group == Verdict::kStraddle) {
-        v = test(f, c.bounds, group == Verdict::kInside);
+        v = test(f, m.clusters[i].bounds, group == Verdict::kInside);
         ++stats.tests;
       }
-      const std::size_t n = c.triangles.end - c.triangles.begin;
-      if (v == Verdict::kOutside) {
-        stats.outside += n;
-      } else if (v == Verdict::kCulled) {
-        stats.backFacing += n;
-      } else {
-        keep(c);
-      }
+      verdicts[i] = v;
+    }
+  }
+  for (std::size_t i = 0; i < m.clusters.size(); ++i) {
+    const TriangleCluster& c = m.clusters[i];
+    const std::size_t n = c.triangles.end - c.triangles.begin;
+    if (verdicts[i] == Verdict::kOutside) {
+      stats.outside += n;
+    } else if (verdicts[i] == Verdict::kCulled) {
+      stats.backFacing += n;
+    } else {
+      keep(c);
     }
   }
   return stats;

@@ -48,20 +48,23 @@ struct TriangleCluster {
   IndexRange vertices[2];  ///< the second empty when one suffices
 };
 
-/// Consecutive clusters with their bounds together: one test may decide them all.
+/// Clusters whose normals point the same way (a cell of an octahedral map of their cones' axes),
+/// with their bounds together: one test may decide them all — those facing the eye, and those
+/// well away from it.
 struct ClusterGroup {
   ClusterBounds bounds;
-  std::uint32_t firstCluster = 0;
-  std::uint32_t endCluster = 0;
+  std::uint32_t firstMember = 0;  ///< into MeshClusters::members
+  std::uint32_t endMember = 0;
 };
 
 struct MeshClusters {
   std::vector<TriangleCluster> clusters;
   std::vector<ClusterGroup> groups;
+  std::vector<std::uint32_t> members;  ///< cluster indices, group by group (each cluster once)
 };
 
 /// The clusters of `indices` (whole triangles, each below positions.size()), in order, of
-/// `perCluster` triangles each (the last one fewer), in groups of `perGroup` clusters.
+/// `perCluster` triangles each (the last one fewer), in groups of at most `perGroup` clusters.
 MeshClusters buildClusters(std::span<const glm::vec3> positions,
                            std::span<const std::uint32_t> indices, std::uint32_t perCluster = 32,
                            std::uint32_t perGroup = 8);
