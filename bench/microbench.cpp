@@ -1,7 +1,8 @@
 // lightlab-microbench: Google Benchmark microbenchmarks of the renderer's stages, each reporting
 // items per second — vertex lighting (shadeBatch, per light type), triangle submission
 // (Pipeline::triangle: clipping, setup, binning), rasterization with fragment shading
-// (Pipeline::flush of a prepared batch) and whole frames (Renderer::render, quick scenes).
+// (Pipeline::flush of a prepared batch), cluster culling (cullClusters) and whole frames
+// (Renderer::render, quick scenes).
 // Run with e.g. --benchmark_min_time=0.01 for a quick pass.
 #include <benchmark/benchmark.h>
 
@@ -187,6 +188,35 @@ BENCHMARK(BM_Flush)
     ->ArgsProduct({{kSmallGouraud, kLargeGouraud, kLargePerPixel8}, {1, 2}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// Cluster culling of the vertex scene's 100 spheres (1920×1080, 128×64 each, back faces culled)
+// on one thread, its clusters built once; items are triangles decided (skipped or kept).
+void BM_ClusterCull(benchmark::State& state) {
+  const Scene scene = benchScenes()[0].make(SceneOptions{});
+  const Mesh& mesh = *scene.objects[0].mesh;  // every sphere shares it
+  const raster::MeshClusters clusters = raster::buildClusters(mesh.positions, mesh.indices, 16);
+  raster::ClusterCullParams q;
+  q.clipFromView = scene.camera.clipFromView(float(scene.width) / float(scene.height));
+  q.viewportWidth = float(scene.width);
+  q.viewportHeight = float(scene.height);
+  q.guardBand = raster::kClipGuardBand;
+  q.cullBack = true;
+  std::vector<raster::IndexRange> triangles, vertices;
+  std::size_t skipped = 0;
+  for (auto _ : state) {
+    skipped = 0;
+    for (const Object& o : scene.objects) {
+      q.viewFromObject = scene.camera.viewFromWorld * o.worldFromObject;
+      const raster::ClusterCullStats s = raster::cullClusters(clusters, q, triangles, vertices);
+      skipped += s.backFacing + s.outside;
+    }
+    benchmark::DoNotOptimize(skipped);
+  }
+  const std::size_t decided = scene.objects.size() * (mesh.indices.size() / 3);
+  state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(decided));
+  state.counters["skipped"] = double(skipped) / double(decided);
+}
+BENCHMARK(BM_ClusterCull)->Unit(benchmark::kMillisecond);
 
 // Whole frames of the bench scenes at --quick size (320×180, coarse meshes); items are
 // triangles. range(0) indexes benchScenes().
