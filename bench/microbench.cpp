@@ -202,12 +202,14 @@ void BM_ClusterCull(benchmark::State& state) {
   q.guardBand = raster::kClipGuardBand;
   q.cullBack = true;
   std::vector<raster::IndexRange> triangles, vertices;
+  std::vector<std::uint8_t> scratch;
   std::size_t skipped = 0;
   for (auto _ : state) {
     skipped = 0;
     for (const Object& o : scene.objects) {
       q.viewFromObject = scene.camera.viewFromWorld * o.worldFromObject;
-      const raster::ClusterCullStats s = raster::cullClusters(clusters, q, triangles, vertices);
+      const raster::ClusterCullStats s =
+          raster::cullClusters(clusters, q, triangles, vertices, scratch);
       skipped += s.backFacing + s.outside;
     }
     benchmark::DoNotOptimize(skipped);

@@ -110,7 +110,7 @@ struct Frame {
   double W, H, G, vx, vy;
 };
 
-enum class Verdict {
+enum class Verdict : std::uint8_t {
   kOutside,  // every corner outside one clip plane
   kCulled,   // inside, and every triangle culled by its facing
   kKeepAll,  // inside, and no subset can be culled by its facing
@@ -273,8 +273,8 @@ MeshClusters buildClusters(std::span<const glm::vec3> positions,
 }
 
 ClusterCullStats cullClusters(const MeshClusters& m, const ClusterCullParams& q,
-                              std::vector<IndexRange>& triangles,
-                              std::vector<IndexRange>& vertices) {
+                              std::vector<IndexRange>& triangles, std::vector<IndexRange>& vertices,
+                              std::vector<std::uint8_t>& scratch) {
   triangles.clear();
   vertices.clear();
   ClusterCullStats stats;
@@ -330,9 +330,10 @@ ClusterCullStats cullClusters(const MeshClusters& m, const ClusterCullParams& q,
     }
   };
   // Each cluster's verdict (by its group's test where that decides), then the clusters kept in
-  // order. (The scratch only grows, once per thread.)
-  thread_local std::vector<Verdict> verdicts;
-  verdicts.resize(m.clusters.size());
+  // order.
+  scratch.resize(m.clusters.size());
+  auto* verdicts = reinterpret_cast<Verdict*>(scratch.data());
+  static_assert(sizeof(Verdict) == 1);
   for (const ClusterGroup& g : m.groups) {
     const Verdict group = test(f, g.bounds, false);
     ++stats.tests;

@@ -91,9 +91,10 @@ struct ClusterCullStats {
 
 /// The triangles of the clusters that may be drawn (merged, in order) and the vertex ranges they
 /// read (merged, ascending); both cleared first. Every triangle left out is one the pipeline
-/// would drop: all of it outside one clip plane, or culled by its float facing test.
+/// would drop: all of it outside one clip plane, or culled by its float facing test. `scratch`
+/// holds a verdict per cluster (the caller keeps it, so that steady frames allocate nothing).
 ClusterCullStats cullClusters(const MeshClusters& clusters, const ClusterCullParams& params,
-                              std::vector<IndexRange>& triangles,
-                              std::vector<IndexRange>& vertices);
+                              std::vector<IndexRange>& triangles, std::vector<IndexRange>& vertices,
+                              std::vector<std::uint8_t>& scratch);
 
 }  // namespace lightlab::raster

@@ -120,6 +120,7 @@ struct Renderer::Impl {
     // (capacity kept from frame to frame) and the number of triangles skipped.
     const MeshClusters* clusters = nullptr;
     std::vector<IndexRange> triangleRanges, vertexRanges;
+    std::vector<std::uint8_t> verdicts;
     std::size_t skipped = 0;
   };
 
@@ -187,7 +188,8 @@ struct Renderer::Impl {
     q.cullBack = draw.state.cull == CullMode::Back || draw.state.cull == CullMode::FrontAndBack;
     q.cullFront = draw.state.cull == CullMode::Front || draw.state.cull == CullMode::FrontAndBack;
     q.ccwFront = draw.state.frontFace == FrontFace::CounterClockwise;
-    const ClusterCullStats culled = cullClusters(clusters, q, d.triangleRanges, d.vertexRanges);
+    const ClusterCullStats culled =
+        cullClusters(clusters, q, d.triangleRanges, d.vertexRanges, d.verdicts);
     if (d.perCorner) {  // one vertex per corner: triangle t's are 3t, 3t + 1, 3t + 2
       d.vertexRanges.clear();
       for (const IndexRange& r : d.triangleRanges)
