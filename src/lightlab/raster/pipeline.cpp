@@ -1293,6 +1293,27 @@ struct Pipeline::Impl {
     }
   }
 
+  // The vertex stage of batch draw `draw` (d) for its stored vertices [from, to), pool index
+  // base + i: the caller's fill, then the projection — of a ranged draw only the vertices in
+  // its ranges, which are all its triangles left to stage read.
+  void fillAndProject(const Pipeline::BatchDraw& d, Pipeline::FillVertices fill, void* context,
+                      std::size_t draw, std::span<PipelineVertex> storage, const PipelineState& s,
+                      std::size_t base, std::size_t from, std::size_t to,
+                      std::atomic<std::int64_t>& projectionNs) {
+    auto vertices = [&](std::size_t begin, std::size_t end) {
+      fill(context, draw, begin, end, storage);
+      const auto start = std::chrono::steady_clock::now();
+      projectRange(s, base + begin, end - begin);
+      projectionNs.fetch_add((std::chrono::steady_clock::now() - start).count(),
+                             std::memory_order_relaxed);
+    };
+    if (d.ranged) {
+      forEachIn(d.vertices, from, to, vertices);
+    } else {
+      vertices(from, to);
+    }
+  }
+
   // A ranged draw's ranges: ascending, disjoint, within its triangles and vertices.
   static void checkRanges(const Pipeline::BatchDraw& d) {
     auto check = [](std::span<const IndexRange> ranges, std::size_t limit, const char* what) {
@@ -1346,21 +1367,10 @@ struct Pipeline::Impl {
     const std::span<PipelineVertex> storage(vertexPool.data() + base, n);
     const PipelineState& s = current();
     std::atomic<std::int64_t> projectionNs{0};
-    auto vertices = [&](std::size_t begin, std::size_t end) {
-      fill(context, k, begin, end, storage);
-      const auto start = std::chrono::steady_clock::now();
-      projectRange(s, base + begin, end - begin);
-      projectionNs.fetch_add((std::chrono::steady_clock::now() - start).count(),
-                             std::memory_order_relaxed);
-    };
     parallelFor(
         n, 1,
         [&](std::size_t begin, std::size_t end) {
-          if (d.ranged) {
-            forEachIn(d.vertices, begin, end, vertices);
-          } else {
-            vertices(begin, end);
-          }
+          fillAndProject(d, fill, context, k, storage, s, base, begin, end, projectionNs);
         },
         512);
     stats.projectionSeconds += double(projectionNs.load()) * 1e-9 / double(threads);
@@ -1439,19 +1449,7 @@ struct Pipeline::Impl {
     StageJob& job = groupJobs[k];
     const std::size_t base = groupBases[k], n = d.vertexCount;
     const std::span<PipelineVertex> storage(vertexPool.data() + base, n);
-    // Only the vertices that the triangles left to stage read, when the draw names them.
-    auto vertices = [&](std::size_t from, std::size_t to) {
-      fill(context, i + k, from, to, storage);
-      const auto projecting = std::chrono::steady_clock::now();
-      projectRange(*job.s, base + from, to - from);
-      projectionNs.fetch_add((std::chrono::steady_clock::now() - projecting).count(),
-                             std::memory_order_relaxed);
-    };
-    if (d.ranged) {
-      for (const IndexRange& r : d.vertices) vertices(r.begin, r.end);
-    } else {
-      vertices(0, n);
-    }
+    fillAndProject(d, fill, context, i + k, storage, *job.s, base, 0, n, projectionNs);
     if (job.mark) std::fill_n(lightMarks.begin() + std::ptrdiff_t(base), n, kUnneeded);
     if (job.n > 0) stageRange(job, 0, job.n, std::uint32_t(thread));
     if (d.lighting != nullptr && job.firstBad.load() == job.n) {

@@ -387,7 +387,6 @@ struct Renderer::Impl {
       stats->vertexSeconds = frame.vertexSeconds + lit;
       stats->setupSeconds = std::max(0.0, frame.setupSeconds - rasterDuringSetup - lit) + binning;
       stats->verticesLit = s.verticesLit - before.verticesLit;
-      stats->trianglesSkipped = frame.trianglesSkipped;
       stats->trianglesIn = s.trianglesIn - before.trianglesIn;
       stats->trianglesDrawn = s.trianglesDrawn - before.trianglesDrawn;
       stats->fragmentsShaded = s.fragmentsShaded - before.fragmentsShaded;
