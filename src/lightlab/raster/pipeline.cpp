@@ -184,10 +184,10 @@ struct alignas(64) Triangle {
   std::uint32_t v[3];  // pool indices, in the (counter-clockwise) order of `fixed`
   // The state index (low kStateBits), which of v[] is the vertex whose colours flat shading
   // uses, whether two-sided colour selection picks the back colours, and for a triangle with
-  // small bounds (hasSmallBounds) the pixels it covers (coverageMask, 12 bits) and a flag.
+  // small bounds (hasSmallBounds) the pixels it covers (coverageMask, 16 bits) and a flag.
   std::uint32_t bits;
 
-  static constexpr int kStateBits = 16;
+  static constexpr int kStateBits = 12;
   static constexpr std::uint32_t kStateMask = (std::uint32_t{1} << kStateBits) - 1;
   static constexpr int kMaskShift = kStateBits + 3;
   static constexpr std::uint32_t kHasMask = std::uint32_t{1} << 31;
@@ -200,7 +200,7 @@ struct alignas(64) Triangle {
   std::uint32_t provoking() const { return v[(bits >> kStateBits) & 3]; }
   bool backFacing() const { return (bits >> (kStateBits + 2) & 1) != 0; }
   bool hasMask() const { return (bits & kHasMask) != 0; }
-  std::uint32_t mask() const { return bits >> kMaskShift & 0xfff; }
+  std::uint32_t mask() const { return bits >> kMaskShift & 0xffff; }
 };
 static_assert(sizeof(Triangle) == 64);
 
@@ -2014,7 +2014,7 @@ struct Pipeline::Impl {
       std::size_t j = i;
       for (auto bits = std::uint32_t(q.batch.rest[4 * i + 1]); bits != 0;
            bits &= bits - 1, j += detail::kSmallBatch) {
-        const int b = __builtin_ctz(bits), r = b / 3, c = b - 3 * r;
+        const int b = __builtin_ctz(bits), r = b >> 2, c = b & 3;
         const std::size_t p = std::size_t(minY + r) * std::size_t(fb.width) + std::size_t(minX + c);
         if (depthTest(s, p, q.shaded.depth[j])) color[p] = q.shaded.word[j];
         ++count;
@@ -2202,6 +2202,9 @@ struct Pipeline::Impl {
 
   std::size_t rasterizeTriangle(const Triangle& t, const PipelineState& s, int x0, int y0, int x1,
                                 int y1) {
+    // Small bounds (up to four pixels wide): the narrow path draws from the coverage mask, with
+    // the small-triangle batches' operations.
+    if (t.hasMask()) return rasterizeNarrow(t, s, x0, y0, x1, y1);
     if (simd && s.shadeMode != ShadeMode::PerPixel && !s.texture && glm::all(s.colorMask) &&
         std::min(x1, t.fixed.maxX) - std::max(x0, t.fixed.minX) >= kSpanMinWidth) {
       return rasterizeSpans(t, s, x0, y0, x1, y1);
@@ -2325,8 +2328,8 @@ struct Pipeline::Impl {
         _mm_set1_ps(0.5f));
     std::size_t count = 0;
     auto* color = reinterpret_cast<std::uint32_t*>(fb.color.data());
-    for (int row = 0; mask != 0; ++row, mask >>= 3) {
-      if ((mask & 7) != 0) {
+    for (int row = 0; mask != 0; ++row, mask >>= 4) {
+      if ((mask & 0xf) != 0) {
         alignas(16) float depth[4];
         _mm_store_ps(depth,
                      _mm_mul_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(e0, z0), _mm_mul_ps(e1, z1)),
@@ -2361,7 +2364,7 @@ struct Pipeline::Impl {
         }
         const std::size_t rowStart =
             std::size_t(y) * std::size_t(fb.width) + std::size_t(t.fixed.minX);
-        for (std::uint32_t bits = mask & 7; bits != 0; bits &= bits - 1) {
+        for (std::uint32_t bits = mask & 0xf; bits != 0; bits &= bits - 1) {
           const int c = __builtin_ctz(bits);
           ++count;
           const std::size_t p = rowStart + std::size_t(c);

@@ -460,7 +460,7 @@ TEST(Raster, NarrowWalkVisitsThePixelsOfTheEdgeTest) {
     // A triangle with small bounds: the same visits from its coverage mask.
     if (hasSmallBounds(t)) {
       std::vector<Visit> masked;
-      ASSERT_LT(coverageMask(t), 1u << 12);  // what a buffered triangle keeps of it
+      ASSERT_LT(coverageMask(t), 1u << 16);  // what a buffered triangle keeps of it
       forEachMaskedPixel(t, coverageMask(t), x0, y0, x1, y1,
                          [&](int px, int py, auto e0, auto e1, auto e2) {
                            masked.emplace_back(px, py, e0, e1, e2);

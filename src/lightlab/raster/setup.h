@@ -170,13 +170,13 @@ void forEachCoveredPixelNarrow(const FixedTriangle& t, int x0, int y0, int x1, i
   }
 }
 
-/// A coverageMask's bits for rows [0, n) of column 0, n = 0..4 (a row is 3 bits).
-inline constexpr std::uint32_t kMaskRows[5] = {0x0, 0x1, 0x9, 0x49, 0x249};
+/// A coverageMask's bits for rows [0, n) of column 0, n = 0..4 (a row is 4 bits).
+inline constexpr std::uint32_t kMaskRows[5] = {0x0, 0x1, 0x11, 0x111, 0x1111};
 
-/// Bounds small enough for coverageMask: not empty, at most three pixels wide and four tall.
+/// Bounds small enough for coverageMask: not empty, at most four pixels wide and four tall.
 inline bool hasSmallBounds(const FixedTriangle& t) {
   const int w = t.maxX - t.minX, h = t.maxY - t.minY;
-  return w >= 0 && w < 3 && h >= 0 && h < 4;  // (empty bounds hold no pixel centre)
+  return w >= 0 && w < 4 && h >= 0 && h < 4;  // (empty bounds hold no pixel centre)
 }
 
 #if defined(__SSE2__)
@@ -231,7 +231,7 @@ template <int k>
 #endif
 
 /// The pixel centres within the bounds of a triangle with small bounds (hasSmallBounds) that it
-/// covers, as 12 bits: bit 3·r + c is pixel (minX + c, minY + r). The edge test of
+/// covers, as 16 bits: bit 4·r + c is pixel (minX + c, minY + r). The edge test of
 /// forEachCoveredPixel (in float: smallEdges).
 [[gnu::always_inline]] inline std::uint32_t coverageMask(const FixedTriangle& t) {
   const int w = t.maxX - t.minX, h = t.maxY - t.minY;
@@ -247,7 +247,7 @@ template <int k>
   for (int r = 0; r < 4; ++r) {
     const __m128 in = _mm_and_ps(_mm_and_ps(_mm_cmpge_ps(e0, zero), _mm_cmpge_ps(e1, zero)),
                                  _mm_cmpge_ps(e2, zero));
-    bits |= (std::uint32_t(_mm_movemask_ps(in)) & 7) << (3 * r);
+    bits |= std::uint32_t(_mm_movemask_ps(in)) << (4 * r);
     e0 = _mm_add_ps(e0, s0);
     e1 = _mm_add_ps(e1, s1);
     e2 = _mm_add_ps(e2, s2);
@@ -264,7 +264,7 @@ template <int k>
       for (int k = 0; k < 3; ++k) {
         in = in && edgeValue(t, k, px + c * kSubpixelOne, py + r * kSubpixelOne) + t.bias(k) >= 0;
       }
-      bits |= std::uint32_t(in) << (3 * r + c);
+      bits |= std::uint32_t(in) << (4 * r + c);
     }
   }
   return bits & inBounds;
@@ -276,7 +276,7 @@ inline std::uint32_t clipMask(const FixedTriangle& t, std::uint32_t mask, int x0
                               int y1) {
   if (!clampToBounds(t, x0, y0, x1, y1)) return 0;
   const int c0 = x0 - t.minX, r0 = y0 - t.minY;
-  return mask & (((1u << (x1 - x0 + 1)) - 1) << c0) * (kMaskRows[y1 - y0 + 1] << (3 * r0));
+  return mask & (((1u << (x1 - x0 + 1)) - 1) << c0) * (kMaskRows[y1 - y0 + 1] << (4 * r0));
 }
 
 /// forEachCoveredPixel for a triangle with small bounds, from its coverageMask: the same pixels
@@ -297,7 +297,7 @@ void forEachMaskedPixel(const FixedTriangle& t, std::uint32_t mask, int x0, int 
     stepY[k] = (std::int64_t{t.x[l]} - t.x[j]) * kSubpixelOne;
   }
   for (; mask != 0; mask &= mask - 1) {
-    const int i = __builtin_ctz(mask), r = i / 3, c = i - 3 * r;
+    const int i = __builtin_ctz(mask), r = i >> 2, c = i & 3;
     f(t.minX + c, t.minY + r, e[0] + c * stepX[0] + r * stepY[0],
       e[1] + c * stepX[1] + r * stepY[1], e[2] + c * stepX[2] + r * stepY[2]);
   }

@@ -17,7 +17,7 @@ using VI = hn::Vec<DI>;
 using VF = hn::Vec<DF>;
 
 // The edge functions (smallEdges) and every product below are exact integers in float: a
-// triangle with small bounds spans under 4 pixels across and 5 up, so in 1/256 pixel each value
+// triangle with small bounds spans under 5 pixels across and 5 up, so in 1/256 pixel each value
 // within its bounds stays below 2^23. The rest follows rasterizeSmall operation for operation.
 void ShadeSmallKernel(const SmallBatch& batch, std::size_t n, bool smooth, SmallShaded& out) {
   const DI di;
@@ -80,8 +80,7 @@ void ShadeSmallKernel(const SmallBatch& batch, std::size_t n, bool smooth, Small
       const VI low = hn::And(mask, zero - mask);
       mask = hn::AndNot(low, mask);
       const VI bit = hn::ShiftRight<23>(hn::BitCast(di, hn::ConvertTo(df, low))) - hn::Set(di, 127);
-      const VI row = hn::ShiftRight<5>(bit * hn::Set(di, 11));  // bit / 3 for bit < 12
-      const VI col = bit - row * hn::Set(di, 3);
+      const VI row = hn::ShiftRight<2>(bit), col = hn::And(bit, hn::Set(di, 3));
       const VF rowF = hn::ConvertTo(df, row), colF = hn::ConvertTo(df, col);
       VF e[3];
       for (int k = 0; k < 3; ++k) e[k] = edge[k] + colF * stepX[k] + rowF * stepY[k];

@@ -12,13 +12,13 @@
 namespace lightlab::raster::detail {
 
 inline constexpr std::size_t kSmallBatch = 16;  ///< triangles per batch (at most)
-inline constexpr int kSmallPixels = 12;         ///< pixels per triangle (at most)
+inline constexpr int kSmallPixels = 16;         ///< pixels per triangle (at most)
 
 /// A batch of triangles as the pipeline fills it: four 32-bit words per triangle in each
 /// array (triangle i at [4·i, 4·i + 4)), copied whole from the pipeline's records.
 struct SmallBatch {
   /// FixedTriangle's first eight words: the snapped vertices x0, x1, x2, y0 | y1, y2 (1/256 px,
-  /// counter-clockwise) and the pixel bounds' corner minX, minY (mask bit 3·r + c is pixel
+  /// counter-clockwise) and the pixel bounds' corner minX, minY (mask bit 4·r + c is pixel
   /// (minX + c, minY + r)).
   alignas(64) std::int32_t edges[2][4 * kSmallBatch];
   /// FixedTriangle::area2 (exact in int32 here), the pixels to shade (coverageMask bits), the

@@ -19,7 +19,7 @@ using MI = hn::Mask<DI>;
 
 // One lane per triangle. The facing test is faceAndCull's float sum, operation for operation (no
 // fused multiply-add). The rest is exact integer arithmetic: a triangle with small bounds spans
-// less than 4 pixels across and 5 up, so in 1/256 pixel its area and every edge value within its
+// less than 5 pixels across and 5 up, so in 1/256 pixel its area and every edge value within its
 // bounds stay below 2^23, and int32 holds what setupTriangle and coverageMask compute in int64.
 std::size_t StageKernel(const StageParams& q, const std::int64_t* projected,
                         const std::uint32_t* indices, std::size_t n, const StagedPlanes& out,
@@ -82,7 +82,7 @@ std::size_t StageKernel(const StageParams& q, const std::int64_t* projected,
     const VI w = maxX - minX, h = maxY - minY;
     const MI empty = hn::Or(hn::Lt(w, zero), hn::Lt(h, zero));
     const MI small =
-        hn::And(hn::Not(empty), hn::And(hn::Lt(w, hn::Set(di, 3)), hn::Lt(h, hn::Set(di, 4))));
+        hn::And(hn::Not(empty), hn::And(hn::Lt(w, hn::Set(di, 4)), hn::Lt(h, hn::Set(di, 4))));
     // faceAndCull: the window-space signed area, summed as it sums it.
     VI wx0, wy0, wx1, wy1, wx2, wy2;
     pair(v0, 1, wx0, wy0);
@@ -126,11 +126,11 @@ std::size_t StageKernel(const StageParams& q, const std::int64_t* projected,
     VI mask = zero;
     for (int r = 0; r < 4; ++r) {
       VI f0 = e0, f1 = e1, f2 = e2;
-      for (int c = 0; c < 3; ++c) {
+      for (int c = 0; c < 4; ++c) {
         // Each edge value ≥ 0, that is > −1.
         const MI in =
             hn::And(hn::And(hn::Gt(f0, minusOne), hn::Gt(f1, minusOne)), hn::Gt(f2, minusOne));
-        mask = hn::Or(mask, hn::IfThenElseZero(in, hn::Set(di, 1 << (3 * r + c))));
+        mask = hn::Or(mask, hn::IfThenElseZero(in, hn::Set(di, 1 << (4 * r + c))));
         f0 = f0 + sx0, f1 = f1 + sx1, f2 = f2 + sx2;
       }
       e0 = e0 + sy0, e1 = e1 + sy1, e2 = e2 + sy2;
