@@ -1907,6 +1907,12 @@ struct Pipeline::Impl {
       prefetchLines(&fb.color[row], bytes);
     }
     SmallQueue small;
+    // What the last entry's state decided (consecutive entries mostly share one): its rectangle
+    // within the tile (empty: x0 > x1) and whether its small triangles go to the batches.
+    std::uint32_t lastState = std::numeric_limits<std::uint32_t>::max();
+    const PipelineState* state = nullptr;
+    int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+    bool batches = false;
     for (std::size_t b = 0; b < bin.size(); ++b) {
       // Small triangles are latency-bound: fetch the triangles a few entries ahead, and the
       // vertices of those a little closer.
@@ -1918,17 +1924,22 @@ struct Pipeline::Impl {
       const std::uint32_t stateIndex = kind == kTriangle ? triangles[index].state()
                                        : kind == kLine   ? lines[index].state
                                                          : points[index].state;
-      const PipelineState& s = states[stateIndex];
-      int x0 = tileX0, y0 = tileY0, x1 = tileX1, y1 = tileY1;
-      if (s.scissor) {
-        const PixelRect& r = *s.scissor;
-        x0 = std::max(x0, r.x);
-        y0 = std::max(y0, r.y);
-        x1 = int(std::min<std::int64_t>(x1, std::int64_t{r.x} + r.width - 1));
-        y1 = int(std::min<std::int64_t>(y1, std::int64_t{r.y} + r.height - 1));
-        if (x0 > x1 || y0 > y1) continue;
+      if (stateIndex != lastState) {
+        lastState = stateIndex;
+        state = &states[stateIndex];
+        x0 = tileX0, y0 = tileY0, x1 = tileX1, y1 = tileY1;
+        if (state->scissor) {
+          const PixelRect& r = *state->scissor;
+          x0 = std::max(x0, r.x);
+          y0 = std::max(y0, r.y);
+          x1 = int(std::min<std::int64_t>(x1, std::int64_t{r.x} + r.width - 1));
+          y1 = int(std::min<std::int64_t>(y1, std::int64_t{r.y} + r.height - 1));
+        }
+        batches = simd && takesSmallPath(*state);
       }
-      if (kind == kTriangle && simd && takesSmallPath(triangles[index], s)) {
+      if (x0 > x1 || y0 > y1) continue;
+      const PipelineState& s = *state;
+      if (kind == kTriangle && batches && triangles[index].hasMask()) {
         count += queueSmall(small, triangles[index], s, x0, y0, x1, y1);
         continue;
       }
@@ -1970,7 +1981,11 @@ struct Pipeline::Impl {
   // Whether rasterizeSmall (or, with SIMD, a batch) draws t: small bounds with their coverage
   // mask, flat or smooth without the colour sum, untextured, unmasked.
   static bool takesSmallPath(const Triangle& t, const PipelineState& s) {
-    return t.hasMask() && !s.texture && glm::all(s.colorMask) &&
+    return t.hasMask() && takesSmallPath(s);
+  }
+  // The state's part of it.
+  static bool takesSmallPath(const PipelineState& s) {
+    return !s.texture && glm::all(s.colorMask) &&
            (s.shadeMode == ShadeMode::Flat || (s.shadeMode == ShadeMode::Smooth && !s.colorSum));
   }
   // Queues t's pixels within [x0, x1] × [y0, y1]; returns the pixels a full batch drew.
