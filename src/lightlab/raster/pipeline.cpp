@@ -2023,16 +2023,32 @@ struct Pipeline::Impl {
     detail::shadeSmall(q.batch, q.n, q.smooth, q.shaded);
     auto* color = reinterpret_cast<std::uint32_t*>(fb.color.data());
     std::size_t count = 0;
+    float* depth = fb.depth.data();
     for (std::size_t i = 0; i < q.n; ++i) {
       const PipelineState& s = *q.state[i];
       const int minX = q.batch.edges[1][4 * i + 2], minY = q.batch.edges[1][4 * i + 3];
-      std::size_t j = i;
-      for (auto bits = std::uint32_t(q.batch.rest[4 * i + 1]); bits != 0;
-           bits &= bits - 1, j += detail::kSmallBatch) {
-        const int b = __builtin_ctz(bits), r = b >> 2, c = b & 3;
-        const std::size_t p = std::size_t(minY + r) * std::size_t(fb.width) + std::size_t(minX + c);
-        if (depthTest(s, p, q.shaded.depth[j])) color[p] = q.shaded.word[j];
-        ++count;
+      const auto mask = std::uint32_t(q.batch.rest[4 * i + 1]);
+      const std::size_t corner = std::size_t(minY) * std::size_t(fb.width) + std::size_t(minX);
+      auto pixel = [&](std::uint32_t bits) {
+        const int b = __builtin_ctz(bits);
+        return corner + std::size_t(b >> 2) * std::size_t(fb.width) + std::size_t(b & 3);
+      };
+      // The usual depth state, GL_LESS with depth writes: its test inline.
+      if (s.depthTest && s.depthFunc == DepthFunc::Less && s.depthMask) {
+        std::size_t j = i;
+        for (std::uint32_t bits = mask; bits != 0; bits &= bits - 1, j += detail::kSmallBatch) {
+          const std::size_t p = pixel(bits);
+          const float z = q.shaded.depth[j];
+          if (z < depth[p]) depth[p] = z, color[p] = q.shaded.word[j];
+          ++count;
+        }
+      } else {
+        std::size_t j = i;
+        for (std::uint32_t bits = mask; bits != 0; bits &= bits - 1, j += detail::kSmallBatch) {
+          const std::size_t p = pixel(bits);
+          if (depthTest(s, p, q.shaded.depth[j])) color[p] = q.shaded.word[j];
+          ++count;
+        }
       }
     }
     q.n = 0;
