@@ -34,7 +34,8 @@
 namespace lightlab::raster {
 namespace {
 
-constexpr int kTileSize = 64;
+constexpr int kTileShift = 6;
+constexpr int kTileSize = 1 << kTileShift;
 // Guard band: triangles are clipped against |x|, |y| ≤ kGuardBand · w, so window coordinates
 // stay within a few viewports of the screen and the 64-bit edge functions cannot overflow.
 constexpr float kGuardBand = kClipGuardBand;
@@ -537,10 +538,11 @@ struct Pipeline::Impl {
   // The tiles of the framebuffer that pixel bounds touch.
   TileRect tileRect(int minX, int minY, int maxX, int maxY) const {
     if (maxX < 0 || maxY < 0 || minX >= fb.width || minY >= fb.height) return {1, 1, 0, 0};
-    return {std::int16_t(std::max(minX, 0) / kTileSize),
-            std::int16_t(std::max(minY, 0) / kTileSize),
-            std::int16_t(std::min(maxX, fb.width - 1) / kTileSize),
-            std::int16_t(std::min(maxY, fb.height - 1) / kTileSize)};
+    // (Shifts of values known to be non-negative here.)
+    return {std::int16_t(unsigned(std::max(minX, 0)) >> kTileShift),
+            std::int16_t(unsigned(std::max(minY, 0)) >> kTileShift),
+            std::int16_t(unsigned(std::min(maxX, fb.width - 1)) >> kTileShift),
+            std::int16_t(unsigned(std::min(maxY, fb.height - 1)) >> kTileShift)};
   }
 
   // Bins triangle `index` into its tiles in rows [rowBegin, rowEnd) only.
@@ -664,7 +666,8 @@ struct Pipeline::Impl {
   bool toClip(std::size_t slot) const {
     return tileRects[slot].y0 == kToClip.y0;
   }
-  enum LightMark : std::uint8_t { kUnneeded, kNeeded, kLit };
+  // (kLit has kNeeded's bit: marking ORs it in, without a branch, and leaves kLit as it is.)
+  enum LightMark : std::uint8_t { kUnneeded = 0, kNeeded = 1, kLit = 3 };
   // Triangles at least this many pixels wide (in the tile) go to the SIMD span kernel.
   static constexpr int kSpanMinWidth = 3;
 
@@ -1070,9 +1073,7 @@ struct Pipeline::Impl {
     const auto* projectedWords = reinterpret_cast<const std::int64_t*>(projected.data());
     auto mark = [&](std::uint32_t v) {
       std::atomic_ref<std::uint8_t> m(lightMarks[v]);
-      if (m.load(std::memory_order_relaxed) == kUnneeded) {
-        m.store(kNeeded, std::memory_order_relaxed);
-      }
+      m.store(std::uint8_t(m.load(std::memory_order_relaxed) | kNeeded), std::memory_order_relaxed);
     };
     std::size_t kept = job.start + begin, readyHere = 0, clippingHere = 0;
     int rowMin = tilesY, rowMax = -1;
