@@ -147,16 +147,15 @@ enum Outcode : std::uint8_t {
 // What staging reads of a pool vertex: its snapped window position (coverage; |window| stays
 // below 2^23, project's limit), the unsnapped one's x and y (the facing test's: a copy of
 // RasterVertex's, so that staging reads one line per vertex) and where it lies against the clip
-// planes. The positions are only valid when the outcode is 0 (inside every plane); otherwise fx
-// is kOutsideFx, which no position snaps to. The SIMD staging (detail::stageSmall) reads the
-// record as three 64-bit words: (fx, fy), (wx, wy) and the outcode.
-struct alignas(8) Projected {
+// planes (the outcode, kept apart: only the one-triangle staging reads it). The positions are
+// only valid when the outcode is 0 (inside every plane); otherwise fx is kOutsideFx, which no
+// position snaps to. The SIMD staging (detail::stageSmall) reads the record as two 64-bit words:
+// (fx, fy) and (wx, wy).
+struct alignas(16) Projected {
   std::int32_t fx, fy;
   float wx, wy;
-  std::uint32_t outcode;
 };
-static_assert(sizeof(Projected) == 8 * detail::kProjectedWords && offsetof(Projected, wx) == 8 &&
-              offsetof(Projected, outcode) == 16);
+static_assert(sizeof(Projected) == 8 * detail::kProjectedWords && offsetof(Projected, wx) == 8);
 constexpr std::int32_t kOutsideFx = detail::kOutsideFx;
 
 // What rasterizing a triangle reads of each vertex, two to a cache line: its unsnapped window
@@ -176,6 +175,7 @@ struct Projection {
   glm::vec3 window;
   float invW;
   Projected fixed;
+  std::uint32_t outcode;
 };
 
 // A triangle ready to rasterize: fixed-point edges and its vertices in the pool. One cache line
@@ -474,6 +474,7 @@ struct Pipeline::Impl {
   std::vector<Vertex, BufferAllocator<Vertex>> vertexPool;
   std::size_t poolUsed = 0;
   std::vector<Projected, BufferAllocator<Projected>> projected;             // per vertex
+  std::vector<std::uint8_t, BufferAllocator<std::uint8_t>> outcodes;        // per vertex
   std::vector<RasterVertex, BufferAllocator<RasterVertex>> rasterVertices;  // per vertex
   // The staged chunks of triangles not binned yet, in submission order: binning waits for the
   // flush (or for a line or point), so that it runs once over many draws, in bands of tile rows
@@ -715,19 +716,19 @@ struct Pipeline::Impl {
     Projection p{};
     for (int k = 0; k < 4 && !clipped; ++k) {
       if (!std::isfinite(c[k])) {
-        p.fixed.outcode = kUnusable;
+        p.outcode = kUnusable;
         return p;
       }
     }
     // The planes of clipPolygon below, d(v) ≥ 0 inside.
     if (!clipped) {
-      p.fixed.outcode =
+      p.outcode =
           std::uint8_t((c.z + c.w < 0.0f ? kOutNear : 0) | (c.w - c.z < 0.0f ? kOutFar : 0) |
                        (kGuardBand * c.w - c.x < 0.0f ? kOutRight : 0) |
                        (kGuardBand * c.w + c.x < 0.0f ? kOutLeft : 0) |
                        (kGuardBand * c.w - c.y < 0.0f ? kOutTop : 0) |
                        (kGuardBand * c.w + c.y < 0.0f ? kOutBottom : 0));
-      if (p.fixed.outcode != 0) return p;
+      if (p.outcode != 0) return p;
     }
     p.window = toWindow(s, c);
     // Clipping keeps well-formed triangles inside the guard band; where float precision was lost
@@ -736,7 +737,7 @@ struct Pipeline::Impl {
         2.0f * kGuardBand * float(std::max(s.viewport.width, s.viewport.height)) + 16.0f;
     if (!(std::abs(p.window.x - float(s.viewport.x)) <= limit &&
           std::abs(p.window.y - float(s.viewport.y)) <= limit && std::isfinite(p.window.z))) {
-      p.fixed.outcode = kUnusable;
+      p.outcode = kUnusable;
       return p;
     }
     p.invW = 1.0f / c.w;
@@ -767,6 +768,7 @@ struct Pipeline::Impl {
     poolUsed += n;
     if (vertexPool.size() < poolUsed) vertexPool.resize(poolUsed);
     if (projected.size() < poolUsed) projected.resize(poolUsed);
+    if (outcodes.size() < poolUsed) outcodes.resize(poolUsed);
     if (rasterVertices.size() < poolUsed) rasterVertices.resize(poolUsed);
     return base;
   }
@@ -785,10 +787,8 @@ struct Pipeline::Impl {
 
   // Pool vertex i's projection, and its colour for the rasterizer.
   void store(std::size_t i, const Projection& p) {
-    projected[i] = p.fixed;
-    if (p.fixed.outcode != 0) projected[i].fx = kOutsideFx;
-    projected[i].wx = p.window.x;
-    projected[i].wy = p.window.y;
+    projected[i] = {p.outcode != 0 ? kOutsideFx : p.fixed.fx, p.fixed.fy, p.window.x, p.window.y};
+    outcodes[i] = std::uint8_t(p.outcode);
     rasterVertices[i] = {p.window, p.invW, vertexPool[i].front};
   }
 
@@ -830,7 +830,8 @@ struct Pipeline::Impl {
       for (std::size_t i = 0; i < m; ++i) {
         store(first + done + i, {{out[0][i], out[1][i], out[2][i]},
                                  out[3][i],
-                                 {fixed[0][i], fixed[1][i], 0.0f, 0.0f, std::uint32_t(codes[i])}});
+                                 {fixed[0][i], fixed[1][i], 0.0f, 0.0f},
+                                 std::uint32_t(codes[i])});
       }
     }
   }
@@ -892,8 +893,7 @@ struct Pipeline::Impl {
   // thread); one that needs clipping waits for the submitting thread.
   [[gnu::always_inline]] Staged stage(const PipelineState& s, const std::uint32_t (&idx)[3],
                                       int provoking, std::uint32_t state, Triangle& t) const {
-    const std::uint32_t o0 = projected[idx[0]].outcode, o1 = projected[idx[1]].outcode,
-                        o2 = projected[idx[2]].outcode;
+    const std::uint32_t o0 = outcodes[idx[0]], o1 = outcodes[idx[1]], o2 = outcodes[idx[2]];
     if (((o0 | o1 | o2) & kUnusable) != 0) return kDropped;
     if ((o0 & o1 & o2) != 0) return kDropped;  // all outside one plane: nothing is left
     if ((o0 | o1 | o2) != 0) return kNeedsClipping;
@@ -936,7 +936,7 @@ struct Pipeline::Impl {
     polygon.resize(poly.size());
     for (std::size_t i = 0; i < poly.size(); ++i) {
       polygon[i] = base + std::uint32_t(i);
-      if (projected[polygon[i]].outcode == kUnusable) return;
+      if (outcodes[polygon[i]] == kUnusable) return;
     }
     bool useBack = false;
     if (!faceAndCull(s, polygon.data(), polygon.size(), useBack)) return;

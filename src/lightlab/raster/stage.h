@@ -14,7 +14,7 @@ namespace lightlab::raster::detail {
 /// The pool's Projected records, as the kernel reads them: kProjectedWords 64-bit words per
 /// vertex, (fx, fy) first and (wx, wy) as float bits next; fx is kOutsideFx for a vertex outside
 /// a clip plane.
-inline constexpr int kProjectedWords = 3;
+inline constexpr int kProjectedWords = 2;
 inline constexpr std::int32_t kOutsideFx = std::numeric_limits<std::int32_t>::min();
 
 /// What staging a draw depends on besides its indices.
