@@ -100,6 +100,12 @@ std::size_t StageKernel(const StageParams& q, const std::int64_t* projected,
     const MI culled = hn::Or(hn::And(backFacing, q.cullBack ? all : none),
                              hn::AndNot(backFacing, q.cullFront ? all : none));
     const MI useBack = q.twoSide ? backFacing : none;
+    // A block all of whose triangles are culled (and need no clipping, their indices good) is
+    // decided here: common where a mesh turns away.
+    if (hn::AllTrue(di, hn::AndNot(hn::Or(bad, clipped), culled))) {
+      hn::StoreU(hn::Set(di, kStageDropped), di, out.code + i);
+      continue;
+    }
     // setupTriangle's twice the signed area (exact here for small bounds) and the
     // counter-clockwise order.
     const VI a = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
