@@ -1058,7 +1058,10 @@ struct Pipeline::Impl {
                   flags.bits,
                   flipped.bits,
                   back.bits,
-                  Triangle::kMaskShift};
+                  Triangle::kMaskShift,
+                  fb.width,
+                  fb.height,
+                  kTileShift};
     job.ready = 0;
     job.needsClipping = 0;
     job.firstBad = n;
@@ -1075,6 +1078,14 @@ struct Pipeline::Impl {
       std::atomic_ref<std::uint8_t> m(lightMarks[v]);
       m.store(std::uint8_t(m.load(std::memory_order_relaxed) | kNeeded), std::memory_order_relaxed);
     };
+    // The vertices a kept triangle lights: its provoking one (flat) or all three.
+    auto markOf = [&](const std::uint32_t* tri) {
+      if (job.flat) {
+        mark(job.base + tri[pv]);
+      } else {
+        mark(job.base + tri[0]), mark(job.base + tri[1]), mark(job.base + tri[2]);
+      }
+    };
     std::size_t kept = job.start + begin, readyHere = 0, clippingHere = 0;
     int rowMin = tilesY, rowMax = -1;
     // A triangle set up in triangles[kept]: its tiles, and the vertices it lights.
@@ -1084,13 +1095,7 @@ struct Pipeline::Impl {
       if (r.x0 <= r.x1) rowMin = std::min(rowMin, int(r.y0)), rowMax = std::max(rowMax, int(r.y1));
       ++readyHere;
       ++kept;
-      if (job.mark) {
-        if (job.flat) {
-          mark(job.base + tri[pv]);
-        } else {
-          mark(job.base + tri[0]), mark(job.base + tri[1]), mark(job.base + tri[2]);
-        }
-      }
+      if (job.mark) markOf(tri);
     };
     // One triangle at a time.
     auto one = [&](std::size_t i) {
@@ -1126,16 +1131,19 @@ struct Pipeline::Impl {
       alignas(64) std::int32_t quarter[4][4 * kBlock];
       alignas(64) std::int32_t code[kBlock];
       alignas(64) std::int32_t keptList[kBlock + 16];
+      alignas(64) std::int32_t rects[2 * kBlock];  // TileRect's layout
       const detail::StagedPlanes planes{
-          keptList, code, {quarter[0], quarter[1], quarter[2], quarter[3]}};
+          keptList, code, {quarter[0], quarter[1], quarter[2], quarter[3]}, rects};
+      static_assert(sizeof(TileRect) == 8 && offsetof(TileRect, y0) == 2 &&
+                    offsetof(TileRect, x1) == 4 && offsetof(TileRect, y1) == 6);
       static_assert(sizeof(Triangle) == 4 * detail::kRecordWords &&
                     offsetof(Triangle, fixed) == 0 && offsetof(FixedTriangle, area2) == 40 &&
                     offsetof(Triangle, v) == 48 && offsetof(Triangle, bits) == 60);
       for (std::size_t i = from; i < to;) {
         const std::size_t m = std::min(kBlock, to - i);
         std::size_t listed = 0;
-        const std::size_t decided =
-            detail::stageSmall(job.params, projectedWords, job.indices + 3 * i, m, planes, listed);
+        const std::size_t decided = detail::stageSmall(
+            job.params, projectedWords, job.indices + 3 * i, m, planes, listed, rowMin, rowMax);
         for (std::size_t j = 0; j < listed; ++j) {
           const auto k = std::size_t(keptList[j]);
           if (code[k] == detail::kStageSlow) {
@@ -1151,7 +1159,10 @@ struct Pipeline::Impl {
           auto* bytes = reinterpret_cast<unsigned char*>(&t);
           for (int q = 0; q < 4; ++q) std::memcpy(bytes + 16 * q, quarter[q] + 4 * k, 16);
           triangles[kept] = t;
-          keepReady(t, tri);
+          std::memcpy(&tileRects[kept], rects + 2 * k, sizeof(TileRect));  // (rows: rowMin, rowMax)
+          ++readyHere;
+          ++kept;
+          if (job.mark) markOf(tri);
         }
         for (std::size_t k = decided; k < m; ++k) one(i + k);
         i += m;

@@ -3,6 +3,9 @@
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
+#include <algorithm>
+#include <limits>
+
 #include "lightlab/raster/setup.h"
 #include "lightlab/raster/stage.h"
 
@@ -23,7 +26,7 @@ using MI = hn::Mask<DI>;
 // bounds stay below 2^23, and int32 holds what setupTriangle and coverageMask compute in int64.
 std::size_t StageKernel(const StageParams& q, const std::int64_t* projected,
                         const std::uint32_t* indices, std::size_t n, const StagedPlanes& out,
-                        std::size_t& keptCount) {
+                        std::size_t& keptCount, int& rowMin, int& rowMax) {
   const DI di;
   const DU du;
   const std::size_t lanes = hn::Lanes(di);
@@ -53,6 +56,10 @@ std::size_t StageKernel(const StageParams& q, const std::int64_t* projected,
     second = hn::ConcatOdd(di, hi, lo);
   };
 #endif
+  const VI width = hn::Set(di, q.width), height = hn::Set(di, q.height);
+  const VI lastX = width - one, lastY = height - one;
+  VI rowLow = hn::Set(di, std::numeric_limits<std::int32_t>::max());
+  VI rowHigh = hn::Set(di, std::numeric_limits<std::int32_t>::min());
   std::size_t i = 0, kept = 0;
   for (; i + lanes <= n; i += lanes) {
     hn::Vec<DU> u0, u1, u2;
@@ -149,6 +156,20 @@ std::size_t StageKernel(const StageParams& q, const std::int64_t* projected,
     code = hn::IfThenElse(clipped, hn::Set(di, kStageSlow), code);
     code = hn::IfThenElse(bad, hn::Set(di, kStageBad), code);
     hn::StoreU(code, di, out.code + i);
+    // The pipeline's tileRect: the tiles of the bounds within the framebuffer, or none.
+    const MI off = hn::Or(hn::Or(hn::Lt(maxX, zero), hn::Lt(maxY, zero)),
+                          hn::Or(hn::Gt(minX, lastX), hn::Gt(minY, lastY)));
+    const VI tx0 = hn::ShiftRightSame(hn::Max(minX, zero), q.tileShift);
+    const VI ty0 = hn::ShiftRightSame(hn::Max(minY, zero), q.tileShift);
+    const VI tx1 = hn::ShiftRightSame(hn::Min(maxX, lastX), q.tileShift);
+    const VI ty1 = hn::ShiftRightSame(hn::Min(maxY, lastY), q.tileShift);
+    const VI lowWord =
+        hn::IfThenElse(off, hn::Set(di, 1 | 1 << 16), hn::Or(tx0, hn::ShiftLeft<16>(ty0)));
+    const VI highWord = hn::IfThenZeroElse(off, hn::Or(tx1, hn::ShiftLeft<16>(ty1)));
+    hn::StoreInterleaved2(lowWord, highWord, di, out.tiles + 2 * i);
+    const MI rowed = hn::AndNot(off, hn::Eq(code, hn::Set(di, kStageReady)));
+    rowLow = hn::IfThenElse(rowed, hn::Min(rowLow, ty0), rowLow);
+    rowHigh = hn::IfThenElse(rowed, hn::Max(rowHigh, ty1), rowHigh);
     kept +=
         hn::CompressStore(hn::Iota(di, std::int32_t(i)),
                           hn::Not(hn::Eq(code, hn::Set(di, kStageDropped))), di, out.kept + kept);
@@ -166,6 +187,8 @@ std::size_t StageKernel(const StageParams& q, const std::int64_t* projected,
     hn::StoreInterleaved4(v0, f1, f2, hn::BitCast(di, flags), di, out.quarter[3] + 4 * i);
   }
   keptCount = kept;
+  rowMin = std::min(rowMin, int(hn::GetLane(hn::MinOfLanes(di, rowLow))));
+  rowMax = std::max(rowMax, int(hn::GetLane(hn::MaxOfLanes(di, rowHigh))));
   return i;
 }
 
@@ -179,8 +202,9 @@ HWY_EXPORT(StageKernel);
 
 std::size_t stageSmall(const StageParams& params, const std::int64_t* projected,
                        const std::uint32_t* indices, std::size_t n, const StagedPlanes& out,
-                       std::size_t& keptCount) {
-  return HWY_DYNAMIC_DISPATCH(StageKernel)(params, projected, indices, n, out, keptCount);
+                       std::size_t& keptCount, int& rowMin, int& rowMax) {
+  return HWY_DYNAMIC_DISPATCH(StageKernel)(params, projected, indices, n, out, keptCount, rowMin,
+                                           rowMax);
 }
 }  // namespace lightlab::raster::detail
 #endif  // HWY_ONCE

@@ -28,6 +28,10 @@ struct StageParams {
   /// flipped one, and the bits that a back-facing colour choice and the coverage mask add.
   std::uint32_t flags, flagsFlipped, backFlag;
   int maskShift;
+  /// The framebuffer's size and its tiles' (1 << tileShift pixels square): a ready triangle's
+  /// tile rectangle is found here.
+  std::int32_t width, height;
+  int tileShift;
 };
 
 /// A triangle's verdict, in stageSmall's `code`.
@@ -47,14 +51,19 @@ struct StagedPlanes {
   std::int32_t* kept;  ///< in order, the triangles not dropped (n + 16 entries of room)
   std::int32_t* code;
   std::int32_t* quarter[4];  ///< 4·n words each
+  /// Per ready triangle, the tiles its pixel bounds touch, as the pipeline's TileRect lays them
+  /// out (four int16: x0, y0, x1, y1, inclusive, within the framebuffer; {1, 1, 0, 0} for none):
+  /// words 2·i and 2·i + 1.
+  std::int32_t* tiles;
 };
 inline constexpr int kRecordWords = 16;
 
 /// Stages triangles [0, n) of `indices` (three per triangle) against `projected`, the pool's
 /// Projected records (kProjectedWords). Returns how many it decided: a multiple of the lanes, the
 /// rest is left to the caller. `keptCount`: how many of those it did not drop (listed in kept).
+/// `rowMin` and `rowMax` take in the tile rows of the ready triangles' rectangles.
 std::size_t stageSmall(const StageParams& params, const std::int64_t* projected,
                        const std::uint32_t* indices, std::size_t n, const StagedPlanes& out,
-                       std::size_t& keptCount);
+                       std::size_t& keptCount, int& rowMin, int& rowMax);
 
 }  // namespace lightlab::raster::detail
