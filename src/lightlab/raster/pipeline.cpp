@@ -785,19 +785,27 @@ struct Pipeline::Impl {
     });
   }
 
-  // Pool vertex i's projection, and its colour for the rasterizer.
-  void store(std::size_t i, const Projection& p) {
+  // Pool vertex i's projection, and its colour for the rasterizer — unless `litLater`: deferred
+  // lighting stores the colour of each vertex a triangle left after culling uses, and no other
+  // vertex's is read.
+  void store(std::size_t i, const Projection& p, bool litLater = false) {
     projected[i] = {p.outcode != 0 ? kOutsideFx : p.fixed.fx, p.fixed.fy, p.window.x, p.window.y};
     outcodes[i] = std::uint8_t(p.outcode);
-    rasterVertices[i] = {p.window, p.invW, vertexPool[i].front};
+    if (litLater) {
+      rasterVertices[i].window = p.window;
+      rasterVertices[i].invW = p.invW;
+    } else {
+      rasterVertices[i] = {p.window, p.invW, vertexPool[i].front};
+    }
   }
 
   // project() of the pool vertices [first, first + n) (not clipped ones), by the SIMD kernel
   // unless SIMD is off: the same results.
-  void projectRange(const PipelineState& s, std::size_t first, std::size_t n) {
+  void projectRange(const PipelineState& s, std::size_t first, std::size_t n,
+                    bool litLater = false) {
     if (!simd) {
       for (std::size_t i = first; i < first + n; ++i) {
-        store(i, project(s, vertexPool[i].clip, false));
+        store(i, project(s, vertexPool[i].clip, false), litLater);
       }
       return;
     }
@@ -828,10 +836,12 @@ struct Pipeline::Impl {
       }
       detail::projectPlanes(params, planes, padded);
       for (std::size_t i = 0; i < m; ++i) {
-        store(first + done + i, {{out[0][i], out[1][i], out[2][i]},
-                                 out[3][i],
-                                 {fixed[0][i], fixed[1][i], 0.0f, 0.0f},
-                                 std::uint32_t(codes[i])});
+        store(first + done + i,
+              {{out[0][i], out[1][i], out[2][i]},
+               out[3][i],
+               {fixed[0][i], fixed[1][i], 0.0f, 0.0f},
+               std::uint32_t(codes[i])},
+              litLater);
       }
     }
   }
@@ -1315,7 +1325,7 @@ struct Pipeline::Impl {
     auto vertices = [&](std::size_t begin, std::size_t end) {
       fill(context, draw, begin, end, storage);
       const auto start = std::chrono::steady_clock::now();
-      projectRange(s, base + begin, end - begin);
+      projectRange(s, base + begin, end - begin, d.lighting != nullptr);
       projectionNs.fetch_add((std::chrono::steady_clock::now() - start).count(),
                              std::memory_order_relaxed);
     };
