@@ -1098,14 +1098,19 @@ struct Pipeline::Impl {
     };
     std::size_t kept = job.start + begin, readyHere = 0, clippingHere = 0;
     int rowMin = tilesY, rowMax = -1;
-    // A triangle set up in triangles[kept]: its tiles, and the vertices it lights.
-    auto keepReady = [&](const Triangle& t, const std::uint32_t* tri) {
-      const TileRect r = tileRect(t.fixed.minX, t.fixed.minY, t.fixed.maxX, t.fixed.maxY);
+    // A triangle set up in triangles[kept] with its tiles r (whose rows rowMin, rowMax already
+    // take in): the vertices it lights.
+    auto keep = [&](const TileRect& r, const std::uint32_t* tri) {
       tileRects[kept] = r;
-      if (r.x0 <= r.x1) rowMin = std::min(rowMin, int(r.y0)), rowMax = std::max(rowMax, int(r.y1));
       ++readyHere;
       ++kept;
       if (job.mark) markOf(tri);
+    };
+    // The same, its tiles found here.
+    auto keepReady = [&](const Triangle& t, const std::uint32_t* tri) {
+      const TileRect r = tileRect(t.fixed.minX, t.fixed.minY, t.fixed.maxX, t.fixed.maxY);
+      if (r.x0 <= r.x1) rowMin = std::min(rowMin, int(r.y0)), rowMax = std::max(rowMax, int(r.y1));
+      keep(r, tri);
     };
     // One triangle at a time.
     auto one = [&](std::size_t i) {
@@ -1169,10 +1174,9 @@ struct Pipeline::Impl {
           auto* bytes = reinterpret_cast<unsigned char*>(&t);
           for (int q = 0; q < 4; ++q) std::memcpy(bytes + 16 * q, quarter[q] + 4 * k, 16);
           triangles[kept] = t;
-          std::memcpy(&tileRects[kept], rects + 2 * k, sizeof(TileRect));  // (rows: rowMin, rowMax)
-          ++readyHere;
-          ++kept;
-          if (job.mark) markOf(tri);
+          TileRect r;  // (the kernel took its rows in)
+          std::memcpy(&r, rects + 2 * k, sizeof r);
+          keep(r, tri);
         }
         for (std::size_t k = decided; k < m; ++k) one(i + k);
         i += m;
