@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "lightlab/raster/compress-inl.h"
 #include "lightlab/raster/span.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -206,11 +207,12 @@ struct PerPixelShade {
     const std::size_t at = sink.count;
     const auto pixel = hn::BitCast(
         du, hn::Iota(di, std::int32_t(std::size_t(y) * j.span.stride + std::size_t(x))));
-    const std::size_t added =
-        hn::CompressStore(pixel, hn::RebindMask(du, pass), du, sink.pixel + at);
-    for (int c = 0; c < 10; ++c) hn::CompressStore(a[c], pass, df, sink.in[c] + at);
+    const CompressLanes<DF> passed(df, pass);
+    passed.store(du, pixel, sink.pixel + at);
+    const std::size_t added = passed.count();
+    for (int c = 0; c < 10; ++c) passed.store(df, a[c], sink.in[c] + at);
     if (j.textured) {
-      for (int c = 0; c < 2; ++c) hn::CompressStore(a[10 + c], pass, df, sink.st[c] + at);
+      for (int c = 0; c < 2; ++c) passed.store(df, a[10 + c], sink.st[c] + at);
     }
     sink.count = at + added;
     if (sink.count + hn::Lanes(df) > FragmentSink::kCapacity) sink.full(sink.context);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "lightlab/raster/compress-inl.h"
 #include "lightlab/raster/setup.h"
 #include "lightlab/raster/stage.h"
 
@@ -170,9 +171,9 @@ std::size_t StageKernel(const StageParams& q, const std::int64_t* projected,
     const MI rowed = hn::AndNot(off, hn::Eq(code, hn::Set(di, kStageReady)));
     rowLow = hn::IfThenElse(rowed, hn::Min(rowLow, ty0), rowLow);
     rowHigh = hn::IfThenElse(rowed, hn::Max(rowHigh, ty1), rowHigh);
-    kept +=
-        hn::CompressStore(hn::Iota(di, std::int32_t(i)),
-                          hn::Not(hn::Eq(code, hn::Set(di, kStageDropped))), di, out.kept + kept);
+    const CompressLanes<DI> keptLanes(di, hn::Not(hn::Eq(code, hn::Set(di, kStageDropped))));
+    keptLanes.store(di, hn::Iota(di, std::int32_t(i)), out.kept + kept);
+    kept += keptLanes.count();
     const VI f1 = hn::IfThenElse(flipped, v2, v1), f2 = hn::IfThenElse(flipped, v1, v2);
     const auto flippedU = hn::RebindMask(du, flipped);
     const hn::Vec<DU> flags =
