@@ -251,12 +251,13 @@ struct LightTerms {
 // Powers and the half vector are skipped where no lane would use them (outside the spot cone,
 // unlit, facing away): their lanes are zeroed by a mask anyway, so the bits are the same.
 // kAllTerms computes every factor regardless, for explainShade.
+// Returns false, leaving the terms unset, when no lane is lit (never with kAllTerms): the caller
+// then adds zero instead of them.
 template <bool kAllTerms>
-HWY_INLINE LightTerms evaluateLight(const LightPrep& prep, const MaterialV& m, const V3& p,
-                                    const V3& n, const V3& toEye, LightingVariant variant) {
+HWY_INLINE bool evaluateLight(const LightPrep& prep, const MaterialV& m, const V3& p, const V3& n,
+                              const V3& toEye, LightingVariant variant, LightTerms& c) {
   const Light& light = *prep.light;
   const V zero = hn::Zero(D());
-  LightTerms c;
   c.distance = zero;
   c.attenuation = splat(1.0f);
   c.spot = splat(1.0f);
@@ -291,11 +292,7 @@ HWY_INLINE LightTerms evaluateLight(const LightPrep& prep, const MaterialV& m, c
   // (n·ĥ)^s overflow to infinity (0·∞ would otherwise be NaN).
   const V s = c.attenuation * c.spot;
   const M lit = s != zero;
-  if (!kAllTerms && hn::AllFalse(D(), lit)) {
-    c.nDotL = c.specularDot = c.specularFactor = zero;
-    c.ambient = c.diffuse = c.specular = {zero, zero, zero};
-    return c;
-  }
+  if (!kAllTerms && hn::AllFalse(D(), lit)) return false;
 
   const V nDotVP = dot(n, vp);
   c.nDotL = max0(nDotVP);
@@ -317,7 +314,7 @@ HWY_INLINE LightTerms evaluateLight(const LightPrep& prep, const MaterialV& m, c
       zeroUnless(lit, mul(scale(s * c.nDotL, rgb(m.diffuse)), splat3(glm::vec3(light.diffuse()))));
   c.specular = zeroUnless(
       lit, mul(scale(s * c.specularFactor, rgb(m.specular)), splat3(glm::vec3(light.specular()))));
-  return c;
+  return true;
 }
 
 struct SideV {
@@ -363,14 +360,21 @@ HWY_INLINE SideV evaluateSide(const LightingState& s, const PreparedLights& ligh
     const std::size_t k = enabled++;
     const LightPrep prep = k < PreparedLights::kPrepared ? lights.first[k] : prepare(s.lights[i]);
     constexpr bool kAllTerms = !std::is_same_v<std::decay_t<Sink>, NoSink>;
-    const LightTerms c = evaluateLight<kAllTerms>(prep, m, p, n, toEye, variant);
-    e.sumPrimary = add(e.sumPrimary, add(c.ambient, c.diffuse));
-    if (separate) {
-      e.sumSecondary = add(e.sumSecondary, c.specular);
+    LightTerms c;
+    if (evaluateLight<kAllTerms>(prep, m, p, n, toEye, variant, c)) {
+      e.sumPrimary = add(e.sumPrimary, add(c.ambient, c.diffuse));
+      if (separate) {
+        e.sumSecondary = add(e.sumSecondary, c.specular);
+      } else {
+        e.sumPrimary = add(e.sumPrimary, c.specular);
+      }
+      sink(i, c);
     } else {
-      e.sumPrimary = add(e.sumPrimary, c.specular);
+      // Every term is zero: the sums as adding them would leave them (x + 0, as −0 + 0 = +0).
+      const V3 none{zero, zero, zero};
+      e.sumPrimary = add(e.sumPrimary, none);
+      if (separate) e.sumSecondary = add(e.sumSecondary, none);
     }
-    sink(i, c);
   }
   e.primary = {clamp01(e.sumPrimary.x), clamp01(e.sumPrimary.y), clamp01(e.sumPrimary.z),
                clamp01(m.diffuse.w)};
