@@ -33,7 +33,7 @@ std::size_t StageKernel(const StageParams& q, const std::int64_t* projected,
   const std::size_t lanes = hn::Lanes(di);
   const auto last = hn::Set(du, q.vertexCount - 1);
   const VI base = hn::Set(di, std::int32_t(q.base)), zero = hn::Zero(di);
-  const VI one = hn::Set(di, 1), minusOne = hn::Set(di, -1);
+  const VI one = hn::Set(di, 1);
   const MI none = hn::MaskFromVec(zero), all = hn::Not(none);
   // Words k and k + 1 of each vertex's record: (fx, fy) or (wx, wy), one 64-bit gather per pair
   // of 32-bit lanes (half as many loads as gathering each 32-bit word).
@@ -136,19 +136,31 @@ std::size_t StageKernel(const StageParams& q, const std::int64_t* projected,
     VI e1 = edge(X2, Y2, x0, y0, sx1, sy1);
     VI e2 = edge(x0, y0, X1, Y1, sx2, sy2);
     // (No test against the bounds: a pixel centre beyond them lies outside the vertices' box, so
-    // outside some edge.)
-    VI mask = zero;
-    for (int r = 0; r < 4; ++r) {
+    // outside some edge. So the fourth column and row, beyond every lane's bounds in most
+    // blocks, are tested only where a small lane reaches them.)
+    const bool wide = !hn::AllFalse(di, hn::And(small, hn::Eq(w, hn::Set(di, 3))));
+    const bool tall = !hn::AllFalse(di, hn::And(small, hn::Eq(h, hn::Set(di, 3))));
+    // Bit 4r + c: pixel (minX + c, minY + r)'s centre is outside an edge (some edge value < 0:
+    // the sign bit of their OR).
+    VI missed = zero;
+    auto test = [&](const VI& f0, const VI& f1, const VI& f2, int bit) {
+      const hn::Vec<DU> sign = hn::ShiftRight<31>(hn::BitCast(du, hn::Or(hn::Or(f0, f1), f2)));
+      missed = hn::Or(missed, hn::BitCast(di, hn::ShiftLeftSame(sign, bit)));
+    };
+    auto row = [&](int r) {
       VI f0 = e0, f1 = e1, f2 = e2;
-      for (int c = 0; c < 4; ++c) {
-        // Each edge value ≥ 0, that is > −1.
-        const MI in =
-            hn::And(hn::And(hn::Gt(f0, minusOne), hn::Gt(f1, minusOne)), hn::Gt(f2, minusOne));
-        mask = hn::Or(mask, hn::IfThenElseZero(in, hn::Set(di, 1 << (4 * r + c))));
+      for (int c = 0; c < 3; ++c) {
+        test(f0, f1, f2, 4 * r + c);
         f0 = f0 + sx0, f1 = f1 + sx1, f2 = f2 + sx2;
       }
+      if (wide) test(f0, f1, f2, 4 * r + 3);
       e0 = e0 + sy0, e1 = e1 + sy1, e2 = e2 + sy2;
-    }
+    };
+    row(0), row(1), row(2);
+    if (tall) row(3);
+    const std::int32_t tested =
+        0x777 | (wide ? 0x888 : 0) | (tall ? 0x7000 : 0) | (wide && tall ? 0x8000 : 0);
+    const VI mask = hn::AndNot(missed, hn::Set(di, tested));
     // The verdict: whatever is clipped, or not small and not culled, is left to the caller.
     const MI dropped =
         hn::Or(hn::Or(empty, culled), hn::And(small, hn::Or(hn::Eq(a, zero), hn::Eq(mask, zero))));
