@@ -487,8 +487,11 @@ struct Pipeline::Impl {
     std::uint32_t owner = 0;      // the thread that staged it (rasterization prefers it)
   };
   std::vector<StagedChunk> stagedChunks;
-  // Deferred lighting: per pool vertex (of the draws being staged), kUnneeded, kNeeded or kLit.
-  std::vector<std::uint8_t> lightMarks;
+  // Deferred lighting: per pool vertex (of the draws being staged), kUnneeded or kNeeded (what
+  // staging stores, without reading it: a read-modify-write would chain the triangles that share
+  // a vertex through memory), and whether it was lit (lightRange's, so that a vertex that a later
+  // part of its draw marks again is lit once).
+  std::vector<std::uint8_t> lightMarks, lightDone;
   std::vector<int> jobs;
   struct ClippedRange {
     std::uint32_t begin, end;  // the pieces of a clipped triangle in `triangles`
@@ -667,8 +670,7 @@ struct Pipeline::Impl {
   bool toClip(std::size_t slot) const {
     return tileRects[slot].y0 == kToClip.y0;
   }
-  // (kLit has kNeeded's bit: marking ORs it in, without a branch, and leaves kLit as it is.)
-  enum LightMark : std::uint8_t { kUnneeded = 0, kNeeded = 1, kLit = 3 };
+  enum LightMark : std::uint8_t { kUnneeded = 0, kNeeded = 1 };
   // Triangles at least this many pixels wide (in the tile) go to the SIMD span kernel.
   static constexpr int kSpanMinWidth = 3;
 
@@ -1085,8 +1087,7 @@ struct Pipeline::Impl {
     const int pv = job.pv;
     const auto* projectedWords = reinterpret_cast<const std::int64_t*>(projected.data());
     auto mark = [&](std::uint32_t v) {
-      std::atomic_ref<std::uint8_t> m(lightMarks[v]);
-      m.store(std::uint8_t(m.load(std::memory_order_relaxed) | kNeeded), std::memory_order_relaxed);
+      std::atomic_ref<std::uint8_t>(lightMarks[v]).store(kNeeded, std::memory_order_relaxed);
     };
     // The vertices a kept triangle lights: its provoking one (flat) or all three.
     auto markOf = [&](const std::uint32_t* tri) {
@@ -1151,6 +1152,8 @@ struct Pipeline::Impl {
           keptList, code, {quarter[0], quarter[1], quarter[2], quarter[3]}, rects};
       static_assert(sizeof(TileRect) == 8 && offsetof(TileRect, y0) == 2 &&
                     offsetof(TileRect, x1) == 4 && offsetof(TileRect, y1) == 6);
+      std::uint8_t* const marks = job.mark ? lightMarks.data() + job.base : nullptr;
+      const bool flat = job.flat;
       static_assert(sizeof(Triangle) == 4 * detail::kRecordWords &&
                     offsetof(Triangle, fixed) == 0 && offsetof(FixedTriangle, area2) == 40 &&
                     offsetof(Triangle, v) == 48 && offsetof(Triangle, bits) == 60);
@@ -1159,25 +1162,42 @@ struct Pipeline::Impl {
         std::size_t listed = 0;
         const std::size_t decided = detail::stageSmall(
             job.params, projectedWords, job.indices + 3 * i, m, planes, listed, rowMin, rowMax);
+        // The ready ones, as keep() would keep them, with what the loop changes in registers
+        // (kept and readyHere live in memory while the lambdas above may change them).
+        auto* const records = reinterpret_cast<unsigned char*>(triangles.data());
+        TileRect* const slots = tileRects.data();
+        const std::uint32_t* const tris = job.indices + 3 * i;
+        std::size_t at = kept, ready = 0;
         for (std::size_t j = 0; j < listed; ++j) {
           const auto k = std::size_t(keptList[j]);
-          if (code[k] == detail::kStageSlow) {
-            one(i + k);
+          if (code[k] != detail::kStageReady) [[unlikely]] {
+            kept = at, readyHere += ready, ready = 0;
+            if (code[k] == detail::kStageSlow) {
+              one(i + k);
+            } else {
+              keepLowest(job.firstBad, i + k);
+            }
+            at = kept;
             continue;
           }
-          if (code[k] == detail::kStageBad) {
-            keepLowest(job.firstBad, i + k);
-            continue;
+          unsigned char* record = records + sizeof(Triangle) * at;
+          for (int q = 0; q < 4; ++q) std::memcpy(record + 16 * q, quarter[q] + 4 * k, 16);
+          std::memcpy(slots + at, rects + 2 * k, sizeof(TileRect));  // (its rows taken in)
+          ++at, ++ready;
+          if (marks != nullptr) {
+            const std::uint32_t* tri = tris + 3 * k;
+            if (flat) {
+              std::atomic_ref<std::uint8_t>(marks[tri[pv]])
+                  .store(kNeeded, std::memory_order_relaxed);
+            } else {
+              for (int c = 0; c < 3; ++c) {
+                std::atomic_ref<std::uint8_t>(marks[tri[c]])
+                    .store(kNeeded, std::memory_order_relaxed);
+              }
+            }
           }
-          const std::uint32_t* tri = job.indices + 3 * (i + k);
-          Triangle t;
-          auto* bytes = reinterpret_cast<unsigned char*>(&t);
-          for (int q = 0; q < 4; ++q) std::memcpy(bytes + 16 * q, quarter[q] + 4 * k, 16);
-          triangles[kept] = t;
-          TileRect r;  // (the kernel took its rows in)
-          std::memcpy(&r, rects + 2 * k, sizeof r);
-          keep(r, tri);
         }
+        kept = at, readyHere += ready;
         for (std::size_t k = decided; k < m; ++k) one(i + k);
         i += m;
       }
@@ -1253,8 +1273,11 @@ struct Pipeline::Impl {
     const int pv = std::clamp(provokingIndex, 0, 2);
     if (deferred != nullptr) {
       // Marks by pool index (only grows).
-      if (lightMarks.size() < poolBase + vertexCount) lightMarks.resize(poolBase + vertexCount);
+      if (lightMarks.size() < poolBase + vertexCount) {
+        lightMarks.resize(poolBase + vertexCount), lightDone.resize(poolBase + vertexCount);
+      }
       std::fill_n(lightMarks.begin() + std::ptrdiff_t(poolBase), vertexCount, kUnneeded);
+      std::fill_n(lightDone.begin() + std::ptrdiff_t(poolBase), vertexCount, 0);
     }
     for (std::size_t first = 0; first < count;) {
       if (triangleCount >= kMaxBufferedTriangles) rasterizeBuffered(true);
@@ -1433,7 +1456,7 @@ struct Pipeline::Impl {
       groupJobs[k].state = currentIndex();
       groupBases[k] = reserveVertices(draws[i + k].vertexCount, false);
     }
-    if (lightMarks.size() < poolUsed) lightMarks.resize(poolUsed);  // only grows
+    if (lightMarks.size() < poolUsed) lightMarks.resize(poolUsed), lightDone.resize(poolUsed);
     const std::size_t firstTriangle = triangleCount, firstChunk = stagedChunks.size();
     for (std::size_t k = 0; k < g; ++k) {
       const Pipeline::BatchDraw& d = draws[i + k];
@@ -1476,7 +1499,10 @@ struct Pipeline::Impl {
     const std::size_t base = groupBases[k], n = d.vertexCount;
     const std::span<PipelineVertex> storage(vertexPool.data() + base, n);
     fillAndProject(d, fill, context, i + k, storage, *job.s, base, 0, n, projectionNs);
-    if (job.mark) std::fill_n(lightMarks.begin() + std::ptrdiff_t(base), n, kUnneeded);
+    if (job.mark) {
+      std::fill_n(lightMarks.begin() + std::ptrdiff_t(base), n, kUnneeded);
+      std::fill_n(lightDone.begin() + std::ptrdiff_t(base), n, 0);
+    }
     if (job.n > 0) stageRange(job, 0, job.n, std::uint32_t(thread));
     if (d.lighting != nullptr && job.firstBad.load() == job.n) {
       const auto start = std::chrono::steady_clock::now();
@@ -1525,10 +1551,9 @@ struct Pipeline::Impl {
       std::uint32_t marked[kChunk];
       std::size_t count = 0;
       for (std::size_t v = first; v < std::min(end, first + kChunk); ++v) {
-        std::uint8_t& m = lightMarks[poolBase + v];
-        if (m != kNeeded) continue;
+        if (lightMarks[poolBase + v] != kNeeded || lightDone[poolBase + v] != 0) continue;
         marked[count++] = std::uint32_t(v);
-        m = kLit;
+        lightDone[poolBase + v] = 1;
       }
       if (count == 0) continue;
       deferred.light(deferred.context, storage, {marked, count});
