@@ -609,20 +609,49 @@ struct Pipeline::Impl {
     auto binBand = [&](int band, std::vector<int>& busy) {
       const int rowBegin = bandRows[std::size_t(band)], rowEnd = bandRows[std::size_t(band) + 1];
       if (rowBegin >= rowEnd) return;
+      // Consecutive triangles mostly lie in one tile, the same one: a run of them is gathered
+      // here and appended to the bin at once (appending one at a time chains each triangle to
+      // the last through the bin's end pointer and the tile's vote count in memory). The run is
+      // appended before anything else is binned, so every bin keeps submission order.
+      constexpr std::size_t kRun = 64;
+      std::uint32_t run[kRun];
+      std::size_t runCount = 0, runTile = 0;
+      std::uint32_t runOwner = kOwners;
+      auto flushRun = [&] {
+        if (runCount == 0) return;
+        std::vector<std::uint32_t>& bin = bins[runTile];
+        if (bin.empty()) busy.push_back(int(runTile));
+        bin.insert(bin.end(), run, run + runCount);
+        if (runOwner < kOwners) tileVotes[runTile * kOwners + runOwner] += std::uint32_t(runCount);
+        runCount = 0;
+      };
       for (const StagedChunk& c : stagedChunks) {
         if (c.rowMax < rowBegin || c.rowMin >= rowEnd) continue;
         std::size_t next = c.clippedFirst;
         for (std::uint32_t i = c.first; i < c.first + c.kept; ++i) {
+          const TileRect& r = tileRects[i];
+          if (r.x0 == r.x1 && r.y0 == r.y1) {  // one tile (a triangle to clip has y0 > y1)
+            if (r.y0 < rowBegin || r.y0 >= rowEnd) continue;
+            const auto tile = std::size_t(r.y0 * tilesX + r.x0);
+            if (tile != runTile || c.owner != runOwner || runCount == kRun) {
+              flushRun();
+              runTile = tile, runOwner = c.owner;
+            }
+            run[runCount++] = i | (kTriangle << kKindShift);
+            continue;
+          }
+          flushRun();
           if (!toClip(i)) {
             binTriangle(i, rowBegin, rowEnd, busy, c.owner);
           } else {
-            const ClippedRange& r = clippedRanges[next++];
-            for (std::uint32_t t = r.begin; t < r.end; ++t) {
+            const ClippedRange& cr = clippedRanges[next++];
+            for (std::uint32_t t = cr.begin; t < cr.end; ++t) {
               binTriangle(t, rowBegin, rowEnd, busy, kOwners);  // clipped on the submitting thread
             }
           }
         }
       }
+      flushRun();
     };
     if (bands == 1) {
       binBand(0, busyTiles);
