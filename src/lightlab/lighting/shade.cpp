@@ -15,6 +15,7 @@
 #include <hwy/highway.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <type_traits>
@@ -181,14 +182,37 @@ HWY_INLINE V exp2(V z) {
 // A whole exponent (the usual shininess and spot exponent) by repeated squaring: a few
 // multiplications, each rounded once (at most 7 of them for exponents up to 128, and for 40 a
 // relative error of a few float ulps against the ~1e-7·|exponent·log2 base| of exp2(log2)).
-HWY_INLINE V power(const V& base, float exponent) {
-  if (exponent == 0.0f) return splat(1.0f);
+// The exponent's case is decided once per kernel call (PowerPlan), not at every power.
+struct PowerPlan {
+  enum Kind : unsigned char { kOne, kWhole, kFractional };
+  Kind kind = kOne;
+  unsigned trailing = 0;  // kWhole: the exponent's trailing zero bits (squarings before the first)
+  unsigned rest = 0;      // kWhole: its bits above the lowest set one
+  float exponent = 0.0f;
+};
+
+PowerPlan planPower(float exponent) {
+  PowerPlan p;
+  p.exponent = exponent;
+  if (exponent == 0.0f) return p;
   if (exponent == std::floor(exponent) && exponent <= 128.0f) {
-    auto e = static_cast<unsigned>(exponent);
+    const auto e = static_cast<unsigned>(exponent);
+    p.kind = PowerPlan::kWhole;
+    p.trailing = unsigned(std::countr_zero(e));
+    p.rest = e >> (p.trailing + 1);
+    return p;
+  }
+  p.kind = PowerPlan::kFractional;
+  return p;
+}
+
+HWY_INLINE V power(const V& base, const PowerPlan& plan) {
+  if (plan.kind == PowerPlan::kOne) return splat(1.0f);
+  if (plan.kind == PowerPlan::kWhole) {
     V square = base;
-    while ((e & 1u) == 0) square = square * square, e >>= 1;
+    for (unsigned t = plan.trailing; t != 0; --t) square = square * square;
     V r = square;  // the lowest set bit's power
-    for (e >>= 1; e != 0; e >>= 1) {
+    for (unsigned e = plan.rest; e != 0; e >>= 1) {
       square = square * square;
       if ((e & 1u) != 0) r = r * square;
     }
@@ -197,7 +221,7 @@ HWY_INLINE V power(const V& base, float exponent) {
   const V zero = hn::Zero(D());
   const M positive = base > zero;
   const V safe = hn::IfThenElse(positive, base, splat(1.0f));
-  V r = exp2(log2Positive(safe) * splat(exponent));
+  V r = exp2(log2Positive(safe) * splat(plan.exponent));
   r = hn::IfThenElseZero(positive, r);
   r = hn::IfThenElse(hn::IsInf(base), base, r);
   return hn::IfThenElse(hn::IsNaN(base), base, r);
@@ -205,13 +229,13 @@ HWY_INLINE V power(const V& base, float exponent) {
 
 struct MaterialV {
   V4 ambient, diffuse, specular, emission;
-  float shininess;
+  PowerPlan shininess;
 };
 
 MaterialV materialFor(const LightingState& s, Face side, const V4& color) {
   const Material& mat = s.material(side);
   MaterialV m{splat4(mat.ambient()), splat4(mat.diffuse()), splat4(mat.specular()),
-              splat4(mat.emission()), mat.shininess()};
+              splat4(mat.emission()), planPower(mat.shininess())};
   applyColorMaterial(s.colorMaterial, side, color, m);
   return m;
 }
@@ -219,9 +243,11 @@ MaterialV materialFor(const LightingState& s, Face side, const V4& color) {
 // What a light contributes that is the same at every vertex, computed once per batch.
 struct LightPrep {
   const Light* light;
+  std::size_t index;        // in LightingState::lights
   glm::vec3 point;          // positional: the light's point (x, y, z)/w
   glm::vec3 direction;      // directional: unit VP
   glm::vec3 spotDirection;  // unit spot direction
+  PowerPlan spotExponent;
 };
 
 glm::vec3 safeNormalize(const glm::vec3& v) {
@@ -229,8 +255,9 @@ glm::vec3 safeNormalize(const glm::vec3& v) {
   return length > 0.0f ? v * (1.0f / length) : glm::vec3(0.0f);
 }
 
-LightPrep prepare(const Light& light) {
-  LightPrep p{&light, glm::vec3(0.0f), glm::vec3(0.0f), glm::vec3(0.0f)};
+LightPrep prepare(const Light& light, std::size_t index) {
+  LightPrep p{&light,          index,           glm::vec3(0.0f),
+              glm::vec3(0.0f), glm::vec3(0.0f), planPower(light.spotExponent())};
   const glm::vec4& lp = light.position();
   if (light.isDirectional()) {
     p.direction = safeNormalize(glm::vec3(lp));
@@ -284,7 +311,7 @@ HWY_INLINE bool evaluateLight(const LightPrep& prep, const MaterialV& m, const V
     const V cosAngle = dot(neg(vp), splat3(prep.spotDirection));
     const M inCone = cosAngle >= splat(light.cosSpotCutoff());
     c.spot = kAllTerms || !hn::AllFalse(D(), inCone)
-                 ? hn::IfThenElseZero(inCone, power(max0(cosAngle), light.spotExponent()))
+                 ? hn::IfThenElseZero(inCone, power(max0(cosAngle), prep.spotExponent))
                  : zero;
   }
 
@@ -328,12 +355,17 @@ struct SideV {
 struct PreparedLights {
   static constexpr std::size_t kPrepared = 64;
   LightPrep first[kPrepared];
-  std::size_t count = 0;  // enabled lights in all
+  std::size_t count = 0;  // prepared (at most kPrepared)
+  std::size_t rest = 0;   // where the lights after them start in LightingState::lights
   explicit PreparedLights(const LightingState& s) {
+    rest = s.lights.size();
     for (std::size_t i = 0; i < s.lights.size(); ++i) {
       if (!s.lights[i].enabled()) continue;
-      if (count < kPrepared) first[count] = prepare(s.lights[i]);
-      ++count;
+      if (count == kPrepared) {
+        rest = i;
+        break;
+      }
+      first[count++] = prepare(s.lights[i], i);
     }
   }
 };
@@ -354,11 +386,7 @@ HWY_INLINE SideV evaluateSide(const LightingState& s, const PreparedLights& ligh
   e.sumSecondary = {zero, zero, zero};
   // The viewer direction: towards the eye-space origin, or (0,0,1) for the infinite viewer.
   const V3 toEye = s.model.localViewer ? safeNormalize(neg(p)) : V3{zero, zero, splat(1.0f)};
-  std::size_t enabled = 0;
-  for (std::size_t i = 0; i < s.lights.size() && enabled < lights.count; ++i) {
-    if (!s.lights[i].enabled()) continue;
-    const std::size_t k = enabled++;
-    const LightPrep prep = k < PreparedLights::kPrepared ? lights.first[k] : prepare(s.lights[i]);
+  auto one = [&](const LightPrep& prep) {
     constexpr bool kAllTerms = !std::is_same_v<std::decay_t<Sink>, NoSink>;
     LightTerms c;
     if (evaluateLight<kAllTerms>(prep, m, p, n, toEye, variant, c)) {
@@ -368,13 +396,17 @@ HWY_INLINE SideV evaluateSide(const LightingState& s, const PreparedLights& ligh
       } else {
         e.sumPrimary = add(e.sumPrimary, c.specular);
       }
-      sink(i, c);
+      sink(prep.index, c);
     } else {
       // Every term is zero: the sums as adding them would leave them (x + 0, as −0 + 0 = +0).
       const V3 none{zero, zero, zero};
       e.sumPrimary = add(e.sumPrimary, none);
       if (separate) e.sumSecondary = add(e.sumSecondary, none);
     }
+  };
+  for (std::size_t k = 0; k < lights.count; ++k) one(lights.first[k]);
+  for (std::size_t i = lights.rest; i < s.lights.size(); ++i) {
+    if (s.lights[i].enabled()) one(prepare(s.lights[i], i));
   }
   e.primary = {clamp01(e.sumPrimary.x), clamp01(e.sumPrimary.y), clamp01(e.sumPrimary.z),
                clamp01(m.diffuse.w)};

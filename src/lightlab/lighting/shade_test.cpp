@@ -223,8 +223,8 @@ TEST(Shade, NoSpecularWhenTheLightIsBehindTheSurface) {
 // (n·ĥ)^s for whole and fractional shininess, against pow in double of the same n·ĥ: within the
 // rounding that s multiplications (or exp2 of s·log2) can gather, (s + 2) float ulps.
 TEST(Shade, SpecularPowerIsPowWithinTheExponentsUlps) {
-  for (const float shininess : {1.0f, 2.0f, 3.0f, 7.0f, 8.0f, 24.0f, 40.0f, 64.0f, 101.0f, 128.0f,
-                                0.5f, 12.5f, 99.9f}) {
+  for (const float shininess :
+       {1.0f, 2.0f, 3.0f, 7.0f, 8.0f, 24.0f, 40.0f, 64.0f, 101.0f, 128.0f, 0.5f, 12.5f, 99.9f}) {
     for (int k = 1; k < 40; ++k) {
       const float a = radians(2.0f * float(k));
       const LightingState s = specularOnly(glm::vec4(std::sin(a), 0, std::cos(a), 0), shininess);
@@ -366,6 +366,34 @@ TEST(Shade, ThirtyTwoLightsAllContribute) {
   EXPECT_EQ(b.front.lights.size(), 32u);
   EXPECT_NEAR(b.front.colors.primary.r, 0.32f, 1e-5f);
   EXPECT_NEAR(b.front.colors.primary.b, 0.96f, 1e-5f);
+}
+
+// The kernel prepares the first 64 enabled lights once per call and evaluates the rest as it
+// meets them: 120 lights, every third disabled, all count, in order, with their own indices.
+TEST(Shade, LightsPastTheSixtyFourPreparedOnesContribute) {
+  LightingState s(120);
+  s.model.setAmbient(glm::vec4(0, 0, 0, 1));
+  s.front.setAmbient(glm::vec4(0, 0, 0, 1));
+  s.front.setDiffuse(glm::vec4(1));
+  std::vector<std::size_t> enabled;
+  for (std::size_t i = 0; i < s.lights.size(); ++i) {
+    s.lights[i].setDiffuse(glm::vec4(0.0001f * float(i + 1), 0.005f, 0.0f, 1));
+    s.lights[i].setEnabled(i % 3 != 2);
+    if (i % 3 != 2) enabled.push_back(i);
+  }
+  ASSERT_GT(enabled.size(), 64u);
+  const ShadeBreakdown b = explainShade(s, glm::vec3(0), glm::vec3(0, 0, 1));
+  ASSERT_EQ(b.front.lights.size(), enabled.size());
+  float red = 0.0f;
+  for (std::size_t k = 0; k < enabled.size(); ++k) {
+    EXPECT_EQ(b.front.lights[k].index, enabled[k]);
+    EXPECT_FLOAT_EQ(b.front.lights[k].diffuse.r, 0.0001f * float(enabled[k] + 1));
+    red += 0.0001f * float(enabled[k] + 1);
+  }
+  EXPECT_NEAR(b.front.colors.primary.r, std::min(red, 1.0f), 1e-4f);
+  EXPECT_NEAR(b.front.colors.primary.g, 0.005f * float(enabled.size()), 1e-4f);
+  // shade() takes the same path: the same colours.
+  EXPECT_EQ(shade(s, glm::vec3(0), glm::vec3(0, 0, 1)).front.primary, b.front.colors.primary);
 }
 
 // A state that exercises every branch of the kernel, and random inputs for it.
