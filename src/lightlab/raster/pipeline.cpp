@@ -472,6 +472,9 @@ struct Pipeline::Impl {
   // The vertices of buffered triangles: the first poolUsed of vertexPool (which only grows, so
   // that a frame like the last one reuses the memory without touching it first).
   std::vector<Vertex, BufferAllocator<Vertex>> vertexPool;
+  // The clip positions of the pool vertices of draws given by BatchDraw::fillClip (their pool
+  // records' are not written; clipping copies them in where it needs them).
+  std::vector<glm::vec4, BufferAllocator<glm::vec4>> clipStore;
   std::size_t poolUsed = 0;
   std::vector<Projected, BufferAllocator<Projected>> projected;             // per vertex
   std::vector<std::uint8_t, BufferAllocator<std::uint8_t>> outcodes;        // per vertex
@@ -798,6 +801,7 @@ struct Pipeline::Impl {
     const std::size_t base = poolUsed;
     poolUsed += n;
     if (vertexPool.size() < poolUsed) vertexPool.resize(poolUsed);
+    if (clipStore.size() < poolUsed) clipStore.resize(poolUsed);
     if (projected.size() < poolUsed) projected.resize(poolUsed);
     if (outcodes.size() < poolUsed) outcodes.resize(poolUsed);
     if (rasterVertices.size() < poolUsed) rasterVertices.resize(poolUsed);
@@ -840,40 +844,51 @@ struct Pipeline::Impl {
       }
       return;
     }
+    const detail::ProjectParams params = projectParams(s);
+    constexpr std::size_t kBlock = Pipeline::kClipBlock;  // a multiple of every target's lanes
+    alignas(64) float in[4][kBlock];
+    for (std::size_t done = 0; done < n; done += kBlock) {
+      const std::size_t m = std::min(kBlock, n - done);
+      for (std::size_t i = 0; i < m; ++i) {
+        const glm::vec4& c = vertexPool[first + done + i].clip;
+        in[0][i] = c.x, in[1][i] = c.y, in[2][i] = c.z, in[3][i] = c.w;
+      }
+      projectBlock(params, first + done, m, in, litLater);
+    }
+  }
+  static detail::ProjectParams projectParams(const PipelineState& s) {
     const float nearDepth = std::clamp(s.depthNear, 0.0f, 1.0f);
     const float farDepth = std::clamp(s.depthFar, 0.0f, 1.0f);
-    const detail::ProjectParams params{
-        kGuardBand,
-        float(s.viewport.width),
-        float(s.viewport.height),
-        float(s.viewport.x),
-        float(s.viewport.y),
-        nearDepth,
-        farDepth - nearDepth,
-        2.0f * kGuardBand * float(std::max(s.viewport.width, s.viewport.height)) + 16.0f,
-        {kOutNear, kOutFar, kOutRight, kOutLeft, kOutTop, kOutBottom},
-        kUnusable};
-    constexpr std::size_t kBlock = 256;  // a multiple of every target's lanes
-    alignas(64) float in[4][kBlock], out[4][kBlock];
+    return {kGuardBand,
+            float(s.viewport.width),
+            float(s.viewport.height),
+            float(s.viewport.x),
+            float(s.viewport.y),
+            nearDepth,
+            farDepth - nearDepth,
+            2.0f * kGuardBand * float(std::max(s.viewport.width, s.viewport.height)) + 16.0f,
+            {kOutNear, kOutFar, kOutRight, kOutLeft, kOutTop, kOutBottom},
+            kUnusable};
+  }
+  // The SIMD projection of pool vertices [first, first + m) (m ≤ kClipBlock) from their clip
+  // positions' planes `in` (room for kClipBlock each; padded here).
+  void projectBlock(const detail::ProjectParams& params, std::size_t first, std::size_t m,
+                    float (&in)[4][Pipeline::kClipBlock], bool litLater) {
+    constexpr std::size_t kBlock = Pipeline::kClipBlock;
+    alignas(64) float out[4][kBlock];
     alignas(64) std::int32_t fixed[2][kBlock], codes[kBlock];
     const detail::ProjectPlanes planes{in[0],  in[1],  in[2],    in[3],    out[0], out[1],
                                        out[2], out[3], fixed[0], fixed[1], codes};
-    for (std::size_t done = 0; done < n; done += kBlock) {
-      const std::size_t m = std::min(kBlock, n - done);
-      const std::size_t padded = (m + 15) / 16 * 16;
-      for (std::size_t i = 0; i < padded; ++i) {
-        const glm::vec4 c = i < m ? vertexPool[first + done + i].clip : glm::vec4(0, 0, 0, 1);
-        in[0][i] = c.x, in[1][i] = c.y, in[2][i] = c.z, in[3][i] = c.w;
-      }
-      detail::projectPlanes(params, planes, padded);
-      for (std::size_t i = 0; i < m; ++i) {
-        store(first + done + i,
-              {{out[0][i], out[1][i], out[2][i]},
-               out[3][i],
-               {fixed[0][i], fixed[1][i], 0.0f, 0.0f},
-               std::uint32_t(codes[i])},
-              litLater);
-      }
+    const std::size_t padded = (m + 15) / 16 * 16;
+    for (std::size_t i = m; i < padded; ++i) in[0][i] = in[1][i] = in[2][i] = 0.0f, in[3][i] = 1.0f;
+    detail::projectPlanes(params, planes, padded);
+    for (std::size_t i = 0; i < m; ++i) {
+      store(first + i,
+            {{out[0][i], out[1][i], out[2][i]},
+             out[3][i],
+             {fixed[0][i], fixed[1][i], 0.0f, 0.0f},
+             std::uint32_t(codes[i])},
+            litLater);
     }
   }
 
@@ -1044,6 +1059,7 @@ struct Pipeline::Impl {
     std::size_t vertexCount = 0;
     int pv = 2;
     bool flat = false, checkWhileStaging = false, mark = false;
+    bool clipFilled = false;  // the draw's clip positions are in clipStore (BatchDraw::fillClip)
     // Ranged: only the triangles in `ranges` (of the draw, whose triangle `offset` is this job's
     // first); a whole draw's job stages them into one chunk, as many slots as they are.
     bool ranged = false, whole = false;
@@ -1061,6 +1077,7 @@ struct Pipeline::Impl {
                   bool whole = false) {
     job.s = &s;
     job.state = state;
+    job.clipFilled = false;
     job.indices = indices + 3 * first;
     job.n = n;
     job.ranged = ranged;
@@ -1259,6 +1276,9 @@ struct Pipeline::Impl {
         if (!toClip(i)) continue;
         const Triangle& t = triangles[i];
         const std::uint32_t idx[3] = {t.v[0], t.v[1], t.v[2]};
+        if (job.clipFilled) {
+          for (std::uint32_t v : idx) vertexPool[v].clip = clipStore[v];
+        }
         const auto begin = std::uint32_t(triangleCount);
         clip(*job.s, idx, t.provoking(), job.state);
         clippedRanges.push_back({begin, std::uint32_t(triangleCount)});
@@ -1289,7 +1309,7 @@ struct Pipeline::Impl {
   void drawPooled(std::size_t poolBase, std::size_t vertexCount, const std::uint32_t* indices,
                   std::size_t indexCount, int provokingIndex, bool preProjected,
                   const Pipeline::DeferredLighting* deferred, bool checked, bool ranged = false,
-                  std::span<const IndexRange> ranges = {}) {
+                  std::span<const IndexRange> ranges = {}, bool clipFilled = false) {
     const std::size_t count = indexCount / 3;
     const bool drawable = count > 0 && validViewport(current().viewport);
     const bool checkWhileStaging = !checked && drawable && indexCount % 3 == 0 &&
@@ -1316,6 +1336,7 @@ struct Pipeline::Impl {
       StageJob job;
       prepareJob(job, s, state, indices, first, n, base, vertexCount, pv, checkWhileStaging,
                  deferred != nullptr, ranged, ranges);
+      job.clipFilled = clipFilled;
       // Thread k starts on the k-th part of the chunks (parallelFor): its tiles' likely owner.
       const std::size_t parts = std::size_t(threads);
       auto ownerOf = [&](std::size_t begin) {
@@ -1379,6 +1400,28 @@ struct Pipeline::Impl {
                       std::size_t base, std::size_t from, std::size_t to,
                       std::atomic<std::int64_t>& projectionNs) {
     auto vertices = [&](std::size_t begin, std::size_t end) {
+      if (d.fillClip != nullptr) {  // the clip positions alone, projected from their planes
+        const detail::ProjectParams params = projectParams(s);
+        constexpr std::size_t kBlock = Pipeline::kClipBlock;
+        alignas(64) float in[4][kBlock];
+        std::int64_t ns = 0;
+        for (std::size_t first = begin; first < end; first += kBlock) {
+          const std::size_t m = std::min(kBlock, end - first);
+          d.fillClip(context, draw, first, first + m, in[0], in[1], in[2], in[3]);
+          const auto start = std::chrono::steady_clock::now();
+          glm::vec4* kept = clipStore.data() + base + first;
+          for (std::size_t i = 0; i < m; ++i) kept[i] = {in[0][i], in[1][i], in[2][i], in[3][i]};
+          if (simd) {
+            projectBlock(params, base + first, m, in, true);
+          } else {
+            for (std::size_t i = 0; i < m; ++i)
+              store(base + first + i, project(s, kept[i], false), true);
+          }
+          ns += (std::chrono::steady_clock::now() - start).count();
+        }
+        projectionNs.fetch_add(ns, std::memory_order_relaxed);
+        return;
+      }
       fill(context, draw, begin, end, storage);
       const auto start = std::chrono::steady_clock::now();
       projectRange(s, base + begin, end - begin, d.lighting != nullptr);
@@ -1415,6 +1458,11 @@ struct Pipeline::Impl {
                  void* context) {
     for (const Pipeline::BatchDraw& d : draws) {
       if (d.ranged) checkRanges(d);  // (before anything is drawn)
+      if (d.fillClip != nullptr &&
+          (d.lighting == nullptr || d.state.texture || d.state.shadeMode == ShadeMode::PerPixel)) {
+        throw std::invalid_argument(
+            "drawBatch: fillClip needs deferred lighting, no texture and per-vertex shading");
+      }
     }
     for (std::size_t i = 0; i < draws.size();) {
       std::size_t vertices = 0, count = 0, largest = 0, j = i;
@@ -1454,7 +1502,7 @@ struct Pipeline::Impl {
     stats.projectionSeconds += double(projectionNs.load()) * 1e-9 / double(threads);
     try {
       drawPooled(base, n, d.indices.data(), d.indices.size(), d.provoking, true, d.lighting, false,
-                 d.ranged, d.triangles);
+                 d.ranged, d.triangles, d.fillClip != nullptr);
     } catch (const std::invalid_argument&) {
       poolUsed = base;  // the stored vertices are dropped with the draw
       throw;
@@ -1494,6 +1542,7 @@ struct Pipeline::Impl {
       prepareJob(groupJobs[k], s, groupJobs[k].state, d.indices.data(), 0, n,
                  std::uint32_t(groupBases[k]), d.vertexCount, std::clamp(d.provoking, 0, 2), true,
                  d.lighting != nullptr, d.ranged && n > 0, d.triangles, true);
+      groupJobs[k].clipFilled = d.fillClip != nullptr;
       stats.trianglesIn += d.indices.size() / 3;
     }
     std::atomic<std::size_t> lit{0};

@@ -254,6 +254,19 @@ class Pipeline {
   /// vertices in `vertices`. The draw then fills, projects and stages only those (its other
   /// indices are not checked), and gives the same pixels as without. Ranges past the draw's
   /// triangles or vertices, or out of order, throw std::invalid_argument.
+  ///
+  /// With `fillClip` (only for a draw with `lighting`, untextured, not ShadeMode::PerPixel) the
+  /// draw's stored vertices are given by their clip positions alone: fillClip(context, draw,
+  /// begin, end, x, y, z, w) writes those of stored vertices [begin, end) (end − begin ≤
+  /// kClipBlock) into four arrays, and fill is not called for the draw. The pipeline projects
+  /// them from there, and keeps them for clipping; the other members of these stored vertices
+  /// hold whatever they held (lighting must compute the colours without reading them, and
+  /// nothing else reads them under such a state). Saves writing and reading the 120-byte records
+  /// where a vertex needs only its position. A draw that breaks the conditions throws
+  /// std::invalid_argument.
+  using FillClip = void (*)(void* context, std::size_t draw, std::size_t begin, std::size_t end,
+                            float* x, float* y, float* z, float* w);
+  static constexpr std::size_t kClipBlock = 256;
   struct BatchDraw {
     PipelineState state;
     std::size_t vertexCount = 0;
@@ -263,6 +276,7 @@ class Pipeline {
     bool ranged = false;
     std::span<const IndexRange> triangles;
     std::span<const IndexRange> vertices;
+    FillClip fillClip = nullptr;
   };
   using FillVertices = void (*)(void* context, std::size_t draw, std::size_t begin, std::size_t end,
                                 std::span<PipelineVertex> storage);

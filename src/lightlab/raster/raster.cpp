@@ -31,6 +31,15 @@ double secondsSince(Clock::time_point start) {
 struct VertexLighting {
   const LightingState* state;
   LightingVariant variant;
+  // Non-null for a draw whose fill stored clip positions only (ObjectDraw::lean): the lit
+  // vertices' eye-space positions and normals are transformed here from the mesh (storage index =
+  // mesh vertex), by the same kernel and so to the same bits, and their colour is the mesh's or,
+  // without mesh colours, `color`.
+  const detail::TransformParams* transform = nullptr;
+  const glm::vec3* positions = nullptr;
+  const glm::vec3* normals = nullptr;
+  const glm::vec4* colors = nullptr;
+  glm::vec4 color{1.0f};
 
   static void light(void* context, std::span<PipelineVertex> storage,
                     std::span<const std::uint32_t> vertices) {
@@ -51,11 +60,24 @@ struct VertexLighting {
                              twoSide && separate ? planes(3) : ColorPlanes{}};
     for (std::size_t first = 0; first < vertices.size(); first += kBlock) {
       const std::size_t n = std::min(kBlock, vertices.size() - first);
-      for (std::size_t i = 0; i < n; ++i) {
-        const PipelineVertex& v = storage[vertices[first + i]];
-        const float values[kInputs] = {v.pEye.x, v.pEye.y,  v.pEye.z,  v.nEye.x,  v.nEye.y,
-                                       v.nEye.z, v.color.r, v.color.g, v.color.b, v.color.a};
-        for (int k = 0; k < kInputs; ++k) in[k][i] = values[k];
+      if (job.transform != nullptr) {
+        alignas(64) glm::vec3 p[kBlock], nrm[kBlock];
+        for (std::size_t i = 0; i < n; ++i) {
+          const std::uint32_t v = vertices[first + i];
+          p[i] = job.positions[v], nrm[i] = job.normals[v];
+          const glm::vec4& c = job.colors != nullptr ? job.colors[v] : job.color;
+          in[R][i] = c.r, in[G][i] = c.g, in[B][i] = c.b, in[A][i] = c.a;
+        }
+        const detail::TransformPlanes eye{in[Px], in[Py],  in[Pz],  in[Nx],  in[Ny],
+                                          in[Nz], nullptr, nullptr, nullptr, nullptr};
+        detail::transformVertices(*job.transform, &p[0].x, &nrm[0].x, n, eye);
+      } else {
+        for (std::size_t i = 0; i < n; ++i) {
+          const PipelineVertex& v = storage[vertices[first + i]];
+          const float values[kInputs] = {v.pEye.x, v.pEye.y,  v.pEye.z,  v.nEye.x,  v.nEye.y,
+                                         v.nEye.z, v.color.r, v.color.g, v.color.b, v.color.a};
+          for (int k = 0; k < kInputs; ++k) in[k][i] = values[k];
+        }
       }
       const VertexBatch batch{n,      in[Px], in[Py], in[Pz], in[Nx], in[Ny],
                               in[Nz], in[R],  in[G],  in[B],  in[A]};
@@ -114,6 +136,11 @@ struct Renderer::Impl {
     NormalTransform nt;
     detail::TransformParams transform{};
     bool perCorner = false, perVertexLighting = true, simdTransform = false;
+    // The draw's vertices are given by their clip positions alone (Pipeline::BatchDraw::fillClip):
+    // everything else of a stored vertex that its state reads, the colours, deferred lighting
+    // computes from the mesh (Gouraud or flat, untextured: the rasterizer reads the lit colours,
+    // never the eye-space inputs or texture coordinates).
+    bool lean = false;
     VertexLighting lighting{};
     Pipeline::DeferredLighting deferred{};
     // Cluster culling: the mesh's clusters (null: not culled), the triangles and vertices left
@@ -253,7 +280,15 @@ struct Renderer::Impl {
     d.transform.rescale = d.nt.rescale;
     d.transform.normalize = d.nt.normalize;
     d.simdTransform = options.simd && !d.perCorner;
+    d.lean = d.simdTransform && d.perVertexLighting && !obj.texture;
     d.lighting = {&state, scene.variant};
+    if (d.lean) {
+      d.lighting.transform = &d.transform;
+      d.lighting.positions = mesh.positions.data();
+      d.lighting.normals = mesh.normals.data();
+      d.lighting.colors = mesh.colors.empty() ? nullptr : mesh.colors.data();
+      d.lighting.color = obj.color;
+    }
     d.deferred = {&VertexLighting::light, &d.lighting};
 
     Pipeline::BatchDraw& draw = batch[objectIndex];
@@ -264,6 +299,7 @@ struct Renderer::Impl {
     draw.indices = d.perCorner ? std::span<const std::uint32_t>(corners.data(), draw.vertexCount)
                                : std::span<const std::uint32_t>(mesh.indices);
     draw.lighting = d.perVertexLighting ? &d.deferred : nullptr;
+    draw.fillClip = d.lean ? &Impl::fillClip : nullptr;
   }
 
   // Pipeline::FillVertices: the vertex stage of object `draw` for its vertices [begin, end):
@@ -322,6 +358,19 @@ struct Renderer::Impl {
         finish(v, src);
       }
     }
+    self.fillNanoseconds.fetch_add((Clock::now() - start).count(), std::memory_order_relaxed);
+  }
+
+  // Pipeline::FillClip: the clip positions alone of a lean draw's vertices [begin, end).
+  static void fillClip(void* context, std::size_t draw, std::size_t begin, std::size_t end,
+                       float* x, float* y, float* z, float* w) {
+    Impl& self = *static_cast<Impl*>(context);
+    const auto start = Clock::now();
+    const ObjectDraw& d = self.objectDraws[draw];
+    const detail::TransformPlanes clipOnly{nullptr, nullptr, nullptr, nullptr, nullptr,
+                                           nullptr, x,       y,       z,       w};
+    detail::transformVertices(d.transform, &d.mesh->positions[begin].x, nullptr, end - begin,
+                              clipOnly);
     self.fillNanoseconds.fetch_add((Clock::now() - start).count(), std::memory_order_relaxed);
   }
 

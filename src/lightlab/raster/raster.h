@@ -34,8 +34,9 @@ struct RenderStats {
   std::size_t trianglesDrawn = 0;   ///< after culling, clipping, zero-area and no-pixel rejection
   std::size_t fragmentsShaded = 0;  ///< pixels that passed coverage (before the depth test)
   /// Vertices of the draws (mesh vertices; triangle corners under interpolated shading: those
-  /// cluster culling leaves out are not transformed), and of them those lit per vertex: only the ones that triangles left after culling and the
-  /// view-volume test use (flat shading: their provoking vertices). Zero lit under Phong shading.
+  /// cluster culling leaves out are not transformed), and of them those lit per vertex: only the
+  /// ones that triangles left after culling and the view-volume test use (flat shading: their
+  /// provoking vertices). Zero lit under Phong shading.
   std::size_t verticesIn = 0;
   std::size_t verticesLit = 0;
   /// Of trianglesIn, those skipped before the vertex stage by RenderOptions::cullClusters.

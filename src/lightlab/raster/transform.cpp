@@ -22,10 +22,11 @@ void TransformKernel(const TransformParams& q, const float* positions, const flo
   const DF df;
   const std::size_t lanes = hn::Lanes(df);
   auto set = [&](float v) { return hn::Set(df, v); };
+  // Without normal planes the normals are neither read nor transformed.
+  const bool withNormals = out.nx != nullptr;
   auto block = [&](const float* p, const float* nrm, std::size_t at, std::size_t count) {
-    VF x, y, z, a, b, c;
+    VF x, y, z;
     hn::LoadInterleaved3(df, p, x, y, z);
-    hn::LoadInterleaved3(df, nrm, a, b, c);
     const float* m = q.modelview;
     VF e[3];
     for (int r = 0; r < 3; ++r) {
@@ -37,12 +38,16 @@ void TransformKernel(const TransformParams& q, const float* positions, const flo
       clip[r] =
           (set(pm[r]) * e[0] + set(pm[4 + r]) * e[1]) + (set(pm[8 + r]) * e[2] + set(pm[12 + r]));
     }
-    const float* nm = q.normal;
-    VF nv[3];
-    for (int r = 0; r < 3; ++r) {
-      nv[r] = ((set(nm[r]) * a + set(nm[3 + r]) * b) + set(nm[6 + r]) * c) * set(q.rescale);
+    VF nv[3] = {hn::Zero(df), hn::Zero(df), hn::Zero(df)};
+    if (withNormals) {
+      VF a, b, c;
+      hn::LoadInterleaved3(df, nrm, a, b, c);
+      const float* nm = q.normal;
+      for (int r = 0; r < 3; ++r) {
+        nv[r] = ((set(nm[r]) * a + set(nm[3 + r]) * b) + set(nm[6 + r]) * c) * set(q.rescale);
+      }
     }
-    if (q.normalize) {
+    if (withNormals && q.normalize) {
       const VF len = hn::Sqrt((nv[0] * nv[0] + nv[1] * nv[1]) + nv[2] * nv[2]);
       const auto positive = hn::Gt(len, hn::Zero(df));
       for (VF& v : nv) v = hn::IfThenElse(positive, v / len, v);
@@ -52,10 +57,13 @@ void TransformKernel(const TransformParams& q, const float* positions, const flo
     const VF values[10] = {e[0],  e[1],    e[2],    nv[0],   nv[1],
                            nv[2], clip[0], clip[1], clip[2], clip[3]};
     if (count == lanes) {
-      for (int k = 0; k < 10; ++k) hn::StoreU(values[k], df, planes[k] + at);
+      for (int k = 0; k < 10; ++k) {
+        if (planes[k] != nullptr) hn::StoreU(values[k], df, planes[k] + at);
+      }
     } else {
       HWY_ALIGN float tmp[hn::MaxLanes(df)];
       for (int k = 0; k < 10; ++k) {
+        if (planes[k] == nullptr) continue;
         hn::Store(values[k], df, tmp);
         std::copy_n(tmp, count, planes[k] + at);
       }
@@ -66,7 +74,7 @@ void TransformKernel(const TransformParams& q, const float* positions, const flo
   if (i < n) {  // the rest, padded with zeros
     HWY_ALIGN float p[3 * hn::MaxLanes(df)] = {}, nrm[3 * hn::MaxLanes(df)] = {};
     std::copy_n(positions + 3 * i, 3 * (n - i), p);
-    std::copy_n(normals + 3 * i, 3 * (n - i), nrm);
+    if (withNormals) std::copy_n(normals + 3 * i, 3 * (n - i), nrm);
     block(p, nrm, i, n - i);
   }
 }

@@ -17,7 +17,8 @@ struct TransformParams {
   bool normalize;        ///< NormalTransform::normalize
 };
 
-/// Per vertex: eye-space position and normal, clip-space position.
+/// Per vertex: eye-space position and normal, clip-space position. A null plane is not written;
+/// with nx null the normals are not read (and may be null), nor is ny or nz written.
 struct TransformPlanes {
   float *ex, *ey, *ez, *nx, *ny, *nz, *cx, *cy, *cz, *cw;
 };
