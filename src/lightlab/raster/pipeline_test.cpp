@@ -1059,6 +1059,120 @@ TEST(Pipeline, BatchDrawsEqualSeparateDraws) {
   }
 }
 
+// BatchDraw::fillClip: draws given by their clip positions alone (lighting computing the colours
+// from elsewhere) draw what the same draws filled whole draw — whole draws per thread, a large one
+// spread over the threads, triangles through the near plane clipped, a flush between groups —
+// for any thread count; whatever the pool records held before is never read. A fillClip draw
+// without deferred lighting, or per-pixel, or textured, throws.
+TEST(Pipeline, ClipOnlyDrawsEqualFilledDraws) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f), c(0.0f, 1.0f), d(-0.08f, 0.08f);
+  struct Mesh {
+    std::vector<PipelineVertex> vertices;
+    std::vector<std::uint32_t> indices;
+  };
+  std::vector<Mesh> meshes;
+  for (int m = 0; m < 40; ++m) {
+    Mesh mesh;
+    const std::size_t n = m == 17 ? 40000 : 3000 + 900 * std::size_t(m % 5);
+    const float x = u(rng), y = u(rng);
+    for (std::size_t i = 0; i < n; ++i) {
+      PipelineVertex v =
+          at(x + d(rng) * 4.0f, y + d(rng) * 4.0f, u(rng) * 0.8f, {c(rng), c(rng), c(rng), 1});
+      if (i % 300 == 7) v.clip.z = -1.6f;  // beyond the near plane
+      v.nEye = {u(rng), u(rng), u(rng)};
+      mesh.vertices.push_back(v);
+    }
+    std::uniform_int_distribution<std::uint32_t> near(0, 11);
+    for (std::size_t i = 0; i + 12 < n; i += 2) {
+      for (int k = 0; k < 3; ++k) mesh.indices.push_back(std::uint32_t(i) + near(rng));
+    }
+    meshes.push_back(std::move(mesh));
+  }
+  // Lighting from the mesh, not from the pipeline's storage: a colour from the normal.
+  auto light = [](void* context, std::span<PipelineVertex> storage,
+                  std::span<const std::uint32_t> vertices) {
+    const Mesh& mesh = *static_cast<const Mesh*>(context);
+    for (const std::uint32_t v : vertices) {
+      const glm::vec3 n = mesh.vertices[v].nEye * 0.5f + 0.5f;
+      storage[v].front = {n, 1.0f};
+      storage[v].back = {1.0f - n, 1.0f};
+    }
+  };
+  std::vector<Pipeline::DeferredLighting> lighting;
+  for (Mesh& m : meshes) lighting.push_back({light, &m});
+  struct Fill {
+    const std::vector<Mesh>* meshes;
+    static void fill(void* context, std::size_t draw, std::size_t begin, std::size_t end,
+                     std::span<PipelineVertex> storage) {
+      const Mesh& mesh = (*static_cast<const Fill*>(context)->meshes)[draw];
+      std::copy(mesh.vertices.begin() + std::ptrdiff_t(begin),
+                mesh.vertices.begin() + std::ptrdiff_t(end),
+                storage.begin() + std::ptrdiff_t(begin));
+    }
+    static void clip(void* context, std::size_t draw, std::size_t begin, std::size_t end, float* x,
+                     float* y, float* z, float* w) {
+      EXPECT_LE(end - begin, Pipeline::kClipBlock);
+      const Mesh& mesh = (*static_cast<const Fill*>(context)->meshes)[draw];
+      for (std::size_t i = begin; i < end; ++i) {
+        const glm::vec4& p = mesh.vertices[i].clip;
+        x[i - begin] = p.x, y[i - begin] = p.y, z[i - begin] = p.z, w[i - begin] = p.w;
+      }
+    }
+    // What a clip-only draw must never read: garbage in every other member.
+    static void garbage(void*, std::size_t, std::size_t begin, std::size_t end,
+                        std::span<PipelineVertex> storage) {
+      for (std::size_t i = begin; i < end; ++i) {
+        PipelineVertex& v = storage[i];
+        v.clip = {0.3f, -0.2f, 0.1f, 1.0f};
+        v.front = v.back = v.color = {7.0f, -3.0f, 2.0f, 0.5f};
+        v.pEye = v.nEye = glm::vec3(1e30f);
+      }
+    }
+  } fill{&meshes};
+  std::vector<Pipeline::BatchDraw> draws;
+  const Framebuffer sized(160, 120);
+  for (std::size_t m = 0; m < meshes.size(); ++m) {
+    PipelineState s = stateFor(sized);
+    s.depthTest = true;
+    s.cull = m % 3 == 1 ? CullMode::Back : CullMode::None;
+    s.shadeMode = m % 4 == 3 ? ShadeMode::Flat : ShadeMode::Smooth;
+    s.twoSide = m % 5 == 2;
+    draws.push_back(
+        {s, meshes[m].vertices.size(), meshes[m].indices, int(m % 3), &lighting[m], false, {}, {}});
+  }
+  std::vector<Pipeline::BatchDraw> clipOnly = draws;
+  for (Pipeline::BatchDraw& draw : clipOnly) draw.fillClip = &Fill::clip;
+  auto render = [&](int threads, std::span<const Pipeline::BatchDraw> list) {
+    Framebuffer fb(160, 120);
+    Pipeline p(fb, {.threads = threads, .progress = {}});
+    p.drawBatch(draws, &Fill::garbage, &fill);  // the pool's records: garbage
+    p.clearColor(glm::vec4(0.0f), false);
+    p.clearDepth(1.0f, false);
+    const PipelineStats before = p.stats();
+    p.drawBatch(list, &Fill::fill, &fill);
+    const PipelineStats after = p.stats();
+    return std::tuple{p.framebuffer().color, p.framebuffer().depth,
+                      after.trianglesDrawn - before.trianglesDrawn,
+                      after.verticesLit - before.verticesLit};
+  };
+  const auto reference = render(1, draws);
+  EXPECT_GT(std::get<2>(reference), 40000u);
+  for (const int threads : {1, 2, 3}) {
+    EXPECT_EQ(render(threads, clipOnly), reference) << threads << " threads";
+  }
+  // The conditions.
+  Framebuffer fb(160, 120);
+  Pipeline p(fb, {.threads = 2, .progress = {}});
+  std::vector<Pipeline::BatchDraw> bad(clipOnly.begin(), clipOnly.begin() + 3);
+  bad[1].lighting = nullptr;
+  EXPECT_THROW(p.drawBatch(bad, &Fill::fill, &fill), std::invalid_argument);
+  bad[1] = clipOnly[1];
+  bad[2].state.shadeMode = ShadeMode::PerPixel;
+  EXPECT_THROW(p.drawBatch(bad, &Fill::fill, &fill), std::invalid_argument);
+  EXPECT_EQ(p.framebuffer().color, Framebuffer(160, 120).color);  // nothing drawn
+}
+
 // Deferred lighting (drawStored with DeferredLighting) lights each vertex at most once, only
 // vertices that triangles left after culling use (flat: provoking vertices, unless clipped),
 // and gives the picture of the same draw with every vertex lit beforehand.
