@@ -2218,6 +2218,20 @@ struct Pipeline::Impl {
   // A flat triangle's bytes (its provoking vertex's colours on the side it shows, summed and
   // converted), as one 32-bit word.
   std::uint32_t flatWordOf(const Triangle& t, const PipelineState& s) const {
+#if defined(__SSE2__)
+    // colorBytes in one SSE vector (as interpBytes converts): the same bytes, no branch per
+    // channel; the secondary colour is read only for the colour sum.
+    __m128 c = _mm_loadu_ps(&primaryOf(t, t.provoking()).x);
+    if (s.colorSum) {
+      const Vertex& provoking = vertexPool[t.provoking()];
+      const glm::vec3& sum = t.backFacing() ? provoking.backSecondary : provoking.frontSecondary;
+      c = _mm_add_ps(c, _mm_setr_ps(sum.x, sum.y, sum.z, 0.0f));
+    }
+    const __m128 clamped = _mm_min_ps(_mm_max_ps(c, _mm_setzero_ps()), _mm_set1_ps(1.0f));
+    const __m128i i = _mm_cvtps_epi32(_mm_mul_ps(clamped, _mm_set1_ps(255.0f)));
+    return std::uint32_t(
+        _mm_cvtsi128_si32(_mm_packus_epi16(_mm_packs_epi32(i, i), _mm_setzero_si128())));
+#else
     const Vertex& provoking = vertexPool[t.provoking()];
     const glm::u8vec4 rgba =
         colorBytes(s, primaryOf(t, t.provoking()),
@@ -2225,6 +2239,7 @@ struct Pipeline::Impl {
     std::uint32_t word;
     std::memcpy(&word, &rgba, sizeof word);
     return word;
+#endif
   }
 
   // The primary colour of vertex v on the side triangle t shows.
