@@ -1279,6 +1279,9 @@ struct Pipeline::Impl {
         if (job.clipFilled) {
           for (std::uint32_t v : idx) vertexPool[v].clip = clipStore[v];
         }
+        if (job.mark) {  // (DeferredLighting::lightFront left the lit front colour there only)
+          for (std::uint32_t v : idx) vertexPool[v].front = rasterVertices[v].front;
+        }
         const auto begin = std::uint32_t(triangleCount);
         clip(*job.s, idx, t.provoking(), job.state);
         clippedRanges.push_back({begin, std::uint32_t(triangleCount)});
@@ -1634,9 +1637,16 @@ struct Pipeline::Impl {
         lightDone[poolBase + v] = 1;
       }
       if (count == 0) continue;
-      deferred.light(deferred.context, storage, {marked, count});
-      for (std::size_t i = 0; i < count; ++i) {
-        rasterVertices[poolBase + marked[i]].front = storage[marked[i]].front;
+      if (deferred.lightFront != nullptr) {
+        glm::vec4 front[kChunk];
+        deferred.lightFront(deferred.context, storage, {marked, count}, front);
+        for (std::size_t i = 0; i < count; ++i)
+          rasterVertices[poolBase + marked[i]].front = front[i];
+      } else {
+        deferred.light(deferred.context, storage, {marked, count});
+        for (std::size_t i = 0; i < count; ++i) {
+          rasterVertices[poolBase + marked[i]].front = storage[marked[i]].front;
+        }
       }
       lit += count;
     }

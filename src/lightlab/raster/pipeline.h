@@ -230,10 +230,17 @@ class Pipeline {
   /// the callback may only update: their colours); calls come from any thread, several at once,
   /// and may be several per draw. The colours of the other stored vertices are never read, nor
   /// are the back colours without `twoSide` or the secondary colours without `colorSum`.
+  ///
+  /// With `lightFront` set, it is called instead of `light`, to do the same except that each
+  /// vertex's front primary colour goes to front[i] (i: its place in `vertices`), not into
+  /// storage: the rasterizer's copy is taken from there, and the stored vertex's record is not
+  /// touched for it (its other colours still go into storage).
   struct DeferredLighting {
     void (*light)(void* context, std::span<PipelineVertex> storage,
                   std::span<const std::uint32_t> vertices);
     void* context;
+    void (*lightFront)(void* context, std::span<PipelineVertex> storage,
+                       std::span<const std::uint32_t> vertices, glm::vec4* front) = nullptr;
   };
   void drawStored(std::span<const std::uint32_t> indices, int provoking = 2,
                   const DeferredLighting* lighting = nullptr);

@@ -1099,8 +1099,21 @@ TEST(Pipeline, ClipOnlyDrawsEqualFilledDraws) {
       storage[v].back = {1.0f - n, 1.0f};
     }
   };
-  std::vector<Pipeline::DeferredLighting> lighting;
-  for (Mesh& m : meshes) lighting.push_back({light, &m});
+  // The same with the front colours into `front` (DeferredLighting::lightFront).
+  auto lightFront = [](void* context, std::span<PipelineVertex> storage,
+                       std::span<const std::uint32_t> vertices, glm::vec4* front) {
+    const Mesh& mesh = *static_cast<const Mesh*>(context);
+    for (std::size_t i = 0; i < vertices.size(); ++i) {
+      const glm::vec3 n = mesh.vertices[vertices[i]].nEye * 0.5f + 0.5f;
+      front[i] = {n, 1.0f};
+      storage[vertices[i]].back = {1.0f - n, 1.0f};
+    }
+  };
+  std::vector<Pipeline::DeferredLighting> lighting, lightingFront;
+  for (Mesh& m : meshes) {
+    lighting.push_back({light, &m});
+    lightingFront.push_back({light, &m, lightFront});
+  }
   struct Fill {
     const std::vector<Mesh>* meshes;
     static void fill(void* context, std::size_t draw, std::size_t begin, std::size_t end,
@@ -1158,8 +1171,12 @@ TEST(Pipeline, ClipOnlyDrawsEqualFilledDraws) {
   };
   const auto reference = render(1, draws);
   EXPECT_GT(std::get<2>(reference), 40000u);
+  std::vector<Pipeline::BatchDraw> clipOnlyFront = clipOnly;
+  for (std::size_t m = 0; m < clipOnlyFront.size(); ++m)
+    clipOnlyFront[m].lighting = &lightingFront[m];
   for (const int threads : {1, 2, 3}) {
     EXPECT_EQ(render(threads, clipOnly), reference) << threads << " threads";
+    EXPECT_EQ(render(threads, clipOnlyFront), reference) << threads << " threads, lightFront";
   }
   // The conditions.
   Framebuffer fb(160, 120);

@@ -43,6 +43,12 @@ struct VertexLighting {
 
   static void light(void* context, std::span<PipelineVertex> storage,
                     std::span<const std::uint32_t> vertices) {
+    lightInto(context, storage, vertices, nullptr);
+  }
+  // DeferredLighting::lightFront: the front colours into `front` (the pool records untouched
+  // unless two-sided or separate-specular colours go there).
+  static void lightInto(void* context, std::span<PipelineVertex> storage,
+                        std::span<const std::uint32_t> vertices, glm::vec4* front) {
     const VertexLighting& job = *static_cast<const VertexLighting*>(context);
     const bool twoSide = job.state->model.twoSide;
     constexpr std::size_t kBlock = 256;
@@ -88,7 +94,11 @@ struct VertexLighting {
           return glm::vec4(out[4 * side][i], out[4 * side + 1][i], out[4 * side + 2][i],
                            out[4 * side + 3][i]);
         };
-        v.front = color(0);
+        if (front != nullptr) {
+          front[first + i] = color(0);
+        } else {
+          v.front = color(0);
+        }
         if (separate) v.frontSecondary = glm::vec3(color(2));
         if (twoSide) {
           v.back = color(1);
@@ -289,7 +299,7 @@ struct Renderer::Impl {
       d.lighting.colors = mesh.colors.empty() ? nullptr : mesh.colors.data();
       d.lighting.color = obj.color;
     }
-    d.deferred = {&VertexLighting::light, &d.lighting};
+    d.deferred = {&VertexLighting::light, &d.lighting, &VertexLighting::lightInto};
 
     Pipeline::BatchDraw& draw = batch[objectIndex];
     draw.state = std::move(ps);
