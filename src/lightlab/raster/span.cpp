@@ -57,6 +57,18 @@ HWY_INLINE hn::Vec<DU> unorm8(const VF& c) {
 // depth test and write, then `shade.group(y, x, pass, b1, b2)` for the pixels from x whose
 // passing lanes are `pass` (b1, b2: the renormalized perspective weights, computed when
 // `weighted`). `shade.row(y)` comes before a row's groups.
+// The lanes that passed, stored: a whole vector by a plain store when all did (the usual case
+// inside a triangle; AVX2's masked store is slow on some CPUs, AMD's Zen 1-3 among them), else
+// masked.
+template <class D>
+HWY_INLINE void storePassed(D d, hn::Vec<D> v, hn::Mask<D> pass, hn::TFromD<D>* p) {
+  if (hn::AllTrue(d, pass)) {
+    hn::StoreU(v, d, p);
+  } else {
+    hn::BlendedStore(v, pass, d, p);
+  }
+}
+
 template <class Shade>
 HWY_INLINE std::size_t forEachGroup(const SpanJob& j, bool weighted, Shade& shade) {
   const DF df;
@@ -93,7 +105,7 @@ HWY_INLINE std::size_t forEachGroup(const SpanJob& j, bool weighted, Shade& shad
         const VF stored = hn::MaskedLoad(covered, df, depthAt);
         pass = hn::And(pass, depthPasses(j.depthFunc, z, stored));
         if (hn::AllFalse(df, pass)) continue;
-        if (j.depthWrite) hn::BlendedStore(z, pass, df, depthAt);
+        if (j.depthWrite) storePassed(df, z, pass, depthAt);
       }
       VF b1 = zero, b2 = zero;
       if (weighted) {
@@ -146,8 +158,8 @@ struct SmoothShade {
     const auto rgba =
         hn::Or(hn::Or(unorm8(color[0]), hn::ShiftLeft<8>(unorm8(color[1]))),
                hn::Or(hn::ShiftLeft<16>(unorm8(color[2])), hn::ShiftLeft<24>(unorm8(color[3]))));
-    hn::BlendedStore(rgba, hn::RebindMask(du, pass), du,
-                     j.color + std::size_t(y) * j.stride + std::size_t(x));
+    storePassed(du, rgba, hn::RebindMask(du, pass),
+                j.color + std::size_t(y) * j.stride + std::size_t(x));
   }
   const SpanJob& j;
   VF dx[SmoothColors::kMaxChannels], base[SmoothColors::kMaxChannels];
@@ -160,8 +172,8 @@ struct FlatShade {
   void row(int) {}
   void group(int y, int x, const MF& pass, const VF&, const VF&) {
     const DU du;
-    hn::BlendedStore(rgba, hn::RebindMask(du, pass), du,
-                     j.color + std::size_t(y) * j.stride + std::size_t(x));
+    storePassed(du, rgba, hn::RebindMask(du, pass),
+                j.color + std::size_t(y) * j.stride + std::size_t(x));
   }
   const SpanJob& j;
   hn::Vec<DU> rgba;
