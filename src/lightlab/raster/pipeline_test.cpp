@@ -876,23 +876,28 @@ TEST(Pipeline, StoredDrawWithABadIndexDrawsNothing) {
 // lighting on most, some vertices beyond the near plane (clipped), more vertices than the pool
 // holds at once (a flush between groups) — draws what the separate calls draw, for any thread
 // count; and a bad index throws, the draws before its group staying drawn.
-TEST(Pipeline, BatchDrawsEqualSeparateDraws) {
-  std::mt19937 rng(23);
+// Random meshes for the batch tests: mesh m has sizeOf(m) vertices scattered around a random
+// centre, every nearEvery-th (from the 7th) beyond the near plane, random colours, normals (nEye)
+// and, with `backs`, back colours; triangles between nearby vertices.
+struct TestMesh {
+  std::vector<PipelineVertex> vertices;
+  std::vector<std::uint32_t> indices;
+};
+template <class SizeOf>
+std::vector<TestMesh> randomMeshes(unsigned seed, int count, SizeOf sizeOf, std::size_t nearEvery,
+                                   bool backs) {
+  std::mt19937 rng(seed);
   std::uniform_real_distribution<float> u(-1.0f, 1.0f), c(0.0f, 1.0f), d(-0.08f, 0.08f);
-  struct Mesh {
-    std::vector<PipelineVertex> vertices;
-    std::vector<std::uint32_t> indices;
-  };
-  std::vector<Mesh> meshes;
-  for (int m = 0; m < 90; ++m) {
-    Mesh mesh;
-    const std::size_t n = m == 40 ? 30000 : 2000 + 700 * std::size_t(m % 7);
+  std::vector<TestMesh> meshes;
+  for (int m = 0; m < count; ++m) {
+    TestMesh mesh;
+    const std::size_t n = sizeOf(m);
     const float x = u(rng), y = u(rng);
     for (std::size_t i = 0; i < n; ++i) {
       PipelineVertex v =
           at(x + d(rng) * 4.0f, y + d(rng) * 4.0f, u(rng) * 0.8f, {c(rng), c(rng), c(rng), 1});
-      if (i % 500 == 7) v.clip.z = -1.6f;  // beyond the near plane
-      v.back = {c(rng), c(rng), c(rng), 1};
+      if (i % nearEvery == 7) v.clip.z = -1.6f;  // beyond the near plane
+      if (backs) v.back = {c(rng), c(rng), c(rng), 1};
       v.nEye = {u(rng), u(rng), u(rng)};
       mesh.vertices.push_back(v);
     }
@@ -902,6 +907,33 @@ TEST(Pipeline, BatchDrawsEqualSeparateDraws) {
     }
     meshes.push_back(std::move(mesh));
   }
+  return meshes;
+}
+
+// FillVertices and FillClip over such meshes: the stored vertices are the mesh's.
+struct MeshFill {
+  const std::vector<TestMesh>* meshes;
+  static void fill(void* context, std::size_t draw, std::size_t begin, std::size_t end,
+                   std::span<PipelineVertex> storage) {
+    const TestMesh& mesh = (*static_cast<const MeshFill*>(context)->meshes)[draw];
+    std::copy(mesh.vertices.begin() + std::ptrdiff_t(begin),
+              mesh.vertices.begin() + std::ptrdiff_t(end), storage.begin() + std::ptrdiff_t(begin));
+  }
+  static void clip(void* context, std::size_t draw, std::size_t begin, std::size_t end, float* x,
+                   float* y, float* z, float* w) {
+    EXPECT_LE(end - begin, Pipeline::kClipBlock);
+    const TestMesh& mesh = (*static_cast<const MeshFill*>(context)->meshes)[draw];
+    for (std::size_t i = begin; i < end; ++i) {
+      const glm::vec4& p = mesh.vertices[i].clip;
+      x[i - begin] = p.x, y[i - begin] = p.y, z[i - begin] = p.z, w[i - begin] = p.w;
+    }
+  }
+};
+
+TEST(Pipeline, BatchDrawsEqualSeparateDraws) {
+  using Mesh = TestMesh;
+  const std::vector<Mesh> meshes = randomMeshes(
+      23, 90, [](int m) { return m == 40 ? 30000 : 2000 + 700 * std::size_t(m % 7); }, 500, true);
   // Deferred lighting: a colour from the eye-space normal.
   const Pipeline::DeferredLighting lighting{
       [](void*, std::span<PipelineVertex> storage, std::span<const std::uint32_t> vertices) {
@@ -933,16 +965,8 @@ TEST(Pipeline, BatchDrawsEqualSeparateDraws) {
                      {},
                      {}});
   }
-  struct Fill {
-    const std::vector<Mesh>* meshes;
-    static void fill(void* context, std::size_t draw, std::size_t begin, std::size_t end,
-                     std::span<PipelineVertex> storage) {
-      const Mesh& mesh = (*static_cast<const Fill*>(context)->meshes)[draw];
-      std::copy(mesh.vertices.begin() + std::ptrdiff_t(begin),
-                mesh.vertices.begin() + std::ptrdiff_t(end),
-                storage.begin() + std::ptrdiff_t(begin));
-    }
-  } fill{&meshes};
+  using Fill = MeshFill;
+  Fill fill{&meshes};
   auto separate = [&](int threads) {
     Framebuffer fb(160, 120);
     Pipeline p(fb, {.threads = threads, .progress = {}});
@@ -1065,30 +1089,9 @@ TEST(Pipeline, BatchDrawsEqualSeparateDraws) {
 // for any thread count; whatever the pool records held before is never read. A fillClip draw
 // without deferred lighting, or per-pixel, or textured, throws.
 TEST(Pipeline, ClipOnlyDrawsEqualFilledDraws) {
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<float> u(-1.0f, 1.0f), c(0.0f, 1.0f), d(-0.08f, 0.08f);
-  struct Mesh {
-    std::vector<PipelineVertex> vertices;
-    std::vector<std::uint32_t> indices;
-  };
-  std::vector<Mesh> meshes;
-  for (int m = 0; m < 40; ++m) {
-    Mesh mesh;
-    const std::size_t n = m == 17 ? 40000 : 3000 + 900 * std::size_t(m % 5);
-    const float x = u(rng), y = u(rng);
-    for (std::size_t i = 0; i < n; ++i) {
-      PipelineVertex v =
-          at(x + d(rng) * 4.0f, y + d(rng) * 4.0f, u(rng) * 0.8f, {c(rng), c(rng), c(rng), 1});
-      if (i % 300 == 7) v.clip.z = -1.6f;  // beyond the near plane
-      v.nEye = {u(rng), u(rng), u(rng)};
-      mesh.vertices.push_back(v);
-    }
-    std::uniform_int_distribution<std::uint32_t> near(0, 11);
-    for (std::size_t i = 0; i + 12 < n; i += 2) {
-      for (int k = 0; k < 3; ++k) mesh.indices.push_back(std::uint32_t(i) + near(rng));
-    }
-    meshes.push_back(std::move(mesh));
-  }
+  using Mesh = TestMesh;
+  std::vector<Mesh> meshes = randomMeshes(
+      5, 40, [](int m) { return m == 17 ? 40000 : 3000 + 900 * std::size_t(m % 5); }, 300, false);
   // Lighting from the mesh, not from the pipeline's storage: a colour from the normal.
   auto light = [](void* context, std::span<PipelineVertex> storage,
                   std::span<const std::uint32_t> vertices) {
@@ -1114,24 +1117,7 @@ TEST(Pipeline, ClipOnlyDrawsEqualFilledDraws) {
     lighting.push_back({light, &m});
     lightingFront.push_back({light, &m, lightFront});
   }
-  struct Fill {
-    const std::vector<Mesh>* meshes;
-    static void fill(void* context, std::size_t draw, std::size_t begin, std::size_t end,
-                     std::span<PipelineVertex> storage) {
-      const Mesh& mesh = (*static_cast<const Fill*>(context)->meshes)[draw];
-      std::copy(mesh.vertices.begin() + std::ptrdiff_t(begin),
-                mesh.vertices.begin() + std::ptrdiff_t(end),
-                storage.begin() + std::ptrdiff_t(begin));
-    }
-    static void clip(void* context, std::size_t draw, std::size_t begin, std::size_t end, float* x,
-                     float* y, float* z, float* w) {
-      EXPECT_LE(end - begin, Pipeline::kClipBlock);
-      const Mesh& mesh = (*static_cast<const Fill*>(context)->meshes)[draw];
-      for (std::size_t i = begin; i < end; ++i) {
-        const glm::vec4& p = mesh.vertices[i].clip;
-        x[i - begin] = p.x, y[i - begin] = p.y, z[i - begin] = p.z, w[i - begin] = p.w;
-      }
-    }
+  struct Fill : MeshFill {
     // What a clip-only draw must never read: garbage in every other member.
     static void garbage(void*, std::size_t, std::size_t begin, std::size_t end,
                         std::span<PipelineVertex> storage) {
@@ -1142,7 +1128,7 @@ TEST(Pipeline, ClipOnlyDrawsEqualFilledDraws) {
         v.pEye = v.nEye = glm::vec3(1e30f);
       }
     }
-  } fill{&meshes};
+  } fill{{&meshes}};
   std::vector<Pipeline::BatchDraw> draws;
   const Framebuffer sized(160, 120);
   for (std::size_t m = 0; m < meshes.size(); ++m) {
