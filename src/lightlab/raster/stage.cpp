@@ -39,7 +39,7 @@ std::size_t StageKernel(const StageParams& q, const std::int64_t* projected,
   // of 32-bit lanes (half as many loads as gathering each 32-bit word).
 #if HWY_TARGET == HWY_SCALAR
   const auto* words = reinterpret_cast<const std::int32_t*>(projected);
-  auto pair = [&](const VI& v, int k, VI& first, VI& second) {
+  [[maybe_unused]] auto pair = [&](const VI& v, int k, VI& first, VI& second) {
     const VI w = v * hn::Set(di, 2 * kProjectedWords) + hn::Set(di, 2 * k);
     first = hn::GatherIndex(di, words, w);
     second = hn::GatherIndex(di, words, w + one);
@@ -47,7 +47,7 @@ std::size_t StageKernel(const StageParams& q, const std::int64_t* projected,
 #else
   const hn::Half<DI> dh;
   const hn::Repartition<std::int64_t, DI> dw;
-  auto pair = [&](const VI& v, int k, VI& first, VI& second) {
+  [[maybe_unused]] auto pair = [&](const VI& v, int k, VI& first, VI& second) {
     const VI w = v * hn::Set(di, kProjectedWords) + hn::Set(di, k);
     const VI lo =
         hn::BitCast(di, hn::GatherIndex(dw, projected, hn::PromoteTo(dw, hn::LowerHalf(dh, w))));
@@ -57,6 +57,34 @@ std::size_t StageKernel(const StageParams& q, const std::int64_t* projected,
     second = hn::ConcatOdd(di, hi, lo);
   };
 #endif
+  // A vertex's whole record (fx, fy, wx, wy) for each lane. With 8 lanes of AVX2: one 128-bit
+  // load per vertex and a transpose (Zen 2/3 run the 64-bit gathers slowly); elsewhere the
+  // gathers.
+  auto corner = [&](const VI& v, VI& fx, VI& fy, VI& wx, VI& wy) {
+#if HWY_TARGET == HWY_AVX2
+    static_assert(kProjectedWords == 2);
+    alignas(32) std::int32_t at[8];
+    hn::Store(v, di, at);
+    const hn::Full128<std::int32_t> d4;
+    const auto* words = reinterpret_cast<const std::int32_t*>(projected);
+    auto record = [&](int lane) { return hn::LoadU(d4, words + 4 * std::size_t(at[lane])); };
+    const VI a = hn::Combine(di, record(4), record(0)), b = hn::Combine(di, record(5), record(1));
+    const VI c = hn::Combine(di, record(6), record(2)), d = hn::Combine(di, record(7), record(3));
+    // Per 128-bit half: (fx fx fy fy) of lanes k, k + 1 and (wx wx wy wy), then 64-bit pairs.
+    const hn::Repartition<std::int64_t, DI> dq;
+    const auto ab = hn::BitCast(dq, hn::InterleaveLower(di, a, b));
+    const auto cd = hn::BitCast(dq, hn::InterleaveLower(di, c, d));
+    const auto abw = hn::BitCast(dq, hn::InterleaveUpper(di, a, b));
+    const auto cdw = hn::BitCast(dq, hn::InterleaveUpper(di, c, d));
+    fx = hn::BitCast(di, hn::InterleaveLower(dq, ab, cd));
+    fy = hn::BitCast(di, hn::InterleaveUpper(dq, ab, cd));
+    wx = hn::BitCast(di, hn::InterleaveLower(dq, abw, cdw));
+    wy = hn::BitCast(di, hn::InterleaveUpper(dq, abw, cdw));
+#else
+    pair(v, 0, fx, fy);
+    pair(v, 1, wx, wy);
+#endif
+  };
   const VI width = hn::Set(di, q.width), height = hn::Set(di, q.height);
   const VI lastX = width - one, lastY = height - one;
   VI rowLow = hn::Set(di, std::numeric_limits<std::int32_t>::max());
@@ -71,10 +99,10 @@ std::size_t StageKernel(const StageParams& q, const std::int64_t* projected,
         hn::RebindMask(di, hn::Or(hn::Or(hn::Ne(c0, u0), hn::Ne(c1, u1)), hn::Ne(c2, u2)));
     const VI v0 = hn::BitCast(di, c0) + base, v1 = hn::BitCast(di, c1) + base;
     const VI v2 = hn::BitCast(di, c2) + base;
-    VI x0, y0, x1, y1, x2, y2;
-    pair(v0, 0, x0, y0);
-    pair(v1, 0, x1, y1);
-    pair(v2, 0, x2, y2);
+    VI x0, y0, x1, y1, x2, y2, wx0, wy0, wx1, wy1, wx2, wy2;
+    corner(v0, x0, y0, wx0, wy0);
+    corner(v1, x1, y1, wx1, wy1);
+    corner(v2, x2, y2, wx2, wy2);
     const VI outside = hn::Set(di, kOutsideFx);
     const MI clipped =
         hn::Or(hn::Or(hn::Eq(x0, outside), hn::Eq(x1, outside)), hn::Eq(x2, outside));
@@ -92,10 +120,6 @@ std::size_t StageKernel(const StageParams& q, const std::int64_t* projected,
     const MI small =
         hn::And(hn::Not(empty), hn::And(hn::Lt(w, hn::Set(di, 4)), hn::Lt(h, hn::Set(di, 4))));
     // faceAndCull: the window-space signed area, summed as it sums it.
-    VI wx0, wy0, wx1, wy1, wx2, wy2;
-    pair(v0, 1, wx0, wy0);
-    pair(v1, 1, wx1, wy1);
-    pair(v2, 1, wx2, wy2);
     const DF df;
     const auto ax = hn::BitCast(df, wx0), ay = hn::BitCast(df, wy0);
     const auto bx = hn::BitCast(df, wx1), by = hn::BitCast(df, wy1);
