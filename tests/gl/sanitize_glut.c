@@ -14,8 +14,8 @@ void __real_glutInit(int* argc, char** argv);
 void __wrap_glutInit(int* argc, char** argv);
 
 static int pinDriverLibrary(struct dl_phdr_info* info, size_t size, void* data) {
-  static const char* const libraries[] = {"_dri.so", "libGLX_mesa", "libgallium", "libglapi",
-                                          "libLLVM", "libd3d12"};
+  static const char* const libraries[] = {"_dri.so",  "libGLX_mesa", "libgallium",
+                                          "libglapi", "libLLVM",     "libd3d12"};
   size_t i;
   (void)size;
   (void)data;
