@@ -703,6 +703,15 @@ struct Pipeline::Impl {
     return tileRects[slot].y0 == kToClip.y0;
   }
   enum LightMark : std::uint8_t { kUnneeded = 0, kNeeded = 1 };
+  // Room for the marks of pool vertices [0, n) (only grows; not while staging runs).
+  void growLightMarks(std::size_t n) {
+    if (lightMarks.size() < n) lightMarks.resize(n), lightDone.resize(n);
+  }
+  // Pool vertices [base, base + n): unneeded and unlit.
+  void clearLightMarks(std::size_t base, std::size_t n) {
+    std::fill_n(lightMarks.begin() + std::ptrdiff_t(base), n, kUnneeded);
+    std::fill_n(lightDone.begin() + std::ptrdiff_t(base), n, 0);
+  }
   // Triangles at least this many pixels wide (in the tile) go to the SIMD span kernel.
   static constexpr int kSpanMinWidth = 3;
 
@@ -1132,15 +1141,20 @@ struct Pipeline::Impl {
     const PipelineState& s = *job.s;
     const int pv = job.pv;
     const auto* projectedWords = reinterpret_cast<const std::int64_t*>(projected.data());
-    auto mark = [&](std::uint32_t v) {
-      std::atomic_ref<std::uint8_t>(lightMarks[v]).store(kNeeded, std::memory_order_relaxed);
-    };
-    // The vertices a kept triangle lights: its provoking one (flat) or all three.
-    auto markOf = [&](const std::uint32_t* tri) {
-      if (job.flat) {
-        mark(job.base + tri[pv]);
+    // The draw's light marks, by draw vertex (null without deferred lighting; in a register:
+    // the byte stores could alias the vector's pointer as far as the compiler knows).
+    std::uint8_t* const marks = job.mark ? lightMarks.data() + job.base : nullptr;
+    const bool flat = job.flat;
+    // The vertices a kept triangle lights: its provoking one (flat) or all three. (Everything
+    // by value: the loop below keeps it in registers.)
+    auto markOf = [](std::uint8_t* m, bool flatOnly, int provoking, const std::uint32_t* tri) {
+      auto mark = [m](std::uint32_t v) {
+        std::atomic_ref<std::uint8_t>(m[v]).store(kNeeded, std::memory_order_relaxed);
+      };
+      if (flatOnly) {
+        mark(tri[provoking]);
       } else {
-        mark(job.base + tri[0]), mark(job.base + tri[1]), mark(job.base + tri[2]);
+        mark(tri[0]), mark(tri[1]), mark(tri[2]);
       }
     };
     std::size_t kept = job.start + begin, readyHere = 0, clippingHere = 0;
@@ -1151,7 +1165,7 @@ struct Pipeline::Impl {
       tileRects[kept] = r;
       ++readyHere;
       ++kept;
-      if (job.mark) markOf(tri);
+      if (marks != nullptr) markOf(marks, flat, pv, tri);
     };
     // The same, its tiles found here.
     auto keepReady = [&](const Triangle& t, const std::uint32_t* tri) {
@@ -1180,7 +1194,7 @@ struct Pipeline::Impl {
       tileRects[kept] = kToClip;
       ++clippingHere;
       ++kept;
-      if (job.mark) mark(job.base + tri[0]), mark(job.base + tri[1]), mark(job.base + tri[2]);
+      if (marks != nullptr) markOf(marks, false, pv, tri);
     };
     // The triangles [from, to).
     auto piece = [&](std::size_t from, std::size_t to) {
@@ -1198,8 +1212,6 @@ struct Pipeline::Impl {
           keptList, code, {quarter[0], quarter[1], quarter[2], quarter[3]}, rects};
       static_assert(sizeof(TileRect) == 8 && offsetof(TileRect, y0) == 2 &&
                     offsetof(TileRect, x1) == 4 && offsetof(TileRect, y1) == 6);
-      std::uint8_t* const marks = job.mark ? lightMarks.data() + job.base : nullptr;
-      const bool flat = job.flat;
       static_assert(sizeof(Triangle) == 4 * detail::kRecordWords &&
                     offsetof(Triangle, fixed) == 0 && offsetof(FixedTriangle, area2) == 40 &&
                     offsetof(Triangle, v) == 48 && offsetof(Triangle, bits) == 60);
@@ -1230,18 +1242,7 @@ struct Pipeline::Impl {
           for (int q = 0; q < 4; ++q) std::memcpy(record + 16 * q, quarter[q] + 4 * k, 16);
           std::memcpy(slots + at, rects + 2 * k, sizeof(TileRect));  // (its rows taken in)
           ++at, ++ready;
-          if (marks != nullptr) {
-            const std::uint32_t* tri = tris + 3 * k;
-            if (flat) {
-              std::atomic_ref<std::uint8_t>(marks[tri[pv]])
-                  .store(kNeeded, std::memory_order_relaxed);
-            } else {
-              for (int c = 0; c < 3; ++c) {
-                std::atomic_ref<std::uint8_t>(marks[tri[c]])
-                    .store(kNeeded, std::memory_order_relaxed);
-              }
-            }
-          }
+          if (marks != nullptr) markOf(marks, flat, pv, tris + 3 * k);
         }
         kept = at, readyHere += ready;
         for (std::size_t k = decided; k < m; ++k) one(i + k);
@@ -1325,11 +1326,8 @@ struct Pipeline::Impl {
     const int pv = std::clamp(provokingIndex, 0, 2);
     if (deferred != nullptr) {
       // Marks by pool index (only grows).
-      if (lightMarks.size() < poolBase + vertexCount) {
-        lightMarks.resize(poolBase + vertexCount), lightDone.resize(poolBase + vertexCount);
-      }
-      std::fill_n(lightMarks.begin() + std::ptrdiff_t(poolBase), vertexCount, kUnneeded);
-      std::fill_n(lightDone.begin() + std::ptrdiff_t(poolBase), vertexCount, 0);
+      growLightMarks(poolBase + vertexCount);
+      clearLightMarks(poolBase, vertexCount);
     }
     for (std::size_t first = 0; first < count;) {
       if (triangleCount >= kMaxBufferedTriangles) rasterizeBuffered(true);
@@ -1536,7 +1534,7 @@ struct Pipeline::Impl {
       groupJobs[k].state = currentIndex();
       groupBases[k] = reserveVertices(draws[i + k].vertexCount, false);
     }
-    if (lightMarks.size() < poolUsed) lightMarks.resize(poolUsed), lightDone.resize(poolUsed);
+    growLightMarks(poolUsed);
     const std::size_t firstTriangle = triangleCount, firstChunk = stagedChunks.size();
     for (std::size_t k = 0; k < g; ++k) {
       const Pipeline::BatchDraw& d = draws[i + k];
@@ -1580,10 +1578,7 @@ struct Pipeline::Impl {
     const std::size_t base = groupBases[k], n = d.vertexCount;
     const std::span<PipelineVertex> storage(vertexPool.data() + base, n);
     fillAndProject(d, fill, context, i + k, storage, *job.s, base, 0, n, projectionNs);
-    if (job.mark) {
-      std::fill_n(lightMarks.begin() + std::ptrdiff_t(base), n, kUnneeded);
-      std::fill_n(lightDone.begin() + std::ptrdiff_t(base), n, 0);
-    }
+    if (job.mark) clearLightMarks(base, n);
     if (job.n > 0) stageRange(job, 0, job.n, std::uint32_t(thread));
     if (d.lighting != nullptr && job.firstBad.load() == job.n) {
       const auto start = std::chrono::steady_clock::now();
