@@ -412,19 +412,31 @@ TEST(Pipeline, LargeDrawsAreIdenticalForAnyThreadCount) {
 
 // Random triangles in perspective (w from 0.5 to 3, some crossing the near plane) under every
 // depth function, flat, smooth and per-pixel (lit, textured or not), two-sided colours,
-// secondary colours with and without the colour sum: the SIMD span kernels and the one-pixel
-// path give the same bits.
+// secondary colours with and without the colour sum, some colours NaN, infinite or huge: the SIMD
+// span kernels and the one-pixel path give the same bits.
 TEST(Pipeline, SimdSpansEqualTheOnePixelPath) {
   auto draw = [](bool simd) {
     Framebuffer fb(203, 151);
     Pipeline p(fb, {.threads = 2, .progress = {}, .simd = simd});
     std::mt19937 rng(7);
     std::uniform_real_distribution<float> u(-1.3f, 1.3f), c(-0.2f, 1.2f), w(0.5f, 3.0f);
+    const float hostile[] = {std::numeric_limits<float>::quiet_NaN(),
+                             std::numeric_limits<float>::infinity(),
+                             -std::numeric_limits<float>::infinity(),
+                             1e30f,
+                             -1e30f,
+                             3e9f,
+                             -3e9f};
+    int made = 0;
     auto vertex = [&] {
       PipelineVertex v;
       const float ww = w(rng);
       v.clip = {u(rng) * ww, u(rng) * ww, u(rng) * ww, ww};
       v.front = {c(rng), c(rng), c(rng), c(rng)};
+      if (++made % 23 == 0) {
+        // Hostile colours: the 8-bit conversions must agree on NaN, ±Inf and huge values too.
+        v.front[made % 4] = hostile[(made / 23) % std::size(hostile)];
+      }
       v.back = {c(rng), c(rng), c(rng), 1.0f};
       v.frontSecondary = {c(rng), c(rng), c(rng)};
       v.backSecondary = {c(rng), c(rng), c(rng)};

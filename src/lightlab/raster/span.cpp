@@ -53,10 +53,6 @@ HWY_INLINE hn::Vec<DU> unorm8(const VF& c) {
                  hn::Set(DU(), 0xffu));
 }
 
-// The group loop shared by both kernels: the covered run of each row, depth from the plane, the
-// depth test and write, then `shade.group(y, x, pass, b1, b2)` for the pixels from x whose
-// passing lanes are `pass` (b1, b2: the renormalized perspective weights, computed when
-// `weighted`). `shade.row(y)` comes before a row's groups.
 // The lanes that passed, stored: a whole vector by a plain store when all did (the usual case
 // inside a triangle; AVX2's masked store is slow on some CPUs, AMD's Zen 1-3 among them), else
 // masked.
@@ -69,130 +65,219 @@ HWY_INLINE void storePassed(D d, hn::Vec<D> v, hn::Mask<D> pass, hn::TFromD<D>* 
   }
 }
 
-template <class Shade>
-HWY_INLINE std::size_t forEachGroup(const SpanJob& j, bool weighted, Shade& shade) {
+// RGBA8 words of four channels, each as unorm8.
+HWY_INLINE hn::Vec<DU> packRgba8(const VF& r, const VF& g, const VF& b, const VF& a) {
+#if HWY_TARGET == HWY_AVX2 || HWY_TARGET == HWY_AVX3
+  // The same bytes in 16 operations instead of 26: min(1, c) · 255 converted to int32 (nearest
+  // even, as lrint), then saturating packs to 8 bits and one byte shuffle per 128-bit block from
+  // r0-3 g0-3 b0-3 a0-3 to r0 g0 b0 a0 r1 …. The packs clamp below 0; a NaN or huge negative
+  // channel converts to INT32_MIN, which packs to 0 as the scalar path gives. min(1, c) keeps a
+  // NaN (x86 returns the second operand when either is NaN).
   const DF df;
-  const DI di;
-  const std::size_t lanes = hn::Lanes(df);
-  const VF iota = hn::Iota(df, 0.0f);
-  const VF zdx = hn::Set(df, j.depthPlane.dx);
-  VF px[3], pz[3], invW[3];
-  for (int k = 0; k < 3; ++k) {
-    px[k] = hn::Set(df, j.plane[k].x);
-    pz[k] = hn::Set(df, j.plane[k].z * 1.0f);
-    invW[k] = hn::Set(df, j.invW[k]);
+  const VF one = hn::Set(df, 1.0f), k255 = hn::Set(df, 255.0f);
+#if HWY_TARGET == HWY_AVX2
+  // The raw conversion: Highway's NearestInt turns positive overflow and NaN into INT32_MAX.
+  auto toInt = [&](const VF& c) { return _mm256_cvtps_epi32((hn::Min(one, c) * k255).raw); };
+  const __m256i rg = _mm256_packus_epi32(toInt(r), toInt(g));
+  const __m256i ba = _mm256_packus_epi32(toInt(b), toInt(a));
+  const __m256i planar = _mm256_packus_epi16(rg, ba);
+  const __m256i order = _mm256_setr_epi8(0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15, 0, 4,
+                                         8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15);
+  return hn::Vec<DU>{_mm256_shuffle_epi8(planar, order)};
+#else
+  auto toInt = [&](const VF& c) { return _mm512_cvtps_epi32((hn::Min(one, c) * k255).raw); };
+  const __m512i rg = _mm512_packus_epi32(toInt(r), toInt(g));
+  const __m512i ba = _mm512_packus_epi32(toInt(b), toInt(a));
+  const __m512i planar = _mm512_packus_epi16(rg, ba);
+  const __m512i order =
+      _mm512_broadcast_i32x4(_mm_setr_epi8(0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15));
+  return hn::Vec<DU>{_mm512_shuffle_epi8(planar, order)};
+#endif
+#else
+  return hn::Or(hn::Or(unorm8(r), hn::ShiftLeft<8>(unorm8(g))),
+                hn::Or(hn::ShiftLeft<16>(unorm8(b)), hn::ShiftLeft<24>(unorm8(a))));
+#endif
+}
+
+// The depth tests the group loop is specialized on: the usual functions get their comparison
+// inlined, the rest (and no test) a switch per group.
+enum class DepthMode { Less, LessEqual, Any };
+
+template <DepthMode kMode>
+HWY_INLINE MF depthPassesIn(DepthFunc f, const VF& z, const VF& stored) {
+  if constexpr (kMode == DepthMode::Less) {
+    return z < stored;
+  } else if constexpr (kMode == DepthMode::LessEqual) {
+    return z <= stored;
+  } else {
+    return depthPasses(f, z, stored);
   }
-  const VF zero = hn::Zero(df), half = hn::Set(df, 0.5f), one = hn::Set(df, 1.0f);
-  const int refX = j.depthPlane.refX;
+}
+
+// The group loop shared by both kernels: the covered run of each row, depth from the plane, the
+// depth test and write, then `row.group(x, pass, b1, b2)` for the pixels from x whose passing
+// lanes are `pass` (b1, b2: the renormalized perspective weights, computed when `weightedJob`),
+// where `row = shade.row(y)` is made before a row's groups.
+//
+// Codegen: the row's loop works on locals only — the job's fields, the planes and the shade's row
+// state are copied in per row — because a store through the depth or colour pointer could alias
+// anything reached through a reference, and the compiler would reload it after every store.
+template <DepthMode kMode, class Shade>
+HWY_INLINE std::size_t forEachGroup(const SpanJob& j, bool weightedJob, Shade& shade) {
   std::size_t count = 0;
-  forEachCoveredRow(*j.triangle, j.x0, j.y0, j.x1, j.y1, [&](int y, int first, int last) {
-    count += std::size_t(last - first + 1);
-    const VF rowZ = hn::Set(df, depthRow(j.depthPlane, y));
-    shade.row(y);
-    const float cy = float(y) + 0.5f;
-    VF yTerm[3];
-    for (int k = 0; k < 3; ++k) yTerm[k] = hn::Set(df, j.plane[k].y * cy);
-    float* depthRowAt = j.depth + std::size_t(y) * j.stride;
-    for (int x = first; x <= last; x += int(lanes)) {
-      const std::size_t n = std::min(lanes, std::size_t(last - x + 1));
-      const MF covered = hn::FirstN(df, n);
-      // Small integers: fx is exact in every lane, as the one-pixel path's float(x − refX).
-      const VF fx = hn::Set(df, float(x - refX)) + iota;
-      const VF z = zdx * fx + rowZ;
-      MF pass = covered;
-      if (j.depthTest) {
-        float* depthAt = depthRowAt + x;
-        const VF stored = hn::MaskedLoad(covered, df, depthAt);
-        pass = hn::And(pass, depthPasses(j.depthFunc, z, stored));
-        if (hn::AllFalse(df, pass)) continue;
-        if (j.depthWrite) storePassed(df, z, pass, depthAt);
-      }
-      VF b1 = zero, b2 = zero;
-      if (weighted) {
-        const VF cx = hn::ConvertTo(df, hn::Iota(di, x)) + half;
-        VF b[3];
-        for (int k = 0; k < 3; ++k) b[k] = (px[k] * cx + yTerm[k] + pz[k]) * invW[k];
-        const VF sum = one / (b[0] + b[1] + b[2]);
-        b1 = b[1] * sum;
-        b2 = b[2] * sum;
-      }
-      shade.group(y, x, pass, b1, b2);
-    }
-  });
+  const SpanJob* job = &j;
+  Shade* shadePtr = &shade;
+  forEachCoveredRow(*j.triangle, j.x0, j.y0, j.x1, j.y1,
+                    [&count, job, shadePtr, weightedJob](int y, int first, int last) {
+                      const DF df;
+                      const DI di;
+                      const std::size_t lanes = hn::Lanes(df);
+                      const bool weighted = weightedJob;
+                      const SpanJob& jr = *job;
+                      count += std::size_t(last - first + 1);
+                      const bool depthTest = jr.depthTest, depthWrite = jr.depthWrite;
+                      const DepthFunc depthFunc = jr.depthFunc;
+                      const VF iota = hn::Iota(df, 0.0f);
+                      const VF zdx = hn::Set(df, jr.depthPlane.dx);
+                      const VF rowZ = hn::Set(df, depthRow(jr.depthPlane, y));
+                      const int refX = jr.depthPlane.refX;
+                      float* const depthRowAt = jr.depth + std::size_t(y) * jr.stride;
+                      VF px[3], yTerm[3], invW[3];
+                      if (weighted) {
+                        const float cy = float(y) + 0.5f;
+                        for (int k = 0; k < 3; ++k) {
+                          px[k] = hn::Set(df, jr.plane[k].x);
+                          // Added in the order of the one-pixel path: (px·cx + py·cy) + pz.
+                          yTerm[k] = hn::Set(df, jr.plane[k].y * cy);
+                          invW[k] = hn::Set(df, jr.invW[k]);
+                        }
+                      }
+                      const float pz[3] = {jr.plane[0].z, jr.plane[1].z, jr.plane[2].z};
+                      auto row = shadePtr->row(y);
+                      for (int x = first; x <= last; x += int(lanes)) {
+                        const std::size_t n = std::min(lanes, std::size_t(last - x + 1));
+                        const bool full = n == lanes;
+                        const MF covered = hn::FirstN(df, n);
+                        // Small integers: fx is exact in every lane, as the one-pixel path's
+                        // float(x − refX).
+                        const VF fx = hn::Set(df, float(x - refX)) + iota;
+                        const VF z = zdx * fx + rowZ;
+                        MF pass = covered;
+                        if (depthTest) {
+                          float* depthAt = depthRowAt + x;
+                          const VF stored =
+                              full ? hn::LoadU(df, depthAt) : hn::MaskedLoad(covered, df, depthAt);
+                          pass = hn::And(pass, depthPassesIn<kMode>(depthFunc, z, stored));
+                          if (hn::AllFalse(df, pass)) continue;
+                          if (depthWrite) storePassed(df, z, pass, depthAt);
+                        }
+                        VF b1 = hn::Zero(df), b2 = hn::Zero(df);
+                        if (weighted) {
+                          const VF cx = hn::ConvertTo(df, hn::Iota(di, x)) + hn::Set(df, 0.5f);
+                          VF b[3];
+                          for (int k = 0; k < 3; ++k) {
+                            b[k] = (px[k] * cx + yTerm[k] + hn::Set(df, pz[k])) * invW[k];
+                          }
+                          const VF sum = hn::Set(df, 1.0f) / (b[0] + b[1] + b[2]);
+                          b1 = b[1] * sum;
+                          b2 = b[2] * sum;
+                        }
+                        row.group(x, pass, b1, b2);
+                      }
+                    });
   return count;
 }
 
-template <bool kPerspective>
+// Gouraud colours, for `kChannels` channels (4: RGBA; 7: and the secondary RGB, added).
+template <bool kPerspective, int kChannels>
 struct SmoothShade {
-  explicit SmoothShade(const SpanJob& job) : j(job) {
-    const DF df;
-    const SmoothColors& s = j.colors;
-    for (int c = 0; c < s.channels; ++c) {
-      dx[c] = hn::Set(df, s.dx[c]);
-      base[c] = hn::Set(df, s.base[c]);
+  explicit SmoothShade(const SpanJob& j) : s(j.colors), color(j.color), stride(j.stride) {}
+  // A row's state, by value (the loop keeps it in registers).
+  struct Row {
+    VF dx[kChannels], rowC[kChannels], base[kChannels];
+    VF ddx, rowD;
+    std::uint32_t* color;
+    int refX;
+    void group(int x, const MF& pass, const VF&, const VF&) const {
+      const DF df;
+      const DU du;
+      const VF fx = hn::Set(df, float(x - refX)) + hn::Iota(df, 0.0f);
+      VF c[kChannels];
+      if constexpr (kPerspective) {
+        const VF r = hn::Set(df, 1.0f) / (ddx * fx + rowD);
+        for (int k = 0; k < kChannels; ++k) c[k] = base[k] + (dx[k] * fx + rowC[k]) * r;
+      } else {
+        for (int k = 0; k < kChannels; ++k) c[k] = dx[k] * fx + rowC[k];
+      }
+      if constexpr (kChannels > 4) {
+        for (int k = 0; k < 3; ++k) c[k] = c[k] + c[4 + k];
+      }
+      storePassed(du, packRgba8(c[0], c[1], c[2], c[3]), hn::RebindMask(du, pass), color + x);
     }
-    ddx = hn::Set(df, s.ddx);
-  }
-  void row(int y) {
+  };
+  Row row(int y) const {
     const DF df;
-    const SmoothColors& s = j.colors;
+    Row r;
     const int fy = y - s.refY;
-    for (int c = 0; c < s.channels; ++c) rowC[c] = hn::Set(df, s.row(c, fy));
-    rowD = hn::Set(df, s.denominatorRow(fy));
-  }
-  void group(int y, int x, const MF& pass, const VF&, const VF&) {
-    const DF df;
-    const DU du;
-    const VF fx = hn::Set(df, float(x - j.colors.refX)) + hn::Iota(df, 0.0f);
-    VF color[SmoothColors::kMaxChannels];
-    const int channels = j.colors.channels;
-    if (kPerspective) {
-      const VF r = hn::Set(df, 1.0f) / (ddx * fx + rowD);
-      for (int c = 0; c < channels; ++c) color[c] = base[c] + (dx[c] * fx + rowC[c]) * r;
-    } else {
-      for (int c = 0; c < channels; ++c) color[c] = dx[c] * fx + rowC[c];
+    for (int k = 0; k < kChannels; ++k) {
+      r.dx[k] = hn::Set(df, s.dx[k]);
+      r.rowC[k] = hn::Set(df, s.row(k, fy));
+      r.base[k] = hn::Set(df, kPerspective ? s.base[k] : 0.0f);
     }
-    if (channels > 4) {
-      for (int c = 0; c < 3; ++c) color[c] = color[c] + color[4 + c];
-    }
-    const auto rgba =
-        hn::Or(hn::Or(unorm8(color[0]), hn::ShiftLeft<8>(unorm8(color[1]))),
-               hn::Or(hn::ShiftLeft<16>(unorm8(color[2])), hn::ShiftLeft<24>(unorm8(color[3]))));
-    storePassed(du, rgba, hn::RebindMask(du, pass),
-                j.color + std::size_t(y) * j.stride + std::size_t(x));
+    r.ddx = hn::Set(df, s.ddx);
+    r.rowD = hn::Set(df, s.denominatorRow(fy));
+    r.color = color + std::size_t(y) * stride;
+    r.refX = s.refX;
+    return r;
   }
-  const SpanJob& j;
-  VF dx[SmoothColors::kMaxChannels], base[SmoothColors::kMaxChannels];
-  VF rowC[SmoothColors::kMaxChannels];
-  VF ddx, rowD;
+  const SmoothColors s;
+  std::uint32_t* const color;
+  const std::size_t stride;
 };
 
 struct FlatShade {
-  explicit FlatShade(const SpanJob& job) : j(job), rgba(hn::Set(DU(), job.flatColor)) {}
-  void row(int) {}
-  void group(int y, int x, const MF& pass, const VF&, const VF&) {
-    const DU du;
-    storePassed(du, rgba, hn::RebindMask(du, pass),
-                j.color + std::size_t(y) * j.stride + std::size_t(x));
-  }
-  const SpanJob& j;
-  hn::Vec<DU> rgba;
+  explicit FlatShade(const SpanJob& j) : word(j.flatColor), color(j.color), stride(j.stride) {}
+  struct Row {
+    hn::Vec<DU> rgba;
+    std::uint32_t* color;
+    void group(int x, const MF& pass, const VF&, const VF&) const {
+      const DU du;
+      storePassed(du, rgba, hn::RebindMask(du, pass), color + x);
+    }
+  };
+  Row row(int y) const { return Row{hn::Set(DU(), word), color + std::size_t(y) * stride}; }
+  const std::uint32_t word;
+  std::uint32_t* const color;
+  const std::size_t stride;
 };
 
+template <class Shade>
+HWY_INLINE std::size_t forEachGroupOf(const SpanJob& j, bool weighted, Shade& shade) {
+  if (j.depthTest && j.depthFunc == DepthFunc::Less) {
+    return forEachGroup<DepthMode::Less>(j, weighted, shade);
+  }
+  if (j.depthTest && j.depthFunc == DepthFunc::LessEqual) {
+    return forEachGroup<DepthMode::LessEqual>(j, weighted, shade);
+  }
+  return forEachGroup<DepthMode::Any>(j, weighted, shade);
+}
+
+template <bool kPerspective>
+std::size_t smoothSpans(const SpanJob& j) {
+  if (j.colors.channels > 4) {
+    SmoothShade<kPerspective, 7> shade(j);
+    return forEachGroupOf(j, false, shade);
+  }
+  SmoothShade<kPerspective, 4> shade(j);
+  return forEachGroupOf(j, false, shade);
+}
+
 std::size_t SpanKernel(const SpanJob& job) {
-  // Everything loop-invariant in registers (the job is not reread: stores to the buffers could
-  // alias it as far as the compiler knows).
-  const SpanJob j = job;
-  if (j.flat) {
-    FlatShade shade(j);
-    return forEachGroup(j, false, shade);
+  if (job.flat) {
+    FlatShade shade(job);
+    return forEachGroupOf(job, false, shade);
   }
-  if (j.colors.perspective) {
-    SmoothShade<true> shade(j);
-    return forEachGroup(j, false, shade);
-  }
-  SmoothShade<false> shade(j);
-  return forEachGroup(j, false, shade);
+  return job.colors.perspective ? smoothSpans<true>(job) : smoothSpans<false>(job);
 }
 
 struct PerPixelShade {
@@ -205,7 +290,14 @@ struct PerPixelShade {
       d2[c] = hn::Set(df, j.attributes[2][c] - j.attributes[0][c]);
     }
   }
-  void row(int) {}
+  struct Row {
+    PerPixelShade* shade;
+    int y;
+    void group(int x, const MF& pass, const VF& b1, const VF& b2) const {
+      shade->group(y, x, pass, b1, b2);
+    }
+  };
+  Row row(int y) { return Row{this, y}; }
   void group(int y, int x, const MF& pass, const VF& b1, const VF& b2) {
     const DF df;
     const DU du;
@@ -238,7 +330,7 @@ struct PerPixelShade {
 std::size_t PerPixelSpanKernel(const PerPixelJob& job, FragmentSink& sink) {
   const PerPixelJob j = job;
   PerPixelShade shade(j, sink);
-  return forEachGroup(j.span, true, shade);
+  return forEachGroupOf(j.span, true, shade);
 }
 
 }  // namespace HWY_NAMESPACE
