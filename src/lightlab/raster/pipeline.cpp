@@ -469,6 +469,15 @@ struct Pipeline::Impl {
   std::vector<Point> points;
   std::vector<std::vector<std::uint32_t>> bins;
   std::vector<int> busyTiles;  // tiles with a non-empty bin, in first-use order
+  // Clears of the whole framebuffer wait for the flush, where each tile clears its own pixels
+  // just before its primitives (in cache, on the thread that draws there) instead of a pass of
+  // their own over all of memory.
+  struct PendingClear {
+    bool color = false, depth = false;
+    glm::u8vec4 rgba{0};
+    float z = 1.0f;
+    bool any() const { return color || depth; }
+  } pendingClear;
   // The vertices of buffered triangles: the first poolUsed of vertexPool (which only grows, so
   // that a frame like the last one reuses the memory without touching it first).
   std::vector<Vertex, BufferAllocator<Vertex>> vertexPool;
@@ -1912,6 +1921,13 @@ struct Pipeline::Impl {
   }
   // Before a clear: only what was drawn needs rasterizing first (an empty flush would still
   // report progress).
+  // Applies a pending clear now, everywhere (when a clear of part of the framebuffer follows it,
+  // or at destruction).
+  void resolvePendingClear() {
+    if (pendingClear.color) std::fill(fb.color.begin(), fb.color.end(), pendingClear.rgba);
+    if (pendingClear.depth) std::fill(fb.depth.begin(), fb.depth.end(), pendingClear.z);
+    pendingClear = {};
+  }
   void flushIfBuffered() {
     if (!busyTiles.empty() || !stagedChunks.empty()) flush();
   }
@@ -1925,9 +1941,9 @@ struct Pipeline::Impl {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     // With a progress callback every tile is a job, so that reports reach the total even for an
     // empty frame (raster::render's contract).
-    if (!busyTiles.empty() || progress) {
+    if (!busyTiles.empty() || progress || pendingClear.any()) {
       jobs.clear();
-      if (progress) {
+      if (progress || pendingClear.any()) {
         for (int i = 0; i < tilesX * tilesY; ++i) jobs.push_back(i);
       } else {
         jobs.assign(busyTiles.begin(), busyTiles.end());
@@ -1979,6 +1995,7 @@ struct Pipeline::Impl {
         pool->run(worker);
       }
     }
+    pendingClear = {};
     clearBuffered(keepVertices);
     stats.rasterSeconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -2033,12 +2050,21 @@ struct Pipeline::Impl {
     const int tileY1 = std::min(tileY0 + kTileSize, fb.height) - 1;
     std::size_t count = 0;
     const std::vector<std::uint32_t>& bin = bins[std::size_t(tile)];
-    // The tile's colour and depth rows are not in cache when its first primitives arrive.
+    // The tile's colour and depth rows are not in cache when its first primitives arrive: a
+    // pending clear writes them, else they are fetched.
+    const auto width = std::size_t(tileX1 - tileX0 + 1);
     for (int y = tileY0; y <= tileY1; ++y) {
       const std::size_t row = std::size_t(y) * std::size_t(fb.width) + std::size_t(tileX0);
-      const std::size_t bytes = std::size_t(tileX1 - tileX0 + 1) * 4;
-      prefetchLines(&fb.depth[row], bytes);
-      prefetchLines(&fb.color[row], bytes);
+      if (pendingClear.color) {
+        std::fill_n(fb.color.begin() + std::ptrdiff_t(row), width, pendingClear.rgba);
+      } else {
+        prefetchLines(&fb.color[row], width * 4);
+      }
+      if (pendingClear.depth) {
+        std::fill_n(fb.depth.begin() + std::ptrdiff_t(row), width, pendingClear.z);
+      } else {
+        prefetchLines(&fb.depth[row], width * 4);
+      }
     }
     SmallQueue small;
     // What the last entry's state decided (consecutive entries mostly share one): its rectangle
@@ -2856,7 +2882,10 @@ struct Pipeline::Impl {
 Pipeline::Pipeline(Framebuffer& framebuffer, const PipelineOptions& options)
     : impl_(std::make_unique<Impl>(framebuffer, options)) {}
 
-Pipeline::~Pipeline() = default;
+Pipeline::~Pipeline() {
+  // Buffered primitives are discarded, but a clear is cheap and the framebuffer outlives us.
+  impl_->resolvePendingClear();
+}
 
 void Pipeline::setState(const PipelineState& state) {
   impl_->setState(state);
@@ -2952,6 +2981,12 @@ void clearInBands(Pipeline& p, const Framebuffer& fb, const std::optional<PixelR
   p.parallelFor(std::size_t(s.y1 - s.y0), 16, band);  // a band of rows per job
 }
 
+// Whether `rect` (none: everywhere) covers the whole framebuffer.
+bool coversAll(const Framebuffer& fb, const std::optional<PixelRect>& rect) {
+  const Span s = clampRect(fb, rect);
+  return s.x0 == 0 && s.y0 == 0 && s.x1 == fb.width && s.y1 == fb.height;
+}
+
 }  // namespace
 
 void Pipeline::clearColor(const glm::vec4& rgba, bool useStateMasks) {
@@ -2959,17 +2994,32 @@ void Pipeline::clearColor(const glm::vec4& rgba, bool useStateMasks) {
   const PipelineState& s = state();
   const glm::bvec4 mask = useStateMasks ? s.colorMask : glm::bvec4(true);
   Framebuffer& fb = impl_->fb;
-  clearInBands(*this, fb, useStateMasks ? s.scissor : std::nullopt,
-               [&](const PixelRect& band) { fb.clearColor(rgba, band, mask); });
+  const std::optional<PixelRect> rect = useStateMasks ? s.scissor : std::nullopt;
+  if (glm::all(mask) && coversAll(fb, rect)) {
+    // As Framebuffer::clearColor converts it.
+    impl_->pendingClear.color = true;
+    impl_->pendingClear.rgba = {toUnorm8(rgba.r), toUnorm8(rgba.g), toUnorm8(rgba.b),
+                                toUnorm8(rgba.a)};
+    return;
+  }
+  impl_->resolvePendingClear();
+  clearInBands(*this, fb, rect, [&](const PixelRect& band) { fb.clearColor(rgba, band, mask); });
 }
 
 void Pipeline::clearDepth(float value, bool useStateMasks) {
   impl_->flushIfBuffered();
   const PipelineState& s = state();
   const bool mask = useStateMasks ? s.depthMask : true;
+  if (!mask) return;
   Framebuffer& fb = impl_->fb;
-  clearInBands(*this, fb, useStateMasks ? s.scissor : std::nullopt,
-               [&](const PixelRect& band) { fb.clearDepth(value, band, mask); });
+  const std::optional<PixelRect> rect = useStateMasks ? s.scissor : std::nullopt;
+  if (coversAll(fb, rect)) {
+    impl_->pendingClear.depth = true;
+    impl_->pendingClear.z = std::clamp(value, 0.0f, 1.0f);  // as Framebuffer::clearDepth
+    return;
+  }
+  impl_->resolvePendingClear();
+  clearInBands(*this, fb, rect, [&](const PixelRect& band) { fb.clearDepth(value, band, true); });
 }
 
 const Framebuffer& Pipeline::framebuffer() {

@@ -184,6 +184,8 @@ struct PipelineStats {
 /// Draws primitives into a Framebuffer it borrows (which must outlive it and keep its size).
 /// Primitives are buffered and rasterized, in submission order, by flush(); every member that
 /// reads or clears the framebuffer flushes first; destruction discards what was not flushed.
+/// A clear of the whole framebuffer is buffered too (each tile clears its pixels in the flush, in
+/// cache, before its primitives); flush() and destruction apply it.
 /// Not thread-safe: one thread submits. Worker threads start once, at the first flush that has
 /// work for them, and stay until destruction.
 class Pipeline {
@@ -316,7 +318,9 @@ class Pipeline {
   void flush();
 
   /// Flushes, then clears as Framebuffer::clearColor / clearDepth, under the current state's
-  /// scissor and masks when `useStateMasks` (GL's glClear), everywhere otherwise.
+  /// scissor and masks when `useStateMasks` (GL's glClear), everywhere otherwise. A clear of
+  /// every pixel (no scissor or one covering the framebuffer, no colour channel masked) is
+  /// buffered until the next flush; a later one of the same buffer replaces it.
   void clearColor(const glm::vec4& rgba, bool useStateMasks = true);
   void clearDepth(float value, bool useStateMasks = true);
 

@@ -123,6 +123,56 @@ TEST(Pipeline, ClearThroughThePipelineUsesTheScissorAndFlushesFirst) {
   EXPECT_EQ(pixel(p.framebuffer(), 6, 1), glm::u8vec4(0, 0, 255, 255));
 }
 
+// Clears of the whole framebuffer wait for the flush (each tile clears itself): what comes out is
+// what clearing at once would give, over several tiles and threads, whatever follows the clear —
+// draws, a later clear that replaces it, a scissored or masked clear, or the pipeline's end.
+TEST(Pipeline, WholeFramebufferClearsEqualImmediateClears) {
+  for (int threads : {1, 3}) {
+    Framebuffer fb(150, 70);  // 3 × 2 tiles, the last ones partial
+    const glm::u8vec4 junk(9, 8, 7, 6);
+    std::fill(fb.color.begin(), fb.color.end(), junk);
+    std::fill(fb.depth.begin(), fb.depth.end(), 0.125f);
+    {
+      Pipeline p(fb, {.threads = threads, .progress = {}});
+      PipelineState s = stateFor(fb);
+      s.depthTest = true;
+      p.setState(s);
+      p.clearColor(kRed, false);
+      p.clearColor(kGreen);  // replaces it
+      p.clearDepth(0.5f);
+      quad(p, -1, -1, 0, 0, -0.5f, kBlue);  // nearer than 0.5: drawn
+      quad(p, 0, 0, 1, 1, 0.5f, kRed);      // depth 0.75: hidden
+      const Framebuffer& out = p.framebuffer();
+      EXPECT_EQ(pixel(out, 10, 10), glm::u8vec4(0, 0, 255, 255)) << threads;
+      EXPECT_EQ(pixel(out, 140, 60), glm::u8vec4(0, 255, 0, 255)) << threads;
+      EXPECT_EQ(pixel(out, 140, 10), glm::u8vec4(0, 255, 0, 255)) << threads;
+      EXPECT_EQ(out.depth[10 * 150 + 10], 0.25f);
+      EXPECT_EQ(out.depth[60 * 150 + 140], 0.5f);
+      EXPECT_EQ(std::count(out.color.begin(), out.color.end(), junk), 0);
+
+      // A pending clear, then a scissored and a masked one before any draw.
+      p.clearColor(kRed, false);
+      p.clearDepth(2.0f, false);  // clamped to 1
+      s.scissor = PixelRect{0, 0, 10, 10};
+      p.setState(s);
+      p.clearColor(kBlue);
+      s.scissor.reset();
+      s.colorMask = glm::bvec4(false, true, false, false);
+      p.setState(s);
+      p.clearColor(kGreen);
+      const Framebuffer& again = p.framebuffer();
+      EXPECT_EQ(pixel(again, 5, 5), glm::u8vec4(0, 255, 255, 255));
+      EXPECT_EQ(pixel(again, 100, 50), glm::u8vec4(255, 255, 0, 255));
+      EXPECT_EQ(std::count(again.depth.begin(), again.depth.end(), 1.0f), 150 * 70);
+
+      p.clearColor(kBlue, false);  // then the pipeline ends without a flush
+      p.clearDepth(0.0f, false);
+    }
+    EXPECT_EQ(std::count(fb.color.begin(), fb.color.end(), glm::u8vec4(0, 0, 255, 255)), 150 * 70);
+    EXPECT_EQ(std::count(fb.depth.begin(), fb.depth.end(), 0.0f), 150 * 70);
+  }
+}
+
 TEST(Pipeline, DepthMaskOffTestsButDoesNotWrite) {
   for (bool mask : {true, false}) {
     Framebuffer fb(8, 8);
