@@ -2053,15 +2053,21 @@ struct Pipeline::Impl {
     // The tile's colour and depth rows are not in cache when its first primitives arrive: a
     // pending clear writes them, else they are fetched.
     const auto width = std::size_t(tileX1 - tileX0 + 1);
+    // Copies (the stores could alias the members as far as the compiler knows).
+    const bool clearColor = pendingClear.color, clearDepth = pendingClear.depth;
+    std::uint32_t word;
+    std::memcpy(&word, &pendingClear.rgba, 4);
+    const float z = pendingClear.z;
+    auto* const colorWords = reinterpret_cast<std::uint32_t*>(fb.color.data());
     for (int y = tileY0; y <= tileY1; ++y) {
       const std::size_t row = std::size_t(y) * std::size_t(fb.width) + std::size_t(tileX0);
-      if (pendingClear.color) {
-        std::fill_n(fb.color.begin() + std::ptrdiff_t(row), width, pendingClear.rgba);
+      if (clearColor) {
+        std::fill_n(colorWords + row, width, word);
       } else {
         prefetchLines(&fb.color[row], width * 4);
       }
-      if (pendingClear.depth) {
-        std::fill_n(fb.depth.begin() + std::ptrdiff_t(row), width, pendingClear.z);
+      if (clearDepth) {
+        std::fill_n(fb.depth.data() + row, width, z);
       } else {
         prefetchLines(&fb.depth[row], width * 4);
       }

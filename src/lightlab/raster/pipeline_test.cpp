@@ -668,8 +668,8 @@ TEST(Pipeline, NarrowTrianglesWriteTheBytesOfTheMaskedPath) {
 // Small triangles are shaded a batch at a time (detail::shadeSmall) and tested and written in
 // their order; without SIMD one at a time (rasterizeSmall). Both write the same bytes and depths
 // through state changes within a batch (depth function, depth mask, scissor, flat and smooth
-// shading), larger triangles and colour-masked ones between them, on every target and for one or
-// two threads.
+// shading), larger triangles and colour-masked ones between them, hostile colours, on every target
+// and for one or two threads.
 TEST(Pipeline, SmallTriangleBatchesDrawWhatOneAtATimeDraws) {
   for (const std::int64_t target : simd::targets()) {
     const simd::ForceTarget force(target);
@@ -678,6 +678,11 @@ TEST(Pipeline, SmallTriangleBatchesDrawWhatOneAtATimeDraws) {
         Framebuffer fb(83, 61);
         Pipeline p(fb, {.threads = threads, .progress = {}, .simd = simd});
         std::mt19937 rng(11);
+        // Now and then a NaN, infinite or huge colour channel: the conversions agree on those too.
+        const float hostile[] = {std::numeric_limits<float>::quiet_NaN(),
+                                 std::numeric_limits<float>::infinity(),
+                                 -std::numeric_limits<float>::infinity(), 1e30f, -3e9f};
+        int made = 0;
         std::uniform_real_distribution<float> at(-1.0f, 1.0f), small(-0.05f, 0.05f),
             large(-0.4f, 0.4f), c(-0.2f, 1.2f), w(0.5f, 2.0f);
         std::uniform_int_distribution<int> pick(0, 99);
@@ -705,6 +710,7 @@ TEST(Pipeline, SmallTriangleBatchesDrawWhatOneAtATimeDraws) {
             const float dx = big ? large(rng) : small(rng), dy = big ? large(rng) : small(rng);
             u.clip = {(x + dx) * ww, (y + dy) * ww, at(rng) * 0.9f * ww, ww};
             u.front = {c(rng), c(rng), c(rng), c(rng)};
+            if (++made % 17 == 0) u.front[made % 4] = hostile[(made / 17) % std::size(hostile)];
             u.back = {c(rng), c(rng), c(rng), c(rng)};
           }
           p.triangle(v[0], v[1], v[2]);

@@ -3,6 +3,7 @@
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
+#include "lightlab/raster/rgba8-inl.h"
 #include "lightlab/raster/setup.h"
 #include "lightlab/raster/small.h"
 
@@ -25,7 +26,7 @@ void ShadeSmallKernel(const SmallBatch& batch, std::size_t n, bool smooth, Small
   const std::size_t lanes = hn::Lanes(di);
   const VI zero = hn::Zero(di);
   const VF zeroF = hn::Zero(df), oneF = hn::Set(df, 1.0f), half = hn::Set(df, 0.5f);
-  const VF sub = hn::Set(df, float(kSubpixelOne)), f255 = hn::Set(df, 255.0f);
+  const VF sub = hn::Set(df, float(kSubpixelOne));
   for (std::size_t first = 0; first < n; first += lanes) {
     const std::size_t here = std::min(lanes, n - first);
     auto quad = [&](const std::int32_t* p, VI& a, VI& b, VI& c, VI& d) {
@@ -97,13 +98,9 @@ void ShadeSmallKernel(const SmallBatch& batch, std::size_t n, bool smooth, Small
         const VF sum = oneF / (b[0] + b[1] + b[2]);
         b[1] = b[1] * sum;
         b[2] = b[2] * sum;
-        VI bytes[4];
-        for (int c = 0; c < 4; ++c) {
-          const VF v = a0[c] + d1[c] * b[1] + d2[c] * b[2];
-          bytes[c] = hn::NearestInt(hn::Min(hn::Max(v, zeroF), oneF) * f255);
-        }
-        words = hn::Or(hn::Or(bytes[0], hn::ShiftLeft<8>(bytes[1])),
-                       hn::Or(hn::ShiftLeft<16>(bytes[2]), hn::ShiftLeft<24>(bytes[3])));
+        VF v[4];
+        for (int c = 0; c < 4; ++c) v[c] = a0[c] + d1[c] * b[1] + d2[c] * b[2];
+        words = hn::BitCast(di, packRgba8(df, v[0], v[1], v[2], v[3]));
       }
       hn::Store(
           words, di,

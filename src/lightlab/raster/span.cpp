@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "lightlab/raster/compress-inl.h"
+#include "lightlab/raster/rgba8-inl.h"
 #include "lightlab/raster/span.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -42,17 +43,6 @@ HWY_INLINE MF depthPasses(DepthFunc f, const VF& z, const VF& stored) {
   return hn::FirstN(df, hn::Lanes(df));
 }
 
-// std::clamp(c, 0, 1) · 255 rounded to nearest even, as toUnorm8's lrint: adding 1.5·2^23 leaves
-// that integer in the low mantissa bits (whose low byte is 0 for 1.5·2^23 itself). A NaN channel
-// gives 0, as the scalar conversion's low byte: Max(NaN, 0) is 0 on x86, and where a target keeps
-// the NaN, NaN's low mantissa byte is 0 too.
-HWY_INLINE hn::Vec<DU> unorm8(const VF& c) {
-  const DF df;
-  const VF clamped = hn::Min(hn::Max(c, hn::Zero(df)), hn::Set(df, 1.0f));
-  return hn::And(hn::BitCast(DU(), clamped * hn::Set(df, 255.0f) + hn::Set(df, 12582912.0f)),
-                 hn::Set(DU(), 0xffu));
-}
-
 // The lanes that passed, stored: a whole vector by a plain store when all did (the usual case
 // inside a triangle; AVX2's masked store is slow on some CPUs, AMD's Zen 1-3 among them), else
 // masked.
@@ -63,40 +53,6 @@ HWY_INLINE void storePassed(D d, hn::Vec<D> v, hn::Mask<D> pass, hn::TFromD<D>* 
   } else {
     hn::BlendedStore(v, pass, d, p);
   }
-}
-
-// RGBA8 words of four channels, each as unorm8.
-HWY_INLINE hn::Vec<DU> packRgba8(const VF& r, const VF& g, const VF& b, const VF& a) {
-#if HWY_TARGET == HWY_AVX2 || HWY_TARGET == HWY_AVX3
-  // The same bytes in 16 operations instead of 26: min(1, c) · 255 converted to int32 (nearest
-  // even, as lrint), then saturating packs to 8 bits and one byte shuffle per 128-bit block from
-  // r0-3 g0-3 b0-3 a0-3 to r0 g0 b0 a0 r1 …. The packs clamp below 0; a NaN or huge negative
-  // channel converts to INT32_MIN, which packs to 0 as the scalar path gives. min(1, c) keeps a
-  // NaN (x86 returns the second operand when either is NaN).
-  const DF df;
-  const VF one = hn::Set(df, 1.0f), k255 = hn::Set(df, 255.0f);
-#if HWY_TARGET == HWY_AVX2
-  // The raw conversion: Highway's NearestInt turns positive overflow and NaN into INT32_MAX.
-  auto toInt = [&](const VF& c) { return _mm256_cvtps_epi32((hn::Min(one, c) * k255).raw); };
-  const __m256i rg = _mm256_packus_epi32(toInt(r), toInt(g));
-  const __m256i ba = _mm256_packus_epi32(toInt(b), toInt(a));
-  const __m256i planar = _mm256_packus_epi16(rg, ba);
-  const __m256i order = _mm256_setr_epi8(0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15, 0, 4,
-                                         8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15);
-  return hn::Vec<DU>{_mm256_shuffle_epi8(planar, order)};
-#else
-  auto toInt = [&](const VF& c) { return _mm512_cvtps_epi32((hn::Min(one, c) * k255).raw); };
-  const __m512i rg = _mm512_packus_epi32(toInt(r), toInt(g));
-  const __m512i ba = _mm512_packus_epi32(toInt(b), toInt(a));
-  const __m512i planar = _mm512_packus_epi16(rg, ba);
-  const __m512i order =
-      _mm512_broadcast_i32x4(_mm_setr_epi8(0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15));
-  return hn::Vec<DU>{_mm512_shuffle_epi8(planar, order)};
-#endif
-#else
-  return hn::Or(hn::Or(unorm8(r), hn::ShiftLeft<8>(unorm8(g))),
-                hn::Or(hn::ShiftLeft<16>(unorm8(b)), hn::ShiftLeft<24>(unorm8(a))));
-#endif
 }
 
 // The depth tests the group loop is specialized on: the usual functions get their comparison
@@ -212,7 +168,7 @@ struct SmoothShade {
       if constexpr (kChannels > 4) {
         for (int k = 0; k < 3; ++k) c[k] = c[k] + c[4 + k];
       }
-      storePassed(du, packRgba8(c[0], c[1], c[2], c[3]), hn::RebindMask(du, pass), color + x);
+      storePassed(du, packRgba8(df, c[0], c[1], c[2], c[3]), hn::RebindMask(du, pass), color + x);
     }
   };
   Row row(int y) const {
