@@ -890,15 +890,31 @@ struct Pipeline::Impl {
   }
   // The SIMD projection of pool vertices [first, first + m) (m ≤ kClipBlock) from their clip
   // positions' planes `in` (room for kClipBlock each; padded here).
+  // With `clip`, the positions are also stored there as records (clipStore's).
   void projectBlock(const detail::ProjectParams& params, std::size_t first, std::size_t m,
-                    float (&in)[4][Pipeline::kClipBlock], bool litLater) {
+                    float (&in)[4][Pipeline::kClipBlock], bool litLater,
+                    glm::vec4* clip = nullptr) {
     constexpr std::size_t kBlock = Pipeline::kClipBlock;
+    const std::size_t padded = (m + 15) / 16 * 16;
+    for (std::size_t i = m; i < padded; ++i) in[0][i] = in[1][i] = in[2][i] = 0.0f, in[3][i] = 1.0f;
+    if (litLater) {  // the records written by the kernel (the front colour comes later)
+      static_assert(sizeof(RasterVertex) % sizeof(float) == 0 &&
+                    offsetof(RasterVertex, invW) == 12);
+      const detail::ProjectPlanes planes{in[0],   in[1],   in[2],   in[3],   nullptr, nullptr,
+                                         nullptr, nullptr, nullptr, nullptr, nullptr};
+      detail::projectRecords(params, planes, m,
+                             {&projected[first].fx, &rasterVertices[first].window.x,
+                              sizeof(RasterVertex) / sizeof(float), &outcodes[first],
+                              clip != nullptr ? &clip->x : nullptr});
+      return;
+    }
+    if (clip != nullptr) {
+      for (std::size_t i = 0; i < m; ++i) clip[i] = {in[0][i], in[1][i], in[2][i], in[3][i]};
+    }
     alignas(64) float out[4][kBlock];
     alignas(64) std::int32_t fixed[2][kBlock], codes[kBlock];
     const detail::ProjectPlanes planes{in[0],  in[1],  in[2],    in[3],    out[0], out[1],
                                        out[2], out[3], fixed[0], fixed[1], codes};
-    const std::size_t padded = (m + 15) / 16 * 16;
-    for (std::size_t i = m; i < padded; ++i) in[0][i] = in[1][i] = in[2][i] = 0.0f, in[3][i] = 1.0f;
     detail::projectPlanes(params, planes, padded);
     for (std::size_t i = 0; i < m; ++i) {
       store(first + i,
@@ -1420,10 +1436,10 @@ struct Pipeline::Impl {
           d.fillClip(context, draw, first, first + m, in[0], in[1], in[2], in[3]);
           const auto start = std::chrono::steady_clock::now();
           glm::vec4* kept = clipStore.data() + base + first;
-          for (std::size_t i = 0; i < m; ++i) kept[i] = {in[0][i], in[1][i], in[2][i], in[3][i]};
           if (simd) {
-            projectBlock(params, base + first, m, in, true);
+            projectBlock(params, base + first, m, in, true, kept);
           } else {
+            for (std::size_t i = 0; i < m; ++i) kept[i] = {in[0][i], in[1][i], in[2][i], in[3][i]};
             for (std::size_t i = 0; i < m; ++i)
               store(base + first + i, project(s, kept[i], false), true);
           }

@@ -30,4 +30,22 @@ struct ProjectPlanes {
 };
 void projectPlanes(const ProjectParams& params, const ProjectPlanes& planes, std::size_t count);
 
+/// The same projection of the first `count` positions (the planes `cx`..`cw` padded to a
+/// multiple of 16 with w = 1; the output planes are not used) written as the pipeline's
+/// per-vertex records, several at a time instead of transposed one by one:
+///  - `projected`: 16-byte records fx (kOutsideFx where the outcode is not 0), fy, then wx, wy as
+///    float bits (stage.h's layout);
+///  - `raster`: window x, y, z and 1/w at raster + k · rasterStride floats;
+///  - `outcodes`: one byte a vertex;
+///  - `clip` (unless null): 16-byte records of the clip position x, y, z, w itself.
+struct ProjectRecords {
+  std::int32_t* projected;
+  float* raster;
+  std::size_t rasterStride;
+  std::uint8_t* outcodes;
+  float* clip;
+};
+void projectRecords(const ProjectParams& params, const ProjectPlanes& planes, std::size_t count,
+                    const ProjectRecords& records);
+
 }  // namespace lightlab::raster::detail
