@@ -24,7 +24,9 @@
 #include "lightlab/image/png.h"
 #include "lightlab/lighting/normals.h"
 #include "lightlab/lighting/simd.h"
+#include "lightlab/raster/project.h"
 #include "lightlab/raster/setup.h"
+#include "lightlab/raster/stage.h"
 #include "lightlab/raster/test_shapes.h"
 #include "lightlab/raster/texture.h"
 #include "lightlab/raster/transform.h"
@@ -90,6 +92,70 @@ TEST(Raster, SimdTransformGivesTheBitsOfGlm) {
       }
       EXPECT_EQ(mismatches, 0u) << simd::targetName(t) << " trial " << trial;
     }
+  }
+}
+
+// The projection's records (projectRecords) hold exactly what its planes (projectPlanes) give,
+// for positions inside, outside each clip plane, non-finite and far, over a count that leaves a
+// partial vector, on every SIMD target; nothing past the count is written.
+TEST(Raster, ProjectionRecordsHoldThePlanes) {
+  constexpr std::size_t kCount = 45, kPadded = 48;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(-1.5f, 1.5f), w(0.1f, 4.0f);
+  std::vector<float> in[4];
+  for (auto& plane : in) plane.assign(kPadded, 0.0f);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (std::size_t i = 0; i < kPadded; ++i) {
+    const float ww = i < kCount ? w(rng) : 1.0f;
+    in[3][i] = ww;
+    for (int k = 0; k < 3; ++k) in[k][i] = i < kCount ? u(rng) * ww : 0.0f;
+  }
+  in[0][3] = nan, in[3][7] = std::numeric_limits<float>::infinity(), in[1][11] = 1e30f;
+  in[2][13] = -5.0f * in[3][13], in[0][17] = 2e6f;
+  const detail::ProjectParams params{
+      4.0f, 640.0f, 480.0f, 3.0f, -2.0f, 0.1f, 0.8f, 5136.0f, {1, 2, 4, 8, 16, 32}, 64};
+  for (const std::int64_t t : simd::targets()) {
+    const simd::ForceTarget force(t);
+    std::vector<float> out[4];
+    std::vector<std::int32_t> fixed[3];
+    for (auto& plane : out) plane.assign(kPadded, -1.0f);
+    for (auto& plane : fixed) plane.assign(kPadded, -1);
+    detail::projectPlanes(
+        params,
+        {in[0].data(), in[1].data(), in[2].data(), in[3].data(), out[0].data(), out[1].data(),
+         out[2].data(), out[3].data(), fixed[0].data(), fixed[1].data(), fixed[2].data()},
+        kPadded);
+    constexpr std::size_t kStride = 8;  // as RasterVertex's 32 bytes
+    std::vector<std::int32_t> projected(4 * (kCount + 1), 7);
+    std::vector<float> raster(kStride * (kCount + 1), 7.0f), clip(4 * (kCount + 1), 7.0f);
+    std::vector<std::uint8_t> codes(kCount + 1, 7);
+    const detail::ProjectPlanes planes{in[0].data(), in[1].data(), in[2].data(), in[3].data(),
+                                       nullptr,      nullptr,      nullptr,      nullptr,
+                                       nullptr,      nullptr,      nullptr};
+    detail::projectRecords(params, planes, kCount,
+                           {projected.data(), raster.data(), kStride, codes.data(), clip.data()});
+    std::size_t outside = 0, mismatches = 0;
+    auto bits = [](float f) { return std::bit_cast<std::uint32_t>(f); };
+    for (std::size_t i = 0; i < kCount; ++i) {
+      const std::int32_t code = fixed[2][i];
+      outside += code != 0;
+      mismatches += codes[i] != std::uint8_t(code);
+      mismatches += projected[4 * i] != (code != 0 ? detail::kOutsideFx : fixed[0][i]);
+      mismatches += projected[4 * i + 1] != fixed[1][i];
+      mismatches += std::uint32_t(projected[4 * i + 2]) != bits(out[0][i]);
+      mismatches += std::uint32_t(projected[4 * i + 3]) != bits(out[1][i]);
+      for (int k = 0; k < 4; ++k) {
+        mismatches += bits(raster[kStride * i + std::size_t(k)]) != bits(out[k][i]);
+        mismatches += bits(clip[4 * i + std::size_t(k)]) != bits(in[k][i]);
+      }
+      for (std::size_t k = 4; k < kStride; ++k) mismatches += raster[kStride * i + k] != 7.0f;
+    }
+    EXPECT_EQ(mismatches, 0u) << simd::targetName(t);
+    EXPECT_GE(outside, 5u);
+    EXPECT_EQ(codes[kCount], 7);  // past the count: untouched
+    EXPECT_EQ(projected[4 * kCount], 7);
+    EXPECT_EQ(raster[kStride * kCount], 7.0f);
+    EXPECT_EQ(clip[4 * kCount], 7.0f);
   }
 }
 
