@@ -2122,7 +2122,10 @@ struct Pipeline::Impl {
       if (x0 > x1 || y0 > y1) continue;
       const PipelineState& s = *state;
       if (kind == kTriangle && batches && triangles[index].hasMask()) {
-        count += queueSmall(small, triangles[index], s, x0, y0, x1, y1);
+        b = (s.shadeMode == ShadeMode::Smooth
+                 ? queueSmallRun<true>(small, bin, b, stateIndex, s, x0, y0, x1, y1, count)
+                 : queueSmallRun<false>(small, bin, b, stateIndex, s, x0, y0, x1, y1, count)) -
+            1;  // (the loop steps to the entry after the run)
         continue;
       }
       if (small.n != 0) count += drawSmall(small);
@@ -2170,37 +2173,62 @@ struct Pipeline::Impl {
     return !s.texture && glm::all(s.colorMask) &&
            (s.shadeMode == ShadeMode::Flat || (s.shadeMode == ShadeMode::Smooth && !s.colorSum));
   }
-  // Queues t's pixels within [x0, x1] × [y0, y1]; returns the pixels a full batch drew.
-  std::size_t queueSmall(SmallQueue& q, const Triangle& t, const PipelineState& s, int x0, int y0,
-                         int x1, int y1) {
-    // (Most lie inside the tile: their mask stays whole.)
-    const bool inside =
-        t.fixed.minX >= x0 && t.fixed.maxX <= x1 && t.fixed.minY >= y0 && t.fixed.maxY <= y1;
-    const std::uint32_t mask = inside ? t.mask() : clipMask(t.fixed, t.mask(), x0, y0, x1, y1);
-    if (mask == 0) return 0;
-    const bool smooth = s.shadeMode == ShadeMode::Smooth;
-    std::size_t count = 0;
-    if (q.n != 0 && q.smooth != smooth) count = drawSmall(q);
-    q.smooth = smooth;
-    // Whole 16-byte pieces of the triangle's and its vertices' records (SmallBatch's layout).
+  // The run of small triangles of state `stateIndex` from bin[b] (whose state takes the small
+  // path, flat or smooth as kSmooth, its rectangle [x0, x1] × [y0, y1] within the tile not empty),
+  // by a loop of its own: everything it reads stays in registers,
+  // where the general loop keeps its state in memory. Returns the entry after the run; `count`
+  // gains the pixels of the batches drawn.
+  template <bool kSmooth>
+  std::size_t queueSmallRun(SmallQueue& q, const std::vector<std::uint32_t>& bin, std::size_t b,
+                            std::uint32_t stateIndex, const PipelineState& s, int x0, int y0,
+                            int x1, int y1, std::size_t& count) {
+    const std::uint32_t* const entries = bin.data();
+    const std::size_t size = bin.size();
+    const Triangle* const tris = triangles.data();
+    const RasterVertex* const rv = rasterVertices.data();
+    const Vertex* const stored = vertexPool.data();
+    if (q.n != 0 && q.smooth != kSmooth) count += drawSmall(q);
+    q.smooth = kSmooth;
+    std::size_t n = q.n;
     detail::SmallBatch& d = q.batch;
-    const std::size_t i = 4 * q.n;
-    static_assert(offsetof(FixedTriangle, minY) == 28 && offsetof(RasterVertex, invW) == 12 &&
-                  offsetof(RasterVertex, front) == 16);
-    std::memcpy(d.edges[0] + i, &t.fixed, 16);
-    std::memcpy(d.edges[1] + i, t.fixed.y + 1, 16);
-    const std::int32_t rest[4] = {std::int32_t(t.fixed.area2), std::int32_t(mask),
-                                  smooth ? 0 : std::int32_t(flatWordOf(t, s)), 0};
-    std::memcpy(d.rest + i, rest, 16);
-    for (int k = 0; k < 3; ++k) {
-      const RasterVertex& r = rasterVertices[t.v[k]];
-      std::memcpy(d.vertex[k][0] + i, &r, 16);
-      if (smooth) std::memcpy(d.vertex[k][1] + i, &primaryOf(t, t.v[k]), 16);
+    constexpr std::uint32_t kRunBits = Triangle::kStateMask | Triangle::kHasMask;
+    for (; b < size; ++b) {
+      const std::uint32_t entry = entries[b];
+      if (Kind(entry >> kKindShift) != kTriangle) break;
+      const Triangle& t = tris[entry & kIndexMask];
+      if ((t.bits & kRunBits) != (stateIndex | Triangle::kHasMask)) break;
+      if (b + 8 < size) prefetchTriangle(entries[b + 8]);
+      if (b + 4 < size) prefetchVertices(entries[b + 4]);
+      const bool inside =
+          t.fixed.minX >= x0 && t.fixed.maxX <= x1 && t.fixed.minY >= y0 && t.fixed.maxY <= y1;
+      const std::uint32_t mask = inside ? t.mask() : clipMask(t.fixed, t.mask(), x0, y0, x1, y1);
+      if (mask == 0) continue;
+      // Whole 16-byte pieces of the triangle's and its vertices' records (SmallBatch's layout).
+      const std::size_t i = 4 * n;
+      std::memcpy(d.edges[0] + i, &t.fixed, 16);
+      std::memcpy(d.edges[1] + i, t.fixed.y + 1, 16);
+      const std::int32_t rest[4] = {std::int32_t(t.fixed.area2), std::int32_t(mask),
+                                    kSmooth ? 0 : std::int32_t(flatWordOf(t, s)), 0};
+      std::memcpy(d.rest + i, rest, 16);
+      for (int k = 0; k < 3; ++k) std::memcpy(d.vertex[k][0] + i, &rv[t.v[k]], 16);
+      if constexpr (kSmooth) {
+        if (!t.backFacing()) {
+          for (int k = 0; k < 3; ++k) std::memcpy(d.vertex[k][1] + i, &rv[t.v[k]].front, 16);
+        } else {
+          for (int k = 0; k < 3; ++k) std::memcpy(d.vertex[k][1] + i, &stored[t.v[k]].back, 16);
+        }
+      }
+      q.state[n] = &s;
+      if (++n == detail::kSmallBatch) {
+        q.n = n;
+        count += drawSmall(q);
+        n = 0;
+      }
     }
-    q.state[q.n] = &s;
-    if (++q.n == detail::kSmallBatch) count += drawSmall(q);
-    return count;
+    q.n = n;
+    return b;
   }
+
   std::size_t drawSmall(SmallQueue& q) {
     detail::shadeSmall(q.batch, q.n, q.smooth, q.shaded);
     auto* color = reinterpret_cast<std::uint32_t*>(fb.color.data());
