@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -2159,6 +2160,7 @@ struct Pipeline::Impl {
   struct SmallQueue {
     detail::SmallBatch batch;
     const PipelineState* state[detail::kSmallBatch];
+    bool lessWrite[detail::kSmallBatch];  // its state tests GL_LESS and writes depth
     std::size_t n = 0;
     bool smooth = false;
     detail::SmallShaded shaded;
@@ -2191,6 +2193,7 @@ struct Pipeline::Impl {
     q.smooth = kSmooth;
     std::size_t n = q.n;
     detail::SmallBatch& d = q.batch;
+    const bool lessWrite = s.depthTest && s.depthFunc == DepthFunc::Less && s.depthMask;
     constexpr std::uint32_t kRunBits = Triangle::kStateMask | Triangle::kHasMask;
     for (; b < size; ++b) {
       const std::uint32_t entry = entries[b];
@@ -2219,6 +2222,7 @@ struct Pipeline::Impl {
         }
       }
       q.state[n] = &s;
+      q.lessWrite[n] = lessWrite;
       if (++n == detail::kSmallBatch) {
         q.n = n;
         count += drawSmall(q);
@@ -2230,38 +2234,42 @@ struct Pipeline::Impl {
   }
 
   std::size_t drawSmall(SmallQueue& q) {
-    detail::shadeSmall(q.batch, q.n, q.smooth, q.shaded);
-    auto* color = reinterpret_cast<std::uint32_t*>(fb.color.data());
+    const std::size_t n = q.n;
+    q.n = 0;
+    detail::shadeSmall(q.batch, n, q.smooth, q.shaded);
+    // Locals only in the loops (a store to the buffers could alias anything else as far as the
+    // compiler knows).
+    auto* const color = reinterpret_cast<std::uint32_t*>(fb.color.data());
+    float* const depth = fb.depth.data();
+    const auto width = std::size_t(fb.width);
+    // Mask bit b is pixel corner + offset[b].
+    std::size_t offset[detail::kSmallPixels];
+    for (std::size_t b = 0; b < detail::kSmallPixels; ++b) offset[b] = (b >> 2) * width + (b & 3);
     std::size_t count = 0;
-    float* depth = fb.depth.data();
-    for (std::size_t i = 0; i < q.n; ++i) {
-      const PipelineState& s = *q.state[i];
-      const int minX = q.batch.edges[1][4 * i + 2], minY = q.batch.edges[1][4 * i + 3];
+    for (std::size_t i = 0; i < n; ++i) {
       const auto mask = std::uint32_t(q.batch.rest[4 * i + 1]);
-      const std::size_t corner = std::size_t(minY) * std::size_t(fb.width) + std::size_t(minX);
-      auto pixel = [&](std::uint32_t bits) {
-        const int b = __builtin_ctz(bits);
-        return corner + std::size_t(b >> 2) * std::size_t(fb.width) + std::size_t(b & 3);
-      };
-      // The usual depth state, GL_LESS with depth writes: its test inline.
-      if (s.depthTest && s.depthFunc == DepthFunc::Less && s.depthMask) {
-        std::size_t j = i;
-        for (std::uint32_t bits = mask; bits != 0; bits &= bits - 1, j += detail::kSmallBatch) {
-          const std::size_t p = pixel(bits);
-          const float z = q.shaded.depth[j];
-          if (z < depth[p]) depth[p] = z, color[p] = q.shaded.word[j];
-          ++count;
+      const std::size_t corner = std::size_t(q.batch.edges[1][4 * i + 3]) * width +
+                                 std::size_t(q.batch.edges[1][4 * i + 2]);
+      const float* z = q.shaded.depth + i;
+      const std::uint32_t* word = q.shaded.word + i;
+      if (q.lessWrite[i]) {
+        // The usual depth state, GL_LESS with depth writes: its test inline.
+        for (std::uint32_t bits = mask; bits != 0;
+             bits &= bits - 1, z += detail::kSmallBatch, word += detail::kSmallBatch) {
+          const std::size_t p = corner + offset[std::countr_zero(bits)];
+          if (*z < depth[p]) depth[p] = *z, color[p] = *word;
+          ++count;  // (std::popcount is a library call on baseline x86-64)
         }
       } else {
-        std::size_t j = i;
-        for (std::uint32_t bits = mask; bits != 0; bits &= bits - 1, j += detail::kSmallBatch) {
-          const std::size_t p = pixel(bits);
-          if (depthTest(s, p, q.shaded.depth[j])) color[p] = q.shaded.word[j];
+        const PipelineState& s = *q.state[i];
+        for (std::uint32_t bits = mask; bits != 0;
+             bits &= bits - 1, z += detail::kSmallBatch, word += detail::kSmallBatch) {
+          const std::size_t p = corner + offset[std::countr_zero(bits)];
+          if (depthTest(s, p, *z)) color[p] = *word;
           ++count;
         }
       }
     }
-    q.n = 0;
     return count;
   }
 
