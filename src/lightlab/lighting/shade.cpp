@@ -386,7 +386,9 @@ HWY_INLINE SideV evaluateSide(const LightingState& s, const PreparedLights& ligh
   e.sumSecondary = {zero, zero, zero};
   // The viewer direction: towards the eye-space origin, or (0,0,1) for the infinite viewer.
   const V3 toEye = s.model.localViewer ? safeNormalize(neg(p)) : V3{zero, zero, splat(1.0f)};
-  auto one = [&](const LightPrep& prep) {
+  // Inlined: called, it kept the sums in memory (the closure) and reread p, n and the material
+  // through references at every light.
+  auto one = [&](const LightPrep& prep) __attribute__((always_inline)) {
     constexpr bool kAllTerms = !std::is_same_v<std::decay_t<Sink>, NoSink>;
     LightTerms c;
     if (evaluateLight<kAllTerms>(prep, m, p, n, toEye, variant, c)) {
