@@ -24,7 +24,9 @@ void TransformKernel(const TransformParams& q, const float* positions, const flo
   auto set = [&](float v) { return hn::Set(df, v); };
   // Without normal planes the normals are neither read nor transformed.
   const bool withNormals = out.nx != nullptr;
-  auto block = [&](const float* p, const float* nrm, std::size_t at, std::size_t count) {
+  // Inlined: called, the block reloaded and broadcast the 41 matrix entries for every vector.
+  auto block = [&](const float* p, const float* nrm, std::size_t at, std::size_t count)
+      __attribute__((always_inline)) {
     VF x, y, z;
     hn::LoadInterleaved3(df, p, x, y, z);
     const float* m = q.modelview;
