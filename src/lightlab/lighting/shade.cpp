@@ -475,11 +475,24 @@ void ShadeBatchKernel(const LightingState& s, const VertexBatch& in, const Shade
   // OpenGL colours back-facing polygons with the front colour when two-side is off.
   const bool frontSide =
       out.front.r != nullptr || out.frontSecondary.r != nullptr || (wantBack && !backSide);
+  // A side's material, the same for every batch unless the colour material tracks the vertex
+  // colours on it.
+  const ColorMaterial& cm = s.colorMaterial;
+  auto tracked = [&](Face side) {
+    return cm.enabled && (cm.face == Face::FrontAndBack || cm.face == side);
+  };
+  const bool frontTracked = tracked(Face::Front), backTracked = tracked(Face::Back);
+  const V zero = hn::Zero(D());
+  const V4 unused{zero, zero, zero, zero};
+  const MaterialV frontFixed = materialFor(s, Face::Front, unused);
+  const MaterialV backFixed = materialFor(s, Face::Back, unused);
+  MaterialV frontTracking = frontFixed, backTracking = backFixed;
   for (std::size_t i = 0; i < in.count; i += lanes) {
     const Inputs x = loadInputs(in, i);
     if (frontSide) {
-      const SideV front = evaluateSide(s, lights, materialFor(s, Face::Front, x.color), x.p, x.n,
-                                       variant, NoSink{});
+      if (frontTracked) frontTracking = materialFor(s, Face::Front, x.color);
+      const SideV front = evaluateSide(s, lights, frontTracked ? frontTracking : frontFixed, x.p,
+                                       x.n, variant, NoSink{});
       storeColors(out.front, front.primary, i, in.count);
       storeColors(out.frontSecondary, front.secondary, i, in.count);
       if (!backSide) {
@@ -488,8 +501,9 @@ void ShadeBatchKernel(const LightingState& s, const VertexBatch& in, const Shade
       }
     }
     if (backSide) {
-      const SideV back = evaluateSide(s, lights, materialFor(s, Face::Back, x.color), x.p, neg(x.n),
-                                      variant, NoSink{});
+      if (backTracked) backTracking = materialFor(s, Face::Back, x.color);
+      const SideV back = evaluateSide(s, lights, backTracked ? backTracking : backFixed, x.p,
+                                      neg(x.n), variant, NoSink{});
       storeColors(out.back, back.primary, i, in.count);
       storeColors(out.backSecondary, back.secondary, i, in.count);
     }
