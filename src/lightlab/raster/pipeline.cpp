@@ -1652,10 +1652,30 @@ struct Pipeline::Impl {
     for (std::size_t first = begin; first < end; first += kChunk) {
       std::uint32_t marked[kChunk];
       std::size_t count = 0;
-      for (std::size_t v = first; v < std::min(end, first + kChunk); ++v) {
-        if (lightMarks[poolBase + v] != kNeeded || lightDone[poolBase + v] != 0) continue;
+      const std::size_t last = std::min(end, first + kChunk);
+      std::uint8_t* const marks = lightMarks.data() + poolBase;
+      std::uint8_t* const done = lightDone.data() + poolBase;
+      std::size_t v = first;
+#if defined(__SSE2__)
+      // Sixteen marks at a time: the needed ones not lit yet, by a bit mask.
+      for (; v + 16 <= last; v += 16) {
+        const __m128i m = _mm_loadu_si128(reinterpret_cast<const __m128i*>(marks + v));
+        const __m128i d = _mm_loadu_si128(reinterpret_cast<const __m128i*>(done + v));
+        const __m128i want = _mm_and_si128(_mm_cmpeq_epi8(m, _mm_set1_epi8(char(kNeeded))),
+                                           _mm_cmpeq_epi8(d, _mm_setzero_si128()));
+        auto bits = std::uint32_t(_mm_movemask_epi8(want));
+        if (bits == 0) continue;
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(done + v),
+                         _mm_or_si128(d, _mm_and_si128(want, _mm_set1_epi8(1))));
+        for (; bits != 0; bits &= bits - 1) {
+          marked[count++] = std::uint32_t(v) + std::uint32_t(std::countr_zero(bits));
+        }
+      }
+#endif
+      for (; v < last; ++v) {
+        if (marks[v] != kNeeded || done[v] != 0) continue;
         marked[count++] = std::uint32_t(v);
-        lightDone[poolBase + v] = 1;
+        done[v] = 1;
       }
       if (count == 0) continue;
       if (deferred.lightFront != nullptr) {
