@@ -64,6 +64,8 @@ struct VertexLighting {
     const ShadedBatch shaded{planes(0), twoSide ? planes(1) : ColorPlanes{},
                              separate ? planes(2) : ColorPlanes{},
                              twoSide && separate ? planes(3) : ColorPlanes{}};
+    // The vertex colours matter only to the colour material.
+    const bool colors = job.state->colorMaterial.enabled;
     for (std::size_t first = 0; first < vertices.size(); first += kBlock) {
       const std::size_t n = std::min(kBlock, vertices.size() - first);
       if (job.transform != nullptr) {
@@ -71,8 +73,13 @@ struct VertexLighting {
         for (std::size_t i = 0; i < n; ++i) {
           const std::uint32_t v = vertices[first + i];
           p[i] = job.positions[v], nrm[i] = job.normals[v];
-          const glm::vec4& c = job.colors != nullptr ? job.colors[v] : job.color;
-          in[R][i] = c.r, in[G][i] = c.g, in[B][i] = c.b, in[A][i] = c.a;
+        }
+        if (colors) {
+          for (std::size_t i = 0; i < n; ++i) {
+            const glm::vec4& c =
+                job.colors != nullptr ? job.colors[vertices[first + i]] : job.color;
+            in[R][i] = c.r, in[G][i] = c.g, in[B][i] = c.b, in[A][i] = c.a;
+          }
         }
         const detail::TransformPlanes eye{in[Px], in[Py],  in[Pz],  in[Nx],  in[Ny],
                                           in[Nz], nullptr, nullptr, nullptr, nullptr};
@@ -85,8 +92,10 @@ struct VertexLighting {
           for (int k = 0; k < kInputs; ++k) in[k][i] = values[k];
         }
       }
-      const VertexBatch batch{n,      in[Px], in[Py], in[Pz], in[Nx], in[Ny],
-                              in[Nz], in[R],  in[G],  in[B],  in[A]};
+      const bool withColors = colors || job.transform == nullptr;
+      const VertexBatch batch{n,      in[Px], in[Py], in[Pz],
+                              in[Nx], in[Ny], in[Nz], withColors ? in[R] : nullptr,
+                              in[G],  in[B],  in[A]};
       shadeBatch(*job.state, batch, shaded, job.variant);
       for (std::size_t i = 0; i < n; ++i) {
         PipelineVertex& v = storage[vertices[first + i]];
