@@ -63,11 +63,15 @@ std::size_t StageKernel(const StageParams& q, const std::int64_t* projected,
   auto corner = [&](const VI& v, VI& fx, VI& fy, VI& wx, VI& wy) {
 #if HWY_TARGET == HWY_AVX2
     static_assert(kProjectedWords == 2);
-    alignas(32) std::int32_t at[8];
-    hn::Store(v, di, at);
+    // Each lane's record at projected + 16·v bytes: the lanes hold 2·v, unsigned, so that the
+    // load's address is base + 8·lane (x86's largest scale) with no sign extension or shift.
+    alignas(32) std::uint32_t at[8];
+    hn::Store(hn::BitCast(du, hn::ShiftLeft<1>(v)), du, at);
     const hn::Full128<std::int32_t> d4;
-    const auto* words = reinterpret_cast<const std::int32_t*>(projected);
-    auto record = [&](int lane) { return hn::LoadU(d4, words + 4 * std::size_t(at[lane])); };
+    const auto* words = reinterpret_cast<const std::int64_t*>(projected);
+    auto record = [&](int lane) {
+      return hn::LoadU(d4, reinterpret_cast<const std::int32_t*>(words + at[lane]));
+    };
     const VI a = hn::Combine(di, record(4), record(0)), b = hn::Combine(di, record(5), record(1));
     const VI c = hn::Combine(di, record(6), record(2)), d = hn::Combine(di, record(7), record(3));
     // Per 128-bit half: (fx fx fy fy) of lanes k, k + 1 and (wx wx wy wy), then 64-bit pairs.
