@@ -1251,6 +1251,10 @@ struct Pipeline::Impl {
         auto* const records = reinterpret_cast<unsigned char*>(triangles.data());
         TileRect* const slots = tileRects.data();
         const std::uint32_t* const tris = job.indices + 3 * i;
+        // (Copies: the captured ones were reread through the closure for every triangle.)
+        std::uint8_t* const blockMarks = marks;
+        const bool blockFlat = flat;
+        const int blockPv = pv;
         std::size_t at = kept, ready = 0;
         for (std::size_t j = 0; j < listed; ++j) {
           const auto k = std::size_t(keptList[j]);
@@ -1268,7 +1272,7 @@ struct Pipeline::Impl {
           for (int q = 0; q < 4; ++q) std::memcpy(record + 16 * q, quarter[q] + 4 * k, 16);
           std::memcpy(slots + at, rects + 2 * k, sizeof(TileRect));  // (its rows taken in)
           ++at, ++ready;
-          if (marks != nullptr) markOf(marks, flat, pv, tris + 3 * k);
+          if (blockMarks != nullptr) markOf(blockMarks, blockFlat, blockPv, tris + 3 * k);
         }
         kept = at, readyHere += ready;
         for (std::size_t k = decided; k < m; ++k) one(i + k);
