@@ -628,32 +628,38 @@ struct Pipeline::Impl {
       // appended before anything else is binned, so every bin keeps submission order.
       constexpr std::size_t kRun = 64;
       std::uint32_t run[kRun];
+      // The run's state in locals (a lambda capturing them by reference kept them in memory for
+      // the whole loop); flushRun takes them by value.
       std::size_t runCount = 0, runTile = 0;
       std::uint32_t runOwner = kOwners;
-      auto flushRun = [&] {
-        if (runCount == 0) return;
-        std::vector<std::uint32_t>& bin = bins[runTile];
-        if (bin.empty()) busy.push_back(int(runTile));
-        bin.insert(bin.end(), run, run + runCount);
-        if (runOwner < kOwners) tileVotes[runTile * kOwners + runOwner] += std::uint32_t(runCount);
-        runCount = 0;
+      auto flushRun = [this, &busy, &run](std::size_t count, std::size_t tile,
+                                          std::uint32_t owner) {
+        if (count == 0) return;
+        std::vector<std::uint32_t>& bin = bins[tile];
+        if (bin.empty()) busy.push_back(int(tile));
+        bin.insert(bin.end(), run, run + count);
+        if (owner < kOwners) tileVotes[tile * kOwners + owner] += std::uint32_t(count);
       };
+      const TileRect* const rects = tileRects.data();
+      const int columns = tilesX;
       for (const StagedChunk& c : stagedChunks) {
         if (c.rowMax < rowBegin || c.rowMin >= rowEnd) continue;
         std::size_t next = c.clippedFirst;
-        for (std::uint32_t i = c.first; i < c.first + c.kept; ++i) {
-          const TileRect& r = tileRects[i];
+        const std::uint32_t owner = c.owner, end = c.first + c.kept;
+        for (std::uint32_t i = c.first; i < end; ++i) {
+          const TileRect r = rects[i];
           if (r.x0 == r.x1 && r.y0 == r.y1) {  // one tile (a triangle to clip has y0 > y1)
             if (r.y0 < rowBegin || r.y0 >= rowEnd) continue;
-            const auto tile = std::size_t(r.y0 * tilesX + r.x0);
-            if (tile != runTile || c.owner != runOwner || runCount == kRun) {
-              flushRun();
-              runTile = tile, runOwner = c.owner;
+            const auto tile = std::size_t(r.y0 * columns + r.x0);
+            if (tile != runTile || owner != runOwner || runCount == kRun) {
+              flushRun(runCount, runTile, runOwner);
+              runCount = 0, runTile = tile, runOwner = owner;
             }
             run[runCount++] = i | (kTriangle << kKindShift);
             continue;
           }
-          flushRun();
+          flushRun(runCount, runTile, runOwner);
+          runCount = 0;
           if (!toClip(i)) {
             binTriangle(i, rowBegin, rowEnd, busy, c.owner);
           } else {
@@ -664,7 +670,7 @@ struct Pipeline::Impl {
           }
         }
       }
-      flushRun();
+      flushRun(runCount, runTile, runOwner);
     };
     if (bands == 1) {
       binBand(0, busyTiles);
