@@ -2225,6 +2225,10 @@ struct Pipeline::Impl {
     detail::SmallBatch& d = q.batch;
     const bool lessWrite = s.depthTest && s.depthFunc == DepthFunc::Less && s.depthMask;
     constexpr std::uint32_t kRunBits = Triangle::kStateMask | Triangle::kHasMask;
+#if defined(__SSE2__)
+    // Outside the rectangle: minX < x0, minY < y0 (compared as ~minX > ~x0), maxX > x1, maxY > y1.
+    const __m128i rect = _mm_setr_epi32(x0, y0, x1, y1), flip = _mm_setr_epi32(-1, -1, 0, 0);
+#endif
     for (; b < size; ++b) {
       const std::uint32_t entry = entries[b];
       if (Kind(entry >> kKindShift) != kTriangle) break;
@@ -2232,8 +2236,17 @@ struct Pipeline::Impl {
       if ((t.bits & kRunBits) != (stateIndex | Triangle::kHasMask)) break;
       if (b + 8 < size) prefetchTriangle(entries[b + 8]);
       if (b + 4 < size) prefetchVertices(entries[b + 4]);
+#if defined(__SSE2__)
+      // (minX, minY, maxX, maxY) against the rectangle in one vector compare: fewer registers
+      // held across the loop (the scalar test kept four and spilled others).
+      static_assert(offsetof(FixedTriangle, minX) == 24 && offsetof(FixedTriangle, maxY) == 36);
+      const __m128i bounds = _mm_loadu_si128(reinterpret_cast<const __m128i*>(&t.fixed.minX));
+      const bool inside = _mm_movemask_epi8(_mm_cmpgt_epi32(_mm_xor_si128(bounds, flip),
+                                                            _mm_xor_si128(rect, flip))) == 0;
+#else
       const bool inside =
           t.fixed.minX >= x0 && t.fixed.maxX <= x1 && t.fixed.minY >= y0 && t.fixed.maxY <= y1;
+#endif
       const std::uint32_t mask = inside ? t.mask() : clipMask(t.fixed, t.mask(), x0, y0, x1, y1);
       if (mask == 0) continue;
       // Whole 16-byte pieces of the triangle's and its vertices' records (SmallBatch's layout).
