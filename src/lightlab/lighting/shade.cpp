@@ -241,6 +241,15 @@ MaterialV materialFor(const LightingState& s, Face side, const V4& color) {
 }
 
 // What a light contributes that is the same at every vertex, computed once per batch.
+// GCC leaves the per-light step of evaluateSide out of line, and its state then goes through
+// memory at every light: forced inline there. Clang's sanitizer (fuzzing) build of this file takes
+// minutes with it forced, and its speed does not matter.
+#if defined(__clang__)
+#define LIGHTLAB_INLINE_STEP
+#else
+#define LIGHTLAB_INLINE_STEP __attribute__((always_inline))
+#endif
+
 struct LightPrep {
   const Light* light;
   std::size_t index;        // in LightingState::lights
@@ -388,7 +397,7 @@ HWY_INLINE SideV evaluateSide(const LightingState& s, const PreparedLights& ligh
   const V3 toEye = s.model.localViewer ? safeNormalize(neg(p)) : V3{zero, zero, splat(1.0f)};
   // Inlined: called, it kept the sums in memory (the closure) and reread p, n and the material
   // through references at every light.
-  auto one = [&](const LightPrep& prep) __attribute__((always_inline)) {
+  auto one = [&](const LightPrep& prep) LIGHTLAB_INLINE_STEP {
     constexpr bool kAllTerms = !std::is_same_v<std::decay_t<Sink>, NoSink>;
     LightTerms c;
     if (evaluateLight<kAllTerms>(prep, m, p, n, toEye, variant, c)) {

@@ -220,9 +220,9 @@ HWY_INLINE std::size_t forEachGroupOf(const SpanJob& j, bool weighted, Shade& sh
 
 template <bool kPerspective>
 std::size_t smoothSpans(const SpanJob& j) {
-  if (j.colors.channels > 4) {
+  if (j.colors.channels > 4) {  // (rare: the secondary colour added; no depth specialization)
     SmoothShade<kPerspective, 7> shade(j);
-    return forEachGroupOf(j, false, shade);
+    return forEachGroup<DepthMode::Any>(j, false, shade);
   }
   SmoothShade<kPerspective, 4> shade(j);
   return forEachGroupOf(j, false, shade);
@@ -286,7 +286,8 @@ struct PerPixelShade {
 std::size_t PerPixelSpanKernel(const PerPixelJob& job, FragmentSink& sink) {
   const PerPixelJob j = job;
   PerPixelShade shade(j, sink);
-  return forEachGroupOf(j.span, true, shade);
+  // (The lighting of each fragment outweighs a switch per group.)
+  return forEachGroup<DepthMode::Any>(j.span, true, shade);
 }
 
 }  // namespace HWY_NAMESPACE
