@@ -28,10 +28,15 @@
 namespace lightlab {
 // Colour material: the tracked material parameter(s) of `side` become the vertex colour (for the
 // scalar MaterialColors and for the kernel's vectors alike).
+// Whether the colour material tracks the vertex colour on `side`.
+HWY_INLINE bool tracksSide(const ColorMaterial& cm, Face side) {
+  return cm.enabled && (cm.face == Face::FrontAndBack || cm.face == side);
+}
+
 template <class Color, class Materials>
 HWY_INLINE void applyColorMaterial(const ColorMaterial& cm, Face side, const Color& color,
                                    Materials& m) {
-  if (!cm.enabled || (cm.face != Face::FrontAndBack && cm.face != side)) return;
+  if (!tracksSide(cm, side)) return;
   switch (cm.mode) {
     case ColorMaterialMode::Emission:
       m.emission = color;
@@ -486,16 +491,13 @@ void ShadeBatchKernel(const LightingState& s, const VertexBatch& in, const Shade
       out.front.r != nullptr || out.frontSecondary.r != nullptr || (wantBack && !backSide);
   // A side's material, the same for every batch unless the colour material tracks the vertex
   // colours on it.
-  const ColorMaterial& cm = s.colorMaterial;
-  auto tracked = [&](Face side) {
-    return cm.enabled && (cm.face == Face::FrontAndBack || cm.face == side);
-  };
-  const bool frontTracked = tracked(Face::Front), backTracked = tracked(Face::Back);
+  const bool frontTracked = tracksSide(s.colorMaterial, Face::Front);
+  const bool backTracked = tracksSide(s.colorMaterial, Face::Back);
   const V zero = hn::Zero(D());
   const V4 unused{zero, zero, zero, zero};
   const MaterialV frontFixed = materialFor(s, Face::Front, unused);
   const MaterialV backFixed = materialFor(s, Face::Back, unused);
-  MaterialV frontTracking = frontFixed, backTracking = backFixed;
+  MaterialV frontTracking, backTracking;  // set before use where tracked
   for (std::size_t i = 0; i < in.count; i += lanes) {
     const Inputs x = loadInputs(in, i);
     if (frontSide) {
