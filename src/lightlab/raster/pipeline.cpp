@@ -642,22 +642,30 @@ struct Pipeline::Impl {
       };
       const TileRect* const rects = tileRects.data();
       const int columns = tilesX;
+      const auto bandHeight = unsigned(rowEnd - rowBegin);
       for (const StagedChunk& c : stagedChunks) {
         if (c.rowMax < rowBegin || c.rowMin >= rowEnd) continue;
         std::size_t next = c.clippedFirst;
         const std::uint32_t owner = c.owner, end = c.first + c.kept;
+        if (owner != runOwner) {
+          flushRun(runCount, runTile, runOwner);
+          runCount = 0, runOwner = owner;
+        }
         for (std::uint32_t i = c.first; i < end; ++i) {
-          const TileRect r = rects[i];
-          if (r.x0 == r.x1 && r.y0 == r.y1) {  // one tile (a triangle to clip has y0 > y1)
-            if (r.y0 < rowBegin || r.y0 >= rowEnd) continue;
+          // The common case in a loop of its own, on locals: a triangle in one tile (a triangle
+          // to clip has y0 > y1), appended to the run when that tile's row is in the band.
+          for (; i < end; ++i) {
+            const TileRect r = rects[i];
+            if (r.x0 != r.x1 || r.y0 != r.y1) break;
+            if (unsigned(r.y0 - rowBegin) >= bandHeight) continue;
             const auto tile = std::size_t(r.y0 * columns + r.x0);
-            if (tile != runTile || owner != runOwner || runCount == kRun) {
+            if (tile != runTile || runCount == kRun) {
               flushRun(runCount, runTile, runOwner);
-              runCount = 0, runTile = tile, runOwner = owner;
+              runCount = 0, runTile = tile;
             }
             run[runCount++] = i | (kTriangle << kKindShift);
-            continue;
           }
+          if (i == end) break;
           flushRun(runCount, runTile, runOwner);
           runCount = 0;
           if (!toClip(i)) {
@@ -2074,21 +2082,6 @@ struct Pipeline::Impl {
       __builtin_prefetch(&triangles[entry & kIndexMask]);  // one line
     }
   }
-  void prefetchVertices(std::uint32_t entry) const {
-    if (Kind(entry >> kKindShift) != kTriangle) return;
-    // The line a front-facing smooth triangle reads of each vertex (RasterVertex); a back-facing
-    // one reads the back colours in the pool too.
-    const Triangle& t = triangles[entry & kIndexMask];
-    for (std::uint32_t v : t.v) {
-      __builtin_prefetch(&rasterVertices[v]);
-      if (t.backFacing()) {
-        const Vertex& u = vertexPool[v];
-        __builtin_prefetch(&u.back);
-        __builtin_prefetch(reinterpret_cast<const char*>(&u.back + 1) - 1);
-      }
-    }
-  }
-
   // Every primitive of the tile in submission order: the result cannot depend on threads.
   void rasterizeTile(int tile) {
     const int tx = tile % tilesX, ty = tile / tilesX;
@@ -2127,10 +2120,8 @@ struct Pipeline::Impl {
     int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
     bool batches = false;
     for (std::size_t b = 0; b < bin.size(); ++b) {
-      // Small triangles are latency-bound: fetch the triangles a few entries ahead, and the
-      // vertices of those a little closer.
+      // Small triangles are latency-bound: fetch the triangles a few entries ahead.
       if (b + 8 < bin.size()) prefetchTriangle(bin[b + 8]);
-      if (b + 4 < bin.size()) prefetchVertices(bin[b + 4]);
       const std::uint32_t entry = bin[b];
       const std::uint32_t index = entry & kIndexMask;
       const Kind kind = Kind(entry >> kKindShift);
@@ -2210,10 +2201,12 @@ struct Pipeline::Impl {
   // by a loop of its own: everything it reads stays in registers,
   // where the general loop keeps its state in memory. Returns the entry after the run; `count`
   // gains the pixels of the batches drawn.
+  // (Not inlined: inside rasterizeTile its loop state lived on the stack.)
   template <bool kSmooth>
-  std::size_t queueSmallRun(SmallQueue& q, const std::vector<std::uint32_t>& bin, std::size_t b,
-                            std::uint32_t stateIndex, const PipelineState& s, int x0, int y0,
-                            int x1, int y1, std::size_t& count) {
+  [[gnu::noinline]] std::size_t queueSmallRun(SmallQueue& q, const std::vector<std::uint32_t>& bin,
+                                              std::size_t b, std::uint32_t stateIndex,
+                                              const PipelineState& s, int x0, int y0, int x1,
+                                              int y1, std::size_t& count) {
     const std::uint32_t* const entries = bin.data();
     const std::size_t size = bin.size();
     const Triangle* const tris = triangles.data();
@@ -2235,7 +2228,6 @@ struct Pipeline::Impl {
       const Triangle& t = tris[entry & kIndexMask];
       if ((t.bits & kRunBits) != (stateIndex | Triangle::kHasMask)) break;
       if (b + 8 < size) prefetchTriangle(entries[b + 8]);
-      if (b + 4 < size) prefetchVertices(entries[b + 4]);
 #if defined(__SSE2__)
       // (minX, minY, maxX, maxY) against the rectangle in one vector compare: fewer registers
       // held across the loop (the scalar test kept four and spilled others).
@@ -2286,32 +2278,39 @@ struct Pipeline::Impl {
     float* const depth = fb.depth.data();
     const auto width = std::size_t(fb.width);
     // Mask bit b is pixel corner + offset[b].
-    std::size_t offset[detail::kSmallPixels];
-    for (std::size_t b = 0; b < detail::kSmallPixels; ++b) offset[b] = (b >> 2) * width + (b & 3);
+    std::uint32_t offset[detail::kSmallPixels];
+    for (std::size_t b = 0; b < detail::kSmallPixels; ++b) {
+      offset[b] = std::uint32_t((b >> 2) * width + (b & 3));
+    }
+    // Triangle i's k-th pixel (by mask bit) is shaded value i + k·kSmallBatch: the pixels drawn
+    // are counted from where the pointer ends (std::popcount is a library call on baseline
+    // x86-64).
     std::size_t count = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const auto mask = std::uint32_t(q.batch.rest[4 * i + 1]);
       const std::size_t corner = std::size_t(q.batch.edges[1][4 * i + 3]) * width +
                                  std::size_t(q.batch.edges[1][4 * i + 2]);
-      const float* z = q.shaded.depth + i;
+      float* const depthAt = depth + corner;
+      std::uint32_t* const colorAt = color + corner;
+      const float* const z0 = q.shaded.depth + i;
+      const float* z = z0;
       const std::uint32_t* word = q.shaded.word + i;
       if (q.lessWrite[i]) {
         // The usual depth state, GL_LESS with depth writes: its test inline.
         for (std::uint32_t bits = mask; bits != 0;
              bits &= bits - 1, z += detail::kSmallBatch, word += detail::kSmallBatch) {
-          const std::size_t p = corner + offset[std::countr_zero(bits)];
-          if (*z < depth[p]) depth[p] = *z, color[p] = *word;
-          ++count;  // (std::popcount is a library call on baseline x86-64)
+          const std::uint32_t o = offset[unsigned(std::countr_zero(bits))];
+          if (*z < depthAt[o]) depthAt[o] = *z, colorAt[o] = *word;
         }
       } else {
         const PipelineState& s = *q.state[i];
         for (std::uint32_t bits = mask; bits != 0;
              bits &= bits - 1, z += detail::kSmallBatch, word += detail::kSmallBatch) {
-          const std::size_t p = corner + offset[std::countr_zero(bits)];
+          const std::size_t p = corner + offset[unsigned(std::countr_zero(bits))];
           if (depthTest(s, p, *z)) color[p] = *word;
-          ++count;
         }
       }
+      count += std::size_t(z - z0) / detail::kSmallBatch;
     }
     return count;
   }
