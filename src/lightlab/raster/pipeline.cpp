@@ -587,16 +587,17 @@ struct Pipeline::Impl {
   std::vector<int> ownJobStart;  // owner k's tiles: ownJobs[ownJobStart[k], ownJobStart[k + 1])
 
   // Bins the staged chunks' triangles, and the pieces of those that were clipped, in submission
-  // order; then forgets the chunks. Bands of whole tile rows go to every thread (a few per
+  // order; then forgets the chunks. Bands of whole tile rows go to every thread (one per
   // thread), each band the only writer of its bins and reading only the chunks whose rows reach
   // it. The bands split the rows by the triangles that reach them, not evenly: the draws of one
-  // flush often fill a strip of the screen only.
+  // flush often fill a strip of the screen only. (Two bands per thread scanned twice as many
+  // triangles of the chunks that cross a band's edge: a flush of the vertex bench spans ~6 tile
+  // rows, its spheres 2–3 each; binning took 31 % more instructions than one band.)
   void binPending() {
     if (stagedChunks.empty()) return;
     std::size_t slots = 0;
     for (const StagedChunk& c : stagedChunks) slots += c.kept;
-    const int bands =
-        threads > 1 && slots >= kParallelTriangles ? std::min(2 * threads, tilesY) : 1;
+    const int bands = threads > 1 && slots >= kParallelTriangles ? std::min(threads, tilesY) : 1;
     if (bandBusy.size() < std::size_t(bands)) bandBusy.resize(std::size_t(bands));  // only grows
     // Band b has the rows [bandRows[b], bandRows[b + 1]).
     bandRows.assign(std::size_t(bands) + 1, tilesY);
@@ -2074,6 +2075,20 @@ struct Pipeline::Impl {
     stateUsed = false;
   }
 
+  // n copies of a word from p: 64 bytes a step (std::fill_n stored 16 bytes a loop iteration).
+  static void fillWords(std::uint32_t* p, std::size_t n, std::uint32_t word) {
+    std::size_t i = 0;
+#if defined(__SSE2__)
+    const __m128i v = _mm_set1_epi32(std::int32_t(word));
+    for (; i + 16 <= n; i += 16) {
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(p + i), v);
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(p + i + 4), v);
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(p + i + 8), v);
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(p + i + 12), v);
+    }
+#endif
+    for (; i < n; ++i) p[i] = word;
+  }
   static void prefetchLines(const void* p, std::size_t bytes) {
     for (std::size_t o = 0; o < bytes; o += 64) __builtin_prefetch(static_cast<const char*>(p) + o);
   }
@@ -2099,15 +2114,17 @@ struct Pipeline::Impl {
     std::memcpy(&word, &pendingClear.rgba, 4);
     const float z = pendingClear.z;
     auto* const colorWords = reinterpret_cast<std::uint32_t*>(fb.color.data());
+    std::uint32_t depthWord;
+    std::memcpy(&depthWord, &z, 4);
     for (int y = tileY0; y <= tileY1; ++y) {
       const std::size_t row = std::size_t(y) * std::size_t(fb.width) + std::size_t(tileX0);
       if (clearColor) {
-        std::fill_n(colorWords + row, width, word);
+        fillWords(colorWords + row, width, word);
       } else {
         prefetchLines(&fb.color[row], width * 4);
       }
       if (clearDepth) {
-        std::fill_n(fb.depth.data() + row, width, z);
+        fillWords(reinterpret_cast<std::uint32_t*>(fb.depth.data()) + row, width, depthWord);
       } else {
         prefetchLines(&fb.depth[row], width * 4);
       }
