@@ -124,7 +124,9 @@ HWY_INLINE V3 safeNormalize(const V3& v, V& length) {
   length = hn::Sqrt(dot(v, v));
   const M ok = length > hn::Zero(D());
   const V inverse = splat(1.0f) / length;
-  return zeroUnless(ok, scale(inverse, v));
+  const V3 unit = scale(inverse, v);
+  // (Where every length is positive, the mask would change nothing.)
+  return hn::AllTrue(D(), ok) ? unit : zeroUnless(ok, unit);
 }
 HWY_INLINE V3 safeNormalize(const V3& v) {
   V length;
@@ -350,11 +352,16 @@ HWY_INLINE bool evaluateLight(const LightPrep& prep, const MaterialV& m, const V
     c.specularFactor = hn::IfThenElseZero(facing, power(c.specularDot, m.shininess));
   }
 
-  c.ambient = zeroUnless(lit, mul(scale(s, rgb(m.ambient)), splat3(glm::vec3(light.ambient()))));
-  c.diffuse =
-      zeroUnless(lit, mul(scale(s * c.nDotL, rgb(m.diffuse)), splat3(glm::vec3(light.diffuse()))));
-  c.specular = zeroUnless(
-      lit, mul(scale(s * c.specularFactor, rgb(m.specular)), splat3(glm::vec3(light.specular()))));
+  c.ambient = mul(scale(s, rgb(m.ambient)), splat3(glm::vec3(light.ambient())));
+  c.diffuse = mul(scale(s * c.nDotL, rgb(m.diffuse)), splat3(glm::vec3(light.diffuse())));
+  c.specular =
+      mul(scale(s * c.specularFactor, rgb(m.specular)), splat3(glm::vec3(light.specular())));
+  // (Where every lane is lit, the masks would change nothing.)
+  if (kAllTerms || !hn::AllTrue(D(), lit)) {
+    c.ambient = zeroUnless(lit, c.ambient);
+    c.diffuse = zeroUnless(lit, c.diffuse);
+    c.specular = zeroUnless(lit, c.specular);
+  }
   return true;
 }
 
