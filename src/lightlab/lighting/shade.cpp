@@ -257,12 +257,17 @@ MaterialV materialFor(const LightingState& s, Face side, const V4& color) {
 #define LIGHTLAB_INLINE_STEP __attribute__((always_inline))
 #endif
 
+// Its constants are kept as vectors (every lane the same), so that the per-vertex arithmetic
+// reads them as memory operands: broadcast at every use, they took 14 instructions a light.
 struct LightPrep {
   const Light* light;
-  std::size_t index;        // in LightingState::lights
-  glm::vec3 point;          // positional: the light's point (x, y, z)/w
-  glm::vec3 direction;      // directional: unit VP
-  glm::vec3 spotDirection;  // unit spot direction
+  std::size_t index;  // in LightingState::lights
+  bool directional, spot;
+  V3 point;          // positional: the light's point (x, y, z)/w
+  V3 direction;      // directional: unit VP
+  V3 spotDirection;  // unit spot direction
+  V constant, linear, quadratic, cosCutoff;
+  V3 ambient, diffuse, specular;
   PowerPlan spotExponent;
 };
 
@@ -272,16 +277,29 @@ glm::vec3 safeNormalize(const glm::vec3& v) {
 }
 
 LightPrep prepare(const Light& light, std::size_t index) {
-  LightPrep p{&light,          index,           glm::vec3(0.0f),
-              glm::vec3(0.0f), glm::vec3(0.0f), planPower(light.spotExponent())};
+  const glm::vec3 zero(0.0f);
+  glm::vec3 point = zero, direction = zero;
   const glm::vec4& lp = light.position();
   if (light.isDirectional()) {
-    p.direction = safeNormalize(glm::vec3(lp));
+    direction = safeNormalize(glm::vec3(lp));
   } else {
-    p.point = glm::vec3(lp) / lp.w;
+    point = glm::vec3(lp) / lp.w;
   }
-  p.spotDirection = safeNormalize(light.spotDirection());
-  return p;
+  return {&light,
+          index,
+          light.isDirectional(),
+          light.isSpot(),
+          splat3(point),
+          splat3(direction),
+          splat3(safeNormalize(light.spotDirection())),
+          splat(light.constantAttenuation()),
+          splat(light.linearAttenuation()),
+          splat(light.quadraticAttenuation()),
+          splat(light.cosSpotCutoff()),
+          splat3(glm::vec3(light.ambient())),
+          splat3(glm::vec3(light.diffuse())),
+          splat3(glm::vec3(light.specular())),
+          planPower(light.spotExponent())};
 }
 
 // One light's factors and terms, every lane.
@@ -299,7 +317,6 @@ struct LightTerms {
 template <bool kAllTerms>
 HWY_INLINE bool evaluateLight(const LightPrep& prep, const MaterialV& m, const V3& p, const V3& n,
                               const V3& toEye, LightingVariant variant, LightTerms& c) {
-  const Light& light = *prep.light;
   const V zero = hn::Zero(D());
   c.distance = zero;
   c.attenuation = splat(1.0f);
@@ -308,24 +325,23 @@ HWY_INLINE bool evaluateLight(const LightPrep& prep, const MaterialV& m, const V
   // VP: unit vector from the vertex to the light (GL 2.1 §2.14.1, homogeneous points: a light
   // with w ≠ 0 is the point (x/w, y/w, z/w); with w = 0 it is the direction (x, y, z)).
   V3 vp;
-  if (light.isDirectional()) {
-    vp = splat3(prep.direction);
+  if (prep.directional) {
+    vp = prep.direction;
   } else {
-    const V3 toLight = sub(splat3(prep.point), p);
+    const V3 toLight = sub(prep.point, p);
     vp = safeNormalize(toLight, c.distance);
     const V d = c.distance;
-    const V denom = splat(light.constantAttenuation()) + splat(light.linearAttenuation()) * d +
-                    splat(light.quadraticAttenuation()) * d * d;
+    const V denom = prep.constant + prep.linear * d + prep.quadratic * d * d;
     c.attenuation = splat(1.0f) / denom;
     if (variant == LightingVariant::Textbook) {
       c.attenuation = hn::IfThenElse(splat(1.0f) < c.attenuation, splat(1.0f), c.attenuation);
     }
   }
 
-  if (light.isSpot()) {
+  if (prep.spot) {
     // The spot applies to directional lights too (GL 2.1 §2.14.1: P_pli·V is then −VP).
-    const V cosAngle = dot(neg(vp), splat3(prep.spotDirection));
-    const M inCone = cosAngle >= splat(light.cosSpotCutoff());
+    const V cosAngle = dot(neg(vp), prep.spotDirection);
+    const M inCone = cosAngle >= prep.cosCutoff;
     c.spot = kAllTerms || !hn::AllFalse(D(), inCone)
                  ? hn::IfThenElseZero(inCone, power(max0(cosAngle), prep.spotExponent))
                  : zero;
@@ -352,10 +368,9 @@ HWY_INLINE bool evaluateLight(const LightPrep& prep, const MaterialV& m, const V
     c.specularFactor = hn::IfThenElseZero(facing, power(c.specularDot, m.shininess));
   }
 
-  c.ambient = mul(scale(s, rgb(m.ambient)), splat3(glm::vec3(light.ambient())));
-  c.diffuse = mul(scale(s * c.nDotL, rgb(m.diffuse)), splat3(glm::vec3(light.diffuse())));
-  c.specular =
-      mul(scale(s * c.specularFactor, rgb(m.specular)), splat3(glm::vec3(light.specular())));
+  c.ambient = mul(scale(s, rgb(m.ambient)), prep.ambient);
+  c.diffuse = mul(scale(s * c.nDotL, rgb(m.diffuse)), prep.diffuse);
+  c.specular = mul(scale(s * c.specularFactor, rgb(m.specular)), prep.specular);
   // (Where every lane is lit, the masks would change nothing.)
   if (kAllTerms || !hn::AllTrue(D(), lit)) {
     c.ambient = zeroUnless(lit, c.ambient);
