@@ -84,7 +84,9 @@ void ShadeSmallKernel(const SmallBatch& batch, std::size_t n, bool smooth, Small
       const VI row = hn::ShiftRight<2>(bit), col = hn::And(bit, hn::Set(di, 3));
       const VF rowF = hn::ConvertTo(df, row), colF = hn::ConvertTo(df, col);
       VF e[3];
-      for (int k = 0; k < 3; ++k) e[k] = edge[k] + colF * stepX[k] + rowF * stepY[k];
+      // (Exact integers: fused or not, the same values.)
+      for (int k = 0; k < 3; ++k)
+        e[k] = hn::MulAdd(rowF, stepY[k], hn::MulAdd(colF, stepX[k], edge[k]));
       const VF depth = (e[0] * z[0] + e[1] * z[1] + e[2] * z[2]) * invArea2;
       hn::Store(depth, df, out.depth + std::size_t(pass) * kSmallBatch + first);
       VI words = flat;
