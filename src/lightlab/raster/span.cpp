@@ -72,75 +72,79 @@ HWY_INLINE MF depthPassesIn(DepthFunc f, const VF& z, const VF& stored) {
 
 // The group loop shared by both kernels: the covered run of each row, depth from the plane, the
 // depth test and write, then `row.group(x, pass, b1, b2)` for the pixels from x whose passing
-// lanes are `pass` (b1, b2: the renormalized perspective weights, computed when `weightedJob`),
+// lanes are `pass` (b1, b2: the renormalized perspective weights, computed when `kWeighted`),
 // where `row = shade.row(y)` is made before a row's groups.
 //
 // Codegen: the row's loop works on locals only — the job's fields, the planes and the shade's row
 // state are copied in per row — because a store through the depth or colour pointer could alias
 // anything reached through a reference, and the compiler would reload it after every store.
-template <DepthMode kMode, class Shade>
-HWY_INLINE std::size_t forEachGroup(const SpanJob& j, bool weightedJob, Shade& shade) {
+// (kWeighted and kMode are template parameters: as the lambda's captures, they were tested at
+// every group.)
+template <DepthMode kMode, bool kWeighted, class Shade>
+HWY_INLINE std::size_t forEachGroup(const SpanJob& j, Shade& shade) {
   std::size_t count = 0;
   const SpanJob* job = &j;
   Shade* shadePtr = &shade;
-  forEachCoveredRow(*j.triangle, j.x0, j.y0, j.x1, j.y1,
-                    [&count, job, shadePtr, weightedJob](int y, int first, int last) {
-                      const DF df;
-                      const DI di;
-                      const std::size_t lanes = hn::Lanes(df);
-                      const bool weighted = weightedJob;
-                      const SpanJob& jr = *job;
-                      count += std::size_t(last - first + 1);
-                      const bool depthTest = jr.depthTest, depthWrite = jr.depthWrite;
-                      const DepthFunc depthFunc = jr.depthFunc;
-                      const VF iota = hn::Iota(df, 0.0f);
-                      const VF zdx = hn::Set(df, jr.depthPlane.dx);
-                      const VF rowZ = hn::Set(df, depthRow(jr.depthPlane, y));
-                      const int refX = jr.depthPlane.refX;
-                      float* const depthRowAt = jr.depth + std::size_t(y) * jr.stride;
-                      VF px[3], yTerm[3], invW[3];
-                      if (weighted) {
-                        const float cy = float(y) + 0.5f;
-                        for (int k = 0; k < 3; ++k) {
-                          px[k] = hn::Set(df, jr.plane[k].x);
-                          // Added in the order of the one-pixel path: (px·cx + py·cy) + pz.
-                          yTerm[k] = hn::Set(df, jr.plane[k].y * cy);
-                          invW[k] = hn::Set(df, jr.invW[k]);
-                        }
-                      }
-                      const float pz[3] = {jr.plane[0].z, jr.plane[1].z, jr.plane[2].z};
-                      auto row = shadePtr->row(y);
-                      for (int x = first; x <= last; x += int(lanes)) {
-                        const std::size_t n = std::min(lanes, std::size_t(last - x + 1));
-                        const bool full = n == lanes;
-                        const MF covered = hn::FirstN(df, n);
-                        // Small integers: fx is exact in every lane, as the one-pixel path's
-                        // float(x − refX).
-                        const VF fx = hn::Set(df, float(x - refX)) + iota;
-                        const VF z = zdx * fx + rowZ;
-                        MF pass = covered;
-                        if (depthTest) {
-                          float* depthAt = depthRowAt + x;
-                          const VF stored =
-                              full ? hn::LoadU(df, depthAt) : hn::MaskedLoad(covered, df, depthAt);
-                          pass = hn::And(pass, depthPassesIn<kMode>(depthFunc, z, stored));
-                          if (hn::AllFalse(df, pass)) continue;
-                          if (depthWrite) storePassed(df, z, pass, depthAt);
-                        }
-                        VF b1 = hn::Zero(df), b2 = hn::Zero(df);
-                        if (weighted) {
-                          const VF cx = hn::ConvertTo(df, hn::Iota(di, x)) + hn::Set(df, 0.5f);
-                          VF b[3];
-                          for (int k = 0; k < 3; ++k) {
-                            b[k] = (px[k] * cx + yTerm[k] + hn::Set(df, pz[k])) * invW[k];
-                          }
-                          const VF sum = hn::Set(df, 1.0f) / (b[0] + b[1] + b[2]);
-                          b1 = b[1] * sum;
-                          b2 = b[2] * sum;
-                        }
-                        row.group(x, pass, b1, b2);
-                      }
-                    });
+  forEachCoveredRow(
+      *j.triangle, j.x0, j.y0, j.x1, j.y1, [&count, job, shadePtr](int y, int first, int last) {
+        const DF df;
+        const std::size_t lanes = hn::Lanes(df);
+        const SpanJob& jr = *job;
+        count += std::size_t(last - first + 1);
+        const bool depthTest = kMode != DepthMode::Any || jr.depthTest;
+        const bool depthWrite = jr.depthWrite;
+        const DepthFunc depthFunc = jr.depthFunc;
+        const VF iota = hn::Iota(df, 0.0f);
+        const VF zdx = hn::Set(df, jr.depthPlane.dx);
+        const VF rowZ = hn::Set(df, depthRow(jr.depthPlane, y));
+        const int refX = jr.depthPlane.refX;
+        float* const depthRowAt = jr.depth + std::size_t(y) * jr.stride;
+        VF px[3], yTerm[3], invW[3];
+        if constexpr (kWeighted) {
+          const float cy = float(y) + 0.5f;
+          for (int k = 0; k < 3; ++k) {
+            px[k] = hn::Set(df, jr.plane[k].x);
+            // Added in the order of the one-pixel path: (px·cx + py·cy) + pz.
+            yTerm[k] = hn::Set(df, jr.plane[k].y * cy);
+            invW[k] = hn::Set(df, jr.invW[k]);
+          }
+        }
+        const float pz[3] = {jr.plane[0].z, jr.plane[1].z, jr.plane[2].z};
+        auto row = shadePtr->row(y);
+        // Small integers, exact in float: the pixels' x (stepped by the lanes: still
+        // exact) and so fx = x − refX in every lane, as the one-pixel path's
+        // float(x − refX). (Converted at every group, they took 3 instructions.)
+        const VF step = hn::Set(df, float(lanes));
+        const VF depthRef = hn::Set(df, float(refX));
+        VF xs = hn::Set(df, float(first)) + iota;
+        for (int x = first; x <= last; x += int(lanes), xs = xs + step) {
+          const std::size_t n = std::min(lanes, std::size_t(last - x + 1));
+          const bool full = n == lanes;
+          const MF covered = hn::FirstN(df, n);
+          const VF fx = xs - depthRef;
+          const VF z = zdx * fx + rowZ;
+          MF pass = covered;
+          if (depthTest) {
+            float* depthAt = depthRowAt + x;
+            const VF stored = full ? hn::LoadU(df, depthAt) : hn::MaskedLoad(covered, df, depthAt);
+            pass = hn::And(pass, depthPassesIn<kMode>(depthFunc, z, stored));
+            if (hn::AllFalse(df, pass)) continue;
+            if (depthWrite) storePassed(df, z, pass, depthAt);
+          }
+          VF b1 = hn::Zero(df), b2 = hn::Zero(df);
+          if constexpr (kWeighted) {
+            const VF cx = xs + hn::Set(df, 0.5f);
+            VF b[3];
+            for (int k = 0; k < 3; ++k) {
+              b[k] = (px[k] * cx + yTerm[k] + hn::Set(df, pz[k])) * invW[k];
+            }
+            const VF sum = hn::Set(df, 1.0f) / (b[0] + b[1] + b[2]);
+            b1 = b[1] * sum;
+            b2 = b[2] * sum;
+          }
+          row.group(x, xs, pass, b1, b2);
+        }
+      });
   return count;
 }
 
@@ -154,10 +158,10 @@ struct SmoothShade {
     VF ddx, rowD;
     std::uint32_t* color;
     int refX;
-    void group(int x, const MF& pass, const VF&, const VF&) const {
+    void group(int x, const VF& xs, const MF& pass, const VF&, const VF&) const {
       const DF df;
       const DU du;
-      const VF fx = hn::Set(df, float(x - refX)) + hn::Iota(df, 0.0f);
+      const VF fx = xs - hn::Set(df, float(refX));  // (exact, as float(x − refX) in each lane)
       VF c[kChannels];
       if constexpr (kPerspective) {
         const VF r = hn::Set(df, 1.0f) / (ddx * fx + rowD);
@@ -196,7 +200,7 @@ struct FlatShade {
   struct Row {
     hn::Vec<DU> rgba;
     std::uint32_t* color;
-    void group(int x, const MF& pass, const VF&, const VF&) const {
+    void group(int x, const VF&, const MF& pass, const VF&, const VF&) const {
       const DU du;
       storePassed(du, rgba, hn::RebindMask(du, pass), color + x);
     }
@@ -208,30 +212,30 @@ struct FlatShade {
 };
 
 template <class Shade>
-HWY_INLINE std::size_t forEachGroupOf(const SpanJob& j, bool weighted, Shade& shade) {
+HWY_INLINE std::size_t forEachGroupOf(const SpanJob& j, Shade& shade) {
   if (j.depthTest && j.depthFunc == DepthFunc::Less) {
-    return forEachGroup<DepthMode::Less>(j, weighted, shade);
+    return forEachGroup<DepthMode::Less, false>(j, shade);
   }
   if (j.depthTest && j.depthFunc == DepthFunc::LessEqual) {
-    return forEachGroup<DepthMode::LessEqual>(j, weighted, shade);
+    return forEachGroup<DepthMode::LessEqual, false>(j, shade);
   }
-  return forEachGroup<DepthMode::Any>(j, weighted, shade);
+  return forEachGroup<DepthMode::Any, false>(j, shade);
 }
 
 template <bool kPerspective>
 std::size_t smoothSpans(const SpanJob& j) {
   if (j.colors.channels > 4) {  // (rare: the secondary colour added; no depth specialization)
     SmoothShade<kPerspective, 7> shade(j);
-    return forEachGroup<DepthMode::Any>(j, false, shade);
+    return forEachGroup<DepthMode::Any, false>(j, shade);
   }
   SmoothShade<kPerspective, 4> shade(j);
-  return forEachGroupOf(j, false, shade);
+  return forEachGroupOf(j, shade);
 }
 
 std::size_t SpanKernel(const SpanJob& job) {
   if (job.flat) {
     FlatShade shade(job);
-    return forEachGroupOf(job, false, shade);
+    return forEachGroupOf(job, shade);
   }
   return job.colors.perspective ? smoothSpans<true>(job) : smoothSpans<false>(job);
 }
@@ -249,7 +253,7 @@ struct PerPixelShade {
   struct Row {
     PerPixelShade* shade;
     int y;
-    void group(int x, const MF& pass, const VF& b1, const VF& b2) const {
+    void group(int x, const VF&, const MF& pass, const VF& b1, const VF& b2) const {
       shade->group(y, x, pass, b1, b2);
     }
   };
@@ -287,7 +291,7 @@ std::size_t PerPixelSpanKernel(const PerPixelJob& job, FragmentSink& sink) {
   const PerPixelJob j = job;
   PerPixelShade shade(j, sink);
   // (The lighting of each fragment outweighs a switch per group.)
-  return forEachGroup<DepthMode::Any>(j.span, true, shade);
+  return forEachGroup<DepthMode::Any, true>(j.span, shade);
 }
 
 }  // namespace HWY_NAMESPACE
