@@ -55,6 +55,14 @@ HWY_INLINE void storePassed(D d, hn::Vec<D> v, hn::Mask<D> pass, hn::TFromD<D>* 
   }
 }
 
+// GCC leaves the group lambda of forEachGroup (called for whole groups and for the last one) out
+// of line otherwise; clang's sanitizer build gets no forced inline (its compile time).
+#if defined(__clang__)
+#define LIGHTLAB_SPAN_INLINE
+#else
+#define LIGHTLAB_SPAN_INLINE __attribute__((always_inline))
+#endif
+
 // The depth tests the group loop is specialized on: the usual functions get their comparison
 // inlined, the rest (and no test) a switch per group.
 enum class DepthMode { Less, LessEqual, Any };
@@ -117,18 +125,18 @@ HWY_INLINE std::size_t forEachGroup(const SpanJob& j, Shade& shade) {
         const VF step = hn::Set(df, float(lanes));
         const VF depthRef = hn::Set(df, float(refX));
         VF xs = hn::Set(df, float(first)) + iota;
-        for (int x = first; x <= last; x += int(lanes), xs = xs + step) {
-          const std::size_t n = std::min(lanes, std::size_t(last - x + 1));
-          const bool full = n == lanes;
-          const MF covered = hn::FirstN(df, n);
+        // The group at x: whole (every lane covered) or the row's last, partial one.
+        auto group = [&](int x, bool full) LIGHTLAB_SPAN_INLINE {
+          const MF covered = hn::FirstN(df, full ? lanes : std::size_t(last - x + 1));
           const VF fx = xs - depthRef;
           const VF z = zdx * fx + rowZ;
           MF pass = covered;
           if (depthTest) {
             float* depthAt = depthRowAt + x;
             const VF stored = full ? hn::LoadU(df, depthAt) : hn::MaskedLoad(covered, df, depthAt);
-            pass = hn::And(pass, depthPassesIn<kMode>(depthFunc, z, stored));
-            if (hn::AllFalse(df, pass)) continue;
+            const MF passed = depthPassesIn<kMode>(depthFunc, z, stored);
+            pass = full ? passed : hn::And(pass, passed);
+            if (hn::AllFalse(df, pass)) return;
             if (depthWrite) storePassed(df, z, pass, depthAt);
           }
           VF b1 = hn::Zero(df), b2 = hn::Zero(df);
@@ -143,7 +151,10 @@ HWY_INLINE std::size_t forEachGroup(const SpanJob& j, Shade& shade) {
             b2 = b[2] * sum;
           }
           row.group(x, xs, pass, b1, b2);
-        }
+        };
+        int x = first;
+        for (; x + int(lanes) - 1 <= last; x += int(lanes), xs = xs + step) group(x, true);
+        if (x <= last) group(x, false);
       });
   return count;
 }
@@ -156,12 +167,12 @@ struct SmoothShade {
   struct Row {
     VF dx[kChannels], rowC[kChannels], base[kChannels];
     VF ddx, rowD;
+    VF refXs;  // refX in every lane
     std::uint32_t* color;
-    int refX;
     void group(int x, const VF& xs, const MF& pass, const VF&, const VF&) const {
       const DF df;
       const DU du;
-      const VF fx = xs - hn::Set(df, float(refX));  // (exact, as float(x − refX) in each lane)
+      const VF fx = xs - refXs;  // (exact, as float(x − refX) in each lane)
       VF c[kChannels];
       if constexpr (kPerspective) {
         const VF r = hn::Set(df, 1.0f) / (ddx * fx + rowD);
@@ -187,7 +198,7 @@ struct SmoothShade {
     r.ddx = hn::Set(df, s.ddx);
     r.rowD = hn::Set(df, s.denominatorRow(fy));
     r.color = color + std::size_t(y) * stride;
-    r.refX = s.refX;
+    r.refXs = hn::Set(df, float(s.refX));
     return r;
   }
   const SmoothColors s;
