@@ -93,69 +93,84 @@ HWY_INLINE std::size_t forEachGroup(const SpanJob& j, Shade& shade) {
   std::size_t count = 0;
   const SpanJob* job = &j;
   Shade* shadePtr = &shade;
-  forEachCoveredRow(
-      *j.triangle, j.x0, j.y0, j.x1, j.y1, [&count, job, shadePtr](int y, int first, int last) {
-        const DF df;
-        const std::size_t lanes = hn::Lanes(df);
-        const SpanJob& jr = *job;
-        count += std::size_t(last - first + 1);
-        const bool depthTest = kMode != DepthMode::Any || jr.depthTest;
-        const bool depthWrite = jr.depthWrite;
-        const DepthFunc depthFunc = jr.depthFunc;
-        const VF iota = hn::Iota(df, 0.0f);
-        const VF zdx = hn::Set(df, jr.depthPlane.dx);
-        const VF rowZ = hn::Set(df, depthRow(jr.depthPlane, y));
-        const int refX = jr.depthPlane.refX;
-        float* const depthRowAt = jr.depth + std::size_t(y) * jr.stride;
-        VF px[3], yTerm[3], invW[3];
-        if constexpr (kWeighted) {
-          const float cy = float(y) + 0.5f;
-          for (int k = 0; k < 3; ++k) {
-            px[k] = hn::Set(df, jr.plane[k].x);
-            // Added in the order of the one-pixel path: (px·cx + py·cy) + pz.
-            yTerm[k] = hn::Set(df, jr.plane[k].y * cy);
-            invW[k] = hn::Set(df, jr.invW[k]);
-          }
+  auto oneRow = [&count, job, shadePtr](int y, int first, int last) LIGHTLAB_SPAN_INLINE {
+    const DF df;
+    const std::size_t lanes = hn::Lanes(df);
+    const SpanJob& jr = *job;
+    count += std::size_t(last - first + 1);
+    const bool depthTest = kMode != DepthMode::Any || jr.depthTest;
+    const bool depthWrite = jr.depthWrite;
+    const DepthFunc depthFunc = jr.depthFunc;
+    const VF iota = hn::Iota(df, 0.0f);
+    const VF zdx = hn::Set(df, jr.depthPlane.dx);
+    const VF rowZ = hn::Set(df, depthRow(jr.depthPlane, y));
+    const int refX = jr.depthPlane.refX;
+    float* const depthRowAt = jr.depth + std::size_t(y) * jr.stride;
+    VF px[3], yTerm[3], invW[3];
+    if constexpr (kWeighted) {
+      const float cy = float(y) + 0.5f;
+      for (int k = 0; k < 3; ++k) {
+        px[k] = hn::Set(df, jr.plane[k].x);
+        // Added in the order of the one-pixel path: (px·cx + py·cy) + pz.
+        yTerm[k] = hn::Set(df, jr.plane[k].y * cy);
+        invW[k] = hn::Set(df, jr.invW[k]);
+      }
+    }
+    const float pz[3] = {jr.plane[0].z, jr.plane[1].z, jr.plane[2].z};
+    auto row = shadePtr->row(y);
+    // Small integers, exact in float: the pixels' x (stepped by the lanes: still
+    // exact) and so fx = x − refX in every lane, as the one-pixel path's
+    // float(x − refX). (Converted at every group, they took 3 instructions.)
+    const VF step = hn::Set(df, float(lanes));
+    const VF depthRef = hn::Set(df, float(refX));
+    VF xs = hn::Set(df, float(first)) + iota;
+    // The group at x: whole (every lane covered) or the row's last, partial one.
+    auto group = [&](int x, bool full) LIGHTLAB_SPAN_INLINE {
+      const MF covered = hn::FirstN(df, full ? lanes : std::size_t(last - x + 1));
+      const VF fx = xs - depthRef;
+      const VF z = zdx * fx + rowZ;
+      MF pass = covered;
+      if (depthTest) {
+        float* depthAt = depthRowAt + x;
+        const VF stored = full ? hn::LoadU(df, depthAt) : hn::MaskedLoad(covered, df, depthAt);
+        const MF passed = depthPassesIn<kMode>(depthFunc, z, stored);
+        pass = full ? passed : hn::And(pass, passed);
+        if (hn::AllFalse(df, pass)) return;
+        if (depthWrite) storePassed(df, z, pass, depthAt);
+      }
+      VF b1 = hn::Zero(df), b2 = hn::Zero(df);
+      if constexpr (kWeighted) {
+        const VF cx = xs + hn::Set(df, 0.5f);
+        VF b[3];
+        for (int k = 0; k < 3; ++k) {
+          b[k] = (px[k] * cx + yTerm[k] + hn::Set(df, pz[k])) * invW[k];
         }
-        const float pz[3] = {jr.plane[0].z, jr.plane[1].z, jr.plane[2].z};
-        auto row = shadePtr->row(y);
-        // Small integers, exact in float: the pixels' x (stepped by the lanes: still
-        // exact) and so fx = x − refX in every lane, as the one-pixel path's
-        // float(x − refX). (Converted at every group, they took 3 instructions.)
-        const VF step = hn::Set(df, float(lanes));
-        const VF depthRef = hn::Set(df, float(refX));
-        VF xs = hn::Set(df, float(first)) + iota;
-        // The group at x: whole (every lane covered) or the row's last, partial one.
-        auto group = [&](int x, bool full) LIGHTLAB_SPAN_INLINE {
-          const MF covered = hn::FirstN(df, full ? lanes : std::size_t(last - x + 1));
-          const VF fx = xs - depthRef;
-          const VF z = zdx * fx + rowZ;
-          MF pass = covered;
-          if (depthTest) {
-            float* depthAt = depthRowAt + x;
-            const VF stored = full ? hn::LoadU(df, depthAt) : hn::MaskedLoad(covered, df, depthAt);
-            const MF passed = depthPassesIn<kMode>(depthFunc, z, stored);
-            pass = full ? passed : hn::And(pass, passed);
-            if (hn::AllFalse(df, pass)) return;
-            if (depthWrite) storePassed(df, z, pass, depthAt);
-          }
-          VF b1 = hn::Zero(df), b2 = hn::Zero(df);
-          if constexpr (kWeighted) {
-            const VF cx = xs + hn::Set(df, 0.5f);
-            VF b[3];
-            for (int k = 0; k < 3; ++k) {
-              b[k] = (px[k] * cx + yTerm[k] + hn::Set(df, pz[k])) * invW[k];
-            }
-            const VF sum = hn::Set(df, 1.0f) / (b[0] + b[1] + b[2]);
-            b1 = b[1] * sum;
-            b2 = b[2] * sum;
-          }
-          row.group(x, xs, pass, b1, b2);
-        };
-        int x = first;
-        for (; x + int(lanes) - 1 <= last; x += int(lanes), xs = xs + step) group(x, true);
-        if (x <= last) group(x, false);
-      });
+        const VF sum = hn::Set(df, 1.0f) / (b[0] + b[1] + b[2]);
+        b1 = b[1] * sum;
+        b2 = b[2] * sum;
+      }
+      row.group(x, xs, pass, b1, b2);
+    };
+    int x = first;
+    for (; x + int(lanes) - 1 <= last; x += int(lanes), xs = xs + step) group(x, true);
+    if (x <= last) group(x, false);
+  };
+  // The rows' covered runs, 64 rows at a time, then each row here: forEachCoveredRow is compiled
+  // for the baseline target, which cannot inline the row's SIMD body (called per row, it took
+  // ~70 instructions a row before its first group).
+  struct Run {
+    int y, first, last;
+  };
+  constexpr int kRows = 64;
+  Run runs[kRows];
+  for (int y0 = j.y0; y0 <= j.y1; y0 += kRows) {
+    int n = 0;
+    forEachCoveredRow(*j.triangle, j.x0, y0, j.x1, std::min(j.y1, y0 + kRows - 1),
+                      [&runs, &n](int y, int first, int last) {
+                        runs[n++] = {y, first, last};
+                      });
+    for (int r = 0; r < n; ++r) oneRow(runs[r].y, runs[r].first, runs[r].last);
+  }
   return count;
 }
 
