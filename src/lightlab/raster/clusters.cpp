@@ -315,6 +315,25 @@ ClusterCullStats cullClusters(const MeshClusters& m, const ClusterCullParams& q,
     // back at most).
     for (const IndexRange& v : c.vertices) {
       if (v.begin >= v.end) continue;
+      // The usual cases first: v after the last range, or starting within the last, or within
+      // the one before it and ending before the last (a grid's clusters read two rows of
+      // vertices, so their ranges alternate between the last two).
+      const std::size_t size = vertices.size();
+      if (size == 0 || v.begin > vertices[size - 1].end) {
+        vertices.push_back(v);
+        continue;
+      }
+      if (IndexRange& last = vertices[size - 1]; v.begin >= last.begin) {
+        last.end = std::max(last.end, v.end);
+        continue;
+      }
+      if (size >= 2) {
+        IndexRange& before = vertices[size - 2];
+        if (v.begin >= before.begin && v.begin <= before.end && v.end < vertices[size - 1].begin) {
+          before.end = std::max(before.end, v.end);
+          continue;
+        }
+      }
       std::size_t hi = vertices.size();
       while (hi > 0 && vertices[hi - 1].begin > v.end) --hi;  // [hi, size): after v
       std::size_t lo = hi;

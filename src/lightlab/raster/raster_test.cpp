@@ -24,6 +24,7 @@
 #include "lightlab/image/png.h"
 #include "lightlab/lighting/normals.h"
 #include "lightlab/lighting/simd.h"
+#include "lightlab/raster/clusters.h"
 #include "lightlab/raster/project.h"
 #include "lightlab/raster/setup.h"
 #include "lightlab/raster/stage.h"
@@ -35,6 +36,65 @@ namespace lightlab::raster {
 namespace {
 
 using testing::sphereScene;
+
+// cullClusters' vertex ranges: for kept clusters, the union of theirs, sorted and merged (touching
+// ones too), whatever order they come in — in particular as a grid's clusters give them,
+// alternating between two rows of vertices, which a fast path merges without searching.
+TEST(Clusters, VertexRangesAreTheMergedUnionOfTheKeptClusters) {
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 400; ++trial) {
+    MeshClusters m;
+    // Small bounds at the centre of the clip volume (the matrices are the identity) and no
+    // normal cone: every cluster is kept.
+    ClusterBounds inside;
+    inside.center = glm::dvec3(0.0, 0.0, 0.0);
+    inside.radius = 0.01;
+    const int n = 1 + int(rng() % 40);
+    const bool grid = trial % 2 == 0;
+    const unsigned span = 1 + unsigned(rng() % 300);
+    for (int c = 0; c < n; ++c) {
+      TriangleCluster t;
+      t.bounds = inside;
+      t.triangles = {std::uint32_t(c), std::uint32_t(c + 1)};
+      for (IndexRange& r : t.vertices) {
+        const unsigned length = unsigned(rng() % 20);
+        // A grid: row k's next piece, then row k + 1's (the rows `span` apart); else anywhere.
+        const unsigned begin =
+            grid ? unsigned(&r - t.vertices) * span + unsigned(c) * 6 + unsigned(rng() % 3)
+                 : unsigned(rng() % span);
+        r = {begin, begin + length};
+      }
+      m.clusters.push_back(t);
+      m.members.push_back(std::uint32_t(c));
+    }
+    m.groups.push_back({inside, 0, std::uint32_t(n)});
+    std::vector<IndexRange> triangles, vertices;
+    std::vector<std::uint8_t> scratch;
+    const ClusterCullStats stats =
+        cullClusters(m, ClusterCullParams{}, triangles, vertices, scratch);
+    ASSERT_EQ(stats.backFacing + stats.outside, 0u) << trial;
+    // Expected: the maximal runs of the indices that some range covers.
+    std::vector<bool> covered;
+    for (const TriangleCluster& t : m.clusters) {
+      for (const IndexRange& r : t.vertices) {
+        if (covered.size() < r.end) covered.resize(r.end, false);
+        for (std::uint32_t v = r.begin; v < r.end; ++v) covered[v] = true;
+      }
+    }
+    std::vector<IndexRange> expected;
+    for (std::uint32_t v = 0; v < covered.size(); ++v) {
+      if (!covered[v]) continue;
+      if (!expected.empty() && expected.back().end == v) {
+        ++expected.back().end;
+      } else {
+        expected.push_back({v, v + 1});
+      }
+    }
+    EXPECT_EQ(vertices, expected) << "trial " << trial << (grid ? " (grid)" : "");
+    ASSERT_EQ(triangles.size(), 1u);
+    EXPECT_EQ(triangles[0], (IndexRange{0, std::uint32_t(n)}));
+  }
+}
 
 TEST(Raster, OutputIsIdenticalForAnyThreadCount) {
   for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
