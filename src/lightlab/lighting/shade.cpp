@@ -21,17 +21,19 @@
 #include <type_traits>
 
 #include "lightlab/lighting/shade.h"
+#include "lightlab/lighting/simd.h"
 
 // Outside the per-target code: this file is compiled once per SIMD target.
 #ifndef LIGHTLAB_SHADE_COLOR_MATERIAL
 #define LIGHTLAB_SHADE_COLOR_MATERIAL
 namespace lightlab {
-// Colour material: the tracked material parameter(s) of `side` become the vertex colour (for the
-// scalar MaterialColors and for the kernel's vectors alike).
 // Whether the colour material tracks the vertex colour on `side`.
 HWY_INLINE bool tracksSide(const ColorMaterial& cm, Face side) {
   return cm.enabled && (cm.face == Face::FrontAndBack || cm.face == side);
 }
+
+// Colour material: the tracked material parameter(s) of `side` become the vertex colour (for the
+// scalar MaterialColors and for the kernel's vectors alike).
 
 template <class Color, class Materials>
 HWY_INLINE void applyColorMaterial(const ColorMaterial& cm, Face side, const Color& color,
@@ -247,20 +249,10 @@ MaterialV materialFor(const LightingState& s, Face side, const V4& color) {
   return m;
 }
 
-// What a light contributes that is the same at every vertex, computed once per batch.
-// GCC leaves the per-light step of evaluateSide out of line, and its state then goes through
-// memory at every light: forced inline there. Clang's sanitizer (fuzzing) build of this file takes
-// minutes with it forced, and its speed does not matter.
-#if defined(__clang__)
-#define LIGHTLAB_INLINE_STEP
-#else
-#define LIGHTLAB_INLINE_STEP __attribute__((always_inline))
-#endif
-
-// Its constants are kept as vectors (every lane the same), so that the per-vertex arithmetic
-// reads them as memory operands: broadcast at every use, they took 14 instructions a light.
+// What a light contributes that is the same at every vertex, computed once per batch. Its
+// constants are kept as vectors (every lane the same), so that the per-vertex arithmetic reads
+// them as memory operands: broadcast at every use, they took 14 instructions a light.
 struct LightPrep {
-  const Light* light;
   std::size_t index;  // in LightingState::lights
   bool directional, spot;
   V3 point;          // positional: the light's point (x, y, z)/w
@@ -285,8 +277,7 @@ LightPrep prepare(const Light& light, std::size_t index) {
   } else {
     point = glm::vec3(lp) / lp.w;
   }
-  return {&light,
-          index,
+  return {index,
           light.isDirectional(),
           light.isSpot(),
           splat3(point),
@@ -424,7 +415,7 @@ HWY_INLINE SideV evaluateSide(const LightingState& s, const PreparedLights& ligh
   const V3 toEye = s.model.localViewer ? safeNormalize(neg(p)) : V3{zero, zero, splat(1.0f)};
   // Inlined: called, it kept the sums in memory (the closure) and reread p, n and the material
   // through references at every light.
-  auto one = [&](const LightPrep& prep) LIGHTLAB_INLINE_STEP {
+  auto one = [&](const LightPrep& prep) LIGHTLAB_KERNEL_INLINE {
     constexpr bool kAllTerms = !std::is_same_v<std::decay_t<Sink>, NoSink>;
     LightTerms c;
     if (evaluateLight<kAllTerms>(prep, m, p, n, toEye, variant, c)) {

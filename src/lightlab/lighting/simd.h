@@ -7,6 +7,16 @@
 #include <string>
 #include <vector>
 
+// Forces a kernel's lambda inline under GCC, which leaves some out of line (the per-light step of
+// the lighting kernel, the span kernel's row and group bodies): called, their state went through
+// memory at every call. Clang's sanitizer (fuzzing) build takes minutes with such bodies forced
+// inline, and its speed does not matter, so it decides alone.
+#if defined(__clang__)
+#define LIGHTLAB_KERNEL_INLINE
+#else
+#define LIGHTLAB_KERNEL_INLINE __attribute__((always_inline))
+#endif
+
 namespace lightlab::simd {
 
 /// Highway target bits (HWY_AVX3, HWY_AVX2, HWY_SCALAR, ...) that were compiled and that this

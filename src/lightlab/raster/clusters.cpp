@@ -334,7 +334,7 @@ ClusterCullStats cullClusters(const MeshClusters& m, const ClusterCullParams& q,
           continue;
         }
       }
-      std::size_t hi = vertices.size();
+      std::size_t hi = size;
       while (hi > 0 && vertices[hi - 1].begin > v.end) --hi;  // [hi, size): after v
       std::size_t lo = hi;
       while (lo > 0 && vertices[lo - 1].end >= v.begin) --lo;  // [lo, hi): touching v

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "lightlab/lighting/simd.h"
 #include "lightlab/raster/compress-inl.h"
 #include "lightlab/raster/rgba8-inl.h"
 #include "lightlab/raster/span.h"
@@ -55,14 +56,6 @@ HWY_INLINE void storePassed(D d, hn::Vec<D> v, hn::Mask<D> pass, hn::TFromD<D>* 
   }
 }
 
-// GCC leaves the group lambda of forEachGroup (called for whole groups and for the last one) out
-// of line otherwise; clang's sanitizer build gets no forced inline (its compile time).
-#if defined(__clang__)
-#define LIGHTLAB_SPAN_INLINE
-#else
-#define LIGHTLAB_SPAN_INLINE __attribute__((always_inline))
-#endif
-
 // The depth tests the group loop is specialized on: the usual functions get their comparison
 // inlined, the rest (and no test) a switch per group.
 enum class DepthMode { Less, LessEqual, Any };
@@ -79,21 +72,22 @@ HWY_INLINE MF depthPassesIn(DepthFunc f, const VF& z, const VF& stored) {
 }
 
 // The group loop shared by both kernels: the covered run of each row, depth from the plane, the
-// depth test and write, then `row.group(x, pass, b1, b2)` for the pixels from x whose passing
+// depth test and write, then `row.group(x, xs, pass, b1, b2)` for the pixels from x (xs: their x
+// in float) whose passing
 // lanes are `pass` (b1, b2: the renormalized perspective weights, computed when `kWeighted`),
 // where `row = shade.row(y)` is made before a row's groups.
 //
 // Codegen: the row's loop works on locals only — the job's fields, the planes and the shade's row
 // state are copied in per row — because a store through the depth or colour pointer could alias
 // anything reached through a reference, and the compiler would reload it after every store.
-// (kWeighted and kMode are template parameters: as the lambda's captures, they were tested at
-// every group.)
+// (kWeighted is a template parameter: as a capture of the row lambda, it was tested at every
+// group.)
 template <DepthMode kMode, bool kWeighted, class Shade>
 HWY_INLINE std::size_t forEachGroup(const SpanJob& j, Shade& shade) {
   std::size_t count = 0;
   const SpanJob* job = &j;
   Shade* shadePtr = &shade;
-  auto oneRow = [&count, job, shadePtr](int y, int first, int last) LIGHTLAB_SPAN_INLINE {
+  auto oneRow = [&count, job, shadePtr](int y, int first, int last) LIGHTLAB_KERNEL_INLINE {
     const DF df;
     const std::size_t lanes = hn::Lanes(df);
     const SpanJob& jr = *job;
@@ -125,7 +119,7 @@ HWY_INLINE std::size_t forEachGroup(const SpanJob& j, Shade& shade) {
     const VF depthRef = hn::Set(df, float(refX));
     VF xs = hn::Set(df, float(first)) + iota;
     // The group at x: whole (every lane covered) or the row's last, partial one.
-    auto group = [&](int x, bool full) LIGHTLAB_SPAN_INLINE {
+    auto group = [&](int x, bool full) LIGHTLAB_KERNEL_INLINE {
       const MF covered = hn::FirstN(df, full ? lanes : std::size_t(last - x + 1));
       const VF fx = xs - depthRef;
       const VF z = zdx * fx + rowZ;
