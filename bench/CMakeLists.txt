@@ -28,3 +28,7 @@ target_link_libraries(lightlab-microbench PRIVATE lightlab_bench_scenes lightlab
 add_test(NAME bench_smoke COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:lightlab-bench>
                                   -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke_test.cmake)
 set_tests_properties(bench_smoke PROPERTIES TIMEOUT 60)
+
+# lightlab-bits: hashes of every bench scene's colour and depth (scripts/same-bits.sh).
+add_executable(lightlab-bits bits.cpp)
+target_link_libraries(lightlab-bits PRIVATE lightlab_bench_scenes lightlab::raster lightlab_warnings)
