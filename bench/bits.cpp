@@ -2,6 +2,10 @@
 // renderer's colour and depth buffers, for scripts/same-bits.sh (a refactor keeps every bit).
 // It uses only the renderer's public API, so the same source builds against older revisions.
 //   lightlab-bits [--quick]
+//   lightlab-bits --profile SCENE   five frames of one scene at one thread, nothing printed: for
+//                                   instruction counts, e.g. valgrind --tool=callgrind
+//                                   --collect-atstart=no --toggle-collect='*Renderer::render*'
+
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -29,15 +33,31 @@ std::uint64_t fnv1a(const void* data, std::size_t bytes, std::uint64_t h = 14695
 int main(int argc, char** argv) {
   using namespace lightlab;
   bool quick = false;
+  std::string profile;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0) {
       quick = true;
+    } else if (std::strcmp(argv[i], "--profile") == 0 && i + 1 < argc) {
+      profile = argv[++i];
     } else {
-      std::fprintf(stderr, "lightlab-bits: unknown argument '%s' (expected: --quick)\n", argv[i]);
+      std::fprintf(stderr,
+                   "lightlab-bits: unknown argument '%s' (expected: --quick, --profile SCENE)\n",
+                   argv[i]);
       return 2;
     }
   }
   try {
+    if (!profile.empty()) {
+      for (const bench::BenchScene& b : bench::benchScenes()) {
+        if (b.name != profile) continue;
+        const Scene scene = b.make(bench::SceneOptions{.width = 0, .height = 0, .quick = quick});
+        raster::Renderer renderer(raster::RenderOptions{.threads = 1, .progress = {}});
+        for (int frame = 0; frame < 5; ++frame) renderer.render(scene);
+        return 0;
+      }
+      std::fprintf(stderr, "lightlab-bits: unknown scene '%s'\n", profile.c_str());
+      return 2;
+    }
     for (const bench::BenchScene& b : bench::benchScenes()) {
       const Scene scene = b.make(bench::SceneOptions{.width = 0, .height = 0, .quick = quick});
       for (int threads : {1, 2, 3}) {

@@ -251,7 +251,7 @@ MaterialV materialFor(const LightingState& s, Face side, const V4& color) {
 
 // What a light contributes that is the same at every vertex, computed once per batch. Its
 // constants are kept as vectors (every lane the same), so that the per-vertex arithmetic reads
-// them as memory operands: broadcast at every use, they took 14 instructions a light.
+// them as memory operands instead of broadcasting them at every use (docs/performance.md).
 struct LightPrep {
   std::size_t index;  // in LightingState::lights
   bool directional, spot;

@@ -1,7 +1,9 @@
 find_package(hwy REQUIRED)
 
 lightlab_add_module(raster
-  SOURCES clusters.cpp pipeline.cpp project.cpp raster.cpp small.cpp span.cpp stage.cpp texture.cpp transform.cpp
+  SOURCES bins.cpp clip.cpp clusters.cpp draw.cpp framebuffer.cpp lines.cpp perpixel.cpp pipeline.cpp
+          project.cpp raster.cpp small.cpp span.cpp stage.cpp texture.cpp tiles.cpp transform.cpp
+          triangle_setup.cpp triangles.cpp vertex.cpp workers.cpp
   DEPS lightlab::lighting lightlab::scene lightlab::image fmt::fmt Threads::Threads hwy::hwy
   TESTS pipeline_test.cpp raster_test.cpp texture_test.cpp)
 # The SIMD span kernel computes exactly what the one-pixel path computes: no fused multiply-add.

@@ -4,7 +4,7 @@
 //
 // Why not hn::CompressStore: Highway 1.0.3 (Debian 12) keeps its 4- and 8-lane index tables in
 // non-static constexpr arrays, and GCC 12 copies the 1 KiB table onto the stack at every call
-// (`rep movsq`): 14 % of the SIMD staging kernel's samples. Here the table is a static constant,
+// (`rep movsq`; docs/performance.md has its cost). Here the table is a static constant,
 // and one mask's indices serve any number of stores (the per-pixel sink compresses up to 13
 // attributes by one mask). Where a target has its own compress instruction (AVX-512) or its
 // vectors are of another width, hn::CompressStore is used.

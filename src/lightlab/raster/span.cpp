@@ -114,7 +114,7 @@ HWY_INLINE std::size_t forEachGroup(const SpanJob& j, Shade& shade) {
     auto row = shadePtr->row(y);
     // Small integers, exact in float: the pixels' x (stepped by the lanes: still
     // exact) and so fx = x − refX in every lane, as the one-pixel path's
-    // float(x − refX). (Converted at every group, they took 3 instructions.)
+    // float(x − refX) (docs/performance.md: why they are stepped, not converted).
     const VF step = hn::Set(df, float(lanes));
     const VF depthRef = hn::Set(df, float(refX));
     VF xs = hn::Set(df, float(first)) + iota;
@@ -150,8 +150,7 @@ HWY_INLINE std::size_t forEachGroup(const SpanJob& j, Shade& shade) {
     if (x <= last) group(x, false);
   };
   // The rows' covered runs, 64 rows at a time, then each row here: forEachCoveredRow is compiled
-  // for the baseline target, which cannot inline the row's SIMD body (called per row, it took
-  // ~70 instructions a row before its first group).
+  // for the baseline target, which cannot inline the row's SIMD body (docs/performance.md).
   struct Run {
     int y, first, last;
   };

@@ -1,0 +1,198 @@
+#include "lightlab/raster/tiles.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <mutex>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+#include "lightlab/raster/lines.h"
+
+namespace lightlab::raster {
+namespace {
+
+// n copies of a word from p: 64 bytes a step (std::fill_n stored 16 bytes a loop iteration).
+void fillWords(std::uint32_t* p, std::size_t n, std::uint32_t word) {
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  const __m128i v = _mm_set1_epi32(std::int32_t(word));
+  for (; i + 16 <= n; i += 16) {
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(p + i), v);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(p + i + 4), v);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(p + i + 8), v);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(p + i + 12), v);
+  }
+#endif
+  for (; i < n; ++i) p[i] = word;
+}
+void prefetchLines(const void* p, std::size_t bytes) {
+  for (std::size_t o = 0; o < bytes; o += 64) __builtin_prefetch(static_cast<const char*>(p) + o);
+}
+
+// The tile's colour and depth rows are not in cache when its first primitives arrive: a
+// pending clear writes them, else they are fetched.
+void prepareRows(Framebuffer& fb, const PendingClear& clear, int tileX0, int tileY0, int tileX1,
+                 int tileY1) {
+  const auto width = std::size_t(tileX1 - tileX0 + 1);
+  // Copies (the stores could alias the members as far as the compiler knows).
+  const bool clearColor = clear.color, clearDepth = clear.depth;
+  std::uint32_t word;
+  std::memcpy(&word, &clear.rgba, 4);
+  const float z = clear.z;
+  auto* const colorWords = reinterpret_cast<std::uint32_t*>(fb.color.data());
+  std::uint32_t depthWord;
+  std::memcpy(&depthWord, &z, 4);
+  for (int y = tileY0; y <= tileY1; ++y) {
+    const std::size_t row = std::size_t(y) * std::size_t(fb.width) + std::size_t(tileX0);
+    if (clearColor) {
+      fillWords(colorWords + row, width, word);
+    } else {
+      prefetchLines(&fb.color[row], width * 4);
+    }
+    if (clearDepth) {
+      fillWords(reinterpret_cast<std::uint32_t*>(fb.depth.data()) + row, width, depthWord);
+    } else {
+      prefetchLines(&fb.depth[row], width * 4);
+    }
+  }
+}
+
+}  // namespace
+
+void TileLoop::run() {
+  // With a progress callback every tile is a job, so that reports reach the total even for an
+  // empty frame (raster::render's contract).
+  if (frame.busyTiles.empty() && !progress && !frame.pendingClear.any()) return;
+  jobs.clear();
+  if (progress || frame.pendingClear.any()) {
+    for (int i = 0; i < frame.tilesX * frame.tilesY; ++i) jobs.push_back(i);
+  } else {
+    jobs.assign(frame.busyTiles.begin(), frame.busyTiles.end());
+  }
+  std::atomic<int> done{0};
+  std::mutex progressMutex;
+  const int jobCount = int(jobs.size());
+  const int totalTiles = frame.tilesX * frame.tilesY;
+  // Each thread first rasterizes the tiles whose triangles it mostly staged, then helps with
+  // the others' (the order of tiles does not change a pixel: each is one thread's alone).
+  const int owners = std::min(workers.threads(), int(kOwners));
+  ownJobStart.assign(std::size_t(owners) + 1, 0);
+  ownJobs.resize(jobs.size());
+  auto ownerOf = [&](int tile) {
+    std::uint32_t* v = &frame.tileVotes[std::size_t(tile) * kOwners];
+    int best = 0;
+    for (int k = 1; k < owners; ++k) best = v[k] > v[best] ? k : best;
+    return best;
+  };
+  for (int tile : jobs) ++ownJobStart[std::size_t(ownerOf(tile)) + 1];
+  for (int k = 0; k < owners; ++k) ownJobStart[std::size_t(k) + 1] += ownJobStart[std::size_t(k)];
+  {
+    std::size_t fill[kOwners + 1];
+    std::copy(ownJobStart.begin(), ownJobStart.end(), fill);
+    for (int tile : jobs) ownJobs[fill[ownerOf(tile)]++] = tile;
+  }
+  for (int tile : jobs) std::fill_n(&frame.tileVotes[std::size_t(tile) * kOwners], kOwners, 0u);
+  std::atomic<int> cursor[kOwners];
+  for (int k = 0; k < owners; ++k) cursor[k].store(ownJobStart[std::size_t(k)]);
+  TriangleRasterizer tr(frame.fb, frame, simd, smallIsa);
+  auto worker = [&](int thread) {
+    for (int k = 0; k < owners; ++k) {
+      const int owner = (thread + k) % owners;
+      for (int j; (j = cursor[owner].fetch_add(1)) < ownJobStart[std::size_t(owner) + 1];) {
+        rasterizeTile(ownJobs[std::size_t(j)], tr);
+        const int finished = ++done;
+        if (progress) {
+          const std::lock_guard<std::mutex> lock(progressMutex);
+          progress(finished, totalTiles);
+        }
+      }
+    }
+  };
+  if (std::min(workers.threads(), jobCount) <= 1) {
+    worker(0);
+  } else {
+    workers.run(worker);
+  }
+}
+
+void TileLoop::rasterizeTile(int tile, TriangleRasterizer& tr) {
+  Framebuffer& fb = frame.fb;
+  const Triangle* const triangles = frame.triangles.data();
+  const Line* const lines = frame.lines.data();
+  const Point* const points = frame.points.data();
+  const PipelineState* const states = frame.states.data();
+  const int tx = tile % frame.tilesX, ty = tile / frame.tilesX;
+  const int tileX0 = tx * kTileSize, tileY0 = ty * kTileSize;
+  const int tileX1 = std::min(tileX0 + kTileSize, fb.width) - 1;
+  const int tileY1 = std::min(tileY0 + kTileSize, fb.height) - 1;
+  std::size_t count = 0;
+  const std::vector<std::uint32_t>& bin = frame.bins[std::size_t(tile)];
+  prepareRows(fb, frame.pendingClear, tileX0, tileY0, tileX1, tileY1);
+  TriangleRasterizer::SmallQueue small;
+  // What the last entry's state decided (consecutive entries mostly share one): its rectangle
+  // within the tile (empty: x0 > x1) and whether its small triangles go to the batches.
+  std::uint32_t lastState = std::numeric_limits<std::uint32_t>::max();
+  const PipelineState* state = nullptr;
+  int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+  bool batches = false;
+  for (std::size_t b = 0; b < bin.size(); ++b) {
+    // Small triangles are latency-bound: fetch the triangles a few entries ahead.
+    if (b + 8 < bin.size()) tr.prefetchTriangle(bin[b + 8]);
+    const std::uint32_t entry = bin[b];
+    const std::uint32_t index = entry & kIndexMask;
+    const Kind kind = Kind(entry >> kKindShift);
+    const std::uint32_t stateIndex = kind == kTriangle ? triangles[index].state()
+                                     : kind == kLine   ? lines[index].state
+                                                       : points[index].state;
+    if (stateIndex != lastState) {
+      lastState = stateIndex;
+      state = &states[stateIndex];
+      x0 = tileX0, y0 = tileY0, x1 = tileX1, y1 = tileY1;
+      if (state->scissor) {
+        const PixelRect& r = *state->scissor;
+        x0 = std::max(x0, r.x);
+        y0 = std::max(y0, r.y);
+        x1 = int(std::min<std::int64_t>(x1, std::int64_t{r.x} + r.width - 1));
+        y1 = int(std::min<std::int64_t>(y1, std::int64_t{r.y} + r.height - 1));
+      }
+      batches = simd && TriangleRasterizer::takesSmallPath(*state);
+    }
+    if (x0 > x1 || y0 > y1) continue;
+    const PipelineState& s = *state;
+    if (kind == kTriangle && batches && triangles[index].hasMask()) {
+      b = (s.shadeMode == ShadeMode::Smooth
+               ? tr.queueSmallRun<true>(small, bin, b, stateIndex, s, x0, y0, x1, y1, count)
+               : tr.queueSmallRun<false>(small, bin, b, stateIndex, s, x0, y0, x1, y1, count)) -
+          1;  // (the loop steps to the entry after the run)
+      continue;
+    }
+    if (small.n != 0) count += tr.drawSmall(small);
+    switch (kind) {
+      case kTriangle:
+        count += s.shadeMode == ShadeMode::PerPixel
+                     ? tr.rasterizePerPixel(triangles[index], s, x0, y0, x1, y1)
+                     : tr.rasterizeTriangle(triangles[index], s, x0, y0, x1, y1);
+        break;
+      case kLine:
+        count += rasterizeLine(tr, lines[index], s, x0, y0, x1, y1);
+        break;
+      default: {
+        const Point& p = points[index];
+        if (p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1) {
+          ++count;
+          const float w[1] = {1.0f};
+          const Vertex* v[1] = {&p.v};
+          tr.shadeFragment<1>(s, p.x, p.y, p.z, v, w, p.v.front, p.v.frontSecondary, false);
+        }
+      }
+    }
+  }
+  if (small.n != 0) count += tr.drawSmall(small);
+  fragments += count;
+}
+
+}  // namespace lightlab::raster

@@ -1,0 +1,240 @@
+// Triangle rasterization, by the shapes a triangle takes in a tile: small bounds (the coverage
+// mask staging found: batches of small triangles shaded by detail::shadeSmall, or one at a time
+// by SSE lanes), narrow (under kSpanMinWidth pixels: exact edge values per pixel), wide (the
+// SIMD span kernel, span.h) and the reference one-pixel-at-a-time path the others are held equal
+// to bit for bit; and per-pixel (Phong) lighting, perpixel.cpp. In: a tile's rectangle, a
+// Triangle and the pool records it names; out: fragments through the fragment stage.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "lightlab/raster/fragments.h"
+#include "lightlab/raster/frame.h"
+#include "lightlab/raster/setup.h"
+#include "lightlab/raster/small.h"
+#include "lightlab/raster/span.h"
+
+namespace lightlab::raster {
+
+// The instruction sets the scalar hot loops may use (rasterizeSmall): those of the best SIMD
+// target Highway allows here.
+enum class Isa { kBase, kV3, kV4 };
+Isa supportedIsa();
+
+// Reads the pool and triangle records of one flush (valid while it rasterizes: nothing grows
+// then) and writes fragments. Shared by the threads (it holds no mutable state).
+class TriangleRasterizer : public Fragments {
+ public:
+  TriangleRasterizer(Framebuffer& target, const Frame& frame, bool useSimd, Isa isa)
+      : Fragments{target},
+        vertexPool(frame.vertexPool.data()),
+        rasterVertices(frame.rasterVertices.data()),
+        triangles(frame.triangles.data()),
+        simd(useSimd),
+        smallIsa(isa) {}
+
+  // Triangles that rasterizeSmall would draw, queued in a tile's order: detail::shadeSmall
+  // computes their pixels' depths and colours a batch at a time, drawSmall tests and writes them
+  // in order (the same pixels as one triangle at a time).
+  struct SmallQueue {
+    detail::SmallBatch batch;
+    const PipelineState* state[detail::kSmallBatch];
+    bool lessWrite[detail::kSmallBatch];  // its state tests GL_LESS and writes depth
+    std::size_t n = 0;
+    bool smooth = false;
+    detail::SmallShaded shaded;
+  };
+  // Whether rasterizeSmall (or, with SIMD, a batch) draws t: small bounds with their coverage
+  // mask, flat or smooth without the colour sum, untextured, unmasked.
+  static bool takesSmallPath(const Triangle& t, const PipelineState& s) {
+    return t.hasMask() && takesSmallPath(s);
+  }
+  // The state's part of it.
+  static bool takesSmallPath(const PipelineState& s) {
+    return !s.texture && glm::all(s.colorMask) &&
+           (s.shadeMode == ShadeMode::Flat || (s.shadeMode == ShadeMode::Smooth && !s.colorSum));
+  }
+
+  // The run of small triangles of state `stateIndex` from bin[b] (whose state takes the small
+  // path, flat or smooth as kSmooth, its rectangle [x0, x1] × [y0, y1] within the tile not empty),
+  // queued (and drawn a batch at a time) by a loop of its own, kept out of line so that the tile
+  // loop's state does not crowd it. Returns the entry after the run; `count` gains the pixels of
+  // the batches drawn.
+  template <bool kSmooth>
+  [[gnu::noinline]] std::size_t queueSmallRun(SmallQueue& q, const std::vector<std::uint32_t>& bin,
+                                              std::size_t b, std::uint32_t stateIndex,
+                                              const PipelineState& s, int x0, int y0, int x1,
+                                              int y1, std::size_t& count);
+
+  std::size_t drawSmall(SmallQueue& q);
+
+  std::size_t rasterizeTriangle(const Triangle& t, const PipelineState& s, int x0, int y0, int x1,
+                                int y1);
+
+  // Per-pixel lighting: fragments that pass the depth test collect in a batch (their depth
+  // written at once: a triangle covers each pixel once) and are lit together by the SIMD kernel;
+  // the SIMD span kernel finds and interpolates them where the triangle is a few pixels wide.
+  std::size_t rasterizePerPixel(const Triangle& t, const PipelineState& s, int x0, int y0, int x1,
+                                int y1);
+
+  void prefetchTriangle(std::uint32_t entry) const {
+    if (Kind(entry >> kKindShift) == kTriangle) {
+      __builtin_prefetch(&triangles[entry & kIndexMask]);  // one line
+    }
+  }
+
+ private:
+  // Every plane of a triangle is evaluated from one reference pixel of the triangle (not of the
+  // tile): a pixel's values do not depend on which tile or path draws it.
+  DepthPlane depthPlaneOf(const Triangle& t) const {
+    const float z[3] = {rasterVertices[t.v[0]].window.z, rasterVertices[t.v[1]].window.z,
+                        rasterVertices[t.v[2]].window.z};
+    return depthPlane(t.fixed, z, t.fixed.minX, t.fixed.minY);
+  }
+
+  // The planes times the area (twice the signed area of the unsnapped triangle): perspective
+  // weights renormalize, so the narrow path's need no division per plane.
+  [[gnu::always_inline]] void edgePlanesOf(const Triangle& t, glm::vec3 (&plane)[3]) const {
+    glm::vec2 v[3];
+    for (int k = 0; k < 3; ++k) v[k] = glm::vec2(rasterVertices[t.v[k]].window);
+    for (int k = 0; k < 3; ++k) {
+      const glm::vec2& a = v[(k + 1) % 3];
+      const glm::vec2& b = v[(k + 2) % 3];
+      plane[k] = glm::vec3(a.y - b.y, b.x - a.x, a.x * b.y - b.x * a.y);
+    }
+  }
+
+  // The barycentric planes λ_k(x, y) = plane[k]·(x, y, 1) from the unsnapped window positions
+  // (computed where the triangle is rasterized: a small triangle is drawn in one tile, and the
+  // triangle stays small in memory).
+  [[gnu::always_inline]] void planesOf(const Triangle& t, glm::vec3 (&plane)[3]) const {
+    edgePlanesOf(t, plane);
+    const glm::vec2 v0(rasterVertices[t.v[0]].window), v1(rasterVertices[t.v[1]].window),
+        v2(rasterVertices[t.v[2]].window);
+    const float area = (v1.x - v0.x) * (v2.y - v0.y) - (v2.x - v0.x) * (v1.y - v0.y);
+    for (int k = 0; k < 3; ++k) plane[k] /= area;
+  }
+
+  // A flat triangle's bytes (its provoking vertex's colours on the side it shows, summed and
+  // converted), as one 32-bit word.
+  std::uint32_t flatWordOf(const Triangle& t, const PipelineState& s) const {
+#if defined(__SSE2__)
+    // colorBytes in one SSE vector (as interpBytes converts): the same bytes, no branch per
+    // channel; the secondary colour is read only for the colour sum.
+    __m128 c = _mm_loadu_ps(&primaryOf(t, t.provoking()).x);
+    if (s.colorSum) {
+      const Vertex& provoking = vertexPool[t.provoking()];
+      const glm::vec3& sum = t.backFacing() ? provoking.backSecondary : provoking.frontSecondary;
+      c = _mm_add_ps(c, _mm_setr_ps(sum.x, sum.y, sum.z, 0.0f));
+    }
+    const __m128 clamped = _mm_min_ps(_mm_max_ps(c, _mm_setzero_ps()), _mm_set1_ps(1.0f));
+    const __m128i i = _mm_cvtps_epi32(_mm_mul_ps(clamped, _mm_set1_ps(255.0f)));
+    return std::uint32_t(
+        _mm_cvtsi128_si32(_mm_packus_epi16(_mm_packs_epi32(i, i), _mm_setzero_si128())));
+#else
+    const Vertex& provoking = vertexPool[t.provoking()];
+    const glm::u8vec4 rgba =
+        colorBytes(s, primaryOf(t, t.provoking()),
+                   t.backFacing() ? provoking.backSecondary : provoking.frontSecondary);
+    std::uint32_t word;
+    std::memcpy(&word, &rgba, sizeof word);
+    return word;
+#endif
+  }
+
+  // The primary colour of vertex v on the side triangle t shows.
+  [[gnu::always_inline]] const glm::vec4& primaryOf(const Triangle& t, std::uint32_t v) const {
+    return t.backFacing() ? vertexPool[v].back : rasterVertices[v].front;
+  }
+
+  // The perspective-correct weights at pixel (x, y) (GL 2.1 eq. 3.6): barycentrics over w,
+  // renormalized (per-pixel lighting and texture coordinates).
+  struct Weights {
+    float b[3];
+  };
+  [[gnu::always_inline]] static Weights weightsAt(const glm::vec3 (&plane)[3],
+                                                  const float (&invW)[3], int x, int y) {
+    Weights w;
+    const glm::vec3 c(float(x) + 0.5f, float(y) + 0.5f, 1.0f);
+    w.b[0] = glm::dot(plane[0], c) * invW[0];
+    w.b[1] = glm::dot(plane[1], c) * invW[1];
+    w.b[2] = glm::dot(plane[2], c) * invW[2];
+    const float sum = 1.0f / (w.b[0] + w.b[1] + w.b[2]);
+    w.b[0] *= sum, w.b[1] *= sum, w.b[2] *= sum;
+    return w;
+  }
+
+  // The coverage, depth and weight part of a span job for the triangle within
+  // [x0, x1] × [y0, y1].
+  void spanCoverage(const Triangle& t, const PipelineState& s, int x0, int y0, int x1, int y1,
+                    bool weighted, detail::SpanJob& j) {
+    j.x0 = x0;
+    j.y0 = y0;
+    j.x1 = x1;
+    j.y1 = y1;
+    j.triangle = &t.fixed;
+    j.depthPlane = depthPlaneOf(t);
+    if (weighted) {
+      planesOf(t, j.plane);
+      for (int k = 0; k < 3; ++k) j.invW[k] = rasterVertices[t.v[k]].invW;
+    }
+    j.depthTest = s.depthTest;
+    j.depthWrite = s.depthTest && s.depthMask;
+    j.depthFunc = s.depthFunc;
+    j.depth = fb.depth.data();
+    static_assert(sizeof(glm::u8vec4) == sizeof(std::uint32_t));
+    j.color = reinterpret_cast<std::uint32_t*>(fb.color.data());
+    j.stride = std::size_t(fb.width);
+  }
+
+  // A smooth triangle's colours as planes (SmoothColors), from its unsnapped window positions
+  // and the colours of the side it shows.
+  detail::SmoothColors smoothColorsOf(const Triangle& t, bool colorSum) const;
+
+  // A flat or Gouraud triangle over at least a few pixels per row, untextured and without colour
+  // masks, is drawn by the SIMD span kernel (the same arithmetic, several pixels at a time).
+  std::size_t rasterizeSpans(const Triangle& t, const PipelineState& s, int x0, int y0, int x1,
+                             int y1);
+
+  // A triangle under kSpanMinWidth pixels wide (most of a dense mesh's; never drawn by the span
+  // kernel, in any tile) skips the depth and colour planes: their setup would cost more than its
+  // few pixels. Its depth comes from the exact edge values at each pixel, its colours from the
+  // perspective weights of edgePlanesOf (the same quantities in another order of operations).
+  std::size_t rasterizeNarrow(const Triangle& t, const PipelineState& s, int x0, int y0, int x1,
+                              int y1);
+
+#if defined(__SSE2__)
+  // A triangle with small bounds (its coverage found by staging), flat or smooth without the
+  // colour sum, untextured and unmasked (most of a dense mesh's): its covered pixels a row at a
+  // time, one SSE lane per column, with the narrow path's operations in each lane (the same
+  // bits: its edge values are exact integers in float, its depth, weights and colours are the
+  // same IEEE operations in the same order). Compiled for x86-64, x86-64-v3 (AVX2) and
+  // x86-64-v4 (AVX-512), the same instructions in VEX or EVEX form, and called as the SIMD
+  // targets that Highway finds (or a test forces) allow. No fused multiply-add.
+  std::size_t rasterizeSmall(const Triangle& t, const PipelineState& s, int x0, int y0, int x1,
+                             int y1);
+  template <bool smooth>
+  [[gnu::always_inline]] inline std::size_t rasterizeSmallBody(const Triangle& t,
+                                                               const PipelineState& s, int x0,
+                                                               int y0, int x1, int y1);
+  [[gnu::target("arch=x86-64-v4")]] std::size_t rasterizeSmallV4(const Triangle& t,
+                                                                 const PipelineState& s, int x0,
+                                                                 int y0, int x1, int y1);
+  [[gnu::target("arch=x86-64-v3")]] std::size_t rasterizeSmallV3(const Triangle& t,
+                                                                 const PipelineState& s, int x0,
+                                                                 int y0, int x1, int y1);
+#endif
+
+  const Vertex* vertexPool;
+  const RasterVertex* rasterVertices;
+  const Triangle* triangles;
+  bool simd;
+  Isa smallIsa;
+};
+
+}  // namespace lightlab::raster
