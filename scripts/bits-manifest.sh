@@ -8,7 +8,7 @@ set -euo pipefail
 [ $# -eq 3 ] || { echo "usage: scripts/bits-manifest.sh BUILD_DIR SOURCE_DIR OUT_FILE" >&2; exit 2; }
 build=$(cd "$1" && pwd)
 src=$(cd "$2" && pwd)
-out=$3
+out=$(realpath -m "$3")
 lightlab=$build/apps/lightlab/lightlab
 for exe in "$lightlab" "$build/bench/lightlab-bits"; do
   [ -x "$exe" ] || { echo "bits-manifest: $exe is not built" >&2; exit 2; }
@@ -74,7 +74,9 @@ if [ -d "$build/tests/gl" ]; then
     else
       (cd "$work/gl/$name" && "$exe" "$work/gl/$name/out" >"$work/gl/$name/log" 2>&1) || true
       hash "gl:$name" "$work/gl/$name/out.png"
-      hash "gl-log:$name" "$work/gl/$name/log"
+      # What the program logged (glGet values, glGetError codes) and printed.
+      cat "$work/gl/$name/out.txt" "$work/gl/$name/log" >"$work/gl/$name/all" 2>/dev/null || true
+      hash "gl-log:$name" "$work/gl/$name/all"
     fi
   done
 fi
