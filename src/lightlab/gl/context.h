@@ -14,6 +14,7 @@
 #include <vector>
 
 #include <GL/gl.h>
+#include <glm/common.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -90,6 +91,28 @@ struct QueryValue {
   double v[16] = {};
 };
 
+/// Capabilities glEnable accepts and glIsEnabled and glGet report but that draw no differently
+/// here. GL_DITHER starts enabled, the others disabled (GL 2.1 table 6.21 etc.).
+inline constexpr GLenum kInertCaps[] = {GL_BLEND,
+                                        GL_ALPHA_TEST,
+                                        GL_FOG,
+                                        GL_STENCIL_TEST,
+                                        GL_LINE_SMOOTH,
+                                        GL_POINT_SMOOTH,
+                                        GL_POLYGON_SMOOTH,
+                                        GL_TEXTURE_1D,
+                                        GL_POLYGON_OFFSET_FILL,
+                                        GL_POLYGON_OFFSET_LINE,
+                                        GL_POLYGON_OFFSET_POINT,
+                                        GL_AUTO_NORMAL,
+                                        GL_LINE_STIPPLE,
+                                        GL_POLYGON_STIPPLE,
+                                        GL_COLOR_LOGIC_OP,
+                                        GL_INDEX_LOGIC_OP,
+                                        GL_COLOR_SUM,
+                                        GL_MULTISAMPLE,
+                                        GL_DITHER};
+
 inline constexpr int kMaxLights = 8;
 inline constexpr int kMaxModelviewDepth = 32;   // Mesa's MAX_MODELVIEW_STACK_DEPTH
 inline constexpr int kMaxProjectionDepth = 32;  // Mesa's MAX_PROJECTION_STACK_DEPTH
@@ -97,6 +120,19 @@ inline constexpr int kMaxTextureDepth = 10;     // Mesa's MAX_TEXTURE_STACK_DEPT
 inline constexpr int kMaxListNesting = 64;      // GL_MAX_LIST_NESTING (Mesa)
 inline constexpr int kMaxTextureSize = 8192;
 inline constexpr int kMaxViewport = 16384;
+
+/// The colour c with each component clamped to [0, 1].
+inline glm::vec4 clamp01(const glm::vec4& c) {
+  return glm::clamp(c, glm::vec4(0.0f), glm::vec4(1.0f));
+}
+
+// Helpers the context_*.cpp files share, defined in the file of their state group.
+GLenum fromColorMaterialMode(ColorMaterialMode mode);  // context_lighting.cpp
+GLenum fromFace(Face face);                            // context_lighting.cpp
+/// Bytes from one row of width pixels to the next under a pack/unpack alignment.
+std::size_t rowStride(GLsizei width, int bytesPerPixel, GLint alignment);  // context_pixels.cpp
+/// Components of a pixel format (GL_RGBA 4 ... GL_RED 1); 0 for an unsupported format.
+int formatComponents(GLenum format);  // context_pixels.cpp
 
 class Context {
  public:
@@ -113,9 +149,9 @@ class Context {
   /// through here; the rest (glGet, client state, glGenLists ...) run directly.
   template <class F>
   void dispatch(F&& command) {
-    if (compilingList_ != 0 && replayDepth_ == 0) {
-      compiling_.emplace_back(command);
-      if (listMode_ == GL_COMPILE) return;
+    if (lists_.compiling != 0 && lists_.replayDepth == 0) {
+      lists_.commands.emplace_back(command);
+      if (lists_.mode == GL_COMPILE) return;
     }
     command(*this);
   }
@@ -148,11 +184,11 @@ class Context {
   void begin(GLenum mode);
   void end();
   void vertex(const glm::vec4& pObject);
-  void normal(const glm::vec3& n) { normal_ = n; }
+  void normal(const glm::vec3& n) { current_.normal = n; }
   void color(const glm::vec4& c);
-  void texCoord(const glm::vec4& st) { texcoord_ = st; }
-  const glm::vec4& currentColor() const { return color_; }
-  const glm::vec3& currentNormal() const { return normal_; }
+  void texCoord(const glm::vec4& st) { current_.texcoord = st; }
+  const glm::vec4& currentColor() const { return current_.color; }
+  const glm::vec3& currentNormal() const { return current_.normal; }
 
   // Lighting -----------------------------------------------------------------------------------
   /// glMaterialfv: params holds as many values as pname needs (paramCount).
@@ -167,7 +203,7 @@ class Context {
   static int lightParamCount(GLenum pname);
   static int materialParamCount(GLenum pname);
   static int lightModelParamCount(GLenum pname);
-  const LightingState& lighting() const { return lighting_; }
+  const LightingState& lighting() const { return lighting_.state; }
 
   // Switches -----------------------------------------------------------------------------------
   void enable(GLenum cap, bool on);
@@ -202,9 +238,9 @@ class Context {
   void scale(float x, float y, float z);
   void frustum(double l, double r, double b, double t, double n, double f);
   void ortho(double l, double r, double b, double t, double n, double f);
-  const glm::mat4& modelview() const { return modelview_.back(); }
-  const glm::mat4& projection() const { return projection_.back(); }
-  const glm::mat4& textureMatrix() const { return texture_.back(); }
+  const glm::mat4& modelview() const { return transform_.modelview.back(); }
+  const glm::mat4& projection() const { return transform_.projection.back(); }
+  const glm::mat4& textureMatrix() const { return transform_.texture.back(); }
 
   // Vertex arrays ------------------------------------------------------------------------------
   void vertexPointer(GLint size, GLenum type, GLsizei stride, const void* p);
@@ -275,68 +311,92 @@ class Context {
   /// Validates face: true for GL_FRONT, GL_BACK, GL_FRONT_AND_BACK.
   static bool isFace(GLenum face);
 
-  // Errors and Begin/End.
+  // Errors and Begin/End: the first error not yet read, and the vertices of the open primitive.
   GLenum error_ = GL_NO_ERROR;
   bool inBegin_ = false;
   GLenum beginMode_ = GL_POINTS;
   std::vector<raster::PipelineVertex> batch_;
 
-  // Current attributes (GL 2.1 table 6.5).
-  glm::vec4 color_{1.0f};
-  glm::vec3 normal_{0.0f, 0.0f, 1.0f};
-  glm::vec4 texcoord_{0.0f, 0.0f, 0.0f, 1.0f};
+  /// The current attributes (GL 2.1 table 6.5): what glVertex takes besides the position.
+  struct CurrentAttrib {
+    glm::vec4 color{1.0f};
+    glm::vec3 normal{0.0f, 0.0f, 1.0f};
+    glm::vec4 texcoord{0.0f, 0.0f, 0.0f, 1.0f};
+  } current_;
 
-  // Transformation (table 6.8).
-  GLenum matrixMode_ = GL_MODELVIEW;
-  std::vector<glm::mat4> modelview_{glm::mat4(1.0f)};
-  std::vector<glm::mat4> projection_{glm::mat4(1.0f)};
-  std::vector<glm::mat4> texture_{glm::mat4(1.0f)};
-  raster::PixelRect viewport_{0, 0, 0, 0};
-  bool viewportSet_ = false;
-  double depthNear_ = 0.0, depthFar_ = 1.0;
-  bool normalize_ = false, rescaleNormal_ = false;
-  NormalTransform normalTransform_;
-  bool normalTransformDirty_ = true;
-  glm::mat4 clipFromObject_{1.0f};  ///< projection · modelview, rebuilt when either changes
-  bool clipFromObjectDirty_ = true;
+  /// Transformation (table 6.8): the matrix stacks, normal processing, and what the vertex stage
+  /// derives from them (rebuilt when marked dirty).
+  struct TransformAttrib {
+    GLenum matrixMode = GL_MODELVIEW;
+    std::vector<glm::mat4> modelview{glm::mat4(1.0f)};
+    std::vector<glm::mat4> projection{glm::mat4(1.0f)};
+    std::vector<glm::mat4> texture{glm::mat4(1.0f)};
+    bool normalize = false, rescaleNormal = false;
+    NormalTransform normalTransform;
+    bool normalTransformDirty = true;
+    glm::mat4 clipFromObject{1.0f};  ///< projection · modelview, rebuilt when either changes
+    bool clipFromObjectDirty = true;
+  } transform_;
 
-  // Lighting (tables 6.11–6.12).
-  LightingState lighting_{kMaxLights};
-  bool lightingOn_ = false;
-  LightingVariant variant_ = LightingVariant::OpenGL;
-  GLenum shadeModel_ = GL_SMOOTH;
-  std::shared_ptr<const LightingState> lightingSnapshot_;
+  /// The viewport and depth range (table 6.8). set: false until glViewport or the first surface.
+  struct ViewportAttrib {
+    raster::PixelRect box{0, 0, 0, 0};
+    bool set = false;
+    double depthNear = 0.0, depthFar = 1.0;
+  } viewport_;
 
-  // Rasterization and per-fragment switches (tables 6.13–6.21).
-  bool cullFaceOn_ = false;
-  GLenum cullFaceMode_ = GL_BACK;
-  GLenum frontFace_ = GL_CCW;
-  bool depthTest_ = false;
-  GLenum depthFunc_ = GL_LESS;
-  bool depthMask_ = true;
-  glm::bvec4 colorMask_{true};
-  bool scissorTest_ = false;
-  raster::PixelRect scissor_{0, 0, 0, 0};
-  float pointSize_ = 1.0f, lineWidth_ = 1.0f;
-  glm::vec4 clearColor_{0.0f};
-  double clearDepth_ = 1.0;
-  bool texture2D_ = false;
-  GLenum texEnvMode_ = GL_MODULATE;
-  GLuint boundTexture_ = 0;
+  /// Lighting (tables 6.11–6.12): the lighting core's state, GL_LIGHTING, the lightlab variant,
+  /// the shade model, and the copy per-pixel draws share.
+  struct LightingAttrib {
+    LightingState state{kMaxLights};
+    bool enabled = false;
+    LightingVariant variant = LightingVariant::OpenGL;
+    GLenum shadeModel = GL_SMOOTH;
+    std::shared_ptr<const LightingState> snapshot;
+  } lighting_;
+
+  /// Rasterization and per-fragment state (tables 6.13–6.21) with the clear values.
+  struct RasterAttrib {
+    bool cullFace = false;
+    GLenum cullFaceMode = GL_BACK;
+    GLenum frontFace = GL_CCW;
+    bool depthTest = false;
+    GLenum depthFunc = GL_LESS;
+    bool depthMask = true;
+    glm::bvec4 colorMask{true};
+    bool scissorTest = false;
+    raster::PixelRect scissor{0, 0, 0, 0};
+    float pointSize = 1.0f, lineWidth = 1.0f;
+    glm::vec4 clearColor{0.0f};
+    double clearDepth = 1.0;
+  } raster_;
+
+  /// Texturing: GL_TEXTURE_2D, the environment mode, the bound name.
+  struct TextureAttrib {
+    bool enabled2D = false;
+    GLenum envMode = GL_MODULATE;
+    GLuint bound = 0;
+  } texturing_;
+
   /// Capabilities glEnable accepts and glIsEnabled reports but that draw no differently here.
   std::map<GLenum, bool> inertCaps_;
   int depthBits_ = 24;
 
-  // Client state.
-  ClientArray vertexArray_, normalArray_, colorArray_, texcoordArray_;
-  GLint packAlignment_ = 4, unpackAlignment_ = 4;
+  /// Client state: the vertex arrays and the pixel store alignments.
+  struct ClientAttrib {
+    ClientArray vertex, normal, color, texcoord;
+    GLint packAlignment = 4, unpackAlignment = 4;
+  } client_;
 
-  // Display lists.
+  /// Display lists: the shared lists, and the list being compiled (0: none) with
+  /// its mode and commands so far; replayDepth counts nested glCallList.
   std::shared_ptr<SharedObjects> shared_;
-  GLuint compilingList_ = 0;
-  GLenum listMode_ = 0;
-  std::vector<Command> compiling_;
-  int replayDepth_ = 0;
+  struct ListAttrib {
+    GLuint compiling = 0;
+    GLenum mode = 0;
+    std::vector<Command> commands;
+    int replayDepth = 0;
+  } lists_;
 
   // The surface.
   std::unique_ptr<raster::Framebuffer> framebuffer_;

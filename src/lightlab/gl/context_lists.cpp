@@ -1,0 +1,87 @@
+// Display lists (GL 2.1 §5.4): compiling commands recorded by dispatch(), replaying them with
+// GL's nesting limit, and list names shared through SharedObjects.
+#include "lightlab/gl/context.h"
+
+#include <utility>
+
+namespace lightlab::gl {
+
+void Context::newList(GLuint list, GLenum mode) {
+  if (inBegin_ || lists_.compiling != 0) {
+    error(GL_INVALID_OPERATION);
+    return;
+  }
+  if (list == 0) {
+    error(GL_INVALID_VALUE);
+    return;
+  }
+  if (mode != GL_COMPILE && mode != GL_COMPILE_AND_EXECUTE) {
+    error(GL_INVALID_ENUM);
+    return;
+  }
+  lists_.compiling = list;
+  lists_.mode = mode;
+  lists_.commands.clear();
+}
+
+void Context::endList() {
+  if (inBegin_ || lists_.compiling == 0) {
+    error(GL_INVALID_OPERATION);
+    return;
+  }
+  // The list replaces any old one only now (GL 2.1 §5.4).
+  shared_->lists[lists_.compiling] = std::move(lists_.commands);
+  lists_.commands.clear();
+  lists_.compiling = 0;
+  lists_.mode = 0;
+}
+
+void Context::callList(GLuint list) {
+  if (lists_.replayDepth >= kMaxListNesting) return;  // GL 2.1 §5.4: deeper calls are ignored
+  auto it = shared_->lists.find(list);
+  if (it == shared_->lists.end()) return;
+  // Copy: a replayed glNewList/glEndList pair is impossible (neither is compiled), but a list
+  // may be replaced by another context sharing the objects.
+  const std::vector<Command> commands = it->second;
+  ++lists_.replayDepth;
+  for (const Command& c : commands) c(*this);
+  --lists_.replayDepth;
+}
+
+GLuint Context::genLists(GLsizei range) {
+  if (inBegin_) {
+    error(GL_INVALID_OPERATION);
+    return 0;
+  }
+  if (range < 0) {
+    error(GL_INVALID_VALUE);
+    return 0;
+  }
+  if (range == 0) return 0;
+  // The first run of `range` unused names; each becomes an empty list (as Mesa reserves them).
+  GLuint base = 1;
+  for (const auto& [name, commands] : shared_->lists) {
+    if (name >= base + static_cast<GLuint>(range)) break;
+    if (name >= base) base = name + 1;
+  }
+  for (GLuint k = 0; k < static_cast<GLuint>(range); ++k) shared_->lists[base + k];
+  return base;
+}
+
+void Context::deleteLists(GLuint list, GLsizei range) {
+  if (inBegin_) {
+    error(GL_INVALID_OPERATION);
+    return;
+  }
+  if (range < 0) {
+    error(GL_INVALID_VALUE);
+    return;
+  }
+  for (GLuint k = 0; k < static_cast<GLuint>(range); ++k) shared_->lists.erase(list + k);
+}
+
+bool Context::isList(GLuint list) const {
+  return list != 0 && shared_->lists.count(list) != 0;
+}
+
+}  // namespace lightlab::gl

@@ -1,0 +1,304 @@
+// Rasterization and per-fragment state (GL 2.1 tables 6.13–6.21): culling, the front face,
+// depth test and range, write masks, viewport and scissor, point and line size, clear values and
+// glClear; the pixel store alignments and glReadPixels.
+#include "lightlab/gl/context.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace lightlab::gl {
+
+namespace {
+
+bool isDepthFunc(GLenum f) {
+  return f >= GL_NEVER && f <= GL_ALWAYS;
+}
+
+}  // namespace
+
+std::size_t rowStride(GLsizei width, int bytesPerPixel, GLint alignment) {
+  const std::size_t row = static_cast<std::size_t>(width) * static_cast<std::size_t>(bytesPerPixel);
+  const auto a = static_cast<std::size_t>(alignment);
+  return (row + a - 1) / a * a;
+}
+
+int formatComponents(GLenum format) {
+  switch (format) {
+    case GL_RGBA:
+    case GL_BGRA:
+      return 4;
+    case GL_RGB:
+    case GL_BGR:
+      return 3;
+    case GL_LUMINANCE_ALPHA:
+      return 2;
+    case GL_LUMINANCE:
+    case GL_ALPHA:
+    case GL_RED:
+      return 1;
+    default:
+      return 0;
+  }
+}
+
+void Context::frontFace(GLenum mode) {
+  if (inBegin_) {
+    error(GL_INVALID_OPERATION);
+    return;
+  }
+  if (mode != GL_CW && mode != GL_CCW) {
+    error(GL_INVALID_ENUM);
+    return;
+  }
+  raster_.frontFace = mode;
+}
+
+void Context::cullFace(GLenum mode) {
+  if (inBegin_) {
+    error(GL_INVALID_OPERATION);
+    return;
+  }
+  if (!isFace(mode)) {
+    error(GL_INVALID_ENUM);
+    return;
+  }
+  raster_.cullFaceMode = mode;
+}
+
+void Context::depthFunc(GLenum func) {
+  if (inBegin_) {
+    error(GL_INVALID_OPERATION);
+    return;
+  }
+  if (!isDepthFunc(func)) {
+    error(GL_INVALID_ENUM);
+    return;
+  }
+  raster_.depthFunc = func;
+}
+
+void Context::depthMask(bool on) {
+  if (inBegin_) {
+    error(GL_INVALID_OPERATION);
+    return;
+  }
+  raster_.depthMask = on;
+}
+
+void Context::colorMask(bool r, bool g, bool b, bool a) {
+  if (inBegin_) {
+    error(GL_INVALID_OPERATION);
+    return;
+  }
+  raster_.colorMask = glm::bvec4(r, g, b, a);
+}
+
+void Context::depthRange(double zNear, double zFar) {
+  if (inBegin_) {
+    error(GL_INVALID_OPERATION);
+    return;
+  }
+  viewport_.depthNear = std::clamp(zNear, 0.0, 1.0);
+  viewport_.depthFar = std::clamp(zFar, 0.0, 1.0);
+}
+
+void Context::viewport(GLint x, GLint y, GLsizei width, GLsizei height) {
+  if (inBegin_) {
+    error(GL_INVALID_OPERATION);
+    return;
+  }
+  if (width < 0 || height < 0) {
+    error(GL_INVALID_VALUE);
+    return;
+  }
+  // GL 2.1 §2.11.1: width and height are clamped to GL_MAX_VIEWPORT_DIMS.
+  viewport_.box = {x, y, std::min(width, kMaxViewport), std::min(height, kMaxViewport)};
+  viewport_.set = true;
+}
+
+void Context::pointSize(float size) {
+  if (inBegin_) {
+    error(GL_INVALID_OPERATION);
+    return;
+  }
+  if (!(size > 0.0f)) {
+    error(GL_INVALID_VALUE);
+    return;
+  }
+  raster_.pointSize = size;
+}
+
+void Context::lineWidth(float width) {
+  if (inBegin_) {
+    error(GL_INVALID_OPERATION);
+    return;
+  }
+  if (!(width > 0.0f)) {
+    error(GL_INVALID_VALUE);
+    return;
+  }
+  raster_.lineWidth = width;
+}
+
+void Context::scissor(GLint x, GLint y, GLsizei width, GLsizei height) {
+  if (inBegin_) {
+    error(GL_INVALID_OPERATION);
+    return;
+  }
+  if (width < 0 || height < 0) {
+    error(GL_INVALID_VALUE);
+    return;
+  }
+  raster_.scissor = {x, y, width, height};
+}
+
+void Context::clearColor(const glm::vec4& c) {
+  if (inBegin_) {
+    error(GL_INVALID_OPERATION);
+    return;
+  }
+  raster_.clearColor = clamp01(c);
+}
+
+void Context::clearDepth(double d) {
+  if (inBegin_) {
+    error(GL_INVALID_OPERATION);
+    return;
+  }
+  raster_.clearDepth = std::clamp(d, 0.0, 1.0);
+}
+
+void Context::clear(GLbitfield mask) {
+  if (inBegin_) {
+    error(GL_INVALID_OPERATION);
+    return;
+  }
+  constexpr GLbitfield kValid =
+      GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
+  if ((mask & ~kValid) != 0) {
+    error(GL_INVALID_VALUE);
+    return;
+  }
+  if (!pipeline_) return;
+  ++framebufferWrites_;
+  // The clear honours the scissor box and the colour/depth masks (GL 2.1 §4.2.3).
+  pipeline_->setState(pipelineState(false));
+  if (mask & GL_COLOR_BUFFER_BIT) pipeline_->clearColor(raster_.clearColor);
+  if ((mask & GL_DEPTH_BUFFER_BIT) && depthBits_ > 0) {
+    pipeline_->clearDepth(static_cast<float>(raster_.clearDepth));
+  }
+}
+
+void Context::pixelStore(GLenum pname, GLint value) {
+  if (inBegin_) {
+    error(GL_INVALID_OPERATION);
+    return;
+  }
+  switch (pname) {
+    case GL_PACK_ALIGNMENT:
+    case GL_UNPACK_ALIGNMENT:
+      if (value != 1 && value != 2 && value != 4 && value != 8) {
+        error(GL_INVALID_VALUE);
+        return;
+      }
+      (pname == GL_PACK_ALIGNMENT ? client_.packAlignment : client_.unpackAlignment) = value;
+      return;
+    case GL_PACK_ROW_LENGTH:
+    case GL_PACK_SKIP_ROWS:
+    case GL_PACK_SKIP_PIXELS:
+    case GL_UNPACK_ROW_LENGTH:
+    case GL_UNPACK_SKIP_ROWS:
+    case GL_UNPACK_SKIP_PIXELS:
+      if (value < 0) error(GL_INVALID_VALUE);
+      // Accepted, not implemented: the pixel paths assume the default 0 (docs/gl.md).
+      return;
+    case GL_PACK_SWAP_BYTES:
+    case GL_PACK_LSB_FIRST:
+    case GL_UNPACK_SWAP_BYTES:
+    case GL_UNPACK_LSB_FIRST:
+      return;
+    default:
+      error(GL_INVALID_ENUM);
+      return;
+  }
+}
+
+void Context::readPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format,
+                         GLenum type, void* pixels) {
+  if (inBegin_) {
+    error(GL_INVALID_OPERATION);
+    return;
+  }
+  if (width < 0 || height < 0) {
+    error(GL_INVALID_VALUE);
+    return;
+  }
+  const bool depth = format == GL_DEPTH_COMPONENT;
+  if (type != GL_UNSIGNED_BYTE && type != GL_FLOAT && !(depth && type == GL_UNSIGNED_INT)) {
+    error(GL_INVALID_ENUM);
+    return;
+  }
+  const int n = depth ? 1 : formatComponents(format);
+  if (n < 3 || format == GL_LUMINANCE_ALPHA) {
+    if (!depth) {
+      // Mesa reports an unsupported format with a valid type as GL_INVALID_OPERATION.
+      error(GL_INVALID_OPERATION);
+      return;
+    }
+  }
+  if (depth && depthBits_ == 0) {
+    error(GL_INVALID_OPERATION);  // GL 2.1 §4.3.2: no depth buffer
+    return;
+  }
+  raster::Framebuffer* fb = framebuffer();
+  if (!fb || pixels == nullptr) return;
+  const int componentSize = type == GL_UNSIGNED_BYTE ? 1 : 4;
+  const std::size_t stride = rowStride(width, n * componentSize, client_.packAlignment);
+  auto* dst = static_cast<unsigned char*>(pixels);
+  const double depthMax = std::ldexp(1.0, depthBits_) - 1.0;
+  // Rows go out bottom first (GL 2.1 §4.3.2); pixels outside the framebuffer are left as they are
+  // (their values are undefined in GL).
+  for (GLsizei j = 0; j < height; ++j) {
+    const int fy = y + j;
+    if (fy < 0 || fy >= fb->height) continue;
+    unsigned char* row = dst + static_cast<std::size_t>(j) * stride;
+    for (GLsizei i = 0; i < width; ++i) {
+      const int fx = x + i;
+      if (fx < 0 || fx >= fb->width) continue;
+      const std::size_t at = static_cast<std::size_t>(fy) * static_cast<std::size_t>(fb->width) +
+                             static_cast<std::size_t>(fx);
+      unsigned char* p =
+          row + static_cast<std::size_t>(i) * static_cast<std::size_t>(n * componentSize);
+      if (depth) {
+        // Quantized to the depth buffer's bits, as Mesa's integer depth buffer stores it.
+        const double d = std::round(static_cast<double>(fb->depth[at]) * depthMax);
+        if (type == GL_FLOAT) {
+          const auto v = static_cast<GLfloat>(d / depthMax);
+          std::memcpy(p, &v, sizeof(v));
+        } else if (type == GL_UNSIGNED_INT) {
+          const auto v = static_cast<GLuint>(std::ldexp(d / depthMax, 32) >= 4294967295.0
+                                                 ? 4294967295.0
+                                                 : std::round(std::ldexp(d / depthMax, 32)));
+          std::memcpy(p, &v, sizeof(v));
+        } else {
+          p[0] = static_cast<unsigned char>(std::lround(d / depthMax * 255.0));
+        }
+        continue;
+      }
+      const glm::u8vec4 c = fb->color[at];
+      const bool bgr = format == GL_BGRA || format == GL_BGR;
+      const unsigned char v[4] = {bgr ? c.b : c.r, c.g, bgr ? c.r : c.b, c.a};
+      for (int k = 0; k < n; ++k) {
+        if (type == GL_FLOAT) {
+          const float f = static_cast<float>(v[k]) / 255.0f;
+          std::memcpy(p + 4 * k, &f, sizeof(f));
+        } else {
+          p[k] = v[k];
+        }
+      }
+    }
+  }
+}
+
+}  // namespace lightlab::gl
