@@ -91,6 +91,15 @@ struct QueryValue {
   double v[16] = {};
 };
 
+/// One row of the glGet table: pname's kind of value, how many values it has (1–16), and how to
+/// read them from a context into out[0, count).
+struct QueryEntry {
+  GLenum pname;
+  QueryValue::Kind kind;
+  int count;
+  void (*read)(const Context& c, GLenum pname, double* out);
+};
+
 /// Capabilities glEnable accepts and glIsEnabled and glGet report but that draw no differently
 /// here. GL_DITHER starts enabled, the others disabled (GL 2.1 table 6.21 etc.).
 inline constexpr GLenum kInertCaps[] = {GL_BLEND,
@@ -288,8 +297,11 @@ class Context {
   bool isTexture(GLuint name) const;
 
   // Queries and pixels ---------------------------------------------------------------------------
-  /// glGet's value of pname; false (GL_INVALID_ENUM recorded) if unknown.
+  /// glGet's value of pname, read through queryTable(); false (GL_INVALID_ENUM recorded) if
+  /// pname has no row, or GL_INVALID_OPERATION between Begin and End.
   bool query(GLenum pname, QueryValue& out);
+  /// Every pname glGet answers, ascending.
+  static const std::vector<QueryEntry>& queryTable();
   void pixelStore(GLenum pname, GLint value);
   void readPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,
                   void* pixels);

@@ -1,6 +1,9 @@
-// State queries (GL 2.1 §6.1): glIsEnabled and the values glGet* report, before their conversion
-// to the caller's type.
+// State queries (GL 2.1 §6.1): glIsEnabled, and the glGet table — one row per pname with the
+// kind of its value (which fixes the conversion to each glGet* type, §6.1.2), its number of
+// values and how to read them, as Mesa's main/get.c describes its state.
 #include "lightlab/gl/context.h"
+
+#include <algorithm>
 
 #include "lightlab/gl/glext_lightlab.h"
 
@@ -50,190 +53,218 @@ bool Context::isEnabled(GLenum cap) {
   return it->second;
 }
 
+namespace {
+
+using Kind = QueryValue::Kind;
+constexpr Kind kBool = Kind::Boolean, kInt = Kind::Integer, kEnum = Kind::Enum;
+constexpr Kind kFloat = Kind::Float, kNorm = Kind::Normalized;
+using C = const Context&;
+
+double b(bool v) {
+  return v ? 1.0 : 0.0;
+}
+
+double e(GLenum v) {
+  return static_cast<double>(v);
+}
+
+void floats(double* out, const float* v, int n) {
+  for (int k = 0; k < n; ++k) out[k] = static_cast<double>(v[k]);
+}
+
+double depth(const std::vector<glm::mat4>& stack) {
+  return static_cast<double>(stack.size());
+}
+
+void rect(double* out, const raster::PixelRect& r) {
+  out[0] = r.x;
+  out[1] = r.y;
+  out[2] = r.width;
+  out[3] = r.height;
+}
+
+// Column-major, as glGet returns matrices. Their entries are kNorm: Mesa (main/get.c,
+// TYPE_MATRIX) converts matrices for glGetIntegerv as colours, with FLOAT_TO_INT, not by rounding
+// as GL 2.1 §6.1.2 says; we return what Mesa returns.
+void matrix(double* out, const glm::mat4& m) {
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 4; ++r) out[c * 4 + r] = static_cast<double>(m[c][r]);
+  }
+}
+
+}  // namespace
+
+const std::vector<QueryEntry>& Context::queryTable() {
+  static const std::vector<QueryEntry> table = [] {
+    std::vector<QueryEntry> t = {
+        // Current attributes (GL 2.1 table 6.5).
+        {GL_CURRENT_COLOR, kNorm, 4,
+         [](C c, GLenum, double* v) { floats(v, &c.current_.color[0], 4); }},
+        {GL_CURRENT_NORMAL, kNorm, 3,
+         [](C c, GLenum, double* v) { floats(v, &c.current_.normal[0], 3); }},
+        {GL_CURRENT_TEXTURE_COORDS, kFloat, 4,
+         [](C c, GLenum, double* v) { floats(v, &c.current_.texcoord[0], 4); }},
+        // Vertex arrays (the normal array's size is always 3 and has no pname).
+        {GL_VERTEX_ARRAY, kBool, 1,
+         [](C c, GLenum, double* v) { v[0] = b(c.client_.vertex.enabled); }},
+        {GL_VERTEX_ARRAY_SIZE, kInt, 1,
+         [](C c, GLenum, double* v) { v[0] = c.client_.vertex.size; }},
+        {GL_VERTEX_ARRAY_TYPE, kEnum, 1,
+         [](C c, GLenum, double* v) { v[0] = e(c.client_.vertex.type); }},
+        {GL_VERTEX_ARRAY_STRIDE, kInt, 1,
+         [](C c, GLenum, double* v) { v[0] = c.client_.vertex.stride; }},
+        {GL_NORMAL_ARRAY, kBool, 1,
+         [](C c, GLenum, double* v) { v[0] = b(c.client_.normal.enabled); }},
+        {GL_NORMAL_ARRAY_TYPE, kEnum, 1,
+         [](C c, GLenum, double* v) { v[0] = e(c.client_.normal.type); }},
+        {GL_NORMAL_ARRAY_STRIDE, kInt, 1,
+         [](C c, GLenum, double* v) { v[0] = c.client_.normal.stride; }},
+        {GL_COLOR_ARRAY, kBool, 1,
+         [](C c, GLenum, double* v) { v[0] = b(c.client_.color.enabled); }},
+        {GL_COLOR_ARRAY_SIZE, kInt, 1, [](C c, GLenum, double* v) { v[0] = c.client_.color.size; }},
+        {GL_COLOR_ARRAY_TYPE, kEnum, 1,
+         [](C c, GLenum, double* v) { v[0] = e(c.client_.color.type); }},
+        {GL_COLOR_ARRAY_STRIDE, kInt, 1,
+         [](C c, GLenum, double* v) { v[0] = c.client_.color.stride; }},
+        {GL_TEXTURE_COORD_ARRAY, kBool, 1,
+         [](C c, GLenum, double* v) { v[0] = b(c.client_.texcoord.enabled); }},
+        {GL_TEXTURE_COORD_ARRAY_SIZE, kInt, 1,
+         [](C c, GLenum, double* v) { v[0] = c.client_.texcoord.size; }},
+        {GL_TEXTURE_COORD_ARRAY_TYPE, kEnum, 1,
+         [](C c, GLenum, double* v) { v[0] = e(c.client_.texcoord.type); }},
+        {GL_TEXTURE_COORD_ARRAY_STRIDE, kInt, 1,
+         [](C c, GLenum, double* v) { v[0] = c.client_.texcoord.stride; }},
+        // Transformation (table 6.8).
+        {GL_MATRIX_MODE, kEnum, 1,
+         [](C c, GLenum, double* v) { v[0] = e(c.transform_.matrixMode); }},
+        {GL_MODELVIEW_MATRIX, kNorm, 16, [](C c, GLenum, double* v) { matrix(v, c.modelview()); }},
+        {GL_PROJECTION_MATRIX, kNorm, 16,
+         [](C c, GLenum, double* v) { matrix(v, c.projection()); }},
+        {GL_TEXTURE_MATRIX, kNorm, 16,
+         [](C c, GLenum, double* v) { matrix(v, c.textureMatrix()); }},
+        {GL_MODELVIEW_STACK_DEPTH, kInt, 1,
+         [](C c, GLenum, double* v) { v[0] = depth(c.transform_.modelview); }},
+        {GL_PROJECTION_STACK_DEPTH, kInt, 1,
+         [](C c, GLenum, double* v) { v[0] = depth(c.transform_.projection); }},
+        {GL_TEXTURE_STACK_DEPTH, kInt, 1,
+         [](C c, GLenum, double* v) { v[0] = depth(c.transform_.texture); }},
+        {GL_MAX_MODELVIEW_STACK_DEPTH, kInt, 1,
+         [](C, GLenum, double* v) { v[0] = kMaxModelviewDepth; }},
+        {GL_MAX_PROJECTION_STACK_DEPTH, kInt, 1,
+         [](C, GLenum, double* v) { v[0] = kMaxProjectionDepth; }},
+        {GL_MAX_TEXTURE_STACK_DEPTH, kInt, 1,
+         [](C, GLenum, double* v) { v[0] = kMaxTextureDepth; }},
+        {GL_NORMALIZE, kBool, 1, [](C c, GLenum, double* v) { v[0] = b(c.transform_.normalize); }},
+        {GL_RESCALE_NORMAL, kBool, 1,
+         [](C c, GLenum, double* v) { v[0] = b(c.transform_.rescaleNormal); }},
+        {GL_VIEWPORT, kInt, 4, [](C c, GLenum, double* v) { rect(v, c.viewport_.box); }},
+        {GL_MAX_VIEWPORT_DIMS, kInt, 2, [](C, GLenum, double* v) { v[0] = v[1] = kMaxViewport; }},
+        {GL_DEPTH_RANGE, kNorm, 2,
+         [](C c, GLenum, double* v) { v[0] = c.viewport_.depthNear; v[1] = c.viewport_.depthFar; }},
+        // Lighting (tables 6.11–6.12); the lights' switches GL_LIGHTi are added below.
+        {GL_LIGHTING, kBool, 1, [](C c, GLenum, double* v) { v[0] = b(c.lighting_.enabled); }},
+        {GL_SHADE_MODEL, kEnum, 1,
+         [](C c, GLenum, double* v) { v[0] = e(c.lighting_.shadeModel); }},
+        {GL_COLOR_MATERIAL, kBool, 1,
+         [](C c, GLenum, double* v) { v[0] = b(c.lighting_.state.colorMaterial.enabled); }},
+        {GL_COLOR_MATERIAL_FACE, kEnum, 1,
+         [](C c, GLenum, double* v) { v[0] = e(fromFace(c.lighting_.state.colorMaterial.face)); }},
+        {GL_COLOR_MATERIAL_PARAMETER, kEnum, 1,
+         [](C c, GLenum, double* v) {
+           v[0] = e(fromColorMaterialMode(c.lighting_.state.colorMaterial.mode));
+         }},
+        {GL_LIGHT_MODEL_AMBIENT, kNorm, 4,
+         [](C c, GLenum, double* v) { floats(v, &c.lighting_.state.model.ambient()[0], 4); }},
+        {GL_LIGHT_MODEL_LOCAL_VIEWER, kBool, 1,
+         [](C c, GLenum, double* v) { v[0] = b(c.lighting_.state.model.localViewer); }},
+        {GL_LIGHT_MODEL_TWO_SIDE, kBool, 1,
+         [](C c, GLenum, double* v) { v[0] = b(c.lighting_.state.model.twoSide); }},
+        {GL_LIGHT_MODEL_COLOR_CONTROL, kEnum, 1, [](C c, GLenum, double* v) {
+           const bool single = c.lighting_.state.model.colorControl == ColorControl::SingleColor;
+           v[0] = e(single ? GL_SINGLE_COLOR : GL_SEPARATE_SPECULAR_COLOR);
+         }},
+        {GL_LIGHT_MODEL_VARIANT_LIGHTLAB, kEnum, 1, [](C c, GLenum, double* v) {
+           const bool opengl = c.lighting_.variant == LightingVariant::OpenGL;
+           v[0] = e(opengl ? GL_OPENGL_LIGHTLAB : GL_TEXTBOOK_LIGHTLAB);
+         }},
+        {GL_MAX_LIGHTS, kInt, 1, [](C, GLenum, double* v) { v[0] = kMaxLights; }},
+        // Rasterization and per-fragment state (tables 6.13–6.21). Points and lines draw one pixel
+        // wide whatever their stored size: their sizes report 1.
+        {GL_POINT_SIZE, kFloat, 1, [](C, GLenum, double* v) { v[0] = 1; }},
+        {GL_LINE_WIDTH, kFloat, 1, [](C, GLenum, double* v) { v[0] = 1; }},
+        {GL_CULL_FACE, kBool, 1, [](C c, GLenum, double* v) { v[0] = b(c.raster_.cullFace); }},
+        {GL_CULL_FACE_MODE, kEnum, 1,
+         [](C c, GLenum, double* v) { v[0] = e(c.raster_.cullFaceMode); }},
+        {GL_FRONT_FACE, kEnum, 1, [](C c, GLenum, double* v) { v[0] = e(c.raster_.frontFace); }},
+        {GL_DEPTH_TEST, kBool, 1, [](C c, GLenum, double* v) { v[0] = b(c.raster_.depthTest); }},
+        {GL_DEPTH_FUNC, kEnum, 1, [](C c, GLenum, double* v) { v[0] = e(c.raster_.depthFunc); }},
+        {GL_DEPTH_WRITEMASK, kBool, 1,
+         [](C c, GLenum, double* v) { v[0] = b(c.raster_.depthMask); }},
+        {GL_DEPTH_CLEAR_VALUE, kNorm, 1,
+         [](C c, GLenum, double* v) { v[0] = c.raster_.clearDepth; }},
+        {GL_COLOR_WRITEMASK, kBool, 4, [](C c, GLenum, double* v) {
+           for (int k = 0; k < 4; ++k) v[k] = b(c.raster_.colorMask[k]);
+         }},
+        {GL_COLOR_CLEAR_VALUE, kNorm, 4,
+         [](C c, GLenum, double* v) { floats(v, &c.raster_.clearColor[0], 4); }},
+        {GL_SCISSOR_TEST, kBool, 1,
+         [](C c, GLenum, double* v) { v[0] = b(c.raster_.scissorTest); }},
+        {GL_SCISSOR_BOX, kInt, 4, [](C c, GLenum, double* v) { rect(v, c.raster_.scissor); }},
+        // Texturing.
+        {GL_TEXTURE_2D, kBool, 1, [](C c, GLenum, double* v) { v[0] = b(c.texturing_.enabled2D); }},
+        {GL_TEXTURE_BINDING_2D, kInt, 1, [](C c, GLenum, double* v) { v[0] = c.texturing_.bound; }},
+        {GL_MAX_TEXTURE_SIZE, kInt, 1, [](C, GLenum, double* v) { v[0] = kMaxTextureSize; }},
+        // Display lists and the pixel store.
+        {GL_LIST_INDEX, kInt, 1, [](C c, GLenum, double* v) { v[0] = c.lists_.compiling; }},
+        {GL_LIST_MODE, kEnum, 1, [](C c, GLenum, double* v) { v[0] = e(c.lists_.mode); }},
+        {GL_MAX_LIST_NESTING, kInt, 1, [](C, GLenum, double* v) { v[0] = kMaxListNesting; }},
+        {GL_PACK_ALIGNMENT, kInt, 1,
+         [](C c, GLenum, double* v) { v[0] = c.client_.packAlignment; }},
+        {GL_UNPACK_ALIGNMENT, kInt, 1,
+         [](C c, GLenum, double* v) { v[0] = c.client_.unpackAlignment; }},
+        // The framebuffer: RGBA8, single-buffered, no stencil; 8 subpixel bits as the pipeline.
+        {GL_RED_BITS, kInt, 1, [](C, GLenum, double* v) { v[0] = 8; }},
+        {GL_GREEN_BITS, kInt, 1, [](C, GLenum, double* v) { v[0] = 8; }},
+        {GL_BLUE_BITS, kInt, 1, [](C, GLenum, double* v) { v[0] = 8; }},
+        {GL_ALPHA_BITS, kInt, 1, [](C, GLenum, double* v) { v[0] = 8; }},
+        {GL_DEPTH_BITS, kInt, 1, [](C c, GLenum, double* v) { v[0] = c.depthBits_; }},
+        {GL_STENCIL_BITS, kInt, 1, [](C, GLenum, double* v) { v[0] = 0; }},
+        {GL_SUBPIXEL_BITS, kInt, 1, [](C, GLenum, double* v) { v[0] = 8; }},
+        {GL_RGBA_MODE, kBool, 1, [](C, GLenum, double* v) { v[0] = 1; }},
+        {GL_DOUBLEBUFFER, kBool, 1, [](C, GLenum, double* v) { v[0] = 0; }},
+    };
+    for (int i = 0; i < kMaxLights; ++i) {
+      t.push_back({static_cast<GLenum>(GL_LIGHT0 + i), kBool, 1, [](C c, GLenum pname, double* v) {
+                     v[0] = b(c.lighting_.state.lights[pname - GL_LIGHT0].enabled());
+                   }});
+    }
+    for (GLenum cap : kInertCaps) {
+      t.push_back(
+          {cap, kBool, 1, [](C c, GLenum pname, double* v) { v[0] = b(c.inertCaps_.at(pname)); }});
+    }
+    std::sort(t.begin(), t.end(),
+              [](const QueryEntry& x, const QueryEntry& y) { return x.pname < y.pname; });
+    return t;
+  }();
+  return table;
+}
+
 bool Context::query(GLenum pname, QueryValue& q) {
   if (inBegin_) {
     error(GL_INVALID_OPERATION);
     return false;
   }
-  using Kind = QueryValue::Kind;
-  auto set = [&](Kind kind, std::initializer_list<double> values) {
-    q.kind = kind;
-    q.count = 0;
-    for (double v : values) q.v[q.count++] = v;
-    return true;
-  };
-  auto setVec = [&](Kind kind, const float* v, int n) {
-    q.kind = kind;
-    q.count = n;
-    for (int k = 0; k < n; ++k) q.v[k] = static_cast<double>(v[k]);
-    return true;
-  };
-  auto setMatrix = [&](const glm::mat4& m) {
-    // Mesa (main/get.c, TYPE_MATRIX) converts matrices for glGetIntegerv as colours, with
-    // FLOAT_TO_INT, not by rounding as GL 2.1 §6.1.2 says; we return what Mesa returns.
-    q.kind = Kind::Normalized;
-    q.count = 16;
-    for (int c = 0; c < 4; ++c) {
-      for (int r = 0; r < 4; ++r) q.v[c * 4 + r] = static_cast<double>(m[c][r]);
-    }
-    return true;
-  };
-  auto b = [](bool v) { return v ? 1.0 : 0.0; };
-  auto e = [](GLenum v) { return static_cast<double>(v); };
-  auto setArray = [&](const ClientArray& a, GLenum sizeName, GLenum typeName, GLenum strideName,
-                      GLenum enabledName) -> bool {
-    if (pname == sizeName) return set(Kind::Integer, {static_cast<double>(a.size)});
-    if (pname == typeName) return set(Kind::Enum, {e(a.type)});
-    if (pname == strideName) return set(Kind::Integer, {static_cast<double>(a.stride)});
-    if (pname == enabledName) return set(Kind::Boolean, {b(a.enabled)});
+  const std::vector<QueryEntry>& table = queryTable();
+  const auto it = std::lower_bound(table.begin(), table.end(), pname,
+                                   [](const QueryEntry& x, GLenum p) { return x.pname < p; });
+  if (it == table.end() || it->pname != pname) {
+    error(GL_INVALID_ENUM);
     return false;
-  };
-  if (pname >= GL_LIGHT0 && pname < GL_LIGHT0 + kMaxLights) {
-    return set(Kind::Boolean, {b(lighting_.state.lights[pname - GL_LIGHT0].enabled())});
   }
-  if (setArray(client_.vertex, GL_VERTEX_ARRAY_SIZE, GL_VERTEX_ARRAY_TYPE, GL_VERTEX_ARRAY_STRIDE,
-               GL_VERTEX_ARRAY) ||
-      setArray(client_.normal, 0, GL_NORMAL_ARRAY_TYPE, GL_NORMAL_ARRAY_STRIDE, GL_NORMAL_ARRAY) ||
-      setArray(client_.color, GL_COLOR_ARRAY_SIZE, GL_COLOR_ARRAY_TYPE, GL_COLOR_ARRAY_STRIDE,
-               GL_COLOR_ARRAY) ||
-      setArray(client_.texcoord, GL_TEXTURE_COORD_ARRAY_SIZE, GL_TEXTURE_COORD_ARRAY_TYPE,
-               GL_TEXTURE_COORD_ARRAY_STRIDE, GL_TEXTURE_COORD_ARRAY)) {
-    return true;
-  }
-  const LightModel& lm = lighting_.state.model;
-  switch (pname) {
-    case GL_CURRENT_COLOR:
-      return setVec(Kind::Normalized, &current_.color[0], 4);
-    case GL_CURRENT_NORMAL:
-      return setVec(Kind::Normalized, &current_.normal[0], 3);
-    case GL_CURRENT_TEXTURE_COORDS:
-      return setVec(Kind::Float, &current_.texcoord[0], 4);
-    case GL_MATRIX_MODE:
-      return set(Kind::Enum, {e(transform_.matrixMode)});
-    case GL_MODELVIEW_MATRIX:
-      return setMatrix(modelview());
-    case GL_PROJECTION_MATRIX:
-      return setMatrix(projection());
-    case GL_TEXTURE_MATRIX:
-      return setMatrix(textureMatrix());
-    case GL_MODELVIEW_STACK_DEPTH:
-      return set(Kind::Integer, {static_cast<double>(transform_.modelview.size())});
-    case GL_PROJECTION_STACK_DEPTH:
-      return set(Kind::Integer, {static_cast<double>(transform_.projection.size())});
-    case GL_TEXTURE_STACK_DEPTH:
-      return set(Kind::Integer, {static_cast<double>(transform_.texture.size())});
-    case GL_MAX_MODELVIEW_STACK_DEPTH:
-      return set(Kind::Integer, {kMaxModelviewDepth});
-    case GL_MAX_PROJECTION_STACK_DEPTH:
-      return set(Kind::Integer, {kMaxProjectionDepth});
-    case GL_MAX_TEXTURE_STACK_DEPTH:
-      return set(Kind::Integer, {kMaxTextureDepth});
-    case GL_VIEWPORT:
-      return set(
-          Kind::Integer,
-          {static_cast<double>(viewport_.box.x), static_cast<double>(viewport_.box.y),
-           static_cast<double>(viewport_.box.width), static_cast<double>(viewport_.box.height)});
-    case GL_MAX_VIEWPORT_DIMS:
-      return set(Kind::Integer, {kMaxViewport, kMaxViewport});
-    case GL_DEPTH_RANGE:
-      return set(Kind::Normalized, {viewport_.depthNear, viewport_.depthFar});
-    case GL_NORMALIZE:
-      return set(Kind::Boolean, {b(transform_.normalize)});
-    case GL_RESCALE_NORMAL:
-      return set(Kind::Boolean, {b(transform_.rescaleNormal)});
-    case GL_SHADE_MODEL:
-      return set(Kind::Enum, {e(lighting_.shadeModel)});
-    case GL_LIGHTING:
-      return set(Kind::Boolean, {b(lighting_.enabled)});
-    case GL_COLOR_MATERIAL:
-      return set(Kind::Boolean, {b(lighting_.state.colorMaterial.enabled)});
-    case GL_COLOR_MATERIAL_FACE:
-      return set(Kind::Enum, {e(fromFace(lighting_.state.colorMaterial.face))});
-    case GL_COLOR_MATERIAL_PARAMETER:
-      return set(Kind::Enum, {e(fromColorMaterialMode(lighting_.state.colorMaterial.mode))});
-    case GL_LIGHT_MODEL_AMBIENT:
-      return setVec(Kind::Normalized, &lm.ambient()[0], 4);
-    case GL_LIGHT_MODEL_LOCAL_VIEWER:
-      return set(Kind::Boolean, {b(lm.localViewer)});
-    case GL_LIGHT_MODEL_TWO_SIDE:
-      return set(Kind::Boolean, {b(lm.twoSide)});
-    case GL_LIGHT_MODEL_COLOR_CONTROL:
-      return set(Kind::Enum,
-                 {e(lm.colorControl == ColorControl::SingleColor ? GL_SINGLE_COLOR
-                                                                 : GL_SEPARATE_SPECULAR_COLOR)});
-    case GL_LIGHT_MODEL_VARIANT_LIGHTLAB:
-      return set(Kind::Enum,
-                 {e(lighting_.variant == LightingVariant::OpenGL ? GL_OPENGL_LIGHTLAB
-                                                                 : GL_TEXTBOOK_LIGHTLAB)});
-    case GL_MAX_LIGHTS:
-      return set(Kind::Integer, {kMaxLights});
-    case GL_CULL_FACE:
-      return set(Kind::Boolean, {b(raster_.cullFace)});
-    case GL_CULL_FACE_MODE:
-      return set(Kind::Enum, {e(raster_.cullFaceMode)});
-    case GL_FRONT_FACE:
-      return set(Kind::Enum, {e(raster_.frontFace)});
-    case GL_DEPTH_TEST:
-      return set(Kind::Boolean, {b(raster_.depthTest)});
-    case GL_DEPTH_FUNC:
-      return set(Kind::Enum, {e(raster_.depthFunc)});
-    case GL_DEPTH_WRITEMASK:
-      return set(Kind::Boolean, {b(raster_.depthMask)});
-    case GL_COLOR_WRITEMASK:
-      return set(Kind::Boolean, {b(raster_.colorMask.r), b(raster_.colorMask.g),
-                                 b(raster_.colorMask.b), b(raster_.colorMask.a)});
-    case GL_DEPTH_CLEAR_VALUE:
-      return set(Kind::Normalized, {raster_.clearDepth});
-    case GL_COLOR_CLEAR_VALUE:
-      return setVec(Kind::Normalized, &raster_.clearColor[0], 4);
-    case GL_SCISSOR_TEST:
-      return set(Kind::Boolean, {b(raster_.scissorTest)});
-    case GL_SCISSOR_BOX:
-      return set(Kind::Integer,
-                 {static_cast<double>(raster_.scissor.x), static_cast<double>(raster_.scissor.y),
-                  static_cast<double>(raster_.scissor.width),
-                  static_cast<double>(raster_.scissor.height)});
-    case GL_TEXTURE_2D:
-      return set(Kind::Boolean, {b(texturing_.enabled2D)});
-    case GL_TEXTURE_BINDING_2D:
-      return set(Kind::Integer, {static_cast<double>(texturing_.bound)});
-    case GL_MAX_TEXTURE_SIZE:
-      return set(Kind::Integer, {kMaxTextureSize});
-    case GL_LIST_INDEX:
-      return set(Kind::Integer, {static_cast<double>(lists_.compiling)});
-    case GL_LIST_MODE:
-      return set(Kind::Enum, {e(lists_.mode)});
-    case GL_MAX_LIST_NESTING:
-      return set(Kind::Integer, {kMaxListNesting});
-    case GL_PACK_ALIGNMENT:
-      return set(Kind::Integer, {static_cast<double>(client_.packAlignment)});
-    case GL_UNPACK_ALIGNMENT:
-      return set(Kind::Integer, {static_cast<double>(client_.unpackAlignment)});
-    case GL_RED_BITS:
-    case GL_GREEN_BITS:
-    case GL_BLUE_BITS:
-    case GL_ALPHA_BITS:
-      return set(Kind::Integer, {8});
-    case GL_DEPTH_BITS:
-      return set(Kind::Integer, {static_cast<double>(depthBits_)});
-    case GL_STENCIL_BITS:
-      return set(Kind::Integer, {0});
-    case GL_SUBPIXEL_BITS:
-      return set(Kind::Integer, {8});
-    case GL_RGBA_MODE:
-      return set(Kind::Boolean, {1});
-    case GL_DOUBLEBUFFER:
-      return set(Kind::Boolean, {0});
-    case GL_POINT_SIZE:
-    case GL_LINE_WIDTH:
-      return set(Kind::Float, {1});
-    default:
-      break;
-  }
-  auto it = inertCaps_.find(pname);
-  if (it != inertCaps_.end()) return set(Kind::Boolean, {b(it->second)});
-  error(GL_INVALID_ENUM);
-  return false;
+  q.kind = it->kind;
+  q.count = it->count;
+  it->read(*this, pname, q.v);
+  return true;
 }
 
 }  // namespace lightlab::gl
