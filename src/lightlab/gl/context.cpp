@@ -53,7 +53,7 @@ Context::Context(int depthBits, std::shared_ptr<SharedObjects> shared)
     : depthBits_(depthBits),
       shared_(shared ? std::move(shared) : std::make_shared<SharedObjects>()) {
   for (int i = 0; i < kMaxLights; ++i)
-    lighting_.state.lights[static_cast<std::size_t>(i)] = Light::makeDefault(i);
+    lighting_.state.edit().lights[static_cast<std::size_t>(i)] = Light::makeDefault(i);
   shared_->textures.try_emplace(0);
   for (GLenum cap : kInertCaps) inertCaps_[cap] = cap == GL_DITHER;
 }
@@ -122,7 +122,7 @@ void Context::enable(GLenum cap, bool on) {
     return;
   }
   if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kMaxLights) {
-    lighting_.state.lights[cap - GL_LIGHT0].setEnabled(on);
+    lighting_.state.edit().lights[cap - GL_LIGHT0].setEnabled(on);
     return;
   }
   switch (cap) {
@@ -130,7 +130,7 @@ void Context::enable(GLenum cap, bool on) {
       lighting_.enabled = on;
       return;
     case GL_COLOR_MATERIAL:
-      lighting_.state.colorMaterial.enabled = on;
+      lighting_.state.edit().colorMaterial.enabled = on;
       applyColorMaterial();
       return;
     case GL_NORMALIZE:
@@ -191,7 +191,7 @@ raster::PipelineState Context::pipelineState(bool forDraw) {
                                                : CullMode::FrontAndBack;
   }
   s.frontFace = raster_.frontFace == GL_CW ? FrontFace::Clockwise : FrontFace::CounterClockwise;
-  s.twoSide = lighting_.enabled && lighting_.state.model.twoSide;
+  s.twoSide = lighting_.enabled && lighting_.state.get().model.twoSide;
   switch (lighting_.shadeModel) {
     case GL_FLAT:
       s.shadeMode = raster::ShadeMode::Flat;
@@ -205,8 +205,11 @@ raster::PipelineState Context::pipelineState(bool forDraw) {
       break;
   }
   if (s.shadeMode == raster::ShadeMode::PerPixel) {
-    if (!lighting_.snapshot || *lighting_.snapshot != lighting_.state) {
-      lighting_.snapshot = std::make_shared<const LightingState>(lighting_.state);
+    // A new snapshot only after a change: draws between changes share one (and the pipeline
+    // sees one state for them).
+    if (!lighting_.snapshot || lighting_.snapshotChanges != lighting_.state.changes()) {
+      lighting_.snapshot = std::make_shared<const LightingState>(lighting_.state.get());
+      lighting_.snapshotChanges = lighting_.state.changes();
     }
     s.lighting = lighting_.snapshot;
     s.variant = lighting_.variant;

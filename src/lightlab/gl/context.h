@@ -212,7 +212,7 @@ class Context {
   static int lightParamCount(GLenum pname);
   static int materialParamCount(GLenum pname);
   static int lightModelParamCount(GLenum pname);
-  const LightingState& lighting() const { return lighting_.state; }
+  const LightingState& lighting() const { return lighting_.state.get(); }
 
   // Switches -----------------------------------------------------------------------------------
   void enable(GLenum cap, bool on);
@@ -357,14 +357,33 @@ class Context {
     double depthNear = 0.0, depthFar = 1.0;
   } viewport_;
 
+  /// The lighting core's state with a count of its changes: written only through edit(), so that
+  /// a draw can tell in O(1) whether a copy taken earlier is still current.
+  class CountedLighting {
+   public:
+    const LightingState& get() const { return state_; }
+    /// The state to change; counts a change whether or not the caller then changes anything.
+    LightingState& edit() {
+      ++changes_;
+      return state_;
+    }
+    std::uint64_t changes() const { return changes_; }
+
+   private:
+    LightingState state_{kMaxLights};
+    std::uint64_t changes_ = 0;
+  };
+
   /// Lighting (tables 6.11–6.12): the lighting core's state, GL_LIGHTING, the lightlab variant,
-  /// the shade model, and the copy per-pixel draws share.
+  /// the shade model, and the copy per-pixel draws share (taken at state.changes() ==
+  /// snapshotChanges).
   struct LightingAttrib {
-    LightingState state{kMaxLights};
+    CountedLighting state;
     bool enabled = false;
     LightingVariant variant = LightingVariant::OpenGL;
     GLenum shadeModel = GL_SMOOTH;
     std::shared_ptr<const LightingState> snapshot;
+    std::uint64_t snapshotChanges = 0;
   } lighting_;
 
   /// Rasterization and per-fragment state (tables 6.13–6.21) with the clear values.

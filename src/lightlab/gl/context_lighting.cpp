@@ -102,15 +102,15 @@ GLenum fromFace(Face face) {
 }
 
 void Context::applyColorMaterial() {
-  const ColorMaterial& cm = lighting_.state.colorMaterial;
+  const ColorMaterial& cm = lighting_.state.get().colorMaterial;
   if (!cm.enabled) return;
   // GL 2.1 §2.14.3: while enabled, the tracked material parameters follow the current colour.
   const unsigned bits = trackedBits(cm.mode);
   try {
     if (coversSide(cm.face, Face::Front))
-      setMaterialBits(lighting_.state.front, bits, current_.color, 0.0f);
+      setMaterialBits(lighting_.state.edit().front, bits, current_.color, 0.0f);
     if (coversSide(cm.face, Face::Back))
-      setMaterialBits(lighting_.state.back, bits, current_.color, 0.0f);
+      setMaterialBits(lighting_.state.edit().back, bits, current_.color, 0.0f);
   } catch (const ParameterError&) {
     // A non-finite colour: the material keeps its previous value.
   }
@@ -178,10 +178,10 @@ void Context::material(GLenum face, GLenum pname, const GLfloat* p) {
   }
   if (pname == GL_COLOR_INDEXES) return;  // colour-index mode only
   unsigned bits = materialBits(pname);
-  const ColorMaterial& cm = lighting_.state.colorMaterial;
+  const ColorMaterial& cm = lighting_.state.get().colorMaterial;
   const glm::vec4 c = pname == GL_SHININESS ? glm::vec4(0.0f) : glm::vec4(p[0], p[1], p[2], p[3]);
   const float shininess = p[0];
-  Material front = lighting_.state.front, back = lighting_.state.back;
+  Material front = lighting_.state.get().front, back = lighting_.state.get().back;
   try {
     for (Face side : {Face::Front, Face::Back}) {
       if (!coversSide(toFace(face), side)) continue;
@@ -197,8 +197,9 @@ void Context::material(GLenum face, GLenum pname, const GLfloat* p) {
     error(GL_INVALID_VALUE);
     return;
   }
-  lighting_.state.front = front;
-  lighting_.state.back = back;
+  LightingState& state = lighting_.state.edit();
+  state.front = front;
+  state.back = back;
 }
 
 void Context::colorMaterial(GLenum face, GLenum mode) {
@@ -210,8 +211,9 @@ void Context::colorMaterial(GLenum face, GLenum mode) {
     error(GL_INVALID_ENUM);
     return;
   }
-  lighting_.state.colorMaterial.face = toFace(face);
-  lighting_.state.colorMaterial.mode = toColorMaterialMode(mode);
+  ColorMaterial& cm = lighting_.state.edit().colorMaterial;
+  cm.face = toFace(face);
+  cm.mode = toColorMaterialMode(mode);
   applyColorMaterial();
 }
 
@@ -225,7 +227,7 @@ void Context::light(GLenum lightName, GLenum pname, const GLfloat* p) {
     error(GL_INVALID_ENUM);
     return;
   }
-  Light& l = lighting_.state.lights[static_cast<std::size_t>(i)];
+  Light& l = lighting_.state.edit().lights[static_cast<std::size_t>(i)];
   try {
     switch (pname) {
       case GL_AMBIENT:
@@ -272,7 +274,7 @@ void Context::lightModel(GLenum pname, const GLfloat* p) {
     error(GL_INVALID_OPERATION);
     return;
   }
-  LightModel& m = lighting_.state.model;
+  LightModel& m = lighting_.state.edit().model;
   switch (pname) {
     case GL_LIGHT_MODEL_AMBIENT:
       try {
@@ -325,7 +327,7 @@ bool Context::getLight(GLenum lightName, GLenum pname, GLfloat* p) {
     error(GL_INVALID_ENUM);
     return false;
   }
-  const Light& l = lighting_.state.lights[static_cast<std::size_t>(i)];
+  const Light& l = lighting_.state.get().lights[static_cast<std::size_t>(i)];
   auto put4 = [&](const glm::vec4& v) {
     for (int k = 0; k < 4; ++k) p[k] = v[k];
   };
@@ -376,7 +378,7 @@ bool Context::getMaterial(GLenum face, GLenum pname, GLfloat* p) {
     error(GL_INVALID_ENUM);
     return false;
   }
-  const Material& m = face == GL_FRONT ? lighting_.state.front : lighting_.state.back;
+  const Material& m = face == GL_FRONT ? lighting_.state.get().front : lighting_.state.get().back;
   auto put4 = [&](const glm::vec4& v) {
     for (int k = 0; k < 4; ++k) p[k] = v[k];
   };

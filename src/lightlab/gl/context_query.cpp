@@ -15,13 +15,13 @@ bool Context::isEnabled(GLenum cap) {
     return false;
   }
   if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kMaxLights) {
-    return lighting_.state.lights[cap - GL_LIGHT0].enabled();
+    return lighting_.state.get().lights[cap - GL_LIGHT0].enabled();
   }
   switch (cap) {
     case GL_LIGHTING:
       return lighting_.enabled;
     case GL_COLOR_MATERIAL:
-      return lighting_.state.colorMaterial.enabled;
+      return lighting_.state.get().colorMaterial.enabled;
     case GL_NORMALIZE:
       return transform_.normalize;
     case GL_RESCALE_NORMAL:
@@ -166,21 +166,21 @@ const std::vector<QueryEntry>& Context::queryTable() {
         {GL_SHADE_MODEL, kEnum, 1,
          [](C c, GLenum, double* v) { v[0] = e(c.lighting_.shadeModel); }},
         {GL_COLOR_MATERIAL, kBool, 1,
-         [](C c, GLenum, double* v) { v[0] = b(c.lighting_.state.colorMaterial.enabled); }},
+         [](C c, GLenum, double* v) { v[0] = b(c.lighting_.state.get().colorMaterial.enabled); }},
         {GL_COLOR_MATERIAL_FACE, kEnum, 1,
-         [](C c, GLenum, double* v) { v[0] = e(fromFace(c.lighting_.state.colorMaterial.face)); }},
+         [](C c, GLenum, double* v) { v[0] = e(fromFace(c.lighting_.state.get().colorMaterial.face)); }},
         {GL_COLOR_MATERIAL_PARAMETER, kEnum, 1,
          [](C c, GLenum, double* v) {
-           v[0] = e(fromColorMaterialMode(c.lighting_.state.colorMaterial.mode));
+           v[0] = e(fromColorMaterialMode(c.lighting_.state.get().colorMaterial.mode));
          }},
         {GL_LIGHT_MODEL_AMBIENT, kNorm, 4,
-         [](C c, GLenum, double* v) { floats(v, &c.lighting_.state.model.ambient()[0], 4); }},
+         [](C c, GLenum, double* v) { floats(v, &c.lighting_.state.get().model.ambient()[0], 4); }},
         {GL_LIGHT_MODEL_LOCAL_VIEWER, kBool, 1,
-         [](C c, GLenum, double* v) { v[0] = b(c.lighting_.state.model.localViewer); }},
+         [](C c, GLenum, double* v) { v[0] = b(c.lighting_.state.get().model.localViewer); }},
         {GL_LIGHT_MODEL_TWO_SIDE, kBool, 1,
-         [](C c, GLenum, double* v) { v[0] = b(c.lighting_.state.model.twoSide); }},
+         [](C c, GLenum, double* v) { v[0] = b(c.lighting_.state.get().model.twoSide); }},
         {GL_LIGHT_MODEL_COLOR_CONTROL, kEnum, 1, [](C c, GLenum, double* v) {
-           const bool single = c.lighting_.state.model.colorControl == ColorControl::SingleColor;
+           const bool single = c.lighting_.state.get().model.colorControl == ColorControl::SingleColor;
            v[0] = e(single ? GL_SINGLE_COLOR : GL_SEPARATE_SPECULAR_COLOR);
          }},
         {GL_LIGHT_MODEL_VARIANT_LIGHTLAB, kEnum, 1, [](C c, GLenum, double* v) {
@@ -235,7 +235,7 @@ const std::vector<QueryEntry>& Context::queryTable() {
     };
     for (int i = 0; i < kMaxLights; ++i) {
       t.push_back({static_cast<GLenum>(GL_LIGHT0 + i), kBool, 1, [](C c, GLenum pname, double* v) {
-                     v[0] = b(c.lighting_.state.lights[pname - GL_LIGHT0].enabled());
+                     v[0] = b(c.lighting_.state.get().lights[pname - GL_LIGHT0].enabled());
                    }});
     }
     for (GLenum cap : kInertCaps) {

@@ -156,7 +156,8 @@ void Context::vertex(const glm::vec4& pObject) {
   v.nEye = transformNormal(normalTransform(), current_.normal);
   v.color = current_.color;
   if (lighting_.enabled) {
-    const ShadeResult r = shade(lighting_.state, v.pEye, v.nEye, current_.color, lighting_.variant);
+    const ShadeResult r =
+        shade(lighting_.state.get(), v.pEye, v.nEye, current_.color, lighting_.variant);
     v.front = r.front.primary;
     v.back = r.back.primary;
     v.frontSecondary = glm::vec3(r.front.secondary);

@@ -10,8 +10,10 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <iterator>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -398,6 +400,37 @@ TEST(GlLighting, PhongExtensionSelectsPerPixelShading) {
   EXPECT_EQ(c.getError(), static_cast<GLenum>(GL_INVALID_ENUM));
 }
 
+TEST(GlLighting, PerPixelDrawsShareOneSnapshotUntilALightingChange) {
+  Context c;
+  RecordingSink sink;
+  c.setSink(&sink);
+  c.shadeModel(GL_PHONG_LIGHTLAB);
+  c.enable(GL_LIGHTING, true);
+  auto drawTriangle = [&] {
+    c.begin(GL_TRIANGLES);
+    c.vertex({0, 0, 0, 1});
+    c.vertex({1, 0, 0, 1});
+    c.vertex({0, 1, 0, 1});
+    c.end();
+    return sink.states.back().lighting;
+  };
+  const auto first = drawTriangle();
+  ASSERT_NE(first, nullptr);
+  EXPECT_EQ(drawTriangle(), first);
+  c.depthFunc(GL_LEQUAL);  // not lighting state
+  EXPECT_EQ(drawTriangle(), first);
+  const GLfloat cutoff = 30.0f;
+  c.light(GL_LIGHT0, GL_SPOT_CUTOFF, &cutoff);
+  const auto second = drawTriangle();
+  ASSERT_NE(second, first);
+  EXPECT_EQ(second->lights[0].spotCutoff(), 30.0f);
+  EXPECT_EQ(*second, c.lighting());
+  EXPECT_EQ(first->lights[0].spotCutoff(), 180.0f) << "a draw's snapshot never changes";
+  c.enable(GL_LIGHT1, true);
+  EXPECT_TRUE(drawTriangle()->lights[1].enabled());
+  EXPECT_EQ(c.getError(), kNoError);
+}
+
 TEST(GlLists, CompileReplayAndNames) {
   Context c;
   RecordingSink sink;
@@ -741,6 +774,71 @@ TEST(GlPhongExtension, DrawsTheRenderersPerPixelLighting) {
   EXPECT_EQ(compareImages(raster::render(scene), gouraud, 1).pixelsOverTolerance, 0);
   // Per-pixel lighting is a different picture on a 10 × 6 sphere (the highlight).
   EXPECT_GT(compareImages(phong, gouraud, 8).pixelsOverTolerance, 20);
+}
+
+// Each change of lighting state made between two per-pixel draws (one batch, no flush between)
+// shows in the second draw's pixels exactly as when made before both, and not in the first's.
+TEST(GlPhongExtension, ALightingChangeBetweenDrawsReachesThePixels) {
+  constexpr int kSize = 16;
+  const GLfloat green[] = {0, 1, 0, 1}, blue[] = {0.2f, 0.3f, 0.9f, 1},
+                grey[] = {0.5f, 0.5f, 0.5f, 1};
+  const std::vector<std::pair<const char*, std::function<void()>>> changes = {
+      {"light diffuse", [&] { glLightfv(GL_LIGHT0, GL_DIFFUSE, green); }},
+      {"spot cutoff", [] { glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 5.0f); }},
+      {"material diffuse", [&] { glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, blue); }},
+      {"light model ambient", [&] { glLightModelfv(GL_LIGHT_MODEL_AMBIENT, grey); }},
+      {"light enabled", [] { glEnable(GL_LIGHT1); }},
+      {"colour material", [] { glEnable(GL_COLOR_MATERIAL); }},
+      {"colour", [] { glColor3f(0.9f, 0.1f, 0.4f); }},
+  };
+  // The setup for `change`, then the change made never, before both draws or between them.
+  enum class When { Never, Before, Between };
+  auto draw = [&](int change, When when) {
+    std::vector<unsigned char> pixels(std::size_t(kSize) * kSize * 4, 0);
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+    EXPECT_TRUE(OSMesaMakeCurrent(ctx, pixels.data(), GL_UNSIGNED_BYTE, kSize, kSize));
+    glShadeModel(GL_PHONG_LIGHTLAB);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    const GLfloat position[] = {0, 0, 2, 1}, red[] = {1, 0, 0, 1};
+    glLightfv(GL_LIGHT0, GL_POSITION, position);
+    glLightfv(GL_LIGHT1, GL_DIFFUSE, red);
+    if (change == 5) glColor3f(1.0f, 1.0f, 0.0f);
+    if (change == 6) glEnable(GL_COLOR_MATERIAL);
+    const auto& make = changes[static_cast<std::size_t>(change)].second;
+    if (when == When::Before) make();
+    for (float x0 : {-1.0f, 0.0f}) {
+      glBegin(GL_QUADS);
+      glNormal3f(0, 0, 1);
+      glVertex2f(x0, -1);
+      glVertex2f(x0 + 1, -1);
+      glVertex2f(x0 + 1, 1);
+      glVertex2f(x0, 1);
+      glEnd();
+      if (when == When::Between && x0 < 0.0f) make();
+    }
+    glFinish();
+    EXPECT_EQ(glGetError(), kNoError);
+    OSMesaDestroyContext(ctx);
+    return pixels;
+  };
+  auto half = [&](const std::vector<unsigned char>& pixels, bool right) {
+    std::vector<unsigned char> out;
+    for (int y = 0; y < kSize; ++y) {
+      const auto row = pixels.begin() + std::ptrdiff_t(y) * kSize * 4 + (right ? kSize * 2 : 0);
+      out.insert(out.end(), row, row + kSize * 2);
+    }
+    return out;
+  };
+  for (int k = 0; k < static_cast<int>(changes.size()); ++k) {
+    const char* name = changes[static_cast<std::size_t>(k)].first;
+    const std::vector<unsigned char> unchanged = draw(k, When::Never),
+                                     before = draw(k, When::Before),
+                                     between = draw(k, When::Between);
+    EXPECT_NE(half(before, true), half(unchanged, true)) << name << ": the change shows";
+    EXPECT_EQ(half(between, true), half(before, true)) << name;
+    EXPECT_EQ(half(between, false), half(unchanged, false)) << name;
+  }
 }
 
 }  // namespace
