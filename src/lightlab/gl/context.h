@@ -2,7 +2,8 @@
 // matrix stacks, lighting (the lighting core's LightingState), raster switches, textures, vertex
 // arrays and display lists, with OpenGL's errors. glVertex runs the vertex stage (transform,
 // shade() per vertex); glEnd assembles primitives (assembly.h) and hands them to a
-// PrimitiveSink — normally a raster::Pipeline drawing into the context's Framebuffer.
+// PrimitiveSink — normally a raster::Pipeline drawing into the context's Framebuffer. Context's
+// state is one struct per GL state group, and its methods one file per group (context_*.cpp).
 #pragma once
 
 #include <cstddef>
@@ -165,13 +166,13 @@ class Context {
     command(*this);
   }
 
-  // Errors ------------------------------------------------------------------------------------
+  // Errors (context.cpp).
   /// Records `e` unless an error is already pending (GL keeps the first until glGetError).
   void error(GLenum e);
   GLenum getError();
   bool insideBeginEnd() const { return inBegin_; }
 
-  // Drawing surface ---------------------------------------------------------------------------
+  // The drawing surface (context.cpp).
   /// Makes the colour/depth buffers width × height (each in [1, 16384]); keeps them when the
   /// size is unchanged. The first call sets the viewport to the whole surface (GL 2.1 §2.11.1).
   void bindSurface(int width, int height);
@@ -189,7 +190,7 @@ class Context {
   /// Counts draws and clears that reached the framebuffer (to tell whether a copy is stale).
   std::uint64_t framebufferWrites() const { return framebufferWrites_; }
 
-  // Begin/End and current attributes -----------------------------------------------------------
+  // Begin/End and the current attributes (context_vertex.cpp).
   void begin(GLenum mode);
   void end();
   void vertex(const glm::vec4& pObject);
@@ -199,7 +200,7 @@ class Context {
   const glm::vec4& currentColor() const { return current_.color; }
   const glm::vec3& currentNormal() const { return current_.normal; }
 
-  // Lighting -----------------------------------------------------------------------------------
+  // Lighting (context_lighting.cpp).
   /// glMaterialfv: params holds as many values as pname needs (paramCount).
   void material(GLenum face, GLenum pname, const GLfloat* params);
   void colorMaterial(GLenum face, GLenum mode);
@@ -214,7 +215,8 @@ class Context {
   static int lightModelParamCount(GLenum pname);
   const LightingState& lighting() const { return lighting_.state.get(); }
 
-  // Switches -----------------------------------------------------------------------------------
+  // glEnable (context.cpp), glIsEnabled (context_query.cpp), the shade model
+  // (context_lighting.cpp), rasterization and per-fragment state (context_pixels.cpp).
   void enable(GLenum cap, bool on);
   /// glIsEnabled; records GL_INVALID_ENUM and returns false for an unknown cap.
   bool isEnabled(GLenum cap);
@@ -234,7 +236,7 @@ class Context {
   void clearDepth(double d);
   void clear(GLbitfield mask);
 
-  // Matrices -------------------------------------------------------------------------------------
+  // Matrices (context_matrices.cpp).
   void matrixMode(GLenum mode);
   void loadIdentity();
   void loadMatrix(const glm::mat4& m);
@@ -251,7 +253,7 @@ class Context {
   const glm::mat4& projection() const { return transform_.projection.back(); }
   const glm::mat4& textureMatrix() const { return transform_.texture.back(); }
 
-  // Vertex arrays ------------------------------------------------------------------------------
+  // Vertex arrays (context_vertex.cpp).
   void vertexPointer(GLint size, GLenum type, GLsizei stride, const void* p);
   void normalPointer(GLenum type, GLsizei stride, const void* p);
   void colorPointer(GLint size, GLenum type, GLsizei stride, const void* p);
@@ -267,7 +269,7 @@ class Context {
   /// Begin(mode), the elements, End — DrawArrays/DrawElements after validation.
   void drawElements(GLenum mode, const std::vector<ArrayVertex>& vertices);
 
-  // Display lists ------------------------------------------------------------------------------
+  // Display lists (context_lists.cpp).
   void newList(GLuint list, GLenum mode);
   void endList();
   void callList(GLuint list);
@@ -280,7 +282,7 @@ class Context {
   std::shared_ptr<SharedObjects> sharedObjects() const { return shared_; }
   int depthBits() const { return depthBits_; }
 
-  // Textures -------------------------------------------------------------------------------------
+  // Textures (context_textures.cpp).
   void genTextures(GLsizei n, GLuint* names);
   void deleteTextures(GLsizei n, const GLuint* names);
   void bindTexture(GLenum target, GLuint name);
@@ -296,7 +298,7 @@ class Context {
   void texEnv(GLenum target, GLenum pname, GLint value);
   bool isTexture(GLuint name) const;
 
-  // Queries and pixels ---------------------------------------------------------------------------
+  // Queries (context_query.cpp), pixels (context_pixels.cpp), glFinish (context.cpp).
   /// glGet's value of pname, read through queryTable(); false (GL_INVALID_ENUM recorded) if
   /// pname has no row, or GL_INVALID_OPERATION between Begin and End.
   bool query(GLenum pname, QueryValue& out);
