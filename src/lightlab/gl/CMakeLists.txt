@@ -34,6 +34,6 @@ endif()
 # "lightlab/gl/glext_lightlab.h" for the extension.
 target_include_directories(lightlab_gl INTERFACE ${PROJECT_SOURCE_DIR}/src)
 
-add_executable(gl_test gl_test.cpp)
+add_executable(gl_test gl_test.cpp context_query_test.cpp)
 target_link_libraries(gl_test PRIVATE lightlab_gl_objects GTest::gtest_main lightlab_warnings)
 gtest_discover_tests(gl_test DISCOVERY_TIMEOUT 60)

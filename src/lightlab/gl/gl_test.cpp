@@ -6,12 +6,9 @@
 #include <GL/glu.h>
 #include <GL/osmesa.h>
 
-#include <algorithm>
-#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <functional>
-#include <iterator>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -22,7 +19,6 @@
 #include "lightlab/geometry/shapes.h"
 #include "lightlab/gl/assembly.h"
 #include "lightlab/gl/context.h"
-#include "lightlab/gl/current.h"
 #include "lightlab/gl/glext_lightlab.h"
 #include "lightlab/gl/glut_teapot.h"
 #include "lightlab/image/diff.h"
@@ -610,107 +606,6 @@ namespace {
 
 // The extension draws what the CPU renderer's Phong shading draws for the same scene, and not
 // what Gouraud draws: a coarse sphere lit per pixel through the C API, against raster::render.
-TEST(GlQuery, TableRowsAreSortedAndReadTheirCount) {
-  const std::vector<QueryEntry>& table = Context::queryTable();
-  ASSERT_FALSE(table.empty());
-  Context c;
-  for (std::size_t i = 0; i < table.size(); ++i) {
-    const QueryEntry& row = table[i];
-    if (i > 0) {
-      EXPECT_LT(table[i - 1].pname, row.pname) << "sorted, unique";
-    }
-    ASSERT_GE(row.count, 1) << std::hex << row.pname;
-    ASSERT_LE(row.count, 16) << std::hex << row.pname;
-    // The reader writes exactly out[0, count): NaN marks what it leaves alone.
-    double out[17];
-    std::fill(std::begin(out), std::end(out), std::nan(""));
-    row.read(c, row.pname, out);
-    for (int k = 0; k < 17; ++k) {
-      EXPECT_EQ(std::isnan(out[k]), k >= row.count) << std::hex << row.pname << " value " << k;
-    }
-  }
-  // The capabilities glIsEnabled knows all have a row.
-  for (GLenum cap : kInertCaps) EXPECT_EQ(value(c, cap), cap == GL_DITHER ? 1 : 0);
-  for (GLenum cap : {GL_LIGHT0, GL_LIGHT7, GL_LIGHTING, GL_VERTEX_ARRAY, GL_SCISSOR_TEST}) {
-    EXPECT_EQ(value(c, cap), c.isEnabled(cap) ? 1 : 0) << std::hex << cap;
-  }
-  EXPECT_EQ(c.getError(), kNoError);
-}
-
-TEST_F(GlOsmesa, EveryGlGetTypeAnswersEveryTableRow) {
-  ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
-  ASSERT_NE(ctx, nullptr);
-  buffer.assign(8 * 8 * 4, 0);
-  ASSERT_TRUE(OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, 8, 8));
-  // Values a query leaves alone keep these marks.
-  constexpr GLboolean kMarkB = 0xA5;
-  constexpr GLint kMarkI = 0x5EADBEEF;
-  const GLfloat kMarkF = std::nanf("");
-  const GLdouble kMarkD = std::nan("");
-  Context& c = *currentContext();
-  auto check = [&](GLenum pname, int count) {
-    GLboolean b[17];
-    GLint i[17];
-    GLfloat f[17];
-    GLdouble d[17];
-    std::fill(std::begin(b), std::end(b), kMarkB);
-    std::fill(std::begin(i), std::end(i), kMarkI);
-    std::fill(std::begin(f), std::end(f), kMarkF);
-    std::fill(std::begin(d), std::end(d), kMarkD);
-    glGetBooleanv(pname, b);
-    const GLenum eb = glGetError();
-    glGetIntegerv(pname, i);
-    const GLenum ei = glGetError();
-    glGetFloatv(pname, f);
-    const GLenum ef = glGetError();
-    glGetDoublev(pname, d);
-    const GLenum ed = glGetError();
-    const GLenum want = count > 0 ? kNoError : static_cast<GLenum>(GL_INVALID_ENUM);
-    EXPECT_EQ(eb, want) << std::hex << pname;
-    EXPECT_EQ(ei, want) << std::hex << pname;
-    EXPECT_EQ(ef, want) << std::hex << pname;
-    EXPECT_EQ(ed, want) << std::hex << pname;
-    QueryValue q;
-    if (count > 0) {
-      ASSERT_TRUE(c.query(pname, q));
-      ASSERT_EQ(q.count, count);
-    }
-    for (int k = 0; k < 17; ++k) {
-      const bool written = k < count;
-      EXPECT_EQ(b[k] != kMarkB, written) << std::hex << pname << " boolean " << k;
-      EXPECT_EQ(i[k] != kMarkI, written) << std::hex << pname << " integer " << k;
-      EXPECT_EQ(!std::isnan(f[k]), written) << std::hex << pname << " float " << k;
-      EXPECT_EQ(!std::isnan(d[k]), written) << std::hex << pname << " double " << k;
-      if (!written) continue;
-      // GL 2.1 §6.1.2: booleans are value ≠ 0; colours, normals, depth values (and, as Mesa
-      // returns them, matrices) map to integers linearly, other floats round.
-      const double v = q.v[k];
-      EXPECT_EQ(b[k], v != 0.0 ? GL_TRUE : GL_FALSE) << std::hex << pname;
-      EXPECT_EQ(f[k], static_cast<GLfloat>(v)) << std::hex << pname;
-      EXPECT_EQ(d[k], v) << std::hex << pname;
-      const GLint asInt = q.kind == QueryValue::Kind::Normalized
-                              ? static_cast<GLint>(2147483647.0 * v)
-                          : q.kind == QueryValue::Kind::Float ? static_cast<GLint>(std::lround(v))
-                                                              : static_cast<GLint>(v);
-      EXPECT_EQ(i[k], asInt) << std::hex << pname;
-    }
-  };
-  // A state away from the defaults, so that conversions have fractions and signs to convert.
-  glColor4f(0.25f, -0.5f, 0.75f, 1.0f);
-  glNormal3f(0.0f, -0.6f, 0.8f);
-  glTexCoord4f(1.5f, -2.5f, 0.0f, 1.0f);
-  glDepthRange(0.25, 0.75);
-  glClearColor(0.1f, 0.2f, 0.3f, 0.4f);
-  glMatrixMode(GL_PROJECTION);
-  glRotatef(30.0f, 1.0f, 2.0f, 3.0f);
-  for (const QueryEntry& row : Context::queryTable()) check(row.pname, row.count);
-  // Not a state variable, a state variable lightlab does not keep, an enum outside GL.
-  for (GLenum unknown :
-       {GLenum{0}, GLenum{GL_FOG_COLOR}, GLenum{GL_NORMAL_ARRAY_POINTER}, GLenum{0xFFFF}}) {
-    check(unknown, 0);
-  }
-}
-
 TEST(GlPhongExtension, DrawsTheRenderersPerPixelLighting) {
   constexpr int kSize = 96;
   const Mesh sphere = uvSphere(1.0f, 10, 6);
