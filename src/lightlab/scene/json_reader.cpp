@@ -237,6 +237,12 @@ void JsonReader::failNotOneOf(const Pointer& p, const std::string& given,
                            close.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", close)));
 }
 
+std::string JsonReader::oneOf(const Pointer& p, std::span<const std::string_view> names) const {
+  std::string given = string(p);
+  if (std::find(names.begin(), names.end(), given) == names.end()) failNotOneOf(p, given, names);
+  return given;
+}
+
 std::string JsonReader::describe(const Pointer& p) {
   if (p.empty()) return "the document";
   std::vector<std::string> tokens;

@@ -92,6 +92,9 @@ class JsonReader {
     }
     failNotOneOf(p, given, spellings);
   }
+  /// A string that is one of `names` (a list known only at run time, e.g. the shape names), as
+  /// oneOf above reports it.
+  std::string oneOf(const Pointer& p, std::span<const std::string_view> names) const;
 
   /// If the object at p has member `key`, calls read(pointer to the member). A ParameterError
   /// from read (a lighting setter's validation) becomes an InputError at the member's value.

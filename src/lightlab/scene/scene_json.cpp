@@ -114,15 +114,6 @@ bool isFinite(const glm::mat4& m) {
   return true;
 }
 
-std::string quotedList(std::span<const std::string_view> names) {
-  std::string out;
-  for (const std::string_view n : names) {
-    out += out.empty() ? "" : ", ";
-    out += fmt::format("\"{}\"", n);
-  }
-  return out;
-}
-
 // JsonReader::expectObject, first suggesting a key that a given one abbreviates or extends
 // ("fovy" → "fovy_degrees"), which edit distance alone finds too far away.
 void expectKeys(const JsonReader& r, const Pointer& p, std::span<const std::string_view> allowed) {
@@ -409,15 +400,8 @@ void readObject(Context& ctx, const Pointer& p, Scene& scene) {
 
   if (isShape) {
     const Pointer sp = p / "shape";
-    o.source.shape = r.string(sp);
     const std::vector<std::string> names = shapeNames();
-    if (std::find(names.begin(), names.end(), o.source.shape) == names.end()) {
-      const std::vector<std::string_view> views(names.begin(), names.end());
-      const std::string_view close = closestName(o.source.shape, views);
-      r.failValue(sp,
-                  fmt::format("\"{}\" is not one of {}{}", o.source.shape, quotedList(views),
-                              close.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", close)));
-    }
+    o.source.shape = r.oneOf(sp, std::vector<std::string_view>(names.begin(), names.end()));
     r.member(p, "params", [&](const Pointer& v) { o.source.params = readParams(r, v); });
     try {
       o.mesh = std::make_shared<const Mesh>(makeShape(o.source.shape, o.source.params));
