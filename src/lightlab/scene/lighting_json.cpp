@@ -76,6 +76,18 @@ void readColorMaterial(const JsonReader& r, const Pointer& p, ColorMaterial& cm)
   r.member(p, "mode", [&](const Pointer& v) { cm.mode = r.oneOf(v, kColorMaterialModeNames); });
 }
 
+glm::mat4 lookAtView(const JsonReader& r, const Pointer& p, const glm::vec3& eye,
+                     const glm::vec3& center, const glm::vec3& up) {
+  // glm::lookAt is gluLookAt (right-handed); a zero forward or an up along it gives NaNs.
+  const glm::mat4 viewFromWorld = glm::lookAt(eye, center, up);
+  if (!isFinite(viewFromWorld)) {
+    r.failValue(p,
+                "eye, center and up give no view (expected center != eye and up not "
+                "parallel to center - eye)");
+  }
+  return viewFromWorld;
+}
+
 namespace {
 
 // viewFromWorld: gluLookAt's matrix, or one given as glLoadMatrixf reads it.
@@ -94,14 +106,7 @@ glm::mat4 readView(const JsonReader& r, const Pointer& p) {
   const glm::vec3 eye = r.vec3(la / "eye", kXyz);
   const glm::vec3 center = r.vec3(la / "center", kXyz);
   const glm::vec3 up = r.vec3(la / "up", kXyz);
-  // glm::lookAt is gluLookAt (right-handed); a zero forward or an up along it gives NaNs.
-  const glm::mat4 viewFromWorld = glm::lookAt(eye, center, up);
-  if (!isFinite(viewFromWorld)) {
-    r.failValue(la,
-                "eye, center and up give no view (expected center != eye and up not "
-                "parallel to center - eye)");
-  }
-  return viewFromWorld;
+  return lookAtView(r, la, eye, center, up);
 }
 
 }  // namespace
@@ -128,25 +133,15 @@ glm::mat4 readTransform(const JsonReader& r, const Pointer& p) {
   return translate * rotate * scale;
 }
 
-namespace {
-
-Light readLight(const JsonReader& r, const Pointer& p, std::size_t index,
-                const glm::mat4& viewFromWorld) {
-  r.expectObject(p, kLightKeys);
+Light readLight(const JsonReader& r, const Pointer& p, std::size_t index, LightSpace defaultSpace,
+                const glm::mat4& viewFromWorld, const LightObjectReader& readObject,
+                LightPlacement* placement) {
   Light light = Light::makeDefault(static_cast<int>(index));
   light.setEnabled(true);
 
-  LightSpace space = LightSpace::Eye;
+  LightSpace space = defaultSpace;
   r.member(p, "space", [&](const Pointer& v) { space = r.oneOf(v, kLightSpaceNames); });
-  glm::mat4 worldFromObject(1.0f);
-  r.member(p, "object_transform", [&](const Pointer& v) {
-    if (space != LightSpace::Object) {
-      r.failKey(v, fmt::format("\"object_transform\" in {} applies only with \"space\": "
-                               "\"object\"",
-                               JsonReader::describe(p)));
-    }
-    worldFromObject = readTransform(r, v);
-  });
+  const glm::mat4 worldFromObject = readObject(p, space);
   // The modelview glLightfv would see; position and spot direction not given keep their
   // defaults, which OpenGL never transforms.
   const glm::mat4 eyeFromSpace = eyeFromLightSpace(space, viewFromWorld, worldFromObject);
@@ -154,6 +149,15 @@ Light readLight(const JsonReader& r, const Pointer& p, std::size_t index,
            [&](const Pointer& v) { light.setPosition(r.vec4(v, kPosition), eyeFromSpace); });
   r.member(p, "spot_direction",
            [&](const Pointer& v) { light.setSpotDirection(r.vec3(v, kXyz), eyeFromSpace); });
+  if (placement) {
+    placement->space = space;
+    const glm::mat4 spaceFromEye = glm::inverse(eyeFromSpace);
+    placement->position =
+        r.has(p, "position") ? r.vec4(p / "position", kPosition) : spaceFromEye * light.position();
+    placement->spotDirection = r.has(p, "spot_direction")
+                                   ? r.vec3(p / "spot_direction", kXyz)
+                                   : glm::mat3(spaceFromEye) * light.spotDirection();
+  }
 
   r.member(p, "enabled", [&](const Pointer& v) { light.setEnabled(r.boolean(v)); });
   r.member(p, "ambient", [&](const Pointer& v) { light.setAmbient(r.color(v)); });
@@ -168,6 +172,28 @@ Light readLight(const JsonReader& r, const Pointer& p, std::size_t index,
   r.member(p, "quadratic_attenuation",
            [&](const Pointer& v) { light.setQuadraticAttenuation(r.number(v)); });
   return light;
+}
+
+namespace {
+
+// A lighting-state light: eye space unless "space" says otherwise; an object-space light's
+// object is its "object_transform" (identity when not given).
+Light readDocumentLight(const JsonReader& r, const Pointer& p, std::size_t index,
+                        const glm::mat4& viewFromWorld) {
+  r.expectObject(p, kLightKeys);
+  return readLight(r, p, index, LightSpace::Eye, viewFromWorld,
+                   [&](const Pointer& light, LightSpace space) {
+                     glm::mat4 worldFromObject(1.0f);
+                     r.member(light, "object_transform", [&](const Pointer& v) {
+                       if (space != LightSpace::Object) {
+                         r.failKey(v, fmt::format("\"object_transform\" in {} applies only with "
+                                                  "\"space\": \"object\"",
+                                                  JsonReader::describe(light)));
+                       }
+                       worldFromObject = readTransform(r, v);
+                     });
+                     return worldFromObject;
+                   });
 }
 
 ShadeQuery readPoint(const JsonReader& r, const Pointer& p) {
@@ -207,7 +233,7 @@ LightingDocument readDocument(const JsonReader& r) {
     const std::size_t n = r.arraySize(v);
     const LightingState withLights(std::max(kMinLights, n));
     s.lights = withLights.lights;
-    for (std::size_t i = 0; i < n; ++i) s.lights[i] = readLight(r, v / i, i, viewFromWorld);
+    for (std::size_t i = 0; i < n; ++i) s.lights[i] = readDocumentLight(r, v / i, i, viewFromWorld);
   });
   r.member(root, "points", [&](const Pointer& v) {
     const std::size_t n = r.arraySize(v);
@@ -226,6 +252,28 @@ json saveMaterial(const Material& m) {
           {"shininess", toJson(m.shininess())}};
 }
 
+void saveMaterials(json& out, const Material& front, const Material& back) {
+  if (front == back) {
+    out["material"] = saveMaterial(front);
+  } else {
+    out["front_material"] = saveMaterial(front);
+    out["back_material"] = saveMaterial(back);
+  }
+}
+
+json saveLightModel(const LightModel& m) {
+  return {{"ambient", toJson(m.ambient())},
+          {"local_viewer", m.localViewer},
+          {"two_side", m.twoSide},
+          {"color_control", std::string(nameOf(kColorControlNames, m.colorControl))}};
+}
+
+json saveColorMaterial(const ColorMaterial& cm) {
+  return {{"enabled", cm.enabled},
+          {"face", std::string(nameOf(kFaceNames, cm.face))},
+          {"mode", std::string(nameOf(kColorMaterialModeNames, cm.mode))}};
+}
+
 json saveLight(const Light& l) {
   return {{"enabled", l.enabled()},
           {"position", toJson(l.position())},
@@ -239,14 +287,6 @@ json saveLight(const Light& l) {
           {"linear_attenuation", toJson(l.linearAttenuation())},
           {"quadratic_attenuation", toJson(l.quadraticAttenuation())}};
 }
-
-namespace {
-
-std::string str(std::string_view n) {
-  return std::string(n);
-}
-
-}  // namespace
 
 LightingDocument loadLightingState(std::string_view text, std::string_view fileName) {
   const JsonReader reader(text, std::string(fileName));
@@ -277,20 +317,10 @@ LightingDocument loadLightingStateFile(const std::filesystem::path& path) {
 json saveLightingState(const LightingDocument& doc) {
   const LightingState& s = doc.state;
   json out;
-  out["variant"] = str(nameOf(kVariantNames, doc.variant));
-  out["light_model"] = {{"ambient", toJson(s.model.ambient())},
-                        {"local_viewer", s.model.localViewer},
-                        {"two_side", s.model.twoSide},
-                        {"color_control", str(nameOf(kColorControlNames, s.model.colorControl))}};
-  if (s.front == s.back) {
-    out["material"] = saveMaterial(s.front);
-  } else {
-    out["front_material"] = saveMaterial(s.front);
-    out["back_material"] = saveMaterial(s.back);
-  }
-  out["color_material"] = {{"enabled", s.colorMaterial.enabled},
-                           {"face", str(nameOf(kFaceNames, s.colorMaterial.face))},
-                           {"mode", str(nameOf(kColorMaterialModeNames, s.colorMaterial.mode))}};
+  out["variant"] = std::string(nameOf(kVariantNames, doc.variant));
+  out["light_model"] = saveLightModel(s.model);
+  saveMaterials(out, s.front, s.back);
+  out["color_material"] = saveColorMaterial(s.colorMaterial);
 
   // Light i is GL_LIGHTi: write every light up to the last one that differs from its default.
   std::size_t count = s.lights.size();

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -22,6 +23,7 @@
 #include "lightlab/lighting/shade.h"
 #include "lightlab/scene/input_error.h"
 #include "lightlab/scene/json_reader.h"
+#include "lightlab/scene/scene.h"
 
 namespace lightlab {
 
@@ -114,8 +116,36 @@ void readColorMaterial(const JsonReader& r, const JsonReader::Pointer& p, ColorM
 /// worldFromObject: 16 numbers (column-major), or {"translate", "rotate", "scale"} composed as
 /// translate · rotate · scale.
 glm::mat4 readTransform(const JsonReader& r, const JsonReader::Pointer& p);
+/// gluLookAt(eye, center, up), right-handed as glm::lookAt; throws InputError at p when they give
+/// no view (center = eye, or up parallel to center - eye).
+glm::mat4 lookAtView(const JsonReader& r, const JsonReader::Pointer& p, const glm::vec3& eye,
+                     const glm::vec3& center, const glm::vec3& up);
+
+/// How a format says which object a light in "object" space rides on ("object_transform": a
+/// transform; the scene format's "object": an object's index or name): reads that key of the
+/// light at `light`, given the light's space, and returns the object's worldFromObject.
+using LightObjectReader =
+    std::function<glm::mat4(const JsonReader::Pointer& light, LightSpace space)>;
+
+/// The light at p, GL_LIGHT`index` (its defaults for keys left out), enabled when listed unless
+/// "enabled": false; the caller has checked the object's keys. "space" (defaultSpace when not
+/// given) is read first, then readObject is called, then "position" and "spot_direction" are
+/// transformed into eye space by the modelview glLightfv would see (eyeFromLightSpace). When
+/// `placement` is not null its space, position and spot direction receive the space and the two
+/// values in it, a value not given being its eye-space default carried back into the space (its
+/// object is readObject's to set). Throws InputError at the offending value.
+Light readLight(const JsonReader& r, const JsonReader::Pointer& p, std::size_t index,
+                LightSpace defaultSpace, const glm::mat4& viewFromWorld,
+                const LightObjectReader& readObject, LightPlacement* placement = nullptr);
+
 /// Every material key (ambient, diffuse, specular, emission, shininess).
 nlohmann::json saveMaterial(const Material& m);
+/// "material" when both faces have the same, else "front_material" and "back_material".
+void saveMaterials(nlohmann::json& out, const Material& front, const Material& back);
+/// Every light-model key.
+nlohmann::json saveLightModel(const LightModel& m);
+/// Every colour-material key.
+nlohmann::json saveColorMaterial(const ColorMaterial& cm);
 /// Every light key but "space" (eye space).
 nlohmann::json saveLight(const Light& l);
 /// The bytes of the file at path; throws InputError naming the path as given (no line) when it

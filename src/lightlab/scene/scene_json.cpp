@@ -105,15 +105,6 @@ std::string str(std::string_view n) {
   return std::string(n);
 }
 
-bool isFinite(const glm::mat4& m) {
-  for (int c = 0; c < 4; ++c) {
-    for (int r = 0; r < 4; ++r) {
-      if (!std::isfinite(m[c][r])) return false;
-    }
-  }
-  return true;
-}
-
 // JsonReader::expectObject, first suggesting a key that a given one abbreviates or extends
 // ("fovy" → "fovy_degrees"), which edit distance alone finds too far away.
 void expectKeys(const JsonReader& r, const Pointer& p, std::span<const std::string_view> allowed) {
@@ -187,13 +178,7 @@ void readCamera(const JsonReader& r, const Pointer& p, Camera& cam) {
     r.member(p, "eye", [&](const Pointer& v) { la.eye = r.vec3(v, kXyz); });
     r.member(p, "center", [&](const Pointer& v) { la.center = r.vec3(v, kXyz); });
     r.member(p, "up", [&](const Pointer& v) { la.up = r.vec3(v, kXyz); });
-    // glm::lookAt is gluLookAt (right-handed); a zero forward or an up along it gives NaNs.
-    cam.viewFromWorld = glm::lookAt(la.eye, la.center, la.up);
-    if (!isFinite(cam.viewFromWorld)) {
-      r.failValue(p,
-                  "eye, center and up give no view (expected center != eye and up not "
-                  "parallel to center - eye)");
-    }
+    cam.viewFromWorld = lookAtView(r, p, la.eye, la.center, la.up);
     cam.lookAt = la;
   }
   r.member(p, "view_matrix", [&](const Pointer& v) { cam.viewFromWorld = r.matrix(v); });
@@ -444,78 +429,52 @@ void readObject(Context& ctx, const Pointer& p, Scene& scene) {
 #endif
 }
 
-Light readLight(Context& ctx, const Pointer& p, std::size_t index, const glm::mat4& viewFromWorld,
-                LightPlacement& placement) {
+// The element of "objects" that the value at p names: its index, or its "name".
+const Context::FileObject& fileObject(const Context& ctx, const Pointer& p) {
+  const JsonReader& r = ctx.r;
+  if (r.at(p).is_string()) {
+    const std::string name = r.string(p);
+    std::vector<std::string_view> names;
+    for (const Context::FileObject& fo : ctx.fileObjects) {
+      if (fo.name == name) return fo;
+      if (!fo.name.empty()) names.push_back(fo.name);
+    }
+    const std::string_view close = closestName(name, names);
+    r.failValue(p, fmt::format("no object named \"{}\"{}", name,
+                               close.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", close)));
+  }
+  const std::size_t n = ctx.fileObjects.size();
+  if (n == 0) r.failValue(p, "there are no objects to ride on");
+  return ctx.fileObjects[static_cast<std::size_t>(integer(r, p, 0, static_cast<int>(n) - 1))];
+}
+
+// A scene light: world space unless "space" says otherwise; an object-space light rides on the
+// object its "object" names (an index into "objects" or a "name").
+Light readSceneLight(Context& ctx, const Pointer& p, std::size_t index,
+                     const glm::mat4& viewFromWorld, LightPlacement& placement) {
   const JsonReader& r = ctx.r;
   expectKeys(r, p, kSceneLightKeys);
-  Light light = Light::makeDefault(static_cast<int>(index));
-  light.setEnabled(true);
-
-  LightSpace space = LightSpace::World;
-  r.member(p, "space", [&](const Pointer& v) { space = r.oneOf(v, kLightSpaceNames); });
-  glm::mat4 worldFromObject(1.0f);
-  if (space == LightSpace::Object && !r.has(p, "object")) {
-    r.failValue(p,
-                "missing key \"object\" (expected the index or name of the object the light "
-                "rides on)");
-  }
-  r.member(p, "object", [&](const Pointer& v) {
-    if (space != LightSpace::Object) {
-      r.failKey(v, fmt::format("\"object\" in {} applies only with \"space\": \"object\"",
-                               JsonReader::describe(p)));
-    }
-    const std::size_t n = ctx.fileObjects.size();
-    if (r.at(v).is_string()) {
-      const std::string name = r.string(v);
-      std::vector<std::string_view> names;
-      for (const auto& fo : ctx.fileObjects) {
-        if (fo.name == name) {
+  return readLight(
+      r, p, index, LightSpace::World, viewFromWorld,
+      [&](const Pointer& light, LightSpace space) {
+        if (space == LightSpace::Object && !r.has(light, "object")) {
+          r.failValue(light,
+                      "missing key \"object\" (expected the index or name of the object the "
+                      "light rides on)");
+        }
+        glm::mat4 worldFromObject(1.0f);
+        r.member(light, "object", [&](const Pointer& v) {
+          if (space != LightSpace::Object) {
+            r.failKey(v, fmt::format("\"object\" in {} applies only with \"space\": \"object\"",
+                                     JsonReader::describe(light)));
+          }
+          const Context::FileObject& fo = fileObject(ctx, v);
           worldFromObject = fo.worldFromObject;
           placement.object = fo.sceneIndex;
-          return;
-        }
-        if (!fo.name.empty()) names.push_back(fo.name);
-      }
-      const std::string_view close = closestName(name, names);
-      r.failValue(v,
-                  fmt::format("no object named \"{}\"{}", name,
-                              close.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", close)));
-    }
-    if (n == 0) r.failValue(v, "there are no objects to ride on");
-    const int i = integer(r, v, 0, static_cast<int>(n) - 1);
-    worldFromObject = ctx.fileObjects[static_cast<std::size_t>(i)].worldFromObject;
-    placement.object = ctx.fileObjects[static_cast<std::size_t>(i)].sceneIndex;
-  });
-  // The modelview glLightfv would see; position and spot direction not given keep their
-  // defaults, which OpenGL never transforms.
-  const glm::mat4 eyeFromSpace = eyeFromLightSpace(space, viewFromWorld, worldFromObject);
-  r.member(p, "position",
-           [&](const Pointer& v) { light.setPosition(r.vec4(v, kPosition), eyeFromSpace); });
-  r.member(p, "spot_direction",
-           [&](const Pointer& v) { light.setSpotDirection(r.vec3(v, kXyz), eyeFromSpace); });
-  // The placement, in `space`: a value not given is its eye-space default carried back, so that
-  // placing the light again (placeLights) keeps it.
-  placement.space = space;
-  const glm::mat4 spaceFromEye = glm::inverse(eyeFromSpace);
-  placement.position =
-      r.has(p, "position") ? r.vec4(p / "position", kPosition) : spaceFromEye * light.position();
-  placement.spotDirection = r.has(p, "spot_direction")
-                                ? r.vec3(p / "spot_direction", kXyz)
-                                : glm::mat3(spaceFromEye) * light.spotDirection();
-
-  r.member(p, "enabled", [&](const Pointer& v) { light.setEnabled(r.boolean(v)); });
-  r.member(p, "ambient", [&](const Pointer& v) { light.setAmbient(r.color(v)); });
-  r.member(p, "diffuse", [&](const Pointer& v) { light.setDiffuse(r.color(v)); });
-  r.member(p, "specular", [&](const Pointer& v) { light.setSpecular(r.color(v)); });
-  r.member(p, "spot_exponent", [&](const Pointer& v) { light.setSpotExponent(r.number(v)); });
-  r.member(p, "spot_cutoff", [&](const Pointer& v) { light.setSpotCutoff(r.number(v)); });
-  r.member(p, "constant_attenuation",
-           [&](const Pointer& v) { light.setConstantAttenuation(r.number(v)); });
-  r.member(p, "linear_attenuation",
-           [&](const Pointer& v) { light.setLinearAttenuation(r.number(v)); });
-  r.member(p, "quadratic_attenuation",
-           [&](const Pointer& v) { light.setQuadraticAttenuation(r.number(v)); });
-  return light;
+        });
+        return worldFromObject;
+      },
+      &placement);
 }
 
 Scene readScene(const JsonReader& r, const std::filesystem::path& baseDir) {
@@ -554,7 +513,8 @@ Scene readScene(const JsonReader& r, const std::filesystem::path& baseDir) {
     lights = LightingState(std::max(kMinLights, listed)).lights;
     scene.lightPlacements.assign(listed, LightPlacement{});
     for (std::size_t i = 0; i < listed; ++i) {
-      lights[i] = readLight(ctx, v / i, i, scene.camera.viewFromWorld, scene.lightPlacements[i]);
+      lights[i] =
+          readSceneLight(ctx, v / i, i, scene.camera.viewFromWorld, scene.lightPlacements[i]);
     }
   });
   // A model's lights follow the listed ones, placed as lights in the model's space would be.
@@ -791,17 +751,8 @@ json saveObject(const Object& o, std::size_t index) {
     throw std::invalid_argument(fmt::format(
         "saveScene: objects[{}] has no shape or model source (a mesh built in code)", index));
   }
-  if (!isModel || o.source.materialGiven) {
-    if (o.front == o.back) {
-      out["material"] = saveMaterial(o.front);
-    } else {
-      out["front_material"] = saveMaterial(o.front);
-      out["back_material"] = saveMaterial(o.back);
-    }
-  }
-  out["color_material"] = {{"enabled", o.colorMaterial.enabled},
-                           {"face", str(nameOf(kFaceNames, o.colorMaterial.face))},
-                           {"mode", str(nameOf(kColorMaterialModeNames, o.colorMaterial.mode))}};
+  if (!isModel || o.source.materialGiven) saveMaterials(out, o.front, o.back);
+  out["color_material"] = saveColorMaterial(o.colorMaterial);
   out["color"] = lightlab::toJson(o.color);
   if (o.texture) {
     json t;
@@ -862,11 +813,7 @@ json saveScene(const Scene& scene) {
   out["camera"] = std::move(camera);
   out["variant"] = str(nameOf(kVariantNames, scene.variant));
   out["shading"] = str(nameOf(kShadingNames, scene.shading));
-  const LightModel& m = scene.lighting.model;
-  out["light_model"] = {{"ambient", toJson(m.ambient())},
-                        {"local_viewer", m.localViewer},
-                        {"two_side", m.twoSide},
-                        {"color_control", str(nameOf(kColorControlNames, m.colorControl))}};
+  out["light_model"] = saveLightModel(scene.lighting.model);
   const RasterState& rs = scene.raster;
   out["raster"] = {{"cull", str(nameOf(kCullNames, rs.cull))},
                    {"front_face", str(nameOf(kFrontFaceNames, rs.frontFace))},

@@ -249,6 +249,32 @@ TEST(SceneJson, LightPlacement) {
   EXPECT_FALSE(L[5].enabled());
 }
 
+// Both formats read a light with the one reader: the same keys in the same space give the same
+// eye-space light, whether the object a light rides on is a scene object or an
+// "object_transform".
+TEST(SceneJson, LightsReadAsTheLightingFormatReadsThem) {
+  const std::string keys = R"("position": [1, 2, 3, 1], "spot_direction": [0, -1, 0],
+      "ambient": [0.1, 0.2, 0.3], "diffuse": [0.4, 0.5, 0.6, 0.7], "specular": [0.8, 0.9, 1],
+      "spot_exponent": 7, "spot_cutoff": 40, "constant_attenuation": 2,
+      "linear_attenuation": 0.5, "quadratic_attenuation": 0.25)";
+  const std::string transform = R"({"translate": [1, 0, 0], "scale": [2, 2, 2]})";
+  const Scene s = load(R"({"camera": {"eye": [0, 1, 5], "center": [0, 0, 0], "up": [0, 1, 0]},
+      "objects": [{"name": "lamp", "shape": "cube", "transform": )" +
+                       transform + R"(}],
+      "lights": [{"space": "world", )" +
+                       keys + R"(}, {"space": "object", "object": "lamp", )" + keys +
+                       R"(}, {"space": "eye", "enabled": false, )" + keys + "}]}");
+  const LightingDocument doc = loadLightingState(
+      R"({"view": {"look_at": {"eye": [0, 1, 5], "center": [0, 0, 0], "up": [0, 1, 0]}},
+      "lights": [{"space": "world", )" +
+          keys + R"(}, {"space": "object", "object_transform": )" + transform + ", " + keys +
+          R"(}, {"space": "eye", "enabled": false, )" + keys + "}]}",
+      "lights.json");
+  EXPECT_EQ(s.lighting.lights, doc.state.lights);
+  EXPECT_FALSE(doc.state.lights[2].enabled());
+  EXPECT_EQ(doc.state.lights[2].spotCutoff(), 40.0f);
+}
+
 TEST(SceneJson, Errors) {
   // file:line:column and the exact message for each path.
   EXPECT_EQ(errorOf("{\n  \"widht\": 3}"),
