@@ -128,16 +128,14 @@ struct MesaRenderer::Impl {
       throw std::runtime_error("the Mesa side draws Flat, Gouraud and Phong, not Interpolated");
     }
     phong = s.shading == Shading::Phong;
-    testing::setFrame(s);
     if (phong) {
+      testing::setFrame(s);
       makeProgram();
     } else {
       if (s.lighting.lights.size() > 8) {
         throw std::runtime_error("fixed-function lighting has 8 lights; this scene has more");
       }
-      testing::setLighting(s.lighting);
-      glEnable(GL_LIGHTING);
-      glShadeModel(s.shading == Shading::Flat ? GL_FLAT : GL_SMOOTH);
+      testing::setFixedFunction(s);
     }
     for (const Object& o : s.objects) {
       if (phong && o.colorMaterial.enabled) {
@@ -156,19 +154,9 @@ struct MesaRenderer::Impl {
       }
       GLuint texture = 0;
       if (o.texture) {
-        const Texture& t = *o.texture;
         glGenTextures(1, &texture);
         glBindTexture(GL_TEXTURE_2D, texture);
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, t.width, t.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                     t.texels.data());
-        const GLint filter = t.filter == TextureFilter::Nearest ? GL_NEAREST : GL_LINEAR;
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
-        auto wrap = [](TextureWrap w) {
-          return w == TextureWrap::Repeat ? GL_REPEAT : GL_CLAMP_TO_EDGE;
-        };
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap(t.wrapS));
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap(t.wrapT));
+        testing::setTextureImage(*o.texture);
       }
       textures.push_back(texture);
     }
@@ -259,26 +247,15 @@ struct MesaRenderer::Impl {
                             : o.texEnv == TexEnvMode::Replace ? 1
                                                               : 2);
       } else {
-        glDisable(GL_COLOR_MATERIAL);
-        testing::setMaterial(GL_FRONT, o.front);
-        testing::setMaterial(GL_BACK, o.back);
-        glColorMaterial(testing::glFace(o.colorMaterial.face),
-                        testing::glMode(o.colorMaterial.mode));
-        if (o.colorMaterial.enabled) glEnable(GL_COLOR_MATERIAL);
+        testing::setObjectMaterials(o);
       }
       if (textures[oi] != 0) {
         glBindTexture(GL_TEXTURE_2D, textures[oi]);
-        if (!phong) {
-          glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE,
-                    o.texEnv == TexEnvMode::Modulate  ? GL_MODULATE
-                    : o.texEnv == TexEnvMode::Replace ? GL_REPLACE
-                                                      : GL_DECAL);
-          glEnable(GL_TEXTURE_2D);
-        }
+        if (!phong) testing::enableTexturing(o.texEnv);
       } else if (!phong) {
         glDisable(GL_TEXTURE_2D);
       }
-      glLoadMatrixf(glm::value_ptr(scene.camera.viewFromWorld * o.worldFromObject));
+      testing::loadModelview(scene, o);
       const MeshBuffers& b = buffers.at(o.mesh.get());
       glBindBuffer(GL_ARRAY_BUFFER, b.positions);
       glVertexPointer(3, GL_FLOAT, 0, nullptr);

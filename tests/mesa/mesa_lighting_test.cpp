@@ -164,20 +164,7 @@ Case makeCase(const Config& cfg, Random& r) {
     l.setSpotDirection(dir, lightModelview);
 
     glLoadMatrixf(glm::value_ptr(lightModelview));
-    glLightfv(id, GL_AMBIENT, glm::value_ptr(l.ambient()));
-    glLightfv(id, GL_DIFFUSE, glm::value_ptr(l.diffuse()));
-    glLightfv(id, GL_SPECULAR, glm::value_ptr(l.specular()));
-    glLightfv(id, GL_POSITION, glm::value_ptr(p));
-    glLightfv(id, GL_SPOT_DIRECTION, glm::value_ptr(dir));
-    glLightf(id, GL_SPOT_CUTOFF, l.spotCutoff());
-    glLightf(id, GL_SPOT_EXPONENT, l.spotExponent());
-    glLightf(id, GL_CONSTANT_ATTENUATION, l.constantAttenuation());
-    glLightf(id, GL_LINEAR_ATTENUATION, l.linearAttenuation());
-    glLightf(id, GL_QUADRATIC_ATTENUATION, l.quadraticAttenuation());
-    if (l.enabled())
-      glEnable(id);
-    else
-      glDisable(id);
+    testing::setLight(id, l, p, dir);
   }
 
   s.front = randomMaterial(r);
@@ -190,11 +177,7 @@ Case makeCase(const Config& cfg, Random& r) {
   s.model.twoSide = cfg.twoSide;
   s.model.colorControl =
       cfg.separateSpecular ? ColorControl::SeparateSpecularColor : ColorControl::SingleColor;
-  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, glm::value_ptr(s.model.ambient()));
-  glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, cfg.localViewer);
-  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, cfg.twoSide);
-  glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL,
-                cfg.separateSpecular ? GL_SEPARATE_SPECULAR_COLOR : GL_SINGLE_COLOR);
+  testing::setLightModel(s.model);
 
   s.colorMaterial = {cfg.colorMaterial, cfg.cmFace, cfg.cmMode};
   glColorMaterial(glFace(cfg.cmFace), glMode(cfg.cmMode));

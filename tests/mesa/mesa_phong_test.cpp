@@ -176,7 +176,7 @@ Image renderWithMesa(const Scene& s) {
     uniform("colorMaterialFront", cm.enabled && cm.face != Face::Back);
     uniform("colorMaterialBack", cm.enabled && cm.face != Face::Front);
     uniform("colorMaterialMode", modeIndex(cm.mode));
-    glLoadMatrixf(glm::value_ptr(s.camera.viewFromWorld * o.worldFromObject));
+    testing::loadModelview(s, o);
     const Mesh& m = *o.mesh;
     glBegin(GL_TRIANGLES);
     for (const std::uint32_t i : m.indices) {

@@ -23,48 +23,23 @@
 namespace lightlab {
 namespace {
 
-using testing::glFace;
-using testing::glMode;
-using testing::setMaterial;
-
 // The same scene through OpenGL 1.x calls, as a student's program would draw it.
 Image renderWithMesa(const Scene& s) {
   testing::OsMesaContext context(s.width, s.height);
-  testing::setFrame(s);
-  testing::setLighting(s.lighting);
-  glEnable(GL_LIGHTING);
-  glShadeModel(s.shading == Shading::Flat ? GL_FLAT : GL_SMOOTH);
+  testing::setFixedFunction(s);
   std::vector<GLuint> textures(s.objects.size(), 0);
   glGenTextures(GLsizei(textures.size()), textures.data());
   for (std::size_t oi = 0; oi < s.objects.size(); ++oi) {
     const Object& o = s.objects[oi];
     if (o.texture) {
-      const Texture& t = *o.texture;
       glBindTexture(GL_TEXTURE_2D, textures[oi]);
-      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, t.width, t.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                   t.texels.data());
-      const GLint filter = t.filter == TextureFilter::Nearest ? GL_NEAREST : GL_LINEAR;
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
-      auto wrap = [](TextureWrap w) {
-        return w == TextureWrap::Repeat ? GL_REPEAT : GL_CLAMP_TO_EDGE;
-      };
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap(t.wrapS));
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap(t.wrapT));
-      glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE,
-                o.texEnv == TexEnvMode::Modulate  ? GL_MODULATE
-                : o.texEnv == TexEnvMode::Replace ? GL_REPLACE
-                                                  : GL_DECAL);
-      glEnable(GL_TEXTURE_2D);
+      testing::setTextureImage(*o.texture);
+      testing::enableTexturing(o.texEnv);
     } else {
       glDisable(GL_TEXTURE_2D);
     }
-    glDisable(GL_COLOR_MATERIAL);
-    setMaterial(GL_FRONT, o.front);
-    setMaterial(GL_BACK, o.back);
-    glColorMaterial(glFace(o.colorMaterial.face), glMode(o.colorMaterial.mode));
-    if (o.colorMaterial.enabled) glEnable(GL_COLOR_MATERIAL);
-    glLoadMatrixf(glm::value_ptr(s.camera.viewFromWorld * o.worldFromObject));
+    testing::setObjectMaterials(o);
+    testing::loadModelview(s, o);
     const Mesh& m = *o.mesh;
     glBegin(GL_TRIANGLES);
     for (std::size_t t = 0; t < m.indices.size(); t += 3) {
