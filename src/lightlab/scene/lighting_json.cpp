@@ -68,6 +68,18 @@ void readMaterial(const JsonReader& r, const Pointer& p, Material& m) {
   r.member(p, "shininess", [&](const Pointer& v) { m.setShininess(r.number(v)); });
 }
 
+void readFaceMaterials(const JsonReader& r, const Pointer& p, Material& front, Material& back,
+                       const MaterialReader& read) {
+  // "material" is glMaterial(GL_FRONT_AND_BACK, ...); front_ and back_material then change one
+  // face each, as later glMaterial(GL_FRONT / GL_BACK, ...) calls would.
+  r.member(p, "material", [&](const Pointer& v) {
+    read(v, front);
+    back = front;
+  });
+  r.member(p, "front_material", [&](const Pointer& v) { read(v, front); });
+  r.member(p, "back_material", [&](const Pointer& v) { read(v, back); });
+}
+
 void readColorMaterial(const JsonReader& r, const Pointer& p, ColorMaterial& cm) {
   r.expectObject(p, kColorMaterialKeys);
   cm.enabled = true;  // listing it enables it, like a light
@@ -216,14 +228,8 @@ LightingDocument readDocument(const JsonReader& r) {
 
   LightingState& s = doc.state;
   r.member(root, "light_model", [&](const Pointer& v) { readLightModel(r, v, s.model); });
-  // "material" is glMaterial(GL_FRONT_AND_BACK, ...); front_ and back_material then change one
-  // face each, as later glMaterial(GL_FRONT / GL_BACK, ...) calls would.
-  r.member(root, "material", [&](const Pointer& v) {
-    readMaterial(r, v, s.front);
-    s.back = s.front;
-  });
-  r.member(root, "front_material", [&](const Pointer& v) { readMaterial(r, v, s.front); });
-  r.member(root, "back_material", [&](const Pointer& v) { readMaterial(r, v, s.back); });
+  readFaceMaterials(r, root, s.front, s.back,
+                    [&](const Pointer& v, Material& m) { readMaterial(r, v, m); });
   r.member(root, "color_material",
            [&](const Pointer& v) { readColorMaterial(r, v, s.colorMaterial); });
 

@@ -111,6 +111,13 @@ void readLightModel(const JsonReader& r, const JsonReader::Pointer& p, LightMode
 /// Applies the material keys given at p on top of m, as glMaterial calls change only what they
 /// name.
 void readMaterial(const JsonReader& r, const JsonReader::Pointer& p, Material& m);
+/// Reads one material value at a pointer into a material (readMaterial, or the scene format's
+/// names and objects).
+using MaterialReader = std::function<void(const JsonReader::Pointer&, Material&)>;
+/// The members "material" (both faces, as glMaterial(GL_FRONT_AND_BACK, ...)), then
+/// "front_material" and "back_material" (one face each) of the object at p, each read by `read`.
+void readFaceMaterials(const JsonReader& r, const JsonReader::Pointer& p, Material& front,
+                       Material& back, const MaterialReader& read);
 /// glColorMaterial state at p; listing the object enables it unless "enabled": false.
 void readColorMaterial(const JsonReader& r, const JsonReader::Pointer& p, ColorMaterial& cm);
 /// worldFromObject: 16 numbers (column-major), or {"translate", "rotate", "scale"} composed as

@@ -127,6 +127,21 @@ void expectKeys(const JsonReader& r, const Pointer& p, std::span<const std::stri
   r.expectObject(p, allowed);
 }
 
+// Whether the object at p gives key `a`: it must give exactly one of `a` and `b`, which
+// `expected` describes for the message when neither is given.
+bool eitherKey(const JsonReader& r, const Pointer& p, std::string_view a, std::string_view b,
+               std::string_view expected) {
+  const bool hasA = r.has(p, a);
+  if (hasA && r.has(p, b)) {
+    r.failKey(p / str(b), fmt::format("{} takes either \"{}\" or \"{}\", not both",
+                                      JsonReader::describe(p), a, b));
+  }
+  if (!hasA && !r.has(p, b)) {
+    r.failValue(p, fmt::format("missing key \"{}\" or \"{}\" (expected {})", a, b, expected));
+  }
+  return hasA;
+}
+
 // An integer in [lo, hi], given as a JSON number with no fractional part.
 int integer(const JsonReader& r, const Pointer& p, int lo, int hi) {
   const float f = r.number(p);
@@ -293,14 +308,7 @@ Texture checkerFromSource(const TextureSource& src) {
 void readTexture(Context& ctx, const Pointer& p, Object& o) {
   const JsonReader& r = ctx.r;
   expectKeys(r, p, kTextureKeys);
-  const bool checker = r.has(p, "checker");
-  if (checker && r.has(p, "file")) {
-    r.failKey(p / "file", fmt::format("{} takes either \"checker\" or \"file\", not both",
-                                      JsonReader::describe(p)));
-  }
-  if (!checker && !r.has(p, "file")) {
-    r.failValue(p, "missing key \"checker\" or \"file\" (expected a checker object or a PNG path)");
-  }
+  const bool checker = eitherKey(r, p, "checker", "file", "a checker object or a PNG path");
   TextureSource src;
   Texture t;
   if (checker) {
@@ -351,14 +359,7 @@ void readTexture(Context& ctx, const Pointer& p, Object& o) {
 void readObject(Context& ctx, const Pointer& p, Scene& scene) {
   const JsonReader& r = ctx.r;
   expectKeys(r, p, kObjectKeys);
-  const bool isShape = r.has(p, "shape");
-  if (isShape && r.has(p, "model")) {
-    r.failKey(p / "model", fmt::format("{} takes either \"shape\" or \"model\", not both",
-                                       JsonReader::describe(p)));
-  }
-  if (!isShape && !r.has(p, "model")) {
-    r.failValue(p, "missing key \"shape\" or \"model\" (expected a shape name or a model path)");
-  }
+  const bool isShape = eitherKey(r, p, "shape", "model", "a shape name or a model path");
   if (!isShape && r.has(p, "params")) {
     r.failKey(p / "params",
               fmt::format("\"params\" in {} applies only with \"shape\"", JsonReader::describe(p)));
@@ -369,14 +370,8 @@ void readObject(Context& ctx, const Pointer& p, Scene& scene) {
   r.member(p, "name", [&](const Pointer& v) { o.name = r.string(v); });
   glm::mat4 transform(1.0f);
   r.member(p, "transform", [&](const Pointer& v) { transform = readTransform(r, v); });
-  // "material" is glMaterial(GL_FRONT_AND_BACK, ...); front_ and back_material then change one
-  // face each, as the lighting format's keys do.
-  r.member(p, "material", [&](const Pointer& v) {
-    readMaterialRef(ctx, v, o.front);
-    o.back = o.front;
-  });
-  r.member(p, "front_material", [&](const Pointer& v) { readMaterialRef(ctx, v, o.front); });
-  r.member(p, "back_material", [&](const Pointer& v) { readMaterialRef(ctx, v, o.back); });
+  readFaceMaterials(r, p, o.front, o.back,
+                    [&](const Pointer& v, Material& m) { readMaterialRef(ctx, v, m); });
   r.member(p, "color_material",
            [&](const Pointer& v) { readColorMaterial(r, v, o.colorMaterial); });
   r.member(p, "color", [&](const Pointer& v) { o.color = r.color(v); });
