@@ -291,45 +291,85 @@ class Writer {
   }
 
   // glMatrixMode(GL_MODELVIEW) … the view transform with each light's GL_POSITION and
-  // GL_SPOT_DIRECTION where its placement stands.
+  // GL_SPOT_DIRECTION where its placement stands: eye-space lights before the view, world-space
+  // ones after it, object-space ones after their object's model transform.
   void viewAndLightPositions() {
-    const Scene& s = scene_;
-    const bool all = options_.allParameters;
-    std::vector<ResolvedPlacement> placements;
-    for (std::size_t i = 0; i < s.lighting.lights.size() && i < kMaxGlLights; ++i) {
-      placements.push_back(resolvePlacement(s, i));
+    placements_.clear();
+    for (std::size_t i = 0; i < scene_.lighting.lights.size() && i < kMaxGlLights; ++i) {
+      placements_.push_back(resolvePlacement(scene_, i));
     }
-    auto positionCalls = [&](std::size_t i) {
-      const Light& l = s.lighting.lights[i];
-      const ResolvedPlacement& p = placements[i];
-      const Light d = Light::makeDefault(int(i));
-      const bool eyeDefault = p.space == LightSpace::Eye;
-      if (all || !eyeDefault || p.position != d.position()) {
-        line(fmt::format("glLightfv(GL_LIGHT{}, GL_POSITION, {});{}", i,
-                         floatArray(fmt::format("light{}_position", i), &p.position[0], 4),
-                         p.position.w == 0.0f ? " /* w = 0: a direction */" : ""));
-      }
-      if (all || (l.isSpot() && (!eyeDefault || p.spotDirection != d.spotDirection()))) {
-        line(fmt::format(
-            "glLightfv(GL_LIGHT{}, GL_SPOT_DIRECTION, {});", i,
-            floatArray(fmt::format("light{}_spot_direction", i), &p.spotDirection[0], 3)));
-      }
-    };
-    auto enabledIn = [&](LightSpace space) {
-      std::vector<std::size_t> v;
-      for (std::size_t i = 0; i < placements.size(); ++i) {
-        if (s.lighting.lights[i].enabled() && placements[i].space == space) v.push_back(i);
-      }
-      return v;
-    };
-
     line("glMatrixMode(GL_MODELVIEW);");
     line("glLoadIdentity();");
+    eyeLightPositions();
+    viewTransform();
+    worldLightPositions();
+    objectLightPositions();
+  }
+
+  // glMaterialfv / glColorMaterial for object `oi`, given the state the earlier objects left.
+  void materialCalls(std::size_t oi, const std::string& name) {
+    const Object& o = scene_.objects[oi];
+    const ColorMaterial& cm = o.colorMaterial;
+    const bool sameColorMaterial = cm.face == colorMaterial_.face && cm.mode == colorMaterial_.mode;
+    if (colorMaterial_.enabled && (!cm.enabled || !sameColorMaterial)) {
+      line("glDisable(GL_COLOR_MATERIAL);");
+      colorMaterial_.enabled = false;
+    }
+    materialParam(
+        o, name, "GL_AMBIENT", "ambient", [](const Material& m) { return m.ambient(); },
+        [](TrackedMaterial & t) -> auto& { return t.ambient; });
+    materialParam(
+        o, name, "GL_DIFFUSE", "diffuse", [](const Material& m) { return m.diffuse(); },
+        [](TrackedMaterial & t) -> auto& { return t.diffuse; });
+    materialParam(
+        o, name, "GL_SPECULAR", "specular", [](const Material& m) { return m.specular(); },
+        [](TrackedMaterial & t) -> auto& { return t.specular; });
+    materialParam(
+        o, name, "GL_EMISSION", "emission", [](const Material& m) { return m.emission(); },
+        [](TrackedMaterial & t) -> auto& { return t.emission; });
+    materialParam(
+        o, name, "GL_SHININESS", "shininess", [](const Material& m) { return m.shininess(); },
+        [](TrackedMaterial & t) -> auto& { return t.shininess; });
+    if (cm.enabled) colorMaterialCalls(o, sameColorMaterial);
+  }
+
+ private:
+  // Light i's GL_POSITION and GL_SPOT_DIRECTION calls, in its placement's space; nothing for
+  // values GL's defaults already give.
+  void positionCalls(std::size_t i) {
+    const bool all = options_.allParameters;
+    const Light& l = scene_.lighting.lights[i];
+    const ResolvedPlacement& p = placements_[i];
+    const Light d = Light::makeDefault(int(i));
+    const bool eyeDefault = p.space == LightSpace::Eye;
+    if (all || !eyeDefault || p.position != d.position()) {
+      line(fmt::format("glLightfv(GL_LIGHT{}, GL_POSITION, {});{}", i,
+                       floatArray(fmt::format("light{}_position", i), &p.position[0], 4),
+                       p.position.w == 0.0f ? " /* w = 0: a direction */" : ""));
+    }
+    if (all || (l.isSpot() && (!eyeDefault || p.spotDirection != d.spotDirection()))) {
+      line(fmt::format(
+          "glLightfv(GL_LIGHT{}, GL_SPOT_DIRECTION, {});", i,
+          floatArray(fmt::format("light{}_spot_direction", i), &p.spotDirection[0], 3)));
+    }
+  }
+
+  // The enabled lights placed in `space`, in GL_LIGHTi order.
+  std::vector<std::size_t> enabledIn(LightSpace space) const {
+    std::vector<std::size_t> v;
+    for (std::size_t i = 0; i < placements_.size(); ++i) {
+      if (scene_.lighting.lights[i].enabled() && placements_[i].space == space) v.push_back(i);
+    }
+    return v;
+  }
+
+  // Eye-space lights, under the identity modelview, each with a comment saying why.
+  void eyeLightPositions() {
     for (const std::size_t i : enabledIn(LightSpace::Eye)) {
       const std::size_t at = code.size();
       positionCalls(i);
       if (code.size() == at) continue;
-      const ResolvedPlacement& p = placements[i];
+      const ResolvedPlacement& p = placements_[i];
       const std::string why =
           p.stale   ? "its placement is out of date: eye space, as stored"
           : p.given ? "eye space: set before the view transform, it moves with the camera"
@@ -337,16 +377,19 @@ class Writer {
       code.insert(at, indent_ + fmt::format("/* GL_LIGHT{}: {} */\n", i, why));
     }
     for (const std::size_t i : enabledIn(LightSpace::Eye)) {
-      if (placements[i].given && !all &&
-          placements[i].position == Light::makeDefault(int(i)).position()) {
+      if (placements_[i].given && !options_.allParameters &&
+          placements_[i].position == Light::makeDefault(int(i)).position()) {
         line(
             fmt::format("/* GL_LIGHT{}: eye space at its default (0, 0, 1, 0): a light from the "
                         "viewer, moving with the camera */",
                         i));
       }
     }
+  }
 
-    const Camera& cam = s.camera;
+  // gluLookAt where it gives the camera's view (and GLU is wanted), else glMultMatrixf.
+  void viewTransform() {
+    const Camera& cam = scene_.camera;
     std::string gluCall;
     if (cam.lookAt) {
       const Camera::LookAt& la = *cam.lookAt;
@@ -365,19 +408,25 @@ class Writer {
           lookAtGivesView(cam) ? "= " + gluCall + ", as the renderer computes it"
                                : std::string("the camera's view matrix, column-major")));
     }
+  }
 
+  // World-space lights, after the view transform.
+  void worldLightPositions() {
     const std::vector<std::size_t> world = enabledIn(LightSpace::World);
-    if (!world.empty()) {
-      std::string names;
-      for (const std::size_t i : world)
-        names += fmt::format("{}GL_LIGHT{}", names.empty() ? "" : ", ", i);
-      line(fmt::format("/* {}: world space: set after the view transform, {} in the scene */",
-                       names, world.size() == 1 ? "it stays" : "they stay"));
-      for (const std::size_t i : world) positionCalls(i);
-    }
+    if (world.empty()) return;
+    std::string names;
+    for (const std::size_t i : world)
+      names += fmt::format("{}GL_LIGHT{}", names.empty() ? "" : ", ", i);
+    line(fmt::format("/* {}: world space: set after the view transform, {} in the scene */", names,
+                     world.size() == 1 ? "it stays" : "they stay"));
+    for (const std::size_t i : world) positionCalls(i);
+  }
+
+  // Object-space lights, each after its object's model transform.
+  void objectLightPositions() {
     for (const std::size_t i : enabledIn(LightSpace::Object)) {
-      const std::size_t oi = placements[i].object;
-      const Object& o = s.objects[oi];
+      const std::size_t oi = placements_[i].object;
+      const Object& o = scene_.objects[oi];
       line(fmt::format(
           "/* GL_LIGHT{}: object space of {}: set after its model transform, it rides "
           "with it.",
@@ -391,107 +440,86 @@ class Writer {
     }
   }
 
-  // glMaterialfv / glColorMaterial for object `oi`, given the state the earlier objects left.
-  void materialCalls(std::size_t oi, const std::string& name) {
-    const Scene& s = scene_;
-    const Object& o = s.objects[oi];
+  // One material parameter of object o, for the faces where it differs from what GL holds.
+  template <typename Get, typename Tracked>
+  void materialParam(const Object& o, const std::string& name, const char* pname,
+                     const char* suffix, Get get, Tracked tracked) {
     const bool all = options_.allParameters;
-    const bool twoSide = s.lighting.model.twoSide;
-    const ColorMaterial& cm = o.colorMaterial;
-    const bool sameColorMaterial = cm.face == colorMaterial_.face && cm.mode == colorMaterial_.mode;
-    if (colorMaterial_.enabled && (!cm.enabled || !sameColorMaterial)) {
-      line("glDisable(GL_COLOR_MATERIAL);");
-      colorMaterial_.enabled = false;
-    }
-    auto param = [&](const char* pname, const char* suffix, auto get, auto tracked) {
-      const auto fv = get(o.front);
-      const auto bv = get(o.back);
-      auto& fcur = tracked(front_);
-      auto& bcur = tracked(back_);
-      bool needFront = all || !fcur || *fcur != fv;
-      // Without two-sided lighting the back material is never read: it is set only where the
-      // scene gives both faces the same value (the scene file's "material", GL_FRONT_AND_BACK).
-      bool needBack = twoSide && (all || !bcur || *bcur != bv);
-      if (!twoSide && needFront && fv == bv) needBack = true;
-      auto emit = [&](const char* face, const std::string& arrayName, const auto& v) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(v)>, float>) {
-          line(fmt::format("glMaterialf({}, {}, {});", face, pname, cFloat(v)));
-        } else {
-          line(fmt::format("glMaterialfv({}, {}, {});", face, pname,
-                           floatArray(arrayName, &v[0], 4)));
-        }
-      };
-      if (needFront && needBack && fv == bv) {
-        emit("GL_FRONT_AND_BACK", fmt::format("{}_{}", name, suffix), fv);
-        fcur = fv;
-        bcur = bv;
-        return;
-      }
-      if (needFront) {
-        emit("GL_FRONT", fmt::format("{}_front_{}", name, suffix), fv);
-        fcur = fv;
-      }
-      if (needBack) {
-        emit("GL_BACK", fmt::format("{}_back_{}", name, suffix), bv);
-        bcur = bv;
+    const bool twoSide = scene_.lighting.model.twoSide;
+    const auto fv = get(o.front);
+    const auto bv = get(o.back);
+    auto& fcur = tracked(front_);
+    auto& bcur = tracked(back_);
+    bool needFront = all || !fcur || *fcur != fv;
+    // Without two-sided lighting the back material is never read: it is set only where the
+    // scene gives both faces the same value (the scene file's "material", GL_FRONT_AND_BACK).
+    bool needBack = twoSide && (all || !bcur || *bcur != bv);
+    if (!twoSide && needFront && fv == bv) needBack = true;
+    auto emit = [&](const char* face, const std::string& arrayName, const auto& v) {
+      if constexpr (std::is_same_v<std::decay_t<decltype(v)>, float>) {
+        line(fmt::format("glMaterialf({}, {}, {});", face, pname, cFloat(v)));
+      } else {
+        line(
+            fmt::format("glMaterialfv({}, {}, {});", face, pname, floatArray(arrayName, &v[0], 4)));
       }
     };
-    param(
-        "GL_AMBIENT", "ambient", [](const Material& m) { return m.ambient(); },
-        [](TrackedMaterial & t) -> auto& { return t.ambient; });
-    param(
-        "GL_DIFFUSE", "diffuse", [](const Material& m) { return m.diffuse(); },
-        [](TrackedMaterial & t) -> auto& { return t.diffuse; });
-    param(
-        "GL_SPECULAR", "specular", [](const Material& m) { return m.specular(); },
-        [](TrackedMaterial & t) -> auto& { return t.specular; });
-    param(
-        "GL_EMISSION", "emission", [](const Material& m) { return m.emission(); },
-        [](TrackedMaterial & t) -> auto& { return t.emission; });
-    param(
-        "GL_SHININESS", "shininess", [](const Material& m) { return m.shininess(); },
-        [](TrackedMaterial & t) -> auto& { return t.shininess; });
+    if (needFront && needBack && fv == bv) {
+      emit("GL_FRONT_AND_BACK", fmt::format("{}_{}", name, suffix), fv);
+      fcur = fv;
+      bcur = bv;
+      return;
+    }
+    if (needFront) {
+      emit("GL_FRONT", fmt::format("{}_front_{}", name, suffix), fv);
+      fcur = fv;
+    }
+    if (needBack) {
+      emit("GL_BACK", fmt::format("{}_back_{}", name, suffix), bv);
+      bcur = bv;
+    }
+  }
 
-    if (cm.enabled) {
-      if (all || !sameColorMaterial) {
-        line(fmt::format("glColorMaterial({}, {});", faceName(cm.face),
-                         colorMaterialModeName(cm.mode)));
-      }
-      if (!colorMaterial_.enabled) line("glEnable(GL_COLOR_MATERIAL);");
-      if (o.mesh && o.mesh->colors.empty()) {
-        line(fmt::format("glColor4f({}); /* glColorMaterial takes the current colour */",
-                         vecText(&o.color[0], 4)));
-      } else {
-        line("/* the per-vertex colours (glColorPointer) feed glColorMaterial */");
-      }
-      colorMaterial_ = cm;
-      // Drawing writes the vertex colours into the tracked parameters: unknown afterwards.
-      for (TrackedMaterial* t : {&front_, &back_}) {
-        const bool side = (t == &front_) ? cm.face != Face::Back : cm.face != Face::Front;
-        if (!side) continue;
-        switch (cm.mode) {
-          case ColorMaterialMode::Emission:
-            t->emission.reset();
-            break;
-          case ColorMaterialMode::Ambient:
-            t->ambient.reset();
-            break;
-          case ColorMaterialMode::Diffuse:
-            t->diffuse.reset();
-            break;
-          case ColorMaterialMode::Specular:
-            t->specular.reset();
-            break;
-          case ColorMaterialMode::AmbientAndDiffuse:
-            t->ambient.reset();
-            t->diffuse.reset();
-            break;
-        }
+  // glColorMaterial and its enable for object o, whose colour material is enabled; the current
+  // colour it takes when the mesh has none.
+  void colorMaterialCalls(const Object& o, bool sameColorMaterial) {
+    const ColorMaterial& cm = o.colorMaterial;
+    if (options_.allParameters || !sameColorMaterial) {
+      line(fmt::format("glColorMaterial({}, {});", faceName(cm.face),
+                       colorMaterialModeName(cm.mode)));
+    }
+    if (!colorMaterial_.enabled) line("glEnable(GL_COLOR_MATERIAL);");
+    if (o.mesh && o.mesh->colors.empty()) {
+      line(fmt::format("glColor4f({}); /* glColorMaterial takes the current colour */",
+                       vecText(&o.color[0], 4)));
+    } else {
+      line("/* the per-vertex colours (glColorPointer) feed glColorMaterial */");
+    }
+    colorMaterial_ = cm;
+    // Drawing writes the vertex colours into the tracked parameters: unknown afterwards.
+    for (TrackedMaterial* t : {&front_, &back_}) {
+      const bool side = (t == &front_) ? cm.face != Face::Back : cm.face != Face::Front;
+      if (!side) continue;
+      switch (cm.mode) {
+        case ColorMaterialMode::Emission:
+          t->emission.reset();
+          break;
+        case ColorMaterialMode::Ambient:
+          t->ambient.reset();
+          break;
+        case ColorMaterialMode::Diffuse:
+          t->diffuse.reset();
+          break;
+        case ColorMaterialMode::Specular:
+          t->specular.reset();
+          break;
+        case ColorMaterialMode::AmbientAndDiffuse:
+          t->ambient.reset();
+          t->diffuse.reset();
+          break;
       }
     }
   }
 
- private:
   const Scene& scene_;
   const CallOptions& options_;
   std::vector<std::string> objectIds_;
@@ -500,6 +528,7 @@ class Writer {
   TrackedMaterial front_;
   TrackedMaterial back_;
   ColorMaterial colorMaterial_;  // GL's default: disabled, GL_FRONT_AND_BACK, AMBIENT_AND_DIFFUSE
+  std::vector<ResolvedPlacement> placements_;  // GL_LIGHT0..7's, for viewAndLightPositions
 };
 
 std::string objectLabel(const Object& o, std::size_t oi) {
