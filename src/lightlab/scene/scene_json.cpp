@@ -28,7 +28,6 @@ using json = nlohmann::json;
 using Pointer = JsonReader::Pointer;
 
 constexpr std::string_view kXyz = "an array of 3 numbers [x, y, z]";
-constexpr std::string_view kPosition = "an array of 4 numbers [x, y, z, w] (w = 0: directional)";
 constexpr int kMaxSize = 16384;
 // GL_MAX_LIGHTS is at least 8 in every OpenGL; the state always holds that many.
 constexpr std::size_t kMinLights = 8;
