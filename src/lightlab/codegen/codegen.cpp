@@ -291,45 +291,85 @@ class Writer {
   }
 
   // glMatrixMode(GL_MODELVIEW) … the view transform with each light's GL_POSITION and
-  // GL_SPOT_DIRECTION where its placement stands.
+  // GL_SPOT_DIRECTION where its placement stands: eye-space lights before the view, world-space
+  // ones after it, object-space ones after their object's model transform.
   void viewAndLightPositions() {
-    const Scene& s = scene_;
-    const bool all = options_.allParameters;
-    std::vector<ResolvedPlacement> placements;
-    for (std::size_t i = 0; i < s.lighting.lights.size() && i < kMaxGlLights; ++i) {
-      placements.push_back(resolvePlacement(s, i));
+    placements_.clear();
+    for (std::size_t i = 0; i < scene_.lighting.lights.size() && i < kMaxGlLights; ++i) {
+      placements_.push_back(resolvePlacement(scene_, i));
     }
-    auto positionCalls = [&](std::size_t i) {
-      const Light& l = s.lighting.lights[i];
-      const ResolvedPlacement& p = placements[i];
-      const Light d = Light::makeDefault(int(i));
-      const bool eyeDefault = p.space == LightSpace::Eye;
-      if (all || !eyeDefault || p.position != d.position()) {
-        line(fmt::format("glLightfv(GL_LIGHT{}, GL_POSITION, {});{}", i,
-                         floatArray(fmt::format("light{}_position", i), &p.position[0], 4),
-                         p.position.w == 0.0f ? " /* w = 0: a direction */" : ""));
-      }
-      if (all || (l.isSpot() && (!eyeDefault || p.spotDirection != d.spotDirection()))) {
-        line(fmt::format(
-            "glLightfv(GL_LIGHT{}, GL_SPOT_DIRECTION, {});", i,
-            floatArray(fmt::format("light{}_spot_direction", i), &p.spotDirection[0], 3)));
-      }
-    };
-    auto enabledIn = [&](LightSpace space) {
-      std::vector<std::size_t> v;
-      for (std::size_t i = 0; i < placements.size(); ++i) {
-        if (s.lighting.lights[i].enabled() && placements[i].space == space) v.push_back(i);
-      }
-      return v;
-    };
-
     line("glMatrixMode(GL_MODELVIEW);");
     line("glLoadIdentity();");
+    eyeLightPositions();
+    viewTransform();
+    worldLightPositions();
+    objectLightPositions();
+  }
+
+  // glMaterialfv / glColorMaterial for object `oi`, given the state the earlier objects left.
+  void materialCalls(std::size_t oi, const std::string& name) {
+    const Object& o = scene_.objects[oi];
+    const ColorMaterial& cm = o.colorMaterial;
+    const bool sameColorMaterial = cm.face == colorMaterial_.face && cm.mode == colorMaterial_.mode;
+    if (colorMaterial_.enabled && (!cm.enabled || !sameColorMaterial)) {
+      line("glDisable(GL_COLOR_MATERIAL);");
+      colorMaterial_.enabled = false;
+    }
+    materialParam(
+        o, name, "GL_AMBIENT", "ambient", [](const Material& m) { return m.ambient(); },
+        [](TrackedMaterial & t) -> auto& { return t.ambient; });
+    materialParam(
+        o, name, "GL_DIFFUSE", "diffuse", [](const Material& m) { return m.diffuse(); },
+        [](TrackedMaterial & t) -> auto& { return t.diffuse; });
+    materialParam(
+        o, name, "GL_SPECULAR", "specular", [](const Material& m) { return m.specular(); },
+        [](TrackedMaterial & t) -> auto& { return t.specular; });
+    materialParam(
+        o, name, "GL_EMISSION", "emission", [](const Material& m) { return m.emission(); },
+        [](TrackedMaterial & t) -> auto& { return t.emission; });
+    materialParam(
+        o, name, "GL_SHININESS", "shininess", [](const Material& m) { return m.shininess(); },
+        [](TrackedMaterial & t) -> auto& { return t.shininess; });
+    if (cm.enabled) colorMaterialCalls(o, sameColorMaterial);
+  }
+
+ private:
+  // Light i's GL_POSITION and GL_SPOT_DIRECTION calls, in its placement's space; nothing for
+  // values GL's defaults already give.
+  void positionCalls(std::size_t i) {
+    const bool all = options_.allParameters;
+    const Light& l = scene_.lighting.lights[i];
+    const ResolvedPlacement& p = placements_[i];
+    const Light d = Light::makeDefault(int(i));
+    const bool eyeDefault = p.space == LightSpace::Eye;
+    if (all || !eyeDefault || p.position != d.position()) {
+      line(fmt::format("glLightfv(GL_LIGHT{}, GL_POSITION, {});{}", i,
+                       floatArray(fmt::format("light{}_position", i), &p.position[0], 4),
+                       p.position.w == 0.0f ? " /* w = 0: a direction */" : ""));
+    }
+    if (all || (l.isSpot() && (!eyeDefault || p.spotDirection != d.spotDirection()))) {
+      line(fmt::format(
+          "glLightfv(GL_LIGHT{}, GL_SPOT_DIRECTION, {});", i,
+          floatArray(fmt::format("light{}_spot_direction", i), &p.spotDirection[0], 3)));
+    }
+  }
+
+  // The enabled lights placed in `space`, in GL_LIGHTi order.
+  std::vector<std::size_t> enabledIn(LightSpace space) const {
+    std::vector<std::size_t> v;
+    for (std::size_t i = 0; i < placements_.size(); ++i) {
+      if (scene_.lighting.lights[i].enabled() && placements_[i].space == space) v.push_back(i);
+    }
+    return v;
+  }
+
+  // Eye-space lights, under the identity modelview, each with a comment saying why.
+  void eyeLightPositions() {
     for (const std::size_t i : enabledIn(LightSpace::Eye)) {
       const std::size_t at = code.size();
       positionCalls(i);
       if (code.size() == at) continue;
-      const ResolvedPlacement& p = placements[i];
+      const ResolvedPlacement& p = placements_[i];
       const std::string why =
           p.stale   ? "its placement is out of date: eye space, as stored"
           : p.given ? "eye space: set before the view transform, it moves with the camera"
@@ -337,16 +377,19 @@ class Writer {
       code.insert(at, indent_ + fmt::format("/* GL_LIGHT{}: {} */\n", i, why));
     }
     for (const std::size_t i : enabledIn(LightSpace::Eye)) {
-      if (placements[i].given && !all &&
-          placements[i].position == Light::makeDefault(int(i)).position()) {
+      if (placements_[i].given && !options_.allParameters &&
+          placements_[i].position == Light::makeDefault(int(i)).position()) {
         line(
             fmt::format("/* GL_LIGHT{}: eye space at its default (0, 0, 1, 0): a light from the "
                         "viewer, moving with the camera */",
                         i));
       }
     }
+  }
 
-    const Camera& cam = s.camera;
+  // gluLookAt where it gives the camera's view (and GLU is wanted), else glMultMatrixf.
+  void viewTransform() {
+    const Camera& cam = scene_.camera;
     std::string gluCall;
     if (cam.lookAt) {
       const Camera::LookAt& la = *cam.lookAt;
@@ -365,19 +408,25 @@ class Writer {
           lookAtGivesView(cam) ? "= " + gluCall + ", as the renderer computes it"
                                : std::string("the camera's view matrix, column-major")));
     }
+  }
 
+  // World-space lights, after the view transform.
+  void worldLightPositions() {
     const std::vector<std::size_t> world = enabledIn(LightSpace::World);
-    if (!world.empty()) {
-      std::string names;
-      for (const std::size_t i : world)
-        names += fmt::format("{}GL_LIGHT{}", names.empty() ? "" : ", ", i);
-      line(fmt::format("/* {}: world space: set after the view transform, {} in the scene */",
-                       names, world.size() == 1 ? "it stays" : "they stay"));
-      for (const std::size_t i : world) positionCalls(i);
-    }
+    if (world.empty()) return;
+    std::string names;
+    for (const std::size_t i : world)
+      names += fmt::format("{}GL_LIGHT{}", names.empty() ? "" : ", ", i);
+    line(fmt::format("/* {}: world space: set after the view transform, {} in the scene */", names,
+                     world.size() == 1 ? "it stays" : "they stay"));
+    for (const std::size_t i : world) positionCalls(i);
+  }
+
+  // Object-space lights, each after its object's model transform.
+  void objectLightPositions() {
     for (const std::size_t i : enabledIn(LightSpace::Object)) {
-      const std::size_t oi = placements[i].object;
-      const Object& o = s.objects[oi];
+      const std::size_t oi = placements_[i].object;
+      const Object& o = scene_.objects[oi];
       line(fmt::format(
           "/* GL_LIGHT{}: object space of {}: set after its model transform, it rides "
           "with it.",
@@ -391,107 +440,86 @@ class Writer {
     }
   }
 
-  // glMaterialfv / glColorMaterial for object `oi`, given the state the earlier objects left.
-  void materialCalls(std::size_t oi, const std::string& name) {
-    const Scene& s = scene_;
-    const Object& o = s.objects[oi];
+  // One material parameter of object o, for the faces where it differs from what GL holds.
+  template <typename Get, typename Tracked>
+  void materialParam(const Object& o, const std::string& name, const char* pname,
+                     const char* suffix, Get get, Tracked tracked) {
     const bool all = options_.allParameters;
-    const bool twoSide = s.lighting.model.twoSide;
-    const ColorMaterial& cm = o.colorMaterial;
-    const bool sameColorMaterial = cm.face == colorMaterial_.face && cm.mode == colorMaterial_.mode;
-    if (colorMaterial_.enabled && (!cm.enabled || !sameColorMaterial)) {
-      line("glDisable(GL_COLOR_MATERIAL);");
-      colorMaterial_.enabled = false;
-    }
-    auto param = [&](const char* pname, const char* suffix, auto get, auto tracked) {
-      const auto fv = get(o.front);
-      const auto bv = get(o.back);
-      auto& fcur = tracked(front_);
-      auto& bcur = tracked(back_);
-      bool needFront = all || !fcur || *fcur != fv;
-      // Without two-sided lighting the back material is never read: it is set only where the
-      // scene gives both faces the same value (the scene file's "material", GL_FRONT_AND_BACK).
-      bool needBack = twoSide && (all || !bcur || *bcur != bv);
-      if (!twoSide && needFront && fv == bv) needBack = true;
-      auto emit = [&](const char* face, const std::string& arrayName, const auto& v) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(v)>, float>) {
-          line(fmt::format("glMaterialf({}, {}, {});", face, pname, cFloat(v)));
-        } else {
-          line(fmt::format("glMaterialfv({}, {}, {});", face, pname,
-                           floatArray(arrayName, &v[0], 4)));
-        }
-      };
-      if (needFront && needBack && fv == bv) {
-        emit("GL_FRONT_AND_BACK", fmt::format("{}_{}", name, suffix), fv);
-        fcur = fv;
-        bcur = bv;
-        return;
-      }
-      if (needFront) {
-        emit("GL_FRONT", fmt::format("{}_front_{}", name, suffix), fv);
-        fcur = fv;
-      }
-      if (needBack) {
-        emit("GL_BACK", fmt::format("{}_back_{}", name, suffix), bv);
-        bcur = bv;
+    const bool twoSide = scene_.lighting.model.twoSide;
+    const auto fv = get(o.front);
+    const auto bv = get(o.back);
+    auto& fcur = tracked(front_);
+    auto& bcur = tracked(back_);
+    bool needFront = all || !fcur || *fcur != fv;
+    // Without two-sided lighting the back material is never read: it is set only where the
+    // scene gives both faces the same value (the scene file's "material", GL_FRONT_AND_BACK).
+    bool needBack = twoSide && (all || !bcur || *bcur != bv);
+    if (!twoSide && needFront && fv == bv) needBack = true;
+    auto emit = [&](const char* face, const std::string& arrayName, const auto& v) {
+      if constexpr (std::is_same_v<std::decay_t<decltype(v)>, float>) {
+        line(fmt::format("glMaterialf({}, {}, {});", face, pname, cFloat(v)));
+      } else {
+        line(
+            fmt::format("glMaterialfv({}, {}, {});", face, pname, floatArray(arrayName, &v[0], 4)));
       }
     };
-    param(
-        "GL_AMBIENT", "ambient", [](const Material& m) { return m.ambient(); },
-        [](TrackedMaterial & t) -> auto& { return t.ambient; });
-    param(
-        "GL_DIFFUSE", "diffuse", [](const Material& m) { return m.diffuse(); },
-        [](TrackedMaterial & t) -> auto& { return t.diffuse; });
-    param(
-        "GL_SPECULAR", "specular", [](const Material& m) { return m.specular(); },
-        [](TrackedMaterial & t) -> auto& { return t.specular; });
-    param(
-        "GL_EMISSION", "emission", [](const Material& m) { return m.emission(); },
-        [](TrackedMaterial & t) -> auto& { return t.emission; });
-    param(
-        "GL_SHININESS", "shininess", [](const Material& m) { return m.shininess(); },
-        [](TrackedMaterial & t) -> auto& { return t.shininess; });
+    if (needFront && needBack && fv == bv) {
+      emit("GL_FRONT_AND_BACK", fmt::format("{}_{}", name, suffix), fv);
+      fcur = fv;
+      bcur = bv;
+      return;
+    }
+    if (needFront) {
+      emit("GL_FRONT", fmt::format("{}_front_{}", name, suffix), fv);
+      fcur = fv;
+    }
+    if (needBack) {
+      emit("GL_BACK", fmt::format("{}_back_{}", name, suffix), bv);
+      bcur = bv;
+    }
+  }
 
-    if (cm.enabled) {
-      if (all || !sameColorMaterial) {
-        line(fmt::format("glColorMaterial({}, {});", faceName(cm.face),
-                         colorMaterialModeName(cm.mode)));
-      }
-      if (!colorMaterial_.enabled) line("glEnable(GL_COLOR_MATERIAL);");
-      if (o.mesh && o.mesh->colors.empty()) {
-        line(fmt::format("glColor4f({}); /* glColorMaterial takes the current colour */",
-                         vecText(&o.color[0], 4)));
-      } else {
-        line("/* the per-vertex colours (glColorPointer) feed glColorMaterial */");
-      }
-      colorMaterial_ = cm;
-      // Drawing writes the vertex colours into the tracked parameters: unknown afterwards.
-      for (TrackedMaterial* t : {&front_, &back_}) {
-        const bool side = (t == &front_) ? cm.face != Face::Back : cm.face != Face::Front;
-        if (!side) continue;
-        switch (cm.mode) {
-          case ColorMaterialMode::Emission:
-            t->emission.reset();
-            break;
-          case ColorMaterialMode::Ambient:
-            t->ambient.reset();
-            break;
-          case ColorMaterialMode::Diffuse:
-            t->diffuse.reset();
-            break;
-          case ColorMaterialMode::Specular:
-            t->specular.reset();
-            break;
-          case ColorMaterialMode::AmbientAndDiffuse:
-            t->ambient.reset();
-            t->diffuse.reset();
-            break;
-        }
+  // glColorMaterial and its enable for object o, whose colour material is enabled; the current
+  // colour it takes when the mesh has none.
+  void colorMaterialCalls(const Object& o, bool sameColorMaterial) {
+    const ColorMaterial& cm = o.colorMaterial;
+    if (options_.allParameters || !sameColorMaterial) {
+      line(fmt::format("glColorMaterial({}, {});", faceName(cm.face),
+                       colorMaterialModeName(cm.mode)));
+    }
+    if (!colorMaterial_.enabled) line("glEnable(GL_COLOR_MATERIAL);");
+    if (o.mesh && o.mesh->colors.empty()) {
+      line(fmt::format("glColor4f({}); /* glColorMaterial takes the current colour */",
+                       vecText(&o.color[0], 4)));
+    } else {
+      line("/* the per-vertex colours (glColorPointer) feed glColorMaterial */");
+    }
+    colorMaterial_ = cm;
+    // Drawing writes the vertex colours into the tracked parameters: unknown afterwards.
+    for (TrackedMaterial* t : {&front_, &back_}) {
+      const bool side = (t == &front_) ? cm.face != Face::Back : cm.face != Face::Front;
+      if (!side) continue;
+      switch (cm.mode) {
+        case ColorMaterialMode::Emission:
+          t->emission.reset();
+          break;
+        case ColorMaterialMode::Ambient:
+          t->ambient.reset();
+          break;
+        case ColorMaterialMode::Diffuse:
+          t->diffuse.reset();
+          break;
+        case ColorMaterialMode::Specular:
+          t->specular.reset();
+          break;
+        case ColorMaterialMode::AmbientAndDiffuse:
+          t->ambient.reset();
+          t->diffuse.reset();
+          break;
       }
     }
   }
 
- private:
   const Scene& scene_;
   const CallOptions& options_;
   std::vector<std::string> objectIds_;
@@ -500,6 +528,7 @@ class Writer {
   TrackedMaterial front_;
   TrackedMaterial back_;
   ColorMaterial colorMaterial_;  // GL's default: disabled, GL_FRONT_AND_BACK, AMBIENT_AND_DIFFUSE
+  std::vector<ResolvedPlacement> placements_;  // GL_LIGHT0..7's, for viewAndLightPositions
 };
 
 std::string objectLabel(const Object& o, std::size_t oi) {
@@ -553,6 +582,320 @@ void appendFloats(std::string& out, const std::string& name, std::size_t count, 
   }
   out += "};\n";
 }
+
+// The comment that says what the program is and how to build it, the includes, the size.
+std::string programHeader(const Scene& s, const CallOptions& calls) {
+  std::string out;
+  out +=
+      "/* Generated by lightlab (lightlab code): the scene drawn with OpenGL 1.x calls through\n";
+  out += " * OSMesa, the picture written to the PNG file named by argv[1].\n";
+  out += fmt::format(" * Build: cc -std=c99 prog.c $(pkg-config --cflags --libs {}) -lm\n",
+                     calls.glu ? "osmesa glu" : "osmesa");
+  out += " * Run:   ./a.out picture.png\n";
+  const std::vector<std::string> notes = substitutions(s);
+  if (!notes.empty()) {
+    out += " *\n * Not OpenGL 1.x, drawn differently from the studio:\n";
+    for (const std::string& n : notes) out += " * - " + commentSafe(n) + "\n";
+  }
+  out += " */\n";
+  out += "#include <stdio.h>\n#include <stdlib.h>\n\n#include <GL/gl.h>\n";
+  if (calls.glu) out += "#include <GL/glu.h>\n";
+  out += "#include <GL/osmesa.h>\n\n";
+  out += "#define STB_IMAGE_WRITE_IMPLEMENTATION\n#include <stb/stb_image_write.h>\n\n";
+  out += fmt::format("#define WIDTH {}\n#define HEIGHT {}\n\n", s.width, s.height);
+  return out;
+}
+
+// Interpolated shading's vertex arrays: each corner carries its triangle's face normal (as the
+// renderer computes it), so the triangles are drawn unshared with glDrawArrays.
+std::string cornerArrays(const Object& o, const std::string& id) {
+  const Mesh& m = *o.mesh;
+  std::string meshes;
+  const std::size_t corners = m.indices.size();
+  std::vector<glm::vec3> faceNormals(corners / 3);
+  for (std::size_t t = 0; t < faceNormals.size(); ++t) {
+    const glm::vec3& p0 = m.positions[m.indices[3 * t]];
+    const glm::vec3 f =
+        glm::cross(m.positions[m.indices[3 * t + 1]] - p0, m.positions[m.indices[3 * t + 2]] - p0);
+    const float len = glm::length(f);
+    faceNormals[t] = len > 0.0f ? f / len : glm::vec3(0.0f);
+  }
+  appendFloats(meshes, id + "_positions", corners, 3,
+               [&](std::size_t c) { return glm::vec4(m.positions[m.indices[c]], 0.0f); });
+  appendFloats(meshes, id + "_normals", corners, 3,
+               [&](std::size_t c) { return glm::vec4(faceNormals[c / 3], 0.0f); });
+  if (!m.colors.empty()) {
+    appendFloats(meshes, id + "_colors", corners, 4,
+                 [&](std::size_t c) { return m.colors[m.indices[c]]; });
+  }
+  if (o.texture && !m.texcoords.empty()) {
+    appendFloats(meshes, id + "_texcoords", corners, 2,
+                 [&](std::size_t c) { return glm::vec4(m.texcoords[m.indices[c]], 0.0f, 0.0f); });
+  }
+  return meshes;
+}
+
+// The vertex arrays and the index array glDrawElements reads.
+std::string indexedArrays(const Object& o, const std::string& id) {
+  const Mesh& m = *o.mesh;
+  std::string meshes;
+  const std::size_t n = m.positions.size();
+  appendFloats(meshes, id + "_positions", n, 3,
+               [&](std::size_t i) { return glm::vec4(m.positions[i], 0.0f); });
+  appendFloats(meshes, id + "_normals", n, 3,
+               [&](std::size_t i) { return glm::vec4(m.normals[i], 0.0f); });
+  if (!m.colors.empty()) {
+    appendFloats(meshes, id + "_colors", n, 4, [&](std::size_t i) { return m.colors[i]; });
+  }
+  if (o.texture && !m.texcoords.empty()) {
+    appendFloats(meshes, id + "_texcoords", n, 2,
+                 [&](std::size_t i) { return glm::vec4(m.texcoords[i], 0.0f, 0.0f); });
+  }
+  meshes += fmt::format("static const GLuint {}_indices[{}] = {{\n", id, m.indices.size());
+  for (std::size_t t = 0; t < m.indices.size(); t += 3) {
+    meshes += fmt::format("  {},{},{},\n", m.indices[t], m.indices[t + 1], m.indices[t + 2]);
+  }
+  meshes += "};\n";
+  return meshes;
+}
+
+// The texels glTexImage2D reads, 8 per line.
+std::string texelArray(const Texture& t, const std::string& id) {
+  std::string out = fmt::format(
+      "/* {}x{} RGBA texels, bottom row first (glTexImage2D's order) */\n"
+      "static const GLubyte {}_texels[{}] = {{\n",
+      t.width, t.height, id, t.texels.size() * 4);
+  for (std::size_t i = 0; i < t.texels.size(); ++i) {
+    const glm::u8vec4 c = t.texels[i];
+    out += fmt::format("{}{},{},{},{},{}", i % 8 == 0 ? "  " : "", c.r, c.g, c.b, c.a,
+                       i % 8 == 7 || i + 1 == t.texels.size() ? "\n" : "");
+  }
+  out += "};\n";
+  return out;
+}
+
+// One object's static arrays: its mesh as vertex arrays and its texture's texels.
+std::string objectArrays(const Object& o, std::size_t oi, const std::string& id, Shading shading) {
+  const Mesh& m = *o.mesh;
+  std::string out =
+      fmt::format("/* {}: {} triangles */\n", objectLabel(o, oi), m.indices.size() / 3);
+  if (m.indices.empty()) return out;  // C has no empty arrays, and there is nothing to draw
+  out += shading == Shading::Interpolated ? cornerArrays(o, id) : indexedArrays(o, id);
+  if (o.texture) out += texelArray(*o.texture, id);
+  return out + '\n';
+}
+
+// Viewport, clear and projection.
+void frameCalls(Writer& w, const Scene& s, const CallOptions& calls) {
+  w.line("glViewport(0, 0, WIDTH, HEIGHT);");
+  w.line(fmt::format("glClearColor({});", vecText(&s.clearColor[0], 4)));
+  if (calls.allParameters || s.raster.clearDepth != 1.0f) {
+    w.line(fmt::format("glClearDepth({});", cDouble(s.raster.clearDepth)));
+  }
+  w.line("glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);");
+  w.blank();
+  w.line("glMatrixMode(GL_PROJECTION);");
+  w.line("glLoadIdentity();");
+  const Camera& cam = s.camera;
+  const float aspect = float(s.width) / float(s.height);
+  if (cam.projection == Projection::Orthographic) {
+    const float h = cam.orthoHalfHeight, wd = cam.orthoHalfHeight * aspect;
+    w.line(fmt::format("glOrtho({}, {}, {}, {}, {}, {});", cDouble(-wd), cDouble(wd), cDouble(-h),
+                       cDouble(h), cDouble(cam.nearPlane), cDouble(cam.farPlane)));
+    return;
+  }
+  const std::string glu =
+      fmt::format("gluPerspective({}, (double)WIDTH / HEIGHT, {}, {})", cDouble(cam.fovyDegrees),
+                  cDouble(cam.nearPlane), cDouble(cam.farPlane));
+  if (calls.glu) {
+    w.line(glu + ";");
+  } else {
+    const glm::mat4 clipFromView = cam.clipFromView(aspect);
+    w.line(fmt::format("glLoadMatrixf({}); /* = {}, as the renderer computes it */",
+                       w.floatArray("clipFromView", &clipFromView[0][0], 16), glu));
+  }
+}
+
+// Depth test, culling and normal rescaling, each where it differs from GL's default.
+void rasterCalls(Writer& w, const Scene& s, const CallOptions& calls) {
+  if (s.raster.depthTest) w.line("glEnable(GL_DEPTH_TEST);");
+  if (calls.allParameters || s.raster.depthFunc != DepthFunc::Less) {
+    w.line(fmt::format("glDepthFunc({});", depthFuncName(s.raster.depthFunc)));
+  }
+  if (calls.allParameters || s.raster.depthNear != 0.0f || s.raster.depthFar != 1.0f) {
+    w.line(fmt::format("glDepthRange({}, {});", cDouble(s.raster.depthNear),
+                       cDouble(s.raster.depthFar)));
+  }
+  if (s.raster.cull != CullMode::None) {
+    w.line("glEnable(GL_CULL_FACE);");
+    const char* face = s.raster.cull == CullMode::Back    ? "GL_BACK"
+                       : s.raster.cull == CullMode::Front ? "GL_FRONT"
+                                                          : "GL_FRONT_AND_BACK";
+    if (calls.allParameters || s.raster.cull != CullMode::Back) {
+      w.line(fmt::format("glCullFace({});", face));
+    }
+  }
+  if (calls.allParameters || s.raster.frontFace != FrontFace::CounterClockwise) {
+    w.line(fmt::format("glFrontFace({});",
+                       s.raster.frontFace == FrontFace::CounterClockwise ? "GL_CCW" : "GL_CW"));
+  }
+  if (s.raster.normalize) w.line("glEnable(GL_NORMALIZE);");
+  if (s.raster.rescaleNormal) w.line("glEnable(GL_RESCALE_NORMAL);");
+}
+
+// Whether the program makes a texture object for the object: it has a texture and triangles.
+bool drawsTexture(const Object& o) {
+  return o.texture != nullptr && !o.mesh->indices.empty();
+}
+
+// One texture object per textured object: its texels, filter and wrap modes.
+void textureCalls(Writer& w, const Scene& s, const std::vector<std::string>& ids,
+                  const CallOptions& calls) {
+  if (std::none_of(s.objects.begin(), s.objects.end(), drawsTexture)) return;
+  w.blank();
+  for (std::size_t oi = 0; oi < s.objects.size(); ++oi) {
+    const Object& o = s.objects[oi];
+    if (!drawsTexture(o)) continue;
+    const Texture& t = *o.texture;
+    const char* filter = t.filter == TextureFilter::Nearest ? "GL_NEAREST" : "GL_LINEAR";
+    auto wrap = [](TextureWrap x) {
+      return x == TextureWrap::Repeat ? "GL_REPEAT" : "GL_CLAMP_TO_EDGE";
+    };
+    w.line(fmt::format("glGenTextures(1, &{}_texture);", ids[oi]));
+    w.line(fmt::format("glBindTexture(GL_TEXTURE_2D, {}_texture);", ids[oi]));
+    w.line(
+        fmt::format("glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, {}, {}, 0, GL_RGBA, "
+                    "GL_UNSIGNED_BYTE, {}_texels);",
+                    t.width, t.height, ids[oi]));
+    w.line(
+        fmt::format("glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, {}); /* no "
+                    "mipmaps */",
+                    filter));
+    w.line(fmt::format("glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, {});", filter));
+    if (calls.allParameters || t.wrapS != TextureWrap::Repeat) {
+      w.line(fmt::format("glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, {});", wrap(t.wrapS)));
+    }
+    if (calls.allParameters || t.wrapT != TextureWrap::Repeat) {
+      w.line(fmt::format("glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, {});", wrap(t.wrapT)));
+    }
+  }
+}
+
+// What the object draws with, changed from the previous object's: its texture binding and
+// environment, and the arrays enabled (colours, texture coordinates).
+struct DrawState {
+  bool colorArray = false;
+  bool texcoordArray = false;
+  bool texturing = false;
+};
+
+// Object oi: its materials, texture and model transform, its arrays, the draw call.
+void drawObject(Writer& w, const Scene& s, std::size_t oi, const std::string& id,
+                DrawState& state) {
+  const Object& o = s.objects[oi];
+  const Mesh& m = *o.mesh;
+  w.line(fmt::format("/* {} */", objectLabel(o, oi)));
+  w.materialCalls(oi, id);
+  if (o.texture) {
+    w.line(fmt::format("glBindTexture(GL_TEXTURE_2D, {}_texture);", id));
+    w.line(fmt::format("glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, {});",
+                       o.texEnv == TexEnvMode::Modulate  ? "GL_MODULATE"
+                       : o.texEnv == TexEnvMode::Replace ? "GL_REPLACE"
+                                                         : "GL_DECAL"));
+    if (!state.texturing) w.line("glEnable(GL_TEXTURE_2D);");
+    state.texturing = true;
+  } else if (state.texturing) {
+    w.line("glDisable(GL_TEXTURE_2D);");
+    state.texturing = false;
+  }
+  const bool transformed = !isIdentity(o.worldFromObject);
+  if (transformed) w.line("glPushMatrix();");
+  w.modelTransform(o.worldFromObject, id);
+  w.line(fmt::format("glVertexPointer(3, GL_FLOAT, 0, {}_positions);", id));
+  w.line(fmt::format("glNormalPointer(GL_FLOAT, 0, {}_normals);", id));
+  if (!m.colors.empty()) {
+    if (!state.colorArray) w.line("glEnableClientState(GL_COLOR_ARRAY);");
+    w.line(fmt::format("glColorPointer(4, GL_FLOAT, 0, {}_colors);", id));
+    state.colorArray = true;
+  } else if (state.colorArray) {
+    w.line("glDisableClientState(GL_COLOR_ARRAY);");
+    state.colorArray = false;
+  }
+  if (o.texture && !m.texcoords.empty()) {
+    if (!state.texcoordArray) w.line("glEnableClientState(GL_TEXTURE_COORD_ARRAY);");
+    w.line(fmt::format("glTexCoordPointer(2, GL_FLOAT, 0, {}_texcoords);", id));
+    state.texcoordArray = true;
+  } else {
+    if (state.texcoordArray) w.line("glDisableClientState(GL_TEXTURE_COORD_ARRAY);");
+    state.texcoordArray = false;
+    if (o.texture) w.line("glTexCoord2f(0.0f, 0.0f);");
+  }
+  if (s.shading == Shading::Interpolated) {
+    w.line(fmt::format("glDrawArrays(GL_TRIANGLES, 0, {});", m.indices.size()));
+  } else {
+    w.line(fmt::format("glDrawElements(GL_TRIANGLES, {}, GL_UNSIGNED_INT, {}_indices);",
+                       m.indices.size(), id));
+  }
+  if (transformed) w.line("glPopMatrix();");
+}
+
+// The vertex and normal arrays every object uses, then each object in scene order.
+void drawCalls(Writer& w, const Scene& s, const std::vector<std::string>& ids) {
+  w.line("glEnableClientState(GL_VERTEX_ARRAY);");
+  w.line("glEnableClientState(GL_NORMAL_ARRAY);");
+  DrawState state;
+  for (std::size_t oi = 0; oi < s.objects.size(); ++oi) {
+    w.blank();
+    if (s.objects[oi].mesh->indices.empty()) {
+      w.line(
+          fmt::format("/* {}: no triangles, nothing to draw */", objectLabel(s.objects[oi], oi)));
+      continue;
+    }
+    drawObject(w, s, oi, ids[oi], state);
+  }
+}
+
+// draw(): the texture object names, then the statements.
+std::string drawFunction(const Scene& s, const std::vector<std::string>& ids,
+                         const std::string& code) {
+  std::string out = "static void draw(void) {\n";
+  bool anyTexture = false;
+  for (std::size_t oi = 0; oi < s.objects.size(); ++oi) {
+    if (!drawsTexture(s.objects[oi])) continue;
+    out += fmt::format("  GLuint {}_texture;\n", ids[oi]);
+    anyTexture = true;
+  }
+  if (anyTexture) out += '\n';
+  return out + code + "}\n\n";
+}
+
+// main(): the OSMesa context, draw(), the PNG.
+constexpr std::string_view kMainFunction = R"(int main(int argc, char** argv) {
+  OSMesaContext context;
+  GLubyte* pixels;
+  if (argc != 2) {
+    fprintf(stderr, "usage: %s picture.png\n", argv[0]);
+    return 2;
+  }
+  context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+  pixels = malloc((size_t)WIDTH * HEIGHT * 4);
+  if (context == NULL || pixels == NULL ||
+      !OSMesaMakeCurrent(context, pixels, GL_UNSIGNED_BYTE, WIDTH, HEIGHT)) {
+    fprintf(stderr, "cannot create an OSMesa context\n");
+    return 1;
+  }
+  draw();
+  glFinish();
+  stbi_flip_vertically_on_write(1); /* OSMesa's rows are bottom-up, PNG's top-down */
+  if (!stbi_write_png(argv[1], WIDTH, HEIGHT, 4, pixels, WIDTH * 4)) {
+    fprintf(stderr, "cannot write %s\n", argv[1]);
+    return 1;
+  }
+  OSMesaDestroyContext(context);
+  free(pixels);
+  return 0;
+}
+)";
 
 }  // namespace
 
@@ -615,283 +958,27 @@ std::string cProgram(const Scene& scene, const ProgramOptions& options) {
   const CallOptions& calls = options.calls;
   for (std::size_t oi = 0; oi < scene.objects.size(); ++oi) checkMesh(scene.objects[oi], oi);
   const std::vector<std::string> ids = objectIdentifiers(scene);
-  const Scene& s = scene;
 
-  std::string out;
-  out +=
-      "/* Generated by lightlab (lightlab code): the scene drawn with OpenGL 1.x calls through\n";
-  out += " * OSMesa, the picture written to the PNG file named by argv[1].\n";
-  out += fmt::format(" * Build: cc -std=c99 prog.c $(pkg-config --cflags --libs {}) -lm\n",
-                     calls.glu ? "osmesa glu" : "osmesa");
-  out += " * Run:   ./a.out picture.png\n";
-  const std::vector<std::string> notes = substitutions(s);
-  if (!notes.empty()) {
-    out += " *\n * Not OpenGL 1.x, drawn differently from the studio:\n";
-    for (const std::string& n : notes) out += " * - " + commentSafe(n) + "\n";
-  }
-  out += " */\n";
-  out += "#include <stdio.h>\n#include <stdlib.h>\n\n#include <GL/gl.h>\n";
-  if (calls.glu) out += "#include <GL/glu.h>\n";
-  out += "#include <GL/osmesa.h>\n\n";
-  out += "#define STB_IMAGE_WRITE_IMPLEMENTATION\n#include <stb/stb_image_write.h>\n\n";
-  out += fmt::format("#define WIDTH {}\n#define HEIGHT {}\n\n", s.width, s.height);
-
-  // The meshes, as vertex arrays.
-  std::string meshes;
-  for (std::size_t oi = 0; oi < s.objects.size(); ++oi) {
-    const Object& o = s.objects[oi];
-    const Mesh& m = *o.mesh;
-    const std::string& id = ids[oi];
-    meshes += fmt::format("/* {}: {} triangles */\n", objectLabel(o, oi), m.indices.size() / 3);
-    if (m.indices.empty()) continue;  // C has no empty arrays, and there is nothing to draw
-    if (s.shading == Shading::Interpolated) {
-      // Each corner carries its triangle's face normal (as the renderer computes it), so the
-      // triangles are drawn unshared with glDrawArrays.
-      const std::size_t corners = m.indices.size();
-      std::vector<glm::vec3> faceNormals(corners / 3);
-      for (std::size_t t = 0; t < faceNormals.size(); ++t) {
-        const glm::vec3& p0 = m.positions[m.indices[3 * t]];
-        const glm::vec3 f = glm::cross(m.positions[m.indices[3 * t + 1]] - p0,
-                                       m.positions[m.indices[3 * t + 2]] - p0);
-        const float len = glm::length(f);
-        faceNormals[t] = len > 0.0f ? f / len : glm::vec3(0.0f);
-      }
-      appendFloats(meshes, id + "_positions", corners, 3,
-                   [&](std::size_t c) { return glm::vec4(m.positions[m.indices[c]], 0.0f); });
-      appendFloats(meshes, id + "_normals", corners, 3,
-                   [&](std::size_t c) { return glm::vec4(faceNormals[c / 3], 0.0f); });
-      if (!m.colors.empty()) {
-        appendFloats(meshes, id + "_colors", corners, 4,
-                     [&](std::size_t c) { return m.colors[m.indices[c]]; });
-      }
-      if (o.texture && !m.texcoords.empty()) {
-        appendFloats(meshes, id + "_texcoords", corners, 2, [&](std::size_t c) {
-          return glm::vec4(m.texcoords[m.indices[c]], 0.0f, 0.0f);
-        });
-      }
-    } else {
-      const std::size_t n = m.positions.size();
-      appendFloats(meshes, id + "_positions", n, 3,
-                   [&](std::size_t i) { return glm::vec4(m.positions[i], 0.0f); });
-      appendFloats(meshes, id + "_normals", n, 3,
-                   [&](std::size_t i) { return glm::vec4(m.normals[i], 0.0f); });
-      if (!m.colors.empty()) {
-        appendFloats(meshes, id + "_colors", n, 4, [&](std::size_t i) { return m.colors[i]; });
-      }
-      if (o.texture && !m.texcoords.empty()) {
-        appendFloats(meshes, id + "_texcoords", n, 2,
-                     [&](std::size_t i) { return glm::vec4(m.texcoords[i], 0.0f, 0.0f); });
-      }
-      meshes += fmt::format("static const GLuint {}_indices[{}] = {{\n", id, m.indices.size());
-      for (std::size_t t = 0; t < m.indices.size(); t += 3) {
-        meshes += fmt::format("  {},{},{},\n", m.indices[t], m.indices[t + 1], m.indices[t + 2]);
-      }
-      meshes += "};\n";
-    }
-    if (o.texture) {
-      const Texture& t = *o.texture;
-      meshes += fmt::format(
-          "/* {}x{} RGBA texels, bottom row first (glTexImage2D's order) */\n"
-          "static const GLubyte {}_texels[{}] = {{\n",
-          t.width, t.height, id, t.texels.size() * 4);
-      for (std::size_t i = 0; i < t.texels.size(); ++i) {
-        const glm::u8vec4 c = t.texels[i];
-        meshes += fmt::format("{}{},{},{},{},{}", i % 8 == 0 ? "  " : "", c.r, c.g, c.b, c.a,
-                              i % 8 == 7 || i + 1 == t.texels.size() ? "\n" : "");
-      }
-      meshes += "};\n";
-    }
-    meshes += '\n';
-  }
-
-  Writer w(s, calls, ids, "  ");
-  // Frame, projection and raster state.
-  w.line("glViewport(0, 0, WIDTH, HEIGHT);");
-  w.line(fmt::format("glClearColor({});", vecText(&s.clearColor[0], 4)));
-  if (calls.allParameters || s.raster.clearDepth != 1.0f) {
-    w.line(fmt::format("glClearDepth({});", cDouble(s.raster.clearDepth)));
-  }
-  w.line("glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);");
+  // draw()'s statements first: they declare the arrays they pass, which precede draw().
+  Writer w(scene, calls, ids, "  ");
+  frameCalls(w, scene, calls);
   w.blank();
-  w.line("glMatrixMode(GL_PROJECTION);");
-  w.line("glLoadIdentity();");
-  const Camera& cam = s.camera;
-  const float aspect = float(s.width) / float(s.height);
-  if (cam.projection == Projection::Orthographic) {
-    const float h = cam.orthoHalfHeight, wd = cam.orthoHalfHeight * aspect;
-    w.line(fmt::format("glOrtho({}, {}, {}, {}, {}, {});", cDouble(-wd), cDouble(wd), cDouble(-h),
-                       cDouble(h), cDouble(cam.nearPlane), cDouble(cam.farPlane)));
-  } else {
-    const std::string glu =
-        fmt::format("gluPerspective({}, (double)WIDTH / HEIGHT, {}, {})", cDouble(cam.fovyDegrees),
-                    cDouble(cam.nearPlane), cDouble(cam.farPlane));
-    if (calls.glu) {
-      w.line(glu + ";");
-    } else {
-      const glm::mat4 clipFromView = cam.clipFromView(aspect);
-      w.line(fmt::format("glLoadMatrixf({}); /* = {}, as the renderer computes it */",
-                         w.floatArray("clipFromView", &clipFromView[0][0], 16), glu));
-    }
-  }
-  w.blank();
-  if (s.raster.depthTest) w.line("glEnable(GL_DEPTH_TEST);");
-  if (calls.allParameters || s.raster.depthFunc != DepthFunc::Less) {
-    w.line(fmt::format("glDepthFunc({});", depthFuncName(s.raster.depthFunc)));
-  }
-  if (calls.allParameters || s.raster.depthNear != 0.0f || s.raster.depthFar != 1.0f) {
-    w.line(fmt::format("glDepthRange({}, {});", cDouble(s.raster.depthNear),
-                       cDouble(s.raster.depthFar)));
-  }
-  if (s.raster.cull != CullMode::None) {
-    w.line("glEnable(GL_CULL_FACE);");
-    const char* face = s.raster.cull == CullMode::Back    ? "GL_BACK"
-                       : s.raster.cull == CullMode::Front ? "GL_FRONT"
-                                                          : "GL_FRONT_AND_BACK";
-    if (calls.allParameters || s.raster.cull != CullMode::Back) {
-      w.line(fmt::format("glCullFace({});", face));
-    }
-  }
-  if (calls.allParameters || s.raster.frontFace != FrontFace::CounterClockwise) {
-    w.line(fmt::format("glFrontFace({});",
-                       s.raster.frontFace == FrontFace::CounterClockwise ? "GL_CCW" : "GL_CW"));
-  }
-  if (s.raster.normalize) w.line("glEnable(GL_NORMALIZE);");
-  if (s.raster.rescaleNormal) w.line("glEnable(GL_RESCALE_NORMAL);");
+  rasterCalls(w, scene, calls);
   w.blank();
   w.lightSetup();
   w.blank();
   w.viewAndLightPositions();
-
-  bool anyTexture = false;
-  for (const Object& o : s.objects) {
-    anyTexture = anyTexture || (o.texture != nullptr && !o.mesh->indices.empty());
-  }
-  if (anyTexture) {
-    w.blank();
-    for (std::size_t oi = 0; oi < s.objects.size(); ++oi) {
-      const Object& o = s.objects[oi];
-      if (!o.texture || o.mesh->indices.empty()) continue;
-      const Texture& t = *o.texture;
-      const char* filter = t.filter == TextureFilter::Nearest ? "GL_NEAREST" : "GL_LINEAR";
-      auto wrap = [](TextureWrap x) {
-        return x == TextureWrap::Repeat ? "GL_REPEAT" : "GL_CLAMP_TO_EDGE";
-      };
-      w.line(fmt::format("glGenTextures(1, &{}_texture);", ids[oi]));
-      w.line(fmt::format("glBindTexture(GL_TEXTURE_2D, {}_texture);", ids[oi]));
-      w.line(
-          fmt::format("glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, {}, {}, 0, GL_RGBA, "
-                      "GL_UNSIGNED_BYTE, {}_texels);",
-                      t.width, t.height, ids[oi]));
-      w.line(
-          fmt::format("glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, {}); /* no "
-                      "mipmaps */",
-                      filter));
-      w.line(fmt::format("glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, {});", filter));
-      if (calls.allParameters || t.wrapS != TextureWrap::Repeat) {
-        w.line(
-            fmt::format("glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, {});", wrap(t.wrapS)));
-      }
-      if (calls.allParameters || t.wrapT != TextureWrap::Repeat) {
-        w.line(
-            fmt::format("glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, {});", wrap(t.wrapT)));
-      }
-    }
-  }
-
+  textureCalls(w, scene, ids, calls);
   w.blank();
-  w.line("glEnableClientState(GL_VERTEX_ARRAY);");
-  w.line("glEnableClientState(GL_NORMAL_ARRAY);");
-  bool colorArray = false, texcoordArray = false, texturing = false;
-  for (std::size_t oi = 0; oi < s.objects.size(); ++oi) {
-    const Object& o = s.objects[oi];
-    const Mesh& m = *o.mesh;
-    const std::string& id = ids[oi];
-    w.blank();
-    if (m.indices.empty()) {
-      w.line(fmt::format("/* {}: no triangles, nothing to draw */", objectLabel(o, oi)));
-      continue;
-    }
-    w.line(fmt::format("/* {} */", objectLabel(o, oi)));
-    w.materialCalls(oi, id);
-    if (o.texture) {
-      w.line(fmt::format("glBindTexture(GL_TEXTURE_2D, {}_texture);", id));
-      w.line(fmt::format("glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, {});",
-                         o.texEnv == TexEnvMode::Modulate  ? "GL_MODULATE"
-                         : o.texEnv == TexEnvMode::Replace ? "GL_REPLACE"
-                                                           : "GL_DECAL"));
-      if (!texturing) w.line("glEnable(GL_TEXTURE_2D);");
-      texturing = true;
-    } else if (texturing) {
-      w.line("glDisable(GL_TEXTURE_2D);");
-      texturing = false;
-    }
-    const bool transformed = !isIdentity(o.worldFromObject);
-    if (transformed) w.line("glPushMatrix();");
-    w.modelTransform(o.worldFromObject, id);
-    w.line(fmt::format("glVertexPointer(3, GL_FLOAT, 0, {}_positions);", id));
-    w.line(fmt::format("glNormalPointer(GL_FLOAT, 0, {}_normals);", id));
-    if (!m.colors.empty()) {
-      if (!colorArray) w.line("glEnableClientState(GL_COLOR_ARRAY);");
-      w.line(fmt::format("glColorPointer(4, GL_FLOAT, 0, {}_colors);", id));
-      colorArray = true;
-    } else if (colorArray) {
-      w.line("glDisableClientState(GL_COLOR_ARRAY);");
-      colorArray = false;
-    }
-    if (o.texture && !m.texcoords.empty()) {
-      if (!texcoordArray) w.line("glEnableClientState(GL_TEXTURE_COORD_ARRAY);");
-      w.line(fmt::format("glTexCoordPointer(2, GL_FLOAT, 0, {}_texcoords);", id));
-      texcoordArray = true;
-    } else {
-      if (texcoordArray) w.line("glDisableClientState(GL_TEXTURE_COORD_ARRAY);");
-      texcoordArray = false;
-      if (o.texture) w.line("glTexCoord2f(0.0f, 0.0f);");
-    }
-    if (s.shading == Shading::Interpolated) {
-      w.line(fmt::format("glDrawArrays(GL_TRIANGLES, 0, {});", m.indices.size()));
-    } else {
-      w.line(fmt::format("glDrawElements(GL_TRIANGLES, {}, GL_UNSIGNED_INT, {}_indices);",
-                         m.indices.size(), id));
-    }
-    if (transformed) w.line("glPopMatrix();");
-  }
+  drawCalls(w, scene, ids);
 
-  out += meshes;
+  std::string out = programHeader(scene, calls);
+  for (std::size_t oi = 0; oi < scene.objects.size(); ++oi) {
+    out += objectArrays(scene.objects[oi], oi, ids[oi], scene.shading);
+  }
   if (!w.decls.empty()) out += w.decls + "\n";
-  out += "static void draw(void) {\n";
-  for (std::size_t oi = 0; oi < s.objects.size(); ++oi) {
-    if (s.objects[oi].texture && !s.objects[oi].mesh->indices.empty())
-      out += fmt::format("  GLuint {}_texture;\n", ids[oi]);
-  }
-  if (anyTexture) out += '\n';
-  out += w.code;
-  out += "}\n\n";
-  out += R"(int main(int argc, char** argv) {
-  OSMesaContext context;
-  GLubyte* pixels;
-  if (argc != 2) {
-    fprintf(stderr, "usage: %s picture.png\n", argv[0]);
-    return 2;
-  }
-  context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
-  pixels = malloc((size_t)WIDTH * HEIGHT * 4);
-  if (context == NULL || pixels == NULL ||
-      !OSMesaMakeCurrent(context, pixels, GL_UNSIGNED_BYTE, WIDTH, HEIGHT)) {
-    fprintf(stderr, "cannot create an OSMesa context\n");
-    return 1;
-  }
-  draw();
-  glFinish();
-  stbi_flip_vertically_on_write(1); /* OSMesa's rows are bottom-up, PNG's top-down */
-  if (!stbi_write_png(argv[1], WIDTH, HEIGHT, 4, pixels, WIDTH * 4)) {
-    fprintf(stderr, "cannot write %s\n", argv[1]);
-    return 1;
-  }
-  OSMesaDestroyContext(context);
-  free(pixels);
-  return 0;
-}
-)";
+  out += drawFunction(scene, ids, w.code);
+  out += kMainFunction;
   return out;
 }
 

@@ -28,7 +28,6 @@ using json = nlohmann::json;
 using Pointer = JsonReader::Pointer;
 
 constexpr std::string_view kXyz = "an array of 3 numbers [x, y, z]";
-constexpr std::string_view kPosition = "an array of 4 numbers [x, y, z, w] (w = 0: directional)";
 constexpr int kMaxSize = 16384;
 // GL_MAX_LIGHTS is at least 8 in every OpenGL; the state always holds that many.
 constexpr std::size_t kMinLights = 8;
@@ -105,24 +104,6 @@ std::string str(std::string_view n) {
   return std::string(n);
 }
 
-bool isFinite(const glm::mat4& m) {
-  for (int c = 0; c < 4; ++c) {
-    for (int r = 0; r < 4; ++r) {
-      if (!std::isfinite(m[c][r])) return false;
-    }
-  }
-  return true;
-}
-
-std::string quotedList(std::span<const std::string_view> names) {
-  std::string out;
-  for (const std::string_view n : names) {
-    out += out.empty() ? "" : ", ";
-    out += fmt::format("\"{}\"", n);
-  }
-  return out;
-}
-
 // JsonReader::expectObject, first suggesting a key that a given one abbreviates or extends
 // ("fovy" → "fovy_degrees"), which edit distance alone finds too far away.
 void expectKeys(const JsonReader& r, const Pointer& p, std::span<const std::string_view> allowed) {
@@ -143,6 +124,21 @@ void expectKeys(const JsonReader& r, const Pointer& p, std::span<const std::stri
     }
   }
   r.expectObject(p, allowed);
+}
+
+// Whether the object at p gives key `a`: it must give exactly one of `a` and `b`, which
+// `expected` describes for the message when neither is given.
+bool eitherKey(const JsonReader& r, const Pointer& p, std::string_view a, std::string_view b,
+               std::string_view expected) {
+  const bool hasA = r.has(p, a);
+  if (hasA && r.has(p, b)) {
+    r.failKey(p / str(b), fmt::format("{} takes either \"{}\" or \"{}\", not both",
+                                      JsonReader::describe(p), a, b));
+  }
+  if (!hasA && !r.has(p, b)) {
+    r.failValue(p, fmt::format("missing key \"{}\" or \"{}\" (expected {})", a, b, expected));
+  }
+  return hasA;
 }
 
 // An integer in [lo, hi], given as a JSON number with no fractional part.
@@ -196,13 +192,7 @@ void readCamera(const JsonReader& r, const Pointer& p, Camera& cam) {
     r.member(p, "eye", [&](const Pointer& v) { la.eye = r.vec3(v, kXyz); });
     r.member(p, "center", [&](const Pointer& v) { la.center = r.vec3(v, kXyz); });
     r.member(p, "up", [&](const Pointer& v) { la.up = r.vec3(v, kXyz); });
-    // glm::lookAt is gluLookAt (right-handed); a zero forward or an up along it gives NaNs.
-    cam.viewFromWorld = glm::lookAt(la.eye, la.center, la.up);
-    if (!isFinite(cam.viewFromWorld)) {
-      r.failValue(p,
-                  "eye, center and up give no view (expected center != eye and up not "
-                  "parallel to center - eye)");
-    }
+    cam.viewFromWorld = lookAtView(r, p, la.eye, la.center, la.up);
     cam.lookAt = la;
   }
   r.member(p, "view_matrix", [&](const Pointer& v) { cam.viewFromWorld = r.matrix(v); });
@@ -317,14 +307,7 @@ Texture checkerFromSource(const TextureSource& src) {
 void readTexture(Context& ctx, const Pointer& p, Object& o) {
   const JsonReader& r = ctx.r;
   expectKeys(r, p, kTextureKeys);
-  const bool checker = r.has(p, "checker");
-  if (checker && r.has(p, "file")) {
-    r.failKey(p / "file", fmt::format("{} takes either \"checker\" or \"file\", not both",
-                                      JsonReader::describe(p)));
-  }
-  if (!checker && !r.has(p, "file")) {
-    r.failValue(p, "missing key \"checker\" or \"file\" (expected a checker object or a PNG path)");
-  }
+  const bool checker = eitherKey(r, p, "checker", "file", "a checker object or a PNG path");
   TextureSource src;
   Texture t;
   if (checker) {
@@ -375,14 +358,7 @@ void readTexture(Context& ctx, const Pointer& p, Object& o) {
 void readObject(Context& ctx, const Pointer& p, Scene& scene) {
   const JsonReader& r = ctx.r;
   expectKeys(r, p, kObjectKeys);
-  const bool isShape = r.has(p, "shape");
-  if (isShape && r.has(p, "model")) {
-    r.failKey(p / "model", fmt::format("{} takes either \"shape\" or \"model\", not both",
-                                       JsonReader::describe(p)));
-  }
-  if (!isShape && !r.has(p, "model")) {
-    r.failValue(p, "missing key \"shape\" or \"model\" (expected a shape name or a model path)");
-  }
+  const bool isShape = eitherKey(r, p, "shape", "model", "a shape name or a model path");
   if (!isShape && r.has(p, "params")) {
     r.failKey(p / "params",
               fmt::format("\"params\" in {} applies only with \"shape\"", JsonReader::describe(p)));
@@ -393,14 +369,8 @@ void readObject(Context& ctx, const Pointer& p, Scene& scene) {
   r.member(p, "name", [&](const Pointer& v) { o.name = r.string(v); });
   glm::mat4 transform(1.0f);
   r.member(p, "transform", [&](const Pointer& v) { transform = readTransform(r, v); });
-  // "material" is glMaterial(GL_FRONT_AND_BACK, ...); front_ and back_material then change one
-  // face each, as the lighting format's keys do.
-  r.member(p, "material", [&](const Pointer& v) {
-    readMaterialRef(ctx, v, o.front);
-    o.back = o.front;
-  });
-  r.member(p, "front_material", [&](const Pointer& v) { readMaterialRef(ctx, v, o.front); });
-  r.member(p, "back_material", [&](const Pointer& v) { readMaterialRef(ctx, v, o.back); });
+  readFaceMaterials(r, p, o.front, o.back,
+                    [&](const Pointer& v, Material& m) { readMaterialRef(ctx, v, m); });
   r.member(p, "color_material",
            [&](const Pointer& v) { readColorMaterial(r, v, o.colorMaterial); });
   r.member(p, "color", [&](const Pointer& v) { o.color = r.color(v); });
@@ -409,15 +379,8 @@ void readObject(Context& ctx, const Pointer& p, Scene& scene) {
 
   if (isShape) {
     const Pointer sp = p / "shape";
-    o.source.shape = r.string(sp);
     const std::vector<std::string> names = shapeNames();
-    if (std::find(names.begin(), names.end(), o.source.shape) == names.end()) {
-      const std::vector<std::string_view> views(names.begin(), names.end());
-      const std::string_view close = closestName(o.source.shape, views);
-      r.failValue(sp,
-                  fmt::format("\"{}\" is not one of {}{}", o.source.shape, quotedList(views),
-                              close.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", close)));
-    }
+    o.source.shape = r.oneOf(sp, std::vector<std::string_view>(names.begin(), names.end()));
     r.member(p, "params", [&](const Pointer& v) { o.source.params = readParams(r, v); });
     try {
       o.mesh = std::make_shared<const Mesh>(makeShape(o.source.shape, o.source.params));
@@ -460,78 +423,52 @@ void readObject(Context& ctx, const Pointer& p, Scene& scene) {
 #endif
 }
 
-Light readLight(Context& ctx, const Pointer& p, std::size_t index, const glm::mat4& viewFromWorld,
-                LightPlacement& placement) {
+// The element of "objects" that the value at p names: its index, or its "name".
+const Context::FileObject& fileObject(const Context& ctx, const Pointer& p) {
+  const JsonReader& r = ctx.r;
+  if (r.at(p).is_string()) {
+    const std::string name = r.string(p);
+    std::vector<std::string_view> names;
+    for (const Context::FileObject& fo : ctx.fileObjects) {
+      if (fo.name == name) return fo;
+      if (!fo.name.empty()) names.push_back(fo.name);
+    }
+    const std::string_view close = closestName(name, names);
+    r.failValue(p, fmt::format("no object named \"{}\"{}", name,
+                               close.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", close)));
+  }
+  const std::size_t n = ctx.fileObjects.size();
+  if (n == 0) r.failValue(p, "there are no objects to ride on");
+  return ctx.fileObjects[static_cast<std::size_t>(integer(r, p, 0, static_cast<int>(n) - 1))];
+}
+
+// A scene light: world space unless "space" says otherwise; an object-space light rides on the
+// object its "object" names (an index into "objects" or a "name").
+Light readSceneLight(Context& ctx, const Pointer& p, std::size_t index,
+                     const glm::mat4& viewFromWorld, LightPlacement& placement) {
   const JsonReader& r = ctx.r;
   expectKeys(r, p, kSceneLightKeys);
-  Light light = Light::makeDefault(static_cast<int>(index));
-  light.setEnabled(true);
-
-  LightSpace space = LightSpace::World;
-  r.member(p, "space", [&](const Pointer& v) { space = r.oneOf(v, kLightSpaceNames); });
-  glm::mat4 worldFromObject(1.0f);
-  if (space == LightSpace::Object && !r.has(p, "object")) {
-    r.failValue(p,
-                "missing key \"object\" (expected the index or name of the object the light "
-                "rides on)");
-  }
-  r.member(p, "object", [&](const Pointer& v) {
-    if (space != LightSpace::Object) {
-      r.failKey(v, fmt::format("\"object\" in {} applies only with \"space\": \"object\"",
-                               JsonReader::describe(p)));
-    }
-    const std::size_t n = ctx.fileObjects.size();
-    if (r.at(v).is_string()) {
-      const std::string name = r.string(v);
-      std::vector<std::string_view> names;
-      for (const auto& fo : ctx.fileObjects) {
-        if (fo.name == name) {
+  return readLight(
+      r, p, index, LightSpace::World, viewFromWorld,
+      [&](const Pointer& light, LightSpace space) {
+        if (space == LightSpace::Object && !r.has(light, "object")) {
+          r.failValue(light,
+                      "missing key \"object\" (expected the index or name of the object the "
+                      "light rides on)");
+        }
+        glm::mat4 worldFromObject(1.0f);
+        r.member(light, "object", [&](const Pointer& v) {
+          if (space != LightSpace::Object) {
+            r.failKey(v, fmt::format("\"object\" in {} applies only with \"space\": \"object\"",
+                                     JsonReader::describe(light)));
+          }
+          const Context::FileObject& fo = fileObject(ctx, v);
           worldFromObject = fo.worldFromObject;
           placement.object = fo.sceneIndex;
-          return;
-        }
-        if (!fo.name.empty()) names.push_back(fo.name);
-      }
-      const std::string_view close = closestName(name, names);
-      r.failValue(v,
-                  fmt::format("no object named \"{}\"{}", name,
-                              close.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", close)));
-    }
-    if (n == 0) r.failValue(v, "there are no objects to ride on");
-    const int i = integer(r, v, 0, static_cast<int>(n) - 1);
-    worldFromObject = ctx.fileObjects[static_cast<std::size_t>(i)].worldFromObject;
-    placement.object = ctx.fileObjects[static_cast<std::size_t>(i)].sceneIndex;
-  });
-  // The modelview glLightfv would see; position and spot direction not given keep their
-  // defaults, which OpenGL never transforms.
-  const glm::mat4 eyeFromSpace = eyeFromLightSpace(space, viewFromWorld, worldFromObject);
-  r.member(p, "position",
-           [&](const Pointer& v) { light.setPosition(r.vec4(v, kPosition), eyeFromSpace); });
-  r.member(p, "spot_direction",
-           [&](const Pointer& v) { light.setSpotDirection(r.vec3(v, kXyz), eyeFromSpace); });
-  // The placement, in `space`: a value not given is its eye-space default carried back, so that
-  // placing the light again (placeLights) keeps it.
-  placement.space = space;
-  const glm::mat4 spaceFromEye = glm::inverse(eyeFromSpace);
-  placement.position =
-      r.has(p, "position") ? r.vec4(p / "position", kPosition) : spaceFromEye * light.position();
-  placement.spotDirection = r.has(p, "spot_direction")
-                                ? r.vec3(p / "spot_direction", kXyz)
-                                : glm::mat3(spaceFromEye) * light.spotDirection();
-
-  r.member(p, "enabled", [&](const Pointer& v) { light.setEnabled(r.boolean(v)); });
-  r.member(p, "ambient", [&](const Pointer& v) { light.setAmbient(r.color(v)); });
-  r.member(p, "diffuse", [&](const Pointer& v) { light.setDiffuse(r.color(v)); });
-  r.member(p, "specular", [&](const Pointer& v) { light.setSpecular(r.color(v)); });
-  r.member(p, "spot_exponent", [&](const Pointer& v) { light.setSpotExponent(r.number(v)); });
-  r.member(p, "spot_cutoff", [&](const Pointer& v) { light.setSpotCutoff(r.number(v)); });
-  r.member(p, "constant_attenuation",
-           [&](const Pointer& v) { light.setConstantAttenuation(r.number(v)); });
-  r.member(p, "linear_attenuation",
-           [&](const Pointer& v) { light.setLinearAttenuation(r.number(v)); });
-  r.member(p, "quadratic_attenuation",
-           [&](const Pointer& v) { light.setQuadraticAttenuation(r.number(v)); });
-  return light;
+        });
+        return worldFromObject;
+      },
+      &placement);
 }
 
 Scene readScene(const JsonReader& r, const std::filesystem::path& baseDir) {
@@ -570,7 +507,8 @@ Scene readScene(const JsonReader& r, const std::filesystem::path& baseDir) {
     lights = LightingState(std::max(kMinLights, listed)).lights;
     scene.lightPlacements.assign(listed, LightPlacement{});
     for (std::size_t i = 0; i < listed; ++i) {
-      lights[i] = readLight(ctx, v / i, i, scene.camera.viewFromWorld, scene.lightPlacements[i]);
+      lights[i] =
+          readSceneLight(ctx, v / i, i, scene.camera.viewFromWorld, scene.lightPlacements[i]);
     }
   });
   // A model's lights follow the listed ones, placed as lights in the model's space would be.
@@ -807,17 +745,8 @@ json saveObject(const Object& o, std::size_t index) {
     throw std::invalid_argument(fmt::format(
         "saveScene: objects[{}] has no shape or model source (a mesh built in code)", index));
   }
-  if (!isModel || o.source.materialGiven) {
-    if (o.front == o.back) {
-      out["material"] = saveMaterial(o.front);
-    } else {
-      out["front_material"] = saveMaterial(o.front);
-      out["back_material"] = saveMaterial(o.back);
-    }
-  }
-  out["color_material"] = {{"enabled", o.colorMaterial.enabled},
-                           {"face", str(nameOf(kFaceNames, o.colorMaterial.face))},
-                           {"mode", str(nameOf(kColorMaterialModeNames, o.colorMaterial.mode))}};
+  if (!isModel || o.source.materialGiven) saveMaterials(out, o.front, o.back);
+  out["color_material"] = saveColorMaterial(o.colorMaterial);
   out["color"] = lightlab::toJson(o.color);
   if (o.texture) {
     json t;
@@ -878,11 +807,7 @@ json saveScene(const Scene& scene) {
   out["camera"] = std::move(camera);
   out["variant"] = str(nameOf(kVariantNames, scene.variant));
   out["shading"] = str(nameOf(kShadingNames, scene.shading));
-  const LightModel& m = scene.lighting.model;
-  out["light_model"] = {{"ambient", toJson(m.ambient())},
-                        {"local_viewer", m.localViewer},
-                        {"two_side", m.twoSide},
-                        {"color_control", str(nameOf(kColorControlNames, m.colorControl))}};
+  out["light_model"] = saveLightModel(scene.lighting.model);
   const RasterState& rs = scene.raster;
   out["raster"] = {{"cull", str(nameOf(kCullNames, rs.cull))},
                    {"front_face", str(nameOf(kFrontFaceNames, rs.frontFace))},
