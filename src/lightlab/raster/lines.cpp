@@ -36,15 +36,22 @@ bool nearViewport(int fbHeight, const PipelineState& s, const glm::vec3& w) {
   return w.x >= x0 && w.x <= x1 && w.y >= y0 && w.y <= y1;
 }
 
+// Half a line's width (1 pixel) in llvmpipe's fixed point; the sign test and fraction of its
+// line setup.
+constexpr std::int64_t halfWidth = kSubpixelOne / 2;
+bool sign(float v) {
+  return v >= 0.0f;
+}
+float fracf(float v) {
+  return v - std::floor(v);
+}
+
 // The corners of an x-major line's parallelogram (llvmpipe's try_setup_line), in llvmpipe's
 // fixed point, from its ends p1, p2 (y-down frame) and their offsets from the pixel centres.
 void xMajorCorners(glm::vec2 p1, glm::vec2 p2, float x1diff, float y1diff, float x2diff,
                    float y2diff, std::int64_t (&x)[4], std::int64_t (&y)[4]) {
   const float dx = p1.x - p2.x, dy = p1.y - p2.y;
-  auto sign = [](float v) { return v >= 0.0f; };
-  auto fracf = [](float v) { return v - std::floor(v); };
   float xOffset = 0.0f, yOffset = 0.0f, xOffsetEnd = 0.0f, yOffsetEnd = 0.0f;
-  constexpr std::int64_t halfWidth = kSubpixelOne / 2;
   bool drawStart = false, drawEnd = false;
   const float dydx = dy / dx;
   if (y2diff == -0.5f && dy < 0.0f) y2diff = 0.5f;
@@ -104,10 +111,7 @@ void xMajorCorners(glm::vec2 p1, glm::vec2 p2, float x1diff, float y1diff, float
 void yMajorCorners(glm::vec2 p1, glm::vec2 p2, float x1diff, float y1diff, float x2diff,
                    float y2diff, std::int64_t (&x)[4], std::int64_t (&y)[4]) {
   const float dx = p1.x - p2.x, dy = p1.y - p2.y;
-  auto sign = [](float v) { return v >= 0.0f; };
-  auto fracf = [](float v) { return v - std::floor(v); };
   float xOffset = 0.0f, yOffset = 0.0f, xOffsetEnd = 0.0f, yOffsetEnd = 0.0f;
-  constexpr std::int64_t halfWidth = kSubpixelOne / 2;
   bool drawStart = false, drawEnd = false;
   const float dxdy = dx / dy;
   if (x2diff == -0.5f && dx < 0.0f) x2diff = 0.5f;
