@@ -15,13 +15,13 @@ add_executable(lightlab-bench lightlab_bench.cpp mesa_renderer.cpp)
 # tests/mesa's gl_state.h (the scene's GL state, shared with the differential tests) and
 # osmesa_context.h.
 target_include_directories(lightlab-bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/mesa)
-target_link_libraries(lightlab-bench PRIVATE lightlab_bench_scenes lightlab_alloc_counter lightlab::raster lightlab::scene
+target_link_libraries(lightlab-bench PRIVATE lightlab_bench_scenes lightlab_alloc_counter lightlab::render lightlab::scene
                       lightlab::geometry lightlab::image CLI11::CLI11 fmt::fmt
                       nlohmann_json::nlohmann_json PkgConfig::LIGHTLAB_BENCH_OSMESA
                       lightlab_warnings)
 
 add_executable(lightlab-microbench microbench.cpp)
-target_link_libraries(lightlab-microbench PRIVATE lightlab_bench_scenes lightlab::raster
+target_link_libraries(lightlab-microbench PRIVATE lightlab_bench_scenes lightlab::render
                       lightlab::lighting lightlab::scene lightlab::geometry benchmark::benchmark
                       lightlab_warnings)
 
@@ -31,4 +31,4 @@ set_tests_properties(bench_smoke PROPERTIES TIMEOUT 60)
 
 # lightlab-bits: hashes of every bench scene's colour and depth (scripts/same-bits.sh).
 add_executable(lightlab-bits bits.cpp)
-target_link_libraries(lightlab-bits PRIVATE lightlab_bench_scenes lightlab::raster lightlab_warnings)
+target_link_libraries(lightlab-bits PRIVATE lightlab_bench_scenes lightlab::render lightlab_warnings)

@@ -37,7 +37,7 @@
 #include "flops.h"
 #include "lightlab/image/diff.h"
 #include "lightlab/image/png.h"
-#include "lightlab/raster/raster.h"
+#include "lightlab/render/render.h"
 #include "mesa_renderer.h"
 
 namespace lightlab::bench {

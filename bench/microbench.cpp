@@ -17,7 +17,7 @@
 #include "bench_scenes.h"
 #include "lightlab/lighting/shade.h"
 #include "lightlab/raster/pipeline.h"
-#include "lightlab/raster/raster.h"
+#include "lightlab/render/render.h"
 
 namespace lightlab::bench {
 namespace {

@@ -8,7 +8,7 @@
 #include "command.h"
 #include "lightlab/geometry/shapes.h"
 #include "lightlab/image/png.h"
-#include "lightlab/raster/raster.h"
+#include "lightlab/render/render.h"
 #include "lightlab/scene/materials.h"
 #include "sheet.h"
 

@@ -8,7 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "lightlab/image/image.h"
-#include "lightlab/raster/raster.h"
+#include "lightlab/render/render.h"
 #include "lightlab/scene/scene.h"
 
 namespace lightlab::cli {

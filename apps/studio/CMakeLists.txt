@@ -10,7 +10,7 @@ add_library(lightlab_studio_core STATIC
   demos/lights_materials.cpp demos/light_positioning.cpp demos/shading_models.cpp)
 target_include_directories(lightlab_studio_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lightlab_studio_core
-  PUBLIC lightlab::gpu lightlab::raster lightlab::codegen lightlab::scene lightlab::lighting
+  PUBLIC lightlab::gpu lightlab::render lightlab::codegen lightlab::scene lightlab::lighting
          lightlab::geometry lightlab::image PkgConfig::IMGUI PkgConfig::GLFW3 fmt::fmt
          nlohmann_json::nlohmann_json
   PRIVATE lightlab_warnings)

@@ -30,21 +30,16 @@ glm::vec3 vec3Of(std::span<const float> v) {
   return {v[0], v[1], v[2]};
 }
 
-template <typename E, std::size_t N>
-std::vector<std::string> namesOf(const std::array<NamedValue<E>, N>& names) {
-  std::vector<std::string> out;
-  for (const auto& n : names) out.emplace_back(n.name);
-  return out;
-}
-template <typename E, std::size_t N>
-float indexOf(const std::array<NamedValue<E>, N>& names, E value) {
+// Tables of NamedValue (scene formats) and of EnumName (fixed/names.h) alike.
+template <typename E, template <class> class Entry, std::size_t N>
+float indexOf(const std::array<Entry<E>, N>& names, E value) {
   for (std::size_t i = 0; i < N; ++i) {
     if (names[i].value == value) return static_cast<float>(i);
   }
   return 0.0f;
 }
-template <typename E, std::size_t N>
-E valueAt(const std::array<NamedValue<E>, N>& names, float index) {
+template <typename E, template <class> class Entry, std::size_t N>
+E valueAt(const std::array<Entry<E>, N>& names, float index) {
   const auto i = static_cast<std::size_t>(std::clamp(index, 0.0f, static_cast<float>(N - 1)));
   return names[i].value;
 }
@@ -93,9 +88,9 @@ Param toggle(std::string path, std::string call, std::string help,
   return p;
 }
 
-template <typename E, std::size_t N>
+template <typename E, template <class> class Entry, std::size_t N>
 Param choice(std::string path, std::string call, std::string help,
-             const std::array<NamedValue<E>, N>& names, std::function<E(const Scene&)> get,
+             const std::array<Entry<E>, N>& names, std::function<E(const Scene&)> get,
              std::function<void(Scene&, E)> set) {
   Param p;
   p.path = std::move(path);

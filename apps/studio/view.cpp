@@ -5,7 +5,7 @@
 
 #include <epoxy/gl.h>
 
-#include "lightlab/raster/raster.h"
+#include "lightlab/render/render.h"
 
 namespace lightlab::studio {
 namespace {

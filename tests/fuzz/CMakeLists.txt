@@ -8,7 +8,7 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 endif()
 
 set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-foreach(lib lightlab_lighting lightlab_geometry lightlab_image lightlab_scene)
+foreach(lib lightlab_lighting lightlab_geometry lightlab_image lightlab_fixed lightlab_scene)
   if(TARGET ${lib})
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${sanitizers})
   endif()

@@ -25,7 +25,7 @@
 #include "image_match.h"
 #include "lightlab/image/diff.h"
 #include "lightlab/image/png.h"
-#include "lightlab/raster/raster.h"
+#include "lightlab/render/render.h"
 #include "osmesa_context.h"
 #include "phong_glsl.h"
 

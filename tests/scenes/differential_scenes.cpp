@@ -6,7 +6,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "lightlab/raster/test_shapes.h"
+#include "lightlab/render/test_shapes.h"
 
 namespace lightlab::testing {
 

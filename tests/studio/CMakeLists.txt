@@ -1,7 +1,7 @@
 # End-to-end tests of lightlab-studio under Xvfb: each test writes a script, runs the studio on
 # its own X server (xvfb-run), and checks the screenshots, saved scenes and generated C code.
 add_executable(studio_e2e_test studio_e2e_test.cpp)
-target_link_libraries(studio_e2e_test PRIVATE lightlab::image lightlab::raster lightlab::scene
+target_link_libraries(studio_e2e_test PRIVATE lightlab::image lightlab::render lightlab::scene
                       fmt::fmt GTest::gtest_main lightlab_warnings)
 target_compile_definitions(studio_e2e_test PRIVATE
   LIGHTLAB_STUDIO_BINARY="$<TARGET_FILE:lightlab-studio>"

@@ -25,7 +25,7 @@
 #include "lightlab/codegen/codegen.h"
 #include "lightlab/image/diff.h"
 #include "lightlab/image/png.h"
-#include "lightlab/raster/raster.h"
+#include "lightlab/render/render.h"
 #include "lightlab/scene/scene_json.h"
 
 namespace lightlab::codegen {

@@ -4,7 +4,7 @@
 # (lightlab-gl.map), and gl_test links the same objects to test the C++ state machine directly.
 
 # The static modules linked into the shared library must be position independent.
-set_property(TARGET lightlab_lighting lightlab_geometry lightlab_image lightlab_scene
+set_property(TARGET lightlab_lighting lightlab_geometry lightlab_image lightlab_fixed
              lightlab_raster PROPERTY POSITION_INDEPENDENT_CODE ON)
 
 add_library(lightlab_gl_objects OBJECT
@@ -13,7 +13,7 @@ set_target_properties(lightlab_gl_objects PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(lightlab_gl_objects PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(lightlab_gl_objects
-  PUBLIC lightlab::raster lightlab::lighting glm::glm fmt::fmt Threads::Threads
+  PUBLIC lightlab::raster lightlab::fixed lightlab::lighting glm::glm fmt::fmt Threads::Threads
          lightlab_sanitize
   PRIVATE lightlab_warnings)
 
@@ -33,5 +33,7 @@ endif()
 target_include_directories(lightlab_gl INTERFACE ${PROJECT_SOURCE_DIR}/src)
 
 add_executable(gl_test gl_test.cpp)
-target_link_libraries(gl_test PRIVATE lightlab_gl_objects GTest::gtest_main lightlab_warnings)
+# gl_test also draws scenes with the CPU renderer (render/) to compare with the C API.
+target_link_libraries(gl_test PRIVATE lightlab_gl_objects lightlab::render GTest::gtest_main
+                      lightlab_warnings)
 gtest_discover_tests(gl_test DISCOVERY_TIMEOUT 60)

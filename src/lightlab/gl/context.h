@@ -18,10 +18,12 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "lightlab/fixed/names.h"
+#include "lightlab/fixed/raster_state.h"
+#include "lightlab/fixed/texture.h"
 #include "lightlab/lighting/lighting_state.h"
 #include "lightlab/lighting/normals.h"
 #include "lightlab/raster/pipeline.h"
-#include "lightlab/scene/scene.h"
 
 namespace lightlab::gl {
 

@@ -21,7 +21,7 @@
 #include "lightlab/gl/glut_teapot.h"
 #include "lightlab/image/diff.h"
 #include "lightlab/lighting/shade.h"
-#include "lightlab/raster/raster.h"
+#include "lightlab/render/render.h"
 
 extern "C" void glutSolidSphere(double radius, GLint slices, GLint stacks);
 extern "C" void glutSolidCube(double size);

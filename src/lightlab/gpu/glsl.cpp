@@ -285,7 +285,7 @@ ShaderSource generateShaders(const ShaderKey& key, GlslDialect dialect) {
 
   if (key.shading == Shading::Phong) {
     // Per-pixel lighting: eye position, normal and colour interpolated (perspective-correct),
-    // the normal renormalized (a zero normal stays zero), as raster.cpp's Phong path.
+    // the normal renormalized (a zero normal stays zero), as render.cpp's Phong path.
     vs += "out vec3 vPEye;\nout vec3 vNEye;\nout vec4 vColor;\n";
     vs +=
         "void main() {\n"
@@ -312,7 +312,7 @@ ShaderSource generateShaders(const ShaderKey& key, GlslDialect dialect) {
   }
 
   // Per-vertex lighting. Flat: `flat` outputs take the provoking vertex's colour, the last
-  // vertex of each triangle (GL 2.1 §2.14.7; GL and GLES default), as raster.cpp does.
+  // vertex of each triangle (GL 2.1 §2.14.7; GL and GLES default), as render.cpp does.
   const char* q = key.shading == Shading::Flat ? "flat " : "";
   vs += lightingFunctions(key);
   vs += fmt::format("{0}out vec4 vFrontPrimary;\n{0}out vec4 vFrontSecondary;\n", q);

@@ -18,8 +18,8 @@
 #include "differential_scenes.h"
 #include "gpu_test_support.h"
 #include "lightlab/gpu/renderer.h"
-#include "lightlab/raster/raster.h"
-#include "lightlab/raster/test_shapes.h"
+#include "lightlab/render/render.h"
+#include "lightlab/render/test_shapes.h"
 
 namespace lightlab::gpu {
 namespace {
@@ -204,7 +204,7 @@ TEST_P(GpuVsCpu, MatchesTheCpuRenderer) {
   const Image cpu = raster::render(s);
   // On llvmpipe (what CI runs), measured over all 64 scenes: coverage identical, max error 1,
   // at least 99.909% of pixels exact. Coverage: the same rasterizer as under OSMesa, which
-  // raster.cpp reproduces, so 0. Colour: both evaluate the same float equation in the same
+  // render.cpp reproduces, so 0. Colour: both evaluate the same float equation in the same
   // order; llvmpipe's GLSL has its own pow (exp2/log2 polynomials), rsqrt and rcp, so a value
   // near a rounding boundary lands one level off. 1/255 for per-vertex lighting, as
   // mesa_raster_test; 2/255 for per-pixel Phong, as mesa_phong_test (steep highlights

@@ -329,7 +329,7 @@ struct Renderer::Impl {
     std::vector<glm::vec2> texcoords;
     if (expanded) {
       // Interpolated shading: each corner carries its triangle's own normal (the normalized
-      // cross product in object space, zero for a degenerate triangle), as raster.cpp.
+      // cross product in object space, zero for a degenerate triangle), as render.cpp.
       for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
         const std::uint32_t i0 = m.indices[t], i1 = m.indices[t + 1], i2 = m.indices[t + 2];
         const glm::vec3 face =
@@ -529,7 +529,7 @@ void Renderer::drawValidated(const Scene& scene, int viewportX, int viewportY) {
     const ShaderKey key = makeShaderKey(scene, obj);
     const Program& p = im.program(key);
     glUseProgram(p.id);
-    // The same float products as raster.cpp, computed once on the CPU.
+    // The same float products as render.cpp, computed once on the CPU.
     const glm::mat4 viewFromObject = scene.camera.viewFromWorld * obj.worldFromObject;
     const NormalTransform nt = makeNormalTransform(viewFromObject, r.normalize, r.rescaleNormal);
     glUniformMatrix4fv(p.viewFromObject, 1, GL_FALSE, glm::value_ptr(viewFromObject));

@@ -1,19 +1,11 @@
 find_package(hwy REQUIRED)
 
 lightlab_add_module(raster
-  SOURCES clusters.cpp pipeline.cpp project.cpp raster.cpp small.cpp span.cpp stage.cpp texture.cpp transform.cpp
-  DEPS lightlab::lighting lightlab::scene lightlab::image fmt::fmt Threads::Threads hwy::hwy
+  SOURCES clusters.cpp pipeline.cpp project.cpp small.cpp span.cpp stage.cpp texture.cpp transform.cpp
+  DEPS lightlab::fixed lightlab::lighting lightlab::geometry lightlab::image fmt::fmt Threads::Threads hwy::hwy
   TESTS pipeline_test.cpp raster_test.cpp texture_test.cpp)
 # The SIMD span kernel computes exactly what the one-pixel path computes: no fused multiply-add.
 target_compile_options(lightlab_raster PRIVATE -ffp-contract=off)
-target_compile_definitions(raster_test PRIVATE
-  LIGHTLAB_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden/raster")
-target_compile_definitions(raster_test PRIVATE LIGHTLAB_GALLERY_DIR="${PROJECT_SOURCE_DIR}/docs/gallery")
-
-add_executable(raster_alloc_test alloc_test.cpp)
-target_link_libraries(raster_alloc_test PRIVATE lightlab_raster lightlab_alloc_counter
-                      GTest::gtest_main lightlab_warnings)
-gtest_discover_tests(raster_alloc_test DISCOVERY_TIMEOUT 60)
 
 # Lines and points against Mesa llvmpipe (OSMesa), the reference OpenGL.
 find_package(PkgConfig REQUIRED)

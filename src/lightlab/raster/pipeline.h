@@ -20,9 +20,11 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "lightlab/fixed/raster_state.h"
+#include "lightlab/fixed/texture.h"
+#include "lightlab/image/image.h"
 #include "lightlab/lighting/lighting_state.h"
 #include "lightlab/raster/clusters.h"
-#include "lightlab/scene/scene.h"
 
 namespace lightlab::raster {
 

@@ -11,8 +11,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "lightlab/fixed/raster_state.h"
 #include "lightlab/raster/setup.h"
-#include "lightlab/scene/scene.h"
 
 namespace lightlab::raster::detail {
 

@@ -1,13 +1,13 @@
 // Texture sampling and texture environment of OpenGL 1.x (GL 2.1 §3.8.8, §3.8.13): nearest and
 // bilinear filtering with repeat or clamp-to-edge wrapping, and the MODULATE, REPLACE and DECAL
 // functions that combine the fragment's primary colour with the texel. (Textures themselves are
-// scene data: scene.h makes checker and image textures.)
+// fixed-function data: fixed/texture.h makes checker and image textures.)
 #pragma once
 
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
-#include "lightlab/scene/scene.h"
+#include "lightlab/fixed/texture.h"
 
 namespace lightlab::raster {
 

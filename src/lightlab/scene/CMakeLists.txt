@@ -30,7 +30,7 @@ endif()
 
 lightlab_add_module(scene
   SOURCES ${scene_sources}
-  DEPS lightlab::lighting lightlab::geometry lightlab::image nlohmann_json::nlohmann_json
+  DEPS lightlab::fixed lightlab::lighting lightlab::geometry lightlab::image nlohmann_json::nlohmann_json
        fmt::fmt
   TESTS ${scene_tests})
 target_include_directories(lightlab_scene PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -16,27 +16,20 @@
 #include <glm/vec4.hpp>
 #include <nlohmann/json.hpp>
 
+#include "lightlab/fixed/names.h"
 #include "lightlab/lighting/errors.h"
 #include "lightlab/scene/input_error.h"
 #include "lightlab/scene/json_locations.h"
 
 namespace lightlab {
 
-/// One spelling of an enum value in a file format.
+/// One spelling of an enum value in a file format (the fixed-function enums' tables, with their
+/// GLenums, are fixed/names.h's EnumName; nameOf and oneOf take either).
 template <class E>
 struct NamedValue {
   std::string_view name;
   E value;
 };
-
-/// The spelling of `value` in `names`, or "" if it has none.
-template <class E, std::size_t N>
-constexpr std::string_view nameOf(const std::array<NamedValue<E>, N>& names, E value) {
-  for (const auto& n : names) {
-    if (n.value == value) return n.name;
-  }
-  return {};
-}
 
 /// The entry of `names` closest to `given` by edit distance, if close enough to be a likely typo
 /// (at most 1 + length/4 edits); "" otherwise.
@@ -81,9 +74,10 @@ class JsonReader {
   /// 16 numbers, column-major (the order glLoadMatrixf reads).
   glm::mat4 matrix(const Pointer& p) const;
 
-  /// A string that is one of `names`; anything else is reported with the spellings it may be.
-  template <class E, std::size_t N>
-  E oneOf(const Pointer& p, const std::array<NamedValue<E>, N>& names) const {
+  /// A string that is one of `names` (entries with .name and .value); anything else is reported
+  /// with the spellings it may be.
+  template <class Entry, std::size_t N>
+  decltype(Entry::value) oneOf(const Pointer& p, const std::array<Entry, N>& names) const {
     const std::string given = string(p);
     std::array<std::string_view, N> spellings;
     for (std::size_t i = 0; i < N; ++i) {

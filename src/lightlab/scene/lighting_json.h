@@ -43,7 +43,7 @@ struct LightingDocument {
   bool operator==(const LightingDocument&) const = default;
 };
 
-/// The format's spellings of the lighting enums.
+/// The format's spellings of the lighting enums (face and colour-material mode: fixed/names.h).
 inline constexpr std::array<NamedValue<LightingVariant>, 2> kVariantNames{{
     {"opengl", LightingVariant::OpenGL},
     {"textbook", LightingVariant::Textbook},
@@ -51,18 +51,6 @@ inline constexpr std::array<NamedValue<LightingVariant>, 2> kVariantNames{{
 inline constexpr std::array<NamedValue<ColorControl>, 2> kColorControlNames{{
     {"single_color", ColorControl::SingleColor},
     {"separate_specular_color", ColorControl::SeparateSpecularColor},
-}};
-inline constexpr std::array<NamedValue<Face>, 3> kFaceNames{{
-    {"front", Face::Front},
-    {"back", Face::Back},
-    {"front_and_back", Face::FrontAndBack},
-}};
-inline constexpr std::array<NamedValue<ColorMaterialMode>, 5> kColorMaterialModeNames{{
-    {"emission", ColorMaterialMode::Emission},
-    {"ambient", ColorMaterialMode::Ambient},
-    {"diffuse", ColorMaterialMode::Diffuse},
-    {"specular", ColorMaterialMode::Specular},
-    {"ambient_and_diffuse", ColorMaterialMode::AmbientAndDiffuse},
 }};
 inline constexpr std::array<NamedValue<LightSpace>, 3> kLightSpaceNames{{
     {"eye", LightSpace::Eye},

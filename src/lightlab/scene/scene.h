@@ -1,6 +1,7 @@
 // Scene: plain data that every renderer draws — camera, viewport, the lighting state (lights in
 // eye space, as OpenGL stores them), objects (mesh + transform + materials), shading model and
-// the fixed-function raster state. No renderer mutates it; each builds its own structures.
+// the fixed-function raster state (the vocabulary is fixed/'s). No renderer mutates it; each
+// builds its own structures.
 #pragma once
 
 #include <cstddef>
@@ -16,6 +17,9 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "lightlab/fixed/raster_state.h"
+#include "lightlab/fixed/shading.h"
+#include "lightlab/fixed/texture.h"
 #include "lightlab/geometry/mesh.h"
 #include "lightlab/geometry/shapes.h"
 #include "lightlab/image/image.h"
@@ -23,14 +27,6 @@
 #include "lightlab/lighting/placement.h"
 
 namespace lightlab {
-
-/// The lecture's shading models (DESIGN.md §1.7).
-enum class Shading {
-  Flat,          ///< one colour per triangle: its provoking (last) vertex's lit colour (OpenGL)
-  Interpolated,  ///< per-vertex lighting with the triangle's own face normal, colour interpolated
-  Gouraud,       ///< per-vertex lighting with the mesh's vertex normals, colour interpolated
-  Phong,         ///< normal and eye position interpolated, renormalized, lit per pixel
-};
 
 enum class Projection { Perspective, Orthographic };
 
@@ -54,23 +50,6 @@ struct Camera {
   glm::mat4 clipFromView(float aspect) const;
 };
 
-enum class TextureFilter { Nearest, Linear };
-enum class TextureWrap { Repeat, ClampToEdge };
-/// glTexEnv(GL_TEXTURE_ENV_MODE) for an RGBA texture (GL 2.1 table 3.22).
-enum class TexEnvMode { Modulate, Replace, Decal };
-
-/// A 2D RGBA8 texture as glTexImage2D stores it: texels[j·width + i] is at s = (i+½)/width,
-/// t = (j+½)/height — row 0 is t = 0, the bottom of an image. No mipmaps: one filter serves
-/// minification and magnification.
-struct Texture {
-  int width = 0;
-  int height = 0;
-  std::vector<glm::u8vec4> texels;
-  TextureFilter filter = TextureFilter::Linear;
-  TextureWrap wrapS = TextureWrap::Repeat;
-  TextureWrap wrapT = TextureWrap::Repeat;
-};
-
 /// What a scene file said an object's mesh is (scene_json.h), so that saveScene can write the
 /// object back as it came: a shape with its parameters, or one part of a model file.
 struct ObjectSource {
@@ -91,13 +70,6 @@ struct TextureSource {
   glm::vec4 checkerColors[2] = {glm::vec4(1.0f), glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)};
 };
 
-/// A checkerboard of `squares` × `squares` cells over `size` × `size` texels, starting with `a`
-/// at (0, 0). Throws std::invalid_argument unless 1 ≤ squares ≤ size ≤ 16384.
-Texture checkerTexture(int size, int squares, glm::u8vec4 a, glm::u8vec4 b);
-
-/// An image (top row first) as a texture (bottom row first, as glTexImage2D takes it).
-Texture textureFromImage(const Image& image);
-
 struct Object {
   std::shared_ptr<const Mesh> mesh;
   glm::mat4 worldFromObject{1.0f};
@@ -110,23 +82,6 @@ struct Object {
   std::string name;             ///< "name" in a scene file; may be empty
   ObjectSource source;          ///< where the mesh came from (empty for meshes built in code)
   TextureSource textureSource;  ///< where the texture came from, when there is one
-};
-
-enum class CullMode { None, Back, Front, FrontAndBack };
-enum class FrontFace { CounterClockwise, Clockwise };
-enum class DepthFunc { Never, Less, Equal, LessEqual, Greater, NotEqual, GreaterEqual, Always };
-
-struct RasterState {
-  CullMode cull = CullMode::None;
-  FrontFace frontFace = FrontFace::CounterClockwise;
-  bool depthTest = true;
-  DepthFunc depthFunc = DepthFunc::Less;
-  float clearDepth = 1.0f;  ///< glClearDepth, in [0, 1]
-  /// glDepthRange(near, far): window z = near + (far − near)·(z_ndc + 1)/2, each clamped to [0, 1]
-  float depthNear = 0.0f;
-  float depthFar = 1.0f;
-  bool normalize = true;       ///< GL_NORMALIZE
-  bool rescaleNormal = false;  ///< GL_RESCALE_NORMAL
 };
 
 /// Where light i's glLightfv(GL_POSITION / GL_SPOT_DIRECTION) calls stand — the lecture's

@@ -20,49 +20,11 @@
 
 namespace lightlab {
 
-/// The format's spellings of the scene enums (GL names, lower case, without GL_).
-inline constexpr std::array<NamedValue<Shading>, 4> kShadingNames{{
-    {"flat", Shading::Flat},
-    {"interpolated", Shading::Interpolated},
-    {"gouraud", Shading::Gouraud},
-    {"phong", Shading::Phong},
-}};
+/// The format's spellings of the scene enums (GL names, lower case, without GL_); those of the
+/// fixed-function enums (shading, raster state, textures) are fixed/names.h's tables.
 inline constexpr std::array<NamedValue<Projection>, 2> kProjectionNames{{
     {"perspective", Projection::Perspective},
     {"orthographic", Projection::Orthographic},
-}};
-inline constexpr std::array<NamedValue<CullMode>, 4> kCullNames{{
-    {"none", CullMode::None},
-    {"back", CullMode::Back},
-    {"front", CullMode::Front},
-    {"front_and_back", CullMode::FrontAndBack},
-}};
-inline constexpr std::array<NamedValue<FrontFace>, 2> kFrontFaceNames{{
-    {"ccw", FrontFace::CounterClockwise},
-    {"cw", FrontFace::Clockwise},
-}};
-inline constexpr std::array<NamedValue<DepthFunc>, 8> kDepthFuncNames{{
-    {"never", DepthFunc::Never},
-    {"less", DepthFunc::Less},
-    {"equal", DepthFunc::Equal},
-    {"lequal", DepthFunc::LessEqual},
-    {"greater", DepthFunc::Greater},
-    {"notequal", DepthFunc::NotEqual},
-    {"gequal", DepthFunc::GreaterEqual},
-    {"always", DepthFunc::Always},
-}};
-inline constexpr std::array<NamedValue<TextureFilter>, 2> kTextureFilterNames{{
-    {"nearest", TextureFilter::Nearest},
-    {"linear", TextureFilter::Linear},
-}};
-inline constexpr std::array<NamedValue<TextureWrap>, 2> kTextureWrapNames{{
-    {"repeat", TextureWrap::Repeat},
-    {"clamp_to_edge", TextureWrap::ClampToEdge},
-}};
-inline constexpr std::array<NamedValue<TexEnvMode>, 3> kTexEnvNames{{
-    {"modulate", TexEnvMode::Modulate},
-    {"replace", TexEnvMode::Replace},
-    {"decal", TexEnvMode::Decal},
 }};
 
 /// Parses a scene document. Keys left out keep OpenGL's defaults (and 512 × 384 pixels); lights

@@ -101,8 +101,8 @@ TEST(SceneJson, TopLevelKeys) {
   EXPECT_TRUE(s.lighting.model.twoSide);
   EXPECT_TRUE(s.lighting.model.localViewer);
   EXPECT_EQ(s.lighting.model.colorControl, ColorControl::SeparateSpecularColor);
-  for (const auto& [name, value] : kShadingNames) {
-    EXPECT_EQ(load(fmt::format(R"({{"shading": "{}"}})", name)).shading, value);
+  for (const EnumName<Shading>& e : kShadingNames) {
+    EXPECT_EQ(load(fmt::format(R"({{"shading": "{}"}})", e.name)).shading, e.value);
   }
 }
 
@@ -139,9 +139,9 @@ TEST(SceneJson, Raster) {
   EXPECT_EQ(s.raster.depthFar, 0.75f);
   EXPECT_FALSE(s.raster.normalize);
   EXPECT_TRUE(s.raster.rescaleNormal);
-  for (const auto& [name, value] : kDepthFuncNames) {
-    EXPECT_EQ(load(fmt::format(R"({{"raster": {{"depth_func": "{}"}}}})", name)).raster.depthFunc,
-              value);
+  for (const EnumName<DepthFunc>& e : kDepthFuncNames) {
+    EXPECT_EQ(load(fmt::format(R"({{"raster": {{"depth_func": "{}"}}}})", e.name)).raster.depthFunc,
+              e.value);
   }
 }
 

@@ -1,4 +1,4 @@
-#include "lightlab/raster/raster.h"
+#include "lightlab/render/render.h"
 
 #include <algorithm>
 #include <atomic>

@@ -7,8 +7,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "alloc_counter.h"
-#include "lightlab/raster/raster.h"
-#include "lightlab/raster/test_shapes.h"
+#include "lightlab/render/render.h"
+#include "lightlab/render/test_shapes.h"
 
 namespace lightlab::raster {
 namespace {
