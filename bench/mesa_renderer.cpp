@@ -161,12 +161,10 @@ struct MesaRenderer::Impl {
         glBindTexture(GL_TEXTURE_2D, texture);
         glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, t.width, t.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                      t.texels.data());
-        const GLint filter = t.filter == TextureFilter::Nearest ? GL_NEAREST : GL_LINEAR;
+        const GLint filter = GLint(glOf(kTextureFilterNames, t.filter));
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
-        auto wrap = [](TextureWrap w) {
-          return w == TextureWrap::Repeat ? GL_REPEAT : GL_CLAMP_TO_EDGE;
-        };
+        auto wrap = [](TextureWrap w) { return GLint(glOf(kTextureWrapNames, w)); };
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap(t.wrapS));
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap(t.wrapT));
       }
@@ -269,10 +267,7 @@ struct MesaRenderer::Impl {
       if (textures[oi] != 0) {
         glBindTexture(GL_TEXTURE_2D, textures[oi]);
         if (!phong) {
-          glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE,
-                    o.texEnv == TexEnvMode::Modulate  ? GL_MODULATE
-                    : o.texEnv == TexEnvMode::Replace ? GL_REPLACE
-                                                      : GL_DECAL);
+          glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GLint(glOf(kTexEnvNames, o.texEnv)));
           glEnable(GL_TEXTURE_2D);
         }
       } else if (!phong) {

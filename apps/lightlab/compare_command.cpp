@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "command.h"
+#include "lightlab/fixed/names.h"
 #include "lightlab/image/png.h"
 #include "scene_source.h"
 #include "sheet.h"
@@ -37,24 +38,16 @@ Command addCompareCommand(CLI::App& parent) {
   app->add_option("--coarse-label", o->coarseLabel, "Caption suffix of the coarse row")
       ->capture_default_str();
   return {app, [o] {
-            struct Model {
-              const char* key;
-              const char* label;
-            };
-            const Model models[] = {{"flat", "flat"},
-                                    {"interpolated", "interpolated"},
-                                    {"gouraud", "Gouraud"},
-                                    {"phong", "Phong"}};
             std::vector<Panel> panels;
             const bool twoRows = !o->coarse.empty();
             for (int rowIndex = 0; rowIndex < (twoRows ? 2 : 1); ++rowIndex) {
-              for (const Model& m : models) {
+              for (const EnumName<Shading>& m : kShadingNames) {
                 SceneOptions so = o->scene;
-                so.shading = m.key;
+                so.shading = m.name;
                 if (rowIndex == 1)
                   so.overrides.insert(so.overrides.end(), o->coarse.begin(), o->coarse.end());
                 const Scene s = loadCliScene(so);
-                std::string caption = m.label;
+                std::string caption(m.display);
                 if (twoRows) caption += ", " + (rowIndex == 0 ? o->fineLabel : o->coarseLabel);
                 panels.push_back({renderCliScene(s, so), caption});
               }

@@ -7,23 +7,14 @@
 #include <nlohmann/json.hpp>
 
 #include "command.h"
+#include "lightlab/fixed/names.h"
 #include "scene_source.h"
 
 namespace lightlab::cli {
 namespace {
 
-const char* shadingName(Shading s) {
-  switch (s) {
-    case Shading::Flat:
-      return "flat";
-    case Shading::Interpolated:
-      return "interpolated";
-    case Shading::Gouraud:
-      return "gouraud";
-    case Shading::Phong:
-      return "phong";
-  }
-  return "?";
+std::string_view shadingName(Shading s) {
+  return nameOf(kShadingNames, s);
 }
 
 const char* lightType(const Light& l) {
@@ -48,7 +39,7 @@ Command addInfoCommand(CLI::App& parent) {
             nlohmann::json j;
             j["width"] = s.width;
             j["height"] = s.height;
-            j["shading"] = shadingName(s.shading);
+            j["shading"] = std::string(shadingName(s.shading));
             j["variant"] = s.variant == LightingVariant::OpenGL ? "opengl" : "textbook";
             std::size_t triangles = 0, vertices = 0;
             nlohmann::json objects = nlohmann::json::array();

@@ -6,6 +6,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "command.h"
+#include "lightlab/fixed/names.h"
 #include "lightlab/geometry/shapes.h"
 #include "lightlab/image/png.h"
 #include "lightlab/render/render.h"
@@ -32,7 +33,7 @@ Command addMaterialsCommand(CLI::App& parent) {
       ->check(CLI::IsMember({"sphere", "teapot", "torus", "cube"}))
       ->capture_default_str();
   app->add_option("--shading", o->shading, "Shading model")
-      ->check(CLI::IsMember({"flat", "interpolated", "gouraud", "phong"}))
+      ->check(CLI::IsMember(namesOf(kShadingNames)))
       ->capture_default_str();
   app->add_option("--cell", o->cell, "Size of each panel in pixels")
       ->check(CLI::Range(16, 1024))
@@ -58,10 +59,7 @@ Command addMaterialsCommand(CLI::App& parent) {
             s.camera.viewFromWorld =
                 glm::lookAt(glm::vec3(0, 0.5f, 3.6f), glm::vec3(0), glm::vec3(0, 1, 0));
             s.camera.fovyDegrees = 40.0f;
-            s.shading = o->shading == "flat"           ? Shading::Flat
-                        : o->shading == "interpolated" ? Shading::Interpolated
-                        : o->shading == "gouraud"      ? Shading::Gouraud
-                                                       : Shading::Phong;
+            s.shading = fromName(kShadingNames, o->shading).value_or(Shading::Phong);
             Light& key = s.lighting.lights[0];
             key.setEnabled(true);
             key.setPosition(glm::vec4(-1.0f, 1.2f, 1.5f, 0.0f));

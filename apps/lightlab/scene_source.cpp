@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "lightlab/fixed/names.h"
 #include "lightlab/scene/input_error.h"
 #include "lightlab/scene/scene_json.h"
 
@@ -27,7 +28,7 @@ void addSceneOptions(CLI::App& app, SceneOptions& o, bool withShading, DrawOptio
       ->type_name("WxH");
   if (withShading) {
     app.add_option("--shading", o.shading, "Shading model")
-        ->check(CLI::IsMember({"flat", "interpolated", "gouraud", "phong"}));
+        ->check(CLI::IsMember(namesOf(kShadingNames)));
   }
   app.add_option("--variant", o.variant,
                  "Lighting equation: opengl (GL 2.1, half vector) or textbook (the lecture's "

@@ -8,28 +8,17 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "lightlab/fixed/names.h"
 #include "lightlab/scene/scene.h"
 
 namespace lightlab::testing {
 
 inline GLenum glFace(Face f) {
-  return f == Face::Front ? GL_FRONT : f == Face::Back ? GL_BACK : GL_FRONT_AND_BACK;
+  return glOf(kFaceNames, f);
 }
 
 inline GLenum glMode(ColorMaterialMode m) {
-  switch (m) {
-    case ColorMaterialMode::Emission:
-      return GL_EMISSION;
-    case ColorMaterialMode::Ambient:
-      return GL_AMBIENT;
-    case ColorMaterialMode::Diffuse:
-      return GL_DIFFUSE;
-    case ColorMaterialMode::Specular:
-      return GL_SPECULAR;
-    case ColorMaterialMode::AmbientAndDiffuse:
-      return GL_AMBIENT_AND_DIFFUSE;
-  }
-  return GL_AMBIENT_AND_DIFFUSE;
+  return glOf(kColorMaterialModeNames, m);
 }
 
 inline void setMaterial(GLenum face, const Material& m) {
@@ -83,17 +72,13 @@ inline void setFrame(const Scene& s) {
     glEnable(GL_DEPTH_TEST);
   else
     glDisable(GL_DEPTH_TEST);
-  constexpr GLenum kDepthFuncs[] = {GL_NEVER,   GL_LESS,     GL_EQUAL,  GL_LEQUAL,
-                                    GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS};
-  glDepthFunc(kDepthFuncs[int(s.raster.depthFunc)]);
+  glDepthFunc(glOf(kDepthFuncNames, s.raster.depthFunc));
   glDepthRange(static_cast<double>(s.raster.depthNear), static_cast<double>(s.raster.depthFar));
   if (s.raster.cull != CullMode::None) {
     glEnable(GL_CULL_FACE);
-    glCullFace(s.raster.cull == CullMode::Back    ? GL_BACK
-               : s.raster.cull == CullMode::Front ? GL_FRONT
-                                                  : GL_FRONT_AND_BACK);
+    glCullFace(glOf(kCullNames, s.raster.cull));
   }
-  glFrontFace(s.raster.frontFace == FrontFace::CounterClockwise ? GL_CCW : GL_CW);
+  glFrontFace(glOf(kFrontFaceNames, s.raster.frontFace));
   if (s.raster.normalize)
     glEnable(GL_NORMALIZE);
   else

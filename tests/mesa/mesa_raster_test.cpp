@@ -16,8 +16,8 @@
 #include "image_match.h"
 #include "lightlab/image/diff.h"
 #include "lightlab/image/png.h"
-#include "lightlab/render/render.h"
 #include "lightlab/raster/texture.h"
+#include "lightlab/render/render.h"
 #include "osmesa_context.h"
 
 namespace lightlab {
@@ -43,18 +43,13 @@ Image renderWithMesa(const Scene& s) {
       glBindTexture(GL_TEXTURE_2D, textures[oi]);
       glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, t.width, t.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                    t.texels.data());
-      const GLint filter = t.filter == TextureFilter::Nearest ? GL_NEAREST : GL_LINEAR;
+      const GLint filter = GLint(glOf(kTextureFilterNames, t.filter));
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
-      auto wrap = [](TextureWrap w) {
-        return w == TextureWrap::Repeat ? GL_REPEAT : GL_CLAMP_TO_EDGE;
-      };
+      auto wrap = [](TextureWrap w) { return GLint(glOf(kTextureWrapNames, w)); };
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap(t.wrapS));
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap(t.wrapT));
-      glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE,
-                o.texEnv == TexEnvMode::Modulate  ? GL_MODULATE
-                : o.texEnv == TexEnvMode::Replace ? GL_REPLACE
-                                                  : GL_DECAL);
+      glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GLint(glOf(kTexEnvNames, o.texEnv)));
       glEnable(GL_TEXTURE_2D);
     } else {
       glDisable(GL_TEXTURE_2D);

@@ -6,6 +6,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "lightlab/fixed/names.h"
 #include "lightlab/render/test_shapes.h"
 
 namespace lightlab::testing {
@@ -46,10 +47,8 @@ std::vector<NamedScene> rasterScenes() {
   auto add = [&](std::string name, std::function<Scene()> f) {
     v.push_back({std::move(name), std::move(f)});
   };
-  for (auto [shading, name] :
-       {std::pair{Shading::Flat, "flat"}, std::pair{Shading::Interpolated, "interpolated"},
-        std::pair{Shading::Gouraud, "gouraud"}}) {
-    const std::string n = name;
+  for (const Shading shading : {Shading::Flat, Shading::Interpolated, Shading::Gouraud}) {
+    const std::string n(nameOf(kShadingNames, shading));
     add(n + "_directional_coarse", [=] {
       Scene s = base(shading);
       s.objects.push_back(sphere(12, 6));

@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <array>
 #include <stdexcept>
+#include <string>
 
 #include <fmt/format.h>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "demos/widgets.h"
+#include "lightlab/fixed/names.h"
 #include "lightlab/geometry/shapes.h"
 #include "overlay.h"
 #include "script.h"
@@ -19,7 +21,6 @@ namespace {
 
 constexpr std::array<Shading, 4> kModels = {Shading::Flat, Shading::Interpolated, Shading::Gouraud,
                                             Shading::Phong};
-constexpr const char* kModelNames[] = {"flat", "interpolated", "Gouraud", "Phong"};
 constexpr const char* kShapes[] = {"uvSphere", "torus", "teapot", "cylinder"};
 
 class ShadingModelsDemo final : public Demo {
@@ -135,8 +136,9 @@ class ShadingModelsDemo final : public Demo {
     for (std::size_t i = 0; i < 4; ++i) {
       if (i > 0) ImGui::SameLine();
       ImGui::BeginGroup();
-      ImGui::TextUnformatted(kModelNames[i]);
-      const ShownView shown = showView(views_[i], kModelNames[i], &orbit_, &moved);
+      const std::string label(displayNameOf(kShadingNames, kModels[i]));
+      ImGui::TextUnformatted(label.c_str());
+      const ShownView shown = showView(views_[i], label.c_str(), &orbit_, &moved);
       ImDrawList* list = ImGui::GetWindowDrawList();
       list->PushClipRect(
           shown.origin, ImVec2(shown.origin.x + shown.size.x, shown.origin.y + shown.size.y), true);

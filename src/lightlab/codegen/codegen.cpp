@@ -19,6 +19,8 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "lightlab/fixed/names.h"
+
 namespace lightlab::codegen {
 namespace {
 
@@ -39,31 +41,16 @@ std::string vecText(const float* v, int n) {
   return s;
 }
 
-const char* faceName(Face f) {
-  return f == Face::Front ? "GL_FRONT" : f == Face::Back ? "GL_BACK" : "GL_FRONT_AND_BACK";
+std::string_view faceName(Face f) {
+  return glNameOf(kFaceNames, f);
 }
 
-const char* colorMaterialModeName(ColorMaterialMode m) {
-  switch (m) {
-    case ColorMaterialMode::Emission:
-      return "GL_EMISSION";
-    case ColorMaterialMode::Ambient:
-      return "GL_AMBIENT";
-    case ColorMaterialMode::Diffuse:
-      return "GL_DIFFUSE";
-    case ColorMaterialMode::Specular:
-      return "GL_SPECULAR";
-    case ColorMaterialMode::AmbientAndDiffuse:
-      return "GL_AMBIENT_AND_DIFFUSE";
-  }
-  return "GL_AMBIENT_AND_DIFFUSE";
+std::string_view colorMaterialModeName(ColorMaterialMode m) {
+  return glNameOf(kColorMaterialModeNames, m);
 }
 
-const char* depthFuncName(DepthFunc f) {
-  constexpr std::array<const char*, 8> kNames = {"GL_NEVER",  "GL_LESS",    "GL_EQUAL",
-                                                 "GL_LEQUAL", "GL_GREATER", "GL_NOTEQUAL",
-                                                 "GL_GEQUAL", "GL_ALWAYS"};
-  return kNames[std::size_t(f)];
+std::string_view depthFuncName(DepthFunc f) {
+  return glNameOf(kDepthFuncNames, f);
 }
 
 // A C identifier from an object's name ("diffuse sphere" → "diffuse_sphere"), unique in `used`.
@@ -744,16 +731,13 @@ std::string cProgram(const Scene& scene, const ProgramOptions& options) {
   }
   if (s.raster.cull != CullMode::None) {
     w.line("glEnable(GL_CULL_FACE);");
-    const char* face = s.raster.cull == CullMode::Back    ? "GL_BACK"
-                       : s.raster.cull == CullMode::Front ? "GL_FRONT"
-                                                          : "GL_FRONT_AND_BACK";
+    const std::string_view face = glNameOf(kCullNames, s.raster.cull);
     if (calls.allParameters || s.raster.cull != CullMode::Back) {
       w.line(fmt::format("glCullFace({});", face));
     }
   }
   if (calls.allParameters || s.raster.frontFace != FrontFace::CounterClockwise) {
-    w.line(fmt::format("glFrontFace({});",
-                       s.raster.frontFace == FrontFace::CounterClockwise ? "GL_CCW" : "GL_CW"));
+    w.line(fmt::format("glFrontFace({});", glNameOf(kFrontFaceNames, s.raster.frontFace)));
   }
   if (s.raster.normalize) w.line("glEnable(GL_NORMALIZE);");
   if (s.raster.rescaleNormal) w.line("glEnable(GL_RESCALE_NORMAL);");
@@ -772,10 +756,8 @@ std::string cProgram(const Scene& scene, const ProgramOptions& options) {
       const Object& o = s.objects[oi];
       if (!o.texture || o.mesh->indices.empty()) continue;
       const Texture& t = *o.texture;
-      const char* filter = t.filter == TextureFilter::Nearest ? "GL_NEAREST" : "GL_LINEAR";
-      auto wrap = [](TextureWrap x) {
-        return x == TextureWrap::Repeat ? "GL_REPEAT" : "GL_CLAMP_TO_EDGE";
-      };
+      const std::string_view filter = glNameOf(kTextureFilterNames, t.filter);
+      auto wrap = [](TextureWrap x) { return glNameOf(kTextureWrapNames, x); };
       w.line(fmt::format("glGenTextures(1, &{}_texture);", ids[oi]));
       w.line(fmt::format("glBindTexture(GL_TEXTURE_2D, {}_texture);", ids[oi]));
       w.line(
@@ -816,9 +798,7 @@ std::string cProgram(const Scene& scene, const ProgramOptions& options) {
     if (o.texture) {
       w.line(fmt::format("glBindTexture(GL_TEXTURE_2D, {}_texture);", id));
       w.line(fmt::format("glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, {});",
-                         o.texEnv == TexEnvMode::Modulate  ? "GL_MODULATE"
-                         : o.texEnv == TexEnvMode::Replace ? "GL_REPLACE"
-                                                           : "GL_DECAL"));
+                         glNameOf(kTexEnvNames, o.texEnv)));
       if (!texturing) w.line("glEnable(GL_TEXTURE_2D);");
       texturing = true;
     } else if (texturing) {

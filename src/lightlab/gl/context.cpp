@@ -26,63 +26,23 @@ bool isDepthFunc(GLenum f) {
 }
 
 DepthFunc toDepthFunc(GLenum f) {
-  switch (f) {
-    case GL_NEVER:
-      return DepthFunc::Never;
-    case GL_LESS:
-      return DepthFunc::Less;
-    case GL_EQUAL:
-      return DepthFunc::Equal;
-    case GL_LEQUAL:
-      return DepthFunc::LessEqual;
-    case GL_GREATER:
-      return DepthFunc::Greater;
-    case GL_NOTEQUAL:
-      return DepthFunc::NotEqual;
-    case GL_GEQUAL:
-      return DepthFunc::GreaterEqual;
-    default:
-      return DepthFunc::Always;
-  }
+  return fromGl(kDepthFuncNames, f).value_or(DepthFunc::Always);
 }
 
 ColorMaterialMode toColorMaterialMode(GLenum mode) {
-  switch (mode) {
-    case GL_EMISSION:
-      return ColorMaterialMode::Emission;
-    case GL_AMBIENT:
-      return ColorMaterialMode::Ambient;
-    case GL_DIFFUSE:
-      return ColorMaterialMode::Diffuse;
-    case GL_SPECULAR:
-      return ColorMaterialMode::Specular;
-    default:
-      return ColorMaterialMode::AmbientAndDiffuse;
-  }
+  return fromGl(kColorMaterialModeNames, mode).value_or(ColorMaterialMode::AmbientAndDiffuse);
 }
 
 GLenum fromColorMaterialMode(ColorMaterialMode mode) {
-  switch (mode) {
-    case ColorMaterialMode::Emission:
-      return GL_EMISSION;
-    case ColorMaterialMode::Ambient:
-      return GL_AMBIENT;
-    case ColorMaterialMode::Diffuse:
-      return GL_DIFFUSE;
-    case ColorMaterialMode::Specular:
-      return GL_SPECULAR;
-    case ColorMaterialMode::AmbientAndDiffuse:
-      break;
-  }
-  return GL_AMBIENT_AND_DIFFUSE;
+  return glOf(kColorMaterialModeNames, mode);
 }
 
 Face toFace(GLenum face) {
-  return face == GL_FRONT ? Face::Front : face == GL_BACK ? Face::Back : Face::FrontAndBack;
+  return fromGl(kFaceNames, face).value_or(Face::FrontAndBack);
 }
 
 GLenum fromFace(Face face) {
-  return face == Face::Front ? GL_FRONT : face == Face::Back ? GL_BACK : GL_FRONT_AND_BACK;
+  return glOf(kFaceNames, face);
 }
 
 bool coversSide(Face face, Face side) {
@@ -999,11 +959,9 @@ raster::PipelineState Context::pipelineState(bool forDraw) {
     s.scissor = raster::PixelRect{x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
   }
   if (cullFaceOn_) {
-    s.cull = cullFaceMode_ == GL_FRONT  ? CullMode::Front
-             : cullFaceMode_ == GL_BACK ? CullMode::Back
-                                        : CullMode::FrontAndBack;
+    s.cull = fromGl(kCullNames, cullFaceMode_).value_or(CullMode::FrontAndBack);
   }
-  s.frontFace = frontFace_ == GL_CW ? FrontFace::Clockwise : FrontFace::CounterClockwise;
+  s.frontFace = fromGl(kFrontFaceNames, frontFace_).value_or(FrontFace::CounterClockwise);
   s.twoSide = lightingOn_ && lighting_.model.twoSide;
   switch (shadeModel_) {
     case GL_FLAT:
@@ -1025,9 +983,7 @@ raster::PipelineState Context::pipelineState(bool forDraw) {
     s.variant = variant_;
   }
   if (texture2D_) s.texture = sampledTexture();
-  s.texEnv = texEnvMode_ == GL_REPLACE ? TexEnvMode::Replace
-             : texEnvMode_ == GL_DECAL ? TexEnvMode::Decal
-                                       : TexEnvMode::Modulate;
+  s.texEnv = fromGl(kTexEnvNames, texEnvMode_).value_or(TexEnvMode::Modulate);
   return s;
 }
 
@@ -1710,9 +1666,10 @@ std::shared_ptr<const Texture> Context::sampledTexture() {
       tex->height = t.height;
       tex->texels = t.texels;
       // One filter for both directions: the magnification filter's.
-      tex->filter = t.magFilter == GL_NEAREST ? TextureFilter::Nearest : TextureFilter::Linear;
-      tex->wrapS = t.wrapS == GL_REPEAT ? TextureWrap::Repeat : TextureWrap::ClampToEdge;
-      tex->wrapT = t.wrapT == GL_REPEAT ? TextureWrap::Repeat : TextureWrap::ClampToEdge;
+      // GL_CLAMP samples as GL_CLAMP_TO_EDGE (no border texels).
+      tex->filter = fromGl(kTextureFilterNames, t.magFilter).value_or(TextureFilter::Linear);
+      tex->wrapS = fromGl(kTextureWrapNames, t.wrapS).value_or(TextureWrap::ClampToEdge);
+      tex->wrapT = fromGl(kTextureWrapNames, t.wrapT).value_or(TextureWrap::ClampToEdge);
       t.sampled = std::move(tex);
     }
   }

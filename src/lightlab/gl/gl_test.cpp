@@ -6,6 +6,7 @@
 #include <GL/glu.h>
 #include <GL/osmesa.h>
 
+#include <array>
 #include <cstdint>
 #include <cstring>
 #include <memory>
@@ -14,6 +15,7 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "lightlab/fixed/names.h"
 #include "lightlab/geometry/shapes.h"
 #include "lightlab/gl/assembly.h"
 #include "lightlab/gl/context.h"
@@ -25,6 +27,32 @@
 
 extern "C" void glutSolidSphere(double radius, GLint slices, GLint stacks);
 extern "C" void glutSolidCube(double size);
+
+namespace lightlab::gl {
+namespace {
+
+// fixed/names.h writes GLenums as numbers (it includes no GL header): they are GL/gl.h's.
+template <class E, std::size_t N>
+constexpr bool sameGl(const std::array<EnumName<E>, N>& table, std::array<GLenum, N> expected) {
+  for (std::size_t i = 0; i < N; ++i) {
+    if (table[i].gl != expected[i]) return false;
+  }
+  return true;
+}
+static_assert(sameGl(kShadingNames, {GL_FLAT, GL_SMOOTH, GL_SMOOTH, GL_PHONG_LIGHTLAB}));
+static_assert(sameGl(kCullNames, {0, GL_BACK, GL_FRONT, GL_FRONT_AND_BACK}));
+static_assert(sameGl(kFrontFaceNames, {GL_CCW, GL_CW}));
+static_assert(sameGl(kDepthFuncNames, {GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL, GL_GREATER,
+                                       GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS}));
+static_assert(sameGl(kTextureFilterNames, {GL_NEAREST, GL_LINEAR}));
+static_assert(sameGl(kTextureWrapNames, {GL_REPEAT, GL_CLAMP_TO_EDGE}));
+static_assert(sameGl(kTexEnvNames, {GL_MODULATE, GL_REPLACE, GL_DECAL}));
+static_assert(sameGl(kFaceNames, {GL_FRONT, GL_BACK, GL_FRONT_AND_BACK}));
+static_assert(sameGl(kColorMaterialModeNames,
+                     {GL_EMISSION, GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_AMBIENT_AND_DIFFUSE}));
+
+}  // namespace
+}  // namespace lightlab::gl
 
 namespace lightlab::gl {
 namespace {

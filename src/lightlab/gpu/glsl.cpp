@@ -1,6 +1,10 @@
 #include "lightlab/gpu/glsl.h"
 
+#include <string_view>
+
 #include <fmt/format.h>
+
+#include "lightlab/fixed/names.h"
 
 namespace lightlab::gpu {
 namespace {
@@ -13,30 +17,12 @@ const char* header(GlslDialect dialect) {
              : "#version 330 core\n";
 }
 
-const char* name(Shading s) {
-  switch (s) {
-    case Shading::Flat:
-      return "flat";
-    case Shading::Interpolated:
-      return "interpolated";
-    case Shading::Gouraud:
-      return "gouraud";
-    case Shading::Phong:
-      return "phong";
-  }
-  return "?";
+std::string_view name(Shading s) {
+  return nameOf(kShadingNames, s);
 }
 
-const char* name(TexEnvMode m) {
-  switch (m) {
-    case TexEnvMode::Modulate:
-      return "modulate";
-    case TexEnvMode::Replace:
-      return "replace";
-    case TexEnvMode::Decal:
-      return "decal";
-  }
-  return "?";
+std::string_view name(TexEnvMode m) {
+  return nameOf(kTexEnvNames, m);
 }
 
 const char* name(ColorMaterialMode m) {

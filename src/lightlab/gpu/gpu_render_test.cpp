@@ -17,6 +17,7 @@
 
 #include "differential_scenes.h"
 #include "gpu_test_support.h"
+#include "lightlab/fixed/names.h"
 #include "lightlab/gpu/renderer.h"
 #include "lightlab/render/render.h"
 #include "lightlab/render/test_shapes.h"
@@ -50,10 +51,8 @@ std::vector<NamedScene> gpuScenes() {
     l.setLinearAttenuation(0.3f);
     l.setQuadraticAttenuation(0.1f);
   };
-  for (auto [shading, name] :
-       {std::pair{Shading::Flat, "flat"}, std::pair{Shading::Gouraud, "gouraud"},
-        std::pair{Shading::Phong, "phong"}}) {
-    const std::string n = name;
+  for (const Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
+    const std::string n(nameOf(kShadingNames, shading));
     add("textbook_" + n + "_point", [=] {
       Scene s = base(shading);
       s.variant = LightingVariant::Textbook;

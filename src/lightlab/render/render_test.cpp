@@ -19,6 +19,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "lightlab/fixed/names.h"
 #include "lightlab/geometry/shapes.h"
 #include "lightlab/image/diff.h"
 #include "lightlab/image/png.h"
@@ -369,9 +370,9 @@ TEST(RasterGolden, ShadingModelsOnCoarseAndFineSpheres) {
   // The README's picture: the eight images in a 4 × 2 sheet (docs/gallery/shading-models.png).
   Image sheet(4 * 96, 2 * 96);
   int column = 0;
-  for (auto [shading, name] :
-       {std::pair{Shading::Flat, "flat"}, std::pair{Shading::Interpolated, "interpolated"},
-        std::pair{Shading::Gouraud, "gouraud"}, std::pair{Shading::Phong, "phong"}}) {
+  for (const EnumName<Shading>& model : kShadingNames) {
+    const Shading shading = model.value;
+    const std::string_view name = model.name;  // the golden files' names
     for (auto [slices, stacks, res] : {std::tuple{10, 5, "coarse"}, std::tuple{48, 24, "fine"}}) {
       Scene s = sphereScene(shading, 96);
       s.objects[0].mesh = testing::uvSphere(1.0f, slices, stacks);
