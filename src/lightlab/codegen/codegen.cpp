@@ -20,6 +20,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "lightlab/fixed/names.h"
+#include "lightlab/geometry/normals.h"
 
 namespace lightlab::codegen {
 namespace {
@@ -636,13 +637,7 @@ std::string cProgram(const Scene& scene, const ProgramOptions& options) {
       // triangles are drawn unshared with glDrawArrays.
       const std::size_t corners = m.indices.size();
       std::vector<glm::vec3> faceNormals(corners / 3);
-      for (std::size_t t = 0; t < faceNormals.size(); ++t) {
-        const glm::vec3& p0 = m.positions[m.indices[3 * t]];
-        const glm::vec3 f = glm::cross(m.positions[m.indices[3 * t + 1]] - p0,
-                                       m.positions[m.indices[3 * t + 2]] - p0);
-        const float len = glm::length(f);
-        faceNormals[t] = len > 0.0f ? f / len : glm::vec3(0.0f);
-      }
+      for (std::size_t t = 0; t < faceNormals.size(); ++t) faceNormals[t] = faceNormal(m, t);
       appendFloats(meshes, id + "_positions", corners, 3,
                    [&](std::size_t c) { return glm::vec4(m.positions[m.indices[c]], 0.0f); });
       appendFloats(meshes, id + "_normals", corners, 3,

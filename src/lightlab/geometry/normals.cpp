@@ -74,10 +74,6 @@ std::uint32_t appendVertex(Mesh& to, const Mesh& from, std::uint32_t v, const gl
 
 }  // namespace
 
-glm::vec3 faceNormal(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
-  return normalizeOrZero(glm::cross(b - a, c - a));
-}
-
 void computeVertexNormals(Mesh& mesh, NormalWeighting weighting) {
   requireValidMesh("computeVertexNormals", mesh, false);
   std::vector<glm::vec3> sums(mesh.positions.size(), glm::vec3(0.0f));

@@ -4,6 +4,10 @@
 // shading by unsharing vertices. Meshes come in and go out in object space; angles are degrees.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
+
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include "lightlab/geometry/mesh.h"
@@ -12,8 +16,22 @@ namespace lightlab {
 
 /// The unit normal of the triangle (a, b, c): normalize((b − a) × (c − a)), so a triangle that is
 /// counter-clockwise seen from the viewer faces the viewer. Returns the zero vector for a
-/// degenerate triangle (collinear or coincident corners). Never throws.
-glm::vec3 faceNormal(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c);
+/// degenerate triangle (collinear or coincident corners). Never throws. Inline, and always this
+/// arithmetic (the cross product divided by its length): the CPU and GPU renderers and codegen
+/// give the same bits through it.
+inline glm::vec3 faceNormal(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
+  const glm::vec3 n = glm::cross(b - a, c - a);
+  const float len = glm::length(n);
+  return len > 0.0f ? n / len : glm::vec3(0.0f);
+}
+
+/// The face normal of triangle t of `mesh` (corners indices[3t], [3t + 1], [3t + 2]): the normal
+/// interpolated shading lights each of the triangle's corners with, in the CPU renderer, the GPU
+/// renderer and generated C code alike. Requires 3t + 2 < indices.size() and indices in range.
+inline glm::vec3 faceNormal(const Mesh& mesh, std::size_t t) {
+  const std::uint32_t* tri = &mesh.indices[3 * t];
+  return faceNormal(mesh.positions[tri[0]], mesh.positions[tri[1]], mesh.positions[tri[2]]);
+}
 
 /// How computeVertexNormals weighs each adjacent face's unit normal: equally, by the triangle's
 /// area, or by the triangle's angle at the vertex (Thürmer & Wüthrich 1998; independent of how a

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <functional>
 #include <numbers>
 #include <stdexcept>
@@ -52,6 +54,31 @@ TEST(FaceNormal, IsUnitLengthWhateverTheSize) {
 TEST(FaceNormal, DegenerateTrianglesGiveZero) {
   EXPECT_EQ(faceNormal({1, 2, 3}, {1, 2, 3}, {4, 5, 6}), glm::vec3(0));
   EXPECT_EQ(faceNormal({0, 0, 0}, {1, 1, 1}, {2, 2, 2}), glm::vec3(0));  // collinear
+}
+
+// A mesh's triangle t has the face normal of its three corners, bit for bit: the normal that
+// interpolated shading lights with in the CPU and GPU renderers and generated C code, and the
+// one flatNormals gives each corner (zero for a degenerate triangle).
+TEST(FaceNormal, OfAMeshTriangleIsTheFlatNormalOfItsCorners) {
+  Mesh m = makeShape("teapot", ShapeParams{});
+  m.positions.push_back(glm::vec3(1, 2, 3));  // a degenerate last triangle: one corner thrice
+  const auto last = std::uint32_t(m.positions.size() - 1);
+  m.normals.push_back(glm::vec3(0, 0, 1));
+  if (!m.texcoords.empty()) m.texcoords.emplace_back(0.0f, 0.0f);
+  if (!m.colors.empty()) m.colors.emplace_back(1.0f);
+  m.indices.insert(m.indices.end(), {last, last, last});
+  const Mesh flat = flatNormals(m);
+  const std::size_t triangles = m.indices.size() / 3;
+  ASSERT_EQ(flat.normals.size(), 3 * triangles);
+  std::size_t mismatches = 0;
+  for (std::size_t t = 0; t < triangles; ++t) {
+    const glm::vec3 n = faceNormal(m, t);
+    for (std::size_t k = 0; k < 3; ++k) {
+      mismatches += std::memcmp(&n, &flat.normals[3 * t + k], sizeof n) != 0;
+    }
+  }
+  EXPECT_EQ(mismatches, 0u);
+  EXPECT_EQ(faceNormal(m, triangles - 1), glm::vec3(0.0f));
 }
 
 // Vertex 0 at the origin is shared by index by two triangles:

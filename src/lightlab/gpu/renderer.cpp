@@ -14,6 +14,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "lightlab/geometry/normals.h"
 #include "lightlab/gpu/uniforms.h"
 #include "lightlab/lighting/normals.h"
 
@@ -328,14 +329,11 @@ struct Renderer::Impl {
     std::vector<glm::vec4> colors;
     std::vector<glm::vec2> texcoords;
     if (expanded) {
-      // Interpolated shading: each corner carries its triangle's own normal (the normalized
-      // cross product in object space, zero for a degenerate triangle), as render.cpp.
+      // Interpolated shading: each corner carries its triangle's own normal (geometry's
+      // faceNormal, in object space, zero for a degenerate triangle), as the CPU renderer.
       for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
         const std::uint32_t i0 = m.indices[t], i1 = m.indices[t + 1], i2 = m.indices[t + 2];
-        const glm::vec3 face =
-            glm::cross(m.positions[i1] - m.positions[i0], m.positions[i2] - m.positions[i0]);
-        const float len = glm::length(face);
-        const glm::vec3 n = len > 0.0f ? face / len : glm::vec3(0.0f);
+        const glm::vec3 n = faceNormal(m, t / 3);
         for (const std::uint32_t i : {i0, i1, i2}) {
           positions.push_back(m.positions[i]);
           normals.push_back(n);

@@ -15,6 +15,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "lightlab/geometry/normals.h"
 #include "lightlab/lighting/normals.h"
 #include "lightlab/lighting/shade.h"
 #include "lightlab/raster/clusters.h"
@@ -381,12 +382,7 @@ struct Renderer::Impl {
         const std::uint32_t src = d.perCorner ? mesh.indices[i] : std::uint32_t(i);
         glm::vec3 nObject;
         if (d.perCorner) {
-          const std::size_t t = i - i % 3;
-          const glm::vec3& p0 = mesh.positions[mesh.indices[t]];
-          const glm::vec3 face = glm::cross(mesh.positions[mesh.indices[t + 1]] - p0,
-                                            mesh.positions[mesh.indices[t + 2]] - p0);
-          const float len = glm::length(face);
-          nObject = len > 0.0f ? face / len : glm::vec3(0.0f);
+          nObject = faceNormal(mesh, i / 3);
         } else {
           nObject = mesh.normals[src];
         }
