@@ -2,8 +2,9 @@
 # source under src/lightlab/<module>/ must name the module itself or one it may depend on. A
 # module's tests (files named *_test* or test_*) may also include any module of a layer at or
 # below the module's own (e.g. gl's tests draw with render/'s CPU renderer), never one above.
-# Run as cmake -DSOURCE_DIR=<src/lightlab> -P check_layers.cmake; fails naming file:line of
-# each include that goes up or sideways, and any module the table does not know.
+# Each module's CMakeLists.txt is held to the same table (its lightlab targets). Run as
+# cmake -DSOURCE_DIR=<src/lightlab> -P check_layers.cmake; fails naming file:line of each
+# include or link that goes up or sideways, and any module the table does not know.
 
 cmake_minimum_required(VERSION 3.25)
 
@@ -46,6 +47,29 @@ foreach(dir ${module_dirs})
     string(APPEND violations "\n  src/lightlab/${module}/: a module the layer table does not know")
     continue()
   endif()
+  # The module's CMakeLists.txt links only what its sources may include: a lightlab::<m> or
+  # lightlab_<m> target on a line about tests (TEST_DEPS, a *_test target) under the tests' rule.
+  if(EXISTS "${dir}/CMakeLists.txt")
+    file(STRINGS "${dir}/CMakeLists.txt" lines)
+    set(line_number 0)
+    foreach(line IN LISTS lines)
+      math(EXPR line_number "${line_number} + 1")
+      string(REGEX REPLACE "#.*" "" line "${line}")
+      string(REGEX MATCHALL "lightlab(::|_)[a-z]+" targets "${line}")
+      foreach(t ${targets})
+        string(REGEX REPLACE "^lightlab(::|_)" "" target "${t}")
+        if(NOT target IN_LIST modules OR target STREQUAL module OR target IN_LIST allowed_${module})
+          continue()
+        endif()
+        if(line MATCHES "TEST_DEPS|_test" AND NOT layer_${target} GREATER layer_${module})
+          continue()
+        endif()
+        string(APPEND violations
+               "\n  src/lightlab/${module}/CMakeLists.txt:${line_number}: links ${t} (not allowed)")
+      endforeach()
+    endforeach()
+  endif()
+
   file(GLOB_RECURSE sources "${dir}/*.h" "${dir}/*.cpp" "${dir}/*.c" "${dir}/*.in")
   foreach(source ${sources})
     get_filename_component(name "${source}" NAME)
@@ -84,6 +108,6 @@ foreach(dir ${module_dirs})
 endforeach()
 
 if(violations)
-  message(FATAL_ERROR "includes against the layers (tests/layers/check_layers.cmake):${violations}")
+  message(FATAL_ERROR "includes and links against the layers (tests/layers/check_layers.cmake):${violations}")
 endif()
 message(STATUS "layers: ${checked} lightlab includes, every one down the layers")
