@@ -9,28 +9,17 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "lightlab/fixed/names.h"
 #include "lightlab/scene/scene.h"
 
 namespace lightlab::testing {
 
 inline GLenum glFace(Face f) {
-  return f == Face::Front ? GL_FRONT : f == Face::Back ? GL_BACK : GL_FRONT_AND_BACK;
+  return glOf(kFaceNames, f);
 }
 
 inline GLenum glMode(ColorMaterialMode m) {
-  switch (m) {
-    case ColorMaterialMode::Emission:
-      return GL_EMISSION;
-    case ColorMaterialMode::Ambient:
-      return GL_AMBIENT;
-    case ColorMaterialMode::Diffuse:
-      return GL_DIFFUSE;
-    case ColorMaterialMode::Specular:
-      return GL_SPECULAR;
-    case ColorMaterialMode::AmbientAndDiffuse:
-      return GL_AMBIENT_AND_DIFFUSE;
-  }
-  return GL_AMBIENT_AND_DIFFUSE;
+  return glOf(kColorMaterialModeNames, m);
 }
 
 inline void setMaterial(GLenum face, const Material& m) {
@@ -93,17 +82,13 @@ inline void setFrame(const Scene& s) {
     glEnable(GL_DEPTH_TEST);
   else
     glDisable(GL_DEPTH_TEST);
-  constexpr GLenum kDepthFuncs[] = {GL_NEVER,   GL_LESS,     GL_EQUAL,  GL_LEQUAL,
-                                    GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS};
-  glDepthFunc(kDepthFuncs[int(s.raster.depthFunc)]);
+  glDepthFunc(glOf(kDepthFuncNames, s.raster.depthFunc));
   glDepthRange(static_cast<double>(s.raster.depthNear), static_cast<double>(s.raster.depthFar));
   if (s.raster.cull != CullMode::None) {
     glEnable(GL_CULL_FACE);
-    glCullFace(s.raster.cull == CullMode::Back    ? GL_BACK
-               : s.raster.cull == CullMode::Front ? GL_FRONT
-                                                  : GL_FRONT_AND_BACK);
+    glCullFace(glOf(kCullNames, s.raster.cull));
   }
-  glFrontFace(s.raster.frontFace == FrontFace::CounterClockwise ? GL_CCW : GL_CW);
+  glFrontFace(glOf(kFrontFaceNames, s.raster.frontFace));
   if (s.raster.normalize)
     glEnable(GL_NORMALIZE);
   else
@@ -144,20 +129,17 @@ inline void loadModelview(const Scene& s, const Object& o) {
 inline void setTextureImage(const Texture& t) {
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, t.width, t.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                t.texels.data());
-  const GLint filter = t.filter == TextureFilter::Nearest ? GL_NEAREST : GL_LINEAR;
+  const GLint filter = GLint(glOf(kTextureFilterNames, t.filter));
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
-  auto wrap = [](TextureWrap w) { return w == TextureWrap::Repeat ? GL_REPEAT : GL_CLAMP_TO_EDGE; };
+  auto wrap = [](TextureWrap w) { return GLint(glOf(kTextureWrapNames, w)); };
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap(t.wrapS));
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap(t.wrapT));
 }
 
 /// Fixed-function texturing on, with the texture environment `env`, for the bound texture.
 inline void enableTexturing(TexEnvMode env) {
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE,
-            env == TexEnvMode::Modulate  ? GL_MODULATE
-            : env == TexEnvMode::Replace ? GL_REPLACE
-                                         : GL_DECAL);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GLint(glOf(kTexEnvNames, env)));
   glEnable(GL_TEXTURE_2D);
 }
 

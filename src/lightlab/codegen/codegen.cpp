@@ -19,6 +19,9 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "lightlab/fixed/names.h"
+#include "lightlab/geometry/normals.h"
+
 namespace lightlab::codegen {
 namespace {
 
@@ -39,31 +42,16 @@ std::string vecText(const float* v, int n) {
   return s;
 }
 
-const char* faceName(Face f) {
-  return f == Face::Front ? "GL_FRONT" : f == Face::Back ? "GL_BACK" : "GL_FRONT_AND_BACK";
+std::string_view faceName(Face f) {
+  return glNameOf(kFaceNames, f);
 }
 
-const char* colorMaterialModeName(ColorMaterialMode m) {
-  switch (m) {
-    case ColorMaterialMode::Emission:
-      return "GL_EMISSION";
-    case ColorMaterialMode::Ambient:
-      return "GL_AMBIENT";
-    case ColorMaterialMode::Diffuse:
-      return "GL_DIFFUSE";
-    case ColorMaterialMode::Specular:
-      return "GL_SPECULAR";
-    case ColorMaterialMode::AmbientAndDiffuse:
-      return "GL_AMBIENT_AND_DIFFUSE";
-  }
-  return "GL_AMBIENT_AND_DIFFUSE";
+std::string_view colorMaterialModeName(ColorMaterialMode m) {
+  return glNameOf(kColorMaterialModeNames, m);
 }
 
-const char* depthFuncName(DepthFunc f) {
-  constexpr std::array<const char*, 8> kNames = {"GL_NEVER",  "GL_LESS",    "GL_EQUAL",
-                                                 "GL_LEQUAL", "GL_GREATER", "GL_NOTEQUAL",
-                                                 "GL_GEQUAL", "GL_ALWAYS"};
-  return kNames[std::size_t(f)];
+std::string_view depthFuncName(DepthFunc f) {
+  return glNameOf(kDepthFuncNames, f);
 }
 
 // A C identifier from an object's name ("diffuse sphere" → "diffuse_sphere"), unique in `used`.
@@ -613,13 +601,7 @@ std::string cornerArrays(const Object& o, const std::string& id) {
   std::string meshes;
   const std::size_t corners = m.indices.size();
   std::vector<glm::vec3> faceNormals(corners / 3);
-  for (std::size_t t = 0; t < faceNormals.size(); ++t) {
-    const glm::vec3& p0 = m.positions[m.indices[3 * t]];
-    const glm::vec3 f =
-        glm::cross(m.positions[m.indices[3 * t + 1]] - p0, m.positions[m.indices[3 * t + 2]] - p0);
-    const float len = glm::length(f);
-    faceNormals[t] = len > 0.0f ? f / len : glm::vec3(0.0f);
-  }
+  for (std::size_t t = 0; t < faceNormals.size(); ++t) faceNormals[t] = faceNormal(m, t);
   appendFloats(meshes, id + "_positions", corners, 3,
                [&](std::size_t c) { return glm::vec4(m.positions[m.indices[c]], 0.0f); });
   appendFloats(meshes, id + "_normals", corners, 3,
@@ -728,16 +710,13 @@ void rasterCalls(Writer& w, const Scene& s, const CallOptions& calls) {
   }
   if (s.raster.cull != CullMode::None) {
     w.line("glEnable(GL_CULL_FACE);");
-    const char* face = s.raster.cull == CullMode::Back    ? "GL_BACK"
-                       : s.raster.cull == CullMode::Front ? "GL_FRONT"
-                                                          : "GL_FRONT_AND_BACK";
+    const std::string_view face = glNameOf(kCullNames, s.raster.cull);
     if (calls.allParameters || s.raster.cull != CullMode::Back) {
       w.line(fmt::format("glCullFace({});", face));
     }
   }
   if (calls.allParameters || s.raster.frontFace != FrontFace::CounterClockwise) {
-    w.line(fmt::format("glFrontFace({});",
-                       s.raster.frontFace == FrontFace::CounterClockwise ? "GL_CCW" : "GL_CW"));
+    w.line(fmt::format("glFrontFace({});", glNameOf(kFrontFaceNames, s.raster.frontFace)));
   }
   if (s.raster.normalize) w.line("glEnable(GL_NORMALIZE);");
   if (s.raster.rescaleNormal) w.line("glEnable(GL_RESCALE_NORMAL);");
@@ -757,10 +736,8 @@ void textureCalls(Writer& w, const Scene& s, const std::vector<std::string>& ids
     const Object& o = s.objects[oi];
     if (!drawsTexture(o)) continue;
     const Texture& t = *o.texture;
-    const char* filter = t.filter == TextureFilter::Nearest ? "GL_NEAREST" : "GL_LINEAR";
-    auto wrap = [](TextureWrap x) {
-      return x == TextureWrap::Repeat ? "GL_REPEAT" : "GL_CLAMP_TO_EDGE";
-    };
+    const std::string_view filter = glNameOf(kTextureFilterNames, t.filter);
+    auto wrap = [](TextureWrap x) { return glNameOf(kTextureWrapNames, x); };
     w.line(fmt::format("glGenTextures(1, &{}_texture);", ids[oi]));
     w.line(fmt::format("glBindTexture(GL_TEXTURE_2D, {}_texture);", ids[oi]));
     w.line(
@@ -799,9 +776,7 @@ void drawObject(Writer& w, const Scene& s, std::size_t oi, const std::string& id
   if (o.texture) {
     w.line(fmt::format("glBindTexture(GL_TEXTURE_2D, {}_texture);", id));
     w.line(fmt::format("glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, {});",
-                       o.texEnv == TexEnvMode::Modulate  ? "GL_MODULATE"
-                       : o.texEnv == TexEnvMode::Replace ? "GL_REPLACE"
-                                                         : "GL_DECAL"));
+                       glNameOf(kTexEnvNames, o.texEnv)));
     if (!state.texturing) w.line("glEnable(GL_TEXTURE_2D);");
     state.texturing = true;
   } else if (state.texturing) {

@@ -13,24 +13,7 @@ namespace lightlab::gl {
 namespace {
 
 DepthFunc toDepthFunc(GLenum f) {
-  switch (f) {
-    case GL_NEVER:
-      return DepthFunc::Never;
-    case GL_LESS:
-      return DepthFunc::Less;
-    case GL_EQUAL:
-      return DepthFunc::Equal;
-    case GL_LEQUAL:
-      return DepthFunc::LessEqual;
-    case GL_GREATER:
-      return DepthFunc::Greater;
-    case GL_NOTEQUAL:
-      return DepthFunc::NotEqual;
-    case GL_GEQUAL:
-      return DepthFunc::GreaterEqual;
-    default:
-      return DepthFunc::Always;
-  }
+  return fromGl(kDepthFuncNames, f).value_or(DepthFunc::Always);
 }
 
 }  // namespace
@@ -186,11 +169,9 @@ raster::PipelineState Context::pipelineState(bool forDraw) {
     s.scissor = raster::PixelRect{x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
   }
   if (raster_.cullFace) {
-    s.cull = raster_.cullFaceMode == GL_FRONT  ? CullMode::Front
-             : raster_.cullFaceMode == GL_BACK ? CullMode::Back
-                                               : CullMode::FrontAndBack;
+    s.cull = fromGl(kCullNames, raster_.cullFaceMode).value_or(CullMode::FrontAndBack);
   }
-  s.frontFace = raster_.frontFace == GL_CW ? FrontFace::Clockwise : FrontFace::CounterClockwise;
+  s.frontFace = fromGl(kFrontFaceNames, raster_.frontFace).value_or(FrontFace::CounterClockwise);
   s.twoSide = lighting_.enabled && lighting_.state.get().model.twoSide;
   switch (lighting_.shadeModel) {
     case GL_FLAT:
@@ -215,9 +196,7 @@ raster::PipelineState Context::pipelineState(bool forDraw) {
     s.variant = lighting_.variant;
   }
   if (texturing_.enabled2D) s.texture = sampledTexture();
-  s.texEnv = texturing_.envMode == GL_REPLACE ? TexEnvMode::Replace
-             : texturing_.envMode == GL_DECAL ? TexEnvMode::Decal
-                                              : TexEnvMode::Modulate;
+  s.texEnv = fromGl(kTexEnvNames, texturing_.envMode).value_or(TexEnvMode::Modulate);
   return s;
 }
 

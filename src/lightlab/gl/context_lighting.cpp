@@ -10,22 +10,11 @@ namespace lightlab::gl {
 namespace {
 
 ColorMaterialMode toColorMaterialMode(GLenum mode) {
-  switch (mode) {
-    case GL_EMISSION:
-      return ColorMaterialMode::Emission;
-    case GL_AMBIENT:
-      return ColorMaterialMode::Ambient;
-    case GL_DIFFUSE:
-      return ColorMaterialMode::Diffuse;
-    case GL_SPECULAR:
-      return ColorMaterialMode::Specular;
-    default:
-      return ColorMaterialMode::AmbientAndDiffuse;
-  }
+  return fromGl(kColorMaterialModeNames, mode).value_or(ColorMaterialMode::AmbientAndDiffuse);
 }
 
 Face toFace(GLenum face) {
-  return face == GL_FRONT ? Face::Front : face == GL_BACK ? Face::Back : Face::FrontAndBack;
+  return fromGl(kFaceNames, face).value_or(Face::FrontAndBack);
 }
 
 bool coversSide(Face face, Face side) {
@@ -82,23 +71,11 @@ void setMaterialBits(Material& m, unsigned bits, const glm::vec4& c, float shini
 }  // namespace
 
 GLenum fromColorMaterialMode(ColorMaterialMode mode) {
-  switch (mode) {
-    case ColorMaterialMode::Emission:
-      return GL_EMISSION;
-    case ColorMaterialMode::Ambient:
-      return GL_AMBIENT;
-    case ColorMaterialMode::Diffuse:
-      return GL_DIFFUSE;
-    case ColorMaterialMode::Specular:
-      return GL_SPECULAR;
-    case ColorMaterialMode::AmbientAndDiffuse:
-      break;
-  }
-  return GL_AMBIENT_AND_DIFFUSE;
+  return glOf(kColorMaterialModeNames, mode);
 }
 
 GLenum fromFace(Face face) {
-  return face == Face::Front ? GL_FRONT : face == Face::Back ? GL_BACK : GL_FRONT_AND_BACK;
+  return glOf(kFaceNames, face);
 }
 
 void Context::applyColorMaterial() {

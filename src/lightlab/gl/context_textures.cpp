@@ -246,9 +246,10 @@ std::shared_ptr<const Texture> Context::sampledTexture() {
       tex->height = t.height;
       tex->texels = t.texels;
       // One filter for both directions: the magnification filter's.
-      tex->filter = t.magFilter == GL_NEAREST ? TextureFilter::Nearest : TextureFilter::Linear;
-      tex->wrapS = t.wrapS == GL_REPEAT ? TextureWrap::Repeat : TextureWrap::ClampToEdge;
-      tex->wrapT = t.wrapT == GL_REPEAT ? TextureWrap::Repeat : TextureWrap::ClampToEdge;
+      // GL_CLAMP samples as GL_CLAMP_TO_EDGE (no border texels).
+      tex->filter = fromGl(kTextureFilterNames, t.magFilter).value_or(TextureFilter::Linear);
+      tex->wrapS = fromGl(kTextureWrapNames, t.wrapS).value_or(TextureWrap::ClampToEdge);
+      tex->wrapT = fromGl(kTextureWrapNames, t.wrapT).value_or(TextureWrap::ClampToEdge);
       t.sampled = std::move(tex);
     }
   }

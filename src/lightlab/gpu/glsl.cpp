@@ -1,6 +1,10 @@
 #include "lightlab/gpu/glsl.h"
 
+#include <string_view>
+
 #include <fmt/format.h>
+
+#include "lightlab/fixed/names.h"
 
 namespace lightlab::gpu {
 namespace {
@@ -13,30 +17,12 @@ const char* header(GlslDialect dialect) {
              : "#version 330 core\n";
 }
 
-const char* name(Shading s) {
-  switch (s) {
-    case Shading::Flat:
-      return "flat";
-    case Shading::Interpolated:
-      return "interpolated";
-    case Shading::Gouraud:
-      return "gouraud";
-    case Shading::Phong:
-      return "phong";
-  }
-  return "?";
+std::string_view name(Shading s) {
+  return nameOf(kShadingNames, s);
 }
 
-const char* name(TexEnvMode m) {
-  switch (m) {
-    case TexEnvMode::Modulate:
-      return "modulate";
-    case TexEnvMode::Replace:
-      return "replace";
-    case TexEnvMode::Decal:
-      return "decal";
-  }
-  return "?";
+std::string_view name(TexEnvMode m) {
+  return nameOf(kTexEnvNames, m);
 }
 
 const char* name(ColorMaterialMode m) {
@@ -285,7 +271,7 @@ ShaderSource generateShaders(const ShaderKey& key, GlslDialect dialect) {
 
   if (key.shading == Shading::Phong) {
     // Per-pixel lighting: eye position, normal and colour interpolated (perspective-correct),
-    // the normal renormalized (a zero normal stays zero), as raster.cpp's Phong path.
+    // the normal renormalized (a zero normal stays zero), as render.cpp's Phong path.
     vs += "out vec3 vPEye;\nout vec3 vNEye;\nout vec4 vColor;\n";
     vs +=
         "void main() {\n"
@@ -312,7 +298,7 @@ ShaderSource generateShaders(const ShaderKey& key, GlslDialect dialect) {
   }
 
   // Per-vertex lighting. Flat: `flat` outputs take the provoking vertex's colour, the last
-  // vertex of each triangle (GL 2.1 §2.14.7; GL and GLES default), as raster.cpp does.
+  // vertex of each triangle (GL 2.1 §2.14.7; GL and GLES default), as render.cpp does.
   const char* q = key.shading == Shading::Flat ? "flat " : "";
   vs += lightingFunctions(key);
   vs += fmt::format("{0}out vec4 vFrontPrimary;\n{0}out vec4 vFrontSecondary;\n", q);

@@ -17,9 +17,10 @@
 
 #include "differential_scenes.h"
 #include "gpu_test_support.h"
+#include "lightlab/fixed/names.h"
 #include "lightlab/gpu/renderer.h"
-#include "lightlab/raster/raster.h"
-#include "lightlab/raster/test_shapes.h"
+#include "lightlab/render/render.h"
+#include "lightlab/render/test_shapes.h"
 
 namespace lightlab::gpu {
 namespace {
@@ -50,10 +51,8 @@ std::vector<NamedScene> gpuScenes() {
     l.setLinearAttenuation(0.3f);
     l.setQuadraticAttenuation(0.1f);
   };
-  for (auto [shading, name] :
-       {std::pair{Shading::Flat, "flat"}, std::pair{Shading::Gouraud, "gouraud"},
-        std::pair{Shading::Phong, "phong"}}) {
-    const std::string n = name;
+  for (const Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
+    const std::string n(nameOf(kShadingNames, shading));
     add("textbook_" + n + "_point", [=] {
       Scene s = base(shading);
       s.variant = LightingVariant::Textbook;
@@ -204,7 +203,7 @@ TEST_P(GpuVsCpu, MatchesTheCpuRenderer) {
   const Image cpu = raster::render(s);
   // On llvmpipe (what CI runs), measured over all 64 scenes: coverage identical, max error 1,
   // at least 99.909% of pixels exact. Coverage: the same rasterizer as under OSMesa, which
-  // raster.cpp reproduces, so 0. Colour: both evaluate the same float equation in the same
+  // render.cpp reproduces, so 0. Colour: both evaluate the same float equation in the same
   // order; llvmpipe's GLSL has its own pow (exp2/log2 polynomials), rsqrt and rcp, so a value
   // near a rounding boundary lands one level off. 1/255 for per-vertex lighting, as
   // mesa_raster_test; 2/255 for per-pixel Phong, as mesa_phong_test (steep highlights
