@@ -12,25 +12,17 @@
 
 #include <glm/geometric.hpp>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 #include "lightlab/lighting/shade.h"
 #include "lightlab/raster/frame.h"
 #include "lightlab/raster/texture.h"
+#include "lightlab/raster/x86.h"
 
 namespace lightlab::raster {
 
 inline std::uint8_t toUnorm8(float c) {
   // Clamp then round to nearest, as GL 2.1 §2.14.9 converts colours to fixed point (ties to
   // even: lrint in the default rounding mode, which SSE's conversion uses inline).
-  const float scaled = std::clamp(c, 0.0f, 1.0f) * 255.0f;
-#if defined(__SSE2__)
-  return static_cast<std::uint8_t>(_mm_cvtss_si32(_mm_set_ss(scaled)));
-#else
-  return static_cast<std::uint8_t>(std::lrint(scaled));
-#endif
+  return static_cast<std::uint8_t>(x86::roundNearest(std::clamp(c, 0.0f, 1.0f) * 255.0f));
 }
 
 inline bool depthPasses(DepthFunc f, float z, float stored) {
@@ -69,23 +61,14 @@ struct Fragments {
     return r;
   }
 
-#if defined(__SSE2__)
-  // interp<3> of an RGBA colour and its 8-bit conversion (toUnorm8) in one SSE vector: the same
-  // IEEE operations per channel. (A NaN channel gives 0 as in toUnorm8: max(NaN, 0) is 0.)
+  // interp<3> of an RGBA colour and its 8-bit conversion (toUnorm8), four channels at once: the
+  // same IEEE operations per channel. (A NaN channel gives 0 as in toUnorm8.)
   [[gnu::always_inline]] static glm::u8vec4 interpBytes(const glm::vec4* const* c, const float* b) {
-    const __m128 a0 = _mm_loadu_ps(&c[0]->x);
-    __m128 r =
-        _mm_add_ps(a0, _mm_mul_ps(_mm_sub_ps(_mm_loadu_ps(&c[1]->x), a0), _mm_set1_ps(b[1])));
-    r = _mm_add_ps(r, _mm_mul_ps(_mm_sub_ps(_mm_loadu_ps(&c[2]->x), a0), _mm_set1_ps(b[2])));
-    const __m128 clamped = _mm_min_ps(_mm_max_ps(r, _mm_setzero_ps()), _mm_set1_ps(1.0f));
-    const __m128i i = _mm_cvtps_epi32(_mm_mul_ps(clamped, _mm_set1_ps(255.0f)));
-    const __m128i bytes = _mm_packus_epi16(_mm_packs_epi32(i, i), _mm_setzero_si128());
-    const auto word = std::uint32_t(_mm_cvtsi128_si32(bytes));
+    const std::uint32_t word = x86::interpUnorm8Word(&c[0]->x, &c[1]->x, &c[2]->x, b[1], b[2]);
     glm::u8vec4 rgba;
     std::memcpy(&rgba, &word, sizeof rgba);
     return rgba;
   }
-#endif
 
   // The depth test at pixel p; writes the depth when it passes (and the mask allows).
   [[gnu::always_inline]] bool depthTest(const PipelineState& s, std::size_t p, float z) {

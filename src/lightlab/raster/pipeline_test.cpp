@@ -666,7 +666,7 @@ TEST(Pipeline, NarrowTrianglesWriteTheBytesOfTheMaskedPath) {
 }
 
 // Small triangles are shaded a batch at a time (detail::shadeSmall) and tested and written in
-// their order; without SIMD one at a time (rasterizeSmall). Both write the same bytes and depths
+// their order; without SIMD one at a time (the narrow path). Both write the same bytes and depths
 // through state changes within a batch (depth function, depth mask, scissor, flat and smooth
 // shading), larger triangles and colour-masked ones between them, hostile colours, on every target
 // and for one or two threads.

@@ -9,9 +9,7 @@
 
 #include <glm/vec2.hpp>
 
-#if defined(__x86_64__)
-#include <emmintrin.h>
-#endif
+#include "lightlab/raster/x86.h"
 
 namespace lightlab::raster {
 
@@ -20,12 +18,7 @@ inline constexpr std::int64_t kSubpixelOne = std::int64_t{1} << kSubpixelBits;
 
 /// Window coordinate → fixed point, rounding to nearest (llvmpipe's subpixel_snap).
 inline std::int64_t toFixed(float w) {
-#if defined(__x86_64__)
-  // llrint in the default rounding mode (to nearest, ties to even), inline: SSE2's conversion.
-  return _mm_cvtsd_si64(_mm_set_sd(double{w} * double(kSubpixelOne)));
-#else
-  return std::llrint(double{w} * double(kSubpixelOne));
-#endif
+  return x86::roundNearest(double{w} * double(kSubpixelOne));  // ties to even, as llrint
 }
 
 /// A counter-clockwise (positive area) triangle in fixed-point window coordinates, y up. The
@@ -179,57 +172,6 @@ inline bool hasSmallBounds(const FixedTriangle& t) {
   return w >= 0 && w < 4 && h >= 0 && h < 4;  // (empty bounds hold no pixel centre)
 }
 
-#if defined(__SSE2__)
-/// The edge functions of a triangle with small bounds (hasSmallBounds) at the centre of pixel
-/// (minX, minY), lane k for edge k (lane 3 unused): the value, its change per pixel right and per
-/// row up, and the tie-breaking bias (0 or −1, FixedTriangle::bias). In float, and exact: the
-/// vertices lie within a few pixels of the bounds, so each is an integer below 2^23, and so is
-/// the value at any pixel of the bounds.
-struct SmallEdges {
-  __m128 at, stepX, stepY, bias;
-};
-
-[[gnu::always_inline]] inline SmallEdges smallEdges(const FixedTriangle& t) {
-  const std::int64_t half = kSubpixelOne / 2;
-  const auto px = std::int32_t((std::int64_t{t.minX} << kSubpixelBits) + half);
-  const auto py = std::int32_t((std::int64_t{t.minY} << kSubpixelBits) + half);
-  // Edge k runs from vertex j = (k+1)%3 to l = (k+2)%3.
-  const __m128i x = _mm_setr_epi32(t.x[0], t.x[1], t.x[2], t.x[0]);
-  const __m128i y = _mm_setr_epi32(t.y[0], t.y[1], t.y[2], t.y[0]);
-  const __m128i xj = _mm_shuffle_epi32(x, _MM_SHUFFLE(0, 0, 2, 1));
-  const __m128i xl = _mm_shuffle_epi32(x, _MM_SHUFFLE(0, 1, 0, 2));
-  const __m128i yj = _mm_shuffle_epi32(y, _MM_SHUFFLE(0, 0, 2, 1));
-  const __m128i yl = _mm_shuffle_epi32(y, _MM_SHUFFLE(0, 1, 0, 2));
-  const __m128i dxi = _mm_sub_epi32(xl, xj), dyi = _mm_sub_epi32(yl, yj);
-  // ownsEdge: dy < 0, or dy = 0 and dx > 0; the bias is −1 where the edge does not own.
-  const __m128i zero = _mm_setzero_si128();
-  const __m128i owns =
-      _mm_or_si128(_mm_cmplt_epi32(dyi, zero),
-                   _mm_and_si128(_mm_cmpeq_epi32(dyi, zero), _mm_cmpgt_epi32(dxi, zero)));
-  const __m128 dx = _mm_cvtepi32_ps(dxi), dy = _mm_cvtepi32_ps(dyi);
-  const __m128 pxj = _mm_cvtepi32_ps(_mm_sub_epi32(_mm_set1_epi32(px), xj));
-  const __m128 pyj = _mm_cvtepi32_ps(_mm_sub_epi32(_mm_set1_epi32(py), yj));
-  const __m128 one = _mm_set1_ps(float(kSubpixelOne));
-  return {_mm_sub_ps(_mm_mul_ps(dx, pyj), _mm_mul_ps(dy, pxj)),
-          _mm_mul_ps(_mm_sub_ps(_mm_setzero_ps(), dy), one), _mm_mul_ps(dx, one),
-          _mm_cvtepi32_ps(_mm_xor_si128(owns, _mm_set1_epi32(-1)))};
-}
-
-/// Lane k of v in every lane.
-template <int k>
-[[gnu::always_inline]] inline __m128 broadcastLane(const __m128& v) {
-  return _mm_shuffle_ps(v, v, _MM_SHUFFLE(k, k, k, k));
-}
-
-/// Edge k's values along a row of the bounds, lane c for pixel minX + c, from the value at the
-/// row's first pixel (lane k of `at`).
-template <int k>
-[[gnu::always_inline]] inline __m128 edgeRow(const SmallEdges& e, const __m128& at) {
-  return _mm_add_ps(broadcastLane<k>(at),
-                    _mm_mul_ps(broadcastLane<k>(e.stepX), _mm_setr_ps(0.0f, 1.0f, 2.0f, 3.0f)));
-}
-#endif
-
 /// The pixel centres within the bounds of a triangle with small bounds (hasSmallBounds) that it
 /// covers, as 16 bits: bit 4·r + c is pixel (minX + c, minY + r). The edge test of
 /// forEachCoveredPixel (in float: smallEdges).
@@ -237,22 +179,10 @@ template <int k>
   const int w = t.maxX - t.minX, h = t.maxY - t.minY;
   const std::uint32_t inBounds = ((1u << (w + 1)) - 1) * kMaskRows[h + 1];
 #if defined(__SSE2__)
-  const SmallEdges e = smallEdges(t);
-  const __m128 at = _mm_add_ps(e.at, e.bias);
-  __m128 e0 = edgeRow<0>(e, at), e1 = edgeRow<1>(e, at), e2 = edgeRow<2>(e, at);
-  const __m128 s0 = broadcastLane<0>(e.stepY), s1 = broadcastLane<1>(e.stepY),
-               s2 = broadcastLane<2>(e.stepY);
-  const __m128 zero = _mm_setzero_ps();
-  std::uint32_t bits = 0;
-  for (int r = 0; r < 4; ++r) {
-    const __m128 in = _mm_and_ps(_mm_and_ps(_mm_cmpge_ps(e0, zero), _mm_cmpge_ps(e1, zero)),
-                                 _mm_cmpge_ps(e2, zero));
-    bits |= std::uint32_t(_mm_movemask_ps(in)) << (4 * r);
-    e0 = _mm_add_ps(e0, s0);
-    e1 = _mm_add_ps(e1, s1);
-    e2 = _mm_add_ps(e2, s2);
-  }
-  return bits & inBounds;
+  const std::int64_t half = kSubpixelOne / 2;
+  const auto px = std::int32_t((std::int64_t{t.minX} << kSubpixelBits) + half);
+  const auto py = std::int32_t((std::int64_t{t.minY} << kSubpixelBits) + half);
+  return x86::coverage4x4(t.x, t.y, px, py, float(kSubpixelOne)) & inBounds;
 #else
   const std::int64_t half = kSubpixelOne / 2;
   const std::int64_t px = (std::int64_t{t.minX} << kSubpixelBits) + half;

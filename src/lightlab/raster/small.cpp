@@ -19,7 +19,8 @@ using VF = hn::Vec<DF>;
 
 // The edge functions (smallEdges) and every product below are exact integers in float: a
 // triangle with small bounds spans under 5 pixels across and 5 up, so in 1/256 pixel each value
-// within its bounds stays below 2^23. The rest follows rasterizeSmall operation for operation.
+// within its bounds stays below 2^23. The rest follows the narrow path (rasterizeNarrow)
+// operation for operation.
 void ShadeSmallKernel(const SmallBatch& batch, std::size_t n, bool smooth, SmallShaded& out) {
   const DI di;
   const DF df;

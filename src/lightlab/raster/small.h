@@ -1,9 +1,10 @@
 // The depth and colour of the covered pixels of many small triangles at once: one SIMD lane per
-// triangle, a triangle's k-th covered pixel in pass k. It computes what the pipeline's
-// rasterizeSmall computes for one triangle (the same IEEE operations in the same order, lane by
-// lane, no fused multiply-add): the depth from the exact edge values, the perspective-correct
-// weights from the unsnapped window positions, the Gouraud colour converted to 8 bits. The depth
-// test and the writes stay with the caller, in the triangles' order.
+// triangle, a triangle's k-th covered pixel in pass k. It computes what the pipeline's narrow
+// path (TriangleRasterizer::rasterizeNarrow) computes for one triangle (the same IEEE operations
+// in the same order, lane by lane, no fused multiply-add): the depth from the exact edge values,
+// the perspective-correct weights from the unsnapped window positions, the Gouraud colour
+// converted to 8 bits. The depth test and the writes stay with the caller, in the triangles'
+// order.
 #pragma once
 
 #include <cstddef>

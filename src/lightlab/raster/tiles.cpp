@@ -6,29 +6,12 @@
 #include <limits>
 #include <mutex>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 #include "lightlab/raster/lines.h"
+#include "lightlab/raster/x86.h"
 
 namespace lightlab::raster {
 namespace {
 
-// n copies of a word from p: 64 bytes a step (std::fill_n stored 16 bytes a loop iteration).
-void fillWords(std::uint32_t* p, std::size_t n, std::uint32_t word) {
-  std::size_t i = 0;
-#if defined(__SSE2__)
-  const __m128i v = _mm_set1_epi32(std::int32_t(word));
-  for (; i + 16 <= n; i += 16) {
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(p + i), v);
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(p + i + 4), v);
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(p + i + 8), v);
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(p + i + 12), v);
-  }
-#endif
-  for (; i < n; ++i) p[i] = word;
-}
 void prefetchLines(const void* p, std::size_t bytes) {
   for (std::size_t o = 0; o < bytes; o += 64) __builtin_prefetch(static_cast<const char*>(p) + o);
 }
@@ -49,12 +32,12 @@ void prepareRows(Framebuffer& fb, const PendingClear& clear, int tileX0, int til
   for (int y = tileY0; y <= tileY1; ++y) {
     const std::size_t row = std::size_t(y) * std::size_t(fb.width) + std::size_t(tileX0);
     if (clearColor) {
-      fillWords(colorWords + row, width, word);
+      x86::fillWords(colorWords + row, width, word);
     } else {
       prefetchLines(&fb.color[row], width * 4);
     }
     if (clearDepth) {
-      fillWords(reinterpret_cast<std::uint32_t*>(fb.depth.data()) + row, width, depthWord);
+      x86::fillWords(reinterpret_cast<std::uint32_t*>(fb.depth.data()) + row, width, depthWord);
     } else {
       prefetchLines(&fb.depth[row], width * 4);
     }
@@ -98,7 +81,7 @@ void TileLoop::run() {
   for (int tile : jobs) std::fill_n(&frame.tileVotes[std::size_t(tile) * kOwners], kOwners, 0u);
   std::atomic<int> cursor[kOwners];
   for (int k = 0; k < owners; ++k) cursor[k].store(ownJobStart[std::size_t(k)]);
-  TriangleRasterizer tr(frame.fb, frame, simd, smallIsa);
+  TriangleRasterizer tr(frame.fb, frame, simd);
   auto worker = [&](int thread) {
     for (int k = 0; k < owners; ++k) {
       const int owner = (thread + k) % owners;

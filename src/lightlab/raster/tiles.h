@@ -23,7 +23,6 @@ class TileLoop {
       : frame(buffered),
         workers(threads),
         simd(useSimd),
-        smallIsa(supportedIsa()),
         progress(std::move(onProgress)),
         fragments(fragmentCount) {}
 
@@ -38,7 +37,6 @@ class TileLoop {
   Frame& frame;
   Workers& workers;
   bool simd;
-  Isa smallIsa;
   std::function<void(int, int)> progress;
   std::atomic<std::size_t>& fragments;
   std::vector<int> jobs;

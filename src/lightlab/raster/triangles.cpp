@@ -5,22 +5,9 @@
 #include <cstring>
 #include <limits>
 
-#include <hwy/targets.h>
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
+#include "lightlab/raster/x86.h"
 
 namespace lightlab::raster {
-
-Isa supportedIsa() {
-#if defined(__x86_64__)
-  const std::int64_t targets = hwy::SupportedTargets();
-  if ((targets & HWY_AVX3) != 0) return Isa::kV4;
-  if ((targets & HWY_AVX2) != 0) return Isa::kV3;
-#endif
-  return Isa::kBase;
-}
 
 template <bool kSmooth>
 std::size_t TriangleRasterizer::queueSmallRun(SmallQueue& q, const std::vector<std::uint32_t>& bin,
@@ -38,26 +25,18 @@ std::size_t TriangleRasterizer::queueSmallRun(SmallQueue& q, const std::vector<s
   detail::SmallBatch& d = q.batch;
   const bool lessWrite = s.depthTest && s.depthFunc == DepthFunc::Less && s.depthMask;
   constexpr std::uint32_t kRunBits = Triangle::kStateMask | Triangle::kHasMask;
-#if defined(__SSE2__)
-  // Outside the rectangle: minX < x0, minY < y0 (compared as ~minX > ~x0), maxX > x1, maxY > y1.
-  const __m128i rect = _mm_setr_epi32(x0, y0, x1, y1), flip = _mm_setr_epi32(-1, -1, 0, 0);
-#endif
+  const x86::RectTest rect(x0, y0, x1, y1);
   for (; b < size; ++b) {
     const std::uint32_t entry = entries[b];
     if (Kind(entry >> kKindShift) != kTriangle) break;
     const Triangle& t = tris[entry & kIndexMask];
     if ((t.bits & kRunBits) != (stateIndex | Triangle::kHasMask)) break;
     if (b + 8 < size) prefetchTriangle(entries[b + 8]);
-#if defined(__SSE2__)
-    // (minX, minY, maxX, maxY) against the rectangle in one vector compare.
-    static_assert(offsetof(FixedTriangle, minX) == 24 && offsetof(FixedTriangle, maxY) == 36);
-    const __m128i bounds = _mm_loadu_si128(reinterpret_cast<const __m128i*>(&t.fixed.minX));
-    const bool inside = _mm_movemask_epi8(_mm_cmpgt_epi32(_mm_xor_si128(bounds, flip),
-                                                          _mm_xor_si128(rect, flip))) == 0;
-#else
-    const bool inside =
-        t.fixed.minX >= x0 && t.fixed.maxX <= x1 && t.fixed.minY >= y0 && t.fixed.maxY <= y1;
-#endif
+    // (minX, minY, maxX, maxY) against the rectangle at once.
+    static_assert(offsetof(FixedTriangle, minY) == offsetof(FixedTriangle, minX) + 4 &&
+                  offsetof(FixedTriangle, maxX) == offsetof(FixedTriangle, minX) + 8 &&
+                  offsetof(FixedTriangle, maxY) == offsetof(FixedTriangle, minX) + 12);
+    const bool inside = rect.inside(&t.fixed.minX);
     const std::uint32_t mask = inside ? t.mask() : clipMask(t.fixed, t.mask(), x0, y0, x1, y1);
     if (mask == 0) continue;
     // Whole 16-byte pieces of the triangle's and its vertices' records (SmallBatch's layout).
@@ -280,123 +259,8 @@ std::size_t TriangleRasterizer::rasterizeTriangle(const Triangle& t, const Pipel
   return count;
 }
 
-#if defined(__SSE2__)
-template <bool smooth>
-std::size_t TriangleRasterizer::rasterizeSmallBody(const Triangle& t, const PipelineState& s,
-                                                   int x0, int y0, int x1, int y1) {
-  std::uint32_t mask = clipMask(t.fixed, t.mask(), x0, y0, x1, y1);
-  if (mask == 0) return 0;
-  const RasterVertex* r[3] = {&rasterVertices[t.v[0]], &rasterVertices[t.v[1]],
-                              &rasterVertices[t.v[2]]};
-  const SmallEdges e = smallEdges(t.fixed);
-  __m128 e0 = edgeRow<0>(e, e.at), e1 = edgeRow<1>(e, e.at), e2 = edgeRow<2>(e, e.at);
-  const __m128 s0 = broadcastLane<0>(e.stepY), s1 = broadcastLane<1>(e.stepY),
-               s2 = broadcastLane<2>(e.stepY);
-  const __m128 z0 = _mm_set1_ps(r[0]->window.z), z1 = _mm_set1_ps(r[1]->window.z),
-               z2 = _mm_set1_ps(r[2]->window.z);
-  const __m128 invArea2 = _mm_set1_ps(1.0f / float(t.fixed.area2));
-  // Smooth: the weights' planes and the colours relative to vertex 0, per channel.
-  __m128 plane[3][3], invW[3], a0[4], d1[4], d2[4];
-  std::uint32_t flatWord = 0;
-  if (smooth) {
-    glm::vec3 p[3];
-    edgePlanesOf(t, p);
-    for (int k = 0; k < 3; ++k) {
-      for (int c = 0; c < 3; ++c) plane[k][c] = _mm_set1_ps(p[k][c]);
-      invW[k] = _mm_set1_ps(r[k]->invW);
-    }
-    const glm::vec4 &c0 = primaryOf(t, t.v[0]), &c1 = primaryOf(t, t.v[1]),
-                    &c2 = primaryOf(t, t.v[2]);
-    for (int c = 0; c < 4; ++c) {
-      a0[c] = _mm_set1_ps(c0[c]);
-      d1[c] = _mm_set1_ps(c1[c] - c0[c]);
-      d2[c] = _mm_set1_ps(c2[c] - c0[c]);
-    }
-  } else {
-    flatWord = flatWordOf(t, s);
-  }
-  const __m128 xs = _mm_add_ps(
-      _mm_cvtepi32_ps(_mm_add_epi32(_mm_set1_epi32(t.fixed.minX), _mm_setr_epi32(0, 1, 2, 3))),
-      _mm_set1_ps(0.5f));
-  std::size_t count = 0;
-  auto* color = reinterpret_cast<std::uint32_t*>(fb.color.data());
-  for (int row = 0; mask != 0; ++row, mask >>= 4) {
-    if ((mask & 0xf) != 0) {
-      alignas(16) float depth[4];
-      _mm_store_ps(depth, _mm_mul_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(e0, z0), _mm_mul_ps(e1, z1)),
-                                                _mm_mul_ps(e2, z2)),
-                                     invArea2));
-      alignas(16) std::uint32_t words[4] = {flatWord, flatWord, flatWord, flatWord};
-      const int y = t.fixed.minY + row;
-      if (smooth) {
-        const __m128 ys = _mm_set1_ps(float(y) + 0.5f);
-        __m128 b[3];
-        for (int k = 0; k < 3; ++k) {
-          b[k] = _mm_mul_ps(
-              _mm_add_ps(_mm_add_ps(_mm_mul_ps(plane[k][0], xs), _mm_mul_ps(plane[k][1], ys)),
-                         plane[k][2]),
-              invW[k]);
-        }
-        const __m128 sum = _mm_div_ps(_mm_set1_ps(1.0f), _mm_add_ps(_mm_add_ps(b[0], b[1]), b[2]));
-        b[1] = _mm_mul_ps(b[1], sum);
-        b[2] = _mm_mul_ps(b[2], sum);
-        __m128i bytes[4];
-        for (int c = 0; c < 4; ++c) {
-          const __m128 v =
-              _mm_add_ps(_mm_add_ps(a0[c], _mm_mul_ps(d1[c], b[1])), _mm_mul_ps(d2[c], b[2]));
-          const __m128 clamped = _mm_min_ps(_mm_max_ps(v, _mm_setzero_ps()), _mm_set1_ps(1.0f));
-          bytes[c] = _mm_cvtps_epi32(_mm_mul_ps(clamped, _mm_set1_ps(255.0f)));
-        }
-        _mm_store_si128(
-            reinterpret_cast<__m128i*>(words),
-            _mm_or_si128(_mm_or_si128(bytes[0], _mm_slli_epi32(bytes[1], 8)),
-                         _mm_or_si128(_mm_slli_epi32(bytes[2], 16), _mm_slli_epi32(bytes[3], 24))));
-      }
-      const std::size_t rowStart =
-          std::size_t(y) * std::size_t(fb.width) + std::size_t(t.fixed.minX);
-      for (std::uint32_t bits = mask & 0xf; bits != 0; bits &= bits - 1) {
-        const int c = __builtin_ctz(bits);
-        ++count;
-        const std::size_t p = rowStart + std::size_t(c);
-        if (depthTest(s, p, depth[c])) color[p] = words[c];
-      }
-    }
-    e0 = _mm_add_ps(e0, s0);
-    e1 = _mm_add_ps(e1, s1);
-    e2 = _mm_add_ps(e2, s2);
-  }
-  return count;
-}
-
-[[gnu::target("arch=x86-64-v4")]] std::size_t TriangleRasterizer::rasterizeSmallV4(
-    const Triangle& t, const PipelineState& s, int x0, int y0, int x1, int y1) {
-  return rasterizeSmallBody<true>(t, s, x0, y0, x1, y1);
-}
-
-[[gnu::target("arch=x86-64-v3")]] std::size_t TriangleRasterizer::rasterizeSmallV3(
-    const Triangle& t, const PipelineState& s, int x0, int y0, int x1, int y1) {
-  return rasterizeSmallBody<true>(t, s, x0, y0, x1, y1);
-}
-
-std::size_t TriangleRasterizer::rasterizeSmall(const Triangle& t, const PipelineState& s, int x0,
-                                               int y0, int x1, int y1) {
-  if (s.shadeMode != ShadeMode::Smooth) return rasterizeSmallBody<false>(t, s, x0, y0, x1, y1);
-  switch (smallIsa) {
-    case Isa::kV4:
-      return rasterizeSmallV4(t, s, x0, y0, x1, y1);
-    case Isa::kV3:
-      return rasterizeSmallV3(t, s, x0, y0, x1, y1);
-    default:
-      return rasterizeSmallBody<true>(t, s, x0, y0, x1, y1);
-  }
-}
-#endif
-
 std::size_t TriangleRasterizer::rasterizeNarrow(const Triangle& t, const PipelineState& s, int x0,
                                                 int y0, int x1, int y1) {
-#if defined(__SSE2__)
-  if (takesSmallPath(t, s)) return rasterizeSmall(t, s, x0, y0, x1, y1);
-#endif
   std::size_t count = 0;
   const Vertex* v[3] = {&vertexPool[t.v[0]], &vertexPool[t.v[1]], &vertexPool[t.v[2]]};
   const RasterVertex* r[3] = {&rasterVertices[t.v[0]], &rasterVertices[t.v[1]],
@@ -448,12 +312,10 @@ std::size_t TriangleRasterizer::rasterizeNarrow(const Triangle& t, const Pipelin
       }
       return;
     }
-#if defined(__SSE2__)
     if (plainColor && zeroSecondary) {  // the common case: four channels at once
       fb.color[p] = interpBytes(primaries, w.b);
       return;
     }
-#endif
     const glm::vec4 primary =
         t.backFacing() ? interp<3>(v, w.b, &Vertex::back) : interp<3>(r, w.b, &RasterVertex::front);
     const glm::vec3 secondary = zeroSecondary    ? glm::vec3(0.0f)

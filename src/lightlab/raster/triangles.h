@@ -1,6 +1,6 @@
 // Triangle rasterization, by the shapes a triangle takes in a tile: small bounds (the coverage
-// mask staging found: batches of small triangles shaded by detail::shadeSmall, or one at a time
-// by SSE lanes), narrow (under kSpanMinWidth pixels: exact edge values per pixel), wide (the
+// mask staging found: batches of small triangles shaded by detail::shadeSmall; without SIMD the
+// narrow path), narrow (under kSpanMinWidth pixels: exact edge values per pixel), wide (the
 // SIMD span kernel, span.h) and the reference one-pixel-at-a-time path the others are held equal
 // to bit for bit; and per-pixel (Phong) lighting, perpixel.cpp. In: a tile's rectangle, a
 // Triangle and the pool records it names; out: fragments through the fragment stage.
@@ -21,24 +21,18 @@
 
 namespace lightlab::raster {
 
-// The instruction sets the scalar hot loops may use (rasterizeSmall): those of the best SIMD
-// target Highway allows here.
-enum class Isa { kBase, kV3, kV4 };
-Isa supportedIsa();
-
 // Reads the pool and triangle records of one flush (valid while it rasterizes: nothing grows
 // then) and writes fragments. Shared by the threads (it holds no mutable state).
 class TriangleRasterizer : public Fragments {
  public:
-  TriangleRasterizer(Framebuffer& target, const Frame& frame, bool useSimd, Isa isa)
+  TriangleRasterizer(Framebuffer& target, const Frame& frame, bool useSimd)
       : Fragments{target},
         vertexPool(frame.vertexPool.data()),
         rasterVertices(frame.rasterVertices.data()),
         triangles(frame.triangles.data()),
-        simd(useSimd),
-        smallIsa(isa) {}
+        simd(useSimd) {}
 
-  // Triangles that rasterizeSmall would draw, queued in a tile's order: detail::shadeSmall
+  // Triangles with small bounds, queued in a tile's order: detail::shadeSmall
   // computes their pixels' depths and colours a batch at a time, drawSmall tests and writes them
   // in order (the same pixels as one triangle at a time).
   struct SmallQueue {
@@ -49,7 +43,7 @@ class TriangleRasterizer : public Fragments {
     bool smooth = false;
     detail::SmallShaded shaded;
   };
-  // Whether rasterizeSmall (or, with SIMD, a batch) draws t: small bounds with their coverage
+  // Whether a batch (with SIMD) draws t: small bounds with their coverage
   // mask, flat or smooth without the colour sum, untextured, unmasked.
   static bool takesSmallPath(const Triangle& t, const PipelineState& s) {
     return t.hasMask() && takesSmallPath(s);
@@ -123,28 +117,12 @@ class TriangleRasterizer : public Fragments {
   // A flat triangle's bytes (its provoking vertex's colours on the side it shows, summed and
   // converted), as one 32-bit word.
   std::uint32_t flatWordOf(const Triangle& t, const PipelineState& s) const {
-#if defined(__SSE2__)
-    // colorBytes in one SSE vector (as interpBytes converts): the same bytes, no branch per
-    // channel; the secondary colour is read only for the colour sum.
-    __m128 c = _mm_loadu_ps(&primaryOf(t, t.provoking()).x);
-    if (s.colorSum) {
-      const Vertex& provoking = vertexPool[t.provoking()];
-      const glm::vec3& sum = t.backFacing() ? provoking.backSecondary : provoking.frontSecondary;
-      c = _mm_add_ps(c, _mm_setr_ps(sum.x, sum.y, sum.z, 0.0f));
-    }
-    const __m128 clamped = _mm_min_ps(_mm_max_ps(c, _mm_setzero_ps()), _mm_set1_ps(1.0f));
-    const __m128i i = _mm_cvtps_epi32(_mm_mul_ps(clamped, _mm_set1_ps(255.0f)));
-    return std::uint32_t(
-        _mm_cvtsi128_si32(_mm_packus_epi16(_mm_packs_epi32(i, i), _mm_setzero_si128())));
-#else
+    // The secondary colour is read only for the colour sum.
+    const glm::vec4& primary = primaryOf(t, t.provoking());
+    if (!s.colorSum) return x86::unorm8Word(&primary.x);
     const Vertex& provoking = vertexPool[t.provoking()];
-    const glm::u8vec4 rgba =
-        colorBytes(s, primaryOf(t, t.provoking()),
-                   t.backFacing() ? provoking.backSecondary : provoking.frontSecondary);
-    std::uint32_t word;
-    std::memcpy(&word, &rgba, sizeof word);
-    return word;
-#endif
+    const glm::vec3& sum = t.backFacing() ? provoking.backSecondary : provoking.frontSecondary;
+    return x86::unorm8Word(&primary.x, &sum.x);
   }
 
   // The primary colour of vertex v on the side triangle t shows.
@@ -208,33 +186,10 @@ class TriangleRasterizer : public Fragments {
   std::size_t rasterizeNarrow(const Triangle& t, const PipelineState& s, int x0, int y0, int x1,
                               int y1);
 
-#if defined(__SSE2__)
-  // A triangle with small bounds (its coverage found by staging), flat or smooth without the
-  // colour sum, untextured and unmasked (most of a dense mesh's): its covered pixels a row at a
-  // time, one SSE lane per column, with the narrow path's operations in each lane (the same
-  // bits: its edge values are exact integers in float, its depth, weights and colours are the
-  // same IEEE operations in the same order). Compiled for x86-64, x86-64-v3 (AVX2) and
-  // x86-64-v4 (AVX-512), the same instructions in VEX or EVEX form, and called as the SIMD
-  // targets that Highway finds (or a test forces) allow. No fused multiply-add.
-  std::size_t rasterizeSmall(const Triangle& t, const PipelineState& s, int x0, int y0, int x1,
-                             int y1);
-  template <bool smooth>
-  [[gnu::always_inline]] inline std::size_t rasterizeSmallBody(const Triangle& t,
-                                                               const PipelineState& s, int x0,
-                                                               int y0, int x1, int y1);
-  [[gnu::target("arch=x86-64-v4")]] std::size_t rasterizeSmallV4(const Triangle& t,
-                                                                 const PipelineState& s, int x0,
-                                                                 int y0, int x1, int y1);
-  [[gnu::target("arch=x86-64-v3")]] std::size_t rasterizeSmallV3(const Triangle& t,
-                                                                 const PipelineState& s, int x0,
-                                                                 int y0, int x1, int y1);
-#endif
-
   const Vertex* vertexPool;
   const RasterVertex* rasterVertices;
   const Triangle* triangles;
   bool simd;
-  Isa smallIsa;
 };
 
 }  // namespace lightlab::raster

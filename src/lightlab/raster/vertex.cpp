@@ -8,9 +8,7 @@
 #include <limits>
 #include <span>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
+#include "lightlab/raster/x86.h"
 
 namespace lightlab::raster {
 
@@ -178,22 +176,13 @@ std::size_t VertexStage::lightRange(const Pipeline::DeferredLighting& deferred,
     std::uint8_t* const marks = frame.lightMarks.data() + poolBase;
     std::uint8_t* const done = frame.lightDone.data() + poolBase;
     std::size_t v = first;
-#if defined(__SSE2__)
     // Sixteen marks at a time: the needed ones not lit yet, by a bit mask.
     for (; v + 16 <= last; v += 16) {
-      const __m128i m = _mm_loadu_si128(reinterpret_cast<const __m128i*>(marks + v));
-      const __m128i d = _mm_loadu_si128(reinterpret_cast<const __m128i*>(done + v));
-      const __m128i want = _mm_and_si128(_mm_cmpeq_epi8(m, _mm_set1_epi8(char(kNeeded))),
-                                         _mm_cmpeq_epi8(d, _mm_setzero_si128()));
-      auto bits = std::uint32_t(_mm_movemask_epi8(want));
-      if (bits == 0) continue;
-      _mm_storeu_si128(reinterpret_cast<__m128i*>(done + v),
-                       _mm_or_si128(d, _mm_and_si128(want, _mm_set1_epi8(1))));
-      for (; bits != 0; bits &= bits - 1) {
+      for (std::uint32_t bits = x86::takeMarked16(marks + v, done + v, kNeeded); bits != 0;
+           bits &= bits - 1) {
         marked[count++] = std::uint32_t(v) + std::uint32_t(std::countr_zero(bits));
       }
     }
-#endif
     for (; v < last; ++v) {
       if (marks[v] != kNeeded || done[v] != 0) continue;
       marked[count++] = std::uint32_t(v);

@@ -9,10 +9,6 @@
 #include <unordered_map>
 #include <vector>
 
-#if defined(__SSE2__)
-#include <xmmintrin.h>
-#endif
-
 #include <glm/geometric.hpp>
 
 #include "lightlab/geometry/normals.h"
@@ -20,6 +16,7 @@
 #include "lightlab/lighting/shade.h"
 #include "lightlab/raster/clusters.h"
 #include "lightlab/raster/transform.h"
+#include "lightlab/raster/x86.h"
 
 namespace lightlab::raster {
 namespace {
@@ -103,21 +100,13 @@ struct VertexLighting {
                               in[G],  in[B],  in[A]};
       shadeBatch(*job.state, batch, shaded, job.variant);
       std::size_t i = 0;
-#if defined(__SSE2__)
-      // Only the front colours, into an array: four vertices at a time by a 4×4 transpose (one
-      // float at a time, it took 20 instructions a vertex).
+      // Only the front colours, into an array: four vertices at a time.
       if (front != nullptr && !separate && !twoSide) {
         static_assert(sizeof(glm::vec4) == 4 * sizeof(float));
         for (; i + 4 <= n; i += 4) {
-          __m128 r = _mm_loadu_ps(out[0] + i), g = _mm_loadu_ps(out[1] + i);
-          __m128 b = _mm_loadu_ps(out[2] + i), a = _mm_loadu_ps(out[3] + i);
-          _MM_TRANSPOSE4_PS(r, g, b, a);
-          float* const to = &front[first + i].x;
-          _mm_storeu_ps(to, r), _mm_storeu_ps(to + 4, g);
-          _mm_storeu_ps(to + 8, b), _mm_storeu_ps(to + 12, a);
+          x86::interleave4(out[0] + i, out[1] + i, out[2] + i, out[3] + i, &front[first + i].x);
         }
       }
-#endif
       for (; i < n; ++i) {
         PipelineVertex& v = storage[vertices[first + i]];
         auto color = [&](int side) {
