@@ -94,8 +94,8 @@ std::string scriptHelp() {
   scanline ROW                        shading demo: the row of the intensity plot
   frames N                            let N frames pass (default 1)
   screenshot view|window FILE [N]     write view N (default 0) or the whole window as PNG
-  save-scene FILE                     the demo's scene as a scene file (lightlab render)
-  save-code FILE                      the equivalent OpenGL C program (lightlab code)
+  save-scene FILE [N]                 view N's scene (default 0) as a scene file (lightlab render)
+  save-code FILE [N]                  view N's scene as an OpenGL C program (lightlab code)
   print PATH                          print a parameter's value to stdout
   reset                               the demo's defaults
   quit                                close the studio (exit status 0)

@@ -40,6 +40,14 @@ TEST(StudioScript, HelpListsEveryCommand) {
   }
 }
 
+TEST(StudioScript, HelpGivesTheViewArgumentTheCommandsTake) {
+  const std::string help = scriptHelp();
+  for (const char* usage :
+       {"screenshot view|window FILE [N] ", "save-scene FILE [N] ", "save-code FILE [N] "}) {
+    EXPECT_NE(help.find(std::string("\n  ") + usage), std::string::npos) << usage;
+  }
+}
+
 }  // namespace
 }  // namespace lightlab::studio
 
