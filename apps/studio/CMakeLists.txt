@@ -19,6 +19,9 @@ add_executable(lightlab-studio main.cpp)
 target_link_libraries(lightlab-studio PRIVATE lightlab_studio_core CLI11::CLI11 lightlab_warnings)
 
 # Parameter registry and script parser: no window needed.
+if(NOT LIGHTLAB_BUILD_TESTS)
+  return()
+endif()
 add_executable(studio_test params_test.cpp script_test.cpp)
 target_link_libraries(studio_test PRIVATE lightlab_studio_core GTest::gtest_main lightlab_warnings)
 gtest_discover_tests(studio_test DISCOVERY_TIMEOUT 60)

@@ -6,6 +6,8 @@ lightlab_add_module(codegen
   DEPS lightlab::scene lightlab::fixed lightlab::lighting lightlab::geometry fmt::fmt
   TESTS codegen_test.cpp program_test.cpp
   TEST_DEPS lightlab::render lightlab::image)
-target_compile_definitions(codegen_test PRIVATE
-  LIGHTLAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
-  LIGHTLAB_CODEGEN_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/codegen_test_work")
+if(LIGHTLAB_BUILD_TESTS)
+  target_compile_definitions(codegen_test PRIVATE
+    LIGHTLAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+    LIGHTLAB_CODEGEN_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/codegen_test_work")
+endif()

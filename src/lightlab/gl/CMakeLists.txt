@@ -32,8 +32,13 @@ if(NOT LIGHTLAB_SANITIZE AND NOT LIGHTLAB_FUZZ)
 endif()
 # Programs built against it include the system's GL/gl.h and GL/osmesa.h, and
 # "lightlab/gl/glext_lightlab.h" for the extension.
-target_include_directories(lightlab_gl INTERFACE ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(lightlab_gl INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(lightlab_gl PROPERTIES EXPORT_NAME gl)
 
+if(NOT LIGHTLAB_BUILD_TESTS)
+  return()
+endif()
 add_executable(gl_test gl_test.cpp context_query_test.cpp)
 # gl_test also draws scenes with the CPU renderer (render/) to compare with the C API.
 target_link_libraries(gl_test PRIVATE lightlab_gl_objects lightlab::render GTest::gtest_main

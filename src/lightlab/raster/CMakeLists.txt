@@ -10,6 +10,9 @@ lightlab_add_module(raster
 target_compile_options(lightlab_raster PRIVATE -ffp-contract=off)
 
 # Lines and points against Mesa llvmpipe (OSMesa), the reference OpenGL.
+if(NOT LIGHTLAB_BUILD_TESTS)
+  return()
+endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIGHTLAB_RASTER_OSMESA IMPORTED_TARGET osmesa)
 if(LIGHTLAB_RASTER_OSMESA_FOUND)

@@ -10,6 +10,9 @@ lightlab_add_module(render
   TESTS render_test.cpp)
 # The vertex fill computes exactly what raster's transform kernels compute: no fused multiply-add.
 target_compile_options(lightlab_render PRIVATE -ffp-contract=off)
+if(NOT LIGHTLAB_BUILD_TESTS)
+  return()
+endif()
 target_compile_definitions(render_test PRIVATE
   LIGHTLAB_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden/raster"
   LIGHTLAB_GALLERY_DIR="${PROJECT_SOURCE_DIR}/docs/gallery")

@@ -38,7 +38,11 @@ target_compile_definitions(lightlab_scene PRIVATE LIGHTLAB_HAVE_MODEL_IMPORT=${h
 if(have_model_import)
   target_link_libraries(lightlab_scene PRIVATE assimp::assimp)
 endif()
-target_compile_definitions(scene_test PRIVATE
-  LIGHTLAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
-  LIGHTLAB_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"
-  LIGHTLAB_HAVE_MODEL_IMPORT=${have_model_import})
+# An installed lightlab::scene (static) brings its Assimp link: lightlabConfig.cmake finds it.
+set_property(GLOBAL PROPERTY LIGHTLAB_HAVE_MODEL_IMPORT ${have_model_import})
+if(LIGHTLAB_BUILD_TESTS)
+  target_compile_definitions(scene_test PRIVATE
+    LIGHTLAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+    LIGHTLAB_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"
+    LIGHTLAB_HAVE_MODEL_IMPORT=${have_model_import})
+endif()
