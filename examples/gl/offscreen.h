@@ -1,6 +1,6 @@
 /* The examples' window: an OSMesa context of width x height drawn into memory, and the picture
  * written as <dir>/<name>.png when the example is done (dir = argv[1], default "."). With
- * freeglut (the Mesa build, EXAMPLE_FREEGLUT) glutInit runs first: freeglut's solids refuse to
+ * freeglut (the Mesa build, HARNESS_FREEGLUT) glutInit runs first: freeglut's solids refuse to
  * draw without it, and it needs an X display (run under xvfb-run when there is none).
  * Header-only so each example stays one file: include it once, from main's file. */
 #ifndef LIGHTLAB_EXAMPLES_GL_OFFSCREEN_H
