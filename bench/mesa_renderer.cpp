@@ -174,7 +174,7 @@ struct MesaRenderer::Impl {
   void makeProgram() {
     // The enabled lights only; at least one array element (a black light adds nothing).
     std::vector<Light> lights;
-    for (const Light& l : scene.lighting.lights) {
+    for (const Light& l : eyeLighting(scene).lights) {
       if (l.enabled()) lights.push_back(l);
     }
     if (lights.empty()) lights.push_back(Light());

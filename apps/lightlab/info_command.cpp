@@ -58,8 +58,9 @@ Command addInfoCommand(CLI::App& parent) {
             j["vertices"] = vertices;
             nlohmann::json lights = nlohmann::json::array();
             nlohmann::json byType = nlohmann::json::object();
-            for (std::size_t i = 0; i < s.lighting.lights.size(); ++i) {
-              const Light& l = s.lighting.lights[i];
+            const LightingState eye = eyeLighting(s);
+            for (std::size_t i = 0; i < eye.lights.size(); ++i) {
+              const Light& l = eye.lights[i];
               if (!l.enabled()) continue;
               lights.push_back({{"index", i}, {"type", lightType(l)}});
               byType[lightType(l)] = byType.value(lightType(l), 0) + 1;

@@ -80,7 +80,7 @@ void drawFrustum(ImDrawList* list, const Projector& p, const Scene& eyeScene, fl
 
 void drawLightGizmo(ImDrawList* list, const Projector& p, const Scene& eyeScene,
                     std::size_t lightIndex, const glm::vec3& center, ImU32 color) {
-  const Light& light = eyeScene.lighting.lights[lightIndex];
+  const Light light = eyeLight(eyeScene, lightIndex);
   const glm::mat4 worldFromView = glm::inverse(eyeScene.camera.viewFromWorld);
   const glm::vec4 pos = worldFromView * light.position();
   if (light.isDirectional()) {

@@ -121,12 +121,33 @@ bool placed(const Scene& s, std::size_t i) {
   return i < s.lightPlacements.size();
 }
 
-// Position and spot direction as the user sees them: in the light's placement space.
+// Position and spot direction as the user sees them: in the light's placement space (a value
+// never given, OpenGL's eye-space default, carried into the space).
 glm::vec4 lightPosition(const Scene& s, std::size_t i) {
-  return placed(s, i) ? s.lightPlacements[i].position : s.lighting.lights[i].position();
+  const glm::vec4& p = s.lighting.lights[i].position();
+  if (!placed(s, i) || s.lightPlacements[i].positionGiven) return p;
+  return glm::inverse(eyeFromLightPlacement(s, i)) * p;
 }
 glm::vec3 lightSpotDirection(const Scene& s, std::size_t i) {
-  return placed(s, i) ? s.lightPlacements[i].spotDirection : s.lighting.lights[i].spotDirection();
+  const glm::vec3& d = s.lighting.lights[i].spotDirection();
+  if (!placed(s, i) || s.lightPlacements[i].spotDirectionGiven) return d;
+  return glm::mat3(glm::inverse(eyeFromLightPlacement(s, i))) * d;
+}
+// Sets light i's value in its placement's space (set(light) calls the setter), leaving the
+// scene as it was if the placed light would not be finite.
+template <class Set>
+void setPlaced(Scene& s, std::size_t i, bool LightPlacement::*given, Set set) {
+  Light& l = s.lighting.lights[i];
+  const Light before = l;
+  set(l);
+  if (!placed(s, i)) return;
+  try {
+    (void)eyeLight(s, i);
+  } catch (...) {
+    l = before;
+    throw;
+  }
+  s.lightPlacements[i].*given = true;
 }
 void setLightPosition(Scene& s, std::size_t i, const glm::vec4& p) {
   for (int c = 0; c < 4; ++c) {
@@ -135,12 +156,7 @@ void setLightPosition(Scene& s, std::size_t i, const glm::vec4& p) {
                            "finite numbers");
     }
   }
-  if (placed(s, i)) {
-    s.lightPlacements[i].position = p;
-    placeLights(s);
-  } else {
-    s.lighting.lights[i].setPosition(p);
-  }
+  setPlaced(s, i, &LightPlacement::positionGiven, [&](Light& l) { l.setPosition(p); });
 }
 void setLightSpotDirection(Scene& s, std::size_t i, const glm::vec3& d) {
   for (int c = 0; c < 3; ++c) {
@@ -149,12 +165,8 @@ void setLightSpotDirection(Scene& s, std::size_t i, const glm::vec3& d) {
                            "finite numbers");
     }
   }
-  if (placed(s, i)) {
-    s.lightPlacements[i].spotDirection = d;
-    placeLights(s);
-  } else {
-    s.lighting.lights[i].setSpotDirection(d);
-  }
+  setPlaced(s, i, &LightPlacement::spotDirectionGiven,
+            [&](Light& l) { l.setSpotDirection(d); });
 }
 
 void addLightParams(std::vector<Param>& out, std::size_t i) {

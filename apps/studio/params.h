@@ -44,8 +44,8 @@ struct Param {
 /// What the lights-and-materials demo edits on `scene`: the light model, every light of
 /// scene.lighting.lights, the front and back material, colour material and colour of object
 /// `object`, and the shading model and lighting variant. Lights with a placement
-/// (Scene::lightPlacements) take position and spot direction in their placement's space and are
-/// placed again (placeLights) after each change.
+/// (Scene::lightPlacements) take position and spot direction in their placement's space, where
+/// the scene keeps them (eyeLighting derives eye space).
 std::vector<Param> lightingParams(const Scene& scene, std::size_t object = 0);
 
 /// The parameter whose path is `path`, or nullptr.

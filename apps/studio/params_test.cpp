@@ -85,7 +85,7 @@ TEST(StudioParams, RejectsOutOfRangeValuesAndLeavesTheSceneAlone) {
             "lights[0].position: expected 4 numbers, got 2");
 }
 
-// A placed light takes its position in its placement's space and is placed again.
+// A placed light takes its position in its placement's space, where the scene keeps it.
 TEST(StudioParams, PlacedLightsTakeTheirSpace) {
   Scene s = oneObject();
   s.camera.viewFromWorld = glm::mat4(1.0f);
@@ -93,8 +93,8 @@ TEST(StudioParams, PlacedLightsTakeTheirSpace) {
   s.lightPlacements.assign(1, LightPlacement{});
   s.lightPlacements[0].space = LightSpace::World;
   set(s, "lights[0].position", {"0", "1", "0", "1"});
-  EXPECT_EQ(s.lightPlacements[0].position, glm::vec4(0, 1, 0, 1));
-  EXPECT_EQ(s.lighting.lights[0].position(), glm::vec4(0, 1, -5, 1));
+  EXPECT_EQ(s.lighting.lights[0].position(), glm::vec4(0, 1, 0, 1));
+  EXPECT_EQ(eyeLight(s, 0).position(), glm::vec4(0, 1, -5, 1));
   const std::vector<Param> ps = lightingParams(s, 0);
   EXPECT_EQ(formatValue(s, *findParam(ps, "lights[0].position")), "0 1 0 1");
   // Light 1 has no placement: eye space as stored.

@@ -103,7 +103,7 @@ inline void setFrame(const Scene& s) {
 /// model (setLighting), GL_LIGHTING on and the shade model (GL_FLAT for Flat, else GL_SMOOTH).
 inline void setFixedFunction(const Scene& s) {
   setFrame(s);
-  setLighting(s.lighting);
+  setLighting(eyeLighting(s));
   glEnable(GL_LIGHTING);
   glShadeModel(s.shading == Shading::Flat ? GL_FLAT : GL_SMOOTH);
 }

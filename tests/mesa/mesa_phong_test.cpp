@@ -151,7 +151,7 @@ Image renderWithMesa(const Scene& s) {
   if (s.lighting.lights.size() > 8) throw std::invalid_argument("the shader handles 8 lights");
   const GLuint program = makeProgram();
   testing::setFrame(s);
-  testing::setLighting(s.lighting);
+  testing::setLighting(eyeLighting(s));
   // Lights are switched by a uniform (the program reads gl_LightSource[] whatever is enabled).
   std::array<GLint, 8> enabled{};
   for (std::size_t i = 0; i < s.lighting.lights.size(); ++i)

@@ -73,10 +73,10 @@ class LightPositioningDemo final : public Demo {
     l.setQuadraticAttenuation(0.02f);
     l.setSpotCutoff(35.0f);
     l.setSpotExponent(8.0f);
+    l.setPosition(glm::vec4(1.5f, 3.0f, 1.0f, 1.0f));  // in the world (the placement's space)
+    l.setSpotDirection(glm::vec3(-0.4f, -1.0f, -0.3f));
     eye_.lightPlacements.assign(1, LightPlacement{});
     eye_.lightPlacements[0].space = LightSpace::World;
-    eye_.lightPlacements[0].position = glm::vec4(1.5f, 3.0f, 1.0f, 1.0f);
-    eye_.lightPlacements[0].spotDirection = glm::vec3(-0.4f, -1.0f, -0.3f);
     eye_.lightPlacements[0].object = kObject;
 
     eyeAngle_ = 0.0f;
@@ -124,7 +124,6 @@ class LightPositioningDemo final : public Demo {
 
   void ui(DemoContext& ctx) override {
     if (dirty_) {
-      placeLights(eye_);
       makeWorldScene();
       eyeView_.render(eye_, ctx.renderers);
       worldView_.render(world_, ctx.renderers);
@@ -164,14 +163,15 @@ class LightPositioningDemo final : public Demo {
   LightSpace space() const { return eye_.lightPlacements[0].space; }
 
   void setSpace(LightSpace s) {
-    LightPlacement& p = eye_.lightPlacements[0];
     if (keepPlace_) {
       // Keep the light where it is: express its eye-space values in the new space.
+      const Light placed = eyeLight(eye_, 0);
       const glm::mat4 spaceFromEye = glm::inverse(eyeFromSpace(s));
-      p.position = spaceFromEye * eye_.lighting.lights[0].position();
-      p.spotDirection = glm::mat3(spaceFromEye) * eye_.lighting.lights[0].spotDirection();
+      Light& l = eye_.lighting.lights[0];
+      l.setPosition(spaceFromEye * placed.position());
+      l.setSpotDirection(glm::mat3(spaceFromEye) * placed.spotDirection());
     }
-    p.space = s;
+    eye_.lightPlacements[0].space = s;
     update();
   }
 
@@ -191,7 +191,6 @@ class LightPositioningDemo final : public Demo {
     eye_.objects[kObject].worldFromObject =
         glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.75f, 0.0f)) *
         glm::rotate(glm::mat4(1.0f), glm::radians(objectAngle_), glm::vec3(0, 1, 0));
-    placeLights(eye_);
     dirty_ = true;
   }
 
@@ -200,14 +199,14 @@ class LightPositioningDemo final : public Demo {
     world_ = eye_;
     observer_.apply(world_.camera);
     const glm::mat4 worldFromEye = glm::inverse(eye_.camera.viewFromWorld);
-    world_.lightPlacements.assign(eye_.lighting.lights.size(), LightPlacement{});
-    for (std::size_t i = 0; i < eye_.lighting.lights.size(); ++i) {
-      LightPlacement& p = world_.lightPlacements[i];
-      p.space = LightSpace::World;
-      p.position = worldFromEye * eye_.lighting.lights[i].position();
-      p.spotDirection = glm::mat3(worldFromEye) * eye_.lighting.lights[i].spotDirection();
+    world_.lighting = eyeLighting(eye_);
+    world_.lightPlacements.assign(world_.lighting.lights.size(), LightPlacement{});
+    for (std::size_t i = 0; i < world_.lighting.lights.size(); ++i) {
+      world_.lightPlacements[i].space = LightSpace::World;
+      Light& l = world_.lighting.lights[i];
+      l.setPosition(l.position(), worldFromEye);
+      l.setSpotDirection(l.spotDirection(), worldFromEye);
     }
-    placeLights(world_);
   }
 
   void overlays(const ShownView& shown) {
@@ -236,7 +235,7 @@ class LightPositioningDemo final : public Demo {
     const ImGuiIO& io = ImGui::GetIO();
     const Projector p = projectorFor(world_, shown.origin, shown.size);
     const glm::mat4 worldFromEye = glm::inverse(eye_.camera.viewFromWorld);
-    const Light& light = eye_.lighting.lights[0];
+    const Light light = eyeLight(eye_, 0);
     if (light.isDirectional()) {
       dragging_ = false;
       return;
@@ -258,8 +257,8 @@ class LightPositioningDemo final : public Demo {
                                                  io.MouseDelta.y * glm::vec3(worldFromObserver[1]));
     const glm::mat4 spaceFromWorld =
         glm::inverse(eyeFromSpace(space())) * eye_.camera.viewFromWorld;
-    eye_.lightPlacements[0].position +=
-        spaceFromWorld * glm::vec4(moveWorld, 0.0f) * eye_.lightPlacements[0].position.w;
+    Light& l = eye_.lighting.lights[0];
+    l.setPosition(l.position() + spaceFromWorld * glm::vec4(moveWorld, 0.0f) * l.position().w);
     dirty_ = true;
   }
 
@@ -282,10 +281,12 @@ class LightPositioningDemo final : public Demo {
         if (paramWidget(*p, eye_, ctx)) dirty_ = true;
       }
     }
-    bool w = pl.position.w != 0.0f;
+    Light& light = eye_.lighting.lights[0];  // its position in the placement's space
+    bool w = light.position().w != 0.0f;
     if (ImGui::Checkbox("w = 1 (a point; off: w = 0, a direction)", &w)) {
-      pl.position.w = w ? 1.0f : 0.0f;
-      placeLights(eye_);
+      glm::vec4 position = light.position();
+      position.w = w ? 1.0f : 0.0f;
+      light.setPosition(position);
       dirty_ = true;
     }
     ImGui::SetNextItemWidth(300);
@@ -302,7 +303,7 @@ class LightPositioningDemo final : public Demo {
       objectAngle_ = std::fmod(objectAngle_ + 1.0f + 180.0f, 360.0f) - 180.0f;
       update();
     }
-    const glm::vec4 e = eye_.lighting.lights[0].position();
+    const glm::vec4 e = eyeLight(eye_, 0).position();
     ImGui::TextDisabled("%s", fmt::format("stored (eye space, as OpenGL keeps it): ({:.2f}, "
                                           "{:.2f}, {:.2f}, {:.0f})",
                                           e.x, e.y, e.z, e.w)
@@ -312,8 +313,9 @@ class LightPositioningDemo final : public Demo {
   std::string listing() const {
     const LightPlacement& pl = eye_.lightPlacements[0];
     const Camera::LookAt& la = *eye_.camera.lookAt;
+    const glm::vec4& lp = eye_.lighting.lights[0].position();  // in the placement's space
     const std::string pos = fmt::format("GLfloat pos[] = {{{:.2f}, {:.2f}, {:.2f}, {:.0f}}};",
-                                        pl.position.x, pl.position.y, pl.position.z, pl.position.w);
+                                        lp.x, lp.y, lp.z, lp.w);
     const std::string call = "glLightfv(GL_LIGHT0, GL_POSITION, pos);";
     std::string out = pos + "\n\nglMatrixMode(GL_MODELVIEW);\nglLoadIdentity();\n";
     if (pl.space == LightSpace::Eye) out += call + "   // moves with the eye\n";

@@ -67,7 +67,7 @@ class LightsMaterialsDemo final : public Demo {
     // As the lecture's code: glLightfv(GL_POSITION) after gluLookAt, light 0 on.
     scene_.lightPlacements.assign(scene_.lighting.lights.size(), LightPlacement{});
     for (LightPlacement& p : scene_.lightPlacements) p.space = LightSpace::World;
-    scene_.lightPlacements[0].position = glm::vec4(2.0f, 3.0f, 4.0f, 1.0f);
+    scene_.lighting.lights[0].setPosition(glm::vec4(2.0f, 3.0f, 4.0f, 1.0f));  // world space
     scene_.lighting.lights[0].setEnabled(true);
     orbit_ = OrbitCamera{};
     orbit_.distance = 4.5f;
@@ -136,7 +136,6 @@ class LightsMaterialsDemo final : public Demo {
  private:
   void updateCamera() {
     orbit_.apply(scene_.camera);
-    placeLights(scene_);
     dirty_ = true;
   }
 

@@ -45,7 +45,7 @@ class ShadingModelsDemo final : public Demo {
     base_.lighting.lights[0].setEnabled(true);
     base_.lightPlacements.assign(1, LightPlacement{});
     base_.lightPlacements[0].space = LightSpace::World;
-    base_.lightPlacements[0].position = glm::vec4(2.0f, 2.5f, 3.0f, 1.0f);
+    base_.lighting.lights[0].setPosition(glm::vec4(2.0f, 2.5f, 3.0f, 1.0f));  // world space
     Object o;
     o.front.setDiffuse(glm::vec4(0.25f, 0.45f, 0.85f, 1.0f));
     o.front.setSpecular(glm::vec4(0.8f, 0.8f, 0.8f, 1.0f));
@@ -124,7 +124,6 @@ class ShadingModelsDemo final : public Demo {
 
   void ui(DemoContext& ctx) override {
     if (dirty_) {
-      placeLights(base_);
       for (std::size_t i = 0; i < 4; ++i) {
         scenes_[i] = base_;
         scenes_[i].shading = kModels[i];
@@ -245,7 +244,6 @@ class ShadingModelsDemo final : public Demo {
 
   void updateCamera() {
     orbit_.apply(base_.camera);
-    placeLights(base_);
     dirty_ = true;
   }
 

@@ -135,12 +135,9 @@ TEST(LightingCalls, PositionsStandWhereTheyArePlaced) {
       glm::lookAt(s.camera.lookAt->eye, s.camera.lookAt->center, s.camera.lookAt->up);
   s.objects[0].worldFromObject = glm::translate(glm::mat4(1.0f), glm::vec3(1, 2, 3));
   for (int i = 0; i < 3; ++i) s.lighting.lights[std::size_t(i)].setEnabled(true);
-  s.lightPlacements = {
-      {LightSpace::Eye, {0, 0, 1, 0}, {0, 0, -1}, 0},
-      {LightSpace::World, {3, 4, 5, 1}, {0, 0, -1}, 0},
-      {LightSpace::Object, {0, 1, 0, 1}, {0, 0, -1}, 0},
-  };
-  placeLights(s);
+  s.lightPlacements = {{LightSpace::Eye, 0}, {LightSpace::World, 0}, {LightSpace::Object, 0}};
+  s.lighting.lights[1].setPosition({3, 4, 5, 1});  // in the world
+  s.lighting.lights[2].setPosition({0, 1, 0, 1});  // in object 0's space
   const std::string text = lightingCalls(s);
   const std::size_t lookAt = text.find("gluLookAt(0.0, 2.0, 5.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0);");
   const std::size_t p1 = text.find("glLightfv(GL_LIGHT1, GL_POSITION, light1_position);");
@@ -162,8 +159,7 @@ TEST(LightingCalls, PositionsStandWhereTheyArePlaced) {
   EXPECT_NE(text.find("light2_position[] = {0.0f, 1.0f, 0.0f, 1.0f};"), std::string::npos);
 
   // An eye-space light that is not at the default: before gluLookAt.
-  s.lightPlacements[0].position = glm::vec4(1, 1, 1, 0);
-  placeLights(s);
+  s.lighting.lights[0].setPosition(glm::vec4(1, 1, 1, 0));
   const std::string moved = lightingCalls(s);
   const std::size_t p0 = moved.find("glLightfv(GL_LIGHT0, GL_POSITION, light0_position);");
   ASSERT_NE(p0, std::string::npos) << moved;
@@ -177,17 +173,31 @@ TEST(LightingCalls, PositionsStandWhereTheyArePlaced) {
             std::string::npos)
       << noGlu;
 
-  // A placement the stored light no longer matches (camera moved, placeLights not called):
-  // the stored eye-space value, said so.
+  // The camera moved: the world light's call stays after the view, with the same values.
   s.camera.viewFromWorld = glm::translate(s.camera.viewFromWorld, glm::vec3(0.5f, 0, 0));
-  const std::string stale = lightingCalls(s);
-  EXPECT_NE(stale.find("GL_LIGHT1: its placement is out of date"), std::string::npos) << stale;
-  EXPECT_LT(stale.find("GL_LIGHT1, GL_POSITION"), stale.find("glMultMatrixf(viewFromWorld)"));
+  const std::string after = lightingCalls(s);
+  EXPECT_LT(after.find("glMultMatrixf(viewFromWorld)"), after.find("GL_LIGHT1, GL_POSITION"))
+      << after;
+  EXPECT_NE(after.find("light1_position[] = {3.0f, 4.0f, 5.0f, 1.0f};"), std::string::npos);
+}
+
+// A world light's position never given is OpenGL's eye-space default: written in the world, it
+// is that default carried back through the view (what gives the same eye-space light).
+TEST(LightingCalls, PositionNotGivenIsCarriedIntoItsSpace) {
+  Scene s = oneLight();
+  s.camera.viewFromWorld = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -5));
+  s.lightPlacements = {{LightSpace::World, 0, false, true}};
+  s.lighting.lights[0].setPosition({0, 0, 1, 0});  // the default, in eye space
+  s.camera.viewFromWorld = glm::rotate(s.camera.viewFromWorld, 1.0f, glm::vec3(0, 1, 0));
+  const std::string text = lightingCalls(s);
+  const glm::vec4 world = glm::inverse(s.camera.viewFromWorld) * glm::vec4(0, 0, 1, 0);
+  EXPECT_NEAR(world.x, -0.841471f, 1e-5f);
+  EXPECT_NE(text.find("light0_position[] = {-0.84147"), std::string::npos) << text;
 }
 
 TEST(LightingCalls, BadObjectPlacementThrows) {
   Scene s = oneLight();
-  s.lightPlacements = {{LightSpace::Object, {0, 1, 0, 1}, {0, 0, -1}, 5}};
+  s.lightPlacements = {{LightSpace::Object, 5}};
   EXPECT_THROW(lightingCalls(s), std::invalid_argument);
 }
 

@@ -456,7 +456,7 @@ void Renderer::draw(const Scene& scene, int viewportX, int viewportY) {
 
 void Renderer::drawValidated(const Scene& scene, int viewportX, int viewportY) {
   Impl& im = *impl_;
-  const std::vector<LightStd140> lights = packEnabledLights(scene.lighting);
+  const std::vector<LightStd140> lights = packEnabledLights(eyeLighting(scene));
   if (lights.size() * sizeof(LightStd140) > std::size_t(im.maxUniformBlockSize)) {
     throw std::invalid_argument(fmt::format(
         "{} enabled lights need a {}-byte uniform block; this context allows {} bytes ({} lights)",

@@ -139,6 +139,7 @@ struct Renderer::Impl {
   RenderOptions options;
   std::optional<Framebuffer> framebuffer;
   std::unique_ptr<Pipeline> pipeline;
+  LightingState eyeLights;  // the frame's lights in eye space (eyeLighting), materials unused
   std::vector<std::shared_ptr<LightingState>> lighting;  // one per object, reused
   std::vector<std::uint32_t> corners;  // interpolated shading: 0, 1, 2, … (one vertex per corner)
   RenderStats frame;
@@ -265,7 +266,7 @@ struct Renderer::Impl {
     const Object& obj = scene.objects[objectIndex];
     const Mesh& mesh = *obj.mesh;
     LightingState& state = *lighting[objectIndex];
-    state = scene.lighting;
+    state = eyeLights;
     state.front = obj.front;
     state.back = obj.back;
     state.colorMaterial = obj.colorMaterial;
@@ -401,6 +402,7 @@ struct Renderer::Impl {
   const Framebuffer& render(const Scene& scene, RenderStats* stats) {
     validateScene(scene);
     prepare(scene);
+    eyeLighting(scene, eyeLights);
     frame = {};
     const PipelineStats before = pipeline->stats();
     // The previous frame was flushed: nothing is buffered, so the buffers clear directly.

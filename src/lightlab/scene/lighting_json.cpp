@@ -155,20 +155,24 @@ Light readLight(const JsonReader& r, const Pointer& p, std::size_t index, LightS
   r.member(p, "space", [&](const Pointer& v) { space = r.oneOf(v, kLightSpaceNames); });
   const glm::mat4 worldFromObject = readObject(p, space);
   // The modelview glLightfv would see; position and spot direction not given keep their
-  // defaults, which OpenGL never transforms.
+  // defaults, which OpenGL never transforms. With a placement (a scene's light) they stay in
+  // `space`, the placement deriving eye space (eyeLighting); checked here that they can.
   const glm::mat4 eyeFromSpace = eyeFromLightSpace(space, viewFromWorld, worldFromObject);
-  r.member(p, "position",
-           [&](const Pointer& v) { light.setPosition(r.vec4(v, kPosition), eyeFromSpace); });
-  r.member(p, "spot_direction",
-           [&](const Pointer& v) { light.setSpotDirection(r.vec3(v, kXyz), eyeFromSpace); });
+  const glm::mat4 storedFromSpace = placement ? glm::mat4(1.0f) : eyeFromSpace;
+  r.member(p, "position", [&](const Pointer& v) {
+    const glm::vec4 position = r.vec4(v, kPosition);
+    if (placement) Light().setPosition(position, eyeFromSpace);
+    light.setPosition(position, storedFromSpace);
+  });
+  r.member(p, "spot_direction", [&](const Pointer& v) {
+    const glm::vec3 direction = r.vec3(v, kXyz);
+    if (placement) Light().setSpotDirection(direction, eyeFromSpace);
+    light.setSpotDirection(direction, storedFromSpace);
+  });
   if (placement) {
     placement->space = space;
-    const glm::mat4 spaceFromEye = glm::inverse(eyeFromSpace);
-    placement->position =
-        r.has(p, "position") ? r.vec4(p / "position", kPosition) : spaceFromEye * light.position();
-    placement->spotDirection = r.has(p, "spot_direction")
-                                   ? r.vec3(p / "spot_direction", kXyz)
-                                   : glm::mat3(spaceFromEye) * light.spotDirection();
+    placement->positionGiven = r.has(p, "position");
+    placement->spotDirectionGiven = r.has(p, "spot_direction");
   }
 
   r.member(p, "enabled", [&](const Pointer& v) { light.setEnabled(r.boolean(v)); });

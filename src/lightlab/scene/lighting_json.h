@@ -126,9 +126,10 @@ using LightObjectReader =
 /// "enabled": false; the caller has checked the object's keys. "space" (defaultSpace when not
 /// given) is read first, then readObject is called, then "position" and "spot_direction" are
 /// transformed into eye space by the modelview glLightfv would see (eyeFromLightSpace). When
-/// `placement` is not null its space, position and spot direction receive the space and the two
-/// values in it, a value not given being its eye-space default carried back into the space (its
-/// object is readObject's to set). Throws InputError at the offending value.
+/// `placement` is not null (a scene's light), they are kept in the space instead, and the
+/// placement receives the space and whether each was given (its object is readObject's to set):
+/// eyeLighting derives the eye-space light. Throws InputError at the offending value (also when
+/// the transformed value would not be finite).
 Light readLight(const JsonReader& r, const JsonReader::Pointer& p, std::size_t index,
                 LightSpace defaultSpace, const glm::mat4& viewFromWorld,
                 const LightObjectReader& readObject, LightPlacement* placement = nullptr);

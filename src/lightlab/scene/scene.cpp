@@ -92,15 +92,29 @@ glm::mat4 eyeFromLightPlacement(const Scene& scene, std::size_t light) {
   return eyeFromLightSpace(p.space, scene.camera.viewFromWorld, worldFromObject);
 }
 
-void placeLights(Scene& scene) {
-  const std::size_t n = std::min(scene.lightPlacements.size(), scene.lighting.lights.size());
+Light eyeLight(const Scene& scene, std::size_t light) {
+  Light l = scene.lighting.lights.at(light);
+  if (light >= scene.lightPlacements.size()) return l;
+  const LightPlacement& p = scene.lightPlacements[light];
+  if (p.space == LightSpace::Eye) return l;
+  const glm::mat4 eyeFromSpace = eyeFromLightPlacement(scene, light);
+  if (p.positionGiven) l.setPosition(l.position(), eyeFromSpace);
+  if (p.spotDirectionGiven) l.setSpotDirection(l.spotDirection(), eyeFromSpace);
+  return l;
+}
+
+void eyeLighting(const Scene& scene, LightingState& out) {
+  out = scene.lighting;
+  const std::size_t n = std::min(scene.lightPlacements.size(), out.lights.size());
   for (std::size_t i = 0; i < n; ++i) {
-    const LightPlacement& p = scene.lightPlacements[i];
-    Light& l = scene.lighting.lights[i];
-    const glm::mat4 eyeFromSpace = eyeFromLightPlacement(scene, i);
-    l.setPosition(p.position, eyeFromSpace);
-    l.setSpotDirection(p.spotDirection, eyeFromSpace);
+    if (scene.lightPlacements[i].space != LightSpace::Eye) out.lights[i] = eyeLight(scene, i);
   }
+}
+
+LightingState eyeLighting(const Scene& scene) {
+  LightingState s;
+  eyeLighting(scene, s);
+  return s;
 }
 
 }  // namespace lightlab

@@ -86,14 +86,17 @@ struct Object {
 
 /// Where light i's glLightfv(GL_POSITION / GL_SPOT_DIRECTION) calls stand — the lecture's
 /// light-positioning lesson: before gluLookAt (eye), after it (world), or after the model
-/// transform of one object (object). The light itself is always stored in eye space
-/// (Scene::lighting.lights); a placement lets a renderer or the studio move the camera or the
-/// object and place the light again, and lets saveScene write it back as it was given.
+/// transform of one object (object). It is the one source of where the light is: the light's
+/// position and spot direction (Scene::lighting.lights[i]) are given in `space`, and the eye-space
+/// light that OpenGL stores is derived from them, the camera and the object (eyeLighting), so
+/// that moving the camera or the object moves the light as OpenGL would.
 struct LightPlacement {
   LightSpace space = LightSpace::Eye;
-  glm::vec4 position{0.0f, 0.0f, 1.0f, 0.0f};  ///< in `space`; w = 0: a direction
-  glm::vec3 spotDirection{0.0f, 0.0f, -1.0f};  ///< in `space`
   std::size_t object = 0;  ///< space Object: index into Scene::objects (a model's part 0)
+  /// false: the light's position (spot direction) was never given, and keeps OpenGL's default,
+  /// which is in eye space whatever `space` says (no glLightfv transformed it).
+  bool positionGiven = true;
+  bool spotDirectionGiven = true;
 };
 
 struct Scene {
@@ -108,9 +111,9 @@ struct Scene {
   Shading shading = Shading::Gouraud;
   RasterState raster;
   std::vector<Object> objects;
-  /// Placement of lighting.lights[i] for i < lightPlacements.size(); lights past the end are
-  /// eye-space as stored. Renderers read only lighting.lights: call placeLights after changing
-  /// the camera, an object's transform or a placement.
+  /// Placement of lighting.lights[i] for i < lightPlacements.size(): the space its position and
+  /// spot direction are given in. Lights past the end are in eye space. Renderers draw
+  /// eyeLighting(scene), never lighting's positions directly.
   std::vector<LightPlacement> lightPlacements;
 };
 
@@ -126,9 +129,16 @@ void validateScene(const Scene& scene);
 /// Throws std::invalid_argument when an object placement names no object of the scene.
 glm::mat4 eyeFromLightPlacement(const Scene& scene, std::size_t light);
 
-/// Sets every placed light's eye-space position and spot direction from its placement and the
-/// scene's current camera and object transforms (glLightfv after the same modelview).
-/// Throws std::invalid_argument as eyeFromLightPlacement does.
-void placeLights(Scene& scene);
+/// Scene::lighting with every light's position and spot direction in eye space, as OpenGL stores
+/// them: each placed light transformed by eyeFromLightPlacement (glLightfv after the same
+/// modelview), a value never given kept as OpenGL's eye-space default. What every renderer draws.
+/// Throws std::invalid_argument as eyeFromLightPlacement does, or when a transformed value is not
+/// finite.
+LightingState eyeLighting(const Scene& scene);
+/// The same into `out`, reusing its storage (no allocation once it has held as many lights).
+void eyeLighting(const Scene& scene, LightingState& out);
+
+/// Light i of eyeLighting(scene) alone.
+Light eyeLight(const Scene& scene, std::size_t light);
 
 }  // namespace lightlab

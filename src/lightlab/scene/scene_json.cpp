@@ -512,19 +512,19 @@ Scene readScene(const JsonReader& r, const std::filesystem::path& baseDir) {
     }
   });
   // A model's lights follow the listed ones, placed as lights in the model's space would be.
+  // They ride on the model: their positions stay in its space (its part 0's placement).
   for (const Context::PendingLight& pl : ctx.modelLights) {
-    Light l = pl.light;
-    const glm::mat4 eyeFromModel = scene.camera.viewFromWorld * pl.worldFromModel;
-    l.setPosition(l.position(), eyeFromModel);
-    l.setSpotDirection(l.spotDirection(), eyeFromModel);
     if (listed < lights.size()) {
-      lights[listed] = l;
+      lights[listed] = pl.light;
     } else {
-      lights.push_back(l);
+      lights.push_back(pl.light);
     }
+    scene.lightPlacements.resize(listed + 1);
+    scene.lightPlacements[listed] = LightPlacement{LightSpace::Object, pl.object, true, true};
     scene.objects[pl.object].source.modelLights.push_back(listed);
     ++listed;
   }
+  (void)eyeLighting(scene);  // every light can be placed (throws as the renderers would)
   return scene;
 }
 
@@ -704,32 +704,6 @@ json saveParams(const ShapeParams& params) {
   return out;
 }
 
-// Light i's placement when it is one to write: not eye space, and placing the light again from
-// it gives the light as stored (else the light was changed after placing, and eye space is what
-// it is).
-std::optional<LightPlacement> placementToSave(const Scene& scene, std::size_t i) {
-  if (i >= scene.lightPlacements.size()) return std::nullopt;
-  const LightPlacement& p = scene.lightPlacements[i];
-  if (p.space == LightSpace::Eye) return std::nullopt;
-  if (p.space == LightSpace::Object && p.object >= scene.objects.size()) return std::nullopt;
-  Light again = scene.lighting.lights[i];
-  const glm::mat4 eyeFromSpace = eyeFromLightPlacement(scene, i);
-  again.setPosition(p.position, eyeFromSpace);
-  again.setSpotDirection(p.spotDirection, eyeFromSpace);
-  const Light& stored = scene.lighting.lights[i];
-  auto close = [](const auto& a, const auto& b) {
-    for (int c = 0; c < a.length(); ++c) {
-      if (std::abs(a[c] - b[c]) > 1e-5f * std::max(1.0f, std::abs(b[c]))) return false;
-    }
-    return true;
-  };
-  if (!close(again.position(), stored.position()) ||
-      !close(again.spotDirection(), stored.spotDirection())) {
-    return std::nullopt;
-  }
-  return p;
-}
-
 json saveObject(const Object& o, std::size_t index) {
   json out;
   out["name"] = o.name;
@@ -848,13 +822,16 @@ json saveScene(const Scene& scene) {
   for (std::size_t k = 0; k < count; ++k) {
     const std::size_t i = own[k];
     const Light& light = scene.lighting.lights[i];
-    json l = saveLight(light);
+    json l = saveLight(light);  // position and spot direction in the placement's space
     l["space"] = "eye";
-    if (const std::optional<LightPlacement> p = placementToSave(scene, i)) {
-      l["space"] = str(nameOf(kLightSpaceNames, p->space));
-      l["position"] = toJson(p->position);
-      l["spot_direction"] = toJson(p->spotDirection);
-      if (p->space == LightSpace::Object) l["object"] = fileIndex[p->object];
+    if (i < scene.lightPlacements.size()) {
+      const LightPlacement& p = scene.lightPlacements[i];
+      (void)eyeFromLightPlacement(scene, i);  // throws for an object the scene lacks
+      l["space"] = str(nameOf(kLightSpaceNames, p.space));
+      if (p.space == LightSpace::Object) l["object"] = fileIndex.at(p.object);
+      // A value never given is OpenGL's eye-space default: left out, it stays one.
+      if (!p.positionGiven) l.erase("position");
+      if (!p.spotDirectionGiven) l.erase("spot_direction");
     }
     out["lights"].push_back(std::move(l));
   }

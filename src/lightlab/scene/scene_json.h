@@ -28,8 +28,9 @@ inline constexpr std::array<NamedValue<Projection>, 2> kProjectionNames{{
 }};
 
 /// Parses a scene document. Keys left out keep OpenGL's defaults (and 512 × 384 pixels); lights
-/// default to "world" space (placed with the camera's view, as glLightfv after gluLookAt) and
-/// are stored in eye space, with their placement in Scene::lightPlacements. Each override is
+/// default to "world" space (placed with the camera's view, as glLightfv after gluLookAt): their
+/// positions are kept in their space, with the placement in Scene::lightPlacements (eyeLighting
+/// gives them in eye space); a model's lights ride on the model. Each override is
 /// `path=value`: a dotted path with [i] indices into the document (`camera.fovy_degrees=30`,
 /// `lights[1].diffuse=[1,0,0,1]`), its value JSON or, failing that, a plain string; overrides are
 /// applied in order to the parsed document before it is validated. Model, texture paths are
@@ -46,8 +47,8 @@ Scene loadSceneFile(const std::filesystem::path& path,
                     const std::vector<std::string>& overrides = {});
 
 /// The scene in the same format with every key written out: lights in the space of their
-/// placement (Scene::lightPlacements) when placing them again from it gives the stored light,
-/// else in eye space ("space": "eye"), the camera as eye/center/up when it came from them (else
+/// placement (Scene::lightPlacements; "eye" without one), a position or spot direction never
+/// given left out (OpenGL's eye-space default), the camera as eye/center/up when it came from them (else
 /// view_matrix), each object's transform as 16 numbers, materials inline (preset and named
 /// materials are written as their values), meshes as the shape + params or model they came from
 /// (Object::source), textures as their checker or file. Loading the result (with the same baseDir)

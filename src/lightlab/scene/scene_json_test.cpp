@@ -235,7 +235,7 @@ TEST(SceneJson, LightPlacement) {
       {"space": "object", "object": "lamp", "position": [0, 0, 1, 1], "spot_direction": [0, 0, 1]},
       {"space": "object", "object": 0, "position": [0, 0, 1, 0]},
       {"space": "world", "position": [1, 0, 0, 0]}]})");
-  const auto& L = s.lighting.lights;
+  const auto L = eyeLighting(s).lights;
   ASSERT_EQ(L.size(), 8u);
   expectNear(L[0].position(), {0, 0, -5, 1});  // the world origin, 5 in front of the eye
   expectNear(L[0].spotDirection(), {0, -1, 0});
@@ -270,7 +270,7 @@ TEST(SceneJson, LightsReadAsTheLightingFormatReadsThem) {
           keys + R"(}, {"space": "object", "object_transform": )" + transform + ", " + keys +
           R"(}, {"space": "eye", "enabled": false, )" + keys + "}]}",
       "lights.json");
-  EXPECT_EQ(s.lighting.lights, doc.state.lights);
+  EXPECT_EQ(eyeLighting(s).lights, doc.state.lights);  // the same bits
   EXPECT_FALSE(doc.state.lights[2].enabled());
   EXPECT_EQ(doc.state.lights[2].spotCutoff(), 40.0f);
 }
@@ -416,9 +416,14 @@ TEST(SceneJson, ModelPartsAndLights) {
   EXPECT_EQ(s.objects[0].source.model, "lamp.dae");
   EXPECT_EQ(s.objects[0].worldFromObject[3], glm::vec4(1, 0, 0, 1));
   ASSERT_EQ(s.objects[0].source.modelLights, (std::vector<std::size_t>{1, 2}));
-  expectNear(s.lighting.lights[1].position(), {1, 0, 5, 1});
-  expectNear(s.lighting.lights[2].position(), {1, 4, 0, 1});
-  EXPECT_TRUE(s.lighting.lights[2].isSpot());
+  const LightingState eye = eyeLighting(s);
+  expectNear(eye.lights[1].position(), {1, 0, 5, 1});
+  expectNear(eye.lights[2].position(), {1, 4, 0, 1});
+  EXPECT_TRUE(eye.lights[2].isSpot());
+  // They ride on the model (its part 0), kept in its space.
+  ASSERT_GE(s.lightPlacements.size(), 3u);
+  EXPECT_EQ(s.lightPlacements[1].space, LightSpace::Object);
+  EXPECT_EQ(s.lightPlacements[1].object, 0u);
   const Object& box = s.objects.back();
   EXPECT_EQ(box.name, "box");
   EXPECT_EQ(box.front, findMaterialPreset("jade")->material);
@@ -491,7 +496,7 @@ TEST(SceneJson, RoundTrip) {
   expectSameScene(c, load(saveScene(c).dump()));
 }
 
-// Light placements survive load → save → load, and placeLights moves each light with what it was
+// Light placements survive load → save → load, and eyeLighting moves each light with what it was
 // fixed to: a world light stays in the world when the camera moves, an eye light stays with the
 // eye, an object light follows its object.
 TEST(SceneJson, LightPlacements) {
@@ -508,37 +513,63 @@ TEST(SceneJson, LightPlacements) {
   EXPECT_EQ(a.lightPlacements[1].space, LightSpace::World);
   EXPECT_EQ(a.lightPlacements[2].space, LightSpace::Object);
   EXPECT_EQ(a.lightPlacements[2].object, 1u);
-  // The world spot's eye-space position: the eye at z = 5 sees (0, 3, 0) at (0, 3, -5).
-  EXPECT_NEAR(a.lighting.lights[1].position().z, -5.0f, 1e-5f);
+  // Kept in their spaces; the world spot's eye-space position: the eye at z = 5 sees (0, 3, 0)
+  // at (0, 3, -5).
+  EXPECT_EQ(a.lighting.lights[1].position(), glm::vec4(0, 3, 0, 1));
+  EXPECT_NEAR(eyeLight(a, 1).position().z, -5.0f, 1e-5f);
   const Scene b = load(saveScene(a).dump(2));
   expectSameScene(a, b);
   ASSERT_EQ(b.lightPlacements.size(), 4u);
   for (std::size_t i = 0; i < 4; ++i) {
     EXPECT_EQ(b.lightPlacements[i].space, a.lightPlacements[i].space) << i;
-    EXPECT_EQ(b.lightPlacements[i].position, a.lightPlacements[i].position) << i;
+    EXPECT_EQ(b.lighting.lights[i].position(), a.lighting.lights[i].position()) << i;
   }
-  EXPECT_EQ(b.lightPlacements[3].spotDirection, a.lightPlacements[3].spotDirection);
+  EXPECT_EQ(b.lighting.lights[3].spotDirection(), a.lighting.lights[3].spotDirection());
 
-  // Move the camera back by 5 and the box up by 1, then place the lights again.
+  // Move the camera back by 5 and the box up by 1: the lights follow with no further call.
   a.camera.viewFromWorld = glm::lookAt(glm::vec3(0, 0, 10), glm::vec3(0), glm::vec3(0, 1, 0));
   a.objects[1].worldFromObject = glm::translate(glm::mat4(1.0f), glm::vec3(0, 3, 0));
-  placeLights(a);
-  EXPECT_EQ(a.lighting.lights[0].position(), glm::vec4(0, 0, 1, 0));  // with the eye
-  EXPECT_NEAR(a.lighting.lights[1].position().z, -10.0f, 1e-5f);      // in the world
-  EXPECT_NEAR(a.lighting.lights[1].spotDirection().y, -1.0f, 1e-6f);
-  EXPECT_NEAR(a.lighting.lights[2].position().y, 4.0f, 1e-5f);  // on the box: 3 + 1
-  EXPECT_NEAR(a.lighting.lights[2].position().z, -10.0f, 1e-5f);
+  const LightingState eye = eyeLighting(a);
+  EXPECT_EQ(eye.lights[0].position(), glm::vec4(0, 0, 1, 0));  // with the eye
+  EXPECT_NEAR(eye.lights[1].position().z, -10.0f, 1e-5f);      // in the world
+  EXPECT_NEAR(eye.lights[1].spotDirection().y, -1.0f, 1e-6f);
+  EXPECT_NEAR(eye.lights[2].position().y, 4.0f, 1e-5f);  // on the box: 3 + 1
+  EXPECT_NEAR(eye.lights[2].position().z, -10.0f, 1e-5f);
 
-  // A light changed after placing is no longer what its placement says: saved in eye space.
+  // A light changed is saved in its placement's space, as changed.
   a.lighting.lights[1].setPosition(glm::vec4(7, 7, 7, 1));
   const nlohmann::json saved = saveScene(a);
-  EXPECT_EQ(saved["lights"][1]["space"], "eye");
+  EXPECT_EQ(saved["lights"][1]["space"], "world");
+  EXPECT_EQ(saved["lights"][1]["position"], nlohmann::json::parse("[7.0, 7.0, 7.0, 1.0]"));
   EXPECT_EQ(saved["lights"][2]["space"], "object");
   EXPECT_EQ(saved["lights"][2]["object"], 1);
 
   Scene bad = a;
   bad.lightPlacements[2].object = 9;
-  EXPECT_THROW(placeLights(bad), std::invalid_argument);
+  EXPECT_THROW(eyeLighting(bad), std::invalid_argument);
+  EXPECT_THROW(saveScene(bad), std::invalid_argument);
+}
+
+// A world light's position or spot direction not given is OpenGL's eye-space default (no
+// glLightfv transformed it), however the camera moves, and is saved left out.
+TEST(SceneJson, LightValuesNotGivenStayEyeDefaults) {
+  Scene s = load(R"({"camera": {"eye": [3, 1, 5], "center": [0, 0, 0]},
+    "lights": [{"space": "world", "spot_cutoff": 20},
+               {"space": "world", "position": [0, 4, 0, 1]}]})");
+  const Light d = Light::makeDefault(0);
+  EXPECT_EQ(eyeLight(s, 0).position(), d.position());
+  EXPECT_EQ(eyeLight(s, 0).spotDirection(), d.spotDirection());
+  EXPECT_NE(eyeLight(s, 1).position(), glm::vec4(0, 4, 0, 1));  // placed by the view
+  EXPECT_EQ(eyeLight(s, 1).spotDirection(), d.spotDirection());
+  s.camera.viewFromWorld = glm::lookAt(glm::vec3(-2, 0, 1), glm::vec3(0), glm::vec3(0, 1, 0));
+  EXPECT_EQ(eyeLight(s, 0).position(), d.position());
+  const nlohmann::json saved = saveScene(s);
+  EXPECT_FALSE(saved["lights"][0].contains("position"));
+  EXPECT_FALSE(saved["lights"][0].contains("spot_direction"));
+  EXPECT_TRUE(saved["lights"][1].contains("position"));
+  const Scene again = load(saved.dump());
+  EXPECT_EQ(eyeLight(again, 0).position(), d.position());
+  EXPECT_EQ(eyeLight(again, 1).position(), eyeLight(s, 1).position());
 }
 
 TEST(SceneJson, DefaultScene) {
