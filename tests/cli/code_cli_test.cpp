@@ -1,5 +1,7 @@
 // End-to-end tests of `lightlab code`: the C program it writes compiles with the system compiler,
 // runs through OSMesa and draws what `lightlab render` draws; errors exit 2 and name the file.
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -15,7 +17,8 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(CliCode, ProgramCompilesRunsAndDrawsWhatRenderDraws) {
-  const fs::path dir = fs::temp_directory_path() / "lightlab-cli-code";
+  const fs::path dir =
+      fs::temp_directory_path() / ("lightlab-cli-code-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string scene = LIGHTLAB_EXAMPLES_DIR "/lecture/13c_spot_light.json";

@@ -1,5 +1,7 @@
 #include "lightlab/scene/model_import.h"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -187,7 +189,8 @@ TEST(ModelImport, OnlyPointsAndLinesIsNoTriangles) {
 
 TEST(ModelImport, AssimpFailureCarriesAssimpsMessage) {
   const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / "lightlab_model_import_test_bad.ply";
+      std::filesystem::temp_directory_path() /
+      ("lightlab_model_import_test_bad-" + std::to_string(::getpid()) + ".ply");
   {
     std::ofstream out(path);
     out << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nend_header\n1\n";
@@ -203,7 +206,8 @@ TEST(ModelImport, AssimpFailureCarriesAssimpsMessage) {
 // Assimp 5.2.5 would never return on this header (no end_header line); importModel refuses it.
 TEST(ModelImport, PlyHeaderWithoutEndIsRejected) {
   const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / "lightlab_model_import_test_noend.ply";
+      std::filesystem::temp_directory_path() /
+      ("lightlab_model_import_test_noend-" + std::to_string(::getpid()) + ".ply");
   {
     std::ofstream out(path);
     out << "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_heder\n1\n";

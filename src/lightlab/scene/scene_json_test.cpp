@@ -1,5 +1,7 @@
 #include "lightlab/scene/scene_json.h"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -208,7 +210,8 @@ TEST(SceneJson, CheckerTexture) {
 }
 
 TEST(SceneJson, PngTextureIsFlippedToBottomUp) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "scene_json_test";
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("scene_json_test-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   Image image(1, 2);
   image.at(0, 0) = {255, 0, 0, 255};  // top
