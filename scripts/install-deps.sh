@@ -20,7 +20,7 @@ packages=(
   libegl-mesa0 libgl1-mesa-dri libglx-mesa0  # Mesa's EGL, llvmpipe and GLX (headless GPU tests)
   libglu1-mesa-dev       # gluPerspective / gluLookAt in the generated C programs (lightlab code)
   libimgui-dev libglfw3-dev  # the studio: Dear ImGui (with its GLFW/OpenGL3 backends), windows
-  xvfb xauth             # the studio's tests run it on their own X server (xvfb-run)
+  xvfb xauth xdotool     # the studio's tests: their own X server (xvfb-run), mouse and keys
   freeglut3-dev          # the GLUT solids on the Mesa side of tests/gl (liblightlab-gl's proof)
   libbenchmark-dev       # bench/: Google Benchmark microbenchmarks (lightlab-microbench)
   libhwy-dev             # Highway: the SIMD lighting and raster kernels, chosen at run time per CPU

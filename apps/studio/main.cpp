@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
   app.add_option("--timeout", timeout, "Give up (exit status 3) after this many seconds; 0 = never")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--help-script", helpScript, "List the script commands and exit");
+  app.footer("\n" + studio::shortcutHelp());
   CLI11_PARSE(app, argc, argv);
   if (helpScript) {
     std::fputs(studio::scriptHelp().c_str(), stdout);

@@ -94,9 +94,12 @@ std::string scriptHelp() {
   scanline ROW                        shading demo: the row of the intensity plot
   frames N                            let N frames pass (default 1)
   screenshot view|window FILE [N]     write view N (default 0) or the whole window as PNG
-  save-scene FILE                     the demo's scene as a scene file (lightlab render)
-  save-code FILE                      the equivalent OpenGL C program (lightlab code)
+  save-scene FILE [N]                 view N's scene (default 0) as a scene file (lightlab render)
+  save-code FILE [N]                  view N's scene as the equivalent OpenGL C program
   print PATH                          print a parameter's value to stdout
+  echo WORDS...                       print the words to stdout (marks progress)
+  locate PATH|view:ID                 print where a parameter's widget or a view was drawn
+                                        in the last frame: PATH X Y W H (window pixels)
   reset                               the demo's defaults
   quit                                close the studio (exit status 0)
 )";

@@ -2,11 +2,15 @@
 
 #include <cstdio>
 #include <stdexcept>
+#include <utility>
 
 #include <epoxy/gl.h>
+
+#include <GLFW/glfw3.h>
 #include <fmt/format.h>
 #include <imgui.h>
 
+#include "demos/widgets.h"
 #include "lightlab/codegen/codegen.h"
 #include "lightlab/image/png.h"
 #include "lightlab/scene/scene_json.h"
@@ -24,6 +28,21 @@ std::size_t indexArg(const std::vector<std::string>& t, std::size_t at, std::siz
 }
 
 }  // namespace
+
+std::string shortcutHelp() {
+  return R"(Keys (when no text field is being typed into):
+  1 2 3      the demos: lights & materials, light positioning, shading models
+  r          reset the demo to its defaults
+  g c        draw with the GPU / the CPU renderer
+  d          the difference view |CPU - GPU| on or off
+  s          screenshot: the view and the window as PNG in the working directory
+  h F1       this help
+  Esc        quit (in a text field: drop what was typed)
+Mouse: drag a picture to orbit its camera, the wheel zooms; in the positioning demo's world
+view, drag the light's marker to move the light. Double-click a number (or ctrl+click) to type
+it: Enter or a click elsewhere applies it, Esc drops it; drag a number to change it at once.
+)";
+}
 
 Studio::Studio(StudioOptions options) : options_(std::move(options)) {
   try {
@@ -106,6 +125,26 @@ void Studio::execute(const std::vector<std::string>& t) {
     const Param* p = findParam(ps, t[1]);
     if (p == nullptr) throw std::invalid_argument(fmt::format("print: no parameter \"{}\"", t[1]));
     std::printf("%s = %s\n", p->path.c_str(), formatValue(demo().paramScene(), *p).c_str());
+    std::fflush(stdout);
+    return;
+  }
+  if (c == "echo") {
+    std::string line;
+    for (std::size_t i = 1; i < t.size(); ++i) line += (i > 1 ? " " : "") + t[i];
+    std::printf("%s\n", line.c_str());
+    std::fflush(stdout);
+    return;
+  }
+  if (c == "locate") {
+    if (t.size() != 2) throw std::invalid_argument("locate: expected PATH or view:ID");
+    const auto r = laidOut(t[1]);
+    if (!r) {
+      throw std::invalid_argument(
+          fmt::format("locate: \"{}\" was not drawn in the last frame", t[1]));
+    }
+    std::printf("%s\n", fmt::format("{} {:.0f} {:.0f} {:.0f} {:.0f}", t[1], (*r)[0], (*r)[1],
+                                    (*r)[2], (*r)[3])
+                            .c_str());
     std::fflush(stdout);
     return;
   }
@@ -211,20 +250,76 @@ void Studio::toolbar() {
   ImGui::SameLine(0, 30);
   if (ImGui::Button("Reset")) execute({"reset"});
   ImGui::SameLine();
-  if (ImGui::Button("Screenshot")) {
-    const std::string view = fmt::format("studio-{}-{}.png", demo().id(), shotCounter_);
-    const std::string window = fmt::format("studio-{}-{}-window.png", demo().id(), shotCounter_);
-    ++shotCounter_;
+  if (ImGui::Button("Screenshot")) screenshot();
+  ImGui::SameLine();
+  if (ImGui::Button("Help")) showHelp_ = !showHelp_;
+  ImGui::SameLine(0, 30);
+  ImGui::TextDisabled("frame %.1f ms", frameMs_);
+}
+
+void Studio::screenshot() {
+  const std::string view = fmt::format("studio-{}-{}.png", demo().id(), shotCounter_);
+  const std::string window = fmt::format("studio-{}-{}-window.png", demo().id(), shotCounter_);
+  ++shotCounter_;
+  try {
+    screenshotView(view, 0);
+    pendingWindowShot_ = window;
+    // Said after the window shot is taken: it shows the window as it was when asked for.
+    afterShot_ = fmt::format("wrote {} (the view) and {} (the window)", view, window);
+  } catch (const std::exception& e) {
+    context_.say(e.what(), true);
+  }
+}
+
+void Studio::shortcuts() {
+  const ImGuiIO& io = ImGui::GetIO();
+  // Keys belong to a text field being typed into (Esc cancels it there), to an open popup
+  // (Esc closes a combo), and to no one while ctrl/alt/super is held.
+  if (io.WantTextInput || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId) || io.KeyCtrl ||
+      io.KeyAlt || io.KeySuper) {
+    return;
+  }
+  if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) {
+    quit_ = true;
+    return;
+  }
+  if (ImGui::IsKeyPressed(GLFW_KEY_F1, false)) showHelp_ = !showHelp_;
+  // Characters, not key codes: the letter the keyboard layout types.
+  for (const ImWchar c : io.InputQueueCharacters) {
     try {
-      screenshotView(view, 0);
-      pendingWindowShot_ = window;
-      context_.say(fmt::format("wrote {} (the view) and {} (the window)", view, window));
+      switch (c) {
+        case '1':
+        case '2':
+        case '3':
+          execute({"demo", std::string(demos_[static_cast<std::size_t>(c - '1')]->id())});
+          break;
+        case 'r':
+          execute({"reset"});
+          context_.say(fmt::format("{}: back to the defaults", demo().title()));
+          break;
+        case 'g':
+          execute({"renderer", "gpu"});
+          break;
+        case 'c':
+          execute({"renderer", "cpu"});
+          break;
+        case 'd':
+          execute({"difference", context_.renderers.difference ? "off" : "on"});
+          break;
+        case 's':
+          screenshot();
+          break;
+        case 'h':
+        case '?':
+          showHelp_ = !showHelp_;
+          break;
+        default:
+          break;
+      }
     } catch (const std::exception& e) {
       context_.say(e.what(), true);
     }
   }
-  ImGui::SameLine(0, 30);
-  ImGui::TextDisabled("frame %.1f ms", frameMs_);
 }
 
 void Studio::frame(int windowWidth, int windowHeight) {
@@ -248,21 +343,31 @@ void Studio::frame(int windowWidth, int windowHeight) {
   ImGui::Begin("lightlab studio", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
                    ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoSavedSettings);
+  shortcuts();
   toolbar();
+  // The status line always takes its one line, so a message never moves the UI under it.
   ImGui::Separator();
-  if (!context_.status.empty()) {
-    if (context_.statusIsError) {
-      ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", context_.status.c_str());
-    } else {
-      ImGui::TextDisabled("%s", context_.status.c_str());
-    }
+  if (context_.statusIsError) {
+    ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", context_.status.c_str());
+  } else {
+    ImGui::TextDisabled("%s", context_.status.empty() ? " " : context_.status.c_str());
   }
+  remember("status", ImGui::GetItemRectMin(),
+           ImVec2(static_cast<float>(windowWidth), ImGui::GetItemRectMax().y));
   try {
     demo().ui(context_);
   } catch (const std::exception& e) {
     context_.say(e.what(), true);
   }
   ImGui::End();
+  if (showHelp_) {
+    ImGui::SetNextWindowPos(ImVec2(static_cast<float>(windowWidth) * 0.5f, 80.0f),
+                            ImGuiCond_Appearing, ImVec2(0.5f, 0.0f));
+    ImGui::Begin("Help: keys and mouse", &showHelp_,
+                 ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings);
+    ImGui::TextUnformatted(shortcutHelp().c_str());
+    ImGui::End();
+  }
   ++framesSinceChange_;
 }
 
@@ -283,6 +388,7 @@ void Studio::afterRender(int framebufferWidth, int framebufferHeight) {
     quit_ = true;
   }
   pendingWindowShot_.reset();
+  if (afterShot_) context_.say(*std::exchange(afterShot_, std::nullopt));
 }
 
 }  // namespace lightlab::studio

@@ -24,6 +24,9 @@ struct StudioOptions {
   bool quitAfterScript = false;  ///< close when the script ends (else stay interactive)
 };
 
+/// The keyboard shortcuts and mouse gestures, as the help window and --help list them.
+std::string shortcutHelp();
+
 class Studio {
  public:
   /// Throws std::invalid_argument for an unknown demo name.
@@ -46,6 +49,8 @@ class Studio {
  private:
   void runScript();
   void toolbar();
+  void shortcuts();
+  void screenshot();
   Demo& demo() { return *demos_[current_]; }
   void screenshotView(const std::string& file, std::size_t index);
 
@@ -63,6 +68,8 @@ class Studio {
   std::chrono::steady_clock::time_point lastFrame_{};
   double frameMs_ = 0.0;
   int shotCounter_ = 0;
+  bool showHelp_ = false;
+  std::optional<std::string> afterShot_;  // the status message of the pending window shot
 };
 
 }  // namespace lightlab::studio

@@ -317,6 +317,238 @@ screenshot window window.png
   copyToDocs(dir / "window.png", "shading-models.png");
 }
 
+// ---- As a user acts: real mouse and keyboard events (xdotool) on the studio's X window. ----
+//
+// The studio runs a setup script that ends with `echo ready` and `locate` lines (where widgets
+// and views were drawn), then stays interactive; session.sh waits for "ready", then runs the
+// test's actions: shell lines that use the helpers below, with the window's coordinates from
+// the locate lines. Screenshots come from the studio's own `s` key (studio-DEMO-N.png and
+// studio-DEMO-N-window.png). The session ends with the Esc key, which quits the studio.
+constexpr const char* kSessionHelpers = R"(set -u
+"$STUDIO" --size 1500x900 --timeout 60 --script setup.txt > studio.out 2> studio.err &
+pid=$!
+wid=$(xdotool search --sync --name '^lightlab studio$' | head -1)
+for i in $(seq 1 600); do grep -q '^ready$' studio.out && break; sleep 0.05; done
+grep -q '^ready$' studio.out || { echo "no ready from the setup script" >&2; kill $pid; exit 90; }
+sleep 0.5
+# x y of the centre of a located widget or view, offset by $2 $3
+at() { awk -v k="$1 " -v dx="${2:-0}" -v dy="${3:-0}" \
+  'index($0, k) == 1 { printf "%d %d", $2 + $4 / 2 + dx, $3 + $5 / 2 + dy; exit }' studio.out; }
+move() { xdotool mousemove --window "$wid" -- $1 $2; sleep 0.2; }
+# drag X Y DX DY: press at X Y, move by DX DY in ten steps, release
+drag() {
+  move $1 $2; xdotool mousedown 1; sleep 0.2
+  for k in 1 2 3 4 5 6 7 8 9 10; do
+    xdotool mousemove --window "$wid" -- $(( $1 + $3 * k / 10 )) $(( $2 + $4 * k / 10 ))
+    sleep 0.05
+  done
+  sleep 0.2; xdotool mouseup 1; sleep 0.4
+}
+# doubleclick X Y: two presses 0.16 s apart, in separate frames (ImGui sees one press a frame)
+# and within ImGui's 0.3 s double-click time: one xdotool chain (each start of xdotool can take
+# a tenth of a second on a busy machine)
+doubleclick() {
+  move $1 $2
+  xdotool mousedown 1 sleep 0.04 mouseup 1 sleep 0.12 mousedown 1 sleep 0.04 mouseup 1
+  sleep 0.4
+}
+wheel() { move $1 $2; for k in $(seq 1 $3); do xdotool click 4; sleep 0.1; done; sleep 0.4; }
+typed() { xdotool type --delay 200 "$1"; sleep 0.4; }
+# key NAME: held for 0.15 s as a hand would (ImGui 1.86 reads keys held at a frame's start)
+key() { xdotool keydown "$1" sleep 0.15 keyup "$1"; sleep 0.5; }
+# shot FILE: press s, wait for the window screenshot, name the pair FILE.png, FILE-window.png
+n=0
+shot() {
+  xdotool key s
+  for i in $(seq 1 200); do ls studio-*-$n-window.png > /dev/null 2>&1 && break; sleep 0.05; done
+  local v=$(ls studio-*-$n.png 2> /dev/null | head -1)
+  [ -n "$v" ] || { echo "shot $1: no screenshot $n" >&2; return 1; }
+  echo "$1 ${v%.png}" >> shots.txt
+  mv "$v" "$1.png"; mv "${v%.png}-window.png" "$1-window.png"; n=$((n + 1))
+}
+)";
+
+// Runs the studio on its own X server with `setup` (a script; `echo ready` is appended) and then
+// `actions` (shell lines, see kSessionHelpers); the outcome's status is the studio's.
+Outcome interactive(const fs::path& dir, const std::string& setup, const std::string& actions,
+                    int display) {
+  std::ofstream(dir / "setup.txt") << setup << "echo ready\n";
+  std::ofstream(dir / "session.sh")
+      << kSessionHelpers << actions << "\nkey Escape\nwait $pid\necho $? > status.txt\n";
+  Outcome r = shell(dir, fmt::format("STUDIO='{}' xvfb-run -a -n {} -s '-screen 0 1600x1000x24' "
+                                     "bash session.sh",
+                                     LIGHTLAB_STUDIO_BINARY, display));
+  r.out = slurp(dir / "studio.out");
+  r.err += slurp(dir / "studio.err");
+  const std::string status = slurp(dir / "status.txt");
+  r.status = status.empty() ? -1 : std::stoi(status);
+  return r;
+}
+
+void haveXdotool() {
+  ASSERT_EQ(std::system("command -v xdotool > /dev/null"), 0)
+      << "xdotool is missing: scripts/install-deps.sh installs it";
+}
+
+// The rectangle `key` was drawn at, from the locate lines on the studio's stdout.
+struct Rect {
+  int x = 0, y = 0, w = 0, h = 0;
+};
+Rect located(const std::string& out, const std::string& key) {
+  std::istringstream in(out);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind(key + " ", 0) == 0) {
+      Rect r;
+      std::istringstream(line.substr(key.size())) >> r.x >> r.y >> r.w >> r.h;
+      return r;
+    }
+  }
+  ADD_FAILURE() << "no locate line for " << key << " in:\n" << out;
+  return {};
+}
+
+Image crop(const Image& img, const Rect& r) {
+  Image out(r.w, r.h);
+  for (int y = 0; y < r.h; ++y) {
+    for (int x = 0; x < r.w; ++x) out.at(x, y) = img.at(r.x + x, r.y + y);
+  }
+  return out;
+}
+
+double meanDiff(const Image& a, const Image& b) {
+  return meanAbsDiff(a, b, 0, 0, std::min(a.width(), b.width()), std::min(a.height(), b.height()));
+}
+
+// Dragging a picture turns its camera; the wheel zooms; in the positioning demo a drag that
+// starts on the light's marker moves the light (the eye view's lighting changes), one that
+// starts elsewhere turns the observer (the eye view stays as it is).
+TEST(StudioE2E, DraggingAPictureOrbitsItsCameraAndTheWheelZooms) {
+  haveXvfb();
+  haveXdotool();
+  const fs::path dir = workDir("drag");
+  const Outcome r = interactive(dir, R"(demo positioning
+renderer cpu
+frames 3
+locate view:world
+locate view:eye
+locate light:0
+demo lights
+frames 3
+locate view:view
+)",
+                                R"(
+shot before
+drag $(at view:view) 120 40
+shot dragged
+wheel $(at view:view) 3
+shot zoomed
+key 2
+shot pos_before
+drag $(at light:0) 0 60
+shot pos_light_moved
+drag $(at view:world -150 -100) -100 30
+shot pos_orbited
+)",
+                                200);
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto img = [&](const char* n) { return readPng(dir / (std::string(n) + ".png")); };
+  const double dragged = meanDiff(img("before"), img("dragged"));
+  const double zoomed = meanDiff(img("dragged"), img("zoomed"));
+  std::printf(
+      "lights demo: a 120 x 40 px drag changes the view by %.2f levels (mean), three "
+      "wheel notches by %.2f\n",
+      dragged, zoomed);
+  EXPECT_GT(dragged, 2.0) << "dragging the picture must turn the camera";
+  EXPECT_GT(zoomed, 2.0) << "the wheel must zoom";
+
+  // The positioning demo: the world view (view 0 of the shots) and the eye view (cut from the
+  // window shots).
+  const Rect eyeView = located(r.out, "view:eye");
+  auto eye = [&](const char* n) {
+    return crop(readPng(dir / (std::string(n) + "-window.png")), eyeView);
+  };
+  const double lightEye = meanDiff(eye("pos_before"), eye("pos_light_moved"));
+  const double orbitWorld = meanDiff(img("pos_light_moved"), img("pos_orbited"));
+  const double orbitEye = meanDiff(eye("pos_light_moved"), eye("pos_orbited"));
+  std::printf(
+      "positioning demo: orbiting changes the world view by %.2f levels and the eye view "
+      "by %.2f; dragging the light changes the eye view by %.2f\n",
+      orbitWorld, orbitEye, lightEye);
+  EXPECT_GT(orbitWorld, 2.0) << "dragging the world view must turn the observer";
+  EXPECT_EQ(orbitEye, 0.0) << "the observer's camera is not the eye";
+  EXPECT_GT(lightEye, 0.5) << "dragging the light's marker must move the light";
+}
+
+// Red pixels (the status line's error colour) in the status line of a window shot.
+int redPixels(const Image& window, const Rect& status) {
+  int n = 0;
+  for (int y = status.y; y < status.y + status.h; ++y) {
+    for (int x = status.x; x < status.x + status.w; ++x) {
+      const glm::ivec4 c = px(window, x, y);
+      n += (c.r > 180 && c.g < 150 && c.b < 140 && c.r > c.g + 60) ? 1 : 0;
+    }
+  }
+  return n;
+}
+
+// The demo a shot of the session was taken in (shots.txt: "NAME studio-DEMO-N").
+std::string demoOfShot(const fs::path& dir, const std::string& name) {
+  std::istringstream in(slurp(dir / "shots.txt"));
+  std::string n, file;
+  while (in >> n >> file) {
+    if (n == name) return file.substr(7, file.rfind('-') - 7);
+  }
+  return "";
+}
+
+// Double-click GL_SPOT_CUTOFF and type 95: nothing is applied while typing (not 9, which OpenGL
+// takes), Enter refuses 95 with the reason on the status line and leaves the field; Esc drops
+// what was typed and the error; a valid number applies on Enter.
+TEST(StudioE2E, TypedNumbersApplyOnEnterNotKeystrokeByKeystroke) {
+  haveXvfb();
+  haveXdotool();
+  const fs::path dir = workDir("typing");
+  const Outcome r = interactive(dir, R"(demo lights
+renderer cpu
+frames 3
+locate lights[0].spot_cutoff
+locate status
+)",
+                                R"(
+shot base
+doubleclick $(at lights[0].spot_cutoff)
+typed 95
+key Return
+shot entered
+doubleclick $(at lights[0].spot_cutoff)
+typed 7
+key Escape
+shot escaped
+doubleclick $(at lights[0].spot_cutoff)
+typed 45
+key Return
+shot applied
+typed 2
+shot page
+)",
+                                210);
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto img = [&](const std::string& n) { return readPng(dir / (n + ".png")); };
+  const Image base = img("base");
+  const Rect status = located(r.out, "status");
+  EXPECT_EQ(compareImages(base, img("entered"), 0).maxError, 0)
+      << "typing 95 then Enter must change nothing (neither 9 nor 95 is applied)";
+  EXPECT_GT(redPixels(img("entered-window"), status), 20) << "95 is refused on the status line";
+  EXPECT_EQ(compareImages(base, img("escaped"), 0).maxError, 0) << "Esc drops the typed 7";
+  EXPECT_EQ(redPixels(img("escaped-window"), status), 0) << "Esc clears the error";
+  const double applied = meanDiff(base, img("applied"));
+  std::printf("typed 45 + Enter: the view changes by %.2f levels (mean)\n", applied);
+  EXPECT_GT(applied, 1.0) << "a valid typed number applies on Enter";
+  EXPECT_EQ(demoOfShot(dir, "page"), "positioning")
+      << "after Enter, the key 2 is a shortcut again, not a digit in the field";
+}
+
 TEST(StudioE2E, ScriptErrorsSayWhereAndWhat) {
   haveXvfb();
   const fs::path dir = workDir("errors");

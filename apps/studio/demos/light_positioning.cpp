@@ -133,6 +133,9 @@ class LightPositioningDemo final : public Demo {
     bool moved = false;
     ImGui::BeginGroup();
     ImGui::TextUnformatted("World view (an observer's camera; drag to orbit, drag the light)");
+    // A press on the light's marker drags the light, anywhere else the observer's camera.
+    grabLight(ImGui::GetCursorScreenPos(), ImVec2(static_cast<float>(worldView_.width()),
+                                                  static_cast<float>(worldView_.height())));
     const ShownView shown = showView(worldView_, "world", dragging_ ? nullptr : &observer_, &moved);
     overlays(shown);
     dragLight(shown);
@@ -230,11 +233,31 @@ class LightPositioningDemo final : public Demo {
     list->PopClipRect();
   }
 
-  // Left-drag that starts on the light's marker moves the light parallel to the world view's
+  // Where the light's marker is on the world view shown at origin; a press within 18 pixels of
+  // it starts a drag of the light.
+  void grabLight(ImVec2 origin, ImVec2 size) {
+    const Light& light = eye_.lighting.lights[0];
+    if (light.isDirectional()) {
+      dragging_ = false;
+      return;
+    }
+    const glm::vec4 pw = glm::inverse(eye_.camera.viewFromWorld) * light.position();
+    const auto s = projectorFor(world_, origin, size).toScreen(glm::vec3(pw) / pw.w);
+    if (!s) return;
+    remember("light:0", ImVec2(s->x - 1, s->y - 1), ImVec2(s->x + 1, s->y + 1));
+    const ImGuiIO& io = ImGui::GetIO();
+    if (!dragging_ && ImGui::IsWindowHovered() &&
+        ImGui::IsMouseHoveringRect(origin, ImVec2(origin.x + size.x, origin.y + size.y)) &&
+        ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+      const float dx = io.MousePos.x - s->x, dy = io.MousePos.y - s->y;
+      dragging_ = dx * dx + dy * dy < 18.0f * 18.0f;
+    }
+  }
+
+  // Left-drag that started on the light's marker moves the light parallel to the world view's
   // image plane; its placement's coordinates change by the same motion in the placement space.
   void dragLight(const ShownView& shown) {
     const ImGuiIO& io = ImGui::GetIO();
-    const Projector p = projectorFor(world_, shown.origin, shown.size);
     const glm::mat4 worldFromEye = glm::inverse(eye_.camera.viewFromWorld);
     const Light& light = eye_.lighting.lights[0];
     if (light.isDirectional()) {
@@ -243,11 +266,6 @@ class LightPositioningDemo final : public Demo {
     }
     const glm::vec4 pw = worldFromEye * light.position();
     const glm::vec3 at = glm::vec3(pw) / pw.w;
-    const auto s = p.toScreen(at);
-    if (!dragging_ && shown.hovered && s && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-      const float dx = io.MousePos.x - s->x, dy = io.MousePos.y - s->y;
-      dragging_ = dx * dx + dy * dy < 18.0f * 18.0f;
-    }
     if (dragging_ && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) dragging_ = false;
     if (!dragging_ || (io.MouseDelta.x == 0.0f && io.MouseDelta.y == 0.0f)) return;
     const glm::mat4 worldFromObserver = glm::inverse(world_.camera.viewFromWorld);

@@ -1,13 +1,33 @@
 #include "demos/widgets.h"
 
+#include <array>
 #include <cfloat>
 #include <cstdint>
+#include <map>
+#include <optional>
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <imgui_internal.h>
 
 namespace lightlab::studio {
 namespace {
+
+// The one text field being typed into (a drag field turned into text by a double-click or
+// ctrl+click): its value waits here until Enter or focus loss, so typing 95 never applies 9.
+struct PendingEdit {
+  std::string key;
+  ImGuiID id = 0;
+  std::vector<float> value;
+};
+std::optional<PendingEdit> pending;
+
+// Where each parameter widget and view was laid out, and in which frame (for `locate`).
+struct Placed {
+  ImVec2 min, max;
+  int frame = -1;
+};
+std::map<std::string, Placed, std::less<>> placed;
 
 ImTextureID textureId(unsigned texture) {
   return reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(texture));
@@ -27,6 +47,37 @@ void helpTooltip(const Param& p) {
 }
 
 }  // namespace
+
+void remember(const std::string& key, ImVec2 min, ImVec2 max) {
+  placed[key] = Placed{min, max, ImGui::GetFrameCount()};
+}
+
+bool typedEdit(const std::string& key, bool changed, std::vector<float>& value, bool* cancelled) {
+  const ImGuiContext& g = *ImGui::GetCurrentContext();
+  const bool typing = g.ActiveId != 0 && g.TempInputId == g.ActiveId;
+  if (cancelled != nullptr) *cancelled = false;
+  if (typing && changed) {  // a keystroke in this widget's text field: wait
+    pending = PendingEdit{key, g.ActiveId, value};
+    return false;
+  }
+  if (!pending || pending->key != key) return changed;
+  if (typing && g.ActiveId == pending->id) return false;  // still typing
+  // The field closed: Enter or a click elsewhere applies what was typed, Esc drops it.
+  if (!changed) value = pending->value;
+  pending.reset();
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) {
+    if (cancelled != nullptr) *cancelled = true;
+    return false;
+  }
+  return true;
+}
+
+std::optional<std::array<float, 4>> laidOut(std::string_view key) {
+  const auto it = placed.find(key);
+  if (it == placed.end() || it->second.frame < ImGui::GetFrameCount() - 1) return std::nullopt;
+  const Placed& r = it->second;
+  return std::array<float, 4>{r.min.x, r.min.y, r.max.x - r.min.x, r.max.y - r.min.y};
+}
 
 bool paramWidget(const Param& p, Scene& scene, DemoContext& context) {
   ImGui::PushID(p.path.c_str());
@@ -81,6 +132,12 @@ bool paramWidget(const Param& p, Scene& scene, DemoContext& context) {
     }
   }
   helpTooltip(p);
+  remember(p.path, ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
+  if (p.kind == ParamKind::Color || p.kind == ParamKind::Vector || p.kind == ParamKind::Scalar) {
+    bool cancelled = false;
+    changed = typedEdit(p.path, changed, v, &cancelled);
+    if (cancelled && context.statusIsError) context.say("");
+  }
   ImGui::SameLine();
   if (inline_) {
     ImGui::TextUnformatted(");");
@@ -98,6 +155,7 @@ bool paramWidget(const Param& p, Scene& scene, DemoContext& context) {
   if (changed) {
     try {
       p.set(scene, v);
+      if (context.statusIsError) context.say("");  // the last refusal no longer stands
     } catch (const std::invalid_argument& e) {
       context.say(fmt::format("{}: {}", p.path, e.what()), true);
       changed = false;
@@ -115,11 +173,18 @@ ShownView showView(View& view, const char* id, OrbitCamera* orbit, bool* moved) 
   shown.size = size;
   const ImVec2 uv0 = view.bottomUp() ? ImVec2(0, 1) : ImVec2(0, 0);
   const ImVec2 uv1 = view.bottomUp() ? ImVec2(1, 0) : ImVec2(1, 1);
-  ImGui::Image(textureId(view.texture()), size, uv0, uv1);
+  // An image is not an item that takes the mouse: an invisible button over it is, and stays
+  // active while the button that pressed on it is held (a drag that leaves the picture goes on).
+  ImGui::InvisibleButton("##view", size);
   shown.hovered = ImGui::IsItemHovered();
+  remember(std::string("view:") + id, ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
+  const bool active = ImGui::IsItemActive();
+  ImGui::GetWindowDrawList()->AddImage(textureId(view.texture()), shown.origin,
+                                       ImVec2(shown.origin.x + size.x, shown.origin.y + size.y),
+                                       uv0, uv1);
   if (orbit != nullptr && moved != nullptr) {
     const ImGuiIO& io = ImGui::GetIO();
-    if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f) &&
+    if (active && ImGui::IsMouseDown(ImGuiMouseButton_Left) &&
         (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f)) {
       orbit->drag(io.MouseDelta.x, io.MouseDelta.y);
       *moved = true;

@@ -3,6 +3,10 @@
 // frame time, and small text helpers.
 #pragma once
 
+#include <array>
+#include <optional>
+#include <string_view>
+
 #include <imgui.h>
 
 #include "demos/demo.h"
@@ -14,6 +18,19 @@ namespace lightlab::studio {
 /// through Param::set, as a script's `set` does. True when the value changed. Rejected values
 /// (outside the range) leave the scene unchanged and say why on the status line.
 bool paramWidget(const Param& param, Scene& scene, DemoContext& context);
+
+/// Drag fields apply while dragged; typed into (double-click or ctrl+click), they apply on Enter
+/// or focus loss, and Esc drops what was typed (`*cancelled` then true). Call after a numeric
+/// widget with what it returned and its value; `key` names the widget (one field is typed into
+/// at a time). True when `value` is to be applied now.
+bool typedEdit(const std::string& key, bool changed, std::vector<float>& value,
+               bool* cancelled = nullptr);
+
+/// Where the widget of parameter `key` (its path) or the view "view:ID" (showView's id) was laid
+/// out in the last frame: x, y, width, height in window pixels; nullopt when it was not drawn.
+std::optional<std::array<float, 4>> laidOut(std::string_view key);
+/// Records where `key` was drawn this frame (for laidOut).
+void remember(const std::string& key, ImVec2 min, ImVec2 max);
 
 /// Where a view was drawn on screen, for overlays.
 struct ShownView {
