@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
@@ -145,15 +146,32 @@ void drawWireframe(ImDrawList* list, const Projector& p, const Scene& scene, std
 }
 
 void drawNormals(ImDrawList* list, const Projector& p, const Scene& scene, std::size_t object,
-                 float length, bool faceNormals, ImU32 color, std::size_t maxNormals) {
+                 float length, bool faceNormals, ImU32 color, std::size_t maxNormals,
+                 float minSpacing) {
   const Object& o = scene.objects[object];
   const Mesh& m = *o.mesh;
   const glm::mat3 normalWorld = glm::inverseTranspose(glm::mat3(o.worldFromObject));
+  const glm::vec3 eye = glm::vec3(glm::inverse(scene.camera.viewFromWorld)[3]);
+  const int cellsX = minSpacing > 0.0f ? static_cast<int>(p.size.x / minSpacing) + 1 : 0;
+  const int cellsY = minSpacing > 0.0f ? static_cast<int>(p.size.y / minSpacing) + 1 : 0;
+  std::vector<bool> taken(static_cast<std::size_t>(cellsX) * static_cast<std::size_t>(cellsY));
   auto segment = [&](const glm::vec3& pObject, const glm::vec3& nObject) {
     const glm::vec3 a = glm::vec3(o.worldFromObject * glm::vec4(pObject, 1.0f));
     const glm::vec3 n = normalWorld * nObject;
     const float len = glm::length(n);
     if (len == 0.0f || !std::isfinite(len)) return;
+    if (glm::dot(n, eye - a) <= 0.0f) return;  // faces away: behind the surface we see
+    if (minSpacing > 0.0f) {
+      const auto s = p.toScreen(a);
+      if (!s) return;
+      const int cx = static_cast<int>((s->x - p.origin.x) / minSpacing);
+      const int cy = static_cast<int>((s->y - p.origin.y) / minSpacing);
+      if (cx < 0 || cy < 0 || cx >= cellsX || cy >= cellsY) return;
+      const std::size_t cell = static_cast<std::size_t>(cy) * static_cast<std::size_t>(cellsX) +
+                               static_cast<std::size_t>(cx);
+      if (taken[cell]) return;
+      taken[cell] = true;
+    }
     p.line(list, a, a + (length / len) * n, color, 1.0f);
   };
   if (faceNormals) {

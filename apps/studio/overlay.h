@@ -43,8 +43,11 @@ void drawWireframe(ImDrawList* list, const Projector& p, const Scene& scene, std
                    ImU32 color, std::size_t maxEdges = 60000);
 
 /// Each vertex normal of object `object` as a segment of `length` object units (what the
-/// lighting uses for Gouraud and Phong; face normals for flat and interpolated shading).
+/// lighting uses for Gouraud and Phong; face normals for flat and interpolated shading) — only
+/// those facing the camera, and with `minSpacing` > 0 pixels at most one normal starting in
+/// each minSpacing × minSpacing cell of the view (a fine mesh stays readable).
 void drawNormals(ImDrawList* list, const Projector& p, const Scene& scene, std::size_t object,
-                 float length, bool faceNormals, ImU32 color, std::size_t maxNormals = 20000);
+                 float length, bool faceNormals, ImU32 color, std::size_t maxNormals = 20000,
+                 float minSpacing = 0.0f);
 
 }  // namespace lightlab::studio

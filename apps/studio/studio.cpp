@@ -365,7 +365,10 @@ void Studio::frame(int windowWidth, int windowHeight) {
                             ImGuiCond_Appearing, ImVec2(0.5f, 0.0f));
     ImGui::Begin("Help: keys and mouse", &showHelp_,
                  ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings);
+    ImFontAtlas* fonts = ImGui::GetIO().Fonts;  // the monospace font keeps the columns
+    if (fonts->Fonts.Size > 1) ImGui::PushFont(fonts->Fonts[1]);
     ImGui::TextUnformatted(shortcutHelp().c_str());
+    if (fonts->Fonts.Size > 1) ImGui::PopFont();
     ImGui::End();
   }
   ++framesSinceChange_;

@@ -394,11 +394,11 @@ void haveXdotool() {
 struct Rect {
   int x = 0, y = 0, w = 0, h = 0;
 };
-Rect located(const std::string& out, const std::string& key) {
+Rect located(const std::string& out, const std::string& key, int occurrence = 0) {
   std::istringstream in(out);
   std::string line;
   while (std::getline(in, line)) {
-    if (line.rfind(key + " ", 0) == 0) {
+    if (line.rfind(key + " ", 0) == 0 && occurrence-- == 0) {
       Rect r;
       std::istringstream(line.substr(key.size())) >> r.x >> r.y >> r.w >> r.h;
       return r;
@@ -547,6 +547,82 @@ shot page
   EXPECT_GT(applied, 1.0) << "a valid typed number applies on Enter";
   EXPECT_EQ(demoOfShot(dir, "page"), "positioning")
       << "after Enter, the key 2 is a shortcut again, not a digit in the field";
+}
+
+// The keys: 1 2 3 switch demos, r resets the demo, h shows the help, s takes the screenshots
+// every check here reads, Esc quits (the session's last key; exit status 0, not --timeout's 3).
+TEST(StudioE2E, KeyboardShortcutsSwitchDemosResetHelpAndQuit) {
+  haveXvfb();
+  haveXdotool();
+  const fs::path dir = workDir("keys");
+  const Outcome r = interactive(dir, R"(demo lights
+renderer cpu
+frames 3
+locate view:view
+)",
+                                R"(
+shot base
+drag $(at view:view) 100 0
+shot dragged
+typed r
+shot reset
+typed 3
+shot shading
+typed 2
+shot positioning
+typed 1
+shot lights
+typed h
+shot help
+typed h
+)",
+                                220);
+  ASSERT_EQ(r.status, 0) << "Esc must quit the studio: " << r.err;
+  auto img = [&](const std::string& n) { return readPng(dir / (n + ".png")); };
+  EXPECT_GT(meanDiff(img("base"), img("dragged")), 2.0);
+  EXPECT_EQ(compareImages(img("base"), img("reset"), 0).maxError, 0) << "r: back to the defaults";
+  EXPECT_EQ(demoOfShot(dir, "reset"), "lights");
+  EXPECT_EQ(demoOfShot(dir, "shading"), "shading");
+  EXPECT_EQ(demoOfShot(dir, "positioning"), "positioning");
+  EXPECT_EQ(demoOfShot(dir, "lights"), "lights");
+  const double help = meanDiff(img("lights-window"), img("help-window"));
+  std::printf("the help window changes the window by %.2f levels (mean)\n", help);
+  EXPECT_GT(help, 1.0) << "h: the help window";
+  copyToDocs(dir / "help-window.png", "help.png");
+}
+
+// The difference view's comparison line wraps under the picture (the panel beside it stays);
+// a status message takes the line kept for it (nothing under it moves).
+TEST(StudioE2E, TheDifferenceViewAndStatusMessagesLeaveTheLayoutInPlace) {
+  haveXvfb();
+  haveXdotool();
+  const fs::path dir = workDir("layout");
+  const Outcome r = interactive(dir, R"(demo lights
+renderer cpu
+frames 3
+locate lights[0].spot_cutoff
+locate view:view
+difference on
+frames 3
+locate lights[0].spot_cutoff
+difference off
+frames 3
+)",
+                                R"(
+shot quiet
+shot said
+)",
+                                230);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Rect before = located(r.out, "lights[0].spot_cutoff");
+  const Rect after = located(r.out, "lights[0].spot_cutoff", 1);
+  EXPECT_EQ(after.x, before.x) << "the difference view moved the panel";
+  EXPECT_EQ(after.y, before.y);
+  // The second window shot has the first one's message on the status line.
+  const Rect view = located(r.out, "view:view");
+  const ImageDiff d = compareImages(crop(readPng(dir / "quiet-window.png"), view),
+                                    crop(readPng(dir / "said-window.png"), view), 0);
+  EXPECT_EQ(d.maxError, 0) << "a status message moved the view: " << describe(d);
 }
 
 TEST(StudioE2E, ScriptErrorsSayWhereAndWhat) {

@@ -117,8 +117,10 @@ class LightsMaterialsDemo final : public Demo {
     bool moved = false;
     showView(view_, "view", &orbit_, &moved);
     if (moved) updateCamera();
-    if (ctx.renderers.difference) {
-      ImGui::Text("CPU vs GPU: %s", describe(view_.comparison()).c_str());
+    if (ctx.renderers.difference) {  // wrapped to the picture's width: the panel stays put
+      ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + static_cast<float>(view_.width()));
+      ImGui::TextWrapped("CPU vs GPU: %s", describe(view_.comparison()).c_str());
+      ImGui::PopTextWrapPos();
     }
     modelControls(ctx);
     // The calls as a program would make them (what "Copy calls" copies).
@@ -240,7 +242,7 @@ class LightsMaterialsDemo final : public Demo {
       }
     }
     ImGui::SetNextItemWidth(200);
-    if (ImGui::BeginCombo("preset", "choose a material...")) {
+    if (ImGui::BeginCombo("preset", presetShown().c_str())) {
       for (const MaterialPreset& p : materialPresets()) {
         if (ImGui::Selectable(p.name.c_str())) {
           applyPreset(editBack_ ? Face::Back : Face::FrontAndBack, p.name);
@@ -274,6 +276,15 @@ class LightsMaterialsDemo final : public Demo {
     }
     for (const std::string& s : codegen::substitutions(scene_))
       ImGui::TextDisabled("%s", s.c_str());
+  }
+
+  // The preset the edited face's material is (after a pick, or typed in to the same numbers).
+  std::string presetShown() const {
+    const Material& m = editBack_ ? scene_.objects[0].back : scene_.objects[0].front;
+    for (const MaterialPreset& p : materialPresets()) {
+      if (p.material == m) return p.name;
+    }
+    return "(own numbers): choose a preset...";
   }
 
   bool panel(DemoContext& ctx) {

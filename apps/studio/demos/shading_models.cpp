@@ -137,6 +137,9 @@ class ShadingModelsDemo final : public Demo {
       if (i > 0) ImGui::SameLine();
       ImGui::BeginGroup();
       const std::string label(displayNameOf(kShadingNames, kModels[i]));
+      // Every label on the same baseline (SameLine would keep the plot frames' offset for all
+      // but the first, which then sat 3 px higher).
+      ImGui::AlignTextToFramePadding();
       ImGui::TextUnformatted(label.c_str());
       const ShownView shown = showView(views_[i], label.c_str(), &orbit_, &moved);
       ImDrawList* list = ImGui::GetWindowDrawList();
@@ -145,7 +148,11 @@ class ShadingModelsDemo final : public Demo {
       const Projector p = projectorFor(scenes_[i], shown.origin, shown.size);
       if (wireframe_) drawWireframe(list, p, scenes_[i], 0, IM_COL32(255, 255, 255, 90));
       if (normals_) {
-        drawNormals(list, p, scenes_[i], 0, 0.2f, i < 2, IM_COL32(255, 200, 60, 200));
+        // Front-facing ones only, shorter on finer meshes, at most one per 12 × 12 pixels:
+        // readable at 64 slices too.
+        const float length = std::clamp(2.4f / static_cast<float>(tessellation_), 0.06f, 0.2f);
+        drawNormals(list, p, scenes_[i], 0, length, i < 2, IM_COL32(255, 200, 60, 220), 20000,
+                    12.0f);
       }
       const float y = shown.origin.y + static_cast<float>(scanline_) + 0.5f;
       list->AddLine(ImVec2(shown.origin.x, y), ImVec2(shown.origin.x + shown.size.x, y),
