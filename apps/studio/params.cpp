@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -105,15 +106,19 @@ Param choice(std::string path, std::string call, std::string help,
   return p;
 }
 
-enum class LightType { Directional, Point, Spot };
-constexpr std::array<NamedValue<LightType>, 3> kLightTypeNames{{
+// The four kinds OpenGL's numbers make: w = 0 or 1 times cutoff 180 or not. A directional spot
+// (w = 0, cutoff in [0, 90]) is legal: its spot factor is the same at every vertex
+// ((−L·d)^e, or 0 outside the cone), so it dims or darkens the whole scene.
+enum class LightType { Directional, Point, Spot, DirectionalSpot };
+constexpr std::array<NamedValue<LightType>, 4> kLightTypeNames{{
     {"directional", LightType::Directional},
     {"point", LightType::Point},
     {"spot", LightType::Spot},
+    {"directional_spot", LightType::DirectionalSpot},
 }};
 
 LightType typeOf(const Light& l) {
-  if (l.isDirectional()) return LightType::Directional;
+  if (l.isDirectional()) return l.isSpot() ? LightType::DirectionalSpot : LightType::Directional;
   return l.isSpot() ? LightType::Spot : LightType::Point;
 }
 
@@ -157,7 +162,31 @@ void setLightSpotDirection(Scene& s, std::size_t i, const glm::vec3& d) {
   }
 }
 
-void addLightParams(std::vector<Param>& out, std::size_t i) {
+// Aims light i's spot at the centre of object `object`'s bounds (the scene's origin when there
+// is no such object): from the light's position, or along −position for w = 0. The direction
+// is set in the light's own space, as the user reads it.
+void aimSpot(Scene& s, std::size_t i, std::size_t object) {
+  glm::vec3 targetWorld(0.0f);
+  if (object < s.objects.size() && s.objects[object].mesh &&
+      !s.objects[object].mesh->positions.empty()) {
+    const Object& o = s.objects[object];
+    glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-lo);
+    for (const glm::vec3& p : o.mesh->positions) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+    targetWorld = glm::vec3(o.worldFromObject * glm::vec4(0.5f * (lo + hi), 1.0f));
+  }
+  const glm::vec4 pEye = s.lighting.lights[i].position();
+  const glm::vec3 targetEye = glm::vec3(s.camera.viewFromWorld * glm::vec4(targetWorld, 1.0f));
+  const glm::vec3 dEye = pEye.w == 0.0f ? -glm::vec3(pEye) : targetEye - glm::vec3(pEye) / pEye.w;
+  if (glm::length(dEye) == 0.0f || !std::isfinite(glm::length(dEye))) return;
+  const glm::mat3 spaceFromEye =
+      placed(s, i) ? glm::inverse(glm::mat3(eyeFromLightPlacement(s, i))) : glm::mat3(1.0f);
+  setLightSpotDirection(s, i, glm::normalize(spaceFromEye * dEye));
+}
+
+void addLightParams(std::vector<Param>& out, std::size_t i, std::size_t object) {
   const std::string key = fmt::format("lights[{}]", i);
   const std::string gl = fmt::format("GL_LIGHT{}", i);
   auto light = [i](Scene& s) -> Light& { return s.lighting.lights[i]; };
@@ -171,18 +200,23 @@ void addLightParams(std::vector<Param>& out, std::size_t i) {
   out.push_back(choice<LightType>(
       key + ".type", fmt::format("glLightfv({}, GL_POSITION / GL_SPOT_CUTOFF, v)", gl),
       "Directional: position w = 0 (a direction, no attenuation). Point: w = 1, cutoff 180. "
-      "Spot: w = 1 and a cutoff in [0, 90].",
+      "Spot: w = 1 and a cutoff in [0, 90]. Directional spot: w = 0 and a cutoff in [0, 90], "
+      "which OpenGL allows: one spot factor for the whole scene. A new spot (cutoff 30) is "
+      "aimed at the model.",
       kLightTypeNames, [=](const Scene& s) { return typeOf(clight(s)); },
       [=](Scene& s, LightType t) {
+        const bool spot = t == LightType::Spot || t == LightType::DirectionalSpot;
+        const bool directional = t == LightType::Directional || t == LightType::DirectionalSpot;
+        const bool wasSpot = light(s).isSpot();
         glm::vec4 p = lightPosition(s, i);
-        if (t == LightType::Directional) {
+        if (directional) {
           p.w = 0.0f;
         } else if (p.w == 0.0f) {
           p.w = 1.0f;
         }
-        if (t == LightType::Spot && !light(s).isSpot()) light(s).setSpotCutoff(30.0f);
-        if (t != LightType::Spot) light(s).setSpotCutoff(180.0f);
+        light(s).setSpotCutoff(spot ? (wasSpot ? light(s).spotCutoff() : 30.0f) : 180.0f);
         setLightPosition(s, i, p);
+        if (spot && !wasSpot) aimSpot(s, i, object);
       }));
   out.push_back(color(
       key + ".ambient", fmt::format("glLightfv({}, GL_AMBIENT, v)", gl),
@@ -331,7 +365,7 @@ std::vector<Param> lightingParams(const Scene& scene, std::size_t object) {
       "separate_specular_color keeps the highlight out of the texture's modulation.",
       kColorControlNames, [](const Scene& s) { return s.lighting.model.colorControl; },
       [](Scene& s, ColorControl c) { s.lighting.model.colorControl = c; }));
-  for (std::size_t i = 0; i < scene.lighting.lights.size(); ++i) addLightParams(out, i);
+  for (std::size_t i = 0; i < scene.lighting.lights.size(); ++i) addLightParams(out, i, object);
   if (object < scene.objects.size()) {
     addMaterialParams(out, object, true);
     addMaterialParams(out, object, false);

@@ -102,5 +102,54 @@ TEST(StudioParams, PlacedLightsTakeTheirSpace) {
   EXPECT_EQ(s.lighting.lights[1].position(), glm::vec4(0, 1, 0, 1));
 }
 
+// Switching a point light to spot aims the new spot at the model (the object's centre): the
+// light at (2, 3, 4) in the world, the cube at (0, 1, 0) → direction (−2, −2, −4)/√24 in the
+// light's (world) space; the spot factor at the cube's centre is then 1, not 0.
+TEST(StudioParams, ANewSpotIsAimedAtTheModel) {
+  Scene s = oneObject();
+  s.objects[0].worldFromObject[3] = glm::vec4(0, 1, 0, 1);
+  s.camera.viewFromWorld = glm::mat4(1.0f);
+  s.camera.viewFromWorld[3] = glm::vec4(0, 0, -5, 1);
+  s.lightPlacements.assign(1, LightPlacement{});
+  s.lightPlacements[0].space = LightSpace::World;
+  set(s, "lights[0].position", {"2", "3", "4", "1"});
+  set(s, "lights[0].type", {"spot"});
+  EXPECT_EQ(s.lighting.lights[0].spotCutoff(), 30.0f);
+  const glm::vec3 d = s.lightPlacements[0].spotDirection;
+  const glm::vec3 expected = glm::normalize(glm::vec3(-2, -2, -4));
+  EXPECT_NEAR(d.x, expected.x, 1e-6f);
+  EXPECT_NEAR(d.y, expected.y, 1e-6f);
+  EXPECT_NEAR(d.z, expected.z, 1e-6f);
+  // Eye space: the world direction turned by the (identity) view rotation.
+  EXPECT_NEAR(s.lighting.lights[0].spotDirection().z, expected.z, 1e-6f);
+  // An existing spot keeps its cutoff and direction when it becomes a directional spot.
+  set(s, "lights[0].spot_cutoff", {"20"});
+  set(s, "lights[0].type", {"directional_spot"});
+  EXPECT_EQ(s.lighting.lights[0].spotCutoff(), 20.0f);
+  EXPECT_EQ(s.lightPlacements[0].spotDirection, d);
+}
+
+// w = 0 with a cutoff other than 180 is a directional spot, which OpenGL allows: the type reads
+// so (not "directional"), and a directional light made one is aimed along −position.
+TEST(StudioParams, TheTypeShowsDirectionalSpots) {
+  Scene s = oneObject();
+  const std::vector<Param> ps = lightingParams(s, 0);
+  const Param& type = *findParam(ps, "lights[0].type");
+  EXPECT_EQ(type.choices,
+            (std::vector<std::string>{"directional", "point", "spot", "directional_spot"}));
+  set(s, "lights[0].position", {"0", "0", "1", "0"});
+  EXPECT_EQ(formatValue(s, type), "directional");
+  set(s, "lights[0].spot_cutoff", {"35"});
+  EXPECT_EQ(formatValue(s, type), "directional_spot");
+  set(s, "lights[1].position", {"1", "2", "2", "0"});
+  set(s, "lights[1].type", {"directional_spot"});
+  EXPECT_TRUE(s.lighting.lights[1].isDirectional());
+  EXPECT_EQ(s.lighting.lights[1].spotCutoff(), 30.0f);
+  const glm::vec3 d = s.lighting.lights[1].spotDirection();
+  EXPECT_NEAR(d.x, -1.0f / 3.0f, 1e-6f);
+  EXPECT_NEAR(d.y, -2.0f / 3.0f, 1e-6f);
+  EXPECT_NEAR(d.z, -2.0f / 3.0f, 1e-6f);
+}
+
 }  // namespace
 }  // namespace lightlab::studio
