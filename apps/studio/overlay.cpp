@@ -51,6 +51,21 @@ Projector projectorFor(const Scene& scene, ImVec2 origin, ImVec2 size) {
   return p;
 }
 
+Scene observed(const Scene& eyeScene, const Camera& observer) {
+  Scene world = eyeScene;
+  world.camera = observer;
+  const glm::mat4 worldFromEye = glm::inverse(eyeScene.camera.viewFromWorld);
+  world.lightPlacements.assign(eyeScene.lighting.lights.size(), LightPlacement{});
+  for (std::size_t i = 0; i < eyeScene.lighting.lights.size(); ++i) {
+    LightPlacement& p = world.lightPlacements[i];
+    p.space = LightSpace::World;
+    p.position = worldFromEye * eyeScene.lighting.lights[i].position();
+    p.spotDirection = glm::mat3(worldFromEye) * eyeScene.lighting.lights[i].spotDirection();
+  }
+  placeLights(world);
+  return world;
+}
+
 void drawFrustum(ImDrawList* list, const Projector& p, const Scene& eyeScene, float farShown,
                  ImU32 color) {
   const Camera& cam = eyeScene.camera;

@@ -28,6 +28,11 @@ struct Projector {
 
 Projector projectorFor(const Scene& scene, ImVec2 origin, ImVec2 size);
 
+/// `eyeScene` seen through `observer` (a camera outside it): the same objects, and every light
+/// where eyeScene has it in the world (placed in world space, so the observer's camera does
+/// not carry it along). The one place the studio re-expresses lights for another camera.
+Scene observed(const Scene& eyeScene, const Camera& observer);
+
 /// The eye camera of `eyeScene` seen from outside: its frustum cut at `farShown` eye units, and
 /// the eye point.
 void drawFrustum(ImDrawList* list, const Projector& p, const Scene& eyeScene, float farShown,

@@ -89,6 +89,7 @@ std::string scriptHelp() {
   space eye|world|object              positioning demo: where glLightfv(GL_POSITION) stands
   eye-angle DEGREES                   positioning demo: move the eye around the scene
   object-angle DEGREES                positioning demo: turn the object
+  look-at EX EY EZ CX CY CZ UX UY UZ  positioning demo: gluLookAt's eye, center and up
   tessellation N                      shading demo: slices of the sphere (stacks = N / 2)
   overlay wireframe|normals on|off    shading demo overlays
   scanline ROW                        shading demo: the row of the intensity plot

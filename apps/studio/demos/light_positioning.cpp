@@ -81,6 +81,9 @@ class LightPositioningDemo final : public Demo {
 
     eyeAngle_ = 0.0f;
     objectAngle_ = 0.0f;
+    lookCenter_ = glm::vec3(0.0f, 0.6f, 0.0f);
+    lookUp_ = glm::vec3(0.0f, 1.0f, 0.0f);
+    lookEye_ = eyeOnCircle(eyeAngle_);
     observer_ = OrbitCamera{};
     observer_.yawDegrees = 75.0f;
     observer_.pitchDegrees = 30.0f;
@@ -106,7 +109,19 @@ class LightPositioningDemo final : public Demo {
     }
     if (t[0] == "eye-angle") {
       eyeAngle_ = number("eye-angle");
+      lookEye_ = eyeOnCircle(eyeAngle_);
       update();
+      return true;
+    }
+    if (t[0] == "look-at") {
+      if (t.size() != 10) {
+        throw std::invalid_argument("look-at: expected EYE_X EYE_Y EYE_Z CENTER_X ... UP_Z (9)");
+      }
+      float v[9];
+      for (int k = 0; k < 9; ++k)
+        v[k] = scriptNumber("look-at", t[static_cast<std::size_t>(k) + 1]);
+      setLookAt(glm::vec3(v[0], v[1], v[2]), glm::vec3(v[3], v[4], v[5]),
+                glm::vec3(v[6], v[7], v[8]));  // throws invalid_argument
       return true;
     }
     if (t[0] == "object-angle") {
@@ -184,13 +199,39 @@ class LightPositioningDemo final : public Demo {
     return eyeFromLightPlacement(probe, 0);
   }
 
+  // The eye `degrees` around the centre, 6.5 units away and 22° up (the eye-angle slider).
+  glm::vec3 eyeOnCircle(float degrees) const {
+    OrbitCamera c;
+    c.yawDegrees = degrees;
+    c.pitchDegrees = 22.0f;
+    c.distance = 6.5f;
+    c.target = lookCenter_;
+    return c.eye();
+  }
+
+  /// gluLookAt(eye, center, up); throws std::invalid_argument (nothing changed) when they give
+  /// no view: eye = center, or up along the line of sight.
+  void setLookAt(const glm::vec3& e, const glm::vec3& c, const glm::vec3& u) {
+    const glm::vec3 f = c - e;
+    if (glm::length(f) < 1e-6f || glm::length(glm::cross(f, u)) < 1e-6f * glm::length(f)) {
+      throw std::invalid_argument(
+          "gluLookAt: eye and center must differ and up must not lie along center - eye");
+    }
+    lookEye_ = e;
+    lookCenter_ = c;
+    lookUp_ = u;
+    const glm::vec3 off = e - c;
+    eyeAngle_ = glm::degrees(std::atan2(off.x, off.z));
+    update();
+  }
+
   void update() {
-    OrbitCamera eyeCam;
-    eyeCam.yawDegrees = eyeAngle_;
-    eyeCam.pitchDegrees = 22.0f;
-    eyeCam.distance = 6.5f;
-    eyeCam.target = glm::vec3(0.0f, 0.6f, 0.0f);
-    eyeCam.apply(eye_.camera);
+    Camera::LookAt la;
+    la.eye = lookEye_;
+    la.center = lookCenter_;
+    la.up = lookUp_;
+    eye_.camera.lookAt = la;
+    eye_.camera.viewFromWorld = glm::lookAt(la.eye, la.center, la.up);
     eye_.objects[kObject].worldFromObject =
         glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.75f, 0.0f)) *
         glm::rotate(glm::mat4(1.0f), glm::radians(objectAngle_), glm::vec3(0, 1, 0));
@@ -200,17 +241,9 @@ class LightPositioningDemo final : public Demo {
 
   // The same world seen by the observer: each light where the eye scene has it, in the world.
   void makeWorldScene() {
-    world_ = eye_;
-    observer_.apply(world_.camera);
-    const glm::mat4 worldFromEye = glm::inverse(eye_.camera.viewFromWorld);
-    world_.lightPlacements.assign(eye_.lighting.lights.size(), LightPlacement{});
-    for (std::size_t i = 0; i < eye_.lighting.lights.size(); ++i) {
-      LightPlacement& p = world_.lightPlacements[i];
-      p.space = LightSpace::World;
-      p.position = worldFromEye * eye_.lighting.lights[i].position();
-      p.spotDirection = glm::mat3(worldFromEye) * eye_.lighting.lights[i].spotDirection();
-    }
-    placeLights(world_);
+    Camera observer = eye_.camera;
+    observer_.apply(observer);
+    world_ = observed(eye_, observer);
   }
 
   void overlays(const ShownView& shown) {
@@ -306,9 +339,12 @@ class LightPositioningDemo final : public Demo {
       placeLights(eye_);
       dirty_ = true;
     }
+    lookAtControls(ctx);
     ImGui::SetNextItemWidth(300);
-    if (ImGui::SliderFloat("eye angle (move the eye)", &eyeAngle_, -180.0f, 180.0f, "%.0f°"))
+    if (ImGui::SliderFloat("eye angle (move the eye)", &eyeAngle_, -180.0f, 180.0f, "%.0f°")) {
+      lookEye_ = eyeOnCircle(eyeAngle_);
       update();
+    }
     ImGui::SetNextItemWidth(300);
     if (ImGui::SliderFloat("object angle (turn the teapot)", &objectAngle_, -180.0f, 180.0f,
                            "%.0f°")) {
@@ -317,6 +353,7 @@ class LightPositioningDemo final : public Demo {
     ImGui::Checkbox("animate both", &animate_);
     if (animate_) {
       eyeAngle_ = std::fmod(eyeAngle_ + 0.5f + 180.0f, 360.0f) - 180.0f;
+      lookEye_ = eyeOnCircle(eyeAngle_);
       objectAngle_ = std::fmod(objectAngle_ + 1.0f + 180.0f, 360.0f) - 180.0f;
       update();
     }
@@ -327,6 +364,41 @@ class LightPositioningDemo final : public Demo {
                                   .c_str());
   }
 
+  // gluLookAt's nine arguments, each a number to drag or type (typed: applied on Enter).
+  void lookAtControls(DemoContext& ctx) {
+    glm::vec3 v[3] = {lookEye_, lookCenter_, lookUp_};
+    const char* names[3] = {"eye", "center", "up"};
+    bool apply = false;
+    ImGui::TextUnformatted("gluLookAt(");
+    for (int k = 0; k < 3; ++k) {
+      ImGui::SameLine();
+      ImGui::SetNextItemWidth(135);
+      const std::string id = fmt::format("##lookat_{}", names[k]);
+      std::vector<float> f = {v[k].x, v[k].y, v[k].z};
+      const bool changed = ImGui::DragFloat3(id.c_str(), f.data(), 0.02f, 0.0f, 0.0f, "%.2f");
+      if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("gluLookAt's %s (world space)%s", names[k],
+                          k == 2 ? ": which way is up in the picture" : "");
+      }
+      remember(fmt::format("look_at.{}", names[k]), ImGui::GetItemRectMin(),
+               ImGui::GetItemRectMax());
+      if (typedEdit(fmt::format("look_at.{}", names[k]), changed, f)) {
+        v[k] = glm::vec3(f[0], f[1], f[2]);
+        apply = true;
+      }
+      ImGui::SameLine();
+      ImGui::TextUnformatted(k < 2 ? "," : ");");
+    }
+    if (apply) {
+      try {
+        setLookAt(v[0], v[1], v[2]);
+        if (ctx.statusIsError) ctx.say("");
+      } catch (const std::invalid_argument& e) {
+        ctx.say(e.what(), true);
+      }
+    }
+  }
+
   std::string listing() const {
     const LightPlacement& pl = eye_.lightPlacements[0];
     const Camera::LookAt& la = *eye_.camera.lookAt;
@@ -335,8 +407,10 @@ class LightPositioningDemo final : public Demo {
     const std::string call = "glLightfv(GL_LIGHT0, GL_POSITION, pos);";
     std::string out = pos + "\n\nglMatrixMode(GL_MODELVIEW);\nglLoadIdentity();\n";
     if (pl.space == LightSpace::Eye) out += call + "   // moves with the eye\n";
-    out += fmt::format("gluLookAt({:.2f}, {:.2f}, {:.2f},  {:.2f}, {:.2f}, {:.2f},  0, 1, 0);\n",
-                       la.eye.x, la.eye.y, la.eye.z, la.center.x, la.center.y, la.center.z);
+    out += fmt::format(
+        "gluLookAt({:.2f}, {:.2f}, {:.2f},  {:.2f}, {:.2f}, {:.2f},  {:.2f}, {:.2f}, {:.2f});\n",
+        la.eye.x, la.eye.y, la.eye.z, la.center.x, la.center.y, la.center.z, la.up.x, la.up.y,
+        la.up.z);
     if (pl.space == LightSpace::World) out += call + "   // stays in the world\n";
     out += "drawFloor();\nglPushMatrix();\n";
     out +=
@@ -356,6 +430,7 @@ class LightPositioningDemo final : public Demo {
   View eyeView_, worldView_;
   OrbitCamera observer_;
   float eyeAngle_ = 0.0f, objectAngle_ = 0.0f;
+  glm::vec3 lookEye_{0.0f}, lookCenter_{0.0f, 0.6f, 0.0f}, lookUp_{0.0f, 1.0f, 0.0f};
   bool keepPlace_ = false, animate_ = false, dragging_ = false;
 };
 

@@ -17,6 +17,7 @@
 #include "lightlab/scene/materials.h"
 #include "lightlab/scene/model_import.h"
 #include "lightlab/scene/scene_json.h"
+#include "overlay.h"
 #include "script.h"
 
 namespace lightlab::studio {
@@ -71,6 +72,10 @@ class LightsMaterialsDemo final : public Demo {
     scene_.lighting.lights[0].setEnabled(true);
     orbit_ = OrbitCamera{};
     orbit_.distance = 4.5f;
+    worldOrbit_ = OrbitCamera{};
+    worldOrbit_.yawDegrees = 70.0f;
+    worldOrbit_.pitchDegrees = 35.0f;
+    worldOrbit_.distance = 9.0f;
     setShape("teapot", defaultParams("teapot"));
     applyPreset(Face::FrontAndBack, "brass");
     updateCamera();
@@ -111,6 +116,7 @@ class LightsMaterialsDemo final : public Demo {
   void ui(DemoContext& ctx) override {
     if (dirty_) {
       view_.render(scene_, ctx.renderers);
+      renderWorld(ctx);
       dirty_ = false;
     }
     ImGui::BeginGroup();
@@ -123,10 +129,22 @@ class LightsMaterialsDemo final : public Demo {
       ImGui::PopTextWrapPos();
     }
     modelControls(ctx);
-    // The calls as a program would make them (what "Copy calls" copies).
-    ImGui::BeginChild("code", ImVec2(static_cast<float>(view_.width()), 0), true,
-                      ImGuiWindowFlags_HorizontalScrollbar);
-    codeBlock(codegen::lightingCalls(scene_), "glLightfv");
+    ImGui::BeginChild("below", ImVec2(static_cast<float>(view_.width()), 0), false);
+    if (ImGui::BeginTabBar("below")) {
+      if (ImGui::BeginTabItem("World view")) {
+        worldPanel(ctx);
+        ImGui::EndTabItem();
+      }
+      if (ImGui::BeginTabItem("The calls in C")) {
+        // The calls as a program would make them (what "Copy calls" copies).
+        ImGui::BeginChild("code", ImVec2(static_cast<float>(view_.width()), 0), true,
+                          ImGuiWindowFlags_HorizontalScrollbar);
+        codeBlock(codegen::lightingCalls(scene_), "glLightfv");
+        ImGui::EndChild();
+        ImGui::EndTabItem();
+      }
+      ImGui::EndTabBar();
+    }
     ImGui::EndChild();
     ImGui::EndGroup();
     ImGui::SameLine();
@@ -136,6 +154,66 @@ class LightsMaterialsDemo final : public Demo {
   }
 
  private:
+  // The scene from outside (as the tutors' world-space view): the model, each light with its
+  // line to the origin, the eye (gluLookAt) and its frustum. Sized to the room under the
+  // controls; drag to orbit it.
+  void renderWorld(DemoContext& ctx) {
+    Camera observer = scene_.camera;
+    observer.farPlane = 200.0f;
+    worldOrbit_.apply(observer);
+    world_ = observed(scene_, observer);
+    world_.width = worldSize_.x;
+    world_.height = worldSize_.y;
+    Renderers r = ctx.renderers;
+    r.difference = false;  // the difference is the main view's
+    worldView_.render(world_, r);
+  }
+
+  void worldPanel(DemoContext& ctx) {
+    const float room = ImGui::GetContentRegionAvail().y - ImGui::GetTextLineHeightWithSpacing();
+    const int h = std::clamp(static_cast<int>(room), 120, 360);
+    const glm::ivec2 size(std::min(h * 2, view_.width() - 240), h);
+    if (size != worldSize_) {
+      worldSize_ = size;
+      renderWorld(ctx);
+    }
+    ImGui::BeginGroup();
+    bool moved = false;
+    const ShownView shown = showView(worldView_, "world", &worldOrbit_, &moved);
+    if (moved) renderWorld(ctx);
+    ImDrawList* list = ImGui::GetWindowDrawList();
+    list->PushClipRect(shown.origin,
+                       ImVec2(shown.origin.x + shown.size.x, shown.origin.y + shown.size.y), true);
+    const Projector p = projectorFor(world_, shown.origin, shown.size);
+    drawFrustum(list, p, scene_, 0.6f * orbit_.distance, IM_COL32(120, 200, 255, 255));
+    if (const auto e = p.toScreen(orbit_.eye())) {
+      list->AddText(ImVec2(e->x + 8, e->y), IM_COL32(120, 200, 255, 255), "eye");
+    }
+    const glm::mat4 worldFromEye = glm::inverse(scene_.camera.viewFromWorld);
+    for (std::size_t i = 0; i < scene_.lighting.lights.size(); ++i) {
+      const Light& l = scene_.lighting.lights[i];
+      if (!l.enabled()) continue;
+      const ImU32 c = IM_COL32(255, 220, 80, 255);
+      drawLightGizmo(list, p, scene_, i, glm::vec3(0.0f), c);
+      const glm::vec4 pw = worldFromEye * l.position();
+      if (pw.w != 0.0f) p.line(list, glm::vec3(pw) / pw.w, glm::vec3(0.0f), c, 1.0f);
+      const glm::vec3 label =
+          pw.w != 0.0f ? glm::vec3(pw) / pw.w : 2.5f * glm::normalize(glm::vec3(pw));
+      if (const auto s = p.toScreen(label)) {
+        list->AddText(ImVec2(s->x + 10, s->y + 6), c, fmt::format("GL_LIGHT{}", i).c_str());
+      }
+    }
+    list->PopClipRect();
+    ImGui::EndGroup();
+    ImGui::SameLine();
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextDisabled(
+        "The scene from outside: each light on (yellow; a cone for a spot, an arrow for w = 0) "
+        "with its line to the origin, and the eye gluLookAt puts the camera at (blue, with its "
+        "frustum). Drag to orbit, the wheel zooms.");
+    ImGui::PopTextWrapPos();
+  }
+
   void updateCamera() {
     orbit_.apply(scene_.camera);
     placeLights(scene_);
@@ -339,9 +417,10 @@ class LightsMaterialsDemo final : public Demo {
     return changed;
   }
 
-  Scene scene_;
-  View view_;
-  OrbitCamera orbit_;
+  Scene scene_, world_;
+  View view_, worldView_;
+  OrbitCamera orbit_, worldOrbit_;
+  glm::ivec2 worldSize_{240, 180};
   std::string shape_, modelPath_;
   char modelFile_[512] = "";
   char savePath_[512] = "studio-scene.json";
