@@ -13,6 +13,9 @@ for scene in examples/lecture/*.json; do
   name=$(basename "$scene" .json)
   "$lightlab" render "$scene" -o "$out/lecture/$name.png"
 done
+# The slide's specular term (R·V)^s beside OpenGL's (N·H)^s (the scene's own, above).
+"$lightlab" render examples/lecture/06_shininess_1_8_32_128.json --variant textbook \
+  -o "$out/lecture/06_shininess_1_8_32_128_textbook.png"
 # Flat, interpolated, Gouraud and Phong on a fine and a coarse sphere: facets, Mach bands, the
 # highlight Gouraud smears, and the silhouette that stays polygonal whatever the shading.
 "$lightlab" compare examples/lecture/08_shading_models.json --size 240x180 \
@@ -21,10 +24,11 @@ done
 # A highlight inside one large polygon: Gouraud (vertex lighting) misses it, Phong catches it.
 "$lightlab" compare examples/lecture/10_highlight_inside_a_polygon.json --size 240x180 \
   -o "$out/lecture/10_highlight_inside_a_polygon_compare.png"
-# Mach bands: the intensity along a scan line across the flat-shaded facets is a staircase.
+# Mach bands: the intensity along a scan line across the flat-shaded facets (one normal per
+# facet) is a staircase; Gouraud over the smooth vertex normals of the same tube, a polyline.
 "$lightlab" profile examples/lecture/09_mach_bands.json --row 120 \
   -o "$out/lecture/09_mach_bands_profile.png"
-"$lightlab" profile examples/lecture/09_mach_bands.json --row 120 --shading gouraud \
+"$lightlab" profile examples/lecture/09_mach_bands_gouraud.json --row 120 \
   -o "$out/lecture/09_mach_bands_profile_gouraud.png"
 "$lightlab" materials --cell 96 --columns 8 -o "$out/materials.png"
 "$lightlab" render -o "$out/default.png"
