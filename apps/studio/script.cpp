@@ -89,6 +89,7 @@ std::string scriptHelp() {
   space eye|world|object              positioning demo: where glLightfv(GL_POSITION) stands
   eye-angle DEGREES                   positioning demo: move the eye around the scene
   object-angle DEGREES                positioning demo: turn the object
+  look-at EX EY EZ CX CY CZ UX UY UZ  positioning demo: gluLookAt's eye, center and up
   tessellation N                      shading demo: slices of the sphere (stacks = N / 2)
   overlay wireframe|normals on|off    shading demo overlays
   scanline ROW                        shading demo: the row of the intensity plot
@@ -97,6 +98,9 @@ std::string scriptHelp() {
   save-scene FILE [N]                 view N's scene (default 0) as a scene file (lightlab render)
   save-code FILE [N]                  view N's scene as an OpenGL C program (lightlab code)
   print PATH                          print a parameter's value to stdout
+  echo WORDS...                       print the words to stdout (marks progress)
+  locate PATH|view:ID                 print where a parameter's widget or a view was drawn
+                                        in the last frame: PATH X Y W H (window pixels)
   reset                               the demo's defaults
   quit                                close the studio (exit status 0)
 )";

@@ -17,6 +17,7 @@
 #include "lightlab/scene/materials.h"
 #include "lightlab/scene/model_import.h"
 #include "lightlab/scene/scene_json.h"
+#include "overlay.h"
 #include "script.h"
 
 namespace lightlab::studio {
@@ -45,6 +46,24 @@ ShapeParams defaultParams(std::string_view shape) {
   return p;
 }
 
+// The shipped models: beside an installed binary (../share/lightlab/models), else the source
+// tree's data/models.
+std::vector<std::filesystem::path> shippedModels() {
+  static const std::vector<std::filesystem::path> models = [] {
+    std::vector<std::filesystem::path> out;
+    std::error_code ec;
+    std::filesystem::path dir = std::filesystem::read_symlink("/proc/self/exe", ec).parent_path() /
+                                "../share/lightlab/models";
+    if (ec || !std::filesystem::is_directory(dir, ec)) dir = LIGHTLAB_SHIPPED_MODELS_DIR;
+    for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+      if (e.path().extension() == ".obj") out.push_back(e.path());
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  }();
+  return models;
+}
+
 class LightsMaterialsDemo final : public Demo {
  public:
   LightsMaterialsDemo() { reset(); }
@@ -71,6 +90,10 @@ class LightsMaterialsDemo final : public Demo {
     scene_.lighting.lights[0].setEnabled(true);
     orbit_ = OrbitCamera{};
     orbit_.distance = 4.5f;
+    worldOrbit_ = OrbitCamera{};
+    worldOrbit_.yawDegrees = 70.0f;
+    worldOrbit_.pitchDegrees = 35.0f;
+    worldOrbit_.distance = 9.0f;
     setShape("teapot", defaultParams("teapot"));
     applyPreset(Face::FrontAndBack, "brass");
     updateCamera();
@@ -111,20 +134,35 @@ class LightsMaterialsDemo final : public Demo {
   void ui(DemoContext& ctx) override {
     if (dirty_) {
       view_.render(scene_, ctx.renderers);
+      renderWorld(ctx);
       dirty_ = false;
     }
     ImGui::BeginGroup();
     bool moved = false;
     showView(view_, "view", &orbit_, &moved);
     if (moved) updateCamera();
-    if (ctx.renderers.difference) {
-      ImGui::Text("CPU vs GPU: %s", describe(view_.comparison()).c_str());
+    if (ctx.renderers.difference) {  // wrapped to the picture's width: the panel stays put
+      ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + static_cast<float>(view_.width()));
+      ImGui::TextWrapped("CPU vs GPU: %s", describe(view_.comparison()).c_str());
+      ImGui::PopTextWrapPos();
     }
     modelControls(ctx);
-    // The calls as a program would make them (what "Copy calls" copies).
-    ImGui::BeginChild("code", ImVec2(static_cast<float>(view_.width()), 0), true,
-                      ImGuiWindowFlags_HorizontalScrollbar);
-    codeBlock(codegen::lightingCalls(scene_), "glLightfv");
+    ImGui::BeginChild("below", ImVec2(static_cast<float>(view_.width()), 0), false);
+    if (ImGui::BeginTabBar("below")) {
+      if (ImGui::BeginTabItem("World view")) {
+        worldPanel(ctx);
+        ImGui::EndTabItem();
+      }
+      if (ImGui::BeginTabItem("The calls in C")) {
+        // The calls as a program would make them (what "Copy calls" copies).
+        ImGui::BeginChild("code", ImVec2(static_cast<float>(view_.width()), 0), true,
+                          ImGuiWindowFlags_HorizontalScrollbar);
+        codeBlock(codegen::lightingCalls(scene_), "glLightfv");
+        ImGui::EndChild();
+        ImGui::EndTabItem();
+      }
+      ImGui::EndTabBar();
+    }
     ImGui::EndChild();
     ImGui::EndGroup();
     ImGui::SameLine();
@@ -134,6 +172,67 @@ class LightsMaterialsDemo final : public Demo {
   }
 
  private:
+  // The scene from outside (as the tutors' world-space view): the model, each light with its
+  // line to the origin, the eye (gluLookAt) and its frustum. Sized to the room under the
+  // controls; drag to orbit it.
+  void renderWorld(DemoContext& ctx) {
+    Camera observer = scene_.camera;
+    observer.farPlane = 200.0f;
+    worldOrbit_.apply(observer);
+    world_ = observed(scene_, observer);
+    world_.width = worldSize_.x;
+    world_.height = worldSize_.y;
+    Renderers r = ctx.renderers;
+    r.difference = false;  // the difference is the main view's
+    worldView_.render(world_, r);
+  }
+
+  void worldPanel(DemoContext& ctx) {
+    const float room = ImGui::GetContentRegionAvail().y - ImGui::GetTextLineHeightWithSpacing();
+    const int h = std::clamp(static_cast<int>(room), 120, 360);
+    const glm::ivec2 size(std::min(h * 2, view_.width() - 240), h);
+    if (size != worldSize_) {
+      worldSize_ = size;
+      renderWorld(ctx);
+    }
+    ImGui::BeginGroup();
+    bool moved = false;
+    const ShownView shown = showView(worldView_, "world", &worldOrbit_, &moved);
+    if (moved) renderWorld(ctx);
+    ImDrawList* list = ImGui::GetWindowDrawList();
+    list->PushClipRect(shown.origin,
+                       ImVec2(shown.origin.x + shown.size.x, shown.origin.y + shown.size.y), true);
+    const Projector p = projectorFor(world_, shown.origin, shown.size);
+    drawFrustum(list, p, scene_, 0.6f * orbit_.distance, IM_COL32(120, 200, 255, 255));
+    if (const auto e = p.toScreen(orbit_.eye())) {
+      list->AddText(ImVec2(e->x + 8, e->y), IM_COL32(120, 200, 255, 255), "eye");
+    }
+    const glm::mat4 worldFromEye = glm::inverse(scene_.camera.viewFromWorld);
+    const LightingState eye = eyeLighting(scene_);
+    for (std::size_t i = 0; i < eye.lights.size(); ++i) {
+      const Light& l = eye.lights[i];
+      if (!l.enabled()) continue;
+      const ImU32 c = IM_COL32(255, 220, 80, 255);
+      drawLightGizmo(list, p, scene_, i, glm::vec3(0.0f), c);
+      const glm::vec4 pw = worldFromEye * l.position();
+      if (pw.w != 0.0f) p.line(list, glm::vec3(pw) / pw.w, glm::vec3(0.0f), c, 1.0f);
+      const glm::vec3 label =
+          pw.w != 0.0f ? glm::vec3(pw) / pw.w : 2.5f * glm::normalize(glm::vec3(pw));
+      if (const auto s = p.toScreen(label)) {
+        list->AddText(ImVec2(s->x + 10, s->y + 6), c, fmt::format("GL_LIGHT{}", i).c_str());
+      }
+    }
+    list->PopClipRect();
+    ImGui::EndGroup();
+    ImGui::SameLine();
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextDisabled(
+        "The scene from outside: each light on (yellow; a cone for a spot, an arrow for w = 0) "
+        "with its line to the origin, and the eye gluLookAt puts the camera at (blue, with its "
+        "frustum). Drag to orbit, the wheel zooms.");
+    ImGui::PopTextWrapPos();
+  }
+
   void updateCamera() {
     orbit_.apply(scene_.camera);
     dirty_ = true;
@@ -219,9 +318,24 @@ class LightsMaterialsDemo final : public Demo {
 
   void modelControls(DemoContext& ctx) {
     ImGui::SetNextItemWidth(140);
-    if (ImGui::BeginCombo("model", shape_.empty() ? "(file)" : shape_.c_str())) {
+    const std::string shown = !shape_.empty() ? shape_
+                              : modelPath_.empty()
+                                  ? "(file)"
+                                  : std::filesystem::path(modelPath_).stem().string();
+    if (ImGui::BeginCombo("model", shown.c_str())) {
       for (const char* s : kShapes) {
         if (ImGui::Selectable(s, shape_ == s)) setShape(s, defaultParams(s));
+      }
+      // The models lightlab ships (data/models: generated by scripts/make-models.py).
+      for (const std::filesystem::path& m : shippedModels()) {
+        const std::string name = m.stem().string();
+        if (ImGui::Selectable(name.c_str(), modelPath_ == m.string())) {
+          try {
+            loadModel(m.string());
+          } catch (const std::exception& e) {
+            ctx.say(e.what(), true);
+          }
+        }
       }
       ImGui::EndCombo();
     }
@@ -239,7 +353,7 @@ class LightsMaterialsDemo final : public Demo {
       }
     }
     ImGui::SetNextItemWidth(200);
-    if (ImGui::BeginCombo("preset", "choose a material...")) {
+    if (ImGui::BeginCombo("preset", presetShown().c_str())) {
       for (const MaterialPreset& p : materialPresets()) {
         if (ImGui::Selectable(p.name.c_str())) {
           applyPreset(editBack_ ? Face::Back : Face::FrontAndBack, p.name);
@@ -273,6 +387,15 @@ class LightsMaterialsDemo final : public Demo {
     }
     for (const std::string& s : codegen::substitutions(scene_))
       ImGui::TextDisabled("%s", s.c_str());
+  }
+
+  // The preset the edited face's material is (after a pick, or typed in to the same numbers).
+  std::string presetShown() const {
+    const Material& m = editBack_ ? scene_.objects[0].back : scene_.objects[0].front;
+    for (const MaterialPreset& p : materialPresets()) {
+      if (p.material == m) return p.name;
+    }
+    return "(own numbers): choose a preset...";
   }
 
   bool panel(DemoContext& ctx) {
@@ -327,9 +450,10 @@ class LightsMaterialsDemo final : public Demo {
     return changed;
   }
 
-  Scene scene_;
-  View view_;
-  OrbitCamera orbit_;
+  Scene scene_, world_;
+  View view_, worldView_;
+  OrbitCamera orbit_, worldOrbit_;
+  glm::ivec2 worldSize_{240, 180};
   std::string shape_, modelPath_;
   char modelFile_[512] = "";
   char savePath_[512] = "studio-scene.json";
