@@ -1,12 +1,13 @@
 #include "lightlab/image/png.h"
 
+#include "lightlab/image/output_file.h"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cerrno>
 #include <climits>
 #include <cstring>
@@ -56,64 +57,6 @@ class Fd {
  private:
   int fd_;
 };
-
-// Writes all of bytes to fd, resuming after short writes and EINTR; returns 0 or the errno.
-int writeAll(int fd, const unsigned char* bytes, std::size_t size) {
-  while (size > 0) {
-    const ssize_t n = ::write(fd, bytes, size);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      return errno;
-    }
-    bytes += n;
-    size -= static_cast<std::size_t>(n);
-  }
-  return 0;
-}
-
-// Makes a rename in dir durable. Best effort: the rename itself has already succeeded, and some
-// file systems refuse fsync on directories.
-void syncDirectory(const std::filesystem::path& dir) {
-  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
-  }
-}
-
-// Writes bytes to path through a temporary file in the same directory and rename(2), which
-// replaces the target atomically on POSIX file systems.
-void writeFileAtomically(const char* function, const std::filesystem::path& path,
-                         const std::vector<unsigned char>& bytes) {
-  if (!path.has_filename()) fail(function, path, "the path names no file");
-  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
-
-  // pid keeps processes apart, the counter keeps threads of one process apart; O_EXCL makes sure
-  // we never write into someone else's temporary file.
-  static std::atomic<unsigned> counter{0};
-  std::filesystem::path tmp;
-  int fd = -1;
-  for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
-    tmp = dir / fmt::format(".{}.tmp-{}-{}", path.filename().string(), ::getpid(), counter++);
-    fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd < 0 && errno != EEXIST) break;
-  }
-  if (fd < 0) {
-    fail(function, path, fmt::format("cannot create '{}': {}", tmp.string(), errnoText(errno)));
-  }
-
-  Fd file(fd);
-  auto failRemoving = [&](const char* step, int error) {
-    if (file.get() >= 0) file.closeChecked();
-    ::unlink(tmp.c_str());
-    fail(function, path, fmt::format("{} failed: {}", step, errnoText(error)));
-  };
-  if (const int e = writeAll(file.get(), bytes.data(), bytes.size())) failRemoving("write", e);
-  if (::fsync(file.get()) != 0) failRemoving("fsync", errno);
-  if (const int e = file.closeChecked()) failRemoving("close", e);
-  if (::rename(tmp.c_str(), path.c_str()) != 0) failRemoving("rename", errno);
-  syncDirectory(dir);
-}
 
 std::vector<unsigned char> readFile(const char* function, const std::filesystem::path& path) {
   Fd file(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
@@ -168,13 +111,7 @@ void writePng(const Image& image, const std::filesystem::path& path) {
   } catch (const std::runtime_error& e) {
     fail("writePng", path, e.what());
   }
-  writeFileAtomically("writePng", path, bytes);
-}
-
-void writeFileAtomically(const std::filesystem::path& path, std::string_view bytes) {
-  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
-  writeFileAtomically("writeFileAtomically", path,
-                      std::vector<unsigned char>(data, data + bytes.size()));
+  writeFileAtomically(path, bytes, "writePng");
 }
 
 Image readPng(const std::filesystem::path& path) {

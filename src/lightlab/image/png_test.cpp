@@ -124,14 +124,14 @@ TEST_F(Png, MissingDirectoryThrowsAndCreatesNothing) {
   EXPECT_TRUE(filesIn(dir_).empty());
 }
 
-TEST_F(Png, FailedRenameRemovesTheTemporaryAndKeepsTheTarget) {
-  // A directory in the way: the temporary is written and synced, then rename(2) fails.
+TEST_F(Png, ADirectoryInTheWayIsRefusedAndKept) {
+  // Refused before anything is written: no temporary, the directory and its files untouched.
   const fs::path path = dir_ / "taken.png";
   fs::create_directory(path);
   writeText(path / "keep", "kept");
   const std::string message = runtimeError([&] { writePng(Image(2, 2), path); });
   EXPECT_THAT(message, HasSubstr(path.string()));
-  EXPECT_THAT(message, HasSubstr("rename"));
+  EXPECT_THAT(message, HasSubstr("is a directory"));
   EXPECT_EQ(filesIn(dir_), std::vector<std::string>{"taken.png"});
   EXPECT_TRUE(fs::is_directory(path));
   EXPECT_EQ(filesIn(path), std::vector<std::string>{"keep"});
