@@ -7,6 +7,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${default_state_j
 configure_file(default_state.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_state.h @ONLY)
 
 add_executable(lightlab main.cpp shade_command.cpp shade_report.cpp scene_source.cpp sheet.cpp
+                        options.cpp output.cpp
                         render_command.cpp compare_command.cpp materials_command.cpp
                         info_command.cpp profile_command.cpp code_command.cpp)
 target_include_directories(lightlab PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}

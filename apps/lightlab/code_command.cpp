@@ -4,14 +4,13 @@
 // stderr and in the code.
 #include <cstdio>
 #include <memory>
-#include <stdexcept>
 #include <string>
 
 #include <fmt/format.h>
 
 #include "command.h"
 #include "lightlab/codegen/codegen.h"
-#include "lightlab/image/png.h"
+#include "output.h"
 #include "scene_source.h"
 
 namespace lightlab::cli {
@@ -23,7 +22,7 @@ Command addCodeCommand(CLI::App& parent);
 Command addCodeCommand(CLI::App& parent) {
   struct Options {
     SceneOptions scene;
-    std::string output = "-";
+    OutputOptions output;
     bool callsOnly = false;
     bool allParameters = false;
     bool exactMatrices = false;
@@ -34,8 +33,7 @@ Command addCodeCommand(CLI::App& parent) {
       "Write the OpenGL 1.x C code of a scene: an OSMesa program that draws it, or only "
       "its lighting calls");
   addSceneOptions(*app, o->scene, /*withShading=*/true, DrawOptions::None);
-  app->add_option("-o,--output", o->output, "Output C file, written atomically; - is stdout")
-      ->capture_default_str();
+  addOutputOptions(*app, o->output, OutputKind::Text, "-");
   app->add_flag("--calls-only", o->callsOnly,
                 "Only the lighting calls (glLightModel, glLightfv, glMaterialfv, ...), as the "
                 "studio shows them, not a whole program");
@@ -51,6 +49,7 @@ Command addCodeCommand(CLI::App& parent) {
       "  lightlab code scene.json --calls-only --set shading=flat");
   return {app, [o] {
             const Scene scene = loadCliScene(o->scene);
+            checkOutput(o->output, sceneInputs(o->scene, scene));
             codegen::ProgramOptions options;
             options.calls.allParameters = o->allParameters;
             options.calls.glu = !o->exactMatrices;
@@ -59,13 +58,7 @@ Command addCodeCommand(CLI::App& parent) {
             for (const std::string& note : codegen::substitutions(scene)) {
               fmt::print(stderr, "lightlab: note: {}\n", note);
             }
-            if (o->output == "-") {
-              if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size()) {
-                throw std::runtime_error("cannot write to standard output");
-              }
-            } else {
-              writeFileAtomically(o->output, text);
-            }
+            writeOutput(o->output, text);
             return kExitOk;
           }};
 }

@@ -1,22 +1,44 @@
 // `lightlab compare [scene.json] -o out.png`: the lecture's comparison of shading models — the
 // same scene under flat, interpolated, Gouraud and Phong shading side by side, labelled; with
 // --coarse-set, a second row renders a coarser tessellation of the same scene.
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "command.h"
 #include "lightlab/fixed/names.h"
-#include "lightlab/image/png.h"
+#include "lightlab/scene/input_error.h"
+#include "output.h"
 #include "scene_source.h"
 #include "sheet.h"
 
 namespace lightlab::cli {
+namespace {
+
+// The scene of one panel. An error in a --coarse-set override (which the loader reports as
+// "--set KEY=VALUE", the row's overrides being --set's) is reported as the --coarse-set it is.
+Scene loadPanel(const SceneOptions& so, const std::vector<std::string>& coarse) {
+  try {
+    return loadCliScene(so);
+  } catch (const InputError& e) {
+    for (const std::string& c : coarse) {
+      if (e.file() == "--set " + c) {
+        throw InputError("--coarse-set " + c, e.line(), e.column(), e.message());
+      }
+    }
+    throw;
+  }
+}
+
+}  // namespace
 
 Command addCompareCommand(CLI::App& parent) {
   struct Options {
     SceneOptions scene;
-    std::string output = "compare.png";
+    OutputOptions output;
     std::vector<std::string> coarse;
     std::string fineLabel = "fine";
     std::string coarseLabel = "coarse";
@@ -26,8 +48,7 @@ Command addCompareCommand(CLI::App& parent) {
       "compare",
       "Render one labelled panel per shading model (flat, interpolated, Gouraud, Phong)");
   addSceneOptions(*app, o->scene, /*withShading=*/false);
-  app->add_option("-o,--output", o->output, "Output PNG, written atomically")
-      ->capture_default_str();
+  addOutputOptions(*app, o->output, OutputKind::Image, "compare.png");
   app->add_option("--coarse-set", o->coarse,
                   "Overrides for a second, coarse row (e.g. --coarse-set "
                   "objects[0].params.slices=10); repeatable. Without it: one row")
@@ -38,22 +59,46 @@ Command addCompareCommand(CLI::App& parent) {
   app->add_option("--coarse-label", o->coarseLabel, "Caption suffix of the coarse row")
       ->capture_default_str();
   return {app, [o] {
-            std::vector<Panel> panels;
             const bool twoRows = !o->coarse.empty();
-            for (int rowIndex = 0; rowIndex < (twoRows ? 2 : 1); ++rowIndex) {
+            const int rows = twoRows ? 2 : 1, columns = int(kShadingNames.size());
+            // Each row's scene loaded (a panel differs from its row's only in the shading) and
+            // the sheet's size checked before anything renders.
+            std::vector<Scene> rowScenes;
+            std::vector<std::filesystem::path> inputs;
+            for (int rowIndex = 0; rowIndex < rows; ++rowIndex) {
+              SceneOptions so = o->scene;
+              if (rowIndex == 1)
+                so.overrides.insert(so.overrides.end(), o->coarse.begin(), o->coarse.end());
+              rowScenes.push_back(loadPanel(so, o->coarse));
+              const auto in = sceneInputs(so, rowScenes.back());
+              inputs.insert(inputs.end(), in.begin(), in.end());
+            }
+            const Scene& first = rowScenes.front();
+            const SheetSize sheet =
+                sheetSize(first.width, first.height, rows * columns, columns, /*title=*/true);
+            if (sheet.width > Image::kMaxSize || sheet.height > Image::kMaxSize) {
+              const SheetSize most = largestPanel(rows * columns, columns, /*title=*/true);
+              throw InputError(
+                  "--size", 0, 0,
+                  fmt::format("panels of {}x{} make a {}x{} sheet ({} per row, {} row{}), over the "
+                              "largest picture, {}x{}: the panel size must be at most {}x{}",
+                              first.width, first.height, sheet.width, sheet.height, columns, rows,
+                              rows == 1 ? "" : "s", Image::kMaxSize, Image::kMaxSize, most.width,
+                              most.height));
+            }
+            checkOutput(o->output, inputs);
+            std::vector<Panel> panels;
+            for (int rowIndex = 0; rowIndex < rows; ++rowIndex) {
               for (const EnumName<Shading>& m : kShadingNames) {
-                SceneOptions so = o->scene;
-                so.shading = m.name;
-                if (rowIndex == 1)
-                  so.overrides.insert(so.overrides.end(), o->coarse.begin(), o->coarse.end());
-                const Scene s = loadCliScene(so);
+                Scene s = rowScenes[std::size_t(rowIndex)];
+                s.shading = m.value;
                 std::string caption(m.display);
                 if (twoRows) caption += ", " + (rowIndex == 0 ? o->fineLabel : o->coarseLabel);
-                panels.push_back({renderCliScene(s, so), caption});
+                panels.push_back({renderCliScene(s, o->scene), caption});
               }
             }
-            writePng(makeSheet(panels, 4, "Shading models: flat, interpolated, Gouraud, Phong"),
-                     o->output);
+            writeOutput(o->output, makeSheet(panels, columns,
+                                             "Shading models: flat, interpolated, Gouraud, Phong"));
             return kExitOk;
           }};
 }

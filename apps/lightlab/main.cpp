@@ -1,6 +1,7 @@
 // lightlab's entry point: builds the CLI11 app, lets each subcommand register (command.h), runs
 // the chosen one, and maps the outcome to the exit status: 0 ok, 1 failure, 2 bad usage or bad
 // input. Every error goes to stderr as "lightlab: message" (file:line:column first for input).
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <stdexcept>
@@ -12,6 +13,7 @@
 
 #include "command.h"
 #include "lightlab/scene/input_error.h"
+#include "options.h"
 
 int main(int argc, char** argv) {
   using namespace lightlab::cli;
@@ -39,6 +41,23 @@ int main(int argc, char** argv) {
                                       addCompareCommand(app), addMaterialsCommand(app),
                                       addInfoCommand(app),    addProfileCommand(app),
                                       addCodeCommand(app)};
+  // The first word that is not an option names the command: an unknown one is a typo to point
+  // out, not a missing command.
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word.starts_with("-")) continue;
+    std::vector<std::string> names;
+    for (const Command& c : commands) names.push_back(c.app->get_name());
+    if (std::find(names.begin(), names.end(), word) != names.end()) break;
+    const std::string close = closestChoice(word, names);
+    std::string list;
+    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+    fmt::print(stderr, "lightlab: unknown command \"{}\" ({})\nRun 'lightlab --help' for usage.\n",
+               word,
+               close.empty() ? "expected one of " + list
+                             : fmt::format("did you mean \"{}\"? The commands: {}", close, list));
+    return kExitBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

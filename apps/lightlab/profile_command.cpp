@@ -10,9 +10,10 @@
 #include <fmt/format.h>
 
 #include "command.h"
-#include "lightlab/image/png.h"
 #include "lightlab/image/text.h"
 #include "lightlab/scene/input_error.h"
+#include "options.h"
+#include "output.h"
 #include "scene_source.h"
 
 namespace lightlab::cli {
@@ -35,36 +36,39 @@ void line(Image& img, int x0, int y0, int x1, int y1, glm::u8vec4 c) {
 Command addProfileCommand(CLI::App& parent) {
   struct Options {
     SceneOptions scene;
-    std::string output = "profile.png";
+    OutputOptions output;
     int row = -1;
   };
   auto o = std::make_shared<Options>();
   CLI::App* app = parent.add_subcommand(
       "profile", "Render a scene and plot the intensity along one image row (Mach bands)");
   addSceneOptions(*app, o->scene);
-  app->add_option("-o,--output", o->output, "Output PNG, written atomically")
-      ->capture_default_str();
-  app->add_option("--row", o->row, "Image row to plot, from the top (default: the middle)");
+  addOutputOptions(*app, o->output, OutputKind::Image, "profile.png");
+  app->add_option("--row", o->row, "Image row to plot, from the top (default: the middle)")
+      ->check(integerIn(0, Image::kMaxSize - 1));
   return {app, [o] {
-            const Scene s = loadCliScene(o->scene);
-            const Image img = renderCliScene(s, o->scene);
-            const int row = o->row < 0 ? img.height() / 2 : o->row;
-            if (row >= img.height()) {
-              throw InputError("--row", 0, 0,
-                               fmt::format("row {} is outside the image: expected [0, {}]", row,
-                                           img.height() - 1));
-            }
             const int plotHeight = 160, margin = 24;
-            Image out(img.width(), img.height() + plotHeight + margin, {255, 255, 255, 255});
-            for (int y = 0; y < img.height(); ++y) {
-              for (int x = 0; x < img.width(); ++x) {
-                glm::u8vec4 c = img.at(x, y);
-                for (int k = 0; k < 3; ++k)
-                  c[k] = std::uint8_t((c[k] * c.a + 255 * (255 - c.a)) / 255);
-                c.a = 255;
-                out.at(x, y) = c;
-              }
+            const Scene s = loadCliScene(o->scene);
+            // Everything the picture needs checked before it is rendered.
+            if (s.height > Image::kMaxSize - plotHeight - margin) {
+              throw InputError(
+                  "--size", 0, 0,
+                  fmt::format("the image's height {} leaves no room for the plot: the picture "
+                              "with it must fit in {} rows, so the height must be in [1, {}]",
+                              s.height, Image::kMaxSize, Image::kMaxSize - plotHeight - margin));
             }
+            const int row = o->row < 0 ? s.height / 2 : o->row;
+            if (row >= s.height) {
+              throw InputError(
+                  "--row", 0, 0,
+                  fmt::format("row {} is outside the image: expected [0, {}]", row, s.height - 1));
+            }
+            checkOutput(o->output, sceneInputs(o->scene, s));
+            const Image img = renderCliScene(s, o->scene);
+            // The picture as rendered (its alpha too: the output drops it unless --alpha), the
+            // plot under it on white.
+            Image out(img.width(), img.height() + plotHeight + margin, {255, 255, 255, 255});
+            std::copy(img.pixels().begin(), img.pixels().end(), out.pixels().begin());
             // Mark the row, and plot luminance (Rec. 601 weights) of each pixel along it.
             for (int x = 0; x < img.width(); x += 2) out.at(x, row) = {255, 0, 0, 255};
             const int top = img.height() + margin, bottom = top + plotHeight - 1;
@@ -80,7 +84,7 @@ Command addProfileCommand(CLI::App& parent) {
             }
             drawText(out, 4, img.height() + 4, fmt::format("intensity along row {}", row), 14.0f,
                      {0, 0, 0, 255});
-            writePng(out, o->output);
+            writeOutput(o->output, out);
             return kExitOk;
           }};
 }

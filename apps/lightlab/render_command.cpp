@@ -12,7 +12,8 @@
 #include "command.h"
 #include "lightlab/gpu/context.h"
 #include "lightlab/gpu/renderer.h"
-#include "lightlab/image/png.h"
+#include "lightlab/scene/input_error.h"
+#include "output.h"
 #include "scene_source.h"
 
 namespace lightlab::cli {
@@ -20,15 +21,14 @@ namespace lightlab::cli {
 Command addRenderCommand(CLI::App& parent) {
   struct Options {
     SceneOptions scene;
-    std::string output = "lightlab.png";
+    OutputOptions output;
     bool json = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* app = parent.add_subcommand(
-      "render", "Render a scene (or the built-in default scene) to a PNG image");
+      "render", "Render a scene (or the built-in default scene) to a picture (PNG, JPEG, ...)");
   addSceneOptions(*app, o->scene, /*withShading=*/true, DrawOptions::CpuAndGpu);
-  app->add_option("-o,--output", o->output, "Output PNG, written atomically")
-      ->capture_default_str();
+  addOutputOptions(*app, o->output, OutputKind::Image, "lightlab.png");
   app->add_flag(
       "--json", o->json,
       "Print statistics as JSON on stdout (time, triangles in, drawn and skipped, pixels); no "
@@ -38,9 +38,17 @@ Command addRenderCommand(CLI::App& parent) {
       "  lightlab render -o default.png\n"
       "  lightlab render examples/scenes/default.json --shading phong --size 800x600 -o p.png\n"
       "  lightlab render scene.json --set camera.fovy_degrees=30 --set shading=flat\n"
-      "  lightlab render scene.json --renderer gpu -o gpu.png");
+      "  lightlab render scene.json --renderer gpu -o gpu.png\n"
+      "  lightlab render scene.json --alpha -o figure.png   (transparent where nothing is drawn)\n"
+      "  lightlab render scene.json -o - | display -        (PNG on standard output)");
   return {app, [o] {
+            if (o->json && o->output.path == "-") {
+              throw InputError("--json", 0, 0,
+                               "--json and --output - both write to standard output: write the "
+                               "picture to a file");
+            }
             const Scene scene = loadCliScene(o->scene);
+            checkOutput(o->output, sceneInputs(o->scene, scene));
             raster::RenderStats stats;
             const bool gpu = o->scene.renderer == "gpu";
             std::unique_ptr<gpu::HeadlessContext> context;
@@ -65,12 +73,12 @@ Command addRenderCommand(CLI::App& parent) {
             const double ms =
                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                     .count();
-            writePng(image, o->output);
+            writeOutput(o->output, image);
             if (o->json) {
               const int threads = o->scene.threads > 0
                                       ? o->scene.threads
                                       : int(std::max(1u, std::thread::hardware_concurrency()));
-              nlohmann::json j = {{"output", o->output},
+              nlohmann::json j = {{"output", o->output.path},
                                   {"renderer", o->scene.renderer},
                                   {"width", image.width()},
                                   {"height", image.height()},

@@ -2,7 +2,10 @@
 
 #include <unistd.h>
 
+#include <chrono>
+#include <cstdint>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 #include <string_view>
 
@@ -11,6 +14,7 @@
 #include "lightlab/fixed/names.h"
 #include "lightlab/scene/input_error.h"
 #include "lightlab/scene/scene_json.h"
+#include "options.h"
 
 namespace lightlab::cli {
 
@@ -25,44 +29,37 @@ void addSceneOptions(CLI::App& app, SceneOptions& o, bool withShading, DrawOptio
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);  // one KEY=VALUE per --set: never swallow the scene file
   app.add_option("--size", o.size, "Image size in pixels, e.g. 800x600 (each in [1, 16384])")
-      ->type_name("WxH");
+      ->type_name("WxH")
+      ->check(imageSize());
   if (withShading) {
-    app.add_option("--shading", o.shading, "Shading model")
-        ->check(CLI::IsMember(namesOf(kShadingNames)));
+    app.add_option("--shading", o.shading, "Shading model (any case)")
+        ->transform(choiceOf(namesOf(kShadingNames), "a shading model"));
   }
   app.add_option("--variant", o.variant,
                  "Lighting equation: opengl (GL 2.1, half vector) or textbook (the lecture's "
                  "reflection vector and attenuation min(..., 1))")
-      ->check(CLI::IsMember({"opengl", "textbook"}));
+      ->transform(choiceOf({"opengl", "textbook"}, "a lighting variant"));
   if (draw == DrawOptions::None) return;
   app.add_option("--threads", o.threads, "Render threads (0 = every core)")
-      ->check(CLI::Range(0, 1024));
+      ->check(integerIn(0, 1024));
   if (draw == DrawOptions::CpuAndGpu) {
     app.add_option("--renderer", o.renderer,
                    "Renderer: cpu (the software rasterizer) or gpu (OpenGL 3.3 core in a "
                    "headless EGL context, e.g. Mesa's llvmpipe; exit status 1 when no context "
                    "can be made)")
-        ->check(CLI::IsMember({"cpu", "gpu"}));
+        ->transform(choiceOf({"cpu", "gpu"}, "a renderer"));
   }
 }
 
 Scene loadCliScene(const SceneOptions& o) {
   std::vector<std::string> overrides;
   if (!o.size.empty()) {
-    // WIDTHxHEIGHT, each 1 to 5 digits (the loader then checks [1, 16384]).
-    const std::size_t x = o.size.find_first_of("xX");
-    auto digits = [](std::string_view v) {
-      return !v.empty() && v.size() <= 5 &&
-             v.find_first_not_of("0123456789") == std::string_view::npos;
-    };
-    const std::string_view all(o.size);
-    if (x == std::string::npos || !digits(all.substr(0, x)) || !digits(all.substr(x + 1))) {
-      throw InputError(
-          "--size", 0, 0,
-          fmt::format("\"{}\" is not a size: expected WIDTHxHEIGHT, e.g. 800x600", o.size));
-    }
-    overrides.push_back("width=" + o.size.substr(0, x));
-    overrides.push_back("height=" + o.size.substr(x + 1));
+    // --size's validator has checked it already; this keeps the function whole on its own.
+    std::string why;
+    const auto size = parseSize(o.size, &why);
+    if (!size) throw InputError("--size", 0, 0, why);
+    overrides.push_back(fmt::format("width={}", size->first));
+    overrides.push_back(fmt::format("height={}", size->second));
   }
   if (!o.shading.empty()) overrides.push_back("shading=\"" + o.shading + "\"");
   if (!o.variant.empty()) overrides.push_back("variant=\"" + o.variant + "\"");
@@ -70,16 +67,43 @@ Scene loadCliScene(const SceneOptions& o) {
   return o.file.empty() ? loadDefaultScene(overrides) : loadSceneFile(o.file, overrides);
 }
 
+namespace {
+
+// The progress line on a terminal: "rendering  42%", redrawn in place (\r) at most ten times a
+// second and only forward (the renderer reports each flush's tiles, from 0 again when a frame
+// takes several, and its worker threads' reports may arrive out of order); none for renders
+// under 0.1 s; cleared once, when the render is over.
+class ProgressLine {
+ public:
+  ~ProgressLine() {
+    if (shown_ >= 0) std::fprintf(stderr, "\r              \r");
+  }
+  void update(int done, int total) {
+    const int percent = total > 0 ? int(std::int64_t(done) * 100 / total) : 0;
+    if (percent <= shown_ || percent >= 100) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_ < std::chrono::milliseconds(100)) return;
+    last_ = now;
+    shown_ = percent;
+    std::fprintf(stderr, "\rrendering %3d%%", percent);
+  }
+
+ private:
+  int shown_ = -1;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
+
 Image renderCliScene(const Scene& scene, const SceneOptions& o, raster::RenderStats* stats,
                      bool quiet) {
   raster::RenderOptions options;
   options.threads = o.threads;
   const bool tty = !quiet && isatty(STDERR_FILENO) != 0;
+  std::optional<ProgressLine> line;
   if (tty && std::size_t(scene.width) * std::size_t(scene.height) >= 512u * 512u) {
-    options.progress = [](int done, int total) {
-      std::fprintf(stderr, "\rrendering %3d%%", done * 100 / total);
-      if (done == total) std::fprintf(stderr, "\r              \r");
-    };
+    line.emplace();
+    options.progress = [&line](int done, int total) { line->update(done, total); };
   }
   return raster::render(scene, options, stats);
 }

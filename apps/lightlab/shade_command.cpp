@@ -14,6 +14,7 @@
 #include "command.h"
 #include "default_state.h"
 #include "lightlab/scene/lighting_json.h"
+#include "options.h"
 #include "shade_report.h"
 
 namespace lightlab::cli {
@@ -112,7 +113,7 @@ Command addShadeCommand(CLI::App& parent) {
   cmd->add_option("--variant", o->variant,
                   "Lighting equation, overriding the file's \"variant\": opengl (GL 2.1, Blinn "
                   "half vector, N.H) or textbook (reflection vector R.V, attenuation at most 1)")
-      ->check(CLI::IsMember(variants));
+      ->transform(choiceOf(variants, "a lighting variant"));
   CLI::Option* point =
       cmd->add_option("--point", o->point,
                       "Shade only this eye-space point instead of the file's points (needs "

@@ -120,7 +120,8 @@ TEST_F(Drawing, ErrorsNameThePlaceAndLeaveNoFile) {
   const Case cases[] = {
       {{"render", "quad.json", "--size", "12"},
        2,
-       "lightlab: --size: \"12\" is not a size: expected WIDTHxHEIGHT, e.g. 800x600\n"},
+       "lightlab: --size: \"12\" is not a size: expected WIDTHxHEIGHT, e.g. 800x600\nRun "
+       "'lightlab render --help' for usage.\n"},
       {{"render", "bad_scene_key.json"},
        2,
        "lightlab: bad_scene_key.json:2:3: unknown key \"widht\" at the top level (did you mean "
@@ -152,10 +153,10 @@ TEST_F(Drawing, ErrorsNameThePlaceAndLeaveNoFile) {
     EXPECT_EQ(r.err, c.message);
     EXPECT_FALSE(fs::exists(out("x.png"))) << "no output on error";
   }
-  // An unwritable output: exit 1, nothing left behind.
+  // An output in a directory that does not exist: refused before rendering, nothing left behind.
   const Outcome r = lightlab({"render", "quad.json", "-o", out("missing/dir/x.png")});
-  EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find("cannot create"), std::string::npos) << r.err;
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("No such file or directory"), std::string::npos) << r.err;
   EXPECT_TRUE(fs::is_empty(dir_));
 }
 
