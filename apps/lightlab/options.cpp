@@ -88,7 +88,7 @@ CLI::Validator integerIn(long lo, long hi) {
         }
         return {};
       },
-      fmt::format("INT in [{} - {}]", lo, hi));
+      fmt::format("[{}, {}]", lo, hi));
 }
 
 std::optional<std::pair<int, int>> parseSize(std::string_view text, std::string* why) {

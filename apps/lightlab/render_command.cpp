@@ -39,8 +39,8 @@ Command addRenderCommand(CLI::App& parent) {
       "  lightlab render examples/scenes/default.json --shading phong --size 800x600 -o p.png\n"
       "  lightlab render scene.json --set camera.fovy_degrees=30 --set shading=flat\n"
       "  lightlab render scene.json --renderer gpu -o gpu.png\n"
-      "  lightlab render scene.json --alpha -o figure.png   (transparent where nothing is drawn)\n"
-      "  lightlab render scene.json -o - | display -        (PNG on standard output)");
+      "  lightlab render scene.json --alpha --set 'clear_color=[0,0,0,0]' -o figure.png\n"
+      "  lightlab render scene.json -o - | display -   (PNG on standard output)");
   return {app, [o] {
             if (o->json && o->output.path == "-") {
               throw InputError("--json", 0, 0,

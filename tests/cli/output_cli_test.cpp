@@ -258,6 +258,14 @@ TEST_F(Output, DashIsStandardOutputForEveryCommand) {
     EXPECT_TRUE(isPng(r.out)) << args[0] << ": " << r.out.size() << " bytes on stdout";
     EXPECT_GT(decode(r.out).width, 0) << args[0];
   }
+  // Standard output's names in /proc are streams too: written into, not replaced. (Not
+  // /dev/stdout: a regression would replace that symlink for the whole system; a file can never
+  // replace /dev/fd/1, whose directory is /proc's.)
+  for (const char* name : {"/dev/fd/1", "/proc/self/fd/1"}) {
+    const Outcome r = run({"render", kQuad, "-o", name});
+    ASSERT_EQ(r.status, 0) << name << ": " << r.err;
+    EXPECT_TRUE(isPng(r.out)) << name;
+  }
   const Outcome code = run({"code", kQuad, "-o", "-"});
   ASSERT_EQ(code.status, 0) << code.err;
   EXPECT_NE(code.out.find("#include <GL/gl.h>"), std::string::npos);

@@ -239,62 +239,69 @@ void writeIntoStream(const char* function, const fs::path& path, const fs::path&
 
 OutputTarget inspectOutput(const fs::path& path) {
   OutputTarget t;
+  t.target = path;
   if (path.empty()) {
     t.problem = "the path is empty";
     return t;
   }
-  // Follow symlinks at the end of the path (those inside it the kernel follows itself); 40 is
-  // Linux's own limit (ELOOP).
-  fs::path p = path;
+  // What the kernel finds at the end of every link, /proc's (/dev/stdout, /dev/fd/N) included.
   struct stat st {};
-  int hops = 0;
-  for (;; ++hops) {
-    if (hops > 40) {
-      t.problem = errnoText(ELOOP);
+  const bool exists = ::stat(path.c_str(), &st) == 0;
+  if (!exists && errno != ENOENT) {
+    t.problem = errnoText(errno);  // ELOOP, ENOTDIR, EACCES, ...
+    return t;
+  }
+  if (exists) {
+    if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode)) {
+      t.kind = OutputTarget::Kind::Stream;  // opened by the path given: the kernel follows it
       return t;
     }
-    if (::lstat(p.c_str(), &st) != 0) {
-      if (errno != ENOENT) {
-        t.problem = errnoText(errno);
-        return t;
-      }
-      t.target = p;
-      const fs::path dir = directoryOf(p);
-      struct stat ds {};
-      const bool found = ::stat(dir.c_str(), &ds) == 0;
-      if (!found || !S_ISDIR(ds.st_mode)) {
-        const int e = found ? ENOTDIR : errno;
-        t.problem =
-            fmt::format("cannot be created: directory '{}': {}", dir.string(), errnoText(e));
-        return t;
-      }
-      t.kind = OutputTarget::Kind::Absent;
-      return t;
+    if (S_ISDIR(st.st_mode)) {
+      t.problem = "is a directory";
+    } else if (S_ISSOCK(st.st_mode)) {
+      t.problem = "is a socket";
+    } else if (S_ISBLK(st.st_mode)) {
+      t.problem = "is a block device";
+    } else if (!S_ISREG(st.st_mode)) {
+      t.problem = "is not a regular file";
     }
-    if (!S_ISLNK(st.st_mode)) break;
+    if (!t.problem.empty()) return t;
+  }
+  // A file to create or replace: its name, with every symlink at the end of the path followed
+  // (those inside it the kernel follows itself), is where the new file is linked in.
+  fs::path p = path;
+  struct stat ls {};
+  for (int hops = 0; ::lstat(p.c_str(), &ls) == 0 && S_ISLNK(ls.st_mode); ++hops) {
     char buffer[PATH_MAX];
     const ssize_t n = ::readlink(p.c_str(), buffer, sizeof buffer);
-    if (n < 0 || std::size_t(n) >= sizeof buffer) {
-      t.problem = "cannot read the symbolic link '" + p.string() + "'";
+    if (hops >= 40 || n < 0 || std::size_t(n) >= sizeof buffer) {
+      t.problem =
+          hops >= 40 ? errnoText(ELOOP) : "cannot read the symbolic link '" + p.string() + "'";
       return t;
     }
     const fs::path link(std::string(buffer, std::size_t(n)));
     p = link.is_absolute() ? link : p.parent_path() / link;
   }
   t.target = p;
-  if (S_ISREG(st.st_mode)) {
+  if (exists) {
+    // The name found must be the file the kernel found (not so behind /proc's links to a
+    // deleted file or a pipe, or when the links change meanwhile).
+    if (::lstat(p.c_str(), &ls) != 0 || ls.st_dev != st.st_dev || ls.st_ino != st.st_ino) {
+      t.problem = "is a link to a file that has no name to replace";
+      return t;
+    }
     t.kind = OutputTarget::Kind::Regular;
-  } else if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode)) {
-    t.kind = OutputTarget::Kind::Stream;
-  } else if (S_ISDIR(st.st_mode)) {
-    t.problem = "is a directory";
-  } else if (S_ISSOCK(st.st_mode)) {
-    t.problem = "is a socket";
-  } else if (S_ISBLK(st.st_mode)) {
-    t.problem = "is a block device";
-  } else {
-    t.problem = "is not a regular file";
+    return t;
   }
+  const fs::path dir = directoryOf(p);
+  struct stat ds {};
+  const bool found = ::stat(dir.c_str(), &ds) == 0;
+  if (!found || !S_ISDIR(ds.st_mode)) {
+    const int e = found ? ENOTDIR : errno;
+    t.problem = fmt::format("cannot be created: directory '{}': {}", dir.string(), errnoText(e));
+    return t;
+  }
+  t.kind = OutputTarget::Kind::Absent;
   return t;
 }
 

@@ -22,8 +22,9 @@ struct OutputTarget {
     Refused,  ///< anything else (see problem)
   };
   Kind kind = Kind::Refused;
-  /// The path with every symlink at its end followed (relative targets taken from the link's
-  /// directory); equal to the path given when it is not a symlink.
+  /// Absent, Regular: the path with every symlink at its end followed (relative targets taken
+  /// from the link's directory), where the new file is linked in. Stream, Refused: the path as
+  /// given (a stream is opened through it, /proc's links such as /dev/stdout included).
   std::filesystem::path target;
   /// Kind::Refused: why, e.g. "is a directory", "is a socket", "is a block device", "cannot be
   /// created: directory 'x': No such file or directory", "Too many levels of symbolic links"; ""
