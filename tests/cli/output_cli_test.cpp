@@ -13,7 +13,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -432,10 +431,12 @@ TEST_F(Output, TheProgressLineOnATerminalMovesForwardAndIsClearedOnce) {
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string clear = "\r              \r";
   std::vector<int> shown;
-  const std::regex frame("\rrendering +([0-9]+)%");
-  for (auto it = std::sregex_iterator(r.err.begin(), r.err.end(), frame);
-       it != std::sregex_iterator(); ++it) {
-    shown.push_back(std::stoi((*it)[1]));
+  const std::string frame = "\rrendering ";
+  for (std::size_t at = r.err.find(frame); at != std::string::npos;
+       at = r.err.find(frame, at + 1)) {
+    std::size_t digits = at + frame.size();
+    while (digits < r.err.size() && r.err[digits] == ' ') ++digits;
+    shown.push_back(std::atoi(r.err.c_str() + digits));
   }
   EXPECT_FALSE(shown.empty()) << "a " << r.seconds << " s render shows progress";
   for (std::size_t i = 1; i < shown.size(); ++i) {
