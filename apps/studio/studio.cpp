@@ -12,6 +12,7 @@
 
 #include "demos/widgets.h"
 #include "lightlab/codegen/codegen.h"
+#include "lightlab/image/image_file.h"
 #include "lightlab/image/png.h"
 #include "lightlab/scene/scene_json.h"
 
@@ -192,7 +193,7 @@ void Studio::execute(const std::vector<std::string>& t) {
 }
 
 void Studio::screenshotView(const std::string& file, std::size_t index) {
-  writePng(demo().view(index).image(), file);
+  writeImage(demo().view(index).image(), file, /*keepAlpha=*/false);  // opaque, as the CLI
 }
 
 void Studio::runScript() {
@@ -384,7 +385,7 @@ void Studio::afterRender(int framebufferWidth, int framebufferHeight) {
   Image shot = Image::fromBottomUp(rgba.data(), framebufferWidth, framebufferHeight);
   for (glm::u8vec4& p : shot.pixels()) p.a = 255;
   try {
-    writePng(shot, *pendingWindowShot_);
+    writeImage(shot, *pendingWindowShot_, /*keepAlpha=*/false);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: %s\n", options_.scriptName.c_str(), e.what());
     exitCode_ = 2;

@@ -118,6 +118,8 @@ preset both "polished silver"
 set objects[0].front_material.shininess 128
 screenshot view silver.png
 print objects[0].front_material.shininess
+set objects[0].front_material.diffuse 0.5 0.5 0.5 0.4
+screenshot view translucent.png
 )",
                            120);
   ASSERT_EQ(r.status, 0) << r.err;
@@ -146,6 +148,9 @@ print objects[0].front_material.shininess
   const glm::ivec4 s = px(readPng(dir / "silver.png"), 320, 260);
   EXPECT_NEAR(s.r, s.g, 3);
   EXPECT_NEAR(s.g, s.b, 3);
+  // A screenshot is opaque, as the CLI's pictures are (a diffuse alpha of 0.4 lights the
+  // teapot's framebuffer alpha to 102, which every viewer would show as a pale teapot).
+  EXPECT_EQ(px(readPng(dir / "translucent.png"), 320, 260).a, 255);
   copyToDocs(dir / "window.png", "lights-materials.png");
 }
 
