@@ -1,6 +1,6 @@
 # End-to-end tests of the lightlab binary: run it on the files in data/ (as the working
 # directory) and check exit statuses, printed numbers and error messages.
-add_executable(cli_test cli_test.cpp render_cli_test.cpp code_cli_test.cpp)
+add_executable(cli_test cli_test.cpp render_cli_test.cpp code_cli_test.cpp input_cli_test.cpp)
 target_link_libraries(cli_test PRIVATE lightlab::image nlohmann_json::nlohmann_json fmt::fmt GTest::gtest_main
                                        lightlab_warnings)
 target_compile_definitions(cli_test PRIVATE

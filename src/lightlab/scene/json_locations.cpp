@@ -1,6 +1,8 @@
 #include "lightlab/scene/json_locations.h"
 
+#include <algorithm>
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 namespace lightlab {
@@ -71,22 +73,32 @@ std::string decodeKey(std::string_view quoted) {
   return decoded.is_string() ? decoded.get<std::string>() : std::string(quoted);
 }
 
-// RFC 6901 §3: '~' is written "~0" and '/' is written "~1" in a reference token.
-std::string escapeToken(const std::string& key) {
-  std::string out;
-  for (const char c : key) {
-    if (c == '~') {
-      out += "~0";
-    } else if (c == '/') {
-      out += "~1";
-    } else {
-      out += c;
+// The reference tokens of a JSON Pointer, unescaped (RFC 6901 §4): "/a~1b/0" is "a/b", "0".
+std::vector<std::string> tokensOf(const nlohmann::json::json_pointer& pointer) {
+  const std::string text = pointer.to_string();
+  std::vector<std::string> tokens;
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t end = std::min(text.find('/', i + 1), text.size());
+    std::string token;
+    for (std::size_t k = i + 1; k < end; ++k) {
+      if (text[k] == '~' && k + 1 < end) {
+        token += text[k + 1] == '1' ? '/' : '~';
+        ++k;
+      } else {
+        token += text[k];
+      }
     }
+    tokens.push_back(std::move(token));
+    i = end;
   }
-  return out;
+  return tokens;
 }
 
 }  // namespace
+
+std::size_t JsonLocations::ChildHash::operator()(const Child& c) const {
+  return std::hash<std::string>()(c.token) ^ (std::size_t{c.parent} * 0x9E3779B97F4A7C15u);
+}
 
 JsonLocations::JsonLocations(std::string_view text) {
   Cursor cur(text);
@@ -95,31 +107,45 @@ JsonLocations::JsonLocations(std::string_view text) {
   }
 
   // An explicit stack of open containers rather than recursion: depth is the input's to choose.
+  // Each keeps the token it is reached by, for the pointer of a duplicate key.
   struct Container {
-    std::string pointer;
+    std::uint32_t node = 0;
     bool isObject = false;
     std::size_t nextIndex = 0;
+    std::string token;
   };
   std::vector<Container> open;
-  std::string pointer;  // of the value about to be read
+  nodes_.push_back({});
+  std::uint32_t current = 0;  // the node of the value about to be read
+  std::string currentToken;
   bool expectValue = true;
 
   // Positions the cursor on the next member's value (or element) of the innermost container.
   auto enterChild = [&] {
     Container& c = open.back();
     cur.skipWhitespace();
+    current = static_cast<std::uint32_t>(nodes_.size());
+    nodes_.push_back({});
     if (!c.isObject) {
-      pointer = c.pointer + "/" + std::to_string(c.nextIndex++);
+      currentToken = std::to_string(c.nextIndex++);
+      children_[Child{c.node, currentToken}] = current;
       return;
     }
     const SourceLocation keyAt = cur.here();
     const std::size_t start = cur.offset();
     cur.skipString();
-    pointer = c.pointer + "/" + escapeToken(decodeKey(cur.slice(start)));
-    if (const auto it = keys_.find(pointer); it != keys_.end() && !duplicate_) {
-      duplicate_ = DuplicateKey{nlohmann::json::json_pointer(pointer), it->second, keyAt};
+    currentToken = decodeKey(cur.slice(start));
+    nodes_[current].key = keyAt;
+    // A repeated key: nlohmann keeps the last value, so the index points at the new node.
+    auto [it, added] = children_.try_emplace(Child{c.node, currentToken}, current);
+    if (!added) {
+      if (!duplicate_) {
+        nlohmann::json::json_pointer p;
+        for (std::size_t i = 1; i < open.size(); ++i) p /= open[i].token;
+        duplicate_ = DuplicateKey{p / currentToken, *nodes_[it->second].key, keyAt};
+      }
+      it->second = current;
     }
-    keys_[pointer] = keyAt;
     cur.skipWhitespace();
     cur.advance();  // ':'
   };
@@ -127,11 +153,11 @@ JsonLocations::JsonLocations(std::string_view text) {
   while (!cur.atEnd()) {
     cur.skipWhitespace();
     if (expectValue) {
-      values_[pointer] = cur.here();
+      nodes_[current].value = cur.here();
       const char c = cur.peek();
       if (c == '{' || c == '[') {
         cur.advance();
-        open.push_back({pointer, c == '{'});
+        open.push_back({current, c == '{', 0, currentToken});
         cur.skipWhitespace();
         if (cur.peek() == '}' || cur.peek() == ']') {
           cur.advance();
@@ -160,18 +186,50 @@ JsonLocations::JsonLocations(std::string_view text) {
       }
     }
   }
+  if (nodes_.size() == 1 && nodes_[0].value == SourceLocation{}) nodes_.clear();  // no value
+}
+
+std::optional<std::uint32_t> JsonLocations::find(
+    const nlohmann::json::json_pointer& pointer) const {
+  if (nodes_.empty()) return std::nullopt;
+  std::uint32_t node = 0;
+  for (std::string& token : tokensOf(pointer)) {
+    const auto it = children_.find(Child{node, std::move(token)});
+    if (it == children_.end()) return std::nullopt;
+    node = it->second;
+  }
+  return node;
 }
 
 std::optional<SourceLocation> JsonLocations::value(
     const nlohmann::json::json_pointer& pointer) const {
-  const auto it = values_.find(pointer.to_string());
-  return it == values_.end() ? std::nullopt : std::optional(it->second);
+  const auto node = find(pointer);
+  return node ? std::optional(nodes_[*node].value) : std::nullopt;
 }
 
 std::optional<SourceLocation> JsonLocations::key(
     const nlohmann::json::json_pointer& pointer) const {
-  const auto it = keys_.find(pointer.to_string());
-  return it == keys_.end() ? std::nullopt : std::optional(it->second);
+  const auto node = find(pointer);
+  return node ? nodes_[*node].key : std::nullopt;
+}
+
+std::optional<SourceLocation> locateNesting(std::string_view text, int depth) {
+  Cursor cur(text);
+  int open = 0;
+  while (!cur.atEnd()) {
+    const char c = cur.peek();
+    if (c == '"') {
+      cur.skipString();
+      continue;
+    }
+    if (c == '[' || c == '{') {
+      if (++open == depth) return cur.here();
+    } else if (c == ']' || c == '}') {
+      --open;
+    }
+    cur.advance();
+  }
+  return std::nullopt;
 }
 
 }  // namespace lightlab

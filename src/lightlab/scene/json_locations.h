@@ -1,13 +1,18 @@
 // JsonLocations: where each value and each object key of a JSON text starts, by JSON Pointer
 // (RFC 6901, e.g. "/lights/2/spot_cutoff"). nlohmann::json records no source positions, so a
 // loader indexes the text once after nlohmann has accepted it, then looks positions up to report
-// a semantic error at the offending value. In: the text. Out: line:column per pointer.
+// a semantic error at the offending value. In: the text. Out: line:column per pointer. The index
+// is a tree (each value knows its parent and its key or index), so its size is linear in the
+// text's, however deep the nesting.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -44,9 +49,32 @@ class JsonLocations {
   const std::optional<DuplicateKey>& duplicateKey() const { return duplicate_; }
 
  private:
-  std::unordered_map<std::string, SourceLocation> values_;  // by json_pointer::to_string()
-  std::unordered_map<std::string, SourceLocation> keys_;
+  // A value of the document: where it starts and, for an object member, where its key starts.
+  struct Node {
+    SourceLocation value;
+    std::optional<SourceLocation> key;
+  };
+  // A value's place: its parent's node index and its reference token (the decoded key, or the
+  // array index in decimal), as JSON Pointer names it.
+  struct Child {
+    std::uint32_t parent;
+    std::string token;
+    bool operator==(const Child&) const = default;
+  };
+  struct ChildHash {
+    std::size_t operator()(const Child& c) const;
+  };
+
+  // The node `pointer` names, if the document has it.
+  std::optional<std::uint32_t> find(const nlohmann::json::json_pointer& pointer) const;
+
+  std::vector<Node> nodes_;  // nodes_[0] is the root
+  std::unordered_map<Child, std::uint32_t, ChildHash> children_;
   std::optional<DuplicateKey> duplicate_;
 };
+
+/// Where the first array or object that is nested `depth` levels deep starts (the root array or
+/// object is at depth 1), in text as JsonLocations reads it; nullopt if nothing nests that deep.
+std::optional<SourceLocation> locateNesting(std::string_view text, int depth);
 
 }  // namespace lightlab

@@ -1,5 +1,8 @@
 #include "lightlab/scene/json_locations.h"
 
+#include <chrono>
+#include <string>
+
 #include <gtest/gtest.h>
 
 namespace lightlab {
@@ -72,6 +75,26 @@ TEST(JsonLocations, InvalidTextNeverReadsOutOfBounds) {
     const JsonLocations loc(text);
     (void)loc.value(Pointer(""));
   }
+}
+
+// The index held a full JSON Pointer string per value: 20,000 nested arrays took ~2 s and ~800 MB.
+TEST(JsonLocations, DeepNestingIsIndexedInLinearTimeAndMemory) {
+  const std::size_t levels = 20000;
+  const std::string text = std::string(levels, '[') + std::string(levels, ']');
+  const auto start = std::chrono::steady_clock::now();
+  const JsonLocations loc(text);
+  std::string deepest;
+  for (std::size_t i = 1; i < levels; ++i) deepest += "/0";
+  EXPECT_EQ(loc.value(Pointer(deepest)), at(1, static_cast<int>(levels)));
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 0.5);
+}
+
+TEST(JsonLocations, LocateNestingFindsTheFirstBracketThatDeep) {
+  const std::string text = "{\"s\": \"[[[\", \"a\": [1, [2]],\n \"b\": [[[]]]}";
+  EXPECT_EQ(locateNesting(text, 1), at(1, 1));
+  EXPECT_EQ(locateNesting(text, 3), at(1, 23)) << "brackets in strings do not count";
+  EXPECT_EQ(locateNesting(text, 4), at(2, 9));
+  EXPECT_EQ(locateNesting(text, 5), std::nullopt);
 }
 
 }  // namespace

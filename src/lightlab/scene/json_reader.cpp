@@ -70,33 +70,98 @@ bool consume(std::string_view& s, std::string_view prefix) {
   return true;
 }
 
-json parseDocument(std::string_view text, const std::string& fileName) {
-  try {
-    return json::parse(text);
-  } catch (const json::parse_error& e) {
-    // nlohmann formats "[json.exception.parse_error.101] parse error at line L, column C: what";
-    // it exposes only the byte offset, so take its line and column from the message.
-    std::string_view w = e.what();
-    const std::size_t at = w.find(" at line ");
-    if (at != std::string_view::npos) {
-      std::string_view rest = w.substr(at);
-      consume(rest, " at line ");
-      const int line = parseInt(rest);
-      if (consume(rest, ", column ")) {
-        const int column = parseInt(rest);
-        if (consume(rest, ": ")) throw InputError(fileName, line, column, std::string(rest));
-      }
-    }
-    throw InputError(fileName, 0, 0, std::string(w));
-  } catch (const json::exception& e) {
-    // Not a syntax error but a value nlohmann cannot hold (e.g. out_of_range.406: a number too
-    // large for a double). It gives no position; drop its "[json.exception...] " prefix.
-    std::string_view w = e.what();
-    if (const std::size_t close = w.find("] "); close != std::string_view::npos) {
-      w.remove_prefix(close + 2);
-    }
-    throw InputError(fileName, 0, 0, std::string(w));
+// The 1-based line and column of byte `offset` of text, counted as nlohmann counts them.
+SourceLocation locationOf(std::string_view text, std::size_t offset) {
+  offset = std::min(offset, text.size());
+  const std::string_view before = text.substr(0, offset);
+  const std::size_t lineStart = before.rfind('\n');
+  const auto line = 1 + std::count(before.begin(), before.end(), '\n');
+  const std::size_t column = lineStart == std::string_view::npos ? offset + 1 : offset - lineStart;
+  return {static_cast<int>(line), static_cast<int>(column)};
+}
+
+// nlohmann's DOM builder (json_sax_dom_parser) with a depth limit, and with the positions that
+// its exceptions leave out. nlohmann's own parser loop is iterative; so is this.
+class BoundedBuilder final : public json::json_sax_t {
+ public:
+  explicit BoundedBuilder(json& root) : root_(root) {}
+
+  bool null() override { return put(nullptr); }
+  bool boolean(bool v) override { return put(v); }
+  bool number_integer(number_integer_t v) override { return put(v); }
+  bool number_unsigned(number_unsigned_t v) override { return put(v); }
+  bool number_float(number_float_t v, const string_t&) override { return put(v); }
+  bool string(string_t& v) override { return put(std::move(v)); }
+  bool binary(binary_t& v) override { return put(json::binary(std::move(v))); }
+  bool start_object(std::size_t) override { return open(json::object()); }
+  bool key(string_t& k) override {
+    member_ = &(*stack_.back())[k];  // a repeated key replaces the value, as nlohmann does
+    return true;
   }
+  bool end_object() override { return close(); }
+  bool start_array(std::size_t) override { return open(json::array()); }
+  bool end_array() override { return close(); }
+  bool parse_error(std::size_t position, const std::string& lastToken,
+                   const json::exception& e) override {
+    errorAt_ = position;
+    errorToken_ = lastToken;
+    error_ = e.what();
+    errorId_ = e.id;
+    syntax_ = dynamic_cast<const json::parse_error*>(&e) != nullptr;
+    return false;
+  }
+
+  bool tooDeep() const { return tooDeep_; }
+  bool syntax() const { return syntax_; }
+  std::size_t errorAt() const { return errorAt_; }
+  const std::string& errorToken() const { return errorToken_; }
+  const std::string& error() const { return error_; }
+  int errorId() const { return errorId_; }
+
+ private:
+  json* put(json&& v) {
+    if (stack_.empty()) {
+      root_ = std::move(v);
+      return &root_;
+    }
+    json& top = *stack_.back();
+    if (top.is_array()) {
+      top.push_back(std::move(v));
+      return &top.back();
+    }
+    *member_ = std::move(v);
+    return member_;
+  }
+  bool open(json&& container) {
+    if (stack_.size() >= static_cast<std::size_t>(kMaxJsonDepth)) {
+      tooDeep_ = true;
+      return false;
+    }
+    stack_.push_back(put(std::move(container)));
+    return true;
+  }
+  bool close() {
+    stack_.pop_back();
+    return true;
+  }
+
+  json& root_;
+  std::vector<json*> stack_;  // the open containers
+  json* member_ = nullptr;    // the value of the object member being read
+  bool tooDeep_ = false;
+  bool syntax_ = false;
+  std::size_t errorAt_ = 0;
+  std::string errorToken_;
+  std::string error_;
+  int errorId_ = 0;
+};
+
+// nlohmann's exception text without its "[json.exception.parse_error.101] " prefix.
+std::string_view withoutPrefix(std::string_view w) {
+  if (const std::size_t close = w.find("] "); close != std::string_view::npos) {
+    w.remove_prefix(close + 2);
+  }
+  return w;
 }
 
 }  // namespace
@@ -114,8 +179,46 @@ std::string_view closestName(std::string_view given, std::span<const std::string
   return best;
 }
 
+json parseJson(std::string_view text, const std::string& fileName) {
+  json root;
+  BoundedBuilder builder(root);
+  if (json::sax_parse(text.begin(), text.end(), &builder)) return root;
+  if (builder.tooDeep()) {
+    const SourceLocation at = locateNesting(text, kMaxJsonDepth + 1).value_or(SourceLocation{});
+    throw InputError(fileName, at.line, at.column,
+                     fmt::format("arrays and objects nested more than {} levels deep (at most {})",
+                                 kMaxJsonDepth, kMaxJsonDepth));
+  }
+  std::string_view w = builder.error();
+  if (builder.syntax()) {
+    // nlohmann formats "[json.exception.parse_error.101] parse error at line L, column C: what";
+    // take its line and column from there, where they are counted as nlohmann counts them.
+    const std::size_t at = w.find(" at line ");
+    if (at != std::string_view::npos) {
+      std::string_view rest = w.substr(at);
+      consume(rest, " at line ");
+      const int line = parseInt(rest);
+      if (consume(rest, ", column ")) {
+        const int column = parseInt(rest);
+        if (consume(rest, ": ")) throw JsonSyntaxError(fileName, line, column, std::string(rest));
+      }
+    }
+    throw JsonSyntaxError(fileName, 0, 0, std::string(withoutPrefix(w)));
+  }
+  // A value nlohmann cannot hold (out_of_range.406: a number beyond a double), reported at the
+  // token's first character: the position given is just past it.
+  const std::size_t end = builder.errorAt();
+  const std::size_t length = std::min(builder.errorToken().size(), end);
+  const SourceLocation at = locationOf(text, end - length);
+  throw InputError(fileName, at.line, at.column,
+                   builder.errorId() == 406
+                       ? fmt::format("number {} is out of range (expected a magnitude <= 1.8e308)",
+                                     builder.errorToken())
+                       : std::string(withoutPrefix(w)));
+}
+
 JsonReader::JsonReader(std::string_view text, std::string fileName)
-    : fileName_(std::move(fileName)), root_(parseDocument(text, fileName_)), locations_(text) {
+    : fileName_(std::move(fileName)), root_(parseJson(text, fileName_)), locations_(text) {
   if (const auto& dup = locations_.duplicateKey()) {
     const Pointer parent = dup->pointer.parent_pointer();
     fail(dup->second, fmt::format("duplicate key \"{}\" {} (first given at line {}, column {})",

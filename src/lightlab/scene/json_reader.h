@@ -31,6 +31,25 @@ struct NamedValue {
   E value;
 };
 
+/// The deepest nesting of arrays and objects a JSON input may have. The formats need a handful
+/// of levels; the limit keeps every recursive walk of a document (nlohmann's copy, dump and
+/// comparison among them) far from the stack's end, and the work on any input linear.
+inline constexpr int kMaxJsonDepth = 256;
+
+/// A JSON syntax error (as opposed to valid JSON that cannot be taken: a number out of range,
+/// too deep a nesting).
+class JsonSyntaxError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
+/// Parses `text` as strict JSON (no comments, no trailing commas; a UTF-8 byte order mark is
+/// skipped). Throws JsonSyntaxError at nlohmann's line:column for a syntax error, and InputError
+/// at the value's line:column for a number beyond a double's range ("1e400") and for arrays and
+/// objects nested deeper than kMaxJsonDepth (at the first bracket too deep). Never recurses:
+/// time and memory are linear in the text. fileName is used only in messages.
+nlohmann::json parseJson(std::string_view text, const std::string& fileName);
+
 /// The entry of `names` closest to `given` by edit distance, if close enough to be a likely typo
 /// (at most 1 + length/4 edits); "" otherwise.
 std::string_view closestName(std::string_view given, std::span<const std::string_view> names);
@@ -39,9 +58,8 @@ class JsonReader {
  public:
   using Pointer = nlohmann::json::json_pointer;
 
-  /// Parses `text` (strict JSON: no comments, no trailing commas). Throws InputError at
-  /// nlohmann's line:column for a syntax error, and at the later key for a key given twice in
-  /// one object. fileName is used only in messages.
+  /// Parses `text` as parseJson does, and throws its errors. Throws InputError at the later key
+  /// for a key given twice in one object. fileName is used only in messages.
   JsonReader(std::string_view text, std::string fileName);
 
   /// The parsed document.

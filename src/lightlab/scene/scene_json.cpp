@@ -586,11 +586,17 @@ Override parseOverride(const std::string& text) {
     o.pointer /= o.steps.back().key;
     i = end;
   }
+  if (o.steps.size() > static_cast<std::size_t>(kMaxJsonDepth)) {
+    failOverride(text, fmt::format("the path has {} keys and indices (at most {})", o.steps.size(),
+                                   kMaxJsonDepth));
+  }
   const std::string value = text.substr(eq + 1);
   try {
-    o.value = json::parse(value);
-  } catch (const json::parse_error&) {
+    o.value = parseJson(value, "--set " + text);
+  } catch (const JsonSyntaxError&) {
     o.value = value;  // not JSON: a plain string, so that shading=phong works
+  } catch (const InputError& e) {
+    failOverride(text, e.message());  // JSON that cannot be taken, e.g. 1e999
   }
   return o;
 }
