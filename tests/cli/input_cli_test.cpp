@@ -113,4 +113,106 @@ TEST_F(HostileInput, NumbersBeyondADoubleAreReportedWhereTheyAre) {
   EXPECT_FALSE(fs::exists(path("x.png")));
 }
 
+TEST_F(HostileInput, OnlyRegularFilesOfBoundedSizeAreRead) {
+  // `render /dev/zero` grew without end; a FIFO waited for a writer.
+  ASSERT_EQ(mkfifo(path("fifo.json").c_str(), 0600), 0);
+  const std::string big = write("big.json", "");
+  fs::resize_file(big, (std::uintmax_t{16} << 20) + 1);  // sparse
+  struct Case {
+    std::string scene, message;
+  };
+  const Case cases[] = {
+      {"/dev/zero",
+       "/dev/zero: cannot read file: it is a character device (expected a regular "
+       "file)"},
+      {path("fifo.json"),
+       path("fifo.json") + ": cannot read file: it is a FIFO (expected a regular file)"},
+      {dir_.string(), dir_.string() + ": cannot read file: it is a directory"},
+      {big, big + ": file is too large: 16777217 bytes (at most 16777216, 16 MiB)"},
+  };
+  for (const Case& c : cases) {
+    double seconds = 0;
+    const Outcome r = timed({"render", c.scene, "-o", path("x.png")}, seconds);
+    EXPECT_EQ(r.status, 2) << c.scene;
+    EXPECT_EQ(r.err, "lightlab: " + c.message + "\n");
+    EXPECT_LT(seconds, 2.0) << c.scene;
+  }
+  // A model or texture likewise.
+  const std::string zero = write("zero.json", R"({"objects": [{"model": "/dev/zero"}]})");
+  double seconds = 0;
+  const Outcome m = timed({"render", zero, "-o", path("x.png")}, seconds);
+  EXPECT_EQ(m.status, 2);
+  EXPECT_EQ(m.err,
+            "lightlab: /dev/zero: cannot read model file: it is a character device (expected a "
+            "regular file)\n");
+  EXPECT_LT(seconds, 2.0);
+  const std::string tex =
+      write("tex.json", R"({"objects": [{"shape": "cube", "texture": {"file": "fifo.json"}}]})");
+  const Outcome t = lightlab({"render", tex, "-o", path("x.png")});
+  EXPECT_EQ(t.status, 2);
+  EXPECT_EQ(t.err, "lightlab: " + tex + ":1:52: objects[0].texture.file: " + path("fifo.json") +
+                       ": cannot read texture file: it is a FIFO (expected a regular file)\n");
+  EXPECT_FALSE(fs::exists(path("x.png")));
+}
+
+TEST_F(HostileInput, PlyCountsBeyondTheFileFailAtOnce) {
+  // 214 bytes claiming 1e9 vertices: 50-60 s and 11.7 GB before "File corrupted".
+  write("huge.ply",
+        "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\nproperty float x\n"
+        "property float y\nproperty float z\nend_header\n" +
+            std::string(120, '\0'));
+  const std::string scene = write("ply.json", R"({"objects": [{"model": "huge.ply"}]})");
+  double seconds = 0;
+  const Outcome r = timed({"render", scene, "-o", path("x.png")}, seconds);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "lightlab: " + path("huge.ply") +
+                       ": PLY header says 1000000000 \"vertex\" elements of at least 12 bytes "
+                       "each, but the file has 120 bytes after end_header\n");
+  EXPECT_LT(seconds, 2.0);
+}
+
+TEST_F(HostileInput, ModelsReadOnlyTheirOwnDirectory) {
+  // Run where the scene is (tests/cli/data), as a user would: the buffer "/etc/passwd" was read
+  // and reported as "non-finite normal".
+  const Outcome r = lightlab({"render", "outside_uri.json", "-o", path("x.png")});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err.rfind("lightlab: outside_uri.gltf: it refers to \"/etc/passwd\", outside the "
+                        "model's directory ",
+                        0),
+            0u)
+      << r.err;
+  EXPECT_FALSE(fs::exists(path("x.png")));
+}
+
+TEST_F(HostileInput, GltfSyntaxErrorIsReportedAsOne) {
+  // Assimp said "No suitable reader found for the file format".
+  write("bad.gltf", "{\"asset\": {\"version\": \"2.0\"},\n \"scenes\": [}\n");
+  const std::string scene = write("gltf.json", R"({"objects": [{"model": "bad.gltf"}]})");
+  const Outcome r = lightlab({"render", scene, "-o", path("x.png")});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "lightlab: " + path("bad.gltf") +
+                       ":2:13: not valid JSON, so not a glTF file: syntax error while parsing "
+                       "value - unexpected '}'; expected '[', '{', or a literal\n");
+}
+
+TEST_F(HostileInput, MissingObjMaterialsAreWarnedAbout) {
+  // Rendered grey without a word.
+  write("known.mtl", "newmtl red\nKd 1 0 0\n");
+  write("m.obj", "mtllib known.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl rde\nf 1 2 3\n");
+  write("n.obj", "mtllib gone.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\nf 1 2 3\n");
+  const std::string scene =
+      write("obj.json",
+            R"({"width": 16, "height": 16, "objects": [{"model": "m.obj"}, {"model": "n.obj"}]})");
+  const Outcome r = lightlab({"render", scene, "-o", path("x.png")});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "lightlab: warning: " + path("m.obj") +
+                       ":5: usemtl \"rde\" names no material of the model's material libraries: "
+                       "its faces are Assimp's default grey\n"
+                       "lightlab: warning: " +
+                       path("n.obj") +
+                       ": material library \"gone.mtl\" not found: its materials are Assimp's "
+                       "default grey\n");
+  EXPECT_TRUE(fs::exists(path("x.png")));
+}
+
 }  // namespace

@@ -10,14 +10,14 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${materials_csv}
 configure_file(materials_csv.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/materials_csv.h @ONLY)
 configure_file(default_scene.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_scene.h @ONLY)
 
-set(scene_sources input_error.cpp json_locations.cpp json_reader.cpp json_writer.cpp
-                  lighting_json.cpp materials.cpp scene.cpp scene_json.cpp)
+set(scene_sources input_error.cpp input_file.cpp json_locations.cpp json_reader.cpp json_writer.cpp
+                  lighting_json.cpp materials.cpp scene.cpp scene_json.cpp warnings.cpp)
 # Model import (Assimp) is optional: without it, "model" objects report that it is unavailable.
 set(have_model_import 0)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/model_import.cpp)
   find_package(assimp QUIET)
   if(assimp_FOUND)
-    list(APPEND scene_sources model_import.cpp)
+    list(APPEND scene_sources child_process.cpp model_import.cpp ply_header.cpp)
     set(have_model_import 1)
   endif()
 endif()
@@ -25,7 +25,7 @@ endif()
 set(scene_tests json_locations_test.cpp lighting_json_test.cpp materials_test.cpp
                 scene_json_test.cpp)
 if(have_model_import AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/model_import_test.cpp)
-  list(APPEND scene_tests model_import_test.cpp)
+  list(APPEND scene_tests child_process_test.cpp model_import_test.cpp)
 endif()
 
 lightlab_add_module(scene

@@ -1,14 +1,12 @@
 #include "lightlab/scene/lighting_json.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 
 #include <fmt/format.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "lightlab/scene/input_file.h"
 #include "lightlab/scene/json_writer.h"
 
 namespace lightlab {
@@ -300,20 +298,7 @@ LightingDocument loadLightingState(std::string_view text, std::string_view fileN
 }
 
 std::string readInputFile(const std::filesystem::path& path) {
-  const std::string name = path.string();
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw InputError(name, 0, 0, "cannot read file: it is a directory");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(name, 0, 0, fmt::format("cannot open file: {}", std::strerror(errno)));
-  std::string text;
-  char buffer[1 << 16];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    text.append(buffer, static_cast<std::size_t>(in.gcount()));
-  }
-  if (in.bad()) throw InputError(name, 0, 0, "cannot read file");
-  return text;
+  return readRegularFile(path, kMaxSceneFileBytes, "file");
 }
 
 LightingDocument loadLightingStateFile(const std::filesystem::path& path) {

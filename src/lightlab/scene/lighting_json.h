@@ -143,8 +143,9 @@ nlohmann::json saveLightModel(const LightModel& m);
 nlohmann::json saveColorMaterial(const ColorMaterial& cm);
 /// Every light key but "space" (eye space).
 nlohmann::json saveLight(const Light& l);
-/// The bytes of the file at path; throws InputError naming the path as given (no line) when it
-/// cannot be read.
+/// The bytes of the file at path, a regular file of at most kMaxSceneFileBytes (16 MiB,
+/// input_file.h); throws InputError naming the path as given (no line) when it cannot be read,
+/// is not a regular file (a device, a FIFO, a directory) or is larger.
 std::string readInputFile(const std::filesystem::path& path);
 
 }  // namespace lightlab

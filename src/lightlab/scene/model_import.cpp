@@ -6,20 +6,28 @@
 #include <cstring>
 #include <fstream>
 #include <numbers>
+#include <string_view>
+#include <type_traits>
 #include <unordered_map>
 #include <utility>
 
+#include <assimp/DefaultIOSystem.h>
 #include <assimp/light.h>
 #include <assimp/material.h>
 #include <assimp/mesh.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <fmt/format.h>
+#include <assimp/DefaultLogger.hpp>
 #include <assimp/Importer.hpp>
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "lightlab/lighting/errors.h"
+#include "lightlab/scene/child_process.h"
+#include "lightlab/scene/input_file.h"
+#include "lightlab/scene/json_reader.h"
+#include "lightlab/scene/ply_header.h"
 
 namespace lightlab {
 namespace {
@@ -319,43 +327,146 @@ ImportedModel convertScene(const aiScene& scene) {
   return model;
 }
 
-// Assimp 5.2.5's PLY reader loops forever on a header that never reaches "end_header". A file
-// whose first line is PLY's magic "ply" must therefore have an end_header line before Assimp
-// sees it (Assimp picks its PLY reader by that magic, whatever the extension).
-void requirePlyHeaderEnd(std::ifstream& in) {
-  std::string line;
-  if (!std::getline(in, line)) return;
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (line != "ply") return;
-  while (std::getline(in, line)) {
-    const auto first = line.find_first_not_of(" \t");
-    if (first != std::string::npos && line.compare(first, 10, "end_header") == 0) return;
-  }
-  fail("PLY header has no end_header line");
-}
+// --- what Assimp may read ---
 
-}  // namespace
-
-ImportedModel importModel(const std::filesystem::path& path) {
-  const std::string file = path.string();
-  {
-    // Assimp's message for a missing file does not say why; this one does.
-    std::ifstream probe(path, std::ios::binary);
-    if (!probe) {
-      throw InputError(file, 0, 0, fmt::format("cannot open model file: {}", std::strerror(errno)));
-    }
+// Assimp's file access, confined to the model's directory (after symbolic links) and to regular
+// files within the size cap, read-only. Every refusal is kept, for the message.
+class ConfinedIOSystem final : public Assimp::DefaultIOSystem {
+ public:
+  explicit ConfinedIOSystem(const std::filesystem::path& model) {
     std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) {
-      throw InputError(file, 0, 0, "cannot read model file: it is a directory");
+    dir_ =
+        std::filesystem::weakly_canonical(std::filesystem::absolute(model, ec).parent_path(), ec);
+  }
+
+  bool Exists(const char* file) const override {
+    return refusal(file).empty() && DefaultIOSystem::Exists(file);
+  }
+  Assimp::IOStream* Open(const char* file, const char* mode) override {
+    if (std::strpbrk(mode, "wa+") != nullptr) return nullptr;
+    const std::string why = refusal(file);
+    if (!why.empty()) {
+      if (std::find(refused_.begin(), refused_.end(), why) == refused_.end()) {
+        refused_.push_back(why);
+      }
+      return nullptr;
+    }
+    return DefaultIOSystem::Open(file, mode);
+  }
+
+  const std::vector<std::string>& refused() const { return refused_; }
+
+ private:
+  // Why `file` may not be read ("" if it may); a file that does not exist may be looked for.
+  std::string refusal(const char* file) const {
+    std::error_code ec;
+    const std::filesystem::path path(file);
+    if (!std::filesystem::exists(path, ec)) return "";
+    const std::filesystem::path real = std::filesystem::weakly_canonical(path, ec);
+    const std::filesystem::path rel = real.lexically_relative(dir_);
+    if (ec || rel.empty() || *rel.begin() == "..") {
+      return fmt::format(
+          "\"{}\", outside the model's directory {} (a model may read only "
+          "files in its own directory and below)",
+          file, dir_.string());
     }
     try {
-      requirePlyHeaderEnd(probe);
-    } catch (const ModelError& e) {
-      throw InputError(file, 0, 0, e.message);
+      requireRegularFile(path, kMaxModelFileBytes, "file");
+    } catch (const InputError& e) {
+      return fmt::format("\"{}\": {}", file, e.message());
     }
+    return "";
   }
 
+  std::filesystem::path dir_;
+  std::vector<std::string> refused_;
+};
+
+// Assimp's log, kept while a model is read: the OBJ reader reports a missing material library
+// or material only there, and carries on with Assimp's default grey.
+class CapturingLogger final : public Assimp::Logger {
+ public:
+  explicit CapturingLogger(std::vector<std::string>& lines) : lines_(lines) {}
+  bool attachStream(Assimp::LogStream*, unsigned) override { return false; }
+  bool detachStream(Assimp::LogStream*, unsigned) override { return false; }
+
+ private:
+  void OnDebug(const char*) override {}
+  void OnVerboseDebug(const char*) override {}
+  void OnInfo(const char*) override {}
+  void OnWarn(const char* message) override { lines_.emplace_back(message); }
+  void OnError(const char* message) override { lines_.emplace_back(message); }
+  std::vector<std::string>& lines_;
+};
+
+// The 1-based line of `path` (an OBJ) where `usemtl name` first appears; 0 if none does.
+int usemtlLine(const std::filesystem::path& path, const std::string& name) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    std::string_view v(line);
+    while (!v.empty() && (v.back() == '\r' || v.back() == ' ' || v.back() == '\t'))
+      v.remove_suffix(1);
+    v.remove_prefix(std::min(v.find_first_not_of(" \t"), v.size()));
+    if (!v.starts_with("usemtl")) continue;
+    v.remove_prefix(6);
+    v.remove_prefix(std::min(v.find_first_not_of(" \t"), v.size()));
+    if (v == name) return n;
+  }
+  return 0;
+}
+
+// The warnings of ImportedModel::warnings from Assimp's log lines (Assimp 5.2.5's OBJ reader:
+// "OBJ: Unable to locate material file X", then "... fallback material file Y" when the
+// fallback <model>.mtl is missing too; "OBJ: failed to locate material X, creating new
+// material").
+std::vector<std::string> warningsFrom(const std::vector<std::string>& log,
+                                      const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::vector<std::string> out;
+  std::string library;
+  // A missing library's materials are all missing: its warning stands for theirs.
+  const bool libraryMissing = std::any_of(log.begin(), log.end(), [](const std::string& l) {
+    return l.starts_with("OBJ: Unable to locate fallback material file");
+  });
+  for (const std::string& line : log) {
+    const std::string_view l(line);
+    constexpr std::string_view kLibrary = "OBJ: Unable to locate material file ";
+    constexpr std::string_view kFallback = "OBJ: Unable to locate fallback material file";
+    constexpr std::string_view kMaterial = "OBJ: failed to locate material ";
+    constexpr std::string_view kMaterialEnd = ", creating new material";
+    if (l.starts_with(kLibrary)) {
+      library = line.substr(kLibrary.size());
+    } else if (l.starts_with(kFallback)) {
+      out.push_back(
+          fmt::format("{}: material library \"{}\" not found: its materials are "
+                      "Assimp's default grey",
+                      file, library));
+    } else if (!libraryMissing && l.starts_with(kMaterial) && l.ends_with(kMaterialEnd)) {
+      const std::string name(
+          l.substr(kMaterial.size(), l.size() - kMaterial.size() - kMaterialEnd.size()));
+      const int at = usemtlLine(path, name);
+      out.push_back(
+          fmt::format("{}{}: usemtl \"{}\" names no material of the model's material "
+                      "libraries: its faces are Assimp's default grey",
+                      file, at > 0 ? fmt::format(":{}", at) : "", name));
+    }
+  }
+  return out;
+}
+
+// Assimp reading the file, then the conversion: importModel's work, in whichever process.
+ImportedModel importHere(const std::filesystem::path& path) {
+  const std::string file = path.string();
   Assimp::Importer importer;
+  auto* io = new ConfinedIOSystem(path);
+  importer.SetIOHandler(io);  // the importer owns it
+  std::vector<std::string> log;
+  const bool capture = Assimp::DefaultLogger::isNullLogger();
+  if (capture) {
+    Assimp::DefaultLogger::set(new CapturingLogger(log));
+    Assimp::DefaultLogger::get()->setLogSeverity(Assimp::Logger::NORMAL);
+  }
   // aiProcess_SortByPType splits meshes by primitive type; convertScene skips the point and line
   // meshes. (Assimp's AI_CONFIG_PP_SBP_REMOVE would drop them but then fails a model that had
   // nothing else with "No meshes remaining" rather than saying there are no triangles.)
@@ -364,13 +475,247 @@ ImportedModel importModel(const std::filesystem::path& path) {
                          aiProcess_GenSmoothNormals | aiProcess_SortByPType |
                          aiProcess_ValidateDataStructure;
   const aiScene* scene = importer.ReadFile(file, flags);
+  if (capture) Assimp::DefaultLogger::set(nullptr);  // deletes the CapturingLogger
   if (scene == nullptr) {
     std::string message = importer.GetErrorString();
+    if (!io->refused().empty()) {
+      throw InputError(file, 0, 0, fmt::format("it refers to {}", io->refused().front()));
+    }
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+    if (ext == ".gltf" && message.starts_with("No suitable reader found")) {
+      // Assimp's glTF reader turns a JSON syntax error into "not a glTF file"; say where it is.
+      try {
+        parseJson(readRegularFile(path, kMaxModelFileBytes, "model file"), file);
+      } catch (const InputError& e) {
+        throw InputError(file, e.line(), e.column(),
+                         "not valid JSON, so not a glTF file: " + e.message());
+      }
+    }
+    if (message == "std::bad_alloc") {
+      message =
+          "out of memory importing the model (Assimp: std::bad_alloc; the file may claim "
+          "more data than it holds)";
+    }
     if (message.empty()) message = "cannot read model file";
     throw InputError(file, 0, 0, message);
   }
   try {
-    return convertScene(*scene);
+    ImportedModel model = convertScene(*scene);
+    model.warnings = warningsFrom(log, path);
+    for (const std::string& why : io->refused()) {
+      model.warnings.push_back(fmt::format("{}: did not read {}", file, why));
+    }
+    return model;
+  } catch (const ModelError& e) {
+    throw InputError(file, 0, 0, e.message);
+  } catch (const std::bad_alloc&) {
+    throw InputError(file, 0, 0, "out of memory converting the model");
+  }
+}
+
+// --- the model over a pipe ---
+//
+// The child sends the ImportedModel as bytes: it is a fork of the same program, so plain
+// structs (Light, Material, glm types) go as their bytes. The parent checks every length.
+
+static_assert(std::is_trivially_copyable_v<Light> && std::is_trivially_copyable_v<Material> &&
+              std::is_trivially_copyable_v<glm::mat4>);
+
+class Writer {
+ public:
+  template <class T>
+  void raw(const T& v) {
+    out_.append(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  void size(std::size_t n) { raw(static_cast<std::uint64_t>(n)); }
+  void text(const std::string& s) {
+    size(s.size());
+    out_ += s;
+  }
+  template <class T>
+  void vec(const std::vector<T>& v) {
+    size(v.size());
+    out_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  }
+  std::string take() { return std::move(out_); }
+
+ private:
+  std::string out_;
+};
+
+class Reader {
+ public:
+  explicit Reader(std::string_view in) : in_(in) {}
+  template <class T>
+  T raw() {
+    T v;
+    std::memcpy(static_cast<void*>(&v), take(sizeof v), sizeof v);
+    return v;
+  }
+  std::size_t size() {
+    const auto n = raw<std::uint64_t>();
+    if (n > in_.size()) throw ModelError{"the importer's answer is cut short"};
+    return static_cast<std::size_t>(n);
+  }
+  std::string text() {
+    const std::size_t n = size();
+    return std::string(take(n), n);
+  }
+  template <class T>
+  std::vector<T> vec() {
+    const std::size_t n = size();
+    if (n > in_.size() / sizeof(T)) throw ModelError{"the importer's answer is cut short"};
+    std::vector<T> v(n);
+    std::memcpy(static_cast<void*>(v.data()), take(n * sizeof(T)), n * sizeof(T));
+    return v;
+  }
+  bool done() const { return in_.empty(); }
+
+ private:
+  const char* take(std::size_t n) {
+    if (n > in_.size()) throw ModelError{"the importer's answer is cut short"};
+    const char* p = in_.data();
+    in_.remove_prefix(n);
+    return p;
+  }
+  std::string_view in_;
+};
+
+enum Answer : std::uint8_t { kModel = 1, kError = 2 };
+
+std::string encode(const ImportedModel& model) {
+  Writer w;
+  w.raw(kModel);
+  std::vector<const Mesh*> meshes;
+  for (const ImportedPart& part : model.parts) {
+    if (std::find(meshes.begin(), meshes.end(), part.mesh.get()) == meshes.end()) {
+      meshes.push_back(part.mesh.get());
+    }
+  }
+  w.size(meshes.size());
+  for (const Mesh* m : meshes) {
+    w.vec(m->positions);
+    w.vec(m->normals);
+    w.vec(m->texcoords);
+    w.vec(m->colors);
+    w.vec(m->indices);
+  }
+  w.size(model.parts.size());
+  for (const ImportedPart& part : model.parts) {
+    w.size(static_cast<std::size_t>(std::find(meshes.begin(), meshes.end(), part.mesh.get()) -
+                                    meshes.begin()));
+    w.raw(static_cast<std::uint8_t>(part.material.has_value()));
+    if (part.material) w.raw(*part.material);
+    w.text(part.name);
+    w.raw(part.worldFromObject);
+  }
+  w.size(model.lights.size());
+  for (const ImportedLight& l : model.lights) {
+    w.raw(l.light);
+    w.text(l.name);
+  }
+  w.size(model.warnings.size());
+  for (const std::string& s : model.warnings) w.text(s);
+  return w.take();
+}
+
+std::string encodeError(const InputError& e) {
+  Writer w;
+  w.raw(kError);
+  w.raw(static_cast<std::int32_t>(e.line()));
+  w.raw(static_cast<std::int32_t>(e.column()));
+  w.text(e.message());
+  return w.take();
+}
+
+// The model the child sent, or the InputError it sent, thrown.
+ImportedModel decode(std::string_view bytes, const std::string& file) {
+  Reader r(bytes);
+  const auto answer = r.raw<std::uint8_t>();
+  if (answer == kError) {
+    const auto line = r.raw<std::int32_t>();
+    const auto column = r.raw<std::int32_t>();
+    throw InputError(file, line, column, r.text());
+  }
+  if (answer != kModel) throw ModelError{"the importer's answer is not a model"};
+  ImportedModel model;
+  std::vector<std::shared_ptr<const Mesh>> meshes(r.size());
+  for (auto& m : meshes) {
+    auto mesh = std::make_shared<Mesh>();
+    mesh->positions = r.vec<glm::vec3>();
+    mesh->normals = r.vec<glm::vec3>();
+    mesh->texcoords = r.vec<glm::vec2>();
+    mesh->colors = r.vec<glm::vec4>();
+    mesh->indices = r.vec<std::uint32_t>();
+    m = std::move(mesh);
+  }
+  model.parts.resize(r.size());
+  for (ImportedPart& part : model.parts) {
+    const std::size_t mesh = r.size();
+    if (mesh >= meshes.size()) throw ModelError{"the importer's answer names a missing mesh"};
+    part.mesh = meshes[mesh];
+    if (r.raw<std::uint8_t>() != 0) part.material = r.raw<Material>();
+    part.name = r.text();
+    part.worldFromObject = r.raw<glm::mat4>();
+  }
+  model.lights.resize(r.size());
+  for (ImportedLight& l : model.lights) {
+    l.light = r.raw<Light>();
+    l.name = r.text();
+  }
+  model.warnings.resize(r.size());
+  for (std::string& s : model.warnings) s = r.text();
+  if (!r.done()) throw ModelError{"the importer's answer has bytes left over"};
+  return model;
+}
+
+}  // namespace
+
+ImportedModel importModel(const std::filesystem::path& path, double timeLimitSeconds) {
+  const std::string file = path.string();
+  requireRegularFile(path, kMaxModelFileBytes, "model file");
+  {
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe) {
+      throw InputError(file, 0, 0, fmt::format("cannot open model file: {}", std::strerror(errno)));
+    }
+    std::error_code ec;
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (const auto problem = plyHeaderProblem(probe, ec ? 0 : size)) {
+      throw InputError(file, 0, 0, *problem);
+    }
+  }
+  if (timeLimitSeconds <= 0.0) return importHere(path);
+
+  const ChildOutcome outcome = runInChild(
+      [&] {
+        try {
+          return encode(importHere(path));
+        } catch (const InputError& e) {
+          return encodeError(e);
+        } catch (const std::bad_alloc&) {
+          return encodeError(InputError(file, 0, 0, "out of memory importing the model"));
+        } catch (const std::exception& e) {
+          return encodeError(InputError(file, 0, 0, e.what()));
+        }
+      },
+      timeLimitSeconds);
+  switch (outcome.status) {
+    case ChildOutcome::Status::TimedOut:
+      throw InputError(file, 0, 0,
+                       fmt::format("importing the model took longer than {:g} s (the limit); it "
+                                   "was stopped",
+                                   timeLimitSeconds));
+    case ChildOutcome::Status::Crashed:
+      throw InputError(file, 0, 0,
+                       fmt::format("the importer crashed reading the model ({})", outcome.why));
+    case ChildOutcome::Status::Finished:
+      break;
+  }
+  try {
+    return decode(outcome.output, file);
   } catch (const ModelError& e) {
     throw InputError(file, 0, 0, e.message);
   }

@@ -46,10 +46,28 @@ struct ImportedLight {
 struct ImportedModel {
   std::vector<ImportedPart> parts;  ///< one per (mesh, node referencing it), depth-first order
   std::vector<ImportedLight> lights;
+  /// What the file asked for and did not get, each naming the file (and line where known), for
+  /// the caller to show: an OBJ's material library that is missing, a `usemtl` naming a material
+  /// no library defines (both leave the faces Assimp's default grey), a file refused because it
+  /// lies outside the model's directory or is not a regular file.
+  std::vector<std::string> warnings;
 };
+
+/// How long importModel lets a model take by default, in seconds: far more than any file within
+/// kMaxModelFileBytes (input_file.h) needs, so that only a reader's hang reaches it.
+inline constexpr double kModelImportSeconds = 60.0;
 
 /// Reads the model file at `path`; the format is chosen by Assimp from the extension and
 /// contents. Points and lines are dropped, polygons triangulated, identical vertices joined.
+///
+/// Bounds. The file must be a regular file of at most kMaxModelFileBytes (input_file.h), and so
+/// must every file it refers to (an OBJ's MTL, a glTF's buffers), which must also lie in the
+/// model's directory or below it (after symbolic links): a model cannot make the importer read
+/// /etc/passwd or a device. A PLY header's element counts must fit the file (ply_header.h).
+/// Assimp runs in a child process (fork) that sends the model back over a pipe; after
+/// `timeLimitSeconds` it is killed and importModel throws, so that no hang of Assimp's own can
+/// hold the caller. timeLimitSeconds <= 0 imports in this process, without a limit (a fuzzer's
+/// coverage needs that).
 ///
 /// Materials. Phong-style materials (OBJ/MTL, COLLADA, PLY, ...) map straight across:
 /// Ka → ambient, Kd → diffuse, Ks → specular, Ke → emission, Ns → shininess clamped to [0, 128]
@@ -71,13 +89,21 @@ struct ImportedModel {
 /// and e = 0 (a hard-edged cone) when inner ≥ outer. Ambient lights keep the default direction
 /// and only their colours. Lights of undefined type are skipped.
 ///
-/// Throws InputError naming `path` as given, without a position:
-///   "PLY header has no end_header line" (which would hang Assimp 5.2.5: checked first);
+/// Throws InputError naming `path` as given, without a position (unless said):
 ///   "cannot open model file: <strerror>" when the file cannot be opened (e.g. "No such file or
-///   directory"); Assimp's own message when it cannot read the file; "no triangles in model"
-///   when nothing is left after dropping points and lines; and a description for any
-///   non-finite position/normal/texcoord/colour/transform, out-of-range index or material or
-///   light value OpenGL rejects.
-ImportedModel importModel(const std::filesystem::path& path);
+///   directory"), and requireRegularFile's messages for a directory, device, FIFO or a file
+///   too large;
+///   plyHeaderProblem's messages ("PLY header has no end_header line", which would hang
+///   Assimp 5.2.5, and counts the file cannot hold), checked before Assimp reads it;
+///   "importing the model took longer than 60 s (the limit); it was stopped";
+///   "it refers to \"/etc/passwd\", outside the model's directory ..." when Assimp failed after
+///   a refused file; for a .gltf that is not valid JSON, the syntax error at its line:column;
+///   "out of memory importing the model (...)" for the bare "std::bad_alloc" of Assimp;
+///   Assimp's own message when it cannot read the file otherwise; "no triangles in model"
+///   when nothing is left after dropping points and lines; a description for any non-finite
+///   position/normal/texcoord/colour/transform, out-of-range index or material or light value
+///   OpenGL rejects; and "the importer crashed (signal N: ...)" should Assimp crash.
+ImportedModel importModel(const std::filesystem::path& path,
+                          double timeLimitSeconds = kModelImportSeconds);
 
 }  // namespace lightlab

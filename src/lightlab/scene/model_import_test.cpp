@@ -6,6 +6,11 @@
 #include <numbers>
 #include <string>
 
+#include <sys/stat.h>
+
+#include <chrono>
+
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
@@ -17,9 +22,9 @@ const std::filesystem::path kModels =
     std::filesystem::path(LIGHTLAB_EXAMPLES_DIR).parent_path() / "tests" / "data" / "models";
 
 // The message of the InputError that importing `path` throws.
-std::string errorOf(const std::filesystem::path& path) {
+std::string errorOf(const std::filesystem::path& path, double seconds = kModelImportSeconds) {
   try {
-    importModel(path);
+    importModel(path, seconds);
   } catch (const InputError& e) {
     return e.what();
   }
@@ -211,6 +216,181 @@ TEST(ModelImport, PlyHeaderWithoutEndIsRejected) {
   const std::string message = errorOf(path);
   std::filesystem::remove(path);
   EXPECT_EQ(message, path.string() + ": PLY header has no end_header line");
+}
+
+// A fresh directory in the temporary directory, removed again, for files a test writes.
+class ModelFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("lightlab-models-" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_ / "model");
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  // Writes `text` to dir/name (name may have a directory: "model/x.obj").
+  std::filesystem::path write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir_ / name, std::ios::binary) << text;
+    return dir_ / name;
+  }
+  std::filesystem::path dir_;
+};
+
+// The same model comes back from the child process as from an import in this process: meshes
+// (shared between parts as they were), materials, names, transforms, lights.
+TEST(ModelImport, ImportInAChildProcessGivesTheModelAsReadHere) {
+  for (const char* name : {"cube.obj", "quad.ply", "triangle.gltf", "lamp.dae"}) {
+    const ImportedModel child = importModel(kModels / name);
+    const ImportedModel here = importModel(kModels / name, 0.0);
+    ASSERT_EQ(child.parts.size(), here.parts.size()) << name;
+    for (std::size_t i = 0; i < child.parts.size(); ++i) {
+      const ImportedPart &a = child.parts[i], &b = here.parts[i];
+      EXPECT_EQ(a.mesh->positions, b.mesh->positions) << name;
+      EXPECT_EQ(a.mesh->normals, b.mesh->normals) << name;
+      EXPECT_EQ(a.mesh->texcoords, b.mesh->texcoords) << name;
+      EXPECT_EQ(a.mesh->colors, b.mesh->colors) << name;
+      EXPECT_EQ(a.mesh->indices, b.mesh->indices) << name;
+      EXPECT_EQ(a.material, b.material) << name;
+      EXPECT_EQ(a.name, b.name) << name;
+      EXPECT_EQ(a.worldFromObject, b.worldFromObject) << name;
+    }
+    ASSERT_EQ(child.lights.size(), here.lights.size()) << name;
+    for (std::size_t i = 0; i < child.lights.size(); ++i) {
+      EXPECT_EQ(child.lights[i].light, here.lights[i].light) << name;
+      EXPECT_EQ(child.lights[i].name, here.lights[i].name) << name;
+    }
+  }
+}
+
+// A reader that takes too long is stopped at the limit: here a 90,000-vertex OBJ, which takes
+// well over 20 ms, against a limit of 20 ms.
+TEST_F(ModelFiles, ImportThatTakesTooLongIsStoppedAtTheLimit) {
+  std::string obj;
+  const int n = 300;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) obj += fmt::format("v {} {} {}\n", i, j, (i * j) % 7);
+  }
+  for (int i = 0; i + 1 < n; ++i) {
+    for (int j = 0; j + 1 < n; ++j) {
+      const int a = i * n + j + 1;
+      obj += fmt::format("f {} {} {} {}\n", a, a + 1, a + n + 1, a + n);
+    }
+  }
+  const std::filesystem::path path = write("model/grid.obj", obj);
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(errorOf(path, 0.02),
+            path.string() +
+                ": importing the model took longer than 0.02 s (the limit); it was "
+                "stopped");
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+  EXPECT_EQ(triangles(importModel(path)), 2u * (n - 1) * (n - 1)) << "in time it loads";
+}
+
+// A 214-byte binary PLY claiming 1e9 vertices ran 50-60 s and peaked at 11.7 GB before "File
+// corrupted"; ASCII ones failed with the bare "std::bad_alloc".
+TEST_F(ModelFiles, PlyCountsTheFileCannotHoldAreRefusedBeforeAssimpReadsIt) {
+  const std::string header =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\nproperty float x\n"
+      "property float y\nproperty float z\nelement face 1\nproperty list uchar int "
+      "vertex_indices\nend_header\n";
+  const std::filesystem::path binary = write("model/huge.ply", header + std::string(49, '\0'));
+  EXPECT_EQ(errorOf(binary), binary.string() +
+                                 ": PLY header says 1000000000 \"vertex\" elements of at least "
+                                 "12 bytes each, but the file has 49 bytes after end_header");
+  const std::filesystem::path ascii =
+      write("model/huge_ascii.ply",
+            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+            "property float z\nelement face 2000000000\nproperty list uchar int vertex_indices\n"
+            "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_EQ(errorOf(ascii), ascii.string() +
+                                ": PLY header says 2000000000 \"face\" elements of at least 2 "
+                                "bytes each, but the file has 26 bytes after end_header");
+  const std::filesystem::path count =
+      write("model/count.ply", "ply\nformat ascii 1.0\nelement vertex 1e9\nend_header\n");
+  EXPECT_EQ(errorOf(count), count.string() +
+                                ": PLY header: element \"vertex\" has count \"1e9\" "
+                                "(expected a whole number)");
+  // A file that holds what it says loads (the quad's header counts 4 vertices and 1 face).
+  EXPECT_EQ(triangles(importModel(kModels / "quad.ply")), 2u);
+}
+
+TEST_F(ModelFiles, NonRegularAndOversizedFilesAreRefused) {
+  EXPECT_EQ(errorOf("/dev/zero"),
+            "/dev/zero: cannot read model file: it is a character device (expected a regular "
+            "file)");
+  const std::filesystem::path fifo = dir_ / "model" / "fifo.obj";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(errorOf(fifo), fifo.string() +
+                               ": cannot read model file: it is a FIFO (expected a "
+                               "regular file)");
+  const std::filesystem::path big = write("model/big.obj", "");
+  std::filesystem::resize_file(big, (std::uintmax_t{256} << 20) + 1);  // sparse
+  EXPECT_EQ(errorOf(big), big.string() +
+                              ": model file is too large: 268435457 bytes (at most "
+                              "268435456, 256 MiB)");
+}
+
+// A glTF buffer of "/etc/passwd" was read (and reported as "non-finite normal"); one of
+// "../secret.bin" likewise. Files outside the model's directory are refused, also through a
+// symbolic link inside it (the CLI test covers "/etc/passwd" itself).
+TEST_F(ModelFiles, FilesOutsideTheModelsDirectoryAreRefused) {
+  write("secret.bin", std::string(36, '\0'));
+  std::filesystem::create_symlink("../secret.bin", dir_ / "model" / "link.bin");
+  for (const std::string uri : {"../secret.bin", "link.bin"}) {
+    const std::filesystem::path gltf =
+        write("model/outside.gltf",
+              R"({"asset":{"version":"2.0"},"buffers":[{"uri":")" + uri +
+                  R"(","byteLength":36}],"bufferViews":[{"buffer":0,"byteLength":36}],)"
+                  R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3",)"
+                  R"("min":[0,0,0],"max":[1,1,1]}],"meshes":[{"primitives":[{"attributes":)"
+                  R"({"POSITION":0}}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}],"scene":0})");
+    const std::string message = errorOf(gltf);
+    const std::string expected = gltf.string() + ": it refers to \"";
+    EXPECT_EQ(message.substr(0, expected.size()), expected) << message;
+    EXPECT_NE(message.find("\", outside the model's directory"), std::string::npos) << message;
+  }
+  // Inside the directory it is read.
+  write("model/inside.bin", std::string(36, '\0'));
+  const std::filesystem::path ok =
+      write("model/inside.gltf",
+            R"({"asset":{"version":"2.0"},"buffers":[{"uri":"inside.bin","byteLength":36}],)"
+            R"("bufferViews":[{"buffer":0,"byteLength":36}],"accessors":[{"bufferView":0,)"
+            R"("componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[0,0,0]}],)"
+            R"("meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"nodes":[{"mesh":0}],)"
+            R"("scenes":[{"nodes":[0]}],"scene":0})");
+  EXPECT_EQ(errorOf(ok).find("outside"), std::string::npos) << errorOf(ok);
+}
+
+// Assimp said "No suitable reader found"; the syntax error is at line 3, column 32.
+TEST_F(ModelFiles, GltfWithAJsonSyntaxErrorSaysWhere) {
+  const std::filesystem::path gltf = write(
+      "model/bad.gltf", "{\n  \"asset\": {\"version\": \"2.0\"},\n  \"scenes\": [ {} ],,\n}\n");
+  EXPECT_EQ(errorOf(gltf), gltf.string() +
+                               ":3:20: not valid JSON, so not a glTF file: syntax error while "
+                               "parsing object key - unexpected ','; expected string literal");
+}
+
+// A missing MTL, or a usemtl naming no material, rendered grey without a word.
+TEST_F(ModelFiles, MissingMaterialsAreWarnedAbout) {
+  const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  const std::filesystem::path missing =
+      write("model/nomtl.obj", "mtllib nothere.mtl\n" + triangle + "usemtl red\nf 1 2 3\n");
+  const ImportedModel a = importModel(missing);
+  ASSERT_EQ(a.warnings.size(), 1u);
+  EXPECT_EQ(a.warnings[0], missing.string() +
+                               ": material library \"nothere.mtl\" not found: its materials are "
+                               "Assimp's default grey");
+  write("model/known.mtl", "newmtl red\nKd 1 0 0\n");
+  const std::filesystem::path unknown =
+      write("model/unknown.obj",
+            "mtllib known.mtl\n" + triangle + "usemtl red\nf 1 2 3\nusemtl blue\nf 1 3 2\n");
+  const ImportedModel b = importModel(unknown);
+  ASSERT_EQ(b.warnings.size(), 1u);
+  EXPECT_EQ(b.warnings[0], unknown.string() +
+                               ":7: usemtl \"blue\" names no material of the model's material "
+                               "libraries: its faces are Assimp's default grey");
+  EXPECT_TRUE(importModel(kModels / "cube.obj").warnings.empty());
 }
 
 }  // namespace

@@ -14,9 +14,11 @@
 #include "lightlab/geometry/shapes.h"
 #include "lightlab/image/png.h"
 #include "lightlab/lighting/placement.h"
+#include "lightlab/scene/input_file.h"
 #include "lightlab/scene/json_writer.h"
 #include "lightlab/scene/lighting_json.h"
 #include "lightlab/scene/materials.h"
+#include "lightlab/scene/warnings.h"
 #if LIGHTLAB_HAVE_MODEL_IMPORT
 #include "lightlab/scene/model_import.h"
 #endif
@@ -342,6 +344,7 @@ void readTexture(Context& ctx, const Pointer& p, Object& o) {
     src.file = r.string(p / "file");
     const std::filesystem::path path = ctx.baseDir / src.file;
     try {
+      requireRegularFile(path, kMaxTextureFileBytes, "texture file");
       t = textureFromImage(readPng(path));
     } catch (const std::runtime_error& e) {
       r.failValue(p / "file", e.what());
@@ -404,6 +407,7 @@ void readObject(Context& ctx, const Pointer& p, Scene& scene) {
     r.failValue(mp, fmt::format("cannot find model file \"{}\"", path.string()));
   }
   const ImportedModel model = importModel(path);
+  for (const std::string& w : model.warnings) warn(w);
   const std::size_t first = scene.objects.size();
   for (std::size_t i = 0; i < model.parts.size(); ++i) {
     const ImportedPart& part = model.parts[i];

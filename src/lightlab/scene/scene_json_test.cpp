@@ -333,7 +333,7 @@ TEST(SceneJson, Errors) {
             "scene.json:1:43: objects[0].texture: missing key \"checker\" or \"file\" (expected a "
             "checker object or a PNG path)");
   EXPECT_EQ(errorOf(R"({"objects": [{"shape": "cube", "texture": {"file": "no.png"}}]})"),
-            "scene.json:1:52: objects[0].texture.file: readPng: 'no.png': cannot open: No such "
+            "scene.json:1:52: objects[0].texture.file: no.png: cannot open texture file: No such "
             "file or directory");
   EXPECT_EQ(errorOf(R"({"lights": [{"space": "object"}]})"),
             "scene.json:1:13: lights[0]: missing key \"object\" (expected the index or name of "
