@@ -90,12 +90,26 @@ glm::mat4 lookAtView(const JsonReader& r, const Pointer& p, const glm::vec3& eye
                      const glm::vec3& center, const glm::vec3& up) {
   // glm::lookAt is gluLookAt (right-handed); a zero forward or an up along it gives NaNs.
   const glm::mat4 viewFromWorld = glm::lookAt(eye, center, up);
-  if (!isFinite(viewFromWorld)) {
+  if (isFinite(viewFromWorld)) return viewFromWorld;
+  // In float, |center - eye|² overflows beyond ~1.8e19 (and underflows below ~1e-19), so a view
+  // from far away (an eye at 1e30) gave NaNs too. Judge such a view in double, relative to its
+  // magnitude: degenerate only when center - eye is zero or up lies along it to float precision.
+  const glm::dvec3 forward = glm::dvec3(center) - glm::dvec3(eye);
+  const glm::dvec3 upD(up);
+  const double forwardLength = glm::length(forward), upLength = glm::length(upD);
+  if (!(forwardLength > 0.0) || !(upLength > 0.0) ||
+      glm::length(glm::cross(forward / forwardLength, upD / upLength)) <= 1e-6) {
     r.failValue(p,
                 "eye, center and up give no view (expected center != eye and up not "
                 "parallel to center - eye)");
   }
-  return viewFromWorld;
+  const glm::mat4 farView(glm::lookAt(glm::dvec3(eye), glm::dvec3(center), upD));
+  if (!isFinite(farView)) {
+    r.failValue(p,
+                "eye, center and up give a view matrix beyond the float range (expected an "
+                "eye nearer the origin, |eye| < 1e38)");
+  }
+  return farView;
 }
 
 namespace {

@@ -126,6 +126,30 @@ TEST(SceneJson, Camera) {
   EXPECT_FALSE(o.camera.lookAt);
 }
 
+// An eye at 1e30 said "eye, center and up give no view": glm::lookAt's float arithmetic
+// overflows there, though the view is valid.
+TEST(SceneJson, CameraFarAwayStillGivesItsView) {
+  const Scene s = loadScene(
+      R"({"camera": {"eye": [0, 0, 1e30], "center": [0, 0, 0], "up": [0, 1, 0]}})", "scene.json");
+  const glm::mat4& v = s.camera.viewFromWorld;
+  EXPECT_EQ(v * glm::vec4(0, 0, 0, 1), glm::vec4(0, 0, -1e30f, 1)) << "the origin, ahead";
+  EXPECT_EQ(v * glm::vec4(0, 1, 0, 0), glm::vec4(0, 1, 0, 0)) << "up stays up";
+  // Tiny distances underflow in float likewise.
+  const Scene t =
+      loadScene(R"({"camera": {"eye": [1e-25, 0, 0], "center": [0, 0, 0], "up": [0, 0, 1e-25]}})",
+                "scene.json");
+  EXPECT_EQ(t.camera.viewFromWorld * glm::vec4(1, 0, 0, 0), glm::vec4(0, 0, 1, 0));
+  // Parallel is still parallel at any magnitude; and a view beyond floats is said to be.
+  EXPECT_EQ(
+      errorOf(R"({"camera": {"eye": [1e30, 1e30, 1e30], "center": [0, 0, 0], "up": [1, 1, 1]}})"),
+      "scene.json:1:12: camera: eye, center and up give no view (expected center != eye "
+      "and up not parallel to center - eye)");
+  EXPECT_EQ(
+      errorOf(R"({"camera": {"eye": [3e38, 3e38, 3e38], "center": [0, 0, 0], "up": [0, 1, 0]}})"),
+      "scene.json:1:12: camera: eye, center and up give a view matrix beyond the float "
+      "range (expected an eye nearer the origin, |eye| < 1e38)");
+}
+
 TEST(SceneJson, Raster) {
   const Scene s = load(R"({"raster": {"cull": "back", "front_face": "cw", "depth_test": false,
     "depth_func": "lequal", "clear_depth": 0.5, "depth_range": [0.25, 0.75], "normalize": false,
