@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with Clang in build/fuzz (ASan + UBSan) and runs each for
 # LIGHTLAB_FUZZ_SECONDS (default 60) on a scratch copy of its seed corpus in tests/fuzz/corpus,
-# both at once. Exits non-zero when either finds a crash, leak, timeout or sanitizer report; the
+# all at once. Exits non-zero when either finds a crash, leak, timeout or sanitizer report; the
 # input that did it is kept as build/fuzz/artifacts/<target>-crash-… (replay: <target> <file>).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -26,23 +26,54 @@ for t in "${targets[@]}"; do
   cp -r "tests/fuzz/corpus/$t" "$work/$t"
   # -timeout: an input that takes longer than 10 s counts as a hang (a bug).
   budget=(-max_total_time="$seconds")
-  # LIGHTLAB_FUZZ_IMPORT=corpus (CI): run the model importer on its seed corpus only. Debian's
-  # libassimp is not instrumented and has hangs of its own (a PLY input read forever was found
-  # on 2026-12-13), which would make a time-bounded CI run flaky; fuzz it locally instead.
-  if [ "$t" = fuzz_model_import ] && [ "${LIGHTLAB_FUZZ_IMPORT:-fuzz}" = corpus ]; then
-    budget=(-runs=0)
+  # Debian's libassimp (not instrumented) has crashes and hangs of its own (a COLLADA null
+  # dereference turns up within seconds); lightlab contains them by importing in a child process
+  # with a time limit. So the model importer is fuzzed in fork mode, going on past crashes,
+  # timeouts and OOMs, and each input found is replayed below.
+  if [ "$t" = fuzz_model_import ]; then
+    budget+=(-fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1)
   fi
   budgets+=("${budget[*]}")
   "$build/tests/fuzz/$t" "${budget[@]}" -timeout=10 -print_final_stats=1 \
     -artifact_prefix="$build/artifacts/$t-" "$work/$t" >"$work/$t.log" 2>&1 &
   pids+=($!)
 done
+# Each input the model importer's fork-mode run kept: it must crash inside libassimp (the first
+# frame of the sanitizer's stack that is lightlab's or libassimp's is libassimp's), or time out
+# or run out of memory, and lightlab's import in a child process must turn it into an InputError.
+replay_imports() {
+  local bin=$build/tests/fuzz/fuzz_model_import found=0 a
+  for a in "$build/artifacts/fuzz_model_import-"{crash,leak,timeout,oom,slow-unit}-*; do
+    [ -e "$a" ] || continue
+    case "$a" in *.log) continue ;; esac
+    found=$((found + 1))
+    case "$a" in
+      *-crash-* | *-leak-*)
+        if "$bin" "$a" >"$a.log" 2>&1; then
+          echo "fuzz: fuzz_model_import: $a did not crash again (not reproducible)"
+        elif ! grep -E '^ +#[0-9]+ ' "$a.log" | grep -m1 -E 'lightlab::|libassimp|Assimp::' | grep -qv 'lightlab::'; then
+          echo "fuzz: fuzz_model_import: $a fails in lightlab's code; its log ends:" >&2
+          tail -n 40 "$a.log" >&2
+          return 1
+        fi ;;
+    esac
+    if ! LIGHTLAB_FUZZ_CHILD=1 "$bin" "$a" >"$a.child.log" 2>&1; then
+      echo "fuzz: fuzz_model_import: lightlab's import does not contain $a; its log ends:" >&2
+      tail -n 40 "$a.child.log" >&2
+      return 1
+    fi
+  done
+  echo "fuzz: fuzz_model_import: $found input(s) that crash or hang libassimp, each contained by lightlab's import"
+}
+
 status=0
 for i in "${!targets[@]}"; do
   t=${targets[$i]}
   if wait "${pids[$i]}"; then
-    echo "fuzz: $t: no crash (${budgets[$i]}, $(grep -o 'stat::number_of_executed_units: *[0-9]*' \
-      "$work/$t.log" | grep -o '[0-9]*$') runs)"
+    runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$work/$t.log" | grep -o '[0-9]*$' ||
+      grep -o '^#[0-9]*' "$work/$t.log" | tail -n 1 | tr -d '#')
+    echo "fuzz: $t: no crash (${budgets[$i]}, $runs runs)"
+    if [ "$t" = fuzz_model_import ] && ! replay_imports; then status=1; fi
   else
     echo "fuzz: $t FAILED; its log ends:" >&2
     tail -n 40 "$work/$t.log" >&2
