@@ -287,6 +287,14 @@ TEST_F(ModelFiles, ImportThatTakesTooLongIsStoppedAtTheLimit) {
   EXPECT_EQ(triangles(importModel(path)), 2u * (n - 1) * (n - 1)) << "in time it loads";
 }
 
+// Assimp 5.2.5 aborts on this file (an ai_assert in its triangulation; found by the fuzzer),
+// which took the whole program with it. The child process that imports it dies instead.
+TEST(ModelImport, AssimpCrashIsReportedNotInherited) {
+  const std::filesystem::path path = kModels / "assimp_abort.ply";
+  EXPECT_EQ(errorOf(path),
+            path.string() + ": the importer crashed reading the model (signal 6, Aborted)");
+}
+
 // A 214-byte binary PLY claiming 1e9 vertices ran 50-60 s and peaked at 11.7 GB before "File
 // corrupted"; ASCII ones failed with the bare "std::bad_alloc".
 TEST_F(ModelFiles, PlyCountsTheFileCannotHoldAreRefusedBeforeAssimpReadsIt) {
