@@ -73,24 +73,12 @@ std::string decodeKey(std::string_view quoted) {
   return decoded.is_string() ? decoded.get<std::string>() : std::string(quoted);
 }
 
-// The reference tokens of a JSON Pointer, unescaped (RFC 6901 §4): "/a~1b/0" is "a/b", "0".
-std::vector<std::string> tokensOf(const nlohmann::json::json_pointer& pointer) {
-  const std::string text = pointer.to_string();
+// The reference tokens of a JSON Pointer, root first. (Not from to_string(), which nlohmann
+// builds by repeated concatenation: quadratic in the depth.)
+std::vector<std::string> tokensOf(nlohmann::json::json_pointer pointer) {
   std::vector<std::string> tokens;
-  for (std::size_t i = 0; i < text.size();) {
-    const std::size_t end = std::min(text.find('/', i + 1), text.size());
-    std::string token;
-    for (std::size_t k = i + 1; k < end; ++k) {
-      if (text[k] == '~' && k + 1 < end) {
-        token += text[k + 1] == '1' ? '/' : '~';
-        ++k;
-      } else {
-        token += text[k];
-      }
-    }
-    tokens.push_back(std::move(token));
-    i = end;
-  }
+  for (; !pointer.empty(); pointer.pop_back()) tokens.push_back(pointer.back());
+  std::reverse(tokens.begin(), tokens.end());
   return tokens;
 }
 

@@ -537,7 +537,7 @@ class Writer {
   template <class T>
   void vec(const std::vector<T>& v) {
     size(v.size());
-    out_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+    if (!v.empty()) out_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
   }
   std::string take() { return std::move(out_); }
 
@@ -568,7 +568,7 @@ class Reader {
     const std::size_t n = size();
     if (n > in_.size() / sizeof(T)) throw ModelError{"the importer's answer is cut short"};
     std::vector<T> v(n);
-    std::memcpy(static_cast<void*>(v.data()), take(n * sizeof(T)), n * sizeof(T));
+    if (n > 0) std::memcpy(static_cast<void*>(v.data()), take(n * sizeof(T)), n * sizeof(T));
     return v;
   }
   bool done() const { return in_.empty(); }
