@@ -3,7 +3,8 @@
 # JPEG, BMP and TGA files it writes.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
-add_executable(cli_test cli_test.cpp render_cli_test.cpp code_cli_test.cpp output_cli_test.cpp)
+add_executable(cli_test cli_test.cpp render_cli_test.cpp code_cli_test.cpp output_cli_test.cpp
+                        input_cli_test.cpp)
 target_link_libraries(cli_test PRIVATE lightlab::image nlohmann_json::nlohmann_json fmt::fmt GTest::gtest_main
                                        PkgConfig::STB lightlab_warnings)
 target_compile_definitions(cli_test PRIVATE

@@ -1,14 +1,12 @@
 #include "lightlab/scene/lighting_json.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 
 #include <fmt/format.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "lightlab/scene/input_file.h"
 #include "lightlab/scene/json_writer.h"
 
 namespace lightlab {
@@ -92,12 +90,26 @@ glm::mat4 lookAtView(const JsonReader& r, const Pointer& p, const glm::vec3& eye
                      const glm::vec3& center, const glm::vec3& up) {
   // glm::lookAt is gluLookAt (right-handed); a zero forward or an up along it gives NaNs.
   const glm::mat4 viewFromWorld = glm::lookAt(eye, center, up);
-  if (!isFinite(viewFromWorld)) {
+  if (isFinite(viewFromWorld)) return viewFromWorld;
+  // In float, |center - eye|² overflows beyond ~1.8e19 (and underflows below ~1e-19), so a view
+  // from far away (an eye at 1e30) gave NaNs too. Judge such a view in double, relative to its
+  // magnitude: degenerate only when center - eye is zero or up lies along it to float precision.
+  const glm::dvec3 forward = glm::dvec3(center) - glm::dvec3(eye);
+  const glm::dvec3 upD(up);
+  const double forwardLength = glm::length(forward), upLength = glm::length(upD);
+  if (!(forwardLength > 0.0) || !(upLength > 0.0) ||
+      glm::length(glm::cross(forward / forwardLength, upD / upLength)) <= 1e-6) {
     r.failValue(p,
                 "eye, center and up give no view (expected center != eye and up not "
                 "parallel to center - eye)");
   }
-  return viewFromWorld;
+  const glm::mat4 farView(glm::lookAt(glm::dvec3(eye), glm::dvec3(center), upD));
+  if (!isFinite(farView)) {
+    r.failValue(p,
+                "eye, center and up give a view matrix beyond the float range (expected an "
+                "eye nearer the origin, |eye| < 1e38)");
+  }
+  return farView;
 }
 
 namespace {
@@ -304,20 +316,7 @@ LightingDocument loadLightingState(std::string_view text, std::string_view fileN
 }
 
 std::string readInputFile(const std::filesystem::path& path) {
-  const std::string name = path.string();
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw InputError(name, 0, 0, "cannot read file: it is a directory");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(name, 0, 0, fmt::format("cannot open file: {}", std::strerror(errno)));
-  std::string text;
-  char buffer[1 << 16];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    text.append(buffer, static_cast<std::size_t>(in.gcount()));
-  }
-  if (in.bad()) throw InputError(name, 0, 0, "cannot read file");
-  return text;
+  return readRegularFile(path, kMaxSceneFileBytes, "file");
 }
 
 LightingDocument loadLightingStateFile(const std::filesystem::path& path) {
