@@ -70,6 +70,7 @@ gl_program(errors_invalid_enum)
 gl_program(errors_invalid_value)
 gl_program(errors_begin_end)
 gl_program(errors_stack)
+gl_program(errors_limits)
 gl_program(osmesa_api)
 
 # GLUT solids

@@ -34,8 +34,10 @@ endif()
 # "lightlab/gl/glext_lightlab.h" for the extension.
 target_include_directories(lightlab_gl INTERFACE ${PROJECT_SOURCE_DIR}/src)
 
-add_executable(gl_test gl_test.cpp context_query_test.cpp)
-# gl_test also draws scenes with the CPU renderer (render/) to compare with the C API.
+add_executable(gl_test gl_test.cpp context_query_test.cpp entry_test.cpp)
+# gl_test also draws scenes with the CPU renderer (render/) to compare with the C API, and reads
+# the entry points' sources (entry_test.cpp: each runs through entry.h's guard).
 target_link_libraries(gl_test PRIVATE lightlab_gl_objects lightlab::render GTest::gtest_main
                       lightlab_warnings)
+target_compile_definitions(gl_test PRIVATE LIGHTLAB_GL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 gtest_discover_tests(gl_test DISCOVERY_TIMEOUT 60)

@@ -1,28 +1,56 @@
 // The OpenGL entry points: C linkage and the prototypes of the system's GL/gl.h (defining them
 // inside extern "C" makes any mismatch with gl.h a compile error). Each converts its arguments
 // as GL 2.1 §2.7 and table 2.9 say and forwards to the current Context — through dispatch() for
-// the commands display lists record, directly for the others.
+// the commands display lists record, directly for the others — always through guarded()
+// (entry.h): no exception leaves an entry point. Pointer arguments are checked as Mesa checks
+// them (glLoadMatrix/glMultMatrix, glGenTextures/glDeleteTextures ignore NULL); where Mesa would
+// read through a NULL pointer (the vector setters: glVertex3fv, glLightfv ...) the call is
+// ignored, and the getters validate their arguments and write nothing to NULL.
 #include <GL/gl.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <new>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
 #include <glm/gtc/type_ptr.hpp>
 
-#include "lightlab/gl/current.h"
+#include "lightlab/gl/entry.h"
+
+namespace lightlab::gl {
+
+GLenum errorForCurrentException() noexcept {
+  try {
+    throw;
+  } catch (const std::bad_alloc&) {
+    return GL_OUT_OF_MEMORY;
+  } catch (const std::length_error&) {
+    return GL_OUT_OF_MEMORY;
+  } catch (...) {
+    return GL_INVALID_OPERATION;
+  }
+}
+
+}  // namespace lightlab::gl
 
 namespace {
 
 using lightlab::gl::ArrayVertex;
 using lightlab::gl::Context;
+using lightlab::gl::guarded;
 using lightlab::gl::QueryValue;
+using lightlab::gl::TexImage;
+
+// The helpers the entry points call first: each runs through guarded() itself (gl_test's
+// GlEntryPoints test knows them by name).
 
 /// Runs (or records into the display list being compiled) a command on the current context.
 template <class F>
 void record(F&& command) {
-  if (Context* c = lightlab::gl::currentContext()) c->dispatch(std::forward<F>(command));
+  guarded([&](Context& c) { c.dispatch(std::forward<F>(command)); });
 }
 
 // GL 2.1 table 2.9: a signed integer colour component c maps to (2c + 1)/(2^32 − 1).
@@ -61,6 +89,10 @@ glm::mat4 matrixOf(const GLdouble* m) {
   glm::mat4 out;
   for (int k = 0; k < 16; ++k) out[k / 4][k % 4] = static_cast<float>(m[k]);
   return out;
+}
+
+glm::mat4 matrixOf(const GLfloat* m) {
+  return glm::make_mat4(m);
 }
 
 void color(float r, float g, float b, float a) {
@@ -103,17 +135,40 @@ std::array<GLfloat, 4> intParams(GLenum pname, const GLint* p, int count) {
   return out;
 }
 
+// glGet*v: a NULL out is validated as any call and receives nothing.
 template <class T, class Convert>
 void getValues(GLenum pname, T* out, Convert convert) {
-  Context* c = lightlab::gl::currentContext();
-  if (!c) return;
-  QueryValue q;
-  if (!c->query(pname, q) || out == nullptr) return;
-  for (int k = 0; k < q.count; ++k) out[k] = convert(q.kind, q.v[k]);
+  guarded([&](Context& c) {
+    QueryValue q;
+    if (!c.query(pname, q) || out == nullptr) return;
+    for (int k = 0; k < q.count; ++k) out[k] = convert(q.kind, q.v[k]);
+  });
 }
 
-void drawFetched(GLenum mode, std::vector<ArrayVertex> vertices) {
-  record([mode, v = std::move(vertices)](Context& c) { c.drawElements(mode, v); });
+const GLubyte* getString(Context& c, GLenum name) {
+  const char* s = nullptr;
+  switch (name) {
+    case GL_VENDOR:
+      s = "lightlab";
+      break;
+    case GL_RENDERER:
+      s = "lightlab CPU rasterizer (OpenGL 1.x lighting subset)";
+      break;
+    case GL_VERSION:
+      s = "1.5 lightlab 0.1.0";
+      break;
+    case GL_EXTENSIONS:
+      s = "GL_EXT_rescale_normal GL_EXT_separate_specular_color GL_LIGHTLAB_per_pixel_lighting";
+      break;
+    default:
+      c.error(GL_INVALID_ENUM);
+      return nullptr;
+  }
+  if (c.insideBeginEnd()) {
+    c.error(GL_INVALID_OPERATION);
+    return nullptr;
+  }
+  return reinterpret_cast<const GLubyte*>(s);
 }
 
 }  // namespace
@@ -142,16 +197,16 @@ void GLAPIENTRY glVertex2s(GLshort x, GLshort y) {
   vertex(x, y, 0.0f, 1.0f);
 }
 void GLAPIENTRY glVertex2fv(const GLfloat* v) {
-  vertex(v[0], v[1], 0.0f, 1.0f);
+  if (v) vertex(v[0], v[1], 0.0f, 1.0f);
 }
 void GLAPIENTRY glVertex2dv(const GLdouble* v) {
-  vertex(f(v[0]), f(v[1]), 0.0f, 1.0f);
+  if (v) vertex(f(v[0]), f(v[1]), 0.0f, 1.0f);
 }
 void GLAPIENTRY glVertex2iv(const GLint* v) {
-  vertex(f(v[0]), f(v[1]), 0.0f, 1.0f);
+  if (v) vertex(f(v[0]), f(v[1]), 0.0f, 1.0f);
 }
 void GLAPIENTRY glVertex2sv(const GLshort* v) {
-  vertex(v[0], v[1], 0.0f, 1.0f);
+  if (v) vertex(v[0], v[1], 0.0f, 1.0f);
 }
 void GLAPIENTRY glVertex3f(GLfloat x, GLfloat y, GLfloat z) {
   vertex(x, y, z, 1.0f);
@@ -166,16 +221,16 @@ void GLAPIENTRY glVertex3s(GLshort x, GLshort y, GLshort z) {
   vertex(x, y, z, 1.0f);
 }
 void GLAPIENTRY glVertex3fv(const GLfloat* v) {
-  vertex(v[0], v[1], v[2], 1.0f);
+  if (v) vertex(v[0], v[1], v[2], 1.0f);
 }
 void GLAPIENTRY glVertex3dv(const GLdouble* v) {
-  vertex(f(v[0]), f(v[1]), f(v[2]), 1.0f);
+  if (v) vertex(f(v[0]), f(v[1]), f(v[2]), 1.0f);
 }
 void GLAPIENTRY glVertex3iv(const GLint* v) {
-  vertex(f(v[0]), f(v[1]), f(v[2]), 1.0f);
+  if (v) vertex(f(v[0]), f(v[1]), f(v[2]), 1.0f);
 }
 void GLAPIENTRY glVertex3sv(const GLshort* v) {
-  vertex(v[0], v[1], v[2], 1.0f);
+  if (v) vertex(v[0], v[1], v[2], 1.0f);
 }
 void GLAPIENTRY glVertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
   vertex(x, y, z, w);
@@ -187,13 +242,13 @@ void GLAPIENTRY glVertex4i(GLint x, GLint y, GLint z, GLint w) {
   vertex(f(x), f(y), f(z), f(w));
 }
 void GLAPIENTRY glVertex4fv(const GLfloat* v) {
-  vertex(v[0], v[1], v[2], v[3]);
+  if (v) vertex(v[0], v[1], v[2], v[3]);
 }
 void GLAPIENTRY glVertex4dv(const GLdouble* v) {
-  vertex(f(v[0]), f(v[1]), f(v[2]), f(v[3]));
+  if (v) vertex(f(v[0]), f(v[1]), f(v[2]), f(v[3]));
 }
 void GLAPIENTRY glVertex4iv(const GLint* v) {
-  vertex(f(v[0]), f(v[1]), f(v[2]), f(v[3]));
+  if (v) vertex(f(v[0]), f(v[1]), f(v[2]), f(v[3]));
 }
 
 void GLAPIENTRY glNormal3f(GLfloat x, GLfloat y, GLfloat z) {
@@ -203,16 +258,16 @@ void GLAPIENTRY glNormal3d(GLdouble x, GLdouble y, GLdouble z) {
   normal(f(x), f(y), f(z));
 }
 void GLAPIENTRY glNormal3fv(const GLfloat* v) {
-  normal(v[0], v[1], v[2]);
+  if (v) normal(v[0], v[1], v[2]);
 }
 void GLAPIENTRY glNormal3dv(const GLdouble* v) {
-  normal(f(v[0]), f(v[1]), f(v[2]));
+  if (v) normal(f(v[0]), f(v[1]), f(v[2]));
 }
 void GLAPIENTRY glNormal3i(GLint x, GLint y, GLint z) {
   normal(intToFloat(x), intToFloat(y), intToFloat(z));
 }
 void GLAPIENTRY glNormal3iv(const GLint* v) {
-  normal(intToFloat(v[0]), intToFloat(v[1]), intToFloat(v[2]));
+  if (v) normal(intToFloat(v[0]), intToFloat(v[1]), intToFloat(v[2]));
 }
 
 void GLAPIENTRY glColor3f(GLfloat r, GLfloat g, GLfloat b) {
@@ -228,16 +283,16 @@ void GLAPIENTRY glColor3i(GLint r, GLint g, GLint b) {
   color(intToFloat(r), intToFloat(g), intToFloat(b), 1.0f);
 }
 void GLAPIENTRY glColor3fv(const GLfloat* v) {
-  color(v[0], v[1], v[2], 1.0f);
+  if (v) color(v[0], v[1], v[2], 1.0f);
 }
 void GLAPIENTRY glColor3dv(const GLdouble* v) {
-  color(f(v[0]), f(v[1]), f(v[2]), 1.0f);
+  if (v) color(f(v[0]), f(v[1]), f(v[2]), 1.0f);
 }
 void GLAPIENTRY glColor3ubv(const GLubyte* v) {
-  color(ub(v[0]), ub(v[1]), ub(v[2]), 1.0f);
+  if (v) color(ub(v[0]), ub(v[1]), ub(v[2]), 1.0f);
 }
 void GLAPIENTRY glColor3iv(const GLint* v) {
-  color(intToFloat(v[0]), intToFloat(v[1]), intToFloat(v[2]), 1.0f);
+  if (v) color(intToFloat(v[0]), intToFloat(v[1]), intToFloat(v[2]), 1.0f);
 }
 void GLAPIENTRY glColor4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
   color(r, g, b, a);
@@ -249,88 +304,88 @@ void GLAPIENTRY glColor4ub(GLubyte r, GLubyte g, GLubyte b, GLubyte a) {
   color(ub(r), ub(g), ub(b), ub(a));
 }
 void GLAPIENTRY glColor4fv(const GLfloat* v) {
-  color(v[0], v[1], v[2], v[3]);
+  if (v) color(v[0], v[1], v[2], v[3]);
 }
 void GLAPIENTRY glColor4dv(const GLdouble* v) {
-  color(f(v[0]), f(v[1]), f(v[2]), f(v[3]));
+  if (v) color(f(v[0]), f(v[1]), f(v[2]), f(v[3]));
 }
 void GLAPIENTRY glColor4ubv(const GLubyte* v) {
-  color(ub(v[0]), ub(v[1]), ub(v[2]), ub(v[3]));
+  if (v) color(ub(v[0]), ub(v[1]), ub(v[2]), ub(v[3]));
 }
 
 void GLAPIENTRY glColor3b(GLbyte r, GLbyte g, GLbyte b) {
   color(sb(r), sb(g), sb(b), 1.0f);
 }
 void GLAPIENTRY glColor3bv(const GLbyte* v) {
-  color(sb(v[0]), sb(v[1]), sb(v[2]), 1.0f);
+  if (v) color(sb(v[0]), sb(v[1]), sb(v[2]), 1.0f);
 }
 void GLAPIENTRY glColor3s(GLshort r, GLshort g, GLshort b) {
   color(ss(r), ss(g), ss(b), 1.0f);
 }
 void GLAPIENTRY glColor3sv(const GLshort* v) {
-  color(ss(v[0]), ss(v[1]), ss(v[2]), 1.0f);
+  if (v) color(ss(v[0]), ss(v[1]), ss(v[2]), 1.0f);
 }
 void GLAPIENTRY glColor3us(GLushort r, GLushort g, GLushort b) {
   color(us(r), us(g), us(b), 1.0f);
 }
 void GLAPIENTRY glColor3usv(const GLushort* v) {
-  color(us(v[0]), us(v[1]), us(v[2]), 1.0f);
+  if (v) color(us(v[0]), us(v[1]), us(v[2]), 1.0f);
 }
 void GLAPIENTRY glColor3ui(GLuint r, GLuint g, GLuint b) {
   color(ui(r), ui(g), ui(b), 1.0f);
 }
 void GLAPIENTRY glColor3uiv(const GLuint* v) {
-  color(ui(v[0]), ui(v[1]), ui(v[2]), 1.0f);
+  if (v) color(ui(v[0]), ui(v[1]), ui(v[2]), 1.0f);
 }
 void GLAPIENTRY glColor4b(GLbyte r, GLbyte g, GLbyte b, GLbyte a) {
   color(sb(r), sb(g), sb(b), sb(a));
 }
 void GLAPIENTRY glColor4bv(const GLbyte* v) {
-  color(sb(v[0]), sb(v[1]), sb(v[2]), sb(v[3]));
+  if (v) color(sb(v[0]), sb(v[1]), sb(v[2]), sb(v[3]));
 }
 void GLAPIENTRY glColor4s(GLshort r, GLshort g, GLshort b, GLshort a) {
   color(ss(r), ss(g), ss(b), ss(a));
 }
 void GLAPIENTRY glColor4sv(const GLshort* v) {
-  color(ss(v[0]), ss(v[1]), ss(v[2]), ss(v[3]));
+  if (v) color(ss(v[0]), ss(v[1]), ss(v[2]), ss(v[3]));
 }
 void GLAPIENTRY glColor4i(GLint r, GLint g, GLint b, GLint a) {
   color(intToFloat(r), intToFloat(g), intToFloat(b), intToFloat(a));
 }
 void GLAPIENTRY glColor4iv(const GLint* v) {
-  color(intToFloat(v[0]), intToFloat(v[1]), intToFloat(v[2]), intToFloat(v[3]));
+  if (v) color(intToFloat(v[0]), intToFloat(v[1]), intToFloat(v[2]), intToFloat(v[3]));
 }
 void GLAPIENTRY glColor4us(GLushort r, GLushort g, GLushort b, GLushort a) {
   color(us(r), us(g), us(b), us(a));
 }
 void GLAPIENTRY glColor4usv(const GLushort* v) {
-  color(us(v[0]), us(v[1]), us(v[2]), us(v[3]));
+  if (v) color(us(v[0]), us(v[1]), us(v[2]), us(v[3]));
 }
 void GLAPIENTRY glColor4ui(GLuint r, GLuint g, GLuint b, GLuint a) {
   color(ui(r), ui(g), ui(b), ui(a));
 }
 void GLAPIENTRY glColor4uiv(const GLuint* v) {
-  color(ui(v[0]), ui(v[1]), ui(v[2]), ui(v[3]));
+  if (v) color(ui(v[0]), ui(v[1]), ui(v[2]), ui(v[3]));
 }
 
 void GLAPIENTRY glNormal3b(GLbyte x, GLbyte y, GLbyte z) {
   normal(sb(x), sb(y), sb(z));
 }
 void GLAPIENTRY glNormal3bv(const GLbyte* v) {
-  normal(sb(v[0]), sb(v[1]), sb(v[2]));
+  if (v) normal(sb(v[0]), sb(v[1]), sb(v[2]));
 }
 void GLAPIENTRY glNormal3s(GLshort x, GLshort y, GLshort z) {
   normal(ss(x), ss(y), ss(z));
 }
 void GLAPIENTRY glNormal3sv(const GLshort* v) {
-  normal(ss(v[0]), ss(v[1]), ss(v[2]));
+  if (v) normal(ss(v[0]), ss(v[1]), ss(v[2]));
 }
 
 void GLAPIENTRY glVertex4s(GLshort x, GLshort y, GLshort z, GLshort w) {
   vertex(x, y, z, w);
 }
 void GLAPIENTRY glVertex4sv(const GLshort* v) {
-  vertex(v[0], v[1], v[2], v[3]);
+  if (v) vertex(v[0], v[1], v[2], v[3]);
 }
 
 void GLAPIENTRY glTexCoord1f(GLfloat s) {
@@ -346,13 +401,13 @@ void GLAPIENTRY glTexCoord2i(GLint s, GLint t) {
   texCoord(f(s), f(t), 0.0f, 1.0f);
 }
 void GLAPIENTRY glTexCoord2fv(const GLfloat* v) {
-  texCoord(v[0], v[1], 0.0f, 1.0f);
+  if (v) texCoord(v[0], v[1], 0.0f, 1.0f);
 }
 void GLAPIENTRY glTexCoord2dv(const GLdouble* v) {
-  texCoord(f(v[0]), f(v[1]), 0.0f, 1.0f);
+  if (v) texCoord(f(v[0]), f(v[1]), 0.0f, 1.0f);
 }
 void GLAPIENTRY glTexCoord2iv(const GLint* v) {
-  texCoord(f(v[0]), f(v[1]), 0.0f, 1.0f);
+  if (v) texCoord(f(v[0]), f(v[1]), 0.0f, 1.0f);
 }
 void GLAPIENTRY glTexCoord3f(GLfloat s, GLfloat t, GLfloat r) {
   texCoord(s, t, r, 1.0f);
@@ -364,8 +419,11 @@ void GLAPIENTRY glTexCoord4f(GLfloat s, GLfloat t, GLfloat r, GLfloat q) {
 // Lighting -------------------------------------------------------------------------------------
 
 void GLAPIENTRY glMaterialfv(GLenum face, GLenum pname, const GLfloat* params) {
-  const auto p = copyParams(params, Context::materialParamCount(pname));
-  record([=](Context& c) { c.material(face, pname, p.data()); });
+  if (params) {
+    record([=, p = copyParams(params, Context::materialParamCount(pname))](Context& c) {
+      c.material(face, pname, p.data());
+    });
+  }
 }
 void GLAPIENTRY glMaterialf(GLenum face, GLenum pname, GLfloat param) {
   // The scalar form takes GL_SHININESS only (GL 2.1 §2.14.2).
@@ -378,8 +436,11 @@ void GLAPIENTRY glMaterialf(GLenum face, GLenum pname, GLfloat param) {
   });
 }
 void GLAPIENTRY glMaterialiv(GLenum face, GLenum pname, const GLint* params) {
-  const auto p = intParams(pname, params, Context::materialParamCount(pname));
-  record([=](Context& c) { c.material(face, pname, p.data()); });
+  if (params) {
+    record([=, p = intParams(pname, params, Context::materialParamCount(pname))](Context& c) {
+      c.material(face, pname, p.data());
+    });
+  }
 }
 void GLAPIENTRY glMateriali(GLenum face, GLenum pname, GLint param) {
   glMaterialf(face, pname, static_cast<GLfloat>(param));
@@ -389,8 +450,11 @@ void GLAPIENTRY glColorMaterial(GLenum face, GLenum mode) {
 }
 
 void GLAPIENTRY glLightfv(GLenum light, GLenum pname, const GLfloat* params) {
-  const auto p = copyParams(params, Context::lightParamCount(pname));
-  record([=](Context& c) { c.light(light, pname, p.data()); });
+  if (params) {
+    record([=, p = copyParams(params, Context::lightParamCount(pname))](Context& c) {
+      c.light(light, pname, p.data());
+    });
+  }
 }
 void GLAPIENTRY glLightf(GLenum light, GLenum pname, GLfloat param) {
   record([=](Context& c) {
@@ -403,16 +467,22 @@ void GLAPIENTRY glLightf(GLenum light, GLenum pname, GLfloat param) {
   });
 }
 void GLAPIENTRY glLightiv(GLenum light, GLenum pname, const GLint* params) {
-  const auto p = intParams(pname, params, Context::lightParamCount(pname));
-  record([=](Context& c) { c.light(light, pname, p.data()); });
+  if (params) {
+    record([=, p = intParams(pname, params, Context::lightParamCount(pname))](Context& c) {
+      c.light(light, pname, p.data());
+    });
+  }
 }
 void GLAPIENTRY glLighti(GLenum light, GLenum pname, GLint param) {
   glLightf(light, pname, static_cast<GLfloat>(param));
 }
 
 void GLAPIENTRY glLightModelfv(GLenum pname, const GLfloat* params) {
-  const auto p = copyParams(params, Context::lightModelParamCount(pname));
-  record([=](Context& c) { c.lightModel(pname, p.data()); });
+  if (params) {
+    record([=, p = copyParams(params, Context::lightModelParamCount(pname))](Context& c) {
+      c.lightModel(pname, p.data());
+    });
+  }
 }
 void GLAPIENTRY glLightModelf(GLenum pname, GLfloat param) {
   record([=](Context& c) {
@@ -424,36 +494,50 @@ void GLAPIENTRY glLightModelf(GLenum pname, GLfloat param) {
   });
 }
 void GLAPIENTRY glLightModeliv(GLenum pname, const GLint* params) {
-  const auto p = intParams(pname, params, Context::lightModelParamCount(pname));
-  record([=](Context& c) { c.lightModel(pname, p.data()); });
+  if (params) {
+    record([=, p = intParams(pname, params, Context::lightModelParamCount(pname))](Context& c) {
+      c.lightModel(pname, p.data());
+    });
+  }
 }
 void GLAPIENTRY glLightModeli(GLenum pname, GLint param) {
   glLightModelf(pname, static_cast<GLfloat>(param));
 }
 
+// The getters read into a local array first: a NULL params is validated and receives nothing.
 void GLAPIENTRY glGetLightfv(GLenum light, GLenum pname, GLfloat* params) {
-  if (Context* c = lightlab::gl::currentContext()) c->getLight(light, pname, params);
+  guarded([&](Context& c) {
+    GLfloat v[4];
+    if (!c.getLight(light, pname, v) || params == nullptr) return;
+    std::copy_n(v, Context::lightParamCount(pname), params);
+  });
 }
 void GLAPIENTRY glGetLightiv(GLenum light, GLenum pname, GLint* params) {
-  Context* c = lightlab::gl::currentContext();
-  GLfloat v[4];
-  if (!c || !c->getLight(light, pname, v)) return;
-  for (int k = 0; k < Context::lightParamCount(pname); ++k) {
-    params[k] =
-        isColorParam(pname) ? floatToInt(static_cast<double>(v[k])) : static_cast<GLint>(v[k]);
-  }
+  guarded([&](Context& c) {
+    GLfloat v[4];
+    if (!c.getLight(light, pname, v) || params == nullptr) return;
+    for (int k = 0; k < Context::lightParamCount(pname); ++k) {
+      params[k] =
+          isColorParam(pname) ? floatToInt(static_cast<double>(v[k])) : static_cast<GLint>(v[k]);
+    }
+  });
 }
 void GLAPIENTRY glGetMaterialfv(GLenum face, GLenum pname, GLfloat* params) {
-  if (Context* c = lightlab::gl::currentContext()) c->getMaterial(face, pname, params);
+  guarded([&](Context& c) {
+    GLfloat v[4];
+    if (!c.getMaterial(face, pname, v) || params == nullptr) return;
+    std::copy_n(v, Context::materialParamCount(pname), params);
+  });
 }
 void GLAPIENTRY glGetMaterialiv(GLenum face, GLenum pname, GLint* params) {
-  Context* c = lightlab::gl::currentContext();
-  GLfloat v[4];
-  if (!c || !c->getMaterial(face, pname, v)) return;
-  for (int k = 0; k < Context::materialParamCount(pname); ++k) {
-    params[k] = isColorParam(pname) ? floatToInt(static_cast<double>(v[k]))
-                                    : static_cast<GLint>(std::lround(v[k]));
-  }
+  guarded([&](Context& c) {
+    GLfloat v[4];
+    if (!c.getMaterial(face, pname, v) || params == nullptr) return;
+    for (int k = 0; k < Context::materialParamCount(pname); ++k) {
+      params[k] = isColorParam(pname) ? floatToInt(static_cast<double>(v[k]))
+                                      : static_cast<GLint>(std::lround(v[k]));
+    }
+  });
 }
 
 // Switches and per-fragment state ---------------------------------------------------------
@@ -465,8 +549,8 @@ void GLAPIENTRY glDisable(GLenum cap) {
   record([=](Context& c) { c.enable(cap, false); });
 }
 GLboolean GLAPIENTRY glIsEnabled(GLenum cap) {
-  Context* c = lightlab::gl::currentContext();
-  return c && c->isEnabled(cap) ? GL_TRUE : GL_FALSE;
+  return guarded(GLboolean{GL_FALSE},
+                 [&](Context& c) -> GLboolean { return c.isEnabled(cap) ? GL_TRUE : GL_FALSE; });
 }
 void GLAPIENTRY glShadeModel(GLenum mode) {
   record([=](Context& c) { c.shadeModel(mode); });
@@ -534,21 +618,18 @@ void GLAPIENTRY glMatrixMode(GLenum mode) {
 void GLAPIENTRY glLoadIdentity(void) {
   record([](Context& c) { c.loadIdentity(); });
 }
+// Mesa ignores a NULL matrix before any other check (not even Begin/End's).
 void GLAPIENTRY glLoadMatrixf(const GLfloat* m) {
-  const glm::mat4 mat = glm::make_mat4(m);
-  record([=](Context& c) { c.loadMatrix(mat); });
+  if (m) record([mat = matrixOf(m)](Context& c) { c.loadMatrix(mat); });
 }
 void GLAPIENTRY glLoadMatrixd(const GLdouble* m) {
-  const glm::mat4 mat = matrixOf(m);
-  record([=](Context& c) { c.loadMatrix(mat); });
+  if (m) record([mat = matrixOf(m)](Context& c) { c.loadMatrix(mat); });
 }
 void GLAPIENTRY glMultMatrixf(const GLfloat* m) {
-  const glm::mat4 mat = glm::make_mat4(m);
-  record([=](Context& c) { c.multMatrix(mat); });
+  if (m) record([mat = matrixOf(m)](Context& c) { c.multMatrix(mat); });
 }
 void GLAPIENTRY glMultMatrixd(const GLdouble* m) {
-  const glm::mat4 mat = matrixOf(m);
-  record([=](Context& c) { c.multMatrix(mat); });
+  if (m) record([mat = matrixOf(m)](Context& c) { c.multMatrix(mat); });
 }
 void GLAPIENTRY glPushMatrix(void) {
   record([](Context& c) { c.pushMatrix(); });
@@ -584,86 +665,87 @@ void GLAPIENTRY glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble
 // Vertex arrays (client state: never compiled; the draws compile the elements they read) ------
 
 void GLAPIENTRY glVertexPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
-  if (Context* c = lightlab::gl::currentContext()) c->vertexPointer(size, type, stride, ptr);
+  guarded([&](Context& c) { c.vertexPointer(size, type, stride, ptr); });
 }
 void GLAPIENTRY glNormalPointer(GLenum type, GLsizei stride, const GLvoid* ptr) {
-  if (Context* c = lightlab::gl::currentContext()) c->normalPointer(type, stride, ptr);
+  guarded([&](Context& c) { c.normalPointer(type, stride, ptr); });
 }
 void GLAPIENTRY glColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
-  if (Context* c = lightlab::gl::currentContext()) c->colorPointer(size, type, stride, ptr);
+  guarded([&](Context& c) { c.colorPointer(size, type, stride, ptr); });
 }
 void GLAPIENTRY glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
-  if (Context* c = lightlab::gl::currentContext()) c->texCoordPointer(size, type, stride, ptr);
+  guarded([&](Context& c) { c.texCoordPointer(size, type, stride, ptr); });
 }
 void GLAPIENTRY glEnableClientState(GLenum cap) {
-  if (Context* c = lightlab::gl::currentContext()) c->clientState(cap, true);
+  guarded([&](Context& c) { c.clientState(cap, true); });
 }
 void GLAPIENTRY glDisableClientState(GLenum cap) {
-  if (Context* c = lightlab::gl::currentContext()) c->clientState(cap, false);
+  guarded([&](Context& c) { c.clientState(cap, false); });
 }
 void GLAPIENTRY glArrayElement(GLint i) {
-  Context* c = lightlab::gl::currentContext();
-  if (!c) return;
-  const ArrayVertex v = c->fetch(i);
-  c->dispatch([=](Context& k) { k.arrayElement(v); });
+  guarded([&](Context& c) {
+    const ArrayVertex v = c.fetch(i);
+    c.dispatch([=](Context& k) { k.arrayElement(v); });
+  });
 }
 void GLAPIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count) {
-  Context* c = lightlab::gl::currentContext();
-  if (!c) return;
-  if (count < 0 || first < 0) {
-    c->error(GL_INVALID_VALUE);
-    return;
-  }
-  drawFetched(mode, c->fetchRange(first, count));
+  guarded([&](Context& c) {
+    if (count < 0 || first < 0) {
+      c.error(GL_INVALID_VALUE);
+      return;
+    }
+    c.dispatch([mode, v = c.fetchRange(first, count)](Context& k) { k.drawElements(mode, v); });
+  });
 }
 void GLAPIENTRY glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices) {
-  Context* c = lightlab::gl::currentContext();
-  if (!c) return;
-  if (count < 0) {
-    c->error(GL_INVALID_VALUE);
-    return;
-  }
-  if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT) {
-    c->error(GL_INVALID_ENUM);
-    return;
-  }
-  drawFetched(mode, c->fetchIndexed(count, type, indices));
+  guarded([&](Context& c) {
+    if (count < 0) {
+      c.error(GL_INVALID_VALUE);
+      return;
+    }
+    if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT) {
+      c.error(GL_INVALID_ENUM);
+      return;
+    }
+    c.dispatch(
+        [mode, v = c.fetchIndexed(count, type, indices)](Context& k) { k.drawElements(mode, v); });
+  });
 }
 
 // Display lists --------------------------------------------------------------------------------
 
 void GLAPIENTRY glNewList(GLuint list, GLenum mode) {
-  if (Context* c = lightlab::gl::currentContext()) c->newList(list, mode);
+  guarded([&](Context& c) { c.newList(list, mode); });
 }
 void GLAPIENTRY glEndList(void) {
-  if (Context* c = lightlab::gl::currentContext()) c->endList();
+  guarded([&](Context& c) { c.endList(); });
 }
 void GLAPIENTRY glCallList(GLuint list) {
   record([=](Context& c) { c.callList(list); });
 }
 GLuint GLAPIENTRY glGenLists(GLsizei range) {
-  Context* c = lightlab::gl::currentContext();
-  return c ? c->genLists(range) : 0;
+  return guarded(GLuint{0}, [&](Context& c) { return c.genLists(range); });
 }
 void GLAPIENTRY glDeleteLists(GLuint list, GLsizei range) {
-  if (Context* c = lightlab::gl::currentContext()) c->deleteLists(list, range);
+  guarded([&](Context& c) { c.deleteLists(list, range); });
 }
 GLboolean GLAPIENTRY glIsList(GLuint list) {
-  Context* c = lightlab::gl::currentContext();
-  return c && c->isList(list) ? GL_TRUE : GL_FALSE;
+  return guarded(GLboolean{GL_FALSE},
+                 [&](Context& c) -> GLboolean { return c.isList(list) ? GL_TRUE : GL_FALSE; });
 }
 
 // Textures ---------------------------------------------------------------------------------------
 
 void GLAPIENTRY glGenTextures(GLsizei n, GLuint* textures) {
-  if (Context* c = lightlab::gl::currentContext()) c->genTextures(n, textures);
+  guarded([&](Context& c) { c.genTextures(n, textures); });
 }
 void GLAPIENTRY glDeleteTextures(GLsizei n, const GLuint* textures) {
-  if (Context* c = lightlab::gl::currentContext()) c->deleteTextures(n, textures);
+  guarded([&](Context& c) { c.deleteTextures(n, textures); });
 }
 GLboolean GLAPIENTRY glIsTexture(GLuint texture) {
-  Context* c = lightlab::gl::currentContext();
-  return c && c->isTexture(texture) ? GL_TRUE : GL_FALSE;
+  return guarded(GLboolean{GL_FALSE}, [&](Context& c) -> GLboolean {
+    return c.isTexture(texture) ? GL_TRUE : GL_FALSE;
+  });
 }
 void GLAPIENTRY glBindTexture(GLenum target, GLuint texture) {
   record([=](Context& c) { c.bindTexture(target, texture); });
@@ -671,13 +753,15 @@ void GLAPIENTRY glBindTexture(GLenum target, GLuint texture) {
 void GLAPIENTRY glTexImage2D(GLenum target, GLint level, GLint internalFormat, GLsizei width,
                              GLsizei height, GLint border, GLenum format, GLenum type,
                              const GLvoid* pixels) {
-  Context* c = lightlab::gl::currentContext();
-  if (!c) return;
-  // Unpacked now, under the unpack state in force (GL 2.1 §5.4: lists keep the pixel values).
-  auto texels = c->unpackTexImage(width, height, format, type, pixels);
-  if (!texels) return;
-  c->dispatch([=, t = std::move(*texels)](Context& k) {
-    k.texImage2D(target, level, internalFormat, width, height, border, t);
+  guarded([&](Context& c) {
+    // Unpacked now, under the unpack state in force (GL 2.1 §5.4: lists keep the pixel values),
+    // and only once the arguments are valid: a call GL rejects allocates nothing, and its error
+    // is the command's, recorded in a list as the command would run.
+    TexImage image{target, level, internalFormat, width, height, border, format, type, {}};
+    if (Context::texImageError(image) == GL_NO_ERROR) {
+      image.texels = c.unpackTexImage(width, height, format, pixels);
+    }
+    c.dispatch([image = std::move(image)](Context& k) { k.texImage2D(image); });
   });
 }
 void GLAPIENTRY glTexParameteri(GLenum target, GLenum pname, GLint param) {
@@ -687,10 +771,10 @@ void GLAPIENTRY glTexParameterf(GLenum target, GLenum pname, GLfloat param) {
   glTexParameteri(target, pname, static_cast<GLint>(param));
 }
 void GLAPIENTRY glTexParameteriv(GLenum target, GLenum pname, const GLint* params) {
-  glTexParameteri(target, pname, params[0]);
+  if (params) glTexParameteri(target, pname, params[0]);
 }
 void GLAPIENTRY glTexParameterfv(GLenum target, GLenum pname, const GLfloat* params) {
-  glTexParameteri(target, pname, static_cast<GLint>(params[0]));
+  if (params) glTexParameteri(target, pname, static_cast<GLint>(params[0]));
 }
 void GLAPIENTRY glTexEnvi(GLenum target, GLenum pname, GLint param) {
   record([=](Context& c) { c.texEnv(target, pname, param); });
@@ -702,8 +786,7 @@ void GLAPIENTRY glTexEnvf(GLenum target, GLenum pname, GLfloat param) {
 // Queries, pixels, synchronization ---------------------------------------------------------------
 
 GLenum GLAPIENTRY glGetError(void) {
-  Context* c = lightlab::gl::currentContext();
-  return c ? c->getError() : static_cast<GLenum>(GL_NO_ERROR);
+  return guarded(GLenum{GL_NO_ERROR}, [](Context& c) { return c.getError(); });
 }
 void GLAPIENTRY glGetFloatv(GLenum pname, GLfloat* params) {
   getValues(pname, params, [](QueryValue::Kind, double v) { return static_cast<GLfloat>(v); });
@@ -730,49 +813,24 @@ void GLAPIENTRY glGetIntegerv(GLenum pname, GLint* params) {
   });
 }
 const GLubyte* GLAPIENTRY glGetString(GLenum name) {
-  Context* c = lightlab::gl::currentContext();
-  if (!c) return nullptr;
-  const char* s = nullptr;
-  switch (name) {
-    case GL_VENDOR:
-      s = "lightlab";
-      break;
-    case GL_RENDERER:
-      s = "lightlab CPU rasterizer (OpenGL 1.x lighting subset)";
-      break;
-    case GL_VERSION:
-      s = "1.5 lightlab 0.1.0";
-      break;
-    case GL_EXTENSIONS:
-      s = "GL_EXT_rescale_normal GL_EXT_separate_specular_color GL_LIGHTLAB_per_pixel_lighting";
-      break;
-    default:
-      c->error(GL_INVALID_ENUM);
-      return nullptr;
-  }
-  if (c->insideBeginEnd()) {
-    c->error(GL_INVALID_OPERATION);
-    return nullptr;
-  }
-  return reinterpret_cast<const GLubyte*>(s);
+  return guarded(static_cast<const GLubyte*>(nullptr),
+                 [&](Context& c) { return getString(c, name); });
 }
 void GLAPIENTRY glPixelStorei(GLenum pname, GLint param) {
-  if (Context* c = lightlab::gl::currentContext()) c->pixelStore(pname, param);
+  guarded([&](Context& c) { c.pixelStore(pname, param); });
 }
 void GLAPIENTRY glPixelStoref(GLenum pname, GLfloat param) {
   glPixelStorei(pname, static_cast<GLint>(std::lround(param)));
 }
 void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format,
                              GLenum type, GLvoid* pixels) {
-  if (Context* c = lightlab::gl::currentContext()) {
-    c->readPixels(x, y, width, height, format, type, pixels);
-  }
+  guarded([&](Context& c) { c.readPixels(x, y, width, height, format, type, pixels); });
 }
 void GLAPIENTRY glFlush(void) {
-  if (Context* c = lightlab::gl::currentContext()) c->finish();
+  guarded([&](Context& c) { c.finish(); });
 }
 void GLAPIENTRY glFinish(void) {
-  if (Context* c = lightlab::gl::currentContext()) c->finish();
+  guarded([&](Context& c) { c.finish(); });
 }
 
 }  // extern "C"

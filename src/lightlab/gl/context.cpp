@@ -60,7 +60,8 @@ GLenum Context::getError() {
 }
 
 void Context::bindSurface(int width, int height) {
-  if (!framebuffer_ || framebuffer_->width != width || framebuffer_->height != height) {
+  // (A binding whose allocation failed left no pipeline: the next one builds it again.)
+  if (!pipeline_ || framebuffer_->width != width || framebuffer_->height != height) {
     pipelineSink_.reset();
     pipeline_.reset();
     framebuffer_ = std::make_unique<raster::Framebuffer>(width, height);

@@ -11,7 +11,6 @@
 #include <functional>
 #include <map>
 #include <memory>
-#include <optional>
 #include <vector>
 
 #include <GL/gl.h>
@@ -60,6 +59,18 @@ struct TextureObject {
   std::shared_ptr<const Texture> sampled;
   bool dirty = true;
   bool bound = false;  ///< glIsTexture: true once bound (glGenTextures only reserves the name)
+};
+
+/// glTexImage2D's arguments, with the client's pixels unpacked into RGBA8 (row 0 at t = 0) once
+/// the arguments are known to be valid (Context::texImageError), else no texels.
+struct TexImage {
+  GLenum target = GL_TEXTURE_2D;
+  GLint level = 0;
+  GLint internalFormat = GL_RGBA;
+  GLsizei width = 0, height = 0;
+  GLint border = 0;
+  GLenum format = GL_RGBA, type = GL_UNSIGNED_BYTE;
+  std::vector<glm::u8vec4> texels;
 };
 
 /// The objects a share list shares between contexts (OSMesaCreateContext's sharelist).
@@ -131,6 +142,10 @@ inline constexpr int kMaxProjectionDepth = 32;  // Mesa's MAX_PROJECTION_STACK_D
 inline constexpr int kMaxTextureDepth = 10;     // Mesa's MAX_TEXTURE_STACK_DEPTH
 inline constexpr int kMaxListNesting = 64;      // GL_MAX_LIST_NESTING (Mesa)
 inline constexpr int kMaxTextureSize = 8192;
+/// Levels 0 to 13: level k is at most kMaxTextureSize >> k wide and high (Mesa's
+/// _mesa_legal_texture_dimensions).
+inline constexpr int kMaxTextureLevels = 14;
+static_assert(1 << (kMaxTextureLevels - 1) == kMaxTextureSize);
 inline constexpr int kMaxViewport = 16384;
 
 /// The colour c with each component clamped to [0, 1].
@@ -266,6 +281,8 @@ class Context {
   /// The elements DrawArrays(first, count) or DrawElements(indices) draw; empty on error.
   std::vector<ArrayVertex> fetchRange(GLint first, GLsizei count) const;
   std::vector<ArrayVertex> fetchIndexed(GLsizei count, GLenum type, const void* indices) const;
+  /// Whether array draws specify vertices: the vertex array is enabled and has a pointer.
+  bool drawsVertices() const { return client_.vertex.enabled && client_.vertex.pointer; }
   /// glArrayElement with a fetched element: attributes, then the vertex (which draws).
   void arrayElement(const ArrayVertex& v);
   /// Begin(mode), the elements, End — DrawArrays/DrawElements after validation.
@@ -288,14 +305,19 @@ class Context {
   void genTextures(GLsizei n, GLuint* names);
   void deleteTextures(GLsizei n, const GLuint* names);
   void bindTexture(GLenum target, GLuint name);
-  /// glTexImage2D after the pixels were unpacked (unpackTexImage) into RGBA8.
-  void texImage2D(GLenum target, GLint level, GLint internalFormat, GLsizei width, GLsizei height,
-                  GLint border, std::vector<glm::u8vec4> texels);
-  /// The client's pixels as RGBA8 under the unpack alignment; nullopt (error recorded) when the
-  /// format/type pair is unsupported. Null pixels give zero texels.
-  std::optional<std::vector<glm::u8vec4>> unpackTexImage(GLsizei width, GLsizei height,
-                                                         GLenum format, GLenum type,
-                                                         const void* pixels);
+  /// glTexImage2D after the pixels were unpacked (unpackTexImage): records GL_INVALID_OPERATION
+  /// between Begin and End, else texImageError's error, else defines the image's level.
+  void texImage2D(const TexImage& image);
+  /// The error glTexImage2D's arguments give whatever the state, checked in Mesa's order:
+  /// GL_INVALID_ENUM for the target; GL_INVALID_VALUE for the level (outside [0, 13]), the
+  /// border (not 0: no border texels here) or a negative size; GL_INVALID_ENUM for the format
+  /// or type (GL_UNSIGNED_BYTE only); GL_INVALID_VALUE for the internal format, and for a width
+  /// or height over kMaxTextureSize >> level. GL_NO_ERROR when valid: only then are pixels read.
+  static GLenum texImageError(const TexImage& image);
+  /// The client's width × height pixels (arguments valid by texImageError) as RGBA8 under the
+  /// unpack alignment. Null pixels give zero texels (GL leaves them undefined).
+  std::vector<glm::u8vec4> unpackTexImage(GLsizei width, GLsizei height, GLenum format,
+                                          const void* pixels) const;
   void texParameter(GLenum target, GLenum pname, GLint value);
   void texEnv(GLenum target, GLenum pname, GLint value);
   bool isTexture(GLuint name) const;

@@ -2,6 +2,7 @@
 // GL's nesting limit, and list names shared through SharedObjects.
 #include "lightlab/gl/context.h"
 
+#include <cstdint>
 #include <utility>
 
 namespace lightlab::gl {
@@ -43,9 +44,15 @@ void Context::callList(GLuint list) {
   // Copy: a replayed glNewList/glEndList pair is impossible (neither is compiled), but a list
   // may be replaced by another context sharing the objects.
   const std::vector<Command> commands = it->second;
-  ++lists_.replayDepth;
+  // The depth comes back down even if a command throws (the entry point records the error).
+  struct Replay {
+    int& depth;
+    explicit Replay(int& d) : depth(++d) {}
+    ~Replay() { --depth; }
+    Replay(const Replay&) = delete;
+    Replay& operator=(const Replay&) = delete;
+  } replay(lists_.replayDepth);
   for (const Command& c : commands) c(*this);
-  --lists_.replayDepth;
 }
 
 GLuint Context::genLists(GLsizei range) {
@@ -77,7 +84,13 @@ void Context::deleteLists(GLuint list, GLsizei range) {
     error(GL_INVALID_VALUE);
     return;
   }
-  for (GLuint k = 0; k < static_cast<GLuint>(range); ++k) shared_->lists.erase(list + k);
+  // The names in [list, list + range) that exist (bounded by the lists there are, not by range;
+  // names past the largest GLuint do not exist).
+  const std::uint64_t last = std::uint64_t{list} + static_cast<std::uint64_t>(range);
+  auto& lists = shared_->lists;
+  const auto from = lists.lower_bound(list);
+  const auto to = last > 0xFFFFFFFFull ? lists.end() : lists.lower_bound(static_cast<GLuint>(last));
+  lists.erase(from, to);
 }
 
 bool Context::isList(GLuint list) const {

@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
+#include <utility>
 
 namespace lightlab::gl {
 
@@ -258,14 +260,20 @@ void Context::readPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum
   auto* dst = static_cast<unsigned char*>(pixels);
   const double depthMax = std::ldexp(1.0, depthBits_) - 1.0;
   // Rows go out bottom first (GL 2.1 §4.3.2); pixels outside the framebuffer are left as they are
-  // (their values are undefined in GL).
-  for (GLsizei j = 0; j < height; ++j) {
+  // (their values are undefined in GL), and not visited: the loops run over the rectangle's part
+  // inside the framebuffer only, whatever its size.
+  auto inside = [](GLint origin, GLsizei size, int limit) {
+    const std::int64_t from = std::max<std::int64_t>(0, -std::int64_t{origin});
+    const std::int64_t to = std::min<std::int64_t>(size, std::int64_t{limit} - origin);
+    return std::pair{static_cast<GLsizei>(from), static_cast<GLsizei>(std::max(from, to))};
+  };
+  const auto [j0, j1] = inside(y, height, fb->height);
+  const auto [i0, i1] = inside(x, width, fb->width);
+  for (GLsizei j = j0; j < j1; ++j) {
     const int fy = y + j;
-    if (fy < 0 || fy >= fb->height) continue;
     unsigned char* row = dst + static_cast<std::size_t>(j) * stride;
-    for (GLsizei i = 0; i < width; ++i) {
+    for (GLsizei i = i0; i < i1; ++i) {
       const int fx = x + i;
-      if (fx < 0 || fx >= fb->width) continue;
       const std::size_t at = static_cast<std::size_t>(fy) * static_cast<std::size_t>(fb->width) +
                              static_cast<std::size_t>(fx);
       unsigned char* p =

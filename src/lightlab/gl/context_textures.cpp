@@ -16,6 +16,7 @@ void Context::genTextures(GLsizei n, GLuint* names) {
     error(GL_INVALID_VALUE);
     return;
   }
+  if (names == nullptr) return;  // as Mesa's create_textures
   for (GLsizei k = 0; k < n; ++k) {
     GLuint name = shared_->lastTextureName + 1;
     while (shared_->textures.count(name) != 0) ++name;
@@ -34,6 +35,7 @@ void Context::deleteTextures(GLsizei n, const GLuint* names) {
     error(GL_INVALID_VALUE);
     return;
   }
+  if (names == nullptr) return;  // as Mesa's delete_textures
   for (GLsizei k = 0; k < n; ++k) {
     if (names[k] == 0) continue;
     shared_->textures.erase(names[k]);
@@ -63,18 +65,9 @@ TextureObject* Context::boundTextureObject() {
   return &shared_->textures[texturing_.bound];
 }
 
-std::optional<std::vector<glm::u8vec4>> Context::unpackTexImage(GLsizei width, GLsizei height,
-                                                                GLenum format, GLenum type,
-                                                                const void* pixels) {
+std::vector<glm::u8vec4> Context::unpackTexImage(GLsizei width, GLsizei height, GLenum format,
+                                                 const void* pixels) const {
   const int n = formatComponents(format);
-  if (n == 0 || type != GL_UNSIGNED_BYTE) {
-    error(GL_INVALID_ENUM);
-    return std::nullopt;
-  }
-  if (width < 0 || height < 0) {
-    error(GL_INVALID_VALUE);
-    return std::nullopt;
-  }
   std::vector<glm::u8vec4> texels(
       static_cast<std::size_t>(width) * static_cast<std::size_t>(height), glm::u8vec4(0));
   if (pixels == nullptr) return texels;
@@ -120,16 +113,9 @@ std::optional<std::vector<glm::u8vec4>> Context::unpackTexImage(GLsizei width, G
   return texels;
 }
 
-void Context::texImage2D(GLenum target, GLint level, GLint internalFormat, GLsizei width,
-                         GLsizei height, GLint border, std::vector<glm::u8vec4> texels) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
-  if (target != GL_TEXTURE_2D) {
-    error(GL_INVALID_ENUM);
-    return;
-  }
+namespace {
+
+bool isInternalFormat(GLint internalFormat) {
   switch (internalFormat) {
     case 1:
     case 2:
@@ -149,24 +135,46 @@ void Context::texImage2D(GLenum target, GLint level, GLint internalFormat, GLsiz
     case GL_LUMINANCE8:
     case GL_ALPHA8:
     case GL_LUMINANCE8_ALPHA8:
-      break;
+      return true;
     default:
-      error(GL_INVALID_VALUE);
-      return;
+      return false;
   }
-  if (level < 0 || level > 13 || width < 0 || height < 0 || width > kMaxTextureSize ||
-      height > kMaxTextureSize || border != 0) {
-    error(GL_INVALID_VALUE);
+}
+
+}  // namespace
+
+GLenum Context::texImageError(const TexImage& m) {
+  // Mesa's teximage(): the target, then texture_error_check's level, border, negative sizes,
+  // format and type, internal format; then _mesa_legal_texture_dimensions. All before any
+  // pixel is read or any memory allocated.
+  if (m.target != GL_TEXTURE_2D) return GL_INVALID_ENUM;
+  if (m.level < 0 || m.level >= kMaxTextureLevels) return GL_INVALID_VALUE;
+  if (m.border != 0) return GL_INVALID_VALUE;
+  if (m.width < 0 || m.height < 0) return GL_INVALID_VALUE;
+  if (formatComponents(m.format) == 0 || m.type != GL_UNSIGNED_BYTE) return GL_INVALID_ENUM;
+  if (!isInternalFormat(m.internalFormat)) return GL_INVALID_VALUE;
+  const int maxSize = kMaxTextureSize >> m.level;
+  if (m.width > maxSize || m.height > maxSize) return GL_INVALID_VALUE;
+  return GL_NO_ERROR;
+}
+
+void Context::texImage2D(const TexImage& image) {
+  if (inBegin_) {
+    error(GL_INVALID_OPERATION);
+    return;
+  }
+  if (const GLenum e = texImageError(image); e != GL_NO_ERROR) {
+    error(e);
     return;
   }
   TextureObject& t = *boundTextureObject();
-  t.levelsGiven |= 1u << level;
+  t.levelsGiven |= 1u << image.level;
   t.dirty = true;
   // Only level 0 is sampled; the others count for mipmap completeness only.
-  if (level != 0) return;
-  t.width = width;
-  t.height = height;
-  t.texels = std::move(texels);
+  if (image.level != 0) return;
+  t.width = image.width;
+  t.height = image.height;
+  t.texels = image.texels;
 }
 
 void Context::texParameter(GLenum target, GLenum pname, GLint value) {

@@ -269,7 +269,9 @@ ArrayVertex Context::fetch(GLint i) const {
 
 std::vector<ArrayVertex> Context::fetchRange(GLint first, GLsizei count) const {
   std::vector<ArrayVertex> out;
-  if (count <= 0 || first < 0) return out;
+  // Without the vertex array no vertex is specified (GL 2.1 §2.8), and the current attributes
+  // come back as they were: nothing to read.
+  if (count <= 0 || first < 0 || !drawsVertices()) return out;
   out.reserve(static_cast<std::size_t>(count));
   for (GLsizei k = 0; k < count; ++k) out.push_back(fetch(first + k));
   return out;
@@ -278,7 +280,7 @@ std::vector<ArrayVertex> Context::fetchRange(GLint first, GLsizei count) const {
 std::vector<ArrayVertex> Context::fetchIndexed(GLsizei count, GLenum type,
                                                const void* indices) const {
   std::vector<ArrayVertex> out;
-  if (count <= 0 || indices == nullptr) return out;
+  if (count <= 0 || indices == nullptr || !drawsVertices()) return out;
   out.reserve(static_cast<std::size_t>(count));
   const auto* bytes = static_cast<const unsigned char*>(indices);
   for (GLsizei k = 0; k < count; ++k) {

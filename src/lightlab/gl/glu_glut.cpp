@@ -14,13 +14,14 @@
 
 #include <glm/geometric.hpp>
 
-#include "lightlab/gl/current.h"
+#include "lightlab/gl/entry.h"
 #include "lightlab/gl/glut_teapot.h"
 
 namespace {
 
 using lightlab::gl::ArrayVertex;
 using lightlab::gl::Context;
+using lightlab::gl::guarded;
 
 struct Geometry {
   std::vector<glm::vec3> positions;
@@ -323,95 +324,103 @@ constexpr unsigned char kIcoI[] = {0,  1, 2,  0,  2, 3, 0,  3, 4, 0,  4,  5,  0,
 extern "C" {
 
 void GLAPIENTRY gluPerspective(GLdouble fovy, GLdouble aspect, GLdouble zNear, GLdouble zFar) {
-  // SGI libGLU (project.c), in double; degenerate arguments leave the matrix alone.
-  const double radians = fovy / 2.0 * std::numbers::pi / 180.0;
-  const double deltaZ = zFar - zNear;
-  const double sine = std::sin(radians);
-  if (deltaZ == 0.0 || sine == 0.0 || aspect == 0.0) return;
-  const double cotangent = std::cos(radians) / sine;
-  GLdouble m[16] = {};
-  m[0] = cotangent / aspect;
-  m[5] = cotangent;
-  m[10] = -(zFar + zNear) / deltaZ;
-  m[11] = -1.0;
-  m[14] = -2.0 * zNear * zFar / deltaZ;
-  glMultMatrixd(m);
+  guarded([&](Context&) {
+    // SGI libGLU (project.c), in double; degenerate arguments leave the matrix alone.
+    const double radians = fovy / 2.0 * std::numbers::pi / 180.0;
+    const double deltaZ = zFar - zNear;
+    const double sine = std::sin(radians);
+    if (deltaZ == 0.0 || sine == 0.0 || aspect == 0.0) return;
+    const double cotangent = std::cos(radians) / sine;
+    GLdouble m[16] = {};
+    m[0] = cotangent / aspect;
+    m[5] = cotangent;
+    m[10] = -(zFar + zNear) / deltaZ;
+    m[11] = -1.0;
+    m[14] = -2.0 * zNear * zFar / deltaZ;
+    glMultMatrixd(m);
+  });
 }
 
 void GLAPIENTRY gluLookAt(GLdouble eyeX, GLdouble eyeY, GLdouble eyeZ, GLdouble centerX,
                           GLdouble centerY, GLdouble centerZ, GLdouble upX, GLdouble upY,
                           GLdouble upZ) {
-  // SGI libGLU (project.c), in float: forward and side normalized, up recomputed as
-  // side × forward, then the eye translated to the origin.
-  auto normalize = [](glm::vec3& v) {
-    const auto r =
-        static_cast<float>(std::sqrt(static_cast<double>(v.x * v.x + v.y * v.y + v.z * v.z)));
-    if (r == 0.0f) return;
-    v /= r;
-  };
-  glm::vec3 forward(static_cast<float>(centerX - eyeX), static_cast<float>(centerY - eyeY),
-                    static_cast<float>(centerZ - eyeZ));
-  glm::vec3 up(static_cast<float>(upX), static_cast<float>(upY), static_cast<float>(upZ));
-  normalize(forward);
-  glm::vec3 side = glm::cross(forward, up);
-  normalize(side);
-  up = glm::cross(side, forward);
-  GLfloat m[16] = {side.x, up.x, -forward.x, 0.0f, side.y, up.y, -forward.y, 0.0f,
-                   side.z, up.z, -forward.z, 0.0f, 0.0f,   0.0f, 0.0f,       1.0f};
-  glMultMatrixf(m);
-  glTranslated(-eyeX, -eyeY, -eyeZ);
+  guarded([&](Context&) {
+    // SGI libGLU (project.c), in float: forward and side normalized, up recomputed as
+    // side × forward, then the eye translated to the origin.
+    auto normalize = [](glm::vec3& v) {
+      const auto r =
+          static_cast<float>(std::sqrt(static_cast<double>(v.x * v.x + v.y * v.y + v.z * v.z)));
+      if (r == 0.0f) return;
+      v /= r;
+    };
+    glm::vec3 forward(static_cast<float>(centerX - eyeX), static_cast<float>(centerY - eyeY),
+                      static_cast<float>(centerZ - eyeZ));
+    glm::vec3 up(static_cast<float>(upX), static_cast<float>(upY), static_cast<float>(upZ));
+    normalize(forward);
+    glm::vec3 side = glm::cross(forward, up);
+    normalize(side);
+    up = glm::cross(side, forward);
+    GLfloat m[16] = {side.x, up.x, -forward.x, 0.0f, side.y, up.y, -forward.y, 0.0f,
+                     side.z, up.z, -forward.z, 0.0f, 0.0f,   0.0f, 0.0f,       1.0f};
+    glMultMatrixf(m);
+    glTranslated(-eyeX, -eyeY, -eyeZ);
+  });
 }
 
 // freeglut_std.h declares these without a visibility; the library exports them.
 #pragma GCC visibility push(default)
 
 void FGAPIENTRY glutSolidSphere(double radius, GLint slices, GLint stacks) {
-  sphere(static_cast<float>(radius), slices, stacks);
+  guarded([&](Context&) { sphere(static_cast<float>(radius), slices, stacks); });
 }
 
 void FGAPIENTRY glutSolidCone(double base, double height, GLint slices, GLint stacks) {
-  cone(static_cast<float>(base), static_cast<float>(height), slices, stacks);
+  guarded([&](Context&) {
+    cone(static_cast<float>(base), static_cast<float>(height), slices, stacks);
+  });
 }
 
 void FGAPIENTRY glutSolidTorus(double innerRadius, double outerRadius, GLint sides, GLint rings) {
-  torus(static_cast<float>(innerRadius), static_cast<float>(outerRadius), sides, rings);
+  guarded([&](Context&) {
+    torus(static_cast<float>(innerRadius), static_cast<float>(outerRadius), sides, rings);
+  });
 }
 
 void FGAPIENTRY glutSolidCube(double size) {
-  polyhedron(kCubeV, kCubeN, kCubeI, 6, 4, static_cast<float>(size));
+  guarded([&](Context&) { polyhedron(kCubeV, kCubeN, kCubeI, 6, 4, static_cast<float>(size)); });
 }
 
 void FGAPIENTRY glutSolidTetrahedron(void) {
-  polyhedron(kTetV, kTetN, kTetI, 4, 3);
+  guarded([&](Context&) { polyhedron(kTetV, kTetN, kTetI, 4, 3); });
 }
 
 void FGAPIENTRY glutSolidOctahedron(void) {
-  polyhedron(kOctV, kOctN, kOctI, 8, 3);
+  guarded([&](Context&) { polyhedron(kOctV, kOctN, kOctI, 8, 3); });
 }
 
 void FGAPIENTRY glutSolidDodecahedron(void) {
-  polyhedron(kDodV, kDodN, kDodI, 12, 5);
+  guarded([&](Context&) { polyhedron(kDodV, kDodN, kDodI, 12, 5); });
 }
 
 void FGAPIENTRY glutSolidIcosahedron(void) {
-  polyhedron(kIcoV, kIcoN, kIcoI, 20, 3);
+  guarded([&](Context&) { polyhedron(kIcoV, kIcoN, kIcoI, 20, 3); });
 }
 
 void FGAPIENTRY glutSolidTeapot(double size) {
-  Context* c = lightlab::gl::currentContext();
-  if (!c) return;
-  const lightlab::gl::TeapotGeometry t = lightlab::gl::freeglutTeapot(static_cast<float>(size));
-  std::vector<ArrayVertex> vertices;
-  vertices.reserve(t.indices.size());
-  for (std::uint32_t i : t.indices) {
-    ArrayVertex v;
-    v.position = glm::vec4(t.positions[i], 1.0f);
-    v.normal = t.normals[i];
-    v.texcoord = glm::vec4(t.texcoords[i], 0.0f, 1.0f);
-    v.hasPosition = v.hasNormal = v.hasTexcoord = true;
-    vertices.push_back(v);
-  }
-  c->dispatch([v = std::move(vertices)](Context& k) { k.drawElements(GL_TRIANGLES, v); });
+  guarded([&](Context& c) {
+    const lightlab::gl::TeapotGeometry t = lightlab::gl::freeglutTeapot(static_cast<float>(size));
+    std::vector<ArrayVertex> vertices;
+    vertices.reserve(t.indices.size());
+    for (std::uint32_t i : t.indices) {
+      ArrayVertex v;
+      v.position = glm::vec4(t.positions[i], 1.0f);
+      v.normal = t.normals[i];
+      v.texcoord = glm::vec4(t.texcoords[i], 0.0f, 1.0f);
+      v.hasPosition = v.hasNormal = v.hasTexcoord = true;
+      vertices.push_back(v);
+    }
+    c.dispatch([v = std::move(vertices)](Context& k) { k.drawElements(GL_TRIANGLES, v); });
+  });
 }
 
 #pragma GCC visibility pop

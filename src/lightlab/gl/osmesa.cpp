@@ -4,6 +4,7 @@
 // another context or buffer current when something was drawn since the last copy — as
 // gallium's OSMesa copies its render target out at flushes. OSMesaDestroyContext writes nothing
 // (programs free the buffer first, as Mesa's osdemo does). Nothing is read back from the buffer.
+// Every call runs through noThrow() (entry.h): a failed allocation gives NULL or GL_FALSE.
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 
@@ -15,7 +16,7 @@
 #include <string_view>
 #include <vector>
 
-#include "lightlab/gl/current.h"
+#include "lightlab/gl/entry.h"
 
 struct osmesa_context {
   osmesa_context(GLenum f, int depthBits, std::shared_ptr<lightlab::gl::SharedObjects> shared)
@@ -140,211 +141,236 @@ extern "C" {
 
 OSMesaContext GLAPIENTRY OSMesaCreateContextExt(GLenum format, GLint depthBits, GLint stencilBits,
                                                 GLint accumBits, OSMesaContext sharelist) {
-  (void)stencilBits;
-  (void)accumBits;
-  if (bytesPerPixel(format) == 0) return nullptr;  // colour index and unknown formats
-  auto shared = sharelist ? sharelist->gl.sharedObjects() : nullptr;
-  auto* c = new osmesa_context(format, roundDepthBits(depthBits), std::move(shared));
-  c->gl.setThreads(threadsFromEnvironment());
-  return c;
+  return lightlab::gl::noThrow(OSMesaContext{nullptr}, [&]() -> OSMesaContext {
+    (void)stencilBits;
+    (void)accumBits;
+    if (bytesPerPixel(format) == 0) return nullptr;  // colour index and unknown formats
+    auto shared = sharelist ? sharelist->gl.sharedObjects() : nullptr;
+    auto* c = new osmesa_context(format, roundDepthBits(depthBits), std::move(shared));
+    c->gl.setThreads(threadsFromEnvironment());
+    return c;
+  });
 }
 
 OSMesaContext GLAPIENTRY OSMesaCreateContext(GLenum format, OSMesaContext sharelist) {
-  // Gallium's OSMesa: a 24-bit depth buffer and 8 stencil bits by default.
-  return OSMesaCreateContextExt(format, 24, 8, 0, sharelist);
+  return lightlab::gl::noThrow(OSMesaContext{nullptr}, [&]() -> OSMesaContext {
+    // Gallium's OSMesa: a 24-bit depth buffer and 8 stencil bits by default.
+    return OSMesaCreateContextExt(format, 24, 8, 0, sharelist);
+  });
 }
 
 OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attribList,
                                                     OSMesaContext sharelist) {
-  GLenum format = OSMESA_RGBA;
-  GLint depthBits = 24, stencilBits = 8, accumBits = 0;
-  for (int i = 0; attribList && attribList[i] != 0; i += 2) {
-    const int value = attribList[i + 1];
-    switch (attribList[i]) {
-      case OSMESA_FORMAT:
-        format = static_cast<GLenum>(value);
-        break;
-      case OSMESA_DEPTH_BITS:
-        depthBits = value;
-        break;
-      case OSMESA_STENCIL_BITS:
-        stencilBits = value;
-        break;
-      case OSMESA_ACCUM_BITS:
-        accumBits = value;
-        break;
-      case OSMESA_PROFILE:
-        if (value != OSMESA_COMPAT_PROFILE) return nullptr;  // fixed function needs compat
-        break;
-      case OSMESA_CONTEXT_MAJOR_VERSION:
-        if (value > 2) return nullptr;
-        break;
-      case OSMESA_CONTEXT_MINOR_VERSION:
-        break;
-      default:
-        return nullptr;
+  return lightlab::gl::noThrow(OSMesaContext{nullptr}, [&]() -> OSMesaContext {
+    GLenum format = OSMESA_RGBA;
+    GLint depthBits = 24, stencilBits = 8, accumBits = 0;
+    for (int i = 0; attribList && attribList[i] != 0; i += 2) {
+      const int value = attribList[i + 1];
+      switch (attribList[i]) {
+        case OSMESA_FORMAT:
+          format = static_cast<GLenum>(value);
+          break;
+        case OSMESA_DEPTH_BITS:
+          depthBits = value;
+          break;
+        case OSMESA_STENCIL_BITS:
+          stencilBits = value;
+          break;
+        case OSMESA_ACCUM_BITS:
+          accumBits = value;
+          break;
+        case OSMESA_PROFILE:
+          if (value != OSMESA_COMPAT_PROFILE) return nullptr;  // fixed function needs compat
+          break;
+        case OSMESA_CONTEXT_MAJOR_VERSION:
+          if (value > 2) return nullptr;
+          break;
+        case OSMESA_CONTEXT_MINOR_VERSION:
+          break;
+        default:
+          return nullptr;
+      }
     }
-  }
-  return OSMesaCreateContextExt(format, depthBits, stencilBits, accumBits, sharelist);
+    return OSMesaCreateContextExt(format, depthBits, stencilBits, accumBits, sharelist);
+  });
 }
 
 void GLAPIENTRY OSMesaDestroyContext(OSMesaContext ctx) {
-  if (!ctx) return;
-  if (current == ctx) current = nullptr;
-  delete ctx;
+  lightlab::gl::noThrow([&] {
+    if (!ctx) return;
+    if (current == ctx) current = nullptr;
+    delete ctx;
+  });
 }
 
 GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext ctx, void* buffer, GLenum type, GLsizei width,
                                        GLsizei height) {
-  if (!ctx && !buffer) {
-    // Releases the current context (gallium's OSMesa accepts this).
+  return lightlab::gl::noThrow(GLboolean{GL_FALSE}, [&]() -> GLboolean {
+    if (!ctx && !buffer) {
+      // Releases the current context (gallium's OSMesa accepts this).
+      if (current) copyOutIfStale(*current);
+      current = nullptr;
+      return GL_TRUE;
+    }
+    if (!ctx || !buffer || width < 1 || height < 1 || width > lightlab::gl::kMaxViewport ||
+        height > lightlab::gl::kMaxViewport) {
+      return GL_FALSE;
+    }
+    const GLenum wanted = ctx->format == OSMESA_RGB_565
+                              ? static_cast<GLenum>(GL_UNSIGNED_SHORT_5_6_5)
+                              : static_cast<GLenum>(GL_UNSIGNED_BYTE);
+    if (type != wanted) return GL_FALSE;
+    // Whatever was drawn for the previous binding and not yet flushed reaches its buffer first.
     if (current) copyOutIfStale(*current);
-    current = nullptr;
+    // The surface first: if it cannot be allocated, the context keeps its old buffer (and draws
+    // nothing until a binding succeeds).
+    ctx->gl.bindSurface(width, height);
+    ctx->buffer = buffer;
+    ctx->type = type;
+    ctx->width = width;
+    ctx->height = height;
+    osmesa_context* self = ctx;
+    ctx->gl.onFlush = [self] { copyOut(*self); };
+    current = ctx;
     return GL_TRUE;
-  }
-  if (!ctx || !buffer || width < 1 || height < 1 || width > lightlab::gl::kMaxViewport ||
-      height > lightlab::gl::kMaxViewport) {
-    return GL_FALSE;
-  }
-  const GLenum wanted = ctx->format == OSMESA_RGB_565 ? static_cast<GLenum>(GL_UNSIGNED_SHORT_5_6_5)
-                                                      : static_cast<GLenum>(GL_UNSIGNED_BYTE);
-  if (type != wanted) return GL_FALSE;
-  // Whatever was drawn for the previous binding and not yet flushed reaches its buffer first.
-  if (current) copyOutIfStale(*current);
-  ctx->buffer = buffer;
-  ctx->type = type;
-  ctx->width = width;
-  ctx->height = height;
-  ctx->gl.bindSurface(width, height);
-  osmesa_context* self = ctx;
-  ctx->gl.onFlush = [self] { copyOut(*self); };
-  current = ctx;
-  return GL_TRUE;
+  });
 }
 
 OSMesaContext GLAPIENTRY OSMesaGetCurrentContext(void) {
-  return current;
+  return lightlab::gl::noThrow(OSMesaContext{nullptr}, [&]() -> OSMesaContext { return current; });
 }
 
 void GLAPIENTRY OSMesaPixelStore(GLint pname, GLint value) {
-  if (!current) return;
-  switch (pname) {
-    case OSMESA_ROW_LENGTH:
-      if (value < 0) {
-        current->gl.error(GL_INVALID_VALUE);
+  lightlab::gl::noThrow([&] {
+    if (!current) return;
+    switch (pname) {
+      case OSMESA_ROW_LENGTH:
+        if (value < 0) {
+          current->gl.error(GL_INVALID_VALUE);
+          return;
+        }
+        current->rowLength = value;
         return;
-      }
-      current->rowLength = value;
-      return;
-    case OSMESA_Y_UP:
-      current->yUp = value != 0;
-      return;
-    default:
-      current->gl.error(GL_INVALID_ENUM);
-      return;
-  }
+      case OSMESA_Y_UP:
+        current->yUp = value != 0;
+        return;
+      default:
+        current->gl.error(GL_INVALID_ENUM);
+        return;
+    }
+  });
 }
 
 void GLAPIENTRY OSMesaGetIntegerv(GLint pname, GLint* value) {
-  if (!value) return;
-  switch (pname) {
-    case OSMESA_WIDTH:
-      *value = current ? current->width : 0;
-      return;
-    case OSMESA_HEIGHT:
-      *value = current ? current->height : 0;
-      return;
-    case OSMESA_FORMAT:
-      *value = current ? static_cast<GLint>(current->format) : 0;
-      return;
-    case OSMESA_TYPE:
-      *value = current ? static_cast<GLint>(current->type) : 0;
-      return;
-    case OSMESA_ROW_LENGTH:
-      *value = current ? current->rowLength : 0;
-      return;
-    case OSMESA_Y_UP:
-      *value = current ? (current->yUp ? 1 : 0) : 0;
-      return;
-    case OSMESA_MAX_WIDTH:
-    case OSMESA_MAX_HEIGHT:
-      *value = lightlab::gl::kMaxViewport;
-      return;
-    default:
-      if (current) current->gl.error(GL_INVALID_ENUM);
-      return;
-  }
+  lightlab::gl::noThrow([&] {
+    if (!value) return;
+    switch (pname) {
+      case OSMESA_WIDTH:
+        *value = current ? current->width : 0;
+        return;
+      case OSMESA_HEIGHT:
+        *value = current ? current->height : 0;
+        return;
+      case OSMESA_FORMAT:
+        *value = current ? static_cast<GLint>(current->format) : 0;
+        return;
+      case OSMESA_TYPE:
+        *value = current ? static_cast<GLint>(current->type) : 0;
+        return;
+      case OSMESA_ROW_LENGTH:
+        *value = current ? current->rowLength : 0;
+        return;
+      case OSMESA_Y_UP:
+        *value = current ? (current->yUp ? 1 : 0) : 0;
+        return;
+      case OSMESA_MAX_WIDTH:
+      case OSMESA_MAX_HEIGHT:
+        *value = lightlab::gl::kMaxViewport;
+        return;
+      default:
+        if (current) current->gl.error(GL_INVALID_ENUM);
+        return;
+    }
+  });
 }
 
 GLboolean GLAPIENTRY OSMesaGetDepthBuffer(OSMesaContext c, GLint* width, GLint* height,
                                           GLint* bytesPerValue, void** buffer) {
-  lightlab::raster::Framebuffer* fb = c ? c->gl.framebuffer() : nullptr;
-  if (!fb || c->gl.depthBits() == 0) {
-    if (width) *width = 0;
-    if (height) *height = 0;
-    if (bytesPerValue) *bytesPerValue = 0;
-    if (buffer) *buffer = nullptr;
-    return GL_FALSE;
-  }
-  // A copy, refreshed per call: 24-bit unsigned depth in 32-bit words, bottom row first.
-  c->depthCopy.resize(fb->depth.size());
-  for (std::size_t i = 0; i < fb->depth.size(); ++i) {
-    c->depthCopy[i] =
-        static_cast<GLuint>(std::lround(static_cast<double>(fb->depth[i]) * 16777215.0));
-  }
-  if (width) *width = fb->width;
-  if (height) *height = fb->height;
-  if (bytesPerValue) *bytesPerValue = 4;
-  if (buffer) *buffer = c->depthCopy.data();
-  return GL_TRUE;
+  return lightlab::gl::noThrow(GLboolean{GL_FALSE}, [&]() -> GLboolean {
+    lightlab::raster::Framebuffer* fb = c ? c->gl.framebuffer() : nullptr;
+    if (!fb || c->gl.depthBits() == 0) {
+      if (width) *width = 0;
+      if (height) *height = 0;
+      if (bytesPerValue) *bytesPerValue = 0;
+      if (buffer) *buffer = nullptr;
+      return GL_FALSE;
+    }
+    // A copy, refreshed per call: 24-bit unsigned depth in 32-bit words, bottom row first.
+    c->depthCopy.resize(fb->depth.size());
+    for (std::size_t i = 0; i < fb->depth.size(); ++i) {
+      c->depthCopy[i] =
+          static_cast<GLuint>(std::lround(static_cast<double>(fb->depth[i]) * 16777215.0));
+    }
+    if (width) *width = fb->width;
+    if (height) *height = fb->height;
+    if (bytesPerValue) *bytesPerValue = 4;
+    if (buffer) *buffer = c->depthCopy.data();
+    return GL_TRUE;
+  });
 }
 
 GLboolean GLAPIENTRY OSMesaGetColorBuffer(OSMesaContext c, GLint* width, GLint* height,
                                           GLint* format, void** buffer) {
-  if (!c || !c->buffer) {
-    if (width) *width = 0;
-    if (height) *height = 0;
-    if (format) *format = 0;
-    if (buffer) *buffer = nullptr;
-    return GL_FALSE;
-  }
-  copyOut(*c);
-  if (width) *width = c->width;
-  if (height) *height = c->height;
-  if (format) *format = static_cast<GLint>(c->format);
-  if (buffer) *buffer = c->buffer;
-  return GL_TRUE;
+  return lightlab::gl::noThrow(GLboolean{GL_FALSE}, [&]() -> GLboolean {
+    if (!c || !c->buffer) {
+      if (width) *width = 0;
+      if (height) *height = 0;
+      if (format) *format = 0;
+      if (buffer) *buffer = nullptr;
+      return GL_FALSE;
+    }
+    copyOut(*c);
+    if (width) *width = c->width;
+    if (height) *height = c->height;
+    if (format) *format = static_cast<GLint>(c->format);
+    if (buffer) *buffer = c->buffer;
+    return GL_TRUE;
+  });
 }
 
 OSMESAproc GLAPIENTRY OSMesaGetProcAddress(const char* funcName) {
-  if (!funcName) return nullptr;
-  const std::string_view name(funcName);
-  if (name == "OSMesaCreateContext") return reinterpret_cast<OSMESAproc>(&OSMesaCreateContext);
-  if (name == "OSMesaCreateContextExt")
-    return reinterpret_cast<OSMESAproc>(&OSMesaCreateContextExt);
-  if (name == "OSMesaCreateContextAttribs") {
-    return reinterpret_cast<OSMESAproc>(&OSMesaCreateContextAttribs);
-  }
-  if (name == "OSMesaDestroyContext") return reinterpret_cast<OSMESAproc>(&OSMesaDestroyContext);
-  if (name == "OSMesaMakeCurrent") return reinterpret_cast<OSMESAproc>(&OSMesaMakeCurrent);
-  if (name == "OSMesaGetCurrentContext") {
-    return reinterpret_cast<OSMESAproc>(&OSMesaGetCurrentContext);
-  }
-  if (name == "OSMesaPixelStore") return reinterpret_cast<OSMESAproc>(&OSMesaPixelStore);
-  if (name == "OSMesaGetIntegerv") return reinterpret_cast<OSMESAproc>(&OSMesaGetIntegerv);
-  if (name == "OSMesaGetDepthBuffer") return reinterpret_cast<OSMESAproc>(&OSMesaGetDepthBuffer);
-  if (name == "OSMesaGetColorBuffer") return reinterpret_cast<OSMESAproc>(&OSMesaGetColorBuffer);
-  if (name == "OSMesaGetProcAddress") return reinterpret_cast<OSMESAproc>(&OSMesaGetProcAddress);
-  if (name == "OSMesaColorClamp") return reinterpret_cast<OSMESAproc>(&OSMesaColorClamp);
-  if (OSMESAproc p = lightlab::gl::glProcAddress(funcName)) return p;
-  // Mesa's dispatch hands out a stub for any gl-prefixed name, implemented or not; so do we (a
-  // function that does nothing).
-  return name.starts_with("gl") ? &noOperation : nullptr;
+  return lightlab::gl::noThrow(OSMESAproc{nullptr}, [&]() -> OSMESAproc {
+    if (!funcName) return nullptr;
+    const std::string_view name(funcName);
+    if (name == "OSMesaCreateContext") return reinterpret_cast<OSMESAproc>(&OSMesaCreateContext);
+    if (name == "OSMesaCreateContextExt")
+      return reinterpret_cast<OSMESAproc>(&OSMesaCreateContextExt);
+    if (name == "OSMesaCreateContextAttribs") {
+      return reinterpret_cast<OSMESAproc>(&OSMesaCreateContextAttribs);
+    }
+    if (name == "OSMesaDestroyContext") return reinterpret_cast<OSMESAproc>(&OSMesaDestroyContext);
+    if (name == "OSMesaMakeCurrent") return reinterpret_cast<OSMESAproc>(&OSMesaMakeCurrent);
+    if (name == "OSMesaGetCurrentContext") {
+      return reinterpret_cast<OSMESAproc>(&OSMesaGetCurrentContext);
+    }
+    if (name == "OSMesaPixelStore") return reinterpret_cast<OSMESAproc>(&OSMesaPixelStore);
+    if (name == "OSMesaGetIntegerv") return reinterpret_cast<OSMESAproc>(&OSMesaGetIntegerv);
+    if (name == "OSMesaGetDepthBuffer") return reinterpret_cast<OSMESAproc>(&OSMesaGetDepthBuffer);
+    if (name == "OSMesaGetColorBuffer") return reinterpret_cast<OSMESAproc>(&OSMesaGetColorBuffer);
+    if (name == "OSMesaGetProcAddress") return reinterpret_cast<OSMESAproc>(&OSMesaGetProcAddress);
+    if (name == "OSMesaColorClamp") return reinterpret_cast<OSMESAproc>(&OSMesaColorClamp);
+    if (OSMESAproc p = lightlab::gl::glProcAddress(funcName)) return p;
+    // Mesa's dispatch hands out a stub for any gl-prefixed name, implemented or not; so do we (a
+    // function that does nothing).
+    return name.starts_with("gl") ? &noOperation : nullptr;
+  });
 }
 
 void GLAPIENTRY OSMesaColorClamp(GLboolean enable) {
-  // Colours are always clamped to [0, 1] here, as with the default OSMesaColorClamp(GL_TRUE).
-  (void)enable;
+  lightlab::gl::noThrow([&] {
+    // Colours are always clamped to [0, 1] here, as with the default OSMesaColorClamp(GL_TRUE).
+    (void)enable;
+  });
 }
 
 }  // extern "C"

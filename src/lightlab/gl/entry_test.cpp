@@ -1,0 +1,345 @@
+// The C ABI as hostile callers use it: every exported entry point runs through entry.h's guard
+// (read from the sources), an exception inside a command becomes a GL error, glTexImage2D
+// rejects sizes over GL_MAX_TEXTURE_SIZE before allocating anything, NULL pointers get what
+// Mesa gives them (or are ignored where Mesa would read through them), and glDeleteLists is
+// bounded by the lists there are. Calls that crashed run in a child process (gtest's death
+// tests), so that a crash fails that test, not the test program.
+#include <GL/freeglut_std.h>
+#include <GL/gl.h>
+#include <GL/glu.h>
+#include <GL/osmesa.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <climits>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <new>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "lightlab/gl/context.h"
+#include "lightlab/gl/current.h"
+
+namespace lightlab::gl {
+namespace {
+
+constexpr auto kNoError = static_cast<GLenum>(GL_NO_ERROR);
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+#else
+constexpr bool kSanitized = false;
+#endif
+
+std::string readSource(const std::string& name) {
+  std::ifstream in(std::string(LIGHTLAB_GL_SOURCE_DIR) + "/" + name);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The first statement of the function body that starts at text[open] ('{'), without
+/// comments and leading blanks.
+std::string firstStatement(const std::string& text, std::size_t open) {
+  std::string body = text.substr(open + 1, 2000);
+  body = std::regex_replace(body, std::regex("//[^\n]*"), "");
+  const std::size_t start = body.find_first_not_of(" \n");
+  const std::size_t end = body.find(';', start);
+  return body.substr(start, end - start + 1);
+}
+
+// Every exported entry point's first statement is a call through the guard: guarded() or
+// noThrow() (entry.h), a helper of api.cpp that is itself guarded, or another entry point —
+// optionally behind a NULL test (`if (v) ...` or `if (!v) return;`).
+TEST(GlEntryPoints, EveryEntryPointRunsThroughTheGuard) {
+  const std::regex definition(R"((?:GLAPIENTRY|FGAPIENTRY)\s+(\w+)\s*\()");
+  const std::regex pointerTest(R"(^if \(!?\w+\) (?:return;\s*|\{\s*)?)");
+  const std::string guardedHelpers[] = {"record", "vertex",   "color",
+                                        "normal", "texCoord", "getValues"};
+  std::set<std::string> names;
+  int entryPoints = 0;
+  for (const char* file : {"api.cpp", "glu_glut.cpp", "osmesa.cpp"}) {
+    const std::string text = readSource(file);
+    ASSERT_FALSE(text.empty()) << file;
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), definition);
+         it != std::sregex_iterator(); ++it) {
+      const std::string name = (*it)[1];
+      // A definition (its parameter list followed by a body), not a call or a declaration.
+      std::size_t close = text.find(')', static_cast<std::size_t>(it->position(0)));
+      const std::size_t open = text.find_first_not_of(" \n", close + 1);
+      if (open == std::string::npos || text[open] != '{') continue;
+      ++entryPoints;
+      names.insert(name);
+      const std::string first = std::regex_replace(firstStatement(text, open), pointerTest, "",
+                                                   std::regex_constants::format_first_only);
+      bool ok = first.starts_with("guarded(") || first.starts_with("return guarded(") ||
+                first.starts_with("lightlab::gl::noThrow(") ||
+                first.starts_with("return lightlab::gl::noThrow(") ||
+                std::regex_search(first, std::regex(R"(^(?:return )?(?:gl|OSMesa)\w+\()"));
+      for (const std::string& helper : guardedHelpers) ok = ok || first.starts_with(helper + "(");
+      EXPECT_TRUE(ok) << file << ": " << name << " starts with `" << first << "`";
+      // GL, GLU and GLUT entry points are also in OSMesaGetProcAddress's table.
+      if (!std::string(name).starts_with("OSMesa")) {
+        EXPECT_NE(glProcAddress(name.c_str()), nullptr) << name << " is not in procs.cpp";
+      }
+    }
+  }
+  EXPECT_GT(entryPoints, 180);
+  EXPECT_EQ(static_cast<int>(names.size()), entryPoints) << "one definition each";
+  // The helpers the entry points may call first are guarded themselves.
+  const std::string api = readSource("api.cpp");
+  for (const std::string& helper : guardedHelpers) {
+    const std::regex def("\\n[\\w:<>]+ " + helper + "\\([^)]*\\) \\{");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(api, m, def)) << helper;
+    const std::string first =
+        firstStatement(api, static_cast<std::size_t>(m.position(0) + m.length(0) - 1));
+    EXPECT_TRUE(first.starts_with("guarded(") || first.starts_with("record("))
+        << helper << " starts with `" << first << "`";
+  }
+}
+
+/// An OSMesa context current for the test's lifetime.
+class Current {
+ public:
+  Current() : buffer_(16 * 16 * 4, 0) {
+    ctx_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+    if (ctx_ != nullptr) OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, 16, 16);
+  }
+  ~Current() {
+    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+    OSMesaDestroyContext(ctx_);
+  }
+  Current(const Current&) = delete;
+  Current& operator=(const Current&) = delete;
+  bool ok() const { return ctx_ != nullptr && currentContext() != nullptr; }
+
+ private:
+  std::vector<unsigned char> buffer_;
+  OSMesaContext ctx_ = nullptr;
+};
+
+/// A sink that throws what `thrower` throws when a triangle reaches it.
+struct ThrowingSink final : PrimitiveSink {
+  std::function<void()> thrower;
+  void setState(const raster::PipelineState&) override {}
+  void triangle(const raster::PipelineVertex&, const raster::PipelineVertex&,
+                const raster::PipelineVertex&, int) override {
+    thrower();
+  }
+  void line(const raster::PipelineVertex&, const raster::PipelineVertex&) override {}
+  void point(const raster::PipelineVertex&) override {}
+};
+
+void triangle() {
+  glBegin(GL_TRIANGLES);
+  glVertex2f(0, 0);
+  glVertex2f(1, 0);
+  glVertex2f(0, 1);
+  glEnd();
+}
+
+TEST(GlEntryPoints, AnExceptionInACommandIsAGlErrorAndTheContextGoesOn) {
+  Current current;
+  ASSERT_TRUE(current.ok());
+  ThrowingSink sink;
+  currentContext()->setSink(&sink);
+  sink.thrower = [] { throw std::bad_alloc(); };
+  triangle();
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_OUT_OF_MEMORY));
+  sink.thrower = [] { throw std::length_error("vector"); };
+  triangle();
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_OUT_OF_MEMORY));
+  sink.thrower = [] { throw std::runtime_error("anything else"); };
+  triangle();
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+  // Thrown while a display list replays: the replay unwinds, and lists compile afterwards.
+  const GLuint list = glGenLists(2);
+  glNewList(list, GL_COMPILE);
+  triangle();
+  glEndList();
+  glCallList(list);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+  glNewList(list + 1, GL_COMPILE);
+  glColor3f(0.25f, 0.5f, 0.75f);
+  glEndList();
+  GLfloat colour[4] = {};
+  glGetFloatv(GL_CURRENT_COLOR, colour);
+  EXPECT_EQ(colour[0], 1.0f) << "compiled, not executed";
+  glCallList(list + 1);
+  glGetFloatv(GL_CURRENT_COLOR, colour);
+  EXPECT_EQ(colour[0], 0.25f);
+  EXPECT_EQ(glGetError(), kNoError);
+  currentContext()->setSink(nullptr);
+}
+
+/// Limits the process's address space to what it uses now plus `extra` bytes.
+bool limitAddressSpace(rlim_t extra) {
+  std::ifstream statm("/proc/self/statm");
+  long pages = 0;
+  statm >> pages;
+  rlimit limit{};
+  limit.rlim_cur = limit.rlim_max =
+      static_cast<rlim_t>(pages) * static_cast<rlim_t>(sysconf(_SC_PAGESIZE)) + extra;
+  return setrlimit(RLIMIT_AS, &limit) == 0;
+}
+
+// Runs `calls` in a child process with a fresh current context: a crash or an abort fails
+// the test; `calls` returns whether everything it checked held.
+void expectSurvives(const std::function<bool()>& calls) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_EXIT(
+      {
+        Current current;
+        std::_Exit(current.ok() && calls() ? 0 : 3);
+      },
+      ::testing::ExitedWithCode(0), "");
+}
+
+bool errorIs(GLenum want) {
+  return glGetError() == want;
+}
+
+TEST(GlEntryPoints, TexImageRejectsSizesOverTheMaximumBeforeAllocating) {
+  expectSurvives([] {
+    GLint max = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max);
+    if (max != kMaxTextureSize) return false;
+    // 1048576² RGBA8 is 4 TiB: std::bad_alloc reached the caller as std::terminate (SIGABRT).
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1 << 20, 1 << 20, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 nullptr);
+    return errorIs(GL_INVALID_VALUE);
+  });
+  if (kSanitized) GTEST_SKIP() << "address-space limits and the sanitizers' shadow memory";
+  // Under 256 MiB of address space more than the process has: 16384² (1 GiB of texels, and 5 s
+  // of filling them before GL_INVALID_VALUE) must fail without allocating.
+  expectSurvives([] {
+    if (!limitAddressSpace(rlim_t{256} << 20)) return false;
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 16384, 16384, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    return errorIs(GL_INVALID_VALUE);
+  });
+}
+
+TEST(GlEntryPoints, AnAllocationThatFailsIsOutOfMemory) {
+  if (kSanitized) GTEST_SKIP() << "the sanitizers' allocator aborts on a failed allocation";
+  expectSurvives([] {
+    // glDrawElements reads every element first (a display list keeps the values): 2^31 of them
+    // do not fit in 256 MiB.
+    if (!limitAddressSpace(rlim_t{256} << 20)) return false;
+    static const GLfloat vertices[9] = {};
+    static const GLubyte indices[4] = {};
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, vertices);
+    glDrawElements(GL_POINTS, INT_MAX, GL_UNSIGNED_BYTE, indices);
+    return errorIs(GL_OUT_OF_MEMORY);
+  });
+}
+
+TEST(GlEntryPoints, NullMatricesAreIgnoredAsMesaIgnoresThem) {
+  expectSurvives([] {
+    glTranslatef(1, 2, 3);
+    glLoadMatrixf(nullptr);
+    glLoadMatrixd(nullptr);
+    glMultMatrixf(nullptr);
+    glMultMatrixd(nullptr);
+    GLfloat m[16];
+    glGetFloatv(GL_MODELVIEW_MATRIX, m);
+    return errorIs(GL_NO_ERROR) && m[12] == 1 && m[13] == 2 && m[14] == 3 && m[0] == 1;
+  });
+}
+
+TEST(GlEntryPoints, NullTextureNamesAreIgnoredAsMesaIgnoresThem) {
+  expectSurvives([] {
+    glGenTextures(2, nullptr);
+    const bool gen = errorIs(GL_NO_ERROR);
+    glDeleteTextures(2, nullptr);
+    const bool del = errorIs(GL_NO_ERROR);
+    glGenTextures(-1, nullptr);  // n is checked first
+    return gen && del && errorIs(GL_INVALID_VALUE);
+  });
+}
+
+// Mesa reads through these pointers (and crashes); here the call is ignored and the state kept.
+TEST(GlEntryPoints, NullParameterArraysLeaveTheStateAlone) {
+  expectSurvives([] {
+    glLightfv(GL_LIGHT0, GL_DIFFUSE, nullptr);
+    glLightiv(GL_LIGHT0, GL_SPECULAR, nullptr);
+    glMaterialfv(GL_FRONT, GL_AMBIENT, nullptr);
+    glMaterialiv(GL_FRONT, GL_DIFFUSE, nullptr);
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, nullptr);
+    glLightModeliv(GL_LIGHT_MODEL_TWO_SIDE, nullptr);
+    glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, nullptr);
+    glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, nullptr);
+    GLfloat diffuse[4], specular[4], ambient[4], model[4];
+    glGetLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
+    glGetLightfv(GL_LIGHT0, GL_SPECULAR, specular);
+    glGetMaterialfv(GL_FRONT, GL_AMBIENT, ambient);
+    glGetFloatv(GL_LIGHT_MODEL_AMBIENT, model);
+    return errorIs(GL_NO_ERROR) && diffuse[0] == 1.0f && specular[0] == 1.0f &&
+           ambient[0] == 0.2f && model[0] == 0.2f;
+  });
+}
+
+TEST(GlEntryPoints, NullVectorsOfTheCurrentAttributesAreIgnored) {
+  expectSurvives([] {
+    glColor4f(0.5f, 0.5f, 0.5f, 0.5f);
+    glColor3fv(nullptr);
+    glColor4ubv(nullptr);
+    glNormal3fv(nullptr);
+    glTexCoord2fv(nullptr);
+    glBegin(GL_POINTS);
+    glVertex3fv(nullptr);
+    glVertex4dv(nullptr);
+    glEnd();
+    GLfloat c[4];
+    glGetFloatv(GL_CURRENT_COLOR, c);
+    return errorIs(GL_NO_ERROR) && c[0] == 0.5f;
+  });
+}
+
+// The getters check their arguments as always and write nothing to NULL.
+TEST(GlEntryPoints, NullResultArraysAreValidatedAndGetNothing) {
+  expectSurvives([] {
+    glGetLightfv(GL_LIGHT0, GL_DIFFUSE, nullptr);
+    glGetLightiv(GL_LIGHT0, GL_POSITION, nullptr);
+    glGetMaterialfv(GL_FRONT, GL_SHININESS, nullptr);
+    glGetMaterialiv(GL_BACK, GL_EMISSION, nullptr);
+    glGetFloatv(GL_MODELVIEW_MATRIX, nullptr);
+    glGetIntegerv(GL_VIEWPORT, nullptr);
+    const bool valid = errorIs(GL_NO_ERROR);
+    glGetLightfv(GL_LIGHT0 + 8, GL_DIFFUSE, nullptr);
+    const bool badLight = errorIs(GL_INVALID_ENUM);
+    glGetMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, nullptr);
+    const bool badFace = errorIs(GL_INVALID_ENUM);
+    glGetBooleanv(0xFFFF, nullptr);
+    return valid && badLight && badFace && errorIs(GL_INVALID_ENUM);
+  });
+}
+
+// glDeleteLists visits the lists in the range that exist: 2^31 names took minutes.
+TEST(GlEntryPoints, DeleteListsIsBoundedByTheListsThereAre) {
+  expectSurvives([] {
+    alarm(1);  // SIGALRM kills the child (2^31 names took 6.6 s): the test fails
+    const GLuint first = glGenLists(3);
+    glDeleteLists(first + 1, INT_MAX);
+    return errorIs(GL_NO_ERROR) && glIsList(first) == GL_TRUE && glIsList(first + 1) == GL_FALSE &&
+           glIsList(first + 2) == GL_FALSE;
+  });
+}
+
+}  // namespace
+}  // namespace lightlab::gl
