@@ -245,7 +245,7 @@ class Context {
   void colorMask(bool r, bool g, bool b, bool a);
   void depthRange(double zNear, double zFar);
   void viewport(GLint x, GLint y, GLsizei width, GLsizei height);
-  /// glPointSize / glLineWidth: stored and reported; points and lines draw 1 pixel wide.
+  /// glPointSize / glLineWidth: stored and reported (glGet), drawn 1 pixel wide (ranges [1, 1]).
   void pointSize(float size);
   void lineWidth(float width);
   void scissor(GLint x, GLint y, GLsizei width, GLsizei height);

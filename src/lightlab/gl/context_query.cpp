@@ -188,10 +188,20 @@ const std::vector<QueryEntry>& Context::queryTable() {
            v[0] = e(opengl ? GL_OPENGL_LIGHTLAB : GL_TEXTBOOK_LIGHTLAB);
          }},
         {GL_MAX_LIGHTS, kInt, 1, [](C, GLenum, double* v) { v[0] = kMaxLights; }},
-        // Rasterization and per-fragment state (tables 6.13–6.21). Points and lines draw one pixel
-        // wide whatever their stored size: their sizes report 1.
-        {GL_POINT_SIZE, kFloat, 1, [](C, GLenum, double* v) { v[0] = 1; }},
-        {GL_LINE_WIDTH, kFloat, 1, [](C, GLenum, double* v) { v[0] = 1; }},
+        // Rasterization and per-fragment state (tables 6.13–6.21). The sizes are the ones set;
+        // points and lines draw one pixel wide whatever their size (GL clamps a size to the
+        // supported range when it rasterizes), so the ranges are [1, 1]. The granularities are
+        // Mesa's constants (POINT_SIZE_GRANULARITY, LINE_WIDTH_GRANULARITY: 0.1).
+        {GL_POINT_SIZE, kFloat, 1, [](C c, GLenum, double* v) { v[0] = c.raster_.pointSize; }},
+        {GL_POINT_SIZE_RANGE, kFloat, 2, [](C, GLenum, double* v) { v[0] = v[1] = 1; }},
+        {GL_POINT_SIZE_GRANULARITY, kFloat, 1,
+         [](C, GLenum, double* v) { v[0] = static_cast<double>(0.1f); }},
+        {GL_ALIASED_POINT_SIZE_RANGE, kFloat, 2, [](C, GLenum, double* v) { v[0] = v[1] = 1; }},
+        {GL_LINE_WIDTH, kFloat, 1, [](C c, GLenum, double* v) { v[0] = c.raster_.lineWidth; }},
+        {GL_LINE_WIDTH_RANGE, kFloat, 2, [](C, GLenum, double* v) { v[0] = v[1] = 1; }},
+        {GL_LINE_WIDTH_GRANULARITY, kFloat, 1,
+         [](C, GLenum, double* v) { v[0] = static_cast<double>(0.1f); }},
+        {GL_ALIASED_LINE_WIDTH_RANGE, kFloat, 2, [](C, GLenum, double* v) { v[0] = v[1] = 1; }},
         {GL_CULL_FACE, kBool, 1, [](C c, GLenum, double* v) { v[0] = b(c.raster_.cullFace); }},
         {GL_CULL_FACE_MODE, kEnum, 1,
          [](C c, GLenum, double* v) { v[0] = e(c.raster_.cullFaceMode); }},

@@ -131,5 +131,34 @@ TEST(GlQuery, EveryGlGetTypeAnswersEveryTableRow) {
   OSMesaDestroyContext(ctx);
 }
 
+// glPointSize and glLineWidth are reported as set (they used to read 1 whatever was set); what
+// is drawn is one pixel wide, so the supported ranges are [1, 1].
+TEST(GlQuery, PointAndLineSizesAreTheStateAndTheRangesWhatIsDrawn) {
+  Context c;
+  QueryValue q;
+  c.pointSize(4.5f);
+  c.lineWidth(2.0f);
+  ASSERT_TRUE(c.query(GL_POINT_SIZE, q));
+  EXPECT_EQ(q.v[0], 4.5);
+  ASSERT_TRUE(c.query(GL_LINE_WIDTH, q));
+  EXPECT_EQ(q.v[0], 2.0);
+  for (GLenum range : {GL_POINT_SIZE_RANGE, GL_ALIASED_POINT_SIZE_RANGE, GL_LINE_WIDTH_RANGE,
+                       GL_ALIASED_LINE_WIDTH_RANGE}) {
+    ASSERT_TRUE(c.query(range, q)) << std::hex << range;
+    EXPECT_EQ(q.count, 2);
+    EXPECT_EQ(q.v[0], 1.0);
+    EXPECT_EQ(q.v[1], 1.0);
+  }
+  for (GLenum granularity : {GL_POINT_SIZE_GRANULARITY, GL_LINE_WIDTH_GRANULARITY}) {
+    ASSERT_TRUE(c.query(granularity, q)) << std::hex << granularity;
+    EXPECT_FLOAT_EQ(static_cast<float>(q.v[0]), 0.1f);
+  }
+  c.pointSize(0.0f);  // GL_INVALID_VALUE: the size stays
+  EXPECT_EQ(c.getError(), static_cast<GLenum>(GL_INVALID_VALUE));
+  ASSERT_TRUE(c.query(GL_POINT_SIZE, q));
+  EXPECT_EQ(q.v[0], 4.5);
+  EXPECT_EQ(c.getError(), kNoError);
+}
+
 }  // namespace
 }  // namespace lightlab::gl

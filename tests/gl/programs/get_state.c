@@ -93,6 +93,22 @@ static void draw(void) {
   logAll("COLOR_MATERIAL_FACE", GL_COLOR_MATERIAL_FACE, 1);
   logAll("COLOR_MATERIAL_PARAMETER", GL_COLOR_MATERIAL_PARAMETER, 1);
   logAll("TEXTURE_BINDING_2D", GL_TEXTURE_BINDING_2D, 1);
+  /* The sizes as set (drawn clamped to the implementation's range, which differs: recorded). */
+  logAll("POINT_SIZE default", GL_POINT_SIZE, 1);
+  logAll("LINE_WIDTH default", GL_LINE_WIDTH, 1);
+  glPointSize(4.5f);
+  glLineWidth(2.0f);
+  logAll("POINT_SIZE 4.5", GL_POINT_SIZE, 1);
+  logAll("LINE_WIDTH 2", GL_LINE_WIDTH, 1);
+  {
+    GLfloat range[2];
+    glGetFloatv(GL_POINT_SIZE_RANGE, range);
+    logInfo("POINT_SIZE_RANGE", range[0] == 1.0f ? "from 1" : "not from 1");
+    glGetFloatv(GL_LINE_WIDTH_RANGE, range);
+    logInfo("LINE_WIDTH_RANGE", range[0] == 1.0f ? "from 1" : "not from 1");
+  }
+  glPointSize(1.0f);
+  glLineWidth(1.0f);
   glPopMatrix();
   glMatrixMode(GL_TEXTURE);
   glLoadIdentity();
