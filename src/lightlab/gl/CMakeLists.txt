@@ -8,9 +8,9 @@ set_property(TARGET lightlab_lighting lightlab_geometry lightlab_image lightlab_
              lightlab_raster PROPERTY POSITION_INDEPENDENT_CODE ON)
 
 add_library(lightlab_gl_objects OBJECT
-  api.cpp assembly.cpp context.cpp context_lighting.cpp context_lists.cpp context_matrices.cpp
-  context_pixels.cpp context_query.cpp context_textures.cpp context_vertex.cpp glu_glut.cpp
-  glut_teapot.cpp osmesa.cpp procs.cpp)
+  api.cpp assembly.cpp context.cpp context_caps.cpp context_lighting.cpp context_lists.cpp
+  context_matrices.cpp context_pixels.cpp context_query.cpp context_textures.cpp
+  context_vertex.cpp glu_glut.cpp glut_teapot.cpp osmesa.cpp procs.cpp)
 set_target_properties(lightlab_gl_objects PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(lightlab_gl_objects PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -1,6 +1,6 @@
 // The context's core: creation with OpenGL's initial state, the error flag, the drawing surface
-// and its pipeline, glEnable over every state group, and the raster::PipelineState a draw or a
-// clear hands to the pipeline (built from the raster, lighting and texture groups).
+// and its pipeline, and the raster::PipelineState a draw or a clear hands to the pipeline (built
+// from the raster, lighting and texture groups).
 #include "lightlab/gl/context.h"
 
 #include <algorithm>
@@ -98,54 +98,6 @@ void Context::finish() {
   }
   if (pipeline_) pipeline_->flush();
   if (onFlush) onFlush();
-}
-
-void Context::enable(GLenum cap, bool on) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
-  if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kMaxLights) {
-    lighting_.state.edit().lights[cap - GL_LIGHT0].setEnabled(on);
-    return;
-  }
-  switch (cap) {
-    case GL_LIGHTING:
-      lighting_.enabled = on;
-      return;
-    case GL_COLOR_MATERIAL:
-      lighting_.state.edit().colorMaterial.enabled = on;
-      applyColorMaterial();
-      return;
-    case GL_NORMALIZE:
-      transform_.normalize = on;
-      transform_.normalTransformDirty = true;
-      return;
-    case GL_RESCALE_NORMAL:
-      transform_.rescaleNormal = on;
-      transform_.normalTransformDirty = true;
-      return;
-    case GL_DEPTH_TEST:
-      raster_.depthTest = on;
-      return;
-    case GL_CULL_FACE:
-      raster_.cullFace = on;
-      return;
-    case GL_TEXTURE_2D:
-      texturing_.enabled2D = on;
-      return;
-    case GL_SCISSOR_TEST:
-      raster_.scissorTest = on;
-      return;
-    default:
-      break;
-  }
-  auto it = inertCaps_.find(cap);
-  if (it == inertCaps_.end()) {
-    error(GL_INVALID_ENUM);
-    return;
-  }
-  it->second = on;
 }
 
 raster::PipelineState Context::pipelineState(bool forDraw) {

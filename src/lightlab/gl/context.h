@@ -114,6 +114,15 @@ struct QueryEntry {
   void (*read)(const Context& c, GLenum pname, double* out);
 };
 
+/// One row of the capability table (Context::capabilityTable): a switch that glIsEnabled and
+/// glGet read through `get`, and glEnable/glDisable set through `set` — null for the client
+/// arrays, which only glEnableClientState sets (glEnable(GL_VERTEX_ARRAY) is GL_INVALID_ENUM).
+struct CapabilityEntry {
+  GLenum cap;
+  bool (*get)(const Context& c, GLenum cap);
+  void (*set)(Context& c, GLenum cap, bool on);
+};
+
 /// Capabilities glEnable accepts and glIsEnabled and glGet report but that draw no differently
 /// here. GL_DITHER starts enabled, the others disabled (GL 2.1 table 6.21 etc.).
 inline constexpr GLenum kInertCaps[] = {GL_BLEND,
@@ -232,11 +241,14 @@ class Context {
   static int lightModelParamCount(GLenum pname);
   const LightingState& lighting() const { return lighting_.state.get(); }
 
-  // glEnable (context.cpp), glIsEnabled (context_query.cpp), the shade model
-  // (context_lighting.cpp), rasterization and per-fragment state (context_pixels.cpp).
+  // glEnable and glIsEnabled (context_caps.cpp), the shade model (context_lighting.cpp),
+  // rasterization and per-fragment state (context_pixels.cpp).
+  /// glEnable / glDisable: GL_INVALID_ENUM for a cap without a setter in capabilityTable().
   void enable(GLenum cap, bool on);
-  /// glIsEnabled; records GL_INVALID_ENUM and returns false for an unknown cap.
+  /// glIsEnabled; records GL_INVALID_ENUM and returns false for a cap without a row.
   bool isEnabled(GLenum cap);
+  /// Every capability, ascending: the one table glEnable, glIsEnabled and glGet read.
+  static const std::vector<CapabilityEntry>& capabilityTable();
   void shadeModel(GLenum mode);
   void frontFace(GLenum mode);
   void cullFace(GLenum mode);
@@ -336,6 +348,9 @@ class Context {
 
  private:
   struct PipelineSink;
+
+  /// The capability table's row for cap, or null.
+  static const CapabilityEntry* findCapability(GLenum cap);
 
   std::vector<glm::mat4>& currentStack();
   void matrixChanged();

@@ -1,6 +1,7 @@
-// State queries (GL 2.1 §6.1): glIsEnabled, and the glGet table — one row per pname with the
-// kind of its value (which fixes the conversion to each glGet* type, §6.1.2), its number of
-// values and how to read them, as Mesa's main/get.c describes its state.
+// State queries (GL 2.1 §6.1): the glGet table — one row per pname with the kind of its value
+// (which fixes the conversion to each glGet* type, §6.1.2), its number of values and how to
+// read them, as Mesa's main/get.c describes its state. The capabilities' rows come from the
+// capability table (context_caps.cpp).
 #include "lightlab/gl/context.h"
 
 #include <algorithm>
@@ -8,50 +9,6 @@
 #include "lightlab/gl/glext_lightlab.h"
 
 namespace lightlab::gl {
-
-bool Context::isEnabled(GLenum cap) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return false;
-  }
-  if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kMaxLights) {
-    return lighting_.state.get().lights[cap - GL_LIGHT0].enabled();
-  }
-  switch (cap) {
-    case GL_LIGHTING:
-      return lighting_.enabled;
-    case GL_COLOR_MATERIAL:
-      return lighting_.state.get().colorMaterial.enabled;
-    case GL_NORMALIZE:
-      return transform_.normalize;
-    case GL_RESCALE_NORMAL:
-      return transform_.rescaleNormal;
-    case GL_DEPTH_TEST:
-      return raster_.depthTest;
-    case GL_CULL_FACE:
-      return raster_.cullFace;
-    case GL_TEXTURE_2D:
-      return texturing_.enabled2D;
-    case GL_SCISSOR_TEST:
-      return raster_.scissorTest;
-    case GL_VERTEX_ARRAY:
-      return client_.vertex.enabled;
-    case GL_NORMAL_ARRAY:
-      return client_.normal.enabled;
-    case GL_COLOR_ARRAY:
-      return client_.color.enabled;
-    case GL_TEXTURE_COORD_ARRAY:
-      return client_.texcoord.enabled;
-    default:
-      break;
-  }
-  auto it = inertCaps_.find(cap);
-  if (it == inertCaps_.end()) {
-    error(GL_INVALID_ENUM);
-    return false;
-  }
-  return it->second;
-}
 
 namespace {
 
@@ -105,29 +62,21 @@ const std::vector<QueryEntry>& Context::queryTable() {
         {GL_CURRENT_TEXTURE_COORDS, kFloat, 4,
          [](C c, GLenum, double* v) { floats(v, &c.current_.texcoord[0], 4); }},
         // Vertex arrays (the normal array's size is always 3 and has no pname).
-        {GL_VERTEX_ARRAY, kBool, 1,
-         [](C c, GLenum, double* v) { v[0] = b(c.client_.vertex.enabled); }},
         {GL_VERTEX_ARRAY_SIZE, kInt, 1,
          [](C c, GLenum, double* v) { v[0] = c.client_.vertex.size; }},
         {GL_VERTEX_ARRAY_TYPE, kEnum, 1,
          [](C c, GLenum, double* v) { v[0] = e(c.client_.vertex.type); }},
         {GL_VERTEX_ARRAY_STRIDE, kInt, 1,
          [](C c, GLenum, double* v) { v[0] = c.client_.vertex.stride; }},
-        {GL_NORMAL_ARRAY, kBool, 1,
-         [](C c, GLenum, double* v) { v[0] = b(c.client_.normal.enabled); }},
         {GL_NORMAL_ARRAY_TYPE, kEnum, 1,
          [](C c, GLenum, double* v) { v[0] = e(c.client_.normal.type); }},
         {GL_NORMAL_ARRAY_STRIDE, kInt, 1,
          [](C c, GLenum, double* v) { v[0] = c.client_.normal.stride; }},
-        {GL_COLOR_ARRAY, kBool, 1,
-         [](C c, GLenum, double* v) { v[0] = b(c.client_.color.enabled); }},
         {GL_COLOR_ARRAY_SIZE, kInt, 1, [](C c, GLenum, double* v) { v[0] = c.client_.color.size; }},
         {GL_COLOR_ARRAY_TYPE, kEnum, 1,
          [](C c, GLenum, double* v) { v[0] = e(c.client_.color.type); }},
         {GL_COLOR_ARRAY_STRIDE, kInt, 1,
          [](C c, GLenum, double* v) { v[0] = c.client_.color.stride; }},
-        {GL_TEXTURE_COORD_ARRAY, kBool, 1,
-         [](C c, GLenum, double* v) { v[0] = b(c.client_.texcoord.enabled); }},
         {GL_TEXTURE_COORD_ARRAY_SIZE, kInt, 1,
          [](C c, GLenum, double* v) { v[0] = c.client_.texcoord.size; }},
         {GL_TEXTURE_COORD_ARRAY_TYPE, kEnum, 1,
@@ -154,19 +103,13 @@ const std::vector<QueryEntry>& Context::queryTable() {
          [](C, GLenum, double* v) { v[0] = kMaxProjectionDepth; }},
         {GL_MAX_TEXTURE_STACK_DEPTH, kInt, 1,
          [](C, GLenum, double* v) { v[0] = kMaxTextureDepth; }},
-        {GL_NORMALIZE, kBool, 1, [](C c, GLenum, double* v) { v[0] = b(c.transform_.normalize); }},
-        {GL_RESCALE_NORMAL, kBool, 1,
-         [](C c, GLenum, double* v) { v[0] = b(c.transform_.rescaleNormal); }},
         {GL_VIEWPORT, kInt, 4, [](C c, GLenum, double* v) { rect(v, c.viewport_.box); }},
         {GL_MAX_VIEWPORT_DIMS, kInt, 2, [](C, GLenum, double* v) { v[0] = v[1] = kMaxViewport; }},
         {GL_DEPTH_RANGE, kNorm, 2,
          [](C c, GLenum, double* v) { v[0] = c.viewport_.depthNear; v[1] = c.viewport_.depthFar; }},
-        // Lighting (tables 6.11–6.12); the lights' switches GL_LIGHTi are added below.
-        {GL_LIGHTING, kBool, 1, [](C c, GLenum, double* v) { v[0] = b(c.lighting_.enabled); }},
+        // Lighting (tables 6.11–6.12).
         {GL_SHADE_MODEL, kEnum, 1,
          [](C c, GLenum, double* v) { v[0] = e(c.lighting_.shadeModel); }},
-        {GL_COLOR_MATERIAL, kBool, 1,
-         [](C c, GLenum, double* v) { v[0] = b(c.lighting_.state.get().colorMaterial.enabled); }},
         {GL_COLOR_MATERIAL_FACE, kEnum, 1,
          [](C c, GLenum, double* v) { v[0] = e(fromFace(c.lighting_.state.get().colorMaterial.face)); }},
         {GL_COLOR_MATERIAL_PARAMETER, kEnum, 1,
@@ -202,11 +145,9 @@ const std::vector<QueryEntry>& Context::queryTable() {
         {GL_LINE_WIDTH_GRANULARITY, kFloat, 1,
          [](C, GLenum, double* v) { v[0] = static_cast<double>(0.1f); }},
         {GL_ALIASED_LINE_WIDTH_RANGE, kFloat, 2, [](C, GLenum, double* v) { v[0] = v[1] = 1; }},
-        {GL_CULL_FACE, kBool, 1, [](C c, GLenum, double* v) { v[0] = b(c.raster_.cullFace); }},
         {GL_CULL_FACE_MODE, kEnum, 1,
          [](C c, GLenum, double* v) { v[0] = e(c.raster_.cullFaceMode); }},
         {GL_FRONT_FACE, kEnum, 1, [](C c, GLenum, double* v) { v[0] = e(c.raster_.frontFace); }},
-        {GL_DEPTH_TEST, kBool, 1, [](C c, GLenum, double* v) { v[0] = b(c.raster_.depthTest); }},
         {GL_DEPTH_FUNC, kEnum, 1, [](C c, GLenum, double* v) { v[0] = e(c.raster_.depthFunc); }},
         {GL_DEPTH_WRITEMASK, kBool, 1,
          [](C c, GLenum, double* v) { v[0] = b(c.raster_.depthMask); }},
@@ -217,11 +158,8 @@ const std::vector<QueryEntry>& Context::queryTable() {
          }},
         {GL_COLOR_CLEAR_VALUE, kNorm, 4,
          [](C c, GLenum, double* v) { floats(v, &c.raster_.clearColor[0], 4); }},
-        {GL_SCISSOR_TEST, kBool, 1,
-         [](C c, GLenum, double* v) { v[0] = b(c.raster_.scissorTest); }},
         {GL_SCISSOR_BOX, kInt, 4, [](C c, GLenum, double* v) { rect(v, c.raster_.scissor); }},
         // Texturing.
-        {GL_TEXTURE_2D, kBool, 1, [](C c, GLenum, double* v) { v[0] = b(c.texturing_.enabled2D); }},
         {GL_TEXTURE_BINDING_2D, kInt, 1, [](C c, GLenum, double* v) { v[0] = c.texturing_.bound; }},
         {GL_MAX_TEXTURE_SIZE, kInt, 1, [](C, GLenum, double* v) { v[0] = kMaxTextureSize; }},
         // Display lists and the pixel store.
@@ -243,14 +181,11 @@ const std::vector<QueryEntry>& Context::queryTable() {
         {GL_RGBA_MODE, kBool, 1, [](C, GLenum, double* v) { v[0] = 1; }},
         {GL_DOUBLEBUFFER, kBool, 1, [](C, GLenum, double* v) { v[0] = 0; }},
     };
-    for (int i = 0; i < kMaxLights; ++i) {
-      t.push_back({static_cast<GLenum>(GL_LIGHT0 + i), kBool, 1, [](C c, GLenum pname, double* v) {
-                     v[0] = b(c.lighting_.state.get().lights[pname - GL_LIGHT0].enabled());
+    // Every capability (GL_LIGHTING, GL_LIGHTi, the client arrays, the inert switches ...).
+    for (const CapabilityEntry& cap : capabilityTable()) {
+      t.push_back({cap.cap, kBool, 1, [](C c, GLenum pname, double* v) {
+                     v[0] = b(findCapability(pname)->get(c, pname));
                    }});
-    }
-    for (GLenum cap : kInertCaps) {
-      t.push_back(
-          {cap, kBool, 1, [](C c, GLenum pname, double* v) { v[0] = b(c.inertCaps_.at(pname)); }});
     }
     std::sort(t.begin(), t.end(),
               [](const QueryEntry& x, const QueryEntry& y) { return x.pname < y.pname; });

@@ -131,6 +131,41 @@ TEST(GlQuery, EveryGlGetTypeAnswersEveryTableRow) {
   OSMesaDestroyContext(ctx);
 }
 
+// One capability table answers glEnable, glIsEnabled and glGet: every row toggles through
+// glEnable/glDisable (the client arrays through glEnableClientState only) and reads the same
+// through both queries; a cap without a row is GL_INVALID_ENUM for all three.
+TEST(GlQuery, EveryCapabilityIsOneRowForEnableIsEnabledAndGet) {
+  const std::vector<CapabilityEntry>& caps = Context::capabilityTable();
+  ASSERT_EQ(caps.size(), 8u + 4u + static_cast<std::size_t>(kMaxLights) + std::size(kInertCaps));
+  Context c;
+  for (std::size_t i = 0; i < caps.size(); ++i) {
+    const GLenum cap = caps[i].cap;
+    if (i > 0) {
+      EXPECT_LT(caps[i - 1].cap, cap) << "sorted, unique";
+    }
+    const bool initial = c.isEnabled(cap);
+    EXPECT_EQ(enabled(c, cap), initial ? 1 : 0) << std::hex << cap;
+    c.enable(cap, !initial);
+    if (caps[i].set == nullptr) {
+      EXPECT_EQ(c.getError(), static_cast<GLenum>(GL_INVALID_ENUM)) << std::hex << cap;
+      c.clientState(cap, !initial);
+    }
+    EXPECT_EQ(c.isEnabled(cap), !initial) << std::hex << cap;
+    EXPECT_EQ(enabled(c, cap), initial ? 0 : 1) << std::hex << cap;
+    EXPECT_EQ(c.getError(), kNoError) << std::hex << cap;
+  }
+  for (GLenum unknown : {GLenum{0}, GLenum{GL_FOG_COLOR}, GLenum{GL_TEXTURE_3D}}) {
+    c.enable(unknown, true);
+    EXPECT_EQ(c.getError(), static_cast<GLenum>(GL_INVALID_ENUM)) << std::hex << unknown;
+    EXPECT_FALSE(c.isEnabled(unknown));
+    EXPECT_EQ(c.getError(), static_cast<GLenum>(GL_INVALID_ENUM)) << std::hex << unknown;
+  }
+  c.begin(GL_POINTS);
+  c.enable(GL_LIGHTING, true);
+  c.end();
+  EXPECT_EQ(c.getError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+}
+
 // glPointSize and glLineWidth are reported as set (they used to read 1 whatever was set); what
 // is drawn is one pixel wide, so the supported ranges are [1, 1].
 TEST(GlQuery, PointAndLineSizesAreTheStateAndTheRangesWhatIsDrawn) {

@@ -1,0 +1,99 @@
+// The capabilities (GL 2.1 §2.9, tables 6.6–6.21): one table of every switch — how to read it and
+// how glEnable/glDisable set it — that glEnable, glDisable, glIsEnabled and glGet's boolean
+// rows all read, as Mesa's main/enable.c and get.c describe the same state.
+#include <algorithm>
+
+#include "lightlab/gl/context.h"
+
+namespace lightlab::gl {
+
+const std::vector<CapabilityEntry>& Context::capabilityTable() {
+  using C = const Context&;
+  static const std::vector<CapabilityEntry> table = [] {
+    std::vector<CapabilityEntry> t = {
+        {GL_LIGHTING, [](C c, GLenum) { return c.lighting_.enabled; },
+         [](Context& c, GLenum, bool on) { c.lighting_.enabled = on; }},
+        {GL_COLOR_MATERIAL,
+         [](C c, GLenum) { return c.lighting_.state.get().colorMaterial.enabled; },
+         [](Context& c, GLenum, bool on) {
+           c.lighting_.state.edit().colorMaterial.enabled = on;
+           c.applyColorMaterial();
+         }},
+        {GL_NORMALIZE, [](C c, GLenum) { return c.transform_.normalize; },
+         [](Context& c, GLenum, bool on) {
+           c.transform_.normalize = on;
+           c.transform_.normalTransformDirty = true;
+         }},
+        {GL_RESCALE_NORMAL, [](C c, GLenum) { return c.transform_.rescaleNormal; },
+         [](Context& c, GLenum, bool on) {
+           c.transform_.rescaleNormal = on;
+           c.transform_.normalTransformDirty = true;
+         }},
+        {GL_DEPTH_TEST, [](C c, GLenum) { return c.raster_.depthTest; },
+         [](Context& c, GLenum, bool on) { c.raster_.depthTest = on; }},
+        {GL_CULL_FACE, [](C c, GLenum) { return c.raster_.cullFace; },
+         [](Context& c, GLenum, bool on) { c.raster_.cullFace = on; }},
+        {GL_TEXTURE_2D, [](C c, GLenum) { return c.texturing_.enabled2D; },
+         [](Context& c, GLenum, bool on) { c.texturing_.enabled2D = on; }},
+        {GL_SCISSOR_TEST, [](C c, GLenum) { return c.raster_.scissorTest; },
+         [](Context& c, GLenum, bool on) { c.raster_.scissorTest = on; }},
+        // The client arrays: glEnableClientState's (context_vertex.cpp), read here.
+        {GL_VERTEX_ARRAY, [](C c, GLenum) { return c.client_.vertex.enabled; }, nullptr},
+        {GL_NORMAL_ARRAY, [](C c, GLenum) { return c.client_.normal.enabled; }, nullptr},
+        {GL_COLOR_ARRAY, [](C c, GLenum) { return c.client_.color.enabled; }, nullptr},
+        {GL_TEXTURE_COORD_ARRAY, [](C c, GLenum) { return c.client_.texcoord.enabled; }, nullptr},
+    };
+    for (int i = 0; i < kMaxLights; ++i) {
+      t.push_back({static_cast<GLenum>(GL_LIGHT0 + i),
+                   [](C c, GLenum cap) {
+                     return c.lighting_.state.get().lights[cap - GL_LIGHT0].enabled();
+                   },
+                   [](Context& c, GLenum cap, bool on) {
+                     c.lighting_.state.edit().lights[cap - GL_LIGHT0].setEnabled(on);
+                   }});
+    }
+    for (GLenum cap : kInertCaps) {
+      t.push_back({cap, [](C c, GLenum k) { return c.inertCaps_.at(k); },
+                   [](Context& c, GLenum k, bool on) { c.inertCaps_[k] = on; }});
+    }
+    std::sort(t.begin(), t.end(),
+              [](const CapabilityEntry& x, const CapabilityEntry& y) { return x.cap < y.cap; });
+    return t;
+  }();
+  return table;
+}
+
+const CapabilityEntry* Context::findCapability(GLenum cap) {
+  const std::vector<CapabilityEntry>& table = capabilityTable();
+  const auto it = std::lower_bound(table.begin(), table.end(), cap,
+                                   [](const CapabilityEntry& x, GLenum c) { return x.cap < c; });
+  return it != table.end() && it->cap == cap ? &*it : nullptr;
+}
+
+void Context::enable(GLenum cap, bool on) {
+  if (inBegin_) {
+    error(GL_INVALID_OPERATION);
+    return;
+  }
+  const CapabilityEntry* entry = findCapability(cap);
+  if (entry == nullptr || entry->set == nullptr) {
+    error(GL_INVALID_ENUM);
+    return;
+  }
+  entry->set(*this, cap, on);
+}
+
+bool Context::isEnabled(GLenum cap) {
+  if (inBegin_) {
+    error(GL_INVALID_OPERATION);
+    return false;
+  }
+  const CapabilityEntry* entry = findCapability(cap);
+  if (entry == nullptr) {
+    error(GL_INVALID_ENUM);
+    return false;
+  }
+  return entry->get(*this, cap);
+}
+
+}  // namespace lightlab::gl
