@@ -602,11 +602,7 @@ void GLAPIENTRY glHint(GLenum target, GLenum mode) {
                           target == GL_POINT_SMOOTH_HINT || target == GL_LINE_SMOOTH_HINT ||
                           target == GL_POLYGON_SMOOTH_HINT || target == GL_FOG_HINT;
     const bool modeOk = mode == GL_FASTEST || mode == GL_NICEST || mode == GL_DONT_CARE;
-    if (c.insideBeginEnd()) {
-      c.error(GL_INVALID_OPERATION);
-    } else if (!targetOk || !modeOk) {
-      c.error(GL_INVALID_ENUM);
-    }
+    c.refuses(!targetOk || !modeOk);
   });
 }
 

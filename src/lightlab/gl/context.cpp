@@ -92,10 +92,7 @@ PrimitiveSink& Context::sink() {
 }
 
 void Context::finish() {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
+  if (refuses()) return;
   if (pipeline_) pipeline_->flush();
   if (onFlush) onFlush();
 }

@@ -197,6 +197,21 @@ class Context {
   void error(GLenum e);
   GLenum getError();
   bool insideBeginEnd() const { return inBegin_; }
+  /// The checks every GL command starts with, in GL's order: between Begin and End it records
+  /// GL_INVALID_OPERATION (GL 2.1 §2.6.3), else, when `invalid`, it records `e`. True — the
+  /// command must stop — when it recorded an error. (`invalid` is computed first: no effects.)
+  bool refuses(bool invalid = false, GLenum e = GL_INVALID_ENUM) {
+    if (inBegin_) {
+      error(GL_INVALID_OPERATION);
+      return true;
+    }
+    return reject(invalid, e);
+  }
+  /// Records `e` when `invalid` (an argument check after the first); returns invalid.
+  bool reject(bool invalid, GLenum e) {
+    if (invalid) error(e);
+    return invalid;
+  }
 
   // The drawing surface (context.cpp).
   /// Makes the colour/depth buffers width × height (each in [1, 16384]); keeps them when the

@@ -71,28 +71,16 @@ const CapabilityEntry* Context::findCapability(GLenum cap) {
 }
 
 void Context::enable(GLenum cap, bool on) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
+  if (refuses()) return;
   const CapabilityEntry* entry = findCapability(cap);
-  if (entry == nullptr || entry->set == nullptr) {
-    error(GL_INVALID_ENUM);
-    return;
-  }
+  if (reject(entry == nullptr || entry->set == nullptr, GL_INVALID_ENUM)) return;
   entry->set(*this, cap, on);
 }
 
 bool Context::isEnabled(GLenum cap) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return false;
-  }
+  if (refuses()) return false;
   const CapabilityEntry* entry = findCapability(cap);
-  if (entry == nullptr) {
-    error(GL_INVALID_ENUM);
-    return false;
-  }
+  if (reject(entry == nullptr, GL_INVALID_ENUM)) return false;
   return entry->get(*this, cap);
 }
 

@@ -149,10 +149,7 @@ bool Context::isFace(GLenum face) {
 }
 
 void Context::material(GLenum face, GLenum pname, const GLfloat* p) {
-  if (!isFace(face) || materialParamCount(pname) == 0) {
-    error(GL_INVALID_ENUM);
-    return;
-  }
+  if (reject(!isFace(face) || materialParamCount(pname) == 0, GL_INVALID_ENUM)) return;
   if (pname == GL_COLOR_INDEXES) return;  // colour-index mode only
   unsigned bits = materialBits(pname);
   const ColorMaterial& cm = lighting_.state.get().colorMaterial;
@@ -180,14 +177,7 @@ void Context::material(GLenum face, GLenum pname, const GLfloat* p) {
 }
 
 void Context::colorMaterial(GLenum face, GLenum mode) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
-  if (!isFace(face) || materialBits(mode) == 0 || mode == GL_SHININESS) {
-    error(GL_INVALID_ENUM);
-    return;
-  }
+  if (refuses(!isFace(face) || materialBits(mode) == 0 || mode == GL_SHININESS)) return;
   ColorMaterial& cm = lighting_.state.edit().colorMaterial;
   cm.face = toFace(face);
   cm.mode = toColorMaterialMode(mode);
@@ -195,15 +185,9 @@ void Context::colorMaterial(GLenum face, GLenum mode) {
 }
 
 void Context::light(GLenum lightName, GLenum pname, const GLfloat* p) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
+  if (refuses()) return;
   const int i = static_cast<int>(lightName) - GL_LIGHT0;
-  if (i < 0 || i >= kMaxLights || lightParamCount(pname) == 0) {
-    error(GL_INVALID_ENUM);
-    return;
-  }
+  if (reject(i < 0 || i >= kMaxLights || lightParamCount(pname) == 0, GL_INVALID_ENUM)) return;
   Light& l = lighting_.state.edit().lights[static_cast<std::size_t>(i)];
   try {
     switch (pname) {
@@ -247,10 +231,7 @@ void Context::light(GLenum lightName, GLenum pname, const GLfloat* p) {
 }
 
 void Context::lightModel(GLenum pname, const GLfloat* p) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
+  if (refuses()) return;
   LightModel& m = lighting_.state.edit().model;
   switch (pname) {
     case GL_LIGHT_MODEL_AMBIENT:
@@ -295,15 +276,10 @@ void Context::lightModel(GLenum pname, const GLfloat* p) {
 }
 
 bool Context::getLight(GLenum lightName, GLenum pname, GLfloat* p) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return false;
-  }
+  if (refuses()) return false;
   const int i = static_cast<int>(lightName) - GL_LIGHT0;
-  if (i < 0 || i >= kMaxLights || lightParamCount(pname) == 0) {
-    error(GL_INVALID_ENUM);
+  if (reject(i < 0 || i >= kMaxLights || lightParamCount(pname) == 0, GL_INVALID_ENUM))
     return false;
-  }
   const Light& l = lighting_.state.get().lights[static_cast<std::size_t>(i)];
   auto put4 = [&](const glm::vec4& v) {
     for (int k = 0; k < 4; ++k) p[k] = v[k];
@@ -346,15 +322,9 @@ bool Context::getLight(GLenum lightName, GLenum pname, GLfloat* p) {
 }
 
 bool Context::getMaterial(GLenum face, GLenum pname, GLfloat* p) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
+  if (refuses((face != GL_FRONT && face != GL_BACK) || materialParamCount(pname) == 0 ||
+              pname == GL_AMBIENT_AND_DIFFUSE))
     return false;
-  }
-  if ((face != GL_FRONT && face != GL_BACK) || materialParamCount(pname) == 0 ||
-      pname == GL_AMBIENT_AND_DIFFUSE) {
-    error(GL_INVALID_ENUM);
-    return false;
-  }
   const Material& m = face == GL_FRONT ? lighting_.state.get().front : lighting_.state.get().back;
   auto put4 = [&](const glm::vec4& v) {
     for (int k = 0; k < 4; ++k) p[k] = v[k];
@@ -386,14 +356,7 @@ bool Context::getMaterial(GLenum face, GLenum pname, GLfloat* p) {
 }
 
 void Context::shadeModel(GLenum mode) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
-  if (mode != GL_FLAT && mode != GL_SMOOTH && mode != GL_PHONG_LIGHTLAB) {
-    error(GL_INVALID_ENUM);
-    return;
-  }
+  if (refuses(mode != GL_FLAT && mode != GL_SMOOTH && mode != GL_PHONG_LIGHTLAB)) return;
   lighting_.shadeModel = mode;
 }
 

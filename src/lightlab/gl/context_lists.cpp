@@ -8,28 +8,16 @@
 namespace lightlab::gl {
 
 void Context::newList(GLuint list, GLenum mode) {
-  if (inBegin_ || lists_.compiling != 0) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
-  if (list == 0) {
-    error(GL_INVALID_VALUE);
-    return;
-  }
-  if (mode != GL_COMPILE && mode != GL_COMPILE_AND_EXECUTE) {
-    error(GL_INVALID_ENUM);
-    return;
-  }
+  if (refuses(lists_.compiling != 0, GL_INVALID_OPERATION)) return;
+  if (reject(list == 0, GL_INVALID_VALUE)) return;
+  if (reject(mode != GL_COMPILE && mode != GL_COMPILE_AND_EXECUTE, GL_INVALID_ENUM)) return;
   lists_.compiling = list;
   lists_.mode = mode;
   lists_.commands.clear();
 }
 
 void Context::endList() {
-  if (inBegin_ || lists_.compiling == 0) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
+  if (refuses(lists_.compiling == 0, GL_INVALID_OPERATION)) return;
   // The list replaces any old one only now (GL 2.1 §5.4).
   shared_->lists[lists_.compiling] = std::move(lists_.commands);
   lists_.commands.clear();
@@ -56,14 +44,7 @@ void Context::callList(GLuint list) {
 }
 
 GLuint Context::genLists(GLsizei range) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return 0;
-  }
-  if (range < 0) {
-    error(GL_INVALID_VALUE);
-    return 0;
-  }
+  if (refuses(range < 0, GL_INVALID_VALUE)) return 0;
   if (range == 0) return 0;
   // The first run of `range` unused names; each becomes an empty list (as Mesa reserves them).
   GLuint base = 1;
@@ -76,14 +57,7 @@ GLuint Context::genLists(GLsizei range) {
 }
 
 void Context::deleteLists(GLuint list, GLsizei range) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
-  if (range < 0) {
-    error(GL_INVALID_VALUE);
-    return;
-  }
+  if (refuses(range < 0, GL_INVALID_VALUE)) return;
   // The names in [list, list + range) that exist (bounded by the lists there are, not by range;
   // names past the largest GLuint do not exist).
   const std::uint64_t last = std::uint64_t{list} + static_cast<std::uint64_t>(range);

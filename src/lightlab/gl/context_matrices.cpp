@@ -31,14 +31,7 @@ const NormalTransform& Context::normalTransform() {
 }
 
 void Context::matrixMode(GLenum mode) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
-  if (mode != GL_MODELVIEW && mode != GL_PROJECTION && mode != GL_TEXTURE) {
-    error(GL_INVALID_ENUM);
-    return;
-  }
+  if (refuses(mode != GL_MODELVIEW && mode != GL_PROJECTION && mode != GL_TEXTURE)) return;
   transform_.matrixMode = mode;
 }
 
@@ -47,59 +40,38 @@ void Context::loadIdentity() {
 }
 
 void Context::loadMatrix(const glm::mat4& m) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
+  if (refuses()) return;
   currentStack().back() = m;
   matrixChanged();
 }
 
 void Context::multMatrix(const glm::mat4& m) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
+  if (refuses()) return;
   glm::mat4& top = currentStack().back();
   top = top * m;
   matrixChanged();
 }
 
 void Context::pushMatrix() {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
+  if (refuses()) return;
   auto& stack = currentStack();
   const int depth = transform_.matrixMode == GL_PROJECTION ? kMaxProjectionDepth
                     : transform_.matrixMode == GL_TEXTURE  ? kMaxTextureDepth
                                                            : kMaxModelviewDepth;
-  if (static_cast<int>(stack.size()) >= depth) {
-    error(GL_STACK_OVERFLOW);
-    return;
-  }
+  if (reject(static_cast<int>(stack.size()) >= depth, GL_STACK_OVERFLOW)) return;
   stack.push_back(stack.back());
 }
 
 void Context::popMatrix() {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
+  if (refuses()) return;
   auto& stack = currentStack();
-  if (stack.size() <= 1) {
-    error(GL_STACK_UNDERFLOW);
-    return;
-  }
+  if (reject(stack.size() <= 1, GL_STACK_UNDERFLOW)) return;
   stack.pop_back();
   matrixChanged();
 }
 
 void Context::translate(float x, float y, float z) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
+  if (refuses()) return;
   // glm::translate forms only the last column, m0·x + m1·y + m2·z + m3, as Mesa's
   // _math_matrix_translate does (same operations, same order).
   glm::mat4& top = currentStack().back();
@@ -108,20 +80,14 @@ void Context::translate(float x, float y, float z) {
 }
 
 void Context::scale(float x, float y, float z) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
+  if (refuses()) return;
   glm::mat4& top = currentStack().back();
   top = glm::scale(top, glm::vec3(x, y, z));
   matrixChanged();
 }
 
 void Context::rotate(float degrees, float x, float y, float z) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
+  if (refuses()) return;
   // Mesa's _math_matrix_rotate, in float: sin and cos of the angle converted to radians in
   // double, exact matrices for the coordinate axes, Rodrigues' formula otherwise (GL 2.1 §2.11.2).
   const double radians = static_cast<double>(degrees) * std::numbers::pi / 180.0;
@@ -170,14 +136,7 @@ void Context::rotate(float degrees, float x, float y, float z) {
 }
 
 void Context::frustum(double l, double r, double b, double t, double n, double f) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
-  if (n <= 0.0 || f <= 0.0 || n == f || l == r || t == b) {
-    error(GL_INVALID_VALUE);
-    return;
-  }
+  if (refuses(n <= 0.0 || f <= 0.0 || n == f || l == r || t == b, GL_INVALID_VALUE)) return;
   // Mesa's _math_matrix_frustum, in float (GL 2.1 eq. 2.4).
   const auto left = static_cast<float>(l), right = static_cast<float>(r);
   const auto bottom = static_cast<float>(b), top = static_cast<float>(t);
@@ -194,14 +153,7 @@ void Context::frustum(double l, double r, double b, double t, double n, double f
 }
 
 void Context::ortho(double l, double r, double b, double t, double n, double f) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
-  if (l == r || b == t || n == f) {
-    error(GL_INVALID_VALUE);
-    return;
-  }
+  if (refuses(l == r || b == t || n == f, GL_INVALID_VALUE)) return;
   // Mesa's _math_matrix_ortho, in float (GL 2.1 eq. 2.5).
   const auto left = static_cast<float>(l), right = static_cast<float>(r);
   const auto bottom = static_cast<float>(b), top = static_cast<float>(t);

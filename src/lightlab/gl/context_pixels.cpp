@@ -45,143 +45,73 @@ int formatComponents(GLenum format) {
 }
 
 void Context::frontFace(GLenum mode) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
-  if (mode != GL_CW && mode != GL_CCW) {
-    error(GL_INVALID_ENUM);
-    return;
-  }
+  if (refuses(mode != GL_CW && mode != GL_CCW)) return;
   raster_.frontFace = mode;
 }
 
 void Context::cullFace(GLenum mode) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
-  if (!isFace(mode)) {
-    error(GL_INVALID_ENUM);
-    return;
-  }
+  if (refuses(!isFace(mode))) return;
   raster_.cullFaceMode = mode;
 }
 
 void Context::depthFunc(GLenum func) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
-  if (!isDepthFunc(func)) {
-    error(GL_INVALID_ENUM);
-    return;
-  }
+  if (refuses(!isDepthFunc(func))) return;
   raster_.depthFunc = func;
 }
 
 void Context::depthMask(bool on) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
+  if (refuses()) return;
   raster_.depthMask = on;
 }
 
 void Context::colorMask(bool r, bool g, bool b, bool a) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
+  if (refuses()) return;
   raster_.colorMask = glm::bvec4(r, g, b, a);
 }
 
 void Context::depthRange(double zNear, double zFar) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
+  if (refuses()) return;
   viewport_.depthNear = std::clamp(zNear, 0.0, 1.0);
   viewport_.depthFar = std::clamp(zFar, 0.0, 1.0);
 }
 
 void Context::viewport(GLint x, GLint y, GLsizei width, GLsizei height) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
-  if (width < 0 || height < 0) {
-    error(GL_INVALID_VALUE);
-    return;
-  }
+  if (refuses(width < 0 || height < 0, GL_INVALID_VALUE)) return;
   // GL 2.1 §2.11.1: width and height are clamped to GL_MAX_VIEWPORT_DIMS.
   viewport_.box = {x, y, std::min(width, kMaxViewport), std::min(height, kMaxViewport)};
   viewport_.set = true;
 }
 
 void Context::pointSize(float size) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
-  if (!(size > 0.0f)) {
-    error(GL_INVALID_VALUE);
-    return;
-  }
+  if (refuses(!(size > 0.0f), GL_INVALID_VALUE)) return;
   raster_.pointSize = size;
 }
 
 void Context::lineWidth(float width) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
-  if (!(width > 0.0f)) {
-    error(GL_INVALID_VALUE);
-    return;
-  }
+  if (refuses(!(width > 0.0f), GL_INVALID_VALUE)) return;
   raster_.lineWidth = width;
 }
 
 void Context::scissor(GLint x, GLint y, GLsizei width, GLsizei height) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
-  if (width < 0 || height < 0) {
-    error(GL_INVALID_VALUE);
-    return;
-  }
+  if (refuses(width < 0 || height < 0, GL_INVALID_VALUE)) return;
   raster_.scissor = {x, y, width, height};
 }
 
 void Context::clearColor(const glm::vec4& c) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
+  if (refuses()) return;
   raster_.clearColor = clamp01(c);
 }
 
 void Context::clearDepth(double d) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
+  if (refuses()) return;
   raster_.clearDepth = std::clamp(d, 0.0, 1.0);
 }
 
 void Context::clear(GLbitfield mask) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
+  if (refuses()) return;
   constexpr GLbitfield kValid =
       GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
-  if ((mask & ~kValid) != 0) {
-    error(GL_INVALID_VALUE);
-    return;
-  }
+  if (reject((mask & ~kValid) != 0, GL_INVALID_VALUE)) return;
   if (!pipeline_) return;
   ++framebufferWrites_;
   // The clear honours the scissor box and the colour/depth masks (GL 2.1 §4.2.3).
@@ -193,17 +123,11 @@ void Context::clear(GLbitfield mask) {
 }
 
 void Context::pixelStore(GLenum pname, GLint value) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
+  if (refuses()) return;
   switch (pname) {
     case GL_PACK_ALIGNMENT:
     case GL_UNPACK_ALIGNMENT:
-      if (value != 1 && value != 2 && value != 4 && value != 8) {
-        error(GL_INVALID_VALUE);
-        return;
-      }
+      if (reject(value != 1 && value != 2 && value != 4 && value != 8, GL_INVALID_VALUE)) return;
       (pname == GL_PACK_ALIGNMENT ? client_.packAlignment : client_.unpackAlignment) = value;
       return;
     case GL_PACK_ROW_LENGTH:
@@ -228,19 +152,11 @@ void Context::pixelStore(GLenum pname, GLint value) {
 
 void Context::readPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format,
                          GLenum type, void* pixels) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
-  if (width < 0 || height < 0) {
-    error(GL_INVALID_VALUE);
-    return;
-  }
+  if (refuses(width < 0 || height < 0, GL_INVALID_VALUE)) return;
   const bool depth = format == GL_DEPTH_COMPONENT;
-  if (type != GL_UNSIGNED_BYTE && type != GL_FLOAT && !(depth && type == GL_UNSIGNED_INT)) {
-    error(GL_INVALID_ENUM);
+  if (reject(type != GL_UNSIGNED_BYTE && type != GL_FLOAT && !(depth && type == GL_UNSIGNED_INT),
+             GL_INVALID_ENUM))
     return;
-  }
   const int n = depth ? 1 : formatComponents(format);
   if (n < 3 || format == GL_LUMINANCE_ALPHA) {
     if (!depth) {

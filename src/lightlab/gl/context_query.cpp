@@ -195,17 +195,11 @@ const std::vector<QueryEntry>& Context::queryTable() {
 }
 
 bool Context::query(GLenum pname, QueryValue& q) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return false;
-  }
+  if (refuses()) return false;
   const std::vector<QueryEntry>& table = queryTable();
   const auto it = std::lower_bound(table.begin(), table.end(), pname,
                                    [](const QueryEntry& x, GLenum p) { return x.pname < p; });
-  if (it == table.end() || it->pname != pname) {
-    error(GL_INVALID_ENUM);
-    return false;
-  }
+  if (reject(it == table.end() || it->pname != pname, GL_INVALID_ENUM)) return false;
   q.kind = it->kind;
   q.count = it->count;
   it->read(*this, pname, q.v);

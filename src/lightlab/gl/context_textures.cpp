@@ -8,14 +8,7 @@
 namespace lightlab::gl {
 
 void Context::genTextures(GLsizei n, GLuint* names) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
-  if (n < 0) {
-    error(GL_INVALID_VALUE);
-    return;
-  }
+  if (refuses(n < 0, GL_INVALID_VALUE)) return;
   if (names == nullptr) return;  // as Mesa's create_textures
   for (GLsizei k = 0; k < n; ++k) {
     GLuint name = shared_->lastTextureName + 1;
@@ -27,14 +20,7 @@ void Context::genTextures(GLsizei n, GLuint* names) {
 }
 
 void Context::deleteTextures(GLsizei n, const GLuint* names) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
-  if (n < 0) {
-    error(GL_INVALID_VALUE);
-    return;
-  }
+  if (refuses(n < 0, GL_INVALID_VALUE)) return;
   if (names == nullptr) return;  // as Mesa's delete_textures
   for (GLsizei k = 0; k < n; ++k) {
     if (names[k] == 0) continue;
@@ -44,14 +30,7 @@ void Context::deleteTextures(GLsizei n, const GLuint* names) {
 }
 
 void Context::bindTexture(GLenum target, GLuint name) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
-  if (target != GL_TEXTURE_2D) {
-    error(GL_INVALID_ENUM);
-    return;
-  }
+  if (refuses(target != GL_TEXTURE_2D)) return;
   shared_->textures[name].bound = true;
   texturing_.bound = name;
 }
@@ -159,10 +138,7 @@ GLenum Context::texImageError(const TexImage& m) {
 }
 
 void Context::texImage2D(const TexImage& image) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
+  if (refuses()) return;
   if (const GLenum e = texImageError(image); e != GL_NO_ERROR) {
     error(e);
     return;
@@ -178,39 +154,25 @@ void Context::texImage2D(const TexImage& image) {
 }
 
 void Context::texParameter(GLenum target, GLenum pname, GLint value) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
-  if (target != GL_TEXTURE_2D) {
-    error(GL_INVALID_ENUM);
-    return;
-  }
+  if (refuses(target != GL_TEXTURE_2D)) return;
   TextureObject& t = *boundTextureObject();
   const auto v = static_cast<GLenum>(value);
   switch (pname) {
     case GL_TEXTURE_MIN_FILTER:
-      if (v != GL_NEAREST && v != GL_LINEAR && v != GL_NEAREST_MIPMAP_NEAREST &&
-          v != GL_LINEAR_MIPMAP_NEAREST && v != GL_NEAREST_MIPMAP_LINEAR &&
-          v != GL_LINEAR_MIPMAP_LINEAR) {
-        error(GL_INVALID_ENUM);
+      if (reject(v != GL_NEAREST && v != GL_LINEAR && v != GL_NEAREST_MIPMAP_NEAREST &&
+                     v != GL_LINEAR_MIPMAP_NEAREST && v != GL_NEAREST_MIPMAP_LINEAR &&
+                     v != GL_LINEAR_MIPMAP_LINEAR,
+                 GL_INVALID_ENUM))
         return;
-      }
       t.minFilter = v;
       break;
     case GL_TEXTURE_MAG_FILTER:
-      if (v != GL_NEAREST && v != GL_LINEAR) {
-        error(GL_INVALID_ENUM);
-        return;
-      }
+      if (reject(v != GL_NEAREST && v != GL_LINEAR, GL_INVALID_ENUM)) return;
       t.magFilter = v;
       break;
     case GL_TEXTURE_WRAP_S:
     case GL_TEXTURE_WRAP_T:
-      if (v != GL_REPEAT && v != GL_CLAMP && v != GL_CLAMP_TO_EDGE) {
-        error(GL_INVALID_ENUM);
-        return;
-      }
+      if (reject(v != GL_REPEAT && v != GL_CLAMP && v != GL_CLAMP_TO_EDGE, GL_INVALID_ENUM)) return;
       (pname == GL_TEXTURE_WRAP_S ? t.wrapS : t.wrapT) = v;
       break;
     default:
@@ -221,16 +183,12 @@ void Context::texParameter(GLenum target, GLenum pname, GLint value) {
 }
 
 void Context::texEnv(GLenum target, GLenum pname, GLint value) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
+  if (refuses()) return;
   const auto v = static_cast<GLenum>(value);
-  if (target != GL_TEXTURE_ENV || pname != GL_TEXTURE_ENV_MODE ||
-      (v != GL_MODULATE && v != GL_REPLACE && v != GL_DECAL)) {
-    error(GL_INVALID_ENUM);
+  if (reject(target != GL_TEXTURE_ENV || pname != GL_TEXTURE_ENV_MODE ||
+                 (v != GL_MODULATE && v != GL_REPLACE && v != GL_DECAL),
+             GL_INVALID_ENUM))
     return;
-  }
   texturing_.envMode = v;
 }
 

@@ -87,24 +87,14 @@ glm::vec4 readArray(const ClientArray& a, GLint i, bool normalized, glm::vec4 v)
 }  // namespace
 
 void Context::begin(GLenum mode) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
-  if (!isPrimitiveMode(mode)) {
-    error(GL_INVALID_ENUM);
-    return;
-  }
+  if (refuses(!isPrimitiveMode(mode))) return;
   inBegin_ = true;
   beginMode_ = mode;
   batch_.clear();
 }
 
 void Context::end() {
-  if (!inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
+  if (reject(!inBegin_, GL_INVALID_OPERATION)) return;
   inBegin_ = false;
   const std::vector<Primitive> primitives = assemble(beginMode_, batch_.size());
   if (!primitives.empty() && (testSink_ || pipelineSink_)) {
@@ -178,51 +168,33 @@ void Context::color(const glm::vec4& c) {
 }
 
 void Context::vertexPointer(GLint size, GLenum type, GLsizei stride, const void* p) {
-  if (size < 2 || size > 4 || stride < 0) {
-    error(GL_INVALID_VALUE);
+  if (reject(size < 2 || size > 4 || stride < 0, GL_INVALID_VALUE)) return;
+  if (reject(type != GL_SHORT && type != GL_INT && type != GL_FLOAT && type != GL_DOUBLE,
+             GL_INVALID_ENUM))
     return;
-  }
-  if (type != GL_SHORT && type != GL_INT && type != GL_FLOAT && type != GL_DOUBLE) {
-    error(GL_INVALID_ENUM);
-    return;
-  }
   client_.vertex = {size, type, stride, p, client_.vertex.enabled};
 }
 
 void Context::normalPointer(GLenum type, GLsizei stride, const void* p) {
-  if (stride < 0) {
-    error(GL_INVALID_VALUE);
+  if (reject(stride < 0, GL_INVALID_VALUE)) return;
+  if (reject(type != GL_BYTE && type != GL_SHORT && type != GL_INT && type != GL_FLOAT &&
+                 type != GL_DOUBLE,
+             GL_INVALID_ENUM))
     return;
-  }
-  if (type != GL_BYTE && type != GL_SHORT && type != GL_INT && type != GL_FLOAT &&
-      type != GL_DOUBLE) {
-    error(GL_INVALID_ENUM);
-    return;
-  }
   client_.normal = {3, type, stride, p, client_.normal.enabled};
 }
 
 void Context::colorPointer(GLint size, GLenum type, GLsizei stride, const void* p) {
-  if (size < 3 || size > 4 || stride < 0) {
-    error(GL_INVALID_VALUE);
-    return;
-  }
-  if (typeSize(type) == 0) {
-    error(GL_INVALID_ENUM);
-    return;
-  }
+  if (reject(size < 3 || size > 4 || stride < 0, GL_INVALID_VALUE)) return;
+  if (reject(typeSize(type) == 0, GL_INVALID_ENUM)) return;
   client_.color = {size, type, stride, p, client_.color.enabled};
 }
 
 void Context::texCoordPointer(GLint size, GLenum type, GLsizei stride, const void* p) {
-  if (size < 1 || size > 4 || stride < 0) {
-    error(GL_INVALID_VALUE);
+  if (reject(size < 1 || size > 4 || stride < 0, GL_INVALID_VALUE)) return;
+  if (reject(type != GL_SHORT && type != GL_INT && type != GL_FLOAT && type != GL_DOUBLE,
+             GL_INVALID_ENUM))
     return;
-  }
-  if (type != GL_SHORT && type != GL_INT && type != GL_FLOAT && type != GL_DOUBLE) {
-    error(GL_INVALID_ENUM);
-    return;
-  }
   client_.texcoord = {size, type, stride, p, client_.texcoord.enabled};
 }
 
@@ -308,14 +280,7 @@ void Context::arrayElement(const ArrayVertex& v) {
 }
 
 void Context::drawElements(GLenum mode, const std::vector<ArrayVertex>& vertices) {
-  if (inBegin_) {
-    error(GL_INVALID_OPERATION);
-    return;
-  }
-  if (!isPrimitiveMode(mode)) {
-    error(GL_INVALID_ENUM);
-    return;
-  }
+  if (refuses(!isPrimitiveMode(mode))) return;
   // Mesa's array draws leave the current attributes as they were (GL 2.1 calls them
   // indeterminate afterwards); so do we, including the material colour material tracks.
   const glm::vec4 savedColor = current_.color, savedTexcoord = current_.texcoord;
