@@ -104,137 +104,143 @@ void DrawStage::prepareJob(StageJob& job, const PipelineState& s, std::uint32_t 
   job.firstBad = n;
 }
 
-void DrawStage::stageRange(StageJob& job, std::size_t begin, std::size_t end, std::uint32_t owner) {
-  const PipelineState& s = *job.s;
-  const int pv = job.pv;
-  const auto* projectedWords = reinterpret_cast<const std::int64_t*>(frame.projected.data());
-  // The draw's light marks, by draw vertex (null without deferred lighting; in a register:
-  // the byte stores could alias the vector's pointer as far as the compiler knows).
-  std::uint8_t* const marks = job.mark ? frame.lightMarks.data() + job.base : nullptr;
-  const bool flat = job.flat;
-  // The vertices a kept triangle lights: its provoking one (flat) or all three. (Everything
-  // by value: the loop below keeps it in registers.)
-  auto markOf = [](std::uint8_t* m, bool flatOnly, int provoking, const std::uint32_t* tri) {
-    auto mark = [m](std::uint32_t v) {
-      std::atomic_ref<std::uint8_t>(m[v]).store(kNeeded, std::memory_order_relaxed);
-    };
-    if (flatOnly) {
-      mark(tri[provoking]);
-    } else {
-      mark(tri[0]), mark(tri[1]), mark(tri[2]);
-    }
+namespace {
+
+// The vertices a kept triangle lights: its provoking one (flat) or all three. (Everything by
+// value: the loops that call it keep it in registers; inlined where it is called, as the lambda
+// it was.)
+[[gnu::always_inline]] inline void markLit(std::uint8_t* marks, bool flatOnly, int provoking,
+                                           const std::uint32_t* tri) {
+  auto mark = [marks](std::uint32_t v) {
+    std::atomic_ref<std::uint8_t>(marks[v]).store(kNeeded, std::memory_order_relaxed);
   };
-  std::size_t kept = job.start + begin, readyHere = 0, clippingHere = 0;
-  int rowMin = frame.tilesY, rowMax = -1;
-  // A triangle set up in triangles[kept] with its tiles r (whose rows rowMin, rowMax already
-  // take in): the vertices it lights.
-  auto keep = [&](const TileRect& r, const std::uint32_t* tri) {
-    frame.tileRects[kept] = r;
-    ++readyHere;
-    ++kept;
-    if (marks != nullptr) markOf(marks, flat, pv, tri);
-  };
-  // The same, its tiles found here.
-  auto keepReady = [&](const Triangle& t, const std::uint32_t* tri) {
-    const TileRect r = frame.tileRect(t.fixed.minX, t.fixed.minY, t.fixed.maxX, t.fixed.maxY);
-    if (r.x0 <= r.x1) rowMin = std::min(rowMin, int(r.y0)), rowMax = std::max(rowMax, int(r.y1));
-    keep(r, tri);
-  };
-  // One triangle at a time.
-  auto one = [&](std::size_t i) {
-    const std::uint32_t* tri = job.indices + 3 * i;
-    if (job.checkWhileStaging &&
-        (tri[0] >= job.vertexCount || tri[1] >= job.vertexCount || tri[2] >= job.vertexCount)) {
-      keepLowest(job.firstBad, i);
-      return;
-    }
-    const std::uint32_t idx[3] = {job.base + tri[0], job.base + tri[1], job.base + tri[2]};
-    Triangle& t = frame.triangles[kept];
-    const Staged staged = triangleSetup.stage(s, idx, pv, job.state, t);
-    if (staged == kDropped) return;
-    if (staged == kReady) {
-      keepReady(t, tri);
-      return;
-    }
-    std::copy(idx, idx + 3, t.v);  // clipped later, in order, on this thread
-    t.set(job.state, pv, false);
-    frame.tileRects[kept] = kToClip;
-    ++clippingHere;
-    ++kept;
-    if (marks != nullptr) markOf(marks, false, pv, tri);
-  };
-  // The triangles [from, to).
-  auto piece = [&](std::size_t from, std::size_t to) {
-    if (!simd || to - from < 16) {  // (fewer than a vector of lanes: one at a time)
-      for (std::size_t i = from; i < to; ++i) one(i);
-      return;
-    }
-    // Blocks of triangles through the SIMD staging; what it leaves, one at a time.
-    constexpr std::size_t kBlock = 256;
-    alignas(64) std::int32_t quarter[4][4 * kBlock];
-    alignas(64) std::int32_t code[kBlock];
-    alignas(64) std::int32_t keptList[kBlock + 16];
-    alignas(64) std::int32_t rects[2 * kBlock];  // TileRect's layout
-    const detail::StagedPlanes planes{
-        keptList, code, {quarter[0], quarter[1], quarter[2], quarter[3]}, rects};
-    static_assert(sizeof(TileRect) == 8 && offsetof(TileRect, y0) == 2 &&
-                  offsetof(TileRect, x1) == 4 && offsetof(TileRect, y1) == 6);
-    static_assert(sizeof(Triangle) == 4 * detail::kRecordWords && offsetof(Triangle, fixed) == 0 &&
-                  offsetof(FixedTriangle, area2) == 40 && offsetof(Triangle, v) == 48 &&
-                  offsetof(Triangle, bits) == 60);
-    for (std::size_t i = from; i < to;) {
-      const std::size_t m = std::min(kBlock, to - i);
-      std::size_t listed = 0;
-      const std::size_t decided = detail::stageSmall(
-          job.params, projectedWords, job.indices + 3 * i, m, planes, listed, rowMin, rowMax);
-      // The ready ones, as keep() would keep them, with what the loop changes in registers
-      // (kept and readyHere live in memory while the lambdas above may change them).
-      auto* const records = reinterpret_cast<unsigned char*>(frame.triangles.data());
-      TileRect* const slots = frame.tileRects.data();
-      const std::uint32_t* const tris = job.indices + 3 * i;
-      // (Copies: the captured ones were reread through the closure for every triangle.)
-      std::uint8_t* const blockMarks = marks;
-      const bool blockFlat = flat;
-      const int blockPv = pv;
-      std::size_t at = kept, ready = 0;
-      for (std::size_t j = 0; j < listed; ++j) {
-        const auto k = std::size_t(keptList[j]);
-        if (code[k] != detail::kStageReady) [[unlikely]] {
-          kept = at, readyHere += ready, ready = 0;
-          if (code[k] == detail::kStageSlow) {
-            one(i + k);
-          } else {
-            keepLowest(job.firstBad, i + k);
-          }
-          at = kept;
-          continue;
-        }
-        unsigned char* record = records + sizeof(Triangle) * at;
-        for (int q = 0; q < 4; ++q) std::memcpy(record + 16 * q, quarter[q] + 4 * k, 16);
-        std::memcpy(slots + at, rects + 2 * k, sizeof(TileRect));  // (its rows taken in)
-        ++at, ++ready;
-        if (blockMarks != nullptr) markOf(blockMarks, blockFlat, blockPv, tris + 3 * k);
-      }
-      kept = at, readyHere += ready;
-      for (std::size_t k = decided; k < m; ++k) one(i + k);
-      i += m;
-    }
-  };
-  if (job.ranged) {
-    forEachIn(job.ranges, job.offset + begin, job.offset + end,
-              [&](std::size_t a, std::size_t b) { piece(a - job.offset, b - job.offset); });
+  if (flatOnly) {
+    mark(tri[provoking]);
   } else {
-    piece(begin, end);
+    mark(tri[0]), mark(tri[1]), mark(tri[2]);
+  }
+}
+
+}  // namespace
+
+void DrawStage::stageOne(StageJob& job, RangeState& r, std::size_t i) {
+  const std::uint32_t* tri = job.indices + 3 * i;
+  if (job.checkWhileStaging &&
+      (tri[0] >= job.vertexCount || tri[1] >= job.vertexCount || tri[2] >= job.vertexCount)) {
+    keepLowest(job.firstBad, i);
+    return;
+  }
+  const std::uint32_t idx[3] = {job.base + tri[0], job.base + tri[1], job.base + tri[2]};
+  Triangle& t = frame.triangles[r.kept];
+  const Staged staged = triangleSetup.stage(*job.s, idx, job.pv, job.state, t);
+  if (staged == kDropped) return;
+  if (staged == kReady) {
+    // Set up in triangles[kept]: its tiles (whose rows the range takes in), the vertices it
+    // lights.
+    const TileRect rect = frame.tileRect(t.fixed.minX, t.fixed.minY, t.fixed.maxX, t.fixed.maxY);
+    if (rect.x0 <= rect.x1) {
+      r.rowMin = std::min(r.rowMin, int(rect.y0)), r.rowMax = std::max(r.rowMax, int(rect.y1));
+    }
+    frame.tileRects[r.kept] = rect;
+    ++r.readyHere;
+    ++r.kept;
+    if (r.marks != nullptr) markLit(r.marks, job.flat, job.pv, tri);
+    return;
+  }
+  std::copy(idx, idx + 3, t.v);  // clipped later, in order, on this thread
+  t.set(job.state, job.pv, false);
+  frame.tileRects[r.kept] = kToClip;
+  ++r.clippingHere;
+  ++r.kept;
+  if (r.marks != nullptr) markLit(r.marks, false, job.pv, tri);
+}
+
+void DrawStage::stageBlocks(StageJob& job, RangeState& r, std::size_t from, std::size_t to) {
+  // Blocks of triangles through the SIMD staging; what it leaves, one at a time.
+  constexpr std::size_t kBlock = 256;
+  alignas(64) std::int32_t quarter[4][4 * kBlock];
+  alignas(64) std::int32_t code[kBlock];
+  alignas(64) std::int32_t keptList[kBlock + 16];
+  alignas(64) std::int32_t rects[2 * kBlock];  // TileRect's layout
+  const detail::StagedPlanes planes{
+      keptList, code, {quarter[0], quarter[1], quarter[2], quarter[3]}, rects};
+  static_assert(sizeof(TileRect) == 8 && offsetof(TileRect, y0) == 2 &&
+                offsetof(TileRect, x1) == 4 && offsetof(TileRect, y1) == 6);
+  static_assert(sizeof(Triangle) == 4 * detail::kRecordWords && offsetof(Triangle, fixed) == 0 &&
+                offsetof(FixedTriangle, area2) == 40 && offsetof(Triangle, v) == 48 &&
+                offsetof(Triangle, bits) == 60);
+  const auto* projectedWords = reinterpret_cast<const std::int64_t*>(frame.projected.data());
+  for (std::size_t i = from; i < to;) {
+    const std::size_t m = std::min(kBlock, to - i);
+    std::size_t listed = 0;
+    const std::size_t decided = detail::stageSmall(job.params, projectedWords, job.indices + 3 * i,
+                                                   m, planes, listed, r.rowMin, r.rowMax);
+    // The ready ones, as stageOne would keep them, with what the loop changes in registers
+    // (r lives in memory while stageOne may change it).
+    auto* const records = reinterpret_cast<unsigned char*>(frame.triangles.data());
+    TileRect* const slots = frame.tileRects.data();
+    const std::uint32_t* const tris = job.indices + 3 * i;
+    // (Copies: read through r and job, they were reread for every triangle.)
+    std::uint8_t* const blockMarks = r.marks;
+    const bool blockFlat = job.flat;
+    const int blockPv = job.pv;
+    std::size_t at = r.kept, ready = 0;
+    for (std::size_t j = 0; j < listed; ++j) {
+      const auto k = std::size_t(keptList[j]);
+      if (code[k] != detail::kStageReady) [[unlikely]] {
+        r.kept = at, r.readyHere += ready, ready = 0;
+        if (code[k] == detail::kStageSlow) {
+          stageOne(job, r, i + k);
+        } else {
+          keepLowest(job.firstBad, i + k);
+        }
+        at = r.kept;
+        continue;
+      }
+      unsigned char* record = records + sizeof(Triangle) * at;
+      for (int q = 0; q < 4; ++q) std::memcpy(record + 16 * q, quarter[q] + 4 * k, 16);
+      std::memcpy(slots + at, rects + 2 * k, sizeof(TileRect));  // (its rows taken in)
+      ++at, ++ready;
+      if (blockMarks != nullptr) markLit(blockMarks, blockFlat, blockPv, tris + 3 * k);
+    }
+    r.kept = at, r.readyHere += ready;
+    for (std::size_t k = decided; k < m; ++k) stageOne(job, r, i + k);
+    i += m;
+  }
+}
+
+void DrawStage::stagePiece(StageJob& job, RangeState& r, std::size_t from, std::size_t to) {
+  if (!simd || to - from < 16) {  // (fewer than a vector of lanes: one at a time)
+    for (std::size_t i = from; i < to; ++i) stageOne(job, r, i);
+    return;
+  }
+  stageBlocks(job, r, from, to);
+}
+
+void DrawStage::stageRange(StageJob& job, std::size_t begin, std::size_t end, std::uint32_t owner) {
+  // The draw's light marks, by draw vertex (null without deferred lighting).
+  RangeState r{job.start + begin,
+               job.mark ? frame.lightMarks.data() + job.base : nullptr,
+               0,
+               0,
+               frame.tilesY,
+               -1};
+  if (job.ranged) {
+    forEachIn(job.ranges, job.offset + begin, job.offset + end, [&](std::size_t a, std::size_t b) {
+      stagePiece(job, r, a - job.offset, b - job.offset);
+    });
+  } else {
+    stagePiece(job, r, begin, end);
   }
   frame.stagedChunks[job.chunkBase + begin / kStageChunk] = {
       std::uint32_t(job.start + begin),
-      std::uint32_t(kept - job.start - begin),
+      std::uint32_t(r.kept - job.start - begin),
       0,
-      std::int16_t(rowMin),
-      std::int16_t(rowMax),
+      std::int16_t(r.rowMin),
+      std::int16_t(r.rowMax),
       owner};
-  job.ready += readyHere;
-  job.needsClipping += clippingHere;
+  job.ready += r.readyHere;
+  job.needsClipping += r.clippingHere;
 }
 
 void DrawStage::finishJob(StageJob& job) {

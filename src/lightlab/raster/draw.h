@@ -124,6 +124,23 @@ class DrawStage {
   // thread whose cache holds what it read and wrote (rasterization prefers it for their tiles).
   void stageRange(StageJob& job, std::size_t begin, std::size_t end, std::uint32_t owner);
 
+  // Where one stageRange call stands: the slot the next kept triangle takes, the draw's light
+  // marks (null without deferred lighting), what it kept so far, and the tile rows its
+  // triangles touch.
+  struct RangeState {
+    std::size_t kept;
+    std::uint8_t* marks;
+    std::size_t readyHere, clippingHere;
+    int rowMin, rowMax;
+  };
+
+  // stageRange's steps: the triangles [from, to) of the job (through the SIMD staging in blocks
+  // when there are enough, else one at a time); one triangle — dropped, kept set up (its tiles
+  // found), or kept to clip.
+  void stagePiece(StageJob& job, RangeState& r, std::size_t from, std::size_t to);
+  void stageBlocks(StageJob& job, RangeState& r, std::size_t from, std::size_t to);
+  void stageOne(StageJob& job, RangeState& r, std::size_t i);
+
   // After staging (on the submitting thread): the triangles to clip, in order, their pieces
   // after the buffered triangles (binning takes them where their triangle was).
   void finishJob(StageJob& job);

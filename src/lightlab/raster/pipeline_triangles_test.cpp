@@ -1,0 +1,398 @@
+// Triangle setup and rasterization (triangle_setup.cpp, stage.cpp, triangles.cpp, span.cpp,
+// small.cpp): each SIMD path against the one it must equal, narrow and small triangles, indexed
+// draws, the provoking vertex through flips and clipping.
+#include "lightlab/raster/pipeline.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <iterator>
+#include <limits>
+#include <optional>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "lightlab/lighting/simd.h"
+
+#include "lightlab/raster/pipeline_test.h"
+
+namespace lightlab::raster {
+namespace {
+
+using namespace pipeline_test;
+
+// Random triangles in perspective (w from 0.5 to 3, some crossing the near plane) under every
+// depth function, flat, smooth and per-pixel (lit, textured or not), two-sided colours,
+// secondary colours with and without the colour sum, some colours NaN, infinite or huge: the SIMD
+// span kernels and the one-pixel path give the same bits.
+TEST(Pipeline, SimdSpansEqualTheOnePixelPath) {
+  auto draw = [](bool simd) {
+    Framebuffer fb(203, 151);
+    Pipeline p(fb, {.threads = 2, .progress = {}, .simd = simd});
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(-1.3f, 1.3f), c(-0.2f, 1.2f), w(0.5f, 3.0f);
+    const float hostile[] = {std::numeric_limits<float>::quiet_NaN(),
+                             std::numeric_limits<float>::infinity(),
+                             -std::numeric_limits<float>::infinity(),
+                             1e30f,
+                             -1e30f,
+                             3e9f,
+                             -3e9f};
+    int made = 0;
+    auto vertex = [&] {
+      PipelineVertex v;
+      const float ww = w(rng);
+      v.clip = {u(rng) * ww, u(rng) * ww, u(rng) * ww, ww};
+      v.front = {c(rng), c(rng), c(rng), c(rng)};
+      if (++made % 23 == 0) {
+        // Hostile colours: the 8-bit conversions must agree on NaN, ±Inf and huge values too.
+        v.front[made % 4] = hostile[(made / 23) % std::size(hostile)];
+      }
+      v.back = {c(rng), c(rng), c(rng), 1.0f};
+      v.frontSecondary = {c(rng), c(rng), c(rng)};
+      v.backSecondary = {c(rng), c(rng), c(rng)};
+      v.pEye = {u(rng), u(rng), u(rng) - 4.0f};
+      v.nEye = {u(rng), u(rng), u(rng)};  // unnormalized: renormalized per pixel
+      v.color = v.front;
+      v.st = {u(rng), u(rng)};
+      return v;
+    };
+    auto lighting = std::make_shared<LightingState>();
+    lighting->lights[0].setEnabled(true);
+    lighting->lights[1].setEnabled(true);
+    lighting->lights[1].setPosition({1, 2, 0, 1});
+    lighting->lights[1].setDiffuse({0.5f, 0.4f, 0.9f, 1});
+    lighting->model.twoSide = true;
+    lighting->model.localViewer = true;
+    lighting->colorMaterial.enabled = true;
+    auto texture =
+        std::make_shared<Texture>(checkerTexture(8, 2, {255, 255, 255, 255}, {40, 90, 200, 255}));
+    PipelineState s = stateFor(fb);
+    fb.clearDepth(0.5f);
+    for (int i = 0; i < 1200; ++i) {
+      if (i % 40 == 0) {
+        s.depthTest = i % 400 != 0;
+        s.depthFunc = DepthFunc((i / 40) % 8);
+        s.depthMask = i % 120 != 40;
+        s.shadeMode = i % 200 < 60    ? ShadeMode::Flat
+                      : i % 200 < 120 ? ShadeMode::PerPixel
+                                      : ShadeMode::Smooth;
+        s.lighting = lighting;
+        s.texture = i % 240 == 80 ? texture : nullptr;
+        s.twoSide = i % 80 == 0 || i % 200 == 80;
+        s.colorSum = i % 160 != 0;
+        p.setState(s);
+      }
+      p.triangle(vertex(), vertex(), vertex(), i % 3);
+    }
+    p.flush();
+    return fb;
+  };
+  const Framebuffer reference = draw(false);
+  std::size_t drawn = 0;
+  for (const glm::u8vec4& c : reference.color) drawn += c != glm::u8vec4(0);
+  EXPECT_GT(drawn, reference.color.size() / 2);  // the test draws, and over most of the frame
+  // On every SIMD target this build runs here (AVX-512, AVX2, scalar).
+  const std::vector<std::int64_t> targets = simd::targets();
+  ASSERT_FALSE(targets.empty());
+  for (const std::int64_t t : targets) {
+    const simd::ForceTarget force(t);
+    const Framebuffer vectorized = draw(true);
+    EXPECT_EQ(vectorized.color, reference.color) << simd::targetName(t);
+    EXPECT_EQ(vectorized.depth, reference.depth) << simd::targetName(t);
+  }
+}
+
+// Tiny triangles over shared vertices — specks, slivers, zero areas, a few large ones and a few
+// crossing the near plane — under every cull mode, both front faces, one- and two-sided colours,
+// smooth and flat with either provoking vertex: the SIMD staging of small triangles keeps exactly
+// the triangles the one-triangle staging keeps, in order, with its vertex order, bounds,
+// coverage and colour selection, on every SIMD target.
+TEST(Pipeline, SimdStagingEqualsTheOneTriangleStaging) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> at(-1.1f, 1.1f), d(-0.06f, 0.06f), c(0.0f, 1.0f),
+      w(0.5f, 2.0f);
+  std::vector<PipelineVertex> vertices;
+  for (int cluster = 0; cluster < 1000; ++cluster) {  // six vertices around each centre
+    const float x = at(rng), y = at(rng);
+    for (int k = 0; k < 6; ++k) {
+      const float ww = w(rng);
+      PipelineVertex v;
+      v.clip = {(x + d(rng)) * ww, (y + d(rng)) * ww, at(rng) * 0.9f * ww, ww};
+      if (k == 5 && cluster % 50 == 0) v.clip.z = -1.5f * ww;  // beyond the near plane
+      v.front = {c(rng), c(rng), c(rng), 1.0f};
+      v.back = {c(rng), c(rng), c(rng), 1.0f};
+      vertices.push_back(v);
+    }
+  }
+  std::vector<std::uint32_t> indices;
+  std::uniform_int_distribution<std::uint32_t> corner(0, 5), cluster(0, 999);
+  for (int i = 0; i < 12000; ++i) {
+    const std::uint32_t base = 6 * cluster(rng);
+    std::uint32_t tri[3] = {base + corner(rng), base + corner(rng), base + corner(rng)};
+    if (i % 40 == 0) tri[2] = 6 * cluster(rng);  // a large triangle
+    indices.insert(indices.end(), tri, tri + 3);
+  }
+  auto draw = [&](bool simd, const PipelineState& state, int provoking) {
+    Framebuffer fb(64, 48);
+    Pipeline p(fb, {.threads = 2, .progress = {}, .simd = simd});
+    p.setState(state);
+    const std::span<PipelineVertex> room = p.vertexStorage(vertices.size());
+    std::copy(vertices.begin(), vertices.end(), room.begin());
+    p.drawStored(indices, provoking);
+    const Framebuffer& out = p.framebuffer();
+    return std::tuple{out.color, out.depth, p.stats().trianglesDrawn};
+  };
+  const std::vector<std::int64_t> targets = simd::targets();
+  ASSERT_FALSE(targets.empty());
+  for (const CullMode cull :
+       {CullMode::None, CullMode::Back, CullMode::Front, CullMode::FrontAndBack}) {
+    for (const FrontFace face : {FrontFace::CounterClockwise, FrontFace::Clockwise}) {
+      for (int variant = 0; variant < 4; ++variant) {
+        Framebuffer sized(64, 48);
+        PipelineState s = stateFor(sized);
+        s.cull = cull;
+        s.frontFace = face;
+        s.twoSide = variant % 2 == 1;
+        s.shadeMode = variant < 2 ? ShadeMode::Smooth : ShadeMode::Flat;
+        s.depthTest = true;
+        s.depthFunc = DepthFunc::Always;  // the last triangle on a pixel decides it: order counts
+        const int provoking = variant == 3 ? 0 : 2;
+        const auto reference = draw(false, s, provoking);
+        if (cull != CullMode::FrontAndBack) {
+          EXPECT_GT(std::get<2>(reference), 1500u);
+        }
+        for (const std::int64_t t : targets) {
+          const simd::ForceTarget force(t);
+          const auto vectorized = draw(true, s, provoking);
+          const std::string what = fmt::format("{} cull {} face {} variant {}", simd::targetName(t),
+                                               int(cull), int(face), variant);
+          EXPECT_EQ(std::get<2>(vectorized), std::get<2>(reference)) << what;
+          EXPECT_EQ(std::get<0>(vectorized), std::get<0>(reference)) << what;
+          EXPECT_EQ(std::get<1>(vectorized), std::get<1>(reference)) << what;
+        }
+      }
+    }
+  }
+}
+
+// Tiny smooth and flat triangles (the narrow path) in perspective, front- and back-facing, colours
+// beyond [0, 1] and NaN: the unmasked path (for small bounds, SSE lanes per row) gives the bytes
+// of the masked one (writeColor, one pixel and channel at a time) in every channel it writes, and
+// the same depth.
+TEST(Pipeline, NarrowTrianglesWriteTheBytesOfTheMaskedPath) {
+  // (Each SIMD target also picks the instructions of the small-triangle loop: x86-64, AVX2 or
+  // AVX-512.)
+  for (const std::int64_t target : simd::targets()) {
+    const simd::ForceTarget force(target);
+    for (const ShadeMode mode : {ShadeMode::Smooth, ShadeMode::Flat}) {
+      auto draw = [mode](bool masked) {
+        Framebuffer fb(97, 71);
+        Pipeline p(fb, {.threads = 2, .progress = {}});
+        std::mt19937 rng(5);
+        std::uniform_real_distribution<float> at(-1.0f, 1.0f), d(-0.06f, 0.06f), c(-0.3f, 1.3f),
+            w(0.5f, 3.0f);
+        PipelineState s = stateFor(fb);
+        s.shadeMode = mode;
+        s.twoSide = true;
+        s.colorSum = false;  // as raster::render sets it without a separate specular colour
+        s.depthTest = true;
+        s.colorMask = glm::bvec4(true, true, true, !masked);
+        p.setState(s);
+        for (int i = 0; i < 20000; ++i) {
+          const float x = at(rng), y = at(rng);
+          PipelineVertex v[3];
+          for (PipelineVertex& u : v) {
+            const float ww = w(rng);
+            u.clip = {(x + d(rng)) * ww, (y + d(rng)) * ww, at(rng) * 0.5f * ww, ww};
+            u.front = {c(rng), c(rng), c(rng), c(rng)};
+            u.back = {c(rng), c(rng), c(rng), c(rng)};
+          }
+          if (i % 97 == 0) v[1].front.g = std::numeric_limits<float>::quiet_NaN();
+          p.triangle(v[0], v[1], v[2]);
+        }
+        return std::pair(p.framebuffer().color, p.framebuffer().depth);
+      };
+      const auto plain = draw(false), masked = draw(true);
+      EXPECT_EQ(plain.second, masked.second);  // the same depth bits
+      std::size_t drawn = 0;
+      for (std::size_t i = 0; i < plain.first.size(); ++i) {
+        ASSERT_EQ(glm::u8vec3(plain.first[i]), glm::u8vec3(masked.first[i]))
+            << "pixel " << i << " " << simd::targetName(target);
+        drawn += plain.first[i] != glm::u8vec4(0);
+      }
+      EXPECT_GT(drawn, plain.first.size() / 2);
+    }
+  }
+}
+
+// Small triangles are shaded a batch at a time (detail::shadeSmall) and tested and written in
+// their order; without SIMD one at a time (the narrow path). Both write the same bytes and depths
+// through state changes within a batch (depth function, depth mask, scissor, flat and smooth
+// shading), larger triangles and colour-masked ones between them, hostile colours, on every target
+// and for one or two threads.
+TEST(Pipeline, SmallTriangleBatchesDrawWhatOneAtATimeDraws) {
+  for (const std::int64_t target : simd::targets()) {
+    const simd::ForceTarget force(target);
+    for (const int threads : {1, 2}) {
+      auto draw = [threads](bool simd) {
+        Framebuffer fb(83, 61);
+        Pipeline p(fb, {.threads = threads, .progress = {}, .simd = simd});
+        std::mt19937 rng(11);
+        // Now and then a NaN, infinite or huge colour channel: the conversions agree on those too.
+        const float hostile[] = {std::numeric_limits<float>::quiet_NaN(),
+                                 std::numeric_limits<float>::infinity(),
+                                 -std::numeric_limits<float>::infinity(), 1e30f, -3e9f};
+        int made = 0;
+        std::uniform_real_distribution<float> at(-1.0f, 1.0f), small(-0.05f, 0.05f),
+            large(-0.4f, 0.4f), c(-0.2f, 1.2f), w(0.5f, 2.0f);
+        std::uniform_int_distribution<int> pick(0, 99);
+        const DepthFunc funcs[] = {DepthFunc::Less, DepthFunc::LessEqual, DepthFunc::Greater,
+                                   DepthFunc::Always, DepthFunc::NotEqual};
+        PipelineState s = stateFor(fb);
+        s.depthTest = true;
+        s.colorSum = false;
+        s.twoSide = true;
+        for (int i = 0; i < 12000; ++i) {
+          if (pick(rng) < 4) {  // a state change now and then
+            s.depthFunc = funcs[pick(rng) % 5];
+            s.depthMask = pick(rng) % 4 != 0;
+            s.shadeMode = pick(rng) % 3 == 0 ? ShadeMode::Flat : ShadeMode::Smooth;
+            s.colorMask = glm::bvec4(true, true, true, pick(rng) % 6 != 0);
+            s.scissor = pick(rng) % 3 == 0 ? std::optional<PixelRect>(PixelRect{9, 7, 50, 41})
+                                           : std::nullopt;
+            p.setState(s);
+          }
+          const bool big = pick(rng) < 3;
+          const float x = at(rng), y = at(rng);
+          PipelineVertex v[3];
+          for (PipelineVertex& u : v) {
+            const float ww = w(rng);
+            const float dx = big ? large(rng) : small(rng), dy = big ? large(rng) : small(rng);
+            u.clip = {(x + dx) * ww, (y + dy) * ww, at(rng) * 0.9f * ww, ww};
+            u.front = {c(rng), c(rng), c(rng), c(rng)};
+            if (++made % 17 == 0) u.front[made % 4] = hostile[(made / 17) % std::size(hostile)];
+            u.back = {c(rng), c(rng), c(rng), c(rng)};
+          }
+          p.triangle(v[0], v[1], v[2]);
+        }
+        p.flush();
+        return std::pair(p.framebuffer().color, p.framebuffer().depth);
+      };
+      const auto batched = draw(true), single = draw(false);
+      EXPECT_EQ(batched.second, single.second) << simd::targetName(target) << " " << threads;
+      std::size_t drawn = 0;
+      for (std::size_t i = 0; i < batched.first.size(); ++i) {
+        ASSERT_EQ(batched.first[i], single.first[i])
+            << "pixel " << i << " " << simd::targetName(target) << " " << threads;
+        drawn += batched.first[i] != glm::u8vec4(0);
+      }
+      EXPECT_GT(drawn, batched.first.size() / 2);
+    }
+  }
+}
+
+// Indexed triangles, copied or written in place, draw what one triangle() call per triangle draws;
+// bad index lists are refused and draw nothing.
+// Over several staging chunks and threads, some triangles clipped by the depth planes (their
+// pieces binned where the triangle was submitted).
+TEST(Pipeline, IndexedTrianglesDrawAsSeparateOnes) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(-1.2f, 1.2f), c(0.0f, 1.0f);
+  std::vector<PipelineVertex> vertices;
+  for (int i = 0; i < 400; ++i) {
+    vertices.push_back(at(u(rng), u(rng), u(rng) * 1.05f, {c(rng), c(rng), c(rng), 1}));
+  }
+  std::vector<std::uint32_t> indices;
+  std::uniform_int_distribution<std::uint32_t> pick(0, 399);
+  for (int i = 0; i < 3 * 7000; ++i) indices.push_back(pick(rng));
+  bool depthTest = true;  // off: the order of submission alone decides each pixel
+  auto draw = [&](int how) {
+    Framebuffer fb(97, 83);
+    Pipeline p(fb, {.threads = 2, .progress = {}});
+    PipelineState s = stateFor(fb);
+    s.depthTest = depthTest;
+    p.setState(s);
+    if (how == 0) {
+      for (std::size_t t = 0; t < indices.size(); t += 3) {
+        p.triangle(vertices[indices[t]], vertices[indices[t + 1]], vertices[indices[t + 2]], 1);
+      }
+    } else if (how == 1) {
+      p.triangles(vertices, indices, 1);
+    } else {
+      const std::span<PipelineVertex> room = p.vertexStorage(vertices.size());
+      std::copy(vertices.begin(), vertices.end(), room.begin());
+      p.drawStored(indices, 1);
+    }
+    EXPECT_EQ(p.stats().trianglesIn, indices.size() / 3);
+    return p.framebuffer().color;
+  };
+  for (const bool test : {true, false}) {
+    depthTest = test;
+    const Framebuffer::ColorBuffer separate = draw(0);
+    EXPECT_EQ(draw(1), separate) << "depth test " << test;
+    EXPECT_EQ(draw(2), separate) << "depth test " << test;
+  }
+
+  Framebuffer fb(8, 8);
+  Pipeline p(fb);
+  p.setState(stateFor(fb));
+  const std::uint32_t outOfRange2[3] = {0, 1, 400};
+  EXPECT_THROW(p.triangles(vertices, outOfRange2), std::invalid_argument);
+  const std::uint32_t notTriangles[2] = {0, 1};
+  EXPECT_THROW(p.triangles(vertices, notTriangles), std::invalid_argument);
+  (void)p.vertexStorage(3);
+  const std::uint32_t outOfRange[3] = {0, 1, 3};
+  EXPECT_THROW(p.drawStored(outOfRange), std::invalid_argument);
+  EXPECT_EQ(p.stats().trianglesIn, 0u);
+}
+
+// Flat shading takes the provoking vertex's colour (GL 2.1 table 2.12) whichever corner that is,
+// in either winding (setup reorders a clockwise triangle) and through clipping (the pieces of a
+// clipped triangle keep the original vertex's colour, as GL's flat colour is the primitive's).
+TEST(Pipeline, FlatShadingTakesTheProvokingVertexThroughFlipsAndClipping) {
+  const glm::vec4 colors[3] = {kRed, kGreen, kBlue};
+  for (const bool clockwise : {false, true}) {
+    for (const bool clipped : {false, true}) {
+      for (int provoking = 0; provoking < 3; ++provoking) {
+        Framebuffer fb(32, 32);
+        Pipeline p(fb, {.threads = 1, .progress = {}});
+        PipelineState s = stateFor(fb);
+        s.shadeMode = ShadeMode::Flat;
+        p.setState(s);
+        // A vertex behind the near plane (z < −w) makes the triangle need clipping.
+        PipelineVertex v[3] = {at(-0.9f, -0.9f, 0.0f, colors[0]), at(0.9f, -0.9f, 0.0f, colors[1]),
+                               at(0.0f, 0.9f, clipped ? -3.0f : 0.0f, colors[2])};
+        if (clockwise) std::swap(v[1], v[2]);
+        p.triangle(v[0], v[1], v[2], provoking);
+        const Framebuffer& out = p.framebuffer();
+        const glm::vec4& c =
+            clockwise && provoking != 0 ? colors[3 - provoking] : colors[provoking];
+        const glm::u8vec4 expected(glm::round(c * 255.0f));
+        int covered = 0;
+        for (int y = 0; y < 32; ++y) {
+          for (int x = 0; x < 32; ++x) {
+            const glm::u8vec4 got = pixel(out, x, y);
+            if (got == glm::u8vec4(0)) continue;
+            ++covered;
+            ASSERT_EQ(got, expected) << "clockwise " << clockwise << " clipped " << clipped
+                                     << " provoking " << provoking << " at " << x << ", " << y;
+          }
+        }
+        EXPECT_GT(covered, 100) << "clockwise " << clockwise << " clipped " << clipped;
+        EXPECT_EQ(p.stats().trianglesDrawn, clipped ? 2u : 1u) << "clipping splits it in two";
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace lightlab::raster
