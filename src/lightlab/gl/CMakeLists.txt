@@ -8,9 +8,9 @@ set_property(TARGET lightlab_lighting lightlab_geometry lightlab_image lightlab_
              lightlab_raster PROPERTY POSITION_INDEPENDENT_CODE ON)
 
 add_library(lightlab_gl_objects OBJECT
-  api.cpp assembly.cpp context.cpp context_lighting.cpp context_lists.cpp context_matrices.cpp
-  context_pixels.cpp context_query.cpp context_textures.cpp context_vertex.cpp glu_glut.cpp
-  glut_teapot.cpp osmesa.cpp procs.cpp)
+  api.cpp assembly.cpp context.cpp context_caps.cpp context_lighting.cpp context_lists.cpp
+  context_matrices.cpp context_pixels.cpp context_query.cpp context_textures.cpp
+  context_vertex.cpp glu_glut.cpp glut_teapot.cpp osmesa.cpp procs.cpp)
 set_target_properties(lightlab_gl_objects PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(lightlab_gl_objects PUBLIC ${PROJECT_SOURCE_DIR}/src)
@@ -39,8 +39,10 @@ set_target_properties(lightlab_gl PROPERTIES EXPORT_NAME gl)
 if(NOT LIGHTLAB_BUILD_TESTS)
   return()
 endif()
-add_executable(gl_test gl_test.cpp context_query_test.cpp)
-# gl_test also draws scenes with the CPU renderer (render/) to compare with the C API.
+add_executable(gl_test gl_test.cpp context_query_test.cpp entry_test.cpp)
+# gl_test also draws scenes with the CPU renderer (render/) to compare with the C API, and reads
+# the entry points' sources (entry_test.cpp: each runs through entry.h's guard).
 target_link_libraries(gl_test PRIVATE lightlab_gl_objects lightlab::render GTest::gtest_main
                       lightlab_warnings)
+target_compile_definitions(gl_test PRIVATE LIGHTLAB_GL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 gtest_discover_tests(gl_test DISCOVERY_TIMEOUT 60)

@@ -131,5 +131,69 @@ TEST(GlQuery, EveryGlGetTypeAnswersEveryTableRow) {
   OSMesaDestroyContext(ctx);
 }
 
+// One capability table answers glEnable, glIsEnabled and glGet: every row toggles through
+// glEnable/glDisable (the client arrays through glEnableClientState only) and reads the same
+// through both queries; a cap without a row is GL_INVALID_ENUM for all three.
+TEST(GlQuery, EveryCapabilityIsOneRowForEnableIsEnabledAndGet) {
+  const std::vector<CapabilityEntry>& caps = Context::capabilityTable();
+  ASSERT_EQ(caps.size(), 8u + 4u + static_cast<std::size_t>(kMaxLights) + std::size(kInertCaps));
+  Context c;
+  for (std::size_t i = 0; i < caps.size(); ++i) {
+    const GLenum cap = caps[i].cap;
+    if (i > 0) {
+      EXPECT_LT(caps[i - 1].cap, cap) << "sorted, unique";
+    }
+    const bool initial = c.isEnabled(cap);
+    EXPECT_EQ(enabled(c, cap), initial ? 1 : 0) << std::hex << cap;
+    c.enable(cap, !initial);
+    if (caps[i].set == nullptr) {
+      EXPECT_EQ(c.getError(), static_cast<GLenum>(GL_INVALID_ENUM)) << std::hex << cap;
+      c.clientState(cap, !initial);
+    }
+    EXPECT_EQ(c.isEnabled(cap), !initial) << std::hex << cap;
+    EXPECT_EQ(enabled(c, cap), initial ? 0 : 1) << std::hex << cap;
+    EXPECT_EQ(c.getError(), kNoError) << std::hex << cap;
+  }
+  for (GLenum unknown : {GLenum{0}, GLenum{GL_FOG_COLOR}, GLenum{GL_TEXTURE_3D}}) {
+    c.enable(unknown, true);
+    EXPECT_EQ(c.getError(), static_cast<GLenum>(GL_INVALID_ENUM)) << std::hex << unknown;
+    EXPECT_FALSE(c.isEnabled(unknown));
+    EXPECT_EQ(c.getError(), static_cast<GLenum>(GL_INVALID_ENUM)) << std::hex << unknown;
+  }
+  c.begin(GL_POINTS);
+  c.enable(GL_LIGHTING, true);
+  c.end();
+  EXPECT_EQ(c.getError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+}
+
+// glPointSize and glLineWidth are reported as set (they used to read 1 whatever was set); what
+// is drawn is one pixel wide, so the supported ranges are [1, 1].
+TEST(GlQuery, PointAndLineSizesAreTheStateAndTheRangesWhatIsDrawn) {
+  Context c;
+  QueryValue q;
+  c.pointSize(4.5f);
+  c.lineWidth(2.0f);
+  ASSERT_TRUE(c.query(GL_POINT_SIZE, q));
+  EXPECT_EQ(q.v[0], 4.5);
+  ASSERT_TRUE(c.query(GL_LINE_WIDTH, q));
+  EXPECT_EQ(q.v[0], 2.0);
+  for (GLenum range : {GL_POINT_SIZE_RANGE, GL_ALIASED_POINT_SIZE_RANGE, GL_LINE_WIDTH_RANGE,
+                       GL_ALIASED_LINE_WIDTH_RANGE}) {
+    ASSERT_TRUE(c.query(range, q)) << std::hex << range;
+    EXPECT_EQ(q.count, 2);
+    EXPECT_EQ(q.v[0], 1.0);
+    EXPECT_EQ(q.v[1], 1.0);
+  }
+  for (GLenum granularity : {GL_POINT_SIZE_GRANULARITY, GL_LINE_WIDTH_GRANULARITY}) {
+    ASSERT_TRUE(c.query(granularity, q)) << std::hex << granularity;
+    EXPECT_FLOAT_EQ(static_cast<float>(q.v[0]), 0.1f);
+  }
+  c.pointSize(0.0f);  // GL_INVALID_VALUE: the size stays
+  EXPECT_EQ(c.getError(), static_cast<GLenum>(GL_INVALID_VALUE));
+  ASSERT_TRUE(c.query(GL_POINT_SIZE, q));
+  EXPECT_EQ(q.v[0], 4.5);
+  EXPECT_EQ(c.getError(), kNoError);
+}
+
 }  // namespace
 }  // namespace lightlab::gl
