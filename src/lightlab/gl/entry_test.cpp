@@ -11,12 +11,12 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <climits>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <new>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -52,22 +52,56 @@ std::string readSource(const std::string& name) {
   return s.str();
 }
 
+// (Plain string scanning: GCC 12's std::regex warns under the sanitizers' -O1 -Werror.)
+
+bool isIdentifierChar(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
+}
+
+/// The identifier at text[at], or "".
+std::string identifierAt(const std::string& text, std::size_t at) {
+  std::size_t end = at;
+  while (end < text.size() && isIdentifierChar(text[end])) ++end;
+  return text.substr(at, end - at);
+}
+
 /// The first statement of the function body that starts at text[open] ('{'), without
 /// comments and leading blanks.
 std::string firstStatement(const std::string& text, std::size_t open) {
-  std::string body = text.substr(open + 1, 2000);
-  body = std::regex_replace(body, std::regex("//[^\n]*"), "");
+  std::string body;
+  for (std::size_t i = open + 1; i < text.size() && i < open + 2000; ++i) {
+    if (text.compare(i, 2, "//") == 0) {
+      i = text.find('\n', i);
+      if (i == std::string::npos) break;
+    }
+    body += text[i];
+  }
   const std::size_t start = body.find_first_not_of(" \n");
   const std::size_t end = body.find(';', start);
   return body.substr(start, end - start + 1);
+}
+
+/// `first` without a leading NULL test: `if (p) `, `if (!p) return;` or `if (p) {`.
+std::string withoutPointerTest(const std::string& first) {
+  if (!first.starts_with("if (")) return first;
+  std::size_t at = 4;
+  if (first[at] == '!') ++at;
+  const std::string name = identifierAt(first, at);
+  at += name.size();
+  if (name.empty() || first.compare(at, 2, ") ") != 0) return first;
+  at += 2;
+  if (first.compare(at, 7, "return;") == 0) {
+    at += 7;
+  } else if (first[at] == '{') {
+    ++at;
+  }
+  return first.substr(first.find_first_not_of(" \n", at));
 }
 
 // Every exported entry point's first statement is a call through the guard: guarded() or
 // noThrow() (entry.h), a helper of api.cpp that is itself guarded, or another entry point —
 // optionally behind a NULL test (`if (v) ...` or `if (!v) return;`).
 TEST(GlEntryPoints, EveryEntryPointRunsThroughTheGuard) {
-  const std::regex definition(R"((?:GLAPIENTRY|FGAPIENTRY)\s+(\w+)\s*\()");
-  const std::regex pointerTest(R"(^if \(!?\w+\) (?:return;\s*|\{\s*)?)");
   const std::string guardedHelpers[] = {"record", "vertex",   "color",
                                         "normal", "texCoord", "getValues"};
   std::set<std::string> names;
@@ -75,26 +109,34 @@ TEST(GlEntryPoints, EveryEntryPointRunsThroughTheGuard) {
   for (const char* file : {"api.cpp", "glu_glut.cpp", "osmesa.cpp"}) {
     const std::string text = readSource(file);
     ASSERT_FALSE(text.empty()) << file;
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), definition);
-         it != std::sregex_iterator(); ++it) {
-      const std::string name = (*it)[1];
-      // A definition (its parameter list followed by a body), not a call or a declaration.
-      std::size_t close = text.find(')', static_cast<std::size_t>(it->position(0)));
-      const std::size_t open = text.find_first_not_of(" \n", close + 1);
-      if (open == std::string::npos || text[open] != '{') continue;
-      ++entryPoints;
-      names.insert(name);
-      const std::string first = std::regex_replace(firstStatement(text, open), pointerTest, "",
-                                                   std::regex_constants::format_first_only);
-      bool ok = first.starts_with("guarded(") || first.starts_with("return guarded(") ||
-                first.starts_with("lightlab::gl::noThrow(") ||
-                first.starts_with("return lightlab::gl::noThrow(") ||
-                std::regex_search(first, std::regex(R"(^(?:return )?(?:gl|OSMesa)\w+\()"));
-      for (const std::string& helper : guardedHelpers) ok = ok || first.starts_with(helper + "(");
-      EXPECT_TRUE(ok) << file << ": " << name << " starts with `" << first << "`";
-      // GL, GLU and GLUT entry points are also in OSMesaGetProcAddress's table.
-      if (!std::string(name).starts_with("OSMesa")) {
-        EXPECT_NE(glProcAddress(name.c_str()), nullptr) << name << " is not in procs.cpp";
+    for (const std::string marker : {"GLAPIENTRY ", "FGAPIENTRY "}) {
+      for (std::size_t at = text.find(marker); at != std::string::npos;
+           at = text.find(marker, at + 1)) {
+        const std::string name = identifierAt(text, at + marker.size());
+        const std::size_t paren = at + marker.size() + name.size();
+        if (name.empty() || text.compare(paren, 1, "(") != 0) continue;
+        // A definition (its parameter list followed by a body), not a declaration.
+        const std::size_t close = text.find(')', paren);
+        const std::size_t open = text.find_first_not_of(" \n", close + 1);
+        if (open == std::string::npos || text[open] != '{') continue;
+        ++entryPoints;
+        names.insert(name);
+        std::string first = withoutPointerTest(firstStatement(text, open));
+        bool ok = first.starts_with("guarded(") || first.starts_with("return guarded(") ||
+                  first.starts_with("lightlab::gl::noThrow(") ||
+                  first.starts_with("return lightlab::gl::noThrow(");
+        if (first.starts_with("return ")) first = first.substr(7);
+        const std::string callee = identifierAt(first, 0);
+        ok = ok || ((callee.starts_with("gl") || callee.starts_with("OSMesa")) &&
+                    first.compare(callee.size(), 1, "(") == 0);
+        for (const std::string& helper : guardedHelpers) {
+          ok = ok || first.starts_with(helper + "(");
+        }
+        EXPECT_TRUE(ok) << file << ": " << name << " starts with `" << first << "`";
+        // GL, GLU and GLUT entry points are also in OSMesaGetProcAddress's table.
+        if (!name.starts_with("OSMesa")) {
+          EXPECT_NE(glProcAddress(name.c_str()), nullptr) << name << " is not in procs.cpp";
+        }
       }
     }
   }
@@ -103,11 +145,10 @@ TEST(GlEntryPoints, EveryEntryPointRunsThroughTheGuard) {
   // The helpers the entry points may call first are guarded themselves.
   const std::string api = readSource("api.cpp");
   for (const std::string& helper : guardedHelpers) {
-    const std::regex def("\\n[\\w:<>]+ " + helper + "\\([^)]*\\) \\{");
-    std::smatch m;
-    ASSERT_TRUE(std::regex_search(api, m, def)) << helper;
-    const std::string first =
-        firstStatement(api, static_cast<std::size_t>(m.position(0) + m.length(0) - 1));
+    const std::size_t def = api.find("\nvoid " + helper + "(");
+    ASSERT_NE(def, std::string::npos) << helper;
+    const std::size_t open = api.find(") {", def) + 2;
+    const std::string first = firstStatement(api, open);
     EXPECT_TRUE(first.starts_with("guarded(") || first.starts_with("record("))
         << helper << " starts with `" << first << "`";
   }
