@@ -48,8 +48,9 @@ Command addCodeCommand(CLI::App& parent) {
       "  cc -std=c99 spot.c $(pkg-config --cflags --libs osmesa glu) -lm -o spot && ./spot s.png\n"
       "  lightlab code scene.json --calls-only --set shading=flat");
   return {app, [o] {
-            const Scene scene = loadCliScene(o->scene);
-            checkOutput(o->output, sceneInputs(o->scene, scene));
+            const SceneFile file = loadCliSceneFile(o->scene);
+            const Scene& scene = file.scene;
+            checkOutput(o->output, sceneInputs(o->scene, file.sources));
             codegen::ProgramOptions options;
             options.calls.allParameters = o->allParameters;
             options.calls.glu = !o->exactMatrices;

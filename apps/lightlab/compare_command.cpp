@@ -20,9 +20,9 @@ namespace {
 
 // The scene of one panel. An error in a --coarse-set override (which the loader reports as
 // "--set KEY=VALUE", the row's overrides being --set's) is reported as the --coarse-set it is.
-Scene loadPanel(const SceneOptions& so, const std::vector<std::string>& coarse) {
+SceneFile loadPanel(const SceneOptions& so, const std::vector<std::string>& coarse) {
   try {
-    return loadCliScene(so);
+    return loadCliSceneFile(so);
   } catch (const InputError& e) {
     for (const std::string& c : coarse) {
       if (e.file() == "--set " + c) {
@@ -69,8 +69,9 @@ Command addCompareCommand(CLI::App& parent) {
               SceneOptions so = o->scene;
               if (rowIndex == 1)
                 so.overrides.insert(so.overrides.end(), o->coarse.begin(), o->coarse.end());
-              rowScenes.push_back(loadPanel(so, o->coarse));
-              const auto in = sceneInputs(so, rowScenes.back());
+              SceneFile panel = loadPanel(so, o->coarse);
+              const auto in = sceneInputs(so, panel.sources);
+              rowScenes.push_back(std::move(panel.scene));
               inputs.insert(inputs.end(), in.begin(), in.end());
             }
             const Scene& first = rowScenes.front();

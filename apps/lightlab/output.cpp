@@ -53,15 +53,15 @@ void addOutputOptions(CLI::App& app, OutputOptions& out, OutputKind kind,
   }
 }
 
-std::vector<fs::path> sceneInputs(const SceneOptions& options, const Scene& scene) {
+std::vector<fs::path> sceneInputs(const SceneOptions& options, const SceneSources& sources) {
   std::vector<fs::path> inputs;
   if (options.file.empty()) return inputs;  // the built-in scene names no files of its own
   const fs::path file(options.file);
   inputs.push_back(file);
   const fs::path base = file.parent_path();
-  for (const Object& obj : scene.objects) {
-    if (!obj.source.model.empty()) inputs.push_back(base / obj.source.model);
-    if (!obj.textureSource.file.empty()) inputs.push_back(base / obj.textureSource.file);
+  for (const ObjectSource& src : sources.objects) {
+    if (!src.model.empty()) inputs.push_back(base / src.model);
+    if (!src.texture.file.empty()) inputs.push_back(base / src.texture.file);
   }
   return inputs;
 }

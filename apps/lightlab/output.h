@@ -15,7 +15,7 @@
 #include <CLI/CLI.hpp>
 
 #include "lightlab/image/image.h"
-#include "lightlab/scene/scene.h"
+#include "lightlab/scene/scene_json.h"
 
 namespace lightlab::cli {
 
@@ -39,7 +39,8 @@ void addOutputOptions(CLI::App& app, OutputOptions& out, OutputKind kind,
 
 /// The files a scene was read from: the scene file (when not the built-in one), every model
 /// and texture file its objects name.
-std::vector<std::filesystem::path> sceneInputs(const SceneOptions& options, const Scene& scene);
+std::vector<std::filesystem::path> sceneInputs(const SceneOptions& options,
+                                               const SceneSources& sources);
 
 /// Refuses, before any work, an output that cannot or must not be written: throws InputError
 /// at "--output PATH" (exit 2) when the path is empty, its extension names no image format

@@ -48,7 +48,8 @@ Command addProfileCommand(CLI::App& parent) {
       ->check(integerIn(0, Image::kMaxSize - 1));
   return {app, [o] {
             const int plotHeight = 160, margin = 24;
-            const Scene s = loadCliScene(o->scene);
+            const SceneFile file = loadCliSceneFile(o->scene);
+            const Scene& s = file.scene;
             // Everything the picture needs checked before it is rendered.
             if (s.height > Image::kMaxSize - plotHeight - margin) {
               throw InputError(
@@ -63,7 +64,7 @@ Command addProfileCommand(CLI::App& parent) {
                   "--row", 0, 0,
                   fmt::format("row {} is outside the image: expected [0, {}]", row, s.height - 1));
             }
-            checkOutput(o->output, sceneInputs(o->scene, s));
+            checkOutput(o->output, sceneInputs(o->scene, file.sources));
             const Image img = renderCliScene(s, o->scene);
             // The picture as rendered (its alpha too: the output drops it unless --alpha), the
             // plot under it on white.

@@ -47,8 +47,9 @@ Command addRenderCommand(CLI::App& parent) {
                                "--json and --output - both write to standard output: write the "
                                "picture to a file");
             }
-            const Scene scene = loadCliScene(o->scene);
-            checkOutput(o->output, sceneInputs(o->scene, scene));
+            const SceneFile file = loadCliSceneFile(o->scene);
+            const Scene& scene = file.scene;
+            checkOutput(o->output, sceneInputs(o->scene, file.sources));
             raster::RenderStats stats;
             const bool gpu = o->scene.renderer == "gpu";
             std::unique_ptr<gpu::HeadlessContext> context;

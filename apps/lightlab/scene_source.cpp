@@ -51,7 +51,7 @@ void addSceneOptions(CLI::App& app, SceneOptions& o, bool withShading, DrawOptio
   }
 }
 
-Scene loadCliScene(const SceneOptions& o) {
+SceneFile loadCliSceneFile(const SceneOptions& o) {
   std::vector<std::string> overrides;
   if (!o.size.empty()) {
     // --size's validator has checked it already; this keeps the function whole on its own.
@@ -64,7 +64,12 @@ Scene loadCliScene(const SceneOptions& o) {
   if (!o.shading.empty()) overrides.push_back("shading=\"" + o.shading + "\"");
   if (!o.variant.empty()) overrides.push_back("variant=\"" + o.variant + "\"");
   overrides.insert(overrides.end(), o.overrides.begin(), o.overrides.end());
-  return o.file.empty() ? loadDefaultScene(overrides) : loadSceneFile(o.file, overrides);
+  return o.file.empty() ? loadDefaultSceneWithSources(overrides)
+                        : loadSceneFileWithSources(o.file, overrides);
+}
+
+Scene loadCliScene(const SceneOptions& o) {
+  return loadCliSceneFile(o).scene;
 }
 
 namespace {

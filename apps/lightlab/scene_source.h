@@ -10,6 +10,7 @@
 #include "lightlab/image/image.h"
 #include "lightlab/render/render.h"
 #include "lightlab/scene/scene.h"
+#include "lightlab/scene/scene_json.h"
 
 namespace lightlab::cli {
 
@@ -38,6 +39,8 @@ void addSceneOptions(CLI::App& app, SceneOptions& options, bool withShading = tr
 /// Loads the scene with every override applied (--size, --shading, --variant become --set
 /// overrides, so the loader validates them). Throws InputError.
 Scene loadCliScene(const SceneOptions& options);
+/// The same with the objects' sources (the files the scene reads).
+SceneFile loadCliSceneFile(const SceneOptions& options);
 
 /// Renders with the chosen renderer, showing progress on stderr when it is a terminal.
 Image renderCliScene(const Scene& scene, const SceneOptions& options,

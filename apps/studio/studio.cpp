@@ -175,7 +175,9 @@ void Studio::execute(const std::vector<std::string>& t) {
   if (c == "save-scene") {
     if (t.size() < 2) throw std::invalid_argument("save-scene: expected FILE [N]");
     const Scene& s = demo().sceneOfView(indexArg(t, 2, demo().viewCount()));
-    writeFileAtomically(t[1], saveScene(s).dump(2) + "\n");
+    writeFileAtomically(
+        t[1],
+        saveScene(s, demo().sourcesOfView(indexArg(t, 2, demo().viewCount()))).dump(2) + "\n");
     return;
   }
   if (c == "save-code") {

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "lightlab/scene/scene_json.h"
 #include "params.h"
 #include "view.h"
 
@@ -39,6 +40,9 @@ class Demo {
   virtual View& view(std::size_t i) = 0;
   /// The scene view i shows, as save-scene writes it and save-code turns it into C.
   virtual const Scene& sceneOfView(std::size_t i) const = 0;
+  /// Where that scene's objects came from (one source per object: shape and parameters, or
+  /// model file), what save-scene writes them back as.
+  virtual const SceneSources& sourcesOfView(std::size_t i) const = 0;
   /// The parameters `set` reaches, on the scene they act on.
   virtual std::vector<Param> params() const = 0;
   virtual Scene& paramScene() = 0;

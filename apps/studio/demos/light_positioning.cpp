@@ -29,6 +29,8 @@ class LightPositioningDemo final : public Demo {
   std::size_t viewCount() const override { return 2; }
   View& view(std::size_t i) override { return i == 0 ? worldView_ : eyeView_; }
   const Scene& sceneOfView(std::size_t i) const override { return i == 0 ? world_ : eye_; }
+  // Both views show the same objects (the world view is the eye scene observed).
+  const SceneSources& sourcesOfView(std::size_t) const override { return sources_; }
   std::vector<Param> params() const override { return lightingParams(eye_, kObject); }
   Scene& paramScene() override { return eye_; }
 
@@ -48,8 +50,7 @@ class LightPositioningDemo final : public Demo {
     fp.width = fp.depth = 8.0f;
     fp.divisionsX = fp.divisionsZ = 16;
     floor.mesh = std::make_shared<const Mesh>(makeShape("planeGrid", fp));
-    floor.source.shape = "planeGrid";
-    floor.source.params = fp;
+
     floor.name = "floor";
     floor.front.setAmbient(glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
     floor.front.setDiffuse(glm::vec4(0.7f, 0.7f, 0.7f, 1.0f));
@@ -58,14 +59,18 @@ class LightPositioningDemo final : public Demo {
     ShapeParams tp;
     tp.grid = 8;
     pot.mesh = std::make_shared<const Mesh>(makeShape("teapot", tp));
-    pot.source.shape = "teapot";
-    pot.source.params = tp;
+
     pot.name = "teapot";
     pot.front.setDiffuse(glm::vec4(0.8f, 0.45f, 0.2f, 1.0f));
     pot.front.setSpecular(glm::vec4(0.6f, 0.6f, 0.6f, 1.0f));
     pot.front.setShininess(40.0f);
     pot.back = pot.front;
     eye_.objects = {floor, pot};
+    sources_.objects.assign(2, ObjectSource{});
+    sources_.objects[0].shape = "planeGrid";
+    sources_.objects[0].params = fp;
+    sources_.objects[1].shape = "teapot";
+    sources_.objects[1].params = tp;
 
     Light& l = eye_.lighting.lights[0];
     l.setEnabled(true);
@@ -404,8 +409,8 @@ class LightPositioningDemo final : public Demo {
     const LightPlacement& pl = eye_.lightPlacements[0];
     const Camera::LookAt& la = *eye_.camera.lookAt;
     const glm::vec4& lp = eye_.lighting.lights[0].position();  // in the placement's space
-    const std::string pos = fmt::format("GLfloat pos[] = {{{:.2f}, {:.2f}, {:.2f}, {:.0f}}};",
-                                        lp.x, lp.y, lp.z, lp.w);
+    const std::string pos =
+        fmt::format("GLfloat pos[] = {{{:.2f}, {:.2f}, {:.2f}, {:.0f}}};", lp.x, lp.y, lp.z, lp.w);
     const std::string call = "glLightfv(GL_LIGHT0, GL_POSITION, pos);";
     std::string out = pos + "\n\nglMatrixMode(GL_MODELVIEW);\nglLoadIdentity();\n";
     if (pl.space == LightSpace::Eye) out += call + "   // moves with the eye\n";
@@ -429,6 +434,7 @@ class LightPositioningDemo final : public Demo {
   }
 
   Scene eye_, world_;
+  SceneSources sources_;  // the floor and the teapot
   View eyeView_, worldView_;
   OrbitCamera observer_;
   float eyeAngle_ = 0.0f, objectAngle_ = 0.0f;

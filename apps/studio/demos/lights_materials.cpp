@@ -73,6 +73,7 @@ class LightsMaterialsDemo final : public Demo {
   std::size_t viewCount() const override { return 1; }
   View& view(std::size_t) override { return view_; }
   const Scene& sceneOfView(std::size_t) const override { return scene_; }
+  const SceneSources& sourcesOfView(std::size_t) const override { return sources_; }
   std::vector<Param> params() const override { return lightingParams(scene_, 0); }
   Scene& paramScene() override { return scene_; }
 
@@ -270,9 +271,10 @@ class LightsMaterialsDemo final : public Demo {
   void setShape(const std::string& name, const ShapeParams& params) {
     Object o = scene_.objects.empty() ? Object{} : scene_.objects[0];
     o.mesh = std::make_shared<const Mesh>(makeShape(name, params));  // throws invalid_argument
-    o.source = ObjectSource{};
-    o.source.shape = name;
-    o.source.params = params;
+    ObjectSource src;
+    src.shape = name;
+    src.params = params;
+    sources_.objects.assign(1, src);
     o.name = name;
     o.worldFromObject = glm::mat4(1.0f);
     if (name == "torus") {  // GLUT's torus lies in xy; stand it up to face the camera at an angle
@@ -288,18 +290,22 @@ class LightsMaterialsDemo final : public Demo {
     const ImportedModel model = importModel(path);  // throws InputError
     const Object proto = scene_.objects.empty() ? Object{} : scene_.objects[0];
     std::vector<Object> objects;
+    SceneSources sources;
     for (std::size_t i = 0; i < model.parts.size(); ++i) {
       Object o = proto;
       o.mesh = model.parts[i].mesh;
       o.name = model.parts[i].name;
       o.worldFromObject = model.parts[i].worldFromObject;
-      o.source = ObjectSource{};
-      o.source.model = std::filesystem::absolute(path).string();
-      o.source.modelPart = i;
-      o.source.materialGiven = true;
+      o.modelFrame = glm::mat4(1.0f);  // the model's transform: none
+      ObjectSource src;
+      src.model = std::filesystem::absolute(path).string();
+      src.modelPart = i;
+      src.materialGiven = true;
+      sources.objects.push_back(std::move(src));
       objects.push_back(std::move(o));
     }
     scene_.objects = std::move(objects);
+    sources_ = std::move(sources);
     shape_.clear();
     modelPath_ = path;
     dirty_ = true;
@@ -379,7 +385,7 @@ class LightsMaterialsDemo final : public Demo {
     ImGui::SameLine();
     if (ImGui::Button("Save scene")) {
       try {
-        writeFileAtomically(savePath_, saveScene(scene_).dump(2) + "\n");
+        writeFileAtomically(savePath_, saveScene(scene_, sources_).dump(2) + "\n");
         ctx.say(fmt::format("wrote {}: lightlab render {} -o out.png", savePath_, savePath_));
       } catch (const std::exception& e) {
         ctx.say(e.what(), true);
@@ -451,6 +457,7 @@ class LightsMaterialsDemo final : public Demo {
   }
 
   Scene scene_, world_;
+  SceneSources sources_;  // scene_'s objects: the shape or the model's parts
   View view_, worldView_;
   OrbitCamera orbit_, worldOrbit_;
   glm::ivec2 worldSize_{240, 180};

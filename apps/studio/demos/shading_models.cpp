@@ -34,6 +34,7 @@ class ShadingModelsDemo final : public Demo {
   const Scene& sceneOfView(std::size_t i) const override {
     return scenes_[std::min<std::size_t>(i, 3)];
   }
+  const SceneSources& sourcesOfView(std::size_t) const override { return sources_; }
   std::vector<Param> params() const override { return lightingParams(base_, 0); }
   Scene& paramScene() override { return base_; }
 
@@ -234,9 +235,10 @@ class ShadingModelsDemo final : public Demo {
     }
     Object& o = base_.objects[0];
     o.mesh = std::make_shared<const Mesh>(makeShape(shape_, p));
-    o.source = ObjectSource{};
-    o.source.shape = shape_;
-    o.source.params = p;
+    ObjectSource src;
+    src.shape = shape_;
+    src.params = p;
+    sources_.objects.assign(1, src);
     o.name = shape_;
     o.worldFromObject =
         shape_ == "cylinder"
@@ -255,6 +257,7 @@ class ShadingModelsDemo final : public Demo {
   }
 
   Scene base_;
+  SceneSources sources_;  // base_'s object, shared by the four views
   std::array<Scene, 4> scenes_;
   std::array<View, 4> views_;
   OrbitCamera orbit_;

@@ -109,7 +109,7 @@ struct ResolvedPlacement {
 };
 
 inline glm::mat4 worldFromPlacementObject(const Object& o) {
-  return o.source.model.empty() ? o.worldFromObject : o.source.worldFromModel;
+  return o.modelFrame.value_or(o.worldFromObject);
 }
 
 inline ResolvedPlacement resolvePlacement(const Scene& scene, std::size_t i) {
@@ -409,7 +409,7 @@ class Writer {
       line("   Set before anything is drawn: a vertex is lit with the position then in force. */");
       line("glPushMatrix();");
       modelTransform(worldFromPlacementObject(o),
-                     o.source.model.empty() ? objectIds_[oi] : objectIds_[oi] + "_model");
+                     o.modelFrame ? objectIds_[oi] + "_model" : objectIds_[oi]);
       positionCalls(i);
       line("glPopMatrix();");
     }

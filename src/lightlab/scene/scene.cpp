@@ -87,7 +87,7 @@ glm::mat4 eyeFromLightPlacement(const Scene& scene, std::size_t light) {
                       p.object, scene.objects.size()));
     }
     const Object& o = scene.objects[p.object];
-    worldFromObject = o.source.model.empty() ? o.worldFromObject : o.source.worldFromModel;
+    worldFromObject = o.modelFrame.value_or(o.worldFromObject);
   }
   return eyeFromLightSpace(p.space, scene.camera.viewFromWorld, worldFromObject);
 }

@@ -1,7 +1,8 @@
 // Scene: plain data that every renderer draws — camera, viewport, the lighting state (lights in
 // eye space, as OpenGL stores them), objects (mesh + transform + materials), shading model and
 // the fixed-function raster state (the vocabulary is fixed/'s). No renderer mutates it; each
-// builds its own structures.
+// builds its own structures. Where a scene file's objects came from (shape parameters, model
+// paths, texture files) is the format's business: scene_json.h's SceneSources, beside it.
 #pragma once
 
 #include <cstddef>
@@ -50,26 +51,6 @@ struct Camera {
   glm::mat4 clipFromView(float aspect) const;
 };
 
-/// What a scene file said an object's mesh is (scene_json.h), so that saveScene can write the
-/// object back as it came: a shape with its parameters, or one part of a model file.
-struct ObjectSource {
-  std::string shape;   ///< "shape": a shapeNames() entry; "" when the mesh is not a shape
-  ShapeParams params;  ///< "params", ShapeParams' defaults where not given
-  std::string model;   ///< "model": the path as written, relative to the scene file's directory
-  std::size_t modelPart = 0;       ///< which part of the model this object is (one Object per part)
-  glm::mat4 worldFromModel{1.0f};  ///< a model's "transform"; worldFromObject = it · the part's
-  bool materialGiven = false;  ///< the model object named materials (else parts keep the model's)
-  std::vector<std::size_t> modelLights;  ///< part 0: the model's lights, as lighting.lights indices
-};
-
-/// How a scene file made an object's texture, so that saveScene can write it back.
-struct TextureSource {
-  std::string file;  ///< "file": a PNG path as written, relative to the scene file; "" = checker
-  int checkerSize = 64;    ///< checker: width = height in texels
-  int checkerSquares = 8;  ///< checker: squares along each side
-  glm::vec4 checkerColors[2] = {glm::vec4(1.0f), glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)};
-};
-
 struct Object {
   std::shared_ptr<const Mesh> mesh;
   glm::mat4 worldFromObject{1.0f};
@@ -79,9 +60,11 @@ struct Object {
   glm::vec4 color{1.0f};  ///< the current colour when the mesh has no per-vertex colours
   std::shared_ptr<const Texture> texture;  ///< null: texturing off (glDisable(GL_TEXTURE_2D))
   TexEnvMode texEnv = TexEnvMode::Modulate;
-  std::string name;             ///< "name" in a scene file; may be empty
-  ObjectSource source;          ///< where the mesh came from (empty for meshes built in code)
-  TextureSource textureSource;  ///< where the texture came from, when there is one
+  std::string name;  ///< "name" in a scene file; may be empty
+  /// A part of a model file: the model's transform, the frame its parts hang in and the object
+  /// space of the lights that ride on the model (LightPlacement). Unset for other objects, whose
+  /// object space is worldFromObject.
+  std::optional<glm::mat4> modelFrame;
 };
 
 /// Where light i's glLightfv(GL_POSITION / GL_SPOT_DIRECTION) calls stand — the lecture's
@@ -125,7 +108,7 @@ struct Scene {
 void validateScene(const Scene& scene);
 
 /// The modelview in force at light i's glLightfv, from its placement (identity for eye space or
-/// no placement). A model's object space is the model's "transform" (ObjectSource).
+/// no placement). A model part's object space is its modelFrame.
 /// Throws std::invalid_argument when an object placement names no object of the scene.
 glm::mat4 eyeFromLightPlacement(const Scene& scene, std::size_t light);
 

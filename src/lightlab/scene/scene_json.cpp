@@ -165,6 +165,7 @@ float numberIn(const JsonReader& r, const Pointer& p, float lo, float hi) {
 struct Context {
   const JsonReader& r;
   std::filesystem::path baseDir;
+  SceneSources& sources;  // one entry per scene object, pushed with it
   std::map<std::string, Material, std::less<>> namedMaterials;
   struct FileObject {
     std::string name;
@@ -306,11 +307,11 @@ Texture checkerFromSource(const TextureSource& src) {
                         toBytes(src.checkerColors[1]));
 }
 
-void readTexture(Context& ctx, const Pointer& p, Object& o) {
+void readTexture(Context& ctx, const Pointer& p, Object& o, TextureSource& src) {
   const JsonReader& r = ctx.r;
   expectKeys(r, p, kTextureKeys);
   const bool checker = eitherKey(r, p, "checker", "file", "a checker object or a PNG path");
-  TextureSource src;
+  src = TextureSource{};
   Texture t;
   if (checker) {
     const Pointer c = p / "checker";
@@ -355,7 +356,6 @@ void readTexture(Context& ctx, const Pointer& p, Object& o) {
   r.member(p, "wrap_t", [&](const Pointer& v) { t.wrapT = r.oneOf(v, kTextureWrapNames); });
   r.member(p, "env", [&](const Pointer& v) { o.texEnv = r.oneOf(v, kTexEnvNames); });
   o.texture = std::make_shared<const Texture>(std::move(t));
-  o.textureSource = std::move(src);
 }
 
 void readObject(Context& ctx, const Pointer& p, Scene& scene) {
@@ -369,6 +369,7 @@ void readObject(Context& ctx, const Pointer& p, Scene& scene) {
 
   // The settings every part of the object shares.
   Object o;
+  ObjectSource src;
   r.member(p, "name", [&](const Pointer& v) { o.name = r.string(v); });
   glm::mat4 transform(1.0f);
   r.member(p, "transform", [&](const Pointer& v) { transform = readTransform(r, v); });
@@ -377,31 +378,32 @@ void readObject(Context& ctx, const Pointer& p, Scene& scene) {
   r.member(p, "color_material",
            [&](const Pointer& v) { readColorMaterial(r, v, o.colorMaterial); });
   r.member(p, "color", [&](const Pointer& v) { o.color = r.color(v); });
-  r.member(p, "texture", [&](const Pointer& v) { readTexture(ctx, v, o); });
+  r.member(p, "texture", [&](const Pointer& v) { readTexture(ctx, v, o, src.texture); });
   ctx.fileObjects.push_back({o.name, transform, scene.objects.size()});
 
   if (isShape) {
     const Pointer sp = p / "shape";
     const std::vector<std::string> names = shapeNames();
-    o.source.shape = r.oneOf(sp, std::vector<std::string_view>(names.begin(), names.end()));
-    r.member(p, "params", [&](const Pointer& v) { o.source.params = readParams(r, v); });
+    src.shape = r.oneOf(sp, std::vector<std::string_view>(names.begin(), names.end()));
+    r.member(p, "params", [&](const Pointer& v) { src.params = readParams(r, v); });
     try {
-      o.mesh = std::make_shared<const Mesh>(makeShape(o.source.shape, o.source.params));
+      o.mesh = std::make_shared<const Mesh>(makeShape(src.shape, src.params));
     } catch (const std::invalid_argument& e) {
       r.failValue(r.has(p, "params") ? p / "params" : sp, e.what());
     }
     o.worldFromObject = transform;
     scene.objects.push_back(std::move(o));
+    ctx.sources.objects.push_back(std::move(src));
     return;
   }
 
   const Pointer mp = p / "model";
-  o.source.model = r.string(mp);
-  o.source.worldFromModel = transform;
-  o.source.materialGiven =
+  src.model = r.string(mp);
+  o.modelFrame = transform;
+  src.materialGiven =
       r.has(p, "material") || r.has(p, "front_material") || r.has(p, "back_material");
 #if LIGHTLAB_HAVE_MODEL_IMPORT
-  const std::filesystem::path path = ctx.baseDir / o.source.model;
+  const std::filesystem::path path = ctx.baseDir / src.model;
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {
     r.failValue(mp, fmt::format("cannot find model file \"{}\"", path.string()));
@@ -414,11 +416,12 @@ void readObject(Context& ctx, const Pointer& p, Scene& scene) {
     Object partObject = o;
     partObject.mesh = part.mesh;
     partObject.worldFromObject = transform * part.worldFromObject;
-    partObject.source.modelPart = i;
-    if (!o.source.materialGiven && part.material) {
+    if (!src.materialGiven && part.material) {
       partObject.front = partObject.back = *part.material;
     }
     scene.objects.push_back(std::move(partObject));
+    ctx.sources.objects.push_back(src);
+    ctx.sources.objects.back().modelPart = i;
   }
   for (const ImportedLight& l : model.lights)
     ctx.modelLights.push_back({l.light, transform, first});
@@ -475,11 +478,12 @@ Light readSceneLight(Context& ctx, const Pointer& p, std::size_t index,
       &placement);
 }
 
-Scene readScene(const JsonReader& r, const std::filesystem::path& baseDir) {
+SceneFile readScene(const JsonReader& r, const std::filesystem::path& baseDir) {
   const Pointer root;
   expectKeys(r, root, kSceneKeys);
-  Context ctx{r, baseDir, {}, {}, {}};
-  Scene scene;
+  SceneFile file;
+  Scene& scene = file.scene;
+  Context ctx{r, baseDir, file.sources, {}, {}, {}};
   scene.width = 512;
   scene.height = 384;
   r.member(root, "width", [&](const Pointer& v) { scene.width = integer(r, v, 1, kMaxSize); });
@@ -525,11 +529,11 @@ Scene readScene(const JsonReader& r, const std::filesystem::path& baseDir) {
     }
     scene.lightPlacements.resize(listed + 1);
     scene.lightPlacements[listed] = LightPlacement{LightSpace::Object, pl.object, true, true};
-    scene.objects[pl.object].source.modelLights.push_back(listed);
+    file.sources.objects[pl.object].modelLights.push_back(listed);
     ++listed;
   }
   (void)eyeLighting(scene);  // every light can be placed (throws as the renderers would)
-  return scene;
+  return file;
 }
 
 // --- overrides ---
@@ -657,8 +661,9 @@ void collectPointers(const json& v, const Pointer& p, std::vector<Pointer>& out)
 // Loads a document changed by overrides. It is validated as a compact one-line dump; an error's
 // column there tells which value it is about, which is then reported where it came from: the
 // override that set it, or its place in the original text.
-Scene loadOverridden(std::string_view text, std::string_view fileName, const json& original,
-                     const std::vector<Override>& overrides, const std::filesystem::path& baseDir) {
+SceneFile loadOverridden(std::string_view text, std::string_view fileName, const json& original,
+                         const std::vector<Override>& overrides,
+                         const std::filesystem::path& baseDir) {
   json doc = original;
   for (const Override& o : overrides) applyOverride(doc, o);
   const std::string dumped = doc.dump();
@@ -714,27 +719,27 @@ json saveParams(const ShapeParams& params) {
   return out;
 }
 
-json saveObject(const Object& o, std::size_t index) {
+json saveObject(const Object& o, const ObjectSource& source, std::size_t index) {
   json out;
   out["name"] = o.name;
-  const bool isModel = !o.source.model.empty();
+  const bool isModel = !source.model.empty();
   if (isModel) {
-    out["model"] = o.source.model;
-    out["transform"] = toJson(o.source.worldFromModel);
-  } else if (!o.source.shape.empty()) {
-    out["shape"] = o.source.shape;
-    out["params"] = saveParams(o.source.params);
+    out["model"] = source.model;
+    out["transform"] = toJson(o.modelFrame.value_or(glm::mat4(1.0f)));
+  } else if (!source.shape.empty()) {
+    out["shape"] = source.shape;
+    out["params"] = saveParams(source.params);
     out["transform"] = toJson(o.worldFromObject);
   } else {
     throw std::invalid_argument(fmt::format(
         "saveScene: objects[{}] has no shape or model source (a mesh built in code)", index));
   }
-  if (!isModel || o.source.materialGiven) saveMaterials(out, o.front, o.back);
+  if (!isModel || source.materialGiven) saveMaterials(out, o.front, o.back);
   out["color_material"] = saveColorMaterial(o.colorMaterial);
   out["color"] = lightlab::toJson(o.color);
   if (o.texture) {
     json t;
-    const TextureSource& src = o.textureSource;
+    const TextureSource& src = source.texture;
     if (!src.file.empty()) {
       t["file"] = src.file;
     } else {
@@ -755,8 +760,9 @@ json saveObject(const Object& o, std::size_t index) {
 
 }  // namespace
 
-Scene loadScene(std::string_view text, std::string_view fileName,
-                const std::vector<std::string>& overrides, const std::filesystem::path& baseDir) {
+SceneFile loadSceneWithSources(std::string_view text, std::string_view fileName,
+                               const std::vector<std::string>& overrides,
+                               const std::filesystem::path& baseDir) {
   const JsonReader reader(text, std::string(fileName));
   if (overrides.empty()) return readScene(reader, baseDir);
   std::vector<Override> parsed;
@@ -764,11 +770,26 @@ Scene loadScene(std::string_view text, std::string_view fileName,
   return loadOverridden(text, fileName, reader.root(), parsed, baseDir);
 }
 
-Scene loadSceneFile(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
-  return loadScene(readInputFile(path), path.string(), overrides, path.parent_path());
+Scene loadScene(std::string_view text, std::string_view fileName,
+                const std::vector<std::string>& overrides, const std::filesystem::path& baseDir) {
+  return loadSceneWithSources(text, fileName, overrides, baseDir).scene;
 }
 
-json saveScene(const Scene& scene) {
+SceneFile loadSceneFileWithSources(const std::filesystem::path& path,
+                                   const std::vector<std::string>& overrides) {
+  return loadSceneWithSources(readInputFile(path), path.string(), overrides, path.parent_path());
+}
+
+Scene loadSceneFile(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
+  return loadSceneFileWithSources(path, overrides).scene;
+}
+
+json saveScene(const Scene& scene, const SceneSources& sources) {
+  if (sources.objects.size() != scene.objects.size()) {
+    throw std::invalid_argument(
+        fmt::format("saveScene: {} object source(s) for {} object(s) (one per object)",
+                    sources.objects.size(), scene.objects.size()));
+  }
   json out;
   out["width"] = scene.width;
   out["height"] = scene.height;
@@ -805,8 +826,8 @@ json saveScene(const Scene& scene) {
   // Lights a model brought come back with the model; the rest are written in eye space, up to
   // the last one that differs from its GL_LIGHTi default.
   std::vector<bool> fromModel(scene.lighting.lights.size(), false);
-  for (const Object& o : scene.objects) {
-    for (const std::size_t i : o.source.modelLights) {
+  for (const ObjectSource& o : sources.objects) {
+    for (const std::size_t i : o.modelLights) {
       if (i < fromModel.size()) fromModel[i] = true;
     }
   }
@@ -824,7 +845,7 @@ json saveScene(const Scene& scene) {
   // An object-space light names its object by its index among the objects written.
   std::vector<std::size_t> fileIndex(scene.objects.size(), 0);
   for (std::size_t i = 0, n = 0; i < scene.objects.size(); ++i) {
-    const ObjectSource& src = scene.objects[i].source;
+    const ObjectSource& src = sources.objects[i];
     fileIndex[i] = n;
     if (src.model.empty() || src.modelPart == 0) ++n;
   }
@@ -848,9 +869,9 @@ json saveScene(const Scene& scene) {
 
   out["objects"] = json::array();
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    const Object& o = scene.objects[i];
-    if (!o.source.model.empty() && o.source.modelPart != 0) continue;
-    out["objects"].push_back(saveObject(o, i));
+    const ObjectSource& src = sources.objects[i];
+    if (!src.model.empty() && src.modelPart != 0) continue;
+    out["objects"].push_back(saveObject(scene.objects[i], src, i));
   }
   return out;
 }
@@ -861,6 +882,10 @@ Scene defaultScene() {
 
 Scene loadDefaultScene(const std::vector<std::string>& overrides) {
   return loadScene(kDefaultSceneJson, kDefaultSceneName, overrides);
+}
+
+SceneFile loadDefaultSceneWithSources(const std::vector<std::string>& overrides) {
+  return loadSceneWithSources(kDefaultSceneJson, kDefaultSceneName, overrides);
 }
 
 std::span<const SceneKeyList> sceneFormatKeys() {

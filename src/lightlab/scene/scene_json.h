@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "lightlab/geometry/shapes.h"
 #include "lightlab/scene/input_error.h"
 #include "lightlab/scene/json_reader.h"
 #include "lightlab/scene/scene.h"
@@ -26,6 +27,34 @@ inline constexpr std::array<NamedValue<Projection>, 2> kProjectionNames{{
     {"perspective", Projection::Perspective},
     {"orthographic", Projection::Orthographic},
 }};
+
+/// What a scene file said an object's mesh is, so that saveScene can write the object back as
+/// it came: a shape with its parameters, or one part of a model file; and how it made the
+/// object's texture. File provenance: the renderers never read it.
+struct TextureSource {
+  std::string file;  ///< "file": a PNG path as written, relative to the scene file; "" = checker
+  int checkerSize = 64;    ///< checker: width = height in texels
+  int checkerSquares = 8;  ///< checker: squares along each side
+  glm::vec4 checkerColors[2] = {glm::vec4(1.0f), glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)};
+};
+struct ObjectSource {
+  std::string shape;   ///< "shape": a shapeNames() entry; "" when the mesh is not a shape
+  ShapeParams params;  ///< "params", ShapeParams' defaults where not given
+  std::string model;   ///< "model": the path as written, relative to the scene file's directory
+  std::size_t modelPart = 0;   ///< which part of the model this object is (one Object per part)
+  bool materialGiven = false;  ///< the model object named materials (else parts keep the model's)
+  std::vector<std::size_t> modelLights;  ///< part 0: the model's lights, as lighting.lights indices
+  TextureSource texture;                 ///< when the object has a texture
+};
+/// The side table of a scene read from a file: one ObjectSource per Scene::objects element.
+struct SceneSources {
+  std::vector<ObjectSource> objects;
+};
+/// A scene and where its objects came from.
+struct SceneFile {
+  Scene scene;
+  SceneSources sources;
+};
 
 /// Parses a scene document. Keys left out keep OpenGL's defaults (and 512 × 384 pixels); lights
 /// default to "world" space (placed with the camera's view, as glLightfv after gluLookAt): their
@@ -40,21 +69,29 @@ inline constexpr std::array<NamedValue<Projection>, 2> kProjectionNames{{
 Scene loadScene(std::string_view text, std::string_view fileName,
                 const std::vector<std::string>& overrides = {},
                 const std::filesystem::path& baseDir = {});
+/// The same with the objects' sources (what saveScene needs).
+SceneFile loadSceneWithSources(std::string_view text, std::string_view fileName,
+                               const std::vector<std::string>& overrides = {},
+                               const std::filesystem::path& baseDir = {});
 
 /// Reads the file at path and parses it as loadScene does, with paths relative to its directory;
 /// messages name the path as given. Throws InputError (no line) when it cannot be read.
 Scene loadSceneFile(const std::filesystem::path& path,
                     const std::vector<std::string>& overrides = {});
+/// The same with the objects' sources.
+SceneFile loadSceneFileWithSources(const std::filesystem::path& path,
+                                   const std::vector<std::string>& overrides = {});
 
 /// The scene in the same format with every key written out: lights in the space of their
 /// placement (Scene::lightPlacements; "eye" without one), a position or spot direction never
-/// given left out (OpenGL's eye-space default), the camera as eye/center/up when it came from them (else
-/// view_matrix), each object's transform as 16 numbers, materials inline (preset and named
+/// given left out (OpenGL's eye-space default), the camera as eye/center/up when it came from them
+/// (else view_matrix), each object's transform as 16 numbers, materials inline (preset and named
 /// materials are written as their values), meshes as the shape + params or model they came from
-/// (Object::source), textures as their checker or file. Loading the result (with the same baseDir)
-/// gives an equal scene. Throws std::invalid_argument for an object without a source (a mesh built
-/// in code).
-nlohmann::json saveScene(const Scene& scene);
+/// (sources.objects[i]), textures as their checker or file. Loading the result (with the same
+/// baseDir) gives an equal scene. Throws std::invalid_argument when sources does not have one
+/// entry per object, or for an object whose source names no shape or model (a mesh built in
+/// code).
+nlohmann::json saveScene(const Scene& scene, const SceneSources& sources);
 
 /// The built-in scene (examples/scenes/default.json, embedded at configure time): a lit teapot
 /// and three spheres showing ambient, diffuse and specular under a white directional key light,
@@ -63,6 +100,8 @@ Scene defaultScene();
 /// The built-in scene with overrides applied, as loadScene applies them; messages name
 /// "examples/scenes/default.json".
 Scene loadDefaultScene(const std::vector<std::string>& overrides = {});
+/// The built-in scene with its sources.
+SceneFile loadDefaultSceneWithSources(const std::vector<std::string>& overrides = {});
 
 /// The keys the loader accepts in each kind of object, and where docs/scene.schema.json
 /// describes that object (a JSON Pointer to a schema with "properties"); for tests and tools.

@@ -43,8 +43,19 @@ void expectNear(const glm::vec3& a, const glm::vec3& b, float eps = 1e-5f) {
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(a[i], b[i], eps) << "component " << i;
 }
 
-void expectSameScene(const Scene& a, const Scene& b) {
-  EXPECT_EQ(saveScene(a), saveScene(b));
+// A scene file with its sources (what saving needs), and saving one.
+SceneFile loadFile(std::string_view text, const std::vector<std::string>& overrides = {},
+                   const std::filesystem::path& baseDir = {}) {
+  return loadSceneWithSources(text, "scene.json", overrides, baseDir);
+}
+nlohmann::json save(const SceneFile& f) {
+  return saveScene(f.scene, f.sources);
+}
+
+void expectSameScene(const SceneFile& fa, const SceneFile& fb) {
+  EXPECT_EQ(save(fa), save(fb));
+  const Scene& a = fa.scene;
+  const Scene& b = fb.scene;
   EXPECT_EQ(a.width, b.width);
   EXPECT_EQ(a.height, b.height);
   EXPECT_EQ(a.camera.viewFromWorld, b.camera.viewFromWorld);
@@ -172,7 +183,8 @@ TEST(SceneJson, Raster) {
 }
 
 TEST(SceneJson, ObjectShapeTransformAndMaterials) {
-  const Scene s = load(R"({"materials": {"shiny": {"specular": [1, 1, 1, 1], "shininess": 100}},
+  const SceneFile f =
+      loadFile(R"({"materials": {"shiny": {"specular": [1, 1, 1, 1], "shininess": 100}},
     "objects": [
       {"name": "ball", "shape": "uvSphere", "params": {"radius": 2, "slices": 8, "stacks": 4},
        "transform": {"translate": [1, 2, 3], "rotate": {"angle_degrees": 90, "axis": [0, 0, 1]},
@@ -181,12 +193,14 @@ TEST(SceneJson, ObjectShapeTransformAndMaterials) {
        "color_material": {"mode": "diffuse"}, "color": [1, 0, 0]},
       {"shape": "cube", "transform": [1,0,0,0, 0,1,0,0, 0,0,1,0, 5,0,0,1],
        "material": {"diffuse": [0, 0, 1, 1]}, "front_material": {"shininess": 7}}]})");
+  const Scene& s = f.scene;
   ASSERT_EQ(s.objects.size(), 2u);
+  ASSERT_EQ(f.sources.objects.size(), 2u);
   const Object& a = s.objects[0];
   EXPECT_EQ(a.name, "ball");
-  EXPECT_EQ(a.source.shape, "uvSphere");
-  EXPECT_EQ(a.source.params.radius, 2.0f);
-  EXPECT_EQ(a.source.params.slices, 8);
+  EXPECT_EQ(f.sources.objects[0].shape, "uvSphere");
+  EXPECT_EQ(f.sources.objects[0].params.radius, 2.0f);
+  EXPECT_EQ(f.sources.objects[0].params.slices, 8);
   ASSERT_TRUE(a.mesh);
   EXPECT_FALSE(a.mesh->positions.empty());
   const glm::mat4 trs = glm::translate(glm::mat4(1.0f), glm::vec3(1, 2, 3)) *
@@ -241,12 +255,13 @@ TEST(SceneJson, PngTextureIsFlippedToBottomUp) {
   image.at(0, 0) = {255, 0, 0, 255};  // top
   image.at(0, 1) = {0, 255, 0, 255};  // bottom
   writePng(image, dir / "tex.png");
-  const Scene s = loadScene(R"({"objects": [{"shape": "cube", "texture": {"file": "tex.png"}}]})",
-                            "scene.json", {}, dir);
+  const SceneFile f =
+      loadFile(R"({"objects": [{"shape": "cube", "texture": {"file": "tex.png"}}]})", {}, dir);
+  const Scene& s = f.scene;
   const Texture& t = *s.objects[0].texture;
   EXPECT_EQ(t.texels[0], glm::u8vec4(0, 255, 0, 255));  // row 0 is t = 0, the bottom
   EXPECT_EQ(t.texels[1], glm::u8vec4(255, 0, 0, 255));
-  EXPECT_EQ(s.objects[0].textureSource.file, "tex.png");
+  EXPECT_EQ(f.sources.objects[0].texture.file, "tex.png");
 }
 
 // Light placement: world space uses the camera's view, eye space none, object space the view
@@ -437,12 +452,15 @@ TEST(SceneJson, ModelPartsAndLights) {
       {"name": "lamp", "model": "lamp.dae", "transform": {"translate": [1, 0, 0]}},
       {"name": "box", "model": "cube.obj", "material": "jade"}],
     "lights": [{"position": [0, 0, 1, 0]}]})";
-  const Scene s = loadScene(text, "scene.json", {}, models);
+  const SceneFile f = loadSceneWithSources(text, "scene.json", {}, models);
+  const Scene& s = f.scene;
   ASSERT_GE(s.objects.size(), 2u);
   EXPECT_EQ(s.objects[0].name, "lamp");
-  EXPECT_EQ(s.objects[0].source.model, "lamp.dae");
+  EXPECT_EQ(f.sources.objects[0].model, "lamp.dae");
   EXPECT_EQ(s.objects[0].worldFromObject[3], glm::vec4(1, 0, 0, 1));
-  ASSERT_EQ(s.objects[0].source.modelLights, (std::vector<std::size_t>{1, 2}));
+  ASSERT_EQ(f.sources.objects[0].modelLights, (std::vector<std::size_t>{1, 2}));
+  ASSERT_TRUE(s.objects[0].modelFrame);  // the model's transform: its lights' object space
+  EXPECT_EQ((*s.objects[0].modelFrame)[3], glm::vec4(1, 0, 0, 1));
   const LightingState eye = eyeLighting(s);
   expectNear(eye.lights[1].position(), {1, 0, 5, 1});
   expectNear(eye.lights[2].position(), {1, 4, 0, 1});
@@ -455,10 +473,10 @@ TEST(SceneJson, ModelPartsAndLights) {
   EXPECT_EQ(box.name, "box");
   EXPECT_EQ(box.front, findMaterialPreset("jade")->material);
 
-  const nlohmann::json saved = saveScene(s);
+  const nlohmann::json saved = save(f);
   EXPECT_EQ(saved["lights"].size(), 1u);  // the model's lights come back with the model
   EXPECT_EQ(saved["objects"].size(), 2u);
-  expectSameScene(s, loadScene(saved.dump(), "saved.json", {}, models));
+  expectSameScene(f, loadSceneWithSources(saved.dump(), "saved.json", {}, models));
 }
 #endif
 
@@ -511,16 +529,18 @@ TEST(SceneJson, OverrideErrors) {
 }
 
 TEST(SceneJson, RoundTrip) {
-  const Scene a = defaultScene();
-  const Scene b = load(saveScene(a).dump(2));
+  const SceneFile a = loadDefaultSceneWithSources();
+  const SceneFile b = loadFile(save(a).dump(2));
   expectSameScene(a, b);
-  const Scene c = load(R"({"camera": {"projection": "orthographic", "near": -1,
+  const SceneFile c = loadFile(R"({"camera": {"projection": "orthographic", "near": -1,
     "view_matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,-3,1]},
     "raster": {"cull": "front_and_back", "depth_range": [0.1, 0.9]},
     "objects": [{"shape": "torus", "front_material": "jade", "back_material": "ruby",
                  "params": {"inner_radius": 0.1, "sides": 5, "rings": 7}}],
     "lights": [{}, {"enabled": false}, {"space": "eye", "diffuse": [1, 0, 0]}]})");
-  expectSameScene(c, load(saveScene(c).dump()));
+  expectSameScene(c, loadFile(save(c).dump()));
+  // Sources are one per object: a scene without them (meshes built in code) cannot be saved.
+  EXPECT_THROW(saveScene(c.scene, SceneSources{}), std::invalid_argument);
 }
 
 // Light placements survive load → save → load, and eyeLighting moves each light with what it was
@@ -535,7 +555,8 @@ TEST(SceneJson, LightPlacements) {
                 "spot_cutoff": 30},
                {"space": "object", "object": "box", "position": [0, 1, 0, 1]},
                {"space": "world", "position": [1, 1, 1, 0]}]})";
-  Scene a = load(text);
+  SceneFile fa = loadFile(text);
+  Scene& a = fa.scene;
   ASSERT_EQ(a.lightPlacements.size(), 4u);
   EXPECT_EQ(a.lightPlacements[1].space, LightSpace::World);
   EXPECT_EQ(a.lightPlacements[2].space, LightSpace::Object);
@@ -544,8 +565,9 @@ TEST(SceneJson, LightPlacements) {
   // at (0, 3, -5).
   EXPECT_EQ(a.lighting.lights[1].position(), glm::vec4(0, 3, 0, 1));
   EXPECT_NEAR(eyeLight(a, 1).position().z, -5.0f, 1e-5f);
-  const Scene b = load(saveScene(a).dump(2));
-  expectSameScene(a, b);
+  const SceneFile fb = loadFile(save(fa).dump(2));
+  const Scene& b = fb.scene;
+  expectSameScene(fa, fb);
   ASSERT_EQ(b.lightPlacements.size(), 4u);
   for (std::size_t i = 0; i < 4; ++i) {
     EXPECT_EQ(b.lightPlacements[i].space, a.lightPlacements[i].space) << i;
@@ -565,24 +587,25 @@ TEST(SceneJson, LightPlacements) {
 
   // A light changed is saved in its placement's space, as changed.
   a.lighting.lights[1].setPosition(glm::vec4(7, 7, 7, 1));
-  const nlohmann::json saved = saveScene(a);
+  const nlohmann::json saved = save(fa);
   EXPECT_EQ(saved["lights"][1]["space"], "world");
   EXPECT_EQ(saved["lights"][1]["position"], nlohmann::json::parse("[7.0, 7.0, 7.0, 1.0]"));
   EXPECT_EQ(saved["lights"][2]["space"], "object");
   EXPECT_EQ(saved["lights"][2]["object"], 1);
 
-  Scene bad = a;
-  bad.lightPlacements[2].object = 9;
-  EXPECT_THROW(eyeLighting(bad), std::invalid_argument);
-  EXPECT_THROW(saveScene(bad), std::invalid_argument);
+  SceneFile bad = fa;
+  bad.scene.lightPlacements[2].object = 9;
+  EXPECT_THROW(eyeLighting(bad.scene), std::invalid_argument);
+  EXPECT_THROW(save(bad), std::invalid_argument);
 }
 
 // A world light's position or spot direction not given is OpenGL's eye-space default (no
 // glLightfv transformed it), however the camera moves, and is saved left out.
 TEST(SceneJson, LightValuesNotGivenStayEyeDefaults) {
-  Scene s = load(R"({"camera": {"eye": [3, 1, 5], "center": [0, 0, 0]},
+  SceneFile f = loadFile(R"({"camera": {"eye": [3, 1, 5], "center": [0, 0, 0]},
     "lights": [{"space": "world", "spot_cutoff": 20},
                {"space": "world", "position": [0, 4, 0, 1]}]})");
+  Scene& s = f.scene;
   const Light d = Light::makeDefault(0);
   EXPECT_EQ(eyeLight(s, 0).position(), d.position());
   EXPECT_EQ(eyeLight(s, 0).spotDirection(), d.spotDirection());
@@ -590,7 +613,7 @@ TEST(SceneJson, LightValuesNotGivenStayEyeDefaults) {
   EXPECT_EQ(eyeLight(s, 1).spotDirection(), d.spotDirection());
   s.camera.viewFromWorld = glm::lookAt(glm::vec3(-2, 0, 1), glm::vec3(0), glm::vec3(0, 1, 0));
   EXPECT_EQ(eyeLight(s, 0).position(), d.position());
-  const nlohmann::json saved = saveScene(s);
+  const nlohmann::json saved = save(f);
   EXPECT_FALSE(saved["lights"][0].contains("position"));
   EXPECT_FALSE(saved["lights"][0].contains("spot_direction"));
   EXPECT_TRUE(saved["lights"][1].contains("position"));
@@ -602,7 +625,8 @@ TEST(SceneJson, LightValuesNotGivenStayEyeDefaults) {
 TEST(SceneJson, DefaultScene) {
   const Scene s = defaultScene();
   ASSERT_GE(s.objects.size(), 4u);
-  EXPECT_EQ(s.objects[0].source.shape, "teapot");
+  const SceneFile d = loadDefaultSceneWithSources();
+  EXPECT_EQ(d.sources.objects[0].shape, "teapot");
   int enabled = 0, directional = 0, spots = 0;
   for (const Light& l : s.lighting.lights) {
     if (!l.enabled()) continue;
@@ -614,7 +638,7 @@ TEST(SceneJson, DefaultScene) {
   EXPECT_EQ(directional, 1);
   EXPECT_EQ(spots, 1);
   EXPECT_EQ(loadDefaultScene({"width=64"}).width, 64);
-  EXPECT_EQ(saveScene(loadDefaultScene()), saveScene(s));
+  EXPECT_EQ(saveScene(s, d.sources), save(d));
 }
 
 TEST(SceneJson, ExamplesLoad) {
