@@ -19,6 +19,7 @@
 #include "lightlab/scene/lighting_json.h"
 #include "lightlab/scene/materials.h"
 #include "lightlab/scene/warnings.h"
+#include "scene_json_internal.h"
 #if LIGHTLAB_HAVE_MODEL_IMPORT
 #include "lightlab/scene/model_import.h"
 #endif
@@ -28,11 +29,16 @@ namespace {
 
 using json = nlohmann::json;
 using Pointer = JsonReader::Pointer;
+using detail::FloatParam;
+using detail::IntParam;
+using detail::kFloatParams;
+using detail::kIntParams;
+using detail::kMinLights;
+using detail::str;
 
 constexpr std::string_view kXyz = "an array of 3 numbers [x, y, z]";
 constexpr int kMaxSize = 16384;
 // GL_MAX_LIGHTS is at least 8 in every OpenGL; the state always holds that many.
-constexpr std::size_t kMinLights = 8;
 
 constexpr auto kSceneKeys = std::to_array<std::string_view>(
     {"width", "height", "clear_color", "camera", "variant", "shading", "light_model", "raster",
@@ -57,35 +63,6 @@ constexpr auto kTextureKeys =
     std::to_array<std::string_view>({"checker", "file", "filter", "wrap_s", "wrap_t", "env"});
 constexpr auto kCheckerKeys = std::to_array<std::string_view>({"size", "squares", "colors"});
 
-// ShapeParams' members by their snake_case keys.
-struct FloatParam {
-  std::string_view key;
-  float ShapeParams::*member;
-};
-struct IntParam {
-  std::string_view key;
-  int ShapeParams::*member;
-};
-constexpr std::array<FloatParam, 7> kFloatParams{{
-    {"radius", &ShapeParams::radius},
-    {"size", &ShapeParams::size},
-    {"height", &ShapeParams::height},
-    {"inner_radius", &ShapeParams::innerRadius},
-    {"outer_radius", &ShapeParams::outerRadius},
-    {"width", &ShapeParams::width},
-    {"depth", &ShapeParams::depth},
-}};
-constexpr std::array<IntParam, 8> kIntParams{{
-    {"slices", &ShapeParams::slices},
-    {"stacks", &ShapeParams::stacks},
-    {"subdivisions", &ShapeParams::subdivisions},
-    {"sides", &ShapeParams::sides},
-    {"rings", &ShapeParams::rings},
-    {"grid", &ShapeParams::grid},
-    {"divisions_x", &ShapeParams::divisionsX},
-    {"divisions_z", &ShapeParams::divisionsZ},
-}};
-
 const SceneKeyList kKeyLists[] = {
     {"", kSceneKeys},
     {"/$defs/camera", kCameraKeys},
@@ -101,10 +78,6 @@ const SceneKeyList kKeyLists[] = {
     {"/$defs/texture", kTextureKeys},
     {"/$defs/checker", kCheckerKeys},
 };
-
-std::string str(std::string_view n) {
-  return std::string(n);
-}
 
 // JsonReader::expectObject, first suggesting a key that a given one abbreviates or extends
 // ("fovy" → "fovy_degrees"), which edit distance alone finds too far away.
@@ -478,7 +451,9 @@ Light readSceneLight(Context& ctx, const Pointer& p, std::size_t index,
       &placement);
 }
 
-SceneFile readScene(const JsonReader& r, const std::filesystem::path& baseDir) {
+}  // namespace
+
+SceneFile detail::readScene(const JsonReader& r, const std::filesystem::path& baseDir) {
   const Pointer root;
   expectKeys(r, root, kSceneKeys);
   SceneFile file;
@@ -536,238 +511,12 @@ SceneFile readScene(const JsonReader& r, const std::filesystem::path& baseDir) {
   return file;
 }
 
-// --- overrides ---
-
-struct OverrideStep {
-  std::string key;                   // an object member, when index is empty
-  std::optional<std::size_t> index;  // an array element ([n])
-};
-
-struct Override {
-  std::string text;  // as given, for messages
-  std::vector<OverrideStep> steps;
-  Pointer pointer;  // the same path
-  json value;
-};
-
-[[noreturn]] void failOverride(const std::string& text, std::string message) {
-  throw InputError("--set " + text, 0, 0, std::move(message));
-}
-
-Override parseOverride(const std::string& text) {
-  const std::size_t eq = text.find('=');
-  if (eq == std::string::npos || eq == 0) {
-    failOverride(text, "expected key=value, e.g. camera.fovy_degrees=30");
-  }
-  Override o{text, {}, Pointer(), json()};
-  const std::string_view path = std::string_view(text).substr(0, eq);
-  const auto isKeyChar = [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
-           c == '-' || c == ' ';
-  };
-  const std::string badPath = fmt::format(
-      "bad path \"{}\" (expected keys separated by '.', with [n] for array elements)", path);
-  std::size_t i = 0;
-  while (i < path.size()) {
-    if (path[i] == '[') {
-      const std::size_t close = path.find(']', i);
-      const std::string_view digits =
-          close == std::string_view::npos ? std::string_view() : path.substr(i + 1, close - i - 1);
-      if (digits.empty() || digits.size() > 9 ||
-          !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; })) {
-        failOverride(text, badPath);
-      }
-      const std::size_t index = std::stoul(std::string(digits));
-      o.steps.push_back({"", index});
-      o.pointer /= index;
-      i = close + 1;
-      continue;
-    }
-    if (!o.steps.empty()) {
-      if (path[i] != '.') failOverride(text, badPath);
-      ++i;
-    }
-    std::size_t end = i;
-    while (end < path.size() && isKeyChar(path[end])) ++end;
-    if (end == i) failOverride(text, badPath);
-    o.steps.push_back({std::string(path.substr(i, end - i)), std::nullopt});
-    o.pointer /= o.steps.back().key;
-    i = end;
-  }
-  if (o.steps.size() > static_cast<std::size_t>(kMaxJsonDepth)) {
-    failOverride(text, fmt::format("the path has {} keys and indices (at most {})", o.steps.size(),
-                                   kMaxJsonDepth));
-  }
-  const std::string value = text.substr(eq + 1);
-  try {
-    o.value = parseJson(value, "--set " + text);
-  } catch (const JsonSyntaxError&) {
-    o.value = value;  // not JSON: a plain string, so that shading=phong works
-  } catch (const InputError& e) {
-    failOverride(text, e.message());  // JSON that cannot be taken, e.g. 1e999
-  }
-  return o;
-}
-
-// Sets the value at the override's path: missing members are created (as objects, or as an
-// array for a missing member followed by [0]); an index may name an element or append one (n =
-// the array's length), never leave a gap.
-void applyOverride(json& doc, const Override& o) {
-  json* node = &doc;
-  Pointer at;
-  for (const OverrideStep& step : o.steps) {
-    if (step.index) {
-      if (node->is_null()) *node = json::array();
-      if (!node->is_array()) {
-        failOverride(o.text, fmt::format("{} is not an array (cannot take element [{}])",
-                                         JsonReader::describe(at), *step.index));
-      }
-      if (*step.index > node->size()) {
-        failOverride(o.text,
-                     fmt::format("{}[{}] is out of range: {} has {} element{}",
-                                 JsonReader::describe(at), *step.index, JsonReader::describe(at),
-                                 node->size(), node->size() == 1 ? "" : "s"));
-      }
-      if (*step.index == node->size()) node->push_back(json());
-      node = &(*node)[*step.index];
-      at /= *step.index;
-    } else {
-      if (node->is_null()) *node = json::object();
-      if (!node->is_object()) {
-        failOverride(o.text, fmt::format("{} is not an object (cannot set \"{}\" in it)",
-                                         JsonReader::describe(at), step.key));
-      }
-      node = &(*node)[step.key];
-      at /= step.key;
-    }
-  }
-  *node = o.value;
-}
-
-bool startsWith(const Pointer& p, const Pointer& prefix) {
-  const std::string a = p.to_string(), b = prefix.to_string();
-  return a == b || (a.size() > b.size() && a.compare(0, b.size(), b) == 0 && a[b.size()] == '/');
-}
-
-void collectPointers(const json& v, const Pointer& p, std::vector<Pointer>& out) {
-  out.push_back(p);
-  if (v.is_object()) {
-    for (const auto& [k, child] : v.items()) collectPointers(child, p / k, out);
-  } else if (v.is_array()) {
-    for (std::size_t i = 0; i < v.size(); ++i) collectPointers(v[i], p / i, out);
-  }
-}
-
-// Loads a document changed by overrides. It is validated as a compact one-line dump; an error's
-// column there tells which value it is about, which is then reported where it came from: the
-// override that set it, or its place in the original text.
-SceneFile loadOverridden(std::string_view text, std::string_view fileName, const json& original,
-                         const std::vector<Override>& overrides,
-                         const std::filesystem::path& baseDir) {
-  json doc = original;
-  for (const Override& o : overrides) applyOverride(doc, o);
-  const std::string dumped = doc.dump();
-  try {
-    const JsonReader r(dumped, std::string(fileName));
-    return readScene(r, baseDir);
-  } catch (const InputError& e) {
-    if (e.file() != fileName || e.line() == 0) throw;
-    const JsonLocations inDump(dumped);
-    std::vector<Pointer> pointers;
-    collectPointers(doc, Pointer(), pointers);
-    std::optional<Pointer> about;
-    bool atKey = false;
-    for (const Pointer& p : pointers) {
-      const SourceLocation here{e.line(), e.column()};
-      if (inDump.key(p) == here) {
-        about = p;
-        atKey = true;
-        break;
-      }
-      if (inDump.value(p) == here) about = p;  // the deepest value starting here
-    }
-    if (about) {
-      for (auto it = overrides.rbegin(); it != overrides.rend(); ++it) {
-        if (startsWith(*about, it->pointer)) failOverride(it->text, e.message());
-      }
-      const JsonLocations inText(text);
-      const auto loc = atKey ? inText.key(*about) : inText.value(*about);
-      if (loc) throw InputError(std::string(fileName), loc->line, loc->column, e.message());
-      for (auto it = overrides.rbegin(); it != overrides.rend(); ++it) {
-        if (startsWith(it->pointer, *about)) failOverride(it->text, e.message());
-      }
-    }
-    throw InputError(std::string(fileName), 0, 0, e.message());
-  }
-}
-
-// --- saving ---
-
-json toJson(const glm::mat4& m) {
-  json out = json::array();
-  for (int c = 0; c < 4; ++c) {
-    for (int r = 0; r < 4; ++r) out.push_back(lightlab::toJson(m[c][r]));
-  }
-  return out;
-}
-
-json saveParams(const ShapeParams& params) {
-  json out = json::object();
-  for (const FloatParam& f : kFloatParams) out[str(f.key)] = lightlab::toJson(params.*f.member);
-  for (const IntParam& i : kIntParams) out[str(i.key)] = params.*i.member;
-  out["caps"] = params.caps;
-  return out;
-}
-
-json saveObject(const Object& o, const ObjectSource& source, std::size_t index) {
-  json out;
-  out["name"] = o.name;
-  const bool isModel = !source.model.empty();
-  if (isModel) {
-    out["model"] = source.model;
-    out["transform"] = toJson(o.modelFrame.value_or(glm::mat4(1.0f)));
-  } else if (!source.shape.empty()) {
-    out["shape"] = source.shape;
-    out["params"] = saveParams(source.params);
-    out["transform"] = toJson(o.worldFromObject);
-  } else {
-    throw std::invalid_argument(fmt::format(
-        "saveScene: objects[{}] has no shape or model source (a mesh built in code)", index));
-  }
-  if (!isModel || source.materialGiven) saveMaterials(out, o.front, o.back);
-  out["color_material"] = saveColorMaterial(o.colorMaterial);
-  out["color"] = lightlab::toJson(o.color);
-  if (o.texture) {
-    json t;
-    const TextureSource& src = source.texture;
-    if (!src.file.empty()) {
-      t["file"] = src.file;
-    } else {
-      t["checker"] = {
-          {"size", src.checkerSize},
-          {"squares", src.checkerSquares},
-          {"colors",
-           {lightlab::toJson(src.checkerColors[0]), lightlab::toJson(src.checkerColors[1])}}};
-    }
-    t["filter"] = str(nameOf(kTextureFilterNames, o.texture->filter));
-    t["wrap_s"] = str(nameOf(kTextureWrapNames, o.texture->wrapS));
-    t["wrap_t"] = str(nameOf(kTextureWrapNames, o.texture->wrapT));
-    t["env"] = str(nameOf(kTexEnvNames, o.texEnv));
-    out["texture"] = std::move(t);
-  }
-  return out;
-}
-
-}  // namespace
-
 SceneFile loadSceneWithSources(std::string_view text, std::string_view fileName,
                                const std::vector<std::string>& overrides,
                                const std::filesystem::path& baseDir) {
   const JsonReader reader(text, std::string(fileName));
-  if (overrides.empty()) return readScene(reader, baseDir);
-  std::vector<Override> parsed;
-  for (const std::string& o : overrides) parsed.push_back(parseOverride(o));
-  return loadOverridden(text, fileName, reader.root(), parsed, baseDir);
+  if (overrides.empty()) return detail::readScene(reader, baseDir);
+  return detail::loadOverridden(text, fileName, reader.root(), overrides, baseDir);
 }
 
 Scene loadScene(std::string_view text, std::string_view fileName,
@@ -782,98 +531,6 @@ SceneFile loadSceneFileWithSources(const std::filesystem::path& path,
 
 Scene loadSceneFile(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
   return loadSceneFileWithSources(path, overrides).scene;
-}
-
-json saveScene(const Scene& scene, const SceneSources& sources) {
-  if (sources.objects.size() != scene.objects.size()) {
-    throw std::invalid_argument(
-        fmt::format("saveScene: {} object source(s) for {} object(s) (one per object)",
-                    sources.objects.size(), scene.objects.size()));
-  }
-  json out;
-  out["width"] = scene.width;
-  out["height"] = scene.height;
-  out["clear_color"] = toJson(scene.clearColor);
-  const Camera& cam = scene.camera;
-  json camera;
-  camera["projection"] = str(nameOf(kProjectionNames, cam.projection));
-  if (cam.lookAt &&
-      glm::lookAt(cam.lookAt->eye, cam.lookAt->center, cam.lookAt->up) == cam.viewFromWorld) {
-    camera["eye"] = toJson(cam.lookAt->eye);
-    camera["center"] = toJson(cam.lookAt->center);
-    camera["up"] = toJson(cam.lookAt->up);
-  } else {
-    camera["view_matrix"] = toJson(cam.viewFromWorld);
-  }
-  camera["fovy_degrees"] = toJson(cam.fovyDegrees);
-  camera["ortho_half_height"] = toJson(cam.orthoHalfHeight);
-  camera["near"] = toJson(cam.nearPlane);
-  camera["far"] = toJson(cam.farPlane);
-  out["camera"] = std::move(camera);
-  out["variant"] = str(nameOf(kVariantNames, scene.variant));
-  out["shading"] = str(nameOf(kShadingNames, scene.shading));
-  out["light_model"] = saveLightModel(scene.lighting.model);
-  const RasterState& rs = scene.raster;
-  out["raster"] = {{"cull", str(nameOf(kCullNames, rs.cull))},
-                   {"front_face", str(nameOf(kFrontFaceNames, rs.frontFace))},
-                   {"depth_test", rs.depthTest},
-                   {"depth_func", str(nameOf(kDepthFuncNames, rs.depthFunc))},
-                   {"clear_depth", toJson(rs.clearDepth)},
-                   {"depth_range", {toJson(rs.depthNear), toJson(rs.depthFar)}},
-                   {"normalize", rs.normalize},
-                   {"rescale_normal", rs.rescaleNormal}};
-
-  // Lights a model brought come back with the model; the rest are written in eye space, up to
-  // the last one that differs from its GL_LIGHTi default.
-  std::vector<bool> fromModel(scene.lighting.lights.size(), false);
-  for (const ObjectSource& o : sources.objects) {
-    for (const std::size_t i : o.modelLights) {
-      if (i < fromModel.size()) fromModel[i] = true;
-    }
-  }
-  std::vector<std::size_t> own;
-  for (std::size_t i = 0; i < scene.lighting.lights.size(); ++i) {
-    if (!fromModel[i]) own.push_back(i);
-  }
-  std::size_t count = own.size();
-  if (scene.lighting.lights.size() <= kMinLights) {
-    while (count > 0 && scene.lighting.lights[own[count - 1]] ==
-                            Light::makeDefault(static_cast<int>(count - 1))) {
-      --count;
-    }
-  }
-  // An object-space light names its object by its index among the objects written.
-  std::vector<std::size_t> fileIndex(scene.objects.size(), 0);
-  for (std::size_t i = 0, n = 0; i < scene.objects.size(); ++i) {
-    const ObjectSource& src = sources.objects[i];
-    fileIndex[i] = n;
-    if (src.model.empty() || src.modelPart == 0) ++n;
-  }
-  out["lights"] = json::array();
-  for (std::size_t k = 0; k < count; ++k) {
-    const std::size_t i = own[k];
-    const Light& light = scene.lighting.lights[i];
-    json l = saveLight(light);  // position and spot direction in the placement's space
-    l["space"] = "eye";
-    if (i < scene.lightPlacements.size()) {
-      const LightPlacement& p = scene.lightPlacements[i];
-      (void)eyeFromLightPlacement(scene, i);  // throws for an object the scene lacks
-      l["space"] = str(nameOf(kLightSpaceNames, p.space));
-      if (p.space == LightSpace::Object) l["object"] = fileIndex.at(p.object);
-      // A value never given is OpenGL's eye-space default: left out, it stays one.
-      if (!p.positionGiven) l.erase("position");
-      if (!p.spotDirectionGiven) l.erase("spot_direction");
-    }
-    out["lights"].push_back(std::move(l));
-  }
-
-  out["objects"] = json::array();
-  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    const ObjectSource& src = sources.objects[i];
-    if (!src.model.empty() && src.modelPart != 0) continue;
-    out["objects"].push_back(saveObject(scene.objects[i], src, i));
-  }
-  return out;
 }
 
 Scene defaultScene() {

@@ -1,0 +1,173 @@
+// saveScene: a Scene and its sources written back in the scene format, every key out.
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "lightlab/fixed/names.h"
+#include "lightlab/scene/json_writer.h"
+#include "lightlab/scene/lighting_json.h"
+#include "scene_json_internal.h"
+
+namespace lightlab {
+namespace {
+
+using json = nlohmann::json;
+using detail::FloatParam;
+using detail::IntParam;
+using detail::kFloatParams;
+using detail::kIntParams;
+using detail::kMinLights;
+using detail::str;
+
+json toJson(const glm::mat4& m) {
+  json out = json::array();
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 4; ++r) out.push_back(lightlab::toJson(m[c][r]));
+  }
+  return out;
+}
+
+json saveParams(const ShapeParams& params) {
+  json out = json::object();
+  for (const FloatParam& f : kFloatParams) out[str(f.key)] = lightlab::toJson(params.*f.member);
+  for (const IntParam& i : kIntParams) out[str(i.key)] = params.*i.member;
+  out["caps"] = params.caps;
+  return out;
+}
+
+json saveObject(const Object& o, const ObjectSource& source, std::size_t index) {
+  json out;
+  out["name"] = o.name;
+  const bool isModel = !source.model.empty();
+  if (isModel) {
+    out["model"] = source.model;
+    out["transform"] = toJson(o.modelFrame.value_or(glm::mat4(1.0f)));
+  } else if (!source.shape.empty()) {
+    out["shape"] = source.shape;
+    out["params"] = saveParams(source.params);
+    out["transform"] = toJson(o.worldFromObject);
+  } else {
+    throw std::invalid_argument(fmt::format(
+        "saveScene: objects[{}] has no shape or model source (a mesh built in code)", index));
+  }
+  if (!isModel || source.materialGiven) saveMaterials(out, o.front, o.back);
+  out["color_material"] = saveColorMaterial(o.colorMaterial);
+  out["color"] = lightlab::toJson(o.color);
+  if (o.texture) {
+    json t;
+    const TextureSource& src = source.texture;
+    if (!src.file.empty()) {
+      t["file"] = src.file;
+    } else {
+      t["checker"] = {
+          {"size", src.checkerSize},
+          {"squares", src.checkerSquares},
+          {"colors",
+           {lightlab::toJson(src.checkerColors[0]), lightlab::toJson(src.checkerColors[1])}}};
+    }
+    t["filter"] = str(nameOf(kTextureFilterNames, o.texture->filter));
+    t["wrap_s"] = str(nameOf(kTextureWrapNames, o.texture->wrapS));
+    t["wrap_t"] = str(nameOf(kTextureWrapNames, o.texture->wrapT));
+    t["env"] = str(nameOf(kTexEnvNames, o.texEnv));
+    out["texture"] = std::move(t);
+  }
+  return out;
+}
+
+}  // namespace
+
+json saveScene(const Scene& scene, const SceneSources& sources) {
+  if (sources.objects.size() != scene.objects.size()) {
+    throw std::invalid_argument(
+        fmt::format("saveScene: {} object source(s) for {} object(s) (one per object)",
+                    sources.objects.size(), scene.objects.size()));
+  }
+  json out;
+  out["width"] = scene.width;
+  out["height"] = scene.height;
+  out["clear_color"] = toJson(scene.clearColor);
+  const Camera& cam = scene.camera;
+  json camera;
+  camera["projection"] = str(nameOf(kProjectionNames, cam.projection));
+  if (cam.lookAt &&
+      glm::lookAt(cam.lookAt->eye, cam.lookAt->center, cam.lookAt->up) == cam.viewFromWorld) {
+    camera["eye"] = toJson(cam.lookAt->eye);
+    camera["center"] = toJson(cam.lookAt->center);
+    camera["up"] = toJson(cam.lookAt->up);
+  } else {
+    camera["view_matrix"] = toJson(cam.viewFromWorld);
+  }
+  camera["fovy_degrees"] = toJson(cam.fovyDegrees);
+  camera["ortho_half_height"] = toJson(cam.orthoHalfHeight);
+  camera["near"] = toJson(cam.nearPlane);
+  camera["far"] = toJson(cam.farPlane);
+  out["camera"] = std::move(camera);
+  out["variant"] = str(nameOf(kVariantNames, scene.variant));
+  out["shading"] = str(nameOf(kShadingNames, scene.shading));
+  out["light_model"] = saveLightModel(scene.lighting.model);
+  const RasterState& rs = scene.raster;
+  out["raster"] = {{"cull", str(nameOf(kCullNames, rs.cull))},
+                   {"front_face", str(nameOf(kFrontFaceNames, rs.frontFace))},
+                   {"depth_test", rs.depthTest},
+                   {"depth_func", str(nameOf(kDepthFuncNames, rs.depthFunc))},
+                   {"clear_depth", toJson(rs.clearDepth)},
+                   {"depth_range", {toJson(rs.depthNear), toJson(rs.depthFar)}},
+                   {"normalize", rs.normalize},
+                   {"rescale_normal", rs.rescaleNormal}};
+
+  // Lights a model brought come back with the model; the rest are written in eye space, up to
+  // the last one that differs from its GL_LIGHTi default.
+  std::vector<bool> fromModel(scene.lighting.lights.size(), false);
+  for (const ObjectSource& o : sources.objects) {
+    for (const std::size_t i : o.modelLights) {
+      if (i < fromModel.size()) fromModel[i] = true;
+    }
+  }
+  std::vector<std::size_t> own;
+  for (std::size_t i = 0; i < scene.lighting.lights.size(); ++i) {
+    if (!fromModel[i]) own.push_back(i);
+  }
+  std::size_t count = own.size();
+  if (scene.lighting.lights.size() <= kMinLights) {
+    while (count > 0 && scene.lighting.lights[own[count - 1]] ==
+                            Light::makeDefault(static_cast<int>(count - 1))) {
+      --count;
+    }
+  }
+  // An object-space light names its object by its index among the objects written.
+  std::vector<std::size_t> fileIndex(scene.objects.size(), 0);
+  for (std::size_t i = 0, n = 0; i < scene.objects.size(); ++i) {
+    const ObjectSource& src = sources.objects[i];
+    fileIndex[i] = n;
+    if (src.model.empty() || src.modelPart == 0) ++n;
+  }
+  out["lights"] = json::array();
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t i = own[k];
+    const Light& light = scene.lighting.lights[i];
+    json l = saveLight(light);  // position and spot direction in the placement's space
+    l["space"] = "eye";
+    if (i < scene.lightPlacements.size()) {
+      const LightPlacement& p = scene.lightPlacements[i];
+      (void)eyeFromLightPlacement(scene, i);  // throws for an object the scene lacks
+      l["space"] = str(nameOf(kLightSpaceNames, p.space));
+      if (p.space == LightSpace::Object) l["object"] = fileIndex.at(p.object);
+      // A value never given is OpenGL's eye-space default: left out, it stays one.
+      if (!p.positionGiven) l.erase("position");
+      if (!p.spotDirectionGiven) l.erase("spot_direction");
+    }
+    out["lights"].push_back(std::move(l));
+  }
+
+  out["objects"] = json::array();
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const ObjectSource& src = sources.objects[i];
+    if (!src.model.empty() && src.modelPart != 0) continue;
+    out["objects"].push_back(saveObject(scene.objects[i], src, i));
+  }
+  return out;
+}
+
+}  // namespace lightlab
