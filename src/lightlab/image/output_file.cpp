@@ -1,5 +1,7 @@
 #include "lightlab/image/output_file.h"
 
+#include "posix_file.h"
+
 #include <dirent.h>
 #include <fcntl.h>
 #include <signal.h>
@@ -21,35 +23,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string errnoText(int error) {
-  return std::error_code(error, std::generic_category()).message();
-}
-
-[[noreturn]] void fail(const char* function, const fs::path& path, const std::string& reason) {
-  throw std::runtime_error(fmt::format("{}: '{}': {}", function, path.string(), reason));
-}
-
-// An owned file descriptor, closed on destruction (errors there are ignored: the paths that
-// care call closeChecked first).
-class Fd {
- public:
-  explicit Fd(int fd) : fd_(fd) {}
-  Fd(const Fd&) = delete;
-  Fd& operator=(const Fd&) = delete;
-  ~Fd() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  int get() const { return fd_; }
-  /// Closes now; returns 0 or the errno of close().
-  int closeChecked() {
-    const int fd = fd_;
-    fd_ = -1;
-    return ::close(fd) == 0 ? 0 : errno;
-  }
-
- private:
-  int fd_;
-};
+using detail::errnoText;
+using detail::fail;
+using detail::Fd;
 
 // Writes all of bytes to fd, resuming after short writes and EINTR; returns 0 or the errno.
 int writeAll(int fd, std::span<const unsigned char> bytes) {

@@ -1,6 +1,7 @@
 #include "lightlab/image/png.h"
 
 #include "lightlab/image/output_file.h"
+#include "posix_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -27,36 +28,9 @@ namespace {
 constexpr std::array<unsigned char, 8> kPngSignature = {0x89, 'P',  'N',  'G',
                                                         '\r', '\n', 0x1a, '\n'};
 
-std::string errnoText(int error) {
-  return std::error_code(error, std::generic_category()).message();
-}
-
-[[noreturn]] void fail(const char* function, const std::filesystem::path& path,
-                       const std::string& reason) {
-  throw std::runtime_error(fmt::format("{}: '{}': {}", function, path.string(), reason));
-}
-
-// An owned file descriptor, closed on destruction (errors there are ignored: the paths that
-// care call closeChecked first).
-class Fd {
- public:
-  explicit Fd(int fd) : fd_(fd) {}
-  Fd(const Fd&) = delete;
-  Fd& operator=(const Fd&) = delete;
-  ~Fd() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  int get() const { return fd_; }
-  /// Closes now; returns 0 or the errno of close().
-  int closeChecked() {
-    const int fd = fd_;
-    fd_ = -1;
-    return ::close(fd) == 0 ? 0 : errno;
-  }
-
- private:
-  int fd_;
-};
+using detail::errnoText;
+using detail::fail;
+using detail::Fd;
 
 std::vector<unsigned char> readFile(const char* function, const std::filesystem::path& path) {
   Fd file(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
