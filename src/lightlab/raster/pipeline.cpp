@@ -8,6 +8,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstddef>
+#include <memory>
 #include <thread>
 
 #include "lightlab/raster/bins.h"
@@ -23,10 +24,14 @@
 namespace lightlab::raster {
 
 struct Pipeline::Impl final : Flusher {
-  Impl(Framebuffer& framebuffer, const PipelineOptions& options)
+  Impl(Framebuffer& framebuffer, const PipelineOptions& options, std::shared_ptr<Workers> shared)
       : frame(framebuffer),
-        workers(options.threads > 0 ? options.threads
-                                    : int(std::max(1u, std::thread::hardware_concurrency()))),
+        workerPool(shared ? std::move(shared)
+                          : std::make_shared<Workers>(
+                                options.threads > 0
+                                    ? options.threads
+                                    : int(std::max(1u, std::thread::hardware_concurrency())))),
+        workers(*workerPool),
         vertex(frame, workers, options.simd),
         triangleSetup(frame, vertex),
         draws(frame, workers, vertex, triangleSetup, *this, stats, options.simd),
@@ -34,7 +39,9 @@ struct Pipeline::Impl final : Flusher {
         tiles(frame, workers, options.simd, options.progress, fragments) {}
 
   Frame frame;
-  Workers workers;
+  // The worker threads, this pipeline's own or another's (PipelineOptions::workersOf).
+  std::shared_ptr<Workers> workerPool;
+  Workers& workers;
   PipelineStats stats;
   std::atomic<std::size_t> fragments{0};
   VertexStage vertex;
@@ -118,7 +125,9 @@ struct Pipeline::Impl final : Flusher {
 };
 
 Pipeline::Pipeline(Framebuffer& framebuffer, const PipelineOptions& options)
-    : impl_(std::make_unique<Impl>(framebuffer, options)) {}
+    : impl_(std::make_unique<Impl>(
+          framebuffer, options,
+          options.workersOf != nullptr ? options.workersOf->impl_->workerPool : nullptr)) {}
 
 Pipeline::~Pipeline() {
   // Buffered primitives are discarded, but a clear is cheap and the framebuffer outlives us.

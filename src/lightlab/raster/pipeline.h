@@ -28,6 +28,8 @@
 
 namespace lightlab::raster {
 
+struct ShadowFrame;  // shadow_map.h
+
 /// A rectangle of window pixels: x, y of its lower-left pixel (GL window coordinates, y up),
 /// width and height in pixels (≤ 0: empty).
 struct PixelRect {
@@ -150,6 +152,15 @@ struct PipelineState {
   TexEnvMode texEnv = TexEnvMode::Modulate;
   /// Add the secondary colour after texturing (GL 2.1 §3.9); false ignores it.
   bool colorSum = true;
+  /// Shadow maps (shadow_map.h), PerPixel only: each light's visibility from each fragment,
+  /// looked up in its maps, multiplies its terms (VertexBatch::visibility). With `shares` the
+  /// fragment's colours come instead from its triangle's vertices lit per light (shadeShares: at
+  /// the three vertices for smooth, the provoking one for flat shading), interpolated and
+  /// combined under the fragment's visibility — Gouraud, flat and interpolated shading with
+  /// shadows. Null: no shadows (and `shares` is ignored).
+  std::shared_ptr<const ShadowFrame> shadows;
+  enum class Shares : std::uint8_t { Off, Smooth, Flat };
+  Shares shares = Shares::Off;
 
   bool operator==(const PipelineState&) const = default;
 };
@@ -163,6 +174,11 @@ struct PipelineOptions {
   /// projection that the SIMD kernels are held equal to bit for bit (for tests and for measuring
   /// what SIMD gains).
   bool simd = true;
+  /// Non-null: share that pipeline's worker threads (`threads` is then ignored) instead of
+  /// starting others — for a second pipeline that the same thread drives in turn with the first
+  /// (never both drawing at once), such as the shadow maps' depth passes beside a renderer's.
+  /// It may be destroyed before this one.
+  const class Pipeline* workersOf = nullptr;
 };
 
 struct PipelineStats {

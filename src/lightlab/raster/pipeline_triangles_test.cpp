@@ -396,3 +396,61 @@ TEST(Pipeline, FlatShadingTakesTheProvokingVertexThroughFlipsAndClipping) {
 
 }  // namespace
 }  // namespace lightlab::raster
+
+namespace lightlab::raster {
+namespace {
+
+// Every colour channel masked (a shadow map's depth pass, a depth pre-pass) takes the
+// depth-only path: the depths of the colour draw, bit for bit (a later GL_EQUAL pass must find
+// them), for small, narrow and wide triangles in perspective under every depth function, and no
+// colour written.
+TEST(Pipeline, DepthOnlyDrawsWriteTheDepthsOfColourDraws) {
+  for (const bool useSimd : {true, false}) {
+    auto draw = [useSimd](bool colour) {
+      Framebuffer fb(157, 113);
+      Pipeline p(fb, {.threads = 2, .progress = {}, .simd = useSimd});
+      p.clearColor(glm::vec4(0.25f));
+      std::mt19937 rng(5);
+      std::uniform_real_distribution<float> at(-1.1f, 1.1f), small(-0.03f, 0.03f),
+          large(-0.6f, 0.6f), c(0.0f, 1.0f), w(0.5f, 2.5f);
+      std::uniform_int_distribution<int> pick(0, 99);
+      const DepthFunc funcs[] = {DepthFunc::Less,   DepthFunc::LessEqual, DepthFunc::Greater,
+                                 DepthFunc::Always, DepthFunc::NotEqual,  DepthFunc::Equal};
+      PipelineState s = stateFor(fb);
+      s.depthTest = true;
+      s.colorMask = glm::bvec4(colour);
+      for (int i = 0; i < 6000; ++i) {
+        if (pick(rng) < 3) {
+          s.depthFunc = funcs[pick(rng) % 6];
+          s.depthMask = pick(rng) % 5 != 0;
+          s.shadeMode = pick(rng) % 2 == 0 ? ShadeMode::Flat : ShadeMode::Smooth;
+          p.setState(s);
+        }
+        const int kind = pick(rng);  // small, narrow (tall and thin) or large
+        const float x = at(rng), y = at(rng);
+        PipelineVertex v[3];
+        for (PipelineVertex& u : v) {
+          const float ww = w(rng);
+          const float dx = kind < 60 ? small(rng) : kind < 80 ? small(rng) * 0.5f : large(rng);
+          const float dy = kind < 60 ? small(rng) : kind < 80 ? large(rng) : large(rng);
+          u.clip = {(x + dx) * ww, (y + dy) * ww, at(rng) * 0.9f * ww, ww};
+          u.front = u.back = {c(rng), c(rng), c(rng), 1.0f};
+        }
+        p.triangle(v[0], v[1], v[2]);
+      }
+      p.flush();
+      return std::pair(p.framebuffer().color, p.framebuffer().depth);
+    };
+    const auto coloured = draw(true), depthOnly = draw(false);
+    EXPECT_EQ(coloured.second, depthOnly.second) << "simd " << useSimd;
+    std::size_t written = 0;
+    for (std::size_t i = 0; i < depthOnly.first.size(); ++i) {
+      ASSERT_EQ(depthOnly.first[i], glm::u8vec4(64)) << "pixel " << i;
+      written += depthOnly.second[i] != 1.0f;
+    }
+    EXPECT_GT(written, depthOnly.second.size() / 2);
+  }
+}
+
+}  // namespace
+}  // namespace lightlab::raster

@@ -121,7 +121,7 @@ void TileLoop::rasterizeTile(int tile, TriangleRasterizer& tr) {
   std::uint32_t lastState = std::numeric_limits<std::uint32_t>::max();
   const PipelineState* state = nullptr;
   int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
-  bool batches = false;
+  bool batches = false, depthOnly = false;
   for (std::size_t b = 0; b < bin.size(); ++b) {
     // Small triangles are latency-bound: fetch the triangles a few entries ahead.
     if (b + 8 < bin.size()) tr.prefetchTriangle(bin[b + 8]);
@@ -143,6 +143,7 @@ void TileLoop::rasterizeTile(int tile, TriangleRasterizer& tr) {
         y1 = int(std::min<std::int64_t>(y1, std::int64_t{r.y} + r.height - 1));
       }
       batches = simd && TriangleRasterizer::takesSmallPath(*state);
+      depthOnly = TriangleRasterizer::depthOnly(*state);
     }
     if (x0 > x1 || y0 > y1) continue;
     const PipelineState& s = *state;
@@ -156,7 +157,8 @@ void TileLoop::rasterizeTile(int tile, TriangleRasterizer& tr) {
     if (small.n != 0) count += tr.drawSmall(small);
     switch (kind) {
       case kTriangle:
-        count += s.shadeMode == ShadeMode::PerPixel
+        count += depthOnly ? tr.rasterizeDepth(triangles[index], s, x0, y0, x1, y1)
+                 : s.shadeMode == ShadeMode::PerPixel
                      ? tr.rasterizePerPixel(triangles[index], s, x0, y0, x1, y1)
                      : tr.rasterizeTriangle(triangles[index], s, x0, y0, x1, y1);
         break;

@@ -76,6 +76,13 @@ class TriangleRasterizer : public Fragments {
   std::size_t rasterizePerPixel(const Triangle& t, const PipelineState& s, int x0, int y0, int x1,
                                 int y1);
 
+  // Every colour channel masked (glColorMask all false: a shadow map's depth pass, a depth
+  // pre-pass): the depth test and write alone, with the depths the colour paths compute
+  // (depth.cpp). No colour, texture or lighting is computed.
+  static bool depthOnly(const PipelineState& s) { return !glm::any(s.colorMask); }
+  std::size_t rasterizeDepth(const Triangle& t, const PipelineState& s, int x0, int y0, int x1,
+                             int y1);
+
   void prefetchTriangle(std::uint32_t entry) const {
     if (Kind(entry >> kKindShift) == kTriangle) {
       __builtin_prefetch(&triangles[entry & kIndexMask]);  // one line

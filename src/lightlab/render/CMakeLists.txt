@@ -4,10 +4,10 @@
 find_package(hwy REQUIRED)
 
 lightlab_add_module(render
-  SOURCES render.cpp
+  SOURCES render.cpp shadows.cpp
   DEPS lightlab::raster lightlab::scene lightlab::fixed lightlab::lighting lightlab::geometry
        lightlab::image fmt::fmt Threads::Threads hwy::hwy
-  TESTS render_test.cpp)
+  TESTS render_test.cpp shadows_test.cpp)
 # The vertex fill computes exactly what raster's transform kernels compute: no fused multiply-add.
 target_compile_options(lightlab_render PRIVATE -ffp-contract=off)
 if(NOT LIGHTLAB_BUILD_TESTS)

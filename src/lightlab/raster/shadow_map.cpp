@@ -1,0 +1,373 @@
+#include "lightlab/raster/shadow_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/matrix.hpp>
+
+namespace lightlab::raster {
+namespace {
+
+std::array<glm::vec3, 8> boxCorners(const ShadowBox& b) {
+  std::array<glm::vec3, 8> c;
+  for (int k = 0; k < 8; ++k) {
+    c[std::size_t(k)] = {(k & 1) ? b.max.x : b.min.x, (k & 2) ? b.max.y : b.min.y,
+                         (k & 4) ? b.max.z : b.min.z};
+  }
+  return c;
+}
+
+// An up vector not parallel to `forward`.
+glm::vec3 upFor(const glm::vec3& forward) {
+  return std::abs(forward.y) < 0.99f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+}
+
+// The NDC depth mapping of a GL projection (column-major P[col][row]): clip z = P[2][2]·z_v +
+// P[3][2] with z_v = −a; perspective w = a.
+void depthMapping(ShadowView& v, const glm::mat4& proj) {
+  if (v.projection == ShadowProjection::Perspective) {
+    v.zA = -proj[2][2];
+    v.zB = proj[3][2];
+  } else {
+    v.zA = proj[3][2];
+    v.zB = -proj[2][2];
+  }
+}
+
+// The PCF kernel's half-width in texels plus one: the margin a view keeps around what it must
+// cover, so that every tap of a receiver inside lands on the map.
+float marginTexels(const ShadowFilterParams& f) {
+  return float(std::max(f.pcfSize, 1)) * 0.5f + 1.0f;
+}
+
+// The nearest and farthest light depths of `casters` from `position` looking down `forward`
+// (the near plane at least far/1000, and before the box).
+void depthRange(const glm::vec3& position, const glm::vec3& forward, const ShadowBox& casters,
+                float& near, float& far) {
+  far = 0.0f;
+  for (const glm::vec3& c : boxCorners(casters)) far = std::max(far, glm::length(c - position));
+  far = std::max(far * 1.01f, 1e-3f);
+  // The distance to the box: 0 inside.
+  const glm::vec3 d = glm::max(glm::max(casters.min - position, position - casters.max), 0.0f);
+  near = std::max(far * 1e-3f, glm::length(d) * 0.99f);
+  (void)forward;
+}
+
+ShadowView perspectiveView(const glm::vec3& position, const glm::vec3& forward, const glm::vec3& up,
+                           float tanHalf, float near, float far, int size) {
+  ShadowView v;
+  v.projection = ShadowProjection::Perspective;
+  v.size = size;
+  v.near = near;
+  v.far = far;
+  const glm::mat4 view = glm::lookAt(position, position + forward, up);
+  const glm::mat4 proj = glm::perspective(2.0f * std::atan(tanHalf), 1.0f, near, far);
+  v.clipFromWorld = proj * view;
+  depthMapping(v, proj);
+  v.texel = 2.0f * tanHalf / float(size);
+  return v;
+}
+
+}  // namespace
+
+int automaticCascades(float near, float far) {
+  if (!(near > 0.0f) || !(far > near)) return 1;
+  const float ratio = far / near;
+  if (ratio <= 16.0f) return 1;
+  return std::min(4, 1 + int(std::ceil(std::log(ratio / 16.0f) / std::log(8.0f))));
+}
+
+std::array<glm::vec3, 8> frustumCorners(const glm::mat4& worldFromView,
+                                        const glm::mat4& clipFromView, float near, float far) {
+  // Points at eye depths near and far on the NDC corner rays: unproject the NDC corners at
+  // both clip planes, then slide along each ray to the wanted depths.
+  const glm::mat4 viewFromClip = glm::inverse(clipFromView);
+  std::array<glm::vec3, 8> out;
+  for (int k = 0; k < 4; ++k) {
+    const float x = (k & 1) ? 1.0f : -1.0f, y = (k & 2) ? 1.0f : -1.0f;
+    glm::vec4 a = viewFromClip * glm::vec4(x, y, -1.0f, 1.0f);
+    glm::vec4 b = viewFromClip * glm::vec4(x, y, 1.0f, 1.0f);
+    const glm::vec3 pa = glm::vec3(a) / a.w, pb = glm::vec3(b) / b.w;
+    const float da = -pa.z, db = -pb.z;
+    auto at = [&](float depth) {
+      const float t = db != da ? (depth - da) / (db - da) : 0.0f;
+      return pa + (pb - pa) * t;
+    };
+    out[std::size_t(k)] = glm::vec3(worldFromView * glm::vec4(at(near), 1.0f));
+    out[std::size_t(k) + 4] = glm::vec3(worldFromView * glm::vec4(at(far), 1.0f));
+  }
+  return out;
+}
+
+LightShadowMap directionalShadowMap(const glm::vec3& towardLight, const ShadowBox& casters,
+                                    std::span<const glm::vec3> viewCorners, float viewNear,
+                                    float viewFar, int cascades, int size,
+                                    const ShadowFilterParams& filter) {
+  LightShadowMap m;
+  m.type = ShadowLightType::Directional;
+  m.world = glm::normalize(towardLight);
+  m.filter = filter;
+  const glm::vec3 center = (casters.min + casters.max) * 0.5f;
+  const float radius = std::max(glm::length(casters.max - casters.min) * 0.5f, 1e-3f);
+  // The light's view: from beyond the box, looking along −towardLight.
+  const glm::mat4 view = glm::lookAt(center + m.world * (2.0f * radius), center, upFor(-m.world));
+  // The casters' box in the light's view: x, y to fit, z (depth) always all of it, so that a
+  // caster outside the view still shadows what the view sees.
+  glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+  for (const glm::vec3& c : boxCorners(casters)) {
+    const glm::vec3 l = glm::vec3(view * glm::vec4(c, 1.0f));
+    lo = glm::min(lo, l), hi = glm::max(hi, l);
+  }
+  const bool fitView = viewCorners.size() == 8;
+  int n = fitView ? (cascades > 0 ? cascades : automaticCascades(viewNear, viewFar)) : 1;
+  n = std::clamp(n, 1, 4);
+  for (int k = 0; k < n; ++k) {
+    glm::vec2 boxLo(lo), boxHi(hi);
+    float sliceEnd = std::numeric_limits<float>::max();
+    if (fitView) {
+      // The practical split: log and uniform blended.
+      auto split = [&](int i) {
+        const float t = float(i) / float(n);
+        const float logSplit = viewNear * std::pow(viewFar / viewNear, t);
+        const float uniform = viewNear + (viewFar - viewNear) * t;
+        return 0.75f * logSplit + 0.25f * uniform;
+      };
+      const float s0 = k == 0 ? viewNear : split(k), s1 = k == n - 1 ? viewFar : split(k + 1);
+      sliceEnd = k == n - 1 ? std::numeric_limits<float>::max() : s1;
+      // The slice's corners on the frustum's edges (viewCorners: near face, far face).
+      glm::vec2 fLo(std::numeric_limits<float>::max()), fHi(-std::numeric_limits<float>::max());
+      for (int c = 0; c < 4; ++c) {
+        const glm::vec3 a = viewCorners[std::size_t(c)], b = viewCorners[std::size_t(c) + 4];
+        for (float s : {s0, s1}) {
+          const float t = viewFar != viewNear ? (s - viewNear) / (viewFar - viewNear) : 0.0f;
+          const glm::vec2 l(view * glm::vec4(a + (b - a) * t, 1.0f));
+          fLo = glm::min(fLo, l), fHi = glm::max(fHi, l);
+        }
+      }
+      boxLo = glm::max(boxLo, fLo), boxHi = glm::min(boxHi, fHi);
+      if (boxLo.x > boxHi.x || boxLo.y > boxHi.y) boxLo = boxHi = glm::vec2(lo);  // sees nothing
+    }
+    // Square texels, with the kernel's margin.
+    glm::vec2 mid = (boxLo + boxHi) * 0.5f;
+    float half = std::max(std::max(boxHi.x - boxLo.x, boxHi.y - boxLo.y) * 0.5f, 1e-4f);
+    half *= float(size) / (float(size) - 2.0f * marginTexels(filter));
+    ShadowView v;
+    v.projection = ShadowProjection::Orthographic;
+    v.size = size;
+    // Depth: a little beyond the box each way (view z is negative ahead).
+    const float depthPad = std::max(hi.z - lo.z, 1e-3f) * 0.01f;
+    v.near = -hi.z - depthPad;
+    v.far = -lo.z + depthPad;
+    const glm::mat4 proj =
+        glm::ortho(mid.x - half, mid.x + half, mid.y - half, mid.y + half, v.near, v.far);
+    v.clipFromWorld = proj * view;
+    depthMapping(v, proj);
+    v.texel = 2.0f * half / float(size);
+    m.views.push_back(std::move(v));
+    m.cascadeEnd.push_back(sliceEnd);
+  }
+  return m;
+}
+
+LightShadowMap spotShadowMap(const glm::vec3& position, const glm::vec3& direction,
+                             float cutoffDegrees, const ShadowBox& casters, int size,
+                             const ShadowFilterParams& filter) {
+  LightShadowMap m;
+  m.type = ShadowLightType::Spot;
+  m.world = position;
+  m.filter = filter;
+  const glm::vec3 forward = glm::normalize(direction);
+  float near, far;
+  depthRange(position, forward, casters, near, far);
+  // The cone's square, widened by the kernel's margin.
+  const float tanHalf = std::tan(glm::radians(std::min(cutoffDegrees, kMaxSpotMapCutoff))) *
+                        float(size) / (float(size) - 2.0f * marginTexels(filter));
+  m.views.push_back(perspectiveView(position, forward, upFor(forward), tanHalf, near, far, size));
+  return m;
+}
+
+LightShadowMap pointShadowMap(const glm::vec3& position, const ShadowBox& casters, int size,
+                              const ShadowFilterParams& filter) {
+  LightShadowMap m;
+  m.type = ShadowLightType::Point;
+  m.world = position;
+  m.filter = filter;
+  float near, far;
+  depthRange(position, glm::vec3(0, 0, -1), casters, near, far);
+  // A little more than 90°: a tap near a face's edge stays on the face.
+  const float tanHalf = float(size) / (float(size) - 2.0f * marginTexels(filter));
+  static const glm::vec3 kForward[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                        {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+  static const glm::vec3 kUp[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1},
+                                   {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
+  for (int f = 0; f < 6; ++f) {
+    m.views.push_back(perspectiveView(position, kForward[f], kUp[f], tanHalf, near, far, size));
+  }
+  return m;
+}
+
+void ShadowFrame::bind(std::size_t light, const LightShadowMap* map,
+                       const glm::mat4& viewFromWorld) {
+  if (lights.size() <= light) lights.resize(light + 1);
+  LightShadowLookup& l = lights[light];
+  l.map = map;
+  l.clipFromEye.clear();
+  if (map == nullptr) return;
+  const glm::mat4 worldFromEye = glm::inverse(viewFromWorld);
+  for (const ShadowView& v : map->views) l.clipFromEye.push_back(v.clipFromWorld * worldFromEye);
+  l.worldFromEye = glm::mat3(worldFromEye);
+  l.eye = map->type == ShadowLightType::Directional
+              ? glm::normalize(glm::mat3(viewFromWorld) * map->world)
+              : glm::vec3(viewFromWorld * glm::vec4(map->world, 1.0f));
+}
+
+namespace {
+
+// A point in a view's texel coordinates (x, y: texel i spans [i, i + 1)) and window depth.
+struct MapPoint {
+  float x, y, z, w;
+};
+
+inline MapPoint toMap(const glm::mat4& m, const glm::vec3& p, int size) {
+  const glm::vec4 q = m * glm::vec4(p, 1.0f);
+  const float inv = 1.0f / q.w;
+  return {(q.x * inv * 0.5f + 0.5f) * float(size), (q.y * inv * 0.5f + 0.5f) * float(size),
+          q.z * inv * 0.5f + 0.5f, q.w};
+}
+
+// The light depth a of NDC depth z, and back.
+inline float ndcOfDepth(const ShadowView& v, float a) {
+  return v.projection == ShadowProjection::Perspective ? v.zA + v.zB / a : v.zA + v.zB * a;
+}
+inline float depthOfWindow(const ShadowView& v, float window) {
+  const float ndc = 2.0f * window - 1.0f;
+  return v.projection == ShadowProjection::Perspective ? v.zB / (ndc - v.zA) : (ndc - v.zA) / v.zB;
+}
+
+constexpr int kMaxSearch = 32;  // texels: PCSS's blocker search and kernel radius at most
+
+}  // namespace
+
+float shadowVisibility(const LightShadowLookup& light, const glm::vec3& pEye,
+                       const glm::vec3& nEye) {
+  const LightShadowMap* map = light.map;
+  if (map == nullptr || map->views.empty()) return 1.0f;
+  // The view that holds the point.
+  std::size_t k = 0;
+  switch (map->type) {
+    case ShadowLightType::Directional:
+      while (k + 1 < map->views.size() && -pEye.z > map->cascadeEnd[k]) ++k;
+      break;
+    case ShadowLightType::Spot:
+      break;
+    case ShadowLightType::Point: {
+      const glm::vec3 d = light.worldFromEye * (pEye - light.eye);
+      const glm::vec3 a = glm::abs(d);
+      if (a.x >= a.y && a.x >= a.z) {
+        k = d.x >= 0.0f ? 0 : 1;
+      } else if (a.y >= a.z) {
+        k = d.y >= 0.0f ? 2 : 3;
+      } else {
+        k = d.z >= 0.0f ? 4 : 5;
+      }
+      break;
+    }
+  }
+  const ShadowView& v = map->views[k];
+  const glm::mat4& m = light.clipFromEye[k];
+  const int size = v.size;
+  const MapPoint p = toMap(m, pEye, size);
+  if (!(p.w > 0.0f) || !(p.x >= 0.0f && p.x < float(size) && p.y >= 0.0f && p.y < float(size)) ||
+      !(p.z >= 0.0f && p.z <= 1.0f)) {
+    return 1.0f;  // outside the map: nothing was drawn that could shadow it
+  }
+  const bool perspective = v.projection == ShadowProjection::Perspective;
+  // The receiver's light depth a, moved `bias` towards the light along the ray.
+  const float a = perspective ? p.w : (2.0f * p.z - 1.0f - v.zA) / v.zB;
+  const float bias = map->filter.bias;
+  float aBiased = a - bias;
+  if (perspective) {
+    const float r = glm::length(pEye - light.eye);
+    aBiased = r > 0.0f ? a * (1.0f - bias / r) : a;
+  }
+  aBiased = std::max(aBiased, v.near);
+  const float zBiased = ndcOfDepth(v, aBiased) * 0.5f + 0.5f;
+  // The receiver plane's depth slope over the map's texels (window z per texel right and up),
+  // from two points one texel away on the plane; clamped where the plane is seen edge on.
+  const float texelWorld = perspective ? v.texel * a : v.texel;
+  const glm::vec3 t1 = glm::normalize(
+      glm::cross(nEye, std::abs(nEye.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)));
+  const glm::vec3 t2 = glm::cross(nEye, t1);
+  const MapPoint p1 = toMap(m, pEye + t1 * texelWorld, size);
+  const MapPoint p2 = toMap(m, pEye + t2 * texelWorld, size);
+  const float j00 = p1.x - p.x, j01 = p2.x - p.x, j10 = p1.y - p.y, j11 = p2.y - p.y;
+  const float dz1 = p1.z - p.z, dz2 = p2.z - p.z;
+  const float det = j00 * j11 - j01 * j10;
+  // One texel's depth along the light's axis, and the steepest slope kept: 10 texels per texel
+  // (84°).
+  const float depthPerTexel = std::abs(ndcOfDepth(v, a + texelWorld) - ndcOfDepth(v, a)) * 0.5f;
+  const float maxSlope = 10.0f * depthPerTexel;
+  float gx = maxSlope, gy = maxSlope;
+  if (std::abs(det) > 1e-6f && glm::length(nEye) > 0.0f) {
+    gx = std::clamp((dz1 * j11 - dz2 * j10) / det, -maxSlope, maxSlope);
+    gy = std::clamp((dz2 * j00 - dz1 * j01) / det, -maxSlope, maxSlope);
+  }
+  const float slopeTerm = map->filter.slopeBias * std::max(std::abs(gx), std::abs(gy));
+  const float zRef = zBiased - slopeTerm;
+  const float* depth = v.depth.data();
+  if (v.depth.size() != std::size_t(size) * std::size_t(size)) return 1.0f;  // not drawn
+  // The receiver's depth at texel (i, j)'s centre against the depth stored there.
+  auto texelDepth = [&](int i, int j) {
+    i = std::clamp(i, 0, size - 1), j = std::clamp(j, 0, size - 1);
+    return depth[std::size_t(j) * std::size_t(size) + std::size_t(i)];
+  };
+  auto receiverAt = [&](int i, int j) {
+    return zRef + gx * (float(i) + 0.5f - p.x) + gy * (float(j) + 0.5f - p.y);
+  };
+  // Taps per side `n` spread over ±radius texels (radius 0: one texel apart).
+  auto pcf = [&](int n, float radius) {
+    const float step = n > 1 ? (radius > 0.0f ? 2.0f * radius / float(n - 1) : 1.0f) : 0.0f;
+    const float start = -0.5f * step * float(n - 1);
+    int lit = 0;
+    for (int b = 0; b < n; ++b) {
+      const int j = int(std::floor(p.y + start + step * float(b)));
+      for (int c = 0; c < n; ++c) {
+        const int i = int(std::floor(p.x + start + step * float(c)));
+        lit += receiverAt(i, j) <= texelDepth(i, j) ? 1 : 0;
+      }
+    }
+    return float(lit) / float(n * n);
+  };
+  const ShadowFilterParams& f = map->filter;
+  const int n = std::max(f.pcfSize, 1);
+  if (!(f.pcss && f.radius > 0.0f)) return pcf(n, 0.0f);
+  // PCSS (Fernando 2005): the blockers' mean depth over the region of the map from which they
+  // could hide part of the light, the penumbra's width from it, then PCF over that width.
+  float search = perspective ? f.radius * (a - v.near) / (a * v.near * v.texel)
+                             : f.radius * (a - v.near) / v.texel;
+  search = std::clamp(search, 1.0f, float(kMaxSearch));
+  constexpr int kSearchTaps = 5;
+  float blockerSum = 0.0f;
+  int blockers = 0;
+  const float step = 2.0f * search / float(kSearchTaps - 1);
+  for (int b = 0; b < kSearchTaps; ++b) {
+    const int j = int(std::floor(p.y - search + step * float(b)));
+    for (int c = 0; c < kSearchTaps; ++c) {
+      const int i = int(std::floor(p.x - search + step * float(c)));
+      const float d = texelDepth(i, j);
+      if (d < receiverAt(i, j)) blockerSum += depthOfWindow(v, d), ++blockers;
+    }
+  }
+  if (blockers == 0) return 1.0f;
+  const float aBlocker = blockerSum / float(blockers);
+  // The penumbra's half-width at the receiver, in world units, then in texels there.
+  const float penumbra = perspective ? f.radius * (a - aBlocker) / std::max(aBlocker, v.near)
+                                     : f.radius * (a - aBlocker);
+  const float kernel = std::clamp(penumbra / texelWorld, 0.5f, float(kMaxSearch));
+  return pcf(std::max(n, 4), kernel);
+}
+
+}  // namespace lightlab::raster

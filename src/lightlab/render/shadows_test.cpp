@@ -1,0 +1,371 @@
+// Shadow maps: the depth passes against analytic depths, and the lookup's visibility against the
+// shadows geometry predicts (directional, spot and point lights), the bias (no acne), PCF and
+// PCSS, and maps kept between frames.
+#include "lightlab/render/shadows.h"
+
+#include <cmath>
+#include <functional>
+
+#include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "lightlab/geometry/shapes.h"
+#include "lightlab/render/test_shapes.h"
+
+namespace lightlab::raster {
+namespace {
+
+// A camera above the origin looking down (slightly tilted so that "up" is defined), lights
+// placed in world space; objects added by the tests.
+Scene topScene() {
+  Scene s;
+  s.width = s.height = 128;
+  s.camera.viewFromWorld = glm::lookAt(glm::vec3(0, 12, 0.5f), glm::vec3(0), glm::vec3(0, 1, 0));
+  s.camera.nearPlane = 1.0f;
+  s.camera.farPlane = 30.0f;
+  return s;
+}
+
+Object floorPlane(float half = 4.0f) {
+  Object o;
+  o.mesh = std::make_shared<const Mesh>(planeGrid(2 * half, 2 * half, 8, 8));
+  return o;
+}
+
+Object sphereAt(const glm::vec3& c, float r) {
+  Object o;
+  o.mesh = testing::uvSphere(r, 64, 32);
+  o.worldFromObject = glm::translate(glm::mat4(1.0f), c);
+  return o;
+}
+
+void addLight(Scene& s, const glm::vec4& position, std::optional<glm::vec3> spot = std::nullopt,
+              float cutoff = 180.0f) {
+  const std::size_t i = s.lightPlacements.size();
+  if (s.lighting.lights.size() <= i) s.lighting.lights.resize(i + 1);
+  Light& l = s.lighting.lights[i];
+  l.setEnabled(true);
+  l.setPosition(position);
+  if (spot) {
+    l.setSpotDirection(*spot);
+    l.setSpotCutoff(cutoff);
+  }
+  s.lightPlacements.push_back({LightSpace::World, 0, true, spot.has_value()});
+}
+
+ShadowRequest requestFor(const Scene& s, int size = 512, ShadowFilterParams f = {}) {
+  ShadowRequest r;
+  for (std::size_t i = 0; i < s.lightPlacements.size(); ++i) r.lights.push_back({true, size, f});
+  return r;
+}
+
+struct Shadows {
+  Framebuffer fb{1, 1};
+  Pipeline workers{fb};
+  ShadowMaps maps;
+  std::shared_ptr<const ShadowFrame> frame;
+  Scene scene;
+  ShadowStats stats;
+
+  void update(const Scene& s, const ShadowRequest& r) {
+    scene = s;
+    frame = maps.update(s, eyeLighting(s), r, workers, &stats);
+  }
+  // Light i's visibility at world point p on a surface of world normal n.
+  float visibility(std::size_t i, const glm::vec3& p, const glm::vec3& n = {0, 1, 0}) const {
+    const glm::mat4& v = scene.camera.viewFromWorld;
+    return shadowVisibility(frame->lights[i], glm::vec3(v * glm::vec4(p, 1.0f)),
+                            glm::normalize(glm::mat3(v) * n));
+  }
+};
+
+// Counts the points of a grid over the floor [−h, h]² where `expected` (0 or 1, or −1: not
+// checked) differs from the visibility rounded to 0 or 1.
+int mismatches(const Shadows& sh, std::size_t light, float h, int n,
+               const std::function<int(glm::vec2)>& expected, int* checked = nullptr) {
+  int bad = 0, seen = 0;
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const glm::vec2 q(-h + 2 * h * (float(i) + 0.5f) / float(n),
+                        -h + 2 * h * (float(j) + 0.5f) / float(n));
+      const int e = expected(q);
+      if (e < 0) continue;
+      ++seen;
+      const float v = sh.visibility(light, glm::vec3(q.x, 0.0f, q.y));
+      if ((v >= 0.5f ? 1 : 0) != e) ++bad;
+    }
+  }
+  if (checked != nullptr) *checked = seen;
+  return bad;
+}
+
+TEST(ShadowMaps, DirectionalDepthMapOfTwoPlanesHasTheirAnalyticDepths) {
+  Scene s = topScene();
+  s.objects.push_back(floorPlane());
+  Object top = floorPlane(1.0f);
+  top.worldFromObject = glm::translate(glm::mat4(1.0f), glm::vec3(0, 1, 0));
+  s.objects.push_back(top);
+  addLight(s, {0, 1, 0, 0});
+  Shadows sh;
+  sh.update(s, requestFor(s, 256));
+  const LightShadowMap* m = sh.maps.map(0);
+  ASSERT_NE(m, nullptr);
+  ASSERT_EQ(m->views.size(), 1u);
+  const ShadowView& v = m->views[0];
+  // Each texel's centre, unprojected to the world, must lie on the plane its depth says.
+  const glm::mat4 worldFromClip = glm::inverse(v.clipFromWorld);
+  int onTop = 0, onFloor = 0;
+  for (int j = 0; j < v.size; ++j) {
+    for (int i = 0; i < v.size; ++i) {
+      const float z = v.depth[std::size_t(j) * std::size_t(v.size) + std::size_t(i)];
+      if (z >= 1.0f) continue;
+      const glm::vec4 ndc((float(i) + 0.5f) / float(v.size) * 2 - 1,
+                          (float(j) + 0.5f) / float(v.size) * 2 - 1, 2 * z - 1, 1);
+      const glm::vec4 w = worldFromClip * ndc;
+      const glm::vec3 p = glm::vec3(w) / w.w;
+      const bool insideTop = std::abs(p.x) < 0.99f && std::abs(p.z) < 0.99f;
+      const bool outsideTop = std::abs(p.x) > 1.01f || std::abs(p.z) > 1.01f;
+      if (insideTop) {
+        EXPECT_NEAR(p.y, 1.0f, 1e-4f) << i << "," << j;
+        ++onTop;
+      } else if (outsideTop) {
+        EXPECT_NEAR(p.y, 0.0f, 1e-4f) << i << "," << j;
+        ++onFloor;
+      }
+    }
+  }
+  // The map covers the floor (8 × 8) with the small plane's 2 × 2 in its middle: about 1/16.
+  EXPECT_GT(onTop, v.size * v.size / 20);
+  EXPECT_GT(onFloor, v.size * v.size / 2);
+}
+
+TEST(ShadowMaps, SpotDepthMapIsTheDistanceAlongItsAxis) {
+  Scene s = topScene();
+  s.objects.push_back(floorPlane());
+  addLight(s, {0, 4, 0, 1}, glm::vec3(0, -1, 0), 30.0f);
+  Shadows sh;
+  sh.update(s, requestFor(s, 128));
+  const LightShadowMap* m = sh.maps.map(0);
+  ASSERT_NE(m, nullptr);
+  ASSERT_EQ(m->type, ShadowLightType::Spot);
+  const ShadowView& v = m->views[0];
+  // Every texel sees the floor at light depth 4 (the floor is perpendicular to the axis).
+  int drawn = 0;
+  for (float z : v.depth) {
+    if (z >= 1.0f) continue;
+    ++drawn;
+    const float ndc = 2 * z - 1;
+    EXPECT_NEAR(v.zB / (ndc - v.zA), 4.0f, 1e-3f);
+  }
+  EXPECT_EQ(drawn, v.size * v.size);  // the floor fills the cone's square
+}
+
+TEST(ShadowMaps, SphereOnAPlaneUnderADirectionalLightShadowsTheDiskBelowIt) {
+  Scene s = topScene();
+  s.objects.push_back(floorPlane());
+  s.objects.push_back(sphereAt({0, 1.5f, 0}, 0.5f));
+  addLight(s, {0, 1, 0, 0});
+  Shadows sh;
+  ShadowFilterParams hard;
+  hard.pcfSize = 1;
+  sh.update(s, requestFor(s, 512, hard));
+  // The shadow is the disk of radius 0.5 (the 64-gon's inscribed radius is 0.4994); the map's
+  // texel is about 8/512 = 0.016: a band of ±0.03 (2 texels) around the edge is not checked.
+  int checked = 0;
+  const int bad = mismatches(
+      sh, 0, 4.0f, 200,
+      [](glm::vec2 q) {
+        const float r = glm::length(q);
+        return r < 0.47f ? 0 : r > 0.53f ? 1 : -1;
+      },
+      &checked);
+  EXPECT_EQ(bad, 0);
+  EXPECT_GT(checked, 39000);
+}
+
+TEST(ShadowMaps, SphereUnderASpotLightShadowsItsCone) {
+  Scene s = topScene();
+  s.objects.push_back(floorPlane());
+  s.objects.push_back(sphereAt({0, 2, 0}, 0.5f));
+  addLight(s, {0, 4, 0, 1}, glm::vec3(0, -1, 0), 45.0f);
+  Shadows sh;
+  ShadowFilterParams hard;
+  hard.pcfSize = 1;
+  sh.update(s, requestFor(s, 512, hard));
+  ASSERT_EQ(sh.maps.map(0)->type, ShadowLightType::Spot);
+  // The tangent cone from (0, 4, 0) to the sphere meets the floor at r = 4·tan(asin(0.5/2)) =
+  // 1.0328. A texel at the floor is about 8/512 wide: ±0.04 is not checked.
+  const float edge = 4.0f * std::tan(std::asin(0.25f));
+  const int bad = mismatches(sh, 0, 3.0f, 200, [&](glm::vec2 q) {
+    const float r = glm::length(q);
+    return r < edge - 0.04f ? 0 : r > edge + 0.04f ? 1 : -1;
+  });
+  EXPECT_EQ(bad, 0);
+}
+
+TEST(ShadowMaps, PointLightCubeShadowsInEveryDirection) {
+  // A light at the centre of a big sphere, with a small sphere 2 units away along each axis:
+  // the big sphere is dark behind each small one, lit elsewhere.
+  Scene s = topScene();
+  Object room;
+  room.mesh = std::make_shared<const Mesh>(uvSphere(6.0f, 96, 48));
+  s.objects.push_back(room);
+  const glm::vec3 axes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  for (const glm::vec3& a : axes) s.objects.push_back(sphereAt(a * 2.0f, 0.4f));
+  addLight(s, {0, 0, 0, 1});
+  Shadows sh;
+  sh.update(s, requestFor(s, 256));
+  ASSERT_EQ(sh.maps.map(0)->type, ShadowLightType::Point);
+  ASSERT_EQ(sh.maps.map(0)->views.size(), 6u);
+  for (const glm::vec3& a : axes) {
+    // On the room's wall (normal towards the light) behind the small sphere, and 30° off it.
+    EXPECT_EQ(sh.visibility(0, a * 6.0f * 0.99f, -a), 0.0f) << a.x << a.y << a.z;
+    const glm::vec3 side = glm::normalize(a + glm::vec3(a.y + a.z, a.x + a.z, a.x + a.y) * 0.58f);
+    EXPECT_EQ(sh.visibility(0, side * 6.0f * 0.99f, -side), 1.0f) << a.x << a.y << a.z;
+  }
+  // Between the axes (the cube's corners and edges: where faces meet) nothing shadows.
+  for (int k = 0; k < 8; ++k) {
+    const glm::vec3 d = glm::normalize(glm::vec3(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1));
+    EXPECT_EQ(sh.visibility(0, d * 6.0f * 0.99f, -d), 1.0f) << k;
+  }
+}
+
+TEST(ShadowMaps, NoAcneOnALitPlane) {
+  // A plane facing the light with nothing above it: no point of it in shadow, for a light
+  // straight above and for grazing ones, directional and spot.
+  for (float elevation : {90.0f, 45.0f, 20.0f}) {
+    Scene s = topScene();
+    s.objects.push_back(floorPlane());
+    const float e = glm::radians(elevation);
+    addLight(s, {std::cos(e), std::sin(e), 0.3f * std::cos(e), 0});
+    addLight(s, glm::vec4(glm::vec3(std::cos(e), std::sin(e), 0.0f) * 5.0f, 1.0f),
+             glm::vec3(-std::cos(e), -std::sin(e), 0.0f), 60.0f);
+    Shadows sh;
+    sh.update(s, requestFor(s, 512));
+    for (std::size_t light : {0u, 1u}) {
+      int shadowed = 0;
+      for (int j = 0; j < 150; ++j) {
+        for (int i = 0; i < 150; ++i) {
+          const glm::vec3 p(-3.9f + 7.8f * float(i) / 149.0f, 0.0f,
+                            -3.9f + 7.8f * float(j) / 149.0f);
+          if (sh.visibility(light, p) < 1.0f) ++shadowed;
+        }
+      }
+      EXPECT_EQ(shadowed, 0) << "light " << light << " at " << elevation << "°";
+    }
+  }
+}
+
+TEST(ShadowMaps, PcfGivesIntermediateValuesAtTheEdgeOnly) {
+  Scene s = topScene();
+  s.objects.push_back(floorPlane());
+  s.objects.push_back(sphereAt({0, 1.5f, 0}, 0.5f));
+  addLight(s, {0, 1, 0, 0});
+  Shadows sh;
+  ShadowFilterParams pcf;
+  pcf.pcfSize = 5;
+  sh.update(s, requestFor(s, 256, pcf));
+  int partial = 0;
+  for (int i = 0; i < 400; ++i) {
+    const float r = 0.3f + 0.4f * float(i) / 399.0f;
+    const float v = sh.visibility(0, {r, 0, 0});
+    if (v > 0.0f && v < 1.0f) {
+      ++partial;
+      EXPECT_NEAR(r, 0.5f, 0.1f);  // 5 taps of 8/256: within 3 texels of the edge
+    }
+  }
+  EXPECT_GT(partial, 10);
+  EXPECT_EQ(sh.visibility(0, {0, 0, 0}), 0.0f);
+  EXPECT_EQ(sh.visibility(0, {1, 0, 0}), 1.0f);
+}
+
+TEST(ShadowMaps, PcssPenumbraHasTheWidthOfSimilarTriangles) {
+  // A plane of blockers at height 2 with a straight edge at x = 0, a spot light of radius R at
+  // height 4 above the floor: the penumbra on the floor is 2R·(4 − 2)/2 = 2R wide (similar
+  // triangles), centred on x = 0.
+  auto penumbra = [](float radius) {
+    Scene s = topScene();
+    s.objects.push_back(floorPlane());
+    Object half = floorPlane(1.5f);
+    half.worldFromObject = glm::translate(glm::mat4(1.0f), glm::vec3(-1.5f, 2.0f, 0.0f));
+    s.objects.push_back(half);
+    addLight(s, {0, 4, 0, 1}, glm::vec3(0, -1, 0), 45.0f);
+    Shadows sh;
+    ShadowFilterParams f;
+    f.pcss = true;
+    f.radius = radius;
+    sh.update(s, requestFor(s, 512, f));
+    float first = 10, last = -10;
+    for (int i = 0; i <= 800; ++i) {
+      const float x = -1.0f + 2.0f * float(i) / 800.0f;
+      const float v = sh.visibility(0, {x, 0, 0.3f});
+      if (v > 0.02f && v < 0.98f) first = std::min(first, x), last = std::max(last, x);
+    }
+    return glm::vec2(first, last);
+  };
+  for (float radius : {0.05f, 0.2f}) {
+    const glm::vec2 p = penumbra(radius);
+    // Within a fifth of the width plus two texels (8·tan 45°/512 at the floor ≈ 0.016 each).
+    EXPECT_NEAR(p.y - p.x, 2 * radius, 0.4f * radius + 0.03f) << radius;
+    EXPECT_NEAR((p.x + p.y) / 2, 0.0f, 0.2f * radius + 0.03f) << radius;
+  }
+}
+
+TEST(ShadowMaps, KeptBetweenFramesUnlessTheirLightOrCastersChange) {
+  Scene s = topScene();
+  s.objects.push_back(floorPlane());
+  s.objects.push_back(sphereAt({0, 1.5f, 0}, 0.5f));
+  addLight(s, {0, 4, 0, 1}, glm::vec3(0, -1, 0), 45.0f);
+  addLight(s, {2, 3, 0, 1});
+  Shadows sh;
+  const ShadowRequest r = requestFor(s, 128);
+  sh.update(s, r);
+  EXPECT_EQ(sh.stats.viewsDrawn, 7u);  // a spot and a cube
+  sh.update(s, r);
+  EXPECT_EQ(sh.stats.viewsDrawn, 0u);
+  EXPECT_EQ(sh.stats.viewsKept, 7u);
+  // Dragging the spot light redraws its map alone.
+  s.lighting.lights[0].setPosition({0.5f, 4, 0, 1});
+  sh.update(s, r);
+  EXPECT_EQ(sh.stats.viewsDrawn, 1u);
+  // Moving a caster redraws every map.
+  s.objects[1].worldFromObject = glm::translate(glm::mat4(1.0f), glm::vec3(0.2f, 1.5f, 0));
+  sh.update(s, r);
+  EXPECT_EQ(sh.stats.viewsDrawn, 7u);
+  // Moving the camera keeps maps that do not depend on the view.
+  s.camera.viewFromWorld = glm::lookAt(glm::vec3(3, 10, 3), glm::vec3(0), glm::vec3(0, 1, 0));
+  sh.update(s, r);
+  EXPECT_EQ(sh.stats.viewsDrawn, 0u);
+  EXPECT_EQ(sh.visibility(0, {0.2f, 0, 0}), 0.0f);  // under the moved sphere, from the new view
+}
+
+TEST(ShadowMaps, DirectionalCascadesForADeepView) {
+  EXPECT_EQ(automaticCascades(1.0f, 10.0f), 1);
+  EXPECT_EQ(automaticCascades(1.0f, 100.0f), 2);
+  EXPECT_EQ(automaticCascades(0.1f, 1000.0f), 4);
+  // A long floor seen from one end: the map is split, nearer cascades finer.
+  Scene s;
+  s.width = s.height = 128;
+  s.camera.viewFromWorld =
+      glm::lookAt(glm::vec3(0, 1, 0), glm::vec3(0, 0.5f, -10), glm::vec3(0, 1, 0));
+  s.camera.nearPlane = 0.1f;
+  s.camera.farPlane = 500.0f;
+  Object longFloor;
+  longFloor.mesh = std::make_shared<const Mesh>(planeGrid(20, 400, 4, 80));
+  longFloor.worldFromObject = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -199));
+  s.objects.push_back(longFloor);
+  s.objects.push_back(sphereAt({0, 1.0f, -5}, 0.5f));
+  addLight(s, {0, 1, 0, 0});
+  Shadows sh;
+  sh.update(s, requestFor(s, 256));
+  const LightShadowMap* m = sh.maps.map(0);
+  ASSERT_GE(m->views.size(), 2u);
+  for (std::size_t k = 1; k < m->views.size(); ++k) {
+    EXPECT_LT(m->views[k - 1].texel, m->views[k].texel);
+  }
+  EXPECT_EQ(sh.visibility(0, {0, 0, -5}), 0.0f);
+  EXPECT_EQ(sh.visibility(0, {1, 0, -5}), 1.0f);
+}
+
+}  // namespace
+}  // namespace lightlab::raster
