@@ -249,17 +249,13 @@ inline float depthOfWindow(const ShadowView& v, float window) {
 
 constexpr int kMaxSearch = 32;  // texels: PCSS's blocker search and kernel radius at most
 
-}  // namespace
-
-float shadowVisibility(const LightShadowLookup& light, const glm::vec3& pEye,
-                       const glm::vec3& nEye) {
-  const LightShadowMap* map = light.map;
-  if (map == nullptr || map->views.empty()) return 1.0f;
-  // The view that holds the point.
+// Which of the light's views holds eye-space point p.
+std::size_t viewOf(const LightShadowLookup& light, const glm::vec3& pEye) {
+  const LightShadowMap& map = *light.map;
   std::size_t k = 0;
-  switch (map->type) {
+  switch (map.type) {
     case ShadowLightType::Directional:
-      while (k + 1 < map->views.size() && -pEye.z > map->cascadeEnd[k]) ++k;
+      while (k + 1 < map.views.size() && -pEye.z > map.cascadeEnd[k]) ++k;
       break;
     case ShadowLightType::Spot:
       break;
@@ -276,14 +272,50 @@ float shadowVisibility(const LightShadowLookup& light, const glm::vec3& pEye,
       break;
     }
   }
-  const ShadowView& v = map->views[k];
-  const glm::mat4& m = light.clipFromEye[k];
+  return k;
+}
+
+// The receiver plane's window depth per texel right (gx) and up (gy) in view m: from two points
+// one texel away on the plane through pEye with unit normal nEye (a plane's window depth is
+// affine in window x and y, under perspective too: one slope serves a whole triangle). Unset
+// where the plane is seen edge on.
+struct Slope {
+  float gx = 0.0f, gy = 0.0f;
+  bool known = false;  // computed
+  bool edgeOn = true;
+};
+Slope planeSlope(const glm::mat4& m, const ShadowView& v, const glm::vec3& pEye,
+                 const MapPoint& p, const glm::vec3& nEye) {
+  Slope s;
+  s.known = true;
+  if (!(glm::length(nEye) > 0.0f)) return s;
+  const float a = v.projection == ShadowProjection::Perspective ? p.w : 1.0f;
+  const float h = v.texel * a;
+  const glm::vec3 t1 = glm::normalize(
+      glm::cross(nEye, std::abs(nEye.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)));
+  const glm::vec3 t2 = glm::cross(nEye, t1);
+  const MapPoint p1 = toMap(m, pEye + t1 * h, v.size);
+  const MapPoint p2 = toMap(m, pEye + t2 * h, v.size);
+  const float j00 = p1.x - p.x, j01 = p2.x - p.x, j10 = p1.y - p.y, j11 = p2.y - p.y;
+  const float dz1 = p1.z - p.z, dz2 = p2.z - p.z;
+  const float det = j00 * j11 - j01 * j10;
+  if (!(std::abs(det) > 1e-6f) || !(p1.w > 0.0f) || !(p2.w > 0.0f)) return s;
+  s.gx = (dz1 * j11 - dz2 * j10) / det;
+  s.gy = (dz2 * j00 - dz1 * j01) / det;
+  s.edgeOn = !(std::isfinite(s.gx) && std::isfinite(s.gy));
+  return s;
+}
+
+// Whether p lies on view v's map and within its depth range.
+inline bool onMap(const MapPoint& p, int size) {
+  return p.w > 0.0f && p.x >= 0.0f && p.x < float(size) && p.y >= 0.0f && p.y < float(size) &&
+         p.z >= 0.0f && p.z <= 1.0f;
+}
+
+float lookup(const LightShadowLookup& light, const ShadowView& v, const glm::vec3& pEye,
+             const MapPoint& p, const Slope& slope) {
+  const LightShadowMap* map = light.map;
   const int size = v.size;
-  const MapPoint p = toMap(m, pEye, size);
-  if (!(p.w > 0.0f) || !(p.x >= 0.0f && p.x < float(size) && p.y >= 0.0f && p.y < float(size)) ||
-      !(p.z >= 0.0f && p.z <= 1.0f)) {
-    return 1.0f;  // outside the map: nothing was drawn that could shadow it
-  }
   const bool perspective = v.projection == ShadowProjection::Perspective;
   // The receiver's light depth a, moved `bias` towards the light along the ray.
   const float a = perspective ? p.w : (2.0f * p.z - 1.0f - v.zA) / v.zB;
@@ -295,25 +327,16 @@ float shadowVisibility(const LightShadowLookup& light, const glm::vec3& pEye,
   }
   aBiased = std::max(aBiased, v.near);
   const float zBiased = ndcOfDepth(v, aBiased) * 0.5f + 0.5f;
-  // The receiver plane's depth slope over the map's texels (window z per texel right and up),
-  // from two points one texel away on the plane; clamped where the plane is seen edge on.
   const float texelWorld = perspective ? v.texel * a : v.texel;
-  const glm::vec3 t1 = glm::normalize(
-      glm::cross(nEye, std::abs(nEye.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)));
-  const glm::vec3 t2 = glm::cross(nEye, t1);
-  const MapPoint p1 = toMap(m, pEye + t1 * texelWorld, size);
-  const MapPoint p2 = toMap(m, pEye + t2 * texelWorld, size);
-  const float j00 = p1.x - p.x, j01 = p2.x - p.x, j10 = p1.y - p.y, j11 = p2.y - p.y;
-  const float dz1 = p1.z - p.z, dz2 = p2.z - p.z;
-  const float det = j00 * j11 - j01 * j10;
-  // One texel's depth along the light's axis, and the steepest slope kept: 10 texels per texel
-  // (84°).
-  const float depthPerTexel = std::abs(ndcOfDepth(v, a + texelWorld) - ndcOfDepth(v, a)) * 0.5f;
+  // One texel's depth along the light's axis, and the steepest slope kept: 10 of it per texel
+  // (84°); a plane seen edge on takes that.
+  const float depthPerTexel = perspective ? 0.5f * std::abs(v.zB) * v.texel / a
+                                          : 0.5f * std::abs(v.zB) * v.texel;
   const float maxSlope = 10.0f * depthPerTexel;
   float gx = maxSlope, gy = maxSlope;
-  if (std::abs(det) > 1e-6f && glm::length(nEye) > 0.0f) {
-    gx = std::clamp((dz1 * j11 - dz2 * j10) / det, -maxSlope, maxSlope);
-    gy = std::clamp((dz2 * j00 - dz1 * j01) / det, -maxSlope, maxSlope);
+  if (!slope.edgeOn) {
+    gx = std::clamp(slope.gx, -maxSlope, maxSlope);
+    gy = std::clamp(slope.gy, -maxSlope, maxSlope);
   }
   const float slopeTerm = map->filter.slopeBias * std::max(std::abs(gx), std::abs(gy));
   const float zRef = zBiased - slopeTerm;
@@ -368,6 +391,39 @@ float shadowVisibility(const LightShadowLookup& light, const glm::vec3& pEye,
                                      : f.radius * (a - aBlocker);
   const float kernel = std::clamp(penumbra / texelWorld, 0.5f, float(kMaxSearch));
   return pcf(std::max(n, 4), kernel);
+}
+
+}  // namespace
+
+float shadowVisibility(const LightShadowLookup& light, const glm::vec3& pEye,
+                       const glm::vec3& nEye) {
+  if (light.map == nullptr || light.map->views.empty()) return 1.0f;
+  const std::size_t k = viewOf(light, pEye);
+  const ShadowView& v = light.map->views[k];
+  const MapPoint p = toMap(light.clipFromEye[k], pEye, v.size);
+  if (!onMap(p, v.size)) return 1.0f;  // outside the map: nothing drawn there shadows it
+  return lookup(light, v, pEye, p, planeSlope(light.clipFromEye[k], v, pEye, p, nEye));
+}
+
+void shadowVisibilities(const LightShadowLookup& light, std::size_t count, const float* x,
+                        const float* y, const float* z, const glm::vec3& nEye, float* out) {
+  if (light.map == nullptr || light.map->views.empty()) {
+    std::fill_n(out, count, 1.0f);
+    return;
+  }
+  Slope slopes[6];
+  for (std::size_t i = 0; i < count; ++i) {
+    const glm::vec3 pEye(x[i], y[i], z[i]);
+    const std::size_t k = viewOf(light, pEye);
+    const ShadowView& v = light.map->views[k];
+    const MapPoint p = toMap(light.clipFromEye[k], pEye, v.size);
+    if (!onMap(p, v.size)) {
+      out[i] = 1.0f;
+      continue;
+    }
+    if (!slopes[k].known) slopes[k] = planeSlope(light.clipFromEye[k], v, pEye, p, nEye);
+    out[i] = lookup(light, v, pEye, p, slopes[k]);
+  }
 }
 
 }  // namespace lightlab::raster

@@ -124,5 +124,9 @@ struct ShadowFrame {
 /// map.
 float shadowVisibility(const LightShadowLookup& light, const glm::vec3& pEye,
                        const glm::vec3& nEye);
+/// The same for `count` points (x, y, z planes, eye space) of one planar receiver (a triangle) of
+/// unit normal nEye, into out[count]: the plane's slope is found once per view.
+void shadowVisibilities(const LightShadowLookup& light, std::size_t count, const float* x,
+                        const float* y, const float* z, const glm::vec3& nEye, float* out);
 
 }  // namespace lightlab::raster
