@@ -13,6 +13,7 @@
 
 #include "lightlab/fixed/raster_state.h"
 #include "lightlab/fixed/shading.h"
+#include "lightlab/fixed/shadow.h"
 #include "lightlab/fixed/texture.h"
 #include "lightlab/lighting/light_model.h"
 
@@ -96,6 +97,18 @@ std::vector<std::string> namesOf(const std::array<Entry, N>& names) {
   for (const auto& n : names) out.emplace_back(n.name);
   return out;
 }
+
+/// Shadows have no GLenum of OpenGL's (GL_lightlab_shadow's live in glext_lightlab.h).
+inline constexpr std::array<EnumName<ShadowMode>, 3> kShadowModeNames{{
+    {"off", ShadowMode::Off, 0, "", "off"},
+    {"map", ShadowMode::Map, 0, "", "shadow map"},
+    {"ray", ShadowMode::Ray, 0, "", "shadow rays"},
+}};
+inline constexpr std::array<EnumName<ShadowFilter>, 3> kShadowFilterNames{{
+    {"none", ShadowFilter::None, 0, "", "none"},
+    {"pcf", ShadowFilter::Pcf, 0, "", "PCF"},
+    {"pcss", ShadowFilter::Pcss, 0, "", "PCSS"},
+}};
 
 /// glShadeModel draws interpolated and Gouraud shading alike (GL_SMOOTH, with face or vertex
 /// normals); Phong is the GL_lightlab_phong extension's GL_PHONG_LIGHTLAB.

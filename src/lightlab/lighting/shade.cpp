@@ -18,7 +18,11 @@
 #include <bit>
 #include <cmath>
 #include <cstddef>
+#include <span>
+#include <stdexcept>
+#include <string>
 #include <type_traits>
+#include <vector>
 
 #include "lightlab/lighting/shade.h"
 #include "lightlab/lighting/simd.h"
@@ -296,6 +300,7 @@ LightPrep prepare(const Light& light, std::size_t index) {
 // One light's factors and terms, every lane.
 struct LightTerms {
   V distance, attenuation, spot, nDotL, specularDot, specularFactor;
+  V visibility;  // set by the caller of evaluateLight (shadows), 1 without
   V3 ambient, diffuse, specular;
 };
 
@@ -371,6 +376,47 @@ HWY_INLINE bool evaluateLight(const LightPrep& prep, const MaterialV& m, const V
   return true;
 }
 
+// Loads lanes [i, i + N) of a plane; past `count` the last element repeats (the lanes are
+// computed and discarded).
+HWY_INLINE V loadPlane(const float* plane, float fallback, std::size_t i, std::size_t count) {
+  const D d;
+  const std::size_t lanes = hn::Lanes(d);
+  if (plane == nullptr) return hn::Set(d, fallback);
+  if (i + lanes <= count) return hn::LoadU(d, plane + i);
+  HWY_ALIGN float buffer[hn::MaxLanes(d)];
+  for (std::size_t k = 0; k < lanes; ++k) buffer[k] = plane[std::min(i + k, count - 1)];
+  return hn::Load(d, buffer);
+}
+
+HWY_INLINE void storePlane(float* plane, const V& v, std::size_t i, std::size_t count) {
+  const D d;
+  const std::size_t lanes = hn::Lanes(d);
+  if (i + lanes <= count) {
+    hn::StoreU(v, d, plane + i);
+    return;
+  }
+  HWY_ALIGN float buffer[hn::MaxLanes(d)];
+  hn::Store(v, d, buffer);
+  for (std::size_t k = 0; i + k < count; ++k) plane[i + k] = buffer[k];
+}
+
+// The lights' visibility at lanes [i, i + N) (shadows): VertexBatch::visibility.
+struct VisibilityIn {
+  const float* const* planes = nullptr;
+  std::size_t i = 0, count = 0;
+  bool scalesAmbient = false;
+
+  // Scales light `index`'s terms by its visibility (no change, not even a bit, without one).
+  HWY_INLINE void apply(std::size_t index, LightTerms& c) const {
+    c.visibility = splat(1.0f);
+    if (planes == nullptr || planes[index] == nullptr) return;
+    c.visibility = loadPlane(planes[index], 1.0f, i, count);
+    c.diffuse = scale(c.visibility, c.diffuse);
+    c.specular = scale(c.visibility, c.specular);
+    if (scalesAmbient) c.ambient = scale(c.visibility, c.ambient);
+  }
+};
+
 struct SideV {
   V3 sumPrimary, sumSecondary;
   V4 primary, secondary;
@@ -405,7 +451,7 @@ struct NoSink {
 template <class Sink>
 HWY_INLINE SideV evaluateSide(const LightingState& s, const PreparedLights& lights,
                               const MaterialV& m, const V3& p, const V3& n, LightingVariant variant,
-                              Sink&& sink) {
+                              const VisibilityIn& visibility, Sink&& sink) {
   const V zero = hn::Zero(D());
   SideV e;
   const bool separate = s.model.colorControl == ColorControl::SeparateSpecularColor;
@@ -419,6 +465,7 @@ HWY_INLINE SideV evaluateSide(const LightingState& s, const PreparedLights& ligh
     constexpr bool kAllTerms = !std::is_same_v<std::decay_t<Sink>, NoSink>;
     LightTerms c;
     if (evaluateLight<kAllTerms>(prep, m, p, n, toEye, variant, c)) {
+      visibility.apply(prep.index, c);
       e.sumPrimary = add(e.sumPrimary, add(c.ambient, c.diffuse));
       if (separate) {
         e.sumSecondary = add(e.sumSecondary, c.specular);
@@ -443,30 +490,6 @@ HWY_INLINE SideV evaluateSide(const LightingState& s, const PreparedLights& ligh
                               clamp01(e.sumSecondary.z), zero}
                          : V4{zero, zero, zero, zero};
   return e;
-}
-
-// Loads lanes [i, i + N) of a plane; past `count` the last element repeats (the lanes are
-// computed and discarded).
-HWY_INLINE V loadPlane(const float* plane, float fallback, std::size_t i, std::size_t count) {
-  const D d;
-  const std::size_t lanes = hn::Lanes(d);
-  if (plane == nullptr) return hn::Set(d, fallback);
-  if (i + lanes <= count) return hn::LoadU(d, plane + i);
-  HWY_ALIGN float buffer[hn::MaxLanes(d)];
-  for (std::size_t k = 0; k < lanes; ++k) buffer[k] = plane[std::min(i + k, count - 1)];
-  return hn::Load(d, buffer);
-}
-
-HWY_INLINE void storePlane(float* plane, const V& v, std::size_t i, std::size_t count) {
-  const D d;
-  const std::size_t lanes = hn::Lanes(d);
-  if (i + lanes <= count) {
-    hn::StoreU(v, d, plane + i);
-    return;
-  }
-  HWY_ALIGN float buffer[hn::MaxLanes(d)];
-  hn::Store(v, d, buffer);
-  for (std::size_t k = 0; i + k < count; ++k) plane[i + k] = buffer[k];
 }
 
 HWY_INLINE void storeColors(const ColorPlanes& planes, const V4& c, std::size_t i,
@@ -513,10 +536,11 @@ void ShadeBatchKernel(const LightingState& s, const VertexBatch& in, const Shade
   MaterialV frontTracking, backTracking;  // set before use where tracked
   for (std::size_t i = 0; i < in.count; i += lanes) {
     const Inputs x = loadInputs(in, i);
+    const VisibilityIn visibility{in.visibility, i, in.count, in.visibilityScalesAmbient};
     if (frontSide) {
       if (frontTracked) frontTracking = materialFor(s, Face::Front, x.color);
       const SideV front = evaluateSide(s, lights, frontTracked ? frontTracking : frontFixed, x.p,
-                                       x.n, variant, NoSink{});
+                                       x.n, variant, visibility, NoSink{});
       storeColors(out.front, front.primary, i, in.count);
       storeColors(out.frontSecondary, front.secondary, i, in.count);
       if (!backSide) {
@@ -527,10 +551,64 @@ void ShadeBatchKernel(const LightingState& s, const VertexBatch& in, const Shade
     if (backSide) {
       if (backTracked) backTracking = materialFor(s, Face::Back, x.color);
       const SideV back = evaluateSide(s, lights, backTracked ? backTracking : backFixed, x.p,
-                                      neg(x.n), variant, NoSink{});
+                                      neg(x.n), variant, visibility, NoSink{});
       storeColors(out.back, back.primary, i, in.count);
       storeColors(out.backSecondary, back.secondary, i, in.count);
     }
+  }
+}
+
+// shadeShares: the equation's sum kept split by light (shade.h), one side, unclamped.
+void SharesKernel(const LightingState& s, const VertexBatch& in, Face side, bool scalesAmbient,
+                  const ShareOutput& out, LightingVariant variant) {
+  const std::size_t lanes = hn::Lanes(D());
+  const bool back = side == Face::Back && s.model.twoSide;
+  const Face lit = back ? Face::Back : Face::Front;
+  const bool tracked = tracksSide(s.colorMaterial, lit);
+  const bool separate = s.model.colorControl == ColorControl::SeparateSpecularColor;
+  const V zero = hn::Zero(D());
+  const V3 none{zero, zero, zero};
+  const MaterialV fixed = materialFor(s, lit, V4{zero, zero, zero, zero});
+  const V3 globalAmbient = splat3(glm::vec3(s.model.ambient()));
+  const PreparedLights lights(s);
+  auto store3 = [&](std::span<float* const> planes, std::size_t light, const V3& c, std::size_t i) {
+    storePlane(planes[3 * light], c.x, i, in.count);
+    storePlane(planes[3 * light + 1], c.y, i, in.count);
+    storePlane(planes[3 * light + 2], c.z, i, in.count);
+  };
+  for (std::size_t i = 0; i < in.count; i += lanes) {
+    const Inputs x = loadInputs(in, i);
+    const MaterialV m = tracked ? materialFor(s, lit, x.color) : fixed;
+    const V3 n = back ? neg(x.n) : x.n;
+    const V3 toEye = s.model.localViewer ? safeNormalize(neg(x.p)) : V3{zero, zero, splat(1.0f)};
+    V3 base = add(rgb(m.emission), mul(rgb(m.ambient), globalAmbient));
+    auto one = [&](const LightPrep& prep) {
+      LightTerms c;
+      V3 share = none, secondary = none;
+      if (evaluateLight<false>(prep, m, x.p, n, toEye, variant, c)) {
+        if (scalesAmbient) {
+          share = add(c.ambient, c.diffuse);
+        } else {
+          base = add(base, c.ambient);
+          share = c.diffuse;
+        }
+        if (separate) {
+          secondary = c.specular;
+        } else {
+          share = add(share, c.specular);
+        }
+      }
+      store3(out.light, prep.index, share, i);
+      if (separate) store3(out.lightSecondary, prep.index, secondary, i);
+    };
+    for (std::size_t k = 0; k < lights.count; ++k) one(lights.first[k]);
+    for (std::size_t k = lights.rest; k < s.lights.size(); ++k) {
+      if (s.lights[k].enabled()) one(prepare(s.lights[k], k));
+    }
+    storePlane(out.base.r, base.x, i, in.count);
+    storePlane(out.base.g, base.y, i, in.count);
+    storePlane(out.base.b, base.z, i, in.count);
+    storePlane(out.base.a, clamp01(m.diffuse.w), i, in.count);
   }
 }
 
@@ -546,6 +624,7 @@ void ExplainKernel(const LightingState& s, const VertexBatch& in, LightingVarian
                    ShadeBreakdown& out) {
   const Inputs x = loadInputs(in, 0);
   const PreparedLights lights(s);
+  const VisibilityIn visibility{in.visibility, 0, in.count, in.visibilityScalesAmbient};
   auto explainSide = [&](Face side, const V3& n) {
     SideBreakdown b;
     b.normal = lane0(n);
@@ -555,22 +634,23 @@ void ExplainKernel(const LightingState& s, const VertexBatch& in, LightingVarian
     const MaterialV m = materialFor(s, side, x.color);
     b.emission = lane0(rgb(m.emission));
     b.globalAmbient = lane0(mul(rgb(m.ambient), splat3(glm::vec3(s.model.ambient()))));
-    const SideV e =
-        evaluateSide(s, lights, m, x.p, n, variant, [&](std::size_t i, const LightTerms& c) {
-          LightContribution l;
-          l.index = i;
-          l.directional = s.lights[i].isDirectional();
-          l.distance = hn::GetLane(c.distance);
-          l.attenuation = hn::GetLane(c.attenuation);
-          l.spot = hn::GetLane(c.spot);
-          l.nDotL = hn::GetLane(c.nDotL);
-          l.specularDot = hn::GetLane(c.specularDot);
-          l.specularFactor = hn::GetLane(c.specularFactor);
-          l.ambient = lane0(c.ambient);
-          l.diffuse = lane0(c.diffuse);
-          l.specular = lane0(c.specular);
-          b.lights.push_back(l);
-        });
+    const SideV e = evaluateSide(s, lights, m, x.p, n, variant, visibility,
+                                 [&](std::size_t i, const LightTerms& c) {
+                                   LightContribution l;
+                                   l.index = i;
+                                   l.directional = s.lights[i].isDirectional();
+                                   l.distance = hn::GetLane(c.distance);
+                                   l.attenuation = hn::GetLane(c.attenuation);
+                                   l.spot = hn::GetLane(c.spot);
+                                   l.nDotL = hn::GetLane(c.nDotL);
+                                   l.specularDot = hn::GetLane(c.specularDot);
+                                   l.specularFactor = hn::GetLane(c.specularFactor);
+                                   l.visibility = hn::GetLane(c.visibility);
+                                   l.ambient = lane0(c.ambient);
+                                   l.diffuse = lane0(c.diffuse);
+                                   l.specular = lane0(c.specular);
+                                   b.lights.push_back(l);
+                                 });
     b.sumPrimary = lane0(e.sumPrimary);
     b.sumSecondary = lane0(e.sumSecondary);
     b.colors.primary = lane0(e.primary);
@@ -589,6 +669,7 @@ HWY_AFTER_NAMESPACE();
 namespace lightlab {
 HWY_EXPORT(ShadeBatchKernel);
 HWY_EXPORT(ExplainKernel);
+HWY_EXPORT(SharesKernel);
 
 namespace {
 // One vertex as a batch of one.
@@ -602,6 +683,26 @@ struct OneVertex {
     return {1, &p[0], &p[1], &p[2], &n[0], &n[1], &n[2], &c[0], &c[1], &c[2], &c[3]};
   }
 };
+
+// A LightVisibility as VertexBatch planes of one vertex: a pointer per light of the state.
+class OneVisibility {
+ public:
+  OneVisibility(const LightingState& state, const LightVisibility& v) {
+    if (v.perLight.empty()) return;
+    planes_.assign(state.lights.size(), nullptr);
+    for (std::size_t i = 0; i < planes_.size() && i < v.perLight.size(); ++i) {
+      planes_[i] = &v.perLight[i];
+    }
+  }
+  void into(VertexBatch& batch, const LightVisibility& v) const {
+    if (planes_.empty()) return;
+    batch.visibility = planes_.data();
+    batch.visibilityScalesAmbient = v.scalesAmbient;
+  }
+
+ private:
+  std::vector<const float*> planes_;
+};
 }  // namespace
 
 MaterialColors effectiveMaterial(const LightingState& state, Face side, const glm::vec4& color) {
@@ -612,22 +713,29 @@ MaterialColors effectiveMaterial(const LightingState& state, Face side, const gl
 }
 
 ShadeResult shade(const LightingState& state, const glm::vec3& pEye, const glm::vec3& nEye,
-                  const glm::vec4& color, LightingVariant variant) {
+                  const glm::vec4& color, LightingVariant variant,
+                  const LightVisibility& visibility) {
   const OneVertex v(pEye, nEye, color);
+  VertexBatch batch = v.batch();
+  const OneVisibility visibilityPlanes(state, visibility);
+  visibilityPlanes.into(batch, visibility);
   float out[16];
   auto planes = [&](int k) { return ColorPlanes{&out[k], &out[k + 1], &out[k + 2], &out[k + 3]}; };
   HWY_DYNAMIC_DISPATCH(ShadeBatchKernel)
-  (state, v.batch(), {planes(0), planes(4), planes(8), planes(12)}, variant);
+  (state, batch, {planes(0), planes(4), planes(8), planes(12)}, variant);
   auto color4 = [&](int k) { return glm::vec4(out[k], out[k + 1], out[k + 2], out[k + 3]); };
   return {{color4(0), color4(8)}, {color4(4), color4(12)}};
 }
 
 ShadeBreakdown explainShade(const LightingState& state, const glm::vec3& pEye,
-                            const glm::vec3& nEye, const glm::vec4& color,
-                            LightingVariant variant) {
+                            const glm::vec3& nEye, const glm::vec4& color, LightingVariant variant,
+                            const LightVisibility& visibility) {
   const OneVertex v(pEye, nEye, color);
+  VertexBatch batch = v.batch();
+  const OneVisibility visibilityPlanes(state, visibility);
+  visibilityPlanes.into(batch, visibility);
   ShadeBreakdown out;
-  HWY_DYNAMIC_DISPATCH(ExplainKernel)(state, v.batch(), variant, out);
+  HWY_DYNAMIC_DISPATCH(ExplainKernel)(state, batch, variant, out);
   return out;
 }
 
@@ -635,6 +743,58 @@ void shadeBatch(const LightingState& state, const VertexBatch& in, const ShadedB
                 LightingVariant variant) {
   if (in.count == 0) return;
   HWY_DYNAMIC_DISPATCH(ShadeBatchKernel)(state, in, out, variant);
+}
+
+void shadeShares(const LightingState& state, const VertexBatch& in, Face side, bool scalesAmbient,
+                 const ShareOutput& out, LightingVariant variant) {
+  const std::size_t planes = 3 * state.lights.size();
+  const bool separate = state.model.colorControl == ColorControl::SeparateSpecularColor;
+  if (out.light.size() < planes || (separate && out.lightSecondary.size() < planes)) {
+    throw std::invalid_argument("shadeShares: need 3 share planes per light (" +
+                                std::to_string(planes) + ")");
+  }
+  if (in.count == 0) return;
+  HWY_DYNAMIC_DISPATCH(SharesKernel)(state, in, side, scalesAmbient, out, variant);
+}
+
+PointShares shadeShares(const LightingState& state, const glm::vec3& pEye, const glm::vec3& nEye,
+                        const glm::vec4& color, Face side, bool scalesAmbient,
+                        LightingVariant variant) {
+  const OneVertex v(pEye, nEye, color);
+  const std::size_t n = state.lights.size();
+  PointShares r;
+  r.light.assign(n, glm::vec3(0.0f));
+  r.lightSecondary.assign(n, glm::vec3(0.0f));
+  std::vector<float*> light(3 * n), secondary(3 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int c = 0; c < 3; ++c) {
+      light[3 * i + c] = &r.light[i][c];
+      secondary[3 * i + c] = &r.lightSecondary[i][c];
+    }
+  }
+  const ShareOutput out{{&r.base.r, &r.base.g, &r.base.b, &r.base.a}, light, secondary};
+  HWY_DYNAMIC_DISPATCH(SharesKernel)(state, v.batch(), side, scalesAmbient, out, variant);
+  return r;
+}
+
+SideColors combineShares(const PointShares& shares, std::span<const float> visibility,
+                         bool separateSpecular) {
+  // As the kernel's clamp01: NaN becomes 0.
+  auto clamp01 = [](float x) { return x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f; };
+  glm::vec3 primary(shares.base), secondary(0.0f);
+  for (std::size_t i = 0; i < shares.light.size(); ++i) {
+    const float v = i < visibility.size() ? visibility[i] : 1.0f;
+    primary += v * shares.light[i];
+    if (separateSpecular && i < shares.lightSecondary.size()) {
+      secondary += v * shares.lightSecondary[i];
+    }
+  }
+  SideColors out;
+  out.primary = {clamp01(primary.r), clamp01(primary.g), clamp01(primary.b), shares.base.a};
+  if (separateSpecular) {
+    out.secondary = {clamp01(secondary.r), clamp01(secondary.g), clamp01(secondary.b), 0.0f};
+  }
+  return out;
 }
 
 }  // namespace lightlab

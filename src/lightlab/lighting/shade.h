@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -29,13 +30,25 @@ struct ShadeResult {
 /// The current vertex colour that colour material reads; OpenGL's default is white.
 inline constexpr glm::vec4 kDefaultVertexColor{1.0f, 1.0f, 1.0f, 1.0f};
 
+/// Shadows: one point's visibility of each light, the one factor that the renderers beyond the
+/// local model (shadow maps, shadow rays) add to the equation. perLight[i] in [0, 1] belongs to
+/// LightingState::lights[i]; lights past its end (all of them when it is empty) are fully
+/// visible. It multiplies light i's diffuse and specular terms, and its ambient term too when
+/// scalesAmbient (by default a light's ambient term and the global ambient light the shadow, as
+/// in the classic multi-pass shadowed OpenGL). A visibility of 1 changes no bit.
+struct LightVisibility {
+  std::span<const float> perLight;
+  bool scalesAmbient = false;
+};
+
 /// pEye: vertex position in eye space. nEye: eye-space normal, used as given (its length matters
 /// unless the caller normalized it, as GL_NORMALIZE does). color: the vertex colour, read only
 /// when colour material is enabled. Never throws; non-finite inputs give non-finite-free output
 /// (NaN terms clamp to 0).
 ShadeResult shade(const LightingState& state, const glm::vec3& pEye, const glm::vec3& nEye,
                   const glm::vec4& color = kDefaultVertexColor,
-                  LightingVariant variant = LightingVariant::OpenGL);
+                  LightingVariant variant = LightingVariant::OpenGL,
+                  const LightVisibility& visibility = {});
 
 /// The material after colour material has replaced the tracked parameter(s) on `side`.
 struct MaterialColors {
@@ -54,9 +67,10 @@ struct LightContribution {
   float nDotL = 0.0f;        ///< max(n·L, 0)
   float specularDot = 0.0f;  ///< max(n·ĥ, 0) (OpenGL) or max(R·V, 0) (textbook)
   float specularFactor = 0.0f;  ///< specularDot^shininess if n·L > 0, else 0 (0^0 = 1)
-  glm::vec3 ambient{0.0f};      ///< att·spot·a_cm·a_cl
-  glm::vec3 diffuse{0.0f};      ///< att·spot·nDotL·d_cm·d_cl
-  glm::vec3 specular{0.0f};     ///< att·spot·specularFactor·s_cm·s_cl
+  float visibility = 1.0f;      ///< the light's visibility (LightVisibility), 1 without shadows
+  glm::vec3 ambient{0.0f};      ///< att·spot·a_cm·a_cl (× visibility if it scales ambient)
+  glm::vec3 diffuse{0.0f};      ///< vis·att·spot·nDotL·d_cm·d_cl
+  glm::vec3 specular{0.0f};     ///< vis·att·spot·specularFactor·s_cm·s_cl
 };
 
 struct SideBreakdown {
@@ -78,7 +92,8 @@ struct ShadeBreakdown {
 /// The same evaluation as shade(), term by term (it runs the same code).
 ShadeBreakdown explainShade(const LightingState& state, const glm::vec3& pEye,
                             const glm::vec3& nEye, const glm::vec4& color = kDefaultVertexColor,
-                            LightingVariant variant = LightingVariant::OpenGL);
+                            LightingVariant variant = LightingVariant::OpenGL,
+                            const LightVisibility& visibility = {});
 
 /// Structure-of-arrays input: `count` eye-space vertices. Colour planes may be null (then
 /// kDefaultVertexColor is used).
@@ -94,6 +109,11 @@ struct VertexBatch {
   const float* g = nullptr;
   const float* b = nullptr;
   const float* a = nullptr;
+  /// Shadows (LightVisibility, per vertex): visibility[i] is a plane of `count` values in [0, 1]
+  /// for LightingState::lights[i], or null (1 everywhere). Null: no shadows. When set it has an
+  /// entry for every light of the state.
+  const float* const* visibility = nullptr;
+  bool visibilityScalesAmbient = false;
 };
 
 /// Four output planes; a plane set whose r is null is not written.
@@ -112,5 +132,50 @@ struct ShadedBatch {
 /// vertex i (bit for bit).
 void shadeBatch(const LightingState& state, const VertexBatch& in, const ShadedBatch& out,
                 LightingVariant variant = LightingVariant::OpenGL);
+
+// Shares: shadows with visibility per fragment and colours per vertex (Gouraud, flat and
+// interpolated shading). A shadow's edge inside a triangle cannot be lit at the triangle's
+// vertices, so, as the classic multi-pass shadowed OpenGL does (one pass per light, added), each
+// vertex's colour is kept split by light, unclamped; the renderer interpolates the parts and
+// combines them where it knows the visibility:
+//   primary   = clamp01(base + Σ_i v_i · share_i),  alpha = base.a
+//   secondary = clamp01(Σ_i v_i · secondaryShare_i)
+// base = e_cm + a_cm·a_cs + Σ_i (light i's ambient term, unless the visibility scales it);
+// share_i = light i's diffuse term (+ its specular under a single colour, + its ambient when the
+// visibility scales it); secondaryShare_i = its specular under separate specular. With every
+// v_i = 1 the result equals shade()'s up to float rounding (the sum runs in another order).
+
+/// The planes of shadeShares: base (r, g, b unclamped; a the clamped diffuse alpha), and three
+/// planes (r, g, b) per light: light[3·i + c] for LightingState::lights[i] (size 3·lights.size();
+/// a disabled light's entries are not written and may be null). lightSecondary has the same
+/// layout and is written only under separate specular (it may be empty otherwise).
+struct ShareOutput {
+  ColorPlanes base;
+  std::span<float* const> light;
+  std::span<float* const> lightSecondary;
+};
+
+/// The shares of every vertex of `in` (its visibility is ignored) for one side: Face::Back is
+/// lit with −n and the back material under two-sided lighting, and with the front otherwise (as
+/// shadeBatch's back planes). Throws std::invalid_argument if `out` has too few planes.
+void shadeShares(const LightingState& state, const VertexBatch& in, Face side, bool scalesAmbient,
+                 const ShareOutput& out, LightingVariant variant = LightingVariant::OpenGL);
+
+/// One point's shares (the same values as shadeShares), for the ray tracer and the tests:
+/// light[i] and lightSecondary[i] for every light (zero for a disabled light, and lightSecondary
+/// zero unless separate specular).
+struct PointShares {
+  glm::vec4 base{0.0f};
+  std::vector<glm::vec3> light;
+  std::vector<glm::vec3> lightSecondary;
+};
+PointShares shadeShares(const LightingState& state, const glm::vec3& pEye, const glm::vec3& nEye,
+                        const glm::vec4& color, Face side, bool scalesAmbient,
+                        LightingVariant variant = LightingVariant::OpenGL);
+
+/// The colour of shares (interpolated or not) under visibility (LightVisibility's convention:
+/// missing entries are 1), as in the formula above.
+SideColors combineShares(const PointShares& shares, std::span<const float> visibility,
+                         bool separateSpecular);
 
 }  // namespace lightlab

@@ -20,6 +20,7 @@
 
 #include "lightlab/fixed/raster_state.h"
 #include "lightlab/fixed/shading.h"
+#include "lightlab/fixed/shadow.h"
 #include "lightlab/fixed/texture.h"
 #include "lightlab/geometry/mesh.h"
 #include "lightlab/geometry/shapes.h"
@@ -51,6 +52,26 @@ struct Camera {
   glm::mat4 clipFromView(float aspect) const;
 };
 
+/// What the ray tracer adds to an OpenGL material (scene files: the object's "optics"): mirror
+/// reflection and refraction, beyond the local model. The rasterizers ignore it.
+struct Optics {
+  glm::vec3 reflectance{0.0f};    ///< RGB in [0, 1]: the share of the mirror-reflected colour
+  glm::vec3 transmittance{0.0f};  ///< RGB in [0, 1]: the share of the refracted colour
+  float ior = 1.5f;               ///< [1, 10]: index of refraction of the inside (outside: 1)
+  bool fresnel = false;           ///< Schlick's Fresnel term scales reflection and refraction
+  bool operator==(const Optics&) const = default;
+};
+
+/// The ray tracer's settings (scene files: "trace").
+struct TraceSettings {
+  int maxDepth = 5;         ///< [0, 64] reflection and refraction bounces
+  int samples = 1;          ///< [1, 16]: n×n stratified samples per pixel
+  bool adaptive = false;    ///< Whitted's adaptive subdivision instead of the n×n grid
+  float threshold = 0.05f;  ///< [0, 1] colour difference (per channel) that subdivides
+  int adaptiveDepth = 3;    ///< [1, 8] subdivision levels
+  bool operator==(const TraceSettings&) const = default;
+};
+
 struct Object {
   std::shared_ptr<const Mesh> mesh;
   glm::mat4 worldFromObject{1.0f};
@@ -65,6 +86,8 @@ struct Object {
   /// space of the lights that ride on the model (LightPlacement). Unset for other objects, whose
   /// object space is worldFromObject.
   std::optional<glm::mat4> modelFrame;
+  Optics optics;             ///< the ray tracer's reflection and refraction
+  bool castsShadows = true;  ///< false: invisible to shadow maps and shadow rays
 };
 
 /// Where light i's glLightfv(GL_POSITION / GL_SPOT_DIRECTION) calls stand — the lecture's
@@ -98,6 +121,11 @@ struct Scene {
   /// spot direction are given in. Lights past the end are in eye space. Renderers draw
   /// eyeLighting(scene), never lighting's positions directly.
   std::vector<LightPlacement> lightPlacements;
+  /// Shadows (off by default: OpenGL's local model). lightShadows[i] is lighting.lights[i]'s
+  /// (lights past the end take the defaults: lightShadow(), fixed/shadow.h).
+  ShadowSettings shadows;
+  std::vector<LightShadow> lightShadows;
+  TraceSettings trace;
 };
 
 /// Checks what every renderer relies on: width and height in [1, Image::kMaxSize]; each object

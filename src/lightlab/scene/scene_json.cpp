@@ -42,7 +42,7 @@ constexpr int kMaxSize = 16384;
 
 constexpr auto kSceneKeys = std::to_array<std::string_view>(
     {"width", "height", "clear_color", "camera", "variant", "shading", "light_model", "raster",
-     "lights", "materials", "objects"});
+     "lights", "materials", "objects", "shadows", "trace"});
 constexpr auto kCameraKeys =
     std::to_array<std::string_view>({"projection", "eye", "center", "up", "view_matrix",
                                      "fovy_degrees", "ortho_half_height", "near", "far"});
@@ -52,10 +52,18 @@ constexpr auto kRasterKeys =
 constexpr auto kSceneLightKeys = std::to_array<std::string_view>(
     {"enabled", "position", "space", "object", "ambient", "diffuse", "specular", "spot_direction",
      "spot_exponent", "spot_cutoff", "constant_attenuation", "linear_attenuation",
-     "quadratic_attenuation"});
+     "quadratic_attenuation", "shadow"});
 constexpr auto kObjectKeys = std::to_array<std::string_view>(
     {"name", "shape", "params", "model", "transform", "material", "front_material", "back_material",
-     "color_material", "color", "texture"});
+     "color_material", "color", "texture", "optics", "casts_shadows"});
+constexpr auto kShadowKeys = std::to_array<std::string_view>(
+    {"mode", "map_size", "bias", "slope_bias", "filter", "pcf_size", "cascades", "scales_ambient"});
+constexpr auto kLightShadowKeys =
+    std::to_array<std::string_view>({"mode", "map_size", "bias", "radius", "samples"});
+constexpr auto kOpticsKeys =
+    std::to_array<std::string_view>({"reflectance", "transmittance", "ior", "fresnel"});
+constexpr auto kTraceKeys = std::to_array<std::string_view>(
+    {"max_depth", "samples", "adaptive", "threshold", "adaptive_depth"});
 constexpr auto kParamKeys = std::to_array<std::string_view>(
     {"radius", "size", "height", "inner_radius", "outer_radius", "width", "depth", "slices",
      "stacks", "subdivisions", "sides", "rings", "grid", "divisions_x", "divisions_z", "caps"});
@@ -77,6 +85,10 @@ const SceneKeyList kKeyLists[] = {
     {"/$defs/rotate", kRotateKeys},
     {"/$defs/texture", kTextureKeys},
     {"/$defs/checker", kCheckerKeys},
+    {"/$defs/shadows", kShadowKeys},
+    {"/$defs/light_shadow", kLightShadowKeys},
+    {"/$defs/optics", kOpticsKeys},
+    {"/$defs/trace", kTraceKeys},
 };
 
 // JsonReader::expectObject, first suggesting a key that a given one abbreviates or extends
@@ -220,6 +232,61 @@ void readRaster(const JsonReader& r, const Pointer& p, RasterState& rs) {
   r.member(p, "rescale_normal", [&](const Pointer& v) { rs.rescaleNormal = r.boolean(v); });
 }
 
+// "shadows": how every light's visibility is found, and the shadow maps' settings.
+void readShadows(const JsonReader& r, const Pointer& p, ShadowSettings& s) {
+  expectKeys(r, p, kShadowKeys);
+  r.member(p, "mode", [&](const Pointer& v) { s.mode = r.oneOf(v, kShadowModeNames); });
+  r.member(p, "map_size", [&](const Pointer& v) { s.mapSize = integer(r, v, 16, 8192); });
+  r.member(p, "bias", [&](const Pointer& v) { s.bias = numberIn(r, v, 0.0f, 10.0f); });
+  r.member(p, "slope_bias", [&](const Pointer& v) { s.slopeBias = numberIn(r, v, 0.0f, 100.0f); });
+  r.member(p, "filter", [&](const Pointer& v) { s.filter = r.oneOf(v, kShadowFilterNames); });
+  r.member(p, "pcf_size", [&](const Pointer& v) { s.pcfSize = integer(r, v, 1, 15); });
+  r.member(p, "cascades", [&](const Pointer& v) { s.cascades = integer(r, v, 0, 4); });
+  r.member(p, "scales_ambient", [&](const Pointer& v) { s.scalesAmbient = r.boolean(v); });
+}
+
+// A light's "shadow": what it changes of the scene's "shadows", and its radius.
+void readLightShadow(const JsonReader& r, const Pointer& p, LightShadow& s) {
+  expectKeys(r, p, kLightShadowKeys);
+  r.member(p, "mode", [&](const Pointer& v) { s.mode = r.oneOf(v, kShadowModeNames); });
+  r.member(p, "map_size", [&](const Pointer& v) { s.mapSize = integer(r, v, 16, 8192); });
+  r.member(p, "bias", [&](const Pointer& v) { s.bias = numberIn(r, v, 0.0f, 10.0f); });
+  r.member(p, "radius", [&](const Pointer& v) { s.radius = numberIn(r, v, 0.0f, 1e6f); });
+  r.member(p, "samples", [&](const Pointer& v) { s.samples = integer(r, v, 1, 1024); });
+}
+
+// An RGB factor, each channel in [0, 1].
+glm::vec3 readFactor(const JsonReader& r, const Pointer& p) {
+  const glm::vec3 c = r.vec3(p, "an array of 3 numbers [r, g, b], each in [0, 1]");
+  for (int k = 0; k < 3; ++k) {
+    if (!(c[k] >= 0.0f && c[k] <= 1.0f)) {
+      const Pointer channel = p / static_cast<std::size_t>(k);
+      r.failValue(channel,
+                  fmt::format("expected a number in [0, 1], got {}", r.at(channel).dump()));
+    }
+  }
+  return c;
+}
+
+// An object's "optics": reflection and refraction, for the ray tracer.
+void readOptics(const JsonReader& r, const Pointer& p, Optics& o) {
+  expectKeys(r, p, kOpticsKeys);
+  r.member(p, "reflectance", [&](const Pointer& v) { o.reflectance = readFactor(r, v); });
+  r.member(p, "transmittance", [&](const Pointer& v) { o.transmittance = readFactor(r, v); });
+  r.member(p, "ior", [&](const Pointer& v) { o.ior = numberIn(r, v, 1.0f, 10.0f); });
+  r.member(p, "fresnel", [&](const Pointer& v) { o.fresnel = r.boolean(v); });
+}
+
+// "trace": the ray tracer's depth and antialiasing.
+void readTrace(const JsonReader& r, const Pointer& p, TraceSettings& t) {
+  expectKeys(r, p, kTraceKeys);
+  r.member(p, "max_depth", [&](const Pointer& v) { t.maxDepth = integer(r, v, 0, 64); });
+  r.member(p, "samples", [&](const Pointer& v) { t.samples = integer(r, v, 1, 16); });
+  r.member(p, "adaptive", [&](const Pointer& v) { t.adaptive = r.boolean(v); });
+  r.member(p, "threshold", [&](const Pointer& v) { t.threshold = numberIn(r, v, 0.0f, 1.0f); });
+  r.member(p, "adaptive_depth", [&](const Pointer& v) { t.adaptiveDepth = integer(r, v, 1, 8); });
+}
+
 // "material", "front_material", "back_material": a name (a material of "materials", else a
 // preset), which replaces m, or an object, whose keys change m.
 void readMaterialRef(Context& ctx, const Pointer& p, Material& m) {
@@ -352,6 +419,8 @@ void readObject(Context& ctx, const Pointer& p, Scene& scene) {
            [&](const Pointer& v) { readColorMaterial(r, v, o.colorMaterial); });
   r.member(p, "color", [&](const Pointer& v) { o.color = r.color(v); });
   r.member(p, "texture", [&](const Pointer& v) { readTexture(ctx, v, o, src.texture); });
+  r.member(p, "optics", [&](const Pointer& v) { readOptics(r, v, o.optics); });
+  r.member(p, "casts_shadows", [&](const Pointer& v) { o.castsShadows = r.boolean(v); });
   ctx.fileObjects.push_back({o.name, transform, scene.objects.size()});
 
   if (isShape) {
@@ -425,9 +494,11 @@ const Context::FileObject& fileObject(const Context& ctx, const Pointer& p) {
 // A scene light: world space unless "space" says otherwise; an object-space light rides on the
 // object its "object" names (an index into "objects" or a "name").
 Light readSceneLight(Context& ctx, const Pointer& p, std::size_t index,
-                     const glm::mat4& viewFromWorld, LightPlacement& placement) {
+                     const glm::mat4& viewFromWorld, LightPlacement& placement,
+                     LightShadow& shadow) {
   const JsonReader& r = ctx.r;
   expectKeys(r, p, kSceneLightKeys);
+  r.member(p, "shadow", [&](const Pointer& v) { readLightShadow(r, v, shadow); });
   return readLight(
       r, p, index, LightSpace::World, viewFromWorld,
       [&](const Pointer& light, LightSpace space) {
@@ -470,6 +541,8 @@ SceneFile detail::readScene(const JsonReader& r, const std::filesystem::path& ba
            [&](const Pointer& v) { readLightModel(r, v, scene.lighting.model); });
   r.member(root, "camera", [&](const Pointer& v) { readCamera(r, v, scene.camera); });
   r.member(root, "raster", [&](const Pointer& v) { readRaster(r, v, scene.raster); });
+  r.member(root, "shadows", [&](const Pointer& v) { readShadows(r, v, scene.shadows); });
+  r.member(root, "trace", [&](const Pointer& v) { readTrace(r, v, scene.trace); });
   r.member(root, "materials", [&](const Pointer& v) {
     if (!r.at(v).is_object()) r.failValue(v, "expected an object {name: material}");
     for (const auto& [name, value] : r.at(v).items()) {
@@ -489,9 +562,10 @@ SceneFile detail::readScene(const JsonReader& r, const std::filesystem::path& ba
     listed = r.arraySize(v);
     lights = LightingState(std::max(kMinLights, listed)).lights;
     scene.lightPlacements.assign(listed, LightPlacement{});
+    scene.lightShadows.assign(listed, LightShadow{});
     for (std::size_t i = 0; i < listed; ++i) {
-      lights[i] =
-          readSceneLight(ctx, v / i, i, scene.camera.viewFromWorld, scene.lightPlacements[i]);
+      lights[i] = readSceneLight(ctx, v / i, i, scene.camera.viewFromWorld,
+                                 scene.lightPlacements[i], scene.lightShadows[i]);
     }
   });
   // A model's lights follow the listed ones, placed as lights in the model's space would be.

@@ -37,6 +37,34 @@ json saveParams(const ShapeParams& params) {
   return out;
 }
 
+json saveShadows(const ShadowSettings& s) {
+  return {{"mode", str(nameOf(kShadowModeNames, s.mode))},
+          {"map_size", s.mapSize},
+          {"bias", lightlab::toJson(s.bias)},
+          {"slope_bias", lightlab::toJson(s.slopeBias)},
+          {"filter", str(nameOf(kShadowFilterNames, s.filter))},
+          {"pcf_size", s.pcfSize},
+          {"cascades", s.cascades},
+          {"scales_ambient", s.scalesAmbient}};
+}
+
+// A light's shadow: its radius and samples, and what it changes of the scene's settings.
+json saveLightShadow(const LightShadow& s) {
+  json out{{"radius", lightlab::toJson(s.radius)}, {"samples", s.samples}};
+  if (s.mode) out["mode"] = str(nameOf(kShadowModeNames, *s.mode));
+  if (s.mapSize) out["map_size"] = *s.mapSize;
+  if (s.bias) out["bias"] = lightlab::toJson(*s.bias);
+  return out;
+}
+
+json saveTrace(const TraceSettings& t) {
+  return {{"max_depth", t.maxDepth},
+          {"samples", t.samples},
+          {"adaptive", t.adaptive},
+          {"threshold", lightlab::toJson(t.threshold)},
+          {"adaptive_depth", t.adaptiveDepth}};
+}
+
 json saveObject(const Object& o, const ObjectSource& source, std::size_t index) {
   json out;
   out["name"] = o.name;
@@ -55,6 +83,11 @@ json saveObject(const Object& o, const ObjectSource& source, std::size_t index) 
   if (!isModel || source.materialGiven) saveMaterials(out, o.front, o.back);
   out["color_material"] = saveColorMaterial(o.colorMaterial);
   out["color"] = lightlab::toJson(o.color);
+  out["optics"] = {{"reflectance", lightlab::toJson(o.optics.reflectance)},
+                   {"transmittance", lightlab::toJson(o.optics.transmittance)},
+                   {"ior", lightlab::toJson(o.optics.ior)},
+                   {"fresnel", o.optics.fresnel}};
+  out["casts_shadows"] = o.castsShadows;
   if (o.texture) {
     json t;
     const TextureSource& src = source.texture;
@@ -116,6 +149,8 @@ json saveScene(const Scene& scene, const SceneSources& sources) {
                    {"depth_range", {toJson(rs.depthNear), toJson(rs.depthFar)}},
                    {"normalize", rs.normalize},
                    {"rescale_normal", rs.rescaleNormal}};
+  out["shadows"] = saveShadows(scene.shadows);
+  out["trace"] = saveTrace(scene.trace);
 
   // Lights a model brought come back with the model; the rest are written in eye space, up to
   // the last one that differs from its GL_LIGHTi default.
@@ -148,6 +183,7 @@ json saveScene(const Scene& scene, const SceneSources& sources) {
     const std::size_t i = own[k];
     const Light& light = scene.lighting.lights[i];
     json l = saveLight(light);  // position and spot direction in the placement's space
+    l["shadow"] = saveLightShadow(lightShadow(scene.lightShadows, i));
     l["space"] = "eye";
     if (i < scene.lightPlacements.size()) {
       const LightPlacement& p = scene.lightPlacements[i];

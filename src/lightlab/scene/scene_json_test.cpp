@@ -61,6 +61,11 @@ void expectSameScene(const SceneFile& fa, const SceneFile& fb) {
   EXPECT_EQ(a.camera.viewFromWorld, b.camera.viewFromWorld);
   EXPECT_EQ(a.lighting, b.lighting);
   EXPECT_EQ(a.shading, b.shading);
+  EXPECT_EQ(a.shadows, b.shadows);
+  EXPECT_EQ(a.trace, b.trace);
+  for (std::size_t i = 0; i < a.lighting.lights.size(); ++i) {
+    EXPECT_EQ(lightShadow(a.lightShadows, i), lightShadow(b.lightShadows, i)) << "light " << i;
+  }
   ASSERT_EQ(a.objects.size(), b.objects.size());
   for (std::size_t i = 0; i < a.objects.size(); ++i) {
     const Object& x = a.objects[i];
@@ -71,6 +76,8 @@ void expectSameScene(const SceneFile& fa, const SceneFile& fb) {
     EXPECT_EQ(x.colorMaterial, y.colorMaterial);
     EXPECT_EQ(x.color, y.color);
     EXPECT_EQ(x.name, y.name);
+    EXPECT_EQ(x.optics, y.optics);
+    EXPECT_EQ(x.castsShadows, y.castsShadows);
     ASSERT_TRUE(x.mesh && y.mesh);
     EXPECT_EQ(x.mesh->positions, y.mesh->positions);
     EXPECT_EQ(x.mesh->indices, y.mesh->indices);
@@ -526,6 +533,83 @@ TEST(SceneJson, OverrideErrors) {
   EXPECT_EQ(errorOf("{\"objects\": [{\"shape\": \"cube\",\n \"color\": [1]}]}", {"width=5"}),
             "scene.json:2:11: objects[0].color: expected an array of 4 numbers [r, g, b, a] (or "
             "3: alpha = 1), got an array of 1 value");
+}
+
+// Beyond the local model (issue 26): shadows, the ray tracer's settings and optics.
+TEST(SceneJson, ShadowsTraceAndOptics) {
+  const Scene d = load(kSphere);
+  EXPECT_EQ(d.shadows, ShadowSettings{});
+  EXPECT_EQ(d.shadows.mode, ShadowMode::Off);
+  EXPECT_EQ(d.trace, TraceSettings{});
+  EXPECT_EQ(d.objects[0].optics, Optics{});
+  EXPECT_TRUE(d.objects[0].castsShadows);
+  const Scene s = load(R"({"shadows": {"mode": "map", "map_size": 1024, "bias": 0.01,
+      "slope_bias": 2, "filter": "pcss", "pcf_size": 5, "cascades": 3, "scales_ambient": true},
+    "trace": {"max_depth": 2, "samples": 3, "adaptive": true, "threshold": 0.1,
+      "adaptive_depth": 4},
+    "objects": [{"shape": "uvSphere", "casts_shadows": false,
+      "optics": {"reflectance": [0.5, 0.6, 0.7], "transmittance": [0.1, 0.2, 0.3], "ior": 1.33,
+        "fresnel": true}}],
+    "lights": [{"shadow": {"mode": "ray", "radius": 0.25, "samples": 64}}, {}]})");
+  EXPECT_EQ(s.shadows.mode, ShadowMode::Map);
+  EXPECT_EQ(s.shadows.mapSize, 1024);
+  EXPECT_FLOAT_EQ(s.shadows.bias, 0.01f);
+  EXPECT_FLOAT_EQ(s.shadows.slopeBias, 2.0f);
+  EXPECT_EQ(s.shadows.filter, ShadowFilter::Pcss);
+  EXPECT_EQ(s.shadows.pcfSize, 5);
+  EXPECT_EQ(s.shadows.cascades, 3);
+  EXPECT_TRUE(s.shadows.scalesAmbient);
+  EXPECT_EQ(s.trace.maxDepth, 2);
+  EXPECT_EQ(s.trace.samples, 3);
+  EXPECT_TRUE(s.trace.adaptive);
+  EXPECT_FLOAT_EQ(s.trace.threshold, 0.1f);
+  EXPECT_EQ(s.trace.adaptiveDepth, 4);
+  EXPECT_FALSE(s.objects[0].castsShadows);
+  EXPECT_EQ(s.objects[0].optics.reflectance, glm::vec3(0.5f, 0.6f, 0.7f));
+  EXPECT_EQ(s.objects[0].optics.transmittance, glm::vec3(0.1f, 0.2f, 0.3f));
+  EXPECT_FLOAT_EQ(s.objects[0].optics.ior, 1.33f);
+  EXPECT_TRUE(s.objects[0].optics.fresnel);
+  ASSERT_EQ(s.lightShadows.size(), 2u);
+  const LightShadow l0 = lightShadow(s.lightShadows, 0);
+  EXPECT_EQ(shadowMode(s.shadows, l0), ShadowMode::Ray);
+  EXPECT_EQ(shadowMapSize(s.shadows, l0), 1024);  // the scene's
+  EXPECT_FLOAT_EQ(l0.radius, 0.25f);
+  EXPECT_EQ(l0.samples, 64);
+  EXPECT_EQ(shadowMode(s.shadows, lightShadow(s.lightShadows, 1)), ShadowMode::Map);
+  EXPECT_EQ(lightShadow(s.lightShadows, 5), LightShadow{});  // past the listed lights
+
+  // --set reaches every field.
+  const Scene o = load(kSphere, {"shadows.mode=ray", "lights[0]={\"shadow\": {\"radius\": 2}}",
+                                 "objects[0].optics.ior=2", "trace.samples=4"});
+  EXPECT_EQ(o.shadows.mode, ShadowMode::Ray);
+  EXPECT_FLOAT_EQ(lightShadow(o.lightShadows, 0).radius, 2.0f);
+  EXPECT_FLOAT_EQ(o.objects[0].optics.ior, 2.0f);
+  EXPECT_EQ(o.trace.samples, 4);
+
+  // Ranges, named where they were broken.
+  EXPECT_EQ(errorOf(R"({"shadows": {"map_size": 8}})"),
+            "scene.json:1:26: shadows.map_size: expected an integer in [16, 8192], got 8");
+  EXPECT_EQ(errorOf(R"({"shadows": {"mode": "maps"}})"),
+            "scene.json:1:22: shadows.mode: \"maps\" is not one of \"off\", \"map\", \"ray\" (did "
+            "you mean \"map\"?)");
+  EXPECT_EQ(
+      errorOf(R"({"objects": [{"shape": "cube", "optics": {"reflectance": [0, 2, 0]}}]})"),
+      "scene.json:1:62: objects[0].optics.reflectance[1]: expected a number in [0, 1], got 2");
+  EXPECT_EQ(errorOf(R"({"objects": [{"shape": "cube", "optics": {"ior": 0.5}}]})"),
+            "scene.json:1:50: objects[0].optics.ior: expected a number in [1, 10], got 0.5");
+  EXPECT_EQ(errorOf(R"({"lights": [{"shadow": {"radius": -1}}]})"),
+            "scene.json:1:35: lights[0].shadow.radius: expected a number in [0, 1000000], got -1");
+  EXPECT_EQ(errorOf(R"({"trace": {"depth": 3}})"),
+            "scene.json:1:12: unknown key \"depth\" in trace (expected one of \"max_depth\", "
+            "\"samples\", \"adaptive\", \"threshold\", \"adaptive_depth\")");
+
+  // Saved and read back, every field.
+  const std::string text = R"({"shadows": {"mode": "map", "filter": "none"},
+    "trace": {"adaptive": true},
+    "objects": [{"shape": "cube", "optics": {"transmittance": [1, 1, 1]}, "casts_shadows": false}],
+    "lights": [{"shadow": {"bias": 0.5, "map_size": 64}}]})";
+  const SceneFile f = loadFile(text);
+  expectSameScene(f, loadFile(save(f).dump()));
 }
 
 TEST(SceneJson, RoundTrip) {
