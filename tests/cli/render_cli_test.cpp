@@ -238,4 +238,35 @@ TEST_F(Drawing, UnknownRendererIsABadUsage) {
   EXPECT_FALSE(fs::exists(out("x.png")));
 }
 
+TEST_F(Drawing, ShadowMapsFromTheSceneFileAndSet) {
+  // shadow.json: a ball at (0, 1, 0) over a floor, seen from straight above, a directional light
+  // from (1, 1, 0): the ball's shadow is centred on (−1, 0, 0), pixel (21, 32); pixel (48, 48),
+  // the floor at (1.5, 0, 1.5), is lit.
+  for (const char* shading : {"gouraud", "phong", "flat"}) {
+    const Outcome off =
+        lightlab({"render", "shadow.json", "--shading", shading, "-o", out("off.png")});
+    ASSERT_EQ(off.status, 0) << off.err;
+    const Outcome on = lightlab({"render", "shadow.json", "--shading", shading, "--set",
+                                 "shadows.mode=map", "-o", out("on.png"), "--json"});
+    ASSERT_EQ(on.status, 0) << on.err;
+    const lightlab::Image a = lightlab::readPng(out("off.png")),
+                          b = lightlab::readPng(out("on.png"));
+    // In the shadow the light's diffuse term is gone: 0.2·0.2 + 0.2·0.7·0 (ambient only) against
+    // 0.04 + 0.8·0.7·cos 45°.
+    EXPECT_EQ(b.at(21, 32), glm::u8vec4(10, 10, 10, 255)) << shading;
+    EXPECT_GT(a.at(21, 32).r, 100) << shading;
+    EXPECT_EQ(b.at(48, 48), a.at(48, 48)) << shading;
+  }
+  // Per light: the light's own mode, and a map size out of range is refused with its place.
+  const Outcome perLight = lightlab(
+      {"render", "shadow.json", "--set", "lights[0].shadow.mode=map", "-o", out("light.png")});
+  ASSERT_EQ(perLight.status, 0) << perLight.err;
+  EXPECT_EQ(lightlab::readPng(out("light.png")).at(21, 32), glm::u8vec4(10, 10, 10, 255));
+  const Outcome bad =
+      lightlab({"render", "shadow.json", "--set", "shadows.map_size=4", "-o", out("bad.png")});
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("map_size"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(out("bad.png")));
+}
+
 }  // namespace

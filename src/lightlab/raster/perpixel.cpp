@@ -1,22 +1,155 @@
 // Per-pixel (Phong) lighting of a triangle's fragments: see TriangleRasterizer (triangles.h).
+// With shadow maps (PipelineState::shadows) each light's visibility from each fragment is looked
+// up and multiplies its terms; under `shares` (Gouraud, flat and interpolated shading with
+// shadows) the fragments take their colours from the triangle's vertices lit per light instead.
 #include <algorithm>
+#include <vector>
+
+#include <glm/geometric.hpp>
 
 #include "lightlab/lighting/shade.h"
+#include "lightlab/raster/shadow_map.h"
 #include "lightlab/raster/triangles.h"
 
 namespace lightlab::raster {
+namespace {
+
+constexpr std::size_t kCapacity = detail::FragmentSink::kCapacity;
+
+// Scratch of one thread's shadowed fragments: per light a visibility plane, and a triangle's
+// shares.
+struct ShadowScratch {
+  std::vector<float> visibility;     // lights × kCapacity
+  std::vector<const float*> planes;  // per light (null: no map)
+  std::vector<float> shares;         // 3 vertices × planes
+  std::vector<float*> lightPlanes;   // 3 per light
+  std::vector<float*> secondaryPlanes;
+  std::vector<std::size_t> lit;  // the enabled lights
+};
+
+ShadowScratch& scratch() {
+  thread_local ShadowScratch s;
+  return s;
+}
+
+// The unit normal of the triangle's plane in eye space (zero when degenerate).
+glm::vec3 planeNormal(const Vertex* const* v) {
+  const glm::vec3 n = glm::cross(v[1]->pEye - v[0]->pEye, v[2]->pEye - v[0]->pEye);
+  const float len = glm::length(n);
+  return len > 0.0f ? n / len : glm::vec3(0.0f);
+}
+
+}  // namespace
 
 std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const PipelineState& s, int x0,
                                                   int y0, int x1, int y1) {
   static const LightingState kDefaultLighting;
   const LightingState& lighting = s.lighting ? *s.lighting : kDefaultLighting;
-  constexpr std::size_t kCapacity = detail::FragmentSink::kCapacity;
   detail::FragmentSink sink;
   float out[8][kCapacity];  // primary RGBA, secondary RGBA
+  const Vertex* v[3] = {&vertexPool[t.v[0]], &vertexPool[t.v[1]], &vertexPool[t.v[2]]};
+  // Shadows: each light's visibility plane over the sink's fragments.
+  const ShadowFrame* shadows = s.shadows.get();
+  const std::size_t lightCount = lighting.lights.size();
+  ShadowScratch* sc = nullptr;
+  glm::vec3 nPlane(0.0f);
+  const bool shares = shadows != nullptr && s.shares != PipelineState::Shares::Off;
+  const bool separate = lighting.model.colorControl == ColorControl::SeparateSpecularColor;
+  std::size_t sharePlanes = 0;  // per vertex: base RGBA, then RGB per light (and secondary)
+  if (shadows != nullptr) {
+    sc = &scratch();
+    sc->visibility.resize(lightCount * kCapacity);
+    sc->planes.assign(lightCount, nullptr);
+    for (std::size_t i = 0; i < lightCount && i < shadows->lights.size(); ++i) {
+      if (shadows->lights[i].map != nullptr) sc->planes[i] = &sc->visibility[i * kCapacity];
+    }
+    nPlane = planeNormal(v);
+    if (shares) {
+      // The shares of the vertices whose colours the fragments take (shadeShares, unclamped):
+      // plane q of vertex k at shares[q·3 + k].
+      sharePlanes = 4 + 3 * lightCount * (separate ? 2 : 1);
+      sc->shares.assign(sharePlanes * 3, 0.0f);
+      sc->lightPlanes.resize(3 * lightCount);
+      sc->secondaryPlanes.resize(separate ? 3 * lightCount : 0);
+      float* base = sc->shares.data();
+      for (std::size_t q = 0; q < 3 * lightCount; ++q) {
+        sc->lightPlanes[q] = base + (4 + q) * 3;
+        if (separate) sc->secondaryPlanes[q] = base + (4 + 3 * lightCount + q) * 3;
+      }
+      const bool flat = s.shares == PipelineState::Shares::Flat;
+      const Vertex* from[3] = {v[0], v[1], v[2]};
+      if (flat) from[0] = &vertexPool[t.provoking()];
+      const std::size_t n = flat ? 1 : 3;
+      float in[10][3];
+      for (std::size_t k = 0; k < n; ++k) {
+        const Vertex& u = *from[k];
+        const float a[10] = {u.pEye.x, u.pEye.y,  u.pEye.z,  u.nEye.x,  u.nEye.y,
+                             u.nEye.z, u.color.r, u.color.g, u.color.b, u.color.a};
+        for (int c = 0; c < 10; ++c) in[c][k] = a[c];
+      }
+      // Normals as the vertex stage gives them (the per-vertex models light the vertex's normal
+      // as given).
+      const VertexBatch vb{n, in[0], in[1], in[2], in[3], in[4], in[5], in[6], in[7], in[8], in[9]};
+      const ShareOutput so{
+          {base, base + 3, base + 6, base + 9}, sc->lightPlanes, sc->secondaryPlanes};
+      shadeShares(lighting, vb, t.backFacing() ? Face::Back : Face::Front, shadows->scalesAmbient,
+                  so, s.variant);
+      if (flat) {  // the provoking vertex's shares at all three corners
+        for (std::size_t q = 0; q < sharePlanes; ++q)
+          base[q * 3 + 1] = base[q * 3 + 2] = base[q * 3];
+      }
+      sc->lit.clear();
+      for (std::size_t i = 0; i < lightCount; ++i) {
+        if (lighting.lights[i].enabled()) sc->lit.push_back(i);
+      }
+    }
+  }
   auto shadeSink = [&] {
     const std::size_t n = sink.count;
-    const VertexBatch vb{n,          sink.in[0], sink.in[1], sink.in[2], sink.in[3], sink.in[4],
-                         sink.in[5], sink.in[6], sink.in[7], sink.in[8], sink.in[9]};
+    if (shadows != nullptr) {
+      for (std::size_t i = 0; i < lightCount; ++i) {
+        if (sc->planes[i] == nullptr) continue;
+        shadowVisibilities(shadows->lights[i], n, sink.in[0], sink.in[1], sink.in[2], nPlane,
+                           &sc->visibility[i * kCapacity]);
+      }
+    }
+    if (shares) {
+      // The fragment's weights came through as its "colour" (vertex k's: the k-th unit vector):
+      // g = b1, b = b2. Each share interpolates as Fragments::interp does.
+      const float* b1 = sink.in[7];
+      const float* b2 = sink.in[8];
+      const float* sh = sc->shares.data();
+      auto at = [&](std::size_t q, std::size_t i) {
+        const float a0 = sh[q * 3];
+        return a0 + (sh[q * 3 + 1] - a0) * b1[i] + (sh[q * 3 + 2] - a0) * b2[i];
+      };
+      for (std::size_t i = 0; i < n; ++i) {
+        glm::vec4 primary(at(0, i), at(1, i), at(2, i), at(3, i));
+        glm::vec3 secondary(0.0f);
+        for (std::size_t l : sc->lit) {
+          const float vis = sc->planes[l] != nullptr ? sc->planes[l][i] : 1.0f;
+          const std::size_t q = 4 + 3 * l;
+          primary.r += vis * at(q, i);
+          primary.g += vis * at(q + 1, i);
+          primary.b += vis * at(q + 2, i);
+          if (separate) {
+            const std::size_t r = 4 + 3 * lightCount + 3 * l;
+            secondary += vis * glm::vec3(at(r, i), at(r + 1, i), at(r + 2, i));
+          }
+        }
+        primary = glm::clamp(primary, 0.0f, 1.0f);
+        secondary = glm::clamp(secondary, 0.0f, 1.0f);
+        writeColor(s, sink.pixel[i], primary, secondary, {sink.st[0][i], sink.st[1][i]});
+      }
+      sink.count = 0;
+      return;
+    }
+    VertexBatch vb{n,          sink.in[0], sink.in[1], sink.in[2], sink.in[3], sink.in[4],
+                   sink.in[5], sink.in[6], sink.in[7], sink.in[8], sink.in[9]};
+    if (shadows != nullptr) {
+      vb.visibility = sc->planes.data();
+      vb.visibilityScalesAmbient = shadows->scalesAmbient;
+    }
     ShadedBatch shaded;
     (t.backFacing() ? shaded.back : shaded.front) = {out[0], out[1], out[2], out[3]};
     (t.backFacing() ? shaded.backSecondary : shaded.frontSecondary) = {out[4], out[5], out[6],
@@ -30,15 +163,19 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
   };
   sink.full = [](void* context) { (*static_cast<decltype(shadeSink)*>(context))(); };
   sink.context = &shadeSink;
-  const Vertex* v[3] = {&vertexPool[t.v[0]], &vertexPool[t.v[1]], &vertexPool[t.v[2]]};
+  // Under shares the colour attribute carries the perspective-correct weights instead.
+  auto colorOf = [&](int k) {
+    return shares ? glm::vec4(k == 0, k == 1, k == 2, 1.0f) : v[k]->color;
+  };
   std::size_t count = 0;
   if (simd && std::min(x1, t.fixed.maxX) - std::max(x0, t.fixed.minX) >= kSpanMinWidth) {
     detail::PerPixelJob j;
     spanCoverage(t, s, x0, y0, x1, y1, true, j.span);
     for (int k = 0; k < 3; ++k) {
       const Vertex& u = *v[k];
-      const float a[12] = {u.pEye.x,  u.pEye.y,  u.pEye.z,  u.nEye.x,  u.nEye.y, u.nEye.z,
-                           u.color.r, u.color.g, u.color.b, u.color.a, u.st.x,   u.st.y};
+      const glm::vec4 c = colorOf(k);
+      const float a[12] = {u.pEye.x, u.pEye.y, u.pEye.z, u.nEye.x, u.nEye.y, u.nEye.z,
+                           c.r,      c.g,      c.b,      c.a,      u.st.x,   u.st.y};
       std::copy(a, a + 12, j.attributes[k]);
     }
     j.textured = s.texture != nullptr;
@@ -49,6 +186,7 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
                            rasterVertices[t.v[2]].invW};
     glm::vec3 plane[3];
     planesOf(t, plane);
+    const glm::vec4 colors[3] = {colorOf(0), colorOf(1), colorOf(2)};
     forEachCoveredRow(t.fixed, x0, y0, x1, y1, [&](int y, int first, int last) {
       count += std::size_t(last - first + 1);
       for (int x = first; x <= last; ++x) {
@@ -59,7 +197,8 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
         glm::vec3 n = interp<3>(v, w.b, &Vertex::nEye);
         const float len = glm::length(n);
         if (len > 0.0f) n /= len;
-        const glm::vec4 color = interp<3>(v, w.b, &Vertex::color);
+        const glm::vec4 color =
+            colors[0] + (colors[1] - colors[0]) * w.b[1] + (colors[2] - colors[0]) * w.b[2];
         const std::size_t i = sink.count++;
         sink.pixel[i] = std::uint32_t(p);
         const float values[10] = {pEye.x, pEye.y,  pEye.z,  n.x,     n.y,

@@ -284,8 +284,8 @@ struct Slope {
   bool known = false;  // computed
   bool edgeOn = true;
 };
-Slope planeSlope(const glm::mat4& m, const ShadowView& v, const glm::vec3& pEye,
-                 const MapPoint& p, const glm::vec3& nEye) {
+Slope planeSlope(const glm::mat4& m, const ShadowView& v, const glm::vec3& pEye, const MapPoint& p,
+                 const glm::vec3& nEye) {
   Slope s;
   s.known = true;
   if (!(glm::length(nEye) > 0.0f)) return s;
@@ -330,8 +330,8 @@ float lookup(const LightShadowLookup& light, const ShadowView& v, const glm::vec
   const float texelWorld = perspective ? v.texel * a : v.texel;
   // One texel's depth along the light's axis, and the steepest slope kept: 10 of it per texel
   // (84°); a plane seen edge on takes that.
-  const float depthPerTexel = perspective ? 0.5f * std::abs(v.zB) * v.texel / a
-                                          : 0.5f * std::abs(v.zB) * v.texel;
+  const float depthPerTexel =
+      perspective ? 0.5f * std::abs(v.zB) * v.texel / a : 0.5f * std::abs(v.zB) * v.texel;
   const float maxSlope = 10.0f * depthPerTexel;
   float gx = maxSlope, gy = maxSlope;
   if (!slope.edgeOn) {

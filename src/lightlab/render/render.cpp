@@ -17,6 +17,7 @@
 #include "lightlab/raster/clusters.h"
 #include "lightlab/raster/transform.h"
 #include "lightlab/raster/x86.h"
+#include "lightlab/render/shadows.h"
 
 namespace lightlab::raster {
 namespace {
@@ -143,6 +144,9 @@ struct Renderer::Impl {
   std::vector<std::shared_ptr<LightingState>> lighting;  // one per object, reused
   std::vector<std::uint32_t> corners;  // interpolated shading: 0, 1, 2, … (one vertex per corner)
   RenderStats frame;
+  // Shadow maps (Scene::shadows): the frame's lookups, null when no light casts shadows.
+  ShadowMaps shadowMaps;
+  std::shared_ptr<const ShadowFrame> shadowFrame;
 
   void prepare(const Scene& scene) {
     if (!framebuffer || framebuffer->width != scene.width || framebuffer->height != scene.height) {
@@ -287,6 +291,18 @@ struct Renderer::Impl {
     if (scene.shading == Shading::Phong) ps.lighting = lighting[objectIndex];
     ps.texture = obj.texture;
     ps.texEnv = obj.texEnv;
+    // Shadows: per-pixel lighting looks each light's visibility up per fragment; the per-vertex
+    // models light their vertices per light in the rasterizer (shares) and combine per fragment.
+    const bool shadowed = shadowFrame != nullptr;
+    if (shadowed) {
+      ps.shadows = shadowFrame;
+      if (scene.shading != Shading::Phong) {
+        ps.shadeMode = ShadeMode::PerPixel;
+        ps.lighting = lighting[objectIndex];
+        ps.shares = scene.shading == Shading::Flat ? PipelineState::Shares::Flat
+                                                   : PipelineState::Shares::Smooth;
+      }
+    }
     // The secondary colour is zero unless the light model separates the specular term: its sum
     // would add exactly zero, so the rasterizer need not read it.
     ps.colorSum = scene.lighting.model.colorControl == ColorControl::SeparateSpecularColor;
@@ -302,7 +318,7 @@ struct Renderer::Impl {
     // Interpolated shading lights each triangle corner with the polygon's own normal (lecture: a
     // continuous surface then still looks faceted); the other models share indexed vertices.
     d.perCorner = scene.shading == Shading::Interpolated;
-    d.perVertexLighting = scene.shading != Shading::Phong;
+    d.perVertexLighting = scene.shading != Shading::Phong && !shadowed;
     // The SIMD transform's inputs (indexed vertices: one per mesh vertex).
     std::copy_n(&d.viewFromObject[0][0], 16, d.transform.modelview);
     std::copy_n(&d.clipFromView[0][0], 16, d.transform.projection);
@@ -419,6 +435,15 @@ struct Renderer::Impl {
       corners.resize(cornerCount);
       for (std::size_t i = had; i < cornerCount; ++i) corners[i] = std::uint32_t(i);
     }
+    // The shadow maps that changed are drawn first (on the same threads, the pipeline idle: the
+    // clears above wait for its flush).
+    const ShadowRequest request = shadowRequestOf(scene);
+    ShadowStats shadowStats;
+    shadowFrame = request.any()
+                      ? shadowMaps.update(scene, eyeLights, request, *pipeline, &shadowStats)
+                      : nullptr;
+    frame.shadowSeconds = shadowStats.seconds;
+    frame.shadowViewsDrawn = shadowStats.viewsDrawn;
     const std::size_t objects = scene.objects.size();
     if (objectDraws.size() < objects) objectDraws.resize(objects);  // only grow
     if (batch.size() < objects) batch.resize(objects);

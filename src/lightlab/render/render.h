@@ -47,6 +47,10 @@ struct RenderStats {
   double vertexSeconds = 0.0;
   double setupSeconds = 0.0;
   double rasterSeconds = 0.0;
+  /// Shadow maps (Scene::shadows in "map" mode): wall-clock seconds fitting and drawing the maps
+  /// that changed (the depth passes), and how many views (cascades, faces) were drawn.
+  double shadowSeconds = 0.0;
+  std::size_t shadowViewsDrawn = 0;
 };
 
 /// Renders `scene` into a scene.width × scene.height image (top row first). Throws

@@ -23,7 +23,7 @@ bool sameFilter(const ShadowFilterParams& a, const ShadowFilterParams& b) {
 
 // Whether an object casts shadows.
 bool castsShadows(const Object& o) {
-  return o.mesh != nullptr && !o.mesh->indices.empty();
+  return o.castsShadows && o.mesh != nullptr && !o.mesh->indices.empty();
 }
 
 // Everything a light's maps depend on besides the casters.
@@ -46,6 +46,32 @@ struct LightKey {
 };
 
 }  // namespace
+
+ShadowRequest shadowRequestOf(const Scene& scene) {
+  ShadowRequest r;
+  const ShadowSettings& g = scene.shadows;
+  r.cascades = g.cascades;
+  r.scalesAmbient = g.scalesAmbient;
+  const std::size_t n = scene.lighting.lights.size();
+  if (g.mode != ShadowMode::Map &&
+      std::none_of(scene.lightShadows.begin(), scene.lightShadows.end(),
+                   [](const LightShadow& l) { return l.mode == ShadowMode::Map; })) {
+    return r;  // (no allocation with shadows off)
+  }
+  r.lights.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const LightShadow l = lightShadow(scene.lightShadows, i);
+    LightShadowRequest& q = r.lights[i];
+    q.on = shadowMode(g, l) == ShadowMode::Map;
+    q.mapSize = shadowMapSize(g, l);
+    q.filter.bias = shadowBias(g, l);
+    q.filter.slopeBias = g.slopeBias;
+    q.filter.pcfSize = g.filter == ShadowFilter::None ? 1 : g.pcfSize;
+    q.filter.pcss = g.filter != ShadowFilter::None && l.radius > 0.0f;
+    q.filter.radius = l.radius;
+  }
+  return r;
+}
 
 bool ShadowRequest::any() const {
   return std::any_of(lights.begin(), lights.end(),

@@ -32,6 +32,10 @@ struct ShadowRequest {
   bool any() const;
 };
 
+/// The request of `scene`: the lights whose shadow mode (theirs, else the scene's) is "map";
+/// PCF unless the filter is "none" (one tap), PCSS for a light with a radius unless "none".
+ShadowRequest shadowRequestOf(const Scene& scene);
+
 struct ShadowStats {
   std::size_t viewsDrawn = 0;  ///< depth passes drawn this frame (kept maps are not counted)
   std::size_t viewsKept = 0;

@@ -3,13 +3,18 @@
 // PCSS, and maps kept between frames.
 #include "lightlab/render/shadows.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <functional>
 
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "lightlab/fixed/names.h"
 #include "lightlab/geometry/shapes.h"
+#include "lightlab/lighting/shade.h"
+#include "lightlab/render/render.h"
 #include "lightlab/render/test_shapes.h"
 
 namespace lightlab::raster {
@@ -365,6 +370,152 @@ TEST(ShadowMaps, DirectionalCascadesForADeepView) {
   }
   EXPECT_EQ(sh.visibility(0, {0, 0, -5}), 0.0f);
   EXPECT_EQ(sh.visibility(0, {1, 0, -5}), 1.0f);
+}
+
+}  // namespace
+}  // namespace lightlab::raster
+
+namespace lightlab::raster {
+namespace {
+
+// The renderer with shadow maps, against geometry: a sphere above a floor seen from straight
+// above (orthographic: each pixel is a floor point), lit by a directional or a spot light. A floor
+// pixel is in shadow when the ray from its point to the light passes through the sphere; there it
+// must show the floor without the light's diffuse and specular terms (a render with them zero),
+// elsewhere the floor as without shadows. Pixels whose point lies within `band` world units of the
+// shadow's edge are counted apart.
+struct ShadowCase {
+  Scene scene;
+  glm::vec3 centre{0.0f};
+  float radius = 0.0f;
+  std::optional<glm::vec3> lightPosition;  // spot; else directional
+  glm::vec3 towardLight{0.0f};
+};
+
+ShadowCase shadowCase(Shading shading, bool spot) {
+  ShadowCase c;
+  Scene& s = c.scene;
+  s.width = s.height = 160;
+  s.shading = shading;
+  s.camera.viewFromWorld = glm::lookAt(glm::vec3(0, 10, 0), glm::vec3(0), glm::vec3(0, 0, -1));
+  s.camera.projection = Projection::Orthographic;
+  s.camera.orthoHalfHeight = 3.0f;
+  s.camera.nearPlane = 1.0f;
+  s.camera.farPlane = 20.0f;
+  s.lighting.model.setAmbient(glm::vec4(0.2f, 0.2f, 0.2f, 1.0f));
+  Object floor;
+  floor.mesh = std::make_shared<const Mesh>(planeGrid(8, 8, 16, 16));
+  // (No colour saturates: where a vertex's would, the shares, interpolated unclamped, differ
+  // from Gouraud's clamped colours.)
+  floor.front.setDiffuse(glm::vec4(0.5f, 0.5f, 0.5f, 1));
+  floor.front.setSpecular(glm::vec4(0.2f, 0.2f, 0.2f, 1));
+  floor.front.setShininess(10.0f);
+  s.objects.push_back(floor);
+  c.centre = {0.3f, 1.2f, 0.2f};
+  c.radius = 0.5f;
+  s.objects.push_back(sphereAt(c.centre, c.radius));
+  if (spot) {
+    c.lightPosition = glm::vec3(1.0f, 3.5f, -0.5f);
+    addLight(s, glm::vec4(*c.lightPosition, 1.0f), glm::vec3(-0.3f, -1.0f, 0.2f), 50.0f);
+  } else {
+    c.towardLight = glm::normalize(glm::vec3(1.0f, 1.2f, 0.3f));
+    addLight(s, glm::vec4(c.towardLight, 0.0f));
+  }
+  s.shadows.mode = ShadowMode::Map;
+  s.shadows.mapSize = 1024;
+  s.shadows.filter = ShadowFilter::None;
+  return c;
+}
+
+struct Tally {
+  int shadowed = 0, lit = 0, wrong = 0, edgeWrong = 0, edge = 0, edgeOtherSide = 0;
+};
+
+Tally check(const ShadowCase& c, float band) {
+  Scene withShadows = c.scene;
+  Scene noShadows = c.scene;
+  noShadows.shadows.mode = ShadowMode::Off;
+  Scene dark = noShadows;  // the light's ambient term alone
+  dark.lighting.lights[0].setDiffuse(glm::vec4(0, 0, 0, 1));
+  dark.lighting.lights[0].setSpecular(glm::vec4(0, 0, 0, 1));
+  const Image on = render(withShadows), off = render(noShadows), none = render(dark);
+  const Scene& s = c.scene;
+  const glm::mat4 clipFromWorld =
+      s.camera.clipFromView(float(s.width) / float(s.height)) * s.camera.viewFromWorld;
+  const glm::mat4 worldFromClip = glm::inverse(clipFromWorld);
+  Tally t;
+  // Gouraud colours and the shares' sum may round to the next 8-bit step.
+  const int tolerance = s.shading == Shading::Phong ? 0 : 1;
+  auto near = [&](glm::u8vec4 a, glm::u8vec4 b) {
+    return std::abs(int(a.r) - int(b.r)) <= tolerance &&
+           std::abs(int(a.g) - int(b.g)) <= tolerance && std::abs(int(a.b) - int(b.b)) <= tolerance;
+  };
+  for (int y = 0; y < s.height; ++y) {
+    for (int x = 0; x < s.width; ++x) {
+      // The floor point under pixel (x, y) (image rows top first).
+      const glm::vec4 ndc(2 * (float(x) + 0.5f) / float(s.width) - 1,
+                          1 - 2 * (float(y) + 0.5f) / float(s.height), 0, 1);
+      const glm::vec4 w = worldFromClip * ndc;
+      const glm::vec3 q(w.x / w.w, 0.0f, w.z / w.w);
+      // Not the sphere itself (seen from above) and not the floor's edge.
+      if (glm::length(glm::vec2(q.x - c.centre.x, q.z - c.centre.z)) < c.radius + 0.05f) continue;
+      if (std::abs(q.x) > 3.9f || std::abs(q.z) > 3.9f) continue;
+      // The ray towards the light and its closest approach to the sphere's centre.
+      const glm::vec3 d = c.lightPosition ? glm::normalize(*c.lightPosition - q) : c.towardLight;
+      const float along = glm::dot(c.centre - q, d);
+      const float miss = along > 0.0f ? glm::length(c.centre - q - along * d) : 1e9f;
+      const glm::u8vec4 got = on.at(x, y);
+      if (std::abs(miss - c.radius) < band) {
+        // Within the band: either colour may be right; counted against the exact side.
+        ++t.edge;
+        if (!near(got, off.at(x, y)) && !near(got, none.at(x, y))) ++t.edgeWrong;
+        if (!near(got, miss < c.radius ? none.at(x, y) : off.at(x, y))) ++t.edgeOtherSide;
+        continue;
+      }
+      const bool inShadow = miss < c.radius;
+      (inShadow ? t.shadowed : t.lit) += 1;
+      if (!near(got, inShadow ? none.at(x, y) : off.at(x, y))) ++t.wrong;
+    }
+  }
+  return t;
+}
+
+TEST(ShadowedRender, SphereShadowOnTheFloorIsWhereGeometryPutsIt) {
+  // A pixel is 6/160 = 0.0375 world units; the map's texel about 0.01 (directional) to 0.015
+  // (spot): pixels within 0.04 of the exact edge (about one pixel) are not judged, the rest must
+  // all be right.
+  for (const bool spot : {false, true}) {
+    for (const Shading shading :
+         {Shading::Phong, Shading::Gouraud, Shading::Interpolated, Shading::Flat}) {
+      const Tally t = check(shadowCase(shading, spot), 0.04f);
+      const char* what = spot ? "spot" : "directional";
+      std::printf(
+          "%s %s: %d shadowed, %d lit right; of %d within 0.04 of the edge, %d on the "
+          "other side\n",
+          what, std::string(nameOf(kShadingNames, shading)).c_str(), t.shadowed, t.lit, t.edge,
+          t.edgeOtherSide);
+      EXPECT_EQ(t.wrong, 0) << what << " shading " << int(shading);
+      EXPECT_EQ(t.edgeWrong, 0) << what << " shading " << int(shading);
+      EXPECT_GT(t.shadowed, 500) << what;
+      EXPECT_GT(t.lit, 10000) << what;
+      EXPECT_LT(t.edge, 600) << what;
+    }
+  }
+}
+
+TEST(ShadowedRender, ShadowsOffDrawsTodaysPicture) {
+  // "off", and "map" with every light's own mode off, draw the local model.
+  ShadowCase c = shadowCase(Shading::Phong, false);
+  Scene off = c.scene;
+  off.shadows.mode = ShadowMode::Off;
+  Scene perLightOff = c.scene;
+  perLightOff.lightShadows.resize(1);
+  perLightOff.lightShadows[0].mode = ShadowMode::Off;
+  const Image a = render(off), b = render(perLightOff);
+  EXPECT_TRUE(std::equal(a.pixels().begin(), a.pixels().end(), b.pixels().begin()));
+  RenderStats stats;
+  render(c.scene, {}, &stats);
+  EXPECT_EQ(stats.shadowViewsDrawn, 1u);
 }
 
 }  // namespace
