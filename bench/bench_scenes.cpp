@@ -196,6 +196,14 @@ Scene defaultBenchScene(const SceneOptions& o) {
   return s;
 }
 
+Scene shadowsBenchScene(const SceneOptions& o) {
+  Scene s = defaultScene();
+  s.width = o.width > 0 ? o.width : o.quick ? 480 : 1920;
+  s.height = o.height > 0 ? o.height : o.quick ? 270 : 1080;
+  s.shadows.mode = ShadowMode::Map;  // every light: a directional, a point (cube) and a spot
+  return s;
+}
+
 const std::vector<BenchScene>& benchScenes() {
   static const std::vector<BenchScene> scenes = {
       {"vertex", "10x10 grid of 128x64 UV spheres, 8 lights, Gouraud", vertexScene},
@@ -204,6 +212,9 @@ const std::vector<BenchScene>& benchScenes() {
       {"lights32", "the perpixel scene with 32 lights, Phong", lights32Scene},
       {"overdraw", "8 full-screen quads back to front, 8 lights, Gouraud", overdrawScene},
       {"default", "the built-in default scene", defaultBenchScene},
+      {"shadows",
+       "the default scene at 1920x1080 with shadow maps for its 3 lights (llvmpipe: without)",
+       shadowsBenchScene},
   };
   return scenes;
 }

@@ -37,6 +37,9 @@ Scene overdrawScene(const SceneOptions& o);
 /// `default`: lightlab::defaultScene() (scene_json.h) at its own size unless one is given
 /// (quick: its own size halved).
 Scene defaultBenchScene(const SceneOptions& o);
+/// `shadows`: the default scene at 1920×1080 (quick: 480×270; or the size given) with shadow maps
+/// (2048² per map, 3×3 PCF) for its three lights — a still view: the maps are drawn once and kept.
+Scene shadowsBenchScene(const SceneOptions& o);
 
 /// `count` lights in eye space for a scene whose content lies around z = centreZ: cycling
 /// directional, point (attenuated) and spot, each coloured, intensities scaled by 8/count.
@@ -48,7 +51,7 @@ struct BenchScene {
   std::function<Scene(const SceneOptions&)> make;
 };
 
-/// The six scenes above, in the order the bench prints them.
+/// The seven scenes above, in the order the bench prints them.
 const std::vector<BenchScene>& benchScenes();
 
 /// Triangles submitted by a scene (index count / 3 over its objects).

@@ -511,6 +511,20 @@ int run(const Options& o) {
                 "llvmpipe ms " + tn, "best", "llvmpipe/lightlab", "Mtri/s", "Mpix/s", "PSNR dB",
                 "% >2/255", "RSS MiB ll/mesa", "allocs/frame"},
                rows);
+    // Shadow maps' cost: `shadows` against `default` at the same size (--width/--height).
+    const auto find = [&](const char* name) {
+      const auto it = std::find_if(results.begin(), results.end(),
+                                   [&](const SceneResult& r) { return r.name == name; });
+      return it == results.end() ? nullptr : &*it;
+    };
+    const SceneResult* shadowed = find("shadows");
+    const SceneResult* plain = find("default");
+    if (shadowed != nullptr && plain != nullptr && shadowed->width == plain->width &&
+        shadowed->height == plain->height) {
+      std::printf("shadows / default (shadow maps' cost, %dx%d, %s): %s\n", plain->width,
+                  plain->height, tn.c_str(),
+                  fmtSpread(ratios(shadowed->lightlab.at(n), plain->lightlab.at(n))).c_str());
+    }
   }
   if (threadCounts.size() > 1) {
     std::vector<std::vector<std::string>> rows;

@@ -109,8 +109,18 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
     if (shadows != nullptr) {
       for (std::size_t i = 0; i < lightCount; ++i) {
         if (sc->planes[i] == nullptr) continue;
-        shadowVisibilities(shadows->lights[i], n, sink.in[0], sink.in[1], sink.in[2], nPlane,
-                           &sc->visibility[i * kCapacity]);
+        ShadowFragments f;
+        f.count = n;
+        f.x = sink.in[0], f.y = sink.in[1], f.z = sink.in[2];
+        // Which fragments the light reaches (under shares their colours are the vertices': every
+        // fragment's visibility counts).
+        if (!shares) {
+          f.nx = sink.in[3], f.ny = sink.in[4], f.nz = sink.in[5];
+          f.light = &lighting.lights[i];
+        }
+        f.back = t.backFacing();
+        f.ambientScales = shadows->scalesAmbient;
+        shadowVisibilities(shadows->lights[i], f, nPlane, &sc->visibility[i * kCapacity]);
       }
     }
     if (shares) {

@@ -1,5 +1,7 @@
 #include "lightlab/raster/shadow_map.h"
 
+#include "lightlab/raster/shadow_lookup.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -352,6 +354,18 @@ float lookup(const LightShadowLookup& light, const ShadowView& v, const glm::vec
   };
   // Taps per side `n` spread over ±radius texels (radius 0: one texel apart).
   auto pcf = [&](int n, float radius) {
+    if (radius == 0.0f) {
+      // Taps one texel apart from the first's texel (shadow_lookup.cpp's order of operations).
+      const float start = 0.5f * float(n - 1);
+      const int i0 = int(std::floor(p.x - start)), j0 = int(std::floor(p.y - start));
+      int lit = 0;
+      for (int b = 0; b < n; ++b) {
+        for (int c = 0; c < n; ++c) {
+          lit += receiverAt(i0 + c, j0 + b) <= texelDepth(i0 + c, j0 + b) ? 1 : 0;
+        }
+      }
+      return float(lit) / float(n * n);
+    }
     const float step = n > 1 ? (radius > 0.0f ? 2.0f * radius / float(n - 1) : 1.0f) : 0.0f;
     const float start = -0.5f * step * float(n - 1);
     int lit = 0;
@@ -405,25 +419,98 @@ float shadowVisibility(const LightShadowLookup& light, const glm::vec3& pEye,
   return lookup(light, v, pEye, p, planeSlope(light.clipFromEye[k], v, pEye, p, nEye));
 }
 
-void shadowVisibilities(const LightShadowLookup& light, std::size_t count, const float* x,
-                        const float* y, const float* z, const glm::vec3& nEye, float* out) {
+namespace {
+
+// ShadowLightParams::slope: the plane's slope in one view.
+void viewSlope(detail::ShadowViewParams& q, const float* point, const float* normal) {
+  glm::mat4 m;
+  std::copy_n(q.m, 16, &m[0][0]);
+  ShadowView v;
+  v.projection = q.perspective ? ShadowProjection::Perspective : ShadowProjection::Orthographic;
+  v.size = q.size;
+  v.texel = q.texel;
+  const glm::vec3 p(point[0], point[1], point[2]);
+  const Slope slope = planeSlope(m, v, p, toMap(m, p, q.size), {normal[0], normal[1], normal[2]});
+  q.gx = slope.gx, q.gy = slope.gy, q.edgeOn = slope.edgeOn;
+}
+
+}  // namespace
+
+void shadowVisibilities(const LightShadowLookup& light, const ShadowFragments& f,
+                        const glm::vec3& nPlane, float* out) {
   if (light.map == nullptr || light.map->views.empty()) {
-    std::fill_n(out, count, 1.0f);
+    std::fill_n(out, f.count, 1.0f);
     return;
   }
-  Slope slopes[6];
-  for (std::size_t i = 0; i < count; ++i) {
-    const glm::vec3 pEye(x[i], y[i], z[i]);
-    const std::size_t k = viewOf(light, pEye);
-    const ShadowView& v = light.map->views[k];
-    const MapPoint p = toMap(light.clipFromEye[k], pEye, v.size);
-    if (!onMap(p, v.size)) {
-      out[i] = 1.0f;
-      continue;
+  const LightShadowMap& map = *light.map;
+  const bool drawn = std::all_of(map.views.begin(), map.views.end(), [](const ShadowView& v) {
+    return v.depth.size() == std::size_t(v.size) * std::size_t(v.size);
+  });
+  if ((map.filter.pcss && map.filter.radius > 0.0f) || !drawn || map.views.size() > 6) {
+    // PCSS (or a map not drawn): one point at a time.
+    Slope slopes[6];
+    for (std::size_t i = 0; i < f.count; ++i) {
+      const glm::vec3 p(f.x[i], f.y[i], f.z[i]);
+      const std::size_t k = viewOf(light, p);
+      const ShadowView& v = map.views[k];
+      const MapPoint q = toMap(light.clipFromEye[k], p, v.size);
+      if (!onMap(q, v.size)) {
+        out[i] = 1.0f;
+        continue;
+      }
+      if (!slopes[k].known) slopes[k] = planeSlope(light.clipFromEye[k], v, p, q, nPlane);
+      out[i] = lookup(light, v, p, q, slopes[k]);
     }
-    if (!slopes[k].known) slopes[k] = planeSlope(light.clipFromEye[k], v, pEye, p, nEye);
-    out[i] = lookup(light, v, pEye, p, slopes[k]);
+    return;
   }
+  detail::ShadowLightParams q;
+  q.viewCount = int(map.views.size());
+  for (int k = 0; k < q.viewCount; ++k) {
+    const ShadowView& v = map.views[std::size_t(k)];
+    detail::ShadowViewParams& d = q.view[k];
+    std::copy_n(&light.clipFromEye[std::size_t(k)][0][0], 16, d.m);
+    d.size = v.size;
+    d.zA = v.zA, d.zB = v.zB, d.near = v.near, d.texel = v.texel;
+    d.perspective = v.projection == ShadowProjection::Perspective;
+    d.light[0] = light.eye.x, d.light[1] = light.eye.y, d.light[2] = light.eye.z;
+    d.bias = map.filter.bias;
+    d.slopeBias = map.filter.slopeBias;
+    d.gx = d.gy = 0.0f;
+    d.edgeOn = true;
+    d.taps = std::max(map.filter.pcfSize, 1);
+    d.depth = v.depth.data();
+  }
+  q.select = map.type == ShadowLightType::Point ? detail::ShadowLightParams::Select::Cube
+             : q.viewCount > 1                  ? detail::ShadowLightParams::Select::Cascades
+                                                : detail::ShadowLightParams::Select::Single;
+  for (std::size_t c = 0; c < 4; ++c) {
+    q.cascadeEnd[c] = c < map.cascadeEnd.size() ? map.cascadeEnd[c] : 0.0f;
+  }
+  std::copy_n(&light.worldFromEye[0][0], 9, q.worldFromEye);
+  q.light[0] = light.eye.x, q.light[1] = light.eye.y, q.light[2] = light.eye.z;
+  q.plane[0] = nPlane.x, q.plane[1] = nPlane.y, q.plane[2] = nPlane.z;
+  q.slope = &viewSlope;
+  // Which fragments the light reaches: outside a spot's cone, and (unless the visibility scales
+  // its ambient term) facing away from it, its terms are zero whatever its visibility.
+  if (const Light* l = f.light) {
+    q.directional = l->isDirectional();
+    const glm::vec4 p = l->position();
+    const glm::vec3 towards = q.directional ? glm::normalize(glm::vec3(p)) : glm::vec3(0.0f);
+    q.towards[0] = towards.x, q.towards[1] = towards.y, q.towards[2] = towards.z;
+    if (!q.directional) {
+      const glm::vec3 at = glm::vec3(p) / p.w;
+      q.light[0] = at.x, q.light[1] = at.y, q.light[2] = at.z;
+    }
+    q.reachSpot = l->isSpot() && !q.directional;
+    if (q.reachSpot) {
+      const glm::vec3 d = glm::normalize(l->spotDirection());
+      q.spotDir[0] = d.x, q.spotDir[1] = d.y, q.spotDir[2] = d.z;
+      q.cos2 = l->cosSpotCutoff() * l->cosSpotCutoff();
+    }
+    q.reachFacing = !f.ambientScales && f.nx != nullptr;
+    q.sign = f.back ? -1.0f : 1.0f;
+  }
+  detail::shadowLookup(q, f.count, f.x, f.y, f.z, f.nx, f.ny, f.nz, out);
 }
 
 }  // namespace lightlab::raster

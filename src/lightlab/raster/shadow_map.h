@@ -16,6 +16,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "lightlab/lighting/light.h"
 #include "lightlab/raster/pipeline.h"
 
 namespace lightlab::raster {
@@ -124,9 +125,22 @@ struct ShadowFrame {
 /// map.
 float shadowVisibility(const LightShadowLookup& light, const glm::vec3& pEye,
                        const glm::vec3& nEye);
-/// The same for `count` points (x, y, z planes, eye space) of one planar receiver (a triangle) of
-/// unit normal nEye, into out[count]: the plane's slope is found once per view.
-void shadowVisibilities(const LightShadowLookup& light, std::size_t count, const float* x,
-                        const float* y, const float* z, const glm::vec3& nEye, float* out);
+/// Many fragments of one planar receiver (a triangle) of unit normal nPlane (eye space): their
+/// eye-space positions, and optionally their shading normals and the light (eye space), which
+/// spare the lookup of fragments whose light terms are zero anyway — outside a spot light's cone
+/// and, unless the visibility scales the ambient term, facing away (n·L ≤ 0; with `back`, the
+/// back side's −n). Those get 1.
+struct ShadowFragments {
+  std::size_t count = 0;
+  const float *x = nullptr, *y = nullptr, *z = nullptr;
+  const float *nx = nullptr, *ny = nullptr, *nz = nullptr;
+  bool back = false;
+  const Light* light = nullptr;
+  bool ambientScales = false;
+};
+/// out[i]: fragment i's visibility, as shadowVisibility gives it (to float rounding, and a tap
+/// that ties), computed in SIMD lanes for PCF, the receiver plane's slope once per view.
+void shadowVisibilities(const LightShadowLookup& light, const ShadowFragments& fragments,
+                        const glm::vec3& nPlane, float* out);
 
 }  // namespace lightlab::raster

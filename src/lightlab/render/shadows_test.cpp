@@ -316,6 +316,54 @@ TEST(ShadowMaps, PcssPenumbraHasTheWidthOfSimilarTriangles) {
   }
 }
 
+TEST(ShadowMaps, BatchLookupInSimdLanesEqualsTheOnePointLookup) {
+  // The floor's points under a sphere, lit by a directional, a spot and a point light, with 1, 3
+  // and 4 taps: the SIMD lookup gives the one-point lookup's visibility, but where a tap's
+  // comparison ties (another rounding, and the plane's slope found at another of its points): at
+  // most two taps, at few points.
+  for (int taps : {1, 3, 4}) {
+    Scene s = topScene();
+    s.objects.push_back(floorPlane());
+    s.objects.push_back(sphereAt({0, 1.5f, 0}, 0.5f));
+    addLight(s, {0.3f, 1, 0.2f, 0});
+    addLight(s, {0.5f, 4, 0, 1}, glm::vec3(-0.1f, -1, 0), 45.0f);
+    addLight(s, {-1, 3, 0.5f, 1});
+    Shadows sh;
+    ShadowFilterParams f;
+    f.pcfSize = taps;
+    sh.update(s, requestFor(s, 256, f));
+    const glm::mat4& view = s.camera.viewFromWorld;
+    std::vector<float> x, y, z;
+    for (int j = 0; j < 60; ++j) {
+      for (int i = 0; i < 61; ++i) {
+        const glm::vec3 e(view * glm::vec4(-3 + 6 * float(i) / 60, 0, -3 + 6 * float(j) / 59, 1));
+        x.push_back(e.x), y.push_back(e.y), z.push_back(e.z);
+      }
+    }
+    const glm::vec3 n = glm::mat3(view) * glm::vec3(0, 1, 0);
+    for (std::size_t light = 0; light < 3; ++light) {
+      ShadowFragments fr;
+      fr.count = x.size();
+      fr.x = x.data(), fr.y = y.data(), fr.z = z.data();
+      std::vector<float> batch(x.size());
+      shadowVisibilities(sh.frame->lights[light], fr, n, batch.data());
+      int differ = 0, partial = 0;
+      for (std::size_t k = 0; k < x.size(); ++k) {
+        const float one = shadowVisibility(sh.frame->lights[light], {x[k], y[k], z[k]}, n);
+        partial += one > 0.0f && one < 1.0f;
+        if (batch[k] != one) {
+          ++differ;
+          EXPECT_NEAR(batch[k], one, 2.001f / float(taps * taps)) << light << " " << k;
+        }
+      }
+      EXPECT_LE(differ, int(x.size()) / 200) << "light " << light << ", " << taps << " taps";
+      if (taps > 1) {
+        EXPECT_GT(partial, 10) << light;
+      }
+    }
+  }
+}
+
 TEST(ShadowMaps, KeptBetweenFramesUnlessTheirLightOrCastersChange) {
   Scene s = topScene();
   s.objects.push_back(floorPlane());

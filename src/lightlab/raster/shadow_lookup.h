@@ -1,0 +1,47 @@
+// The SIMD kernel of the shadow-map lookup (shadow_lookup.cpp): many points of one receiver
+// plane in one view of a light's map, PCF with taps one texel apart. In: the view's constants and
+// the points (eye space, x, y, z planes); out: each point's visibility (1 off the map).
+#pragma once
+
+#include <cstddef>
+
+namespace lightlab::raster::detail {
+
+struct ShadowViewParams {
+  float m[16];                ///< the view's clip space from eye space, column-major
+  int size;                   ///< texels per side
+  float zA, zB, near, texel;  ///< ShadowView's
+  bool perspective;
+  float light[3];  ///< the light's eye-space position (perspective: the bias along the ray)
+  float bias, slopeBias;
+  float gx, gy;  ///< the receiver plane's window depth per texel (unclamped) …
+  bool edgeOn;   ///< … unless it is seen edge on
+  int taps;      ///< per side
+  const float* depth;
+};
+
+/// A light's views and how a point picks one, and which points the light reaches (the others get
+/// 1 without a lookup: their light terms are zero whatever the visibility).
+struct ShadowLightParams {
+  int viewCount = 0;
+  ShadowViewParams view[6];
+  enum class Select { Single, Cascades, Cube } select = Select::Single;
+  float cascadeEnd[4];       ///< Cascades: view k holds eye depths (−z) up to cascadeEnd[k]
+  float worldFromEye[9];     ///< Cube: the rotation (column-major) the faces are chosen in
+  float light[3];            ///< the light's eye-space position (Cube and the reach tests)
+  bool reachSpot = false;    ///< outside the cone (dot(−L̂, spotDir)² < cos² …): not reached
+  bool reachFacing = false;  ///< sign·n·L ≤ 0: not reached (the normals' planes are given)
+  bool directional = false;  ///< L = towards, else light − p
+  float towards[3], spotDir[3], cos2 = 0.0f, sign = 1.0f;
+  float plane[3];  ///< the receiver plane's unit normal (eye space)
+  /// Sets a view's gx, gy and edgeOn from a point of the plane (slopeKnown[k] once set).
+  void (*slope)(ShadowViewParams& view, const float* point, const float* normal) = nullptr;
+  bool slopeKnown[6] = {};
+};
+
+/// out[i]: the visibility of point i (x[i], y[i], z[i]) for i < count (nx, ny, nz: the shading
+/// normals, read under reachFacing).
+void shadowLookup(ShadowLightParams& params, std::size_t count, const float* x, const float* y,
+                  const float* z, const float* nx, const float* ny, const float* nz, float* out);
+
+}  // namespace lightlab::raster::detail
