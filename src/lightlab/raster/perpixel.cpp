@@ -119,6 +119,7 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
           f.light = &lighting.lights[i];
         }
         f.back = t.backFacing();
+        f.planePoint = &v[0]->pEye;
         f.ambientScales = shadows->scalesAmbient;
         shadowVisibilities(shadows->lights[i], f, nPlane, &sc->visibility[i * kCapacity]);
       }

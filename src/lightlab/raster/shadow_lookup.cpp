@@ -22,23 +22,21 @@ using VF = hn::Vec<DF>;
 using VI = hn::Vec<DI>;
 using MF = hn::Mask<DF>;
 
+// Multiplies and adds apart (no fused multiply-add, and -ffp-contract=off): every target gives the
+// same bits.
 HWY_INLINE VF lookupVector(const ShadowViewParams& q, const VF& x, const VF& y, const VF& z) {
   const DF df;
   const DI di;
   auto s = [&](float v) { return hn::Set(df, v); };
   const VF one = s(1.0f), half = s(0.5f), size = s(float(q.size));
-  const VF qx =
-      hn::MulAdd(s(q.m[0]), x, hn::MulAdd(s(q.m[4]), y, hn::MulAdd(s(q.m[8]), z, s(q.m[12]))));
-  const VF qy =
-      hn::MulAdd(s(q.m[1]), x, hn::MulAdd(s(q.m[5]), y, hn::MulAdd(s(q.m[9]), z, s(q.m[13]))));
-  const VF qz =
-      hn::MulAdd(s(q.m[2]), x, hn::MulAdd(s(q.m[6]), y, hn::MulAdd(s(q.m[10]), z, s(q.m[14]))));
-  const VF qw =
-      hn::MulAdd(s(q.m[3]), x, hn::MulAdd(s(q.m[7]), y, hn::MulAdd(s(q.m[11]), z, s(q.m[15]))));
+  const VF qx = (s(q.m[0]) * x + (s(q.m[4]) * y + (s(q.m[8]) * z + s(q.m[12]))));
+  const VF qy = (s(q.m[1]) * x + (s(q.m[5]) * y + (s(q.m[9]) * z + s(q.m[13]))));
+  const VF qz = (s(q.m[2]) * x + (s(q.m[6]) * y + (s(q.m[10]) * z + s(q.m[14]))));
+  const VF qw = (s(q.m[3]) * x + (s(q.m[7]) * y + (s(q.m[11]) * z + s(q.m[15]))));
   const VF inv = one / qw;
-  const VF px = hn::MulAdd(qx * inv, half, half) * size;
-  const VF py = hn::MulAdd(qy * inv, half, half) * size;
-  const VF pz = hn::MulAdd(qz * inv, half, half);
+  const VF px = (qx * inv * half + half) * size;
+  const VF py = (qy * inv * half + half) * size;
+  const VF pz = (qz * inv * half + half);
   const VF zero = hn::Zero(df);
   const MF onMap = hn::And(hn::And(hn::And(qw > zero, px >= zero), hn::And(px < size, py >= zero)),
                            hn::And(hn::And(py < size, pz >= zero), pz <= one));
@@ -48,17 +46,17 @@ HWY_INLINE VF lookupVector(const ShadowViewParams& q, const VF& x, const VF& y, 
   if (q.perspective) {
     a = qw;
     const VF dx = x - s(q.light[0]), dy = y - s(q.light[1]), dz = z - s(q.light[2]);
-    const VF r = hn::Sqrt(hn::MulAdd(dx, dx, hn::MulAdd(dy, dy, dz * dz)));
+    const VF r = hn::Sqrt((dx * dx + (dy * dy + dz * dz)));
     aBiased = hn::IfThenElse(r > zero, a * (one - s(q.bias) / r), a);
     depthPerTexel = s(0.5f * std::abs(q.zB) * q.texel) * inv;  // (a = w)
   } else {
-    a = (hn::MulAdd(s(2.0f), pz, s(-1.0f)) - zA) / zB;
+    a = ((s(2.0f) * pz + s(-1.0f)) - zA) / zB;
     aBiased = a - s(q.bias);
     depthPerTexel = s(0.5f * std::abs(q.zB) * q.texel);
   }
   aBiased = hn::Max(aBiased, s(q.near));
-  const VF ndc = q.perspective ? zA + zB / aBiased : hn::MulAdd(zB, aBiased, zA);
-  const VF zBiased = hn::MulAdd(ndc, half, half);
+  const VF ndc = q.perspective ? zA + zB / aBiased : (zB * aBiased + zA);
+  const VF zBiased = (ndc * half + half);
   const VF maxSlope = s(10.0f) * depthPerTexel;
   VF gx = maxSlope, gy = maxSlope;
   if (!q.edgeOn) {
@@ -75,16 +73,16 @@ HWY_INLINE VF lookupVector(const ShadowViewParams& q, const VF& x, const VF& y, 
   const VI j0 = hn::ConvertTo(di, hn::IfThenElseZero(onMap, fj0));
   const VI last = hn::Set(di, q.size - 1), izero = hn::Zero(di), stride = hn::Set(di, q.size);
   // The plane at texel (i0, j0)'s centre.
-  const VF base = hn::MulAdd(gx, fi0 + half - px, hn::MulAdd(gy, fj0 + half - py, zRef));
+  const VF base = gx * (fi0 + half - px) + (gy * (fj0 + half - py) + zRef);
   VF lit = zero;
   for (int b = 0; b < n; ++b) {
     const VI j = hn::Clamp(j0 + hn::Set(di, b), izero, last);
     const VI row = j * stride;
-    const VF rowZ = hn::MulAdd(gy, s(float(b)), base);
+    const VF rowZ = (gy * s(float(b)) + base);
     for (int c = 0; c < n; ++c) {
       const VI i = hn::Clamp(i0 + hn::Set(di, c), izero, last);
       const VF d = hn::GatherIndex(df, q.depth, row + i);
-      const VF receiver = hn::MulAdd(gx, s(float(c)), rowZ);
+      const VF receiver = (gx * s(float(c)) + rowZ);
       lit = lit + hn::IfThenElseZero(receiver <= d, one);
     }
   }
@@ -106,14 +104,12 @@ HWY_INLINE VF lookupLight(ShadowLightParams& q, const VF& x, const VF& y, const 
       lx = s(q.light[0]) - x, ly = s(q.light[1]) - y, lz = s(q.light[2]) - z;
     }
     if (q.reachSpot) {
-      const VF d = hn::Neg(
-          hn::MulAdd(lx, s(q.spotDir[0]), hn::MulAdd(ly, s(q.spotDir[1]), lz * s(q.spotDir[2]))));
-      const VF len2 = hn::MulAdd(lx, lx, hn::MulAdd(ly, ly, lz * lz));
+      const VF d = hn::Neg((lx * s(q.spotDir[0]) + (ly * s(q.spotDir[1]) + lz * s(q.spotDir[2]))));
+      const VF len2 = (lx * lx + (ly * ly + lz * lz));
       reached = hn::And(reached, hn::And(d >= zero, d * d >= s(q.cos2) * len2));
     }
     if (q.reachFacing) {
-      const VF n = hn::MulAdd(hn::LoadU(df, nx), lx,
-                              hn::MulAdd(hn::LoadU(df, ny), ly, hn::LoadU(df, nz) * lz));
+      const VF n = (hn::LoadU(df, nx) * lx + (hn::LoadU(df, ny) * ly + hn::LoadU(df, nz) * lz));
       reached = hn::And(reached, s(q.sign) * n > zero);
     }
     if (hn::AllFalse(df, reached)) return one;
@@ -128,9 +124,9 @@ HWY_INLINE VF lookupLight(ShadowLightParams& q, const VF& x, const VF& y, const 
   } else if (q.select == ShadowLightParams::Select::Cube) {
     const VF px = x - s(q.light[0]), py = y - s(q.light[1]), pz = z - s(q.light[2]);
     const float* w = q.worldFromEye;
-    const VF dx = hn::MulAdd(s(w[0]), px, hn::MulAdd(s(w[3]), py, s(w[6]) * pz));
-    const VF dy = hn::MulAdd(s(w[1]), px, hn::MulAdd(s(w[4]), py, s(w[7]) * pz));
-    const VF dz = hn::MulAdd(s(w[2]), px, hn::MulAdd(s(w[5]), py, s(w[8]) * pz));
+    const VF dx = (s(w[0]) * px + (s(w[3]) * py + s(w[6]) * pz));
+    const VF dy = (s(w[1]) * px + (s(w[4]) * py + s(w[7]) * pz));
+    const VF dz = (s(w[2]) * px + (s(w[5]) * py + s(w[8]) * pz));
     const VF ax = hn::Abs(dx), ay = hn::Abs(dy), az = hn::Abs(dz);
     const MF xMajor = hn::And(ax >= ay, ax >= az), yMajor = ay >= az;
     auto pick = [&](const MF& positive, int face) {
@@ -149,7 +145,7 @@ HWY_INLINE VF lookupLight(ShadowLightParams& q, const VF& x, const VF& y, const 
       hn::Store(x, df, lx), hn::Store(y, df, ly), hn::Store(z, df, lz);
       const std::size_t first = std::size_t(hn::FindKnownFirstTrue(df, mine));
       const float point[3] = {lx[first], ly[first], lz[first]};
-      q.slope(q.view[v], point, q.plane);
+      q.slope(q.view[v], point, q.plane, q.planePoint);
       q.slopeKnown[v] = true;
     }
     result = hn::IfThenElse(mine, lookupVector(q.view[v], x, y, z), result);

@@ -33,9 +33,12 @@ struct ShadowLightParams {
   bool reachFacing = false;  ///< sign·n·L ≤ 0: not reached (the normals' planes are given)
   bool directional = false;  ///< L = towards, else light − p
   float towards[3], spotDir[3], cos2 = 0.0f, sign = 1.0f;
-  float plane[3];  ///< the receiver plane's unit normal (eye space)
-  /// Sets a view's gx, gy and edgeOn from a point of the plane (slopeKnown[k] once set).
-  void (*slope)(ShadowViewParams& view, const float* point, const float* normal) = nullptr;
+  float plane[3];                     ///< the receiver plane's unit normal (eye space)
+  const float* planePoint = nullptr;  ///< a point of the plane (eye space), or null
+  /// Sets a view's gx, gy and edgeOn (slopeKnown[k] once set) from planePoint, or where that is
+  /// behind the view, from `point` (a fragment's).
+  void (*slope)(ShadowViewParams& view, const float* point, const float* normal,
+                const float* planePoint) = nullptr;
   bool slopeKnown[6] = {};
 };
 

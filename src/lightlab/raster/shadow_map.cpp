@@ -422,14 +422,21 @@ float shadowVisibility(const LightShadowLookup& light, const glm::vec3& pEye,
 namespace {
 
 // ShadowLightParams::slope: the plane's slope in one view.
-void viewSlope(detail::ShadowViewParams& q, const float* point, const float* normal) {
+void viewSlope(detail::ShadowViewParams& q, const float* point, const float* normal,
+               const float* planePoint) {
   glm::mat4 m;
   std::copy_n(q.m, 16, &m[0][0]);
   ShadowView v;
   v.projection = q.perspective ? ShadowProjection::Perspective : ShadowProjection::Orthographic;
   v.size = q.size;
   v.texel = q.texel;
-  const glm::vec3 p(point[0], point[1], point[2]);
+  glm::vec3 p(point[0], point[1], point[2]);
+  if (planePoint != nullptr) {
+    // The same point whatever fragments come first (the same bits with and without SIMD
+    // rasterization), unless it is behind the view.
+    const glm::vec3 o(planePoint[0], planePoint[1], planePoint[2]);
+    if (toMap(m, o, q.size).w > 0.0f) p = o;
+  }
   const Slope slope = planeSlope(m, v, p, toMap(m, p, q.size), {normal[0], normal[1], normal[2]});
   q.gx = slope.gx, q.gy = slope.gy, q.edgeOn = slope.edgeOn;
 }
@@ -458,7 +465,15 @@ void shadowVisibilities(const LightShadowLookup& light, const ShadowFragments& f
         out[i] = 1.0f;
         continue;
       }
-      if (!slopes[k].known) slopes[k] = planeSlope(light.clipFromEye[k], v, p, q, nPlane);
+      if (!slopes[k].known) {
+        glm::vec3 o = p;
+        if (f.planePoint != nullptr &&
+            toMap(light.clipFromEye[k], *f.planePoint, v.size).w > 0.0f) {
+          o = *f.planePoint;
+        }
+        slopes[k] =
+            planeSlope(light.clipFromEye[k], v, o, toMap(light.clipFromEye[k], o, v.size), nPlane);
+      }
       out[i] = lookup(light, v, p, q, slopes[k]);
     }
     return;
@@ -490,6 +505,7 @@ void shadowVisibilities(const LightShadowLookup& light, const ShadowFragments& f
   q.light[0] = light.eye.x, q.light[1] = light.eye.y, q.light[2] = light.eye.z;
   q.plane[0] = nPlane.x, q.plane[1] = nPlane.y, q.plane[2] = nPlane.z;
   q.slope = &viewSlope;
+  if (f.planePoint != nullptr) q.planePoint = &f.planePoint->x;
   // Which fragments the light reaches: outside a spot's cone, and (unless the visibility scales
   // its ambient term) facing away from it, its terms are zero whatever its visibility.
   if (const Light* l = f.light) {

@@ -137,6 +137,9 @@ struct ShadowFragments {
   bool back = false;
   const Light* light = nullptr;
   bool ambientScales = false;
+  /// A point of the receiver plane (a corner of the triangle): its slope is found there, the same
+  /// whichever fragments come first. Null: at the first fragment in each view.
+  const glm::vec3* planePoint = nullptr;
 };
 /// out[i]: fragment i's visibility, as shadowVisibility gives it (to float rounding, and a tap
 /// that ties), computed in SIMD lanes for PCF, the receiver plane's slope once per view.

@@ -14,8 +14,10 @@
 #include "lightlab/fixed/names.h"
 #include "lightlab/geometry/shapes.h"
 #include "lightlab/lighting/shade.h"
+#include "lightlab/lighting/simd.h"
 #include "lightlab/render/render.h"
 #include "lightlab/render/test_shapes.h"
+#include "lightlab/scene/scene_json.h"
 
 namespace lightlab::raster {
 namespace {
@@ -564,6 +566,33 @@ TEST(ShadowedRender, ShadowsOffDrawsTodaysPicture) {
   RenderStats stats;
   render(c.scene, {}, &stats);
   EXPECT_EQ(stats.shadowViewsDrawn, 1u);
+}
+
+TEST(ShadowedRender, SameBitsOnEverySimdTargetWithoutSimdAndForAnyThreadCount) {
+  // The default scene with shadow maps for its three lights (a directional map, a cube, a spot
+  // map), Phong and Gouraud: one picture on every SIMD target, with the one-pixel path, and for 1
+  // and 3 threads.
+  for (const Shading shading : {Shading::Phong, Shading::Gouraud}) {
+    Scene s = defaultScene();
+    s.width = 160;
+    s.height = 120;
+    s.shading = shading;
+    s.shadows.mode = ShadowMode::Map;
+    s.shadows.mapSize = 256;
+    const Image reference = render(s, {.threads = 2, .progress = {}});
+    for (const std::int64_t target : simd::targets()) {
+      const simd::ForceTarget force(target);
+      for (const int threads : {1, 3}) {
+        for (const bool useSimd : {true, false}) {
+          const Image img = render(s, {.threads = threads, .progress = {}, .simd = useSimd});
+          EXPECT_TRUE(
+              std::equal(img.pixels().begin(), img.pixels().end(), reference.pixels().begin()))
+              << simd::targetName(target) << " " << threads << " threads, simd " << useSimd
+              << ", shading " << int(shading);
+        }
+      }
+    }
+  }
 }
 
 }  // namespace
