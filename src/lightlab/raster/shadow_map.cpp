@@ -45,17 +45,15 @@ float marginTexels(const ShadowFilterParams& f) {
   return float(std::max(f.pcfSize, 1)) * 0.5f + 1.0f;
 }
 
-// The nearest and farthest light depths of `casters` from `position` looking down `forward`
-// (the near plane at least far/1000, and before the box).
-void depthRange(const glm::vec3& position, const glm::vec3& forward, const ShadowBox& casters,
-                float& near, float& far) {
+// The near and far planes of views from `position` that see all of `casters`: far beyond its
+// farthest corner, near before the box (at least far/1000).
+void depthRange(const glm::vec3& position, const ShadowBox& casters, float& near, float& far) {
   far = 0.0f;
   for (const glm::vec3& c : boxCorners(casters)) far = std::max(far, glm::length(c - position));
   far = std::max(far * 1.01f, 1e-3f);
   // The distance to the box: 0 inside.
   const glm::vec3 d = glm::max(glm::max(casters.min - position, position - casters.max), 0.0f);
   near = std::max(far * 1e-3f, glm::length(d) * 0.99f);
-  (void)forward;
 }
 
 ShadowView perspectiveView(const glm::vec3& position, const glm::vec3& forward, const glm::vec3& up,
@@ -183,7 +181,7 @@ LightShadowMap spotShadowMap(const glm::vec3& position, const glm::vec3& directi
   m.filter = filter;
   const glm::vec3 forward = glm::normalize(direction);
   float near, far;
-  depthRange(position, forward, casters, near, far);
+  depthRange(position, casters, near, far);
   // The cone's square, widened by the kernel's margin.
   const float tanHalf = std::tan(glm::radians(std::min(cutoffDegrees, kMaxSpotMapCutoff))) *
                         float(size) / (float(size) - 2.0f * marginTexels(filter));
@@ -198,7 +196,7 @@ LightShadowMap pointShadowMap(const glm::vec3& position, const ShadowBox& caster
   m.world = position;
   m.filter = filter;
   float near, far;
-  depthRange(position, glm::vec3(0, 0, -1), casters, near, far);
+  depthRange(position, casters, near, far);
   // A little more than 90°: a tap near a face's edge stays on the face.
   const float tanHalf = float(size) / (float(size) - 2.0f * marginTexels(filter));
   static const glm::vec3 kForward[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
