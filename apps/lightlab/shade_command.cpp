@@ -25,6 +25,8 @@ struct ShadeOptions {
   bool json = false;
   std::string variant;
   std::string point, normal, color;
+  std::string visibility;  // "v0,v1,...": each light's visibility (shadows)
+  bool visibilityScalesAmbient = false;
 };
 
 // "x,y,z" → {x, y, z}; nullopt unless every comma-separated field is, in full, a finite number.
@@ -80,10 +82,18 @@ int runShade(const ShadeOptions& o) {
     q.label = "--point";
     doc.queries = {q};
   }
+  std::vector<float> visibility;
+  if (!o.visibility.empty()) visibility = parseNumbers(o.visibility).value();
+  if (visibility.size() > doc.state.lights.size()) {
+    fmt::print(stderr, "lightlab shade: --visibility: {} values for {} lights\n", visibility.size(),
+               doc.state.lights.size());
+    return kExitBadInput;
+  }
+  const LightVisibility v{visibility, o.visibilityScalesAmbient};
   if (o.json) {
-    fmt::print("{}\n", shadeReportJson(doc, source).dump(2));
+    fmt::print("{}\n", shadeReportJson(doc, source, v).dump(2));
   } else {
-    fmt::print("{}", shadeReportText(doc, source));
+    fmt::print("{}", shadeReportText(doc, source, v));
   }
   return kExitOk;
 }
@@ -130,6 +140,27 @@ Command addShadeCommand(CLI::App& parent) {
       ->type_name("R,G,B[,A]")
       ->check(numberList(3, 4, "r,g,b or r,g,b,a"))
       ->needs(point);
+  CLI::Option* visibility =
+      cmd->add_option("--visibility", o->visibility,
+                      "Shadows: each light's visibility from the points, in [0, 1] (light 0 "
+                      "first; lights not listed: 1). It scales the light's diffuse and specular "
+                      "terms (docs/lighting-model.md)")
+          ->type_name("V0[,V1...]")
+          ->check(CLI::Validator(
+              [](std::string& s) -> std::string {
+                const auto v = parseNumbers(s);
+                bool ok = v.has_value();
+                for (const float x : v.value_or(std::vector<float>{})) ok &= x >= 0 && x <= 1;
+                return ok ? std::string()
+                          : fmt::format(
+                                "expected comma-separated numbers in [0, 1], "
+                                "got \"{}\"",
+                                s);
+              },
+              ""));
+  cmd->add_flag("--visibility-scales-ambient", o->visibilityScalesAmbient,
+                "With --visibility: the light's ambient term is scaled too")
+      ->needs(visibility);
   point->needs(normal);
   normal->needs(point);
   return {cmd, [o] { return runShade(*o); }};

@@ -4,6 +4,7 @@
 #include <iterator>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "lightlab/lighting/shade.h"
 #include "lightlab/scene/json_writer.h"
@@ -47,7 +48,7 @@ std::string eightBit(const glm::vec4& c) {
 }
 
 void appendSide(std::string& out, const LightingDocument& doc, const SideBreakdown& b,
-                std::string_view side) {
+                std::string_view side, bool showVisibility) {
   const LightingState& s = doc.state;
   auto line = [&](std::string_view label, std::string_view term, const std::string& value) {
     fmt::format_to(std::back_inserter(out), "    {:<16}{:<12}{}\n", label, term, value);
@@ -67,20 +68,22 @@ void appendSide(std::string& out, const LightingDocument& doc, const SideBreakdo
   if (b.lights.empty()) {
     out += "    (no enabled lights)\n";
   } else {
-    fmt::format_to(std::back_inserter(out),
-                   "    {:>5}  {:<11} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}   {:<20}   {:<20}   {}\n",
-                   "light", "type", "distance", "atten", "spot", "N.L",
-                   specularDotName(doc.variant), "spec", "ambient r g b", "diffuse r g b",
-                   "specular r g b");
+    fmt::format_to(
+        std::back_inserter(out),
+        "    {:>5}  {:<11} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}{}   {:<20}   {:<20}   {}\n", "light",
+        "type", "distance", "atten", "spot", "N.L", specularDotName(doc.variant), "spec",
+        showVisibility ? fmt::format(" {:>9}", "vis") : "", "ambient r g b", "diffuse r g b",
+        "specular r g b");
     for (const LightContribution& c : b.lights) {
       const std::string distance = c.directional ? "-" : fmt::format("{:.4f}", c.distance);
       fmt::format_to(
           std::back_inserter(out),
-          "    {:>5}  {:<11} {:>9} {:>9.4f} {:>9.4f} {:>9.4f} {:>9.4f} {:>9.4f}   {}   {}"
+          "    {:>5}  {:<11} {:>9} {:>9.4f} {:>9.4f} {:>9.4f} {:>9.4f} {:>9.4f}{}   {}   {}"
           "   {}\n",
           c.index, lightType(s, c), distance, plainZero(c.attenuation), plainZero(c.spot),
           plainZero(c.nDotL), plainZero(c.specularDot), plainZero(c.specularFactor),
-          numbers(c.ambient, 4), numbers(c.diffuse, 4), numbers(c.specular, 4));
+          showVisibility ? fmt::format(" {:>9.4f}", c.visibility) : "", numbers(c.ambient, 4),
+          numbers(c.diffuse, 4), numbers(c.specular, 4));
     }
   }
 
@@ -110,6 +113,7 @@ json sideJson(const LightingState& s, const SideBreakdown& b) {
                       {"n_dot_l", toJson(c.nDotL)},
                       {"specular_dot", toJson(c.specularDot)},
                       {"specular_factor", toJson(c.specularFactor)},
+                      {"visibility", toJson(c.visibility)},
                       {"ambient", toJson(c.ambient)},
                       {"diffuse", toJson(c.diffuse)},
                       {"specular", toJson(c.specular)}});
@@ -133,13 +137,15 @@ json sideJson(const LightingState& s, const SideBreakdown& b) {
           {"secondary_8bit", colorsJson(b.colors.secondary)}};
 }
 
-ShadeBreakdown explain(const LightingDocument& doc, const ShadeQuery& q) {
-  return explainShade(doc.state, q.pEye, q.nEye, q.color, doc.variant);
+ShadeBreakdown explain(const LightingDocument& doc, const ShadeQuery& q,
+                       const LightVisibility& visibility) {
+  return explainShade(doc.state, q.pEye, q.nEye, q.color, doc.variant, visibility);
 }
 
 }  // namespace
 
-std::string shadeReportText(const LightingDocument& doc, std::string_view source) {
+std::string shadeReportText(const LightingDocument& doc, std::string_view source,
+                            const LightVisibility& visibility) {
   const LightingState& s = doc.state;
   std::string out;
   auto it = std::back_inserter(out);
@@ -156,6 +162,14 @@ std::string shadeReportText(const LightingDocument& doc, std::string_view source
                  "{} of {} lights enabled\n",
                  numbers(s.model.ambient(), 4), s.model.localViewer, s.model.twoSide,
                  nameOf(kColorControlNames, s.model.colorControl), enabled, s.lights.size());
+  const bool showVisibility = !visibility.perLight.empty();
+  if (showVisibility) {
+    fmt::format_to(it,
+                   "shadows: visibility {} of lights 0..{} (the rest 1) scales each light's "
+                   "diffuse and specular{}\n",
+                   fmt::join(visibility.perLight, ","), visibility.perLight.size() - 1,
+                   visibility.scalesAmbient ? " and ambient" : "");
+  }
   if (doc.queries.empty()) {
     out += "\nno points to shade: add \"points\" to the file, or use --point and --normal\n";
   }
@@ -164,10 +178,10 @@ std::string shadeReportText(const LightingDocument& doc, std::string_view source
     fmt::format_to(it, "\npoint {}{}\n", i + 1, q.label ? ": " + *q.label : "");
     fmt::format_to(it, "  position {}   normal {}   color {}\n", numbers(q.pEye, 6),
                    numbers(q.nEye, 6), numbers(q.color, 6));
-    const ShadeBreakdown b = explain(doc, q);
-    appendSide(out, doc, b.front, "front");
+    const ShadeBreakdown b = explain(doc, q, visibility);
+    appendSide(out, doc, b.front, "front", showVisibility);
     if (b.back) {
-      appendSide(out, doc, *b.back, "back");
+      appendSide(out, doc, *b.back, "back", showVisibility);
     } else {
       out += "\n  back side: two_side is false, so back faces take the front side's color\n";
     }
@@ -175,11 +189,12 @@ std::string shadeReportText(const LightingDocument& doc, std::string_view source
   return out;
 }
 
-json shadeReportJson(const LightingDocument& doc, std::string_view source) {
+json shadeReportJson(const LightingDocument& doc, std::string_view source,
+                     const LightVisibility& visibility) {
   const LightingState& s = doc.state;
   json points = json::array();
   for (const ShadeQuery& q : doc.queries) {
-    const ShadeBreakdown b = explain(doc, q);
+    const ShadeBreakdown b = explain(doc, q, visibility);
     points.push_back({{"label", q.label ? json(*q.label) : json(nullptr)},
                       {"position", toJson(q.pEye)},
                       {"normal", toJson(q.nEye)},

@@ -9,12 +9,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include "lightlab/lighting/shade.h"
 #include "lightlab/scene/lighting_json.h"
 
 namespace lightlab::cli {
 
 /// source: how the report names where the state came from (a path, or the built-in default).
-std::string shadeReportText(const LightingDocument& doc, std::string_view source);
-nlohmann::json shadeReportJson(const LightingDocument& doc, std::string_view source);
+/// visibility: each light's visibility from every point (shadows; empty: all visible), shown
+/// per light (the text's "vis" column only when given).
+std::string shadeReportText(const LightingDocument& doc, std::string_view source,
+                            const LightVisibility& visibility = {});
+nlohmann::json shadeReportJson(const LightingDocument& doc, std::string_view source,
+                               const LightVisibility& visibility = {});
 
 }  // namespace lightlab::cli

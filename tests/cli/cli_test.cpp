@@ -127,6 +127,37 @@ TEST(CliShade, ColorOptionFeedsColorMaterial) {
   expectColor(printedPrimary(r.out, 1, "front"), {1.0, 0.5, 0.0, 0.25});
 }
 
+// Shadows' factor, taught: light 0 half hidden halves its diffuse term; the ambient stays unless
+// asked (lambert60.json: light 0 alone, diffuse 0.8 · cos 60° = 0.4, no ambient anywhere).
+TEST(CliShade, VisibilityScalesTheLightsDiffuse) {
+  const Outcome r = lightlab({"shade", "lambert60.json", "--visibility", "0.5"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  expectColor(printedPrimary(r.out, 1, "front"), {0.2, 0.2, 0.2, 1.0});
+  EXPECT_NE(r.out.find("shadows: visibility 0.5 of lights 0..0"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" vis "), std::string::npos) << r.out;
+  const Outcome j = lightlab(
+      {"shade", "lambert60.json", "--json", "--visibility=0.25", "--visibility-scales-ambient"});
+  ASSERT_EQ(j.status, 0) << j.err;
+  const nlohmann::json doc = nlohmann::json::parse(j.out);
+  EXPECT_EQ(doc["points"][0]["front"]["lights"][0]["visibility"], 0.25);
+  EXPECT_NEAR(doc["points"][0]["front"]["primary"][0].get<double>(), 0.1, 1e-6);
+  // Without the option nothing changes, and the text has no vis column.
+  const Outcome plain = lightlab({"shade", "lambert60.json"});
+  EXPECT_EQ(plain.out.find(" vis "), std::string::npos);
+
+  const Outcome bad = lightlab({"shade", "lambert60.json", "--visibility", "1.5"});
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("expected comma-separated numbers in [0, 1], got \"1.5\""),
+            std::string::npos)
+      << bad.err;
+  std::string many = "1";
+  for (int i = 0; i < 8; ++i) many += ",1";
+  const Outcome tooMany = lightlab({"shade", "lambert60.json", "--visibility", many});
+  EXPECT_EQ(tooMany.status, 2);
+  EXPECT_EQ(tooMany.err, "lightlab shade: --visibility: 9 values for 8 lights\n");
+  EXPECT_NE(lightlab({"shade", "--visibility-scales-ambient"}).status, 0);
+}
+
 TEST(CliShade, TextbookVariant) {
   // Textbook: R = 2(n·L)n − L = (0, −sin 60°, 1/2), R·V = 1/2, (1/2)^32 ≈ 2e-10: no highlight.
   const Outcome r = lightlab({"shade", "--json", "--variant", "textbook"});

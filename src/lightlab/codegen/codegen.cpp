@@ -55,6 +55,25 @@ std::vector<std::string> substitutions(const Scene& scene) {
           "Light {}: OpenGL 1.x guarantees GL_LIGHT0..GL_LIGHT7 only; it is left out.", i));
     }
   }
+  bool shadowed = false;
+  for (std::size_t i = 0; i < scene.lighting.lights.size(); ++i) {
+    shadowed |= scene.lighting.lights[i].enabled() &&
+                shadowMode(scene.shadows, lightShadow(scene.lightShadows, i)) != ShadowMode::Off;
+  }
+  if (shadowed) {
+    notes.push_back(
+        "Shadows (shadow maps, shadow rays): OpenGL 1.x lighting is local, no object shadows "
+        "another; drawn without them.");
+  }
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const Optics& o = scene.objects[i].optics;
+    if (o.reflectance != glm::vec3(0.0f) || o.transmittance != glm::vec3(0.0f)) {
+      notes.push_back(fmt::format(
+          "Object {}: mirror reflection and refraction are ray tracing, beyond OpenGL 1.x's local "
+          "model; drawn without them.",
+          i));
+    }
+  }
   return notes;
 }
 
@@ -65,6 +84,9 @@ Scene representable(const Scene& scene) {
   for (std::size_t i = kMaxGlLights; i < s.lighting.lights.size(); ++i) {
     s.lighting.lights[i].setEnabled(false);
   }
+  s.shadows.mode = ShadowMode::Off;
+  for (LightShadow& l : s.lightShadows) l.mode.reset();
+  for (Object& o : s.objects) o.optics = Optics{};
   return s;
 }
 

@@ -298,6 +298,29 @@ TEST(LightingCalls, ShadingAndSubstitutions) {
   EXPECT_NE(cProgram(s).find(" * - Phong shading:"), std::string::npos);
 }
 
+// Beyond the local model: shadows and the ray tracer's optics are named, and left out.
+TEST(LightingCalls, ShadowsAndOpticsAreNotOpenGL1) {
+  Scene s = oneLight();
+  s.objects.push_back(s.objects[0]);
+  s.shadows.mode = ShadowMode::Map;
+  s.lighting.lights[0].setEnabled(false);  // no enabled light casts a shadow: nothing to say
+  EXPECT_TRUE(substitutions(s).empty());
+  s.lighting.lights[0].setEnabled(true);
+  s.lightShadows.assign(1, LightShadow{});
+  s.lightShadows[0].mode = ShadowMode::Off;  // the one light's own mode wins
+  EXPECT_TRUE(substitutions(s).empty());
+  s.lightShadows[0].mode = ShadowMode::Ray;
+  s.objects[1].optics.transmittance = glm::vec3(0.9f);
+  const std::vector<std::string> notes = substitutions(s);
+  ASSERT_EQ(notes.size(), 2u);
+  EXPECT_NE(notes[0].find("Shadows"), std::string::npos);
+  EXPECT_NE(notes[1].find("Object 1: mirror reflection and refraction"), std::string::npos);
+  const Scene r = representable(s);
+  EXPECT_TRUE(substitutions(r).empty());
+  EXPECT_EQ(r.objects[1].optics, Optics{});
+  EXPECT_NE(cProgram(s).find(" * - Shadows (shadow maps, shadow rays)"), std::string::npos);
+}
+
 TEST(CProgram, ObjectNamesBecomeIdentifiers) {
   Scene s = oneLight();
   s.objects[0].name = "diffuse sphere";
