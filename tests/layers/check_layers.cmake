@@ -29,7 +29,10 @@ set(layer_codegen 2)
 set(allowed_codegen scene fixed lighting image geometry)
 set(layer_gl 2)
 set(allowed_gl raster fixed lighting image geometry)
-set(modules geometry image lighting fixed raster scene render gpu codegen gl)
+# trace uses raster/ for its texture sampler alone (raster/texture.h), never render/.
+set(layer_trace 2)
+set(allowed_trace scene raster fixed lighting image geometry)
+set(modules geometry image lighting fixed raster scene render gpu codegen gl trace)
 
 if(NOT IS_DIRECTORY "${SOURCE_DIR}")
   message(FATAL_ERROR "SOURCE_DIR='${SOURCE_DIR}' is not a directory")

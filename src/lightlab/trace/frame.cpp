@@ -1,0 +1,199 @@
+#include "lightlab/trace/frame.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include "lightlab/geometry/normals.h"
+#include "lightlab/lighting/normals.h"
+#include "lightlab/lighting/shade.h"
+
+namespace lightlab::trace::detail {
+
+void CameraRays::ray(double xw, double yw, glm::vec3& org, glm::vec3& dir) const {
+  // Window → normalized device coordinates under the viewport (0, 0, width, height)
+  // (GL 2.1 §2.11.1, inverted), then through the inverse projection at z_ndc = ∓1.
+  const double xNdc = 2.0 * xw / double(width) - 1.0;
+  const double yNdc = 2.0 * yw / double(height) - 1.0;
+  const glm::dvec4 nearClip = viewFromClip * glm::dvec4(xNdc, yNdc, -1.0, 1.0);
+  const glm::dvec4 farClip = viewFromClip * glm::dvec4(xNdc, yNdc, 1.0, 1.0);
+  const glm::dvec3 pNear = glm::dvec3(nearClip) / nearClip.w;
+  const glm::dvec3 pFar = glm::dvec3(farClip) / farClip.w;
+  org = glm::vec3(pNear);
+  dir = glm::vec3(pFar - pNear);
+}
+
+Device::Device() {
+  device_ = rtcNewDevice(nullptr);
+  if (device_ == nullptr) throw std::runtime_error("Embree: rtcNewDevice failed");
+  rtcSetDeviceErrorFunction(device_, &Device::onError, this);
+}
+
+Device::~Device() {
+  rtcReleaseDevice(device_);
+}
+
+void Device::onError(void* self, RTCError code, const char* message) {
+  auto& d = *static_cast<Device*>(self);
+  if (d.error_.empty()) {
+    d.error_ = std::string(message != nullptr ? message : "error") + " (RTCError " +
+               std::to_string(int(code)) + ")";
+  }
+}
+
+void Device::check(const char* what) {
+  if (error_.empty()) return;
+  const std::string message = "Embree: " + std::string(what) + ": " + error_;
+  error_.clear();
+  throw std::runtime_error(message);
+}
+
+Frame::~Frame() {
+  release();
+}
+
+void Frame::release() {
+  if (rtc != nullptr) rtcReleaseScene(rtc);
+  rtc = nullptr;
+}
+
+namespace {
+
+// The lit colours of an object's attributes, in batches through shadeBatch (as render/'s
+// deferred vertex lighting does: the same inputs, so the same bits).
+void lightVertices(ObjectData& o, LightingVariant variant) {
+  const std::size_t n = o.nEye.size();
+  const bool twoSide = o.lighting.model.twoSide;
+  const bool separate = o.lighting.model.colorControl == ColorControl::SeparateSpecularColor;
+  o.front.resize(n);
+  o.back.resize(twoSide ? n : 0);
+  o.frontSecondary.resize(separate ? n : 0);
+  o.backSecondary.resize(twoSide && separate ? n : 0);
+  constexpr std::size_t kBlock = 256;
+  enum Plane { Px, Py, Pz, Nx, Ny, Nz, R, G, B, A, kInputs };
+  float in[kInputs][kBlock];
+  float out[16][kBlock];
+  auto planes = [&](int side) {
+    return ColorPlanes{out[4 * side], out[4 * side + 1], out[4 * side + 2], out[4 * side + 3]};
+  };
+  const ShadedBatch shaded{planes(0), twoSide ? planes(1) : ColorPlanes{},
+                           separate ? planes(2) : ColorPlanes{},
+                           twoSide && separate ? planes(3) : ColorPlanes{}};
+  for (std::size_t first = 0; first < n; first += kBlock) {
+    const std::size_t m = std::min(kBlock, n - first);
+    for (std::size_t i = 0; i < m; ++i) {
+      const std::size_t a = first + i;
+      // The attribute's mesh vertex: itself, or the corner's.
+      const std::uint32_t v = o.perCorner ? o.vertex(a / 3, int(a % 3)) : std::uint32_t(a);
+      const glm::vec3& p = o.pEye[v];
+      const glm::vec3& nrm = o.nEye[a];
+      const glm::vec4 c = o.color(v);
+      const float values[kInputs] = {p.x, p.y, p.z, nrm.x, nrm.y, nrm.z, c.r, c.g, c.b, c.a};
+      for (int k = 0; k < kInputs; ++k) in[k][i] = values[k];
+    }
+    const VertexBatch batch{m,      in[Px], in[Py], in[Pz], in[Nx], in[Ny],
+                            in[Nz], in[R],  in[G],  in[B],  in[A]};
+    shadeBatch(o.lighting, batch, shaded, variant);
+    for (std::size_t i = 0; i < m; ++i) {
+      const std::size_t a = first + i;
+      auto color = [&](int side) {
+        return glm::vec4(out[4 * side][i], out[4 * side + 1][i], out[4 * side + 2][i],
+                         out[4 * side + 3][i]);
+      };
+      o.front[a] = color(0);
+      if (twoSide) o.back[a] = color(1);
+      if (separate) o.frontSecondary[a] = glm::vec3(color(2));
+      if (twoSide && separate) o.backSecondary[a] = glm::vec3(color(3));
+    }
+  }
+}
+
+}  // namespace
+
+void Frame::build(Device& device, const Scene& s) {
+  release();
+  scene = &s;
+  camera.width = s.width;
+  camera.height = s.height;
+  camera.clipFromView = s.camera.clipFromView(float(s.width) / float(s.height));
+  camera.viewFromClip = glm::inverse(glm::dmat4(camera.clipFromView));
+  eyeLighting(s, eyeLights);
+
+  objects.resize(s.objects.size());
+  rtc = rtcNewScene(device.get());
+  // Robust: watertight edges, so that a ray through a shared edge finds one of its triangles
+  // (the rasterizer's top-left rule covers such a pixel exactly once). The context filter
+  // (trace.cpp) culls faces and gathers every hit where the depth test needs it.
+  rtcSetSceneFlags(rtc, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
+  rtcSetSceneBuildQuality(rtc, RTC_BUILD_QUALITY_MEDIUM);
+  for (std::size_t i = 0; i < s.objects.size(); ++i) {
+    const Object& obj = s.objects[i];
+    ObjectData& o = objects[i];
+    o.obj = &obj;
+    o.mesh = obj.mesh.get();
+    const Mesh& mesh = *o.mesh;
+    o.lighting = eyeLights;
+    o.lighting.front = obj.front;
+    o.lighting.back = obj.back;
+    o.lighting.colorMaterial = obj.colorMaterial;
+    o.perCorner = s.shading == Shading::Interpolated;
+    o.perVertexLighting = s.shading != Shading::Phong;
+
+    const glm::mat4 viewFromObject = s.camera.viewFromWorld * obj.worldFromObject;
+    const NormalTransform nt =
+        makeNormalTransform(viewFromObject, s.raster.normalize, s.raster.rescaleNormal);
+    o.pEye.resize(mesh.positions.size());
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+      o.pEye[v] = glm::vec3(viewFromObject * glm::vec4(mesh.positions[v], 1.0f));
+    }
+    const std::size_t triangles = mesh.indices.size() / 3;
+    if (o.perCorner) {
+      o.nEye.resize(3 * triangles);
+      for (std::size_t t = 0; t < triangles; ++t) {
+        const glm::vec3 n = transformNormal(nt, lightlab::faceNormal(mesh, t));
+        for (int k = 0; k < 3; ++k) o.nEye[3 * t + std::size_t(k)] = n;
+      }
+    } else {
+      o.nEye.resize(mesh.normals.size());
+      for (std::size_t v = 0; v < mesh.normals.size(); ++v) {
+        o.nEye[v] = transformNormal(nt, mesh.normals[v]);
+      }
+    }
+    o.faceNormal.resize(triangles);
+    for (std::size_t t = 0; t < triangles; ++t) {
+      const glm::vec3& a = o.pEye[o.vertex(t, 0)];
+      o.faceNormal[t] = glm::cross(o.pEye[o.vertex(t, 1)] - a, o.pEye[o.vertex(t, 2)] - a);
+    }
+    if (o.perVertexLighting) {
+      lightVertices(o, s.variant);
+    } else {
+      o.front.clear(), o.back.clear(), o.frontSecondary.clear(), o.backSecondary.clear();
+    }
+    if (triangles == 0 || mesh.positions.empty()) continue;
+
+    RTCGeometry g = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), o.pEye.size()));
+    auto* indices = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(std::uint32_t), triangles));
+    if (vertices == nullptr || indices == nullptr) {
+      rtcReleaseGeometry(g);
+      device.check("rtcSetNewGeometryBuffer");
+      throw std::runtime_error("Embree: rtcSetNewGeometryBuffer failed");
+    }
+    for (std::size_t v = 0; v < o.pEye.size(); ++v) {
+      vertices[3 * v] = o.pEye[v].x, vertices[3 * v + 1] = o.pEye[v].y,
+                   vertices[3 * v + 2] = o.pEye[v].z;
+    }
+    std::copy(mesh.indices.begin(), mesh.indices.end(), indices);
+    rtcCommitGeometry(g);
+    rtcAttachGeometryByID(rtc, g, unsigned(i));
+    rtcReleaseGeometry(g);
+  }
+  rtcCommitScene(rtc);
+  device.check("building the scene");
+}
+
+}  // namespace lightlab::trace::detail
