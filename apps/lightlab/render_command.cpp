@@ -1,5 +1,6 @@
-// `lightlab render [scene.json] -o out.png`: draws a scene with the CPU rasterizer, or with
-// `--renderer gpu` through OpenGL 3.3 in a headless EGL context (lightlab::gpu).
+// `lightlab render [scene.json] -o out.png`: draws a scene with the CPU rasterizer, with
+// `--renderer gpu` through OpenGL 3.3 in a headless EGL context (lightlab::gpu), or with
+// `--renderer raytrace` by the Whitted ray tracer (lightlab::trace).
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -13,6 +14,7 @@
 #include "lightlab/gpu/context.h"
 #include "lightlab/gpu/renderer.h"
 #include "lightlab/scene/input_error.h"
+#include "lightlab/trace/trace.h"
 #include "output.h"
 #include "scene_source.h"
 
@@ -31,14 +33,15 @@ Command addRenderCommand(CLI::App& parent) {
   addOutputOptions(*app, o->output, OutputKind::Image, "lightlab.png");
   app->add_flag(
       "--json", o->json,
-      "Print statistics as JSON on stdout (time, triangles in, drawn and skipped, pixels); no "
-      "progress");
+      "Print statistics as JSON on stdout (time, triangles in, drawn and skipped, pixels; ray "
+      "tracing: rays by kind and per second); no progress");
   app->footer(
       "Examples:\n"
       "  lightlab render -o default.png\n"
       "  lightlab render examples/scenes/default.json --shading phong --size 800x600 -o p.png\n"
       "  lightlab render scene.json --set camera.fovy_degrees=30 --set shading=flat\n"
       "  lightlab render scene.json --renderer gpu -o gpu.png\n"
+      "  lightlab render scene.json --renderer raytrace -o traced.png\n"
       "  lightlab render scene.json --alpha --set 'clear_color=[0,0,0,0]' -o figure.png\n"
       "  lightlab render scene.json -o - | display -   (PNG on standard output)");
   return {app, [o] {
@@ -52,6 +55,8 @@ Command addRenderCommand(CLI::App& parent) {
             checkOutput(o->output, sceneInputs(o->scene, file.sources));
             raster::RenderStats stats;
             const bool gpu = o->scene.renderer == "gpu";
+            const bool raytrace = o->scene.renderer == "raytrace";
+            trace::TraceStats rays;
             std::unique_ptr<gpu::HeadlessContext> context;
             if (gpu) {
               std::string whyNot;
@@ -63,7 +68,11 @@ Command addRenderCommand(CLI::App& parent) {
             }
             const auto start = std::chrono::steady_clock::now();
             Image image(1, 1);
-            if (gpu) {
+            if (raytrace) {
+              image = trace::render(scene, {.threads = o->scene.threads}, &rays);
+              for (const Object& obj : scene.objects)
+                stats.trianglesIn += obj.mesh->indices.size() / 3;
+            } else if (gpu) {
               gpu::Renderer renderer;
               image = renderer.render(scene);
               for (const Object& obj : scene.objects)
@@ -97,6 +106,18 @@ Command addRenderCommand(CLI::App& parent) {
                 j["triangles_skipped"] = nullptr;
                 j["fragments_shaded"] = nullptr;
                 j["device"] = context->description();
+              }
+              if (raytrace) {
+                // Rays replace the rasterizer's triangle and fragment counts.
+                j["triangles_drawn"] = nullptr;
+                j["triangles_skipped"] = nullptr;
+                j["fragments_shaded"] = nullptr;
+                j["primary_rays"] = rays.primaryRays;
+                j["shadow_rays"] = rays.shadowRays;
+                j["secondary_rays"] = rays.secondaryRays;
+                j["rays_per_second"] = rays.raysPerSecond();
+                j["build_milliseconds"] = rays.buildSeconds * 1e3;
+                j["trace_milliseconds"] = rays.traceSeconds * 1e3;
               }
               fmt::print("{}\n", j.dump(2));
             }

@@ -44,10 +44,10 @@ void addSceneOptions(CLI::App& app, SceneOptions& o, bool withShading, DrawOptio
       ->check(integerIn(0, 1024));
   if (draw == DrawOptions::CpuAndGpu) {
     app.add_option("--renderer", o.renderer,
-                   "Renderer: cpu (the software rasterizer) or gpu (OpenGL 3.3 core in a "
+                   "Renderer: cpu (the software rasterizer), gpu (OpenGL 3.3 core in a "
                    "headless EGL context, e.g. Mesa's llvmpipe; exit status 1 when no context "
-                   "can be made)")
-        ->transform(choiceOf({"cpu", "gpu"}, "a renderer"));
+                   "can be made) or raytrace (the Whitted ray tracer, Embree; docs/global.md)")
+        ->transform(choiceOf({"cpu", "gpu", "raytrace"}, "a renderer"));
   }
 }
 

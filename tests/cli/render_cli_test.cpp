@@ -231,6 +231,35 @@ TEST_F(Drawing, RenderWithTheGpuRendererMatchesTheCpuRenderer) {
   EXPECT_LE(over * 1000, long(gpu.width()) * gpu.height()) << over << " pixels differ by > 2";
 }
 
+// --renderer raytrace: the Whitted ray tracer draws the rasterizer's picture when nothing global
+// (shadows, reflection, refraction) is on; --json counts its rays.
+TEST_F(Drawing, RenderWithTheRayTracerMatchesTheCpuRenderer) {
+  const Outcome t =
+      lightlab({"render", "--renderer", "raytrace", "--json", "-o", out("traced.png")});
+  ASSERT_EQ(t.status, 0) << t.err;
+  const nlohmann::json stats = nlohmann::json::parse(t.out);
+  EXPECT_EQ(stats["renderer"], "raytrace");
+  EXPECT_EQ(stats["primary_rays"], 512 * 384);
+  EXPECT_EQ(stats["shadow_rays"], 0);
+  EXPECT_EQ(stats["secondary_rays"], 0);
+  EXPECT_GT(stats["rays_per_second"].get<double>(), 0.0);
+  EXPECT_GT(stats["triangles_in"].get<int>(), 5000);
+  const Outcome c = lightlab({"render", "-o", out("cpu.png")});
+  ASSERT_EQ(c.status, 0) << c.err;
+  const lightlab::Image traced = lightlab::readPng(out("traced.png"));
+  const lightlab::Image cpu = lightlab::readPng(out("cpu.png"));
+  ASSERT_EQ(traced.width(), cpu.width());
+  ASSERT_EQ(traced.height(), cpu.height());
+  long over = 0;
+  for (int y = 0; y < cpu.height(); ++y) {
+    for (int x = 0; x < cpu.width(); ++x) {
+      const glm::ivec4 d = glm::abs(glm::ivec4(traced.at(x, y)) - glm::ivec4(cpu.at(x, y)));
+      over += std::max({d.r, d.g, d.b, d.a}) > 1;
+    }
+  }
+  EXPECT_LE(over * 1000, long(cpu.width()) * cpu.height()) << over << " pixels differ by > 1";
+}
+
 TEST_F(Drawing, UnknownRendererIsABadUsage) {
   const Outcome r = lightlab({"render", "--renderer", "vulkan", "-o", out("x.png")});
   EXPECT_EQ(r.status, 2) << r.err;
