@@ -112,6 +112,14 @@ void lightVertices(ObjectData& o, LightingVariant variant) {
 
 }  // namespace
 
+Globals globalsOf(const Scene& s) {
+  Globals g;
+  g.optics.assign(s.objects.size(), ObjectOptics{});
+  g.castsShadows.assign(s.objects.size(), true);
+  g.shadows.assign(s.lighting.lights.size(), LightRays{});
+  return g;
+}
+
 void Frame::build(Device& device, const Scene& s) {
   release();
   scene = &s;
@@ -120,6 +128,7 @@ void Frame::build(Device& device, const Scene& s) {
   camera.clipFromView = s.camera.clipFromView(float(s.width) / float(s.height));
   camera.viewFromClip = glm::inverse(glm::dmat4(camera.clipFromView));
   eyeLighting(s, eyeLights);
+  globals = globalsOf(s);
 
   objects.resize(s.objects.size());
   rtc = rtcNewScene(device.get());
@@ -188,6 +197,8 @@ void Frame::build(Device& device, const Scene& s) {
                    vertices[3 * v + 2] = o.pEye[v].z;
     }
     std::copy(mesh.indices.begin(), mesh.indices.end(), indices);
+    // Mask bit 0: seen by camera, reflection and refraction rays; bit 1: by shadow rays.
+    rtcSetGeometryMask(g, globals.castsShadows[i] ? kSeenMask | kShadowMask : kSeenMask);
     rtcCommitGeometry(g);
     rtcAttachGeometryByID(rtc, g, unsigned(i));
     rtcReleaseGeometry(g);

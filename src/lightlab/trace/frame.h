@@ -21,6 +21,36 @@
 
 namespace lightlab::trace::detail {
 
+/// What the ray tracer adds to the local model, gathered from the scene (globalsOf): the trace
+/// settings, each object's optics and each light's shadow rays.
+struct ObjectOptics {
+  glm::vec3 reflectance{0.0f};    ///< RGB [0, 1]: weight of the mirror-reflected colour
+  glm::vec3 transmittance{0.0f};  ///< RGB [0, 1]: weight of the refracted colour
+  float ior = 1.5f;               ///< the inside's index of refraction (the outside's is 1)
+  bool fresnel = false;           ///< Schlick's F scales reflection, 1 − F refraction
+  bool any() const { return reflectance != glm::vec3(0.0f) || transmittance != glm::vec3(0.0f); }
+};
+struct LightRays {
+  bool on = false;      ///< this light's visibility comes from shadow rays
+  float radius = 0.0f;  ///< eye units: a sphere light, sampled; 0: a point
+  int samples = 16;     ///< rays per point for a light with a radius
+  float bias = 0.002f;  ///< eye units: the shadow ray starts this far off the surface
+};
+struct Globals {
+  int maxDepth = 5;
+  int samples = 1;  ///< n: n×n stratified samples per pixel
+  bool adaptive = false;
+  float threshold = 0.05f;
+  int adaptiveDepth = 3;
+  std::vector<ObjectOptics> optics;  ///< per object
+  std::vector<bool> castsShadows;    ///< per object
+  std::vector<LightRays> shadows;    ///< per light of the lighting state
+  bool scalesAmbient = false;
+  bool anyShadows = false;
+};
+/// The scene's global settings (the defaults where the scene has none).
+Globals globalsOf(const Scene& scene);
+
 /// One object of the frame, in eye space.
 struct ObjectData {
   const Object* obj = nullptr;
@@ -68,6 +98,10 @@ struct CameraRays {
   void ray(double xw, double yw, glm::vec3& org, glm::vec3& dir) const;
 };
 
+/// Embree ray masks: every object is seen by the camera's, reflection and refraction rays; the
+/// ones that cast shadows by shadow rays too.
+inline constexpr unsigned kSeenMask = 1u, kShadowMask = 2u;
+
 /// The Embree device, kept between frames.
 class Device {
  public:
@@ -99,6 +133,7 @@ class Frame {
   const Scene* scene = nullptr;
   CameraRays camera;
   LightingState eyeLights;
+  Globals globals;
   std::vector<ObjectData> objects;
   RTCScene rtc = nullptr;
 

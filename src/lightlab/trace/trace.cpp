@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -22,6 +23,8 @@ namespace {
 
 using detail::Frame;
 using detail::ObjectData;
+using detail::ObjectOptics;
+using detail::kSeenMask;
 using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) {
@@ -130,17 +133,30 @@ void contextFilter(const RTCFilterFunctionNArguments* args) {
   }
 }
 
-// One pixel's visible surface.
+// One ray's visible surface.
 struct PixelHit {
-  int object = -1;  // -1: the clear colour
+  int object = -1;  // -1: nothing (the clear colour)
   unsigned prim = 0;
   float u = 0.0f, v = 0.0f;
   bool back = false;  // lit and coloured as the back side (two-sided lighting)
 };
 
+// A ray of a reflection/refraction wave: which sample it adds to, with what weight.
+struct Path {
+  int sample = 0;
+  glm::vec3 weight{1.0f};
+  int depth = 0;
+};
+
+float maxAbs(const glm::vec3& p) {
+  return std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+}
+
+// Traces samples: primary rays, then waves of reflection and refraction rays, every hit lit by
+// the lighting core. One per thread at a time (its scratch buffers are its own).
 class Tracer {
  public:
-  Tracer(const Frame& frame, Image& image) : f_(frame), s_(*frame.scene), image_(image) {
+  explicit Tracer(const Frame& frame) : f_(frame), s_(*frame.scene), g_(frame.globals) {
     const RasterState& r = s_.raster;
     const bool increasing = r.depthNear < r.depthFar;
     const bool decreasing = r.depthNear > r.depthFar;
@@ -155,39 +171,126 @@ class Tracer {
     } else {
       mode_ = DepthMode::DrawOrder;
     }
-    const glm::vec4& c = s_.clearColor;
-    clear_ = {toUnorm8(c.r), toUnorm8(c.g), toUnorm8(c.b), toUnorm8(c.a)};
+    for (const ObjectOptics& o : g_.optics) optics_ = optics_ || o.any();
+    optics_ = optics_ && g_.maxDepth > 0;
   }
 
-  DepthMode mode() const { return mode_; }
+  std::uint64_t primaryRays = 0, secondaryRays = 0, shadowRays = 0;
 
-  // Traces and shades the tile whose lower-left window pixel is (x0, y0); returns its rays.
-  std::uint64_t tile(int x0, int y0) {
-    const int x1 = std::min(x0 + kTile, s_.width), y1 = std::min(y0 + kTile, s_.height);
-    PixelHit hits[kTilePixels];
-    std::uint64_t rays = 0;
-    if (mode_ != DepthMode::Nothing) {
-      for (int y = y0; y < y1; ++y) {
-        for (int x = x0; x < x1; x += kPacket) {
-          const int n = std::min(kPacket, x1 - x);
-          rays += std::uint64_t(n);
-          tracePrimary(x, y, n, &hits[(y - y0) * kTile + (x - x0)]);
-        }
-      }
+  // The colours of samples at window positions pos[0 … n): RGB the local colour (texturing
+  // and the colour sum applied) plus what mirrors and glass add, unclamped; A the visible
+  // surface's alpha, or the clear colour's where nothing is hit.
+  void samples(const glm::dvec2* pos, std::size_t n, glm::vec4* out) {
+    for (std::size_t first = 0; first < n; first += kBatch) {
+      batch(pos + first, std::min(kBatch, n - first), out + first);
     }
-    shadeTile(x0, y0, x1, y1, hits);
-    return rays;
   }
 
  private:
-  RayContext context(std::vector<HitRecord>* collect) const {
+  static constexpr std::size_t kBatch = kTilePixels;
+
+  void batch(const glm::dvec2* pos, std::size_t n, glm::vec4* out) {
+    hits_.assign(n, PixelHit{});
+    orgs_.resize(n);
+    dirs_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) f_.camera.ray(pos[i].x, pos[i].y, orgs_[i], dirs_[i]);
+    primaryRays += n;
+    if (mode_ != DepthMode::Nothing) {
+      for (std::size_t k = 0; k < n; k += kPacket) {
+        tracePrimary(&orgs_[k], &dirs_[k], std::min<std::size_t>(kPacket, n - k), &hits_[k]);
+      }
+    }
+    local_.resize(n);
+    shadeHits(hits_.data(), dirs_.data(), n, local_.data());
+    for (std::size_t i = 0; i < n; ++i) out[i] = hits_[i].object >= 0 ? local_[i] : s_.clearColor;
+    if (!optics_) return;
+    paths_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) paths_[i] = {int(i), glm::vec3(1.0f), 0};
+    // Whitted's recursion as waves: every ray of a wave is traced, its hits shaded together
+    // (shadeBatch lanes), and their reflection and refraction rays make the next wave.
+    while (spawn()) {
+      const std::size_t m = paths_.size();
+      hits_.assign(m, PixelHit{});
+      secondaryRays += m;
+      for (std::size_t k = 0; k < m; k += kPacket) {
+        traceNearest(&orgs_[k], &dirs_[k], std::min<std::size_t>(kPacket, m - k), &hits_[k]);
+      }
+      local_.resize(m);
+      shadeHits(hits_.data(), dirs_.data(), m, local_.data());
+      for (std::size_t i = 0; i < m; ++i) {
+        const glm::vec3 seen =
+            hits_[i].object >= 0 ? glm::vec3(local_[i]) : glm::vec3(s_.clearColor);
+        glm::vec4& o = out[paths_[i].sample];
+        o = glm::vec4(glm::vec3(o) + paths_[i].weight * seen, o.a);
+      }
+    }
+  }
+
+  // The next wave from the hits of this one (hits_, orgs_, dirs_, paths_ replaced); false when
+  // it is empty. I = I_local + k_r·I_reflected + k_t·I_refracted (Whitted 1980), with
+  // k_r = reflectance, k_t = transmittance, under Fresnel k_r·F and k_t·(1 − F) (Schlick:
+  // F = F0 + (1 − F0)(1 − cos θ)^5, F0 = ((n1 − n2)/(n1 + n2))², θ the angle on the side of the
+  // lower index); total internal reflection sends k_t along the reflected ray.
+  bool spawn() {
+    nextOrgs_.clear(), nextDirs_.clear(), nextPaths_.clear();
+    for (std::size_t i = 0; i < paths_.size(); ++i) {
+      const PixelHit& h = hits_[i];
+      const Path& path = paths_[i];
+      if (h.object < 0 || path.depth >= g_.maxDepth) continue;
+      const ObjectOptics& optics = g_.optics[std::size_t(h.object)];
+      if (!optics.any()) continue;
+      const ObjectData& o = f_.objects[std::size_t(h.object)];
+      const std::uint32_t v0 = o.vertex(h.prim, 0), v1 = o.vertex(h.prim, 1),
+                          v2 = o.vertex(h.prim, 2);
+      const glm::vec3 p = interp(o.pEye[v0], o.pEye[v1], o.pEye[v2], h.u, h.v);
+      const glm::vec3 d = glm::normalize(dirs_[i]);
+      glm::vec3 ng = glm::normalize(o.faceNormal[h.prim]);
+      glm::vec3 ns = ng;
+      if (s_.shading == Shading::Gouraud || s_.shading == Shading::Phong) {
+        const glm::vec3 n = interp(o.nEye[o.attribute(h.prim, 0)], o.nEye[o.attribute(h.prim, 1)],
+                                   o.nEye[o.attribute(h.prim, 2)], h.u, h.v);
+        if (glm::length(n) > 0.0f) ns = glm::normalize(n);
+      }
+      // Counter-clockwise faces are the outside: a ray against one enters the object.
+      const bool entering = glm::dot(ng, d) < 0.0f;
+      if (!entering) ng = -ng;
+      if (glm::dot(ns, d) > 0.0f) ns = -ns;
+      const float n1 = entering ? 1.0f : optics.ior, n2 = entering ? optics.ior : 1.0f;
+      const float eta = n1 / n2;
+      const float cosI = std::min(1.0f, -glm::dot(ns, d));
+      const float k = 1.0f - eta * eta * (1.0f - cosI * cosI);
+      const bool total = k < 0.0f;
+      glm::vec3 kr = optics.reflectance, kt = optics.transmittance;
+      if (optics.fresnel) {
+        const float f0 = (n1 - n2) / (n1 + n2) * ((n1 - n2) / (n1 + n2));
+        const float c = n1 <= n2 ? cosI : std::sqrt(std::max(k, 0.0f));
+        const float fr = total ? 1.0f : f0 + (1.0f - f0) * std::pow(1.0f - c, 5.0f);
+        kr *= fr;
+        kt *= 1.0f - fr;
+      }
+      if (total) kr += optics.transmittance, kt = glm::vec3(0.0f);
+      const float eps = 1e-4f * std::max(1.0f, maxAbs(p));
+      auto add = [&](const glm::vec3& org, const glm::vec3& dir, const glm::vec3& k2) {
+        const glm::vec3 w = path.weight * k2;
+        if (std::max({w.r, w.g, w.b}) <= 0.0f) return;
+        nextOrgs_.push_back(org);
+        nextDirs_.push_back(dir);
+        nextPaths_.push_back({path.sample, w, path.depth + 1});
+      };
+      add(p + ng * eps, d + 2.0f * cosI * ns, kr);
+      if (!total) add(p - ng * eps, eta * d + (eta * cosI - std::sqrt(k)) * ns, kt);
+    }
+    orgs_.swap(nextOrgs_), dirs_.swap(nextDirs_), paths_.swap(nextPaths_);
+    return !paths_.empty();
+  }
+
+  RayContext context(std::vector<HitRecord>* collect, CullMode cull) const {
     RayContext c;
     rtcInitIntersectContext(&c);
     c.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    const bool filter = s_.raster.cull != CullMode::None || collect != nullptr;
-    c.filter = filter ? &contextFilter : nullptr;
+    c.filter = cull != CullMode::None || collect != nullptr ? &contextFilter : nullptr;
     c.frame = &f_;
-    c.cull = s_.raster.cull;
+    c.cull = cull;
     c.frontFace = s_.raster.frontFace;
     c.hits = collect;
     return c;
@@ -214,23 +317,56 @@ class Tracer {
     h.back = s_.lighting.model.twoSide && seesBack(o, prim, dir, s_.raster.frontFace);
   }
 
-  // Primary rays for window pixels (x … x + n − 1, y), one packet.
-  void tracePrimary(int x, int y, int n, PixelHit* out) {
+  // One packet of up to 8 rays, t in [tnear, tfar]: the nearest hit each (Embree's filter culls
+  // under `cull`).
+  void intersect8(const glm::vec3* org, const glm::vec3* dir, std::size_t n, float tfar,
+                  CullMode cull, RTCRayHit8& rh) const {
+    alignas(32) int valid[kPacket];
+    for (std::size_t k = 0; k < std::size_t(kPacket); ++k) {
+      valid[k] = k < n ? -1 : 0;
+      const glm::vec3 o = k < n ? org[k] : glm::vec3(0.0f);
+      const glm::vec3 d = k < n ? dir[k] : glm::vec3(0.0f, 0.0f, -1.0f);
+      rh.ray.org_x[k] = o.x, rh.ray.org_y[k] = o.y, rh.ray.org_z[k] = o.z;
+      rh.ray.dir_x[k] = d.x, rh.ray.dir_y[k] = d.y, rh.ray.dir_z[k] = d.z;
+      rh.ray.tnear[k] = 0.0f;
+      rh.ray.tfar[k] = tfar;
+      rh.ray.time[k] = 0.0f;
+      rh.ray.mask[k] = kSeenMask;
+      rh.ray.id[k] = unsigned(k);
+      rh.ray.flags[k] = 0;
+      rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    }
+    RayContext c = context(nullptr, cull);
+    rtcIntersect8(valid, f_.rtc, &c, &rh);
+  }
+
+  // Reflection and refraction rays: the nearest surface, either side (no culling).
+  void traceNearest(const glm::vec3* org, const glm::vec3* dir, std::size_t n,
+                    PixelHit* out) const {
+    alignas(32) RTCRayHit8 rh;
+    intersect8(org, dir, n, std::numeric_limits<float>::infinity(), CullMode::None, rh);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
+      resolve(out[k], rh.hit.geomID[k], rh.hit.primID[k], rh.hit.u[k], rh.hit.v[k], dir[k]);
+    }
+  }
+
+  // Camera rays: the surface GL's depth test keeps, within the view volume (t ∈ [0, 1]).
+  void tracePrimary(const glm::vec3* org, const glm::vec3* dir, std::size_t n, PixelHit* out) {
     const float clearDepth = s_.raster.clearDepth;
     if (mode_ == DepthMode::DrawOrder) {
       std::vector<HitRecord>& list = scratch_;
-      for (int k = 0; k < n; ++k) {
-        glm::vec3 org, dir;
-        f_.camera.ray(double(x + k) + 0.5, double(y) + 0.5, org, dir);
+      for (std::size_t k = 0; k < n; ++k) {
         RTCRayHit rh{};
-        rh.ray.org_x = org.x, rh.ray.org_y = org.y, rh.ray.org_z = org.z;
-        rh.ray.dir_x = dir.x, rh.ray.dir_y = dir.y, rh.ray.dir_z = dir.z;
+        rh.ray.org_x = org[k].x, rh.ray.org_y = org[k].y, rh.ray.org_z = org[k].z;
+        rh.ray.dir_x = dir[k].x, rh.ray.dir_y = dir[k].y, rh.ray.dir_z = dir[k].z;
         rh.ray.tnear = 0.0f;
         rh.ray.tfar = 1.0f;
-        rh.ray.mask = ~0u;
+        rh.ray.mask = kSeenMask;
         rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
         list.clear();
-        RayContext c = context(&list);
+        RayContext c = context(&list, s_.raster.cull);
         rtcIntersect1(f_.rtc, &c, &rh);
         // GL draws object after object, each triangle in index order; a fragment replaces the
         // pixel when it passes the depth test against what is stored (no test: the last wins).
@@ -245,33 +381,15 @@ class Tracer {
           winner = &r;
           stored = z;
         }
-        if (winner != nullptr)
-          resolve(out[k], winner->object, winner->prim, winner->u, winner->v, dir);
+        if (winner != nullptr) {
+          resolve(out[k], winner->object, winner->prim, winner->u, winner->v, dir[k]);
+        }
       }
       return;
     }
     alignas(32) RTCRayHit8 rh;
-    alignas(32) int valid[kPacket];
-    glm::vec3 dirs[kPacket];
-    for (int k = 0; k < kPacket; ++k) {
-      valid[k] = k < n ? -1 : 0;
-      glm::vec3 org(0.0f), dir(0.0f, 0.0f, -1.0f);
-      if (k < n) f_.camera.ray(double(x + k) + 0.5, double(y) + 0.5, org, dir);
-      dirs[k] = dir;
-      rh.ray.org_x[k] = org.x, rh.ray.org_y[k] = org.y, rh.ray.org_z[k] = org.z;
-      rh.ray.dir_x[k] = dir.x, rh.ray.dir_y[k] = dir.y, rh.ray.dir_z[k] = dir.z;
-      rh.ray.tnear[k] = 0.0f;
-      rh.ray.tfar[k] = 1.0f;
-      rh.ray.time[k] = 0.0f;
-      rh.ray.mask[k] = ~0u;
-      rh.ray.id[k] = unsigned(k);
-      rh.ray.flags[k] = 0;
-      rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-      rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
-    }
-    RayContext c = context(nullptr);
-    rtcIntersect8(valid, f_.rtc, &c, &rh);
-    for (int k = 0; k < n; ++k) {
+    intersect8(org, dir, n, 1.0f, s_.raster.cull, rh);
+    for (std::size_t k = 0; k < n; ++k) {
       if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
       const unsigned object = rh.hit.geomID[k], prim = rh.hit.primID[k];
       const float u = rh.hit.u[k], v = rh.hit.v[k];
@@ -279,75 +397,64 @@ class Tracer {
                        clearDepth)) {
         continue;
       }
-      resolve(out[k], object, prim, u, v, dirs[k]);
+      resolve(out[k], object, prim, u, v, dir[k]);
     }
   }
 
-  // The colours of the tile's hits: the lighting core per hit (Phong) in batches of one
-  // object and side, or the lit vertex colours; then texturing, the colour sum and 8 bits.
-  void shadeTile(int x0, int y0, int x1, int y1, const PixelHit* hits) {
-    glm::vec4 primary[kTilePixels];
-    glm::vec3 secondary[kTilePixels];
-    glm::vec2 st[kTilePixels];
-    // Pixels with a hit, grouped by (object, side): the batches of shadeBatch.
-    std::uint32_t order[kTilePixels];
-    int count = 0;
-    for (int y = y0; y < y1; ++y) {
-      for (int x = x0; x < x1; ++x) {
-        const int p = (y - y0) * kTile + (x - x0);
-        if (hits[p].object >= 0) order[count++] = std::uint32_t(p);
-      }
+  // The local colours of n hits: the lighting core per hit (Phong) in batches of one object
+  // and side, or the lit vertex colours; then texturing and the colour sum (as fragments.h).
+  void shadeHits(const PixelHit* hits, const glm::vec3* dirs, std::size_t n, glm::vec4* out) {
+    (void)dirs;
+    primary_.resize(n);
+    secondary_.resize(n);
+    st_.resize(n);
+    // Hits grouped by (object, side): the batches of shadeBatch.
+    order_.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (hits[i].object >= 0) order_.push_back(std::uint32_t(i));
     }
-    std::stable_sort(order, order + count, [&](std::uint32_t a, std::uint32_t b) {
+    std::stable_sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) {
       const PixelHit &ha = hits[a], &hb = hits[b];
       return ha.object != hb.object ? ha.object < hb.object : ha.back < hb.back;
     });
-    for (int first = 0; first < count;) {
-      int last = first + 1;
-      const PixelHit& h0 = hits[order[first]];
-      while (last < count && hits[order[last]].object == h0.object &&
-             hits[order[last]].back == h0.back) {
+    for (std::size_t first = 0; first < order_.size();) {
+      std::size_t last = first + 1;
+      const PixelHit& h0 = hits[order_[first]];
+      while (last < order_.size() && last - first < kBatch &&
+             hits[order_[last]].object == h0.object && hits[order_[last]].back == h0.back) {
         ++last;
       }
-      shadeGroup(f_.objects[std::size_t(h0.object)], h0.back, hits, order + first, last - first,
-                 primary, secondary, st);
+      shadeGroup(f_.objects[std::size_t(h0.object)], h0.back, hits, &order_[first],
+                 int(last - first));
       first = last;
     }
     const bool colorSum = s_.lighting.model.colorControl == ColorControl::SeparateSpecularColor;
-    for (int y = y0; y < y1; ++y) {
-      for (int x = x0; x < x1; ++x) {
-        const int p = (y - y0) * kTile + (x - x0);
-        glm::u8vec4& out = image_.at(x, s_.height - 1 - y);
-        const PixelHit& h = hits[p];
-        if (h.object < 0) {
-          out = clear_;
-          continue;
-        }
-        const Object& obj = *f_.objects[std::size_t(h.object)].obj;
-        glm::vec4 c = primary[p];
-        // GL 2.1 §3.9: texturing combines with the primary colour, the colour sum adds the
-        // secondary one after it.
-        if (obj.texture)
-          c = raster::applyTexEnv(obj.texEnv, c, raster::sampleTexture(*obj.texture, st[p]));
-        if (colorSum) c += glm::vec4(secondary[p], 0.0f);
-        out = {toUnorm8(c.r), toUnorm8(c.g), toUnorm8(c.b), toUnorm8(c.a)};
+    for (const std::uint32_t i : order_) {
+      const Object& obj = *f_.objects[std::size_t(hits[i].object)].obj;
+      glm::vec4 c = primary_[i];
+      // GL 2.1 §3.9: texturing combines with the primary colour, the colour sum adds the
+      // secondary one after it.
+      if (obj.texture) {
+        c = raster::applyTexEnv(obj.texEnv, c, raster::sampleTexture(*obj.texture, st_[i]));
       }
+      if (colorSum) c += glm::vec4(secondary_[i], 0.0f);
+      out[i] = c;
     }
   }
 
-  void shadeGroup(const ObjectData& o, bool back, const PixelHit* hits, const std::uint32_t* pixels,
-                  int n, glm::vec4* primary, glm::vec3* secondary, glm::vec2* st) {
+  void shadeGroup(const ObjectData& o, bool back, const PixelHit* hits, const std::uint32_t* index,
+                  int n) {
     const bool textured = o.obj->texture != nullptr;
     const Shading shading = s_.shading;
     if (shading != Shading::Phong) {
       const std::vector<glm::vec4>& colors = back ? o.back : o.front;
       const std::vector<glm::vec3>& second = back ? o.backSecondary : o.frontSecondary;
       for (int i = 0; i < n; ++i) {
-        const PixelHit& h = hits[pixels[i]];
+        const PixelHit& h = hits[index[i]];
         const std::uint32_t a0 = o.attribute(h.prim, 0), a1 = o.attribute(h.prim, 1),
                             a2 = o.attribute(h.prim, 2);
-        glm::vec4& c = primary[pixels[i]];
-        glm::vec3& c2 = secondary[pixels[i]];
+        glm::vec4& c = primary_[index[i]];
+        glm::vec3& c2 = secondary_[index[i]];
         if (shading == Shading::Flat) {
           // GL's provoking vertex: the triangle's last (GL 2.1 §2.14.7).
           c = colors[a2];
@@ -358,7 +465,7 @@ class Tracer {
                               : interp(second[a0], second[a1], second[a2], h.u, h.v);
         }
         if (textured) {
-          st[pixels[i]] = interp(o.st(o.vertex(h.prim, 0)), o.st(o.vertex(h.prim, 1)),
+          st_[index[i]] = interp(o.st(o.vertex(h.prim, 0)), o.st(o.vertex(h.prim, 1)),
                                  o.st(o.vertex(h.prim, 2)), h.u, h.v);
         }
       }
@@ -366,11 +473,10 @@ class Tracer {
     }
     // Phong: the rasterizer's per-pixel inputs (perpixel.cpp) — eye position, normal and colour
     // interpolated, the normal renormalized — lit in lanes of shadeBatch.
-    constexpr int kBatch = kTilePixels;
     float in[10][kBatch];
     float out[8][kBatch];
     for (int i = 0; i < n; ++i) {
-      const PixelHit& h = hits[pixels[i]];
+      const PixelHit& h = hits[index[i]];
       const std::uint32_t v0 = o.vertex(h.prim, 0), v1 = o.vertex(h.prim, 1),
                           v2 = o.vertex(h.prim, 2);
       const glm::vec3 pEye = interp(o.pEye[v0], o.pEye[v1], o.pEye[v2], h.u, h.v);
@@ -382,7 +488,7 @@ class Tracer {
       const float values[10] = {pEye.x, pEye.y,  pEye.z,  nrm.x,   nrm.y,
                                 nrm.z,  color.r, color.g, color.b, color.a};
       for (int k = 0; k < 10; ++k) in[k][i] = values[k];
-      if (textured) st[pixels[i]] = interp(o.st(v0), o.st(v1), o.st(v2), h.u, h.v);
+      if (textured) st_[index[i]] = interp(o.st(v0), o.st(v1), o.st(v2), h.u, h.v);
     }
     const VertexBatch vb{std::size_t(n), in[0], in[1], in[2], in[3], in[4],
                          in[5],          in[6], in[7], in[8], in[9]};
@@ -391,18 +497,41 @@ class Tracer {
     (back ? shaded.backSecondary : shaded.frontSecondary) = {out[4], out[5], out[6], out[7]};
     shadeBatch(o.lighting, vb, shaded, s_.variant);
     for (int i = 0; i < n; ++i) {
-      primary[pixels[i]] = {out[0][i], out[1][i], out[2][i], out[3][i]};
-      secondary[pixels[i]] = {out[4][i], out[5][i], out[6][i]};
+      primary_[index[i]] = {out[0][i], out[1][i], out[2][i], out[3][i]};
+      secondary_[index[i]] = {out[4][i], out[5][i], out[6][i]};
     }
   }
 
   const Frame& f_;
   const Scene& s_;
-  Image& image_;
+  const detail::Globals& g_;
   DepthMode mode_ = DepthMode::Nearest;
-  glm::u8vec4 clear_{0};
+  bool optics_ = false;  // some object reflects or refracts, and maxDepth > 0
   std::vector<HitRecord> scratch_;
+  std::vector<PixelHit> hits_;
+  std::vector<glm::vec3> orgs_, dirs_, nextOrgs_, nextDirs_;
+  std::vector<Path> paths_, nextPaths_;
+  std::vector<glm::vec4> local_, primary_;
+  std::vector<glm::vec3> secondary_;
+  std::vector<glm::vec2> st_;
+  std::vector<std::uint32_t> order_;
 };
+
+float clamp01(float c) {
+  return c > 0.0f ? std::min(c, 1.0f) : 0.0f;
+}  // NaN: 0
+glm::vec4 clamp01(const glm::vec4& c) {
+  return {clamp01(c.r), clamp01(c.g), clamp01(c.b), clamp01(c.a)};
+}
+
+glm::u8vec4 toBytes(const glm::vec4& c) {
+  return {toUnorm8(c.r), toUnorm8(c.g), toUnorm8(c.b), toUnorm8(c.a)};
+}
+
+float maxDifference(const glm::vec4& a, const glm::vec4& b) {
+  const glm::vec4 d = glm::abs(a - b);
+  return std::max({d.r, d.g, d.b, d.a});
+}
 
 }  // namespace
 
@@ -422,36 +551,164 @@ struct Renderer::Impl {
   detail::Device device;
   Frame frame;
   Image image{1, 1};
+  // Antialiasing: the sum of the clamped colours of the grid passes done, per pixel (window
+  // rows, bottom first), and how many; the next pass.
+  std::vector<glm::vec4> sum;
+  int gridPasses = 0;
+  int nextPass = 0;  // 0: pixel centres; 1 … n²: grid position pass − 1; n² + 1: done
+  bool adaptiveDone = false;
 
-  const Image& render(const Scene& scene, TraceStats* stats) {
+  int gridSize() const { return std::max(1, frame.globals.samples); }
+  bool antialiased() const { return frame.globals.adaptive || gridSize() > 1; }
+  bool converged() const {
+    if (nextPass == 0) return false;
+    if (!antialiased()) return true;
+    return frame.globals.adaptive ? adaptiveDone : nextPass > gridSize() * gridSize();
+  }
+
+  void start(const Scene& scene, TraceStats& st) {
     validateScene(scene);
-    TraceStats st;
-    const Clock::time_point start = Clock::now();
+    const Clock::time_point t = Clock::now();
     frame.build(device, scene);
-    st.buildSeconds = secondsSince(start);
+    st.buildSeconds = secondsSince(t);
     if (image.width() != scene.width || image.height() != scene.height) {
       image = Image(scene.width, scene.height);
     }
-    const Clock::time_point traceStart = Clock::now();
+    sum.assign(std::size_t(scene.width) * std::size_t(scene.height), glm::vec4(0.0f));
+    gridPasses = 0;
+    nextPass = 0;
+    adaptiveDone = false;
+  }
+
+  enum class Pass { Centres, Grid, Adaptive };
+
+  // One pass over every tile (on the arena's threads; tiles write disjoint pixels).
+  void run(Pass pass, int gridIndex, TraceStats& st) {
+    const Scene& scene = *frame.scene;
+    const Clock::time_point t = Clock::now();
     const int tilesX = (scene.width + kTile - 1) / kTile;
     const int tilesY = (scene.height + kTile - 1) / kTile;
-    std::atomic<std::uint64_t> primary{0};
+    std::atomic<std::uint64_t> primary{0}, secondary{0}, shadow{0};
+    const int n = gridSize();
     arena.execute([&] {
       tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY, 1),
                         [&](const tbb::blocked_range<int>& r) {
-                          Tracer tracer(frame, image);
-                          std::uint64_t rays = 0;
-                          for (int t = r.begin(); t < r.end(); ++t) {
-                            rays += tracer.tile((t % tilesX) * kTile, (t / tilesX) * kTile);
+                          Tracer tracer(frame);
+                          for (int i = r.begin(); i < r.end(); ++i) {
+                            const int x0 = (i % tilesX) * kTile, y0 = (i / tilesX) * kTile;
+                            tile(tracer, pass, gridIndex, n, x0, y0);
                           }
-                          primary.fetch_add(rays, std::memory_order_relaxed);
+                          primary.fetch_add(tracer.primaryRays, std::memory_order_relaxed);
+                          secondary.fetch_add(tracer.secondaryRays, std::memory_order_relaxed);
+                          shadow.fetch_add(tracer.shadowRays, std::memory_order_relaxed);
                         });
     });
     device.check("tracing");
-    st.traceSeconds = secondsSince(traceStart);
-    st.primaryRays = primary.load();
-    if (stats != nullptr) *stats = st;
-    return image;
+    st.traceSeconds += secondsSince(t);
+    st.primaryRays += primary.load();
+    st.secondaryRays += secondary.load();
+    st.shadowRays += shadow.load();
+  }
+
+  void tile(Tracer& tracer, Pass pass, int gridIndex, int n, int x0, int y0) {
+    const Scene& scene = *frame.scene;
+    const int x1 = std::min(x0 + kTile, scene.width), y1 = std::min(y0 + kTile, scene.height);
+    const int w = x1 - x0, h = y1 - y0;
+    glm::dvec2 pos[kTilePixels];
+    glm::vec4 colour[kTilePixels];
+    auto put = [&](int x, int y, const glm::vec4& c) {
+      image.at(x, scene.height - 1 - y) = toBytes(c);
+    };
+    if (pass == Pass::Centres || pass == Pass::Grid) {
+      // Pixel centres, or the centre of cell (i, j) of the pixel's n×n grid.
+      const double ox = pass == Pass::Centres ? 0.5 : (double(gridIndex % n) + 0.5) / double(n);
+      const double oy = pass == Pass::Centres ? 0.5 : (double(gridIndex / n) + 0.5) / double(n);
+      for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) pos[y * w + x] = {double(x0 + x) + ox, double(y0 + y) + oy};
+      }
+      tracer.samples(pos, std::size_t(w * h), colour);
+      for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+          const glm::vec4& c = colour[y * w + x];
+          if (pass == Pass::Centres) {
+            put(x0 + x, y0 + y, c);
+            continue;
+          }
+          glm::vec4& total =
+              sum[std::size_t(y0 + y) * std::size_t(scene.width) + std::size_t(x0 + x)];
+          total += clamp01(c);
+          put(x0 + x, y0 + y, total / float(gridPasses + 1));
+        }
+      }
+      return;
+    }
+    // Whitted's adaptive subdivision: the pixel's corners first; a square whose corners differ
+    // by more than the threshold (any channel) is split in four, down to adaptiveDepth levels;
+    // a square's colour is its corners' mean, a pixel's the mean of its squares.
+    const int cw = w + 1;
+    std::vector<glm::dvec2> corners(std::size_t(cw * (h + 1)));
+    std::vector<glm::vec4> cornerColour(corners.size());
+    for (int y = 0; y <= h; ++y) {
+      for (int x = 0; x <= w; ++x)
+        corners[std::size_t(y * cw + x)] = {double(x0 + x), double(y0 + y)};
+    }
+    tracer.samples(corners.data(), corners.size(), cornerColour.data());
+    for (auto& c : cornerColour) c = clamp01(c);
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const glm::vec4 c00 = cornerColour[std::size_t(y * cw + x)],
+                        c10 = cornerColour[std::size_t(y * cw + x + 1)],
+                        c01 = cornerColour[std::size_t((y + 1) * cw + x)],
+                        c11 = cornerColour[std::size_t((y + 1) * cw + x + 1)];
+        put(x0 + x, y0 + y,
+            subdivide(tracer, glm::dvec2(x0 + x, y0 + y), 1.0, c00, c10, c01, c11, 0));
+      }
+    }
+  }
+
+  glm::vec4 subdivide(Tracer& tracer, glm::dvec2 p, double size, const glm::vec4& c00,
+                      const glm::vec4& c10, const glm::vec4& c01, const glm::vec4& c11,
+                      int depth) const {
+    const glm::vec4 mean = (c00 + c10 + c01 + c11) * 0.25f;
+    const float spread =
+        std::max({maxDifference(c00, c10), maxDifference(c00, c01), maxDifference(c00, c11),
+                  maxDifference(c10, c01), maxDifference(c10, c11), maxDifference(c01, c11)});
+    if (depth >= frame.globals.adaptiveDepth || spread <= frame.globals.threshold) return mean;
+    const double hs = size * 0.5;
+    // The square's centre and its four edge midpoints.
+    const glm::dvec2 pos[5] = {p + glm::dvec2(hs, hs), p + glm::dvec2(hs, 0.0),
+                               p + glm::dvec2(0.0, hs), p + glm::dvec2(size, hs),
+                               p + glm::dvec2(hs, size)};
+    glm::vec4 c[5];
+    tracer.samples(pos, 5, c);
+    for (glm::vec4& x : c) x = clamp01(x);
+    const glm::vec4 &m = c[0], &bottom = c[1], &left = c[2], &right = c[3], &top = c[4];
+    return (subdivide(tracer, p, hs, c00, bottom, left, m, depth + 1) +
+            subdivide(tracer, p + glm::dvec2(hs, 0.0), hs, bottom, c10, m, right, depth + 1) +
+            subdivide(tracer, p + glm::dvec2(0.0, hs), hs, left, m, c01, top, depth + 1) +
+            subdivide(tracer, p + glm::dvec2(hs, hs), hs, m, right, top, c11, depth + 1)) *
+           0.25f;
+  }
+
+  // The next pass; false when converged (nothing done).
+  bool step(TraceStats& st, bool skipCentres) {
+    if (converged()) return false;
+    if (nextPass == 0) {
+      nextPass = 1;
+      if (!skipCentres || !antialiased()) {
+        run(Pass::Centres, 0, st);
+        return true;
+      }
+    }
+    if (frame.globals.adaptive) {
+      run(Pass::Adaptive, 0, st);
+      adaptiveDone = true;
+      return true;
+    }
+    run(Pass::Grid, nextPass - 1, st);
+    ++gridPasses;
+    ++nextPass;
+    return true;
   }
 };
 
@@ -459,12 +716,37 @@ Renderer::Renderer(const TraceOptions& options) : impl_(std::make_unique<Impl>(o
 Renderer::~Renderer() = default;
 
 const Image& Renderer::render(const Scene& scene, TraceStats* stats) {
-  return impl_->render(scene, stats);
+  TraceStats st;
+  impl_->start(scene, st);
+  impl_->step(st, false);
+  if (stats != nullptr) *stats = st;
+  return impl_->image;
+}
+
+bool Renderer::refine(TraceStats* stats) {
+  TraceStats st;
+  const bool did = impl_->frame.scene != nullptr && impl_->step(st, false);
+  if (stats != nullptr) *stats = st;
+  return did;
+}
+
+bool Renderer::converged() const {
+  return impl_->frame.scene == nullptr || impl_->converged();
+}
+
+const Image& Renderer::image() const {
+  return impl_->image;
 }
 
 Image render(const Scene& scene, const TraceOptions& options, TraceStats* stats) {
   Renderer renderer(options);
-  return renderer.render(scene, stats);
+  TraceStats st;
+  Renderer::Impl& impl = *renderer.impl_;
+  impl.start(scene, st);
+  while (impl.step(st, true)) {
+  }
+  if (stats != nullptr) *stats = st;
+  return impl.image;
 }
 
 }  // namespace lightlab::trace

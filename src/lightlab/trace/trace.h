@@ -30,13 +30,15 @@ struct TraceStats {
   double raysPerSecond() const;
 };
 
-/// Renders `scene` into a scene.width × scene.height image (top row first). Throws
+/// Renders `scene` into a scene.width × scene.height image (top row first), antialiased as
+/// Scene::trace asks (every pass of Renderer::refine, without the first picture's). Throws
 /// std::invalid_argument for what validateScene rejects, std::runtime_error when Embree fails
 /// (its message). Deterministic: the same image for any thread count.
 Image render(const Scene& scene, const TraceOptions& options = {}, TraceStats* stats = nullptr);
 
-/// The same ray tracer kept between frames: its Embree device, its buffers and, for the studio,
-/// its picture, which refine() improves while the view stays still. Not thread-safe.
+/// The same ray tracer kept between frames: its Embree device and buffers, and for the studio
+/// a progressive picture — one sample per pixel first (render), refined while the view stays
+/// still (refine: the scene's antialiasing, one pass a call). Not thread-safe.
 class Renderer {
  public:
   explicit Renderer(const TraceOptions& options = {});
@@ -44,13 +46,25 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  /// Renders `scene` from scratch, as render() does; the image is valid until the next call.
-  /// Throws as render().
+  /// Starts a picture of `scene`: one ray per pixel centre (no antialiasing yet), the picture
+  /// the rasterizer draws when nothing global is on. `scene` must outlive, unchanged, the
+  /// refine() calls that follow. The image is valid until the next call. Throws as render().
   const Image& render(const Scene& scene, TraceStats* stats = nullptr);
+
+  /// One more pass of the scene's antialiasing (Scene::trace): under n×n stratified sampling
+  /// one of the n² sample positions of every pixel (the picture is the mean of the positions
+  /// done so far); under adaptive subdivision the whole subdivision at once. Returns false, and
+  /// changes nothing, when the picture is final (converged()). `stats`: this pass's.
+  bool refine(TraceStats* stats = nullptr);
+  /// Every pass done (at once without antialiasing); true before any render().
+  bool converged() const;
+  /// The picture so far (a 1×1 placeholder before any render()).
+  const Image& image() const;
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  friend Image render(const Scene&, const TraceOptions&, TraceStats*);
 };
 
 }  // namespace lightlab::trace
