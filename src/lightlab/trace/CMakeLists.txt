@@ -9,7 +9,7 @@ lightlab_add_module(trace
   SOURCES frame.cpp trace.cpp
   DEPS lightlab::scene lightlab::raster lightlab::fixed lightlab::lighting lightlab::geometry
        lightlab::image embree TBB::tbb
-  TESTS trace_test.cpp
+  TESTS trace_test.cpp trace_global_test.cpp
   TEST_DEPS lightlab::render lightlab_test_scenes)
 # Eye positions computed as render/'s vertex fill computes them: no fused multiply-add.
 target_compile_options(lightlab_trace PRIVATE -ffp-contract=off)

@@ -114,10 +114,67 @@ void lightVertices(ObjectData& o, LightingVariant variant) {
 
 Globals globalsOf(const Scene& s) {
   Globals g;
-  g.optics.assign(s.objects.size(), ObjectOptics{});
-  g.castsShadows.assign(s.objects.size(), true);
-  g.shadows.assign(s.lighting.lights.size(), LightRays{});
+  g.maxDepth = s.trace.maxDepth;
+  g.samples = s.trace.samples;
+  g.adaptive = s.trace.adaptive;
+  g.threshold = s.trace.threshold;
+  g.adaptiveDepth = s.trace.adaptiveDepth;
+  for (const Object& o : s.objects) {
+    g.optics.push_back(
+        {o.optics.reflectance, o.optics.transmittance, o.optics.ior, o.optics.fresnel});
+    g.castsShadows.push_back(o.castsShadows);
+  }
+  // Radius and bias are world units; eye space is the camera's, whose scale (1 for gluLookAt)
+  // is the length of the view matrix's first column.
+  const float scale = glm::length(glm::vec3(s.camera.viewFromWorld[0]));
+  g.scalesAmbient = s.shadows.scalesAmbient;
+  for (std::size_t i = 0; i < s.lighting.lights.size(); ++i) {
+    const LightShadow l = lightShadow(s.lightShadows, i);
+    LightRays r;
+    r.on = s.lighting.lights[i].enabled() && shadowMode(s.shadows, l) == ShadowMode::Ray;
+    r.radius = l.radius * scale;
+    r.samples = std::max(1, l.samples);
+    r.bias = shadowBias(s.shadows, l) * scale;
+    g.anyShadows = g.anyShadows || r.on;
+    g.shadows.push_back(r);
+  }
   return g;
+}
+
+// Shadowed per-vertex shading: each attribute's shares (shadeShares) for one side, plane-major
+// (plane k of attribute a at k·n + a): base r, g, b, a, then r, g, b of each light, then the
+// secondary r, g, b of each light.
+static void shareVertices(ObjectData& o, Face side, std::vector<float>& planes,
+                          LightingVariant variant) {
+  const std::size_t n = o.nEye.size();
+  const std::size_t lights = o.lighting.lights.size();
+  planes.assign(ObjectData::sharePlanes(lights) * n, 0.0f);
+  auto plane = [&](std::size_t k, std::size_t first) { return &planes[k * n + first]; };
+  constexpr std::size_t kBlock = 256;
+  enum Plane { Px, Py, Pz, Nx, Ny, Nz, R, G, B, A, kInputs };
+  float in[kInputs][kBlock];
+  std::vector<float*> light(3 * lights), secondary(3 * lights);
+  for (std::size_t first = 0; first < n; first += kBlock) {
+    const std::size_t m = std::min(kBlock, n - first);
+    for (std::size_t i = 0; i < m; ++i) {
+      const std::size_t a = first + i;
+      const std::uint32_t v = o.perCorner ? o.vertex(a / 3, int(a % 3)) : std::uint32_t(a);
+      const glm::vec3& p = o.pEye[v];
+      const glm::vec3& nrm = o.nEye[a];
+      const glm::vec4 c = o.color(v);
+      const float values[kInputs] = {p.x, p.y, p.z, nrm.x, nrm.y, nrm.z, c.r, c.g, c.b, c.a};
+      for (int k = 0; k < kInputs; ++k) in[k][i] = values[k];
+    }
+    for (std::size_t k = 0; k < 3 * lights; ++k) {
+      light[k] = plane(4 + k, first);
+      secondary[k] = plane(4 + 3 * lights + k, first);
+    }
+    const VertexBatch batch{m,      in[Px], in[Py], in[Pz], in[Nx], in[Ny],
+                            in[Nz], in[R],  in[G],  in[B],  in[A]};
+    const ShareOutput out{
+        {plane(0, first), plane(1, first), plane(2, first), plane(3, first)}, light, secondary};
+    shadeShares(o.lighting, batch, side, o.scalesAmbient, out, variant);
+  }
 }
 
 void Frame::build(Device& device, const Scene& s) {
@@ -175,7 +232,14 @@ void Frame::build(Device& device, const Scene& s) {
       const glm::vec3& a = o.pEye[o.vertex(t, 0)];
       o.faceNormal[t] = glm::cross(o.pEye[o.vertex(t, 1)] - a, o.pEye[o.vertex(t, 2)] - a);
     }
-    if (o.perVertexLighting) {
+    o.scalesAmbient = globals.scalesAmbient;
+    o.shares[0].clear(), o.shares[1].clear();
+    if (o.perVertexLighting && globals.anyShadows) {
+      // Shadows: the colour per vertex split by light, combined per hit with its visibility.
+      shareVertices(o, Face::Front, o.shares[0], s.variant);
+      if (o.lighting.model.twoSide) shareVertices(o, Face::Back, o.shares[1], s.variant);
+      o.front.clear(), o.back.clear(), o.frontSecondary.clear(), o.backSecondary.clear();
+    } else if (o.perVertexLighting) {
       lightVertices(o, s.variant);
     } else {
       o.front.clear(), o.back.clear(), o.frontSecondary.clear(), o.backSecondary.clear();

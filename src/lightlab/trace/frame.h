@@ -67,6 +67,13 @@ struct ObjectData {
   /// lighting, secondary ones under separate specular.
   std::vector<glm::vec4> front, back;
   std::vector<glm::vec3> frontSecondary, backSecondary;
+  /// Under shadows (Globals::anyShadows), instead of the lit colours: the shares of each
+  /// attribute (shadeShares) for the front side and, under two-sided lighting, the back,
+  /// plane-major: plane k of attribute a at shares[side][k·attributes + a] (sharePlanes planes).
+  std::vector<float> shares[2];
+  bool scalesAmbient = false;
+  static std::size_t sharePlanes(std::size_t lights) { return 4 + 6 * lights; }
+  std::size_t attributes() const { return nEye.size(); }
   /// Per triangle: (v1 − v0) × (v2 − v0) in eye space, the counter-clockwise normal that says
   /// which side a ray sees.
   std::vector<glm::vec3> faceNormal;

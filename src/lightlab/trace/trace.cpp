@@ -4,8 +4,10 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include <oneapi/tbb/blocked_range.h>
@@ -22,9 +24,9 @@ namespace lightlab::trace {
 namespace {
 
 using detail::Frame;
+using detail::kSeenMask;
 using detail::ObjectData;
 using detail::ObjectOptics;
-using detail::kSeenMask;
 using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) {
@@ -401,10 +403,105 @@ class Tracer {
     }
   }
 
+  // Each light's visibility from each hit (vis_[i·lights + l]), by shadow rays toward the
+  // light (rtcOccluded, packets of 8): 1 for a light without shadow rays, and for a light behind
+  // the surface as the ray sees it (the equation's n·L darkens that side already); for a light
+  // with a radius the fraction of `samples` rays to stratified points of its sphere that reach
+  // it. Shadow rays see only the objects that cast shadows, both sides of them, and start `bias`
+  // off the surface, on the side the ray came from.
+  void visibility(const PixelHit* hits, const glm::vec3* dirs, std::size_t n) {
+    const std::vector<Light>& lights = f_.eyeLights.lights;
+    const std::size_t lightCount = lights.size();
+    vis_.assign(n * lightCount, 1.0f);
+    shadowOrg_.clear(), shadowDir_.clear(), shadowFar_.clear(), shadowSlot_.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      const PixelHit& h = hits[i];
+      if (h.object < 0) continue;
+      const ObjectData& o = f_.objects[std::size_t(h.object)];
+      const glm::vec3 p = interp(o.pEye[o.vertex(h.prim, 0)], o.pEye[o.vertex(h.prim, 1)],
+                                 o.pEye[o.vertex(h.prim, 2)], h.u, h.v);
+      glm::vec3 ng = o.faceNormal[h.prim];
+      if (glm::dot(ng, dirs[i]) > 0.0f) ng = -ng;
+      const float len = glm::length(ng);
+      if (!(len > 0.0f)) continue;
+      ng /= len;
+      const float floor = 1e-4f * std::max(1.0f, maxAbs(p));
+      for (std::size_t l = 0; l < lightCount; ++l) {
+        const detail::LightRays& rays = g_.shadows[l];
+        if (!rays.on) continue;
+        const glm::vec4 lp = lights[l].position();
+        const glm::vec3 org = p + ng * std::max(rays.bias, floor);
+        const bool directional = lp.w == 0.0f;
+        const glm::vec3 centre = directional ? glm::vec3(lp) : glm::vec3(lp) / lp.w;
+        const glm::vec3 toLight = directional ? centre : centre - p;
+        if (!(glm::dot(toLight, ng) > 0.0f)) continue;
+        const int count = directional || rays.radius <= 0.0f ? 1 : rays.samples;
+        vis_[i * lightCount + l] = 0.0f;
+        // Stratified over the sphere (z = 1 − 2u, φ = 2πv in a k×⌈count/k⌉ grid), the grid
+        // turned by a hash of the hit so that neighbours do not share one pattern.
+        const int columns = std::max(1, int(std::sqrt(float(count))));
+        const int rows = (count + columns - 1) / columns;
+        const float turn = directional ? 0.0f : hash01(h);
+        for (int k = 0; k < count; ++k) {
+          glm::vec3 target = centre;
+          if (count > 1) {
+            const float u = (float(k / columns) + 0.5f) / float(rows);
+            const float v = (float(k % columns) + 0.5f + turn) / float(columns);
+            const float z = 1.0f - 2.0f * u, r = std::sqrt(std::max(0.0f, 1.0f - z * z));
+            const float phi = 6.2831853f * v;
+            target += rays.radius * glm::vec3(r * std::cos(phi), r * std::sin(phi), z);
+          }
+          shadowOrg_.push_back(org);
+          shadowDir_.push_back(directional ? centre : target - org);
+          // Toward a point of the light: up to just short of it.
+          shadowFar_.push_back(directional ? std::numeric_limits<float>::infinity() : 0.9999f);
+          shadowSlot_.push_back({std::uint32_t(i * lightCount + l), 1.0f / float(count)});
+        }
+      }
+    }
+    shadowRays += shadowOrg_.size();
+    for (std::size_t k = 0; k < shadowOrg_.size(); k += kPacket) {
+      const std::size_t m = std::min<std::size_t>(kPacket, shadowOrg_.size() - k);
+      alignas(32) int valid[kPacket];
+      alignas(32) RTCRay8 ray;
+      for (std::size_t j = 0; j < std::size_t(kPacket); ++j) {
+        const bool on = j < m;
+        valid[j] = on ? -1 : 0;
+        const glm::vec3 o = on ? shadowOrg_[k + j] : glm::vec3(0.0f);
+        const glm::vec3 d = on ? shadowDir_[k + j] : glm::vec3(0.0f, 0.0f, -1.0f);
+        ray.org_x[j] = o.x, ray.org_y[j] = o.y, ray.org_z[j] = o.z;
+        ray.dir_x[j] = d.x, ray.dir_y[j] = d.y, ray.dir_z[j] = d.z;
+        ray.tnear[j] = 0.0f;
+        ray.tfar[j] = on ? shadowFar_[k + j] : 1.0f;
+        ray.time[j] = 0.0f;
+        ray.mask[j] = detail::kShadowMask;
+        ray.id[j] = unsigned(j);
+        ray.flags[j] = 0;
+      }
+      RayContext c = context(nullptr, CullMode::None);
+      rtcOccluded8(valid, f_.rtc, &c, &ray);
+      for (std::size_t j = 0; j < m; ++j) {
+        // rtcOccluded sets tfar to −∞ for a ray that hit something.
+        if (ray.tfar[j] >= 0.0f) vis_[shadowSlot_[k + j].index] += shadowSlot_[k + j].weight;
+      }
+    }
+    for (float& v : vis_) v = std::min(v, 1.0f);  // 16 × 1/16 may round above 1
+  }
+
+  static float hash01(const PixelHit& h) {
+    std::uint32_t u, v;
+    std::memcpy(&u, &h.u, sizeof u);
+    std::memcpy(&v, &h.v, sizeof v);
+    std::uint32_t x = (u * 0x9e3779b1u) ^ (v + 0x7f4a7c15u) ^ (h.prim * 0x85ebca6bu) ^
+                      std::uint32_t(h.object) * 0xc2b2ae35u;
+    x ^= x >> 16, x *= 0x7feb352du, x ^= x >> 15, x *= 0x846ca68bu, x ^= x >> 16;
+    return float(x >> 8) * (1.0f / 16777216.0f);
+  }
+
   // The local colours of n hits: the lighting core per hit (Phong) in batches of one object
   // and side, or the lit vertex colours; then texturing and the colour sum (as fragments.h).
   void shadeHits(const PixelHit* hits, const glm::vec3* dirs, std::size_t n, glm::vec4* out) {
-    (void)dirs;
+    if (g_.anyShadows) visibility(hits, dirs, n);
     primary_.resize(n);
     secondary_.resize(n);
     st_.resize(n);
@@ -442,10 +539,51 @@ class Tracer {
     }
   }
 
+  // Shadowed Gouraud, flat and interpolated shading: the shares of the triangle's vertices
+  // (the provoking vertex's under flat shading) interpolated to the hit and combined with its
+  // visibility (combineShares: clamp01(base + Σ v_i·share_i)).
+  void shareGroup(const ObjectData& o, bool back, const PixelHit* hits, const std::uint32_t* index,
+                  int n) {
+    const std::size_t lightCount = o.lighting.lights.size();
+    const std::vector<float>& planes = o.shares[back ? 1 : 0];
+    const std::size_t count = o.attributes();
+    const bool separate = o.lighting.model.colorControl == ColorControl::SeparateSpecularColor;
+    shares_.light.resize(lightCount);
+    shares_.lightSecondary.resize(lightCount);
+    for (int i = 0; i < n; ++i) {
+      const PixelHit& h = hits[index[i]];
+      const std::size_t a0 = o.attribute(h.prim, 0), a1 = o.attribute(h.prim, 1),
+                        a2 = o.attribute(h.prim, 2);
+      const bool flat = s_.shading == Shading::Flat;
+      auto value = [&](std::size_t k) {
+        const float* p = &planes[k * count];
+        return flat ? p[a2] : interp(p[a0], p[a1], p[a2], h.u, h.v);
+      };
+      shares_.base = {value(0), value(1), value(2), value(3)};
+      for (std::size_t l = 0; l < lightCount; ++l) {
+        shares_.light[l] = {value(4 + 3 * l), value(5 + 3 * l), value(6 + 3 * l)};
+        const std::size_t k2 = 4 + 3 * lightCount + 3 * l;
+        shares_.lightSecondary[l] = {value(k2), value(k2 + 1), value(k2 + 2)};
+      }
+      const SideColors c = combineShares(
+          shares_, std::span<const float>(&vis_[index[i] * lightCount], lightCount), separate);
+      primary_[index[i]] = c.primary;
+      secondary_[index[i]] = glm::vec3(c.secondary);
+      if (o.obj->texture != nullptr) {
+        st_[index[i]] = interp(o.st(o.vertex(h.prim, 0)), o.st(o.vertex(h.prim, 1)),
+                               o.st(o.vertex(h.prim, 2)), h.u, h.v);
+      }
+    }
+  }
+
   void shadeGroup(const ObjectData& o, bool back, const PixelHit* hits, const std::uint32_t* index,
                   int n) {
     const bool textured = o.obj->texture != nullptr;
     const Shading shading = s_.shading;
+    if (shading != Shading::Phong && g_.anyShadows) {
+      shareGroup(o, back, hits, index, n);
+      return;
+    }
     if (shading != Shading::Phong) {
       const std::vector<glm::vec4>& colors = back ? o.back : o.front;
       const std::vector<glm::vec3>& second = back ? o.backSecondary : o.frontSecondary;
@@ -490,8 +628,21 @@ class Tracer {
       for (int k = 0; k < 10; ++k) in[k][i] = values[k];
       if (textured) st_[index[i]] = interp(o.st(v0), o.st(v1), o.st(v2), h.u, h.v);
     }
-    const VertexBatch vb{std::size_t(n), in[0], in[1], in[2], in[3], in[4],
-                         in[5],          in[6], in[7], in[8], in[9]};
+    VertexBatch vb{std::size_t(n), in[0], in[1], in[2], in[3], in[4],
+                   in[5],          in[6], in[7], in[8], in[9]};
+    // Shadows: the visibility planes of the group's hits, one per light.
+    const std::size_t lightCount = o.lighting.lights.size();
+    if (g_.anyShadows) {
+      visPlanes_.resize(lightCount * kBatch);
+      visPointers_.resize(lightCount);
+      for (std::size_t l = 0; l < lightCount; ++l) {
+        float* plane = &visPlanes_[l * kBatch];
+        for (int i = 0; i < n; ++i) plane[i] = vis_[index[i] * lightCount + l];
+        visPointers_[l] = g_.shadows[l].on ? plane : nullptr;
+      }
+      vb.visibility = visPointers_.data();
+      vb.visibilityScalesAmbient = g_.scalesAmbient;
+    }
     ShadedBatch shaded;
     (back ? shaded.back : shaded.front) = {out[0], out[1], out[2], out[3]};
     (back ? shaded.backSecondary : shaded.frontSecondary) = {out[4], out[5], out[6], out[7]};
@@ -515,6 +666,16 @@ class Tracer {
   std::vector<glm::vec3> secondary_;
   std::vector<glm::vec2> st_;
   std::vector<std::uint32_t> order_;
+  // Shadows: visibility per hit and light, the shadow rays of a batch, Phong's planes, shares.
+  struct Slot {
+    std::uint32_t index;
+    float weight;
+  };
+  std::vector<float> vis_, visPlanes_, shadowFar_;
+  std::vector<const float*> visPointers_;
+  std::vector<glm::vec3> shadowOrg_, shadowDir_;
+  std::vector<Slot> shadowSlot_;
+  PointShares shares_;
 };
 
 float clamp01(float c) {
