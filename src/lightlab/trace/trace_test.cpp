@@ -28,6 +28,7 @@ struct Agreement {
   long compared = 0;         // covered in both
   long within1 = 0;          // of those, every channel within 1/255
   int maxError = 0;
+  glm::ivec2 worst{-1, -1};  // a pixel with the largest error (top row 0)
 
   double coverageFraction() const {
     return covered > 0 ? double(coverageDiffers) / double(covered) : 0.0;
@@ -41,9 +42,9 @@ struct Agreement {
   std::string describe() const {
     return fmt::format(
         "covered {:6}, coverage differs {:3} ({:.3f} %, {} off silhouettes), within 1/255 "
-        "{:.3f} % of {}, max error {}",
+        "{:.3f} % of {}, max error {} at ({}, {})",
         covered, coverageDiffers, 100.0 * coverageFraction(), offSilhouette,
-        100.0 * within1Fraction(), compared, maxError);
+        100.0 * within1Fraction(), compared, maxError, worst.x, worst.y);
   }
 };
 
@@ -74,6 +75,7 @@ Agreement agreement(const Image& traced, const Image& rasterized) {
   a.compared = d.comparedPixels;
   a.within1 = d.comparedPixels - d.pixelsOverTolerance;
   a.maxError = d.maxError;
+  a.worst = d.worstPixel;
   return a;
 }
 
