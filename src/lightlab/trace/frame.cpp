@@ -177,8 +177,41 @@ static void shareVertices(ObjectData& o, Face side, std::vector<float>& planes,
   }
 }
 
+namespace {
+
+std::uint64_t hashOf(const Mesh& mesh) {
+  std::uint64_t h = 0xcbf29ce484222325;
+  auto words = [&](const void* data, std::size_t count) {
+    const auto* w = static_cast<const std::uint32_t*>(data);
+    for (std::size_t i = 0; i < count; ++i) h = (h ^ w[i]) * 0x100000001b3;
+  };
+  static_assert(sizeof(glm::vec3) == 3 * sizeof(float));
+  words(mesh.positions.data(), 3 * mesh.positions.size());
+  words(mesh.indices.data(), mesh.indices.size());
+  return h ^ mesh.positions.size();
+}
+
+}  // namespace
+
 void Frame::build(Device& device, const Scene& s) {
-  release();
+  // The BVH depends on the eye-space triangles and the shadow masks alone: when those are the
+  // previous frame's (the studio dragging a light, editing a material, refining), it is kept.
+  std::vector<Key> keys(s.objects.size());
+  for (std::size_t i = 0; i < s.objects.size(); ++i) {
+    const Object& obj = s.objects[i];
+    keys[i] = {obj.mesh, hashOf(*obj.mesh), s.camera.viewFromWorld * obj.worldFromObject,
+               obj.castsShadows};
+  }
+  const bool same =
+      rtc != nullptr && keys.size() == keys_.size() &&
+      std::equal(keys.begin(), keys.end(), keys_.begin(), [](const Key& a, const Key& b) {
+        return !a.mesh.owner_before(b.mesh) && !b.mesh.owner_before(a.mesh) && !a.mesh.expired() &&
+               a.hash == b.hash && a.viewFromObject == b.viewFromObject &&
+               a.castsShadows == b.castsShadows;
+      });
+  keys_ = std::move(keys);
+  bvhReused = same;
+  if (!same) release();
   scene = &s;
   camera.width = s.width;
   camera.height = s.height;
@@ -188,7 +221,7 @@ void Frame::build(Device& device, const Scene& s) {
   globals = globalsOf(s);
 
   objects.resize(s.objects.size());
-  rtc = rtcNewScene(device.get());
+  if (!same) rtc = rtcNewScene(device.get());
   // Robust: watertight edges, so that a ray through a shared edge finds one of its triangles
   // (the rasterizer's top-left rule covers such a pixel exactly once). The context filter
   // (trace.cpp) culls faces and gathers every hit where the depth test needs it.
@@ -244,7 +277,7 @@ void Frame::build(Device& device, const Scene& s) {
     } else {
       o.front.clear(), o.back.clear(), o.frontSecondary.clear(), o.backSecondary.clear();
     }
-    if (triangles == 0 || mesh.positions.empty()) continue;
+    if (same || triangles == 0 || mesh.positions.empty()) continue;
 
     RTCGeometry g = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_TRIANGLE);
     auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
@@ -267,6 +300,7 @@ void Frame::build(Device& device, const Scene& s) {
     rtcAttachGeometryByID(rtc, g, unsigned(i));
     rtcReleaseGeometry(g);
   }
+  if (same) return;
   rtcCommitScene(rtc);
   device.check("building the scene");
 }

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -143,9 +144,18 @@ class Frame {
   Globals globals;
   std::vector<ObjectData> objects;
   RTCScene rtc = nullptr;
+  bool bvhReused = false;  ///< the last build kept the previous frame's Embree scene
 
  private:
   void release();
+  // What the Embree scene was built from, per object.
+  struct Key {
+    std::weak_ptr<const Mesh> mesh;
+    std::uint64_t hash = 0;  // of its positions and indices
+    glm::mat4 viewFromObject{1.0f};
+    bool castsShadows = true;
+  };
+  std::vector<Key> keys_;
 };
 
 }  // namespace lightlab::trace::detail

@@ -37,7 +37,8 @@ double secondsSince(Clock::time_point start) {
 constexpr int kTile = 16;
 constexpr int kPacket = 8;
 constexpr int kTilePixels = kTile * kTile;
-// The depth test in draw order keeps this many hits per ray (the nearest ones Embree finds).
+// The depth test in draw order gathers at most this many hits per ray (in the order Embree
+// finds them: a ray through more layers loses some).
 constexpr int kMaxHits = 64;
 
 // GL 2.1 §2.14.9: clamp, then round to nearest (ties to even, as the framebuffer's conversion).
@@ -286,10 +287,13 @@ class Tracer {
     return !paths_.empty();
   }
 
-  RayContext context(std::vector<HitRecord>* collect, CullMode cull) const {
+  // Camera rays (culled by the scene's raster state) are coherent; reflection, refraction and
+  // shadow rays (not culled) are not.
+  RayContext context(std::vector<HitRecord>* collect, CullMode cull, bool coherent) const {
     RayContext c;
     rtcInitIntersectContext(&c);
-    c.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    c.flags =
+        coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
     c.filter = cull != CullMode::None || collect != nullptr ? &contextFilter : nullptr;
     c.frame = &f_;
     c.cull = cull;
@@ -322,7 +326,7 @@ class Tracer {
   // One packet of up to 8 rays, t in [tnear, tfar]: the nearest hit each (Embree's filter culls
   // under `cull`).
   void intersect8(const glm::vec3* org, const glm::vec3* dir, std::size_t n, float tfar,
-                  CullMode cull, RTCRayHit8& rh) const {
+                  CullMode cull, bool coherent, RTCRayHit8& rh) const {
     alignas(32) int valid[kPacket];
     for (std::size_t k = 0; k < std::size_t(kPacket); ++k) {
       valid[k] = k < n ? -1 : 0;
@@ -339,7 +343,7 @@ class Tracer {
       rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
       rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
     }
-    RayContext c = context(nullptr, cull);
+    RayContext c = context(nullptr, cull, coherent);
     rtcIntersect8(valid, f_.rtc, &c, &rh);
   }
 
@@ -347,7 +351,7 @@ class Tracer {
   void traceNearest(const glm::vec3* org, const glm::vec3* dir, std::size_t n,
                     PixelHit* out) const {
     alignas(32) RTCRayHit8 rh;
-    intersect8(org, dir, n, std::numeric_limits<float>::infinity(), CullMode::None, rh);
+    intersect8(org, dir, n, std::numeric_limits<float>::infinity(), CullMode::None, false, rh);
     for (std::size_t k = 0; k < n; ++k) {
       if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
       resolve(out[k], rh.hit.geomID[k], rh.hit.primID[k], rh.hit.u[k], rh.hit.v[k], dir[k]);
@@ -368,13 +372,19 @@ class Tracer {
         rh.ray.mask = kSeenMask;
         rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
         list.clear();
-        RayContext c = context(&list, s_.raster.cull);
+        RayContext c = context(&list, s_.raster.cull, true);
         rtcIntersect1(f_.rtc, &c, &rh);
         // GL draws object after object, each triangle in index order; a fragment replaces the
         // pixel when it passes the depth test against what is stored (no test: the last wins).
         std::sort(list.begin(), list.end(), [](const HitRecord& a, const HitRecord& b) {
           return a.object != b.object ? a.object < b.object : a.prim < b.prim;
         });
+        // A triangle may be reported twice (two BVH leaves): one fragment each.
+        list.erase(std::unique(list.begin(), list.end(),
+                               [](const HitRecord& a, const HitRecord& b) {
+                                 return a.object == b.object && a.prim == b.prim;
+                               }),
+                   list.end());
         float stored = clearDepth;
         const HitRecord* winner = nullptr;
         for (const HitRecord& r : list) {
@@ -390,7 +400,7 @@ class Tracer {
       return;
     }
     alignas(32) RTCRayHit8 rh;
-    intersect8(org, dir, n, 1.0f, s_.raster.cull, rh);
+    intersect8(org, dir, n, 1.0f, s_.raster.cull, true, rh);
     for (std::size_t k = 0; k < n; ++k) {
       if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
       const unsigned object = rh.hit.geomID[k], prim = rh.hit.primID[k];
@@ -478,7 +488,7 @@ class Tracer {
         ray.id[j] = unsigned(j);
         ray.flags[j] = 0;
       }
-      RayContext c = context(nullptr, CullMode::None);
+      RayContext c = context(nullptr, CullMode::None, false);
       rtcOccluded8(valid, f_.rtc, &c, &ray);
       for (std::size_t j = 0; j < m; ++j) {
         // rtcOccluded sets tfar to −∞ for a ray that hit something.
@@ -732,10 +742,11 @@ struct Renderer::Impl {
     const Clock::time_point t = Clock::now();
     frame.build(device, scene);
     st.buildSeconds = secondsSince(t);
+    st.bvhReused = frame.bvhReused;
     if (image.width() != scene.width || image.height() != scene.height) {
       image = Image(scene.width, scene.height);
     }
-    sum.assign(std::size_t(scene.width) * std::size_t(scene.height), glm::vec4(0.0f));
+    sum.clear();  // allocated by the first grid pass
     gridPasses = 0;
     nextPass = 0;
     adaptiveDone = false;
@@ -865,6 +876,10 @@ struct Renderer::Impl {
       run(Pass::Adaptive, 0, st);
       adaptiveDone = true;
       return true;
+    }
+    if (sum.empty()) {
+      sum.assign(std::size_t(frame.scene->width) * std::size_t(frame.scene->height),
+                 glm::vec4(0.0f));
     }
     run(Pass::Grid, nextPass - 1, st);
     ++gridPasses;

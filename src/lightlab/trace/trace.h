@@ -25,7 +25,10 @@ struct TraceStats {
   std::uint64_t shadowRays = 0;     ///< light-visibility rays
   std::uint64_t secondaryRays = 0;  ///< reflection and refraction rays
   double buildSeconds = 0.0;        ///< the frame's preparation: vertex lighting, Embree's BVH
-  double traceSeconds = 0.0;        ///< tracing and shading (the tiles)
+  /// The BVH of the previous render() was kept: the same meshes (and contents), object and
+  /// camera transforms and shadow casters (e.g. only a light or a material changed).
+  bool bvhReused = false;
+  double traceSeconds = 0.0;  ///< tracing and shading (the tiles)
   /// Rays of every kind per second of traceSeconds (0 when nothing was traced).
   double raysPerSecond() const;
 };

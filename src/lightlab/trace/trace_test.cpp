@@ -161,6 +161,33 @@ TEST(TraceRenderer, CountsOnePrimaryRayPerPixel) {
   EXPECT_GT(stats.raysPerSecond(), 0.0);
 }
 
+TEST(TraceRenderer, KeepsItsBvhWhenOnlyLightsOrMaterialsChange) {
+  Scene s = loadDefaultScene();
+  s.width = 160;
+  s.height = 120;
+  Renderer r;
+  TraceStats stats;
+  r.render(s, &stats);
+  EXPECT_FALSE(stats.bvhReused);
+  s.lighting.lights[0].setPosition(glm::vec4(-0.4f, 1, 0.6f, 0));
+  s.objects[2].front.setDiffuse(glm::vec4(0.1f, 0.9f, 0.1f, 1));
+  EXPECT_EQ(r.render(s, &stats), render(s));
+  EXPECT_TRUE(stats.bvhReused);
+  // An object moved, the camera moved, a mesh replaced: built again, and right.
+  s.objects[3].worldFromObject =
+      glm::translate(s.objects[3].worldFromObject, glm::vec3(0.3f, 0, 0));
+  EXPECT_EQ(r.render(s, &stats), render(s));
+  EXPECT_FALSE(stats.bvhReused);
+  s.camera.viewFromWorld = glm::translate(s.camera.viewFromWorld, glm::vec3(0.1f, 0, 0));
+  EXPECT_EQ(r.render(s, &stats), render(s));
+  EXPECT_FALSE(stats.bvhReused);
+  s.objects[4].mesh = testing::sphere(12, 6).mesh;
+  EXPECT_EQ(r.render(s, &stats), render(s));
+  EXPECT_FALSE(stats.bvhReused);
+  EXPECT_EQ(r.render(s, &stats), render(s));
+  EXPECT_TRUE(stats.bvhReused);
+}
+
 TEST(TraceRenderer, RejectsBadScenesAsTheRasterizerDoes) {
   Scene s = testing::base(Shading::Gouraud);
   s.width = 0;
