@@ -260,6 +260,24 @@ TEST_F(Drawing, RenderWithTheRayTracerMatchesTheCpuRenderer) {
   EXPECT_LE(over * 1000, long(cpu.width()) * cpu.height()) << over << " pixels differ by > 1";
 }
 
+// The scene's global settings reach the ray tracer through --set: shadow rays for every light,
+// a mirror floor, 2×2 antialiasing.
+TEST_F(Drawing, RenderWithTheRayTracerTakesShadowsMirrorsAndSamplesFromTheScene) {
+  const Outcome plain = lightlab(
+      {"render", "--renderer", "raytrace", "--size", "128x96", "--json", "-o", out("plain.png")});
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  const Outcome t = lightlab({"render", "--renderer", "raytrace", "--size", "128x96", "--json",
+                              "-o", out("global.png"), "--set", "shadows.mode=\"ray\"", "--set",
+                              "objects[1].optics.reflectance=[0.5,0.5,0.5]", "--set",
+                              "trace.max_depth=1", "--set", "trace.samples=2"});
+  ASSERT_EQ(t.status, 0) << t.err;
+  const nlohmann::json stats = nlohmann::json::parse(t.out);
+  EXPECT_EQ(stats["primary_rays"], 4 * 128 * 96) << "2×2 samples per pixel";
+  EXPECT_GT(stats["shadow_rays"].get<long>(), 128 * 96);
+  EXPECT_GT(stats["secondary_rays"].get<long>(), 1000) << "the floor reflects";
+  EXPECT_NE(lightlab::readPng(out("global.png")), lightlab::readPng(out("plain.png")));
+}
+
 TEST_F(Drawing, UnknownRendererIsABadUsage) {
   const Outcome r = lightlab({"render", "--renderer", "vulkan", "-o", out("x.png")});
   EXPECT_EQ(r.status, 2) << r.err;
