@@ -24,6 +24,7 @@ packages=(
   freeglut3-dev          # the GLUT solids on the Mesa side of tests/gl (liblightlab-gl's proof)
   libbenchmark-dev       # bench/: Google Benchmark microbenchmarks (lightlab-microbench)
   libhwy-dev             # Highway: the SIMD lighting and raster kernels, chosen at run time per CPU
+  povray                 # POV-Ray 3.7: lightlab code --pov's tests and the bench's ray-tracing peer
 )
 
 missing=()

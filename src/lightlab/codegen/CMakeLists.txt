@@ -2,7 +2,7 @@
 # test compiles the generated programs with the system C compiler against OSMesa and compares
 # their pictures with raster::render's (render/).
 lightlab_add_module(codegen
-  SOURCES codegen.cpp program.cpp
+  SOURCES codegen.cpp program.cpp pov.cpp
   DEPS lightlab::scene lightlab::fixed lightlab::lighting lightlab::geometry fmt::fmt
   TESTS codegen_test.cpp program_test.cpp
   TEST_DEPS lightlab::render lightlab::image)

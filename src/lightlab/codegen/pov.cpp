@@ -1,0 +1,469 @@
+#include "lightlab/codegen/pov.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
+#include "lightlab/geometry/normals.h"
+
+namespace lightlab::codegen {
+namespace {
+
+// POV-Ray's axes are left-handed (x right, y up, z into the screen). Every position, direction
+// and normal is written mirrored in z, and every matrix conjugated by the mirror (F·M·F), so
+// that POV-Ray's left-handed picture of the mirrored scene is our right-handed picture.
+constexpr glm::mat4 kMirror{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, -1, 0, 0, 0, 0, 1};
+
+glm::vec3 mirror(const glm::vec3& v) {
+  return {v.x, v.y, -v.z};
+}
+
+// The shortest decimal that reads back as the same float (POV-Ray parses doubles).
+std::string num(float v) {
+  if (!std::isfinite(v)) throw std::invalid_argument(fmt::format("POV-Ray: {} is not finite", v));
+  return fmt::format("{}", v == 0.0f ? 0.0f : v);
+}
+
+std::string vec(const glm::vec3& v) {
+  return fmt::format("<{}, {}, {}>", num(v.x), num(v.y), num(v.z));
+}
+
+std::string rgb(const glm::vec3& c) {
+  return "rgb " + vec(c);
+}
+
+// POV-Ray's `matrix <…>` is row-vector (p' = p·M) with the translation last: its 12 numbers are
+// the first three rows of each column of our column-vector matrix, column by column.
+std::string povMatrix(const glm::mat4& m) {
+  std::string s = "matrix <";
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 3; ++r) {
+      s += num(m[c][r]);
+      if (c != 3 || r != 2) s += ", ";
+    }
+  }
+  return s + ">";
+}
+
+// A comment line's text: no line breaks or other control characters.
+std::string commentText(std::string_view s) {
+  std::string out;
+  for (const char ch : s) out += static_cast<unsigned char>(ch) < 0x20 ? ' ' : ch;
+  return out;
+}
+
+// World-space bounds of every object (the corners of each mesh's object-space box): where
+// directional lights are put (outside) and the distances attenuations are fitted over.
+struct Bounds {
+  glm::vec3 lo{std::numeric_limits<float>::max()};
+  glm::vec3 hi{-std::numeric_limits<float>::max()};
+  bool empty() const { return lo.x > hi.x; }
+  void add(const glm::vec3& p) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+};
+
+Bounds sceneBounds(const Scene& scene) {
+  Bounds world;
+  for (const Object& o : scene.objects) {
+    if (!o.mesh || o.mesh->positions.empty()) continue;
+    Bounds local;
+    for (const glm::vec3& p : o.mesh->positions) local.add(p);
+    for (int k = 0; k < 8; ++k) {
+      const glm::vec3 corner((k & 1) ? local.hi.x : local.lo.x, (k & 2) ? local.hi.y : local.lo.y,
+                             (k & 4) ? local.hi.z : local.lo.z);
+      world.add(glm::vec3(o.worldFromObject * glm::vec4(corner, 1.0f)));
+    }
+  }
+  return world;
+}
+
+// OpenGL's attenuation 1/(k0 + k1·d + k2·d²) as POV-Ray's 2/(1 + (d/D)^P) times a colour scale.
+struct Fade {
+  bool on = false;
+  double distance = 0, power = 0;
+  double scale = 1;  ///< multiplies the light's colour
+  bool exact = true;
+};
+
+// Both forms are 1/k0 at d = 0 with scale 1/(2·k0). Writing q(d) = (k1·d + k2·d²)/k0, OpenGL's
+// is (1/k0)/(1 + q(d)) and POV-Ray's (1/k0)/(1 + (d/D)^P): exact for k1 = 0 (P = 2, D² = k0/k2)
+// or k2 = 0 (P = 1, D = k0/k1). With both, (d/D)^P = q(d) is solved at the nearest and farthest
+// distances d1, d2 from the light to the scene's bounds: exact at 0, d1 and d2, P in [1, 2]
+// between (ln q is between slopes 1 and 2 in ln d).
+Fade fitFade(const Light& l, const glm::vec3& pWorld, const Bounds& bounds) {
+  const double k0 = l.constantAttenuation(), k1 = l.linearAttenuation(),
+               k2 = l.quadraticAttenuation();
+  Fade f;
+  if (k1 == 0 && k2 == 0) {
+    f.scale = k0 > 0 ? 1.0 / k0 : 1e6;  // k0 = 0 too: OpenGL divides by zero; "very bright"
+    f.exact = k0 > 0;
+    return f;
+  }
+  double d1 = 1, d2 = 10;
+  if (!bounds.empty()) {
+    const glm::vec3 nearest = glm::clamp(pWorld, bounds.lo, bounds.hi);
+    d2 = 0;
+    for (int k = 0; k < 8; ++k) {
+      const glm::vec3 c((k & 1) ? bounds.hi.x : bounds.lo.x, (k & 2) ? bounds.hi.y : bounds.lo.y,
+                        (k & 4) ? bounds.hi.z : bounds.lo.z);
+      d2 = std::max(d2, double(glm::length(c - pWorld)));
+    }
+    d2 = std::max(d2, 1e-3);
+    d1 = std::clamp(double(glm::length(nearest - pWorld)), 0.05 * d2, 0.5 * d2);
+  }
+  double k0e = k0;
+  if (k0e <= 0) {  // 1/(k1·d + k2·d²) is unbounded at 0: a k0 a thousandth of the rest at d1
+    k0e = 1e-3 * (k1 * d1 + k2 * d1 * d1);
+    f.exact = false;
+  }
+  f.on = true;
+  f.scale = 1.0 / (2.0 * k0e);
+  if (k2 == 0) {
+    f.power = 1;
+    f.distance = k0e / k1;
+  } else if (k1 == 0) {
+    f.power = 2;
+    f.distance = std::sqrt(k0e / k2);
+  } else {
+    const double q1 = (k1 * d1 + k2 * d1 * d1) / k0e, q2 = (k1 * d2 + k2 * d2 * d2) / k0e;
+    f.power = std::clamp((std::log(q2) - std::log(q1)) / (std::log(d2) - std::log(d1)), 1.0, 2.0);
+    f.distance = d1 / std::pow(q1, 1.0 / f.power);
+    f.exact = false;
+  }
+  return f;
+}
+
+// A pigment channel POV-Ray multiplies ambient and emission by: the diffuse colour, or a small
+// floor where it is 0 (or negative), so that ambient/pigment can still give any ambient
+// colour; the floor's own diffuse light is below 1e-4 per unit of light (invisible in 8 bits).
+constexpr float kPigmentFloor = 1e-4f;
+
+glm::vec3 pigmentOf(const glm::vec3& diffuse) {
+  return glm::max(diffuse, glm::vec3(kPigmentFloor));
+}
+
+float mean(const glm::vec3& c) {
+  return (c.r + c.g + c.b) / 3.0f;
+}
+
+// The material an object's vertex colour makes under colour material (GL 2.1 §2.14.3).
+Material tracked(Material m, const ColorMaterial& cm, const glm::vec4& color) {
+  if (!cm.enabled) return m;
+  switch (cm.mode) {
+    case ColorMaterialMode::Emission:
+      m.setEmission(color);
+      break;
+    case ColorMaterialMode::Ambient:
+      m.setAmbient(color);
+      break;
+    case ColorMaterialMode::Diffuse:
+      m.setDiffuse(color);
+      break;
+    case ColorMaterialMode::Specular:
+      m.setSpecular(color);
+      break;
+    case ColorMaterialMode::AmbientAndDiffuse:
+      m.setAmbientAndDiffuse(color);
+      break;
+  }
+  return m;
+}
+
+// One POV-Ray texture for an OpenGL material. POV-Ray's colour at a point is
+//   pigment·(ambient·ambient_light + emission + Σ diffuse·light·(N·L)) + Σ
+//   specular·light·(N·H)^(1/roughness)
+// with the pigment the diffuse colour, `diffuse 1`, ambient = Ka/pigment, emission = Ke/pigment,
+// specular the mean of Ks and roughness 1/shininess: GL 2.1 §2.14.1's terms one by one.
+std::string povTexture(const Material& m) {
+  const glm::vec3 pigment = pigmentOf(glm::vec3(m.diffuse()));
+  std::string s = fmt::format(
+      "texture {{ pigment {{ {} }} finish {{ ambient {} emission {} diffuse 1", rgb(pigment),
+      rgb(glm::vec3(m.ambient()) / pigment), rgb(glm::vec3(m.emission()) / pigment));
+  const float specular = mean(glm::vec3(m.specular()));
+  if (specular > 0.0f) {
+    // (N·H)^0 = 1: a roughness so large that the exponent is 1e-6.
+    const float roughness = m.shininess() > 0.0f ? 1.0f / m.shininess() : 1e6f;
+    s += fmt::format(" specular {} roughness {}", num(specular), num(roughness));
+  }
+  return s + " } }";
+}
+
+bool hasSpecular(const Material& m) {
+  return mean(glm::vec3(m.specular())) > 0.0f;
+}
+
+}  // namespace
+
+std::vector<std::string> povApproximations(const Scene& scene) {
+  std::vector<std::string> notes;
+  if (scene.shading == Shading::Gouraud) {
+    notes.push_back(
+        "Gouraud shading: POV-Ray has none; lit per pixel with the interpolated vertex normals "
+        "(Phong shading).");
+  } else if (scene.shading == Shading::Flat || scene.shading == Shading::Interpolated) {
+    notes.push_back(fmt::format(
+        "{} shading: lit per pixel with one normal per triangle ({}), so point and spot lights "
+        "and highlights vary across a triangle.",
+        scene.shading == Shading::Flat ? "Flat" : "Interpolated",
+        scene.shading == Shading::Flat ? "the provoking vertex's" : "its face normal"));
+  }
+  if (scene.variant == LightingVariant::Textbook) {
+    notes.push_back(
+        "The textbook lighting equation: POV-Ray's highlight uses the half vector and its "
+        "attenuation is not clamped; drawn with OpenGL's equation.");
+  }
+  bool anySpecular = false, colouredSpecular = false, textured = false;
+  for (const Object& o : scene.objects) {
+    for (const Material* m : {&o.front, &o.back}) {
+      anySpecular = anySpecular || hasSpecular(*m);
+      const glm::vec3 ks(m->specular());
+      colouredSpecular = colouredSpecular || ks.r != ks.g || ks.g != ks.b;
+    }
+    textured = textured || o.texture != nullptr;
+  }
+  if (textured) {
+    notes.push_back(
+        "Textures: not exported; textured objects are drawn with their material alone.");
+  }
+  if (colouredSpecular) {
+    notes.push_back(
+        "A material's specular colour: POV-Ray's highlight strength is one number (the mean of "
+        "the three) times the light's colour.");
+  }
+  if (anySpecular && !scene.lighting.model.localViewer) {
+    notes.push_back(
+        "Infinite viewer: POV-Ray's highlights use the true direction to the eye (OpenGL's local "
+        "viewer).");
+  }
+  if (scene.lighting.model.twoSide) {
+    notes.push_back(
+        "Two-sided lighting: POV-Ray lights both sides with the front material (the back "
+        "material is not exported).");
+  }
+  const Bounds bounds = sceneBounds(scene);
+  const glm::mat4 worldFromView = glm::inverse(scene.camera.viewFromWorld);
+  const LightingState lighting = eyeLighting(scene);
+  for (std::size_t i = 0; i < lighting.lights.size(); ++i) {
+    const Light& l = lighting.lights[i];
+    if (!l.enabled()) continue;
+    if (anySpecular && glm::vec3(l.specular()) != glm::vec3(l.diffuse())) {
+      notes.push_back(fmt::format(
+          "Light {}: POV-Ray has one colour per light; its highlights use the diffuse colour, "
+          "not the specular.",
+          i));
+    }
+    if (!l.isDirectional()) {
+      const glm::vec3 p(worldFromView * l.position());
+      if (!fitFade(l, p / (worldFromView * l.position()).w, bounds).exact) {
+        notes.push_back(fmt::format(
+            "Light {}: an attenuation with both a linear and a quadratic term (or no constant "
+            "one) is POV-Ray's fade_power/fade_distance fitted at the scene's nearest and "
+            "farthest distances from the light.",
+            i));
+      }
+      if (glm::vec3(l.ambient()) != glm::vec3(0.0f)) {
+        notes.push_back(fmt::format(
+            "Light {}: its ambient term is in the global ambient light, without attenuation or "
+            "spot factor.",
+            i));
+      }
+    }
+  }
+  return notes;
+}
+
+std::vector<std::string> povArguments(const Scene& scene) {
+  std::vector<std::string> args = {fmt::format("+W{}", scene.width),
+                                   fmt::format("+H{}", scene.height), "-D", "-A", "File_Gamma=1.0"};
+  if (scene.clearColor.a < 1.0f) args.emplace_back("+UA");
+  return args;
+}
+
+std::string povScene(const Scene& scene) {
+  validateScene(scene);
+  const LightingState lighting = eyeLighting(scene);
+  const glm::mat4 worldFromView = glm::inverse(scene.camera.viewFromWorld);
+  const Bounds bounds = sceneBounds(scene);
+  std::string out;
+  auto line = [&out](std::string_view s) {
+    out += s;
+    out += '\n';
+  };
+
+  line("// POV-Ray 3.7 scene written by `lightlab code --pov` (docs/pov.md: the mapping).");
+  std::string command = "// Render: povray +Iscene.pov +Oscene.png";
+  for (const std::string& a : povArguments(scene)) command += " " + a;
+  line(command);
+  line("// Our world mirrored in z: POV-Ray's axes are left-handed.");
+  for (const std::string& note : povApproximations(scene)) line("// Approximate: " + note);
+  line("#version 3.7;");
+  line("");
+
+  // Global ambient: the light model's and every enabled light's ambient colour (OpenGL's
+  // a_cm·(a_cs + Σ a_cli) for unattenuated lights; finishes carry a_cm / pigment).
+  glm::vec3 ambient(lighting.model.ambient());
+  for (const Light& l : lighting.lights) {
+    if (l.enabled()) ambient += glm::vec3(l.ambient());
+  }
+  line("global_settings {");
+  line("  assumed_gamma 1.0");
+  line(fmt::format("  ambient_light {}", rgb(ambient)));
+  line("  max_trace_level 5");
+  line("}");
+  line("");
+  const glm::vec3 clear(scene.clearColor);
+  if (scene.clearColor.a < 1.0f) {
+    line(fmt::format("background {{ rgbt <{}, {}, {}, {}> }}", num(clear.r), num(clear.g),
+                     num(clear.b), num(1.0f - scene.clearColor.a)));
+  } else {
+    line(fmt::format("background {{ {} }}", rgb(clear)));
+  }
+  line("");
+
+  // The camera at POV-Ray's origin looking down +z with our frustum: the image plane at
+  // distance 1 spans 2·tan(fovy/2) vertically and aspect times that horizontally (gluPerspective);
+  // glOrtho's box for an orthographic camera. The mirrored worldFromView carries it.
+  const Camera& cam = scene.camera;
+  const float aspect = float(scene.width) / float(scene.height);
+  line("camera {");
+  if (cam.projection == Projection::Perspective) {
+    const float h = 2.0f * std::tan(glm::radians(cam.fovyDegrees) / 2.0f);
+    line("  perspective");
+    line("  location <0, 0, 0>");
+    line("  direction <0, 0, 1>");
+    line(fmt::format("  right <{}, 0, 0>", num(h * aspect)));
+    line(fmt::format("  up <0, {}, 0>", num(h)));
+  } else {
+    const float h = 2.0f * cam.orthoHalfHeight;
+    line("  orthographic");
+    line(fmt::format("  location <0, 0, {}>", num(cam.nearPlane)));  // rays start on the near plane
+    line("  direction <0, 0, 1>");
+    line(fmt::format("  right <{}, 0, 0>", num(h * aspect)));
+    line(fmt::format("  up <0, {}, 0>", num(h)));
+  }
+  line(fmt::format("  {}", povMatrix(kMirror * worldFromView * kMirror)));
+  line("}");
+  line("");
+
+  // Lights, from the eye-space lights every renderer draws, carried to the world.
+  const glm::vec3 centre = bounds.empty() ? glm::vec3(0.0f) : (bounds.lo + bounds.hi) * 0.5f;
+  const float radius = bounds.empty() ? 1.0f : std::max(glm::length(bounds.hi - bounds.lo), 1.0f);
+  for (std::size_t i = 0; i < lighting.lights.size(); ++i) {
+    const Light& l = lighting.lights[i];
+    if (!l.enabled()) continue;
+    // POV-Ray's light_source: the location, the colour, then the modifiers.
+    glm::vec3 colour(l.diffuse());
+    const glm::vec4 pWorld = worldFromView * l.position();
+    glm::vec3 location;
+    std::string modifiers;
+    if (l.isDirectional()) {
+      // A parallel light from far outside the scene along the direction towards the light.
+      const glm::vec3 towards = glm::normalize(glm::vec3(pWorld));
+      location = centre + towards * (1000.0f * radius);
+      modifiers = fmt::format("  parallel point_at {}\n", vec(mirror(centre)));
+      line(fmt::format("// light {}: directional", i));
+    } else {
+      location = glm::vec3(pWorld) / pWorld.w;
+      if (l.isSpot()) {
+        // OpenGL's spot factor is max(cos θ, 0)^exponent inside the cutoff and 0 outside:
+        // POV-Ray's cos^tightness with radius = falloff = the cutoff (no smooth edge).
+        const glm::vec3 dir = glm::mat3(worldFromView) * l.spotDirection();
+        modifiers += fmt::format("  spotlight radius {} falloff {} tightness {} point_at {}\n",
+                                 num(l.spotCutoff()), num(l.spotCutoff()), num(l.spotExponent()),
+                                 vec(mirror(location + glm::normalize(dir))));
+      }
+      const Fade f = fitFade(l, location, bounds);
+      colour *= float(f.scale);
+      if (f.on) {
+        modifiers += fmt::format("  fade_distance {} fade_power {}\n", num(float(f.distance)),
+                                 num(float(f.power)));
+      }
+      line(fmt::format("// light {}: {}, attenuation 1/({} + {} d + {} d^2)", i,
+                       l.isSpot() ? "spot" : "point", num(l.constantAttenuation()),
+                       num(l.linearAttenuation()), num(l.quadraticAttenuation())));
+    }
+    line("light_source {");
+    line(fmt::format("  {}", vec(mirror(location))));
+    line(fmt::format("  color {}", rgb(colour)));
+    out += modifiers;
+    line("}");
+  }
+
+  for (std::size_t oi = 0; oi < scene.objects.size(); ++oi) {
+    const Object& o = scene.objects[oi];
+    const Mesh& mesh = *o.mesh;
+    const std::size_t triangles = mesh.indices.size() / 3;
+    if (triangles == 0) continue;
+    if (glm::determinant(glm::mat3(o.worldFromObject)) == 0.0f) {
+      line(fmt::format("// object {} \"{}\": a singular transform draws nothing; left out", oi,
+                       commentText(o.name)));
+      continue;
+    }
+    line("");
+    line(fmt::format("// object {} \"{}\": {} triangles", oi, commentText(o.name), triangles));
+    line("mesh2 {");
+    out += fmt::format("  vertex_vectors {{ {}", mesh.positions.size());
+    for (const glm::vec3& p : mesh.positions) out += ",\n    " + vec(mirror(p));
+    out += "\n  }\n";
+    // Normals: per vertex (Gouraud, Phong), the provoking (last) vertex's (flat) or the face
+    // normal (interpolated) for the whole triangle.
+    const bool perFace = scene.shading == Shading::Flat || scene.shading == Shading::Interpolated;
+    if (!perFace) {
+      out += fmt::format("  normal_vectors {{ {}", mesh.normals.size());
+      for (const glm::vec3& n : mesh.normals) out += ",\n    " + vec(mirror(n));
+      out += "\n  }\n";
+    } else {
+      out += fmt::format("  normal_vectors {{ {}", triangles);
+      for (std::size_t t = 0; t < triangles; ++t) {
+        const glm::vec3 n = scene.shading == Shading::Flat ? mesh.normals[mesh.indices[3 * t + 2]]
+                                                           : faceNormal(mesh, t);
+        out += ",\n    " + vec(mirror(n));
+      }
+      out += "\n  }\n";
+    }
+    // Vertex colours matter only through colour material: one texture per vertex then, whose
+    // lit results POV-Ray interpolates across each triangle.
+    const bool perVertex = o.colorMaterial.enabled && mesh.colors.size() == mesh.positions.size();
+    if (perVertex) {
+      out += fmt::format("  texture_list {{ {}", mesh.colors.size());
+      for (const glm::vec4& c : mesh.colors) {
+        out += ",\n    " + povTexture(tracked(o.front, o.colorMaterial, c));
+      }
+      out += "\n  }\n";
+    }
+    out += fmt::format("  face_indices {{ {}", triangles);
+    for (std::size_t t = 0; t < triangles; ++t) {
+      const std::uint32_t a = mesh.indices[3 * t], b = mesh.indices[3 * t + 1],
+                          c = mesh.indices[3 * t + 2];
+      out += fmt::format(",\n    <{}, {}, {}>", a, b, c);
+      if (perVertex) out += fmt::format(", {}, {}, {}", a, b, c);
+    }
+    out += "\n  }\n";
+    if (perFace) {
+      out += fmt::format("  normal_indices {{ {}", triangles);
+      for (std::size_t t = 0; t < triangles; ++t) out += fmt::format(",\n    <{0}, {0}, {0}>", t);
+      out += "\n  }\n";
+    }
+    if (!perVertex) line("  " + povTexture(tracked(o.front, o.colorMaterial, o.color)));
+    line("  " + povMatrix(kMirror * o.worldFromObject * kMirror));
+    // lightlab draws without shadows: no object casts one. (POV-Ray's `shadowless` lights are no
+    // substitute: they lose their highlights, spot cone and fading.)
+    line("  no_shadow");
+    line("}");
+  }
+  return out;
+}
+
+}  // namespace lightlab::codegen
