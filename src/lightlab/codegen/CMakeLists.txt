@@ -4,8 +4,8 @@
 lightlab_add_module(codegen
   SOURCES codegen.cpp program.cpp pov.cpp
   DEPS lightlab::scene lightlab::fixed lightlab::lighting lightlab::geometry fmt::fmt
-  TESTS codegen_test.cpp program_test.cpp
-  TEST_DEPS lightlab::render lightlab::image)
+  TESTS codegen_test.cpp program_test.cpp pov_test.cpp
+  TEST_DEPS lightlab::render lightlab::image lightlab_test_scenes)
 if(LIGHTLAB_BUILD_TESTS)
   target_compile_definitions(codegen_test PRIVATE
     LIGHTLAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"

@@ -247,6 +247,17 @@ std::vector<std::string> povApproximations(const Scene& scene) {
         "Infinite viewer: POV-Ray's highlights use the true direction to the eye (OpenGL's local "
         "viewer).");
   }
+  if (!scene.raster.depthTest || (scene.raster.depthFunc != DepthFunc::Less &&
+                                  scene.raster.depthFunc != DepthFunc::LessEqual)) {
+    notes.push_back(
+        "Depth test: POV-Ray always shows the nearest surface (as GL_LESS does), and has no near "
+        "or far plane.");
+  }
+  if (scene.raster.cull != CullMode::None) {
+    notes.push_back(
+        "Face culling: POV-Ray has none; the culled faces of open meshes show (closed meshes look "
+        "the same).");
+  }
   if (scene.lighting.model.twoSide) {
     notes.push_back(
         "Two-sided lighting: POV-Ray lights both sides with the front material (the back "

@@ -1,0 +1,202 @@
+// The POV-Ray export against the real POV-Ray 3.7 (Debian's povray): every differential scene
+// it can draw covers the same pixels as raster::render except on silhouettes, and a diffuse-only
+// scene (one directional light, Lambert on both sides) has the same colours. Also the mapping's
+// pieces in the text: the mirrored camera, spot cones, fitted fades.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "differential_scenes.h"
+#include "lightlab/codegen/pov.h"
+#include "lightlab/image/png.h"
+#include "lightlab/render/render.h"
+
+namespace lightlab::codegen {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool havePovray() {
+  return std::system("command -v povray >/dev/null 2>&1") == 0;
+}
+
+// Writes povScene(scene) into a fresh directory, renders it with povArguments(scene) on one
+// thread (povray reads and writes only in its working directory by default) and reads the PNG.
+Image renderWithPovray(const Scene& scene, const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / fmt::format("lightlab-pov-test-{}-{}", ::getpid(), name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "scene.pov") << povScene(scene);
+  std::string command = fmt::format("cd '{}' && povray +Iscene.pov +Oscene.png +WT1", dir.string());
+  for (const std::string& a : povArguments(scene)) command += " " + a;
+  command += " >povray.log 2>&1";
+  if (std::system(command.c_str()) != 0) {
+    std::ifstream log(dir / "povray.log");
+    std::string text;
+    for (std::string l; std::getline(log, l);) text += l + "\n";
+    ADD_FAILURE() << command << "\n" << text;
+    return Image(scene.width, scene.height);
+  }
+  Image image = readPng(dir / "scene.png");
+  fs::remove_all(dir);
+  return image;
+}
+
+bool covered(const Image& im, int x, int y) {
+  return im.at(x, y).a != 0;
+}
+
+// A pixel on a silhouette: its 3×3 neighbourhood in `im` has covered and uncovered pixels.
+bool onSilhouette(const Image& im, int x, int y) {
+  bool in = false, out = false;
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int u = x + dx, v = y + dy;
+      if (u < 0 || v < 0 || u >= im.width() || v >= im.height()) continue;
+      (covered(im, u, v) ? in : out) = true;
+    }
+  }
+  return in && out;
+}
+
+struct Agreement {
+  long covered = 0;          ///< by raster::render
+  long coverageDiffers = 0;  ///< pixels covered in one picture only
+  long offSilhouette = 0;    ///< of those, pixels not on a silhouette of raster::render's
+  long compared = 0;         ///< covered in both, not on a silhouette
+  int maxColorError = 0;     ///< over `compared`, RGB, 0–255
+  long overOneLevel = 0;     ///< of `compared`, pixels with a channel off by more than 1
+};
+
+Agreement agreement(const Image& ours, const Image& pov) {
+  Agreement a;
+  for (int y = 0; y < ours.height(); ++y) {
+    for (int x = 0; x < ours.width(); ++x) {
+      const bool c = covered(ours, x, y);
+      a.covered += c;
+      const bool silhouette = onSilhouette(ours, x, y);
+      if (c != covered(pov, x, y)) {
+        ++a.coverageDiffers;
+        a.offSilhouette += !silhouette;
+      } else if (c && !silhouette) {
+        ++a.compared;
+        int e = 0;
+        for (int k = 0; k < 3; ++k) e = std::max(e, std::abs(ours.at(x, y)[k] - pov.at(x, y)[k]));
+        a.maxColorError = std::max(a.maxColorError, e);
+        a.overOneLevel += e > 1;
+      }
+    }
+  }
+  return a;
+}
+
+std::string describe(const Agreement& a) {
+  return fmt::format(
+      "{} covered, {} differ in coverage ({} off silhouettes); {} compared: max colour error "
+      "{}, {} over 1 level",
+      a.covered, a.coverageDiffers, a.offSilhouette, a.compared, a.maxColorError, a.overOneLevel);
+}
+
+// POV-Ray has no near and far planes, no depth functions but the nearest hit and no face culling:
+// the scenes that test those are not its pictures.
+bool povCanDraw(const std::string& name) {
+  for (const char* skip : {"clip", "near_plane", "depth_greater", "depth_range", "culled"}) {
+    if (name.find(skip) != std::string::npos) return false;
+  }
+  return true;
+}
+
+TEST(Pov, DifferentialScenesCoverTheSamePixelsExceptOnSilhouettes) {
+  if (!havePovray()) GTEST_SKIP() << "povray (Debian povray) is not installed";
+  std::vector<testing::NamedScene> scenes = testing::rasterScenes();
+  for (testing::NamedScene& s : testing::phongScenes()) scenes.push_back(std::move(s));
+  long covered = 0, differs = 0;
+  for (const testing::NamedScene& named : scenes) {
+    if (!povCanDraw(named.name)) continue;
+    SCOPED_TRACE(named.name);
+    const Scene scene = named.make();
+    const Agreement a = agreement(raster::render(scene), renderWithPovray(scene, named.name));
+    // Every pixel POV-Ray covers and we do not (or the reverse) is on a silhouette, and they are
+    // few: a ray through the pixel centre against our top-left rule on the same triangles.
+    EXPECT_EQ(a.offSilhouette, 0) << describe(a);
+    EXPECT_LE(a.coverageDiffers, a.covered / 200) << describe(a);
+    covered += a.covered;
+    differs += a.coverageDiffers;
+  }
+  std::printf("coverage: %ld of %ld covered pixels differ (%.3f %%)\n", differs, covered,
+              100.0 * double(differs) / double(covered));
+}
+
+// One directional light, diffuse only, no ambient, per-pixel lighting: POV-Ray's diffuse is
+// Lambert's, so the colours agree but for rounding (POV-Ray computes in double).
+TEST(Pov, DiffuseOnlySceneHasTheRasterizersColours) {
+  if (!havePovray()) GTEST_SKIP() << "povray (Debian povray) is not installed";
+  Scene scene = testing::base(Shading::Phong);
+  scene.width = scene.height = 192;
+  scene.lighting.model.setAmbient(glm::vec4(0, 0, 0, 1));
+  Object o = testing::sphere(64, 32);
+  o.front.setAmbient(glm::vec4(0, 0, 0, 1));
+  o.front.setSpecular(glm::vec4(0, 0, 0, 1));
+  scene.objects.push_back(o);
+  Object left = testing::sphere(32, 16, glm::vec3(-1.6f, -0.6f, -0.5f), 0.5f);
+  left.front = o.front;
+  left.front.setDiffuse(glm::vec4(0.2f, 0.9f, 0.4f, 1));
+  scene.objects.push_back(left);
+  const Agreement a = agreement(raster::render(scene), renderWithPovray(scene, "diffuse"));
+  std::printf("diffuse only: %s\n", describe(a).c_str());
+  EXPECT_EQ(a.offSilhouette, 0) << describe(a);
+  EXPECT_LE(a.maxColorError, 1) << describe(a);
+}
+
+TEST(Pov, MirrorsZAndKeepsTheFrustum) {
+  Scene scene = testing::base(Shading::Phong);
+  scene.width = 200;
+  scene.height = 100;
+  scene.camera.fovyDegrees = 90.0f;
+  scene.objects.push_back(testing::sphere(8, 4, glm::vec3(0, 0, -2)));
+  const std::string text = povScene(scene);
+  // tan(45°) = 1: up spans 2, right twice that (aspect 2), both positive (POV-Ray's own axes).
+  EXPECT_NE(text.find("right <4, 0, 0>"), std::string::npos) << text.substr(0, 2000);
+  EXPECT_NE(text.find("up <0, 2, 0>"), std::string::npos);
+  // The sphere at world z = -2 is at POV-Ray z = +2.
+  EXPECT_NE(text.find("matrix <1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 2>"), std::string::npos);
+  EXPECT_NE(text.find("no_shadow"), std::string::npos);
+}
+
+TEST(Pov, SpotConesAndFadesFollowOpenGL) {
+  Scene scene = testing::base(Shading::Phong);
+  scene.objects.push_back(testing::sphere(8, 4));
+  Light& spot = scene.lighting.lights[1];
+  spot.setEnabled(true);
+  spot.setDiffuse(glm::vec4(1, 1, 1, 1));
+  spot.setSpecular(glm::vec4(1, 1, 1, 1));
+  spot.setPosition(glm::vec4(0, 0, 1, 1));
+  spot.setSpotCutoff(30.0f);
+  spot.setSpotExponent(5.0f);
+  spot.setConstantAttenuation(2.0f);
+  spot.setQuadraticAttenuation(0.5f);
+  const std::string text = povScene(scene);
+  EXPECT_NE(text.find("spotlight radius 30 falloff 30 tightness 5"), std::string::npos) << text;
+  // 1/(2 + 0.5 d²) = (1/2)/(1 + (d/2)²) = POV-Ray's 2/(1 + (d/2)²) times 1/4: exact.
+  EXPECT_NE(text.find("fade_distance 2 fade_power 2"), std::string::npos);
+  EXPECT_NE(text.find("color rgb <0.25, 0.25, 0.25>"), std::string::npos);
+  for (const std::string& note : povApproximations(scene)) {
+    EXPECT_EQ(note.find("Light 1"), std::string::npos) << note;
+  }
+  spot.setLinearAttenuation(0.1f);  // both terms: fitted, and said so
+  bool said = false;
+  for (const std::string& note : povApproximations(scene)) said |= note.find("Light 1:") == 0;
+  EXPECT_TRUE(said);
+}
+
+}  // namespace
+}  // namespace lightlab::codegen
