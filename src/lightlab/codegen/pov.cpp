@@ -181,27 +181,58 @@ Material tracked(Material m, const ColorMaterial& cm, const glm::vec4& color) {
   return m;
 }
 
+bool reflects(const Optics& o) {
+  return o.reflectance != glm::vec3(0.0f);
+}
+bool transmits(const Optics& o) {
+  return o.transmittance != glm::vec3(0.0f);
+}
+
 // One POV-Ray texture for an OpenGL material. POV-Ray's colour at a point is
 //   pigment·(ambient·ambient_light + emission + Σ diffuse·light·(N·L)) + Σ
 //   specular·light·(N·H)^(1/roughness)
 // with the pigment the diffuse colour, `diffuse 1`, ambient = Ka/pigment, emission = Ke/pigment,
-// specular the mean of Ks and roughness 1/shininess: GL 2.1 §2.14.1's terms one by one.
-std::string povTexture(const Material& m) {
+// specular the mean of Ks and roughness 1/shininess: GL 2.1 §2.14.1's terms one by one. The
+// optics add `reflection` (the reflectance; with Fresnel, scaled by POV-Ray's Fresnel term of
+// the interior's ior, and conserve_energy taking the reflected share from the transmitted one)
+// and the pigment's transmit (the mean transmittance).
+std::string povTexture(const Material& m, const Optics& optics) {
   const glm::vec3 pigment = pigmentOf(glm::vec3(m.diffuse()));
-  std::string s = fmt::format(
-      "texture {{ pigment {{ {} }} finish {{ ambient {} emission {} diffuse 1", rgb(pigment),
-      rgb(glm::vec3(m.ambient()) / pigment), rgb(glm::vec3(m.emission()) / pigment));
+  std::string p = rgb(pigment);
+  if (transmits(optics)) {
+    p = fmt::format("rgbt <{}, {}, {}, {}>", num(pigment.r), num(pigment.g), num(pigment.b),
+                    num(mean(optics.transmittance)));
+  }
+  std::string s =
+      fmt::format("texture {{ pigment {{ {} }} finish {{ ambient {} emission {} diffuse 1", p,
+                  rgb(glm::vec3(m.ambient()) / pigment), rgb(glm::vec3(m.emission()) / pigment));
   const float specular = mean(glm::vec3(m.specular()));
   if (specular > 0.0f) {
     // (N·H)^0 = 1: a roughness so large that the exponent is 1e-6.
     const float roughness = m.shininess() > 0.0f ? 1.0f / m.shininess() : 1e6f;
     s += fmt::format(" specular {} roughness {}", num(specular), num(roughness));
   }
+  if (reflects(optics)) {
+    s += optics.fresnel ? fmt::format(" reflection {{ rgb 0, {} fresnel on }} conserve_energy",
+                                      rgb(optics.reflectance))
+                        : fmt::format(" reflection {}", rgb(optics.reflectance));
+  }
   return s + " } }";
 }
 
 bool hasSpecular(const Material& m) {
   return mean(glm::vec3(m.specular())) > 0.0f;
+}
+
+// Whether any enabled light casts shadows (by map or by ray: POV-Ray traces them all).
+bool shadowsOn(const Scene& scene) {
+  for (std::size_t i = 0; i < scene.lighting.lights.size(); ++i) {
+    if (scene.lighting.lights[i].enabled() &&
+        shadowMode(scene.shadows, lightShadow(scene.lightShadows, i)) != ShadowMode::Off) {
+      return true;
+    }
+  }
+  return false;
 }
 
 }  // namespace
@@ -263,6 +294,54 @@ std::vector<std::string> povApproximations(const Scene& scene) {
         "Two-sided lighting: POV-Ray lights both sides with the front material (the back "
         "material is not exported).");
   }
+  bool coloredTransmittance = false, schlick = false;
+  for (const Object& o : scene.objects) {
+    const glm::vec3 t = o.optics.transmittance;
+    coloredTransmittance = coloredTransmittance || t.r != t.g || t.g != t.b;
+    schlick = schlick || (o.optics.fresnel && (reflects(o.optics) || transmits(o.optics)));
+  }
+  if (coloredTransmittance) {
+    notes.push_back(
+        "Transmittance: POV-Ray's transmit is one number (the mean of the three), and it dims "
+        "the surface's own light by as much.");
+  }
+  if (schlick) {
+    notes.push_back(
+        "Fresnel: POV-Ray's reflection uses the exact Fresnel equations (not Schlick's), and "
+        "conserve_energy for the transmitted share.");
+  }
+  const bool anyShadows = shadowsOn(scene);
+  if (anyShadows) {
+    if (scene.shadows.scalesAmbient) {
+      notes.push_back("Shadows scaling the ambient term: POV-Ray's shadows leave ambient light.");
+    }
+    for (std::size_t i = 0; i < scene.lighting.lights.size(); ++i) {
+      const LightShadow ls = lightShadow(scene.lightShadows, i);
+      if (!scene.lighting.lights[i].enabled()) continue;
+      if (shadowMode(scene.shadows, ls) == ShadowMode::Off) {
+        notes.push_back(fmt::format(
+            "Light {}: its shadows are off, but POV-Ray can only turn off an object's (no_shadow), "
+            "not a light's; it casts them.",
+            i));
+      } else if (shadowMode(scene.shadows, ls) == ShadowMode::Map) {
+        notes.push_back(fmt::format(
+            "Light {}: shadow map: POV-Ray traces exact shadows (no bias, filter or map size).",
+            i));
+      }
+      if (ls.radius > 0.0f) {
+        notes.push_back(
+            fmt::format("Light {}: a sphere light is POV-Ray's area_light disc turned to face each "
+                        "point (orient), "
+                        "with jittered n×n samples.",
+                        i));
+      }
+    }
+  }
+  if (scene.trace.samples > 1 || scene.trace.adaptive) {
+    notes.push_back(
+        "Antialiasing: POV-Ray's own supersampling (povArguments: +AM1 or +AM2 with +R), not our "
+        "stratified or adaptive pattern.");
+  }
   const Bounds bounds = sceneBounds(scene);
   const glm::mat4 worldFromView = glm::inverse(scene.camera.viewFromWorld);
   const LightingState lighting = eyeLighting(scene);
@@ -297,7 +376,16 @@ std::vector<std::string> povApproximations(const Scene& scene) {
 
 std::vector<std::string> povArguments(const Scene& scene) {
   std::vector<std::string> args = {fmt::format("+W{}", scene.width),
-                                   fmt::format("+H{}", scene.height), "-D", "-A", "File_Gamma=1.0"};
+                                   fmt::format("+H{}", scene.height), "-D"};
+  if (scene.trace.adaptive) {  // POV-Ray's adaptive supersampling (method 2)
+    args.insert(args.end(), {"+AM2", "+A" + num(scene.trace.threshold),
+                             fmt::format("+R{}", scene.trace.adaptiveDepth + 1), "-J"});
+  } else if (scene.trace.samples > 1) {  // every pixel (threshold 0), n×n: method 1
+    args.insert(args.end(), {"+AM1", "+A0.0", fmt::format("+R{}", scene.trace.samples), "-J"});
+  } else {
+    args.emplace_back("-A");  // one ray through each pixel centre
+  }
+  args.emplace_back("File_Gamma=1.0");
   if (scene.clearColor.a < 1.0f) args.emplace_back("+UA");
   return args;
 }
@@ -307,6 +395,7 @@ std::string povScene(const Scene& scene) {
   const LightingState lighting = eyeLighting(scene);
   const glm::mat4 worldFromView = glm::inverse(scene.camera.viewFromWorld);
   const Bounds bounds = sceneBounds(scene);
+  const bool anyShadows = shadowsOn(scene);
   std::string out;
   auto line = [&out](std::string_view s) {
     out += s;
@@ -331,7 +420,8 @@ std::string povScene(const Scene& scene) {
   line("global_settings {");
   line("  assumed_gamma 1.0");
   line(fmt::format("  ambient_light {}", rgb(ambient)));
-  line("  max_trace_level 5");
+  // POV-Ray's trace level counts the primary ray: bounces + 1.
+  line(fmt::format("  max_trace_level {}", std::clamp(scene.trace.maxDepth + 1, 1, 256)));
   line("}");
   line("");
   const glm::vec3 clear(scene.clearColor);
@@ -405,6 +495,15 @@ std::string povScene(const Scene& scene) {
                        l.isSpot() ? "spot" : "point", num(l.constantAttenuation()),
                        num(l.linearAttenuation()), num(l.quadraticAttenuation())));
     }
+    // A light with a radius: a disc of samples (n×n, n² ≈ its samples) turned to face each point
+    // (orient), POV-Ray's nearest to a sphere light.
+    const LightShadow ls = lightShadow(scene.lightShadows, i);
+    if (anyShadows && ls.radius > 0.0f) {
+      const int n = std::clamp(int(std::lround(std::sqrt(float(ls.samples)))), 2, 32);
+      const float d = 2.0f * ls.radius;
+      modifiers += fmt::format(
+          "  area_light <{0}, 0, 0>, <0, {0}, 0>, {1}, {1} circular orient jitter\n", num(d), n);
+    }
     line("light_source {");
     line(fmt::format("  {}", vec(mirror(location))));
     line(fmt::format("  color {}", rgb(colour)));
@@ -450,7 +549,7 @@ std::string povScene(const Scene& scene) {
     if (perVertex) {
       out += fmt::format("  texture_list {{ {}", mesh.colors.size());
       for (const glm::vec4& c : mesh.colors) {
-        out += ",\n    " + povTexture(tracked(o.front, o.colorMaterial, c));
+        out += ",\n    " + povTexture(tracked(o.front, o.colorMaterial, c), o.optics);
       }
       out += "\n  }\n";
     }
@@ -462,16 +561,23 @@ std::string povScene(const Scene& scene) {
       if (perVertex) out += fmt::format(", {}, {}, {}", a, b, c);
     }
     out += "\n  }\n";
+    // Refraction (and the Fresnel term's ior) needs an inside: a closed mesh's, found by a ray
+    // along inside_vector.
+    const bool refracts = transmits(o.optics) || (reflects(o.optics) && o.optics.fresnel);
+    if (refracts) line("  inside_vector <0, 0, 1>");
     if (perFace) {
       out += fmt::format("  normal_indices {{ {}", triangles);
       for (std::size_t t = 0; t < triangles; ++t) out += fmt::format(",\n    <{0}, {0}, {0}>", t);
       out += "\n  }\n";
     }
-    if (!perVertex) line("  " + povTexture(tracked(o.front, o.colorMaterial, o.color)));
+    if (!perVertex) {
+      line("  " + povTexture(tracked(o.front, o.colorMaterial, o.color), o.optics));
+    }
+    if (refracts) line(fmt::format("  interior {{ ior {} }}", num(o.optics.ior)));
     line("  " + povMatrix(kMirror * o.worldFromObject * kMirror));
-    // lightlab draws without shadows: no object casts one. (POV-Ray's `shadowless` lights are no
-    // substitute: they lose their highlights, spot cone and fading.)
-    line("  no_shadow");
+    // Without shadows no object casts one. (POV-Ray's `shadowless` lights are no substitute:
+    // they lose their highlights, spot cone and fading.)
+    if (!anyShadows || !o.castsShadows) line("  no_shadow");
     line("}");
   }
   return out;
