@@ -1,5 +1,5 @@
 # bench/: lightlab-bench (lightlab's CPU renderer against Mesa llvmpipe through OSMesa, side by
-# side, each run in its own process) and lightlab-microbench (Google Benchmark, the stages).
+# side, each run in its own process; ray tracing against POV-Ray) and lightlab-microbench (Google Benchmark, the stages).
 # The scenes live in a small library both share. Nothing here is a unit test; bench_smoke only
 # checks that lightlab-bench --quick runs and prints its table.
 find_package(PkgConfig REQUIRED)
@@ -11,11 +11,11 @@ target_include_directories(lightlab_bench_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(lightlab_bench_scenes PUBLIC lightlab::scene lightlab::geometry fmt::fmt
                       PRIVATE lightlab_warnings)
 
-add_executable(lightlab-bench lightlab_bench.cpp mesa_renderer.cpp)
+add_executable(lightlab-bench lightlab_bench.cpp mesa_renderer.cpp pov_runner.cpp)
 # tests/mesa's gl_state.h (the scene's GL state, shared with the differential tests) and
 # osmesa_context.h.
 target_include_directories(lightlab-bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/mesa)
-target_link_libraries(lightlab-bench PRIVATE lightlab_bench_scenes lightlab_alloc_counter lightlab::render lightlab::scene
+target_link_libraries(lightlab-bench PRIVATE lightlab_bench_scenes lightlab_alloc_counter lightlab::render lightlab::codegen lightlab::scene
                       lightlab::geometry lightlab::image CLI11::CLI11 fmt::fmt
                       nlohmann_json::nlohmann_json PkgConfig::LIGHTLAB_BENCH_OSMESA
                       lightlab_warnings)

@@ -196,6 +196,22 @@ Scene defaultBenchScene(const SceneOptions& o) {
   return s;
 }
 
+Scene raytraceScene(const SceneOptions& o) {
+  SceneOptions sized = o;
+  if (sized.width <= 0 || sized.height <= 0) {
+    sized.width = o.quick ? 320 : 1920;
+    sized.height = o.quick ? 180 : 1080;
+  }
+  Scene s = defaultBenchScene(sized);
+  s.shadows.mode = ShadowMode::Ray;
+  s.trace.maxDepth = 2;
+  s.trace.samples = 1;
+  for (Object& obj : s.objects) {
+    if (obj.name == "floor") obj.optics.reflectance = glm::vec3(0.25f);
+  }
+  return s;
+}
+
 const std::vector<BenchScene>& benchScenes() {
   static const std::vector<BenchScene> scenes = {
       {"vertex", "10x10 grid of 128x64 UV spheres, 8 lights, Gouraud", vertexScene},

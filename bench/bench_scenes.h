@@ -38,6 +38,11 @@ Scene overdrawScene(const SceneOptions& o);
 /// (quick: its own size halved).
 Scene defaultBenchScene(const SceneOptions& o);
 
+/// `raytrace`: defaultBenchScene at 1920×1080 (quick: 320×180) with ray-traced shadows for its
+/// three lights, the floor a mirror of reflectance 0.25 (so that bounces happen) and 2 bounces
+/// (TraceSettings::maxDepth), 1 sample per pixel.
+Scene raytraceScene(const SceneOptions& o);
+
 /// `count` lights in eye space for a scene whose content lies around z = centreZ: cycling
 /// directional, point (attenuated) and spot, each coloured, intensities scaled by 8/count.
 std::vector<Light> benchLights(std::size_t count, float centreZ);

@@ -39,6 +39,7 @@
 #include "lightlab/image/png.h"
 #include "lightlab/render/render.h"
 #include "mesa_renderer.h"
+#include "pov_runner.h"
 
 namespace lightlab::bench {
 namespace {
@@ -54,7 +55,8 @@ const char* engineName(Engine e) {
 }
 
 struct Options {
-  std::vector<std::string> scenes;
+  std::vector<std::string> scenes;       ///< rasterized: benchScenes()
+  std::vector<std::string> traceScenes;  ///< ray traced: traceScenes()
   int frames = 5;
   int warmup = 2;
   int rounds = 3;
@@ -318,6 +320,81 @@ struct SceneResult {
   double vertexGflop = 0.0, fragmentGflop = 0.0;
 };
 
+// The ray-traced rows (issue 26 §4): the same scene by POV-Ray (its column, when povray is
+// installed) and by lightlab's ray tracer (its column, when one is linked in kLightlabTracer).
+struct TraceRun {
+  double seconds = 0.0;  ///< wall time of one frame
+  std::uint64_t primaryRays = 0, shadowRays = 0, secondaryRays = 0;
+  Image image{1, 1};
+};
+/// lightlab's ray tracer for the ray-traced rows: renders `scene` on `threads` threads, timed
+/// by itself. Null: no tracer is linked into the bench, and the rows have POV-Ray's columns only.
+using Tracer = TraceRun (*)(const Scene& scene, int threads);
+constexpr Tracer kLightlabTracer = nullptr;
+
+const std::vector<BenchScene>& traceScenes() {
+  static const std::vector<BenchScene> scenes = {
+      {"raytrace",
+       "the default scene, ray-traced shadows of its 3 lights, a 0.25 mirror floor, 2 bounces, "
+       "1 sample per pixel",
+       raytraceScene},
+  };
+  return scenes;
+}
+
+struct TraceResult {
+  std::string name, description;
+  int width = 0, height = 0;
+  std::size_t triangles = 0;
+  std::vector<PovRun> pov;         ///< one per round; empty without povray
+  std::vector<TraceRun> lightlab;  ///< one per round; empty without a tracer
+};
+
+double medianOf(const std::vector<PovRun>& runs, double PovRun::*what) {
+  std::vector<double> v;
+  for (const PovRun& r : runs) v.push_back(r.*what);
+  return median(std::move(v));
+}
+
+// Rounds of POV-Ray then lightlab on each ray-traced scene, at `threads` threads.
+std::vector<TraceResult> runTraced(const Options& o, const std::string& povVersion) {
+  std::vector<TraceResult> results;
+  for (const std::string& name : o.traceScenes) {
+    const BenchScene& b = *std::find_if(traceScenes().begin(), traceScenes().end(),
+                                        [&](const BenchScene& s) { return s.name == name; });
+    const Scene scene = makeScene(b, o);
+    TraceResult tr{b.name, b.description, scene.width, scene.height, triangleCount(scene), {}, {}};
+    for (int round = 0; round < o.rounds; ++round) {
+      if (!povVersion.empty()) {
+        tr.pov.push_back(runPovray(scene, o.threads));
+        const PovRun& r = tr.pov.back();
+        std::fprintf(stderr,
+                     "  %-9s round %d/%d  POV-Ray  %d thread%s %9.3f s trace (parse %.3f s, wall "
+                     "%.3f s)\n",
+                     b.name.c_str(), round + 1, o.rounds, o.threads, o.threads == 1 ? " " : "s",
+                     r.traceSeconds, r.parseSeconds, r.wallSeconds);
+      }
+      if (kLightlabTracer != nullptr) {
+        tr.lightlab.push_back(kLightlabTracer(scene, o.threads));
+        std::fprintf(stderr, "  %-9s round %d/%d  lightlab %d thread%s %9.3f s\n", b.name.c_str(),
+                     round + 1, o.rounds, o.threads, o.threads == 1 ? " " : "s",
+                     tr.lightlab.back().seconds);
+      }
+    }
+    if (!o.images.empty()) {
+      std::filesystem::create_directories(o.images);
+      const std::filesystem::path dir = o.images;
+      if (!tr.pov.empty()) writePng(tr.pov.front().image, dir / (b.name + "_povray.png"));
+      if (!tr.lightlab.empty())
+        writePng(tr.lightlab.front().image, dir / (b.name + "_lightlab.png"));
+    }
+    for (PovRun& r : tr.pov) r.image = Image(1, 1);
+    for (TraceRun& r : tr.lightlab) r.image = Image(1, 1);
+    results.push_back(std::move(tr));
+  }
+  return results;
+}
+
 std::string cpuModel() {
   std::ifstream in("/proc/cpuinfo");
   std::string line;
@@ -483,11 +560,15 @@ int run(const Options& o) {
     results.push_back(std::move(sr));
   }
 
+  const std::string povVersion = o.traceScenes.empty() ? std::string() : povrayVersion();
+  const std::vector<TraceResult> traced = runTraced(o, povVersion);
+
   const double loadAfter = loadAverage();
   std::printf("load average after: %.2f\n", loadAfter);
-  std::printf("\nMesa: %s, %s\n\n", glRenderer.c_str(), glVersion.c_str());
+  if (!results.empty()) std::printf("\nMesa: %s, %s\n", glRenderer.c_str(), glVersion.c_str());
+  std::printf("\n");
   const std::string tn = fmt::format("{}t", n);
-  {
+  if (!results.empty()) {
     std::vector<std::vector<std::string>> rows;
     for (const SceneResult& s : results) {
       const Series& ll = s.lightlab.at(n);
@@ -512,7 +593,7 @@ int run(const Options& o) {
                 "% >2/255", "RSS MiB ll/mesa", "allocs/frame"},
                rows);
   }
-  if (threadCounts.size() > 1) {
+  if (!results.empty() && threadCounts.size() > 1) {
     std::vector<std::vector<std::string>> rows;
     for (const SceneResult& s : results) {
       const Series& l1 = s.lightlab.at(1);
@@ -529,7 +610,7 @@ int run(const Options& o) {
                 "llvmpipe " + tn, "speed-up"},
                rows);
   }
-  {
+  if (!results.empty()) {
     std::vector<std::vector<std::string>> rows;
     const double peakG = peak.gflops();
     for (const SceneResult& s : results) {
@@ -555,6 +636,64 @@ int run(const Options& o) {
         "single precision) = %.1f GFLOP/s\n",
         peak.cores, peak.gflopsPerCore, peak.isa.c_str(), peakG);
     std::printf("%s\n", describeFlopModel().c_str());
+  }
+  if (!traced.empty()) {
+    std::printf("\nRay tracing (%s = %d threads; one ray per pixel centre, no antialiasing)\n",
+                tn.c_str(), n);
+    std::printf("peer: %s\n",
+                povVersion.empty()
+                    ? "POV-Ray is not installed (Debian povray): its columns are skipped"
+                    : (povVersion + ", +WT" + std::to_string(n) +
+                       ", the scene from lightlab code --pov (docs/pov.md)")
+                          .c_str());
+    if (kLightlabTracer == nullptr) std::printf("lightlab: no ray tracer linked into the bench\n");
+    std::vector<std::string> header = {"scene", "size", "triangles"};
+    if (!povVersion.empty()) {
+      header.insert(header.end(),
+                    {"POV-Ray trace s " + tn, "parse s", "bounding s", "wall s", "POV Mrays/s"});
+    }
+    if (kLightlabTracer != nullptr) header.insert(header.end(), {"lightlab s " + tn, "Mrays/s"});
+    if (!povVersion.empty() && kLightlabTracer != nullptr) header.push_back("POV-Ray/lightlab");
+    std::vector<std::vector<std::string>> rows;
+    for (const TraceResult& t : traced) {
+      std::vector<std::string> row = {t.name, fmt::format("{}x{}", t.width, t.height),
+                                      fmt::format("{}", t.triangles)};
+      const double povTrace = t.pov.empty() ? 0.0 : medianOf(t.pov, &PovRun::traceSeconds);
+      if (!t.pov.empty()) {
+        // POV-Ray's rays: camera, reflected and refracted ("Rays") plus shadow rays.
+        const PovRun& r = t.pov.front();
+        row.insert(row.end(),
+                   {fmt::format("{:.3f}", povTrace),
+                    fmt::format("{:.3f}", medianOf(t.pov, &PovRun::parseSeconds)),
+                    fmt::format("{:.3f}", medianOf(t.pov, &PovRun::boundingSeconds)),
+                    fmt::format("{:.3f}", medianOf(t.pov, &PovRun::wallSeconds)),
+                    fmt::format("{:.2f}", double(r.rays + r.shadowRays) / povTrace / 1e6)});
+      }
+      if (!t.lightlab.empty()) {
+        std::vector<double> v;
+        for (const TraceRun& r : t.lightlab) v.push_back(r.seconds);
+        const double sec = median(std::move(v));
+        const TraceRun& r = t.lightlab.front();
+        row.insert(row.end(),
+                   {fmt::format("{:.3f}", sec),
+                    fmt::format("{:.2f}", double(r.primaryRays + r.shadowRays + r.secondaryRays) /
+                                              sec / 1e6)});
+        if (!t.pov.empty()) row.push_back(fmtRatio(povTrace / sec));
+      }
+      rows.push_back(std::move(row));
+    }
+    printTable(header, rows);
+    for (const TraceResult& t : traced) {
+      if (t.pov.empty()) continue;
+      const PovRun& r = t.pov.front();
+      std::printf(
+          "%s: POV-Ray rays: %llu camera+secondary (%llu reflected, %llu refracted), %llu "
+          "shadow\n",
+          t.name.c_str(), static_cast<unsigned long long>(r.rays),
+          static_cast<unsigned long long>(r.reflectedRays),
+          static_cast<unsigned long long>(r.refractedRays),
+          static_cast<unsigned long long>(r.shadowRays));
+    }
   }
 
   if (!o.json.empty()) {
@@ -635,6 +774,28 @@ int run(const Options& o) {
       }
       j["scenes"].push_back(js);
     }
+    for (const TraceResult& t : traced) {
+      nlohmann::json jt = {{"name", t.name},           {"description", t.description},
+                           {"width", t.width},         {"height", t.height},
+                           {"triangles", t.triangles}, {"povray_version", povVersion}};
+      for (const PovRun& r : t.pov) {
+        jt["povray"]["rounds"].push_back({{"trace_s", r.traceSeconds},
+                                          {"parse_s", r.parseSeconds},
+                                          {"bounding_s", r.boundingSeconds},
+                                          {"wall_s", r.wallSeconds},
+                                          {"rays", r.rays},
+                                          {"shadow_rays", r.shadowRays},
+                                          {"reflected_rays", r.reflectedRays},
+                                          {"refracted_rays", r.refractedRays}});
+      }
+      for (const TraceRun& r : t.lightlab) {
+        jt["lightlab"]["rounds"].push_back({{"seconds", r.seconds},
+                                            {"primary_rays", r.primaryRays},
+                                            {"shadow_rays", r.shadowRays},
+                                            {"secondary_rays", r.secondaryRays}});
+      }
+      j["raytrace"].push_back(jt);
+    }
     writeFileAtomically(o.json, j.dump(2) + "\n");
   }
   return kExitOk;
@@ -650,6 +811,7 @@ int main(int argc, char** argv) {
   std::string sceneList;
   std::vector<std::string> names;
   for (const BenchScene& s : benchScenes()) names.push_back(s.name);
+  for (const BenchScene& s : traceScenes()) names.push_back(s.name);
   app.add_option("--scenes", sceneList,
                  fmt::format("comma-separated scenes (default all: {})", fmt::join(names, ",")));
   app.add_option("--frames", o.frames, "timed frames per run (default 5; --quick: 2)")
@@ -686,9 +848,14 @@ int main(int argc, char** argv) {
         throw CLI::ValidationError("--scenes", fmt::format("unknown scene '{}' (expected: {})",
                                                            name, fmt::join(names, ",")));
       }
-      o.scenes.push_back(name);
+      const bool traced = std::any_of(traceScenes().begin(), traceScenes().end(),
+                                      [&](const BenchScene& b) { return b.name == name; });
+      (traced ? o.traceScenes : o.scenes).push_back(name);
     }
-    if (o.scenes.empty()) o.scenes = names;
+    if (o.scenes.empty() && o.traceScenes.empty()) {
+      for (const BenchScene& b : benchScenes()) o.scenes.push_back(b.name);
+      for (const BenchScene& b : traceScenes()) o.traceScenes.push_back(b.name);
+    }
   } catch (const CLI::ParseError& e) {
     if (app.exit(e) == 0) return kExitOk;  // --help
     return kExitBadUsage;
