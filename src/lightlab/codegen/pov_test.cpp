@@ -198,5 +198,55 @@ TEST(Pov, SpotConesAndFadesFollowOpenGL) {
   EXPECT_TRUE(said);
 }
 
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) {
+    ++n;
+  }
+  return n;
+}
+
+TEST(Pov, ShadowsOpticsAndDepthBecomePovRays) {
+  Scene scene = testing::base(Shading::Phong);
+  scene.objects.push_back(testing::sphere(8, 4));
+  scene.objects.push_back(testing::sphere(8, 4, glm::vec3(1, 0, 0)));
+  // Shadows off (OpenGL's local model): no object casts one.
+  EXPECT_EQ(count(povScene(scene), "no_shadow"), 2u);
+  EXPECT_NE(povScene(scene).find("max_trace_level 6"), std::string::npos);  // 5 bounces + 1
+  scene.shadows.mode = ShadowMode::Ray;
+  scene.objects[1].castsShadows = false;
+  scene.trace.maxDepth = 2;
+  scene.objects[0].optics.reflectance = glm::vec3(0.5f, 0.25f, 0.0f);
+  scene.objects[1].optics.transmittance = glm::vec3(0.8f);
+  scene.objects[1].optics.ior = 1.33f;
+  scene.lightShadows.resize(1);
+  scene.lightShadows[0].radius = 0.5f;
+  scene.lightShadows[0].samples = 16;
+  const std::string text = povScene(scene);
+  EXPECT_EQ(count(text, "no_shadow"), 1u) << "only the object that casts none";
+  EXPECT_NE(text.find("max_trace_level 3"), std::string::npos);
+  EXPECT_NE(text.find("reflection rgb <0.5, 0.25, 0>"), std::string::npos);
+  EXPECT_NE(text.find("rgbt <0.7, 0.5, 0.3, 0.8>"), std::string::npos);
+  EXPECT_NE(text.find("interior { ior 1.33 }"), std::string::npos);
+  EXPECT_NE(text.find("area_light <1, 0, 0>, <0, 1, 0>, 4, 4 circular orient"), std::string::npos);
+  scene.objects[0].optics.fresnel = true;
+  EXPECT_NE(povScene(scene).find("reflection { rgb 0, rgb <0.5, 0.25, 0> fresnel on } "
+                                 "conserve_energy"),
+            std::string::npos);
+}
+
+TEST(Pov, ArgumentsAskForOneRayPerPixelCentreAndLinearOutput) {
+  Scene scene = testing::base(Shading::Phong);  // clear alpha 0
+  scene.width = 320;
+  scene.height = 200;
+  const std::vector<std::string> expected = {"+W320", "+H200", "-D", "-A", "File_Gamma=1.0", "+UA"};
+  EXPECT_EQ(povArguments(scene), expected);
+  scene.clearColor.a = 1.0f;
+  scene.trace.samples = 3;
+  const std::vector<std::string> supersampled = {"+W320", "+H200", "-D", "+AM1",
+                                                 "+A0.0", "+R3",   "-J", "File_Gamma=1.0"};
+  EXPECT_EQ(povArguments(scene), supersampled);
+}
+
 }  // namespace
 }  // namespace lightlab::codegen
