@@ -1,4 +1,5 @@
-# codegen: the OpenGL 1.x C code of a scene (the studio's "copy as C" and `lightlab code`). Its
+# codegen: the OpenGL 1.x C code of a scene (the studio's "copy as C" and `lightlab code`) and the
+# POV-Ray export (`lightlab code --pov`, tested against the real povray). Its
 # test compiles the generated programs with the system C compiler against OSMesa and compares
 # their pictures with raster::render's (render/).
 lightlab_add_module(codegen
