@@ -469,6 +469,13 @@ std::string povScene(const Scene& scene) {
     const glm::vec4 pWorld = worldFromView * l.position();
     glm::vec3 location;
     std::string modifiers;
+    // OpenGL normalizes a zero direction into NaNs; POV-Ray has no such light.
+    const bool spotless = l.isSpot() && l.spotDirection() == glm::vec3(0.0f);
+    if ((l.isDirectional() && glm::vec3(pWorld) == glm::vec3(0.0f)) || spotless) {
+      line(fmt::format("// light {}: a zero {} lights nothing definite; left out", i,
+                       spotless ? "spot direction" : "direction"));
+      continue;
+    }
     if (l.isDirectional()) {
       // A parallel light from far outside the scene along the direction towards the light.
       const glm::vec3 towards = glm::normalize(glm::vec3(pWorld));

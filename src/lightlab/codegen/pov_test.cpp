@@ -235,6 +235,17 @@ TEST(Pov, ShadowsOpticsAndDepthBecomePovRays) {
             std::string::npos);
 }
 
+TEST(Pov, ALightWithNoDirectionIsLeftOutNotWrittenAsNaN) {
+  Scene scene = testing::base(Shading::Phong);
+  scene.objects.push_back(testing::sphere(8, 4));
+  scene.lighting.lights[0].setPosition(glm::vec4(0, 0, 0, 0));
+  const std::string text = povScene(scene);
+  EXPECT_NE(text.find("// light 0: a zero direction lights nothing definite; left out"),
+            std::string::npos);
+  EXPECT_EQ(text.find("light_source"), std::string::npos);
+  EXPECT_EQ(text.find("nan"), std::string::npos);
+}
+
 TEST(Pov, ArgumentsAskForOneRayPerPixelCentreAndLinearOutput) {
   Scene scene = testing::base(Shading::Phong);  // clear alpha 0
   scene.width = 320;
