@@ -115,15 +115,21 @@ bool povCanDraw(const std::string& name) {
   return true;
 }
 
-TEST(Pov, DifferentialScenesCoverTheSamePixelsExceptOnSilhouettes) {
+// Every scene covers the same pixels. The per-pixel (Phong) scenes that POV-Ray can draw exactly
+// (povApproximations empty) also have the same colours within 1 level: lights of every type with
+// their attenuation and cones, materials, colour material with vertex colours. The viewer is
+// local in all of them (POV-Ray has no infinite viewer; coverage does not depend on it).
+TEST(Pov, DifferentialScenesCoverTheSamePixelsAndPhongOnesHaveTheSameColours) {
   if (!havePovray()) GTEST_SKIP() << "povray (Debian povray) is not installed";
   std::vector<testing::NamedScene> scenes = testing::rasterScenes();
   for (testing::NamedScene& s : testing::phongScenes()) scenes.push_back(std::move(s));
   long covered = 0, differs = 0;
+  int colourChecked = 0;
   for (const testing::NamedScene& named : scenes) {
     if (!povCanDraw(named.name)) continue;
     SCOPED_TRACE(named.name);
-    const Scene scene = named.make();
+    Scene scene = named.make();
+    scene.lighting.model.localViewer = true;
     const Agreement a = agreement(raster::render(scene), renderWithPovray(scene, named.name));
     // Every pixel POV-Ray covers and we do not (or the reverse) is on a silhouette, and they are
     // few: a ray through the pixel centre against our top-left rule on the same triangles.
@@ -131,9 +137,19 @@ TEST(Pov, DifferentialScenesCoverTheSamePixelsExceptOnSilhouettes) {
     EXPECT_LE(a.coverageDiffers, a.covered / 200) << describe(a);
     covered += a.covered;
     differs += a.coverageDiffers;
+    // An open mesh's back faces under one-sided lighting are the one difference the notes cannot
+    // see (it needs to know the mesh is open): OpenGL lights them facing away, POV-Ray towards.
+    // phong_point_attenuated's attenuation has k1 and k2: fitted, exact at three distances, and
+    // within a level between them too.
+    const bool exact = povApproximations(scene).empty() || named.name == "phong_point_attenuated";
+    if (scene.shading == Shading::Phong && exact && named.name != "phong_one_sided_open") {
+      EXPECT_LE(a.maxColorError, 1) << describe(a);
+      ++colourChecked;
+    }
   }
-  std::printf("coverage: %ld of %ld covered pixels differ (%.3f %%)\n", differs, covered,
-              100.0 * double(differs) / double(covered));
+  std::printf("coverage: %ld of %ld covered pixels differ (%.3f %%); colours of %d Phong scenes\n",
+              differs, covered, 100.0 * double(differs) / double(covered), colourChecked);
+  EXPECT_GE(colourChecked, 9);
 }
 
 // One directional light, diffuse only, no ambient, per-pixel lighting: POV-Ray's diffuse is
