@@ -224,6 +224,18 @@ bool hasSpecular(const Material& m) {
   return mean(glm::vec3(m.specular())) > 0.0f;
 }
 
+// A directional light's spot factor: the spot applies to it too, with the same angle everywhere
+// (GL 2.1 §2.14.1: P_pli·V is then −VP), so it is a constant on its colour. 1 for no spot.
+float directionalSpot(const Light& l) {
+  if (!l.isSpot() || glm::vec3(l.position()) == glm::vec3(0.0f) ||
+      l.spotDirection() == glm::vec3(0.0f)) {
+    return 1.0f;
+  }
+  const float c =
+      glm::dot(-glm::normalize(glm::vec3(l.position())), glm::normalize(l.spotDirection()));
+  return c >= l.cosSpotCutoff() ? std::pow(std::max(c, 0.0f), l.spotExponent()) : 0.0f;
+}
+
 // Whether any enabled light casts shadows (by map or by ray: POV-Ray traces them all).
 bool shadowsOn(const Scene& scene) {
   for (std::size_t i = 0; i < scene.lighting.lights.size(); ++i) {
@@ -415,7 +427,9 @@ std::string povScene(const Scene& scene) {
   // a_cm·(a_cs + Σ a_cli) for unattenuated lights; finishes carry a_cm / pigment).
   glm::vec3 ambient(lighting.model.ambient());
   for (const Light& l : lighting.lights) {
-    if (l.enabled()) ambient += glm::vec3(l.ambient());
+    if (l.enabled()) {
+      ambient += glm::vec3(l.ambient()) * (l.isDirectional() ? directionalSpot(l) : 1.0f);
+    }
   }
   line("global_settings {");
   line("  assumed_gamma 1.0");
@@ -469,10 +483,12 @@ std::string povScene(const Scene& scene) {
     const glm::vec4 pWorld = worldFromView * l.position();
     glm::vec3 location;
     std::string modifiers;
-    // OpenGL normalizes a zero direction into NaNs; POV-Ray has no such light.
+    // A zero direction: the lighting core normalizes it to 0 (GL's normalize would give NaNs),
+    // so N·L = 0 and the light gives only its ambient term, already in ambient_light. A zero
+    // spot direction has no cone POV-Ray can point. Neither is written as a light_source.
     const bool spotless = l.isSpot() && l.spotDirection() == glm::vec3(0.0f);
     if ((l.isDirectional() && glm::vec3(pWorld) == glm::vec3(0.0f)) || spotless) {
-      line(fmt::format("// light {}: a zero {} lights nothing definite; left out", i,
+      line(fmt::format("// light {}: a zero {}; left out (its ambient term is in ambient_light)", i,
                        spotless ? "spot direction" : "direction"));
       continue;
     }
@@ -482,6 +498,7 @@ std::string povScene(const Scene& scene) {
       location = centre + towards * (1000.0f * radius);
       modifiers = fmt::format("  parallel point_at {}\n", vec(mirror(centre)));
       line(fmt::format("// light {}: directional", i));
+      colour *= directionalSpot(l);
     } else {
       location = glm::vec3(pWorld) / pWorld.w;
       if (l.isSpot()) {

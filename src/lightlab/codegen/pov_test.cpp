@@ -256,10 +256,24 @@ TEST(Pov, ALightWithNoDirectionIsLeftOutNotWrittenAsNaN) {
   scene.objects.push_back(testing::sphere(8, 4));
   scene.lighting.lights[0].setPosition(glm::vec4(0, 0, 0, 0));
   const std::string text = povScene(scene);
-  EXPECT_NE(text.find("// light 0: a zero direction lights nothing definite; left out"),
-            std::string::npos);
+  EXPECT_NE(text.find("// light 0: a zero direction; left out"), std::string::npos);
   EXPECT_EQ(text.find("light_source"), std::string::npos);
   EXPECT_EQ(text.find("nan"), std::string::npos);
+}
+
+TEST(Pov, ADirectionalSpotLightKeepsItsConstantSpotFactor) {
+  Scene scene = testing::base(Shading::Phong);
+  scene.objects.push_back(testing::sphere(8, 4));
+  Light& l = scene.lighting.lights[0];
+  l.setPosition(glm::vec4(0, 0, 1, 0));
+  l.setSpotDirection(glm::vec3(0, -1, -1));  // 45° from -VP = (0, 0, -1)
+  l.setSpotCutoff(60.0f);
+  l.setSpotExponent(2.0f);
+  EXPECT_NE(povScene(scene).find("color rgb <0.49999997, 0.49999997, 0.49999997>"),
+            std::string::npos)
+      << "cos² 45° = 1/2";
+  l.setSpotCutoff(30.0f);  // outside the cone: dark
+  EXPECT_NE(povScene(scene).find("color rgb <0, 0, 0>"), std::string::npos);
 }
 
 TEST(Pov, ArgumentsAskForOneRayPerPixelCentreAndLinearOutput) {
