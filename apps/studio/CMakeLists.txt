@@ -1,4 +1,5 @@
-# lightlab-studio: the lecture's demos (lights & materials, light positioning, shading models) in
+# lightlab-studio: the lecture's demos (lights & materials, light positioning, shading models,
+# beyond the local model: shadows and ray tracing) in
 # a GLFW window with Dear ImGui (Debian's libimgui-dev, which carries the GLFW and OpenGL 3
 # backends), drawing through the GPU renderer (lightlab::gpu) or the CPU renderer.
 find_package(PkgConfig REQUIRED)
@@ -7,13 +8,15 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 add_library(lightlab_studio_core STATIC
   params.cpp script.cpp studio.cpp view.cpp overlay.cpp orbit.cpp demos/widgets.cpp
-  demos/lights_materials.cpp demos/light_positioning.cpp demos/shading_models.cpp)
+  demos/lights_materials.cpp demos/light_positioning.cpp demos/shading_models.cpp
+  demos/global.cpp)
 target_include_directories(lightlab_studio_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The models the lights demo offers (data/models, made by scripts/make-models.py).
 target_compile_definitions(lightlab_studio_core
   PRIVATE LIGHTLAB_SHIPPED_MODELS_DIR="${PROJECT_SOURCE_DIR}/data/models")
 target_link_libraries(lightlab_studio_core
-  PUBLIC lightlab::gpu lightlab::render lightlab::codegen lightlab::scene lightlab::lighting
+  PUBLIC lightlab::gpu lightlab::render lightlab::trace lightlab::codegen lightlab::scene
+         lightlab::lighting
          lightlab::geometry lightlab::image PkgConfig::IMGUI PkgConfig::GLFW3 fmt::fmt
          nlohmann_json::nlohmann_json
   PRIVATE lightlab_warnings)

@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
   bool helpScript = false, quitAfter = false;
   double timeout = 0.0;
   app.add_option("--demo", demo, "The demo to start in")
-      ->check(CLI::IsMember({"lights", "positioning", "shading"}));
+      ->check(CLI::IsMember({"lights", "positioning", "shading", "global"}));
   app.add_option("--renderer", renderer, "Which renderer draws the views")
       ->check(CLI::IsMember({"gpu", "cpu"}));
   app.add_option("--script", scriptFile, "Run the commands in FILE (see --help-script)");

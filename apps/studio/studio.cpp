@@ -32,7 +32,8 @@ std::size_t indexArg(const std::vector<std::string>& t, std::size_t at, std::siz
 
 std::string shortcutHelp() {
   return R"(Keys (when no text field is being typed into):
-  1 2 3      the demos: lights & materials, light positioning, shading models
+  1 2 3 4    the demos: lights & materials, light positioning, shading models, beyond the
+             local model (shadows and ray tracing)
   r          reset the demo to its defaults
   g c        draw with the GPU / the CPU renderer
   d          the difference view |CPU - GPU| on or off
@@ -40,7 +41,8 @@ std::string shortcutHelp() {
   h F1       this help
   Esc        quit (in a text field: drop what was typed)
 Mouse: drag a picture to orbit its camera, the wheel zooms; in the positioning demo's world
-view, drag the light's marker to move the light. Double-click a number (or ctrl+click) to type
+view and on the pictures of the beyond-the-local-model demo, drag the light's marker to move
+the light. Double-click a number (or ctrl+click) to type
 it: Enter or a click elsewhere applies it, Esc drops it; drag a number to change it at once.
 )";
 }
@@ -59,6 +61,7 @@ Studio::Studio(StudioOptions options) : options_(std::move(options)) {
   demos_.push_back(makeLightsMaterialsDemo());
   demos_.push_back(makeLightPositioningDemo());
   demos_.push_back(makeShadingModelsDemo());
+  demos_.push_back(makeGlobalDemo());
   execute({"demo", options_.demo});
 }
 
@@ -294,6 +297,7 @@ void Studio::shortcuts() {
         case '1':
         case '2':
         case '3':
+        case '4':
           execute({"demo", std::string(demos_[static_cast<std::size_t>(c - '1')]->id())});
           break;
         case 'r':

@@ -17,7 +17,7 @@
 namespace lightlab::studio {
 
 struct StudioOptions {
-  std::string demo = "lights";  ///< lights | positioning | shading
+  std::string demo = "lights";  ///< lights | positioning | shading | global
   RendererKind renderer = RendererKind::Gpu;
   std::vector<ScriptCommand> script;
   std::string scriptName;        ///< for messages

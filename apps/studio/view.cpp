@@ -117,6 +117,15 @@ void View::render(const Scene& scene, const Renderers& renderers) {
   drawnBy_ = "CPU";
 }
 
+void View::show(const Image& image, double milliseconds, std::string drawnBy) {
+  resize(image.width(), image.height());
+  image_ = image;
+  upload(image_);
+  imageValid_ = true;
+  milliseconds_ = milliseconds;
+  drawnBy_ = std::move(drawnBy);
+}
+
 const Image& View::image() {
   if (!imageValid_ && width_ > 0) {
     std::vector<unsigned char> rgba(static_cast<std::size_t>(width_) *

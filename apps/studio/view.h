@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 
 #include "lightlab/gpu/renderer.h"
 #include "lightlab/image/diff.h"
@@ -32,6 +33,8 @@ class View {
   /// Renders `scene` (its width × height) with the chosen renderer; with `difference` both
   /// renderers run and the view shows their difference. Throws what the renderers throw.
   void render(const Scene& scene, const Renderers& renderers);
+  /// Shows a picture another renderer drew (the ray tracer), its time and who drew it.
+  void show(const Image& image, double milliseconds, std::string drawnBy);
 
   /// The GL texture to show and whether its first row is the picture's bottom (GPU output).
   unsigned texture() const { return texture_; }

@@ -61,5 +61,6 @@ class Demo {
 std::unique_ptr<Demo> makeLightsMaterialsDemo();
 std::unique_ptr<Demo> makeLightPositioningDemo();
 std::unique_ptr<Demo> makeShadingModelsDemo();
+std::unique_ptr<Demo> makeGlobalDemo();
 
 }  // namespace lightlab::studio
