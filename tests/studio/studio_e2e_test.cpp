@@ -8,6 +8,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -483,6 +484,83 @@ shot pos_orbited
   EXPECT_GT(orbitWorld, 2.0) << "dragging the world view must turn the observer";
   EXPECT_EQ(orbitEye, 0.0) << "the observer's camera is not the eye";
   EXPECT_GT(lightEye, 0.5) << "dragging the light's marker must move the light";
+}
+
+// Where `shadowed` is darker than `lit` by more than 24 levels (summed over R, G, B): the
+// shadow a renderer adds to the local picture.
+std::vector<bool> darker(const Image& lit, const Image& shadowed) {
+  std::vector<bool> mask(static_cast<std::size_t>(lit.width() * lit.height()));
+  for (int y = 0; y < lit.height(); ++y) {
+    for (int x = 0; x < lit.width(); ++x) {
+      const glm::ivec4 a = px(lit, x, y), b = px(shadowed, x, y);
+      mask[static_cast<std::size_t>(y * lit.width() + x)] =
+          (a.r + a.g + a.b) - (b.r + b.g + b.b) > 24;
+    }
+  }
+  return mask;
+}
+
+std::size_t count(const std::vector<bool>& m) {
+  return static_cast<std::size_t>(std::count(m.begin(), m.end(), true));
+}
+
+// Of the pixels in a, the share also in b.
+double within(const std::vector<bool>& a, const std::vector<bool>& b) {
+  std::size_t both = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) both += a[i] && b[i];
+  return count(a) == 0 ? 0.0 : static_cast<double>(both) / static_cast<double>(count(a));
+}
+
+// Demo 4, beyond the local model: the shadow-mapped and the ray-traced pictures show shadows the
+// local one lacks, in the same places; dragging the light's marker (a real mouse drag on the
+// local picture) moves the light, and the shadows with it.
+TEST(StudioE2E, GlobalDemoCastsShadowsThatFollowTheLight) {
+  haveXvfb();
+  haveXdotool();
+  const fs::path dir = workDir("global");
+  const Outcome r = interactive(dir, R"(demo global
+renderer cpu
+frames 3
+locate view:local
+locate view:map
+locate view:ray
+locate light:local
+)",
+                                R"(
+sleep 4
+shot before
+drag $(at light:local) 90 -40
+sleep 4
+shot moved
+)",
+                                215);
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto view = [&](const char* shot, const char* key) {
+    return crop(readPng(dir / (std::string(shot) + "-window.png")),
+                located(r.out, std::string("view:") + key));
+  };
+  const Image local = view("before", "local"), map = view("before", "map"),
+              ray = view("before", "ray");
+  const std::vector<bool> mapShadow = darker(local, map), rayShadow = darker(local, ray);
+  const double agree = within(mapShadow, rayShadow);
+  std::printf(
+      "global demo: shadow maps darken %zu pixels of the local picture, the ray tracer %zu; "
+      "%.1f %% of the shadow map's are the ray tracer's too\n",
+      count(mapShadow), count(rayShadow), 100.0 * agree);
+  EXPECT_GT(count(mapShadow), 2000u) << "the shadow-mapped picture must show shadows";
+  EXPECT_GT(count(rayShadow), 2000u) << "the ray-traced picture must show shadows";
+  EXPECT_GT(agree, 0.85) << "shadow maps and shadow rays must agree on where the shadows are";
+
+  const Image localMoved = view("moved", "local"), mapMoved = view("moved", "map");
+  const std::vector<bool> movedShadow = darker(localMoved, mapMoved);
+  const double kept = within(mapShadow, movedShadow);
+  std::printf(
+      "global demo: after the drag %.2f levels changed (local), %.1f %% of the shadow "
+      "stayed\n",
+      meanDiff(local, localMoved), 100.0 * kept);
+  EXPECT_GT(meanDiff(local, localMoved), 0.5) << "dragging the marker must move the light";
+  EXPECT_LT(kept, 0.8) << "the shadows must follow the light";
+  copyToDocs(dir / "before-window.png", "global.png");
 }
 
 // Red pixels (the status line's error colour) in the status line of a window shot.
