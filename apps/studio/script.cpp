@@ -74,7 +74,7 @@ int scriptInteger(std::string_view command, const std::string& token) {
 
 std::string scriptHelp() {
   return R"(Script commands (one per line; # starts a comment; "quotes" keep blanks):
-  demo lights|positioning|shading     switch to a demo
+  demo lights|positioning|shading|global  switch to a demo
   renderer gpu|cpu                    which renderer draws the views
   difference on|off                   show |CPU - GPU| x 16 instead of the picture
   set PATH VALUE...                   set a parameter as its widget does, e.g.
@@ -93,6 +93,11 @@ std::string scriptHelp() {
   tessellation N                      shading demo: slices of the sphere (stacks = N / 2)
   overlay wireframe|normals on|off    shading demo overlays
   scanline ROW                        shading demo: the row of the intensity plot
+  show local|map|ray on|off           global demo: show or hide the local, shadow-mapped or
+                                        ray-traced picture
+  light X Y Z                         global demo: light 0's position (world space)
+  optics mirror|glass KEY VALUE       global demo: reflectance|transmittance 0..1, ior 1..10,
+                                        fresnel on|off of the mirror or the glass ball
   frames N                            let N frames pass (default 1)
   screenshot view|window FILE [N]     write view N (default 0) or the whole window as PNG
   save-scene FILE [N]                 view N's scene (default 0) as a scene file (lightlab render)

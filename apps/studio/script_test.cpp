@@ -35,6 +35,7 @@ TEST(StudioScript, HelpListsEveryCommand) {
   for (const char* c :
        {"demo",   "renderer",   "difference", "set",          "preset",       "shape",   "model",
         "orbit",  "space",      "eye-angle",  "object-angle", "tessellation", "overlay", "scanline",
+        "show",   "light",      "optics",
         "frames", "screenshot", "save-scene", "save-code",    "print",        "reset",   "quit"}) {
     EXPECT_NE(help.find(std::string("\n  ") + c + " "), std::string::npos) << c;
   }
