@@ -80,7 +80,8 @@ void Studio::execute(const std::vector<std::string>& t) {
   };
   framesSinceChange_ = 0;
   if (c == "demo") {
-    if (t.size() != 2) throw std::invalid_argument("demo: expected lights, positioning or shading");
+    if (t.size() != 2)
+      throw std::invalid_argument("demo: expected lights, positioning, shading or global");
     for (std::size_t i = 0; i < demos_.size(); ++i) {
       if (demos_[i]->id() == t[1]) {
         current_ = i;
@@ -89,7 +90,7 @@ void Studio::execute(const std::vector<std::string>& t) {
       }
     }
     throw std::invalid_argument(
-        fmt::format("demo: \"{}\" is not lights, positioning or shading", t[1]));
+        fmt::format("demo: \"{}\" is not lights, positioning, shading or global", t[1]));
   }
   if (c == "renderer") {
     if (t.size() != 2 || (t[1] != "gpu" && t[1] != "cpu")) {
