@@ -1,0 +1,928 @@
+#include "lightlab/trace/trace.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/info.h>
+#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/task_arena.h>
+#include <glm/geometric.hpp>
+
+#include "lightlab/lighting/shade.h"
+#include "lightlab/raster/texture.h"
+#include "lightlab/trace/frame.h"
+
+namespace lightlab::trace {
+namespace {
+
+using detail::Frame;
+using detail::kSeenMask;
+using detail::ObjectData;
+using detail::ObjectOptics;
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Pixels per tile side: a tile is one task, its rays go in packets of 8 along its rows.
+constexpr int kTile = 16;
+constexpr int kPacket = 8;
+constexpr int kTilePixels = kTile * kTile;
+// The depth test in draw order gathers at most this many hits per ray (in the order Embree
+// finds them: a ray through more layers loses some).
+constexpr int kMaxHits = 64;
+
+// GL 2.1 §2.14.9: clamp, then round to nearest (ties to even, as the framebuffer's conversion).
+std::uint8_t toUnorm8(float c) {
+  if (!(c > 0.0f)) return 0;  // also NaN, as the rasterizer's conversion gives
+  return static_cast<std::uint8_t>(std::lrint(std::min(c, 1.0f) * 255.0f));
+}
+
+bool depthPasses(DepthFunc f, float z, float stored) {
+  switch (f) {
+    case DepthFunc::Never:
+      return false;
+    case DepthFunc::Less:
+      return z < stored;
+    case DepthFunc::Equal:
+      return z == stored;
+    case DepthFunc::LessEqual:
+      return z <= stored;
+    case DepthFunc::Greater:
+      return z > stored;
+    case DepthFunc::NotEqual:
+      return z != stored;
+    case DepthFunc::GreaterEqual:
+      return z >= stored;
+    case DepthFunc::Always:
+      return true;
+  }
+  return true;
+}
+
+// a0 + (a1 − a0)·b1 + (a2 − a0)·b2, in the rasterizer's order (Fragments::interp): b1, b2 are
+// Embree's u, v — barycentrics on the eye-space triangle, which are exactly the
+// perspective-correct weights the rasterizer interpolates with (GL 2.1 eq. 3.7).
+template <class T>
+T interp(const T& a0, const T& a1, const T& a2, float b1, float b2) {
+  T r = a0;
+  r = r + (a1 - a0) * b1;
+  r = r + (a2 - a0) * b2;
+  return r;
+}
+
+// One hit of the depth test in draw order.
+struct HitRecord {
+  unsigned object, prim;
+  float u, v;
+};
+
+// How the primary rays resolve the depth test.
+enum class DepthMode {
+  Nearest,    // the nearest hit wins if it passes against the clear depth (Less with near < far…)
+  DrawOrder,  // every hit, then GL's depth test in submission order (object, then triangle)
+  Nothing,    // every face culled, or GL_NEVER
+};
+
+struct RayContext : RTCIntersectContext {
+  const Frame* frame = nullptr;
+  CullMode cull = CullMode::None;
+  FrontFace frontFace = FrontFace::CounterClockwise;
+  // DrawOrder: every hit the filter accepts lands here (and is rejected, so the ray goes on).
+  std::vector<HitRecord>* hits = nullptr;
+};
+
+// Which side of triangle `prim` of `o` a ray along `dir` sees: GL decides by the window-space
+// winding (GL 2.1 §2.14.1), which for a ray from the eye is the sign of dir · n_ccw.
+bool seesBack(const ObjectData& o, unsigned prim, const glm::vec3& dir, FrontFace front) {
+  const bool clockwise = glm::dot(o.faceNormal[prim], dir) > 0.0f;
+  return front == FrontFace::CounterClockwise ? clockwise : !clockwise;
+}
+
+bool culled(CullMode cull, bool back) {
+  return cull == CullMode::FrontAndBack || (cull == CullMode::Back && back) ||
+         (cull == CullMode::Front && !back);
+}
+
+void contextFilter(const RTCFilterFunctionNArguments* args) {
+  const auto& c = *static_cast<const RayContext*>(args->context);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] == 0) continue;
+    const unsigned object = RTCHitN_geomID(args->hit, args->N, i);
+    const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
+    const glm::vec3 dir(RTCRayN_dir_x(args->ray, args->N, i), RTCRayN_dir_y(args->ray, args->N, i),
+                        RTCRayN_dir_z(args->ray, args->N, i));
+    if (c.cull != CullMode::None &&
+        culled(c.cull, seesBack(c.frame->objects[object], prim, dir, c.frontFace))) {
+      args->valid[i] = 0;
+      continue;
+    }
+    if (c.hits != nullptr) {
+      if (c.hits->size() < std::size_t(kMaxHits)) {
+        c.hits->push_back(
+            {object, prim, RTCHitN_u(args->hit, args->N, i), RTCHitN_v(args->hit, args->N, i)});
+      }
+      args->valid[i] = 0;
+    }
+  }
+}
+
+// One ray's visible surface.
+struct PixelHit {
+  int object = -1;  // -1: nothing (the clear colour)
+  unsigned prim = 0;
+  float u = 0.0f, v = 0.0f;
+  bool back = false;  // lit and coloured as the back side (two-sided lighting)
+};
+
+// A ray of a reflection/refraction wave: which sample it adds to, with what weight.
+struct Path {
+  int sample = 0;
+  glm::vec3 weight{1.0f};
+  int depth = 0;
+};
+
+float maxAbs(const glm::vec3& p) {
+  return std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+}
+
+// Traces samples: primary rays, then waves of reflection and refraction rays, every hit lit by
+// the lighting core. One per thread at a time (its scratch buffers are its own).
+class Tracer {
+ public:
+  explicit Tracer(const Frame& frame) : f_(frame), s_(*frame.scene), g_(frame.globals) {
+    const RasterState& r = s_.raster;
+    const bool increasing = r.depthNear < r.depthFar;
+    const bool decreasing = r.depthNear > r.depthFar;
+    if (r.cull == CullMode::FrontAndBack || (r.depthTest && r.depthFunc == DepthFunc::Never)) {
+      mode_ = DepthMode::Nothing;
+    } else if (r.depthTest &&
+               (((r.depthFunc == DepthFunc::Less || r.depthFunc == DepthFunc::LessEqual) &&
+                 increasing) ||
+                ((r.depthFunc == DepthFunc::Greater || r.depthFunc == DepthFunc::GreaterEqual) &&
+                 decreasing))) {
+      mode_ = DepthMode::Nearest;
+    } else {
+      mode_ = DepthMode::DrawOrder;
+    }
+    for (const ObjectOptics& o : g_.optics) optics_ = optics_ || o.any();
+    optics_ = optics_ && g_.maxDepth > 0;
+  }
+
+  std::uint64_t primaryRays = 0, secondaryRays = 0, shadowRays = 0;
+
+  // The colours of samples at window positions pos[0 … n): RGB the local colour (texturing
+  // and the colour sum applied) plus what mirrors and glass add, unclamped; A the visible
+  // surface's alpha, or the clear colour's where nothing is hit.
+  void samples(const glm::dvec2* pos, std::size_t n, glm::vec4* out) {
+    for (std::size_t first = 0; first < n; first += kBatch) {
+      batch(pos + first, std::min(kBatch, n - first), out + first);
+    }
+  }
+
+ private:
+  static constexpr std::size_t kBatch = kTilePixels;
+
+  void batch(const glm::dvec2* pos, std::size_t n, glm::vec4* out) {
+    hits_.assign(n, PixelHit{});
+    orgs_.resize(n);
+    dirs_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) f_.camera.ray(pos[i].x, pos[i].y, orgs_[i], dirs_[i]);
+    primaryRays += n;
+    if (mode_ != DepthMode::Nothing) {
+      for (std::size_t k = 0; k < n; k += kPacket) {
+        tracePrimary(&orgs_[k], &dirs_[k], std::min<std::size_t>(kPacket, n - k), &hits_[k]);
+      }
+    }
+    local_.resize(n);
+    shadeHits(hits_.data(), dirs_.data(), n, local_.data());
+    for (std::size_t i = 0; i < n; ++i) out[i] = hits_[i].object >= 0 ? local_[i] : s_.clearColor;
+    if (!optics_) return;
+    paths_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) paths_[i] = {int(i), glm::vec3(1.0f), 0};
+    // Whitted's recursion as waves: every ray of a wave is traced, its hits shaded together
+    // (shadeBatch lanes), and their reflection and refraction rays make the next wave.
+    while (spawn()) {
+      const std::size_t m = paths_.size();
+      hits_.assign(m, PixelHit{});
+      secondaryRays += m;
+      for (std::size_t k = 0; k < m; k += kPacket) {
+        traceNearest(&orgs_[k], &dirs_[k], std::min<std::size_t>(kPacket, m - k), &hits_[k]);
+      }
+      local_.resize(m);
+      shadeHits(hits_.data(), dirs_.data(), m, local_.data());
+      for (std::size_t i = 0; i < m; ++i) {
+        const glm::vec3 seen =
+            hits_[i].object >= 0 ? glm::vec3(local_[i]) : glm::vec3(s_.clearColor);
+        glm::vec4& o = out[paths_[i].sample];
+        o = glm::vec4(glm::vec3(o) + paths_[i].weight * seen, o.a);
+      }
+    }
+  }
+
+  // The next wave from the hits of this one (hits_, orgs_, dirs_, paths_ replaced); false when
+  // it is empty. I = I_local + k_r·I_reflected + k_t·I_refracted (Whitted 1980), with
+  // k_r = reflectance, k_t = transmittance, under Fresnel k_r·F and k_t·(1 − F) (Schlick:
+  // F = F0 + (1 − F0)(1 − cos θ)^5, F0 = ((n1 − n2)/(n1 + n2))², θ the angle on the side of the
+  // lower index); total internal reflection sends k_t along the reflected ray.
+  bool spawn() {
+    nextOrgs_.clear(), nextDirs_.clear(), nextPaths_.clear();
+    for (std::size_t i = 0; i < paths_.size(); ++i) {
+      const PixelHit& h = hits_[i];
+      const Path& path = paths_[i];
+      if (h.object < 0 || path.depth >= g_.maxDepth) continue;
+      const ObjectOptics& optics = g_.optics[std::size_t(h.object)];
+      if (!optics.any()) continue;
+      const ObjectData& o = f_.objects[std::size_t(h.object)];
+      const std::uint32_t v0 = o.vertex(h.prim, 0), v1 = o.vertex(h.prim, 1),
+                          v2 = o.vertex(h.prim, 2);
+      const glm::vec3 p = interp(o.pEye[v0], o.pEye[v1], o.pEye[v2], h.u, h.v);
+      const glm::vec3 d = glm::normalize(dirs_[i]);
+      glm::vec3 ng = glm::normalize(o.faceNormal[h.prim]);
+      glm::vec3 ns = ng;
+      if (s_.shading == Shading::Gouraud || s_.shading == Shading::Phong) {
+        const glm::vec3 n = interp(o.nEye[o.attribute(h.prim, 0)], o.nEye[o.attribute(h.prim, 1)],
+                                   o.nEye[o.attribute(h.prim, 2)], h.u, h.v);
+        if (glm::length(n) > 0.0f) ns = glm::normalize(n);
+      }
+      // Counter-clockwise faces are the outside: a ray against one enters the object.
+      const bool entering = glm::dot(ng, d) < 0.0f;
+      if (!entering) ng = -ng;
+      if (glm::dot(ns, d) > 0.0f) ns = -ns;
+      const float n1 = entering ? 1.0f : optics.ior, n2 = entering ? optics.ior : 1.0f;
+      const float eta = n1 / n2;
+      const float cosI = std::min(1.0f, -glm::dot(ns, d));
+      const float k = 1.0f - eta * eta * (1.0f - cosI * cosI);
+      const bool total = k < 0.0f;
+      glm::vec3 kr = optics.reflectance, kt = optics.transmittance;
+      if (optics.fresnel) {
+        const float f0 = (n1 - n2) / (n1 + n2) * ((n1 - n2) / (n1 + n2));
+        const float c = n1 <= n2 ? cosI : std::sqrt(std::max(k, 0.0f));
+        const float fr = total ? 1.0f : f0 + (1.0f - f0) * std::pow(1.0f - c, 5.0f);
+        kr *= fr;
+        kt *= 1.0f - fr;
+      }
+      if (total) kr += optics.transmittance, kt = glm::vec3(0.0f);
+      const float eps = 1e-4f * std::max(1.0f, maxAbs(p));
+      auto add = [&](const glm::vec3& org, const glm::vec3& dir, const glm::vec3& k2) {
+        const glm::vec3 w = path.weight * k2;
+        if (std::max({w.r, w.g, w.b}) <= 0.0f) return;
+        nextOrgs_.push_back(org);
+        nextDirs_.push_back(dir);
+        nextPaths_.push_back({path.sample, w, path.depth + 1});
+      };
+      add(p + ng * eps, d + 2.0f * cosI * ns, kr);
+      if (!total) add(p - ng * eps, eta * d + (eta * cosI - std::sqrt(k)) * ns, kt);
+    }
+    orgs_.swap(nextOrgs_), dirs_.swap(nextDirs_), paths_.swap(nextPaths_);
+    return !paths_.empty();
+  }
+
+  // Camera rays (culled by the scene's raster state) are coherent; reflection, refraction and
+  // shadow rays (not culled) are not.
+  RayContext context(std::vector<HitRecord>* collect, CullMode cull, bool coherent) const {
+    RayContext c;
+    rtcInitIntersectContext(&c);
+    c.flags =
+        coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    c.filter = cull != CullMode::None || collect != nullptr ? &contextFilter : nullptr;
+    c.frame = &f_;
+    c.cull = cull;
+    c.frontFace = s_.raster.frontFace;
+    c.hits = collect;
+    return c;
+  }
+
+  // Window depth of a hit (GL 2.1 §2.11.1: z_w = n + (f − n)·(z_ndc + 1)/2).
+  float windowDepth(const ObjectData& o, unsigned prim, float u, float v) const {
+    const glm::vec3 p = interp(o.pEye[o.vertex(prim, 0)], o.pEye[o.vertex(prim, 1)],
+                               o.pEye[o.vertex(prim, 2)], u, v);
+    const glm::vec4 clip = f_.camera.clipFromView * glm::vec4(p, 1.0f);
+    const float zNdc = clip.z / clip.w;
+    const float n = std::clamp(s_.raster.depthNear, 0.0f, 1.0f);
+    const float fa = std::clamp(s_.raster.depthFar, 0.0f, 1.0f);
+    return n + (fa - n) * (zNdc + 1.0f) * 0.5f;
+  }
+
+  void resolve(PixelHit& h, unsigned object, unsigned prim, float u, float v,
+               const glm::vec3& dir) const {
+    const ObjectData& o = f_.objects[object];
+    h.object = int(object);
+    h.prim = prim;
+    h.u = u;
+    h.v = v;
+    h.back = s_.lighting.model.twoSide && seesBack(o, prim, dir, s_.raster.frontFace);
+  }
+
+  // One packet of up to 8 rays, t in [tnear, tfar]: the nearest hit each (Embree's filter culls
+  // under `cull`).
+  void intersect8(const glm::vec3* org, const glm::vec3* dir, std::size_t n, float tfar,
+                  CullMode cull, bool coherent, RTCRayHit8& rh) const {
+    alignas(32) int valid[kPacket];
+    for (std::size_t k = 0; k < std::size_t(kPacket); ++k) {
+      valid[k] = k < n ? -1 : 0;
+      const glm::vec3 o = k < n ? org[k] : glm::vec3(0.0f);
+      const glm::vec3 d = k < n ? dir[k] : glm::vec3(0.0f, 0.0f, -1.0f);
+      rh.ray.org_x[k] = o.x, rh.ray.org_y[k] = o.y, rh.ray.org_z[k] = o.z;
+      rh.ray.dir_x[k] = d.x, rh.ray.dir_y[k] = d.y, rh.ray.dir_z[k] = d.z;
+      rh.ray.tnear[k] = 0.0f;
+      rh.ray.tfar[k] = tfar;
+      rh.ray.time[k] = 0.0f;
+      rh.ray.mask[k] = kSeenMask;
+      rh.ray.id[k] = unsigned(k);
+      rh.ray.flags[k] = 0;
+      rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    }
+    RayContext c = context(nullptr, cull, coherent);
+    rtcIntersect8(valid, f_.rtc, &c, &rh);
+  }
+
+  // Reflection and refraction rays: the nearest surface, either side (no culling).
+  void traceNearest(const glm::vec3* org, const glm::vec3* dir, std::size_t n,
+                    PixelHit* out) const {
+    alignas(32) RTCRayHit8 rh;
+    intersect8(org, dir, n, std::numeric_limits<float>::infinity(), CullMode::None, false, rh);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
+      resolve(out[k], rh.hit.geomID[k], rh.hit.primID[k], rh.hit.u[k], rh.hit.v[k], dir[k]);
+    }
+  }
+
+  // Camera rays: the surface GL's depth test keeps, within the view volume (t ∈ [0, 1]).
+  void tracePrimary(const glm::vec3* org, const glm::vec3* dir, std::size_t n, PixelHit* out) {
+    const float clearDepth = s_.raster.clearDepth;
+    if (mode_ == DepthMode::DrawOrder) {
+      std::vector<HitRecord>& list = scratch_;
+      for (std::size_t k = 0; k < n; ++k) {
+        RTCRayHit rh{};
+        rh.ray.org_x = org[k].x, rh.ray.org_y = org[k].y, rh.ray.org_z = org[k].z;
+        rh.ray.dir_x = dir[k].x, rh.ray.dir_y = dir[k].y, rh.ray.dir_z = dir[k].z;
+        rh.ray.tnear = 0.0f;
+        rh.ray.tfar = 1.0f;
+        rh.ray.mask = kSeenMask;
+        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        list.clear();
+        RayContext c = context(&list, s_.raster.cull, true);
+        rtcIntersect1(f_.rtc, &c, &rh);
+        // GL draws object after object, each triangle in index order; a fragment replaces the
+        // pixel when it passes the depth test against what is stored (no test: the last wins).
+        std::sort(list.begin(), list.end(), [](const HitRecord& a, const HitRecord& b) {
+          return a.object != b.object ? a.object < b.object : a.prim < b.prim;
+        });
+        // A triangle may be reported twice (two BVH leaves): one fragment each.
+        list.erase(std::unique(list.begin(), list.end(),
+                               [](const HitRecord& a, const HitRecord& b) {
+                                 return a.object == b.object && a.prim == b.prim;
+                               }),
+                   list.end());
+        float stored = clearDepth;
+        const HitRecord* winner = nullptr;
+        for (const HitRecord& r : list) {
+          const float z = windowDepth(f_.objects[r.object], r.prim, r.u, r.v);
+          if (s_.raster.depthTest && !depthPasses(s_.raster.depthFunc, z, stored)) continue;
+          winner = &r;
+          stored = z;
+        }
+        if (winner != nullptr) {
+          resolve(out[k], winner->object, winner->prim, winner->u, winner->v, dir[k]);
+        }
+      }
+      return;
+    }
+    alignas(32) RTCRayHit8 rh;
+    intersect8(org, dir, n, 1.0f, s_.raster.cull, true, rh);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
+      const unsigned object = rh.hit.geomID[k], prim = rh.hit.primID[k];
+      const float u = rh.hit.u[k], v = rh.hit.v[k];
+      if (!depthPasses(s_.raster.depthFunc, windowDepth(f_.objects[object], prim, u, v),
+                       clearDepth)) {
+        continue;
+      }
+      resolve(out[k], object, prim, u, v, dir[k]);
+    }
+  }
+
+  // Each light's visibility from each hit (vis_[i·lights + l]), by shadow rays toward the
+  // light (rtcOccluded, packets of 8): 1 for a light without shadow rays, and for a light behind
+  // the surface as the ray sees it (the equation's n·L darkens that side already); for a light
+  // with a radius the fraction of `samples` rays to stratified points of its sphere that reach
+  // it. Shadow rays see only the objects that cast shadows, both sides of them, and start `bias`
+  // off the surface, on the side the ray came from.
+  void visibility(const PixelHit* hits, const glm::vec3* dirs, std::size_t n) {
+    const std::vector<Light>& lights = f_.eyeLights.lights;
+    const std::size_t lightCount = lights.size();
+    vis_.assign(n * lightCount, 1.0f);
+    shadowOrg_.clear(), shadowDir_.clear(), shadowFar_.clear(), shadowSlot_.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      const PixelHit& h = hits[i];
+      if (h.object < 0) continue;
+      const ObjectData& o = f_.objects[std::size_t(h.object)];
+      const glm::vec3 p = interp(o.pEye[o.vertex(h.prim, 0)], o.pEye[o.vertex(h.prim, 1)],
+                                 o.pEye[o.vertex(h.prim, 2)], h.u, h.v);
+      glm::vec3 ng = o.faceNormal[h.prim];
+      if (glm::dot(ng, dirs[i]) > 0.0f) ng = -ng;
+      const float len = glm::length(ng);
+      if (!(len > 0.0f)) continue;
+      ng /= len;
+      const float floor = 1e-4f * std::max(1.0f, maxAbs(p));
+      for (std::size_t l = 0; l < lightCount; ++l) {
+        const detail::LightRays& rays = g_.shadows[l];
+        if (!rays.on) continue;
+        const glm::vec4 lp = lights[l].position();
+        const glm::vec3 org = p + ng * std::max(rays.bias, floor);
+        const bool directional = lp.w == 0.0f;
+        const glm::vec3 centre = directional ? glm::vec3(lp) : glm::vec3(lp) / lp.w;
+        const glm::vec3 toLight = directional ? centre : centre - p;
+        if (!(glm::dot(toLight, ng) > 0.0f)) continue;
+        const int count = directional || rays.radius <= 0.0f ? 1 : rays.samples;
+        vis_[i * lightCount + l] = 0.0f;
+        // Stratified over the sphere (z = 1 − 2u, φ = 2πv in a k×⌈count/k⌉ grid), the grid
+        // turned by a hash of the hit so that neighbours do not share one pattern.
+        const int columns = std::max(1, int(std::sqrt(float(count))));
+        const int rows = (count + columns - 1) / columns;
+        const float turn = directional ? 0.0f : hash01(h);
+        for (int k = 0; k < count; ++k) {
+          glm::vec3 target = centre;
+          if (count > 1) {
+            const float u = (float(k / columns) + 0.5f) / float(rows);
+            const float v = (float(k % columns) + 0.5f + turn) / float(columns);
+            const float z = 1.0f - 2.0f * u, r = std::sqrt(std::max(0.0f, 1.0f - z * z));
+            const float phi = 6.2831853f * v;
+            target += rays.radius * glm::vec3(r * std::cos(phi), r * std::sin(phi), z);
+          }
+          shadowOrg_.push_back(org);
+          shadowDir_.push_back(directional ? centre : target - org);
+          // Toward a point of the light: up to just short of it.
+          shadowFar_.push_back(directional ? std::numeric_limits<float>::infinity() : 0.9999f);
+          shadowSlot_.push_back({std::uint32_t(i * lightCount + l), 1.0f / float(count)});
+        }
+      }
+    }
+    shadowRays += shadowOrg_.size();
+    for (std::size_t k = 0; k < shadowOrg_.size(); k += kPacket) {
+      const std::size_t m = std::min<std::size_t>(kPacket, shadowOrg_.size() - k);
+      alignas(32) int valid[kPacket];
+      alignas(32) RTCRay8 ray;
+      for (std::size_t j = 0; j < std::size_t(kPacket); ++j) {
+        const bool on = j < m;
+        valid[j] = on ? -1 : 0;
+        const glm::vec3 o = on ? shadowOrg_[k + j] : glm::vec3(0.0f);
+        const glm::vec3 d = on ? shadowDir_[k + j] : glm::vec3(0.0f, 0.0f, -1.0f);
+        ray.org_x[j] = o.x, ray.org_y[j] = o.y, ray.org_z[j] = o.z;
+        ray.dir_x[j] = d.x, ray.dir_y[j] = d.y, ray.dir_z[j] = d.z;
+        ray.tnear[j] = 0.0f;
+        ray.tfar[j] = on ? shadowFar_[k + j] : 1.0f;
+        ray.time[j] = 0.0f;
+        ray.mask[j] = detail::kShadowMask;
+        ray.id[j] = unsigned(j);
+        ray.flags[j] = 0;
+      }
+      RayContext c = context(nullptr, CullMode::None, false);
+      rtcOccluded8(valid, f_.rtc, &c, &ray);
+      for (std::size_t j = 0; j < m; ++j) {
+        // rtcOccluded sets tfar to −∞ for a ray that hit something.
+        if (ray.tfar[j] >= 0.0f) vis_[shadowSlot_[k + j].index] += shadowSlot_[k + j].weight;
+      }
+    }
+    for (float& v : vis_) v = std::min(v, 1.0f);  // 16 × 1/16 may round above 1
+  }
+
+  static float hash01(const PixelHit& h) {
+    std::uint32_t u, v;
+    std::memcpy(&u, &h.u, sizeof u);
+    std::memcpy(&v, &h.v, sizeof v);
+    std::uint32_t x = (u * 0x9e3779b1u) ^ (v + 0x7f4a7c15u) ^ (h.prim * 0x85ebca6bu) ^
+                      std::uint32_t(h.object) * 0xc2b2ae35u;
+    x ^= x >> 16, x *= 0x7feb352du, x ^= x >> 15, x *= 0x846ca68bu, x ^= x >> 16;
+    return float(x >> 8) * (1.0f / 16777216.0f);
+  }
+
+  // The local colours of n hits: the lighting core per hit (Phong) in batches of one object
+  // and side, or the lit vertex colours; then texturing and the colour sum (as fragments.h).
+  void shadeHits(const PixelHit* hits, const glm::vec3* dirs, std::size_t n, glm::vec4* out) {
+    if (g_.anyShadows) visibility(hits, dirs, n);
+    primary_.resize(n);
+    secondary_.resize(n);
+    st_.resize(n);
+    // Hits grouped by (object, side): the batches of shadeBatch.
+    order_.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (hits[i].object >= 0) order_.push_back(std::uint32_t(i));
+    }
+    std::stable_sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) {
+      const PixelHit &ha = hits[a], &hb = hits[b];
+      return ha.object != hb.object ? ha.object < hb.object : ha.back < hb.back;
+    });
+    for (std::size_t first = 0; first < order_.size();) {
+      std::size_t last = first + 1;
+      const PixelHit& h0 = hits[order_[first]];
+      while (last < order_.size() && last - first < kBatch &&
+             hits[order_[last]].object == h0.object && hits[order_[last]].back == h0.back) {
+        ++last;
+      }
+      shadeGroup(f_.objects[std::size_t(h0.object)], h0.back, hits, &order_[first],
+                 int(last - first));
+      first = last;
+    }
+    const bool colorSum = s_.lighting.model.colorControl == ColorControl::SeparateSpecularColor;
+    for (const std::uint32_t i : order_) {
+      const Object& obj = *f_.objects[std::size_t(hits[i].object)].obj;
+      glm::vec4 c = primary_[i];
+      // GL 2.1 §3.9: texturing combines with the primary colour, the colour sum adds the
+      // secondary one after it.
+      if (obj.texture) {
+        c = raster::applyTexEnv(obj.texEnv, c, raster::sampleTexture(*obj.texture, st_[i]));
+      }
+      if (colorSum) c += glm::vec4(secondary_[i], 0.0f);
+      out[i] = c;
+    }
+  }
+
+  // Shadowed Gouraud, flat and interpolated shading: the shares of the triangle's vertices
+  // (the provoking vertex's under flat shading) interpolated to the hit and combined with its
+  // visibility (combineShares: clamp01(base + Σ v_i·share_i)).
+  void shareGroup(const ObjectData& o, bool back, const PixelHit* hits, const std::uint32_t* index,
+                  int n) {
+    const std::size_t lightCount = o.lighting.lights.size();
+    const std::vector<float>& planes = o.shares[back ? 1 : 0];
+    const std::size_t count = o.attributes();
+    const bool separate = o.lighting.model.colorControl == ColorControl::SeparateSpecularColor;
+    shares_.light.resize(lightCount);
+    shares_.lightSecondary.resize(lightCount);
+    for (int i = 0; i < n; ++i) {
+      const PixelHit& h = hits[index[i]];
+      const std::size_t a0 = o.attribute(h.prim, 0), a1 = o.attribute(h.prim, 1),
+                        a2 = o.attribute(h.prim, 2);
+      const bool flat = s_.shading == Shading::Flat;
+      auto value = [&](std::size_t k) {
+        const float* p = &planes[k * count];
+        return flat ? p[a2] : interp(p[a0], p[a1], p[a2], h.u, h.v);
+      };
+      shares_.base = {value(0), value(1), value(2), value(3)};
+      for (std::size_t l = 0; l < lightCount; ++l) {
+        shares_.light[l] = {value(4 + 3 * l), value(5 + 3 * l), value(6 + 3 * l)};
+        const std::size_t k2 = 4 + 3 * lightCount + 3 * l;
+        shares_.lightSecondary[l] = {value(k2), value(k2 + 1), value(k2 + 2)};
+      }
+      const SideColors c = combineShares(
+          shares_, std::span<const float>(&vis_[index[i] * lightCount], lightCount), separate);
+      primary_[index[i]] = c.primary;
+      secondary_[index[i]] = glm::vec3(c.secondary);
+      if (o.obj->texture != nullptr) {
+        st_[index[i]] = interp(o.st(o.vertex(h.prim, 0)), o.st(o.vertex(h.prim, 1)),
+                               o.st(o.vertex(h.prim, 2)), h.u, h.v);
+      }
+    }
+  }
+
+  void shadeGroup(const ObjectData& o, bool back, const PixelHit* hits, const std::uint32_t* index,
+                  int n) {
+    const bool textured = o.obj->texture != nullptr;
+    const Shading shading = s_.shading;
+    if (shading != Shading::Phong && g_.anyShadows) {
+      shareGroup(o, back, hits, index, n);
+      return;
+    }
+    if (shading != Shading::Phong) {
+      const std::vector<glm::vec4>& colors = back ? o.back : o.front;
+      const std::vector<glm::vec3>& second = back ? o.backSecondary : o.frontSecondary;
+      for (int i = 0; i < n; ++i) {
+        const PixelHit& h = hits[index[i]];
+        const std::uint32_t a0 = o.attribute(h.prim, 0), a1 = o.attribute(h.prim, 1),
+                            a2 = o.attribute(h.prim, 2);
+        glm::vec4& c = primary_[index[i]];
+        glm::vec3& c2 = secondary_[index[i]];
+        if (shading == Shading::Flat) {
+          // GL's provoking vertex: the triangle's last (GL 2.1 §2.14.7).
+          c = colors[a2];
+          c2 = second.empty() ? glm::vec3(0.0f) : second[a2];
+        } else {
+          c = interp(colors[a0], colors[a1], colors[a2], h.u, h.v);
+          c2 = second.empty() ? glm::vec3(0.0f)
+                              : interp(second[a0], second[a1], second[a2], h.u, h.v);
+        }
+        if (textured) {
+          st_[index[i]] = interp(o.st(o.vertex(h.prim, 0)), o.st(o.vertex(h.prim, 1)),
+                                 o.st(o.vertex(h.prim, 2)), h.u, h.v);
+        }
+      }
+      return;
+    }
+    // Phong: the rasterizer's per-pixel inputs (perpixel.cpp) — eye position, normal and colour
+    // interpolated, the normal renormalized — lit in lanes of shadeBatch.
+    float in[10][kBatch];
+    float out[8][kBatch];
+    for (int i = 0; i < n; ++i) {
+      const PixelHit& h = hits[index[i]];
+      const std::uint32_t v0 = o.vertex(h.prim, 0), v1 = o.vertex(h.prim, 1),
+                          v2 = o.vertex(h.prim, 2);
+      const glm::vec3 pEye = interp(o.pEye[v0], o.pEye[v1], o.pEye[v2], h.u, h.v);
+      glm::vec3 nrm = interp(o.nEye[o.attribute(h.prim, 0)], o.nEye[o.attribute(h.prim, 1)],
+                             o.nEye[o.attribute(h.prim, 2)], h.u, h.v);
+      const float len = glm::length(nrm);
+      if (len > 0.0f) nrm /= len;
+      const glm::vec4 color = interp(o.color(v0), o.color(v1), o.color(v2), h.u, h.v);
+      const float values[10] = {pEye.x, pEye.y,  pEye.z,  nrm.x,   nrm.y,
+                                nrm.z,  color.r, color.g, color.b, color.a};
+      for (int k = 0; k < 10; ++k) in[k][i] = values[k];
+      if (textured) st_[index[i]] = interp(o.st(v0), o.st(v1), o.st(v2), h.u, h.v);
+    }
+    VertexBatch vb{std::size_t(n), in[0], in[1], in[2], in[3], in[4],
+                   in[5],          in[6], in[7], in[8], in[9]};
+    // Shadows: the visibility planes of the group's hits, one per light.
+    const std::size_t lightCount = o.lighting.lights.size();
+    if (g_.anyShadows) {
+      visPlanes_.resize(lightCount * kBatch);
+      visPointers_.resize(lightCount);
+      for (std::size_t l = 0; l < lightCount; ++l) {
+        float* plane = &visPlanes_[l * kBatch];
+        for (int i = 0; i < n; ++i) plane[i] = vis_[index[i] * lightCount + l];
+        visPointers_[l] = g_.shadows[l].on ? plane : nullptr;
+      }
+      vb.visibility = visPointers_.data();
+      vb.visibilityScalesAmbient = g_.scalesAmbient;
+    }
+    ShadedBatch shaded;
+    (back ? shaded.back : shaded.front) = {out[0], out[1], out[2], out[3]};
+    (back ? shaded.backSecondary : shaded.frontSecondary) = {out[4], out[5], out[6], out[7]};
+    shadeBatch(o.lighting, vb, shaded, s_.variant);
+    for (int i = 0; i < n; ++i) {
+      primary_[index[i]] = {out[0][i], out[1][i], out[2][i], out[3][i]};
+      secondary_[index[i]] = {out[4][i], out[5][i], out[6][i]};
+    }
+  }
+
+  const Frame& f_;
+  const Scene& s_;
+  const detail::Globals& g_;
+  DepthMode mode_ = DepthMode::Nearest;
+  bool optics_ = false;  // some object reflects or refracts, and maxDepth > 0
+  std::vector<HitRecord> scratch_;
+  std::vector<PixelHit> hits_;
+  std::vector<glm::vec3> orgs_, dirs_, nextOrgs_, nextDirs_;
+  std::vector<Path> paths_, nextPaths_;
+  std::vector<glm::vec4> local_, primary_;
+  std::vector<glm::vec3> secondary_;
+  std::vector<glm::vec2> st_;
+  std::vector<std::uint32_t> order_;
+  // Shadows: visibility per hit and light, the shadow rays of a batch, Phong's planes, shares.
+  struct Slot {
+    std::uint32_t index;
+    float weight;
+  };
+  std::vector<float> vis_, visPlanes_, shadowFar_;
+  std::vector<const float*> visPointers_;
+  std::vector<glm::vec3> shadowOrg_, shadowDir_;
+  std::vector<Slot> shadowSlot_;
+  PointShares shares_;
+};
+
+float clamp01(float c) {
+  return c > 0.0f ? std::min(c, 1.0f) : 0.0f;
+}  // NaN: 0
+glm::vec4 clamp01(const glm::vec4& c) {
+  return {clamp01(c.r), clamp01(c.g), clamp01(c.b), clamp01(c.a)};
+}
+
+glm::u8vec4 toBytes(const glm::vec4& c) {
+  return {toUnorm8(c.r), toUnorm8(c.g), toUnorm8(c.b), toUnorm8(c.a)};
+}
+
+float maxDifference(const glm::vec4& a, const glm::vec4& b) {
+  const glm::vec4 d = glm::abs(a - b);
+  return std::max({d.r, d.g, d.b, d.a});
+}
+
+}  // namespace
+
+double TraceStats::raysPerSecond() const {
+  const double rays = double(primaryRays + shadowRays + secondaryRays);
+  return traceSeconds > 0.0 ? rays / traceSeconds : 0.0;
+}
+
+struct Renderer::Impl {
+  explicit Impl(const TraceOptions& o)
+      : options(o),
+        arena(o.threads > 0 ? std::min(o.threads, tbb::info::default_concurrency())
+                            : tbb::task_arena::automatic) {}
+
+  TraceOptions options;
+  tbb::task_arena arena;
+  detail::Device device;
+  Frame frame;
+  Image image{1, 1};
+  // Antialiasing: the sum of the clamped colours of the grid passes done, per pixel (window
+  // rows, bottom first), and how many; the next pass.
+  std::vector<glm::vec4> sum;
+  int gridPasses = 0;
+  int nextPass = 0;  // 0: pixel centres; 1 … n²: grid position pass − 1; n² + 1: done
+  bool adaptiveDone = false;
+
+  int gridSize() const { return std::max(1, frame.globals.samples); }
+  bool antialiased() const { return frame.globals.adaptive || gridSize() > 1; }
+  bool converged() const {
+    if (nextPass == 0) return false;
+    if (!antialiased()) return true;
+    return frame.globals.adaptive ? adaptiveDone : nextPass > gridSize() * gridSize();
+  }
+
+  void start(const Scene& scene, TraceStats& st) {
+    validateScene(scene);
+    const Clock::time_point t = Clock::now();
+    frame.build(device, scene);
+    st.buildSeconds = secondsSince(t);
+    st.bvhReused = frame.bvhReused;
+    if (image.width() != scene.width || image.height() != scene.height) {
+      image = Image(scene.width, scene.height);
+    }
+    sum.clear();  // allocated by the first grid pass
+    gridPasses = 0;
+    nextPass = 0;
+    adaptiveDone = false;
+  }
+
+  enum class Pass { Centres, Grid, Adaptive };
+
+  // One pass over every tile (on the arena's threads; tiles write disjoint pixels).
+  void run(Pass pass, int gridIndex, TraceStats& st) {
+    const Scene& scene = *frame.scene;
+    const Clock::time_point t = Clock::now();
+    const int tilesX = (scene.width + kTile - 1) / kTile;
+    const int tilesY = (scene.height + kTile - 1) / kTile;
+    std::atomic<std::uint64_t> primary{0}, secondary{0}, shadow{0};
+    const int n = gridSize();
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY, 1),
+                        [&](const tbb::blocked_range<int>& r) {
+                          Tracer tracer(frame);
+                          for (int i = r.begin(); i < r.end(); ++i) {
+                            const int x0 = (i % tilesX) * kTile, y0 = (i / tilesX) * kTile;
+                            tile(tracer, pass, gridIndex, n, x0, y0);
+                          }
+                          primary.fetch_add(tracer.primaryRays, std::memory_order_relaxed);
+                          secondary.fetch_add(tracer.secondaryRays, std::memory_order_relaxed);
+                          shadow.fetch_add(tracer.shadowRays, std::memory_order_relaxed);
+                        });
+    });
+    device.check("tracing");
+    st.traceSeconds += secondsSince(t);
+    st.primaryRays += primary.load();
+    st.secondaryRays += secondary.load();
+    st.shadowRays += shadow.load();
+  }
+
+  void tile(Tracer& tracer, Pass pass, int gridIndex, int n, int x0, int y0) {
+    const Scene& scene = *frame.scene;
+    const int x1 = std::min(x0 + kTile, scene.width), y1 = std::min(y0 + kTile, scene.height);
+    const int w = x1 - x0, h = y1 - y0;
+    glm::dvec2 pos[kTilePixels];
+    glm::vec4 colour[kTilePixels];
+    auto put = [&](int x, int y, const glm::vec4& c) {
+      image.at(x, scene.height - 1 - y) = toBytes(c);
+    };
+    if (pass == Pass::Centres || pass == Pass::Grid) {
+      // Pixel centres, or the centre of cell (i, j) of the pixel's n×n grid.
+      const double ox = pass == Pass::Centres ? 0.5 : (double(gridIndex % n) + 0.5) / double(n);
+      const double oy = pass == Pass::Centres ? 0.5 : (double(gridIndex / n) + 0.5) / double(n);
+      for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) pos[y * w + x] = {double(x0 + x) + ox, double(y0 + y) + oy};
+      }
+      tracer.samples(pos, std::size_t(w * h), colour);
+      for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+          const glm::vec4& c = colour[y * w + x];
+          if (pass == Pass::Centres) {
+            put(x0 + x, y0 + y, c);
+            continue;
+          }
+          glm::vec4& total =
+              sum[std::size_t(y0 + y) * std::size_t(scene.width) + std::size_t(x0 + x)];
+          total += clamp01(c);
+          put(x0 + x, y0 + y, total / float(gridPasses + 1));
+        }
+      }
+      return;
+    }
+    // Whitted's adaptive subdivision: the pixel's corners first; a square whose corners differ
+    // by more than the threshold (any channel) is split in four, down to adaptiveDepth levels;
+    // a square's colour is its corners' mean, a pixel's the mean of its squares.
+    const int cw = w + 1;
+    std::vector<glm::dvec2> corners(std::size_t(cw * (h + 1)));
+    std::vector<glm::vec4> cornerColour(corners.size());
+    for (int y = 0; y <= h; ++y) {
+      for (int x = 0; x <= w; ++x)
+        corners[std::size_t(y * cw + x)] = {double(x0 + x), double(y0 + y)};
+    }
+    tracer.samples(corners.data(), corners.size(), cornerColour.data());
+    for (auto& c : cornerColour) c = clamp01(c);
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const glm::vec4 c00 = cornerColour[std::size_t(y * cw + x)],
+                        c10 = cornerColour[std::size_t(y * cw + x + 1)],
+                        c01 = cornerColour[std::size_t((y + 1) * cw + x)],
+                        c11 = cornerColour[std::size_t((y + 1) * cw + x + 1)];
+        put(x0 + x, y0 + y,
+            subdivide(tracer, glm::dvec2(x0 + x, y0 + y), 1.0, c00, c10, c01, c11, 0));
+      }
+    }
+  }
+
+  glm::vec4 subdivide(Tracer& tracer, glm::dvec2 p, double size, const glm::vec4& c00,
+                      const glm::vec4& c10, const glm::vec4& c01, const glm::vec4& c11,
+                      int depth) const {
+    const glm::vec4 mean = (c00 + c10 + c01 + c11) * 0.25f;
+    const float spread =
+        std::max({maxDifference(c00, c10), maxDifference(c00, c01), maxDifference(c00, c11),
+                  maxDifference(c10, c01), maxDifference(c10, c11), maxDifference(c01, c11)});
+    if (depth >= frame.globals.adaptiveDepth || spread <= frame.globals.threshold) return mean;
+    const double hs = size * 0.5;
+    // The square's centre and its four edge midpoints.
+    const glm::dvec2 pos[5] = {p + glm::dvec2(hs, hs), p + glm::dvec2(hs, 0.0),
+                               p + glm::dvec2(0.0, hs), p + glm::dvec2(size, hs),
+                               p + glm::dvec2(hs, size)};
+    glm::vec4 c[5];
+    tracer.samples(pos, 5, c);
+    for (glm::vec4& x : c) x = clamp01(x);
+    const glm::vec4 &m = c[0], &bottom = c[1], &left = c[2], &right = c[3], &top = c[4];
+    return (subdivide(tracer, p, hs, c00, bottom, left, m, depth + 1) +
+            subdivide(tracer, p + glm::dvec2(hs, 0.0), hs, bottom, c10, m, right, depth + 1) +
+            subdivide(tracer, p + glm::dvec2(0.0, hs), hs, left, m, c01, top, depth + 1) +
+            subdivide(tracer, p + glm::dvec2(hs, hs), hs, m, right, top, c11, depth + 1)) *
+           0.25f;
+  }
+
+  // The next pass; false when converged (nothing done).
+  bool step(TraceStats& st, bool skipCentres) {
+    if (converged()) return false;
+    if (nextPass == 0) {
+      nextPass = 1;
+      if (!skipCentres || !antialiased()) {
+        run(Pass::Centres, 0, st);
+        return true;
+      }
+    }
+    if (frame.globals.adaptive) {
+      run(Pass::Adaptive, 0, st);
+      adaptiveDone = true;
+      return true;
+    }
+    if (sum.empty()) {
+      sum.assign(std::size_t(frame.scene->width) * std::size_t(frame.scene->height),
+                 glm::vec4(0.0f));
+    }
+    run(Pass::Grid, nextPass - 1, st);
+    ++gridPasses;
+    ++nextPass;
+    return true;
+  }
+};
+
+Renderer::Renderer(const TraceOptions& options) : impl_(std::make_unique<Impl>(options)) {}
+Renderer::~Renderer() = default;
+
+const Image& Renderer::render(const Scene& scene, TraceStats* stats) {
+  TraceStats st;
+  impl_->start(scene, st);
+  impl_->step(st, false);
+  if (stats != nullptr) *stats = st;
+  return impl_->image;
+}
+
+bool Renderer::refine(TraceStats* stats) {
+  TraceStats st;
+  const bool did = impl_->frame.scene != nullptr && impl_->step(st, false);
+  if (stats != nullptr) *stats = st;
+  return did;
+}
+
+bool Renderer::converged() const {
+  return impl_->frame.scene == nullptr || impl_->converged();
+}
+
+const Image& Renderer::image() const {
+  return impl_->image;
+}
+
+Image render(const Scene& scene, const TraceOptions& options, TraceStats* stats) {
+  Renderer renderer(options);
+  TraceStats st;
+  Renderer::Impl& impl = *renderer.impl_;
+  impl.start(scene, st);
+  while (impl.step(st, true)) {
+  }
+  if (stats != nullptr) *stats = st;
+  return impl.image;
+}
+
+}  // namespace lightlab::trace
