@@ -38,6 +38,7 @@
 #include "lightlab/image/diff.h"
 #include "lightlab/image/png.h"
 #include "lightlab/render/render.h"
+#include "lightlab/trace/trace.h"
 #include "mesa_renderer.h"
 #include "pov_runner.h"
 
@@ -321,16 +322,27 @@ struct SceneResult {
 };
 
 // The ray-traced rows (issue 26 §4): the same scene by POV-Ray (its column, when povray is
-// installed) and by lightlab's ray tracer (its column, when one is linked in kLightlabTracer).
+// installed) and by lightlab's ray tracer (trace::render).
 struct TraceRun {
   double seconds = 0.0;  ///< wall time of one frame
   std::uint64_t primaryRays = 0, shadowRays = 0, secondaryRays = 0;
   Image image{1, 1};
 };
 /// lightlab's ray tracer for the ray-traced rows: renders `scene` on `threads` threads, timed
-/// by itself. Null: no tracer is linked into the bench, and the rows have POV-Ray's columns only.
-using Tracer = TraceRun (*)(const Scene& scene, int threads);
-constexpr Tracer kLightlabTracer = nullptr;
+/// by itself.
+TraceRun traceWithLightlab(const Scene& scene, int threads) {
+  trace::TraceOptions options;
+  options.threads = threads;
+  trace::TraceStats stats;
+  const auto t0 = std::chrono::steady_clock::now();
+  TraceRun run;
+  run.image = trace::render(scene, options, &stats);
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  run.primaryRays = stats.primaryRays;
+  run.shadowRays = stats.shadowRays;
+  run.secondaryRays = stats.secondaryRays;
+  return run;
+}
 
 const std::vector<BenchScene>& traceScenes() {
   static const std::vector<BenchScene> scenes = {
@@ -374,8 +386,8 @@ std::vector<TraceResult> runTraced(const Options& o, const std::string& povVersi
                      b.name.c_str(), round + 1, o.rounds, o.threads, o.threads == 1 ? " " : "s",
                      r.traceSeconds, r.parseSeconds, r.wallSeconds);
       }
-      if (kLightlabTracer != nullptr) {
-        tr.lightlab.push_back(kLightlabTracer(scene, o.threads));
+      {
+        tr.lightlab.push_back(traceWithLightlab(scene, o.threads));
         std::fprintf(stderr, "  %-9s round %d/%d  lightlab %d thread%s %9.3f s\n", b.name.c_str(),
                      round + 1, o.rounds, o.threads, o.threads == 1 ? " " : "s",
                      tr.lightlab.back().seconds);
@@ -646,14 +658,13 @@ int run(const Options& o) {
                     : (povVersion + ", +WT" + std::to_string(n) +
                        ", the scene from lightlab code --pov (docs/pov.md)")
                           .c_str());
-    if (kLightlabTracer == nullptr) std::printf("lightlab: no ray tracer linked into the bench\n");
     std::vector<std::string> header = {"scene", "size", "triangles"};
     if (!povVersion.empty()) {
       header.insert(header.end(),
                     {"POV-Ray trace s " + tn, "parse s", "bounding s", "wall s", "POV Mrays/s"});
     }
-    if (kLightlabTracer != nullptr) header.insert(header.end(), {"lightlab s " + tn, "Mrays/s"});
-    if (!povVersion.empty() && kLightlabTracer != nullptr) header.push_back("POV-Ray/lightlab");
+    header.insert(header.end(), {"lightlab s " + tn, "Mrays/s"});
+    if (!povVersion.empty()) header.push_back("POV-Ray/lightlab");
     std::vector<std::vector<std::string>> rows;
     for (const TraceResult& t : traced) {
       std::vector<std::string> row = {t.name, fmt::format("{}x{}", t.width, t.height),

@@ -30,6 +30,15 @@ done
   -o "$out/lecture/09_mach_bands_profile.png"
 "$lightlab" profile examples/lecture/09_mach_bands_gouraud.json --row 120 \
   -o "$out/lecture/09_mach_bands_profile_gouraud.png"
+# Beyond the local model (docs/global.md): the lecture's last slide, the light from the left,
+# drawn local (OpenGL: no object shadows another; the loop above drew it with shadow maps) and
+# ray traced; a mirror and a glass ball, ray traced.
+"$lightlab" render examples/lecture/16_light_from_the_left.json --set shadows.mode=off \
+  -o "$out/lecture/16_light_from_the_left_local.png"
+"$lightlab" render examples/lecture/16_light_from_the_left.json --renderer raytrace \
+  --set shadows.mode=ray -o "$out/lecture/16_light_from_the_left_ray_traced.png"
+"$lightlab" render examples/scenes/mirror_and_glass.json --renderer raytrace \
+  -o "$out/mirror_and_glass.png"
 "$lightlab" materials --cell 96 --columns 8 -o "$out/materials.png"
 "$lightlab" render -o "$out/default.png"
 echo "gallery: wrote $(find "$out" -name '*.png' | wc -l) images under $out"

@@ -59,7 +59,7 @@ class GlobalDemo final : public Demo {
     // The slide's light, coming from the left; and a dim fill light that casts no shadow.
     Light& key = base_.lighting.lights[0];
     key.setEnabled(true);
-    key.setPosition(glm::vec4(-3.5f, 3.0f, 1.0f, 1.0f));
+    key.setPosition(glm::vec4(-1.8f, 1.1f, 1.0f, 1.0f));
     Light& fill = base_.lighting.lights[1];
     fill.setEnabled(true);
     fill.setPosition(glm::vec4(0.3f, 1.0f, 1.0f, 0.0f));
