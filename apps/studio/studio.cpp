@@ -68,21 +68,25 @@ Studio::~Studio() {
 }
 
 void Studio::execute(const std::vector<std::string>& t) {
-  const std::string& c = t[0];
-  auto onOff = [&](std::size_t at) {
-    if (t.size() != at + 1 || (t[at] != "on" && t[at] != "off")) {
-      throw std::invalid_argument(fmt::format("{}: expected on or off", c));
-    }
-    return t[at] == "on";
-  };
   framesSinceChange_ = 0;
+  if (executeRendering(t) || executeParameter(t) || executeControl(t) || executeFile(t)) return;
+  if (!demo().command(t)) {
+    throw std::invalid_argument(
+        fmt::format("unknown command \"{}\" for the {} demo (see lightlab-studio --help-script)",
+                    t[0], demo().id()));
+  }
+  demo().markDirty();
+}
+
+bool Studio::executeRendering(const std::vector<std::string>& t) {
+  const std::string& c = t[0];
   if (c == "demo") {
     if (t.size() != 2) throw std::invalid_argument("demo: expected lights, positioning or shading");
     for (std::size_t i = 0; i < demos_.size(); ++i) {
       if (demos_[i]->id() == t[1]) {
         current_ = i;
         demos_[i]->markDirty();
-        return;
+        return true;
       }
     }
     throw std::invalid_argument(
@@ -97,17 +101,25 @@ void Studio::execute(const std::vector<std::string>& t) {
     }
     context_.renderers.kind = t[1] == "gpu" ? RendererKind::Gpu : RendererKind::Cpu;
     for (auto& d : demos_) d->markDirty();
-    return;
+    return true;
   }
   if (c == "difference") {
-    const bool on = onOff(1);
+    if (t.size() != 2 || (t[1] != "on" && t[1] != "off")) {
+      throw std::invalid_argument(fmt::format("{}: expected on or off", c));
+    }
+    const bool on = t[1] == "on";
     if (on && gpu_ == nullptr) {
       throw std::invalid_argument("difference: needs the GPU renderer, unavailable here");
     }
     context_.renderers.difference = on;
     for (auto& d : demos_) d->markDirty();
-    return;
+    return true;
   }
+  return false;
+}
+
+bool Studio::executeParameter(const std::vector<std::string>& t) {
+  const std::string& c = t[0];
   if (c == "set") {
     if (t.size() < 3) throw std::invalid_argument("set: expected PATH VALUE...");
     const std::vector<Param> ps = demo().params();
@@ -118,7 +130,7 @@ void Studio::execute(const std::vector<std::string>& t) {
     }
     setFromTokens(demo().paramScene(), *p, std::span<const std::string>(t).subspan(2));
     demo().markDirty();
-    return;
+    return true;
   }
   if (c == "print") {
     if (t.size() != 2) throw std::invalid_argument("print: expected PATH");
@@ -127,14 +139,14 @@ void Studio::execute(const std::vector<std::string>& t) {
     if (p == nullptr) throw std::invalid_argument(fmt::format("print: no parameter \"{}\"", t[1]));
     std::printf("%s = %s\n", p->path.c_str(), formatValue(demo().paramScene(), *p).c_str());
     std::fflush(stdout);
-    return;
+    return true;
   }
   if (c == "echo") {
     std::string line;
     for (std::size_t i = 1; i < t.size(); ++i) line += (i > 1 ? " " : "") + t[i];
     std::printf("%s\n", line.c_str());
     std::fflush(stdout);
-    return;
+    return true;
   }
   if (c == "locate") {
     if (t.size() != 2) throw std::invalid_argument("locate: expected PATH or view:ID");
@@ -147,20 +159,30 @@ void Studio::execute(const std::vector<std::string>& t) {
                                     (*r)[2], (*r)[3])
                             .c_str());
     std::fflush(stdout);
-    return;
+    return true;
   }
+  return false;
+}
+
+bool Studio::executeControl(const std::vector<std::string>& t) {
+  const std::string& c = t[0];
   if (c == "frames") {
     waitFrames_ = t.size() > 1 ? std::max(0, scriptInteger("frames", t[1])) : 1;
-    return;
+    return true;
   }
   if (c == "reset") {
     demo().reset();
-    return;
+    return true;
   }
   if (c == "quit") {
     quit_ = true;
-    return;
+    return true;
   }
+  return false;
+}
+
+bool Studio::executeFile(const std::vector<std::string>& t) {
+  const std::string& c = t[0];
   if (c == "screenshot") {
     if (t.size() < 3) throw std::invalid_argument("screenshot: expected view|window FILE [N]");
     if (t[1] == "window") {
@@ -170,7 +192,7 @@ void Studio::execute(const std::vector<std::string>& t) {
     } else {
       throw std::invalid_argument("screenshot: expected view or window");
     }
-    return;
+    return true;
   }
   if (c == "save-scene") {
     if (t.size() < 2) throw std::invalid_argument("save-scene: expected FILE [N]");
@@ -178,20 +200,15 @@ void Studio::execute(const std::vector<std::string>& t) {
     writeFileAtomically(
         t[1],
         saveScene(s, demo().sourcesOfView(indexArg(t, 2, demo().viewCount()))).dump(2) + "\n");
-    return;
+    return true;
   }
   if (c == "save-code") {
     if (t.size() < 2) throw std::invalid_argument("save-code: expected FILE [N]");
     const Scene& s = demo().sceneOfView(indexArg(t, 2, demo().viewCount()));
     writeFileAtomically(t[1], codegen::cProgram(s));
-    return;
+    return true;
   }
-  if (!demo().command(t)) {
-    throw std::invalid_argument(
-        fmt::format("unknown command \"{}\" for the {} demo (see lightlab-studio --help-script)", c,
-                    demo().id()));
-  }
-  demo().markDirty();
+  return false;
 }
 
 void Studio::screenshotView(const std::string& file, std::size_t index) {

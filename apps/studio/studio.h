@@ -53,6 +53,12 @@ class Studio {
   void screenshot();
   Demo& demo() { return *demos_[current_]; }
   void screenshotView(const std::string& file, std::size_t index);
+  // The pieces of execute(), one per group of script commands: each runs `tokens` and returns
+  // true when its first token names a command of its group, or returns false having done nothing.
+  bool executeRendering(const std::vector<std::string>& tokens);  // demo, renderer, difference
+  bool executeParameter(const std::vector<std::string>& tokens);  // set, print, echo, locate
+  bool executeControl(const std::vector<std::string>& tokens);    // frames, reset, quit
+  bool executeFile(const std::vector<std::string>& tokens);  // screenshot, save-scene, save-code
 
   std::unique_ptr<gpu::Renderer> gpu_;
   std::vector<std::unique_ptr<Demo>> demos_;
