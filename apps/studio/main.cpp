@@ -11,6 +11,8 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <optional>
 #include <string>
 
 #include <fmt/format.h>
@@ -39,9 +41,16 @@ void loadFonts() {
   if (std::filesystem::exists(mono)) io.Fonts->AddFontFromFileTTF(mono, 14.0f, nullptr, ranges);
 }
 
-}  // namespace
+// What the command line asks for.
+struct CommandLine {
+  lightlab::studio::StudioOptions options;
+  int width = 0, height = 0;  // the window's, in screen coordinates
+  double timeout = 0.0;       // seconds; 0 = never
+};
 
-int main(int argc, char** argv) {
+/// Parses argv into `out`. Returns the exit status when the program ends here (after --help or
+/// --help-script: 0; bad input: 2, with the message printed), or nullopt to go on.
+std::optional<int> parseCommandLine(int argc, char** argv, CommandLine& out) {
   using namespace lightlab;
   CLI::App app{
       "lightlab-studio: the lecture's lighting demos — lights & materials, light positioning, "
@@ -74,8 +83,11 @@ int main(int argc, char** argv) {
                  size.c_str());
     return 2;
   }
+  out.width = width;
+  out.height = height;
+  out.timeout = timeout;
 
-  studio::StudioOptions options;
+  studio::StudioOptions& options = out.options;
   options.demo = demo;
   options.renderer = renderer == "cpu" ? studio::RendererKind::Cpu : studio::RendererKind::Gpu;
   options.quitAfterScript = quitAfter;
@@ -88,14 +100,20 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  return std::nullopt;
+}
 
+/// Initialises GLFW and opens a width x height window with a current OpenGL 3.3 core context.
+/// Returns nullptr (with the reason printed, GLFW terminated) when there is no display or no
+/// such context.
+GLFWwindow* openWindow(int width, int height) {
   glfwSetErrorCallback(onGlfwError);
   if (!glfwInit()) {
     std::fprintf(stderr,
                  "lightlab-studio: cannot open a window: %s\n  (no display? run it on a desktop, "
                  "or headless under xvfb-run)\n",
                  glfwError.c_str());
-    return 1;
+    return nullptr;
   }
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
@@ -106,11 +124,15 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "lightlab-studio: cannot create an OpenGL 3.3 core window: %s\n",
                  glfwError.c_str());
     glfwTerminate();
-    return 1;
+    return nullptr;
   }
   glfwMakeContextCurrent(window);
   glfwSwapInterval(1);
+  return window;
+}
 
+/// Starts Dear ImGui on `window` (its GLFW and OpenGL 3 backends, the fonts, no ini file).
+void startImGui(GLFWwindow* window) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // the same layout every start (and in tests)
@@ -118,48 +140,69 @@ int main(int argc, char** argv) {
   loadFonts();
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
+}
 
-  int status = 0;
-  {
-    std::unique_ptr<studio::Studio> studio;
-    try {
-      studio = std::make_unique<studio::Studio>(options);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "lightlab-studio: %s\n", e.what());
-      status = 2;
-    }
-    const auto start = std::chrono::steady_clock::now();
-    while (studio && !glfwWindowShouldClose(window) && !studio->quitRequested()) {
-      if (timeout > 0.0 &&
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
-              timeout) {
-        std::fprintf(stderr, "lightlab-studio: gave up after --timeout %g s\n", timeout);
-        status = 3;
-        break;
-      }
-      glfwPollEvents();
-      ImGui_ImplOpenGL3_NewFrame();
-      ImGui_ImplGlfw_NewFrame();
-      ImGui::NewFrame();
-      int w = 0, h = 0;
-      glfwGetWindowSize(window, &w, &h);
-      studio->frame(w, h);
-      ImGui::Render();
-      int fw = 0, fh = 0;
-      glfwGetFramebufferSize(window, &fw, &fh);
-      glViewport(0, 0, fw, fh);
-      glClearColor(0.06f, 0.06f, 0.07f, 1.0f);
-      glClear(GL_COLOR_BUFFER_BIT);
-      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-      studio->afterRender(fw, fh);
-      glfwSwapBuffers(window);
-    }
-    if (studio && status == 0) status = studio->exitCode();
-  }
+/// Ends what startImGui and openWindow began.
+void closeWindow(GLFWwindow* window) {
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
   glfwDestroyWindow(window);
   glfwTerminate();
+}
+
+/// One frame: events, the studio's UI, drawn and swapped into `window`.
+void drawFrame(GLFWwindow* window, lightlab::studio::Studio& studio) {
+  glfwPollEvents();
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  int w = 0, h = 0;
+  glfwGetWindowSize(window, &w, &h);
+  studio.frame(w, h);
+  ImGui::Render();
+  int fw = 0, fh = 0;
+  glfwGetFramebufferSize(window, &fw, &fh);
+  glViewport(0, 0, fw, fh);
+  glClearColor(0.06f, 0.06f, 0.07f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  studio.afterRender(fw, fh);
+  glfwSwapBuffers(window);
+}
+
+/// Runs the studio in `window` until it or the window closes. Returns the exit status: 2 when the
+/// studio cannot start (bad demo), 3 past `timeout` seconds (> 0), else the studio's.
+int runStudio(GLFWwindow* window, const CommandLine& line) {
+  std::unique_ptr<lightlab::studio::Studio> studio;
+  try {
+    studio = std::make_unique<lightlab::studio::Studio>(line.options);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "lightlab-studio: %s\n", e.what());
+    return 2;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  while (!glfwWindowShouldClose(window) && !studio->quitRequested()) {
+    if (line.timeout > 0.0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
+            line.timeout) {
+      std::fprintf(stderr, "lightlab-studio: gave up after --timeout %g s\n", line.timeout);
+      return 3;
+    }
+    drawFrame(window, *studio);
+  }
+  return studio->exitCode();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CommandLine line;
+  if (const std::optional<int> done = parseCommandLine(argc, argv, line)) return *done;
+  GLFWwindow* window = openWindow(line.width, line.height);
+  if (window == nullptr) return 1;
+  startImGui(window);
+  const int status = runStudio(window, line);
+  closeWindow(window);
   return status;
 }
