@@ -124,56 +124,79 @@ class ShadingModelsDemo final : public Demo {
   }
 
   void ui(DemoContext& ctx) override {
-    if (dirty_) {
-      for (std::size_t i = 0; i < 4; ++i) {
-        scenes_[i] = base_;
-        scenes_[i].shading = kModels[i];
-        views_[i].render(scenes_[i], ctx.renderers);
-      }
-      dirty_ = false;
-    }
+    if (dirty_) renderViews(ctx);
     bool moved = false;
     for (std::size_t i = 0; i < 4; ++i) {
       if (i > 0) ImGui::SameLine();
-      ImGui::BeginGroup();
-      const std::string label(displayNameOf(kShadingNames, kModels[i]));
-      // Every label on the same baseline (SameLine would keep the plot frames' offset for all
-      // but the first, which then sat 3 px higher).
-      ImGui::AlignTextToFramePadding();
-      ImGui::TextUnformatted(label.c_str());
-      const ShownView shown = showView(views_[i], label.c_str(), &orbit_, &moved);
-      ImDrawList* list = ImGui::GetWindowDrawList();
-      list->PushClipRect(
-          shown.origin, ImVec2(shown.origin.x + shown.size.x, shown.origin.y + shown.size.y), true);
-      const Projector p = projectorFor(scenes_[i], shown.origin, shown.size);
-      if (wireframe_) drawWireframe(list, p, scenes_[i], 0, IM_COL32(255, 255, 255, 90));
-      if (normals_) {
-        // Front-facing ones only, shorter on finer meshes, at most one per 12 × 12 pixels:
-        // readable at 64 slices too.
-        const float length = std::clamp(2.4f / static_cast<float>(tessellation_), 0.06f, 0.2f);
-        drawNormals(list, p, scenes_[i], 0, length, i < 2, IM_COL32(255, 200, 60, 220), 20000,
-                    12.0f);
-      }
-      const float y = shown.origin.y + static_cast<float>(scanline_) + 0.5f;
-      list->AddLine(ImVec2(shown.origin.x, y), ImVec2(shown.origin.x + shown.size.x, y),
-                    IM_COL32(255, 60, 60, 160));
-      list->PopClipRect();
-      // The intensity along the scan line (Rec. 601 luma of the picture's pixels).
-      const Image& img = views_[i].image();
-      std::vector<float> luma(static_cast<std::size_t>(img.width()));
-      for (int x = 0; x < img.width(); ++x) {
-        const glm::u8vec4 c = img.at(x, std::min(scanline_, img.height() - 1));
-        luma[static_cast<std::size_t>(x)] = (0.299f * c.r + 0.587f * c.g + 0.114f * c.b) / 255.0f;
-      }
-      ImGui::PlotLines("##luma", luma.data(), static_cast<int>(luma.size()), 0, nullptr, 0.0f, 1.0f,
-                       ImVec2(shown.size.x, 110));
-      ImGui::EndGroup();
+      modelView(i, &moved);
     }
     if (moved) updateCamera();
     if (ctx.renderers.difference) {
       ImGui::Text("CPU vs GPU (Phong): %s", describe(views_[3].comparison()).c_str());
     }
     ImGui::Separator();
+    controls(ctx);
+  }
+
+ private:
+  // Renders base_ into the four views, one per shading model (kModels).
+  void renderViews(DemoContext& ctx) {
+    for (std::size_t i = 0; i < 4; ++i) {
+      scenes_[i] = base_;
+      scenes_[i].shading = kModels[i];
+      views_[i].render(scenes_[i], ctx.renderers);
+    }
+    dirty_ = false;
+  }
+
+  // View i as one group: its label, its picture (a drag orbits the camera and sets *moved), the
+  // overlays and, under it, the plot along the scan line.
+  void modelView(std::size_t i, bool* moved) {
+    ImGui::BeginGroup();
+    const std::string label(displayNameOf(kShadingNames, kModels[i]));
+    // Every label on the same baseline (SameLine would keep the plot frames' offset for all
+    // but the first, which then sat 3 px higher).
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted(label.c_str());
+    const ShownView shown = showView(views_[i], label.c_str(), &orbit_, moved);
+    drawOverlays(i, shown);
+    plotScanline(views_[i].image(), shown.size.x);
+    ImGui::EndGroup();
+  }
+
+  // Over view i's picture where `shown` put it: the wireframe and normals when on, the scan line.
+  void drawOverlays(std::size_t i, const ShownView& shown) {
+    ImDrawList* list = ImGui::GetWindowDrawList();
+    list->PushClipRect(shown.origin,
+                       ImVec2(shown.origin.x + shown.size.x, shown.origin.y + shown.size.y), true);
+    const Projector p = projectorFor(scenes_[i], shown.origin, shown.size);
+    if (wireframe_) drawWireframe(list, p, scenes_[i], 0, IM_COL32(255, 255, 255, 90));
+    if (normals_) {
+      // Front-facing ones only, shorter on finer meshes, at most one per 12 × 12 pixels:
+      // readable at 64 slices too.
+      const float length = std::clamp(2.4f / static_cast<float>(tessellation_), 0.06f, 0.2f);
+      drawNormals(list, p, scenes_[i], 0, length, i < 2, IM_COL32(255, 200, 60, 220), 20000, 12.0f);
+    }
+    const float y = shown.origin.y + static_cast<float>(scanline_) + 0.5f;
+    list->AddLine(ImVec2(shown.origin.x, y), ImVec2(shown.origin.x + shown.size.x, y),
+                  IM_COL32(255, 60, 60, 160));
+    list->PopClipRect();
+  }
+
+  // The intensity along the scan line (Rec. 601 luma of the picture's pixels), `width` wide.
+  void plotScanline(const Image& img, float width) const {
+    std::vector<float> luma(static_cast<std::size_t>(img.width()));
+    for (int x = 0; x < img.width(); ++x) {
+      const glm::u8vec4 c = img.at(x, std::min(scanline_, img.height() - 1));
+      luma[static_cast<std::size_t>(x)] = (0.299f * c.r + 0.587f * c.g + 0.114f * c.b) / 255.0f;
+    }
+    ImGui::PlotLines("##luma", luma.data(), static_cast<int>(luma.size()), 0, nullptr, 0.0f, 1.0f,
+                     ImVec2(width, 110));
+  }
+
+  // The controls under the views: shape, tessellation, overlays, scan line, the explanation and
+  // the light's and material's parameters (a change marks the views dirty).
+  void controls(DemoContext& ctx) {
     ImGui::SetNextItemWidth(140);
     if (ImGui::BeginCombo("shape", shape_.c_str())) {
       for (const char* s : kShapes) {
@@ -212,7 +235,6 @@ class ShadingModelsDemo final : public Demo {
     }
   }
 
- private:
   void rebuildMesh() {
     ShapeParams p;
     const int n = tessellation_;
