@@ -46,6 +46,83 @@ void helpTooltip(const Param& p) {
   }
 }
 
+// The widget for p's value `v` (p.size floats, as p.get gives them): a colour editor, drag
+// fields, a checkbox or a combo by p.kind. Returns whether the user changed `v` this frame.
+bool valueWidget(const Param& p, std::vector<float>& v) {
+  bool changed = false;
+  const float width = p.kind == ParamKind::Color    ? 250.0f
+                      : p.kind == ParamKind::Vector ? 230.0f
+                                                    : 110.0f;
+  ImGui::SetNextItemWidth(width);
+  switch (p.kind) {
+    case ParamKind::Color:
+      changed =
+          ImGui::ColorEdit4("##v", v.data(), ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
+      break;
+    case ParamKind::Vector:
+      changed = p.size == 4   ? ImGui::DragFloat4("##v", v.data(), p.speed, 0.0f, 0.0f, "%.2f")
+                : p.size == 3 ? ImGui::DragFloat3("##v", v.data(), p.speed, 0.0f, 0.0f, "%.2f")
+                              : ImGui::DragFloat("##v", v.data(), p.speed);
+      break;
+    case ParamKind::Scalar:
+      changed = ImGui::DragFloat("##v", v.data(), p.speed, p.min,
+                                 p.max == std::numeric_limits<float>::infinity() ? FLT_MAX : p.max,
+                                 "%.3f", ImGuiSliderFlags_AlwaysClamp);
+      break;
+    case ParamKind::Toggle: {
+      bool on = v[0] != 0.0f;
+      changed = ImGui::Checkbox("##v", &on);
+      v[0] = on ? 1.0f : 0.0f;
+      break;
+    }
+    case ParamKind::Choice: {
+      int index = static_cast<int>(v[0]);
+      if (ImGui::BeginCombo("##v", p.choices[static_cast<std::size_t>(index)].c_str())) {
+        for (std::size_t i = 0; i < p.choices.size(); ++i) {
+          if (ImGui::Selectable(p.choices[i].c_str(), static_cast<int>(i) == index)) {
+            index = static_cast<int>(i);
+            changed = true;
+          }
+        }
+        ImGui::EndCombo();
+      }
+      v[0] = static_cast<float>(index);
+      break;
+    }
+  }
+  return changed;
+}
+
+// The GL call's text after the widget: ");" when the widget stood inline for the last argument,
+// else the whole call as `v` makes it (a toggle's glEnable/glDisable, GL_TRUE/GL_FALSE).
+void callTail(const Param& p, bool inlined, const std::vector<float>& v) {
+  if (inlined) {
+    ImGui::TextUnformatted(");");
+  } else if (p.kind == ParamKind::Toggle) {
+    std::string call = p.call;
+    if (v[0] == 0.0f && call.rfind("glEnable", 0) == 0) call = "glDisable" + call.substr(8);
+    if (const std::size_t b = call.rfind(", b)"); b != std::string::npos) {
+      call = call.substr(0, b) + (v[0] != 0.0f ? ", GL_TRUE)" : ", GL_FALSE)");
+    }
+    ImGui::TextUnformatted((call + ";").c_str());
+  } else {
+    ImGui::TextUnformatted(p.call.c_str());
+  }
+}
+
+// Sets `v` into the scene. Returns true, or false when p.set refuses it (the refusal said in the
+// status line as an error).
+bool applyValue(const Param& p, const std::vector<float>& v, Scene& scene, DemoContext& context) {
+  try {
+    p.set(scene, v);
+    if (context.statusIsError) context.say("");  // the last refusal no longer stands
+    return true;
+  } catch (const std::invalid_argument& e) {
+    context.say(fmt::format("{}: {}", p.path, e.what()), true);
+    return false;
+  }
+}
+
 }  // namespace
 
 void remember(const std::string& key, ImVec2 min, ImVec2 max) {
@@ -90,47 +167,7 @@ bool paramWidget(const Param& p, Scene& scene, DemoContext& context) {
     helpTooltip(p);
     ImGui::SameLine();
   }
-  bool changed = false;
-  const float width = p.kind == ParamKind::Color    ? 250.0f
-                      : p.kind == ParamKind::Vector ? 230.0f
-                                                    : 110.0f;
-  ImGui::SetNextItemWidth(width);
-  switch (p.kind) {
-    case ParamKind::Color:
-      changed =
-          ImGui::ColorEdit4("##v", v.data(), ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
-      break;
-    case ParamKind::Vector:
-      changed = p.size == 4   ? ImGui::DragFloat4("##v", v.data(), p.speed, 0.0f, 0.0f, "%.2f")
-                : p.size == 3 ? ImGui::DragFloat3("##v", v.data(), p.speed, 0.0f, 0.0f, "%.2f")
-                              : ImGui::DragFloat("##v", v.data(), p.speed);
-      break;
-    case ParamKind::Scalar:
-      changed = ImGui::DragFloat("##v", v.data(), p.speed, p.min,
-                                 p.max == std::numeric_limits<float>::infinity() ? FLT_MAX : p.max,
-                                 "%.3f", ImGuiSliderFlags_AlwaysClamp);
-      break;
-    case ParamKind::Toggle: {
-      bool on = v[0] != 0.0f;
-      changed = ImGui::Checkbox("##v", &on);
-      v[0] = on ? 1.0f : 0.0f;
-      break;
-    }
-    case ParamKind::Choice: {
-      int index = static_cast<int>(v[0]);
-      if (ImGui::BeginCombo("##v", p.choices[static_cast<std::size_t>(index)].c_str())) {
-        for (std::size_t i = 0; i < p.choices.size(); ++i) {
-          if (ImGui::Selectable(p.choices[i].c_str(), static_cast<int>(i) == index)) {
-            index = static_cast<int>(i);
-            changed = true;
-          }
-        }
-        ImGui::EndCombo();
-      }
-      v[0] = static_cast<float>(index);
-      break;
-    }
-  }
+  bool changed = valueWidget(p, v);
   helpTooltip(p);
   remember(p.path, ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
   if (p.kind == ParamKind::Color || p.kind == ParamKind::Vector || p.kind == ParamKind::Scalar) {
@@ -139,28 +176,9 @@ bool paramWidget(const Param& p, Scene& scene, DemoContext& context) {
     if (cancelled && context.statusIsError) context.say("");
   }
   ImGui::SameLine();
-  if (inline_) {
-    ImGui::TextUnformatted(");");
-  } else if (p.kind == ParamKind::Toggle) {
-    std::string call = p.call;
-    if (v[0] == 0.0f && call.rfind("glEnable", 0) == 0) call = "glDisable" + call.substr(8);
-    if (const std::size_t b = call.rfind(", b)"); b != std::string::npos) {
-      call = call.substr(0, b) + (v[0] != 0.0f ? ", GL_TRUE)" : ", GL_FALSE)");
-    }
-    ImGui::TextUnformatted((call + ";").c_str());
-  } else {
-    ImGui::TextUnformatted(p.call.c_str());
-  }
+  callTail(p, inline_, v);
   helpTooltip(p);
-  if (changed) {
-    try {
-      p.set(scene, v);
-      if (context.statusIsError) context.say("");  // the last refusal no longer stands
-    } catch (const std::invalid_argument& e) {
-      context.say(fmt::format("{}: {}", p.path, e.what()), true);
-      changed = false;
-    }
-  }
+  if (changed) changed = applyValue(p, v, scene, context);
   ImGui::PopID();
   return changed;
 }
