@@ -18,13 +18,84 @@
 
 namespace lightlab::cli {
 
+namespace {
+
+struct RenderOptions {
+  SceneOptions scene;
+  OutputOptions output;
+  bool json = false;
+};
+
+// The statistics `--json` prints for `image`, drawn in `ms` milliseconds; the counts the GPU
+// does not report (`context` non-null: the GPU drew) are null, and its device is named.
+nlohmann::json renderStats(const RenderOptions& o, const Image& image, double ms,
+                           const raster::RenderStats& stats, const gpu::HeadlessContext* context) {
+  const int threads = o.scene.threads > 0 ? o.scene.threads
+                                          : int(std::max(1u, std::thread::hardware_concurrency()));
+  nlohmann::json j = {{"output", o.output.path},
+                      {"renderer", o.scene.renderer},
+                      {"width", image.width()},
+                      {"height", image.height()},
+                      {"milliseconds", ms},
+                      {"threads", threads},
+                      {"triangles_in", stats.trianglesIn},
+                      {"triangles_drawn", stats.trianglesDrawn},
+                      {"triangles_skipped", stats.trianglesSkipped},
+                      {"fragments_shaded", stats.fragmentsShaded},
+                      {"pixels", image.width() * image.height()}};
+  if (context != nullptr) {
+    // The GPU does not report these; the device's description does instead.
+    j["threads"] = nullptr;
+    j["triangles_drawn"] = nullptr;
+    j["triangles_skipped"] = nullptr;
+    j["fragments_shaded"] = nullptr;
+    j["device"] = context->description();
+  }
+  return j;
+}
+
+// `lightlab render` with its parsed options: loads, draws, writes. Returns the exit status
+// (kExitFailure when --renderer gpu finds no EGL context); throws InputError for bad input.
+int runRender(const RenderOptions& o) {
+  if (o.json && o.output.path == "-") {
+    throw InputError("--json", 0, 0,
+                     "--json and --output - both write to standard output: write the "
+                     "picture to a file");
+  }
+  const SceneFile file = loadCliSceneFile(o.scene);
+  const Scene& scene = file.scene;
+  checkOutput(o.output, sceneInputs(o.scene, file.sources));
+  raster::RenderStats stats;
+  const bool gpu = o.scene.renderer == "gpu";
+  std::unique_ptr<gpu::HeadlessContext> context;
+  if (gpu) {
+    std::string whyNot;
+    context = gpu::HeadlessContext::create(&whyNot);
+    if (!context) {
+      std::fprintf(stderr, "lightlab render: --renderer gpu: %s\n", whyNot.c_str());
+      return kExitFailure;
+    }
+  }
+  const auto start = std::chrono::steady_clock::now();
+  Image image(1, 1);
+  if (gpu) {
+    gpu::Renderer renderer;
+    image = renderer.render(scene);
+    for (const Object& obj : scene.objects) stats.trianglesIn += obj.mesh->indices.size() / 3;
+  } else {
+    image = renderCliScene(scene, o.scene, &stats, o.json);
+  }
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  writeOutput(o.output, image);
+  if (o.json) fmt::print("{}\n", renderStats(o, image, ms, stats, context.get()).dump(2));
+  return kExitOk;
+}
+
+}  // namespace
+
 Command addRenderCommand(CLI::App& parent) {
-  struct Options {
-    SceneOptions scene;
-    OutputOptions output;
-    bool json = false;
-  };
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<RenderOptions>();
   CLI::App* app = parent.add_subcommand(
       "render", "Render a scene (or the built-in default scene) to a picture (PNG, JPEG, ...)");
   addSceneOptions(*app, o->scene, /*withShading=*/true, DrawOptions::CpuAndGpu);
@@ -41,67 +112,7 @@ Command addRenderCommand(CLI::App& parent) {
       "  lightlab render scene.json --renderer gpu -o gpu.png\n"
       "  lightlab render scene.json --alpha --set 'clear_color=[0,0,0,0]' -o figure.png\n"
       "  lightlab render scene.json -o - | display -   (PNG on standard output)");
-  return {app, [o] {
-            if (o->json && o->output.path == "-") {
-              throw InputError("--json", 0, 0,
-                               "--json and --output - both write to standard output: write the "
-                               "picture to a file");
-            }
-            const SceneFile file = loadCliSceneFile(o->scene);
-            const Scene& scene = file.scene;
-            checkOutput(o->output, sceneInputs(o->scene, file.sources));
-            raster::RenderStats stats;
-            const bool gpu = o->scene.renderer == "gpu";
-            std::unique_ptr<gpu::HeadlessContext> context;
-            if (gpu) {
-              std::string whyNot;
-              context = gpu::HeadlessContext::create(&whyNot);
-              if (!context) {
-                std::fprintf(stderr, "lightlab render: --renderer gpu: %s\n", whyNot.c_str());
-                return kExitFailure;
-              }
-            }
-            const auto start = std::chrono::steady_clock::now();
-            Image image(1, 1);
-            if (gpu) {
-              gpu::Renderer renderer;
-              image = renderer.render(scene);
-              for (const Object& obj : scene.objects)
-                stats.trianglesIn += obj.mesh->indices.size() / 3;
-            } else {
-              image = renderCliScene(scene, o->scene, &stats, o->json);
-            }
-            const double ms =
-                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                    .count();
-            writeOutput(o->output, image);
-            if (o->json) {
-              const int threads = o->scene.threads > 0
-                                      ? o->scene.threads
-                                      : int(std::max(1u, std::thread::hardware_concurrency()));
-              nlohmann::json j = {{"output", o->output.path},
-                                  {"renderer", o->scene.renderer},
-                                  {"width", image.width()},
-                                  {"height", image.height()},
-                                  {"milliseconds", ms},
-                                  {"threads", threads},
-                                  {"triangles_in", stats.trianglesIn},
-                                  {"triangles_drawn", stats.trianglesDrawn},
-                                  {"triangles_skipped", stats.trianglesSkipped},
-                                  {"fragments_shaded", stats.fragmentsShaded},
-                                  {"pixels", image.width() * image.height()}};
-              if (gpu) {
-                // The GPU does not report these; the device's description does instead.
-                j["threads"] = nullptr;
-                j["triangles_drawn"] = nullptr;
-                j["triangles_skipped"] = nullptr;
-                j["fragments_shaded"] = nullptr;
-                j["device"] = context->description();
-              }
-              fmt::print("{}\n", j.dump(2));
-            }
-            return kExitOk;
-          }};
+  return {app, [o] { return runRender(*o); }};
 }
 
 }  // namespace lightlab::cli
