@@ -108,47 +108,10 @@ std::string vertexPrelude(const ShaderKey& key) {
   return s;
 }
 
-}  // namespace
-
-ShaderKey makeShaderKey(const Scene& scene, const Object& object) {
-  ShaderKey k;
-  k.variant = scene.variant;
-  k.shading = scene.shading;
-  k.lightCount = 0;
-  for (const Light& l : scene.lighting.lights) k.lightCount += l.enabled() ? 1 : 0;
-  k.localViewer = scene.lighting.model.localViewer;
-  k.twoSide = scene.lighting.model.twoSide;
-  k.separateSpecular = scene.lighting.model.colorControl == ColorControl::SeparateSpecularColor;
-  if (object.colorMaterial.enabled) k.colorMaterial = object.colorMaterial;
-  k.texture = object.texture != nullptr;
-  if (k.texture) k.texEnv = object.texEnv;
-  k.normalize = scene.raster.normalize;
-  return k;
-}
-
-std::string describe(const ShaderKey& k) {
-  std::string s = fmt::format("{} {} {} light{}", name(k.shading),
-                              k.variant == LightingVariant::OpenGL ? "opengl" : "textbook",
-                              k.lightCount, k.lightCount == 1 ? "" : "s");
-  if (k.localViewer) s += " local-viewer";
-  if (k.twoSide) s += " two-side";
-  if (k.separateSpecular) s += " separate-specular";
-  if (k.colorMaterial.enabled) {
-    s += fmt::format(" color-material:{}:{}",
-                     k.colorMaterial.face == Face::Front  ? "front"
-                     : k.colorMaterial.face == Face::Back ? "back"
-                                                          : "front-and-back",
-                     name(k.colorMaterial.mode));
-  }
-  if (k.texture) s += fmt::format(" tex:{}", name(k.texEnv));
-  if (!k.normalize) s += " no-normalize";
-  return s;
-}
-
-std::string lightingFunctions(const ShaderKey& key) {
-  const bool textbook = key.variant == LightingVariant::Textbook;
+// The std140 blocks (Lights, Materials, LightModel; uniforms.h mirrors them byte for byte) and
+// the helpers the lighting code calls (clamp01, safeNormalize, powLimit).
+std::string uniformBlocks(const ShaderKey& key) {
   std::string s;
-  // The std140 blocks: uniforms.h mirrors them byte for byte.
   s += "struct Light {\n"
        "  vec4 ambient;\n"
        "  vec4 diffuse;\n"
@@ -192,57 +155,75 @@ std::string lightingFunctions(const ShaderKey& key) {
        "  if (e == 0.0) return 1.0;\n"
        "  return x > 0.0 ? pow(x, e) : 0.0;\n"
        "}\n";
-  // One side: evaluateSide + evaluateLight of shade.cpp.
+  return s;
+}
+
+// The loop over the key.lightCount (> 0) enabled lights inside lightSide(): one light's
+// contribution added to `primary` and `secondary`, as evaluateLight of shade.cpp.
+std::string lightLoop(const ShaderKey& key) {
+  const bool textbook = key.variant == LightingVariant::Textbook;
+  std::string s;
+  s += fmt::format("  for (int i = 0; i < {}; ++i) {{\n", key.lightCount);
+  s += "    vec4 lp = lights[i].position;\n"
+       "    vec3 vp;\n"
+       "    float att = 1.0;\n"
+       "    if (lp.w == 0.0) {\n"
+       "      vp = safeNormalize(lp.xyz);\n"
+       "    } else {\n"
+       "      vec3 toLight = lp.xyz / lp.w - p;\n"
+       "      float d = length(toLight);\n"
+       "      vp = d > 0.0 ? toLight / d : vec3(0.0);\n"
+       "      vec4 k = lights[i].attenuation;\n"
+       "      att = 1.0 / (k.x + k.y * d + k.z * d * d);\n";
+  if (textbook) s += "      att = min(att, 1.0);  // the lecture's min(1/(...), 1)\n";
+  s += "    }\n"
+       "    float spot = 1.0;\n"
+       "    if (lights[i].spot != 0) {  // directional lights too (GL 2.1 §2.14.1)\n"
+       "      float cosAngle = dot(-vp, safeNormalize(lights[i].spotDirection.xyz));\n"
+       "      spot = cosAngle >= lights[i].attenuation.w\n"
+       "                 ? powLimit(max(cosAngle, 0.0), lights[i].spotDirection.w)\n"
+       "                 : 0.0;\n"
+       "    }\n"
+       "    float nDotL = max(dot(n, vp), 0.0);\n";
+  s += key.localViewer ? "    vec3 toEye = safeNormalize(-p);\n"
+                       : "    vec3 toEye = vec3(0.0, 0.0, 1.0);\n";
+  if (textbook) {
+    s += "    vec3 r = 2.0 * dot(n, vp) * n - vp;  // Phong's reflection vector\n"
+         "    float specularDot = max(dot(r, toEye), 0.0);\n";
+  } else {
+    s += "    float specularDot = max(dot(n, safeNormalize(vp + toEye)), 0.0);  // Blinn\n";
+  }
+  s += "    float f = nDotL != 0.0 ? powLimit(specularDot, m.shininess) : 0.0;\n"
+       "    float scale = att * spot;\n"
+       "    if (scale == 0.0) continue;  // nothing, not even 0 * inf\n"
+       "    primary += scale * m.ambient.rgb * lights[i].ambient.rgb;\n"
+       "    primary += scale * nDotL * m.diffuse.rgb * lights[i].diffuse.rgb;\n";
+  s += key.separateSpecular
+           ? "    secondary += scale * f * m.specular.rgb * lights[i].specular.rgb;\n"
+           : "    primary += scale * f * m.specular.rgb * lights[i].specular.rgb;\n";
+  s += "  }\n";
+  return s;
+}
+
+// `SideColors lightSide(Material m, vec3 p, vec3 n)`: one side lit (evaluateSide of shade.cpp).
+std::string lightSideFunction(const ShaderKey& key) {
+  std::string s;
   s += "SideColors lightSide(Material m, vec3 p, vec3 n) {\n"
        "  vec3 primary = m.emission.rgb + m.ambient.rgb * lightModelAmbient.rgb;\n"
        "  vec3 secondary = vec3(0.0);\n";
-  if (key.lightCount > 0) {
-    s += fmt::format("  for (int i = 0; i < {}; ++i) {{\n", key.lightCount);
-    s += "    vec4 lp = lights[i].position;\n"
-         "    vec3 vp;\n"
-         "    float att = 1.0;\n"
-         "    if (lp.w == 0.0) {\n"
-         "      vp = safeNormalize(lp.xyz);\n"
-         "    } else {\n"
-         "      vec3 toLight = lp.xyz / lp.w - p;\n"
-         "      float d = length(toLight);\n"
-         "      vp = d > 0.0 ? toLight / d : vec3(0.0);\n"
-         "      vec4 k = lights[i].attenuation;\n"
-         "      att = 1.0 / (k.x + k.y * d + k.z * d * d);\n";
-    if (textbook) s += "      att = min(att, 1.0);  // the lecture's min(1/(...), 1)\n";
-    s += "    }\n"
-         "    float spot = 1.0;\n"
-         "    if (lights[i].spot != 0) {  // directional lights too (GL 2.1 §2.14.1)\n"
-         "      float cosAngle = dot(-vp, safeNormalize(lights[i].spotDirection.xyz));\n"
-         "      spot = cosAngle >= lights[i].attenuation.w\n"
-         "                 ? powLimit(max(cosAngle, 0.0), lights[i].spotDirection.w)\n"
-         "                 : 0.0;\n"
-         "    }\n"
-         "    float nDotL = max(dot(n, vp), 0.0);\n";
-    s += key.localViewer ? "    vec3 toEye = safeNormalize(-p);\n"
-                         : "    vec3 toEye = vec3(0.0, 0.0, 1.0);\n";
-    if (textbook) {
-      s += "    vec3 r = 2.0 * dot(n, vp) * n - vp;  // Phong's reflection vector\n"
-           "    float specularDot = max(dot(r, toEye), 0.0);\n";
-    } else {
-      s += "    float specularDot = max(dot(n, safeNormalize(vp + toEye)), 0.0);  // Blinn\n";
-    }
-    s += "    float f = nDotL != 0.0 ? powLimit(specularDot, m.shininess) : 0.0;\n"
-         "    float scale = att * spot;\n"
-         "    if (scale == 0.0) continue;  // nothing, not even 0 * inf\n"
-         "    primary += scale * m.ambient.rgb * lights[i].ambient.rgb;\n"
-         "    primary += scale * nDotL * m.diffuse.rgb * lights[i].diffuse.rgb;\n";
-    s += key.separateSpecular
-             ? "    secondary += scale * f * m.specular.rgb * lights[i].specular.rgb;\n"
-             : "    primary += scale * f * m.specular.rgb * lights[i].specular.rgb;\n";
-    s += "  }\n";
-  }
+  if (key.lightCount > 0) s += lightLoop(key);
   s += "  SideColors c;\n"
        "  c.primary = vec4(clamp01(primary), clamp01(m.diffuse.a));\n";
   s += key.separateSpecular ? "  c.secondary = vec4(clamp01(secondary), 0.0);\n"
                             : "  c.secondary = vec4(0.0);\n";
   s += "  return c;\n}\n";
+  return s;
+}
 
+// shadeFront (and with two-sided lighting shadeBack): a side's material, colour material applied,
+// lit by lightSide().
+std::string shadeFunctions(const ShaderKey& key) {
+  std::string s;
   s += "SideColors shadeFront(vec3 pEye, vec3 nEye, vec4 color) {\n"
        "  Material m = frontMaterial;\n";
   s += colorMaterialCode(key, Face::Front);
@@ -254,6 +235,47 @@ std::string lightingFunctions(const ShaderKey& key) {
     s += "  return lightSide(m, pEye, -nEye);\n}\n";
   }
   return s;
+}
+
+}  // namespace
+
+ShaderKey makeShaderKey(const Scene& scene, const Object& object) {
+  ShaderKey k;
+  k.variant = scene.variant;
+  k.shading = scene.shading;
+  k.lightCount = 0;
+  for (const Light& l : scene.lighting.lights) k.lightCount += l.enabled() ? 1 : 0;
+  k.localViewer = scene.lighting.model.localViewer;
+  k.twoSide = scene.lighting.model.twoSide;
+  k.separateSpecular = scene.lighting.model.colorControl == ColorControl::SeparateSpecularColor;
+  if (object.colorMaterial.enabled) k.colorMaterial = object.colorMaterial;
+  k.texture = object.texture != nullptr;
+  if (k.texture) k.texEnv = object.texEnv;
+  k.normalize = scene.raster.normalize;
+  return k;
+}
+
+std::string describe(const ShaderKey& k) {
+  std::string s = fmt::format("{} {} {} light{}", name(k.shading),
+                              k.variant == LightingVariant::OpenGL ? "opengl" : "textbook",
+                              k.lightCount, k.lightCount == 1 ? "" : "s");
+  if (k.localViewer) s += " local-viewer";
+  if (k.twoSide) s += " two-side";
+  if (k.separateSpecular) s += " separate-specular";
+  if (k.colorMaterial.enabled) {
+    s += fmt::format(" color-material:{}:{}",
+                     k.colorMaterial.face == Face::Front  ? "front"
+                     : k.colorMaterial.face == Face::Back ? "back"
+                                                          : "front-and-back",
+                     name(k.colorMaterial.mode));
+  }
+  if (k.texture) s += fmt::format(" tex:{}", name(k.texEnv));
+  if (!k.normalize) s += " no-normalize";
+  return s;
+}
+
+std::string lightingFunctions(const ShaderKey& key) {
+  return uniformBlocks(key) + lightSideFunction(key) + shadeFunctions(key);
 }
 
 ShaderSource generateShaders(const ShaderKey& key, GlslDialect dialect) {
