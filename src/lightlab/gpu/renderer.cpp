@@ -219,6 +219,55 @@ GLenum toGl(DepthFunc f) {
   return kFuncs[int(f)];
 }
 
+// The scene's viewport at (viewportX, viewportY), scissored to it, with the state raster::render
+// assumes (no blending, stencil, polygon offset or sRGB; filled polygons; all channels and depth
+// written), the scene's depth range, then cleared to its clear colour and depth.
+void clearViewport(const Scene& scene, bool desktop, int viewportX, int viewportY) {
+  glViewport(viewportX, viewportY, scene.width, scene.height);
+  glScissor(viewportX, viewportY, scene.width, scene.height);
+  glEnable(GL_SCISSOR_TEST);
+  glDisable(GL_BLEND);
+  glDisable(GL_STENCIL_TEST);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  if (desktop) {
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glDisable(GL_FRAMEBUFFER_SRGB);  // colours are written as computed, as raster::render does
+  }
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glDepthMask(GL_TRUE);
+  const RasterState& r = scene.raster;
+  // glDepthRange and glClearDepth clamp to [0, 1] themselves (GL 2.1 §2.11.1, §4.2.3).
+  if (desktop) {
+    glDepthRange(double{r.depthNear}, double{r.depthFar});
+    glClearDepth(double{r.clearDepth});
+  } else {
+    glDepthRangef(r.depthNear, r.depthFar);
+    glClearDepthf(r.clearDepth);
+  }
+  const glm::vec4& cc = scene.clearColor;
+  glClearColor(cc.r, cc.g, cc.b, cc.a);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
+// The depth test, culling and front face of `r`.
+void setRasterState(const RasterState& r) {
+  if (r.depthTest) {
+    glEnable(GL_DEPTH_TEST);
+  } else {
+    glDisable(GL_DEPTH_TEST);
+  }
+  glDepthFunc(toGl(r.depthFunc));
+  if (r.cull == CullMode::None) {
+    glDisable(GL_CULL_FACE);
+  } else {
+    glEnable(GL_CULL_FACE);
+    glCullFace(r.cull == CullMode::Back    ? GL_BACK
+               : r.cull == CullMode::Front ? GL_FRONT
+                                           : GL_FRONT_AND_BACK);
+  }
+  glFrontFace(r.frontFace == FrontFace::CounterClockwise ? GL_CCW : GL_CW);
+}
+
 }  // namespace
 
 unsigned compileProgram(const ShaderSource& source, const std::string& what,
@@ -289,6 +338,54 @@ struct Renderer::Impl {
       glUniform1i(tex, 0);
     }
     return programs.emplace(key, p).first->second;
+  }
+
+  // Per frame: the enabled lights (packed, eye space) and the light model into their uniform
+  // blocks, the materials block bound (drawObject fills it), texture unit 0 active.
+  void bindFrameUniforms(const std::vector<LightStd140>& lights, const LightModel& lightModel) {
+    if (!lights.empty()) {
+      glBindBuffer(GL_UNIFORM_BUFFER, lightsUbo);
+      glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(lights.size() * sizeof(LightStd140)),
+                   lights.data(), GL_STREAM_DRAW);
+      glBindBufferBase(GL_UNIFORM_BUFFER, kLightsBinding, lightsUbo);
+    }
+    const LightModelStd140 model = packLightModel(lightModel);
+    glBindBuffer(GL_UNIFORM_BUFFER, lightModelUbo);
+    glBufferData(GL_UNIFORM_BUFFER, sizeof model, &model, GL_STREAM_DRAW);
+    glBindBufferBase(GL_UNIFORM_BUFFER, kLightModelBinding, lightModelUbo);
+    glBindBufferBase(GL_UNIFORM_BUFFER, kMaterialsBinding, materialsUbo);
+    glActiveTexture(GL_TEXTURE0);
+  }
+
+  // Draws one object (a non-empty mesh) of `scene` with its program, transforms, materials and
+  // texture, after bindFrameUniforms.
+  void drawObject(const Scene& scene, const Object& obj, const glm::mat4& clipFromView) {
+    const RasterState& r = scene.raster;
+    const ShaderKey key = makeShaderKey(scene, obj);
+    const Program& p = program(key);
+    glUseProgram(p.id);
+    // The same float products as render.cpp, computed once on the CPU.
+    const glm::mat4 viewFromObject = scene.camera.viewFromWorld * obj.worldFromObject;
+    const NormalTransform nt = makeNormalTransform(viewFromObject, r.normalize, r.rescaleNormal);
+    glUniformMatrix4fv(p.viewFromObject, 1, GL_FALSE, glm::value_ptr(viewFromObject));
+    glUniformMatrix4fv(p.clipFromView, 1, GL_FALSE, glm::value_ptr(clipFromView));
+    glUniformMatrix3fv(p.normalMatrix, 1, GL_FALSE, glm::value_ptr(nt.matrix));
+    glUniform1f(p.normalScale, nt.rescale);
+    const MaterialsStd140 materials = packMaterials(obj.front, obj.back);
+    glBindBuffer(GL_UNIFORM_BUFFER, materialsUbo);
+    glBufferData(GL_UNIFORM_BUFFER, sizeof materials, &materials, GL_STREAM_DRAW);
+    if (obj.texture) glBindTexture(GL_TEXTURE_2D, texture(obj.texture));
+
+    const GpuMesh& m = mesh(obj.mesh, scene.shading == Shading::Interpolated);
+    glBindVertexArray(m.vao);
+    // Without per-vertex arrays, the current values: the object's colour, texcoord (0, 0).
+    if (!m.hasColors) glVertexAttrib4fv(2, glm::value_ptr(obj.color));
+    if (!m.hasTexcoords) glVertexAttrib4f(3, 0.0f, 0.0f, 0.0f, 1.0f);
+    if (m.indexed) {
+      glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
+    } else {
+      glDrawArrays(GL_TRIANGLES, 0, m.count);
+    }
   }
 
   static void deleteMesh(GpuMesh& m) {
@@ -465,90 +562,13 @@ void Renderer::drawValidated(const Scene& scene, int viewportX, int viewportY) {
   }
   im.prune();
   const SavedState saved(im.desktop);
-
-  glViewport(viewportX, viewportY, scene.width, scene.height);
-  glScissor(viewportX, viewportY, scene.width, scene.height);
-  glEnable(GL_SCISSOR_TEST);
-  glDisable(GL_BLEND);
-  glDisable(GL_STENCIL_TEST);
-  glDisable(GL_POLYGON_OFFSET_FILL);
-  if (im.desktop) {
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-    glDisable(GL_FRAMEBUFFER_SRGB);  // colours are written as computed, as raster::render does
-  }
-  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  glDepthMask(GL_TRUE);
-  const RasterState& r = scene.raster;
-  // glDepthRange and glClearDepth clamp to [0, 1] themselves (GL 2.1 §2.11.1, §4.2.3).
-  if (im.desktop) {
-    glDepthRange(double{r.depthNear}, double{r.depthFar});
-    glClearDepth(double{r.clearDepth});
-  } else {
-    glDepthRangef(r.depthNear, r.depthFar);
-    glClearDepthf(r.clearDepth);
-  }
-  const glm::vec4& cc = scene.clearColor;
-  glClearColor(cc.r, cc.g, cc.b, cc.a);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (r.depthTest) {
-    glEnable(GL_DEPTH_TEST);
-  } else {
-    glDisable(GL_DEPTH_TEST);
-  }
-  glDepthFunc(toGl(r.depthFunc));
-  if (r.cull == CullMode::None) {
-    glDisable(GL_CULL_FACE);
-  } else {
-    glEnable(GL_CULL_FACE);
-    glCullFace(r.cull == CullMode::Back    ? GL_BACK
-               : r.cull == CullMode::Front ? GL_FRONT
-                                           : GL_FRONT_AND_BACK);
-  }
-  glFrontFace(r.frontFace == FrontFace::CounterClockwise ? GL_CCW : GL_CW);
-
-  // Per frame: the enabled lights and the light model.
-  if (!lights.empty()) {
-    glBindBuffer(GL_UNIFORM_BUFFER, im.lightsUbo);
-    glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(lights.size() * sizeof(LightStd140)), lights.data(),
-                 GL_STREAM_DRAW);
-    glBindBufferBase(GL_UNIFORM_BUFFER, kLightsBinding, im.lightsUbo);
-  }
-  const LightModelStd140 model = packLightModel(scene.lighting.model);
-  glBindBuffer(GL_UNIFORM_BUFFER, im.lightModelUbo);
-  glBufferData(GL_UNIFORM_BUFFER, sizeof model, &model, GL_STREAM_DRAW);
-  glBindBufferBase(GL_UNIFORM_BUFFER, kLightModelBinding, im.lightModelUbo);
-  glBindBufferBase(GL_UNIFORM_BUFFER, kMaterialsBinding, im.materialsUbo);
-  glActiveTexture(GL_TEXTURE0);
-
+  clearViewport(scene, im.desktop, viewportX, viewportY);
+  setRasterState(scene.raster);
+  im.bindFrameUniforms(lights, scene.lighting.model);
   const float aspect = float(scene.width) / float(scene.height);
   const glm::mat4 clipFromView = scene.camera.clipFromView(aspect);
   for (const Object& obj : scene.objects) {
-    if (obj.mesh->indices.empty()) continue;
-    const ShaderKey key = makeShaderKey(scene, obj);
-    const Program& p = im.program(key);
-    glUseProgram(p.id);
-    // The same float products as render.cpp, computed once on the CPU.
-    const glm::mat4 viewFromObject = scene.camera.viewFromWorld * obj.worldFromObject;
-    const NormalTransform nt = makeNormalTransform(viewFromObject, r.normalize, r.rescaleNormal);
-    glUniformMatrix4fv(p.viewFromObject, 1, GL_FALSE, glm::value_ptr(viewFromObject));
-    glUniformMatrix4fv(p.clipFromView, 1, GL_FALSE, glm::value_ptr(clipFromView));
-    glUniformMatrix3fv(p.normalMatrix, 1, GL_FALSE, glm::value_ptr(nt.matrix));
-    glUniform1f(p.normalScale, nt.rescale);
-    const MaterialsStd140 materials = packMaterials(obj.front, obj.back);
-    glBindBuffer(GL_UNIFORM_BUFFER, im.materialsUbo);
-    glBufferData(GL_UNIFORM_BUFFER, sizeof materials, &materials, GL_STREAM_DRAW);
-    if (obj.texture) glBindTexture(GL_TEXTURE_2D, im.texture(obj.texture));
-
-    const GpuMesh& m = im.mesh(obj.mesh, scene.shading == Shading::Interpolated);
-    glBindVertexArray(m.vao);
-    // Without per-vertex arrays, the current values: the object's colour, texcoord (0, 0).
-    if (!m.hasColors) glVertexAttrib4fv(2, glm::value_ptr(obj.color));
-    if (!m.hasTexcoords) glVertexAttrib4f(3, 0.0f, 0.0f, 0.0f, 1.0f);
-    if (m.indexed) {
-      glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
-    } else {
-      glDrawArrays(GL_TRIANGLES, 0, m.count);
-    }
+    if (!obj.mesh->indices.empty()) im.drawObject(scene, obj, clipFromView);
   }
 }
 
