@@ -76,49 +76,38 @@ json saveObject(const Object& o, const ObjectSource& source, std::size_t index) 
   return out;
 }
 
-}  // namespace
-
-json saveScene(const Scene& scene, const SceneSources& sources) {
-  if (sources.objects.size() != scene.objects.size()) {
-    throw std::invalid_argument(
-        fmt::format("saveScene: {} object source(s) for {} object(s) (one per object)",
-                    sources.objects.size(), scene.objects.size()));
-  }
-  json out;
-  out["width"] = scene.width;
-  out["height"] = scene.height;
-  out["clear_color"] = toJson(scene.clearColor);
-  const Camera& cam = scene.camera;
+json saveCamera(const Camera& cam) {
   json camera;
   camera["projection"] = str(nameOf(kProjectionNames, cam.projection));
   if (cam.lookAt &&
       glm::lookAt(cam.lookAt->eye, cam.lookAt->center, cam.lookAt->up) == cam.viewFromWorld) {
-    camera["eye"] = toJson(cam.lookAt->eye);
-    camera["center"] = toJson(cam.lookAt->center);
-    camera["up"] = toJson(cam.lookAt->up);
+    camera["eye"] = lightlab::toJson(cam.lookAt->eye);
+    camera["center"] = lightlab::toJson(cam.lookAt->center);
+    camera["up"] = lightlab::toJson(cam.lookAt->up);
   } else {
     camera["view_matrix"] = toJson(cam.viewFromWorld);
   }
-  camera["fovy_degrees"] = toJson(cam.fovyDegrees);
-  camera["ortho_half_height"] = toJson(cam.orthoHalfHeight);
-  camera["near"] = toJson(cam.nearPlane);
-  camera["far"] = toJson(cam.farPlane);
-  out["camera"] = std::move(camera);
-  out["variant"] = str(nameOf(kVariantNames, scene.variant));
-  out["shading"] = str(nameOf(kShadingNames, scene.shading));
-  out["light_model"] = saveLightModel(scene.lighting.model);
-  const RasterState& rs = scene.raster;
-  out["raster"] = {{"cull", str(nameOf(kCullNames, rs.cull))},
-                   {"front_face", str(nameOf(kFrontFaceNames, rs.frontFace))},
-                   {"depth_test", rs.depthTest},
-                   {"depth_func", str(nameOf(kDepthFuncNames, rs.depthFunc))},
-                   {"clear_depth", toJson(rs.clearDepth)},
-                   {"depth_range", {toJson(rs.depthNear), toJson(rs.depthFar)}},
-                   {"normalize", rs.normalize},
-                   {"rescale_normal", rs.rescaleNormal}};
+  camera["fovy_degrees"] = lightlab::toJson(cam.fovyDegrees);
+  camera["ortho_half_height"] = lightlab::toJson(cam.orthoHalfHeight);
+  camera["near"] = lightlab::toJson(cam.nearPlane);
+  camera["far"] = lightlab::toJson(cam.farPlane);
+  return camera;
+}
 
-  // Lights a model brought come back with the model; the rest are written in eye space, up to
-  // the last one that differs from its GL_LIGHTi default.
+json saveRaster(const RasterState& rs) {
+  return {{"cull", str(nameOf(kCullNames, rs.cull))},
+          {"front_face", str(nameOf(kFrontFaceNames, rs.frontFace))},
+          {"depth_test", rs.depthTest},
+          {"depth_func", str(nameOf(kDepthFuncNames, rs.depthFunc))},
+          {"clear_depth", lightlab::toJson(rs.clearDepth)},
+          {"depth_range", {lightlab::toJson(rs.depthNear), lightlab::toJson(rs.depthFar)}},
+          {"normalize", rs.normalize},
+          {"rescale_normal", rs.rescaleNormal}};
+}
+
+// The indices of the lights to write: lights a model brought come back with the model; the rest
+// are written, up to the last one that differs from its GL_LIGHTi default.
+std::vector<std::size_t> lightsToWrite(const Scene& scene, const SceneSources& sources) {
   std::vector<bool> fromModel(scene.lighting.lights.size(), false);
   for (const ObjectSource& o : sources.objects) {
     for (const std::size_t i : o.modelLights) {
@@ -136,6 +125,13 @@ json saveScene(const Scene& scene, const SceneSources& sources) {
       --count;
     }
   }
+  own.resize(count);
+  return own;
+}
+
+// The "lights" array: lightsToWrite's lights in their placement's space (eye space without one).
+// Throws std::invalid_argument for a placement on an object the scene lacks.
+json saveLights(const Scene& scene, const SceneSources& sources) {
   // An object-space light names its object by its index among the objects written.
   std::vector<std::size_t> fileIndex(scene.objects.size(), 0);
   for (std::size_t i = 0, n = 0; i < scene.objects.size(); ++i) {
@@ -143,9 +139,8 @@ json saveScene(const Scene& scene, const SceneSources& sources) {
     fileIndex[i] = n;
     if (src.model.empty() || src.modelPart == 0) ++n;
   }
-  out["lights"] = json::array();
-  for (std::size_t k = 0; k < count; ++k) {
-    const std::size_t i = own[k];
+  json lights = json::array();
+  for (const std::size_t i : lightsToWrite(scene, sources)) {
     const Light& light = scene.lighting.lights[i];
     json l = saveLight(light);  // position and spot direction in the placement's space
     l["space"] = "eye";
@@ -158,9 +153,29 @@ json saveScene(const Scene& scene, const SceneSources& sources) {
       if (!p.positionGiven) l.erase("position");
       if (!p.spotDirectionGiven) l.erase("spot_direction");
     }
-    out["lights"].push_back(std::move(l));
+    lights.push_back(std::move(l));
   }
+  return lights;
+}
 
+}  // namespace
+
+json saveScene(const Scene& scene, const SceneSources& sources) {
+  if (sources.objects.size() != scene.objects.size()) {
+    throw std::invalid_argument(
+        fmt::format("saveScene: {} object source(s) for {} object(s) (one per object)",
+                    sources.objects.size(), scene.objects.size()));
+  }
+  json out;
+  out["width"] = scene.width;
+  out["height"] = scene.height;
+  out["clear_color"] = toJson(scene.clearColor);
+  out["camera"] = saveCamera(scene.camera);
+  out["variant"] = str(nameOf(kVariantNames, scene.variant));
+  out["shading"] = str(nameOf(kShadingNames, scene.shading));
+  out["light_model"] = saveLightModel(scene.lighting.model);
+  out["raster"] = saveRaster(scene.raster);
+  out["lights"] = saveLights(scene, sources);
   out["objects"] = json::array();
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const ObjectSource& src = sources.objects[i];
