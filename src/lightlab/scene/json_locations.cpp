@@ -88,92 +88,115 @@ std::size_t JsonLocations::ChildHash::operator()(const Child& c) const {
   return std::hash<std::string>()(c.token) ^ (std::size_t{c.parent} * 0x9E3779B97F4A7C15u);
 }
 
-JsonLocations::JsonLocations(std::string_view text) {
-  Cursor cur(text);
-  if (text.substr(0, 3) == "\xEF\xBB\xBF") {
-    for (int i = 0; i < 3; ++i) cur.advance();
-  }
-
-  // An explicit stack of open containers rather than recursion: depth is the input's to choose.
-  // Each keeps the token it is reached by, for the pointer of a duplicate key.
+// An explicit stack of open containers rather than recursion: depth is the input's to choose.
+struct JsonLocations::Walk {
+  // An open container. Each keeps the token it is reached by, for the pointer of a duplicate key.
   struct Container {
     std::uint32_t node = 0;
     bool isObject = false;
     std::size_t nextIndex = 0;
     std::string token;
   };
+
+  JsonLocations& index;
+  Cursor cur;
   std::vector<Container> open;
-  nodes_.push_back({});
   std::uint32_t current = 0;  // the node of the value about to be read
   std::string currentToken;
   bool expectValue = true;
 
-  // Positions the cursor on the next member's value (or element) of the innermost container.
-  auto enterChild = [&] {
+  // Adds the root's node and walks the whole text.
+  void run() {
+    index.nodes_.push_back({});
+    while (!cur.atEnd()) {
+      cur.skipWhitespace();
+      if (expectValue) {
+        readValue();
+      } else if (!afterValue()) {
+        break;
+      }
+    }
+  }
+
+  // At the start of a value: records where it starts, then opens a container (entering its first
+  // child unless it is empty) or skips a string or scalar.
+  void readValue() {
+    index.nodes_[current].value = cur.here();
+    const char c = cur.peek();
+    if (c == '{' || c == '[') {
+      cur.advance();
+      open.push_back({current, c == '{', 0, currentToken});
+      cur.skipWhitespace();
+      if (cur.peek() == '}' || cur.peek() == ']') {
+        cur.advance();
+        open.pop_back();
+        expectValue = false;
+      } else {
+        enterChild();
+      }
+    } else {
+      if (c == '"') {
+        cur.skipString();
+      } else {
+        cur.skipScalar();
+      }
+      expectValue = false;
+    }
+  }
+
+  // After a value: a ',' enters the next child, a '}' or ']' closes the innermost container.
+  // Returns false after the root value (nothing is open).
+  bool afterValue() {
+    if (open.empty()) return false;
+    const char c = cur.peek();
+    cur.advance();
+    if (c == ',') {
+      enterChild();
+      expectValue = true;
+    } else {
+      open.pop_back();  // '}' or ']'
+    }
+    return true;
+  }
+
+  // Positions the cursor on the next member's value (or element) of the innermost container,
+  // with a new node for it.
+  void enterChild() {
     Container& c = open.back();
     cur.skipWhitespace();
-    current = static_cast<std::uint32_t>(nodes_.size());
-    nodes_.push_back({});
+    current = static_cast<std::uint32_t>(index.nodes_.size());
+    index.nodes_.push_back({});
     if (!c.isObject) {
       currentToken = std::to_string(c.nextIndex++);
-      children_[Child{c.node, currentToken}] = current;
+      index.children_[Child{c.node, currentToken}] = current;
       return;
     }
     const SourceLocation keyAt = cur.here();
     const std::size_t start = cur.offset();
     cur.skipString();
     currentToken = decodeKey(cur.slice(start));
-    nodes_[current].key = keyAt;
+    index.nodes_[current].key = keyAt;
     // A repeated key: nlohmann keeps the last value, so the index points at the new node.
-    auto [it, added] = children_.try_emplace(Child{c.node, currentToken}, current);
+    auto [it, added] = index.children_.try_emplace(Child{c.node, currentToken}, current);
     if (!added) {
-      if (!duplicate_) {
+      if (!index.duplicate_) {
         nlohmann::json::json_pointer p;
         for (std::size_t i = 1; i < open.size(); ++i) p /= open[i].token;
-        duplicate_ = DuplicateKey{p / currentToken, *nodes_[it->second].key, keyAt};
+        index.duplicate_ = DuplicateKey{p / currentToken, *index.nodes_[it->second].key, keyAt};
       }
       it->second = current;
     }
     cur.skipWhitespace();
     cur.advance();  // ':'
-  };
-
-  while (!cur.atEnd()) {
-    cur.skipWhitespace();
-    if (expectValue) {
-      nodes_[current].value = cur.here();
-      const char c = cur.peek();
-      if (c == '{' || c == '[') {
-        cur.advance();
-        open.push_back({current, c == '{', 0, currentToken});
-        cur.skipWhitespace();
-        if (cur.peek() == '}' || cur.peek() == ']') {
-          cur.advance();
-          open.pop_back();
-          expectValue = false;
-        } else {
-          enterChild();
-        }
-      } else {
-        if (c == '"') {
-          cur.skipString();
-        } else {
-          cur.skipScalar();
-        }
-        expectValue = false;
-      }
-    } else {
-      if (open.empty()) break;
-      const char c = cur.peek();
-      cur.advance();
-      if (c == ',') {
-        enterChild();
-        expectValue = true;
-      } else {
-        open.pop_back();  // '}' or ']'
-      }
-    }
   }
+};
+
+JsonLocations::JsonLocations(std::string_view text) {
+  Walk walk{*this, Cursor(text), {}, 0, {}, true};
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") {
+    for (int i = 0; i < 3; ++i) walk.cur.advance();
+  }
+  walk.run();
   if (nodes_.size() == 1 && nodes_[0].value == SourceLocation{}) nodes_.clear();  // no value
 }
 

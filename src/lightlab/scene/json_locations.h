@@ -65,6 +65,9 @@ class JsonLocations {
     std::size_t operator()(const Child& c) const;
   };
 
+  // The constructor's walk over the text (json_locations.cpp).
+  struct Walk;
+
   // The node `pointer` names, if the document has it.
   std::optional<std::uint32_t> find(const nlohmann::json::json_pointer& pointer) const;
 
