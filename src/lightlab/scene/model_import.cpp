@@ -243,88 +243,116 @@ std::optional<Light> convertLight(const aiLight& in, const glm::mat4& modelFromN
   return l;
 }
 
-ImportedModel convertScene(const aiScene& scene) {
-  ImportedModel model;
-  std::vector<std::shared_ptr<const Mesh>> meshes(scene.mNumMeshes);
-  std::vector<bool> referenced(scene.mNumMeshes, false);
-  std::vector<std::optional<Material>> materials(scene.mNumMaterials);
-  std::vector<bool> materialDone(scene.mNumMaterials, false);
-  std::unordered_map<std::string, glm::mat4> modelFromNamedNode;
+// convertScene's state: the meshes and materials converted so far (each once, however many
+// nodes use it) and the model's placement of each named node, for the lights.
+class SceneConverter {
+ public:
+  explicit SceneConverter(const aiScene& scene)
+      : scene_(scene),
+        meshes_(scene.mNumMeshes),
+        referenced_(scene.mNumMeshes, false),
+        materials_(scene.mNumMaterials),
+        materialDone_(scene.mNumMaterials, false) {}
 
-  auto addPart = [&](unsigned meshIndex, const std::string& nodeName,
-                     const glm::mat4& modelFromNode) {
-    if (meshIndex >= scene.mNumMeshes || scene.mMeshes == nullptr ||
-        scene.mMeshes[meshIndex] == nullptr) {
-      fail(fmt::format("node '{}' refers to mesh {} of {}", nodeName, meshIndex, scene.mNumMeshes));
+  // Every node's meshes as parts, depth first in file order, then the meshes no node uses.
+  void addParts() {
+    // Depth first, without recursion: a malformed file may nest nodes deeply.
+    struct Pending {
+      const aiNode* node;
+      glm::mat4 modelFromParent;
+    };
+    std::vector<Pending> stack;
+    if (scene_.mRootNode != nullptr) stack.push_back({scene_.mRootNode, glm::mat4(1.0f)});
+    while (!stack.empty()) {
+      const Pending top = stack.back();
+      stack.pop_back();
+      const aiNode& node = *top.node;
+      const std::string nodeName = nameOf(node.mName);
+      const glm::mat4 modelFromNode = top.modelFromParent * toGlm(node.mTransformation);
+      for (int c = 0; c < 4; ++c) {
+        if (!finite(modelFromNode[c]))
+          fail(fmt::format("node '{}' has a non-finite transform", nodeName));
+      }
+      modelFromNamedNode_.emplace(nodeName, modelFromNode);
+      for (unsigned i = 0; i < node.mNumMeshes && node.mMeshes != nullptr; ++i) {
+        addPart(node.mMeshes[i], nodeName, modelFromNode);
+      }
+      // Children pushed in reverse so that they come off the stack in file order.
+      for (unsigned i = node.mNumChildren; i-- > 0;) {
+        if (node.mChildren != nullptr && node.mChildren[i] != nullptr) {
+          stack.push_back({node.mChildren[i], modelFromNode});
+        }
+      }
     }
-    const aiMesh& in = *scene.mMeshes[meshIndex];
+    // A mesh no node refers to is taken as placed at the model's origin.
+    for (unsigned i = 0; i < scene_.mNumMeshes; ++i) {
+      if (!referenced_[i]) addPart(i, "", glm::mat4(1.0f));
+    }
+  }
+
+  // The scene's lights, each placed by the node of its name (after addParts).
+  void addLights() {
+    for (unsigned i = 0; i < scene_.mNumLights && scene_.mLights != nullptr; ++i) {
+      if (scene_.mLights[i] == nullptr) continue;
+      const aiLight& in = *scene_.mLights[i];
+      const std::string name = nameOf(in.mName);
+      // Assimp places a light by the node of the same name; without one it is at the origin.
+      const auto placed = modelFromNamedNode_.find(name);
+      const glm::mat4 modelFromNode =
+          placed == modelFromNamedNode_.end() ? glm::mat4(1.0f) : placed->second;
+      if (auto light = convertLight(in, modelFromNode)) model_.lights.push_back({*light, name});
+    }
+  }
+
+  ImportedModel& model() { return model_; }
+
+ private:
+  // Mesh meshIndex, used by node `nodeName` at modelFromNode, as a part (unless it has no
+  // triangles). Throws InputError (fail) for a mesh index the scene lacks.
+  void addPart(unsigned meshIndex, const std::string& nodeName, const glm::mat4& modelFromNode) {
+    if (meshIndex >= scene_.mNumMeshes || scene_.mMeshes == nullptr ||
+        scene_.mMeshes[meshIndex] == nullptr) {
+      fail(
+          fmt::format("node '{}' refers to mesh {} of {}", nodeName, meshIndex, scene_.mNumMeshes));
+    }
+    const aiMesh& in = *scene_.mMeshes[meshIndex];
     if ((in.mPrimitiveTypes & aiPrimitiveType_TRIANGLE) == 0) return;  // points or lines only
     const std::string meshName = nameOf(in.mName);
     const std::string name = meshName.empty() ? nodeName : meshName;
-    if (!meshes[meshIndex]) meshes[meshIndex] = convertMesh(in, name);
-    referenced[meshIndex] = true;
-    if (meshes[meshIndex]->indices.empty()) return;
+    if (!meshes_[meshIndex]) meshes_[meshIndex] = convertMesh(in, name);
+    referenced_[meshIndex] = true;
+    if (meshes_[meshIndex]->indices.empty()) return;
     ImportedPart part;
-    part.mesh = meshes[meshIndex];
+    part.mesh = meshes_[meshIndex];
     part.name = name;
     part.worldFromObject = modelFromNode;
     const unsigned mat = in.mMaterialIndex;
-    if (mat < scene.mNumMaterials && scene.mMaterials != nullptr &&
-        scene.mMaterials[mat] != nullptr) {
-      if (!materialDone[mat]) {
-        materials[mat] = convertMaterial(*scene.mMaterials[mat]);
-        materialDone[mat] = true;
+    if (mat < scene_.mNumMaterials && scene_.mMaterials != nullptr &&
+        scene_.mMaterials[mat] != nullptr) {
+      if (!materialDone_[mat]) {
+        materials_[mat] = convertMaterial(*scene_.mMaterials[mat]);
+        materialDone_[mat] = true;
       }
-      part.material = materials[mat];
+      part.material = materials_[mat];
     }
-    model.parts.push_back(std::move(part));
-  };
+    model_.parts.push_back(std::move(part));
+  }
 
-  // Depth first, without recursion: a malformed file may nest nodes deeply.
-  struct Pending {
-    const aiNode* node;
-    glm::mat4 modelFromParent;
-  };
-  std::vector<Pending> stack;
-  if (scene.mRootNode != nullptr) stack.push_back({scene.mRootNode, glm::mat4(1.0f)});
-  while (!stack.empty()) {
-    const Pending top = stack.back();
-    stack.pop_back();
-    const aiNode& node = *top.node;
-    const std::string nodeName = nameOf(node.mName);
-    const glm::mat4 modelFromNode = top.modelFromParent * toGlm(node.mTransformation);
-    for (int c = 0; c < 4; ++c) {
-      if (!finite(modelFromNode[c]))
-        fail(fmt::format("node '{}' has a non-finite transform", nodeName));
-    }
-    modelFromNamedNode.emplace(nodeName, modelFromNode);
-    for (unsigned i = 0; i < node.mNumMeshes && node.mMeshes != nullptr; ++i) {
-      addPart(node.mMeshes[i], nodeName, modelFromNode);
-    }
-    // Children pushed in reverse so that they come off the stack in file order.
-    for (unsigned i = node.mNumChildren; i-- > 0;) {
-      if (node.mChildren != nullptr && node.mChildren[i] != nullptr) {
-        stack.push_back({node.mChildren[i], modelFromNode});
-      }
-    }
-  }
-  // A mesh no node refers to is taken as placed at the model's origin.
-  for (unsigned i = 0; i < scene.mNumMeshes; ++i) {
-    if (!referenced[i]) addPart(i, "", glm::mat4(1.0f));
-  }
-  if (model.parts.empty()) fail("no triangles in model");
+  const aiScene& scene_;
+  ImportedModel model_;
+  std::vector<std::shared_ptr<const Mesh>> meshes_;
+  std::vector<bool> referenced_;
+  std::vector<std::optional<Material>> materials_;
+  std::vector<bool> materialDone_;
+  std::unordered_map<std::string, glm::mat4> modelFromNamedNode_;
+};
 
-  for (unsigned i = 0; i < scene.mNumLights && scene.mLights != nullptr; ++i) {
-    if (scene.mLights[i] == nullptr) continue;
-    const aiLight& in = *scene.mLights[i];
-    const std::string name = nameOf(in.mName);
-    // Assimp places a light by the node of the same name; without one it is at the origin.
-    const auto placed = modelFromNamedNode.find(name);
-    const glm::mat4 modelFromNode =
-        placed == modelFromNamedNode.end() ? glm::mat4(1.0f) : placed->second;
-    if (auto light = convertLight(in, modelFromNode)) model.lights.push_back({*light, name});
-  }
-  return model;
+ImportedModel convertScene(const aiScene& scene) {
+  SceneConverter converter(scene);
+  converter.addParts();
+  if (converter.model().parts.empty()) fail("no triangles in model");
+  converter.addLights();
+  return std::move(converter.model());
 }
 
 // --- what Assimp may read ---
