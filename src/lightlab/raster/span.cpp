@@ -71,84 +71,87 @@ HWY_INLINE MF depthPassesIn(DepthFunc f, const VF& z, const VF& stored) {
   }
 }
 
-// The group loop shared by both kernels: the covered run of each row, depth from the plane, the
-// depth test and write, then `row.group(x, xs, pass, b1, b2)` for the pixels from x (xs: their x
-// in float) whose passing
-// lanes are `pass` (b1, b2: the renormalized perspective weights, computed when `kWeighted`),
-// where `row = shade.row(y)` is made before a row's groups.
+// One row's groups for forEachGroup: the covered run [first, last] of row y, depth from the
+// plane, the depth test and write, then `row.group(x, xs, pass, b1, b2)` for the pixels from x
+// (xs: their x in float) whose passing lanes are `pass` (b1, b2: the renormalized perspective
+// weights, computed when `kWeighted`), where `row = shade->row(y)` is made first. Adds the run's
+// pixels to `count`.
 //
-// Codegen: the row's loop works on locals only — the job's fields, the planes and the shade's row
-// state are copied in per row — because a store through the depth or colour pointer could alias
-// anything reached through a reference, and the compiler would reload it after every store.
-// (kWeighted is a template parameter: as a capture of the row lambda, it was tested at every
-// group.)
+// Codegen: it works on locals only — the job's fields, the planes and the shade's row state are
+// copied in — because a store through the depth or colour pointer could alias anything reached
+// through a reference, and the compiler would reload it after every store. (kWeighted is a
+// template parameter: as a capture of the row lambda, it was tested at every group.) Forced
+// inline (LIGHTLAB_KERNEL_INLINE) as the lambda it was.
+template <DepthMode kMode, bool kWeighted, class Shade>
+LIGHTLAB_KERNEL_INLINE inline void groupsOfRow(const SpanJob* job, Shade* shadePtr, int y,
+                                               int first, int last, std::size_t& count) {
+  const DF df;
+  const std::size_t lanes = hn::Lanes(df);
+  const SpanJob& jr = *job;
+  count += std::size_t(last - first + 1);
+  const bool depthTest = kMode != DepthMode::Any || jr.depthTest;
+  const bool depthWrite = jr.depthWrite;
+  const DepthFunc depthFunc = jr.depthFunc;
+  const VF iota = hn::Iota(df, 0.0f);
+  const VF zdx = hn::Set(df, jr.depthPlane.dx);
+  const VF rowZ = hn::Set(df, depthRow(jr.depthPlane, y));
+  const int refX = jr.depthPlane.refX;
+  float* const depthRowAt = jr.depth + std::size_t(y) * jr.stride;
+  VF px[3], yTerm[3], invW[3];
+  if constexpr (kWeighted) {
+    const float cy = float(y) + 0.5f;
+    for (int k = 0; k < 3; ++k) {
+      px[k] = hn::Set(df, jr.plane[k].x);
+      // Added in the order of the one-pixel path: (px·cx + py·cy) + pz.
+      yTerm[k] = hn::Set(df, jr.plane[k].y * cy);
+      invW[k] = hn::Set(df, jr.invW[k]);
+    }
+  }
+  const float pz[3] = {jr.plane[0].z, jr.plane[1].z, jr.plane[2].z};
+  auto row = shadePtr->row(y);
+  // Small integers, exact in float: the pixels' x (stepped by the lanes: still
+  // exact) and so fx = x − refX in every lane, as the one-pixel path's
+  // float(x − refX) (docs/performance.md: why they are stepped, not converted).
+  const VF step = hn::Set(df, float(lanes));
+  const VF depthRef = hn::Set(df, float(refX));
+  VF xs = hn::Set(df, float(first)) + iota;
+  // The group at x: whole (every lane covered) or the row's last, partial one.
+  auto group = [&](int x, bool full) LIGHTLAB_KERNEL_INLINE {
+    const MF covered = hn::FirstN(df, full ? lanes : std::size_t(last - x + 1));
+    const VF fx = xs - depthRef;
+    const VF z = zdx * fx + rowZ;
+    MF pass = covered;
+    if (depthTest) {
+      float* depthAt = depthRowAt + x;
+      const VF stored = full ? hn::LoadU(df, depthAt) : hn::MaskedLoad(covered, df, depthAt);
+      const MF passed = depthPassesIn<kMode>(depthFunc, z, stored);
+      pass = full ? passed : hn::And(pass, passed);
+      if (hn::AllFalse(df, pass)) return;
+      if (depthWrite) storePassed(df, z, pass, depthAt);
+    }
+    VF b1 = hn::Zero(df), b2 = hn::Zero(df);
+    if constexpr (kWeighted) {
+      const VF cx = xs + hn::Set(df, 0.5f);
+      VF b[3];
+      for (int k = 0; k < 3; ++k) {
+        b[k] = (px[k] * cx + yTerm[k] + hn::Set(df, pz[k])) * invW[k];
+      }
+      const VF sum = hn::Set(df, 1.0f) / (b[0] + b[1] + b[2]);
+      b1 = b[1] * sum;
+      b2 = b[2] * sum;
+    }
+    row.group(x, xs, pass, b1, b2);
+  };
+  int x = first;
+  for (; x + int(lanes) - 1 <= last; x += int(lanes), xs = xs + step) group(x, true);
+  if (x <= last) group(x, false);
+}
+
+// The group loop shared by both kernels: groupsOfRow for each row of the job's covered runs.
+// Returns the number of covered pixels.
 template <DepthMode kMode, bool kWeighted, class Shade>
 HWY_INLINE std::size_t forEachGroup(const SpanJob& j, Shade& shade) {
   std::size_t count = 0;
-  const SpanJob* job = &j;
-  Shade* shadePtr = &shade;
-  auto oneRow = [&count, job, shadePtr](int y, int first, int last) LIGHTLAB_KERNEL_INLINE {
-    const DF df;
-    const std::size_t lanes = hn::Lanes(df);
-    const SpanJob& jr = *job;
-    count += std::size_t(last - first + 1);
-    const bool depthTest = kMode != DepthMode::Any || jr.depthTest;
-    const bool depthWrite = jr.depthWrite;
-    const DepthFunc depthFunc = jr.depthFunc;
-    const VF iota = hn::Iota(df, 0.0f);
-    const VF zdx = hn::Set(df, jr.depthPlane.dx);
-    const VF rowZ = hn::Set(df, depthRow(jr.depthPlane, y));
-    const int refX = jr.depthPlane.refX;
-    float* const depthRowAt = jr.depth + std::size_t(y) * jr.stride;
-    VF px[3], yTerm[3], invW[3];
-    if constexpr (kWeighted) {
-      const float cy = float(y) + 0.5f;
-      for (int k = 0; k < 3; ++k) {
-        px[k] = hn::Set(df, jr.plane[k].x);
-        // Added in the order of the one-pixel path: (px·cx + py·cy) + pz.
-        yTerm[k] = hn::Set(df, jr.plane[k].y * cy);
-        invW[k] = hn::Set(df, jr.invW[k]);
-      }
-    }
-    const float pz[3] = {jr.plane[0].z, jr.plane[1].z, jr.plane[2].z};
-    auto row = shadePtr->row(y);
-    // Small integers, exact in float: the pixels' x (stepped by the lanes: still
-    // exact) and so fx = x − refX in every lane, as the one-pixel path's
-    // float(x − refX) (docs/performance.md: why they are stepped, not converted).
-    const VF step = hn::Set(df, float(lanes));
-    const VF depthRef = hn::Set(df, float(refX));
-    VF xs = hn::Set(df, float(first)) + iota;
-    // The group at x: whole (every lane covered) or the row's last, partial one.
-    auto group = [&](int x, bool full) LIGHTLAB_KERNEL_INLINE {
-      const MF covered = hn::FirstN(df, full ? lanes : std::size_t(last - x + 1));
-      const VF fx = xs - depthRef;
-      const VF z = zdx * fx + rowZ;
-      MF pass = covered;
-      if (depthTest) {
-        float* depthAt = depthRowAt + x;
-        const VF stored = full ? hn::LoadU(df, depthAt) : hn::MaskedLoad(covered, df, depthAt);
-        const MF passed = depthPassesIn<kMode>(depthFunc, z, stored);
-        pass = full ? passed : hn::And(pass, passed);
-        if (hn::AllFalse(df, pass)) return;
-        if (depthWrite) storePassed(df, z, pass, depthAt);
-      }
-      VF b1 = hn::Zero(df), b2 = hn::Zero(df);
-      if constexpr (kWeighted) {
-        const VF cx = xs + hn::Set(df, 0.5f);
-        VF b[3];
-        for (int k = 0; k < 3; ++k) {
-          b[k] = (px[k] * cx + yTerm[k] + hn::Set(df, pz[k])) * invW[k];
-        }
-        const VF sum = hn::Set(df, 1.0f) / (b[0] + b[1] + b[2]);
-        b1 = b[1] * sum;
-        b2 = b[2] * sum;
-      }
-      row.group(x, xs, pass, b1, b2);
-    };
-    int x = first;
-    for (; x + int(lanes) - 1 <= last; x += int(lanes), xs = xs + step) group(x, true);
-    if (x <= last) group(x, false);
-  };
   // The rows' covered runs, 64 rows at a time, then each row here: forEachCoveredRow is compiled
   // for the baseline target, which cannot inline the row's SIMD body (docs/performance.md).
   struct Run {
@@ -162,7 +165,9 @@ HWY_INLINE std::size_t forEachGroup(const SpanJob& j, Shade& shade) {
                       [&runs, &n](int y, int first, int last) {
                         runs[n++] = {y, first, last};
                       });
-    for (int r = 0; r < n; ++r) oneRow(runs[r].y, runs[r].first, runs[r].last);
+    for (int r = 0; r < n; ++r) {
+      groupsOfRow<kMode, kWeighted>(&j, &shade, runs[r].y, runs[r].first, runs[r].last, count);
+    }
   }
   return count;
 }
