@@ -1,24 +1,20 @@
-// The OpenGL entry points: C linkage and the prototypes of the system's GL/gl.h (defining them
-// inside extern "C" makes any mismatch with gl.h a compile error). Each converts its arguments
-// as GL 2.1 §2.7 and table 2.9 say and forwards to the current Context — through dispatch() for
-// the commands display lists record, directly for the others — always through guarded()
-// (entry.h): no exception leaves an entry point. Pointer arguments are checked as Mesa checks
-// them (glLoadMatrix/glMultMatrix, glGenTextures/glDeleteTextures ignore NULL); where Mesa would
-// read through a NULL pointer (the vector setters: glVertex3fv, glLightfv ...) the call is
-// ignored, and the getters validate their arguments and write nothing to NULL.
+// The OpenGL entry points, split by state group as context_*.cpp split the Context: here
+// glBegin/glEnd, the current attributes and the client vertex arrays; api_lighting.cpp,
+// api_matrices.cpp, api_pixels.cpp (switches, per-fragment state, pixels), api_query.cpp,
+// api_textures.cpp and api_lists.cpp the rest. All have C linkage and the prototypes of the
+// system's GL/gl.h (defining them inside extern "C" makes any mismatch with gl.h a compile error).
+// Each converts its arguments as GL 2.1 §2.7 and table 2.9 say and forwards to the current Context
+// — through dispatch() for the commands display lists record, directly for the others — always
+// through guarded() (entry.h): no exception leaves an entry point. Pointer arguments are checked as
+// Mesa checks them (glLoadMatrix/glMultMatrix, glGenTextures/glDeleteTextures ignore NULL); where
+// Mesa would read through a NULL pointer (the vector setters: glVertex3fv, glLightfv ...) the call
+// is ignored, and the getters validate their arguments and write nothing to NULL.
 #include <GL/gl.h>
 
-#include <algorithm>
-#include <array>
-#include <cmath>
 #include <new>
 #include <stdexcept>
-#include <utility>
-#include <vector>
 
-#include <glm/gtc/type_ptr.hpp>
-
-#include "lightlab/gl/entry.h"
+#include "lightlab/gl/api_common.h"
 
 namespace lightlab::gl {
 
@@ -36,32 +32,9 @@ GLenum errorForCurrentException() noexcept {
 
 }  // namespace lightlab::gl
 
+using namespace lightlab::gl::api;
+
 namespace {
-
-using lightlab::gl::ArrayVertex;
-using lightlab::gl::Context;
-using lightlab::gl::guarded;
-using lightlab::gl::QueryValue;
-using lightlab::gl::TexImage;
-
-// The helpers the entry points call first: each runs through guarded() itself (gl_test's
-// GlEntryPoints test knows them by name).
-
-/// Runs (or records into the display list being compiled) a command on the current context.
-template <class F>
-void record(F&& command) {
-  guarded([&](Context& c) { c.dispatch(std::forward<F>(command)); });
-}
-
-// GL 2.1 table 2.9: a signed integer colour component c maps to (2c + 1)/(2^32 − 1).
-float intToFloat(GLint c) {
-  return static_cast<float>((2.0 * c + 1.0) / 4294967295.0);
-}
-
-// Mesa's FLOAT_TO_INT, for colours returned as integers (GL 2.1 §6.1.2).
-GLint floatToInt(double v) {
-  return static_cast<GLint>(2147483647.0 * v);
-}
 
 float ub(GLubyte c) {
   return static_cast<float>(c) / 255.0f;
@@ -71,28 +44,17 @@ float ub(GLubyte c) {
 float sb(GLbyte c) {
   return static_cast<float>((2.0 * c + 1.0) / 255.0);
 }
+
 float ss(GLshort c) {
   return static_cast<float>((2.0 * c + 1.0) / 65535.0);
 }
+
 float us(GLushort c) {
   return static_cast<float>(c / 65535.0);
 }
+
 float ui(GLuint c) {
   return static_cast<float>(c / 4294967295.0);
-}
-
-float f(double v) {
-  return static_cast<float>(v);
-}
-
-glm::mat4 matrixOf(const GLdouble* m) {
-  glm::mat4 out;
-  for (int k = 0; k < 16; ++k) out[k / 4][k % 4] = static_cast<float>(m[k]);
-  return out;
-}
-
-glm::mat4 matrixOf(const GLfloat* m) {
-  return glm::make_mat4(m);
 }
 
 void color(float r, float g, float b, float a) {
@@ -109,66 +71,6 @@ void normal(float x, float y, float z) {
 
 void texCoord(float s, float t, float r, float q) {
   record([=](Context& c) { c.texCoord({s, t, r, q}); });
-}
-
-// The vector setters copy as many values as pname takes, at call time (a display list keeps
-// the values, not the pointer). count 0 (an unknown pname) copies nothing: the call then fails
-// with GL_INVALID_ENUM when it runs.
-std::array<GLfloat, 4> copyParams(const GLfloat* p, int count) {
-  std::array<GLfloat, 4> out{};
-  for (int k = 0; k < count && p; ++k) out[static_cast<std::size_t>(k)] = p[k];
-  return out;
-}
-
-bool isColorParam(GLenum pname) {
-  return pname == GL_AMBIENT || pname == GL_DIFFUSE || pname == GL_SPECULAR ||
-         pname == GL_EMISSION || pname == GL_AMBIENT_AND_DIFFUSE || pname == GL_LIGHT_MODEL_AMBIENT;
-}
-
-// An integer vector as floats: colours linearly (table 2.9), everything else as is.
-std::array<GLfloat, 4> intParams(GLenum pname, const GLint* p, int count) {
-  std::array<GLfloat, 4> out{};
-  for (int k = 0; k < count && p; ++k) {
-    out[static_cast<std::size_t>(k)] =
-        isColorParam(pname) ? intToFloat(p[k]) : static_cast<float>(p[k]);
-  }
-  return out;
-}
-
-// glGet*v: a NULL out is validated as any call and receives nothing.
-template <class T, class Convert>
-void getValues(GLenum pname, T* out, Convert convert) {
-  guarded([&](Context& c) {
-    QueryValue q;
-    if (!c.query(pname, q) || out == nullptr) return;
-    for (int k = 0; k < q.count; ++k) out[k] = convert(q.kind, q.v[k]);
-  });
-}
-
-const GLubyte* getString(Context& c, GLenum name) {
-  const char* s = nullptr;
-  switch (name) {
-    case GL_VENDOR:
-      s = "lightlab";
-      break;
-    case GL_RENDERER:
-      s = "lightlab CPU rasterizer (OpenGL 1.x lighting subset)";
-      break;
-    case GL_VERSION:
-      s = "1.5 lightlab 0.1.0";
-      break;
-    case GL_EXTENSIONS:
-      s = "GL_EXT_rescale_normal GL_EXT_separate_specular_color GL_LIGHTLAB_per_pixel_lighting";
-      break;
-    default:
-      c.error(GL_INVALID_ENUM);
-      return nullptr;
-  }
-  if (c.insideBeginEnd()) {
-    c.error(GL_INVALID_OPERATION);
-    return nullptr;
-  }
-  return reinterpret_cast<const GLubyte*>(s);
 }
 
 }  // namespace
@@ -416,248 +318,6 @@ void GLAPIENTRY glTexCoord4f(GLfloat s, GLfloat t, GLfloat r, GLfloat q) {
   texCoord(s, t, r, q);
 }
 
-// Lighting -------------------------------------------------------------------------------------
-
-void GLAPIENTRY glMaterialfv(GLenum face, GLenum pname, const GLfloat* params) {
-  if (params) {
-    record([=, p = copyParams(params, Context::materialParamCount(pname))](Context& c) {
-      c.material(face, pname, p.data());
-    });
-  }
-}
-void GLAPIENTRY glMaterialf(GLenum face, GLenum pname, GLfloat param) {
-  // The scalar form takes GL_SHININESS only (GL 2.1 §2.14.2).
-  record([=](Context& c) {
-    if (pname != GL_SHININESS) {
-      c.error(GL_INVALID_ENUM);
-      return;
-    }
-    c.material(face, pname, &param);
-  });
-}
-void GLAPIENTRY glMaterialiv(GLenum face, GLenum pname, const GLint* params) {
-  if (params) {
-    record([=, p = intParams(pname, params, Context::materialParamCount(pname))](Context& c) {
-      c.material(face, pname, p.data());
-    });
-  }
-}
-void GLAPIENTRY glMateriali(GLenum face, GLenum pname, GLint param) {
-  glMaterialf(face, pname, static_cast<GLfloat>(param));
-}
-void GLAPIENTRY glColorMaterial(GLenum face, GLenum mode) {
-  record([=](Context& c) { c.colorMaterial(face, mode); });
-}
-
-void GLAPIENTRY glLightfv(GLenum light, GLenum pname, const GLfloat* params) {
-  if (params) {
-    record([=, p = copyParams(params, Context::lightParamCount(pname))](Context& c) {
-      c.light(light, pname, p.data());
-    });
-  }
-}
-void GLAPIENTRY glLightf(GLenum light, GLenum pname, GLfloat param) {
-  record([=](Context& c) {
-    // The scalar form takes the scalar parameters only.
-    if (Context::lightParamCount(pname) != 1) {
-      c.error(GL_INVALID_ENUM);
-      return;
-    }
-    c.light(light, pname, &param);
-  });
-}
-void GLAPIENTRY glLightiv(GLenum light, GLenum pname, const GLint* params) {
-  if (params) {
-    record([=, p = intParams(pname, params, Context::lightParamCount(pname))](Context& c) {
-      c.light(light, pname, p.data());
-    });
-  }
-}
-void GLAPIENTRY glLighti(GLenum light, GLenum pname, GLint param) {
-  glLightf(light, pname, static_cast<GLfloat>(param));
-}
-
-void GLAPIENTRY glLightModelfv(GLenum pname, const GLfloat* params) {
-  if (params) {
-    record([=, p = copyParams(params, Context::lightModelParamCount(pname))](Context& c) {
-      c.lightModel(pname, p.data());
-    });
-  }
-}
-void GLAPIENTRY glLightModelf(GLenum pname, GLfloat param) {
-  record([=](Context& c) {
-    if (Context::lightModelParamCount(pname) != 1) {
-      c.error(GL_INVALID_ENUM);
-      return;
-    }
-    c.lightModel(pname, &param);
-  });
-}
-void GLAPIENTRY glLightModeliv(GLenum pname, const GLint* params) {
-  if (params) {
-    record([=, p = intParams(pname, params, Context::lightModelParamCount(pname))](Context& c) {
-      c.lightModel(pname, p.data());
-    });
-  }
-}
-void GLAPIENTRY glLightModeli(GLenum pname, GLint param) {
-  glLightModelf(pname, static_cast<GLfloat>(param));
-}
-
-// The getters read into a local array first: a NULL params is validated and receives nothing.
-void GLAPIENTRY glGetLightfv(GLenum light, GLenum pname, GLfloat* params) {
-  guarded([&](Context& c) {
-    GLfloat v[4];
-    if (!c.getLight(light, pname, v) || params == nullptr) return;
-    std::copy_n(v, Context::lightParamCount(pname), params);
-  });
-}
-void GLAPIENTRY glGetLightiv(GLenum light, GLenum pname, GLint* params) {
-  guarded([&](Context& c) {
-    GLfloat v[4];
-    if (!c.getLight(light, pname, v) || params == nullptr) return;
-    for (int k = 0; k < Context::lightParamCount(pname); ++k) {
-      params[k] =
-          isColorParam(pname) ? floatToInt(static_cast<double>(v[k])) : static_cast<GLint>(v[k]);
-    }
-  });
-}
-void GLAPIENTRY glGetMaterialfv(GLenum face, GLenum pname, GLfloat* params) {
-  guarded([&](Context& c) {
-    GLfloat v[4];
-    if (!c.getMaterial(face, pname, v) || params == nullptr) return;
-    std::copy_n(v, Context::materialParamCount(pname), params);
-  });
-}
-void GLAPIENTRY glGetMaterialiv(GLenum face, GLenum pname, GLint* params) {
-  guarded([&](Context& c) {
-    GLfloat v[4];
-    if (!c.getMaterial(face, pname, v) || params == nullptr) return;
-    for (int k = 0; k < Context::materialParamCount(pname); ++k) {
-      params[k] = isColorParam(pname) ? floatToInt(static_cast<double>(v[k]))
-                                      : static_cast<GLint>(std::lround(v[k]));
-    }
-  });
-}
-
-// Switches and per-fragment state ---------------------------------------------------------
-
-void GLAPIENTRY glEnable(GLenum cap) {
-  record([=](Context& c) { c.enable(cap, true); });
-}
-void GLAPIENTRY glDisable(GLenum cap) {
-  record([=](Context& c) { c.enable(cap, false); });
-}
-GLboolean GLAPIENTRY glIsEnabled(GLenum cap) {
-  return guarded(GLboolean{GL_FALSE},
-                 [&](Context& c) -> GLboolean { return c.isEnabled(cap) ? GL_TRUE : GL_FALSE; });
-}
-void GLAPIENTRY glShadeModel(GLenum mode) {
-  record([=](Context& c) { c.shadeModel(mode); });
-}
-void GLAPIENTRY glFrontFace(GLenum mode) {
-  record([=](Context& c) { c.frontFace(mode); });
-}
-void GLAPIENTRY glCullFace(GLenum mode) {
-  record([=](Context& c) { c.cullFace(mode); });
-}
-void GLAPIENTRY glDepthFunc(GLenum func) {
-  record([=](Context& c) { c.depthFunc(func); });
-}
-void GLAPIENTRY glDepthMask(GLboolean flag) {
-  record([=](Context& c) { c.depthMask(flag != GL_FALSE); });
-}
-void GLAPIENTRY glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
-  record(
-      [=](Context& c) { c.colorMask(r != GL_FALSE, g != GL_FALSE, b != GL_FALSE, a != GL_FALSE); });
-}
-void GLAPIENTRY glDepthRange(GLclampd zNear, GLclampd zFar) {
-  record([=](Context& c) { c.depthRange(zNear, zFar); });
-}
-void GLAPIENTRY glViewport(GLint x, GLint y, GLsizei width, GLsizei height) {
-  record([=](Context& c) { c.viewport(x, y, width, height); });
-}
-void GLAPIENTRY glPointSize(GLfloat size) {
-  record([=](Context& c) { c.pointSize(size); });
-}
-void GLAPIENTRY glLineWidth(GLfloat width) {
-  record([=](Context& c) { c.lineWidth(width); });
-}
-void GLAPIENTRY glScissor(GLint x, GLint y, GLsizei width, GLsizei height) {
-  record([=](Context& c) { c.scissor(x, y, width, height); });
-}
-void GLAPIENTRY glClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
-  record([=](Context& c) { c.clearColor({r, g, b, a}); });
-}
-void GLAPIENTRY glClearDepth(GLclampd depth) {
-  record([=](Context& c) { c.clearDepth(depth); });
-}
-void GLAPIENTRY glClear(GLbitfield mask) {
-  record([=](Context& c) { c.clear(mask); });
-}
-void GLAPIENTRY glHint(GLenum target, GLenum mode) {
-  // Hints change nothing here; GL only asks that the enums be valid.
-  record([=](Context& c) {
-    const bool targetOk = target == GL_PERSPECTIVE_CORRECTION_HINT ||
-                          target == GL_POINT_SMOOTH_HINT || target == GL_LINE_SMOOTH_HINT ||
-                          target == GL_POLYGON_SMOOTH_HINT || target == GL_FOG_HINT;
-    const bool modeOk = mode == GL_FASTEST || mode == GL_NICEST || mode == GL_DONT_CARE;
-    c.refuses(!targetOk || !modeOk);
-  });
-}
-
-// Matrices ---------------------------------------------------------------------------------------
-
-void GLAPIENTRY glMatrixMode(GLenum mode) {
-  record([=](Context& c) { c.matrixMode(mode); });
-}
-void GLAPIENTRY glLoadIdentity(void) {
-  record([](Context& c) { c.loadIdentity(); });
-}
-// Mesa ignores a NULL matrix before any other check (not even Begin/End's).
-void GLAPIENTRY glLoadMatrixf(const GLfloat* m) {
-  if (m) record([mat = matrixOf(m)](Context& c) { c.loadMatrix(mat); });
-}
-void GLAPIENTRY glLoadMatrixd(const GLdouble* m) {
-  if (m) record([mat = matrixOf(m)](Context& c) { c.loadMatrix(mat); });
-}
-void GLAPIENTRY glMultMatrixf(const GLfloat* m) {
-  if (m) record([mat = matrixOf(m)](Context& c) { c.multMatrix(mat); });
-}
-void GLAPIENTRY glMultMatrixd(const GLdouble* m) {
-  if (m) record([mat = matrixOf(m)](Context& c) { c.multMatrix(mat); });
-}
-void GLAPIENTRY glPushMatrix(void) {
-  record([](Context& c) { c.pushMatrix(); });
-}
-void GLAPIENTRY glPopMatrix(void) {
-  record([](Context& c) { c.popMatrix(); });
-}
-void GLAPIENTRY glTranslatef(GLfloat x, GLfloat y, GLfloat z) {
-  record([=](Context& c) { c.translate(x, y, z); });
-}
-void GLAPIENTRY glTranslated(GLdouble x, GLdouble y, GLdouble z) {
-  glTranslatef(f(x), f(y), f(z));
-}
-void GLAPIENTRY glRotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat z) {
-  record([=](Context& c) { c.rotate(angle, x, y, z); });
-}
-void GLAPIENTRY glRotated(GLdouble angle, GLdouble x, GLdouble y, GLdouble z) {
-  glRotatef(f(angle), f(x), f(y), f(z));
-}
-void GLAPIENTRY glScalef(GLfloat x, GLfloat y, GLfloat z) {
-  record([=](Context& c) { c.scale(x, y, z); });
-}
-void GLAPIENTRY glScaled(GLdouble x, GLdouble y, GLdouble z) {
-  glScalef(f(x), f(y), f(z));
-}
-void GLAPIENTRY glFrustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble fa) {
-  record([=](Context& c) { c.frustum(l, r, b, t, n, fa); });
-}
-void GLAPIENTRY glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble fa) {
-  record([=](Context& c) { c.ortho(l, r, b, t, n, fa); });
-}
-
 // Vertex arrays (client state: never compiled; the draws compile the elements they read) ------
 
 void GLAPIENTRY glVertexPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
@@ -706,127 +366,6 @@ void GLAPIENTRY glDrawElements(GLenum mode, GLsizei count, GLenum type, const GL
     c.dispatch(
         [mode, v = c.fetchIndexed(count, type, indices)](Context& k) { k.drawElements(mode, v); });
   });
-}
-
-// Display lists --------------------------------------------------------------------------------
-
-void GLAPIENTRY glNewList(GLuint list, GLenum mode) {
-  guarded([&](Context& c) { c.newList(list, mode); });
-}
-void GLAPIENTRY glEndList(void) {
-  guarded([&](Context& c) { c.endList(); });
-}
-void GLAPIENTRY glCallList(GLuint list) {
-  record([=](Context& c) { c.callList(list); });
-}
-GLuint GLAPIENTRY glGenLists(GLsizei range) {
-  return guarded(GLuint{0}, [&](Context& c) { return c.genLists(range); });
-}
-void GLAPIENTRY glDeleteLists(GLuint list, GLsizei range) {
-  guarded([&](Context& c) { c.deleteLists(list, range); });
-}
-GLboolean GLAPIENTRY glIsList(GLuint list) {
-  return guarded(GLboolean{GL_FALSE},
-                 [&](Context& c) -> GLboolean { return c.isList(list) ? GL_TRUE : GL_FALSE; });
-}
-
-// Textures ---------------------------------------------------------------------------------------
-
-void GLAPIENTRY glGenTextures(GLsizei n, GLuint* textures) {
-  guarded([&](Context& c) { c.genTextures(n, textures); });
-}
-void GLAPIENTRY glDeleteTextures(GLsizei n, const GLuint* textures) {
-  guarded([&](Context& c) { c.deleteTextures(n, textures); });
-}
-GLboolean GLAPIENTRY glIsTexture(GLuint texture) {
-  return guarded(GLboolean{GL_FALSE}, [&](Context& c) -> GLboolean {
-    return c.isTexture(texture) ? GL_TRUE : GL_FALSE;
-  });
-}
-void GLAPIENTRY glBindTexture(GLenum target, GLuint texture) {
-  record([=](Context& c) { c.bindTexture(target, texture); });
-}
-void GLAPIENTRY glTexImage2D(GLenum target, GLint level, GLint internalFormat, GLsizei width,
-                             GLsizei height, GLint border, GLenum format, GLenum type,
-                             const GLvoid* pixels) {
-  guarded([&](Context& c) {
-    // Unpacked now, under the unpack state in force (GL 2.1 §5.4: lists keep the pixel values),
-    // and only once the arguments are valid: a call GL rejects allocates nothing, and its error
-    // is the command's, recorded in a list as the command would run.
-    TexImage image{target, level, internalFormat, width, height, border, format, type, {}};
-    if (Context::texImageError(image) == GL_NO_ERROR) {
-      image.texels = c.unpackTexImage(width, height, format, pixels);
-    }
-    c.dispatch([image = std::move(image)](Context& k) { k.texImage2D(image); });
-  });
-}
-void GLAPIENTRY glTexParameteri(GLenum target, GLenum pname, GLint param) {
-  record([=](Context& c) { c.texParameter(target, pname, param); });
-}
-void GLAPIENTRY glTexParameterf(GLenum target, GLenum pname, GLfloat param) {
-  glTexParameteri(target, pname, static_cast<GLint>(param));
-}
-void GLAPIENTRY glTexParameteriv(GLenum target, GLenum pname, const GLint* params) {
-  if (params) glTexParameteri(target, pname, params[0]);
-}
-void GLAPIENTRY glTexParameterfv(GLenum target, GLenum pname, const GLfloat* params) {
-  if (params) glTexParameteri(target, pname, static_cast<GLint>(params[0]));
-}
-void GLAPIENTRY glTexEnvi(GLenum target, GLenum pname, GLint param) {
-  record([=](Context& c) { c.texEnv(target, pname, param); });
-}
-void GLAPIENTRY glTexEnvf(GLenum target, GLenum pname, GLfloat param) {
-  glTexEnvi(target, pname, static_cast<GLint>(param));
-}
-
-// Queries, pixels, synchronization ---------------------------------------------------------------
-
-GLenum GLAPIENTRY glGetError(void) {
-  return guarded(GLenum{GL_NO_ERROR}, [](Context& c) { return c.getError(); });
-}
-void GLAPIENTRY glGetFloatv(GLenum pname, GLfloat* params) {
-  getValues(pname, params, [](QueryValue::Kind, double v) { return static_cast<GLfloat>(v); });
-}
-void GLAPIENTRY glGetDoublev(GLenum pname, GLdouble* params) {
-  getValues(pname, params, [](QueryValue::Kind, double v) { return v; });
-}
-void GLAPIENTRY glGetBooleanv(GLenum pname, GLboolean* params) {
-  getValues(pname, params, [](QueryValue::Kind, double v) {
-    return static_cast<GLboolean>(v != 0.0 ? GL_TRUE : GL_FALSE);
-  });
-}
-void GLAPIENTRY glGetIntegerv(GLenum pname, GLint* params) {
-  getValues(pname, params, [](QueryValue::Kind kind, double v) {
-    // GL 2.1 §6.1.2: colours, normals and depth values map linearly, other floats round.
-    switch (kind) {
-      case QueryValue::Kind::Normalized:
-        return floatToInt(v);
-      case QueryValue::Kind::Float:
-        return static_cast<GLint>(std::lround(v));
-      default:
-        return static_cast<GLint>(v);
-    }
-  });
-}
-const GLubyte* GLAPIENTRY glGetString(GLenum name) {
-  return guarded(static_cast<const GLubyte*>(nullptr),
-                 [&](Context& c) { return getString(c, name); });
-}
-void GLAPIENTRY glPixelStorei(GLenum pname, GLint param) {
-  guarded([&](Context& c) { c.pixelStore(pname, param); });
-}
-void GLAPIENTRY glPixelStoref(GLenum pname, GLfloat param) {
-  glPixelStorei(pname, static_cast<GLint>(std::lround(param)));
-}
-void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format,
-                             GLenum type, GLvoid* pixels) {
-  guarded([&](Context& c) { c.readPixels(x, y, width, height, format, type, pixels); });
-}
-void GLAPIENTRY glFlush(void) {
-  guarded([&](Context& c) { c.finish(); });
-}
-void GLAPIENTRY glFinish(void) {
-  guarded([&](Context& c) { c.finish(); });
 }
 
 }  // extern "C"

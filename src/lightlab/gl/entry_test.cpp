@@ -14,6 +14,7 @@
 #include <cctype>
 #include <climits>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <new>
@@ -99,16 +100,25 @@ std::string withoutPointerTest(const std::string& first) {
 }
 
 // Every exported entry point's first statement is a call through the guard: guarded() or
-// noThrow() (entry.h), a helper of api.cpp that is itself guarded, or another entry point —
+// noThrow() (entry.h), a helper of api*.cpp that is itself guarded, or another entry point —
 // optionally behind a NULL test (`if (v) ...` or `if (!v) return;`).
 TEST(GlEntryPoints, EveryEntryPointRunsThroughTheGuard) {
   const std::string guardedHelpers[] = {"record", "vertex",   "color",
                                         "normal", "texCoord", "getValues"};
   std::set<std::string> names;
   int entryPoints = 0;
-  for (const char* file : {"api.cpp", "glu_glut.cpp", "osmesa.cpp"}) {
+  // api.cpp and the api_*.cpp beside it (api_common.h: the helpers they share).
+  std::set<std::string> files = {"api_common.h", "glu_glut.cpp", "osmesa.cpp"};
+  for (const auto& entry : std::filesystem::directory_iterator(LIGHTLAB_GL_SOURCE_DIR)) {
+    const std::string file = entry.path().filename().string();
+    if (file.starts_with("api") && file.ends_with(".cpp")) files.insert(file);
+  }
+  EXPECT_GT(files.size(), 4u) << "no api*.cpp in " << LIGHTLAB_GL_SOURCE_DIR;
+  std::string api;  // every api*.cpp, where the guarded helpers are defined
+  for (const std::string& file : files) {
     const std::string text = readSource(file);
     ASSERT_FALSE(text.empty()) << file;
+    if (file.starts_with("api")) api += text;
     for (const std::string marker : {"GLAPIENTRY ", "FGAPIENTRY "}) {
       for (std::size_t at = text.find(marker); at != std::string::npos;
            at = text.find(marker, at + 1)) {
@@ -143,7 +153,6 @@ TEST(GlEntryPoints, EveryEntryPointRunsThroughTheGuard) {
   EXPECT_GT(entryPoints, 180);
   EXPECT_EQ(static_cast<int>(names.size()), entryPoints) << "one definition each";
   // The helpers the entry points may call first are guarded themselves.
-  const std::string api = readSource("api.cpp");
   for (const std::string& helper : guardedHelpers) {
     const std::size_t def = api.find("\nvoid " + helper + "(");
     ASSERT_NE(def, std::string::npos) << helper;
