@@ -1,7 +1,8 @@
 # cmake --install: the C++ library (one static archive per module, exported as lightlab::<module>,
 # and lightlab::lightlab for all of them), liblightlab-gl (shared, lightlab::gl, lightlab-gl.pc),
-# the public headers under include/lightlab/, the lightlab and lightlab-studio programs, and
-# lightlabConfig.cmake + lightlabConfigVersion.cmake for find_package(lightlab).
+# the public headers under include/lightlab/ (not those private to their module), the lightlab
+# and lightlab-studio programs, and lightlabConfig.cmake + lightlabConfigVersion.cmake for
+# find_package(lightlab).
 #
 # The modules are static: lightlab and lightlab-studio contain them and need no RPATH;
 # liblightlab-gl links only system libraries. A consumer of the static modules links their
@@ -23,16 +24,27 @@ foreach(program lightlab lightlab-studio)
   endif()
 endforeach()
 
-# Every module's headers but the tests' helpers; of gl/, only the extension header (the rest is
+# The public headers: every module's but the tests' helpers and the headers private to their
+# module — those whose leading comment says "Private to <module>/" (raster/frame.h, the stages'
+# headers, codegen/writer.h, ...; tests/install checks that none is installed and that every
+# installed header includes only installed ones). Of gl/, only the extension header (the rest is
 # liblightlab-gl's C++ inside, whose symbols it does not export). Programs using liblightlab-gl
 # include the system's GL/gl.h and GL/osmesa.h.
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/lightlab
-        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-        FILES_MATCHING PATTERN "*.h"
-        PATTERN "*_test.h" EXCLUDE
-        PATTERN "*test_support.h" EXCLUDE
-        PATTERN "test_*.h" EXCLUDE
-        REGEX "/gl/[^/]*\\.h$" EXCLUDE)
+file(GLOB_RECURSE lightlab_headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/src
+     ${PROJECT_SOURCE_DIR}/src/lightlab/*.h)
+foreach(header IN LISTS lightlab_headers)
+  if(header MATCHES "(_test|test_support)\\.h$|/test_[^/]*\\.h$|^lightlab/gl/")
+    continue()
+  endif()
+  file(READ ${PROJECT_SOURCE_DIR}/src/${header} text LIMIT 4096)
+  string(REGEX MATCH "^(//[^\n]*\n)+" lead "${text}")
+  string(TOLOWER "${lead}" lead)
+  if(lead MATCHES "private to [a-z_]+/")
+    continue()
+  endif()
+  get_filename_component(dir ${header} DIRECTORY)
+  install(FILES ${PROJECT_SOURCE_DIR}/src/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${dir})
+endforeach()
 install(FILES ${PROJECT_SOURCE_DIR}/src/lightlab/gl/glext_lightlab.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lightlab/gl)
 

@@ -2,6 +2,8 @@
 # install_test: what a user of an installed lightlab does, against this build tree.
 #   install_test.sh BUILD_DIR WORK_DIR CMAKE GENERATOR C_COMPILER CXX_COMPILER
 # 1. cmake --install BUILD_DIR into WORK_DIR/prefix (a fresh, temporary prefix);
+#    its headers are the public ones (none that says "Private to <module>/" in its leading
+#    comment) and include only headers that were installed too;
 # 2. the installed lightlab renders a picture and lightlab-studio answers --help-script, both
 #    finding every library they need (ldd);
 # 3. consumer/ (find_package(lightlab)) is configured against the prefix, built, and its three
@@ -44,6 +46,28 @@ done
 if [ -e "$prefix/include/lightlab/gl/context.h" ]; then
   fail "liblightlab-gl's internal headers were installed"
 fi
+
+step "the installed headers are the public ones, and include only installed headers"
+# A header not meant for users says so in its leading comment: "Private to raster/" (and so on).
+for f in raster/frame.h codegen/writer.h scene/scene_json_internal.h image/posix_file.h; do
+  [ ! -e "$prefix/include/lightlab/$f" ] || fail "the private header lightlab/$f was installed"
+done
+headers=$(cd "$prefix/include" && find lightlab -name '*.h' | sort)
+[ -n "$headers" ] || fail "no headers under $prefix/include/lightlab"
+for h in $headers; do
+  if sed -n '/^\/\//!q;p' "$prefix/include/$h" | grep -qiE 'private to [a-z_]+/'; then
+    fail "$h says it is private to its module, but was installed"
+  fi
+  # Its includes of lightlab's headers: "lightlab/..." from the include root, others beside it.
+  for inc in $(sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*"\([^"]*\)".*/\1/p' \
+                 "$prefix/include/$h"); do
+    case $inc in
+      lightlab/*) target=$prefix/include/$inc ;;
+      *) target=$prefix/include/$(dirname "$h")/$inc ;;
+    esac
+    [ -e "$target" ] || fail "$h includes \"$inc\", which was not installed"
+  done
+done
 
 step "the installed programs run"
 for program in lightlab lightlab-studio; do

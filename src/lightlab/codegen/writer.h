@@ -1,6 +1,7 @@
 // The codegen module's private writer: C text for the lighting calls of a scene (light setup,
 // the view with each light's position where its placement stands, materials), shared by
 // lightingCalls (codegen.cpp) and cProgram (program.cpp), with the small text helpers both use.
+// Private to codegen/ (not installed).
 #pragma once
 
 #include <fmt/format.h>

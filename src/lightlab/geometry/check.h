@@ -1,6 +1,7 @@
 // Internal: the parameter checks behind every geometry function. Each throws
 // std::invalid_argument naming the function, the parameter, the rejected value and the valid range,
 // e.g. "uvSphere: slices = 2 is invalid: expected [3, 4096]".
+// Private to geometry/ (not installed).
 #pragma once
 
 #include <cmath>

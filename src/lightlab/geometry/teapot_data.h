@@ -1,5 +1,6 @@
 // Internal: Newell's teapot as 32 bicubic Bézier patches over 306 control points (z up, data
 // units: the body's widest radius is 2). Read by teapot(); see teapot_data.cpp for the source.
+// Private to geometry/ (not installed).
 #pragma once
 
 namespace lightlab::geometry_detail {

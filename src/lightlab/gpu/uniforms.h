@@ -2,6 +2,7 @@
 // GLSL block member (a light, a material, the light model), laid out byte for byte as GLSL's
 // std140 rules place them (GL 3.3 §2.11.4, "Standard Uniform Block Layout"), with packers from
 // the lighting classes. glsl.cpp declares the matching GLSL blocks; static_asserts hold both.
+// Private to gpu/ (not installed).
 #pragma once
 
 #include <cstddef>

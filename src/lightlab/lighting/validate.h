@@ -1,4 +1,5 @@
 // Internal: the checks behind every validating setter of the lighting module.
+// Private to lighting/ (not installed).
 #pragma once
 
 #include <cmath>

@@ -3,6 +3,7 @@
 // can be drawn by one thread in that order. Triangles wait for the flush and are binned then in
 // bands of tile rows, one per thread, each band the only writer of its bins. In: Frame's staged
 // chunks, clipped ranges and tile rectangles; out: Frame's bins, busy tiles and tile votes.
+// Private to raster/ (not installed).
 #pragma once
 
 #include <cstddef>

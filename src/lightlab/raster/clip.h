@@ -2,6 +2,7 @@
 // against the near and far planes and the guard band |x|, |y| ≤ kGuardBand · w (their pieces stay
 // within a few viewports of the screen); lines and points against the view volume. Every vertex
 // attribute is interpolated linearly in clip space.
+// Private to raster/ (not installed).
 #pragma once
 
 #include <vector>

@@ -8,6 +8,7 @@
 // and one mask's indices serve any number of stores (the per-pixel sink compresses up to 13
 // attributes by one mask). Where a target has its own compress instruction (AVX-512) or its
 // vectors are of another width, hn::CompressStore is used.
+// Private to raster/ (not installed).
 
 // Once for all targets: the tables.
 #ifndef LIGHTLAB_RASTER_COMPRESS_TABLES_H_

@@ -4,6 +4,7 @@
 // triangles) and, for the few that cross a clip plane, clipping in submission order on the
 // submitting thread. Out: Frame's staged triangles and staged chunks, which binning reads at the
 // flush. Also the state table (Frame::states) the primitives index.
+// Private to raster/ (not installed).
 #pragma once
 
 #include <atomic>

@@ -2,6 +2,7 @@
 // a fragment's colours from its vertices' (flat, smooth or lit per pixel), texturing and the
 // colour sum, the depth test and the colour write with its masks, and the conversion to 8 bits.
 // Inline: they are the rasterizers' innermost steps.
+// Private to raster/ (not installed).
 #pragma once
 
 #include <algorithm>

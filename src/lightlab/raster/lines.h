@@ -3,6 +3,7 @@
 // window frame and, for a line, builds the parallelogram whose ends the diamond-exit rule of
 // GL 2.1 §3.4.1 decides; rasterization walks its pixels in a tile. In: PipelineVertex values;
 // out: Line and Point records (setup; the caller gives them their state index) and fragments.
+// Private to raster/ (not installed).
 #pragma once
 
 #include <cstddef>

@@ -1,6 +1,7 @@
 // The SIMD projection of clip-space positions to window space, the same arithmetic as the
 // pipeline's one-vertex project(): view-volume outcodes, the viewport transform, 1/w and the
 // fixed-point snap, several vertices at a time.
+// Private to raster/ (not installed).
 #pragma once
 
 #include <cstddef>

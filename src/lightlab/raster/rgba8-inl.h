@@ -2,6 +2,7 @@
 // them (GL 2.1 §2.14.9: clamp to [0, 1], scale by 255, round to nearest even; NaN gives 0). A
 // Highway -inl header: include it after <hwy/highway.h>, outside any namespace, in each target's
 // pass.
+// Private to raster/ (not installed).
 
 #if defined(LIGHTLAB_RASTER_RGBA8_INL_H_) == defined(HWY_TARGET_TOGGLE)
 #ifdef LIGHTLAB_RASTER_RGBA8_INL_H_

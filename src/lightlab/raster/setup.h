@@ -1,6 +1,7 @@
 // Triangle setup and coverage in fixed point, OpenGL's rasterization rules: window coordinates
 // (y up) snapped to 1/256 pixel (8 sub-pixel bits, as llvmpipe), pixel centres at (x+½, y+½),
 // and a tie-breaking rule so that an edge shared by two triangles covers each pixel exactly once.
+// Private to raster/ (not installed).
 #pragma once
 
 #include <algorithm>

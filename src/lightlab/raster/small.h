@@ -5,6 +5,7 @@
 // the perspective-correct weights from the unsnapped window positions, the Gouraud colour
 // converted to 8 bits. The depth test and the writes stay with the caller, in the triangles'
 // order.
+// Private to raster/ (not installed).
 #pragma once
 
 #include <cstddef>

@@ -4,6 +4,7 @@
 // flat and Gouraud triangles without texturing or colour masks. It computes exactly what the
 // pipeline's one-pixel path computes (the same IEEE operations in the same order, lane by lane, no
 // fused multiply-add), so either may draw any pixel.
+// Private to raster/ (not installed).
 #pragma once
 
 #include <cstddef>

@@ -3,6 +3,7 @@
 // (faceAndCull, setupTriangle, coverageMask), for the triangles that need no clipping and whose
 // pixel bounds are small (hasSmallBounds). Every other triangle is left to the one-triangle
 // staging, which decides it as before.
+// Private to raster/ (not installed).
 #pragma once
 
 #include <cstddef>

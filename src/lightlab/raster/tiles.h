@@ -3,6 +3,7 @@
 // mostly staged (the tile votes binning counted), then helps with the others'. A tile draws its
 // bin's primitives in submission order, so the picture cannot depend on the threads. In: Frame's
 // bins, records and pending clear; out: the framebuffer's pixels.
+// Private to raster/ (not installed).
 #pragma once
 
 #include <atomic>

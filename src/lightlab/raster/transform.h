@@ -2,6 +2,7 @@
 // normals to eye space and clip space, several vertices at a time, with the operations of the
 // one-vertex code (glm's mat4 · vec4 and mat3 · vec3, then transformNormal) in their order, so
 // that the results are the same bits.
+// Private to raster/ (not installed).
 #pragma once
 
 #include <cstddef>

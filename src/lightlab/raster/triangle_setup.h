@@ -3,6 +3,7 @@
 // set up in fixed point (edges, bounds, and the coverage of a triangle with small bounds) into a
 // Triangle record. In: Frame's projected, outcodes and rasterVertices records; out: Triangles
 // (and, for a clipped one, its pieces appended to Frame::triangles with their tiles).
+// Private to raster/ (not installed).
 #pragma once
 
 #include <cstddef>

@@ -4,6 +4,7 @@
 // SIMD span kernel, span.h) and the reference one-pixel-at-a-time path the others are held equal
 // to bit for bit; and per-pixel (Phong) lighting, perpixel.cpp. In: a tile's rectangle, a
 // Triangle and the pool records it names; out: fragments through the fragment stage.
+// Private to raster/ (not installed).
 #pragma once
 
 #include <cstddef>

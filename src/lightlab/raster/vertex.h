@@ -4,6 +4,7 @@
 // same bits, and deferred lighting: the lighting of the vertices that staging marked as used by
 // a triangle left after culling. In: Frame::vertexPool; out: Frame's projected, outcodes and
 // rasterVertices records.
+// Private to raster/ (not installed).
 #pragma once
 
 #include <cstddef>

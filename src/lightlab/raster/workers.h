@@ -1,6 +1,7 @@
 // The pipeline's worker threads: `threads` of them counting the caller (thread 0), started at
 // the first parallel step and kept until destruction. run(f) calls f(thread) on every thread and
 // returns when all have returned; parallelFor splits a range of items over them in chunks.
+// Private to raster/ (not installed).
 #pragma once
 
 #include <algorithm>

@@ -3,6 +3,7 @@
 // four colour channels to 8 bits at once, a 64-byte fill, a 16-byte mark scan and a rectangle
 // test. Each has a portable fallback with the same results. The SIMD kernels are Highway's
 // (transform, project, stage, small, span); this header is for what stays scalar around them.
+// Private to raster/ (not installed).
 #pragma once
 
 #include <bit>

@@ -2,6 +2,7 @@
 // and cannot be stopped from outside (Assimp's readers). The child is a fork of the caller; it
 // hands back one string over a pipe. In: the work and a limit in seconds. Out: what it returned,
 // or how it ended (timed out, crashed).
+// Private to scene/ (not installed).
 #pragma once
 
 #include <functional>

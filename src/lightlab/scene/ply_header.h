@@ -3,6 +3,7 @@
 // could hold (it allocates for the count first: 1e9 vertices in 214 bytes took 50-60 s and
 // 11.7 GB before "File corrupted"). In: the file's stream and size. Out: what is wrong, if
 // anything.
+// Private to scene/ (not installed).
 #pragma once
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// Private to the scene format's sources (scene_json.cpp reads, scene_overrides.cpp applies
+// Private to scene/, the scene format's sources (scene_json.cpp reads, scene_overrides.cpp applies
 // `--set` overrides, scene_json_save.cpp writes): what more than one of them uses.
 #pragma once
 
