@@ -2,7 +2,7 @@
 // object in eye space — its vertices as Embree's triangles (one geometry per object, geomID =
 // object index), the per-vertex inputs of the lighting core, the lit vertex colours of the
 // per-vertex shading models and each triangle's facing normal — and the camera's rays.
-// Internal to trace/.
+// Private to trace/.
 #pragma once
 
 #include <cstddef>
