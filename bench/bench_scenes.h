@@ -41,6 +41,11 @@ Scene defaultBenchScene(const SceneOptions& o);
 /// (2048² per map, 3×3 PCF) for its three lights — a still view: the maps are drawn once and kept.
 Scene shadowsBenchScene(const SceneOptions& o);
 
+/// `raytrace`: defaultBenchScene at 1920×1080 (quick: 320×180) with ray-traced shadows for its
+/// three lights, the floor a mirror of reflectance 0.25 (so that bounces happen) and 2 bounces
+/// (TraceSettings::maxDepth), 1 sample per pixel.
+Scene raytraceScene(const SceneOptions& o);
+
 /// `count` lights in eye space for a scene whose content lies around z = centreZ: cycling
 /// directional, point (attenuated) and spot, each coloured, intensities scaled by 8/count.
 std::vector<Light> benchLights(std::size_t count, float centreZ);
@@ -51,7 +56,7 @@ struct BenchScene {
   std::function<Scene(const SceneOptions&)> make;
 };
 
-/// The seven scenes above, in the order the bench prints them.
+/// The seven scenes above but `raytrace` (its own table), in the order the bench prints them.
 const std::vector<BenchScene>& benchScenes();
 
 /// Triangles submitted by a scene (index count / 3 over its objects).

@@ -1,0 +1,293 @@
+// The POV-Ray export against the real POV-Ray 3.7 (Debian's povray): every differential scene
+// it can draw covers the same pixels as raster::render except on silhouettes, and a diffuse-only
+// scene (one directional light, Lambert on both sides) has the same colours. Also the mapping's
+// pieces in the text: the mirrored camera, spot cones, fitted fades.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "differential_scenes.h"
+#include "lightlab/codegen/pov.h"
+#include "lightlab/image/png.h"
+#include "lightlab/render/render.h"
+
+namespace lightlab::codegen {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool havePovray() {
+  return std::system("command -v povray >/dev/null 2>&1") == 0;
+}
+
+// Writes povScene(scene) into a fresh directory, renders it with povArguments(scene) on one
+// thread (povray reads and writes only in its working directory by default) and reads the PNG.
+Image renderWithPovray(const Scene& scene, const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / fmt::format("lightlab-pov-test-{}-{}", ::getpid(), name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "scene.pov") << povScene(scene);
+  std::string command = fmt::format("cd '{}' && povray +Iscene.pov +Oscene.png +WT1", dir.string());
+  for (const std::string& a : povArguments(scene)) command += " " + a;
+  command += " >povray.log 2>&1";
+  if (std::system(command.c_str()) != 0) {
+    std::ifstream log(dir / "povray.log");
+    std::string text;
+    for (std::string l; std::getline(log, l);) text += l + "\n";
+    ADD_FAILURE() << command << "\n" << text;
+    return Image(scene.width, scene.height);
+  }
+  Image image = readPng(dir / "scene.png");
+  fs::remove_all(dir);
+  return image;
+}
+
+bool covered(const Image& im, int x, int y) {
+  return im.at(x, y).a != 0;
+}
+
+// A pixel on a silhouette: its 3×3 neighbourhood in `im` has covered and uncovered pixels.
+bool onSilhouette(const Image& im, int x, int y) {
+  bool in = false, out = false;
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int u = x + dx, v = y + dy;
+      if (u < 0 || v < 0 || u >= im.width() || v >= im.height()) continue;
+      (covered(im, u, v) ? in : out) = true;
+    }
+  }
+  return in && out;
+}
+
+struct Agreement {
+  long covered = 0;          ///< by raster::render
+  long coverageDiffers = 0;  ///< pixels covered in one picture only
+  long offSilhouette = 0;    ///< of those, pixels not on a silhouette of raster::render's
+  long compared = 0;         ///< covered in both, not on a silhouette
+  int maxColorError = 0;     ///< over `compared`, RGB, 0–255
+  long overOneLevel = 0;     ///< of `compared`, pixels with a channel off by more than 1
+};
+
+Agreement agreement(const Image& ours, const Image& pov) {
+  Agreement a;
+  for (int y = 0; y < ours.height(); ++y) {
+    for (int x = 0; x < ours.width(); ++x) {
+      const bool c = covered(ours, x, y);
+      a.covered += c;
+      const bool silhouette = onSilhouette(ours, x, y);
+      if (c != covered(pov, x, y)) {
+        ++a.coverageDiffers;
+        a.offSilhouette += !silhouette;
+      } else if (c && !silhouette) {
+        ++a.compared;
+        int e = 0;
+        for (int k = 0; k < 3; ++k) e = std::max(e, std::abs(ours.at(x, y)[k] - pov.at(x, y)[k]));
+        a.maxColorError = std::max(a.maxColorError, e);
+        a.overOneLevel += e > 1;
+      }
+    }
+  }
+  return a;
+}
+
+std::string describe(const Agreement& a) {
+  return fmt::format(
+      "{} covered, {} differ in coverage ({} off silhouettes); {} compared: max colour error "
+      "{}, {} over 1 level",
+      a.covered, a.coverageDiffers, a.offSilhouette, a.compared, a.maxColorError, a.overOneLevel);
+}
+
+// POV-Ray has no near and far planes, no depth functions but the nearest hit and no face culling:
+// the scenes that test those are not its pictures.
+bool povCanDraw(const std::string& name) {
+  for (const char* skip : {"clip", "near_plane", "depth_greater", "depth_range", "culled"}) {
+    if (name.find(skip) != std::string::npos) return false;
+  }
+  return true;
+}
+
+// Every scene covers the same pixels. The per-pixel (Phong) scenes that POV-Ray can draw exactly
+// (povApproximations empty) also have the same colours within 1 level: lights of every type with
+// their attenuation and cones, materials, colour material with vertex colours. The viewer is
+// local in all of them (POV-Ray has no infinite viewer; coverage does not depend on it).
+TEST(Pov, DifferentialScenesCoverTheSamePixelsAndPhongOnesHaveTheSameColours) {
+  if (!havePovray()) GTEST_SKIP() << "povray (Debian povray) is not installed";
+  std::vector<testing::NamedScene> scenes = testing::rasterScenes();
+  for (testing::NamedScene& s : testing::phongScenes()) scenes.push_back(std::move(s));
+  long covered = 0, differs = 0;
+  int colourChecked = 0;
+  for (const testing::NamedScene& named : scenes) {
+    if (!povCanDraw(named.name)) continue;
+    SCOPED_TRACE(named.name);
+    Scene scene = named.make();
+    scene.lighting.model.localViewer = true;
+    const Agreement a = agreement(raster::render(scene), renderWithPovray(scene, named.name));
+    // Every pixel POV-Ray covers and we do not (or the reverse) is on a silhouette, and they are
+    // few: a ray through the pixel centre against our top-left rule on the same triangles.
+    EXPECT_EQ(a.offSilhouette, 0) << describe(a);
+    EXPECT_LE(a.coverageDiffers, a.covered / 200) << describe(a);
+    covered += a.covered;
+    differs += a.coverageDiffers;
+    // An open mesh's back faces under one-sided lighting are the one difference the notes cannot
+    // see (it needs to know the mesh is open): OpenGL lights them facing away, POV-Ray towards.
+    // phong_point_attenuated's attenuation has k1 and k2: fitted, exact at three distances, and
+    // within a level between them too.
+    const bool exact = povApproximations(scene).empty() || named.name == "phong_point_attenuated";
+    if (scene.shading == Shading::Phong && exact && named.name != "phong_one_sided_open") {
+      EXPECT_LE(a.maxColorError, 1) << describe(a);
+      ++colourChecked;
+    }
+  }
+  std::printf("coverage: %ld of %ld covered pixels differ (%.3f %%); colours of %d Phong scenes\n",
+              differs, covered, 100.0 * double(differs) / double(covered), colourChecked);
+  EXPECT_GE(colourChecked, 9);
+}
+
+// One directional light, diffuse only, no ambient, per-pixel lighting: POV-Ray's diffuse is
+// Lambert's, so the colours agree but for rounding (POV-Ray computes in double).
+TEST(Pov, DiffuseOnlySceneHasTheRasterizersColours) {
+  if (!havePovray()) GTEST_SKIP() << "povray (Debian povray) is not installed";
+  Scene scene = testing::base(Shading::Phong);
+  scene.width = scene.height = 192;
+  scene.lighting.model.setAmbient(glm::vec4(0, 0, 0, 1));
+  Object o = testing::sphere(64, 32);
+  o.front.setAmbient(glm::vec4(0, 0, 0, 1));
+  o.front.setSpecular(glm::vec4(0, 0, 0, 1));
+  scene.objects.push_back(o);
+  Object left = testing::sphere(32, 16, glm::vec3(-1.6f, -0.6f, -0.5f), 0.5f);
+  left.front = o.front;
+  left.front.setDiffuse(glm::vec4(0.2f, 0.9f, 0.4f, 1));
+  scene.objects.push_back(left);
+  const Agreement a = agreement(raster::render(scene), renderWithPovray(scene, "diffuse"));
+  std::printf("diffuse only: %s\n", describe(a).c_str());
+  EXPECT_EQ(a.offSilhouette, 0) << describe(a);
+  EXPECT_LE(a.maxColorError, 1) << describe(a);
+}
+
+TEST(Pov, MirrorsZAndKeepsTheFrustum) {
+  Scene scene = testing::base(Shading::Phong);
+  scene.width = 200;
+  scene.height = 100;
+  scene.camera.fovyDegrees = 90.0f;
+  scene.objects.push_back(testing::sphere(8, 4, glm::vec3(0, 0, -2)));
+  const std::string text = povScene(scene);
+  // tan(45°) = 1: up spans 2, right twice that (aspect 2), both positive (POV-Ray's own axes).
+  EXPECT_NE(text.find("right <4, 0, 0>"), std::string::npos) << text.substr(0, 2000);
+  EXPECT_NE(text.find("up <0, 2, 0>"), std::string::npos);
+  // The sphere at world z = -2 is at POV-Ray z = +2.
+  EXPECT_NE(text.find("matrix <1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 2>"), std::string::npos);
+  EXPECT_NE(text.find("no_shadow"), std::string::npos);
+}
+
+TEST(Pov, SpotConesAndFadesFollowOpenGL) {
+  Scene scene = testing::base(Shading::Phong);
+  scene.objects.push_back(testing::sphere(8, 4));
+  Light& spot = scene.lighting.lights[1];
+  spot.setEnabled(true);
+  spot.setDiffuse(glm::vec4(1, 1, 1, 1));
+  spot.setSpecular(glm::vec4(1, 1, 1, 1));
+  spot.setPosition(glm::vec4(0, 0, 1, 1));
+  spot.setSpotCutoff(30.0f);
+  spot.setSpotExponent(5.0f);
+  spot.setConstantAttenuation(2.0f);
+  spot.setQuadraticAttenuation(0.5f);
+  const std::string text = povScene(scene);
+  EXPECT_NE(text.find("spotlight radius 30 falloff 30 tightness 5"), std::string::npos) << text;
+  // 1/(2 + 0.5 d²) = (1/2)/(1 + (d/2)²) = POV-Ray's 2/(1 + (d/2)²) times 1/4: exact.
+  EXPECT_NE(text.find("fade_distance 2 fade_power 2"), std::string::npos);
+  EXPECT_NE(text.find("color rgb <0.25, 0.25, 0.25>"), std::string::npos);
+  for (const std::string& note : povApproximations(scene)) {
+    EXPECT_EQ(note.find("Light 1"), std::string::npos) << note;
+  }
+  spot.setLinearAttenuation(0.1f);  // both terms: fitted, and said so
+  bool said = false;
+  for (const std::string& note : povApproximations(scene)) said |= note.find("Light 1:") == 0;
+  EXPECT_TRUE(said);
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) {
+    ++n;
+  }
+  return n;
+}
+
+TEST(Pov, ShadowsOpticsAndDepthBecomePovRays) {
+  Scene scene = testing::base(Shading::Phong);
+  scene.objects.push_back(testing::sphere(8, 4));
+  scene.objects.push_back(testing::sphere(8, 4, glm::vec3(1, 0, 0)));
+  // Shadows off (OpenGL's local model): no object casts one.
+  EXPECT_EQ(count(povScene(scene), "no_shadow"), 2u);
+  EXPECT_NE(povScene(scene).find("max_trace_level 6"), std::string::npos);  // 5 bounces + 1
+  scene.shadows.mode = ShadowMode::Ray;
+  scene.objects[1].castsShadows = false;
+  scene.trace.maxDepth = 2;
+  scene.objects[0].optics.reflectance = glm::vec3(0.5f, 0.25f, 0.0f);
+  scene.objects[1].optics.transmittance = glm::vec3(0.8f);
+  scene.objects[1].optics.ior = 1.33f;
+  scene.lightShadows.resize(1);
+  scene.lightShadows[0].radius = 0.5f;
+  scene.lightShadows[0].samples = 16;
+  const std::string text = povScene(scene);
+  EXPECT_EQ(count(text, "no_shadow"), 1u) << "only the object that casts none";
+  EXPECT_NE(text.find("max_trace_level 3"), std::string::npos);
+  EXPECT_NE(text.find("reflection rgb <0.5, 0.25, 0>"), std::string::npos);
+  EXPECT_NE(text.find("rgbt <0.7, 0.5, 0.3, 0.8>"), std::string::npos);
+  EXPECT_NE(text.find("interior { ior 1.33 }"), std::string::npos);
+  EXPECT_NE(text.find("area_light <1, 0, 0>, <0, 1, 0>, 4, 4 circular orient"), std::string::npos);
+  scene.objects[0].optics.fresnel = true;
+  EXPECT_NE(povScene(scene).find("reflection { rgb 0, rgb <0.5, 0.25, 0> fresnel on } "
+                                 "conserve_energy"),
+            std::string::npos);
+}
+
+TEST(Pov, ALightWithNoDirectionIsLeftOutNotWrittenAsNaN) {
+  Scene scene = testing::base(Shading::Phong);
+  scene.objects.push_back(testing::sphere(8, 4));
+  scene.lighting.lights[0].setPosition(glm::vec4(0, 0, 0, 0));
+  const std::string text = povScene(scene);
+  EXPECT_NE(text.find("// light 0: a zero direction; left out"), std::string::npos);
+  EXPECT_EQ(text.find("light_source"), std::string::npos);
+  EXPECT_EQ(text.find("nan"), std::string::npos);
+}
+
+TEST(Pov, ADirectionalSpotLightKeepsItsConstantSpotFactor) {
+  Scene scene = testing::base(Shading::Phong);
+  scene.objects.push_back(testing::sphere(8, 4));
+  Light& l = scene.lighting.lights[0];
+  l.setPosition(glm::vec4(0, 0, 1, 0));
+  l.setSpotDirection(glm::vec3(0, -1, -1));  // 45° from -VP = (0, 0, -1)
+  l.setSpotCutoff(60.0f);
+  l.setSpotExponent(2.0f);
+  EXPECT_NE(povScene(scene).find("color rgb <0.49999997, 0.49999997, 0.49999997>"),
+            std::string::npos)
+      << "cos² 45° = 1/2";
+  l.setSpotCutoff(30.0f);  // outside the cone: dark
+  EXPECT_NE(povScene(scene).find("color rgb <0, 0, 0>"), std::string::npos);
+}
+
+TEST(Pov, ArgumentsAskForOneRayPerPixelCentreAndLinearOutput) {
+  Scene scene = testing::base(Shading::Phong);  // clear alpha 0
+  scene.width = 320;
+  scene.height = 200;
+  const std::vector<std::string> expected = {"+W320", "+H200", "-D", "-A", "File_Gamma=1.0", "+UA"};
+  EXPECT_EQ(povArguments(scene), expected);
+  scene.clearColor.a = 1.0f;
+  scene.trace.samples = 3;
+  const std::vector<std::string> supersampled = {"+W320", "+H200", "-D", "+AM1",
+                                                 "+A0.0", "+R3",   "-J", "File_Gamma=1.0"};
+  EXPECT_EQ(povArguments(scene), supersampled);
+}
+
+}  // namespace
+}  // namespace lightlab::codegen
