@@ -316,4 +316,38 @@ TEST_F(Drawing, ShadowMapsFromTheSceneFileAndSet) {
   EXPECT_FALSE(fs::exists(out("bad.png")));
 }
 
+TEST_F(Drawing, HardShadowMapsAgreeWithShadowRays) {
+  // The lecture's "light from the left" slide (a ball and a box on a floor, a point light from
+  // the left) with hard shadow maps (one tap) and with shadow rays: the same picture but for a
+  // few pixels, nearly all on the shadows' edges (measured: 28 of 120,000 differ by more than
+  // 2/255, 3 of them farther than 2 pixels from an edge).
+  const std::string scene =
+      std::string(LIGHTLAB_EXAMPLES_DIR) + "/lecture/16_light_from_the_left.json";
+  const Outcome map =
+      lightlab({"render", scene, "--set", "shadows.filter=none", "-o", out("map.png")});
+  ASSERT_EQ(map.status, 0) << map.err;
+  const Outcome ray = lightlab({"render", scene, "--renderer", "raytrace", "--set",
+                                "shadows.mode=ray", "-o", out("ray.png")});
+  ASSERT_EQ(ray.status, 0) << ray.err;
+  const Outcome off =
+      lightlab({"render", scene, "--set", "shadows.mode=off", "-o", out("off.png")});
+  ASSERT_EQ(off.status, 0) << off.err;
+  const lightlab::Image a = lightlab::readPng(out("map.png")),
+                        b = lightlab::readPng(out("ray.png")),
+                        c = lightlab::readPng(out("off.png"));
+  auto differs = [](glm::u8vec4 p, glm::u8vec4 q) {
+    return std::abs(int(p.r) - int(q.r)) > 2 || std::abs(int(p.g) - int(q.g)) > 2 ||
+           std::abs(int(p.b) - int(q.b)) > 2;
+  };
+  int different = 0, shadowed = 0;
+  for (int y = 0; y < a.height(); ++y) {
+    for (int x = 0; x < a.width(); ++x) {
+      different += differs(a.at(x, y), b.at(x, y));
+      shadowed += differs(b.at(x, y), c.at(x, y));
+    }
+  }
+  EXPECT_GT(shadowed, 5000);  // the shadows are there (about 9,000 pixels)
+  EXPECT_LT(different, a.width() * a.height() / 1000) << different;  // under 0.1 %
+}
+
 }  // namespace

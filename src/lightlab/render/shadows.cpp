@@ -67,7 +67,10 @@ ShadowRequest shadowRequestOf(const Scene& scene) {
     q.filter.bias = shadowBias(g, l);
     q.filter.slopeBias = g.slopeBias;
     q.filter.pcfSize = g.filter == ShadowFilter::None ? 1 : g.pcfSize;
-    q.filter.pcss = g.filter != ShadowFilter::None && l.radius > 0.0f;
+    // Soft shadows for a spot or point light with a radius (as the ray tracer, whose shadow rays
+    // sample the light's sphere; a directional light's stay hard there and here).
+    q.filter.pcss = g.filter != ShadowFilter::None && l.radius > 0.0f &&
+                    !scene.lighting.lights[i].isDirectional();
     q.filter.radius = l.radius;
   }
   return r;

@@ -33,7 +33,8 @@ struct ShadowRequest {
 };
 
 /// The request of `scene`: the lights whose shadow mode (theirs, else the scene's) is "map";
-/// PCF unless the filter is "none" (one tap), PCSS for a light with a radius unless "none".
+/// PCF unless the filter is "none" (one tap), PCSS for a spot or point light with a radius
+/// unless "none" (a directional light's shadows stay hard, as the ray tracer's).
 ShadowRequest shadowRequestOf(const Scene& scene);
 
 struct ShadowStats {
