@@ -272,12 +272,11 @@ MeshClusters buildClusters(std::span<const glm::vec3> positions,
   return m;
 }
 
-ClusterCullStats cullClusters(const MeshClusters& m, const ClusterCullParams& q,
-                              std::vector<IndexRange>& triangles, std::vector<IndexRange>& vertices,
-                              std::vector<std::uint8_t>& scratch) {
-  triangles.clear();
-  vertices.clear();
-  ClusterCullStats stats;
+namespace {
+
+// The frame's rows, lengths and centre of projection that test() reads, for the object's
+// modelview and projection in q.
+Frame frameOf(const ClusterCullParams& q) {
   Frame f;
   const glm::dmat4 modelview(q.viewFromObject), projection(q.clipFromView);
   const glm::dmat4 mvp = projection * modelview;
@@ -304,55 +303,63 @@ ClusterCullStats cullClusters(const MeshClusters& m, const ClusterCullParams& q,
   f.tau = (q.ccwFront == q.cullBack) ? -1.0 : 1.0;
   f.W = q.viewportWidth, f.H = q.viewportHeight, f.G = q.guardBand;
   f.vx = std::abs(double(q.viewportX)), f.vy = std::abs(double(q.viewportY));
+  return f;
+}
 
-  auto keep = [&](const TriangleCluster& c) {
-    if (!triangles.empty() && triangles.back().end == c.triangles.begin) {
-      triangles.back().end = c.triangles.end;
-    } else {
-      triangles.push_back(c.triangles);
+// Adds the non-empty range v to vertices, a sorted list of disjoint, non-touching ranges,
+// merging it with those it touches. The clusters' ranges come nearly in order (a few steps back
+// at most), so the usual cases come first.
+void addVertexRange(std::vector<IndexRange>& vertices, const IndexRange& v) {
+  // v after the last range, or starting within the last, or within the one before it and
+  // ending before the last (a grid's clusters read two rows of vertices, so their ranges
+  // alternate between the last two).
+  const std::size_t size = vertices.size();
+  if (size == 0 || v.begin > vertices[size - 1].end) {
+    vertices.push_back(v);
+    return;
+  }
+  if (IndexRange& last = vertices[size - 1]; v.begin >= last.begin) {
+    last.end = std::max(last.end, v.end);
+    return;
+  }
+  if (size >= 2) {
+    IndexRange& before = vertices[size - 2];
+    if (v.begin >= before.begin && v.begin <= before.end && v.end < vertices[size - 1].begin) {
+      before.end = std::max(before.end, v.end);
+      return;
     }
-    // Into the sorted, merged list (the clusters' ranges come nearly in order: a few steps
-    // back at most).
-    for (const IndexRange& v : c.vertices) {
-      if (v.begin >= v.end) continue;
-      // The usual cases first: v after the last range, or starting within the last, or within
-      // the one before it and ending before the last (a grid's clusters read two rows of
-      // vertices, so their ranges alternate between the last two).
-      const std::size_t size = vertices.size();
-      if (size == 0 || v.begin > vertices[size - 1].end) {
-        vertices.push_back(v);
-        continue;
-      }
-      if (IndexRange& last = vertices[size - 1]; v.begin >= last.begin) {
-        last.end = std::max(last.end, v.end);
-        continue;
-      }
-      if (size >= 2) {
-        IndexRange& before = vertices[size - 2];
-        if (v.begin >= before.begin && v.begin <= before.end && v.end < vertices[size - 1].begin) {
-          before.end = std::max(before.end, v.end);
-          continue;
-        }
-      }
-      std::size_t hi = size;
-      while (hi > 0 && vertices[hi - 1].begin > v.end) --hi;  // [hi, size): after v
-      std::size_t lo = hi;
-      while (lo > 0 && vertices[lo - 1].end >= v.begin) --lo;  // [lo, hi): touching v
-      if (lo == hi) {
-        vertices.insert(vertices.begin() + std::ptrdiff_t(hi), v);
-      } else {
-        vertices[lo] = {std::min(vertices[lo].begin, v.begin),
-                        std::max(vertices[hi - 1].end, v.end)};
-        vertices.erase(vertices.begin() + std::ptrdiff_t(lo + 1),
-                       vertices.begin() + std::ptrdiff_t(hi));
-      }
-    }
-  };
-  // Each cluster's verdict (by its group's test where that decides), then the clusters kept in
-  // order.
-  scratch.resize(m.clusters.size());
-  auto* verdicts = reinterpret_cast<Verdict*>(scratch.data());
-  static_assert(sizeof(Verdict) == 1);
+  }
+  std::size_t hi = size;
+  while (hi > 0 && vertices[hi - 1].begin > v.end) --hi;  // [hi, size): after v
+  std::size_t lo = hi;
+  while (lo > 0 && vertices[lo - 1].end >= v.begin) --lo;  // [lo, hi): touching v
+  if (lo == hi) {
+    vertices.insert(vertices.begin() + std::ptrdiff_t(hi), v);
+  } else {
+    vertices[lo] = {std::min(vertices[lo].begin, v.begin), std::max(vertices[hi - 1].end, v.end)};
+    vertices.erase(vertices.begin() + std::ptrdiff_t(lo + 1),
+                   vertices.begin() + std::ptrdiff_t(hi));
+  }
+}
+
+// Appends cluster c's triangles to triangles (joining a range that ends where c's begins) and
+// its vertex ranges to vertices (sorted and merged).
+void keepCluster(const TriangleCluster& c, std::vector<IndexRange>& triangles,
+                 std::vector<IndexRange>& vertices) {
+  if (!triangles.empty() && triangles.back().end == c.triangles.begin) {
+    triangles.back().end = c.triangles.end;
+  } else {
+    triangles.push_back(c.triangles);
+  }
+  for (const IndexRange& v : c.vertices) {
+    if (v.begin < v.end) addVertexRange(vertices, v);
+  }
+}
+
+// Each cluster's verdict into verdicts (one per cluster of m), by its group's test where that
+// decides; stats counts the tests.
+void clusterVerdicts(const MeshClusters& m, const Frame& f, Verdict* verdicts,
+                     ClusterCullStats& stats) {
   for (const ClusterGroup& g : m.groups) {
     const Verdict group = test(f, g.bounds, false);
     ++stats.tests;
@@ -366,6 +373,22 @@ ClusterCullStats cullClusters(const MeshClusters& m, const ClusterCullParams& q,
       verdicts[i] = v;
     }
   }
+}
+
+}  // namespace
+
+ClusterCullStats cullClusters(const MeshClusters& m, const ClusterCullParams& q,
+                              std::vector<IndexRange>& triangles, std::vector<IndexRange>& vertices,
+                              std::vector<std::uint8_t>& scratch) {
+  triangles.clear();
+  vertices.clear();
+  ClusterCullStats stats;
+  const Frame f = frameOf(q);
+  // Each cluster's verdict, then the clusters kept in order.
+  scratch.resize(m.clusters.size());
+  auto* verdicts = reinterpret_cast<Verdict*>(scratch.data());
+  static_assert(sizeof(Verdict) == 1);
+  clusterVerdicts(m, f, verdicts, stats);
   for (std::size_t i = 0; i < m.clusters.size(); ++i) {
     const TriangleCluster& c = m.clusters[i];
     const std::size_t n = c.triangles.end - c.triangles.begin;
@@ -374,7 +397,7 @@ ClusterCullStats cullClusters(const MeshClusters& m, const ClusterCullParams& q,
     } else if (verdicts[i] == Verdict::kCulled) {
       stats.backFacing += n;
     } else {
-      keep(c);
+      keepCluster(c, triangles, vertices);
     }
   }
   return stats;
