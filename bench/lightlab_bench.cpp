@@ -477,7 +477,9 @@ void printTable(const std::vector<std::string>& header,
   std::printf("\n");
 }
 
-int run(const Options& o) {
+// The run's conditions: the CPU, the thread and frame counts, what the columns mean, and the load
+// average before (returned; a warning above 1.0).
+double printPreamble(const Options& o) {
   const int n = o.threads;
   std::printf("lightlab-bench: lightlab CPU renderer vs Mesa llvmpipe (OSMesa)\n");
   std::printf(
@@ -500,315 +502,367 @@ int run(const Options& o) {
         loadBefore);
   }
   std::fflush(stdout);
-  const PeakFlops peak = measurePeakFlops(o.quick ? 0.05 : 0.3);
+  return loadBefore;
+}
 
+// Scene b timed in child processes: o.rounds rounds, each every thread count of threadCounts
+// with lightlab then llvmpipe; the images of o.threads threads compared (and written to o.images).
+// glRenderer and glVersion: llvmpipe's, from its first run.
+SceneResult measureScene(const BenchScene& b, const Options& o,
+                         const std::vector<int>& threadCounts, std::string& glRenderer,
+                         std::string& glVersion) {
+  const int n = o.threads;
+  SceneResult sr;
+  sr.name = b.name;
+  sr.description = b.description;
+  {
+    const Scene scene = makeScene(b, o);  // the parent's copy for counts; freed before forking
+    sr.width = scene.width;
+    sr.height = scene.height;
+    sr.triangles = triangleCount(scene);
+  }
+  Image llImage(1, 1), meImage(1, 1);  // the n-thread images of the first round
+  // Rounds outermost: a round is every thread count's pair, so the thread-scaling ratios are
+  // taken per round as well.
+  for (int round = 0; round < o.rounds; ++round) {
+    for (const int t : threadCounts) {
+      for (const Engine e : {Engine::Lightlab, Engine::Mesa}) {
+        Run r = runInChild(b, e, t, o);
+        std::fprintf(stderr,
+                     "  %-9s round %d/%d  %-8s %d thread%s %9.2f ms/frame, peak RSS %6.1f MiB\n",
+                     b.name.c_str(), round + 1, o.rounds, engineName(e), t, t == 1 ? " " : "s",
+                     r.medianMs(), r.peakRssMiB);
+        if (e == Engine::Mesa && glRenderer.empty()) {
+          glRenderer = r.r.glRenderer;
+          glVersion = r.r.glVersion;
+        }
+        if (t == n) {
+          Image& kept = e == Engine::Lightlab ? llImage : meImage;
+          bool& stable = e == Engine::Lightlab ? sr.lightlabStable : sr.mesaStable;
+          if (round == 0) {
+            kept = std::move(r.image);
+          } else if (!(r.image == kept)) {
+            stable = false;
+          }
+        }
+        r.image = Image(1, 1);
+        (e == Engine::Lightlab ? sr.lightlab : sr.mesa)[t].rounds.push_back(std::move(r));
+      }
+    }
+  }
+  for (const auto& [engine, stable] :
+       {std::pair{Engine::Lightlab, sr.lightlabStable}, std::pair{Engine::Mesa, sr.mesaStable}}) {
+    if (!stable) {
+      std::fprintf(stderr, "  %s: %s's %d-thread image differs between rounds\n", b.name.c_str(),
+                   engineName(engine), n);
+    }
+  }
+  const ImageDiff d = compareImages(llImage, meImage, 2);
+  sr.psnr = d.psnr;
+  sr.percentOver2 = 100.0 * double(d.pixelsOverTolerance) / double(d.comparedPixels);
+  const Scene scene = makeScene(b, o);
+  sr.vertexGflop = vertexStageFlops(scene, sr.lightlab.at(n).first().verticesIn,
+                                    sr.lightlab.at(n).first().verticesLit) /
+                   1e9;
+  sr.fragmentGflop = fragmentStageFlops(scene, sr.lightlab.at(n).first().fragments) / 1e9;
+  if (!o.images.empty()) {
+    std::filesystem::create_directories(o.images);
+    const std::filesystem::path dir = o.images;
+    writePng(llImage, dir / (b.name + "_lightlab.png"));
+    writePng(meImage, dir / (b.name + "_llvmpipe.png"));
+    writePng(diffImage(llImage, meImage), dir / (b.name + "_diff.png"));
+  }
+  return sr;
+}
+
+// The speed and agreement table at n threads.
+void printSpeedTable(const std::vector<SceneResult>& results, int n) {
+  const std::string tn = fmt::format("{}t", n);
+  std::vector<std::vector<std::string>> rows;
+  for (const SceneResult& s : results) {
+    const Series& ll = s.lightlab.at(n);
+    const Series& me = s.mesa.at(n);
+    const double llMs = ll.medianMs();
+    const double sec = llMs / 1e3;
+    const std::uint64_t fragments = ll.first().fragments;
+    rows.push_back({s.name, fmt::format("{}x{}", s.width, s.height), fmt::format("{}", s.triangles),
+                    fmt::format("{}", fragments), fmt::format("{:.2f}", llMs),
+                    fmt::format("{:.2f}", ll.bestMs()), fmt::format("{:.2f}", me.medianMs()),
+                    fmt::format("{:.2f}", me.bestMs()), fmtSpread(ratios(me, ll)),
+                    fmt::format("{:.1f}", double(s.triangles) / sec / 1e6),
+                    fmt::format("{:.1f}", double(fragments) / sec / 1e6), fmtPsnr(s.psnr),
+                    fmt::format("{:.3f}", s.percentOver2),
+                    fmt::format("{:.0f} / {:.0f}", ll.peakRssMiB(), me.peakRssMiB()),
+                    fmt::format("{:.1f}", ll.allocsPerFrame())});
+  }
+  std::printf("Speed and agreement (%s = %d threads)\n", tn.c_str(), n);
+  printTable({"scene", "size", "triangles", "pixels shaded", "lightlab ms " + tn, "best",
+              "llvmpipe ms " + tn, "best", "llvmpipe/lightlab", "Mtri/s", "Mpix/s", "PSNR dB",
+              "% >2/255", "RSS MiB ll/mesa", "allocs/frame"},
+             rows);
+}
+
+// The thread-scaling table: 1 thread against n.
+void printScalingTable(const std::vector<SceneResult>& results, int n) {
+  const std::string tn = fmt::format("{}t", n);
+  std::vector<std::vector<std::string>> rows;
+  for (const SceneResult& s : results) {
+    const Series& l1 = s.lightlab.at(1);
+    const Series& ln = s.lightlab.at(n);
+    const Series& m1 = s.mesa.at(1);
+    const Series& mn = s.mesa.at(n);
+    rows.push_back({s.name, fmt::format("{:.2f}", l1.medianMs()),
+                    fmt::format("{:.2f}", ln.medianMs()), fmtSpread(ratios(l1, ln)),
+                    fmt::format("{:.2f}", m1.medianMs()), fmt::format("{:.2f}", mn.medianMs()),
+                    fmtSpread(ratios(m1, mn))});
+  }
+  std::printf("Thread scaling (ms/frame; speed-up: median (min-max) over the rounds)\n");
+  printTable({"scene", "lightlab 1t", "lightlab " + tn, "speed-up", "llvmpipe 1t", "llvmpipe " + tn,
+              "speed-up"},
+             rows);
+}
+
+// lightlab's stage times at n threads and the GFLOP/s they reach against peak.
+void printStageTable(const std::vector<SceneResult>& results, int n, const PeakFlops& peak) {
+  const std::string tn = fmt::format("{}t", n);
+  std::vector<std::vector<std::string>> rows;
+  const double peakG = peak.gflops();
+  for (const SceneResult& s : results) {
+    const Series& ll = s.lightlab.at(n);
+    const double vertexMs = ll.allFrames(&FrameTimes::vertex);
+    const double setupMs = ll.allFrames(&FrameTimes::setup);
+    const double rasterMs = ll.allFrames(&FrameTimes::raster);
+    const double vg = vertexMs > 0 ? s.vertexGflop / (vertexMs / 1e3) : 0.0;
+    const double fg = rasterMs > 0 ? s.fragmentGflop / (rasterMs / 1e3) : 0.0;
+    rows.push_back({s.name, fmt::format("{:.2f}", vertexMs), fmt::format("{:.2f}", setupMs),
+                    fmt::format("{:.2f}", rasterMs), fmt::format("{:.3f}", s.vertexGflop),
+                    fmt::format("{:.2f}", vg), fmt::format("{:.2f}", 100.0 * vg / peakG),
+                    fmt::format("{:.3f}", s.fragmentGflop), fmt::format("{:.2f}", fg),
+                    fmt::format("{:.2f}", 100.0 * fg / peakG)});
+  }
+  std::printf("lightlab stages (%s; medians of RenderStats over all rounds) against peak\n",
+              tn.c_str());
+  printTable({"scene", "vertex ms", "setup ms", "raster ms", "vertex GFLOP", "vertex GFLOP/s",
+              "% peak", "fragment GFLOP", "fragment GFLOP/s", "% peak"},
+             rows);
+  std::printf(
+      "peak: %d cores x %.1f GFLOP/s per core (FMA loop, %s, 12 independent chains, "
+      "single precision) = %.1f GFLOP/s\n",
+      peak.cores, peak.gflopsPerCore, peak.isa.c_str(), peakG);
+  std::printf("%s\n", describeFlopModel().c_str());
+}
+
+// The ray-tracing table (lightlab's trace::render beside POV-Ray where povVersion is not empty).
+void printTraceTable(const std::vector<TraceResult>& traced, const std::string& povVersion, int n) {
+  const std::string tn = fmt::format("{}t", n);
+  std::printf("\nRay tracing (%s = %d threads; one ray per pixel centre, no antialiasing)\n",
+              tn.c_str(), n);
+  std::printf("peer: %s\n",
+              povVersion.empty()
+                  ? "POV-Ray is not installed (Debian povray): its columns are skipped"
+                  : (povVersion + ", +WT" + std::to_string(n) +
+                     ", the scene from lightlab code --pov (docs/pov.md)")
+                        .c_str());
+  std::vector<std::string> header = {"scene", "size", "triangles"};
+  if (!povVersion.empty()) {
+    header.insert(header.end(),
+                  {"POV-Ray trace s " + tn, "parse s", "bounding s", "wall s", "POV Mrays/s"});
+  }
+  header.insert(header.end(), {"lightlab s " + tn, "Mrays/s"});
+  if (!povVersion.empty()) header.push_back("POV-Ray/lightlab");
+  std::vector<std::vector<std::string>> rows;
+  for (const TraceResult& t : traced) {
+    std::vector<std::string> row = {t.name, fmt::format("{}x{}", t.width, t.height),
+                                    fmt::format("{}", t.triangles)};
+    const double povTrace = t.pov.empty() ? 0.0 : medianOf(t.pov, &PovRun::traceSeconds);
+    if (!t.pov.empty()) {
+      // POV-Ray's rays: camera, reflected and refracted ("Rays") plus shadow rays.
+      const PovRun& r = t.pov.front();
+      row.insert(row.end(),
+                 {fmt::format("{:.3f}", povTrace),
+                  fmt::format("{:.3f}", medianOf(t.pov, &PovRun::parseSeconds)),
+                  fmt::format("{:.3f}", medianOf(t.pov, &PovRun::boundingSeconds)),
+                  fmt::format("{:.3f}", medianOf(t.pov, &PovRun::wallSeconds)),
+                  fmt::format("{:.2f}", double(r.rays + r.shadowRays) / povTrace / 1e6)});
+    }
+    if (!t.lightlab.empty()) {
+      std::vector<double> v;
+      for (const TraceRun& r : t.lightlab) v.push_back(r.seconds);
+      const double sec = median(std::move(v));
+      const TraceRun& r = t.lightlab.front();
+      row.insert(row.end(),
+                 {fmt::format("{:.3f}", sec),
+                  fmt::format("{:.2f}",
+                              double(r.primaryRays + r.shadowRays + r.secondaryRays) / sec / 1e6)});
+      if (!t.pov.empty()) row.push_back(fmtRatio(povTrace / sec));
+    }
+    rows.push_back(std::move(row));
+  }
+  printTable(header, rows);
+  for (const TraceResult& t : traced) {
+    if (t.pov.empty()) continue;
+    const PovRun& r = t.pov.front();
+    std::printf(
+        "%s: POV-Ray rays: %llu camera+secondary (%llu reflected, %llu refracted), %llu "
+        "shadow\n",
+        t.name.c_str(), static_cast<unsigned long long>(r.rays),
+        static_cast<unsigned long long>(r.reflectedRays),
+        static_cast<unsigned long long>(r.refractedRays),
+        static_cast<unsigned long long>(r.shadowRays));
+  }
+}
+
+// A spread of per-round ratios: median, min, max and every round.
+nlohmann::json spreadJson(const Spread& sp) {
+  return nlohmann::json{
+      {"median", sp.median}, {"min", sp.min}, {"max", sp.max}, {"rounds", sp.values}};
+}
+
+// Per renderer and thread count: the statistics over all rounds, then every round.
+nlohmann::json seriesJson(const Series& se, bool stages) {
+  nlohmann::json js = {{"median_ms", se.medianMs()},
+                       {"best_ms", se.bestMs()},
+                       {"min_ms", se.minMs()},
+                       {"peak_rss_mib", se.peakRssMiB()}};
+  if (stages) {
+    js["vertex_ms"] = se.allFrames(&FrameTimes::vertex);
+    js["setup_ms"] = se.allFrames(&FrameTimes::setup);
+    js["raster_ms"] = se.allFrames(&FrameTimes::raster);
+    js["triangles_drawn"] = se.first().trianglesDrawn;
+    js["vertices_in"] = se.first().verticesIn;
+    js["vertices_lit"] = se.first().verticesLit;
+    js["fragments"] = se.first().fragments;
+    js["allocs_per_frame"] = se.allocsPerFrame();
+  }
+  js["rounds"] = nlohmann::json::array();
+  for (const Run& r : se.rounds) {
+    nlohmann::json jr = {{"median_ms", r.medianMs()},
+                         {"min_ms", *std::min_element(r.t.ms.begin(), r.t.ms.end())},
+                         {"frames_ms", r.t.ms},
+                         {"peak_rss_mib", r.peakRssMiB}};
+    if (stages) {
+      jr["vertex_ms"] = median(r.t.vertex);
+      jr["setup_ms"] = median(r.t.setup);
+      jr["raster_ms"] = median(r.t.raster);
+      jr["frames_vertex_ms"] = r.t.vertex;
+      jr["frames_setup_ms"] = r.t.setup;
+      jr["frames_raster_ms"] = r.t.raster;
+      jr["allocs_per_frame"] = r.r.allocsPerFrame;
+    }
+    js["rounds"].push_back(jr);
+  }
+  return js;
+}
+
+// One scene's entry of the JSON report (scaling: the run had 1 thread beside n).
+nlohmann::json sceneJson(const SceneResult& s, bool scaling, int n) {
+  nlohmann::json js = {
+      {"name", s.name},
+      {"description", s.description},
+      {"width", s.width},
+      {"height", s.height},
+      {"triangles", s.triangles},
+      {"psnr_db", std::isinf(s.psnr) ? nlohmann::json(nullptr) : nlohmann::json(s.psnr)},
+      {"percent_over_2", s.percentOver2},
+      {"images_same_every_round", {{"lightlab", s.lightlabStable}, {"llvmpipe", s.mesaStable}}},
+      {"vertex_gflop", s.vertexGflop},
+      {"fragment_gflop", s.fragmentGflop}};
+  for (const auto& [t, se] : s.lightlab) {
+    const std::string key = std::to_string(t);
+    js["lightlab"][key] = seriesJson(se, true);
+    js["llvmpipe"][key] = seriesJson(s.mesa.at(t), false);
+    js["llvmpipe_over_lightlab"][key] = spreadJson(ratios(s.mesa.at(t), se));
+  }
+  if (scaling) {
+    js["speedup"] = {{"lightlab", spreadJson(ratios(s.lightlab.at(1), s.lightlab.at(n)))},
+                     {"llvmpipe", spreadJson(ratios(s.mesa.at(1), s.mesa.at(n)))}};
+  }
+  return js;
+}
+
+// One ray-traced scene's entry of the JSON report.
+nlohmann::json traceJson(const TraceResult& t, const std::string& povVersion) {
+  nlohmann::json jt = {{"name", t.name},           {"description", t.description},
+                       {"width", t.width},         {"height", t.height},
+                       {"triangles", t.triangles}, {"povray_version", povVersion}};
+  for (const PovRun& r : t.pov) {
+    jt["povray"]["rounds"].push_back({{"trace_s", r.traceSeconds},
+                                      {"parse_s", r.parseSeconds},
+                                      {"bounding_s", r.boundingSeconds},
+                                      {"wall_s", r.wallSeconds},
+                                      {"rays", r.rays},
+                                      {"shadow_rays", r.shadowRays},
+                                      {"reflected_rays", r.reflectedRays},
+                                      {"refracted_rays", r.refractedRays}});
+  }
+  for (const TraceRun& r : t.lightlab) {
+    jt["lightlab"]["rounds"].push_back({{"seconds", r.seconds},
+                                        {"primary_rays", r.primaryRays},
+                                        {"shadow_rays", r.shadowRays},
+                                        {"secondary_rays", r.secondaryRays}});
+  }
+  return jt;
+}
+
+// What the JSON report holds besides the scenes.
+struct RunInfo {
+  double loadBefore = 0, loadAfter = 0;
+  std::string glRenderer, glVersion, povVersion;
+  PeakFlops peak;
+  bool scaling = false;
+};
+
+// The whole run as JSON, written atomically to o.json.
+void writeJson(const Options& o, const RunInfo& info, const std::vector<SceneResult>& results,
+               const std::vector<TraceResult>& traced) {
+  const int n = o.threads;
+  nlohmann::json j;
+  j["cpu"] = cpuModel();
+  j["hardware_threads"] = std::thread::hardware_concurrency();
+  j["threads"] = n;
+  j["rounds"] = o.rounds;
+  j["frames"] = o.frames;
+  j["warmup"] = o.warmup;
+  j["load_average"] = {{"before", info.loadBefore}, {"after", info.loadAfter}};
+  j["mesa"] = {{"renderer", info.glRenderer}, {"version", info.glVersion}};
+  j["peak"] = {{"isa", info.peak.isa},
+               {"cores", info.peak.cores},
+               {"gflops_per_core", info.peak.gflopsPerCore},
+               {"gflops", info.peak.gflops()}};
+  j["flop_model"] = describeFlopModel();
+  for (const SceneResult& s : results) j["scenes"].push_back(sceneJson(s, info.scaling, n));
+  for (const TraceResult& t : traced) j["raytrace"].push_back(traceJson(t, info.povVersion));
+  writeFileAtomically(o.json, j.dump(2) + "\n");
+}
+
+int run(const Options& o) {
+  const int n = o.threads;
+  RunInfo info;
+  info.loadBefore = printPreamble(o);
+  info.peak = measurePeakFlops(o.quick ? 0.05 : 0.3);
   std::vector<int> threadCounts = {n};
   if (o.scaling && n != 1) threadCounts.insert(threadCounts.begin(), 1);
+  info.scaling = threadCounts.size() > 1;
   std::vector<SceneResult> results;
-  std::string glRenderer, glVersion;
   for (const std::string& name : o.scenes) {
     const BenchScene& b = *std::find_if(benchScenes().begin(), benchScenes().end(),
                                         [&](const BenchScene& s) { return s.name == name; });
-    SceneResult sr;
-    sr.name = b.name;
-    sr.description = b.description;
-    {
-      const Scene scene = makeScene(b, o);  // the parent's copy for counts; freed before forking
-      sr.width = scene.width;
-      sr.height = scene.height;
-      sr.triangles = triangleCount(scene);
-    }
-    Image llImage(1, 1), meImage(1, 1);  // the n-thread images of the first round
-    // Rounds outermost: a round is every thread count's pair, so the thread-scaling ratios are
-    // taken per round as well.
-    for (int round = 0; round < o.rounds; ++round) {
-      for (const int t : threadCounts) {
-        for (const Engine e : {Engine::Lightlab, Engine::Mesa}) {
-          Run r = runInChild(b, e, t, o);
-          std::fprintf(stderr,
-                       "  %-9s round %d/%d  %-8s %d thread%s %9.2f ms/frame, peak RSS %6.1f MiB\n",
-                       b.name.c_str(), round + 1, o.rounds, engineName(e), t, t == 1 ? " " : "s",
-                       r.medianMs(), r.peakRssMiB);
-          if (e == Engine::Mesa && glRenderer.empty()) {
-            glRenderer = r.r.glRenderer;
-            glVersion = r.r.glVersion;
-          }
-          if (t == n) {
-            Image& kept = e == Engine::Lightlab ? llImage : meImage;
-            bool& stable = e == Engine::Lightlab ? sr.lightlabStable : sr.mesaStable;
-            if (round == 0) {
-              kept = std::move(r.image);
-            } else if (!(r.image == kept)) {
-              stable = false;
-            }
-          }
-          r.image = Image(1, 1);
-          (e == Engine::Lightlab ? sr.lightlab : sr.mesa)[t].rounds.push_back(std::move(r));
-        }
-      }
-    }
-    for (const auto& [engine, stable] :
-         {std::pair{Engine::Lightlab, sr.lightlabStable}, std::pair{Engine::Mesa, sr.mesaStable}}) {
-      if (!stable) {
-        std::fprintf(stderr, "  %s: %s's %d-thread image differs between rounds\n", b.name.c_str(),
-                     engineName(engine), n);
-      }
-    }
-    const ImageDiff d = compareImages(llImage, meImage, 2);
-    sr.psnr = d.psnr;
-    sr.percentOver2 = 100.0 * double(d.pixelsOverTolerance) / double(d.comparedPixels);
-    const Scene scene = makeScene(b, o);
-    sr.vertexGflop = vertexStageFlops(scene, sr.lightlab.at(n).first().verticesIn,
-                                      sr.lightlab.at(n).first().verticesLit) /
-                     1e9;
-    sr.fragmentGflop = fragmentStageFlops(scene, sr.lightlab.at(n).first().fragments) / 1e9;
-    if (!o.images.empty()) {
-      std::filesystem::create_directories(o.images);
-      const std::filesystem::path dir = o.images;
-      writePng(llImage, dir / (b.name + "_lightlab.png"));
-      writePng(meImage, dir / (b.name + "_llvmpipe.png"));
-      writePng(diffImage(llImage, meImage), dir / (b.name + "_diff.png"));
-    }
-    results.push_back(std::move(sr));
+    results.push_back(measureScene(b, o, threadCounts, info.glRenderer, info.glVersion));
   }
+  info.povVersion = o.traceScenes.empty() ? std::string() : povrayVersion();
+  const std::vector<TraceResult> traced = runTraced(o, info.povVersion);
 
-  const std::string povVersion = o.traceScenes.empty() ? std::string() : povrayVersion();
-  const std::vector<TraceResult> traced = runTraced(o, povVersion);
-
-  const double loadAfter = loadAverage();
-  std::printf("load average after: %.2f\n", loadAfter);
-  if (!results.empty()) std::printf("\nMesa: %s, %s\n", glRenderer.c_str(), glVersion.c_str());
+  info.loadAfter = loadAverage();
+  std::printf("load average after: %.2f\n", info.loadAfter);
+  if (!results.empty()) {
+    std::printf("\nMesa: %s, %s\n", info.glRenderer.c_str(), info.glVersion.c_str());
+  }
   std::printf("\n");
-  const std::string tn = fmt::format("{}t", n);
-  if (!results.empty()) {
-    std::vector<std::vector<std::string>> rows;
-    for (const SceneResult& s : results) {
-      const Series& ll = s.lightlab.at(n);
-      const Series& me = s.mesa.at(n);
-      const double llMs = ll.medianMs();
-      const double sec = llMs / 1e3;
-      const std::uint64_t fragments = ll.first().fragments;
-      rows.push_back({s.name, fmt::format("{}x{}", s.width, s.height),
-                      fmt::format("{}", s.triangles), fmt::format("{}", fragments),
-                      fmt::format("{:.2f}", llMs), fmt::format("{:.2f}", ll.bestMs()),
-                      fmt::format("{:.2f}", me.medianMs()), fmt::format("{:.2f}", me.bestMs()),
-                      fmtSpread(ratios(me, ll)),
-                      fmt::format("{:.1f}", double(s.triangles) / sec / 1e6),
-                      fmt::format("{:.1f}", double(fragments) / sec / 1e6), fmtPsnr(s.psnr),
-                      fmt::format("{:.3f}", s.percentOver2),
-                      fmt::format("{:.0f} / {:.0f}", ll.peakRssMiB(), me.peakRssMiB()),
-                      fmt::format("{:.1f}", ll.allocsPerFrame())});
-    }
-    std::printf("Speed and agreement (%s = %d threads)\n", tn.c_str(), n);
-    printTable({"scene", "size", "triangles", "pixels shaded", "lightlab ms " + tn, "best",
-                "llvmpipe ms " + tn, "best", "llvmpipe/lightlab", "Mtri/s", "Mpix/s", "PSNR dB",
-                "% >2/255", "RSS MiB ll/mesa", "allocs/frame"},
-               rows);
-  }
-  if (!results.empty() && threadCounts.size() > 1) {
-    std::vector<std::vector<std::string>> rows;
-    for (const SceneResult& s : results) {
-      const Series& l1 = s.lightlab.at(1);
-      const Series& ln = s.lightlab.at(n);
-      const Series& m1 = s.mesa.at(1);
-      const Series& mn = s.mesa.at(n);
-      rows.push_back({s.name, fmt::format("{:.2f}", l1.medianMs()),
-                      fmt::format("{:.2f}", ln.medianMs()), fmtSpread(ratios(l1, ln)),
-                      fmt::format("{:.2f}", m1.medianMs()), fmt::format("{:.2f}", mn.medianMs()),
-                      fmtSpread(ratios(m1, mn))});
-    }
-    std::printf("Thread scaling (ms/frame; speed-up: median (min-max) over the rounds)\n");
-    printTable({"scene", "lightlab 1t", "lightlab " + tn, "speed-up", "llvmpipe 1t",
-                "llvmpipe " + tn, "speed-up"},
-               rows);
-  }
-  if (!results.empty()) {
-    std::vector<std::vector<std::string>> rows;
-    const double peakG = peak.gflops();
-    for (const SceneResult& s : results) {
-      const Series& ll = s.lightlab.at(n);
-      const double vertexMs = ll.allFrames(&FrameTimes::vertex);
-      const double setupMs = ll.allFrames(&FrameTimes::setup);
-      const double rasterMs = ll.allFrames(&FrameTimes::raster);
-      const double vg = vertexMs > 0 ? s.vertexGflop / (vertexMs / 1e3) : 0.0;
-      const double fg = rasterMs > 0 ? s.fragmentGflop / (rasterMs / 1e3) : 0.0;
-      rows.push_back({s.name, fmt::format("{:.2f}", vertexMs), fmt::format("{:.2f}", setupMs),
-                      fmt::format("{:.2f}", rasterMs), fmt::format("{:.3f}", s.vertexGflop),
-                      fmt::format("{:.2f}", vg), fmt::format("{:.2f}", 100.0 * vg / peakG),
-                      fmt::format("{:.3f}", s.fragmentGflop), fmt::format("{:.2f}", fg),
-                      fmt::format("{:.2f}", 100.0 * fg / peakG)});
-    }
-    std::printf("lightlab stages (%s; medians of RenderStats over all rounds) against peak\n",
-                tn.c_str());
-    printTable({"scene", "vertex ms", "setup ms", "raster ms", "vertex GFLOP", "vertex GFLOP/s",
-                "% peak", "fragment GFLOP", "fragment GFLOP/s", "% peak"},
-               rows);
-    std::printf(
-        "peak: %d cores x %.1f GFLOP/s per core (FMA loop, %s, 12 independent chains, "
-        "single precision) = %.1f GFLOP/s\n",
-        peak.cores, peak.gflopsPerCore, peak.isa.c_str(), peakG);
-    std::printf("%s\n", describeFlopModel().c_str());
-  }
-  if (!traced.empty()) {
-    std::printf("\nRay tracing (%s = %d threads; one ray per pixel centre, no antialiasing)\n",
-                tn.c_str(), n);
-    std::printf("peer: %s\n",
-                povVersion.empty()
-                    ? "POV-Ray is not installed (Debian povray): its columns are skipped"
-                    : (povVersion + ", +WT" + std::to_string(n) +
-                       ", the scene from lightlab code --pov (docs/pov.md)")
-                          .c_str());
-    std::vector<std::string> header = {"scene", "size", "triangles"};
-    if (!povVersion.empty()) {
-      header.insert(header.end(),
-                    {"POV-Ray trace s " + tn, "parse s", "bounding s", "wall s", "POV Mrays/s"});
-    }
-    header.insert(header.end(), {"lightlab s " + tn, "Mrays/s"});
-    if (!povVersion.empty()) header.push_back("POV-Ray/lightlab");
-    std::vector<std::vector<std::string>> rows;
-    for (const TraceResult& t : traced) {
-      std::vector<std::string> row = {t.name, fmt::format("{}x{}", t.width, t.height),
-                                      fmt::format("{}", t.triangles)};
-      const double povTrace = t.pov.empty() ? 0.0 : medianOf(t.pov, &PovRun::traceSeconds);
-      if (!t.pov.empty()) {
-        // POV-Ray's rays: camera, reflected and refracted ("Rays") plus shadow rays.
-        const PovRun& r = t.pov.front();
-        row.insert(row.end(),
-                   {fmt::format("{:.3f}", povTrace),
-                    fmt::format("{:.3f}", medianOf(t.pov, &PovRun::parseSeconds)),
-                    fmt::format("{:.3f}", medianOf(t.pov, &PovRun::boundingSeconds)),
-                    fmt::format("{:.3f}", medianOf(t.pov, &PovRun::wallSeconds)),
-                    fmt::format("{:.2f}", double(r.rays + r.shadowRays) / povTrace / 1e6)});
-      }
-      if (!t.lightlab.empty()) {
-        std::vector<double> v;
-        for (const TraceRun& r : t.lightlab) v.push_back(r.seconds);
-        const double sec = median(std::move(v));
-        const TraceRun& r = t.lightlab.front();
-        row.insert(row.end(),
-                   {fmt::format("{:.3f}", sec),
-                    fmt::format("{:.2f}", double(r.primaryRays + r.shadowRays + r.secondaryRays) /
-                                              sec / 1e6)});
-        if (!t.pov.empty()) row.push_back(fmtRatio(povTrace / sec));
-      }
-      rows.push_back(std::move(row));
-    }
-    printTable(header, rows);
-    for (const TraceResult& t : traced) {
-      if (t.pov.empty()) continue;
-      const PovRun& r = t.pov.front();
-      std::printf(
-          "%s: POV-Ray rays: %llu camera+secondary (%llu reflected, %llu refracted), %llu "
-          "shadow\n",
-          t.name.c_str(), static_cast<unsigned long long>(r.rays),
-          static_cast<unsigned long long>(r.reflectedRays),
-          static_cast<unsigned long long>(r.refractedRays),
-          static_cast<unsigned long long>(r.shadowRays));
-    }
-  }
-
-  if (!o.json.empty()) {
-    nlohmann::json j;
-    j["cpu"] = cpuModel();
-    j["hardware_threads"] = std::thread::hardware_concurrency();
-    j["threads"] = n;
-    j["rounds"] = o.rounds;
-    j["frames"] = o.frames;
-    j["warmup"] = o.warmup;
-    j["load_average"] = {{"before", loadBefore}, {"after", loadAfter}};
-    j["mesa"] = {{"renderer", glRenderer}, {"version", glVersion}};
-    j["peak"] = {{"isa", peak.isa},
-                 {"cores", peak.cores},
-                 {"gflops_per_core", peak.gflopsPerCore},
-                 {"gflops", peak.gflops()}};
-    j["flop_model"] = describeFlopModel();
-    auto spreadJson = [](const Spread& sp) {
-      return nlohmann::json{
-          {"median", sp.median}, {"min", sp.min}, {"max", sp.max}, {"rounds", sp.values}};
-    };
-    // Per renderer and thread count: the statistics over all rounds, then every round.
-    auto seriesJson = [](const Series& se, bool stages) {
-      nlohmann::json js = {{"median_ms", se.medianMs()},
-                           {"best_ms", se.bestMs()},
-                           {"min_ms", se.minMs()},
-                           {"peak_rss_mib", se.peakRssMiB()}};
-      if (stages) {
-        js["vertex_ms"] = se.allFrames(&FrameTimes::vertex);
-        js["setup_ms"] = se.allFrames(&FrameTimes::setup);
-        js["raster_ms"] = se.allFrames(&FrameTimes::raster);
-        js["triangles_drawn"] = se.first().trianglesDrawn;
-        js["vertices_in"] = se.first().verticesIn;
-        js["vertices_lit"] = se.first().verticesLit;
-        js["fragments"] = se.first().fragments;
-        js["allocs_per_frame"] = se.allocsPerFrame();
-      }
-      js["rounds"] = nlohmann::json::array();
-      for (const Run& r : se.rounds) {
-        nlohmann::json jr = {{"median_ms", r.medianMs()},
-                             {"min_ms", *std::min_element(r.t.ms.begin(), r.t.ms.end())},
-                             {"frames_ms", r.t.ms},
-                             {"peak_rss_mib", r.peakRssMiB}};
-        if (stages) {
-          jr["vertex_ms"] = median(r.t.vertex);
-          jr["setup_ms"] = median(r.t.setup);
-          jr["raster_ms"] = median(r.t.raster);
-          jr["frames_vertex_ms"] = r.t.vertex;
-          jr["frames_setup_ms"] = r.t.setup;
-          jr["frames_raster_ms"] = r.t.raster;
-          jr["allocs_per_frame"] = r.r.allocsPerFrame;
-        }
-        js["rounds"].push_back(jr);
-      }
-      return js;
-    };
-    for (const SceneResult& s : results) {
-      nlohmann::json js = {
-          {"name", s.name},
-          {"description", s.description},
-          {"width", s.width},
-          {"height", s.height},
-          {"triangles", s.triangles},
-          {"psnr_db", std::isinf(s.psnr) ? nlohmann::json(nullptr) : nlohmann::json(s.psnr)},
-          {"percent_over_2", s.percentOver2},
-          {"images_same_every_round", {{"lightlab", s.lightlabStable}, {"llvmpipe", s.mesaStable}}},
-          {"vertex_gflop", s.vertexGflop},
-          {"fragment_gflop", s.fragmentGflop}};
-      for (const auto& [t, se] : s.lightlab) {
-        const std::string key = std::to_string(t);
-        js["lightlab"][key] = seriesJson(se, true);
-        js["llvmpipe"][key] = seriesJson(s.mesa.at(t), false);
-        js["llvmpipe_over_lightlab"][key] = spreadJson(ratios(s.mesa.at(t), se));
-      }
-      if (threadCounts.size() > 1) {
-        js["speedup"] = {{"lightlab", spreadJson(ratios(s.lightlab.at(1), s.lightlab.at(n)))},
-                         {"llvmpipe", spreadJson(ratios(s.mesa.at(1), s.mesa.at(n)))}};
-      }
-      j["scenes"].push_back(js);
-    }
-    for (const TraceResult& t : traced) {
-      nlohmann::json jt = {{"name", t.name},           {"description", t.description},
-                           {"width", t.width},         {"height", t.height},
-                           {"triangles", t.triangles}, {"povray_version", povVersion}};
-      for (const PovRun& r : t.pov) {
-        jt["povray"]["rounds"].push_back({{"trace_s", r.traceSeconds},
-                                          {"parse_s", r.parseSeconds},
-                                          {"bounding_s", r.boundingSeconds},
-                                          {"wall_s", r.wallSeconds},
-                                          {"rays", r.rays},
-                                          {"shadow_rays", r.shadowRays},
-                                          {"reflected_rays", r.reflectedRays},
-                                          {"refracted_rays", r.refractedRays}});
-      }
-      for (const TraceRun& r : t.lightlab) {
-        jt["lightlab"]["rounds"].push_back({{"seconds", r.seconds},
-                                            {"primary_rays", r.primaryRays},
-                                            {"shadow_rays", r.shadowRays},
-                                            {"secondary_rays", r.secondaryRays}});
-      }
-      j["raytrace"].push_back(jt);
-    }
-    writeFileAtomically(o.json, j.dump(2) + "\n");
-  }
+  if (!results.empty()) printSpeedTable(results, n);
+  if (!results.empty() && info.scaling) printScalingTable(results, n);
+  if (!results.empty()) printStageTable(results, n, info.peak);
+  if (!traced.empty()) printTraceTable(traced, info.povVersion, n);
+  if (!o.json.empty()) writeJson(o, info, results, traced);
   return kExitOk;
 }
 
