@@ -75,6 +75,22 @@ Param scalar(std::string path, std::string call, std::string help, float min, fl
   return p;
 }
 
+// A vector of `size` numbers (get and set as Param's own), dragged by `speed` per pixel.
+Param vector(std::string path, std::string call, std::string help, int size, float speed,
+             std::function<std::vector<float>(const Scene&)> get,
+             std::function<void(Scene&, std::span<const float>)> set) {
+  Param p;
+  p.path = std::move(path);
+  p.call = std::move(call);
+  p.help = std::move(help);
+  p.kind = ParamKind::Vector;
+  p.size = size;
+  p.speed = speed;
+  p.get = std::move(get);
+  p.set = std::move(set);
+  return p;
+}
+
 Param toggle(std::string path, std::string call, std::string help,
              std::function<bool(const Scene&)> get, std::function<void(Scene&, bool)> set) {
   Param p;
@@ -170,8 +186,7 @@ void setLightSpotDirection(Scene& s, std::size_t i, const glm::vec3& d) {
                            "finite numbers");
     }
   }
-  setPlaced(s, i, &LightPlacement::spotDirectionGiven,
-            [&](Light& l) { l.setSpotDirection(d); });
+  setPlaced(s, i, &LightPlacement::spotDirectionGiven, [&](Light& l) { l.setSpotDirection(d); });
 }
 
 // Aims light i's spot at the centre of object `object`'s bounds (the scene's origin when there
@@ -198,6 +213,24 @@ void aimSpot(Scene& s, std::size_t i, std::size_t object) {
   setLightSpotDirection(s, i, glm::normalize(spaceFromEye * dEye));
 }
 
+// Light i as type t: w = 0 for a directional light (w = 1 where a positional one had 0), cutoff
+// 180 unless a spot, which keeps its cutoff or, new, gets 30 and is aimed at the object.
+void setLightType(Scene& s, std::size_t i, std::size_t object, LightType t) {
+  Light& light = s.lighting.lights[i];
+  const bool spot = t == LightType::Spot || t == LightType::DirectionalSpot;
+  const bool directional = t == LightType::Directional || t == LightType::DirectionalSpot;
+  const bool wasSpot = light.isSpot();
+  glm::vec4 p = lightPosition(s, i);
+  if (directional) {
+    p.w = 0.0f;
+  } else if (p.w == 0.0f) {
+    p.w = 1.0f;
+  }
+  light.setSpotCutoff(spot ? (wasSpot ? light.spotCutoff() : 30.0f) : 180.0f);
+  setLightPosition(s, i, p);
+  if (spot && !wasSpot) aimSpot(s, i, object);
+}
+
 void addLightParams(std::vector<Param>& out, std::size_t i, std::size_t object) {
   const std::string key = fmt::format("lights[{}]", i);
   const std::string gl = fmt::format("GL_LIGHT{}", i);
@@ -216,20 +249,7 @@ void addLightParams(std::vector<Param>& out, std::size_t i, std::size_t object) 
       "which OpenGL allows: one spot factor for the whole scene. A new spot (cutoff 30) is "
       "aimed at the model.",
       kLightTypeNames, [=](const Scene& s) { return typeOf(clight(s)); },
-      [=](Scene& s, LightType t) {
-        const bool spot = t == LightType::Spot || t == LightType::DirectionalSpot;
-        const bool directional = t == LightType::Directional || t == LightType::DirectionalSpot;
-        const bool wasSpot = light(s).isSpot();
-        glm::vec4 p = lightPosition(s, i);
-        if (directional) {
-          p.w = 0.0f;
-        } else if (p.w == 0.0f) {
-          p.w = 1.0f;
-        }
-        light(s).setSpotCutoff(spot ? (wasSpot ? light(s).spotCutoff() : 30.0f) : 180.0f);
-        setLightPosition(s, i, p);
-        if (spot && !wasSpot) aimSpot(s, i, object);
-      }));
+      [=](Scene& s, LightType t) { setLightType(s, i, object, t); }));
   out.push_back(color(
       key + ".ambient", fmt::format("glLightfv({}, GL_AMBIENT, v)", gl),
       "The light's ambient colour a_cl: att·spot·a_cm·a_cl, lit from every side.",
@@ -245,34 +265,18 @@ void addLightParams(std::vector<Param>& out, std::size_t i, std::size_t object) 
       "The light's specular colour s_cl: the highlight (n·h)^shininess·s_cm·s_cl.",
       [=](const Scene& s) { return clight(s).specular(); },
       [=](Scene& s, const glm::vec4& c) { light(s).setSpecular(c); }));
-  {
-    Param p;
-    p.path = key + ".position";
-    p.call = fmt::format("glLightfv({}, GL_POSITION, v)", gl);
-    p.help =
-        "Homogeneous (x, y, z, w), transformed by the modelview in force at the call (the "
-        "light's space): w = 0 is a direction towards the light, w = 1 a point. Any finite.";
-    p.kind = ParamKind::Vector;
-    p.size = 4;
-    p.speed = 0.02f;
-    p.get = [i](const Scene& s) { return of(lightPosition(s, i)); };
-    p.set = [i](Scene& s, std::span<const float> v) { setLightPosition(s, i, vec4Of(v)); };
-    out.push_back(std::move(p));
-  }
-  {
-    Param p;
-    p.path = key + ".spot_direction";
-    p.call = fmt::format("glLightfv({}, GL_SPOT_DIRECTION, v)", gl);
-    p.help =
-        "Where the spot points, in the light's space (transformed by the modelview's upper "
-        "3×3; normalized when lighting). Any finite.";
-    p.kind = ParamKind::Vector;
-    p.size = 3;
-    p.speed = 0.01f;
-    p.get = [i](const Scene& s) { return of(lightSpotDirection(s, i)); };
-    p.set = [i](Scene& s, std::span<const float> v) { setLightSpotDirection(s, i, vec3Of(v)); };
-    out.push_back(std::move(p));
-  }
+  out.push_back(vector(
+      key + ".position", fmt::format("glLightfv({}, GL_POSITION, v)", gl),
+      "Homogeneous (x, y, z, w), transformed by the modelview in force at the call (the "
+      "light's space): w = 0 is a direction towards the light, w = 1 a point. Any finite.",
+      4, 0.02f, [i](const Scene& s) { return of(lightPosition(s, i)); },
+      [i](Scene& s, std::span<const float> v) { setLightPosition(s, i, vec4Of(v)); }));
+  out.push_back(vector(
+      key + ".spot_direction", fmt::format("glLightfv({}, GL_SPOT_DIRECTION, v)", gl),
+      "Where the spot points, in the light's space (transformed by the modelview's upper "
+      "3×3; normalized when lighting). Any finite.",
+      3, 0.01f, [i](const Scene& s) { return of(lightSpotDirection(s, i)); },
+      [i](Scene& s, std::span<const float> v) { setLightSpotDirection(s, i, vec3Of(v)); }));
   out.push_back(scalar(
       key + ".spot_exponent", fmt::format("glLightf({}, GL_SPOT_EXPONENT, e)", gl),
       "Spot falloff: the spot factor is max(−L·d, 0)^e inside the cone. [0, 128]", 0.0f, 128.0f,
