@@ -247,10 +247,10 @@ bool shadowsOn(const Scene& scene) {
   return false;
 }
 
-}  // namespace
+using Notes = std::vector<std::string>;
 
-std::vector<std::string> povApproximations(const Scene& scene) {
-  std::vector<std::string> notes;
+// The shading model's and the lighting equation's notes.
+void shadingNotes(const Scene& scene, Notes& notes) {
   if (scene.shading == Shading::Gouraud) {
     notes.push_back(
         "Gouraud shading: POV-Ray has none; lit per pixel with the interpolated vertex normals "
@@ -267,10 +267,22 @@ std::vector<std::string> povApproximations(const Scene& scene) {
         "The textbook lighting equation: POV-Ray's highlight uses the half vector and its "
         "attenuation is not clamped; drawn with OpenGL's equation.");
   }
-  bool anySpecular = false, colouredSpecular = false, textured = false;
+}
+
+// Whether any object's front or back material has a highlight.
+bool anySpecular(const Scene& scene) {
+  bool any = false;
+  for (const Object& o : scene.objects) {
+    for (const Material* m : {&o.front, &o.back}) any = any || hasSpecular(*m);
+  }
+  return any;
+}
+
+// The materials' notes: textures, coloured highlights, the infinite viewer.
+void materialNotes(const Scene& scene, Notes& notes) {
+  bool colouredSpecular = false, textured = false;
   for (const Object& o : scene.objects) {
     for (const Material* m : {&o.front, &o.back}) {
-      anySpecular = anySpecular || hasSpecular(*m);
       const glm::vec3 ks(m->specular());
       colouredSpecular = colouredSpecular || ks.r != ks.g || ks.g != ks.b;
     }
@@ -285,11 +297,15 @@ std::vector<std::string> povApproximations(const Scene& scene) {
         "A material's specular colour: POV-Ray's highlight strength is one number (the mean of "
         "the three) times the light's colour.");
   }
-  if (anySpecular && !scene.lighting.model.localViewer) {
+  if (anySpecular(scene) && !scene.lighting.model.localViewer) {
     notes.push_back(
         "Infinite viewer: POV-Ray's highlights use the true direction to the eye (OpenGL's local "
         "viewer).");
   }
+}
+
+// The rasterizer's state POV-Ray has no counterpart for: depth test, culling, two sides.
+void rasterNotes(const Scene& scene, Notes& notes) {
   if (!scene.raster.depthTest || (scene.raster.depthFunc != DepthFunc::Less &&
                                   scene.raster.depthFunc != DepthFunc::LessEqual)) {
     notes.push_back(
@@ -306,6 +322,10 @@ std::vector<std::string> povApproximations(const Scene& scene) {
         "Two-sided lighting: POV-Ray lights both sides with the front material (the back "
         "material is not exported).");
   }
+}
+
+// The optics' notes: coloured transmittance, Fresnel.
+void opticsNotes(const Scene& scene, Notes& notes) {
   bool coloredTransmittance = false, schlick = false;
   for (const Object& o : scene.objects) {
     const glm::vec3 t = o.optics.transmittance;
@@ -322,8 +342,11 @@ std::vector<std::string> povApproximations(const Scene& scene) {
         "Fresnel: POV-Ray's reflection uses the exact Fresnel equations (not Schlick's), and "
         "conserve_energy for the transmitted share.");
   }
-  const bool anyShadows = shadowsOn(scene);
-  if (anyShadows) {
+}
+
+// The shadows' notes (when any light casts them), then the antialiasing's.
+void shadowAndTraceNotes(const Scene& scene, Notes& notes) {
+  if (shadowsOn(scene)) {
     if (scene.shadows.scalesAmbient) {
       notes.push_back("Shadows scaling the ambient term: POV-Ray's shadows leave ambient light.");
     }
@@ -354,13 +377,18 @@ std::vector<std::string> povApproximations(const Scene& scene) {
         "Antialiasing: POV-Ray's own supersampling (povArguments: +AM1 or +AM2 with +R), not our "
         "stratified or adaptive pattern.");
   }
+}
+
+// The lights' notes: one colour per light, fitted attenuations, ambient terms.
+void lightNotes(const Scene& scene, Notes& notes) {
+  const bool specular = anySpecular(scene);
   const Bounds bounds = sceneBounds(scene);
   const glm::mat4 worldFromView = glm::inverse(scene.camera.viewFromWorld);
   const LightingState lighting = eyeLighting(scene);
   for (std::size_t i = 0; i < lighting.lights.size(); ++i) {
     const Light& l = lighting.lights[i];
     if (!l.enabled()) continue;
-    if (anySpecular && glm::vec3(l.specular()) != glm::vec3(l.diffuse())) {
+    if (specular && glm::vec3(l.specular()) != glm::vec3(l.diffuse())) {
       notes.push_back(fmt::format(
           "Light {}: POV-Ray has one colour per light; its highlights use the diffuse colour, "
           "not the specular.",
@@ -383,6 +411,18 @@ std::vector<std::string> povApproximations(const Scene& scene) {
       }
     }
   }
+}
+
+}  // namespace
+
+std::vector<std::string> povApproximations(const Scene& scene) {
+  Notes notes;
+  shadingNotes(scene, notes);
+  materialNotes(scene, notes);
+  rasterNotes(scene, notes);
+  opticsNotes(scene, notes);
+  shadowAndTraceNotes(scene, notes);
+  lightNotes(scene, notes);
   return notes;
 }
 
@@ -402,27 +442,27 @@ std::vector<std::string> povArguments(const Scene& scene) {
   return args;
 }
 
-std::string povScene(const Scene& scene) {
-  validateScene(scene);
-  const LightingState lighting = eyeLighting(scene);
-  const glm::mat4 worldFromView = glm::inverse(scene.camera.viewFromWorld);
-  const Bounds bounds = sceneBounds(scene);
-  const bool anyShadows = shadowsOn(scene);
-  std::string out;
-  auto line = [&out](std::string_view s) {
-    out += s;
-    out += '\n';
-  };
+namespace {
 
-  line("// POV-Ray 3.7 scene written by `lightlab code --pov` (docs/pov.md: the mapping).");
+void line(std::string& out, std::string_view s) {
+  out += s;
+  out += '\n';
+}
+
+// The comment atop the file: the command line that renders it and the approximations.
+void writeHeader(std::string& out, const Scene& scene) {
+  line(out, "// POV-Ray 3.7 scene written by `lightlab code --pov` (docs/pov.md: the mapping).");
   std::string command = "// Render: povray +Iscene.pov +Oscene.png";
   for (const std::string& a : povArguments(scene)) command += " " + a;
-  line(command);
-  line("// Our world mirrored in z: POV-Ray's axes are left-handed.");
-  for (const std::string& note : povApproximations(scene)) line("// Approximate: " + note);
-  line("#version 3.7;");
-  line("");
+  line(out, command);
+  line(out, "// Our world mirrored in z: POV-Ray's axes are left-handed.");
+  for (const std::string& note : povApproximations(scene)) line(out, "// Approximate: " + note);
+  line(out, "#version 3.7;");
+  line(out, "");
+}
 
+// global_settings and the background.
+void writeSettings(std::string& out, const Scene& scene, const LightingState& lighting) {
   // Global ambient: the light model's and every enabled light's ambient colour (OpenGL's
   // a_cm·(a_cs + Σ a_cli) for unattenuated lights; finishes carry a_cm / pigment).
   glm::vec3 ambient(lighting.model.ambient());
@@ -431,179 +471,222 @@ std::string povScene(const Scene& scene) {
       ambient += glm::vec3(l.ambient()) * (l.isDirectional() ? directionalSpot(l) : 1.0f);
     }
   }
-  line("global_settings {");
-  line("  assumed_gamma 1.0");
-  line(fmt::format("  ambient_light {}", rgb(ambient)));
+  line(out, "global_settings {");
+  line(out, "  assumed_gamma 1.0");
+  line(out, fmt::format("  ambient_light {}", rgb(ambient)));
   // POV-Ray's trace level counts the primary ray: bounces + 1.
-  line(fmt::format("  max_trace_level {}", std::clamp(scene.trace.maxDepth + 1, 1, 256)));
-  line("}");
-  line("");
+  line(out, fmt::format("  max_trace_level {}", std::clamp(scene.trace.maxDepth + 1, 1, 256)));
+  line(out, "}");
+  line(out, "");
   const glm::vec3 clear(scene.clearColor);
   if (scene.clearColor.a < 1.0f) {
-    line(fmt::format("background {{ rgbt <{}, {}, {}, {}> }}", num(clear.r), num(clear.g),
-                     num(clear.b), num(1.0f - scene.clearColor.a)));
+    line(out, fmt::format("background {{ rgbt <{}, {}, {}, {}> }}", num(clear.r), num(clear.g),
+                          num(clear.b), num(1.0f - scene.clearColor.a)));
   } else {
-    line(fmt::format("background {{ {} }}", rgb(clear)));
+    line(out, fmt::format("background {{ {} }}", rgb(clear)));
   }
-  line("");
+  line(out, "");
+}
 
-  // The camera at POV-Ray's origin looking down +z with our frustum: the image plane at
-  // distance 1 spans 2·tan(fovy/2) vertically and aspect times that horizontally (gluPerspective);
-  // glOrtho's box for an orthographic camera. The mirrored worldFromView carries it.
+// The camera at POV-Ray's origin looking down +z with our frustum: the image plane at
+// distance 1 spans 2·tan(fovy/2) vertically and aspect times that horizontally (gluPerspective);
+// glOrtho's box for an orthographic camera. The mirrored worldFromView carries it.
+void writeCamera(std::string& out, const Scene& scene, const glm::mat4& worldFromView) {
   const Camera& cam = scene.camera;
   const float aspect = float(scene.width) / float(scene.height);
-  line("camera {");
+  line(out, "camera {");
   if (cam.projection == Projection::Perspective) {
     const float h = 2.0f * std::tan(glm::radians(cam.fovyDegrees) / 2.0f);
-    line("  perspective");
-    line("  location <0, 0, 0>");
-    line("  direction <0, 0, 1>");
-    line(fmt::format("  right <{}, 0, 0>", num(h * aspect)));
-    line(fmt::format("  up <0, {}, 0>", num(h)));
+    line(out, "  perspective");
+    line(out, "  location <0, 0, 0>");
+    line(out, "  direction <0, 0, 1>");
+    line(out, fmt::format("  right <{}, 0, 0>", num(h * aspect)));
+    line(out, fmt::format("  up <0, {}, 0>", num(h)));
   } else {
     const float h = 2.0f * cam.orthoHalfHeight;
-    line("  orthographic");
-    line(fmt::format("  location <0, 0, {}>", num(cam.nearPlane)));  // rays start on the near plane
-    line("  direction <0, 0, 1>");
-    line(fmt::format("  right <{}, 0, 0>", num(h * aspect)));
-    line(fmt::format("  up <0, {}, 0>", num(h)));
+    line(out, "  orthographic");
+    // Rays start on the near plane.
+    line(out, fmt::format("  location <0, 0, {}>", num(cam.nearPlane)));
+    line(out, "  direction <0, 0, 1>");
+    line(out, fmt::format("  right <{}, 0, 0>", num(h * aspect)));
+    line(out, fmt::format("  up <0, {}, 0>", num(h)));
   }
-  line(fmt::format("  {}", povMatrix(kMirror * worldFromView * kMirror)));
-  line("}");
-  line("");
+  line(out, fmt::format("  {}", povMatrix(kMirror * worldFromView * kMirror)));
+  line(out, "}");
+  line(out, "");
+}
 
-  // Lights, from the eye-space lights every renderer draws, carried to the world.
-  const glm::vec3 centre = bounds.empty() ? glm::vec3(0.0f) : (bounds.lo + bounds.hi) * 0.5f;
-  const float radius = bounds.empty() ? 1.0f : std::max(glm::length(bounds.hi - bounds.lo), 1.0f);
-  for (std::size_t i = 0; i < lighting.lights.size(); ++i) {
-    const Light& l = lighting.lights[i];
-    if (!l.enabled()) continue;
-    // POV-Ray's light_source: the location, the colour, then the modifiers.
-    glm::vec3 colour(l.diffuse());
-    const glm::vec4 pWorld = worldFromView * l.position();
-    glm::vec3 location;
-    std::string modifiers;
-    // A zero direction: the lighting core normalizes it to 0 (GL's normalize would give NaNs),
-    // so N·L = 0 and the light gives only its ambient term, already in ambient_light. A zero
-    // spot direction has no cone POV-Ray can point. Neither is written as a light_source.
-    const bool spotless = l.isSpot() && l.spotDirection() == glm::vec3(0.0f);
-    if ((l.isDirectional() && glm::vec3(pWorld) == glm::vec3(0.0f)) || spotless) {
-      line(fmt::format("// light {}: a zero {}; left out (its ambient term is in ambient_light)", i,
-                       spotless ? "spot direction" : "direction"));
-      continue;
-    }
-    if (l.isDirectional()) {
-      // A parallel light from far outside the scene along the direction towards the light.
-      const glm::vec3 towards = glm::normalize(glm::vec3(pWorld));
-      location = centre + towards * (1000.0f * radius);
-      modifiers = fmt::format("  parallel point_at {}\n", vec(mirror(centre)));
-      line(fmt::format("// light {}: directional", i));
-      colour *= directionalSpot(l);
-    } else {
-      location = glm::vec3(pWorld) / pWorld.w;
-      if (l.isSpot()) {
-        // OpenGL's spot factor is max(cos θ, 0)^exponent inside the cutoff and 0 outside:
-        // POV-Ray's cos^tightness with radius = falloff = the cutoff (no smooth edge).
-        const glm::vec3 dir = glm::mat3(worldFromView) * l.spotDirection();
-        modifiers += fmt::format("  spotlight radius {} falloff {} tightness {} point_at {}\n",
-                                 num(l.spotCutoff()), num(l.spotCutoff()), num(l.spotExponent()),
-                                 vec(mirror(location + glm::normalize(dir))));
-      }
-      const Fade f = fitFade(l, location, bounds);
-      colour *= float(f.scale);
-      if (f.on) {
-        modifiers += fmt::format("  fade_distance {} fade_power {}\n", num(float(f.distance)),
-                                 num(float(f.power)));
-      }
-      line(fmt::format("// light {}: {}, attenuation 1/({} + {} d + {} d^2)", i,
-                       l.isSpot() ? "spot" : "point", num(l.constantAttenuation()),
-                       num(l.linearAttenuation()), num(l.quadraticAttenuation())));
-    }
-    // A light with a radius: a disc of samples (n×n, n² ≈ its samples) turned to face each point
-    // (orient), POV-Ray's nearest to a sphere light.
-    const LightShadow ls = lightShadow(scene.lightShadows, i);
-    if (anyShadows && ls.radius > 0.0f) {
-      const int n = std::clamp(int(std::lround(std::sqrt(float(ls.samples)))), 2, 32);
-      const float d = 2.0f * ls.radius;
-      modifiers += fmt::format(
-          "  area_light <{0}, 0, 0>, <0, {0}, 0>, {1}, {1} circular orient jitter\n", num(d), n);
-    }
-    line("light_source {");
-    line(fmt::format("  {}", vec(mirror(location))));
-    line(fmt::format("  color {}", rgb(colour)));
-    out += modifiers;
-    line("}");
+// A point or spot light's location, spotlight and fade modifiers and its comment line; its
+// colour scaled by the fade's.
+glm::vec3 positionalLight(std::string& out, const Light& l, std::size_t i, const glm::vec4& pWorld,
+                          const glm::mat4& worldFromView, const Bounds& bounds,
+                          std::string& modifiers, glm::vec3& colour) {
+  const glm::vec3 location = glm::vec3(pWorld) / pWorld.w;
+  if (l.isSpot()) {
+    // OpenGL's spot factor is max(cos θ, 0)^exponent inside the cutoff and 0 outside:
+    // POV-Ray's cos^tightness with radius = falloff = the cutoff (no smooth edge).
+    const glm::vec3 dir = glm::mat3(worldFromView) * l.spotDirection();
+    modifiers += fmt::format("  spotlight radius {} falloff {} tightness {} point_at {}\n",
+                             num(l.spotCutoff()), num(l.spotCutoff()), num(l.spotExponent()),
+                             vec(mirror(location + glm::normalize(dir))));
   }
+  const Fade f = fitFade(l, location, bounds);
+  colour *= float(f.scale);
+  if (f.on) {
+    modifiers += fmt::format("  fade_distance {} fade_power {}\n", num(float(f.distance)),
+                             num(float(f.power)));
+  }
+  line(out, fmt::format("// light {}: {}, attenuation 1/({} + {} d + {} d^2)", i,
+                        l.isSpot() ? "spot" : "point", num(l.constantAttenuation()),
+                        num(l.linearAttenuation()), num(l.quadraticAttenuation())));
+  return location;
+}
 
-  for (std::size_t oi = 0; oi < scene.objects.size(); ++oi) {
-    const Object& o = scene.objects[oi];
-    const Mesh& mesh = *o.mesh;
-    const std::size_t triangles = mesh.indices.size() / 3;
-    if (triangles == 0) continue;
-    if (glm::determinant(glm::mat3(o.worldFromObject)) == 0.0f) {
-      line(fmt::format("// object {} \"{}\": a singular transform draws nothing; left out", oi,
-                       commentText(o.name)));
-      continue;
-    }
-    line("");
-    line(fmt::format("// object {} \"{}\": {} triangles", oi, commentText(o.name), triangles));
-    line("mesh2 {");
-    out += fmt::format("  vertex_vectors {{ {}", mesh.positions.size());
-    for (const glm::vec3& p : mesh.positions) out += ",\n    " + vec(mirror(p));
+// Light i (enabled), from the eye-space light every renderer draws, carried to the world.
+void writeLight(std::string& out, const Scene& scene, const Light& l, std::size_t i,
+                const glm::mat4& worldFromView, const Bounds& bounds, bool anyShadows) {
+  // POV-Ray's light_source: the location, the colour, then the modifiers.
+  glm::vec3 colour(l.diffuse());
+  const glm::vec4 pWorld = worldFromView * l.position();
+  glm::vec3 location;
+  std::string modifiers;
+  // A zero direction: the lighting core normalizes it to 0 (GL's normalize would give NaNs),
+  // so N·L = 0 and the light gives only its ambient term, already in ambient_light. A zero
+  // spot direction has no cone POV-Ray can point. Neither is written as a light_source.
+  const bool spotless = l.isSpot() && l.spotDirection() == glm::vec3(0.0f);
+  if ((l.isDirectional() && glm::vec3(pWorld) == glm::vec3(0.0f)) || spotless) {
+    line(out, fmt::format("// light {}: a zero {}; left out (its ambient term is in ambient_light)",
+                          i, spotless ? "spot direction" : "direction"));
+    return;
+  }
+  if (l.isDirectional()) {
+    // A parallel light from far outside the scene along the direction towards the light.
+    const glm::vec3 centre = bounds.empty() ? glm::vec3(0.0f) : (bounds.lo + bounds.hi) * 0.5f;
+    const float radius = bounds.empty() ? 1.0f : std::max(glm::length(bounds.hi - bounds.lo), 1.0f);
+    const glm::vec3 towards = glm::normalize(glm::vec3(pWorld));
+    location = centre + towards * (1000.0f * radius);
+    modifiers = fmt::format("  parallel point_at {}\n", vec(mirror(centre)));
+    line(out, fmt::format("// light {}: directional", i));
+    colour *= directionalSpot(l);
+  } else {
+    location = positionalLight(out, l, i, pWorld, worldFromView, bounds, modifiers, colour);
+  }
+  // A light with a radius: a disc of samples (n×n, n² ≈ its samples) turned to face each point
+  // (orient), POV-Ray's nearest to a sphere light.
+  const LightShadow ls = lightShadow(scene.lightShadows, i);
+  if (anyShadows && ls.radius > 0.0f) {
+    const int n = std::clamp(int(std::lround(std::sqrt(float(ls.samples)))), 2, 32);
+    const float d = 2.0f * ls.radius;
+    modifiers += fmt::format(
+        "  area_light <{0}, 0, 0>, <0, {0}, 0>, {1}, {1} circular orient jitter\n", num(d), n);
+  }
+  line(out, "light_source {");
+  line(out, fmt::format("  {}", vec(mirror(location))));
+  line(out, fmt::format("  color {}", rgb(colour)));
+  out += modifiers;
+  line(out, "}");
+}
+
+// Normals: per vertex (Gouraud, Phong), the provoking (last) vertex's (flat) or the face
+// normal (interpolated) for the whole triangle.
+bool perFaceNormals(const Scene& scene) {
+  return scene.shading == Shading::Flat || scene.shading == Shading::Interpolated;
+}
+
+void writeNormals(std::string& out, const Scene& scene, const Mesh& mesh, std::size_t triangles) {
+  if (!perFaceNormals(scene)) {
+    out += fmt::format("  normal_vectors {{ {}", mesh.normals.size());
+    for (const glm::vec3& n : mesh.normals) out += ",\n    " + vec(mirror(n));
     out += "\n  }\n";
-    // Normals: per vertex (Gouraud, Phong), the provoking (last) vertex's (flat) or the face
-    // normal (interpolated) for the whole triangle.
-    const bool perFace = scene.shading == Shading::Flat || scene.shading == Shading::Interpolated;
-    if (!perFace) {
-      out += fmt::format("  normal_vectors {{ {}", mesh.normals.size());
-      for (const glm::vec3& n : mesh.normals) out += ",\n    " + vec(mirror(n));
-      out += "\n  }\n";
-    } else {
-      out += fmt::format("  normal_vectors {{ {}", triangles);
-      for (std::size_t t = 0; t < triangles; ++t) {
-        const glm::vec3 n = scene.shading == Shading::Flat ? mesh.normals[mesh.indices[3 * t + 2]]
-                                                           : faceNormal(mesh, t);
-        out += ",\n    " + vec(mirror(n));
-      }
-      out += "\n  }\n";
-    }
-    // Vertex colours matter only through colour material: one texture per vertex then, whose
-    // lit results POV-Ray interpolates across each triangle.
-    const bool perVertex = o.colorMaterial.enabled && mesh.colors.size() == mesh.positions.size();
-    if (perVertex) {
-      out += fmt::format("  texture_list {{ {}", mesh.colors.size());
-      for (const glm::vec4& c : mesh.colors) {
-        out += ",\n    " + povTexture(tracked(o.front, o.colorMaterial, c), o.optics);
-      }
-      out += "\n  }\n";
-    }
-    out += fmt::format("  face_indices {{ {}", triangles);
+  } else {
+    out += fmt::format("  normal_vectors {{ {}", triangles);
     for (std::size_t t = 0; t < triangles; ++t) {
-      const std::uint32_t a = mesh.indices[3 * t], b = mesh.indices[3 * t + 1],
-                          c = mesh.indices[3 * t + 2];
-      out += fmt::format(",\n    <{}, {}, {}>", a, b, c);
-      if (perVertex) out += fmt::format(", {}, {}, {}", a, b, c);
+      const glm::vec3 n = scene.shading == Shading::Flat ? mesh.normals[mesh.indices[3 * t + 2]]
+                                                         : faceNormal(mesh, t);
+      out += ",\n    " + vec(mirror(n));
     }
     out += "\n  }\n";
-    // Refraction (and the Fresnel term's ior) needs an inside: a closed mesh's, found by a ray
-    // along inside_vector.
-    const bool refracts = transmits(o.optics) || (reflects(o.optics) && o.optics.fresnel);
-    if (refracts) line("  inside_vector <0, 0, 1>");
-    if (perFace) {
-      out += fmt::format("  normal_indices {{ {}", triangles);
-      for (std::size_t t = 0; t < triangles; ++t) out += fmt::format(",\n    <{0}, {0}, {0}>", t);
-      out += "\n  }\n";
-    }
-    if (!perVertex) {
-      line("  " + povTexture(tracked(o.front, o.colorMaterial, o.color), o.optics));
-    }
-    if (refracts) line(fmt::format("  interior {{ ior {} }}", num(o.optics.ior)));
-    line("  " + povMatrix(kMirror * o.worldFromObject * kMirror));
-    // Without shadows no object casts one. (POV-Ray's `shadowless` lights are no substitute:
-    // they lose their highlights, spot cone and fading.)
-    if (!anyShadows || !o.castsShadows) line("  no_shadow");
-    line("}");
   }
+}
+
+// The triangles' vertex indices, then (perVertex) their texture indices: the same.
+void writeFaces(std::string& out, const Mesh& mesh, std::size_t triangles, bool perVertex) {
+  out += fmt::format("  face_indices {{ {}", triangles);
+  for (std::size_t t = 0; t < triangles; ++t) {
+    const std::uint32_t a = mesh.indices[3 * t], b = mesh.indices[3 * t + 1],
+                        c = mesh.indices[3 * t + 2];
+    out += fmt::format(",\n    <{}, {}, {}>", a, b, c);
+    if (perVertex) out += fmt::format(", {}, {}, {}", a, b, c);
+  }
+  out += "\n  }\n";
+}
+
+// Object oi as a mesh2 with its texture(s), interior and transform.
+void writeObject(std::string& out, const Scene& scene, std::size_t oi, bool anyShadows) {
+  const Object& o = scene.objects[oi];
+  const Mesh& mesh = *o.mesh;
+  const std::size_t triangles = mesh.indices.size() / 3;
+  if (triangles == 0) return;
+  if (glm::determinant(glm::mat3(o.worldFromObject)) == 0.0f) {
+    line(out, fmt::format("// object {} \"{}\": a singular transform draws nothing; left out", oi,
+                          commentText(o.name)));
+    return;
+  }
+  line(out, "");
+  line(out, fmt::format("// object {} \"{}\": {} triangles", oi, commentText(o.name), triangles));
+  line(out, "mesh2 {");
+  out += fmt::format("  vertex_vectors {{ {}", mesh.positions.size());
+  for (const glm::vec3& p : mesh.positions) out += ",\n    " + vec(mirror(p));
+  out += "\n  }\n";
+  writeNormals(out, scene, mesh, triangles);
+  // Vertex colours matter only through colour material: one texture per vertex then, whose
+  // lit results POV-Ray interpolates across each triangle.
+  const bool perVertex = o.colorMaterial.enabled && mesh.colors.size() == mesh.positions.size();
+  if (perVertex) {
+    out += fmt::format("  texture_list {{ {}", mesh.colors.size());
+    for (const glm::vec4& c : mesh.colors) {
+      out += ",\n    " + povTexture(tracked(o.front, o.colorMaterial, c), o.optics);
+    }
+    out += "\n  }\n";
+  }
+  writeFaces(out, mesh, triangles, perVertex);
+  // Refraction (and the Fresnel term's ior) needs an inside: a closed mesh's, found by a ray
+  // along inside_vector.
+  const bool refracts = transmits(o.optics) || (reflects(o.optics) && o.optics.fresnel);
+  if (refracts) line(out, "  inside_vector <0, 0, 1>");
+  if (perFaceNormals(scene)) {
+    out += fmt::format("  normal_indices {{ {}", triangles);
+    for (std::size_t t = 0; t < triangles; ++t) out += fmt::format(",\n    <{0}, {0}, {0}>", t);
+    out += "\n  }\n";
+  }
+  if (!perVertex) {
+    line(out, "  " + povTexture(tracked(o.front, o.colorMaterial, o.color), o.optics));
+  }
+  if (refracts) line(out, fmt::format("  interior {{ ior {} }}", num(o.optics.ior)));
+  line(out, "  " + povMatrix(kMirror * o.worldFromObject * kMirror));
+  // Without shadows no object casts one. (POV-Ray's `shadowless` lights are no substitute:
+  // they lose their highlights, spot cone and fading.)
+  if (!anyShadows || !o.castsShadows) line(out, "  no_shadow");
+  line(out, "}");
+}
+
+}  // namespace
+
+std::string povScene(const Scene& scene) {
+  validateScene(scene);
+  const LightingState lighting = eyeLighting(scene);
+  const glm::mat4 worldFromView = glm::inverse(scene.camera.viewFromWorld);
+  const Bounds bounds = sceneBounds(scene);
+  const bool anyShadows = shadowsOn(scene);
+  std::string out;
+  writeHeader(out, scene);
+  writeSettings(out, scene, lighting);
+  writeCamera(out, scene, worldFromView);
+  for (std::size_t i = 0; i < lighting.lights.size(); ++i) {
+    if (!lighting.lights[i].enabled()) continue;
+    writeLight(out, scene, lighting.lights[i], i, worldFromView, bounds, anyShadows);
+  }
+  for (std::size_t oi = 0; oi < scene.objects.size(); ++oi) writeObject(out, scene, oi, anyShadows);
   return out;
 }
 
