@@ -191,9 +191,83 @@ std::uint64_t hashOf(const Mesh& mesh) {
   return h ^ mesh.positions.size();
 }
 
+// The eye-space positions, normals (per corner for interpolated shading) and face normals.
+void eyeGeometry(ObjectData& o, const Scene& s) {
+  const Object& obj = *o.obj;
+  const Mesh& mesh = *o.mesh;
+  const glm::mat4 viewFromObject = s.camera.viewFromWorld * obj.worldFromObject;
+  const NormalTransform nt =
+      makeNormalTransform(viewFromObject, s.raster.normalize, s.raster.rescaleNormal);
+  o.pEye.resize(mesh.positions.size());
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+    o.pEye[v] = glm::vec3(viewFromObject * glm::vec4(mesh.positions[v], 1.0f));
+  }
+  const std::size_t triangles = mesh.indices.size() / 3;
+  if (o.perCorner) {
+    o.nEye.resize(3 * triangles);
+    for (std::size_t t = 0; t < triangles; ++t) {
+      const glm::vec3 n = transformNormal(nt, lightlab::faceNormal(mesh, t));
+      for (int k = 0; k < 3; ++k) o.nEye[3 * t + std::size_t(k)] = n;
+    }
+  } else {
+    o.nEye.resize(mesh.normals.size());
+    for (std::size_t v = 0; v < mesh.normals.size(); ++v) {
+      o.nEye[v] = transformNormal(nt, mesh.normals[v]);
+    }
+  }
+  o.faceNormal.resize(triangles);
+  for (std::size_t t = 0; t < triangles; ++t) {
+    const glm::vec3& a = o.pEye[o.vertex(t, 0)];
+    o.faceNormal[t] = glm::cross(o.pEye[o.vertex(t, 1)] - a, o.pEye[o.vertex(t, 2)] - a);
+  }
+}
+
+// The per-vertex colours (not Phong): lit, or split by light where shadows need it.
+void vertexColours(ObjectData& o, const Globals& globals, LightingVariant variant) {
+  o.scalesAmbient = globals.scalesAmbient;
+  o.shares[0].clear(), o.shares[1].clear();
+  if (o.perVertexLighting && globals.anyShadows) {
+    // Shadows: the colour per vertex split by light, combined per hit with its visibility.
+    shareVertices(o, Face::Front, o.shares[0], variant);
+    if (o.lighting.model.twoSide) shareVertices(o, Face::Back, o.shares[1], variant);
+    o.front.clear(), o.back.clear(), o.frontSecondary.clear(), o.backSecondary.clear();
+  } else if (o.perVertexLighting) {
+    lightVertices(o, variant);
+  } else {
+    o.front.clear(), o.back.clear(), o.frontSecondary.clear(), o.backSecondary.clear();
+  }
+}
+
+// Object id's eye-space triangles as an Embree geometry attached to rtc.
+void attachGeometry(Device& device, RTCScene rtc, const ObjectData& o, std::size_t id,
+                    bool castsShadows) {
+  const Mesh& mesh = *o.mesh;
+  const std::size_t triangles = mesh.indices.size() / 3;
+  RTCGeometry g = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), o.pEye.size()));
+  auto* indices = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(std::uint32_t), triangles));
+  if (vertices == nullptr || indices == nullptr) {
+    rtcReleaseGeometry(g);
+    device.check("rtcSetNewGeometryBuffer");
+    throw std::runtime_error("Embree: rtcSetNewGeometryBuffer failed");
+  }
+  for (std::size_t v = 0; v < o.pEye.size(); ++v) {
+    vertices[3 * v] = o.pEye[v].x, vertices[3 * v + 1] = o.pEye[v].y,
+                 vertices[3 * v + 2] = o.pEye[v].z;
+  }
+  std::copy(mesh.indices.begin(), mesh.indices.end(), indices);
+  // Mask bit 0: seen by camera, reflection and refraction rays; bit 1: by shadow rays.
+  rtcSetGeometryMask(g, castsShadows ? kSeenMask | kShadowMask : kSeenMask);
+  rtcCommitGeometry(g);
+  rtcAttachGeometryByID(rtc, g, unsigned(id));
+  rtcReleaseGeometry(g);
+}
+
 }  // namespace
 
-void Frame::build(Device& device, const Scene& s) {
+bool Frame::keepsBvh(const Scene& s) {
   // The BVH depends on the eye-space triangles and the shadow masks alone: when those are the
   // previous frame's (the studio dragging a light, editing a material, refining), it is kept.
   std::vector<Key> keys(s.objects.size());
@@ -210,6 +284,11 @@ void Frame::build(Device& device, const Scene& s) {
                a.castsShadows == b.castsShadows;
       });
   keys_ = std::move(keys);
+  return same;
+}
+
+void Frame::build(Device& device, const Scene& s) {
+  const bool same = keepsBvh(s);
   bvhReused = same;
   if (!same) release();
   scene = &s;
@@ -232,73 +311,16 @@ void Frame::build(Device& device, const Scene& s) {
     ObjectData& o = objects[i];
     o.obj = &obj;
     o.mesh = obj.mesh.get();
-    const Mesh& mesh = *o.mesh;
     o.lighting = eyeLights;
     o.lighting.front = obj.front;
     o.lighting.back = obj.back;
     o.lighting.colorMaterial = obj.colorMaterial;
     o.perCorner = s.shading == Shading::Interpolated;
     o.perVertexLighting = s.shading != Shading::Phong;
-
-    const glm::mat4 viewFromObject = s.camera.viewFromWorld * obj.worldFromObject;
-    const NormalTransform nt =
-        makeNormalTransform(viewFromObject, s.raster.normalize, s.raster.rescaleNormal);
-    o.pEye.resize(mesh.positions.size());
-    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-      o.pEye[v] = glm::vec3(viewFromObject * glm::vec4(mesh.positions[v], 1.0f));
-    }
-    const std::size_t triangles = mesh.indices.size() / 3;
-    if (o.perCorner) {
-      o.nEye.resize(3 * triangles);
-      for (std::size_t t = 0; t < triangles; ++t) {
-        const glm::vec3 n = transformNormal(nt, lightlab::faceNormal(mesh, t));
-        for (int k = 0; k < 3; ++k) o.nEye[3 * t + std::size_t(k)] = n;
-      }
-    } else {
-      o.nEye.resize(mesh.normals.size());
-      for (std::size_t v = 0; v < mesh.normals.size(); ++v) {
-        o.nEye[v] = transformNormal(nt, mesh.normals[v]);
-      }
-    }
-    o.faceNormal.resize(triangles);
-    for (std::size_t t = 0; t < triangles; ++t) {
-      const glm::vec3& a = o.pEye[o.vertex(t, 0)];
-      o.faceNormal[t] = glm::cross(o.pEye[o.vertex(t, 1)] - a, o.pEye[o.vertex(t, 2)] - a);
-    }
-    o.scalesAmbient = globals.scalesAmbient;
-    o.shares[0].clear(), o.shares[1].clear();
-    if (o.perVertexLighting && globals.anyShadows) {
-      // Shadows: the colour per vertex split by light, combined per hit with its visibility.
-      shareVertices(o, Face::Front, o.shares[0], s.variant);
-      if (o.lighting.model.twoSide) shareVertices(o, Face::Back, o.shares[1], s.variant);
-      o.front.clear(), o.back.clear(), o.frontSecondary.clear(), o.backSecondary.clear();
-    } else if (o.perVertexLighting) {
-      lightVertices(o, s.variant);
-    } else {
-      o.front.clear(), o.back.clear(), o.frontSecondary.clear(), o.backSecondary.clear();
-    }
-    if (same || triangles == 0 || mesh.positions.empty()) continue;
-
-    RTCGeometry g = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-        g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), o.pEye.size()));
-    auto* indices = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(
-        g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(std::uint32_t), triangles));
-    if (vertices == nullptr || indices == nullptr) {
-      rtcReleaseGeometry(g);
-      device.check("rtcSetNewGeometryBuffer");
-      throw std::runtime_error("Embree: rtcSetNewGeometryBuffer failed");
-    }
-    for (std::size_t v = 0; v < o.pEye.size(); ++v) {
-      vertices[3 * v] = o.pEye[v].x, vertices[3 * v + 1] = o.pEye[v].y,
-                   vertices[3 * v + 2] = o.pEye[v].z;
-    }
-    std::copy(mesh.indices.begin(), mesh.indices.end(), indices);
-    // Mask bit 0: seen by camera, reflection and refraction rays; bit 1: by shadow rays.
-    rtcSetGeometryMask(g, globals.castsShadows[i] ? kSeenMask | kShadowMask : kSeenMask);
-    rtcCommitGeometry(g);
-    rtcAttachGeometryByID(rtc, g, unsigned(i));
-    rtcReleaseGeometry(g);
+    eyeGeometry(o, s);
+    vertexColours(o, globals, s.variant);
+    if (same || o.mesh->indices.size() / 3 == 0 || o.mesh->positions.empty()) continue;
+    attachGeometry(device, rtc, o, i, globals.castsShadows[i]);
   }
   if (same) return;
   rtcCommitScene(rtc);

@@ -148,6 +148,8 @@ class Frame {
 
  private:
   void release();
+  // Whether the Embree scene built from the previous frame's keys fits `scene` (its keys, kept).
+  bool keepsBvh(const Scene& scene);
   // What the Embree scene was built from, per object.
   struct Key {
     std::weak_ptr<const Mesh> mesh;
