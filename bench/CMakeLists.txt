@@ -11,7 +11,7 @@ target_include_directories(lightlab_bench_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(lightlab_bench_scenes PUBLIC lightlab::scene lightlab::geometry fmt::fmt
                       PRIVATE lightlab_warnings)
 
-add_executable(lightlab-bench lightlab_bench.cpp mesa_renderer.cpp pov_runner.cpp)
+add_executable(lightlab-bench lightlab_bench.cpp mesa_renderer.cpp pov_runner.cpp report.cpp)
 # tests/mesa's gl_state.h (the scene's GL state, shared with the differential tests) and
 # osmesa_context.h.
 target_include_directories(lightlab-bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/mesa)
