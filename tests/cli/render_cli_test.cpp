@@ -190,7 +190,20 @@ bool gpuUnavailable(const Outcome& r) {
   return require == nullptr || std::string(require).empty() || std::string(require) == "0";
 }
 
+// In a sanitizer build, LeakSanitizer's scan of the threads' dynamic TLS crashes its tracer
+// ("Tracer caught signal 11") in a lightlab that drew with the GPU: once Embree and oneTBB take
+// the static TLS surplus, Mesa's dlopened driver gets dynamic TLS. The GPU runs leave that scan out
+// (use_tls=0; cmake/lsan.supp then names the one block ld.so holds). Elsewhere the variable is
+// not read.
+void skipDynamicTlsScan() {
+  const char* old = std::getenv("LSAN_OPTIONS");
+  const std::string value =
+      (old != nullptr && *old != 0 ? std::string(old) + ":" : "") + "use_tls=0";
+  setenv("LSAN_OPTIONS", value.c_str(), 1);
+}
+
 TEST_F(Drawing, RenderWithTheGpuRendererMatchesTheCpuRenderer) {
+  skipDynamicTlsScan();
   for (const char* shading : {"flat", "interpolated", "gouraud", "phong"}) {
     const Outcome r = lightlab(
         {"render", "quad.json", "--renderer", "gpu", "--shading", shading, "-o", out("q.png")});
