@@ -69,7 +69,12 @@ replay_imports() {
 status=0
 for i in "${!targets[@]}"; do
   t=${targets[$i]}
-  if wait "${pids[$i]}"; then
+  rc=0
+  wait "${pids[$i]}" || rc=$?
+  # In fork mode libFuzzer exits with its error code (77) once any job crashed, ignored or not:
+  # the model importer's crashes are judged by the replay below instead.
+  if [ "$t" = fuzz_model_import ] && [ "$rc" = 77 ]; then rc=0; fi
+  if [ "$rc" = 0 ]; then
     runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$work/$t.log" | grep -o '[0-9]*$' ||
       grep -o '^#[0-9]*' "$work/$t.log" | tail -n 1 | tr -d '#')
     echo "fuzz: $t: no crash (${budgets[$i]}, $runs runs)"
