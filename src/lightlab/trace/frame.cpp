@@ -61,6 +61,28 @@ void Frame::release() {
 
 namespace {
 
+// The lighting core's inputs of attributes [first, first + m) of an object, as the planes of a
+// VertexBatch (m ≤ kBlock): each attribute's mesh vertex (itself, or the corner's) gives the
+// position and colour, the attribute its normal.
+constexpr std::size_t kBlock = 256;
+struct InputBlock {
+  enum Plane { Px, Py, Pz, Nx, Ny, Nz, R, G, B, A, kInputs };
+  float in[kInputs][kBlock];
+
+  VertexBatch gather(const ObjectData& o, std::size_t first, std::size_t m) {
+    for (std::size_t i = 0; i < m; ++i) {
+      const std::size_t a = first + i;
+      const std::uint32_t v = o.perCorner ? o.vertex(a / 3, int(a % 3)) : std::uint32_t(a);
+      const glm::vec3& p = o.pEye[v];
+      const glm::vec3& nrm = o.nEye[a];
+      const glm::vec4 c = o.color(v);
+      const float values[kInputs] = {p.x, p.y, p.z, nrm.x, nrm.y, nrm.z, c.r, c.g, c.b, c.a};
+      for (int k = 0; k < kInputs; ++k) in[k][i] = values[k];
+    }
+    return {m, in[Px], in[Py], in[Pz], in[Nx], in[Ny], in[Nz], in[R], in[G], in[B], in[A]};
+  }
+};
+
 // The lit colours of an object's attributes, in batches through shadeBatch (as render/'s
 // deferred vertex lighting does: the same inputs, so the same bits).
 void lightVertices(ObjectData& o, LightingVariant variant) {
@@ -71,9 +93,7 @@ void lightVertices(ObjectData& o, LightingVariant variant) {
   o.back.resize(twoSide ? n : 0);
   o.frontSecondary.resize(separate ? n : 0);
   o.backSecondary.resize(twoSide && separate ? n : 0);
-  constexpr std::size_t kBlock = 256;
-  enum Plane { Px, Py, Pz, Nx, Ny, Nz, R, G, B, A, kInputs };
-  float in[kInputs][kBlock];
+  InputBlock inputs;
   float out[16][kBlock];
   auto planes = [&](int side) {
     return ColorPlanes{out[4 * side], out[4 * side + 1], out[4 * side + 2], out[4 * side + 3]};
@@ -83,19 +103,7 @@ void lightVertices(ObjectData& o, LightingVariant variant) {
                            twoSide && separate ? planes(3) : ColorPlanes{}};
   for (std::size_t first = 0; first < n; first += kBlock) {
     const std::size_t m = std::min(kBlock, n - first);
-    for (std::size_t i = 0; i < m; ++i) {
-      const std::size_t a = first + i;
-      // The attribute's mesh vertex: itself, or the corner's.
-      const std::uint32_t v = o.perCorner ? o.vertex(a / 3, int(a % 3)) : std::uint32_t(a);
-      const glm::vec3& p = o.pEye[v];
-      const glm::vec3& nrm = o.nEye[a];
-      const glm::vec4 c = o.color(v);
-      const float values[kInputs] = {p.x, p.y, p.z, nrm.x, nrm.y, nrm.z, c.r, c.g, c.b, c.a};
-      for (int k = 0; k < kInputs; ++k) in[k][i] = values[k];
-    }
-    const VertexBatch batch{m,      in[Px], in[Py], in[Pz], in[Nx], in[Ny],
-                            in[Nz], in[R],  in[G],  in[B],  in[A]};
-    shadeBatch(o.lighting, batch, shaded, variant);
+    shadeBatch(o.lighting, inputs.gather(o, first, m), shaded, variant);
     for (std::size_t i = 0; i < m; ++i) {
       const std::size_t a = first + i;
       auto color = [&](int side) {
@@ -150,27 +158,15 @@ static void shareVertices(ObjectData& o, Face side, std::vector<float>& planes,
   const std::size_t lights = o.lighting.lights.size();
   planes.assign(ObjectData::sharePlanes(lights) * n, 0.0f);
   auto plane = [&](std::size_t k, std::size_t first) { return &planes[k * n + first]; };
-  constexpr std::size_t kBlock = 256;
-  enum Plane { Px, Py, Pz, Nx, Ny, Nz, R, G, B, A, kInputs };
-  float in[kInputs][kBlock];
+  InputBlock inputs;
   std::vector<float*> light(3 * lights), secondary(3 * lights);
   for (std::size_t first = 0; first < n; first += kBlock) {
     const std::size_t m = std::min(kBlock, n - first);
-    for (std::size_t i = 0; i < m; ++i) {
-      const std::size_t a = first + i;
-      const std::uint32_t v = o.perCorner ? o.vertex(a / 3, int(a % 3)) : std::uint32_t(a);
-      const glm::vec3& p = o.pEye[v];
-      const glm::vec3& nrm = o.nEye[a];
-      const glm::vec4 c = o.color(v);
-      const float values[kInputs] = {p.x, p.y, p.z, nrm.x, nrm.y, nrm.z, c.r, c.g, c.b, c.a};
-      for (int k = 0; k < kInputs; ++k) in[k][i] = values[k];
-    }
     for (std::size_t k = 0; k < 3 * lights; ++k) {
       light[k] = plane(4 + k, first);
       secondary[k] = plane(4 + 3 * lights + k, first);
     }
-    const VertexBatch batch{m,      in[Px], in[Py], in[Pz], in[Nx], in[Ny],
-                            in[Nz], in[R],  in[G],  in[B],  in[A]};
+    const VertexBatch batch = inputs.gather(o, first, m);
     const ShareOutput out{
         {plane(0, first), plane(1, first), plane(2, first), plane(3, first)}, light, secondary};
     shadeShares(o.lighting, batch, side, o.scalesAmbient, out, variant);
