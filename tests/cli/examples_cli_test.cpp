@@ -1,0 +1,103 @@
+// End-to-end tests of example scenes whose pictures have a closed form: the Cornell box
+// (examples/scenes/cornell_box.json, written by scripts/cornell-box.py from the published data),
+// whose floor is lit by one spot light standing in for the area light.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <glm/ext/matrix_clip_space.hpp>
+#include <glm/ext/matrix_transform.hpp>
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "lightlab/image/png.h"
+#include "run_lightlab.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+class Examples : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("lightlab-cli-" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string out(const std::string& name) const { return (dir_ / name).string(); }
+  fs::path dir_;
+};
+
+glm::vec3 vec3Of(const nlohmann::json& j) {
+  return {j[0].get<float>(), j[1].get<float>(), j[2]};
+}
+
+// The floor of the Cornell box, lit by the scene's one light, is OpenGL's equation in closed form
+// there (n = +y, a spot of exponent 1 pointing down, quadratic attenuation only, no specular):
+//   c = a_cm · a_cs + d_cm · d_cl · cos²θ / (k₂ d²),  cos θ = (light.y − p.y) / d,
+// where the material's ambient equals its diffuse reflectance (Lambertian). Every renderer must
+// draw it, at floor points the camera sees and the light reaches unshadowed.
+TEST_F(Examples, CornellBoxFloorIsLitAsTheEquationSays) {
+  const std::string scene = std::string(LIGHTLAB_EXAMPLES_DIR) + "/scenes/cornell_box.json";
+  std::ifstream in(scene);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const nlohmann::json& light = j["lights"][0];
+  const glm::vec3 lightPos = vec3Of(light["position"]);
+  const float k2 = light["quadratic_attenuation"];
+  ASSERT_EQ(light["spot_exponent"], 1);
+  ASSERT_EQ(light["constant_attenuation"], 0);
+  const glm::vec3 diffuseLight = vec3Of(light["diffuse"]);
+  const glm::vec3 ambient = vec3Of(j["light_model"]["ambient"]);
+  const glm::vec3 white = vec3Of(j["materials"]["white"]["diffuse"]);
+  const nlohmann::json& cam = j["camera"];
+  const int w = j["width"], h = j["height"];
+  const glm::mat4 clipFromWorld =
+      glm::perspective(glm::radians(cam["fovy_degrees"].get<float>()), float(w) / float(h),
+                       cam["near"].get<float>(), cam["far"].get<float>()) *
+      glm::lookAt(vec3Of(cam["eye"]), vec3Of(cam["center"]), vec3Of(cam["up"]));
+
+  for (const char* renderer : {"cpu", "raytrace"}) {
+    SCOPED_TRACE(renderer);
+    const std::string png = out(std::string(renderer) + ".png");
+    const Outcome r =
+        lightlab({"render", scene, "--renderer", renderer, "--set", "shadows.mode=off", "-o", png});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const lightlab::Image img = lightlab::readPng(png);
+    ASSERT_EQ(img.width(), w);
+    // Floor points in front of both blocks (x is the camera's left), each at a pixel centre.
+    for (const glm::vec2 floor : {glm::vec2(450, 150), glm::vec2(500, 60), glm::vec2(60, 40),
+                                  glm::vec2(300, 30), glm::vec2(420, 230)}) {
+      const glm::vec4 clip = clipFromWorld * glm::vec4(floor.x, 0.0f, floor.y, 1.0f);
+      const int px = int(std::floor((clip.x / clip.w + 1.0f) * 0.5f * float(w)));
+      const int py = int(std::floor((1.0f - (clip.y / clip.w + 1.0f) * 0.5f) * float(h)));
+      // The floor point under that pixel's centre: the ray through it meets y = 0.
+      const glm::mat4 worldFromClip = glm::inverse(clipFromWorld);
+      const glm::vec2 ndc((float(px) + 0.5f) / float(w) * 2.0f - 1.0f,
+                          1.0f - (float(py) + 0.5f) / float(h) * 2.0f);
+      glm::vec4 a = worldFromClip * glm::vec4(ndc, -1.0f, 1.0f),
+                b = worldFromClip * glm::vec4(ndc, 1.0f, 1.0f);
+      const glm::vec3 p0 = glm::vec3(a) / a.w, p1 = glm::vec3(b) / b.w;
+      const glm::vec3 p = p0 + (p1 - p0) * (p0.y / (p0.y - p1.y));
+      const glm::vec3 toLight = lightPos - p;
+      const float d2 = glm::dot(toLight, toLight), cosTheta = toLight.y / std::sqrt(d2);
+      const glm::vec3 expected =
+          ambient * white + white * diffuseLight * (cosTheta * cosTheta / (k2 * d2));
+      const glm::u8vec4 got = img.at(px, py);
+      SCOPED_TRACE(testing::Message()
+                   << "floor (" << p.x << ", " << p.z << ") at pixel (" << px << ", " << py << ")");
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(float(got[c]), std::min(expected[c], 1.0f) * 255.0f, 1.0f) << "channel " << c;
+      }
+    }
+  }
+}
+
+}  // namespace
