@@ -60,6 +60,7 @@ add_subdirectory(src/lightlab/gpu)
 add_subdirectory(src/lightlab/codegen)
 add_subdirectory(src/lightlab/gl)
 add_subdirectory(src/lightlab/trace)
+add_subdirectory(src/lightlab/global)
 # The lightlab::lightlab target: every module of the C++ library.
 add_library(lightlab_all INTERFACE)
 add_library(lightlab::lightlab ALIAS lightlab_all)

@@ -20,7 +20,9 @@ rho at distance d with reflected radiance rho * L * A * cos(theta_l) * cos(theta
 OpenGL's diffuse term with spot exponent 1 and quadratic attenuation k2 is
 rho * D * cos(theta_l) * cos(theta_r) / (k2 d^2). With the light's diffuse D = the light's relative
 colour (its largest channel 1) and a display value of EXPOSURE x radiance / L_max, the two agree
-for k2 = pi / (EXPOSURE * A). The light quad shows EXPOSURE x its relative colour as emission.
+for k2 = pi / (EXPOSURE * A). The light quad's emission is EXPOSURE x its relative colour,
+unclamped: OpenGL clamps it to white on screen, and radiosity shoots it as the area light (with
+the spot light then disabled, or the light counts twice).
 The global ambient term stands in for the interreflected light a local model cannot compute
 (issue 27's radiosity computes it); it is the one value here not derived from the data.
 
@@ -156,7 +158,9 @@ def main():
                 "specular": [0, 0, 0, 1], "shininess": 0}
 
     light_material = lambertian([0.78, 0.78, 0.78])
-    light_material["emission"] = round_list([min(1.0, EXPOSURE * c) for c in relative]) + [1]
+    # The quad's exitance in the picture's units, unclamped: the rasterizer clamps it to white,
+    # radiosity (lightlab render --renderer radiosity) shoots it as the area light.
+    light_material["emission"] = round_list([EXPOSURE * c for c in relative], 4) + [1]
     scene = {
         "width": 512,
         "height": 512,

@@ -14,6 +14,6 @@ target_include_directories(lightlab PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                             ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(lightlab PRIVATE LIGHTLAB_VERSION="${PROJECT_VERSION}")
 target_link_libraries(lightlab PRIVATE lightlab::scene lightlab::lighting lightlab::render
-                                       lightlab::gpu lightlab::trace lightlab::codegen lightlab::image lightlab::geometry
+                                       lightlab::gpu lightlab::trace lightlab::global lightlab::codegen lightlab::image lightlab::geometry
                                        CLI11::CLI11 fmt::fmt
                                        nlohmann_json::nlohmann_json lightlab_warnings)

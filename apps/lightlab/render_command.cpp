@@ -1,9 +1,12 @@
 // `lightlab render [scene.json] -o out.png`: draws a scene with the CPU rasterizer, with
 // `--renderer gpu` through OpenGL 3.3 in a headless EGL context (lightlab::gpu), or with
-// `--renderer raytrace` by the Whitted ray tracer (lightlab::trace).
+// `--renderer raytrace` by the Whitted ray tracer (lightlab::trace), or with `--renderer
+// radiosity` by progressive radiosity (lightlab::global), its solution drawn by the CPU
+// rasterizer.
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <thread>
 
@@ -11,10 +14,12 @@
 #include <nlohmann/json.hpp>
 
 #include "command.h"
+#include "lightlab/global/radiosity.h"
 #include "lightlab/gpu/context.h"
 #include "lightlab/gpu/renderer.h"
 #include "lightlab/scene/input_error.h"
 #include "lightlab/trace/trace.h"
+#include "options.h"
 #include "output.h"
 #include "scene_source.h"
 
@@ -26,6 +31,7 @@ struct RenderOptions {
   SceneOptions scene;
   OutputOptions output;
   bool json = false;
+  global::RadiositySettings radiosity;
 };
 
 // The statistics `--json` prints for `image`, drawn in `ms` milliseconds; the counts the GPU
@@ -33,7 +39,7 @@ struct RenderOptions {
 // tracer's (`rays` non-null) are its rays instead of triangles and fragments.
 nlohmann::json renderStats(const RenderOptions& o, const Image& image, double ms,
                            const raster::RenderStats& stats, const gpu::HeadlessContext* context,
-                           const trace::TraceStats* rays) {
+                           const trace::TraceStats* rays, const global::RadiosityStats* radiosity) {
   const int threads = o.scene.threads > 0 ? o.scene.threads
                                           : int(std::max(1u, std::thread::hardware_concurrency()));
   nlohmann::json j = {{"output", o.output.path},
@@ -67,6 +73,15 @@ nlohmann::json renderStats(const RenderOptions& o, const Image& image, double ms
     j["build_milliseconds"] = rays->buildSeconds * 1e3;
     j["trace_milliseconds"] = rays->traceSeconds * 1e3;
   }
+  if (radiosity != nullptr) {
+    j["radiosity"] = {{"patches", radiosity->patches},
+                      {"elements", radiosity->elements},
+                      {"vertices", radiosity->vertices},
+                      {"shots", radiosity->shots},
+                      {"rays", radiosity->rays},
+                      {"unshot_fraction", radiosity->unshotFraction},
+                      {"solve_milliseconds", radiosity->seconds * 1e3}};
+  }
   return j;
 }
 
@@ -85,7 +100,9 @@ int runRender(const RenderOptions& o) {
   raster::RenderStats stats;
   const bool gpu = o.scene.renderer == "gpu";
   const bool raytrace = o.scene.renderer == "raytrace";
+  const bool radiosity = o.scene.renderer == "radiosity";
   trace::TraceStats rays;
+  global::RadiosityStats solved;
   std::unique_ptr<gpu::HeadlessContext> context;
   if (gpu) {
     std::string whyNot;
@@ -100,6 +117,16 @@ int runRender(const RenderOptions& o) {
   if (raytrace) {
     image = trace::render(scene, {.threads = o.scene.threads}, &rays);
     for (const Object& obj : scene.objects) stats.trianglesIn += obj.mesh->indices.size() / 3;
+  } else if (radiosity) {
+    global::RadiositySolution solution;
+    try {
+      solution = global::solveRadiosity(scene, o.radiosity);
+    } catch (const std::invalid_argument& e) {
+      throw InputError("--renderer radiosity", 0, 0, e.what());
+    }
+    solved = solution.stats;
+    const Scene display = global::radiosityDisplayScene(scene, solution, o.radiosity);
+    image = renderCliScene(display, o.scene, &stats, o.json);
   } else if (gpu) {
     gpu::Renderer renderer;
     image = renderer.render(scene);
@@ -111,8 +138,9 @@ int runRender(const RenderOptions& o) {
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   writeOutput(o.output, image);
   if (o.json) {
-    fmt::print("{}\n",
-               renderStats(o, image, ms, stats, context.get(), raytrace ? &rays : nullptr).dump(2));
+    fmt::print("{}\n", renderStats(o, image, ms, stats, context.get(), raytrace ? &rays : nullptr,
+                                   radiosity ? &solved : nullptr)
+                           .dump(2));
   }
   return kExitOk;
 }
@@ -129,6 +157,20 @@ Command addRenderCommand(CLI::App& parent) {
       "--json", o->json,
       "Print statistics as JSON on stdout (time, triangles in, drawn and skipped, pixels; ray "
       "tracing: rays by kind and per second); no progress");
+  app->add_option("--radiosity-element-size", o->radiosity.elementSize,
+                  "--renderer radiosity: the longest element edge in world units (0: the "
+                  "scene's bounding-box diagonal / 32)")
+      ->check(numberIn(0.0, 1e30));
+  app->add_option("--radiosity-tolerance", o->radiosity.tolerance,
+                  "--renderer radiosity: stop when the unshot power is below this fraction of the "
+                  "power emitted")
+      ->check(numberIn(0.0, 1.0, /*openLow=*/true));
+  app->add_option("--radiosity-shots", o->radiosity.maxShots,
+                  "--renderer radiosity: at most this many shots (0: until the tolerance)")
+      ->check(integerIn(0, 100000000));
+  app->add_flag("--radiosity-specular", o->radiosity.specular,
+                "--renderer radiosity: add OpenGL's specular term of every light on top of the "
+                "radiosity (two-pass)");
   app->footer(
       "Examples:\n"
       "  lightlab render -o default.png\n"
@@ -136,6 +178,8 @@ Command addRenderCommand(CLI::App& parent) {
       "  lightlab render scene.json --set camera.fovy_degrees=30 --set shading=flat\n"
       "  lightlab render scene.json --renderer gpu -o gpu.png\n"
       "  lightlab render scene.json --renderer raytrace -o traced.png\n"
+      "  lightlab render examples/scenes/cornell_box.json --renderer radiosity "
+      "--set lights[0].enabled=false -o radiosity.png\n"
       "  lightlab render scene.json --alpha --set 'clear_color=[0,0,0,0]' -o figure.png\n"
       "  lightlab render scene.json -o - | display -   (PNG on standard output)");
   return {app, [o] { return runRender(*o); }};

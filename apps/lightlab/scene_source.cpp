@@ -46,8 +46,10 @@ void addSceneOptions(CLI::App& app, SceneOptions& o, bool withShading, DrawOptio
     app.add_option("--renderer", o.renderer,
                    "Renderer: cpu (the software rasterizer), gpu (OpenGL 3.3 core in a "
                    "headless EGL context, e.g. Mesa's llvmpipe; exit status 1 when no context "
-                   "can be made) or raytrace (the Whitted ray tracer, Embree; docs/global.md)")
-        ->transform(choiceOf({"cpu", "gpu", "raytrace"}, "a renderer"));
+                   "can be made), raytrace (the Whitted ray tracer, Embree; docs/global.md) or "
+                   "radiosity (progressive radiosity drawn by the software rasterizer; "
+                   "docs/radiosity.md)")
+        ->transform(choiceOf({"cpu", "gpu", "raytrace", "radiosity"}, "a renderer"));
   }
 }
 

@@ -100,4 +100,57 @@ TEST_F(Examples, CornellBoxFloorIsLitAsTheEquationSays) {
   }
 }
 
+// Radiosity on the same box, its area light the emissive quad (the spot light that stands in
+// for it in the local model off): what the local model cannot show appears — the ceiling, which
+// no light reaches directly, is lit by the floor and walls, and the red wall bleeds onto the
+// white floor beside it.
+TEST_F(Examples, CornellBoxByRadiosityBleedsColourAndLightsTheCeiling) {
+  const std::string scene = std::string(LIGHTLAB_EXAMPLES_DIR) + "/scenes/cornell_box.json";
+  const Outcome r = lightlab({"render", scene, "--renderer", "radiosity", "--size", "128x128",
+                              "--radiosity-element-size", "70", "--set", "lights[0].enabled=false",
+                              "--json", "-o", out("radiosity.png")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json stats = nlohmann::json::parse(r.out);
+  EXPECT_EQ(stats["renderer"], "radiosity");
+  EXPECT_GT(stats["radiosity"]["shots"].get<int>(), 100);
+  EXPECT_LE(stats["radiosity"]["unshot_fraction"].get<double>(), 0.01);
+  const Outcome local =
+      lightlab({"render", scene, "--size", "128x128", "--set", "light_model.ambient=[0,0,0,1]",
+                "--set", "shadows.mode=off", "-o", out("local.png")});
+  ASSERT_EQ(local.status, 0) << local.err;
+  const lightlab::Image rad = lightlab::readPng(out("radiosity.png")),
+                        loc = lightlab::readPng(out("local.png"));
+  // The ceiling, between the light and the back wall (the picture's top middle).
+  const glm::u8vec4 ceilingLocal = loc.at(64, 8), ceiling = rad.at(64, 8);
+  EXPECT_EQ(ceilingLocal.r, 0) << "no light reaches the ceiling directly";
+  EXPECT_GT(ceiling.r, 40) << "interreflection lights it";
+  // The floor beside the red wall (the picture's left) and beside the green one (its right):
+  // its red-to-green ratio differs between the two far more than in the local model's picture.
+  auto ratio = [](glm::u8vec4 p) { return float(p.r) / float(std::max<int>(p.g, 1)); };
+  const float bleeding = ratio(rad.at(24, 118)) / ratio(rad.at(104, 118));
+  const float localRatio = ratio(loc.at(24, 118)) / ratio(loc.at(104, 118));
+  EXPECT_GT(bleeding, 1.3f * localRatio) << "radiosity " << bleeding << ", local " << localRatio;
+}
+
+TEST_F(Examples, RadiosityOptionsOutOfRangeAreRefused) {
+  const Outcome r = lightlab(
+      {"render", "--renderer", "radiosity", "--radiosity-tolerance", "0", "-o", out("x.png")});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--radiosity-tolerance: 0 is out of range: expected a number in (0, 1]"),
+            std::string::npos)
+      << r.err;
+  const Outcome s = lightlab(
+      {"render", "--renderer", "radiosity", "--radiosity-element-size", "big", "-o", out("x.png")});
+  EXPECT_EQ(s.status, 2);
+  EXPECT_NE(s.err.find("\"big\" is not a number"), std::string::npos) << s.err;
+  const std::string box = std::string(LIGHTLAB_EXAMPLES_DIR) + "/scenes/cornell_box.json";
+  const Outcome t = lightlab({"render", box, "--renderer", "radiosity", "--radiosity-element-size",
+                              "0.01", "-o", out("x.png")});
+  EXPECT_EQ(t.status, 2);
+  EXPECT_NE(t.err.find("makes more than 2000000 elements: expected a larger element size"),
+            std::string::npos)
+      << t.err;
+  EXPECT_FALSE(fs::exists(out("x.png")));
+}
+
 }  // namespace

@@ -1,0 +1,123 @@
+// The point-to-polygon form factor against closed forms (Howell's catalogue of configuration
+// factors) and the area-to-area form factors it integrates to against theirs, with reciprocity.
+#include "lightlab/global/form_factor.h"
+
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+#include <glm/geometric.hpp>
+
+namespace lightlab::global {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// Howell B-3: a differential area to a parallel rectangle a × b at height h, one corner of the
+// rectangle above the area.
+double cornerRectangle(double a, double b, double h) {
+  const double x = a / h, y = b / h;
+  return (x / std::sqrt(1 + x * x) * std::atan(y / std::sqrt(1 + x * x)) +
+          y / std::sqrt(1 + y * y) * std::atan(x / std::sqrt(1 + y * y))) /
+         (2 * kPi);
+}
+
+// The rectangle [x0, x1] × [y0, y1] at height h, facing down (counter-clockwise seen from below).
+std::array<glm::dvec3, 4> ceilingRect(double x0, double x1, double y0, double y1, double h) {
+  return {glm::dvec3(x0, y0, h), glm::dvec3(x0, y1, h), glm::dvec3(x1, y1, h),
+          glm::dvec3(x1, y0, h)};
+}
+
+TEST(FormFactor, ParallelRectangleAboveACornerIsHowells) {
+  const glm::dvec3 p(0.0), n(0.0, 0.0, 1.0);
+  for (const auto& [a, b, h] : {std::array{1.0, 1.0, 1.0}, std::array{2.0, 0.5, 1.0},
+                                std::array{0.1, 0.2, 3.0}, std::array{30.0, 40.0, 1.0}}) {
+    EXPECT_NEAR(pointToPolygonFormFactor(p, n, ceilingRect(0, a, 0, b, h)),
+                cornerRectangle(a, b, h), 1e-12)
+        << a << " x " << b << " at " << h;
+  }
+  // Centred: four corner rectangles. An infinite ceiling fills the hemisphere: F → 1.
+  EXPECT_NEAR(pointToPolygonFormFactor(p, n, ceilingRect(-1, 1, -1, 1, 1)),
+              4 * cornerRectangle(1, 1, 1), 1e-12);
+  EXPECT_NEAR(pointToPolygonFormFactor(p, n, ceilingRect(-1e6, 1e6, -1e6, 1e6, 1)), 1.0, 1e-5);
+}
+
+TEST(FormFactor, FacingAwayOrBehindIsZero) {
+  const glm::dvec3 p(0.0), n(0.0, 0.0, 1.0);
+  std::array<glm::dvec3, 4> up = ceilingRect(0, 1, 0, 1, 1);
+  std::swap(up[1], up[3]);  // now it faces +z: the point is behind it
+  EXPECT_EQ(pointToPolygonFormFactor(p, n, up), 0.0);
+  // Below the tangent plane (facing the point, but under it).
+  EXPECT_EQ(pointToPolygonFormFactor(p, -n, ceilingRect(0, 1, 0, 1, 1)), 0.0);
+}
+
+TEST(FormFactor, APolygonAcrossTheTangentPlaneCountsItsUpperPart) {
+  // A wall x = 1 spanning z in [−1, 1], facing −x towards the point: only z ≥ 0 is seen.
+  const glm::dvec3 p(0.0), n(0.0, 0.0, 1.0);
+  const std::array<glm::dvec3, 4> whole{glm::dvec3(1, -1, -1), glm::dvec3(1, -1, 1),
+                                        glm::dvec3(1, 1, 1), glm::dvec3(1, 1, -1)};
+  const std::array<glm::dvec3, 4> upper{glm::dvec3(1, -1, 0), glm::dvec3(1, -1, 1),
+                                        glm::dvec3(1, 1, 1), glm::dvec3(1, 1, 0)};
+  const double f = pointToPolygonFormFactor(p, n, upper);
+  EXPECT_GT(f, 0.01);
+  EXPECT_NEAR(pointToPolygonFormFactor(p, n, whole), f, 1e-15);
+  // The definition, F = (1/π) ∫ cos θ_p cos θ_q / r² dA, by the midpoint rule over the upper part.
+  double integral = 0.0;
+  const int steps = 400;
+  for (int i = 0; i < steps; ++i) {
+    for (int j = 0; j < steps; ++j) {
+      const glm::dvec3 q(1.0, -1.0 + 2.0 * (i + 0.5) / steps, (j + 0.5) / steps);
+      const double r2 = glm::dot(q, q);
+      integral +=
+          (q.z / std::sqrt(r2)) * (q.x / std::sqrt(r2)) / r2 * (2.0 / steps) * (1.0 / steps);
+    }
+  }
+  EXPECT_NEAR(f, integral / kPi, 1e-5);
+}
+
+// F(A_i → A_j) = (1/A_i) ∫ F(dA → A_j) dA by the midpoint rule on an n × n grid of A_i, a
+// rectangle spanned by corner o and edges u, v with unit normal m.
+double areaToPolygon(const glm::dvec3& o, const glm::dvec3& u, const glm::dvec3& v,
+                     std::span<const glm::dvec3> to, int steps) {
+  const glm::dvec3 m = glm::normalize(glm::cross(u, v));
+  double sum = 0.0;
+  for (int i = 0; i < steps; ++i) {
+    for (int j = 0; j < steps; ++j) {
+      const glm::dvec3 p = o + u * ((i + 0.5) / steps) + v * ((j + 0.5) / steps);
+      sum += pointToPolygonFormFactor(p, m, to);
+    }
+  }
+  return sum / (double(steps) * steps);
+}
+
+TEST(FormFactor, PerpendicularRectanglesSharingAnEdgeAreHowellsAndReciprocal) {
+  // Howell C-14: rectangles at right angles with a common edge of length l, widths w1 and w2:
+  // H = h / l... written with W = w1 / l, H = w2 / l.
+  auto shared = [](double W, double H) {
+    const double a = (1 + W * W) * (1 + H * H) / (1 + W * W + H * H);
+    const double b = W * W * (1 + W * W + H * H) / ((1 + W * W) * (W * W + H * H));
+    const double c = H * H * (1 + H * H + W * W) / ((1 + H * H) * (H * H + W * W));
+    return (W * std::atan(1 / W) + H * std::atan(1 / H) -
+            std::sqrt(H * H + W * W) * std::atan(1 / std::sqrt(H * H + W * W)) +
+            0.25 * std::log(a * std::pow(b, W * W) * std::pow(c, H * H))) /
+           (kPi * W);
+  };
+  // The floor [0, w1] × [0, l] in z = 0 (normal +z) and the wall x = 0, [0, l] in y, [0, w2] in
+  // z, facing +x: counter-clockwise seen from +x.
+  const double l = 1.0, w1 = 1.0, w2 = 2.0;
+  const std::array<glm::dvec3, 4> wall{glm::dvec3(0, 0, 0), glm::dvec3(0, l, 0),
+                                       glm::dvec3(0, l, w2), glm::dvec3(0, 0, w2)};
+  const std::array<glm::dvec3, 4> floor{glm::dvec3(0, 0, 0), glm::dvec3(w1, 0, 0),
+                                        glm::dvec3(w1, l, 0), glm::dvec3(0, l, 0)};
+  const double f12 =
+      areaToPolygon(glm::dvec3(0), glm::dvec3(w1, 0, 0), glm::dvec3(0, l, 0), wall, 200);
+  const double f21 =
+      areaToPolygon(glm::dvec3(0), glm::dvec3(0, l, 0), glm::dvec3(0, 0, w2), floor, 200);
+  EXPECT_NEAR(f12, shared(w1 / l, w2 / l), 2e-3);
+  EXPECT_NEAR(f21, shared(w2 / l, w1 / l), 2e-3);
+  EXPECT_NEAR(w1 * l * f12, w2 * l * f21, 2e-3);  // reciprocity: A1 F12 = A2 F21
+}
+
+}  // namespace
+}  // namespace lightlab::global

@@ -1,0 +1,574 @@
+#include "lightlab/global/radiosity.h"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include <embree3/rtcore.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include "lightlab/global/form_factor.h"
+#include "lightlab/lighting/shade.h"
+
+namespace lightlab::global {
+
+namespace {
+
+void checkSettings(const RadiositySettings& s) {
+  auto bad = [](const std::string& what) { throw std::invalid_argument("radiosity: " + what); };
+  if (!(s.elementSize >= 0.0f) || !std::isfinite(s.elementSize)) {
+    bad("element_size = " + std::to_string(s.elementSize) + " is invalid: expected ≥ 0 (0: auto)");
+  }
+  if (s.patchLevels < 0 || s.patchLevels > 4) {
+    bad("patch_levels = " + std::to_string(s.patchLevels) + " is invalid: expected [0, 4]");
+  }
+  if (!(s.tolerance > 0.0f && s.tolerance <= 1.0f)) {
+    bad("tolerance = " + std::to_string(s.tolerance) + " is invalid: expected (0, 1]");
+  }
+  if (s.maxShots < 0)
+    bad("max_shots = " + std::to_string(s.maxShots) + " is invalid: expected ≥ 0");
+  if (s.visibilitySamples < 1 || s.visibilitySamples > 16) {
+    bad("visibility_samples = " + std::to_string(s.visibilitySamples) +
+        " is invalid: expected [1, 16]");
+  }
+}
+
+struct Vertex {
+  glm::dvec3 p, n;  ///< eye space, n unit
+  /// Where it receives: p moved a thousandth of the way to its patch's centre, so that a vertex
+  /// on an edge or in a corner sees its whole hemisphere (at p itself a neighbouring wall would
+  /// be edge-on and half the hemisphere would look out of the room).
+  glm::dvec3 q;
+  glm::dvec3 rho;  ///< the object's diffuse reflectance
+  glm::dvec3 b{0.0};
+  glm::dvec3 delta{0.0};  ///< this shot's increment
+};
+
+struct Patch {
+  std::array<glm::dvec3, 3> corner;  ///< eye space, the object's winding
+  glm::dvec3 normal;                 ///< unit, the front (counter-clockwise) side
+  double area = 0.0;
+  glm::dvec3 rho;
+  glm::dvec3 unshot{0.0};  ///< unshot power: area × radiosity not yet shot
+  std::size_t firstElement = 0, elementCount = 0;
+  std::size_t object = 0;
+};
+
+/// A bound on the solution's size (about 200 bytes an element with its vertex).
+constexpr std::size_t kMaxElements = 2'000'000;
+
+struct Element {
+  std::array<std::uint32_t, 3> v;  ///< into the vertices
+  double area = 0.0;
+};
+
+double sum(const glm::dvec3& c) {
+  return c.x + c.y + c.z;
+}
+
+// The scene's triangles in eye space, one Embree geometry per object (its mask: does it cast
+// shadows), for the visibility of shooters and lights.
+class Occluders {
+ public:
+  Occluders(const Scene& scene, const std::vector<glm::mat4>& eyeFromObject) {
+    device_ = rtcNewDevice(nullptr);
+    if (device_ == nullptr) throw std::runtime_error("Embree: rtcNewDevice failed");
+    scene_ = rtcNewScene(device_);
+    rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+      const Mesh& mesh = *scene.objects[i].mesh;
+      if (mesh.indices.empty()) continue;
+      RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+      auto* vertices = static_cast<float*>(
+          rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                  3 * sizeof(float), mesh.positions.size()));
+      auto* indices = static_cast<std::uint32_t*>(
+          rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                  3 * sizeof(std::uint32_t), mesh.indices.size() / 3));
+      if (vertices == nullptr || indices == nullptr) {
+        rtcReleaseGeometry(g);
+        throw std::runtime_error("Embree: rtcSetNewGeometryBuffer failed");
+      }
+      for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+        const glm::vec4 e = eyeFromObject[i] * glm::vec4(mesh.positions[v], 1.0f);
+        vertices[3 * v] = e.x / e.w;
+        vertices[3 * v + 1] = e.y / e.w;
+        vertices[3 * v + 2] = e.z / e.w;
+      }
+      std::copy(mesh.indices.begin(), mesh.indices.end(), indices);
+      rtcSetGeometryMask(g, scene.objects[i].castsShadows ? 1u : 0u);
+      rtcCommitGeometry(g);
+      rtcAttachGeometry(scene_, g);
+      rtcReleaseGeometry(g);
+    }
+    rtcCommitScene(scene_);
+    if (rtcGetDeviceError(device_) != RTC_ERROR_NONE) {
+      throw std::runtime_error("Embree: building the radiosity scene failed");
+    }
+  }
+  ~Occluders() {
+    rtcReleaseScene(scene_);
+    rtcReleaseDevice(device_);
+  }
+  Occluders(const Occluders&) = delete;
+  Occluders& operator=(const Occluders&) = delete;
+
+  /// Whether the segment from `from` to `to` (both excluded: tnear and tfar are pulled in by a
+  /// small fraction of its length) is free of casters.
+  bool clear(const glm::dvec3& from, const glm::dvec3& to) const {
+    return clearAlong(from, to - from, 1.0f - 1e-4f);
+  }
+  /// Whether the ray from `from` along `direction` up to t = tfar is free of casters.
+  bool clearAlong(const glm::dvec3& from, const glm::dvec3& direction, float tfar) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRay ray{};
+    ray.org_x = float(from.x);
+    ray.org_y = float(from.y);
+    ray.org_z = float(from.z);
+    ray.dir_x = float(direction.x);
+    ray.dir_y = float(direction.y);
+    ray.dir_z = float(direction.z);
+    ray.tnear = 1e-4f;
+    ray.tfar = tfar;
+    ray.mask = 1u;
+    ray.flags = 0;
+    rtcOccluded1(scene_, &context, &ray);
+    return ray.tfar >= 0.0f;  // Embree sets tfar to −∞ when the ray is occluded
+  }
+
+ private:
+  RTCDevice device_ = nullptr;
+  RTCScene scene_ = nullptr;
+};
+
+// A fixed, stratified set of points on a triangle (barycentric), the same for every shooter.
+std::array<glm::dvec3, 16> samplePoints(int count) {
+  std::array<glm::dvec3, 16> out{};
+  for (int k = 0; k < count; ++k) {
+    double u = (double(k) + 0.5) / double(count);
+    // Van der Corput radical inverse in base 2.
+    unsigned bits = unsigned(k);
+    double v = 0.0, f = 0.5;
+    for (; bits != 0; bits >>= 1, f *= 0.5) v += f * double(bits & 1u);
+    v += 0.5 / double(std::max(1, count));
+    v = std::fmod(v, 1.0);
+    const double s = std::sqrt(u);
+    out[std::size_t(k)] = {1.0 - s, s * (1.0 - v), s * v};
+  }
+  return out;
+}
+
+class Solver {
+ public:
+  Solver(const Scene& scene, const RadiositySettings& settings)
+      : scene_(scene), settings_(settings) {}
+
+  RadiositySolution run();
+
+ private:
+  void subdivide(RadiositySolution& out);
+  void firstShot();
+  void shoot(std::size_t shooter);
+  void gather(std::size_t skipPatch);
+  glm::dvec3 ambient() const;
+
+  const Scene& scene_;
+  const RadiositySettings& settings_;
+  std::vector<glm::mat4> eyeFromObject_;
+  std::vector<Vertex> vertices_;
+  std::vector<Patch> patches_;
+  std::vector<Element> elements_;
+  /// Vertex ranges per object (the solution's vertices of object i are
+  /// [objectFirst_[i], objectFirst_[i + 1])).
+  std::vector<std::size_t> objectFirst_;
+  std::unique_ptr<Occluders> occluders_;
+  std::array<glm::dvec3, 16> samples_{};
+  double epsilon_ = 0.0;
+  std::atomic<std::size_t> rays_{0};
+};
+
+// Each object triangle becomes 4^L patch triangles, each of them 4^patchLevels elements, L from
+// the triangle's longest edge in eye space against the element size. The vertices of a patch are
+// its own (a grid of (m+1)(m+2)/2), so patches share no vertex: two vertices at one place get the
+// same radiosity.
+void Solver::subdivide(RadiositySolution& out) {
+  glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
+  eyeFromObject_.clear();
+  for (const Object& o : scene_.objects) {
+    eyeFromObject_.push_back(scene_.camera.viewFromWorld * o.worldFromObject);
+    for (const glm::vec3& p : o.mesh->positions) {
+      const glm::vec4 e = eyeFromObject_.back() * glm::vec4(p, 1.0f);
+      lo = glm::min(lo, glm::dvec3(e) / double(e.w));
+      hi = glm::max(hi, glm::dvec3(e) / double(e.w));
+    }
+  }
+  const double diagonal = scene_.objects.empty() ? 1.0 : glm::length(hi - lo);
+  const double size = settings_.elementSize > 0.0f ? double(settings_.elementSize)
+                                                   : std::max(diagonal, 1e-30) / 32.0;
+  epsilon_ = std::max(diagonal, 1e-30) * 1e-5;
+  const int m = 1 << settings_.patchLevels;
+
+  std::size_t planned = 0;
+  LightingState lit = scene_.lighting;
+  out.objects.resize(scene_.objects.size());
+  objectFirst_.assign(1, 0);
+  for (std::size_t oi = 0; oi < scene_.objects.size(); ++oi) {
+    const Object& o = scene_.objects[oi];
+    const Mesh& mesh = *o.mesh;
+    lit.front = o.front;
+    lit.back = o.back;
+    lit.colorMaterial = o.colorMaterial;
+    const MaterialColors material = effectiveMaterial(lit, Face::Front, o.color);
+    const glm::dvec3 rho = glm::clamp(glm::dvec3(glm::vec3(material.diffuse)), 0.0, 1.0);
+    const glm::dvec3 emission = glm::dvec3(glm::vec3(material.emission));
+    const glm::mat3 normalEye = glm::transpose(glm::inverse(glm::mat3(eyeFromObject_[oi])));
+    Mesh& em = out.objects[oi].mesh;
+    const bool texcoords = mesh.texcoords.size() == mesh.positions.size();
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+      const std::array<std::uint32_t, 3> idx{mesh.indices[t], mesh.indices[t + 1],
+                                             mesh.indices[t + 2]};
+      std::array<glm::dvec3, 3> eye;
+      for (int k = 0; k < 3; ++k) {
+        const glm::vec4 e =
+            eyeFromObject_[oi] * glm::vec4(mesh.positions[idx[std::size_t(k)]], 1.0f);
+        eye[std::size_t(k)] = glm::dvec3(e) / double(e.w);
+      }
+      const double longest = std::max({glm::length(eye[1] - eye[0]), glm::length(eye[2] - eye[1]),
+                                       glm::length(eye[0] - eye[2])});
+      const int levels =
+          std::clamp(int(std::ceil(std::log2(std::max(longest / size, 1.0)))), 0, 12);
+      const int patchLevel = std::clamp(levels - settings_.patchLevels, 0, 10);
+      const int np = 1 << patchLevel;
+      planned += std::size_t(np) * std::size_t(np) * std::size_t(m) * std::size_t(m);
+      if (planned > kMaxElements) {
+        throw std::invalid_argument("radiosity: element_size = " + std::to_string(size) +
+                                    " makes more than " + std::to_string(kMaxElements) +
+                                    " elements: expected a larger element size");
+      }
+      // Barycentric point (a, b) of the triangle (weights 1 − a − b, a, b).
+      auto object = [&](double a, double b, auto get) {
+        return get(idx[0]) * float(1.0 - a - b) + get(idx[1]) * float(a) + get(idx[2]) * float(b);
+      };
+      auto eyeAt = [&](double a, double b) {
+        return eye[0] * (1.0 - a - b) + eye[1] * a + eye[2] * b;
+      };
+      // The patch grid's triangles: (i, j) up and, where it fits, down.
+      for (int pi = 0; pi < np; ++pi) {
+        for (int pj = 0; pi + pj < np; ++pj) {
+          for (int down = 0; down < 2; ++down) {
+            if (down == 1 && pi + pj + 2 > np) continue;
+            // The patch's corners in the triangle's barycentric (a, b).
+            std::array<glm::dvec2, 3> c;
+            if (down == 0) {
+              c = {glm::dvec2(pi, pj), glm::dvec2(pi + 1, pj), glm::dvec2(pi, pj + 1)};
+            } else {
+              c = {glm::dvec2(pi + 1, pj), glm::dvec2(pi + 1, pj + 1), glm::dvec2(pi, pj + 1)};
+            }
+            for (glm::dvec2& q : c) q /= double(np);
+            Patch patch;
+            patch.object = oi;
+            patch.rho = rho;
+            for (int k = 0; k < 3; ++k)
+              patch.corner[std::size_t(k)] = eyeAt(c[std::size_t(k)].x, c[std::size_t(k)].y);
+            const glm::dvec3 cross =
+                glm::cross(patch.corner[1] - patch.corner[0], patch.corner[2] - patch.corner[0]);
+            patch.area = 0.5 * glm::length(cross);
+            if (!(patch.area > 0.0)) continue;  // degenerate: neither shoots nor receives
+            patch.normal = cross / (2.0 * patch.area);
+            patch.firstElement = elements_.size();
+            // The patch's element grid: vertices (i, j), i + j ≤ m.
+            const std::size_t base = vertices_.size();
+            auto vertexIndex = [&](int i, int j) {
+              // Row i holds m + 1 − i vertices.
+              return std::uint32_t(base + std::size_t(i * (m + 1) - i * (i - 1) / 2 + j));
+            };
+            for (int i = 0; i <= m; ++i) {
+              for (int j = 0; i + j <= m; ++j) {
+                const glm::dvec2 q =
+                    c[0] + (c[1] - c[0]) * (double(i) / m) + (c[2] - c[0]) * (double(j) / m);
+                Vertex v;
+                v.p = eyeAt(q.x, q.y);
+                const glm::dvec3 centre =
+                    (patch.corner[0] + patch.corner[1] + patch.corner[2]) / 3.0;
+                v.q = v.p + (centre - v.p) * 1e-3;
+                glm::vec3 n = object(q.x, q.y, [&](std::uint32_t k) { return mesh.normals[k]; });
+                glm::dvec3 ne = glm::dvec3(normalEye * n);
+                const double len = glm::length(ne);
+                v.n = len > 0.0 ? ne / len : patch.normal;
+                v.rho = rho;
+                v.b = emission;
+                vertices_.push_back(v);
+                em.positions.push_back(
+                    object(q.x, q.y, [&](std::uint32_t k) { return mesh.positions[k]; }));
+                em.normals.push_back(n);
+                if (texcoords) {
+                  em.texcoords.push_back(
+                      object(q.x, q.y, [&](std::uint32_t k) { return mesh.texcoords[k]; }));
+                }
+              }
+            }
+            const std::uint32_t objectBase = std::uint32_t(objectFirst_.back());
+            for (int i = 0; i < m; ++i) {
+              for (int j = 0; i + j < m; ++j) {
+                for (int d = 0; d < 2; ++d) {
+                  if (d == 1 && i + j + 2 > m) continue;
+                  Element e;
+                  e.v = d == 0 ? std::array{vertexIndex(i, j), vertexIndex(i + 1, j),
+                                            vertexIndex(i, j + 1)}
+                               : std::array{vertexIndex(i + 1, j), vertexIndex(i + 1, j + 1),
+                                            vertexIndex(i, j + 1)};
+                  e.area = patch.area / double(m * m);
+                  elements_.push_back(e);
+                  for (std::uint32_t k : e.v) em.indices.push_back(k - objectBase);
+                }
+              }
+            }
+            patch.elementCount = elements_.size() - patch.firstElement;
+            patch.unshot = emission * patch.area;
+            patches_.push_back(patch);
+          }
+        }
+      }
+    }
+    objectFirst_.push_back(vertices_.size());
+  }
+}
+
+// The OpenGL lights' first shot: at each vertex, each light's diffuse term from the lighting
+// core (its shares, unclamped: the light's ambient and specular, the global ambient and the
+// emission set to zero) times the light's visibility by a shadow ray.
+void Solver::firstShot() {
+  LightingState state = scene_.lighting;
+  eyeLighting(scene_, state);
+  state.model.setAmbient(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+  std::vector<std::size_t> lights;
+  for (std::size_t i = 0; i < state.lights.size(); ++i) {
+    Light& l = state.lights[i];
+    l.setAmbient(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    l.setSpecular(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    if (l.enabled()) lights.push_back(i);
+  }
+  if (lights.empty()) return;
+  std::atomic<std::size_t> rays{0};
+  for (std::size_t oi = 0; oi < scene_.objects.size(); ++oi) {
+    LightingState s = state;
+    const Object& o = scene_.objects[oi];
+    s.front = o.front;
+    s.colorMaterial = o.colorMaterial;
+    s.front.setAmbient(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    s.front.setSpecular(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    s.front.setEmission(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    if (s.colorMaterial.enabled && s.colorMaterial.mode != ColorMaterialMode::Diffuse &&
+        s.colorMaterial.mode != ColorMaterialMode::AmbientAndDiffuse) {
+      s.colorMaterial.enabled = false;  // it would track a term the radiosity does not use
+    }
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(objectFirst_[oi], objectFirst_[oi + 1], 256),
+        [&](const tbb::blocked_range<std::size_t>& range) {
+          std::size_t cast = 0;
+          for (std::size_t vi = range.begin(); vi != range.end(); ++vi) {
+            Vertex& v = vertices_[vi];
+            const PointShares shares =
+                shadeShares(s, glm::vec3(v.p), glm::vec3(v.n), o.color, Face::Front, false);
+            glm::dvec3 direct(0.0);
+            for (std::size_t i : lights) {
+              const glm::dvec3 share(shares.light[i]);
+              if (sum(share) <= 0.0) continue;
+              const glm::vec4& pos = state.lights[i].position();
+              const glm::dvec3 from = v.q + v.n * epsilon_;
+              ++cast;
+              const bool clear =
+                  pos.w == 0.0f
+                      ? occluders_->clearAlong(from, glm::dvec3(glm::vec3(pos)),
+                                               std::numeric_limits<float>::infinity())
+                      : occluders_->clear(from, glm::dvec3(glm::vec3(pos)) / double(pos.w));
+              if (clear) direct += share;
+            }
+            v.delta = direct;
+            v.b += direct;
+          }
+          rays += cast;
+        });
+  }
+  rays_ += rays.load();
+  gather(patches_.size());
+}
+
+// Each element's share of this shot's increments (the mean of its vertices') joins its patch's
+// unshot power; the increments are then cleared.
+void Solver::gather(std::size_t skipPatch) {
+  for (std::size_t pi = 0; pi < patches_.size(); ++pi) {
+    if (pi == skipPatch) continue;
+    Patch& p = patches_[pi];
+    glm::dvec3 power(0.0);
+    for (std::size_t e = p.firstElement; e < p.firstElement + p.elementCount; ++e) {
+      const Element& el = elements_[e];
+      power += (vertices_[el.v[0]].delta + vertices_[el.v[1]].delta + vertices_[el.v[2]].delta) *
+               (el.area / 3.0);
+    }
+    p.unshot += power;
+  }
+  for (Vertex& v : vertices_) v.delta = glm::dvec3(0.0);
+}
+
+void Solver::shoot(std::size_t shooter) {
+  Patch& s = patches_[shooter];
+  const glm::dvec3 radiosity = s.unshot / s.area;
+  s.unshot = glm::dvec3(0.0);
+  const int count = settings_.visibilitySamples;
+  std::array<glm::dvec3, 16> points{};
+  for (int k = 0; k < count; ++k) {
+    const glm::dvec3& w = samples_[std::size_t(k)];
+    points[std::size_t(k)] = s.corner[0] * w.x + s.corner[1] * w.y + s.corner[2] * w.z;
+  }
+  const glm::dvec3 centroid = (s.corner[0] + s.corner[1] + s.corner[2]) / 3.0;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertices_.size(), 512),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      std::size_t cast = 0;
+                      for (std::size_t vi = range.begin(); vi != range.end(); ++vi) {
+                        Vertex& v = vertices_[vi];
+                        if (glm::dot(s.normal, v.q - centroid) <= 0.0) continue;
+                        const double f = pointToPolygonFormFactor(v.q, v.n, s.corner);
+                        if (f <= 0.0) continue;
+                        const glm::dvec3 from = v.q + v.n * epsilon_;
+                        int visible = 0;
+                        for (int k = 0; k < count; ++k) {
+                          visible += occluders_->clear(from, points[std::size_t(k)]) ? 1 : 0;
+                        }
+                        cast += std::size_t(count);
+                        if (visible == 0) continue;
+                        v.delta = v.rho * radiosity * (f * double(visible) / double(count));
+                        v.b += v.delta;
+                      }
+                      rays_ += cast;
+                    });
+  gather(shooter);
+}
+
+// Cohen et al. 1988: the unshot power spread over the scene's area, times the interreflection
+// factor 1 / (1 − ρ_avg) of an enclosure of the average reflectance.
+glm::dvec3 Solver::ambient() const {
+  glm::dvec3 unshot(0.0), rhoArea(0.0);
+  double area = 0.0;
+  for (const Patch& p : patches_) {
+    unshot += p.unshot;
+    rhoArea += p.rho * p.area;
+    area += p.area;
+  }
+  if (area <= 0.0) return glm::dvec3(0.0);
+  const glm::dvec3 rhoAverage = glm::min(rhoArea / area, glm::dvec3(0.999));
+  return unshot / area / (glm::dvec3(1.0) - rhoAverage);
+}
+
+RadiositySolution Solver::run() {
+  const auto start = std::chrono::steady_clock::now();
+  RadiositySolution out;
+  subdivide(out);
+  occluders_ = std::make_unique<Occluders>(scene_, eyeFromObject_);
+  samples_ = samplePoints(settings_.visibilitySamples);
+  firstShot();
+
+  double emitted = 0.0;
+  for (const Patch& p : patches_) emitted += sum(p.unshot);
+  std::size_t shots = 0;
+  double unshot = emitted;
+  while (emitted > 0.0 && unshot > double(settings_.tolerance) * emitted &&
+         (settings_.maxShots == 0 || shots < std::size_t(settings_.maxShots))) {
+    std::size_t best = 0;
+    double most = -1.0;
+    for (std::size_t i = 0; i < patches_.size(); ++i) {
+      const double u = sum(patches_[i].unshot);
+      if (u > most) {
+        most = u;
+        best = i;
+      }
+    }
+    shoot(best);
+    ++shots;
+    unshot = 0.0;
+    for (const Patch& p : patches_) unshot += sum(p.unshot);
+  }
+
+  const glm::dvec3 amb = settings_.ambient ? ambient() : glm::dvec3(0.0);
+  out.ambient = glm::vec3(amb);
+  for (std::size_t oi = 0; oi < out.objects.size(); ++oi) {
+    auto& r = out.objects[oi].radiosity;
+    for (std::size_t vi = objectFirst_[oi]; vi < objectFirst_[oi + 1]; ++vi) {
+      r.push_back(glm::vec3(vertices_[vi].b));
+    }
+  }
+  out.stats.patches = patches_.size();
+  out.stats.elements = elements_.size();
+  out.stats.vertices = vertices_.size();
+  out.stats.shots = shots;
+  out.stats.rays = rays_.load();
+  out.stats.emittedPower = emitted;
+  out.stats.unshotFraction = emitted > 0.0 ? unshot / emitted : 0.0;
+  out.stats.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace
+
+RadiositySolution solveRadiosity(const Scene& scene, const RadiositySettings& settings) {
+  checkSettings(settings);
+  Solver solver(scene, settings);
+  return solver.run();
+}
+
+Scene radiosityDisplayScene(const Scene& scene, const RadiositySolution& solution,
+                            const RadiositySettings& settings) {
+  if (solution.objects.size() != scene.objects.size()) {
+    throw std::invalid_argument("radiosityDisplayScene: the solution is not of this scene");
+  }
+  Scene out = scene;
+  const glm::vec4 black(0.0f, 0.0f, 0.0f, 1.0f);
+  out.lighting.model.setAmbient(black);
+  out.shading = Shading::Gouraud;
+  out.shadows.mode = ShadowMode::Off;
+  out.lightShadows.clear();
+  for (Light& l : out.lighting.lights) {
+    l.setAmbient(black);
+    l.setDiffuse(black);
+    if (!settings.specular) l.setEnabled(false);
+  }
+  LightingState lit = scene.lighting;
+  for (std::size_t i = 0; i < out.objects.size(); ++i) {
+    Object& o = out.objects[i];
+    const ObjectRadiosity& r = solution.objects[i];
+    lit.front = o.front;
+    lit.colorMaterial = o.colorMaterial;
+    const MaterialColors m = effectiveMaterial(lit, Face::Front, o.color);
+    const glm::vec3 rho = glm::clamp(glm::vec3(m.diffuse), 0.0f, 1.0f);
+    auto mesh = std::make_shared<Mesh>(r.mesh);
+    mesh->colors.resize(mesh->positions.size());
+    for (std::size_t v = 0; v < mesh->positions.size(); ++v) {
+      mesh->colors[v] = glm::vec4(r.radiosity[v] + rho * solution.ambient, m.diffuse.a);
+    }
+    o.mesh = std::move(mesh);
+    for (Material* side : {&o.front, &o.back}) {
+      const float alpha = side->diffuse().a;
+      side->setAmbient(black);
+      side->setDiffuse(glm::vec4(0.0f, 0.0f, 0.0f, alpha));
+      side->setEmission(black);
+      if (!settings.specular) side->setSpecular(black);
+    }
+    o.colorMaterial = {true, Face::FrontAndBack, ColorMaterialMode::Emission};
+    o.texture.reset();
+    o.optics = Optics{};
+  }
+  return out;
+}
+
+}  // namespace lightlab::global

@@ -1,0 +1,84 @@
+// Progressive radiosity (Cohen, Chen, Wallace & Greenberg 1988) over a scene's objects: the
+// diffuse interreflection that OpenGL's local model leaves to its ambient term (the lecture's
+// "radiosity (diffuse interactions)"). In: a Scene — its objects' triangles as patches,
+// subdivided into elements; its emissive materials as area lights; its OpenGL lights as the
+// sources of the first shot, through the lighting core (their diffuse terms, each times the
+// light's visibility from the vertex by a shadow ray). Out: a radiosity per element vertex
+// (Wallace, Elmquist & Haines 1989: receivers at vertices, form factors from each vertex to the
+// shooting patch — exact for the unoccluded polygon, times its visible fraction by ray casting
+// through Embree) and the display scene: the same objects with those radiosities as vertex
+// colours, drawn by any rasterizer through Gouraud interpolation (docs/radiosity.md).
+//
+// Units: a radiosity here is what the picture shows (OpenGL's colour units, before the final
+// clamp): the first shot of a light is its diffuse term d_cm·d_cl·att·spot·(n·L) — OpenGL's
+// convention — and a patch of radiosity B lights a point with ρ·F·B. An emissive material's
+// emission is the patch's own radiosity (its exitance, in the same units: unclamped, so an area
+// light may be brighter than 1).
+#pragma once
+
+#include <cstddef>
+
+#include <glm/vec3.hpp>
+
+#include "lightlab/scene/scene.h"
+
+namespace lightlab::global {
+
+struct RadiositySettings {
+  /// Longest element edge in world units; 0: the scene's bounding-box diagonal / 32.
+  float elementSize = 0.0f;
+  /// Patches (the shooters) are elements grouped 4^patchLevels to one (substructuring: receivers
+  /// fine, shooters coarse); [0, 4].
+  int patchLevels = 2;
+  /// Stop when the unshot power is below this fraction of the power emitted (0, 1].
+  float tolerance = 0.01f;
+  /// At most this many shots (0: no limit but the tolerance).
+  int maxShots = 0;
+  /// Shadow rays per vertex and shooting patch for its visible fraction; [1, 16].
+  int visibilitySamples = 4;
+  /// Cohen et al.'s ambient term: the unshot power spread over every element, so a partial
+  /// solution is displayed at about the right brightness.
+  bool ambient = true;
+  /// Two-pass display: OpenGL's specular term of every light added per pixel by the rasterizer
+  /// on top of the view-independent radiosity (the display scene keeps the specular material).
+  bool specular = false;
+};
+
+struct RadiosityStats {
+  std::size_t patches = 0, elements = 0, vertices = 0;
+  std::size_t shots = 0;
+  std::size_t rays = 0;  ///< shadow rays cast (first shot and form factors)
+  double emittedPower =
+      0.0;  ///< Σ area · (first-shot or emitted) radiosity, luminance-free sum of RGB
+  double unshotFraction = 0.0;  ///< unshot power / emitted power at the end
+  double seconds = 0.0;         ///< wall-clock time of the solution
+};
+
+/// One object's elements: its mesh subdivided (object space, as the scene object's mesh), with a
+/// radiosity per vertex (RGB, display units, without the ambient term).
+struct ObjectRadiosity {
+  Mesh mesh;
+  std::vector<glm::vec3> radiosity;  ///< per mesh vertex
+};
+
+struct RadiositySolution {
+  std::vector<ObjectRadiosity> objects;  ///< parallel to Scene::objects
+  glm::vec3 ambient{0.0f};               ///< the ambient term (0 when settings.ambient is off)
+  RadiosityStats stats;
+};
+
+/// Solves `scene` (its objects in eye space, the lights as eyeLighting gives them). Throws
+/// std::invalid_argument for settings out of range (naming the setting and its range) or an
+/// element size that would make more than 2,000,000 elements, and std::runtime_error when
+/// Embree fails.
+RadiositySolution solveRadiosity(const Scene& scene, const RadiositySettings& settings);
+
+/// The scene to draw the solution with: every object's mesh replaced by its elements, coloured
+/// by its vertex radiosities plus ρ·ambient through colour material (GL_EMISSION), its other
+/// material terms zero — or, with settings.specular, its specular kept and the lights' specular
+/// with it — lights otherwise off, the global ambient zero, Gouraud shading, no texture, no
+/// shadows. Any rasterizer then draws the view-independent solution from any camera.
+Scene radiosityDisplayScene(const Scene& scene, const RadiositySolution& solution,
+                            const RadiositySettings& settings);
+
+}  // namespace lightlab::global

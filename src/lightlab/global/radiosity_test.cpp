@@ -1,0 +1,243 @@
+// Progressive radiosity: the furnace (a closed box of one reflectance emitting everywhere
+// converges to B = E / (1 − ρ)), energy conservation, the first shot of an OpenGL light equal to
+// the lighting core's diffuse term with its shadow, one bounce against the form factor's closed
+// form, and the display scene drawn by the CPU rasterizer.
+#include "lightlab/global/radiosity.h"
+
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "lightlab/lighting/shade.h"
+#include "lightlab/render/render.h"
+
+namespace lightlab::global {
+namespace {
+
+// One quad (two triangles) with its own normal, counter-clockwise seen from its front.
+void addQuad(Mesh& m, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
+             const glm::vec3& d) {
+  const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
+  const auto base = std::uint32_t(m.positions.size());
+  for (const glm::vec3& p : {a, b, c, d}) {
+    m.positions.push_back(p);
+    m.normals.push_back(n);
+  }
+  for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) m.indices.push_back(base + i);
+}
+
+// The inside of the unit cube [0, 1]³, every face facing in.
+std::shared_ptr<Mesh> insideOfCube() {
+  auto m = std::make_shared<Mesh>();
+  const glm::vec3 o(0), x(1, 0, 0), y(0, 1, 0), z(0, 0, 1);
+  // Each listed counter-clockwise seen from inside the box.
+  addQuad(*m, o, z, x + z, x);              // floor y = 0, facing +y
+  addQuad(*m, y, y + x, y + x + z, y + z);  // ceiling, facing −y
+  addQuad(*m, o, y, z + y, z);              // x = 0, facing +x
+  addQuad(*m, x, x + z, x + y + z, x + y);  // x = 1, facing −x
+  addQuad(*m, o, x, y + x, y);              // z = 0, facing +z
+  addQuad(*m, z, z + y, z + x + y, z + x);  // z = 1, facing −z
+  return m;
+}
+
+Scene furnace(float rho, float emission) {
+  Scene s;
+  s.lighting = LightingState(8);
+  for (Light& l : s.lighting.lights) l.setEnabled(false);
+  Object o;
+  o.mesh = insideOfCube();
+  o.front.setDiffuse(glm::vec4(rho, rho, rho, 1.0f));
+  o.front.setEmission(glm::vec4(emission, emission, emission, 1.0f));
+  o.back = o.front;
+  s.objects.push_back(o);
+  return s;
+}
+
+TEST(Radiosity, TheFurnaceConvergesToEmissionOverOneMinusReflectance) {
+  for (const float rho : {0.3f, 0.8f}) {
+    SCOPED_TRACE(rho);
+    const Scene s = furnace(rho, 0.2f);
+    RadiositySettings settings;
+    settings.elementSize = 0.26f;
+    settings.patchLevels = 1;
+    settings.tolerance = 1e-6f;
+    settings.ambient = false;
+    const RadiositySolution r = solveRadiosity(s, settings);
+    ASSERT_EQ(r.objects.size(), 1u);
+    EXPECT_LT(r.stats.unshotFraction, 1e-6);
+    EXPECT_GT(r.stats.shots, r.stats.patches);  // every patch shot, most more than once
+    const double expected = 0.2 / (1.0 - double(rho));
+    double worst = 0.0;
+    for (const glm::vec3& b : r.objects[0].radiosity) {
+      for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(double(b[c]) - expected));
+    }
+    EXPECT_LT(worst, 1e-3 * expected) << "expected " << expected;
+    // Energy: at convergence what is emitted is absorbed, Σ A·E = Σ A·(1 − ρ)·B: with B uniform
+    // that is B = E / (1 − ρ) again, which the worst vertex above bounds.
+  }
+}
+
+TEST(Radiosity, PartialSolutionsShowTheAmbientTerm) {
+  const Scene s = furnace(0.5f, 0.2f);
+  RadiositySettings settings;
+  settings.elementSize = 0.5f;
+  settings.patchLevels = 0;
+  settings.maxShots = 3;
+  const RadiositySolution partial = solveRadiosity(s, settings);
+  EXPECT_EQ(partial.stats.shots, 3u);
+  EXPECT_GT(partial.stats.unshotFraction, 0.5);
+  // The ambient term stands in for what is unshot: B + ρ·ambient is near the converged 0.4.
+  double mean = 0.0;
+  for (const glm::vec3& b : partial.objects[0].radiosity)
+    mean += double(b.x) + 0.5 * double(partial.ambient.x);
+  mean /= double(partial.objects[0].radiosity.size());
+  EXPECT_NEAR(mean, 0.4, 0.05);
+  settings.ambient = false;
+  EXPECT_EQ(solveRadiosity(s, settings).ambient, glm::vec3(0.0f));
+}
+
+// A floor quad under a point light, and a small blocker between them: the first shot is the
+// lighting core's diffuse term at each vertex, zero in the blocker's shadow.
+TEST(Radiosity, TheFirstShotIsTheLightsDiffuseTermTimesItsVisibility) {
+  Scene s;
+  s.lighting = LightingState(8);
+  Light& l = s.lighting.lights[0];
+  l.setEnabled(true);
+  l.setPosition(glm::vec4(0.0f, 2.0f, 0.0f, 1.0f));
+  l.setQuadraticAttenuation(0.5f);
+  l.setConstantAttenuation(0.0f);
+  l.setDiffuse(glm::vec4(1.0f, 0.5f, 0.25f, 1.0f));
+  s.lighting.model.setAmbient(glm::vec4(0.3f, 0.3f, 0.3f, 1.0f));  // not radiosity's: ignored
+  Object floor;
+  floor.mesh = std::make_shared<Mesh>();
+  addQuad(const_cast<Mesh&>(*floor.mesh), {-2, 0, 2}, {2, 0, 2}, {2, 0, -2}, {-2, 0, -2});
+  floor.front.setDiffuse(glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
+  floor.front.setSpecular(glm::vec4(1.0f));  // specular is not diffuse interreflection
+  floor.front.setShininess(10.0f);
+  s.objects.push_back(floor);
+  Object blocker;  // a small square at y = 1 above (0.5, 0, 0.5), facing down, black
+  blocker.mesh = std::make_shared<Mesh>();
+  addQuad(const_cast<Mesh&>(*blocker.mesh), {0.4f, 1, 0.4f}, {0.4f, 1, 0.6f}, {0.6f, 1, 0.6f},
+          {0.6f, 1, 0.4f});
+  blocker.front.setDiffuse(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+  s.objects.push_back(blocker);
+
+  RadiositySettings settings;
+  settings.elementSize = 0.05f;
+  settings.maxShots = 1;  // the floor's own shot cannot reach it again (it is flat)
+  settings.ambient = false;
+  const RadiositySolution r = solveRadiosity(s, settings);
+  LightingState diffuseOnly = s.lighting;
+  diffuseOnly.model.setAmbient(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+  diffuseOnly.front = floor.front;
+  diffuseOnly.front.setSpecular(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+  diffuseOnly.front.setAmbient(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+  int shadowed = 0, lit = 0;
+  const Mesh& m = r.objects[0].mesh;
+  for (std::size_t v = 0; v < m.positions.size(); ++v) {
+    const glm::vec3 p = m.positions[v];
+    const glm::vec3 b = r.objects[0].radiosity[v];
+    // The shadow of the blocker's square (light at height 2, blocker at 1): x, z in [0.8, 1.2].
+    const bool inShadow = p.x > 0.81f && p.x < 1.19f && p.z > 0.81f && p.z < 1.19f;
+    const bool nearEdge = p.x > 0.75f && p.x < 1.25f && p.z > 0.75f && p.z < 1.25f && !inShadow;
+    if (nearEdge) continue;
+    if (inShadow) {
+      EXPECT_EQ(b, glm::vec3(0.0f)) << p.x << ", " << p.z;
+      ++shadowed;
+      continue;
+    }
+    const glm::vec3 expected =
+        glm::vec3(shade(diffuseOnly, p, glm::vec3(0, 1, 0), glm::vec4(1.0f)).front.primary);
+    EXPECT_NEAR(b.x, expected.x, 1e-5f);
+    EXPECT_NEAR(b.y, expected.y, 1e-5f);
+    EXPECT_NEAR(b.z, expected.z, 1e-5f);
+    ++lit;
+  }
+  EXPECT_GT(shadowed, 20);
+  EXPECT_GT(lit, 1000);
+}
+
+// Two parallel squares facing each other, one emitting: after one shot the other's centre has
+// ρ·F·E with F the corner-rectangle closed form (four corners).
+TEST(Radiosity, OneBounceIsReflectanceTimesFormFactorTimesEmission) {
+  Scene s;
+  s.lighting = LightingState(8);
+  for (Light& l : s.lighting.lights) l.setEnabled(false);
+  Object emitter, receiver;
+  emitter.mesh = std::make_shared<Mesh>();
+  addQuad(const_cast<Mesh&>(*emitter.mesh), {-1, 1, -1}, {1, 1, -1}, {1, 1, 1}, {-1, 1, 1});
+  emitter.front.setDiffuse(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+  emitter.front.setEmission(glm::vec4(2.0f, 2.0f, 2.0f, 1.0f));
+  receiver.mesh = std::make_shared<Mesh>();
+  addQuad(const_cast<Mesh&>(*receiver.mesh), {-1, 0, 1}, {1, 0, 1}, {1, 0, -1}, {-1, 0, -1});
+  receiver.front.setDiffuse(glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
+  s.objects = {emitter, receiver};
+  RadiositySettings settings;
+  settings.elementSize = 2.0f;  // the emitter stays one patch per triangle
+  settings.patchLevels = 2;
+  settings.maxShots = 2;  // its two triangles
+  settings.ambient = false;
+  const RadiositySolution r = solveRadiosity(s, settings);
+  EXPECT_EQ(r.stats.shots, 2u);
+  const double x = 1.0;
+  const double corner =
+      (x / std::sqrt(1 + x * x) * std::atan(x / std::sqrt(1 + x * x))) * 2 / (2 * 3.14159265358979);
+  const Mesh& m = r.objects[1].mesh;
+  int checked = 0;
+  for (std::size_t v = 0; v < m.positions.size(); ++v) {
+    if (glm::length(m.positions[v]) > 1e-6f) continue;  // the centre
+    EXPECT_NEAR(r.objects[1].radiosity[v].x, 0.5 * 4 * corner * 2.0, 2e-3);
+    ++checked;
+  }
+  EXPECT_GT(checked, 0);
+}
+
+TEST(Radiosity, TheDisplaySceneDrawsTheSolution) {
+  const Scene s = [] {
+    Scene f = furnace(0.5f, 0.2f);
+    f.width = 64;
+    f.height = 64;
+    f.camera.viewFromWorld = glm::lookAt(glm::vec3(0.5f, 0.5f, 0.9f), glm::vec3(0.5f, 0.5f, 0.0f),
+                                         glm::vec3(0.0f, 1.0f, 0.0f));
+    f.camera.fovyDegrees = 60.0f;
+    return f;
+  }();
+  RadiositySettings settings;
+  settings.elementSize = 0.26f;
+  settings.tolerance = 1e-4f;
+  const RadiositySolution r = solveRadiosity(s, settings);
+  const Scene display = radiosityDisplayScene(s, r, settings);
+  EXPECT_EQ(display.shading, Shading::Gouraud);
+  const Image img = raster::render(display);
+  // Every pixel is inside the box: B = 0.4 → 102.
+  for (int y = 0; y < img.height(); ++y) {
+    for (int x = 0; x < img.width(); ++x) {
+      ASSERT_NEAR(img.at(x, y).r, 102, 1) << x << ", " << y;
+    }
+  }
+}
+
+TEST(Radiosity, SettingsOutOfRangeAreNamed) {
+  const Scene s = furnace(0.5f, 0.2f);
+  RadiositySettings bad;
+  bad.patchLevels = 5;
+  try {
+    solveRadiosity(s, bad);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "radiosity: patch_levels = 5 is invalid: expected [0, 4]");
+  }
+  bad = RadiositySettings{};
+  bad.tolerance = 0.0f;
+  EXPECT_THROW(solveRadiosity(s, bad), std::invalid_argument);
+  bad = RadiositySettings{};
+  bad.visibilitySamples = 17;
+  EXPECT_THROW(solveRadiosity(s, bad), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace lightlab::global
