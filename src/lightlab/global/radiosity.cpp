@@ -15,6 +15,7 @@
 #include <tbb/parallel_for.h>
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
+#include <glm/vec2.hpp>
 
 #include "lightlab/global/form_factor.h"
 #include "lightlab/lighting/shade.h"
@@ -61,6 +62,7 @@ struct Patch {
   glm::dvec3 unshot{0.0};  ///< unshot power: area × radiosity not yet shot
   std::size_t firstElement = 0, elementCount = 0;
   std::size_t object = 0;
+  bool emitter = false;  ///< its material emits (an area light)
 };
 
 /// A bound on the solution's size (about 200 bytes an element with its vertex).
@@ -126,6 +128,28 @@ class Occluders {
   /// small fraction of its length) is free of casters.
   bool clear(const glm::dvec3& from, const glm::dvec3& to) const {
     return clearAlong(from, to - from, 1.0f - 1e-4f);
+  }
+  /// The segment from `from` to `to` as a ray for occludedAll (both ends pulled in as clear's).
+  static RTCRay segment(const glm::dvec3& from, const glm::dvec3& to) {
+    RTCRay ray{};
+    ray.org_x = float(from.x);
+    ray.org_y = float(from.y);
+    ray.org_z = float(from.z);
+    ray.dir_x = float(to.x - from.x);
+    ray.dir_y = float(to.y - from.y);
+    ray.dir_z = float(to.z - from.z);
+    ray.tnear = 1e-4f;
+    ray.tfar = 1.0f - 1e-4f;
+    ray.mask = 1u;
+    return ray;
+  }
+  /// Occlusion of many rays at once (Embree's stream: the rays from many vertices to one
+  /// shooter are coherent); an occluded ray's tfar becomes −∞.
+  void occludedAll(RTCRay* rays, std::size_t count) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    rtcOccluded1M(scene_, &context, rays, unsigned(count), sizeof(RTCRay));
   }
   /// Whether the ray from `from` along `direction` up to t = tfar is free of casters.
   bool clearAlong(const glm::dvec3& from, const glm::dvec3& direction, float tfar) const {
@@ -262,72 +286,82 @@ void Solver::subdivide(RadiositySolution& out) {
       auto eyeAt = [&](double a, double b) {
         return eye[0] * (1.0 - a - b) + eye[1] * a + eye[2] * b;
       };
-      // The patch grid's triangles: (i, j) up and, where it fits, down.
+      const glm::dvec3 faceCross = glm::cross(eye[1] - eye[0], eye[2] - eye[0]);
+      const double faceArea = 0.5 * glm::length(faceCross);
+      if (!(faceArea > 0.0)) continue;  // degenerate: neither shoots nor receives
+      const glm::dvec3 faceNormal = faceCross / (2.0 * faceArea);
+      const glm::dvec3 faceCentre = (eye[0] + eye[1] + eye[2]) / 3.0;
+
+      // The element grid over the whole triangle, n = np·m per side: vertex (i, j), i + j ≤ n,
+      // shared by every element and patch that touches it.
+      const int n = np * m;
+      const std::size_t base = vertices_.size();
+      const std::uint32_t objectBase = std::uint32_t(objectFirst_.back());
+      auto vertexIndex = [&](int i, int j) {  // row i holds n + 1 − i vertices
+        return std::uint32_t(base + std::size_t(i * (n + 1) - i * (i - 1) / 2 + j));
+      };
+      for (int i = 0; i <= n; ++i) {
+        for (int j = 0; i + j <= n; ++j) {
+          const double a = double(i) / n, b = double(j) / n;
+          Vertex v;
+          v.p = eyeAt(a, b);
+          v.q = v.p + (faceCentre - v.p) * 1e-3;
+          const glm::vec3 normal = object(a, b, [&](std::uint32_t k) { return mesh.normals[k]; });
+          const glm::dvec3 ne = glm::dvec3(normalEye * normal);
+          const double len = glm::length(ne);
+          v.n = len > 0.0 ? ne / len : faceNormal;
+          v.rho = rho;
+          v.b = emission;
+          vertices_.push_back(v);
+          em.positions.push_back(object(a, b, [&](std::uint32_t k) { return mesh.positions[k]; }));
+          em.normals.push_back(normal);
+          if (texcoords) {
+            em.texcoords.push_back(
+                object(a, b, [&](std::uint32_t k) { return mesh.texcoords[k]; }));
+          }
+        }
+      }
+      // The patches: the coarse grid's up triangles (pi, pj) and down triangles, each holding
+      // the m² elements inside it.
+      const double elementArea = faceArea / double(n * n);
       for (int pi = 0; pi < np; ++pi) {
         for (int pj = 0; pi + pj < np; ++pj) {
           for (int down = 0; down < 2; ++down) {
             if (down == 1 && pi + pj + 2 > np) continue;
-            // The patch's corners in the triangle's barycentric (a, b).
-            std::array<glm::dvec2, 3> c;
+            std::array<glm::ivec2, 3> c;  // the patch's corners on the element grid
             if (down == 0) {
-              c = {glm::dvec2(pi, pj), glm::dvec2(pi + 1, pj), glm::dvec2(pi, pj + 1)};
+              c = {glm::ivec2(pi, pj), glm::ivec2(pi + 1, pj), glm::ivec2(pi, pj + 1)};
             } else {
-              c = {glm::dvec2(pi + 1, pj), glm::dvec2(pi + 1, pj + 1), glm::dvec2(pi, pj + 1)};
+              c = {glm::ivec2(pi + 1, pj), glm::ivec2(pi + 1, pj + 1), glm::ivec2(pi, pj + 1)};
             }
-            for (glm::dvec2& q : c) q /= double(np);
             Patch patch;
             patch.object = oi;
             patch.rho = rho;
-            for (int k = 0; k < 3; ++k)
-              patch.corner[std::size_t(k)] = eyeAt(c[std::size_t(k)].x, c[std::size_t(k)].y);
-            const glm::dvec3 cross =
-                glm::cross(patch.corner[1] - patch.corner[0], patch.corner[2] - patch.corner[0]);
-            patch.area = 0.5 * glm::length(cross);
-            if (!(patch.area > 0.0)) continue;  // degenerate: neither shoots nor receives
-            patch.normal = cross / (2.0 * patch.area);
-            patch.firstElement = elements_.size();
-            // The patch's element grid: vertices (i, j), i + j ≤ m.
-            const std::size_t base = vertices_.size();
-            auto vertexIndex = [&](int i, int j) {
-              // Row i holds m + 1 − i vertices.
-              return std::uint32_t(base + std::size_t(i * (m + 1) - i * (i - 1) / 2 + j));
-            };
-            for (int i = 0; i <= m; ++i) {
-              for (int j = 0; i + j <= m; ++j) {
-                const glm::dvec2 q =
-                    c[0] + (c[1] - c[0]) * (double(i) / m) + (c[2] - c[0]) * (double(j) / m);
-                Vertex v;
-                v.p = eyeAt(q.x, q.y);
-                const glm::dvec3 centre =
-                    (patch.corner[0] + patch.corner[1] + patch.corner[2]) / 3.0;
-                v.q = v.p + (centre - v.p) * 1e-3;
-                glm::vec3 n = object(q.x, q.y, [&](std::uint32_t k) { return mesh.normals[k]; });
-                glm::dvec3 ne = glm::dvec3(normalEye * n);
-                const double len = glm::length(ne);
-                v.n = len > 0.0 ? ne / len : patch.normal;
-                v.rho = rho;
-                v.b = emission;
-                vertices_.push_back(v);
-                em.positions.push_back(
-                    object(q.x, q.y, [&](std::uint32_t k) { return mesh.positions[k]; }));
-                em.normals.push_back(n);
-                if (texcoords) {
-                  em.texcoords.push_back(
-                      object(q.x, q.y, [&](std::uint32_t k) { return mesh.texcoords[k]; }));
-                }
-              }
+            for (std::size_t k = 0; k < 3; ++k) {
+              patch.corner[k] = eyeAt(double(c[k].x) / np, double(c[k].y) / np);
             }
-            const std::uint32_t objectBase = std::uint32_t(objectFirst_.back());
-            for (int i = 0; i < m; ++i) {
-              for (int j = 0; i + j < m; ++j) {
+            patch.area = faceArea / double(np * np);
+            patch.normal = faceNormal;
+            patch.firstElement = elements_.size();
+            // The patch's elements: its own m-grid in local coordinates (a, b), a + b < m for an
+            // up patch; a down patch is the up patch's grid turned half a turn about its centre.
+            for (int a = 0; a < m; ++a) {
+              for (int b = 0; a + b < m; ++b) {
                 for (int d = 0; d < 2; ++d) {
-                  if (d == 1 && i + j + 2 > m) continue;
+                  if (d == 1 && a + b + 2 > m) continue;
+                  std::array<glm::ivec2, 3> local =
+                      d == 0
+                          ? std::array{glm::ivec2(a, b), glm::ivec2(a + 1, b), glm::ivec2(a, b + 1)}
+                          : std::array{glm::ivec2(a + 1, b), glm::ivec2(a + 1, b + 1),
+                                       glm::ivec2(a, b + 1)};
                   Element e;
-                  e.v = d == 0 ? std::array{vertexIndex(i, j), vertexIndex(i + 1, j),
-                                            vertexIndex(i, j + 1)}
-                               : std::array{vertexIndex(i + 1, j), vertexIndex(i + 1, j + 1),
-                                            vertexIndex(i, j + 1)};
-                  e.area = patch.area / double(m * m);
+                  for (std::size_t k = 0; k < 3; ++k) {
+                    // Up: corner + local; down: its top corner (pi+1, pj+1)·m − local.
+                    const glm::ivec2 g = down == 0 ? glm::ivec2(pi, pj) * m + local[k]
+                                                   : glm::ivec2(pi + 1, pj + 1) * m - local[k];
+                    e.v[k] = vertexIndex(g.x, g.y);
+                  }
+                  e.area = elementArea;
                   elements_.push_back(e);
                   for (std::uint32_t k : e.v) em.indices.push_back(k - objectBase);
                 }
@@ -335,6 +369,7 @@ void Solver::subdivide(RadiositySolution& out) {
             }
             patch.elementCount = elements_.size() - patch.firstElement;
             patch.unshot = emission * patch.area;
+            patch.emitter = sum(emission) > 0.0;
             patches_.push_back(patch);
           }
         }
@@ -432,24 +467,56 @@ void Solver::shoot(std::size_t shooter) {
     points[std::size_t(k)] = s.corner[0] * w.x + s.corner[1] * w.y + s.corner[2] * w.z;
   }
   const glm::dvec3 centroid = (s.corner[0] + s.corner[1] + s.corner[2]) / 3.0;
+  // Every sample ray for an emitter's patch and for a near shooter (F above kNear: its shadows
+  // are the sharp ones); one ray, to the patch's first sample point, for the far ones.
+  constexpr double kNear = 0.01;
+  const bool emitter = s.emitter;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertices_.size(), 512),
                     [&](const tbb::blocked_range<std::size_t>& range) {
-                      std::size_t cast = 0;
+                      constexpr std::size_t kChunk = 256;
+                      std::array<RTCRay, kChunk> rays;
+                      struct Pending {
+                        std::size_t vertex;
+                        double f;
+                        unsigned first, count;
+                      };
+                      std::array<Pending, kChunk> pending;
+                      std::size_t rayCount = 0, pendingCount = 0, cast = 0;
+                      auto flush = [&] {
+                        occluders_->occludedAll(rays.data(), rayCount);
+                        cast += rayCount;
+                        for (std::size_t i = 0; i < pendingCount; ++i) {
+                          const Pending& p = pending[i];
+                          unsigned visible = 0;
+                          for (unsigned k = p.first; k < p.first + p.count; ++k) {
+                            visible += rays[k].tfar >= 0.0f ? 1u : 0u;
+                          }
+                          if (visible == 0) continue;
+                          Vertex& v = vertices_[p.vertex];
+                          v.delta = v.rho * radiosity * (p.f * double(visible) / double(p.count));
+                          v.b += v.delta;
+                        }
+                        rayCount = pendingCount = 0;
+                      };
                       for (std::size_t vi = range.begin(); vi != range.end(); ++vi) {
-                        Vertex& v = vertices_[vi];
-                        if (glm::dot(s.normal, v.q - centroid) <= 0.0) continue;
+                        const Vertex& v = vertices_[vi];
+                        if (glm::dot(s.normal, v.q - centroid) <= 0.0) continue;  // behind it
+                        if (glm::dot(v.n, s.corner[0] - v.q) <= 0.0 &&
+                            glm::dot(v.n, s.corner[1] - v.q) <= 0.0 &&
+                            glm::dot(v.n, s.corner[2] - v.q) <= 0.0) {
+                          continue;  // the shooter is below the vertex's horizon
+                        }
                         const double f = pointToPolygonFormFactor(v.q, v.n, s.corner);
                         if (f <= 0.0) continue;
+                        const unsigned samples = emitter || f > kNear ? unsigned(count) : 1u;
+                        if (rayCount + samples > kChunk) flush();
                         const glm::dvec3 from = v.q + v.n * epsilon_;
-                        int visible = 0;
-                        for (int k = 0; k < count; ++k) {
-                          visible += occluders_->clear(from, points[std::size_t(k)]) ? 1 : 0;
+                        pending[pendingCount++] = {vi, f, unsigned(rayCount), samples};
+                        for (unsigned k = 0; k < samples; ++k) {
+                          rays[rayCount++] = Occluders::segment(from, points[k]);
                         }
-                        cast += std::size_t(count);
-                        if (visible == 0) continue;
-                        v.delta = v.rho * radiosity * (f * double(visible) / double(count));
-                        v.b += v.delta;
                       }
+                      flush();
                       rays_ += cast;
                     });
   gather(shooter);
