@@ -32,6 +32,7 @@ struct RenderOptions {
   OutputOptions output;
   bool json = false;
   global::RadiositySettings radiosity;
+  std::string formFactors = "raycast";
 };
 
 // The statistics `--json` prints for `image`, drawn in `ms` milliseconds; the counts the GPU
@@ -118,14 +119,17 @@ int runRender(const RenderOptions& o) {
     image = trace::render(scene, {.threads = o.scene.threads}, &rays);
     for (const Object& obj : scene.objects) stats.trianglesIn += obj.mesh->indices.size() / 3;
   } else if (radiosity) {
+    global::RadiositySettings settings = o.radiosity;
+    settings.formFactors = o.formFactors == "hemicube" ? global::FormFactorMethod::Hemicube
+                                                       : global::FormFactorMethod::RayCast;
     global::RadiositySolution solution;
     try {
-      solution = global::solveRadiosity(scene, o.radiosity);
+      solution = global::solveRadiosity(scene, settings);
     } catch (const std::invalid_argument& e) {
       throw InputError("--renderer radiosity", 0, 0, e.what());
     }
     solved = solution.stats;
-    const Scene display = global::radiosityDisplayScene(scene, solution, o.radiosity);
+    const Scene display = global::radiosityDisplayScene(scene, solution, settings);
     image = renderCliScene(display, o.scene, &stats, o.json);
   } else if (gpu) {
     gpu::Renderer renderer;
@@ -168,6 +172,14 @@ Command addRenderCommand(CLI::App& parent) {
   app->add_option("--radiosity-shots", o->radiosity.maxShots,
                   "--renderer radiosity: at most this many shots (0: until the tolerance)")
       ->check(integerIn(0, 100000000));
+  app->add_option("--radiosity-form-factors", o->formFactors,
+                  "--renderer radiosity: raycast (exact per polygon, visibility by shadow rays) or "
+                  "hemicube (drawn by the software rasterizer)")
+      ->transform(choiceOf({"raycast", "hemicube"}, "a form-factor method"));
+  app->add_option("--radiosity-hemicube", o->radiosity.hemicubeResolution,
+                  "--renderer radiosity --radiosity-form-factors hemicube: pixels per side of the "
+                  "hemicube's top face (even)")
+      ->check(integerIn(8, 4096));
   app->add_flag("--radiosity-specular", o->radiosity.specular,
                 "--renderer radiosity: add OpenGL's specular term of every light on top of the "
                 "radiosity (two-pass)");

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <glm/ext/matrix_clip_space.hpp>
 #include <glm/ext/matrix_transform.hpp>
@@ -130,6 +131,40 @@ TEST_F(Examples, CornellBoxByRadiosityBleedsColourAndLightsTheCeiling) {
   const float bleeding = ratio(rad.at(24, 118)) / ratio(rad.at(104, 118));
   const float localRatio = ratio(loc.at(24, 118)) / ratio(loc.at(104, 118));
   EXPECT_GT(bleeding, 1.3f * localRatio) << "radiosity " << bleeding << ", local " << localRatio;
+}
+
+// The hemicube method (drawn by the software rasterizer) on the same box: the ceiling lit too,
+// and the picture near the ray-cast one.
+TEST_F(Examples, CornellBoxByHemicubeRadiosityIsNearTheRayCastOne) {
+  const std::string scene = std::string(LIGHTLAB_EXAMPLES_DIR) + "/scenes/cornell_box.json";
+  const std::vector<std::string> common{"render",
+                                        scene,
+                                        "--renderer",
+                                        "radiosity",
+                                        "--size",
+                                        "64x64",
+                                        "--radiosity-element-size",
+                                        "70",
+                                        "--set",
+                                        "lights[0].enabled=false"};
+  std::vector<std::string> hemicube = common, raycast = common;
+  hemicube.insert(hemicube.end(), {"--radiosity-form-factors", "hemicube", "-o", out("h.png")});
+  raycast.insert(raycast.end(), {"-o", out("r.png")});
+  const Outcome h = lightlab(hemicube), r = lightlab(raycast);
+  ASSERT_EQ(h.status, 0) << h.err;
+  ASSERT_EQ(r.status, 0) << r.err;
+  const lightlab::Image a = lightlab::readPng(out("h.png")), b = lightlab::readPng(out("r.png"));
+  EXPECT_GT(a.at(32, 4).r, 30) << "the ceiling";
+  double diff = 0.0, sum = 0.0;
+  for (int y = 0; y < a.height(); ++y) {
+    for (int x = 0; x < a.width(); ++x) {
+      for (int c = 0; c < 3; ++c) {
+        diff += std::abs(int(a.at(x, y)[c]) - int(b.at(x, y)[c]));
+        sum += b.at(x, y)[c];
+      }
+    }
+  }
+  EXPECT_LT(diff / sum, 0.08) << "mean relative difference " << diff / sum;  // measured 0.046
 }
 
 TEST_F(Examples, RadiosityOptionsOutOfRangeAreRefused) {

@@ -32,10 +32,10 @@ set(allowed_gl raster fixed lighting image geometry)
 # trace uses raster/ for its texture sampler alone (raster/texture.h), never render/.
 set(layer_trace 2)
 set(allowed_trace scene raster fixed lighting image geometry)
-# global (radiosity, issue 27) casts its rays through Embree itself; its display scene is drawn
-# by any renderer, so it needs none of them.
+# global (radiosity, issue 27) casts its rays through Embree itself and draws its hemicubes with
+# raster/'s pipeline; its display scene is drawn by any renderer, so it needs none of them.
 set(layer_global 2)
-set(allowed_global scene fixed lighting image geometry)
+set(allowed_global scene raster fixed lighting image geometry)
 set(modules geometry image lighting fixed raster scene render gpu codegen gl trace global)
 
 if(NOT IS_DIRECTORY "${SOURCE_DIR}")

@@ -1,13 +1,14 @@
 # global: the global-illumination solvers beyond the lecture's local model (issue 27), starting
 # with progressive radiosity (radiosity.h): form factors from element vertices to shooting
 # patches, exact for the unoccluded polygon (form_factor.h) times the visible fraction by
-# Embree's ray queries, the first shot of OpenGL's lights through the lighting core. L2: it knows
-# scene/ and what scene/ knows; its display scene is drawn by any renderer.
+# Embree's ray queries, or by hemicubes drawn by the CPU rasterizer (raster/), the first shot of
+# OpenGL's lights through the lighting core. L2: it knows scene/, raster/ and what they know; its
+# display scene is drawn by any renderer.
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
 
 lightlab_add_module(global
-  SOURCES form_factor.cpp radiosity.cpp
-  DEPS lightlab::scene lightlab::fixed lightlab::lighting lightlab::geometry embree TBB::tbb
+  SOURCES form_factor.cpp hemicube.cpp radiosity.cpp
+  DEPS lightlab::scene lightlab::raster lightlab::fixed lightlab::lighting lightlab::geometry embree TBB::tbb
   TESTS form_factor_test.cpp radiosity_test.cpp
   TEST_DEPS lightlab::render)

@@ -9,6 +9,8 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
+#include <utility>
 
 #include <embree3/rtcore.h>
 #include <tbb/blocked_range.h>
@@ -18,6 +20,7 @@
 #include <glm/vec2.hpp>
 
 #include "lightlab/global/form_factor.h"
+#include "lightlab/global/hemicube.h"
 #include "lightlab/lighting/shade.h"
 
 namespace lightlab::global {
@@ -37,6 +40,14 @@ void checkSettings(const RadiositySettings& s) {
   }
   if (s.maxShots < 0)
     bad("max_shots = " + std::to_string(s.maxShots) + " is invalid: expected ≥ 0");
+  if (s.hemicubeResolution < 8 || s.hemicubeResolution > 4096 || s.hemicubeResolution % 2 != 0) {
+    bad("hemicube = " + std::to_string(s.hemicubeResolution) +
+        " is invalid: expected an even number in [8, 4096]");
+  }
+  if (s.hemicubesPerShooter != 1 && s.hemicubesPerShooter != 4) {
+    bad("hemicubes_per_shooter = " + std::to_string(s.hemicubesPerShooter) +
+        " is invalid: expected 1 or 4");
+  }
   if (s.visibilitySamples < 1 || s.visibilitySamples > 16) {
     bad("visibility_samples = " + std::to_string(s.visibilitySamples) +
         " is invalid: expected [1, 16]");
@@ -71,6 +82,8 @@ constexpr std::size_t kMaxElements = 2'000'000;
 struct Element {
   std::array<std::uint32_t, 3> v;  ///< into the vertices
   double area = 0.0;
+  std::uint32_t patch = 0;
+  glm::dvec3 indirect{0.0};  ///< the hemicube's: radiosity received from shooters
 };
 
 double sum(const glm::dvec3& c) {
@@ -203,8 +216,10 @@ class Solver {
   void subdivide(RadiositySolution& out);
   void firstShot();
   void shoot(std::size_t shooter);
+  void shootHemicube(std::size_t shooter);
   void gather(std::size_t skipPatch);
   glm::dvec3 ambient() const;
+  void weldSeams();
 
   const Scene& scene_;
   const RadiositySettings& settings_;
@@ -216,6 +231,9 @@ class Solver {
   /// [objectFirst_[i], objectFirst_[i + 1])).
   std::vector<std::size_t> objectFirst_;
   std::unique_ptr<Occluders> occluders_;
+  std::unique_ptr<detail::Hemicube> hemicube_;
+  std::vector<double> elementF_, elementSum_;
+  double diagonal_ = 1.0;
   std::array<glm::dvec3, 16> samples_{};
   double epsilon_ = 0.0;
   std::atomic<std::size_t> rays_{0};
@@ -240,6 +258,7 @@ void Solver::subdivide(RadiositySolution& out) {
   const double size = settings_.elementSize > 0.0f ? double(settings_.elementSize)
                                                    : std::max(diagonal, 1e-30) / 32.0;
   epsilon_ = std::max(diagonal, 1e-30) * 1e-5;
+  diagonal_ = std::max(diagonal, 1e-30);
   const int m = 1 << settings_.patchLevels;
 
   std::size_t planned = 0;
@@ -362,6 +381,7 @@ void Solver::subdivide(RadiositySolution& out) {
                     e.v[k] = vertexIndex(g.x, g.y);
                   }
                   e.area = elementArea;
+                  e.patch = std::uint32_t(patches_.size());
                   elements_.push_back(e);
                   for (std::uint32_t k : e.v) em.indices.push_back(k - objectBase);
                 }
@@ -522,6 +542,74 @@ void Solver::shoot(std::size_t shooter) {
   gather(shooter);
 }
 
+// Cohen & Greenberg's shot: the shooter's form factor to every element from a hemicube at its
+// centre, and by reciprocity ΔB_j = ρ_j · F_ij · (A_i / A_j) · ΔB_i; the elements' received
+// radiosity is spread to their vertices at the end (each vertex: the mean of its elements').
+void Solver::shootHemicube(std::size_t shooter) {
+  Patch& s = patches_[shooter];
+  const glm::dvec3 radiosity = s.unshot / s.area;
+  s.unshot = glm::dvec3(0.0);
+  // One hemicube at the centre of each quarter of the shooter (its 1-to-4 split), each for a
+  // quarter of its area: a hemicube takes its shooter for a point, which is wrong for receivers
+  // as near as the shooter is large (at the room's corners); four quarters make that error about
+  // four times smaller (settings.hemicubesPerShooter = 1 keeps the classic single hemicube).
+  const std::array<glm::dvec3, 3>& c = s.corner;
+  const glm::dvec3 m01 = (c[0] + c[1]) * 0.5, m12 = (c[1] + c[2]) * 0.5, m20 = (c[2] + c[0]) * 0.5;
+  const std::array<glm::dvec3, 4> quarters{(c[0] + m01 + m20) / 3.0, (m01 + c[1] + m12) / 3.0,
+                                           (m20 + m12 + c[2]) / 3.0, (m01 + m12 + m20) / 3.0};
+  const int count = settings_.hemicubesPerShooter;
+  const glm::dvec3 centroid = (c[0] + c[1] + c[2]) / 3.0;
+  elementSum_.assign(elements_.size(), 0.0);
+  for (int k = 0; k < count; ++k) {
+    const glm::dvec3 centre =
+        (count == 1 ? centroid : quarters[std::size_t(k)]) + s.normal * epsilon_;
+    hemicube_->formFactors(centre, s.normal, diagonal_ * 1e-3, diagonal_ * 2.0, elementF_);
+    for (std::size_t e = 0; e < elements_.size(); ++e) elementSum_[e] += elementF_[e] / count;
+  }
+  elementF_.swap(elementSum_);
+  for (std::size_t e = 0; e < elements_.size(); ++e) {
+    const double f = elementF_[e];
+    if (f <= 0.0) continue;
+    Element& el = elements_[e];
+    if (el.patch == shooter) continue;
+    Patch& p = patches_[el.patch];
+    const glm::dvec3 delta = p.rho * radiosity * (f * s.area / el.area);
+    el.indirect += delta;
+    p.unshot += delta * el.area;
+  }
+}
+
+// Vertices of one object at one place with one normal (two triangles' shared edge, each with
+// vertices of its own) get the mean of their radiosities, so that no seam shows along the edge
+// (their values differ by the hemicube's aliasing, or by where each receives).
+void Solver::weldSeams() {
+  struct Key {
+    glm::vec3 p, n;
+    bool operator==(const Key&) const = default;
+  };
+  struct Hash {
+    std::size_t operator()(const Key& k) const {
+      std::size_t h = 0;
+      for (float f : {k.p.x, k.p.y, k.p.z, k.n.x, k.n.y, k.n.z}) {
+        h = h * 1000003u ^ std::hash<float>()(f);
+      }
+      return h;
+    }
+  };
+  for (std::size_t oi = 0; oi + 1 < objectFirst_.size(); ++oi) {
+    std::unordered_map<Key, std::pair<glm::dvec3, int>, Hash> groups;
+    for (std::size_t v = objectFirst_[oi]; v < objectFirst_[oi + 1]; ++v) {
+      auto& g = groups[Key{glm::vec3(vertices_[v].p), glm::vec3(vertices_[v].n)}];
+      g.first += vertices_[v].b;
+      ++g.second;
+    }
+    for (std::size_t v = objectFirst_[oi]; v < objectFirst_[oi + 1]; ++v) {
+      const auto& g = groups[Key{glm::vec3(vertices_[v].p), glm::vec3(vertices_[v].n)}];
+      if (g.second > 1) vertices_[v].b = g.first / double(g.second);
+    }
+  }
+}
+
 // Cohen et al. 1988: the unshot power spread over the scene's area, times the interreflection
 // factor 1 / (1 − ρ_avg) of an enclosure of the average reflectance.
 glm::dvec3 Solver::ambient() const {
@@ -543,6 +631,16 @@ RadiositySolution Solver::run() {
   subdivide(out);
   occluders_ = std::make_unique<Occluders>(scene_, eyeFromObject_);
   samples_ = samplePoints(settings_.visibilitySamples);
+  const bool hemicube = settings_.formFactors == FormFactorMethod::Hemicube;
+  if (hemicube) {
+    hemicube_ = std::make_unique<detail::Hemicube>(settings_.hemicubeResolution);
+    std::vector<glm::vec3> corners;
+    corners.reserve(3 * elements_.size());
+    for (const Element& e : elements_) {
+      for (std::uint32_t v : e.v) corners.push_back(glm::vec3(vertices_[v].p));
+    }
+    hemicube_->setElements(corners);
+  }
   firstShot();
 
   double emitted = 0.0;
@@ -560,12 +658,30 @@ RadiositySolution Solver::run() {
         best = i;
       }
     }
-    shoot(best);
+    if (hemicube) {
+      shootHemicube(best);
+    } else {
+      shoot(best);
+    }
     ++shots;
     unshot = 0.0;
     for (const Patch& p : patches_) unshot += sum(p.unshot);
   }
 
+  if (hemicube) {  // each vertex: the mean of its elements' received radiosity
+    std::vector<glm::dvec3> received(vertices_.size(), glm::dvec3(0.0));
+    std::vector<int> count(vertices_.size(), 0);
+    for (const Element& e : elements_) {
+      for (std::uint32_t v : e.v) {
+        received[v] += e.indirect;
+        ++count[v];
+      }
+    }
+    for (std::size_t v = 0; v < vertices_.size(); ++v) {
+      if (count[v] > 0) vertices_[v].b += received[v] / double(count[v]);
+    }
+  }
+  weldSeams();
   const glm::dvec3 amb = settings_.ambient ? ambient() : glm::dvec3(0.0);
   out.ambient = glm::vec3(amb);
   for (std::size_t oi = 0; oi < out.objects.size(); ++oi) {

@@ -24,6 +24,12 @@
 
 namespace lightlab::global {
 
+/// How a shot finds its form factors: from each receiving vertex to the shooter, exact for the
+/// polygon times its visible fraction by shadow rays (Wallace et al. 1989), or from the shooter's
+/// centre to every element through a hemicube drawn by the CPU rasterizer (Cohen & Greenberg
+/// 1985).
+enum class FormFactorMethod { RayCast, Hemicube };
+
 struct RadiositySettings {
   /// Longest element edge in world units; 0: the scene's bounding-box diagonal / 32.
   float elementSize = 0.0f;
@@ -36,6 +42,13 @@ struct RadiositySettings {
   int maxShots = 0;
   /// Shadow rays per vertex and shooting patch for its visible fraction; [1, 16].
   int visibilitySamples = 4;
+  FormFactorMethod formFactors = FormFactorMethod::RayCast;
+  /// The hemicube's pixels per side of its top face: even, [8, 4096].
+  int hemicubeResolution = 128;
+  /// Hemicubes per shot: 1 at the shooter's centre (Cohen & Greenberg), or 4 at the centres of
+  /// its quarters, each for a quarter of its area (the point approximation's error at near
+  /// receivers four times smaller).
+  int hemicubesPerShooter = 4;
   /// Cohen et al.'s ambient term: the unshot power spread over every element, so a partial
   /// solution is displayed at about the right brightness.
   bool ambient = true;

@@ -4,6 +4,11 @@
 // form, and the display scene drawn by the CPU rasterizer.
 #include "lightlab/global/radiosity.h"
 
+#include <array>
+#include <cstdio>
+#include <string>
+#include <vector>
+
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -12,6 +17,8 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "lightlab/global/form_factor.h"
+#include "lightlab/global/hemicube.h"
 #include "lightlab/lighting/shade.h"
 #include "lightlab/render/render.h"
 
@@ -79,6 +86,30 @@ TEST(Radiosity, TheFurnaceConvergesToEmissionOverOneMinusReflectance) {
     // Energy: at convergence what is emitted is absorbed, Σ A·E = Σ A·(1 − ρ)·B: with B uniform
     // that is B = E / (1 − ρ) again, which the worst vertex above bounds.
   }
+}
+
+// The furnace by hemicubes: right on average, and within the hemicube's error at every vertex
+// (largest in the corners, where the shooters are as near as they are large: measured 6 % with
+// four hemicubes per shot, 19 % with one).
+TEST(Radiosity, TheFurnaceByHemicubes) {
+  const Scene s = furnace(0.6f, 0.2f);
+  RadiositySettings settings;
+  settings.elementSize = 0.26f;
+  settings.patchLevels = 1;
+  settings.tolerance = 1e-4f;
+  settings.ambient = false;
+  settings.formFactors = FormFactorMethod::Hemicube;
+  const RadiositySolution r = solveRadiosity(s, settings);
+  double worst = 0.0, mean = 0.0;
+  for (const glm::vec3& b : r.objects[0].radiosity) {
+    worst = std::max(worst, std::abs(double(b.x) - 0.5));
+    mean += double(b.x);
+  }
+  mean /= double(r.objects[0].radiosity.size());
+  EXPECT_NEAR(mean, 0.5, 0.005);
+  EXPECT_LT(worst, 0.035);
+  std::printf("furnace by hemicubes: mean %.5f, worst vertex off by %.5f (expected 0.5)\n", mean,
+              worst);
 }
 
 TEST(Radiosity, PartialSolutionsShowTheAmbientTerm) {
@@ -221,6 +252,68 @@ TEST(Radiosity, TheDisplaySceneDrawsTheSolution) {
   }
 }
 
+// The hemicube's delta form factors sum to the hemisphere's 1 (up to its discretization), and
+// its form factor to a big parallel square agrees with the exact one.
+TEST(Hemicube, DeltaFormFactorsSumToOneAndMatchTheExactFormFactor) {
+  detail::Hemicube cube(128);
+  EXPECT_NEAR(cube.totalDelta(), 1.0, 1e-3);
+  // A ceiling square [−1, 1]² at height 1 over the centre, as one element of 2 triangles, facing
+  // down; plus a far wall behind it that it hides in part.
+  const std::vector<glm::vec3> corners{{-1, 1, -1}, {1, 1, -1}, {1, 1, 1},
+                                       {-1, 1, -1}, {1, 1, 1},  {-1, 1, 1}};
+  cube.setElements(corners);
+  std::vector<double> F;
+  cube.formFactors(glm::dvec3(0.0), glm::dvec3(0, 1, 0), 1e-3, 10.0, F);
+  ASSERT_EQ(F.size(), 2u);
+  const std::array<glm::dvec3, 4> square{glm::dvec3(-1, 1, -1), glm::dvec3(1, 1, -1),
+                                         glm::dvec3(1, 1, 1), glm::dvec3(-1, 1, 1)};
+  const double exact = pointToPolygonFormFactor(glm::dvec3(0.0), glm::dvec3(0, 1, 0), square);
+  EXPECT_NEAR(F[0] + F[1], exact, 2e-3 * exact);
+  // Seen from above, the same square is seen from behind: it receives nothing.
+  cube.formFactors(glm::dvec3(0, 2, 0), glm::dvec3(0, -1, 0), 1e-3, 10.0, F);
+  EXPECT_EQ(F[0] + F[1], 0.0);
+}
+
+// The two ways to the form factors solve the same scene alike: the Cornell-box-like room of the
+// furnace with a blocker inside and one emitting wall (the hemicube's error is its aliasing).
+TEST(Radiosity, HemicubeAndRayCastingAgree) {
+  Scene s = furnace(0.6f, 0.0f);
+  Object light;
+  light.mesh = std::make_shared<Mesh>();
+  addQuad(const_cast<Mesh&>(*light.mesh), {0.35f, 0.999f, 0.35f}, {0.65f, 0.999f, 0.35f},
+          {0.65f, 0.999f, 0.65f}, {0.35f, 0.999f, 0.65f});
+  light.front.setDiffuse(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+  light.front.setEmission(glm::vec4(5.0f, 5.0f, 5.0f, 1.0f));
+  s.objects.push_back(light);
+  Object blocker;  // a square table top at y = 0.4, facing up, one-sided
+  blocker.mesh = std::make_shared<Mesh>();
+  addQuad(const_cast<Mesh&>(*blocker.mesh), {0.3f, 0.4f, 0.3f}, {0.3f, 0.4f, 0.7f},
+          {0.7f, 0.4f, 0.7f}, {0.7f, 0.4f, 0.3f});
+  blocker.front.setDiffuse(glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
+  s.objects.push_back(blocker);
+  RadiositySettings settings;
+  settings.elementSize = 0.15f;
+  settings.patchLevels = 1;
+  settings.tolerance = 0.01f;
+  settings.ambient = false;
+  settings.visibilitySamples = 16;
+  const RadiositySolution rays = solveRadiosity(s, settings);
+  settings.formFactors = FormFactorMethod::Hemicube;
+  settings.hemicubeResolution = 128;
+  const RadiositySolution cube = solveRadiosity(s, settings);
+  ASSERT_EQ(rays.objects[0].radiosity.size(), cube.objects[0].radiosity.size());
+  double sumDiff = 0.0, sum = 0.0;
+  const auto& a = rays.objects[0].radiosity;
+  const auto& b = cube.objects[0].radiosity;
+  for (std::size_t v = 0; v < a.size(); ++v) {
+    sumDiff += std::abs(double(a[v].x) - double(b[v].x));
+    sum += double(a[v].x);
+  }
+  EXPECT_LT(sumDiff / sum, 0.04) << "mean relative difference";  // measured 0.027
+  RecordProperty("mean_relative_difference", std::to_string(sumDiff / sum));
+  std::printf("hemicube vs ray casting: mean relative difference %.4f\n", sumDiff / sum);
+}
+
 TEST(Radiosity, SettingsOutOfRangeAreNamed) {
   const Scene s = furnace(0.5f, 0.2f);
   RadiositySettings bad;
@@ -233,6 +326,9 @@ TEST(Radiosity, SettingsOutOfRangeAreNamed) {
   }
   bad = RadiositySettings{};
   bad.tolerance = 0.0f;
+  EXPECT_THROW(solveRadiosity(s, bad), std::invalid_argument);
+  bad = RadiositySettings{};
+  bad.hemicubeResolution = 7;
   EXPECT_THROW(solveRadiosity(s, bad), std::invalid_argument);
   bad = RadiositySettings{};
   bad.visibilitySamples = 17;
