@@ -2,7 +2,6 @@
 
 #include <cctype>
 #include <charconv>
-#include <cmath>
 #include <string_view>
 
 #include <fmt/format.h>
@@ -90,24 +89,6 @@ CLI::Validator integerIn(long lo, long hi) {
         return {};
       },
       fmt::format("[{}, {}]", lo, hi));
-}
-
-CLI::Validator numberIn(double lo, double hi, bool openLow) {
-  const std::string range = fmt::format("{}{}, {}]", openLow ? "(" : "[", lo, hi);
-  return CLI::Validator(
-      [lo, hi, openLow, range](std::string& value) -> std::string {
-        double v = 0.0;
-        const char* end = value.data() + value.size();
-        const auto [ptr, ec] = std::from_chars(value.data(), end, v);
-        if (value.empty() || ec != std::errc() || ptr != end || !std::isfinite(v)) {
-          return fmt::format("\"{}\" is not a number: expected a number in {}", value, range);
-        }
-        if (v < lo || v > hi || (openLow && v == lo)) {
-          return fmt::format("{} is out of range: expected a number in {}", value, range);
-        }
-        return {};
-      },
-      range);
 }
 
 std::optional<std::pair<int, int>> parseSize(std::string_view text, std::string* why) {

@@ -23,10 +23,6 @@ CLI::Validator choiceOf(std::vector<std::string> choices, std::string what);
 /// `-5 is out of range: expected an integer in [lo, hi]`.
 CLI::Validator integerIn(long lo, long hi);
 
-/// A finite decimal number in [lo, hi] (in (lo, hi] when `openLow`); anything else:
-/// `"abc" is not a number` or `-5 is out of range: expected a number in [lo, hi]`.
-CLI::Validator numberIn(double lo, double hi, bool openLow = false);
-
 /// WIDTHxHEIGHT with each in [1, kMaxSize]: the pair, or nullopt and why not in *why.
 std::optional<std::pair<int, int>> parseSize(std::string_view text, std::string* why = nullptr);
 

@@ -31,8 +31,6 @@ struct RenderOptions {
   SceneOptions scene;
   OutputOptions output;
   bool json = false;
-  global::RadiositySettings radiosity;
-  std::string formFactors = "raycast";
 };
 
 // The statistics `--json` prints for `image`, drawn in `ms` milliseconds; the counts the GPU
@@ -119,14 +117,13 @@ int runRender(const RenderOptions& o) {
     image = trace::render(scene, {.threads = o.scene.threads}, &rays);
     for (const Object& obj : scene.objects) stats.trianglesIn += obj.mesh->indices.size() / 3;
   } else if (radiosity) {
-    global::RadiositySettings settings = o.radiosity;
-    settings.formFactors = o.formFactors == "hemicube" ? global::FormFactorMethod::Hemicube
-                                                       : global::FormFactorMethod::RayCast;
+    const RadiositySettings& settings = scene.radiosity;
     global::RadiositySolution solution;
     try {
       solution = global::solveRadiosity(scene, settings);
     } catch (const std::invalid_argument& e) {
-      throw InputError("--renderer radiosity", 0, 0, e.what());
+      throw InputError(o.scene.file.empty() ? "--renderer radiosity" : o.scene.file, 0, 0,
+                       e.what());
     }
     solved = solution.stats;
     const Scene display = global::radiosityDisplayScene(scene, solution, settings);
@@ -161,28 +158,6 @@ Command addRenderCommand(CLI::App& parent) {
       "--json", o->json,
       "Print statistics as JSON on stdout (time, triangles in, drawn and skipped, pixels; ray "
       "tracing: rays by kind and per second); no progress");
-  app->add_option("--radiosity-element-size", o->radiosity.elementSize,
-                  "--renderer radiosity: the longest element edge in world units (0: the "
-                  "scene's bounding-box diagonal / 32)")
-      ->check(numberIn(0.0, 1e30));
-  app->add_option("--radiosity-tolerance", o->radiosity.tolerance,
-                  "--renderer radiosity: stop when the unshot power is below this fraction of the "
-                  "power emitted")
-      ->check(numberIn(0.0, 1.0, /*openLow=*/true));
-  app->add_option("--radiosity-shots", o->radiosity.maxShots,
-                  "--renderer radiosity: at most this many shots (0: until the tolerance)")
-      ->check(integerIn(0, 100000000));
-  app->add_option("--radiosity-form-factors", o->formFactors,
-                  "--renderer radiosity: raycast (exact per polygon, visibility by shadow rays) or "
-                  "hemicube (drawn by the software rasterizer)")
-      ->transform(choiceOf({"raycast", "hemicube"}, "a form-factor method"));
-  app->add_option("--radiosity-hemicube", o->radiosity.hemicubeResolution,
-                  "--renderer radiosity --radiosity-form-factors hemicube: pixels per side of the "
-                  "hemicube's top face (even)")
-      ->check(integerIn(8, 4096));
-  app->add_flag("--radiosity-specular", o->radiosity.specular,
-                "--renderer radiosity: add OpenGL's specular term of every light on top of the "
-                "radiosity (two-pass)");
   app->footer(
       "Examples:\n"
       "  lightlab render -o default.png\n"
@@ -192,6 +167,8 @@ Command addRenderCommand(CLI::App& parent) {
       "  lightlab render scene.json --renderer raytrace -o traced.png\n"
       "  lightlab render examples/scenes/cornell_box.json --renderer radiosity "
       "--set lights[0].enabled=false -o radiosity.png\n"
+      "  lightlab render scene.json --renderer radiosity --set radiosity.form_factors=hemicube "
+      "--set radiosity.element_size=40 -o radiosity.png\n"
       "  lightlab render scene.json --alpha --set 'clear_color=[0,0,0,0]' -o figure.png\n"
       "  lightlab render scene.json -o - | display -   (PNG on standard output)");
   return {app, [o] { return runRender(*o); }};

@@ -108,8 +108,8 @@ TEST_F(Examples, CornellBoxFloorIsLitAsTheEquationSays) {
 TEST_F(Examples, CornellBoxByRadiosityBleedsColourAndLightsTheCeiling) {
   const std::string scene = std::string(LIGHTLAB_EXAMPLES_DIR) + "/scenes/cornell_box.json";
   const Outcome r = lightlab({"render", scene, "--renderer", "radiosity", "--size", "128x128",
-                              "--radiosity-element-size", "70", "--set", "lights[0].enabled=false",
-                              "--json", "-o", out("radiosity.png")});
+                              "--set", "radiosity.element_size=70", "--set",
+                              "lights[0].enabled=false", "--json", "-o", out("radiosity.png")});
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json stats = nlohmann::json::parse(r.out);
   EXPECT_EQ(stats["renderer"], "radiosity");
@@ -137,18 +137,13 @@ TEST_F(Examples, CornellBoxByRadiosityBleedsColourAndLightsTheCeiling) {
 // and the picture near the ray-cast one.
 TEST_F(Examples, CornellBoxByHemicubeRadiosityIsNearTheRayCastOne) {
   const std::string scene = std::string(LIGHTLAB_EXAMPLES_DIR) + "/scenes/cornell_box.json";
-  const std::vector<std::string> common{"render",
-                                        scene,
-                                        "--renderer",
-                                        "radiosity",
-                                        "--size",
-                                        "64x64",
-                                        "--radiosity-element-size",
-                                        "70",
-                                        "--set",
-                                        "lights[0].enabled=false"};
+  const std::vector<std::string> common{"render",     scene,
+                                        "--renderer", "radiosity",
+                                        "--size",     "64x64",
+                                        "--set",      "radiosity.element_size=70",
+                                        "--set",      "lights[0].enabled=false"};
   std::vector<std::string> hemicube = common, raycast = common;
-  hemicube.insert(hemicube.end(), {"--radiosity-form-factors", "hemicube", "-o", out("h.png")});
+  hemicube.insert(hemicube.end(), {"--set", "radiosity.form_factors=hemicube", "-o", out("h.png")});
   raycast.insert(raycast.end(), {"-o", out("r.png")});
   const Outcome h = lightlab(hemicube), r = lightlab(raycast);
   ASSERT_EQ(h.status, 0) << h.err;
@@ -167,20 +162,22 @@ TEST_F(Examples, CornellBoxByHemicubeRadiosityIsNearTheRayCastOne) {
   EXPECT_LT(diff / sum, 0.08) << "mean relative difference " << diff / sum;  // measured 0.046
 }
 
-TEST_F(Examples, RadiosityOptionsOutOfRangeAreRefused) {
+TEST_F(Examples, RadiositySettingsOutOfRangeAreRefused) {
   const Outcome r = lightlab(
-      {"render", "--renderer", "radiosity", "--radiosity-tolerance", "0", "-o", out("x.png")});
+      {"render", "--renderer", "radiosity", "--set", "radiosity.tolerance=0", "-o", out("x.png")});
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("--radiosity-tolerance: 0 is out of range: expected a number in (0, 1]"),
-            std::string::npos)
+  EXPECT_NE(
+      r.err.find(
+          "--set radiosity.tolerance=0: radiosity.tolerance: expected a number in (0, 1], got 0"),
+      std::string::npos)
       << r.err;
-  const Outcome s = lightlab(
-      {"render", "--renderer", "radiosity", "--radiosity-element-size", "big", "-o", out("x.png")});
+  const Outcome s = lightlab({"render", "--renderer", "radiosity", "--set",
+                              "radiosity.form_factors=hemicub", "-o", out("x.png")});
   EXPECT_EQ(s.status, 2);
-  EXPECT_NE(s.err.find("\"big\" is not a number"), std::string::npos) << s.err;
+  EXPECT_NE(s.err.find("did you mean \"hemicube\""), std::string::npos) << s.err;
   const std::string box = std::string(LIGHTLAB_EXAMPLES_DIR) + "/scenes/cornell_box.json";
-  const Outcome t = lightlab({"render", box, "--renderer", "radiosity", "--radiosity-element-size",
-                              "0.01", "-o", out("x.png")});
+  const Outcome t = lightlab({"render", box, "--renderer", "radiosity", "--set",
+                              "radiosity.element_size=0.01", "-o", out("x.png")});
   EXPECT_EQ(t.status, 2);
   EXPECT_NE(t.err.find("makes more than 2000000 elements: expected a larger element size"),
             std::string::npos)

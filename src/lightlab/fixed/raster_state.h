@@ -9,6 +9,30 @@ enum class CullMode { None, Back, Front, FrontAndBack };
 enum class FrontFace { CounterClockwise, Clockwise };
 enum class DepthFunc { Never, Less, Equal, LessEqual, Greater, NotEqual, GreaterEqual, Always };
 
+/// glDepthFunc's test: whether a fragment of depth z passes against the stored depth (the
+/// scalar rule every renderer applies; the rasterizer's SIMD spans apply it lane-wise).
+constexpr bool depthPasses(DepthFunc f, float z, float stored) {
+  switch (f) {
+    case DepthFunc::Never:
+      return false;
+    case DepthFunc::Less:
+      return z < stored;
+    case DepthFunc::Equal:
+      return z == stored;
+    case DepthFunc::LessEqual:
+      return z <= stored;
+    case DepthFunc::Greater:
+      return z > stored;
+    case DepthFunc::NotEqual:
+      return z != stored;
+    case DepthFunc::GreaterEqual:
+      return z >= stored;
+    case DepthFunc::Always:
+      return true;
+  }
+  return true;  // not a DepthFunc: as Always
+}
+
 struct RasterState {
   CullMode cull = CullMode::None;
   FrontFace frontFace = FrontFace::CounterClockwise;

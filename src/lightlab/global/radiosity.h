@@ -24,38 +24,9 @@
 
 namespace lightlab::global {
 
-/// How a shot finds its form factors: from each receiving vertex to the shooter, exact for the
-/// polygon times its visible fraction by shadow rays (Wallace et al. 1989), or from the shooter's
-/// centre to every element through a hemicube drawn by the CPU rasterizer (Cohen & Greenberg
-/// 1985).
-enum class FormFactorMethod { RayCast, Hemicube };
-
-struct RadiositySettings {
-  /// Longest element edge in world units; 0: the scene's bounding-box diagonal / 32.
-  float elementSize = 0.0f;
-  /// Patches (the shooters) are elements grouped 4^patchLevels to one (substructuring: receivers
-  /// fine, shooters coarse); [0, 4].
-  int patchLevels = 2;
-  /// Stop when the unshot power is below this fraction of the power emitted (0, 1].
-  float tolerance = 0.01f;
-  /// At most this many shots (0: no limit but the tolerance).
-  int maxShots = 0;
-  /// Shadow rays per vertex and shooting patch for its visible fraction; [1, 16].
-  int visibilitySamples = 4;
-  FormFactorMethod formFactors = FormFactorMethod::RayCast;
-  /// The hemicube's pixels per side of its top face: even, [8, 4096].
-  int hemicubeResolution = 128;
-  /// Hemicubes per shot: 1 at the shooter's centre (Cohen & Greenberg), or 4 at the centres of
-  /// its quarters, each for a quarter of its area (the point approximation's error at near
-  /// receivers four times smaller).
-  int hemicubesPerShooter = 4;
-  /// Cohen et al.'s ambient term: the unshot power spread over every element, so a partial
-  /// solution is displayed at about the right brightness.
-  bool ambient = true;
-  /// Two-pass display: OpenGL's specular term of every light added per pixel by the rasterizer
-  /// on top of the view-independent radiosity (the display scene keeps the specular material).
-  bool specular = false;
-};
+/// The settings are the scene's (Scene::radiosity, scene/scene.h: the "radiosity" keys).
+using lightlab::FormFactorMethod;
+using lightlab::RadiositySettings;
 
 struct RadiosityStats {
   std::size_t patches = 0, elements = 0, vertices = 0;

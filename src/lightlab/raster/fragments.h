@@ -26,28 +26,6 @@ inline std::uint8_t toUnorm8(float c) {
   return static_cast<std::uint8_t>(x86::roundNearest(std::clamp(c, 0.0f, 1.0f) * 255.0f));
 }
 
-inline bool depthPasses(DepthFunc f, float z, float stored) {
-  switch (f) {
-    case DepthFunc::Never:
-      return false;
-    case DepthFunc::Less:
-      return z < stored;
-    case DepthFunc::Equal:
-      return z == stored;
-    case DepthFunc::LessEqual:
-      return z <= stored;
-    case DepthFunc::Greater:
-      return z > stored;
-    case DepthFunc::NotEqual:
-      return z != stored;
-    case DepthFunc::GreaterEqual:
-      return z >= stored;
-    case DepthFunc::Always:
-      return true;
-  }
-  return true;
-}
-
 // The fragment stage over one framebuffer; the rasterizers derive from it.
 struct Fragments {
   Framebuffer& fb;

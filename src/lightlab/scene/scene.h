@@ -5,6 +5,7 @@
 // paths, texture files) is the format's business: scene_json.h's SceneSources, beside it.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -18,6 +19,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "lightlab/fixed/names.h"
 #include "lightlab/fixed/raster_state.h"
 #include "lightlab/fixed/shading.h"
 #include "lightlab/fixed/shadow.h"
@@ -70,6 +72,45 @@ struct TraceSettings {
   float threshold = 0.05f;  ///< [0, 1] colour difference (per channel) that subdivides
   int adaptiveDepth = 3;    ///< [1, 8] subdivision levels
   bool operator==(const TraceSettings&) const = default;
+};
+
+/// How radiosity's shots find their form factors: from each receiving vertex to the shooter,
+/// exact for the polygon times its visible fraction by shadow rays (Wallace et al. 1989), or from
+/// the shooter to every element through hemicubes drawn by the CPU rasterizer (Cohen & Greenberg
+/// 1985).
+enum class FormFactorMethod { RayCast, Hemicube };
+inline constexpr std::array<EnumName<FormFactorMethod>, 2> kFormFactorMethodNames{{
+    {"raycast", FormFactorMethod::RayCast, 0, "", "ray casting"},
+    {"hemicube", FormFactorMethod::Hemicube, 0, "", "hemicube"},
+}};
+
+/// Progressive radiosity's settings (scene files: "radiosity"; lightlab render --renderer
+/// radiosity; global/radiosity.h).
+struct RadiositySettings {
+  FormFactorMethod formFactors = FormFactorMethod::RayCast;  ///< "form_factors"
+  /// Longest element edge in world units; 0: the scene's bounding-box diagonal / 32.
+  float elementSize = 0.0f;
+  /// Patches (the shooters) are elements grouped 4^patchLevels to one (substructuring: receivers
+  /// fine, shooters coarse); [0, 4].
+  int patchLevels = 2;
+  /// Stop when the unshot power is below this fraction of the power emitted, (0, 1].
+  float tolerance = 0.01f;
+  int maxShots = 0;  ///< at most this many shots (0: no limit but the tolerance), [0, 10⁸]
+  /// Ray casting: shadow rays per vertex and near or emitting shooter for its visible fraction
+  /// (one for the others); [1, 16].
+  int visibilitySamples = 4;
+  int hemicubeResolution = 128;  ///< "hemicube": pixels per side of its top face, even, [8, 4096]
+  /// Hemicubes per shot: 1 at the shooter's centre (Cohen & Greenberg), or 4 at the centres of
+  /// its quarters, each for a quarter of its area (the point approximation's error at near
+  /// receivers four times smaller).
+  int hemicubesPerShooter = 4;
+  /// Cohen et al.'s ambient term: the unshot power spread over every element, so a partial
+  /// solution is displayed at about the right brightness.
+  bool ambient = true;
+  /// Two-pass display: OpenGL's specular term of every light added per pixel by the rasterizer
+  /// on top of the view-independent radiosity.
+  bool specular = false;
+  bool operator==(const RadiositySettings&) const = default;
 };
 
 struct Object {
@@ -126,6 +167,7 @@ struct Scene {
   ShadowSettings shadows;
   std::vector<LightShadow> lightShadows;
   TraceSettings trace;
+  RadiositySettings radiosity;
 };
 
 /// Checks what every renderer relies on: width and height in [1, Image::kMaxSize]; each object

@@ -42,7 +42,7 @@ constexpr int kMaxSize = 16384;
 
 constexpr auto kSceneKeys = std::to_array<std::string_view>(
     {"width", "height", "clear_color", "camera", "variant", "shading", "light_model", "raster",
-     "lights", "materials", "objects", "shadows", "trace"});
+     "lights", "materials", "objects", "shadows", "trace", "radiosity"});
 constexpr auto kCameraKeys =
     std::to_array<std::string_view>({"projection", "eye", "center", "up", "view_matrix",
                                      "fovy_degrees", "ortho_half_height", "near", "far"});
@@ -64,6 +64,9 @@ constexpr auto kOpticsKeys =
     std::to_array<std::string_view>({"reflectance", "transmittance", "ior", "fresnel"});
 constexpr auto kTraceKeys = std::to_array<std::string_view>(
     {"max_depth", "samples", "adaptive", "threshold", "adaptive_depth"});
+constexpr auto kRadiosityKeys = std::to_array<std::string_view>(
+    {"form_factors", "element_size", "patch_levels", "tolerance", "max_shots", "visibility_samples",
+     "hemicube", "hemicubes_per_shooter", "ambient", "specular"});
 constexpr auto kParamKeys = std::to_array<std::string_view>(
     {"radius", "size", "height", "inner_radius", "outer_radius", "width", "depth", "slices",
      "stacks", "subdivisions", "sides", "rings", "grid", "divisions_x", "divisions_z", "caps"});
@@ -89,6 +92,7 @@ const SceneKeyList kKeyLists[] = {
     {"/$defs/light_shadow", kLightShadowKeys},
     {"/$defs/optics", kOpticsKeys},
     {"/$defs/trace", kTraceKeys},
+    {"/$defs/radiosity", kRadiosityKeys},
 };
 
 // JsonReader::expectObject, first suggesting a key that a given one abbreviates or extends
@@ -285,6 +289,39 @@ void readTrace(const JsonReader& r, const Pointer& p, TraceSettings& t) {
   r.member(p, "adaptive", [&](const Pointer& v) { t.adaptive = r.boolean(v); });
   r.member(p, "threshold", [&](const Pointer& v) { t.threshold = numberIn(r, v, 0.0f, 1.0f); });
   r.member(p, "adaptive_depth", [&](const Pointer& v) { t.adaptiveDepth = integer(r, v, 1, 8); });
+}
+
+// "radiosity": progressive radiosity's form factors, elements and stopping rule.
+void readRadiosity(const JsonReader& r, const Pointer& p, RadiositySettings& s) {
+  expectKeys(r, p, kRadiosityKeys);
+  r.member(p, "form_factors",
+           [&](const Pointer& v) { s.formFactors = r.oneOf(v, kFormFactorMethodNames); });
+  r.member(p, "element_size",
+           [&](const Pointer& v) { s.elementSize = numberIn(r, v, 0.0f, 1e9f); });
+  r.member(p, "patch_levels", [&](const Pointer& v) { s.patchLevels = integer(r, v, 0, 4); });
+  r.member(p, "tolerance", [&](const Pointer& v) {
+    s.tolerance = numberIn(r, v, 0.0f, 1.0f);
+    if (s.tolerance == 0.0f) {
+      r.failValue(v, fmt::format("expected a number in (0, 1], got {}", r.at(v).dump()));
+    }
+  });
+  r.member(p, "max_shots", [&](const Pointer& v) { s.maxShots = integer(r, v, 0, 100000000); });
+  r.member(p, "visibility_samples",
+           [&](const Pointer& v) { s.visibilitySamples = integer(r, v, 1, 16); });
+  r.member(p, "hemicube", [&](const Pointer& v) {
+    s.hemicubeResolution = integer(r, v, 8, 4096);
+    if (s.hemicubeResolution % 2 != 0) {
+      r.failValue(v, fmt::format("expected an even integer in [8, 4096], got {}", r.at(v).dump()));
+    }
+  });
+  r.member(p, "hemicubes_per_shooter", [&](const Pointer& v) {
+    s.hemicubesPerShooter = integer(r, v, 1, 4);
+    if (s.hemicubesPerShooter != 1 && s.hemicubesPerShooter != 4) {
+      r.failValue(v, fmt::format("expected 1 or 4, got {}", r.at(v).dump()));
+    }
+  });
+  r.member(p, "ambient", [&](const Pointer& v) { s.ambient = r.boolean(v); });
+  r.member(p, "specular", [&](const Pointer& v) { s.specular = r.boolean(v); });
 }
 
 // "material", "front_material", "back_material": a name (a material of "materials", else a
@@ -543,6 +580,7 @@ SceneFile detail::readScene(const JsonReader& r, const std::filesystem::path& ba
   r.member(root, "raster", [&](const Pointer& v) { readRaster(r, v, scene.raster); });
   r.member(root, "shadows", [&](const Pointer& v) { readShadows(r, v, scene.shadows); });
   r.member(root, "trace", [&](const Pointer& v) { readTrace(r, v, scene.trace); });
+  r.member(root, "radiosity", [&](const Pointer& v) { readRadiosity(r, v, scene.radiosity); });
   r.member(root, "materials", [&](const Pointer& v) {
     if (!r.at(v).is_object()) r.failValue(v, "expected an object {name: material}");
     for (const auto& [name, value] : r.at(v).items()) {

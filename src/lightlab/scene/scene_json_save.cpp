@@ -65,6 +65,19 @@ json saveTrace(const TraceSettings& t) {
           {"adaptive_depth", t.adaptiveDepth}};
 }
 
+json saveRadiosity(const RadiositySettings& s) {
+  return {{"form_factors", nameOf(kFormFactorMethodNames, s.formFactors)},
+          {"element_size", lightlab::toJson(s.elementSize)},
+          {"patch_levels", s.patchLevels},
+          {"tolerance", lightlab::toJson(s.tolerance)},
+          {"max_shots", s.maxShots},
+          {"visibility_samples", s.visibilitySamples},
+          {"hemicube", s.hemicubeResolution},
+          {"hemicubes_per_shooter", s.hemicubesPerShooter},
+          {"ambient", s.ambient},
+          {"specular", s.specular}};
+}
+
 json saveObject(const Object& o, const ObjectSource& source, std::size_t index) {
   json out;
   out["name"] = o.name;
@@ -211,6 +224,7 @@ json saveScene(const Scene& scene, const SceneSources& sources) {
   out["raster"] = saveRaster(scene.raster);
   out["shadows"] = saveShadows(scene.shadows);
   out["trace"] = saveTrace(scene.trace);
+  out["radiosity"] = saveRadiosity(scene.radiosity);
   out["lights"] = saveLights(scene, sources);
   out["objects"] = json::array();
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {

@@ -63,6 +63,7 @@ void expectSameScene(const SceneFile& fa, const SceneFile& fb) {
   EXPECT_EQ(a.shading, b.shading);
   EXPECT_EQ(a.shadows, b.shadows);
   EXPECT_EQ(a.trace, b.trace);
+  EXPECT_EQ(a.radiosity, b.radiosity);
   for (std::size_t i = 0; i < a.lighting.lights.size(); ++i) {
     EXPECT_EQ(lightShadow(a.lightShadows, i), lightShadow(b.lightShadows, i)) << "light " << i;
   }
@@ -610,6 +611,37 @@ TEST(SceneJson, ShadowsTraceAndOptics) {
     "lights": [{"shadow": {"bias": 0.5, "map_size": 64}}]})";
   const SceneFile f = loadFile(text);
   expectSameScene(f, loadFile(save(f).dump()));
+}
+
+// Beyond the local model (issue 27): radiosity's settings.
+TEST(SceneJson, Radiosity) {
+  EXPECT_EQ(load(kSphere).radiosity, RadiositySettings{});
+  const Scene s = load(R"({"radiosity": {"form_factors": "hemicube", "element_size": 40,
+      "patch_levels": 1, "tolerance": 0.001, "max_shots": 500, "visibility_samples": 8,
+      "hemicube": 256, "hemicubes_per_shooter": 1, "ambient": false, "specular": true}})");
+  EXPECT_EQ(s.radiosity.formFactors, FormFactorMethod::Hemicube);
+  EXPECT_FLOAT_EQ(s.radiosity.elementSize, 40.0f);
+  EXPECT_EQ(s.radiosity.patchLevels, 1);
+  EXPECT_FLOAT_EQ(s.radiosity.tolerance, 0.001f);
+  EXPECT_EQ(s.radiosity.maxShots, 500);
+  EXPECT_EQ(s.radiosity.visibilitySamples, 8);
+  EXPECT_EQ(s.radiosity.hemicubeResolution, 256);
+  EXPECT_EQ(s.radiosity.hemicubesPerShooter, 1);
+  EXPECT_FALSE(s.radiosity.ambient);
+  EXPECT_TRUE(s.radiosity.specular);
+  EXPECT_EQ(load(kSphere, {"radiosity.max_shots=3"}).radiosity.maxShots, 3);
+  EXPECT_EQ(errorOf(R"({"radiosity": {"tolerance": 0}})"),
+            "scene.json:1:29: radiosity.tolerance: expected a number in (0, 1], got 0");
+  EXPECT_EQ(errorOf(R"({"radiosity": {"hemicube": 101}})"),
+            "scene.json:1:28: radiosity.hemicube: expected an even integer in [8, 4096], got 101");
+  EXPECT_EQ(errorOf(R"({"radiosity": {"hemicubes_per_shooter": 2}})"),
+            "scene.json:1:41: radiosity.hemicubes_per_shooter: expected 1 or 4, got 2");
+  EXPECT_EQ(errorOf(R"({"radiosity": {"form_factors": "rays"}})"),
+            "scene.json:1:32: radiosity.form_factors: \"rays\" is not one of \"raycast\", "
+            "\"hemicube\"");
+  const SceneFile f = loadFile(R"({"radiosity": {"form_factors": "hemicube", "tolerance": 0.5}})");
+  const SceneFile g = loadFile(save(f).dump());
+  EXPECT_EQ(g.scene.radiosity, f.scene.radiosity);
 }
 
 TEST(SceneJson, RoundTrip) {

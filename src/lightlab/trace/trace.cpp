@@ -47,28 +47,6 @@ std::uint8_t toUnorm8(float c) {
   return static_cast<std::uint8_t>(std::lrint(std::min(c, 1.0f) * 255.0f));
 }
 
-bool depthPasses(DepthFunc f, float z, float stored) {
-  switch (f) {
-    case DepthFunc::Never:
-      return false;
-    case DepthFunc::Less:
-      return z < stored;
-    case DepthFunc::Equal:
-      return z == stored;
-    case DepthFunc::LessEqual:
-      return z <= stored;
-    case DepthFunc::Greater:
-      return z > stored;
-    case DepthFunc::NotEqual:
-      return z != stored;
-    case DepthFunc::GreaterEqual:
-      return z >= stored;
-    case DepthFunc::Always:
-      return true;
-  }
-  return true;
-}
-
 // a0 + (a1 − a0)·b1 + (a2 − a0)·b2, in the rasterizer's order (Fragments::interp): b1, b2 are
 // Embree's u, v — barycentrics on the eye-space triangle, which are exactly the
 // perspective-correct weights the rasterizer interpolates with (GL 2.1 eq. 3.7).
