@@ -236,6 +236,20 @@ void BM_Frame(benchmark::State& state) {
 }
 BENCHMARK(BM_Frame)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The shadow maps' cost: `default` against `shadows` (benchScenes()[5] and [6]) at 1920×1080 on
+// one thread, in CPU time (robust to other work sharing the machine); the maps are drawn in the
+// warm-up frame and kept, so each timed frame pays for the lookups.
+void BM_ShadowsCost(benchmark::State& state) {
+  const BenchScene& b = benchScenes()[std::size_t(state.range(0))];
+  const Scene scene = b.make(SceneOptions{1920, 1080, false});
+  raster::Renderer renderer(raster::RenderOptions{.threads = 1, .progress = {}});
+  raster::RenderStats stats;
+  renderer.render(scene, &stats);
+  for (auto _ : state) benchmark::DoNotOptimize(&renderer.render(scene, &stats));
+  state.SetLabel(b.name);
+}
+BENCHMARK(BM_ShadowsCost)->DenseRange(5, 6)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 }  // namespace lightlab::bench
 
