@@ -7,6 +7,7 @@
 #include <hwy/highway.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 
 #include "lightlab/raster/shadow_lookup.h"
@@ -24,22 +25,91 @@ using MF = hn::Mask<DF>;
 
 // Multiplies and adds apart (no fused multiply-add, and -ffp-contract=off): every target gives the
 // same bits.
-HWY_INLINE VF lookupVector(const ShadowViewParams& q, const VF& x, const VF& y, const VF& z) {
+
+// Points in a view's texel coordinates (px, py), window depth pz, clip w, 1/w; onMap: on the map
+// and within its depth range.
+struct MapPoints {
+  VF px, py, pz, qw, inv;
+  MF onMap;
+};
+HWY_INLINE MapPoints project(const ShadowViewParams& q, const VF& x, const VF& y, const VF& z) {
   const DF df;
-  const DI di;
   auto s = [&](float v) { return hn::Set(df, v); };
   const VF one = s(1.0f), half = s(0.5f), size = s(float(q.size));
   const VF qx = (s(q.m[0]) * x + (s(q.m[4]) * y + (s(q.m[8]) * z + s(q.m[12]))));
   const VF qy = (s(q.m[1]) * x + (s(q.m[5]) * y + (s(q.m[9]) * z + s(q.m[13]))));
   const VF qz = (s(q.m[2]) * x + (s(q.m[6]) * y + (s(q.m[10]) * z + s(q.m[14]))));
   const VF qw = (s(q.m[3]) * x + (s(q.m[7]) * y + (s(q.m[11]) * z + s(q.m[15]))));
-  const VF inv = one / qw;
-  const VF px = (qx * inv * half + half) * size;
-  const VF py = (qy * inv * half + half) * size;
-  const VF pz = (qz * inv * half + half);
+  MapPoints p;
+  p.qw = qw;
+  p.inv = one / qw;
+  p.px = (qx * p.inv * half + half) * size;
+  p.py = (qy * p.inv * half + half) * size;
+  p.pz = (qz * p.inv * half + half);
   const VF zero = hn::Zero(df);
-  const MF onMap = hn::And(hn::And(hn::And(qw > zero, px >= zero), hn::And(px < size, py >= zero)),
-                           hn::And(hn::And(py < size, pz >= zero), pz <= one));
+  p.onMap = hn::And(hn::And(hn::And(qw > zero, p.px >= zero), hn::And(p.px < size, p.py >= zero)),
+                    hn::And(hn::And(p.py < size, p.pz >= zero), p.pz <= one));
+  return p;
+}
+
+// The first tap's texel (i0, j0) of n × n taps one texel apart around (px, py); 0 off the map.
+HWY_INLINE void firstTap(const MapPoints& p, int n, VF& fi0, VF& fj0, VI& i0, VI& j0) {
+  const DF df;
+  const DI di;
+  const VF start = hn::Set(df, 0.5f * float(n - 1));
+  fi0 = hn::Floor(p.px - start), fj0 = hn::Floor(p.py - start);
+  i0 = hn::ConvertTo(di, hn::IfThenElseZero(p.onMap, fi0));
+  j0 = hn::ConvertTo(di, hn::IfThenElseZero(p.onMap, fj0));
+}
+
+// Whether rows of 4 texels can be loaded 128 bits at a time and transposed into lanes.
+constexpr bool kRowLoads =
+    !HWY_HAVE_SCALABLE && HWY_TARGET != HWY_SCALAR && hn::MaxLanes(DF()) % 4 == 0;
+
+// t[c], lane l: the texel at depth[offset[l] + c] for c < 4. The lanes' rows are loaded 128 bits
+// at a time (lane 4q + k's into block q of A_k), then each block's 4 × 4 is transposed.
+HWY_INLINE void rowTexels(const float* depth, const VI& offset, VF* t) {
+#if HWY_TARGET == HWY_SCALAR || HWY_HAVE_SCALABLE
+  (void)depth, (void)offset, (void)t;
+#else
+  const DF df;
+  const DI di;
+  constexpr std::size_t kMax = hn::MaxLanes(DF());
+  HWY_ALIGN std::int32_t at[kMax];
+  hn::Store(offset, di, at);
+  const std::size_t blocks = hn::Lanes(df) / 4;
+  VF a[4];
+  for (std::size_t k = 0; k < 4; ++k) {
+    if constexpr (kMax == 4) {
+      a[k] = hn::LoadU(df, depth + at[k]);
+    } else {
+      a[k] = hn::LoadDup128(df, depth + at[k]);
+      for (std::size_t q = 1; q < blocks; ++q) {
+        const MF block = hn::RebindMask(
+            df, hn::Eq(hn::ShiftRight<2>(hn::Iota(di, 0)), hn::Set(di, std::int32_t(q))));
+        a[k] = hn::IfThenElse(block, hn::LoadDup128(df, depth + at[4 * q + k]), a[k]);
+      }
+    }
+  }
+  const hn::Repartition<std::uint64_t, DF> d64;
+  const VF t0 = hn::InterleaveLower(df, a[0], a[1]), t1 = hn::InterleaveLower(df, a[2], a[3]);
+  const VF t2 = hn::InterleaveUpper(df, a[0], a[1]), t3 = hn::InterleaveUpper(df, a[2], a[3]);
+  t[0] = hn::BitCast(df, hn::InterleaveLower(d64, hn::BitCast(d64, t0), hn::BitCast(d64, t1)));
+  t[1] = hn::BitCast(df, hn::InterleaveUpper(d64, hn::BitCast(d64, t0), hn::BitCast(d64, t1)));
+  t[2] = hn::BitCast(df, hn::InterleaveLower(d64, hn::BitCast(d64, t2), hn::BitCast(d64, t3)));
+  t[3] = hn::BitCast(df, hn::InterleaveUpper(d64, hn::BitCast(d64, t2), hn::BitCast(d64, t3)));
+#endif
+}
+
+HWY_INLINE VF lookupVector(const ShadowViewParams& q, const VF& x, const VF& y, const VF& z) {
+  const DF df;
+  const DI di;
+  auto s = [&](float v) { return hn::Set(df, v); };
+  const VF one = s(1.0f), half = s(0.5f);
+  const MapPoints mp = project(q, x, y, z);
+  const VF px = mp.px, py = mp.py, pz = mp.pz, qw = mp.qw, inv = mp.inv;
+  const MF onMap = mp.onMap;
+  const VF zero = hn::Zero(df);
   // The receiver's light depth, moved `bias` towards the light along the ray.
   VF a, aBiased, depthPerTexel;
   const VF zA = s(q.zA), zB = s(q.zB);
@@ -67,14 +137,30 @@ HWY_INLINE VF lookupVector(const ShadowViewParams& q, const VF& x, const VF& y, 
   // Taps one texel apart: texels i0 … i0 + n − 1 (clamped to the map) by j0 … j0 + n − 1, the
   // receiver plane's depth at each texel's centre against the texel's.
   const int n = std::max(q.taps, 1);
-  const VF start = s(0.5f * float(n - 1));
-  const VF fi0 = hn::Floor(px - start), fj0 = hn::Floor(py - start);
-  const VI i0 = hn::ConvertTo(di, hn::IfThenElseZero(onMap, fi0));
-  const VI j0 = hn::ConvertTo(di, hn::IfThenElseZero(onMap, fj0));
+  VF fi0, fj0;
+  VI i0, j0;
+  firstTap(mp, n, fi0, fj0, i0, j0);
   const VI last = hn::Set(di, q.size - 1), izero = hn::Zero(di), stride = hn::Set(di, q.size);
   // The plane at texel (i0, j0)'s centre.
   const VF base = gx * (fi0 + half - px) + (gy * (fj0 + half - py) + zRef);
   VF lit = zero;
+  // Up to 4 taps per row, every lane's first tap at least 4 texels from the map's right edge: each
+  // lane's row of taps in one 128-bit load (the same texels as the gathers read).
+  if (kRowLoads && n <= 4 &&
+      hn::AllTrue(di, hn::Or(hn::RebindMask(di, hn::Not(onMap)),
+                             hn::And(i0 > hn::Set(di, -1), i0 < hn::Set(di, q.size - 3))))) {
+    for (int b = 0; b < n; ++b) {
+      const VI j = hn::Clamp(j0 + hn::Set(di, b), izero, last);
+      VF t[4];
+      rowTexels(q.depth, j * stride + i0, t);
+      const VF rowZ = (gy * s(float(b)) + base);
+      for (int c = 0; c < n; ++c) {
+        const VF receiver = (gx * s(float(c)) + rowZ);
+        lit = lit + hn::IfThenElseZero(receiver <= t[c], one);
+      }
+    }
+    return hn::IfThenElse(onMap, lit * s(1.0f / float(n * n)), one);
+  }
   for (int b = 0; b < n; ++b) {
     const VI j = hn::Clamp(j0 + hn::Set(di, b), izero, last);
     const VI row = j * stride;
@@ -89,12 +175,12 @@ HWY_INLINE VF lookupVector(const ShadowViewParams& q, const VF& x, const VF& y, 
   return hn::IfThenElse(onMap, lit * s(1.0f / float(n * n)), one);
 }
 
-HWY_INLINE VF lookupLight(ShadowLightParams& q, const VF& x, const VF& y, const VF& z,
-                          const float* nx, const float* ny, const float* nz) {
+// The lanes the light reaches (the others' light terms are zero whatever the visibility).
+HWY_INLINE MF reachedLanes(const ShadowLightParams& q, const VF& x, const VF& y, const VF& z,
+                           const float* nx, const float* ny, const float* nz) {
   const DF df;
-  const DI di;
   auto s = [&](float v) { return hn::Set(df, v); };
-  const VF one = s(1.0f), zero = hn::Zero(df);
+  const VF zero = hn::Zero(df);
   MF reached = hn::FirstN(df, hn::Lanes(df));
   if (q.reachSpot || q.reachFacing) {
     VF lx, ly, lz;
@@ -112,9 +198,16 @@ HWY_INLINE VF lookupLight(ShadowLightParams& q, const VF& x, const VF& y, const 
       const VF n = (hn::LoadU(df, nx) * lx + (hn::LoadU(df, ny) * ly + hn::LoadU(df, nz) * lz));
       reached = hn::And(reached, s(q.sign) * n > zero);
     }
-    if (hn::AllFalse(df, reached)) return one;
   }
-  // Each lane's view.
+  return reached;
+}
+
+// Each lane's view.
+HWY_INLINE VI viewIndex(const ShadowLightParams& q, const VF& x, const VF& y, const VF& z) {
+  const DF df;
+  const DI di;
+  auto s = [&](float v) { return hn::Set(df, v); };
+  const VF zero = hn::Zero(df);
   VI k = hn::Zero(di);
   if (q.select == ShadowLightParams::Select::Cascades) {
     const VF depth = hn::Neg(z);
@@ -136,6 +229,17 @@ HWY_INLINE VF lookupLight(ShadowLightParams& q, const VF& x, const VF& y, const 
         hn::RebindMask(di, xMajor), pick(dx >= zero, 0),
         hn::IfThenElse(hn::RebindMask(di, yMajor), pick(dy >= zero, 2), pick(dz >= zero, 4)));
   }
+  return k;
+}
+
+HWY_INLINE VF lookupLight(ShadowLightParams& q, const VF& x, const VF& y, const VF& z,
+                          const float* nx, const float* ny, const float* nz) {
+  const DF df;
+  const DI di;
+  const VF one = hn::Set(df, 1.0f);
+  const MF reached = reachedLanes(q, x, y, z, nx, ny, nz);
+  if (hn::AllFalse(df, reached)) return one;
+  const VI k = viewIndex(q, x, y, z);
   VF result = one;
   for (int v = 0; v < q.viewCount; ++v) {
     const MF mine = hn::And(reached, hn::RebindMask(df, hn::Eq(k, hn::Set(di, v))));
@@ -158,25 +262,27 @@ void ShadowLookupKernel(ShadowLightParams& q, std::size_t count, const float* x,
                         float* out) {
   const DF df;
   const std::size_t lanes = hn::Lanes(df);
-  std::size_t i = 0;
-  for (; i + lanes <= count; i += lanes) {
-    hn::StoreU(lookupLight(q, hn::LoadU(df, x + i), hn::LoadU(df, y + i), hn::LoadU(df, z + i),
-                           q.reachFacing ? nx + i : nullptr, q.reachFacing ? ny + i : nullptr,
-                           q.reachFacing ? nz + i : nullptr),
-               df, out + i);
-  }
-  if (i < count) {
-    // The tail through a full vector (the unused lanes repeat the last point).
-    HWY_ALIGN float t[7][hn::MaxLanes(df)];
+  const std::size_t full = count - count % lanes;
+  // The tail through a full vector (the unused lanes repeat the last point).
+  HWY_ALIGN float t[7][hn::MaxLanes(df)];
+  if (full < count) {
     const float* from[6] = {x, y, z, nx, ny, nz};
     for (std::size_t k = 0; k < lanes; ++k) {
-      const std::size_t at = std::min(i + k, count - 1);
+      const std::size_t at = std::min(full + k, count - 1);
       for (int c = 0; c < 6; ++c) t[c][k] = from[c] != nullptr ? from[c][at] : 0.0f;
     }
+  }
+  auto normals = [&](std::size_t i, const float* n) { return q.reachFacing ? n + i : nullptr; };
+  for (std::size_t i = 0; i < full; i += lanes) {
+    hn::StoreU(lookupLight(q, hn::LoadU(df, x + i), hn::LoadU(df, y + i), hn::LoadU(df, z + i),
+                           normals(i, nx), normals(i, ny), normals(i, nz)),
+               df, out + i);
+  }
+  if (full < count) {
     hn::Store(lookupLight(q, hn::Load(df, t[0]), hn::Load(df, t[1]), hn::Load(df, t[2]), t[3], t[4],
                           t[5]),
               df, t[6]);
-    std::copy(t[6], t[6] + (count - i), out + i);
+    std::copy(t[6], t[6] + (count - full), out + full);
   }
 }
 
