@@ -24,7 +24,8 @@ struct ShadowScratch {
   std::vector<float> shares;         // 3 vertices × planes
   std::vector<float*> lightPlanes;   // 3 per light
   std::vector<float*> secondaryPlanes;
-  std::vector<std::size_t> lit;  // the enabled lights
+  std::vector<std::size_t> lit;           // the enabled lights
+  std::vector<ShadowReceiver> receivers;  // per light: the triangle's prepared lookup
 };
 
 ShadowScratch& scratch() {
@@ -64,6 +65,23 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
       if (shadows->lights[i].map != nullptr) sc->planes[i] = &sc->visibility[i * kCapacity];
     }
     nPlane = planeNormal(v);
+    // Each light's lookup prepared once for the triangle's fragments (its views' constants, the
+    // plane's slope in each), whatever batches they come in.
+    sc->receivers.resize(lightCount);
+    for (std::size_t i = 0; i < lightCount; ++i) {
+      if (sc->planes[i] == nullptr) continue;
+      ShadowFragments f;
+      // Which fragments the light reaches (under shares their colours are the vertices': every
+      // fragment's visibility counts).
+      if (!shares) {
+        f.nx = f.ny = f.nz = sc->visibility.data();  // (present: the normals come with each batch)
+        f.light = &lighting.lights[i];
+      }
+      f.back = t.backFacing();
+      f.planePoint = &v[0]->pEye;
+      f.ambientScales = shadows->scalesAmbient;
+      prepareShadowReceiver(shadows->lights[i], f, nPlane, sc->receivers[i]);
+    }
     if (shares) {
       // The shares of the vertices whose colours the fragments take (shadeShares, unclamped):
       // plane q of vertex k at shares[q·3 + k].
@@ -109,19 +127,10 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
     if (shadows != nullptr) {
       for (std::size_t i = 0; i < lightCount; ++i) {
         if (sc->planes[i] == nullptr) continue;
-        ShadowFragments f;
-        f.count = n;
-        f.x = sink.in[0], f.y = sink.in[1], f.z = sink.in[2];
-        // Which fragments the light reaches (under shares their colours are the vertices': every
-        // fragment's visibility counts).
-        if (!shares) {
-          f.nx = sink.in[3], f.ny = sink.in[4], f.nz = sink.in[5];
-          f.light = &lighting.lights[i];
-        }
-        f.back = t.backFacing();
-        f.planePoint = &v[0]->pEye;
-        f.ambientScales = shadows->scalesAmbient;
-        shadowVisibilities(shadows->lights[i], f, nPlane, &sc->visibility[i * kCapacity]);
+        const bool normals = !shares;
+        shadowVisibilities(sc->receivers[i], n, sink.in[0], sink.in[1], sink.in[2],
+                           normals ? sink.in[3] : nullptr, normals ? sink.in[4] : nullptr,
+                           normals ? sink.in[5] : nullptr, &sc->visibility[i * kCapacity]);
       }
     }
     if (shares) {

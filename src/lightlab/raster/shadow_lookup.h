@@ -16,7 +16,10 @@ struct ShadowViewParams {
   float bias, slopeBias;
   float gx, gy;  ///< the receiver plane's window depth per texel (unclamped) …
   bool edgeOn;   ///< … unless it is seen edge on
-  int taps;      ///< per side
+  /// The slope was found at the receiver's planePoint (the same for every batch of its points),
+  /// not at a batch's first point in the view.
+  bool slopeAtPlanePoint;
+  int taps;  ///< per side
   const float* depth;
 };
 
@@ -40,6 +43,11 @@ struct ShadowLightParams {
   void (*slope)(ShadowViewParams& view, const float* point, const float* normal,
                 const float* planePoint) = nullptr;
   bool slopeKnown[6] = {};
+  /// After a batch: forgets the slopes that were found at that batch's first point (the next batch
+  /// finds its own, as every batch did alone).
+  void endBatch() {
+    for (int k = 0; k < viewCount; ++k) slopeKnown[k] = slopeKnown[k] && view[k].slopeAtPlanePoint;
+  }
 };
 
 /// out[i]: the visibility of point i (x[i], y[i], z[i]) for i < count (nx, ny, nz: the shading

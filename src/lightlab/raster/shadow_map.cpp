@@ -429,11 +429,12 @@ void viewSlope(detail::ShadowViewParams& q, const float* point, const float* nor
   v.size = q.size;
   v.texel = q.texel;
   glm::vec3 p(point[0], point[1], point[2]);
+  q.slopeAtPlanePoint = false;
   if (planePoint != nullptr) {
     // The same point whatever fragments come first (the same bits with and without SIMD
     // rasterization), unless it is behind the view.
     const glm::vec3 o(planePoint[0], planePoint[1], planePoint[2]);
-    if (toMap(m, o, q.size).w > 0.0f) p = o;
+    if (toMap(m, o, q.size).w > 0.0f) p = o, q.slopeAtPlanePoint = true;
   }
   const Slope slope = planeSlope(m, v, p, toMap(m, p, q.size), {normal[0], normal[1], normal[2]});
   q.gx = slope.gx, q.gy = slope.gy, q.edgeOn = slope.edgeOn;
@@ -441,42 +442,56 @@ void viewSlope(detail::ShadowViewParams& q, const float* point, const float* nor
 
 }  // namespace
 
-void shadowVisibilities(const LightShadowLookup& light, const ShadowFragments& f,
-                        const glm::vec3& nPlane, float* out) {
-  if (light.map == nullptr || light.map->views.empty()) {
-    std::fill_n(out, f.count, 1.0f);
-    return;
+namespace {
+
+// PCSS (or a map not drawn): one point at a time.
+void pointVisibilities(const LightShadowLookup& light, const ShadowFragments& f,
+                       const glm::vec3& nPlane, float* out) {
+  const LightShadowMap& map = *light.map;
+  Slope slopes[6];
+  for (std::size_t i = 0; i < f.count; ++i) {
+    const glm::vec3 p(f.x[i], f.y[i], f.z[i]);
+    const std::size_t k = viewOf(light, p);
+    const ShadowView& v = map.views[k];
+    const MapPoint q = toMap(light.clipFromEye[k], p, v.size);
+    if (!onMap(q, v.size)) {
+      out[i] = 1.0f;
+      continue;
+    }
+    if (!slopes[k].known) {
+      glm::vec3 o = p;
+      if (f.planePoint != nullptr && toMap(light.clipFromEye[k], *f.planePoint, v.size).w > 0.0f) {
+        o = *f.planePoint;
+      }
+      slopes[k] =
+          planeSlope(light.clipFromEye[k], v, o, toMap(light.clipFromEye[k], o, v.size), nPlane);
+    }
+    out[i] = lookup(light, v, p, q, slopes[k]);
   }
+}
+
+}  // namespace
+
+void prepareShadowReceiver(const LightShadowLookup& light, const ShadowFragments& f,
+                           const glm::vec3& nPlane, ShadowReceiver& r) {
+  r.light = &light;
+  r.fragments = f;
+  r.nPlane = nPlane;
+  r.hasPlanePoint = f.planePoint != nullptr;
+  if (r.hasPlanePoint) r.planePoint = *f.planePoint;
+  r.mode = ShadowReceiver::Mode::Unshadowed;
+  if (light.map == nullptr || light.map->views.empty()) return;
   const LightShadowMap& map = *light.map;
   const bool drawn = std::all_of(map.views.begin(), map.views.end(), [](const ShadowView& v) {
     return v.depth.size() == std::size_t(v.size) * std::size_t(v.size);
   });
   if ((map.filter.pcss && map.filter.radius > 0.0f) || !drawn || map.views.size() > 6) {
-    // PCSS (or a map not drawn): one point at a time.
-    Slope slopes[6];
-    for (std::size_t i = 0; i < f.count; ++i) {
-      const glm::vec3 p(f.x[i], f.y[i], f.z[i]);
-      const std::size_t k = viewOf(light, p);
-      const ShadowView& v = map.views[k];
-      const MapPoint q = toMap(light.clipFromEye[k], p, v.size);
-      if (!onMap(q, v.size)) {
-        out[i] = 1.0f;
-        continue;
-      }
-      if (!slopes[k].known) {
-        glm::vec3 o = p;
-        if (f.planePoint != nullptr &&
-            toMap(light.clipFromEye[k], *f.planePoint, v.size).w > 0.0f) {
-          o = *f.planePoint;
-        }
-        slopes[k] =
-            planeSlope(light.clipFromEye[k], v, o, toMap(light.clipFromEye[k], o, v.size), nPlane);
-      }
-      out[i] = lookup(light, v, p, q, slopes[k]);
-    }
+    r.mode = ShadowReceiver::Mode::Points;
     return;
   }
-  detail::ShadowLightParams q;
+  r.mode = ShadowReceiver::Mode::Lanes;
+  detail::ShadowLightParams& q = r.params;
+  q = detail::ShadowLightParams{};
   q.viewCount = int(map.views.size());
   for (int k = 0; k < q.viewCount; ++k) {
     const ShadowView& v = map.views[std::size_t(k)];
@@ -503,7 +518,6 @@ void shadowVisibilities(const LightShadowLookup& light, const ShadowFragments& f
   q.light[0] = light.eye.x, q.light[1] = light.eye.y, q.light[2] = light.eye.z;
   q.plane[0] = nPlane.x, q.plane[1] = nPlane.y, q.plane[2] = nPlane.z;
   q.slope = &viewSlope;
-  if (f.planePoint != nullptr) q.planePoint = &f.planePoint->x;
   // Which fragments the light reaches: outside a spot's cone, and (unless the visibility scales
   // its ambient term) facing away from it, its terms are zero whatever its visibility.
   if (const Light* l = f.light) {
@@ -524,7 +538,35 @@ void shadowVisibilities(const LightShadowLookup& light, const ShadowFragments& f
     q.reachFacing = !f.ambientScales && f.nx != nullptr;
     q.sign = f.back ? -1.0f : 1.0f;
   }
-  detail::shadowLookup(q, f.count, f.x, f.y, f.z, f.nx, f.ny, f.nz, out);
+}
+
+void shadowVisibilities(ShadowReceiver& r, std::size_t count, const float* x, const float* y,
+                        const float* z, const float* nx, const float* ny, const float* nz,
+                        float* out) {
+  switch (r.mode) {
+    case ShadowReceiver::Mode::Unshadowed:
+      std::fill_n(out, count, 1.0f);
+      return;
+    case ShadowReceiver::Mode::Points: {
+      ShadowFragments f = r.fragments;
+      f.count = count, f.x = x, f.y = y, f.z = z, f.nx = nx, f.ny = ny, f.nz = nz;
+      f.planePoint = r.hasPlanePoint ? &r.planePoint : nullptr;
+      pointVisibilities(*r.light, f, r.nPlane, out);
+      return;
+    }
+    case ShadowReceiver::Mode::Lanes:
+      r.params.planePoint = r.hasPlanePoint ? &r.planePoint.x : nullptr;
+      detail::shadowLookup(r.params, count, x, y, z, nx, ny, nz, out);
+      r.params.endBatch();
+      return;
+  }
+}
+
+void shadowVisibilities(const LightShadowLookup& light, const ShadowFragments& f,
+                        const glm::vec3& nPlane, float* out) {
+  ShadowReceiver r;
+  prepareShadowReceiver(light, f, nPlane, r);
+  shadowVisibilities(r, f.count, f.x, f.y, f.z, f.nx, f.ny, f.nz, out);
 }
 
 }  // namespace lightlab::raster

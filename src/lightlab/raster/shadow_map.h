@@ -18,6 +18,7 @@
 
 #include "lightlab/lighting/light.h"
 #include "lightlab/raster/pipeline.h"
+#include "lightlab/raster/shadow_lookup.h"
 
 namespace lightlab::raster {
 
@@ -145,5 +146,25 @@ struct ShadowFragments {
 /// that ties), computed in SIMD lanes for PCF, the receiver plane's slope once per view.
 void shadowVisibilities(const LightShadowLookup& light, const ShadowFragments& fragments,
                         const glm::vec3& nPlane, float* out);
+
+/// The lookup of one planar receiver's fragments in one light, prepared once (the views'
+/// constants, and each view's slope of the plane once found at its planePoint) for the batches
+/// in which its fragments come: the same visibilities as shadowVisibilities gives each batch.
+struct ShadowReceiver {
+  enum class Mode { Unshadowed, Points, Lanes } mode = Mode::Unshadowed;
+  const LightShadowLookup* light = nullptr;
+  ShadowFragments fragments;  ///< its count and point planes unused
+  glm::vec3 nPlane{0.0f}, planePoint{0.0f};
+  bool hasPlanePoint = false;
+  detail::ShadowLightParams params;
+};
+/// Prepares `r` for `light` and the fragments `f` describes (its count and planes are not read;
+/// its light, normals' presence, side and planePoint are); `light` must outlive r's use.
+void prepareShadowReceiver(const LightShadowLookup& light, const ShadowFragments& f,
+                           const glm::vec3& nPlane, ShadowReceiver& r);
+/// out[i] for i < count: the visibility of point i (x, y, z; normals nx, ny, nz where f had them).
+void shadowVisibilities(ShadowReceiver& r, std::size_t count, const float* x, const float* y,
+                        const float* z, const float* nx, const float* ny, const float* nz,
+                        float* out);
 
 }  // namespace lightlab::raster
