@@ -15,6 +15,7 @@ namespace lightlab::raster {
 namespace {
 
 constexpr std::size_t kCapacity = detail::FragmentSink::kCapacity;
+static_assert(kCapacity % 16 == 0, "the shadow lookup reads the sink's planes in whole vectors");
 
 // Scratch of one thread's shadowed fragments: per light a visibility plane, and a triangle's
 // shares.
@@ -80,6 +81,7 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
       f.back = t.backFacing();
       f.planePoint = &v[0]->pEye;
       f.ambientScales = shadows->scalesAmbient;
+      f.padded = true;  // the sink's planes hold kCapacity floats, whole vectors
       prepareShadowReceiver(shadows->lights[i], f, nPlane, sc->receivers[i]);
     }
     if (shares) {

@@ -177,11 +177,11 @@ HWY_INLINE VF lookupVector(const ShadowViewParams& q, const VF& x, const VF& y, 
 
 // The lanes the light reaches (the others' light terms are zero whatever the visibility).
 HWY_INLINE MF reachedLanes(const ShadowLightParams& q, const VF& x, const VF& y, const VF& z,
-                           const float* nx, const float* ny, const float* nz) {
+                           const float* nx, const float* ny, const float* nz, const MF& valid) {
   const DF df;
   auto s = [&](float v) { return hn::Set(df, v); };
   const VF zero = hn::Zero(df);
-  MF reached = hn::FirstN(df, hn::Lanes(df));
+  MF reached = valid;
   if (q.reachSpot || q.reachFacing) {
     VF lx, ly, lz;
     if (q.directional) {
@@ -232,12 +232,13 @@ HWY_INLINE VI viewIndex(const ShadowLightParams& q, const VF& x, const VF& y, co
   return k;
 }
 
+// `valid`: the lanes that hold points (the others are not looked up).
 HWY_INLINE VF lookupLight(ShadowLightParams& q, const VF& x, const VF& y, const VF& z,
-                          const float* nx, const float* ny, const float* nz) {
+                          const float* nx, const float* ny, const float* nz, const MF& valid) {
   const DF df;
   const DI di;
   const VF one = hn::Set(df, 1.0f);
-  const MF reached = reachedLanes(q, x, y, z, nx, ny, nz);
+  const MF reached = reachedLanes(q, x, y, z, nx, ny, nz, valid);
   if (hn::AllFalse(df, reached)) return one;
   const VI k = viewIndex(q, x, y, z);
   VF result = one;
@@ -263,27 +264,34 @@ void ShadowLookupKernel(ShadowLightParams& q, std::size_t count, const float* x,
   const DF df;
   const std::size_t lanes = hn::Lanes(df);
   const std::size_t full = count - count % lanes;
-  // The tail through a full vector (the unused lanes repeat the last point).
-  HWY_ALIGN float t[7][hn::MaxLanes(df)];
-  if (full < count) {
-    const float* from[6] = {x, y, z, nx, ny, nz};
-    for (std::size_t k = 0; k < lanes; ++k) {
-      const std::size_t at = std::min(full + k, count - 1);
-      for (int c = 0; c < 6; ++c) t[c][k] = from[c] != nullptr ? from[c][at] : 0.0f;
-    }
-  }
   auto normals = [&](std::size_t i, const float* n) { return q.reachFacing ? n + i : nullptr; };
+  const MF all = hn::FirstN(df, lanes);
   for (std::size_t i = 0; i < full; i += lanes) {
     hn::StoreU(lookupLight(q, hn::LoadU(df, x + i), hn::LoadU(df, y + i), hn::LoadU(df, z + i),
-                           normals(i, nx), normals(i, ny), normals(i, nz)),
+                           normals(i, nx), normals(i, ny), normals(i, nz), all),
                df, out + i);
   }
-  if (full < count) {
-    hn::Store(lookupLight(q, hn::Load(df, t[0]), hn::Load(df, t[1]), hn::Load(df, t[2]), t[3], t[4],
-                          t[5]),
-              df, t[6]);
-    std::copy(t[6], t[6] + (count - full), out + full);
+  if (full == count) return;
+  const MF valid = hn::FirstN(df, count - full);
+  if (q.padded) {
+    // The arrays hold whole vectors: the tail's lanes past `count` are read and left out.
+    hn::BlendedStore(
+        lookupLight(q, hn::LoadU(df, x + full), hn::LoadU(df, y + full), hn::LoadU(df, z + full),
+                    normals(full, nx), normals(full, ny), normals(full, nz), valid),
+        valid, df, out + full);
+    return;
   }
+  // The tail through a full vector (the unused lanes repeat the last point, and are left out).
+  HWY_ALIGN float t[7][hn::MaxLanes(df)];
+  const float* from[6] = {x, y, z, nx, ny, nz};
+  for (std::size_t k = 0; k < lanes; ++k) {
+    const std::size_t at = std::min(full + k, count - 1);
+    for (int c = 0; c < 6; ++c) t[c][k] = from[c] != nullptr ? from[c][at] : 0.0f;
+  }
+  hn::Store(lookupLight(q, hn::Load(df, t[0]), hn::Load(df, t[1]), hn::Load(df, t[2]), t[3], t[4],
+                        t[5], valid),
+            df, t[6]);
+  std::copy(t[6], t[6] + (count - full), out + full);
 }
 
 }  // namespace HWY_NAMESPACE

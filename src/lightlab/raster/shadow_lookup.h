@@ -43,6 +43,9 @@ struct ShadowLightParams {
   void (*slope)(ShadowViewParams& view, const float* point, const float* normal,
                 const float* planePoint) = nullptr;
   bool slopeKnown[6] = {};
+  /// The points' arrays (and the normals') hold whole vectors of 16 past any count: the last
+  /// vector is read whole, its lanes past the count left out.
+  bool padded = false;
   /// After a batch: forgets the slopes that were found at that batch's first point (the next batch
   /// finds its own, as every batch did alone).
   void endBatch() {

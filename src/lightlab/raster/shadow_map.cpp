@@ -518,6 +518,7 @@ void prepareShadowReceiver(const LightShadowLookup& light, const ShadowFragments
   q.light[0] = light.eye.x, q.light[1] = light.eye.y, q.light[2] = light.eye.z;
   q.plane[0] = nPlane.x, q.plane[1] = nPlane.y, q.plane[2] = nPlane.z;
   q.slope = &viewSlope;
+  q.padded = f.padded;
   // Which fragments the light reaches: outside a spot's cone, and (unless the visibility scales
   // its ambient term) facing away from it, its terms are zero whatever its visibility.
   if (const Light* l = f.light) {

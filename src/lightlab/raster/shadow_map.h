@@ -141,6 +141,9 @@ struct ShadowFragments {
   /// A point of the receiver plane (a corner of the triangle): its slope is found there, the same
   /// whichever fragments come first. Null: at the first fragment in each view.
   const glm::vec3* planePoint = nullptr;
+  /// x … nz may be read a whole vector of 16 floats past count (the lookup reads its last
+  /// vector whole and leaves out the lanes past count).
+  bool padded = false;
 };
 /// out[i]: fragment i's visibility, as shadowVisibility gives it (to float rounding, and a tap
 /// that ties), computed in SIMD lanes for PCF, the receiver plane's slope once per view.
