@@ -124,8 +124,20 @@ LightShadowMap directionalShadowMap(const glm::vec3& towardLight, const ShadowBo
   const bool fitView = viewCorners.size() == 8;
   int n = fitView ? (cascades > 0 ? cascades : automaticCascades(viewNear, viewFar)) : 1;
   n = std::clamp(n, 1, 4);
+  // Stable cascades (fitted to the view): each view's size and texel grid do not follow the
+  // camera's small moves, so that a shadow's edge stays where it is (no shimmer) and a map whose
+  // view is unchanged is kept. A cascade's square is the casters' (fixed), or where the view sees
+  // less, the square around the sphere through its slice's corners (whose radius does not change
+  // as the camera turns), its half-width rounded up to a power of 2^(1/8); it is moved inside the
+  // casters' square and its centre snapped to whole texels of the light's view.
+  const glm::vec2 boxMid = (glm::vec2(lo) + glm::vec2(hi)) * 0.5f;
+  const float boxHalf = std::max(std::max(hi.x - lo.x, hi.y - lo.y) * 0.5f, 1e-4f);
+  // The margin: the kernel's, and (fitted to the view) half a texel for the snapped centre.
+  const float margin = marginTexels(filter) + (fitView ? 0.5f : 0.0f);
+  const float widen = float(size) / (float(size) - 2.0f * margin);
   for (int k = 0; k < n; ++k) {
-    glm::vec2 boxLo(lo), boxHi(hi);
+    glm::vec2 mid = boxMid;
+    float half = boxHalf;
     float sliceEnd = std::numeric_limits<float>::max();
     if (fitView) {
       // The practical split: log and uniform blended.
@@ -137,23 +149,36 @@ LightShadowMap directionalShadowMap(const glm::vec3& towardLight, const ShadowBo
       };
       const float s0 = k == 0 ? viewNear : split(k), s1 = k == n - 1 ? viewFar : split(k + 1);
       sliceEnd = k == n - 1 ? std::numeric_limits<float>::max() : s1;
-      // The slice's corners on the frustum's edges (viewCorners: near face, far face).
-      glm::vec2 fLo(std::numeric_limits<float>::max()), fHi(-std::numeric_limits<float>::max());
+      // The slice's corners on the frustum's edges (viewCorners: near face, far face), in the
+      // light's view.
+      std::array<glm::vec3, 8> slice;
+      glm::vec3 centre(0.0f);
       for (int c = 0; c < 4; ++c) {
         const glm::vec3 a = viewCorners[std::size_t(c)], b = viewCorners[std::size_t(c) + 4];
-        for (float s : {s0, s1}) {
-          const float t = viewFar != viewNear ? (s - viewNear) / (viewFar - viewNear) : 0.0f;
-          const glm::vec2 l(view * glm::vec4(a + (b - a) * t, 1.0f));
-          fLo = glm::min(fLo, l), fHi = glm::max(fHi, l);
+        for (int e = 0; e < 2; ++e) {
+          const float t =
+              viewFar != viewNear ? ((e == 0 ? s0 : s1) - viewNear) / (viewFar - viewNear) : 0.0f;
+          slice[std::size_t(c + 4 * e)] = glm::vec3(view * glm::vec4(a + (b - a) * t, 1.0f));
+          centre += slice[std::size_t(c + 4 * e)] * 0.125f;
         }
       }
-      boxLo = glm::max(boxLo, fLo), boxHi = glm::min(boxHi, fHi);
-      if (boxLo.x > boxHi.x || boxLo.y > boxHi.y) boxLo = boxHi = glm::vec2(lo);  // sees nothing
+      float sliceRadius = 0.0f;
+      for (const glm::vec3& c : slice) sliceRadius = std::max(sliceRadius, glm::length(c - centre));
+      const float stepped =
+          std::exp2(std::ceil(std::log2(std::max(sliceRadius, 1e-4f)) * 8.0f) / 8.0f);
+      if (stepped < boxHalf) {
+        half = stepped;
+        // Inside the casters' square along each axis where it is wider than this one.
+        for (int a = 0; a < 2; ++a) {
+          mid[a] = hi[a] - lo[a] > 2.0f * half
+                       ? std::clamp(glm::vec2(centre)[a], lo[a] + half, hi[a] - half)
+                       : boxMid[a];
+        }
+      }
     }
-    // Square texels, with the kernel's margin.
-    glm::vec2 mid = (boxLo + boxHi) * 0.5f;
-    float half = std::max(std::max(boxHi.x - boxLo.x, boxHi.y - boxLo.y) * 0.5f, 1e-4f);
-    half *= float(size) / (float(size) - 2.0f * marginTexels(filter));
+    half *= widen;
+    const float texel = 2.0f * half / float(size);
+    if (fitView) mid = glm::round(mid / texel) * texel;
     ShadowView v;
     v.projection = ShadowProjection::Orthographic;
     v.size = size;
@@ -165,7 +190,7 @@ LightShadowMap directionalShadowMap(const glm::vec3& towardLight, const ShadowBo
         glm::ortho(mid.x - half, mid.x + half, mid.y - half, mid.y + half, v.near, v.far);
     v.clipFromWorld = proj * view;
     depthMapping(v, proj);
-    v.texel = 2.0f * half / float(size);
+    v.texel = texel;
     m.views.push_back(std::move(v));
     m.cascadeEnd.push_back(sliceEnd);
   }

@@ -75,6 +75,9 @@ struct LightShadowMap {
 /// the part of `casters` the view sees, in `cascades` slices (1: no cascades; 0: chosen from the
 /// depth of the view) split at `viewNear`·(viewFar/viewNear)^(k/n) blended with a uniform split
 /// (λ = 0.75), each of `size` texels per side; without corners one view covers all of `casters`.
+/// Fitted to the view, each slice's square is stable: the casters' square, or the square around
+/// the sphere through the slice's corners, its half-width a power of 2^(1/8), its centre on whole
+/// texels of the light's view (a camera move shifts it by whole texels; docs/shadow-maps.md).
 struct ShadowBox {
   glm::vec3 min{0.0f}, max{0.0f};
 };

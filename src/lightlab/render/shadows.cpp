@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <optional>
+#include <span>
 #include <unordered_map>
 
 #include <glm/matrix.hpp>
@@ -33,17 +35,21 @@ struct LightKey {
   float cutoff = 180.0f;
   int size = 0, cascades = 0;
   ShadowFilterParams filter;
-  std::vector<glm::vec3> viewCorners;  // directional, fitted to the view
-  float viewNear = 0.0f, viewFar = 0.0f;
+  bool fitView = false;       // directional, fitted to the view (its views compared apart)
   std::uint64_t casters = 0;  // the casters' version
 
   bool operator==(const LightKey& o) const {
     return type == o.type && world == o.world && direction == o.direction && cutoff == o.cutoff &&
            size == o.size && cascades == o.cascades && sameFilter(filter, o.filter) &&
-           viewCorners == o.viewCorners && viewNear == o.viewNear && viewFar == o.viewFar &&
-           casters == o.casters;
+           fitView == o.fitView && casters == o.casters;
   }
 };
+
+// Whether two fittings of a view are the same (what its depth pass draws).
+bool sameView(const ShadowView& u, const ShadowView& v) {
+  return u.clipFromWorld == v.clipFromWorld && u.size == v.size && u.near == v.near &&
+         u.far == v.far;
+}
 
 }  // namespace
 
@@ -314,11 +320,7 @@ std::shared_ptr<const ShadowFrame> ShadowMaps::update(const Scene& scene,
       key.type = ShadowLightType::Directional;
       key.world = glm::vec3(p);
       key.cascades = request.cascades;
-      if (fitView) {
-        key.viewCorners.assign(corners.begin(), corners.end());
-        key.viewNear = viewNear;
-        key.viewFar = viewFar;
-      }
+      key.fitView = fitView;
     } else {
       key.world = glm::vec3(p) / p.w;
       if (light.isSpot() && light.spotCutoff() <= kMaxSpotMapCutoff) {
@@ -329,14 +331,37 @@ std::shared_ptr<const ShadowFrame> ShadowMaps::update(const Scene& scene,
         key.type = ShadowLightType::Point;
       }
     }
-    if (!(slot.valid && slot.key == key)) {
+    // A directional light fitted to the view is fitted every frame: its maps are kept while the
+    // fitted views stay the same (their bounds move in whole texels, in steps of size), and only
+    // the eye depths at which the cascades meet follow the camera.
+    std::optional<LightShadowMap> fitted;
+    if (key.type == ShadowLightType::Directional) {
+      fitted = directionalShadowMap(
+          key.world, m.box,
+          fitView ? std::span<const glm::vec3>(corners) : std::span<const glm::vec3>(), viewNear,
+          viewFar, key.cascades, key.size, key.filter);
+    }
+    if (slot.valid && slot.key == key && fitted && fitted->views.size() == slot.map.views.size()) {
+      // Each view that came out the same keeps its depths; the others are redrawn.
+      for (std::size_t k = 0; k < fitted->views.size(); ++k) {
+        ShadowView& v = slot.map.views[k];
+        if (sameView(fitted->views[k], v)) {
+          ++local.viewsKept;
+          continue;
+        }
+        fitted->views[k].depth = std::move(v.depth);
+        v = std::move(fitted->views[k]);
+        m.draw(v);
+        ++local.viewsDrawn;
+      }
+      slot.map.cascadeEnd = fitted->cascadeEnd;
+    } else if (!(slot.valid && slot.key == key) || fitted) {
       // The old maps' depth buffers are reused (no allocation while a light is dragged).
       std::vector<Framebuffer::DepthBuffer> old;
       for (ShadowView& v : slot.map.views) old.push_back(std::move(v.depth));
       switch (key.type) {
         case ShadowLightType::Directional:
-          slot.map = directionalShadowMap(key.world, m.box, key.viewCorners, key.viewNear,
-                                          key.viewFar, key.cascades, key.size, key.filter);
+          slot.map = std::move(*fitted);
           break;
         case ShadowLightType::Spot:
           slot.map =

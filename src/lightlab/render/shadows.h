@@ -1,9 +1,9 @@
 // The CPU renderer's shadow maps: for each light that casts shadows, its maps (shadow_map.h)
 // drawn by a pipeline of their own (sharing the renderer's worker threads) through the depth-only
 // path, and kept from frame to frame while nothing they depend on changes (the light, the
-// filter, the casters and their transforms; a directional light's fit to the view also the
-// camera). Out: the frame's lookups (raster::ShadowFrame), which PipelineState::shadows carries
-// to the per-pixel and share paths.
+// filter, the casters and their transforms; a directional light fitted to the view: each of its
+// views, refitted every frame, moving in whole texels). Out: the frame's lookups
+// (raster::ShadowFrame), which PipelineState::shadows carries to the per-pixel and share paths.
 #pragma once
 
 #include <cstddef>

@@ -422,6 +422,92 @@ TEST(ShadowMaps, DirectionalCascadesForADeepView) {
   EXPECT_EQ(sh.visibility(0, {1, 0, -5}), 1.0f);
 }
 
+// A wide floor with spheres on it seen from a low camera near one corner: the view sees a part of
+// the casters' box, so the directional light's map is fitted to the view.
+Scene stableCascadeScene(const glm::vec3& eye, const glm::vec3& centre) {
+  Scene s = topScene();
+  s.camera.viewFromWorld = glm::lookAt(eye, centre, glm::vec3(0, 1, 0));
+  s.camera.nearPlane = 0.5f;
+  s.camera.farPlane = 60.0f;
+  s.objects.push_back(floorPlane(20.0f));
+  for (int k = 0; k < 5; ++k)
+    s.objects.push_back(sphereAt({-14.0f + 2.5f * float(k), 0.6f, -14.0f}, 0.5f));
+  addLight(s, {0.3f, 1, 0.4f, 0});
+  return s;
+}
+
+TEST(ShadowMaps, CascadesMoveInWholeTexelsAsTheCameraMoves) {
+  // The camera moved by fractions of a texel, and turned a little: each cascade keeps its size,
+  // and its bounds move by whole texels of the light's view (its texel grid stays where it was).
+  const glm::vec3 eye(-17, 2, -8), centre(-12, 0, -15);
+  const Scene s0 = stableCascadeScene(eye, centre);
+  Shadows sh;
+  sh.update(s0, requestFor(s0, 512));
+  const LightShadowMap a = *sh.maps.map(0);
+  ASSERT_GE(a.views.size(), 1u);
+  const float texel = a.views[0].texel;
+  ASSERT_LT(texel * 512.0f, 30.0f);  // fitted to the view: smaller than the casters' 40 × 40
+  for (int step = 1; step <= 6; ++step) {
+    const glm::vec3 move = glm::vec3(0.31f, 0.07f, -0.23f) * (texel * float(step));
+    const glm::vec3 turn = glm::vec3(0.0f, 0.0f, 0.002f * float(step));
+    Scene s1 = s0;
+    s1.camera.viewFromWorld = glm::lookAt(eye + move, centre + move + turn, glm::vec3(0, 1, 0));
+    sh.update(s1, requestFor(s1, 512));
+    const LightShadowMap& b = *sh.maps.map(0);
+    ASSERT_EQ(b.views.size(), a.views.size());
+    for (std::size_t k = 0; k < a.views.size(); ++k) {
+      EXPECT_EQ(b.views[k].texel, a.views[k].texel) << step << " " << k;
+      // The shift of the view's origin in its texels: whole.
+      const glm::vec4 o0 = a.views[k].clipFromWorld * glm::vec4(0, 0, 0, 1);
+      const glm::vec4 o1 = b.views[k].clipFromWorld * glm::vec4(0, 0, 0, 1);
+      for (int c = 0; c < 2; ++c) {
+        const float texels = (o1[c] - o0[c]) * 0.5f * 512.0f;
+        EXPECT_NEAR(texels, std::round(texels), 2e-3f) << step << " " << k << " " << c;
+      }
+    }
+  }
+}
+
+TEST(ShadowMaps, SubTexelCameraMovesKeepTheMapsAndTheShadows) {
+  // The camera moved 0.3 texels at a time, 10 times: a view is redrawn only when its snapped
+  // square moved by a whole texel (or after 3 moves of 0.3, at most), and the floor's visibility
+  // around the spheres' shadows stays what it was (but for a tap whose comparison ties in
+  // another eye space's rounding, or a depth a moved pass rounds otherwise).
+  const glm::vec3 eye(-17, 2, -8), centre(-12, 0, -15);
+  const Scene s0 = stableCascadeScene(eye, centre);
+  Shadows sh;
+  sh.update(s0, requestFor(s0, 512));
+  const std::size_t views = sh.maps.map(0)->views.size();
+  const float texel = sh.maps.map(0)->views[0].texel;
+  auto sample = [&] {
+    std::vector<float> v;
+    for (int j = 0; j < 100; ++j) {
+      for (int i = 0; i < 100; ++i) {
+        v.push_back(sh.visibility(
+            0, {-15.0f + 12.0f * float(i) / 99.0f, 0.0f, -16.0f + 4.0f * float(j) / 99.0f}));
+      }
+    }
+    return v;
+  };
+  const std::vector<float> before = sample();
+  int partial = 0;
+  for (float v : before) partial += v > 0.0f && v < 1.0f;
+  ASSERT_GT(partial, 50);
+  std::size_t drawn = 0;
+  for (int step = 1; step <= 10; ++step) {
+    const glm::vec3 move = glm::vec3(0.3f, 0.0f, 0.2f) * (texel * float(step));
+    Scene s1 = s0;  // the same casters
+    s1.camera.viewFromWorld = glm::lookAt(eye + move, centre + move, glm::vec3(0, 1, 0));
+    sh.update(s1, requestFor(s1, 512));
+    drawn += sh.stats.viewsDrawn;
+    const std::vector<float> after = sample();
+    int differ = 0;
+    for (std::size_t k = 0; k < before.size(); ++k) differ += before[k] != after[k];
+    EXPECT_LE(differ, partial / 50) << "step " << step << ": of " << partial << " in penumbrae";
+  }
+  EXPECT_LE(drawn, 4 * views) << "of " << 10 * views;
+}
+
 }  // namespace
 }  // namespace lightlab::raster
 
