@@ -237,6 +237,53 @@ TEST(ShadowMaps, PointLightCubeShadowsInEveryDirection) {
   }
 }
 
+TEST(ShadowMaps, PcfAcrossACubeFaceEdgeReadsTheSceneBeyondIt) {
+  // A point light at the origin, a floor at y = −1 and a blocker plane at y = −0.5 over z < 0:
+  // the floor is in shadow exactly where z < 0. Near (1, −1, 0) the floor crosses the edge
+  // between the cube's −y and +x faces (|x| = |y|), and the shadow's edge crosses it there. Each
+  // face is a little wider than 90° (the PCF kernel's margin), so a 3 × 3 kernel at a point that
+  // picks a face never leaves that face's map: its taps read the depths drawn beyond 45°, which
+  // the neighbouring face would give. Outside ±2 texels of z = 0 the visibility is geometry's on
+  // both faces; across the band it rises from 0 to 1 at the same place on both sides of the edge.
+  Scene s = topScene();
+  Object floor = floorPlane(3.0f);
+  floor.worldFromObject = glm::translate(glm::mat4(1.0f), glm::vec3(0, -1, 0));
+  s.objects.push_back(floor);
+  Object blocker;
+  blocker.mesh = std::make_shared<const Mesh>(planeGrid(6, 3, 4, 4));
+  blocker.worldFromObject = glm::translate(glm::mat4(1.0f), glm::vec3(0, -0.5f, -1.5f));
+  s.objects.push_back(blocker);
+  addLight(s, {0, 0, 0, 1});
+  Shadows sh;
+  sh.update(s, requestFor(s, 512));
+  ASSERT_EQ(sh.maps.map(0)->type, ShadowLightType::Point);
+  const float texel = 2.0f / 512.0f * std::sqrt(2.0f);  // on the floor at 45°, per unit depth
+  int checked = 0, wrong = 0;
+  for (int j = 0; j <= 80; ++j) {
+    for (int i = 0; i <= 80; ++i) {
+      const glm::vec3 p(0.8f + 0.4f * float(i) / 80.0f, -1.0f, -0.2f + 0.4f * float(j) / 80.0f);
+      if (std::abs(p.z) < 2.0f * texel) continue;
+      ++checked;
+      const float v = sh.visibility(0, p);
+      if (v != (p.z > 0.0f ? 1.0f : 0.0f)) ++wrong;
+    }
+  }
+  EXPECT_EQ(wrong, 0) << "of " << checked;
+  // Where the visibility crosses 1/2 along z, just on either side of the face edge.
+  for (float x : {1.0f - 1e-3f, 1.0f + 1e-3f, 1.0f - 0.01f, 1.0f + 0.01f}) {
+    float prev = 0.0f, crossing = 1.0f;
+    for (int j = 0; j <= 400; ++j) {
+      const float z = -4.0f * texel + 8.0f * texel * float(j) / 400.0f;
+      const float v = sh.visibility(0, {x, -1.0f, z});
+      EXPECT_GE(v, prev) << x << " " << z;  // monotonic across the edge
+      if (prev < 0.5f && v >= 0.5f) crossing = z;
+      prev = v;
+    }
+    EXPECT_EQ(prev, 1.0f);
+    EXPECT_LT(std::abs(crossing), texel) << x;
+  }
+}
+
 TEST(ShadowMaps, NoAcneOnALitPlane) {
   // A plane facing the light with nothing above it: no point of it in shadow, for a light
   // straight above and for grazing ones, directional and spot.
