@@ -1,6 +1,6 @@
 // The shadow-map lookup of many points in one view, in SIMD lanes (Highway, dispatched per CPU):
-// what shadow_map.cpp's lookup() computes for the PCF filter (taps one texel apart), with the
-// texels gathered. See shadow_lookup.h.
+// what shadow_map.cpp's lookup() computes for the PCF filter (taps one texel apart), each lane's
+// row of up to 4 taps in one 128-bit load (else the texels gathered). See shadow_lookup.h.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "lightlab/raster/shadow_lookup.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
