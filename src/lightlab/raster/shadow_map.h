@@ -18,6 +18,7 @@
 
 #include "lightlab/lighting/light.h"
 #include "lightlab/raster/pipeline.h"
+#include "lightlab/raster/shadow_lookup.h"
 
 namespace lightlab::raster {
 
@@ -74,6 +75,9 @@ struct LightShadowMap {
 /// the part of `casters` the view sees, in `cascades` slices (1: no cascades; 0: chosen from the
 /// depth of the view) split at `viewNear`·(viewFar/viewNear)^(k/n) blended with a uniform split
 /// (λ = 0.75), each of `size` texels per side; without corners one view covers all of `casters`.
+/// Fitted to the view, each slice's square is stable: the casters' square, or the square around
+/// the sphere through the slice's corners, its half-width a power of 2^(1/8), its centre on whole
+/// texels of the light's view (a camera move shifts it by whole texels; docs/shadow-maps.md).
 struct ShadowBox {
   glm::vec3 min{0.0f}, max{0.0f};
 };
@@ -140,10 +144,33 @@ struct ShadowFragments {
   /// A point of the receiver plane (a corner of the triangle): its slope is found there, the same
   /// whichever fragments come first. Null: at the first fragment in each view.
   const glm::vec3* planePoint = nullptr;
+  /// x … nz may be read a whole vector of 16 floats past count (the lookup reads its last
+  /// vector whole and leaves out the lanes past count).
+  bool padded = false;
 };
 /// out[i]: fragment i's visibility, as shadowVisibility gives it (to float rounding, and a tap
 /// that ties), computed in SIMD lanes for PCF, the receiver plane's slope once per view.
 void shadowVisibilities(const LightShadowLookup& light, const ShadowFragments& fragments,
                         const glm::vec3& nPlane, float* out);
+
+/// The lookup of one planar receiver's fragments in one light, prepared once (the views'
+/// constants, and each view's slope of the plane once found at its planePoint) for the batches
+/// in which its fragments come: the same visibilities as shadowVisibilities gives each batch.
+struct ShadowReceiver {
+  enum class Mode { Unshadowed, Points, Lanes } mode = Mode::Unshadowed;
+  const LightShadowLookup* light = nullptr;
+  ShadowFragments fragments;  ///< its count and point planes unused
+  glm::vec3 nPlane{0.0f}, planePoint{0.0f};
+  bool hasPlanePoint = false;
+  detail::ShadowLightParams params;
+};
+/// Prepares `r` for `light` and the fragments `f` describes (its count and planes are not read;
+/// its light, normals' presence, side and planePoint are); `light` must outlive r's use.
+void prepareShadowReceiver(const LightShadowLookup& light, const ShadowFragments& f,
+                           const glm::vec3& nPlane, ShadowReceiver& r);
+/// out[i] for i < count: the visibility of point i (x, y, z; normals nx, ny, nz where f had them).
+void shadowVisibilities(ShadowReceiver& r, std::size_t count, const float* x, const float* y,
+                        const float* z, const float* nx, const float* ny, const float* nz,
+                        float* out);
 
 }  // namespace lightlab::raster
