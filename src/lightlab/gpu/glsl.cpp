@@ -158,9 +158,20 @@ std::string uniformBlocks(const ShaderKey& key) {
   return s;
 }
 
-// The loop over the key.lightCount (> 0) enabled lights inside lightSide(): one light's
-// contribution added to `primary` and `secondary`, as evaluateLight of shade.cpp.
-std::string lightLoop(const ShaderKey& key) {
+// What the light loop does with a light's terms: adds them (the local model), adds them times the
+// light's visibility (Phong with shadow maps), or keeps them apart per light (shares).
+enum class LoopTerms { Sum, Visibility, Shares };
+
+// Phong with shadow maps multiplies by visibility; the per-vertex models under shadow maps light
+// shares instead (lightShares), and their lightSide is the local model's.
+LoopTerms loopTermsOf(const ShaderKey& key) {
+  return key.shadowLights != 0 && key.shading == Shading::Phong ? LoopTerms::Visibility
+                                                                : LoopTerms::Sum;
+}
+
+// The loop over the key.lightCount (> 0) enabled lights inside lightSide() (or lightShares()):
+// one light's contribution added to `primary` and `secondary`, as evaluateLight of shade.cpp.
+std::string lightLoop(const ShaderKey& key, LoopTerms terms) {
   const bool textbook = key.variant == LightingVariant::Textbook;
   std::string s;
   s += fmt::format("  for (int i = 0; i < {}; ++i) {{\n", key.lightCount);
@@ -195,8 +206,41 @@ std::string lightLoop(const ShaderKey& key) {
   }
   s += "    float f = nDotL != 0.0 ? powLimit(specularDot, m.shininess) : 0.0;\n"
        "    float scale = att * spot;\n"
-       "    if (scale == 0.0) continue;  // nothing, not even 0 * inf\n"
-       "    primary += scale * m.ambient.rgb * lights[i].ambient.rgb;\n"
+       "    if (scale == 0.0) continue;  // nothing, not even 0 * inf\n";
+  if (terms == LoopTerms::Shares) {
+    // shadeShares (shade.cpp's SharesKernel): the light's terms kept apart, unclamped. A light
+    // without a map (visibility 1) goes into the base: it needs no varyings of its own.
+    s += "    vec3 ambientTerm = scale * m.ambient.rgb * lights[i].ambient.rgb;\n"
+         "    vec3 diffuseTerm = scale * nDotL * m.diffuse.rgb * lights[i].diffuse.rgb;\n"
+         "    vec3 specularTerm = scale * f * m.specular.rgb * lights[i].specular.rgb;\n";
+    s += key.shadowScalesAmbient ? "    vec3 share = ambientTerm + diffuseTerm;\n"
+                                 : "    primary += ambientTerm;\n    vec3 share = diffuseTerm;\n";
+    if (!key.separateSpecular) s += "    share = share + specularTerm;\n";
+    s += "    int k = kShadowSlot[i];\n"
+         "    if (k < 0) {\n"
+         "      unshadowed += share;\n";
+    if (key.separateSpecular) s += "      secondary += specularTerm;\n";
+    s += "    } else {\n"
+         "      shareLight[k] = share;\n";
+    if (key.separateSpecular) s += "      shareSecondary[k] = specularTerm;\n";
+    s += "    }\n  }\n";
+    return s;
+  }
+  if (terms == LoopTerms::Visibility) {
+    // The light's visibility (shadow maps) multiplies its diffuse and specular terms, and its
+    // ambient term under scalesAmbient: shade.cpp's VisibilityIn::apply, v · term.
+    s += "    float v = lightVisibility[i];\n";
+    s += key.shadowScalesAmbient
+             ? "    primary += v * (scale * m.ambient.rgb * lights[i].ambient.rgb);\n"
+             : "    primary += scale * m.ambient.rgb * lights[i].ambient.rgb;\n";
+    s += "    primary += v * (scale * nDotL * m.diffuse.rgb * lights[i].diffuse.rgb);\n";
+    s += key.separateSpecular
+             ? "    secondary += v * (scale * f * m.specular.rgb * lights[i].specular.rgb);\n"
+             : "    primary += v * (scale * f * m.specular.rgb * lights[i].specular.rgb);\n";
+    s += "  }\n";
+    return s;
+  }
+  s += "    primary += scale * m.ambient.rgb * lights[i].ambient.rgb;\n"
        "    primary += scale * nDotL * m.diffuse.rgb * lights[i].diffuse.rgb;\n";
   s += key.separateSpecular
            ? "    secondary += scale * f * m.specular.rgb * lights[i].specular.rgb;\n"
@@ -211,7 +255,7 @@ std::string lightSideFunction(const ShaderKey& key) {
   s += "SideColors lightSide(Material m, vec3 p, vec3 n) {\n"
        "  vec3 primary = m.emission.rgb + m.ambient.rgb * lightModelAmbient.rgb;\n"
        "  vec3 secondary = vec3(0.0);\n";
-  if (key.lightCount > 0) s += lightLoop(key);
+  if (key.lightCount > 0) s += lightLoop(key, loopTermsOf(key));
   s += "  SideColors c;\n"
        "  c.primary = vec4(clamp01(primary), clamp01(m.diffuse.a));\n";
   s += key.separateSpecular ? "  c.secondary = vec4(clamp01(secondary), 0.0);\n"
@@ -237,6 +281,340 @@ std::string shadeFunctions(const ShaderKey& key) {
   return s;
 }
 
+// The shadow-map lookup (fragment stage): block Shadows (uniforms.h), one sampler2DArray per
+// light with maps (a layer per view, window depths), and shadowLookup(), which is
+// raster/shadow_map.cpp's shadowVisibility in the operation order of its SIMD kernel
+// (shadow_lookup.cpp) for PCF, of its one-point lookup() for PCSS: the view (cascade by eye
+// depth, cube face by the major axis in world axes), 1 off the map, the bias along the ray to the
+// light, the receiver plane's slope (slope bias, and each tap's depth at its texel's centre).
+constexpr const char* kShadowLookup = R"(vec4 shadowToMap(mat4 m, vec3 p, float size) {
+  vec4 q = m[0] * p.x + (m[1] * p.y + (m[2] * p.z + m[3]));
+  float inv = 1.0 / q.w;
+  return vec4((q.x * inv * 0.5 + 0.5) * size, (q.y * inv * 0.5 + 0.5) * size,
+              q.z * inv * 0.5 + 0.5, q.w);
+}
+int shadowViewOf(int l, vec3 p) {
+  ivec4 kind = shadowLights[l].kind;
+  int k = 0;
+  if (kind.w == 1) {  // cascades, nearest first
+    for (int c = 0; c + 1 < kind.x; ++c) k += -p.z > shadowLights[l].cascadeEnd[c] ? 1 : 0;
+  } else if (kind.w == 2) {  // cube faces +x, -x, +y, -y, +z, -z in world axes
+    vec3 q = p - shadowLights[l].light.xyz;
+    vec3 d = shadowWorldFromEye[0].xyz * q.x +
+             (shadowWorldFromEye[1].xyz * q.y + shadowWorldFromEye[2].xyz * q.z);
+    vec3 a = abs(d);
+    if (a.x >= a.y && a.x >= a.z) {
+      k = d.x >= 0.0 ? 0 : 1;
+    } else if (a.y >= a.z) {
+      k = d.y >= 0.0 ? 2 : 3;
+    } else {
+      k = d.z >= 0.0 ? 4 : 5;
+    }
+  }
+  return k;
+}
+// The receiver plane's window depth per texel right (x) and up (y); z = 1 where it is seen edge
+// on (shadow_map.cpp's planeSlope).
+vec3 shadowSlope(mat4 m, vec4 view, float size, bool perspective, vec3 p, vec4 mp, vec3 n) {
+  if (!(length(n) > 0.0)) return vec3(0.0, 0.0, 1.0);
+  float h = view.w * (perspective ? mp.w : 1.0);
+  vec3 t1 = normalize(cross(n, abs(n.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0)));
+  vec3 t2 = cross(n, t1);
+  vec4 p1 = shadowToMap(m, p + t1 * h, size);
+  vec4 p2 = shadowToMap(m, p + t2 * h, size);
+  float j00 = p1.x - mp.x, j01 = p2.x - mp.x, j10 = p1.y - mp.y, j11 = p2.y - mp.y;
+  float dz1 = p1.z - mp.z, dz2 = p2.z - mp.z;
+  float det = j00 * j11 - j01 * j10;
+  if (!(abs(det) > 1e-6) || !(p1.w > 0.0) || !(p2.w > 0.0)) return vec3(0.0, 0.0, 1.0);
+  float gx = (dz1 * j11 - dz2 * j10) / det;
+  float gy = (dz2 * j00 - dz1 * j01) / det;
+  bool edgeOn = isnan(gx) || isinf(gx) || isnan(gy) || isinf(gy);
+  return vec3(gx, gy, edgeOn ? 1.0 : 0.0);
+}
+float shadowDepth(highp sampler2DArray map, int i, int j, int layer, int size) {
+  return texelFetch(map, ivec3(clamp(i, 0, size - 1), clamp(j, 0, size - 1), layer), 0).r;
+}
+// A view's window depth as the light's view depth a (ShadowView::zA, zB).
+float shadowDepthOfWindow(vec4 view, bool perspective, float w) {
+  float ndc = 2.0 * w - 1.0;
+  return perspective ? view.y / (ndc - view.x) : (ndc - view.x) / view.y;
+}
+// PCSS (shadow_map.cpp's lookup, one point): the blockers' mean depth, the penumbra's width, PCF
+// over it.
+float shadowPcss(highp sampler2DArray map, int layer, int size, vec4 view, bool perspective,
+                 vec4 mp, float a, float zRef, float gx, float gy, float radius, int n) {
+  float texelWorld = perspective ? view.w * a : view.w;
+  float search = perspective ? radius * (a - view.z) / (a * view.z * view.w)
+                             : radius * (a - view.z) / view.w;
+  search = clamp(search, 1.0, 32.0);
+  float step = 2.0 * search / 4.0;
+  float blockerSum = 0.0;
+  int blockers = 0;
+  for (int b = 0; b < 5; ++b) {
+    int j = int(floor(mp.y - search + step * float(b)));
+    for (int c = 0; c < 5; ++c) {
+      int i = int(floor(mp.x - search + step * float(c)));
+      float d = shadowDepth(map, i, j, layer, size);
+      float receiver = zRef + gx * (float(i) + 0.5 - mp.x) + gy * (float(j) + 0.5 - mp.y);
+      if (d < receiver) {
+        blockerSum += shadowDepthOfWindow(view, perspective, d);
+        ++blockers;
+      }
+    }
+  }
+  if (blockers == 0) return 1.0;
+  float aBlocker = blockerSum / float(blockers);
+  float penumbra = perspective ? radius * (a - aBlocker) / max(aBlocker, view.z)
+                               : radius * (a - aBlocker);
+  float kernel = clamp(penumbra / texelWorld, 0.5, 32.0);
+  int taps = max(n, 4);
+  float tapStep = taps > 1 ? (kernel > 0.0 ? 2.0 * kernel / float(taps - 1) : 1.0) : 0.0;
+  float start = -0.5 * tapStep * float(taps - 1);
+  int lit = 0;
+  for (int b = 0; b < taps; ++b) {
+    int j = int(floor(mp.y + start + tapStep * float(b)));
+    for (int c = 0; c < taps; ++c) {
+      int i = int(floor(mp.x + start + tapStep * float(c)));
+      float receiver = zRef + gx * (float(i) + 0.5 - mp.x) + gy * (float(j) + 0.5 - mp.y);
+      lit += receiver <= shadowDepth(map, i, j, layer, size) ? 1 : 0;
+    }
+  }
+  return float(lit) / float(taps * taps);
+}
+// Light l's visibility (0...1) from eye-space point p on a plane of unit normal nPlane.
+float shadowLookup(int l, highp sampler2DArray map, vec3 p, vec3 nPlane) {
+  int k = shadowViewOf(l, p);
+  ivec4 kind = shadowLights[l].kind;
+  int size = kind.y;
+  float fsize = float(size);
+  bool perspective = kind.z != 0;
+  mat4 m = shadowLights[l].clipFromEye[k];
+  vec4 view = shadowLights[l].view[k];  // zA, zB, near, texel
+  vec4 f = shadowLights[l].params;      // bias, slope bias, taps, radius
+  vec4 mp = shadowToMap(m, p, fsize);
+  if (!(mp.w > 0.0 && mp.x >= 0.0 && mp.x < fsize && mp.y >= 0.0 && mp.y < fsize &&
+        mp.z >= 0.0 && mp.z <= 1.0)) {
+    return 1.0;  // off the map: nothing drawn there shadows it
+  }
+  vec3 slope = shadowSlope(m, view, fsize, perspective, p, mp, nPlane);
+  // The receiver's light depth a, moved `bias` towards the light along the ray.
+  float a, aBiased, depthPerTexel;
+  if (perspective) {
+    a = mp.w;
+    vec3 d = p - shadowLights[l].light.xyz;
+    float r = sqrt(d.x * d.x + (d.y * d.y + d.z * d.z));
+    aBiased = r > 0.0 ? a * (1.0 - f.x / r) : a;
+    depthPerTexel = (0.5 * abs(view.y) * view.w) * (1.0 / mp.w);
+  } else {
+    a = ((2.0 * mp.z - 1.0) - view.x) / view.y;
+    aBiased = a - f.x;
+    depthPerTexel = 0.5 * abs(view.y) * view.w;
+  }
+  aBiased = max(aBiased, view.z);
+  float ndc = perspective ? view.x + view.y / aBiased : (view.y * aBiased + view.x);
+  float zBiased = ndc * 0.5 + 0.5;
+  // The steepest slope kept: 10 texels of depth per texel (84 degrees); edge on takes that.
+  float maxSlope = 10.0 * depthPerTexel;
+  float gx = maxSlope, gy = maxSlope;
+  if (slope.z == 0.0) {
+    gx = clamp(slope.x, -maxSlope, maxSlope);
+    gy = clamp(slope.y, -maxSlope, maxSlope);
+  }
+  float zRef = zBiased - f.y * max(abs(gx), abs(gy));
+  int n = max(int(f.z), 1);
+  if (f.w > 0.0) return shadowPcss(map, k, size, view, perspective, mp, a, zRef, gx, gy, f.w, n);
+  // PCF: n x n taps one texel apart, the plane's depth at each texel's centre against its texel.
+  float start = 0.5 * float(n - 1);
+  float fi0 = floor(mp.x - start), fj0 = floor(mp.y - start);
+  int i0 = int(fi0), j0 = int(fj0);
+  float base = gx * (fi0 + 0.5 - mp.x) + (gy * (fj0 + 0.5 - mp.y) + zRef);
+  float lit = 0.0;
+  for (int b = 0; b < n; ++b) {
+    float rowZ = gy * float(b) + base;
+    for (int c = 0; c < n; ++c) {
+      float receiver = gx * float(c) + rowZ;
+      lit += receiver <= shadowDepth(map, i0 + c, j0 + b, k, size) ? 1.0 : 0.0;
+    }
+  }
+  return lit * (1.0 / float(n * n));
+}
+// The unit normal of the fragment's triangle plane (eye space; zero when degenerate): pEye is
+// interpolated on that plane, helper pixels of a quad too.
+vec3 shadowPlaneNormal(vec3 p) {
+  vec3 n = cross(dFdx(p), dFdy(p));
+  float len = length(n);
+  return len > 0.0 ? n / len : vec3(0.0);
+}
+)";
+
+std::string shadowCode(const ShaderKey& key) {
+  std::string s =
+      "struct ShadowLight {\n"
+      "  mat4 clipFromEye[6];  // per view: clip space from eye space\n"
+      "  vec4 view[6];         // per view: zA, zB, near, texel\n"
+      "  vec4 light;           // eye space: position, or the direction towards a directional\n"
+      "  vec4 cascadeEnd;      // eye depths where cascades 0..3 end\n"
+      "  vec4 params;          // bias, slope bias, taps per side, PCSS radius (0: PCF)\n"
+      "  ivec4 kind;           // views, texels per side, perspective, select\n"
+      "};\n";
+  s += fmt::format(
+      "layout(std140) uniform Shadows {{\n"
+      "  mat4 shadowWorldFromEye;\n"
+      "  ShadowLight shadowLights[{}];\n"
+      "}};\n",
+      key.shadowCount());
+  for (int k = 0; k < key.shadowCount(); ++k) {
+    s += fmt::format("uniform highp sampler2DArray shadowMap{};\n", k);
+  }
+  s += kShadowLookup;
+  return s;
+}
+
+// The fragment stage's visibilities: `float shadowVisK` for the K-th light with maps.
+std::string shadowVisibilitiesCode(const ShaderKey& key, const char* pEye) {
+  // Derivatives first, in uniform control flow.
+  std::string s = fmt::format("  vec3 shadowNormal = shadowPlaneNormal({});\n", pEye);
+  for (int k = 0; k < key.shadowCount(); ++k) {
+    s += fmt::format("  float shadowVis{0} = shadowLookup({0}, shadowMap{0}, {1}, shadowNormal);\n",
+                     k, pEye);
+  }
+  return s;
+}
+
+// The layout of one side's shares in vec4 varyings: base RGBA at 0, under separate specular the
+// base secondary RGB at 4, then RGB per light with maps (and its secondary RGB after them all).
+struct ShareLayout {
+  int base = 0, baseSecondary = -1, light = 4, secondary = -1, floats = 4;
+  explicit ShareLayout(const ShaderKey& key) {
+    const int n = key.shadowCount();
+    if (key.separateSpecular) baseSecondary = 4, light = 7;
+    floats = light + 3 * n;
+    if (key.separateSpecular) secondary = floats, floats += 3 * n;
+  }
+  int slots() const { return (floats + 3) / 4; }
+  // The vertex stage's expression for float f.
+  std::string source(const ShaderKey& key, int f) const {
+    if (f >= floats) return "0.0";
+    if (f < 4) return fmt::format("shareBase[{}]", f);
+    if (baseSecondary >= 0 && f < light) return fmt::format("shareBaseSecondary[{}]", f - 4);
+    if (f < light + 3 * key.shadowCount()) {
+      return fmt::format("shareLight[{}][{}]", (f - light) / 3, (f - light) % 3);
+    }
+    return fmt::format("shareSecondary[{}][{}]", (f - secondary) / 3, (f - secondary) % 3);
+  }
+};
+
+// The vertex stage's shares (lighting/shade.h, shadeShares) of the per-vertex models under shadow
+// maps: lightShares() fills shareBase (RGB unclamped, A the clamped diffuse alpha), shareLight[k]
+// (and shareSecondary[k], shareBaseSecondary under separate specular); sharesFront and sharesBack
+// take a side's material as shadeFront and shadeBack do.
+std::string sharesFunctions(const ShaderKey& key) {
+  const int n = key.shadowCount();
+  std::string slots;
+  int k = 0;
+  for (int e = 0; e < key.lightCount; ++e) {
+    const bool on = e < 64 && (key.shadowLights >> e) & 1u;
+    slots += fmt::format("{}{}", e ? ", " : "", on ? k++ : -1);
+  }
+  std::string s;
+  s += fmt::format("const int kShadowSlot[{0}] = int[{0}]({1});\n", key.lightCount, slots);
+  s += fmt::format("vec4 shareBase;\nvec3 shareLight[{}];\n", n);
+  if (key.separateSpecular) {
+    s += fmt::format("vec3 shareBaseSecondary;\nvec3 shareSecondary[{}];\n", n);
+  }
+  s += "void lightShares(Material m, vec3 p, vec3 n) {\n"
+       "  vec3 primary = m.emission.rgb + m.ambient.rgb * lightModelAmbient.rgb;\n"
+       "  vec3 secondary = vec3(0.0);\n"
+       "  vec3 unshadowed = vec3(0.0);\n";
+  s += fmt::format("  for (int k = 0; k < {}; ++k) {{\n    shareLight[k] = vec3(0.0);\n", n);
+  if (key.separateSpecular) s += "    shareSecondary[k] = vec3(0.0);\n";
+  s += "  }\n";
+  s += lightLoop(key, LoopTerms::Shares);
+  s += "  shareBase = vec4(primary + unshadowed, clamp01(m.diffuse.a));\n";
+  if (key.separateSpecular) s += "  shareBaseSecondary = secondary;\n";
+  s += "}\n";
+  s += "void sharesFront(vec3 pEye, vec3 nEye, vec4 color) {\n"
+       "  Material m = frontMaterial;\n";
+  s += colorMaterialCode(key, Face::Front);
+  s += "  lightShares(m, pEye, nEye);\n}\n";
+  if (key.twoSide) {
+    s += "void sharesBack(vec3 pEye, vec3 nEye, vec4 color) {\n"
+         "  Material m = backMaterial;\n";
+    s += colorMaterialCode(key, Face::Back);
+    s += "  lightShares(m, pEye, -nEye);\n}\n";
+  }
+  return s;
+}
+
+// The per-vertex models' shaders under shadow maps: shares in the vertex stage, visibility and
+// their combination (combineShares) in the fragment stage.
+void generateShareShaders(const ShaderKey& key, ShaderSource& out) {
+  std::string& vs = out.vertex;
+  std::string& fs = out.fragment;
+  const char* q = key.shading == Shading::Flat ? "flat " : "";
+  const ShareLayout layout(key);
+  const int slots = layout.slots();
+  vs += uniformBlocks(key);
+  vs += sharesFunctions(key);
+  vs += "out vec3 vShadowPEye;\n";
+  fs += "in vec3 vShadowPEye;\n";
+  for (const char* side : {"Front", "Back"}) {
+    if (side[0] == 'B' && !key.twoSide) break;
+    for (int i = 0; i < slots; ++i) {
+      vs += fmt::format("{}out vec4 v{}Shares{};\n", q, side, i);
+      fs += fmt::format("{}in vec4 v{}Shares{};\n", q, side, i);
+    }
+  }
+  vs +=
+      "void main() {\n"
+      "  vec4 pEye = viewFromObject * vec4(position, 1.0);\n"
+      "  vec3 nEye = eyeNormal(normal);\n";
+  for (const char* side : {"Front", "Back"}) {
+    if (side[0] == 'B' && !key.twoSide) break;
+    vs += fmt::format("  shares{}(pEye.xyz, nEye, color);\n", side);
+    for (int i = 0; i < slots; ++i) {
+      vs += fmt::format("  v{}Shares{} = vec4({}, {}, {}, {});\n", side, i,
+                        layout.source(key, 4 * i), layout.source(key, 4 * i + 1),
+                        layout.source(key, 4 * i + 2), layout.source(key, 4 * i + 3));
+    }
+  }
+  vs += "  vShadowPEye = pEye.xyz;\n";
+  if (key.texture) vs += "  vTexcoord = texcoord;\n";
+  vs += "  gl_Position = clipFromView * pEye;\n}\n";
+
+  fs += uniformBlocks(key);
+  fs += shadowCode(key);
+  fs += "void main() {\n";
+  fs += shadowVisibilitiesCode(key, "vShadowPEye");
+  // Two-sided: back-facing polygons take the back shares (GL 2.1 §2.14.1).
+  for (int i = 0; i < slots; ++i) {
+    fs += key.twoSide ? fmt::format(
+                            "  vec4 s{0} = gl_FrontFacing ? vFrontShares{0} : "
+                            "vBackShares{0};\n",
+                            i)
+                      : fmt::format("  vec4 s{0} = vFrontShares{0};\n", i);
+  }
+  auto at = [](int f) { return fmt::format("s{}[{}]", f / 4, f % 4); };
+  auto rgb = [&](int f) { return fmt::format("vec3({}, {}, {})", at(f), at(f + 1), at(f + 2)); };
+  // combineShares: clamp01(base + sum of v_k share_k), in the lights' order.
+  fs += fmt::format("  vec3 sum = {};\n", rgb(layout.base));
+  for (int k = 0; k < key.shadowCount(); ++k) {
+    fs += fmt::format("  sum += shadowVis{} * {};\n", k, rgb(layout.light + 3 * k));
+  }
+  fs += fmt::format("  vec4 primary = vec4(clamp01(sum), clamp01({}));\n", at(3));
+  if (key.separateSpecular) {
+    fs += fmt::format("  vec3 secondarySum = {};\n", rgb(layout.baseSecondary));
+    for (int k = 0; k < key.shadowCount(); ++k) {
+      fs += fmt::format("  secondarySum += shadowVis{} * {};\n", k, rgb(layout.secondary + 3 * k));
+    }
+    fs += "  vec4 secondary = vec4(clamp01(secondarySum), 0.0);\n";
+  } else {
+    fs += "  vec4 secondary = vec4(0.0);\n";
+  }
+  fs += colorSumCode(key);
+  fs += "}\n";
+}
+
 }  // namespace
 
 ShaderKey makeShaderKey(const Scene& scene, const Object& object) {
@@ -252,7 +630,23 @@ ShaderKey makeShaderKey(const Scene& scene, const Object& object) {
   k.texture = object.texture != nullptr;
   if (k.texture) k.texEnv = object.texEnv;
   k.normalize = scene.raster.normalize;
+  k.shadowLights = shadowMapLights(scene);
+  k.shadowScalesAmbient = k.shadowLights != 0 && scene.shadows.scalesAmbient;
   return k;
+}
+
+std::uint64_t shadowMapLights(const Scene& scene) {
+  std::uint64_t mask = 0;
+  int e = 0;
+  for (std::size_t i = 0; i < scene.lighting.lights.size(); ++i) {
+    if (!scene.lighting.lights[i].enabled()) continue;
+    if (e < 64 &&
+        shadowMode(scene.shadows, lightShadow(scene.lightShadows, i)) == ShadowMode::Map) {
+      mask |= std::uint64_t{1} << e;
+    }
+    ++e;
+  }
+  return mask;
 }
 
 std::string describe(const ShaderKey& k) {
@@ -271,11 +665,28 @@ std::string describe(const ShaderKey& k) {
   }
   if (k.texture) s += fmt::format(" tex:{}", name(k.texEnv));
   if (!k.normalize) s += " no-normalize";
+  if (k.shadowLights != 0) {
+    s += " shadow-maps:";
+    for (int e = 0; e < 64; ++e) {
+      if ((k.shadowLights >> e) & 1u) s += fmt::format("{}{}", s.back() == ':' ? "" : ",", e);
+    }
+    if (k.shadowScalesAmbient) s += " shadow-scales-ambient";
+  }
   return s;
 }
 
+int shareVaryingVectors(const ShaderKey& key) {
+  if (key.shadowLights == 0 || key.shading == Shading::Phong) return 0;
+  return 1 + ShareLayout(key).slots() * (key.twoSide ? 2 : 1) + (key.texture ? 1 : 0);
+}
+
 std::string lightingFunctions(const ShaderKey& key) {
-  return uniformBlocks(key) + lightSideFunction(key) + shadeFunctions(key);
+  std::string s = uniformBlocks(key);
+  // Phong under shadow maps: each light's visibility, set before shading (1 without a map).
+  if (loopTermsOf(key) == LoopTerms::Visibility) {
+    s += fmt::format("float lightVisibility[{}];\n", key.lightCount);
+  }
+  return s + lightSideFunction(key) + shadeFunctions(key);
 }
 
 ShaderSource generateShaders(const ShaderKey& key, GlslDialect dialect) {
@@ -306,10 +717,20 @@ ShaderSource generateShaders(const ShaderKey& key, GlslDialect dialect) {
 
     fs += "in vec3 vPEye;\nin vec3 vNEye;\nin vec4 vColor;\n";
     fs += lightingFunctions(key);
+    if (key.shadowLights != 0) fs += shadowCode(key);
     fs +=
         "void main() {\n"
         "  float len = length(vNEye);\n"
         "  vec3 n = len > 0.0 ? vNEye / len : vNEye;\n";
+    if (key.shadowLights != 0) {
+      fs += shadowVisibilitiesCode(key, "vPEye");
+      int k = 0;
+      for (int e = 0; e < key.lightCount; ++e) {
+        const bool on = e < 64 && (key.shadowLights >> e) & 1u;
+        fs += on ? fmt::format("  lightVisibility[{}] = shadowVis{};\n", e, k++)
+                 : fmt::format("  lightVisibility[{}] = 1.0;\n", e);
+      }
+    }
     fs += key.twoSide ? "  SideColors c = gl_FrontFacing ? shadeFront(vPEye, n, vColor)\n"
                         "                                : shadeBack(vPEye, n, vColor);\n"
                       : "  SideColors c = shadeFront(vPEye, n, vColor);\n";
@@ -319,6 +740,11 @@ ShaderSource generateShaders(const ShaderKey& key, GlslDialect dialect) {
     return out;
   }
 
+  // Per-vertex lighting under shadow maps: shares (render.cpp's per-pixel path with shares).
+  if (key.shadowLights != 0) {
+    generateShareShaders(key, out);
+    return out;
+  }
   // Per-vertex lighting. Flat: `flat` outputs take the provoking vertex's colour, the last
   // vertex of each triangle (GL 2.1 §2.14.7; GL and GLES default), as render.cpp does.
   const char* q = key.shading == Shading::Flat ? "flat " : "";

@@ -6,6 +6,8 @@
 // or fragment (Phong). It is lighting/shade.cpp line for line, in the same operation order.
 #pragma once
 
+#include <bit>
+#include <cstdint>
 #include <string>
 #include <tuple>
 
@@ -34,13 +36,22 @@ struct ShaderKey {
   TexEnvMode texEnv = TexEnvMode::Modulate;
   /// GL_NORMALIZE. GL_RESCALE_NORMAL is a uniform factor (1 when off), not code.
   bool normalize = true;
+  /// Shadow maps: bit e set when enabled light e (the e-th of lights[]) casts them; its maps are
+  /// the k-th sampler (k: the set bits below e) and the k-th ShadowLight of block Shadows.
+  /// 0: no shadows, the code of the local model alone.
+  std::uint64_t shadowLights = 0;
+  bool shadowScalesAmbient = false;  ///< the visibility scales the lights' ambient terms too
+
+  /// The lights with shadow maps (set bits of shadowLights).
+  int shadowCount() const { return std::popcount(shadowLights); }
 
   bool operator==(const ShaderKey&) const = default;
   /// A strict order, so that keys can index a std::map.
   bool operator<(const ShaderKey& o) const { return tie() < o.tie(); }
 
  private:
-  std::tuple<int, int, int, bool, bool, bool, bool, int, int, bool, int, bool> tie() const {
+  std::tuple<int, int, int, bool, bool, bool, bool, int, int, bool, int, bool, std::uint64_t, bool>
+  tie() const {
     return {int(variant),
             int(shading),
             lightCount,
@@ -52,13 +63,20 @@ struct ShaderKey {
             int(colorMaterial.mode),
             texture,
             int(texEnv),
-            normalize};
+            normalize,
+            shadowLights,
+            shadowScalesAmbient};
   }
 };
 
 /// The key for drawing `object` of `scene` (lights from scene.lighting, colour material and
-/// texture from the object, shading and normalize from the scene).
+/// texture from the object, shading and normalize from the scene, shadow maps from the scene's
+/// shadows: shadowMapLights).
 ShaderKey makeShaderKey(const Scene& scene, const Object& object);
+
+/// Bit e set when enabled light e of `scene` casts shadow maps: its shadow mode (its own, else
+/// the scene's) is "map" (render/shadows.cpp's rule). Lights past the 64th enabled one cannot.
+std::uint64_t shadowMapLights(const Scene& scene);
 
 /// A short readable name of a key, e.g. "gouraud opengl 3 lights two-side tex:modulate" (for
 /// error messages and test output).
@@ -75,7 +93,18 @@ struct ShaderSource {
 /// normalScale (GL_RESCALE_NORMAL's f, else 1), sampler2D tex (unit 0, when textured). Blocks
 /// (std140, uniforms.h): `Lights` (when lightCount > 0), `Materials`, `LightModel`. Fragment
 /// output: location 0, the colour sum primary + secondary (GL 2.1 §3.9).
+/// With shadow maps (key.shadowLights): block `Shadows` (std140, uniforms.h), sampler2DArray
+/// shadowMap0…shadowMap{n−1} (depth textures, a layer per view, units kShadowUnit + k). Phong
+/// looks each light's visibility up per fragment and multiplies its terms
+/// (shadowVisibility); the per-vertex models light their vertices per light (shares, varyings)
+/// and combine them per fragment with the visibility, as lighting/shade.h's combineShares.
 ShaderSource generateShaders(const ShaderKey& key, GlslDialect dialect);
+
+/// The vec4 varyings the per-vertex models' shares pass from vertex to fragment stage under
+/// shadow maps (the eye position, each side's base and shares packed four floats a vector, the
+/// texture coordinates); 0 for a key without shares (Phong, or no shadow maps). The renderer
+/// checks it against the context's limits (GL_MAX_VARYING_COMPONENTS / 4: at least 15).
+int shareVaryingVectors(const ShaderKey& key);
 
 /// The GLSL lighting code alone (no #version): the std140 blocks, helpers, and
 /// `SideColors shadeFront(vec3 pEye, vec3 nEye, vec4 color)` — plus shadeBack, lit with −n and

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cctype>
 #include <cstring>
 #include <map>
@@ -14,7 +15,9 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "lightlab/fixed/names.h"
 #include "lightlab/geometry/normals.h"
+#include "lightlab/gpu/shadows.h"
 #include "lightlab/gpu/uniforms.h"
 #include "lightlab/lighting/normals.h"
 
@@ -97,7 +100,8 @@ struct GpuTexture {
 // on construction and put back on destruction.
 class SavedState {
  public:
-  explicit SavedState(bool desktop) : desktop_(desktop) {
+  /// shadowUnits: the texture units after kShadowUnit whose 2D-array bindings draw() changes.
+  SavedState(bool desktop, int shadowUnits) : desktop_(desktop) {
     glGetIntegerv(GL_CURRENT_PROGRAM, &program_);
     glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao_);
     glGetIntegerv(GL_ARRAY_BUFFER_BINDING, &arrayBuffer_);
@@ -113,6 +117,12 @@ class SavedState {
     glGetIntegerv(GL_ACTIVE_TEXTURE, &activeTexture_);
     glActiveTexture(GL_TEXTURE0);
     glGetIntegerv(GL_TEXTURE_BINDING_2D, &texture0_);
+    arrays_.resize(std::size_t(shadowUnits));
+    for (int k = 0; k < shadowUnits; ++k) {
+      glActiveTexture(GLenum(GL_TEXTURE0 + kShadowUnit + unsigned(k)));
+      glGetIntegerv(GL_TEXTURE_BINDING_2D_ARRAY, &arrays_[std::size_t(k)]);
+    }
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawFramebuffer_);
     glGetIntegerv(GL_VIEWPORT, viewport_.data());
     glGetIntegerv(GL_SCISSOR_BOX, scissorBox_.data());
     glGetIntegerv(GL_DEPTH_FUNC, &depthFunc_);
@@ -149,6 +159,11 @@ class SavedState {
       }
     }
     glBindBuffer(GL_UNIFORM_BUFFER, GLuint(uniformBuffer_));
+    for (std::size_t k = 0; k < arrays_.size(); ++k) {
+      glActiveTexture(GLenum(GL_TEXTURE0 + kShadowUnit + unsigned(k)));
+      glBindTexture(GL_TEXTURE_2D_ARRAY, GLuint(arrays_[k]));
+    }
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(drawFramebuffer_));
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, GLuint(texture0_));
     glActiveTexture(GLenum(activeTexture_));
@@ -197,8 +212,10 @@ class SavedState {
   };
   bool desktop_;
   GLint program_ = 0, vao_ = 0, arrayBuffer_ = 0, uniformBuffer_ = 0;
-  std::array<Binding, 3> ubo_{};
+  std::array<Binding, 4> ubo_{};
   GLint activeTexture_ = GL_TEXTURE0, texture0_ = 0;
+  std::vector<GLint> arrays_;  // units kShadowUnit…: GL_TEXTURE_BINDING_2D_ARRAY
+  GLint drawFramebuffer_ = 0;
   std::array<GLint, 4> viewport_{}, scissorBox_{};
   GLint depthFunc_ = GL_LESS, cullFaceMode_ = GL_BACK, frontFace_ = GL_CCW;
   std::array<GLfloat, 2> depthRange_{};
@@ -305,7 +322,8 @@ unsigned compileProgram(const ShaderSource& source, const std::string& what,
   // GLSL 3.30 and ES 3.00 have no layout(binding = N): blocks get their binding points here.
   const std::pair<const char*, GLuint> blocks[] = {{"Lights", kLightsBinding},
                                                    {"Materials", kMaterialsBinding},
-                                                   {"LightModel", kLightModelBinding}};
+                                                   {"LightModel", kLightModelBinding},
+                                                   {"Shadows", kShadowsBinding}};
   for (const auto& [blockName, binding] : blocks) {
     const GLuint index = glGetUniformBlockIndex(program, blockName);
     if (index != GL_INVALID_INDEX) glUniformBlockBinding(program, index, binding);
@@ -319,7 +337,9 @@ struct Renderer::Impl {
   std::map<ShaderKey, Program> programs;
   std::map<std::pair<const Mesh*, bool>, GpuMesh> meshes;  // (mesh, expanded)
   std::map<const Texture*, GpuTexture> textures;
-  GLuint lightsUbo = 0, materialsUbo = 0, lightModelUbo = 0;
+  GLuint lightsUbo = 0, materialsUbo = 0, lightModelUbo = 0, shadowsUbo = 0;
+  ShadowMaps shadows;
+  GLint maxVaryingComponents = 60, maxTextureUnits = 16;
   GLuint fbo = 0, colorRb = 0, depthRb = 0;
   int fboWidth = 0, fboHeight = 0;
   GLint maxUniformBlockSize = 16384;
@@ -327,6 +347,22 @@ struct Renderer::Impl {
   const Program& program(const ShaderKey& key) {
     auto it = programs.find(key);
     if (it != programs.end()) return it->second;
+    // Shadow maps: a sampler per light with maps besides the texture's, and the shares' varyings.
+    if (key.shadowCount() > 0 && key.shadowCount() + int(kShadowUnit) > maxTextureUnits) {
+      throw std::invalid_argument(fmt::format(
+          "{} lights cast shadow maps; this OpenGL context's fragment stage samples at most {} "
+          "(GL_MAX_TEXTURE_IMAGE_UNITS {}, one kept for the object's texture)",
+          key.shadowCount(), maxTextureUnits - int(kShadowUnit), maxTextureUnits));
+    }
+    if (const int vectors = shareVaryingVectors(key); 4 * vectors > maxVaryingComponents) {
+      throw std::invalid_argument(fmt::format(
+          "{} shading with {} lights casting shadow maps{}{} needs {} varying vectors; this "
+          "OpenGL context passes {} (GL_MAX_VARYING_COMPONENTS {}): use fewer lights with "
+          "shadows, or Phong shading",
+          nameOf(kShadingNames, key.shading), key.shadowCount(), key.twoSide ? ", two-sided" : "",
+          key.separateSpecular ? ", separate specular" : "", vectors, maxVaryingComponents / 4,
+          maxVaryingComponents));
+    }
     Program p;
     p.id = compileProgram(generateShaders(key, dialect), fmt::format("[{}]", describe(key)));
     p.viewFromObject = glGetUniformLocation(p.id, "viewFromObject");
@@ -336,6 +372,11 @@ struct Renderer::Impl {
     if (const GLint tex = glGetUniformLocation(p.id, "tex"); tex >= 0) {
       glUseProgram(p.id);
       glUniform1i(tex, 0);
+    }
+    for (int k = 0; k < key.shadowCount(); ++k) {
+      const GLint map = glGetUniformLocation(p.id, fmt::format("shadowMap{}", k).c_str());
+      glUseProgram(p.id);
+      if (map >= 0) glUniform1i(map, GLint(kShadowUnit) + k);
     }
     return programs.emplace(key, p).first->second;
   }
@@ -354,6 +395,17 @@ struct Renderer::Impl {
     glBufferData(GL_UNIFORM_BUFFER, sizeof model, &model, GL_STREAM_DRAW);
     glBindBufferBase(GL_UNIFORM_BUFFER, kLightModelBinding, lightModelUbo);
     glBindBufferBase(GL_UNIFORM_BUFFER, kMaterialsBinding, materialsUbo);
+    // Shadow maps: block Shadows and each light's depth texture on its unit.
+    if (!shadows.textures().empty()) {
+      const std::vector<unsigned char>& block = shadows.block();
+      glBindBuffer(GL_UNIFORM_BUFFER, shadowsUbo);
+      glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(block.size()), block.data(), GL_STREAM_DRAW);
+      glBindBufferBase(GL_UNIFORM_BUFFER, kShadowsBinding, shadowsUbo);
+      for (std::size_t k = 0; k < shadows.textures().size(); ++k) {
+        glActiveTexture(GLenum(GL_TEXTURE0 + kShadowUnit + k));
+        glBindTexture(GL_TEXTURE_2D_ARRAY, shadows.textures()[k]);
+      }
+    }
     glActiveTexture(GL_TEXTURE0);
   }
 
@@ -516,19 +568,27 @@ Renderer::Renderer(GlslDialect dialect) : impl_(std::make_unique<Impl>()), diale
                                          impl_->desktop ? "desktop OpenGL" : "OpenGL ES"));
   }
   glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &impl_->maxUniformBlockSize);
-  GLuint ubos[3];
-  glGenBuffers(3, ubos);
+  GLint varyings = 0, fragmentInputs = 0;
+  glGetIntegerv(GL_MAX_VARYING_COMPONENTS, &varyings);
+  glGetIntegerv(GL_MAX_FRAGMENT_INPUT_COMPONENTS, &fragmentInputs);
+  impl_->maxVaryingComponents = std::min(varyings, fragmentInputs);
+  glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &impl_->maxTextureUnits);
+  GLuint ubos[4];
+  glGenBuffers(4, ubos);
   impl_->lightsUbo = ubos[0];
   impl_->materialsUbo = ubos[1];
   impl_->lightModelUbo = ubos[2];
+  impl_->shadowsUbo = ubos[3];
 }
 
 Renderer::~Renderer() {
   for (auto& [key, p] : impl_->programs) glDeleteProgram(p.id);
   for (auto& [key, m] : impl_->meshes) Impl::deleteMesh(m);
   for (auto& [key, t] : impl_->textures) glDeleteTextures(1, &t.id);
-  const GLuint ubos[3] = {impl_->lightsUbo, impl_->materialsUbo, impl_->lightModelUbo};
-  glDeleteBuffers(3, ubos);
+  impl_->shadows.release();
+  const GLuint ubos[4] = {impl_->lightsUbo, impl_->materialsUbo, impl_->lightModelUbo,
+                          impl_->shadowsUbo};
+  glDeleteBuffers(4, ubos);
   if (impl_->fbo != 0) {
     glDeleteFramebuffers(1, &impl_->fbo);
     glDeleteRenderbuffers(1, &impl_->colorRb);
@@ -553,7 +613,8 @@ void Renderer::draw(const Scene& scene, int viewportX, int viewportY) {
 
 void Renderer::drawValidated(const Scene& scene, int viewportX, int viewportY) {
   Impl& im = *impl_;
-  const std::vector<LightStd140> lights = packEnabledLights(eyeLighting(scene));
+  const LightingState eyeLights = eyeLighting(scene);
+  const std::vector<LightStd140> lights = packEnabledLights(eyeLights);
   if (lights.size() * sizeof(LightStd140) > std::size_t(im.maxUniformBlockSize)) {
     throw std::invalid_argument(fmt::format(
         "{} enabled lights need a {}-byte uniform block; this context allows {} bytes ({} lights)",
@@ -561,7 +622,18 @@ void Renderer::drawValidated(const Scene& scene, int viewportX, int viewportY) {
         std::size_t(im.maxUniformBlockSize) / sizeof(LightStd140)));
   }
   im.prune();
-  const SavedState saved(im.desktop);
+  const std::uint64_t shadowed = shadowMapLights(scene);
+  const SavedState saved(im.desktop, std::popcount(shadowed));
+  // The shadow maps that changed first, into their own framebuffer (then the caller's again).
+  if (shadowed != 0 || !im.shadows.textures().empty()) {
+    GLint drawFbo = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawFbo);
+    im.shadows.update(scene, eyeLights, im.desktop, [&](const std::shared_ptr<const Mesh>& mesh) {
+      const GpuMesh& m = im.mesh(mesh, false);
+      return std::pair<unsigned, int>(m.vao, int(m.count));
+    });
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(drawFbo));
+  }
   clearViewport(scene, im.desktop, viewportX, viewportY);
   setRasterState(scene.raster);
   im.bindFrameUniforms(lights, scene.lighting.model);

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
 
 #include "lightlab/lighting/lighting_state.h"
@@ -67,10 +68,31 @@ struct LightModelStd140 {
 };
 static_assert(sizeof(LightModelStd140) == 16);
 
+/// GLSL `struct ShadowLight` in block `Shadows` (after `mat4 shadowWorldFromEye`): one light's
+/// shadow map as the lookup reads it (raster::LightShadowLookup, eye space), one per light that
+/// casts shadow maps, in the order of the shader's lights[].
+struct ShadowLightStd140 {
+  glm::mat4 clipFromEye[6]{};  ///< per view (cascade or cube face): its clip space from eye space
+  glm::vec4 view[6]{};         ///< per view: zA, zB, near, texel (raster::ShadowView)
+  glm::vec4 light{0.0f};       ///< eye-space position (spot, point) or unit direction to it
+  glm::vec4 cascadeEnd{0.0f};  ///< eye depths (−z) where cascades 0…3 end
+  glm::vec4 params{0.0f};      ///< bias, slope bias, taps per side, PCSS radius (0: PCF only)
+  glm::ivec4 kind{0};          ///< views, texels per side, perspective (0/1), select (0, 1, 2)
+};
+static_assert(sizeof(ShadowLightStd140) == 544);
+static_assert(offsetof(ShadowLightStd140, view) == 384);
+static_assert(offsetof(ShadowLightStd140, light) == 480);
+static_assert(offsetof(ShadowLightStd140, cascadeEnd) == 496);
+static_assert(offsetof(ShadowLightStd140, params) == 512);
+static_assert(offsetof(ShadowLightStd140, kind) == 528);
+
 /// Uniform-block binding points the renderer uses (glUniformBlockBinding).
 inline constexpr unsigned kLightsBinding = 0;
 inline constexpr unsigned kMaterialsBinding = 1;
 inline constexpr unsigned kLightModelBinding = 2;
+inline constexpr unsigned kShadowsBinding = 3;
+/// Texture units: 0 the object's texture, kShadowUnit + k the k-th shadowed light's maps.
+inline constexpr unsigned kShadowUnit = 1;
 
 LightStd140 packLight(const Light& light);
 MaterialStd140 packMaterial(const Material& material);
