@@ -793,9 +793,21 @@ ShaderSource generateLightingProbe(const ShaderKey& key, GlslDialect dialect) {
       "out vec4 frontSecondary;\n"
       "out vec4 backPrimary;\n"
       "out vec4 backSecondary;\n";
+  const bool visibility = loopTermsOf(key) == LoopTerms::Visibility;
+  if (visibility) out.vertex += "layout(location = 3) in vec4 visibility;\n";
   out.vertex += lightingFunctions(key);
+  out.vertex += "void main() {\n";
+  if (visibility) {
+    // The first four lights with maps take the input's visibilities, the others 1.
+    int k = 0;
+    for (int e = 0; e < key.lightCount; ++e) {
+      const bool on = e < 64 && (key.shadowLights >> e) & 1u;
+      out.vertex += on && k < 4 ? fmt::format("  lightVisibility[{}] = visibility[{}];\n", e, k)
+                                : fmt::format("  lightVisibility[{}] = 1.0;\n", e);
+      k += on ? 1 : 0;
+    }
+  }
   out.vertex +=
-      "void main() {\n"
       "  SideColors f = shadeFront(pEye, nEye, color);\n"
       "  frontPrimary = f.primary;\n"
       "  frontSecondary = f.secondary;\n";
@@ -806,6 +818,44 @@ ShaderSource generateLightingProbe(const ShaderKey& key, GlslDialect dialect) {
       "  backSecondary = b.secondary;\n"
       "  gl_Position = vec4(0.0, 0.0, 0.0, 1.0);\n"
       "}\n";
+  out.fragment = header(dialect);
+  out.fragment +=
+      "layout(location = 0) out vec4 fragColor;\nvoid main() { fragColor = vec4(0.0); }\n";
+  return out;
+}
+
+}  // namespace lightlab::gpu
+
+namespace lightlab::gpu {
+
+ShaderSource generateSharesProbe(const ShaderKey& key, GlslDialect dialect) {
+  ShaderSource out;
+  out.vertex = header(dialect);
+  out.vertex +=
+      "layout(location = 0) in vec3 pEye;\n"
+      "layout(location = 1) in vec3 nEye;\n"
+      "layout(location = 2) in vec4 color;\n"
+      "out vec4 sharesBase;\n"
+      "out vec3 sharesBaseSecondary;\n";
+  for (int k = 0; k < 4; ++k)
+    out.vertex += fmt::format("out vec3 sharesLight{}, sharesSecondary{};\n", k, k);
+  out.vertex += uniformBlocks(key);
+  out.vertex += sharesFunctions(key);
+  out.vertex +=
+      "void main() {\n"
+      "  sharesFront(pEye, nEye, color);\n"
+      "  sharesBase = shareBase;\n";
+  out.vertex += key.separateSpecular ? "  sharesBaseSecondary = shareBaseSecondary;\n"
+                                     : "  sharesBaseSecondary = vec3(0.0);\n";
+  for (int k = 0; k < 4; ++k) {
+    const bool has = k < key.shadowCount();
+    out.vertex += has ? fmt::format("  sharesLight{0} = shareLight[{0}];\n", k)
+                      : fmt::format("  sharesLight{} = vec3(0.0);\n", k);
+    out.vertex += has && key.separateSpecular
+                      ? fmt::format("  sharesSecondary{0} = shareSecondary[{0}];\n", k)
+                      : fmt::format("  sharesSecondary{} = vec3(0.0);\n", k);
+  }
+  out.vertex += "  gl_Position = vec4(0.0, 0.0, 0.0, 1.0);\n}\n";
   out.fragment = header(dialect);
   out.fragment +=
       "layout(location = 0) out vec4 fragColor;\nvoid main() { fragColor = vec4(0.0); }\n";

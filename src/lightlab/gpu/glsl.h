@@ -111,14 +111,26 @@ int shareVaryingVectors(const ShaderKey& key);
 /// the back material, when key.twoSide. Every generated program includes exactly this text.
 std::string lightingFunctions(const ShaderKey& key);
 
-/// A vertex-only probe of the lighting code for tests: inputs location 0 pEye, 1 nEye, 2 colour;
-/// outputs (captured with transform feedback, in this order) vec4 frontPrimary, frontSecondary,
-/// backPrimary, backSecondary — what shade() returns. The fragment shader is a stub the linker
-/// needs.
+/// A vertex-only probe of the lighting code for tests: inputs location 0 pEye, 1 nEye, 2 colour
+/// (and for a Phong key with shadow maps, 3: the visibility of its first four lights with maps,
+/// the others 1); outputs (captured with transform feedback, in this order) vec4 frontPrimary,
+/// frontSecondary, backPrimary, backSecondary — what shade() returns. The fragment shader is a stub
+/// the linker needs.
 ShaderSource generateLightingProbe(const ShaderKey& key, GlslDialect dialect);
 
 /// The transform-feedback varyings of generateLightingProbe, in capture order.
 inline constexpr const char* kProbeVaryings[] = {"frontPrimary", "frontSecondary", "backPrimary",
                                                  "backSecondary"};
+
+/// A vertex-only probe of the shares code (key.shadowLights ≠ 0; any shading) for tests: inputs
+/// as generateLightingProbe's; outputs (kSharesProbeVaryings, in this order) the front side's
+/// vec4 sharesBase (RGB: the base plus the shares of the lights without maps; A: the clamped
+/// diffuse alpha), vec3 sharesBaseSecondary (their secondary shares) and, for the first four
+/// lights with maps, vec3 sharesLight0…3 and sharesSecondary0…3 (zero past the last).
+ShaderSource generateSharesProbe(const ShaderKey& key, GlslDialect dialect);
+inline constexpr const char* kSharesProbeVaryings[] = {
+    "sharesBase",   "sharesBaseSecondary", "sharesLight0", "sharesSecondary0",
+    "sharesLight1", "sharesSecondary1",    "sharesLight2", "sharesSecondary2",
+    "sharesLight3", "sharesSecondary3"};
 
 }  // namespace lightlab::gpu

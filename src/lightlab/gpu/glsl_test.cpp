@@ -132,5 +132,51 @@ TEST(Uniforms, PackersCopyTheLightingState) {
   EXPECT_EQ(packMaterials(Material{}, m).back.shininess, 7.0f);
 }
 
+TEST(Glsl, ShadowMapCodeOnlyForTheLightsThatCastThem) {
+  Scene s;
+  s.lighting = LightingState(4);
+  for (std::size_t i : {0u, 2u, 3u}) s.lighting.lights[i].setEnabled(true);
+  Object o;
+  // Shadows off: no key bit, and no shadow code at all (today's programs).
+  for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
+    s.shading = shading;
+    const ShaderKey k = makeShaderKey(s, o);
+    EXPECT_EQ(k.shadowLights, 0u);
+    const ShaderSource src = generateShaders(k, GlslDialect::Gl330Core);
+    EXPECT_EQ(count(src.vertex + src.fragment, "hadow"), 0u);
+  }
+  // Light 2 (the second enabled one) casts maps: bit 1.
+  s.lightShadows.resize(4);
+  s.lightShadows[2].mode = ShadowMode::Map;
+  s.shading = Shading::Phong;
+  const ShaderKey phong = makeShaderKey(s, o);
+  EXPECT_EQ(phong.shadowLights, 0b10u);
+  EXPECT_EQ(phong.shadowCount(), 1);
+  EXPECT_NE(describe(phong).find("shadow-maps:1"), std::string::npos) << describe(phong);
+  const ShaderSource p = generateShaders(phong, GlslDialect::Es300);
+  EXPECT_EQ(count(p.fragment, "uniform highp sampler2DArray shadowMap0;"), 1u);
+  EXPECT_EQ(count(p.fragment, "shadowMap1"), 0u);
+  EXPECT_EQ(count(p.fragment, "lightVisibility[1] = shadowVis0;"), 1u);
+  EXPECT_EQ(count(p.fragment, "lightVisibility[0] = 1.0;"), 1u);
+  EXPECT_EQ(count(p.vertex, "hadow"), 0u);
+  EXPECT_EQ(shareVaryingVectors(phong), 0);
+  // Gouraud: shares in the vertex stage, the light without a map in the base.
+  s.shading = Shading::Gouraud;
+  const ShaderKey gouraud = makeShaderKey(s, o);
+  const ShaderSource g = generateShaders(gouraud, GlslDialect::Gl330Core);
+  EXPECT_EQ(count(g.vertex, "const int kShadowSlot[3] = int[3](-1, 0, -1);"), 1u);
+  EXPECT_EQ(count(g.vertex, "lightSide("), 0u);
+  EXPECT_EQ(count(g.fragment, "sum += shadowVis0 * "), 1u);
+  EXPECT_EQ(shareVaryingVectors(gouraud), 3);  // pEye, base RGBA + one light's RGB (2)
+  // Flat: the shares are flat, the eye position (the lookup's) is not.
+  s.shading = Shading::Flat;
+  s.lighting.model.twoSide = true;
+  const ShaderSource f = generateShaders(makeShaderKey(s, o), GlslDialect::Gl330Core);
+  EXPECT_EQ(count(f.vertex, "flat out vec4 vFrontShares"), 2u);
+  EXPECT_EQ(count(f.vertex, "flat out vec4 vBackShares"), 2u);
+  EXPECT_EQ(count(f.vertex, "\nout vec3 vShadowPEye;"), 1u);
+  EXPECT_EQ(shareVaryingVectors(makeShaderKey(s, o)), 5);
+}
+
 }  // namespace
 }  // namespace lightlab::gpu

@@ -119,13 +119,14 @@ struct Probe {
   GLuint program = 0, vao = 0, input = 0, feedback = 0, ubo[3] = {0, 0, 0};
 };
 
-// Evaluates the probe for `key` at every sample: 4 vec4 per sample (front primary, front
-// secondary, back primary, back secondary).
-std::vector<glm::vec4> evaluateOnGpu(const ShaderKey& key, const LightingState& s,
-                                     const std::vector<Sample>& samples) {
+// Evaluates `probe` (of `key`) at every sample: `floats` per sample, the captured varyings in
+// order; `visibility` (when not empty, one per sample) feeds input location 3.
+std::vector<float> evaluateProbe(const ShaderSource& probe, const char* const* varyings,
+                                 int varyingCount, std::size_t floats, const ShaderKey& key,
+                                 const LightingState& s, const std::vector<Sample>& samples,
+                                 const std::vector<glm::vec4>& visibility = {}) {
   Probe pr;
-  pr.program = compileProgram(generateLightingProbe(key, GlslDialect::Gl330Core), describe(key),
-                              kProbeVaryings, 4);
+  pr.program = compileProgram(probe, describe(key), varyings, varyingCount);
   glGenVertexArrays(1, &pr.vao);
   glBindVertexArray(pr.vao);
   glGenBuffers(1, &pr.input);
@@ -138,6 +139,15 @@ std::vector<glm::vec4> evaluateOnGpu(const ShaderKey& key, const LightingState& 
   glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(Sample),
                         reinterpret_cast<const void*>(offsetof(Sample, color)));
   for (GLuint i = 0; i < 3; ++i) glEnableVertexAttribArray(i);
+  GLuint visibilityBuffer = 0;
+  if (!visibility.empty()) {
+    glGenBuffers(1, &visibilityBuffer);
+    glBindBuffer(GL_ARRAY_BUFFER, visibilityBuffer);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(visibility.size() * sizeof(glm::vec4)),
+                 visibility.data(), GL_STATIC_DRAW);
+    glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glEnableVertexAttribArray(3);
+  }
 
   glGenBuffers(3, pr.ubo);
   const std::vector<LightStd140> lights = packEnabledLights(s);
@@ -154,7 +164,7 @@ std::vector<glm::vec4> evaluateOnGpu(const ShaderKey& key, const LightingState& 
   upload(pr.ubo[1], kMaterialsBinding, &materials, sizeof materials);
   upload(pr.ubo[2], kLightModelBinding, &model, sizeof model);
 
-  const std::size_t bytes = samples.size() * 4 * sizeof(glm::vec4);
+  const std::size_t bytes = samples.size() * floats * sizeof(float);
   glGenBuffers(1, &pr.feedback);
   glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, pr.feedback);
   glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, GLsizeiptr(bytes), nullptr, GL_STREAM_READ);
@@ -174,7 +184,7 @@ std::vector<glm::vec4> evaluateOnGpu(const ShaderKey& key, const LightingState& 
   glDrawArrays(GL_POINTS, 0, GLsizei(samples.size()));
   glEndTransformFeedback();
   glDisable(GL_RASTERIZER_DISCARD);
-  std::vector<glm::vec4> out(samples.size() * 4);
+  std::vector<float> out(samples.size() * floats);
   const void* mapped =
       glMapBufferRange(GL_TRANSFORM_FEEDBACK_BUFFER, 0, GLsizeiptr(bytes), GL_MAP_READ_BIT);
   if (mapped != nullptr) std::memcpy(out.data(), mapped, bytes);
@@ -189,9 +199,22 @@ std::vector<glm::vec4> evaluateOnGpu(const ShaderKey& key, const LightingState& 
   glBindVertexArray(0);
   glDeleteVertexArrays(1, &pr.vao);
   glDeleteBuffers(1, &pr.input);
+  if (visibilityBuffer != 0) glDeleteBuffers(1, &visibilityBuffer);
   glDeleteBuffers(1, &pr.feedback);
   glDeleteBuffers(3, pr.ubo);
   glDeleteProgram(pr.program);
+  return out;
+}
+
+// The lighting probe of `key`: 4 vec4 per sample (front primary, front secondary, back primary,
+// back secondary).
+std::vector<glm::vec4> evaluateOnGpu(const ShaderKey& key, const LightingState& s,
+                                     const std::vector<Sample>& samples,
+                                     const std::vector<glm::vec4>& visibility = {}) {
+  const std::vector<float> f = evaluateProbe(generateLightingProbe(key, GlslDialect::Gl330Core),
+                                             kProbeVaryings, 4, 16, key, s, samples, visibility);
+  std::vector<glm::vec4> out(samples.size() * 4);
+  std::memcpy(out.data(), f.data(), f.size() * sizeof(float));
   return out;
 }
 
@@ -253,6 +276,168 @@ TEST(GlslEqualsShade, RandomStatesAtRandomPoints) {
       compared, excluded, double(worst), double(kTolerance), seed);
   EXPECT_EQ(over, 0);
   EXPECT_LT(excluded * 20, compared);  // the exclusions stay a small share
+}
+
+// Shadow maps, Phong: each light's visibility multiplies its terms as shade()'s LightVisibility
+// does (random masks of lights with maps, visibilities 0, 1 and between, "scales ambient").
+TEST(GlslEqualsShade, WithEachLightsVisibility) {
+  LIGHTLAB_GPU_CONTEXT(ContextApi::OpenGL33Core);
+  const std::uint32_t seed = seedFromEnvironment();
+  constexpr int kStates = 40, kPoints = 300;
+  constexpr float kTolerance = 1e-4f;
+  float worst = 0.0f;
+  long compared = 0, over = 0;
+  for (int k = 0; k < kStates; ++k) {
+    std::seed_seq seq{seed, std::uint32_t(k), 7u};
+    Draw d{std::mt19937(seq)};
+    LightingVariant variant = LightingVariant::OpenGL;
+    const LightingState s = randomState(d, variant);
+    Scene scene;
+    scene.lighting = s;
+    scene.variant = variant;
+    scene.shading = Shading::Phong;
+    scene.shadows.scalesAmbient = d.coin();
+    scene.lightShadows.resize(s.lights.size());
+    for (LightShadow& l : scene.lightShadows) {
+      l.mode = d.coin(0.6) ? ShadowMode::Map : ShadowMode::Off;
+    }
+    Object object;
+    object.colorMaterial = s.colorMaterial;
+    const ShaderKey key = makeShaderKey(scene, object);
+    if (key.shadowLights == 0) continue;
+    std::vector<Sample> samples;
+    std::vector<glm::vec4> visibility;
+    for (int i = 0; i < kPoints; ++i) {
+      Sample x;
+      x.p = d.vec3(-2.0f, 2.0f) - glm::vec3(0, 0, 2.0f);
+      x.n = d.unit();
+      x.color = d.color();
+      samples.push_back(x);
+      auto one = [&] { return d.coin(0.3) ? 0.0f : d.coin(0.3) ? 1.0f : d.uniform(0.0f, 1.0f); };
+      visibility.push_back({one(), one(), one(), one()});
+    }
+    const std::vector<glm::vec4> gpu = evaluateOnGpu(key, s, samples, visibility);
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      if (nearADiscontinuity(s, samples[i])) continue;
+      // The first four lights with maps take the sample's visibilities, as the probe does.
+      std::vector<float> perLight(s.lights.size(), 1.0f);
+      int e = 0, m = 0;
+      for (std::size_t l = 0; l < s.lights.size(); ++l) {
+        if (!s.lights[l].enabled()) continue;
+        if ((key.shadowLights >> e) & 1u) {
+          if (m < 4) perLight[l] = visibility[i][m];
+          ++m;
+        }
+        ++e;
+      }
+      const ShadeResult r = shade(s, samples[i].p, samples[i].n, samples[i].color, variant,
+                                  {perLight, scene.shadows.scalesAmbient});
+      const glm::vec4 cpu[4] = {r.front.primary, r.front.secondary, r.back.primary,
+                                r.back.secondary};
+      float err = 0.0f;
+      for (int j = 0; j < 4; ++j) {
+        const glm::vec4 diff = glm::abs(gpu[i * 4 + std::size_t(j)] - cpu[j]);
+        err = std::max({err, diff.x, diff.y, diff.z, diff.w});
+      }
+      ++compared;
+      worst = std::max(worst, err);
+      if (!(err <= kTolerance) && ++over <= 5) {
+        ADD_FAILURE() << "LIGHTLAB_SEED=" << seed << " state " << k << " (" << describe(key)
+                      << ") sample " << i << ": error " << err;
+      }
+    }
+  }
+  std::printf("GLSL vs shade() with visibility: %ld colours x 4, max abs error %.3g\n", compared,
+              double(worst));
+  EXPECT_EQ(over, 0);
+  EXPECT_GT(compared, 1000);
+}
+
+// Shadow maps, the per-vertex models: the vertex stage's shares equal shadeShares()'s (the lights
+// without maps folded into the base), random states and masks.
+TEST(GlslEqualsShade, SharesEqualShadeShares) {
+  LIGHTLAB_GPU_CONTEXT(ContextApi::OpenGL33Core);
+  const std::uint32_t seed = seedFromEnvironment();
+  constexpr int kStates = 40, kPoints = 300;
+  float worst = 0.0f;
+  long compared = 0, over = 0;
+  for (int k = 0; k < kStates; ++k) {
+    std::seed_seq seq{seed, std::uint32_t(k), 11u};
+    Draw d{std::mt19937(seq)};
+    LightingVariant variant = LightingVariant::OpenGL;
+    const LightingState s = randomState(d, variant);
+    Scene scene;
+    scene.lighting = s;
+    scene.variant = variant;
+    scene.shading = d.coin() ? Shading::Gouraud : Shading::Flat;
+    scene.shadows.scalesAmbient = d.coin();
+    scene.lightShadows.resize(s.lights.size());
+    for (LightShadow& l : scene.lightShadows) {
+      l.mode = d.coin(0.6) ? ShadowMode::Map : ShadowMode::Off;
+    }
+    Object object;
+    object.colorMaterial = s.colorMaterial;
+    const ShaderKey key = makeShaderKey(scene, object);
+    if (key.shadowLights == 0) continue;
+    std::vector<Sample> samples;
+    for (int i = 0; i < kPoints; ++i) {
+      Sample x;
+      x.p = d.vec3(-2.0f, 2.0f) - glm::vec3(0, 0, 2.0f);
+      x.n = d.unit() * (d.coin(0.7) ? 1.0f : d.uniform(0.3f, 2.0f));
+      x.color = d.color();
+      samples.push_back(x);
+    }
+    constexpr std::size_t kFloats = 4 + 3 + 8 * 3;
+    const std::vector<float> gpu =
+        evaluateProbe(generateSharesProbe(key, GlslDialect::Gl330Core), kSharesProbeVaryings, 10,
+                      kFloats, key, s, samples);
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      if (nearADiscontinuity(s, samples[i])) continue;
+      const PointShares r = shadeShares(s, samples[i].p, samples[i].n, samples[i].color,
+                                        Face::Front, scene.shadows.scalesAmbient, variant);
+      std::vector<float> want(kFloats, 0.0f);
+      glm::vec3 base(r.base), baseSecondary(0.0f);
+      int e = 0, m = 0;
+      for (std::size_t l = 0; l < s.lights.size(); ++l) {
+        if (!s.lights[l].enabled()) continue;
+        const glm::vec3 secondary =
+            l < r.lightSecondary.size() ? r.lightSecondary[l] : glm::vec3(0);
+        if ((key.shadowLights >> e) & 1u) {
+          if (m < 4) {
+            for (int c = 0; c < 3; ++c) {
+              want[7 + std::size_t(6 * m + c)] = r.light[l][c];
+              want[10 + std::size_t(6 * m + c)] = key.separateSpecular ? secondary[c] : 0.0f;
+            }
+          }
+          ++m;
+        } else {
+          base += r.light[l];
+          baseSecondary += secondary;
+        }
+        ++e;
+      }
+      for (int c = 0; c < 3; ++c) want[std::size_t(c)] = base[c];
+      want[3] = r.base.a;
+      for (int c = 0; c < 3; ++c)
+        want[4 + std::size_t(c)] = key.separateSpecular ? baseSecondary[c] : 0.0f;
+      float err = 0.0f;
+      for (std::size_t j = 0; j < kFloats; ++j) {
+        // Shares are unclamped: the tolerance is relative above 1.
+        const float w = want[j], g = gpu[i * kFloats + j];
+        err = std::max(err, std::abs(g - w) / std::max(1.0f, std::abs(w)));
+      }
+      ++compared;
+      worst = std::max(worst, err);
+      if (!(err <= 1e-4f) && ++over <= 5) {
+        ADD_FAILURE() << "LIGHTLAB_SEED=" << seed << " state " << k << " (" << describe(key)
+                      << ") sample " << i << ": error " << err;
+      }
+    }
+  }
+  std::printf("GLSL shares vs shadeShares(): %ld points, max relative error %.3g\n", compared,
+              double(worst));
+  EXPECT_EQ(over, 0);
+  EXPECT_GT(compared, 1000);
 }
 
 }  // namespace

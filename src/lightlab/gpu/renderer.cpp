@@ -605,6 +605,12 @@ std::size_t Renderer::meshCount() const {
 std::size_t Renderer::textureCount() const {
   return impl_->textures.size();
 }
+std::size_t Renderer::shadowViewsDrawn() const {
+  return impl_->shadows.viewsDrawn();
+}
+std::size_t Renderer::shadowViewsKept() const {
+  return impl_->shadows.viewsKept();
+}
 
 void Renderer::draw(const Scene& scene, int viewportX, int viewportY) {
   validateScene(scene);

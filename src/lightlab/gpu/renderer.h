@@ -54,6 +54,10 @@ class Renderer {
   std::size_t programCount() const;
   std::size_t meshCount() const;
   std::size_t textureCount() const;
+  /// Shadow-map views (a light's map, cascades, cube faces) the last draw drew, and kept from
+  /// the draw before because nothing they depend on changed (for tests).
+  std::size_t shadowViewsDrawn() const;
+  std::size_t shadowViewsKept() const;
 
  private:
   void drawValidated(const Scene& scene, int viewportX, int viewportY);
