@@ -329,6 +329,52 @@ TEST_F(Drawing, ShadowMapsFromTheSceneFileAndSet) {
   EXPECT_FALSE(fs::exists(out("bad.png")));
 }
 
+// --renderer gpu draws the CPU's shadow maps: the lecture's "light from the left" slide (a point
+// light's cube, PCF 3 × 3) by both renderers (measured: 8 of 120,000 pixels differ, by 1/255),
+// and shadow.json's predicted shadow under --set.
+TEST_F(Drawing, RenderWithTheGpuRendererDrawsTheCpusShadowMaps) {
+  skipDynamicTlsScan();
+  const std::string scene =
+      std::string(LIGHTLAB_EXAMPLES_DIR) + "/lecture/16_light_from_the_left.json";
+  for (const char* shading : {"phong", "gouraud"}) {
+    const Outcome g = lightlab(
+        {"render", scene, "--renderer", "gpu", "--shading", shading, "-o", out("gpu.png")});
+    if (gpuUnavailable(g)) GTEST_SKIP() << g.err;
+    ASSERT_EQ(g.status, 0) << g.err;
+    const Outcome c = lightlab({"render", scene, "--shading", shading, "-o", out("cpu.png")});
+    ASSERT_EQ(c.status, 0) << c.err;
+    const Outcome off = lightlab({"render", scene, "--renderer", "gpu", "--shading", shading,
+                                  "--set", "shadows.mode=off", "-o", out("off.png")});
+    ASSERT_EQ(off.status, 0) << off.err;
+    const lightlab::Image gpu = lightlab::readPng(out("gpu.png")),
+                          cpu = lightlab::readPng(out("cpu.png")),
+                          unshadowed = lightlab::readPng(out("off.png"));
+    ASSERT_EQ(gpu.width(), cpu.width());
+    ASSERT_EQ(gpu.height(), cpu.height());
+    long over1 = 0, shadowed = 0;
+    int maxError = 0;
+    for (int y = 0; y < gpu.height(); ++y) {
+      for (int x = 0; x < gpu.width(); ++x) {
+        const glm::ivec4 d = glm::abs(glm::ivec4(gpu.at(x, y)) - glm::ivec4(cpu.at(x, y)));
+        const int e = std::max({d.r, d.g, d.b, d.a});
+        over1 += e > 1;
+        maxError = std::max(maxError, e);
+        const glm::ivec4 u = glm::abs(glm::ivec4(gpu.at(x, y)) - glm::ivec4(unshadowed.at(x, y)));
+        shadowed += std::max({u.r, u.g, u.b}) > 8;
+      }
+    }
+    EXPECT_LE(maxError, 2) << shading;
+    EXPECT_LE(over1 * 1000, long(gpu.width()) * gpu.height()) << shading;
+    EXPECT_GT(shadowed, 2000) << shading << ": the shadows are drawn";
+  }
+  const Outcome set = lightlab({"render", "shadow.json", "--renderer", "gpu", "--set",
+                                "shadows.mode=map", "-o", out("set.png")});
+  ASSERT_EQ(set.status, 0) << set.err;
+  const lightlab::Image b = lightlab::readPng(out("set.png"));
+  EXPECT_EQ(b.at(21, 32), glm::u8vec4(10, 10, 10, 255));
+  EXPECT_GT(b.at(48, 48).r, 100);
+}
+
 TEST_F(Drawing, HardShadowMapsAgreeWithShadowRays) {
   // The lecture's "light from the left" slide (a ball and a box on a floor, a point light from
   // the left) with hard shadow maps (one tap) and with shadow rays: the same picture but for a
