@@ -37,6 +37,10 @@ class Renderer {
   /// pixels: clears that rectangle only (scissored) to the clear colour and clear depth, then
   /// draws every object with the scene's depth test, depth function, depth range, culling and
   /// front face. The framebuffer needs a depth buffer for the depth test to mean anything.
+  /// With shadow maps (Scene::shadows, lightShadows: mode "map") it first draws the lights'
+  /// maps that changed into depth textures of its own (kept for the next call), then looks
+  /// them up as the CPU renderer does (docs/gpu.md, "Shadow maps"); std::invalid_argument when
+  /// the context cannot sample that many maps or pass the shares' varyings.
   /// Restores the state it changes (see docs/gpu.md for the list) except the generic vertex
   /// attribute values 2 and 3. Throws std::invalid_argument for a bad scene (as
   /// raster::render), ShaderError for a shader the driver rejects.
