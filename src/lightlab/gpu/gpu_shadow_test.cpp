@@ -106,9 +106,10 @@ void PrintTo(const Param& p, std::ostream* os) {
 
 class GpuShadowsVsCpu : public ::testing::TestWithParam<Param> {};
 
-// The measured agreement (llvmpipe, December 2026) over these 32 pictures: 0 coverage
-// differences, every pixel within 2/255 and ≥ 99.9 % of them equal or within 1/255 (see the
-// printed numbers; docs/shadow-maps.md).
+// The measured agreement (llvmpipe, Mesa 22.3.6, December 2026) over these 32 pictures: 0
+// coverage differences, every pixel within 1/255 but one of the default scene's (2/255), ≥ 99.88 %
+// exact (the printed numbers; docs/shadow-maps.md). Asserted: within 2/255, ≥ 98 % exact, at
+// most 0.1 % over 1/255.
 TEST_P(GpuShadowsVsCpu, DrawsTheCpusShadowedPicture) {
   LIGHTLAB_GPU_CONTEXT(ContextApi::OpenGL33Core);
   const ShadowCase c = cases()[GetParam().scene];
@@ -131,6 +132,8 @@ TEST_P(GpuShadowsVsCpu, DrawsTheCpusShadowedPicture) {
   const std::string name = fmt::format("{}_{}", c.name, nameOf(kShadingNames, scene.shading));
   testing::expectImagesMatch(name, g, cpu, 0, 2, 0.98);
   const ImageDiff d = compareImages(g, cpu, 1);
+  std::printf("%-40s %ld of %ld pixels differ by more than 1/255\n", name.c_str(),
+              d.pixelsOverTolerance, d.comparedPixels);
   EXPECT_LE(double(d.pixelsOverTolerance), 0.001 * double(d.comparedPixels)) << describe(d);
 }
 
