@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "gpu_test_support.h"
 #include "lightlab/fixed/names.h"
 #include "lightlab/gpu/renderer.h"
@@ -179,6 +181,14 @@ TEST(GpuShadows, MapsAreKeptBetweenFramesAndRedrawnWhenTheirLightMoves) {
   EXPECT_EQ(gpu.shadowViewsDrawn(), 1u);
   EXPECT_EQ(gpu.shadowViewsKept(), all - 1);
   testing::expectImagesMatch("spot_moved", moved, raster::render(scene), 0, 2, 0.98);
+  // The camera moves: the spot's and the point light's maps (1 + 6 views) stay; the
+  // directional light's, fitted to the view, are refitted and redrawn where they changed.
+  scene.camera.viewFromWorld =
+      glm::lookAt(glm::vec3(1.0f, 2.8f, 6.0f), glm::vec3(0.2f, -0.4f, 0.0f), glm::vec3(0, 1, 0));
+  const Image turned = gpu.render(scene);
+  EXPECT_GE(gpu.shadowViewsKept(), 7u);
+  EXPECT_EQ(gpu.shadowViewsKept() + gpu.shadowViewsDrawn(), all);
+  testing::expectImagesMatch("camera_moved", turned, raster::render(scene), 0, 2, 0.98);
   // Shadows off: nothing drawn, and today's picture.
   scene.shadows.mode = ShadowMode::Off;
   const Image off = gpu.render(scene);

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <optional>
+#include <span>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -43,17 +45,21 @@ struct LightKey {
   float cutoff = 180.0f;
   int size = 0, cascades = 0;
   ShadowFilterParams filter;
-  std::vector<glm::vec3> viewCorners;
-  float viewNear = 0.0f, viewFar = 0.0f;
+  bool fitView = false;  // directional, fitted to the view (its views compared apart)
   std::uint64_t casters = 0;
 
   bool operator==(const LightKey& o) const {
     return type == o.type && world == o.world && direction == o.direction && cutoff == o.cutoff &&
            size == o.size && cascades == o.cascades && sameFilter(filter, o.filter) &&
-           viewCorners == o.viewCorners && viewNear == o.viewNear && viewFar == o.viewFar &&
-           casters == o.casters;
+           fitView == o.fitView && casters == o.casters;
   }
 };
+
+// Whether two fittings of a view are the same (what its depth pass draws).
+bool sameView(const ShadowView& u, const ShadowView& v) {
+  return u.clipFromWorld == v.clipFromWorld && u.size == v.size && u.near == v.near &&
+         u.far == v.far;
+}
 
 // The depth pass: clip position = clipFromWorld · (worldFromObject · p), the two products the
 // CPU's depth pass makes (modelview, then projection).
@@ -192,9 +198,10 @@ struct ShadowMaps::Impl {
     slot.textureLayers = layers;
   }
 
-  // The depth passes of a slot's views, as render/shadows.cpp draws them: every caster, the
-  // depth test LESS on a depth cleared to 1, no culling, depth range [0, 1].
-  void draw(Slot& slot, bool desktop, const MeshArrays& arrays) {
+  // The depth passes of a slot's views (all, or the one `only`), as render/shadows.cpp draws
+  // them: every caster, the depth test LESS on a depth cleared to 1, no culling, depth range
+  // [0, 1].
+  void draw(Slot& slot, bool desktop, const MeshArrays& arrays, int only = -1) {
     ensureTexture(slot);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
     const GLenum none = GL_NONE;
@@ -217,6 +224,7 @@ struct ShadowMaps::Impl {
       glClearDepthf(1.0f);
     }
     for (std::size_t layer = 0; layer < slot.map.views.size(); ++layer) {
+      if (only >= 0 && int(layer) != only) continue;
       const ShadowView& v = slot.map.views[layer];
       glFramebufferTextureLayer(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, slot.texture, 0,
                                 GLint(layer));
@@ -353,11 +361,7 @@ void ShadowMaps::update(const Scene& scene, const LightingState& eyeLights, bool
       key.type = ShadowLightType::Directional;
       key.world = glm::vec3(p);
       key.cascades = scene.shadows.cascades;
-      if (fitView) {
-        key.viewCorners.assign(corners.begin(), corners.end());
-        key.viewNear = viewNear;
-        key.viewFar = viewFar;
-      }
+      key.fitView = fitView;
     } else {
       key.world = glm::vec3(p) / p.w;
       if (light.isSpot() && light.spotCutoff() <= raster::kMaxSpotMapCutoff) {
@@ -368,11 +372,30 @@ void ShadowMaps::update(const Scene& scene, const LightingState& eyeLights, bool
         key.type = ShadowLightType::Point;
       }
     }
-    if (!(slot.valid && slot.key == key)) {
+    // A directional light fitted to the view is fitted every frame (as render/shadows.cpp): its
+    // maps are kept while the fitted views stay the same; only those that changed are redrawn.
+    std::optional<LightShadowMap> fitted;
+    if (key.type == ShadowLightType::Directional) {
+      fitted = raster::directionalShadowMap(
+          key.world, m.box,
+          fitView ? std::span<const glm::vec3>(corners) : std::span<const glm::vec3>(), viewNear,
+          viewFar, key.cascades, key.size, key.filter);
+    }
+    if (slot.valid && slot.key == key && fitted && fitted->views.size() == slot.map.views.size()) {
+      for (std::size_t k = 0; k < fitted->views.size(); ++k) {
+        if (sameView(fitted->views[k], slot.map.views[k])) {
+          ++viewsKept_;
+          continue;
+        }
+        slot.map.views[k] = std::move(fitted->views[k]);
+        m.draw(slot, desktop, arrays, int(k));
+        ++viewsDrawn_;
+      }
+      slot.map.cascadeEnd = fitted->cascadeEnd;
+    } else if (!(slot.valid && slot.key == key) || fitted) {
       switch (key.type) {
         case ShadowLightType::Directional:
-          slot.map = raster::directionalShadowMap(key.world, m.box, key.viewCorners, key.viewNear,
-                                                  key.viewFar, key.cascades, key.size, key.filter);
+          slot.map = std::move(*fitted);
           break;
         case ShadowLightType::Spot:
           slot.map = raster::spotShadowMap(key.world, key.direction, key.cutoff, m.box, key.size,
