@@ -34,7 +34,8 @@ const GLubyte* getString(Context& c, GLenum name) {
       s = "1.5 lightlab 0.1.0";
       break;
     case GL_EXTENSIONS:
-      s = "GL_EXT_rescale_normal GL_EXT_separate_specular_color GL_LIGHTLAB_per_pixel_lighting";
+      s = "GL_EXT_rescale_normal GL_EXT_separate_specular_color GL_LIGHTLAB_per_pixel_lighting "
+          "GL_LIGHTLAB_shadows";
       break;
     default:
       c.error(GL_INVALID_ENUM);

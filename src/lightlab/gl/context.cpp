@@ -42,6 +42,7 @@ Context::Context(int depthBits, std::shared_ptr<SharedObjects> shared)
 }
 
 Context::~Context() {
+  shadowRecording_.reset();  // (discarded: nothing reads the framebuffer any more)
   pipelineSink_.reset();
   pipeline_.reset();
 }
@@ -62,6 +63,8 @@ GLenum Context::getError() {
 void Context::bindSurface(int width, int height) {
   // (A binding whose allocation failed left no pipeline: the next one builds it again.)
   if (!pipeline_ || framebuffer_->width != width || framebuffer_->height != height) {
+    drawShadowed();  // into the old surface, as if drawn before the change
+    releaseShadowTargets();
     pipelineSink_.reset();
     pipeline_.reset();
     framebuffer_ = std::make_unique<raster::Framebuffer>(width, height);
@@ -79,6 +82,7 @@ void Context::bindSurface(int width, int height) {
 
 raster::Framebuffer* Context::framebuffer() {
   if (!pipeline_) return nullptr;
+  drawShadowed();
   pipeline_->flush();
   return framebuffer_.get();
 }
@@ -93,6 +97,7 @@ PrimitiveSink& Context::sink() {
 
 void Context::finish() {
   if (refuses()) return;
+  drawShadowed();
   if (pipeline_) pipeline_->flush();
   if (onFlush) onFlush();
 }
@@ -136,13 +141,7 @@ raster::PipelineState Context::pipelineState(bool forDraw) {
       break;
   }
   if (s.shadeMode == raster::ShadeMode::PerPixel) {
-    // A new snapshot only after a change: draws between changes share one (and the pipeline
-    // sees one state for them).
-    if (!lighting_.snapshot || lighting_.snapshotChanges != lighting_.state.changes()) {
-      lighting_.snapshot = std::make_shared<const LightingState>(lighting_.state.get());
-      lighting_.snapshotChanges = lighting_.state.changes();
-    }
-    s.lighting = lighting_.snapshot;
+    s.lighting = lightingSnapshot();
     s.variant = lighting_.variant;
   }
   if (texturing_.enabled2D) s.texture = sampledTexture();

@@ -6,6 +6,7 @@
 // state is one struct per GL state group, and its methods one file per group (context_*.cpp).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -156,6 +157,18 @@ inline constexpr int kMaxTextureSize = 8192;
 inline constexpr int kMaxTextureLevels = 14;
 static_assert(1 << (kMaxTextureLevels - 1) == kMaxTextureSize);
 inline constexpr int kMaxViewport = 16384;
+
+/// One light's shadow parameters (glLight with GL_SHADOWS_LIGHTLAB, GL_SHADOW_MAP_SIZE_LIGHTLAB,
+/// GL_SHADOW_BIAS_LIGHTLAB; the scene format's light "shadow": mode, map_size, bias).
+struct LightShadowParams {
+  bool on = true;       ///< casts shadows while GL_SHADOWS_LIGHTLAB is enabled
+  int mapSize = 2048;   ///< [16, 8192] texels per side (per cascade, per cube face)
+  float bias = 0.002f;  ///< [0, 10] eye-space units along the ray to the light
+  bool operator==(const LightShadowParams&) const = default;
+};
+inline constexpr int kMinShadowMapSize = 16, kMaxShadowMapSize = 8192;
+inline constexpr float kMaxShadowBias = 10.0f;
+inline constexpr int kMaxShadowPcfSize = 15;
 
 /// The colour c with each component clamped to [0, 1].
 inline glm::vec4 clamp01(const glm::vec4& c) {
@@ -361,8 +374,30 @@ class Context {
   /// glFlush / glFinish: rasterize everything, then onFlush.
   void finish();
 
+  // Shadows (context_shadows.cpp): GL_SHADOWS_LIGHTLAB.
+  /// While GL_SHADOWS_LIGHTLAB is enabled, glEnd records its primitives instead of drawing them;
+  /// this draws what was recorded: each shadowing light's depth passes over the recorded lit
+  /// triangles, then every recorded primitive in order, the lit triangles with the maps. It runs
+  /// at the frame's end — glFlush, glFinish, glClear, glReadPixels, any read of the framebuffer
+  /// (OSMesa's copies), glDisable(GL_SHADOWS_LIGHTLAB) and a new surface size. Nothing recorded:
+  /// nothing happens.
+  void drawShadowed();
+  /// Primitives recorded for drawShadowed (0 when none or shadows are off).
+  std::size_t shadowRecordedPrimitives() const;
+  const LightShadowParams& lightShadow(int light) const {
+    return shadows_.lights[static_cast<std::size_t>(light)];
+  }
+
  private:
   struct PipelineSink;
+  /// What drawShadowed draws: a PrimitiveSink that keeps the primitives (context_shadows.cpp).
+  struct ShadowRecording;
+  /// The recording glEnd hands its primitives to (made on first use), with the draw's facts.
+  PrimitiveSink& shadowRecorder(bool lit);
+  /// The lighting state shared by per-pixel and shadowed draws (a new copy after a change).
+  std::shared_ptr<const LightingState> lightingSnapshot();
+  /// Drops the depth passes' pipelines (they run on the context pipeline's threads).
+  void releaseShadowTargets();
 
   /// The capability table's row for cap, or null.
   static const CapabilityEntry* findCapability(GLenum cap);
@@ -464,6 +499,18 @@ class Context {
     GLenum envMode = GL_MODULATE;
     GLuint bound = 0;
   } texturing_;
+
+  /// Shadows: GL_SHADOWS_LIGHTLAB, the per-light parameters and the PCF kernel's size (1: one
+  /// tap), and what is recorded for drawShadowed.
+  struct ShadowAttrib {
+    bool enabled = false;
+    std::array<LightShadowParams, kMaxLights> lights{};
+    int pcfSize = 3;
+  } shadows_;
+  struct ShadowRecordingDeleter {
+    void operator()(ShadowRecording* r) const;
+  };
+  std::unique_ptr<ShadowRecording, ShadowRecordingDeleter> shadowRecording_;
 
   /// Capabilities glEnable accepts and glIsEnabled reports but that draw no differently here.
   std::map<GLenum, bool> inertCaps_;

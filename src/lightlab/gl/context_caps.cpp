@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "lightlab/gl/context.h"
+#include "lightlab/gl/glext_lightlab.h"
 
 namespace lightlab::gl {
 
@@ -37,6 +38,12 @@ const std::vector<CapabilityEntry>& Context::capabilityTable() {
          [](Context& c, GLenum, bool on) { c.texturing_.enabled2D = on; }},
         {GL_SCISSOR_TEST, [](C c, GLenum) { return c.raster_.scissorTest; },
          [](Context& c, GLenum, bool on) { c.raster_.scissorTest = on; }},
+        // lightlab's: shadow maps for the lit triangles; disabling draws what was recorded.
+        {GL_SHADOWS_LIGHTLAB, [](C c, GLenum) { return c.shadows_.enabled; },
+         [](Context& c, GLenum, bool on) {
+           if (!on) c.drawShadowed();
+           c.shadows_.enabled = on;
+         }},
         // The client arrays: glEnableClientState's (context_vertex.cpp), read here.
         {GL_VERTEX_ARRAY, [](C c, GLenum) { return c.client_.vertex.enabled; }, nullptr},
         {GL_NORMAL_ARRAY, [](C c, GLenum) { return c.client_.normal.enabled; }, nullptr},

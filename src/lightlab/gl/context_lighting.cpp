@@ -2,6 +2,8 @@
 // material and the shade model, set and read back through the lighting core's LightingState.
 #include "lightlab/gl/context.h"
 
+#include <cmath>
+
 #include "lightlab/gl/glext_lightlab.h"
 #include "lightlab/lighting/errors.h"
 
@@ -107,6 +109,9 @@ int Context::lightParamCount(GLenum pname) {
     case GL_CONSTANT_ATTENUATION:
     case GL_LINEAR_ATTENUATION:
     case GL_QUADRATIC_ATTENUATION:
+    case GL_SHADOWS_LIGHTLAB:
+    case GL_SHADOW_MAP_SIZE_LIGHTLAB:
+    case GL_SHADOW_BIAS_LIGHTLAB:
       return 1;
     default:
       return 0;
@@ -138,6 +143,7 @@ int Context::lightModelParamCount(GLenum pname) {
     case GL_LIGHT_MODEL_TWO_SIDE:
     case GL_LIGHT_MODEL_COLOR_CONTROL:
     case GL_LIGHT_MODEL_VARIANT_LIGHTLAB:
+    case GL_SHADOW_PCF_SIZE_LIGHTLAB:
       return 1;
     default:
       return 0;
@@ -188,6 +194,26 @@ void Context::light(GLenum lightName, GLenum pname, const GLfloat* p) {
   if (refuses()) return;
   const int i = static_cast<int>(lightName) - GL_LIGHT0;
   if (reject(i < 0 || i >= kMaxLights || lightParamCount(pname) == 0, GL_INVALID_ENUM)) return;
+  // lightlab's shadow parameters (glext_lightlab.h), kept beside the lighting core's light.
+  LightShadowParams& shadow = shadows_.lights[static_cast<std::size_t>(i)];
+  switch (pname) {
+    case GL_SHADOWS_LIGHTLAB:
+      shadow.on = p[0] != 0.0f;
+      return;
+    case GL_SHADOW_MAP_SIZE_LIGHTLAB:
+      if (reject(
+              !(p[0] >= kMinShadowMapSize && p[0] <= kMaxShadowMapSize) || p[0] != std::floor(p[0]),
+              GL_INVALID_VALUE))
+        return;
+      shadow.mapSize = static_cast<int>(p[0]);
+      return;
+    case GL_SHADOW_BIAS_LIGHTLAB:
+      if (reject(!(p[0] >= 0.0f && p[0] <= kMaxShadowBias), GL_INVALID_VALUE)) return;
+      shadow.bias = p[0];
+      return;
+    default:
+      break;
+  }
   Light& l = lighting_.state.edit().lights[static_cast<std::size_t>(i)];
   try {
     switch (pname) {
@@ -258,6 +284,12 @@ void Context::lightModel(GLenum pname, const GLfloat* p) {
       }
       return;
     }
+    case GL_SHADOW_PCF_SIZE_LIGHTLAB:
+      if (reject(!(p[0] >= 1.0f && p[0] <= kMaxShadowPcfSize) || p[0] != std::floor(p[0]),
+                 GL_INVALID_VALUE))
+        return;
+      shadows_.pcfSize = static_cast<int>(p[0]);
+      return;
     case GL_LIGHT_MODEL_VARIANT_LIGHTLAB: {
       const auto v = static_cast<GLenum>(p[0]);
       if (v == GL_OPENGL_LIGHTLAB) {
@@ -314,6 +346,15 @@ bool Context::getLight(GLenum lightName, GLenum pname, GLfloat* p) {
       break;
     case GL_QUADRATIC_ATTENUATION:
       p[0] = l.quadraticAttenuation();
+      break;
+    case GL_SHADOWS_LIGHTLAB:
+      p[0] = shadows_.lights[static_cast<std::size_t>(i)].on ? 1.0f : 0.0f;
+      break;
+    case GL_SHADOW_MAP_SIZE_LIGHTLAB:
+      p[0] = static_cast<float>(shadows_.lights[static_cast<std::size_t>(i)].mapSize);
+      break;
+    case GL_SHADOW_BIAS_LIGHTLAB:
+      p[0] = shadows_.lights[static_cast<std::size_t>(i)].bias;
       break;
     default:
       break;

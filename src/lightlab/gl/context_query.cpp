@@ -130,6 +130,8 @@ const std::vector<QueryEntry>& Context::queryTable() {
            const bool opengl = c.lighting_.variant == LightingVariant::OpenGL;
            v[0] = e(opengl ? GL_OPENGL_LIGHTLAB : GL_TEXTBOOK_LIGHTLAB);
          }},
+        {GL_SHADOW_PCF_SIZE_LIGHTLAB, kInt, 1,
+         [](C c, GLenum, double* v) { v[0] = c.shadows_.pcfSize; }},
         {GL_MAX_LIGHTS, kInt, 1, [](C, GLenum, double* v) { v[0] = kMaxLights; }},
         // Rasterization and per-fragment state (tables 6.13–6.21). The sizes are the ones set;
         // points and lines draw one pixel wide whatever their size (GL clamps a size to the

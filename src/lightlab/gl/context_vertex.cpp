@@ -98,7 +98,9 @@ void Context::end() {
   inBegin_ = false;
   const std::vector<Primitive> primitives = assemble(beginMode_, batch_.size());
   if (!primitives.empty() && (testSink_ || pipelineSink_)) {
-    PrimitiveSink& out = sink();
+    // GL_SHADOWS_LIGHTLAB: kept for drawShadowed, which draws the shadow maps first.
+    const bool recording = shadows_.enabled;
+    PrimitiveSink& out = recording ? shadowRecorder(lighting_.enabled) : sink();
     ++framebufferWrites_;
     const raster::PipelineState state = pipelineState(true);
     out.setState(state);
@@ -114,6 +116,12 @@ void Context::end() {
         provoking.back = from.back;
         provoking.frontSecondary = from.frontSecondary;
         provoking.backSecondary = from.backSecondary;
+        if (recording) {
+          // Shadowed flat shading lights the provoking vertex again (shares): with the quad's
+          // last vertex's normal and colour (its own position, which the fragments interpolate).
+          provoking.nEye = from.nEye;
+          provoking.color = from.color;
+        }
         const raster::PipelineVertex* t[3] = {&v[p.index[0]], &v[p.index[1]], &v[p.index[2]]};
         t[p.provoking] = &provoking;
         out.triangle(*t[0], *t[1], *t[2], p.provoking);
