@@ -47,3 +47,22 @@ target_link_libraries(gl_test PRIVATE lightlab_gl_objects lightlab::render GTest
                       lightlab_warnings)
 target_compile_definitions(gl_test PRIVATE LIGHTLAB_GL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 gtest_discover_tests(gl_test DISCOVERY_TIMEOUT 60)
+
+# examples/gl/shadows.c, the shadow extension's example: a C99 program against the shared
+# library (Mesa has no such enum, so tests/gl cannot pair it with a Mesa build). It checks its
+# own picture against geometry and writes shadows.png.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(LIGHTLAB_GL_STB QUIET IMPORTED_TARGET stb)
+endif()
+if(LIGHTLAB_GL_STB_FOUND)
+  add_executable(gl_example_shadows ${PROJECT_SOURCE_DIR}/examples/gl/shadows.c)
+  set_target_properties(gl_example_shadows PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+                                                      C_EXTENSIONS OFF OUTPUT_NAME shadows)
+  target_compile_options(gl_example_shadows PRIVATE -Wall -Wextra -Werror -pedantic)
+  target_include_directories(gl_example_shadows PRIVATE ${PROJECT_SOURCE_DIR}/examples/gl
+                                                        ${PROJECT_SOURCE_DIR}/tests/gl)
+  target_link_libraries(gl_example_shadows PRIVATE lightlab_gl PkgConfig::LIGHTLAB_GL_STB m
+                                                   lightlab_sanitize)
+  add_test(NAME gl_example_shadows COMMAND gl_example_shadows ${CMAKE_CURRENT_BINARY_DIR})
+endif()
