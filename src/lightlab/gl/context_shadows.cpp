@@ -211,37 +211,59 @@ void Context::drawShadowed() {
   r.draws.clear();
   r.primitives = 0;
   if (!testSink_ && !pipelineSink_) return;
-
-  // The casters (and receivers): every recorded lit triangle, its eye-space corners.
-  r.casters.clear();
-  glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-  const glm::mat4* viewProjection = nullptr;
-  bool oneProjection = true;
-  for (const Draw& d : draws) {
-    if (!d.lit || d.kind != Kind::Triangles) continue;
-    for (const raster::PipelineVertex& v : d.vertices) {
-      r.casters.push_back(v.pEye);
-      if (finite(v.pEye)) lo = glm::min(lo, v.pEye), hi = glm::max(hi, v.pEye);
-    }
-    if (viewProjection == nullptr) {
-      viewProjection = &d.projection;
-    } else if (*viewProjection != d.projection) {
-      oneProjection = false;
-    }
+  if (r.workersOf != pipeline_.get()) {
+    r.targets.clear();
+    r.workersOf = pipeline_.get();
   }
-  if (lo.x > hi.x) lo = hi = glm::vec3(0.0f);
-  const raster::ShadowBox box{lo, hi};
+  auto receives = [](const Draw& d) {
+    return d.lit && d.kind == Kind::Triangles && d.lighting != nullptr;
+  };
 
-  // The view a directional light's map is fitted to (the part of the casters it sees, in
-  // cascades where it is deep): the lit draws' projection when they share one that glFrustum,
-  // gluPerspective or glOrtho made, between the casters' eye depths (as render/shadows.cpp fits
-  // to the camera's). Otherwise the map covers all of the casters.
-  std::array<glm::vec3, 8> corners{};
-  float viewNear = 0.0f, viewFar = 0.0f;
-  bool fitView = false;
-  if (viewProjection != nullptr && oneProjection) {
+  // Each viewport is a scene of its own (a program that draws two views side by side sets the
+  // camera, the lights and draws for each): the lit triangles drawn under one glViewport shadow
+  // each other.
+  std::vector<raster::PixelRect> viewports;
+  for (const Draw& d : draws) {
+    if (receives(d) &&
+        std::find(viewports.begin(), viewports.end(), d.state.viewport) == viewports.end())
+      viewports.push_back(d.state.viewport);
+  }
+  std::vector<raster::LightShadowMap> maps;
+  using MapChoice = std::array<int, kMaxLights>;  // per light: index into maps, or −1
+  std::vector<MapChoice> choices(draws.size());
+  for (MapChoice& c : choices) c.fill(-1);
+  for (const raster::PixelRect& viewport : viewports) {
+    auto inGroup = [&](const Draw& d) { return receives(d) && d.state.viewport == viewport; };
+    // The casters (and receivers): the group's lit triangles, their eye-space corners.
+    r.casters.clear();
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    const glm::mat4* viewProjection = nullptr;
+    bool oneProjection = true;
+    for (const Draw& d : draws) {
+      if (!inGroup(d)) continue;
+      for (const raster::PipelineVertex& v : d.vertices) {
+        r.casters.push_back(v.pEye);
+        if (finite(v.pEye)) lo = glm::min(lo, v.pEye), hi = glm::max(hi, v.pEye);
+      }
+      if (viewProjection == nullptr) {
+        viewProjection = &d.projection;
+      } else if (*viewProjection != d.projection) {
+        oneProjection = false;
+      }
+    }
+    if (lo.x > hi.x) lo = hi = glm::vec3(0.0f);
+    const raster::ShadowBox box{lo, hi};
+
+    // The view a directional light's map is fitted to (the part of the casters it sees, in
+    // cascades where it is deep): the group's projection when its draws share one that
+    // glFrustum, gluPerspective or glOrtho made, between the casters' eye depths (as
+    // render/shadows.cpp fits to the camera's). Otherwise the map covers all of the casters.
+    std::array<glm::vec3, 8> corners{};
+    float viewNear = 0.0f, viewFar = 0.0f;
+    bool fitView = false;
     float cameraNear = 0.0f, cameraFar = 0.0f;
-    if (projectionPlanes(*viewProjection, cameraNear, cameraFar)) {
+    if (viewProjection != nullptr && oneProjection &&
+        projectionPlanes(*viewProjection, cameraNear, cameraFar)) {
       viewNear = std::numeric_limits<float>::max();
       for (int k = 0; k < 8; ++k) {
         const float d = -((k & 4) ? box.max.z : box.min.z);
@@ -250,69 +272,63 @@ void Context::drawShadowed() {
       viewNear = std::max(viewNear, cameraNear);
       viewFar = std::min(viewFar, cameraFar);
       fitView = viewFar > viewNear;
-      if (fitView)
+      if (fitView) {
         corners = raster::frustumCorners(glm::mat4(1.0f), *viewProjection, viewNear, viewFar);
+      }
     }
-  }
 
-  // The maps: one per light and distinct (light, parameters) among the lit draws (a program that
-  // moves a light between draws gets a map for each place).
-  struct MapKey {
-    std::size_t light;
-    glm::vec4 position;
-    glm::vec3 direction;
-    float cutoff;
-    LightShadowParams params;
-    int pcfSize;
-    bool operator==(const MapKey&) const = default;
-  };
-  std::vector<MapKey> keys;
-  std::vector<raster::LightShadowMap> maps;
-  using MapChoice = std::array<int, kMaxLights>;  // per light: index into maps, or −1
-  std::vector<MapChoice> choices(draws.size());
-  for (std::size_t k = 0; k < draws.size(); ++k) {
-    choices[k].fill(-1);
-    const Draw& d = draws[k];
-    if (!d.lit || d.kind != Kind::Triangles || d.lighting == nullptr) continue;
-    for (std::size_t i = 0; i < kMaxLights && i < d.lighting->lights.size(); ++i) {
-      const Light& l = d.lighting->lights[i];
-      if (!l.enabled() || !d.lights[i].on) continue;
-      const MapKey key{i, l.position(), l.spotDirection(), l.spotCutoff(), d.lights[i], d.pcfSize};
-      const auto found = std::find(keys.begin(), keys.end(), key);
-      if (found != keys.end()) {
-        choices[k][i] = static_cast<int>(found - keys.begin());
-        continue;
-      }
-      raster::ShadowFilterParams filter;
-      filter.bias = key.params.bias;
-      filter.pcfSize = key.pcfSize;
-      const int size = key.params.mapSize;
-      if (l.isDirectional()) {
-        maps.push_back(raster::directionalShadowMap(
-            glm::vec3(key.position), box,
-            fitView ? std::span<const glm::vec3>(corners) : std::span<const glm::vec3>(), viewNear,
-            viewFar, 0, size, filter));
-      } else {
-        const glm::vec3 p = glm::vec3(key.position) / key.position.w;
-        if (l.isSpot() && l.spotCutoff() <= raster::kMaxSpotMapCutoff) {
-          maps.push_back(raster::spotShadowMap(p, key.direction, key.cutoff, box, size, filter));
-        } else {
-          maps.push_back(raster::pointShadowMap(p, box, size, filter));
+    // The maps: one per light and distinct (light, parameters) among the group's draws (a
+    // program that moves a light between draws gets a map for each place).
+    struct MapKey {
+      std::size_t light;
+      glm::vec4 position;
+      glm::vec3 direction;
+      float cutoff;
+      LightShadowParams params;
+      int pcfSize;
+      bool operator==(const MapKey&) const = default;
+    };
+    std::vector<MapKey> keys;
+    const std::size_t first = maps.size();
+    for (std::size_t k = 0; k < draws.size(); ++k) {
+      const Draw& d = draws[k];
+      if (!inGroup(d)) continue;
+      for (std::size_t i = 0; i < kMaxLights && i < d.lighting->lights.size(); ++i) {
+        const Light& l = d.lighting->lights[i];
+        if (!l.enabled() || !d.lights[i].on) continue;
+        const MapKey key{i,           l.position(), l.spotDirection(), l.spotCutoff(),
+                         d.lights[i], d.pcfSize};
+        const auto found = std::find(keys.begin(), keys.end(), key);
+        if (found != keys.end()) {
+          choices[k][i] = static_cast<int>(first + std::size_t(found - keys.begin()));
+          continue;
         }
+        raster::ShadowFilterParams filter;
+        filter.bias = key.params.bias;
+        filter.pcfSize = key.pcfSize;
+        const int size = key.params.mapSize;
+        if (l.isDirectional()) {
+          maps.push_back(raster::directionalShadowMap(
+              glm::vec3(key.position), box,
+              fitView ? std::span<const glm::vec3>(corners) : std::span<const glm::vec3>(),
+              viewNear, viewFar, 0, size, filter));
+        } else {
+          const glm::vec3 p = glm::vec3(key.position) / key.position.w;
+          if (l.isSpot() && l.spotCutoff() <= raster::kMaxSpotMapCutoff) {
+            maps.push_back(raster::spotShadowMap(p, key.direction, key.cutoff, box, size, filter));
+          } else {
+            maps.push_back(raster::pointShadowMap(p, box, size, filter));
+          }
+        }
+        keys.push_back(key);
+        choices[k][i] = static_cast<int>(maps.size() - 1);
       }
-      keys.push_back(key);
-      choices[k][i] = static_cast<int>(maps.size() - 1);
     }
-  }
-  if (!maps.empty()) {
-    if (r.workersOf != pipeline_.get()) {
-      r.targets.clear();
-      r.workersOf = pipeline_.get();
-    }
+    // The group's depth passes.
     r.indices.resize(r.casters.size());
     for (std::size_t i = 0; i < r.indices.size(); ++i) r.indices[i] = static_cast<std::uint32_t>(i);
-    for (raster::LightShadowMap& m : maps) {
-      for (raster::ShadowView& v : m.views) r.drawDepth(v, threads_);
+    for (std::size_t m = first; m < maps.size(); ++m) {
+      for (raster::ShadowView& v : maps[m].views) r.drawDepth(v, threads_);
     }
   }
   const auto owned = std::make_shared<const std::vector<raster::LightShadowMap>>(std::move(maps));

@@ -270,6 +270,63 @@ TEST(GlShadows, EqualsTheCpuRenderersShadowMaps) {
   }
 }
 
+// Each viewport is a scene of its own: a sphere drawn in the right half's viewport casts no
+// shadow onto the floor of the left half's (the same eye-space coordinates), and lines and
+// points, which neither cast nor receive, draw as today.
+TEST(GlShadows, ViewportsShadowThemselvesOnly) {
+  auto draw = [](bool shadows) {
+    std::vector<unsigned char> pixels(std::size_t(2 * 64) * 64 * 4, 0);
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+    EXPECT_TRUE(OSMesaMakeCurrent(ctx, pixels.data(), GL_UNSIGNED_BYTE, 2 * 64, 64));
+    if (shadows) glEnable(GL_SHADOWS_LIGHTLAB);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glMatrixMode(GL_PROJECTION);
+    glOrtho(-kHalf, kHalf, -kHalf, kHalf, -10, 10);
+    glMatrixMode(GL_MODELVIEW);
+    glShadeModel(GL_PHONG_LIGHTLAB);
+    glEnable(GL_LIGHT0);
+    glLightfv(GL_LIGHT0, GL_POSITION, &kDirectional.position.x);
+    static const Mesh floor = floorMesh(4);
+    for (int half = 0; half < 2; ++half) {
+      glViewport(64 * half, 0, 64, 64);
+      glEnable(GL_LIGHTING);
+      drawMesh(floor);
+      if (half == 1) {
+        glPushMatrix();
+        glTranslatef(kCentre.x, kCentre.y, kCentre.z);
+        glutSolidSphere(kRadius, 24, 12);
+        glPopMatrix();
+      }
+      glDisable(GL_LIGHTING);
+      glColor3f(1, 1, 0);
+      glBegin(GL_LINES);
+      glVertex3f(-1.9f, 1.5f, 0.0f);
+      glVertex3f(1.9f, 1.6f, 0.0f);
+      glEnd();
+      glBegin(GL_POINTS);
+      glVertex3f(1.5f, -1.5f, 0.0f);
+      glEnd();
+    }
+    glFinish();
+    EXPECT_EQ(glGetError(), kNoError);
+    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+    OSMesaDestroyContext(ctx);
+    return pixels;
+  };
+  const auto today = draw(false), shadowed = draw(true);
+  auto half = [](const std::vector<unsigned char>& p, int h) {
+    std::vector<unsigned char> out;
+    for (int y = 0; y < 64; ++y) {
+      const auto row = p.begin() + std::ptrdiff_t(y) * 2 * 64 * 4 + h * 64 * 4;
+      out.insert(out.end(), row, row + 64 * 4);
+    }
+    return out;
+  };
+  EXPECT_EQ(half(shadowed, 0), half(today, 0));
+  EXPECT_NE(half(shadowed, 1), half(today, 1));
+}
+
 // The switch and the parameters as state: glIsEnabled/glGet, glGetLight, the ranges, display
 // lists, and when the recorded primitives are drawn.
 TEST(GlShadows, StateParametersAndTheFrameEnd) {
