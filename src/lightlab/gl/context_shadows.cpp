@@ -102,6 +102,10 @@ struct Context::ShadowRecording final : PrimitiveSink {
   const raster::Pipeline* workersOf = nullptr;
   std::vector<glm::vec3> casters;  // the lit triangles' eye positions, 3 per triangle
   std::vector<std::uint32_t> indices;
+  /// The last frame's maps, whose depth buffers the next frame's passes reuse (a fresh 2048²
+  /// buffer costs the kernel's page zeroing: a third of a shadowed frame), and those buffers.
+  std::shared_ptr<std::vector<raster::LightShadowMap>> lastMaps;
+  std::vector<raster::Framebuffer::DepthBuffer> spare;
   raster::detail::TransformParams params{};
   raster::Pipeline::DeferredLighting noLighting{
       [](void*, std::span<raster::PipelineVertex>, std::span<const std::uint32_t>) {}, nullptr};
@@ -160,7 +164,17 @@ struct Context::ShadowRecording final : PrimitiveSink {
         this);
     p.flush();
     const std::size_t n = std::size_t(v.size) * std::size_t(v.size);
-    if (v.depth.size() != n) v.depth.assign(n, 1.0f);
+    if (v.depth.size() != n) {
+      // (Its contents do not matter: it becomes the next pass's buffer, which that clears.)
+      const auto reuse =
+          std::find_if(spare.begin(), spare.end(), [&](const auto& b) { return b.size() == n; });
+      if (reuse != spare.end()) {
+        v.depth = std::move(*reuse);
+        spare.erase(reuse);
+      } else {
+        v.depth.assign(n, 1.0f);
+      }
+    }
     std::swap(v.depth, t.fb->depth);
   }
 };
@@ -228,6 +242,18 @@ void Context::drawShadowed() {
         std::find(viewports.begin(), viewports.end(), d.state.viewport) == viewports.end())
       viewports.push_back(d.state.viewport);
   }
+  // The last frame's maps are read by nothing once the pipeline has drawn their frame: their
+  // depth buffers go to the spares.
+  // (A test's sink may keep the states: their maps are left alone.)
+  if (r.lastMaps && pipeline_ && !testSink_) {
+    pipeline_->flush();
+    for (raster::LightShadowMap& m : *r.lastMaps) {
+      for (raster::ShadowView& v : m.views) {
+        if (!v.depth.empty()) r.spare.push_back(std::move(v.depth));
+      }
+    }
+  }
+  r.lastMaps.reset();
   std::vector<raster::LightShadowMap> maps;
   using MapChoice = std::array<int, kMaxLights>;  // per light: index into maps, or −1
   std::vector<MapChoice> choices(draws.size());
@@ -331,7 +357,9 @@ void Context::drawShadowed() {
       for (raster::ShadowView& v : maps[m].views) r.drawDepth(v, threads_);
     }
   }
-  const auto owned = std::make_shared<const std::vector<raster::LightShadowMap>>(std::move(maps));
+  r.spare.clear();
+  const auto owned = std::make_shared<std::vector<raster::LightShadowMap>>(std::move(maps));
+  if (!owned->empty()) r.lastMaps = owned;
 
   // Everything recorded, in order; the lit triangles of a draw with a shadowing light through
   // the per-pixel path, Gouraud and flat shading by shares (the CPU renderer's way).

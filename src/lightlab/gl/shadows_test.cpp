@@ -327,6 +327,47 @@ TEST(GlShadows, ViewportsShadowThemselvesOnly) {
   EXPECT_NE(half(shadowed, 1), half(today, 1));
 }
 
+// Frames drawn one after the other in one context (the maps' buffers reused) draw what a fresh
+// context draws: the same frame twice, then with the light moved, then with another light type.
+TEST(GlShadows, ConsecutiveFramesDrawWhatAFreshContextDraws) {
+  std::vector<unsigned char> pixels(std::size_t(kSize) * kSize * 4, 0);
+  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+  ASSERT_TRUE(OSMesaMakeCurrent(ctx, pixels.data(), GL_UNSIGNED_BYTE, kSize, kSize));
+  Light moved = kDirectional;
+  moved.position = {-1.0f, 0.3f, 2.0f, 0.0f};
+  const Light sequence[] = {kDirectional, kDirectional, moved, kPoint, kSpot};
+  for (const Light& light : sequence) {
+    glEnable(GL_SHADOWS_LIGHTLAB);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(-kHalf, kHalf, -kHalf, kHalf, -10, 10);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glShadeModel(GL_PHONG_LIGHTLAB);
+    glLightfv(GL_LIGHT0, GL_POSITION, &light.position.x);
+    glLightfv(GL_LIGHT0, GL_SPOT_DIRECTION, &light.spotDirection.x);
+    glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, light.cutoff);
+    glLighti(GL_LIGHT0, GL_SHADOW_MAP_SIZE_LIGHTLAB, light.mapSize != 0 ? light.mapSize : 2048);
+    static const Mesh floor = floorMesh(16);
+    drawMesh(floor);
+    glPushMatrix();
+    glTranslatef(kCentre.x, kCentre.y, kCentre.z);
+    glutSolidSphere(kRadius, 48, 24);
+    glPopMatrix();
+    glFinish();
+    EXPECT_EQ(glGetError(), kNoError);
+    const std::vector<unsigned char> fresh = drawScene(light, GL_PHONG_LIGHTLAB, Frame::Shadowed);
+    ASSERT_TRUE(OSMesaMakeCurrent(ctx, pixels.data(), GL_UNSIGNED_BYTE, kSize, kSize));
+    EXPECT_EQ(pixels, fresh) << light.name;
+  }
+  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  OSMesaDestroyContext(ctx);
+}
+
 // The switch and the parameters as state: glIsEnabled/glGet, glGetLight, the ranges, display
 // lists, and when the recorded primitives are drawn.
 TEST(GlShadows, StateParametersAndTheFrameEnd) {
