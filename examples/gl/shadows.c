@@ -36,11 +36,12 @@ static void drawFrame(int shadows, int lightless) {
   const GLfloat white[4] = {1.0f, 1.0f, 0.95f, 1.0f}, black[4] = {0.0f, 0.0f, 0.0f, 1.0f};
   const GLfloat fill[4] = {0.12f, 0.12f, 0.15f, 1.0f}, fillFrom[4] = {0.3f, 1.0f, 1.0f, 0.0f};
   const GLfloat ambient[4] = {0.15f, 0.15f, 0.15f, 1.0f};
-  const GLfloat pewter[3][4] = {
-      {0.105882f, 0.058824f, 0.113725f, 1}, {0.427451f, 0.470588f, 0.541176f, 1},
-      {0.333333f, 0.333333f, 0.521569f, 1}};
+  const GLfloat pewter[3][4] = {{0.105882f, 0.058824f, 0.113725f, 1},
+                                {0.427451f, 0.470588f, 0.541176f, 1},
+                                {0.333333f, 0.333333f, 0.521569f, 1}};
   const GLfloat redPlastic[3][4] = {{0, 0, 0, 1}, {0.5f, 0, 0, 1}, {0.7f, 0.6f, 0.6f, 1}};
-  const GLfloat jade[3][4] = {{0.135f, 0.2225f, 0.1575f, 1}, {0.54f, 0.89f, 0.63f, 1},
+  const GLfloat jade[3][4] = {{0.135f, 0.2225f, 0.1575f, 1},
+                              {0.54f, 0.89f, 0.63f, 1},
                               {0.316228f, 0.316228f, 0.316228f, 1}};
   int i, j;
   glDisable(GL_SHADOWS_LIGHTLAB);
