@@ -10,7 +10,7 @@ set_property(TARGET lightlab_lighting lightlab_geometry lightlab_image lightlab_
 add_library(lightlab_gl_objects OBJECT
   api.cpp api_lighting.cpp api_lists.cpp api_matrices.cpp api_pixels.cpp api_query.cpp
   api_textures.cpp assembly.cpp context.cpp context_caps.cpp context_lighting.cpp context_lists.cpp
-  context_matrices.cpp context_pixels.cpp context_query.cpp context_textures.cpp
+  context_matrices.cpp context_pixels.cpp context_query.cpp context_shadows.cpp context_textures.cpp
   context_vertex.cpp glu_glut.cpp glut_teapot.cpp osmesa.cpp procs.cpp)
 set_target_properties(lightlab_gl_objects PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
@@ -40,10 +40,29 @@ set_target_properties(lightlab_gl PROPERTIES EXPORT_NAME gl)
 if(NOT LIGHTLAB_BUILD_TESTS)
   return()
 endif()
-add_executable(gl_test gl_test.cpp context_query_test.cpp entry_test.cpp)
+add_executable(gl_test gl_test.cpp context_query_test.cpp entry_test.cpp shadows_test.cpp)
 # gl_test also draws scenes with the CPU renderer (render/) to compare with the C API, and reads
 # the entry points' sources (entry_test.cpp: each runs through entry.h's guard).
 target_link_libraries(gl_test PRIVATE lightlab_gl_objects lightlab::render GTest::gtest_main
                       lightlab_warnings)
 target_compile_definitions(gl_test PRIVATE LIGHTLAB_GL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 gtest_discover_tests(gl_test DISCOVERY_TIMEOUT 60)
+
+# examples/gl/shadows.c, the shadow extension's example: a C99 program against the shared
+# library (Mesa has no such enum, so tests/gl cannot pair it with a Mesa build). It checks its
+# own picture against geometry and writes shadows.png.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(LIGHTLAB_GL_STB QUIET IMPORTED_TARGET stb)
+endif()
+if(LIGHTLAB_GL_STB_FOUND)
+  add_executable(gl_example_shadows ${PROJECT_SOURCE_DIR}/examples/gl/shadows.c)
+  set_target_properties(gl_example_shadows PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+                                                      C_EXTENSIONS OFF OUTPUT_NAME shadows)
+  target_compile_options(gl_example_shadows PRIVATE -Wall -Wextra -Werror -pedantic)
+  target_include_directories(gl_example_shadows PRIVATE ${PROJECT_SOURCE_DIR}/examples/gl
+                                                        ${PROJECT_SOURCE_DIR}/tests/gl)
+  target_link_libraries(gl_example_shadows PRIVATE lightlab_gl PkgConfig::LIGHTLAB_GL_STB m
+                                                   lightlab_sanitize)
+  add_test(NAME gl_example_shadows COMMAND gl_example_shadows ${CMAKE_CURRENT_BINARY_DIR})
+endif()
