@@ -218,14 +218,37 @@ void eyeGeometry(ObjectData& o, const Scene& s) {
   }
 }
 
+// Which lights give attribute a anything (ObjectData::sharesLit), from its share planes.
+void litMasks(const std::vector<float>& planes, std::size_t n, std::size_t lights,
+              std::vector<std::uint64_t>& masks) {
+  masks.assign(n, 0);
+  for (std::size_t l = 0; l < lights; ++l) {
+    const std::uint64_t bit = l < 64 ? std::uint64_t(1) << l : ~std::uint64_t(0);
+    for (const std::size_t k : {4 + 3 * l, 4 + 3 * lights + 3 * l}) {
+      for (std::size_t c = 0; c < 3; ++c) {
+        const float* plane = &planes[(k + c) * n];
+        for (std::size_t a = 0; a < n; ++a) {
+          if (plane[a] != 0.0f) masks[a] |= bit;  // NaN too
+        }
+      }
+    }
+  }
+}
+
 // The per-vertex colours (not Phong): lit, or split by light where shadows need it.
 void vertexColours(ObjectData& o, const Globals& globals, LightingVariant variant) {
   o.scalesAmbient = globals.scalesAmbient;
   o.shares[0].clear(), o.shares[1].clear();
+  o.sharesLit[0].clear(), o.sharesLit[1].clear();
   if (o.perVertexLighting && globals.anyShadows) {
     // Shadows: the colour per vertex split by light, combined per hit with its visibility.
+    const std::size_t n = o.attributes(), lights = o.lighting.lights.size();
     shareVertices(o, Face::Front, o.shares[0], variant);
-    if (o.lighting.model.twoSide) shareVertices(o, Face::Back, o.shares[1], variant);
+    litMasks(o.shares[0], n, lights, o.sharesLit[0]);
+    if (o.lighting.model.twoSide) {
+      shareVertices(o, Face::Back, o.shares[1], variant);
+      litMasks(o.shares[1], n, lights, o.sharesLit[1]);
+    }
     o.front.clear(), o.back.clear(), o.frontSecondary.clear(), o.backSecondary.clear();
   } else if (o.perVertexLighting) {
     lightVertices(o, variant);

@@ -72,6 +72,10 @@ struct ObjectData {
   /// attribute (shadeShares) for the front side and, under two-sided lighting, the back,
   /// plane-major: plane k of attribute a at shares[side][k·attributes + a] (sharePlanes planes).
   std::vector<float> shares[2];
+  /// Per attribute and side (with `shares`): bit l set where light l's shares are not all zero
+  /// (every bit for lights past 63). A hit whose triangle's attributes have a light's bit clear
+  /// gets nothing from that light whatever its visibility: no shadow ray is needed.
+  std::vector<std::uint64_t> sharesLit[2];
   bool scalesAmbient = false;
   static std::size_t sharePlanes(std::size_t lights) { return 4 + 6 * lights; }
   std::size_t attributes() const { return nEye.size(); }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/enumerable_thread_specific.h>
 #include <oneapi/tbb/info.h>
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/task_arena.h>
@@ -33,9 +34,8 @@ double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// Pixels per tile side: a tile is one task, its rays go in packets of 8 along its rows.
+// Pixels per tile side: a tile is one task, its rays go to Embree as streams (RayStream).
 constexpr int kTile = 16;
-constexpr int kPacket = 8;
 constexpr int kTilePixels = kTile * kTile;
 // The depth test in draw order gathers at most this many hits per ray (in the order Embree
 // finds them: a ray through more layers loses some).
@@ -136,6 +136,51 @@ void contextFilter(const RTCFilterFunctionNArguments* args) {
   }
 }
 
+// Rays (and their hits) in Embree's pointer-SoA layout, for the streams rtcIntersectNp and
+// rtcOccludedNp: a tile's rays go to Embree in one call, which traces them in packets of its
+// native width (coherent: the camera's rays along a tile's rows, a mirror's reflections, one
+// light's shadow rays from neighbouring hits).
+struct RayStream {
+  std::vector<float> orgX, orgY, orgZ, tnear, dirX, dirY, dirZ, time, tfar, ngX, ngY, ngZ, u, v;
+  std::vector<unsigned> mask, id, flags, primID, geomID, instID;
+
+  // Every ray of one stream has the same mask (`rayMask`, fixed for the stream's life).
+  void resize(std::size_t n, unsigned rayMask) {
+    const std::size_t had = tnear.size();
+    for (auto* plane : {&orgX, &orgY, &orgZ, &tnear, &dirX, &dirY, &dirZ, &time, &tfar, &ngX, &ngY,
+                        &ngZ, &u, &v}) {
+      plane->resize(n);
+    }
+    for (auto* plane : {&mask, &id, &flags, &primID, &geomID, &instID}) plane->resize(n);
+    // What Embree reads and never writes stays as set once.
+    for (std::size_t i = had; i < n; ++i) {
+      tnear[i] = 0.0f, time[i] = 0.0f, id[i] = unsigned(i), flags[i] = 0, mask[i] = rayMask;
+    }
+  }
+  void set(std::size_t i, const glm::vec3& o, const glm::vec3& d, float far) {
+    orgX[i] = o.x, orgY[i] = o.y, orgZ[i] = o.z;
+    dirX[i] = d.x, dirY[i] = d.y, dirZ[i] = d.z;
+    tfar[i] = far;
+    geomID[i] = RTC_INVALID_GEOMETRY_ID, instID[i] = RTC_INVALID_GEOMETRY_ID;
+  }
+  RTCRayNp rays() {
+    return {orgX.data(), orgY.data(), orgZ.data(), tnear.data(), dirX.data(), dirY.data(),
+            dirZ.data(), time.data(), tfar.data(), mask.data(),  id.data(),   flags.data()};
+  }
+  RTCRayHitNp rayHits() {
+    RTCRayHitNp rh{rays(),
+                   {ngX.data(),
+                    ngY.data(),
+                    ngZ.data(),
+                    u.data(),
+                    v.data(),
+                    primID.data(),
+                    geomID.data(),
+                    {instID.data()}}};
+    return rh;
+  }
+};
+
 // One ray's visible surface.
 struct PixelHit {
   int object = -1;  // -1: nothing (the clear colour)
@@ -174,11 +219,24 @@ class Tracer {
     } else {
       mode_ = DepthMode::DrawOrder;
     }
+    lightCount_ = f_.eyeLights.lights.size();
+    lightMatters_.resize(f_.objects.size() * 2 * lightCount_);
+    for (std::size_t i = 0; i < f_.objects.size(); ++i) {
+      for (int side = 0; side < 2; ++side) {
+        for (std::size_t l = 0; l < lightCount_; ++l) {
+          lightMatters_[(i * 2 + std::size_t(side)) * lightCount_ + l] = lightCanMatter(
+              f_.objects[i].lighting, side == 1 ? Face::Back : Face::Front, l, g_.scalesAmbient);
+        }
+      }
+    }
     for (const ObjectOptics& o : g_.optics) optics_ = optics_ || o.any();
     optics_ = optics_ && g_.maxDepth > 0;
   }
 
   std::uint64_t primaryRays = 0, secondaryRays = 0, shadowRays = 0;
+  // A tile's sample positions and colours (Renderer::Impl::tile's scratch).
+  std::vector<glm::dvec2> tilePos = std::vector<glm::dvec2>(kTilePixels);
+  std::vector<glm::vec4> tileColour = std::vector<glm::vec4>(kTilePixels);
 
   // The colours of samples at window positions pos[0 … n): RGB the local colour (texturing
   // and the colour sum applied) plus what mirrors and glass add, unclamped; A the visible
@@ -199,9 +257,7 @@ class Tracer {
     for (std::size_t i = 0; i < n; ++i) f_.camera.ray(pos[i].x, pos[i].y, orgs_[i], dirs_[i]);
     primaryRays += n;
     if (mode_ != DepthMode::Nothing) {
-      for (std::size_t k = 0; k < n; k += kPacket) {
-        tracePrimary(&orgs_[k], &dirs_[k], std::min<std::size_t>(kPacket, n - k), &hits_[k]);
-      }
+      tracePrimary(orgs_.data(), dirs_.data(), n, hits_.data());
     }
     local_.resize(n);
     shadeHits(hits_.data(), dirs_.data(), n, local_.data());
@@ -215,9 +271,7 @@ class Tracer {
       const std::size_t m = paths_.size();
       hits_.assign(m, PixelHit{});
       secondaryRays += m;
-      for (std::size_t k = 0; k < m; k += kPacket) {
-        traceNearest(&orgs_[k], &dirs_[k], std::min<std::size_t>(kPacket, m - k), &hits_[k]);
-      }
+      traceNearest(orgs_.data(), dirs_.data(), m, hits_.data());
       local_.resize(m);
       shadeHits(hits_.data(), dirs_.data(), m, local_.data());
       for (std::size_t i = 0; i < m; ++i) {
@@ -323,38 +377,23 @@ class Tracer {
     h.back = s_.lighting.model.twoSide && seesBack(o, prim, dir, s_.raster.frontFace);
   }
 
-  // One packet of up to 8 rays, t in [tnear, tfar]: the nearest hit each (Embree's filter culls
-  // under `cull`).
-  void intersect8(const glm::vec3* org, const glm::vec3* dir, std::size_t n, float tfar,
-                  CullMode cull, bool coherent, RTCRayHit8& rh) const {
-    alignas(32) int valid[kPacket];
-    for (std::size_t k = 0; k < std::size_t(kPacket); ++k) {
-      valid[k] = k < n ? -1 : 0;
-      const glm::vec3 o = k < n ? org[k] : glm::vec3(0.0f);
-      const glm::vec3 d = k < n ? dir[k] : glm::vec3(0.0f, 0.0f, -1.0f);
-      rh.ray.org_x[k] = o.x, rh.ray.org_y[k] = o.y, rh.ray.org_z[k] = o.z;
-      rh.ray.dir_x[k] = d.x, rh.ray.dir_y[k] = d.y, rh.ray.dir_z[k] = d.z;
-      rh.ray.tnear[k] = 0.0f;
-      rh.ray.tfar[k] = tfar;
-      rh.ray.time[k] = 0.0f;
-      rh.ray.mask[k] = kSeenMask;
-      rh.ray.id[k] = unsigned(k);
-      rh.ray.flags[k] = 0;
-      rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-      rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
-    }
-    RayContext c = context(nullptr, cull, coherent);
-    rtcIntersect8(valid, f_.rtc, &c, &rh);
+  // Rays org[i] + t·dir[i], t in [0, tfar], as one stream (rtcIntersectNp): the nearest hit
+  // each lands in stream_ (Embree's filter culls under `cull`).
+  void intersect(const glm::vec3* org, const glm::vec3* dir, std::size_t n, float tfar,
+                 CullMode cull) {
+    stream_.resize(n, kSeenMask);
+    for (std::size_t i = 0; i < n; ++i) stream_.set(i, org[i], dir[i], tfar);
+    RayContext c = context(nullptr, cull, true);
+    const RTCRayHitNp rh = stream_.rayHits();
+    rtcIntersectNp(f_.rtc, &c, &rh, unsigned(n));
   }
 
   // Reflection and refraction rays: the nearest surface, either side (no culling).
-  void traceNearest(const glm::vec3* org, const glm::vec3* dir, std::size_t n,
-                    PixelHit* out) const {
-    alignas(32) RTCRayHit8 rh;
-    intersect8(org, dir, n, std::numeric_limits<float>::infinity(), CullMode::None, false, rh);
+  void traceNearest(const glm::vec3* org, const glm::vec3* dir, std::size_t n, PixelHit* out) {
+    intersect(org, dir, n, std::numeric_limits<float>::infinity(), CullMode::None);
     for (std::size_t k = 0; k < n; ++k) {
-      if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
-      resolve(out[k], rh.hit.geomID[k], rh.hit.primID[k], rh.hit.u[k], rh.hit.v[k], dir[k]);
+      if (stream_.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
+      resolve(out[k], stream_.geomID[k], stream_.primID[k], stream_.u[k], stream_.v[k], dir[k]);
     }
   }
 
@@ -399,12 +438,11 @@ class Tracer {
       }
       return;
     }
-    alignas(32) RTCRayHit8 rh;
-    intersect8(org, dir, n, 1.0f, s_.raster.cull, true, rh);
+    intersect(org, dir, n, 1.0f, s_.raster.cull);
     for (std::size_t k = 0; k < n; ++k) {
-      if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
-      const unsigned object = rh.hit.geomID[k], prim = rh.hit.primID[k];
-      const float u = rh.hit.u[k], v = rh.hit.v[k];
+      if (stream_.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
+      const unsigned object = stream_.geomID[k], prim = stream_.primID[k];
+      const float u = stream_.u[k], v = stream_.v[k];
       if (!depthPasses(s_.raster.depthFunc, windowDepth(f_.objects[object], prim, u, v),
                        clearDepth)) {
         continue;
@@ -418,33 +456,52 @@ class Tracer {
   // the surface as the ray sees it (the equation's n·L darkens that side already); for a light
   // with a radius the fraction of `samples` rays to stratified points of its sphere that reach
   // it. Shadow rays see only the objects that cast shadows, both sides of them, and start `bias`
-  // off the surface, on the side the ray came from.
+  // off the surface, on the side the ray came from. No ray is cast where the light's terms are
+  // zero whatever its visibility (contributes()); the rays go light by light, so that a packet
+  // holds neighbouring hits toward one light (coherent, as Embree's packet traversal wants).
   void visibility(const PixelHit* hits, const glm::vec3* dirs, std::size_t n) {
     const std::vector<Light>& lights = f_.eyeLights.lights;
     const std::size_t lightCount = lights.size();
     vis_.assign(n * lightCount, 1.0f);
-    shadowOrg_.clear(), shadowDir_.clear(), shadowFar_.clear(), shadowSlot_.clear();
+    shadowSlot_.clear();
+    // At most every light's rays from every hit.
+    std::size_t most = 0;
+    for (std::size_t l = 0; l < lightCount; ++l) {
+      if (g_.shadows[l].on)
+        most += g_.shadows[l].radius > 0.0f ? std::size_t(g_.shadows[l].samples) : 1;
+    }
+    shadowStream_.resize(n * most, detail::kShadowMask);
+    std::size_t m = 0;
+    // Each hit's point and unit geometric normal on the side its ray came from (zero: none).
+    hitP_.resize(n), hitN_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       const PixelHit& h = hits[i];
+      hitN_[i] = glm::vec3(0.0f);
       if (h.object < 0) continue;
       const ObjectData& o = f_.objects[std::size_t(h.object)];
-      const glm::vec3 p = interp(o.pEye[o.vertex(h.prim, 0)], o.pEye[o.vertex(h.prim, 1)],
-                                 o.pEye[o.vertex(h.prim, 2)], h.u, h.v);
+      hitP_[i] = interp(o.pEye[o.vertex(h.prim, 0)], o.pEye[o.vertex(h.prim, 1)],
+                        o.pEye[o.vertex(h.prim, 2)], h.u, h.v);
       glm::vec3 ng = o.faceNormal[h.prim];
       if (glm::dot(ng, dirs[i]) > 0.0f) ng = -ng;
       const float len = glm::length(ng);
-      if (!(len > 0.0f)) continue;
-      ng /= len;
-      const float floor = 1e-4f * std::max(1.0f, maxAbs(p));
-      for (std::size_t l = 0; l < lightCount; ++l) {
-        const detail::LightRays& rays = g_.shadows[l];
-        if (!rays.on) continue;
-        const glm::vec4 lp = lights[l].position();
-        const glm::vec3 org = p + ng * std::max(rays.bias, floor);
-        const bool directional = lp.w == 0.0f;
-        const glm::vec3 centre = directional ? glm::vec3(lp) : glm::vec3(lp) / lp.w;
+      if (len > 0.0f) hitN_[i] = ng / len;
+    }
+    for (std::size_t l = 0; l < lightCount; ++l) {
+      const detail::LightRays& rays = g_.shadows[l];
+      if (!rays.on) continue;
+      const glm::vec4 lp = lights[l].position();
+      const bool directional = lp.w == 0.0f;
+      const glm::vec3 centre = directional ? glm::vec3(lp) : glm::vec3(lp) / lp.w;
+      for (std::size_t i = 0; i < n; ++i) {
+        const PixelHit& h = hits[i];
+        const glm::vec3 ng = hitN_[i];
+        if (ng == glm::vec3(0.0f)) continue;
+        const glm::vec3& p = hitP_[i];
         const glm::vec3 toLight = directional ? centre : centre - p;
         if (!(glm::dot(toLight, ng) > 0.0f)) continue;
+        if (!contributes(h, l, p)) continue;
+        const float floor = 1e-4f * std::max(1.0f, maxAbs(p));
+        const glm::vec3 org = p + ng * std::max(rays.bias, floor);
         const int count = directional || rays.radius <= 0.0f ? 1 : rays.samples;
         vis_[i * lightCount + l] = 0.0f;
         // Stratified over the sphere (z = 1 − 2u, φ = 2πv in a k×⌈count/k⌉ grid), the grid
@@ -461,41 +518,85 @@ class Tracer {
             const float phi = 6.2831853f * v;
             target += rays.radius * glm::vec3(r * std::cos(phi), r * std::sin(phi), z);
           }
-          shadowOrg_.push_back(org);
-          shadowDir_.push_back(directional ? centre : target - org);
           // Toward a point of the light: up to just short of it.
-          shadowFar_.push_back(directional ? std::numeric_limits<float>::infinity() : 0.9999f);
+          shadowStream_.set(m++, org, directional ? centre : target - org,
+                            directional ? std::numeric_limits<float>::infinity() : 0.9999f);
           shadowSlot_.push_back({std::uint32_t(i * lightCount + l), 1.0f / float(count)});
         }
       }
     }
-    shadowRays += shadowOrg_.size();
-    for (std::size_t k = 0; k < shadowOrg_.size(); k += kPacket) {
-      const std::size_t m = std::min<std::size_t>(kPacket, shadowOrg_.size() - k);
-      alignas(32) int valid[kPacket];
-      alignas(32) RTCRay8 ray;
-      for (std::size_t j = 0; j < std::size_t(kPacket); ++j) {
-        const bool on = j < m;
-        valid[j] = on ? -1 : 0;
-        const glm::vec3 o = on ? shadowOrg_[k + j] : glm::vec3(0.0f);
-        const glm::vec3 d = on ? shadowDir_[k + j] : glm::vec3(0.0f, 0.0f, -1.0f);
-        ray.org_x[j] = o.x, ray.org_y[j] = o.y, ray.org_z[j] = o.z;
-        ray.dir_x[j] = d.x, ray.dir_y[j] = d.y, ray.dir_z[j] = d.z;
-        ray.tnear[j] = 0.0f;
-        ray.tfar[j] = on ? shadowFar_[k + j] : 1.0f;
-        ray.time[j] = 0.0f;
-        ray.mask[j] = detail::kShadowMask;
-        ray.id[j] = unsigned(j);
-        ray.flags[j] = 0;
-      }
-      RayContext c = context(nullptr, CullMode::None, false);
-      rtcOccluded8(valid, f_.rtc, &c, &ray);
-      for (std::size_t j = 0; j < m; ++j) {
-        // rtcOccluded sets tfar to −∞ for a ray that hit something.
-        if (ray.tfar[j] >= 0.0f) vis_[shadowSlot_[k + j].index] += shadowSlot_[k + j].weight;
-      }
+    shadowRays += m;
+    {
+      RayContext c = context(nullptr, CullMode::None, true);
+      const RTCRayNp rays = shadowStream_.rays();
+      rtcOccludedNp(f_.rtc, &c, &rays, unsigned(m));
+    }
+    for (std::size_t j = 0; j < m; ++j) {
+      // rtcOccluded sets tfar to −∞ for a ray that hit something.
+      if (shadowStream_.tfar[j] >= 0.0f) vis_[shadowSlot_[j].index] += shadowSlot_[j].weight;
     }
     for (float& v : vis_) v = std::min(v, 1.0f);  // 16 × 1/16 may round above 1
+  }
+
+  // Whether light l's terms at hit h (at eye position p) can be anything but zero, so that its
+  // visibility matters. Exact where it says no: under the per-vertex models where the shares of
+  // the triangle's attributes (the provoking one's under flat shading) are all zero (their
+  // interpolation is then zero, and v·0 adds nothing); under Phong where the material and the
+  // light share no channel of diffuse or specular (nor ambient, where visibility scales it), or
+  // the hit is outside the spot's cone by more than float rounding (the spot factor is then 0,
+  // which zeroes the light's every term).
+  bool contributes(const PixelHit& h, std::size_t l, const glm::vec3& p) const {
+    const ObjectData& o = f_.objects[std::size_t(h.object)];
+    if (o.perVertexLighting) {
+      if (l >= 64) return true;
+      const std::vector<std::uint64_t>& lit = o.sharesLit[h.back ? 1 : 0];
+      if (lit.empty()) return true;
+      const std::uint64_t bit = std::uint64_t(1) << l;
+      if (s_.shading == Shading::Flat) return (lit[o.attribute(h.prim, 2)] & bit) != 0;
+      return ((lit[o.attribute(h.prim, 0)] | lit[o.attribute(h.prim, 1)] |
+               lit[o.attribute(h.prim, 2)]) &
+              bit) != 0;
+    }
+    if (!lightMatters_[(std::size_t(h.object) * 2 + (h.back ? 1 : 0)) * lightCount_ + l]) {
+      return false;
+    }
+    const Light& light = o.lighting.lights[l];
+    if (light.isSpot()) {
+      // As the lighting core: cos of the angle between −VP and the spot direction.
+      const glm::vec4& lp = light.position();
+      const glm::vec3 vp = lp.w == 0.0f ? glm::vec3(lp) : glm::vec3(lp) / lp.w - p;
+      const float lv = glm::length(vp), ls = glm::length(light.spotDirection());
+      if (lv > 0.0f && ls > 0.0f) {
+        const float cosAngle = -glm::dot(vp, light.spotDirection()) / (lv * ls);
+        // A margin far above the rounding of either computation (a few ulps of 1).
+        if (cosAngle < light.cosSpotCutoff() - 1e-4f) return false;
+      }
+    }
+    return true;
+  }
+
+  // Phong: whether light l can light side `back` of object i at all (lightMatters_).
+  static bool lightCanMatter(const LightingState& st, Face side, std::size_t l,
+                             bool scalesAmbient) {
+    const Light& light = st.lights[l];
+    if (!light.enabled()) return false;
+    const Material& m = st.material(side);
+    const ColorMaterial& cm = st.colorMaterial;
+    const bool tracked = cm.enabled && (cm.face == Face::FrontAndBack || cm.face == side);
+    const bool ambientTracked = tracked && (cm.mode == ColorMaterialMode::Ambient ||
+                                            cm.mode == ColorMaterialMode::AmbientAndDiffuse);
+    const bool diffuseTracked = tracked && (cm.mode == ColorMaterialMode::Diffuse ||
+                                            cm.mode == ColorMaterialMode::AmbientAndDiffuse);
+    const bool specularTracked = tracked && cm.mode == ColorMaterialMode::Specular;
+    auto shares = [](const glm::vec4& material, bool byVertex, const glm::vec4& lightColour) {
+      for (int c = 0; c < 3; ++c) {
+        if ((byVertex || material[c] != 0.0f) && lightColour[c] != 0.0f) return true;
+      }
+      return false;
+    };
+    return shares(m.diffuse(), diffuseTracked, light.diffuse()) ||
+           shares(m.specular(), specularTracked, light.specular()) ||
+           (scalesAmbient && shares(m.ambient(), ambientTracked, light.ambient()));
   }
 
   static float hash01(const PixelHit& h) {
@@ -516,14 +617,18 @@ class Tracer {
     secondary_.resize(n);
     st_.resize(n);
     // Hits grouped by (object, side): the batches of shadeBatch.
-    order_.clear();
+    // (A counting sort on object·2 + back: stable, and no allocation.)
+    auto key = [&](const PixelHit& h) { return std::size_t(h.object) * 2 + (h.back ? 1 : 0); };
+    groupStart_.assign(f_.objects.size() * 2 + 1, 0);
+    std::size_t hitCount = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      if (hits[i].object >= 0) order_.push_back(std::uint32_t(i));
+      if (hits[i].object >= 0) ++groupStart_[key(hits[i]) + 1], ++hitCount;
     }
-    std::stable_sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) {
-      const PixelHit &ha = hits[a], &hb = hits[b];
-      return ha.object != hb.object ? ha.object < hb.object : ha.back < hb.back;
-    });
+    for (std::size_t k = 1; k < groupStart_.size(); ++k) groupStart_[k] += groupStart_[k - 1];
+    order_.resize(hitCount);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (hits[i].object >= 0) order_[groupStart_[key(hits[i])]++] = std::uint32_t(i);
+    }
     for (std::size_t first = 0; first < order_.size();) {
       std::size_t last = first + 1;
       const PixelHit& h0 = hits[order_[first]];
@@ -676,14 +781,19 @@ class Tracer {
   std::vector<glm::vec3> secondary_;
   std::vector<glm::vec2> st_;
   std::vector<std::uint32_t> order_;
+  std::vector<std::size_t> groupStart_;
   // Shadows: visibility per hit and light, the shadow rays of a batch, Phong's planes, shares.
   struct Slot {
     std::uint32_t index;
     float weight;
   };
-  std::vector<float> vis_, visPlanes_, shadowFar_;
+  std::vector<float> vis_, visPlanes_;
+  std::vector<glm::vec3> hitP_, hitN_;
+  RayStream stream_, shadowStream_;
+  // Phong: lightMatters_[(object·2 + back)·lights + l] (lightCanMatter).
+  std::vector<bool> lightMatters_;
+  std::size_t lightCount_ = 0;
   std::vector<const float*> visPointers_;
-  std::vector<glm::vec3> shadowOrg_, shadowDir_;
   std::vector<Slot> shadowSlot_;
   PointShares shares_;
 };
@@ -760,34 +870,34 @@ struct Renderer::Impl {
     const Clock::time_point t = Clock::now();
     const int tilesX = (scene.width + kTile - 1) / kTile;
     const int tilesY = (scene.height + kTile - 1) / kTile;
-    std::atomic<std::uint64_t> primary{0}, secondary{0}, shadow{0};
     const int n = gridSize();
+    // One Tracer per thread, its scratch buffers reused from tile to tile.
+    tbb::enumerable_thread_specific<Tracer> tracers([&] { return Tracer(frame); });
     arena.execute([&] {
       tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY, 1),
                         [&](const tbb::blocked_range<int>& r) {
-                          Tracer tracer(frame);
+                          Tracer& tracer = tracers.local();
                           for (int i = r.begin(); i < r.end(); ++i) {
                             const int x0 = (i % tilesX) * kTile, y0 = (i / tilesX) * kTile;
                             tile(tracer, pass, gridIndex, n, x0, y0);
                           }
-                          primary.fetch_add(tracer.primaryRays, std::memory_order_relaxed);
-                          secondary.fetch_add(tracer.secondaryRays, std::memory_order_relaxed);
-                          shadow.fetch_add(tracer.shadowRays, std::memory_order_relaxed);
                         });
     });
     device.check("tracing");
     st.traceSeconds += secondsSince(t);
-    st.primaryRays += primary.load();
-    st.secondaryRays += secondary.load();
-    st.shadowRays += shadow.load();
+    for (const Tracer& tracer : tracers) {
+      st.primaryRays += tracer.primaryRays;
+      st.secondaryRays += tracer.secondaryRays;
+      st.shadowRays += tracer.shadowRays;
+    }
   }
 
   void tile(Tracer& tracer, Pass pass, int gridIndex, int n, int x0, int y0) {
     const Scene& scene = *frame.scene;
     const int x1 = std::min(x0 + kTile, scene.width), y1 = std::min(y0 + kTile, scene.height);
     const int w = x1 - x0, h = y1 - y0;
-    glm::dvec2 pos[kTilePixels];
-    glm::vec4 colour[kTilePixels];
+    glm::dvec2* pos = tracer.tilePos.data();
+    glm::vec4* colour = tracer.tileColour.data();
     auto put = [&](int x, int y, const glm::vec4& c) {
       image.at(x, scene.height - 1 - y) = toBytes(c);
     };
@@ -922,7 +1032,7 @@ Image render(const Scene& scene, const TraceOptions& options, TraceStats* stats)
   while (impl.step(st, true)) {
   }
   if (stats != nullptr) *stats = st;
-  return impl.image;
+  return std::move(impl.image);
 }
 
 }  // namespace lightlab::trace
