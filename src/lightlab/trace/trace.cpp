@@ -308,9 +308,12 @@ class Tracer {
                                    o.nEye[o.attribute(h.prim, 2)], h.u, h.v);
         if (glm::length(n) > 0.0f) ns = glm::normalize(n);
       }
-      // Counter-clockwise faces are the outside: a ray against one enters the object.
-      const bool entering = glm::dot(ng, d) < 0.0f;
-      if (!entering) ng = -ng;
+      // Front faces are the outside (counter-clockwise ones, or clockwise ones under
+      // glFrontFace(GL_CW)): a ray against one enters the object.
+      const float facing = glm::dot(ng, d);  // ng: the counter-clockwise normal
+      const bool entering =
+          s_.raster.frontFace == FrontFace::CounterClockwise ? facing < 0.0f : facing > 0.0f;
+      if (!(facing < 0.0f)) ng = -ng;  // toward the side the ray comes from
       if (glm::dot(ns, d) > 0.0f) ns = -ns;
       const float n1 = entering ? 1.0f : optics.ior, n2 = entering ? optics.ior : 1.0f;
       const float eta = n1 / n2;

@@ -305,6 +305,74 @@ TEST(TraceRefraction, ASlabShiftsWhatIsBehindItAsSnellsLawSays) {
   EXPECT_NEAR(centroidX(render(s)), 64.0f, 0.5f);
 }
 
+// The same objects with every triangle's winding reversed, drawn under glFrontFace(GL_CW): the
+// same front faces, so the same picture (GL 2.1 §2.14.1).
+Scene clockwiseTwin(const Scene& scene) {
+  Scene s = scene;
+  s.raster.frontFace = s.raster.frontFace == FrontFace::CounterClockwise
+                           ? FrontFace::Clockwise
+                           : FrontFace::CounterClockwise;
+  for (Object& o : s.objects) {
+    auto mesh = std::make_shared<Mesh>(*o.mesh);
+    for (std::size_t t = 0; t + 2 < mesh->indices.size(); t += 3) {
+      std::swap(mesh->indices[t + 1], mesh->indices[t + 2]);
+    }
+    o.mesh = mesh;
+  }
+  return s;
+}
+
+TEST(TraceRefraction, TheOutsideIsTheFrontFaceUnderEitherWinding) {
+  // Light enters glass through its front faces: under glFrontFace(GL_CW) those are the
+  // clockwise ones. The slab of the test above, wound the other way and drawn under GL_CW, must
+  // bend the ray the same way (before: the counter-clockwise side was taken as the outside, so
+  // every entry became an exit).
+  Scene s;
+  s.width = s.height = 64;
+  s.shading = Shading::Phong;
+  s.camera.viewFromWorld = glm::lookAt(glm::vec3(0, 0, 5), glm::vec3(0), glm::vec3(0, 1, 0));
+  s.camera.projection = Projection::Orthographic;
+  s.camera.orthoHalfHeight = 0.5f;
+  s.camera.nearPlane = 0.5f;
+  s.camera.farPlane = 20.0f;
+  s.lighting.model.setAmbient(glm::vec4(0, 0, 0, 1));
+  s.trace.maxDepth = 4;
+  const glm::mat4 turn = glm::rotate(glm::mat4(1.0f), 40.0f * kPi / 180.0f, glm::vec3(0, 1, 0));
+  for (int side = 0; side < 2; ++side) {
+    Object face;
+    face.mesh = testing::grid(3.0f, 2);
+    face.worldFromObject =
+        turn * glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, side == 0 ? 0.5f : -0.5f)) *
+        (side == 0 ? glm::mat4(1.0f) : glm::rotate(glm::mat4(1.0f), kPi, glm::vec3(0, 1, 0)));
+    face.front.setAmbient(glm::vec4(0, 0, 0, 1));
+    face.front.setDiffuse(glm::vec4(0, 0, 0, 1));
+    face.front.setSpecular(glm::vec4(0, 0, 0, 1));
+    face.optics.transmittance = glm::vec3(1.0f);
+    face.optics.ior = 1.5f;
+    face.optics.fresnel = true;
+    s.objects.push_back(face);
+  }
+  Object ball;
+  ball.mesh = testing::uvSphere(0.1f, 24, 12);
+  ball.worldFromObject = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -3));
+  ball.front.setAmbient(glm::vec4(0, 0, 0, 1));
+  ball.front.setDiffuse(glm::vec4(0, 0, 0, 1));
+  ball.front.setEmission(glm::vec4(1, 0, 0, 1));
+  ball.back = ball.front;
+  s.objects.push_back(ball);
+  const Image ccw = render(s);
+  const Image cw = render(clockwiseTwin(s));
+  int red = 0, differ = 0;
+  for (int y = 0; y < 64; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      red += ccw.at(x, y).r >= 128;
+      differ += ccw.at(x, y) != cw.at(x, y);
+    }
+  }
+  EXPECT_GT(red, 10) << "the ball is seen through the slab";
+  EXPECT_EQ(differ, 0);
+}
+
 TEST(TraceRefraction, TotalInternalReflectionSendsEverythingBack) {
   // A ray leaving glass (ior 1.5) at 60° from the normal is past the critical angle (41.8°):
   // seen from inside a slab face, the red ball behind the face is not visible, its mirror
