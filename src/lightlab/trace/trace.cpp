@@ -37,9 +37,6 @@ double secondsSince(Clock::time_point start) {
 // Pixels per tile side: a tile is one task, its rays go to Embree as streams (RayStream).
 constexpr int kTile = 16;
 constexpr int kTilePixels = kTile * kTile;
-// The depth test in draw order gathers at most this many hits per ray (in the order Embree
-// finds them: a ray through more layers loses some).
-constexpr int kMaxHits = 64;
 
 // GL 2.1 §2.14.9: clamp, then round to nearest (ties to even, as the framebuffer's conversion).
 std::uint8_t toUnorm8(float c) {
@@ -127,10 +124,9 @@ void contextFilter(const RTCFilterFunctionNArguments* args) {
       continue;
     }
     if (c.hits != nullptr) {
-      if (c.hits->size() < std::size_t(kMaxHits)) {
-        c.hits->push_back(
-            {object, prim, RTCHitN_u(args->hit, args->N, i), RTCHitN_v(args->hit, args->N, i)});
-      }
+      // Every layer, however many (the list is the tracer's, reused from ray to ray).
+      c.hits->push_back(
+          {object, prim, RTCHitN_u(args->hit, args->N, i), RTCHitN_v(args->hit, args->N, i)});
       args->valid[i] = 0;
     }
   }

@@ -14,6 +14,7 @@
 #include "lightlab/image/diff.h"
 #include "lightlab/image/png.h"
 #include "lightlab/render/render.h"
+#include "lightlab/render/test_shapes.h"
 #include "lightlab/scene/scene_json.h"
 
 namespace lightlab::trace {
@@ -138,6 +139,32 @@ TEST(RayTracedEqualsRasterized, FailsForACameraOffByOneDegree) {
     EXPECT_EQ(b.coverageDiffers, 0) << name;
     EXPECT_FALSE(b.equal()) << name << ": " << b.describe();
   }
+}
+
+TEST(RayTracedEqualsRasterized, InDrawOrderThroughAnyNumberOfLayers) {
+  // 100 squares one behind the other, the depth test off: GL keeps the last one drawn, here the
+  // farthest (red; the others green). The tracer gathers every layer a ray crosses and runs the
+  // test in draw order; it used to stop at 64 hits, in the order Embree found them (nearest
+  // first, mostly), and so missed the last square.
+  Scene s;
+  s.width = s.height = 32;
+  s.camera.viewFromWorld = glm::lookAt(glm::vec3(0, 0, 3), glm::vec3(0), glm::vec3(0, 1, 0));
+  s.raster.depthTest = false;
+  s.shading = Shading::Flat;
+  constexpr int kLayers = 100;
+  for (int i = 0; i < kLayers; ++i) {
+    Object o;
+    o.mesh = testing::grid(0.5f, 1);
+    o.worldFromObject = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -0.01f * float(i)));
+    o.front.setAmbient(glm::vec4(0, 0, 0, 1));
+    o.front.setDiffuse(glm::vec4(0, 0, 0, 1));
+    o.front.setEmission(i == kLayers - 1 ? glm::vec4(1, 0, 0, 1) : glm::vec4(0, 1, 0, 1));
+    s.objects.push_back(o);
+  }
+  const Image traced = render(s), rasterized = raster::render(s);
+  EXPECT_EQ(rasterized.at(16, 16), glm::u8vec4(255, 0, 0, 255));
+  EXPECT_EQ(traced.at(16, 16), rasterized.at(16, 16));
+  EXPECT_TRUE(agreement(traced, rasterized).equal()) << agreement(traced, rasterized).describe();
 }
 
 TEST(TraceRenderer, GivesTheSameImageForAnyThreadCount) {
