@@ -104,6 +104,11 @@ struct CameraRays {
   int width = 0, height = 0;
   glm::mat4 clipFromView{1.0f};
   glm::dmat4 viewFromClip{1.0};
+  /// viewFromClip's z and w columns applied to (z_ndc, w) = (∓1, 1), the part of every near and
+  /// far point that is the same for all rays (setProjection).
+  glm::dvec4 nearZw{0.0}, farZw{0.0};
+  /// Sets clipFromView, its inverse and the constant parts.
+  void setProjection(const glm::mat4& clipFromView);
   /// The ray through window position (xw, yw) (GL's window coordinates: origin bottom left,
   /// pixel centres at half integers): from the near plane's point (z_ndc = −1) to the far
   /// plane's (z_ndc = +1), so that t ∈ [0, 1] is exactly the view volume's depth range.
