@@ -216,6 +216,15 @@ class Tracer {
       mode_ = DepthMode::DrawOrder;
     }
     lightCount_ = f_.eyeLights.lights.size();
+    spots_.resize(lightCount_);
+    for (std::size_t l = 0; l < lightCount_; ++l) {
+      const Light& light = f_.eyeLights.lights[l];
+      const float length = glm::length(light.spotDirection());
+      if (!light.isSpot() || !(length > 0.0f)) continue;
+      const glm::vec4& lp = light.position();
+      spots_[l] = {true, lp.w == 0.0f, lp.w == 0.0f ? glm::vec3(lp) : glm::vec3(lp) / lp.w,
+                   light.spotDirection() / length, light.cosSpotCutoff() - 1e-4f};
+    }
     lightMatters_.resize(f_.objects.size() * 2 * lightCount_);
     for (std::size_t i = 0; i < f_.objects.size(); ++i) {
       for (int side = 0; side < 2; ++side) {
@@ -503,23 +512,27 @@ class Tracer {
         const glm::vec3 org = p + ng * std::max(rays.bias, floor);
         const int count = directional || rays.radius <= 0.0f ? 1 : rays.samples;
         vis_[i * lightCount + l] = 0.0f;
+        if (count == 1) {
+          // Toward the light's point (up to just short of it), or along its direction.
+          shadowStream_.set(m++, org, directional ? centre : centre - org,
+                            directional ? std::numeric_limits<float>::infinity() : 0.9999f);
+          shadowSlot_.push_back({std::uint32_t(i * lightCount + l), 1.0f});
+          continue;
+        }
         // Stratified over the sphere (z = 1 − 2u, φ = 2πv in a k×⌈count/k⌉ grid), the grid
         // turned by a hash of the hit so that neighbours do not share one pattern.
         const int columns = std::max(1, int(std::sqrt(float(count))));
         const int rows = (count + columns - 1) / columns;
-        const float turn = directional ? 0.0f : hash01(h);
+        const float turn = hash01(h);
         for (int k = 0; k < count; ++k) {
           glm::vec3 target = centre;
-          if (count > 1) {
-            const float u = (float(k / columns) + 0.5f) / float(rows);
-            const float v = (float(k % columns) + 0.5f + turn) / float(columns);
-            const float z = 1.0f - 2.0f * u, r = std::sqrt(std::max(0.0f, 1.0f - z * z));
-            const float phi = 6.2831853f * v;
-            target += rays.radius * glm::vec3(r * std::cos(phi), r * std::sin(phi), z);
-          }
+          const float u = (float(k / columns) + 0.5f) / float(rows);
+          const float v = (float(k % columns) + 0.5f + turn) / float(columns);
+          const float z = 1.0f - 2.0f * u, r = std::sqrt(std::max(0.0f, 1.0f - z * z));
+          const float phi = 6.2831853f * v;
+          target += rays.radius * glm::vec3(r * std::cos(phi), r * std::sin(phi), z);
           // Toward a point of the light: up to just short of it.
-          shadowStream_.set(m++, org, directional ? centre : target - org,
-                            directional ? std::numeric_limits<float>::infinity() : 0.9999f);
+          shadowStream_.set(m++, org, target - org, 0.9999f);
           shadowSlot_.push_back({std::uint32_t(i * lightCount + l), 1.0f / float(count)});
         }
       }
@@ -559,20 +572,28 @@ class Tracer {
     if (!lightMatters_[(std::size_t(h.object) * 2 + (h.back ? 1 : 0)) * lightCount_ + l]) {
       return false;
     }
-    const Light& light = o.lighting.lights[l];
-    if (light.isSpot()) {
-      // As the lighting core: cos of the angle between −VP and the spot direction.
-      const glm::vec4& lp = light.position();
-      const glm::vec3 vp = lp.w == 0.0f ? glm::vec3(lp) : glm::vec3(lp) / lp.w - p;
-      const float lv = glm::length(vp), ls = glm::length(light.spotDirection());
-      if (lv > 0.0f && ls > 0.0f) {
-        const float cosAngle = -glm::dot(vp, light.spotDirection()) / (lv * ls);
-        // A margin far above the rounding of either computation (a few ulps of 1).
-        if (cosAngle < light.cosSpotCutoff() - 1e-4f) return false;
+    const SpotTest& spot = spots_[l];
+    if (spot.on) {
+      // As the lighting core: the cosine of the angle between −VP and the spot direction,
+      // cos = d/|VP| with d = −VP·ŝ, against the cutoff's c (lowered by a margin far above the
+      // rounding of either computation, a few ulps of 1); squared, so no root or division.
+      const glm::vec3 vp = spot.directional ? spot.point : spot.point - p;
+      const float d = -glm::dot(vp, spot.axis), vv = glm::dot(vp, vp), c = spot.cut;
+      if (vv > 0.0f) {
+        if (c > 0.0f ? d <= 0.0f || d * d < c * c * vv : d < 0.0f && d * d > c * c * vv) {
+          return false;
+        }
       }
     }
     return true;
   }
+
+  // A spot light's cone for contributes(): its point (or direction), unit axis and cutoff.
+  struct SpotTest {
+    bool on = false, directional = false;
+    glm::vec3 point{0.0f}, axis{0.0f};
+    float cut = 0.0f;  // cos(cutoff) − 1e-4
+  };
 
   // Phong: whether light l can light side `back` of object i at all (lightMatters_).
   static bool lightCanMatter(const LightingState& st, Face side, std::size_t l,
@@ -791,6 +812,7 @@ class Tracer {
   RayStream stream_, shadowStream_;
   // Phong: lightMatters_[(object·2 + back)·lights + l] (lightCanMatter).
   std::vector<bool> lightMatters_;
+  std::vector<SpotTest> spots_;
   std::size_t lightCount_ = 0;
   std::vector<const float*> visPointers_;
   std::vector<Slot> shadowSlot_;
