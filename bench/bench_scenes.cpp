@@ -220,6 +220,17 @@ Scene raytraceScene(const SceneOptions& o) {
   return s;
 }
 
+Scene raytraceStudioScene(const SceneOptions& o) {
+  SceneOptions sized = o;
+  if (sized.width <= 0 || sized.height <= 0) {
+    sized.width = o.quick ? 320 : 640;
+    sized.height = o.quick ? 240 : 480;
+  }
+  Scene s = raytraceScene(sized);
+  s.trace.maxDepth = 1;
+  return s;
+}
+
 const std::vector<BenchScene>& benchScenes() {
   static const std::vector<BenchScene> scenes = {
       {"vertex", "10x10 grid of 128x64 UV spheres, 8 lights, Gouraud", vertexScene},

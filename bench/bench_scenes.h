@@ -46,6 +46,11 @@ Scene shadowsBenchScene(const SceneOptions& o);
 /// (TraceSettings::maxDepth), 1 sample per pixel.
 Scene raytraceScene(const SceneOptions& o);
 
+/// `raytrace640`: the studio's interactive target (issue 26 §4): defaultBenchScene at 640×480
+/// (quick: 320×240; or the size given) with ray-traced shadows for its three lights, the floor a
+/// mirror of reflectance 0.25 and 1 bounce, 1 sample per pixel.
+Scene raytraceStudioScene(const SceneOptions& o);
+
 /// `count` lights in eye space for a scene whose content lies around z = centreZ: cycling
 /// directional, point (attenuated) and spot, each coloured, intensities scaled by 8/count.
 std::vector<Light> benchLights(std::size_t count, float centreZ);

@@ -219,12 +219,53 @@ TraceRun traceWithLightlab(const Scene& scene, int threads) {
   return run;
 }
 
-const std::vector<BenchScene>& traceScenes() {
-  static const std::vector<BenchScene> scenes = {
-      {"raytrace",
-       "the default scene, ray-traced shadows of its 3 lights, a 0.25 mirror floor, 2 bounces, "
-       "1 sample per pixel",
-       raytraceScene},
+// The studio's way (apps/studio/demos/global.cpp): one trace::Renderer kept from frame to frame,
+// the point light dragged a little every frame (so the BVH is kept and the rest redone), each
+// frame one ray per pixel. Warm-up frames, then `frames` timed ones: their median wall time.
+TraceRun traceInteractive(const Scene& scene, int threads, int warmup, int frames) {
+  trace::Renderer renderer({.threads = threads});
+  Scene s = scene;
+  std::vector<double> seconds;
+  TraceRun run;
+  const glm::vec4 at = s.lighting.lights[1].position();
+  for (int i = 0; i < warmup + frames; ++i) {
+    s.lighting.lights[1].setPosition(at + glm::vec4(0.01f * float(i), 0.0f, 0.0f, 0.0f));
+    trace::TraceStats stats;
+    const auto t0 = std::chrono::steady_clock::now();
+    const Image& image = renderer.render(s, &stats);
+    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (i < warmup) continue;
+    seconds.push_back(sec);
+    run.primaryRays = stats.primaryRays;
+    run.shadowRays = stats.shadowRays;
+    run.secondaryRays = stats.secondaryRays;
+    run.bvhKept = run.bvhKept && stats.bvhReused;
+    if (i == warmup) run.image = image;
+  }
+  std::sort(seconds.begin(), seconds.end());
+  run.seconds = seconds[seconds.size() / 2];
+  return run;
+}
+
+// The ray-traced scenes; `interactive` ones are timed the studio's way (traceInteractive).
+struct TraceScene {
+  BenchScene scene;
+  bool interactive = false;
+};
+
+const std::vector<TraceScene>& traceScenes() {
+  static const std::vector<TraceScene> scenes = {
+      {{"raytrace",
+        "the default scene, ray-traced shadows of its 3 lights, a 0.25 mirror floor, 2 bounces, "
+        "1 sample per pixel",
+        raytraceScene},
+       false},
+      {{"raytrace640",
+        "the studio's target: the default scene at 640x480, ray-traced shadows of its 3 lights, "
+        "a 0.25 mirror floor, 1 bounce, 1 sample per pixel; lightlab: trace::Renderer kept from "
+        "frame to frame, a light dragged, per frame",
+        raytraceStudioScene},
+       true},
   };
   return scenes;
 }
@@ -233,10 +274,13 @@ const std::vector<BenchScene>& traceScenes() {
 std::vector<TraceResult> runTraced(const Options& o, const std::string& povVersion) {
   std::vector<TraceResult> results;
   for (const std::string& name : o.traceScenes) {
-    const BenchScene& b = *std::find_if(traceScenes().begin(), traceScenes().end(),
-                                        [&](const BenchScene& s) { return s.name == name; });
+    const TraceScene& ts = *std::find_if(traceScenes().begin(), traceScenes().end(),
+                                         [&](const TraceScene& s) { return s.scene.name == name; });
+    const BenchScene& b = ts.scene;
     const Scene scene = makeScene(b, o);
-    TraceResult tr{b.name, b.description, scene.width, scene.height, triangleCount(scene), {}, {}};
+    TraceResult tr{
+        b.name, b.description, scene.width, scene.height, triangleCount(scene), ts.interactive, {},
+        {}};
     for (int round = 0; round < o.rounds; ++round) {
       if (!povVersion.empty()) {
         tr.pov.push_back(runPovray(scene, o.threads));
@@ -248,7 +292,9 @@ std::vector<TraceResult> runTraced(const Options& o, const std::string& povVersi
                      r.traceSeconds, r.parseSeconds, r.wallSeconds);
       }
       {
-        tr.lightlab.push_back(traceWithLightlab(scene, o.threads));
+        tr.lightlab.push_back(ts.interactive
+                                  ? traceInteractive(scene, o.threads, o.warmup, o.frames)
+                                  : traceWithLightlab(scene, o.threads));
         std::fprintf(stderr, "  %-9s round %d/%d  lightlab %d thread%s %9.3f s\n", b.name.c_str(),
                      round + 1, o.rounds, o.threads, o.threads == 1 ? " " : "s",
                      tr.lightlab.back().seconds);
@@ -379,7 +425,7 @@ int main(int argc, char** argv) {
   std::string sceneList;
   std::vector<std::string> names;
   for (const BenchScene& s : benchScenes()) names.push_back(s.name);
-  for (const BenchScene& s : traceScenes()) names.push_back(s.name);
+  for (const TraceScene& s : traceScenes()) names.push_back(s.scene.name);
   app.add_option("--scenes", sceneList,
                  fmt::format("comma-separated scenes (default all: {})", fmt::join(names, ",")));
   app.add_option("--frames", o.frames, "timed frames per run (default 5; --quick: 2)")
@@ -417,12 +463,12 @@ int main(int argc, char** argv) {
                                                            name, fmt::join(names, ",")));
       }
       const bool traced = std::any_of(traceScenes().begin(), traceScenes().end(),
-                                      [&](const BenchScene& b) { return b.name == name; });
+                                      [&](const TraceScene& b) { return b.scene.name == name; });
       (traced ? o.traceScenes : o.scenes).push_back(name);
     }
     if (o.scenes.empty() && o.traceScenes.empty()) {
       for (const BenchScene& b : benchScenes()) o.scenes.push_back(b.name);
-      for (const BenchScene& b : traceScenes()) o.traceScenes.push_back(b.name);
+      for (const TraceScene& b : traceScenes()) o.traceScenes.push_back(b.scene.name);
     }
   } catch (const CLI::ParseError& e) {
     if (app.exit(e) == 0) return kExitOk;  // --help

@@ -182,8 +182,10 @@ nlohmann::json traceJson(const TraceResult& t, const std::string& povVersion) {
                                       {"reflected_rays", r.reflectedRays},
                                       {"refracted_rays", r.refractedRays}});
   }
+  jt["interactive"] = t.interactive;
   for (const TraceRun& r : t.lightlab) {
     jt["lightlab"]["rounds"].push_back({{"seconds", r.seconds},
+                                        {"bvh_kept", r.bvhKept},
                                         {"primary_rays", r.primaryRays},
                                         {"shadow_rays", r.shadowRays},
                                         {"secondary_rays", r.secondaryRays}});
@@ -369,6 +371,17 @@ void printTraceTable(const std::vector<TraceResult>& traced, const std::string& 
     rows.push_back(std::move(row));
   }
   printTable(header, rows);
+  for (const TraceResult& t : traced) {
+    if (!t.interactive || t.lightlab.empty()) continue;
+    std::vector<double> v;
+    bool kept = true;
+    for (const TraceRun& r : t.lightlab) v.push_back(r.seconds), kept = kept && r.bvhKept;
+    const double sec = median(std::move(v));
+    std::printf(
+        "%s: lightlab %.1f frames/s (%.1f ms a frame: the median frame of each round, the "
+        "median round; one trace::Renderer kept, a light moved every frame, the BVH %s)\n",
+        t.name.c_str(), 1.0 / sec, 1e3 * sec, kept ? "kept" : "NOT kept");
+  }
   for (const TraceResult& t : traced) {
     if (t.pov.empty()) continue;
     const PovRun& r = t.pov.front();

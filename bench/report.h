@@ -123,8 +123,9 @@ struct SceneResult {
 // The ray-traced rows (issue 26 §4): the same scene by POV-Ray (its column, when povray is
 // installed) and by lightlab's ray tracer (trace::render).
 struct TraceRun {
-  double seconds = 0.0;  ///< wall time of one frame
+  double seconds = 0.0;  ///< wall time of one frame (interactive: the median frame)
   std::uint64_t primaryRays = 0, shadowRays = 0, secondaryRays = 0;
+  bool bvhKept = true;  ///< interactive: every timed frame kept the BVH
   Image image{1, 1};
 };
 
@@ -132,6 +133,8 @@ struct TraceResult {
   std::string name, description;
   int width = 0, height = 0;
   std::size_t triangles = 0;
+  /// lightlab timed the studio's way: a trace::Renderer kept, a light moved every frame.
+  bool interactive = false;
   std::vector<PovRun> pov;         ///< one per round; empty without povray
   std::vector<TraceRun> lightlab;  ///< one per round; empty without a tracer
 };

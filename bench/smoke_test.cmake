@@ -1,4 +1,4 @@
-# bench_smoke: lightlab-bench --quick must exit 0 and print its three tables and the ray-traced row, --quick --rounds 2
+# bench_smoke: lightlab-bench --quick must exit 0 and print its three tables and the ray-traced rows, --quick --rounds 2
 # a ratio range and every round in its JSON; a bad option must exit 2 with a message. Run as
 # cmake -DBENCH=<path to lightlab-bench> -P smoke_test.cmake.
 execute_process(COMMAND ${BENCH} --quick RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -22,6 +22,10 @@ endforeach()
 if(NOT out MATCHES "Ray tracing" OR NOT (out MATCHES "\nraytrace +[0-9]+x[0-9]+ +[0-9]+ +[0-9.]+ "
                                          OR out MATCHES "POV-Ray is not installed"))
   message(FATAL_ERROR "lightlab-bench --quick printed no raytrace row")
+endif()
+# The studio's target: its row and its frames per second.
+if(NOT out MATCHES "\nraytrace640 +[0-9]+x[0-9]+ " OR NOT out MATCHES "raytrace640: lightlab [0-9.]+ frames/s")
+  message(FATAL_ERROR "lightlab-bench --quick printed no raytrace640 row or frames/s")
 endif()
 
 # Rounds: two per thread count, the ratio printed with its range, every round in the JSON.
