@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "lightlab/lighting/shade.h"
+#include "lightlab/lighting/shade_viewer.h"
 #include "lightlab/lighting/simd.h"
 
 // Outside the per-target code: this file is compiled once per SIMD target.
@@ -448,17 +449,21 @@ struct NoSink {
   void operator()(std::size_t, const LightTerms&) const {}
 };
 
+// `viewer`: the unit direction toward each lane's viewer, or null for OpenGL's.
 template <class Sink>
 HWY_INLINE SideV evaluateSide(const LightingState& s, const PreparedLights& lights,
                               const MaterialV& m, const V3& p, const V3& n, LightingVariant variant,
-                              const VisibilityIn& visibility, Sink&& sink) {
+                              const VisibilityIn& visibility, const V3* viewer, Sink&& sink) {
   const V zero = hn::Zero(D());
   SideV e;
   const bool separate = s.model.colorControl == ColorControl::SeparateSpecularColor;
   e.sumPrimary = add(rgb(m.emission), mul(rgb(m.ambient), splat3(glm::vec3(s.model.ambient()))));
   e.sumSecondary = {zero, zero, zero};
-  // The viewer direction: towards the eye-space origin, or (0,0,1) for the infinite viewer.
-  const V3 toEye = s.model.localViewer ? safeNormalize(neg(p)) : V3{zero, zero, splat(1.0f)};
+  // The viewer direction: towards the eye-space origin, or (0,0,1) for the infinite viewer
+  // (unless the caller gives each lane's).
+  const V3 toEye = viewer != nullptr     ? *viewer
+                   : s.model.localViewer ? safeNormalize(neg(p))
+                                         : V3{zero, zero, splat(1.0f)};
   // Inlined: called, it kept the sums in memory (the closure) and reread p, n and the material
   // through references at every light.
   auto one = [&](const LightPrep& prep) LIGHTLAB_KERNEL_INLINE {
@@ -516,8 +521,8 @@ HWY_INLINE Inputs loadInputs(const VertexBatch& in, std::size_t i) {
        loadPlane(in.r ? in.b : nullptr, c.b, i, n), loadPlane(in.r ? in.a : nullptr, c.a, i, n)}};
 }
 
-void ShadeBatchKernel(const LightingState& s, const VertexBatch& in, const ShadedBatch& out,
-                      LightingVariant variant) {
+void ShadeBatchKernel(const LightingState& s, const VertexBatch& in, const ViewerPlanes& viewers,
+                      const ShadedBatch& out, LightingVariant variant) {
   const std::size_t lanes = hn::Lanes(D());
   const PreparedLights lights(s);
   const bool wantBack = out.back.r != nullptr || out.backSecondary.r != nullptr;
@@ -537,10 +542,18 @@ void ShadeBatchKernel(const LightingState& s, const VertexBatch& in, const Shade
   for (std::size_t i = 0; i < in.count; i += lanes) {
     const Inputs x = loadInputs(in, i);
     const VisibilityIn visibility{in.visibility, i, in.count, in.visibilityScalesAmbient};
+    V3 viewerLanes;
+    const V3* viewer = nullptr;
+    if (viewers.x != nullptr) {
+      viewerLanes = {loadPlane(viewers.x, 0.0f, i, in.count),
+                     loadPlane(viewers.y, 0.0f, i, in.count),
+                     loadPlane(viewers.z, 1.0f, i, in.count)};
+      viewer = &viewerLanes;
+    }
     if (frontSide) {
       if (frontTracked) frontTracking = materialFor(s, Face::Front, x.color);
       const SideV front = evaluateSide(s, lights, frontTracked ? frontTracking : frontFixed, x.p,
-                                       x.n, variant, visibility, NoSink{});
+                                       x.n, variant, visibility, viewer, NoSink{});
       storeColors(out.front, front.primary, i, in.count);
       storeColors(out.frontSecondary, front.secondary, i, in.count);
       if (!backSide) {
@@ -551,7 +564,7 @@ void ShadeBatchKernel(const LightingState& s, const VertexBatch& in, const Shade
     if (backSide) {
       if (backTracked) backTracking = materialFor(s, Face::Back, x.color);
       const SideV back = evaluateSide(s, lights, backTracked ? backTracking : backFixed, x.p,
-                                      neg(x.n), variant, visibility, NoSink{});
+                                      neg(x.n), variant, visibility, viewer, NoSink{});
       storeColors(out.back, back.primary, i, in.count);
       storeColors(out.backSecondary, back.secondary, i, in.count);
     }
@@ -634,7 +647,7 @@ void ExplainKernel(const LightingState& s, const VertexBatch& in, LightingVarian
     const MaterialV m = materialFor(s, side, x.color);
     b.emission = lane0(rgb(m.emission));
     b.globalAmbient = lane0(mul(rgb(m.ambient), splat3(glm::vec3(s.model.ambient()))));
-    const SideV e = evaluateSide(s, lights, m, x.p, n, variant, visibility,
+    const SideV e = evaluateSide(s, lights, m, x.p, n, variant, visibility, nullptr,
                                  [&](std::size_t i, const LightTerms& c) {
                                    LightContribution l;
                                    l.index = i;
@@ -722,7 +735,7 @@ ShadeResult shade(const LightingState& state, const glm::vec3& pEye, const glm::
   float out[16];
   auto planes = [&](int k) { return ColorPlanes{&out[k], &out[k + 1], &out[k + 2], &out[k + 3]}; };
   HWY_DYNAMIC_DISPATCH(ShadeBatchKernel)
-  (state, batch, {planes(0), planes(4), planes(8), planes(12)}, variant);
+  (state, batch, ViewerPlanes{}, {planes(0), planes(4), planes(8), planes(12)}, variant);
   auto color4 = [&](int k) { return glm::vec4(out[k], out[k + 1], out[k + 2], out[k + 3]); };
   return {{color4(0), color4(8)}, {color4(4), color4(12)}};
 }
@@ -742,7 +755,14 @@ ShadeBreakdown explainShade(const LightingState& state, const glm::vec3& pEye,
 void shadeBatch(const LightingState& state, const VertexBatch& in, const ShadedBatch& out,
                 LightingVariant variant) {
   if (in.count == 0) return;
-  HWY_DYNAMIC_DISPATCH(ShadeBatchKernel)(state, in, out, variant);
+  HWY_DYNAMIC_DISPATCH(ShadeBatchKernel)(state, in, ViewerPlanes{}, out, variant);
+}
+
+void shadeBatchFromViewers(const LightingState& state, const VertexBatch& in,
+                           const ViewerPlanes& viewers, const ShadedBatch& out,
+                           LightingVariant variant) {
+  if (in.count == 0) return;
+  HWY_DYNAMIC_DISPATCH(ShadeBatchKernel)(state, in, viewers, out, variant);
 }
 
 void shadeShares(const LightingState& state, const VertexBatch& in, Face side, bool scalesAmbient,

@@ -1,8 +1,10 @@
 // Closed-form checks of every term of the lighting equation (GL 2.1 §2.14.1).
 #include "lightlab/lighting/shade.h"
+#include "lightlab/lighting/shade_viewer.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -466,6 +468,53 @@ TEST(Shade, BatchEqualsScalarBitForBit) {
       }
     }
   }
+}
+
+// shadeBatchFromViewers: given OpenGL's own viewer (−p̂ under the local viewer, (0, 0, 1) under
+// the infinite one) it gives shadeBatch's bits; another viewer moves only the highlights.
+TEST(Shade, ViewerPlanesGiveShadeBatchForGLsViewerAndMoveOnlyHighlights) {
+  BatchCase b;
+  auto withViewers = [&](const ViewerPlanes& viewers) {
+    std::vector<std::vector<float>> out(16, std::vector<float>(b.n));
+    const VertexBatch batch{b.n,
+                            b.in[0].data(),
+                            b.in[1].data(),
+                            b.in[2].data(),
+                            b.in[3].data(),
+                            b.in[4].data(),
+                            b.in[5].data(),
+                            b.in[6].data(),
+                            b.in[7].data(),
+                            b.in[8].data(),
+                            b.in[9].data()};
+    auto planes = [&](int k) {
+      return ColorPlanes{out[k].data(), out[k + 1].data(), out[k + 2].data(), out[k + 3].data()};
+    };
+    shadeBatchFromViewers(b.state, batch, viewers, {planes(0), planes(4), planes(8), planes(12)});
+    return out;
+  };
+  std::vector<float> vx(b.n), vy(b.n), vz(b.n);
+  for (std::size_t i = 0; i < b.n; ++i) {
+    // As the kernel normalizes −p: v·(1/|v|).
+    const glm::vec3 p(b.in[0][i], b.in[1][i], b.in[2][i]);
+    const float length = std::sqrt(p.x * p.x + p.y * p.y + p.z * p.z);
+    const glm::vec3 v = -p * (1.0f / length);
+    vx[i] = v.x, vy[i] = v.y, vz[i] = v.z;
+  }
+  EXPECT_EQ(withViewers({vx.data(), vy.data(), vz.data()}), b.shadeBatch());
+  EXPECT_EQ(withViewers({}), b.shadeBatch());
+  b.state.model.localViewer = false;
+  std::fill(vx.begin(), vx.end(), 0.0f);
+  std::fill(vy.begin(), vy.end(), 0.0f);
+  std::fill(vz.begin(), vz.end(), 1.0f);
+  const std::vector<std::vector<float>> infinite = b.shadeBatch();
+  EXPECT_EQ(withViewers({vx.data(), vy.data(), vz.data()}), infinite);
+  // Another viewer: the same primary colours (no specular in them under separate specular),
+  // other highlights (the secondary colours).
+  std::fill(vz.begin(), vz.end(), -1.0f);
+  const std::vector<std::vector<float>> other = withViewers({vx.data(), vy.data(), vz.data()});
+  for (int k = 0; k < 8; ++k) EXPECT_EQ(other[std::size_t(k)], infinite[std::size_t(k)]) << k;
+  EXPECT_NE(other[8], infinite[8]);
 }
 
 // Every SIMD target this build runs here (AVX-512, AVX2, the portable scalar one) gives the bits

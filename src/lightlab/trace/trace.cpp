@@ -18,6 +18,7 @@
 #include <glm/geometric.hpp>
 
 #include "lightlab/lighting/shade.h"
+#include "lightlab/lighting/shade_viewer.h"
 #include "lightlab/raster/texture.h"
 #include "lightlab/trace/frame.h"
 
@@ -265,7 +266,7 @@ class Tracer {
       tracePrimary(orgs_.data(), dirs_.data(), n, hits_.data());
     }
     local_.resize(n);
-    shadeHits(hits_.data(), dirs_.data(), n, local_.data());
+    shadeHits(hits_.data(), dirs_.data(), n, local_.data(), false);
     for (std::size_t i = 0; i < n; ++i) out[i] = hits_[i].object >= 0 ? local_[i] : s_.clearColor;
     if (!optics_) return;
     paths_.resize(n);
@@ -278,7 +279,7 @@ class Tracer {
       secondaryRays += m;
       traceNearest(orgs_.data(), dirs_.data(), m, hits_.data());
       local_.resize(m);
-      shadeHits(hits_.data(), dirs_.data(), m, local_.data());
+      shadeHits(hits_.data(), dirs_.data(), m, local_.data(), true);
       for (std::size_t i = 0; i < m; ++i) {
         const glm::vec3 seen =
             hits_[i].object >= 0 ? glm::vec3(local_[i]) : glm::vec3(s_.clearColor);
@@ -631,7 +632,11 @@ class Tracer {
 
   // The local colours of n hits: the lighting core per hit (Phong) in batches of one object
   // and side, or the lit vertex colours; then texturing and the colour sum (as fragments.h).
-  void shadeHits(const PixelHit* hits, const glm::vec3* dirs, std::size_t n, glm::vec4* out) {
+  // `secondary`: the hits of reflected and refracted rays, whose viewer is where the ray comes
+  // from (Phong lights them from there: shadeGroup).
+  void shadeHits(const PixelHit* hits, const glm::vec3* dirs, std::size_t n, glm::vec4* out,
+                 bool secondary) {
+    viewerDirs_ = secondary ? dirs : nullptr;
     if (g_.anyShadows) visibility(hits, dirs, n);
     primary_.resize(n);
     secondary_.resize(n);
@@ -781,7 +786,19 @@ class Tracer {
     ShadedBatch shaded;
     (back ? shaded.back : shaded.front) = {out[0], out[1], out[2], out[3]};
     (back ? shaded.backSecondary : shaded.frontSecondary) = {out[4], out[5], out[6], out[7]};
-    shadeBatch(o.lighting, vb, shaded, s_.variant);
+    if (viewerDirs_ != nullptr) {
+      // A reflected or refracted ray's hit is seen from the ray's origin (the mirror's or the
+      // glass's point): its viewer is back along the ray, −d̂, whatever GL's viewer model (which
+      // places the viewer at the eye, or at infinity along +z, for what the eye sees directly).
+      for (int i = 0; i < n; ++i) {
+        const glm::vec3 v = -glm::normalize(viewerDirs_[index[i]]);
+        viewer_[0][i] = v.x, viewer_[1][i] = v.y, viewer_[2][i] = v.z;
+      }
+      shadeBatchFromViewers(o.lighting, vb, {viewer_[0], viewer_[1], viewer_[2]}, shaded,
+                            s_.variant);
+    } else {
+      shadeBatch(o.lighting, vb, shaded, s_.variant);
+    }
     for (int i = 0; i < n; ++i) {
       primary_[index[i]] = {out[0][i], out[1][i], out[2][i], out[3][i]};
       secondary_[index[i]] = {out[4][i], out[5][i], out[6][i]};
@@ -813,6 +830,9 @@ class Tracer {
   // Phong: lightMatters_[(object·2 + back)·lights + l] (lightCanMatter).
   std::vector<bool> lightMatters_;
   std::vector<SpotTest> spots_;
+  // shadeHits' rays under `secondary` (else null), and Phong's viewer planes for them.
+  const glm::vec3* viewerDirs_ = nullptr;
+  float viewer_[3][kBatch];
   std::size_t lightCount_ = 0;
   std::vector<const float*> visPointers_;
   std::vector<Slot> shadowSlot_;

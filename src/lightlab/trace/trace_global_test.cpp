@@ -246,6 +246,56 @@ TEST(TraceReflection, AMirrorShowsAPointWhereItsMirrorImageProjects) {
   EXPECT_LT(render(s).at(int(mirrored.x), int(mirrored.y)).r, 10);
 }
 
+// A 45° mirror turns the camera's rays (along −z, orthographic) to +x, toward a shiny sphere lit
+// from −x (a directional light). Seen in the mirror, the sphere's viewer is back along the
+// reflected rays, (−1, 0, 0): Blinn's half vector is then (−1, 0, 0) and the highlight sits at
+// the sphere point facing the mirror, the centre of its image. Lit as the eye would see it
+// directly (GL's infinite viewer, (0, 0, 1)), the half vector would be (−1, 0, 1)/√2 and the
+// highlight 0.707 radii to the side (30 pixels left).
+TEST(TraceReflection, AHighlightSeenInAMirrorIsTheOneTheMirrorSees) {
+  Scene s;
+  s.width = s.height = 128;
+  s.shading = Shading::Phong;
+  s.camera.viewFromWorld = glm::lookAt(glm::vec3(0, 0, 5), glm::vec3(0), glm::vec3(0, 1, 0));
+  s.camera.projection = Projection::Orthographic;
+  s.camera.orthoHalfHeight = 1.5f;
+  s.camera.nearPlane = 0.5f;
+  s.camera.farPlane = 20.0f;
+  s.lighting.model.setAmbient(glm::vec4(0, 0, 0, 1));
+  s.lighting.lights[0].setEnabled(true);
+  s.lighting.lights[0].setPosition(glm::vec4(-1, 0, 0, 0));
+  s.lightPlacements = {LightPlacement{LightSpace::World}};
+  s.trace.maxDepth = 1;
+  Object mirror;
+  mirror.mesh = testing::grid(4.0f, 1);
+  mirror.worldFromObject = glm::rotate(glm::mat4(1.0f), kPi / 4, glm::vec3(0, 1, 0));
+  mirror.front.setAmbient(glm::vec4(0, 0, 0, 1));
+  mirror.front.setDiffuse(glm::vec4(0, 0, 0, 1));
+  mirror.optics.reflectance = glm::vec3(1.0f);
+  s.objects.push_back(mirror);
+  Object ball;
+  ball.mesh = testing::uvSphere(1.0f, 96, 48);
+  ball.worldFromObject = glm::translate(glm::mat4(1.0f), glm::vec3(3, 0, 0));
+  ball.front.setAmbient(glm::vec4(0, 0, 0, 1));
+  ball.front.setDiffuse(glm::vec4(0.2f, 0, 0, 1));
+  ball.front.setSpecular(glm::vec4(1, 1, 1, 1));
+  ball.front.setShininess(64.0f);
+  s.objects.push_back(ball);
+  const Image image = render(s);
+  // The highlight: the brightest green (the diffuse is red only).
+  int best = -1;
+  glm::ivec2 at{-1, -1};
+  for (int y = 0; y < 128; ++y) {
+    for (int x = 0; x < 128; ++x) {
+      if (image.at(x, y).g > best) best = image.at(x, y).g, at = {x, y};
+    }
+  }
+  std::printf("mirror highlight at (%d, %d), green %d\n", at.x, at.y, best);
+  EXPECT_GT(best, 200);
+  EXPECT_NEAR(at.x, 64, 2);
+  EXPECT_NEAR(at.y, 64, 2);
+}
+
 // A glass slab (thickness 1, ior 1.5) turned 40° about y in front of a small red emissive ball,
 // seen orthographically along −z: the ball appears shifted sideways by
 // d = t·sin(θ − θt)/cos θt, θt = asin(sin θ / n) (0.2795 units).
