@@ -151,13 +151,14 @@ struct RayStream {
     for (auto* plane : {&mask, &id, &flags, &primID, &geomID, &instID}) plane->resize(n);
     // What Embree reads and never writes stays as set once.
     for (std::size_t i = had; i < n; ++i) {
-      tnear[i] = 0.0f, time[i] = 0.0f, id[i] = unsigned(i), flags[i] = 0, mask[i] = rayMask;
+      time[i] = 0.0f, id[i] = unsigned(i), flags[i] = 0, mask[i] = rayMask;
     }
   }
-  void set(std::size_t i, const glm::vec3& o, const glm::vec3& d, float far) {
+  // Ray i: o + t·d, t in [near, far] (a ray with near > far is inactive).
+  void set(std::size_t i, const glm::vec3& o, const glm::vec3& d, float far, float near = 0.0f) {
     orgX[i] = o.x, orgY[i] = o.y, orgZ[i] = o.z;
     dirX[i] = d.x, dirY[i] = d.y, dirZ[i] = d.z;
-    tfar[i] = far;
+    tnear[i] = near, tfar[i] = far;
     geomID[i] = RTC_INVALID_GEOMETRY_ID, instID[i] = RTC_INVALID_GEOMETRY_ID;
   }
   RTCRayNp rays() {
@@ -501,6 +502,11 @@ class Tracer {
       const glm::vec4 lp = lights[l].position();
       const bool directional = lp.w == 0.0f;
       const glm::vec3 centre = directional ? glm::vec3(lp) : glm::vec3(lp) / lp.w;
+      // The ray parameter of `bias` along a ray of direction d.
+      auto nearOf = [&](const glm::vec3& d) {
+        const float length = glm::length(d);
+        return length > 0.0f ? rays.bias / length : 0.0f;
+      };
       for (std::size_t i = 0; i < n; ++i) {
         const PixelHit& h = hits[i];
         const glm::vec3 ng = hitN_[i];
@@ -509,14 +515,19 @@ class Tracer {
         const glm::vec3 toLight = directional ? centre : centre - p;
         if (!(glm::dot(toLight, ng) > 0.0f)) continue;
         if (!contributes(h, l, p)) continue;
-        const float floor = 1e-4f * std::max(1.0f, maxAbs(p));
-        const glm::vec3 org = p + ng * std::max(rays.bias, floor);
+        // Off the surface by a self-intersection epsilon (along the normal, on the side the ray
+        // came from); then `bias` along the ray to the light is skipped (tnear), as the shadow
+        // maps' bias counts the receiver this much closer to the light.
+        const float epsilon = 1e-4f * std::max(1.0f, maxAbs(p));
+        const glm::vec3 org = p + ng * epsilon;
         const int count = directional || rays.radius <= 0.0f ? 1 : rays.samples;
         vis_[i * lightCount + l] = 0.0f;
         if (count == 1) {
           // Toward the light's point (up to just short of it), or along its direction.
-          shadowStream_.set(m++, org, directional ? centre : centre - org,
-                            directional ? std::numeric_limits<float>::infinity() : 0.9999f);
+          const glm::vec3 dir = directional ? centre : centre - org;
+          shadowStream_.set(m++, org, dir,
+                            directional ? std::numeric_limits<float>::infinity() : 0.9999f,
+                            nearOf(dir));
           shadowSlot_.push_back({std::uint32_t(i * lightCount + l), 1.0f});
           continue;
         }
@@ -533,7 +544,8 @@ class Tracer {
           const float phi = 6.2831853f * v;
           target += rays.radius * glm::vec3(r * std::cos(phi), r * std::sin(phi), z);
           // Toward a point of the light: up to just short of it.
-          shadowStream_.set(m++, org, target - org, 0.9999f);
+          const glm::vec3 dir = target - org;
+          shadowStream_.set(m++, org, dir, 0.9999f, nearOf(dir));
           shadowSlot_.push_back({std::uint32_t(i * lightCount + l), 1.0f / float(count)});
         }
       }

@@ -144,6 +144,44 @@ TEST(TraceShadows, ObjectsThatCastNoShadowsAndLightsWithoutRaysLeaveNone) {
   EXPECT_NE(render(off), expected);
 }
 
+// `bias` means what the shadow maps make it mean (docs/shadow-maps.md): the receiver counts as
+// lit this much closer to the light, along the ray to the light. Under a light 20° above the
+// horizon, with bias 0.2, a plate 0.14 above the floor is 0.14/sin 20° = 0.41 away along the
+// ray: it shadows the floor (the strip of its shadow beyond its edge, 0.14·cot 20° = 0.38 wide,
+// is seen from above); a plate 0.05 above (0.15 along the ray) is within the bias and does not.
+// (An offset of `bias` along the normal would start the rays above both plates.)
+TEST(TraceShadows, TheBiasIsADistanceAlongTheRayToTheLight) {
+  const float a = 20.0f * kPi / 180.0f;
+  const glm::vec4 light(std::cos(a), std::sin(a), 0, 0);
+  auto plateAt = [&](float height) {
+    Scene s = shadowScene(Shading::Phong, light);
+    s.shadows.bias = 0.2f;
+    Object& plate = s.objects[1];
+    plate.mesh = testing::grid(0.5f, 1);
+    plate.worldFromObject = glm::translate(glm::mat4(1.0f), glm::vec3(0, height, 0)) *
+                            glm::rotate(glm::mat4(1.0f), -kPi / 2, glm::vec3(1, 0, 0));
+    return s;
+  };
+  auto pixelOf = [](float xWorld) { return int((xWorld + 2.0f) / 4.0f * 128.0f); };
+  for (const float height : {0.14f, 0.05f}) {
+    Scene s = plateAt(height);
+    // The floor point halfway across the strip beyond the plate's edge (x = −0.5) that its
+    // shadow covers, on the row through the plate's middle.
+    const int x = pixelOf(-0.5f - 0.5f * height / std::tan(a)), y = 64;
+    const Image traced = render(s);
+    Scene lit = s;
+    lit.objects[1].castsShadows = false;
+    Scene dark = s;
+    dark.lighting.lights[0].setEnabled(false);
+    const glm::u8vec4 seen = traced.at(x, y);
+    if (height > 0.1f) {
+      EXPECT_TRUE(near(seen, render(dark).at(x, y))) << "plate at " << height << ": shadowed";
+    } else {
+      EXPECT_TRUE(near(seen, render(lit).at(x, y))) << "plate at " << height << ": lit";
+    }
+  }
+}
+
 TEST(TraceShadows, ALightWithARadiusHasAnUmbraAndAPenumbra) {
   const glm::vec4 light(1.5f, 3, -0.5f, 1);
   Scene s = shadowScene(Shading::Phong, light);
