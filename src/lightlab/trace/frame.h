@@ -35,7 +35,7 @@ struct LightRays {
   bool on = false;      ///< this light's visibility comes from shadow rays
   float radius = 0.0f;  ///< eye units: a sphere light, sampled; 0: a point
   int samples = 16;     ///< rays per point for a light with a radius
-  float bias = 0.002f;  ///< eye units: the shadow ray starts this far off the surface
+  float bias = 0.002f;  ///< eye units: the shadow ray ignores this much of itself (tnear)
 };
 struct Globals {
   int maxDepth = 5;

@@ -462,11 +462,12 @@ class Tracer {
   }
 
   // Each light's visibility from each hit (vis_[i·lights + l]), by shadow rays toward the
-  // light (rtcOccluded, packets of 8): 1 for a light without shadow rays, and for a light behind
+  // light (rtcOccludedNp, one stream): 1 for a light without shadow rays, and for a light behind
   // the surface as the ray sees it (the equation's n·L darkens that side already); for a light
   // with a radius the fraction of `samples` rays to stratified points of its sphere that reach
-  // it. Shadow rays see only the objects that cast shadows, both sides of them, and start `bias`
-  // off the surface, on the side the ray came from. No ray is cast where the light's terms are
+  // it. Shadow rays see only the objects that cast shadows, both sides of them, start an epsilon
+  // off the surface on the side the ray came from and skip their first `bias` (the shadow maps'
+  // bias: along the ray to the light). No ray is cast where the light's terms are
   // zero whatever its visibility (contributes()); the rays go light by light, so that a packet
   // holds neighbouring hits toward one light (coherent, as Embree's packet traversal wants).
   void visibility(const PixelHit* hits, const glm::vec3* dirs, std::size_t n) {
