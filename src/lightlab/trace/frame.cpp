@@ -12,13 +12,24 @@
 
 namespace lightlab::trace::detail {
 
+void CameraRays::setProjection(const glm::mat4& projection) {
+  clipFromView = projection;
+  viewFromClip = glm::inverse(glm::dmat4(clipFromView));
+  // GLM's M·v is (M[0]·x + M[1]·y) + (M[2]·z + M[3]·w): its second half, for z = ∓1 and w = 1,
+  // is the same for every ray (exactly: the products by ±1 are exact).
+  nearZw = viewFromClip[2] * -1.0 + viewFromClip[3] * 1.0;
+  farZw = viewFromClip[2] * 1.0 + viewFromClip[3] * 1.0;
+}
+
 void CameraRays::ray(double xw, double yw, glm::vec3& org, glm::vec3& dir) const {
   // Window → normalized device coordinates under the viewport (0, 0, width, height)
-  // (GL 2.1 §2.11.1, inverted), then through the inverse projection at z_ndc = ∓1.
+  // (GL 2.1 §2.11.1, inverted), then through the inverse projection at z_ndc = ∓1:
+  // viewFromClip · (x_ndc, y_ndc, ∓1, 1), in GLM's order of operations.
   const double xNdc = 2.0 * xw / double(width) - 1.0;
   const double yNdc = 2.0 * yw / double(height) - 1.0;
-  const glm::dvec4 nearClip = viewFromClip * glm::dvec4(xNdc, yNdc, -1.0, 1.0);
-  const glm::dvec4 farClip = viewFromClip * glm::dvec4(xNdc, yNdc, 1.0, 1.0);
+  const glm::dvec4 xy = viewFromClip[0] * xNdc + viewFromClip[1] * yNdc;
+  const glm::dvec4 nearClip = xy + nearZw;
+  const glm::dvec4 farClip = xy + farZw;
   const glm::dvec3 pNear = glm::dvec3(nearClip) / nearClip.w;
   const glm::dvec3 pFar = glm::dvec3(farClip) / farClip.w;
   org = glm::vec3(pNear);
@@ -218,14 +229,37 @@ void eyeGeometry(ObjectData& o, const Scene& s) {
   }
 }
 
+// Which lights give attribute a anything (ObjectData::sharesLit), from its share planes.
+void litMasks(const std::vector<float>& planes, std::size_t n, std::size_t lights,
+              std::vector<std::uint64_t>& masks) {
+  masks.assign(n, 0);
+  for (std::size_t l = 0; l < lights; ++l) {
+    const std::uint64_t bit = l < 64 ? std::uint64_t(1) << l : ~std::uint64_t(0);
+    for (const std::size_t k : {4 + 3 * l, 4 + 3 * lights + 3 * l}) {
+      for (std::size_t c = 0; c < 3; ++c) {
+        const float* plane = &planes[(k + c) * n];
+        for (std::size_t a = 0; a < n; ++a) {
+          if (plane[a] != 0.0f) masks[a] |= bit;  // NaN too
+        }
+      }
+    }
+  }
+}
+
 // The per-vertex colours (not Phong): lit, or split by light where shadows need it.
 void vertexColours(ObjectData& o, const Globals& globals, LightingVariant variant) {
   o.scalesAmbient = globals.scalesAmbient;
   o.shares[0].clear(), o.shares[1].clear();
+  o.sharesLit[0].clear(), o.sharesLit[1].clear();
   if (o.perVertexLighting && globals.anyShadows) {
     // Shadows: the colour per vertex split by light, combined per hit with its visibility.
+    const std::size_t n = o.attributes(), lights = o.lighting.lights.size();
     shareVertices(o, Face::Front, o.shares[0], variant);
-    if (o.lighting.model.twoSide) shareVertices(o, Face::Back, o.shares[1], variant);
+    litMasks(o.shares[0], n, lights, o.sharesLit[0]);
+    if (o.lighting.model.twoSide) {
+      shareVertices(o, Face::Back, o.shares[1], variant);
+      litMasks(o.shares[1], n, lights, o.sharesLit[1]);
+    }
     o.front.clear(), o.back.clear(), o.frontSecondary.clear(), o.backSecondary.clear();
   } else if (o.perVertexLighting) {
     lightVertices(o, variant);
@@ -290,8 +324,7 @@ void Frame::build(Device& device, const Scene& s) {
   scene = &s;
   camera.width = s.width;
   camera.height = s.height;
-  camera.clipFromView = s.camera.clipFromView(float(s.width) / float(s.height));
-  camera.viewFromClip = glm::inverse(glm::dmat4(camera.clipFromView));
+  camera.setProjection(s.camera.clipFromView(float(s.width) / float(s.height)));
   eyeLighting(s, eyeLights);
   globals = globalsOf(s);
 

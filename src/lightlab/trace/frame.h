@@ -35,7 +35,7 @@ struct LightRays {
   bool on = false;      ///< this light's visibility comes from shadow rays
   float radius = 0.0f;  ///< eye units: a sphere light, sampled; 0: a point
   int samples = 16;     ///< rays per point for a light with a radius
-  float bias = 0.002f;  ///< eye units: the shadow ray starts this far off the surface
+  float bias = 0.002f;  ///< eye units: the shadow ray ignores this much of itself (tnear)
 };
 struct Globals {
   int maxDepth = 5;
@@ -72,6 +72,10 @@ struct ObjectData {
   /// attribute (shadeShares) for the front side and, under two-sided lighting, the back,
   /// plane-major: plane k of attribute a at shares[side][k·attributes + a] (sharePlanes planes).
   std::vector<float> shares[2];
+  /// Per attribute and side (with `shares`): bit l set where light l's shares are not all zero
+  /// (every bit for lights past 63). A hit whose triangle's attributes have a light's bit clear
+  /// gets nothing from that light whatever its visibility: no shadow ray is needed.
+  std::vector<std::uint64_t> sharesLit[2];
   bool scalesAmbient = false;
   static std::size_t sharePlanes(std::size_t lights) { return 4 + 6 * lights; }
   std::size_t attributes() const { return nEye.size(); }
@@ -100,6 +104,11 @@ struct CameraRays {
   int width = 0, height = 0;
   glm::mat4 clipFromView{1.0f};
   glm::dmat4 viewFromClip{1.0};
+  /// viewFromClip's z and w columns applied to (z_ndc, w) = (∓1, 1), the part of every near and
+  /// far point that is the same for all rays (setProjection).
+  glm::dvec4 nearZw{0.0}, farZw{0.0};
+  /// Sets clipFromView, its inverse and the constant parts.
+  void setProjection(const glm::mat4& clipFromView);
   /// The ray through window position (xw, yw) (GL's window coordinates: origin bottom left,
   /// pixel centres at half integers): from the near plane's point (z_ndc = −1) to the far
   /// plane's (z_ndc = +1), so that t ∈ [0, 1] is exactly the view volume's depth range.

@@ -11,12 +11,14 @@
 #include <vector>
 
 #include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/enumerable_thread_specific.h>
 #include <oneapi/tbb/info.h>
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/task_arena.h>
 #include <glm/geometric.hpp>
 
 #include "lightlab/lighting/shade.h"
+#include "lightlab/lighting/shade_viewer.h"
 #include "lightlab/raster/texture.h"
 #include "lightlab/trace/frame.h"
 
@@ -33,13 +35,9 @@ double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// Pixels per tile side: a tile is one task, its rays go in packets of 8 along its rows.
+// Pixels per tile side: a tile is one task, its rays go to Embree as streams (RayStream).
 constexpr int kTile = 16;
-constexpr int kPacket = 8;
 constexpr int kTilePixels = kTile * kTile;
-// The depth test in draw order gathers at most this many hits per ray (in the order Embree
-// finds them: a ray through more layers loses some).
-constexpr int kMaxHits = 64;
 
 // GL 2.1 §2.14.9: clamp, then round to nearest (ties to even, as the framebuffer's conversion).
 std::uint8_t toUnorm8(float c) {
@@ -105,14 +103,59 @@ void contextFilter(const RTCFilterFunctionNArguments* args) {
       continue;
     }
     if (c.hits != nullptr) {
-      if (c.hits->size() < std::size_t(kMaxHits)) {
-        c.hits->push_back(
-            {object, prim, RTCHitN_u(args->hit, args->N, i), RTCHitN_v(args->hit, args->N, i)});
-      }
+      // Every layer, however many (the list is the tracer's, reused from ray to ray).
+      c.hits->push_back(
+          {object, prim, RTCHitN_u(args->hit, args->N, i), RTCHitN_v(args->hit, args->N, i)});
       args->valid[i] = 0;
     }
   }
 }
+
+// Rays (and their hits) in Embree's pointer-SoA layout, for the streams rtcIntersectNp and
+// rtcOccludedNp: a tile's rays go to Embree in one call, which traces them in packets of its
+// native width (coherent: the camera's rays along a tile's rows, a mirror's reflections, one
+// light's shadow rays from neighbouring hits).
+struct RayStream {
+  std::vector<float> orgX, orgY, orgZ, tnear, dirX, dirY, dirZ, time, tfar, ngX, ngY, ngZ, u, v;
+  std::vector<unsigned> mask, id, flags, primID, geomID, instID;
+
+  // Every ray of one stream has the same mask (`rayMask`, fixed for the stream's life).
+  void resize(std::size_t n, unsigned rayMask) {
+    const std::size_t had = tnear.size();
+    for (auto* plane : {&orgX, &orgY, &orgZ, &tnear, &dirX, &dirY, &dirZ, &time, &tfar, &ngX, &ngY,
+                        &ngZ, &u, &v}) {
+      plane->resize(n);
+    }
+    for (auto* plane : {&mask, &id, &flags, &primID, &geomID, &instID}) plane->resize(n);
+    // What Embree reads and never writes stays as set once.
+    for (std::size_t i = had; i < n; ++i) {
+      time[i] = 0.0f, id[i] = unsigned(i), flags[i] = 0, mask[i] = rayMask;
+    }
+  }
+  // Ray i: o + t·d, t in [near, far] (a ray with near > far is inactive).
+  void set(std::size_t i, const glm::vec3& o, const glm::vec3& d, float far, float near = 0.0f) {
+    orgX[i] = o.x, orgY[i] = o.y, orgZ[i] = o.z;
+    dirX[i] = d.x, dirY[i] = d.y, dirZ[i] = d.z;
+    tnear[i] = near, tfar[i] = far;
+    geomID[i] = RTC_INVALID_GEOMETRY_ID, instID[i] = RTC_INVALID_GEOMETRY_ID;
+  }
+  RTCRayNp rays() {
+    return {orgX.data(), orgY.data(), orgZ.data(), tnear.data(), dirX.data(), dirY.data(),
+            dirZ.data(), time.data(), tfar.data(), mask.data(),  id.data(),   flags.data()};
+  }
+  RTCRayHitNp rayHits() {
+    RTCRayHitNp rh{rays(),
+                   {ngX.data(),
+                    ngY.data(),
+                    ngZ.data(),
+                    u.data(),
+                    v.data(),
+                    primID.data(),
+                    geomID.data(),
+                    {instID.data()}}};
+    return rh;
+  }
+};
 
 // One ray's visible surface.
 struct PixelHit {
@@ -152,11 +195,33 @@ class Tracer {
     } else {
       mode_ = DepthMode::DrawOrder;
     }
+    lightCount_ = f_.eyeLights.lights.size();
+    spots_.resize(lightCount_);
+    for (std::size_t l = 0; l < lightCount_; ++l) {
+      const Light& light = f_.eyeLights.lights[l];
+      const float length = glm::length(light.spotDirection());
+      if (!light.isSpot() || !(length > 0.0f)) continue;
+      const glm::vec4& lp = light.position();
+      spots_[l] = {true, lp.w == 0.0f, lp.w == 0.0f ? glm::vec3(lp) : glm::vec3(lp) / lp.w,
+                   light.spotDirection() / length, light.cosSpotCutoff() - 1e-4f};
+    }
+    lightMatters_.resize(f_.objects.size() * 2 * lightCount_);
+    for (std::size_t i = 0; i < f_.objects.size(); ++i) {
+      for (int side = 0; side < 2; ++side) {
+        for (std::size_t l = 0; l < lightCount_; ++l) {
+          lightMatters_[(i * 2 + std::size_t(side)) * lightCount_ + l] = lightCanMatter(
+              f_.objects[i].lighting, side == 1 ? Face::Back : Face::Front, l, g_.scalesAmbient);
+        }
+      }
+    }
     for (const ObjectOptics& o : g_.optics) optics_ = optics_ || o.any();
     optics_ = optics_ && g_.maxDepth > 0;
   }
 
   std::uint64_t primaryRays = 0, secondaryRays = 0, shadowRays = 0;
+  // A tile's sample positions and colours (Renderer::Impl::tile's scratch).
+  std::vector<glm::dvec2> tilePos = std::vector<glm::dvec2>(kTilePixels);
+  std::vector<glm::vec4> tileColour = std::vector<glm::vec4>(kTilePixels);
 
   // The colours of samples at window positions pos[0 … n): RGB the local colour (texturing
   // and the colour sum applied) plus what mirrors and glass add, unclamped; A the visible
@@ -177,12 +242,10 @@ class Tracer {
     for (std::size_t i = 0; i < n; ++i) f_.camera.ray(pos[i].x, pos[i].y, orgs_[i], dirs_[i]);
     primaryRays += n;
     if (mode_ != DepthMode::Nothing) {
-      for (std::size_t k = 0; k < n; k += kPacket) {
-        tracePrimary(&orgs_[k], &dirs_[k], std::min<std::size_t>(kPacket, n - k), &hits_[k]);
-      }
+      tracePrimary(orgs_.data(), dirs_.data(), n, hits_.data());
     }
     local_.resize(n);
-    shadeHits(hits_.data(), dirs_.data(), n, local_.data());
+    shadeHits(hits_.data(), dirs_.data(), n, local_.data(), false);
     for (std::size_t i = 0; i < n; ++i) out[i] = hits_[i].object >= 0 ? local_[i] : s_.clearColor;
     if (!optics_) return;
     paths_.resize(n);
@@ -193,11 +256,9 @@ class Tracer {
       const std::size_t m = paths_.size();
       hits_.assign(m, PixelHit{});
       secondaryRays += m;
-      for (std::size_t k = 0; k < m; k += kPacket) {
-        traceNearest(&orgs_[k], &dirs_[k], std::min<std::size_t>(kPacket, m - k), &hits_[k]);
-      }
+      traceNearest(orgs_.data(), dirs_.data(), m, hits_.data());
       local_.resize(m);
-      shadeHits(hits_.data(), dirs_.data(), m, local_.data());
+      shadeHits(hits_.data(), dirs_.data(), m, local_.data(), true);
       for (std::size_t i = 0; i < m; ++i) {
         const glm::vec3 seen =
             hits_[i].object >= 0 ? glm::vec3(local_[i]) : glm::vec3(s_.clearColor);
@@ -232,9 +293,12 @@ class Tracer {
                                    o.nEye[o.attribute(h.prim, 2)], h.u, h.v);
         if (glm::length(n) > 0.0f) ns = glm::normalize(n);
       }
-      // Counter-clockwise faces are the outside: a ray against one enters the object.
-      const bool entering = glm::dot(ng, d) < 0.0f;
-      if (!entering) ng = -ng;
+      // Front faces are the outside (counter-clockwise ones, or clockwise ones under
+      // glFrontFace(GL_CW)): a ray against one enters the object.
+      const float facing = glm::dot(ng, d);  // ng: the counter-clockwise normal
+      const bool entering =
+          s_.raster.frontFace == FrontFace::CounterClockwise ? facing < 0.0f : facing > 0.0f;
+      if (!(facing < 0.0f)) ng = -ng;  // toward the side the ray comes from
       if (glm::dot(ns, d) > 0.0f) ns = -ns;
       const float n1 = entering ? 1.0f : optics.ior, n2 = entering ? optics.ior : 1.0f;
       const float eta = n1 / n2;
@@ -301,38 +365,23 @@ class Tracer {
     h.back = s_.lighting.model.twoSide && seesBack(o, prim, dir, s_.raster.frontFace);
   }
 
-  // One packet of up to 8 rays, t in [tnear, tfar]: the nearest hit each (Embree's filter culls
-  // under `cull`).
-  void intersect8(const glm::vec3* org, const glm::vec3* dir, std::size_t n, float tfar,
-                  CullMode cull, bool coherent, RTCRayHit8& rh) const {
-    alignas(32) int valid[kPacket];
-    for (std::size_t k = 0; k < std::size_t(kPacket); ++k) {
-      valid[k] = k < n ? -1 : 0;
-      const glm::vec3 o = k < n ? org[k] : glm::vec3(0.0f);
-      const glm::vec3 d = k < n ? dir[k] : glm::vec3(0.0f, 0.0f, -1.0f);
-      rh.ray.org_x[k] = o.x, rh.ray.org_y[k] = o.y, rh.ray.org_z[k] = o.z;
-      rh.ray.dir_x[k] = d.x, rh.ray.dir_y[k] = d.y, rh.ray.dir_z[k] = d.z;
-      rh.ray.tnear[k] = 0.0f;
-      rh.ray.tfar[k] = tfar;
-      rh.ray.time[k] = 0.0f;
-      rh.ray.mask[k] = kSeenMask;
-      rh.ray.id[k] = unsigned(k);
-      rh.ray.flags[k] = 0;
-      rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-      rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
-    }
-    RayContext c = context(nullptr, cull, coherent);
-    rtcIntersect8(valid, f_.rtc, &c, &rh);
+  // Rays org[i] + t·dir[i], t in [0, tfar], as one stream (rtcIntersectNp): the nearest hit
+  // each lands in stream_ (Embree's filter culls under `cull`).
+  void intersect(const glm::vec3* org, const glm::vec3* dir, std::size_t n, float tfar,
+                 CullMode cull) {
+    stream_.resize(n, kSeenMask);
+    for (std::size_t i = 0; i < n; ++i) stream_.set(i, org[i], dir[i], tfar);
+    RayContext c = context(nullptr, cull, true);
+    const RTCRayHitNp rh = stream_.rayHits();
+    rtcIntersectNp(f_.rtc, &c, &rh, unsigned(n));
   }
 
   // Reflection and refraction rays: the nearest surface, either side (no culling).
-  void traceNearest(const glm::vec3* org, const glm::vec3* dir, std::size_t n,
-                    PixelHit* out) const {
-    alignas(32) RTCRayHit8 rh;
-    intersect8(org, dir, n, std::numeric_limits<float>::infinity(), CullMode::None, false, rh);
+  void traceNearest(const glm::vec3* org, const glm::vec3* dir, std::size_t n, PixelHit* out) {
+    intersect(org, dir, n, std::numeric_limits<float>::infinity(), CullMode::None);
     for (std::size_t k = 0; k < n; ++k) {
-      if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
-      resolve(out[k], rh.hit.geomID[k], rh.hit.primID[k], rh.hit.u[k], rh.hit.v[k], dir[k]);
+      if (stream_.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
+      resolve(out[k], stream_.geomID[k], stream_.primID[k], stream_.u[k], stream_.v[k], dir[k]);
     }
   }
 
@@ -377,12 +426,11 @@ class Tracer {
       }
       return;
     }
-    alignas(32) RTCRayHit8 rh;
-    intersect8(org, dir, n, 1.0f, s_.raster.cull, true, rh);
+    intersect(org, dir, n, 1.0f, s_.raster.cull);
     for (std::size_t k = 0; k < n; ++k) {
-      if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
-      const unsigned object = rh.hit.geomID[k], prim = rh.hit.primID[k];
-      const float u = rh.hit.u[k], v = rh.hit.v[k];
+      if (stream_.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
+      const unsigned object = stream_.geomID[k], prim = stream_.primID[k];
+      const float u = stream_.u[k], v = stream_.v[k];
       if (!depthPasses(s_.raster.depthFunc, windowDepth(f_.objects[object], prim, u, v),
                        clearDepth)) {
         continue;
@@ -392,88 +440,175 @@ class Tracer {
   }
 
   // Each light's visibility from each hit (vis_[i·lights + l]), by shadow rays toward the
-  // light (rtcOccluded, packets of 8): 1 for a light without shadow rays, and for a light behind
+  // light (rtcOccludedNp, one stream): 1 for a light without shadow rays, and for a light behind
   // the surface as the ray sees it (the equation's n·L darkens that side already); for a light
   // with a radius the fraction of `samples` rays to stratified points of its sphere that reach
-  // it. Shadow rays see only the objects that cast shadows, both sides of them, and start `bias`
-  // off the surface, on the side the ray came from.
+  // it. Shadow rays see only the objects that cast shadows, both sides of them, start an epsilon
+  // off the surface on the side the ray came from and skip their first `bias` (the shadow maps'
+  // bias: along the ray to the light). No ray is cast where the light's terms are
+  // zero whatever its visibility (contributes()); the rays go light by light, so that a packet
+  // holds neighbouring hits toward one light (coherent, as Embree's packet traversal wants).
   void visibility(const PixelHit* hits, const glm::vec3* dirs, std::size_t n) {
     const std::vector<Light>& lights = f_.eyeLights.lights;
     const std::size_t lightCount = lights.size();
     vis_.assign(n * lightCount, 1.0f);
-    shadowOrg_.clear(), shadowDir_.clear(), shadowFar_.clear(), shadowSlot_.clear();
+    shadowSlot_.clear();
+    // At most every light's rays from every hit.
+    std::size_t most = 0;
+    for (std::size_t l = 0; l < lightCount; ++l) {
+      if (g_.shadows[l].on)
+        most += g_.shadows[l].radius > 0.0f ? std::size_t(g_.shadows[l].samples) : 1;
+    }
+    shadowStream_.resize(n * most, detail::kShadowMask);
+    std::size_t m = 0;
+    // Each hit's point and unit geometric normal on the side its ray came from (zero: none).
+    hitP_.resize(n), hitN_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       const PixelHit& h = hits[i];
+      hitN_[i] = glm::vec3(0.0f);
       if (h.object < 0) continue;
       const ObjectData& o = f_.objects[std::size_t(h.object)];
-      const glm::vec3 p = interp(o.pEye[o.vertex(h.prim, 0)], o.pEye[o.vertex(h.prim, 1)],
-                                 o.pEye[o.vertex(h.prim, 2)], h.u, h.v);
+      hitP_[i] = interp(o.pEye[o.vertex(h.prim, 0)], o.pEye[o.vertex(h.prim, 1)],
+                        o.pEye[o.vertex(h.prim, 2)], h.u, h.v);
       glm::vec3 ng = o.faceNormal[h.prim];
       if (glm::dot(ng, dirs[i]) > 0.0f) ng = -ng;
       const float len = glm::length(ng);
-      if (!(len > 0.0f)) continue;
-      ng /= len;
-      const float floor = 1e-4f * std::max(1.0f, maxAbs(p));
-      for (std::size_t l = 0; l < lightCount; ++l) {
-        const detail::LightRays& rays = g_.shadows[l];
-        if (!rays.on) continue;
-        const glm::vec4 lp = lights[l].position();
-        const glm::vec3 org = p + ng * std::max(rays.bias, floor);
-        const bool directional = lp.w == 0.0f;
-        const glm::vec3 centre = directional ? glm::vec3(lp) : glm::vec3(lp) / lp.w;
+      if (len > 0.0f) hitN_[i] = ng / len;
+    }
+    for (std::size_t l = 0; l < lightCount; ++l) {
+      const detail::LightRays& rays = g_.shadows[l];
+      if (!rays.on) continue;
+      const glm::vec4 lp = lights[l].position();
+      const bool directional = lp.w == 0.0f;
+      const glm::vec3 centre = directional ? glm::vec3(lp) : glm::vec3(lp) / lp.w;
+      // The ray parameter of `bias` along a ray of direction d.
+      auto nearOf = [&](const glm::vec3& d) {
+        const float length = glm::length(d);
+        return length > 0.0f ? rays.bias / length : 0.0f;
+      };
+      for (std::size_t i = 0; i < n; ++i) {
+        const PixelHit& h = hits[i];
+        const glm::vec3 ng = hitN_[i];
+        if (ng == glm::vec3(0.0f)) continue;
+        const glm::vec3& p = hitP_[i];
         const glm::vec3 toLight = directional ? centre : centre - p;
         if (!(glm::dot(toLight, ng) > 0.0f)) continue;
+        if (!contributes(h, l, p)) continue;
+        // Off the surface by a self-intersection epsilon (along the normal, on the side the ray
+        // came from); then `bias` along the ray to the light is skipped (tnear), as the shadow
+        // maps' bias counts the receiver this much closer to the light.
+        const float epsilon = 1e-4f * std::max(1.0f, maxAbs(p));
+        const glm::vec3 org = p + ng * epsilon;
         const int count = directional || rays.radius <= 0.0f ? 1 : rays.samples;
         vis_[i * lightCount + l] = 0.0f;
+        if (count == 1) {
+          // Toward the light's point (up to just short of it), or along its direction.
+          const glm::vec3 dir = directional ? centre : centre - org;
+          shadowStream_.set(m++, org, dir,
+                            directional ? std::numeric_limits<float>::infinity() : 0.9999f,
+                            nearOf(dir));
+          shadowSlot_.push_back({std::uint32_t(i * lightCount + l), 1.0f});
+          continue;
+        }
         // Stratified over the sphere (z = 1 − 2u, φ = 2πv in a k×⌈count/k⌉ grid), the grid
         // turned by a hash of the hit so that neighbours do not share one pattern.
         const int columns = std::max(1, int(std::sqrt(float(count))));
         const int rows = (count + columns - 1) / columns;
-        const float turn = directional ? 0.0f : hash01(h);
+        const float turn = hash01(h);
         for (int k = 0; k < count; ++k) {
           glm::vec3 target = centre;
-          if (count > 1) {
-            const float u = (float(k / columns) + 0.5f) / float(rows);
-            const float v = (float(k % columns) + 0.5f + turn) / float(columns);
-            const float z = 1.0f - 2.0f * u, r = std::sqrt(std::max(0.0f, 1.0f - z * z));
-            const float phi = 6.2831853f * v;
-            target += rays.radius * glm::vec3(r * std::cos(phi), r * std::sin(phi), z);
-          }
-          shadowOrg_.push_back(org);
-          shadowDir_.push_back(directional ? centre : target - org);
+          const float u = (float(k / columns) + 0.5f) / float(rows);
+          const float v = (float(k % columns) + 0.5f + turn) / float(columns);
+          const float z = 1.0f - 2.0f * u, r = std::sqrt(std::max(0.0f, 1.0f - z * z));
+          const float phi = 6.2831853f * v;
+          target += rays.radius * glm::vec3(r * std::cos(phi), r * std::sin(phi), z);
           // Toward a point of the light: up to just short of it.
-          shadowFar_.push_back(directional ? std::numeric_limits<float>::infinity() : 0.9999f);
+          const glm::vec3 dir = target - org;
+          shadowStream_.set(m++, org, dir, 0.9999f, nearOf(dir));
           shadowSlot_.push_back({std::uint32_t(i * lightCount + l), 1.0f / float(count)});
         }
       }
     }
-    shadowRays += shadowOrg_.size();
-    for (std::size_t k = 0; k < shadowOrg_.size(); k += kPacket) {
-      const std::size_t m = std::min<std::size_t>(kPacket, shadowOrg_.size() - k);
-      alignas(32) int valid[kPacket];
-      alignas(32) RTCRay8 ray;
-      for (std::size_t j = 0; j < std::size_t(kPacket); ++j) {
-        const bool on = j < m;
-        valid[j] = on ? -1 : 0;
-        const glm::vec3 o = on ? shadowOrg_[k + j] : glm::vec3(0.0f);
-        const glm::vec3 d = on ? shadowDir_[k + j] : glm::vec3(0.0f, 0.0f, -1.0f);
-        ray.org_x[j] = o.x, ray.org_y[j] = o.y, ray.org_z[j] = o.z;
-        ray.dir_x[j] = d.x, ray.dir_y[j] = d.y, ray.dir_z[j] = d.z;
-        ray.tnear[j] = 0.0f;
-        ray.tfar[j] = on ? shadowFar_[k + j] : 1.0f;
-        ray.time[j] = 0.0f;
-        ray.mask[j] = detail::kShadowMask;
-        ray.id[j] = unsigned(j);
-        ray.flags[j] = 0;
-      }
-      RayContext c = context(nullptr, CullMode::None, false);
-      rtcOccluded8(valid, f_.rtc, &c, &ray);
-      for (std::size_t j = 0; j < m; ++j) {
-        // rtcOccluded sets tfar to −∞ for a ray that hit something.
-        if (ray.tfar[j] >= 0.0f) vis_[shadowSlot_[k + j].index] += shadowSlot_[k + j].weight;
-      }
+    shadowRays += m;
+    {
+      RayContext c = context(nullptr, CullMode::None, true);
+      const RTCRayNp rays = shadowStream_.rays();
+      rtcOccludedNp(f_.rtc, &c, &rays, unsigned(m));
+    }
+    for (std::size_t j = 0; j < m; ++j) {
+      // rtcOccluded sets tfar to −∞ for a ray that hit something.
+      if (shadowStream_.tfar[j] >= 0.0f) vis_[shadowSlot_[j].index] += shadowSlot_[j].weight;
     }
     for (float& v : vis_) v = std::min(v, 1.0f);  // 16 × 1/16 may round above 1
+  }
+
+  // Whether light l's terms at hit h (at eye position p) can be anything but zero, so that its
+  // visibility matters. Exact where it says no: under the per-vertex models where the shares of
+  // the triangle's attributes (the provoking one's under flat shading) are all zero (their
+  // interpolation is then zero, and v·0 adds nothing); under Phong where the material and the
+  // light share no channel of diffuse or specular (nor ambient, where visibility scales it), or
+  // the hit is outside the spot's cone by more than float rounding (the spot factor is then 0,
+  // which zeroes the light's every term).
+  bool contributes(const PixelHit& h, std::size_t l, const glm::vec3& p) const {
+    const ObjectData& o = f_.objects[std::size_t(h.object)];
+    if (o.perVertexLighting) {
+      if (l >= 64) return true;
+      const std::vector<std::uint64_t>& lit = o.sharesLit[h.back ? 1 : 0];
+      if (lit.empty()) return true;
+      const std::uint64_t bit = std::uint64_t(1) << l;
+      if (s_.shading == Shading::Flat) return (lit[o.attribute(h.prim, 2)] & bit) != 0;
+      return ((lit[o.attribute(h.prim, 0)] | lit[o.attribute(h.prim, 1)] |
+               lit[o.attribute(h.prim, 2)]) &
+              bit) != 0;
+    }
+    if (!lightMatters_[(std::size_t(h.object) * 2 + (h.back ? 1 : 0)) * lightCount_ + l]) {
+      return false;
+    }
+    const SpotTest& spot = spots_[l];
+    if (spot.on) {
+      // As the lighting core: the cosine of the angle between −VP and the spot direction,
+      // cos = d/|VP| with d = −VP·ŝ, against the cutoff's c (lowered by a margin far above the
+      // rounding of either computation, a few ulps of 1); squared, so no root or division.
+      const glm::vec3 vp = spot.directional ? spot.point : spot.point - p;
+      const float d = -glm::dot(vp, spot.axis), vv = glm::dot(vp, vp), c = spot.cut;
+      if (vv > 0.0f) {
+        if (c > 0.0f ? d <= 0.0f || d * d < c * c * vv : d < 0.0f && d * d > c * c * vv) {
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+
+  // A spot light's cone for contributes(): its point (or direction), unit axis and cutoff.
+  struct SpotTest {
+    bool on = false, directional = false;
+    glm::vec3 point{0.0f}, axis{0.0f};
+    float cut = 0.0f;  // cos(cutoff) − 1e-4
+  };
+
+  // Phong: whether light l can light side `back` of object i at all (lightMatters_).
+  static bool lightCanMatter(const LightingState& st, Face side, std::size_t l,
+                             bool scalesAmbient) {
+    const Light& light = st.lights[l];
+    if (!light.enabled()) return false;
+    const Material& m = st.material(side);
+    const ColorMaterial& cm = st.colorMaterial;
+    const bool tracked = cm.enabled && (cm.face == Face::FrontAndBack || cm.face == side);
+    const bool ambientTracked = tracked && (cm.mode == ColorMaterialMode::Ambient ||
+                                            cm.mode == ColorMaterialMode::AmbientAndDiffuse);
+    const bool diffuseTracked = tracked && (cm.mode == ColorMaterialMode::Diffuse ||
+                                            cm.mode == ColorMaterialMode::AmbientAndDiffuse);
+    const bool specularTracked = tracked && cm.mode == ColorMaterialMode::Specular;
+    auto shares = [](const glm::vec4& material, bool byVertex, const glm::vec4& lightColour) {
+      for (int c = 0; c < 3; ++c) {
+        if ((byVertex || material[c] != 0.0f) && lightColour[c] != 0.0f) return true;
+      }
+      return false;
+    };
+    return shares(m.diffuse(), diffuseTracked, light.diffuse()) ||
+           shares(m.specular(), specularTracked, light.specular()) ||
+           (scalesAmbient && shares(m.ambient(), ambientTracked, light.ambient()));
   }
 
   static float hash01(const PixelHit& h) {
@@ -488,20 +623,28 @@ class Tracer {
 
   // The local colours of n hits: the lighting core per hit (Phong) in batches of one object
   // and side, or the lit vertex colours; then texturing and the colour sum (as fragments.h).
-  void shadeHits(const PixelHit* hits, const glm::vec3* dirs, std::size_t n, glm::vec4* out) {
+  // `secondary`: the hits of reflected and refracted rays, whose viewer is where the ray comes
+  // from (Phong lights them from there: shadeGroup).
+  void shadeHits(const PixelHit* hits, const glm::vec3* dirs, std::size_t n, glm::vec4* out,
+                 bool secondary) {
+    viewerDirs_ = secondary ? dirs : nullptr;
     if (g_.anyShadows) visibility(hits, dirs, n);
     primary_.resize(n);
     secondary_.resize(n);
     st_.resize(n);
     // Hits grouped by (object, side): the batches of shadeBatch.
-    order_.clear();
+    // (A counting sort on object·2 + back: stable, and no allocation.)
+    auto key = [&](const PixelHit& h) { return std::size_t(h.object) * 2 + (h.back ? 1 : 0); };
+    groupStart_.assign(f_.objects.size() * 2 + 1, 0);
+    std::size_t hitCount = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      if (hits[i].object >= 0) order_.push_back(std::uint32_t(i));
+      if (hits[i].object >= 0) ++groupStart_[key(hits[i]) + 1], ++hitCount;
     }
-    std::stable_sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) {
-      const PixelHit &ha = hits[a], &hb = hits[b];
-      return ha.object != hb.object ? ha.object < hb.object : ha.back < hb.back;
-    });
+    for (std::size_t k = 1; k < groupStart_.size(); ++k) groupStart_[k] += groupStart_[k - 1];
+    order_.resize(hitCount);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (hits[i].object >= 0) order_[groupStart_[key(hits[i])]++] = std::uint32_t(i);
+    }
     for (std::size_t first = 0; first < order_.size();) {
       std::size_t last = first + 1;
       const PixelHit& h0 = hits[order_[first]];
@@ -634,7 +777,19 @@ class Tracer {
     ShadedBatch shaded;
     (back ? shaded.back : shaded.front) = {out[0], out[1], out[2], out[3]};
     (back ? shaded.backSecondary : shaded.frontSecondary) = {out[4], out[5], out[6], out[7]};
-    shadeBatch(o.lighting, vb, shaded, s_.variant);
+    if (viewerDirs_ != nullptr) {
+      // A reflected or refracted ray's hit is seen from the ray's origin (the mirror's or the
+      // glass's point): its viewer is back along the ray, −d̂, whatever GL's viewer model (which
+      // places the viewer at the eye, or at infinity along +z, for what the eye sees directly).
+      for (int i = 0; i < n; ++i) {
+        const glm::vec3 v = -glm::normalize(viewerDirs_[index[i]]);
+        viewer_[0][i] = v.x, viewer_[1][i] = v.y, viewer_[2][i] = v.z;
+      }
+      shadeBatchFromViewers(o.lighting, vb, {viewer_[0], viewer_[1], viewer_[2]}, shaded,
+                            s_.variant);
+    } else {
+      shadeBatch(o.lighting, vb, shaded, s_.variant);
+    }
     for (int i = 0; i < n; ++i) {
       primary_[index[i]] = {out[0][i], out[1][i], out[2][i], out[3][i]};
       secondary_[index[i]] = {out[4][i], out[5][i], out[6][i]};
@@ -654,14 +809,23 @@ class Tracer {
   std::vector<glm::vec3> secondary_;
   std::vector<glm::vec2> st_;
   std::vector<std::uint32_t> order_;
+  std::vector<std::size_t> groupStart_;
   // Shadows: visibility per hit and light, the shadow rays of a batch, Phong's planes, shares.
   struct Slot {
     std::uint32_t index;
     float weight;
   };
-  std::vector<float> vis_, visPlanes_, shadowFar_;
+  std::vector<float> vis_, visPlanes_;
+  std::vector<glm::vec3> hitP_, hitN_;
+  RayStream stream_, shadowStream_;
+  // Phong: lightMatters_[(object·2 + back)·lights + l] (lightCanMatter).
+  std::vector<bool> lightMatters_;
+  std::vector<SpotTest> spots_;
+  // shadeHits' rays under `secondary` (else null), and Phong's viewer planes for them.
+  const glm::vec3* viewerDirs_ = nullptr;
+  float viewer_[3][kBatch];
+  std::size_t lightCount_ = 0;
   std::vector<const float*> visPointers_;
-  std::vector<glm::vec3> shadowOrg_, shadowDir_;
   std::vector<Slot> shadowSlot_;
   PointShares shares_;
 };
@@ -738,34 +902,34 @@ struct Renderer::Impl {
     const Clock::time_point t = Clock::now();
     const int tilesX = (scene.width + kTile - 1) / kTile;
     const int tilesY = (scene.height + kTile - 1) / kTile;
-    std::atomic<std::uint64_t> primary{0}, secondary{0}, shadow{0};
     const int n = gridSize();
+    // One Tracer per thread, its scratch buffers reused from tile to tile.
+    tbb::enumerable_thread_specific<Tracer> tracers([&] { return Tracer(frame); });
     arena.execute([&] {
       tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY, 1),
                         [&](const tbb::blocked_range<int>& r) {
-                          Tracer tracer(frame);
+                          Tracer& tracer = tracers.local();
                           for (int i = r.begin(); i < r.end(); ++i) {
                             const int x0 = (i % tilesX) * kTile, y0 = (i / tilesX) * kTile;
                             tile(tracer, pass, gridIndex, n, x0, y0);
                           }
-                          primary.fetch_add(tracer.primaryRays, std::memory_order_relaxed);
-                          secondary.fetch_add(tracer.secondaryRays, std::memory_order_relaxed);
-                          shadow.fetch_add(tracer.shadowRays, std::memory_order_relaxed);
                         });
     });
     device.check("tracing");
     st.traceSeconds += secondsSince(t);
-    st.primaryRays += primary.load();
-    st.secondaryRays += secondary.load();
-    st.shadowRays += shadow.load();
+    for (const Tracer& tracer : tracers) {
+      st.primaryRays += tracer.primaryRays;
+      st.secondaryRays += tracer.secondaryRays;
+      st.shadowRays += tracer.shadowRays;
+    }
   }
 
   void tile(Tracer& tracer, Pass pass, int gridIndex, int n, int x0, int y0) {
     const Scene& scene = *frame.scene;
     const int x1 = std::min(x0 + kTile, scene.width), y1 = std::min(y0 + kTile, scene.height);
     const int w = x1 - x0, h = y1 - y0;
-    glm::dvec2 pos[kTilePixels];
-    glm::vec4 colour[kTilePixels];
+    glm::dvec2* pos = tracer.tilePos.data();
+    glm::vec4* colour = tracer.tileColour.data();
     auto put = [&](int x, int y, const glm::vec4& c) {
       image.at(x, scene.height - 1 - y) = toBytes(c);
     };
@@ -900,7 +1064,7 @@ Image render(const Scene& scene, const TraceOptions& options, TraceStats* stats)
   while (impl.step(st, true)) {
   }
   if (stats != nullptr) *stats = st;
-  return impl.image;
+  return std::move(impl.image);
 }
 
 }  // namespace lightlab::trace

@@ -144,6 +144,44 @@ TEST(TraceShadows, ObjectsThatCastNoShadowsAndLightsWithoutRaysLeaveNone) {
   EXPECT_NE(render(off), expected);
 }
 
+// `bias` means what the shadow maps make it mean (docs/shadow-maps.md): the receiver counts as
+// lit this much closer to the light, along the ray to the light. Under a light 20° above the
+// horizon, with bias 0.2, a plate 0.14 above the floor is 0.14/sin 20° = 0.41 away along the
+// ray: it shadows the floor (the strip of its shadow beyond its edge, 0.14·cot 20° = 0.38 wide,
+// is seen from above); a plate 0.05 above (0.15 along the ray) is within the bias and does not.
+// (An offset of `bias` along the normal would start the rays above both plates.)
+TEST(TraceShadows, TheBiasIsADistanceAlongTheRayToTheLight) {
+  const float a = 20.0f * kPi / 180.0f;
+  const glm::vec4 light(std::cos(a), std::sin(a), 0, 0);
+  auto plateAt = [&](float height) {
+    Scene s = shadowScene(Shading::Phong, light);
+    s.shadows.bias = 0.2f;
+    Object& plate = s.objects[1];
+    plate.mesh = testing::grid(0.5f, 1);
+    plate.worldFromObject = glm::translate(glm::mat4(1.0f), glm::vec3(0, height, 0)) *
+                            glm::rotate(glm::mat4(1.0f), -kPi / 2, glm::vec3(1, 0, 0));
+    return s;
+  };
+  auto pixelOf = [](float xWorld) { return int((xWorld + 2.0f) / 4.0f * 128.0f); };
+  for (const float height : {0.14f, 0.05f}) {
+    Scene s = plateAt(height);
+    // The floor point halfway across the strip beyond the plate's edge (x = −0.5) that its
+    // shadow covers, on the row through the plate's middle.
+    const int x = pixelOf(-0.5f - 0.5f * height / std::tan(a)), y = 64;
+    const Image traced = render(s);
+    Scene lit = s;
+    lit.objects[1].castsShadows = false;
+    Scene dark = s;
+    dark.lighting.lights[0].setEnabled(false);
+    const glm::u8vec4 seen = traced.at(x, y);
+    if (height > 0.1f) {
+      EXPECT_TRUE(near(seen, render(dark).at(x, y))) << "plate at " << height << ": shadowed";
+    } else {
+      EXPECT_TRUE(near(seen, render(lit).at(x, y))) << "plate at " << height << ": lit";
+    }
+  }
+}
+
 TEST(TraceShadows, ALightWithARadiusHasAnUmbraAndAPenumbra) {
   const glm::vec4 light(1.5f, 3, -0.5f, 1);
   Scene s = shadowScene(Shading::Phong, light);
@@ -246,6 +284,56 @@ TEST(TraceReflection, AMirrorShowsAPointWhereItsMirrorImageProjects) {
   EXPECT_LT(render(s).at(int(mirrored.x), int(mirrored.y)).r, 10);
 }
 
+// A 45° mirror turns the camera's rays (along −z, orthographic) to +x, toward a shiny sphere lit
+// from −x (a directional light). Seen in the mirror, the sphere's viewer is back along the
+// reflected rays, (−1, 0, 0): Blinn's half vector is then (−1, 0, 0) and the highlight sits at
+// the sphere point facing the mirror, the centre of its image. Lit as the eye would see it
+// directly (GL's infinite viewer, (0, 0, 1)), the half vector would be (−1, 0, 1)/√2 and the
+// highlight 0.707 radii to the side (30 pixels left).
+TEST(TraceReflection, AHighlightSeenInAMirrorIsTheOneTheMirrorSees) {
+  Scene s;
+  s.width = s.height = 128;
+  s.shading = Shading::Phong;
+  s.camera.viewFromWorld = glm::lookAt(glm::vec3(0, 0, 5), glm::vec3(0), glm::vec3(0, 1, 0));
+  s.camera.projection = Projection::Orthographic;
+  s.camera.orthoHalfHeight = 1.5f;
+  s.camera.nearPlane = 0.5f;
+  s.camera.farPlane = 20.0f;
+  s.lighting.model.setAmbient(glm::vec4(0, 0, 0, 1));
+  s.lighting.lights[0].setEnabled(true);
+  s.lighting.lights[0].setPosition(glm::vec4(-1, 0, 0, 0));
+  s.lightPlacements = {LightPlacement{LightSpace::World}};
+  s.trace.maxDepth = 1;
+  Object mirror;
+  mirror.mesh = testing::grid(4.0f, 1);
+  mirror.worldFromObject = glm::rotate(glm::mat4(1.0f), kPi / 4, glm::vec3(0, 1, 0));
+  mirror.front.setAmbient(glm::vec4(0, 0, 0, 1));
+  mirror.front.setDiffuse(glm::vec4(0, 0, 0, 1));
+  mirror.optics.reflectance = glm::vec3(1.0f);
+  s.objects.push_back(mirror);
+  Object ball;
+  ball.mesh = testing::uvSphere(1.0f, 96, 48);
+  ball.worldFromObject = glm::translate(glm::mat4(1.0f), glm::vec3(3, 0, 0));
+  ball.front.setAmbient(glm::vec4(0, 0, 0, 1));
+  ball.front.setDiffuse(glm::vec4(0.2f, 0, 0, 1));
+  ball.front.setSpecular(glm::vec4(1, 1, 1, 1));
+  ball.front.setShininess(64.0f);
+  s.objects.push_back(ball);
+  const Image image = render(s);
+  // The highlight: the brightest green (the diffuse is red only).
+  int best = -1;
+  glm::ivec2 at{-1, -1};
+  for (int y = 0; y < 128; ++y) {
+    for (int x = 0; x < 128; ++x) {
+      if (image.at(x, y).g > best) best = image.at(x, y).g, at = {x, y};
+    }
+  }
+  std::printf("mirror highlight at (%d, %d), green %d\n", at.x, at.y, best);
+  EXPECT_GT(best, 200);
+  EXPECT_NEAR(at.x, 64, 2);
+  EXPECT_NEAR(at.y, 64, 2);
+}
+
 // A glass slab (thickness 1, ior 1.5) turned 40° about y in front of a small red emissive ball,
 // seen orthographically along −z: the ball appears shifted sideways by
 // d = t·sin(θ − θt)/cos θt, θt = asin(sin θ / n) (0.2795 units).
@@ -303,6 +391,74 @@ TEST(TraceRefraction, ASlabShiftsWhatIsBehindItAsSnellsLawSays) {
   // Without refraction (ior 1) the ball stays in the middle.
   for (int side = 0; side < 2; ++side) s.objects[std::size_t(side)].optics.ior = 1.0f;
   EXPECT_NEAR(centroidX(render(s)), 64.0f, 0.5f);
+}
+
+// The same objects with every triangle's winding reversed, drawn under glFrontFace(GL_CW): the
+// same front faces, so the same picture (GL 2.1 §2.14.1).
+Scene clockwiseTwin(const Scene& scene) {
+  Scene s = scene;
+  s.raster.frontFace = s.raster.frontFace == FrontFace::CounterClockwise
+                           ? FrontFace::Clockwise
+                           : FrontFace::CounterClockwise;
+  for (Object& o : s.objects) {
+    auto mesh = std::make_shared<Mesh>(*o.mesh);
+    for (std::size_t t = 0; t + 2 < mesh->indices.size(); t += 3) {
+      std::swap(mesh->indices[t + 1], mesh->indices[t + 2]);
+    }
+    o.mesh = mesh;
+  }
+  return s;
+}
+
+TEST(TraceRefraction, TheOutsideIsTheFrontFaceUnderEitherWinding) {
+  // Light enters glass through its front faces: under glFrontFace(GL_CW) those are the
+  // clockwise ones. The slab of the test above, wound the other way and drawn under GL_CW, must
+  // bend the ray the same way (before: the counter-clockwise side was taken as the outside, so
+  // every entry became an exit).
+  Scene s;
+  s.width = s.height = 64;
+  s.shading = Shading::Phong;
+  s.camera.viewFromWorld = glm::lookAt(glm::vec3(0, 0, 5), glm::vec3(0), glm::vec3(0, 1, 0));
+  s.camera.projection = Projection::Orthographic;
+  s.camera.orthoHalfHeight = 0.5f;
+  s.camera.nearPlane = 0.5f;
+  s.camera.farPlane = 20.0f;
+  s.lighting.model.setAmbient(glm::vec4(0, 0, 0, 1));
+  s.trace.maxDepth = 4;
+  const glm::mat4 turn = glm::rotate(glm::mat4(1.0f), 40.0f * kPi / 180.0f, glm::vec3(0, 1, 0));
+  for (int side = 0; side < 2; ++side) {
+    Object face;
+    face.mesh = testing::grid(3.0f, 2);
+    face.worldFromObject =
+        turn * glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, side == 0 ? 0.5f : -0.5f)) *
+        (side == 0 ? glm::mat4(1.0f) : glm::rotate(glm::mat4(1.0f), kPi, glm::vec3(0, 1, 0)));
+    face.front.setAmbient(glm::vec4(0, 0, 0, 1));
+    face.front.setDiffuse(glm::vec4(0, 0, 0, 1));
+    face.front.setSpecular(glm::vec4(0, 0, 0, 1));
+    face.optics.transmittance = glm::vec3(1.0f);
+    face.optics.ior = 1.5f;
+    face.optics.fresnel = true;
+    s.objects.push_back(face);
+  }
+  Object ball;
+  ball.mesh = testing::uvSphere(0.1f, 24, 12);
+  ball.worldFromObject = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -3));
+  ball.front.setAmbient(glm::vec4(0, 0, 0, 1));
+  ball.front.setDiffuse(glm::vec4(0, 0, 0, 1));
+  ball.front.setEmission(glm::vec4(1, 0, 0, 1));
+  ball.back = ball.front;
+  s.objects.push_back(ball);
+  const Image ccw = render(s);
+  const Image cw = render(clockwiseTwin(s));
+  int red = 0, differ = 0;
+  for (int y = 0; y < 64; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      red += ccw.at(x, y).r >= 128;
+      differ += ccw.at(x, y) != cw.at(x, y);
+    }
+  }
+  EXPECT_GT(red, 10) << "the ball is seen through the slab";
+  EXPECT_EQ(differ, 0);
 }
 
 TEST(TraceRefraction, TotalInternalReflectionSendsEverythingBack) {
