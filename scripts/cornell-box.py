@@ -171,7 +171,9 @@ def main():
         "shading": "phong",
         "raster": {"cull": "back"},
         "light_model": {"ambient": [AMBIENT, AMBIENT, AMBIENT, 1]},
-        "shadows": {"mode": "map", "bias": 0.5},
+        # Shadow rays (the ray tracer); shadow maps (--set shadows.mode=map) show PCSS's false
+        # shadows on receivers the large light grazes (docs/shadow-maps.md, "Not yet").
+        "shadows": {"mode": "ray", "bias": 0.5},
         "materials": {"white": lambertian(rgb["white"]), "red": lambertian(rgb["red"]),
                       "green": lambertian(rgb["green"]), "light": light_material},
         "lights": [{
