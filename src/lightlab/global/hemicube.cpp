@@ -16,7 +16,12 @@ namespace lightlab::global::detail {
 
 struct Hemicube::Impl {
   // One thread: a hemicube face is small, and a worker pool would spin between its many flushes.
-  explicit Impl(int r) : resolution(r), framebuffer(r, r), pipeline(framebuffer, {.threads = 1}) {}
+  explicit Impl(int r) : resolution(r), framebuffer(r, r), pipeline(framebuffer, oneThread()) {}
+  static raster::PipelineOptions oneThread() {
+    raster::PipelineOptions o;
+    o.threads = 1;
+    return o;
+  }
   int resolution;
   raster::Framebuffer framebuffer;
   raster::Pipeline pipeline;

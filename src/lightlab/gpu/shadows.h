@@ -15,20 +15,14 @@
 
 #include "lightlab/lighting/lighting_state.h"
 #include "lightlab/raster/shadow_map.h"
+#include "lightlab/raster/shadow_plan.h"
 #include "lightlab/scene/scene.h"
 
 namespace lightlab::gpu {
 
-/// What the scene asks of light i (render/shadows.cpp's shadowRequestOf, the same rule: gpu/
-/// does not use render/): on where its shadow mode (its own, else the scene's) is "map"; PCF
-/// unless the filter is "none" (one tap); PCSS for a spot or point light with a radius unless
-/// "none".
-struct ShadowLightRequest {
-  bool on = false;
-  int mapSize = 2048;
-  raster::ShadowFilterParams filter;
-};
-ShadowLightRequest shadowLightRequest(const Scene& scene, std::size_t light);
+/// What the scene asks of light i (raster/shadow_plan.h's lightShadowRequest, the rule the CPU
+/// renderer applies).
+raster::LightShadowRequest shadowLightRequest(const Scene& scene, std::size_t light);
 
 class ShadowMaps {
  public:

@@ -15,16 +15,13 @@
 #include "lightlab/lighting/lighting_state.h"
 #include "lightlab/raster/pipeline.h"
 #include "lightlab/raster/shadow_map.h"
+#include "lightlab/raster/shadow_plan.h"
 #include "lightlab/scene/scene.h"
 
 namespace lightlab::raster {
 
-/// What the scene asks of one light (from Scene::shadows and Scene::lightShadows).
-struct LightShadowRequest {
-  bool on = false;
-  int mapSize = 2048;
-  ShadowFilterParams filter;
-};
+/// What the scene asks of each light (from Scene::shadows and Scene::lightShadows, by
+/// shadow_plan.h's lightShadowRequest).
 struct ShadowRequest {
   std::vector<LightShadowRequest> lights;  ///< parallel to LightingState::lights
   int cascades = 0;                        ///< directional lights (0: automatic)

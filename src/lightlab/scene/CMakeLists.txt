@@ -11,7 +11,8 @@ configure_file(materials_csv.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/material
 configure_file(default_scene.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_scene.h @ONLY)
 
 set(scene_sources input_error.cpp input_file.cpp json_locations.cpp json_reader.cpp json_writer.cpp
-                  lighting_json.cpp materials.cpp scene.cpp scene_json.cpp scene_json_save.cpp
+                  light_world.cpp lighting_json.cpp materials.cpp scene.cpp scene_json.cpp
+                  scene_json_save.cpp
                   scene_overrides.cpp warnings.cpp)
 # Model import (Assimp) is optional: without it, "model" objects report that it is unavailable.
 set(have_model_import 0)
