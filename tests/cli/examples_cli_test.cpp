@@ -18,24 +18,13 @@
 
 #include "lightlab/image/png.h"
 #include "run_lightlab.h"
+#include "temp_dir_test.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-class Examples : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("lightlab-cli-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string out(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
-};
+class Examples : public TempDirTest {};
 
 glm::vec3 vec3Of(const nlohmann::json& j) {
   return {j[0].get<float>(), j[1].get<float>(), j[2]};

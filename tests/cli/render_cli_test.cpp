@@ -14,25 +14,14 @@
 
 #include "lightlab/image/png.h"
 #include "run_lightlab.h"
+#include "temp_dir_test.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
 // A fresh output directory per test.
-class Drawing : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("lightlab-cli-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string out(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
-};
+class Drawing : public TempDirTest {};
 
 TEST_F(Drawing, RenderDefaultSceneWritesAPng) {
   const Outcome r = lightlab({"render", "-o", out("default.png"), "--json"});
