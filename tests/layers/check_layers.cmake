@@ -23,7 +23,8 @@ set(layer_scene 1)
 set(allowed_scene fixed lighting image geometry)
 set(layer_render 2)
 set(allowed_render raster scene fixed lighting image geometry)
-# gpu uses raster/ for its shadow-map fitting alone (raster/shadow_map.h), never render/.
+# gpu uses raster/ for its shadow maps alone (raster/shadow_map.h, raster/shadow_plan.h), never
+# render/.
 set(layer_gpu 2)
 set(allowed_gpu scene raster fixed lighting image geometry)
 set(layer_codegen 2)
