@@ -76,6 +76,10 @@ struct Patch {
   bool emitter = false;  ///< its material emits (an area light)
 };
 
+/// Without max_shots, the shots a patch may make at most (a bound on time when the power is
+/// never absorbed).
+constexpr std::size_t kShotsPerPatch = 1000;
+
 /// A bound on the solution's size (about 200 bytes an element with its vertex).
 constexpr std::size_t kMaxElements = 2'000'000;
 
@@ -647,8 +651,11 @@ RadiositySolution Solver::run() {
   for (const Patch& p : patches_) emitted += sum(p.unshot);
   std::size_t shots = 0;
   double unshot = emitted;
-  while (emitted > 0.0 && unshot > double(settings_.tolerance) * emitted &&
-         (settings_.maxShots == 0 || shots < std::size_t(settings_.maxShots))) {
+  // Without max_shots, still at most kShotsPerPatch shots a patch: a closed room of reflectance
+  // 1 absorbs nothing, and its unshot power would never fall below the tolerance.
+  const std::size_t shotLimit =
+      settings_.maxShots > 0 ? std::size_t(settings_.maxShots) : kShotsPerPatch * patches_.size();
+  while (emitted > 0.0 && unshot > double(settings_.tolerance) * emitted && shots < shotLimit) {
     std::size_t best = 0;
     double most = -1.0;
     for (std::size_t i = 0; i < patches_.size(); ++i) {

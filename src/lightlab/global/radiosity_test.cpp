@@ -112,6 +112,18 @@ TEST(Radiosity, TheFurnaceByHemicubes) {
               worst);
 }
 
+// A closed room of reflectance 1 absorbs nothing: without max_shots the solver still stops, after
+// 1000 shots a patch, with the power it has not shot.
+TEST(Radiosity, ARoomThatAbsorbsNothingStillStops) {
+  const Scene s = furnace(1.0f, 0.2f);
+  RadiositySettings settings;
+  settings.elementSize = 0.8f;
+  settings.patchLevels = 0;
+  const RadiositySolution r = solveRadiosity(s, settings);
+  EXPECT_EQ(r.stats.shots, 1000 * r.stats.patches);
+  EXPECT_GT(r.stats.unshotFraction, 0.5);
+}
+
 TEST(Radiosity, PartialSolutionsShowTheAmbientTerm) {
   const Scene s = furnace(0.5f, 0.2f);
   RadiositySettings settings;

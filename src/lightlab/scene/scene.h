@@ -95,7 +95,7 @@ struct RadiositySettings {
   int patchLevels = 2;
   /// Stop when the unshot power is below this fraction of the power emitted, (0, 1].
   float tolerance = 0.01f;
-  int maxShots = 0;  ///< at most this many shots (0: no limit but the tolerance), [0, 10⁸]
+  int maxShots = 0;  ///< at most this many shots (0: 1000 per patch), [0, 10⁸]
   /// Ray casting: shadow rays per vertex and near or emitting shooter for its visible fraction
   /// (one for the others); [1, 16].
   int visibilitySamples = 4;
