@@ -72,7 +72,6 @@ struct Patch {
   glm::dvec3 rho;
   glm::dvec3 unshot{0.0};  ///< unshot power: area × radiosity not yet shot
   std::size_t firstElement = 0, elementCount = 0;
-  std::size_t object = 0;
   bool emitter = false;  ///< its material emits (an area light)
 };
 
@@ -273,7 +272,6 @@ void Solver::subdivide(RadiositySolution& out) {
     const Object& o = scene_.objects[oi];
     const Mesh& mesh = *o.mesh;
     lit.front = o.front;
-    lit.back = o.back;
     lit.colorMaterial = o.colorMaterial;
     const MaterialColors material = effectiveMaterial(lit, Face::Front, o.color);
     const glm::dvec3 rho = glm::clamp(glm::dvec3(glm::vec3(material.diffuse)), 0.0, 1.0);
@@ -358,7 +356,6 @@ void Solver::subdivide(RadiositySolution& out) {
               c = {glm::ivec2(pi + 1, pj), glm::ivec2(pi + 1, pj + 1), glm::ivec2(pi, pj + 1)};
             }
             Patch patch;
-            patch.object = oi;
             patch.rho = rho;
             for (std::size_t k = 0; k < 3; ++k) {
               patch.corner[k] = eyeAt(double(c[k].x) / np, double(c[k].y) / np);
