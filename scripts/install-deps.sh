@@ -26,6 +26,7 @@ packages=(
   libhwy-dev             # Highway: the SIMD lighting and raster kernels, chosen at run time per CPU
   libembree-dev libtbb-dev  # the ray tracer (src/lightlab/trace): Embree 3's BVH and ray queries
   povray                 # the ray tracer's peer in lightlab-bench (and lightlab code --pov's tests)
+  libopenexr-dev         # linear pictures: .exr output of the global renderers (image/hdr.h)
   python3                # scripts/cornell-box.py (the Cornell box scene from the published data) and its test
 )
 

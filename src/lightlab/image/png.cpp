@@ -22,15 +22,8 @@
 #include <stb_image_write.h>
 
 namespace lightlab {
-namespace {
 
-// The first eight bytes of every PNG file (PNG spec, §5.2).
-constexpr std::array<unsigned char, 8> kPngSignature = {0x89, 'P',  'N',  'G',
-                                                        '\r', '\n', 0x1a, '\n'};
-
-using detail::errnoText;
-using detail::fail;
-using detail::Fd;
+namespace detail {
 
 std::vector<unsigned char> readFile(const char* function, const std::filesystem::path& path) {
   Fd file(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
@@ -57,6 +50,19 @@ std::vector<unsigned char> readFile(const char* function, const std::filesystem:
   bytes.resize(got);
   return bytes;
 }
+
+}  // namespace detail
+
+namespace {
+
+// The first eight bytes of every PNG file (PNG spec, §5.2).
+constexpr std::array<unsigned char, 8> kPngSignature = {0x89, 'P',  'N',  'G',
+                                                        '\r', '\n', 0x1a, '\n'};
+
+using detail::errnoText;
+using detail::fail;
+using detail::Fd;
+using detail::readFile;
 
 void appendBytes(void* context, void* data, int size) {
   auto* out = static_cast<std::vector<unsigned char>*>(context);

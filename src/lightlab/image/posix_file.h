@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 #include <system_error>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -44,5 +45,8 @@ class Fd {
  private:
   int fd_;
 };
+
+/// The whole regular file at path (png.cpp); fail() names function, the path and the reason.
+std::vector<unsigned char> readFile(const char* function, const std::filesystem::path& path);
 
 }  // namespace lightlab::detail
