@@ -23,6 +23,8 @@ colour (its largest channel 1) and a display value of EXPOSURE x radiance / L_ma
 for k2 = pi / (EXPOSURE * A). The light quad's emission is EXPOSURE x its relative colour,
 unclamped: OpenGL clamps it to white on screen, and radiosity shoots it as the area light (with
 the spot light then disabled, or the light counts twice).
+The reflectances are linear, so the scene's tone map encodes the picture as sRGB
+("tone_map": {"transfer": "srgb"}) for every renderer.
 The global ambient term stands in for the interreflected light a local model cannot compute
 (issue 27's radiosity computes it); it is the one value here not derived from the data.
 
@@ -174,6 +176,8 @@ def main():
         # Shadow rays (the ray tracer); shadow maps (--set shadows.mode=map) show PCSS's false
         # shadows on receivers the large light grazes (docs/shadow-maps.md, "Not yet").
         "shadows": {"mode": "ray", "bias": 0.5},
+        # The reflectances are linear RGB: the picture is sRGB-encoded (image/hdr.h).
+        "tone_map": {"transfer": "srgb"},
         "materials": {"white": lambertian(rgb["white"]), "red": lambertian(rgb["red"]),
                       "green": lambertian(rgb["green"]), "light": light_material},
         "lights": [{

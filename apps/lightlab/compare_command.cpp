@@ -10,6 +10,7 @@
 
 #include "command.h"
 #include "lightlab/fixed/names.h"
+#include "lightlab/image/hdr.h"
 #include "lightlab/scene/input_error.h"
 #include "output.h"
 #include "scene_source.h"
@@ -95,7 +96,9 @@ Command addCompareCommand(CLI::App& parent) {
                 s.shading = m.value;
                 std::string caption(m.display);
                 if (twoRows) caption += ", " + (rowIndex == 0 ? o->fineLabel : o->coarseLabel);
-                panels.push_back({renderCliScene(s, o->scene), caption});
+                Image panel = renderCliScene(s, o->scene);
+                toneMapInPlace(panel, s.toneMap);
+                panels.push_back({std::move(panel), caption});
               }
             }
             writeOutput(o->output, makeSheet(panels, columns,

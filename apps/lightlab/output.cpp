@@ -82,12 +82,15 @@ void checkOutput(const OutputOptions& out, const std::vector<fs::path>& inputs) 
       }
     }
   }
-  if (out.kind == OutputKind::Image) {
+  if (out.kind == OutputKind::Image && isLinearOutput(out)) {
+    if (out.alpha) refuse(out, "--alpha: .pfm and .exr hold RGB only: use .png, .bmp or .tga");
+  } else if (out.kind == OutputKind::Image) {
     const std::optional<ImageFormat> format = imageFormatFor(out.path);
     if (!format) {
-      refuse(out, fmt::format("unknown image format \"{}\": expected {} (or no extension for "
+      refuse(out, fmt::format("unknown image format \"{}\": expected {}{} (or no extension for "
                               "PNG, or - for standard output)",
-                              fs::path(out.path).extension().string(), imageExtensions()));
+                              fs::path(out.path).extension().string(), imageExtensions(),
+                              out.acceptsLinear ? fmt::format(", {}", hdrExtensions()) : ""));
     }
     if (out.alpha && !hasAlpha(*format)) {
       refuse(out, "--alpha: JPEG has no alpha channel: use .png, .bmp or .tga");
@@ -103,6 +106,14 @@ void writeOutput(const OutputOptions& out, const Image& image) {
   } else {
     writeImage(image, out.path, out.alpha);
   }
+}
+
+bool isLinearOutput(const OutputOptions& out) {
+  return out.acceptsLinear && out.path != "-" && hdrFormatFor(out.path).has_value();
+}
+
+void writeOutput(const OutputOptions& out, const HdrImage& image) {
+  writeHdrImage(image, out.path);
 }
 
 void writeOutput(const OutputOptions& out, std::string_view text) {

@@ -14,6 +14,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "lightlab/image/hdr.h"
 #include "lightlab/image/image.h"
 #include "lightlab/scene/scene_json.h"
 
@@ -31,7 +32,12 @@ struct OutputOptions {
   std::string path;    ///< -o; "-" = standard output
   bool alpha = false;  ///< --alpha: keep the framebuffer's alpha (images only)
   OutputKind kind = OutputKind::Image;
+  /// The command can write linear pictures too (.pfm, .exr: lightlab render's global renderers).
+  bool acceptsLinear = false;
 };
+
+/// Whether out.path names a linear picture (.pfm, .exr; image/hdr.h) rather than an 8-bit one.
+bool isLinearOutput(const OutputOptions& out);
 
 /// Registers -o,--output (default `defaultPath`) and, for images, --alpha on app.
 void addOutputOptions(CLI::App& app, OutputOptions& out, OutputKind kind,
@@ -50,6 +56,8 @@ void checkOutput(const OutputOptions& out, const std::vector<std::filesystem::pa
 
 /// Writes the picture (opaque unless --alpha) to out.path, or to standard output as PNG.
 void writeOutput(const OutputOptions& out, const Image& image);
+/// Writes the linear picture to out.path (.pfm or .exr, isLinearOutput).
+void writeOutput(const OutputOptions& out, const HdrImage& image);
 /// Writes text to out.path, or to standard output.
 void writeOutput(const OutputOptions& out, std::string_view text);
 

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -17,6 +18,8 @@
 #include "lightlab/global/radiosity.h"
 #include "lightlab/gpu/context.h"
 #include "lightlab/gpu/renderer.h"
+#include "lightlab/image/hdr.h"
+#include "lightlab/image/image_file.h"
 #include "lightlab/scene/input_error.h"
 #include "lightlab/trace/trace.h"
 #include "options.h"
@@ -84,6 +87,16 @@ nlohmann::json renderStats(const RenderOptions& o, const Image& image, double ms
   return j;
 }
 
+// The tone map's exposure applied to a radiosity solution's values (vertex radiosities and the
+// ambient term), so that it comes before the rasterizer's clamp as it does for linear pictures.
+void exposeRadiosity(global::RadiositySolution& solution, float exposure) {
+  if (exposure == 1.0f) return;
+  for (global::ObjectRadiosity& obj : solution.objects) {
+    for (glm::vec3& b : obj.radiosity) b *= exposure;
+  }
+  solution.ambient *= exposure;
+}
+
 // `lightlab render` with its parsed options: loads, draws (rasterizer, GPU or ray tracer),
 // writes. Returns the exit status
 // (kExitFailure when --renderer gpu finds no EGL context); throws InputError for bad input.
@@ -111,8 +124,18 @@ int runRender(const RenderOptions& o) {
       return kExitFailure;
     }
   }
+  const bool linearOut = isLinearOutput(o.output);
+  if (linearOut && !radiosity) {
+    throw InputError("--output " + o.output.path, 0, 0,
+                     fmt::format("a linear picture ({}) is what the global renderers compute: use "
+                                 "--renderer radiosity, or an 8-bit format ({})",
+                                 hdrExtensions(), imageExtensions()));
+  }
   const auto start = std::chrono::steady_clock::now();
   Image image(1, 1);
+  // The linear picture, where the renderer computes one; else `image` is OpenGL's, clamped.
+  std::optional<HdrImage> linear;
+  ToneMap afterwards = scene.toneMap;  // what is left to apply to `image`
   if (raytrace) {
     image = trace::render(scene, {.threads = o.scene.threads}, &rays);
     for (const Object& obj : scene.objects) stats.trianglesIn += obj.mesh->indices.size() / 3;
@@ -126,6 +149,13 @@ int runRender(const RenderOptions& o) {
                        e.what());
     }
     solved = solution.stats;
+    if (linearOut) {
+      throw InputError("--output " + o.output.path, 0, 0,
+                       "radiosity's linear picture is not drawn yet: use an 8-bit format");
+    }
+    // The exposure before the rasterizer's clamp: on the vertex radiosities.
+    exposeRadiosity(solution, scene.toneMap.exposure);
+    afterwards.exposure = 1.0f;
     const Scene display = global::radiosityDisplayScene(scene, solution, settings);
     image = renderCliScene(display, o.scene, &stats, o.json);
   } else if (gpu) {
@@ -135,9 +165,18 @@ int runRender(const RenderOptions& o) {
   } else {
     image = renderCliScene(scene, o.scene, &stats, o.json);
   }
+  if (linear) {
+    image = toneMap(*linear, scene.toneMap);
+  } else {
+    toneMapInPlace(image, afterwards);
+  }
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  writeOutput(o.output, image);
+  if (linearOut) {
+    writeOutput(o.output, *linear);
+  } else {
+    writeOutput(o.output, image);
+  }
   if (o.json) {
     fmt::print("{}\n", renderStats(o, image, ms, stats, context.get(), raytrace ? &rays : nullptr,
                                    radiosity ? &solved : nullptr)
@@ -154,6 +193,14 @@ Command addRenderCommand(CLI::App& parent) {
       "render", "Render a scene (or the built-in default scene) to a picture (PNG, JPEG, ...)");
   addSceneOptions(*app, o->scene, /*withShading=*/true, DrawOptions::CpuAndGpu);
   addOutputOptions(*app, o->output, OutputKind::Image, "lightlab.png");
+  o->output.acceptsLinear = true;
+  app->get_option("--output")
+      ->description(fmt::format(
+          "Output picture; its extension picks the format: {} (none: PNG), 8-bit through the "
+          "scene's tone_map; or {}, the linear values of the global renderers (radiosity), "
+          "without it; - is standard output (PNG). Written atomically, through symlinks, into a "
+          "device or FIFO as it is; never over an input",
+          imageExtensions(), hdrExtensions()));
   app->add_flag(
       "--json", o->json,
       "Print statistics as JSON on stdout (time, triangles in, drawn and skipped, pixels; ray "

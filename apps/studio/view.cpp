@@ -5,6 +5,7 @@
 
 #include <epoxy/gl.h>
 
+#include "lightlab/image/hdr.h"
 #include "lightlab/render/render.h"
 
 namespace lightlab::studio {
@@ -87,14 +88,26 @@ void View::render(const Scene& scene, const Renderers& renderers) {
   const bool useGpu =
       renderers.gpu != nullptr && (renderers.kind == RendererKind::Gpu || renderers.difference);
   if (renderers.difference && renderers.gpu != nullptr) {
-    const Image cpu = raster::render(scene);
-    const Image gpuImage = renderers.gpu->render(scene);
+    Image cpu = raster::render(scene);
+    Image gpuImage = renderers.gpu->render(scene);
+    toneMapInPlace(cpu, scene.toneMap);
+    toneMapInPlace(gpuImage, scene.toneMap);
     milliseconds_ = millisecondsSince(t0);
     comparison_ = compareImages(cpu, gpuImage, 2);
     image_ = diffImage(cpu, gpuImage, 16);
     upload(image_);
     imageValid_ = true;
     drawnBy_ = "|CPU - GPU| x 16";
+    return;
+  }
+  if (useGpu && !scene.toneMap.identity()) {
+    // The tone map is applied to the picture read back (image/hdr.h), as the CPU's is.
+    image_ = renderers.gpu->render(scene);
+    toneMapInPlace(image_, scene.toneMap);
+    milliseconds_ = millisecondsSince(t0);
+    upload(image_);
+    imageValid_ = true;
+    drawnBy_ = "GPU";
     return;
   }
   if (useGpu) {
@@ -111,6 +124,7 @@ void View::render(const Scene& scene, const Renderers& renderers) {
     return;
   }
   image_ = raster::render(scene);
+  toneMapInPlace(image_, scene.toneMap);  // the scene's tone map (image/hdr.h)
   milliseconds_ = millisecondsSince(t0);
   upload(image_);
   imageValid_ = true;

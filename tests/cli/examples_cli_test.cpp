@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "lightlab/image/hdr.h"
 #include "lightlab/image/png.h"
 #include "run_lightlab.h"
 #include "temp_dir_test.h"
@@ -58,7 +59,8 @@ TEST_F(Examples, CornellBoxFloorIsLitAsTheEquationSays) {
     SCOPED_TRACE(renderer);
     const std::string png = out(std::string(renderer) + ".png");
     const Outcome r =
-        lightlab({"render", scene, "--renderer", renderer, "--set", "shadows.mode=off", "-o", png});
+        lightlab({"render", scene, "--renderer", renderer, "--set", "shadows.mode=off", "--set",
+                  "tone_map.transfer=linear", "-o", png});
     ASSERT_EQ(r.status, 0) << r.err;
     const lightlab::Image img = lightlab::readPng(png);
     ASSERT_EQ(img.width(), w);
@@ -96,17 +98,18 @@ TEST_F(Examples, CornellBoxFloorIsLitAsTheEquationSays) {
 // white floor beside it.
 TEST_F(Examples, CornellBoxByRadiosityBleedsColourAndLightsTheCeiling) {
   const std::string scene = std::string(LIGHTLAB_EXAMPLES_DIR) + "/scenes/cornell_box.json";
-  const Outcome r = lightlab({"render", scene, "--renderer", "radiosity", "--size", "128x128",
-                              "--set", "radiosity.element_size=70", "--set",
-                              "lights[0].enabled=false", "--json", "-o", out("radiosity.png")});
+  const Outcome r =
+      lightlab({"render", scene, "--renderer", "radiosity", "--size", "128x128", "--set",
+                "radiosity.element_size=70", "--set", "lights[0].enabled=false", "--set",
+                "tone_map.transfer=linear", "--json", "-o", out("radiosity.png")});
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json stats = nlohmann::json::parse(r.out);
   EXPECT_EQ(stats["renderer"], "radiosity");
   EXPECT_GT(stats["radiosity"]["shots"].get<int>(), 100);
   EXPECT_LE(stats["radiosity"]["unshot_fraction"].get<double>(), 0.01);
-  const Outcome local =
-      lightlab({"render", scene, "--size", "128x128", "--set", "light_model.ambient=[0,0,0,1]",
-                "--set", "shadows.mode=off", "-o", out("local.png")});
+  const Outcome local = lightlab({"render", scene, "--size", "128x128", "--set",
+                                  "light_model.ambient=[0,0,0,1]", "--set", "shadows.mode=off",
+                                  "--set", "tone_map.transfer=linear", "-o", out("local.png")});
   ASSERT_EQ(local.status, 0) << local.err;
   const lightlab::Image rad = lightlab::readPng(out("radiosity.png")),
                         loc = lightlab::readPng(out("local.png"));
@@ -149,6 +152,70 @@ TEST_F(Examples, CornellBoxByHemicubeRadiosityIsNearTheRayCastOne) {
     }
   }
   EXPECT_LT(diff / sum, 0.08) << "mean relative difference " << diff / sum;  // measured 0.046
+}
+
+// The scene's tone map (image/hdr.h) is one function for every renderer: the rasterizer's sRGB
+// picture is the linear one through toneMapValue, byte for byte; radiosity's exposure comes
+// before the clamp (on the vertex radiosities), so half the exposure halves every unclamped byte.
+TEST_F(Examples, TheToneMapIsOneFunctionForEveryRenderer) {
+  const std::string scene = std::string(LIGHTLAB_EXAMPLES_DIR) + "/scenes/cornell_box.json";
+  auto render = [&](const std::string& name, std::vector<std::string> extra) {
+    std::vector<std::string> args{"render", scene, "--size", "96x96", "-o", out(name)};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const Outcome r = lightlab(args);
+    EXPECT_EQ(r.status, 0) << r.err;
+    return lightlab::readPng(out(name));
+  };
+  const lightlab::Image linear = render("linear.png", {"--set", "tone_map.transfer=linear"});
+  const lightlab::Image srgb = render("srgb.png", {});  // the scene's own: sRGB
+  const lightlab::ToneMap toSrgb{1.0f, lightlab::ToneTransfer::Srgb};
+  int changed = 0;
+  for (int y = 0; y < linear.height(); ++y) {
+    for (int x = 0; x < linear.width(); ++x) {
+      for (int c = 0; c < 3; ++c) {
+        const unsigned char want =
+            lightlab::toneMapValue(float(linear.at(x, y)[c]) / 255.0f, toSrgb);
+        ASSERT_EQ(srgb.at(x, y)[c], want) << x << "," << y << " channel " << c;
+        changed += want != linear.at(x, y)[c];
+      }
+    }
+  }
+  EXPECT_GT(changed, 96 * 96) << "sRGB brightens the dark values";
+  const std::vector<std::string> rad{"--renderer", "radiosity",
+                                     "--set",      "radiosity.element_size=70",
+                                     "--set",      "lights[0].enabled=false",
+                                     "--set",      "tone_map.transfer=linear"};
+  std::vector<std::string> half = rad;
+  half.insert(half.end(), {"--set", "tone_map.exposure=0.5"});
+  const lightlab::Image full = render("full.png", rad), halved = render("half.png", half);
+  int compared = 0;
+  for (int y = 0; y < full.height(); ++y) {
+    for (int x = 0; x < full.width(); ++x) {
+      for (int c = 0; c < 3; ++c) {
+        if (full.at(x, y)[c] >= 250) continue;  // clamped: the light itself
+        ++compared;
+        ASSERT_NEAR(2.0 * halved.at(x, y)[c], full.at(x, y)[c], 2.0) << x << "," << y;
+      }
+    }
+  }
+  EXPECT_GT(compared, 96 * 96 * 2);
+  // The light quad (emission 50): still white at half the exposure, which a tone map after the
+  // clamp would make grey.
+  EXPECT_EQ(full.at(48, 13), (glm::u8vec4{255, 255, 255, 255}));
+  EXPECT_EQ(halved.at(48, 13), (glm::u8vec4{255, 255, 255, 255}));
+}
+
+TEST_F(Examples, LinearOutputIsRefusedWhereNoLinearPictureIsComputed) {
+  const Outcome r = lightlab({"render", "-o", out("x.pfm")});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("a linear picture (.pfm, .exr) is what the global renderers compute"),
+            std::string::npos)
+      << r.err;
+  const Outcome a = lightlab({"render", "--renderer", "radiosity", "--alpha", "-o", out("x.exr")});
+  EXPECT_EQ(a.status, 2);
+  EXPECT_NE(a.err.find("--alpha: .pfm and .exr hold RGB only"), std::string::npos) << a.err;
+  EXPECT_FALSE(fs::exists(out("x.pfm")));
+  EXPECT_FALSE(fs::exists(out("x.exr")));
 }
 
 TEST_F(Examples, RadiositySettingsOutOfRangeAreRefused) {

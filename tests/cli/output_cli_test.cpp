@@ -235,7 +235,7 @@ TEST_F(Output, TheExtensionNamesTheFormat) {
   EXPECT_EQ(gif.status, 2);
   EXPECT_EQ(gif.err,
             "lightlab: --output x.gif: unknown image format \".gif\": expected .png, .jpg, .jpeg, "
-            ".bmp, .tga (or no extension for PNG, or - for standard output)\n");
+            ".bmp, .tga, .pfm, .exr (or no extension for PNG, or - for standard output)\n");
   const Outcome jpegAlpha = run({"render", kQuad, "--alpha", "-o", "y.jpg"});
   EXPECT_EQ(jpegAlpha.status, 2);
   EXPECT_NE(jpegAlpha.err.find("JPEG has no alpha"), std::string::npos) << jpegAlpha.err;

@@ -26,6 +26,7 @@
 #include "lightlab/fixed/texture.h"
 #include "lightlab/geometry/mesh.h"
 #include "lightlab/geometry/shapes.h"
+#include "lightlab/image/hdr.h"
 #include "lightlab/image/image.h"
 #include "lightlab/lighting/lighting_state.h"
 #include "lightlab/lighting/placement.h"
@@ -168,6 +169,11 @@ struct Scene {
   std::vector<LightShadow> lightShadows;
   TraceSettings trace;
   RadiositySettings radiosity;
+  /// How linear values become the 8-bit picture (scene files: "tone_map"; image/hdr.h): the
+  /// global renderers' linear pictures by exposure, clamp and transfer; the local renderers'
+  /// framebuffers, already clamped by OpenGL, by the same function afterwards. The default is
+  /// the identity: OpenGL's picture as it is.
+  ToneMap toneMap;
 };
 
 /// Checks what every renderer relies on: width and height in [1, Image::kMaxSize]; each object

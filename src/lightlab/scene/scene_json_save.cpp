@@ -225,6 +225,8 @@ json saveScene(const Scene& scene, const SceneSources& sources) {
   out["shadows"] = saveShadows(scene.shadows);
   out["trace"] = saveTrace(scene.trace);
   out["radiosity"] = saveRadiosity(scene.radiosity);
+  out["tone_map"] = {{"exposure", lightlab::toJson(scene.toneMap.exposure)},
+                     {"transfer", toneTransferName(scene.toneMap.transfer)}};
   out["lights"] = saveLights(scene, sources);
   out["objects"] = json::array();
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {

@@ -64,6 +64,7 @@ void expectSameScene(const SceneFile& fa, const SceneFile& fb) {
   EXPECT_EQ(a.shadows, b.shadows);
   EXPECT_EQ(a.trace, b.trace);
   EXPECT_EQ(a.radiosity, b.radiosity);
+  EXPECT_EQ(a.toneMap, b.toneMap);
   for (std::size_t i = 0; i < a.lighting.lights.size(); ++i) {
     EXPECT_EQ(lightShadow(a.lightShadows, i), lightShadow(b.lightShadows, i)) << "light " << i;
   }
@@ -642,6 +643,24 @@ TEST(SceneJson, Radiosity) {
   const SceneFile f = loadFile(R"({"radiosity": {"form_factors": "hemicube", "tolerance": 0.5}})");
   const SceneFile g = loadFile(save(f).dump());
   EXPECT_EQ(g.scene.radiosity, f.scene.radiosity);
+}
+
+// How linear values become bytes (image/hdr.h): "tone_map".
+TEST(SceneJson, ToneMap) {
+  EXPECT_TRUE(load(kSphere).toneMap.identity());
+  const Scene s = load(R"({"tone_map": {"exposure": 2.5, "transfer": "srgb"}})");
+  EXPECT_EQ(s.toneMap, (ToneMap{2.5f, ToneTransfer::Srgb}));
+  EXPECT_EQ(load(kSphere, {"tone_map.exposure=0.5"}).toneMap.exposure, 0.5f);
+  EXPECT_EQ(errorOf(R"({"tone_map": {"exposure": 0}})"),
+            "scene.json:1:27: tone_map.exposure: expected a number in (0, 1000000], got 0");
+  EXPECT_EQ(errorOf(R"({"tone_map": {"exposure": -1}})"),
+            "scene.json:1:27: tone_map.exposure: expected a number in [0, 1000000], got -1");
+  EXPECT_EQ(errorOf(R"({"tone_map": {"transfer": "gamma"}})"),
+            "scene.json:1:27: tone_map.transfer: \"gamma\" is not one of \"linear\", \"srgb\"");
+  EXPECT_EQ(errorOf(R"({"tone_map": {"exposur": 1}})").rfind("scene.json:1:15: unknown key", 0),
+            0u);
+  const SceneFile f = loadFile(R"({"tone_map": {"exposure": 0.25, "transfer": "srgb"}})");
+  EXPECT_EQ(loadFile(save(f).dump()).scene.toneMap, f.scene.toneMap);
 }
 
 TEST(SceneJson, RoundTrip) {
