@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -72,7 +73,8 @@ struct Patch {
   glm::dvec3 rho;
   glm::dvec3 unshot{0.0};  ///< unshot power: area × radiosity not yet shot
   std::size_t firstElement = 0, elementCount = 0;
-  bool emitter = false;  ///< its material emits (an area light)
+  std::uint32_t object = 0;  ///< the scene object it is part of
+  bool emitter = false;      ///< its material emits (an area light)
 };
 
 /// Without max_shots, the shots a patch may make at most (a bound on time when the power is
@@ -208,25 +210,37 @@ std::array<glm::dvec3, 16> samplePoints(int count) {
   return out;
 }
 
-class Solver {
- public:
-  Solver(const Scene& scene, const RadiositySettings& settings)
-      : scene_(scene), settings_(settings) {}
+}  // namespace
 
-  RadiositySolution run();
+class RadiositySolver::Impl {
+ public:
+  Impl(const Scene& scene, const RadiositySettings& settings);
+
+  /// Whether the solution is done: converged, nothing emitted, or at the shot limit.
+  bool done() const {
+    return !(emitted_ > 0.0 && unshot_ > double(settings_.tolerance) * emitted_ &&
+             shots_ < shotLimit_);
+  }
+  void shootOnce();
+  RadiositySolution solution() const;
+  RadiosityStats stats() const;
+  std::optional<RadiosityShooter> lastShooter() const;
+
+  double seconds_ = 0.0;
 
  private:
-  void subdivide(RadiositySolution& out);
-  void firstShot();
+  void subdivide(const Scene& scene);
+  void firstShot(const Scene& scene);
   void shoot(std::size_t shooter);
   void shootHemicube(std::size_t shooter);
   void gather(std::size_t skipPatch);
   glm::dvec3 ambient() const;
-  void weldSeams();
+  void weldSeams(std::vector<glm::dvec3>& b) const;
 
-  const Scene& scene_;
-  const RadiositySettings& settings_;
+  const RadiositySettings settings_;
+  glm::mat4 worldFromEye_{1.0f};
   std::vector<glm::mat4> eyeFromObject_;
+  std::vector<Mesh> meshes_;  ///< per object: its elements (object space)
   std::vector<Vertex> vertices_;
   std::vector<Patch> patches_;
   std::vector<Element> elements_;
@@ -240,13 +254,16 @@ class Solver {
   std::array<glm::dvec3, 16> samples_{};
   double epsilon_ = 0.0;
   std::atomic<std::size_t> rays_{0};
+  double emitted_ = 0.0, unshot_ = 0.0;
+  std::size_t shots_ = 0, shotLimit_ = 0;
+  std::optional<std::size_t> lastShooter_;
 };
 
 // Each object triangle becomes 4^L patch triangles, each of them 4^patchLevels elements, L from
 // the triangle's longest edge in eye space against the element size. The vertices of a patch are
 // its own (a grid of (m+1)(m+2)/2), so patches share no vertex: two vertices at one place get the
 // same radiosity.
-void Solver::subdivide(RadiositySolution& out) {
+void RadiositySolver::Impl::subdivide(const Scene& scene_) {
   glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
   eyeFromObject_.clear();
   for (const Object& o : scene_.objects) {
@@ -266,7 +283,7 @@ void Solver::subdivide(RadiositySolution& out) {
 
   std::size_t planned = 0;
   LightingState lit = scene_.lighting;
-  out.objects.resize(scene_.objects.size());
+  meshes_.resize(scene_.objects.size());
   objectFirst_.assign(1, 0);
   for (std::size_t oi = 0; oi < scene_.objects.size(); ++oi) {
     const Object& o = scene_.objects[oi];
@@ -277,7 +294,7 @@ void Solver::subdivide(RadiositySolution& out) {
     const glm::dvec3 rho = glm::clamp(glm::dvec3(glm::vec3(material.diffuse)), 0.0, 1.0);
     const glm::dvec3 emission = glm::dvec3(glm::vec3(material.emission));
     const glm::mat3 normalEye = glm::transpose(glm::inverse(glm::mat3(eyeFromObject_[oi])));
-    Mesh& em = out.objects[oi].mesh;
+    Mesh& em = meshes_[oi];
     const bool texcoords = mesh.texcoords.size() == mesh.positions.size();
     for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
       const std::array<std::uint32_t, 3> idx{mesh.indices[t], mesh.indices[t + 1],
@@ -357,6 +374,7 @@ void Solver::subdivide(RadiositySolution& out) {
             }
             Patch patch;
             patch.rho = rho;
+            patch.object = std::uint32_t(oi);
             for (std::size_t k = 0; k < 3; ++k) {
               patch.corner[k] = eyeAt(double(c[k].x) / np, double(c[k].y) / np);
             }
@@ -403,7 +421,7 @@ void Solver::subdivide(RadiositySolution& out) {
 // The OpenGL lights' first shot: at each vertex, each light's diffuse term from the lighting
 // core (its shares, unclamped: the light's ambient and specular, the global ambient and the
 // emission set to zero) times the light's visibility by a shadow ray.
-void Solver::firstShot() {
+void RadiositySolver::Impl::firstShot(const Scene& scene_) {
   LightingState state = scene_.lighting;
   eyeLighting(scene_, state);
   state.model.setAmbient(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
@@ -462,7 +480,7 @@ void Solver::firstShot() {
 
 // Each element's share of this shot's increments (the mean of its vertices') joins its patch's
 // unshot power; the increments are then cleared.
-void Solver::gather(std::size_t skipPatch) {
+void RadiositySolver::Impl::gather(std::size_t skipPatch) {
   for (std::size_t pi = 0; pi < patches_.size(); ++pi) {
     if (pi == skipPatch) continue;
     Patch& p = patches_[pi];
@@ -477,7 +495,7 @@ void Solver::gather(std::size_t skipPatch) {
   for (Vertex& v : vertices_) v.delta = glm::dvec3(0.0);
 }
 
-void Solver::shoot(std::size_t shooter) {
+void RadiositySolver::Impl::shoot(std::size_t shooter) {
   Patch& s = patches_[shooter];
   const glm::dvec3 radiosity = s.unshot / s.area;
   s.unshot = glm::dvec3(0.0);
@@ -546,7 +564,7 @@ void Solver::shoot(std::size_t shooter) {
 // Cohen & Greenberg's shot: the shooter's form factor to every element from a hemicube at its
 // centre, and by reciprocity ΔB_j = ρ_j · F_ij · (A_i / A_j) · ΔB_i; the elements' received
 // radiosity is spread to their vertices at the end (each vertex: the mean of its elements').
-void Solver::shootHemicube(std::size_t shooter) {
+void RadiositySolver::Impl::shootHemicube(std::size_t shooter) {
   Patch& s = patches_[shooter];
   const glm::dvec3 radiosity = s.unshot / s.area;
   s.unshot = glm::dvec3(0.0);
@@ -583,7 +601,7 @@ void Solver::shootHemicube(std::size_t shooter) {
 // Vertices of one object at one place with one normal (two triangles' shared edge, each with
 // vertices of its own) get the mean of their radiosities, so that no seam shows along the edge
 // (their values differ by the hemicube's aliasing, or by where each receives).
-void Solver::weldSeams() {
+void RadiositySolver::Impl::weldSeams(std::vector<glm::dvec3>& b) const {
   struct Key {
     glm::vec3 p, n;
     bool operator==(const Key&) const = default;
@@ -601,19 +619,19 @@ void Solver::weldSeams() {
     std::unordered_map<Key, std::pair<glm::dvec3, int>, Hash> groups;
     for (std::size_t v = objectFirst_[oi]; v < objectFirst_[oi + 1]; ++v) {
       auto& g = groups[Key{glm::vec3(vertices_[v].p), glm::vec3(vertices_[v].n)}];
-      g.first += vertices_[v].b;
+      g.first += b[v];
       ++g.second;
     }
     for (std::size_t v = objectFirst_[oi]; v < objectFirst_[oi + 1]; ++v) {
       const auto& g = groups[Key{glm::vec3(vertices_[v].p), glm::vec3(vertices_[v].n)}];
-      if (g.second > 1) vertices_[v].b = g.first / double(g.second);
+      if (g.second > 1) b[v] = g.first / double(g.second);
     }
   }
 }
 
 // Cohen et al. 1988: the unshot power spread over the scene's area, times the interreflection
 // factor 1 / (1 − ρ_avg) of an enclosure of the average reflectance.
-glm::dvec3 Solver::ambient() const {
+glm::dvec3 RadiositySolver::Impl::ambient() const {
   glm::dvec3 unshot(0.0), rhoArea(0.0);
   double area = 0.0;
   for (const Patch& p : patches_) {
@@ -626,14 +644,14 @@ glm::dvec3 Solver::ambient() const {
   return unshot / area / (glm::dvec3(1.0) - rhoAverage);
 }
 
-RadiositySolution Solver::run() {
+RadiositySolver::Impl::Impl(const Scene& scene, const RadiositySettings& settings)
+    : settings_(settings) {
   const auto start = std::chrono::steady_clock::now();
-  RadiositySolution out;
-  subdivide(out);
-  occluders_ = std::make_unique<Occluders>(scene_, eyeFromObject_);
+  worldFromEye_ = glm::inverse(scene.camera.viewFromWorld);
+  subdivide(scene);
+  occluders_ = std::make_unique<Occluders>(scene, eyeFromObject_);
   samples_ = samplePoints(settings_.visibilitySamples);
-  const bool hemicube = settings_.formFactors == FormFactorMethod::Hemicube;
-  if (hemicube) {
+  if (settings_.formFactors == FormFactorMethod::Hemicube) {
     hemicube_ = std::make_unique<detail::Hemicube>(settings_.hemicubeResolution);
     std::vector<glm::vec3> corners;
     corners.reserve(3 * elements_.size());
@@ -642,37 +660,70 @@ RadiositySolution Solver::run() {
     }
     hemicube_->setElements(corners);
   }
-  firstShot();
-
-  double emitted = 0.0;
-  for (const Patch& p : patches_) emitted += sum(p.unshot);
-  std::size_t shots = 0;
-  double unshot = emitted;
+  firstShot(scene);
+  for (const Patch& p : patches_) emitted_ += sum(p.unshot);
+  unshot_ = emitted_;
   // Without max_shots, still at most kShotsPerPatch shots a patch: a closed room of reflectance
   // 1 absorbs nothing, and its unshot power would never fall below the tolerance.
-  const std::size_t shotLimit =
+  shotLimit_ =
       settings_.maxShots > 0 ? std::size_t(settings_.maxShots) : kShotsPerPatch * patches_.size();
-  while (emitted > 0.0 && unshot > double(settings_.tolerance) * emitted && shots < shotLimit) {
-    std::size_t best = 0;
-    double most = -1.0;
-    for (std::size_t i = 0; i < patches_.size(); ++i) {
-      const double u = sum(patches_[i].unshot);
-      if (u > most) {
-        most = u;
-        best = i;
-      }
-    }
-    if (hemicube) {
-      shootHemicube(best);
-    } else {
-      shoot(best);
-    }
-    ++shots;
-    unshot = 0.0;
-    for (const Patch& p : patches_) unshot += sum(p.unshot);
-  }
+  seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
-  if (hemicube) {  // each vertex: the mean of its elements' received radiosity
+// The patch with the most unshot power shoots.
+void RadiositySolver::Impl::shootOnce() {
+  std::size_t best = 0;
+  double most = -1.0;
+  for (std::size_t i = 0; i < patches_.size(); ++i) {
+    const double u = sum(patches_[i].unshot);
+    if (u > most) {
+      most = u;
+      best = i;
+    }
+  }
+  if (hemicube_) {
+    shootHemicube(best);
+  } else {
+    shoot(best);
+  }
+  lastShooter_ = best;
+  ++shots_;
+  unshot_ = 0.0;
+  for (const Patch& p : patches_) unshot_ += sum(p.unshot);
+}
+
+RadiosityStats RadiositySolver::Impl::stats() const {
+  RadiosityStats s;
+  s.patches = patches_.size();
+  s.elements = elements_.size();
+  s.vertices = vertices_.size();
+  s.shots = shots_;
+  s.rays = rays_.load();
+  s.emittedPower = emitted_;
+  s.unshotFraction = emitted_ > 0.0 ? unshot_ / emitted_ : 0.0;
+  s.seconds = seconds_;
+  return s;
+}
+
+std::optional<RadiosityShooter> RadiositySolver::Impl::lastShooter() const {
+  if (!lastShooter_) return std::nullopt;
+  const Patch& p = patches_[*lastShooter_];
+  RadiosityShooter out;
+  out.object = p.object;
+  out.patch = *lastShooter_;
+  for (std::size_t k = 0; k < 3; ++k) {
+    out.cornersEye[k] = glm::vec3(p.corner[k]);
+    const glm::vec4 w = worldFromEye_ * glm::vec4(out.cornersEye[k], 1.0f);
+    out.cornersWorld[k] = glm::vec3(w) / w.w;
+  }
+  return out;
+}
+
+RadiositySolution RadiositySolver::Impl::solution() const {
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<glm::dvec3> b(vertices_.size());
+  for (std::size_t v = 0; v < vertices_.size(); ++v) b[v] = vertices_[v].b;
+  if (hemicube_) {  // each vertex: the mean of its elements' received radiosity
     std::vector<glm::dvec3> received(vertices_.size(), glm::dvec3(0.0));
     std::vector<int> count(vertices_.size(), 0);
     for (const Element& e : elements_) {
@@ -682,36 +733,74 @@ RadiositySolution Solver::run() {
       }
     }
     for (std::size_t v = 0; v < vertices_.size(); ++v) {
-      if (count[v] > 0) vertices_[v].b += received[v] / double(count[v]);
+      if (count[v] > 0) b[v] += received[v] / double(count[v]);
     }
   }
-  weldSeams();
+  weldSeams(b);
+  RadiositySolution out;
   const glm::dvec3 amb = settings_.ambient ? ambient() : glm::dvec3(0.0);
   out.ambient = glm::vec3(amb);
+  out.objects.resize(meshes_.size());
   for (std::size_t oi = 0; oi < out.objects.size(); ++oi) {
+    out.objects[oi].mesh = meshes_[oi];
     auto& r = out.objects[oi].radiosity;
+    r.reserve(objectFirst_[oi + 1] - objectFirst_[oi]);
     for (std::size_t vi = objectFirst_[oi]; vi < objectFirst_[oi + 1]; ++vi) {
-      r.push_back(glm::vec3(vertices_[vi].b));
+      r.push_back(glm::vec3(b[vi]));
     }
   }
-  out.stats.patches = patches_.size();
-  out.stats.elements = elements_.size();
-  out.stats.vertices = vertices_.size();
-  out.stats.shots = shots;
-  out.stats.rays = rays_.load();
-  out.stats.emittedPower = emitted;
-  out.stats.unshotFraction = emitted > 0.0 ? unshot / emitted : 0.0;
-  out.stats.seconds =
+  out.stats = stats();
+  out.stats.seconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }
 
-}  // namespace
+RadiositySolver::RadiositySolver(const Scene& scene, const RadiositySettings& settings) {
+  checkSettings(settings);
+  impl_ = std::make_unique<Impl>(scene, settings);
+}
+
+RadiositySolver::~RadiositySolver() = default;
+RadiositySolver::RadiositySolver(RadiositySolver&&) noexcept = default;
+RadiositySolver& RadiositySolver::operator=(RadiositySolver&&) noexcept = default;
+
+bool RadiositySolver::step(std::size_t shots) {
+  const auto start = std::chrono::steady_clock::now();
+  for (std::size_t k = 0; k < shots && !impl_->done(); ++k) impl_->shootOnce();
+  impl_->seconds_ +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return !impl_->done();
+}
+
+bool RadiositySolver::done() const {
+  return impl_->done();
+}
+
+std::size_t RadiositySolver::shots() const {
+  return impl_->stats().shots;
+}
+
+double RadiositySolver::unshotFraction() const {
+  return impl_->stats().unshotFraction;
+}
+
+RadiosityStats RadiositySolver::stats() const {
+  return impl_->stats();
+}
+
+std::optional<RadiosityShooter> RadiositySolver::lastShooter() const {
+  return impl_->lastShooter();
+}
+
+RadiositySolution RadiositySolver::solution() const {
+  return impl_->solution();
+}
 
 RadiositySolution solveRadiosity(const Scene& scene, const RadiositySettings& settings) {
-  checkSettings(settings);
-  Solver solver(scene, settings);
-  return solver.run();
+  RadiositySolver solver(scene, settings);
+  while (solver.step(std::numeric_limits<std::size_t>::max())) {
+  }
+  return solver.solution();
 }
 
 Scene radiosityDisplayScene(const Scene& scene, const RadiositySolution& solution,

@@ -16,7 +16,11 @@
 // light may be brighter than 1).
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <memory>
+#include <optional>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -51,10 +55,54 @@ struct RadiositySolution {
   RadiosityStats stats;
 };
 
+/// The patch that shot last: for a display of the progressive solution (the studio outlines it).
+struct RadiosityShooter {
+  std::size_t object = 0;                   ///< index into Scene::objects
+  std::size_t patch = 0;                    ///< the solver's patch number (stable for one solver)
+  std::array<glm::vec3, 3> cornersEye{};    ///< the patch triangle, eye space (the scene's camera)
+  std::array<glm::vec3, 3> cornersWorld{};  ///< the same corners in world space
+};
+
+/// Progressive radiosity one shot at a time (Cohen et al. 1988's animation: the patch that
+/// shoots, the unshot power falling). The constructor meshes the scene and makes the first shot
+/// (the OpenGL lights'); each step() shoots the patches with the most unshot power; solution()
+/// is the partial solution at any moment, with the ambient term for what is still unshot, ready
+/// for radiosityDisplayScene. solveRadiosity(scene, settings) is this run to the end, bit for
+/// bit. The scene is read only by the constructor (it need not outlive the solver). Not
+/// thread-safe; step() itself runs on TBB's threads.
+class RadiositySolver {
+ public:
+  /// Throws as solveRadiosity does (settings out of range, too many elements, Embree).
+  RadiositySolver(const Scene& scene, const RadiositySettings& settings);
+  ~RadiositySolver();
+  RadiositySolver(RadiositySolver&&) noexcept;
+  RadiositySolver& operator=(RadiositySolver&&) noexcept;
+
+  /// Shoots up to `shots` patches (fewer when it gets done). Returns whether there is more to
+  /// do: false once the unshot power is below settings.tolerance of the emitted power, nothing
+  /// was emitted, or the shot limit (max_shots, or 1000 a patch) is reached.
+  bool step(std::size_t shots = 1);
+  /// !step()'s condition: converged or at the limit.
+  bool done() const;
+  std::size_t shots() const;      ///< shots so far (the lights' first shot not counted)
+  double unshotFraction() const;  ///< unshot power / emitted power now (0 when nothing emits)
+  /// The counts, rays and time so far (seconds: the constructor's and the steps' time).
+  RadiosityStats stats() const;
+  /// The patch that shot last; none before the first step.
+  std::optional<RadiosityShooter> lastShooter() const;
+  /// The solution so far: the vertex radiosities, the ambient term of what is unshot (when
+  /// settings.ambient), the stats. A copy: the solver goes on independently.
+  RadiositySolution solution() const;
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 /// Solves `scene` (its objects in eye space, the lights as eyeLighting gives them). Throws
 /// std::invalid_argument for settings out of range (naming the setting and its range) or an
 /// element size that would make more than 2,000,000 elements, and std::runtime_error when
-/// Embree fails.
+/// Embree fails. RadiositySolver(scene, settings) stepped until done.
 RadiositySolution solveRadiosity(const Scene& scene, const RadiositySettings& settings);
 
 /// The scene to draw the solution with: every object's mesh replaced by its elements, coloured

@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -141,6 +142,64 @@ TEST(Radiosity, PartialSolutionsShowTheAmbientTerm) {
   EXPECT_NEAR(mean, 0.4, 0.05);
   settings.ambient = false;
   EXPECT_EQ(solveRadiosity(s, settings).ambient, glm::vec3(0.0f));
+}
+
+// The studio's progressive display: stepping the solver shot by shot gives solveRadiosity's
+// solution bit for bit (partial after 3 shots as max_shots = 3, and at the end), the unshot
+// power falls with every shot of the furnace, and the last shooter is one of the box's patches.
+TEST(Radiosity, SteppingTheSolverIsSolveRadiosityShotByShot) {
+  const Scene s = furnace(0.5f, 0.2f);
+  RadiositySettings settings;
+  settings.elementSize = 0.5f;
+  settings.patchLevels = 0;
+  settings.tolerance = 1e-3f;
+  RadiositySolver solver(s, settings);
+  EXPECT_EQ(solver.shots(), 0u);
+  EXPECT_FALSE(solver.lastShooter().has_value());
+  EXPECT_DOUBLE_EQ(solver.unshotFraction(), 1.0);  // the furnace emits everywhere: none shot
+  double before = solver.unshotFraction();
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_TRUE(solver.step(1));
+    EXPECT_LT(solver.unshotFraction(), before);
+    before = solver.unshotFraction();
+  }
+  EXPECT_EQ(solver.shots(), 3u);
+  const auto equal = [](const RadiositySolution& a, const RadiositySolution& b) {
+    ASSERT_EQ(a.objects.size(), b.objects.size());
+    EXPECT_EQ(a.ambient, b.ambient);
+    EXPECT_EQ(a.stats.shots, b.stats.shots);
+    EXPECT_EQ(a.stats.unshotFraction, b.stats.unshotFraction);
+    for (std::size_t i = 0; i < a.objects.size(); ++i) {
+      EXPECT_EQ(a.objects[i].radiosity, b.objects[i].radiosity);
+      EXPECT_EQ(a.objects[i].mesh.positions, b.objects[i].mesh.positions);
+      EXPECT_EQ(a.objects[i].mesh.indices, b.objects[i].mesh.indices);
+    }
+  };
+  RadiositySettings three = settings;
+  three.maxShots = 3;
+  equal(solver.solution(), solveRadiosity(s, three));
+
+  const std::optional<RadiosityShooter> shooter = solver.lastShooter();
+  ASSERT_TRUE(shooter.has_value());
+  EXPECT_EQ(shooter->object, 0u);
+  // Its corners lie on one face of the unit cube (the scene's camera is the identity).
+  int faces = 0;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (float side : {0.0f, 1.0f}) {
+      bool on = true;
+      for (const glm::vec3& c : shooter->cornersWorld) on = on && std::abs(c[axis] - side) < 1e-6f;
+      faces += on ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(faces, 1);
+  EXPECT_EQ(shooter->cornersEye, shooter->cornersWorld);
+
+  while (solver.step(7)) {
+  }
+  EXPECT_TRUE(solver.done());
+  EXPECT_FALSE(solver.step(1));
+  EXPECT_LT(solver.unshotFraction(), 1e-3);
+  equal(solver.solution(), solveRadiosity(s, settings));
 }
 
 // A floor quad under a point light, and a small blocker between them: the first shot is the
