@@ -87,16 +87,6 @@ nlohmann::json renderStats(const RenderOptions& o, const Image& image, double ms
   return j;
 }
 
-// The tone map's exposure applied to a radiosity solution's values (vertex radiosities and the
-// ambient term), so that it comes before the rasterizer's clamp as it does for linear pictures.
-void exposeRadiosity(global::RadiositySolution& solution, float exposure) {
-  if (exposure == 1.0f) return;
-  for (global::ObjectRadiosity& obj : solution.objects) {
-    for (glm::vec3& b : obj.radiosity) b *= exposure;
-  }
-  solution.ambient *= exposure;
-}
-
 // `lightlab render` with its parsed options: loads, draws (rasterizer, GPU or ray tracer),
 // writes. Returns the exit status
 // (kExitFailure when --renderer gpu finds no EGL context); throws InputError for bad input.
@@ -154,7 +144,7 @@ int runRender(const RenderOptions& o) {
                        "radiosity's linear picture is not drawn yet: use an 8-bit format");
     }
     // The exposure before the rasterizer's clamp: on the vertex radiosities.
-    exposeRadiosity(solution, scene.toneMap.exposure);
+    global::exposeRadiosity(solution, scene.toneMap.exposure);
     afterwards.exposure = 1.0f;
     const Scene display = global::radiosityDisplayScene(scene, solution, settings);
     image = renderCliScene(display, o.scene, &stats, o.json);

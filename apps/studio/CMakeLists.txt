@@ -9,13 +9,16 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 add_library(lightlab_studio_core STATIC
   params.cpp script.cpp studio.cpp view.cpp overlay.cpp orbit.cpp demos/widgets.cpp
   demos/lights_materials.cpp demos/light_positioning.cpp demos/shading_models.cpp
-  demos/global.cpp)
+  demos/global.cpp demos/interreflection.cpp)
 target_include_directories(lightlab_studio_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The models the lights demo offers (data/models, made by scripts/make-models.py).
 target_compile_definitions(lightlab_studio_core
-  PRIVATE LIGHTLAB_SHIPPED_MODELS_DIR="${PROJECT_SOURCE_DIR}/data/models")
+  PRIVATE LIGHTLAB_SHIPPED_MODELS_DIR="${PROJECT_SOURCE_DIR}/data/models"
+          # The Cornell box of the interreflection demo (LIGHTLAB_EXAMPLES_DIR overrides it).
+          LIGHTLAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 target_link_libraries(lightlab_studio_core
-  PUBLIC lightlab::gpu lightlab::render lightlab::trace lightlab::codegen lightlab::scene
+  PUBLIC lightlab::gpu lightlab::render lightlab::trace lightlab::global lightlab::codegen
+         lightlab::scene
          lightlab::lighting
          lightlab::geometry lightlab::image PkgConfig::IMGUI PkgConfig::GLFW3 fmt::fmt
          nlohmann_json::nlohmann_json

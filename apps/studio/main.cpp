@@ -54,13 +54,14 @@ std::optional<int> parseCommandLine(int argc, char** argv, CommandLine& out) {
   using namespace lightlab;
   CLI::App app{
       "lightlab-studio: the lecture's lighting demos — lights & materials, light positioning, "
-      "shading models — drawn by lightlab's GPU renderer (OpenGL 3.3) or its CPU renderer.",
+      "shading models, shadows and ray tracing, radiosity — drawn by lightlab's GPU renderer "
+      "(OpenGL 3.3) or its CPU renderer.",
       "lightlab-studio"};
   std::string demo = "lights", renderer = "gpu", scriptFile, size = "1500x900";
   bool helpScript = false, quitAfter = false;
   double timeout = 0.0;
   app.add_option("--demo", demo, "The demo to start in")
-      ->check(CLI::IsMember({"lights", "positioning", "shading", "global"}));
+      ->check(CLI::IsMember({"lights", "positioning", "shading", "global", "interreflection"}));
   app.add_option("--renderer", renderer, "Which renderer draws the views")
       ->check(CLI::IsMember({"gpu", "cpu"}));
   app.add_option("--script", scriptFile, "Run the commands in FILE (see --help-script)");

@@ -35,11 +35,11 @@ void OrbitCamera::setFromCommand(std::span<const std::string> t) {
   if (t.size() != 4) throw std::invalid_argument("orbit: expected YAW PITCH DISTANCE");
   yawDegrees = scriptNumber("orbit", t[1]);
   pitchDegrees = std::clamp(scriptNumber("orbit", t[2]), -89.0f, 89.0f);
-  distance = std::clamp(scriptNumber("orbit", t[3]), 0.2f, 500.0f);
+  distance = std::clamp(scriptNumber("orbit", t[3]), 0.2f, maxDistance);
 }
 
 void OrbitCamera::zoom(float notches) {
-  distance = std::clamp(distance * std::pow(0.9f, notches), 0.2f, 500.0f);
+  distance = std::clamp(distance * std::pow(0.9f, notches), 0.2f, maxDistance);
 }
 
 }  // namespace lightlab::studio

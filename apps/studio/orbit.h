@@ -15,7 +15,8 @@ namespace lightlab::studio {
 struct OrbitCamera {
   float yawDegrees = 25.0f;    ///< about +y, 0 looks down −z
   float pitchDegrees = 20.0f;  ///< above the horizon, clamped to (−89, 89)
-  float distance = 4.0f;       ///< from the target, clamped to [0.2, 500]
+  float distance = 4.0f;       ///< from the target, clamped to [0.2, maxDistance]
+  float maxDistance = 500.0f;  ///< the scene's scale (the Cornell box is in millimetres)
   glm::vec3 target{0.0f};
 
   /// The eye position in world space.

@@ -74,7 +74,7 @@ int scriptInteger(std::string_view command, const std::string& token) {
 
 std::string scriptHelp() {
   return R"(Script commands (one per line; # starts a comment; "quotes" keep blanks):
-  demo lights|positioning|shading|global  switch to a demo
+  demo lights|positioning|shading|global|interreflection  switch to a demo
   renderer gpu|cpu                    which renderer draws the views
   difference on|off                   show |CPU - GPU| x 16 instead of the picture
   set PATH VALUE...                   set a parameter as its widget does, e.g.
@@ -98,6 +98,9 @@ std::string scriptHelp() {
   light X Y Z                         global demo: light 0's position (world space)
   optics mirror|glass KEY VALUE       global demo: reflectance|transmittance 0..1, ior 1..10,
                                         fresnel on|off of the mirror or the glass ball
+  radiosity play|pause|restart|step N interreflection demo: progressive radiosity's shooting
+                                        (step N: pause, then shoot N patches)
+  wall left|right R G B               interreflection demo: a wall's reflectance, each 0..1
   frames N                            let N frames pass (default 1)
   screenshot view|window FILE [N]     write view N (default 0) or the whole window as PNG
   save-scene FILE [N]                 view N's scene (default 0) as a scene file (lightlab render)

@@ -32,8 +32,8 @@ std::size_t indexArg(const std::vector<std::string>& t, std::size_t at, std::siz
 
 std::string shortcutHelp() {
   return R"(Keys (when no text field is being typed into):
-  1 2 3 4    the demos: lights & materials, light positioning, shading models, beyond the
-             local model (shadows and ray tracing)
+  1 2 3 4 5  the demos: lights & materials, light positioning, shading models, beyond the
+             local model (shadows and ray tracing), diffuse interreflection (radiosity)
   r          reset the demo to its defaults
   g c        draw with the GPU / the CPU renderer
   d          the difference view |CPU - GPU| on or off
@@ -62,6 +62,7 @@ Studio::Studio(StudioOptions options) : options_(std::move(options)) {
   demos_.push_back(makeLightPositioningDemo());
   demos_.push_back(makeShadingModelsDemo());
   demos_.push_back(makeGlobalDemo());
+  demos_.push_back(makeInterreflectionDemo());
   execute({"demo", options_.demo});
 }
 
@@ -85,7 +86,8 @@ bool Studio::executeRendering(const std::vector<std::string>& t) {
   const std::string& c = t[0];
   if (c == "demo") {
     if (t.size() != 2)
-      throw std::invalid_argument("demo: expected lights, positioning, shading or global");
+      throw std::invalid_argument(
+          "demo: expected lights, positioning, shading, global or interreflection");
     for (std::size_t i = 0; i < demos_.size(); ++i) {
       if (demos_[i]->id() == t[1]) {
         current_ = i;
@@ -93,8 +95,8 @@ bool Studio::executeRendering(const std::vector<std::string>& t) {
         return true;
       }
     }
-    throw std::invalid_argument(
-        fmt::format("demo: \"{}\" is not lights, positioning, shading or global", t[1]));
+    throw std::invalid_argument(fmt::format(
+        "demo: \"{}\" is not lights, positioning, shading, global or interreflection", t[1]));
   }
   if (c == "renderer") {
     if (t.size() != 2 || (t[1] != "gpu" && t[1] != "cpu")) {
@@ -316,6 +318,7 @@ void Studio::shortcuts() {
         case '2':
         case '3':
         case '4':
+        case '5':
           execute({"demo", std::string(demos_[static_cast<std::size_t>(c - '1')]->id())});
           break;
         case 'r':

@@ -563,6 +563,60 @@ shot moved
   copyToDocs(dir / "before-window.png", "global.png");
 }
 
+// Demo 5, diffuse interreflection: progressive radiosity lights the ceiling, which the local
+// model leaves to its ambient term, and bleeds the red wall onto the floor beside it; a wall's new
+// colour (the script's `wall`) is followed by the bleeding (measured after 40 frames, the
+// solution partial: red wall 172 135 69, blue wall 159 139 81); keys 4 and 5 leave the demo and
+// come back to it; a real drag orbits the box, drawing the same solution from elsewhere.
+TEST(StudioE2E, InterreflectionDemoBleedsTheWallsColoursAndFollowsAChange) {
+  haveXvfb();
+  haveXdotool();
+  const fs::path dir = workDir("interreflection");
+  const Outcome r = interactive(dir, R"(demo interreflection
+renderer cpu
+set light_model.ambient 0 0 0 1
+frames 40
+screenshot view local.png 0
+screenshot view red.png 1
+wall left 0.1 0.2 0.9
+frames 40
+screenshot view blue.png 1
+locate view:radiosity
+)",
+                                R"(
+key 4
+key 5
+sleep 1
+shot before
+drag $(at view:radiosity) 80 0
+sleep 3
+shot orbited
+)",
+                                216);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Image local = readPng(dir / "local.png"), red = readPng(dir / "red.png"),
+              blue = readPng(dir / "blue.png");
+  ASSERT_EQ(red.width(), 400);
+  // The ceiling in front of the light quad: no light reaches it directly.
+  const glm::ivec4 ceilingLocal = px(local, 200, 25), ceiling = px(red, 200, 25);
+  std::printf("interreflection demo: ceiling local %d %d %d, radiosity %d %d %d\n", ceilingLocal.r,
+              ceilingLocal.g, ceilingLocal.b, ceiling.r, ceiling.g, ceiling.b);
+  EXPECT_EQ(ceilingLocal, glm::ivec4(0, 0, 0, 255)) << "no light reaches the ceiling directly";
+  EXPECT_GT(ceiling.r + ceiling.g + ceiling.b, 150) << "interreflection lights it";
+  // The floor beside the left wall: red beside a red wall, bluer beside a blue one.
+  const glm::ivec4 floorRed = px(red, 40, 385), floorBlue = px(blue, 40, 385);
+  std::printf("interreflection demo: floor by the left wall %d %d %d (red wall), %d %d %d (blue)\n",
+              floorRed.r, floorRed.g, floorRed.b, floorBlue.r, floorBlue.g, floorBlue.b);
+  EXPECT_GT(floorRed.r - floorRed.b, floorBlue.r - floorBlue.b + 15)
+      << "the bleeding must follow the wall's colour";
+  auto view = [&](const char* shot) {
+    return crop(readPng(dir / (std::string(shot) + "-window.png")),
+                located(r.out, "view:radiosity"));
+  };
+  EXPECT_GT(meanDiff(view("before"), view("orbited")), 2.0) << "the drag must orbit the box";
+  copyToDocs(dir / "before-window.png", "interreflection.png");
+}
+
 // Red pixels (the status line's error colour) in the status line of a window shot.
 int redPixels(const Image& window, const Rect& status) {
   int n = 0;

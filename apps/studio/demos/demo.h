@@ -62,5 +62,6 @@ std::unique_ptr<Demo> makeLightsMaterialsDemo();
 std::unique_ptr<Demo> makeLightPositioningDemo();
 std::unique_ptr<Demo> makeShadingModelsDemo();
 std::unique_ptr<Demo> makeGlobalDemo();
+std::unique_ptr<Demo> makeInterreflectionDemo();
 
 }  // namespace lightlab::studio

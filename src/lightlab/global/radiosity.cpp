@@ -848,3 +848,15 @@ Scene radiosityDisplayScene(const Scene& scene, const RadiositySolution& solutio
 }
 
 }  // namespace lightlab::global
+
+namespace lightlab::global {
+
+void exposeRadiosity(RadiositySolution& solution, float exposure) {
+  if (exposure == 1.0f) return;
+  for (ObjectRadiosity& obj : solution.objects) {
+    for (glm::vec3& b : obj.radiosity) b *= exposure;
+  }
+  solution.ambient *= exposure;
+}
+
+}  // namespace lightlab::global

@@ -114,3 +114,12 @@ Scene radiosityDisplayScene(const Scene& scene, const RadiositySolution& solutio
                             const RadiositySettings& settings);
 
 }  // namespace lightlab::global
+
+namespace lightlab::global {
+
+/// The tone map's exposure (Scene::toneMap, image/hdr.h) applied to a solution's values — its
+/// vertex radiosities and ambient term — so that, drawn by a rasterizer, it comes before the
+/// clamp as it does for a linear picture; the drawn picture then takes the transfer alone.
+void exposeRadiosity(RadiositySolution& solution, float exposure);
+
+}  // namespace lightlab::global
