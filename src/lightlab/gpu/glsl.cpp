@@ -339,47 +339,94 @@ float shadowDepthOfWindow(vec4 view, bool perspective, float w) {
   float ndc = 2.0 * w - 1.0;
   return perspective ? view.y / (ndc - view.x) : (ndc - view.x) / view.y;
 }
-// PCSS (shadow_map.cpp's lookup, one point): the blockers' mean depth, the penumbra's width, PCF
-// over it.
+// The receiver plane's light depth per texel (perspective 1/a, orthographic a) at the fragment
+// and its change per texel right and up; w = 0 where unknown (shadow_map.cpp's receiverSide).
+vec4 shadowSide(mat4 m, vec4 view, float size, bool perspective, vec3 p, vec4 mp, vec3 n) {
+  if (!(length(n) > 0.0)) return vec4(0.0);
+  float h = view.w * (perspective ? mp.w : 1.0);
+  vec3 t1 = normalize(cross(n, abs(n.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0)));
+  vec3 t2 = cross(n, t1);
+  vec4 p1 = shadowToMap(m, p + t1 * h, size);
+  vec4 p2 = shadowToMap(m, p + t2 * h, size);
+  if (!(p1.w > 0.0) || !(p2.w > 0.0)) return vec4(0.0);
+  float j00 = p1.x - mp.x, j01 = p2.x - mp.x, j10 = p1.y - mp.y, j11 = p2.y - mp.y;
+  float det = j00 * j11 - j01 * j10;
+  if (!(abs(det) > 1e-6)) return vec4(0.0);
+  float f0 = perspective ? 1.0 / mp.w : ((2.0 * mp.z - 1.0) - view.x) / view.y;
+  float f1 = perspective ? 1.0 / p1.w : ((2.0 * p1.z - 1.0) - view.x) / view.y;
+  float f2 = perspective ? 1.0 / p2.w : ((2.0 * p2.z - 1.0) - view.x) / view.y;
+  float d1 = f1 - f0, d2 = f2 - f0;
+  float fx = (d1 * j11 - d2 * j10) / det;
+  float fy = (d2 * j00 - d1 * j01) / det;
+  bool known = !(isnan(fx) || isinf(fx) || isnan(fy) || isinf(fy));
+  return vec4(f0, fx, fy, known ? 1.0 : 0.0);
+}
+// Whether texel (i, j) of depth d hides part of the light from the receiver (shadow_map.cpp's
+// occludes): nearer than the receiver plane, within the cone to the light's sphere, on the light's
+// side of the receiver's plane.
+bool shadowOccludes(int i, int j, float d, vec4 mp, vec4 view, bool perspective, float a,
+                    float zRef, float gx, float gy, vec4 side, float front, float coneScale) {
+  float receiver = zRef + gx * (float(i) + 0.5 - mp.x) + gy * (float(j) + 0.5 - mp.y);
+  if (!(d < receiver)) return false;
+  float aq = shadowDepthOfWindow(view, perspective, d);
+  float dx = float(i) + 0.5 - mp.x, dy = float(j) + 0.5 - mp.y;
+  float cone = perspective ? coneScale * (a - aq) / aq : coneScale * (a - aq);
+  if (!(max(abs(dx), abs(dy)) <= cone + 0.5)) return false;
+  if (side.w == 0.0) return true;
+  float plane = side.x + side.y * dx + side.z * dy;
+  return perspective ? aq * plane < front : aq < plane - front;
+}
+// PCSS (shadow_map.cpp's lookup, one point): the blockers' mean depth over the search region, the
+// penumbra's width, PCF over it, times the part of the light's sphere on the receiver's side.
 float shadowPcss(highp sampler2DArray map, int layer, int size, vec4 view, bool perspective,
-                 vec4 mp, float a, float zRef, float gx, float gy, float radius, int n) {
+                 mat4 m, vec3 p, vec3 n, vec3 lightEye, vec4 mp, float a, float aBiased,
+                 float bias, float zRef, float gx, float gy, float radius, int taps0) {
   float texelWorld = perspective ? view.w * a : view.w;
+  vec4 side = shadowSide(m, view, float(size), perspective, p, mp, n);
+  float front = perspective ? aBiased / a : bias;
+  float coneScale = perspective ? radius / (a * view.w) : radius / view.w;
   float search = perspective ? radius * (a - view.z) / (a * view.z * view.w)
                              : radius * (a - view.z) / view.w;
-  search = clamp(search, 1.0, 32.0);
-  float step = 2.0 * search / 4.0;
+  search = clamp(search, 1.0, 128.0);
+  float step = 2.0 * search / 7.0;
   float blockerSum = 0.0;
   int blockers = 0;
-  for (int b = 0; b < 5; ++b) {
+  for (int b = 0; b < 8; ++b) {
     int j = int(floor(mp.y - search + step * float(b)));
-    for (int c = 0; c < 5; ++c) {
+    for (int c = 0; c < 8; ++c) {
       int i = int(floor(mp.x - search + step * float(c)));
       float d = shadowDepth(map, i, j, layer, size);
-      float receiver = zRef + gx * (float(i) + 0.5 - mp.x) + gy * (float(j) + 0.5 - mp.y);
-      if (d < receiver) {
+      if (shadowOccludes(i, j, d, mp, view, perspective, a, zRef, gx, gy, side, front,
+                         coneScale)) {
         blockerSum += shadowDepthOfWindow(view, perspective, d);
         ++blockers;
       }
     }
   }
-  if (blockers == 0) return 1.0;
+  float horizon = 1.0;
+  if (perspective && length(n) > 0.0) {
+    float s = abs(dot(n, lightEye - p));
+    horizon = min(1.0, (radius + s) / (2.0 * radius));
+  }
+  if (blockers == 0) return horizon;
   float aBlocker = blockerSum / float(blockers);
   float penumbra = perspective ? radius * (a - aBlocker) / max(aBlocker, view.z)
                                : radius * (a - aBlocker);
-  float kernel = clamp(penumbra / texelWorld, 0.5, 32.0);
-  int taps = max(n, 4);
-  float tapStep = taps > 1 ? (kernel > 0.0 ? 2.0 * kernel / float(taps - 1) : 1.0) : 0.0;
+  float kernel = clamp(penumbra / texelWorld, 0.5, 128.0);
+  int taps = clamp(int(ceil(kernel * 0.25)) + 1, max(taps0, 4), 16);
+  float tapStep = 2.0 * kernel / float(taps - 1);
   float start = -0.5 * tapStep * float(taps - 1);
   int lit = 0;
   for (int b = 0; b < taps; ++b) {
     int j = int(floor(mp.y + start + tapStep * float(b)));
     for (int c = 0; c < taps; ++c) {
       int i = int(floor(mp.x + start + tapStep * float(c)));
-      float receiver = zRef + gx * (float(i) + 0.5 - mp.x) + gy * (float(j) + 0.5 - mp.y);
-      lit += receiver <= shadowDepth(map, i, j, layer, size) ? 1 : 0;
+      float d = shadowDepth(map, i, j, layer, size);
+      lit += shadowOccludes(i, j, d, mp, view, perspective, a, zRef, gx, gy, side, front,
+                            coneScale) ? 0 : 1;
     }
   }
-  return float(lit) / float(taps * taps);
+  return float(lit) / float(taps * taps) * horizon;
 }
 // Light l's visibility (0...1) from eye-space point p on a plane of unit normal nPlane.
 float shadowLookup(int l, highp sampler2DArray map, vec3 p, vec3 nPlane) {
@@ -422,7 +469,10 @@ float shadowLookup(int l, highp sampler2DArray map, vec3 p, vec3 nPlane) {
   }
   float zRef = zBiased - f.y * max(abs(gx), abs(gy));
   int n = max(int(f.z), 1);
-  if (f.w > 0.0) return shadowPcss(map, k, size, view, perspective, mp, a, zRef, gx, gy, f.w, n);
+  if (f.w > 0.0) {
+    return shadowPcss(map, k, size, view, perspective, m, p, nPlane, shadowLights[l].light.xyz,
+                      mp, a, aBiased, f.x, zRef, gx, gy, f.w, n);
+  }
   // PCF: n x n taps one texel apart, the plane's depth at each texel's centre against its texel.
   float start = 0.5 * float(n - 1);
   float fi0 = floor(mp.x - start), fj0 = floor(mp.y - start);

@@ -272,7 +272,7 @@ inline float depthOfWindow(const ShadowView& v, float window) {
   return v.projection == ShadowProjection::Perspective ? v.zB / (ndc - v.zA) : (ndc - v.zA) / v.zB;
 }
 
-constexpr int kMaxSearch = 32;  // texels: PCSS's blocker search and kernel radius at most
+constexpr int kMaxSearch = 128;  // texels: PCSS's blocker search and kernel radius at most
 
 // Which of the light's views holds eye-space point p.
 std::size_t viewOf(const LightShadowLookup& light, const glm::vec3& pEye) {
@@ -337,8 +337,44 @@ inline bool onMap(const MapPoint& p, int size) {
          p.z >= 0.0f && p.z <= 1.0f;
 }
 
-float lookup(const LightShadowLookup& light, const ShadowView& v, const glm::vec3& pEye,
-             const MapPoint& p, const Slope& slope) {
+// The receiver's side of its plane, for PCSS's wide kernels: the plane's light depth at each
+// texel as an affine function of the texel position — perspective 1/a (a plane's 1/depth is affine
+// in screen space), orthographic a — from the fragment and two points one texel away on its plane
+// (planeSlope's construction, in light depth instead of window depth: it stays exact where the
+// plane is seen nearly edge on, where the window-depth slope is clamped). Unset where the plane is
+// seen exactly edge on (it holds the light: n·L = 0 there).
+struct ReceiverSide {
+  float f0 = 0.0f, fx = 0.0f, fy = 0.0f;
+  bool known = false;
+};
+ReceiverSide receiverSide(const glm::mat4& m, const ShadowView& v, const glm::vec3& pEye,
+                          const MapPoint& p, const glm::vec3& nEye) {
+  ReceiverSide s;
+  if (!(glm::length(nEye) > 0.0f)) return s;
+  const bool perspective = v.projection == ShadowProjection::Perspective;
+  const float h = v.texel * (perspective ? p.w : 1.0f);
+  const glm::vec3 t1 = glm::normalize(
+      glm::cross(nEye, std::abs(nEye.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)));
+  const glm::vec3 t2 = glm::cross(nEye, t1);
+  const MapPoint p1 = toMap(m, pEye + t1 * h, v.size);
+  const MapPoint p2 = toMap(m, pEye + t2 * h, v.size);
+  if (!(p1.w > 0.0f) || !(p2.w > 0.0f)) return s;
+  auto depthOf = [&](const MapPoint& q) {
+    return perspective ? 1.0f / q.w : (2.0f * q.z - 1.0f - v.zA) / v.zB;
+  };
+  const float j00 = p1.x - p.x, j01 = p2.x - p.x, j10 = p1.y - p.y, j11 = p2.y - p.y;
+  const float det = j00 * j11 - j01 * j10;
+  if (!(std::abs(det) > 1e-6f)) return s;
+  s.f0 = depthOf(p);
+  const float d1 = depthOf(p1) - s.f0, d2 = depthOf(p2) - s.f0;
+  s.fx = (d1 * j11 - d2 * j10) / det;
+  s.fy = (d2 * j00 - d1 * j01) / det;
+  s.known = std::isfinite(s.fx) && std::isfinite(s.fy);
+  return s;
+}
+
+float lookup(const LightShadowLookup& light, const ShadowView& v, const glm::mat4& m,
+             const glm::vec3& pEye, const glm::vec3& nEye, const MapPoint& p, const Slope& slope) {
   const LightShadowMap* map = light.map;
   const int size = v.size;
   const bool perspective = v.projection == ShadowProjection::Perspective;
@@ -375,41 +411,54 @@ float lookup(const LightShadowLookup& light, const ShadowView& v, const glm::vec
   auto receiverAt = [&](int i, int j) {
     return zRef + gx * (float(i) + 0.5f - p.x) + gy * (float(j) + 0.5f - p.y);
   };
-  // Taps per side `n` spread over ±radius texels (radius 0: one texel apart).
-  auto pcf = [&](int n, float radius) {
-    if (radius == 0.0f) {
-      // Taps one texel apart from the first's texel (shadow_lookup.cpp's order of operations).
-      const float start = 0.5f * float(n - 1);
-      const int i0 = int(std::floor(p.x - start)), j0 = int(std::floor(p.y - start));
-      int lit = 0;
-      for (int b = 0; b < n; ++b) {
-        for (int c = 0; c < n; ++c) {
-          lit += receiverAt(i0 + c, j0 + b) <= texelDepth(i0 + c, j0 + b) ? 1 : 0;
-        }
-      }
-      return float(lit) / float(n * n);
-    }
-    const float step = n > 1 ? (radius > 0.0f ? 2.0f * radius / float(n - 1) : 1.0f) : 0.0f;
-    const float start = -0.5f * step * float(n - 1);
+  const ShadowFilterParams& f = map->filter;
+  const int n = std::max(f.pcfSize, 1);
+  if (!(f.pcss && f.radius > 0.0f)) {
+    // PCF: n × n taps one texel apart from the first's texel (shadow_lookup.cpp's order of
+    // operations).
+    const float start = 0.5f * float(n - 1);
+    const int i0 = int(std::floor(p.x - start)), j0 = int(std::floor(p.y - start));
     int lit = 0;
     for (int b = 0; b < n; ++b) {
-      const int j = int(std::floor(p.y + start + step * float(b)));
       for (int c = 0; c < n; ++c) {
-        const int i = int(std::floor(p.x + start + step * float(c)));
-        lit += receiverAt(i, j) <= texelDepth(i, j) ? 1 : 0;
+        lit += receiverAt(i0 + c, j0 + b) <= texelDepth(i0 + c, j0 + b) ? 1 : 0;
       }
     }
     return float(lit) / float(n * n);
-  };
-  const ShadowFilterParams& f = map->filter;
-  const int n = std::max(f.pcfSize, 1);
-  if (!(f.pcss && f.radius > 0.0f)) return pcf(n, 0.0f);
+  }
   // PCSS (Fernando 2005): the blockers' mean depth over the region of the map from which they
-  // could hide part of the light, the penumbra's width from it, then PCF over that width.
+  // could hide part of the light, the penumbra's width from it, then PCF over that width. Its
+  // kernels reach up to 32 texels, where the receiver plane's clamped window-depth slope says
+  // nothing of a plane seen nearly edge on (a wall or a block's side under a light above it):
+  // there the surface behind the plane — the block's own top, the wall's corner — would count as
+  // blockers. So a texel occludes only if it lies on the light's side of the receiver's plane,
+  // `bias` nearer the light along its ray than the plane: its light depth a_q below the plane's
+  // on that texel's ray (a point behind the plane cannot hide a light in front of it; one beside
+  // the plane on the light's side can). The plane's depth per texel is exact (ReceiverSide).
+  const ReceiverSide side = receiverSide(m, v, pEye, p, nEye);
+  const float front = perspective ? aBiased / a : bias;  // the bias, as the test below reads it
+  const float coneScale = perspective ? f.radius / (a * v.texel) : f.radius / v.texel;
+  auto occludes = [&](int i, int j, float d) {
+    if (!(d < receiverAt(i, j))) return false;
+    const float aq = depthOfWindow(v, d);
+    const float dx = float(i) + 0.5f - p.x, dy = float(j) + 0.5f - p.y;
+    // Within the cone from the receiver to the light's sphere at the texel's depth: R(a − a_q)/a
+    // world units around the receiver's ray, (a_q · texel) per texel under perspective; half a
+    // texel more for the texel's own width. (A wall beside a floor point, at the floor's depth,
+    // is not: its cone there is a point.)
+    const float cone = perspective ? coneScale * (a - aq) / aq : coneScale * (a - aq);
+    if (!(std::max(std::abs(dx), std::abs(dy)) <= cone + 0.5f)) return false;
+    if (!side.known) return true;
+    const float plane = side.f0 + side.fx * dx + side.fy * dy;
+    // Perspective: a_q < (1 − bias/r) / plane(1/a), written without dividing (1/a ≤ 0 on the
+    // texel's ray: the ray does not meet the plane in front of the light, all of it is on the
+    // light's side). Orthographic: a_q < plane(a) − bias.
+    return perspective ? aq * plane < front : aq < plane - front;
+  };
   float search = perspective ? f.radius * (a - v.near) / (a * v.near * v.texel)
                              : f.radius * (a - v.near) / v.texel;
   search = std::clamp(search, 1.0f, float(kMaxSearch));
-  constexpr int kSearchTaps = 5;
+  constexpr int kSearchTaps = 8;
   float blockerSum = 0.0f;
   int blockers = 0;
   const float step = 2.0f * search / float(kSearchTaps - 1);
@@ -418,16 +467,39 @@ float lookup(const LightShadowLookup& light, const ShadowView& v, const glm::vec
     for (int c = 0; c < kSearchTaps; ++c) {
       const int i = int(std::floor(p.x - search + step * float(c)));
       const float d = texelDepth(i, j);
-      if (d < receiverAt(i, j)) blockerSum += depthOfWindow(v, d), ++blockers;
+      if (occludes(i, j, d)) blockerSum += depthOfWindow(v, d), ++blockers;
     }
   }
-  if (blockers == 0) return 1.0f;
+  // The part of a sphere light behind the receiver's plane cannot light it (the receiver hides
+  // it: the ray tracer's shadow rays towards it meet the receiver): of a sphere of radius R whose
+  // centre lies s from the plane, the fraction (R + |s|) / (2R) of its surface is on the centre's
+  // side (Archimedes: a spherical zone's area is proportional to its height), what the ray
+  // tracer's samples, uniform over the sphere, see in expectation. It matters only where the
+  // light grazes the receiver (|s| < R: a block's side under a light just in front of it).
+  float horizon = 1.0f;
+  if (perspective && glm::length(nEye) > 0.0f) {
+    const float s = std::abs(glm::dot(nEye, light.eye - pEye));
+    horizon = std::min(1.0f, (f.radius + s) / (2.0f * f.radius));
+  }
+  if (blockers == 0) return horizon;
   const float aBlocker = blockerSum / float(blockers);
   // The penumbra's half-width at the receiver, in world units, then in texels there.
   const float penumbra = perspective ? f.radius * (a - aBlocker) / std::max(aBlocker, v.near)
                                      : f.radius * (a - aBlocker);
   const float kernel = std::clamp(penumbra / texelWorld, 0.5f, float(kMaxSearch));
-  return pcf(std::max(n, 4), kernel);
+  // PCF over ±kernel texels: max(n, 4) taps per side.
+  const int taps = std::clamp(int(std::ceil(kernel * 0.25f)) + 1, std::max(n, 4), 16);
+  const float tapStep = 2.0f * kernel / float(taps - 1);
+  const float start = -0.5f * tapStep * float(taps - 1);
+  int lit = 0;
+  for (int b = 0; b < taps; ++b) {
+    const int j = int(std::floor(p.y + start + tapStep * float(b)));
+    for (int c = 0; c < taps; ++c) {
+      const int i = int(std::floor(p.x + start + tapStep * float(c)));
+      lit += occludes(i, j, texelDepth(i, j)) ? 0 : 1;
+    }
+  }
+  return float(lit) / float(taps * taps) * horizon;
 }
 
 }  // namespace
@@ -439,7 +511,8 @@ float shadowVisibility(const LightShadowLookup& light, const glm::vec3& pEye,
   const ShadowView& v = light.map->views[k];
   const MapPoint p = toMap(light.clipFromEye[k], pEye, v.size);
   if (!onMap(p, v.size)) return 1.0f;  // outside the map: nothing drawn there shadows it
-  return lookup(light, v, pEye, p, planeSlope(light.clipFromEye[k], v, pEye, p, nEye));
+  return lookup(light, v, light.clipFromEye[k], pEye, nEye, p,
+                planeSlope(light.clipFromEye[k], v, pEye, p, nEye));
 }
 
 namespace {
@@ -491,7 +564,7 @@ void pointVisibilities(const LightShadowLookup& light, const ShadowFragments& f,
       slopes[k] =
           planeSlope(light.clipFromEye[k], v, o, toMap(light.clipFromEye[k], o, v.size), nPlane);
     }
-    out[i] = lookup(light, v, p, q, slopes[k]);
+    out[i] = lookup(light, v, light.clipFromEye[k], p, nPlane, q, slopes[k]);
   }
 }
 
