@@ -1,6 +1,7 @@
 // End-to-end tests of example scenes whose pictures have a closed form: the Cornell box
 // (examples/scenes/cornell_box.json, written by scripts/cornell-box.py from the published data),
 // whose floor is lit by one spot light standing in for the area light.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -87,6 +88,54 @@ TEST_F(Examples, CornellBoxFloorIsLitAsTheEquationSays) {
         EXPECT_NEAR(float(got[c]), std::min(expected[c], 1.0f) * 255.0f, 1.0f) << "channel " << c;
       }
     }
+  }
+}
+
+// PCSS shadow maps on the box against the ray tracer's soft shadows (256 samples of the light's
+// sphere, nearly noise-free): the box's light (radius 66 mm) hangs 12 mm in front of the tall
+// block's front face and grazes it, and its wide kernels cross the red wall and the floor. Before
+// the receiver-side, cone and horizon tests (docs/shadow-maps.md, PCSS) the maps drew false
+// shadows there — a band across the front face, a spike on the red wall, streaks on the floor:
+// mean differences of 3.1, 5.2 and 4.7 /255 in the windows below, 7 %, 27 % and 20 % of their
+// pixels over 8/255, 4.2 % of the picture. Measured after: 0.14, 1.2 and 1.8 /255; 0 %, 0.9 % and
+// 6.8 % (the floor's: a band at the foot of the tall block, whose face is edge-on in the map);
+// 1.1 % of the picture.
+TEST_F(Examples, CornellBoxPcssShadowMapsAgreeWithRayTracedSoftShadows) {
+  const std::string scene = std::string(LIGHTLAB_EXAMPLES_DIR) + "/scenes/cornell_box.json";
+  const Outcome map = lightlab(
+      {"render", scene, "--size", "256x256", "--set", "shadows.mode=map", "-o", out("map.png")});
+  ASSERT_EQ(map.status, 0) << map.err;
+  const Outcome ray = lightlab({"render", scene, "--size", "256x256", "--renderer", "raytrace",
+                                "--set", "lights[0].shadow.samples=256", "-o", out("ray.png")});
+  ASSERT_EQ(ray.status, 0) << ray.err;
+  const lightlab::Image a = lightlab::readPng(out("map.png")),
+                        b = lightlab::readPng(out("ray.png"));
+  ASSERT_EQ(a.width(), 256);
+  ASSERT_EQ(b.width(), 256);
+  struct Window {
+    const char* name;
+    int x0, y0, x1, y1;             // pixels [x0, x1) × [y0, y1), row 0 at the top
+    double meanAtMost, overAtMost;  // mean |difference| (/255), fraction of pixels over 8/255
+  };
+  for (const Window& w :
+       {Window{"the tall block's front face", 80, 112, 120, 160, 1.0, 0.01},
+        Window{"the red wall beside the tall block", 15, 130, 50, 195, 2.0, 0.03},
+        Window{"the floor in front of the tall block", 30, 222, 120, 250, 2.5, 0.10},
+        Window{"the whole picture", 0, 0, 256, 256, 0.6, 0.02}}) {
+    double sum = 0.0;
+    int over = 0, n = 0;
+    for (int y = w.y0; y < w.y1; ++y) {
+      for (int x = w.x0; x < w.x1; ++x, ++n) {
+        int d = 0;
+        for (int c = 0; c < 3; ++c)
+          d = std::max(d, std::abs(int(a.at(x, y)[c]) - int(b.at(x, y)[c])));
+        sum += d;
+        over += d > 8;
+      }
+    }
+    EXPECT_LE(sum / n, w.meanAtMost) << w.name << ": mean difference (/255)";
+    EXPECT_LE(double(over) / n, w.overAtMost)
+        << w.name << ": " << over << " of " << n << " pixels differ by more than 8/255";
   }
 }
 

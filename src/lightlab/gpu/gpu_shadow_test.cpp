@@ -55,6 +55,11 @@ const char* kSpot = R"({"position": [-1.5, 3.5, 1.5, 1], "spot_direction": [0.35
   "spot_cutoff": 40, "spot_exponent": 2, "diffuse": [1, 0.95, 0.9, 1], "specular": [1, 1, 1, 1]})";
 const char* kSun = R"({"position": [-0.6, 1, 0.35, 0], "diffuse": [0.9, 0.9, 1, 1],
   "specular": [0.6, 0.6, 0.6, 1]})";
+// A large sphere light (radius 0.4) just in front of the box's +z face (0.05 from its plane), high
+// above it: it grazes the face, straddles its plane, and PCSS's receiver-side, cone and horizon
+// tests decide there (docs/shadow-maps.md, PCSS).
+const char* kGrazing = R"({"position": [1.65, 1.5, -0.067, 1], "diffuse": [1, 1, 0.95, 1],
+  "specular": [1, 1, 1, 1], "shadow": {"radius": 0.4}})";
 // Unshadowed fill light: its terms go into the shares' base.
 const char* kFill = R"({"position": [0.3, 1.0, 1.0, 0], "diffuse": [0.12, 0.12, 0.15, 1],
   "specular": [0, 0, 0, 1], "shadow": {"mode": "off"}})";
@@ -88,6 +93,7 @@ std::vector<ShadowCase> cases() {
                "",
                {"shadows.mode=map", "shadows.map_size=1024", "width=256", "height=192",
                 "clear_color=[0,0,0,0]"}});
+  v.push_back({"pcss_grazing", sceneText(kGrazing), {"shadows.map_size=1024"}});
   return v;
 }
 
