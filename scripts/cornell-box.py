@@ -171,8 +171,8 @@ def main():
         "shading": "phong",
         "raster": {"cull": "back"},
         "light_model": {"ambient": [AMBIENT, AMBIENT, AMBIENT, 1]},
-        # Shadow rays (the ray tracer); shadow maps (--set shadows.mode=map) show PCSS's false
-        # shadows on receivers the large light grazes (docs/shadow-maps.md, "Not yet").
+        # Shadow rays (the ray tracer); shadow maps (--set shadows.mode=map) agree with them but
+        # for bands at the blocks' feet (docs/shadow-maps.md, PCSS and "Not yet").
         "shadows": {"mode": "ray", "bias": 0.5},
         "materials": {"white": lambertian(rgb["white"]), "red": lambertian(rgb["red"]),
                       "green": lambertian(rgb["green"]), "light": light_material},

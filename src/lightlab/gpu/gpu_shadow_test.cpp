@@ -114,7 +114,7 @@ void PrintTo(const Param& p, std::ostream* os) {
 
 class GpuShadowsVsCpu : public ::testing::TestWithParam<Param> {};
 
-// The measured agreement (llvmpipe, Mesa 22.3.6, December 2026) over these 32 pictures: 0
+// The measured agreement (llvmpipe, Mesa 22.3.6, December 2026) over these 36 pictures: 0
 // coverage differences, every pixel within 1/255 but one of the default scene's (2/255), ≥ 99.88 %
 // exact (the printed numbers; docs/shadow-maps.md). Asserted: within 2/255, ≥ 98 % exact, at
 // most 0.1 % over 1/255.
