@@ -343,7 +343,7 @@ float shadowDepthOfWindow(vec4 view, bool perspective, float w) {
 // and its change per texel right and up; w = 0 where unknown (shadow_map.cpp's receiverSide).
 vec4 shadowSide(mat4 m, vec4 view, float size, bool perspective, vec3 p, vec4 mp, vec3 n) {
   if (!(length(n) > 0.0)) return vec4(0.0);
-  float h = view.w * (perspective ? mp.w : 1.0);
+  float h = 16.0 * view.w * (perspective ? mp.w : 1.0);
   vec3 t1 = normalize(cross(n, abs(n.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0)));
   vec3 t2 = cross(n, t1);
   vec4 p1 = shadowToMap(m, p + t1 * h, size);
@@ -379,11 +379,12 @@ bool shadowOccludes(int i, int j, float d, vec4 mp, vec4 view, bool perspective,
 // PCSS (shadow_map.cpp's lookup, one point): the blockers' mean depth over the search region, the
 // penumbra's width, PCF over it, times the part of the light's sphere on the receiver's side.
 float shadowPcss(highp sampler2DArray map, int layer, int size, vec4 view, bool perspective,
-                 mat4 m, vec3 p, vec3 n, vec3 lightEye, vec4 mp, float a, float aBiased,
+                 mat4 m, vec3 p, vec3 n, vec3 lightEye, vec4 mp, float a,
                  float bias, float zRef, float gx, float gy, float radius, int taps0) {
   float texelWorld = perspective ? view.w * a : view.w;
   vec4 side = shadowSide(m, view, float(size), perspective, p, mp, n);
-  float front = perspective ? aBiased / a : bias;
+  float margin = bias + texelWorld;
+  float front = perspective ? max(1.0 - margin / max(length(p - lightEye), margin), 0.0) : margin;
   float coneScale = perspective ? radius / (a * view.w) : radius / view.w;
   float search = perspective ? radius * (a - view.z) / (a * view.z * view.w)
                              : radius * (a - view.z) / view.w;
@@ -471,7 +472,7 @@ float shadowLookup(int l, highp sampler2DArray map, vec3 p, vec3 nPlane) {
   int n = max(int(f.z), 1);
   if (f.w > 0.0) {
     return shadowPcss(map, k, size, view, perspective, m, p, nPlane, shadowLights[l].light.xyz,
-                      mp, a, aBiased, f.x, zRef, gx, gy, f.w, n);
+                      mp, a, f.x, zRef, gx, gy, f.w, n);
   }
   // PCF: n x n taps one texel apart, the plane's depth at each texel's centre against its texel.
   float start = 0.5 * float(n - 1);

@@ -352,7 +352,9 @@ ReceiverSide receiverSide(const glm::mat4& m, const ShadowView& v, const glm::ve
   ReceiverSide s;
   if (!(glm::length(nEye) > 0.0f)) return s;
   const bool perspective = v.projection == ShadowProjection::Perspective;
-  const float h = v.texel * (perspective ? p.w : 1.0f);
+  // 16 texels away: a plane seen nearly edge on moves a fraction of a texel across the map along
+  // one of them, which texel coordinates (up to the map's size) must resolve.
+  const float h = 16.0f * v.texel * (perspective ? p.w : 1.0f);
   const glm::vec3 t1 = glm::normalize(
       glm::cross(nEye, std::abs(nEye.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)));
   const glm::vec3 t2 = glm::cross(nEye, t1);
@@ -436,7 +438,14 @@ float lookup(const LightShadowLookup& light, const ShadowView& v, const glm::mat
   // on that texel's ray (a point behind the plane cannot hide a light in front of it; one beside
   // the plane on the light's side can). The plane's depth per texel is exact (ReceiverSide).
   const ReceiverSide side = receiverSide(m, v, pEye, p, nEye);
-  const float front = perspective ? aBiased / a : bias;  // the bias, as the test below reads it
+  // The margin along the texel's ray: `bias` and a texel's width at the receiver (the receiver's
+  // own texels lie on its plane only to the rounding of the depths and of the plane's
+  // extrapolation across the kernel, and a curved receiver's neighbours off it), as a fraction of
+  // the distance to the light under perspective.
+  const float margin = bias + texelWorld;
+  const float front =
+      perspective ? std::max(1.0f - margin / std::max(glm::length(pEye - light.eye), margin), 0.0f)
+                  : margin;
   const float coneScale = perspective ? f.radius / (a * v.texel) : f.radius / v.texel;
   auto occludes = [&](int i, int j, float d) {
     if (!(d < receiverAt(i, j))) return false;
@@ -450,9 +459,9 @@ float lookup(const LightShadowLookup& light, const ShadowView& v, const glm::mat
     if (!(std::max(std::abs(dx), std::abs(dy)) <= cone + 0.5f)) return false;
     if (!side.known) return true;
     const float plane = side.f0 + side.fx * dx + side.fy * dy;
-    // Perspective: a_q < (1 − bias/r) / plane(1/a), written without dividing (1/a ≤ 0 on the
+    // Perspective: a_q < (1 − margin/r) / plane(1/a), written without dividing (1/a ≤ 0 on the
     // texel's ray: the ray does not meet the plane in front of the light, all of it is on the
-    // light's side). Orthographic: a_q < plane(a) − bias.
+    // light's side). Orthographic: a_q < plane(a) − margin.
     return perspective ? aq * plane < front : aq < plane - front;
   };
   float search = perspective ? f.radius * (a - v.near) / (a * v.near * v.texel)

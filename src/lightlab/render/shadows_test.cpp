@@ -365,6 +365,45 @@ TEST(ShadowMaps, PcssPenumbraHasTheWidthOfSimilarTriangles) {
   }
 }
 
+TEST(ShadowMaps, PcssSeesOnlyTheLightsPartOnTheReceiversSideAndNoBlockerBesideIt) {
+  // A 2-unit box on the floor and a point light of radius R = 0.5 high above it, its centre 0.1
+  // in front of the box's +z face: the face sees the fraction (R + 0.1) / (2R) = 0.6 of the
+  // sphere (the rest is behind its plane) and nothing in front of it blocks any of that. Before
+  // the receiver-side and horizon tests the box's own top counted as a blocker (visibility from
+  // 0.25 to 1 in bands across the face) and no part of the light was behind the plane (1).
+  Scene s = topScene();
+  s.objects.push_back(floorPlane());
+  Object box;
+  box.mesh = std::make_shared<const Mesh>(cube(2.0f));
+  box.worldFromObject = glm::translate(glm::mat4(1.0f), glm::vec3(0, 1, 0));
+  s.objects.push_back(box);
+  addLight(s, {0, 5, 1.1f, 1});
+  // A second light far to the +x side: a floor point just beside the box's +x face sees all of
+  // it (every ray from the point to the sphere leaves the box behind), though the face stands on
+  // the light's side of the floor, nearer the light than the floor around it in the map (before
+  // the cone test: 0.75 at some of them).
+  addLight(s, {3, 5, 0, 1});
+  ShadowFilterParams f;
+  f.pcss = true;
+  f.radius = 0.5f;
+  Shadows sh;
+  sh.update(s, requestFor(s, 1024, f));
+  float lo = 1, hi = 0;
+  for (int j = 0; j < 15; ++j) {
+    for (int i = 0; i < 17; ++i) {
+      const glm::vec3 p(-0.8f + 0.1f * float(i), 0.3f + 0.1f * float(j), 1.0f);
+      const float v = sh.visibility(0, p, {0, 0, 1});
+      lo = std::min(lo, v), hi = std::max(hi, v);
+    }
+  }
+  EXPECT_NEAR(lo, 0.6f, 0.02f);
+  EXPECT_NEAR(hi, 0.6f, 0.02f);
+  for (int k = 0; k < 20; ++k) {
+    const glm::vec3 p(1.02f, 0.0f, -0.95f + 0.1f * float(k));
+    EXPECT_EQ(sh.visibility(1, p), 1.0f) << "floor at z = " << p.z << ", beside the box";
+  }
+}
+
 TEST(ShadowMaps, BatchLookupInSimdLanesEqualsTheOnePointLookup) {
   // The floor's points under a sphere, lit by a directional, a spot and a point light, with 1, 3
   // and 4 taps: the SIMD lookup gives the one-point lookup's visibility, but where a tap's
