@@ -339,7 +339,7 @@ inline bool onMap(const MapPoint& p, int size) {
 
 // The receiver's side of its plane, for PCSS's wide kernels: the plane's light depth at each
 // texel as an affine function of the texel position — perspective 1/a (a plane's 1/depth is affine
-// in screen space), orthographic a — from the fragment and two points one texel away on its plane
+// in screen space), orthographic a — from the fragment and two points 16 texels away on its plane
 // (planeSlope's construction, in light depth instead of window depth: it stays exact where the
 // plane is seen nearly edge on, where the window-depth slope is clamped). Unset where the plane is
 // seen exactly edge on (it holds the light: n·L = 0 there).
@@ -430,11 +430,11 @@ float lookup(const LightShadowLookup& light, const ShadowView& v, const glm::mat
   }
   // PCSS (Fernando 2005): the blockers' mean depth over the region of the map from which they
   // could hide part of the light, the penumbra's width from it, then PCF over that width. Its
-  // kernels reach up to 32 texels, where the receiver plane's clamped window-depth slope says
+  // kernels reach up to 128 texels, where the receiver plane's clamped window-depth slope says
   // nothing of a plane seen nearly edge on (a wall or a block's side under a light above it):
   // there the surface behind the plane — the block's own top, the wall's corner — would count as
   // blockers. So a texel occludes only if it lies on the light's side of the receiver's plane,
-  // `bias` nearer the light along its ray than the plane: its light depth a_q below the plane's
+  // a margin nearer the light along its ray than the plane: its light depth a_q below the plane's
   // on that texel's ray (a point behind the plane cannot hide a light in front of it; one beside
   // the plane on the light's side can). The plane's depth per texel is exact (ReceiverSide).
   const ReceiverSide side = receiverSide(m, v, pEye, p, nEye);
@@ -496,7 +496,7 @@ float lookup(const LightShadowLookup& light, const ShadowView& v, const glm::mat
   const float penumbra = perspective ? f.radius * (a - aBlocker) / std::max(aBlocker, v.near)
                                      : f.radius * (a - aBlocker);
   const float kernel = std::clamp(penumbra / texelWorld, 0.5f, float(kMaxSearch));
-  // PCF over ±kernel texels: max(n, 4) taps per side.
+  // PCF over ±kernel texels: ⌈kernel/4⌉ + 1 taps per side, at least max(n, 4), at most 16.
   const int taps = std::clamp(int(std::ceil(kernel * 0.25f)) + 1, std::max(n, 4), 16);
   const float tapStep = 2.0f * kernel / float(taps - 1);
   const float start = -0.5f * tapStep * float(taps - 1);
