@@ -97,9 +97,9 @@ TEST_F(Examples, CornellBoxFloorIsLitAsTheEquationSays) {
 // the receiver-side, cone and horizon tests (docs/shadow-maps.md, PCSS) the maps drew false
 // shadows there — a band across the front face, a spike on the red wall, streaks on the floor:
 // mean differences of 3.1, 5.2 and 4.7 /255 in the windows below, 7 %, 27 % and 20 % of their
-// pixels over 8/255, 4.2 % of the picture. Measured after: 0.14, 1.2 and 1.8 /255; 0 %, 0.9 % and
-// 6.8 % (the floor's: a band at the foot of the tall block, whose face is edge-on in the map);
-// 1.1 % of the picture.
+// pixels over 8/255, 4.2 % of the picture. Measured after: 0.14, 1.2 and 1.6 /255; 0 %, 1.4 % and
+// 4.6 % (the floor's: a band at the foot of the tall block, whose face is edge-on in the map);
+// 1.0 % of the picture.
 TEST_F(Examples, CornellBoxPcssShadowMapsAgreeWithRayTracedSoftShadows) {
   const std::string scene = std::string(LIGHTLAB_EXAMPLES_DIR) + "/scenes/cornell_box.json";
   const Outcome map = lightlab(

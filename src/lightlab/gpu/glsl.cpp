@@ -389,12 +389,12 @@ float shadowPcss(highp sampler2DArray map, int layer, int size, vec4 view, bool 
   float search = perspective ? radius * (a - view.z) / (a * view.z * view.w)
                              : radius * (a - view.z) / view.w;
   search = clamp(search, 1.0, 128.0);
-  float step = 2.0 * search / 7.0;
+  float step = 2.0 * search / 5.0;
   float blockerSum = 0.0;
   int blockers = 0;
-  for (int b = 0; b < 8; ++b) {
+  for (int b = 0; b < 6; ++b) {
     int j = int(floor(mp.y - search + step * float(b)));
-    for (int c = 0; c < 8; ++c) {
+    for (int c = 0; c < 6; ++c) {
       int i = int(floor(mp.x - search + step * float(c)));
       float d = shadowDepth(map, i, j, layer, size);
       if (shadowOccludes(i, j, d, mp, view, perspective, a, zRef, gx, gy, side, front,
@@ -414,7 +414,7 @@ float shadowPcss(highp sampler2DArray map, int layer, int size, vec4 view, bool 
   float penumbra = perspective ? radius * (a - aBlocker) / max(aBlocker, view.z)
                                : radius * (a - aBlocker);
   float kernel = clamp(penumbra / texelWorld, 0.5, 128.0);
-  int taps = clamp(int(ceil(kernel * 0.25)) + 1, max(taps0, 4), 16);
+  int taps = clamp(int(ceil(kernel * 0.25)) + 1, max(taps0, 4), 12);
   float tapStep = 2.0 * kernel / float(taps - 1);
   float start = -0.5 * tapStep * float(taps - 1);
   int lit = 0;

@@ -467,7 +467,7 @@ float lookup(const LightShadowLookup& light, const ShadowView& v, const glm::mat
   float search = perspective ? f.radius * (a - v.near) / (a * v.near * v.texel)
                              : f.radius * (a - v.near) / v.texel;
   search = std::clamp(search, 1.0f, float(kMaxSearch));
-  constexpr int kSearchTaps = 8;
+  constexpr int kSearchTaps = 6;
   float blockerSum = 0.0f;
   int blockers = 0;
   const float step = 2.0f * search / float(kSearchTaps - 1);
@@ -496,8 +496,8 @@ float lookup(const LightShadowLookup& light, const ShadowView& v, const glm::mat
   const float penumbra = perspective ? f.radius * (a - aBlocker) / std::max(aBlocker, v.near)
                                      : f.radius * (a - aBlocker);
   const float kernel = std::clamp(penumbra / texelWorld, 0.5f, float(kMaxSearch));
-  // PCF over ±kernel texels: ⌈kernel/4⌉ + 1 taps per side, at least max(n, 4), at most 16.
-  const int taps = std::clamp(int(std::ceil(kernel * 0.25f)) + 1, std::max(n, 4), 16);
+  // PCF over ±kernel texels: ⌈kernel/4⌉ + 1 taps per side, at least max(n, 4), at most 12.
+  const int taps = std::clamp(int(std::ceil(kernel * 0.25f)) + 1, std::max(n, 4), 12);
   const float tapStep = 2.0f * kernel / float(taps - 1);
   const float start = -0.5f * tapStep * float(taps - 1);
   int lit = 0;
