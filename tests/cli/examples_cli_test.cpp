@@ -101,14 +101,15 @@ TEST_F(Examples, CornellBoxFloorIsLitAsTheEquationSays) {
 // mean differences of 3.1, 5.2 and 4.7 /255 in the windows below, 7 %, 27 % and 20 % of their
 // pixels over 8/255, 4.2 % of the picture. Measured after: 0.14, 1.2 and 1.6 /255; 0 %, 1.4 % and
 // 4.6 % (the floor's: a band at the foot of the tall block, whose face is edge-on in the map);
-// 1.0 % of the picture.
+// 1.0 % of the picture. (Linear pictures, as measured: the scene's own tone map is sRGB.)
 TEST_F(Examples, CornellBoxPcssShadowMapsAgreeWithRayTracedSoftShadows) {
   const std::string scene = std::string(LIGHTLAB_EXAMPLES_DIR) + "/scenes/cornell_box.json";
-  const Outcome map = lightlab(
-      {"render", scene, "--size", "256x256", "--set", "shadows.mode=map", "-o", out("map.png")});
+  const Outcome map = lightlab({"render", scene, "--size", "256x256", "--set", "shadows.mode=map",
+                                "--set", "tone_map.transfer=linear", "-o", out("map.png")});
   ASSERT_EQ(map.status, 0) << map.err;
   const Outcome ray = lightlab({"render", scene, "--size", "256x256", "--renderer", "raytrace",
-                                "--set", "lights[0].shadow.samples=256", "-o", out("ray.png")});
+                                "--set", "lights[0].shadow.samples=256", "--set",
+                                "tone_map.transfer=linear", "-o", out("ray.png")});
   ASSERT_EQ(ray.status, 0) << ray.err;
   const lightlab::Image a = lightlab::readPng(out("map.png")),
                         b = lightlab::readPng(out("ray.png"));
