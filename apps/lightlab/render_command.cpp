@@ -77,6 +77,7 @@ nlohmann::json renderStats(const RenderOptions& o, const Image& image, double ms
                       {"elements", radiosity->elements},
                       {"vertices", radiosity->vertices},
                       {"shots", radiosity->shots},
+                      {"patch_shots", radiosity->patchShots},
                       {"rays", radiosity->rays},
                       {"unshot_fraction", radiosity->unshotFraction},
                       {"solve_milliseconds", radiosity->seconds * 1e3}};

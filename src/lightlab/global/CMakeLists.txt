@@ -6,9 +6,10 @@
 # display scene is drawn by any renderer.
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
+find_package(hwy REQUIRED)
 
 lightlab_add_module(global
-  SOURCES form_factor.cpp hemicube.cpp radiosity.cpp
-  DEPS lightlab::scene lightlab::raster lightlab::fixed lightlab::lighting lightlab::geometry embree TBB::tbb
+  SOURCES form_factor.cpp form_factor_batch.cpp hemicube.cpp radiosity.cpp
+  DEPS lightlab::scene lightlab::raster lightlab::fixed lightlab::lighting lightlab::geometry embree TBB::tbb hwy::hwy
   TESTS form_factor_test.cpp radiosity_test.cpp
   TEST_DEPS lightlab::render)

@@ -1,10 +1,13 @@
 // The point-to-polygon form factor against closed forms (Howell's catalogue of configuration
 // factors) and the area-to-area form factors it integrates to against theirs, with reciprocity.
 #include "lightlab/global/form_factor.h"
+#include "lightlab/global/form_factor_batch.h"
 
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
@@ -117,6 +120,49 @@ TEST(FormFactor, PerpendicularRectanglesSharingAnEdgeAreHowellsAndReciprocal) {
   EXPECT_NEAR(f12, shared(w1 / l, w2 / l), 2e-3);
   EXPECT_NEAR(f21, shared(w2 / l, w1 / l), 2e-3);
   EXPECT_NEAR(w1 * l * f12, w2 * l * f21, 2e-3);  // reciprocity: A1 F12 = A2 F21
+}
+
+// The SIMD form factors of a shot (one lane per receiver) are pointToPolygonFormFactor's, for
+// receivers all round a triangle: in front and behind, above and below its plane, facing every
+// way; −1 exactly where the receiver's tangent plane cuts the triangle.
+TEST(FormFactor, ManyReceiversAtOnceAreThePointToPolygonFormFactor) {
+  const std::array<glm::dvec3, 3> triangle{glm::dvec3(0, 1, 0), glm::dvec3(1, 1, 0.2),
+                                           glm::dvec3(0.3, 1.1, 1)};
+  const glm::dvec3 front = glm::cross(triangle[1] - triangle[0], triangle[2] - triangle[0]);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  const std::size_t count = 1001;
+  std::vector<double> x, y, z, nx, ny, nz;
+  for (std::size_t i = 0; i < count + detail::kFormFactorPadding; ++i) {
+    const glm::dvec3 p(u(rng), u(rng), u(rng));
+    const glm::dvec3 n = glm::normalize(glm::dvec3(u(rng), u(rng), u(rng)) + glm::dvec3(1e-9));
+    x.push_back(p.x);
+    y.push_back(p.y);
+    z.push_back(p.z);
+    nx.push_back(n.x);
+    ny.push_back(n.y);
+    nz.push_back(n.z);
+  }
+  std::vector<double> F(count + detail::kFormFactorPadding);
+  detail::triangleFormFactors({x.data(), y.data(), z.data(), nx.data(), ny.data(), nz.data()},
+                              count, triangle, front, F.data());
+  int clipped = 0, seen = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    const glm::dvec3 p(x[i], y[i], z[i]), n(nx[i], ny[i], nz[i]);
+    const double exact = pointToPolygonFormFactor(p, n, triangle);
+    int above = 0;
+    for (const glm::dvec3& c : triangle) above += glm::dot(n, c - p) >= 0.0 ? 1 : 0;
+    const bool inFront = glm::dot(front, p - triangle[0]) > 0.0;
+    if (inFront && above > 0 && above < 3) {
+      EXPECT_EQ(F[i], -1.0) << i;
+      ++clipped;
+    } else {
+      EXPECT_NEAR(F[i], exact, 1e-14) << i;
+      seen += exact > 0.0 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(clipped, 50);
+  EXPECT_GT(seen, 50);
 }
 
 }  // namespace

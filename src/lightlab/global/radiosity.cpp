@@ -21,6 +21,7 @@
 #include <glm/vec2.hpp>
 
 #include "lightlab/global/form_factor.h"
+#include "lightlab/global/form_factor_batch.h"
 #include "lightlab/global/hemicube.h"
 #include "lightlab/lighting/shade.h"
 
@@ -63,7 +64,6 @@ struct Vertex {
   glm::dvec3 q;
   glm::dvec3 rho;  ///< the object's diffuse reflectance
   glm::dvec3 b{0.0};
-  glm::dvec3 delta{0.0};  ///< this shot's increment
 };
 
 struct Patch {
@@ -74,7 +74,21 @@ struct Patch {
   glm::dvec3 unshot{0.0};  ///< unshot power: area × radiosity not yet shot
   std::size_t firstElement = 0, elementCount = 0;
   std::uint32_t object = 0;  ///< the scene object it is part of
+  std::uint32_t node = 0;    ///< its leaf in the nodes
   bool emitter = false;      ///< its material emits (an area light)
+};
+
+constexpr std::uint32_t kNoParent = ~0u;
+
+/// A node of an object triangle's 1-to-4 split: the triangle itself, its quarters, ... down to
+/// the patches (the leaves); its patches are [firstPatch, firstPatch + patchCount). A group of
+/// patches whose unshot radiosity is nearly uniform shoots as one (the node's triangle).
+struct Node {
+  std::array<glm::dvec3, 3> corner;  ///< eye space, the object's winding
+  glm::dvec3 normal;
+  double area = 0.0;
+  std::uint32_t parent = kNoParent;
+  std::uint32_t firstPatch = 0, patchCount = 0;
 };
 
 /// Without max_shots, the shots a patch may make at most (a bound on time when the power is
@@ -231,9 +245,10 @@ class RadiositySolver::Impl {
  private:
   void subdivide(const Scene& scene);
   void firstShot(const Scene& scene);
-  void shoot(std::size_t shooter);
+  void shoot(std::size_t node);
+  std::size_t chooseShooter(std::size_t patch) const;
   void shootHemicube(std::size_t shooter);
-  void gather(std::size_t skipPatch);
+  void gather(std::size_t skipFirst, std::size_t skipCount);
   glm::dvec3 ambient() const;
   void weldSeams(std::vector<glm::dvec3>& b) const;
 
@@ -242,7 +257,16 @@ class RadiositySolver::Impl {
   std::vector<glm::mat4> eyeFromObject_;
   std::vector<Mesh> meshes_;  ///< per object: its elements (object space)
   std::vector<Vertex> vertices_;
+  /// The vertices' receiving points q and normals n as arrays for the SIMD form factors
+  /// (form_factor_batch.h: kFormFactorPadding more than the vertices).
+  std::vector<double> rx_, ry_, rz_, rnx_, rny_, rnz_;
+  std::vector<glm::dvec3> delta_;  ///< per vertex: this shot's increment
   std::vector<Patch> patches_;
+  std::vector<Node> nodes_;  ///< every object triangle's split, depth first (a parent first)
+  /// Per patch p, its vertices with their weights (Σ of its elements' area / 3 at the vertex) in
+  /// [patchVertexFirst_[p], patchVertexFirst_[p + 1]): a shot's increments in power.
+  std::vector<std::size_t> patchVertexFirst_;
+  std::vector<std::pair<std::uint32_t, double>> patchVertex_;
   std::vector<Element> elements_;
   /// Vertex ranges per object (the solution's vertices of object i are
   /// [objectFirst_[i], objectFirst_[i + 1])).
@@ -255,7 +279,7 @@ class RadiositySolver::Impl {
   double epsilon_ = 0.0;
   std::atomic<std::size_t> rays_{0};
   double emitted_ = 0.0, unshot_ = 0.0;
-  std::size_t shots_ = 0, shotLimit_ = 0;
+  std::size_t shots_ = 0, patchShots_ = 0, shotLimit_ = 0;
   std::optional<std::size_t> lastShooter_;
 };
 
@@ -359,60 +383,72 @@ void RadiositySolver::Impl::subdivide(const Scene& scene_) {
           }
         }
       }
-      // The patches: the coarse grid's up triangles (pi, pj) and down triangles, each holding
-      // the m² elements inside it.
+      // The patches: the triangle split 1-to-4 patchLevel times (corners and edge midpoints;
+      // every child keeps the winding), each leaf holding the m² elements inside it; the inner
+      // nodes are the groups that may shoot together (shootOnce). Corners are on the element
+      // grid (side n).
       const double elementArea = faceArea / double(n * n);
-      for (int pi = 0; pi < np; ++pi) {
-        for (int pj = 0; pi + pj < np; ++pj) {
-          for (int down = 0; down < 2; ++down) {
-            if (down == 1 && pi + pj + 2 > np) continue;
-            std::array<glm::ivec2, 3> c;  // the patch's corners on the element grid
-            if (down == 0) {
-              c = {glm::ivec2(pi, pj), glm::ivec2(pi + 1, pj), glm::ivec2(pi, pj + 1)};
-            } else {
-              c = {glm::ivec2(pi + 1, pj), glm::ivec2(pi + 1, pj + 1), glm::ivec2(pi, pj + 1)};
-            }
-            Patch patch;
-            patch.rho = rho;
-            patch.object = std::uint32_t(oi);
-            for (std::size_t k = 0; k < 3; ++k) {
-              patch.corner[k] = eyeAt(double(c[k].x) / np, double(c[k].y) / np);
-            }
-            patch.area = faceArea / double(np * np);
-            patch.normal = faceNormal;
-            patch.firstElement = elements_.size();
-            // The patch's elements: its own m-grid in local coordinates (a, b), a + b < m for an
-            // up patch; a down patch is the up patch's grid turned half a turn about its centre.
-            for (int a = 0; a < m; ++a) {
-              for (int b = 0; a + b < m; ++b) {
-                for (int d = 0; d < 2; ++d) {
-                  if (d == 1 && a + b + 2 > m) continue;
-                  std::array<glm::ivec2, 3> local =
-                      d == 0
-                          ? std::array{glm::ivec2(a, b), glm::ivec2(a + 1, b), glm::ivec2(a, b + 1)}
-                          : std::array{glm::ivec2(a + 1, b), glm::ivec2(a + 1, b + 1),
-                                       glm::ivec2(a, b + 1)};
-                  Element e;
-                  for (std::size_t k = 0; k < 3; ++k) {
-                    // Up: corner + local; down: its top corner (pi+1, pj+1)·m − local.
-                    const glm::ivec2 g = down == 0 ? glm::ivec2(pi, pj) * m + local[k]
-                                                   : glm::ivec2(pi + 1, pj + 1) * m - local[k];
-                    e.v[k] = vertexIndex(g.x, g.y);
-                  }
-                  e.area = elementArea;
-                  e.patch = std::uint32_t(patches_.size());
-                  elements_.push_back(e);
-                  for (std::uint32_t k : e.v) em.indices.push_back(k - objectBase);
-                }
+      auto split = [&](auto&& self, const std::array<glm::ivec2, 3>& c, int level,
+                       std::uint32_t parent) -> void {
+        const std::uint32_t node = std::uint32_t(nodes_.size());
+        Node nd;
+        nd.parent = parent;
+        nd.firstPatch = std::uint32_t(patches_.size());
+        nd.normal = faceNormal;
+        nd.area = faceArea / double(std::size_t(1) << (2 * level));
+        for (std::size_t k = 0; k < 3; ++k) {
+          nd.corner[k] = eyeAt(double(c[k].x) / n, double(c[k].y) / n);
+        }
+        nodes_.push_back(nd);
+        if (level < patchLevel) {
+          const glm::ivec2 m01 = (c[0] + c[1]) / 2, m12 = (c[1] + c[2]) / 2,
+                           m20 = (c[2] + c[0]) / 2;
+          self(self, {c[0], m01, m20}, level + 1, node);
+          self(self, {m01, c[1], m12}, level + 1, node);
+          self(self, {m20, m12, c[2]}, level + 1, node);
+          self(self, {m12, m20, m01}, level + 1, node);
+          nodes_[node].patchCount = std::uint32_t(patches_.size()) - nodes_[node].firstPatch;
+          return;
+        }
+        Patch patch;
+        patch.rho = rho;
+        patch.object = std::uint32_t(oi);
+        patch.corner = nd.corner;
+        patch.area = nd.area;
+        patch.normal = faceNormal;
+        patch.node = node;
+        patch.firstElement = elements_.size();
+        // Its elements: the m-grid of the affine map (a, b) → c0 + (a·(c1 − c0) + b·(c2 − c0)) / m,
+        // up triangles (a, b), (a + 1, b), (a, b + 1) and down ones, in its winding.
+        const glm::ivec2 e1 = (c[1] - c[0]) / m, e2 = (c[2] - c[0]) / m;
+        for (int ea = 0; ea < m; ++ea) {
+          for (int eb = 0; ea + eb < m; ++eb) {
+            for (int d = 0; d < 2; ++d) {
+              if (d == 1 && ea + eb + 2 > m) continue;
+              const std::array<glm::ivec2, 3> local =
+                  d == 0 ? std::array{glm::ivec2(ea, eb), glm::ivec2(ea + 1, eb),
+                                      glm::ivec2(ea, eb + 1)}
+                         : std::array{glm::ivec2(ea + 1, eb), glm::ivec2(ea + 1, eb + 1),
+                                      glm::ivec2(ea, eb + 1)};
+              Element e;
+              for (std::size_t k = 0; k < 3; ++k) {
+                const glm::ivec2 g = c[0] + e1 * local[k].x + e2 * local[k].y;
+                e.v[k] = vertexIndex(g.x, g.y);
               }
+              e.area = elementArea;
+              e.patch = std::uint32_t(patches_.size());
+              elements_.push_back(e);
+              for (std::uint32_t k : e.v) em.indices.push_back(k - objectBase);
             }
-            patch.elementCount = elements_.size() - patch.firstElement;
-            patch.unshot = emission * patch.area;
-            patch.emitter = sum(emission) > 0.0;
-            patches_.push_back(patch);
           }
         }
-      }
+        patch.elementCount = elements_.size() - patch.firstElement;
+        patch.unshot = emission * patch.area;
+        patch.emitter = sum(emission) > 0.0;
+        patches_.push_back(patch);
+        nodes_[node].patchCount = 1;
+      };
+      split(split, {glm::ivec2(0, 0), glm::ivec2(n, 0), glm::ivec2(0, n)}, 0, kNoParent);
     }
     objectFirst_.push_back(vertices_.size());
   }
@@ -468,97 +504,127 @@ void RadiositySolver::Impl::firstShot(const Scene& scene_) {
                       : occluders_->clear(from, glm::dvec3(glm::vec3(pos)) / double(pos.w));
               if (clear) direct += share;
             }
-            v.delta = direct;
+            delta_[vi] = direct;
             v.b += direct;
           }
           rays += cast;
         });
   }
   rays_ += rays.load();
-  gather(patches_.size());
+  gather(patches_.size(), 0);
 }
 
 // Each element's share of this shot's increments (the mean of its vertices') joins its patch's
 // unshot power; the increments are then cleared.
-void RadiositySolver::Impl::gather(std::size_t skipPatch) {
-  for (std::size_t pi = 0; pi < patches_.size(); ++pi) {
-    if (pi == skipPatch) continue;
-    Patch& p = patches_[pi];
-    glm::dvec3 power(0.0);
-    for (std::size_t e = p.firstElement; e < p.firstElement + p.elementCount; ++e) {
-      const Element& el = elements_[e];
-      power += (vertices_[el.v[0]].delta + vertices_[el.v[1]].delta + vertices_[el.v[2]].delta) *
-               (el.area / 3.0);
-    }
-    p.unshot += power;
-  }
-  for (Vertex& v : vertices_) v.delta = glm::dvec3(0.0);
+void RadiositySolver::Impl::gather(std::size_t skipFirst, std::size_t skipCount) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, patches_.size(), 64),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t pi = range.begin(); pi != range.end(); ++pi) {
+                        if (pi - skipFirst < skipCount) continue;  // the shooter's own
+                        glm::dvec3 power(0.0);
+                        for (std::size_t k = patchVertexFirst_[pi]; k < patchVertexFirst_[pi + 1];
+                             ++k) {
+                          power += delta_[patchVertex_[k].first] * patchVertex_[k].second;
+                        }
+                        patches_[pi].unshot += power;
+                      }
+                    });
+  std::fill(delta_.begin(), delta_.end(), glm::dvec3(0.0));
 }
 
-void RadiositySolver::Impl::shoot(std::size_t shooter) {
-  Patch& s = patches_[shooter];
-  const glm::dvec3 radiosity = s.unshot / s.area;
-  s.unshot = glm::dvec3(0.0);
+void RadiositySolver::Impl::shoot(std::size_t node) {
+  const Node& s = nodes_[node];
+  // The node's patches that have something to shoot, each with its own unshot radiosity.
+  std::vector<std::pair<std::size_t, glm::dvec3>> shooters;
+  for (std::size_t p = s.firstPatch; p < s.firstPatch + s.patchCount; ++p) {
+    if (sum(patches_[p].unshot) > 0.0) {
+      shooters.emplace_back(p, patches_[p].unshot / patches_[p].area);
+    }
+    patches_[p].unshot = glm::dvec3(0.0);
+  }
   const int count = settings_.visibilitySamples;
   std::array<glm::dvec3, 16> points{};
   for (int k = 0; k < count; ++k) {
     const glm::dvec3& w = samples_[std::size_t(k)];
     points[std::size_t(k)] = s.corner[0] * w.x + s.corner[1] * w.y + s.corner[2] * w.z;
   }
-  const glm::dvec3 centroid = (s.corner[0] + s.corner[1] + s.corner[2]) / 3.0;
   // Every sample ray for an emitter's patch and for a near shooter (F above kNear: its shadows
-  // are the sharp ones); one ray, to the patch's first sample point, for the far ones.
+  // are the sharp ones); one ray, to the shooter's first sample point, for the far ones. A group
+  // shares its rays: the visible fraction of its triangle.
   constexpr double kNear = 0.01;
-  const bool emitter = s.emitter;
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertices_.size(), 512),
-                    [&](const tbb::blocked_range<std::size_t>& range) {
-                      constexpr std::size_t kChunk = 256;
-                      std::array<RTCRay, kChunk> rays;
-                      struct Pending {
-                        std::size_t vertex;
-                        double f;
-                        unsigned first, count;
-                      };
-                      std::array<Pending, kChunk> pending;
-                      std::size_t rayCount = 0, pendingCount = 0, cast = 0;
-                      auto flush = [&] {
-                        occluders_->occludedAll(rays.data(), rayCount);
-                        cast += rayCount;
-                        for (std::size_t i = 0; i < pendingCount; ++i) {
-                          const Pending& p = pending[i];
-                          unsigned visible = 0;
-                          for (unsigned k = p.first; k < p.first + p.count; ++k) {
-                            visible += rays[k].tfar >= 0.0f ? 1u : 0u;
-                          }
-                          if (visible == 0) continue;
-                          Vertex& v = vertices_[p.vertex];
-                          v.delta = v.rho * radiosity * (p.f * double(visible) / double(p.count));
-                          v.b += v.delta;
-                        }
-                        rayCount = pendingCount = 0;
-                      };
-                      for (std::size_t vi = range.begin(); vi != range.end(); ++vi) {
-                        const Vertex& v = vertices_[vi];
-                        if (glm::dot(s.normal, v.q - centroid) <= 0.0) continue;  // behind it
-                        if (glm::dot(v.n, s.corner[0] - v.q) <= 0.0 &&
-                            glm::dot(v.n, s.corner[1] - v.q) <= 0.0 &&
-                            glm::dot(v.n, s.corner[2] - v.q) <= 0.0) {
-                          continue;  // the shooter is below the vertex's horizon
-                        }
-                        const double f = pointToPolygonFormFactor(v.q, v.n, s.corner);
-                        if (f <= 0.0) continue;
-                        const unsigned samples = emitter || f > kNear ? unsigned(count) : 1u;
-                        if (rayCount + samples > kChunk) flush();
-                        const glm::dvec3 from = v.q + v.n * epsilon_;
-                        pending[pendingCount++] = {vi, f, unsigned(rayCount), samples};
-                        for (unsigned k = 0; k < samples; ++k) {
-                          rays[rayCount++] = Occluders::segment(from, points[k]);
-                        }
-                      }
-                      flush();
-                      rays_ += cast;
-                    });
-  gather(shooter);
+  const bool emitter = patches_[s.firstPatch].emitter;
+  const detail::ReceiverArrays receivers{rx_.data(),  ry_.data(),  rz_.data(),
+                                         rnx_.data(), rny_.data(), rnz_.data()};
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, vertices_.size(), 512),
+      [&](const tbb::blocked_range<std::size_t>& range) {
+        constexpr std::size_t kChunk = 256;
+        std::array<RTCRay, kChunk> rays;
+        struct Pending {
+          std::size_t vertex;
+          glm::dvec3 fb;  ///< Σ F · B over the shooting patches
+          unsigned first, count;
+        };
+        std::array<Pending, kChunk> pending;
+        alignas(64) std::array<double, kChunk + detail::kFormFactorPadding> F;
+        std::array<double, kChunk> fSum;
+        std::array<glm::dvec3, kChunk> fb;
+        std::size_t rayCount = 0, pendingCount = 0, cast = 0;
+        auto flush = [&] {
+          occluders_->occludedAll(rays.data(), rayCount);
+          cast += rayCount;
+          for (std::size_t i = 0; i < pendingCount; ++i) {
+            const Pending& p = pending[i];
+            unsigned visible = 0;
+            for (unsigned k = p.first; k < p.first + p.count; ++k) {
+              visible += rays[k].tfar >= 0.0f ? 1u : 0u;
+            }
+            if (visible == 0) continue;
+            Vertex& v = vertices_[p.vertex];
+            const glm::dvec3 delta = v.rho * p.fb * (double(visible) / double(p.count));
+            delta_[p.vertex] = delta;
+            v.b += delta;
+          }
+          rayCount = pendingCount = 0;
+        };
+        for (std::size_t first = range.begin(); first < range.end(); first += kChunk) {
+          const std::size_t n = std::min(kChunk, range.end() - first);
+          const detail::ReceiverArrays at{receivers.x + first,  receivers.y + first,
+                                          receivers.z + first,  receivers.nx + first,
+                                          receivers.ny + first, receivers.nz + first};
+          std::fill_n(fSum.begin(), n, 0.0);
+          std::fill_n(fb.begin(), n, glm::dvec3(0.0));
+          for (const auto& [patch, radiosity] : shooters) {
+            const Patch& sp = patches_[patch];
+            detail::triangleFormFactors(at, n, sp.corner, sp.normal, F.data());
+            for (std::size_t i = 0; i < n; ++i) {
+              double f = F[i];
+              if (f == 0.0) continue;  // behind it, or below the vertex's horizon
+              if (f < 0.0) {           // across the horizon: clipped
+                const Vertex& v = vertices_[first + i];
+                f = pointToPolygonFormFactor(v.q, v.n, sp.corner);
+              }
+              fSum[i] += f;
+              fb[i] += f * radiosity;
+            }
+          }
+          for (std::size_t i = 0; i < n; ++i) {
+            if (!(fSum[i] > 0.0)) continue;
+            const std::size_t vi = first + i;
+            const Vertex& v = vertices_[vi];
+            const unsigned samples = emitter || fSum[i] > kNear ? unsigned(count) : 1u;
+            if (rayCount + samples > kChunk) flush();
+            const glm::dvec3 from = v.q + v.n * epsilon_;
+            pending[pendingCount++] = {vi, fb[i], unsigned(rayCount), samples};
+            for (unsigned k = 0; k < samples; ++k) {
+              rays[rayCount++] = Occluders::segment(from, points[k]);
+            }
+          }
+        }
+        flush();
+        rays_ += cast;
+      });
+  gather(s.firstPatch, s.patchCount);
 }
 
 // Cohen & Greenberg's shot: the shooter's form factor to every element from a hemicube at its
@@ -649,6 +715,34 @@ RadiositySolver::Impl::Impl(const Scene& scene, const RadiositySettings& setting
   const auto start = std::chrono::steady_clock::now();
   worldFromEye_ = glm::inverse(scene.camera.viewFromWorld);
   subdivide(scene);
+  for (std::vector<double>* a : {&rx_, &ry_, &rz_, &rnx_, &rny_, &rnz_}) {
+    a->assign(vertices_.size() + detail::kFormFactorPadding, 0.0);
+  }
+  for (std::size_t v = 0; v < vertices_.size(); ++v) {
+    rx_[v] = vertices_[v].q.x;
+    ry_[v] = vertices_[v].q.y;
+    rz_[v] = vertices_[v].q.z;
+    rnx_[v] = vertices_[v].n.x;
+    rny_[v] = vertices_[v].n.y;
+    rnz_[v] = vertices_[v].n.z;
+  }
+  delta_.assign(vertices_.size(), glm::dvec3(0.0));
+  patchVertexFirst_.assign(1, 0);
+  for (const Patch& p : patches_) {
+    const std::size_t first = patchVertex_.size();
+    for (std::size_t e = p.firstElement; e < p.firstElement + p.elementCount; ++e) {
+      for (std::uint32_t v : elements_[e].v) {
+        auto it = std::find_if(patchVertex_.begin() + std::ptrdiff_t(first), patchVertex_.end(),
+                               [v](const auto& w) { return w.first == v; });
+        if (it == patchVertex_.end()) {
+          patchVertex_.emplace_back(v, 0.0);
+          it = patchVertex_.end() - 1;
+        }
+        it->second += elements_[e].area / 3.0;
+      }
+    }
+    patchVertexFirst_.push_back(patchVertex_.size());
+  }
   occluders_ = std::make_unique<Occluders>(scene, eyeFromObject_);
   samples_ = samplePoints(settings_.visibilitySamples);
   if (settings_.formFactors == FormFactorMethod::Hemicube) {
@@ -670,7 +764,36 @@ RadiositySolver::Impl::Impl(const Scene& scene, const RadiositySettings& setting
   seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// The patch with the most unshot power shoots.
+// The group that shoots for `patch` (the one with the most unshot power P): the largest node
+// above it, of at most kMaxGroup patches, whose patches hold on average at least kWorth · P, so
+// that a shot of the group (each patch with its own radiosity, the rays shared: shoot()) does the
+// work of many shots at about the cost of one. Late in the solution, when the unshot power is
+// spread thin and evenly, whole object triangles shoot in one shot.
+std::size_t RadiositySolver::Impl::chooseShooter(std::size_t patch) const {
+  std::size_t node = patches_[patch].node;
+  // An emitter's patches shoot alone: their visibility rays are the direct light's shadows.
+  if (!settings_.groupShooters || patches_[patch].emitter) return node;
+  // Measured on the Cornell box at 0.1 % unshot, against the solution without groups: 4,162
+  // shots; groups of up to 16: 444 shots, pictures 0.85 % apart on average (the most: 18 of 255,
+  // on the floor around the blocks, where a group's shared rays see less of it than its patches
+  // would); of up to 64: 301 shots, 1.4 %.
+  constexpr double kWorth = 0.5;
+  constexpr std::uint32_t kMaxGroup = 16;
+  const double most = sum(patches_[patch].unshot);
+  while (nodes_[node].parent != kNoParent) {
+    const Node& up = nodes_[nodes_[node].parent];
+    double power = 0.0;
+    for (std::size_t p = up.firstPatch; p < up.firstPatch + up.patchCount; ++p) {
+      power += sum(patches_[p].unshot);
+    }
+    if (up.patchCount > kMaxGroup) break;
+    if (power < kWorth * most * double(up.patchCount)) break;
+    node = nodes_[node].parent;
+  }
+  return node;
+}
+
+// The patch with the most unshot power shoots, or the group around it (chooseShooter).
 void RadiositySolver::Impl::shootOnce() {
   std::size_t best = 0;
   double most = -1.0;
@@ -683,10 +806,13 @@ void RadiositySolver::Impl::shootOnce() {
   }
   if (hemicube_) {
     shootHemicube(best);
+    lastShooter_ = patches_[best].node;
+    ++patchShots_;
   } else {
-    shoot(best);
+    lastShooter_ = chooseShooter(best);
+    shoot(*lastShooter_);
+    patchShots_ += nodes_[*lastShooter_].patchCount;
   }
-  lastShooter_ = best;
   ++shots_;
   unshot_ = 0.0;
   for (const Patch& p : patches_) unshot_ += sum(p.unshot);
@@ -698,6 +824,7 @@ RadiosityStats RadiositySolver::Impl::stats() const {
   s.elements = elements_.size();
   s.vertices = vertices_.size();
   s.shots = shots_;
+  s.patchShots = patchShots_;
   s.rays = rays_.load();
   s.emittedPower = emitted_;
   s.unshotFraction = emitted_ > 0.0 ? unshot_ / emitted_ : 0.0;
@@ -707,10 +834,11 @@ RadiosityStats RadiositySolver::Impl::stats() const {
 
 std::optional<RadiosityShooter> RadiositySolver::Impl::lastShooter() const {
   if (!lastShooter_) return std::nullopt;
-  const Patch& p = patches_[*lastShooter_];
+  const Node& p = nodes_[*lastShooter_];
   RadiosityShooter out;
-  out.object = p.object;
-  out.patch = *lastShooter_;
+  out.object = patches_[p.firstPatch].object;
+  out.patch = p.firstPatch;
+  out.patches = p.patchCount;
   for (std::size_t k = 0; k < 3; ++k) {
     out.cornersEye[k] = glm::vec3(p.corner[k]);
     const glm::vec4 w = worldFromEye_ * glm::vec4(out.cornersEye[k], 1.0f);

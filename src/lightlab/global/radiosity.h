@@ -35,7 +35,8 @@ using lightlab::RadiositySettings;
 struct RadiosityStats {
   std::size_t patches = 0, elements = 0, vertices = 0;
   std::size_t shots = 0;
-  std::size_t rays = 0;  ///< shadow rays cast (first shot and form factors)
+  std::size_t patchShots = 0;  ///< patches shot (a group's shot counts each of its patches)
+  std::size_t rays = 0;        ///< shadow rays cast (first shot and form factors)
   double emittedPower =
       0.0;  ///< Σ area · (first-shot or emitted) radiosity, luminance-free sum of RGB
   double unshotFraction = 0.0;  ///< unshot power / emitted power at the end
@@ -55,10 +56,12 @@ struct RadiositySolution {
   RadiosityStats stats;
 };
 
-/// The patch that shot last: for a display of the progressive solution (the studio outlines it).
+/// The patch (or group of patches, one triangle) that shot last: for a display of the progressive
+/// solution (the studio outlines it).
 struct RadiosityShooter {
-  std::size_t object = 0;                   ///< index into Scene::objects
-  std::size_t patch = 0;                    ///< the solver's patch number (stable for one solver)
+  std::size_t object = 0;   ///< index into Scene::objects
+  std::size_t patch = 0;    ///< the solver's number of its first patch (stable for one solver)
+  std::size_t patches = 1;  ///< patches that shot together as this triangle (a group: 4^k)
   std::array<glm::vec3, 3> cornersEye{};    ///< the patch triangle, eye space (the scene's camera)
   std::array<glm::vec3, 3> cornersWorld{};  ///< the same corners in world space
 };

@@ -77,7 +77,7 @@ TEST(Radiosity, TheFurnaceConvergesToEmissionOverOneMinusReflectance) {
     const RadiositySolution r = solveRadiosity(s, settings);
     ASSERT_EQ(r.objects.size(), 1u);
     EXPECT_LT(r.stats.unshotFraction, 1e-6);
-    EXPECT_GT(r.stats.shots, r.stats.patches);  // every patch shot, most more than once
+    EXPECT_GT(r.stats.patchShots, r.stats.patches);  // every patch shot, most more than once
     const double expected = 0.2 / (1.0 - double(rho));
     double worst = 0.0;
     for (const glm::vec3& b : r.objects[0].radiosity) {
@@ -383,6 +383,47 @@ TEST(Radiosity, HemicubeAndRayCastingAgree) {
   EXPECT_LT(sumDiff / sum, 0.04) << "mean relative difference";  // measured 0.027
   RecordProperty("mean_relative_difference", std::to_string(sumDiff / sum));
   std::printf("hemicube vs ray casting: mean relative difference %.4f\n", sumDiff / sum);
+}
+
+// Groups of patches that shoot together (group_shooters): far fewer shots to the same tolerance,
+// and a solution near the one shot patch by patch (a group shares its shadow rays).
+TEST(Radiosity, GroupsOfPatchesShootInFewerShotsToNearlyTheSameSolution) {
+  Scene s = furnace(0.6f, 0.0f);
+  Object light;
+  light.mesh = std::make_shared<Mesh>();
+  addQuad(const_cast<Mesh&>(*light.mesh), {0.35f, 0.999f, 0.35f}, {0.65f, 0.999f, 0.35f},
+          {0.65f, 0.999f, 0.65f}, {0.35f, 0.999f, 0.65f});
+  light.front.setDiffuse(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+  light.front.setEmission(glm::vec4(5.0f, 5.0f, 5.0f, 1.0f));
+  s.objects.push_back(light);
+  Object blocker;
+  blocker.mesh = std::make_shared<Mesh>();
+  addQuad(const_cast<Mesh&>(*blocker.mesh), {0.3f, 0.4f, 0.3f}, {0.3f, 0.4f, 0.7f},
+          {0.7f, 0.4f, 0.7f}, {0.7f, 0.4f, 0.3f});
+  blocker.front.setDiffuse(glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
+  s.objects.push_back(blocker);
+  RadiositySettings settings;
+  settings.elementSize = 0.1f;
+  settings.tolerance = 0.001f;
+  settings.ambient = false;
+  settings.groupShooters = false;
+  const RadiositySolution single = solveRadiosity(s, settings);
+  settings.groupShooters = true;
+  const RadiositySolution grouped = solveRadiosity(s, settings);
+  EXPECT_LT(grouped.stats.unshotFraction, 0.001);
+  EXPECT_LT(2 * grouped.stats.shots, single.stats.shots);
+  EXPECT_GT(grouped.stats.patchShots, grouped.stats.shots);
+  double sumDiff = 0.0, total = 0.0;
+  const auto& a = single.objects[0].radiosity;
+  const auto& b = grouped.objects[0].radiosity;
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t v = 0; v < a.size(); ++v) {
+    sumDiff += std::abs(double(a[v].x) - double(b[v].x));
+    total += double(a[v].x);
+  }
+  EXPECT_LT(sumDiff / total, 0.03);  // measured 0.022 (0.005 with elements of 0.04: 54 s)
+  std::printf("groups: %zu shots (%zu patch shots) instead of %zu, mean relative difference %.4f\n",
+              grouped.stats.shots, grouped.stats.patchShots, single.stats.shots, sumDiff / total);
 }
 
 TEST(Radiosity, SettingsOutOfRangeAreNamed) {

@@ -104,6 +104,10 @@ struct RadiositySettings {
   /// its quarters, each for a quarter of its area (the point approximation's error at near
   /// receivers four times smaller).
   int hemicubesPerShooter = 4;
+  /// Shoot a group of patches (a quarter of an object triangle, ..., the whole triangle) as one
+  /// when their unshot radiosity is nearly uniform (ray casting only): fewer shots late in the
+  /// solution.
+  bool groupShooters = true;
   /// Cohen et al.'s ambient term: the unshot power spread over every element, so a partial
   /// solution is displayed at about the right brightness.
   bool ambient = true;

@@ -66,7 +66,7 @@ constexpr auto kTraceKeys = std::to_array<std::string_view>(
     {"max_depth", "samples", "adaptive", "threshold", "adaptive_depth"});
 constexpr auto kRadiosityKeys = std::to_array<std::string_view>(
     {"form_factors", "element_size", "patch_levels", "tolerance", "max_shots", "visibility_samples",
-     "hemicube", "hemicubes_per_shooter", "ambient", "specular"});
+     "hemicube", "hemicubes_per_shooter", "group_shooters", "ambient", "specular"});
 constexpr auto kParamKeys = std::to_array<std::string_view>(
     {"radius", "size", "height", "inner_radius", "outer_radius", "width", "depth", "slices",
      "stacks", "subdivisions", "sides", "rings", "grid", "divisions_x", "divisions_z", "caps"});
@@ -320,6 +320,7 @@ void readRadiosity(const JsonReader& r, const Pointer& p, RadiositySettings& s) 
       r.failValue(v, fmt::format("expected 1 or 4, got {}", r.at(v).dump()));
     }
   });
+  r.member(p, "group_shooters", [&](const Pointer& v) { s.groupShooters = r.boolean(v); });
   r.member(p, "ambient", [&](const Pointer& v) { s.ambient = r.boolean(v); });
   r.member(p, "specular", [&](const Pointer& v) { s.specular = r.boolean(v); });
 }

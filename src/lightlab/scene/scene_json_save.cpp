@@ -74,6 +74,7 @@ json saveRadiosity(const RadiositySettings& s) {
           {"visibility_samples", s.visibilitySamples},
           {"hemicube", s.hemicubeResolution},
           {"hemicubes_per_shooter", s.hemicubesPerShooter},
+          {"group_shooters", s.groupShooters},
           {"ambient", s.ambient},
           {"specular", s.specular}};
 }
