@@ -272,8 +272,10 @@ class RadiositySolver::Impl {
   /// [objectFirst_[i], objectFirst_[i + 1])).
   std::vector<std::size_t> objectFirst_;
   std::unique_ptr<Occluders> occluders_;
-  std::unique_ptr<detail::Hemicube> hemicube_;
-  std::vector<double> elementF_, elementSum_;
+  /// One hemicube (with its own rasterizer) per hemicube of a shot, drawn in parallel.
+  std::vector<std::unique_ptr<detail::Hemicube>> hemicubes_;
+  std::array<std::vector<double>, 4> hemicubeF_;
+  std::vector<double> elementF_;
   double diagonal_ = 1.0;
   std::array<glm::dvec3, 16> samples_{};
   double epsilon_ = 0.0;
@@ -644,14 +646,19 @@ void RadiositySolver::Impl::shootHemicube(std::size_t shooter) {
                                            (m20 + m12 + c[2]) / 3.0, (m01 + m12 + m20) / 3.0};
   const int count = settings_.hemicubesPerShooter;
   const glm::dvec3 centroid = (c[0] + c[1] + c[2]) / 3.0;
-  elementSum_.assign(elements_.size(), 0.0);
-  for (int k = 0; k < count; ++k) {
+  // The hemicubes in parallel, one rasterizer each (TBB's threads); summed in their order, so
+  // the result does not depend on the threads.
+  tbb::parallel_for(0, count, [&](int k) {
     const glm::dvec3 centre =
         (count == 1 ? centroid : quarters[std::size_t(k)]) + s.normal * epsilon_;
-    hemicube_->formFactors(centre, s.normal, diagonal_ * 1e-3, diagonal_ * 2.0, elementF_);
-    for (std::size_t e = 0; e < elements_.size(); ++e) elementSum_[e] += elementF_[e] / count;
+    hemicubes_[std::size_t(k)]->formFactors(centre, s.normal, diagonal_ * 1e-3, diagonal_ * 2.0,
+                                            hemicubeF_[std::size_t(k)]);
+  });
+  elementF_.assign(elements_.size(), 0.0);
+  for (int k = 0; k < count; ++k) {
+    const std::vector<double>& F = hemicubeF_[std::size_t(k)];
+    for (std::size_t e = 0; e < elements_.size(); ++e) elementF_[e] += F[e] / count;
   }
-  elementF_.swap(elementSum_);
   for (std::size_t e = 0; e < elements_.size(); ++e) {
     const double f = elementF_[e];
     if (f <= 0.0) continue;
@@ -746,13 +753,15 @@ RadiositySolver::Impl::Impl(const Scene& scene, const RadiositySettings& setting
   occluders_ = std::make_unique<Occluders>(scene, eyeFromObject_);
   samples_ = samplePoints(settings_.visibilitySamples);
   if (settings_.formFactors == FormFactorMethod::Hemicube) {
-    hemicube_ = std::make_unique<detail::Hemicube>(settings_.hemicubeResolution);
+    for (int k = 0; k < settings_.hemicubesPerShooter; ++k) {
+      hemicubes_.push_back(std::make_unique<detail::Hemicube>(settings_.hemicubeResolution));
+    }
     std::vector<glm::vec3> corners;
     corners.reserve(3 * elements_.size());
     for (const Element& e : elements_) {
       for (std::uint32_t v : e.v) corners.push_back(glm::vec3(vertices_[v].p));
     }
-    hemicube_->setElements(corners);
+    for (auto& h : hemicubes_) h->setElements(corners);
   }
   firstShot(scene);
   for (const Patch& p : patches_) emitted_ += sum(p.unshot);
@@ -804,7 +813,7 @@ void RadiositySolver::Impl::shootOnce() {
       best = i;
     }
   }
-  if (hemicube_) {
+  if (!hemicubes_.empty()) {
     shootHemicube(best);
     lastShooter_ = patches_[best].node;
     ++patchShots_;
@@ -851,7 +860,7 @@ RadiositySolution RadiositySolver::Impl::solution() const {
   const auto start = std::chrono::steady_clock::now();
   std::vector<glm::dvec3> b(vertices_.size());
   for (std::size_t v = 0; v < vertices_.size(); ++v) b[v] = vertices_[v].b;
-  if (hemicube_) {  // each vertex: the mean of its elements' received radiosity
+  if (!hemicubes_.empty()) {  // each vertex: the mean of its elements' received radiosity
     std::vector<glm::dvec3> received(vertices_.size(), glm::dvec3(0.0));
     std::vector<int> count(vertices_.size(), 0);
     for (const Element& e : elements_) {
