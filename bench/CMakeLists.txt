@@ -11,11 +11,15 @@ target_include_directories(lightlab_bench_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(lightlab_bench_scenes PUBLIC lightlab::scene lightlab::geometry fmt::fmt
                       PRIVATE lightlab_warnings)
 
-add_executable(lightlab-bench lightlab_bench.cpp mesa_renderer.cpp pov_runner.cpp report.cpp)
+add_executable(lightlab-bench lightlab_bench.cpp mesa_renderer.cpp pov_runner.cpp
+                              radiosity_bench.cpp report.cpp)
+find_package(TBB REQUIRED)
+target_compile_definitions(lightlab-bench PRIVATE
+                           LIGHTLAB_BENCH_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
 # tests/mesa's gl_state.h (the scene's GL state, shared with the differential tests) and
 # osmesa_context.h.
 target_include_directories(lightlab-bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/mesa)
-target_link_libraries(lightlab-bench PRIVATE lightlab_bench_scenes lightlab_alloc_counter lightlab::render lightlab::trace lightlab::codegen lightlab::scene
+target_link_libraries(lightlab-bench PRIVATE lightlab_bench_scenes lightlab_alloc_counter lightlab::render lightlab::trace lightlab::global TBB::tbb lightlab::codegen lightlab::scene
                       lightlab::geometry lightlab::image CLI11::CLI11 fmt::fmt
                       nlohmann_json::nlohmann_json PkgConfig::LIGHTLAB_BENCH_OSMESA
                       lightlab_warnings)

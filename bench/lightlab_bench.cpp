@@ -38,6 +38,7 @@
 #include "lightlab/trace/trace.h"
 #include "mesa_renderer.h"
 #include "pov_runner.h"
+#include "radiosity_bench.h"
 #include "report.h"
 
 namespace lightlab::bench {
@@ -398,8 +399,10 @@ int run(const Options& o) {
                                         [&](const BenchScene& s) { return s.name == name; });
     results.push_back(measureScene(b, o, threadCounts, info.glRenderer, info.glVersion));
   }
-  info.povVersion = o.traceScenes.empty() ? std::string() : povrayVersion();
+  info.povVersion = o.traceScenes.empty() && !o.radiosity ? std::string() : povrayVersion();
   const std::vector<TraceResult> traced = runTraced(o, info.povVersion);
+  std::optional<RadiosityBenchResult> radiosity;
+  if (o.radiosity) radiosity = runRadiosityBench(o, info.povVersion);
 
   info.loadAfter = loadAverage();
   std::printf("load average after: %.2f\n", info.loadAfter);
@@ -411,6 +414,7 @@ int run(const Options& o) {
   if (!results.empty() && info.scaling) printScalingTable(results, n);
   if (!results.empty()) printStageTable(results, n, info.peak);
   if (!traced.empty()) printTraceTable(traced, info.povVersion, n);
+  if (radiosity) printRadiosityTable(*radiosity, info.povVersion, n);
   if (!o.json.empty()) writeJson(o, info, results, traced);
   return kExitOk;
 }
@@ -426,6 +430,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> names;
   for (const BenchScene& s : benchScenes()) names.push_back(s.name);
   for (const TraceScene& s : traceScenes()) names.push_back(s.scene.name);
+  names.emplace_back("radiosity");  // the Cornell box by radiosity beside POV-Ray's, walked through
   app.add_option("--scenes", sceneList,
                  fmt::format("comma-separated scenes (default all: {})", fmt::join(names, ",")));
   app.add_option("--frames", o.frames, "timed frames per run (default 5; --quick: 2)")
@@ -462,13 +467,18 @@ int main(int argc, char** argv) {
         throw CLI::ValidationError("--scenes", fmt::format("unknown scene '{}' (expected: {})",
                                                            name, fmt::join(names, ",")));
       }
+      if (name == "radiosity") {
+        o.radiosity = true;
+        continue;
+      }
       const bool traced = std::any_of(traceScenes().begin(), traceScenes().end(),
                                       [&](const TraceScene& b) { return b.scene.name == name; });
       (traced ? o.traceScenes : o.scenes).push_back(name);
     }
-    if (o.scenes.empty() && o.traceScenes.empty()) {
+    if (o.scenes.empty() && o.traceScenes.empty() && !o.radiosity) {
       for (const BenchScene& b : benchScenes()) o.scenes.push_back(b.name);
       for (const TraceScene& b : traceScenes()) o.traceScenes.push_back(b.scene.name);
+      o.radiosity = true;
     }
   } catch (const CLI::ParseError& e) {
     if (app.exit(e) == 0) return kExitOk;  // --help

@@ -65,7 +65,7 @@ std::string povrayVersion() {
   return out.substr(at, out.find('\n', at) - at);
 }
 
-PovRun runPovray(const Scene& scene, int threads) {
+PovRun runPovray(const Scene& scene, int threads, const codegen::PovOptions& options) {
   char pattern[] = "/tmp/lightlab-bench-pov-XXXXXX";
   if (::mkdtemp(pattern) == nullptr) throw std::runtime_error("mkdtemp failed");
   const fs::path dir = pattern;
@@ -73,7 +73,7 @@ PovRun runPovray(const Scene& scene, int threads) {
   try {
     {
       std::ofstream out(dir / "scene.pov");
-      out << codegen::povScene(scene);
+      out << codegen::povScene(scene, options);
       if (!out.flush()) throw std::runtime_error("cannot write " + (dir / "scene.pov").string());
     }
     // povray reads and writes only in its working directory unless told otherwise.
@@ -91,6 +91,7 @@ PovRun runPovray(const Scene& scene, int threads) {
     run.parseSeconds = statistic(log, "Parse Time:", true);
     run.boundingSeconds = statistic(log, "Bounding Time:", true);
     run.traceSeconds = statistic(log, "Trace Time:", true);
+    if (options.radiosity) run.radiositySeconds = statistic(log, "Radiosity Time:", true);
     run.rays = std::uint64_t(statistic(log, "\nRays:", false));
     run.shadowRays = std::uint64_t(statistic(log, "Shadow Ray Tests:", false));
     run.reflectedRays = std::uint64_t(statistic(log, "Reflected Rays:", false));

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "lightlab/codegen/pov.h"
 #include "lightlab/image/image.h"
 #include "lightlab/scene/scene.h"
 
@@ -20,6 +21,7 @@ struct PovRun {
   double parseSeconds = 0.0;        ///< POV-Ray's "Parse Time" (reading the scene)
   double boundingSeconds = 0.0;     ///< its "Bounding Time" (building its bounding hierarchy)
   double traceSeconds = 0.0;        ///< its "Trace Time": the rendering itself
+  double radiositySeconds = 0.0;    ///< its "Radiosity Time" (the pretrace; 0 without radiosity)
   std::uint64_t rays = 0;           ///< "Rays": camera, reflected and refracted rays
   std::uint64_t shadowRays = 0;     ///< "Shadow Ray Tests"
   std::uint64_t reflectedRays = 0;  ///< "Reflected Rays"
@@ -31,6 +33,6 @@ struct PovRun {
 /// `threads` render threads (+WT) and codegen::povArguments(scene), reads the PNG and the
 /// statistics, and removes the directory. Throws std::runtime_error when povray fails (with the
 /// end of its output) or prints no trace time.
-PovRun runPovray(const Scene& scene, int threads);
+PovRun runPovray(const Scene& scene, int threads, const codegen::PovOptions& options = {});
 
 }  // namespace lightlab::bench

@@ -23,6 +23,11 @@ if(NOT out MATCHES "Ray tracing" OR NOT (out MATCHES "\nraytrace +[0-9]+x[0-9]+ 
                                          OR out MATCHES "POV-Ray is not installed"))
   message(FATAL_ERROR "lightlab-bench --quick printed no raytrace row")
 endif()
+# The radiosity rows: the Cornell box's solve (beside POV-Ray's, or the line saying it is
+# missing) and the walkthrough's frames per second.
+if(NOT out MATCHES "\nradiosity +[0-9.]+ " OR NOT out MATCHES "\nwalkthrough +[0-9.]+ ms/frame at 640x480: [0-9]+ frames/s")
+  message(FATAL_ERROR "lightlab-bench --quick printed no radiosity or walkthrough row")
+endif()
 # The studio's target: its row and its frames per second.
 if(NOT out MATCHES "\nraytrace640 +[0-9]+x[0-9]+ " OR NOT out MATCHES "raytrace640: lightlab [0-9.]+ frames/s")
   message(FATAL_ERROR "lightlab-bench --quick printed no raytrace640 row or frames/s")

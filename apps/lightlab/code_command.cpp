@@ -29,6 +29,7 @@ Command addCodeCommand(CLI::App& parent) {
     bool allParameters = false;
     bool exactMatrices = false;
     bool pov = false;
+    bool radiosity = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* app = parent.add_subcommand(
@@ -54,19 +55,26 @@ Command addCodeCommand(CLI::App& parent) {
       ->excludes(callsOnly)
       ->excludes(all)
       ->excludes(exact);
+  app->add_flag("--radiosity", o->radiosity,
+                "With --pov: POV-Ray's radiosity in place of OpenGL's ambient term (as --renderer "
+                "radiosity draws the scene): global_settings { radiosity { ... } }, "
+                "ambient_light 0, emissive materials lighting the others")
+      ->needs(app->get_option("--pov"));
   app->footer(
       "Examples:\n"
       "  lightlab code examples/lecture/13c_spot_light.json -o spot.c\n"
       "  cc -std=c99 spot.c $(pkg-config --cflags --libs osmesa glu) -lm -o spot && ./spot s.png\n"
       "  lightlab code scene.json --calls-only --set shading=flat\n"
       "  lightlab code scene.json --pov -o scene.pov\n"
+      "  lightlab code examples/scenes/cornell_box.json --pov --radiosity "
+      "--set lights[0].enabled=false -o cornell.pov\n"
       "  povray +Iscene.pov +Oscene.png +W512 +H384 -D -A File_Gamma=1.0");
   return {app, [o] {
             const SceneFile file = loadCliSceneFile(o->scene);
             const Scene& scene = file.scene;
             checkOutput(o->output, sceneInputs(o->scene, file.sources));
             if (o->pov) {
-              const std::string text = codegen::povScene(scene);
+              const std::string text = codegen::povScene(scene, {.radiosity = o->radiosity});
               for (const std::string& note : codegen::povApproximations(scene)) {
                 fmt::print(stderr, "lightlab: note: {}\n", note);
               }

@@ -462,7 +462,8 @@ void writeHeader(std::string& out, const Scene& scene) {
 }
 
 // global_settings and the background.
-void writeSettings(std::string& out, const Scene& scene, const LightingState& lighting) {
+void writeSettings(std::string& out, const Scene& scene, const LightingState& lighting,
+                   const PovOptions& options) {
   // Global ambient: the light model's and every enabled light's ambient colour (OpenGL's
   // a_cm·(a_cs + Σ a_cli) for unattenuated lights; finishes carry a_cm / pigment).
   glm::vec3 ambient(lighting.model.ambient());
@@ -473,7 +474,21 @@ void writeSettings(std::string& out, const Scene& scene, const LightingState& li
   }
   line(out, "global_settings {");
   line(out, "  assumed_gamma 1.0");
-  line(out, fmt::format("  ambient_light {}", rgb(ambient)));
+  if (options.radiosity) {
+    // The interreflection is POV-Ray's radiosity: no ambient term (its emission still glows and,
+    // in radiosity, lights the others). Its settings: rad_def.inc's Radiosity_Normal (POV-Ray
+    // 3.7) with 3 bounces instead of 1 and twice the samples (count 400), for the multiple
+    // diffuse interreflection that progressive radiosity converges to; brightness 1 keeps the
+    // units (a surface under a hemisphere of colour E shows ρ·E: radiosity.md's units).
+    line(out, "  ambient_light 0");
+    line(out, "  radiosity {");
+    line(out, "    pretrace_start 0.08 pretrace_end 0.01 count 400 nearest_count 7");
+    line(out, "    error_bound 0.3 recursion_limit 3 low_error_factor 0.75 gray_threshold 0");
+    line(out, "    minimum_reuse 0.017 brightness 1 adc_bailout 0.005");
+    line(out, "  }");
+  } else {
+    line(out, fmt::format("  ambient_light {}", rgb(ambient)));
+  }
   // POV-Ray's trace level counts the primary ray: bounces + 1.
   line(out, fmt::format("  max_trace_level {}", std::clamp(scene.trace.maxDepth + 1, 1, 256)));
   line(out, "}");
@@ -672,7 +687,7 @@ void writeObject(std::string& out, const Scene& scene, std::size_t oi, bool anyS
 
 }  // namespace
 
-std::string povScene(const Scene& scene) {
+std::string povScene(const Scene& scene, const PovOptions& options) {
   validateScene(scene);
   const LightingState lighting = eyeLighting(scene);
   const glm::mat4 worldFromView = glm::inverse(scene.camera.viewFromWorld);
@@ -680,7 +695,7 @@ std::string povScene(const Scene& scene) {
   const bool anyShadows = shadowsOn(scene);
   std::string out;
   writeHeader(out, scene);
-  writeSettings(out, scene, lighting);
+  writeSettings(out, scene, lighting, options);
   writeCamera(out, scene, worldFromView);
   for (std::size_t i = 0; i < lighting.lights.size(); ++i) {
     if (!lighting.lights[i].enabled()) continue;

@@ -12,6 +12,15 @@
 
 namespace lightlab::codegen {
 
+/// What to export beyond the scene's local model.
+struct PovOptions {
+  /// POV-Ray's radiosity in place of OpenGL's ambient term, as `lightlab render --renderer
+  /// radiosity` draws the scene: `global_settings { radiosity { ... } }` (Monte Carlo
+  /// irradiance caching, radiosity bounces of diffuse light), ambient_light 0, the emissive
+  /// materials glowing (their emission lights the others), the OpenGL lights as POV-Ray's.
+  bool radiosity = false;
+};
+
 /// What POV-Ray draws differently from raster::render for `scene`, one sentence each (textures
 /// not exported, Gouraud drawn per pixel, a fitted attenuation, ...). Empty when the only
 /// differences are those every export has (docs/pov.md: silhouettes, clipping planes).
@@ -24,7 +33,7 @@ std::vector<std::string> povApproximations(const Scene& scene);
 /// lightlab does (povArguments) and lists povApproximations(scene). Throws
 /// std::invalid_argument for a scene validateScene rejects or a light placement that names no
 /// object.
-std::string povScene(const Scene& scene);
+std::string povScene(const Scene& scene, const PovOptions& options = {});
 
 /// The povray options that render povScene(scene) as `lightlab render` renders the scene: the
 /// size (+W, +H), no display (-D), one ray per pixel centre (-A: no antialiasing), linear output

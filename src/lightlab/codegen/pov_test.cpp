@@ -9,10 +9,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "differential_scenes.h"
 #include "lightlab/codegen/pov.h"
@@ -287,6 +289,73 @@ TEST(Pov, ArgumentsAskForOneRayPerPixelCentreAndLinearOutput) {
   const std::vector<std::string> supersampled = {"+W320", "+H200", "-D", "+AM1",
                                                  "+A0.0", "+R3",   "-J", "File_Gamma=1.0"};
   EXPECT_EQ(povArguments(scene), supersampled);
+}
+
+// PovOptions::radiosity: POV-Ray's radiosity block, no ambient light, and an emissive square
+// lighting the floor below it in the real POV-Ray — black without radiosity (no lights, no
+// ambient), lit with it.
+TEST(Pov, RadiosityLetsAnEmissiveSquareLightTheFloor) {
+  Scene scene;
+  scene.width = 48;
+  scene.height = 48;
+  scene.lighting = LightingState(8);
+  for (Light& l : scene.lighting.lights) l.setEnabled(false);
+  scene.lighting.model.setAmbient(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+  scene.camera.viewFromWorld =
+      glm::lookAt(glm::vec3(0.0f, 3.0f, 3.0f), glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f));
+  scene.camera.fovyDegrees = 40.0f;
+  scene.camera.nearPlane = 0.1f;
+  scene.camera.farPlane = 20.0f;
+  auto quad = [](float y, float half, bool up) {
+    auto m = std::make_shared<Mesh>();
+    const glm::vec3 n(0.0f, up ? 1.0f : -1.0f, 0.0f);
+    for (const glm::vec2 c :
+         {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)}) {
+      m->positions.emplace_back(c.x * half, y, c.y * half);
+      m->normals.push_back(n);
+    }
+    m->indices = up ? std::vector<std::uint32_t>{0, 2, 1, 0, 3, 2}
+                    : std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3};
+    return m;
+  };
+  Object floor;
+  floor.mesh = quad(0.0f, 1.0f, true);
+  floor.front.setDiffuse(glm::vec4(0.8f, 0.8f, 0.8f, 1.0f));
+  floor.front.setAmbient(glm::vec4(0.8f, 0.8f, 0.8f, 1.0f));
+  Object light;
+  light.mesh = quad(0.5f, 0.4f, false);
+  light.front.setDiffuse(glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
+  light.front.setEmission(glm::vec4(2.0f, 2.0f, 2.0f, 1.0f));
+  light.castsShadows = false;
+  scene.objects = {floor, light};
+
+  const std::string text = povScene(scene, {.radiosity = true});
+  EXPECT_NE(text.find("  radiosity {"), std::string::npos);
+  EXPECT_NE(text.find("ambient_light 0\n"), std::string::npos);
+  EXPECT_EQ(povScene(scene).find("radiosity"), std::string::npos);
+  if (!havePovray()) GTEST_SKIP() << "povray (Debian povray) is not installed";
+  // The floor around the square, seen from above at 45°.
+  const auto floorAt = [&](const std::string& pov, const std::string& name) {
+    const fs::path dir =
+        fs::temp_directory_path() / fmt::format("lightlab-pov-test-{}-{}", ::getpid(), name);
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::ofstream(dir / "scene.pov") << pov;
+    std::string command =
+        fmt::format("cd '{}' && povray +Iscene.pov +Oscene.png +WT1", dir.string());
+    for (const std::string& a : povArguments(scene)) command += " " + a;
+    EXPECT_EQ(std::system((command + " >povray.log 2>&1").c_str()), 0) << command;
+    const Image image = readPng(dir / "scene.png");
+    fs::remove_all(dir);
+    int lit = 0;  // pixels neither black nor the emitter's saturated white: the lit floor
+    for (int y = 0; y < image.height(); ++y) {
+      for (int x = 0; x < image.width(); ++x)
+        lit += image.at(x, y).g > 20 && image.at(x, y).g < 250;
+    }
+    return lit;
+  };
+  EXPECT_EQ(floorAt(povScene(scene), "local"), 0);
+  EXPECT_GT(floorAt(text, "radiosity"), 300);
 }
 
 }  // namespace
