@@ -124,7 +124,7 @@ void printRadiosityTable(const RadiosityBenchResult& r, const std::string& povVe
     std::printf("%-10s %12.3f %14.3f %14.3f %9.1fx\n", "radiosity", ll, median(rad), median(all),
                 median(all) / ll);
     std::printf(
-        "  POV-Ray %s: radiosity count 400, 3 bounces (codegen/pov.cpp); lightlab's "
+        "  %s: radiosity count 400, 3 bounces (codegen/pov.cpp); lightlab's "
         "solve is view-independent, POV-Ray's is for this one picture; mean difference "
         "of the pictures %.1f of 255\n",
         povVersion.c_str(), r.meanDifference);
