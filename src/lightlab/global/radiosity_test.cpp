@@ -380,7 +380,7 @@ TEST(Radiosity, HemicubeAndRayCastingAgree) {
     sumDiff += std::abs(double(a[v].x) - double(b[v].x));
     sum += double(a[v].x);
   }
-  EXPECT_LT(sumDiff / sum, 0.04) << "mean relative difference";  // measured 0.027
+  EXPECT_LT(sumDiff / sum, 0.04) << "mean relative difference";  // measured 0.028
   RecordProperty("mean_relative_difference", std::to_string(sumDiff / sum));
   std::printf("hemicube vs ray casting: mean relative difference %.4f\n", sumDiff / sum);
 }
