@@ -42,7 +42,7 @@ constexpr int kMaxSize = 16384;
 
 constexpr auto kSceneKeys = std::to_array<std::string_view>(
     {"width", "height", "clear_color", "camera", "variant", "shading", "light_model", "raster",
-     "lights", "materials", "objects", "shadows", "trace", "radiosity"});
+     "lights", "materials", "objects", "shadows", "trace", "radiosity", "photon"});
 constexpr auto kCameraKeys =
     std::to_array<std::string_view>({"projection", "eye", "center", "up", "view_matrix",
                                      "fovy_degrees", "ortho_half_height", "near", "far"});
@@ -67,6 +67,9 @@ constexpr auto kTraceKeys = std::to_array<std::string_view>(
 constexpr auto kRadiosityKeys = std::to_array<std::string_view>(
     {"form_factors", "element_size", "patch_levels", "tolerance", "max_shots", "visibility_samples",
      "hemicube", "hemicubes_per_shooter", "ambient", "specular"});
+constexpr auto kPhotonKeys =
+    std::to_array<std::string_view>({"global_photons", "caustic_photons", "nearest", "max_radius",
+                                     "caustic_radius", "gather_rays", "direct_samples", "seed"});
 constexpr auto kParamKeys = std::to_array<std::string_view>(
     {"radius", "size", "height", "inner_radius", "outer_radius", "width", "depth", "slices",
      "stacks", "subdivisions", "sides", "rings", "grid", "divisions_x", "divisions_z", "caps"});
@@ -93,6 +96,7 @@ const SceneKeyList kKeyLists[] = {
     {"/$defs/optics", kOpticsKeys},
     {"/$defs/trace", kTraceKeys},
     {"/$defs/radiosity", kRadiosityKeys},
+    {"/$defs/photon", kPhotonKeys},
 };
 
 // JsonReader::expectObject, first suggesting a key that a given one abbreviates or extends
@@ -322,6 +326,22 @@ void readRadiosity(const JsonReader& r, const Pointer& p, RadiositySettings& s) 
   });
   r.member(p, "ambient", [&](const Pointer& v) { s.ambient = r.boolean(v); });
   r.member(p, "specular", [&](const Pointer& v) { s.specular = r.boolean(v); });
+}
+
+// "photon": photon mapping's photon counts, estimates and final gathering.
+void readPhoton(const JsonReader& r, const Pointer& p, PhotonSettings& s) {
+  expectKeys(r, p, kPhotonKeys);
+  r.member(p, "global_photons",
+           [&](const Pointer& v) { s.globalPhotons = integer(r, v, 0, 100000000); });
+  r.member(p, "caustic_photons",
+           [&](const Pointer& v) { s.causticPhotons = integer(r, v, 0, 100000000); });
+  r.member(p, "nearest", [&](const Pointer& v) { s.nearest = integer(r, v, 1, 4096); });
+  r.member(p, "max_radius", [&](const Pointer& v) { s.maxRadius = numberIn(r, v, 0.0f, 1e9f); });
+  r.member(p, "caustic_radius",
+           [&](const Pointer& v) { s.causticRadius = numberIn(r, v, 0.0f, 1e9f); });
+  r.member(p, "gather_rays", [&](const Pointer& v) { s.gatherRays = integer(r, v, 0, 4096); });
+  r.member(p, "direct_samples", [&](const Pointer& v) { s.directSamples = integer(r, v, 1, 256); });
+  r.member(p, "seed", [&](const Pointer& v) { s.seed = integer(r, v, 0, 2147483647); });
 }
 
 // "material", "front_material", "back_material": a name (a material of "materials", else a
@@ -581,6 +601,7 @@ SceneFile detail::readScene(const JsonReader& r, const std::filesystem::path& ba
   r.member(root, "shadows", [&](const Pointer& v) { readShadows(r, v, scene.shadows); });
   r.member(root, "trace", [&](const Pointer& v) { readTrace(r, v, scene.trace); });
   r.member(root, "radiosity", [&](const Pointer& v) { readRadiosity(r, v, scene.radiosity); });
+  r.member(root, "photon", [&](const Pointer& v) { readPhoton(r, v, scene.photon); });
   r.member(root, "materials", [&](const Pointer& v) {
     if (!r.at(v).is_object()) r.failValue(v, "expected an object {name: material}");
     for (const auto& [name, value] : r.at(v).items()) {

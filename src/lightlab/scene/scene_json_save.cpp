@@ -78,6 +78,17 @@ json saveRadiosity(const RadiositySettings& s) {
           {"specular", s.specular}};
 }
 
+json savePhoton(const PhotonSettings& s) {
+  return {{"global_photons", s.globalPhotons},
+          {"caustic_photons", s.causticPhotons},
+          {"nearest", s.nearest},
+          {"max_radius", lightlab::toJson(s.maxRadius)},
+          {"caustic_radius", lightlab::toJson(s.causticRadius)},
+          {"gather_rays", s.gatherRays},
+          {"direct_samples", s.directSamples},
+          {"seed", s.seed}};
+}
+
 json saveObject(const Object& o, const ObjectSource& source, std::size_t index) {
   json out;
   out["name"] = o.name;
@@ -225,6 +236,7 @@ json saveScene(const Scene& scene, const SceneSources& sources) {
   out["shadows"] = saveShadows(scene.shadows);
   out["trace"] = saveTrace(scene.trace);
   out["radiosity"] = saveRadiosity(scene.radiosity);
+  out["photon"] = savePhoton(scene.photon);
   out["lights"] = saveLights(scene, sources);
   out["objects"] = json::array();
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {

@@ -64,6 +64,7 @@ void expectSameScene(const SceneFile& fa, const SceneFile& fb) {
   EXPECT_EQ(a.shadows, b.shadows);
   EXPECT_EQ(a.trace, b.trace);
   EXPECT_EQ(a.radiosity, b.radiosity);
+  EXPECT_EQ(a.photon, b.photon);
   for (std::size_t i = 0; i < a.lighting.lights.size(); ++i) {
     EXPECT_EQ(lightShadow(a.lightShadows, i), lightShadow(b.lightShadows, i)) << "light " << i;
   }
@@ -642,6 +643,29 @@ TEST(SceneJson, Radiosity) {
   const SceneFile f = loadFile(R"({"radiosity": {"form_factors": "hemicube", "tolerance": 0.5}})");
   const SceneFile g = loadFile(save(f).dump());
   EXPECT_EQ(g.scene.radiosity, f.scene.radiosity);
+}
+
+// Photon mapping's settings (issue 27).
+TEST(SceneJson, Photon) {
+  EXPECT_EQ(load(kSphere).photon, PhotonSettings{});
+  const Scene s = load(R"({"photon": {"global_photons": 1000, "caustic_photons": 0, "nearest": 20,
+      "max_radius": 5, "caustic_radius": 0.5, "gather_rays": 8, "direct_samples": 2, "seed": 7}})");
+  EXPECT_EQ(s.photon.globalPhotons, 1000);
+  EXPECT_EQ(s.photon.causticPhotons, 0);
+  EXPECT_EQ(s.photon.nearest, 20);
+  EXPECT_FLOAT_EQ(s.photon.maxRadius, 5.0f);
+  EXPECT_FLOAT_EQ(s.photon.causticRadius, 0.5f);
+  EXPECT_EQ(s.photon.gatherRays, 8);
+  EXPECT_EQ(s.photon.directSamples, 2);
+  EXPECT_EQ(s.photon.seed, 7);
+  EXPECT_EQ(load(kSphere, {"photon.gather_rays=0"}).photon.gatherRays, 0);
+  EXPECT_EQ(errorOf(R"({"photon": {"nearest": 0}})"),
+            "scene.json:1:24: photon.nearest: expected an integer in [1, 4096], got 0");
+  EXPECT_EQ(errorOf(R"({"photon": {"max_radius": -1}})"),
+            "scene.json:1:27: photon.max_radius: expected a number in [0, 1e+09], got -1");
+  const SceneFile f = loadFile(R"({"photon": {"global_photons": 10, "seed": 3}})");
+  const SceneFile g = loadFile(save(f).dump());
+  EXPECT_EQ(g.scene.photon, f.scene.photon);
 }
 
 TEST(SceneJson, RoundTrip) {
