@@ -24,6 +24,7 @@ packages=(
   freeglut3-dev          # the GLUT solids on the Mesa side of tests/gl (liblightlab-gl's proof)
   libbenchmark-dev       # bench/: Google Benchmark microbenchmarks (lightlab-microbench)
   libhwy-dev             # Highway: the SIMD lighting and raster kernels, chosen at run time per CPU
+  libnanoflann-dev       # photon mapping's kd-trees (src/lightlab/global/photon.cpp; header-only)
   libembree-dev libtbb-dev  # the ray tracer (src/lightlab/trace): Embree 3's BVH and ray queries
   povray                 # the ray tracer's peer in lightlab-bench (and lightlab code --pov's tests)
   libopenexr-dev         # linear pictures: .exr output of the global renderers (image/hdr.h)
