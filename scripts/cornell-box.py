@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """Writes the Cornell box example scene from the published data (../shared/data):
   examples/scenes/cornell_box.json          the scene: camera, materials, the light, the objects
+  examples/scenes/cornell_box_glass.json    the same box with the classic glass sphere (ior 1.5,
+                                            Fresnel) standing where the tall block stands
   examples/scenes/models/cornell_box/*.obj  one model per published surface
 
 The data (cornell_box.csv: the vertices in mm as published; cornell_box_rgb.py: the linear-sRGB
@@ -41,6 +43,8 @@ import sys
 EXPOSURE = 50.0  # the floor below the light at about 0.5, the light quad saturated, as photographs show the box
 AMBIENT = 0.12
 SCENE = "examples/scenes/cornell_box.json"  # under OUT_ROOT
+GLASS_SCENE = "examples/scenes/cornell_box_glass.json"
+GLASS_RADIUS = 100.0  # mm: the sphere stands on the floor at the tall block's centre
 MODELS = "examples/scenes/models/cornell_box"
 COLOURS = {"floor": "white", "ceiling": "white", "back_wall": "white", "short_block": "white",
            "tall_block": "white", "left_wall": "red", "right_wall": "green", "light": "light"}
@@ -190,11 +194,37 @@ def main():
         }],
         "objects": scene_objects,
     }
+    write_scene(os.path.join(root, SCENE), scene)
+
+    # The glass sphere (Jensen's classic caustic): in place of the tall block, on the floor at the
+    # centre of the block's footprint; clear glass of index 1.5 whose reflection and refraction
+    # Fresnel's term shares (optics, docs/global.md), no diffuse colour, a white highlight for
+    # the local model.
+    tall = [p for q in objects["tall_block"] for p in q]
+    floor_y = max(p[1] for q in objects["floor"] for p in q)
+    cx = (min(p[0] for p in tall) + max(p[0] for p in tall)) / 2
+    cz = (min(p[2] for p in tall) + max(p[2] for p in tall)) / 2
+    glass = dict(scene)
+    glass["materials"] = dict(scene["materials"])
+    glass["materials"]["glass"] = {"ambient": [0, 0, 0, 1], "diffuse": [0, 0, 0, 1],
+                                   "specular": [1, 1, 1, 1], "shininess": 100}
+    glass["objects"] = [o for o in scene_objects if o["name"] != "tall_block"] + [{
+        "name": "glass_sphere", "shape": "uvSphere",
+        "params": {"radius": GLASS_RADIUS, "slices": 96, "stacks": 48},
+        "transform": {"translate": [round(cx, 3), round(floor_y + GLASS_RADIUS, 3), round(cz, 3)]},
+        "material": "glass",
+        "optics": {"reflectance": [1, 1, 1], "transmittance": [1, 1, 1], "ior": 1.5,
+                   "fresnel": True},
+    }]
+    write_scene(os.path.join(root, GLASS_SCENE), glass)
+
+
+def write_scene(path, scene):
     text = json.dumps(scene, indent=2, ensure_ascii=False)
     # Lists of numbers on one line, as the other example scenes write them.
     text = re.sub(r"\[\s+([-0-9.e,\s]+?)\s+\]",
                   lambda m: "[" + ", ".join(m.group(1).split()).replace(",,", ",") + "]", text)
-    with open(os.path.join(root, SCENE), "w") as f:
+    with open(path, "w") as f:
         f.write(text + "\n")
 
 

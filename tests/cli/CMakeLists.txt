@@ -21,7 +21,7 @@ set(LIGHTLAB_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data"
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND AND EXISTS "${LIGHTLAB_SHARED_DATA}/cornell_box.csv")
   add_test(NAME cornell_box_script
-           COMMAND sh -c "rm -rf \"$1\" && \"$2\" \"$3/scripts/cornell-box.py\" \"$4\" \"$1\" && diff -r \"$1/examples/scenes/models/cornell_box\" \"$3/examples/scenes/models/cornell_box\" && diff \"$1/examples/scenes/cornell_box.json\" \"$3/examples/scenes/cornell_box.json\""
+           COMMAND sh -c "rm -rf \"$1\" && \"$2\" \"$3/scripts/cornell-box.py\" \"$4\" \"$1\" && diff -r \"$1/examples/scenes/models/cornell_box\" \"$3/examples/scenes/models/cornell_box\" && diff \"$1/examples/scenes/cornell_box.json\" \"$3/examples/scenes/cornell_box.json\" && diff \"$1/examples/scenes/cornell_box_glass.json\" \"$3/examples/scenes/cornell_box_glass.json\""
                    cornell_box_script "${CMAKE_CURRENT_BINARY_DIR}/cornell_box_script"
                    "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}" "${LIGHTLAB_SHARED_DATA}")
 else()
