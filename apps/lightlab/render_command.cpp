@@ -2,10 +2,12 @@
 // `--renderer gpu` through OpenGL 3.3 in a headless EGL context (lightlab::gpu), or with
 // `--renderer raytrace` by the Whitted ray tracer (lightlab::trace), or with `--renderer
 // radiosity` by progressive radiosity (lightlab::global), its solution drawn by the CPU
-// rasterizer.
+// rasterizer, or with `--renderer photon` by photon mapping (lightlab::global), a linear picture
+// written as .pfm/.exr or tone-mapped.
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -14,9 +16,11 @@
 #include <nlohmann/json.hpp>
 
 #include "command.h"
+#include "lightlab/global/photon.h"
 #include "lightlab/global/radiosity.h"
 #include "lightlab/gpu/context.h"
 #include "lightlab/gpu/renderer.h"
+#include "lightlab/image/hdr.h"
 #include "lightlab/scene/input_error.h"
 #include "lightlab/trace/trace.h"
 #include "options.h"
@@ -38,7 +42,8 @@ struct RenderOptions {
 // tracer's (`rays` non-null) are its rays instead of triangles and fragments.
 nlohmann::json renderStats(const RenderOptions& o, const Image& image, double ms,
                            const raster::RenderStats& stats, const gpu::HeadlessContext* context,
-                           const trace::TraceStats* rays, const global::RadiosityStats* radiosity) {
+                           const trace::TraceStats* rays, const global::RadiosityStats* radiosity,
+                           const global::PhotonStats* photon) {
   const int threads = o.scene.threads > 0 ? o.scene.threads
                                           : int(std::max(1u, std::thread::hardware_concurrency()));
   nlohmann::json j = {{"output", o.output.path},
@@ -81,6 +86,20 @@ nlohmann::json renderStats(const RenderOptions& o, const Image& image, double ms
                       {"unshot_fraction", radiosity->unshotFraction},
                       {"solve_milliseconds", radiosity->seconds * 1e3}};
   }
+  if (photon != nullptr) {
+    j["triangles_drawn"] = nullptr;
+    j["triangles_skipped"] = nullptr;
+    j["fragments_shaded"] = nullptr;
+    j["photon"] = {{"emitted_global", photon->emittedGlobal},
+                   {"emitted_caustic", photon->emittedCaustic},
+                   {"stored_global", photon->storedGlobal},
+                   {"stored_caustic", photon->storedCaustic},
+                   {"irradiance_points", photon->irradiancePoints},
+                   {"rays", photon->rays},
+                   {"trace_milliseconds", photon->traceMilliseconds},
+                   {"build_milliseconds", photon->buildMilliseconds},
+                   {"render_milliseconds", photon->renderMilliseconds}};
+  }
   return j;
 }
 
@@ -95,13 +114,23 @@ int runRender(const RenderOptions& o) {
   }
   const SceneFile file = loadCliSceneFile(o.scene);
   const Scene& scene = file.scene;
-  checkOutput(o.output, sceneInputs(o.scene, file.sources));
+  const bool photon = o.scene.renderer == "photon";
+  // Photon mapping's picture is linear: .pfm and .exr keep it, any other format is its tone map.
+  const bool linearOutput = photon && o.output.path != "-" && hdrFormatFor(o.output.path);
+  if (linearOutput) {
+    OutputOptions linear = o.output;
+    linear.kind = OutputKind::Text;  // the path's checks without the 8-bit formats'
+    checkOutput(linear, sceneInputs(o.scene, file.sources));
+  } else {
+    checkOutput(o.output, sceneInputs(o.scene, file.sources));
+  }
   raster::RenderStats stats;
   const bool gpu = o.scene.renderer == "gpu";
   const bool raytrace = o.scene.renderer == "raytrace";
   const bool radiosity = o.scene.renderer == "radiosity";
   trace::TraceStats rays;
   global::RadiosityStats solved;
+  global::PhotonStats photons;
   std::unique_ptr<gpu::HeadlessContext> context;
   if (gpu) {
     std::string whyNot;
@@ -128,6 +157,28 @@ int runRender(const RenderOptions& o) {
     solved = solution.stats;
     const Scene display = global::radiosityDisplayScene(scene, solution, settings);
     image = renderCliScene(display, o.scene, &stats, o.json);
+  } else if (photon) {
+    std::optional<HdrImage> hdr;
+    try {
+      hdr = global::renderPhotonMap(scene, o.scene.threads, &photons);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(o.scene.file.empty() ? "--renderer photon" : o.scene.file, 0, 0, e.what());
+    }
+    for (const Object& obj : scene.objects) stats.trianglesIn += obj.mesh->indices.size() / 3;
+    if (linearOutput) {
+      const double ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count();
+      writeHdrImage(*hdr, o.output.path);
+      if (o.json) {
+        const Image size(hdr->width(), hdr->height());
+        fmt::print("{}\n",
+                   renderStats(o, size, ms, stats, nullptr, nullptr, nullptr, &photons).dump(2));
+      }
+      return kExitOk;
+    }
+    // The one place the linear picture becomes 8 bits (the scene's tone map joins it here).
+    image = toneMap(*hdr, ToneMap{});
   } else if (gpu) {
     gpu::Renderer renderer;
     image = renderer.render(scene);
@@ -140,7 +191,7 @@ int runRender(const RenderOptions& o) {
   writeOutput(o.output, image);
   if (o.json) {
     fmt::print("{}\n", renderStats(o, image, ms, stats, context.get(), raytrace ? &rays : nullptr,
-                                   radiosity ? &solved : nullptr)
+                                   radiosity ? &solved : nullptr, photon ? &photons : nullptr)
                            .dump(2));
   }
   return kExitOk;
@@ -157,7 +208,8 @@ Command addRenderCommand(CLI::App& parent) {
   app->add_flag(
       "--json", o->json,
       "Print statistics as JSON on stdout (time, triangles in, drawn and skipped, pixels; ray "
-      "tracing: rays by kind and per second); no progress");
+      "tracing: rays by kind and per second; photon mapping: photons emitted and stored, "
+      "kd-tree build and render milliseconds); no progress");
   app->footer(
       "Examples:\n"
       "  lightlab render -o default.png\n"
@@ -169,6 +221,8 @@ Command addRenderCommand(CLI::App& parent) {
       "--set lights[0].enabled=false -o radiosity.png\n"
       "  lightlab render scene.json --renderer radiosity --set radiosity.form_factors=hemicube "
       "--set radiosity.element_size=40 -o radiosity.png\n"
+      "  lightlab render examples/scenes/cornell_box_glass.json --renderer photon "
+      "--set lights[0].enabled=false -o photon.exr\n"
       "  lightlab render scene.json --alpha --set 'clear_color=[0,0,0,0]' -o figure.png\n"
       "  lightlab render scene.json -o - | display -   (PNG on standard output)");
   return {app, [o] { return runRender(*o); }};

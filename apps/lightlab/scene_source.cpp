@@ -48,8 +48,9 @@ void addSceneOptions(CLI::App& app, SceneOptions& o, bool withShading, DrawOptio
                    "headless EGL context, e.g. Mesa's llvmpipe; exit status 1 when no context "
                    "can be made), raytrace (the Whitted ray tracer, Embree; docs/global.md) or "
                    "radiosity (progressive radiosity drawn by the software rasterizer; "
-                   "docs/radiosity.md)")
-        ->transform(choiceOf({"cpu", "gpu", "raytrace", "radiosity"}, "a renderer"));
+                   "docs/radiosity.md) or photon (photon mapping, a linear picture: -o .pfm or "
+                   ".exr keeps it; docs/photon-mapping.md)")
+        ->transform(choiceOf({"cpu", "gpu", "raytrace", "radiosity", "photon"}, "a renderer"));
   }
 }
 

@@ -29,7 +29,7 @@ struct SceneOptions {
 enum class DrawOptions {
   None,       ///< the command draws nothing (info, code)
   Cpu,        ///< --threads for the CPU renderer
-  CpuAndGpu,  ///< --threads and --renderer cpu|gpu|raytrace|radiosity
+  CpuAndGpu,  ///< --threads and --renderer cpu|gpu|raytrace|radiosity|photon
 };
 
 /// Registers [scene.json] --set --size [--shading] --variant and the DrawOptions on `app`.

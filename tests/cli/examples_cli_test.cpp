@@ -1,7 +1,9 @@
 // End-to-end tests of example scenes whose pictures have a closed form: the Cornell box
 // (examples/scenes/cornell_box.json, written by scripts/cornell-box.py from the published data),
 // whose floor is lit by one spot light standing in for the area light.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -16,6 +18,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "lightlab/image/hdr.h"
 #include "lightlab/image/png.h"
 #include "run_lightlab.h"
 #include "temp_dir_test.h"
@@ -172,6 +175,94 @@ TEST_F(Examples, RadiositySettingsOutOfRangeAreRefused) {
             std::string::npos)
       << t.err;
   EXPECT_FALSE(fs::exists(out("x.png")));
+}
+
+// Photon mapping on the box with the glass sphere, its area light the emissive quad: a linear
+// .pfm in the shared units (the light quad shows its emission, 50 in red), its statistics, and
+// a .png that is exactly its tone map (the same seed, the same picture).
+TEST_F(Examples, CornellBoxWithTheGlassSphereByPhotonMapping) {
+  const std::string scene = std::string(LIGHTLAB_EXAMPLES_DIR) + "/scenes/cornell_box_glass.json";
+  const std::vector<std::string> common{"render",     scene,
+                                        "--renderer", "photon",
+                                        "--size",     "64x48",
+                                        "--set",      "lights[0].enabled=false",
+                                        "--set",      "photon.global_photons=20000",
+                                        "--set",      "photon.caustic_photons=20000",
+                                        "--set",      "photon.gather_rays=4"};
+  std::vector<std::string> pfm = common, png = common;
+  pfm.insert(pfm.end(), {"--json", "-o", out("photon.pfm")});
+  png.insert(png.end(), {"-o", out("photon.png")});
+  const Outcome a = lightlab(pfm), b = lightlab(png);
+  ASSERT_EQ(a.status, 0) << a.err;
+  ASSERT_EQ(b.status, 0) << b.err;
+  const nlohmann::json stats = nlohmann::json::parse(a.out);
+  EXPECT_EQ(stats["renderer"], "photon");
+  EXPECT_EQ(stats["photon"]["emitted_global"].get<int>(), 20000);
+  EXPECT_GT(stats["photon"]["stored_global"].get<int>(), 20000);  // several bounces a photon
+  EXPECT_GT(stats["photon"]["stored_caustic"].get<int>(), 1000);
+  const lightlab::HdrImage hdr = lightlab::readHdrImage(out("photon.pfm"));
+  ASSERT_EQ(hdr.width(), 64);
+  ASSERT_EQ(hdr.height(), 48);
+  float brightest = 0.0f;
+  for (const glm::vec3& v : hdr.pixels()) brightest = std::max(brightest, v.r);
+  // The light quad shows its emission plus what its own diffuse reflectance (0.78) sends back.
+  EXPECT_GE(brightest, 50.0f);
+  EXPECT_LT(brightest, 52.0f);
+  const lightlab::Image picture = lightlab::readPng(out("photon.png"));
+  int differ = 0;
+  for (int y = 0; y < 48; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      for (int c = 0; c < 3; ++c) {
+        differ += picture.at(x, y)[c] != lightlab::toneMapValue(hdr.at(x, y)[c], {}) ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_EQ(differ, 0);
+}
+
+// Photon mapping against radiosity on the plain box (both Lambertian, both the emissive quad):
+// the same picture within the noise of final gathering and the radiosity's elements.
+TEST_F(Examples, CornellBoxByPhotonMappingIsNearTheRadiosityOne) {
+  const std::string scene = std::string(LIGHTLAB_EXAMPLES_DIR) + "/scenes/cornell_box.json";
+  const Outcome r = lightlab({"render", scene, "--renderer", "radiosity", "--size", "96x96",
+                              "--set", "radiosity.element_size=35", "--set",
+                              "lights[0].enabled=false", "-o", out("radiosity.png")});
+  const Outcome p = lightlab({"render", scene, "--renderer", "photon", "--size", "96x96", "--set",
+                              "lights[0].enabled=false", "-o", out("photon.pfm")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(p.status, 0) << p.err;
+  const lightlab::Image rad = lightlab::readPng(out("radiosity.png"));
+  lightlab::HdrImage photon = lightlab::readHdrImage(out("photon.pfm"));
+  lightlab::HdrImage reference(96, 96);
+  for (int y = 0; y < 96; ++y) {
+    for (int x = 0; x < 96; ++x) {
+      reference.at(x, y) = glm::vec3(rad.at(x, y)) / 255.0f;
+      photon.at(x, y) = glm::min(photon.at(x, y), glm::vec3(1.0f));  // as the 8-bit picture clamps
+    }
+  }
+  const lightlab::HdrDifference d = lightlab::compareHdr(photon, reference, 8);
+  std::printf(
+      "photon mapping vs radiosity, Cornell box 96x96: RMSE %.4f (%.1f %% of the mean "
+      "%.4f), the largest 8x8 block error %.4f at (%d, %d)\n",
+      d.rmse, 100.0 * d.relativeRmse(), d.referenceMean, d.largestBlockError, d.blockX, d.blockY);
+  // Measured: RMSE 17 % of the mean (the final gather's noise, pixel by pixel), the largest
+  // block error 0.056 (an edge of the tall block, where radiosity's elements interpolate).
+  EXPECT_LT(d.relativeRmse(), 0.25);
+  EXPECT_LT(d.largestBlockError, 0.08);
+}
+
+TEST_F(Examples, PhotonSettingsOutOfRangeAreRefused) {
+  const Outcome r =
+      lightlab({"render", "--renderer", "photon", "--set", "photon.nearest=0", "-o", out("x.pfm")});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--set photon.nearest=0: photon.nearest: expected an integer in [1, 4096], "
+                       "got 0"),
+            std::string::npos)
+      << r.err;
+  const Outcome s = lightlab({"render", "--renderer", "photon", "-o", out("x.hdr")});
+  EXPECT_EQ(s.status, 2);
+  EXPECT_FALSE(fs::exists(out("x.pfm")));
+  EXPECT_FALSE(fs::exists(out("x.hdr")));
 }
 
 }  // namespace
