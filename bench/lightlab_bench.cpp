@@ -32,9 +32,11 @@
 #include "alloc_counter.h"
 #include "bench_scenes.h"
 #include "flops.h"
+#include "lightlab/global/photon.h"
 #include "lightlab/image/diff.h"
 #include "lightlab/image/png.h"
 #include "lightlab/render/render.h"
+#include "lightlab/scene/scene_json.h"
 #include "lightlab/trace/trace.h"
 #include "mesa_renderer.h"
 #include "pov_runner.h"
@@ -384,6 +386,42 @@ SceneResult measureScene(const BenchScene& b, const Options& o,
   return sr;
 }
 
+// Photon mapping of the Cornell box with the glass sphere (examples/scenes/cornell_box_glass.json,
+// its emissive quad the light, the spot light that stands in for it off), issue 27's goal: 640x480
+// in at most 5 s on 2 threads. The whole render — photon tracing, the kd-trees and the
+// precomputed irradiance, the eye pass — in this process, the median of the rounds.
+void runPhoton(const Options& o) {
+  Scene scene = loadSceneFile(LIGHTLAB_EXAMPLES_DIR "/scenes/cornell_box_glass.json",
+                              {"lights[0].enabled=false"});
+  scene.width = o.width > 0 ? o.width : o.quick ? 160 : 640;
+  scene.height = o.height > 0 ? o.height : o.quick ? 120 : 480;
+  if (o.quick) {
+    scene.photon.globalPhotons = 5000;
+    scene.photon.causticPhotons = 5000;
+    scene.photon.gatherRays = 4;
+  }
+  std::vector<double> seconds;
+  global::PhotonStats stats;
+  for (int round = 0; round < o.rounds; ++round) {
+    const auto start = std::chrono::steady_clock::now();
+    (void)global::renderPhotonMap(scene, o.threads, &stats);
+    seconds.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    std::fprintf(stderr, "  photon    round %d/%d  lightlab %d thread%s %9.3f s\n", round + 1,
+                 o.rounds, o.threads, o.threads == 1 ? " " : "s", seconds.back());
+  }
+  std::sort(seconds.begin(), seconds.end());
+  std::printf(
+      "\nPhoton mapping (the Cornell box with the glass sphere; goal at 640x480: <= 5 s on "
+      "2 threads)\n");
+  std::printf(
+      "photon %5dx%-4d %d threads %8.3f s (median of %d; photons %.3f s, kd-trees %.3f s, "
+      "eye pass %.3f s; %zu + %zu photons stored, %.1f M rays)\n",
+      scene.width, scene.height, o.threads, seconds[seconds.size() / 2], o.rounds,
+      stats.traceMilliseconds / 1e3, stats.buildMilliseconds / 1e3, stats.renderMilliseconds / 1e3,
+      stats.storedGlobal, stats.storedCaustic, double(stats.rays) / 1e6);
+}
+
 int run(const Options& o) {
   const int n = o.threads;
   RunInfo info;
@@ -411,6 +449,7 @@ int run(const Options& o) {
   if (!results.empty() && info.scaling) printScalingTable(results, n);
   if (!results.empty()) printStageTable(results, n, info.peak);
   if (!traced.empty()) printTraceTable(traced, info.povVersion, n);
+  if (o.photon) runPhoton(o);
   if (!o.json.empty()) writeJson(o, info, results, traced);
   return kExitOk;
 }
@@ -426,6 +465,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> names;
   for (const BenchScene& s : benchScenes()) names.push_back(s.name);
   for (const TraceScene& s : traceScenes()) names.push_back(s.scene.name);
+  names.push_back("photon");
   app.add_option("--scenes", sceneList,
                  fmt::format("comma-separated scenes (default all: {})", fmt::join(names, ",")));
   app.add_option("--frames", o.frames, "timed frames per run (default 5; --quick: 2)")
@@ -462,13 +502,18 @@ int main(int argc, char** argv) {
         throw CLI::ValidationError("--scenes", fmt::format("unknown scene '{}' (expected: {})",
                                                            name, fmt::join(names, ",")));
       }
+      if (name == "photon") {
+        o.photon = true;
+        continue;
+      }
       const bool traced = std::any_of(traceScenes().begin(), traceScenes().end(),
                                       [&](const TraceScene& b) { return b.scene.name == name; });
       (traced ? o.traceScenes : o.scenes).push_back(name);
     }
-    if (o.scenes.empty() && o.traceScenes.empty()) {
+    if (o.scenes.empty() && o.traceScenes.empty() && !o.photon) {
       for (const BenchScene& b : benchScenes()) o.scenes.push_back(b.name);
       for (const TraceScene& b : traceScenes()) o.traceScenes.push_back(b.scene.name);
+      o.photon = true;
     }
   } catch (const CLI::ParseError& e) {
     if (app.exit(e) == 0) return kExitOk;  // --help

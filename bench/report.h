@@ -19,6 +19,7 @@ namespace lightlab::bench {
 struct Options {
   std::vector<std::string> scenes;       ///< rasterized: benchScenes()
   std::vector<std::string> traceScenes;  ///< ray traced: traceScenes()
+  bool photon = false;                   ///< the "photon" row: photon mapping of the glass box
   int frames = 5;
   int warmup = 2;
   int rounds = 3;

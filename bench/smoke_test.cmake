@@ -67,3 +67,7 @@ execute_process(COMMAND ${BENCH} --rounds 0 RESULT_VARIABLE rc OUTPUT_QUIET ERRO
 if(NOT rc EQUAL 2 OR NOT err MATCHES "rounds")
   message(FATAL_ERROR "lightlab-bench --rounds 0: exit ${rc}, '${err}' (expected 2)")
 endif()
+# Photon mapping's row (the glass box, 160x120 under --quick).
+if(NOT out MATCHES "\nphoton +[0-9]+x[0-9]+ +[0-9]+ threads +[0-9.]+ s")
+  message(FATAL_ERROR "lightlab-bench --quick printed no photon row")
+endif()
