@@ -47,6 +47,9 @@ done
   -o "$out/cornell_box_ray_traced.png"
 "$lightlab" render examples/scenes/cornell_box.json --renderer radiosity \
   --set 'lights[0].enabled=false' -o "$out/cornell_box_radiosity.png"
+# The box with the glass sphere by photon mapping: its caustic (docs/photon-mapping.md).
+"$lightlab" render examples/scenes/cornell_box_glass.json --renderer photon \
+  --set 'lights[0].enabled=false' -o "$out/cornell_box_glass_photon.png"
 "$lightlab" materials --cell 96 --columns 8 -o "$out/materials.png"
 "$lightlab" render -o "$out/default.png"
 echo "gallery: wrote $(find "$out" -name '*.png' | wc -l) images under $out"

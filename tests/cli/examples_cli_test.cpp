@@ -245,10 +245,10 @@ TEST_F(Examples, CornellBoxByPhotonMappingIsNearTheRadiosityOne) {
       "photon mapping vs radiosity, Cornell box 96x96: RMSE %.4f (%.1f %% of the mean "
       "%.4f), the largest 8x8 block error %.4f at (%d, %d)\n",
       d.rmse, 100.0 * d.relativeRmse(), d.referenceMean, d.largestBlockError, d.blockX, d.blockY);
-  // Measured: RMSE 17 % of the mean (the final gather's noise, pixel by pixel), the largest
-  // block error 0.056 (an edge of the tall block, where radiosity's elements interpolate).
-  EXPECT_LT(d.relativeRmse(), 0.25);
-  EXPECT_LT(d.largestBlockError, 0.08);
+  // Measured: RMSE 11 % of the mean (the final gather's noise, pixel by pixel), the largest
+  // block error 0.037 (at the foot of the tall block, where radiosity's elements interpolate).
+  EXPECT_LT(d.relativeRmse(), 0.18);
+  EXPECT_LT(d.largestBlockError, 0.06);
 }
 
 TEST_F(Examples, PhotonSettingsOutOfRangeAreRefused) {

@@ -204,8 +204,13 @@ struct PhotonMap {
   float radius = 1.0f;
   void build() {
     cloud.photons = &photons;
+// GCC 12 sees a null dereference in nanoflann's std::vector<unsigned>::resize (a false positive of
+// -Wnull-dereference on the inlined library code).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wnull-dereference"
     tree = std::make_unique<KdTree>(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(12));
     tree->buildIndex();
+#pragma GCC diagnostic pop
   }
   /// The k nearest within radius: their count; indices and squared distances, nearest first.
   std::size_t nearest(const glm::vec3& p, std::size_t k, float bound, std::uint32_t* index,
@@ -797,6 +802,11 @@ glm::dvec3 PhotonMapper::Impl::precomputed(const glm::dvec3& p, const glm::dvec3
   std::array<std::uint32_t, kCandidates> index{};
   std::array<float, kCandidates> dist2{};
   const glm::vec3 pf(p), nf(n);
+  // The nearest alone first: on a surface away from its edges it faces the same way.
+  if (irradiancePoints.nearest(pf, 1, irradiancePoints.radius, index.data(), dist2.data()) == 1 &&
+      glm::dot(irradiancePoints.photons[index[0]].n, nf) >= kNormalAgreement) {
+    return glm::dvec3(irradiancePoints.photons[index[0]].power);
+  }
   const std::size_t found = irradiancePoints.nearest(pf, kCandidates, irradiancePoints.radius,
                                                      index.data(), dist2.data());
   for (std::size_t i = 0; i < found; ++i) {
@@ -833,11 +843,17 @@ glm::dvec3 PhotonMapper::Impl::direct(const glm::dvec3& p, const glm::dvec3& n,
       const int count = settings.directSamples;
       glm::dvec3 area(0.0);
       for (int k = 0; k < count; ++k) {
-        const Emitter::Triangle& tri = l.triangles[l.pick((k + rng.uniform()) / count)];
+        // Stratified: sample k's u in [k, k + 1) / count picks the triangle, and what is left
+        // of it within the triangle's share of the CDF is the point's first coordinate.
+        const double u = (k + rng.uniform()) / count;
+        const std::size_t ti = l.pick(u);
+        const double below = ti == 0 ? 0.0 : l.cdf[ti - 1];
+        const double u1 = std::clamp((u - below) / std::max(l.cdf[ti] - below, 1e-300), 0.0, 1.0);
+        const Emitter::Triangle& tri = l.triangles[ti];
         const Surface& s = surfaces[tri.object];
         const std::uint32_t* idx = &s.mesh->indices[3 * std::size_t(tri.prim)];
         const glm::dvec3 q = onTriangle(glm::dvec3(s.p[idx[0]]), glm::dvec3(s.p[idx[1]]),
-                                        glm::dvec3(s.p[idx[2]]), rng.uniform(), rng.uniform());
+                                        glm::dvec3(s.p[idx[2]]), u1, rng.uniform());
         const glm::dvec3 w = q - p;
         const double d2 = glm::dot(w, w);
         if (!(d2 > 0.0)) continue;

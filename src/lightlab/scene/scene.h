@@ -116,13 +116,13 @@ struct RadiositySettings {
 /// Photon mapping's settings (scene files: "photon"; lightlab render --renderer photon;
 /// global/photon.h, docs/photon-mapping.md). Lengths in eye (= world) units.
 struct PhotonSettings {
-  int globalPhotons = 50000;    ///< photons emitted for the global map, [0, 10⁸]
+  int globalPhotons = 100000;  ///< photons emitted for the global map, [0, 10⁸]
   int causticPhotons = 100000;  ///< photons emitted toward specular objects (caustic map), [0, 10⁸]
   int nearest = 64;             ///< k of the k-nearest radiance estimate, [1, 4096]
   float maxRadius = 0.0f;       ///< global map's search radius; 0: bounding-box diagonal / 10
   float causticRadius = 0.0f;  ///< caustic map's search radius; 0: bounding-box diagonal / 50
-  int gatherRays = 32;         ///< final-gather rays per pixel, [0, 4096]; 0: the map directly
-  int directSamples = 4;       ///< shadow rays per pixel to area lights, [1, 256]
+  int gatherRays = 48;         ///< final-gather rays per pixel, [0, 4096]; 0: the map directly
+  int directSamples = 8;       ///< shadow rays per pixel to area lights, [1, 256]
   int seed = 1;                ///< [0, 2³¹ − 1]: the same seed, the same picture
   bool operator==(const PhotonSettings&) const = default;
 };

@@ -662,7 +662,7 @@ TEST(SceneJson, Photon) {
   EXPECT_EQ(errorOf(R"({"photon": {"nearest": 0}})"),
             "scene.json:1:24: photon.nearest: expected an integer in [1, 4096], got 0");
   EXPECT_EQ(errorOf(R"({"photon": {"max_radius": -1}})"),
-            "scene.json:1:27: photon.max_radius: expected a number in [0, 1e+09], got -1");
+            "scene.json:1:27: photon.max_radius: expected a number in [0, 1000000000], got -1");
   const SceneFile f = loadFile(R"({"photon": {"global_photons": 10, "seed": 3}})");
   const SceneFile g = loadFile(save(f).dump());
   EXPECT_EQ(g.scene.photon, f.scene.photon);
