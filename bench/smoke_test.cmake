@@ -28,6 +28,11 @@ if(NOT out MATCHES "\nraytrace640 +[0-9]+x[0-9]+ " OR NOT out MATCHES "raytrace6
   message(FATAL_ERROR "lightlab-bench --quick printed no raytrace640 row or frames/s")
 endif()
 
+# Photon mapping's row (the glass box, 160x120 under --quick).
+if(NOT out MATCHES "\nphoton +[0-9]+x[0-9]+ +[0-9]+ threads +[0-9.]+ s")
+  message(FATAL_ERROR "lightlab-bench --quick printed no photon row")
+endif()
+
 # Rounds: two per thread count, the ratio printed with its range, every round in the JSON.
 set(json "${CMAKE_CURRENT_BINARY_DIR}/bench_smoke_rounds.json")
 execute_process(COMMAND ${BENCH} --quick --rounds 2 --scenes default --json ${json}
@@ -66,8 +71,4 @@ endif()
 execute_process(COMMAND ${BENCH} --rounds 0 RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
 if(NOT rc EQUAL 2 OR NOT err MATCHES "rounds")
   message(FATAL_ERROR "lightlab-bench --rounds 0: exit ${rc}, '${err}' (expected 2)")
-endif()
-# Photon mapping's row (the glass box, 160x120 under --quick).
-if(NOT out MATCHES "\nphoton +[0-9]+x[0-9]+ +[0-9]+ threads +[0-9.]+ s")
-  message(FATAL_ERROR "lightlab-bench --quick printed no photon row")
 endif()
