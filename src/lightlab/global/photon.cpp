@@ -321,7 +321,7 @@ struct PhotonMapper::Impl {
                     std::size_t& rays) const;
   glm::dvec3 gatherValue(glm::dvec3 org, glm::dvec3 dir, Rng& rng, std::size_t& rays) const;
   glm::dvec3 radiance(const glm::dvec3& org, const glm::dvec3& dir, double tfar, int depth,
-                      double weight, bool camera, Rng& rng, std::size_t& rays) const;
+                      double weight, Rng& rng, std::size_t& rays) const;
 };
 
 void PhotonMapper::Impl::prepareSurfaces() {
@@ -902,14 +902,13 @@ glm::dvec3 PhotonMapper::Impl::gatherValue(glm::dvec3 org, glm::dvec3 dir, Rng& 
 }
 
 glm::dvec3 PhotonMapper::Impl::radiance(const glm::dvec3& org, const glm::dvec3& dir, double tfar,
-                                        int depth, double weight, bool camera, Rng& rng,
+                                        int depth, double weight, Rng& rng,
                                         std::size_t& rays) const {
   Hit h;
   ++rays;
   if (!intersect(org, dir, tfar, h)) {
     return glm::dvec3(glm::vec3(scene.clearColor));  // as the ray tracer: the clear colour
   }
-  (void)camera;
   const Surface& s = surfaces[std::size_t(h.object)];
   glm::dvec3 value = h.frontSeen ? s.emission : glm::dvec3(0.0);
   const double eps = epsilon(h.p);
@@ -950,14 +949,12 @@ glm::dvec3 PhotonMapper::Impl::radiance(const glm::dvec3& org, const glm::dvec3&
     const double wr = weight * std::max({sp.kr.x, sp.kr.y, sp.kr.z});
     const double wt = weight * std::max({sp.kt.x, sp.kt.y, sp.kt.z});
     if (wr > 1e-3) {
-      value +=
-          sp.kr * radiance(h.p + h.ng * eps, sp.reflected, std::numeric_limits<double>::infinity(),
-                           depth + 1, wr, false, rng, rays);
+      value += sp.kr * radiance(h.p + h.ng * eps, sp.reflected,
+                                std::numeric_limits<double>::infinity(), depth + 1, wr, rng, rays);
     }
     if (!sp.total && wt > 1e-3) {
-      value +=
-          sp.kt * radiance(h.p - h.ng * eps, sp.refracted, std::numeric_limits<double>::infinity(),
-                           depth + 1, wt, false, rng, rays);
+      value += sp.kt * radiance(h.p - h.ng * eps, sp.refracted,
+                                std::numeric_limits<double>::infinity(), depth + 1, wt, rng, rays);
     }
   }
   return value;
@@ -1041,7 +1038,7 @@ HdrImage PhotonMapper::render() {
               const glm::dvec3 pn = glm::dvec3(n) / n.w, pf = glm::dvec3(f) / f.w;
               Rng rng(std::uint64_t(m.settings.seed),
                       (std::uint64_t(y) * std::uint64_t(scene.width) + std::uint64_t(x)) << 2 | 3u);
-              image.at(x, y) = glm::vec3(m.radiance(pn, pf - pn, 1.0, 0, 1.0, true, rng, cast));
+              image.at(x, y) = glm::vec3(m.radiance(pn, pf - pn, 1.0, 0, 1.0, rng, cast));
             }
           }
           rays += cast;
