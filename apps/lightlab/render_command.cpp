@@ -6,6 +6,7 @@
 // written as .pfm/.exr or tone-mapped.
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -21,6 +22,7 @@
 #include "lightlab/gpu/context.h"
 #include "lightlab/gpu/renderer.h"
 #include "lightlab/image/hdr.h"
+#include "lightlab/image/image_file.h"
 #include "lightlab/scene/input_error.h"
 #include "lightlab/trace/trace.h"
 #include "options.h"
@@ -117,6 +119,13 @@ int runRender(const RenderOptions& o) {
   const bool photon = o.scene.renderer == "photon";
   // Photon mapping's picture is linear: .pfm and .exr keep it, any other format is its tone map.
   const bool linearOutput = photon && o.output.path != "-" && hdrFormatFor(o.output.path);
+  if (photon && !linearOutput && o.output.path != "-" && !o.output.path.empty() &&
+      !imageFormatFor(o.output.path)) {
+    throw InputError("--output " + o.output.path, 0, 0,
+                     fmt::format("unknown format \"{}\": expected {} (linear) or {} (tone-mapped)",
+                                 std::filesystem::path(o.output.path).extension().string(),
+                                 hdrExtensions(), imageExtensions()));
+  }
   if (linearOutput) {
     OutputOptions linear = o.output;
     linear.kind = OutputKind::Text;  // the path's checks without the 8-bit formats'

@@ -261,6 +261,9 @@ TEST_F(Examples, PhotonSettingsOutOfRangeAreRefused) {
       << r.err;
   const Outcome s = lightlab({"render", "--renderer", "photon", "-o", out("x.hdr")});
   EXPECT_EQ(s.status, 2);
+  EXPECT_NE(s.err.find("unknown format \".hdr\": expected .pfm, .exr (linear) or .png"),
+            std::string::npos)
+      << s.err;
   EXPECT_FALSE(fs::exists(out("x.pfm")));
   EXPECT_FALSE(fs::exists(out("x.hdr")));
 }
