@@ -24,6 +24,9 @@ target_link_libraries(lightlab-bench PRIVATE lightlab_bench_scenes lightlab_allo
                       nlohmann_json::nlohmann_json PkgConfig::LIGHTLAB_BENCH_OSMESA
                       lightlab_warnings)
 
+# The photon row's scene (examples/scenes/cornell_box_glass.json).
+target_compile_definitions(lightlab-bench PRIVATE LIGHTLAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+
 add_executable(lightlab-microbench microbench.cpp)
 target_link_libraries(lightlab-microbench PRIVATE lightlab_bench_scenes lightlab::render
                       lightlab::lighting lightlab::scene lightlab::geometry benchmark::benchmark

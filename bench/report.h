@@ -20,6 +20,7 @@ struct Options {
   std::vector<std::string> scenes;       ///< rasterized: benchScenes()
   std::vector<std::string> traceScenes;  ///< ray traced: traceScenes()
   bool radiosity = false;                ///< the radiosity rows (radiosity_bench.h)
+  bool photon = false;                   ///< the "photon" row: photon mapping of the glass box
   int frames = 5;
   int warmup = 2;
   int rounds = 3;

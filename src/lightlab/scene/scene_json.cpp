@@ -42,7 +42,7 @@ constexpr int kMaxSize = 16384;
 
 constexpr auto kSceneKeys = std::to_array<std::string_view>(
     {"width", "height", "clear_color", "camera", "variant", "shading", "light_model", "raster",
-     "lights", "materials", "objects", "shadows", "trace", "radiosity", "tone_map"});
+     "lights", "materials", "objects", "shadows", "trace", "radiosity", "tone_map", "photon"});
 constexpr auto kCameraKeys =
     std::to_array<std::string_view>({"projection", "eye", "center", "up", "view_matrix",
                                      "fovy_degrees", "ortho_half_height", "near", "far"});
@@ -69,6 +69,9 @@ constexpr auto kRadiosityKeys = std::to_array<std::string_view>(
      "hemicube", "hemicubes_per_shooter", "group_shooters", "ambient", "specular"});
 constexpr auto kToneMapKeys = std::to_array<std::string_view>({"exposure", "transfer"});
 constexpr auto kToneTransferNames = std::to_array<std::string_view>({"linear", "srgb"});
+constexpr auto kPhotonKeys =
+    std::to_array<std::string_view>({"global_photons", "caustic_photons", "nearest", "max_radius",
+                                     "caustic_radius", "gather_rays", "direct_samples", "seed"});
 constexpr auto kParamKeys = std::to_array<std::string_view>(
     {"radius", "size", "height", "inner_radius", "outer_radius", "width", "depth", "slices",
      "stacks", "subdivisions", "sides", "rings", "grid", "divisions_x", "divisions_z", "caps"});
@@ -96,6 +99,7 @@ const SceneKeyList kKeyLists[] = {
     {"/$defs/trace", kTraceKeys},
     {"/$defs/radiosity", kRadiosityKeys},
     {"/$defs/tone_map", kToneMapKeys},
+    {"/$defs/photon", kPhotonKeys},
 };
 
 // JsonReader::expectObject, first suggesting a key that a given one abbreviates or extends
@@ -340,6 +344,22 @@ void readToneMap(const JsonReader& r, const Pointer& p, ToneMap& t) {
   r.member(p, "transfer", [&](const Pointer& v) {
     t.transfer = *toneTransferFromName(r.oneOf(v, kToneTransferNames));
   });
+}
+
+// "photon": photon mapping's photon counts, estimates and final gathering.
+void readPhoton(const JsonReader& r, const Pointer& p, PhotonSettings& s) {
+  expectKeys(r, p, kPhotonKeys);
+  r.member(p, "global_photons",
+           [&](const Pointer& v) { s.globalPhotons = integer(r, v, 0, 100000000); });
+  r.member(p, "caustic_photons",
+           [&](const Pointer& v) { s.causticPhotons = integer(r, v, 0, 100000000); });
+  r.member(p, "nearest", [&](const Pointer& v) { s.nearest = integer(r, v, 1, 4096); });
+  r.member(p, "max_radius", [&](const Pointer& v) { s.maxRadius = numberIn(r, v, 0.0f, 1e9f); });
+  r.member(p, "caustic_radius",
+           [&](const Pointer& v) { s.causticRadius = numberIn(r, v, 0.0f, 1e9f); });
+  r.member(p, "gather_rays", [&](const Pointer& v) { s.gatherRays = integer(r, v, 0, 4096); });
+  r.member(p, "direct_samples", [&](const Pointer& v) { s.directSamples = integer(r, v, 1, 256); });
+  r.member(p, "seed", [&](const Pointer& v) { s.seed = integer(r, v, 0, 2147483647); });
 }
 
 // "material", "front_material", "back_material": a name (a material of "materials", else a
@@ -600,6 +620,7 @@ SceneFile detail::readScene(const JsonReader& r, const std::filesystem::path& ba
   r.member(root, "trace", [&](const Pointer& v) { readTrace(r, v, scene.trace); });
   r.member(root, "radiosity", [&](const Pointer& v) { readRadiosity(r, v, scene.radiosity); });
   r.member(root, "tone_map", [&](const Pointer& v) { readToneMap(r, v, scene.toneMap); });
+  r.member(root, "photon", [&](const Pointer& v) { readPhoton(r, v, scene.photon); });
   r.member(root, "materials", [&](const Pointer& v) {
     if (!r.at(v).is_object()) r.failValue(v, "expected an object {name: material}");
     for (const auto& [name, value] : r.at(v).items()) {
