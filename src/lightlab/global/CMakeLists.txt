@@ -8,7 +8,7 @@ find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
 
 lightlab_add_module(global
-  SOURCES form_factor.cpp hemicube.cpp radiosity.cpp
+  SOURCES form_factor.cpp hemicube.cpp radiosity.cpp sampling.cpp
   DEPS lightlab::scene lightlab::raster lightlab::fixed lightlab::lighting lightlab::geometry embree TBB::tbb
-  TESTS form_factor_test.cpp radiosity_test.cpp
+  TESTS form_factor_test.cpp radiosity_test.cpp sampling_test.cpp
   TEST_DEPS lightlab::render)
