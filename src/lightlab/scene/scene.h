@@ -113,6 +113,16 @@ struct RadiositySettings {
   bool operator==(const RadiositySettings&) const = default;
 };
 
+/// The path tracer's settings (scene files: "pathtrace"; lightlab render --renderer pathtrace;
+/// global/pathtrace.h).
+struct PathTraceSettings {
+  int samples = 64;       ///< paths per pixel, [1, 2^20]
+  int maxDepth = 8;       ///< surface interactions a path may have, [1, 64] (1: direct light only)
+  int rouletteDepth = 3;  ///< Russian roulette from this interaction on, [1, 64]
+  int seed = 0;           ///< the random sequence, [0, 2^31 − 1]
+  bool operator==(const PathTraceSettings&) const = default;
+};
+
 struct Object {
   std::shared_ptr<const Mesh> mesh;
   glm::mat4 worldFromObject{1.0f};
@@ -168,6 +178,7 @@ struct Scene {
   std::vector<LightShadow> lightShadows;
   TraceSettings trace;
   RadiositySettings radiosity;
+  PathTraceSettings pathtrace;
 };
 
 /// Checks what every renderer relies on: width and height in [1, Image::kMaxSize]; each object

@@ -42,7 +42,7 @@ constexpr int kMaxSize = 16384;
 
 constexpr auto kSceneKeys = std::to_array<std::string_view>(
     {"width", "height", "clear_color", "camera", "variant", "shading", "light_model", "raster",
-     "lights", "materials", "objects", "shadows", "trace", "radiosity"});
+     "lights", "materials", "objects", "shadows", "trace", "radiosity", "pathtrace"});
 constexpr auto kCameraKeys =
     std::to_array<std::string_view>({"projection", "eye", "center", "up", "view_matrix",
                                      "fovy_degrees", "ortho_half_height", "near", "far"});
@@ -67,6 +67,8 @@ constexpr auto kTraceKeys = std::to_array<std::string_view>(
 constexpr auto kRadiosityKeys = std::to_array<std::string_view>(
     {"form_factors", "element_size", "patch_levels", "tolerance", "max_shots", "visibility_samples",
      "hemicube", "hemicubes_per_shooter", "ambient", "specular"});
+constexpr auto kPathTraceKeys =
+    std::to_array<std::string_view>({"samples", "max_depth", "roulette_depth", "seed"});
 constexpr auto kParamKeys = std::to_array<std::string_view>(
     {"radius", "size", "height", "inner_radius", "outer_radius", "width", "depth", "slices",
      "stacks", "subdivisions", "sides", "rings", "grid", "divisions_x", "divisions_z", "caps"});
@@ -93,6 +95,7 @@ const SceneKeyList kKeyLists[] = {
     {"/$defs/optics", kOpticsKeys},
     {"/$defs/trace", kTraceKeys},
     {"/$defs/radiosity", kRadiosityKeys},
+    {"/$defs/pathtrace", kPathTraceKeys},
 };
 
 // JsonReader::expectObject, first suggesting a key that a given one abbreviates or extends
@@ -322,6 +325,15 @@ void readRadiosity(const JsonReader& r, const Pointer& p, RadiositySettings& s) 
   });
   r.member(p, "ambient", [&](const Pointer& v) { s.ambient = r.boolean(v); });
   r.member(p, "specular", [&](const Pointer& v) { s.specular = r.boolean(v); });
+}
+
+// "pathtrace": the path tracer's paths per pixel, depth, Russian roulette and seed.
+void readPathTrace(const JsonReader& r, const Pointer& p, PathTraceSettings& s) {
+  expectKeys(r, p, kPathTraceKeys);
+  r.member(p, "samples", [&](const Pointer& v) { s.samples = integer(r, v, 1, 1 << 20); });
+  r.member(p, "max_depth", [&](const Pointer& v) { s.maxDepth = integer(r, v, 1, 64); });
+  r.member(p, "roulette_depth", [&](const Pointer& v) { s.rouletteDepth = integer(r, v, 1, 64); });
+  r.member(p, "seed", [&](const Pointer& v) { s.seed = integer(r, v, 0, 2147483647); });
 }
 
 // "material", "front_material", "back_material": a name (a material of "materials", else a
@@ -581,6 +593,7 @@ SceneFile detail::readScene(const JsonReader& r, const std::filesystem::path& ba
   r.member(root, "shadows", [&](const Pointer& v) { readShadows(r, v, scene.shadows); });
   r.member(root, "trace", [&](const Pointer& v) { readTrace(r, v, scene.trace); });
   r.member(root, "radiosity", [&](const Pointer& v) { readRadiosity(r, v, scene.radiosity); });
+  r.member(root, "pathtrace", [&](const Pointer& v) { readPathTrace(r, v, scene.pathtrace); });
   r.member(root, "materials", [&](const Pointer& v) {
     if (!r.at(v).is_object()) r.failValue(v, "expected an object {name: material}");
     for (const auto& [name, value] : r.at(v).items()) {

@@ -78,6 +78,13 @@ json saveRadiosity(const RadiositySettings& s) {
           {"specular", s.specular}};
 }
 
+json savePathTrace(const PathTraceSettings& s) {
+  return {{"samples", s.samples},
+          {"max_depth", s.maxDepth},
+          {"roulette_depth", s.rouletteDepth},
+          {"seed", s.seed}};
+}
+
 json saveObject(const Object& o, const ObjectSource& source, std::size_t index) {
   json out;
   out["name"] = o.name;
@@ -225,6 +232,7 @@ json saveScene(const Scene& scene, const SceneSources& sources) {
   out["shadows"] = saveShadows(scene.shadows);
   out["trace"] = saveTrace(scene.trace);
   out["radiosity"] = saveRadiosity(scene.radiosity);
+  out["pathtrace"] = savePathTrace(scene.pathtrace);
   out["lights"] = saveLights(scene, sources);
   out["objects"] = json::array();
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {

@@ -64,6 +64,7 @@ void expectSameScene(const SceneFile& fa, const SceneFile& fb) {
   EXPECT_EQ(a.shadows, b.shadows);
   EXPECT_EQ(a.trace, b.trace);
   EXPECT_EQ(a.radiosity, b.radiosity);
+  EXPECT_EQ(a.pathtrace, b.pathtrace);
   for (std::size_t i = 0; i < a.lighting.lights.size(); ++i) {
     EXPECT_EQ(lightShadow(a.lightShadows, i), lightShadow(b.lightShadows, i)) << "light " << i;
   }
@@ -642,6 +643,25 @@ TEST(SceneJson, Radiosity) {
   const SceneFile f = loadFile(R"({"radiosity": {"form_factors": "hemicube", "tolerance": 0.5}})");
   const SceneFile g = loadFile(save(f).dump());
   EXPECT_EQ(g.scene.radiosity, f.scene.radiosity);
+}
+
+// The path tracer's settings (issue 27).
+TEST(SceneJson, PathTrace) {
+  EXPECT_EQ(load(kSphere).pathtrace, PathTraceSettings{});
+  const Scene s =
+      load(R"({"pathtrace": {"samples": 256, "max_depth": 1, "roulette_depth": 5, "seed": 42}})");
+  EXPECT_EQ(s.pathtrace.samples, 256);
+  EXPECT_EQ(s.pathtrace.maxDepth, 1);
+  EXPECT_EQ(s.pathtrace.rouletteDepth, 5);
+  EXPECT_EQ(s.pathtrace.seed, 42);
+  EXPECT_EQ(load(kSphere, {"pathtrace.samples=3"}).pathtrace.samples, 3);
+  EXPECT_EQ(errorOf(R"({"pathtrace": {"max_depth": 0}})"),
+            "scene.json:1:29: pathtrace.max_depth: expected an integer in [1, 64], got 0");
+  EXPECT_EQ(errorOf(R"({"pathtrace": {"samples": 2000000}})"),
+            "scene.json:1:27: pathtrace.samples: expected an integer in [1, 1048576], got 2000000");
+  const SceneFile f = loadFile(R"({"pathtrace": {"samples": 9, "seed": 7}})");
+  const SceneFile g = loadFile(save(f).dump());
+  EXPECT_EQ(g.scene.pathtrace, f.scene.pathtrace);
 }
 
 TEST(SceneJson, RoundTrip) {
