@@ -8,7 +8,10 @@ find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
 
 lightlab_add_module(global
-  SOURCES form_factor.cpp hemicube.cpp radiosity.cpp sampling.cpp
-  DEPS lightlab::scene lightlab::raster lightlab::fixed lightlab::lighting lightlab::geometry embree TBB::tbb
-  TESTS form_factor_test.cpp radiosity_test.cpp sampling_test.cpp
+  SOURCES form_factor.cpp hemicube.cpp radiosity.cpp sampling.cpp camera_rays.cpp pathtrace.cpp radiosity_view.cpp
+  DEPS lightlab::scene lightlab::image lightlab::raster lightlab::fixed lightlab::lighting lightlab::geometry embree TBB::tbb
+  TESTS form_factor_test.cpp radiosity_test.cpp sampling_test.cpp pathtrace_test.cpp
   TEST_DEPS lightlab::render)
+if(LIGHTLAB_BUILD_TESTS)
+  target_compile_definitions(global_test PRIVATE LIGHTLAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+endif()
