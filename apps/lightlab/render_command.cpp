@@ -2,10 +2,12 @@
 // `--renderer gpu` through OpenGL 3.3 in a headless EGL context (lightlab::gpu), or with
 // `--renderer raytrace` by the Whitted ray tracer (lightlab::trace), or with `--renderer
 // radiosity` by progressive radiosity (lightlab::global), its solution drawn by the CPU
-// rasterizer.
+// rasterizer, or with `--renderer pathtrace` by the path tracer (lightlab::global). The global
+// renderers write linear pictures (.pfm, .exr) as they are and tone-map them for the others.
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -14,9 +16,12 @@
 #include <nlohmann/json.hpp>
 
 #include "command.h"
+#include "lightlab/global/pathtrace.h"
 #include "lightlab/global/radiosity.h"
+#include "lightlab/global/radiosity_view.h"
 #include "lightlab/gpu/context.h"
 #include "lightlab/gpu/renderer.h"
+#include "lightlab/image/hdr.h"
 #include "lightlab/scene/input_error.h"
 #include "lightlab/trace/trace.h"
 #include "options.h"
@@ -36,22 +41,23 @@ struct RenderOptions {
 // The statistics `--json` prints for `image`, drawn in `ms` milliseconds; the counts the GPU
 // does not report (`context` non-null: the GPU drew) are null, and its device is named; the ray
 // tracer's (`rays` non-null) are its rays instead of triangles and fragments.
-nlohmann::json renderStats(const RenderOptions& o, const Image& image, double ms,
+nlohmann::json renderStats(const RenderOptions& o, int width, int height, double ms,
                            const raster::RenderStats& stats, const gpu::HeadlessContext* context,
-                           const trace::TraceStats* rays, const global::RadiosityStats* radiosity) {
+                           const trace::TraceStats* rays, const global::RadiosityStats* radiosity,
+                           const global::PathTraceStats* paths) {
   const int threads = o.scene.threads > 0 ? o.scene.threads
                                           : int(std::max(1u, std::thread::hardware_concurrency()));
   nlohmann::json j = {{"output", o.output.path},
                       {"renderer", o.scene.renderer},
-                      {"width", image.width()},
-                      {"height", image.height()},
+                      {"width", width},
+                      {"height", height},
                       {"milliseconds", ms},
                       {"threads", threads},
                       {"triangles_in", stats.trianglesIn},
                       {"triangles_drawn", stats.trianglesDrawn},
                       {"triangles_skipped", stats.trianglesSkipped},
                       {"fragments_shaded", stats.fragmentsShaded},
-                      {"pixels", image.width() * image.height()}};
+                      {"pixels", width * height}};
   if (context != nullptr) {
     // The GPU does not report these; the device's description does instead.
     j["threads"] = nullptr;
@@ -81,7 +87,27 @@ nlohmann::json renderStats(const RenderOptions& o, const Image& image, double ms
                       {"unshot_fraction", radiosity->unshotFraction},
                       {"solve_milliseconds", radiosity->seconds * 1e3}};
   }
+  if (paths != nullptr) {
+    j["triangles_drawn"] = nullptr;
+    j["triangles_skipped"] = nullptr;
+    j["fragments_shaded"] = nullptr;
+    j["pathtrace"] = {{"samples_per_pixel", paths->samplesPerPixel},
+                      {"paths", paths->paths},
+                      {"camera_rays", paths->cameraRays},
+                      {"bounce_rays", paths->bounceRays},
+                      {"shadow_rays", paths->shadowRays},
+                      {"rays", paths->rays()},
+                      {"rays_per_second", paths->raysPerSecond()},
+                      {"build_milliseconds", paths->buildSeconds * 1e3},
+                      {"trace_milliseconds", paths->traceSeconds * 1e3}};
+  }
   return j;
+}
+
+// The one place where a global renderer's linear picture becomes an 8-bit one.
+Image toneMapped(const HdrImage& hdr, const Scene& scene) {
+  (void)scene;  // its tone map (Scene::toneMap, the "tone_map" key) once main has it
+  return toneMap(hdr, ToneMap{});
 }
 
 // `lightlab render` with its parsed options: loads, draws (rasterizer, GPU or ray tracer),
@@ -95,13 +121,35 @@ int runRender(const RenderOptions& o) {
   }
   const SceneFile file = loadCliSceneFile(o.scene);
   const Scene& scene = file.scene;
-  checkOutput(o.output, sceneInputs(o.scene, file.sources));
-  raster::RenderStats stats;
   const bool gpu = o.scene.renderer == "gpu";
   const bool raytrace = o.scene.renderer == "raytrace";
   const bool radiosity = o.scene.renderer == "radiosity";
+  const bool pathtrace = o.scene.renderer == "pathtrace";
+  // A linear picture (.pfm, .exr) is what the global renderers compute before the tone map.
+  const bool linear = o.output.path != "-" && hdrFormatFor(o.output.path).has_value();
+  if (linear) {
+    const std::string where = "--output " + o.output.path;
+    if (!radiosity && !pathtrace) {
+      throw InputError(
+          where, 0, 0,
+          fmt::format("a linear picture ({}) comes from --renderer pathtrace or "
+                      "radiosity: use .png (or another 8-bit format) for --renderer {}",
+                      hdrExtensions(), o.scene.renderer));
+    }
+    if (o.output.alpha) {
+      throw InputError(where, 0, 0, "--alpha: a linear picture is RGB: use .png, .bmp or .tga");
+    }
+    OutputOptions target = o.output;
+    target.kind = OutputKind::Text;  // the path's checks without the 8-bit formats' extensions
+    checkOutput(target, sceneInputs(o.scene, file.sources));
+  } else {
+    checkOutput(o.output, sceneInputs(o.scene, file.sources));
+  }
+  raster::RenderStats stats;
   trace::TraceStats rays;
   global::RadiosityStats solved;
+  global::PathTraceStats paths;
+  std::optional<HdrImage> hdr;
   std::unique_ptr<gpu::HeadlessContext> context;
   if (gpu) {
     std::string whyNot;
@@ -126,8 +174,21 @@ int runRender(const RenderOptions& o) {
                        e.what());
     }
     solved = solution.stats;
-    const Scene display = global::radiosityDisplayScene(scene, solution, settings);
-    image = renderCliScene(display, o.scene, &stats, o.json);
+    if (linear) {
+      hdr = global::radiosityImage(scene, solution, scene.width, scene.height);
+    } else {
+      const Scene display = global::radiosityDisplayScene(scene, solution, settings);
+      image = renderCliScene(display, o.scene, &stats, o.json);
+    }
+  } else if (pathtrace) {
+    try {
+      hdr = global::pathTrace(scene, scene.pathtrace, {.threads = o.scene.threads}, &paths);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(o.scene.file.empty() ? "--renderer pathtrace" : o.scene.file, 0, 0,
+                       e.what());
+    }
+    for (const Object& obj : scene.objects) stats.trianglesIn += obj.mesh->indices.size() / 3;
+    if (!linear) image = toneMapped(*hdr, scene);
   } else if (gpu) {
     gpu::Renderer renderer;
     image = renderer.render(scene);
@@ -137,11 +198,18 @@ int runRender(const RenderOptions& o) {
   }
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  writeOutput(o.output, image);
+  if (linear) {
+    writeHdrImage(*hdr, o.output.path);
+  } else {
+    writeOutput(o.output, image);
+  }
   if (o.json) {
-    fmt::print("{}\n", renderStats(o, image, ms, stats, context.get(), raytrace ? &rays : nullptr,
-                                   radiosity ? &solved : nullptr)
-                           .dump(2));
+    const int width = hdr ? hdr->width() : image.width();
+    const int height = hdr ? hdr->height() : image.height();
+    fmt::print("{}\n",
+               renderStats(o, width, height, ms, stats, context.get(), raytrace ? &rays : nullptr,
+                           radiosity ? &solved : nullptr, pathtrace ? &paths : nullptr)
+                   .dump(2));
   }
   return kExitOk;
 }
@@ -157,7 +225,8 @@ Command addRenderCommand(CLI::App& parent) {
   app->add_flag(
       "--json", o->json,
       "Print statistics as JSON on stdout (time, triangles in, drawn and skipped, pixels; ray "
-      "tracing: rays by kind and per second); no progress");
+      "tracing: rays by kind and per second; path tracing: paths, rays by kind and per "
+      "second); no progress");
   app->footer(
       "Examples:\n"
       "  lightlab render -o default.png\n"
@@ -167,6 +236,10 @@ Command addRenderCommand(CLI::App& parent) {
       "  lightlab render scene.json --renderer raytrace -o traced.png\n"
       "  lightlab render examples/scenes/cornell_box.json --renderer radiosity "
       "--set lights[0].enabled=false -o radiosity.png\n"
+      "  lightlab render examples/scenes/cornell_box.json --renderer pathtrace "
+      "--set lights[0].enabled=false --set pathtrace.samples=256 -o reference.exr\n"
+      "  lightlab render examples/scenes/cornell_box.json --renderer radiosity "
+      "--set lights[0].enabled=false -o radiosity.pfm   (linear, as the path tracer's)\n"
       "  lightlab render scene.json --renderer radiosity --set radiosity.form_factors=hemicube "
       "--set radiosity.element_size=40 -o radiosity.png\n"
       "  lightlab render scene.json --alpha --set 'clear_color=[0,0,0,0]' -o figure.png\n"

@@ -46,10 +46,11 @@ void addSceneOptions(CLI::App& app, SceneOptions& o, bool withShading, DrawOptio
     app.add_option("--renderer", o.renderer,
                    "Renderer: cpu (the software rasterizer), gpu (OpenGL 3.3 core in a "
                    "headless EGL context, e.g. Mesa's llvmpipe; exit status 1 when no context "
-                   "can be made), raytrace (the Whitted ray tracer, Embree; docs/global.md) or "
+                   "can be made), raytrace (the Whitted ray tracer, Embree; docs/global.md), "
                    "radiosity (progressive radiosity drawn by the software rasterizer; "
-                   "docs/radiosity.md)")
-        ->transform(choiceOf({"cpu", "gpu", "raytrace", "radiosity"}, "a renderer"));
+                   "docs/radiosity.md) or pathtrace (the path tracer, the unbiased reference; "
+                   "docs/pathtrace.md). Radiosity and pathtrace also write linear .pfm / .exr")
+        ->transform(choiceOf({"cpu", "gpu", "raytrace", "radiosity", "pathtrace"}, "a renderer"));
   }
 }
 
