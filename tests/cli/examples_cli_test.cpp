@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "lightlab/image/hdr.h"
 #include "lightlab/image/png.h"
 #include "run_lightlab.h"
 #include "temp_dir_test.h"
@@ -172,6 +173,109 @@ TEST_F(Examples, RadiositySettingsOutOfRangeAreRefused) {
             std::string::npos)
       << t.err;
   EXPECT_FALSE(fs::exists(out("x.png")));
+}
+
+// The path tracer on the box writes the linear picture as it is (.pfm, .exr: the same floats,
+// read back by readHdrImage) and tone-maps it for .png; its --json counts its paths and rays.
+TEST_F(Examples, CornellBoxByPathTracingWritesLinearPictures) {
+  const std::string scene = std::string(LIGHTLAB_EXAMPLES_DIR) + "/scenes/cornell_box.json";
+  const std::vector<std::string> common{"render",     scene,
+                                        "--renderer", "pathtrace",
+                                        "--size",     "32x32",
+                                        "--set",      "lights[0].enabled=false",
+                                        "--set",      "pathtrace.samples=16",
+                                        "--threads",  "2"};
+  auto run = [&](const std::string& file, bool json) {
+    std::vector<std::string> args = common;
+    if (json) args.push_back("--json");
+    args.insert(args.end(), {"-o", out(file)});
+    return lightlab(args);
+  };
+  const Outcome p = run("pt.pfm", true), e = run("pt.exr", false), g = run("pt.png", false);
+  ASSERT_EQ(p.status, 0) << p.err;
+  ASSERT_EQ(e.status, 0) << e.err;
+  ASSERT_EQ(g.status, 0) << g.err;
+  const nlohmann::json stats = nlohmann::json::parse(p.out);
+  EXPECT_EQ(stats["renderer"], "pathtrace");
+  EXPECT_EQ(stats["pathtrace"]["samples_per_pixel"], 16);
+  EXPECT_EQ(stats["pathtrace"]["paths"], 32 * 32 * 16);
+  EXPECT_EQ(stats["pathtrace"]["camera_rays"], 32 * 32 * 16);
+  EXPECT_GT(stats["pathtrace"]["shadow_rays"].get<double>(), 32 * 32 * 16);
+  EXPECT_GT(stats["pathtrace"]["rays_per_second"].get<double>(), 0.0);
+  const lightlab::HdrImage pfm = lightlab::readHdrImage(out("pt.pfm"));
+  const lightlab::HdrImage exr = lightlab::readHdrImage(out("pt.exr"));
+  ASSERT_EQ(pfm.width(), 32);
+  ASSERT_EQ(pfm.height(), 32);
+  EXPECT_TRUE(pfm == exr) << "the same seed, the same floats in both files";
+  // Linear: the light quad (top middle) shows its emission, far above 1 (50, 31.8, 8.8 plus
+  // what it reflects), and the ceiling beside it is lit by the room.
+  float brightest = 0.0f;
+  for (const glm::vec3& v : pfm.pixels()) brightest = std::max(brightest, v.r);
+  EXPECT_GT(brightest, 50.0f);
+  EXPECT_GT(pfm.at(16, 1).r, 0.05f);
+  // The .png is the tone map of the same picture (exposure 1, linear transfer).
+  const lightlab::Image png = lightlab::readPng(out("pt.png"));
+  const lightlab::Image mapped = lightlab::toneMap(pfm, lightlab::ToneMap{});
+  EXPECT_TRUE(png == mapped);
+}
+
+// Radiosity's solution as a linear picture (-o x.pfm): the ray-cast view of the same vertex
+// radiosities the rasterizer draws for .png, so the two agree where nothing clamps, and its
+// mean is the path tracer's within their two errors.
+TEST_F(Examples, RadiosityWritesItsLinearView) {
+  const std::string scene = std::string(LIGHTLAB_EXAMPLES_DIR) + "/scenes/cornell_box.json";
+  const std::vector<std::string> common{"render", scene,
+                                        "--size", "64x64",
+                                        "--set",  "radiosity.element_size=70",
+                                        "--set",  "lights[0].enabled=false"};
+  std::vector<std::string> pfmArgs = common, pngArgs = common, ptArgs = common;
+  pfmArgs.insert(pfmArgs.end(), {"--renderer", "radiosity", "-o", out("rad.pfm")});
+  pngArgs.insert(pngArgs.end(), {"--renderer", "radiosity", "-o", out("rad.png")});
+  ptArgs.insert(ptArgs.end(),
+                {"--renderer", "pathtrace", "--set", "pathtrace.samples=64", "-o", out("pt.pfm")});
+  const Outcome a = lightlab(pfmArgs), b = lightlab(pngArgs), c = lightlab(ptArgs);
+  ASSERT_EQ(a.status, 0) << a.err;
+  ASSERT_EQ(b.status, 0) << b.err;
+  ASSERT_EQ(c.status, 0) << c.err;
+  const lightlab::HdrImage rad = lightlab::readHdrImage(out("rad.pfm"));
+  const lightlab::Image drawn = lightlab::readPng(out("rad.png"));
+  const lightlab::Image mapped = lightlab::toneMap(rad, lightlab::ToneMap{});
+  int close = 0, compared = 0;
+  for (int y = 0; y < 64; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      if (rad.at(x, y).r >= 1.0f) continue;  // the light: clamped in both
+      ++compared;
+      const glm::u8vec4 p = drawn.at(x, y), q = mapped.at(x, y);
+      close += std::abs(int(p.r) - int(q.r)) <= 2 && std::abs(int(p.g) - int(q.g)) <= 2 &&
+                       std::abs(int(p.b) - int(q.b)) <= 2
+                   ? 1
+                   : 0;
+    }
+  }
+  EXPECT_GT(close, compared * 95 / 100) << close << " of " << compared;
+  const lightlab::HdrDifference d =
+      lightlab::compareHdr(rad, lightlab::readHdrImage(out("pt.pfm")));
+  EXPECT_LT(d.relativeRmse(), 0.2);
+}
+
+TEST_F(Examples, LinearPicturesAndPathTraceSettingsAreChecked) {
+  const Outcome r = lightlab({"render", "-o", out("x.pfm")});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("a linear picture (.pfm, .exr) comes from --renderer pathtrace or "
+                       "radiosity"),
+            std::string::npos)
+      << r.err;
+  const Outcome s = lightlab(
+      {"render", "--renderer", "pathtrace", "--set", "pathtrace.max_depth=0", "-o", out("x.exr")});
+  EXPECT_EQ(s.status, 2);
+  EXPECT_NE(s.err.find("pathtrace.max_depth: expected an integer in [1, 64], got 0"),
+            std::string::npos)
+      << s.err;
+  const Outcome t = lightlab({"render", "--renderer", "pathtrace", "--alpha", "-o", out("x.exr")});
+  EXPECT_EQ(t.status, 2);
+  EXPECT_NE(t.err.find("--alpha: a linear picture is RGB"), std::string::npos) << t.err;
+  EXPECT_FALSE(fs::exists(out("x.pfm")));
+  EXPECT_FALSE(fs::exists(out("x.exr")));
 }
 
 }  // namespace
