@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -20,6 +21,7 @@
 #include "lightlab/global/camera_rays.h"
 #include "lightlab/global/sampling.h"
 #include "lightlab/lighting/shade.h"
+#include "lightlab/raster/texture.h"
 
 namespace lightlab::global {
 
@@ -56,13 +58,19 @@ struct ObjectData {
   std::vector<glm::vec3> p;  // per vertex, eye space
   std::vector<glm::vec3> n;  // per vertex, eye space (GL's normal matrix), not normalised
   std::vector<std::uint32_t> indices;
-  bool smooth = true;  // interpolated normals (Gouraud, Phong); else the face normal
+  std::vector<glm::vec3> faceNormal;  // per triangle: unit, counter-clockwise; 0 if degenerate
+  bool smooth = true;                 // interpolated normals (Gouraud, Phong); else the face normal
   // The material after colour material: per vertex where it tracks the mesh's colours (then
   // vertexDiffuse / vertexSpecular hold one per vertex), else these.
   glm::vec3 diffuse{0.0f}, specular{0.0f};
   std::vector<glm::vec3> vertexDiffuse, vertexSpecular;
   float shininess = 0.0f;
   Optics optics;
+  // The texture (with texture coordinates) applied to the diffuse reflectance by its texture
+  // environment, as the rasterizer applies it to the lit colour.
+  std::shared_ptr<const Texture> texture;
+  TexEnvMode texEnv = TexEnvMode::Modulate;
+  std::vector<glm::vec2> st;
 };
 
 // A surface point's scattering: Lambert ρ/π + the normalised Blinn-Phong lobe
@@ -164,6 +172,14 @@ void PathTracer::Impl::build(const Scene& scene) {
       o.n[v] = normalEye * mesh.normals[v];
     }
     o.indices = mesh.indices;
+    o.faceNormal.resize(mesh.indices.size() / 3);
+    for (std::size_t t = 0; t < o.faceNormal.size(); ++t) {
+      const glm::vec3 a = o.p[mesh.indices[3 * t]], b = o.p[mesh.indices[3 * t + 1]],
+                      c = o.p[mesh.indices[3 * t + 2]];
+      const glm::vec3 n = glm::cross(b - a, c - a);
+      const float len = glm::length(n);
+      o.faceNormal[t] = len > 0.0f ? n / len : glm::vec3(0.0f);
+    }
     o.smooth = scene.shading == Shading::Gouraud || scene.shading == Shading::Phong;
     lit.front = so.front;
     lit.colorMaterial = so.colorMaterial;
@@ -182,6 +198,11 @@ void PathTracer::Impl::build(const Scene& scene) {
       }
     }
     o.optics = so.optics;
+    if (so.texture != nullptr && mesh.texcoords.size() == mesh.positions.size()) {
+      o.texture = so.texture;
+      o.texEnv = so.texEnv;
+      o.st = mesh.texcoords;
+    }
     if (mesh.indices.empty()) continue;
     RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
     auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
@@ -222,6 +243,13 @@ Surface PathTracer::Impl::surface(const ObjectData& o, std::uint32_t prim, float
     const float w0 = 1.0f - u - v;
     s.rho = o.vertexDiffuse[t[0]] * w0 + o.vertexDiffuse[t[1]] * u + o.vertexDiffuse[t[2]] * v;
     s.spec = o.vertexSpecular[t[0]] * w0 + o.vertexSpecular[t[1]] * u + o.vertexSpecular[t[2]] * v;
+  }
+  if (o.texture != nullptr) {
+    const std::uint32_t* t = &o.indices[3 * std::size_t(prim)];
+    const glm::vec2 st = o.st[t[0]] * (1.0f - u - v) + o.st[t[1]] * u + o.st[t[2]] * v;
+    const glm::vec4 c = raster::applyTexEnv(o.texEnv, glm::vec4(s.rho, 1.0f),
+                                            raster::sampleTexture(*o.texture, st));
+    s.rho = glm::clamp(glm::vec3(c), 0.0f, 1.0f);
   }
   s.shininess = o.shininess;
   const Optics& op = o.optics;
@@ -332,10 +360,8 @@ glm::vec3 Tracer::radiance(double xw, double yw, Pcg32& rng) {
     const glm::vec3 x = o.p[t[0]] * w0 + o.p[t[1]] * hit.u + o.p[t[2]] * hit.v;
     const glm::vec3 d = glm::normalize(dir);
     const glm::vec3 wo = -d;
-    const glm::vec3 ccw = glm::cross(o.p[t[1]] - o.p[t[0]], o.p[t[2]] - o.p[t[0]]);
-    const float ccwLength = glm::length(ccw);
-    if (!(ccwLength > 0.0f)) break;
-    glm::vec3 ng = ccw / ccwLength;
+    glm::vec3 ng = o.faceNormal[hit.prim];
+    if (ng == glm::vec3(0.0f)) break;  // degenerate
     const float facing = glm::dot(ng, d);
     const bool entering =
         f_.frontFace == FrontFace::CounterClockwise ? facing < 0.0f : facing > 0.0f;
