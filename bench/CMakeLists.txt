@@ -16,9 +16,11 @@ add_executable(lightlab-bench lightlab_bench.cpp mesa_renderer.cpp pov_runner.cp
 # osmesa_context.h.
 target_include_directories(lightlab-bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/mesa)
 target_link_libraries(lightlab-bench PRIVATE lightlab_bench_scenes lightlab_alloc_counter lightlab::render lightlab::trace lightlab::codegen lightlab::scene
-                      lightlab::geometry lightlab::image CLI11::CLI11 fmt::fmt
+                      lightlab::global lightlab::geometry lightlab::image CLI11::CLI11 fmt::fmt
                       nlohmann_json::nlohmann_json PkgConfig::LIGHTLAB_BENCH_OSMESA
                       lightlab_warnings)
+target_compile_definitions(lightlab-bench PRIVATE
+  LIGHTLAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 
 add_executable(lightlab-microbench microbench.cpp)
 target_link_libraries(lightlab-microbench PRIVATE lightlab_bench_scenes lightlab::render

@@ -32,9 +32,11 @@
 #include "alloc_counter.h"
 #include "bench_scenes.h"
 #include "flops.h"
+#include "lightlab/global/pathtrace.h"
 #include "lightlab/image/diff.h"
 #include "lightlab/image/png.h"
 #include "lightlab/render/render.h"
+#include "lightlab/scene/scene_json.h"
 #include "lightlab/trace/trace.h"
 #include "mesa_renderer.h"
 #include "pov_runner.h"
@@ -314,6 +316,54 @@ std::vector<TraceResult> runTraced(const Options& o, const std::string& povVersi
   return results;
 }
 
+// The path tracer's row: the Cornell box (examples/scenes/cornell_box.json, its area light
+// alone) at 256×256 (--width/--height; --quick 64×64), 16 paths a pixel (--quick 4), o.rounds
+// rounds on o.threads threads: each round's rays per second of tracing (the Embree scene's build
+// apart), and their median.
+void runPathTrace(const Options& o) {
+  const int width = o.width > 0 ? o.width : (o.quick ? 64 : 256);
+  const int height = o.height > 0 ? o.height : (o.quick ? 64 : 256);
+  const Scene scene = loadSceneFile(LIGHTLAB_EXAMPLES_DIR "/scenes/cornell_box.json",
+                                    {"lights[0].enabled=false", fmt::format("width={}", width),
+                                     fmt::format("height={}", height)});
+  PathTraceSettings settings = scene.pathtrace;
+  settings.samples = o.quick ? 4 : 16;
+  // The machine is shared: beside the wall-clock rate, the rate per second of CPU time the
+  // process got (getrusage, all its threads), which load disturbs far less.
+  auto cpuSeconds = [] {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+           1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  };
+  std::vector<double> rates, cpuRates;
+  global::PathTraceStats stats;
+  for (int round = 0; round < o.rounds; ++round) {
+    global::PathTracer tracer(scene, settings, {.threads = o.threads});
+    const double cpu0 = cpuSeconds();
+    tracer.addSamples(settings.samples);
+    const double cpu = cpuSeconds() - cpu0;
+    stats = tracer.stats();
+    rates.push_back(stats.raysPerSecond());
+    cpuRates.push_back(cpu > 0.0 ? double(stats.rays()) / cpu : 0.0);
+    std::fprintf(stderr, "  pathtrace round %d/%d  lightlab %d thread%s %9.3f s, %.1f M rays/s\n",
+                 round + 1, o.rounds, o.threads, o.threads == 1 ? " " : "s", stats.traceSeconds,
+                 rates.back() * 1e-6);
+  }
+  std::sort(rates.begin(), rates.end());
+  std::sort(cpuRates.begin(), cpuRates.end());
+  std::printf("\nPath tracing (the Cornell box, %d paths/pixel, %d threads; goal >= 20 M rays/s)\n",
+              settings.samples, o.threads);
+  std::printf("%-11s %9s %12s %12s %14s %16s %9s\n", "scene", "size", "rays", "trace s", "M rays/s",
+              "M rays/CPU-s", "load");
+  std::printf("%-11s %9s %12llu %12.3f %14.1f %16.1f %9.2f\n", "pathtrace",
+              fmt::format("{}x{}", width, height).c_str(),
+              static_cast<unsigned long long>(stats.rays()), stats.traceSeconds,
+              rates[rates.size() / 2] * 1e-6, cpuRates[cpuRates.size() / 2] * 1e-6, loadAverage());
+  std::printf("(M rays/CPU-s x %d threads: the rate on %d idle cores, if the threads scale)\n",
+              o.threads, o.threads);
+}
+
 // Scene b timed in child processes: o.rounds rounds, each every thread count of threadCounts
 // with lightlab then llvmpipe; the images of o.threads threads compared (and written to o.images).
 // glRenderer and glVersion: llvmpipe's, from its first run.
@@ -400,6 +450,7 @@ int run(const Options& o) {
   }
   info.povVersion = o.traceScenes.empty() ? std::string() : povrayVersion();
   const std::vector<TraceResult> traced = runTraced(o, info.povVersion);
+  if (o.pathtrace) runPathTrace(o);
 
   info.loadAfter = loadAverage();
   std::printf("load average after: %.2f\n", info.loadAfter);
@@ -426,6 +477,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> names;
   for (const BenchScene& s : benchScenes()) names.push_back(s.name);
   for (const TraceScene& s : traceScenes()) names.push_back(s.scene.name);
+  names.push_back("pathtrace");
   app.add_option("--scenes", sceneList,
                  fmt::format("comma-separated scenes (default all: {})", fmt::join(names, ",")));
   app.add_option("--frames", o.frames, "timed frames per run (default 5; --quick: 2)")
@@ -462,13 +514,18 @@ int main(int argc, char** argv) {
         throw CLI::ValidationError("--scenes", fmt::format("unknown scene '{}' (expected: {})",
                                                            name, fmt::join(names, ",")));
       }
+      if (name == "pathtrace") {
+        o.pathtrace = true;
+        continue;
+      }
       const bool traced = std::any_of(traceScenes().begin(), traceScenes().end(),
                                       [&](const TraceScene& b) { return b.scene.name == name; });
       (traced ? o.traceScenes : o.scenes).push_back(name);
     }
-    if (o.scenes.empty() && o.traceScenes.empty()) {
+    if (o.scenes.empty() && o.traceScenes.empty() && !o.pathtrace) {
       for (const BenchScene& b : benchScenes()) o.scenes.push_back(b.name);
       for (const TraceScene& b : traceScenes()) o.traceScenes.push_back(b.scene.name);
+      o.pathtrace = true;
     }
   } catch (const CLI::ParseError& e) {
     if (app.exit(e) == 0) return kExitOk;  // --help

@@ -26,6 +26,7 @@ struct Options {
   int width = 0, height = 0;
   bool quick = false;
   bool scaling = true;
+  bool pathtrace = false;  ///< the path tracer's row (rays/s on the Cornell box)
   std::string json;
   std::string images;
 };

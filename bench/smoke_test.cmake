@@ -23,6 +23,10 @@ if(NOT out MATCHES "Ray tracing" OR NOT (out MATCHES "\nraytrace +[0-9]+x[0-9]+ 
                                          OR out MATCHES "POV-Ray is not installed"))
   message(FATAL_ERROR "lightlab-bench --quick printed no raytrace row")
 endif()
+# The path tracer's row and its rays per second.
+if(NOT out MATCHES "\npathtrace +[0-9]+x[0-9]+ +[0-9]+ +[0-9.]+ +[0-9.]+ ")
+  message(FATAL_ERROR "lightlab-bench --quick printed no pathtrace row")
+endif()
 # The studio's target: its row and its frames per second.
 if(NOT out MATCHES "\nraytrace640 +[0-9]+x[0-9]+ " OR NOT out MATCHES "raytrace640: lightlab [0-9.]+ frames/s")
   message(FATAL_ERROR "lightlab-bench --quick printed no raytrace640 row or frames/s")
