@@ -40,13 +40,15 @@ done
 "$lightlab" render examples/scenes/mirror_and_glass.json --renderer raytrace \
   -o "$out/mirror_and_glass.png"
 # The Cornell box as published (scripts/cornell-box.py): local, ray traced with soft shadows, and
-# by radiosity (its emissive quad the area light).
+# by radiosity and by the path tracer (its emissive quad the area light).
 "$lightlab" render examples/scenes/cornell_box.json --set shadows.mode=off \
   -o "$out/cornell_box_local.png"
 "$lightlab" render examples/scenes/cornell_box.json --renderer raytrace --set shadows.mode=ray \
   -o "$out/cornell_box_ray_traced.png"
 "$lightlab" render examples/scenes/cornell_box.json --renderer radiosity \
   --set 'lights[0].enabled=false' -o "$out/cornell_box_radiosity.png"
+"$lightlab" render examples/scenes/cornell_box.json --renderer pathtrace \
+  --set 'lights[0].enabled=false' --set pathtrace.samples=256 -o "$out/cornell_box_pathtrace.png"
 "$lightlab" materials --cell 96 --columns 8 -o "$out/materials.png"
 "$lightlab" render -o "$out/default.png"
 echo "gallery: wrote $(find "$out" -name '*.png' | wc -l) images under $out"
