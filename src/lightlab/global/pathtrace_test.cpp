@@ -229,6 +229,91 @@ TEST(PathTrace, LightSamplingBsdfSamplingAndMisAgreeForAnAreaLight) {
   EXPECT_LT(rmse[2], 1.05 * rmse[0]);
 }
 
+// A quad of emission E facing +z (or −z) at depth z, large enough to fill the view.
+Object emitterQuad(float z, bool facingPlusZ, float e) {
+  auto m = std::make_shared<Mesh>();
+  const float r = 50.0f;
+  if (facingPlusZ) {
+    addQuad(*m, glm::vec3(-r, -r, z), glm::vec3(r, -r, z), glm::vec3(r, r, z), glm::vec3(-r, r, z));
+  } else {
+    addQuad(*m, glm::vec3(-r, -r, z), glm::vec3(-r, r, z), glm::vec3(r, r, z), glm::vec3(r, -r, z));
+  }
+  Object o;
+  o.mesh = m;
+  o.front.setDiffuse(glm::vec4(0, 0, 0, 1));
+  o.front.setSpecular(glm::vec4(0, 0, 0, 1));
+  o.front.setEmission(glm::vec4(e, e, e, 1));
+  return o;
+}
+
+// The camera at the origin looking down −z with a narrow view (every ray within 1° of the axis).
+Scene axisScene() {
+  Scene s = emptyScene(8);
+  s.camera.fovyDegrees = 2.0f;
+  s.camera.nearPlane = 0.1f;
+  s.camera.farPlane = 100.0f;
+  return s;
+}
+
+// The ray tracer's optics: a mirror of reflectance 0.7 shows 0.7 × the emitter behind the camera;
+// a glass slab (ior 1.5, Fresnel on, transmittance 1) in front of an emitter passes
+// (1 − F)², F = ((1.5 − 1)/(1.5 + 1))² = 0.04 at normal incidence, on the way in and out.
+// Both paths are deterministic (one lobe each), so within float rounding.
+TEST(PathTrace, MirrorAndGlassAreTheRayTracersOptics) {
+  {
+    Scene s = axisScene();
+    auto m = std::make_shared<Mesh>();
+    addQuad(*m, glm::vec3(-5, -5, -2), glm::vec3(5, -5, -2), glm::vec3(5, 5, -2),
+            glm::vec3(-5, 5, -2));
+    Object mirror;
+    mirror.mesh = m;
+    mirror.front.setDiffuse(glm::vec4(0, 0, 0, 1));
+    mirror.front.setSpecular(glm::vec4(0, 0, 0, 1));
+    mirror.optics.reflectance = glm::vec3(0.7f, 0.5f, 0.3f);
+    s.objects.push_back(mirror);
+    s.objects.push_back(emitterQuad(5.0f, false, 2.0f));  // behind the camera, facing it
+    PathTraceSettings settings;
+    settings.samples = 2;
+    settings.rouletteDepth = 64;
+    const HdrImage image = pathTrace(s, settings);
+    for (const glm::vec3& p : image.pixels()) {
+      EXPECT_NEAR(p.r, 1.4f, 1e-5f);
+      EXPECT_NEAR(p.g, 1.0f, 1e-5f);
+      EXPECT_NEAR(p.b, 0.6f, 1e-5f);
+    }
+  }
+  {
+    Scene s = axisScene();
+    auto m = std::make_shared<Mesh>();
+    const float r = 10.0f;
+    // The slab's two faces, counter-clockwise seen from outside: z = −2 facing +z, z = −3 facing
+    // −z.
+    addQuad(*m, glm::vec3(-r, -r, -2), glm::vec3(r, -r, -2), glm::vec3(r, r, -2),
+            glm::vec3(-r, r, -2));
+    addQuad(*m, glm::vec3(-r, -r, -3), glm::vec3(-r, r, -3), glm::vec3(r, r, -3),
+            glm::vec3(r, -r, -3));
+    Object glass;
+    glass.mesh = m;
+    glass.front.setDiffuse(glm::vec4(0, 0, 0, 1));
+    glass.front.setSpecular(glm::vec4(0, 0, 0, 1));
+    glass.optics.transmittance = glm::vec3(1.0f);
+    glass.optics.ior = 1.5f;
+    glass.optics.fresnel = true;
+    s.objects.push_back(glass);
+    s.objects.push_back(emitterQuad(-5.0f, true, 2.0f));
+    PathTraceSettings settings;
+    settings.samples = 2;
+    settings.rouletteDepth = 64;
+    const HdrImage image = pathTrace(s, settings);
+    const float expected = 2.0f * 0.96f * 0.96f;
+    for (const glm::vec3& p : image.pixels()) EXPECT_NEAR(p.g, expected, 2e-4f);
+    // Without Fresnel the slab passes all of it.
+    s.objects[0].optics.fresnel = false;
+    const HdrImage clear = pathTrace(s, settings);
+    for (const glm::vec3& p : clear.pixels()) EXPECT_NEAR(p.g, 2.0f, 1e-5f);
+  }
+}
+
 TEST(PathTrace, IsTheSameForAnyThreadCountAndAnyBatches) {
   const Scene s = furnace(0.5f, 0.2f);
   PathTraceSettings settings;
