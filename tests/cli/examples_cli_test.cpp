@@ -175,6 +175,31 @@ TEST_F(Examples, RadiositySettingsOutOfRangeAreRefused) {
   EXPECT_FALSE(fs::exists(out("x.png")));
 }
 
+// The scene file's tone map ("tone_map": exposure, transfer; none: the identity), as the CLI
+// applies it to the global renderers' linear pictures for the 8-bit formats.
+lightlab::ToneMap sceneToneMap(const std::string& path) {
+  std::ifstream in(path);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  lightlab::ToneMap t;
+  if (j.contains("tone_map")) {
+    const nlohmann::json& m = j["tone_map"];
+    if (m.contains("exposure")) t.exposure = m["exposure"].get<float>();
+    if (m.contains("transfer")) {
+      t.transfer = lightlab::toneTransferFromName(m["transfer"].get<std::string>()).value();
+    }
+  }
+  return t;
+}
+
+// A byte of a tone-mapped picture back to the linear value it encodes (before the exposure).
+float linearOfByte(unsigned char b, const lightlab::ToneMap& t) {
+  const float c = float(b) / 255.0f;
+  const float v = t.transfer == lightlab::ToneTransfer::Srgb
+                      ? (c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f))
+                      : c;
+  return v / t.exposure;
+}
+
 // The path tracer on the box writes the linear picture as it is (.pfm, .exr: the same floats,
 // read back by readHdrImage) and tone-maps it for .png; its --json counts its paths and rays.
 TEST_F(Examples, CornellBoxByPathTracingWritesLinearPictures) {
@@ -213,15 +238,16 @@ TEST_F(Examples, CornellBoxByPathTracingWritesLinearPictures) {
   for (const glm::vec3& v : pfm.pixels()) brightest = std::max(brightest, v.r);
   EXPECT_GT(brightest, 50.0f);
   EXPECT_GT(pfm.at(16, 1).r, 0.05f);
-  // The .png is the tone map of the same picture (exposure 1, linear transfer).
+  // The .png is the scene's tone map of the same picture.
   const lightlab::Image png = lightlab::readPng(out("pt.png"));
-  const lightlab::Image mapped = lightlab::toneMap(pfm, lightlab::ToneMap{});
+  const lightlab::Image mapped = lightlab::toneMap(pfm, sceneToneMap(scene));
   EXPECT_TRUE(png == mapped);
 }
 
 // Radiosity's solution as a linear picture (-o x.pfm): the ray-cast view of the same vertex
-// radiosities the rasterizer draws for .png, so the two agree where nothing clamps, and its
-// mean is the path tracer's within their two errors.
+// radiosities the rasterizer draws for .png, so the two agree where nothing clamps (compared in
+// linear values: the .png's bytes decoded through the scene's tone map), and its mean is the path
+// tracer's within their two errors.
 TEST_F(Examples, RadiosityWritesItsLinearView) {
   const std::string scene = std::string(LIGHTLAB_EXAMPLES_DIR) + "/scenes/cornell_box.json";
   const std::vector<std::string> common{"render", scene,
@@ -239,17 +265,18 @@ TEST_F(Examples, RadiosityWritesItsLinearView) {
   ASSERT_EQ(c.status, 0) << c.err;
   const lightlab::HdrImage rad = lightlab::readHdrImage(out("rad.pfm"));
   const lightlab::Image drawn = lightlab::readPng(out("rad.png"));
-  const lightlab::Image mapped = lightlab::toneMap(rad, lightlab::ToneMap{});
+  const lightlab::ToneMap t = sceneToneMap(scene);
   int close = 0, compared = 0;
   for (int y = 0; y < 64; ++y) {
     for (int x = 0; x < 64; ++x) {
-      if (rad.at(x, y).r >= 1.0f) continue;  // the light: clamped in both
+      if (rad.at(x, y).r * t.exposure >= 1.0f) continue;  // the light: clamped in both
       ++compared;
-      const glm::u8vec4 p = drawn.at(x, y), q = mapped.at(x, y);
-      close += std::abs(int(p.r) - int(q.r)) <= 2 && std::abs(int(p.g) - int(q.g)) <= 2 &&
-                       std::abs(int(p.b) - int(q.b)) <= 2
-                   ? 1
-                   : 0;
+      bool near = true;
+      for (int k = 0; k < 3; ++k) {
+        near = near && std::abs(linearOfByte(drawn.at(x, y)[k], t) - rad.at(x, y)[k]) <=
+                           3.0f / 255.0f / t.exposure;
+      }
+      close += near ? 1 : 0;
     }
   }
   EXPECT_GT(close, compared * 95 / 100) << close << " of " << compared;
