@@ -22,6 +22,7 @@
 #include "lightlab/gpu/context.h"
 #include "lightlab/gpu/renderer.h"
 #include "lightlab/image/hdr.h"
+#include "lightlab/image/image_file.h"
 #include "lightlab/scene/input_error.h"
 #include "lightlab/trace/trace.h"
 #include "options.h"
@@ -132,12 +133,12 @@ int runRender(const RenderOptions& o) {
     if (!radiosity && !pathtrace) {
       throw InputError(
           where, 0, 0,
-          fmt::format("a linear picture ({}) comes from --renderer pathtrace or "
-                      "radiosity: use .png (or another 8-bit format) for --renderer {}",
-                      hdrExtensions(), o.scene.renderer));
+          fmt::format("a linear picture ({}) is what the global renderers compute: use "
+                      "--renderer radiosity or pathtrace, or an 8-bit format ({})",
+                      hdrExtensions(), imageExtensions()));
     }
     if (o.output.alpha) {
-      throw InputError(where, 0, 0, "--alpha: a linear picture is RGB: use .png, .bmp or .tga");
+      throw InputError(where, 0, 0, "--alpha: .pfm and .exr hold RGB only: use .png, .bmp or .tga");
     }
     OutputOptions target = o.output;
     target.kind = OutputKind::Text;  // the path's checks without the 8-bit formats' extensions

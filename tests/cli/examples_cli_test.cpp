@@ -288,8 +288,8 @@ TEST_F(Examples, RadiosityWritesItsLinearView) {
 TEST_F(Examples, LinearPicturesAndPathTraceSettingsAreChecked) {
   const Outcome r = lightlab({"render", "-o", out("x.pfm")});
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("a linear picture (.pfm, .exr) comes from --renderer pathtrace or "
-                       "radiosity"),
+  EXPECT_NE(r.err.find("a linear picture (.pfm, .exr) is what the global renderers compute: use "
+                       "--renderer radiosity"),
             std::string::npos)
       << r.err;
   const Outcome s = lightlab(
@@ -300,7 +300,7 @@ TEST_F(Examples, LinearPicturesAndPathTraceSettingsAreChecked) {
       << s.err;
   const Outcome t = lightlab({"render", "--renderer", "pathtrace", "--alpha", "-o", out("x.exr")});
   EXPECT_EQ(t.status, 2);
-  EXPECT_NE(t.err.find("--alpha: a linear picture is RGB"), std::string::npos) << t.err;
+  EXPECT_NE(t.err.find("--alpha: .pfm and .exr hold RGB only"), std::string::npos) << t.err;
   EXPECT_FALSE(fs::exists(out("x.pfm")));
   EXPECT_FALSE(fs::exists(out("x.exr")));
 }
