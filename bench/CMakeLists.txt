@@ -23,6 +23,8 @@ target_link_libraries(lightlab-bench PRIVATE lightlab_bench_scenes lightlab_allo
                       lightlab::geometry lightlab::image CLI11::CLI11 fmt::fmt
                       nlohmann_json::nlohmann_json PkgConfig::LIGHTLAB_BENCH_OSMESA
                       lightlab_warnings)
+target_compile_definitions(lightlab-bench PRIVATE
+  LIGHTLAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 
 # The photon row's scene (examples/scenes/cornell_box_glass.json).
 target_compile_definitions(lightlab-bench PRIVATE LIGHTLAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -2,11 +2,11 @@
 // `--renderer gpu` through OpenGL 3.3 in a headless EGL context (lightlab::gpu), or with
 // `--renderer raytrace` by the Whitted ray tracer (lightlab::trace), or with `--renderer
 // radiosity` by progressive radiosity (lightlab::global), its solution drawn by the CPU
-// rasterizer, or with `--renderer photon` by photon mapping (lightlab::global), a linear picture
-// written as .pfm/.exr or tone-mapped.
+// rasterizer, or with `--renderer photon` by photon mapping, or with `--renderer pathtrace` by
+// the path tracer (lightlab::global). The global
+// renderers write linear pictures (.pfm, .exr) as they are and tone-map them for the others.
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -17,8 +17,10 @@
 #include <nlohmann/json.hpp>
 
 #include "command.h"
+#include "lightlab/global/pathtrace.h"
 #include "lightlab/global/photon.h"
 #include "lightlab/global/radiosity.h"
+#include "lightlab/global/radiosity_view.h"
 #include "lightlab/gpu/context.h"
 #include "lightlab/gpu/renderer.h"
 #include "lightlab/image/hdr.h"
@@ -45,7 +47,7 @@ struct RenderOptions {
 nlohmann::json renderStats(const RenderOptions& o, const Image& image, double ms,
                            const raster::RenderStats& stats, const gpu::HeadlessContext* context,
                            const trace::TraceStats* rays, const global::RadiosityStats* radiosity,
-                           const global::PhotonStats* photon) {
+                           const global::PathTraceStats* paths, const global::PhotonStats* photon) {
   const int threads = o.scene.threads > 0 ? o.scene.threads
                                           : int(std::max(1u, std::thread::hardware_concurrency()));
   nlohmann::json j = {{"output", o.output.path},
@@ -89,6 +91,20 @@ nlohmann::json renderStats(const RenderOptions& o, const Image& image, double ms
                       {"unshot_fraction", radiosity->unshotFraction},
                       {"solve_milliseconds", radiosity->seconds * 1e3}};
   }
+  if (paths != nullptr) {
+    j["triangles_drawn"] = nullptr;
+    j["triangles_skipped"] = nullptr;
+    j["fragments_shaded"] = nullptr;
+    j["pathtrace"] = {{"samples_per_pixel", paths->samplesPerPixel},
+                      {"paths", paths->paths},
+                      {"camera_rays", paths->cameraRays},
+                      {"bounce_rays", paths->bounceRays},
+                      {"shadow_rays", paths->shadowRays},
+                      {"rays", paths->rays()},
+                      {"rays_per_second", paths->raysPerSecond()},
+                      {"build_milliseconds", paths->buildSeconds * 1e3},
+                      {"trace_milliseconds", paths->traceSeconds * 1e3}};
+  }
   if (photon != nullptr) {
     j["triangles_drawn"] = nullptr;
     j["triangles_skipped"] = nullptr;
@@ -117,14 +133,16 @@ int runRender(const RenderOptions& o) {
   }
   const SceneFile file = loadCliSceneFile(o.scene);
   const Scene& scene = file.scene;
-  const bool photon = o.scene.renderer == "photon";
   checkOutput(o.output, sceneInputs(o.scene, file.sources));
   raster::RenderStats stats;
   const bool gpu = o.scene.renderer == "gpu";
   const bool raytrace = o.scene.renderer == "raytrace";
   const bool radiosity = o.scene.renderer == "radiosity";
+  const bool pathtrace = o.scene.renderer == "pathtrace";
+  const bool photon = o.scene.renderer == "photon";
   trace::TraceStats rays;
   global::RadiosityStats solved;
+  global::PathTraceStats paths;
   global::PhotonStats photons;
   std::unique_ptr<gpu::HeadlessContext> context;
   if (gpu) {
@@ -136,11 +154,12 @@ int runRender(const RenderOptions& o) {
     }
   }
   const bool linearOut = isLinearOutput(o.output);
-  if (linearOut && !radiosity && !photon) {
-    throw InputError("--output " + o.output.path, 0, 0,
-                     fmt::format("a linear picture ({}) is what the global renderers compute: use "
-                                 "--renderer radiosity, or an 8-bit format ({})",
-                                 hdrExtensions(), imageExtensions()));
+  if (linearOut && !radiosity && !pathtrace && !photon) {
+    throw InputError(
+        "--output " + o.output.path, 0, 0,
+        fmt::format("a linear picture ({}) is what the global renderers compute: use "
+                    "--renderer radiosity, photon or pathtrace, or an 8-bit format ({})",
+                    hdrExtensions(), imageExtensions()));
   }
   const auto start = std::chrono::steady_clock::now();
   Image image(1, 1);
@@ -161,19 +180,27 @@ int runRender(const RenderOptions& o) {
     }
     solved = solution.stats;
     if (linearOut) {
-      throw InputError("--output " + o.output.path, 0, 0,
-                       "radiosity's linear picture is not drawn yet: use an 8-bit format");
+      linear = global::radiosityImage(scene, solution, scene.width, scene.height);
+    } else {
+      // The exposure before the rasterizer's clamp: on the vertex radiosities.
+      global::exposeRadiosity(solution, scene.toneMap.exposure);
+      afterwards.exposure = 1.0f;
+      const Scene display = global::radiosityDisplayScene(scene, solution, settings);
+      image = renderCliScene(display, o.scene, &stats, o.json);
     }
-    // The exposure before the rasterizer's clamp: on the vertex radiosities.
-    global::exposeRadiosity(solution, scene.toneMap.exposure);
-    afterwards.exposure = 1.0f;
-    const Scene display = global::radiosityDisplayScene(scene, solution, settings);
-    image = renderCliScene(display, o.scene, &stats, o.json);
   } else if (photon) {
     try {
       linear = global::renderPhotonMap(scene, o.scene.threads, &photons);
     } catch (const std::invalid_argument& e) {
       throw InputError(o.scene.file.empty() ? "--renderer photon" : o.scene.file, 0, 0, e.what());
+    }
+    for (const Object& obj : scene.objects) stats.trianglesIn += obj.mesh->indices.size() / 3;
+  } else if (pathtrace) {
+    try {
+      linear = global::pathTrace(scene, scene.pathtrace, {.threads = o.scene.threads}, &paths);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(o.scene.file.empty() ? "--renderer pathtrace" : o.scene.file, 0, 0,
+                       e.what());
     }
     for (const Object& obj : scene.objects) stats.trianglesIn += obj.mesh->indices.size() / 3;
   } else if (gpu) {
@@ -197,7 +224,8 @@ int runRender(const RenderOptions& o) {
   }
   if (o.json) {
     fmt::print("{}\n", renderStats(o, image, ms, stats, context.get(), raytrace ? &rays : nullptr,
-                                   radiosity ? &solved : nullptr, photon ? &photons : nullptr)
+                                   radiosity ? &solved : nullptr, pathtrace ? &paths : nullptr,
+                                   photon ? &photons : nullptr)
                            .dump(2));
   }
   return kExitOk;
@@ -215,15 +243,16 @@ Command addRenderCommand(CLI::App& parent) {
   app->get_option("--output")
       ->description(fmt::format(
           "Output picture; its extension picks the format: {} (none: PNG), 8-bit through the "
-          "scene's tone_map; or {}, the linear values of the global renderers (radiosity), "
+          "scene's tone_map; or {}, the linear values of the global renderers (radiosity, "
+          "photon, pathtrace), "
           "without it; - is standard output (PNG). Written atomically, through symlinks, into a "
           "device or FIFO as it is; never over an input",
           imageExtensions(), hdrExtensions()));
   app->add_flag(
       "--json", o->json,
       "Print statistics as JSON on stdout (time, triangles in, drawn and skipped, pixels; ray "
-      "tracing: rays by kind and per second; photon mapping: photons emitted and stored, "
-      "kd-tree build and render milliseconds); no progress");
+      "tracing: rays by kind and per second; path tracing: paths, rays by kind and per "
+      "second; photon mapping: photons emitted and stored, rays, times); no progress");
   app->footer(
       "Examples:\n"
       "  lightlab render -o default.png\n"
@@ -233,10 +262,14 @@ Command addRenderCommand(CLI::App& parent) {
       "  lightlab render scene.json --renderer raytrace -o traced.png\n"
       "  lightlab render examples/scenes/cornell_box.json --renderer radiosity "
       "--set lights[0].enabled=false -o radiosity.png\n"
+      "  lightlab render examples/scenes/cornell_box.json --renderer pathtrace "
+      "--set lights[0].enabled=false --set pathtrace.samples=256 -o reference.exr\n"
+      "  lightlab render examples/scenes/cornell_box.json --renderer radiosity "
+      "--set lights[0].enabled=false -o radiosity.pfm   (linear, as the path tracer's)\n"
+      "  lightlab render examples/scenes/cornell_box_glass.json --renderer photon "
+      "--set lights[0].enabled=false -o caustic.png\n"
       "  lightlab render scene.json --renderer radiosity --set radiosity.form_factors=hemicube "
       "--set radiosity.element_size=40 -o radiosity.png\n"
-      "  lightlab render examples/scenes/cornell_box_glass.json --renderer photon "
-      "--set lights[0].enabled=false -o photon.exr\n"
       "  lightlab render scene.json --alpha --set 'clear_color=[0,0,0,0]' -o figure.png\n"
       "  lightlab render scene.json -o - | display -   (PNG on standard output)");
   return {app, [o] { return runRender(*o); }};

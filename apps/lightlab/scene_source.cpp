@@ -48,9 +48,11 @@ void addSceneOptions(CLI::App& app, SceneOptions& o, bool withShading, DrawOptio
                    "headless EGL context, e.g. Mesa's llvmpipe; exit status 1 when no context "
                    "can be made), raytrace (the Whitted ray tracer, Embree; docs/global.md), "
                    "radiosity (progressive radiosity drawn by the software rasterizer; "
-                   "docs/radiosity.md) or photon (photon mapping, a linear picture: -o .pfm or "
-                   ".exr keeps it; docs/photon-mapping.md)")
-        ->transform(choiceOf({"cpu", "gpu", "raytrace", "radiosity", "photon"}, "a renderer"));
+                   "docs/radiosity.md), photon (photon mapping; docs/photon-mapping.md) or "
+                   "pathtrace (the path tracer, the unbiased reference; docs/pathtrace.md). The "
+                   "last three also write linear .pfm / .exr")
+        ->transform(
+            choiceOf({"cpu", "gpu", "raytrace", "radiosity", "photon", "pathtrace"}, "a renderer"));
   }
 }
 

@@ -11,7 +11,11 @@ find_package(hwy REQUIRED)
 find_package(nanoflann REQUIRED)
 
 lightlab_add_module(global
-  SOURCES form_factor.cpp form_factor_batch.cpp hemicube.cpp photon.cpp radiosity.cpp
+  SOURCES form_factor.cpp form_factor_batch.cpp hemicube.cpp photon.cpp radiosity.cpp sampling.cpp
+          camera_rays.cpp pathtrace.cpp radiosity_view.cpp
   DEPS lightlab::scene lightlab::raster lightlab::fixed lightlab::lighting lightlab::geometry lightlab::image embree TBB::tbb hwy::hwy nanoflann::nanoflann
-  TESTS form_factor_test.cpp photon_test.cpp radiosity_test.cpp
+  TESTS form_factor_test.cpp photon_test.cpp radiosity_test.cpp sampling_test.cpp pathtrace_test.cpp
   TEST_DEPS lightlab::render)
+if(LIGHTLAB_BUILD_TESTS)
+  target_compile_definitions(global_test PRIVATE LIGHTLAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+endif()

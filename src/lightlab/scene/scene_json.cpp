@@ -42,7 +42,8 @@ constexpr int kMaxSize = 16384;
 
 constexpr auto kSceneKeys = std::to_array<std::string_view>(
     {"width", "height", "clear_color", "camera", "variant", "shading", "light_model", "raster",
-     "lights", "materials", "objects", "shadows", "trace", "radiosity", "tone_map", "photon"});
+     "lights", "materials", "objects", "shadows", "trace", "radiosity", "tone_map", "photon",
+     "pathtrace"});
 constexpr auto kCameraKeys =
     std::to_array<std::string_view>({"projection", "eye", "center", "up", "view_matrix",
                                      "fovy_degrees", "ortho_half_height", "near", "far"});
@@ -72,6 +73,8 @@ constexpr auto kToneTransferNames = std::to_array<std::string_view>({"linear", "
 constexpr auto kPhotonKeys =
     std::to_array<std::string_view>({"global_photons", "caustic_photons", "nearest", "max_radius",
                                      "caustic_radius", "gather_rays", "direct_samples", "seed"});
+constexpr auto kPathTraceKeys =
+    std::to_array<std::string_view>({"samples", "max_depth", "roulette_depth", "seed"});
 constexpr auto kParamKeys = std::to_array<std::string_view>(
     {"radius", "size", "height", "inner_radius", "outer_radius", "width", "depth", "slices",
      "stacks", "subdivisions", "sides", "rings", "grid", "divisions_x", "divisions_z", "caps"});
@@ -100,6 +103,7 @@ const SceneKeyList kKeyLists[] = {
     {"/$defs/radiosity", kRadiosityKeys},
     {"/$defs/tone_map", kToneMapKeys},
     {"/$defs/photon", kPhotonKeys},
+    {"/$defs/pathtrace", kPathTraceKeys},
 };
 
 // JsonReader::expectObject, first suggesting a key that a given one abbreviates or extends
@@ -362,6 +366,15 @@ void readPhoton(const JsonReader& r, const Pointer& p, PhotonSettings& s) {
   r.member(p, "seed", [&](const Pointer& v) { s.seed = integer(r, v, 0, 2147483647); });
 }
 
+// "pathtrace": the path tracer's paths per pixel, depth, Russian roulette and seed.
+void readPathTrace(const JsonReader& r, const Pointer& p, PathTraceSettings& s) {
+  expectKeys(r, p, kPathTraceKeys);
+  r.member(p, "samples", [&](const Pointer& v) { s.samples = integer(r, v, 1, 1 << 20); });
+  r.member(p, "max_depth", [&](const Pointer& v) { s.maxDepth = integer(r, v, 1, 64); });
+  r.member(p, "roulette_depth", [&](const Pointer& v) { s.rouletteDepth = integer(r, v, 1, 64); });
+  r.member(p, "seed", [&](const Pointer& v) { s.seed = integer(r, v, 0, 2147483647); });
+}
+
 // "material", "front_material", "back_material": a name (a material of "materials", else a
 // preset), which replaces m, or an object, whose keys change m.
 void readMaterialRef(Context& ctx, const Pointer& p, Material& m) {
@@ -621,6 +634,7 @@ SceneFile detail::readScene(const JsonReader& r, const std::filesystem::path& ba
   r.member(root, "radiosity", [&](const Pointer& v) { readRadiosity(r, v, scene.radiosity); });
   r.member(root, "tone_map", [&](const Pointer& v) { readToneMap(r, v, scene.toneMap); });
   r.member(root, "photon", [&](const Pointer& v) { readPhoton(r, v, scene.photon); });
+  r.member(root, "pathtrace", [&](const Pointer& v) { readPathTrace(r, v, scene.pathtrace); });
   r.member(root, "materials", [&](const Pointer& v) {
     if (!r.at(v).is_object()) r.failValue(v, "expected an object {name: material}");
     for (const auto& [name, value] : r.at(v).items()) {

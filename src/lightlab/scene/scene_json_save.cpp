@@ -90,6 +90,13 @@ json savePhoton(const PhotonSettings& s) {
           {"seed", s.seed}};
 }
 
+json savePathTrace(const PathTraceSettings& s) {
+  return {{"samples", s.samples},
+          {"max_depth", s.maxDepth},
+          {"roulette_depth", s.rouletteDepth},
+          {"seed", s.seed}};
+}
+
 json saveObject(const Object& o, const ObjectSource& source, std::size_t index) {
   json out;
   out["name"] = o.name;
@@ -240,6 +247,7 @@ json saveScene(const Scene& scene, const SceneSources& sources) {
   out["tone_map"] = {{"exposure", lightlab::toJson(scene.toneMap.exposure)},
                      {"transfer", toneTransferName(scene.toneMap.transfer)}};
   out["photon"] = savePhoton(scene.photon);
+  out["pathtrace"] = savePathTrace(scene.pathtrace);
   out["lights"] = saveLights(scene, sources);
   out["objects"] = json::array();
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
