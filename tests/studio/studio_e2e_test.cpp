@@ -582,6 +582,8 @@ wall left 0.1 0.2 0.9
 frames 40
 screenshot view blue.png 1
 locate view:radiosity
+locate view:path
+locate view:photons
 )",
                                 R"(
 key 4
@@ -596,15 +598,15 @@ shot orbited
   ASSERT_EQ(r.status, 0) << r.err;
   const Image local = readPng(dir / "local.png"), red = readPng(dir / "red.png"),
               blue = readPng(dir / "blue.png");
-  ASSERT_EQ(red.width(), 400);
+  ASSERT_EQ(red.width(), 340);
   // The ceiling in front of the light quad: no light reaches it directly.
-  const glm::ivec4 ceilingLocal = px(local, 200, 25), ceiling = px(red, 200, 25);
+  const glm::ivec4 ceilingLocal = px(local, 170, 22), ceiling = px(red, 170, 22);
   std::printf("interreflection demo: ceiling local %d %d %d, radiosity %d %d %d\n", ceilingLocal.r,
               ceilingLocal.g, ceilingLocal.b, ceiling.r, ceiling.g, ceiling.b);
   EXPECT_EQ(ceilingLocal, glm::ivec4(0, 0, 0, 255)) << "no light reaches the ceiling directly";
   EXPECT_GT(ceiling.r + ceiling.g + ceiling.b, 150) << "interreflection lights it";
   // The floor beside the left wall: red beside a red wall, bluer beside a blue one.
-  const glm::ivec4 floorRed = px(red, 40, 385), floorBlue = px(blue, 40, 385);
+  const glm::ivec4 floorRed = px(red, 34, 327), floorBlue = px(blue, 34, 327);
   std::printf("interreflection demo: floor by the left wall %d %d %d (red wall), %d %d %d (blue)\n",
               floorRed.r, floorRed.g, floorRed.b, floorBlue.r, floorBlue.g, floorBlue.b);
   EXPECT_GT(floorRed.r - floorRed.b, floorBlue.r - floorBlue.b + 15)
@@ -614,6 +616,21 @@ shot orbited
                 located(r.out, "view:radiosity"));
   };
   EXPECT_GT(meanDiff(view("before"), view("orbited")), 2.0) << "the drag must orbit the box";
+  // The path tracer's picture converges beside it: the ceiling lit there too; the photon map's
+  // photons are dots over the dimmed local picture.
+  const Image path = crop(readPng(dir / "before-window.png"), located(r.out, "view:path"));
+  const glm::ivec4 pathCeiling = px(path, 170, 22);
+  EXPECT_GT(pathCeiling.r + pathCeiling.g + pathCeiling.b, 100) << "path-traced ceiling";
+  const Image photons = crop(readPng(dir / "before-window.png"), located(r.out, "view:photons"));
+  int dots = 0;
+  for (int y = 0; y < photons.height(); ++y) {
+    for (int x = 0; x < photons.width(); ++x) {
+      const glm::ivec4 p = px(photons, x, y);
+      dots += p.r + p.g + p.b > 300;
+    }
+  }
+  std::printf("interreflection demo: %d bright photon pixels\n", dots);
+  EXPECT_GT(dots, 3000) << "the photons must be drawn";
   copyToDocs(dir / "before-window.png", "interreflection.png");
 }
 

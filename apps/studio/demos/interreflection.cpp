@@ -5,7 +5,10 @@
 // that shot last outlined on the picture, the unshot power falling in a plot, the partial
 // solution drawn at every step with Cohen's ambient term. Change a wall's colour and the solution
 // starts again, the colour bleeding onto the floor, the ceiling and the blocks following it. The
-// solution is view-independent: orbit the box and it is only drawn again.
+// solution is view-independent: orbit the box and it is only drawn again. Beside them the path
+// tracer, the unbiased reference, converging sample by sample, and the photons of photon mapping
+// (Jensen 1996) as points where they landed: with the glass sphere, the caustic photons crowd
+// under it where it focuses the light.
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -19,6 +22,8 @@
 #include <fmt/format.h>
 
 #include "demos/widgets.h"
+#include "lightlab/global/pathtrace.h"
+#include "lightlab/global/photon.h"
 #include "lightlab/global/radiosity.h"
 #include "overlay.h"
 #include "script.h"
@@ -26,20 +31,22 @@
 namespace lightlab::studio {
 namespace {
 
-enum Way : std::size_t { kLocal, kRadiosity, kWays };
-constexpr std::array<const char*, kWays> kWayIds = {"local", "radiosity"};
+enum Way : std::size_t { kLocal, kRadiosity, kPath, kPhotons, kWays };
+constexpr std::array<const char*, kWays> kWayIds = {"local", "radiosity", "path", "photons"};
 constexpr std::array<const char*, kWays> kWayTitles = {
-    "Local (OpenGL): the global ambient stands in for interreflection",
-    "Radiosity: progressive refinement"};
-constexpr int kSize = 400;
+    "Local (OpenGL): ambient for interreflection", "Radiosity: progressive refinement",
+    "Path traced: the reference", "Photon map: the photons"};
+constexpr int kSize = 340;
+// The studio's photon counts (the scene's defaults take seconds): enough to see where they land.
+constexpr int kStudioPhotons = 20000;
 // How long a frame may shoot for before the partial solution is drawn.
 constexpr double kShootMilliseconds = 25.0;
 
-// Where the Cornell box scene is: $LIGHTLAB_EXAMPLES_DIR, else the source tree's examples/.
-std::string cornellBoxPath() {
+// Where the Cornell box scenes are: $LIGHTLAB_EXAMPLES_DIR, else the source tree's examples/.
+std::string cornellBoxPath(bool glass) {
   const char* env = std::getenv("LIGHTLAB_EXAMPLES_DIR");
   const std::string dir = env != nullptr && *env != '\0' ? env : LIGHTLAB_EXAMPLES_DIR;
-  return dir + "/scenes/cornell_box.json";
+  return dir + (glass ? "/scenes/cornell_box_glass.json" : "/scenes/cornell_box.json");
 }
 
 class InterreflectionDemo final : public Demo {
@@ -51,16 +58,23 @@ class InterreflectionDemo final : public Demo {
   std::size_t viewCount() const override { return kWays; }
   View& view(std::size_t i) override { return views_[std::min<std::size_t>(i, kWays - 1)]; }
   const Scene& sceneOfView(std::size_t i) const override {
-    return i == kLocal ? local_ : radiosityScene_;
+    return i == kLocal ? local_ : radiosityScene_;  // the global views draw the same scene
   }
   const SceneSources& sourcesOfView(std::size_t) const override { return sources_; }
   std::vector<Param> params() const override { return lightingParams(base_, kLeftWall); }
   Scene& paramScene() override { return base_; }
 
   void reset() override {
+    glass_ = false;
+    load();
+  }
+
+  void load() {
     error_.clear();
+    photonMapper_.reset();
+    tracer_.reset();
     try {
-      SceneFile file = loadSceneFileWithSources(cornellBoxPath());
+      SceneFile file = loadSceneFileWithSources(cornellBoxPath(glass_));
       base_ = std::move(file.scene);
       sources_ = std::move(file.sources);
     } catch (const std::exception& e) {
@@ -107,6 +121,14 @@ class InterreflectionDemo final : public Demo {
       }
       return true;
     }
+    if (t[0] == "box") {  // box plain|glass: the Cornell box, or with the glass sphere
+      if (t.size() != 2 || (t[1] != "plain" && t[1] != "glass")) {
+        throw std::invalid_argument("box: expected plain or glass");
+      }
+      glass_ = t[1] == "glass";
+      load();
+      return true;
+    }
     if (t[0] == "wall") {  // wall left|right R G B: the wall's reflectance
       if (t.size() != 5 || (t[1] != "left" && t[1] != "right")) {
         throw std::invalid_argument("wall: expected left|right R G B (each in [0, 1])");
@@ -144,6 +166,12 @@ class InterreflectionDemo final : public Demo {
       if (i == kRadiosity) {
         outlineShooter(shown);
         progress();
+      } else if (i == kPath && tracer_) {
+        const global::PathTraceStats& st = tracer_->stats();
+        ImGui::Text("%d paths a pixel, %.1f M rays/s", tracer_->samples(),
+                    st.raysPerSecond() * 1e-6);
+      } else if (i == kPhotons) {
+        drawPhotons(shown);
       }
       ImGui::EndGroup();
     }
@@ -206,7 +234,11 @@ class InterreflectionDemo final : public Demo {
       }
       dirty_ = false;
       redraw_ = true;
+      startPathTracer();
+      photonsStale_ = true;
     }
+    pathTrace();
+    if (photonsStale_) tracePhotons(ctx);
     if (!solver_) return;
     const auto t0 = std::chrono::steady_clock::now();
     auto elapsed = [&] {
@@ -229,6 +261,87 @@ class InterreflectionDemo final : public Demo {
     display_.toneMap.exposure = 1.0f;  // applied to the vertex radiosities above
     views_[kRadiosity].render(display_, ctx.renderers);
     redraw_ = false;
+  }
+
+  // The path tracer starts again for any change (its picture depends on the view too).
+  void startPathTracer() {
+    try {
+      tracer_ = std::make_unique<global::PathTracer>(radiosityScene_, radiosityScene_.pathtrace);
+    } catch (const std::exception& e) {
+      error_ = fmt::format("path tracer: {}", e.what());
+      tracer_.reset();
+    }
+  }
+
+  // One more path a pixel a frame, until the scene's samples per pixel.
+  void pathTrace() {
+    if (!tracer_ || tracer_->samples() >= radiosityScene_.pathtrace.samples) return;
+    tracer_->addSamples(1);
+    const global::PathTraceStats& st = tracer_->stats();
+    views_[kPath].show(toneMap(tracer_->image(), radiosityScene_.toneMap),
+                       1e3 * st.traceSeconds / std::max(1, tracer_->samples()),
+                       fmt::format("{} paths a pixel", tracer_->samples()));
+  }
+
+  // The photons of both maps (fewer than the scene's defaults), drawn over the local picture
+  // dimmed; traced again when the scene changes (not when the camera moves: they are where they
+  // landed).
+  void tracePhotons(DemoContext& ctx) {
+    photonsStale_ = false;
+    if (changesTheSolution(photonsFrom_, radiosityScene_) || photonMapper_ == nullptr) {
+      photonMapper_.reset();  // it reads photonsFrom_, replaced next
+      photonsFrom_ = radiosityScene_;
+      PhotonSettings settings = photonsFrom_.photon;
+      settings.globalPhotons = kStudioPhotons;
+      settings.causticPhotons = glass_ ? kStudioPhotons : 0;
+      try {
+        photonMapper_ = std::make_unique<global::PhotonMapper>(photonsFrom_, settings);
+        photons_ = photonMapper_->photons(global::PhotonMapKind::Global);
+        caustic_ = photonMapper_->photons(global::PhotonMapKind::Caustic);
+        // Eye space of the scene they were traced in, to world space (the camera moves later).
+        const glm::mat4 worldFromEye = glm::inverse(photonsFrom_.camera.viewFromWorld);
+        for (auto* list : {&photons_, &caustic_}) {
+          for (global::PhotonMapper::StoredPhoton& ph : *list) {
+            ph.pEye = glm::vec3(worldFromEye * glm::vec4(ph.pEye, 1.0f));
+          }
+        }
+      } catch (const std::exception& e) {
+        error_ = fmt::format("photon mapping: {}", e.what());
+        photonMapper_.reset();
+        return;
+      }
+    }
+    Scene dim = local_;
+    dim.lighting.model.setAmbient(glm::vec4(0.02f, 0.02f, 0.02f, 1.0f));
+    if (!dim.lighting.lights.empty()) {
+      Light& l = dim.lighting.lights[0];
+      l.setDiffuse(l.diffuse() * 0.25f);
+    }
+    views_[kPhotons].render(dim, ctx.renderers);
+  }
+
+  // Each photon a dot at its world position, coloured by its power's hue; caustic photons
+  // brighter and larger.
+  void drawPhotons(const ShownView& shown) {
+    ImDrawList* list = ImGui::GetWindowDrawList();
+    list->PushClipRect(shown.origin,
+                       ImVec2(shown.origin.x + shown.size.x, shown.origin.y + shown.size.y), true);
+    const Projector proj = projectorFor(local_, shown.origin, shown.size);
+    auto dots = [&](const std::vector<global::PhotonMapper::StoredPhoton>& ps, float size,
+                    int alpha) {
+      for (const global::PhotonMapper::StoredPhoton& ph : ps) {
+        const auto s = proj.toScreen(ph.pEye);
+        if (!s) continue;
+        const float m = std::max({ph.power.r, ph.power.g, ph.power.b, 1e-12f});
+        const glm::vec3 c = ph.power / m;
+        list->AddRectFilled(ImVec2(s->x, s->y), ImVec2(s->x + size, s->y + size),
+                            IM_COL32(int(255 * c.r), int(255 * c.g), int(255 * c.b), alpha));
+      }
+    };
+    dots(photons_, 1.0f, 160);
+    dots(caustic_, 1.5f, 255);
+    list->PopClipRect();
+    ImGui::Text("%zu global photons, %zu caustic", photons_.size(), caustic_.size());
   }
 
   // What the solution depends on: the lights, the materials, the radiosity settings — not the
@@ -272,9 +385,9 @@ class InterreflectionDemo final : public Demo {
   void progress() {
     if (!solver_) return;
     const global::RadiosityStats st = solver_->stats();
-    ImGui::Text("%zu shots, unshot %.3f %% of the emitted power, %zu elements, %.2f s%s",
-                solver_->shots(), 100.0 * solver_->unshotFraction(), st.elements, st.seconds,
+    ImGui::Text("%zu shots, unshot %.3f %%%s", solver_->shots(), 100.0 * solver_->unshotFraction(),
                 solver_->done() ? ": converged" : "");
+    ImGui::Text("%zu elements, %.2f s", st.elements, st.seconds);
     std::vector<float> logs(history_.size());
     std::transform(history_.begin(), history_.end(), logs.begin(),
                    [](float f) { return std::log10(std::max(f, 1e-6f)); });
@@ -294,6 +407,8 @@ class InterreflectionDemo final : public Demo {
       solveAgain_ = true;
       dirty_ = true;
     }
+    ImGui::SameLine();
+    if (ImGui::Checkbox("glass sphere", &glass_)) load();
     for (std::size_t which : {kLeftWall, kRightWall}) {
       const std::size_t i = wall(which);
       if (i >= base_.objects.size()) continue;
@@ -313,7 +428,10 @@ class InterreflectionDemo final : public Demo {
         "not yet shot spread as an ambient term. The light quad shoots first, then the walls "
         "it lit: the ceiling, dark in the local model, fills with light, and the red and green "
         "walls bleed onto the floor and the blocks. Change a wall's colour and watch the "
-        "bleeding follow; drag to orbit (the solution does not depend on the view).");
+        "bleeding follow; drag to orbit (the solution does not depend on the view). The path "
+        "tracer (next-event estimation, MIS, Russian roulette) is the unbiased reference both "
+        "converge to, a path per pixel per frame; the photon map's photons are drawn where they "
+        "landed (with the glass sphere, its caustic photons bright under it).");
     ImGui::PopTextWrapPos();
   }
 
@@ -330,6 +448,12 @@ class InterreflectionDemo final : public Demo {
   std::array<View, kWays> views_;
   std::array<std::size_t, 2> walls_{kLeftWall, kRightWall};
   std::optional<global::RadiositySolver> solver_;
+  std::unique_ptr<global::PathTracer> tracer_;
+  Scene photonsFrom_;  // the scene the photon mapper reads (it must outlive it)
+  std::unique_ptr<global::PhotonMapper> photonMapper_;
+  std::vector<global::PhotonMapper::StoredPhoton> photons_, caustic_;
+  bool photonsStale_ = true;
+  bool glass_ = false;
   std::vector<float> history_;
   std::size_t pendingShots_ = 0;
   bool playing_ = true;

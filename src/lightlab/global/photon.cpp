@@ -1011,6 +1011,14 @@ glm::dvec3 PhotonMapper::emittedPower() const {
   return impl_->emitted;
 }
 
+std::vector<PhotonMapper::StoredPhoton> PhotonMapper::photons(PhotonMapKind map) const {
+  const PhotonMap& m = map == PhotonMapKind::Global ? impl_->global : impl_->caustic;
+  std::vector<StoredPhoton> out;
+  out.reserve(m.photons.size());
+  for (const Photon& ph : m.photons) out.push_back({ph.p, ph.power});
+  return out;
+}
+
 const PhotonStats& PhotonMapper::stats() const {
   return impl_->stats;
 }

@@ -18,6 +18,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -49,7 +50,7 @@ class PhotonMapper {
   /// space, as eyeLighting gives them) and builds the maps, on `threads` threads (0: every core).
   /// The result depends on settings.seed alone, not on the threads. Throws
   /// std::invalid_argument for settings out of range (naming the key and its range) and
-  /// std::runtime_error when Embree fails.
+  /// std::runtime_error when Embree fails. `scene` must outlive the mapper (render reads it).
   PhotonMapper(const Scene& scene, const PhotonSettings& settings, int threads = 0);
   ~PhotonMapper();
   PhotonMapper(const PhotonMapper&) = delete;
@@ -64,6 +65,14 @@ class PhotonMapper {
   /// The summed power of the photons emitted for the global map (RGB, the units above): the
   /// lights' power, each light's share split evenly over its photons.
   glm::dvec3 emittedPower() const;
+
+  /// The photons a map stores, for showing them as points (the studio): each one's eye-space
+  /// position and power (RGB, the units above).
+  struct StoredPhoton {
+    glm::vec3 pEye;
+    glm::vec3 power;
+  };
+  std::vector<StoredPhoton> photons(PhotonMapKind map) const;
 
   /// The picture: scene.width × scene.height, row 0 at the top, pixel centres.
   HdrImage render();

@@ -78,6 +78,14 @@ TEST(PhotonMap, TheEmittedPhotonsCarryTheLightsPower) {
     const glm::dvec3 p = mapper.emittedPower();
     for (int c = 0; c < 3; ++c) EXPECT_LT(relative(p[c], expected[c]), 1e-6) << c;
     EXPECT_EQ(mapper.stats().emittedGlobal, 5000u);
+    // The stored photons, as the studio shows them: one per stored photon, each with power.
+    const std::vector<PhotonMapper::StoredPhoton> stored = mapper.photons(PhotonMapKind::Global);
+    EXPECT_EQ(stored.size(), mapper.stats().storedGlobal);
+    EXPECT_GT(stored.size(), 0u);
+    for (const PhotonMapper::StoredPhoton& ph : stored) {
+      ASSERT_GT(ph.power.r + ph.power.g + ph.power.b, 0.0f);
+    }
+    EXPECT_TRUE(mapper.photons(PhotonMapKind::Caustic).empty());
   };
   {  // a point light: 4π·I
     Scene s = darkScene();
