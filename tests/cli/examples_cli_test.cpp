@@ -207,7 +207,8 @@ TEST_F(Examples, CornellBoxByHemicubeRadiosityIsNearTheRayCastOne) {
 
 // The scene's tone map (image/hdr.h) is one function for every renderer: the rasterizer's sRGB
 // picture is the linear one through toneMapValue, byte for byte; radiosity's exposure comes
-// before the clamp (on the vertex radiosities), so half the exposure halves every unclamped byte.
+// before the clamp (on the vertex radiosities), so half the exposure halves every unclamped byte
+// and leaves the light quad white.
 TEST_F(Examples, TheToneMapIsOneFunctionForEveryRenderer) {
   const std::string scene = std::string(LIGHTLAB_EXAMPLES_DIR) + "/scenes/cornell_box.json";
   auto render = [&](const std::string& name, std::vector<std::string> extra) {
@@ -236,9 +237,12 @@ TEST_F(Examples, TheToneMapIsOneFunctionForEveryRenderer) {
                                      "--set",      "radiosity.element_size=70",
                                      "--set",      "lights[0].enabled=false",
                                      "--set",      "tone_map.transfer=linear"};
-  std::vector<std::string> half = rad;
+  // Exposures 0.5 and 0.25, where nothing but the light quad reaches 1 (at exposure 1 the short
+  // block's top does, and a vertex clamped there pulls the pixels around it).
+  std::vector<std::string> half = rad, quarter = rad;
   half.insert(half.end(), {"--set", "tone_map.exposure=0.5"});
-  const lightlab::Image full = render("full.png", rad), halved = render("half.png", half);
+  quarter.insert(quarter.end(), {"--set", "tone_map.exposure=0.25"});
+  const lightlab::Image full = render("full.png", half), halved = render("half.png", quarter);
   int compared = 0;
   for (int y = 0; y < full.height(); ++y) {
     for (int x = 0; x < full.width(); ++x) {
@@ -250,8 +254,8 @@ TEST_F(Examples, TheToneMapIsOneFunctionForEveryRenderer) {
     }
   }
   EXPECT_GT(compared, 96 * 96 * 2);
-  // The light quad (emission 50): still white at half the exposure, which a tone map after the
-  // clamp would make grey.
+  // The light quad (emission 50): still white at a quarter of the exposure, which a tone map
+  // after the clamp would make grey.
   EXPECT_EQ(full.at(48, 13), (glm::u8vec4{255, 255, 255, 255}));
   EXPECT_EQ(halved.at(48, 13), (glm::u8vec4{255, 255, 255, 255}));
 }
@@ -341,18 +345,18 @@ TEST_F(Examples, CornellBoxByPhotonMappingIsNearTheRadiosityOne) {
   const std::string scene = std::string(LIGHTLAB_EXAMPLES_DIR) + "/scenes/cornell_box.json";
   const Outcome r = lightlab({"render", scene, "--renderer", "radiosity", "--size", "96x96",
                               "--set", "radiosity.element_size=35", "--set",
-                              "lights[0].enabled=false", "-o", out("radiosity.png")});
+                              "lights[0].enabled=false", "-o", out("radiosity.pfm")});
   const Outcome p = lightlab({"render", scene, "--renderer", "photon", "--size", "96x96", "--set",
                               "lights[0].enabled=false", "-o", out("photon.pfm")});
   ASSERT_EQ(r.status, 0) << r.err;
   ASSERT_EQ(p.status, 0) << p.err;
-  const lightlab::Image rad = lightlab::readPng(out("radiosity.png"));
+  // Both linear (radiosity's linear view), clamped as an 8-bit picture would be: the light quad.
+  lightlab::HdrImage reference = lightlab::readHdrImage(out("radiosity.pfm"));
   lightlab::HdrImage photon = lightlab::readHdrImage(out("photon.pfm"));
-  lightlab::HdrImage reference(96, 96);
   for (int y = 0; y < 96; ++y) {
     for (int x = 0; x < 96; ++x) {
-      reference.at(x, y) = glm::vec3(rad.at(x, y)) / 255.0f;
-      photon.at(x, y) = glm::min(photon.at(x, y), glm::vec3(1.0f));  // as the 8-bit picture clamps
+      reference.at(x, y) = glm::min(reference.at(x, y), glm::vec3(1.0f));
+      photon.at(x, y) = glm::min(photon.at(x, y), glm::vec3(1.0f));
     }
   }
   const lightlab::HdrDifference d = lightlab::compareHdr(photon, reference, 8);
