@@ -66,9 +66,14 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
       if (shadows->lights[i].map != nullptr) sc->planes[i] = &sc->visibility[i * kCapacity];
     }
     nPlane = planeNormal(v);
-    // Each light's lookup prepared once for the triangle's fragments (its views' constants, the
-    // plane's slope in each), whatever batches they come in.
     sc->receivers.resize(lightCount);
+  }
+  // Each light's lookup prepared once for the triangle's fragments (its views' constants, the
+  // plane's slope in each), whatever batches they come in: at the first batch (a triangle is
+  // rasterized once per tile it touches, and many of those pieces have no fragment).
+  bool receiversPrepared = false;
+  auto prepareReceivers = [&] {
+    receiversPrepared = true;
     for (std::size_t i = 0; i < lightCount; ++i) {
       if (sc->planes[i] == nullptr) continue;
       ShadowFragments f;
@@ -84,6 +89,8 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
       f.padded = true;  // the sink's planes hold kCapacity floats, whole vectors
       prepareShadowReceiver(shadows->lights[i], f, nPlane, sc->receivers[i]);
     }
+  };
+  if (shadows != nullptr) {
     if (shares) {
       // The shares of the vertices whose colours the fragments take (shadeShares, unclamped):
       // plane q of vertex k at shares[q·3 + k].
@@ -127,6 +134,7 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
   auto shadeSink = [&] {
     const std::size_t n = sink.count;
     if (shadows != nullptr) {
+      if (!receiversPrepared) prepareReceivers();
       for (std::size_t i = 0; i < lightCount; ++i) {
         if (sc->planes[i] == nullptr) continue;
         const bool normals = !shares;

@@ -598,7 +598,13 @@ void prepareShadowReceiver(const LightShadowLookup& light, const ShadowFragments
   }
   r.mode = ShadowReceiver::Mode::Lanes;
   detail::ShadowLightParams& q = r.params;
-  q = detail::ShadowLightParams{};
+  // (Each field that is read set here, rather than the whole 1 KB cleared and copied per
+  // triangle and light.)
+  std::fill_n(q.slopeKnown, 6, false);
+  q.reachSpot = q.reachFacing = q.directional = false;
+  q.sign = 1.0f;
+  q.cos2 = 0.0f;
+  q.planePoint = nullptr;
   q.viewCount = int(map.views.size());
   for (int k = 0; k < q.viewCount; ++k) {
     const ShadowView& v = map.views[std::size_t(k)];
