@@ -29,6 +29,22 @@ namespace fs = std::filesystem;
 
 class Examples : public TempDirTest {};
 
+// The scene file's tone map ("tone_map": exposure, transfer; none: the identity), as the CLI
+// applies it to the global renderers' linear pictures for the 8-bit formats.
+lightlab::ToneMap sceneToneMap(const std::string& path) {
+  std::ifstream in(path);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  lightlab::ToneMap t;
+  if (j.contains("tone_map")) {
+    const nlohmann::json& m = j["tone_map"];
+    if (m.contains("exposure")) t.exposure = m["exposure"].get<float>();
+    if (m.contains("transfer")) {
+      t.transfer = lightlab::toneTransferFromName(m["transfer"].get<std::string>()).value();
+    }
+  }
+  return t;
+}
+
 glm::vec3 vec3Of(const nlohmann::json& j) {
   return {j[0].get<float>(), j[1].get<float>(), j[2]};
 }
@@ -328,11 +344,12 @@ TEST_F(Examples, CornellBoxWithTheGlassSphereByPhotonMapping) {
   EXPECT_GE(brightest, 50.0f);
   EXPECT_LT(brightest, 52.0f);
   const lightlab::Image picture = lightlab::readPng(out("photon.png"));
+  const lightlab::ToneMap tone = sceneToneMap(scene);  // sRGB
   int differ = 0;
   for (int y = 0; y < 48; ++y) {
     for (int x = 0; x < 64; ++x) {
       for (int c = 0; c < 3; ++c) {
-        differ += picture.at(x, y)[c] != lightlab::toneMapValue(hdr.at(x, y)[c], {}) ? 1 : 0;
+        differ += picture.at(x, y)[c] != lightlab::toneMapValue(hdr.at(x, y)[c], tone) ? 1 : 0;
       }
     }
   }
@@ -388,21 +405,6 @@ TEST_F(Examples, PhotonSettingsOutOfRangeAreRefused) {
   EXPECT_FALSE(fs::exists(out("x.hdr")));
 }
 
-// The scene file's tone map ("tone_map": exposure, transfer; none: the identity), as the CLI
-// applies it to the global renderers' linear pictures for the 8-bit formats.
-lightlab::ToneMap sceneToneMap(const std::string& path) {
-  std::ifstream in(path);
-  const nlohmann::json j = nlohmann::json::parse(in);
-  lightlab::ToneMap t;
-  if (j.contains("tone_map")) {
-    const nlohmann::json& m = j["tone_map"];
-    if (m.contains("exposure")) t.exposure = m["exposure"].get<float>();
-    if (m.contains("transfer")) {
-      t.transfer = lightlab::toneTransferFromName(m["transfer"].get<std::string>()).value();
-    }
-  }
-  return t;
-}
 
 // A byte of a tone-mapped picture back to the linear value it encodes (before the exposure).
 float linearOfByte(unsigned char b, const lightlab::ToneMap& t) {
