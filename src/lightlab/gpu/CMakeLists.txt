@@ -9,7 +9,7 @@ lightlab_add_module(gpu
   DEPS lightlab::scene lightlab::raster lightlab::fixed lightlab::lighting lightlab::geometry lightlab::image PkgConfig::EPOXY fmt::fmt ${CMAKE_DL_LIBS}
   TESTS glsl_test.cpp gpu_render_test.cpp gpu_shade_test.cpp gpu_es_test.cpp gpu_shadow_test.cpp
         gpu_lsan_options_test.cpp
-  TEST_DEPS lightlab::render lightlab_test_scenes)
+  TEST_DEPS lightlab::render lightlab::global lightlab_test_scenes)
 
 # Sanitizer builds keep the driver's libraries loaded to the end (context.cpp: pinDriverLibraries).
 if(LIGHTLAB_SANITIZE)

@@ -18,6 +18,7 @@
 #include "differential_scenes.h"
 #include "gpu_test_support.h"
 #include "lightlab/fixed/names.h"
+#include "lightlab/global/radiosity.h"
 #include "lightlab/gpu/renderer.h"
 #include "lightlab/render/render.h"
 #include "lightlab/render/test_shapes.h"
@@ -228,6 +229,58 @@ TEST_P(GpuVsCpu, MatchesTheCpuRenderer) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, GpuVsCpu, ::testing::ValuesIn(allCases()),
                          [](const auto& p) { return p.param.group + "_" + p.param.scene.name; });
+
+// Radiosity's solution is view-independent vertex colours (GL_EMISSION through colour
+// material, Gouraud): the GPU renderer walks through it as the CPU rasterizer draws it. A closed
+// box of six walls, each its own reflectance, the ceiling emitting, seen from inside.
+TEST(GpuRenderer, DrawsARadiositySolutionAsTheCpuRendererDoes) {
+  LIGHTLAB_GPU_CONTEXT(ContextApi::OpenGL33Core);
+  Scene s;
+  s.width = 96;
+  s.height = 96;
+  for (Light& l : s.lighting.lights) l.setEnabled(false);
+  const glm::vec3 o(0), x(1, 0, 0), y(0, 1, 0), z(0, 0, 1);
+  const struct Wall {
+    glm::vec3 a, b, c, d, rho;
+    float emission;
+  } walls[] = {
+      {o, z, x + z, x, {0.7f, 0.7f, 0.7f}, 0.0f},              // floor
+      {y, y + x, y + x + z, y + z, {0.7f, 0.7f, 0.7f}, 0.9f},  // ceiling, emitting
+      {o, y, z + y, z, {0.7f, 0.1f, 0.1f}, 0.0f},              // x = 0: red
+      {x, x + z, x + y + z, x + y, {0.1f, 0.6f, 0.1f}, 0.0f},  // x = 1: green
+      {o, x, y + x, y, {0.7f, 0.7f, 0.7f}, 0.0f},              // back
+      {z, z + y, z + x + y, z + x, {0.7f, 0.7f, 0.7f}, 0.0f},  // front
+  };
+  for (const Wall& w : walls) {
+    auto m = std::make_shared<Mesh>();
+    const glm::vec3 n = glm::normalize(glm::cross(w.b - w.a, w.c - w.a));
+    for (const glm::vec3& p : {w.a, w.b, w.c, w.d}) {
+      m->positions.push_back(p);
+      m->normals.push_back(n);
+    }
+    m->indices = {0, 1, 2, 0, 2, 3};
+    Object obj;
+    obj.mesh = m;
+    obj.front.setDiffuse(glm::vec4(w.rho, 1.0f));
+    obj.front.setEmission(glm::vec4(glm::vec3(w.emission), 1.0f));
+    obj.back = obj.front;
+    s.objects.push_back(obj);
+  }
+  s.camera.viewFromWorld = glm::lookAt(glm::vec3(0.5f, 0.5f, 0.95f), glm::vec3(0.5f, 0.45f, 0.0f),
+                                       glm::vec3(0.0f, 1.0f, 0.0f));
+  s.camera.fovyDegrees = 70.0f;
+  RadiositySettings settings;
+  settings.elementSize = 0.1f;
+  settings.tolerance = 1e-3f;
+  const Scene display =
+      global::radiosityDisplayScene(s, global::solveRadiosity(s, settings), settings);
+  const Image gpu = sharedRenderer().render(display);
+  const Image cpu = raster::render(display);
+  // Colour bleeding is there to agree on: the floor by the red wall redder than by the green.
+  const glm::u8vec4 left = cpu.at(8, 90), right = cpu.at(88, 90);
+  EXPECT_GT(int(left.r) - int(left.g), int(right.r) - int(right.g) + 10);
+  testing::expectImagesMatch("radiosity_box", gpu, cpu, 0, 1, 0.999);
+}
 
 TEST(GpuRenderer, DrawsIntoTheCallersFramebufferAtAnOffsetAndRestoresState) {
   LIGHTLAB_GPU_CONTEXT(ContextApi::OpenGL33Core);
