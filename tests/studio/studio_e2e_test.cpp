@@ -329,12 +329,14 @@ screenshot window window.png
 // and views were drawn), then stays interactive; session.sh waits for "ready", then runs the
 // test's actions: shell lines that use the helpers below, with the window's coordinates from
 // the locate lines. Screenshots come from the studio's own `s` key (studio-DEMO-N.png and
-// studio-DEMO-N-window.png). The session ends with the Esc key, which quits the studio.
+// studio-DEMO-N-window.png). The session ends with the Esc key, which quits the studio. The
+// waits are upper bounds for the sanitizer build on a busy machine (the interreflection demo's
+// setup, 80 frames of radiosity, path tracing and photon tracing, took over 30 s under ASan).
 constexpr const char* kSessionHelpers = R"(set -u
-"$STUDIO" --size 1500x900 --timeout 60 --script setup.txt > studio.out 2> studio.err &
+"$STUDIO" --size 1500x900 --timeout 150 --script setup.txt > studio.out 2> studio.err &
 pid=$!
 wid=$(xdotool search --sync --name '^lightlab studio$' | head -1)
-for i in $(seq 1 600); do grep -q '^ready$' studio.out && break; sleep 0.05; done
+for i in $(seq 1 2400); do grep -q '^ready$' studio.out && break; sleep 0.05; done
 grep -q '^ready$' studio.out || { echo "no ready from the setup script" >&2; kill $pid; exit 90; }
 sleep 0.5
 # x y of the centre of a located widget or view, offset by $2 $3
