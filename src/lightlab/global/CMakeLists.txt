@@ -12,7 +12,7 @@ find_package(nanoflann REQUIRED)
 
 lightlab_add_module(global
   SOURCES form_factor.cpp form_factor_batch.cpp hemicube.cpp photon.cpp radiosity.cpp sampling.cpp
-          camera_rays.cpp pathtrace.cpp radiosity_view.cpp
+          pathtrace.cpp radiosity_view.cpp
   DEPS lightlab::scene lightlab::raster lightlab::fixed lightlab::lighting lightlab::geometry lightlab::image embree TBB::tbb hwy::hwy nanoflann::nanoflann
   TESTS form_factor_test.cpp photon_test.cpp radiosity_test.cpp sampling_test.cpp pathtrace_test.cpp
   TEST_DEPS lightlab::render)

@@ -18,7 +18,7 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
-#include "lightlab/global/camera_rays.h"
+#include "lightlab/scene/camera_rays.h"
 #include "lightlab/global/sampling.h"
 #include "lightlab/lighting/shade.h"
 #include "lightlab/raster/texture.h"

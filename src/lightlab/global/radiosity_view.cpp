@@ -8,7 +8,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include "lightlab/global/camera_rays.h"
+#include "lightlab/scene/camera_rays.h"
 #include "lightlab/lighting/shade.h"
 
 namespace lightlab::global {

@@ -10,7 +10,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${materials_csv}
 configure_file(materials_csv.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/materials_csv.h @ONLY)
 configure_file(default_scene.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_scene.h @ONLY)
 
-set(scene_sources input_error.cpp input_file.cpp json_locations.cpp json_reader.cpp json_writer.cpp
+set(scene_sources camera_rays.cpp input_error.cpp input_file.cpp json_locations.cpp json_reader.cpp json_writer.cpp
                   light_world.cpp lighting_json.cpp materials.cpp scene.cpp scene_json.cpp
                   scene_json_save.cpp
                   scene_overrides.cpp warnings.cpp)

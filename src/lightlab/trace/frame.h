@@ -18,6 +18,7 @@
 #include <glm/vec4.hpp>
 
 #include "lightlab/lighting/lighting_state.h"
+#include "lightlab/scene/camera_rays.h"
 #include "lightlab/scene/scene.h"
 
 namespace lightlab::trace::detail {
@@ -98,22 +99,8 @@ struct ObjectData {
   }
 };
 
-/// The camera of the rasterizer: clipFromView at the viewport's aspect, and its inverse for
-/// unprojecting window positions.
-struct CameraRays {
-  int width = 0, height = 0;
-  glm::mat4 clipFromView{1.0f};
-  glm::dmat4 viewFromClip{1.0};
-  /// viewFromClip's z and w columns applied to (z_ndc, w) = (∓1, 1), the part of every near and
-  /// far point that is the same for all rays (setProjection).
-  glm::dvec4 nearZw{0.0}, farZw{0.0};
-  /// Sets clipFromView, its inverse and the constant parts.
-  void setProjection(const glm::mat4& clipFromView);
-  /// The ray through window position (xw, yw) (GL's window coordinates: origin bottom left,
-  /// pixel centres at half integers): from the near plane's point (z_ndc = −1) to the far
-  /// plane's (z_ndc = +1), so that t ∈ [0, 1] is exactly the view volume's depth range.
-  void ray(double xw, double yw, glm::vec3& org, glm::vec3& dir) const;
-};
+/// The camera of the rasterizer as rays (scene/camera_rays.h).
+using lightlab::CameraRays;
 
 /// Embree ray masks: every object is seen by the camera's, reflection and refraction rays; the
 /// ones that cast shadows by shadow rays too.

@@ -1,15 +1,14 @@
-// The rasterizer's camera as rays, for the global renderers (the path tracer, the linear view of
-// a radiosity solution): clipFromView at the viewport's aspect inverted, each ray from the near
-// plane's point to the far plane's through a window position (GL's window coordinates), so that
-// t ∈ [0, 1] is exactly the view volume's depth range. The same construction as trace/'s (which
-// is private to trace/), operation for operation.
+// The rasterizer's camera as rays, for every renderer that traces them (the ray tracer, the path
+// tracer, the linear view of a radiosity solution): clipFromView at the viewport's aspect
+// inverted, each ray from the near plane's point to the far plane's through a window position
+// (GL's window coordinates), so that t ∈ [0, 1] is exactly the view volume's depth range.
 #pragma once
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-namespace lightlab::global {
+namespace lightlab {
 
 struct CameraRays {
   int width = 0, height = 0;
@@ -24,4 +23,4 @@ struct CameraRays {
   void ray(double xw, double yw, glm::vec3& org, glm::vec3& dir) const;
 };
 
-}  // namespace lightlab::global
+}  // namespace lightlab

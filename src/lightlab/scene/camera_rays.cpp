@@ -1,12 +1,14 @@
-#include "lightlab/global/camera_rays.h"
+#include "lightlab/scene/camera_rays.h"
 
 #include <glm/matrix.hpp>
 
-namespace lightlab::global {
+namespace lightlab {
 
 void CameraRays::setProjection(const glm::mat4& projection) {
   clipFromView = projection;
   viewFromClip = glm::inverse(glm::dmat4(clipFromView));
+  // GLM's M·v is (M[0]·x + M[1]·y) + (M[2]·z + M[3]·w): its second half, for z = ∓1 and w = 1,
+  // is the same for every ray (exactly: the products by ±1 are exact).
   nearZw = viewFromClip[2] * -1.0 + viewFromClip[3] * 1.0;
   farZw = viewFromClip[2] * 1.0 + viewFromClip[3] * 1.0;
 }
@@ -25,4 +27,4 @@ void CameraRays::ray(double xw, double yw, glm::vec3& org, glm::vec3& dir) const
   dir = glm::vec3(pFar - pNear);
 }
 
-}  // namespace lightlab::global
+}  // namespace lightlab
