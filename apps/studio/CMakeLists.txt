@@ -7,7 +7,7 @@ pkg_check_modules(GLFW3 REQUIRED IMPORTED_TARGET glfw3)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 add_library(lightlab_studio_core STATIC
-  params.cpp script.cpp studio.cpp view.cpp overlay.cpp orbit.cpp demos/widgets.cpp
+  key_events.cpp params.cpp script.cpp studio.cpp view.cpp overlay.cpp orbit.cpp demos/widgets.cpp
   demos/lights_materials.cpp demos/light_positioning.cpp demos/shading_models.cpp
   demos/global.cpp demos/interreflection.cpp)
 target_include_directories(lightlab_studio_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -31,6 +31,6 @@ target_link_libraries(lightlab-studio PRIVATE lightlab_studio_core CLI11::CLI11 
 if(NOT LIGHTLAB_BUILD_TESTS)
   return()
 endif()
-add_executable(studio_test params_test.cpp script_test.cpp)
+add_executable(studio_test key_events_test.cpp params_test.cpp script_test.cpp)
 target_link_libraries(studio_test PRIVATE lightlab_studio_core GTest::gtest_main lightlab_warnings)
 gtest_discover_tests(studio_test DISCOVERY_TIMEOUT 60)

@@ -18,6 +18,7 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include "key_events.h"
 #include "lightlab/scene/input_error.h"
 #include "lightlab/scene/lighting_json.h"
 #include "studio.h"
@@ -132,6 +133,12 @@ GLFWwindow* openWindow(int width, int height) {
   return window;
 }
 
+/// The key events of the window, held for ImGui a change of a key a frame (key_events.h).
+lightlab::studio::KeyEvents keyEvents;
+void queueKey(GLFWwindow*, int key, int scancode, int action, int mods) {
+  keyEvents.push({key, scancode, action, mods});
+}
+
 /// Starts Dear ImGui on `window` (its GLFW and OpenGL 3 backends, the fonts, no ini file).
 void startImGui(GLFWwindow* window) {
   IMGUI_CHECKVERSION();
@@ -140,6 +147,8 @@ void startImGui(GLFWwindow* window) {
   ImGui::StyleColorsDark();
   loadFonts();
   ImGui_ImplGlfw_InitForOpenGL(window, true);
+  // Over the backend's key callback (it is called from drawFrame, a key change a frame).
+  glfwSetKeyCallback(window, queueKey);
   ImGui_ImplOpenGL3_Init("#version 330 core");
 }
 
@@ -155,6 +164,9 @@ void closeWindow(GLFWwindow* window) {
 /// One frame: events, the studio's UI, drawn and swapped into `window`.
 void drawFrame(GLFWwindow* window, lightlab::studio::Studio& studio) {
   glfwPollEvents();
+  keyEvents.deliver([window](const lightlab::studio::KeyEvents::Event& e) {
+    ImGui_ImplGlfw_KeyCallback(window, e.key, e.scancode, e.action, e.mods);
+  });
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();

@@ -621,8 +621,17 @@ shot orbited
   // The path tracer's picture converges beside it: the ceiling lit there too; the photon map's
   // photons are dots over the dimmed local picture.
   const Image path = crop(readPng(dir / "before-window.png"), located(r.out, "view:path"));
-  const glm::ivec4 pathCeiling = px(path, 170, 22);
-  EXPECT_GT(pathCeiling.r + pathCeiling.g + pathCeiling.b, 100) << "path-traced ceiling";
+  // A few paths a pixel when the machine is slow: a block of the ceiling, not one noisy pixel.
+  double pathCeiling = 0.0;
+  for (int y = 12; y < 29; ++y) {
+    for (int x = 100; x < 240; ++x) {
+      const glm::ivec4 p = px(path, x, y);
+      pathCeiling += (p.r + p.g + p.b) / (17.0 * 140.0);
+    }
+  }
+  std::printf("interreflection demo: path-traced ceiling r+g+b %.1f (the block's mean)\n",
+              pathCeiling);
+  EXPECT_GT(pathCeiling, 100.0) << "path-traced ceiling";
   const Image photons = crop(readPng(dir / "before-window.png"), located(r.out, "view:photons"));
   int dots = 0;
   for (int y = 0; y < photons.height(); ++y) {
