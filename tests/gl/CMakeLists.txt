@@ -45,13 +45,30 @@ set(GLPROG_ENTRIES "")
 set(GLPROG_TARGETS "")
 set(GLPROG_EXAMPLES_DIR ${PROJECT_SOURCE_DIR}/examples/gl)
 
-# gl_program(<name> [GLUT] [EXAMPLE] [TOLERANCE <levels>] [MIN_EXACT <fraction>]
-#            [MAX_OVER <pixels>] [REASON <text>])
+# The Red Book's programs (issue 28): ../shared/redbook beside the project (never copied or
+# edited; LIGHTLAB_REDBOOK_DIR elsewhere). They run in glut_osmesa.c, a GLUT of the tests' own.
+set(LIGHTLAB_REDBOOK_DIR "${PROJECT_SOURCE_DIR}/../shared/redbook"
+    CACHE PATH "The OpenGL Programming Guide's programs (tests/gl runs them)")
+if(EXISTS "${LIGHTLAB_REDBOOK_DIR}/light.c")
+  set(GLPROG_REDBOOK ON)
+else()
+  set(GLPROG_REDBOOK OFF)
+  message(STATUS "tests/gl: no Red Book programs in ${LIGHTLAB_REDBOOK_DIR}: not tested")
+endif()
+
+# gl_program(<name> [GLUT] [EXAMPLE] [REDBOOK] [EVENTS <events>] [TOLERANCE <levels>]
+#            [MIN_EXACT <fraction>] [MAX_OVER <pixels>] [REASON <text>])
 # GLUT: draws GLUT solids. EXAMPLE: the source is examples/gl/<name>.c (writes <name>.png into
-# the directory argv[1]) rather than programs/<name>.c (the harness). TOLERANCE, MIN_EXACT and
-# MAX_OVER relax the image comparison (defaults 1, 0.999, 0): REASON says why.
+# the directory argv[1]) rather than programs/<name>.c (the harness). REDBOOK: the source is the
+# Red Book's <name>.c, run by glut_osmesa.c with EVENTS (its syntax there; ';' between events).
+# TOLERANCE, MIN_EXACT and MAX_OVER relax the image comparison (defaults 1, 0.999, 0): REASON
+# says why.
 function(gl_program name)
-  cmake_parse_arguments(P "GLUT;EXAMPLE" "TOLERANCE;MIN_EXACT;MAX_OVER;REASON" "" ${ARGN})
+  cmake_parse_arguments(P "GLUT;EXAMPLE;REDBOOK" "TOLERANCE;MIN_EXACT;MAX_OVER;REASON;EVENTS" ""
+                        ${ARGN})
+  if(P_REDBOOK AND NOT GLPROG_REDBOOK)
+    return()
+  endif()
   if(NOT DEFINED P_TOLERANCE)
     set(P_TOLERANCE 1)
   endif()
@@ -61,7 +78,15 @@ function(gl_program name)
   if(NOT DEFINED P_MAX_OVER)
     set(P_MAX_OVER 0)
   endif()
-  if(P_EXAMPLE)
+  set(redbook false)
+  if(P_REDBOOK)
+    set(sources ${LIGHTLAB_REDBOOK_DIR}/${name}.c glut_osmesa.c)
+    set(P_SOURCE ${name})
+    set(name redbook_${name})  # the tests' names: Programs/GlPrograms.MesaAndLightlabAgree/redbook_*
+    set(example false)
+    set(redbook true)
+    set(P_GLUT ON)  # freeglut's solids on the Mesa side: its glutInit, an X display
+  elseif(P_EXAMPLE)
     set(sources ${GLPROG_EXAMPLES_DIR}/${name}.c)
     set(example true)
   else()
@@ -81,9 +106,29 @@ function(gl_program name)
     add_executable(${t} ${sources})
     set_target_properties(${t} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
                                           OUTPUT_NAME ${name}_${side})
-    target_compile_options(${t} PRIVATE ${GLPROG_C_FLAGS})
+    if(P_REDBOOK)
+      # The book's 1997 C, as it is: its own warnings are not ours (glut_osmesa.c is held to
+      # GLPROG_C_FLAGS in gl_glut_osmesa_check).
+      set_target_properties(${t} PROPERTIES C_EXTENSIONS ON)
+      target_compile_options(${t} PRIVATE -w)
+      if(LIGHTLAB_SANITIZE)
+        # Not the book's own bugs (tess.c's combine callback writes 6 doubles into 3): the
+        # sanitizers check liblightlab-gl and glut_osmesa.c, not the 1997 programs.
+        set_source_files_properties(${LIGHTLAB_REDBOOK_DIR}/${P_SOURCE}.c PROPERTIES
+                                    COMPILE_OPTIONS -fno-sanitize=all)
+      endif()
+      target_link_libraries(${t} PRIVATE ${CMAKE_DL_LIBS})
+      if(side STREQUAL "mesa")
+        target_compile_definitions(${t} PRIVATE GLUT_OSMESA_FREEGLUT=1)
+      endif()
+    else()
+      target_compile_options(${t} PRIVATE ${GLPROG_C_FLAGS})
+    endif()
     target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${GLPROG_EXAMPLES_DIR})
-    if(NOT P_EXAMPLE)
+    if(P_REDBOOK)
+      # the GLUT is glut_osmesa.c; GLU is Mesa's on both sides (it calls only GL)
+      target_link_libraries(${t} PRIVATE PkgConfig::GLPROG_GLU)
+    elseif(NOT P_EXAMPLE)
       if(P_GLUT AND side STREQUAL "mesa")
         target_link_libraries(${t} PRIVATE gl_harness_freeglut)
       else()
@@ -95,7 +140,9 @@ function(gl_program name)
       # first library in the global lookup order that defines a gl* symbol is the one called.
       target_link_libraries(${t} PRIVATE PkgConfig::GLPROG_OSMESA PkgConfig::GLPROG_GLU)
       if(P_GLUT)
-        target_compile_definitions(${t} PRIVATE HARNESS_FREEGLUT=1)
+        if(NOT P_REDBOOK)
+          target_compile_definitions(${t} PRIVATE HARNESS_FREEGLUT=1)
+        endif()
         target_link_libraries(${t} PRIVATE ${GLPROG_GLUT})
         if(LIGHTLAB_SANITIZE)  # keeps the GLX driver glutInit loads mapped (sanitize_glut.c)
           target_sources(${t} PRIVATE sanitize_glut.c)
@@ -116,11 +163,19 @@ function(gl_program name)
   endforeach()
   set(GLPROG_TARGETS ${GLPROG_TARGETS} PARENT_SCOPE)
   set(GLPROG_ENTRIES
-      "${GLPROG_ENTRIES}  {\"${name}\", ${example}, ${glut}, ${P_TOLERANCE}, ${P_MIN_EXACT}, ${P_MAX_OVER}},\n"
+      "${GLPROG_ENTRIES}  {\"${name}\", ${example}, ${glut}, ${P_TOLERANCE}, ${P_MIN_EXACT}, ${P_MAX_OVER}, ${redbook}, \"${P_EVENTS}\"},\n"
       PARENT_SCOPE)
 endfunction()
 
 include(programs.cmake)
+include(redbook.cmake)
+
+# glut_osmesa.c held to the programs' warnings (the Red Book's builds compile it with -w).
+add_library(gl_glut_osmesa_check OBJECT glut_osmesa.c)
+set_target_properties(gl_glut_osmesa_check PROPERTIES C_STANDARD 99 C_EXTENSIONS ON)
+target_compile_options(gl_glut_osmesa_check PRIVATE -Wall -Wextra -Werror)
+target_compile_definitions(gl_glut_osmesa_check PRIVATE GLUT_OSMESA_FREEGLUT=1)
+target_link_libraries(gl_glut_osmesa_check PRIVATE PkgConfig::GLPROG_STB)
 
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/gl_programs.inc.tmp "${GLPROG_ENTRIES}")
 file(COPY_FILE ${CMAKE_CURRENT_BINARY_DIR}/gl_programs.inc.tmp

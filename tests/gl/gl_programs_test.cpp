@@ -44,6 +44,10 @@ struct GlProgram {
   int tolerance;
   double minExact;
   long maxOver;
+  /// The Red Book's <name>.c, run in glut_osmesa.c: $LIGHTLAB_GLUT_OUT is the output prefix,
+  /// $LIGHTLAB_GLUT_EVENTS these events; its stdout is compared too.
+  bool redbook;
+  const char* events;
 };
 
 // gtest prints the parameter of a failing test with this.
@@ -122,21 +126,32 @@ class Xvfb {
   std::string display_;
 };
 
-/// Runs exe with one argument; returns its exit status (-1 if it could not start or died of a
-/// signal). display, when given, replaces DISPLAY in its environment.
-int run(const fs::path& exe, const std::string& arg, const std::optional<std::string>& display) {
+/// Runs exe with one argument (none if empty); returns its exit status (-1 if it could not start
+/// or died of a signal). display, when given, replaces DISPLAY in its environment; extraEnv
+/// ("NAME=value") is added to it; stdoutPath, when not empty, receives its standard output.
+int run(const fs::path& exe, const std::string& arg, const std::optional<std::string>& display,
+        const std::vector<std::string>& extraEnv = {}, const fs::path& stdoutPath = {}) {
   std::vector<std::string> env;
   for (char** e = environ; *e != nullptr; ++e) {
     if (std::string(*e).rfind("DISPLAY=", 0) != 0) env.emplace_back(*e);
   }
   if (display) env.push_back("DISPLAY=" + *display);
+  env.insert(env.end(), extraEnv.begin(), extraEnv.end());
   std::vector<char*> envp;
   for (auto& e : env) envp.push_back(e.data());
   envp.push_back(nullptr);
   std::string exeString = exe.string(), argString = arg;
-  char* argv[] = {exeString.data(), argString.data(), nullptr};
+  char* argv[] = {exeString.data(), arg.empty() ? nullptr : argString.data(), nullptr};
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  if (!stdoutPath.empty()) {
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, stdoutPath.c_str(),
+                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  }
   pid_t pid = 0;
-  if (posix_spawn(&pid, exeString.c_str(), nullptr, nullptr, argv, envp.data()) != 0) return -1;
+  const int spawned = posix_spawn(&pid, exeString.c_str(), &actions, nullptr, argv, envp.data());
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) return -1;
   int status = 0;
   if (waitpid(pid, &status, 0) != pid) return -1;
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -144,7 +159,8 @@ int run(const fs::path& exe, const std::string& arg, const std::optional<std::st
 
 struct Output {
   fs::path png;
-  fs::path values;  // empty for examples
+  fs::path values;   // empty for examples
+  fs::path printed;  // the Red Book programs' standard output
 };
 
 /// Runs <name>_<side> and returns where its files are; fails the test if it exits non-zero.
@@ -159,7 +175,20 @@ std::optional<Output> runSide(const GlProgram& p, const std::string& side) {
   }
   const fs::path exe = kBin / (std::string(p.name) + "_" + side);
   Output out;
-  if (p.example) {
+  if (p.redbook) {
+    const fs::path prefix = dir / p.name;
+    out.png = prefix.string() + ".png";
+    out.values = prefix.string() + ".txt";
+    out.printed = prefix.string() + ".stdout";
+    fs::remove(out.png);
+    fs::remove(out.values);
+    EXPECT_EQ(run(exe, "", display,
+                  {"LIGHTLAB_GLUT_OUT=" + prefix.string(),
+                   std::string("LIGHTLAB_GLUT_EVENTS=") + p.events},
+                  out.printed),
+              0)
+        << exe << " (events: " << p.events << ")";
+  } else if (p.example) {
     out.png = dir / (std::string(p.name) + ".png");
     fs::remove(out.png);
     EXPECT_EQ(run(exe, dir.string(), display), 0) << exe;
@@ -245,6 +274,15 @@ TEST_P(GlPrograms, MesaAndLightlabAgree) {
     writePng(diffImage(mesaImage, oursImage), kBin / "out" / (std::string(p.name) + "_diff.png"));
   }
   if (!p.example) expectSameValues(mesa->values, ours->values);
+  if (p.redbook) {
+    auto slurp = [](const fs::path& path) {
+      std::ifstream in(path, std::ios::binary);
+      std::ostringstream text;
+      text << in.rdbuf();
+      return text.str();
+    };
+    EXPECT_EQ(slurp(mesa->printed), slurp(ours->printed)) << "what the program printed";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Programs, GlPrograms, ::testing::ValuesIn(kPrograms),

@@ -1,0 +1,53 @@
+# The Red Book's programs (the OpenGL Programming Guide, 1.1 edition: ../shared/redbook, never
+# copied or edited), each run unchanged in glut_osmesa.c against Mesa and against liblightlab-gl
+# and compared as the programs above are (images within 1 level, >= 99.9 % exact; the GL error
+# left at exit and what the program printed, equal). Arguments: see gl_program() in
+# CMakeLists.txt. Each program is drawn as it first appears (no events yet).
+#
+# Issue 28 is to run every RGBA program. December 2026: 18 of the 63 agree with Mesa, below. The
+# other 45 are not registered (a failing program would be a known-red test), each with its
+# reason; `scripts/redbook-gaps.sh` lists the missing entry points again from the library.
+#
+# Calls entry points liblightlab-gl lacks (the program cannot load), 36:
+#   aapoly aargb alpha alpha3D (glBlendFunc); anti (glBlendFunc, glutWireIcosahedron);
+#   accanti accpersp dof (glAccum, glClearAccum); bezcurve (glMap1f, glEvalCoord1f);
+#   bezmesh texturesurf (glMap2f, glMapGrid2f, glEvalMesh2); clip (glClipPlane, glutWireSphere);
+#   cube movelight robot (glutWireCube); planet (glutWireSphere); depthcue (fog,
+#   glutWireIcosahedron); fog (glFogf, glFogfv, glFogi); double (glRectf); drawf (glBitmap,
+#   glRasterPos2i); feedback (glFeedbackBuffer, glPassThrough, glRenderMode); font (glBitmap,
+#   glCallLists, glListBase, glPushAttrib/glPopAttrib, glRasterPos2i); image (glDrawPixels,
+#   glCopyPixels, glPixelZoom, glRasterPos2i); lines model (glLineStipple); pickdepth
+#   picksquare select (selection: glRenderMode, glSelectBuffer, the name stack; picksquare
+#   glRecti too); polyoff (glPolygonMode, glPolygonOffset); polys (glPolygonStipple, glRectf);
+#   stencil (glClearStencil, glStencilFunc, glStencilOp); stroke (glCallLists, glListBase);
+#   texgen (glTexGeni, glTexGenfv, glTexImage1D); texprox (glGetTexLevelParameteriv); texsub
+#   (glTexSubImage2D); varray (glInterleavedArrays).
+# Colour-index mode (GLUT_INDEX), which Mesa's OSMesa does not run either: aaindex, fogindex.
+# Load, but draw differently from Mesa:
+#   mipmap: mipmaps are not sampled (level 0 only): 6.5 % of pixels over.
+#   checker: GL_NEAREST texels at the quads' texel edges: 0.5 % of pixels over (127 levels).
+#   colormat: GL_COLOR_MATERIAL (27.6 % over: the spec's current colour at glEnable, which
+#     docs/gl.md lists as a difference from Mesa, or more: to be looked at).
+#   nurbs surface trim: GLU's NURBS surfaces (8–26 % over; to be looked at: GLU's evaluator
+#     path or its tessellation through our GL).
+#   teapots: 4 pixels 2–3 levels over (99.65 % exact).
+# That is 36 + 2 + 7 = 45 programs; with the 18 below, the 63.
+
+gl_program(hello REDBOOK)
+gl_program(light REDBOOK)
+gl_program(list REDBOOK)
+gl_program(material REDBOOK)
+gl_program(plane REDBOOK)
+gl_program(quadric REDBOOK)
+gl_program(sccolorlight REDBOOK)
+gl_program(scene REDBOOK)
+gl_program(scenebamb REDBOOK)
+gl_program(sceneflat REDBOOK)
+gl_program(smooth REDBOOK)
+gl_program(teaambient REDBOOK)
+gl_program(tess REDBOOK)
+gl_program(tesswind REDBOOK)
+gl_program(texbind REDBOOK)
+gl_program(torus REDBOOK)
+gl_program(unproject REDBOOK)
+gl_program(wrap REDBOOK)
