@@ -1,7 +1,8 @@
 /* The GLUT solids the tests and examples draw, with freeglut's prototypes (GL/freeglut_std.h),
  * declared here because GL/glut.h also declares the window API that neither build offers
  * headless. Mesa side: freeglut 3.4 (needs glutInit, hence an X display; the harness opens
- * it). lightlab side: liblightlab-gl, which exports the same nine functions. */
+ * it). lightlab side: liblightlab-gl, which exports the same functions (the
+ * nine solids and eight of their wire frames: not the wire teapot). */
 #ifndef LIGHTLAB_TESTS_GL_GLUT_SOLIDS_H
 #define LIGHTLAB_TESTS_GL_GLUT_SOLIDS_H
 
@@ -16,6 +17,14 @@ void glutSolidTetrahedron(void);
 void glutSolidOctahedron(void);
 void glutSolidDodecahedron(void);
 void glutSolidIcosahedron(void);
+void glutWireSphere(double radius, GLint slices, GLint stacks);
+void glutWireCube(double size);
+void glutWireCone(double base, double height, GLint slices, GLint stacks);
+void glutWireTorus(double innerRadius, double outerRadius, GLint sides, GLint rings);
+void glutWireTetrahedron(void);
+void glutWireOctahedron(void);
+void glutWireDodecahedron(void);
+void glutWireIcosahedron(void);
 
 #if defined(HARNESS_FREEGLUT)
 /* freeglut's solids refuse to run before glutInit (they print an error and exit). */

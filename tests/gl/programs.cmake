@@ -83,6 +83,8 @@ gl_program(glut_tetrahedron GLUT)
 gl_program(glut_octahedron GLUT MIN_EXACT 0.985 REASON "rounding ties")
 gl_program(glut_dodecahedron GLUT MIN_EXACT 0.98 REASON "rounding ties")
 gl_program(glut_icosahedron GLUT MIN_EXACT 0.98 REASON "rounding ties")
+gl_program(glut_wire GLUT MIN_EXACT 0.975 REASON
+           "lit lines: 369 of the 18432 pixels (2 %), all on lines, one level apart: to be matched")
 
 # examples/gl: the lecture's code slide by slide, the teapots, the spot lights
 gl_program(lecture_01_triangle_normals EXAMPLE)

@@ -4,18 +4,16 @@
 # left at exit and what the program printed, equal). Arguments: see gl_program() in
 # CMakeLists.txt. Each program is drawn as it first appears (no events yet).
 #
-# Issue 28 is to run every RGBA program. December 2026: 18 of the 63 agree with Mesa, below. The
-# other 45 are not registered (a failing program would be a known-red test), each with its
+# Issue 28 is to run every RGBA program. December 2026: 22 of the 63 agree with Mesa, below. The
+# other 41 are not registered (a failing program would be a known-red test), each with its
 # reason; `scripts/redbook-gaps.sh` lists the missing entry points again from the library.
 #
-# Calls entry points liblightlab-gl lacks (the program cannot load), 36:
-#   aapoly aargb alpha alpha3D (glBlendFunc); anti (glBlendFunc, glutWireIcosahedron);
+# Calls entry points liblightlab-gl lacks (the program cannot load), 32:
+#   aapoly aargb alpha alpha3D (glBlendFunc); anti (glBlendFunc);
 #   accanti accpersp dof (glAccum, glClearAccum); bezcurve (glMap1f, glEvalCoord1f);
-#   bezmesh texturesurf (glMap2f, glMapGrid2f, glEvalMesh2); clip (glClipPlane, glutWireSphere);
-#   cube movelight robot (glutWireCube); planet (glutWireSphere); depthcue (fog,
-#   glutWireIcosahedron); fog (glFogf, glFogfv, glFogi); double (glRectf); drawf (glBitmap,
-#   glRasterPos2i); feedback (glFeedbackBuffer, glPassThrough, glRenderMode); font (glBitmap,
-#   glCallLists, glListBase, glPushAttrib/glPopAttrib, glRasterPos2i); image (glDrawPixels,
+#   bezmesh texturesurf (glMap2f, glMapGrid2f, glEvalMesh2); clip (glClipPlane); depthcue
+#   fog (glFogf, glFogfv, glFogi); double (glRectf); drawf (glBitmap, glRasterPos2i); feedback
+#   (glFeedbackBuffer, glPassThrough, glRenderMode); font (glBitmap, glCallLists, glListBase, glPushAttrib/glPopAttrib, glRasterPos2i); image (glDrawPixels,
 #   glCopyPixels, glPixelZoom, glRasterPos2i); lines model (glLineStipple); pickdepth
 #   picksquare select (selection: glRenderMode, glSelectBuffer, the name stack; picksquare
 #   glRecti too); polyoff (glPolygonMode, glPolygonOffset); polys (glPolygonStipple, glRectf);
@@ -31,14 +29,18 @@
 #   nurbs surface trim: GLU's NURBS surfaces (8–26 % over; to be looked at: GLU's evaluator
 #     path or its tessellation through our GL).
 #   teapots: 4 pixels 2–3 levels over (99.65 % exact).
-# That is 36 + 2 + 7 = 45 programs; with the 18 below, the 63.
+# That is 32 + 2 + 7 = 41 programs; with the 22 below, the 63.
 
+gl_program(cube REDBOOK)
 gl_program(hello REDBOOK)
 gl_program(light REDBOOK)
 gl_program(list REDBOOK)
 gl_program(material REDBOOK)
+gl_program(movelight REDBOOK)
+gl_program(planet REDBOOK)
 gl_program(plane REDBOOK)
 gl_program(quadric REDBOOK)
+gl_program(robot REDBOOK)
 gl_program(sccolorlight REDBOOK)
 gl_program(scene REDBOOK)
 gl_program(scenebamb REDBOOK)

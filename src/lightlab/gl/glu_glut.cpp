@@ -63,21 +63,24 @@ void draw(const Geometry& g, GLenum mode, const std::vector<unsigned>& indices) 
   c->dispatch([mode, v = std::move(vertices)](Context& k) { k.drawElements(mode, v); });
 }
 
-/// Draws strips of `perStrip` indices each as GL_TRIANGLE_STRIPs (one glDrawElements each).
-void drawStrips(const Geometry& g, const std::vector<unsigned>& indices, std::size_t perStrip) {
-  for (std::size_t first = 0; first + perStrip <= indices.size(); first += perStrip) {
+/// Draws parts of `perPart` indices each as `mode` (one glDrawElements each, as freeglut).
+void drawParts(const Geometry& g, const std::vector<unsigned>& indices, std::size_t perPart,
+               GLenum mode = GL_TRIANGLE_STRIP) {
+  if (perPart == 0) return;
+  for (std::size_t first = 0; first + perPart <= indices.size(); first += perPart) {
     const auto begin = indices.begin() + static_cast<std::ptrdiff_t>(first);
-    draw(g, GL_TRIANGLE_STRIP,
-         std::vector<unsigned>(begin, begin + static_cast<std::ptrdiff_t>(perStrip)));
+    draw(g, mode, std::vector<unsigned>(begin, begin + static_cast<std::ptrdiff_t>(perPart)));
   }
 }
 
-void sphere(float radius, int slices, int stacks) {
-  if (slices <= 0 || stacks < 2) return;
+/// freeglut's fghGenerateSphere: the top pole, stacks − 1 rings of `slices` vertices, the
+/// bottom pole (nothing for slices ≤ 0 or stacks < 2).
+Geometry sphereGeometry(float radius, int slices, int stacks) {
+  Geometry g;
+  if (slices <= 0 || stacks < 2) return g;
   std::vector<float> sint1, cost1, sint2, cost2;
   circleTable(sint1, cost1, -slices, false);
   circleTable(sint2, cost2, stacks, true);
-  Geometry g;
   g.positions.push_back({0.0f, 0.0f, radius});
   g.normals.push_back({0.0f, 0.0f, 1.0f});
   for (int i = 1; i < stacks; ++i) {
@@ -90,6 +93,12 @@ void sphere(float radius, int slices, int stacks) {
   }
   g.positions.push_back({0.0f, 0.0f, -radius});
   g.normals.push_back({0.0f, 0.0f, -1.0f});
+  return g;
+}
+
+void sphere(float radius, int slices, int stacks) {
+  const Geometry g = sphereGeometry(radius, slices, stacks);
+  if (g.positions.empty()) return;
   const auto s = static_cast<unsigned>(slices);
   const auto last = static_cast<unsigned>(g.positions.size() - 1);
   std::vector<unsigned> idx;
@@ -104,11 +113,34 @@ void sphere(float radius, int slices, int stacks) {
   const unsigned offset = 1 + (static_cast<unsigned>(stacks) - 2) * s;
   for (unsigned j = 0; j < s; ++j) idx.insert(idx.end(), {last, offset + j});
   idx.insert(idx.end(), {last, offset});
-  drawStrips(g, idx, (s + 1) * 2);
+  drawParts(g, idx, (s + 1) * 2);
 }
 
-void cone(float base, float height, int slices, int stacks) {
-  if (slices <= 0 || stacks < 1) return;
+/// freeglut's wire sphere: a line strip from pole to pole for each slice, then a line loop for
+/// each ring.
+void wireSphere(float radius, int slices, int stacks) {
+  const Geometry g = sphereGeometry(radius, slices, stacks);
+  if (g.positions.empty()) return;
+  const auto s = static_cast<unsigned>(slices), st = static_cast<unsigned>(stacks);
+  const auto last = static_cast<unsigned>(g.positions.size() - 1);
+  std::vector<unsigned> sliceIdx, stackIdx;
+  for (unsigned i = 0; i < s; ++i) {
+    sliceIdx.push_back(0);
+    for (unsigned j = 0; j + 1 < st; ++j) sliceIdx.push_back(1 + i + j * s);
+    sliceIdx.push_back(last);
+  }
+  for (unsigned i = 0; i + 1 < st; ++i) {
+    for (unsigned j = 0; j < s; ++j) stackIdx.push_back(1 + i * s + j);
+  }
+  drawParts(g, sliceIdx, st + 1, GL_LINE_STRIP);
+  drawParts(g, stackIdx, s, GL_LINE_LOOP);
+}
+
+/// freeglut's fghGenerateCone: the base's centre and ring (normals down), then stacks + 1 rings
+/// of the side (nothing for slices ≤ 0 or stacks < 1).
+Geometry coneGeometry(float base, float height, int slices, int stacks) {
+  Geometry g;
+  if (slices <= 0 || stacks < 1) return g;
   std::vector<float> sint, cost;
   circleTable(sint, cost, -slices, false);
   const float zStep = height / static_cast<float>(stacks);
@@ -116,7 +148,6 @@ void cone(float base, float height, int slices, int stacks) {
   const double hyp = std::sqrt(static_cast<double>(height * height + base * base));
   const auto cosn = static_cast<float>(static_cast<double>(height) / hyp);
   const auto sinn = static_cast<float>(static_cast<double>(base) / hyp);
-  Geometry g;
   float z = 0.0f, r = base;
   g.positions.push_back({0.0f, 0.0f, z});
   g.normals.push_back({0.0f, 0.0f, -1.0f});
@@ -134,6 +165,12 @@ void cone(float base, float height, int slices, int stacks) {
     z += zStep;
     r -= rStep;
   }
+  return g;
+}
+
+void cone(float base, float height, int slices, int stacks) {
+  const Geometry g = coneGeometry(base, height, slices, stacks);
+  if (g.positions.empty()) return;
   const auto s = static_cast<unsigned>(slices);
   std::vector<unsigned> idx;
   // The base: a strip between the centre and the base ring.
@@ -144,15 +181,33 @@ void cone(float base, float height, int slices, int stacks) {
     for (unsigned j = 0; j < s; ++j) idx.insert(idx.end(), {offset + j, offset + j + s});
     idx.insert(idx.end(), {offset, offset + s});
   }
-  drawStrips(g, idx, (s + 1) * 2);
+  drawParts(g, idx, (s + 1) * 2);
 }
 
-void torus(float innerRadius, float outerRadius, int sides, int rings) {
-  if (sides < 2 || rings < 2) return;
+/// freeglut's wire cone: one GL_LINES draw of a line from the base to the apex for each slice,
+/// then a line loop for each of the side's rings but the base's.
+void wireCone(float base, float height, int slices, int stacks) {
+  const Geometry g = coneGeometry(base, height, slices, stacks);
+  if (g.positions.empty()) return;
+  const auto s = static_cast<unsigned>(slices), st = static_cast<unsigned>(stacks);
+  std::vector<unsigned> sliceIdx, stackIdx;
+  for (unsigned i = 0; i < s; ++i)
+    sliceIdx.insert(sliceIdx.end(), {1 + i + s, 1 + i + (st + 1) * s});
+  for (unsigned i = 0; i < st; ++i) {
+    for (unsigned j = 0; j < s; ++j) stackIdx.push_back(1 + (i + 1) * s + j);
+  }
+  drawParts(g, sliceIdx, sliceIdx.size(), GL_LINES);
+  drawParts(g, stackIdx, s, GL_LINE_LOOP);
+}
+
+/// freeglut's fghGenerateTorus: `rings` rings of `sides` vertices (nothing for sides < 2 or
+/// rings < 2).
+Geometry torusGeometry(float innerRadius, float outerRadius, int sides, int rings) {
+  Geometry g;
+  if (sides < 2 || rings < 2) return g;
   std::vector<float> spsi, cpsi, sphi, cphi;
   circleTable(spsi, cpsi, rings, false);
   circleTable(sphi, cphi, -sides, false);
-  Geometry g;
   for (int j = 0; j < rings; ++j) {
     for (int i = 0; i < sides; ++i) {
       const auto uj = static_cast<std::size_t>(j), ui = static_cast<std::size_t>(i);
@@ -161,6 +216,12 @@ void torus(float innerRadius, float outerRadius, int sides, int rings) {
       g.normals.push_back({cpsi[uj] * cphi[ui], spsi[uj] * cphi[ui], sphi[ui]});
     }
   }
+  return g;
+}
+
+void torus(float innerRadius, float outerRadius, int sides, int rings) {
+  const Geometry g = torusGeometry(innerRadius, outerRadius, sides, rings);
+  if (g.positions.empty()) return;
   std::vector<unsigned> idx;
   for (int i = 0; i < sides; ++i) {
     const int ioff = i == sides - 1 ? -i : 1;
@@ -170,14 +231,30 @@ void torus(float innerRadius, float outerRadius, int sides, int rings) {
     }
     idx.insert(idx.end(), {static_cast<unsigned>(i), static_cast<unsigned>(i + ioff)});
   }
-  drawStrips(g, idx, (static_cast<std::size_t>(rings) + 1) * 2);
+  drawParts(g, idx, (static_cast<std::size_t>(rings) + 1) * 2);
+}
+
+/// freeglut's wire torus: a line loop for each ring, then one for each side.
+void wireTorus(float innerRadius, float outerRadius, int sides, int rings) {
+  const Geometry g = torusGeometry(innerRadius, outerRadius, sides, rings);
+  if (g.positions.empty()) return;
+  const auto ns = static_cast<unsigned>(sides), nr = static_cast<unsigned>(rings);
+  std::vector<unsigned> ringIdx, sideIdx;
+  for (unsigned j = 0; j < nr; ++j) {
+    for (unsigned i = 0; i < ns; ++i) ringIdx.push_back(j * ns + i);
+  }
+  for (unsigned i = 0; i < ns; ++i) {
+    for (unsigned j = 0; j < nr; ++j) sideIdx.push_back(j * ns + i);
+  }
+  drawParts(g, ringIdx, ns, GL_LINE_LOOP);
+  drawParts(g, sideIdx, nr, GL_LINE_LOOP);
 }
 
 /// A polyhedron as freeglut draws it: face f's vertices (vertexIndex[f·n .. f·n+n−1]) with the
 /// face's normal, n = 3 drawn as a triangle list, n = 4 and 5 split as freeglut's vert4Decomp
 /// (0,1,2, 0,2,3) and vert5Decomp (0,1,2, 0,2,4, 4,2,3).
 void polyhedron(const float* vertices, const float* faceNormals, const unsigned char* vertexIndex,
-                int faces, int n, float scale = 1.0f) {
+                int faces, int n, float scale = 1.0f, bool wire = false) {
   Geometry g;
   for (int f = 0; f < faces; ++f) {
     for (int k = 0; k < n; ++k) {
@@ -185,6 +262,12 @@ void polyhedron(const float* vertices, const float* faceNormals, const unsigned 
       g.positions.push_back(glm::vec3(vertices[v], vertices[v + 1], vertices[v + 2]) * scale);
       g.normals.push_back({faceNormals[f * 3], faceNormals[f * 3 + 1], faceNormals[f * 3 + 2]});
     }
+  }
+  if (wire) {  // freeglut's wire polyhedra: each face's vertices as a line loop
+    std::vector<unsigned> all(g.positions.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<unsigned>(i);
+    drawParts(g, all, static_cast<std::size_t>(n), GL_LINE_LOOP);
+    return;
   }
   static const unsigned quad[] = {0, 1, 2, 0, 2, 3};
   static const unsigned pentagon[] = {0, 1, 2, 0, 2, 4, 4, 2, 3};
@@ -404,6 +487,43 @@ void FGAPIENTRY glutSolidDodecahedron(void) {
 
 void FGAPIENTRY glutSolidIcosahedron(void) {
   guarded([&](Context&) { polyhedron(kIcoV, kIcoN, kIcoI, 20, 3); });
+}
+
+void FGAPIENTRY glutWireSphere(double radius, GLint slices, GLint stacks) {
+  guarded([&](Context&) { wireSphere(static_cast<float>(radius), slices, stacks); });
+}
+
+void FGAPIENTRY glutWireCone(double base, double height, GLint slices, GLint stacks) {
+  guarded([&](Context&) {
+    wireCone(static_cast<float>(base), static_cast<float>(height), slices, stacks);
+  });
+}
+
+void FGAPIENTRY glutWireTorus(double innerRadius, double outerRadius, GLint sides, GLint rings) {
+  guarded([&](Context&) {
+    wireTorus(static_cast<float>(innerRadius), static_cast<float>(outerRadius), sides, rings);
+  });
+}
+
+void FGAPIENTRY glutWireCube(double size) {
+  guarded(
+      [&](Context&) { polyhedron(kCubeV, kCubeN, kCubeI, 6, 4, static_cast<float>(size), true); });
+}
+
+void FGAPIENTRY glutWireTetrahedron(void) {
+  guarded([&](Context&) { polyhedron(kTetV, kTetN, kTetI, 4, 3, 1.0f, true); });
+}
+
+void FGAPIENTRY glutWireOctahedron(void) {
+  guarded([&](Context&) { polyhedron(kOctV, kOctN, kOctI, 8, 3, 1.0f, true); });
+}
+
+void FGAPIENTRY glutWireDodecahedron(void) {
+  guarded([&](Context&) { polyhedron(kDodV, kDodN, kDodI, 12, 5, 1.0f, true); });
+}
+
+void FGAPIENTRY glutWireIcosahedron(void) {
+  guarded([&](Context&) { polyhedron(kIcoV, kIcoN, kIcoI, 20, 3, 1.0f, true); });
 }
 
 void FGAPIENTRY glutSolidTeapot(double size) {

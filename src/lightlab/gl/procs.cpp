@@ -201,6 +201,14 @@ const Proc kProcs[] = {
     {"glutSolidTeapot", proc(&glutSolidTeapot)},
     {"glutSolidTetrahedron", proc(&glutSolidTetrahedron)},
     {"glutSolidTorus", proc(&glutSolidTorus)},
+    {"glutWireCone", proc(&glutWireCone)},
+    {"glutWireCube", proc(&glutWireCube)},
+    {"glutWireDodecahedron", proc(&glutWireDodecahedron)},
+    {"glutWireIcosahedron", proc(&glutWireIcosahedron)},
+    {"glutWireOctahedron", proc(&glutWireOctahedron)},
+    {"glutWireSphere", proc(&glutWireSphere)},
+    {"glutWireTetrahedron", proc(&glutWireTetrahedron)},
+    {"glutWireTorus", proc(&glutWireTorus)},
 };
 
 }  // namespace
