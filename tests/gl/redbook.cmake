@@ -4,22 +4,21 @@
 # left at exit and what the program printed, equal). Arguments: see gl_program() in
 # CMakeLists.txt. Each program is drawn as it first appears (no events yet).
 #
-# Issue 28 is to run every RGBA program. December 2026: 22 of the 63 agree with Mesa, below. The
-# other 41 are not registered (a failing program would be a known-red test), each with its
+# Issue 28 is to run every RGBA program. December 2026: 24 of the 63 agree with Mesa, below. The
+# other 39 are not registered (a failing program would be a known-red test), each with its
 # reason; `scripts/redbook-gaps.sh` lists the missing entry points again from the library.
 #
-# Calls entry points liblightlab-gl lacks (the program cannot load), 32:
-#   aapoly aargb alpha alpha3D (glBlendFunc); anti (glBlendFunc);
-#   accanti accpersp dof (glAccum, glClearAccum); bezcurve (glMap1f, glEvalCoord1f);
-#   bezmesh texturesurf (glMap2f, glMapGrid2f, glEvalMesh2); clip (glClipPlane); depthcue
-#   fog (glFogf, glFogfv, glFogi); double (glRectf); drawf (glBitmap, glRasterPos2i); feedback
-#   (glFeedbackBuffer, glPassThrough, glRenderMode); font (glBitmap, glCallLists, glListBase, glPushAttrib/glPopAttrib, glRasterPos2i); image (glDrawPixels,
+# Calls entry points liblightlab-gl lacks (the program cannot load), 30:
+#   aapoly aargb alpha alpha3D anti (glBlendFunc); accanti accpersp dof (glAccum,
+#   glClearAccum); bezcurve (glMap1f, glEvalCoord1f); bezmesh texturesurf (glMap2f,
+#   glMapGrid2f, glEvalMesh2); clip (glClipPlane); depthcue fog (glFogf, glFogfv, glFogi);
+#   drawf (glBitmap, glRasterPos2i); feedback (glFeedbackBuffer, glPassThrough, glRenderMode);
+#   font (glBitmap, glPushAttrib/glPopAttrib, glRasterPos2i); image (glDrawPixels,
 #   glCopyPixels, glPixelZoom, glRasterPos2i); lines model (glLineStipple); pickdepth
-#   picksquare select (selection: glRenderMode, glSelectBuffer, the name stack; picksquare
-#   glRecti too); polyoff (glPolygonMode, glPolygonOffset); polys (glPolygonStipple, glRectf);
-#   stencil (glClearStencil, glStencilFunc, glStencilOp); stroke (glCallLists, glListBase);
-#   texgen (glTexGeni, glTexGenfv, glTexImage1D); texprox (glGetTexLevelParameteriv); texsub
-#   (glTexSubImage2D); varray (glInterleavedArrays).
+#   picksquare select (selection: glRenderMode, glSelectBuffer, the name stack); polyoff
+#   (glPolygonMode, glPolygonOffset); polys (glPolygonStipple); stencil (glClearStencil,
+#   glStencilFunc, glStencilOp); texgen (glTexGeni, glTexGenfv, glTexImage1D); texprox
+#   (glGetTexLevelParameteriv); texsub (glTexSubImage2D); varray (glInterleavedArrays).
 # Colour-index mode (GLUT_INDEX), which Mesa's OSMesa does not run either: aaindex, fogindex.
 # Load, but draw differently from Mesa:
 #   mipmap: mipmaps are not sampled (level 0 only): 6.5 % of pixels over.
@@ -29,9 +28,10 @@
 #   nurbs surface trim: GLU's NURBS surfaces (8–26 % over; to be looked at: GLU's evaluator
 #     path or its tessellation through our GL).
 #   teapots: 4 pixels 2–3 levels over (99.65 % exact).
-# That is 32 + 2 + 7 = 41 programs; with the 22 below, the 63.
+# That is 30 + 2 + 7 = 39 programs; with the 24 below, the 63.
 
 gl_program(cube REDBOOK)
+gl_program(double REDBOOK)
 gl_program(hello REDBOOK)
 gl_program(light REDBOOK)
 gl_program(list REDBOOK)
@@ -46,6 +46,7 @@ gl_program(scene REDBOOK)
 gl_program(scenebamb REDBOOK)
 gl_program(sceneflat REDBOOK)
 gl_program(smooth REDBOOK)
+gl_program(stroke REDBOOK)
 gl_program(teaambient REDBOOK)
 gl_program(tess REDBOOK)
 gl_program(tesswind REDBOOK)

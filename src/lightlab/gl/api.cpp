@@ -73,6 +73,30 @@ void texCoord(float s, float t, float r, float q) {
   record([=](Context& c) { c.texCoord({s, t, r, q}); });
 }
 
+// glRect (GL 2.1 §2.10): Begin(POLYGON), (x1, y1), (x2, y1), (x2, y2), (x1, y2), End — one
+// command, compiled as one; between Begin and End it is GL_INVALID_OPERATION and draws nothing.
+void rect(float x1, float y1, float x2, float y2) {
+  record([=](Context& c) {
+    if (c.refuses()) return;
+    c.begin(GL_POLYGON);
+    c.vertex({x1, y1, 0.0f, 1.0f});
+    c.vertex({x2, y1, 0.0f, 1.0f});
+    c.vertex({x2, y2, 0.0f, 1.0f});
+    c.vertex({x1, y2, 0.0f, 1.0f});
+    c.end();
+  });
+}
+
+template <class T>
+void rectv(const T* v1, const T* v2) {
+  guarded([&](Context&) {
+    if (v1 && v2) {
+      rect(static_cast<float>(v1[0]), static_cast<float>(v1[1]), static_cast<float>(v2[0]),
+           static_cast<float>(v2[1]));
+    }
+  });
+}
+
 }  // namespace
 
 extern "C" {
@@ -84,6 +108,32 @@ void GLAPIENTRY glBegin(GLenum mode) {
 }
 void GLAPIENTRY glEnd(void) {
   record([](Context& c) { c.end(); });
+}
+
+void GLAPIENTRY glRectf(GLfloat x1, GLfloat y1, GLfloat x2, GLfloat y2) {
+  rect(x1, y1, x2, y2);
+}
+void GLAPIENTRY glRectd(GLdouble x1, GLdouble y1, GLdouble x2, GLdouble y2) {
+  rect(f(x1), f(y1), f(x2), f(y2));
+}
+void GLAPIENTRY glRecti(GLint x1, GLint y1, GLint x2, GLint y2) {
+  rect(static_cast<float>(x1), static_cast<float>(y1), static_cast<float>(x2),
+       static_cast<float>(y2));
+}
+void GLAPIENTRY glRects(GLshort x1, GLshort y1, GLshort x2, GLshort y2) {
+  rect(x1, y1, x2, y2);
+}
+void GLAPIENTRY glRectfv(const GLfloat* v1, const GLfloat* v2) {
+  rectv(v1, v2);
+}
+void GLAPIENTRY glRectdv(const GLdouble* v1, const GLdouble* v2) {
+  rectv(v1, v2);
+}
+void GLAPIENTRY glRectiv(const GLint* v1, const GLint* v2) {
+  rectv(v1, v2);
+}
+void GLAPIENTRY glRectsv(const GLshort* v1, const GLshort* v2) {
+  rectv(v1, v2);
 }
 
 void GLAPIENTRY glVertex2f(GLfloat x, GLfloat y) {

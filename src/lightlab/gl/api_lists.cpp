@@ -17,6 +17,12 @@ void GLAPIENTRY glEndList(void) {
 void GLAPIENTRY glCallList(GLuint list) {
   record([=](Context& c) { c.callList(list); });
 }
+void GLAPIENTRY glCallLists(GLsizei n, GLenum type, const GLvoid* lists) {
+  guarded([&](Context& c) { c.callLists(n, type, lists); });
+}
+void GLAPIENTRY glListBase(GLuint base) {
+  guarded([&](Context& c) { c.listBase(base); });
+}
 GLuint GLAPIENTRY glGenLists(GLsizei range) {
   return guarded(GLuint{0}, [&](Context& c) { return c.genLists(range); });
 }

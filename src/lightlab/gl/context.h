@@ -332,6 +332,10 @@ class Context {
   void newList(GLuint list, GLenum mode);
   void endList();
   void callList(GLuint list);
+  /// glCallLists: n names of `type` (GL 2.1 §5.4: the byte, short, int, float and 2-, 3-,
+  /// 4-byte forms), each added to the list base when it runs; validated and copied now.
+  void callLists(GLsizei n, GLenum type, const void* lists);
+  void listBase(GLuint base);
   GLuint genLists(GLsizei range);
   void deleteLists(GLuint list, GLsizei range);
   bool isList(GLuint list) const;
@@ -523,13 +527,14 @@ class Context {
   } client_;
 
   /// Display lists: the shared lists, and the list being compiled (0: none) with
-  /// its mode and commands so far; replayDepth counts nested glCallList.
+  /// its mode and commands so far; replayDepth counts nested glCallList; glListBase's base.
   std::shared_ptr<SharedObjects> shared_;
   struct ListAttrib {
     GLuint compiling = 0;
     GLenum mode = 0;
     std::vector<Command> commands;
     int replayDepth = 0;
+    GLuint base = 0;  // glListBase
   } lists_;
 
   // The surface.

@@ -2,8 +2,11 @@
 // GL's nesting limit, and list names shared through SharedObjects.
 #include "lightlab/gl/context.h"
 
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <utility>
+#include <vector>
 
 namespace lightlab::gl {
 
@@ -41,6 +44,61 @@ void Context::callList(GLuint list) {
     Replay& operator=(const Replay&) = delete;
   } replay(lists_.replayDepth);
   for (const Command& c : commands) c(*this);
+}
+
+void Context::callLists(GLsizei n, GLenum type, const void* lists) {
+  static constexpr std::array<GLenum, 10> kTypes = {
+      GL_BYTE,         GL_UNSIGNED_BYTE, GL_SHORT,   GL_UNSIGNED_SHORT, GL_INT,
+      GL_UNSIGNED_INT, GL_FLOAT,         GL_2_BYTES, GL_3_BYTES,        GL_4_BYTES};
+  if (reject(n < 0, GL_INVALID_VALUE)) return;
+  if (reject(std::find(kTypes.begin(), kTypes.end(), type) == kTypes.end(), GL_INVALID_ENUM)) {
+    return;
+  }
+  if (n == 0 || lists == nullptr) return;
+  // The names as offsets from the base, read now (a compiled glCallLists keeps them; the base is
+  // the one in effect when it runs). Unsigned arithmetic: base + offset wraps as GL's GLuint sum.
+  std::vector<GLuint> offsets(static_cast<std::size_t>(n));
+  const auto* bytes = static_cast<const unsigned char*>(lists);
+  for (std::size_t i = 0; i < offsets.size(); ++i) {
+    GLuint v = 0;
+    switch (type) {
+      case GL_BYTE:
+        v = static_cast<GLuint>(static_cast<const GLbyte*>(lists)[i]);
+        break;
+      case GL_UNSIGNED_BYTE:
+        v = bytes[i];
+        break;
+      case GL_SHORT:
+        v = static_cast<GLuint>(static_cast<const GLshort*>(lists)[i]);
+        break;
+      case GL_UNSIGNED_SHORT:
+        v = static_cast<const GLushort*>(lists)[i];
+        break;
+      case GL_INT:
+        v = static_cast<GLuint>(static_cast<const GLint*>(lists)[i]);
+        break;
+      case GL_UNSIGNED_INT:
+        v = static_cast<const GLuint*>(lists)[i];
+        break;
+      case GL_FLOAT:
+        v = static_cast<GLuint>(static_cast<std::int64_t>(static_cast<const GLfloat*>(lists)[i]));
+        break;
+      default: {  // GL_2_BYTES, GL_3_BYTES, GL_4_BYTES: big-endian unsigned bytes
+        const std::size_t k = type == GL_2_BYTES ? 2 : type == GL_3_BYTES ? 3 : 4;
+        for (std::size_t b = 0; b < k; ++b) v = (v << 8) | bytes[i * k + b];
+        break;
+      }
+    }
+    offsets[i] = v;
+  }
+  dispatch([offsets = std::move(offsets)](Context& c) {
+    for (const GLuint offset : offsets) c.callList(c.lists_.base + offset);
+  });
+}
+
+void Context::listBase(GLuint base) {
+  if (refuses()) return;
+  dispatch([base](Context& c) { c.lists_.base = base; });
 }
 
 GLuint Context::genLists(GLsizei range) {
