@@ -114,6 +114,8 @@ nlohmann::json renderStats(const RenderOptions& o, const Image& image, double ms
                    {"stored_global", photon->storedGlobal},
                    {"stored_caustic", photon->storedCaustic},
                    {"irradiance_points", photon->irradiancePoints},
+                   {"passes", photon->passes},
+                   {"hit_points", photon->hitPoints},
                    {"rays", photon->rays},
                    {"trace_milliseconds", photon->traceMilliseconds},
                    {"build_milliseconds", photon->buildMilliseconds},
@@ -268,6 +270,8 @@ Command addRenderCommand(CLI::App& parent) {
       "--set lights[0].enabled=false -o radiosity.pfm   (linear, as the path tracer's)\n"
       "  lightlab render examples/scenes/cornell_box_glass.json --renderer photon "
       "--set lights[0].enabled=false -o caustic.png\n"
+      "  lightlab render examples/scenes/cornell_box_glass.json --renderer photon "
+      "--set lights[0].enabled=false --set photon.method=progressive -o progressive.pfm\n"
       "  lightlab render scene.json --renderer radiosity --set radiosity.form_factors=hemicube "
       "--set radiosity.element_size=40 -o radiosity.png\n"
       "  lightlab render scene.json --alpha --set 'clear_color=[0,0,0,0]' -o figure.png\n"

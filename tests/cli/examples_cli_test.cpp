@@ -403,8 +403,34 @@ TEST_F(Examples, PhotonSettingsOutOfRangeAreRefused) {
       << s.err;
   EXPECT_FALSE(fs::exists(out("x.pfm")));
   EXPECT_FALSE(fs::exists(out("x.hdr")));
+  const Outcome a =
+      lightlab({"render", "--renderer", "photon", "--set", "photon.method=progressive", "--set",
+                "photon.alpha=1", "-o", out("a.pfm")});
+  EXPECT_EQ(a.status, 2);
+  EXPECT_NE(a.err.find("--set photon.alpha=1: photon.alpha: expected a number in (0, 1), got 1"),
+            std::string::npos)
+      << a.err;
+  EXPECT_FALSE(fs::exists(out("a.pfm")));
 }
 
+// Progressive photon mapping from the command line: the glass box's linear picture, and --json
+// counts its passes, hit points and the photons of every pass.
+TEST_F(Examples, CornellBoxWithTheGlassSphereByProgressivePhotonMapping) {
+  const std::string scene = std::string(LIGHTLAB_EXAMPLES_DIR) + "/scenes/cornell_box_glass.json";
+  const Outcome r = lightlab({"render", scene, "--renderer", "photon", "--size", "32x24", "--set",
+                              "lights[0].enabled=false", "--set", "photon.method=progressive",
+                              "--set", "photon.passes=3", "--set", "photon.photons_per_pass=2000",
+                              "-o", out("p.pfm"), "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["photon"]["passes"], 3);
+  EXPECT_EQ(j["photon"]["emitted_global"], 6000);
+  EXPECT_GT(j["photon"]["hit_points"].get<int>(), 32 * 24 / 2);
+  EXPECT_EQ(j["photon"]["emitted_caustic"], 0);
+  const lightlab::HdrImage image = lightlab::readHdrImage(out("p.pfm"));
+  EXPECT_EQ(image.width(), 32);
+  EXPECT_EQ(image.height(), 24);
+}
 
 // A byte of a tone-mapped picture back to the linear value it encodes (before the exposure).
 float linearOfByte(unsigned char b, const lightlab::ToneMap& t) {

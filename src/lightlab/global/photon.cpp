@@ -55,8 +55,14 @@ void checkSettings(const PhotonSettings& s) {
   range("gather_rays", s.gatherRays, 0, 4096);
   range("direct_samples", s.directSamples, 1, 256);
   range("seed", s.seed, 0, 2147483647);
-  for (auto [name, v] :
-       {std::pair{"max_radius", s.maxRadius}, {"caustic_radius", s.causticRadius}}) {
+  range("passes", s.passes, 1, 1000000);
+  range("photons_per_pass", s.photonsPerPass, 1, 100000000);
+  if (!(s.alpha > 0.0f && s.alpha < 1.0f)) {
+    bad("alpha = " + std::to_string(s.alpha) + " is invalid: expected (0, 1)");
+  }
+  for (auto [name, v] : {std::pair{"max_radius", s.maxRadius},
+                         {"caustic_radius", s.causticRadius},
+                         {"initial_radius", s.initialRadius}}) {
     if (!(v >= 0.0f && v <= 1e9f)) {
       bad(std::string(name) + " = " + std::to_string(v) + " is invalid: expected [0, 1e9]");
     }
@@ -176,6 +182,12 @@ Specular specularAt(const Surface& s, const Hit& h, const glm::dvec3& d) {
   return out;
 }
 
+/// What a traced photon is for: the global map (stored at every diffuse hit), the caustic map
+/// (L S+ D paths, stored at their first diffuse hit) or a pass of progressive photon mapping
+/// (stored at every diffuse hit but the first one straight from the light: the eye pass's shadow
+/// rays count that one).
+enum class PhotonPaths { Global, Caustic, Progressive };
+
 struct Photon {
   glm::vec3 p;
   glm::vec3 n;    ///< the surface normal on the side the photon came from
@@ -269,6 +281,80 @@ glm::dvec3 onTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3
   return a * (1.0 - s) + b * (s * (1.0 - u2)) + c * (s * u2);
 }
 
+/// Progressive photon mapping's measurement point (Hachisuka, Ogaki & Jensen 2008): an eye path's
+/// diffuse hit with its radius R, its photon count N and its flux τ, updated by every pass.
+struct HitPoint {
+  glm::vec3 p, n, ng;      ///< eye space; the shading and face normals on the eye's side
+  glm::vec3 weight;        ///< the eye path's throughput times the surface's ρ
+  std::uint32_t pixel;     ///< y · width + x
+  double r2;               ///< R²
+  double count = 0.0;      ///< N, the photons kept (a real number: α of each pass's)
+  glm::dvec3 flux{0.0};    ///< τ, the power of the photons kept (RGB)
+  glm::dvec3 direct{0.0};  ///< the shadow rays' irradiance, summed over the passes
+};
+
+/// One pass's photons bucketed in a hashed uniform grid of cells at least 2R wide, so that the
+/// photons within R of a point are in the (at most) 2 × 2 × 2 cells its sphere overlaps.
+class PhotonGrid {
+ public:
+  void build(const std::vector<Photon>& photons, double cell) {
+    cell_ = cell;
+    std::size_t size = 1;
+    while (size < 2 * photons.size()) size <<= 1;
+    mask_ = size - 1;
+    start_.assign(size + 1, 0);
+    std::vector<std::uint32_t> bucket(photons.size());
+    for (std::size_t i = 0; i < photons.size(); ++i) {
+      bucket[i] = std::uint32_t(
+          bucketOf(cellOf(photons[i].p.x), cellOf(photons[i].p.y), cellOf(photons[i].p.z)));
+      ++start_[bucket[i] + 1];
+    }
+    for (std::size_t b = 0; b < size; ++b) start_[b + 1] += start_[b];
+    sorted_.resize(photons.size());
+    std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+    for (std::size_t i = 0; i < photons.size(); ++i) sorted_[fill[bucket[i]]++] = photons[i];
+  }
+  /// Calls f(photon, d²) for every photon within √r2 of p (r2 ≤ (cell / 2)²), each once.
+  template <class F>
+  void within(const glm::vec3& p, double r2, F&& f) const {
+    if (sorted_.empty()) return;
+    const double r = std::sqrt(r2);
+    std::array<std::size_t, 8> seen{};
+    int n = 0;
+    const glm::dvec3 q(p);
+    const std::int64_t x0 = cellOf(q.x - r), x1 = cellOf(q.x + r), y0 = cellOf(q.y - r),
+                       y1 = cellOf(q.y + r), z0 = cellOf(q.z - r), z1 = cellOf(q.z + r);
+    for (std::int64_t x = x0; x <= x1; ++x) {
+      for (std::int64_t y = y0; y <= y1; ++y) {
+        for (std::int64_t z = z0; z <= z1; ++z) {
+          // Cells that share a bucket share its photons: each bucket is read once.
+          const std::size_t b = bucketOf(x, y, z);
+          if (std::find(seen.begin(), seen.begin() + n, b) != seen.begin() + n) continue;
+          if (n < int(seen.size())) seen[std::size_t(n++)] = b;
+          for (std::uint32_t i = start_[b]; i < start_[b + 1]; ++i) {
+            const Photon& ph = sorted_[i];
+            const glm::vec3 d = ph.p - p;
+            const double d2 = double(glm::dot(d, d));
+            if (d2 < r2) f(ph, d2);
+          }
+        }
+      }
+    }
+  }
+
+ private:
+  std::int64_t cellOf(double v) const { return std::int64_t(std::floor(v / cell_)); }
+  std::size_t bucketOf(std::int64_t x, std::int64_t y, std::int64_t z) const {
+    const auto h = std::uint64_t(x) * 73856093ull ^ std::uint64_t(y) * 19349663ull ^
+                   std::uint64_t(z) * 83492791ull;
+    return std::size_t(h) & mask_;
+  }
+  double cell_ = 1.0;
+  std::size_t mask_ = 0;
+  std::vector<std::uint32_t> start_;
+  std::vector<Photon> sorted_;
+};
+
 }  // namespace
 
 struct PhotonMapper::Impl {
@@ -311,7 +397,9 @@ struct PhotonMapper::Impl {
     return 1e-4 * std::max({1.0, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
   }
   void tracePhotons(bool causticMap, std::size_t count);
-  void tracePhoton(bool causticMap, glm::dvec3 org, glm::dvec3 dir, glm::dvec3 power,
+  std::size_t emitPhotons(PhotonPaths paths, std::size_t count, std::size_t pass,
+                          std::vector<Photon>& out, glm::dvec3* emittedOut) const;
+  void tracePhoton(PhotonPaths paths, glm::dvec3 org, glm::dvec3 dir, glm::dvec3 power,
                    const Emitter* attenuating, Rng& rng, std::vector<Photon>& out) const;
   bool emit(const Emitter& e, bool towardSpecular, double photons, Rng& rng, glm::dvec3& org,
             glm::dvec3& dir, glm::dvec3& power) const;
@@ -322,6 +410,10 @@ struct PhotonMapper::Impl {
   glm::dvec3 gatherValue(glm::dvec3 org, glm::dvec3 dir, Rng& rng, std::size_t& rays) const;
   glm::dvec3 radiance(const glm::dvec3& org, const glm::dvec3& dir, double tfar, int depth,
                       double weight, Rng& rng, std::size_t& rays) const;
+  void eyePath(const glm::dvec3& org, const glm::dvec3& dir, double tfar, int depth,
+               const glm::dvec3& weight, std::uint32_t pixel, double r2, glm::dvec3& value,
+               std::vector<HitPoint>& hits, std::size_t& rays) const;
+  HdrImage renderProgressive(const PhotonMapper::PassCallback& afterPass);
 };
 
 void PhotonMapper::Impl::prepareSurfaces() {
@@ -673,7 +765,7 @@ bool PhotonMapper::Impl::emit(const Emitter& e, bool towardSpecular, double phot
 // Follows one photon: stored at every diffuse hit (global map) or at the diffuse hits of
 // L S+ D paths (caustic map), then Russian roulette between the diffuse, mirror and refracted
 // events by their mean reflectances, the survivor's power scaled by reflectance / probability.
-void PhotonMapper::Impl::tracePhoton(bool causticMap, glm::dvec3 org, glm::dvec3 dir,
+void PhotonMapper::Impl::tracePhoton(PhotonPaths paths, glm::dvec3 org, glm::dvec3 dir,
                                      glm::dvec3 power, const Emitter* attenuating, Rng& rng,
                                      std::vector<Photon>& out) const {
   int specularBounces = 0;
@@ -689,8 +781,11 @@ void PhotonMapper::Impl::tracePhoton(bool causticMap, glm::dvec3 org, glm::dvec3
       power *= d * d * attenuating->attenuation(d);
     }
     const Surface& s = surfaces[std::size_t(h.object)];
+    const bool causticMap = paths == PhotonPaths::Caustic;
     if (causticMap && bounce == 0 && !s.specular) return;  // not L S: the global map has it
-    const bool store = !causticMap || specularBounces > 0;
+    const bool store = paths == PhotonPaths::Global    ? true
+                       : paths == PhotonPaths::Caustic ? specularBounces > 0
+                                                       : bounce > 0;
     if (store && sum(s.rho) > 0.0) {
       out.push_back({glm::vec3(h.p), glm::vec3(h.ns), glm::vec3(dir), glm::vec3(power)});
     }
@@ -727,12 +822,23 @@ void PhotonMapper::Impl::tracePhoton(bool causticMap, glm::dvec3 org, glm::dvec3
 
 void PhotonMapper::Impl::tracePhotons(bool causticMap, std::size_t count) {
   PhotonMap& map = causticMap ? caustic : global;
-  if (count == 0 || emitters.empty()) return;
+  (causticMap ? stats.emittedCaustic : stats.emittedGlobal) =
+      emitPhotons(causticMap ? PhotonPaths::Caustic : PhotonPaths::Global, count, 0, map.photons,
+                  causticMap ? nullptr : &emitted);
+}
+
+// `count` photons (of pass `pass`: each photon's stream is its index among all the passes'),
+// appended to out in emission order; the power emitted added to *emittedOut. Returns the
+// photons emitted.
+std::size_t PhotonMapper::Impl::emitPhotons(PhotonPaths paths, std::size_t count, std::size_t pass,
+                                            std::vector<Photon>& out,
+                                            glm::dvec3* emittedOut) const {
+  if (count == 0 || emitters.empty()) return 0;
   // Each emitter's photons in proportion to its power (Σ of RGB), at least one each; each
   // photon carries its emitter's power over its count (times its weight toward the targets).
   double total = 0.0;
   for (const Emitter& e : emitters) total += sum(e.power);
-  if (!(total > 0.0)) return;
+  if (!(total > 0.0)) return 0;
   std::vector<std::size_t> first{0};
   for (const Emitter& e : emitters) {
     first.push_back(
@@ -743,8 +849,11 @@ void PhotonMapper::Impl::tracePhotons(bool causticMap, std::size_t count) {
   const std::size_t chunks = (photons + kChunk - 1) / kChunk;
   std::vector<std::vector<Photon>> stored(chunks);
   std::vector<glm::dvec3> emittedIn(chunks, glm::dvec3(0.0));
-  const std::uint64_t stream = causticMap ? 2 : 1;
-  inArena([&] {
+  const bool causticMap = paths == PhotonPaths::Caustic;
+  const std::uint64_t stream = paths == PhotonPaths::Global ? 1 : causticMap ? 2 : 0;
+  const std::uint64_t offset = std::uint64_t(pass) * std::uint64_t(photons);
+  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+  arena.execute([&] {
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(0, chunks, 1),
         [&](const tbb::blocked_range<std::size_t>& range) {
@@ -753,23 +862,23 @@ void PhotonMapper::Impl::tracePhotons(bool causticMap, std::size_t count) {
               const std::size_t ei =
                   std::size_t(std::upper_bound(first.begin(), first.end(), i) - first.begin()) - 1;
               const Emitter& e = emitters[ei];
-              Rng rng(std::uint64_t(settings.seed), (std::uint64_t(i) << 2) | stream);
+              Rng rng(std::uint64_t(settings.seed), ((offset + std::uint64_t(i)) << 2) | stream);
               glm::dvec3 org, dir, power;
               if (!emit(e, causticMap, double(first[ei + 1] - first[ei]), rng, org, dir, power)) {
                 continue;
               }
               emittedIn[c] += power;
-              tracePhoton(causticMap, org, dir, power,
-                          e.kind == Emitter::Kind::Point ? &e : nullptr, rng, stored[c]);
+              tracePhoton(paths, org, dir, power, e.kind == Emitter::Kind::Point ? &e : nullptr,
+                          rng, stored[c]);
             }
           }
         });
   });
   for (std::size_t c = 0; c < chunks; ++c) {
-    map.photons.insert(map.photons.end(), stored[c].begin(), stored[c].end());
-    if (!causticMap) emitted += emittedIn[c];
+    out.insert(out.end(), stored[c].begin(), stored[c].end());
+    if (emittedOut != nullptr) *emittedOut += emittedIn[c];
   }
-  (causticMap ? stats.emittedCaustic : stats.emittedGlobal) = photons;
+  return photons;
 }
 
 glm::dvec3 PhotonMapper::Impl::estimate(const PhotonMap& map, const glm::vec3& p,
@@ -960,6 +1069,167 @@ glm::dvec3 PhotonMapper::Impl::radiance(const glm::dvec3& org, const glm::dvec3&
   return value;
 }
 
+// Progressive photon mapping's eye pass: the eye ray followed through mirrors and glass as
+// Whitted does (k_r·F and k_t·(1 − F) of each, to trace.max_depth bounces); at every surface
+// with ρ > 0 a hit point of radius √r2 with the path's weight, what the path sees directly (the
+// emission, the clear colour where it leaves) added to value.
+void PhotonMapper::Impl::eyePath(const glm::dvec3& org, const glm::dvec3& dir, double tfar,
+                                 int depth, const glm::dvec3& weight, std::uint32_t pixel,
+                                 double r2, glm::dvec3& value, std::vector<HitPoint>& hits,
+                                 std::size_t& rays) const {
+  Hit h;
+  ++rays;
+  if (!intersect(org, dir, tfar, h)) {
+    value += weight * glm::dvec3(glm::vec3(scene.clearColor));
+    return;
+  }
+  const Surface& s = surfaces[std::size_t(h.object)];
+  if (h.frontSeen) value += weight * s.emission;
+  if (sum(s.rho) > 0.0) {
+    HitPoint hp;
+    hp.p = glm::vec3(h.p), hp.n = glm::vec3(h.ns), hp.ng = glm::vec3(h.ng);
+    hp.weight = glm::vec3(weight * s.rho);
+    hp.pixel = pixel;
+    hp.r2 = r2;
+    hits.push_back(hp);
+  }
+  if (s.specular && depth < maxDepth) {
+    const glm::dvec3 d = glm::normalize(dir);
+    const Specular sp = specularAt(s, h, d);
+    const glm::dvec3 wr = weight * sp.kr, wt = weight * sp.kt;
+    const double eps = epsilon(h.p);
+    if (std::max({wr.x, wr.y, wr.z}) > 1e-3) {
+      eyePath(h.p + h.ng * eps, sp.reflected, std::numeric_limits<double>::infinity(), depth + 1,
+              wr, pixel, r2, value, hits, rays);
+    }
+    if (!sp.total && std::max({wt.x, wt.y, wt.z}) > 1e-3) {
+      eyePath(h.p - h.ng * eps, sp.refracted, std::numeric_limits<double>::infinity(), depth + 1,
+              wt, pixel, r2, value, hits, rays);
+    }
+  }
+}
+
+// Progressive photon mapping (Hachisuka, Ogaki & Jensen 2008): the hit points of the eye pass,
+// then `passes` passes of photons_per_pass photons each. A pass's photons within a hit point's R
+// (on a surface facing its way, arriving from its side), M of them with the power Φ, shrink it:
+// N' = N + αM, R'² = R²·(N + αM)/(N + M), τ' = (τ + Φ)·R'²/R² — the density estimate's bias
+// falls with R while its variance falls with N (the paper's eq. 10, 11 and 17). After k passes
+// the irradiance is τ/(π R² k) (each pass's photons carry the lights' power). The direct light
+// is not in the photons: each pass adds direct_samples shadow rays at each hit point, the
+// photons start counting at their second hit, so the sum is the path tracer's.
+HdrImage PhotonMapper::Impl::renderProgressive(const PhotonMapper::PassCallback& afterPass) {
+  const auto start = std::chrono::steady_clock::now();
+  stats = PhotonStats{};
+  emitted = glm::dvec3(0.0);
+  const int width = scene.width, height = scene.height;
+  const glm::dmat4 viewFromClip =
+      glm::inverse(glm::dmat4(scene.camera.clipFromView(float(width) / float(height))));
+  const double r0 =
+      settings.initialRadius > 0.0f ? double(settings.initialRadius) : diagonal / 100.0;
+  std::vector<glm::dvec3> value(std::size_t(width) * std::size_t(height), glm::dvec3(0.0));
+  std::vector<std::vector<HitPoint>> rowHits(std::size_t(std::max(height, 0)));
+  std::atomic<std::size_t> rays{0};
+  inArena([&] {
+    tbb::parallel_for(tbb::blocked_range<int>(0, height, 1),
+                      [&](const tbb::blocked_range<int>& range) {
+                        std::size_t cast = 0;
+                        for (int y = range.begin(); y != range.end(); ++y) {
+                          for (int x = 0; x < width; ++x) {
+                            // The pixel centre's ray from the near plane to the far plane, as
+                            // render().
+                            const double xNdc = 2.0 * (x + 0.5) / width - 1.0;
+                            const double yNdc = 2.0 * (height - y - 0.5) / height - 1.0;
+                            const glm::dvec4 n = viewFromClip * glm::dvec4(xNdc, yNdc, -1.0, 1.0);
+                            const glm::dvec4 f = viewFromClip * glm::dvec4(xNdc, yNdc, 1.0, 1.0);
+                            const glm::dvec3 pn = glm::dvec3(n) / n.w, pf = glm::dvec3(f) / f.w;
+                            const auto pixel = std::uint32_t(y * width + x);
+                            eyePath(pn, pf - pn, 1.0, 0, glm::dvec3(1.0), pixel, r0 * r0,
+                                    value[pixel], rowHits[std::size_t(y)], cast);
+                          }
+                        }
+                        rays += cast;
+                      });
+  });
+  std::vector<HitPoint> hits;
+  for (std::vector<HitPoint>& row : rowHits) {
+    hits.insert(hits.end(), row.begin(), row.end());
+    std::vector<HitPoint>().swap(row);
+  }
+  // The picture after k passes: what the eye paths see directly, and at each hit point its
+  // weight times the shadow rays' mean and the photons' τ/(π R² k).
+  auto picture = [&](int k) {
+    std::vector<glm::dvec3> sum = value;
+    for (const HitPoint& hp : hits) {
+      sum[hp.pixel] += glm::dvec3(hp.weight) * ((hp.direct + hp.flux / (kPi * hp.r2)) / double(k));
+    }
+    HdrImage out(width, height);
+    for (int y = 0; y < height; ++y) {
+      for (int x = 0; x < width; ++x) out.at(x, y) = glm::vec3(sum[std::size_t(y * width + x)]);
+    }
+    return out;
+  };
+  double traceMs = 0.0, buildMs = 0.0;
+  std::vector<Photon> photons;
+  PhotonGrid grid;
+  const double alpha = settings.alpha;
+  const int passes = settings.passes;
+  for (int pass = 0; pass < passes; ++pass) {
+    const auto t0 = std::chrono::steady_clock::now();
+    photons.clear();
+    stats.emittedGlobal +=
+        emitPhotons(PhotonPaths::Progressive, std::size_t(settings.photonsPerPass),
+                    std::size_t(pass), photons, pass == 0 ? &emitted : nullptr);
+    stats.storedGlobal += photons.size();
+    const auto t1 = std::chrono::steady_clock::now();
+    double r2max = 0.0;
+    for (const HitPoint& hp : hits) r2max = std::max(r2max, hp.r2);
+    grid.build(photons, std::max(2.0 * std::sqrt(r2max), 1e-30));
+    const auto t2 = std::chrono::steady_clock::now();
+    traceMs += std::chrono::duration<double, std::milli>(t1 - t0).count();
+    buildMs += std::chrono::duration<double, std::milli>(t2 - t1).count();
+    inArena([&] {
+      tbb::parallel_for(
+          tbb::blocked_range<std::size_t>(0, hits.size(), 256),
+          [&](const tbb::blocked_range<std::size_t>& range) {
+            std::size_t cast = 0;
+            for (std::size_t i = range.begin(); i != range.end(); ++i) {
+              HitPoint& hp = hits[i];
+              Rng rng(std::uint64_t(settings.seed) | (std::uint64_t(pass) + 1) << 32,
+                      (std::uint64_t(i) << 2) | 3u);
+              hp.direct += direct(glm::dvec3(hp.p), glm::dvec3(hp.n), glm::dvec3(hp.ng), rng, cast);
+              double m = 0.0;
+              glm::dvec3 phi(0.0);
+              grid.within(hp.p, hp.r2, [&](const Photon& ph, double) {
+                if (glm::dot(ph.n, hp.n) < kNormalAgreement || glm::dot(ph.dir, hp.n) >= 0.0f) {
+                  return;
+                }
+                m += 1.0;
+                phi += glm::dvec3(ph.power);
+              });
+              if (m > 0.0) {
+                const double ratio = (hp.count + alpha * m) / (hp.count + m);
+                hp.flux = (hp.flux + phi) * ratio;
+                hp.r2 *= ratio;
+                hp.count += alpha * m;
+              }
+            }
+            rays += cast;
+          });
+    });
+    if (afterPass) afterPass(pass + 1, picture(pass + 1));
+  }
+  HdrImage image = picture(passes);
+  stats.passes = passes;
+  stats.hitPoints = hits.size();
+  stats.rays = rays.load();
+  stats.traceMilliseconds = traceMs;
+  stats.buildMilliseconds = buildMs;
+  stats.renderMilliseconds =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() -
+      traceMs - buildMs;
+  return image;
+}
+
 PhotonMapper::PhotonMapper(const Scene& scene, const PhotonSettings& settings, int threads)
     : impl_(std::make_unique<Impl>(scene, settings, threads)) {
   checkSettings(settings);
@@ -967,6 +1237,8 @@ PhotonMapper::PhotonMapper(const Scene& scene, const PhotonSettings& settings, i
   m.prepareSurfaces();
   m.buildEmbree();
   m.findEmitters();
+  // Progressive photon mapping traces its photons pass by pass in render().
+  if (settings.method == PhotonMethod::Progressive) return;
   const auto t0 = std::chrono::steady_clock::now();
   m.tracePhotons(false, std::size_t(settings.globalPhotons));
   m.tracePhotons(true, std::size_t(settings.causticPhotons));
@@ -1023,8 +1295,9 @@ const PhotonStats& PhotonMapper::stats() const {
   return impl_->stats;
 }
 
-HdrImage PhotonMapper::render() {
+HdrImage PhotonMapper::render(const PassCallback& afterPass) {
   Impl& m = *impl_;
+  if (m.settings.method == PhotonMethod::Progressive) return m.renderProgressive(afterPass);
   const Scene& scene = m.scene;
   const auto start = std::chrono::steady_clock::now();
   HdrImage image(scene.width, scene.height);
@@ -1055,6 +1328,7 @@ HdrImage PhotonMapper::render() {
   m.stats.rays = rays.load();
   m.stats.renderMilliseconds =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  if (afterPass) afterPass(1, image);
   return image;
 }
 

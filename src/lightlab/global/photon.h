@@ -17,6 +17,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -34,10 +35,12 @@ struct PhotonStats {
   std::size_t emittedGlobal = 0, emittedCaustic = 0;  ///< photons emitted for each map
   std::size_t storedGlobal = 0, storedCaustic = 0;    ///< photons stored in each map
   std::size_t irradiancePoints = 0;  ///< global photons with a precomputed irradiance
-  std::size_t rays = 0;              ///< rays of the eye pass (camera, shadow, gather, specular)
-  double traceMilliseconds = 0.0;    ///< photon tracing
-  double buildMilliseconds = 0.0;    ///< the kd-trees and the precomputed irradiance
-  double renderMilliseconds = 0.0;   ///< the eye pass
+  int passes = 0;             ///< "progressive": the photon passes (emitted/stored: all of them)
+  std::size_t hitPoints = 0;  ///< "progressive": the eye pass's hit points
+  std::size_t rays = 0;       ///< rays of the eye pass (camera, shadow, gather, specular)
+  double traceMilliseconds = 0.0;   ///< photon tracing
+  double buildMilliseconds = 0.0;   ///< the kd-trees and the precomputed irradiance
+  double renderMilliseconds = 0.0;  ///< the eye pass
 };
 
 /// Which photon map an estimate reads.
@@ -74,8 +77,12 @@ class PhotonMapper {
   };
   std::vector<StoredPhoton> photons(PhotonMapKind map) const;
 
-  /// The picture: scene.width × scene.height, row 0 at the top, pixel centres.
-  HdrImage render();
+  /// The picture: scene.width × scene.height, row 0 at the top, pixel centres. With
+  /// settings.method "progressive" the photons are traced here, pass by pass, and afterPass
+  /// (when set) gets the picture after each pass (1 to settings.passes), e.g. to watch it
+  /// converge; the final gather calls it once, with its picture.
+  using PassCallback = std::function<void(int passes, const HdrImage& picture)>;
+  HdrImage render(const PassCallback& afterPass = {});
 
   const PhotonStats& stats() const;
 

@@ -1,7 +1,8 @@
 // Photon mapping: the photons carry the lights' power, the global map's irradiance under a point
 // light is OpenGL's I·att·cos, the furnace (a closed box of reflectance ρ emitting E) converges
 // toward E / (1 − ρ), a glass sphere focuses a caustic on the floor, and one seed gives one
-// picture on any number of threads.
+// picture on any number of threads. Progressive photon mapping converges to the path tracer on
+// the Cornell box, past the final gather's bias, and shows the glass sphere's caustic.
 #include "lightlab/global/photon.h"
 
 #include <algorithm>
@@ -18,6 +19,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "lightlab/geometry/shapes.h"
+#include "lightlab/global/pathtrace.h"
+#include "lightlab/scene/scene_json.h"
 
 namespace lightlab::global {
 namespace {
@@ -266,6 +269,98 @@ TEST(PhotonMap, AGlassSphereFocusesACausticOnTheFloor) {
   EXPECT_LT(far, 0.05);
 }
 
+// The mean of each block × block pixels: the picture with the Monte Carlo noise of both sides
+// averaged down, so that what is compared is mostly each method's bias.
+HdrImage blockMeans(const HdrImage& image, int block) {
+  HdrImage out(image.width() / block, image.height() / block);
+  for (int y = 0; y < out.height(); ++y) {
+    for (int x = 0; x < out.width(); ++x) {
+      glm::dvec3 sum(0.0);
+      for (int j = 0; j < block; ++j) {
+        for (int i = 0; i < block; ++i) sum += glm::dvec3(image.at(x * block + i, y * block + j));
+      }
+      out.at(x, y) = glm::vec3(sum / double(block * block));
+    }
+  }
+  return out;
+}
+
+// The Cornell box (its light quad the area light), 48 × 48: progressive photon mapping against
+// the path tracer (1024 paths a pixel), both clamped as the 8-bit picture clamps (the light quad)
+// and averaged over 4 × 4 blocks, which leaves mostly each method's bias. The error falls as the
+// passes grow (the radii shrink, the photons add up), and after 512 passes of 20,000 photons it
+// is below what the final-gather method has at its defaults: the blur of its precomputed
+// irradiance and of the global map's radius, which more gather rays barely reduce.
+TEST(PhotonMap, ProgressiveConvergesToThePathTracerPastTheFinalGathersBias) {
+  const Scene s = loadSceneFile(LIGHTLAB_EXAMPLES_DIR "/scenes/cornell_box.json",
+                                {"lights[0].enabled=false", "width=48", "height=48"});
+  auto clamped = [](HdrImage image) {
+    for (int y = 0; y < image.height(); ++y) {
+      for (int x = 0; x < image.width(); ++x)
+        image.at(x, y) = glm::min(image.at(x, y), glm::vec3(1));
+    }
+    return blockMeans(image, 4);
+  };
+  PathTraceSettings reference;
+  reference.samples = 1024;
+  const HdrImage truth = clamped(pathTrace(s, reference, {.threads = 2}));
+  const HdrDifference bias = compareHdr(clamped(PhotonMapper(s, s.photon, 2).render()), truth, 1);
+  std::printf(
+      "final gather (defaults): RMSE %.4f (%.2f %% of the mean %.4f), the largest block "
+      "error %.4f\n",
+      bias.rmse, 100.0 * bias.relativeRmse(), bias.referenceMean, bias.largestBlockError);
+  PhotonSettings settings = s.photon;
+  settings.method = PhotonMethod::Progressive;
+  settings.photonsPerPass = 20000;
+  settings.passes = 512;
+  std::vector<double> errors;
+  PhotonMapper(s, settings, 2).render([&](int passes, const HdrImage& picture) {
+    if (passes != 8 && passes != 32 && passes != 128 && passes != 512) return;
+    const HdrDifference d = compareHdr(clamped(picture), truth, 1);
+    std::printf(
+        "progressive, %3d passes: RMSE %.4f (%.2f %% of the mean), the largest block "
+        "error %.4f\n",
+        passes, d.rmse, 100.0 * d.relativeRmse(), d.largestBlockError);
+    errors.push_back(d.rmse);
+  });
+  ASSERT_EQ(errors.size(), 4u);
+  for (std::size_t i = 1; i < errors.size(); ++i) EXPECT_LT(errors[i], errors[i - 1]) << i;
+  EXPECT_LT(errors.back(), bias.rmse);
+}
+
+// The Cornell box with the glass sphere: the floor at the sphere's foot, inside its shadow, is
+// lit only through the glass. Progressive photon mapping shows the caustic there, many times
+// the directly lit floor in front, close to what the final gather's caustic map shows.
+TEST(PhotonMap, ProgressiveShowsTheGlassSpheresCaustic) {
+  const Scene s = loadSceneFile(LIGHTLAB_EXAMPLES_DIR "/scenes/cornell_box_glass.json",
+                                {"lights[0].enabled=false", "width=64", "height=64"});
+  PhotonSettings settings = s.photon;
+  settings.method = PhotonMethod::Progressive;
+  settings.photonsPerPass = 50000;
+  settings.passes = 32;
+  const HdrImage progressive = PhotonMapper(s, settings, 2).render();
+  const HdrImage gathered = PhotonMapper(s, s.photon, 2).render();
+  // The red channel's mean over w × h pixels from (x0, y0).
+  auto mean = [](const HdrImage& image, int x0, int y0, int w, int h) {
+    double sum = 0.0;
+    for (int y = y0; y < y0 + h; ++y) {
+      for (int x = x0; x < x0 + w; ++x) sum += double(image.at(x, y).x);
+    }
+    return sum / double(w * h);
+  };
+  // At 64 × 64 the caustic at the sphere's foot is a streak of pixels (22..24, 53); the floor in
+  // front of the sphere, lit directly, is at (14..16, 56..58) (both read from the pictures).
+  const double caustic = mean(progressive, 22, 53, 3, 1);
+  const double floor = mean(progressive, 14, 56, 3, 3);
+  const double reference = mean(gathered, 22, 53, 3, 1);
+  std::printf(
+      "glass sphere's caustic: progressive %.3f, final gather's caustic map %.3f; the "
+      "floor beside it %.3f\n",
+      caustic, reference, floor);
+  EXPECT_GT(caustic, 3.0 * floor);
+  EXPECT_LT(relative(caustic, reference), 0.3);
+}
+
 TEST(PhotonMap, OneSeedGivesOnePictureOnAnyNumberOfThreads) {
   Scene s = darkScene();
   s.objects.push_back(floorQuad(2.0f, 0.7f));
@@ -286,6 +381,14 @@ TEST(PhotonMap, OneSeedGivesOnePictureOnAnyNumberOfThreads) {
   settings.seed = 2;
   const HdrImage other = PhotonMapper(s, settings, 2).render();
   EXPECT_FALSE(one == other);
+  // Progressive photon mapping: the hit points' updates are per hit point, in pass order.
+  settings.method = PhotonMethod::Progressive;
+  settings.passes = 4;
+  settings.photonsPerPass = 5000;
+  const HdrImage progressiveOne = PhotonMapper(s, settings, 1).render();
+  EXPECT_TRUE(progressiveOne == PhotonMapper(s, settings, 2).render());
+  settings.seed = 3;
+  EXPECT_FALSE(progressiveOne == PhotonMapper(s, settings, 2).render());
 }
 
 TEST(PhotonMap, SettingsOutOfRangeAreRefusedByName) {
@@ -298,6 +401,22 @@ TEST(PhotonMap, SettingsOutOfRangeAreRefusedByName) {
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
     EXPECT_EQ(std::string(e.what()), "photon: nearest = 0 is invalid: expected [1, 4096]");
+  }
+  settings.nearest = 64;
+  settings.alpha = 1.0f;
+  try {
+    PhotonMapper mapper(s, settings);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "photon: alpha = 1.000000 is invalid: expected (0, 1)");
+  }
+  settings.alpha = 0.5f;
+  settings.passes = 0;
+  try {
+    PhotonMapper mapper(s, settings);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "photon: passes = 0 is invalid: expected [1, 1000000]");
   }
 }
 

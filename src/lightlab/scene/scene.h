@@ -118,9 +118,18 @@ struct RadiositySettings {
   bool operator==(const RadiositySettings&) const = default;
 };
 
+/// How photon mapping computes the indirect light: final gathering against the photon maps
+/// (Jensen 1996), or progressive photon mapping (Hachisuka, Ogaki & Jensen 2008).
+enum class PhotonMethod { FinalGather, Progressive };
+inline constexpr std::array<EnumName<PhotonMethod>, 2> kPhotonMethodNames{{
+    {"final_gather", PhotonMethod::FinalGather, 0, "", "final gathering"},
+    {"progressive", PhotonMethod::Progressive, 0, "", "progressive photon mapping"},
+}};
+
 /// Photon mapping's settings (scene files: "photon"; lightlab render --renderer photon;
 /// global/photon.h, docs/photon-mapping.md). Lengths in eye (= world) units.
 struct PhotonSettings {
+  PhotonMethod method = PhotonMethod::FinalGather;  ///< "method"
   int globalPhotons = 100000;  ///< photons emitted for the global map, [0, 10⁸]
   int causticPhotons = 100000;  ///< photons emitted toward specular objects (caustic map), [0, 10⁸]
   int nearest = 64;             ///< k of the k-nearest radiance estimate, [1, 4096]
@@ -129,6 +138,11 @@ struct PhotonSettings {
   int gatherRays = 48;         ///< final-gather rays per pixel, [0, 4096]; 0: the map directly
   int directSamples = 8;       ///< shadow rays per pixel to area lights, [1, 256]
   int seed = 1;                ///< [0, 2³¹ − 1]: the same seed, the same picture
+  // "progressive": hit points from the eye pass, then passes of photons shrinking their radii.
+  int passes = 64;              ///< photon passes, [1, 10⁶]
+  int photonsPerPass = 100000;  ///< photons emitted per pass, [1, 10⁸]
+  float alpha = 0.7f;           ///< the share of a pass's photons kept, (0, 1)
+  float initialRadius = 0.0f;   ///< hit points' first radius, [0, 1e9]; 0: box diagonal / 100
   bool operator==(const PhotonSettings&) const = default;
 };
 

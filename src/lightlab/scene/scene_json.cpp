@@ -70,9 +70,10 @@ constexpr auto kRadiosityKeys = std::to_array<std::string_view>(
      "hemicube", "hemicubes_per_shooter", "group_shooters", "ambient", "specular"});
 constexpr auto kToneMapKeys = std::to_array<std::string_view>({"exposure", "transfer"});
 constexpr auto kToneTransferNames = std::to_array<std::string_view>({"linear", "srgb"});
-constexpr auto kPhotonKeys =
-    std::to_array<std::string_view>({"global_photons", "caustic_photons", "nearest", "max_radius",
-                                     "caustic_radius", "gather_rays", "direct_samples", "seed"});
+constexpr auto kPhotonKeys = std::to_array<std::string_view>(
+    {"method", "global_photons", "caustic_photons", "nearest", "max_radius", "caustic_radius",
+     "gather_rays", "direct_samples", "seed", "passes", "photons_per_pass", "alpha",
+     "initial_radius"});
 constexpr auto kPathTraceKeys =
     std::to_array<std::string_view>({"samples", "max_depth", "roulette_depth", "seed"});
 constexpr auto kParamKeys = std::to_array<std::string_view>(
@@ -364,6 +365,18 @@ void readPhoton(const JsonReader& r, const Pointer& p, PhotonSettings& s) {
   r.member(p, "gather_rays", [&](const Pointer& v) { s.gatherRays = integer(r, v, 0, 4096); });
   r.member(p, "direct_samples", [&](const Pointer& v) { s.directSamples = integer(r, v, 1, 256); });
   r.member(p, "seed", [&](const Pointer& v) { s.seed = integer(r, v, 0, 2147483647); });
+  r.member(p, "method", [&](const Pointer& v) { s.method = r.oneOf(v, kPhotonMethodNames); });
+  r.member(p, "passes", [&](const Pointer& v) { s.passes = integer(r, v, 1, 1000000); });
+  r.member(p, "photons_per_pass",
+           [&](const Pointer& v) { s.photonsPerPass = integer(r, v, 1, 100000000); });
+  r.member(p, "alpha", [&](const Pointer& v) {
+    s.alpha = numberIn(r, v, 0.0f, 1.0f);
+    if (s.alpha == 0.0f || s.alpha == 1.0f) {
+      r.failValue(v, fmt::format("expected a number in (0, 1), got {}", r.at(v).dump()));
+    }
+  });
+  r.member(p, "initial_radius",
+           [&](const Pointer& v) { s.initialRadius = numberIn(r, v, 0.0f, 1e9f); });
 }
 
 // "pathtrace": the path tracer's paths per pixel, depth, Russian roulette and seed.

@@ -80,14 +80,19 @@ json saveRadiosity(const RadiositySettings& s) {
 }
 
 json savePhoton(const PhotonSettings& s) {
-  return {{"global_photons", s.globalPhotons},
+  return {{"method", nameOf(kPhotonMethodNames, s.method)},
+          {"global_photons", s.globalPhotons},
           {"caustic_photons", s.causticPhotons},
           {"nearest", s.nearest},
           {"max_radius", lightlab::toJson(s.maxRadius)},
           {"caustic_radius", lightlab::toJson(s.causticRadius)},
           {"gather_rays", s.gatherRays},
           {"direct_samples", s.directSamples},
-          {"seed", s.seed}};
+          {"seed", s.seed},
+          {"passes", s.passes},
+          {"photons_per_pass", s.photonsPerPass},
+          {"alpha", lightlab::toJson(s.alpha)},
+          {"initial_radius", lightlab::toJson(s.initialRadius)}};
 }
 
 json savePathTrace(const PathTraceSettings& s) {

@@ -686,6 +686,29 @@ TEST(SceneJson, Photon) {
   const SceneFile f = loadFile(R"({"photon": {"global_photons": 10, "seed": 3}})");
   const SceneFile g = loadFile(save(f).dump());
   EXPECT_EQ(g.scene.photon, f.scene.photon);
+  // Progressive photon mapping's keys.
+  const Scene p = load(R"({"photon": {"method": "progressive", "passes": 12,
+      "photons_per_pass": 3000, "alpha": 0.5, "initial_radius": 2.5}})");
+  EXPECT_EQ(p.photon.method, PhotonMethod::Progressive);
+  EXPECT_EQ(p.photon.passes, 12);
+  EXPECT_EQ(p.photon.photonsPerPass, 3000);
+  EXPECT_FLOAT_EQ(p.photon.alpha, 0.5f);
+  EXPECT_FLOAT_EQ(p.photon.initialRadius, 2.5f);
+  EXPECT_EQ(load(kSphere, {"photon.method=progressive", "photon.alpha=0.25"}).photon.alpha, 0.25f);
+  EXPECT_EQ(errorOf(R"({"photon": {"method": "ppm"}})"),
+            "scene.json:1:23: photon.method: \"ppm\" is not one of \"final_gather\", "
+            "\"progressive\"");
+  EXPECT_EQ(errorOf(R"({"photon": {"alpha": 1}})"),
+            "scene.json:1:22: photon.alpha: expected a number in (0, 1), got 1");
+  EXPECT_EQ(errorOf(R"({"photon": {"alpha": 0}})"),
+            "scene.json:1:22: photon.alpha: expected a number in (0, 1), got 0");
+  EXPECT_EQ(errorOf(R"({"photon": {"passes": 0}})"),
+            "scene.json:1:23: photon.passes: expected an integer in [1, 1000000], got 0");
+  EXPECT_EQ(
+      errorOf(R"({"photon": {"photons_per_pass": 0}})"),
+      "scene.json:1:33: photon.photons_per_pass: expected an integer in [1, 100000000], got 0");
+  const SceneFile q = loadFile(R"({"photon": {"method": "progressive", "alpha": 0.6}})");
+  EXPECT_EQ(loadFile(save(q).dump()).scene.photon, q.scene.photon);
 }
 
 // The path tracer's settings (issue 27).
