@@ -30,6 +30,7 @@ Command addCodeCommand(CLI::App& parent) {
     bool exactMatrices = false;
     bool pov = false;
     bool radiosity = false;
+    bool photons = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* app = parent.add_subcommand(
@@ -60,6 +61,11 @@ Command addCodeCommand(CLI::App& parent) {
                 "radiosity draws the scene): global_settings { radiosity { ... } }, "
                 "ambient_light 0, emissive materials lighting the others")
       ->needs(app->get_option("--pov"));
+  app->add_flag("--photons", o->photons,
+                "With --pov: POV-Ray's radiosity and photons (the caustics), as --renderer photon "
+                "draws the scene: photon targets for the objects with optics, each emissive "
+                "object also an area light (docs/photon-mapping.md)")
+      ->needs(app->get_option("--pov"));
   app->footer(
       "Examples:\n"
       "  lightlab code examples/lecture/13c_spot_light.json -o spot.c\n"
@@ -68,13 +74,16 @@ Command addCodeCommand(CLI::App& parent) {
       "  lightlab code scene.json --pov -o scene.pov\n"
       "  lightlab code examples/scenes/cornell_box.json --pov --radiosity "
       "--set lights[0].enabled=false -o cornell.pov\n"
+      "  lightlab code examples/scenes/cornell_box_glass.json --pov --photons "
+      "--set lights[0].enabled=false -o glass.pov\n"
       "  povray +Iscene.pov +Oscene.png +W512 +H384 -D -A File_Gamma=1.0");
   return {app, [o] {
             const SceneFile file = loadCliSceneFile(o->scene);
             const Scene& scene = file.scene;
             checkOutput(o->output, sceneInputs(o->scene, file.sources));
             if (o->pov) {
-              const std::string text = codegen::povScene(scene, {.radiosity = o->radiosity});
+              const std::string text = codegen::povScene(
+                  scene, {.radiosity = o->radiosity || o->photons, .photons = o->photons});
               for (const std::string& note : codegen::povApproximations(scene)) {
                 fmt::print(stderr, "lightlab: note: {}\n", note);
               }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -482,10 +483,19 @@ void writeSettings(std::string& out, const Scene& scene, const LightingState& li
     // units (a surface under a hemisphere of colour E shows ρ·E: radiosity.md's units).
     line(out, "  ambient_light 0");
     line(out, "  radiosity {");
-    line(out, "    pretrace_start 0.08 pretrace_end 0.01 count 400 nearest_count 7");
-    line(out, "    error_bound 0.3 recursion_limit 3 low_error_factor 0.75 gray_threshold 0");
-    line(out, "    minimum_reuse 0.017 brightness 1 adc_bailout 0.005");
+    if (options.photons) {
+      // docs/photon-mapping.md: about our 48 gather rays, nearly a sample per pixel.
+      line(out, "    pretrace_start 0.08 pretrace_end 0.01 count 48 nearest_count 1");
+      line(out, "    error_bound 0.1 recursion_limit 3 low_error_factor 0.5 gray_threshold 0");
+      line(out, "    minimum_reuse 0.005 brightness 1 adc_bailout 0.005");
+    } else {
+      line(out, "    pretrace_start 0.08 pretrace_end 0.01 count 400 nearest_count 7");
+      line(out, "    error_bound 0.3 recursion_limit 3 low_error_factor 0.75 gray_threshold 0");
+      line(out, "    minimum_reuse 0.017 brightness 1 adc_bailout 0.005");
+    }
     line(out, "  }");
+    // The caustics: photons shot from the lights at the objects with optics (the targets).
+    if (options.photons) line(out, "  photons { count 100000 gather 64, 64 media off }");
   } else {
     line(out, fmt::format("  ambient_light {}", rgb(ambient)));
   }
@@ -602,6 +612,56 @@ void writeLight(std::string& out, const Scene& scene, const Light& l, std::size_
   line(out, "}");
 }
 
+// PovOptions::photons: emissive object oi as an area light, so that POV-Ray shoots photons from
+// it: a rectangle of 3 × 3 jittered samples over the object's world bounding box (its two
+// longest sides), at its centre, with the object's power E·A as POV-Ray's units want it — its
+// colour C with fade_power 2 at fade_distance f gives C·2/(1 + (d/f)²) ≈ 2C·f²/d², the
+// Lambertian emitter's E·A/(π d²) — and a spot of tightness 1 along its front normal for the
+// emitter's cos θ.
+void writeEmitterLight(std::string& out, const Scene& scene, std::size_t oi) {
+  const Object& o = scene.objects[oi];
+  const Mesh& mesh = *o.mesh;
+  const glm::vec3 emission(o.front.emission());
+  if (glm::dot(emission, glm::vec3(1.0f)) <= 0.0f) return;
+  glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+  glm::vec3 normal(0.0f);
+  double area = 0.0;
+  const bool cw = scene.raster.frontFace == FrontFace::Clockwise;
+  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    glm::vec3 p[3];
+    for (int k = 0; k < 3; ++k) {
+      const glm::vec4 w = o.worldFromObject * glm::vec4(mesh.positions[mesh.indices[t + k]], 1.0f);
+      p[k] = glm::vec3(w) / w.w;
+      lo = glm::min(lo, p[k]), hi = glm::max(hi, p[k]);
+    }
+    const glm::vec3 c = glm::cross(p[1] - p[0], p[2] - p[0]) * (cw ? -0.5f : 0.5f);
+    normal += c;
+    area += double(glm::length(c));
+  }
+  if (!(area > 0.0) || glm::length(normal) == 0.0f) return;
+  normal = glm::normalize(normal);
+  const glm::vec3 centre = (lo + hi) * 0.5f, size = hi - lo;
+  // The box's two longest sides.
+  const int shortest = size.x <= size.y && size.x <= size.z ? 0 : size.y <= size.z ? 1 : 2;
+  const int a = (shortest + 1) % 3, b = (shortest + 2) % 3;
+  glm::vec3 axisA(0.0f), axisB(0.0f);
+  axisA[a] = size[a], axisB[b] = size[b];
+  const float fade = std::max(glm::length(size), 1e-6f) * 1e-3f;
+  const glm::vec3 colour = emission * float(area / (2.0 * std::numbers::pi)) / (fade * fade);
+  line(out,
+       fmt::format("// object {}'s emission as an area light (photons shoot from lights)", oi));
+  line(out, "light_source {");
+  line(out, fmt::format("  {}", vec(mirror(centre))));
+  line(out, fmt::format("  color {}", rgb(colour)));
+  line(out,
+       fmt::format("  area_light {}, {}, 3, 3 jitter", vec(mirror(axisA)), vec(mirror(axisB))));
+  line(out, fmt::format("  spotlight radius 89.9 falloff 89.9 tightness 1 point_at {}",
+                        vec(mirror(centre + normal))));
+  line(out, fmt::format("  fade_distance {} fade_power 2", num(fade)));
+  line(out, "  photons { refraction on reflection on }");
+  line(out, "}");
+}
+
 // Normals: per vertex (Gouraud, Phong), the provoking (last) vertex's (flat) or the face
 // normal (interpolated) for the whole triangle.
 bool perFaceNormals(const Scene& scene) {
@@ -637,7 +697,8 @@ void writeFaces(std::string& out, const Mesh& mesh, std::size_t triangles, bool 
 }
 
 // Object oi as a mesh2 with its texture(s), interior and transform.
-void writeObject(std::string& out, const Scene& scene, std::size_t oi, bool anyShadows) {
+void writeObject(std::string& out, const Scene& scene, std::size_t oi, bool anyShadows,
+                 const PovOptions& options) {
   const Object& o = scene.objects[oi];
   const Mesh& mesh = *o.mesh;
   const std::size_t triangles = mesh.indices.size() / 3;
@@ -682,6 +743,12 @@ void writeObject(std::string& out, const Scene& scene, std::size_t oi, bool anyS
   // Without shadows no object casts one. (POV-Ray's `shadowless` lights are no substitute:
   // they lose their highlights, spot cone and fading.)
   if (!anyShadows || !o.castsShadows) line(out, "  no_shadow");
+  if (options.photons && (transmits(o.optics) || reflects(o.optics))) {
+    line(out, "  photons { target refraction on reflection on }");
+  }
+  if (options.photons && glm::dot(glm::vec3(o.front.emission()), glm::vec3(1.0f)) > 0.0f) {
+    line(out, "  no_radiosity");  // its light is the area light's
+  }
   line(out, "}");
 }
 
@@ -692,16 +759,24 @@ std::string povScene(const Scene& scene, const PovOptions& options) {
   const LightingState lighting = eyeLighting(scene);
   const glm::mat4 worldFromView = glm::inverse(scene.camera.viewFromWorld);
   const Bounds bounds = sceneBounds(scene);
-  const bool anyShadows = shadowsOn(scene);
+  PovOptions settings = options;
+  settings.radiosity = settings.radiosity || settings.photons;
+  // The area lights of the emitters cast shadows, as the photon renderer's shadow rays.
+  const bool anyShadows = shadowsOn(scene) || settings.photons;
   std::string out;
   writeHeader(out, scene);
-  writeSettings(out, scene, lighting, options);
+  writeSettings(out, scene, lighting, settings);
   writeCamera(out, scene, worldFromView);
   for (std::size_t i = 0; i < lighting.lights.size(); ++i) {
     if (!lighting.lights[i].enabled()) continue;
     writeLight(out, scene, lighting.lights[i], i, worldFromView, bounds, anyShadows);
   }
-  for (std::size_t oi = 0; oi < scene.objects.size(); ++oi) writeObject(out, scene, oi, anyShadows);
+  if (settings.photons) {
+    for (std::size_t oi = 0; oi < scene.objects.size(); ++oi) writeEmitterLight(out, scene, oi);
+  }
+  for (std::size_t oi = 0; oi < scene.objects.size(); ++oi) {
+    writeObject(out, scene, oi, anyShadows, settings);
+  }
   return out;
 }
 

@@ -19,6 +19,14 @@ struct PovOptions {
   /// irradiance caching, radiosity bounces of diffuse light), ambient_light 0, the emissive
   /// materials glowing (their emission lights the others), the OpenGL lights as POV-Ray's.
   bool radiosity = false;
+  /// With radiosity: POV-Ray's photons for the caustics, as `lightlab render --renderer photon`
+  /// draws the scene (docs/photon-mapping.md, "POV-Ray 3.7 settings that would compare"):
+  /// `photons { count 100000 gather 64, 64 }`, radiosity of 48 rays a sample with error_bound
+  /// 0.1, the objects with optics photon targets, and each emissive object also an area light
+  /// of 3 × 3 jittered samples with its power (a cosine spot, an inverse square) that shoots the
+  /// photons, the object itself then left out of radiosity (no_radiosity) so that its light is
+  /// counted once.
+  bool photons = false;
 };
 
 /// What POV-Ray draws differently from raster::render for `scene`, one sentence each (textures

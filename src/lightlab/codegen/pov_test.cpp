@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -18,6 +19,7 @@
 
 #include "differential_scenes.h"
 #include "lightlab/codegen/pov.h"
+#include "lightlab/geometry/shapes.h"
 #include "lightlab/image/png.h"
 #include "lightlab/render/render.h"
 
@@ -356,6 +358,81 @@ TEST(Pov, RadiosityLetsAnEmissiveSquareLightTheFloor) {
   };
   EXPECT_EQ(floorAt(povScene(scene), "local"), 0);
   EXPECT_GT(floorAt(text, "radiosity"), 300);
+}
+
+// PovOptions::photons: radiosity and POV-Ray's photons; the emissive square also an area light
+// (photons leave only from light sources) with its power E·A as POV-Ray's fade gives it, left
+// out of radiosity; the glass ball a photon target; and POV-Ray renders the file.
+TEST(Pov, PhotonsMakeTheEmitterAnAreaLightAndTheGlassATarget) {
+  Scene scene;
+  scene.width = 24;
+  scene.height = 24;
+  scene.lighting = LightingState(8);
+  for (Light& l : scene.lighting.lights) l.setEnabled(false);
+  scene.camera.viewFromWorld =
+      glm::lookAt(glm::vec3(0.0f, 3.0f, 3.0f), glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f));
+  scene.camera.nearPlane = 0.1f;
+  scene.camera.farPlane = 20.0f;
+  auto quad = [](float y, float half, bool up) {
+    auto m = std::make_shared<Mesh>();
+    for (const glm::vec2 c :
+         {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)}) {
+      m->positions.emplace_back(c.x * half, y, c.y * half);
+      m->normals.emplace_back(0.0f, up ? 1.0f : -1.0f, 0.0f);
+    }
+    m->indices = up ? std::vector<std::uint32_t>{0, 2, 1, 0, 3, 2}
+                    : std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3};
+    return m;
+  };
+  Object floor;
+  floor.mesh = quad(0.0f, 1.0f, true);
+  floor.front.setDiffuse(glm::vec4(0.8f, 0.8f, 0.8f, 1.0f));
+  Object light;
+  light.mesh = quad(1.0f, 0.25f, false);  // area 0.25, facing down
+  light.front.setEmission(glm::vec4(8.0f, 8.0f, 8.0f, 1.0f));
+  light.castsShadows = false;
+  Object ball;
+  ball.mesh = std::make_shared<Mesh>(uvSphere(0.3f, 16, 8));
+  ball.worldFromObject = glm::translate(glm::mat4(1.0f), {0.0f, 0.5f, 0.0f});
+  ball.optics.transmittance = glm::vec3(1.0f);
+  ball.optics.ior = 1.5f;
+  scene.objects = {floor, light, ball};
+  const std::string text = povScene(scene, {.radiosity = true, .photons = true});
+  EXPECT_NE(text.find("  radiosity {"), std::string::npos);
+  EXPECT_NE(text.find("  photons { count 100000 gather 64, 64 media off }"), std::string::npos);
+  // Its colour: E·A/(2π f²), f = 1e-3 of the emitter's box diagonal (√0.5).
+  const std::size_t colour = text.find("  color rgb <", text.find("light_source {"));
+  ASSERT_NE(colour, std::string::npos) << text.substr(0, 1500);
+  const double f = std::sqrt(0.5) * 1e-3;
+  EXPECT_NEAR(std::stod(text.substr(colour + 13)) * (2.0 * 3.14159265358979 * f * f), 8.0 * 0.25,
+              1e-5);
+  EXPECT_NE(text.find("  area_light <0, 0, -0.5>, <0.5, 0, 0>, 3, 3 jitter"), std::string::npos)
+      << text.substr(text.find("light_source {"), 400);
+  EXPECT_NE(text.find("  spotlight radius 89.9 falloff 89.9 tightness 1 point_at <0, 0, 0>"),
+            std::string::npos);
+  const std::size_t target = text.find("  photons { target refraction on reflection on }");
+  EXPECT_GT(target, text.find("// object 2"));
+  EXPECT_EQ(text.find("photons { target", target + 3), std::string::npos);
+  const std::size_t noRadiosity = text.find("  no_radiosity");
+  EXPECT_GT(noRadiosity, text.find("// object 1"));
+  EXPECT_LT(noRadiosity, text.find("// object 2"));
+  EXPECT_EQ(povScene(scene, {.radiosity = true}).find("photons"), std::string::npos);
+  if (!havePovray()) GTEST_SKIP() << "povray (Debian povray) is not installed";
+  const fs::path dir =
+      fs::temp_directory_path() / fmt::format("lightlab-pov-test-{}-photons", ::getpid());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "scene.pov") << text;
+  std::string command = fmt::format("cd '{}' && povray +Iscene.pov +Oscene.png +WT1", dir.string());
+  for (const std::string& a : povArguments(scene)) command += " " + a;
+  EXPECT_EQ(std::system((command + " >povray.log 2>&1").c_str()), 0) << command;
+  const Image image = readPng(dir / "scene.png");
+  fs::remove_all(dir);
+  int lit = 0;  // the floor lit by the area light (0.64 × 0.8 below it)
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) lit += image.at(x, y).g > 20 && image.at(x, y).g < 250;
+  }
+  EXPECT_GT(lit, 50);
 }
 
 }  // namespace
