@@ -12,7 +12,7 @@ target_link_libraries(lightlab_bench_scenes PUBLIC lightlab::scene lightlab::geo
                       PRIVATE lightlab_warnings)
 
 add_executable(lightlab-bench lightlab_bench.cpp mesa_renderer.cpp pov_runner.cpp
-                              radiosity_bench.cpp report.cpp)
+                              radiosity_bench.cpp photon_bench.cpp report.cpp)
 find_package(TBB REQUIRED)
 target_compile_definitions(lightlab-bench PRIVATE
                            LIGHTLAB_BENCH_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")

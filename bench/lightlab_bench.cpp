@@ -40,6 +40,7 @@
 #include "lightlab/scene/scene_json.h"
 #include "lightlab/trace/trace.h"
 #include "mesa_renderer.h"
+#include "photon_bench.h"
 #include "pov_runner.h"
 #include "radiosity_bench.h"
 #include "report.h"
@@ -486,7 +487,8 @@ int run(const Options& o) {
                                         [&](const BenchScene& s) { return s.name == name; });
     results.push_back(measureScene(b, o, threadCounts, info.glRenderer, info.glVersion));
   }
-  info.povVersion = o.traceScenes.empty() && !o.radiosity ? std::string() : povrayVersion();
+  info.povVersion =
+      o.traceScenes.empty() && !o.radiosity && !o.photon ? std::string() : povrayVersion();
   const std::vector<TraceResult> traced = runTraced(o, info.povVersion);
   std::optional<RadiosityBenchResult> radiosity;
   if (o.radiosity) radiosity = runRadiosityBench(o, info.povVersion);
@@ -504,6 +506,7 @@ int run(const Options& o) {
   if (!traced.empty()) printTraceTable(traced, info.povVersion, n);
   if (radiosity) printRadiosityTable(*radiosity, info.povVersion, n);
   if (o.photon) runPhoton(o);
+  if (o.photon) runPhotonPovComparison(o, info.povVersion);
   if (!o.json.empty()) writeJson(o, info, results, traced);
   return kExitOk;
 }

@@ -41,6 +41,11 @@ endif()
 if(NOT out MATCHES "\nphoton +[0-9]+x[0-9]+ +[0-9]+ threads +[0-9.]+ s")
   message(FATAL_ERROR "lightlab-bench --quick printed no photon row")
 endif()
+# Its comparison with POV-Ray's radiosity + photons (or the line saying POV-Ray is missing).
+if(NOT out MATCHES "\nlightlab photon \\(final gather\\) +[0-9.]+ +[0-9.]+ +[0-9.]+ "
+   OR NOT out MATCHES "\nPOV-Ray radiosity \\+ photons +([0-9.]+|- )")
+  message(FATAL_ERROR "lightlab-bench --quick printed no photon comparison with POV-Ray")
+endif()
 
 # Rounds: two per thread count, the ratio printed with its range, every round in the JSON.
 set(json "${CMAKE_CURRENT_BINARY_DIR}/bench_smoke_rounds.json")
