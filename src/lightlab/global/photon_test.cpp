@@ -355,7 +355,7 @@ TEST(PhotonMap, ProgressiveShowsTheGlassSpheresCaustic) {
   const double reference = mean(gathered, 22, 53, 3, 1);
   std::printf(
       "glass sphere's caustic: progressive %.3f, final gather's caustic map %.3f; the "
-      "floor beside it %.3f\n",
+      "lit floor in front %.3f\n",
       caustic, reference, floor);
   EXPECT_GT(caustic, 3.0 * floor);
   EXPECT_LT(relative(caustic, reference), 0.3);
