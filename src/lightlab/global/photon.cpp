@@ -343,7 +343,11 @@ class PhotonGrid {
   }
 
  private:
-  std::int64_t cellOf(double v) const { return std::int64_t(std::floor(v / cell_)); }
+  // Clamped so that a radius tiny beside the coordinates (initial_radius near 0) cannot overflow
+  // the conversion.
+  std::int64_t cellOf(double v) const {
+    return std::int64_t(std::clamp(std::floor(v / cell_), -4e18, 4e18));
+  }
   std::size_t bucketOf(std::int64_t x, std::int64_t y, std::int64_t z) const {
     const auto h = std::uint64_t(x) * 73856093ull ^ std::uint64_t(y) * 19349663ull ^
                    std::uint64_t(z) * 83492791ull;
