@@ -66,7 +66,8 @@ class PhotonMapper {
   glm::vec3 irradiance(PhotonMapKind map, const glm::vec3& pEye, const glm::vec3& nEye) const;
 
   /// The summed power of the photons emitted for the global map (RGB, the units above): the
-  /// lights' power, each light's share split evenly over its photons.
+  /// lights' power, each light's share split evenly over its photons. With "progressive" the
+  /// maps stay empty (irradiance() is 0, photons() none) and this is one pass's, after render().
   glm::dvec3 emittedPower() const;
 
   /// The photons a map stores, for showing them as points (the studio): each one's eye-space
