@@ -54,6 +54,22 @@ void checkSettings(const RadiositySettings& s) {
     bad("visibility_samples = " + std::to_string(s.visibilitySamples) +
         " is invalid: expected [1, 16]");
   }
+  if (s.hemicubeMin != 0 &&
+      (s.hemicubeMin < 8 || s.hemicubeMin % 2 != 0 || s.hemicubeMin > s.hemicubeResolution)) {
+    bad("hemicube_min = " + std::to_string(s.hemicubeMin) +
+        " is invalid: expected 0 or an even number in [8, hemicube = " +
+        std::to_string(s.hemicubeResolution) + "]");
+  }
+  if (!(s.adaptiveThreshold > 0.0f && s.adaptiveThreshold <= 100.0f)) {
+    bad("adaptive_threshold = " + std::to_string(s.adaptiveThreshold) +
+        " is invalid: expected (0, 100]");
+  }
+  if (s.adaptiveLevels < 1 || s.adaptiveLevels > 6) {
+    bad("adaptive_levels = " + std::to_string(s.adaptiveLevels) + " is invalid: expected [1, 6]");
+  }
+  if (s.adaptive && s.formFactors == FormFactorMethod::Hemicube) {
+    bad("adaptive = true is invalid with form_factors = hemicube: expected raycast");
+  }
 }
 
 struct Vertex {
@@ -72,6 +88,9 @@ struct Patch {
   double area = 0.0;
   glm::dvec3 rho;
   glm::dvec3 unshot{0.0};  ///< unshot power: area × radiosity not yet shot
+  /// Adaptive subdivision: Σ of the radiosity it has shot (every shot's unshot radiosity), so
+  /// that a new vertex receives all its shots at once (gatherNew), and its emission.
+  glm::dvec3 shot{0.0}, emission{0.0};
   std::size_t firstElement = 0, elementCount = 0;
   std::uint32_t object = 0;  ///< the scene object it is part of
   std::uint32_t node = 0;    ///< its leaf in the nodes
@@ -79,6 +98,7 @@ struct Patch {
 };
 
 constexpr std::uint32_t kNoParent = ~0u;
+constexpr std::uint32_t kNone = ~0u;
 
 /// A node of an object triangle's 1-to-4 split: the triangle itself, its quarters, ... down to
 /// the patches (the leaves); its patches are [firstPatch, firstPatch + patchCount). A group of
@@ -103,6 +123,28 @@ struct Element {
   double area = 0.0;
   std::uint32_t patch = 0;
   glm::dvec3 indirect{0.0};  ///< the hemicube's: radiosity received from shooters
+  /// Adaptive subdivision: its 4 children (consecutive, from child) once split, its parent, and
+  /// its level of splits below the patch's uniform elements.
+  std::uint32_t child = kNone, parent = kNone;
+  int level = 0;
+};
+
+/// An edge of a leaf element by its ends' positions (eye space, rounded to 10⁻⁵ of the scene's
+/// diagonal: two object triangles compute one place a rounding apart), within one object; the
+/// ends ordered.
+struct EdgeKey {
+  std::uint32_t object;
+  std::array<std::int64_t, 3> a, b;
+  bool operator==(const EdgeKey&) const = default;
+};
+struct EdgeHash {
+  std::size_t operator()(const EdgeKey& k) const {
+    std::size_t h = k.object;
+    for (std::int64_t c : {k.a[0], k.a[1], k.a[2], k.b[0], k.b[1], k.b[2]}) {
+      h = h * 1000003u ^ std::hash<std::int64_t>()(c);
+    }
+    return h;
+  }
 };
 
 double sum(const glm::dvec3& c) {
@@ -251,6 +293,25 @@ class RadiositySolver::Impl {
   void gather(std::size_t skipFirst, std::size_t skipCount);
   glm::dvec3 ambient() const;
   void weldSeams(std::vector<glm::dvec3>& b) const;
+  void fillReceivers();
+
+  // Adaptive subdivision (settings.adaptive).
+  void startAdaptive();
+  void refine();
+  bool needsSplit(const Element& e) const;
+  void split(std::uint32_t e);
+  std::uint32_t midpoint(std::uint32_t a, std::uint32_t b, std::uint32_t patch);
+  EdgeKey edgeKey(std::uint32_t object, std::uint32_t a, std::uint32_t b) const;
+  void addEdges(std::uint32_t e);
+  void removeEdges(std::uint32_t e);
+  void touch(std::uint32_t patch);
+  glm::dvec3 received(std::uint32_t patch) const;
+  void rebuildWeights();
+  void gatherNew(const std::vector<std::uint32_t>& fresh);
+  glm::dvec3 directLight(const Vertex& v, std::uint32_t object) const;
+  template <class Emit>
+  void leafTriangles(std::uint32_t e, Emit&& emit) const;
+  std::size_t leafCount() const;
 
   const RadiositySettings settings_;
   glm::mat4 worldFromEye_{1.0f};
@@ -283,6 +344,30 @@ class RadiositySolver::Impl {
   double emitted_ = 0.0, unshot_ = 0.0;
   std::size_t shots_ = 0, patchShots_ = 0, shotLimit_ = 0;
   std::optional<std::size_t> lastShooter_;
+
+  // The first shot's lighting, kept for the vertices adaptive subdivision adds later.
+  LightingState lightState_;
+  std::vector<LightingState> objectStates_;
+  std::vector<glm::vec4> objectColors_;
+  std::vector<std::size_t> lights_;
+  // Adaptive subdivision: per vertex its object, its patch and its index in its object's mesh;
+  // the vertices added to each object (after its first ones); the midpoint made for each pair of
+  // vertices (an edge split, or a neighbour's edge closed for display); the leaves' edges; the
+  // patches whose vertices changed in this pass, with their received power before it.
+  std::vector<std::uint32_t> vertexObject_, vertexPatch_, vertexLocal_;
+  std::vector<std::vector<std::uint32_t>> added_;
+  std::unordered_map<std::uint64_t, std::uint32_t> midpoints_;
+  std::unordered_map<EdgeKey, std::vector<std::uint32_t>, EdgeHash> edges_;
+  std::unordered_map<std::uint32_t, glm::dvec3> touched_;
+  std::vector<std::uint32_t> fresh_;
+  double totalArea_ = 0.0;
+  std::size_t splits_ = 0;
+  // Hemicube resolution per shooter (hemicube_min): the first shooter's power, and the hemicubes
+  // of each resolution used (built on first use).
+  double firstShooterPower_ = 0.0;
+  std::unordered_map<int, std::vector<std::unique_ptr<detail::Hemicube>>> scaledHemicubes_;
+  std::vector<glm::vec3> hemicubeCorners_;
+  std::size_t hemicubePixels_ = 0;
 };
 
 // Each object triangle becomes 4^L patch triangles, each of them 4^patchLevels elements, L from
@@ -446,6 +531,7 @@ void RadiositySolver::Impl::subdivide(const Scene& scene_) {
         }
         patch.elementCount = elements_.size() - patch.firstElement;
         patch.unshot = emission * patch.area;
+        patch.emission = emission;
         patch.emitter = sum(emission) > 0.0;
         patches_.push_back(patch);
         nodes_[node].patchCount = 1;
@@ -460,6 +546,9 @@ void RadiositySolver::Impl::subdivide(const Scene& scene_) {
 // core (its shares, unclamped: the light's ambient and specular, the global ambient and the
 // emission set to zero) times the light's visibility by a shadow ray.
 void RadiositySolver::Impl::firstShot(const Scene& scene_) {
+  objectStates_.assign(scene_.objects.size(), LightingState{});
+  objectColors_.clear();
+  for (const Object& o : scene_.objects) objectColors_.push_back(o.color);
   LightingState state = scene_.lighting;
   eyeLighting(scene_, state);
   state.model.setAmbient(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
@@ -470,6 +559,8 @@ void RadiositySolver::Impl::firstShot(const Scene& scene_) {
     l.setSpecular(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
     if (l.enabled()) lights.push_back(i);
   }
+  lightState_ = state;
+  lights_ = lights;
   if (lights.empty()) return;
   std::atomic<std::size_t> rays{0};
   for (std::size_t oi = 0; oi < scene_.objects.size(); ++oi) {
@@ -484,6 +575,7 @@ void RadiositySolver::Impl::firstShot(const Scene& scene_) {
         s.colorMaterial.mode != ColorMaterialMode::AmbientAndDiffuse) {
       s.colorMaterial.enabled = false;  // it would track a term the radiosity does not use
     }
+    objectStates_[oi] = s;
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(objectFirst_[oi], objectFirst_[oi + 1], 256),
         [&](const tbb::blocked_range<std::size_t>& range) {
@@ -541,6 +633,7 @@ void RadiositySolver::Impl::shoot(std::size_t node) {
   for (std::size_t p = s.firstPatch; p < s.firstPatch + s.patchCount; ++p) {
     if (sum(patches_[p].unshot) > 0.0) {
       shooters.emplace_back(p, patches_[p].unshot / patches_[p].area);
+      patches_[p].shot += shooters.back().second;
     }
     patches_[p].unshot = glm::dvec3(0.0);
   }
@@ -635,6 +728,34 @@ void RadiositySolver::Impl::shoot(std::size_t node) {
 void RadiositySolver::Impl::shootHemicube(std::size_t shooter) {
   Patch& s = patches_[shooter];
   const glm::dvec3 radiosity = s.unshot / s.area;
+  // hemicube_min: the resolution halves while (this shooter's power / the first shooter's)^¼ ×
+  // hemicube stays at or below it, not below hemicube_min. A hemicube's aliasing misplaces about
+  // a pixel's share of the shot's power, P / r², so the solution's error is about Σ P_i / r_i²;
+  // for a given number of pixels Σ r_i², it is least with r_i² ∝ √P_i (Lagrange): the late, weak
+  // shots get coarse hemicubes, the emitters' the full resolution.
+  int resolution = settings_.hemicubeResolution;
+  if (settings_.hemicubeMin > 0) {
+    const double power = sum(s.unshot);
+    if (firstShooterPower_ <= 0.0) firstShooterPower_ = power;
+    const double target = double(resolution) * std::sqrt(std::sqrt(power / firstShooterPower_));
+    for (;;) {
+      const int next = (resolution / 2) & ~1;
+      if (next < settings_.hemicubeMin || double(next) < target) break;
+      resolution = next;
+    }
+  }
+  std::vector<std::unique_ptr<detail::Hemicube>>* cubes = &hemicubes_;
+  if (resolution != settings_.hemicubeResolution) {
+    cubes = &scaledHemicubes_[resolution];
+    if (cubes->empty()) {
+      for (int k = 0; k < settings_.hemicubesPerShooter; ++k) {
+        cubes->push_back(std::make_unique<detail::Hemicube>(resolution));
+        cubes->back()->setElements(hemicubeCorners_);
+      }
+    }
+  }
+  hemicubePixels_ += std::size_t(settings_.hemicubesPerShooter) * std::size_t(resolution) *
+                     std::size_t(resolution);
   s.unshot = glm::dvec3(0.0);
   // One hemicube at the centre of each quarter of the shooter (its 1-to-4 split), each for a
   // quarter of its area: a hemicube takes its shooter for a point, which is wrong for receivers
@@ -651,8 +772,8 @@ void RadiositySolver::Impl::shootHemicube(std::size_t shooter) {
   tbb::parallel_for(0, count, [&](int k) {
     const glm::dvec3 centre =
         (count == 1 ? centroid : quarters[std::size_t(k)]) + s.normal * epsilon_;
-    hemicubes_[std::size_t(k)]->formFactors(centre, s.normal, diagonal_ * 1e-3, diagonal_ * 2.0,
-                                            hemicubeF_[std::size_t(k)]);
+    (*cubes)[std::size_t(k)]->formFactors(centre, s.normal, diagonal_ * 1e-3, diagonal_ * 2.0,
+                                          hemicubeF_[std::size_t(k)]);
   });
   elementF_.assign(elements_.size(), 0.0);
   for (int k = 0; k < count; ++k) {
@@ -690,15 +811,21 @@ void RadiositySolver::Impl::weldSeams(std::vector<glm::dvec3>& b) const {
   };
   for (std::size_t oi = 0; oi + 1 < objectFirst_.size(); ++oi) {
     std::unordered_map<Key, std::pair<glm::dvec3, int>, Hash> groups;
-    for (std::size_t v = objectFirst_[oi]; v < objectFirst_[oi + 1]; ++v) {
+    auto forEach = [&](auto&& f) {
+      for (std::size_t v = objectFirst_[oi]; v < objectFirst_[oi + 1]; ++v) f(v);
+      if (oi < added_.size()) {
+        for (std::uint32_t v : added_[oi]) f(std::size_t(v));
+      }
+    };
+    forEach([&](std::size_t v) {
       auto& g = groups[Key{glm::vec3(vertices_[v].p), glm::vec3(vertices_[v].n)}];
       g.first += b[v];
       ++g.second;
-    }
-    for (std::size_t v = objectFirst_[oi]; v < objectFirst_[oi + 1]; ++v) {
+    });
+    forEach([&](std::size_t v) {
       const auto& g = groups[Key{glm::vec3(vertices_[v].p), glm::vec3(vertices_[v].n)}];
       if (g.second > 1) b[v] = g.first / double(g.second);
-    }
+    });
   }
 }
 
@@ -717,11 +844,7 @@ glm::dvec3 RadiositySolver::Impl::ambient() const {
   return unshot / area / (glm::dvec3(1.0) - rhoAverage);
 }
 
-RadiositySolver::Impl::Impl(const Scene& scene, const RadiositySettings& settings)
-    : settings_(settings) {
-  const auto start = std::chrono::steady_clock::now();
-  worldFromEye_ = glm::inverse(scene.camera.viewFromWorld);
-  subdivide(scene);
+void RadiositySolver::Impl::fillReceivers() {
   for (std::vector<double>* a : {&rx_, &ry_, &rz_, &rnx_, &rny_, &rnz_}) {
     a->assign(vertices_.size() + detail::kFormFactorPadding, 0.0);
   }
@@ -734,6 +857,14 @@ RadiositySolver::Impl::Impl(const Scene& scene, const RadiositySettings& setting
     rnz_[v] = vertices_[v].n.z;
   }
   delta_.assign(vertices_.size(), glm::dvec3(0.0));
+}
+
+RadiositySolver::Impl::Impl(const Scene& scene, const RadiositySettings& settings)
+    : settings_(settings) {
+  const auto start = std::chrono::steady_clock::now();
+  worldFromEye_ = glm::inverse(scene.camera.viewFromWorld);
+  subdivide(scene);
+  fillReceivers();
   patchVertexFirst_.assign(1, 0);
   for (const Patch& p : patches_) {
     const std::size_t first = patchVertex_.size();
@@ -762,9 +893,16 @@ RadiositySolver::Impl::Impl(const Scene& scene, const RadiositySettings& setting
       for (std::uint32_t v : e.v) corners.push_back(glm::vec3(vertices_[v].p));
     }
     for (auto& h : hemicubes_) h->setElements(corners);
+    if (settings_.hemicubeMin > 0) hemicubeCorners_ = std::move(corners);
   }
   firstShot(scene);
   for (const Patch& p : patches_) emitted_ += sum(p.unshot);
+  if (settings_.adaptive) {
+    startAdaptive();
+    refine();  // the lights' first shot: their shadows and hot spots
+    emitted_ = 0.0;
+    for (const Patch& p : patches_) emitted_ += sum(p.unshot);
+  }
   unshot_ = emitted_;
   // Without max_shots, still at most kShotsPerPatch shots a patch: a closed room of reflectance
   // 1 absorbs nothing, and its unshot power would never fall below the tolerance.
@@ -823,14 +961,376 @@ void RadiositySolver::Impl::shootOnce() {
     patchShots_ += nodes_[*lastShooter_].patchCount;
   }
   ++shots_;
+  if (settings_.adaptive) refine();
   unshot_ = 0.0;
   for (const Patch& p : patches_) unshot_ += sum(p.unshot);
+}
+
+// Adaptive subdivision (substructuring; Cohen, Greenberg, Immel & Brock 1986): the patches
+// shoot, the elements receive, and after every shot an element whose vertices' radiosities
+// differ by more than adaptive_threshold × (emitted power / scene area) splits 1 -> 4 (corners
+// and edge midpoints), adaptive_levels times at most. A new vertex receives every shot already
+// made at once: each patch keeps the radiosity it has shot in total (Patch::shot), and since the
+// shots add linearly, ρ · Σ_patches F · V · shot is what the vertex would hold had it been there
+// from the start (gatherNew; with the lights' first shot and the emission). The elements stay a
+// restricted quadtree (neighbours differ by one level at most), so a leaf has at most one vertex
+// in the middle of each edge, and the display closes it (leafTriangles): no T-vertex, no seam.
+void RadiositySolver::Impl::startAdaptive() {
+  const std::size_t count = vertices_.size();
+  vertexObject_.assign(count, 0);
+  vertexPatch_.assign(count, 0);
+  vertexLocal_.assign(count, 0);
+  for (std::size_t oi = 0; oi + 1 < objectFirst_.size(); ++oi) {
+    for (std::size_t v = objectFirst_[oi]; v < objectFirst_[oi + 1]; ++v) {
+      vertexObject_[v] = std::uint32_t(oi);
+      vertexLocal_[v] = std::uint32_t(v - objectFirst_[oi]);
+    }
+  }
+  for (std::size_t e = 0; e < elements_.size(); ++e) {
+    for (std::uint32_t v : elements_[e].v) vertexPatch_[v] = elements_[e].patch;
+    addEdges(std::uint32_t(e));
+  }
+  added_.assign(meshes_.size(), {});
+  totalArea_ = 0.0;
+  for (const Patch& p : patches_) totalArea_ += p.area;
+}
+
+EdgeKey RadiositySolver::Impl::edgeKey(std::uint32_t object, std::uint32_t a,
+                                       std::uint32_t b) const {
+  auto grid = [&](const glm::dvec3& p) {
+    return std::array<std::int64_t, 3>{std::llround(p.x / epsilon_), std::llround(p.y / epsilon_),
+                                       std::llround(p.z / epsilon_)};
+  };
+  std::array<std::int64_t, 3> pa = grid(vertices_[a].p), pb = grid(vertices_[b].p);
+  if (pb < pa) std::swap(pa, pb);
+  return {object, pa, pb};
+}
+
+void RadiositySolver::Impl::addEdges(std::uint32_t e) {
+  const Element& x = elements_[e];
+  const std::uint32_t object = patches_[x.patch].object;
+  for (std::size_t k = 0; k < 3; ++k) {
+    edges_[edgeKey(object, x.v[k], x.v[(k + 1) % 3])].push_back(e);
+  }
+}
+
+void RadiositySolver::Impl::removeEdges(std::uint32_t e) {
+  const Element& x = elements_[e];
+  const std::uint32_t object = patches_[x.patch].object;
+  for (std::size_t k = 0; k < 3; ++k) {
+    auto it = edges_.find(edgeKey(object, x.v[k], x.v[(k + 1) % 3]));
+    if (it == edges_.end()) continue;
+    std::erase(it->second, e);
+    if (it->second.empty()) edges_.erase(it);
+  }
+}
+
+// The power a patch has received so far by its vertices' weights: Σ w · (B − emission).
+glm::dvec3 RadiositySolver::Impl::received(std::uint32_t patch) const {
+  glm::dvec3 power(0.0);
+  for (std::size_t k = patchVertexFirst_[patch]; k < patchVertexFirst_[patch + 1]; ++k) {
+    power +=
+        (vertices_[patchVertex_[k].first].b - patches_[patch].emission) * patchVertex_[k].second;
+  }
+  return power;
+}
+
+// A patch whose vertices change in this pass: its received power before, so that the change in
+// its estimate joins its unshot power (refine).
+void RadiositySolver::Impl::touch(std::uint32_t patch) {
+  if (!touched_.contains(patch)) touched_.emplace(patch, received(patch));
+}
+
+// The vertex in the middle of a and b (of one object triangle's grid), made once per pair; its
+// radiosity is gathered at the end of the pass (gatherNew). Positions from the ends' float keys,
+// so that two triangles' midpoints of one edge are at one place (weldSeams).
+std::uint32_t RadiositySolver::Impl::midpoint(std::uint32_t a, std::uint32_t b,
+                                              std::uint32_t patch) {
+  const std::uint64_t key = (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
+  if (auto it = midpoints_.find(key); it != midpoints_.end()) return it->second;
+  const Vertex va = vertices_[a], vb = vertices_[b];
+  Vertex v;
+  v.p = (glm::dvec3(glm::vec3(va.p)) + glm::dvec3(glm::vec3(vb.p))) * 0.5;
+  v.q = (va.q + vb.q) * 0.5;
+  const glm::dvec3 n = glm::dvec3(glm::vec3(va.n)) + glm::dvec3(glm::vec3(vb.n));
+  v.n = glm::length(n) > 0.0 ? glm::normalize(n) : va.n;
+  v.rho = va.rho;
+  const std::uint32_t id = std::uint32_t(vertices_.size());
+  vertices_.push_back(v);
+  const std::uint32_t object = vertexObject_[a];
+  Mesh& em = meshes_[object];
+  const std::uint32_t la = vertexLocal_[a], lb = vertexLocal_[b];
+  const bool texcoords = em.texcoords.size() == em.positions.size();
+  em.positions.push_back((em.positions[la] + em.positions[lb]) * 0.5f);
+  const glm::vec3 mn = em.normals[la] + em.normals[lb];
+  em.normals.push_back(glm::length(mn) > 0.0f ? glm::normalize(mn) : em.normals[la]);
+  if (texcoords) em.texcoords.push_back((em.texcoords[la] + em.texcoords[lb]) * 0.5f);
+  vertexObject_.push_back(object);
+  vertexPatch_.push_back(patch);
+  vertexLocal_.push_back(std::uint32_t(em.positions.size() - 1));
+  added_[object].push_back(id);
+  fresh_.push_back(id);
+  midpoints_.emplace(key, id);
+  return id;
+}
+
+bool RadiositySolver::Impl::needsSplit(const Element& e) const {
+  if (e.child != kNone || e.level >= settings_.adaptiveLevels) return false;
+  const double limit = double(settings_.adaptiveThreshold) * emitted_ / totalArea_;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const glm::dvec3 d = vertices_[e.v[k]].b - vertices_[e.v[(k + 1) % 3]].b;
+    if (std::abs(d.x) + std::abs(d.y) + std::abs(d.z) > limit) return true;
+  }
+  return false;
+}
+
+// Splits leaf e 1 -> 4, after its coarser neighbours (a leaf one level up across an edge of its
+// parent that e lies on), so that the quadtree stays restricted; then gives its neighbours of
+// its own level their midpoint on the edge they share with it (the T-vertex closed).
+void RadiositySolver::Impl::split(std::uint32_t e) {
+  if (elements_[e].child != kNone || elements_.size() + 4 > kMaxElements) return;
+  const std::uint32_t object = patches_[elements_[e].patch].object;
+  if (elements_[e].parent != kNone) {
+    const Element parent = elements_[elements_[e].parent];
+    const Element x = elements_[e];
+    for (std::size_t k = 0; k < 3; ++k) {
+      const std::uint32_t a = parent.v[k], b = parent.v[(k + 1) % 3];
+      if (std::find(x.v.begin(), x.v.end(), a) == x.v.end() &&
+          std::find(x.v.begin(), x.v.end(), b) == x.v.end()) {
+        continue;  // not an edge e lies on
+      }
+      auto it = edges_.find(edgeKey(object, a, b));
+      if (it == edges_.end()) continue;
+      const std::vector<std::uint32_t> coarser = it->second;
+      for (std::uint32_t y : coarser) split(y);
+    }
+    if (elements_[e].child != kNone) return;
+  }
+  const Element x = elements_[e];
+  touch(x.patch);
+  const std::uint32_t m01 = midpoint(x.v[0], x.v[1], x.patch);
+  const std::uint32_t m12 = midpoint(x.v[1], x.v[2], x.patch);
+  const std::uint32_t m20 = midpoint(x.v[2], x.v[0], x.patch);
+  removeEdges(e);
+  const std::uint32_t child = std::uint32_t(elements_.size());
+  using Corners = std::array<std::uint32_t, 3>;
+  for (const Corners& c : {Corners{x.v[0], m01, m20}, Corners{m01, x.v[1], m12},
+                           Corners{m20, m12, x.v[2]}, Corners{m12, m20, m01}}) {
+    Element ce;
+    ce.v = c;
+    ce.area = x.area / 4.0;
+    ce.patch = x.patch;
+    ce.parent = e;
+    ce.level = x.level + 1;
+    elements_.push_back(ce);
+    addEdges(std::uint32_t(elements_.size() - 1));
+  }
+  elements_[e].child = child;
+  ++splits_;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const EdgeKey key = edgeKey(object, x.v[k], x.v[(k + 1) % 3]);
+    auto it = edges_.find(key);
+    if (it == edges_.end()) continue;
+    const std::vector<std::uint32_t> neighbours = it->second;
+    for (std::uint32_t y : neighbours) {
+      const Element ye = elements_[y];
+      for (std::size_t j = 0; j < 3; ++j) {
+        if (edgeKey(object, ye.v[j], ye.v[(j + 1) % 3]) == key) {
+          touch(ye.patch);
+          midpoint(ye.v[j], ye.v[(j + 1) % 3], ye.patch);
+        }
+      }
+    }
+  }
+}
+
+// The display triangles of element e's leaves, each leaf with the midpoints its neighbours
+// gave its edges: 1 -> 2 triangles for one, 3 for two, the 4 children's shape for three.
+// emit(a, b, c, area) in the element's winding; the areas are the leaf's shares (1/2, 1/4).
+template <class Emit>
+void RadiositySolver::Impl::leafTriangles(std::uint32_t e, Emit&& emit) const {
+  const Element& x = elements_[e];
+  if (x.child != kNone) {
+    for (std::uint32_t c = 0; c < 4; ++c) leafTriangles(x.child + c, emit);
+    return;
+  }
+  std::array<std::uint32_t, 3> m{kNone, kNone, kNone};  // m[k]: on the edge v[k] -> v[k + 1]
+  int count = 0;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const std::uint32_t a = x.v[k], b = x.v[(k + 1) % 3];
+    const auto it = midpoints_.find((std::uint64_t(std::min(a, b)) << 32) | std::max(a, b));
+    if (it != midpoints_.end()) {
+      m[k] = it->second;
+      ++count;
+    }
+  }
+  const double area = x.area;
+  if (count == 0) {
+    emit(x.v[0], x.v[1], x.v[2], area);
+  } else if (count == 3) {
+    emit(x.v[0], m[0], m[2], area / 4.0);
+    emit(m[0], x.v[1], m[1], area / 4.0);
+    emit(m[2], m[1], x.v[2], area / 4.0);
+    emit(m[1], m[2], m[0], area / 4.0);
+  } else if (count == 1) {
+    const std::size_t k = m[0] != kNone ? 0 : m[1] != kNone ? 1 : 2;
+    const std::uint32_t c0 = x.v[k], c1 = x.v[(k + 1) % 3], c2 = x.v[(k + 2) % 3];
+    emit(c0, m[k], c2, area / 2.0);
+    emit(m[k], c1, c2, area / 2.0);
+  } else {  // two: rotate so that the edge without one is c2 -> c0
+    const std::size_t k = m[2] == kNone ? 0 : m[0] == kNone ? 1 : 2;
+    const std::uint32_t c0 = x.v[k], c1 = x.v[(k + 1) % 3], c2 = x.v[(k + 2) % 3];
+    const std::uint32_t m01 = m[k], m12 = m[(k + 1) % 3];
+    emit(m01, c1, m12, area / 4.0);
+    emit(c0, m01, m12, area / 4.0);
+    emit(c0, m12, c2, area / 2.0);
+  }
+}
+
+// The patches' vertex weights (Σ of the display triangles' area / 3 at each vertex) anew.
+void RadiositySolver::Impl::rebuildWeights() {
+  patchVertex_.clear();
+  patchVertexFirst_.assign(1, 0);
+  std::vector<std::pair<std::uint32_t, double>> pairs;
+  for (const Patch& p : patches_) {
+    pairs.clear();
+    for (std::size_t e = p.firstElement; e < p.firstElement + p.elementCount; ++e) {
+      leafTriangles(std::uint32_t(e),
+                    [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, double area) {
+                      for (std::uint32_t v : {a, b, c}) pairs.emplace_back(v, area / 3.0);
+                    });
+    }
+    std::stable_sort(pairs.begin(), pairs.end(),
+                     [](const auto& l, const auto& r) { return l.first < r.first; });
+    for (const auto& [v, w] : pairs) {
+      if (patchVertex_.size() > patchVertexFirst_.back() && patchVertex_.back().first == v) {
+        patchVertex_.back().second += w;
+      } else {
+        patchVertex_.emplace_back(v, w);
+      }
+    }
+    patchVertexFirst_.push_back(patchVertex_.size());
+  }
+}
+
+// The OpenGL lights' first shot at a vertex added later (firstShot's, for one vertex).
+glm::dvec3 RadiositySolver::Impl::directLight(const Vertex& v, std::uint32_t object) const {
+  if (lights_.empty()) return glm::dvec3(0.0);
+  const PointShares shares = shadeShares(objectStates_[object], glm::vec3(v.p), glm::vec3(v.n),
+                                         objectColors_[object], Face::Front, false);
+  glm::dvec3 direct(0.0);
+  for (std::size_t i : lights_) {
+    const glm::dvec3 share(shares.light[i]);
+    if (sum(share) <= 0.0) continue;
+    const glm::vec4& pos = lightState_.lights[i].position();
+    const glm::dvec3 from = v.q + v.n * epsilon_;
+    const bool clear = pos.w == 0.0f
+                           ? occluders_->clearAlong(from, glm::dvec3(glm::vec3(pos)),
+                                                    std::numeric_limits<float>::infinity())
+                           : occluders_->clear(from, glm::dvec3(glm::vec3(pos)) / double(pos.w));
+    if (clear) direct += share;
+  }
+  return direct;
+}
+
+// The new vertices' radiosity: their emission, the lights' first shot, and every patch's shots
+// so far at once, ρ · F · V · (the radiosity it has shot): F the exact form factor from the
+// vertex to the patch, V by shadow rays to the patch's own sample points (a group's shot cast
+// them to its triangle's: the one difference from having been there).
+void RadiositySolver::Impl::gatherNew(const std::vector<std::uint32_t>& fresh) {
+  if (fresh.empty()) return;
+  std::vector<std::uint32_t> shooters;
+  for (std::size_t p = 0; p < patches_.size(); ++p) {
+    if (sum(patches_[p].shot) > 0.0) shooters.push_back(std::uint32_t(p));
+  }
+  constexpr double kNear = 0.01;  // as shoot()'s
+  const int count = settings_.visibilitySamples;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, fresh.size(), 64),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      const std::size_t n = range.size();
+                      std::vector<double> r[6];
+                      for (auto& a : r) a.assign(n + detail::kFormFactorPadding, 0.0);
+                      for (std::size_t i = 0; i < n; ++i) {
+                        const Vertex& v = vertices_[fresh[range.begin() + i]];
+                        r[0][i] = v.q.x;
+                        r[1][i] = v.q.y;
+                        r[2][i] = v.q.z;
+                        r[3][i] = v.n.x;
+                        r[4][i] = v.n.y;
+                        r[5][i] = v.n.z;
+                      }
+                      const detail::ReceiverArrays at{r[0].data(), r[1].data(), r[2].data(),
+                                                      r[3].data(), r[4].data(), r[5].data()};
+                      std::vector<double> F(n + detail::kFormFactorPadding);
+                      std::vector<glm::dvec3> b(n);
+                      for (std::size_t i = 0; i < n; ++i) {
+                        const std::uint32_t id = fresh[range.begin() + i];
+                        b[i] = patches_[vertexPatch_[id]].emission +
+                               directLight(vertices_[id], vertexObject_[id]);
+                      }
+                      std::size_t cast = 0;
+                      for (std::uint32_t p : shooters) {
+                        const Patch& sp = patches_[p];
+                        detail::triangleFormFactors(at, n, sp.corner, sp.normal, F.data());
+                        for (std::size_t i = 0; i < n; ++i) {
+                          double f = F[i];
+                          if (f == 0.0) continue;
+                          const Vertex& v = vertices_[fresh[range.begin() + i]];
+                          if (f < 0.0) f = pointToPolygonFormFactor(v.q, v.n, sp.corner);
+                          if (!(f > 0.0)) continue;
+                          const int samples = sp.emitter || f > kNear ? count : 1;
+                          const glm::dvec3 from = v.q + v.n * epsilon_;
+                          int visible = 0;
+                          for (int k = 0; k < samples; ++k) {
+                            const glm::dvec3& w = samples_[std::size_t(k)];
+                            const glm::dvec3 point =
+                                sp.corner[0] * w.x + sp.corner[1] * w.y + sp.corner[2] * w.z;
+                            visible += occluders_->clear(from, point) ? 1 : 0;
+                          }
+                          cast += std::size_t(samples);
+                          b[i] += v.rho * sp.shot * (f * double(visible) / double(samples));
+                        }
+                      }
+                      for (std::size_t i = 0; i < n; ++i)
+                        vertices_[fresh[range.begin() + i]].b = b[i];
+                      rays_ += cast;
+                    });
+}
+
+// After a shot (and after the lights' first shot): split the elements that need it, pass by
+// pass (a pass's new vertices gathered before the next decides), and let each changed patch's
+// new estimate of the power it received join its unshot power (at least 0).
+void RadiositySolver::Impl::refine() {
+  if (!(emitted_ > 0.0) || !(totalArea_ > 0.0)) return;
+  for (int pass = 0; pass < settings_.adaptiveLevels; ++pass) {
+    const std::size_t count = elements_.size();
+    std::vector<std::uint32_t> marked;
+    for (std::size_t e = 0; e < count; ++e) {
+      if (needsSplit(elements_[e])) marked.push_back(std::uint32_t(e));
+    }
+    if (marked.empty()) break;
+    for (std::uint32_t e : marked) split(e);
+    fillReceivers();
+    gatherNew(fresh_);
+    fresh_.clear();
+    rebuildWeights();
+    for (const auto& [patch, before] : touched_) {
+      Patch& p = patches_[patch];
+      p.unshot = glm::max(p.unshot + received(patch) - before, glm::dvec3(0.0));
+    }
+    touched_.clear();
+  }
+}
+
+std::size_t RadiositySolver::Impl::leafCount() const {
+  return std::size_t(std::count_if(elements_.begin(), elements_.end(),
+                                   [](const Element& e) { return e.child == kNone; }));
 }
 
 RadiosityStats RadiositySolver::Impl::stats() const {
   RadiosityStats s;
   s.patches = patches_.size();
-  s.elements = elements_.size();
+  s.elements = settings_.adaptive ? leafCount() : elements_.size();
   s.vertices = vertices_.size();
   s.shots = shots_;
   s.patchShots = patchShots_;
@@ -838,6 +1338,8 @@ RadiosityStats RadiositySolver::Impl::stats() const {
   s.emittedPower = emitted_;
   s.unshotFraction = emitted_ > 0.0 ? unshot_ / emitted_ : 0.0;
   s.seconds = seconds_;
+  s.splits = splits_;
+  s.hemicubePixels = hemicubePixels_;
   return s;
 }
 
@@ -884,6 +1386,21 @@ RadiositySolution RadiositySolver::Impl::solution() const {
     r.reserve(objectFirst_[oi + 1] - objectFirst_[oi]);
     for (std::size_t vi = objectFirst_[oi]; vi < objectFirst_[oi + 1]; ++vi) {
       r.push_back(glm::vec3(b[vi]));
+    }
+    if (settings_.adaptive) {
+      for (std::uint32_t vi : added_[oi]) r.push_back(glm::vec3(b[vi]));
+      out.objects[oi].mesh.indices.clear();
+    }
+  }
+  if (settings_.adaptive) {  // the leaves, their T-vertices closed (leafTriangles)
+    for (const Patch& p : patches_) {
+      std::vector<std::uint32_t>& indices = out.objects[p.object].mesh.indices;
+      for (std::size_t e = p.firstElement; e < p.firstElement + p.elementCount; ++e) {
+        leafTriangles(std::uint32_t(e),
+                      [&](std::uint32_t a, std::uint32_t b2, std::uint32_t c, double) {
+                        for (std::uint32_t v : {a, b2, c}) indices.push_back(vertexLocal_[v]);
+                      });
+      }
     }
   }
   out.stats = stats();

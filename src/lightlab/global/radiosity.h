@@ -33,7 +33,9 @@ using lightlab::FormFactorMethod;
 using lightlab::RadiositySettings;
 
 struct RadiosityStats {
-  std::size_t patches = 0, elements = 0, vertices = 0;
+  std::size_t patches = 0;
+  std::size_t elements = 0;  ///< the receivers (adaptive: the leaves of the elements' splits)
+  std::size_t vertices = 0;
   std::size_t shots = 0;
   std::size_t patchShots = 0;  ///< patches shot (a group's shot counts each of its patches)
   std::size_t rays = 0;        ///< shadow rays cast (first shot and form factors)
@@ -41,6 +43,9 @@ struct RadiosityStats {
       0.0;  ///< Σ area · (first-shot or emitted) radiosity, luminance-free sum of RGB
   double unshotFraction = 0.0;  ///< unshot power / emitted power at the end
   double seconds = 0.0;         ///< wall-clock time of the solution
+  std::size_t splits = 0;       ///< adaptive subdivision: elements split 1 -> 4
+  /// Hemicubes: pixels of the top faces drawn (Σ resolution² over the hemicubes of every shot).
+  std::size_t hemicubePixels = 0;
 };
 
 /// One object's elements: its mesh subdivided (object space, as the scene object's mesh), with a

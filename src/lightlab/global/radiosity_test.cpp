@@ -4,8 +4,10 @@
 // form, and the display scene drawn by the CPU rasterizer.
 #include "lightlab/global/radiosity.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -20,8 +22,11 @@
 
 #include "lightlab/global/form_factor.h"
 #include "lightlab/global/hemicube.h"
+#include "lightlab/global/radiosity_view.h"
+#include "lightlab/image/hdr.h"
 #include "lightlab/lighting/shade.h"
 #include "lightlab/render/render.h"
+#include "lightlab/scene/scene_json.h"
 
 namespace lightlab::global {
 namespace {
@@ -426,6 +431,246 @@ TEST(Radiosity, GroupsOfPatchesShootInFewerShotsToNearlyTheSameSolution) {
               grouped.stats.shots, grouped.stats.patchShots, single.stats.shots, sumDiff / total);
 }
 
+// The room of the two tests above: the furnace's box of reflectance 0.6, not emitting, a light
+// quad under its ceiling and a table top at y = 0.4 whose shadow on the floor has a penumbra
+// from x = 0.07 to 0.27 (and 0.73 to 0.93), the umbra between.
+Scene roomWithTable() {
+  Scene s = furnace(0.6f, 0.0f);
+  Object light;
+  auto lightMesh = std::make_shared<Mesh>();
+  addQuad(*lightMesh, {0.35f, 0.999f, 0.35f}, {0.65f, 0.999f, 0.35f}, {0.65f, 0.999f, 0.65f},
+          {0.35f, 0.999f, 0.65f});
+  light.mesh = lightMesh;
+  light.front.setDiffuse(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+  light.front.setEmission(glm::vec4(5.0f, 5.0f, 5.0f, 1.0f));
+  s.objects.push_back(light);
+  Object blocker;
+  auto blockerMesh = std::make_shared<Mesh>();
+  addQuad(*blockerMesh, {0.3f, 0.4f, 0.3f}, {0.3f, 0.4f, 0.7f}, {0.7f, 0.4f, 0.7f},
+          {0.7f, 0.4f, 0.3f});
+  blocker.mesh = blockerMesh;
+  blocker.front.setDiffuse(glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
+  s.objects.push_back(blocker);
+  return s;
+}
+
+RadiositySettings adaptiveSettings() {
+  RadiositySettings settings;
+  settings.elementSize = 0.2f;
+  settings.patchLevels = 1;
+  settings.ambient = false;
+  settings.adaptive = true;
+  settings.adaptiveThreshold = 0.3f;
+  settings.adaptiveLevels = 3;
+  return settings;
+}
+
+// The mean area of the display triangles of `mesh` on the floor (y = 0) whose centroid lies in
+// [x0, x1] × [z0, z1].
+double meanFloorArea(const Mesh& mesh, float x0, float x1, float z0, float z1) {
+  double area = 0.0;
+  int count = 0;
+  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    const glm::vec3 a = mesh.positions[mesh.indices[t]], b = mesh.positions[mesh.indices[t + 1]],
+                    c = mesh.positions[mesh.indices[t + 2]];
+    const glm::vec3 centre = (a + b + c) / 3.0f;
+    if (std::abs(centre.y) > 1e-4f || centre.x < x0 || centre.x > x1 || centre.z < z0 ||
+        centre.z > z1) {
+      continue;
+    }
+    area += 0.5 * double(glm::length(glm::cross(b - a, c - a)));
+    ++count;
+  }
+  return count > 0 ? area / count : 0.0;
+}
+
+// Adaptive subdivision: the table's penumbra on the floor gets elements several times finer than
+// the floor's flat middle under the table (the umbra, lit only by the room); the uniform mesh
+// has them alike.
+TEST(Radiosity, AdaptiveSubdivisionRefinesTheShadowBoundary) {
+  const Scene s = roomWithTable();
+  RadiositySettings settings = adaptiveSettings();
+  settings.adaptive = false;
+  const RadiositySolution uniform = solveRadiosity(s, settings);
+  settings.adaptive = true;
+  const RadiositySolution adaptive = solveRadiosity(s, settings);
+  const double penumbra = meanFloorArea(adaptive.objects[0].mesh, 0.1f, 0.25f, 0.35f, 0.65f);
+  const double flat = meanFloorArea(adaptive.objects[0].mesh, 0.4f, 0.6f, 0.4f, 0.6f);
+  std::printf(
+      "adaptive: %zu elements (uniform %zu), %zu splits; mean floor triangle %.5f in the "
+      "penumbra, %.5f in the umbra's middle (uniform %.5f, %.5f)\n",
+      adaptive.stats.elements, uniform.stats.elements, adaptive.stats.splits, penumbra, flat,
+      meanFloorArea(uniform.objects[0].mesh, 0.1f, 0.25f, 0.35f, 0.65f),
+      meanFloorArea(uniform.objects[0].mesh, 0.4f, 0.6f, 0.4f, 0.6f));
+  ASSERT_GT(penumbra, 0.0);
+  EXPECT_LT(4.0 * penumbra, flat);
+  EXPECT_GT(adaptive.stats.elements, uniform.stats.elements);
+  EXPECT_EQ(uniform.stats.splits, 0u);
+}
+
+// Every display edge of the closed box is shared by exactly two triangles (no T-vertex: a split
+// element's neighbour has its edge split too), and an edge of the open quads that only one
+// triangle has lies on the quad's outline.
+TEST(Radiosity, AdaptiveSubdivisionLeavesNoCracks) {
+  const Scene s = roomWithTable();
+  const RadiositySolution solution = solveRadiosity(s, adaptiveSettings());
+  ASSERT_GT(solution.stats.splits, 0u);
+  for (std::size_t oi = 0; oi < solution.objects.size(); ++oi) {
+    const Mesh& mesh = solution.objects[oi].mesh;
+    ASSERT_EQ(solution.objects[oi].radiosity.size(), mesh.positions.size());
+    auto key = [](const glm::vec3& p) {
+      return std::array<long, 3>{std::lround(p.x * 1e5f), std::lround(p.y * 1e5f),
+                                 std::lround(p.z * 1e5f)};
+    };
+    std::map<std::pair<std::array<long, 3>, std::array<long, 3>>, int> edges;
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+      for (std::size_t k = 0; k < 3; ++k) {
+        ASSERT_LT(mesh.indices[t + k], mesh.positions.size());
+        auto a = key(mesh.positions[mesh.indices[t + k]]);
+        auto b = key(mesh.positions[mesh.indices[t + (k + 1) % 3]]);
+        if (b < a) std::swap(a, b);
+        ++edges[{a, b}];
+      }
+    }
+    int once = 0;
+    for (const auto& [edge, count] : edges) {
+      EXPECT_LE(count, 2);
+      if (count == 2) continue;
+      ++once;
+      EXPECT_NE(oi, 0u) << "an edge of the closed box with one triangle: a crack";
+      // The quads lie in y = const, their outline at x or z ∈ {0.3, 0.7} (table) or {0.35, 0.65}.
+      const std::array<long, 3>&a = edge.first, &b = edge.second;
+      const bool outline =
+          (a[0] == b[0] && (a[0] == 30000 || a[0] == 70000 || a[0] == 35000 || a[0] == 65000)) ||
+          (a[2] == b[2] && (a[2] == 30000 || a[2] == 70000 || a[2] == 35000 || a[2] == 65000));
+      EXPECT_TRUE(outline) << "object " << oi << ": an inner edge with one triangle";
+      if (!outline) break;
+    }
+    if (oi == 0) {
+      EXPECT_EQ(once, 0);
+    }
+  }
+}
+
+// The Cornell box (its spot light off: the light quad is the area light), 128 × 128: against a
+// uniform mesh twice as fine (element_size 15, 61,952 elements) as the reference, the adaptive
+// mesh from elements of 60 (the same patches) has a smaller RMSE than the uniform mesh of
+// element_size 30 (15,488 elements) with about half its elements: they went to the shadows and
+// the light's surroundings. Measured: adaptive 8,093 elements, RMSE 0.0035 (worst 8 × 8 block
+// 0.016); uniform 0.0049 (0.039); the adaptive base mesh alone (3,872) 0.0094.
+TEST(Radiosity, CornellBoxAdaptiveMeshIsNearerTheFineMeshThanAUniformOne) {
+  const Scene s = loadSceneFile(LIGHTLAB_EXAMPLES_DIR "/scenes/cornell_box.json",
+                                {"lights[0].enabled=false", "width=128", "height=128"});
+  RadiositySettings settings = s.radiosity;
+  settings.tolerance = 0.002f;
+  auto picture = [&](const RadiositySettings& r, RadiosityStats& stats) {
+    const RadiositySolution solution = solveRadiosity(s, r);
+    stats = solution.stats;
+    return radiosityImage(s, solution, s.width, s.height);
+  };
+  RadiosityStats fineStats, uniformStats, adaptiveStats;
+  settings.elementSize = 15.0f;
+  const HdrImage fine = picture(settings, fineStats);
+  settings.elementSize = 30.0f;
+  const HdrImage uniform = picture(settings, uniformStats);
+  settings.elementSize = 60.0f;
+  settings.patchLevels = 1;  // the same patches (120) as the uniform mesh's
+  settings.adaptive = true;
+  settings.adaptiveThreshold = 0.25f;
+  settings.adaptiveLevels = 2;
+  const HdrImage adaptive = picture(settings, adaptiveStats);
+  const HdrDifference du = compareHdr(uniform, fine, 8), da = compareHdr(adaptive, fine, 8);
+  std::printf(
+      "Cornell box against the fine mesh (%zu elements, %.2f s): uniform %zu elements "
+      "RMSE %.5f (relative %.4f, worst 8x8 block %.4f, %.2f s), adaptive %zu elements "
+      "(%zu splits) RMSE %.5f (relative %.4f, worst block %.4f, %.2f s)\n",
+      fineStats.elements, fineStats.seconds, uniformStats.elements, du.rmse, du.relativeRmse(),
+      du.largestBlockError, uniformStats.seconds, adaptiveStats.elements, adaptiveStats.splits,
+      da.rmse, da.relativeRmse(), da.largestBlockError, adaptiveStats.seconds);
+  EXPECT_LE(adaptiveStats.elements, uniformStats.elements);
+  EXPECT_LT(da.rmse, du.rmse);
+}
+
+// The step API (the studio's interreflection demo) with adaptive subdivision: stepped shot by
+// shot it is solveRadiosity bit for bit, its partial solutions are valid meshes, and the
+// elements grow as the shots go.
+TEST(Radiosity, TheSolverStepsWithAdaptiveSubdivision) {
+  const Scene s = roomWithTable();
+  RadiositySettings settings = adaptiveSettings();
+  settings.tolerance = 0.02f;
+  const RadiositySolution solved = solveRadiosity(s, settings);
+  RadiositySolver solver(s, settings);
+  const std::size_t first = solver.stats().elements;
+  while (solver.step(1)) {
+    const RadiositySolution partial = solver.solution();
+    for (const ObjectRadiosity& o : partial.objects) {
+      ASSERT_EQ(o.radiosity.size(), o.mesh.positions.size());
+      for (std::uint32_t i : o.mesh.indices) ASSERT_LT(i, o.mesh.positions.size());
+    }
+  }
+  const RadiositySolution stepped = solver.solution();
+  EXPECT_GE(stepped.stats.elements, first);
+  EXPECT_EQ(stepped.stats.elements, solved.stats.elements);
+  EXPECT_EQ(stepped.stats.shots, solved.stats.shots);
+  for (std::size_t oi = 0; oi < solved.objects.size(); ++oi) {
+    ASSERT_EQ(stepped.objects[oi].radiosity, solved.objects[oi].radiosity);
+    ASSERT_EQ(stepped.objects[oi].mesh.indices, solved.objects[oi].mesh.indices);
+  }
+  EXPECT_LT(solved.stats.unshotFraction, 0.02);
+}
+
+// The furnace with adaptive subdivision on still converges to E / (1 − ρ) at every vertex:
+// the new vertices' gathered shots and the patches' power bookkeeping keep the energy.
+TEST(Radiosity, TheFurnaceWithAdaptiveSubdivision) {
+  const Scene s = furnace(0.5f, 0.25f);
+  RadiositySettings settings;
+  settings.elementSize = 0.25f;
+  settings.tolerance = 1e-4f;
+  settings.ambient = false;
+  settings.adaptive = true;
+  settings.adaptiveThreshold = 0.05f;
+  const RadiositySolution solution = solveRadiosity(s, settings);
+  double worst = 0.0;
+  for (const glm::vec3& b : solution.objects[0].radiosity) {
+    worst = std::max(worst, std::abs(double(b.x) - 0.5) / 0.5);
+  }
+  std::printf("adaptive furnace: %zu splits, worst vertex %.2e off\n", solution.stats.splits,
+              worst);
+  EXPECT_LT(worst, 1e-3);
+}
+
+// hemicube_min: the late, weak shooters draw smaller hemicubes (the resolution halves as the
+// shooter's power falls 16-fold), many fewer pixels for a solution near the fixed one.
+TEST(Radiosity, HemicubeResolutionScalesWithTheShootersPower) {
+  const Scene s = roomWithTable();
+  RadiositySettings settings;
+  settings.elementSize = 0.15f;
+  settings.patchLevels = 1;
+  settings.ambient = false;
+  settings.formFactors = FormFactorMethod::Hemicube;
+  settings.hemicubeResolution = 128;
+  settings.hemicubesPerShooter = 1;
+  const RadiositySolution fixed = solveRadiosity(s, settings);
+  settings.hemicubeMin = 16;
+  const RadiositySolution scaled = solveRadiosity(s, settings);
+  const auto& a = fixed.objects[0].radiosity;
+  const auto& b = scaled.objects[0].radiosity;
+  ASSERT_EQ(a.size(), b.size());
+  double sumDiff = 0.0, total = 0.0;
+  for (std::size_t v = 0; v < a.size(); ++v) {
+    sumDiff += std::abs(double(a[v].x) - double(b[v].x));
+    total += double(a[v].x);
+  }
+  std::printf(
+      "hemicube_min 16: %zu pixels instead of %zu (%.2f s instead of %.2f s), mean "
+      "relative difference %.4f\n",
+      scaled.stats.hemicubePixels, fixed.stats.hemicubePixels, scaled.stats.seconds,
+      fixed.stats.seconds, sumDiff / total);
+  EXPECT_EQ(fixed.stats.hemicubePixels, fixed.stats.shots * 128u * 128u);
+  EXPECT_LT(4 * scaled.stats.hemicubePixels, fixed.stats.hemicubePixels);  // measured 8x
+  EXPECT_LT(sumDiff / total, 0.01);                                        // measured 0.0038
+}
+
 TEST(Radiosity, SettingsOutOfRangeAreNamed) {
   const Scene s = furnace(0.5f, 0.2f);
   RadiositySettings bad;
@@ -444,6 +689,26 @@ TEST(Radiosity, SettingsOutOfRangeAreNamed) {
   EXPECT_THROW(solveRadiosity(s, bad), std::invalid_argument);
   bad = RadiositySettings{};
   bad.visibilitySamples = 17;
+  EXPECT_THROW(solveRadiosity(s, bad), std::invalid_argument);
+  bad = RadiositySettings{};
+  bad.adaptiveLevels = 7;
+  EXPECT_THROW(solveRadiosity(s, bad), std::invalid_argument);
+  bad = RadiositySettings{};
+  bad.adaptiveThreshold = 0.0f;
+  EXPECT_THROW(solveRadiosity(s, bad), std::invalid_argument);
+  bad = RadiositySettings{};
+  bad.hemicubeMin = 256;
+  try {
+    solveRadiosity(s, bad);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(),
+                 "radiosity: hemicube_min = 256 is invalid: expected 0 or an even "
+                 "number in [8, hemicube = 128]");
+  }
+  bad = RadiositySettings{};
+  bad.adaptive = true;
+  bad.formFactors = FormFactorMethod::Hemicube;
   EXPECT_THROW(solveRadiosity(s, bad), std::invalid_argument);
 }
 

@@ -105,6 +105,16 @@ struct RadiositySettings {
   /// its quarters, each for a quarter of its area (the point approximation's error at near
   /// receivers four times smaller).
   int hemicubesPerShooter = 4;
+  /// "hemicube_min": a shot's hemicube resolution falls with the shooter's power (halved while
+  /// (its unshot power / the first shooter's)^¼ × hemicube allows), not below this (even,
+  /// [8, hemicube]); 0: every shot at `hemicube`.
+  int hemicubeMin = 0;
+  /// "adaptive": split an element 1 -> 4 where its vertices' radiosities differ by more than
+  /// adaptiveThreshold × (emitted power / scene area), adaptiveLevels times at most (ray casting
+  /// only; docs/radiosity.md).
+  bool adaptive = false;
+  float adaptiveThreshold = 0.25f;  ///< "adaptive_threshold", (0, 100]
+  int adaptiveLevels = 2;           ///< "adaptive_levels", [1, 6]
   /// Shoot a group of patches (a quarter of an object triangle, ..., the whole triangle) as one
   /// when their unshot radiosity is nearly uniform (ray casting only): fewer shots late in the
   /// solution.

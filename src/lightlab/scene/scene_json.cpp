@@ -67,7 +67,8 @@ constexpr auto kTraceKeys = std::to_array<std::string_view>(
     {"max_depth", "samples", "adaptive", "threshold", "adaptive_depth"});
 constexpr auto kRadiosityKeys = std::to_array<std::string_view>(
     {"form_factors", "element_size", "patch_levels", "tolerance", "max_shots", "visibility_samples",
-     "hemicube", "hemicubes_per_shooter", "group_shooters", "ambient", "specular"});
+     "hemicube", "hemicubes_per_shooter", "group_shooters", "ambient", "specular", "hemicube_min",
+     "adaptive", "adaptive_threshold", "adaptive_levels"});
 constexpr auto kToneMapKeys = std::to_array<std::string_view>({"exposure", "transfer"});
 constexpr auto kToneTransferNames = std::to_array<std::string_view>({"linear", "srgb"});
 constexpr auto kPhotonKeys =
@@ -334,6 +335,27 @@ void readRadiosity(const JsonReader& r, const Pointer& p, RadiositySettings& s) 
   r.member(p, "group_shooters", [&](const Pointer& v) { s.groupShooters = r.boolean(v); });
   r.member(p, "ambient", [&](const Pointer& v) { s.ambient = r.boolean(v); });
   r.member(p, "specular", [&](const Pointer& v) { s.specular = r.boolean(v); });
+  r.member(p, "hemicube_min", [&](const Pointer& v) {
+    s.hemicubeMin = integer(r, v, 0, 4096);
+    if (s.hemicubeMin != 0 &&
+        (s.hemicubeMin < 8 || s.hemicubeMin % 2 != 0 || s.hemicubeMin > s.hemicubeResolution)) {
+      r.failValue(v, fmt::format("expected 0 or an even integer in [8, hemicube = {}], got {}",
+                                 s.hemicubeResolution, r.at(v).dump()));
+    }
+  });
+  r.member(p, "adaptive", [&](const Pointer& v) {
+    s.adaptive = r.boolean(v);
+    if (s.adaptive && s.formFactors == FormFactorMethod::Hemicube) {
+      r.failValue(v, "adaptive subdivision needs \"form_factors\": \"raycast\", got hemicube");
+    }
+  });
+  r.member(p, "adaptive_threshold", [&](const Pointer& v) {
+    s.adaptiveThreshold = numberIn(r, v, 0.0f, 100.0f);
+    if (s.adaptiveThreshold == 0.0f) {
+      r.failValue(v, fmt::format("expected a number in (0, 100], got {}", r.at(v).dump()));
+    }
+  });
+  r.member(p, "adaptive_levels", [&](const Pointer& v) { s.adaptiveLevels = integer(r, v, 1, 6); });
 }
 
 // "tone_map": exposure and transfer of the 8-bit picture (image/hdr.h).

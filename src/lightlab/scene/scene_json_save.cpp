@@ -76,7 +76,11 @@ json saveRadiosity(const RadiositySettings& s) {
           {"hemicubes_per_shooter", s.hemicubesPerShooter},
           {"group_shooters", s.groupShooters},
           {"ambient", s.ambient},
-          {"specular", s.specular}};
+          {"specular", s.specular},
+          {"hemicube_min", s.hemicubeMin},
+          {"adaptive", s.adaptive},
+          {"adaptive_threshold", lightlab::toJson(s.adaptiveThreshold)},
+          {"adaptive_levels", s.adaptiveLevels}};
 }
 
 json savePhoton(const PhotonSettings& s) {

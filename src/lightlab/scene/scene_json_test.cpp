@@ -633,6 +633,28 @@ TEST(SceneJson, Radiosity) {
   EXPECT_FALSE(s.radiosity.ambient);
   EXPECT_TRUE(s.radiosity.specular);
   EXPECT_EQ(load(kSphere, {"radiosity.max_shots=3"}).radiosity.maxShots, 3);
+  const Scene a = load(R"({"radiosity": {"adaptive": true, "adaptive_threshold": 0.5,
+      "adaptive_levels": 4, "hemicube": 64, "hemicube_min": 16}})");
+  EXPECT_TRUE(a.radiosity.adaptive);
+  EXPECT_FLOAT_EQ(a.radiosity.adaptiveThreshold, 0.5f);
+  EXPECT_EQ(a.radiosity.adaptiveLevels, 4);
+  EXPECT_EQ(a.radiosity.hemicubeMin, 16);
+  const Scene set = load(kSphere, {"radiosity.adaptive=true", "radiosity.adaptive_levels=3",
+                                   "radiosity.adaptive_threshold=0.1", "radiosity.hemicube_min=8"});
+  EXPECT_TRUE(set.radiosity.adaptive);
+  EXPECT_EQ(set.radiosity.adaptiveLevels, 3);
+  EXPECT_FLOAT_EQ(set.radiosity.adaptiveThreshold, 0.1f);
+  EXPECT_EQ(set.radiosity.hemicubeMin, 8);
+  EXPECT_EQ(errorOf(R"({"radiosity": {"adaptive_levels": 7}})"),
+            "scene.json:1:35: radiosity.adaptive_levels: expected an integer in [1, 6], got 7");
+  EXPECT_EQ(errorOf(R"({"radiosity": {"adaptive_threshold": 0}})"),
+            "scene.json:1:38: radiosity.adaptive_threshold: expected a number in (0, 100], got 0");
+  EXPECT_EQ(errorOf(R"({"radiosity": {"hemicube": 64, "hemicube_min": 128}})"),
+            "scene.json:1:48: radiosity.hemicube_min: expected 0 or an even integer in [8, "
+            "hemicube = 64], got 128");
+  EXPECT_EQ(errorOf(R"({"radiosity": {"form_factors": "hemicube", "adaptive": true}})"),
+            "scene.json:1:56: radiosity.adaptive: adaptive subdivision needs \"form_factors\": "
+            "\"raycast\", got hemicube");
   EXPECT_EQ(errorOf(R"({"radiosity": {"tolerance": 0}})"),
             "scene.json:1:29: radiosity.tolerance: expected a number in (0, 1], got 0");
   EXPECT_EQ(errorOf(R"({"radiosity": {"hemicube": 101}})"),
