@@ -87,6 +87,7 @@ nlohmann::json renderStats(const RenderOptions& o, const Image& image, double ms
                       {"vertices", radiosity->vertices},
                       {"shots", radiosity->shots},
                       {"patch_shots", radiosity->patchShots},
+                      {"splits", radiosity->splits},
                       {"rays", radiosity->rays},
                       {"unshot_fraction", radiosity->unshotFraction},
                       {"solve_milliseconds", radiosity->seconds * 1e3}};

@@ -192,6 +192,46 @@ TEST_F(Examples, CornellBoxByRadiosityBleedsColourAndLightsTheCeiling) {
   EXPECT_GT(bleeding, 1.3f * localRatio) << "radiosity " << bleeding << ", local " << localRatio;
 }
 
+// Adaptive subdivision from the command line: the same box with radiosity.adaptive on has its
+// elements split (more of them than the uniform mesh's), and its picture near the uniform one.
+TEST_F(Examples, CornellBoxByAdaptiveRadiosity) {
+  const std::string scene = std::string(LIGHTLAB_EXAMPLES_DIR) + "/scenes/cornell_box.json";
+  const std::vector<std::string> common{"render",     scene,
+                                        "--renderer", "radiosity",
+                                        "--size",     "64x64",
+                                        "--set",      "radiosity.element_size=70",
+                                        "--set",      "lights[0].enabled=false",
+                                        "--json"};
+  std::vector<std::string> adaptive = common, uniform = common;
+  adaptive.insert(adaptive.end(), {"--set", "radiosity.adaptive=true", "--set",
+                                   "radiosity.adaptive_levels=2", "-o", out("a.png")});
+  uniform.insert(uniform.end(), {"-o", out("u.png")});
+  const Outcome a = lightlab(adaptive), u = lightlab(uniform);
+  ASSERT_EQ(a.status, 0) << a.err;
+  ASSERT_EQ(u.status, 0) << u.err;
+  const nlohmann::json sa = nlohmann::json::parse(a.out), su = nlohmann::json::parse(u.out);
+  EXPECT_GT(sa["radiosity"]["splits"].get<int>(), 0);
+  EXPECT_EQ(su["radiosity"]["splits"].get<int>(), 0);
+  EXPECT_GT(sa["radiosity"]["elements"].get<int>(), su["radiosity"]["elements"].get<int>());
+  EXPECT_LE(sa["radiosity"]["unshot_fraction"].get<double>(), 0.01);
+  const lightlab::Image pa = lightlab::readPng(out("a.png")), pu = lightlab::readPng(out("u.png"));
+  double diff = 0.0;
+  for (int y = 0; y < pa.height(); ++y) {
+    for (int x = 0; x < pa.width(); ++x) {
+      for (int c = 0; c < 3; ++c) diff += std::abs(int(pa.at(x, y)[c]) - int(pu.at(x, y)[c]));
+    }
+  }
+  EXPECT_LT(diff / (3.0 * pa.width() * pa.height()), 8.0) << "mean difference (/255)";
+  const Outcome bad = lightlab({"render", scene, "--renderer", "radiosity", "--set",
+                                "radiosity.adaptive_levels=9", "-o", out("x.png")});
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--set radiosity.adaptive_levels=9: radiosity.adaptive_levels: expected "
+                         "an integer in [1, 6], got 9"),
+            std::string::npos)
+      << bad.err;
+  EXPECT_FALSE(fs::exists(out("x.png")));
+}
+
 // The hemicube method (drawn by the software rasterizer) on the same box: the ceiling lit too,
 // and the picture near the ray-cast one.
 TEST_F(Examples, CornellBoxByHemicubeRadiosityIsNearTheRayCastOne) {
@@ -404,7 +444,6 @@ TEST_F(Examples, PhotonSettingsOutOfRangeAreRefused) {
   EXPECT_FALSE(fs::exists(out("x.pfm")));
   EXPECT_FALSE(fs::exists(out("x.hdr")));
 }
-
 
 // A byte of a tone-mapped picture back to the linear value it encodes (before the exposure).
 float linearOfByte(unsigned char b, const lightlab::ToneMap& t) {
