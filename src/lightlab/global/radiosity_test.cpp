@@ -609,7 +609,7 @@ TEST(Radiosity, TheSolverStepsWithAdaptiveSubdivision) {
     }
   }
   const RadiositySolution stepped = solver.solution();
-  EXPECT_GE(stepped.stats.elements, first);
+  EXPECT_GT(stepped.stats.elements, first);  // split between the steps
   EXPECT_EQ(stepped.stats.elements, solved.stats.elements);
   EXPECT_EQ(stepped.stats.shots, solved.stats.shots);
   for (std::size_t oi = 0; oi < solved.objects.size(); ++oi) {
