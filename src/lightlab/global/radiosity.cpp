@@ -293,7 +293,7 @@ class RadiositySolver::Impl {
   void gather(std::size_t skipFirst, std::size_t skipCount);
   glm::dvec3 ambient() const;
   void weldSeams(std::vector<glm::dvec3>& b) const;
-  void fillReceivers();
+  void fillReceivers(std::size_t first);
 
   // Adaptive subdivision (settings.adaptive).
   void startAdaptive();
@@ -844,11 +844,13 @@ glm::dvec3 RadiositySolver::Impl::ambient() const {
   return unshot / area / (glm::dvec3(1.0) - rhoAverage);
 }
 
-void RadiositySolver::Impl::fillReceivers() {
+// The receiver arrays and the increments for the vertices from `first` on (the others are
+// kept: adaptive subdivision only adds vertices).
+void RadiositySolver::Impl::fillReceivers(std::size_t first) {
   for (std::vector<double>* a : {&rx_, &ry_, &rz_, &rnx_, &rny_, &rnz_}) {
-    a->assign(vertices_.size() + detail::kFormFactorPadding, 0.0);
+    a->resize(vertices_.size() + detail::kFormFactorPadding, 0.0);
   }
-  for (std::size_t v = 0; v < vertices_.size(); ++v) {
+  for (std::size_t v = first; v < vertices_.size(); ++v) {
     rx_[v] = vertices_[v].q.x;
     ry_[v] = vertices_[v].q.y;
     rz_[v] = vertices_[v].q.z;
@@ -856,7 +858,7 @@ void RadiositySolver::Impl::fillReceivers() {
     rny_[v] = vertices_[v].n.y;
     rnz_[v] = vertices_[v].n.z;
   }
-  delta_.assign(vertices_.size(), glm::dvec3(0.0));
+  delta_.resize(vertices_.size(), glm::dvec3(0.0));
 }
 
 RadiositySolver::Impl::Impl(const Scene& scene, const RadiositySettings& settings)
@@ -864,7 +866,7 @@ RadiositySolver::Impl::Impl(const Scene& scene, const RadiositySettings& setting
   const auto start = std::chrono::steady_clock::now();
   worldFromEye_ = glm::inverse(scene.camera.viewFromWorld);
   subdivide(scene);
-  fillReceivers();
+  fillReceivers(0);
   patchVertexFirst_.assign(1, 0);
   for (const Patch& p : patches_) {
     const std::size_t first = patchVertex_.size();
@@ -1187,12 +1189,23 @@ void RadiositySolver::Impl::leafTriangles(std::uint32_t e, Emit&& emit) const {
   }
 }
 
-// The patches' vertex weights (Σ of the display triangles' area / 3 at each vertex) anew.
+// The vertex weights (Σ of the display triangles' area / 3 at each vertex) of the touched
+// patches anew, the others' kept.
 void RadiositySolver::Impl::rebuildWeights() {
+  const std::vector<std::size_t> oldFirst = std::move(patchVertexFirst_);
+  const std::vector<std::pair<std::uint32_t, double>> old = std::move(patchVertex_);
   patchVertex_.clear();
+  patchVertex_.reserve(old.size() + 8 * fresh_.size());
   patchVertexFirst_.assign(1, 0);
   std::vector<std::pair<std::uint32_t, double>> pairs;
-  for (const Patch& p : patches_) {
+  for (std::size_t pi = 0; pi < patches_.size(); ++pi) {
+    const Patch& p = patches_[pi];
+    if (!touched_.contains(std::uint32_t(pi))) {
+      patchVertex_.insert(patchVertex_.end(), old.begin() + std::ptrdiff_t(oldFirst[pi]),
+                          old.begin() + std::ptrdiff_t(oldFirst[pi + 1]));
+      patchVertexFirst_.push_back(patchVertex_.size());
+      continue;
+    }
     pairs.clear();
     for (std::size_t e = p.firstElement; e < p.firstElement + p.elementCount; ++e) {
       leafTriangles(std::uint32_t(e),
@@ -1309,11 +1322,12 @@ void RadiositySolver::Impl::refine() {
       if (needsSplit(elements_[e])) marked.push_back(std::uint32_t(e));
     }
     if (marked.empty()) break;
+    const std::size_t oldCount = vertices_.size();
     for (std::uint32_t e : marked) split(e);
-    fillReceivers();
+    fillReceivers(oldCount);
     gatherNew(fresh_);
-    fresh_.clear();
     rebuildWeights();
+    fresh_.clear();
     for (const auto& [patch, before] : touched_) {
       Patch& p = patches_[patch];
       p.unshot = glm::max(p.unshot + received(patch) - before, glm::dvec3(0.0));
