@@ -1104,7 +1104,10 @@ void RadiositySolver::Impl::split(std::uint32_t e) {
       auto it = edges_.find(edgeKey(object, a, b));
       if (it == edges_.end()) continue;
       const std::vector<std::uint32_t> coarser = it->second;
-      for (std::uint32_t y : coarser) split(y);
+      for (std::uint32_t y : coarser) {
+        split(y);
+        if (elements_[y].child == kNone) return;  // at the element limit: stay balanced
+      }
     }
     if (elements_[e].child != kNone) return;
   }
