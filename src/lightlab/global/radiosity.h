@@ -7,7 +7,9 @@
 // (Wallace, Elmquist & Haines 1989: receivers at vertices, form factors from each vertex to the
 // shooting patch — exact for the unoccluded polygon, times its visible fraction by ray casting
 // through Embree) and the display scene: the same objects with those radiosities as vertex
-// colours, drawn by any rasterizer through Gouraud interpolation (docs/radiosity.md).
+// colours, drawn by any rasterizer through Gouraud interpolation (docs/radiosity.md). With
+// settings.adaptive, elements split 1 -> 4 between the shots where their vertices' radiosities
+// differ, the new vertices gathering the shots already made, their T-vertices closed for display.
 //
 // Units: a radiosity here is what the picture shows (OpenGL's colour units, before the final
 // clamp): the first shot of a light is its diffuse term d_cm·d_cl·att·spot·(n·L) — OpenGL's
