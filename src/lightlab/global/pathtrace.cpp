@@ -1,7 +1,6 @@
 #include "lightlab/global/pathtrace.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -13,15 +12,16 @@
 
 #include <embree3/rtcore.h>
 #include <tbb/blocked_range2d.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
-#include "lightlab/scene/camera_rays.h"
 #include "lightlab/global/sampling.h"
 #include "lightlab/lighting/shade.h"
 #include "lightlab/raster/texture.h"
+#include "lightlab/scene/camera_rays.h"
 
 namespace lightlab::global {
 
@@ -287,202 +287,266 @@ Surface PathTracer::Impl::surface(const ObjectData& o, std::uint32_t prim, float
 
 namespace {
 
-// One thread's paths.
+// One thread's paths, traced as a wave: every path of a tile for one sample index advances one
+// vertex at a time, and each step's rays go to Embree as one stream (rtcIntersect1M for the
+// camera's rays, coherent, and for the bounces; rtcOccluded1M, which sorts by octant, for the
+// shadow rays). A path's arithmetic is the same as one path traced alone, in the same order: its
+// emission at vertex k, then its light samples at k (once their shadow rays are answered), then
+// vertex k + 1.
 class Tracer {
  public:
   explicit Tracer(const PathTracer::Impl& f) : f_(f) {
-    rtcInitIntersectContext(&context_);
-    context_.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    rtcInitIntersectContext(&incoherent_);
+    incoherent_.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    rtcInitIntersectContext(&coherent_);
+    coherent_.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   }
   std::uint64_t cameraRays = 0, bounceRays = 0, shadowRays = 0;
 
-  // The radiance (shared units) of one path through window position (xw, yw).
-  glm::vec3 radiance(double xw, double yw, Pcg32& rng);
+  /// Sample k of every pixel of the tile [x0, x1) × [y0, y1), added to sums (row-major, the
+  /// picture's width).
+  void traceTile(int x0, int x1, int y0, int y1, int k, glm::dvec3* sums);
 
  private:
+  struct Path {
+    glm::vec3 l{0.0f}, throughput{1.0f};
+    glm::vec3 dir{0.0f};  // of the ray that found the current hit (the camera's: not unit)
+    glm::vec3 prevX{0.0f};
+    float prevPdf = 0.0f;   // the non-delta BSDF density of the ray that found this hit
+    bool prevDelta = true;  // the camera's ray counts as a delta: emission seen fully
+    int depth = 1;
+    Pcg32 rng;
+    std::size_t pixel = 0;
+  };
   struct Hit {
-    bool found = false;
     unsigned object = 0, prim = 0;
     float u = 0.0f, v = 0.0f;
   };
-  Hit intersect(const glm::vec3& org, const glm::vec3& dir, float tfar) {
-    RTCRayHit rh{};
+  // Vertex p.depth of path p at hit: adds its emission, queues its shadow rays, and queues the
+  // next bounce (true) or ends the path (false).
+  bool shade(Path& p, unsigned index, const Hit& hit);
+  void queueShadow(unsigned path, const glm::vec3& org, const glm::vec3& dir, float tfar,
+                   const glm::vec3& c) {
+    RTCRay& ray = shadow_.emplace_back();
+    ray = RTCRay{};
+    ray.org_x = org.x, ray.org_y = org.y, ray.org_z = org.z;
+    ray.dir_x = dir.x, ray.dir_y = dir.y, ray.dir_z = dir.z;
+    ray.tnear = 0.0f;
+    ray.tfar = tfar;
+    ray.mask = 1u;
+    shadowOf_.push_back({path, c});
+  }
+  void queueRay(unsigned path, const glm::vec3& org, const glm::vec3& dir, float tfar) {
+    RTCRayHit& rh = rays_.emplace_back();
+    rh = RTCRayHit{};
     rh.ray.org_x = org.x, rh.ray.org_y = org.y, rh.ray.org_z = org.z;
     rh.ray.dir_x = dir.x, rh.ray.dir_y = dir.y, rh.ray.dir_z = dir.z;
     rh.ray.tnear = 0.0f;
     rh.ray.tfar = tfar;
     rh.ray.mask = 1u;
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(f_.rtc, &context_, &rh);
-    Hit h;
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return h;
-    h.found = true;
-    h.object = rh.hit.geomID;
-    h.prim = rh.hit.primID;
-    h.u = rh.hit.u;
-    h.v = rh.hit.v;
-    return h;
-  }
-  // Whether the segment org + t·dir, t in (0, tfar), is clear.
-  bool clear(const glm::vec3& org, const glm::vec3& dir, float tfar) {
-    ++shadowRays;
-    RTCRay ray{};
-    ray.org_x = org.x, ray.org_y = org.y, ray.org_z = org.z;
-    ray.dir_x = dir.x, ray.dir_y = dir.y, ray.dir_z = dir.z;
-    ray.tnear = 0.0f;
-    ray.tfar = tfar;
-    ray.mask = 1u;
-    rtcOccluded1(f_.rtc, &context_, &ray);
-    return ray.tfar >= 0.0f;
+    rayOf_.push_back(path);
   }
 
+  struct Shadow {
+    unsigned path;
+    glm::vec3 c;  // what the light adds where the segment is clear
+  };
   const PathTracer::Impl& f_;
-  RTCIntersectContext context_;
+  RTCIntersectContext incoherent_, coherent_;
+  std::vector<Path> paths_;
+  std::vector<RTCRayHit> rays_, hits_;   // the next step's rays; the step's answered rays
+  std::vector<unsigned> rayOf_, hitOf_;  // the path of each
+  std::vector<RTCRay> shadow_;
+  std::vector<Shadow> shadowOf_;
 };
 
-glm::vec3 Tracer::radiance(double xw, double yw, Pcg32& rng) {
+void Tracer::traceTile(int x0, int x1, int y0, int y1, int k, glm::dvec3* sums) {
+  paths_.clear();
+  rays_.clear();
+  rayOf_.clear();
+  for (int y = y0; y < y1; ++y) {
+    // Row 0 is the top; window y is from the bottom, pixel centres at half integers.
+    const double yw = double(f_.height - 1 - y) + 0.5;
+    for (int x = x0; x < x1; ++x) {
+      Path& p = paths_.emplace_back();
+      p.pixel = std::size_t(y) * std::size_t(f_.width) + std::size_t(x);
+      p.rng = sampleRng(std::uint64_t(f_.settings.seed), p.pixel, std::uint64_t(k));
+      glm::vec3 org;
+      f_.camera.ray(double(x) + 0.5, yw, org, p.dir);
+      queueRay(unsigned(paths_.size() - 1), org, p.dir, 1.0f);  // the view volume: t ∈ [0, 1]
+    }
+  }
+  cameraRays += rays_.size();
+  rtcIntersect1M(f_.rtc, &coherent_, rays_.data(), unsigned(rays_.size()), sizeof(RTCRayHit));
+  for (std::size_t i = 0; i < rays_.size(); ++i) {
+    if (rays_[i].hit.geomID == RTC_INVALID_GEOMETRY_ID) paths_[rayOf_[i]].l = f_.clear;
+  }
+  std::vector<RTCRayHit>& hits = hits_;
+  std::vector<unsigned>& hitOf = hitOf_;
+  while (!rays_.empty()) {
+    hits.swap(rays_);
+    hitOf.swap(rayOf_);
+    rays_.clear();
+    rayOf_.clear();
+    shadow_.clear();
+    shadowOf_.clear();
+    for (std::size_t i = 0; i < hits.size(); ++i) {
+      const RTCHit& h = hits[i].hit;
+      if (h.geomID == RTC_INVALID_GEOMETRY_ID) continue;  // the scene's outside is black
+      shade(paths_[hitOf[i]], hitOf[i], {h.geomID, h.primID, h.u, h.v});
+    }
+    if (!shadow_.empty()) {
+      shadowRays += shadow_.size();
+      rtcOccluded1M(f_.rtc, &incoherent_, shadow_.data(), unsigned(shadow_.size()), sizeof(RTCRay));
+      for (std::size_t i = 0; i < shadow_.size(); ++i) {
+        if (shadow_[i].tfar >= 0.0f) paths_[shadowOf_[i].path].l += shadowOf_[i].c;
+      }
+    }
+    if (!rays_.empty()) {
+      bounceRays += rays_.size();
+      rtcIntersect1M(f_.rtc, &incoherent_, rays_.data(), unsigned(rays_.size()), sizeof(RTCRayHit));
+    }
+  }
+  for (const Path& p : paths_) sums[p.pixel] += glm::dvec3(p.l);
+}
+
+bool Tracer::shade(Path& p, unsigned index, const Hit& hit) {
   const PathTraceSettings& st = f_.settings;
   const LightStrategy strategy = f_.options.strategy;
   const Emitters& em = f_.emitters;
-  glm::vec3 org, dir;
-  f_.camera.ray(xw, yw, org, dir);
-  ++cameraRays;
-  Hit hit = intersect(org, dir, 1.0f);  // the view volume: t ∈ [0, 1] from near to far
-  if (!hit.found) return f_.clear;
-  glm::vec3 l(0.0f), throughput(1.0f);
-  glm::vec3 prevX(0.0f);
-  float prevPdf = 0.0f;   // the non-delta BSDF density of the ray that found this hit
-  bool prevDelta = true;  // the camera's ray counts as a delta: emission seen fully
-  for (int depth = 1;; ++depth) {
-    const ObjectData& o = f_.objects[hit.object];
-    const std::uint32_t* t = &o.indices[3 * std::size_t(hit.prim)];
-    const float w0 = 1.0f - hit.u - hit.v;
-    const glm::vec3 x = o.p[t[0]] * w0 + o.p[t[1]] * hit.u + o.p[t[2]] * hit.v;
-    const glm::vec3 d = glm::normalize(dir);
-    const glm::vec3 wo = -d;
-    glm::vec3 ng = o.faceNormal[hit.prim];
-    if (ng == glm::vec3(0.0f)) break;  // degenerate
-    const float facing = glm::dot(ng, d);
-    const bool entering =
-        f_.frontFace == FrontFace::CounterClockwise ? facing < 0.0f : facing > 0.0f;
+  const int depth = p.depth;
+  glm::vec3& l = p.l;
+  glm::vec3& throughput = p.throughput;
+  Pcg32& rng = p.rng;
+  const ObjectData& o = f_.objects[hit.object];
+  const std::uint32_t* t = &o.indices[3 * std::size_t(hit.prim)];
+  const float w0 = 1.0f - hit.u - hit.v;
+  const glm::vec3 x = o.p[t[0]] * w0 + o.p[t[1]] * hit.u + o.p[t[2]] * hit.v;
+  const glm::vec3 d = glm::normalize(p.dir);
+  const glm::vec3 wo = -d;
+  glm::vec3 ng = o.faceNormal[hit.prim];
+  if (ng == glm::vec3(0.0f)) return false;  // degenerate
+  const float facing = glm::dot(ng, d);
+  const bool entering = f_.frontFace == FrontFace::CounterClockwise ? facing < 0.0f : facing > 0.0f;
 
-    // Emission: the emitting (counter-clockwise) side seen.
-    if (const EmissiveTriangle* e = em.triangleOf(hit.object, hit.prim);
-        e != nullptr && facing < 0.0f) {
-      float w = 1.0f;
-      if (!prevDelta) {
-        if (strategy == LightStrategy::LightOnly) {
-          w = 0.0f;
-        } else if (strategy == LightStrategy::Mis) {
-          const float pl = em.areaPdf(hit.object, hit.prim, prevX, x);
-          w = prevPdf * prevPdf / (prevPdf * prevPdf + pl * pl);
-        }
+  // Emission: the emitting (counter-clockwise) side seen.
+  if (const EmissiveTriangle* e = em.triangleOf(hit.object, hit.prim);
+      e != nullptr && facing < 0.0f) {
+    float w = 1.0f;
+    if (!p.prevDelta) {
+      if (strategy == LightStrategy::LightOnly) {
+        w = 0.0f;
+      } else if (strategy == LightStrategy::Mis) {
+        const float pl = em.areaPdf(hit.object, hit.prim, p.prevX, x);
+        w = p.prevPdf * p.prevPdf / (p.prevPdf * p.prevPdf + pl * pl);
       }
-      l += throughput * e->emission * w;
     }
-    if (depth > st.maxDepth) break;
+    l += throughput * e->emission * w;
+  }
+  if (depth > st.maxDepth) return false;
 
-    if (!(facing < 0.0f)) ng = -ng;  // toward the side the ray comes from
-    glm::vec3 ns = ng;
-    if (o.smooth) {
-      const glm::vec3 n = o.n[t[0]] * w0 + o.n[t[1]] * hit.u + o.n[t[2]] * hit.v;
-      const float len = glm::length(n);
-      if (len > 0.0f) ns = n / len;
-      if (glm::dot(ns, wo) < 0.0f) ns = -ns;
+  if (!(facing < 0.0f)) ng = -ng;  // toward the side the ray comes from
+  glm::vec3 ns = ng;
+  if (o.smooth) {
+    const glm::vec3 n = o.n[t[0]] * w0 + o.n[t[1]] * hit.u + o.n[t[2]] * hit.v;
+    const float len = glm::length(n);
+    if (len > 0.0f) ns = n / len;
+    if (glm::dot(ns, wo) < 0.0f) ns = -ns;
+  }
+  const Surface s = f_.surface(o, hit.prim, hit.u, hit.v, d, ns, entering);
+  const float eps = 1e-4f * std::max(1.0f, maxAbs(x));
+  const glm::vec3 above = x + ng * eps;
+  const bool last = depth == st.maxDepth;
+
+  // Next-event estimation through the non-delta lobes: the shadow rays are queued with what
+  // they add.
+  if (s.nonDelta()) {
+    LightSample ls;
+    for (std::size_t i = 0; i < em.lights().size(); ++i) {
+      if (!em.sampleLight(i, x, ls)) continue;
+      const float cosI = glm::dot(ns, ls.wi);
+      if (!(cosI > 0.0f) || !(glm::dot(ng, ls.wi) > 0.0f)) continue;
+      const glm::vec3 c = throughput * s.eval(ns, wo, ls.wi) * cosI * ls.li;
+      if (maxOf(c) <= 0.0f) continue;
+      if (std::isinf(ls.distance)) {
+        queueShadow(index, above, ls.wi, std::numeric_limits<float>::infinity(), c);
+      } else {
+        queueShadow(index, above, ls.wi * ls.distance, 1.0f - 1e-4f, c);
+      }
     }
-    const Surface s = f_.surface(o, hit.prim, hit.u, hit.v, d, ns, entering);
-    const float eps = 1e-4f * std::max(1.0f, maxAbs(x));
-    const glm::vec3 above = x + ng * eps;
-    const bool last = depth == st.maxDepth;
-
-    // Next-event estimation through the non-delta lobes.
-    if (s.nonDelta()) {
-      LightSample ls;
-      for (std::size_t i = 0; i < em.lights().size(); ++i) {
-        if (!em.sampleLight(i, x, ls)) continue;
+    if (em.hasArea() && strategy != LightStrategy::BsdfOnly) {
+      const float u = rng.uniform();
+      const glm::vec2 uv = rng.uniform2();
+      if (em.sampleArea(x, u, uv, ls)) {
         const float cosI = glm::dot(ns, ls.wi);
-        if (!(cosI > 0.0f) || !(glm::dot(ng, ls.wi) > 0.0f)) continue;
-        const glm::vec3 c = throughput * s.eval(ns, wo, ls.wi) * cosI * ls.li;
-        if (maxOf(c) <= 0.0f) continue;
-        const bool ok = std::isinf(ls.distance)
-                            ? clear(above, ls.wi, std::numeric_limits<float>::infinity())
-                            : clear(above, ls.wi * ls.distance, 1.0f - 1e-4f);
-        if (ok) l += c;
-      }
-      if (em.hasArea() && strategy != LightStrategy::BsdfOnly) {
-        const float u = rng.uniform();
-        const glm::vec2 uv = rng.uniform2();
-        if (em.sampleArea(x, u, uv, ls)) {
-          const float cosI = glm::dot(ns, ls.wi);
-          if (cosI > 0.0f && glm::dot(ng, ls.wi) > 0.0f) {
-            float w = 1.0f;
-            if (strategy == LightStrategy::Mis && !last) {
-              const float pb = s.pdf(ns, wo, ls.wi);
-              w = ls.pdf * ls.pdf / (ls.pdf * ls.pdf + pb * pb);
-            }
-            const glm::vec3 c = throughput * s.eval(ns, wo, ls.wi) * (cosI * w / ls.pdf) * ls.li;
-            if (maxOf(c) > 0.0f) {
-              const glm::vec3 target = x + ls.wi * ls.distance;
-              if (clear(above, target - above, 1.0f - 1e-4f)) l += c;
-            }
+        if (cosI > 0.0f && glm::dot(ng, ls.wi) > 0.0f) {
+          float w = 1.0f;
+          if (strategy == LightStrategy::Mis && !last) {
+            const float pb = s.pdf(ns, wo, ls.wi);
+            w = ls.pdf * ls.pdf / (ls.pdf * ls.pdf + pb * pb);
+          }
+          const glm::vec3 c = throughput * s.eval(ns, wo, ls.wi) * (cosI * w / ls.pdf) * ls.li;
+          if (maxOf(c) > 0.0f) {
+            const glm::vec3 target = x + ls.wi * ls.distance;
+            queueShadow(index, above, target - above, 1.0f - 1e-4f, c);
           }
         }
       }
     }
-
-    // The next direction.
-    const float pick = rng.uniform();
-    const glm::vec2 u2 = rng.uniform2();
-    glm::vec3 wi;
-    glm::vec3 origin;
-    if (pick < s.pNonDelta) {
-      // After the last vertex's light samples a non-delta bounce adds nothing more, unless the
-      // area lights are found by BSDF sampling alone.
-      if (last && (strategy != LightStrategy::BsdfOnly || !em.hasArea())) break;
-      if (rng.uniform() < s.pDiffuse) {
-        wi = Basis(ns).toWorld(cosineHemisphere(u2));
-      } else {
-        const float cosH = std::pow(u2.x, 1.0f / (s.shininess + 1.0f));
-        const float sinH = std::sqrt(std::max(0.0f, 1.0f - cosH * cosH));
-        const float phi = 2.0f * kPi * u2.y;
-        const glm::vec3 h =
-            Basis(ns).toWorld(glm::vec3(sinH * std::cos(phi), sinH * std::sin(phi), cosH));
-        wi = 2.0f * glm::dot(wo, h) * h - wo;
-      }
-      const float cosI = glm::dot(ns, wi);
-      if (!(cosI > 0.0f) || !(glm::dot(ng, wi) > 0.0f)) break;
-      const float pdf = s.pdf(ns, wo, wi);
-      if (!(pdf > 0.0f)) break;
-      throughput *= s.eval(ns, wo, wi) * (cosI / pdf);
-      prevPdf = pdf;
-      prevDelta = false;
-      origin = above;
-    } else if (pick < s.pNonDelta + s.pMirror) {
-      wi = s.reflected;
-      throughput *= s.kr / s.pMirror;
-      prevDelta = true;
-      origin = above;
-    } else if (s.pGlass > 0.0f) {
-      wi = s.refracted;
-      throughput *= s.kt / s.pGlass;
-      prevDelta = true;
-      origin = x - ng * eps;
-    } else {
-      break;  // black: absorbed
-    }
-    if (depth >= st.rouletteDepth) {
-      const float q = std::min(0.95f, maxOf(throughput));
-      if (!(rng.uniform() < q)) break;
-      throughput /= q;
-    }
-    if (!std::isfinite(throughput.r + throughput.g + throughput.b)) break;
-    prevX = x;
-    dir = wi;
-    ++bounceRays;
-    hit = intersect(origin, wi, std::numeric_limits<float>::infinity());
-    if (!hit.found) break;  // the scene's outside is black
   }
-  return l;
+
+  // The next direction.
+  const float pick = rng.uniform();
+  const glm::vec2 u2 = rng.uniform2();
+  glm::vec3 wi;
+  glm::vec3 origin;
+  if (pick < s.pNonDelta) {
+    // After the last vertex's light samples a non-delta bounce adds nothing more, unless the
+    // area lights are found by BSDF sampling alone.
+    if (last && (strategy != LightStrategy::BsdfOnly || !em.hasArea())) return false;
+    if (rng.uniform() < s.pDiffuse) {
+      wi = Basis(ns).toWorld(cosineHemisphere(u2));
+    } else {
+      const float cosH = std::pow(u2.x, 1.0f / (s.shininess + 1.0f));
+      const float sinH = std::sqrt(std::max(0.0f, 1.0f - cosH * cosH));
+      const float phi = 2.0f * kPi * u2.y;
+      const glm::vec3 h =
+          Basis(ns).toWorld(glm::vec3(sinH * std::cos(phi), sinH * std::sin(phi), cosH));
+      wi = 2.0f * glm::dot(wo, h) * h - wo;
+    }
+    const float cosI = glm::dot(ns, wi);
+    if (!(cosI > 0.0f) || !(glm::dot(ng, wi) > 0.0f)) return false;
+    const float pdf = s.pdf(ns, wo, wi);
+    if (!(pdf > 0.0f)) return false;
+    throughput *= s.eval(ns, wo, wi) * (cosI / pdf);
+    p.prevPdf = pdf;
+    p.prevDelta = false;
+    origin = above;
+  } else if (pick < s.pNonDelta + s.pMirror) {
+    wi = s.reflected;
+    throughput *= s.kr / s.pMirror;
+    p.prevDelta = true;
+    origin = above;
+  } else if (s.pGlass > 0.0f) {
+    wi = s.refracted;
+    throughput *= s.kt / s.pGlass;
+    p.prevDelta = true;
+    origin = x - ng * eps;
+  } else {
+    return false;  // black: absorbed
+  }
+  if (depth >= st.rouletteDepth) {
+    const float q = std::min(0.95f, maxOf(throughput));
+    if (!(rng.uniform() < q)) return false;
+    throughput /= q;
+  }
+  if (!std::isfinite(throughput.r + throughput.g + throughput.b)) return false;
+  p.prevX = x;
+  p.dir = wi;
+  p.depth = depth + 1;
+  queueRay(index, origin, wi, std::numeric_limits<float>::infinity());
+  return true;
 }
 
 }  // namespace
@@ -510,38 +574,30 @@ void PathTracer::addSamples(int count) {
                           ? f.options.threads
                           : int(std::max(1u, std::thread::hardware_concurrency()));
   const int first = f.samples;
-  std::atomic<std::uint64_t> cameraRays{0}, bounceRays{0}, shadowRays{0};
+  // One tracer per thread, its buffers reused from tile to tile.
+  tbb::enumerable_thread_specific<Tracer> tracers([&f] { return Tracer(f); });
   tbb::task_arena arena(threads);
   arena.execute([&] {
     tbb::parallel_for(
         tbb::blocked_range2d<int>(0, f.height, kTile, 0, f.width, kTile),
         [&](const tbb::blocked_range2d<int>& r) {
-          Tracer tracer(f);
-          for (int y = r.rows().begin(); y != r.rows().end(); ++y) {
-            // Row 0 is the top; window y is from the bottom, pixel centres at half integers.
-            const double yw = double(f.height - 1 - y) + 0.5;
-            for (int x = r.cols().begin(); x != r.cols().end(); ++x) {
-              const std::size_t pixel = std::size_t(y) * std::size_t(f.width) + std::size_t(x);
-              glm::dvec3 sum = f.sums[pixel];
-              for (int k = first; k < first + count; ++k) {
-                Pcg32 rng = sampleRng(std::uint64_t(f.settings.seed), pixel, std::uint64_t(k));
-                sum += glm::dvec3(tracer.radiance(double(x) + 0.5, yw, rng));
-              }
-              f.sums[pixel] = sum;
-            }
+          Tracer& tracer = tracers.local();
+          // Sample by sample, so that each pixel's sum adds its samples in order.
+          for (int k = first; k < first + count; ++k) {
+            tracer.traceTile(r.cols().begin(), r.cols().end(), r.rows().begin(), r.rows().end(), k,
+                             f.sums.data());
           }
-          cameraRays += tracer.cameraRays;
-          bounceRays += tracer.bounceRays;
-          shadowRays += tracer.shadowRays;
         },
         tbb::simple_partitioner());
   });
   f.samples += count;
   f.stats.samplesPerPixel = f.samples;
   f.stats.paths += std::uint64_t(count) * std::uint64_t(f.width) * std::uint64_t(f.height);
-  f.stats.cameraRays += cameraRays.load();
-  f.stats.bounceRays += bounceRays.load();
-  f.stats.shadowRays += shadowRays.load();
+  for (const Tracer& t : tracers) {
+    f.stats.cameraRays += t.cameraRays;
+    f.stats.bounceRays += t.bounceRays;
+    f.stats.shadowRays += t.shadowRays;
+  }
   f.stats.traceSeconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
