@@ -53,26 +53,6 @@ float maxOf(const glm::vec3& c) {
   return std::max({c.r, c.g, c.b});
 }
 
-// One object in eye space with what its surface does to light.
-struct ObjectData {
-  std::vector<glm::vec3> p;  // per vertex, eye space
-  std::vector<glm::vec3> n;  // per vertex, eye space (GL's normal matrix), not normalised
-  std::vector<std::uint32_t> indices;
-  std::vector<glm::vec3> faceNormal;  // per triangle: unit, counter-clockwise; 0 if degenerate
-  bool smooth = true;                 // interpolated normals (Gouraud, Phong); else the face normal
-  // The material after colour material: per vertex where it tracks the mesh's colours (then
-  // vertexDiffuse / vertexSpecular hold one per vertex), else these.
-  glm::vec3 diffuse{0.0f}, specular{0.0f};
-  std::vector<glm::vec3> vertexDiffuse, vertexSpecular;
-  float shininess = 0.0f;
-  Optics optics;
-  // The texture (with texture coordinates) applied to the diffuse reflectance by its texture
-  // environment, as the rasterizer applies it to the lit colour.
-  std::shared_ptr<const Texture> texture;
-  TexEnvMode texEnv = TexEnvMode::Modulate;
-  std::vector<glm::vec2> st;
-};
-
 // A surface point's scattering: Lambert ρ/π + the normalised Blinn-Phong lobe
 // s·(e + 8)/(8π)·(n·h)^e (OpenGL's specular term, its half vector and exponent) + the ray
 // tracer's mirror k_r and glass k_t (Schlick's Fresnel as trace/ applies it).
@@ -112,6 +92,30 @@ struct Surface {
     }
     return pNonDelta * p;
   }
+};
+
+// One object in eye space with what its surface does to light.
+struct ObjectData {
+  std::vector<glm::vec3> p;  // per vertex, eye space
+  std::vector<glm::vec3> n;  // per vertex, eye space (GL's normal matrix), not normalised
+  std::vector<std::uint32_t> indices;
+  std::vector<glm::vec3> faceNormal;  // per triangle: unit, counter-clockwise; 0 if degenerate
+  bool smooth = true;                 // interpolated normals (Gouraud, Phong); else the face normal
+  // The material after colour material: per vertex where it tracks the mesh's colours (then
+  // vertexDiffuse / vertexSpecular hold one per vertex), else these.
+  glm::vec3 diffuse{0.0f}, specular{0.0f};
+  std::vector<glm::vec3> vertexDiffuse, vertexSpecular;
+  float shininess = 0.0f;
+  Optics optics;
+  // The texture (with texture coordinates) applied to the diffuse reflectance by its texture
+  // environment, as the rasterizer applies it to the lit colour.
+  std::shared_ptr<const Texture> texture;
+  TexEnvMode texEnv = TexEnvMode::Modulate;
+  std::vector<glm::vec2> st;
+  // Where nothing varies over the surface (no per-vertex material, no texture, no mirror or
+  // glass), its scattering, made once.
+  bool uniform = false;
+  Surface uniformSurface;
 };
 
 class Tracer;
@@ -203,6 +207,12 @@ void PathTracer::Impl::build(const Scene& scene) {
       o.texEnv = so.texEnv;
       o.st = mesh.texcoords;
     }
+    if (o.vertexDiffuse.empty() && o.texture == nullptr &&
+        o.optics.reflectance == glm::vec3(0.0f) && o.optics.transmittance == glm::vec3(0.0f)) {
+      o.uniformSurface = surface(o, 0, 0.0f, 0.0f, glm::vec3(0.0f, 0.0f, -1.0f),
+                                 glm::vec3(0.0f, 0.0f, 1.0f), true);
+      o.uniform = true;
+    }
     if (mesh.indices.empty()) continue;
     RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
     auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
@@ -234,6 +244,7 @@ void PathTracer::Impl::build(const Scene& scene) {
 // normal on the ray's side; entering: the ray meets the outside (front) of a glass.
 Surface PathTracer::Impl::surface(const ObjectData& o, std::uint32_t prim, float u, float v,
                                   const glm::vec3& d, const glm::vec3& ns, bool entering) const {
+  if (o.uniform) return o.uniformSurface;
   Surface s;
   if (o.vertexDiffuse.empty()) {
     s.rho = o.diffuse;
@@ -306,6 +317,9 @@ class Tracer {
   /// Sample k of every pixel of the tile [x0, x1) × [y0, y1), added to sums (row-major, the
   /// picture's width).
   void traceTile(int x0, int x1, int y0, int y1, int k, glm::dvec3* sums);
+  /// The camera's rays of the tile [x0, x1) × [y0, y1), row by row, for the traceTile calls
+  /// that follow.
+  void cameraRaysOf(int x0, int x1, int y0, int y1);
 
  private:
   struct Path {
@@ -354,6 +368,7 @@ class Tracer {
   };
   const PathTracer::Impl& f_;
   RTCIntersectContext incoherent_, coherent_;
+  std::vector<glm::vec3> cameraOrg_, cameraDir_;
   std::vector<Path> paths_;
   std::vector<RTCRayHit> rays_, hits_;   // the next step's rays; the step's answered rays
   std::vector<unsigned> rayOf_, hitOf_;  // the path of each
@@ -361,20 +376,30 @@ class Tracer {
   std::vector<Shadow> shadowOf_;
 };
 
+void Tracer::cameraRaysOf(int x0, int x1, int y0, int y1) {
+  cameraOrg_.clear();
+  cameraDir_.clear();
+  for (int y = y0; y < y1; ++y) {
+    // Row 0 is the top; window y is from the bottom, pixel centres at half integers.
+    const double yw = double(f_.height - 1 - y) + 0.5;
+    for (int x = x0; x < x1; ++x) {
+      f_.camera.ray(double(x) + 0.5, yw, cameraOrg_.emplace_back(), cameraDir_.emplace_back());
+    }
+  }
+}
+
 void Tracer::traceTile(int x0, int x1, int y0, int y1, int k, glm::dvec3* sums) {
   paths_.clear();
   rays_.clear();
   rayOf_.clear();
   for (int y = y0; y < y1; ++y) {
-    // Row 0 is the top; window y is from the bottom, pixel centres at half integers.
-    const double yw = double(f_.height - 1 - y) + 0.5;
     for (int x = x0; x < x1; ++x) {
+      const auto i = unsigned(paths_.size());
       Path& p = paths_.emplace_back();
       p.pixel = std::size_t(y) * std::size_t(f_.width) + std::size_t(x);
       p.rng = sampleRng(std::uint64_t(f_.settings.seed), p.pixel, std::uint64_t(k));
-      glm::vec3 org;
-      f_.camera.ray(double(x) + 0.5, yw, org, p.dir);
-      queueRay(unsigned(paths_.size() - 1), org, p.dir, 1.0f);  // the view volume: t ∈ [0, 1]
+      p.dir = cameraDir_[i];
+      queueRay(i, cameraOrg_[i], p.dir, 1.0f);  // the view volume: t ∈ [0, 1]
     }
   }
   cameraRays += rays_.size();
@@ -582,6 +607,7 @@ void PathTracer::addSamples(int count) {
         tbb::blocked_range2d<int>(0, f.height, kTile, 0, f.width, kTile),
         [&](const tbb::blocked_range2d<int>& r) {
           Tracer& tracer = tracers.local();
+          tracer.cameraRaysOf(r.cols().begin(), r.cols().end(), r.rows().begin(), r.rows().end());
           // Sample by sample, so that each pixel's sum adds its samples in order.
           for (int k = first; k < first + count; ++k) {
             tracer.traceTile(r.cols().begin(), r.cols().end(), r.rows().begin(), r.rows().end(), k,

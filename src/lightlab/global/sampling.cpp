@@ -158,6 +158,13 @@ Emitters::Emitters(const Scene& scene) {
       cdf_.push_back(totalPower_);
     }
   }
+  // The densities the samplers use, once per triangle rather than once per sample.
+  for (EmissiveTriangle& t : triangles_) {
+    const double perArea = double(t.emission.r + t.emission.g + t.emission.b);
+    const double power = double(t.area) * perArea;
+    t.pdfArea = t.area > 0.0f ? float(power / totalPower_ / double(t.area)) : 0.0f;
+    t.powerShare = totalPower_ > 0.0 ? float(perArea / totalPower_) : 0.0f;
+  }
 }
 
 AreaPoint Emitters::sampleAreaPoint(float u, glm::vec2 uv) const {
@@ -173,8 +180,7 @@ AreaPoint Emitters::sampleAreaPoint(float u, glm::vec2 uv) const {
   a.p = t.p0 + t.e1 * w.y + t.e2 * w.z;
   a.normal = t.normal;
   a.emission = t.emission;
-  const double power = double(t.area) * double(t.emission.r + t.emission.g + t.emission.b);
-  a.pdfArea = t.area > 0.0f ? float(power / totalPower_ / double(t.area)) : 0.0f;
+  a.pdfArea = t.pdfArea;
   a.triangle = std::uint32_t(i);
   return a;
 }
@@ -212,8 +218,7 @@ float Emitters::areaPdf(std::uint32_t object, std::uint32_t prim, const glm::vec
   const float dist2 = glm::dot(d, d);
   const float cosY = -glm::dot(d, t->normal) / std::sqrt(dist2);
   if (!(cosY > 0.0f)) return 0.0f;
-  const double power = double(t->emission.r + t->emission.g + t->emission.b);  // per area
-  return float(power / totalPower_) * dist2 / cosY;
+  return t->powerShare * dist2 / cosY;
 }
 
 bool Emitters::sampleLight(std::size_t light, const glm::vec3& x, LightSample& out) const {

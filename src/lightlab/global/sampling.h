@@ -114,6 +114,10 @@ struct EmissiveTriangle {
   float area = 0.0f;
   glm::vec3 emission{0.0f};  ///< E: its radiance in the shared units (its exitance is π·E)
   std::uint32_t object = 0, prim = 0;
+  /// The density per area with which Emitters::sampleAreaPoint picks a point of it (the pick's
+  /// probability / area; 0 for a triangle of zero area), and (E.r + E.g + E.b) / areaPower():
+  /// the same density as areaPdf needs it. Set by Emitters, once its total power is known.
+  float pdfArea = 0.0f, powerShare = 0.0f;
 };
 
 /// What light reaches a point x from one emitter sample.
