@@ -81,7 +81,7 @@ struct Surface {
   float pdf(const glm::vec3& n, const glm::vec3& wo, const glm::vec3& wi) const {
     const float cosI = glm::dot(n, wi);
     if (!(cosI > 0.0f) || !nonDelta()) return 0.0f;
-    float p = pDiffuse * cosI / kPi;
+    float p = pDiffuse * cosI * (1.0f / kPi);
     if (pDiffuse < 1.0f) {
       const glm::vec3 h = glm::normalize(wo + wi);
       const float nh = std::max(glm::dot(n, h), 0.0f), oh = glm::dot(wo, h);
@@ -476,10 +476,13 @@ bool Tracer::shade(Path& p, unsigned index, const Hit& hit) {
   if (o.smooth) {
     const glm::vec3 n = o.n[t[0]] * w0 + o.n[t[1]] * hit.u + o.n[t[2]] * hit.v;
     const float len = glm::length(n);
-    if (len > 0.0f) ns = n / len;
+    if (len > 0.0f) ns = n * (1.0f / len);
     if (glm::dot(ns, wo) < 0.0f) ns = -ns;
   }
-  const Surface s = f_.surface(o, hit.prim, hit.u, hit.v, d, ns, entering);
+  Surface varying;
+  const Surface& s =
+      o.uniform ? o.uniformSurface
+                : (varying = f_.surface(o, hit.prim, hit.u, hit.v, d, ns, entering));
   const float eps = 1e-4f * std::max(1.0f, maxAbs(x));
   const glm::vec3 above = x + ng * eps;
   const bool last = depth == st.maxDepth;
@@ -544,7 +547,12 @@ bool Tracer::shade(Path& p, unsigned index, const Hit& hit) {
     if (!(cosI > 0.0f) || !(glm::dot(ng, wi) > 0.0f)) return false;
     const float pdf = s.pdf(ns, wo, wi);
     if (!(pdf > 0.0f)) return false;
-    throughput *= s.eval(ns, wo, wi) * (cosI / pdf);
+    if (s.spec == glm::vec3(0.0f)) {
+      // Lambert alone: f·cos/pdf = (ρ/π)·cos / (p_nonDelta·cos/π) = ρ / p_nonDelta.
+      throughput *= s.pNonDelta == 1.0f ? s.rho : s.rho * (1.0f / s.pNonDelta);
+    } else {
+      throughput *= s.eval(ns, wo, wi) * (cosI / pdf);
+    }
     p.prevPdf = pdf;
     p.prevDelta = false;
     origin = above;

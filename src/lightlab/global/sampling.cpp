@@ -192,7 +192,7 @@ bool Emitters::sampleArea(const glm::vec3& x, float u, glm::vec2 uv, LightSample
   const float dist2 = glm::dot(d, d);
   if (!(dist2 > 0.0f) || !(a.pdfArea > 0.0f)) return false;
   const float dist = std::sqrt(dist2);
-  const glm::vec3 wi = d / dist;
+  const glm::vec3 wi = d * (1.0f / dist);
   const float cosY = -glm::dot(wi, a.normal);
   if (!(cosY > 0.0f)) return false;  // x sees its back: it does not emit that way
   out.wi = wi;
