@@ -336,9 +336,21 @@ class Tracer {
     unsigned object = 0, prim = 0;
     float u = 0.0f, v = 0.0f;
   };
-  // Vertex p.depth of path p at hit: adds its emission, queues its shadow rays, and queues the
-  // next bounce (true) or ends the path (false).
-  bool shade(Path& p, unsigned index, const Hit& hit);
+  // A path's vertex, between the steps that shade it.
+  struct Vertex {
+    unsigned path = 0;
+    const Surface* s = nullptr;
+    glm::vec3 x{0.0f}, wo{0.0f}, ng{0.0f}, ns{0.0f}, above{0.0f};
+    float eps = 0.0f;
+    bool last = false;
+  };
+  // Vertex p.depth of path p at hit, shaded in three steps, each over every path of the wave
+  // (short loops whose paths' latencies overlap): vertexAt adds its emission and finds its
+  // surface (false: the path ends there), lightSamples queues its shadow rays, nextRay its
+  // bounce (or ends the path).
+  bool vertexAt(Path& p, const Hit& hit, Vertex& v);
+  void lightSamples(const Vertex& v);
+  void nextRay(const Vertex& v);
   void queueShadow(unsigned path, const glm::vec3& org, const glm::vec3& dir, float tfar,
                    const glm::vec3& c) {
     RTCRay& ray = shadow_.emplace_back();
@@ -370,6 +382,8 @@ class Tracer {
   RTCIntersectContext incoherent_, coherent_;
   std::vector<glm::vec3> cameraOrg_, cameraDir_;
   std::vector<Path> paths_;
+  std::vector<Vertex> vertices_;
+  std::vector<Surface> varying_;         // the surfaces of this step's vertices where they vary
   std::vector<RTCRayHit> rays_, hits_;   // the next step's rays; the step's answered rays
   std::vector<unsigned> rayOf_, hitOf_;  // the path of each
   std::vector<RTCRay> shadow_;
@@ -416,11 +430,18 @@ void Tracer::traceTile(int x0, int x1, int y0, int y1, int k, glm::dvec3* sums) 
     rayOf_.clear();
     shadow_.clear();
     shadowOf_.clear();
+    vertices_.clear();
+    varying_.clear();
+    varying_.reserve(hits.size());  // vertices_ point into it
     for (std::size_t i = 0; i < hits.size(); ++i) {
       const RTCHit& h = hits[i].hit;
       if (h.geomID == RTC_INVALID_GEOMETRY_ID) continue;  // the scene's outside is black
-      shade(paths_[hitOf[i]], hitOf[i], {h.geomID, h.primID, h.u, h.v});
+      Vertex& v = vertices_.emplace_back();
+      v.path = hitOf[i];
+      if (!vertexAt(paths_[v.path], {h.geomID, h.primID, h.u, h.v}, v)) vertices_.pop_back();
     }
+    for (const Vertex& v : vertices_) lightSamples(v);
+    for (const Vertex& v : vertices_) nextRay(v);
     if (!shadow_.empty()) {
       shadowRays += shadow_.size();
       rtcOccluded1M(f_.rtc, &incoherent_, shadow_.data(), unsigned(shadow_.size()), sizeof(RTCRay));
@@ -436,14 +457,13 @@ void Tracer::traceTile(int x0, int x1, int y0, int y1, int k, glm::dvec3* sums) 
   for (const Path& p : paths_) sums[p.pixel] += glm::dvec3(p.l);
 }
 
-bool Tracer::shade(Path& p, unsigned index, const Hit& hit) {
+bool Tracer::vertexAt(Path& p, const Hit& hit, Vertex& v) {
   const PathTraceSettings& st = f_.settings;
   const LightStrategy strategy = f_.options.strategy;
   const Emitters& em = f_.emitters;
   const int depth = p.depth;
   glm::vec3& l = p.l;
-  glm::vec3& throughput = p.throughput;
-  Pcg32& rng = p.rng;
+  const glm::vec3& throughput = p.throughput;
   const ObjectData& o = f_.objects[hit.object];
   const std::uint32_t* t = &o.indices[3 * std::size_t(hit.prim)];
   const float w0 = 1.0f - hit.u - hit.v;
@@ -479,16 +499,31 @@ bool Tracer::shade(Path& p, unsigned index, const Hit& hit) {
     if (len > 0.0f) ns = n * (1.0f / len);
     if (glm::dot(ns, wo) < 0.0f) ns = -ns;
   }
-  Surface varying;
-  const Surface& s =
-      o.uniform ? o.uniformSurface
-                : (varying = f_.surface(o, hit.prim, hit.u, hit.v, d, ns, entering));
-  const float eps = 1e-4f * std::max(1.0f, maxAbs(x));
-  const glm::vec3 above = x + ng * eps;
-  const bool last = depth == st.maxDepth;
+  v.s = o.uniform ? &o.uniformSurface
+                  : &varying_.emplace_back(f_.surface(o, hit.prim, hit.u, hit.v, d, ns, entering));
+  v.x = x;
+  v.wo = wo;
+  v.ng = ng;
+  v.ns = ns;
+  v.eps = 1e-4f * std::max(1.0f, maxAbs(x));
+  v.above = x + ng * v.eps;
+  v.last = depth == st.maxDepth;
+  return true;
+}
 
-  // Next-event estimation through the non-delta lobes: the shadow rays are queued with what
-  // they add.
+// The vertex's light samples: their shadow rays queued with what they add.
+void Tracer::lightSamples(const Vertex& v) {
+  const LightStrategy strategy = f_.options.strategy;
+  const Emitters& em = f_.emitters;
+  Path& p = paths_[v.path];
+  const glm::vec3& throughput = p.throughput;
+  Pcg32& rng = p.rng;
+  const Surface& s = *v.s;
+  const glm::vec3 &x = v.x, &wo = v.wo, &ng = v.ng, &ns = v.ns, &above = v.above;
+  const bool last = v.last;
+  const unsigned index = v.path;
+
+  // Next-event estimation through the non-delta lobes.
   if (s.nonDelta()) {
     LightSample ls;
     for (std::size_t i = 0; i < em.lights().size(); ++i) {
@@ -523,7 +558,22 @@ bool Tracer::shade(Path& p, unsigned index, const Hit& hit) {
       }
     }
   }
+}
 
+// The vertex's next direction: the bounce queued, or the path ended.
+void Tracer::nextRay(const Vertex& v) {
+  const PathTraceSettings& st = f_.settings;
+  const LightStrategy strategy = f_.options.strategy;
+  const Emitters& em = f_.emitters;
+  Path& p = paths_[v.path];
+  const int depth = p.depth;
+  glm::vec3& throughput = p.throughput;
+  Pcg32& rng = p.rng;
+  const Surface& s = *v.s;
+  const glm::vec3 &x = v.x, &wo = v.wo, &ng = v.ng, &ns = v.ns, &above = v.above;
+  const float eps = v.eps;
+  const bool last = v.last;
+  const unsigned index = v.path;
   // The next direction.
   const float pick = rng.uniform();
   const glm::vec2 u2 = rng.uniform2();
@@ -532,7 +582,7 @@ bool Tracer::shade(Path& p, unsigned index, const Hit& hit) {
   if (pick < s.pNonDelta) {
     // After the last vertex's light samples a non-delta bounce adds nothing more, unless the
     // area lights are found by BSDF sampling alone.
-    if (last && (strategy != LightStrategy::BsdfOnly || !em.hasArea())) return false;
+    if (last && (strategy != LightStrategy::BsdfOnly || !em.hasArea())) return;
     if (rng.uniform() < s.pDiffuse) {
       wi = Basis(ns).toWorld(cosineHemisphere(u2));
     } else {
@@ -544,9 +594,9 @@ bool Tracer::shade(Path& p, unsigned index, const Hit& hit) {
       wi = 2.0f * glm::dot(wo, h) * h - wo;
     }
     const float cosI = glm::dot(ns, wi);
-    if (!(cosI > 0.0f) || !(glm::dot(ng, wi) > 0.0f)) return false;
+    if (!(cosI > 0.0f) || !(glm::dot(ng, wi) > 0.0f)) return;
     const float pdf = s.pdf(ns, wo, wi);
-    if (!(pdf > 0.0f)) return false;
+    if (!(pdf > 0.0f)) return;
     if (s.spec == glm::vec3(0.0f)) {
       // Lambert alone: f·cos/pdf = (ρ/π)·cos / (p_nonDelta·cos/π) = ρ / p_nonDelta.
       throughput *= s.pNonDelta == 1.0f ? s.rho : s.rho * (1.0f / s.pNonDelta);
@@ -567,19 +617,18 @@ bool Tracer::shade(Path& p, unsigned index, const Hit& hit) {
     p.prevDelta = true;
     origin = x - ng * eps;
   } else {
-    return false;  // black: absorbed
+    return;  // black: absorbed
   }
   if (depth >= st.rouletteDepth) {
     const float q = std::min(0.95f, maxOf(throughput));
-    if (!(rng.uniform() < q)) return false;
+    if (!(rng.uniform() < q)) return;
     throughput /= q;
   }
-  if (!std::isfinite(throughput.r + throughput.g + throughput.b)) return false;
+  if (!std::isfinite(throughput.r + throughput.g + throughput.b)) return;
   p.prevX = x;
   p.dir = wi;
   p.depth = depth + 1;
   queueRay(index, origin, wi, std::numeric_limits<float>::infinity());
-  return true;
 }
 
 }  // namespace
