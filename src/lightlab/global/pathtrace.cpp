@@ -1,6 +1,7 @@
 #include "lightlab/global/pathtrace.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -338,7 +339,7 @@ class Tracer {
   };
   // A path's vertex, between the steps that shade it.
   struct Vertex {
-    unsigned path = 0;
+    unsigned path = 0, object = 0;
     const Surface* s = nullptr;
     glm::vec3 x{0.0f}, wo{0.0f}, ng{0.0f}, ns{0.0f}, above{0.0f};
     float eps = 0.0f;
@@ -362,7 +363,9 @@ class Tracer {
     ray.mask = 1u;
     shadowOf_.push_back({path, c});
   }
-  void queueRay(unsigned path, const glm::vec3& org, const glm::vec3& dir, float tfar) {
+  // key: the ray's group for sortRays, below kRayGroups.
+  void queueRay(unsigned path, const glm::vec3& org, const glm::vec3& dir, float tfar,
+                unsigned key) {
     RTCRayHit& rh = rays_.emplace_back();
     rh = RTCRayHit{};
     rh.ray.org_x = org.x, rh.ray.org_y = org.y, rh.ray.org_z = org.z;
@@ -372,7 +375,19 @@ class Tracer {
     rh.ray.mask = 1u;
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rayOf_.push_back(path);
+    rayKey_.push_back(key);
   }
+  // The group of a bounce from object `object` along dir: its direction's octant and the
+  // object (modulo 8).
+  static unsigned rayGroup(const glm::vec3& dir, unsigned object) {
+    return (unsigned(dir.x < 0.0f) | unsigned(dir.y < 0.0f) << 1u | unsigned(dir.z < 0.0f) << 2u) *
+               8u +
+           (object & 7u);
+  }
+  static constexpr unsigned kRayGroups = 64;
+  // Orders rays_ (and rayOf_) by their groups, stably (a counting sort), so that Embree's
+  // coherent stream traversal finds rays of one octant leaving one object side by side.
+  void sortRays();
 
   struct Shadow {
     unsigned path;
@@ -386,6 +401,9 @@ class Tracer {
   std::vector<Surface> varying_;         // the surfaces of this step's vertices where they vary
   std::vector<RTCRayHit> rays_, hits_;   // the next step's rays; the step's answered rays
   std::vector<unsigned> rayOf_, hitOf_;  // the path of each
+  std::vector<unsigned> rayKey_;         // the group of each of rays_
+  std::vector<RTCRayHit> sorted_;
+  std::vector<unsigned> sortedOf_;
   std::vector<RTCRay> shadow_;
   std::vector<Shadow> shadowOf_;
 };
@@ -406,6 +424,7 @@ void Tracer::traceTile(int x0, int x1, int y0, int y1, int k, glm::dvec3* sums) 
   paths_.clear();
   rays_.clear();
   rayOf_.clear();
+  rayKey_.clear();
   for (int y = y0; y < y1; ++y) {
     for (int x = x0; x < x1; ++x) {
       const auto i = unsigned(paths_.size());
@@ -413,7 +432,7 @@ void Tracer::traceTile(int x0, int x1, int y0, int y1, int k, glm::dvec3* sums) 
       p.pixel = std::size_t(y) * std::size_t(f_.width) + std::size_t(x);
       p.rng = sampleRng(std::uint64_t(f_.settings.seed), p.pixel, std::uint64_t(k));
       p.dir = cameraDir_[i];
-      queueRay(i, cameraOrg_[i], p.dir, 1.0f);  // the view volume: t ∈ [0, 1]
+      queueRay(i, cameraOrg_[i], p.dir, 1.0f, 0);  // the view volume: t ∈ [0, 1]
     }
   }
   cameraRays += rays_.size();
@@ -428,6 +447,7 @@ void Tracer::traceTile(int x0, int x1, int y0, int y1, int k, glm::dvec3* sums) 
     hitOf.swap(rayOf_);
     rays_.clear();
     rayOf_.clear();
+    rayKey_.clear();
     shadow_.clear();
     shadowOf_.clear();
     vertices_.clear();
@@ -451,10 +471,26 @@ void Tracer::traceTile(int x0, int x1, int y0, int y1, int k, glm::dvec3* sums) 
     }
     if (!rays_.empty()) {
       bounceRays += rays_.size();
-      rtcIntersect1M(f_.rtc, &incoherent_, rays_.data(), unsigned(rays_.size()), sizeof(RTCRayHit));
+      sortRays();
+      rtcIntersect1M(f_.rtc, &coherent_, rays_.data(), unsigned(rays_.size()), sizeof(RTCRayHit));
     }
   }
   for (const Path& p : paths_) sums[p.pixel] += glm::dvec3(p.l);
+}
+
+void Tracer::sortRays() {
+  std::array<unsigned, kRayGroups + 1> start{};
+  for (unsigned key : rayKey_) ++start[key + 1];
+  for (unsigned k = 0; k < kRayGroups; ++k) start[k + 1] += start[k];
+  sorted_.resize(rays_.size());
+  sortedOf_.resize(rays_.size());
+  for (std::size_t i = 0; i < rays_.size(); ++i) {
+    const unsigned to = start[rayKey_[i]]++;
+    sorted_[to] = rays_[i];
+    sortedOf_[to] = rayOf_[i];
+  }
+  rays_.swap(sorted_);
+  rayOf_.swap(sortedOf_);
 }
 
 bool Tracer::vertexAt(Path& p, const Hit& hit, Vertex& v) {
@@ -501,6 +537,7 @@ bool Tracer::vertexAt(Path& p, const Hit& hit, Vertex& v) {
   }
   v.s = o.uniform ? &o.uniformSurface
                   : &varying_.emplace_back(f_.surface(o, hit.prim, hit.u, hit.v, d, ns, entering));
+  v.object = hit.object;
   v.x = x;
   v.wo = wo;
   v.ng = ng;
@@ -628,7 +665,7 @@ void Tracer::nextRay(const Vertex& v) {
   p.prevX = x;
   p.dir = wi;
   p.depth = depth + 1;
-  queueRay(index, origin, wi, std::numeric_limits<float>::infinity());
+  queueRay(index, origin, wi, std::numeric_limits<float>::infinity(), rayGroup(wi, v.object));
 }
 
 }  // namespace
