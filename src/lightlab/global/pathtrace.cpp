@@ -43,6 +43,7 @@ void checkPathTraceSettings(const PathTraceSettings& s) {
 namespace {
 
 constexpr int kTile = 16;
+constexpr int kWaveSamples = 4;  // a tile's paths traced together: kTile² × this
 
 float maxAbs(const glm::vec3& p) {
   return std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
@@ -315,9 +316,9 @@ class Tracer {
   }
   std::uint64_t cameraRays = 0, bounceRays = 0, shadowRays = 0;
 
-  /// Sample k of every pixel of the tile [x0, x1) × [y0, y1), added to sums (row-major, the
-  /// picture's width).
-  void traceTile(int x0, int x1, int y0, int y1, int k, glm::dvec3* sums);
+  /// Samples [k0, k1) of every pixel of the tile [x0, x1) × [y0, y1), added to sums (row-major,
+  /// the picture's width) sample by sample.
+  void traceTile(int x0, int x1, int y0, int y1, int k0, int k1, glm::dvec3* sums);
   /// The camera's rays of the tile [x0, x1) × [y0, y1), row by row, for the traceTile calls
   /// that follow.
   void cameraRaysOf(int x0, int x1, int y0, int y1);
@@ -420,19 +421,22 @@ void Tracer::cameraRaysOf(int x0, int x1, int y0, int y1) {
   }
 }
 
-void Tracer::traceTile(int x0, int x1, int y0, int y1, int k, glm::dvec3* sums) {
+void Tracer::traceTile(int x0, int x1, int y0, int y1, int k0, int k1, glm::dvec3* sums) {
   paths_.clear();
   rays_.clear();
   rayOf_.clear();
   rayKey_.clear();
-  for (int y = y0; y < y1; ++y) {
-    for (int x = x0; x < x1; ++x) {
-      const auto i = unsigned(paths_.size());
-      Path& p = paths_.emplace_back();
-      p.pixel = std::size_t(y) * std::size_t(f_.width) + std::size_t(x);
-      p.rng = sampleRng(std::uint64_t(f_.settings.seed), p.pixel, std::uint64_t(k));
-      p.dir = cameraDir_[i];
-      queueRay(i, cameraOrg_[i], p.dir, 1.0f, 0);  // the view volume: t ∈ [0, 1]
+  for (int k = k0; k < k1; ++k) {
+    unsigned c = 0;
+    for (int y = y0; y < y1; ++y) {
+      for (int x = x0; x < x1; ++x, ++c) {
+        const auto i = unsigned(paths_.size());
+        Path& p = paths_.emplace_back();
+        p.pixel = std::size_t(y) * std::size_t(f_.width) + std::size_t(x);
+        p.rng = sampleRng(std::uint64_t(f_.settings.seed), p.pixel, std::uint64_t(k));
+        p.dir = cameraDir_[c];
+        queueRay(i, cameraOrg_[c], p.dir, 1.0f, 0);  // the view volume: t ∈ [0, 1]
+      }
     }
   }
   cameraRays += rays_.size();
@@ -702,10 +706,10 @@ void PathTracer::addSamples(int count) {
         [&](const tbb::blocked_range2d<int>& r) {
           Tracer& tracer = tracers.local();
           tracer.cameraRaysOf(r.cols().begin(), r.cols().end(), r.rows().begin(), r.rows().end());
-          // Sample by sample, so that each pixel's sum adds its samples in order.
-          for (int k = first; k < first + count; ++k) {
+          // kWaveSamples samples of the tile a wave: longer streams for Embree.
+          for (int k = first; k < first + count; k += kWaveSamples) {
             tracer.traceTile(r.cols().begin(), r.cols().end(), r.rows().begin(), r.rows().end(), k,
-                             f.sums.data());
+                             std::min(k + kWaveSamples, first + count), f.sums.data());
           }
         },
         tbb::simple_partitioner());
