@@ -9,8 +9,10 @@
 // Paths: next-event estimation at every non-specular vertex (one shadow ray to each OpenGL light,
 // one to a point of the area lights picked by power), BSDF sampling for the next direction,
 // multiple importance sampling of the two for area lights (power heuristic), Russian roulette.
-// Tiles over oneTBB; every sample's random numbers depend only on (seed, pixel, sample index), so
-// a picture is the same for any thread count and for any split into progressive batches.
+// Tiles over oneTBB, each traced in waves (a tile's paths for a few samples advance a vertex at a
+// time, each step's rays one Embree stream); every sample's random numbers depend only on (seed,
+// pixel, sample index), so a picture is the same for any thread count and for any split into
+// progressive batches.
 #pragma once
 
 #include <cstddef>
