@@ -300,12 +300,12 @@ Surface PathTracer::Impl::surface(const ObjectData& o, std::uint32_t prim, float
 
 namespace {
 
-// One thread's paths, traced as a wave: every path of a tile for one sample index advances one
-// vertex at a time, and each step's rays go to Embree as one stream (rtcIntersect1M for the
-// camera's rays, coherent, and for the bounces; rtcOccluded1M, which sorts by octant, for the
-// shadow rays). A path's arithmetic is the same as one path traced alone, in the same order: its
-// emission at vertex k, then its light samples at k (once their shadow rays are answered), then
-// vertex k + 1.
+// One thread's paths, traced as a wave: every path of a tile for a few samples advances one
+// vertex at a time, and each step's rays go to Embree as one stream (rtcIntersect1M, coherent,
+// for the camera's rays and for the bounces sorted by octant and object; rtcOccluded1M, which
+// sorts by octant itself, for the shadow rays). A path's arithmetic is the same as one path
+// traced alone, in the same order: its emission at vertex k, then its light samples at k (once
+// their shadow rays are answered), then vertex k + 1.
 class Tracer {
  public:
   explicit Tracer(const PathTracer::Impl& f) : f_(f) {
