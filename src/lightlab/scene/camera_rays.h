@@ -4,7 +4,10 @@
 // (GL's window coordinates), so that t ∈ [0, 1] is exactly the view volume's depth range.
 #pragma once
 
+#include <cstddef>
+
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
@@ -21,6 +24,9 @@ struct CameraRays {
   /// integers) under the viewport (0, 0, width, height): org on the near plane, org + dir on the
   /// far plane, eye space.
   void ray(double xw, double yw, glm::vec3& org, glm::vec3& dir) const;
+  /// ray() for each of n window positions pos[i] (the same bits), in chunks whose divisions the
+  /// compiler can do several at once; a row's y term is computed once.
+  void rays(const glm::dvec2* pos, std::size_t n, glm::vec3* org, glm::vec3* dir) const;
 };
 
 }  // namespace lightlab

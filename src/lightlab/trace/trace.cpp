@@ -42,7 +42,12 @@ constexpr int kTilePixels = kTile * kTile;
 // GL 2.1 §2.14.9: clamp, then round to nearest (ties to even, as the framebuffer's conversion).
 std::uint8_t toUnorm8(float c) {
   if (!(c > 0.0f)) return 0;  // also NaN, as the rasterizer's conversion gives
-  return static_cast<std::uint8_t>(std::lrint(std::min(c, 1.0f) * 255.0f));
+  // std::lrint of x in [0, 255] without the library call: x + 2²³ rounds x to an integer in the
+  // current rounding mode (to nearest, ties to even), exactly as lrint; − 2²³ is then exact
+  // (IEEE arithmetic: the compiler may not fold the two, there is no -ffast-math).
+  constexpr float kShift = 8388608.0f;
+  const float x = std::min(c, 1.0f) * 255.0f;
+  return static_cast<std::uint8_t>((x + kShift) - kShift);
 }
 
 // a0 + (a1 − a0)·b1 + (a2 − a0)·b2, in the rasterizer's order (Fragments::interp): b1, b2 are
@@ -237,9 +242,10 @@ class Tracer {
 
   void batch(const glm::dvec2* pos, std::size_t n, glm::vec4* out) {
     hits_.assign(n, PixelHit{});
+    points_.resize(n);
     orgs_.resize(n);
     dirs_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) f_.camera.ray(pos[i].x, pos[i].y, orgs_[i], dirs_[i]);
+    f_.camera.rays(pos, n, orgs_.data(), dirs_.data());
     primaryRays += n;
     if (mode_ != DepthMode::Nothing) {
       tracePrimary(orgs_.data(), dirs_.data(), n, hits_.data());
@@ -255,6 +261,7 @@ class Tracer {
     while (spawn()) {
       const std::size_t m = paths_.size();
       hits_.assign(m, PixelHit{});
+      points_.resize(m);
       secondaryRays += m;
       traceNearest(orgs_.data(), dirs_.data(), m, hits_.data());
       local_.resize(m);
@@ -274,7 +281,10 @@ class Tracer {
   // F = F0 + (1 − F0)(1 − cos θ)^5, F0 = ((n1 − n2)/(n1 + n2))², θ the angle on the side of the
   // lower index); total internal reflection sends k_t along the reflected ray.
   bool spawn() {
-    nextOrgs_.clear(), nextDirs_.clear(), nextPaths_.clear();
+    // At most two rays a hit, written by index (no growth checks), trimmed at the end.
+    std::size_t next = 0;
+    nextOrgs_.resize(2 * paths_.size()), nextDirs_.resize(2 * paths_.size());
+    nextPaths_.resize(2 * paths_.size());
     for (std::size_t i = 0; i < paths_.size(); ++i) {
       const PixelHit& h = hits_[i];
       const Path& path = paths_[i];
@@ -282,9 +292,7 @@ class Tracer {
       const ObjectOptics& optics = g_.optics[std::size_t(h.object)];
       if (!optics.any()) continue;
       const ObjectData& o = f_.objects[std::size_t(h.object)];
-      const std::uint32_t v0 = o.vertex(h.prim, 0), v1 = o.vertex(h.prim, 1),
-                          v2 = o.vertex(h.prim, 2);
-      const glm::vec3 p = interp(o.pEye[v0], o.pEye[v1], o.pEye[v2], h.u, h.v);
+      const glm::vec3 p = points_[i];
       const glm::vec3 d = glm::normalize(dirs_[i]);
       glm::vec3 ng = glm::normalize(o.faceNormal[h.prim]);
       glm::vec3 ns = ng;
@@ -318,13 +326,15 @@ class Tracer {
       auto add = [&](const glm::vec3& org, const glm::vec3& dir, const glm::vec3& k2) {
         const glm::vec3 w = path.weight * k2;
         if (std::max({w.r, w.g, w.b}) <= 0.0f) return;
-        nextOrgs_.push_back(org);
-        nextDirs_.push_back(dir);
-        nextPaths_.push_back({path.sample, w, path.depth + 1});
+        nextOrgs_[next] = org;
+        nextDirs_[next] = dir;
+        nextPaths_[next] = {path.sample, w, path.depth + 1};
+        ++next;
       };
       add(p + ng * eps, d + 2.0f * cosI * ns, kr);
       if (!total) add(p - ng * eps, eta * d + (eta * cosI - std::sqrt(k)) * ns, kt);
     }
+    nextOrgs_.resize(next), nextDirs_.resize(next), nextPaths_.resize(next);
     orgs_.swap(nextOrgs_), dirs_.swap(nextDirs_), paths_.swap(nextPaths_);
     return !paths_.empty();
   }
@@ -344,10 +354,15 @@ class Tracer {
     return c;
   }
 
-  // Window depth of a hit (GL 2.1 §2.11.1: z_w = n + (f − n)·(z_ndc + 1)/2).
-  float windowDepth(const ObjectData& o, unsigned prim, float u, float v) const {
-    const glm::vec3 p = interp(o.pEye[o.vertex(prim, 0)], o.pEye[o.vertex(prim, 1)],
-                               o.pEye[o.vertex(prim, 2)], u, v);
+  // The eye-space point of a hit: its triangle's corners interpolated (the one computation of
+  // it; points_ keeps it per hit for the shadow rays, Phong's inputs and the next wave).
+  static glm::vec3 pointOf(const ObjectData& o, unsigned prim, float u, float v) {
+    return interp(o.pEye[o.vertex(prim, 0)], o.pEye[o.vertex(prim, 1)], o.pEye[o.vertex(prim, 2)],
+                  u, v);
+  }
+
+  // Window depth of a hit at eye-space point p (GL 2.1 §2.11.1: z_w = n + (f − n)·(z_ndc + 1)/2).
+  float windowDepth(const glm::vec3& p) const {
     const glm::vec4 clip = f_.camera.clipFromView * glm::vec4(p, 1.0f);
     const float zNdc = clip.z / clip.w;
     const float n = std::clamp(s_.raster.depthNear, 0.0f, 1.0f);
@@ -382,6 +397,8 @@ class Tracer {
     for (std::size_t k = 0; k < n; ++k) {
       if (stream_.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
       resolve(out[k], stream_.geomID[k], stream_.primID[k], stream_.u[k], stream_.v[k], dir[k]);
+      points_[k] =
+          pointOf(f_.objects[stream_.geomID[k]], stream_.primID[k], stream_.u[k], stream_.v[k]);
     }
   }
 
@@ -415,13 +432,14 @@ class Tracer {
         float stored = clearDepth;
         const HitRecord* winner = nullptr;
         for (const HitRecord& r : list) {
-          const float z = windowDepth(f_.objects[r.object], r.prim, r.u, r.v);
+          const float z = windowDepth(pointOf(f_.objects[r.object], r.prim, r.u, r.v));
           if (s_.raster.depthTest && !depthPasses(s_.raster.depthFunc, z, stored)) continue;
           winner = &r;
           stored = z;
         }
         if (winner != nullptr) {
           resolve(out[k], winner->object, winner->prim, winner->u, winner->v, dir[k]);
+          points_[k] = pointOf(f_.objects[winner->object], winner->prim, winner->u, winner->v);
         }
       }
       return;
@@ -431,11 +449,10 @@ class Tracer {
       if (stream_.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
       const unsigned object = stream_.geomID[k], prim = stream_.primID[k];
       const float u = stream_.u[k], v = stream_.v[k];
-      if (!depthPasses(s_.raster.depthFunc, windowDepth(f_.objects[object], prim, u, v),
-                       clearDepth)) {
-        continue;
-      }
+      const glm::vec3 p = pointOf(f_.objects[object], prim, u, v);
+      if (!depthPasses(s_.raster.depthFunc, windowDepth(p), clearDepth)) continue;
       resolve(out[k], object, prim, u, v, dir[k]);
+      points_[k] = p;
     }
   }
 
@@ -452,7 +469,7 @@ class Tracer {
     const std::vector<Light>& lights = f_.eyeLights.lights;
     const std::size_t lightCount = lights.size();
     vis_.assign(n * lightCount, 1.0f);
-    shadowSlot_.clear();
+
     // At most every light's rays from every hit.
     std::size_t most = 0;
     for (std::size_t l = 0; l < lightCount; ++l) {
@@ -460,20 +477,28 @@ class Tracer {
         most += g_.shadows[l].radius > 0.0f ? std::size_t(g_.shadows[l].samples) : 1;
     }
     shadowStream_.resize(n * most, detail::kShadowMask);
+    shadowSlot_.resize(n * most);  // written by index, as the stream
     std::size_t m = 0;
-    // Each hit's point and unit geometric normal on the side its ray came from (zero: none).
-    hitP_.resize(n), hitN_.resize(n);
+    // Each hit's unit geometric normal on the side its ray came from (zero: none), and the
+    // origin of its shadow rays: off the surface by a self-intersection epsilon, along that
+    // normal (then `bias` along the ray to the light is skipped, tnear, as the shadow maps' bias
+    // counts the receiver this much closer to the light).
+    hitN_.resize(n), hitOrg_.resize(n);
+    lit_.clear();  // the hits with a normal, in order: the only ones that cast shadow rays
     for (std::size_t i = 0; i < n; ++i) {
       const PixelHit& h = hits[i];
       hitN_[i] = glm::vec3(0.0f);
       if (h.object < 0) continue;
       const ObjectData& o = f_.objects[std::size_t(h.object)];
-      hitP_[i] = interp(o.pEye[o.vertex(h.prim, 0)], o.pEye[o.vertex(h.prim, 1)],
-                        o.pEye[o.vertex(h.prim, 2)], h.u, h.v);
       glm::vec3 ng = o.faceNormal[h.prim];
       if (glm::dot(ng, dirs[i]) > 0.0f) ng = -ng;
       const float len = glm::length(ng);
-      if (len > 0.0f) hitN_[i] = ng / len;
+      if (!(len > 0.0f)) continue;
+      hitN_[i] = ng / len;
+      const glm::vec3& p = points_[i];
+      const float epsilon = 1e-4f * std::max(1.0f, maxAbs(p));
+      hitOrg_[i] = p + hitN_[i] * epsilon;
+      lit_.push_back(std::uint32_t(i));
     }
     for (std::size_t l = 0; l < lightCount; ++l) {
       const detail::LightRays& rays = g_.shadows[l];
@@ -486,28 +511,27 @@ class Tracer {
         const float length = glm::length(d);
         return length > 0.0f ? rays.bias / length : 0.0f;
       };
-      for (std::size_t i = 0; i < n; ++i) {
+      const float directionalNear = directional ? nearOf(centre) : 0.0f;
+      for (const std::uint32_t i : lit_) {
         const PixelHit& h = hits[i];
         const glm::vec3 ng = hitN_[i];
-        if (ng == glm::vec3(0.0f)) continue;
-        const glm::vec3& p = hitP_[i];
+        const glm::vec3& p = points_[i];
         const glm::vec3 toLight = directional ? centre : centre - p;
         if (!(glm::dot(toLight, ng) > 0.0f)) continue;
         if (!contributes(h, l, p)) continue;
-        // Off the surface by a self-intersection epsilon (along the normal, on the side the ray
-        // came from); then `bias` along the ray to the light is skipped (tnear), as the shadow
-        // maps' bias counts the receiver this much closer to the light.
-        const float epsilon = 1e-4f * std::max(1.0f, maxAbs(p));
-        const glm::vec3 org = p + ng * epsilon;
+        const glm::vec3& org = hitOrg_[i];
         const int count = directional || rays.radius <= 0.0f ? 1 : rays.samples;
         vis_[i * lightCount + l] = 0.0f;
         if (count == 1) {
           // Toward the light's point (up to just short of it), or along its direction.
-          const glm::vec3 dir = directional ? centre : centre - org;
-          shadowStream_.set(m++, org, dir,
-                            directional ? std::numeric_limits<float>::infinity() : 0.9999f,
-                            nearOf(dir));
-          shadowSlot_.push_back({std::uint32_t(i * lightCount + l), 1.0f});
+          if (directional) {
+            shadowStream_.set(m++, org, centre, std::numeric_limits<float>::infinity(),
+                              directionalNear);
+          } else {
+            const glm::vec3 dir = centre - org;
+            shadowStream_.set(m++, org, dir, 0.9999f, nearOf(dir));
+          }
+          shadowSlot_[m - 1] = {std::uint32_t(i * lightCount + l), 1.0f};
           continue;
         }
         // Stratified over the sphere (z = 1 − 2u, φ = 2πv in a k×⌈count/k⌉ grid), the grid
@@ -524,8 +548,8 @@ class Tracer {
           target += rays.radius * glm::vec3(r * std::cos(phi), r * std::sin(phi), z);
           // Toward a point of the light: up to just short of it.
           const glm::vec3 dir = target - org;
+          shadowSlot_[m] = {std::uint32_t(i * lightCount + l), 1.0f / float(count)};
           shadowStream_.set(m++, org, dir, 0.9999f, nearOf(dir));
-          shadowSlot_.push_back({std::uint32_t(i * lightCount + l), 1.0f / float(count)});
         }
       }
     }
@@ -748,7 +772,7 @@ class Tracer {
       const PixelHit& h = hits[index[i]];
       const std::uint32_t v0 = o.vertex(h.prim, 0), v1 = o.vertex(h.prim, 1),
                           v2 = o.vertex(h.prim, 2);
-      const glm::vec3 pEye = interp(o.pEye[v0], o.pEye[v1], o.pEye[v2], h.u, h.v);
+      const glm::vec3& pEye = points_[index[i]];
       glm::vec3 nrm = interp(o.nEye[o.attribute(h.prim, 0)], o.nEye[o.attribute(h.prim, 1)],
                              o.nEye[o.attribute(h.prim, 2)], h.u, h.v);
       const float len = glm::length(nrm);
@@ -803,6 +827,7 @@ class Tracer {
   bool optics_ = false;  // some object reflects or refracts, and maxDepth > 0
   std::vector<HitRecord> scratch_;
   std::vector<PixelHit> hits_;
+  std::vector<glm::vec3> points_;  // per hit of hits_: its eye-space point (pointOf)
   std::vector<glm::vec3> orgs_, dirs_, nextOrgs_, nextDirs_;
   std::vector<Path> paths_, nextPaths_;
   std::vector<glm::vec4> local_, primary_;
@@ -816,10 +841,11 @@ class Tracer {
     float weight;
   };
   std::vector<float> vis_, visPlanes_;
-  std::vector<glm::vec3> hitP_, hitN_;
+  std::vector<glm::vec3> hitN_, hitOrg_;
+  std::vector<std::uint32_t> lit_;
   RayStream stream_, shadowStream_;
   // Phong: lightMatters_[(object·2 + back)·lights + l] (lightCanMatter).
-  std::vector<bool> lightMatters_;
+  std::vector<unsigned char> lightMatters_;
   std::vector<SpotTest> spots_;
   // shadeHits' rays under `secondary` (else null), and Phong's viewer planes for them.
   const glm::vec3* viewerDirs_ = nullptr;

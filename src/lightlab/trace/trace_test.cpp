@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "lightlab/image/png.h"
 #include "lightlab/render/render.h"
 #include "lightlab/render/test_shapes.h"
+#include "lightlab/scene/camera_rays.h"
 #include "lightlab/scene/scene_json.h"
 
 namespace lightlab::trace {
@@ -242,3 +244,40 @@ TEST(TraceRenderer, DrawsAnEmptySceneInTheClearColour) {
 
 }  // namespace
 }  // namespace lightlab::trace
+
+namespace lightlab {
+namespace {
+
+// The tracer's camera rays come from CameraRays::rays (a tile's positions at once); they must be
+// CameraRays::ray's, bit for bit, whatever the projection and the positions' order.
+TEST(CameraRays, BatchedRaysAreTheSingleRaysBitForBit) {
+  const glm::mat4 projections[] = {
+      glm::perspective(glm::radians(40.0f), 1920.0f / 1080.0f, 0.1f, 100.0f),
+      glm::frustum(-0.3f, 0.5f, -0.2f, 0.25f, 0.5f, 40.0f),  // off-axis
+      glm::ortho(-3.0f, 2.0f, -1.5f, 1.0f, -5.0f, 7.0f)};
+  for (const glm::mat4& projection : projections) {
+    CameraRays camera;
+    camera.width = 37;
+    camera.height = 23;
+    camera.setProjection(projection);
+    std::vector<glm::dvec2> pos;
+    for (int y = 0; y < 23; ++y) {
+      for (int x = 0; x < 37; ++x) pos.push_back({x + 0.5, y + 0.5});  // rows: y repeats
+    }
+    std::srand(7);
+    for (int i = 0; i < 101; ++i) {  // a chunk-crossing run of arbitrary positions
+      pos.push_back({37.0 * std::rand() / RAND_MAX, 23.0 * std::rand() / RAND_MAX});
+    }
+    std::vector<glm::vec3> org(pos.size()), dir(pos.size());
+    camera.rays(pos.data(), pos.size(), org.data(), dir.data());
+    for (std::size_t i = 0; i < pos.size(); ++i) {
+      glm::vec3 o, d;
+      camera.ray(pos[i].x, pos[i].y, o, d);
+      ASSERT_EQ(0, std::memcmp(&o, &org[i], sizeof o)) << "ray " << i;
+      ASSERT_EQ(0, std::memcmp(&d, &dir[i], sizeof d)) << "ray " << i;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace lightlab
