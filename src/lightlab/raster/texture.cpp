@@ -12,15 +12,36 @@ int wrapIndex(int i, int size, TextureWrap wrap) {
   return m < 0 ? m + size : m;
 }
 
+// std::floor of a finite float without the library call (x86-64's baseline has no rounding
+// instruction): the same value for every finite c, −0 included (a float of magnitude ≥ 2²³ is an
+// integer already).
+float floorOf(float c) {
+  if (!(std::abs(c) < 8388608.0f)) return c;
+  const float t = float(int(c));
+  const float f = t > c ? t - 1.0f : t;
+  return f == 0.0f ? c * 0.0f : f;  // floor(−0) = −0, floor(−0.3) = −1, floor(0.3) = +0
+}
+
+// k / 255 for each byte k (the same quotients, looked up).
+struct ByteFractions {
+  float of[256];
+  ByteFractions() {
+    for (int k = 0; k < 256; ++k) of[k] = float(k) / 255.0f;
+  }
+};
+const ByteFractions kByteFractions;
+
 glm::vec4 texel(const Texture& t, int i, int j) {
-  return glm::vec4(t.texels[std::size_t(j) * std::size_t(t.width) + std::size_t(i)]) / 255.0f;
+  const glm::u8vec4 c = t.texels[std::size_t(j) * std::size_t(t.width) + std::size_t(i)];
+  const float* f = kByteFractions.of;
+  return {f[c.r], f[c.g], f[c.b], f[c.a]};
 }
 
 // A coordinate scaled to texels, kept in a range where the float → int conversion is defined
 // (repeat is periodic, so reducing it first changes nothing).
 float scaled(float c, int size, TextureWrap wrap) {
   if (!std::isfinite(c)) return 0.0f;
-  if (wrap == TextureWrap::Repeat) c -= std::floor(c);
+  if (wrap == TextureWrap::Repeat) c -= floorOf(c);
   return std::clamp(c, -1.0f, 2.0f) * float(size);
 }
 
@@ -29,14 +50,14 @@ float scaled(float c, int size, TextureWrap wrap) {
 glm::vec4 sampleTexture(const Texture& t, glm::vec2 st) {
   const float u = scaled(st.x, t.width, t.wrapS), v = scaled(st.y, t.height, t.wrapT);
   if (t.filter == TextureFilter::Nearest) {
-    return texel(t, wrapIndex(int(std::floor(u)), t.width, t.wrapS),
-                 wrapIndex(int(std::floor(v)), t.height, t.wrapT));
+    return texel(t, wrapIndex(int(floorOf(u)), t.width, t.wrapS),
+                 wrapIndex(int(floorOf(v)), t.height, t.wrapT));
   }
   // GL 2.1 eq. 3.25: i0 = floor(u − ½), α = frac(u − ½); likewise j0, β. The blend runs in
   // 8-bit fixed point with α, β rounded to 1/256, as llvmpipe's sampler for RGBA8 textures does
   // (the exact formula differs from it by at most 1/255, on ~20% of pixels).
   const float uu = u - 0.5f, vv = v - 0.5f;
-  const float fu = std::floor(uu), fv = std::floor(vv);
+  const float fu = floorOf(uu), fv = floorOf(vv);
   const int wu = int(std::lrint((uu - fu) * 256.0f)), wv = int(std::lrint((vv - fv) * 256.0f));
   const int i0 = wrapIndex(int(fu), t.width, t.wrapS),
             i1 = wrapIndex(int(fu) + 1, t.width, t.wrapS);

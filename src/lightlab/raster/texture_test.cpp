@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace lightlab::raster {
@@ -45,6 +48,48 @@ TEST(Texture, NonFiniteCoordinatesAreDefined) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const glm::vec4 c = sampleTexture(t, {nan, 1e30f});
   for (int i = 0; i < 4; ++i) EXPECT_FALSE(std::isnan(c[i]));
+}
+
+// GL 2.1 §3.8.8: nearest takes texel ⌊u⌋ of u = frac(s)·width under repeat. Just below an
+// integer, at −0 and near ±2²³ (where floats are whole), the texel is the one std::floor names.
+TEST(Texture, NearestTakesTheFloorsTexelAtEveryBoundary) {
+  Texture t;
+  t.width = 8;
+  t.height = 1;
+  for (int i = 0; i < 8; ++i) t.texels.push_back({std::uint8_t(i), 0, 0, 255});
+  t.filter = TextureFilter::Nearest;
+  const float below = std::nextafter(1.0f, 0.0f);
+  const float coordinates[] = {-0.0f,
+                               0.0f,
+                               -1e-7f,
+                               1e-7f,
+                               below,
+                               -below,
+                               0.125f,
+                               -0.125f,
+                               0.9375f,
+                               -0.9375f,
+                               3.5625f,
+                               -3.5625f,
+                               8388607.5f,
+                               -8388607.5f,
+                               8388608.0f,
+                               -8388609.0f,
+                               1e9f,
+                               -1e9f,
+                               std::nextafter(0.125f, 0.0f),
+                               std::nextafter(-0.125f, 0.0f)};
+  for (const TextureWrap wrap : {TextureWrap::Repeat, TextureWrap::ClampToEdge}) {
+    t.wrapS = t.wrapT = wrap;
+    for (const float s : coordinates) {
+      float c = s;
+      if (wrap == TextureWrap::Repeat) c -= std::floor(c);
+      const float u = std::clamp(c, -1.0f, 2.0f) * 8.0f;
+      int i = int(std::floor(u));
+      i = wrap == TextureWrap::Repeat ? ((i % 8) + 8) % 8 : std::clamp(i, 0, 7);
+      EXPECT_EQ(sampleTexture(t, {s, 0.5f}).r, float(i) / 255.0f) << "s = " << s;
+    }
+  }
 }
 
 TEST(Texture, EnvironmentModes) {
