@@ -332,7 +332,10 @@ class Tracer {
         ++next;
       };
       add(p + ng * eps, d + 2.0f * cosI * ns, kr);
-      if (!total) add(p - ng * eps, eta * d + (eta * cosI - std::sqrt(k)) * ns, kt);
+      // (No refraction where k_t is zero: add() would drop it, its weight being 0.)
+      if (!total && kt != glm::vec3(0.0f)) {
+        add(p - ng * eps, eta * d + (eta * cosI - std::sqrt(k)) * ns, kt);
+      }
     }
     nextOrgs_.resize(next), nextDirs_.resize(next), nextPaths_.resize(next);
     orgs_.swap(nextOrgs_), dirs_.swap(nextDirs_), paths_.swap(nextPaths_);
