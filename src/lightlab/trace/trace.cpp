@@ -36,7 +36,7 @@ double secondsSince(Clock::time_point start) {
 }
 
 // Pixels per tile side: a tile is one task, its rays go to Embree as streams (RayStream).
-constexpr int kTile = 16;
+constexpr int kTile = 32;
 constexpr int kTilePixels = kTile * kTile;
 
 // GL 2.1 §2.14.9: clamp, then round to nearest (ties to even, as the framebuffer's conversion).
