@@ -53,4 +53,47 @@ std::size_t TriangleRasterizer::rasterizeDepth(const Triangle& t, const Pipeline
   return count;
 }
 
+std::size_t TriangleRasterizer::markOwners(const Triangle& t, const PipelineState& s, int x0,
+                                           int y0, int x1, int y1, TileOwners& owners,
+                                           std::uint32_t ownerId) {
+  if (simd) {  // (the span kernel's group loop, which rasterizePerPixel's SIMD path runs)
+    detail::SpanJob j;
+    spanCoverage(t, s, x0, y0, x1, y1, false, j);
+    j.owner = owners.id;
+    j.ownerX0 = owners.x0;
+    j.ownerY0 = owners.y0;
+    j.ownerStride = kTileSize;
+    j.ownerId = ownerId;
+    return detail::markOwnersSpan(j);
+  }
+  std::size_t count = 0;
+  float* const depth = fb.depth.data();
+  const auto width = std::size_t(fb.width);
+  // rasterizePerPixel's depths: from the depth plane on every path.
+  const DepthPlane plane = depthPlaneOf(t);
+  const bool lessWrite = s.depthTest && s.depthFunc == DepthFunc::Less && s.depthMask;
+  forEachCoveredRow(t.fixed, x0, y0, x1, y1, [&](int y, int first, int last) {
+    count += std::size_t(last - first + 1);
+    const float row = depthRow(plane, y);
+    float* const d = depth + std::size_t(y) * width;
+    std::uint32_t* const id = &owners.at(owners.x0, y);  // x at id[x − x0]
+    const int ox = owners.x0;
+    if (lessWrite) {
+      for (int x = first; x <= last; ++x) {
+        const float z = plane.dx * float(x - plane.refX) + row;
+        const bool passes = z < d[x];  // (a NaN depth fails, as in depthTest)
+        d[x] = passes ? z : d[x];
+        id[x - ox] = passes ? ownerId : id[x - ox];
+      }
+    } else {
+      for (int x = first; x <= last; ++x) {
+        if (depthTest(s, std::size_t(y) * width + std::size_t(x), depthAt(plane, x, y))) {
+          id[x - ox] = ownerId;
+        }
+      }
+    }
+  });
+  return count;
+}
+
 }  // namespace lightlab::raster

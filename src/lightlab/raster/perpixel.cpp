@@ -44,7 +44,8 @@ glm::vec3 planeNormal(const Vertex* const* v) {
 }  // namespace
 
 std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const PipelineState& s, int x0,
-                                                  int y0, int x1, int y1) {
+                                                  int y0, int x1, int y1, const TileOwners* owners,
+                                                  std::uint32_t ownerId) {
   static const LightingState kDefaultLighting;
   const LightingState& lighting = s.lighting ? *s.lighting : kDefaultLighting;
   detail::FragmentSink sink;
@@ -201,6 +202,13 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
   if (simd && std::min(x1, t.fixed.maxX) - std::max(x0, t.fixed.minX) >= kSpanMinWidth) {
     detail::PerPixelJob j;
     spanCoverage(t, s, x0, y0, x1, y1, true, j.span);
+    if (owners != nullptr) {
+      j.span.owner = owners->id;
+      j.span.ownerX0 = owners->x0;
+      j.span.ownerY0 = owners->y0;
+      j.span.ownerStride = kTileSize;
+      j.span.ownerId = ownerId;
+    }
     for (int k = 0; k < 3; ++k) {
       const Vertex& u = *v[k];
       const glm::vec4 c = colorOf(k);
@@ -221,7 +229,9 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
       count += std::size_t(last - first + 1);
       for (int x = first; x <= last; ++x) {
         const std::size_t p = std::size_t(y) * std::size_t(fb.width) + std::size_t(x);
-        if (!depthTest(s, p, depthAt(depth, x, y))) continue;
+        if (owners != nullptr ? owners->at(x, y) != ownerId
+                              : !depthTest(s, p, depthAt(depth, x, y)))
+          continue;
         const Weights w = weightsAt(plane, invW, x, y);
         const glm::vec3 pEye = interp<3>(v, w.b, &Vertex::pEye);
         glm::vec3 n = interp<3>(v, w.b, &Vertex::nEye);

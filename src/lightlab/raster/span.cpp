@@ -58,7 +58,8 @@ HWY_INLINE void storePassed(D d, hn::Vec<D> v, hn::Mask<D> pass, hn::TFromD<D>* 
 
 // The depth tests the group loop is specialized on: the usual functions get their comparison
 // inlined, the rest (and no test) a switch per group.
-enum class DepthMode { Less, LessEqual, Any };
+// Owner: no depth test or write; the pixels whose owner entry is the job's (SpanJob::owner).
+enum class DepthMode { Less, LessEqual, Any, Owner };
 
 template <DepthMode kMode>
 HWY_INLINE MF depthPassesIn(DepthFunc f, const VF& z, const VF& stored) {
@@ -89,7 +90,7 @@ LIGHTLAB_KERNEL_INLINE inline void groupsOfRow(const SpanJob* job, Shade* shadeP
   const std::size_t lanes = hn::Lanes(df);
   const SpanJob& jr = *job;
   count += std::size_t(last - first + 1);
-  const bool depthTest = kMode != DepthMode::Any || jr.depthTest;
+  const bool depthTest = kMode != DepthMode::Owner && (kMode != DepthMode::Any || jr.depthTest);
   const bool depthWrite = jr.depthWrite;
   const DepthFunc depthFunc = jr.depthFunc;
   const VF iota = hn::Iota(df, 0.0f);
@@ -97,6 +98,10 @@ LIGHTLAB_KERNEL_INLINE inline void groupsOfRow(const SpanJob* job, Shade* shadeP
   const VF rowZ = hn::Set(df, depthRow(jr.depthPlane, y));
   const int refX = jr.depthPlane.refX;
   float* const depthRowAt = jr.depth + std::size_t(y) * jr.stride;
+  const std::uint32_t* const ownerRowAt =
+      kMode == DepthMode::Owner ? jr.owner + std::size_t(y - jr.ownerY0) * jr.ownerStride : nullptr;
+  const int ownerX0 = jr.ownerX0;
+  const std::uint32_t ownerId = jr.ownerId;
   VF px[3], yTerm[3], invW[3];
   if constexpr (kWeighted) {
     const float cy = float(y) + 0.5f;
@@ -121,6 +126,15 @@ LIGHTLAB_KERNEL_INLINE inline void groupsOfRow(const SpanJob* job, Shade* shadeP
     const VF fx = xs - depthRef;
     const VF z = zdx * fx + rowZ;
     MF pass = covered;
+    if constexpr (kMode == DepthMode::Owner) {
+      const DU du;
+      const std::uint32_t* at = ownerRowAt + (x - ownerX0);
+      const auto ids =
+          full ? hn::LoadU(du, at) : hn::MaskedLoad(hn::RebindMask(du, covered), du, at);
+      const MF mine = hn::RebindMask(df, hn::Eq(ids, hn::Set(du, ownerId)));
+      pass = full ? mine : hn::And(covered, mine);
+      if (hn::AllFalse(df, pass)) return;
+    }
     if (depthTest) {
       float* depthAt = depthRowAt + x;
       const VF stored = full ? hn::LoadU(df, depthAt) : hn::MaskedLoad(covered, df, depthAt);
@@ -264,6 +278,35 @@ std::size_t SpanKernel(const SpanJob& job) {
   return job.colors.perspective ? smoothSpans<true>(job) : smoothSpans<false>(job);
 }
 
+// The depth pre-pass of visible-only shading: the job's id written where the test passed.
+struct OwnerMark {
+  explicit OwnerMark(const SpanJob& j)
+      : owner(const_cast<std::uint32_t*>(j.owner)),
+        x0(j.ownerX0),
+        y0(j.ownerY0),
+        stride(j.ownerStride),
+        id(j.ownerId) {}
+  struct Row {
+    hn::Vec<DU> id;
+    std::uint32_t* owner;  // the row's pixel x0
+    int x0;
+    void group(int x, const VF&, const MF& pass, const VF&, const VF&) const {
+      const DU du;
+      storePassed(du, id, hn::RebindMask(du, pass), owner + (x - x0));
+    }
+  };
+  Row row(int y) const { return Row{hn::Set(DU(), id), owner + std::size_t(y - y0) * stride, x0}; }
+  std::uint32_t* const owner;
+  const int x0, y0;
+  const std::size_t stride;
+  const std::uint32_t id;
+};
+
+std::size_t OwnerKernel(const SpanJob& job) {
+  OwnerMark mark(job);
+  return forEachGroupOf(job, mark);
+}
+
 struct PerPixelShade {
   PerPixelShade(const PerPixelJob& job, FragmentSink& fragments)
       : j(job), sink(fragments), attributes(job.textured ? 12 : 10) {
@@ -315,6 +358,7 @@ std::size_t PerPixelSpanKernel(const PerPixelJob& job, FragmentSink& sink) {
   const PerPixelJob j = job;
   PerPixelShade shade(j, sink);
   // (The lighting of each fragment outweighs a switch per group.)
+  if (j.span.owner != nullptr) return forEachGroup<DepthMode::Owner, true>(j.span, shade);
   return forEachGroup<DepthMode::Any, true>(j.span, shade);
 }
 
@@ -326,6 +370,11 @@ HWY_AFTER_NAMESPACE();
 namespace lightlab::raster::detail {
 HWY_EXPORT(SpanKernel);
 HWY_EXPORT(PerPixelSpanKernel);
+HWY_EXPORT(OwnerKernel);
+
+std::size_t markOwnersSpan(const SpanJob& job) {
+  return HWY_DYNAMIC_DISPATCH(OwnerKernel)(job);
+}
 
 std::size_t rasterizeSpan(const SpanJob& job) {
   return HWY_DYNAMIC_DISPATCH(SpanKernel)(job);

@@ -61,10 +61,21 @@ struct SpanJob {
   float* depth;          ///< row y starts at depth + y·stride
   std::uint32_t* color;  ///< RGBA8 as one little-endian word per pixel, rows as depth
   std::size_t stride;
+  /// Per-pixel lighting only: when not null, a pixel passes when it is covered and
+  /// owner[(y − ownerY0)·ownerStride + x − ownerX0] is ownerId (the fragment a depth pre-pass
+  /// found visible there), in place of the depth test and write.
+  const std::uint32_t* owner = nullptr;
+  int ownerX0 = 0, ownerY0 = 0;
+  std::size_t ownerStride = 0;
+  std::uint32_t ownerId = 0;
 };
 
 /// Draws the job; returns the number of covered pixels (before the depth test).
 std::size_t rasterizeSpan(const SpanJob& job);
+
+/// The depth test and write of the job, and its ownerId at owner's entry of each pixel that
+/// passed (owner must be set; no colour is written). Returns the covered pixels.
+std::size_t markOwnersSpan(const SpanJob& job);
 
 /// Per-pixel lighting: the fragments that pass the depth test (whose depth is written) are
 /// appended to `sink` with their interpolated eye-space position, unit normal (n/|n|, or n when

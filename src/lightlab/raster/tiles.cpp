@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
+#include <iterator>
 #include <limits>
 #include <mutex>
 
@@ -41,6 +43,30 @@ void prepareRows(Framebuffer& fb, const PendingClear& clear, int tileX0, int til
     } else {
       prefetchLines(&fb.depth[row], width * 4);
     }
+  }
+}
+
+// Whether a tile's primitives all take visible-only shading (TileOwners): triangles lit per pixel
+// with shadow maps (whose lookups make a hidden fragment's lighting worth a pre-pass), every
+// colour channel written (so the last fragment to pass a pixel's depth test leaves its colour
+// there alone).
+bool shadesVisibleOnly(const PipelineState& s) {
+  static const bool all = std::getenv("LIGHTLAB_OWNERS_ALL") != nullptr;  // TEMP
+  static const bool off = std::getenv("LIGHTLAB_OWNERS_OFF") != nullptr;  // TEMP
+  return !off && s.shadeMode == ShadeMode::PerPixel && (all || s.shadows != nullptr) &&
+         glm::all(s.colorMask);
+}
+
+// The state's rectangle within the tile (empty: x0 > x1).
+void stateRect(const PipelineState& s, int tileX0, int tileY0, int tileX1, int tileY1, int& x0,
+               int& y0, int& x1, int& y1) {
+  x0 = tileX0, y0 = tileY0, x1 = tileX1, y1 = tileY1;
+  if (s.scissor) {
+    const PixelRect& r = *s.scissor;
+    x0 = std::max(x0, r.x);
+    y0 = std::max(y0, r.y);
+    x1 = int(std::min<std::int64_t>(x1, std::int64_t{r.x} + r.width - 1));
+    y1 = int(std::min<std::int64_t>(y1, std::int64_t{r.y} + r.height - 1));
   }
 }
 
@@ -115,6 +141,51 @@ void TileLoop::rasterizeTile(int tile, TriangleRasterizer& tr) {
   std::size_t count = 0;
   const std::vector<std::uint32_t>& bin = frame.bins[std::size_t(tile)];
   prepareRows(fb, frame.pendingClear, tileX0, tileY0, tileX1, tileY1);
+  // Visible-only shading (TileOwners): a depth pre-pass marks each pixel's last passing fragment,
+  // then only those are lit — the same pixels, without lighting (and looking up the shadows of)
+  // fragments a later one covers, and skipping the triangles left with none.
+  TileOwners* owners = nullptr;
+  thread_local TileOwners tileOwners;
+  thread_local std::vector<char> owns;  // per entry: it keeps a pixel
+  {
+    bool visibleOnly = !bin.empty();
+    std::uint32_t last = std::numeric_limits<std::uint32_t>::max();
+    for (std::size_t b = 0; b < bin.size() && visibleOnly; ++b) {
+      const std::uint32_t entry = bin[b];
+      if (Kind(entry >> kKindShift) != kTriangle) {
+        visibleOnly = false;
+      } else if (const std::uint32_t si = triangles[entry & kIndexMask].state(); si != last) {
+        last = si;
+        visibleOnly = shadesVisibleOnly(states[si]);
+      }
+    }
+    if (visibleOnly) {
+      owners = &tileOwners;
+      owners->x0 = tileX0, owners->y0 = tileY0;
+      std::fill(std::begin(owners->id), std::end(owners->id), TileOwners::kNone);
+      last = std::numeric_limits<std::uint32_t>::max();
+      int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+      for (std::size_t b = 0; b < bin.size(); ++b) {
+        if (b + 8 < bin.size()) tr.prefetchTriangle(bin[b + 8]);
+        const Triangle& t = triangles[bin[b] & kIndexMask];
+        if (t.state() != last) {
+          last = t.state();
+          stateRect(states[last], tileX0, tileY0, tileX1, tileY1, x0, y0, x1, y1);
+        }
+        if (x0 > x1 || y0 > y1) continue;
+        count += tr.markOwners(t, states[last], x0, y0, x1, y1, *owners, std::uint32_t(b));
+      }
+      owns.assign(bin.size(), 0);
+      for (int y = tileY0; y <= tileY1; ++y) {
+        std::uint32_t previous = TileOwners::kNone;
+        for (int x = tileX0; x <= tileX1; ++x) {
+          const std::uint32_t id = owners->at(x, y);
+          if (id != previous && id != TileOwners::kNone) owns[id] = 1;
+          previous = id;
+        }
+      }
+    }
+  }
   TriangleRasterizer::SmallQueue small;
   // What the last entry's state decided (consecutive entries mostly share one): its rectangle
   // within the tile (empty: x0 > x1) and whether its small triangles go to the batches.
@@ -134,19 +205,18 @@ void TileLoop::rasterizeTile(int tile, TriangleRasterizer& tr) {
     if (stateIndex != lastState) {
       lastState = stateIndex;
       state = &states[stateIndex];
-      x0 = tileX0, y0 = tileY0, x1 = tileX1, y1 = tileY1;
-      if (state->scissor) {
-        const PixelRect& r = *state->scissor;
-        x0 = std::max(x0, r.x);
-        y0 = std::max(y0, r.y);
-        x1 = int(std::min<std::int64_t>(x1, std::int64_t{r.x} + r.width - 1));
-        y1 = int(std::min<std::int64_t>(y1, std::int64_t{r.y} + r.height - 1));
-      }
+      stateRect(*state, tileX0, tileY0, tileX1, tileY1, x0, y0, x1, y1);
       batches = simd && TriangleRasterizer::takesSmallPath(*state);
       depthOnly = TriangleRasterizer::depthOnly(*state);
     }
     if (x0 > x1 || y0 > y1) continue;
     const PipelineState& s = *state;
+    if (owners != nullptr) {  // (every entry a per-pixel triangle; its pixels counted)
+      if (owns[b]) {
+        tr.rasterizePerPixel(triangles[index], s, x0, y0, x1, y1, owners, std::uint32_t(b));
+      }
+      continue;
+    }
     if (kind == kTriangle && batches && triangles[index].hasMask()) {
       b = (s.shadeMode == ShadeMode::Smooth
                ? tr.queueSmallRun<true>(small, bin, b, stateIndex, s, x0, y0, x1, y1, count)

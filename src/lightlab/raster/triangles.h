@@ -22,6 +22,19 @@
 
 namespace lightlab::raster {
 
+// Which triangle's fragment each pixel of a tile keeps (visible-only shading): a depth pre-pass
+// (TriangleRasterizer::markOwners, the tile's triangles in their order, with their depth tests
+// and writes) leaves at each pixel the id of the last fragment that passed its test — the one
+// whose colour a replacing colour write leaves there — and the lit pass then shades that fragment
+// alone (rasterizePerPixel with `owners`).
+struct TileOwners {
+  static constexpr std::uint32_t kNone = 0xffffffffu;
+  int x0 = 0, y0 = 0;  // the tile's first pixel
+  std::uint32_t id[kTileSize * kTileSize];
+  std::uint32_t& at(int x, int y) { return id[(y - y0) * kTileSize + (x - x0)]; }
+  std::uint32_t at(int x, int y) const { return id[(y - y0) * kTileSize + (x - x0)]; }
+};
+
 // Reads the pool and triangle records of one flush (valid while it rasterizes: nothing grows
 // then) and writes fragments. Shared by the threads (it holds no mutable state).
 class TriangleRasterizer : public Fragments {
@@ -74,8 +87,18 @@ class TriangleRasterizer : public Fragments {
   // Per-pixel lighting: fragments that pass the depth test collect in a batch (their depth
   // written at once: a triangle covers each pixel once) and are lit together by the SIMD kernel;
   // the SIMD span kernel finds and interpolates them where the triangle is a few pixels wide.
+  // With `owners`, the fragments owners marks as ownerId's are lit and written (no depth test
+  // or write: markOwners made them).
   std::size_t rasterizePerPixel(const Triangle& t, const PipelineState& s, int x0, int y0, int x1,
-                                int y1);
+                                int y1, const TileOwners* owners = nullptr,
+                                std::uint32_t ownerId = 0);
+
+  // The depth pre-pass of visible-only shading: t's depth test and write over the tile's pixels
+  // in [x0, x1] × [y0, y1], with the depths rasterizePerPixel computes (its depth plane), and
+  // `ownerId` at each pixel whose test passed. No colour is computed or written. Returns the
+  // covered pixels (rasterizePerPixel's count).
+  std::size_t markOwners(const Triangle& t, const PipelineState& s, int x0, int y0, int x1, int y1,
+                         TileOwners& owners, std::uint32_t ownerId);
 
   // Every colour channel masked (glColorMask all false: a shadow map's depth pass, a depth
   // pre-pass): the depth test and write alone, with the depths the colour paths compute
