@@ -58,7 +58,6 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
   glm::vec3 nPlane(0.0f);
   const bool shares = shadows != nullptr && s.shares != PipelineState::Shares::Off;
   const bool separate = lighting.model.colorControl == ColorControl::SeparateSpecularColor;
-  std::size_t sharePlanes = 0;  // per vertex: base RGBA, then RGB per light (and secondary)
   if (shadows != nullptr) {
     sc = &scratch();
     sc->visibility.resize(lightCount * kCapacity);
@@ -91,51 +90,53 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
       prepareShadowReceiver(shadows->lights[i], f, nPlane, sc->receivers[i]);
     }
   };
-  if (shadows != nullptr) {
-    if (shares) {
-      // The shares of the vertices whose colours the fragments take (shadeShares, unclamped):
-      // plane q of vertex k at shares[q·3 + k].
-      sharePlanes = 4 + 3 * lightCount * (separate ? 2 : 1);
-      sc->shares.assign(sharePlanes * 3, 0.0f);
-      sc->lightPlanes.resize(3 * lightCount);
-      sc->secondaryPlanes.resize(separate ? 3 * lightCount : 0);
-      float* base = sc->shares.data();
-      for (std::size_t q = 0; q < 3 * lightCount; ++q) {
-        sc->lightPlanes[q] = base + (4 + q) * 3;
-        if (separate) sc->secondaryPlanes[q] = base + (4 + 3 * lightCount + q) * 3;
-      }
-      const bool flat = s.shares == PipelineState::Shares::Flat;
-      const Vertex* from[3] = {v[0], v[1], v[2]};
-      if (flat) from[0] = &vertexPool[t.provoking()];
-      const std::size_t n = flat ? 1 : 3;
-      float in[10][3];
-      for (std::size_t k = 0; k < n; ++k) {
-        const Vertex& u = *from[k];
-        const float a[10] = {u.pEye.x, u.pEye.y,  u.pEye.z,  u.nEye.x,  u.nEye.y,
-                             u.nEye.z, u.color.r, u.color.g, u.color.b, u.color.a};
-        for (int c = 0; c < 10; ++c) in[c][k] = a[c];
-      }
-      // Normals as the vertex stage gives them (the per-vertex models light the vertex's normal
-      // as given).
-      const VertexBatch vb{n, in[0], in[1], in[2], in[3], in[4], in[5], in[6], in[7], in[8], in[9]};
-      const ShareOutput so{
-          {base, base + 3, base + 6, base + 9}, sc->lightPlanes, sc->secondaryPlanes};
-      shadeShares(lighting, vb, t.backFacing() ? Face::Back : Face::Front, shadows->scalesAmbient,
-                  so, s.variant);
-      if (flat) {  // the provoking vertex's shares at all three corners
-        for (std::size_t q = 0; q < sharePlanes; ++q)
-          base[q * 3 + 1] = base[q * 3 + 2] = base[q * 3];
-      }
-      sc->lit.clear();
-      for (std::size_t i = 0; i < lightCount; ++i) {
-        if (lighting.lights[i].enabled()) sc->lit.push_back(i);
-      }
+  // The shares likewise, at the first batch (a piece without fragments needs none).
+  bool sharesPrepared = false;
+  auto prepareShares = [&] {
+    sharesPrepared = true;
+    // The shares of the vertices whose colours the fragments take (shadeShares, unclamped):
+    // plane q of vertex k at shares[q·3 + k].
+    // Per vertex: base RGBA, then RGB per light (and secondary).
+    const std::size_t sharePlanes = 4 + 3 * lightCount * (separate ? 2 : 1);
+    sc->shares.assign(sharePlanes * 3, 0.0f);
+    sc->lightPlanes.resize(3 * lightCount);
+    sc->secondaryPlanes.resize(separate ? 3 * lightCount : 0);
+    float* base = sc->shares.data();
+    for (std::size_t q = 0; q < 3 * lightCount; ++q) {
+      sc->lightPlanes[q] = base + (4 + q) * 3;
+      if (separate) sc->secondaryPlanes[q] = base + (4 + 3 * lightCount + q) * 3;
     }
-  }
+    const bool flat = s.shares == PipelineState::Shares::Flat;
+    const Vertex* from[3] = {v[0], v[1], v[2]};
+    if (flat) from[0] = &vertexPool[t.provoking()];
+    const std::size_t n = flat ? 1 : 3;
+    float in[10][3];
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vertex& u = *from[k];
+      const float a[10] = {u.pEye.x, u.pEye.y,  u.pEye.z,  u.nEye.x,  u.nEye.y,
+                           u.nEye.z, u.color.r, u.color.g, u.color.b, u.color.a};
+      for (int c = 0; c < 10; ++c) in[c][k] = a[c];
+    }
+    // Normals as the vertex stage gives them (the per-vertex models light the vertex's normal
+    // as given).
+    const VertexBatch vb{n, in[0], in[1], in[2], in[3], in[4], in[5], in[6], in[7], in[8], in[9]};
+    const ShareOutput so{
+        {base, base + 3, base + 6, base + 9}, sc->lightPlanes, sc->secondaryPlanes};
+    shadeShares(lighting, vb, t.backFacing() ? Face::Back : Face::Front, shadows->scalesAmbient, so,
+                s.variant);
+    if (flat) {  // the provoking vertex's shares at all three corners
+      for (std::size_t q = 0; q < sharePlanes; ++q) base[q * 3 + 1] = base[q * 3 + 2] = base[q * 3];
+    }
+    sc->lit.clear();
+    for (std::size_t i = 0; i < lightCount; ++i) {
+      if (lighting.lights[i].enabled()) sc->lit.push_back(i);
+    }
+  };
   auto shadeSink = [&] {
     const std::size_t n = sink.count;
     if (shadows != nullptr) {
       if (!receiversPrepared) prepareReceivers();
+      if (shares && !sharesPrepared) prepareShares();
       for (std::size_t i = 0; i < lightCount; ++i) {
         if (sc->planes[i] == nullptr) continue;
         const bool normals = !shares;

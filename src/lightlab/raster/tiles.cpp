@@ -176,11 +176,14 @@ void TileLoop::rasterizeTile(int tile, TriangleRasterizer& tr) {
         count += tr.markOwners(t, states[last], x0, y0, x1, y1, *owners, std::uint32_t(b));
       }
       owns.assign(bin.size(), 0);
+      char* const own = owns.data();
+      const int columns = tileX1 - tileX0 + 1;
       for (int y = tileY0; y <= tileY1; ++y) {
+        const std::uint32_t* const row = &owners->at(tileX0, y);
         std::uint32_t previous = TileOwners::kNone;
-        for (int x = tileX0; x <= tileX1; ++x) {
-          const std::uint32_t id = owners->at(x, y);
-          if (id != previous && id != TileOwners::kNone) owns[id] = 1;
+        for (int x = 0; x < columns; ++x) {
+          const std::uint32_t id = row[x];
+          if (id != previous && id != TileOwners::kNone) own[id] = 1;
           previous = id;
         }
       }
