@@ -21,6 +21,7 @@
 #include <fmt/format.h>
 
 #include "lightlab/lighting/simd.h"
+#include "lightlab/raster/shadow_map.h"
 
 #include "lightlab/raster/pipeline_test.h"
 
@@ -108,6 +109,79 @@ TEST(Pipeline, SimdSpansEqualTheOnePixelPath) {
     const Framebuffer vectorized = draw(true);
     EXPECT_EQ(vectorized.color, reference.color) << simd::targetName(t);
     EXPECT_EQ(vectorized.depth, reference.depth) << simd::targetName(t);
+  }
+}
+
+// Per-pixel triangles with shadow maps take visible-only shading (a depth pre-pass marks each
+// pixel's last passing fragment, TileOwners, and only those are lit): random overlapping
+// triangles, many drawn twice in other colours at the same depths (ties), under every depth
+// function, depth test and writes on and off, scissored or not, textured or not, give the pixels
+// and depths of the same draws without it — with a shadow frame whose light has no map, so that
+// its lighting is the unshadowed one bit for bit — with and without SIMD, on every SIMD target.
+TEST(Pipeline, VisibleOnlyShadingLeavesThePixelsOfDrawOrder) {
+  auto draw = [](bool shadowFrame, bool simd) {
+    Framebuffer fb(203, 151);
+    Pipeline p(fb, {.threads = 2, .progress = {}, .simd = simd});
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> u(-1.2f, 1.2f), c(0.0f, 1.0f), w(0.5f, 2.0f);
+    auto vertex = [&] {
+      PipelineVertex v;
+      const float ww = w(rng);
+      v.clip = {u(rng) * ww, u(rng) * ww, u(rng) * 0.9f * ww, ww};
+      v.front = v.back = {c(rng), c(rng), c(rng), 1.0f};
+      v.pEye = {u(rng), u(rng), u(rng) - 4.0f};
+      v.nEye = {u(rng), u(rng), u(rng)};
+      v.color = {c(rng), c(rng), c(rng), 1.0f};
+      v.st = {c(rng), c(rng)};
+      return v;
+    };
+    auto lighting = std::make_shared<LightingState>();
+    lighting->lights[0].setEnabled(true);
+    lighting->lights[1].setEnabled(true);
+    lighting->lights[1].setPosition({1, 2, 0, 1});
+    lighting->colorMaterial.enabled = true;
+    auto shadows = std::make_shared<ShadowFrame>();
+    shadows->lights.resize(2);  // (no maps: visibility 1)
+    auto texture =
+        std::make_shared<Texture>(checkerTexture(8, 2, {255, 255, 255, 255}, {40, 90, 200, 255}));
+    PipelineState s = stateFor(fb);
+    s.shadeMode = ShadeMode::PerPixel;
+    s.lighting = lighting;
+    if (shadowFrame) s.shadows = shadows;
+    fb.clearDepth(0.7f);
+    for (int i = 0; i < 1600; ++i) {
+      if (i % 50 == 0) {
+        s.depthTest = i % 500 != 0;
+        s.depthFunc = DepthFunc((i / 50) % 8);
+        if (i % 100 == 0) s.depthFunc = DepthFunc::Less;
+        s.depthMask = i % 150 != 50;
+        s.texture = i % 300 == 100 ? texture : nullptr;
+        s.scissor =
+            i % 350 == 150 ? std::optional<PixelRect>(PixelRect{30, 20, 90, 70}) : std::nullopt;
+        p.setState(s);
+      }
+      PipelineVertex a = vertex(), b = vertex(), d = vertex();
+      p.triangle(a, b, d);
+      if (i % 3 == 0) {  // the same triangle again, in other colours: every depth ties
+        for (PipelineVertex* v : {&a, &b, &d}) v->color = {c(rng), c(rng), c(rng), 1.0f};
+        p.triangle(a, b, d);
+      }
+    }
+    p.flush();
+    return fb;
+  };
+  const Framebuffer reference = draw(false, false);
+  std::size_t drawn = 0;
+  for (const glm::u8vec4& px : reference.color) drawn += px != glm::u8vec4(0);
+  EXPECT_GT(drawn, reference.color.size() / 2);
+  const Framebuffer scalar = draw(true, false);
+  EXPECT_EQ(scalar.color, reference.color);
+  EXPECT_EQ(scalar.depth, reference.depth);
+  for (const std::int64_t t : simd::targets()) {
+    const simd::ForceTarget force(t);
+    const Framebuffer unshadowed = draw(false, true), visibleOnly = draw(true, true);
+    EXPECT_EQ(visibleOnly.color, unshadowed.color) << simd::targetName(t);
+    EXPECT_EQ(visibleOnly.depth, unshadowed.depth) << simd::targetName(t);
   }
 }
 

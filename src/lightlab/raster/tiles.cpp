@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <cstdlib>
 #include <cstring>
 #include <iterator>
 #include <limits>
@@ -51,10 +50,7 @@ void prepareRows(Framebuffer& fb, const PendingClear& clear, int tileX0, int til
 // colour channel written (so the last fragment to pass a pixel's depth test leaves its colour
 // there alone).
 bool shadesVisibleOnly(const PipelineState& s) {
-  static const bool all = std::getenv("LIGHTLAB_OWNERS_ALL") != nullptr;  // TEMP
-  static const bool off = std::getenv("LIGHTLAB_OWNERS_OFF") != nullptr;  // TEMP
-  return !off && s.shadeMode == ShadeMode::PerPixel && (all || s.shadows != nullptr) &&
-         glm::all(s.colorMask);
+  return s.shadeMode == ShadeMode::PerPixel && s.shadows != nullptr && glm::all(s.colorMask);
 }
 
 // The state's rectangle within the tile (empty: x0 > x1).
