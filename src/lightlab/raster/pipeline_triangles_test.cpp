@@ -185,6 +185,46 @@ TEST(Pipeline, VisibleOnlyShadingLeavesThePixelsOfDrawOrder) {
   }
 }
 
+// Visible-only shading where depths tie: a square drawn twice at one depth in two colours keeps
+// the first under GL_LESS and takes the second under GL_LEQUAL, as the draws without it do.
+TEST(Pipeline, VisibleOnlyShadingKeepsTheDepthTestsTies) {
+  auto draw = [](bool simd, DepthFunc f, bool shadowFrame) {
+    Framebuffer fb(150, 100);
+    Pipeline p(fb, {.threads = 1, .progress = {}, .simd = simd});
+    PipelineState s = stateFor(fb);
+    s.shadeMode = ShadeMode::PerPixel;
+    auto lighting = std::make_shared<LightingState>();
+    lighting->lights[0].setEnabled(true);
+    lighting->colorMaterial.enabled = true;
+    s.lighting = lighting;
+    if (shadowFrame) s.shadows = std::make_shared<ShadowFrame>();
+    s.depthTest = true;
+    s.depthFunc = f;
+    p.setState(s);
+    fb.clearDepth(1.0f);
+    auto square = [&](const glm::vec4& c) {
+      PipelineVertex v[4] = {at(-0.8f, -0.8f, 0.2f, c), at(0.8f, -0.8f, 0.6f, c),
+                             at(0.8f, 0.8f, 0.2f, c), at(-0.8f, 0.8f, -0.3f, c)};
+      for (PipelineVertex& u : v) u.nEye = {0, 0, 1};
+      p.triangle(v[0], v[1], v[2]);
+      p.triangle(v[0], v[2], v[3]);
+    };
+    square(kRed);
+    square(kGreen);
+    p.flush();
+    return fb;
+  };
+  for (const bool simd : {false, true}) {
+    SCOPED_TRACE(fmt::format("simd {}", simd));
+    const Framebuffer less = draw(simd, DepthFunc::Less, false);
+    const Framebuffer lessEqual = draw(simd, DepthFunc::LessEqual, false);
+    EXPECT_GT(pixel(less, 75, 50).r, 100);       // red: the first square's
+    EXPECT_GT(pixel(lessEqual, 75, 50).g, 100);  // green: the second's
+    EXPECT_EQ(draw(simd, DepthFunc::Less, true).color, less.color);
+    EXPECT_EQ(draw(simd, DepthFunc::LessEqual, true).color, lessEqual.color);
+  }
+}
+
 // Tiny triangles over shared vertices — specks, slivers, zero areas, a few large ones and a few
 // crossing the near plane — under every cull mode, both front faces, one- and two-sided colours,
 // smooth and flat with either provoking vertex: the SIMD staging of small triangles keeps exactly
