@@ -44,7 +44,8 @@ glm::vec3 planeNormal(const Vertex* const* v) {
 }  // namespace
 
 std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const PipelineState& s, int x0,
-                                                  int y0, int x1, int y1) {
+                                                  int y0, int x1, int y1, const TileOwners* owners,
+                                                  std::uint32_t ownerId) {
   static const LightingState kDefaultLighting;
   const LightingState& lighting = s.lighting ? *s.lighting : kDefaultLighting;
   detail::FragmentSink sink;
@@ -57,7 +58,6 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
   glm::vec3 nPlane(0.0f);
   const bool shares = shadows != nullptr && s.shares != PipelineState::Shares::Off;
   const bool separate = lighting.model.colorControl == ColorControl::SeparateSpecularColor;
-  std::size_t sharePlanes = 0;  // per vertex: base RGBA, then RGB per light (and secondary)
   if (shadows != nullptr) {
     sc = &scratch();
     sc->visibility.resize(lightCount * kCapacity);
@@ -90,51 +90,53 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
       prepareShadowReceiver(shadows->lights[i], f, nPlane, sc->receivers[i]);
     }
   };
-  if (shadows != nullptr) {
-    if (shares) {
-      // The shares of the vertices whose colours the fragments take (shadeShares, unclamped):
-      // plane q of vertex k at shares[q·3 + k].
-      sharePlanes = 4 + 3 * lightCount * (separate ? 2 : 1);
-      sc->shares.assign(sharePlanes * 3, 0.0f);
-      sc->lightPlanes.resize(3 * lightCount);
-      sc->secondaryPlanes.resize(separate ? 3 * lightCount : 0);
-      float* base = sc->shares.data();
-      for (std::size_t q = 0; q < 3 * lightCount; ++q) {
-        sc->lightPlanes[q] = base + (4 + q) * 3;
-        if (separate) sc->secondaryPlanes[q] = base + (4 + 3 * lightCount + q) * 3;
-      }
-      const bool flat = s.shares == PipelineState::Shares::Flat;
-      const Vertex* from[3] = {v[0], v[1], v[2]};
-      if (flat) from[0] = &vertexPool[t.provoking()];
-      const std::size_t n = flat ? 1 : 3;
-      float in[10][3];
-      for (std::size_t k = 0; k < n; ++k) {
-        const Vertex& u = *from[k];
-        const float a[10] = {u.pEye.x, u.pEye.y,  u.pEye.z,  u.nEye.x,  u.nEye.y,
-                             u.nEye.z, u.color.r, u.color.g, u.color.b, u.color.a};
-        for (int c = 0; c < 10; ++c) in[c][k] = a[c];
-      }
-      // Normals as the vertex stage gives them (the per-vertex models light the vertex's normal
-      // as given).
-      const VertexBatch vb{n, in[0], in[1], in[2], in[3], in[4], in[5], in[6], in[7], in[8], in[9]};
-      const ShareOutput so{
-          {base, base + 3, base + 6, base + 9}, sc->lightPlanes, sc->secondaryPlanes};
-      shadeShares(lighting, vb, t.backFacing() ? Face::Back : Face::Front, shadows->scalesAmbient,
-                  so, s.variant);
-      if (flat) {  // the provoking vertex's shares at all three corners
-        for (std::size_t q = 0; q < sharePlanes; ++q)
-          base[q * 3 + 1] = base[q * 3 + 2] = base[q * 3];
-      }
-      sc->lit.clear();
-      for (std::size_t i = 0; i < lightCount; ++i) {
-        if (lighting.lights[i].enabled()) sc->lit.push_back(i);
-      }
+  // The shares likewise, at the first batch (a piece without fragments needs none).
+  bool sharesPrepared = false;
+  auto prepareShares = [&] {
+    sharesPrepared = true;
+    // The shares of the vertices whose colours the fragments take (shadeShares, unclamped):
+    // plane q of vertex k at shares[q·3 + k].
+    // Per vertex: base RGBA, then RGB per light (and secondary).
+    const std::size_t sharePlanes = 4 + 3 * lightCount * (separate ? 2 : 1);
+    sc->shares.assign(sharePlanes * 3, 0.0f);
+    sc->lightPlanes.resize(3 * lightCount);
+    sc->secondaryPlanes.resize(separate ? 3 * lightCount : 0);
+    float* base = sc->shares.data();
+    for (std::size_t q = 0; q < 3 * lightCount; ++q) {
+      sc->lightPlanes[q] = base + (4 + q) * 3;
+      if (separate) sc->secondaryPlanes[q] = base + (4 + 3 * lightCount + q) * 3;
     }
-  }
+    const bool flat = s.shares == PipelineState::Shares::Flat;
+    const Vertex* from[3] = {v[0], v[1], v[2]};
+    if (flat) from[0] = &vertexPool[t.provoking()];
+    const std::size_t n = flat ? 1 : 3;
+    float in[10][3];
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vertex& u = *from[k];
+      const float a[10] = {u.pEye.x, u.pEye.y,  u.pEye.z,  u.nEye.x,  u.nEye.y,
+                           u.nEye.z, u.color.r, u.color.g, u.color.b, u.color.a};
+      for (int c = 0; c < 10; ++c) in[c][k] = a[c];
+    }
+    // Normals as the vertex stage gives them (the per-vertex models light the vertex's normal
+    // as given).
+    const VertexBatch vb{n, in[0], in[1], in[2], in[3], in[4], in[5], in[6], in[7], in[8], in[9]};
+    const ShareOutput so{
+        {base, base + 3, base + 6, base + 9}, sc->lightPlanes, sc->secondaryPlanes};
+    shadeShares(lighting, vb, t.backFacing() ? Face::Back : Face::Front, shadows->scalesAmbient, so,
+                s.variant);
+    if (flat) {  // the provoking vertex's shares at all three corners
+      for (std::size_t q = 0; q < sharePlanes; ++q) base[q * 3 + 1] = base[q * 3 + 2] = base[q * 3];
+    }
+    sc->lit.clear();
+    for (std::size_t i = 0; i < lightCount; ++i) {
+      if (lighting.lights[i].enabled()) sc->lit.push_back(i);
+    }
+  };
   auto shadeSink = [&] {
     const std::size_t n = sink.count;
     if (shadows != nullptr) {
       if (!receiversPrepared) prepareReceivers();
+      if (shares && !sharesPrepared) prepareShares();
       for (std::size_t i = 0; i < lightCount; ++i) {
         if (sc->planes[i] == nullptr) continue;
         const bool normals = !shares;
@@ -201,6 +203,13 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
   if (simd && std::min(x1, t.fixed.maxX) - std::max(x0, t.fixed.minX) >= kSpanMinWidth) {
     detail::PerPixelJob j;
     spanCoverage(t, s, x0, y0, x1, y1, true, j.span);
+    if (owners != nullptr) {
+      j.span.owner = owners->id;
+      j.span.ownerX0 = owners->x0;
+      j.span.ownerY0 = owners->y0;
+      j.span.ownerStride = kTileSize;
+      j.span.ownerId = ownerId;
+    }
     for (int k = 0; k < 3; ++k) {
       const Vertex& u = *v[k];
       const glm::vec4 c = colorOf(k);
@@ -221,7 +230,9 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
       count += std::size_t(last - first + 1);
       for (int x = first; x <= last; ++x) {
         const std::size_t p = std::size_t(y) * std::size_t(fb.width) + std::size_t(x);
-        if (!depthTest(s, p, depthAt(depth, x, y))) continue;
+        if (owners != nullptr ? owners->at(x, y) != ownerId
+                              : !depthTest(s, p, depthAt(depth, x, y)))
+          continue;
         const Weights w = weightsAt(plane, invW, x, y);
         const glm::vec3 pEye = interp<3>(v, w.b, &Vertex::pEye);
         glm::vec3 n = interp<3>(v, w.b, &Vertex::nEye);
