@@ -91,6 +91,10 @@ void runPhotonPovComparison(const Options& o, const std::string& povVersion) {
       loadSceneFile(LIGHTLAB_EXAMPLES_DIR "/scenes/cornell_box_glass.json",
                     {"lights[0].enabled=false", "materials.glass.specular=[0,0,0,1]",
                      "width=" + std::to_string(width), "height=" + std::to_string(height)});
+  // POV-Ray's picture linear, as the others are compared (its File_Gamma follows the scene's
+  // tone map, sRGB in the Cornell box scenes).
+  Scene linearScene = scene;
+  linearScene.toneMap = ToneMap{};
   Scene quick = scene;
   if (o.quick) {
     quick.photon.globalPhotons = 5000;
@@ -126,7 +130,7 @@ void runPhotonPovComparison(const Options& o, const std::string& povVersion) {
   for (int round = 0; round < o.rounds; ++round) {
     // POV-Ray's photons and radiosity pretrace take seconds at any size: not under --quick.
     if (!povVersion.empty() && !o.quick) {
-      const PovRun p = runPovray(scene, o.threads, {.radiosity = true, .photons = true});
+      const PovRun p = runPovray(linearScene, o.threads, {.radiosity = true, .photons = true});
       pov.seconds.push_back(p.wallSeconds);
       povPicture = p.image;
       std::fprintf(stderr,

@@ -52,9 +52,13 @@ RadiosityBenchResult runRadiosityBench(const Options& o, const std::string& povV
   r.height = scene.height;
   const RadiositySettings& settings = scene.radiosity;
   global::RadiositySolution solution;
+  // POV-Ray's picture linear, as the rasterizer's below (its File_Gamma follows the scene's tone
+  // map, sRGB in the Cornell box scene).
+  Scene linearScene = scene;
+  linearScene.toneMap = ToneMap{};
   for (int round = 0; round < o.rounds; ++round) {
     if (!povVersion.empty()) {
-      r.pov.push_back(runPovray(scene, o.threads, {.radiosity = true}));
+      r.pov.push_back(runPovray(linearScene, o.threads, {.radiosity = true}));
       const PovRun& p = r.pov.back();
       std::fprintf(stderr,
                    "  radiosity round %d/%d  POV-Ray  %d threads %8.3f s radiosity + %.3f s "

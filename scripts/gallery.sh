@@ -53,6 +53,26 @@ done
 # The box by the path tracer, the reference (docs/pathtrace.md).
 "$lightlab" render examples/scenes/cornell_box.json --renderer pathtrace \
   --set 'lights[0].enabled=false' --set pathtrace.samples=256 -o "$out/cornell_box_pathtrace.png"
+# The peer beside them: POV-Ray 3.7 on the same boxes, exported by `lightlab code --pov`
+# (docs/pov.md), with its radiosity (and photons for the glass box), rendered with the options
+# the export's "Render:" line gives. Skipped, with a note, where povray is not installed.
+pov() {  # pov SCENE OUT FLAG: POV-Ray's picture of SCENE (FLAG --radiosity or --photons)
+  local dir
+  dir=$(mktemp -d)
+  "$lightlab" code "$1" --pov "$3" --set 'lights[0].enabled=false' -o "$dir/scene.pov"
+  local options
+  options=$(sed -n 's|^// Render: povray +Iscene.pov +Oscene.png ||p' "$dir/scene.pov")
+  (cd "$dir" && povray +Iscene.pov +Oscene.png $options +WT"$(nproc)" >povray.log 2>&1) ||
+    { tail -5 "$dir/povray.log" >&2; rm -rf "$dir"; return 1; }
+  mv "$dir/scene.png" "$2"
+  rm -rf "$dir"
+}
+if command -v povray >/dev/null; then
+  pov examples/scenes/cornell_box.json "$out/cornell_box_povray_radiosity.png" --radiosity
+  pov examples/scenes/cornell_box_glass.json "$out/cornell_box_glass_povray_photons.png" --photons
+else
+  echo "gallery: no povray (Debian povray): POV-Ray's Cornell boxes not rendered" >&2
+fi
 "$lightlab" materials --cell 96 --columns 8 -o "$out/materials.png"
 "$lightlab" render -o "$out/default.png"
 echo "gallery: wrote $(find "$out" -name '*.png' | wc -l) images under $out"

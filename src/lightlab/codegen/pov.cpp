@@ -424,6 +424,12 @@ std::vector<std::string> povApproximations(const Scene& scene) {
   opticsNotes(scene, notes);
   shadowAndTraceNotes(scene, notes);
   lightNotes(scene, notes);
+  if (scene.toneMap.exposure != 1.0f) {
+    notes.push_back(fmt::format(
+        "Tone map: POV-Ray has no exposure; its picture is at exposure 1, not {} (the transfer, "
+        "File_Gamma, is kept).",
+        scene.toneMap.exposure));
+  }
   return notes;
 }
 
@@ -438,7 +444,9 @@ std::vector<std::string> povArguments(const Scene& scene) {
   } else {
     args.emplace_back("-A");  // one ray through each pixel centre
   }
-  args.emplace_back("File_Gamma=1.0");
+  // The scene's tone map's transfer (image/hdr.h): OpenGL's linear bytes, or sRGB-encoded.
+  args.emplace_back(scene.toneMap.transfer == ToneTransfer::Srgb ? "File_Gamma=srgb"
+                                                                 : "File_Gamma=1.0");
   if (scene.clearColor.a < 1.0f) args.emplace_back("+UA");
   return args;
 }

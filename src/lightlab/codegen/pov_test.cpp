@@ -293,6 +293,23 @@ TEST(Pov, ArgumentsAskForOneRayPerPixelCentreAndLinearOutput) {
   EXPECT_EQ(povArguments(scene), supersampled);
 }
 
+// The scene's tone map: an sRGB-encoded scene (the Cornell boxes) is written sRGB-encoded by
+// POV-Ray too; an exposure POV-Ray cannot apply is said.
+TEST(Pov, TheToneMapsTransferIsPovRaysFileGamma) {
+  Scene scene = testing::base(Shading::Phong);
+  scene.clearColor.a = 1.0f;
+  scene.toneMap.transfer = ToneTransfer::Srgb;
+  const std::vector<std::string> args = povArguments(scene);
+  EXPECT_EQ(args.back(), "File_Gamma=srgb");
+  const auto says = [](const std::vector<std::string>& notes) {
+    return std::any_of(notes.begin(), notes.end(),
+                       [](const std::string& n) { return n.starts_with("Tone map:"); });
+  };
+  EXPECT_FALSE(says(povApproximations(scene)));
+  scene.toneMap.exposure = 2.0f;
+  EXPECT_TRUE(says(povApproximations(scene)));
+}
+
 // PovOptions::radiosity: POV-Ray's radiosity block, no ambient light, and an emissive square
 // lighting the floor below it in the real POV-Ray — black without radiosity (no lights, no
 // ambient), lit with it.
