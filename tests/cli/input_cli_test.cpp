@@ -3,6 +3,7 @@
 // directory), checking that each fails at once, with exit status 2 and a message that names the
 // file, the place and the limit.
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -23,7 +24,8 @@ class HostileInput : public ::testing::Test {
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
            ("lightlab-input-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
+            std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

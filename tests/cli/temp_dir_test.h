@@ -1,7 +1,10 @@
 // A gtest fixture with a fresh directory per test (under the system's temporary directory, named
-// after the test) for the files a test writes, removed afterwards — shared by the end-to-end
-// tests that write pictures.
+// after the test and the process, so that two test runs on one machine — two checkouts, a
+// sanitizer build beside a release one — never remove each other's files) for the files a test
+// writes, removed afterwards — shared by the end-to-end tests that write pictures.
 #pragma once
+
+#include <unistd.h>
 
 #include <filesystem>
 #include <string>
@@ -15,7 +18,8 @@ class TempDirTest : public ::testing::Test {
   void SetUp() override {
     dir_ = std::filesystem::temp_directory_path() /
            ("lightlab-cli-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
+            std::to_string(::getpid()));
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
   }
