@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -80,9 +81,14 @@ void Context::callLists(GLsizei n, GLenum type, const void* lists) {
       case GL_UNSIGNED_INT:
         v = static_cast<const GLuint*>(lists)[i];
         break;
-      case GL_FLOAT:
-        v = static_cast<GLuint>(static_cast<std::int64_t>(static_cast<const GLfloat*>(lists)[i]));
+      case GL_FLOAT: {
+        // Truncated as GL's float-to-integer conversion; a NaN or a value past the 32-bit range
+        // (which names no list) is clamped first, so the conversion is defined.
+        const double x = static_cast<const GLfloat*>(lists)[i];
+        v = static_cast<GLuint>(static_cast<std::int64_t>(
+            std::isfinite(x) ? std::clamp(x, -2147483648.0, 4294967295.0) : 0.0));
         break;
+      }
       default: {  // GL_2_BYTES, GL_3_BYTES, GL_4_BYTES: big-endian unsigned bytes
         const std::size_t k = type == GL_2_BYTES ? 2 : type == GL_3_BYTES ? 3 : 4;
         for (std::size_t b = 0; b < k; ++b) v = (v << 8) | bytes[i * k + b];
