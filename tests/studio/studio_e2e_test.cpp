@@ -61,11 +61,19 @@ Outcome shell(const fs::path& dir, const std::string& command) {
 }
 
 // The studio on its own X server: a distinct starting display per test, -a moves past busy ones.
+// The outcome's status is the studio's own, written by the shell that ran it: xvfb-run's exit
+// status is not, as xvfb-run turns a failure to clean its temporary directory into exit 5 (CI saw
+// it once, after the studio had exited 2 as it should).
 Outcome studio(const fs::path& dir, const std::string& script, int display) {
   std::ofstream(dir / "script.txt") << script;
-  return shell(dir, fmt::format("xvfb-run -a -n {} -s '-screen 0 1600x1000x24' '{}' --script "
-                                "script.txt --quit-after-script --timeout 300",
-                                display, LIGHTLAB_STUDIO_BINARY));
+  fs::remove(dir / "status.txt");
+  Outcome r = shell(dir, fmt::format("xvfb-run -a -n {} -s '-screen 0 1600x1000x24' sh -c "
+                                     "'\"$0\" --script script.txt --quit-after-script --timeout "
+                                     "300; echo $? > status.txt' '{}'",
+                                     display, LIGHTLAB_STUDIO_BINARY));
+  const std::string status = slurp(dir / "status.txt");
+  if (!status.empty()) r.status = std::stoi(status);
+  return r;
 }
 
 void haveXvfb() {
@@ -794,25 +802,25 @@ TEST(StudioE2E, ScriptErrorsSayWhereAndWhat) {
   haveXvfb();
   const fs::path dir = workDir("errors");
   Outcome r = studio(dir, "demo lights\n\nset lights[0].spot_cutoff 95\nquit\n", 160);
-  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("script.txt:3: lights[0].spot_cutoff: GL_SPOT_CUTOFF = 95 is invalid: "
                        "expected [0, 90] or 180"),
             std::string::npos)
       << r.err;
   r = studio(dir, "demo shading\ntessellation 2\n", 165);
-  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("script.txt:2: tessellation: 2 is outside [3, 128]"), std::string::npos)
       << r.err;
   r = studio(dir, "dmeo lights\n", 170);
-  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("script.txt:1: unknown command \"dmeo\""), std::string::npos) << r.err;
   // No X server: a clear message, exit status 1.
   r = shell(dir, fmt::format("env -u DISPLAY -u WAYLAND_DISPLAY '{}' --timeout 5",
                              LIGHTLAB_STUDIO_BINARY));
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_NE(r.err.find("lightlab-studio: cannot open a window"), std::string::npos) << r.err;
   r = shell(dir, fmt::format("'{}' --script missing.txt", LIGHTLAB_STUDIO_BINARY));
-  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("missing.txt"), std::string::npos) << r.err;
 }
 
