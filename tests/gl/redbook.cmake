@@ -4,7 +4,7 @@
 # left at exit and what the program printed, equal). Arguments: see gl_program() in
 # CMakeLists.txt. Each program is drawn as it first appears (no events yet).
 #
-# Issue 28 is to run every RGBA program. December 2026: 24 of the 63 agree with Mesa, below. The
+# Issue 28 is to run every RGBA program. December 2026: 25 of the 63 agree with Mesa, below. The
 # other 39 are not registered (a failing program would be a known-red test), each with its
 # reason; `scripts/redbook-gaps.sh` lists the missing entry points again from the library.
 #
@@ -23,12 +23,10 @@
 # Load, but draw differently from Mesa:
 #   mipmap: mipmaps are not sampled (level 0 only): 6.5 % of pixels over.
 #   checker: GL_NEAREST texels at the quads' texel edges: 0.5 % of pixels over (127 levels).
-#   colormat: GL_COLOR_MATERIAL (27.6 % over: the spec's current colour at glEnable, which
-#     docs/gl.md lists as a difference from Mesa, or more: to be looked at).
 #   nurbs surface trim: GLU's NURBS surfaces (8–26 % over; to be looked at: GLU's evaluator
 #     path or its tessellation through our GL).
 #   teapots: 4 pixels 2–3 levels over (99.65 % exact).
-# That is 30 + 2 + 7 = 39 programs; with the 24 below, the 63.
+# That is 30 + 2 + 6 = 38 programs; with the 25 below, the 63.
 
 gl_program(cube REDBOOK)
 gl_program(double REDBOOK)
@@ -54,3 +52,9 @@ gl_program(texbind REDBOOK)
 gl_program(torus REDBOOK)
 gl_program(unproject REDBOOK)
 gl_program(wrap REDBOOK)
+# colormat: as it first appears, Mesa draws the sphere with the material's diffuse (0.5) and
+# liblightlab-gl with the current colour (white), as GL 2.1 §2.14.3 says GL_COLOR_MATERIAL does
+# at glEnable (docs/gl.md lists the difference). After a click of each button, which calls
+# glColor4fv, both track the current colour: (0.6, 0.7, 0.6) — compared here.
+gl_program(colormat REDBOOK EVENTS "mouse left down 250 250" "mouse middle down 250 250"
+           "mouse middle down 250 250" "mouse right down 250 250")
