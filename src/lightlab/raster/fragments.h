@@ -14,6 +14,7 @@
 #include <glm/geometric.hpp>
 
 #include "lightlab/lighting/shade.h"
+#include "lightlab/raster/fog.h"
 #include "lightlab/raster/frame.h"
 #include "lightlab/raster/texture.h"
 #include "lightlab/raster/x86.h"
@@ -67,10 +68,18 @@ struct Fragments {
 
   // Texturing combines with the primary colour; the secondary colour is added after it
   // (GL 2.1 §3.9: colour sum), which keeps highlights white over a texture.
+  // Fog (fog.h), with the fragment's factor `fog`, follows the colour sum.
   void writeColor(const PipelineState& s, std::size_t p, glm::vec4 primary,
-                  const glm::vec3& secondary, const glm::vec2& st) {
+                  const glm::vec3& secondary, const glm::vec2& st, float fog = 1.0f) {
     if (s.texture) primary = applyTexEnv(s.texEnv, primary, sampleTexture(*s.texture, st));
-    const glm::u8vec4 rgba = colorBytes(s, primary, secondary);
+    glm::u8vec4 rgba;
+    if (s.fog) {
+      const glm::vec4 c =
+          fogged(*s.fog, s.colorSum ? primary + glm::vec4(secondary, 0.0f) : primary, fog);
+      rgba = {toUnorm8(c.r), toUnorm8(c.g), toUnorm8(c.b), toUnorm8(c.a)};
+    } else {
+      rgba = colorBytes(s, primary, secondary);
+    }
     if (glm::all(s.colorMask)) {
       fb.color[p] = rgba;
     } else {
@@ -118,8 +127,8 @@ struct Fragments {
         break;
       }
     }
-    writeColor(s, p, primary, secondary,
-               s.texture ? interp<N>(v, b, &Vertex::st) : glm::vec2(0.0f));
+    writeColor(s, p, primary, secondary, s.texture ? interp<N>(v, b, &Vertex::st) : glm::vec2(0.0f),
+               s.fog ? fogFactor(*s.fog, fogCoordinate<N>(v, b)) : 1.0f);
   }
 };
 

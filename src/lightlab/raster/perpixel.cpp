@@ -171,7 +171,8 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
         }
         primary = glm::clamp(primary, 0.0f, 1.0f);
         secondary = glm::clamp(secondary, 0.0f, 1.0f);
-        writeColor(s, sink.pixel[i], primary, secondary, {sink.st[0][i], sink.st[1][i]});
+        writeColor(s, sink.pixel[i], primary, secondary, {sink.st[0][i], sink.st[1][i]},
+                   s.fog ? fogFactor(*s.fog, std::fabs(sink.in[2][i])) : 1.0f);
       }
       sink.count = 0;
       return;
@@ -187,6 +188,17 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
     (t.backFacing() ? shaded.backSecondary : shaded.frontSecondary) = {out[4], out[5], out[6],
                                                                        out[7]};
     shadeBatch(lighting, vb, shaded, s.variant);
+    if (s.fog) {
+      // The fragments' fog factors in SIMD lanes, from their eye-space z (fog.h).
+      alignas(64) float fog[kCapacity + detail::FragmentSink::kPadding];
+      fogFactors(FogConstants(*s.fog), sink.in[2], n, fog);
+      for (std::size_t i = 0; i < n; ++i) {
+        writeColor(s, sink.pixel[i], {out[0][i], out[1][i], out[2][i], out[3][i]},
+                   {out[4][i], out[5][i], out[6][i]}, {sink.st[0][i], sink.st[1][i]}, fog[i]);
+      }
+      sink.count = 0;
+      return;
+    }
     for (std::size_t i = 0; i < n; ++i) {
       writeColor(s, sink.pixel[i], {out[0][i], out[1][i], out[2][i], out[3][i]},
                  {out[4][i], out[5][i], out[6][i]}, {sink.st[0][i], sink.st[1][i]});

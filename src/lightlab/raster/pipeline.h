@@ -20,6 +20,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "lightlab/fixed/fog.h"
 #include "lightlab/fixed/raster_state.h"
 #include "lightlab/fixed/texture.h"
 #include "lightlab/image/image.h"
@@ -152,6 +153,8 @@ struct PipelineState {
   TexEnvMode texEnv = TexEnvMode::Modulate;
   /// Add the secondary colour after texturing (GL 2.1 §3.9); false ignores it.
   bool colorSum = true;
+  /// Fog (GL_FOG, raster/fog.h) after the colour sum; nullopt = off. Needs each vertex's pEye.
+  std::optional<Fog> fog;
   /// Shadow maps (shadow_map.h), PerPixel only: each light's visibility from each fragment,
   /// looked up in its maps, multiplies its terms (VertexBatch::visibility). With `shares` the
   /// fragment's colours come instead from its triangle's vertices lit per light (shadeShares: at

@@ -7,6 +7,7 @@
 
 #include "lightlab/lighting/simd.h"
 #include "lightlab/raster/compress-inl.h"
+#include "lightlab/raster/fog-inl.h"
 #include "lightlab/raster/rgba8-inl.h"
 #include "lightlab/raster/span.h"
 
@@ -249,6 +250,71 @@ struct FlatShade {
   const std::size_t stride;
 };
 
+// Fogged flat and Gouraud colours (SpanJob::fog): each pixel's colour as FlatShade or
+// SmoothShade computes it (the colour sum added), clamped and blended toward the fog colour by
+// the factor of its fog coordinate, with the operations of Fragments::writeColor and fog.h's
+// fogFactor and fogged, lane by lane.
+struct FogShade {
+  explicit FogShade(const SpanJob& j)
+      : s(j.colors), flat(j.flat), c(*j.fog), color(j.color), stride(j.stride) {
+    const DF df;
+    for (int k = 0; k < 4; ++k) flatSum[k] = hn::Set(df, j.flatSum[k]);
+    for (int k = 0; k < 3; ++k) fogColor[k] = hn::Set(df, j.fogColor[k]);
+    z0 = hn::Set(df, j.fogZ[0]);
+    dz1 = hn::Set(df, j.fogZ[1] - j.fogZ[0]);
+    dz2 = hn::Set(df, j.fogZ[2] - j.fogZ[0]);
+  }
+  struct Row {
+    const FogShade* shade;
+    int fy;
+    std::uint32_t* color;
+    void group(int x, const VF& xs, const MF& pass, const VF& b1, const VF& b2) const {
+      shade->group(color, fy, x, xs, pass, b1, b2);
+    }
+  };
+  Row row(int y) const { return Row{this, y - s.refY, color + std::size_t(y) * stride}; }
+  void group(std::uint32_t* rowColor, int fy, int x, const VF& xs, const MF& pass, const VF& b1,
+             const VF& b2) const {
+    const DF df;
+    const DU du;
+    VF ch[SmoothColors::kMaxChannels];
+    if (flat) {
+      for (int k = 0; k < 4; ++k) ch[k] = flatSum[k];
+    } else {
+      const VF fx = xs - hn::Set(df, float(s.refX));  // (exact, as float(x − refX))
+      if (s.perspective) {
+        const VF r =
+            hn::Set(df, 1.0f) / (hn::Set(df, s.ddx) * fx + hn::Set(df, s.denominatorRow(fy)));
+        for (int k = 0; k < s.channels; ++k) {
+          ch[k] =
+              hn::Set(df, s.base[k]) + (hn::Set(df, s.dx[k]) * fx + hn::Set(df, s.row(k, fy))) * r;
+        }
+      } else {
+        for (int k = 0; k < s.channels; ++k) {
+          ch[k] = hn::Set(df, s.dx[k]) * fx + hn::Set(df, s.row(k, fy));
+        }
+      }
+      if (s.channels > 4) {
+        for (int k = 0; k < 3; ++k) ch[k] = ch[k] + ch[4 + k];
+      }
+    }
+    // The fog coordinate as fogCoordinate<3> interpolates it, and its factor.
+    const VF f = fogFactorLanes(df, c, hn::Abs(z0 + dz1 * b1 + dz2 * b2));
+    const VF g = hn::Set(df, 1.0f) - f;
+    const VF zero = hn::Zero(df), one = hn::Set(df, 1.0f);
+    for (int k = 0; k < 3; ++k) ch[k] = hn::Min(hn::Max(ch[k], zero), one) * f + fogColor[k] * g;
+    ch[3] = hn::Min(hn::Max(ch[3], zero), one);
+    storePassed(du, packRgba8(df, ch[0], ch[1], ch[2], ch[3]), hn::RebindMask(du, pass),
+                rowColor + x);
+  }
+  const SmoothColors s;
+  const bool flat;
+  const FogConstants c;
+  std::uint32_t* const color;
+  const std::size_t stride;
+  VF flatSum[4], fogColor[3], z0, dz1, dz2;
+};
+
 template <class Shade>
 HWY_INLINE std::size_t forEachGroupOf(const SpanJob& j, Shade& shade) {
   if (j.depthTest && j.depthFunc == DepthFunc::Less) {
@@ -271,6 +337,10 @@ std::size_t smoothSpans(const SpanJob& j) {
 }
 
 std::size_t SpanKernel(const SpanJob& job) {
+  if (job.fog != nullptr) {  // (the fog factor outweighs a switch per group)
+    FogShade shade(job);
+    return forEachGroup<DepthMode::Any, true>(job, shade);
+  }
   if (job.flat) {
     FlatShade shade(job);
     return forEachGroupOf(job, shade);

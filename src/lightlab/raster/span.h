@@ -1,7 +1,7 @@
 // The inner loop of triangle rasterization in SIMD lanes (Highway, dispatched per CPU): per-row
 // coverage runs from the exact edge functions, early depth test against the depth plane,
-// perspective-correct colours from per-triangle planes, colour sum and the 8-bit colour write, for
-// flat and Gouraud triangles without texturing or colour masks. It computes exactly what the
+// perspective-correct colours from per-triangle planes, colour sum, fog and the 8-bit colour write,
+// for flat and Gouraud triangles without texturing or colour masks. It computes exactly what the
 // pipeline's one-pixel path computes (the same IEEE operations in the same order, lane by lane, no
 // fused multiply-add), so either may draw any pixel.
 // Private to raster/ (not installed).
@@ -14,6 +14,10 @@
 
 #include "lightlab/fixed/raster_state.h"
 #include "lightlab/raster/setup.h"
+
+namespace lightlab::raster {
+struct FogConstants;  // fog.h
+}  // namespace lightlab::raster
 
 namespace lightlab::raster::detail {
 
@@ -50,12 +54,21 @@ struct SpanJob {
   const FixedTriangle* triangle;  ///< coverage (forEachCoveredRow)
   DepthPlane depthPlane;
   /// Perspective-correct weights b_k = (plane_k · (x + ½, y + ½, 1)) · invW_k, renormalized
-  /// (per-pixel lighting only).
+  /// (per-pixel lighting and fog only).
   glm::vec3 plane[3];
   float invW[3];
   bool flat;                ///< every covered pixel gets flatColor
   std::uint32_t flatColor;  ///< RGBA8, little-endian
   SmoothColors colors;      ///< when not flat
+  /// Fog (fog.h), when not null: each pixel's colour — flatSum when flat (the provoking
+  /// vertex's colours, summed), else `colors` with the secondary colour added — is clamped and
+  /// fogged toward fogColor by the factor of its fog coordinate |fogZ[0] + (fogZ[1] − fogZ[0])·b1
+  /// + (fogZ[2] − fogZ[0])·b2| (the perspective weights: `plane` and `invW` must be set), as
+  /// Fragments::writeColor fogs a fragment.
+  const FogConstants* fog = nullptr;
+  float fogZ[3];
+  float fogColor[3];
+  float flatSum[4];
   bool depthTest, depthWrite;
   DepthFunc depthFunc;
   float* depth;          ///< row y starts at depth + y·stride

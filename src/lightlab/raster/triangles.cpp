@@ -197,12 +197,28 @@ detail::SmoothColors TriangleRasterizer::smoothColorsOf(const Triangle& t, bool 
 std::size_t TriangleRasterizer::rasterizeSpans(const Triangle& t, const PipelineState& s, int x0,
                                                int y0, int x1, int y1) {
   detail::SpanJob j;
-  spanCoverage(t, s, x0, y0, x1, y1, false, j);
+  // Fog interpolates its coordinate with the perspective weights.
+  spanCoverage(t, s, x0, y0, x1, y1, s.fog.has_value(), j);
   j.flat = s.shadeMode == ShadeMode::Flat;
   if (j.flat) {
     j.flatColor = flatWordOf(t, s);
   } else {
     j.colors = smoothColorsOf(t, s.colorSum);
+  }
+  if (!s.fog) return detail::rasterizeSpan(j);
+  const FogConstants fog(*s.fog);
+  j.fog = &fog;
+  for (int k = 0; k < 3; ++k) {
+    j.fogZ[k] = vertexPool[t.v[k]].pEye.z;
+    j.fogColor[k] = s.fog->color[k];
+  }
+  if (j.flat) {  // the reference path's colour sum of the provoking vertex's colours
+    const Vertex& provoking = vertexPool[t.provoking()];
+    const glm::vec4& primary = primaryOf(t, t.provoking());
+    const glm::vec3& secondary =
+        t.backFacing() ? provoking.backSecondary : provoking.frontSecondary;
+    const glm::vec4 sum = s.colorSum ? primary + glm::vec4(secondary, 0.0f) : primary;
+    for (int k = 0; k < 4; ++k) j.flatSum[k] = sum[k];
   }
   return detail::rasterizeSpan(j);
 }
@@ -227,7 +243,7 @@ std::size_t TriangleRasterizer::rasterizeTriangle(const Triangle& t, const Pipel
   bool ready = false;
   DepthPlane depth;
   detail::SmoothColors colors;
-  glm::vec3 plane[3];  // texture coordinates interpolate with the perspective weights
+  glm::vec3 plane[3];  // texture and fog coordinates interpolate with the perspective weights
   const float invW[3] = {rasterVertices[t.v[0]].invW, rasterVertices[t.v[1]].invW,
                          rasterVertices[t.v[2]].invW};
   const Vertex* v[3] = {&vertexPool[t.v[0]], &vertexPool[t.v[1]], &vertexPool[t.v[2]]};
@@ -236,7 +252,7 @@ std::size_t TriangleRasterizer::rasterizeTriangle(const Triangle& t, const Pipel
       ready = true;
       depth = depthPlaneOf(t);
       if (smooth) colors = smoothColorsOf(t, s.colorSum);
-      if (s.texture) planesOf(t, plane);
+      if (s.texture || s.fog) planesOf(t, plane);
     }
     count += std::size_t(last - first + 1);
     const std::size_t row = std::size_t(y) * std::size_t(fb.width);
@@ -252,8 +268,13 @@ std::size_t TriangleRasterizer::rasterizeTriangle(const Triangle& t, const Pipel
         secondary = colors.channels > 4 ? glm::vec3(c[4], c[5], c[6]) : glm::vec3(0.0f);
       }
       glm::vec2 st(0.0f);
-      if (s.texture) st = interp<3>(v, weightsAt(plane, invW, x, y).b, &Vertex::st);
-      writeColor(s, p, primary, secondary, st);
+      float fog = 1.0f;
+      if (s.texture || s.fog) {
+        const Weights w = weightsAt(plane, invW, x, y);
+        if (s.texture) st = interp<3>(v, w.b, &Vertex::st);
+        if (s.fog) fog = fogFactor(*s.fog, fogCoordinate<3>(v, w.b));
+      }
+      writeColor(s, p, primary, secondary, st, fog);
     }
   });
   return count;
@@ -274,10 +295,10 @@ std::size_t TriangleRasterizer::rasterizeNarrow(const Triangle& t, const Pipelin
   const glm::vec4& flatPrimary = primaryOf(t, t.provoking());
   const glm::vec3& flatSecondary =
       t.backFacing() ? provoking.backSecondary : provoking.frontSecondary;
-  // Flat colours need no weights, unless a texture is sampled.
+  // Flat colours need no weights, unless a texture is sampled or fog interpolates.
   const bool smooth = s.shadeMode == ShadeMode::Smooth;
-  const bool weighted = smooth || s.texture;
-  const bool plainColor = !s.texture && glm::all(s.colorMask);
+  const bool weighted = smooth || s.texture || s.fog;
+  const bool plainColor = !s.texture && !s.fog && glm::all(s.colorMask);
   // Set up at the first covered pixel: in a dense mesh many triangles cover none of a tile's.
   bool ready = false;
   float invArea2 = 0.0f;
@@ -326,7 +347,8 @@ std::size_t TriangleRasterizer::rasterizeNarrow(const Triangle& t, const Pipelin
       return;
     }
     writeColor(s, p, primary, secondary,
-               s.texture ? interp<3>(v, w.b, &Vertex::st) : glm::vec2(0.0f));
+               s.texture ? interp<3>(v, w.b, &Vertex::st) : glm::vec2(0.0f),
+               s.fog ? fogFactor(*s.fog, fogCoordinate<3>(v, w.b)) : 1.0f);
   };
   // Staging found the coverage of a triangle with small bounds.
   if (t.hasMask()) {

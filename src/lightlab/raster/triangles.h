@@ -58,13 +58,13 @@ class TriangleRasterizer : public Fragments {
     detail::SmallShaded shaded;
   };
   // Whether a batch (with SIMD) draws t: small bounds with their coverage
-  // mask, flat or smooth without the colour sum, untextured, unmasked.
+  // mask, flat or smooth without the colour sum, untextured, unfogged, unmasked.
   static bool takesSmallPath(const Triangle& t, const PipelineState& s) {
     return t.hasMask() && takesSmallPath(s);
   }
   // The state's part of it.
   static bool takesSmallPath(const PipelineState& s) {
-    return !s.texture && glm::all(s.colorMask) &&
+    return !s.texture && !s.fog && glm::all(s.colorMask) &&
            (s.shadeMode == ShadeMode::Flat || (s.shadeMode == ShadeMode::Smooth && !s.colorSum));
   }
 
@@ -206,7 +206,8 @@ class TriangleRasterizer : public Fragments {
   detail::SmoothColors smoothColorsOf(const Triangle& t, bool colorSum) const;
 
   // A flat or Gouraud triangle over at least a few pixels per row, untextured and without colour
-  // masks, is drawn by the SIMD span kernel (the same arithmetic, several pixels at a time).
+  // masks, fogged or not, is drawn by the SIMD span kernel (the same arithmetic, several pixels at
+  // a time).
   std::size_t rasterizeSpans(const Triangle& t, const PipelineState& s, int x0, int y0, int x1,
                              int y1);
 
