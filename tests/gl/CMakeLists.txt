@@ -56,15 +56,16 @@ else()
   message(STATUS "tests/gl: no Red Book programs in ${LIGHTLAB_REDBOOK_DIR}: not tested")
 endif()
 
-# gl_program(<name> [GLUT] [EXAMPLE] [REDBOOK] [EVENTS <events>] [TOLERANCE <levels>]
+# gl_program(<name> [GLUT] [EXAMPLE] [REDBOOK] [EVENTS <event>...] [TOLERANCE <levels>]
 #            [MIN_EXACT <fraction>] [MAX_OVER <pixels>] [REASON <text>])
 # GLUT: draws GLUT solids. EXAMPLE: the source is examples/gl/<name>.c (writes <name>.png into
 # the directory argv[1]) rather than programs/<name>.c (the harness). REDBOOK: the source is the
-# Red Book's <name>.c, run by glut_osmesa.c with EVENTS (its syntax there; ';' between events).
+# Red Book's <name>.c, run by glut_osmesa.c with EVENTS (its syntax there; one argument each).
 # TOLERANCE, MIN_EXACT and MAX_OVER relax the image comparison (defaults 1, 0.999, 0): REASON
 # says why.
 function(gl_program name)
-  cmake_parse_arguments(P "GLUT;EXAMPLE;REDBOOK" "TOLERANCE;MIN_EXACT;MAX_OVER;REASON;EVENTS" ""
+  # EVENTS takes one argument per event (a CMake list: the ';' the GLUT parses between events).
+  cmake_parse_arguments(P "GLUT;EXAMPLE;REDBOOK" "TOLERANCE;MIN_EXACT;MAX_OVER;REASON" "EVENTS"
                         ${ARGN})
   if(P_REDBOOK AND NOT GLPROG_REDBOOK)
     return()

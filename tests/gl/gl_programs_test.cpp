@@ -182,6 +182,8 @@ std::optional<Output> runSide(const GlProgram& p, const std::string& side) {
     out.printed = prefix.string() + ".stdout";
     fs::remove(out.png);
     fs::remove(out.values);
+    // And an earlier run's shots, <prefix>-K.png.
+    for (int k = 0; fs::remove(prefix.string() + "-" + std::to_string(k) + ".png");) ++k;
     EXPECT_EQ(run(exe, "", display,
                   {"LIGHTLAB_GLUT_OUT=" + prefix.string(),
                    std::string("LIGHTLAB_GLUT_EVENTS=") + p.events},
@@ -274,6 +276,19 @@ TEST_P(GlPrograms, MesaAndLightlabAgree) {
     writePng(diffImage(mesaImage, oursImage), kBin / "out" / (std::string(p.name) + "_diff.png"));
   }
   if (!p.example) expectSameValues(mesa->values, ours->values);
+  // The pictures the events' `shot`s wrote (<prefix>-K.png), each held to the same tolerance.
+  auto shot = [](const fs::path& png, int k) {
+    fs::path s = png;
+    s.replace_filename(png.stem().string() + "-" + std::to_string(k) + ".png");
+    return s;
+  };
+  for (int k = 0; p.redbook && fs::exists(shot(mesa->png, k)); ++k) {
+    const Image m = readPng(shot(mesa->png, k)), o = readPng(shot(ours->png, k));
+    const ImageDiff ds = compareImages(m, o, p.tolerance);
+    std::printf("%-36s shot %d: %s\n", p.name, k, describe(ds).c_str());
+    EXPECT_LE(ds.pixelsOverTolerance, p.maxOver) << "shot " << k << ": " << describe(ds);
+    EXPECT_GE(ds.fractionExact, p.minExact) << "shot " << k << ": " << describe(ds);
+  }
   if (p.redbook) {
     auto slurp = [](const fs::path& path) {
       std::ifstream in(path, std::ios::binary);

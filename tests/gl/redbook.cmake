@@ -54,3 +54,8 @@ gl_program(texbind REDBOOK)
 gl_program(torus REDBOOK)
 gl_program(unproject REDBOOK)
 gl_program(wrap REDBOOK)
+
+# fog:
+# fog.c: its first picture (GL_EXP) and each mode its menu chooses (GL_EXP2, GL_LINEAR, GL_EXP).
+gl_program(fog REDBOOK EVENTS shot "menu 2049" shot "menu 9729" shot "menu 2048")
+gl_program(depthcue REDBOOK)

@@ -146,6 +146,7 @@ raster::PipelineState Context::pipelineState(bool forDraw) {
   }
   if (texturing_.enabled2D) s.texture = sampledTexture();
   s.texEnv = fromGl(kTexEnvNames, texturing_.envMode).value_or(TexEnvMode::Modulate);
+  s.fog = fog.forDraw();
   return s;
 }
 

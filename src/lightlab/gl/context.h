@@ -23,6 +23,7 @@
 #include "lightlab/fixed/names.h"
 #include "lightlab/fixed/raster_state.h"
 #include "lightlab/fixed/texture.h"
+#include "lightlab/gl/context_fog.h"
 #include "lightlab/lighting/lighting_state.h"
 #include "lightlab/lighting/normals.h"
 #include "lightlab/raster/pipeline.h"
@@ -128,7 +129,6 @@ struct CapabilityEntry {
 /// here. GL_DITHER starts enabled, the others disabled (GL 2.1 table 6.21 etc.).
 inline constexpr GLenum kInertCaps[] = {GL_BLEND,
                                         GL_ALPHA_TEST,
-                                        GL_FOG,
                                         GL_STENCIL_TEST,
                                         GL_LINE_SMOOTH,
                                         GL_POINT_SMOOTH,
@@ -204,6 +204,9 @@ class Context {
     }
     command(*this);
   }
+
+  /// Fog (context_fog.h; glFog, GL_FOG, GL_FOG_HINT).
+  FogAttrib fog;
 
   // Errors (context.cpp).
   /// Records `e` unless an error is already pending (GL keeps the first until glGetError).

@@ -36,6 +36,8 @@ const std::vector<CapabilityEntry>& Context::capabilityTable() {
          [](Context& c, GLenum, bool on) { c.raster_.cullFace = on; }},
         {GL_TEXTURE_2D, [](C c, GLenum) { return c.texturing_.enabled2D; },
          [](Context& c, GLenum, bool on) { c.texturing_.enabled2D = on; }},
+        {GL_FOG, [](C c, GLenum) { return c.fog.enabled; },
+         [](Context& c, GLenum, bool on) { c.fog.enabled = on; }},
         {GL_SCISSOR_TEST, [](C c, GLenum) { return c.raster_.scissorTest; },
          [](Context& c, GLenum, bool on) { c.raster_.scissorTest = on; }},
         // lightlab's: shadow maps for the lit triangles; disabling draws what was recorded.

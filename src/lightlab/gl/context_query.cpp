@@ -161,6 +161,14 @@ const std::vector<QueryEntry>& Context::queryTable() {
         {GL_COLOR_CLEAR_VALUE, kNorm, 4,
          [](C c, GLenum, double* v) { floats(v, &c.raster_.clearColor[0], 4); }},
         {GL_SCISSOR_BOX, kInt, 4, [](C c, GLenum, double* v) { rect(v, c.raster_.scissor); }},
+        // Fog (table 6.15).
+        {GL_FOG_COLOR, kNorm, 4, [](C c, GLenum, double* v) { floats(v, &c.fog.color[0], 4); }},
+        {GL_FOG_INDEX, kFloat, 1, [](C c, GLenum, double* v) { v[0] = c.fog.index; }},
+        {GL_FOG_DENSITY, kFloat, 1, [](C c, GLenum, double* v) { v[0] = c.fog.density; }},
+        {GL_FOG_START, kFloat, 1, [](C c, GLenum, double* v) { v[0] = c.fog.start; }},
+        {GL_FOG_END, kFloat, 1, [](C c, GLenum, double* v) { v[0] = c.fog.end; }},
+        {GL_FOG_MODE, kEnum, 1, [](C c, GLenum, double* v) { v[0] = e(c.fog.mode); }},
+        {GL_FOG_HINT, kEnum, 1, [](C c, GLenum, double* v) { v[0] = e(c.fog.hint); }},
         // Texturing.
         {GL_TEXTURE_BINDING_2D, kInt, 1, [](C c, GLenum, double* v) { v[0] = c.texturing_.bound; }},
         {GL_MAX_TEXTURE_SIZE, kInt, 1, [](C, GLenum, double* v) { v[0] = kMaxTextureSize; }},

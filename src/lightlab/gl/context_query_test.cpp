@@ -123,8 +123,8 @@ TEST(GlQuery, EveryGlGetTypeAnswersEveryTableRow) {
   glRotatef(30.0f, 1.0f, 2.0f, 3.0f);
   for (const QueryEntry& row : Context::queryTable()) check(row.pname, row.count);
   // Not a state variable, a state variable lightlab does not keep, an enum outside GL.
-  for (GLenum unknown :
-       {GLenum{0}, GLenum{GL_FOG_COLOR}, GLenum{GL_NORMAL_ARRAY_POINTER}, GLenum{0xFFFF}}) {
+  for (GLenum unknown : {GLenum{0}, GLenum{GL_LINE_STIPPLE_PATTERN},
+                         GLenum{GL_NORMAL_ARRAY_POINTER}, GLenum{0xFFFF}}) {
     check(unknown, 0);
   }
   OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
@@ -136,7 +136,7 @@ TEST(GlQuery, EveryGlGetTypeAnswersEveryTableRow) {
 // through both queries; a cap without a row is GL_INVALID_ENUM for all three.
 TEST(GlQuery, EveryCapabilityIsOneRowForEnableIsEnabledAndGet) {
   const std::vector<CapabilityEntry>& caps = Context::capabilityTable();
-  ASSERT_EQ(caps.size(), 9u + 4u + static_cast<std::size_t>(kMaxLights) + std::size(kInertCaps));
+  ASSERT_EQ(caps.size(), 10u + 4u + static_cast<std::size_t>(kMaxLights) + std::size(kInertCaps));
   Context c;
   for (std::size_t i = 0; i < caps.size(); ++i) {
     const GLenum cap = caps[i].cap;
