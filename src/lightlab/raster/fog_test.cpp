@@ -200,8 +200,8 @@ TEST(Fog, PerPixelFragmentsAreFoggedToo) {
   }
 }
 
-// Random fogged triangles of every shading, textured or not, drawn with SIMD on every target
-// and one pixel at a time: the same bits.
+// Random fogged triangles of every shading, large and small, textured or not, lines and points,
+// drawn with SIMD on every target and one pixel at a time: the same bits.
 TEST(Fog, SimdAndOnePixelPathsAgreeBitForBit) {
   auto draw = [](bool simd) {
     Framebuffer fb(160, 120);
@@ -240,9 +240,16 @@ TEST(Fog, SimdAndOnePixelPathsAgreeBitForBit) {
         s.shadeMode = ShadeMode(i / 150 % 3);
         s.lighting = lighting;
         s.texture = i % 100 == 50 ? texture : nullptr;
+        s.colorSum = i % 150 == 0;  // without it smooth small triangles batch (i = 200)
         p.setState(s);
       }
       p.triangle(vertex(), vertex(), vertex(), i % 3);
+      // And small ones (the small-triangle batches, the narrow path), some facing away.
+      PipelineVertex a = vertex(), b = vertex(), c = vertex();
+      a.clip.z = -0.99f * a.clip.w;  // in front of the large ones
+      b.clip = a.clip + glm::vec4(0.04f * u(rng), 0.04f * u(rng), 0.0f, 0.0f);
+      c.clip = a.clip + glm::vec4(0.04f * u(rng), 0.04f * u(rng), 0.0f, 0.0f);
+      p.triangle(a, b, c, i % 3);
       if (i % 7 == 0) p.line(vertex(), vertex());
       if (i % 5 == 0) p.point(vertex());
     }

@@ -3,6 +3,7 @@
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
+#include "lightlab/raster/fog-inl.h"
 #include "lightlab/raster/rgba8-inl.h"
 #include "lightlab/raster/setup.h"
 #include "lightlab/raster/small.h"
@@ -61,9 +62,12 @@ HWY_INLINE void smoothSetup(const SmallBatch& batch, std::size_t first, const VF
 }
 
 // The perspective-correct colour, packed RGBA8, at the centre of pixel (xs - ½, ys - ½): the
-// planes' weights divided by w (invW), normalised, blending a0 + d1·b1 + d2·b2.
+// planes' weights divided by w (invW), normalised, blending a0 + d1·b1 + d2·b2; with `fog`, the
+// colour clamped and fogged by the factor of the fog coordinate |z0 + dz1·b1 + dz2·b2| (z0 in
+// fz[0], dz1 in fz[1], dz2 in fz[2]), as Fragments::writeColor fogs it.
 HWY_INLINE VI smoothWord(VF xs, VF ys, const VF (&plane)[3][3], const VF (&invW)[3],
-                         const VF (&a0)[4], const VF (&d1)[4], const VF (&d2)[4]) {
+                         const VF (&a0)[4], const VF (&d1)[4], const VF (&d2)[4],
+                         const SmallFog* fog = nullptr, const VF (*fz)[3] = nullptr) {
   const DI di;
   const DF df;
   VF b[3];
@@ -75,6 +79,16 @@ HWY_INLINE VI smoothWord(VF xs, VF ys, const VF (&plane)[3][3], const VF (&invW)
   b[2] = b[2] * sum;
   VF v[4];
   for (int c = 0; c < 4; ++c) v[c] = a0[c] + d1[c] * b[1] + d2[c] * b[2];
+  if (fog != nullptr) {
+    const VF f =
+        fogFactorLanes(df, fog->constants, hn::Abs((*fz)[0] + (*fz)[1] * b[1] + (*fz)[2] * b[2]));
+    const VF g = hn::Set(df, 1.0f) - f;
+    const VF zero = hn::Zero(df), one = hn::Set(df, 1.0f);
+    for (int c = 0; c < 3; ++c) {
+      v[c] = hn::Min(hn::Max(v[c], zero), one) * f + hn::Set(df, fog->color[c]) * g;
+    }
+    v[3] = hn::Min(hn::Max(v[3], zero), one);
+  }
   return hn::BitCast(di, packRgba8(df, v[0], v[1], v[2], v[3]));
 }
 
@@ -82,7 +96,8 @@ HWY_INLINE VI smoothWord(VF xs, VF ys, const VF (&plane)[3][3], const VF (&invW)
 // triangle with small bounds spans under 5 pixels across and 5 up, so in 1/256 pixel each value
 // within its bounds stays below 2^23. The rest follows the narrow path (rasterizeNarrow)
 // operation for operation.
-void ShadeSmallKernel(const SmallBatch& batch, std::size_t n, bool smooth, SmallShaded& out) {
+void ShadeSmallKernel(const SmallBatch& batch, std::size_t n, bool smooth, SmallShaded& out,
+                      const SmallFog* fog) {
   const DI di;
   const DF df;
   const std::size_t lanes = hn::Lanes(di);
@@ -109,6 +124,12 @@ void ShadeSmallKernel(const SmallBatch& batch, std::size_t n, bool smooth, Small
     const VF invArea2 = oneF / hn::ConvertTo(df, area2);
     VF plane[3][3], a0[4], d1[4], d2[4];
     if (smooth) smoothSetup(batch, first, wx, wy, plane, a0, d1, d2);
+    VF fz[3];  // a fogged batch's z_eye at vertex 0, and the other two relative to it
+    if (fog != nullptr) {
+      for (int k = 0; k < 3; ++k) fz[k] = hn::LoadU(df, batch.fogZ[k] + first);
+      fz[1] = fz[1] - fz[0];
+      fz[2] = fz[2] - fz[0];
+    }
     for (int pass = 0; !hn::AllTrue(di, hn::Eq(mask, zero)); ++pass) {
       // The lowest bit left: its index from the exponent of its value in float.
       const VI low = hn::And(mask, zero - mask);
@@ -126,7 +147,7 @@ void ShadeSmallKernel(const SmallBatch& batch, std::size_t n, bool smooth, Small
       if (smooth) {
         const VF xs = hn::ConvertTo(df, minX + col) + half;
         const VF ys = hn::ConvertTo(df, minY + row) + half;
-        words = smoothWord(xs, ys, plane, invW, a0, d1, d2);
+        words = smoothWord(xs, ys, plane, invW, a0, d1, d2, fog, fog != nullptr ? &fz : nullptr);
       }
       hn::Store(
           words, di,
@@ -143,8 +164,9 @@ HWY_AFTER_NAMESPACE();
 namespace lightlab::raster::detail {
 HWY_EXPORT(ShadeSmallKernel);
 
-void shadeSmall(const SmallBatch& batch, std::size_t n, bool smooth, SmallShaded& out) {
-  HWY_DYNAMIC_DISPATCH(ShadeSmallKernel)(batch, n, smooth, out);
+void shadeSmall(const SmallBatch& batch, std::size_t n, bool smooth, SmallShaded& out,
+                const SmallFog* fog) {
+  HWY_DYNAMIC_DISPATCH(ShadeSmallKernel)(batch, n, smooth, out, fog);
 }
 }  // namespace lightlab::raster::detail
 #endif  // HWY_ONCE

@@ -3,13 +3,15 @@
 // path (TriangleRasterizer::rasterizeNarrow) computes for one triangle (the same IEEE operations
 // in the same order, lane by lane, no fused multiply-add): the depth from the exact edge values,
 // the perspective-correct weights from the unsnapped window positions, the Gouraud colour
-// converted to 8 bits. The depth test and the writes stay with the caller, in the triangles'
-// order.
+// converted to 8 bits (fogged first in a fogged batch). The depth test and the writes stay with
+// the caller, in the triangles' order.
 // Private to raster/ (not installed).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+
+#include "lightlab/raster/fog.h"
 
 namespace lightlab::raster::detail {
 
@@ -28,6 +30,14 @@ struct SmallBatch {
   alignas(64) std::int32_t rest[4 * kSmallBatch];
   /// Per vertex (in x/y's order): window x, y, z, 1/w | the primary colour RGBA (smooth only).
   alignas(64) float vertex[3][2][4 * kSmallBatch];
+  /// Fogged batches (smooth only): per vertex (in x/y's order) the eye-space z, triangle i at [i].
+  alignas(64) float fogZ[3][kSmallBatch];
+};
+
+/// A fogged batch's fog: its factor's constants and colour (fog.h).
+struct SmallFog {
+  FogConstants constants;
+  float color[3];
 };
 
 /// For triangle i of the batch and its j-th covered pixel (mask bits ascending):
@@ -38,7 +48,9 @@ struct SmallShaded {
 };
 
 /// Shades triangles [0, n) of `batch` (n ≤ kSmallBatch): smooth (their vertices' colours,
-/// interpolated) or flat (flatWord).
-void shadeSmall(const SmallBatch& batch, std::size_t n, bool smooth, SmallShaded& out);
+/// interpolated) or flat (flatWord). With `fog` (smooth only), each colour is fogged as the
+/// narrow path fogs it (fog.h: the factor of the interpolated |z_eye|, then fogged).
+void shadeSmall(const SmallBatch& batch, std::size_t n, bool smooth, SmallShaded& out,
+                const SmallFog* fog = nullptr);
 
 }  // namespace lightlab::raster::detail

@@ -19,8 +19,10 @@ std::size_t TriangleRasterizer::queueSmallRun(SmallQueue& q, const std::vector<s
   const Triangle* const tris = triangles;
   const RasterVertex* const rv = rasterVertices;
   const Vertex* const stored = vertexPool;
-  if (q.n != 0 && q.smooth != kSmooth) count += drawSmall(q);
+  if (q.n != 0 && (q.smooth != kSmooth || q.fog != s.fog)) count += drawSmall(q);
   q.smooth = kSmooth;
+  q.fog = s.fog;
+  const bool fogged = s.fog.has_value();
   std::size_t n = q.n;
   detail::SmallBatch& d = q.batch;
   const bool lessWrite = s.depthTest && s.depthFunc == DepthFunc::Less && s.depthMask;
@@ -48,6 +50,9 @@ std::size_t TriangleRasterizer::queueSmallRun(SmallQueue& q, const std::vector<s
     std::memcpy(d.rest + i, rest, 16);
     for (int k = 0; k < 3; ++k) std::memcpy(d.vertex[k][0] + i, &rv[t.v[k]], 16);
     if constexpr (kSmooth) {
+      if (fogged) {
+        for (int k = 0; k < 3; ++k) d.fogZ[k][n] = stored[t.v[k]].pEye.z;
+      }
       if (!t.backFacing()) {
         for (int k = 0; k < 3; ++k) std::memcpy(d.vertex[k][1] + i, &rv[t.v[k]].front, 16);
       } else {
@@ -79,7 +84,12 @@ template std::size_t TriangleRasterizer::queueSmallRun<false>(SmallQueue&,
 std::size_t TriangleRasterizer::drawSmall(SmallQueue& q) {
   const std::size_t n = q.n;
   q.n = 0;
-  detail::shadeSmall(q.batch, n, q.smooth, q.shaded);
+  if (q.fog) {
+    detail::SmallFog fog{FogConstants(*q.fog), {q.fog->color.r, q.fog->color.g, q.fog->color.b}};
+    detail::shadeSmall(q.batch, n, q.smooth, q.shaded, &fog);
+  } else {
+    detail::shadeSmall(q.batch, n, q.smooth, q.shaded);
+  }
   // Locals only in the loops (a store to the buffers could alias anything else as far as the
   // compiler knows).
   auto* const color = reinterpret_cast<std::uint32_t*>(fb.color.data());

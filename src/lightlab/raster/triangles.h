@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -55,17 +56,19 @@ class TriangleRasterizer : public Fragments {
     bool lessWrite[detail::kSmallBatch];  // its state tests GL_LESS and writes depth
     std::size_t n = 0;
     bool smooth = false;
+    std::optional<Fog> fog;  // the queued triangles' (one fog per batch)
     detail::SmallShaded shaded;
   };
   // Whether a batch (with SIMD) draws t: small bounds with their coverage
-  // mask, flat or smooth without the colour sum, untextured, unfogged, unmasked.
+  // mask, flat (unfogged) or smooth without the colour sum, untextured, unmasked.
   static bool takesSmallPath(const Triangle& t, const PipelineState& s) {
     return t.hasMask() && takesSmallPath(s);
   }
   // The state's part of it.
   static bool takesSmallPath(const PipelineState& s) {
-    return !s.texture && !s.fog && glm::all(s.colorMask) &&
-           (s.shadeMode == ShadeMode::Flat || (s.shadeMode == ShadeMode::Smooth && !s.colorSum));
+    return !s.texture && glm::all(s.colorMask) &&
+           ((s.shadeMode == ShadeMode::Flat && !s.fog) ||
+            (s.shadeMode == ShadeMode::Smooth && !s.colorSum));
   }
 
   // The run of small triangles of state `stateIndex` from bin[b] (whose state takes the small
