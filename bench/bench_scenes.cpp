@@ -147,6 +147,19 @@ Scene vertexScene(const SceneOptions& o) {
   return sphereGrid(o, Shading::Gouraud);
 }
 
+Scene fogScene(const SceneOptions& o) {
+  Scene s = sphereGrid(o, Shading::Gouraud);
+  // Depth cueing, as the Red Book's depthcue.c: linear fog over the spheres' depths (their
+  // fronts 21.1 from the eye, their outlines 22) toward the clear colour.
+  Fog fog;
+  fog.mode = FogMode::Linear;
+  fog.start = 20.8f;
+  fog.end = 23.0f;
+  fog.color = s.clearColor;
+  s.fog = fog;
+  return s;
+}
+
 Scene flatScene(const SceneOptions& o) {
   return sphereGrid(o, Shading::Flat);
 }
@@ -238,6 +251,7 @@ const std::vector<BenchScene>& benchScenes() {
       {"flat", "the vertex scene, flat shading", flatScene},
       {"lights32", "the perpixel scene with 32 lights, Phong", lights32Scene},
       {"overdraw", "8 full-screen quads back to front, 8 lights, Gouraud", overdrawScene},
+      {"fog", "the vertex scene under linear fog (depth cueing)", fogScene},
       {"default", "the built-in default scene", defaultBenchScene},
       {"shadows",
        "the default scene at 1920x1080 with shadow maps for its 3 lights (llvmpipe: without)",

@@ -34,6 +34,9 @@ Scene lights32Scene(const SceneOptions& o);
 /// `overdraw`: 8 full-screen quads (2 triangles each) at depths drawn back to front under
 /// GL_LESS, so every layer passes; 8 lights, Gouraud.
 Scene overdrawScene(const SceneOptions& o);
+/// `fog`: vertexScene under linear fog from 20.8 to 23 eye units toward the clear colour (depth
+/// cueing across each sphere, as the Red Book's depthcue.c): every fragment through fog.
+Scene fogScene(const SceneOptions& o);
 /// `default`: lightlab::defaultScene() (scene_json.h) at its own size unless one is given
 /// (quick: its own size halved).
 Scene defaultBenchScene(const SceneOptions& o);
@@ -61,7 +64,7 @@ struct BenchScene {
   std::function<Scene(const SceneOptions&)> make;
 };
 
-/// The seven scenes above but `raytrace` (its own table), in the order the bench prints them.
+/// The eight scenes above but `raytrace` (its own table), in the order the bench prints them.
 const std::vector<BenchScene>& benchScenes();
 
 /// Triangles submitted by a scene (index count / 3 over its objects).

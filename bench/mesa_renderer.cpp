@@ -128,6 +128,7 @@ struct MesaRenderer::Impl {
       throw std::runtime_error("the Mesa side draws Flat, Gouraud and Phong, not Interpolated");
     }
     phong = s.shading == Shading::Phong;
+    if (phong && s.fog) throw std::runtime_error("the Phong program does not implement fog");
     if (phong) {
       testing::setFrame(s);
       makeProgram();
@@ -136,6 +137,15 @@ struct MesaRenderer::Impl {
         throw std::runtime_error("fixed-function lighting has 8 lights; this scene has more");
       }
       testing::setFixedFunction(s);
+      if (s.fog) {
+        const GLint modes[] = {GL_LINEAR, GL_EXP, GL_EXP2};
+        glEnable(GL_FOG);
+        glFogi(GL_FOG_MODE, modes[int(s.fog->mode)]);
+        glFogf(GL_FOG_DENSITY, s.fog->density);
+        glFogf(GL_FOG_START, s.fog->start);
+        glFogf(GL_FOG_END, s.fog->end);
+        glFogfv(GL_FOG_COLOR, glm::value_ptr(s.fog->color));
+      }
     }
     for (const Object& o : s.objects) {
       if (phong && o.colorMaterial.enabled) {

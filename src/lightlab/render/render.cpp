@@ -306,6 +306,7 @@ struct Renderer::Impl {
     // The secondary colour is zero unless the light model separates the specular term: its sum
     // would add exactly zero, so the rasterizer need not read it.
     ps.colorSum = scene.lighting.model.colorControl == ColorControl::SeparateSpecularColor;
+    ps.fog = scene.fog;  // (its fog coordinate is the vertices' pEye: no lean draws below)
 
     ObjectDraw& d = objectDraws[objectIndex];
     d.obj = &obj;
@@ -326,7 +327,7 @@ struct Renderer::Impl {
     d.transform.rescale = d.nt.rescale;
     d.transform.normalize = d.nt.normalize;
     d.simdTransform = options.simd && !d.perCorner;
-    d.lean = d.simdTransform && d.perVertexLighting && !obj.texture;
+    d.lean = d.simdTransform && d.perVertexLighting && !obj.texture && !scene.fog;
     d.lighting = {&state, scene.variant};
     if (d.lean) {
       d.lighting.transform = &d.transform;

@@ -19,6 +19,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "lightlab/fixed/fog.h"
 #include "lightlab/fixed/names.h"
 #include "lightlab/fixed/raster_state.h"
 #include "lightlab/fixed/shading.h"
@@ -219,6 +220,10 @@ struct Scene {
   /// (lights past the end take the defaults: lightShadow(), fixed/shadow.h).
   ShadowSettings shadows;
   std::vector<LightShadow> lightShadows;
+  /// Fog (GL_FOG, fixed/fog.h) after the colour sum; nullopt = off. Not in the scene format:
+  /// set in code (the bench's `fog` scene), drawn by the CPU renderer (raster::render) and by
+  /// the bench's Mesa side; the GPU renderer, codegen and the global renderers ignore it.
+  std::optional<Fog> fog;
   TraceSettings trace;
   RadiositySettings radiosity;
   /// How linear values become the 8-bit picture (scene files: "tone_map"; image/hdr.h): the
