@@ -13,8 +13,11 @@ void FogAttrib::set(Context& c, GLenum pname, const GLfloat* params) {
   FogAttrib& fog = c.fog;
   switch (pname) {
     case GL_FOG_MODE: {
-      // An enum given as a float (glFogf) or an integer (glFogi) converts to GLint first.
-      const auto mode = static_cast<GLenum>(static_cast<GLint>(params[0]));
+      // An enum given as a float (glFogf) or an integer (glFogi) converts to GLint first (a
+      // value GLint cannot hold, or NaN, names no mode: converting it would be undefined).
+      const float v = params[0];
+      const bool fits = v > -2147483648.0f && v < 2147483648.0f;
+      const auto mode = fits ? static_cast<GLenum>(static_cast<GLint>(v)) : GLenum{GL_NONE};
       if (c.reject(mode != GL_LINEAR && mode != GL_EXP && mode != GL_EXP2, GL_INVALID_ENUM)) {
         return;
       }

@@ -24,7 +24,8 @@ namespace hn = hwy::HWY_NAMESPACE;
 template <class DF>
 HWY_INLINE hn::Vec<DF> fogExp2Lanes(DF df, hn::Vec<DF> x) {
   const hn::RebindToSigned<DF> di;
-  x = hn::Max(x, hn::Set(df, -126.0f));
+  const auto low = hn::Set(df, -126.0f);
+  x = hn::IfThenElse(hn::Gt(x, low), x, low);  // (NaN too: as fogExp2)
   const auto bias = hn::Set(df, kRoundBias);
   const auto n = hn::Sub(hn::Add(x, bias), bias);
   const auto r = hn::Sub(x, n);

@@ -52,11 +52,11 @@ inline constexpr float kFogExp2[8] = {1.0f,
 inline constexpr float kRoundBias = 12582912.0f;
 }  // namespace detail
 
-/// 2^x for x ≤ 0 (x below −126 as −126: the factor is then 0 to any colour's precision), with
-/// the float operations fogFactors' lanes perform: x = n + r, n an integer, |r| ≤ ½, 2^r by its
-/// series, 2^n by its exponent bits.
+/// 2^x for x ≤ 0 (x below −126, or NaN, as −126: the factor is then 0 to any colour's
+/// precision), with the float operations fogFactors' lanes perform: x = n + r, n an integer,
+/// |r| ≤ ½, 2^r by its series, 2^n by its exponent bits.
 inline float fogExp2(float x) {
-  x = std::max(x, -126.0f);
+  x = x > -126.0f ? x : -126.0f;
   const float n = (x + detail::kRoundBias) - detail::kRoundBias;
   const float r = x - n;
   float p = detail::kFogExp2[7];

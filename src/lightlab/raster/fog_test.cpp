@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <random>
 #include <vector>
@@ -68,6 +69,7 @@ TEST(Fog, Exp2IsWithinAMillionthOfTheLibrarys) {
   }
   EXPECT_EQ(fogExp2(0.0f), 1.0f);
   EXPECT_EQ(fogExp2(-1.0f), 0.5f);
+  EXPECT_EQ(fogExp2(std::numeric_limits<float>::quiet_NaN()), fogExp2(-126.0f));
   EXPECT_GE(fogExp2(-1000.0f), 0.0f);
   EXPECT_LT(fogExp2(-1000.0f), 1e-37f);
 }

@@ -135,6 +135,8 @@ static void errors(void) {
   expectError("bad mode", GL_INVALID_ENUM);
   glFogf(GL_FOG_MODE, 2048.5f); /* GL_EXP once truncated */
   expectError("mode as a float", GL_NO_ERROR);
+  glFogf(GL_FOG_MODE, 1e30f); /* no GLint: no mode */
+  expectError("mode out of GLint's range", GL_INVALID_ENUM);
   glFogf(GL_SHADE_MODEL, 1.0f);
   expectError("bad pname", GL_INVALID_ENUM);
   glHint(GL_FOG_HINT, GL_LINE);
