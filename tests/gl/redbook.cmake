@@ -64,3 +64,8 @@ gl_program(colormat REDBOOK EVENTS "mouse left down 250 250" "mouse middle down 
 # float evaluation order of the teapot's patches, or llvmpipe's pow): held to that until it is.
 gl_program(teapots REDBOOK MIN_EXACT 0.996 MAX_OVER 4
            REASON "4 pixels 2-3 levels off at specular highlights, cause not yet found")
+
+# fog:
+# fog.c: its first picture (GL_EXP) and each mode its menu chooses (GL_EXP2, GL_LINEAR, GL_EXP).
+gl_program(fog REDBOOK EVENTS shot "menu 2049" shot "menu 9729" shot "menu 2048")
+gl_program(depthcue REDBOOK)

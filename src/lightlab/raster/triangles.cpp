@@ -19,8 +19,10 @@ std::size_t TriangleRasterizer::queueSmallRun(SmallQueue& q, const std::vector<s
   const Triangle* const tris = triangles;
   const RasterVertex* const rv = rasterVertices;
   const Vertex* const stored = vertexPool;
-  if (q.n != 0 && q.smooth != kSmooth) count += drawSmall(q);
+  if (q.n != 0 && (q.smooth != kSmooth || q.fog != s.fog)) count += drawSmall(q);
   q.smooth = kSmooth;
+  q.fog = s.fog;
+  const bool fogged = s.fog.has_value();
   std::size_t n = q.n;
   detail::SmallBatch& d = q.batch;
   const bool lessWrite = s.depthTest && s.depthFunc == DepthFunc::Less && s.depthMask;
@@ -48,6 +50,9 @@ std::size_t TriangleRasterizer::queueSmallRun(SmallQueue& q, const std::vector<s
     std::memcpy(d.rest + i, rest, 16);
     for (int k = 0; k < 3; ++k) std::memcpy(d.vertex[k][0] + i, &rv[t.v[k]], 16);
     if constexpr (kSmooth) {
+      if (fogged) {
+        for (int k = 0; k < 3; ++k) d.fogZ[k][n] = stored[t.v[k]].pEye.z;
+      }
       if (!t.backFacing()) {
         for (int k = 0; k < 3; ++k) std::memcpy(d.vertex[k][1] + i, &rv[t.v[k]].front, 16);
       } else {
@@ -79,7 +84,12 @@ template std::size_t TriangleRasterizer::queueSmallRun<false>(SmallQueue&,
 std::size_t TriangleRasterizer::drawSmall(SmallQueue& q) {
   const std::size_t n = q.n;
   q.n = 0;
-  detail::shadeSmall(q.batch, n, q.smooth, q.shaded);
+  if (q.fog) {
+    detail::SmallFog fog{FogConstants(*q.fog), {q.fog->color.r, q.fog->color.g, q.fog->color.b}};
+    detail::shadeSmall(q.batch, n, q.smooth, q.shaded, &fog);
+  } else {
+    detail::shadeSmall(q.batch, n, q.smooth, q.shaded);
+  }
   // Locals only in the loops (a store to the buffers could alias anything else as far as the
   // compiler knows).
   auto* const color = reinterpret_cast<std::uint32_t*>(fb.color.data());
@@ -197,12 +207,28 @@ detail::SmoothColors TriangleRasterizer::smoothColorsOf(const Triangle& t, bool 
 std::size_t TriangleRasterizer::rasterizeSpans(const Triangle& t, const PipelineState& s, int x0,
                                                int y0, int x1, int y1) {
   detail::SpanJob j;
-  spanCoverage(t, s, x0, y0, x1, y1, false, j);
+  // Fog interpolates its coordinate with the perspective weights.
+  spanCoverage(t, s, x0, y0, x1, y1, s.fog.has_value(), j);
   j.flat = s.shadeMode == ShadeMode::Flat;
   if (j.flat) {
     j.flatColor = flatWordOf(t, s);
   } else {
     j.colors = smoothColorsOf(t, s.colorSum);
+  }
+  if (!s.fog) return detail::rasterizeSpan(j);
+  const FogConstants fog(*s.fog);
+  j.fog = &fog;
+  for (int k = 0; k < 3; ++k) {
+    j.fogZ[k] = vertexPool[t.v[k]].pEye.z;
+    j.fogColor[k] = s.fog->color[k];
+  }
+  if (j.flat) {  // the reference path's colour sum of the provoking vertex's colours
+    const Vertex& provoking = vertexPool[t.provoking()];
+    const glm::vec4& primary = primaryOf(t, t.provoking());
+    const glm::vec3& secondary =
+        t.backFacing() ? provoking.backSecondary : provoking.frontSecondary;
+    const glm::vec4 sum = s.colorSum ? primary + glm::vec4(secondary, 0.0f) : primary;
+    for (int k = 0; k < 4; ++k) j.flatSum[k] = sum[k];
   }
   return detail::rasterizeSpan(j);
 }
@@ -227,7 +253,7 @@ std::size_t TriangleRasterizer::rasterizeTriangle(const Triangle& t, const Pipel
   bool ready = false;
   DepthPlane depth;
   detail::SmoothColors colors;
-  glm::vec3 plane[3];  // texture coordinates interpolate with the perspective weights
+  glm::vec3 plane[3];  // texture and fog coordinates interpolate with the perspective weights
   const float invW[3] = {rasterVertices[t.v[0]].invW, rasterVertices[t.v[1]].invW,
                          rasterVertices[t.v[2]].invW};
   const Vertex* v[3] = {&vertexPool[t.v[0]], &vertexPool[t.v[1]], &vertexPool[t.v[2]]};
@@ -236,7 +262,7 @@ std::size_t TriangleRasterizer::rasterizeTriangle(const Triangle& t, const Pipel
       ready = true;
       depth = depthPlaneOf(t);
       if (smooth) colors = smoothColorsOf(t, s.colorSum);
-      if (s.texture) planesOf(t, plane);
+      if (s.texture || s.fog) planesOf(t, plane);
     }
     count += std::size_t(last - first + 1);
     const std::size_t row = std::size_t(y) * std::size_t(fb.width);
@@ -252,8 +278,13 @@ std::size_t TriangleRasterizer::rasterizeTriangle(const Triangle& t, const Pipel
         secondary = colors.channels > 4 ? glm::vec3(c[4], c[5], c[6]) : glm::vec3(0.0f);
       }
       glm::vec2 st(0.0f);
-      if (s.texture) st = interp<3>(v, weightsAt(plane, invW, x, y).b, &Vertex::st);
-      writeColor(s, p, primary, secondary, st);
+      float fog = 1.0f;
+      if (s.texture || s.fog) {
+        const Weights w = weightsAt(plane, invW, x, y);
+        if (s.texture) st = interp<3>(v, w.b, &Vertex::st);
+        if (s.fog) fog = fogFactor(*s.fog, fogCoordinate<3>(v, w.b));
+      }
+      writeColor(s, p, primary, secondary, st, fog);
     }
   });
   return count;
@@ -274,10 +305,10 @@ std::size_t TriangleRasterizer::rasterizeNarrow(const Triangle& t, const Pipelin
   const glm::vec4& flatPrimary = primaryOf(t, t.provoking());
   const glm::vec3& flatSecondary =
       t.backFacing() ? provoking.backSecondary : provoking.frontSecondary;
-  // Flat colours need no weights, unless a texture is sampled.
+  // Flat colours need no weights, unless a texture is sampled or fog interpolates.
   const bool smooth = s.shadeMode == ShadeMode::Smooth;
-  const bool weighted = smooth || s.texture;
-  const bool plainColor = !s.texture && glm::all(s.colorMask);
+  const bool weighted = smooth || s.texture || s.fog;
+  const bool plainColor = !s.texture && !s.fog && glm::all(s.colorMask);
   // Set up at the first covered pixel: in a dense mesh many triangles cover none of a tile's.
   bool ready = false;
   float invArea2 = 0.0f;
@@ -326,7 +357,8 @@ std::size_t TriangleRasterizer::rasterizeNarrow(const Triangle& t, const Pipelin
       return;
     }
     writeColor(s, p, primary, secondary,
-               s.texture ? interp<3>(v, w.b, &Vertex::st) : glm::vec2(0.0f));
+               s.texture ? interp<3>(v, w.b, &Vertex::st) : glm::vec2(0.0f),
+               s.fog ? fogFactor(*s.fog, fogCoordinate<3>(v, w.b)) : 1.0f);
   };
   // Staging found the coverage of a triangle with small bounds.
   if (t.hasMask()) {
