@@ -9,13 +9,15 @@
 //   clip.cpp      Sutherland–Hodgman and segment clipping (pure: vertices in, vertices out)
 //   bins.cpp      staged chunks, lines, points → per-tile bins, in submission order
 //   tiles.cpp     bins → each tile's primitives on one thread, in order
-//   triangles.cpp, perpixel.cpp, lines.cpp   the rasterizers; fragments.h their fragment ops
+//   triangles.cpp, perpixel.cpp, lines.cpp, pixels.cpp   the rasterizers; fragments.h their
+//                 fragment ops
 #pragma once
 
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -162,7 +164,13 @@ struct Point {
 // Bin entries: primitive index in the low 30 bits, kind in the top two.
 constexpr std::uint32_t kKindShift = 30;
 constexpr std::uint32_t kIndexMask = (std::uint32_t{1} << kKindShift) - 1;
-enum Kind : std::uint32_t { kTriangle = 0, kLine = 1, kPoint = 2 };
+enum Kind : std::uint32_t { kTriangle = 0, kLine = 1, kPoint = 2, kPixels = 3 };
+
+// A rectangle of pixel fragments (Pipeline::pixels) with its state index.
+struct PixelRectangle {
+  std::shared_ptr<const PixelFragments> fragments;
+  std::uint32_t state;
+};
 
 // Per triangle, the tiles its bounds touch (what binning reads, kept apart from the triangle).
 struct TileRect {
@@ -265,6 +273,7 @@ struct Frame {
   std::vector<ClippedRange> clippedRanges;
   std::vector<Line> lines;
   std::vector<Point> points;
+  std::vector<PixelRectangle> pixelRectangles;
 
   // The tiles of the framebuffer that pixel bounds touch.
   TileRect tileRect(int minX, int minY, int maxX, int maxY) const {

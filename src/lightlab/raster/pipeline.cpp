@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstddef>
 #include <memory>
+#include <stdexcept>
 #include <thread>
 
 #include "lightlab/raster/bins.h"
@@ -16,6 +17,7 @@
 #include "lightlab/raster/fragments.h"
 #include "lightlab/raster/frame.h"
 #include "lightlab/raster/lines.h"
+#include "lightlab/raster/pixels.h"
 #include "lightlab/raster/tiles.h"
 #include "lightlab/raster/triangle_setup.h"
 #include "lightlab/raster/vertex.h"
@@ -91,6 +93,7 @@ struct Pipeline::Impl final : Flusher {
     frame.triangleCount = 0;
     frame.lines.clear();
     frame.points.clear();
+    frame.pixelRectangles.clear();
     if (!keepVertices) {
       frame.poolUsed = 0;
       storedCount = 0;
@@ -209,6 +212,24 @@ void Pipeline::line(const PipelineVertex& v0, const PipelineVertex& v1) {
 
 void Pipeline::point(const PipelineVertex& v) {
   impl_->point(v);
+}
+
+void Pipeline::pixels(std::shared_ptr<const PixelFragments> fragments) {
+  if (!fragments) return;
+  const PixelFragments& f = *fragments;
+  const auto n = std::size_t(std::max(f.width, 0)) * std::size_t(std::max(f.height, 0));
+  if (f.width < 0 || f.height < 0 || (!f.colors.empty() && f.colors.size() != n) ||
+      (!f.depths.empty() && f.depths.size() != n) || (!f.covered.empty() && f.covered.size() != n))
+    throw std::invalid_argument("Pipeline::pixels: arrays of width·height entries expected");
+  if (n == 0) return;
+  Impl& m = *impl_;
+  const auto index = std::uint32_t(m.frame.pixelRectangles.size());
+  const std::int64_t x1 = std::int64_t{f.x} + f.width - 1, y1 = std::int64_t{f.y} + f.height - 1;
+  if (x1 < 0 || y1 < 0 || f.x >= m.frame.fb.width || f.y >= m.frame.fb.height) return;
+  m.frame.pixelRectangles.push_back({std::move(fragments), m.frame.currentIndex()});
+  m.binner.binRect(index | (kPixels << kKindShift), f.x, f.y,
+                   int(std::min<std::int64_t>(x1, m.frame.fb.width - 1)),
+                   int(std::min<std::int64_t>(y1, m.frame.fb.height - 1)));
 }
 
 void Pipeline::flush() {

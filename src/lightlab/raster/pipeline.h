@@ -114,6 +114,21 @@ struct PipelineVertex {
 };
 static_assert(sizeof(PipelineVertex) == 120);
 
+/// A rectangle of pixel fragments, ready for the fragment stage (glDrawPixels, glBitmap and
+/// glCopyPixels after unpacking, pixel transfer and zoom: GL 2.1 §3.6.4 and §3.7). Fragment (i, j)
+/// is window pixel (x + i, y + j), row j = 0 at the bottom; it takes colour[j·width + i] (or
+/// `color` when `colors` is empty), depth[j·width + i] (or `z`) as its window z in [0, 1], and
+/// exists only where covered[j·width + i] is non-zero (all of them when `covered` is empty).
+/// Colours are unclamped: the fragment stage clamps them as it converts them to 8 bits.
+struct PixelFragments {
+  int x = 0, y = 0, width = 0, height = 0;
+  std::vector<glm::vec4> colors;
+  glm::vec4 color{1.0f};
+  std::vector<float> depths;
+  float z = 0.0f;
+  std::vector<std::uint8_t> covered;
+};
+
 /// How fragments get their primary and secondary colours.
 enum class ShadeMode {
   Flat,      ///< the provoking vertex's colours (glShadeModel(GL_FLAT))
@@ -331,6 +346,14 @@ class Pipeline {
   /// A 1-pixel point (GL_POINTS, size 1): the pixel containing the window position, if the
   /// position is inside the view volume (GL 2.1 §2.12: points are clipped as positions).
   void point(const PipelineVertex& v);
+
+  /// Pixel fragments (PixelFragments) through the fragment stage under the current state, in
+  /// submission order with the primitives (the scissor test, the depth test with the depth
+  /// mask, the colour masks; no texturing, no culling and no viewport: the state's texture,
+  /// cull mode and shading are not read). Fragments outside the framebuffer are discarded.
+  /// Throws std::invalid_argument unless width and height are ≥ 0 and the arrays given hold
+  /// width·height entries.
+  void pixels(std::shared_ptr<const PixelFragments> fragments);
 
   /// Rasterizes everything submitted so far. Idempotent: a second call has nothing to do.
   void flush();

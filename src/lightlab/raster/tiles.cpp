@@ -8,6 +8,7 @@
 #include <mutex>
 
 #include "lightlab/raster/lines.h"
+#include "lightlab/raster/pixels.h"
 #include "lightlab/raster/x86.h"
 
 namespace lightlab::raster {
@@ -200,7 +201,8 @@ void TileLoop::rasterizeTile(int tile, TriangleRasterizer& tr) {
     const Kind kind = Kind(entry >> kKindShift);
     const std::uint32_t stateIndex = kind == kTriangle ? triangles[index].state()
                                      : kind == kLine   ? lines[index].state
-                                                       : points[index].state;
+                                     : kind == kPoint  ? points[index].state
+                                                       : frame.pixelRectangles[index].state;
     if (stateIndex != lastState) {
       lastState = stateIndex;
       state = &states[stateIndex];
@@ -233,6 +235,9 @@ void TileLoop::rasterizeTile(int tile, TriangleRasterizer& tr) {
         break;
       case kLine:
         count += rasterizeLine(tr, lines[index], s, x0, y0, x1, y1);
+        break;
+      case kPixels:
+        count += rasterizePixels(tr, *frame.pixelRectangles[index].fragments, s, x0, y0, x1, y1);
         break;
       default: {
         const Point& p = points[index];

@@ -1,0 +1,29 @@
+// Pixel rectangles through the shared fragment stage (pixels.h).
+#include "lightlab/raster/pixels.h"
+
+#include <algorithm>
+
+namespace lightlab::raster {
+
+std::size_t rasterizePixels(Fragments& fragments, const PixelFragments& r, const PipelineState& s,
+                            int x0, int y0, int x1, int y1) {
+  const int i0 = std::max(x0, r.x) - r.x, i1 = std::min(x1, r.x + r.width - 1) - r.x;
+  const int j0 = std::max(y0, r.y) - r.y, j1 = std::min(y1, r.y + r.height - 1) - r.y;
+  std::size_t count = 0;
+  const Framebuffer& fb = fragments.fb;
+  for (int j = j0; j <= j1; ++j) {
+    for (int i = i0; i <= i1; ++i) {
+      const std::size_t at = std::size_t(j) * std::size_t(r.width) + std::size_t(i);
+      if (!r.covered.empty() && r.covered[at] == 0) continue;
+      ++count;
+      const std::size_t p = std::size_t(r.y + j) * std::size_t(fb.width) + std::size_t(r.x + i);
+      if (!fragments.depthTest(s, p, r.depths.empty() ? r.z : r.depths[at])) continue;
+      // Pixel fragments have no secondary colour and are not textured here (the state says so).
+      fragments.writeColor(s, p, r.colors.empty() ? r.color : r.colors[at], glm::vec3(0.0f),
+                           glm::vec2(0.0f));
+    }
+  }
+  return count;
+}
+
+}  // namespace lightlab::raster
