@@ -9,9 +9,9 @@ set_property(TARGET lightlab_lighting lightlab_geometry lightlab_image lightlab_
 
 add_library(lightlab_gl_objects OBJECT
   api.cpp api_lighting.cpp api_lists.cpp api_matrices.cpp api_pixels.cpp api_query.cpp
-  api_textures.cpp assembly.cpp context.cpp context_caps.cpp context_lighting.cpp context_lists.cpp
-  context_matrices.cpp context_pixels.cpp context_query.cpp context_shadows.cpp context_textures.cpp
-  context_vertex.cpp glu_glut.cpp glut_teapot.cpp osmesa.cpp procs.cpp)
+  api_raster.cpp api_textures.cpp assembly.cpp context.cpp context_accum.cpp context_caps.cpp context_lighting.cpp context_lists.cpp
+  context_matrices.cpp context_pixels.cpp context_query.cpp context_raster.cpp context_shadows.cpp context_textures.cpp
+  context_vertex.cpp glu_glut.cpp glut_teapot.cpp osmesa.cpp pixel_store.cpp procs.cpp)
 set_target_properties(lightlab_gl_objects PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(lightlab_gl_objects PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -23,6 +23,7 @@
 #include "lightlab/fixed/names.h"
 #include "lightlab/fixed/raster_state.h"
 #include "lightlab/fixed/texture.h"
+#include "lightlab/gl/pixel_state.h"
 #include "lightlab/lighting/lighting_state.h"
 #include "lightlab/lighting/normals.h"
 #include "lightlab/raster/pipeline.h"
@@ -372,11 +373,43 @@ class Context {
   bool query(GLenum pname, QueryValue& out);
   /// Every pname glGet answers, ascending.
   static const std::vector<QueryEntry>& queryTable();
-  void pixelStore(GLenum pname, GLint value);
-  void readPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,
-                  void* pixels);
   /// glFlush / glFinish: rasterize everything, then onFlush.
   void finish();
+
+  // Pixels (context_raster.cpp): the pixel store, zoom and transfer, the raster position,
+  // glBitmap, glDrawPixels, glCopyPixels, glReadPixels; the accumulation buffer
+  // (context_accum.cpp). The state is pixels_ (pixel_state.h).
+  /// glPixelStore (GL 2.1 §3.6.1): GL_INVALID_ENUM for another pname, GL_INVALID_VALUE for a
+  /// negative length or skip, or an alignment other than 1, 2, 4, 8. Booleans: value ≠ 0.
+  void pixelStore(GLenum pname, GLint value);
+  const PixelStoreModes& unpackModes() const { return pixels_.unpack; }
+  void pixelZoom(float x, float y);
+  /// glPixelTransfer's scales and biases, GL_INDEX_SHIFT/OFFSET and GL_MAP_COLOR/STENCIL (only
+  /// false is accepted: there are no pixel maps; true is GL_INVALID_OPERATION).
+  void pixelTransfer(GLenum pname, float value);
+  /// glRasterPos (GL 2.1 §2.13): pObject through the vertex stage glVertex uses (transform,
+  /// lighting, texture matrix), clipped against the view volume as a point.
+  void rasterPos(const glm::vec4& pObject);
+  /// The error glDrawPixels's format and type give (GL_NO_ERROR when valid): Mesa's order,
+  /// GL_INVALID_ENUM for an unknown format or type, GL_INVALID_OPERATION for GL_BITMAP with a
+  /// format other than an index, or for GL_STENCIL_INDEX without a stencil buffer.
+  GLenum drawPixelsError(GLenum format, GLenum type) const;
+  /// glDrawPixels with the client's pixels already unpacked (unpackImage under unpackModes(),
+  /// as display lists store them): values holds pixelComponents(format) floats per pixel.
+  void drawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type,
+                  const std::vector<float>& values);
+  /// glBitmap with the bitmap already unpacked (unpackImage of GL_COLOR_INDEX/GL_BITMAP: 0 or
+  /// 1 per pixel).
+  void bitmap(GLsizei width, GLsizei height, float xorig, float yorig, float xmove, float ymove,
+              const std::vector<float>& bits);
+  void copyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type);
+  void readPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,
+                  void* pixels);
+  /// The accumulation buffer: 16 bits per channel when accumBits > 0 (Mesa's OSMesa), none
+  /// otherwise (glAccum is then GL_INVALID_OPERATION).
+  void setAccumBits(int accumBits);
+  void accum(GLenum op, float value);
+  void clearAccum(const glm::vec4& c);
 
   // Shadows (context_shadows.cpp): GL_SHADOWS_LIGHTLAB.
   /// While GL_SHADOWS_LIGHTLAB is enabled, glEnd records its primitives instead of drawing them;
@@ -405,6 +438,16 @@ class Context {
 
   /// The capability table's row for cap, or null.
   static const CapabilityEntry* findCapability(GLenum cap);
+
+  /// glVertex's vertex stage: pObject transformed, lit (with lighting on) and given the texture
+  /// coordinates; glRasterPos runs it too.
+  raster::PipelineVertex vertexStage(const glm::vec4& pObject);
+  /// The pixel fragments of a rectangle (zoomed source pixels) to the pipeline.
+  void drawPixelFragments(std::shared_ptr<raster::PixelFragments> fragments);
+  /// glClear(GL_ACCUM_BUFFER_BIT) within the scissor box.
+  void clearAccumBuffer();
+  /// The accumulation buffer, sized as the surface (values kept while the size is unchanged).
+  AccumBuffer& accumBuffer();
 
   std::vector<glm::mat4>& currentStack();
   void matrixChanged();
@@ -520,11 +563,13 @@ class Context {
   std::map<GLenum, bool> inertCaps_;
   int depthBits_ = 24;
 
-  /// Client state: the vertex arrays and the pixel store alignments.
+  /// Client state: the vertex arrays.
   struct ClientAttrib {
     ClientArray vertex, normal, color, texcoord;
-    GLint packAlignment = 4, unpackAlignment = 4;
   } client_;
+
+  /// The pixel store, zoom and transfer, the raster position and the accumulation buffer.
+  PixelAttrib pixels_;
 
   /// Display lists: the shared lists, and the list being compiled (0: none) with
   /// its mode and commands so far; replayDepth counts nested glCallList; glListBase's base.

@@ -50,10 +50,11 @@ std::vector<glm::u8vec4> Context::unpackTexImage(GLsizei width, GLsizei height, 
   std::vector<glm::u8vec4> texels(
       static_cast<std::size_t>(width) * static_cast<std::size_t>(height), glm::u8vec4(0));
   if (pixels == nullptr) return texels;
-  const std::size_t stride = rowStride(width, n, client_.unpackAlignment);
-  const auto* src = static_cast<const unsigned char*>(pixels);
+  // Under every unpack mode (GL 2.1 §3.6.4); one byte a component, so no byte swapping.
+  const ImageLayout layout = imageLayout(pixels_.unpack, width, n, 1);
+  const auto* src = static_cast<const unsigned char*>(pixels) + layout.first;
   for (GLsizei y = 0; y < height; ++y) {
-    const unsigned char* row = src + static_cast<std::size_t>(y) * stride;
+    const unsigned char* row = src + static_cast<std::size_t>(y) * layout.rowBytes;
     for (GLsizei x = 0; x < width; ++x) {
       const unsigned char* p = row + static_cast<std::size_t>(x) * static_cast<std::size_t>(n);
       glm::u8vec4 t(0, 0, 0, 255);

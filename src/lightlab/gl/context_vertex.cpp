@@ -140,6 +140,10 @@ void Context::end() {
 void Context::vertex(const glm::vec4& pObject) {
   // Outside Begin/End a vertex draws nothing (GL leaves it undefined; Mesa ignores it).
   if (!inBegin_) return;
+  batch_.push_back(vertexStage(pObject));
+}
+
+raster::PipelineVertex Context::vertexStage(const glm::vec4& pObject) {
   raster::PipelineVertex v;
   const glm::vec4 pEye = modelview() * pObject;
   // Mesa's fixed-function vertex program transforms the position by the combined matrix
@@ -167,7 +171,7 @@ void Context::vertex(const glm::vec4& pObject) {
   const glm::vec4 tc = textureMatrix() * current_.texcoord;
   // The pipeline takes (s, t) only: the q division happens here, per vertex.
   v.st = tc.w != 0.0f ? glm::vec2(tc) / tc.w : glm::vec2(tc);
-  batch_.push_back(v);
+  return v;
 }
 
 void Context::color(const glm::vec4& c) {

@@ -143,11 +143,11 @@ OSMesaContext GLAPIENTRY OSMesaCreateContextExt(GLenum format, GLint depthBits, 
                                                 GLint accumBits, OSMesaContext sharelist) {
   return lightlab::gl::noThrow(OSMesaContext{nullptr}, [&]() -> OSMesaContext {
     (void)stencilBits;
-    (void)accumBits;
     if (bytesPerPixel(format) == 0) return nullptr;  // colour index and unknown formats
     auto shared = sharelist ? sharelist->gl.sharedObjects() : nullptr;
     auto* c = new osmesa_context(format, roundDepthBits(depthBits), std::move(shared));
     c->gl.setThreads(threadsFromEnvironment());
+    c->gl.setAccumBits(accumBits);
     return c;
   });
 }
