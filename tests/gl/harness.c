@@ -12,6 +12,8 @@
 #include "glut_solids.h"
 #endif
 
+int harnessAccumBits = 0;
+
 static FILE* values = NULL;
 static int failures = 0;
 
@@ -175,7 +177,7 @@ int harnessRun(int argc, char** argv, int width, int height, HarnessDraw draw) {
     fprintf(stderr, "cannot write %s\n", path);
     return 1;
   }
-  context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+  context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, harnessAccumBits, NULL);
   if (context == NULL) {
     fprintf(stderr, "OSMesaCreateContextExt failed\n");
     return 1;

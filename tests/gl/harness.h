@@ -10,6 +10,10 @@
 
 typedef void (*HarnessDraw)(void);
 
+/* Accumulation buffer bits harnessRun's context asks for (OSMesaCreateContextExt's accumBits);
+ * 0 (none) unless a program sets it before harnessRun. */
+extern int harnessAccumBits;
+
 /* Runs draw in a fresh current context of width x height and writes <prefix>.png and
  * <prefix>.txt, prefix = argv[1] (default: "out"). Returns the process exit status: 0, or 1
  * when context creation, a probe or a file write failed (the reason goes to stderr). */

@@ -104,3 +104,13 @@ gl_program(lecture_12_shininess EXAMPLE GLUT)
 gl_program(lecture_13_shading_models EXAMPLE GLUT)
 gl_program(teapots EXAMPLE GLUT MIN_EXACT 0.994 MAX_OVER 19 REASON "rounding ties; and the teapot's degenerate patch points (lid-knob apex, spout tip): lightlab-gl's normals there differ from freeglut's, 19 of 98304 pixels up to 5 levels (open: issue 6 note)")
 gl_program(spotlight EXAMPLE GLUT)
+
+# pixels: the raster position, glBitmap, glDrawPixels, glCopyPixels, glReadPixels, the pixel
+# store, zoom and transfer, the accumulation buffer
+gl_program(raster_pos)
+gl_program(bitmap)
+gl_program(draw_pixels)
+gl_program(copy_pixels)
+gl_program(read_formats)
+gl_program(accum)
+gl_program(accum_none)

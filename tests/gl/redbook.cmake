@@ -54,3 +54,12 @@ gl_program(texbind REDBOOK)
 gl_program(torus REDBOOK)
 gl_program(unproject REDBOOK)
 gl_program(wrap REDBOOK)
+
+# pixels:
+gl_program(drawf REDBOOK)
+gl_program(image REDBOOK)
+gl_program(accanti REDBOOK MAX_OVER 3 REASON
+           "3 silhouette pixels (max 6 levels): one of the 8 jittered passes covers them differently")
+gl_program(accpersp REDBOOK MAX_OVER 3 REASON
+           "3 silhouette pixels (max 18 levels): one of the 8 jittered passes covers them differently")
+gl_program(dof REDBOOK)
