@@ -57,7 +57,10 @@ gl_program(wrap REDBOOK)
 
 # pixels:
 gl_program(drawf REDBOOK)
-gl_program(image REDBOOK)
+# image: drags copy the picture with glCopyPixels at zoom 1.5, 2, 2.5 (keys z/Z change it); the
+# events are main's one-argument-each EVENTS (on a branch before it, only the first runs).
+gl_program(image REDBOOK EVENTS "key z" "key z" "motion 120 100" "key Z" "motion 30 200" "key z"
+           "key z" "motion 160 240")
 gl_program(accanti REDBOOK MAX_OVER 3 REASON
            "3 silhouette pixels (max 6 levels): one of the 8 jittered passes covers them differently")
 gl_program(accpersp REDBOOK MAX_OVER 3 REASON

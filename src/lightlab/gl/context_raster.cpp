@@ -64,6 +64,15 @@ glm::vec4 toRgba(GLenum format, const float* c) {
   }
 }
 
+// v as an int (lround, or floor), first clamped far outside any framebuffer (NaN: 0): glBitmap's
+// moves can take the raster position anywhere, and a float beyond int's range would not convert.
+int roundedCoordinate(float v) {
+  return v == v ? static_cast<int>(std::lround(std::clamp(v, -1.0e9f, 1.0e9f))) : 0;
+}
+int flooredCoordinate(float v) {
+  return v == v ? static_cast<int>(std::floor(std::clamp(v, -1.0e9f, 1.0e9f))) : 0;
+}
+
 bool isPackedStoreName(GLenum pname) {
   switch (pname) {
     case GL_PACK_SWAP_BYTES:
@@ -268,13 +277,14 @@ void Context::drawPixels(GLsizei width, GLsizei height, GLenum format, GLenum ty
     return;
   }
   const RasterPosition& r = pixels_.raster;
-  if (!r.valid || width == 0 || height == 0 || !pipeline_) return;  // no-op, not an error
   const int n = pixelComponents(format);
+  // (A list compiled where the arguments were invalid holds no pixels: nothing to draw.)
+  if (values.size() < std::size_t(width) * std::size_t(height) * std::size_t(n)) return;
+  if (!r.valid || width == 0 || height == 0 || !pipeline_) return;  // no-op, not an error
   const PixelTransfer& t = pixels_.transfer;
   const bool depth = format == GL_DEPTH_COMPONENT;
   // Mesa rounds the raster position to the rectangle's origin.
-  const auto x0 = static_cast<int>(std::lround(r.window.x));
-  const auto y0 = static_cast<int>(std::lround(r.window.y));
+  const int x0 = roundedCoordinate(r.window.x), y0 = roundedCoordinate(r.window.y);
   const auto [c0, c1] = zoomedSpan(x0, width, pixels_.zoomX, framebuffer_->width);
   const auto [r0, r1] = zoomedSpan(y0, height, pixels_.zoomY, framebuffer_->height);
   if (c0 >= c1 || r0 >= r1) return;
@@ -318,10 +328,11 @@ void Context::bitmap(GLsizei width, GLsizei height, float xorig, float yorig, fl
   RasterPosition& r = pixels_.raster;
   // An invalid raster position: nothing drawn and no advance (GL 2.1 §3.7, Mesa).
   if (!r.valid) return;
-  if (width > 0 && height > 0 && pipeline_) {
+  if (width > 0 && height > 0 && pipeline_ &&
+      bits.size() >= std::size_t(width) * std::size_t(height)) {
     // Mesa's origin: ⌊x_r − x_o⌋ with an epsilon of 1e-4 (GL 2.1 §3.7 has no epsilon).
-    const int x = static_cast<int>(std::floor(r.window.x + 0.0001f - xorig));
-    const int y = static_cast<int>(std::floor(r.window.y + 0.0001f - yorig));
+    const int x = flooredCoordinate(r.window.x + 0.0001f - xorig);
+    const int y = flooredCoordinate(r.window.y + 0.0001f - yorig);
     const int c0 = std::max(x, 0), r0 = std::max(y, 0);
     const auto c1 =
         static_cast<int>(std::min<std::int64_t>(std::int64_t{x} + width, framebuffer_->width));

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -762,6 +763,45 @@ TEST(GlPhongExtension, ALightingChangeBetweenDrawsReachesThePixels) {
     EXPECT_EQ(half(between, true), half(before, true)) << name;
     EXPECT_EQ(half(between, false), half(unchanged, false)) << name;
   }
+}
+
+}  // namespace
+}  // namespace lightlab::gl
+
+namespace lightlab::gl {
+namespace {
+
+// The pixel paths under hostile values (no Mesa to compare with: GL leaves these undefined):
+// glBitmap's moves send the raster position to ±1e30 or NaN, zooms of 0, ±inf and NaN, a huge
+// zoom, a display list replayed in a context without the depth buffer it was compiled for.
+// Nothing crashes (the sanitizers watch), and what is drawn stays inside the framebuffer.
+TEST(GlPixels, HostileRasterPositionsAndZoomsDrawNothingOutside) {
+  Context c;
+  c.bindSurface(8, 8);
+  const std::vector<float> rgba(4 * 4 * 4, 1.0f), bits(4 * 4, 1.0f);
+  c.rasterPos({0.0f, 0.0f, 0.0f, 1.0f});
+  for (float move : {1e30f, -2e30f, std::numeric_limits<float>::quiet_NaN()}) {
+    c.bitmap(0, 0, 0.0f, 0.0f, move, move, {});
+    c.bitmap(4, 4, 0.0f, 0.0f, 0.0f, 0.0f, bits);
+    c.drawPixels(4, 4, GL_RGBA, GL_FLOAT, rgba);
+  }
+  const float inf = std::numeric_limits<float>::infinity();
+  for (float zoom : {0.0f, inf, -inf, std::numeric_limits<float>::quiet_NaN(), 1e30f}) {
+    c.rasterPos({0.0f, 0.0f, 0.0f, 1.0f});
+    c.pixelZoom(zoom, zoom);
+    c.drawPixels(4, 4, GL_RGBA, GL_FLOAT, rgba);
+    c.copyPixels(0, 0, 4, 4, GL_COLOR);
+  }
+  EXPECT_EQ(c.getError(), static_cast<GLenum>(GL_NO_ERROR));
+  // A zoom of 1e30 from (0, 0) covers the whole surface with the first source pixel.
+  const raster::Framebuffer* fb = c.framebuffer();
+  EXPECT_EQ(fb->color[63], glm::u8vec4(255));
+  // Pixels unpacked where the arguments were invalid (no values) draw nothing.
+  c.drawPixels(4, 4, GL_RGBA, GL_FLOAT, {});
+  Context noDepth(0);
+  noDepth.bindSurface(8, 8);
+  noDepth.drawPixels(1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, {0.5f});
+  EXPECT_EQ(noDepth.getError(), static_cast<GLenum>(GL_INVALID_OPERATION));
 }
 
 }  // namespace

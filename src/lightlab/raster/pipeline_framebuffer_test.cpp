@@ -10,6 +10,7 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <random>
 #include <stdexcept>
@@ -167,6 +168,57 @@ TEST(Pipeline, DepthMaskOffTestsButDoesNotWrite) {
     EXPECT_EQ(pixel(out, 3, 3), mask ? glm::u8vec4(255, 0, 0, 255) : glm::u8vec4(0, 255, 0, 255));
     EXPECT_EQ(out.depth[0], mask ? 0.25f : 1.0f);
   }
+}
+
+}  // namespace
+}  // namespace lightlab::raster
+
+namespace lightlab::raster {
+namespace {
+
+using namespace pipeline_test;
+
+// Pixel rectangles (glDrawPixels, glBitmap) share the fragment stage and the submission order
+// with the primitives: depth test and mask, scissor, colour masks, coverage; outside the
+// framebuffer nothing is written; bad arrays throw.
+TEST(Pipeline, PixelRectanglesGoThroughTheFragmentStageInOrder) {
+  Framebuffer fb(100, 70);  // two tiles across, two up: rectangles span tile borders
+  Pipeline p(fb, {.threads = 2, .progress = {}});
+  PipelineState s = stateFor(fb);
+  s.depthTest = true;
+  p.setState(s);
+  quad(p, -1, -1, 1, 1, 0.0f, kRed);  // window z 0.5 everywhere
+  auto r = std::make_shared<PixelFragments>();
+  r->x = 50, r->y = 30, r->width = 40, r->height = 20;
+  r->colors.assign(800, kGreen);
+  r->depths.assign(800, 0.25f);
+  for (int i = 0; i < 40; ++i) r->depths[std::size_t(10 * 40 + i)] = 0.75f;  // row 10: behind
+  r->covered.assign(800, 1);
+  r->covered[0] = 0;
+  p.pixels(r);
+  auto masked = std::make_shared<PixelFragments>();
+  masked->x = -5, masked->y = 60, masked->width = 20, masked->height = 30;  // partly outside
+  masked->color = kBlue;
+  masked->z = 0.0f;
+  s.colorMask = glm::bvec4(false, false, true, true);
+  s.scissor = PixelRect{0, 0, 10, 65};
+  p.setState(s);
+  p.pixels(masked);
+  const Framebuffer& out = p.framebuffer();
+  EXPECT_EQ(pixel(out, 50, 30), glm::u8vec4(255, 0, 0, 255)) << "not covered";
+  EXPECT_EQ(pixel(out, 51, 30), glm::u8vec4(0, 255, 0, 255));
+  EXPECT_EQ(out.depth[30 * 100 + 51], 0.25f);
+  EXPECT_EQ(pixel(out, 70, 40), glm::u8vec4(255, 0, 0, 255)) << "failed the depth test";
+  EXPECT_EQ(pixel(out, 89, 49), glm::u8vec4(0, 255, 0, 255));
+  EXPECT_EQ(pixel(out, 90, 49), glm::u8vec4(255, 0, 0, 255)) << "right of the rectangle";
+  EXPECT_EQ(pixel(out, 0, 60), glm::u8vec4(255, 0, 255, 255)) << "red kept, blue written";
+  EXPECT_EQ(pixel(out, 9, 64), glm::u8vec4(255, 0, 255, 255));
+  EXPECT_EQ(pixel(out, 10, 64), glm::u8vec4(255, 0, 0, 255)) << "outside the scissor box";
+  EXPECT_EQ(pixel(out, 5, 65), glm::u8vec4(255, 0, 0, 255)) << "outside the scissor box";
+  auto bad = std::make_shared<PixelFragments>();
+  bad->width = 2, bad->height = 2;
+  bad->colors.resize(3);
+  EXPECT_THROW(p.pixels(bad), std::invalid_argument);
 }
 
 }  // namespace
