@@ -20,9 +20,10 @@ void GLAPIENTRY glRasterPos2s(GLshort x, GLshort y) {
   });
 }
 void GLAPIENTRY glRasterPos2sv(const GLshort* v) {
-  if (v)
+  if (v) {
     record([p = glm::vec4{static_cast<float>(v[0]), static_cast<float>(v[1]), 0.0f, 1.0f}](
                Context& c) { c.rasterPos(p); });
+  }
 }
 void GLAPIENTRY glRasterPos2i(GLint x, GLint y) {
   record([p = glm::vec4{static_cast<float>(x), static_cast<float>(y), 0.0f, 1.0f}](Context& c) {
@@ -30,9 +31,10 @@ void GLAPIENTRY glRasterPos2i(GLint x, GLint y) {
   });
 }
 void GLAPIENTRY glRasterPos2iv(const GLint* v) {
-  if (v)
+  if (v) {
     record([p = glm::vec4{static_cast<float>(v[0]), static_cast<float>(v[1]), 0.0f, 1.0f}](
                Context& c) { c.rasterPos(p); });
+  }
 }
 void GLAPIENTRY glRasterPos2f(GLfloat x, GLfloat y) {
   record([p = glm::vec4{static_cast<float>(x), static_cast<float>(y), 0.0f, 1.0f}](Context& c) {
@@ -40,9 +42,10 @@ void GLAPIENTRY glRasterPos2f(GLfloat x, GLfloat y) {
   });
 }
 void GLAPIENTRY glRasterPos2fv(const GLfloat* v) {
-  if (v)
+  if (v) {
     record([p = glm::vec4{static_cast<float>(v[0]), static_cast<float>(v[1]), 0.0f, 1.0f}](
                Context& c) { c.rasterPos(p); });
+  }
 }
 void GLAPIENTRY glRasterPos2d(GLdouble x, GLdouble y) {
   record([p = glm::vec4{static_cast<float>(x), static_cast<float>(y), 0.0f, 1.0f}](Context& c) {
@@ -50,85 +53,94 @@ void GLAPIENTRY glRasterPos2d(GLdouble x, GLdouble y) {
   });
 }
 void GLAPIENTRY glRasterPos2dv(const GLdouble* v) {
-  if (v)
+  if (v) {
     record([p = glm::vec4{static_cast<float>(v[0]), static_cast<float>(v[1]), 0.0f, 1.0f}](
                Context& c) { c.rasterPos(p); });
+  }
 }
 void GLAPIENTRY glRasterPos3s(GLshort x, GLshort y, GLshort z) {
   record([p = glm::vec4{static_cast<float>(x), static_cast<float>(y), static_cast<float>(z), 1.0f}](
              Context& c) { c.rasterPos(p); });
 }
 void GLAPIENTRY glRasterPos3sv(const GLshort* v) {
-  if (v)
+  if (v) {
     record([p = glm::vec4{static_cast<float>(v[0]), static_cast<float>(v[1]),
                           static_cast<float>(v[2]), 1.0f}](Context& c) { c.rasterPos(p); });
+  }
 }
 void GLAPIENTRY glRasterPos3i(GLint x, GLint y, GLint z) {
   record([p = glm::vec4{static_cast<float>(x), static_cast<float>(y), static_cast<float>(z), 1.0f}](
              Context& c) { c.rasterPos(p); });
 }
 void GLAPIENTRY glRasterPos3iv(const GLint* v) {
-  if (v)
+  if (v) {
     record([p = glm::vec4{static_cast<float>(v[0]), static_cast<float>(v[1]),
                           static_cast<float>(v[2]), 1.0f}](Context& c) { c.rasterPos(p); });
+  }
 }
 void GLAPIENTRY glRasterPos3f(GLfloat x, GLfloat y, GLfloat z) {
   record([p = glm::vec4{static_cast<float>(x), static_cast<float>(y), static_cast<float>(z), 1.0f}](
              Context& c) { c.rasterPos(p); });
 }
 void GLAPIENTRY glRasterPos3fv(const GLfloat* v) {
-  if (v)
+  if (v) {
     record([p = glm::vec4{static_cast<float>(v[0]), static_cast<float>(v[1]),
                           static_cast<float>(v[2]), 1.0f}](Context& c) { c.rasterPos(p); });
+  }
 }
 void GLAPIENTRY glRasterPos3d(GLdouble x, GLdouble y, GLdouble z) {
   record([p = glm::vec4{static_cast<float>(x), static_cast<float>(y), static_cast<float>(z), 1.0f}](
              Context& c) { c.rasterPos(p); });
 }
 void GLAPIENTRY glRasterPos3dv(const GLdouble* v) {
-  if (v)
+  if (v) {
     record([p = glm::vec4{static_cast<float>(v[0]), static_cast<float>(v[1]),
                           static_cast<float>(v[2]), 1.0f}](Context& c) { c.rasterPos(p); });
+  }
 }
 void GLAPIENTRY glRasterPos4s(GLshort x, GLshort y, GLshort z, GLshort w) {
   record([p = glm::vec4{static_cast<float>(x), static_cast<float>(y), static_cast<float>(z),
                         static_cast<float>(w)}](Context& c) { c.rasterPos(p); });
 }
 void GLAPIENTRY glRasterPos4sv(const GLshort* v) {
-  if (v)
+  if (v) {
     record(
         [p = glm::vec4{static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]),
                        static_cast<float>(v[3])}](Context& c) { c.rasterPos(p); });
+  }
 }
 void GLAPIENTRY glRasterPos4i(GLint x, GLint y, GLint z, GLint w) {
   record([p = glm::vec4{static_cast<float>(x), static_cast<float>(y), static_cast<float>(z),
                         static_cast<float>(w)}](Context& c) { c.rasterPos(p); });
 }
 void GLAPIENTRY glRasterPos4iv(const GLint* v) {
-  if (v)
+  if (v) {
     record(
         [p = glm::vec4{static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]),
                        static_cast<float>(v[3])}](Context& c) { c.rasterPos(p); });
+  }
 }
 void GLAPIENTRY glRasterPos4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
   record([p = glm::vec4{static_cast<float>(x), static_cast<float>(y), static_cast<float>(z),
                         static_cast<float>(w)}](Context& c) { c.rasterPos(p); });
 }
 void GLAPIENTRY glRasterPos4fv(const GLfloat* v) {
-  if (v)
+  if (v) {
     record(
         [p = glm::vec4{static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]),
                        static_cast<float>(v[3])}](Context& c) { c.rasterPos(p); });
+  }
 }
 void GLAPIENTRY glRasterPos4d(GLdouble x, GLdouble y, GLdouble z, GLdouble w) {
   record([p = glm::vec4{static_cast<float>(x), static_cast<float>(y), static_cast<float>(z),
                         static_cast<float>(w)}](Context& c) { c.rasterPos(p); });
 }
 void GLAPIENTRY glRasterPos4dv(const GLdouble* v) {
-  if (v)
+  if (v) {
     record(
         [p = glm::vec4{static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]),
                        static_cast<float>(v[3])}](Context& c) { c.rasterPos(p); });
+  }
 }
 
 void GLAPIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat xmove,
