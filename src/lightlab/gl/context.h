@@ -384,15 +384,16 @@ class Context {
   void pixelStore(GLenum pname, GLint value);
   const PixelStoreModes& unpackModes() const { return pixels_.unpack; }
   void pixelZoom(float x, float y);
-  /// glPixelTransfer's scales and biases, GL_INDEX_SHIFT/OFFSET and GL_MAP_COLOR/STENCIL (only
-  /// false is accepted: there are no pixel maps; true is GL_INVALID_OPERATION).
+  /// glPixelTransfer's scales and biases, GL_INDEX_SHIFT/OFFSET and GL_MAP_COLOR/STENCIL (with
+  /// GL_MAP_COLOR the initial maps apply: glPixelMap is not provided); GL_INVALID_ENUM otherwise.
   void pixelTransfer(GLenum pname, float value);
   /// glRasterPos (GL 2.1 §2.13): pObject through the vertex stage glVertex uses (transform,
   /// lighting, texture matrix), clipped against the view volume as a point.
   void rasterPos(const glm::vec4& pObject);
-  /// The error glDrawPixels's format and type give (GL_NO_ERROR when valid): Mesa's order,
-  /// GL_INVALID_ENUM for an unknown format or type, GL_INVALID_OPERATION for GL_BITMAP with a
-  /// format other than an index, or for GL_STENCIL_INDEX without a stencil buffer.
+  /// The error glDrawPixels's format and type give (GL_NO_ERROR when valid), in Mesa's order:
+  /// GL_INVALID_ENUM for an unknown type, GL_BITMAP with a format other than an index, or an
+  /// unknown format; GL_INVALID_OPERATION for GL_STENCIL_INDEX (no stencil buffer) and for
+  /// GL_DEPTH_COMPONENT without a depth buffer.
   GLenum drawPixelsError(GLenum format, GLenum type) const;
   /// glDrawPixels with the client's pixels already unpacked (unpackImage under unpackModes(),
   /// as display lists store them): values holds pixelComponents(format) floats per pixel.
