@@ -107,3 +107,13 @@ gl_program(spotlight EXAMPLE GLUT)
 
 # fog: random glFog state over every shading, lines and points (programs/fog.c)
 gl_program(fog)
+# pixels: the raster position, glBitmap, glDrawPixels, glCopyPixels, glReadPixels, the pixel
+# store, zoom and transfer, the accumulation buffer
+gl_program(raster_pos)
+gl_program(bitmap)
+gl_program(draw_pixels)
+gl_program(copy_pixels)
+gl_program(read_formats)
+gl_program(accum)
+gl_program(accum_none)
+gl_program(tex_unpack)
