@@ -1,6 +1,9 @@
-// The fragment operations every rasterizer shares (GL 2.1 chapter 4 as far as lightlab goes):
-// a fragment's colours from its vertices' (flat, smooth or lit per pixel), texturing and the
-// colour sum, the depth test and the colour write with its masks, and the conversion to 8 bits.
+// The fragment operations every rasterizer shares (GL 2.1 chapter 4): a fragment's colours from
+// its vertices' (flat, smooth or lit per pixel), texturing and the colour sum, the conversion to
+// 8 bits, then in the spec's order the alpha test, the stencil test, the depth test with the
+// stencil operations, blending or the logical operation, and the write under the colour masks.
+// Without the alpha and stencil tests the depth test comes first (depthTest, before any colour is
+// computed: the same result); with either, depthTest defers to writeColor, which runs them all.
 // Inline: they are the rasterizers' innermost steps.
 // Private to raster/ (not installed).
 #pragma once
@@ -49,9 +52,14 @@ struct Fragments {
     return rgba;
   }
 
-  // The depth test at pixel p; writes the depth when it passes (and the mask allows).
+  // Whether the state writes a fragment's bytes as they are: no fragment operation, no channel
+  // masked (the rasterizers' fast paths store them directly).
+  static bool plainWrite(const PipelineState& s) { return s.ops.none() && glm::all(s.colorMask); }
+
+  // The depth test at pixel p; writes the depth when it passes (and the mask allows). Under the
+  // alpha or stencil test it passes: writeColor tests the depth after them.
   [[gnu::always_inline]] bool depthTest(const PipelineState& s, std::size_t p, float z) {
-    if (!s.depthTest) return true;
+    if (!s.depthTest || s.ops.beforeDepth()) return true;
     if (!depthPasses(s.depthFunc, z, fb.depth[p])) return false;
     if (s.depthMask) fb.depth[p] = z;
     return true;
@@ -66,11 +74,20 @@ struct Fragments {
   }
 
   // Texturing combines with the primary colour; the secondary colour is added after it
-  // (GL 2.1 §3.9: colour sum), which keeps highlights white over a texture.
-  void writeColor(const PipelineState& s, std::size_t p, glm::vec4 primary,
+  // (GL 2.1 §3.9: colour sum), which keeps highlights white over a texture. z: the fragment's
+  // window depth (read only under the alpha or stencil test, when depthTest deferred).
+  void writeColor(const PipelineState& s, std::size_t p, float z, glm::vec4 primary,
                   const glm::vec3& secondary, const glm::vec2& st) {
     if (s.texture) primary = applyTexEnv(s.texEnv, primary, sampleTexture(*s.texture, st));
     const glm::u8vec4 rgba = colorBytes(s, primary, secondary);
+    if (!s.ops.none()) {
+      writeWithOps(s, p, z, rgba);
+      return;
+    }
+    writeMasked(s, p, rgba);
+  }
+
+  void writeMasked(const PipelineState& s, std::size_t p, const glm::u8vec4& rgba) {
     if (glm::all(s.colorMask)) {
       fb.color[p] = rgba;
     } else {
@@ -80,19 +97,58 @@ struct Fragments {
     }
   }
 
+  // The operations of GL 2.1 §4.1.4–§4.1.10 on the fragment of colour `rgba` and window depth z
+  // at pixel p. Out of line: only states with an operation on come here.
+  [[gnu::noinline]] void writeWithOps(const PipelineState& s, std::size_t p, float z,
+                                      glm::u8vec4 rgba) {
+    const FragmentOps& o = s.ops;
+    if (o.beforeDepth()) {
+      // The alpha test compares 8-bit levels, as llvmpipe does for an RGBA8 buffer.
+      if (o.alphaTest && !depthPasses(o.alphaFunc, float(rgba.a), float(o.alphaRef))) return;
+      const bool depthPass = !s.depthTest || depthPasses(s.depthFunc, z, fb.depth[p]);
+      if (o.stencilTest && !fb.stencil.empty()) {
+        std::uint8_t& stored = fb.stencil[p];
+        const std::uint8_t ref = o.stencilRef;
+        const auto write = [&](StencilOp op) {
+          const std::uint8_t v = fragment::stencilOp(op, stored, ref);
+          stored = std::uint8_t((stored & ~o.stencilWriteMask) | (v & o.stencilWriteMask));
+        };
+        // GL_LESS passes when (ref & mask) < (stored & mask) (GL 2.1 §4.1.5).
+        if (!depthPasses(o.stencilFunc, float(ref & o.stencilValueMask),
+                         float(stored & o.stencilValueMask))) {
+          write(o.stencilFail);
+          return;
+        }
+        write(depthPass ? o.depthPass : o.depthFail);
+      }
+      if (!depthPass) return;
+      if (s.depthTest && s.depthMask) fb.depth[p] = z;
+    }
+    if (o.logicOpEnabled) {
+      const glm::u8vec4 d = fb.color[p];
+      for (int k = 0; k < 4; ++k)
+        rgba[k] = std::uint8_t(fragment::logicOp(o.logicOp, rgba[k], d[k]));
+    } else if (o.blend.enabled) {
+      const glm::u8vec4 d = fb.color[p];
+      fragment::blendLevels(o.blend, &rgba[0], &d[0], &rgba[0]);
+    }
+    writeMasked(s, p, rgba);
+  }
+
   template <int N>
   void shadeFragment(const PipelineState& s, int x, int y, float z, const Vertex* const* v,
                      const float* b, const glm::vec4& flatPrimary, const glm::vec3& flatSecondary,
                      bool backFacing) {
     const std::size_t p = std::size_t(y) * std::size_t(fb.width) + std::size_t(x);
     if (!depthTest(s, p, z)) return;
-    shadeColor<N>(s, p, v, b, flatPrimary, flatSecondary, backFacing);
+    shadeColor<N>(s, p, z, v, b, flatPrimary, flatSecondary, backFacing);
   }
 
-  // A fragment's colours at pixel p (which passed the depth test), then the colour write.
+  // A fragment's colours at pixel p (which passed depthTest), then the colour write.
   template <int N>
-  void shadeColor(const PipelineState& s, std::size_t p, const Vertex* const* v, const float* b,
-                  const glm::vec4& flatPrimary, const glm::vec3& flatSecondary, bool backFacing) {
+  void shadeColor(const PipelineState& s, std::size_t p, float z, const Vertex* const* v,
+                  const float* b, const glm::vec4& flatPrimary, const glm::vec3& flatSecondary,
+                  bool backFacing) {
     glm::vec4 primary(0.0f);
     glm::vec3 secondary(0.0f);
     switch (s.shadeMode) {
@@ -118,7 +174,7 @@ struct Fragments {
         break;
       }
     }
-    writeColor(s, p, primary, secondary,
+    writeColor(s, p, z, primary, secondary,
                s.texture ? interp<N>(v, b, &Vertex::st) : glm::vec2(0.0f));
   }
 };

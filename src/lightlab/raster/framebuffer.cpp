@@ -52,6 +52,19 @@ Framebuffer::Framebuffer(int w, int h) : width(w), height(h) {
   depth.assign(color.size(), 1.0f);
 }
 
+void Framebuffer::clearStencil(std::uint8_t value, std::optional<PixelRect> rect,
+                               std::uint8_t writeMask) {
+  if (stencil.empty()) return;
+  const ClampedRect s = clampRect(*this, rect);
+  for (int y = s.y0; y < s.y1; ++y) {
+    const std::size_t row = std::size_t(y) * std::size_t(width);
+    for (int x = s.x0; x < s.x1; ++x) {
+      std::uint8_t& v = stencil[row + std::size_t(x)];
+      v = std::uint8_t((v & ~writeMask) | (value & writeMask));
+    }
+  }
+}
+
 ClampedRect clampRect(const Framebuffer& fb, const std::optional<PixelRect>& rect) {
   if (!rect) return {0, 0, fb.width, fb.height};
   const PixelRect& r = *rect;

@@ -58,6 +58,9 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
   glm::vec3 nPlane(0.0f);
   const bool shares = shadows != nullptr && s.shares != PipelineState::Shares::Off;
   const bool separate = lighting.model.colorControl == ColorControl::SeparateSpecularColor;
+  // Under the alpha or stencil test the fragment stage tests the depth (sink.z) after the colour:
+  // the one-pixel path alone records it.
+  const bool late = s.ops.beforeDepth() && owners == nullptr;
   if (shadows != nullptr) {
     sc = &scratch();
     sc->visibility.resize(lightCount * kCapacity);
@@ -171,7 +174,8 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
         }
         primary = glm::clamp(primary, 0.0f, 1.0f);
         secondary = glm::clamp(secondary, 0.0f, 1.0f);
-        writeColor(s, sink.pixel[i], primary, secondary, {sink.st[0][i], sink.st[1][i]});
+        writeColor(s, sink.pixel[i], late ? sink.z[i] : 0.0f, primary, secondary,
+                   {sink.st[0][i], sink.st[1][i]});
       }
       sink.count = 0;
       return;
@@ -188,8 +192,9 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
                                                                        out[7]};
     shadeBatch(lighting, vb, shaded, s.variant);
     for (std::size_t i = 0; i < n; ++i) {
-      writeColor(s, sink.pixel[i], {out[0][i], out[1][i], out[2][i], out[3][i]},
-                 {out[4][i], out[5][i], out[6][i]}, {sink.st[0][i], sink.st[1][i]});
+      writeColor(s, sink.pixel[i], late ? sink.z[i] : 0.0f,
+                 {out[0][i], out[1][i], out[2][i], out[3][i]}, {out[4][i], out[5][i], out[6][i]},
+                 {sink.st[0][i], sink.st[1][i]});
     }
     sink.count = 0;
   };
@@ -200,7 +205,7 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
     return shares ? glm::vec4(k == 0, k == 1, k == 2, 1.0f) : v[k]->color;
   };
   std::size_t count = 0;
-  if (simd && std::min(x1, t.fixed.maxX) - std::max(x0, t.fixed.minX) >= kSpanMinWidth) {
+  if (simd && !late && std::min(x1, t.fixed.maxX) - std::max(x0, t.fixed.minX) >= kSpanMinWidth) {
     detail::PerPixelJob j;
     spanCoverage(t, s, x0, y0, x1, y1, true, j.span);
     if (owners != nullptr) {
@@ -230,9 +235,8 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
       count += std::size_t(last - first + 1);
       for (int x = first; x <= last; ++x) {
         const std::size_t p = std::size_t(y) * std::size_t(fb.width) + std::size_t(x);
-        if (owners != nullptr ? owners->at(x, y) != ownerId
-                              : !depthTest(s, p, depthAt(depth, x, y)))
-          continue;
+        const float z = depthAt(depth, x, y);
+        if (owners != nullptr ? owners->at(x, y) != ownerId : !depthTest(s, p, z)) continue;
         const Weights w = weightsAt(plane, invW, x, y);
         const glm::vec3 pEye = interp<3>(v, w.b, &Vertex::pEye);
         glm::vec3 n = interp<3>(v, w.b, &Vertex::nEye);
@@ -242,6 +246,7 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
             colors[0] + (colors[1] - colors[0]) * w.b[1] + (colors[2] - colors[0]) * w.b[2];
         const std::size_t i = sink.count++;
         sink.pixel[i] = std::uint32_t(p);
+        sink.z[i] = z;
         const float values[10] = {pEye.x, pEye.y,  pEye.z,  n.x,     n.y,
                                   n.z,    color.r, color.g, color.b, color.a};
         for (int k = 0; k < 10; ++k) sink.in[k][i] = values[k];

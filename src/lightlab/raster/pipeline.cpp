@@ -270,6 +270,15 @@ void Pipeline::clearDepth(float value, bool useStateMasks) {
   clearInBands(*this, fb, rect, [&](const PixelRect& band) { fb.clearDepth(value, band, true); });
 }
 
+void Pipeline::clearStencil(std::uint8_t value, bool useStateMasks) {
+  impl_->flushIfBuffered();
+  const PipelineState& s = state();
+  Framebuffer& fb = impl_->frame.fb;
+  const std::optional<PixelRect> rect = useStateMasks ? s.scissor : std::nullopt;
+  const std::uint8_t mask = useStateMasks ? s.ops.stencilWriteMask : std::uint8_t{0xff};
+  fb.clearStencil(value, rect, mask);
+}
+
 const Framebuffer& Pipeline::framebuffer() {
   flush();
   return impl_->frame.fb;

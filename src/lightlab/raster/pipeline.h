@@ -20,6 +20,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "lightlab/fixed/fragment_ops.h"
 #include "lightlab/fixed/raster_state.h"
 #include "lightlab/fixed/texture.h"
 #include "lightlab/image/image.h"
@@ -75,8 +76,14 @@ struct Framebuffer {
   int height;
   using ColorBuffer = std::vector<glm::u8vec4, BufferAllocator<glm::u8vec4>>;
   using DepthBuffer = std::vector<float, BufferAllocator<float>>;
+  using StencilBuffer = std::vector<std::uint8_t, BufferAllocator<std::uint8_t>>;
   ColorBuffer color;
   DepthBuffer depth;
+  /// 8-bit stencil values, as depth; empty (the default) when the framebuffer has no stencil
+  /// buffer: the stencil test then passes and changes nothing (GL 2.1 §4.1.5). addStencil()
+  /// makes one of zeros.
+  StencilBuffer stencil;
+  void addStencil() { stencil.assign(color.size(), 0); }
 
   /// glClear(GL_COLOR_BUFFER_BIT): sets colour to `rgba` (clamped to [0, 1], rounded to 8 bits)
   /// inside `rect` ∩ the framebuffer (nullopt: everywhere — the scissor test off), writing only
@@ -86,6 +93,10 @@ struct Framebuffer {
   /// glClear(GL_DEPTH_BUFFER_BIT): sets depth to `value` clamped to [0, 1] inside `rect` ∩ the
   /// framebuffer; does nothing when `mask` is false (glDepthMask(GL_FALSE)).
   void clearDepth(float value, std::optional<PixelRect> rect = std::nullopt, bool mask = true);
+  /// glClear(GL_STENCIL_BUFFER_BIT): the bits of `value` that `writeMask` (glStencilMask) enables,
+  /// inside `rect` ∩ the framebuffer; nothing without a stencil buffer.
+  void clearStencil(std::uint8_t value, std::optional<PixelRect> rect = std::nullopt,
+                    std::uint8_t writeMask = 0xff);
 
   /// The colour as an Image (top row first).
   Image toImage() const;
@@ -161,6 +172,9 @@ struct PipelineState {
   std::shared_ptr<const ShadowFrame> shadows;
   enum class Shares : std::uint8_t { Off, Smooth, Flat };
   Shares shares = Shares::Off;
+  /// The alpha test, the stencil test and its operations, blending and the logical operation
+  /// (GL 2.1 §4.1.4–§4.1.10), in the spec's order around the depth test (fragments.h).
+  FragmentOps ops;
 
   bool operator==(const PipelineState&) const = default;
 };
@@ -341,6 +355,9 @@ class Pipeline {
   /// buffered until the next flush; a later one of the same buffer replaces it.
   void clearColor(const glm::vec4& rgba, bool useStateMasks = true);
   void clearDepth(float value, bool useStateMasks = true);
+  /// Flushes, then clears the stencil buffer as Framebuffer::clearStencil, under the current
+  /// state's scissor and stencil write mask when `useStateMasks`.
+  void clearStencil(std::uint8_t value, bool useStateMasks = true);
 
   /// Flushes, then gives the framebuffer (to read pixels, or to copy into a client's buffer).
   const Framebuffer& framebuffer();

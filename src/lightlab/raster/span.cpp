@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "lightlab/lighting/simd.h"
+#include "lightlab/raster/blend-inl.h"
 #include "lightlab/raster/compress-inl.h"
 #include "lightlab/raster/rgba8-inl.h"
 #include "lightlab/raster/span.h"
@@ -54,6 +55,16 @@ HWY_INLINE void storePassed(D d, hn::Vec<D> v, hn::Mask<D> pass, hn::TFromD<D>* 
   } else {
     hn::BlendedStore(v, pass, d, p);
   }
+}
+
+// Blending or the logical operation (ops) of the words `src` for the lanes `pass` of the pixels
+// at p, whose words are read (the lanes of a group are inside the framebuffer's row).
+HWY_INLINE hn::Vec<DU> withOps(const FragmentOps& ops, hn::Vec<DU> src, hn::Mask<DU> pass,
+                               const std::uint32_t* p) {
+  const DU du;
+  const hn::Vec<DU> dst = hn::AllTrue(du, pass) ? hn::LoadU(du, p) : hn::MaskedLoad(pass, du, p);
+  return ops.logicOpEnabled ? logicOpWords(du, ops.logicOp, src, dst)
+                            : blendWords(du, ops.blend, src, dst);
 }
 
 // The depth tests the group loop is specialized on: the usual functions get their comparison
@@ -186,16 +197,19 @@ HWY_INLINE std::size_t forEachGroup(const SpanJob& j, Shade& shade) {
   return count;
 }
 
-// Gouraud colours, for `kChannels` channels (4: RGBA; 7: and the secondary RGB, added).
-template <bool kPerspective, int kChannels>
+// Gouraud colours, for `kChannels` channels (4: RGBA; 7: and the secondary RGB, added); with
+// kOps blended (or the logical operation) as SpanJob::ops says.
+template <bool kPerspective, int kChannels, bool kOps = false>
 struct SmoothShade {
-  explicit SmoothShade(const SpanJob& j) : s(j.colors), color(j.color), stride(j.stride) {}
+  explicit SmoothShade(const SpanJob& j)
+      : s(j.colors), color(j.color), stride(j.stride), ops(kOps ? *j.ops : FragmentOps{}) {}
   // A row's state, by value (the loop keeps it in registers).
   struct Row {
     VF dx[kChannels], rowC[kChannels], base[kChannels];
     VF ddx, rowD;
     VF refXs;  // refX in every lane
     std::uint32_t* color;
+    const FragmentOps* ops;
     void group(int x, const VF& xs, const MF& pass, const VF&, const VF&) const {
       const DF df;
       const DU du;
@@ -210,7 +224,9 @@ struct SmoothShade {
       if constexpr (kChannels > 4) {
         for (int k = 0; k < 3; ++k) c[k] = c[k] + c[4 + k];
       }
-      storePassed(du, packRgba8(df, c[0], c[1], c[2], c[3]), hn::RebindMask(du, pass), color + x);
+      hn::Vec<DU> words = packRgba8(df, c[0], c[1], c[2], c[3]);
+      if constexpr (kOps) words = withOps(*ops, words, hn::RebindMask(du, pass), color + x);
+      storePassed(du, words, hn::RebindMask(du, pass), color + x);
     }
   };
   Row row(int y) const {
@@ -226,27 +242,38 @@ struct SmoothShade {
     r.rowD = hn::Set(df, s.denominatorRow(fy));
     r.color = color + std::size_t(y) * stride;
     r.refXs = hn::Set(df, float(s.refX));
+    r.ops = &ops;
     return r;
   }
   const SmoothColors s;
   std::uint32_t* const color;
   const std::size_t stride;
+  const FragmentOps ops;
 };
 
+template <bool kOps = false>
 struct FlatShade {
-  explicit FlatShade(const SpanJob& j) : word(j.flatColor), color(j.color), stride(j.stride) {}
+  explicit FlatShade(const SpanJob& j)
+      : word(j.flatColor), color(j.color), stride(j.stride), ops(kOps ? *j.ops : FragmentOps{}) {}
   struct Row {
     hn::Vec<DU> rgba;
     std::uint32_t* color;
+    const FragmentOps* ops;
     void group(int x, const VF&, const MF& pass, const VF&, const VF&) const {
       const DU du;
-      storePassed(du, rgba, hn::RebindMask(du, pass), color + x);
+      if constexpr (kOps) {
+        storePassed(du, withOps(*ops, rgba, hn::RebindMask(du, pass), color + x),
+                    hn::RebindMask(du, pass), color + x);
+      } else {
+        storePassed(du, rgba, hn::RebindMask(du, pass), color + x);
+      }
     }
   };
-  Row row(int y) const { return Row{hn::Set(DU(), word), color + std::size_t(y) * stride}; }
+  Row row(int y) const { return Row{hn::Set(DU(), word), color + std::size_t(y) * stride, &ops}; }
   const std::uint32_t word;
   std::uint32_t* const color;
   const std::size_t stride;
+  const FragmentOps ops;
 };
 
 template <class Shade>
@@ -260,22 +287,27 @@ HWY_INLINE std::size_t forEachGroupOf(const SpanJob& j, Shade& shade) {
   return forEachGroup<DepthMode::Any, false>(j, shade);
 }
 
-template <bool kPerspective>
+template <bool kPerspective, bool kOps>
 std::size_t smoothSpans(const SpanJob& j) {
   if (j.colors.channels > 4) {  // (rare: the secondary colour added; no depth specialization)
-    SmoothShade<kPerspective, 7> shade(j);
+    SmoothShade<kPerspective, 7, kOps> shade(j);
     return forEachGroup<DepthMode::Any, false>(j, shade);
   }
-  SmoothShade<kPerspective, 4> shade(j);
+  SmoothShade<kPerspective, 4, kOps> shade(j);
   return forEachGroupOf(j, shade);
 }
 
-std::size_t SpanKernel(const SpanJob& job) {
+template <bool kOps>
+std::size_t spans(const SpanJob& job) {
   if (job.flat) {
-    FlatShade shade(job);
+    FlatShade<kOps> shade(job);
     return forEachGroupOf(job, shade);
   }
-  return job.colors.perspective ? smoothSpans<true>(job) : smoothSpans<false>(job);
+  return job.colors.perspective ? smoothSpans<true, kOps>(job) : smoothSpans<false, kOps>(job);
+}
+
+std::size_t SpanKernel(const SpanJob& job) {
+  return job.ops != nullptr ? spans<true>(job) : spans<false>(job);
 }
 
 // The depth pre-pass of visible-only shading: the job's id written where the test passed.

@@ -1,7 +1,8 @@
 // The inner loop of triangle rasterization in SIMD lanes (Highway, dispatched per CPU): per-row
 // coverage runs from the exact edge functions, early depth test against the depth plane,
-// perspective-correct colours from per-triangle planes, colour sum and the 8-bit colour write, for
-// flat and Gouraud triangles without texturing or colour masks. It computes exactly what the
+// perspective-correct colours from per-triangle planes, colour sum and the 8-bit colour write
+// (blended, or by the logical operation, when the state says), for flat and Gouraud triangles
+// without texturing, colour masks, alpha or stencil test. It computes exactly what the
 // pipeline's one-pixel path computes (the same IEEE operations in the same order, lane by lane, no
 // fused multiply-add), so either may draw any pixel.
 // Private to raster/ (not installed).
@@ -12,6 +13,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "lightlab/fixed/fragment_ops.h"
 #include "lightlab/fixed/raster_state.h"
 #include "lightlab/raster/setup.h"
 
@@ -61,6 +63,9 @@ struct SpanJob {
   float* depth;          ///< row y starts at depth + y·stride
   std::uint32_t* color;  ///< RGBA8 as one little-endian word per pixel, rows as depth
   std::size_t stride;
+  /// Blending or the logical operation of the colours written (rasterizeSpan only; neither the
+  /// alpha nor the stencil test: fragments.h's writeColor); null: the colours replace the pixels'.
+  const FragmentOps* ops = nullptr;
   /// Per-pixel lighting only: when not null, a pixel passes when it is covered and
   /// owner[(y − ownerY0)·ownerStride + x − ownerX0] is ownerId (the fragment a depth pre-pass
   /// found visible there), in place of the depth test and write.
@@ -89,6 +94,9 @@ struct FragmentSink {
   std::uint32_t pixel[kCapacity + kPadding];  ///< y·stride + x
   float in[10][kCapacity + kPadding];         ///< pEye xyz, nEye xyz, colour rgba
   float st[2][kCapacity + kPadding];
+  /// The window depth (the one-pixel path only: under the alpha or stencil test, which it alone
+  /// draws, the fragment stage tests the depth after the colour is known).
+  float z[kCapacity + kPadding];
   void (*full)(void* context) = nullptr;
   void* context = nullptr;
 };

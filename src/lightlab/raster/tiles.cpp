@@ -50,7 +50,8 @@ void prepareRows(Framebuffer& fb, const PendingClear& clear, int tileX0, int til
 // colour channel written (so the last fragment to pass a pixel's depth test leaves its colour
 // there alone).
 bool shadesVisibleOnly(const PipelineState& s) {
-  return s.shadeMode == ShadeMode::PerPixel && s.shadows != nullptr && glm::all(s.colorMask);
+  return s.shadeMode == ShadeMode::PerPixel && s.shadows != nullptr && glm::all(s.colorMask) &&
+         s.ops.none();
 }
 
 // The state's rectangle within the tile (empty: x0 > x1).

@@ -199,6 +199,7 @@ std::size_t TriangleRasterizer::rasterizeSpans(const Triangle& t, const Pipeline
   detail::SpanJob j;
   spanCoverage(t, s, x0, y0, x1, y1, false, j);
   j.flat = s.shadeMode == ShadeMode::Flat;
+  if (!s.ops.none()) j.ops = &s.ops;
   if (j.flat) {
     j.flatColor = flatWordOf(t, s);
   } else {
@@ -212,7 +213,7 @@ std::size_t TriangleRasterizer::rasterizeTriangle(const Triangle& t, const Pipel
   // Small bounds (up to four pixels wide): the narrow path draws from the coverage mask, with
   // the small-triangle batches' operations.
   if (t.hasMask()) return rasterizeNarrow(t, s, x0, y0, x1, y1);
-  if (simd && s.shadeMode != ShadeMode::PerPixel && !s.texture && glm::all(s.colorMask) &&
+  if (simd && s.shadeMode != ShadeMode::PerPixel && !s.texture && spanWrites(s) &&
       std::min(x1, t.fixed.maxX) - std::max(x0, t.fixed.minX) >= kSpanMinWidth) {
     return rasterizeSpans(t, s, x0, y0, x1, y1);
   }
@@ -242,7 +243,8 @@ std::size_t TriangleRasterizer::rasterizeTriangle(const Triangle& t, const Pipel
     const std::size_t row = std::size_t(y) * std::size_t(fb.width);
     for (int x = first; x <= last; ++x) {
       const std::size_t p = row + std::size_t(x);
-      if (!depthTest(s, p, depthAt(depth, x, y))) continue;
+      const float z = depthAt(depth, x, y);
+      if (!depthTest(s, p, z)) continue;
       glm::vec4 primary = flatPrimary;
       glm::vec3 secondary = flatSecondary;
       if (smooth) {
@@ -253,7 +255,7 @@ std::size_t TriangleRasterizer::rasterizeTriangle(const Triangle& t, const Pipel
       }
       glm::vec2 st(0.0f);
       if (s.texture) st = interp<3>(v, weightsAt(plane, invW, x, y).b, &Vertex::st);
-      writeColor(s, p, primary, secondary, st);
+      writeColor(s, p, z, primary, secondary, st);
     }
   });
   return count;
@@ -277,7 +279,7 @@ std::size_t TriangleRasterizer::rasterizeNarrow(const Triangle& t, const Pipelin
   // Flat colours need no weights, unless a texture is sampled.
   const bool smooth = s.shadeMode == ShadeMode::Smooth;
   const bool weighted = smooth || s.texture;
-  const bool plainColor = !s.texture && glm::all(s.colorMask);
+  const bool plainColor = !s.texture && plainWrite(s);
   // Set up at the first covered pixel: in a dense mesh many triangles cover none of a tile's.
   bool ready = false;
   float invArea2 = 0.0f;
@@ -308,7 +310,7 @@ std::size_t TriangleRasterizer::rasterizeNarrow(const Triangle& t, const Pipelin
       if (plainColor) {
         fb.color[p] = flatBytes;
       } else {
-        shadeColor<3>(s, p, v, w.b, flatPrimary, flatSecondary, t.backFacing());
+        shadeColor<3>(s, p, depth, v, w.b, flatPrimary, flatSecondary, t.backFacing());
       }
       return;
     }
@@ -325,7 +327,7 @@ std::size_t TriangleRasterizer::rasterizeNarrow(const Triangle& t, const Pipelin
       fb.color[p] = colorBytes(s, primary, secondary);
       return;
     }
-    writeColor(s, p, primary, secondary,
+    writeColor(s, p, depth, primary, secondary,
                s.texture ? interp<3>(v, w.b, &Vertex::st) : glm::vec2(0.0f));
   };
   // Staging found the coverage of a triangle with small bounds.

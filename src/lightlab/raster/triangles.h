@@ -64,7 +64,7 @@ class TriangleRasterizer : public Fragments {
   }
   // The state's part of it.
   static bool takesSmallPath(const PipelineState& s) {
-    return !s.texture && glm::all(s.colorMask) &&
+    return !s.texture && plainWrite(s) &&
            (s.shadeMode == ShadeMode::Flat || (s.shadeMode == ShadeMode::Smooth && !s.colorSum));
   }
 
@@ -103,7 +103,15 @@ class TriangleRasterizer : public Fragments {
   // Every colour channel masked (glColorMask all false: a shadow map's depth pass, a depth
   // pre-pass): the depth test and write alone, with the depths the colour paths compute
   // (depth.cpp). No colour, texture or lighting is computed.
-  static bool depthOnly(const PipelineState& s) { return !glm::any(s.colorMask); }
+  // (Under the alpha or stencil test the colours decide the depth and stencil writes.)
+  static bool depthOnly(const PipelineState& s) {
+    return !glm::any(s.colorMask) && !s.ops.beforeDepth();
+  }
+  // Whether the span kernel draws the state's colours: no channel masked, no alpha or stencil
+  // test (blending and the logical operation it applies itself).
+  static bool spanWrites(const PipelineState& s) {
+    return glm::all(s.colorMask) && !s.ops.beforeDepth();
+  }
   std::size_t rasterizeDepth(const Triangle& t, const PipelineState& s, int x0, int y0, int x1,
                              int y1);
 
