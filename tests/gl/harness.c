@@ -13,6 +13,7 @@
 #endif
 
 static FILE* values = NULL;
+int harnessStencilBits = 0;
 static int failures = 0;
 
 const char* harnessErrorName(GLenum e) {
@@ -175,7 +176,7 @@ int harnessRun(int argc, char** argv, int width, int height, HarnessDraw draw) {
     fprintf(stderr, "cannot write %s\n", path);
     return 1;
   }
-  context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+  context = OSMesaCreateContextExt(OSMESA_RGBA, 24, harnessStencilBits, 0, NULL);
   if (context == NULL) {
     fprintf(stderr, "OSMesaCreateContextExt failed\n");
     return 1;

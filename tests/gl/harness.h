@@ -10,6 +10,9 @@
 
 typedef void (*HarnessDraw)(void);
 
+/* The stencil bits harnessRun asks OSMesa for (default 0); set before calling it. */
+extern int harnessStencilBits;
+
 /* Runs draw in a fresh current context of width x height and writes <prefix>.png and
  * <prefix>.txt, prefix = argv[1] (default: "out"). Returns the process exit status: 0, or 1
  * when context creation, a probe or a file write failed (the reason goes to stderr). */

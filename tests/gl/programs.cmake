@@ -104,3 +104,9 @@ gl_program(lecture_12_shininess EXAMPLE GLUT)
 gl_program(lecture_13_shading_models EXAMPLE GLUT)
 gl_program(teapots EXAMPLE GLUT MIN_EXACT 0.994 MAX_OVER 19 REASON "rounding ties; and the teapot's degenerate patch points (lid-knob apex, spout tip): lightlab-gl's normals there differ from freeglut's, 19 of 98304 pixels up to 5 levels (open: issue 6 note)")
 gl_program(spotlight EXAMPLE GLUT)
+
+# frag: the per-fragment operations on random state (blending, alpha test, logical operation,
+# stencil), each against Mesa's 8-bit arithmetic.
+gl_program(blend_random)
+gl_program(alpha_logic)
+gl_program(stencil_random)

@@ -8,8 +8,9 @@ set_property(TARGET lightlab_lighting lightlab_geometry lightlab_image lightlab_
              lightlab_raster PROPERTY POSITION_INDEPENDENT_CODE ON)
 
 add_library(lightlab_gl_objects OBJECT
-  api.cpp api_lighting.cpp api_lists.cpp api_matrices.cpp api_pixels.cpp api_query.cpp
-  api_textures.cpp assembly.cpp context.cpp context_caps.cpp context_lighting.cpp context_lists.cpp
+  api.cpp api_fragments.cpp api_lighting.cpp api_lists.cpp api_matrices.cpp api_pixels.cpp api_query.cpp
+  api_textures.cpp assembly.cpp context.cpp context_caps.cpp context_fragments.cpp context_lighting.cpp
+  context_lists.cpp
   context_matrices.cpp context_pixels.cpp context_query.cpp context_shadows.cpp context_textures.cpp
   context_vertex.cpp glu_glut.cpp glut_teapot.cpp osmesa.cpp procs.cpp)
 set_target_properties(lightlab_gl_objects PROPERTIES

@@ -68,6 +68,7 @@ void Context::bindSurface(int width, int height) {
     pipelineSink_.reset();
     pipeline_.reset();
     framebuffer_ = std::make_unique<raster::Framebuffer>(width, height);
+    if (stencilBits_ > 0) framebuffer_->addStencil();
     raster::PipelineOptions options;
     options.threads = threads_;
     pipeline_ = std::make_unique<raster::Pipeline>(*framebuffer_, options);
@@ -112,6 +113,7 @@ raster::PipelineState Context::pipelineState(bool forDraw) {
   s.depthFunc = toDepthFunc(raster_.depthFunc);
   s.depthMask = raster_.depthMask;
   s.colorMask = raster_.colorMask;
+  s.ops = fragmentOps(fragment_, stencilBits_);
   if (raster_.scissorTest) s.scissor = raster_.scissor;
   if (forDraw) {
     // GL clips primitives to the view volume, which confines their fragments to the viewport;

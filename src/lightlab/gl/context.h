@@ -23,6 +23,7 @@
 #include "lightlab/fixed/names.h"
 #include "lightlab/fixed/raster_state.h"
 #include "lightlab/fixed/texture.h"
+#include "lightlab/gl/fragment_state.h"
 #include "lightlab/lighting/lighting_state.h"
 #include "lightlab/lighting/normals.h"
 #include "lightlab/raster/pipeline.h"
@@ -126,10 +127,7 @@ struct CapabilityEntry {
 
 /// Capabilities glEnable accepts and glIsEnabled and glGet report but that draw no differently
 /// here. GL_DITHER starts enabled, the others disabled (GL 2.1 table 6.21 etc.).
-inline constexpr GLenum kInertCaps[] = {GL_BLEND,
-                                        GL_ALPHA_TEST,
-                                        GL_FOG,
-                                        GL_STENCIL_TEST,
+inline constexpr GLenum kInertCaps[] = {GL_FOG,
                                         GL_LINE_SMOOTH,
                                         GL_POINT_SMOOTH,
                                         GL_POLYGON_SMOOTH,
@@ -140,7 +138,6 @@ inline constexpr GLenum kInertCaps[] = {GL_BLEND,
                                         GL_AUTO_NORMAL,
                                         GL_LINE_STIPPLE,
                                         GL_POLYGON_STIPPLE,
-                                        GL_COLOR_LOGIC_OP,
                                         GL_INDEX_LOGIC_OP,
                                         GL_COLOR_SUM,
                                         GL_MULTISAMPLE,
@@ -292,6 +289,22 @@ class Context {
   void clearColor(const glm::vec4& c);
   void clearDepth(double d);
   void clear(GLbitfield mask);
+
+  // The alpha test, stencil, blending and the logical operation (context_fragments.cpp).
+  void alphaFunc(GLenum func, float ref);
+  void stencilFunc(GLenum func, GLint ref, GLuint mask);
+  void stencilOp(GLenum fail, GLenum zfail, GLenum zpass);
+  void stencilMask(GLuint mask);
+  void clearStencil(GLint s);
+  void blendFunc(GLenum src, GLenum dst);
+  void blendEquation(GLenum mode);
+  void blendColor(const glm::vec4& c);
+  void logicOp(GLenum op);
+  /// The stencil buffer's bits (0 or 8) for the surfaces bound from now on (OSMesa's).
+  void setStencilBits(int bits) { stencilBits_ = bits > 0 ? 8 : 0; }
+  /// Their rows of the query and capability tables (appended to the tables' lists).
+  static void fragmentQueries(std::vector<QueryEntry>& t);
+  static void fragmentCapabilities(std::vector<CapabilityEntry>& t);
 
   // Matrices (context_matrices.cpp).
   void matrixMode(GLenum mode);
@@ -515,6 +528,9 @@ class Context {
     void operator()(ShadowRecording* r) const;
   };
   std::unique_ptr<ShadowRecording, ShadowRecordingDeleter> shadowRecording_;
+
+  FragmentAttrib fragment_;  ///< tables 6.17–6.21: fragment_state.h
+  int stencilBits_ = 0;
 
   /// Capabilities glEnable accepts and glIsEnabled reports but that draw no differently here.
   std::map<GLenum, bool> inertCaps_;

@@ -121,6 +121,10 @@ void Context::clear(GLbitfield mask) {
   if ((mask & GL_DEPTH_BUFFER_BIT) && depthBits_ > 0) {
     pipeline_->clearDepth(static_cast<float>(raster_.clearDepth));
   }
+  // The clear value's low 8 bits (GL 2.1 §4.2.3: masked to the buffer's bits).
+  if ((mask & GL_STENCIL_BUFFER_BIT) && stencilBits_ > 0) {
+    pipeline_->clearStencil(static_cast<std::uint8_t>(fragment_.clearStencil & 0xff));
+  }
 }
 
 void Context::pixelStore(GLenum pname, GLint value) {

@@ -173,17 +173,18 @@ const std::vector<QueryEntry>& Context::queryTable() {
          [](C c, GLenum, double* v) { v[0] = c.client_.packAlignment; }},
         {GL_UNPACK_ALIGNMENT, kInt, 1,
          [](C c, GLenum, double* v) { v[0] = c.client_.unpackAlignment; }},
-        // The framebuffer: RGBA8, single-buffered, no stencil; 8 subpixel bits as the pipeline.
+        // The framebuffer: RGBA8, single-buffered (the stencil bits: context_fragments.cpp); 8
+        // subpixel bits as the pipeline.
         {GL_RED_BITS, kInt, 1, [](C, GLenum, double* v) { v[0] = 8; }},
         {GL_GREEN_BITS, kInt, 1, [](C, GLenum, double* v) { v[0] = 8; }},
         {GL_BLUE_BITS, kInt, 1, [](C, GLenum, double* v) { v[0] = 8; }},
         {GL_ALPHA_BITS, kInt, 1, [](C, GLenum, double* v) { v[0] = 8; }},
         {GL_DEPTH_BITS, kInt, 1, [](C c, GLenum, double* v) { v[0] = c.depthBits_; }},
-        {GL_STENCIL_BITS, kInt, 1, [](C, GLenum, double* v) { v[0] = 0; }},
         {GL_SUBPIXEL_BITS, kInt, 1, [](C, GLenum, double* v) { v[0] = 8; }},
         {GL_RGBA_MODE, kBool, 1, [](C, GLenum, double* v) { v[0] = 1; }},
         {GL_DOUBLEBUFFER, kBool, 1, [](C, GLenum, double* v) { v[0] = 0; }},
     };
+    fragmentQueries(t);
     // Every capability (GL_LIGHTING, GL_LIGHTi, the client arrays, the inert switches ...).
     for (const CapabilityEntry& cap : capabilityTable()) {
       t.push_back({cap.cap, kBool, 1, [](C c, GLenum pname, double* v) {

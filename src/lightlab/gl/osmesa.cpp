@@ -142,12 +142,13 @@ extern "C" {
 OSMesaContext GLAPIENTRY OSMesaCreateContextExt(GLenum format, GLint depthBits, GLint stencilBits,
                                                 GLint accumBits, OSMesaContext sharelist) {
   return lightlab::gl::noThrow(OSMesaContext{nullptr}, [&]() -> OSMesaContext {
-    (void)stencilBits;
     (void)accumBits;
     if (bytesPerPixel(format) == 0) return nullptr;  // colour index and unknown formats
     auto shared = sharelist ? sharelist->gl.sharedObjects() : nullptr;
     auto* c = new osmesa_context(format, roundDepthBits(depthBits), std::move(shared));
     c->gl.setThreads(threadsFromEnvironment());
+    // Gallium's OSMesa: any stencil bits ask for an 8-bit stencil buffer (S8 or Z24_S8).
+    c->gl.setStencilBits(stencilBits > 0 ? 8 : 0);
     return c;
   });
 }
