@@ -184,6 +184,21 @@ Scene overdrawScene(const SceneOptions& o) {
   return s;
 }
 
+Scene blendedOverdrawScene(const SceneOptions& o) {
+  Scene s = overdrawScene(o);
+  // Translucent layers: alpha 0.5, blended over what is behind (GL_SRC_ALPHA,
+  // GL_ONE_MINUS_SRC_ALPHA), still back to front under GL_LESS.
+  for (Object& q : s.objects) {
+    glm::vec4 d = q.front.diffuse();
+    d.a = 0.5f;
+    q.front.setDiffuse(d);
+  }
+  s.blend.enabled = true;
+  s.blend.src = BlendFactor::SrcAlpha;
+  s.blend.dst = BlendFactor::OneMinusSrcAlpha;
+  return s;
+}
+
 Scene defaultBenchScene(const SceneOptions& o) {
   Scene s = defaultScene();
   if (o.width > 0 && o.height > 0) {
@@ -238,6 +253,8 @@ const std::vector<BenchScene>& benchScenes() {
       {"flat", "the vertex scene, flat shading", flatScene},
       {"lights32", "the perpixel scene with 32 lights, Phong", lights32Scene},
       {"overdraw", "8 full-screen quads back to front, 8 lights, Gouraud", overdrawScene},
+      {"blended", "the overdraw scene's 8 layers translucent (alpha 0.5, SRC_ALPHA blending)",
+       blendedOverdrawScene},
       {"default", "the built-in default scene", defaultBenchScene},
       {"shadows",
        "the default scene at 1920x1080 with shadow maps for its 3 lights (llvmpipe: without)",

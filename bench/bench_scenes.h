@@ -34,6 +34,10 @@ Scene lights32Scene(const SceneOptions& o);
 /// `overdraw`: 8 full-screen quads (2 triangles each) at depths drawn back to front under
 /// GL_LESS, so every layer passes; 8 lights, Gouraud.
 Scene overdrawScene(const SceneOptions& o);
+/// `blended`: overdrawScene's layers with alpha 0.5 (their diffuse alpha, which lighting gives
+/// the fragments), blended with GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA: every layer blends over all
+/// those behind it ("blended overdraw").
+Scene blendedOverdrawScene(const SceneOptions& o);
 /// `default`: lightlab::defaultScene() (scene_json.h) at its own size unless one is given
 /// (quick: its own size halved).
 Scene defaultBenchScene(const SceneOptions& o);
@@ -61,7 +65,8 @@ struct BenchScene {
   std::function<Scene(const SceneOptions&)> make;
 };
 
-/// The seven scenes above but `raytrace` (its own table), in the order the bench prints them.
+/// The scenes above but `raytrace` and `raytrace640` (their own table), in the order the bench
+/// prints them.
 const std::vector<BenchScene>& benchScenes();
 
 /// Triangles submitted by a scene (index count / 3 over its objects).

@@ -137,6 +137,30 @@ struct MesaRenderer::Impl {
       }
       testing::setFixedFunction(s);
     }
+    if (s.blend.enabled) {  // the scene's blending, as glBlendFunc / glBlendEquation set it
+      static constexpr GLenum kFactors[] = {GL_ZERO,
+                                            GL_ONE,
+                                            GL_SRC_COLOR,
+                                            GL_ONE_MINUS_SRC_COLOR,
+                                            GL_DST_COLOR,
+                                            GL_ONE_MINUS_DST_COLOR,
+                                            GL_SRC_ALPHA,
+                                            GL_ONE_MINUS_SRC_ALPHA,
+                                            GL_DST_ALPHA,
+                                            GL_ONE_MINUS_DST_ALPHA,
+                                            GL_CONSTANT_COLOR,
+                                            GL_ONE_MINUS_CONSTANT_COLOR,
+                                            GL_CONSTANT_ALPHA,
+                                            GL_ONE_MINUS_CONSTANT_ALPHA,
+                                            GL_SRC_ALPHA_SATURATE};
+      static constexpr GLenum kEquations[] = {GL_FUNC_ADD, GL_FUNC_SUBTRACT,
+                                              GL_FUNC_REVERSE_SUBTRACT, GL_MIN, GL_MAX};
+      glEnable(GL_BLEND);
+      glBlendFunc(kFactors[int(s.blend.src)], kFactors[int(s.blend.dst)]);
+      glBlendEquation(kEquations[int(s.blend.equation)]);
+      glBlendColor(float(s.blend.color[0]) / 255.0f, float(s.blend.color[1]) / 255.0f,
+                   float(s.blend.color[2]) / 255.0f, float(s.blend.color[3]) / 255.0f);
+    }
     for (const Object& o : s.objects) {
       if (phong && o.colorMaterial.enabled) {
         throw std::runtime_error("the Phong program does not implement colour material");

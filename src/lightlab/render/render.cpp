@@ -283,6 +283,7 @@ struct Renderer::Impl {
     ps.depthFunc = scene.raster.depthFunc;
     ps.cull = scene.raster.cull;
     ps.frontFace = scene.raster.frontFace;
+    ps.ops.blend = scene.blend;
     ps.twoSide = scene.lighting.model.twoSide;
     ps.shadeMode = scene.shading == Shading::Flat    ? ShadeMode::Flat
                    : scene.shading == Shading::Phong ? ShadeMode::PerPixel

@@ -19,6 +19,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "lightlab/fixed/fragment_ops.h"
 #include "lightlab/fixed/names.h"
 #include "lightlab/fixed/raster_state.h"
 #include "lightlab/fixed/shading.h"
@@ -210,6 +211,10 @@ struct Scene {
   LightingVariant variant = LightingVariant::OpenGL;
   Shading shading = Shading::Gouraud;
   RasterState raster;
+  /// Blending of every object's fragments (GL_BLEND; off by default). Set in code only: scene
+  /// files do not carry it yet (the CPU renderer and the bench's Mesa side apply it; the GPU
+  /// renderer and the ray tracers ignore it).
+  BlendState blend;
   std::vector<Object> objects;
   /// Placement of lighting.lights[i] for i < lightPlacements.size(): the space its position and
   /// spot direction are given in. Lights past the end are in eye space. Renderers draw
