@@ -57,9 +57,7 @@ gl_program(wrap REDBOOK)
 # frag: blending, the stencil buffer and its operations. Not registered, with blending in place:
 #   aargb anti: GL_LINE_SMOOTH at glLineWidth(1.5): llvmpipe draws antialiased wide lines
 #     (coverage in alpha); ours are aliased and 1 pixel wide (1.0 % and 4.6 % of pixels over).
-#   aapoly: GL_POLYGON_SMOOTH under GL_SRC_ALPHA_SATURATE, GL_ONE, no depth test: the right face
-#     of the cube differs (2.2 % of pixels), where the book's inward-wound left face is drawn
-#     first and so wins in ours; Mesa shows the right face there. To be looked at.
+gl_program(aapoly REDBOOK)
 gl_program(alpha REDBOOK)
 gl_program(alpha3D REDBOOK)
 gl_program(stencil REDBOOK)

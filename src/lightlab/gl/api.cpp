@@ -413,8 +413,9 @@ void GLAPIENTRY glDrawElements(GLenum mode, GLsizei count, GLenum type, const GL
       c.error(GL_INVALID_ENUM);
       return;
     }
-    c.dispatch(
-        [mode, v = c.fetchIndexed(count, type, indices)](Context& k) { k.drawElements(mode, v); });
+    c.dispatch([mode, v = c.fetchIndexed(count, type, indices)](Context& k) {
+      k.drawElements(mode, v, true);
+    });
   });
 }
 

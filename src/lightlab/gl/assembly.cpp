@@ -20,7 +20,7 @@ bool isPrimitiveMode(GLenum mode) {
   }
 }
 
-std::vector<Primitive> assemble(GLenum mode, std::size_t vertexCount) {
+std::vector<Primitive> assemble(GLenum mode, std::size_t vertexCount, bool indexed) {
   std::vector<Primitive> out;
   const auto n = static_cast<std::uint32_t>(vertexCount);
   auto tri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, int provoking) {
@@ -53,6 +53,11 @@ std::vector<Primitive> assemble(GLenum mode, std::size_t vertexCount) {
       break;
     case GL_QUADS:
       for (std::uint32_t i = 0; i + 3 < n; i += 4) {
+        if (indexed) {
+          tri(i, i + 1, i + 3, 2);
+          tri(i + 1, i + 2, i + 3, 2);
+          continue;
+        }
         tri(i, i + 1, i + 2, 2);
         out.back().flatFrom = i + 3;
         tri(i, i + 2, i + 3, 2);

@@ -30,9 +30,11 @@ bool isPrimitiveMode(GLenum mode);
 /// - Triangle strip i: (i, i+1, i+2) for even i, (i+1, i, i+2) for odd i; fan i: (0, i+1, i+2).
 /// - Quad (v0..v3): (v0, v1, v2), (v0, v2, v3), both flat-shaded with v3's colours — Mesa 22's
 ///   split (measured: the diagonal v0–v2 interpolates, GL 2.1 table 2.12's vertex 4i+4 shows);
+///   with `indexed` (glDrawElements) (v0, v1, v3), (v1, v2, v3), as Mesa splits indexed quads
+///   (gallium's u_indices, last vertex provoking; measured: the diagonal v1–v3 interpolates);
 ///   quad strip pair i (v0 = 2i): (v2, v0, v3), (v0, v1, v3), both provoked by v3.
 /// - Polygon: (v_{i+1}, v_{i+2}, v0) — a fan about vertex 0, which provokes.
 /// - Line loop: the strip plus (v_{n−1}, v0), whose provoking vertex is v0.
-std::vector<Primitive> assemble(GLenum mode, std::size_t vertexCount);
+std::vector<Primitive> assemble(GLenum mode, std::size_t vertexCount, bool indexed = false);
 
 }  // namespace lightlab::gl

@@ -339,7 +339,8 @@ class Context {
   /// glArrayElement with a fetched element: attributes, then the vertex (which draws).
   void arrayElement(const ArrayVertex& v);
   /// Begin(mode), the elements, End — DrawArrays/DrawElements after validation.
-  void drawElements(GLenum mode, const std::vector<ArrayVertex>& vertices);
+  /// indexed: glDrawElements' vertices (Mesa splits their quads along the other diagonal).
+  void drawElements(GLenum mode, const std::vector<ArrayVertex>& vertices, bool indexed = false);
 
   // Display lists (context_lists.cpp).
   void newList(GLuint list, GLenum mode);
@@ -435,6 +436,7 @@ class Context {
   GLenum error_ = GL_NO_ERROR;
   bool inBegin_ = false;
   GLenum beginMode_ = GL_POINTS;
+  bool indexedDraw_ = false;  ///< glEnd called by drawElements for glDrawElements
   std::vector<raster::PipelineVertex> batch_;
 
   /// The current attributes (GL 2.1 table 6.5): what glVertex takes besides the position.

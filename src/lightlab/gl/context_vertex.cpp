@@ -96,7 +96,7 @@ void Context::begin(GLenum mode) {
 void Context::end() {
   if (reject(!inBegin_, GL_INVALID_OPERATION)) return;
   inBegin_ = false;
-  const std::vector<Primitive> primitives = assemble(beginMode_, batch_.size());
+  const std::vector<Primitive> primitives = assemble(beginMode_, batch_.size(), indexedDraw_);
   if (!primitives.empty() && (testSink_ || pipelineSink_)) {
     // GL_SHADOWS_LIGHTLAB: kept for drawShadowed, which draws the shadow maps first.
     const bool recording = shadows_.enabled;
@@ -287,7 +287,7 @@ void Context::arrayElement(const ArrayVertex& v) {
   if (v.hasPosition) vertex(v.position);
 }
 
-void Context::drawElements(GLenum mode, const std::vector<ArrayVertex>& vertices) {
+void Context::drawElements(GLenum mode, const std::vector<ArrayVertex>& vertices, bool indexed) {
   if (refuses(!isPrimitiveMode(mode))) return;
   // Mesa's array draws leave the current attributes as they were (GL 2.1 calls them
   // indeterminate afterwards); so do we, including the material colour material tracks.
@@ -295,7 +295,9 @@ void Context::drawElements(GLenum mode, const std::vector<ArrayVertex>& vertices
   const glm::vec3 savedNormal = current_.normal;
   begin(mode);
   for (const ArrayVertex& v : vertices) arrayElement(v);
+  indexedDraw_ = indexed;
   end();
+  indexedDraw_ = false;
   current_.normal = savedNormal;
   current_.texcoord = savedTexcoord;
   color(savedColor);

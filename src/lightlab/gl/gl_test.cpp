@@ -321,6 +321,15 @@ TEST(GlAssembly, PrimitiveCountsAndProvokingVertices) {
             (std::vector<std::uint32_t>{0, 1, 2}));
   EXPECT_EQ(std::vector<std::uint32_t>(quad[1].index, quad[1].index + 3),
             (std::vector<std::uint32_t>{0, 2, 3}));
+  // glDrawElements' quads along v1–v3, as Mesa splits indexed quads (the Red Book's aapoly).
+  const auto indexed = assemble(GL_QUADS, 4, true);
+  ASSERT_EQ(indexed.size(), 2u);
+  EXPECT_EQ(std::vector<std::uint32_t>(indexed[0].index, indexed[0].index + 3),
+            (std::vector<std::uint32_t>{0, 1, 3}));
+  EXPECT_EQ(std::vector<std::uint32_t>(indexed[1].index, indexed[1].index + 3),
+            (std::vector<std::uint32_t>{1, 2, 3}));
+  EXPECT_EQ(indexed[0].flatFrom, 3u);
+  EXPECT_EQ(indexed[1].flatFrom, 3u);
 }
 
 TEST(GlAssembly, FlatQuadShowsItsLastVertex) {
