@@ -13,7 +13,7 @@ foreach(expected "Speed and agreement" "llvmpipe/lightlab" "Thread scaling" "lig
     message(FATAL_ERROR "lightlab-bench --quick printed no '${expected}'")
   endif()
 endforeach()
-foreach(name vertex perpixel flat lights32 overdraw default shadows)
+foreach(name vertex perpixel flat lights32 overdraw blended default shadows)
   if(NOT out MATCHES "\n${name} ")
     message(FATAL_ERROR "lightlab-bench --quick printed no row for ${name}")
   endif()
