@@ -37,6 +37,10 @@ Scene overdrawScene(const SceneOptions& o);
 /// `fog`: vertexScene under linear fog from 20.8 to 23 eye units toward the clear colour (depth
 /// cueing across each sphere, as the Red Book's depthcue.c): every fragment through fog.
 Scene fogScene(const SceneOptions& o);
+/// `blended`: overdrawScene's layers with alpha 0.5 (their diffuse alpha, which lighting gives
+/// the fragments), blended with GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA: every layer blends over all
+/// those behind it ("blended overdraw").
+Scene blendedOverdrawScene(const SceneOptions& o);
 /// `default`: lightlab::defaultScene() (scene_json.h) at its own size unless one is given
 /// (quick: its own size halved).
 Scene defaultBenchScene(const SceneOptions& o);
@@ -64,7 +68,8 @@ struct BenchScene {
   std::function<Scene(const SceneOptions&)> make;
 };
 
-/// The eight scenes above but `raytrace` (its own table), in the order the bench prints them.
+/// The scenes above but `raytrace` and `raytrace640` (their own table), in the order the bench
+/// prints them.
 const std::vector<BenchScene>& benchScenes();
 
 /// Triangles submitted by a scene (index count / 3 over its objects).

@@ -15,6 +15,7 @@
 int harnessAccumBits = 0;
 
 static FILE* values = NULL;
+int harnessStencilBits = 0;
 static int failures = 0;
 
 const char* harnessErrorName(GLenum e) {
@@ -177,7 +178,7 @@ int harnessRun(int argc, char** argv, int width, int height, HarnessDraw draw) {
     fprintf(stderr, "cannot write %s\n", path);
     return 1;
   }
-  context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, harnessAccumBits, NULL);
+  context = OSMesaCreateContextExt(OSMESA_RGBA, 24, harnessStencilBits, harnessAccumBits, NULL);
   if (context == NULL) {
     fprintf(stderr, "OSMesaCreateContextExt failed\n");
     return 1;

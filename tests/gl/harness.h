@@ -13,6 +13,8 @@ typedef void (*HarnessDraw)(void);
 /* Accumulation buffer bits harnessRun's context asks for (OSMesaCreateContextExt's accumBits);
  * 0 (none) unless a program sets it before harnessRun. */
 extern int harnessAccumBits;
+/* The stencil bits harnessRun asks OSMesa for (default 0); set before calling it. */
+extern int harnessStencilBits;
 
 /* Runs draw in a fresh current context of width x height and writes <prefix>.png and
  * <prefix>.txt, prefix = argv[1] (default: "out"). Returns the process exit status: 0, or 1

@@ -117,3 +117,8 @@ gl_program(read_formats)
 gl_program(accum)
 gl_program(accum_none)
 gl_program(tex_unpack)
+# frag: the per-fragment operations on random state (blending, alpha test, logical operation,
+# stencil), each against Mesa's 8-bit arithmetic.
+gl_program(blend_random)
+gl_program(alpha_logic)
+gl_program(stencil_random)

@@ -81,3 +81,11 @@ gl_program(accanti REDBOOK MAX_OVER 3 REASON
 gl_program(accpersp REDBOOK MAX_OVER 3 REASON
            "3 silhouette pixels (max 18 levels): one of the 8 jittered passes covers them differently")
 gl_program(dof REDBOOK)
+
+# frag: blending, the stencil buffer and its operations. Not registered, with blending in place:
+#   aargb anti: GL_LINE_SMOOTH at glLineWidth(1.5): llvmpipe draws antialiased wide lines
+#     (coverage in alpha); ours are aliased and 1 pixel wide (1.0 % and 4.6 % of pixels over).
+gl_program(aapoly REDBOOK)
+gl_program(alpha REDBOOK)
+gl_program(alpha3D REDBOOK)
+gl_program(stencil REDBOOK)

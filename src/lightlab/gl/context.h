@@ -25,6 +25,7 @@
 #include "lightlab/fixed/texture.h"
 #include "lightlab/gl/context_fog.h"
 #include "lightlab/gl/pixel_state.h"
+#include "lightlab/gl/fragment_state.h"
 #include "lightlab/lighting/lighting_state.h"
 #include "lightlab/lighting/normals.h"
 #include "lightlab/raster/pipeline.h"
@@ -128,9 +129,7 @@ struct CapabilityEntry {
 
 /// Capabilities glEnable accepts and glIsEnabled and glGet report but that draw no differently
 /// here. GL_DITHER starts enabled, the others disabled (GL 2.1 table 6.21 etc.).
-inline constexpr GLenum kInertCaps[] = {GL_BLEND,
-                                        GL_ALPHA_TEST,
-                                        GL_STENCIL_TEST,
+inline constexpr GLenum kInertCaps[] = {GL_LINE_SMOOTH,
                                         GL_LINE_SMOOTH,
                                         GL_POINT_SMOOTH,
                                         GL_POLYGON_SMOOTH,
@@ -141,7 +140,6 @@ inline constexpr GLenum kInertCaps[] = {GL_BLEND,
                                         GL_AUTO_NORMAL,
                                         GL_LINE_STIPPLE,
                                         GL_POLYGON_STIPPLE,
-                                        GL_COLOR_LOGIC_OP,
                                         GL_INDEX_LOGIC_OP,
                                         GL_COLOR_SUM,
                                         GL_MULTISAMPLE,
@@ -297,6 +295,22 @@ class Context {
   void clearDepth(double d);
   void clear(GLbitfield mask);
 
+  // The alpha test, stencil, blending and the logical operation (context_fragments.cpp).
+  void alphaFunc(GLenum func, float ref);
+  void stencilFunc(GLenum func, GLint ref, GLuint mask);
+  void stencilOp(GLenum fail, GLenum zfail, GLenum zpass);
+  void stencilMask(GLuint mask);
+  void clearStencil(GLint s);
+  void blendFunc(GLenum src, GLenum dst);
+  void blendEquation(GLenum mode);
+  void blendColor(const glm::vec4& c);
+  void logicOp(GLenum op);
+  /// The stencil buffer's bits (0 or 8) for the surfaces bound from now on (OSMesa's).
+  void setStencilBits(int bits) { stencilBits_ = bits > 0 ? 8 : 0; }
+  /// Their rows of the query and capability tables (appended to the tables' lists).
+  static void fragmentQueries(std::vector<QueryEntry>& t);
+  static void fragmentCapabilities(std::vector<CapabilityEntry>& t);
+
   // Matrices (context_matrices.cpp).
   void matrixMode(GLenum mode);
   void loadIdentity();
@@ -330,7 +344,8 @@ class Context {
   /// glArrayElement with a fetched element: attributes, then the vertex (which draws).
   void arrayElement(const ArrayVertex& v);
   /// Begin(mode), the elements, End — DrawArrays/DrawElements after validation.
-  void drawElements(GLenum mode, const std::vector<ArrayVertex>& vertices);
+  /// indexed: glDrawElements' vertices (Mesa splits their quads along the other diagonal).
+  void drawElements(GLenum mode, const std::vector<ArrayVertex>& vertices, bool indexed = false);
 
   // Display lists (context_lists.cpp).
   void newList(GLuint list, GLenum mode);
@@ -469,6 +484,7 @@ class Context {
   GLenum error_ = GL_NO_ERROR;
   bool inBegin_ = false;
   GLenum beginMode_ = GL_POINTS;
+  bool indexedDraw_ = false;  ///< glEnd called by drawElements for glDrawElements
   std::vector<raster::PipelineVertex> batch_;
 
   /// The current attributes (GL 2.1 table 6.5): what glVertex takes besides the position.
@@ -562,6 +578,9 @@ class Context {
     void operator()(ShadowRecording* r) const;
   };
   std::unique_ptr<ShadowRecording, ShadowRecordingDeleter> shadowRecording_;
+
+  FragmentAttrib fragment_;  ///< tables 6.17–6.21: fragment_state.h
+  int stencilBits_ = 0;
 
   /// Capabilities glEnable accepts and glIsEnabled reports but that draw no differently here.
   std::map<GLenum, bool> inertCaps_;

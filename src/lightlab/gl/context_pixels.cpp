@@ -122,6 +122,10 @@ void Context::clear(GLbitfield mask) {
     pipeline_->clearDepth(static_cast<float>(raster_.clearDepth));
   }
   if (mask & GL_ACCUM_BUFFER_BIT) clearAccumBuffer();
+  // The clear value's low 8 bits (GL 2.1 §4.2.3: masked to the buffer's bits).
+  if ((mask & GL_STENCIL_BUFFER_BIT) && stencilBits_ > 0) {
+    pipeline_->clearStencil(static_cast<std::uint8_t>(fragment_.clearStencil & 0xff));
+  }
 }
 
 }  // namespace lightlab::gl

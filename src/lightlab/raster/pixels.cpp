@@ -17,9 +17,10 @@ std::size_t rasterizePixels(Fragments& fragments, const PixelFragments& r, const
       if (!r.covered.empty() && r.covered[at] == 0) continue;
       ++count;
       const std::size_t p = std::size_t(r.y + j) * std::size_t(fb.width) + std::size_t(r.x + i);
-      if (!fragments.depthTest(s, p, r.depths.empty() ? r.z : r.depths[at])) continue;
+      const float z = r.depths.empty() ? r.z : r.depths[at];
+      if (!fragments.depthTest(s, p, z)) continue;
       // Pixel fragments have no secondary colour and are not textured here (the state says so).
-      fragments.writeColor(s, p, r.colors.empty() ? r.color : r.colors[at], glm::vec3(0.0f),
+      fragments.writeColor(s, p, z, r.colors.empty() ? r.color : r.colors[at], glm::vec3(0.0f),
                            glm::vec2(0.0f));
     }
   }
