@@ -39,6 +39,25 @@ for scene in "" "${scenes[@]}"; do
   hash "info:$name" "$work/i.json"
   rm -f "$work/c.c" "$work/i.json"
 done
+# The ray tracer: every scene as it is, then with ray-traced shadows under each shading model,
+# at one thread, with a soft (sampled) light, and the default scene with a mirror floor.
+for scene in "" "${scenes[@]}"; do
+  name=${scene:-builtin-default}
+  for opts in "" "--set shadows.mode=ray" "--set shadows.mode=ray --shading flat" \
+    "--set shadows.mode=ray --shading interpolated" "--set shadows.mode=ray --shading gouraud" \
+    "--set shadows.mode=ray --threads 1" "--set shadows.mode=ray --set lights[0].shadow.radius=0.2"; do
+    key="raytrace:$name${opts:+:${opts// /=}}"
+    "$lightlab" render $scene --renderer raytrace $opts -o "$work/r.png" 2>/dev/null || true
+    hash "$key" "$work/r.png"
+    rm -f "$work/r.png"
+  done
+done
+for opts in "" "--shading gouraud" "--shading flat" "--set trace.max_depth=1"; do
+  "$lightlab" render --renderer raytrace --set shadows.mode=ray \
+    --set 'objects[1].optics.reflectance=[0.25,0.25,0.25]' $opts -o "$work/r.png" 2>/dev/null || true
+  hash "raytrace-mirror${opts:+:${opts// /=}}" "$work/r.png"
+  rm -f "$work/r.png"
+done
 # The gallery's sheets: compare, profile, materials.
 "$lightlab" compare examples/lecture/08_shading_models.json --size 240x180 \
   --coarse-set 'objects[0].params.slices=10' -o "$work/s.png" && hash "compare:08" "$work/s.png"
