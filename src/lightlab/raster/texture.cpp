@@ -86,4 +86,13 @@ glm::vec4 applyTexEnv(TexEnvMode mode, const glm::vec4& cf, const glm::vec4& ct)
   return cf;
 }
 
+// (flatten: both calls inlined into the loop, so that no vec4 goes through memory between them.)
+[[gnu::flatten]] void textureInPlace(const Texture& texture, TexEnvMode mode, const glm::vec2* st,
+                                     glm::vec4* colour, const std::uint32_t* index, std::size_t n) {
+  for (std::size_t k = 0; k < n; ++k) {
+    glm::vec4& c = colour[index[k]];
+    c = applyTexEnv(mode, c, sampleTexture(texture, st[index[k]]));
+  }
+}
+
 }  // namespace lightlab::raster

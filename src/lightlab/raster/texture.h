@@ -4,6 +4,9 @@
 // fixed-function data: fixed/texture.h makes checker and image textures.)
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
+
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
@@ -17,5 +20,11 @@ glm::vec4 sampleTexture(const Texture& texture, glm::vec2 st);
 
 /// The texture function for an RGBA texture: cf the fragment's primary colour, ct the texel.
 glm::vec4 applyTexEnv(TexEnvMode mode, const glm::vec4& cf, const glm::vec4& ct);
+
+/// applyTexEnv(mode, colour[i], sampleTexture(texture, st[i])) into colour[i] for each i of
+/// index[0 … n): the two in one loop, for the renderers that texture their hits in batches of
+/// one object (the ray tracer). The same values as the calls one by one.
+void textureInPlace(const Texture& texture, TexEnvMode mode, const glm::vec2* st, glm::vec4* colour,
+                    const std::uint32_t* index, std::size_t n);
 
 }  // namespace lightlab::raster

@@ -323,6 +323,13 @@ void Frame::build(Device& device, const Scene& s) {
     o.perCorner = s.shading == Shading::Interpolated;
     o.perVertexLighting = s.shading != Shading::Phong;
     eyeGeometry(o, s);
+    o.faceUnit.clear();
+    if (globals.optics[i].any()) {
+      o.faceUnit.resize(o.faceNormal.size());
+      for (std::size_t t = 0; t < o.faceNormal.size(); ++t) {
+        o.faceUnit[t] = glm::normalize(o.faceNormal[t]);
+      }
+    }
     vertexColours(o, globals, s.variant);
     if (same || o.mesh->indices.size() / 3 == 0 || o.mesh->positions.empty()) continue;
     attachGeometry(device, rtc, o, i, globals.castsShadows[i]);

@@ -83,6 +83,9 @@ struct ObjectData {
   /// Per triangle: (v1 − v0) × (v2 − v0) in eye space, the counter-clockwise normal that says
   /// which side a ray sees.
   std::vector<glm::vec3> faceNormal;
+  /// Per triangle, for an object that reflects or refracts (else empty): glm::normalize of
+  /// faceNormal, the next wave's normal (trace.cpp's spawn).
+  std::vector<glm::vec3> faceUnit;
 
   std::uint32_t vertex(std::size_t tri, int k) const {
     return mesh->indices[3 * tri + std::size_t(k)];

@@ -144,6 +144,12 @@ struct RayStream {
     tnear[i] = near, tfar[i] = far;
     geomID[i] = RTC_INVALID_GEOMETRY_ID, instID[i] = RTC_INVALID_GEOMETRY_ID;
   }
+  // Ray i for rtcOccluded, which reads no hit fields.
+  void setRay(std::size_t i, const glm::vec3& o, const glm::vec3& d, float far, float near) {
+    orgX[i] = o.x, orgY[i] = o.y, orgZ[i] = o.z;
+    dirX[i] = d.x, dirY[i] = d.y, dirZ[i] = d.z;
+    tnear[i] = near, tfar[i] = far;
+  }
   RTCRayNp rays() {
     return {orgX.data(), orgY.data(), orgZ.data(), tnear.data(), dirX.data(), dirY.data(),
             dirZ.data(), time.data(), tfar.data(), mask.data(),  id.data(),   flags.data()};
@@ -219,7 +225,10 @@ class Tracer {
         }
       }
     }
-    for (const ObjectOptics& o : g_.optics) optics_ = optics_ || o.any();
+    for (const ObjectOptics& o : g_.optics) {
+      optics_ = optics_ || o.any();
+      hasOptics_.push_back(o.any() ? 1 : 0);
+    }
     optics_ = optics_ && g_.maxDepth > 0;
   }
 
@@ -289,12 +298,12 @@ class Tracer {
       const PixelHit& h = hits_[i];
       const Path& path = paths_[i];
       if (h.object < 0 || path.depth >= g_.maxDepth) continue;
+      if (!hasOptics_[std::size_t(h.object)]) continue;
       const ObjectOptics& optics = g_.optics[std::size_t(h.object)];
-      if (!optics.any()) continue;
       const ObjectData& o = f_.objects[std::size_t(h.object)];
       const glm::vec3 p = points_[i];
       const glm::vec3 d = glm::normalize(dirs_[i]);
-      glm::vec3 ng = glm::normalize(o.faceNormal[h.prim]);
+      glm::vec3 ng = o.faceUnit[h.prim];
       glm::vec3 ns = ng;
       if (s_.shading == Shading::Gouraud || s_.shading == Shading::Phong) {
         const glm::vec3 n = interp(o.nEye[o.attribute(h.prim, 0)], o.nEye[o.attribute(h.prim, 1)],
@@ -459,25 +468,28 @@ class Tracer {
     }
   }
 
-  // Each light's visibility from each hit (vis_[i·lights + l]), by shadow rays toward the
-  // light (rtcOccludedNp, one stream): 1 for a light without shadow rays, and for a light behind
-  // the surface as the ray sees it (the equation's n·L darkens that side already); for a light
-  // with a radius the fraction of `samples` rays to stratified points of its sphere that reach
-  // it. Shadow rays see only the objects that cast shadows, both sides of them, start an epsilon
-  // off the surface on the side the ray came from and skip their first `bias` (the shadow maps'
-  // bias: along the ray to the light). No ray is cast where the light's terms are
+  // Each light's visibility from each hit (vis_[l·n + i], a plane per light), by shadow rays
+  // toward the light (rtcOccludedNp, one stream): 1 for a light without shadow rays, and for a
+  // light behind the surface as the ray sees it (the equation's n·L darkens that side already);
+  // for a light with a radius the fraction of `samples` rays to stratified points of its sphere
+  // that reach it. Shadow rays see only the objects that cast shadows, both sides of them, start
+  // an epsilon off the surface on the side the ray came from and skip their first `bias` (the
+  // shadow maps' bias: along the ray to the light). No ray is cast where the light's terms are
   // zero whatever its visibility (contributes()); the rays go light by light, so that a packet
   // holds neighbouring hits toward one light (coherent, as Embree's packet traversal wants).
   void visibility(const PixelHit* hits, const glm::vec3* dirs, std::size_t n) {
     const std::vector<Light>& lights = f_.eyeLights.lights;
     const std::size_t lightCount = lights.size();
     vis_.assign(n * lightCount, 1.0f);
+    visCount_ = n;
 
-    // At most every light's rays from every hit.
+    // At most every light's rays from every hit; whether a light has a radius (many rays a hit).
     std::size_t most = 0;
+    bool sampled = false;
     for (std::size_t l = 0; l < lightCount; ++l) {
       if (g_.shadows[l].on)
         most += g_.shadows[l].radius > 0.0f ? std::size_t(g_.shadows[l].samples) : 1;
+      sampled = sampled || (g_.shadows[l].on && g_.shadows[l].radius > 0.0f);
     }
     shadowStream_.resize(n * most, detail::kShadowMask);
     shadowSlot_.resize(n * most);  // written by index, as the stream
@@ -503,6 +515,7 @@ class Tracer {
       hitOrg_[i] = p + hitN_[i] * epsilon;
       lit_.push_back(std::uint32_t(i));
     }
+    const bool phong = s_.shading == Shading::Phong;
     for (std::size_t l = 0; l < lightCount; ++l) {
       const detail::LightRays& rays = g_.shadows[l];
       if (!rays.on) continue;
@@ -515,28 +528,39 @@ class Tracer {
         return length > 0.0f ? rays.bias / length : 0.0f;
       };
       const float directionalNear = directional ? nearOf(centre) : 0.0f;
+      float* vis = &vis_[l * n];
+      if (directional || rays.radius <= 0.0f) {
+        // One ray a hit, toward the light's point (up to just short of it) or along its
+        // direction. Without branches on the hit: every hit's ray is written at the stream's
+        // end, which moves past it only where the ray is needed (the next one overwrites it
+        // otherwise), so that facing and cone tests that change from pixel to pixel cost no
+        // mispredictions.
+        const float far = directional ? std::numeric_limits<float>::infinity() : 0.9999f;
+        for (const std::uint32_t i : lit_) {
+          const glm::vec3& p = points_[i];
+          const glm::vec3 toLight = directional ? centre : centre - p;
+          const bool needed =
+              (glm::dot(toLight, hitN_[i]) > 0.0f) &
+              (phong ? phongContributes(hits[i], l, p) : contributes(hits[i], l, p));
+          const glm::vec3& org = hitOrg_[i];
+          const glm::vec3 dir = directional ? centre : centre - org;
+          shadowStream_.setRay(m, org, dir, far, directional ? directionalNear : nearOf(dir));
+          shadowSlot_[m] = {std::uint32_t(l * n + i), 1.0f};
+          vis[i] = needed ? 0.0f : 1.0f;
+          m += needed ? 1 : 0;
+        }
+        continue;
+      }
       for (const std::uint32_t i : lit_) {
         const PixelHit& h = hits[i];
         const glm::vec3 ng = hitN_[i];
         const glm::vec3& p = points_[i];
-        const glm::vec3 toLight = directional ? centre : centre - p;
+        const glm::vec3 toLight = centre - p;
         if (!(glm::dot(toLight, ng) > 0.0f)) continue;
         if (!contributes(h, l, p)) continue;
         const glm::vec3& org = hitOrg_[i];
-        const int count = directional || rays.radius <= 0.0f ? 1 : rays.samples;
-        vis_[i * lightCount + l] = 0.0f;
-        if (count == 1) {
-          // Toward the light's point (up to just short of it), or along its direction.
-          if (directional) {
-            shadowStream_.set(m++, org, centre, std::numeric_limits<float>::infinity(),
-                              directionalNear);
-          } else {
-            const glm::vec3 dir = centre - org;
-            shadowStream_.set(m++, org, dir, 0.9999f, nearOf(dir));
-          }
-          shadowSlot_[m - 1] = {std::uint32_t(i * lightCount + l), 1.0f};
-          continue;
-        }
+        const int count = rays.samples;
+        vis[i] = 0.0f;
         // Stratified over the sphere (z = 1 − 2u, φ = 2πv in a k×⌈count/k⌉ grid), the grid
         // turned by a hash of the hit so that neighbours do not share one pattern.
         const int columns = std::max(1, int(std::sqrt(float(count))));
@@ -551,8 +575,8 @@ class Tracer {
           target += rays.radius * glm::vec3(r * std::cos(phi), r * std::sin(phi), z);
           // Toward a point of the light: up to just short of it.
           const glm::vec3 dir = target - org;
-          shadowSlot_[m] = {std::uint32_t(i * lightCount + l), 1.0f / float(count)};
-          shadowStream_.set(m++, org, dir, 0.9999f, nearOf(dir));
+          shadowSlot_[m] = {std::uint32_t(l * n + i), 1.0f / float(count)};
+          shadowStream_.setRay(m++, org, dir, 0.9999f, nearOf(dir));
         }
       }
     }
@@ -562,11 +586,13 @@ class Tracer {
       const RTCRayNp rays = shadowStream_.rays();
       rtcOccludedNp(f_.rtc, &c, &rays, unsigned(m));
     }
+    // rtcOccluded sets tfar to −∞ for a ray that hit something (adding 0 changes no value).
     for (std::size_t j = 0; j < m; ++j) {
-      // rtcOccluded sets tfar to −∞ for a ray that hit something.
-      if (shadowStream_.tfar[j] >= 0.0f) vis_[shadowSlot_[j].index] += shadowSlot_[j].weight;
+      vis_[shadowSlot_[j].index] += shadowStream_.tfar[j] >= 0.0f ? shadowSlot_[j].weight : 0.0f;
     }
-    for (float& v : vis_) v = std::min(v, 1.0f);  // 16 × 1/16 may round above 1
+    if (sampled) {
+      for (float& v : vis_) v = std::min(v, 1.0f);  // 16 × 1/16 may round above 1
+    }
   }
 
   // Whether light l's terms at hit h (at eye position p) can be anything but zero, so that its
@@ -605,6 +631,21 @@ class Tracer {
       }
     }
     return true;
+  }
+
+  // contributes() for a Phong object, its tests combined without branches (the same answer).
+  bool phongContributes(const PixelHit& h, std::size_t l, const glm::vec3& p) const {
+    bool matters =
+        lightMatters_[(std::size_t(h.object) * 2 + (h.back ? 1 : 0)) * lightCount_ + l] != 0;
+    const SpotTest& spot = spots_[l];
+    if (spot.on) {
+      const glm::vec3 vp = spot.directional ? spot.point : spot.point - p;
+      const float d = -glm::dot(vp, spot.axis), vv = glm::dot(vp, vp), c = spot.cut;
+      const bool outside =
+          c > 0.0f ? (d <= 0.0f) | (d * d < c * c * vv) : (d < 0.0f) & (d * d > c * c * vv);
+      matters = matters & !((vv > 0.0f) & outside);
+    }
+    return matters;
   }
 
   // A spot light's cone for contributes(): its point (or direction), unit axis and cutoff.
@@ -679,21 +720,20 @@ class Tracer {
              hits[order_[last]].object == h0.object && hits[order_[last]].back == h0.back) {
         ++last;
       }
-      shadeGroup(f_.objects[std::size_t(h0.object)], h0.back, hits, &order_[first],
-                 int(last - first));
-      first = last;
-    }
-    const bool colorSum = s_.lighting.model.colorControl == ColorControl::SeparateSpecularColor;
-    for (const std::uint32_t i : order_) {
-      const Object& obj = *f_.objects[std::size_t(hits[i].object)].obj;
-      glm::vec4 c = primary_[i];
+      const ObjectData& o = f_.objects[std::size_t(h0.object)];
+      shadeGroup(o, h0.back, hits, &order_[first], int(last - first));
       // GL 2.1 §3.9: texturing combines with the primary colour, the colour sum adds the
       // secondary one after it.
-      if (obj.texture) {
-        c = raster::applyTexEnv(obj.texEnv, c, raster::sampleTexture(*obj.texture, st_[i]));
+      if (o.obj->texture) {
+        raster::textureInPlace(*o.obj->texture, o.obj->texEnv, st_.data(), primary_.data(),
+                               &order_[first], last - first);
       }
-      if (colorSum) c += glm::vec4(secondary_[i], 0.0f);
-      out[i] = c;
+      first = last;
+    }
+    if (s_.lighting.model.colorControl == ColorControl::SeparateSpecularColor) {
+      for (const std::uint32_t i : order_) out[i] = primary_[i] + glm::vec4(secondary_[i], 0.0f);
+    } else {
+      for (const std::uint32_t i : order_) out[i] = primary_[i];
     }
   }
 
@@ -708,6 +748,7 @@ class Tracer {
     const bool separate = o.lighting.model.colorControl == ColorControl::SeparateSpecularColor;
     shares_.light.resize(lightCount);
     shares_.lightSecondary.resize(lightCount);
+    visOfHit_.resize(lightCount);
     for (int i = 0; i < n; ++i) {
       const PixelHit& h = hits[index[i]];
       const std::size_t a0 = o.attribute(h.prim, 0), a1 = o.attribute(h.prim, 1),
@@ -723,8 +764,9 @@ class Tracer {
         const std::size_t k2 = 4 + 3 * lightCount + 3 * l;
         shares_.lightSecondary[l] = {value(k2), value(k2 + 1), value(k2 + 2)};
       }
-      const SideColors c = combineShares(
-          shares_, std::span<const float>(&vis_[index[i] * lightCount], lightCount), separate);
+      for (std::size_t l = 0; l < lightCount; ++l) visOfHit_[l] = vis_[l * visCount_ + index[i]];
+      const SideColors c =
+          combineShares(shares_, std::span<const float>(visOfHit_.data(), lightCount), separate);
       primary_[index[i]] = c.primary;
       secondary_[index[i]] = glm::vec3(c.secondary);
       if (o.obj->texture != nullptr) {
@@ -795,7 +837,8 @@ class Tracer {
       visPointers_.resize(lightCount);
       for (std::size_t l = 0; l < lightCount; ++l) {
         float* plane = &visPlanes_[l * kBatch];
-        for (int i = 0; i < n; ++i) plane[i] = vis_[index[i] * lightCount + l];
+        const float* vis = &vis_[l * visCount_];
+        for (int i = 0; i < n; ++i) plane[i] = vis[index[i]];
         visPointers_[l] = g_.shadows[l].on ? plane : nullptr;
       }
       vb.visibility = visPointers_.data();
@@ -827,7 +870,8 @@ class Tracer {
   const Scene& s_;
   const detail::Globals& g_;
   DepthMode mode_ = DepthMode::Nearest;
-  bool optics_ = false;  // some object reflects or refracts, and maxDepth > 0
+  bool optics_ = false;                   // some object reflects or refracts, and maxDepth > 0
+  std::vector<unsigned char> hasOptics_;  // per object: ObjectOptics::any()
   std::vector<HitRecord> scratch_;
   std::vector<PixelHit> hits_;
   std::vector<glm::vec3> points_;  // per hit of hits_: its eye-space point (pointOf)
@@ -843,7 +887,8 @@ class Tracer {
     std::uint32_t index;
     float weight;
   };
-  std::vector<float> vis_, visPlanes_;
+  std::vector<float> vis_, visPlanes_, visOfHit_;
+  std::size_t visCount_ = 0;  // the hits vis_ has planes of
   std::vector<glm::vec3> hitN_, hitOrg_;
   std::vector<std::uint32_t> lit_;
   RayStream stream_, shadowStream_;
