@@ -2,7 +2,8 @@
 # One command for "a refactor keeps bits": builds the working tree (build/release) and BASE (a
 # git revision, default HEAD) side by side, writes both manifests (scripts/bits-manifest.sh:
 # every example and lecture scene rendered by `lightlab render` with default options, one
-# thread and each shading model, `lightlab code`/`info`/`shade` outputs, the gallery's sheets,
+# thread and each shading model, the same scenes through the ray tracer (with and without
+# ray-traced shadows, each shading model, a mirror floor), `lightlab code`/`info`/`shade` outputs, the gallery's sheets,
 # the GPU renderer where EGL works, every bench scene's colour and depth at 1-3 threads and
 # without SIMD, and every GL program's picture and log) and compares them.
 #   scripts/same-bits.sh [BASE]     exit 0: identical; 1: a difference (listed); 2: usage

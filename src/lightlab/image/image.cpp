@@ -27,6 +27,15 @@ Image::Image(int width, int height, glm::u8vec4 fill)
       height_(validated("height", height)),
       pixels_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), fill) {}
 
+Image::Image(int width, int height, Unset)
+    : width_(validated("width", width)),
+      height_(validated("height", height)),
+      pixels_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {}
+
+Image Image::unset(int width, int height) {
+  return Image(width, height, Unset{});
+}
+
 Image Image::fromBottomUp(const unsigned char* rgba, int width, int height) {
   Image image(width, height);
   if (rgba == nullptr) {

@@ -6,7 +6,9 @@
 
 #include <cassert>
 #include <cstddef>
+#include <new>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include <glm/ext/vector_uint4_sized.hpp>
@@ -22,6 +24,10 @@ class Image {
   /// [1, kMaxSize]; otherwise throws std::invalid_argument naming the parameter, its value and
   /// the valid range.
   Image(int width, int height, glm::u8vec4 fill = {0, 0, 0, 0});
+  /// A width × height image whose texels are left unset, for a renderer that writes every one
+  /// before any is read: no pass over the memory first, so that the pages are first touched by
+  /// the renderer's own (parallel) writes. Sizes are validated as by the constructor.
+  static Image unset(int width, int height);
 
   /// Adopts a tightly packed RGBA8 buffer whose first row is the bottom of the picture (what
   /// glReadPixels and OSMesa produce), flipping it to top-down. rgba must hold
@@ -58,9 +64,33 @@ class Image {
            static_cast<std::size_t>(x);
   }
 
+  struct Unset {};
+  Image(int width, int height, Unset);
+
+  // std::allocator, except that a texel made without a value is left unset (default-initialized:
+  // glm::u8vec4's default constructor is trivial), which unset() relies on.
+  template <class T>
+  struct UnsetAllocator : std::allocator<T> {
+    template <class U>
+    struct rebind {
+      using other = UnsetAllocator<U>;
+    };
+    UnsetAllocator() = default;
+    template <class U>
+    UnsetAllocator(const UnsetAllocator<U>&) noexcept {}
+    template <class U>
+    void construct(U* p) noexcept {
+      ::new (static_cast<void*>(p)) U;
+    }
+    template <class U, class... Args>
+    void construct(U* p, Args&&... args) {
+      ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
+  };
+
   int width_;
   int height_;
-  std::vector<glm::u8vec4> pixels_;
+  std::vector<glm::u8vec4, UnsetAllocator<glm::u8vec4>> pixels_;
 };
 
 // The byte layout data() promises: four unsigned bytes per texel, no padding.

@@ -46,6 +46,22 @@ TEST(Image, RejectsSizesNamingParameterValueAndRange) {
   EXPECT_THAT(constructionError(5, 16385), HasSubstr("height 16385"));
 }
 
+TEST(Image, UnsetHasTheSizeAndValidatesItAsTheConstructor) {
+  Image image = Image::unset(3, 2);
+  EXPECT_EQ(image.width(), 3);
+  EXPECT_EQ(image.height(), 2);
+  EXPECT_EQ(image.pixels().size(), 6u);
+  for (glm::u8vec4& t : image.pixels()) t = glm::u8vec4(9, 8, 7, 6);  // written, then equal
+  EXPECT_EQ(image, Image(3, 2, glm::u8vec4(9, 8, 7, 6)));
+  try {
+    (void)Image::unset(0, 5);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("width 0 is outside the valid range [1, 16384]"));
+  }
+  EXPECT_THROW((void)Image::unset(5, 16385), std::invalid_argument);
+}
+
 TEST(Image, AddressesRowMajorTopDown) {
   Image image(3, 2);
   image.at(2, 1) = glm::u8vec4(1, 2, 3, 4);

@@ -960,7 +960,7 @@ struct Renderer::Impl {
     st.buildSeconds = secondsSince(t);
     st.bvhReused = frame.bvhReused;
     if (image.width() != scene.width || image.height() != scene.height) {
-      image = Image(scene.width, scene.height);
+      image = Image::unset(scene.width, scene.height);  // every pass writes every pixel
     }
     sum.clear();  // allocated by the first grid pass
     gridPasses = 0;
