@@ -247,11 +247,11 @@ TEST(Fog, SimdAndOnePixelPathsAgreeBitForBit) {
       }
       p.triangle(vertex(), vertex(), vertex(), i % 3);
       // And small ones (the small-triangle batches, the narrow path), some facing away.
-      PipelineVertex a = vertex(), b = vertex(), d = vertex();
+      PipelineVertex a = vertex(), b = vertex(), third = vertex();
       a.clip.z = -0.99f * a.clip.w;  // in front of the large ones
       b.clip = a.clip + glm::vec4(0.04f * u(rng), 0.04f * u(rng), 0.0f, 0.0f);
-      d.clip = a.clip + glm::vec4(0.04f * u(rng), 0.04f * u(rng), 0.0f, 0.0f);
-      p.triangle(a, b, d, i % 3);
+      third.clip = a.clip + glm::vec4(0.04f * u(rng), 0.04f * u(rng), 0.0f, 0.0f);
+      p.triangle(a, b, third, i % 3);
       if (i % 7 == 0) p.line(vertex(), vertex());
       if (i % 5 == 0) p.point(vertex());
     }
