@@ -60,8 +60,9 @@ std::vector<Primitive> assemble(GLenum mode, std::size_t vertexCount) {
       break;
     case GL_QUAD_STRIP:
       for (std::uint32_t i = 0; i + 3 < n; i += 2) {
-        tri(i + 2, i, i + 3, 2);
+        // llvmpipe's order: a folded quad shows its second triangle where the two overlap.
         tri(i, i + 1, i + 3, 2);
+        tri(i + 2, i, i + 3, 2);
       }
       break;
     case GL_POLYGON:

@@ -30,7 +30,8 @@ bool isPrimitiveMode(GLenum mode);
 /// - Triangle strip i: (i, i+1, i+2) for even i, (i+1, i, i+2) for odd i; fan i: (0, i+1, i+2).
 /// - Quad (v0..v3): (v0, v1, v2), (v0, v2, v3), both flat-shaded with v3's colours — Mesa 22's
 ///   split (measured: the diagonal v0–v2 interpolates, GL 2.1 table 2.12's vertex 4i+4 shows);
-///   quad strip pair i (v0 = 2i): (v2, v0, v3), (v0, v1, v3), both provoked by v3.
+///   quad strip pair i (v0 = 2i): (v0, v1, v3), then (v2, v0, v3), both provoked by v3 —
+///   llvmpipe's order (lp_setup_vbuf.c), which shows where a folded quad's triangles overlap.
 /// - Polygon: (v_{i+1}, v_{i+2}, v0) — a fan about vertex 0, which provokes.
 /// - Line loop: the strip plus (v_{n−1}, v0), whose provoking vertex is v0.
 std::vector<Primitive> assemble(GLenum mode, std::size_t vertexCount);
