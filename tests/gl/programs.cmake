@@ -105,3 +105,6 @@ gl_program(lecture_12_shininess EXAMPLE GLUT)
 gl_program(lecture_13_shading_models EXAMPLE GLUT)
 gl_program(teapots EXAMPLE GLUT MIN_EXACT 0.994 MAX_OVER 19 REASON "rounding ties; and the teapot's degenerate patch points (lid-knob apex, spout tip): lightlab-gl's normals there differ from freeglut's, 19 of 98304 pixels up to 5 levels (open: issue 6 note)")
 gl_program(spotlight EXAMPLE GLUT)
+
+# evaluators (issue 28)
+gl_program(eval_random MAX_OVER 1 REASON "one pixel whose centre lies 0.001 px from a random triangle's edge (subpixel snapping); the evaluated vertices equal Mesa's bit for bit (gl_test GlEval.EvaluatesAsMesaDoesToTheBit)")

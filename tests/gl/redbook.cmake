@@ -54,3 +54,12 @@ gl_program(texbind REDBOOK)
 gl_program(torus REDBOOK)
 gl_program(unproject REDBOOK)
 gl_program(wrap REDBOOK)
+
+# eval: the evaluators' programs, and GLU's NURBS (Mesa's libGLU draws them with glMap2f and
+# glEvalMesh2, which went to GLVND's do-nothing libGL before liblightlab-gl had them).
+gl_program(bezcurve REDBOOK MAX_OVER 96 REASON "its four control points are drawn with glPointSize(5.0): points are 1 pixel wide here (4 x 24 pixels); the curve itself agrees")
+gl_program(bezmesh REDBOOK)
+gl_program(texturesurf REDBOOK MAX_OVER 1 REASON "GL_NEAREST: one pixel on a texel edge (as checker)")
+gl_program(nurbs REDBOOK MIN_EXACT 0.985 REASON "rounding ties: the unlit side's constant colour is 76.5 levels, Mesa's noise rounds it to 77 or 76 (1.2 % of pixels, all within 1 level)")
+gl_program(surface REDBOOK)
+gl_program(trim REDBOOK)

@@ -11,7 +11,10 @@ add_library(lightlab_gl_objects OBJECT
   api.cpp api_lighting.cpp api_lists.cpp api_matrices.cpp api_pixels.cpp api_query.cpp
   api_textures.cpp assembly.cpp context.cpp context_caps.cpp context_lighting.cpp context_lists.cpp
   context_matrices.cpp context_pixels.cpp context_query.cpp context_shadows.cpp context_textures.cpp
-  context_vertex.cpp glu_glut.cpp glut_teapot.cpp osmesa.cpp procs.cpp)
+  context_vertex.cpp glu_glut.cpp glut_teapot.cpp osmesa.cpp procs.cpp
+  api_eval.cpp context_eval.cpp eval.cpp)
+# Mesa's evaluator arithmetic, operation for operation: no fused multiply-adds.
+set_source_files_properties(eval.cpp context_eval.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 set_target_properties(lightlab_gl_objects PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(lightlab_gl_objects PUBLIC ${PROJECT_SOURCE_DIR}/src)
@@ -40,7 +43,7 @@ set_target_properties(lightlab_gl PROPERTIES EXPORT_NAME gl)
 if(NOT LIGHTLAB_BUILD_TESTS)
   return()
 endif()
-add_executable(gl_test gl_test.cpp context_query_test.cpp entry_test.cpp shadows_test.cpp)
+add_executable(gl_test gl_test.cpp context_query_test.cpp entry_test.cpp eval_test.cpp shadows_test.cpp)
 # gl_test also draws scenes with the CPU renderer (render/) to compare with the C API, and reads
 # the entry points' sources (entry_test.cpp: each runs through entry.h's guard).
 target_link_libraries(gl_test PRIVATE lightlab_gl_objects lightlab::render GTest::gtest_main

@@ -23,6 +23,7 @@
 #include "lightlab/fixed/names.h"
 #include "lightlab/fixed/raster_state.h"
 #include "lightlab/fixed/texture.h"
+#include "lightlab/gl/eval.h"
 #include "lightlab/lighting/lighting_state.h"
 #include "lightlab/lighting/normals.h"
 #include "lightlab/raster/pipeline.h"
@@ -137,7 +138,6 @@ inline constexpr GLenum kInertCaps[] = {GL_BLEND,
                                         GL_POLYGON_OFFSET_FILL,
                                         GL_POLYGON_OFFSET_LINE,
                                         GL_POLYGON_OFFSET_POINT,
-                                        GL_AUTO_NORMAL,
                                         GL_LINE_STIPPLE,
                                         GL_POLYGON_STIPPLE,
                                         GL_COLOR_LOGIC_OP,
@@ -378,6 +378,25 @@ class Context {
   /// glFlush / glFinish: rasterize everything, then onFlush.
   void finish();
 
+  // Evaluators (context_eval.cpp, eval.h): GL 1.1 §5.1 with Mesa's errors and arithmetic.
+  /// glMap1: points holds order × evalComponents(target) floats (the caller's copied, packed)
+  /// or is null for a null pointer; stride is the caller's, checked against the components.
+  void map1(GLenum target, float u1, float u2, GLint stride, GLint order, const float* points);
+  /// glMap2: points holds uorder × vorder packed control points, point (i, j) at i · vorder + j.
+  void map2(GLenum target, float u1, float u2, GLint ustride, GLint uorder, float v1, float v2,
+            GLint vstride, GLint vorder, const float* points);
+  void mapGrid1(GLint un, float u1, float u2);
+  void mapGrid2(GLint un, float u1, float u2, GLint vn, float v1, float v2);
+  void evalCoord1(float u);
+  void evalCoord2(float u, float v);
+  void evalPoint1(GLint i);
+  void evalPoint2(GLint i, GLint j);
+  void evalMesh1(GLenum mode, GLint i1, GLint i2);
+  void evalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2);
+  /// glGetMap: query's values (GL_COEFF, GL_ORDER, GL_DOMAIN) of target's map as floats; false
+  /// with GL_INVALID_ENUM (or GL_INVALID_OPERATION between Begin and End) recorded.
+  bool getMap(GLenum target, GLenum query, std::vector<float>& out);
+
   // Shadows (context_shadows.cpp): GL_SHADOWS_LIGHTLAB.
   /// While GL_SHADOWS_LIGHTLAB is enabled, glEnd records its primitives instead of drawing them;
   /// this draws what was recorded: each shadowing light's depth passes over the recorded lit
@@ -405,6 +424,9 @@ class Context {
 
   /// The capability table's row for cap, or null.
   static const CapabilityEntry* findCapability(GLenum cap);
+  /// The evaluators' rows of the capability and glGet tables (context_eval.cpp).
+  static std::vector<CapabilityEntry> evalCapabilities();
+  static std::vector<QueryEntry> evalQueries();
 
   std::vector<glm::mat4>& currentStack();
   void matrixChanged();
@@ -515,6 +537,9 @@ class Context {
     void operator()(ShadowRecording* r) const;
   };
   std::unique_ptr<ShadowRecording, ShadowRecordingDeleter> shadowRecording_;
+
+  /// Evaluators: maps, switches, grids, GL_AUTO_NORMAL (eval.h).
+  EvalState eval_;
 
   /// Capabilities glEnable accepts and glIsEnabled reports but that draw no differently here.
   std::map<GLenum, bool> inertCaps_;

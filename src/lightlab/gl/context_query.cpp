@@ -161,6 +161,9 @@ const std::vector<QueryEntry>& Context::queryTable() {
         {GL_COLOR_CLEAR_VALUE, kNorm, 4,
          [](C c, GLenum, double* v) { floats(v, &c.raster_.clearColor[0], 4); }},
         {GL_SCISSOR_BOX, kInt, 4, [](C c, GLenum, double* v) { rect(v, c.raster_.scissor); }},
+        // glPolygonMode is not provided: both faces are always filled (GLU's NURBS ask).
+        {GL_POLYGON_MODE, kEnum, 2,
+         [](C, GLenum, double* v) { v[0] = v[1] = e(GL_FILL); }},
         // Texturing.
         {GL_TEXTURE_BINDING_2D, kInt, 1, [](C c, GLenum, double* v) { v[0] = c.texturing_.bound; }},
         {GL_MAX_TEXTURE_SIZE, kInt, 1, [](C, GLenum, double* v) { v[0] = kMaxTextureSize; }},
@@ -184,6 +187,7 @@ const std::vector<QueryEntry>& Context::queryTable() {
         {GL_RGBA_MODE, kBool, 1, [](C, GLenum, double* v) { v[0] = 1; }},
         {GL_DOUBLEBUFFER, kBool, 1, [](C, GLenum, double* v) { v[0] = 0; }},
     };
+    for (const QueryEntry& q : evalQueries()) t.push_back(q);
     // Every capability (GL_LIGHTING, GL_LIGHTi, the client arrays, the inert switches ...).
     for (const CapabilityEntry& cap : capabilityTable()) {
       t.push_back({cap.cap, kBool, 1, [](C c, GLenum pname, double* v) {
