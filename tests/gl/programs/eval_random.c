@@ -294,6 +294,14 @@ static void texture(void) {
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
 }
 
+static void logCurrent(const char* label, GLenum pname, int n) {
+  GLfloat v[4];
+  char text[128];
+  glGetFloatv(pname, v);
+  snprintf(text, sizeof text, "%g %g %g %g", v[0], v[1], v[2], n == 4 ? v[3] : 0.0f);
+  logInfo(label, text);
+}
+
 static void draw(void) {
   GLint v[4];
   GLfloat f[4];
@@ -310,6 +318,9 @@ static void draw(void) {
   logMap("initial MAP1_TEXTURE_COORD_4", GL_MAP1_TEXTURE_COORD_4);
   errors();
   texture();
+  glColor4f(0.25f, 0.5f, 0.75f, 0.125f); /* never drawn: every tile evaluates its own */
+  glNormal3f(0.6f, 0.0f, 0.8f);
+  glTexCoord4f(0.5f, 0.25f, 0.0f, 1.0f);
   curves(0, 12);
   surfaces(12, 18, 0);
   surfaces(30, 18, 1);
@@ -322,6 +333,12 @@ static void draw(void) {
   b[2] = glIsEnabled(GL_AUTO_NORMAL);
   glGetBooleanv(GL_MAP2_VERTEX_4, b + 3);
   logBools("MAP1_VERTEX_3 MAP1_COLOR_4 AUTO_NORMAL MAP2_VERTEX_4", 4, b);
+  /* GL 1.1 §5.1: "Use of evaluators has no effect on the current color, normal, or texture
+   * coordinates" — kept here; Mesa 22.3 leaves the last evaluated values current (recorded, not
+   * compared: docs/gl.md). */
+  logCurrent("CURRENT_COLOR", GL_CURRENT_COLOR, 4);
+  logCurrent("CURRENT_NORMAL", GL_CURRENT_NORMAL, 3);
+  logCurrent("CURRENT_TEXTURE_COORDS", GL_CURRENT_TEXTURE_COORDS, 4);
   logError("error");
 }
 
