@@ -108,3 +108,4 @@ gl_program(spotlight EXAMPLE GLUT)
 
 # evaluators (issue 28)
 gl_program(eval_random MAX_OVER 1 REASON "one pixel whose centre lies 0.001 px from a random triangle's edge (subpixel snapping); the evaluated vertices equal Mesa's bit for bit (gl_test GlEval.EvaluatesAsMesaDoesToTheBit)")
+gl_program(clip_random MAX_OVER 1 REASON "one pixel where a clipped quad strip folds over itself at the cut: the cut vertices are Mesa's geometry, not its float bits (Mesa clips the view volume before the user planes, through its own inverse of the projection)")

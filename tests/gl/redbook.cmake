@@ -63,3 +63,4 @@ gl_program(texturesurf REDBOOK MAX_OVER 1 REASON "GL_NEAREST: one pixel on a tex
 gl_program(nurbs REDBOOK MIN_EXACT 0.985 REASON "rounding ties: the unlit side's constant colour is 76.5 levels, Mesa's noise rounds it to 77 or 76 (1.2 % of pixels, all within 1 level)")
 gl_program(surface REDBOOK)
 gl_program(trim REDBOOK)
+gl_program(clip REDBOOK)

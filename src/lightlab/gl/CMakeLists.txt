@@ -12,7 +12,7 @@ add_library(lightlab_gl_objects OBJECT
   api_textures.cpp assembly.cpp context.cpp context_caps.cpp context_lighting.cpp context_lists.cpp
   context_matrices.cpp context_pixels.cpp context_query.cpp context_shadows.cpp context_textures.cpp
   context_vertex.cpp glu_glut.cpp glut_teapot.cpp osmesa.cpp procs.cpp
-  api_eval.cpp context_eval.cpp eval.cpp)
+  api_clip.cpp api_eval.cpp context_clip.cpp context_eval.cpp eval.cpp)
 # Mesa's evaluator arithmetic, operation for operation: no fused multiply-adds.
 set_source_files_properties(eval.cpp context_eval.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 set_target_properties(lightlab_gl_objects PROPERTIES

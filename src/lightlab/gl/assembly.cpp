@@ -20,7 +20,7 @@ bool isPrimitiveMode(GLenum mode) {
   }
 }
 
-std::vector<Primitive> assemble(GLenum mode, std::size_t vertexCount) {
+std::vector<Primitive> assemble(GLenum mode, std::size_t vertexCount, bool clipped) {
   std::vector<Primitive> out;
   const auto n = static_cast<std::uint32_t>(vertexCount);
   auto tri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, int provoking) {
@@ -53,6 +53,12 @@ std::vector<Primitive> assemble(GLenum mode, std::size_t vertexCount) {
       break;
     case GL_QUADS:
       for (std::uint32_t i = 0; i + 3 < n; i += 4) {
+        if (clipped) {
+          // Mesa's draw module: (v0, v1, v3), (v1, v2, v3), the diagonal v1–v3.
+          tri(i, i + 1, i + 3, 2);
+          tri(i + 1, i + 2, i + 3, 2);
+          continue;
+        }
         tri(i, i + 1, i + 2, 2);
         out.back().flatFrom = i + 3;
         tri(i, i + 2, i + 3, 2);
@@ -60,9 +66,15 @@ std::vector<Primitive> assemble(GLenum mode, std::size_t vertexCount) {
       break;
     case GL_QUAD_STRIP:
       for (std::uint32_t i = 0; i + 3 < n; i += 2) {
-        // llvmpipe's order: a folded quad shows its second triangle where the two overlap.
-        tri(i, i + 1, i + 3, 2);
-        tri(i + 2, i, i + 3, 2);
+        // llvmpipe's order (a folded quad shows its second triangle where the two overlap), or
+        // Mesa's draw module's for a clipped batch.
+        if (clipped) {
+          tri(i + 2, i, i + 3, 2);
+          tri(i, i + 1, i + 3, 2);
+        } else {
+          tri(i, i + 1, i + 3, 2);
+          tri(i + 2, i, i + 3, 2);
+        }
       }
       break;
     case GL_POLYGON:

@@ -34,6 +34,9 @@ bool isPrimitiveMode(GLenum mode);
 ///   llvmpipe's order (lp_setup_vbuf.c), which shows where a folded quad's triangles overlap.
 /// - Polygon: (v_{i+1}, v_{i+2}, v0) — a fan about vertex 0, which provokes.
 /// - Line loop: the strip plus (v_{n−1}, v0), whose provoking vertex is v0.
-std::vector<Primitive> assemble(GLenum mode, std::size_t vertexCount);
+/// clipped: the batch is one Mesa clips (a vertex outside an enabled user clip plane): its draw
+/// module then decomposes quad strips itself, (v2, v0, v3) before (v0, v1, v3)
+/// (draw_decompose_tmp.h), rather than llvmpipe's setup.
+std::vector<Primitive> assemble(GLenum mode, std::size_t vertexCount, bool clipped = false);
 
 }  // namespace lightlab::gl

@@ -127,6 +127,7 @@ raster::PipelineState Context::pipelineState(bool forDraw) {
     s.cull = fromGl(kCullNames, raster_.cullFaceMode).value_or(CullMode::FrontAndBack);
   }
   s.frontFace = fromGl(kFrontFaceNames, raster_.frontFace).value_or(FrontFace::CounterClockwise);
+  if (forDraw) toClipSpace(clipPlanes_, projection(), s);
   s.twoSide = lighting_.enabled && lighting_.state.get().model.twoSide;
   switch (lighting_.shadeModel) {
     case GL_FLAT:

@@ -23,6 +23,7 @@
 #include "lightlab/fixed/names.h"
 #include "lightlab/fixed/raster_state.h"
 #include "lightlab/fixed/texture.h"
+#include "lightlab/gl/clip_planes.h"
 #include "lightlab/gl/eval.h"
 #include "lightlab/lighting/lighting_state.h"
 #include "lightlab/lighting/normals.h"
@@ -397,6 +398,13 @@ class Context {
   /// with GL_INVALID_ENUM (or GL_INVALID_OPERATION between Begin and End) recorded.
   bool getMap(GLenum target, GLenum query, std::vector<float>& out);
 
+  // User clip planes (context_clip.cpp, clip_planes.h).
+  /// glClipPlane: the object-space equation, stored in eye space; GL_INVALID_ENUM for a plane
+  /// outside GL_CLIP_PLANE0..7.
+  void clipPlane(GLenum plane, const glm::vec4& equation);
+  /// glGetClipPlane: the eye-space plane; false with the error recorded.
+  bool getClipPlane(GLenum plane, glm::dvec4& out);
+
   // Shadows (context_shadows.cpp): GL_SHADOWS_LIGHTLAB.
   /// While GL_SHADOWS_LIGHTLAB is enabled, glEnd records its primitives instead of drawing them;
   /// this draws what was recorded: each shadowing light's depth passes over the recorded lit
@@ -426,6 +434,8 @@ class Context {
   static const CapabilityEntry* findCapability(GLenum cap);
   /// The evaluators' rows of the capability and glGet tables (context_eval.cpp).
   static std::vector<CapabilityEntry> evalCapabilities();
+  /// The GL_CLIP_PLANEi rows of the capability table (context_clip.cpp).
+  static std::vector<CapabilityEntry> clipCapabilities();
   static std::vector<QueryEntry> evalQueries();
 
   std::vector<glm::mat4>& currentStack();
@@ -540,6 +550,8 @@ class Context {
 
   /// Evaluators: maps, switches, grids, GL_AUTO_NORMAL (eval.h).
   EvalState eval_;
+  /// User clip planes in eye space and their switches (clip_planes.h).
+  ClipPlaneState clipPlanes_;
 
   /// Capabilities glEnable accepts and glIsEnabled reports but that draw no differently here.
   std::map<GLenum, bool> inertCaps_;

@@ -60,6 +60,7 @@ const std::vector<CapabilityEntry>& Context::capabilityTable() {
                    }});
     }
     for (const CapabilityEntry& e : evalCapabilities()) t.push_back(e);
+    for (const CapabilityEntry& e : clipCapabilities()) t.push_back(e);
     for (GLenum cap : kInertCaps) {
       t.push_back({cap, [](C c, GLenum k) { return c.inertCaps_.at(k); },
                    [](Context& c, GLenum k, bool on) { c.inertCaps_[k] = on; }});

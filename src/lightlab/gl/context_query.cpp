@@ -172,6 +172,7 @@ const std::vector<QueryEntry>& Context::queryTable() {
         {GL_LIST_MODE, kEnum, 1, [](C c, GLenum, double* v) { v[0] = e(c.lists_.mode); }},
         {GL_LIST_BASE, kInt, 1, [](C c, GLenum, double* v) { v[0] = c.lists_.base; }},
         {GL_MAX_LIST_NESTING, kInt, 1, [](C, GLenum, double* v) { v[0] = kMaxListNesting; }},
+        {GL_MAX_CLIP_PLANES, kInt, 1, [](C, GLenum, double* v) { v[0] = kMaxClipPlanes; }},
         {GL_PACK_ALIGNMENT, kInt, 1,
          [](C c, GLenum, double* v) { v[0] = c.client_.packAlignment; }},
         {GL_UNPACK_ALIGNMENT, kInt, 1,

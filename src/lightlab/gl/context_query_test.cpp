@@ -136,9 +136,9 @@ TEST(GlQuery, EveryGlGetTypeAnswersEveryTableRow) {
 // through both queries; a cap without a row is GL_INVALID_ENUM for all three.
 TEST(GlQuery, EveryCapabilityIsOneRowForEnableIsEnabledAndGet) {
   const std::vector<CapabilityEntry>& caps = Context::capabilityTable();
-  // ... and the evaluators' 2 × 9 maps and GL_AUTO_NORMAL.
+  // ... and the evaluators' 2 × 9 maps and GL_AUTO_NORMAL, and the user clip planes.
   ASSERT_EQ(caps.size(), 9u + 4u + static_cast<std::size_t>(kMaxLights) + std::size(kInertCaps) +
-                             2u * kEvalAttribs + 1u);
+                             2u * kEvalAttribs + 1u + static_cast<std::size_t>(kMaxClipPlanes));
   Context c;
   for (std::size_t i = 0; i < caps.size(); ++i) {
     const GLenum cap = caps[i].cap;

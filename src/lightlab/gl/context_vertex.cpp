@@ -3,6 +3,7 @@
 // vertex arrays read as GL 2.1 §2.8 says for glArrayElement, glDrawArrays and glDrawElements.
 #include "lightlab/gl/context.h"
 
+#include <cmath>
 #include <cstring>
 
 #include "lightlab/gl/assembly.h"
@@ -96,13 +97,29 @@ void Context::begin(GLenum mode) {
 void Context::end() {
   if (reject(!inBegin_, GL_INVALID_OPERATION)) return;
   inBegin_ = false;
-  const std::vector<Primitive> primitives = assemble(beginMode_, batch_.size());
-  if (!primitives.empty() && (testSink_ || pipelineSink_)) {
+  if (!testSink_ && !pipelineSink_) {
+    batch_.clear();
+    return;
+  }
+  const raster::PipelineState state = pipelineState(true);
+  // Mesa decomposes a clipped batch's quads and quad strips its own way (assembly.h): one with a
+  // vertex outside the view volume (llvmpipe clips x and y without a guard band) or an enabled
+  // user clip plane.
+  bool clipped = false;
+  if (beginMode_ == GL_QUADS || beginMode_ == GL_QUAD_STRIP) {
+    for (const raster::PipelineVertex& v : batch_) {
+      const glm::vec4& c = v.clip;
+      clipped = clipped ||
+                !(std::abs(c.x) <= c.w && std::abs(c.y) <= c.w && std::abs(c.z) <= c.w) ||
+                (state.clipPlaneMask != 0 && !raster::insideClipPlanes(state, c));
+    }
+  }
+  const std::vector<Primitive> primitives = assemble(beginMode_, batch_.size(), clipped);
+  if (!primitives.empty()) {
     // GL_SHADOWS_LIGHTLAB: kept for drawShadowed, which draws the shadow maps first.
     const bool recording = shadows_.enabled;
     PrimitiveSink& out = recording ? shadowRecorder(lighting_.enabled) : sink();
     ++framebufferWrites_;
-    const raster::PipelineState state = pipelineState(true);
     out.setState(state);
     const auto& v = batch_;
     for (const Primitive& p : primitives) {

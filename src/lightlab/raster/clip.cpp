@@ -78,4 +78,59 @@ bool clipSegment(Vertex& a, Vertex& b) {
   return true;
 }
 
+float userPlaneDistance(const glm::vec4& plane, const glm::vec4& c) {
+  return c.x * plane.x + c.y * plane.y + c.z * plane.z + c.w * plane.w;
+}
+
+void clipToUserPlanes(std::vector<Vertex>& poly, std::vector<Vertex>& scratch, unsigned mask,
+                      const glm::vec4* planes) {
+  for (int i = 0; i < kMaxClipPlanes && poly.size() >= 3; ++i) {
+    if ((mask & (1u << i)) == 0) continue;
+    const glm::vec4& plane = planes[i];
+    scratch.clear();
+    for (std::size_t k = 0; k < poly.size(); ++k) {
+      const Vertex& a = poly[k];
+      const Vertex& b = poly[(k + 1) % poly.size()];
+      const float da = userPlaneDistance(plane, a.clip), db = userPlaneDistance(plane, b.clip);
+      if (da >= 0.0f) scratch.push_back(a);
+      if ((da >= 0.0f) != (db >= 0.0f)) {
+        // From the outside vertex, as draw_pipe_clip.c's interp(out, in).
+        scratch.push_back(da < 0.0f ? lerp(a, b, da / (da - db)) : lerp(b, a, db / (db - da)));
+      }
+    }
+    poly.swap(scratch);
+  }
+  if (poly.size() < 3) poly.clear();
+}
+
+bool clipSegmentToUserPlanes(Vertex& a, Vertex& b, unsigned mask, const glm::vec4* planes) {
+  // t0: how far a moves toward b, t1: b toward a (draw_pipe_clip.c's do_clip_line).
+  float t0 = 0.0f, t1 = 0.0f;
+  for (int i = 0; i < kMaxClipPlanes; ++i) {
+    if ((mask & (1u << i)) == 0) continue;
+    const float da = userPlaneDistance(planes[i], a.clip),
+                db = userPlaneDistance(planes[i], b.clip);
+    // Both ends outside one plane: rejected before any division (da = db would divide by 0).
+    if (da < 0.0f && db < 0.0f) return false;
+    if (db < 0.0f) t1 = std::max(t1, db / (db - da));
+    if (da < 0.0f) t0 = std::max(t0, da / (da - db));
+    if (t0 + t1 >= 1.0f) return false;
+  }
+  const Vertex a0 = a;
+  if (t0 > 0.0f) a = lerp(a0, b, t0);
+  if (t1 > 0.0f) b = lerp(b, a0, t1);
+  return true;
+}
+
+bool insideUserPlanes(const glm::vec4& c, unsigned mask, const glm::vec4* planes) {
+  for (int i = 0; i < kMaxClipPlanes; ++i) {
+    if ((mask & (1u << i)) != 0 && userPlaneDistance(planes[i], c) < 0.0f) return false;
+  }
+  return true;
+}
+
+bool insideClipPlanes(const PipelineState& s, const glm::vec4& c) {
+  return insideUserPlanes(c, s.clipPlaneMask, s.clipPlanes.data());
+}
+
 }  // namespace lightlab::raster

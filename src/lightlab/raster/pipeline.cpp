@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "lightlab/raster/bins.h"
+#include "lightlab/raster/clip.h"
 #include "lightlab/raster/draw.h"
 #include "lightlab/raster/fragments.h"
 #include "lightlab/raster/frame.h"
@@ -103,6 +104,9 @@ struct Pipeline::Impl final : Flusher {
     frame.stateUsed = false;
   }
 
+  // Pipeline::triangle's working storage for the user clip planes.
+  std::vector<Vertex> userClipPolygon, userClipScratch;
+
   void line(const Vertex& v1, const Vertex& v2) {
     ++stats.linesIn;
     std::optional<Line> l = setupLine(frame.fb.height, frame.current(), v1, v2);
@@ -142,8 +146,40 @@ const PipelineState& Pipeline::state() const {
   return impl_->frame.states.back();
 }
 
+namespace {
+
+// The colours flat shading shows, of `from`, on `to`: clipping then interpolates equal values, so
+// that every piece of a clipped primitive shows its provoking vertex's colours.
+void copyFlatColours(const Vertex& from, Vertex& to) {
+  to.front = from.front;
+  to.back = from.back;
+  to.frontSecondary = from.frontSecondary;
+  to.backSecondary = from.backSecondary;
+}
+
+}  // namespace
+
 void Pipeline::triangle(const PipelineVertex& v0, const PipelineVertex& v1,
                         const PipelineVertex& v2, int provoking) {
+  const PipelineState& s = impl_->frame.current();
+  if (s.clipPlaneMask != 0) [[unlikely]] {
+    // The user clip planes first, then the pieces — a fan, each drawn as a triangle — as any.
+    std::vector<Vertex>& poly = impl_->userClipPolygon;
+    poly.assign({v0, v1, v2});
+    if (s.shadeMode == ShadeMode::Flat) {
+      const Vertex pv = poly[std::size_t(std::clamp(provoking, 0, 2))];
+      for (Vertex& v : poly) copyFlatColours(pv, v);
+    }
+    clipToUserPlanes(poly, impl_->userClipScratch, s.clipPlaneMask, s.clipPlanes.data());
+    for (std::size_t i = 1; i + 1 < poly.size(); ++i) {
+      const Vertex piece[3] = {poly[0], poly[i], poly[i + 1]};
+      constexpr std::uint32_t kIndices[3] = {0, 1, 2};
+      impl_->draws.drawTriangles(piece, 3, kIndices, 3, 2);
+      --impl_->stats.trianglesIn;  // the submitted triangle counts once, below
+    }
+    ++impl_->stats.trianglesIn;
+    return;
+  }
   const Vertex tri[3] = {v0, v1, v2};
   constexpr std::uint32_t kIndices[3] = {0, 1, 2};
   impl_->draws.drawTriangles(tri, 3, kIndices, 3, provoking);
@@ -152,6 +188,12 @@ void Pipeline::triangle(const PipelineVertex& v0, const PipelineVertex& v1,
 void Pipeline::triangles(std::span<const PipelineVertex> vertices,
                          std::span<const std::uint32_t> indices, int provoking) {
   impl_->draws.checkIndices(indices, vertices.size());
+  if (impl_->frame.current().clipPlaneMask != 0) [[unlikely]] {
+    for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
+      triangle(vertices[indices[t]], vertices[indices[t + 1]], vertices[indices[t + 2]], provoking);
+    }
+    return;
+  }
   impl_->draws.drawTriangles(vertices.data(), vertices.size(), indices.data(), indices.size(),
                              provoking);
 }
@@ -204,10 +246,27 @@ void Pipeline::parallelFor(std::size_t count, std::size_t grain,
 }
 
 void Pipeline::line(const PipelineVertex& v0, const PipelineVertex& v1) {
+  const PipelineState& s = impl_->frame.current();
+  if (s.clipPlaneMask != 0) [[unlikely]] {
+    Vertex a = v0, b = v1;
+    if (s.shadeMode == ShadeMode::Flat) copyFlatColours(b, a);  // the second vertex provokes
+    if (!clipSegmentToUserPlanes(a, b, s.clipPlaneMask, s.clipPlanes.data())) {
+      ++impl_->stats.linesIn;
+      return;
+    }
+    impl_->line(a, b);
+    return;
+  }
   impl_->line(v0, v1);
 }
 
 void Pipeline::point(const PipelineVertex& v) {
+  const PipelineState& s = impl_->frame.current();
+  if (s.clipPlaneMask != 0 && !insideUserPlanes(v.clip, s.clipPlaneMask, s.clipPlanes.data()))
+      [[unlikely]] {
+    ++impl_->stats.pointsIn;
+    return;
+  }
   impl_->point(v);
 }
 

@@ -5,6 +5,7 @@
 // Framebuffer (RGBA8 + float depth, row 0 at the bottom), bit-identical for any thread count.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -93,6 +94,8 @@ struct Framebuffer {
 
 /// Triangles are clipped against |x|, |y| ≤ kClipGuardBand · w (and the near and far planes).
 inline constexpr float kClipGuardBand = 4.0f;
+/// User clip planes a PipelineState holds (GL_MAX_CLIP_PLANES: Mesa's 8).
+inline constexpr int kMaxClipPlanes = 8;
 
 /// One vertex after the vertex stage: what clipping interpolates (linearly in clip space) and
 /// the fragment stage reads.
@@ -161,9 +164,18 @@ struct PipelineState {
   std::shared_ptr<const ShadowFrame> shadows;
   enum class Shares : std::uint8_t { Off, Smooth, Flat };
   Shares shares = Shares::Off;
+  /// User clip planes (glClipPlane, GL 2.1 §2.12) in clip space: while bit i of clipPlaneMask
+  /// is set, only the points p with clipPlanes[i] · p_clip ≥ 0 are drawn. Applied by triangle(),
+  /// triangles(), line() and point() (Mesa's draw module's clipping, clip.h); the stored and
+  /// batched draws (drawStored, drawBatch) ignore them.
+  std::uint8_t clipPlaneMask = 0;
+  std::array<glm::vec4, kMaxClipPlanes> clipPlanes{};
 
   bool operator==(const PipelineState&) const = default;
 };
+
+/// Whether the clip-space position c is inside every enabled user clip plane of s.
+bool insideClipPlanes(const PipelineState& s, const glm::vec4& c);
 
 struct PipelineOptions {
   int threads = 0;  ///< worker threads; 0 = every hardware thread
