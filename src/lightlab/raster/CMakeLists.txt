@@ -6,7 +6,8 @@ lightlab_add_module(raster
           triangle_setup.cpp triangles.cpp vertex.cpp workers.cpp
   DEPS lightlab::fixed lightlab::lighting lightlab::geometry lightlab::image fmt::fmt Threads::Threads hwy::hwy
   TESTS pipeline_batch_test.cpp pipeline_framebuffer_test.cpp pipeline_lines_test.cpp
-        pipeline_submission_test.cpp pipeline_threads_test.cpp pipeline_triangles_test.cpp
+        pipeline_clip_test.cpp pipeline_submission_test.cpp pipeline_threads_test.cpp
+        pipeline_triangles_test.cpp
         pipeline_vertex_test.cpp raster_test.cpp texture_test.cpp)
 # The SIMD span kernel computes exactly what the one-pixel path computes: no fused multiply-add.
 target_compile_options(lightlab_raster PRIVATE -ffp-contract=off)
