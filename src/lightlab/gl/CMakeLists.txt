@@ -8,12 +8,15 @@ set_property(TARGET lightlab_lighting lightlab_geometry lightlab_image lightlab_
              lightlab_raster PROPERTY POSITION_INDEPENDENT_CODE ON)
 
 add_library(lightlab_gl_objects OBJECT
-  api.cpp api_fog.cpp api_fragments.cpp api_lighting.cpp api_lists.cpp api_matrices.cpp
-  api_pixels.cpp api_query.cpp api_raster.cpp api_textures.cpp assembly.cpp context.cpp
-  context_accum.cpp context_caps.cpp context_fog.cpp context_fragments.cpp context_lighting.cpp
-  context_lists.cpp context_matrices.cpp context_pixels.cpp context_query.cpp context_raster.cpp
-  context_shadows.cpp context_textures.cpp context_vertex.cpp glu_glut.cpp glut_teapot.cpp
-  osmesa.cpp pixel_store.cpp procs.cpp)
+  api.cpp api_clip.cpp api_eval.cpp api_fog.cpp api_fragments.cpp api_lighting.cpp api_lists.cpp
+  api_matrices.cpp api_pixels.cpp api_query.cpp api_raster.cpp api_textures.cpp assembly.cpp
+  context.cpp context_accum.cpp context_caps.cpp context_clip.cpp context_eval.cpp
+  context_fog.cpp context_fragments.cpp context_lighting.cpp context_lists.cpp
+  context_matrices.cpp context_pixels.cpp context_query.cpp context_raster.cpp
+  context_shadows.cpp context_textures.cpp context_vertex.cpp eval.cpp glu_glut.cpp
+  glut_teapot.cpp osmesa.cpp pixel_store.cpp procs.cpp)
+# Mesa's evaluator arithmetic, operation for operation: no fused multiply-adds.
+set_source_files_properties(eval.cpp context_eval.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 set_target_properties(lightlab_gl_objects PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(lightlab_gl_objects PUBLIC ${PROJECT_SOURCE_DIR}/src)
@@ -42,7 +45,7 @@ set_target_properties(lightlab_gl PROPERTIES EXPORT_NAME gl)
 if(NOT LIGHTLAB_BUILD_TESTS)
   return()
 endif()
-add_executable(gl_test gl_test.cpp context_query_test.cpp entry_test.cpp shadows_test.cpp)
+add_executable(gl_test gl_test.cpp context_query_test.cpp entry_test.cpp eval_test.cpp shadows_test.cpp)
 # gl_test also draws scenes with the CPU renderer (render/) to compare with the C API, and reads
 # the entry points' sources (entry_test.cpp: each runs through entry.h's guard).
 target_link_libraries(gl_test PRIVATE lightlab_gl_objects lightlab::render GTest::gtest_main

@@ -20,7 +20,7 @@ bool isPrimitiveMode(GLenum mode) {
   }
 }
 
-std::vector<Primitive> assemble(GLenum mode, std::size_t vertexCount, bool indexed) {
+std::vector<Primitive> assemble(GLenum mode, std::size_t vertexCount, bool indexed, bool clipped) {
   std::vector<Primitive> out;
   const auto n = static_cast<std::uint32_t>(vertexCount);
   auto tri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, int provoking) {
@@ -53,7 +53,9 @@ std::vector<Primitive> assemble(GLenum mode, std::size_t vertexCount, bool index
       break;
     case GL_QUADS:
       for (std::uint32_t i = 0; i + 3 < n; i += 4) {
-        if (indexed) {
+        if (indexed || clipped) {
+          // Mesa's indexed quads (gallium's u_indices) and its draw module's clipped ones:
+          // (v0, v1, v3), (v1, v2, v3), the diagonal v1–v3.
           tri(i, i + 1, i + 3, 2);
           tri(i + 1, i + 2, i + 3, 2);
           continue;
@@ -65,8 +67,15 @@ std::vector<Primitive> assemble(GLenum mode, std::size_t vertexCount, bool index
       break;
     case GL_QUAD_STRIP:
       for (std::uint32_t i = 0; i + 3 < n; i += 2) {
-        tri(i + 2, i, i + 3, 2);
-        tri(i, i + 1, i + 3, 2);
+        // llvmpipe's order (a folded quad shows its second triangle where the two overlap), or
+        // Mesa's draw module's for a clipped batch.
+        if (clipped) {
+          tri(i + 2, i, i + 3, 2);
+          tri(i, i + 1, i + 3, 2);
+        } else {
+          tri(i, i + 1, i + 3, 2);
+          tri(i + 2, i, i + 3, 2);
+        }
       }
       break;
     case GL_POLYGON:

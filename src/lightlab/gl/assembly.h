@@ -31,10 +31,16 @@ bool isPrimitiveMode(GLenum mode);
 /// - Quad (v0..v3): (v0, v1, v2), (v0, v2, v3), both flat-shaded with v3's colours — Mesa 22's
 ///   split (measured: the diagonal v0–v2 interpolates, GL 2.1 table 2.12's vertex 4i+4 shows);
 ///   with `indexed` (glDrawElements) (v0, v1, v3), (v1, v2, v3), as Mesa splits indexed quads
-///   (gallium's u_indices, last vertex provoking; measured: the diagonal v1–v3 interpolates);
-///   quad strip pair i (v0 = 2i): (v2, v0, v3), (v0, v1, v3), both provoked by v3.
+///   (gallium's u_indices, last vertex provoking; measured: the diagonal v1–v3 interpolates),
+///   and so with `clipped` (below);
+///   quad strip pair i (v0 = 2i): (v0, v1, v3), then (v2, v0, v3), both provoked by v3 —
+///   llvmpipe's order (lp_setup_vbuf.c), which shows where a folded quad's triangles overlap.
 /// - Polygon: (v_{i+1}, v_{i+2}, v0) — a fan about vertex 0, which provokes.
 /// - Line loop: the strip plus (v_{n−1}, v0), whose provoking vertex is v0.
-std::vector<Primitive> assemble(GLenum mode, std::size_t vertexCount, bool indexed = false);
+/// clipped: the batch is one Mesa clips (a vertex outside an enabled user clip plane): its draw
+/// module then decomposes quad strips itself, (v2, v0, v3) before (v0, v1, v3)
+/// (draw_decompose_tmp.h), rather than llvmpipe's setup.
+std::vector<Primitive> assemble(GLenum mode, std::size_t vertexCount, bool indexed = false,
+                                bool clipped = false);
 
 }  // namespace lightlab::gl

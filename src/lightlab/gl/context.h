@@ -26,6 +26,8 @@
 #include "lightlab/gl/context_fog.h"
 #include "lightlab/gl/pixel_state.h"
 #include "lightlab/gl/fragment_state.h"
+#include "lightlab/gl/clip_planes.h"
+#include "lightlab/gl/eval.h"
 #include "lightlab/lighting/lighting_state.h"
 #include "lightlab/lighting/normals.h"
 #include "lightlab/raster/pipeline.h"
@@ -137,7 +139,6 @@ inline constexpr GLenum kInertCaps[] = {GL_LINE_SMOOTH,
                                         GL_POLYGON_OFFSET_FILL,
                                         GL_POLYGON_OFFSET_LINE,
                                         GL_POLYGON_OFFSET_POINT,
-                                        GL_AUTO_NORMAL,
                                         GL_LINE_STIPPLE,
                                         GL_POLYGON_STIPPLE,
                                         GL_INDEX_LOGIC_OP,
@@ -429,6 +430,31 @@ class Context {
   void setAccumBits(int accumBits);
   void accum(GLenum op, float value);
   void clearAccum(const glm::vec4& c);
+  // Evaluators (context_eval.cpp, eval.h): GL 1.1 §5.1 with Mesa's errors and arithmetic.
+  /// glMap1: points holds order × evalComponents(target) floats (the caller's copied, packed)
+  /// or is null for a null pointer; stride is the caller's, checked against the components.
+  void map1(GLenum target, float u1, float u2, GLint stride, GLint order, const float* points);
+  /// glMap2: points holds uorder × vorder packed control points, point (i, j) at i · vorder + j.
+  void map2(GLenum target, float u1, float u2, GLint ustride, GLint uorder, float v1, float v2,
+            GLint vstride, GLint vorder, const float* points);
+  void mapGrid1(GLint un, float u1, float u2);
+  void mapGrid2(GLint un, float u1, float u2, GLint vn, float v1, float v2);
+  void evalCoord1(float u);
+  void evalCoord2(float u, float v);
+  void evalPoint1(GLint i);
+  void evalPoint2(GLint i, GLint j);
+  void evalMesh1(GLenum mode, GLint i1, GLint i2);
+  void evalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2);
+  /// glGetMap: query's values (GL_COEFF, GL_ORDER, GL_DOMAIN) of target's map as floats; false
+  /// with GL_INVALID_ENUM (or GL_INVALID_OPERATION between Begin and End) recorded.
+  bool getMap(GLenum target, GLenum query, std::vector<float>& out);
+
+  // User clip planes (context_clip.cpp, clip_planes.h).
+  /// glClipPlane: the object-space equation, stored in eye space; GL_INVALID_ENUM for a plane
+  /// outside GL_CLIP_PLANE0..7.
+  void clipPlane(GLenum plane, const glm::vec4& equation);
+  /// glGetClipPlane: the eye-space plane; false with the error recorded.
+  bool getClipPlane(GLenum plane, glm::dvec4& out);
 
   // Shadows (context_shadows.cpp): GL_SHADOWS_LIGHTLAB.
   /// While GL_SHADOWS_LIGHTLAB is enabled, glEnd records its primitives instead of drawing them;
@@ -457,6 +483,11 @@ class Context {
 
   /// The capability table's row for cap, or null.
   static const CapabilityEntry* findCapability(GLenum cap);
+  /// The evaluators' rows of the capability and glGet tables (context_eval.cpp).
+  static std::vector<CapabilityEntry> evalCapabilities();
+  /// The GL_CLIP_PLANEi rows of the capability table (context_clip.cpp).
+  static std::vector<CapabilityEntry> clipCapabilities();
+  static std::vector<QueryEntry> evalQueries();
 
   /// glVertex's vertex stage: pObject transformed, lit (with lighting on) and given the texture
   /// coordinates; glRasterPos runs it too.
@@ -581,6 +612,10 @@ class Context {
 
   FragmentAttrib fragment_;  ///< tables 6.17–6.21: fragment_state.h
   int stencilBits_ = 0;
+  /// Evaluators: maps, switches, grids, GL_AUTO_NORMAL (eval.h).
+  EvalState eval_;
+  /// User clip planes in eye space and their switches (clip_planes.h).
+  ClipPlaneState clipPlanes_;
 
   /// Capabilities glEnable accepts and glIsEnabled reports but that draw no differently here.
   std::map<GLenum, bool> inertCaps_;

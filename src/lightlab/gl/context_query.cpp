@@ -169,6 +169,9 @@ const std::vector<QueryEntry>& Context::queryTable() {
         {GL_FOG_END, kFloat, 1, [](C c, GLenum, double* v) { v[0] = c.fog.end; }},
         {GL_FOG_MODE, kEnum, 1, [](C c, GLenum, double* v) { v[0] = e(c.fog.mode); }},
         {GL_FOG_HINT, kEnum, 1, [](C c, GLenum, double* v) { v[0] = e(c.fog.hint); }},
+        // glPolygonMode is not provided: both faces are always filled (GLU's NURBS ask).
+        {GL_POLYGON_MODE, kEnum, 2,
+         [](C, GLenum, double* v) { v[0] = v[1] = e(GL_FILL); }},
         // Texturing.
         {GL_TEXTURE_BINDING_2D, kInt, 1, [](C c, GLenum, double* v) { v[0] = c.texturing_.bound; }},
         {GL_MAX_TEXTURE_SIZE, kInt, 1, [](C, GLenum, double* v) { v[0] = kMaxTextureSize; }},
@@ -249,6 +252,7 @@ const std::vector<QueryEntry>& Context::queryTable() {
          [](C c, GLenum, double* v) { v[0] = c.pixels_.accum.bits; }},
         {GL_ACCUM_CLEAR_VALUE, kNorm, 4,
          [](C c, GLenum, double* v) { floats(v, &c.pixels_.accum.clear[0], 4); }},
+        {GL_MAX_CLIP_PLANES, kInt, 1, [](C, GLenum, double* v) { v[0] = kMaxClipPlanes; }},
         {GL_PACK_ALIGNMENT, kInt, 1,
          [](C c, GLenum, double* v) { v[0] = c.pixels_.pack.alignment; }},
         {GL_UNPACK_ALIGNMENT, kInt, 1,
@@ -265,6 +269,7 @@ const std::vector<QueryEntry>& Context::queryTable() {
         {GL_DOUBLEBUFFER, kBool, 1, [](C, GLenum, double* v) { v[0] = 0; }},
     };
     fragmentQueries(t);
+    for (const QueryEntry& q : evalQueries()) t.push_back(q);
     // Every capability (GL_LIGHTING, GL_LIGHTi, the client arrays, the inert switches ...).
     for (const CapabilityEntry& cap : capabilityTable()) {
       t.push_back({cap.cap, kBool, 1, [](C c, GLenum pname, double* v) {

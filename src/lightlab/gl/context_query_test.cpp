@@ -137,9 +137,11 @@ TEST(GlQuery, EveryGlGetTypeAnswersEveryTableRow) {
 TEST(GlQuery, EveryCapabilityIsOneRowForEnableIsEnabledAndGet) {
   const std::vector<CapabilityEntry>& caps = Context::capabilityTable();
   // 10 switches (GL_FOG among them), 4 client arrays, the 4 fragment operations'
-  // (context_fragments.cpp), the lights.
-  ASSERT_EQ(caps.size(),
-            10u + 4u + 4u + static_cast<std::size_t>(kMaxLights) + std::size(kInertCaps));
+  // (context_fragments.cpp), the lights, the evaluators' 2 × 9 maps and GL_AUTO_NORMAL, and the
+  // user clip planes.
+  ASSERT_EQ(caps.size(), 10u + 4u + 4u + static_cast<std::size_t>(kMaxLights) +
+                             std::size(kInertCaps) + 2u * kEvalAttribs + 1u +
+                             static_cast<std::size_t>(kMaxClipPlanes));
   Context c;
   for (std::size_t i = 0; i < caps.size(); ++i) {
     const GLenum cap = caps[i].cap;
