@@ -23,11 +23,11 @@
 #include "lightlab/fixed/names.h"
 #include "lightlab/fixed/raster_state.h"
 #include "lightlab/fixed/texture.h"
-#include "lightlab/gl/context_fog.h"
-#include "lightlab/gl/pixel_state.h"
-#include "lightlab/gl/fragment_state.h"
 #include "lightlab/gl/clip_planes.h"
+#include "lightlab/gl/context_fog.h"
 #include "lightlab/gl/eval.h"
+#include "lightlab/gl/fragment_state.h"
+#include "lightlab/gl/pixel_state.h"
 #include "lightlab/lighting/lighting_state.h"
 #include "lightlab/lighting/normals.h"
 #include "lightlab/raster/pipeline.h"
@@ -132,7 +132,6 @@ struct CapabilityEntry {
 /// Capabilities glEnable accepts and glIsEnabled and glGet report but that draw no differently
 /// here. GL_DITHER starts enabled, the others disabled (GL 2.1 table 6.21 etc.).
 inline constexpr GLenum kInertCaps[] = {GL_LINE_SMOOTH,
-                                        GL_LINE_SMOOTH,
                                         GL_POINT_SMOOTH,
                                         GL_POLYGON_SMOOTH,
                                         GL_TEXTURE_1D,

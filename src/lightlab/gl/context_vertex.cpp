@@ -114,7 +114,8 @@ void Context::end() {
                 (state.clipPlaneMask != 0 && !raster::insideClipPlanes(state, c));
     }
   }
-  const std::vector<Primitive> primitives = assemble(beginMode_, batch_.size(), indexedDraw_, clipped);
+  const std::vector<Primitive> primitives =
+      assemble(beginMode_, batch_.size(), indexedDraw_, clipped);
   if (!primitives.empty()) {
     // GL_SHADOWS_LIGHTLAB: kept for drawShadowed, which draws the shadow maps first.
     const bool recording = shadows_.enabled;
