@@ -104,3 +104,7 @@ gl_program(lecture_12_shininess EXAMPLE GLUT)
 gl_program(lecture_13_shading_models EXAMPLE GLUT)
 gl_program(teapots EXAMPLE GLUT MIN_EXACT 0.994 MAX_OVER 19 REASON "rounding ties; and the teapot's degenerate patch points (lid-knob apex, spout tip): lightlab-gl's normals there differ from freeglut's, 19 of 98304 pixels up to 5 levels (open: issue 6 note)")
 gl_program(spotlight EXAMPLE GLUT)
+
+# select: selection and feedback (GL 1.1 §5.2, §5.3)
+gl_program(select_feedback)
+gl_program(select_errors)

@@ -54,3 +54,11 @@ gl_program(texbind REDBOOK)
 gl_program(torus REDBOOK)
 gl_program(unproject REDBOOK)
 gl_program(wrap REDBOOK)
+
+# select: selection and feedback; the picking programs click through glut_osmesa.c's events.
+gl_program(feedback REDBOOK)
+gl_program(select REDBOOK)
+gl_program(picksquare REDBOOK EVENTS
+           "mouse left down 16 16;mouse left down 50 50;mouse left down 50 50;mouse left down 83 20;mouse left down 33 66;mouse right down 50 50")
+gl_program(pickdepth REDBOOK EVENTS
+           "mouse left down 60 100;mouse left down 100 100;mouse left down 125 75;mouse left down 10 190;mouse left up 100 100")

@@ -12,6 +12,9 @@ add_library(lightlab_gl_objects OBJECT
   api_textures.cpp assembly.cpp context.cpp context_caps.cpp context_lighting.cpp context_lists.cpp
   context_matrices.cpp context_pixels.cpp context_query.cpp context_shadows.cpp context_textures.cpp
   context_vertex.cpp glu_glut.cpp glut_teapot.cpp osmesa.cpp procs.cpp)
+target_sources(lightlab_gl_objects PRIVATE api_select.cpp context_select.cpp)
+# Selection and feedback round as Mesa's C clipper does: no multiply-add the source does not spell.
+set_source_files_properties(context_select.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 set_target_properties(lightlab_gl_objects PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(lightlab_gl_objects PUBLIC ${PROJECT_SOURCE_DIR}/src)
@@ -41,6 +44,7 @@ if(NOT LIGHTLAB_BUILD_TESTS)
   return()
 endif()
 add_executable(gl_test gl_test.cpp context_query_test.cpp entry_test.cpp shadows_test.cpp)
+target_sources(gl_test PRIVATE select_test.cpp)
 # gl_test also draws scenes with the CPU renderer (render/) to compare with the C API, and reads
 # the entry points' sources (entry_test.cpp: each runs through entry.h's guard).
 target_link_libraries(gl_test PRIVATE lightlab_gl_objects lightlab::render GTest::gtest_main

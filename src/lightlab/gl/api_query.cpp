@@ -79,6 +79,12 @@ void GLAPIENTRY glGetIntegerv(GLenum pname, GLint* params) {
     }
   });
 }
+void GLAPIENTRY glGetPointerv(GLenum pname, GLvoid** params) {
+  guarded([&](Context& c) {
+    void* p = nullptr;
+    if (c.pointer(pname, p) && params != nullptr) *params = p;
+  });
+}
 const GLubyte* GLAPIENTRY glGetString(GLenum name) {
   return guarded(static_cast<const GLubyte*>(nullptr),
                  [&](Context& c) { return getString(c, name); });

@@ -23,6 +23,7 @@
 #include "lightlab/fixed/names.h"
 #include "lightlab/fixed/raster_state.h"
 #include "lightlab/fixed/texture.h"
+#include "lightlab/gl/select.h"
 #include "lightlab/lighting/lighting_state.h"
 #include "lightlab/lighting/normals.h"
 #include "lightlab/raster/pipeline.h"
@@ -372,11 +373,38 @@ class Context {
   bool query(GLenum pname, QueryValue& out);
   /// Every pname glGet answers, ascending.
   static const std::vector<QueryEntry>& queryTable();
+  /// glGetPointerv: the client arrays' pointers and the select and feedback buffers into out;
+  /// false (GL_INVALID_ENUM recorded) for another pname, or between Begin and End.
+  bool pointer(GLenum pname, void*& out);
   void pixelStore(GLenum pname, GLint value);
   void readPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,
                   void* pixels);
   /// glFlush / glFinish: rasterize everything, then onFlush.
   void finish();
+
+  // Selection and feedback (context_select.cpp, select.h). Outside GL_RENDER, glEnd's primitives
+  // become hits or feedback tokens and nothing is drawn or cleared.
+  /// glRenderMode: the hits or feedback values of the mode left (−1 on overflow, 0 from
+  /// GL_RENDER); GL_INVALID_ENUM for another mode, GL_INVALID_OPERATION for GL_SELECT or
+  /// GL_FEEDBACK without a buffer (both: nothing changes).
+  GLint renderMode(GLenum mode);
+  GLenum currentRenderMode() const { return select_.mode; }
+  void selectBuffer(GLsizei size, GLuint* buffer);
+  void feedbackBuffer(GLsizei size, GLenum type, GLfloat* buffer);
+  void initNames();
+  void loadName(GLuint name);
+  void pushName(GLuint name);
+  void popName();
+  void passThrough(GLfloat token);
+  /// For the raster position's commands outside GL_RENDER, as Mesa: glRasterPos with a valid
+  /// position in GL_SELECT widens the hit by its window z (selectRasterPosition); glBitmap,
+  /// glDrawPixels and glCopyPixels with a valid position in GL_FEEDBACK write `token`
+  /// (GL_BITMAP_TOKEN, GL_DRAW_PIXEL_TOKEN, GL_COPY_PIXEL_TOKEN) and the raster position as a
+  /// feedback vertex (feedbackRasterPosition; `window`: x, y from the bottom, z, and w as
+  /// feedback reports it). Each does nothing in another mode.
+  void selectRasterPosition(float windowZ);
+  void feedbackRasterPosition(GLenum token, const glm::vec4& window, const glm::vec4& color,
+                              const glm::vec4& texcoord);
 
   // Shadows (context_shadows.cpp): GL_SHADOWS_LIGHTLAB.
   /// While GL_SHADOWS_LIGHTLAB is enabled, glEnd records its primitives instead of drawing them;
@@ -403,6 +431,13 @@ class Context {
   /// Drops the depth passes' pipelines (they run on the context pipeline's threads).
   void releaseShadowTargets();
 
+  /// glEnd outside GL_RENDER: the batch's primitives as hits or feedback (context_select.cpp).
+  void selectPrimitives();
+  FeedbackRaster feedbackRaster();
+  /// The current texture coordinates as feedback reports them (through the texture matrix
+  /// where Mesa applies it).
+  glm::vec4 feedbackTexcoord();
+  void writeHitRecord();
   /// The capability table's row for cap, or null.
   static const CapabilityEntry* findCapability(GLenum cap);
 
@@ -536,6 +571,8 @@ class Context {
     int replayDepth = 0;
     GLuint base = 0;  // glListBase
   } lists_;
+
+  SelectAttrib select_;  ///< the render mode, the name stack, the select and feedback buffers
 
   // The surface.
   std::unique_ptr<raster::Framebuffer> framebuffer_;

@@ -112,7 +112,8 @@ void Context::clear(GLbitfield mask) {
   constexpr GLbitfield kValid =
       GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
   if (reject((mask & ~kValid) != 0, GL_INVALID_VALUE)) return;
-  if (!pipeline_) return;
+  // Selection and feedback write no pixels: Mesa clears only in GL_RENDER.
+  if (!pipeline_ || select_.mode != GL_RENDER) return;
   drawShadowed();  // a clear starts the next frame: the recorded one is drawn first
   ++framebufferWrites_;
   // The clear honours the scissor box and the colour/depth masks (GL 2.1 §4.2.3).

@@ -173,6 +173,16 @@ const std::vector<QueryEntry>& Context::queryTable() {
          [](C c, GLenum, double* v) { v[0] = c.client_.packAlignment; }},
         {GL_UNPACK_ALIGNMENT, kInt, 1,
          [](C c, GLenum, double* v) { v[0] = c.client_.unpackAlignment; }},
+        // Selection and feedback (GL 2.1 tables 6.31-6.32 and the render mode).
+        {GL_RENDER_MODE, kEnum, 1, [](C c, GLenum, double* v) { v[0] = e(c.select_.mode); }},
+        {GL_NAME_STACK_DEPTH, kInt, 1, [](C c, GLenum, double* v) { v[0] = c.select_.nameDepth; }},
+        {GL_MAX_NAME_STACK_DEPTH, kInt, 1, [](C, GLenum, double* v) { v[0] = kMaxNameStackDepth; }},
+        {GL_SELECTION_BUFFER_SIZE, kInt, 1,
+         [](C c, GLenum, double* v) { v[0] = c.select_.selectSize; }},
+        {GL_FEEDBACK_BUFFER_SIZE, kInt, 1,
+         [](C c, GLenum, double* v) { v[0] = c.select_.feedbackSize; }},
+        {GL_FEEDBACK_BUFFER_TYPE, kEnum, 1,
+         [](C c, GLenum, double* v) { v[0] = e(c.select_.feedbackType); }},
         // The framebuffer: RGBA8, single-buffered, no stencil; 8 subpixel bits as the pipeline.
         {GL_RED_BITS, kInt, 1, [](C, GLenum, double* v) { v[0] = 8; }},
         {GL_GREEN_BITS, kInt, 1, [](C, GLenum, double* v) { v[0] = 8; }},
@@ -207,6 +217,33 @@ bool Context::query(GLenum pname, QueryValue& q) {
   q.count = it->count;
   it->read(*this, pname, q.v);
   return true;
+}
+
+bool Context::pointer(GLenum pname, void*& out) {
+  if (refuses()) return false;
+  switch (pname) {
+    case GL_VERTEX_ARRAY_POINTER:
+      out = const_cast<void*>(client_.vertex.pointer);
+      return true;
+    case GL_NORMAL_ARRAY_POINTER:
+      out = const_cast<void*>(client_.normal.pointer);
+      return true;
+    case GL_COLOR_ARRAY_POINTER:
+      out = const_cast<void*>(client_.color.pointer);
+      return true;
+    case GL_TEXTURE_COORD_ARRAY_POINTER:
+      out = const_cast<void*>(client_.texcoord.pointer);
+      return true;
+    case GL_SELECTION_BUFFER_POINTER:
+      out = select_.selectBuffer;
+      return true;
+    case GL_FEEDBACK_BUFFER_POINTER:
+      out = select_.feedbackBuffer;
+      return true;
+    default:
+      error(GL_INVALID_ENUM);
+      return false;
+  }
 }
 
 }  // namespace lightlab::gl

@@ -91,11 +91,17 @@ void Context::begin(GLenum mode) {
   inBegin_ = true;
   beginMode_ = mode;
   batch_.clear();
+  select_.texcoords.clear();
 }
 
 void Context::end() {
   if (reject(!inBegin_, GL_INVALID_OPERATION)) return;
   inBegin_ = false;
+  if (select_.mode != GL_RENDER) {  // selection or feedback: nothing is drawn
+    selectPrimitives();
+    batch_.clear();
+    return;
+  }
   const std::vector<Primitive> primitives = assemble(beginMode_, batch_.size());
   if (!primitives.empty() && (testSink_ || pipelineSink_)) {
     // GL_SHADOWS_LIGHTLAB: kept for drawShadowed, which draws the shadow maps first.
@@ -168,6 +174,7 @@ void Context::vertex(const glm::vec4& pObject) {
   // The pipeline takes (s, t) only: the q division happens here, per vertex.
   v.st = tc.w != 0.0f ? glm::vec2(tc) / tc.w : glm::vec2(tc);
   batch_.push_back(v);
+  if (select_.mode == GL_FEEDBACK) select_.texcoords.push_back(feedbackTexcoord());
 }
 
 void Context::color(const glm::vec4& c) {

@@ -1,0 +1,475 @@
+// Selection and feedback (GL 1.1 §5.2, §5.3; select.h): glRenderMode, glSelectBuffer, the name
+// stack, glFeedbackBuffer and glPassThrough, and glEnd's primitives in those modes — the vertex
+// stage's vertices (context_vertex.cpp: transformed and lit, the one lighting) clipped, culled
+// and written as hits or feedback tokens the way Mesa 22.3 writes them (its draw module's
+// clipper and culler in front of st_cb_feedback.c's selection and feedback stages).
+#include "lightlab/gl/select.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+
+#include "lightlab/gl/context.h"
+
+namespace lightlab::gl {
+
+namespace {
+
+// The draw module's signed distance to view-volume plane p (draw_context.c's planes: x ≤ w,
+// −w ≤ x, y ≤ w, −w ≤ y, −w ≤ z, z ≤ w), dot4(plane, clip) — in float exactly w − x etc.
+float planeDistance(const glm::vec4& c, int p) {
+  switch (p) {
+    case 0:
+      return -c.x + c.w;
+    case 1:
+      return c.x + c.w;
+    case 2:
+      return -c.y + c.w;
+    case 3:
+      return c.y + c.w;
+    case 4:
+      return c.z + c.w;
+    default:
+      return -c.z + c.w;
+  }
+}
+
+unsigned clipMaskOf(const glm::vec4& c) {
+  unsigned mask = 0;
+  for (int p = 0; p < 6; ++p) {
+    if (planeDistance(c, p) < 0.0f) mask |= 1u << p;
+  }
+  return mask;
+}
+
+// draw_pipe_clip.c's LINTERP: out + t·(in − out), component by component.
+glm::vec4 lerpFromOutside(float t, const glm::vec4& out, const glm::vec4& in) {
+  return out + t * (in - out);
+}
+
+// draw_pipe_clip.c's interp(): a new vertex between `out` (outside the plane) and `in`, its
+// window position computed in C (no fused multiply-add), as the clipper computes it. Flat
+// shading: the provoking vertex's colours.
+FeedbackVertex interpolate(float t, const FeedbackVertex& out, const FeedbackVertex& in,
+                           const FeedbackVertex& provoking, const FeedbackRaster& r) {
+  const FeedbackViewport& vp = r.viewport;
+  FeedbackVertex v;
+  v.clip = lerpFromOutside(t, out.clip, in.clip);
+  const float oow = 1.0f / v.clip.w;
+  for (int i = 0; i < 3; ++i) v.window[i] = v.clip[i] * oow * vp.scale[i] + vp.translate[i];
+  v.window.w = oow;
+  v.front = r.flat ? provoking.front : lerpFromOutside(t, out.front, in.front);
+  v.back = r.flat ? provoking.back : lerpFromOutside(t, out.back, in.back);
+  v.texcoord = lerpFromOutside(t, out.texcoord, in.texcoord);
+  v.clipMask = 0;
+  return v;
+}
+
+// draw_pipe_clip.c's DIFFERENT_SIGNS (a zero counts as either sign, two zeros as neither).
+bool differentSigns(float x, float y) {
+  return x * y <= 0.0f && x - y != 0.0f;
+}
+
+// The culling and two-sided colour stages (draw_pipe_cull.c, draw_pipe_twoside.c) on one
+// triangle in the draw module's window coordinates (y down): det < 0 is counter-clockwise as GL
+// sees the window (y up).
+void cullAndEmit(const FeedbackVertex& v0, const FeedbackVertex& v1, const FeedbackVertex& v2,
+                 const FeedbackRaster& r, FeedbackOutput& out) {
+  const float ex = v0.window.x - v2.window.x, ey = v0.window.y - v2.window.y;
+  const float fx = v1.window.x - v2.window.x, fy = v1.window.y - v2.window.y;
+  const float det = ex * fy - ey * fx;
+  const bool front = (det < 0.0f) == r.frontCcw;
+  if (r.cull) {
+    // The cull stage drops a triangle without area (or with a NaN or infinite one) outright.
+    if (det == 0.0f || !std::isfinite(det)) return;
+    if (r.cullFace == GL_FRONT_AND_BACK) return;
+    if ((r.cullFace == GL_FRONT) == front) return;
+  }
+  out.triangle(v0, v1, v2, r.twoSide && det != 0.0f && !front);
+}
+
+}  // namespace
+
+bool isFeedbackType(GLenum type) {
+  return type == GL_2D || type == GL_3D || type == GL_3D_COLOR || type == GL_3D_COLOR_TEXTURE ||
+         type == GL_4D_COLOR_TEXTURE;
+}
+
+std::vector<Primitive> assembleForFeedback(GLenum mode, std::size_t vertexCount) {
+  if (mode != GL_QUADS) return assemble(mode, vertexCount);
+  // draw_decompose_tmp.h with the last vertex provoking: (v0, v1, v3), (v1, v2, v3).
+  std::vector<Primitive> out;
+  const auto n = static_cast<std::uint32_t>(vertexCount);
+  for (std::uint32_t i = 0; i + 3 < n; i += 4) {
+    out.push_back({{i, i + 1, i + 3}, 3, 2, i + 3});
+    out.push_back({{i + 1, i + 2, i + 3}, 3, 2, i + 3});
+  }
+  return out;
+}
+
+void projectFeedbackVertex(FeedbackVertex& v, const FeedbackViewport& vp) {
+  // draw_llvm.c's generate_viewport: x·(1/w), then a multiply-add, which the JIT fuses.
+  const float oow = 1.0f / v.clip.w;
+  for (int i = 0; i < 3; ++i) v.window[i] = std::fma(v.clip[i] * oow, vp.scale[i], vp.translate[i]);
+  v.window.w = oow;
+  v.clipMask = clipMaskOf(v.clip);
+}
+
+void clipPoint(const FeedbackVertex& v, FeedbackOutput& out) {
+  // Points are not clipped: one outside the view volume is dropped.
+  if (v.clipMask == 0) out.point(v);
+}
+
+void clipLine(const FeedbackVertex& v0, const FeedbackVertex& v1, const FeedbackRaster& r,
+              FeedbackOutput& out) {
+  unsigned mask = v0.clipMask | v1.clipMask;
+  if (mask == 0) {
+    out.line(v0, v1);
+    return;
+  }
+  if ((v0.clipMask & v1.clipMask) != 0) return;
+  // draw_pipe_clip.c's do_clip_line: the parameters cut off at each end, over the planes either
+  // end is outside of, then one interpolation per clipped end.
+  float t0 = 0.0f, t1 = 0.0f;
+  while (mask != 0) {
+    const int p = std::countr_zero(mask);
+    mask &= mask - 1;
+    const float dp0 = planeDistance(v0.clip, p), dp1 = planeDistance(v1.clip, p);
+    if (!std::isfinite(dp0) || !std::isfinite(dp1)) return;
+    if (dp1 < 0.0f) t1 = std::max(t1, dp1 / (dp1 - dp0));
+    if (dp0 < 0.0f) t0 = std::max(t0, dp0 / (dp0 - dp1));
+    if (t0 + t1 >= 1.0f) return;
+  }
+  FeedbackVertex a = v0, b = v1;
+  if (v0.clipMask != 0) a = interpolate(t0, v0, v1, v1, r);
+  if (v1.clipMask != 0) b = interpolate(t1, v1, v0, v1, r);
+  out.line(a, b);
+}
+
+void clipTriangle(const FeedbackVertex& v0, const FeedbackVertex& v1, const FeedbackVertex& v2,
+                  const FeedbackRaster& r, FeedbackOutput& out) {
+  unsigned mask = v0.clipMask | v1.clipMask | v2.clipMask;
+  if (mask == 0) {
+    cullAndEmit(v0, v1, v2, r, out);
+    return;
+  }
+  if ((v0.clipMask & v1.clipMask & v2.clipMask) != 0) return;
+  // draw_pipe_clip.c's do_clip_tri: Sutherland–Hodgman plane by plane in the order of the mask's
+  // bits, each pass starting at the polygon's first vertex.
+  constexpr int kMax = 3 + 6 + 1;
+  std::array<FeedbackVertex, 6 * 2 + 2> made;
+  std::size_t madeCount = 0;
+  std::array<const FeedbackVertex*, kMax + 1> a{&v0, &v1, &v2}, b{};
+  const FeedbackVertex** in = a.data();
+  const FeedbackVertex** outList = b.data();
+  int n = 3;
+  while (mask != 0 && n >= 3) {
+    const int p = std::countr_zero(mask);
+    mask &= mask - 1;
+    const FeedbackVertex* prev = in[0];
+    float dpPrev = planeDistance(prev->clip, p);
+    int count = 0;
+    in[n] = in[0];
+    for (int i = 1; i <= n; ++i) {
+      const FeedbackVertex* v = in[i];
+      const float dp = planeDistance(v->clip, p);
+      if (!(dpPrev < 0.0f)) {
+        if (count >= kMax) return;
+        outList[count++] = prev;
+      }
+      if (!std::isfinite(dp)) return;
+      if (differentSigns(dp, dpPrev)) {
+        if (count >= kMax || madeCount >= made.size()) return;
+        // Interpolated from the vertex outside toward the one inside.
+        made[madeCount] = dp < 0.0f ? interpolate(dp / (dp - dpPrev), *v, *prev, v2, r)
+                                    : interpolate(dpPrev / (dpPrev - dp), *prev, *v, v2, r);
+        outList[count++] = &made[madeCount++];
+      }
+      prev = v;
+      dpPrev = dp;
+    }
+    std::swap(in, outList);
+    n = count;
+  }
+  if (n < 3) return;
+  FeedbackVertex first;
+  if (r.flat && in[0] != &v2) {
+    // The polygon's first vertex, which each piece ends with, takes the provoking vertex's
+    // colours (draw_pipe_clip.c's dup_vert and copy_flat).
+    first = *in[0];
+    first.front = v2.front;
+    first.back = v2.back;
+    in[0] = &first;
+  }
+  for (int i = 2; i < n; ++i) cullAndEmit(*in[i - 1], *in[i], *in[0], r, out);
+}
+
+GLuint hitDepth(float z) {
+  // feedback.c's write_hit_record: (GLuint)((GLfloat)zscale * z), zscale = 0xffffffff, whose
+  // float is 2^32. x86-64 converts float to unsigned through a 64-bit integer and keeps the low
+  // 32 bits (so 1.0 gives 0); written out here so the result does not depend on the machine.
+  const float scaled = 4294967295.0f * z;
+  if (!(scaled > -9.2e18f && scaled < 9.2e18f)) return 0;
+  return static_cast<GLuint>(static_cast<std::int64_t>(scaled));
+}
+
+namespace {
+
+// Selection's stage (st_cb_feedback.c's select_*): every vertex of a piece widens the hit's z.
+struct SelectOutput final : FeedbackOutput {
+  explicit SelectOutput(SelectAttrib& s) : select(s) {}
+  void hit(const FeedbackVertex& v) {
+    const float z = v.window.z;
+    select.hitFlag = true;
+    if (z < select.hitMinZ) select.hitMinZ = z;
+    if (z > select.hitMaxZ) select.hitMaxZ = z;
+  }
+  void point(const FeedbackVertex& v) override { hit(v); }
+  void line(const FeedbackVertex& v0, const FeedbackVertex& v1) override {
+    hit(v0);
+    hit(v1);
+  }
+  void triangle(const FeedbackVertex& v0, const FeedbackVertex& v1, const FeedbackVertex& v2,
+                bool) override {
+    hit(v0);
+    hit(v1);
+    hit(v2);
+  }
+  SelectAttrib& select;
+};
+
+// Feedback's stage (st_cb_feedback.c's feedback_*, feedback.c's _mesa_feedback_vertex).
+struct FeedbackTokens final : FeedbackOutput {
+  explicit FeedbackTokens(SelectAttrib& s) : select(s) {}
+  void token(float value) {
+    if (select.feedbackCount < static_cast<std::size_t>(select.feedbackSize)) {
+      select.feedbackBuffer[select.feedbackCount] = value;
+    }
+    ++select.feedbackCount;
+  }
+  void values(float x, float y, float z, float w, const glm::vec4& color,
+              const glm::vec4& texcoord) {
+    const GLenum type = select.feedbackType;
+    token(x);
+    token(y);
+    if (type != GL_2D) token(z);
+    if (type == GL_4D_COLOR_TEXTURE) token(w);
+    if (type == GL_3D_COLOR || type == GL_3D_COLOR_TEXTURE || type == GL_4D_COLOR_TEXTURE) {
+      for (int i = 0; i < 4; ++i) token(color[i]);
+    }
+    if (type == GL_3D_COLOR_TEXTURE || type == GL_4D_COLOR_TEXTURE) {
+      for (int i = 0; i < 4; ++i) token(texcoord[i]);
+    }
+  }
+  void vertex(const FeedbackVertex& v, bool back) {
+    // y back to GL's rows, counted from the bottom; w = 1/(1/w), as st_cb_feedback.c has it.
+    values(v.window.x, height - v.window.y, v.window.z, 1.0f / v.window.w, back ? v.back : v.front,
+           v.texcoord);
+  }
+  void point(const FeedbackVertex& v) override {
+    token(static_cast<float>(GL_POINT_TOKEN));
+    vertex(v, false);
+  }
+  void line(const FeedbackVertex& v0, const FeedbackVertex& v1) override {
+    // Mesa 22.3 never writes GL_LINE_RESET_TOKEN (its stage's stipple reset is never called):
+    // every segment is a GL_LINE_TOKEN, which the Red Book's feedback.c prints.
+    token(static_cast<float>(GL_LINE_TOKEN));
+    vertex(v0, false);
+    vertex(v1, false);
+  }
+  void triangle(const FeedbackVertex& v0, const FeedbackVertex& v1, const FeedbackVertex& v2,
+                bool back) override {
+    token(static_cast<float>(GL_POLYGON_TOKEN));
+    token(3.0f);
+    vertex(v0, back);
+    vertex(v1, back);
+    vertex(v2, back);
+  }
+  SelectAttrib& select;
+  float height = 0.0f;
+};
+
+}  // namespace
+
+FeedbackRaster Context::feedbackRaster() {
+  FeedbackRaster r;
+  const raster::PixelRect& box = viewport_.box;
+  // Mesa's _mesa_get_viewport_xform, with st_atom_viewport.c's flip for a window drawn upside
+  // down: y scaled by −h/2 and moved to height − (h/2 + y).
+  const float halfWidth = 0.5f * static_cast<float>(box.width);
+  const float halfHeight = 0.5f * static_cast<float>(box.height);
+  const float height = framebuffer_ ? static_cast<float>(framebuffer_->height)
+                                    : static_cast<float>(box.y + box.height);
+  r.viewport.scale[0] = halfWidth;
+  r.viewport.translate[0] = halfWidth + static_cast<float>(box.x);
+  r.viewport.scale[1] = -halfHeight;
+  r.viewport.translate[1] = height - (halfHeight + static_cast<float>(box.y));
+  r.viewport.scale[2] = static_cast<float>(0.5 * (viewport_.depthFar - viewport_.depthNear));
+  r.viewport.translate[2] = static_cast<float>(0.5 * (viewport_.depthNear + viewport_.depthFar));
+  r.viewport.height = height;
+  r.flat = lighting_.shadeModel == GL_FLAT;
+  r.cull = raster_.cullFace;
+  r.cullFace = raster_.cullFaceMode;
+  r.frontCcw = raster_.frontFace == GL_CCW;
+  r.twoSide = lighting_.enabled && lighting_.state.get().model.twoSide;
+  return r;
+}
+
+glm::vec4 Context::feedbackTexcoord() {
+  // Mesa's fixed-function vertex program applies the texture matrix only where the unit has a
+  // complete texture enabled (ctx->Texture._TexMatEnabled); feedback reports (s, t, r, q).
+  if (texturing_.enabled2D && sampledTexture()) return textureMatrix() * current_.texcoord;
+  return current_.texcoord;
+}
+
+void Context::selectPrimitives() {
+  const FeedbackRaster r = feedbackRaster();
+  std::vector<FeedbackVertex> vertices(batch_.size());
+  const bool feedback = select_.mode == GL_FEEDBACK;
+  for (std::size_t i = 0; i < batch_.size(); ++i) {
+    FeedbackVertex& v = vertices[i];
+    v.clip = batch_[i].clip;
+    v.front = batch_[i].front;
+    v.back = batch_[i].back;
+    if (feedback && i < select_.texcoords.size()) v.texcoord = select_.texcoords[i];
+    projectFeedbackVertex(v, r.viewport);
+  }
+  select_.texcoords.clear();
+  SelectOutput selectOut(select_);
+  FeedbackTokens feedbackOut(select_);
+  feedbackOut.height = r.viewport.height;
+  FeedbackOutput& out = feedback ? static_cast<FeedbackOutput&>(feedbackOut) : selectOut;
+  for (const Primitive& p : assembleForFeedback(beginMode_, vertices.size())) {
+    const FeedbackVertex& v0 = vertices[p.index[0]];
+    if (p.count == 1) {
+      clipPoint(v0, out);
+    } else if (p.count == 2) {
+      clipLine(v0, vertices[p.index[1]], r, out);
+    } else {
+      clipTriangle(v0, vertices[p.index[1]], vertices[p.index[2]], r, out);
+    }
+  }
+}
+
+void Context::writeHitRecord() {
+  auto write = [&](GLuint value) {
+    if (select_.selectCount < static_cast<std::size_t>(select_.selectSize)) {
+      select_.selectBuffer[select_.selectCount] = value;
+    }
+    ++select_.selectCount;
+  };
+  write(static_cast<GLuint>(select_.nameDepth));
+  write(hitDepth(select_.hitMinZ));
+  write(hitDepth(select_.hitMaxZ));
+  for (int i = 0; i < select_.nameDepth; ++i) write(select_.names[static_cast<std::size_t>(i)]);
+  ++select_.hits;
+  select_.hitFlag = false;
+  select_.hitMinZ = 1.0f;
+  select_.hitMaxZ = 0.0f;
+}
+
+GLint Context::renderMode(GLenum mode) {
+  if (refuses(mode != GL_RENDER && mode != GL_SELECT && mode != GL_FEEDBACK)) return 0;
+  // GL 2.1 §5.2: GL_SELECT before a select buffer (Mesa: one of size 0), likewise feedback, is
+  // GL_INVALID_OPERATION — and, the spec's rule for errors, changes nothing (Mesa 22.3 enters
+  // the mode all the same: docs/gl.md).
+  if (reject((mode == GL_SELECT && select_.selectSize == 0) ||
+                 (mode == GL_FEEDBACK && select_.feedbackSize == 0),
+             GL_INVALID_OPERATION)) {
+    return 0;
+  }
+  GLint result = 0;
+  if (select_.mode == GL_SELECT) {
+    if (select_.hitFlag) writeHitRecord();
+    result = select_.selectCount > static_cast<std::size_t>(select_.selectSize) ? -1 : select_.hits;
+    select_.selectCount = 0;
+    select_.hits = 0;
+    select_.nameDepth = 0;
+  } else if (select_.mode == GL_FEEDBACK) {
+    result = select_.feedbackCount > static_cast<std::size_t>(select_.feedbackSize)
+                 ? -1
+                 : static_cast<GLint>(select_.feedbackCount);
+    select_.feedbackCount = 0;
+  }
+  select_.mode = mode;
+  return result;
+}
+
+void Context::selectBuffer(GLsizei size, GLuint* buffer) {
+  if (refuses(size < 0, GL_INVALID_VALUE)) return;
+  if (reject(select_.mode == GL_SELECT, GL_INVALID_OPERATION)) return;
+  select_.selectBuffer = buffer;
+  select_.selectSize = buffer ? size : 0;
+  select_.selectCount = 0;
+  select_.hitFlag = false;
+  select_.hitMinZ = 1.0f;
+  select_.hitMaxZ = 0.0f;
+}
+
+void Context::feedbackBuffer(GLsizei size, GLenum type, GLfloat* buffer) {
+  // Mesa's order: the mode, the size, the pointer, the type.
+  if (refuses(select_.mode == GL_FEEDBACK, GL_INVALID_OPERATION)) return;
+  if (reject(size < 0 || (buffer == nullptr && size > 0), GL_INVALID_VALUE)) return;
+  if (reject(!isFeedbackType(type), GL_INVALID_ENUM)) return;
+  select_.feedbackType = type;
+  select_.feedbackSize = size;
+  select_.feedbackBuffer = buffer;
+  select_.feedbackCount = 0;
+}
+
+void Context::initNames() {
+  if (refuses()) return;
+  // Ignored outside GL_SELECT (GL 2.1 §5.2), where the stack is empty anyway.
+  if (select_.mode != GL_SELECT) return;
+  if (select_.hitFlag) writeHitRecord();
+  select_.nameDepth = 0;
+  select_.hitMinZ = 1.0f;
+  select_.hitMaxZ = 0.0f;
+}
+
+void Context::loadName(GLuint name) {
+  if (refuses() || select_.mode != GL_SELECT) return;
+  if (reject(select_.nameDepth == 0, GL_INVALID_OPERATION)) return;
+  if (select_.hitFlag) writeHitRecord();
+  select_.names[static_cast<std::size_t>(select_.nameDepth - 1)] = name;
+}
+
+void Context::pushName(GLuint name) {
+  if (refuses() || select_.mode != GL_SELECT) return;
+  // Mesa writes the pending hit before it checks the depth.
+  if (select_.hitFlag) writeHitRecord();
+  if (reject(select_.nameDepth >= kMaxNameStackDepth, GL_STACK_OVERFLOW)) return;
+  select_.names[static_cast<std::size_t>(select_.nameDepth++)] = name;
+}
+
+void Context::popName() {
+  if (refuses() || select_.mode != GL_SELECT) return;
+  if (select_.hitFlag) writeHitRecord();
+  if (reject(select_.nameDepth == 0, GL_STACK_UNDERFLOW)) return;
+  --select_.nameDepth;
+}
+
+void Context::selectRasterPosition(float windowZ) {
+  if (select_.mode != GL_SELECT) return;
+  FeedbackVertex v;
+  v.window.z = windowZ;
+  SelectOutput(select_).point(v);
+}
+
+void Context::feedbackRasterPosition(GLenum token, const glm::vec4& window, const glm::vec4& color,
+                                     const glm::vec4& texcoord) {
+  if (select_.mode != GL_FEEDBACK) return;
+  FeedbackTokens out(select_);
+  out.token(static_cast<float>(token));
+  out.values(window.x, window.y, window.z, window.w, color, texcoord);
+}
+
+void Context::passThrough(GLfloat token) {
+  if (refuses() || select_.mode != GL_FEEDBACK) return;
+  FeedbackTokens out(select_);
+  out.token(static_cast<float>(GL_PASS_THROUGH_TOKEN));
+  out.token(token);
+}
+
+}  // namespace lightlab::gl
