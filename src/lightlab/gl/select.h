@@ -18,8 +18,8 @@
 
 namespace lightlab::gl {
 
-inline constexpr int kMaxNameStackDepth =
-    64;  // GL_MAX_NAME_STACK_DEPTH: Mesa's MAX_NAME_STACK_DEPTH
+/// GL_MAX_NAME_STACK_DEPTH: Mesa's MAX_NAME_STACK_DEPTH.
+inline constexpr int kMaxNameStackDepth = 64;
 
 /// A vertex of a primitive in selection or feedback: the clip position, and the window position
 /// as Mesa's draw module keeps it — x, y counted from the framebuffer's top row (Mesa draws a
@@ -32,8 +32,8 @@ struct FeedbackVertex {
   glm::vec4 front{1.0f};
   glm::vec4 back{1.0f};
   glm::vec4 texcoord{0.0f, 0.0f, 0.0f, 1.0f};
-  unsigned clipMask =
-      0;  ///< bit p: outside view-volume plane p (right, left, top, bottom, near, far)
+  /// Bit p: outside view-volume plane p (right, left, top, bottom, near, far).
+  unsigned clipMask = 0;
 };
 
 /// How the draw module maps clip to window coordinates: glViewport and glDepthRange as
