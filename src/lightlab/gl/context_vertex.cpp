@@ -92,11 +92,17 @@ void Context::begin(GLenum mode) {
   inBegin_ = true;
   beginMode_ = mode;
   batch_.clear();
+  select_.texcoords.clear();
 }
 
 void Context::end() {
   if (reject(!inBegin_, GL_INVALID_OPERATION)) return;
   inBegin_ = false;
+  if (select_.mode != GL_RENDER) {  // selection or feedback: nothing is drawn
+    selectPrimitives();
+    batch_.clear();
+    return;
+  }
   if (!testSink_ && !pipelineSink_) {
     batch_.clear();
     return;
@@ -159,6 +165,7 @@ void Context::vertex(const glm::vec4& pObject) {
   // Outside Begin/End a vertex draws nothing (GL leaves it undefined; Mesa ignores it).
   if (!inBegin_) return;
   batch_.push_back(vertexStage(pObject));
+  if (select_.mode == GL_FEEDBACK) select_.texcoords.push_back(feedbackTexcoord());
 }
 
 raster::PipelineVertex Context::vertexStage(const glm::vec4& pObject) {
