@@ -2,32 +2,23 @@
 # copied or edited), each run unchanged in glut_osmesa.c against Mesa and against liblightlab-gl
 # and compared as the programs above are (images within 1 level, >= 99.9 % exact; the GL error
 # left at exit and what the program printed, equal). Arguments: see gl_program() in
-# CMakeLists.txt. Each program is drawn as it first appears (no events yet).
+# CMakeLists.txt. Each program is drawn as it first appears, then after its EVENTS.
 #
-# Issue 28 is to run every RGBA program. December 2026: 26 of the 63 agree with Mesa, below (teapots within a
-# stated relaxation). The
-# other 39 are not registered (a failing program would be a known-red test), each with its
-# reason; `scripts/redbook-gaps.sh` lists the missing entry points again from the library.
+# Issue 28 is to run every RGBA program. December 2026 (session 36): 48 of the 63 agree with
+# Mesa, below (a few within a stated relaxation, with its reason). The other 15 are not
+# registered (a failing program would be a known-red test), each with its reason;
+# `scripts/redbook-gaps.sh` lists the missing entry points again from the library.
 #
-# Calls entry points liblightlab-gl lacks (the program cannot load), 30:
-#   aapoly aargb alpha alpha3D anti (glBlendFunc); accanti accpersp dof (glAccum,
-#   glClearAccum); bezcurve (glMap1f, glEvalCoord1f); bezmesh texturesurf (glMap2f,
-#   glMapGrid2f, glEvalMesh2); clip (glClipPlane); depthcue fog (glFogf, glFogfv, glFogi);
-#   drawf (glBitmap, glRasterPos2i); feedback (glFeedbackBuffer, glPassThrough, glRenderMode);
-#   font (glBitmap, glPushAttrib/glPopAttrib, glRasterPos2i); image (glDrawPixels,
-#   glCopyPixels, glPixelZoom, glRasterPos2i); lines model (glLineStipple); pickdepth
-#   picksquare select (selection: glRenderMode, glSelectBuffer, the name stack); polyoff
-#   (glPolygonMode, glPolygonOffset); polys (glPolygonStipple); stencil (glClearStencil,
-#   glStencilFunc, glStencilOp); texgen (glTexGeni, glTexGenfv, glTexImage1D); texprox
-#   (glGetTexLevelParameteriv); texsub (glTexSubImage2D); varray (glInterleavedArrays).
+# Call entry points liblightlab-gl lacks (the program cannot load), 9:
+#   font (glPushAttrib/glPopAttrib); lines model (glLineStipple); polyoff (glPolygonMode,
+#   glPolygonOffset); polys (glPolygonStipple); varray (glInterleavedArrays); texsub
+#   (glTexSubImage2D); texprox (glGetTexLevelParameteriv); texgen (glTexGen*, glTexImage1D).
 # Colour-index mode (GLUT_INDEX), which Mesa's OSMesa does not run either: aaindex, fogindex.
 # Load, but draw differently from Mesa:
+#   checker: GL_CLAMP sampled as GL_CLAMP_TO_EDGE (no border colour): 0.5 % of pixels over.
 #   mipmap: mipmaps are not sampled (level 0 only): 6.5 % of pixels over.
-#   checker: GL_CLAMP sampled as GL_CLAMP_TO_EDGE (no border colour) at the quads' edges: 0.5 % of
-#     pixels over (127 levels).
-#   nurbs surface trim: GLU's NURBS surfaces (8–26 % over; to be looked at: GLU's evaluator
-#     path or its tessellation through our GL).
-# That is 30 + 2 + 5 = 37 programs; with the 26 below, the 63.
+#   aargb anti: GL_LINE_SMOOTH at glLineWidth(1.5): llvmpipe draws antialiased wide lines
+#     (coverage in alpha); ours are aliased and 1 pixel wide (1.0 % and 4.6 % of pixels over).
 
 gl_program(cube REDBOOK)
 gl_program(double REDBOOK)
