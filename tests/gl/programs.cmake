@@ -104,3 +104,7 @@ gl_program(lecture_12_shininess EXAMPLE GLUT)
 gl_program(lecture_13_shading_models EXAMPLE GLUT)
 gl_program(teapots EXAMPLE GLUT MIN_EXACT 0.994 MAX_OVER 19 REASON "rounding ties; and the teapot's degenerate patch points (lid-knob apex, spout tip): lightlab-gl's normals there differ from freeglut's, 19 of 98304 pixels up to 5 levels (open: issue 6 note)")
 gl_program(spotlight EXAMPLE GLUT)
+# tex: texture sampling on random state (filters x wraps x borders x formats x environments),
+# and mipmaps in perspective with every minification filter.
+gl_program(texture_states)
+gl_program(texture_mipmaps)

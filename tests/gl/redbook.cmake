@@ -58,3 +58,6 @@ gl_program(wrap REDBOOK)
 # glColor4fv, both track the current colour: (0.6, 0.7, 0.6) — compared here.
 gl_program(colormat REDBOOK EVENTS "mouse left down 250 250" "mouse middle down 250 250"
            "mouse middle down 250 250" "mouse right down 250 250")
+# tex:
+gl_program(checker REDBOOK)
+gl_program(mipmap REDBOOK)

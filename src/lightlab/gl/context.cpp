@@ -145,7 +145,8 @@ raster::PipelineState Context::pipelineState(bool forDraw) {
     s.variant = lighting_.variant;
   }
   if (texturing_.enabled2D) s.texture = sampledTexture();
-  s.texEnv = fromGl(kTexEnvNames, texturing_.envMode).value_or(TexEnvMode::Modulate);
+  s.texEnv = texEnvMode();
+  s.texEnvColor = texturing_.envColor;
   return s;
 }
 

@@ -46,16 +46,22 @@ class PrimitiveSink {
   virtual void point(const raster::PipelineVertex& v) = 0;
 };
 
-/// A texture object (glBindTexture): level 0 as RGBA8 texels plus its parameters.
-struct TextureObject {
+/// One level of a texture object as glTexImage stored it (width 0: not defined).
+struct TextureImage {
   int width = 0;
   int height = 0;
-  std::vector<glm::u8vec4> texels;  ///< row 0 at t = 0
-  std::uint32_t levelsGiven = 0;    ///< bit i: glTexImage2D defined level i (completeness)
+  GLint internalFormat = 1;         ///< as given (glGetTexLevelParameter's answer)
+  std::vector<glm::u8vec4> texels;  ///< row 0 at t = 0, in the base format (TextureFormat)
+};
+
+/// A texture object (glBindTexture): its levels plus its parameters.
+struct TextureObject {
+  std::vector<TextureImage> levels;  ///< index = level; grown as levels are defined
   GLenum minFilter = GL_NEAREST_MIPMAP_LINEAR;
   GLenum magFilter = GL_LINEAR;
   GLenum wrapS = GL_REPEAT;
   GLenum wrapT = GL_REPEAT;
+  glm::vec4 borderColor{0.0f};  ///< GL_TEXTURE_BORDER_COLOR, clamped to [0, 1]
   /// What the pipeline samples, rebuilt after a change; null while the texture is incomplete.
   std::shared_ptr<const Texture> sampled;
   bool dirty = true;
@@ -362,8 +368,11 @@ class Context {
   /// unpack alignment. Null pixels give zero texels (GL leaves them undefined).
   std::vector<glm::u8vec4> unpackTexImage(GLsizei width, GLsizei height, GLenum format,
                                           const void* pixels) const;
-  void texParameter(GLenum target, GLenum pname, GLint value);
-  void texEnv(GLenum target, GLenum pname, GLint value);
+  /// glTexParameter*: `value` as floats (an enum's value exactly; the integer forms converted
+  /// as Mesa does), `vector` for the v forms (GL_TEXTURE_BORDER_COLOR takes only those).
+  void texParameter(GLenum target, GLenum pname, const std::array<GLfloat, 4>& value, bool vector);
+  /// glTexEnv*: `value` as floats (GL_TEXTURE_ENV_COLOR's four; the mode's value in [0]).
+  void texEnv(GLenum target, GLenum pname, const std::array<GLfloat, 4>& value);
   bool isTexture(GLuint name) const;
 
   // Queries (context_query.cpp), pixels (context_pixels.cpp), glFinish (context.cpp).
@@ -414,6 +423,7 @@ class Context {
   PrimitiveSink& sink();
   TextureObject* boundTextureObject();
   std::shared_ptr<const Texture> sampledTexture();
+  TexEnvMode texEnvMode() const;
   void applyColorMaterial();
   /// Validates face: true for GL_FRONT, GL_BACK, GL_FRONT_AND_BACK.
   static bool isFace(GLenum face);
@@ -501,6 +511,7 @@ class Context {
   struct TextureAttrib {
     bool enabled2D = false;
     GLenum envMode = GL_MODULATE;
+    glm::vec4 envColor{0.0f};  ///< GL_TEXTURE_ENV_COLOR, clamped to [0, 1]
     GLuint bound = 0;
   } texturing_;
 

@@ -71,6 +71,9 @@ const char* texEnvCode(TexEnvMode mode) {
     case TexEnvMode::Decal:
       return "  primary = vec4(primary.rgb * (1.0 - texel.a) + texel.rgb * texel.a, "
              "primary.a);\n";
+    case TexEnvMode::Blend:  // liblightlab-gl's only: no scene has them
+    case TexEnvMode::Add:
+      break;
   }
   return "";
 }

@@ -15,6 +15,7 @@
 
 #include "lightlab/lighting/shade.h"
 #include "lightlab/raster/frame.h"
+#include "lightlab/raster/texcoords.h"
 #include "lightlab/raster/texture.h"
 #include "lightlab/raster/x86.h"
 
@@ -65,11 +66,31 @@ struct Fragments {
     return {toUnorm8(c.r), toUnorm8(c.g), toUnorm8(c.b), toUnorm8(c.a)};
   }
 
+  // The texture function's colour at pixel p from the primary colour cf. A mipmapped texture's
+  // level of detail needs the triangle's coordinates at the pixel's quad (`field`); lines and
+  // points (no field) sample as magnified.
+  glm::vec4 textured(const PipelineState& s, std::size_t p, const glm::vec4& cf,
+                     const glm::vec2& st, const TexCoordField* field) const {
+    const Texture& t = *s.texture;
+    glm::vec4 ct;
+    if (!t.needsLod()) {
+      ct = sampleTexture(t, st);
+    } else if (field == nullptr) {
+      ct = sampleTexture(t, st, TextureLod{}, false);
+    } else {
+      const auto w = std::size_t(fb.width);
+      ct = sampleTextureAt(t, st, int(p % w), int(p / w), fb.height,
+                           [field](int x, int y) { return field->at(x, y); });
+    }
+    return applyTexEnv(s.texEnv, t.format, cf, ct, s.texEnvColor);
+  }
+
   // Texturing combines with the primary colour; the secondary colour is added after it
   // (GL 2.1 §3.9: colour sum), which keeps highlights white over a texture.
   void writeColor(const PipelineState& s, std::size_t p, glm::vec4 primary,
-                  const glm::vec3& secondary, const glm::vec2& st) {
-    if (s.texture) primary = applyTexEnv(s.texEnv, primary, sampleTexture(*s.texture, st));
+                  const glm::vec3& secondary, const glm::vec2& st,
+                  const TexCoordField* field = nullptr) {
+    if (s.texture) primary = textured(s, p, primary, st, field);
     const glm::u8vec4 rgba = colorBytes(s, primary, secondary);
     if (glm::all(s.colorMask)) {
       fb.color[p] = rgba;
@@ -92,7 +113,8 @@ struct Fragments {
   // A fragment's colours at pixel p (which passed the depth test), then the colour write.
   template <int N>
   void shadeColor(const PipelineState& s, std::size_t p, const Vertex* const* v, const float* b,
-                  const glm::vec4& flatPrimary, const glm::vec3& flatSecondary, bool backFacing) {
+                  const glm::vec4& flatPrimary, const glm::vec3& flatSecondary, bool backFacing,
+                  const TexCoordField* field = nullptr) {
     glm::vec4 primary(0.0f);
     glm::vec3 secondary(0.0f);
     switch (s.shadeMode) {
@@ -118,8 +140,8 @@ struct Fragments {
         break;
       }
     }
-    writeColor(s, p, primary, secondary,
-               s.texture ? interp<N>(v, b, &Vertex::st) : glm::vec2(0.0f));
+    writeColor(s, p, primary, secondary, s.texture ? interp<N>(v, b, &Vertex::st) : glm::vec2(0.0f),
+               field);
   }
 };
 

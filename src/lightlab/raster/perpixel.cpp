@@ -51,6 +51,17 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
   detail::FragmentSink sink;
   float out[8][kCapacity];  // primary RGBA, secondary RGBA
   const Vertex* v[3] = {&vertexPool[t.v[0]], &vertexPool[t.v[1]], &vertexPool[t.v[2]]};
+  // A mipmapped texture's level of detail reads the coordinates at each fragment's quad.
+  TexCoordField stField{};
+  const TexCoordField* field = nullptr;
+  if (s.texture && s.texture->needsLod()) {
+    glm::vec3 plane[3];
+    planesOf(t, plane);
+    const float invW[3] = {rasterVertices[t.v[0]].invW, rasterVertices[t.v[1]].invW,
+                           rasterVertices[t.v[2]].invW};
+    stField = texCoordFieldOf(plane, invW, v);
+    field = &stField;
+  }
   // Shadows: each light's visibility plane over the sink's fragments.
   const ShadowFrame* shadows = s.shadows.get();
   const std::size_t lightCount = lighting.lights.size();
@@ -171,7 +182,7 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
         }
         primary = glm::clamp(primary, 0.0f, 1.0f);
         secondary = glm::clamp(secondary, 0.0f, 1.0f);
-        writeColor(s, sink.pixel[i], primary, secondary, {sink.st[0][i], sink.st[1][i]});
+        writeColor(s, sink.pixel[i], primary, secondary, {sink.st[0][i], sink.st[1][i]}, field);
       }
       sink.count = 0;
       return;
@@ -189,7 +200,7 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
     shadeBatch(lighting, vb, shaded, s.variant);
     for (std::size_t i = 0; i < n; ++i) {
       writeColor(s, sink.pixel[i], {out[0][i], out[1][i], out[2][i], out[3][i]},
-                 {out[4][i], out[5][i], out[6][i]}, {sink.st[0][i], sink.st[1][i]});
+                 {out[4][i], out[5][i], out[6][i]}, {sink.st[0][i], sink.st[1][i]}, field);
     }
     sink.count = 0;
   };

@@ -150,6 +150,7 @@ struct PipelineState {
   /// Texturing (GL_TEXTURE_2D): null = off. A valid texture (sizes ≥ 1, width·height texels).
   std::shared_ptr<const Texture> texture;
   TexEnvMode texEnv = TexEnvMode::Modulate;
+  glm::vec4 texEnvColor{0.0f};  ///< GL_TEXTURE_ENV_COLOR (TexEnvMode::Blend), in [0, 1]
   /// Add the secondary colour after texturing (GL 2.1 §3.9); false ignores it.
   bool colorSum = true;
   /// Shadow maps (shadow_map.h), PerPixel only: each light's visibility from each fragment,

@@ -1,7 +1,8 @@
-// Texture sampling and texture environment of OpenGL 1.x (GL 2.1 §3.8.8, §3.8.13): nearest and
-// bilinear filtering with repeat or clamp-to-edge wrapping, and the MODULATE, REPLACE and DECAL
-// functions that combine the fragment's primary colour with the texel. (Textures themselves are
-// fixed-function data: fixed/texture.h makes checker and image textures.)
+// Texture sampling and texture environment of OpenGL 1.x (GL 2.1 §3.8.8–§3.8.13): nearest and
+// bilinear filtering with repeat, clamp-to-edge or clamp (with the border colour) wrapping,
+// mipmaps with the level of detail llvmpipe computes (per 2×2 quad of fragments), and the
+// MODULATE, REPLACE, DECAL, BLEND and ADD functions that combine the fragment's primary colour
+// with the texel. (Textures themselves are fixed-function data: fixed/texture.h.)
 #pragma once
 
 #include <glm/vec2.hpp>
@@ -11,11 +12,61 @@
 
 namespace lightlab::raster {
 
-/// The filtered texel at texture coordinates (s, t), as floats in [0, 1]. Non-finite
-/// coordinates sample texel (0, 0).
+/// The filtered texel at texture coordinates (s, t) of level 0 under the magnification filter,
+/// as floats in [0, 1]. Non-finite coordinates sample texel (0, 0).
 glm::vec4 sampleTexture(const Texture& texture, glm::vec2 st);
+
+/// The level of detail of one 2×2 quad of fragments (llvmpipe's lp_build_lod_selector): the
+/// levels to sample, the weight between them and whether the quad is minified.
+struct TextureLod {
+  int level0 = 0;
+  int level1 = 0;
+  float fraction = 0.0f;  ///< weight of level1 (GL_*_MIPMAP_LINEAR), in [0, 1)
+  bool minified = false;
+};
+
+/// The level of detail from a quad's texture coordinate differences: ddx = st(x+1, y) −
+/// st(x, y), ddy = st(x, y+1) − st(x, y) (window pixels). Non-finite differences give level 0.
+TextureLod textureLod(const Texture& texture, glm::vec2 ddx, glm::vec2 ddy);
+
+/// The texel at (s, t) under the level of detail `lod`, its image filter chosen by `minified`
+/// (llvmpipe decides it for 4×2 fragments at once: the caller passes that decision).
+glm::vec4 sampleTexture(const Texture& texture, glm::vec2 st, const TextureLod& lod, bool minified);
+
+/// Whether llvmpipe samples the texture in 8-bit fixed point (lp_bld_sample_aos.c: both wraps
+/// REPEAT or CLAMP_TO_EDGE), not in floats (lp_bld_sample_soa.c: GL_CLAMP).
+inline bool sampledInFixedPoint(const Texture& t) {
+  return t.wrapS != TextureWrap::Clamp && t.wrapT != TextureWrap::Clamp;
+}
+
+/// The level of detail and the sample at pixel (x, y) of a framebuffer `height` rows high,
+/// with stAt(x, y) the texture coordinates at pixel centre (x + ½, y + ½), defined outside the
+/// primitive too. llvmpipe shades 2×2 quads aligned in its rows counted from the top (OSMesa
+/// flips the image), and decides minification for the 4×2 block of its first quad.
+template <class StAt>
+glm::vec4 sampleTextureAt(const Texture& texture, glm::vec2 st, int x, int y, int height,
+                          const StAt& stAt) {
+  const int top = height - 1 - ((height - 1 - y) & ~1);  // the quad's upper row, window y
+  auto quadLod = [&](int qx) {
+    const glm::vec2 a = stAt(qx, top);
+    return textureLod(texture, stAt(qx + 1, top) - a, stAt(qx, top - 1) - a);
+  };
+  const TextureLod lod = quadLod(x & ~1);
+  // (Its float path, for GL_CLAMP, decides per quad.)
+  const bool blockDecides = texture.minFilter && *texture.minFilter != texture.filter &&
+                            sampledInFixedPoint(texture) && (x & 2) != 0;
+  const bool minified = blockDecides ? quadLod(x & ~3).minified : lod.minified;
+  return sampleTexture(texture, st, lod, minified);
+}
 
 /// The texture function for an RGBA texture: cf the fragment's primary colour, ct the texel.
 glm::vec4 applyTexEnv(TexEnvMode mode, const glm::vec4& cf, const glm::vec4& ct);
+
+/// The texture function (GL 2.1 table 3.22, GL_ADD from GL 1.3) for a texture of base format
+/// `format`: cf the fragment's primary colour, ct the texel, cc GL_TEXTURE_ENV_COLOR (BLEND).
+/// DECAL, undefined for formats other than RGB and RGBA, leaves cf as Mesa does; ADD's sum is
+/// clamped to 1.
+glm::vec4 applyTexEnv(TexEnvMode mode, TextureFormat format, const glm::vec4& cf,
+                      const glm::vec4& ct, const glm::vec4& cc);
 
 }  // namespace lightlab::raster

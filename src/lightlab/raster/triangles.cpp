@@ -231,12 +231,15 @@ std::size_t TriangleRasterizer::rasterizeTriangle(const Triangle& t, const Pipel
   const float invW[3] = {rasterVertices[t.v[0]].invW, rasterVertices[t.v[1]].invW,
                          rasterVertices[t.v[2]].invW};
   const Vertex* v[3] = {&vertexPool[t.v[0]], &vertexPool[t.v[1]], &vertexPool[t.v[2]]};
+  const bool lod = s.texture && s.texture->needsLod();
+  TexCoordField field{};
   forEachCoveredRow(t.fixed, x0, y0, x1, y1, [&](int y, int first, int last) {
     if (!ready) {
       ready = true;
       depth = depthPlaneOf(t);
       if (smooth) colors = smoothColorsOf(t, s.colorSum);
       if (s.texture) planesOf(t, plane);
+      if (lod) field = texCoordFieldOf(plane, invW, v);
     }
     count += std::size_t(last - first + 1);
     const std::size_t row = std::size_t(y) * std::size_t(fb.width);
@@ -253,7 +256,7 @@ std::size_t TriangleRasterizer::rasterizeTriangle(const Triangle& t, const Pipel
       }
       glm::vec2 st(0.0f);
       if (s.texture) st = interp<3>(v, weightsAt(plane, invW, x, y).b, &Vertex::st);
-      writeColor(s, p, primary, secondary, st);
+      writeColor(s, p, primary, secondary, st, lod ? &field : nullptr);
     }
   });
   return count;
@@ -284,6 +287,8 @@ std::size_t TriangleRasterizer::rasterizeNarrow(const Triangle& t, const Pipelin
   glm::vec3 plane[3];
   bool zeroSecondary = false;
   glm::u8vec4 flatBytes(0);  // flat, untextured and unmasked: every pixel's bytes
+  const bool lod = s.texture && s.texture->needsLod();
+  TexCoordField field{};
   auto secondaryOf = [&](const Vertex& u) -> const glm::vec3& {
     return t.backFacing() ? u.backSecondary : u.frontSecondary;
   };
@@ -292,6 +297,7 @@ std::size_t TriangleRasterizer::rasterizeNarrow(const Triangle& t, const Pipelin
       ready = true;
       invArea2 = 1.0f / float(t.fixed.area2);
       if (weighted) edgePlanesOf(t, plane);
+      if (lod) field = texCoordFieldOf(plane, invW, v);
       // A secondary colour zero at every vertex interpolates to zero: it is not
       // interpolated.
       zeroSecondary = smooth && (!s.colorSum || (secondaryOf(*v[0]) == glm::vec3(0.0f) &&
@@ -308,7 +314,8 @@ std::size_t TriangleRasterizer::rasterizeNarrow(const Triangle& t, const Pipelin
       if (plainColor) {
         fb.color[p] = flatBytes;
       } else {
-        shadeColor<3>(s, p, v, w.b, flatPrimary, flatSecondary, t.backFacing());
+        shadeColor<3>(s, p, v, w.b, flatPrimary, flatSecondary, t.backFacing(),
+                      lod ? &field : nullptr);
       }
       return;
     }
@@ -326,7 +333,8 @@ std::size_t TriangleRasterizer::rasterizeNarrow(const Triangle& t, const Pipelin
       return;
     }
     writeColor(s, p, primary, secondary,
-               s.texture ? interp<3>(v, w.b, &Vertex::st) : glm::vec2(0.0f));
+               s.texture ? interp<3>(v, w.b, &Vertex::st) : glm::vec2(0.0f),
+               lod ? &field : nullptr);
   };
   // Staging found the coverage of a triangle with small bounds.
   if (t.hasMask()) {

@@ -145,6 +145,19 @@ class TriangleRasterizer : public Fragments {
     for (int k = 0; k < 3; ++k) plane[k] /= area;
   }
 
+  // The texture coordinates over a triangle from its planes (planesOf or edgePlanesOf), for
+  // the level of detail.
+  static TexCoordField texCoordFieldOf(const glm::vec3 (&plane)[3], const float (&invW)[3],
+                                       const Vertex* const (&v)[3]) {
+    TexCoordField f;
+    for (int k = 0; k < 3; ++k) {
+      f.plane[k] = plane[k];
+      f.invW[k] = invW[k];
+      f.st[k] = v[k]->st;
+    }
+    return f;
+  }
+
   // A flat triangle's bytes (its provoking vertex's colours on the side it shows, summed and
   // converted), as one 32-bit word.
   std::uint32_t flatWordOf(const Triangle& t, const PipelineState& s) const {
