@@ -8,7 +8,8 @@
  * a glFinish. glutMainLoop calls the reshape callback (else sets the viewport), the display
  * callback, then runs the events of $LIGHTLAB_GLUT_EVENTS in order, each followed by a display
  * when one was posted, writes the buffer as $LIGHTLAB_GLUT_OUT.png (top row first) and the GL
- * error then unread as $LIGHTLAB_GLUT_OUT.txt, and exits 0. Events, separated by ';':
+ * error then unread as $LIGHTLAB_GLUT_OUT.txt (also when a callback calls exit), and exits 0.
+ * Events, separated by ';':
  *   key C          the keyboard callback with the character C at the window's centre
  *   mouse B S X Y  the mouse callback, B = left|middle|right, S = down|up, at X Y (y down)
  *   motion X Y     the motion callback (a drag) at X Y
@@ -55,8 +56,13 @@ static struct {
   int redisplay, shots;
 } glut = {0, 300, 300, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, {NULL}, 0, 0, 0, 0, 0};
 
+static int failed;    /* a failure's exit writes no picture */
+static int finishing; /* in the exit handler, where exit is undefined */
+
 static void fail(const char* what) {
   fprintf(stderr, "glut_osmesa: %s\n", what);
+  failed = 1;
+  if (finishing) _Exit(1);
   exit(1);
 }
 
@@ -215,12 +221,28 @@ static void runEvent(const char* event) {
   displayIfPosted();
 }
 
-void glutMainLoop(void) {
-  const char* events = getenv("LIGHTLAB_GLUT_EVENTS");
+/* The picture and the error log, once: at the end of the events, or when a callback exits
+ * (texprox's display calls exit(0)). */
+static void finish(void) {
+  static int done = 0;
   FILE* log;
   char path[4096];
   const char* out = getenv("LIGHTLAB_GLUT_OUT");
+  if (done || failed || glut.context == NULL) return;
+  done = finishing = 1;
+  writeBuffer("");
+  snprintf(path, sizeof path, "%s.txt", out != NULL && *out ? out : "out");
+  log = fopen(path, "w");
+  if (log == NULL) fail("cannot write the log");
+  fprintf(log, "error at exit: 0x%04x\n", (unsigned)glGetError());
+  fclose(log);
+  finishing = 0;
+}
+
+void glutMainLoop(void) {
+  const char* events = getenv("LIGHTLAB_GLUT_EVENTS");
   if (glut.context == NULL) fail("glutMainLoop before glutCreateWindow");
+  atexit(finish);
   if (glut.reshape != NULL) {
     glut.reshape(glut.width, glut.height);
   } else {
@@ -238,12 +260,7 @@ void glutMainLoop(void) {
     }
     free(copy);
   }
-  writeBuffer("");
-  snprintf(path, sizeof path, "%s.txt", out != NULL && *out ? out : "out");
-  log = fopen(path, "w");
-  if (log == NULL) fail("cannot write the log");
-  fprintf(log, "error at exit: 0x%04x\n", (unsigned)glGetError());
-  fclose(log);
+  finish();
   OSMesaDestroyContext(glut.context);
   free(glut.pixels);
   exit(0);

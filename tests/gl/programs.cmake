@@ -108,3 +108,6 @@ gl_program(spotlight EXAMPLE GLUT)
 # and mipmaps in perspective with every minification filter.
 gl_program(texture_states)
 gl_program(texture_mipmaps)
+gl_program(texture_queries)
+gl_program(texture_images)
+gl_program(texture_texgen)

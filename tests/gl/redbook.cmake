@@ -61,3 +61,6 @@ gl_program(colormat REDBOOK EVENTS "mouse left down 250 250" "mouse middle down 
 # tex:
 gl_program(checker REDBOOK)
 gl_program(mipmap REDBOOK)
+gl_program(texsub REDBOOK EVENTS "key s")
+gl_program(texprox REDBOOK)
+gl_program(texgen REDBOOK EVENTS "key e" "key s")

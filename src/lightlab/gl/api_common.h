@@ -16,6 +16,7 @@ using lightlab::gl::Context;
 using lightlab::gl::guarded;
 using lightlab::gl::QueryValue;
 using lightlab::gl::TexImage;
+using lightlab::gl::TexSubImage;
 
 // The helpers the entry points call first run through guarded() themselves (entry_test's
 // GlEntryPoints test knows them by name).

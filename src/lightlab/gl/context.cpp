@@ -144,7 +144,7 @@ raster::PipelineState Context::pipelineState(bool forDraw) {
     s.lighting = lightingSnapshot();
     s.variant = lighting_.variant;
   }
-  if (texturing_.enabled2D) s.texture = sampledTexture();
+  if (texturing_.enabled2D || texturing_.enabled1D) s.texture = sampledTexture();
   s.texEnv = texEnvMode();
   s.texEnvColor = texturing_.envColor;
   return s;

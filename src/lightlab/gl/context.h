@@ -12,6 +12,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <GL/gl.h>
@@ -56,20 +57,23 @@ struct TextureImage {
 
 /// A texture object (glBindTexture): its levels plus its parameters.
 struct TextureObject {
+  GLenum target = 0;                 ///< GL_TEXTURE_1D or GL_TEXTURE_2D from its first binding
   std::vector<TextureImage> levels;  ///< index = level; grown as levels are defined
   GLenum minFilter = GL_NEAREST_MIPMAP_LINEAR;
   GLenum magFilter = GL_LINEAR;
   GLenum wrapS = GL_REPEAT;
   GLenum wrapT = GL_REPEAT;
   glm::vec4 borderColor{0.0f};  ///< GL_TEXTURE_BORDER_COLOR, clamped to [0, 1]
+  float priority = 1.0f;        ///< GL_TEXTURE_PRIORITY (no effect: every texture is resident)
   /// What the pipeline samples, rebuilt after a change; null while the texture is incomplete.
   std::shared_ptr<const Texture> sampled;
   bool dirty = true;
   bool bound = false;  ///< glIsTexture: true once bound (glGenTextures only reserves the name)
 };
 
-/// glTexImage2D's arguments, with the client's pixels unpacked into RGBA8 (row 0 at t = 0) once
-/// the arguments are known to be valid (Context::texImageError), else no texels.
+/// glTexImage1D's or glTexImage2D's arguments (dims 1 or 2; a 1D image is height 1), with the
+/// client's pixels unpacked into RGBA8 (row 0 at t = 0) once the arguments are known to be valid
+/// (Context::texImageError), else no texels.
 struct TexImage {
   GLenum target = GL_TEXTURE_2D;
   GLint level = 0;
@@ -78,12 +82,33 @@ struct TexImage {
   GLint border = 0;
   GLenum format = GL_RGBA, type = GL_UNSIGNED_BYTE;
   std::vector<glm::u8vec4> texels;
+  int dims = 2;
+};
+
+/// glTexSubImage1D/2D's arguments, the pixels unpacked as for TexImage.
+struct TexSubImage {
+  GLenum target = GL_TEXTURE_2D;
+  GLint level = 0;
+  GLint x = 0, y = 0;
+  GLsizei width = 0, height = 0;
+  GLenum format = GL_RGBA, type = GL_UNSIGNED_BYTE;
+  std::vector<glm::u8vec4> texels;
+  int dims = 2;
+};
+
+/// A texture query's answer (glGetTex*): n values, and how the integer forms convert them
+/// (colours by Mesa's FLOAT_TO_INT, the rest by truncation).
+struct TexQuery {
+  double v[4] = {0.0, 0.0, 0.0, 0.0};
+  int n = 1;
+  bool color = false;
 };
 
 /// The objects a share list shares between contexts (OSMesaCreateContext's sharelist).
 struct SharedObjects {
   std::map<GLuint, std::vector<Command>> lists;
-  std::map<GLuint, TextureObject> textures;  ///< name 0 is the default texture
+  std::map<GLuint, TextureObject> textures;  ///< name 0 is the default 2D texture
+  TextureObject default1D;                   ///< name 0 bound to GL_TEXTURE_1D
   GLuint lastTextureName = 0;
 };
 
@@ -139,7 +164,6 @@ inline constexpr GLenum kInertCaps[] = {GL_BLEND,
                                         GL_LINE_SMOOTH,
                                         GL_POINT_SMOOTH,
                                         GL_POLYGON_SMOOTH,
-                                        GL_TEXTURE_1D,
                                         GL_POLYGON_OFFSET_FILL,
                                         GL_POLYGON_OFFSET_LINE,
                                         GL_POLYGON_OFFSET_POINT,
@@ -355,24 +379,61 @@ class Context {
   void genTextures(GLsizei n, GLuint* names);
   void deleteTextures(GLsizei n, const GLuint* names);
   void bindTexture(GLenum target, GLuint name);
-  /// glTexImage2D after the pixels were unpacked (unpackTexImage): records GL_INVALID_OPERATION
-  /// between Begin and End, else texImageError's error, else defines the image's level.
-  void texImage2D(const TexImage& image);
-  /// The error glTexImage2D's arguments give whatever the state, checked in Mesa's order:
-  /// GL_INVALID_ENUM for the target; GL_INVALID_VALUE for the level (outside [0, 13]), the
-  /// border (not 0: no border texels here) or a negative size; GL_INVALID_ENUM for the format
-  /// or type (GL_UNSIGNED_BYTE only); GL_INVALID_VALUE for the internal format, and for a width
-  /// or height over kMaxTextureSize >> level. GL_NO_ERROR when valid: only then are pixels read.
+  /// glTexImage1D/2D after the pixels were unpacked (unpackTexImage): records
+  /// GL_INVALID_OPERATION between Begin and End, else texImageError's error, else defines the
+  /// image's level — or, for a proxy target, the proxy's (cleared when the image is too large).
+  void texImage(const TexImage& image);
+  /// The error glTexImage's arguments give whatever the state, checked in Mesa's order:
+  /// GL_INVALID_ENUM for the target (GL_TEXTURE_1D/2D or their proxies, as dims says);
+  /// GL_INVALID_VALUE for the level (outside [0, 13]), the border (not 0: no border texels
+  /// here) or a negative size; GL_INVALID_ENUM for the format or type; GL_INVALID_VALUE for the
+  /// internal format. GL_NO_ERROR when valid. The size is texImageSizeLegal's.
   static GLenum texImageError(const TexImage& image);
+  /// Whether the size fits: width and height at most kMaxTextureSize >> level (a 1D image's
+  /// height 1). Over it glTexImage records GL_INVALID_VALUE, a proxy is cleared.
+  static bool texImageSizeLegal(const TexImage& image);
+  /// Whether pixels are read for this image: valid, of legal size, not a proxy.
+  static bool texImageReadsPixels(const TexImage& image);
+  /// glTexSubImage1D/2D (GL 2.1 §3.8.2): the error of its arguments (GL_INVALID_ENUM target,
+  /// GL_INVALID_VALUE level, GL_INVALID_OPERATION for an undefined level, GL_INVALID_VALUE for
+  /// a region outside it, GL_INVALID_ENUM format or type), as texSubImageError says, else
+  /// replaces the region.
+  void texSubImage(const TexSubImage& image);
+  static GLenum texSubImageError(const TexSubImage& image);
+  /// glCopyTexImage1D/2D: the framebuffer's width × height pixels from (x, y) as the level
+  /// (outside the framebuffer: zero); dims 1 reads one row.
+  void copyTexImage(GLenum target, GLint level, GLint internalFormat, GLint x, GLint y,
+                    GLsizei width, GLsizei height, GLint border, int dims);
+  /// glCopyTexSubImage1D/2D: the framebuffer's pixels into a region of a defined level.
+  void copyTexSubImage(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y,
+                       GLsizei width, GLsizei height, int dims);
   /// The client's width × height pixels (arguments valid by texImageError) as RGBA8 under the
   /// unpack alignment. Null pixels give zero texels (GL leaves them undefined).
   std::vector<glm::u8vec4> unpackTexImage(GLsizei width, GLsizei height, GLenum format,
+                                          const void* pixels) const;
+  /// The same for any of glTexImage's types (GL 2.1 table 3.5: bytes, shorts, ints, floats).
+  std::vector<glm::u8vec4> unpackTexImage(GLsizei width, GLsizei height, GLenum format, GLenum type,
                                           const void* pixels) const;
   /// glTexParameter*: `value` as floats (an enum's value exactly; the integer forms converted
   /// as Mesa does), `vector` for the v forms (GL_TEXTURE_BORDER_COLOR takes only those).
   void texParameter(GLenum target, GLenum pname, const std::array<GLfloat, 4>& value, bool vector);
   /// glTexEnv*: `value` as floats (GL_TEXTURE_ENV_COLOR's four; the mode's value in [0]).
   void texEnv(GLenum target, GLenum pname, const std::array<GLfloat, 4>& value);
+  /// glTexGen*: `value` as doubles (a plane's four, a scalar form's (param, 0, 0, 0); the
+  /// mode's value in [0]).
+  void texGen(GLenum coord, GLenum pname, const std::array<GLdouble, 4>& value);
+  /// glGetTexParameter*, glGetTexLevelParameter*, glGetTexEnv*, glGetTexGen*: the answer, or
+  /// nothing with the error recorded (GL_INVALID_ENUM target or pname, GL_INVALID_VALUE level;
+  /// GL_INVALID_OPERATION between Begin and End).
+  std::optional<TexQuery> getTexParameter(GLenum target, GLenum pname);
+  std::optional<TexQuery> getTexLevelParameter(GLenum target, GLint level, GLenum pname);
+  std::optional<TexQuery> getTexEnv(GLenum target, GLenum pname);
+  std::optional<TexQuery> getTexGen(GLenum coord, GLenum pname);
+  /// glPrioritizeTextures (clamped to [0, 1]; unknown names ignored) and glAreTexturesResident
+  /// (every texture is: GL_TRUE, residences untouched, as Mesa; GL_INVALID_VALUE for n < 0 or
+  /// a name 0 or never generated).
+  void prioritizeTextures(GLsizei n, const GLuint* names, const GLclampf* priorities);
+  GLboolean areTexturesResident(GLsizei n, const GLuint* names, GLboolean* residences);
   bool isTexture(GLuint name) const;
 
   // Queries (context_query.cpp), pixels (context_pixels.cpp), glFinish (context.cpp).
@@ -421,8 +482,14 @@ class Context {
   /// The pipeline state for a draw (forDraw: the scissor box bounded by the viewport) or a clear.
   raster::PipelineState pipelineState(bool forDraw);
   PrimitiveSink& sink();
-  TextureObject* boundTextureObject();
+  /// The object bound to GL_TEXTURE_1D or GL_TEXTURE_2D (a proxy target: the proxy object);
+  /// null for another target.
+  TextureObject* boundTextureObject(GLenum target = GL_TEXTURE_2D);
+  /// The texture coordinates of a vertex under texgen (GL 2.1 §2.11.4), from the current ones.
+  glm::vec4 generatedTexcoord(const glm::vec4& pObject, const glm::vec4& pEye,
+                              const glm::vec3& nEye) const;
   std::shared_ptr<const Texture> sampledTexture();
+  std::shared_ptr<const Texture> sampledTexture(TextureObject& t, bool oneDimensional);
   TexEnvMode texEnvMode() const;
   void applyColorMaterial();
   /// Validates face: true for GL_FRONT, GL_BACK, GL_FRONT_AND_BACK.
@@ -508,11 +575,28 @@ class Context {
   } raster_;
 
   /// Texturing: GL_TEXTURE_2D, the environment mode, the bound name.
+  struct TexGenCoord {
+    bool enabled = false;
+    GLenum mode = GL_EYE_LINEAR;
+    glm::dvec4 objectPlane{0.0};
+    glm::dvec4 eyePlane{0.0};  ///< as stored: the given plane times the inverse modelview
+  };
   struct TextureAttrib {
     bool enabled2D = false;
+    bool enabled1D = false;
     GLenum envMode = GL_MODULATE;
-    glm::vec4 envColor{0.0f};  ///< GL_TEXTURE_ENV_COLOR, clamped to [0, 1]
-    GLuint bound = 0;
+    glm::vec4 envColor{0.0f};        ///< GL_TEXTURE_ENV_COLOR, clamped to [0, 1]
+    GLuint bound = 0;                ///< GL_TEXTURE_BINDING_2D
+    GLuint bound1D = 0;              ///< GL_TEXTURE_BINDING_1D
+    TextureObject proxy1D, proxy2D;  ///< GL_PROXY_TEXTURE_1D/2D's state
+    /// Texgen for s, t, r, q (GL 2.1 table 6.25's defaults: s = x and t = y planes).
+    std::array<TexGenCoord, 4> gen{{{false, GL_EYE_LINEAR, {1, 0, 0, 0}, {1, 0, 0, 0}},
+                                    {false, GL_EYE_LINEAR, {0, 1, 0, 0}, {0, 1, 0, 0}},
+                                    {},
+                                    {}}};
+    bool anyGen() const {
+      return gen[0].enabled || gen[1].enabled || gen[2].enabled || gen[3].enabled;
+    }
   } texturing_;
 
   /// Shadows: GL_SHADOWS_LIGHTLAB, the per-light parameters and the PCF kernel's size (1: one

@@ -36,6 +36,8 @@ const std::vector<CapabilityEntry>& Context::capabilityTable() {
          [](Context& c, GLenum, bool on) { c.raster_.cullFace = on; }},
         {GL_TEXTURE_2D, [](C c, GLenum) { return c.texturing_.enabled2D; },
          [](Context& c, GLenum, bool on) { c.texturing_.enabled2D = on; }},
+        {GL_TEXTURE_1D, [](C c, GLenum) { return c.texturing_.enabled1D; },
+         [](Context& c, GLenum, bool on) { c.texturing_.enabled1D = on; }},
         {GL_SCISSOR_TEST, [](C c, GLenum) { return c.raster_.scissorTest; },
          [](Context& c, GLenum, bool on) { c.raster_.scissorTest = on; }},
         // lightlab's: shadow maps for the lit triangles; disabling draws what was recorded.
@@ -57,6 +59,13 @@ const std::vector<CapabilityEntry>& Context::capabilityTable() {
                    },
                    [](Context& c, GLenum cap, bool on) {
                      c.lighting_.state.edit().lights[cap - GL_LIGHT0].setEnabled(on);
+                   }});
+    }
+    for (GLenum cap : {GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q}) {
+      t.push_back({cap,
+                   [](C c, GLenum k) { return c.texturing_.gen[k - GL_TEXTURE_GEN_S].enabled; },
+                   [](Context& c, GLenum k, bool on) {
+                     c.texturing_.gen[k - GL_TEXTURE_GEN_S].enabled = on;
                    }});
     }
     for (GLenum cap : kInertCaps) {

@@ -163,6 +163,8 @@ const std::vector<QueryEntry>& Context::queryTable() {
         {GL_SCISSOR_BOX, kInt, 4, [](C c, GLenum, double* v) { rect(v, c.raster_.scissor); }},
         // Texturing.
         {GL_TEXTURE_BINDING_2D, kInt, 1, [](C c, GLenum, double* v) { v[0] = c.texturing_.bound; }},
+        {GL_TEXTURE_BINDING_1D, kInt, 1,
+         [](C c, GLenum, double* v) { v[0] = c.texturing_.bound1D; }},
         {GL_MAX_TEXTURE_SIZE, kInt, 1, [](C, GLenum, double* v) { v[0] = kMaxTextureSize; }},
         // Display lists and the pixel store.
         {GL_LIST_INDEX, kInt, 1, [](C c, GLenum, double* v) { v[0] = c.lists_.compiling; }},

@@ -1,14 +1,31 @@
-// Texture objects (GL 2.1 §3.8): names, binding, glTexImage2D's unpacking into RGBA8, filter and
-// wrap parameters, the texture environment, and the raster::Texture the pipeline samples once the
-// bound texture is complete.
+// Texture objects (GL 2.1 §3.8): names, binding (1D and 2D), glTexImage's unpacking into RGBA8
+// in the texture's base format, sub-images and copies from the framebuffer, proxies, filter,
+// wrap and border parameters, the texture environment, texgen, the queries, and the
+// raster::Texture the pipeline samples once the enabled texture is complete.
 #include "lightlab/gl/context.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstring>
 #include <optional>
 
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 
 namespace lightlab::gl {
+
+namespace {
+
+bool isTextureTarget(GLenum target) {
+  return target == GL_TEXTURE_1D || target == GL_TEXTURE_2D;
+}
+
+bool isProxy(GLenum target) {
+  return target == GL_PROXY_TEXTURE_1D || target == GL_PROXY_TEXTURE_2D;
+}
+
+}  // namespace
 
 void Context::genTextures(GLsizei n, GLuint* names) {
   if (refuses(n < 0, GL_INVALID_VALUE)) return;
@@ -28,14 +45,22 @@ void Context::deleteTextures(GLsizei n, const GLuint* names) {
   for (GLsizei k = 0; k < n; ++k) {
     if (names[k] == 0) continue;
     shared_->textures.erase(names[k]);
-    if (texturing_.bound == names[k]) texturing_.bound = 0;  // GL 2.1 §3.8.12: reverts to 0
+    // GL 2.1 §3.8.12: a deleted bound texture's binding reverts to 0.
+    if (texturing_.bound == names[k]) texturing_.bound = 0;
+    if (texturing_.bound1D == names[k]) texturing_.bound1D = 0;
   }
 }
 
 void Context::bindTexture(GLenum target, GLuint name) {
-  if (refuses(target != GL_TEXTURE_2D)) return;
-  shared_->textures[name].bound = true;
-  texturing_.bound = name;
+  if (refuses(!isTextureTarget(target))) return;
+  if (name != 0) {
+    TextureObject& t = shared_->textures[name];
+    // GL 2.1 §3.8.12: an object keeps the target of its first binding.
+    if (reject(t.target != 0 && t.target != target, GL_INVALID_OPERATION)) return;
+    t.target = target;
+    t.bound = true;
+  }
+  (target == GL_TEXTURE_1D ? texturing_.bound1D : texturing_.bound) = name;
 }
 
 bool Context::isTexture(GLuint name) const {
@@ -43,8 +68,19 @@ bool Context::isTexture(GLuint name) const {
   return name != 0 && it != shared_->textures.end() && it->second.bound;
 }
 
-TextureObject* Context::boundTextureObject() {
-  return &shared_->textures[texturing_.bound];
+TextureObject* Context::boundTextureObject(GLenum target) {
+  switch (target) {
+    case GL_TEXTURE_2D:
+      return &shared_->textures[texturing_.bound];
+    case GL_TEXTURE_1D:
+      return texturing_.bound1D == 0 ? &shared_->default1D : &shared_->textures[texturing_.bound1D];
+    case GL_PROXY_TEXTURE_1D:
+      return &texturing_.proxy1D;
+    case GL_PROXY_TEXTURE_2D:
+      return &texturing_.proxy2D;
+    default:
+      return nullptr;
+  }
 }
 
 std::vector<glm::u8vec4> Context::unpackTexImage(GLsizei width, GLsizei height, GLenum format,
@@ -95,6 +131,93 @@ std::vector<glm::u8vec4> Context::unpackTexImage(GLsizei width, GLsizei height, 
   return texels;
 }
 
+std::vector<glm::u8vec4> Context::unpackTexImage(GLsizei width, GLsizei height, GLenum format,
+                                                 GLenum type, const void* pixels) const {
+  if (type == GL_UNSIGNED_BYTE || pixels == nullptr) {
+    return unpackTexImage(width, height, format, pixels);
+  }
+  // Each component to 8 bits as Mesa's texstore converts it (format_utils.h): unsigned
+  // integers by (x·255 + half) / max, signed ones likewise with negatives 0 (snorm to unorm),
+  // floats clamped and rounded to even (_mesa_float_to_unorm); rows padded to the unpack
+  // alignment. The bytes are then unpacked as GL_UNSIGNED_BYTE's. (An unsized internal format
+  // with 16-bit pixels is stored at 16 bits by Mesa, at 8 here.)
+  const int n = formatComponents(format);
+  std::size_t size = 1;
+  switch (type) {
+    case GL_BYTE:
+      size = 1;
+      break;
+    case GL_UNSIGNED_SHORT:
+    case GL_SHORT:
+      size = 2;
+      break;
+    default:
+      size = 4;
+      break;
+  }
+  auto unorm = [](std::uint64_t x, int bits) {
+    const std::uint64_t max = (std::uint64_t{1} << bits) - 1,
+                        half = (std::uint64_t{1} << (bits - 1)) - 1;
+    return static_cast<unsigned char>((x * 255u + half) / max);
+  };
+  auto snorm = [&](std::int64_t x, int bits) {
+    return x <= 0 ? static_cast<unsigned char>(0) : unorm(static_cast<std::uint64_t>(x), bits - 1);
+  };
+  const std::size_t count = static_cast<std::size_t>(width) * static_cast<std::size_t>(n);
+  const GLint alignment = client_.unpackAlignment;
+  const std::size_t stride = rowStride(width, n * static_cast<int>(size), alignment);
+  // The bytes in the layout GL_UNSIGNED_BYTE rows have under the same alignment.
+  const std::size_t byteStride = rowStride(width, n, alignment);
+  std::vector<unsigned char> bytes(byteStride * static_cast<std::size_t>(height));
+  const auto* src = static_cast<const unsigned char*>(pixels);
+  for (GLsizei y = 0; y < height; ++y) {
+    const unsigned char* row = src + static_cast<std::size_t>(y) * stride;
+    for (std::size_t i = 0; i < count; ++i) {
+      const unsigned char* c = row + i * size;
+      unsigned char v = 0;
+      switch (type) {
+        case GL_BYTE:
+          v = snorm(static_cast<signed char>(c[0]), 8);
+          break;
+        case GL_UNSIGNED_SHORT: {
+          std::uint16_t u;
+          std::memcpy(&u, c, 2);
+          v = unorm(u, 16);
+          break;
+        }
+        case GL_SHORT: {
+          std::int16_t u;
+          std::memcpy(&u, c, 2);
+          v = snorm(u, 16);
+          break;
+        }
+        case GL_UNSIGNED_INT: {
+          std::uint32_t u;
+          std::memcpy(&u, c, 4);
+          v = unorm(u, 32);
+          break;
+        }
+        case GL_INT: {
+          std::int32_t u;
+          std::memcpy(&u, c, 4);
+          v = snorm(u, 32);
+          break;
+        }
+        default: {
+          float u;
+          std::memcpy(&u, c, 4);
+          // NaN fails both tests and gives 0.
+          v = u > 0.0f ? (u < 1.0f ? static_cast<unsigned char>(std::nearbyint(u * 255.0f)) : 255)
+                       : 0;
+          break;
+        }
+      }
+      bytes[static_cast<std::size_t>(y) * byteStride + i] = v;
+    }
+  }
+  return unpackTexImage(width, height, format, bytes.data());
+}
+
 namespace {
 
 bool isInternalFormat(GLint internalFormat) {
@@ -104,19 +227,58 @@ bool isInternalFormat(GLint internalFormat) {
     case 3:
     case 4:
     case GL_ALPHA:
+    case GL_ALPHA4:
+    case GL_ALPHA8:
+    case GL_ALPHA12:
+    case GL_ALPHA16:
     case GL_LUMINANCE:
+    case GL_LUMINANCE4:
+    case GL_LUMINANCE8:
+    case GL_LUMINANCE12:
+    case GL_LUMINANCE16:
     case GL_LUMINANCE_ALPHA:
+    case GL_LUMINANCE4_ALPHA4:
+    case GL_LUMINANCE6_ALPHA2:
+    case GL_LUMINANCE8_ALPHA8:
+    case GL_LUMINANCE12_ALPHA4:
+    case GL_LUMINANCE12_ALPHA12:
+    case GL_LUMINANCE16_ALPHA16:
     case GL_INTENSITY:
+    case GL_INTENSITY4:
+    case GL_INTENSITY8:
+    case GL_INTENSITY12:
+    case GL_INTENSITY16:
     case GL_RGB:
-    case GL_RGBA:
-    case GL_RGB8:
-    case GL_RGBA8:
+    case GL_R3_G3_B2:
+    case GL_RGB4:
     case GL_RGB5:
+    case GL_RGB8:
+    case GL_RGB10:
+    case GL_RGB12:
+    case GL_RGB16:
+    case GL_RGBA:
+    case GL_RGBA2:
     case GL_RGBA4:
     case GL_RGB5_A1:
-    case GL_LUMINANCE8:
-    case GL_ALPHA8:
-    case GL_LUMINANCE8_ALPHA8:
+    case GL_RGBA8:
+    case GL_RGB10_A2:
+    case GL_RGBA12:
+    case GL_RGBA16:
+      return true;
+    default:
+      return false;
+  }
+}
+
+bool isPixelType(GLenum type) {
+  switch (type) {
+    case GL_UNSIGNED_BYTE:
+    case GL_BYTE:
+    case GL_UNSIGNED_SHORT:
+    case GL_SHORT:
+    case GL_UNSIGNED_INT:
+    case GL_INT:
+    case GL_FLOAT:
       return true;
     default:
       return false;
@@ -127,17 +289,26 @@ bool isInternalFormat(GLint internalFormat) {
 
 GLenum Context::texImageError(const TexImage& m) {
   // Mesa's teximage(): the target, then texture_error_check's level, border, negative sizes,
-  // format and type, internal format; then _mesa_legal_texture_dimensions. All before any
-  // pixel is read or any memory allocated.
-  if (m.target != GL_TEXTURE_2D) return GL_INVALID_ENUM;
+  // format and type, internal format. All before any pixel is read or any memory allocated.
+  const bool target1D = m.target == GL_TEXTURE_1D || m.target == GL_PROXY_TEXTURE_1D;
+  const bool target2D = m.target == GL_TEXTURE_2D || m.target == GL_PROXY_TEXTURE_2D;
+  if (!(m.dims == 1 ? target1D : target2D)) return GL_INVALID_ENUM;
   if (m.level < 0 || m.level >= kMaxTextureLevels) return GL_INVALID_VALUE;
   if (m.border != 0) return GL_INVALID_VALUE;
   if (m.width < 0 || m.height < 0) return GL_INVALID_VALUE;
-  if (formatComponents(m.format) == 0 || m.type != GL_UNSIGNED_BYTE) return GL_INVALID_ENUM;
+  if (formatComponents(m.format) == 0 || !isPixelType(m.type)) return GL_INVALID_ENUM;
   if (!isInternalFormat(m.internalFormat)) return GL_INVALID_VALUE;
-  const int maxSize = kMaxTextureSize >> m.level;
-  if (m.width > maxSize || m.height > maxSize) return GL_INVALID_VALUE;
   return GL_NO_ERROR;
+}
+
+bool Context::texImageSizeLegal(const TexImage& m) {
+  // _mesa_legal_texture_dimensions
+  const int maxSize = kMaxTextureSize >> m.level;
+  return m.width <= maxSize && m.height <= (m.dims == 1 ? 1 : maxSize);
+}
+
+bool Context::texImageReadsPixels(const TexImage& m) {
+  return texImageError(m) == GL_NO_ERROR && texImageSizeLegal(m) && !isProxy(m.target);
 }
 
 namespace {
@@ -219,17 +390,26 @@ GLint enumParam(GLfloat v) {
 
 }  // namespace
 
-void Context::texImage2D(const TexImage& image) {
+void Context::texImage(const TexImage& image) {
   if (refuses()) return;
   if (const GLenum e = texImageError(image); e != GL_NO_ERROR) {
     error(e);
     return;
   }
-  TextureObject& t = *boundTextureObject();
+  const bool proxy = isProxy(image.target);
+  const bool legal = texImageSizeLegal(image);
+  if (reject(!legal && !proxy, GL_INVALID_VALUE)) return;
+  TextureObject& t = *boundTextureObject(image.target);
   if (t.levels.size() <= static_cast<std::size_t>(image.level)) {
     t.levels.resize(static_cast<std::size_t>(image.level) + 1);
   }
   TextureImage& level = t.levels[static_cast<std::size_t>(image.level)];
+  if (proxy) {
+    // A proxy holds the image's state only, cleared when it would not fit (GL 2.1 §3.8.1).
+    level =
+        legal ? TextureImage{image.width, image.height, image.internalFormat, {}} : TextureImage{};
+    return;
+  }
   level.width = image.width;
   level.height = image.height;
   level.internalFormat = image.internalFormat;
@@ -239,10 +419,132 @@ void Context::texImage2D(const TexImage& image) {
   t.dirty = true;
 }
 
+GLenum Context::texSubImageError(const TexSubImage& m) {
+  if (m.target != (m.dims == 1 ? GL_TEXTURE_1D : GL_TEXTURE_2D)) return GL_INVALID_ENUM;
+  if (m.level < 0 || m.level >= kMaxTextureLevels) return GL_INVALID_VALUE;
+  if (m.width < 0 || m.height < 0) return GL_INVALID_VALUE;
+  if (formatComponents(m.format) == 0 || !isPixelType(m.type)) return GL_INVALID_ENUM;
+  return GL_NO_ERROR;
+}
+
+namespace {
+
+// The error of a sub-image region of `level` (Mesa's subtexture_error_check order: the image
+// defined, then the region inside it).
+GLenum regionError(const TextureObject& t, GLint level, GLint x, GLint y, GLsizei w, GLsizei h) {
+  const auto k = static_cast<std::size_t>(level);
+  if (k >= t.levels.size() || t.levels[k].width == 0) return GL_INVALID_OPERATION;
+  const TextureImage& l = t.levels[k];
+  if (x < 0 || y < 0 || std::int64_t{x} + w > l.width || std::int64_t{y} + h > l.height) {
+    return GL_INVALID_VALUE;
+  }
+  return GL_NO_ERROR;
+}
+
+}  // namespace
+
+void Context::texSubImage(const TexSubImage& m) {
+  if (refuses()) return;
+  if (const GLenum e = texSubImageError(m); e != GL_NO_ERROR) {
+    error(e);
+    return;
+  }
+  TextureObject& t = *boundTextureObject(m.target);
+  if (const GLenum e = regionError(t, m.level, m.x, m.y, m.width, m.height); e != GL_NO_ERROR) {
+    error(e);
+    return;
+  }
+  TextureImage& l = t.levels[static_cast<std::size_t>(m.level)];
+  const TextureFormat base = baseFormatOf(l.internalFormat);
+  for (GLsizei j = 0; j < m.height; ++j) {
+    for (GLsizei i = 0; i < m.width; ++i) {
+      const std::size_t from = static_cast<std::size_t>(j) * static_cast<std::size_t>(m.width) +
+                               static_cast<std::size_t>(i);
+      const std::size_t to = static_cast<std::size_t>(m.y + j) * static_cast<std::size_t>(l.width) +
+                             static_cast<std::size_t>(m.x + i);
+      if (from < m.texels.size()) l.texels[to] = inFormat(base, m.texels[from]);
+    }
+  }
+  t.dirty = true;
+}
+
+namespace {
+
+// The framebuffer's RGBA8 pixels of a rectangle (bottom row first), zero outside it.
+std::vector<glm::u8vec4> readRect(const raster::Framebuffer* fb, GLint x, GLint y, GLsizei w,
+                                  GLsizei h) {
+  std::vector<glm::u8vec4> out(static_cast<std::size_t>(w) * static_cast<std::size_t>(h),
+                               glm::u8vec4(0));
+  if (fb == nullptr) return out;
+  for (GLsizei j = 0; j < h; ++j) {
+    const std::int64_t fy = std::int64_t{y} + j;
+    if (fy < 0 || fy >= fb->height) continue;
+    for (GLsizei i = 0; i < w; ++i) {
+      const std::int64_t fx = std::int64_t{x} + i;
+      if (fx < 0 || fx >= fb->width) continue;
+      out[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i)] =
+          fb->color[static_cast<std::size_t>(fy) * static_cast<std::size_t>(fb->width) +
+                    static_cast<std::size_t>(fx)];
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+void Context::copyTexImage(GLenum target, GLint level, GLint internalFormat, GLint x, GLint y,
+                           GLsizei width, GLsizei height, GLint border, int dims) {
+  if (refuses()) return;
+  TexImage image{target, level,   internalFormat,   width, height,
+                 border, GL_RGBA, GL_UNSIGNED_BYTE, {},    dims};
+  if (isProxy(target)) {
+    error(GL_INVALID_ENUM);
+    return;
+  }
+  if (const GLenum e = texImageError(image); e != GL_NO_ERROR) {
+    error(e);
+    return;
+  }
+  if (reject(!texImageSizeLegal(image), GL_INVALID_VALUE)) return;
+  image.texels = readRect(framebuffer(), x, y, width, height);
+  texImage(image);
+}
+
+void Context::copyTexSubImage(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x,
+                              GLint y, GLsizei width, GLsizei height, int dims) {
+  if (refuses()) return;
+  TexSubImage m{target, level,   xoffset,          yoffset, width,
+                height, GL_RGBA, GL_UNSIGNED_BYTE, {},      dims};
+  if (const GLenum e = texSubImageError(m); e != GL_NO_ERROR) {
+    error(e);
+    return;
+  }
+  if (const GLenum e =
+          regionError(*boundTextureObject(target), level, xoffset, yoffset, width, height);
+      e != GL_NO_ERROR) {
+    error(e);
+    return;
+  }
+  // Only the part inside the framebuffer is copied (Mesa's _mesa_clip_copytexsubimage): the
+  // texels of the rest stay as they were.
+  const raster::Framebuffer* fb = framebuffer();
+  if (fb == nullptr) return;
+  const GLint x0 = std::max(x, 0), y0 = std::max(y, 0);
+  const auto x1 = static_cast<GLint>(std::min<std::int64_t>(std::int64_t{x} + width, fb->width));
+  const auto y1 = static_cast<GLint>(std::min<std::int64_t>(std::int64_t{y} + height, fb->height));
+  if (x1 <= x0 || y1 <= y0) return;
+  m.x = xoffset + (x0 - x);
+  m.y = yoffset + (y0 - y);
+  m.width = x1 - x0;
+  m.height = y1 - y0;
+  m.texels = readRect(fb, x0, y0, m.width, m.height);
+  texSubImage(m);
+}
+
 void Context::texParameter(GLenum target, GLenum pname, const std::array<GLfloat, 4>& value,
                            bool vector) {
-  if (refuses(target != GL_TEXTURE_2D)) return;
-  TextureObject& t = *boundTextureObject();
+  if (refuses(!isTextureTarget(target))) return;
+  TextureObject& t = *boundTextureObject(target);
   const auto v = static_cast<GLenum>(enumParam(value[0]));
   switch (pname) {
     case GL_TEXTURE_MIN_FILTER:
@@ -267,6 +569,9 @@ void Context::texParameter(GLenum target, GLenum pname, const std::array<GLfloat
       if (reject(!vector, GL_INVALID_ENUM)) return;
       t.borderColor = glm::clamp(glm::vec4(value[0], value[1], value[2], value[3]), 0.0f, 1.0f);
       break;
+    case GL_TEXTURE_PRIORITY:
+      t.priority = std::clamp(value[0], 0.0f, 1.0f);
+      return;  // nothing sampled changes
     default:
       error(GL_INVALID_ENUM);
       return;
@@ -301,7 +606,17 @@ TexEnvMode Context::texEnvMode() const {
 }
 
 std::shared_ptr<const Texture> Context::sampledTexture() {
-  TextureObject& t = *boundTextureObject();
+  // Mesa's update_single_texture_unit_state: the first enabled target, 2D before 1D, whose
+  // texture is complete (an incomplete 2D texture gives way to a complete 1D one).
+  std::shared_ptr<const Texture> sampled;
+  if (texturing_.enabled2D) sampled = sampledTexture(*boundTextureObject(GL_TEXTURE_2D), false);
+  if (!sampled && texturing_.enabled1D) {
+    sampled = sampledTexture(*boundTextureObject(GL_TEXTURE_1D), true);
+  }
+  return sampled;
+}
+
+std::shared_ptr<const Texture> Context::sampledTexture(TextureObject& t, bool oneDimensional) {
   if (!t.dirty) return t.sampled;
   t.dirty = false;
   t.sampled.reset();
@@ -344,10 +659,215 @@ std::shared_ptr<const Texture> Context::sampledTexture() {
     }
   }
   tex->wrapS = wrapOf(t.wrapS).value_or(TextureWrap::Repeat);
-  tex->wrapT = wrapOf(t.wrapT).value_or(TextureWrap::Repeat);
+  // A 1D texture has no t: its one row samples as if repeated.
+  tex->wrapT = oneDimensional ? TextureWrap::Repeat : wrapOf(t.wrapT).value_or(TextureWrap::Repeat);
+  tex->oneDimensional = oneDimensional;
   tex->border = inFormat(tex->format, t.borderColor);
   t.sampled = std::move(tex);
   return t.sampled;
+}
+
+void Context::texGen(GLenum coord, GLenum pname, const std::array<GLdouble, 4>& value) {
+  if (refuses(coord < GL_S || coord > GL_Q)) return;
+  TexGenCoord& g = texturing_.gen[coord - GL_S];
+  switch (pname) {
+    case GL_TEXTURE_GEN_MODE: {
+      const auto mode = static_cast<GLenum>(static_cast<GLint>(value[0]));
+      // GL 2.1 §2.11.4: SPHERE_MAP generates s and t only.
+      if (reject(mode != GL_OBJECT_LINEAR && mode != GL_EYE_LINEAR &&
+                     (mode != GL_SPHERE_MAP || coord == GL_R || coord == GL_Q),
+                 GL_INVALID_ENUM))
+        return;
+      g.mode = mode;
+      return;
+    }
+    case GL_OBJECT_PLANE:
+      // A scalar form sets the plane (param, 0, 0, 0), as Mesa's _mesa_TexGenf.
+      g.objectPlane = {value[0], value[1], value[2], value[3]};
+      return;
+    case GL_EYE_PLANE: {
+      // Kept as p · M⁻¹ of the modelview at this call (GL 2.1 eq. 2.15), in float as Mesa.
+      const glm::vec4 p(static_cast<float>(value[0]), static_cast<float>(value[1]),
+                        static_cast<float>(value[2]), static_cast<float>(value[3]));
+      g.eyePlane = glm::dvec4(p * glm::inverse(modelview()));
+      return;
+    }
+    default:
+      error(GL_INVALID_ENUM);
+      return;
+  }
+}
+
+glm::vec4 Context::generatedTexcoord(const glm::vec4& pObject, const glm::vec4& pEye,
+                                     const glm::vec3& nEye) const {
+  glm::vec4 tc = current_.texcoord;
+  // Sphere map (GL 2.1 eq. 2.16–2.18): the eye direction u, reflected about the normal.
+  glm::vec2 sphere(0.0f);
+  if ((texturing_.gen[0].enabled && texturing_.gen[0].mode == GL_SPHERE_MAP) ||
+      (texturing_.gen[1].enabled && texturing_.gen[1].mode == GL_SPHERE_MAP)) {
+    const glm::vec3 p(pEye);
+    const float len = glm::length(p);
+    const glm::vec3 u = len > 0.0f ? p / len : p;
+    const glm::vec3 r = u - 2.0f * nEye * glm::dot(nEye, u);
+    const float m = 2.0f * std::sqrt(r.x * r.x + r.y * r.y + (r.z + 1.0f) * (r.z + 1.0f));
+    sphere = m > 0.0f ? glm::vec2(r.x / m + 0.5f, r.y / m + 0.5f) : glm::vec2(0.5f);
+  }
+  for (int k = 0; k < 4; ++k) {
+    const TexGenCoord& g = texturing_.gen[static_cast<std::size_t>(k)];
+    if (!g.enabled) continue;
+    switch (g.mode) {
+      case GL_OBJECT_LINEAR:
+        tc[k] = glm::dot(glm::vec4(g.objectPlane), pObject);
+        break;
+      case GL_EYE_LINEAR:
+        tc[k] = glm::dot(glm::vec4(g.eyePlane), pEye);
+        break;
+      default:
+        tc[k] = sphere[k];
+        break;
+    }
+  }
+  return tc;
+}
+
+namespace {
+
+TexQuery enumAnswer(GLenum v) {
+  TexQuery q;
+  q.v[0] = static_cast<double>(v);
+  return q;
+}
+
+TexQuery colorAnswer(const glm::vec4& c) {
+  TexQuery q;
+  q.n = 4;
+  q.color = true;
+  for (int k = 0; k < 4; ++k) q.v[k] = static_cast<double>(c[k]);
+  return q;
+}
+
+}  // namespace
+
+std::optional<TexQuery> Context::getTexParameter(GLenum target, GLenum pname) {
+  if (refuses(!isTextureTarget(target))) return std::nullopt;
+  const TextureObject& t = *boundTextureObject(target);
+  switch (pname) {
+    case GL_TEXTURE_MIN_FILTER:
+      return enumAnswer(t.minFilter);
+    case GL_TEXTURE_MAG_FILTER:
+      return enumAnswer(t.magFilter);
+    case GL_TEXTURE_WRAP_S:
+      return enumAnswer(t.wrapS);
+    case GL_TEXTURE_WRAP_T:
+      return enumAnswer(t.wrapT);
+    case GL_TEXTURE_BORDER_COLOR:
+      return colorAnswer(t.borderColor);
+    case GL_TEXTURE_PRIORITY: {
+      TexQuery q;
+      q.v[0] = static_cast<double>(t.priority);
+      q.color = true;  // Mesa's FLOAT_TO_INT for the integer form
+      return q;
+    }
+    case GL_TEXTURE_RESIDENT:
+      return enumAnswer(GL_TRUE);
+    default:
+      error(GL_INVALID_ENUM);
+      return std::nullopt;
+  }
+}
+
+std::optional<TexQuery> Context::getTexLevelParameter(GLenum target, GLint level, GLenum pname) {
+  if (refuses(!isTextureTarget(target) && !isProxy(target))) return std::nullopt;
+  if (reject(level < 0 || level >= kMaxTextureLevels, GL_INVALID_VALUE)) return std::nullopt;
+  const TextureObject& t = *boundTextureObject(target);
+  const auto k = static_cast<std::size_t>(level);
+  const TextureImage none;
+  const TextureImage& l = k < t.levels.size() ? t.levels[k] : none;
+  const bool defined = l.width > 0;
+  // Mesa's get_tex_level_parameter_image: an undefined image answers 0, its internal format
+  // GL_RGBA.
+  const TextureFormat base = baseFormatOf(l.internalFormat);
+  auto bits = [&](bool has) { return enumAnswer(defined && has ? 8 : 0); };
+  const bool color = base == TextureFormat::Rgb || base == TextureFormat::Rgba;
+  const bool alpha = base == TextureFormat::Alpha || base == TextureFormat::LuminanceAlpha ||
+                     base == TextureFormat::Rgba;
+  switch (pname) {
+    case GL_TEXTURE_WIDTH:
+      return enumAnswer(static_cast<GLenum>(l.width));
+    case GL_TEXTURE_HEIGHT:
+      return enumAnswer(static_cast<GLenum>(l.height));
+    case GL_TEXTURE_BORDER:
+      return enumAnswer(0);
+    case GL_TEXTURE_INTERNAL_FORMAT:
+      return enumAnswer(defined ? static_cast<GLenum>(l.internalFormat) : GL_RGBA);
+    case GL_TEXTURE_RED_SIZE:
+    case GL_TEXTURE_GREEN_SIZE:
+    case GL_TEXTURE_BLUE_SIZE:
+      return bits(color);
+    case GL_TEXTURE_ALPHA_SIZE:
+      return bits(alpha);
+    case GL_TEXTURE_LUMINANCE_SIZE:
+      return bits(base == TextureFormat::Luminance || base == TextureFormat::LuminanceAlpha);
+    case GL_TEXTURE_INTENSITY_SIZE:
+      return bits(base == TextureFormat::Intensity);
+    default:
+      error(GL_INVALID_ENUM);
+      return std::nullopt;
+  }
+}
+
+std::optional<TexQuery> Context::getTexEnv(GLenum target, GLenum pname) {
+  if (refuses(target != GL_TEXTURE_ENV)) return std::nullopt;
+  switch (pname) {
+    case GL_TEXTURE_ENV_MODE:
+      return enumAnswer(texturing_.envMode);
+    case GL_TEXTURE_ENV_COLOR:
+      return colorAnswer(texturing_.envColor);
+    default:
+      error(GL_INVALID_ENUM);
+      return std::nullopt;
+  }
+}
+
+std::optional<TexQuery> Context::getTexGen(GLenum coord, GLenum pname) {
+  if (refuses(coord < GL_S || coord > GL_Q)) return std::nullopt;
+  const TexGenCoord& g = texturing_.gen[coord - GL_S];
+  TexQuery q;
+  switch (pname) {
+    case GL_TEXTURE_GEN_MODE:
+      return enumAnswer(g.mode);
+    case GL_OBJECT_PLANE:
+    case GL_EYE_PLANE: {
+      const glm::dvec4& p = pname == GL_OBJECT_PLANE ? g.objectPlane : g.eyePlane;
+      q.n = 4;
+      for (int k = 0; k < 4; ++k) q.v[k] = p[k];
+      return q;
+    }
+    default:
+      error(GL_INVALID_ENUM);
+      return std::nullopt;
+  }
+}
+
+void Context::prioritizeTextures(GLsizei n, const GLuint* names, const GLclampf* priorities) {
+  if (refuses(n < 0, GL_INVALID_VALUE)) return;
+  if (names == nullptr || priorities == nullptr) return;
+  for (GLsizei k = 0; k < n; ++k) {
+    if (names[k] == 0) continue;
+    const auto it = shared_->textures.find(names[k]);
+    if (it != shared_->textures.end()) it->second.priority = std::clamp(priorities[k], 0.0f, 1.0f);
+  }
+}
+
+GLboolean Context::areTexturesResident(GLsizei n, const GLuint* names, GLboolean* residences) {
+  if (refuses(n < 0, GL_INVALID_VALUE)) return GL_FALSE;
+  if (names == nullptr || residences == nullptr) return GL_FALSE;
+  for (GLsizei k = 0; k < n; ++k) {
+    if (reject(names[k] == 0 || shared_->textures.count(names[k]) == 0, GL_INVALID_VALUE)) {
+      return GL_FALSE;
+    }
+  }
+  return GL_TRUE;  // all resident: Mesa leaves `residences` as it is
 }
 
 }  // namespace lightlab::gl

@@ -164,7 +164,9 @@ void Context::vertex(const glm::vec4& pObject) {
     // GL 2.1 §2.14.6: the colours are clamped to [0, 1] whether lit or not.
     v.front = v.back = clamp01(current_.color);
   }
-  const glm::vec4 tc = textureMatrix() * current_.texcoord;
+  const glm::vec4 tc =
+      textureMatrix() *
+      (texturing_.anyGen() ? generatedTexcoord(pObject, pEye, v.nEye) : current_.texcoord);
   // The pipeline takes (s, t) only: the q division happens here, per vertex.
   v.st = tc.w != 0.0f ? glm::vec2(tc) / tc.w : glm::vec2(tc);
   batch_.push_back(v);
