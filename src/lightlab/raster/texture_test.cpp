@@ -114,5 +114,70 @@ TEST(Texture, CheckerAndImageLayout) {
   EXPECT_EQ(t.texels[2], glm::u8vec4(9, 9, 9, 255)) << "the top row is t = 1";
 }
 
+TEST(Texture, ClampBlendsTheBorderColourAtTheEdges) {
+  // GL_CLAMP, linear: at s = 0 the sample is half the edge texel, half the border (the float
+  // path: exact weights); at a texel centre the texel alone; CLAMP_TO_EDGE never the border.
+  Texture t = quad(TextureFilter::Linear, TextureWrap::Clamp);
+  t.border = {0.0f, 0.0f, 1.0f, 1.0f};
+  const glm::vec4 corner = sampleTexture(t, {0.0f, 0.0f});  // black texel, blue border
+  EXPECT_FLOAT_EQ(corner.b, 0.75f) << "three of the four taps are the border";
+  EXPECT_FLOAT_EQ(corner.r, 0.0f);
+  EXPECT_EQ(sampleTexture(t, {0.25f, 0.25f}), glm::vec4(0, 0, 0, 1));
+  EXPECT_FLOAT_EQ(sampleTexture(t, {1.0f, 0.25f}).b, 0.5f) << "right edge, bottom row";
+  EXPECT_FLOAT_EQ(sampleTexture(t, {3.0f, 0.25f}).b, 0.5f) << "clamped to [0, 1] first";
+  t.filter = TextureFilter::Nearest;
+  EXPECT_EQ(sampleTexture(t, {-0.5f, 1.5f}), glm::vec4(0, 1, 0, 1)) << "nearest: the edge texel";
+}
+
+TEST(Texture, LevelOfDetailFollowsTheTexelsPerPixel) {
+  // An 8×8 chain: a quad whose coordinates step 2^k texels per pixel samples level k.
+  Texture t;
+  t.width = t.height = 8;
+  t.texels.assign(64, glm::u8vec4(10, 0, 0, 255));
+  t.mipmap = MipmapFilter::Nearest;
+  t.filter = TextureFilter::Nearest;
+  for (int size = 4, k = 1; size >= 1; size /= 2, ++k) {
+    t.mipmaps.push_back(
+        {size, size,
+         std::vector<glm::u8vec4>(std::size_t(size * size),
+                                  glm::u8vec4(std::uint8_t(10 * (k + 1)), 0, 0, 255))});
+  }
+  for (int k = 0; k <= 3; ++k) {
+    const float step = float(1 << k) / 8.0f;  // s per pixel: 2^k texels of level 0
+    const TextureLod lod = textureLod(t, {step, 0.0f}, {0.0f, step});
+    EXPECT_EQ(lod.level0, k) << k;
+    EXPECT_EQ(lod.minified, k > 0) << k;
+    EXPECT_FLOAT_EQ(sampleTexture(t, {0.3f, 0.3f}, lod, lod.minified).r,
+                    float(10 * (k + 1)) / 255.0f);
+  }
+  EXPECT_EQ(textureLod(t, {100.0f, 0.0f}, {0.0f, 0.0f}).level0, 3) << "clamped to the last";
+  // Linear between levels: 1.5 texels per pixel is λ = ½·log2(2.25), with llvmpipe's
+  // piecewise-linear log2 ½·(1 + 0.125) = 0.5625 (the exact one: 0.585).
+  t.mipmap = MipmapFilter::Linear;
+  const TextureLod half = textureLod(t, {1.5f / 8.0f, 0.0f}, {0.0f, 0.0f});
+  EXPECT_EQ(half.level0, 0);
+  EXPECT_EQ(half.level1, 1);
+  EXPECT_FLOAT_EQ(half.fraction, 0.5625f);
+}
+
+TEST(Texture, EnvironmentsByBaseFormat) {
+  const glm::vec4 cf(0.5f, 0.25f, 1.0f, 0.5f), ct(0.2f, 0.4f, 0.6f, 0.8f), cc(1, 0, 0, 1);
+  // Luminance under REPLACE keeps the fragment's alpha; alpha textures keep its colour.
+  EXPECT_EQ(applyTexEnv(TexEnvMode::Replace, TextureFormat::Luminance, cf, ct, cc),
+            glm::vec4(0.2f, 0.4f, 0.6f, 0.5f));
+  EXPECT_EQ(applyTexEnv(TexEnvMode::Replace, TextureFormat::Alpha, cf, ct, cc),
+            glm::vec4(0.5f, 0.25f, 1.0f, 0.8f));
+  // BLEND: Cf(1 − Ct) + Cc·Ct; ADD clamps at 1.
+  const glm::vec4 blend = applyTexEnv(TexEnvMode::Blend, TextureFormat::Rgb, cf, ct, cc);
+  EXPECT_FLOAT_EQ(blend.r, 0.5f * 0.8f + 0.2f);
+  EXPECT_FLOAT_EQ(blend.g, 0.25f * 0.6f);
+  EXPECT_FLOAT_EQ(blend.a, 0.5f);
+  const glm::vec4 add = applyTexEnv(TexEnvMode::Add, TextureFormat::Rgba, cf, ct, cc);
+  EXPECT_FLOAT_EQ(add.b, 1.0f);
+  EXPECT_FLOAT_EQ(add.a, 0.4f);
+  EXPECT_EQ(applyTexEnv(TexEnvMode::Decal, TextureFormat::Luminance, cf, ct, cc), cf)
+      << "undefined: the fragment's colour, as Mesa";
+}
+
 }  // namespace
 }  // namespace lightlab::raster

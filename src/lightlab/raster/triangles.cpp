@@ -232,7 +232,7 @@ std::size_t TriangleRasterizer::rasterizeTriangle(const Triangle& t, const Pipel
                          rasterVertices[t.v[2]].invW};
   const Vertex* v[3] = {&vertexPool[t.v[0]], &vertexPool[t.v[1]], &vertexPool[t.v[2]]};
   const bool lod = s.texture && s.texture->needsLod();
-  TexCoordField field{};
+  TexCoordField field;  // set up with the planes when lod (read only then)
   forEachCoveredRow(t.fixed, x0, y0, x1, y1, [&](int y, int first, int last) {
     if (!ready) {
       ready = true;
@@ -288,7 +288,7 @@ std::size_t TriangleRasterizer::rasterizeNarrow(const Triangle& t, const Pipelin
   bool zeroSecondary = false;
   glm::u8vec4 flatBytes(0);  // flat, untextured and unmasked: every pixel's bytes
   const bool lod = s.texture && s.texture->needsLod();
-  TexCoordField field{};
+  TexCoordField field;  // set up with the planes when lod (read only then)
   auto secondaryOf = [&](const Vertex& u) -> const glm::vec3& {
     return t.backFacing() ? u.backSecondary : u.frontSecondary;
   };

@@ -1,9 +1,10 @@
 /* Texture images against Mesa: glTexSubImage2D over a defined level (GL_UNSIGNED_BYTE and
  * GL_FLOAT pixels, and one compiled into a display list, which keeps its pixels), glTexImage2D
- * from GL_UNSIGNED_SHORT and GL_BYTE pixels (to an unsized and a sized 8-bit format), 1D textures (glTexImage1D, glTexSubImage1D; linear
- * and nearest, repeat and clamp with a border) drawn with a 2D texture bound but disabled, and
- * glCopyTexImage2D / glCopyTexSubImage2D / glCopyTexImage1D / glCopyTexSubImage1D of what was
- * drawn, each then drawn as a texture. An incomplete 2D texture gives way to the 1D one. */
+ * from GL_UNSIGNED_SHORT and GL_BYTE pixels (to an unsized and a sized 8-bit format), 1D textures
+ * (glTexImage1D, glTexSubImage1D; linear and nearest, repeat and clamp with a border) drawn with a
+ * 2D texture bound but disabled, and glCopyTexImage2D / glCopyTexSubImage2D / glCopyTexImage1D /
+ * glCopyTexSubImage1D of what was drawn, each then drawn as a texture. An incomplete 2D texture
+ * gives way to the 1D one. */
 #include "harness.h"
 
 static void quad(float x0, float y0, float size, float s1, float t1) {

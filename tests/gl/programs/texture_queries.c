@@ -52,8 +52,9 @@ static void logLevel(const char* label, GLenum target, GLint level) {
 }
 
 static void draw(void) {
-  static const GLint formats[] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_LUMINANCE_ALPHA,
-                                  GL_ALPHA, GL_INTENSITY, GL_RGBA8, GL_RGB8, 3, 4};
+  static const GLint formats[] = {
+      GL_RGBA, GL_RGB, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_ALPHA, GL_INTENSITY, GL_RGBA8, GL_RGB8,
+      3,       4};
   static const GLubyte texels[16 * 16 * 4] = {0};
   const GLfloat border[4] = {0.25f, 1.5f, -0.5f, 0.75f};
   const GLint iborder[4] = {0x40000000, 0x7fffffff, -5, 0x20000000};

@@ -32,8 +32,8 @@ static void draw(void) {
   static const GLenum filters[] = {GL_NEAREST, GL_LINEAR};
   static const GLenum wraps[] = {GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE};
   static const GLenum envs[] = {GL_MODULATE, GL_REPLACE, GL_DECAL, GL_BLEND, GL_ADD};
-  static const GLenum formats[] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_ALPHA,
-                                   GL_INTENSITY, GL_RGBA8, 3};
+  static const GLenum formats[] = {GL_RGBA,  GL_RGB,       GL_LUMINANCE, GL_LUMINANCE_ALPHA,
+                                   GL_ALPHA, GL_INTENSITY, GL_RGBA8,     3};
   GLuint tex[64];
   int cell, i;
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
