@@ -198,16 +198,19 @@ void GLAPIENTRY glTexGeni(GLenum coord, GLenum pname, GLint param) {
   glTexGend(coord, pname, static_cast<GLdouble>(param));
 }
 void GLAPIENTRY glTexGendv(GLenum coord, GLenum pname, const GLdouble* params) {
-  if (!params) return;
-  record([=, v = planeParam(pname, params)](Context& c) { c.texGen(coord, pname, v); });
+  if (params) {
+    record([=, v = planeParam(pname, params)](Context& c) { c.texGen(coord, pname, v); });
+  }
 }
 void GLAPIENTRY glTexGenfv(GLenum coord, GLenum pname, const GLfloat* params) {
-  if (!params) return;
-  record([=, v = planeParam(pname, params)](Context& c) { c.texGen(coord, pname, v); });
+  if (params) {
+    record([=, v = planeParam(pname, params)](Context& c) { c.texGen(coord, pname, v); });
+  }
 }
 void GLAPIENTRY glTexGeniv(GLenum coord, GLenum pname, const GLint* params) {
-  if (!params) return;
-  record([=, v = planeParam(pname, params)](Context& c) { c.texGen(coord, pname, v); });
+  if (params) {
+    record([=, v = planeParam(pname, params)](Context& c) { c.texGen(coord, pname, v); });
+  }
 }
 void GLAPIENTRY glGetTexGendv(GLenum coord, GLenum pname, GLdouble* params) {
   guarded([&](Context& c) { answer(c.getTexGen(coord, pname), params); });
@@ -227,16 +230,18 @@ void GLAPIENTRY glTexParameteri(GLenum target, GLenum pname, GLint param) {
   glTexParameterf(target, pname, static_cast<GLfloat>(param));
 }
 void GLAPIENTRY glTexParameterfv(GLenum target, GLenum pname, const GLfloat* params) {
-  if (!params) return;
-  record([=, v = vectorParam(pname == GL_TEXTURE_BORDER_COLOR, params)](Context& c) {
-    c.texParameter(target, pname, v, true);
-  });
+  if (params) {
+    record([=, v = vectorParam(pname == GL_TEXTURE_BORDER_COLOR, params)](Context& c) {
+      c.texParameter(target, pname, v, true);
+    });
+  }
 }
 void GLAPIENTRY glTexParameteriv(GLenum target, GLenum pname, const GLint* params) {
-  if (!params) return;
-  record([=, v = vectorParam(pname == GL_TEXTURE_BORDER_COLOR, params)](Context& c) {
-    c.texParameter(target, pname, v, true);
-  });
+  if (params) {
+    record([=, v = vectorParam(pname == GL_TEXTURE_BORDER_COLOR, params)](Context& c) {
+      c.texParameter(target, pname, v, true);
+    });
+  }
 }
 // glTexEnv*: as Mesa, every form through the float vector (a scalar GL_TEXTURE_ENV_COLOR sets
 // (param, 0, 0, 0)).
@@ -247,16 +252,18 @@ void GLAPIENTRY glTexEnvi(GLenum target, GLenum pname, GLint param) {
   glTexEnvf(target, pname, static_cast<GLfloat>(param));
 }
 void GLAPIENTRY glTexEnvfv(GLenum target, GLenum pname, const GLfloat* params) {
-  if (!params) return;
-  record([=, v = vectorParam(pname == GL_TEXTURE_ENV_COLOR, params)](Context& c) {
-    c.texEnv(target, pname, v);
-  });
+  if (params) {
+    record([=, v = vectorParam(pname == GL_TEXTURE_ENV_COLOR, params)](Context& c) {
+      c.texEnv(target, pname, v);
+    });
+  }
 }
 void GLAPIENTRY glTexEnviv(GLenum target, GLenum pname, const GLint* params) {
-  if (!params) return;
-  record([=, v = vectorParam(pname == GL_TEXTURE_ENV_COLOR, params)](Context& c) {
-    c.texEnv(target, pname, v);
-  });
+  if (params) {
+    record([=, v = vectorParam(pname == GL_TEXTURE_ENV_COLOR, params)](Context& c) {
+      c.texEnv(target, pname, v);
+    });
+  }
 }
 
 }  // extern "C"

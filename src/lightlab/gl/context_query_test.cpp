@@ -136,7 +136,9 @@ TEST(GlQuery, EveryGlGetTypeAnswersEveryTableRow) {
 // through both queries; a cap without a row is GL_INVALID_ENUM for all three.
 TEST(GlQuery, EveryCapabilityIsOneRowForEnableIsEnabledAndGet) {
   const std::vector<CapabilityEntry>& caps = Context::capabilityTable();
-  ASSERT_EQ(caps.size(), 9u + 4u + static_cast<std::size_t>(kMaxLights) + std::size(kInertCaps));
+  // (10 switches, 4 client arrays, texgen's 4, the lights, the inert ones)
+  ASSERT_EQ(caps.size(),
+            10u + 4u + 4u + static_cast<std::size_t>(kMaxLights) + std::size(kInertCaps));
   Context c;
   for (std::size_t i = 0; i < caps.size(); ++i) {
     const GLenum cap = caps[i].cap;

@@ -68,9 +68,10 @@ struct Fragments {
 
   // The texture function's colour at pixel p from the primary colour cf. A mipmapped texture's
   // level of detail needs the triangle's coordinates at the pixel's quad (`field`); lines and
-  // points (no field) sample as magnified.
-  glm::vec4 textured(const PipelineState& s, std::size_t p, const glm::vec4& cf,
-                     const glm::vec2& st, const TexCoordField* field) const {
+  // points (no field) sample as magnified. Out of line: the untextured callers' loops stay as
+  // small as before (the bench's perpixel row).
+  [[gnu::noinline]] glm::vec4 textured(const PipelineState& s, std::size_t p, const glm::vec4& cf,
+                                       const glm::vec2& st, const TexCoordField* field) const {
     const Texture& t = *s.texture;
     glm::vec4 ct;
     if (!t.needsLod()) {

@@ -52,7 +52,7 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
   float out[8][kCapacity];  // primary RGBA, secondary RGBA
   const Vertex* v[3] = {&vertexPool[t.v[0]], &vertexPool[t.v[1]], &vertexPool[t.v[2]]};
   // A mipmapped texture's level of detail reads the coordinates at each fragment's quad.
-  TexCoordField stField{};
+  TexCoordField stField;  // set below when the level of detail needs it (read only then)
   const TexCoordField* field = nullptr;
   if (s.texture && s.texture->needsLod()) {
     glm::vec3 plane[3];
