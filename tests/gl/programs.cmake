@@ -129,3 +129,10 @@ gl_program(clip_random MAX_OVER 1 REASON "one pixel where a clipped quad strip f
 # select: selection and feedback (GL 1.1 §5.2, §5.3)
 gl_program(select_feedback)
 gl_program(select_errors)
+# tex: texture sampling on random state (filters x wraps x borders x formats x environments),
+# and mipmaps in perspective with every minification filter.
+gl_program(texture_states)
+gl_program(texture_mipmaps)
+gl_program(texture_queries)
+gl_program(texture_images)
+gl_program(texture_texgen)

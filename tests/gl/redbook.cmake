@@ -4,19 +4,16 @@
 # left at exit and what the program printed, equal). Arguments: see gl_program() in
 # CMakeLists.txt. Each program is drawn as it first appears, then after its EVENTS.
 #
-# Issue 28 is to run every RGBA program. December 2026 (session 36): 48 of the 63 agree with
-# Mesa, below (a few within a stated relaxation, with its reason). The other 15 are not
+# Issue 28 is to run every RGBA program. December 2026 (session 36): 53 of the 63 agree with
+# Mesa, below (a few within a stated relaxation, with its reason). The other 10 are not
 # registered (a failing program would be a known-red test), each with its reason;
 # `scripts/redbook-gaps.sh` lists the missing entry points again from the library.
 #
-# Call entry points liblightlab-gl lacks (the program cannot load), 9:
+# Call entry points liblightlab-gl lacks (the program cannot load), 6:
 #   font (glPushAttrib/glPopAttrib); lines model (glLineStipple); polyoff (glPolygonMode,
-#   glPolygonOffset); polys (glPolygonStipple); varray (glInterleavedArrays); texsub
-#   (glTexSubImage2D); texprox (glGetTexLevelParameteriv); texgen (glTexGen*, glTexImage1D).
+#   glPolygonOffset); polys (glPolygonStipple); varray (glInterleavedArrays).
 # Colour-index mode (GLUT_INDEX), which Mesa's OSMesa does not run either: aaindex, fogindex.
 # Load, but draw differently from Mesa:
-#   checker: GL_CLAMP sampled as GL_CLAMP_TO_EDGE (no border colour): 0.5 % of pixels over.
-#   mipmap: mipmaps are not sampled (level 0 only): 6.5 % of pixels over.
 #   aargb anti: GL_LINE_SMOOTH at glLineWidth(1.5): llvmpipe draws antialiased wide lines
 #     (coverage in alpha); ours are aliased and 1 pixel wide (1.0 % and 4.6 % of pixels over).
 
@@ -100,3 +97,10 @@ gl_program(picksquare REDBOOK EVENTS
            "mouse left down 16 16;mouse left down 50 50;mouse left down 50 50;mouse left down 83 20;mouse left down 33 66;mouse right down 50 50")
 gl_program(pickdepth REDBOOK EVENTS
            "mouse left down 60 100;mouse left down 100 100;mouse left down 125 75;mouse left down 10 190;mouse left up 100 100")
+
+# tex:
+gl_program(checker REDBOOK)
+gl_program(mipmap REDBOOK)
+gl_program(texsub REDBOOK EVENTS "key s")
+gl_program(texprox REDBOOK)
+gl_program(texgen REDBOOK EVENTS "key e" "key s")

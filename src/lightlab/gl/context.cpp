@@ -147,8 +147,9 @@ raster::PipelineState Context::pipelineState(bool forDraw) {
     s.lighting = lightingSnapshot();
     s.variant = lighting_.variant;
   }
-  if (texturing_.enabled2D) s.texture = sampledTexture();
-  s.texEnv = fromGl(kTexEnvNames, texturing_.envMode).value_or(TexEnvMode::Modulate);
+  if (texturing_.enabled2D || texturing_.enabled1D) s.texture = sampledTexture();
+  s.texEnv = texEnvMode();
+  s.texEnvColor = texturing_.envColor;
   s.fog = fog.forDraw();
   return s;
 }

@@ -38,6 +38,8 @@ const std::vector<CapabilityEntry>& Context::capabilityTable() {
          [](Context& c, GLenum, bool on) { c.texturing_.enabled2D = on; }},
         {GL_FOG, [](C c, GLenum) { return c.fog.enabled; },
          [](Context& c, GLenum, bool on) { c.fog.enabled = on; }},
+        {GL_TEXTURE_1D, [](C c, GLenum) { return c.texturing_.enabled1D; },
+         [](Context& c, GLenum, bool on) { c.texturing_.enabled1D = on; }},
         {GL_SCISSOR_TEST, [](C c, GLenum) { return c.raster_.scissorTest; },
          [](Context& c, GLenum, bool on) { c.raster_.scissorTest = on; }},
         // lightlab's: shadow maps for the lit triangles; disabling draws what was recorded.
@@ -64,6 +66,13 @@ const std::vector<CapabilityEntry>& Context::capabilityTable() {
     fragmentCapabilities(t);
     for (const CapabilityEntry& e : evalCapabilities()) t.push_back(e);
     for (const CapabilityEntry& e : clipCapabilities()) t.push_back(e);
+    for (GLenum cap : {GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q}) {
+      t.push_back({cap,
+                   [](C c, GLenum k) { return c.texturing_.gen[k - GL_TEXTURE_GEN_S].enabled; },
+                   [](Context& c, GLenum k, bool on) {
+                     c.texturing_.gen[k - GL_TEXTURE_GEN_S].enabled = on;
+                   }});
+    }
     for (GLenum cap : kInertCaps) {
       t.push_back({cap, [](C c, GLenum k) { return c.inertCaps_.at(k); },
                    [](Context& c, GLenum k, bool on) { c.inertCaps_[k] = on; }});

@@ -136,10 +136,10 @@ TEST(GlQuery, EveryGlGetTypeAnswersEveryTableRow) {
 // through both queries; a cap without a row is GL_INVALID_ENUM for all three.
 TEST(GlQuery, EveryCapabilityIsOneRowForEnableIsEnabledAndGet) {
   const std::vector<CapabilityEntry>& caps = Context::capabilityTable();
-  // 10 switches (GL_FOG among them), 4 client arrays, the 4 fragment operations'
-  // (context_fragments.cpp), the lights, the evaluators' 2 × 9 maps and GL_AUTO_NORMAL, and the
-  // user clip planes.
-  ASSERT_EQ(caps.size(), 10u + 4u + 4u + static_cast<std::size_t>(kMaxLights) +
+  // 11 switches (GL_FOG and GL_TEXTURE_1D among them), 4 client arrays, the 4 fragment
+  // operations' (context_fragments.cpp), texgen's 4, the lights, the inert ones, the
+  // evaluators' 2 × 9 maps and GL_AUTO_NORMAL, and the user clip planes.
+  ASSERT_EQ(caps.size(), 11u + 4u + 4u + 4u + static_cast<std::size_t>(kMaxLights) +
                              std::size(kInertCaps) + 2u * kEvalAttribs + 1u +
                              static_cast<std::size_t>(kMaxClipPlanes));
   Context c;

@@ -258,12 +258,15 @@ std::size_t TriangleRasterizer::rasterizeTriangle(const Triangle& t, const Pipel
   const float invW[3] = {rasterVertices[t.v[0]].invW, rasterVertices[t.v[1]].invW,
                          rasterVertices[t.v[2]].invW};
   const Vertex* v[3] = {&vertexPool[t.v[0]], &vertexPool[t.v[1]], &vertexPool[t.v[2]]};
+  const bool lod = s.texture && s.texture->needsLod();
+  TexCoordField field;  // set up with the planes when lod (read only then)
   forEachCoveredRow(t.fixed, x0, y0, x1, y1, [&](int y, int first, int last) {
     if (!ready) {
       ready = true;
       depth = depthPlaneOf(t);
       if (smooth) colors = smoothColorsOf(t, s.colorSum);
       if (s.texture || s.fog) planesOf(t, plane);
+      if (lod) field = texCoordFieldOf(plane, invW, v);
     }
     count += std::size_t(last - first + 1);
     const std::size_t row = std::size_t(y) * std::size_t(fb.width);
@@ -286,7 +289,7 @@ std::size_t TriangleRasterizer::rasterizeTriangle(const Triangle& t, const Pipel
         if (s.texture) st = interp<3>(v, w.b, &Vertex::st);
         if (s.fog) fog = fogFactor(*s.fog, fogCoordinate<3>(v, w.b));
       }
-      writeColor(s, p, z, primary, secondary, st, fog);
+      writeColor(s, p, z, primary, secondary, st, fog, lod ? &field : nullptr);
     }
   });
   return count;
@@ -317,6 +320,8 @@ std::size_t TriangleRasterizer::rasterizeNarrow(const Triangle& t, const Pipelin
   glm::vec3 plane[3];
   bool zeroSecondary = false;
   glm::u8vec4 flatBytes(0);  // flat, untextured and unmasked: every pixel's bytes
+  const bool lod = s.texture && s.texture->needsLod();
+  TexCoordField field;  // set up with the planes when lod (read only then)
   auto secondaryOf = [&](const Vertex& u) -> const glm::vec3& {
     return t.backFacing() ? u.backSecondary : u.frontSecondary;
   };
@@ -325,6 +330,7 @@ std::size_t TriangleRasterizer::rasterizeNarrow(const Triangle& t, const Pipelin
       ready = true;
       invArea2 = 1.0f / float(t.fixed.area2);
       if (weighted) edgePlanesOf(t, plane);
+      if (lod) field = texCoordFieldOf(plane, invW, v);
       // A secondary colour zero at every vertex interpolates to zero: it is not
       // interpolated.
       zeroSecondary = smooth && (!s.colorSum || (secondaryOf(*v[0]) == glm::vec3(0.0f) &&
@@ -341,7 +347,8 @@ std::size_t TriangleRasterizer::rasterizeNarrow(const Triangle& t, const Pipelin
       if (plainColor) {
         fb.color[p] = flatBytes;
       } else {
-        shadeColor<3>(s, p, depth, v, w.b, flatPrimary, flatSecondary, t.backFacing());
+        shadeColor<3>(s, p, depth, v, w.b, flatPrimary, flatSecondary, t.backFacing(),
+                      lod ? &field : nullptr);
       }
       return;
     }
@@ -360,7 +367,8 @@ std::size_t TriangleRasterizer::rasterizeNarrow(const Triangle& t, const Pipelin
     }
     writeColor(s, p, depth, primary, secondary,
                s.texture ? interp<3>(v, w.b, &Vertex::st) : glm::vec2(0.0f),
-               s.fog ? fogFactor(*s.fog, fogCoordinate<3>(v, w.b)) : 1.0f);
+               s.fog ? fogFactor(*s.fog, fogCoordinate<3>(v, w.b)) : 1.0f,
+               lod ? &field : nullptr);
   };
   // Staging found the coverage of a triangle with small bounds.
   if (t.hasMask()) {
