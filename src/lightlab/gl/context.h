@@ -428,9 +428,11 @@ class Context {
   void copyTexSubImage(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y,
                        GLsizei width, GLsizei height, int dims);
   /// The client's width × height pixels (arguments valid by texImageError) as RGBA8 under the
-  /// unpack alignment. Null pixels give zero texels (GL leaves them undefined).
+  /// unpack modes (`modes`, else the context's). Null pixels give zero texels (GL leaves them
+  /// undefined).
   std::vector<glm::u8vec4> unpackTexImage(GLsizei width, GLsizei height, GLenum format,
-                                          const void* pixels) const;
+                                          const void* pixels,
+                                          const PixelStoreModes* modes = nullptr) const;
   /// The same for any of glTexImage's types (GL 2.1 table 3.5: bytes, shorts, ints, floats).
   std::vector<glm::u8vec4> unpackTexImage(GLsizei width, GLsizei height, GLenum format, GLenum type,
                                           const void* pixels) const;

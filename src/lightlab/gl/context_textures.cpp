@@ -84,13 +84,14 @@ TextureObject* Context::boundTextureObject(GLenum target) {
 }
 
 std::vector<glm::u8vec4> Context::unpackTexImage(GLsizei width, GLsizei height, GLenum format,
-                                                 const void* pixels) const {
+                                                 const void* pixels,
+                                                 const PixelStoreModes* modes) const {
   const int n = formatComponents(format);
   std::vector<glm::u8vec4> texels(
       static_cast<std::size_t>(width) * static_cast<std::size_t>(height), glm::u8vec4(0));
   if (pixels == nullptr) return texels;
   // Under every unpack mode (GL 2.1 §3.6.4); one byte a component, so no byte swapping.
-  const ImageLayout layout = imageLayout(pixels_.unpack, width, n, 1);
+  const ImageLayout layout = imageLayout(modes ? *modes : pixels_.unpack, width, n, 1);
   const auto* src = static_cast<const unsigned char*>(pixels) + layout.first;
   for (GLsizei y = 0; y < height; ++y) {
     const unsigned char* row = src + static_cast<std::size_t>(y) * layout.rowBytes;
@@ -165,12 +166,15 @@ std::vector<glm::u8vec4> Context::unpackTexImage(GLsizei width, GLsizei height, 
     return x <= 0 ? static_cast<unsigned char>(0) : unorm(static_cast<std::uint64_t>(x), bits - 1);
   };
   const std::size_t count = static_cast<std::size_t>(width) * static_cast<std::size_t>(n);
-  const GLint alignment = client_.unpackAlignment;
-  const std::size_t stride = rowStride(width, n * static_cast<int>(size), alignment);
-  // The bytes in the layout GL_UNSIGNED_BYTE rows have under the same alignment.
-  const std::size_t byteStride = rowStride(width, n, alignment);
+  // The source under every unpack mode but byte swapping (as the byte path); the bytes packed
+  // tight (alignment 1, no skips) and read back as such.
+  const ImageLayout layout = imageLayout(pixels_.unpack, width, n, static_cast<int>(size));
+  const std::size_t stride = layout.rowBytes;
+  const std::size_t byteStride = count;
+  PixelStoreModes tight;
+  tight.alignment = 1;
   std::vector<unsigned char> bytes(byteStride * static_cast<std::size_t>(height));
-  const auto* src = static_cast<const unsigned char*>(pixels);
+  const auto* src = static_cast<const unsigned char*>(pixels) + layout.first;
   for (GLsizei y = 0; y < height; ++y) {
     const unsigned char* row = src + static_cast<std::size_t>(y) * stride;
     for (std::size_t i = 0; i < count; ++i) {
@@ -216,7 +220,7 @@ std::vector<glm::u8vec4> Context::unpackTexImage(GLsizei width, GLsizei height, 
       bytes[static_cast<std::size_t>(y) * byteStride + i] = v;
     }
   }
-  return unpackTexImage(width, height, format, bytes.data());
+  return unpackTexImage(width, height, format, bytes.data(), &tight);
 }
 
 namespace {
