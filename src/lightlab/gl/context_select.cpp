@@ -97,15 +97,10 @@ bool isFeedbackType(GLenum type) {
 }
 
 std::vector<Primitive> assembleForFeedback(GLenum mode, std::size_t vertexCount) {
-  if (mode != GL_QUADS) return assemble(mode, vertexCount);
-  // draw_decompose_tmp.h with the last vertex provoking: (v0, v1, v3), (v1, v2, v3).
-  std::vector<Primitive> out;
-  const auto n = static_cast<std::uint32_t>(vertexCount);
-  for (std::uint32_t i = 0; i + 3 < n; i += 4) {
-    out.push_back({{i, i + 1, i + 3}, 3, 2, i + 3});
-    out.push_back({{i + 1, i + 2, i + 3}, 3, 2, i + 3});
-  }
-  return out;
+  // Mesa's draw module decomposes them (draw_decompose_tmp.h, the last vertex provoking): quads
+  // (v0, v1, v3), (v1, v2, v3); quad strips (v2, v0, v3) before (v0, v1, v3) — assemble's
+  // order for a batch Mesa clips.
+  return assemble(mode, vertexCount, false, true);
 }
 
 void projectFeedbackVertex(FeedbackVertex& v, const FeedbackViewport& vp) {
