@@ -122,6 +122,57 @@ TEST(FormFactor, PerpendicularRectanglesSharingAnEdgeAreHowellsAndReciprocal) {
   EXPECT_NEAR(w1 * l * f12, w2 * l * f21, 2e-3);  // reciprocity: A1 F12 = A2 F21
 }
 
+// A disc of radius r at height h above the origin, facing down, as a fan of `sides` triangles
+// (the form factor of unoccluded polygons adds up; a 1024-gon's area is the disc's within 7e-6).
+double pointToCeilingDisc(const glm::dvec3& p, const glm::dvec3& n, double r, double h,
+                          int sides = 1024) {
+  double f = 0.0;
+  const glm::dvec3 c(0.0, 0.0, h);
+  for (int k = 0; k < sides; ++k) {
+    const double a0 = 2 * kPi * k / sides, a1 = 2 * kPi * (k + 1) / sides;
+    // Clockwise seen from above: counter-clockwise seen from below, where it faces.
+    const std::array<glm::dvec3, 3> tri{c, glm::dvec3(r * std::cos(a1), r * std::sin(a1), h),
+                                        glm::dvec3(r * std::cos(a0), r * std::sin(a0), h)};
+    f += pointToPolygonFormFactor(p, n, tri);
+  }
+  return f;
+}
+
+TEST(FormFactor, ParallelCoaxialDiscsAreHowellsAndReciprocal) {
+  // Howell B-13: a differential area to a parallel coaxial disc, F = r^2 / (r^2 + h^2).
+  const glm::dvec3 up(0.0, 0.0, 1.0);
+  for (const auto& [r, h] : {std::array{1.0, 1.0}, std::array{0.2, 3.0}, std::array{5.0, 0.5}}) {
+    EXPECT_NEAR(pointToCeilingDisc(glm::dvec3(0.0), up, r, h), r * r / (r * r + h * h), 2e-5)
+        << "r " << r << " h " << h;
+  }
+  // Howell C-41: disc r1 to a parallel coaxial disc r2 at distance h, with R = r / h,
+  // X = 1 + (1 + R2^2) / R1^2: F12 = (X - sqrt(X^2 - 4 (R2 / R1)^2)) / 2.
+  auto howell = [](double r1, double r2, double h) {
+    const double R1 = r1 / h, R2 = r2 / h, X = 1 + (1 + R2 * R2) / (R1 * R1);
+    return (X - std::sqrt(X * X - 4 * (R2 / R1) * (R2 / R1))) / 2;
+  };
+  // F(A1 -> A2) = (1/A1) ∫ F(dA -> A2) dA: the midpoint rule on rings of equal area.
+  auto discToDisc = [](double r1, double r2, double h) {
+    const int rings = 48, spokes = 48;
+    double sum = 0.0;
+    for (int i = 0; i < rings; ++i) {
+      const double rho = r1 * std::sqrt((i + 0.5) / rings);
+      for (int j = 0; j < spokes; ++j) {
+        const double a = 2 * kPi * (j + 0.5) / spokes;
+        sum += pointToCeilingDisc(glm::dvec3(rho * std::cos(a), rho * std::sin(a), 0.0),
+                                  glm::dvec3(0.0, 0.0, 1.0), r2, h, 256);
+      }
+    }
+    return sum / (rings * spokes);
+  };
+  const double r1 = 1.0, r2 = 2.0, h = 1.5;
+  const double f12 = discToDisc(r1, r2, h), f21 = discToDisc(r2, r1, h);  // mirrored: the same
+  EXPECT_NEAR(f12, howell(r1, r2, h), 1e-3);
+  EXPECT_NEAR(f21, howell(r2, r1, h), 1e-3);
+  EXPECT_NEAR(r1 * r1 * f12, r2 * r2 * f21, 2e-3);  // reciprocity: A1 F12 = A2 F21
+  EXPECT_GT(f12, 0.5);  // a real configuration: the larger disc takes most of the smaller's light
+}
+
 // The SIMD form factors of a shot (one lane per receiver) are pointToPolygonFormFactor's, for
 // receivers all round a triangle: in front and behind, above and below its plane, facing every
 // way; −1 exactly where the receiver's tangent plane cuts the triangle.
