@@ -18,6 +18,7 @@ add_library(lightlab_gl_objects OBJECT
 # Mesa's evaluator arithmetic, operation for operation: no fused multiply-adds.
 set_source_files_properties(eval.cpp context_eval.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_sources(lightlab_gl_objects PRIVATE api_select.cpp context_select.cpp)
+target_sources(lightlab_gl_objects PRIVATE api_attrib.cpp context_attrib.cpp)
 # Selection and feedback round as Mesa's C clipper does: no multiply-add the source does not spell.
 set_source_files_properties(context_select.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 set_target_properties(lightlab_gl_objects PROPERTIES
@@ -49,7 +50,7 @@ if(NOT LIGHTLAB_BUILD_TESTS)
   return()
 endif()
 add_executable(gl_test gl_test.cpp context_query_test.cpp entry_test.cpp eval_test.cpp shadows_test.cpp)
-target_sources(gl_test PRIVATE select_test.cpp)
+target_sources(gl_test PRIVATE select_test.cpp attrib_test.cpp)
 # gl_test also draws scenes with the CPU renderer (render/) to compare with the C API, and reads
 # the entry points' sources (entry_test.cpp: each runs through entry.h's guard).
 target_link_libraries(gl_test PRIVATE lightlab_gl_objects lightlab::render GTest::gtest_main

@@ -24,6 +24,7 @@
 #include "lightlab/fixed/names.h"
 #include "lightlab/fixed/raster_state.h"
 #include "lightlab/fixed/texture.h"
+#include "lightlab/gl/attrib.h"
 #include "lightlab/gl/clip_planes.h"
 #include "lightlab/gl/context_fog.h"
 #include "lightlab/gl/eval.h"
@@ -555,6 +556,22 @@ class Context {
   void feedbackRasterPosition(GLenum token, const glm::vec4& window, const glm::vec4& color,
                               const glm::vec4& texcoord);
 
+  // The attribute stacks and glInterleavedArrays (context_attrib.cpp, attrib.h).
+  /// glPushAttrib: the groups of mask (attrib.h's list) saved; GL_STACK_OVERFLOW at
+  /// kMaxAttribStackDepth. glPopAttrib restores the top (GL_STACK_UNDERFLOW when empty). Both
+  /// GL_INVALID_OPERATION between Begin and End.
+  void pushAttrib(GLbitfield mask);
+  void popAttrib();
+  /// The same for the client state (GL_CLIENT_PIXEL_STORE_BIT, GL_CLIENT_VERTEX_ARRAY_BIT).
+  void pushClientAttrib(GLbitfield mask);
+  void popClientAttrib();
+  /// glInterleavedArrays (GL 1.1 §2.8): the arrays of format (14 of them) enabled and pointed
+  /// into `pointer` with `stride` (0: the format's own), the others disabled, as Mesa;
+  /// GL_INVALID_VALUE for a negative stride, then GL_INVALID_ENUM for another format.
+  void interleavedArrays(GLenum format, GLsizei stride, const void* pointer);
+  /// GL_ATTRIB_STACK_DEPTH and friends: rows of the glGet table.
+  static std::vector<QueryEntry> attribQueries();
+
   // Shadows (context_shadows.cpp): GL_SHADOWS_LIGHTLAB.
   /// While GL_SHADOWS_LIGHTLAB is enabled, glEnd records its primitives instead of drawing them;
   /// this draws what was recorded: each shadowing light's depth passes over the recorded lit
@@ -570,6 +587,8 @@ class Context {
   }
 
  private:
+  friend struct AttribNode;  // attrib.h's groups name the members they save
+  friend struct ClientAttribNode;
   struct PipelineSink;
   /// What drawShadowed draws: a PrimitiveSink that keeps the primitives (context_shadows.cpp).
   struct ShadowRecording;
@@ -772,6 +791,7 @@ class Context {
   } lists_;
 
   SelectAttrib select_;  ///< the render mode, the name stack, the select and feedback buffers
+  AttribStacks attrib_;  ///< glPushAttrib's and glPushClientAttrib's stacks (attrib.h)
 
   // The surface.
   std::unique_ptr<raster::Framebuffer> framebuffer_;

@@ -282,6 +282,7 @@ const std::vector<QueryEntry>& Context::queryTable() {
     };
     fragmentQueries(t);
     for (const QueryEntry& q : evalQueries()) t.push_back(q);
+    for (const QueryEntry& q : attribQueries()) t.push_back(q);
     // Every capability (GL_LIGHTING, GL_LIGHTi, the client arrays, the inert switches ...).
     for (const CapabilityEntry& cap : capabilityTable()) {
       t.push_back({cap.cap, kBool, 1, [](C c, GLenum pname, double* v) {
