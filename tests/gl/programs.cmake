@@ -136,3 +136,6 @@ gl_program(texture_mipmaps)
 gl_program(texture_queries)
 gl_program(texture_images)
 gl_program(texture_texgen)
+# attrib: glPushAttrib/glPopAttrib and the client stack on random state, every group queried
+# and drawn (issue 28)
+gl_program(attrib_random)
