@@ -104,3 +104,13 @@ gl_program(mipmap REDBOOK)
 gl_program(texsub REDBOOK EVENTS "key s")
 gl_program(texprox REDBOOK)
 gl_program(texgen REDBOOK EVENTS "key e" "key s")
+
+# attrib: font (glPushAttrib(GL_LIST_BIT) around glListBase/glCallLists of bitmap glyphs);
+# varray (glInterleavedArrays(GL_C3F_V3F) after a left click; right clicks cycle glDrawArrays,
+# glArrayElement and glDrawElements), each picture compared: all within 1 level, 99.5-100 %
+# exact — the pipeline's rounding of smooth colours over its large triangles, as its first
+# picture (glVertexPointer/glColorPointer, no interleaving) already shows: 99.67 %.
+gl_program(font REDBOOK)
+gl_program(varray REDBOOK MIN_EXACT 0.994 EVENTS shot "mouse right down 10 10" shot
+           "mouse right down 10 10" shot "mouse left down 10 10" shot "mouse right down 10 10" shot
+           "mouse right down 10 10" REASON "smooth colours over 350-pixel triangles: 0.5 % one level off (the pipeline's interpolation rounding, as without glInterleavedArrays)")
