@@ -177,6 +177,56 @@ TEST(GlAttrib, InterleavedArraysUsesMesasLayout) {
   EXPECT_EQ(c.getError(), static_cast<GLenum>(GL_INVALID_ENUM));
 }
 
+std::vector<glm::u8vec4> drawQuad(Context& c) {
+  c.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  c.begin(GL_QUADS);
+  c.normal({0.0f, 0.0f, 3.0f});  // not of unit length: GL_NORMALIZE shows
+  const float corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  for (const auto& p : corners) {
+    c.texCoord({(p[0] + 1) / 2, (p[1] + 1) / 2, 0, 1});
+    c.vertex({p[0], p[1], 0, 1});
+  }
+  c.end();
+  const auto& color = c.framebuffer()->color;
+  return {color.begin(), color.end()};
+}
+
+// What a pop restores reaches the pixels: the texture sampled again with the popped parameters,
+// the normals transformed again under the popped GL_NORMALIZE.
+TEST(GlAttrib, APopReachesTheNextDraw) {
+  Context c;
+  c.bindSurface(8, 8);
+  GLuint name;
+  c.genTextures(1, &name);
+  c.bindTexture(GL_TEXTURE_2D, name);
+  TexImage image;
+  image.width = image.height = 2;
+  image.texels = {{255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 255}, {255, 255, 255, 255}};
+  c.texImage(image);
+  c.texParameter(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, {GL_NEAREST, 0, 0, 0}, false);
+  c.texParameter(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, {GL_NEAREST, 0, 0, 0}, false);
+  c.enable(GL_TEXTURE_2D, true);
+  const auto nearest = drawQuad(c);
+  c.pushAttrib(GL_TEXTURE_BIT);
+  c.texParameter(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, {GL_LINEAR, 0, 0, 0}, false);
+  EXPECT_NE(drawQuad(c), nearest);
+  c.popAttrib();
+  EXPECT_EQ(drawQuad(c), nearest);
+
+  c.enable(GL_TEXTURE_2D, false);
+  c.enable(GL_LIGHTING, true);
+  c.enable(GL_LIGHT0, true);
+  const GLfloat dim[4] = {0.2f, 0.2f, 0.2f, 1.0f};
+  c.material(GL_FRONT_AND_BACK, GL_DIFFUSE, dim);
+  const auto unnormalized = drawQuad(c);
+  c.pushAttrib(GL_TRANSFORM_BIT);
+  c.enable(GL_NORMALIZE, true);
+  EXPECT_NE(drawQuad(c), unnormalized);
+  c.popAttrib();
+  EXPECT_EQ(drawQuad(c), unnormalized);
+  EXPECT_EQ(c.getError(), kNoError);
+}
+
 // GL 1.1 §5.4: glPushAttrib/glPopAttrib compile; the client stack's commands run at once.
 TEST(GlAttrib, ServerPushesCompileClientPushesRunAtOnce) {
   Context c;

@@ -344,7 +344,8 @@ static void stepTextureEnv(void) {
   glTexGeni(
       coords[i], GL_TEXTURE_GEN_MODE,
       i < 2 && next() % 4u == 0 ? GL_SPHERE_MAP : (coin() ? GL_OBJECT_LINEAR : GL_EYE_LINEAR));
-  toggle(gens[i]);
+  /* GL_TEXTURE_GEN_Q stays off: a q through 0 inside a primitive has no exact answer. */
+  if (i < 3) toggle(gens[i]);
 }
 static void stepPixelStore(void) {
   static const GLenum bools[] = {GL_PACK_SWAP_BYTES, GL_PACK_LSB_FIRST, GL_UNPACK_SWAP_BYTES,
@@ -723,7 +724,9 @@ static void logAll(const char* frame) {
   logError(what);
 }
 
-/* The frame's picture in its 16x16 cell: a lit, textured quad, a triangle across it, and the
+/* The frame's picture in its 16x16 cell: a lit, textured quad (planar, z = 0.25 + 0.1 x + 0.05 y,
+ * and in front of the eye: its depth does not depend on the diagonal it is split along, and fog's
+ * |z| is linear over it), a triangle across it, and the
  * client arrays' triangle — with the state as the steps left it, but the cell's own viewport and
  * scissor box (put back afterwards). */
 static void drawCell(int frame) {
@@ -752,19 +755,19 @@ static void drawCell(int frame) {
   glNormal3f(0.2f, 0.3f, 0.9f);
   glColor4f(0.9f, 0.4f, 0.2f, 0.8f);
   glTexCoord2f(-0.13f, -0.21f);
-  glVertex3f(-0.83f, -0.77f, 0.3f);
+  glVertex3f(-0.83f, -0.77f, 0.1285f);
   glNormal3f(-0.3f, 0.1f, 0.95f);
   glColor4f(0.3f, 0.8f, 0.4f, 0.6f);
   glTexCoord2f(1.17f, -0.09f);
-  glVertex3f(0.79f, -0.81f, 0.05f);
+  glVertex3f(0.79f, -0.81f, 0.2885f);
   glNormal3f(0.1f, -0.4f, 0.9f);
   glColor4f(0.2f, 0.3f, 0.9f, 1.0f);
   glTexCoord2f(1.07f, 1.19f);
-  glVertex3f(0.86f, 0.74f, 0.45f);
+  glVertex3f(0.86f, 0.74f, 0.373f);
   glNormal3f(0.0f, 0.0f, 1.0f);
   glColor4f(0.7f, 0.7f, 0.1f, 0.4f);
   glTexCoord2f(-0.11f, 1.03f);
-  glVertex3f(-0.76f, 0.82f, 0.2f);
+  glVertex3f(-0.76f, 0.82f, 0.215f);
   glEnd();
   glBegin(GL_TRIANGLES);
   glColor4f(0.1f, 0.9f, 0.8f, 0.7f);
