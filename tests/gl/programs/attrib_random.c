@@ -399,7 +399,7 @@ static void stepArrays(void) {
  * on top is forgotten by its pop, so an earlier push's pop leaves that state as it is. GL says
  * a pop restores everything its push saved. Before each pop, this changes one state of every
  * group and puts it back (with a query between, which flushes Mesa's current values), so Mesa
- * marks every group and restores what GL restores. (docs/gl.md; attrib_mesa_bugs shows it.) */
+ * marks every group and restores what GL restores. (docs/gl.md; mesaDepartures() shows it.) */
 static void touchAll(void) {
   GLfloat f4[4], g4[4], z[2];
   GLdouble d[2];
@@ -981,7 +981,7 @@ static void draw(void) {
   interleavedFormats();
   mesaDepartures();
   /* The lights' switches stay as they are here (Mesa's glPopAttrib(GL_ENABLE_BIT) leaves
-   * GL_LIGHTi alone: attrib_mesa_bugs), and GL_COLOR_MATERIAL off (Mesa's tracked material
+   * GL_LIGHTi alone: mesaDepartures()), and GL_COLOR_MATERIAL off (Mesa's tracked material
    * reads back differently: docs/gl.md). */
   glEnable(GL_LIGHT0);
   glEnable(GL_LIGHT2);
