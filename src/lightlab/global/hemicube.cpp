@@ -30,7 +30,19 @@ struct Hemicube::Impl {
   std::vector<glm::vec3> normals;  ///< per element, unit (front: counter-clockwise)
   std::vector<raster::PipelineVertex> vertices;
   std::vector<std::uint32_t> indices;
+  std::vector<glm::vec4> clip;       ///< this face's clip-space corners
+  std::vector<std::uint32_t> drawn;  ///< this face's elements that may cover a pixel
 };
+
+namespace {
+
+// The clip planes (|x|, |y|, |z| ≤ w) a clip-space point is outside of, one bit each.
+unsigned outside(const glm::vec4& c) {
+  return unsigned(c.x > c.w) | unsigned(c.x < -c.w) << 1 | unsigned(c.y > c.w) << 2 |
+         unsigned(c.y < -c.w) << 3 | unsigned(c.z > c.w) << 4 | unsigned(c.z < -c.w) << 5;
+}
+
+}  // namespace
 
 Hemicube::Hemicube(int resolution) {
   if (resolution < 8 || resolution > 4096 || resolution % 2 != 0) {
@@ -69,6 +81,8 @@ void Hemicube::setElements(std::span<const glm::vec3> corners) {
   impl_->normals.resize(count);
   impl_->vertices.resize(3 * count);
   impl_->indices.resize(3 * count);
+  impl_->clip.resize(3 * count);
+  impl_->drawn.reserve(count);
   for (std::size_t e = 0; e < count; ++e) {
     const glm::vec3 c =
         glm::cross(corners[3 * e + 1] - corners[3 * e], corners[3 * e + 2] - corners[3 * e]);
@@ -111,12 +125,31 @@ void Hemicube::formFactors(const glm::dvec3& centre, const glm::dvec3& n, double
   for (std::size_t f = 0; f < faces.size(); ++f) {
     const glm::dmat4 clipFromEye =
         projection * glm::lookAt(centre, centre + faces[f].first, faces[f].second);
-    for (std::size_t v = 0; v < h.vertices.size(); ++v) {
-      h.vertices[v].clip = glm::vec4(clipFromEye * glm::dvec4(glm::dvec3(h.corners[v]), 1.0));
+    for (std::size_t v = 0; v < h.clip.size(); ++v) {
+      h.clip[v] = glm::vec4(clipFromEye * glm::dvec4(glm::dvec3(h.corners[v]), 1.0));
+    }
+    // Only the elements that may reach this face go to the rasterizer: one whose three corners
+    // are outside the same clip plane covers no pixel (clipped whole, or beyond the viewport in
+    // the guard band), so leaving it out changes no pixel; most elements are behind one plane.
+    h.drawn.clear();
+    for (std::uint32_t e = 0; e < count; ++e) {
+      if ((outside(h.clip[3 * e]) & outside(h.clip[3 * e + 1]) & outside(h.clip[3 * e + 2])) == 0)
+        h.drawn.push_back(e);
     }
     h.pipeline.clearColor(glm::vec4(0.0f));
     h.pipeline.clearDepth(1.0f);
-    h.pipeline.triangles(h.vertices, h.indices);
+    if (!h.drawn.empty()) {
+      // In the elements' order (ties in depth go to the first drawn, as with every element).
+      const std::span<raster::PipelineVertex> stored = h.pipeline.vertexStorage(3 * h.drawn.size());
+      for (std::size_t j = 0; j < h.drawn.size(); ++j) {
+        for (std::size_t k = 0; k < 3; ++k) {
+          const std::size_t v = 3 * std::size_t(h.drawn[j]) + k;
+          stored[3 * j + k] = h.vertices[v];
+          stored[3 * j + k].clip = h.clip[v];
+        }
+      }
+      h.pipeline.drawStored(std::span(h.indices).first(3 * h.drawn.size()));
+    }
     h.pipeline.flush();
     const raster::Framebuffer& fb = h.pipeline.framebuffer();
     const std::vector<float>& delta = f == 0 ? h.top : h.side;
