@@ -13,9 +13,20 @@ jobs=$(nproc)
 werror=OFF
 [ "${CI:-}" = "true" ] && werror=ON
 
+# timed NAME COMMAND...: runs it, then prints its wall and CPU time (user + sys of what it ran).
+# CPU seconds (user + sys) of this shell's finished children: /proc's cutime and cstime.
+cpu() { awk -v hz="$(getconf CLK_TCK)" '{ printf "%.0f", ($16 + $17) / hz }' "/proc/$$/stat"; }
+timed() {
+  local name=$1 t0=$SECONDS c0
+  shift
+  c0=$(cpu)
+  "$@"
+  printf 'build.sh: %s: %d s wall, %d s CPU\n' "$name" $((SECONDS - t0)) $(($(cpu) - c0))
+}
+
 build() {  # $1 = preset
   cmake --preset "$1" -DLIGHTLAB_WERROR=$werror >/dev/null
-  cmake --build --preset "$1" -j "$jobs"
+  timed "build $1" cmake --build --preset "$1" -j "$jobs"
 }
 
 case "$cmd" in
@@ -29,7 +40,7 @@ case "$cmd" in
     scripts/install-deps.sh
     [ "${CI:-}" = "true" ] && rm -rf build/release
     build release
-    ctest --preset release -j "$jobs"
+    timed "ctest release" ctest --preset release -j "$jobs"
     ;;
   studio)
     scripts/install-deps.sh
@@ -41,7 +52,7 @@ case "$cmd" in
     scripts/install-deps.sh
     [ "${CI:-}" = "true" ] && rm -rf build/asan-ubsan
     build asan-ubsan
-    ctest --preset asan-ubsan -j "$jobs"
+    timed "ctest asan-ubsan" ctest --preset asan-ubsan -j "$jobs"
     ;;
   *)
     echo "usage: ./build.sh [run|test|asan|studio]" >&2
