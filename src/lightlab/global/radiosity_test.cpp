@@ -370,7 +370,9 @@ TEST(Radiosity, HemicubeAndRayCastingAgree) {
   RadiositySettings settings;
   settings.elementSize = 0.15f;
   settings.patchLevels = 1;
-  settings.tolerance = 0.01f;
+  // 2 % unshot: the difference is the one at 1 % (0.0279 both), with 17 % fewer hemicube shots
+  // (2525 instead of 3041: this test's time under the sanitizers).
+  settings.tolerance = 0.02f;
   settings.ambient = false;
   settings.visibilitySamples = 16;
   const RadiositySolution rays = solveRadiosity(s, settings);
