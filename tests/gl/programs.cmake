@@ -136,3 +136,8 @@ gl_program(texture_mipmaps)
 gl_program(texture_queries)
 gl_program(texture_images)
 gl_program(texture_texgen)
+
+# lines: line and point state, widths, sizes, stipple and smoothing against Mesa (issue 28).
+gl_program(lines_state)
+gl_program(lines_random)
+gl_program(points_random)

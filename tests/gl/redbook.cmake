@@ -81,7 +81,7 @@ gl_program(stencil REDBOOK)
 
 # eval: the evaluators' programs, and GLU's NURBS (Mesa's libGLU draws them with glMap2f and
 # glEvalMesh2, which went to GLVND's do-nothing libGL before liblightlab-gl had them).
-gl_program(bezcurve REDBOOK MAX_OVER 96 REASON "its four control points are drawn with glPointSize(5.0): points are 1 pixel wide here (4 x 24 pixels); the curve itself agrees")
+gl_program(bezcurve REDBOOK)
 gl_program(bezmesh REDBOOK)
 gl_program(texturesurf REDBOOK MAX_OVER 1 REASON "GL_NEAREST: one pixel on a texel edge (as checker)")
 gl_program(nurbs REDBOOK MIN_EXACT 0.985 REASON "rounding ties: the unlit side's constant colour is 76.5 levels, Mesa's noise rounds it to 77 or 76 (1.2 % of pixels, all within 1 level)")
@@ -104,3 +104,8 @@ gl_program(mipmap REDBOOK)
 gl_program(texsub REDBOOK EVENTS "key s")
 gl_program(texprox REDBOOK)
 gl_program(texgen REDBOOK EVENTS "key e" "key s")
+
+# lines: glLineStipple, glLineWidth and glPointSize as llvmpipe draws them, smooth lines and
+# points as Mesa's draw module does (raster/lines.h).
+gl_program(lines REDBOOK)
+gl_program(model REDBOOK)

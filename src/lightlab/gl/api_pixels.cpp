@@ -52,6 +52,9 @@ void GLAPIENTRY glPointSize(GLfloat size) {
 void GLAPIENTRY glLineWidth(GLfloat width) {
   record([=](Context& c) { c.lineWidth(width); });
 }
+void GLAPIENTRY glLineStipple(GLint factor, GLushort pattern) {
+  record([=](Context& c) { lightlab::gl::LineAttrib::setStipple(c, factor, pattern); });
+}
 void GLAPIENTRY glScissor(GLint x, GLint y, GLsizei width, GLsizei height) {
   record([=](Context& c) { c.scissor(x, y, width, height); });
 }
@@ -65,13 +68,17 @@ void GLAPIENTRY glClear(GLbitfield mask) {
   record([=](Context& c) { c.clear(mask); });
 }
 void GLAPIENTRY glHint(GLenum target, GLenum mode) {
-  // Hints change nothing here; GL only asks that the enums be valid. GL_FOG_HINT is reported.
+  // Hints change nothing here (nor in llvmpipe); GL only asks that the enums be valid. The fog,
+  // line and point smoothing hints are reported.
   record([=](Context& c) {
     const bool targetOk = target == GL_PERSPECTIVE_CORRECTION_HINT ||
                           target == GL_POINT_SMOOTH_HINT || target == GL_LINE_SMOOTH_HINT ||
                           target == GL_POLYGON_SMOOTH_HINT || target == GL_FOG_HINT;
     const bool modeOk = mode == GL_FASTEST || mode == GL_NICEST || mode == GL_DONT_CARE;
-    if (!c.refuses(!targetOk || !modeOk) && target == GL_FOG_HINT) c.fog.hint = mode;
+    if (c.refuses(!targetOk || !modeOk)) return;
+    if (target == GL_FOG_HINT) c.fog.hint = mode;
+    if (target == GL_LINE_SMOOTH_HINT) c.lines.lineSmoothHint = mode;
+    if (target == GL_POINT_SMOOTH_HINT) c.lines.pointSmoothHint = mode;
   });
 }
 

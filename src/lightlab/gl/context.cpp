@@ -28,6 +28,10 @@ struct Context::PipelineSink final : PrimitiveSink {
   void line(const raster::PipelineVertex& v0, const raster::PipelineVertex& v1) override {
     pipeline.line(v0, v1);
   }
+  void stripLine(const raster::PipelineVertex& v0, const raster::PipelineVertex& v1,
+                 bool continueStipple) override {
+    pipeline.line(v0, v1, continueStipple);
+  }
   void point(const raster::PipelineVertex& v) override { pipeline.point(v); }
   raster::Pipeline& pipeline;
 };
@@ -103,7 +107,7 @@ void Context::finish() {
   if (onFlush) onFlush();
 }
 
-raster::PipelineState Context::pipelineState(bool forDraw) {
+raster::PipelineState Context::pipelineState(bool forDraw, bool boundByViewport) {
   raster::PipelineState s;
   s.viewport = viewport_.box;
   s.depthNear = static_cast<float>(viewport_.depthNear);
@@ -115,7 +119,7 @@ raster::PipelineState Context::pipelineState(bool forDraw) {
   s.colorMask = raster_.colorMask;
   s.ops = fragmentOps(fragment_, stencilBits_);
   if (raster_.scissorTest) s.scissor = raster_.scissor;
-  if (forDraw) {
+  if (forDraw && boundByViewport) {
     // GL clips primitives to the view volume, which confines their fragments to the viewport;
     // the pipeline clips to a guard band only, so the viewport also bounds the scissor box
     // (as llvmpipe bounds rasterization by its viewport's draw region).
@@ -151,6 +155,7 @@ raster::PipelineState Context::pipelineState(bool forDraw) {
   s.texEnv = texEnvMode();
   s.texEnvColor = texturing_.envColor;
   s.fog = fog.forDraw();
+  lines.forDraw(s, raster_.lineWidth, raster_.pointSize);
   return s;
 }
 

@@ -26,6 +26,7 @@
 #include "lightlab/fixed/texture.h"
 #include "lightlab/gl/clip_planes.h"
 #include "lightlab/gl/context_fog.h"
+#include "lightlab/gl/context_lines.h"
 #include "lightlab/gl/eval.h"
 #include "lightlab/gl/fragment_state.h"
 #include "lightlab/gl/pixel_state.h"
@@ -50,6 +51,13 @@ class PrimitiveSink {
   virtual void triangle(const raster::PipelineVertex& v0, const raster::PipelineVertex& v1,
                         const raster::PipelineVertex& v2, int provoking) = 0;
   virtual void line(const raster::PipelineVertex& v0, const raster::PipelineVertex& v1) = 0;
+  /// A segment of a strip, loop or polygon outline: continueStipple for those after the first,
+  /// whose stipple goes on where the one before it ended (raster::Pipeline::line).
+  virtual void stripLine(const raster::PipelineVertex& v0, const raster::PipelineVertex& v1,
+                         bool continueStipple) {
+    (void)continueStipple;
+    line(v0, v1);
+  }
   virtual void point(const raster::PipelineVertex& v) = 0;
 };
 
@@ -163,18 +171,10 @@ struct CapabilityEntry {
 
 /// Capabilities glEnable accepts and glIsEnabled and glGet report but that draw no differently
 /// here. GL_DITHER starts enabled, the others disabled (GL 2.1 table 6.21 etc.).
-inline constexpr GLenum kInertCaps[] = {GL_LINE_SMOOTH,
-                                        GL_POINT_SMOOTH,
-                                        GL_POLYGON_SMOOTH,
-                                        GL_POLYGON_OFFSET_FILL,
-                                        GL_POLYGON_OFFSET_LINE,
-                                        GL_POLYGON_OFFSET_POINT,
-                                        GL_LINE_STIPPLE,
-                                        GL_POLYGON_STIPPLE,
-                                        GL_INDEX_LOGIC_OP,
-                                        GL_COLOR_SUM,
-                                        GL_MULTISAMPLE,
-                                        GL_DITHER};
+inline constexpr GLenum kInertCaps[] = {
+    GL_POLYGON_SMOOTH,  GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT,
+    GL_POLYGON_STIPPLE, GL_INDEX_LOGIC_OP,      GL_COLOR_SUM,           GL_MULTISAMPLE,
+    GL_DITHER};
 
 inline constexpr int kMaxLights = 8;
 inline constexpr int kMaxModelviewDepth = 32;   // Mesa's MAX_MODELVIEW_STACK_DEPTH
@@ -237,6 +237,8 @@ class Context {
 
   /// Fog (context_fog.h; glFog, GL_FOG, GL_FOG_HINT).
   FogAttrib fog;
+  /// Line stipple, smooth lines and points, their hints (context_lines.h).
+  LineAttrib lines;
 
   // Errors (context.cpp).
   /// Records `e` unless an error is already pending (GL keeps the first until glGetError).
@@ -318,7 +320,8 @@ class Context {
   void colorMask(bool r, bool g, bool b, bool a);
   void depthRange(double zNear, double zFar);
   void viewport(GLint x, GLint y, GLsizei width, GLsizei height);
-  /// glPointSize / glLineWidth: stored and reported (glGet), drawn 1 pixel wide (ranges [1, 1]).
+  /// glPointSize / glLineWidth: stored as given (glGet reports them), GL_INVALID_VALUE unless
+  /// > 0; drawn clamped to [1, 255] (LineAttrib::forDraw).
   void pointSize(float size);
   void lineWidth(float width);
   void scissor(GLint x, GLint y, GLsizei width, GLsizei height);
@@ -608,8 +611,10 @@ class Context {
   std::vector<glm::mat4>& currentStack();
   void matrixChanged();
   const NormalTransform& normalTransform();
-  /// The pipeline state for a draw (forDraw: the scissor box bounded by the viewport) or a clear.
-  raster::PipelineState pipelineState(bool forDraw);
+  /// The pipeline state for a draw (forDraw: the scissor box bounded by the viewport, unless
+  /// !boundByViewport: points and lines, whose wide pixels llvmpipe draws past the viewport
+  /// within the scissor box and the framebuffer) or a clear.
+  raster::PipelineState pipelineState(bool forDraw, bool boundByViewport = true);
   PrimitiveSink& sink();
   /// The object bound to GL_TEXTURE_1D or GL_TEXTURE_2D (a proxy target: the proxy object);
   /// null for another target.

@@ -66,6 +66,7 @@ const std::vector<CapabilityEntry>& Context::capabilityTable() {
     fragmentCapabilities(t);
     for (const CapabilityEntry& e : evalCapabilities()) t.push_back(e);
     for (const CapabilityEntry& e : clipCapabilities()) t.push_back(e);
+    for (const CapabilityEntry& e : LineAttrib::capabilities()) t.push_back(e);
     for (GLenum cap : {GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q}) {
       t.push_back({cap,
                    [](C c, GLenum k) { return c.texturing_.gen[k - GL_TEXTURE_GEN_S].enabled; },

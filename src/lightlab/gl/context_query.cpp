@@ -133,20 +133,21 @@ const std::vector<QueryEntry>& Context::queryTable() {
         {GL_SHADOW_PCF_SIZE_LIGHTLAB, kInt, 1,
          [](C c, GLenum, double* v) { v[0] = c.shadows_.pcfSize; }},
         {GL_MAX_LIGHTS, kInt, 1, [](C, GLenum, double* v) { v[0] = kMaxLights; }},
-        // Rasterization and per-fragment state (tables 6.13–6.21). The sizes are the ones set;
-        // points and lines draw one pixel wide whatever their size (GL clamps a size to the
-        // supported range when it rasterizes), so the ranges are [1, 1]. The granularities are
-        // Mesa's constants (POINT_SIZE_GRANULARITY, LINE_WIDTH_GRANULARITY: 0.1).
+        // Rasterization and per-fragment state (tables 6.13–6.21). The sizes are the ones set
+        // (GL clamps a size to the supported range when it rasterizes); the ranges, smooth and
+        // aliased, are llvmpipe's [1, 255] and the granularities Mesa's 0.1.
         {GL_POINT_SIZE, kFloat, 1, [](C c, GLenum, double* v) { v[0] = c.raster_.pointSize; }},
-        {GL_POINT_SIZE_RANGE, kFloat, 2, [](C, GLenum, double* v) { v[0] = v[1] = 1; }},
+        {GL_POINT_SIZE_RANGE, kFloat, 2, [](C, GLenum, double* v) { v[0] = 1, v[1] = 255; }},
         {GL_POINT_SIZE_GRANULARITY, kFloat, 1,
          [](C, GLenum, double* v) { v[0] = static_cast<double>(0.1f); }},
-        {GL_ALIASED_POINT_SIZE_RANGE, kFloat, 2, [](C, GLenum, double* v) { v[0] = v[1] = 1; }},
+        {GL_ALIASED_POINT_SIZE_RANGE, kFloat, 2,
+         [](C, GLenum, double* v) { v[0] = 1, v[1] = 255; }},
         {GL_LINE_WIDTH, kFloat, 1, [](C c, GLenum, double* v) { v[0] = c.raster_.lineWidth; }},
-        {GL_LINE_WIDTH_RANGE, kFloat, 2, [](C, GLenum, double* v) { v[0] = v[1] = 1; }},
+        {GL_LINE_WIDTH_RANGE, kFloat, 2, [](C, GLenum, double* v) { v[0] = 1, v[1] = 255; }},
         {GL_LINE_WIDTH_GRANULARITY, kFloat, 1,
          [](C, GLenum, double* v) { v[0] = static_cast<double>(0.1f); }},
-        {GL_ALIASED_LINE_WIDTH_RANGE, kFloat, 2, [](C, GLenum, double* v) { v[0] = v[1] = 1; }},
+        {GL_ALIASED_LINE_WIDTH_RANGE, kFloat, 2,
+         [](C, GLenum, double* v) { v[0] = 1, v[1] = 255; }},
         {GL_CULL_FACE_MODE, kEnum, 1,
          [](C c, GLenum, double* v) { v[0] = e(c.raster_.cullFaceMode); }},
         {GL_FRONT_FACE, kEnum, 1, [](C c, GLenum, double* v) { v[0] = e(c.raster_.frontFace); }},
@@ -282,6 +283,7 @@ const std::vector<QueryEntry>& Context::queryTable() {
     };
     fragmentQueries(t);
     for (const QueryEntry& q : evalQueries()) t.push_back(q);
+    for (const QueryEntry& q : LineAttrib::queries()) t.push_back(q);
     // Every capability (GL_LIGHTING, GL_LIGHTi, the client arrays, the inert switches ...).
     for (const CapabilityEntry& cap : capabilityTable()) {
       t.push_back({cap.cap, kBool, 1, [](C c, GLenum pname, double* v) {

@@ -107,7 +107,12 @@ void Context::end() {
     batch_.clear();
     return;
   }
-  const raster::PipelineState state = pipelineState(true);
+  // Points and lines are clipped as GL says, but llvmpipe draws the pixels of wide ones past the
+  // viewport's edges (within the scissor box and the framebuffer): their state leaves the
+  // viewport out of the scissor box.
+  const bool pointsOrLines = beginMode_ == GL_POINTS || beginMode_ == GL_LINES ||
+                             beginMode_ == GL_LINE_STRIP || beginMode_ == GL_LINE_LOOP;
+  const raster::PipelineState state = pipelineState(true, !pointsOrLines);
   // Mesa decomposes a clipped batch's quads and quad strips its own way (assembly.h): one with a
   // vertex outside the view volume (llvmpipe clips x and y without a guard band) or an enabled
   // user clip plane.
@@ -129,6 +134,9 @@ void Context::end() {
     ++framebufferWrites_;
     out.setState(state);
     const auto& v = batch_;
+    // The segments of a strip or loop after its first continue its stipple (GL 2.1 §3.4.2).
+    const bool strip = beginMode_ == GL_LINE_STRIP || beginMode_ == GL_LINE_LOOP;
+    bool continueStipple = false;
     for (const Primitive& p : primitives) {
       if (p.count == 3 && p.flatFrom != p.index[p.provoking] &&
           state.shadeMode == raster::ShadeMode::Flat) {
@@ -152,7 +160,8 @@ void Context::end() {
       } else if (p.count == 3) {
         out.triangle(v[p.index[0]], v[p.index[1]], v[p.index[2]], p.provoking);
       } else if (p.count == 2) {
-        out.line(v[p.index[0]], v[p.index[1]]);
+        out.stripLine(v[p.index[0]], v[p.index[1]], continueStipple);
+        continueStipple = strip;
       } else {
         out.point(v[p.index[0]]);
       }

@@ -158,6 +158,7 @@ const Proc kProcs[] = {
     {"glLightfv", proc(&glLightfv)},
     {"glLighti", proc(&glLighti)},
     {"glLightiv", proc(&glLightiv)},
+    {"glLineStipple", proc(&glLineStipple)},
     {"glLineWidth", proc(&glLineWidth)},
     {"glListBase", proc(&glListBase)},
     {"glLoadIdentity", proc(&glLoadIdentity)},

@@ -102,8 +102,11 @@ struct Fragments {
   // coordinates around the fragment, for a mipmapped texture's level of detail.
   void writeColor(const PipelineState& s, std::size_t p, float z, glm::vec4 primary,
                   const glm::vec3& secondary, const glm::vec2& st, float fog = 1.0f,
-                  const TexCoordField* field = nullptr) {
+                  const TexCoordField* field = nullptr, float coverage = 1.0f) {
     if (s.texture) primary = textured(s, p, primary, st, field);
+    // Smooth lines and points: Mesa's draw module multiplies the fragment program's alpha by
+    // the coverage (fog leaves alpha alone, the secondary colour adds none).
+    primary.a *= coverage;
     glm::u8vec4 rgba;
     if (s.fog) {
       const glm::vec4 c =
@@ -170,17 +173,17 @@ struct Fragments {
   template <int N>
   void shadeFragment(const PipelineState& s, int x, int y, float z, const Vertex* const* v,
                      const float* b, const glm::vec4& flatPrimary, const glm::vec3& flatSecondary,
-                     bool backFacing) {
+                     bool backFacing, float coverage = 1.0f) {
     const std::size_t p = std::size_t(y) * std::size_t(fb.width) + std::size_t(x);
     if (!depthTest(s, p, z)) return;
-    shadeColor<N>(s, p, z, v, b, flatPrimary, flatSecondary, backFacing);
+    shadeColor<N>(s, p, z, v, b, flatPrimary, flatSecondary, backFacing, nullptr, coverage);
   }
 
   // A fragment's colours at pixel p (which passed depthTest), then the colour write.
   template <int N>
   void shadeColor(const PipelineState& s, std::size_t p, float z, const Vertex* const* v,
                   const float* b, const glm::vec4& flatPrimary, const glm::vec3& flatSecondary,
-                  bool backFacing, const TexCoordField* field = nullptr) {
+                  bool backFacing, const TexCoordField* field = nullptr, float coverage = 1.0f) {
     glm::vec4 primary(0.0f);
     glm::vec3 secondary(0.0f);
     switch (s.shadeMode) {
@@ -208,7 +211,7 @@ struct Fragments {
     }
     writeColor(s, p, z, primary, secondary,
                s.texture ? interp<N>(v, b, &Vertex::st) : glm::vec2(0.0f),
-               s.fog ? fogFactor(*s.fog, fogCoordinate<N>(v, b)) : 1.0f, field);
+               s.fog ? fogFactor(*s.fog, fogCoordinate<N>(v, b)) : 1.0f, field, coverage);
   }
 };
 

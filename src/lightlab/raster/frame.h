@@ -22,6 +22,7 @@
 #include <vector>
 
 #include <glm/gtc/type_precision.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
@@ -138,24 +139,32 @@ struct alignas(64) Triangle {
 };
 static_assert(sizeof(Triangle) == 64);
 
-// A 1-pixel line as llvmpipe draws it (lp_setup_line.c): a parallelogram one pixel across the
+// A line as llvmpipe draws it (lp_setup_line.c): a parallelogram round(width) pixels across the
 // minor axis, its ends moved so that the diamond-exit rule of GL 2.1 §3.4.1 decides the end
-// pixels, rasterized with the triangle fill rule. Coordinates are llvmpipe's: y down (gallium
-// framebuffers put row 0 at the top), in 1/256 pixel, shifted by half a pixel so that pixel
-// (i, j) is sampled at (i, j)·256.
+// pixels, rasterized with the triangle fill rule — or, for a smooth line or point, the quad of
+// Mesa's draw-module stage (draw_pipe_aaline.c, draw_pipe_aapoint.c), its coverage in alpha.
+// Coordinates are llvmpipe's: y down (gallium framebuffers put row 0 at the top), in 1/256
+// pixel, shifted by half a pixel so that pixel (i, j) is sampled at (i, j)·256.
 struct Line {
+  enum class Kind : std::uint8_t { Aliased, Smooth, SmoothPoint };
   std::int64_t c[4], dcdx[4], dcdy[4];  // edge k: c − dcdx·X + dcdy·Y > 0 inside
   int minX, minY, maxX, maxY;           // GL pixel bounds (y up), inclusive
   Vertex v[2];
+  Kind kind;
   bool xMajor;
-  float major[2];  // the endpoints' major-axis coordinate (x; or y down), unsnapped
+  float major[2];  // the endpoints' major-axis coordinate (x; or y down), unsplit by pieces
   float z[2];
   float invW[2];
+  // Smooth: the quad's centre, unit direction along it (y down), and the coverage's half width
+  // and half length (aaline's generic attribute); SmoothPoint: its centre, radius and k.
+  glm::vec2 centre, along;
+  float halfWidth, halfLength, length;
   std::uint32_t state;
 };
 
+// An aliased point: the square of pixels [minX, maxX] × [minY, maxY] (GL, y up), inclusive.
 struct Point {
-  int x, y;  // the GL pixel
+  int minX, minY, maxX, maxY;
   Vertex v;
   float z;
   std::uint32_t state;

@@ -36,9 +36,7 @@ bool nearViewport(int fbHeight, const PipelineState& s, const glm::vec3& w) {
   return w.x >= x0 && w.x <= x1 && w.y >= y0 && w.y <= y1;
 }
 
-// Half a line's width (1 pixel) in llvmpipe's fixed point; the sign test and fraction of its
-// line setup.
-constexpr std::int64_t halfWidth = kSubpixelOne / 2;
+// The sign test and fraction of llvmpipe's line setup.
 bool sign(float v) {
   return v >= 0.0f;
 }
@@ -48,8 +46,10 @@ float fracf(float v) {
 
 // The corners of an x-major line's parallelogram (llvmpipe's try_setup_line), in llvmpipe's
 // fixed point, from its ends p1, p2 (y-down frame) and their offsets from the pixel centres.
+// halfWidth: half the line's width in fixed point (lp_setup_line.c's fixed_width / 2).
 void xMajorCorners(glm::vec2 p1, glm::vec2 p2, float x1diff, float y1diff, float x2diff,
-                   float y2diff, std::int64_t (&x)[4], std::int64_t (&y)[4]) {
+                   float y2diff, std::int64_t halfWidth, std::int64_t (&x)[4],
+                   std::int64_t (&y)[4]) {
   const float dx = p1.x - p2.x, dy = p1.y - p2.y;
   float xOffset = 0.0f, yOffset = 0.0f, xOffsetEnd = 0.0f, yOffsetEnd = 0.0f;
   bool drawStart = false, drawEnd = false;
@@ -109,7 +109,8 @@ void xMajorCorners(glm::vec2 p1, glm::vec2 p2, float x1diff, float y1diff, float
 
 // The same for a y-major line.
 void yMajorCorners(glm::vec2 p1, glm::vec2 p2, float x1diff, float y1diff, float x2diff,
-                   float y2diff, std::int64_t (&x)[4], std::int64_t (&y)[4]) {
+                   float y2diff, std::int64_t halfWidth, std::int64_t (&x)[4],
+                   std::int64_t (&y)[4]) {
   const float dx = p1.x - p2.x, dy = p1.y - p2.y;
   float xOffset = 0.0f, yOffset = 0.0f, xOffsetEnd = 0.0f, yOffsetEnd = 0.0f;
   bool drawStart = false, drawEnd = false;
@@ -165,89 +166,297 @@ void yMajorCorners(glm::vec2 p1, glm::vec2 p2, float x1diff, float y1diff, float
   y[1] = y[2] = toFixed(p2.y + yOffsetEnd - 0.5f);
 }
 
-}  // namespace
-
-std::optional<Line> setupLine(int fbHeight, const PipelineState& s, Vertex v1, Vertex v2) {
-  if (!validViewport(s.viewport)) return std::nullopt;
-  for (const Vertex* v : {&v1, &v2}) {
-    for (int k = 0; k < 4; ++k) {
-      if (!std::isfinite(v->clip[k])) return std::nullopt;
-    }
+// The edges (with the bottom-left fill convention of llvmpipe's y-down frame: left and bottom
+// edges own their pixels) and GL pixel bounds of the convex quad x[k], y[k] (fixed point), in
+// either orientation: inside is where every edge function is positive, as lp_setup_line.c and
+// lp_setup_tri.c orient their planes.
+void setEdges(Line& l, int fbHeight, std::int64_t (&x)[4], std::int64_t (&y)[4]) {
+  // Twice the signed area, in the orientation the edge functions below call positive.
+  std::int64_t area = 0;
+  for (int k = 0; k < 4; ++k) {
+    const int n = (k + 1) % 4;
+    area += (y[k] - y[n]) * (x[k] + x[n]);
   }
-  if (!clipSegment(v1, v2)) return std::nullopt;
-  const glm::vec3 w1 = toMesaWindow(fbHeight, s, v1.clip), w2 = toMesaWindow(fbHeight, s, v2.clip);
-  // A clipped segment lies in the viewport; one far outside (or not finite) means float
-  // precision was lost (coordinates near 1e30, w near 0): dropped, so fixed point cannot
-  // overflow.
-  if (!nearViewport(fbHeight, s, w1) || !nearViewport(fbHeight, s, w2)) return std::nullopt;
-  Line l;
-  l.v[0] = v1;
-  l.v[1] = v2;
-  l.z[0] = w1.z;
-  l.z[1] = w2.z;
-  l.invW[0] = 1.0f / v1.clip.w;
-  l.invW[1] = 1.0f / v2.clip.w;
-  // llvmpipe's try_setup_line (Mesa 22.3) for width 1, non-rectangular lines, pixel centres
-  // at ½, in its y-down frame with the bottom-left fill convention. After each end's
-  // diamond-exit decision it asks whether the parallelogram already covers that end pixel
-  // (an end on a pixel boundary counts as covered: Mesa 22.3's sign tests) and, where the two
-  // disagree, moves the end half a pixel along the line. x1diff… keep naming the endpoints as
-  // given, also after the swap that orders them along the major axis.
-  glm::vec2 p1(w1), p2(w2);
-  const float dx = p1.x - p2.x, dy = p1.y - p2.y;
-  if (dx * dx + dy * dy == 0.0f) return std::nullopt;
-  const float x1diff = p1.x - std::floor(p1.x) - 0.5f, y1diff = p1.y - std::floor(p1.y) - 0.5f;
-  const float x2diff = p2.x - std::floor(p2.x) - 0.5f, y2diff = p2.y - std::floor(p2.y) - 0.5f;
-  l.xMajor = std::abs(dx) >= std::abs(dy);
-  std::int64_t x[4], y[4];
-  l.xMajor = std::abs(dx) >= std::abs(dy);
-  if (l.xMajor) {
-    xMajorCorners(p1, p2, x1diff, y1diff, x2diff, y2diff, x, y);
-  } else {
-    yMajorCorners(p1, p2, x1diff, y1diff, x2diff, y2diff, x, y);
+  if (area < 0) {
+    std::swap(x[1], x[3]);
+    std::swap(y[1], y[3]);
   }
-  l.major[0] = l.xMajor ? w1.x : w1.y;
-  l.major[1] = l.xMajor ? w2.x : w2.y;
   for (int k = 0; k < 4; ++k) {
     const int n = (k + 1) % 4;
     l.dcdx[k] = y[k] - y[n];
     l.dcdy[k] = x[k] - x[n];
     l.c[k] = l.dcdx[k] * x[k] - l.dcdy[k] * y[k];
-    // Bottom-left fill convention in the y-down frame: left and bottom edges own their pixels.
     if (l.dcdx[k] < 0 || (l.dcdx[k] == 0 && l.dcdy[k] < 0)) ++l.c[k];
   }
   const auto [mnx, mxx] = std::minmax({x[0], x[1], x[2], x[3]});
   const auto [mny, mxy] = std::minmax({y[0], y[1], y[2], y[3]});
-  const int gx0 = int((mnx + kSubpixelOne - 1) >> kSubpixelBits);
-  const int gx1 = int((mxx + kSubpixelOne - 1) >> kSubpixelBits) - 1;
-  l.minX = gx0;
-  l.maxX = gx1;
+  l.minX = int((mnx + kSubpixelOne - 1) >> kSubpixelBits);
+  l.maxX = int((mxx + kSubpixelOne - 1) >> kSubpixelBits) - 1;
   // Rows in the y-down frame (with the bottom-edge-rule adjustment), then GL's.
   const int gy0 = int((mny + kSubpixelOne) >> kSubpixelBits);
   const int gy1 = int((mxy + kSubpixelOne) >> kSubpixelBits) - 1;
   l.minY = fbHeight - 1 - gy1;
   l.maxY = fbHeight - 1 - gy0;
+}
+
+// a + t·(b − a) for every attribute, as the draw module's screen_interp does (linearly in
+// window space; the rasterizer then interpolates the piece perspective-correctly).
+template <class T>
+T lerp(const T& a, const T& b, float t) {
+  return a + t * (b - a);
+}
+Vertex lerpVertex(const Vertex& a, const Vertex& b, float t) {
+  Vertex v;
+  v.clip = lerp(a.clip, b.clip, t);
+  v.front = lerp(a.front, b.front, t);
+  v.frontSecondary = lerp(a.frontSecondary, b.frontSecondary, t);
+  v.back = lerp(a.back, b.back, t);
+  v.backSecondary = lerp(a.backSecondary, b.backSecondary, t);
+  v.pEye = lerp(a.pEye, b.pEye, t);
+  v.nEye = lerp(a.nEye, b.nEye, t);
+  v.color = lerp(a.color, b.color, t);
+  v.st = lerp(a.st, b.st, t);
+  return v;
+}
+
+// One end of a segment in window space (llvmpipe's y-down frame), with its 1/w.
+struct End {
+  Vertex v;
+  glm::vec3 w;
+  float invW;
+};
+
+End lerpEnd(const End& a, const End& b, float t) {
+  return {lerpVertex(a.v, b.v, t), lerp(a.w, b.w, t), lerp(a.invW, b.invW, t)};
+}
+
+void setEnds(Line& l, const End& a, const End& b) {
+  l.v[0] = a.v;
+  l.v[1] = b.v;
+  l.z[0] = a.w.z;
+  l.z[1] = b.w.z;
+  l.invW[0] = a.invW;
+  l.invW[1] = b.invW;
+}
+
+// llvmpipe's try_setup_line (Mesa 22.3) for non-rectangular lines, pixel centres at ½, in its
+// y-down frame with the bottom-left fill convention. After each end's diamond-exit decision it
+// asks whether the parallelogram already covers that end pixel (an end on a pixel boundary
+// counts as covered: Mesa 22.3's sign tests) and, where the two disagree, moves the end half a
+// pixel along the line; the parallelogram is round(width) pixels across the minor axis.
+// x1diff… keep naming the endpoints as given, also after the swap that orders them along the
+// major axis.
+std::optional<Line> aliasedLine(int fbHeight, const PipelineState& s, const End& a, const End& b) {
+  glm::vec2 p1(a.w), p2(b.w);
+  const float dx = p1.x - p2.x, dy = p1.y - p2.y;
+  if (dx * dx + dy * dy == 0.0f) return std::nullopt;
+  Line l;
+  l.kind = Line::Kind::Aliased;
+  setEnds(l, a, b);
+  const float x1diff = p1.x - std::floor(p1.x) - 0.5f, y1diff = p1.y - std::floor(p1.y) - 0.5f;
+  const float x2diff = p2.x - std::floor(p2.x) - 0.5f, y2diff = p2.y - std::floor(p2.y) - 0.5f;
+  // "linewidth should be interpreted as integer": max(1, width) rounded half away from zero
+  // (util_iround on x86-64: (int)(w + 0.5f)) pixels, in fixed point.
+  const std::int64_t fixedWidth = std::int64_t(std::max(1.0f, s.lineWidth) + 0.5f) * kSubpixelOne;
+  std::int64_t x[4], y[4];
+  l.xMajor = std::abs(dx) >= std::abs(dy);
+  if (l.xMajor) {
+    xMajorCorners(p1, p2, x1diff, y1diff, x2diff, y2diff, fixedWidth / 2, x, y);
+  } else {
+    yMajorCorners(p1, p2, x1diff, y1diff, x2diff, y2diff, fixedWidth / 2, x, y);
+  }
+  l.major[0] = l.xMajor ? a.w.x : a.w.y;
+  l.major[1] = l.xMajor ? b.w.x : b.w.y;
+  setEdges(l, fbHeight, x, y);
   return l;
 }
 
-std::optional<Point> setupPoint(int fbHeight, const PipelineState& s, const Vertex& v) {
-  if (!validViewport(s.viewport)) return std::nullopt;
+// The draw module's aaline stage (draw_pipe_aaline.c, Mesa 22.3): the quad about the segment,
+// half_width = 1 for a width ≤ 1 and width/2 + ½ above, half a pixel longer at each end, drawn
+// as two triangles whose generic attribute gives each fragment (distance across, half width,
+// distance along from the middle, half length); nir_lower_aaline_fs multiplies alpha by
+// sat(hw − |across|) · min(sat(hl − |along|), 2·hl − 1). The attributes of the segment's ends
+// sit on the quad's ends (the stage does not re-interpolate them).
+std::optional<Line> smoothLine(int fbHeight, const PipelineState& s, const End& a, const End& b) {
+  const float dx = b.w.x - a.w.x, dy = b.w.y - a.w.y;
+  const float length = std::sqrt(dx * dx + dy * dy);
+  if (!(length > 0.0f) || !std::isfinite(length)) return std::nullopt;
+  const float ca = dx / length, sa = dy / length;
+  const float hw = s.lineWidth <= 1.0f ? 1.0f : 0.5f * s.lineWidth + 0.5f;
+  const float hl = 0.5f * length + 0.5f;
+  const float tl = 0.5f;
+  const glm::vec2 corner[4] = {
+      {a.w.x + (-tl * ca - hw * sa), a.w.y + (-tl * sa + hw * ca)},
+      {b.w.x + (tl * ca - hw * sa), b.w.y + (tl * sa + hw * ca)},
+      {b.w.x + (tl * ca - -hw * sa), b.w.y + (tl * sa + -hw * ca)},
+      {a.w.x + (-tl * ca - -hw * sa), a.w.y + (-tl * sa + -hw * ca)},
+  };
+  Line l;
+  l.kind = Line::Kind::Smooth;
+  setEnds(l, a, b);
+  l.xMajor = true;
+  l.major[0] = l.major[1] = 0.0f;
+  l.centre = {0.5f * (a.w.x + b.w.x), 0.5f * (a.w.y + b.w.y)};
+  l.along = {ca, sa};
+  l.halfWidth = hw;
+  l.halfLength = hl;
+  l.length = 2.0f * hl - 1.0f;
+  std::int64_t x[4], y[4];
   for (int k = 0; k < 4; ++k) {
-    if (!std::isfinite(v.clip[k])) return std::nullopt;
+    x[k] = toFixed(corner[k].x - 0.5f);
+    y[k] = toFixed(corner[k].y - 0.5f);
+  }
+  setEdges(l, fbHeight, x, y);
+  return l;
+}
+
+// GL 2.1 §3.4.2 as the draw module's stipple stage cuts a segment (draw_pipe_stipple.c): pixel
+// i of ceil(length) (length: the larger of |dx| and |dy|; Euclidean for smooth lines) is on
+// where bit ((counter + i) / factor) mod 16 of the pattern is; each run of on pixels [i0, i1)
+// becomes the piece from t = i0/length to i1/length, the counter then advances by ceil(length)
+// (an integer: a strip's next segment starts on a whole pixel of the pattern).
+template <class Emit>
+void stipple(const PipelineState& s, const End& a, const End& b, unsigned& counter, Emit&& emit) {
+  const float dx = b.w.x - a.w.x, dy = b.w.y - a.w.y;
+  const float length =
+      s.lineSmooth ? std::sqrt(dx * dx + dy * dy) : std::max(std::abs(dx), std::abs(dy));
+  const int n = std::isfinite(length) ? int(std::ceil(length)) : 0;
+  const int factor = s.lineStippleFactor;
+  auto on = [&](unsigned c) {
+    return ((s.lineStipplePattern >> ((c / unsigned(factor)) & 0xf)) & 1) != 0;
+  };
+  bool state = false;
+  float start = 0.0f;
+  for (int i = 0; i < n; ++i) {
+    const bool result = on(counter + unsigned(i));
+    if (result == state) continue;
+    if (state) {
+      emit(start / length, float(i) / length);
+    } else {
+      start = float(i);
+    }
+    state = result;
+  }
+  if (state && start < length) emit(start / length, 1.0f);
+  counter += unsigned(n);
+}
+
+}  // namespace
+
+void setupLine(int fbHeight, const PipelineState& s, Vertex v1, Vertex v2, bool continueStipple,
+               unsigned& stippleCounter, std::vector<Line>& out) {
+  if (!continueStipple) stippleCounter = 0;
+  if (!validViewport(s.viewport)) return;
+  for (const Vertex* v : {&v1, &v2}) {
+    for (int k = 0; k < 4; ++k) {
+      if (!std::isfinite(v->clip[k])) return;
+    }
+  }
+  // Mesa's clipper gives a vertex it makes the provoking vertex's colours under flat shading,
+  // and its flat-shading stage runs before the stipple stage: every piece shows the segment's
+  // second vertex's colours.
+  if (s.shadeMode == ShadeMode::Flat) {
+    v1.front = v2.front;
+    v1.back = v2.back;
+    v1.frontSecondary = v2.frontSecondary;
+    v1.backSecondary = v2.backSecondary;
+  }
+  if (!clipSegment(v1, v2)) return;
+  const End a{v1, toMesaWindow(fbHeight, s, v1.clip), 1.0f / v1.clip.w};
+  const End b{v2, toMesaWindow(fbHeight, s, v2.clip), 1.0f / v2.clip.w};
+  // A clipped segment lies in the viewport; one far outside (or not finite) means float
+  // precision was lost (coordinates near 1e30, w near 0): dropped, so fixed point cannot
+  // overflow.
+  if (!nearViewport(fbHeight, s, a.w) || !nearViewport(fbHeight, s, b.w)) return;
+  auto piece = [&](const End& p, const End& q) {
+    std::optional<Line> l =
+        s.lineSmooth ? smoothLine(fbHeight, s, p, q) : aliasedLine(fbHeight, s, p, q);
+    if (l) out.push_back(*l);
+  };
+  if (s.lineStippleFactor == 0) {
+    piece(a, b);
+    return;
+  }
+  stipple(s, a, b, stippleCounter, [&](float t0, float t1) {
+    piece(t0 > 0.0f ? lerpEnd(a, b, t0) : a, t1 < 1.0f ? lerpEnd(a, b, t1) : b);
+  });
+}
+
+namespace {
+
+// Whether a point can be drawn: finite, inside the view volume, near the viewport (its window
+// position, llvmpipe's frame, into w).
+bool pointVisible(int fbHeight, const PipelineState& s, const Vertex& v, glm::vec3& w) {
+  if (!validViewport(s.viewport)) return false;
+  for (int k = 0; k < 4; ++k) {
+    if (!std::isfinite(v.clip[k])) return false;
   }
   for (int plane = 0; plane < 6; ++plane) {
-    if (viewVolumeDistance(v.clip, plane) < 0.0f) return std::nullopt;
+    if (viewVolumeDistance(v.clip, plane) < 0.0f) return false;
   }
-  const glm::vec3 w = toMesaWindow(fbHeight, s, v.clip);
-  if (!nearViewport(fbHeight, s, w)) return std::nullopt;
-  // GL 2.1 §3.3.1 for size 1: the pixel (⌊x⌋, ⌊y⌋), as llvmpipe's legacy points compute it
-  // from the snapped position.
+  w = toMesaWindow(fbHeight, s, v.clip);
+  return nearViewport(fbHeight, s, w);
+}
+
+}  // namespace
+
+std::optional<Point> setupPoint(int fbHeight, const PipelineState& s, const Vertex& v) {
+  glm::vec3 w;
+  if (!pointVisible(fbHeight, s, v, w)) return std::nullopt;
+  // llvmpipe's legacy points (lp_setup_point.c, GL 2.1 §3.3.1): the size rounded to a whole
+  // number of pixels (.5 down, at least 1), the square's corner from the snapped position.
+  const std::int64_t x0 = toFixed(w.x), y0 = toFixed(w.y) - 1;
+  const float size = std::min(s.pointSize, 255.0f);
+  const std::int64_t fixedWidth =
+      std::max(kSubpixelOne, (toFixed(size) + kSubpixelOne / 2 - 1) & ~(kSubpixelOne - 1));
+  const int n = int(fixedWidth >> kSubpixelBits);
+  int bx0 = 0, by0 = 0;
+  if (n == 1) {
+    bx0 = int(x0 >> kSubpixelBits);
+    by0 = int(y0 >> kSubpixelBits);
+  } else if (n & 1) {
+    bx0 = int(x0 >> kSubpixelBits) - (n - 1) / 2;
+    by0 = int(y0 >> kSubpixelBits) - (n - 1) / 2;
+  } else {
+    bx0 = int((x0 + kSubpixelOne / 2) >> kSubpixelBits) - n / 2;
+    by0 = int((y0 + kSubpixelOne / 2) >> kSubpixelBits) - n / 2;
+  }
   Point p;
-  p.x = int(toFixed(w.x) >> kSubpixelBits);
-  p.y = fbHeight - 1 - int((toFixed(w.y) - 1) >> kSubpixelBits);
+  p.minX = bx0;
+  p.maxX = bx0 + n - 1;
+  p.minY = fbHeight - 1 - (by0 + n - 1);
+  p.maxY = fbHeight - 1 - by0;
   p.v = v;
   p.z = w.z;
   return p;
+}
+
+std::optional<Line> setupSmoothPoint(int fbHeight, const PipelineState& s, const Vertex& v) {
+  glm::vec3 w;
+  if (!pointVisible(fbHeight, s, v, w)) return std::nullopt;
+  // The draw module's aapoint stage (draw_pipe_aapoint.c): the square of radius 1 for a size
+  // up to 2, size/2 above, drawn as two triangles.
+  const float size = std::min(s.pointSize, 255.0f);
+  const float r = size <= 2.0f ? 1.0f : 0.5f * size;
+  Line l;
+  l.kind = Line::Kind::SmoothPoint;
+  const End e{v, w, 1.0f / v.clip.w};
+  setEnds(l, e, e);
+  l.xMajor = true;
+  l.major[0] = l.major[1] = 0.0f;
+  l.centre = {w.x, w.y};
+  l.along = {1.0f, 0.0f};
+  l.halfWidth = r;
+  l.halfLength = l.length = 0.0f;
+  std::int64_t x[4], y[4];
+  const float cx[4] = {w.x - r, w.x + r, w.x + r, w.x - r};
+  const float cy[4] = {w.y - r, w.y - r, w.y + r, w.y + r};
+  for (int k = 0; k < 4; ++k) {
+    x[k] = toFixed(cx[k] - 0.5f);
+    y[k] = toFixed(cy[k] - 0.5f);
+  }
+  setEdges(l, fbHeight, x, y);
+  return l;
 }
 
 std::size_t rasterizeLine(Fragments& fragments, const Line& l, const PipelineState& s, int x0,
@@ -258,28 +467,80 @@ std::size_t rasterizeLine(Fragments& fragments, const Line& l, const PipelineSta
   y1 = std::min(y1, l.maxY);
   std::size_t count = 0;
   const float range = l.major[1] - l.major[0];
+  // nir_lower_aapoint_fs's k (the radius inside which coverage is not 1) and 1/(1 − k).
+  float k = 0.0f, invOneMinusK = 1.0f;
+  if (l.kind == Line::Kind::SmoothPoint) {
+    const float invR = 1.0f / l.halfWidth;
+    k = 1.0f - 2.0f * invR + invR * invR;
+    invOneMinusK = 1.0f / (1.0f - k);
+  }
   for (int y = y0; y <= y1; ++y) {
     const int yDown = fragments.fb.height - 1 - y;
     for (int x = x0; x <= x1; ++x) {
       bool inside = true;
-      for (int k = 0; k < 4 && inside; ++k) {
-        inside = l.c[k] - l.dcdx[k] * (std::int64_t{x} << kSubpixelBits) +
-                     l.dcdy[k] * (std::int64_t{yDown} << kSubpixelBits) >
+      for (int e = 0; e < 4 && inside; ++e) {
+        inside = l.c[e] - l.dcdx[e] * (std::int64_t{x} << kSubpixelBits) +
+                     l.dcdy[e] * (std::int64_t{yDown} << kSubpixelBits) >
                  0;
       }
       if (!inside) continue;
+      float f = 0.0f, coverage = 1.0f;
+      const glm::vec2 d = glm::vec2(float(x) + 0.5f, float(yDown) + 0.5f) - l.centre;
+      switch (l.kind) {
+        case Line::Kind::Aliased: {
+          // The fraction along the line from the major-axis coordinate of the pixel centre, as
+          // llvmpipe's line coefficients (attributes vary along the major axis only).
+          const float centre = l.xMajor ? float(x) + 0.5f : float(yDown) + 0.5f;
+          f = (centre - l.major[0]) / range;
+          break;
+        }
+        case Line::Kind::Smooth: {
+          const float along = d.x * l.along.x + d.y * l.along.y;
+          const float across = d.y * l.along.x - d.x * l.along.y;
+          const float w = std::clamp(l.halfWidth - std::abs(across), 0.0f, 1.0f);
+          const float h = std::clamp(l.halfLength - std::abs(along), 0.0f, 1.0f);
+          coverage = w * std::min(h, l.length);
+          f = (along + l.halfLength) / (2.0f * l.halfLength);
+          break;
+        }
+        case Line::Kind::SmoothPoint: {
+          const glm::vec2 st = d / l.halfWidth;
+          const float dist = st.x * st.x + st.y * st.y;
+          if (1.0f < dist) continue;  // killed
+          // Mesa 22.3's NIR lowering selects (1 − d)/(1 − k) where d ≤ k and 1 outside: no
+          // coverage falls off towards the edge (it raises alpha inside k instead, which the
+          // colour buffer's clamp hides for opaque colours).
+          coverage = k >= dist ? (1.0f - dist) * invOneMinusK : 1.0f;
+          break;
+        }
+      }
       ++count;
-      // The fraction along the line from the major-axis coordinate of the pixel centre, as
-      // llvmpipe's line coefficients (attributes vary along the major axis only).
-      const float centre = l.xMajor ? float(x) + 0.5f : float(yDown) + 0.5f;
-      const float f = (centre - l.major[0]) / range;
       const float z = l.z[0] + (l.z[1] - l.z[0]) * f;
       float b[2] = {(1.0f - f) * l.invW[0], f * l.invW[1]};
       const float sum = 1.0f / (b[0] + b[1]);
       b[0] *= sum, b[1] *= sum;
       // Flat shading: the segment's second vertex provokes (GL 2.1 table 2.12).
       const Vertex* v[2] = {&l.v[0], &l.v[1]};
-      fragments.shadeFragment<2>(s, x, y, z, v, b, l.v[1].front, l.v[1].frontSecondary, false);
+      fragments.shadeFragment<2>(s, x, y, z, v, b, l.v[1].front, l.v[1].frontSecondary, false,
+                                 coverage);
+    }
+  }
+  return count;
+}
+
+std::size_t rasterizePoint(Fragments& fragments, const Point& p, const PipelineState& s, int x0,
+                           int y0, int x1, int y1) {
+  x0 = std::max(x0, p.minX);
+  y0 = std::max(y0, p.minY);
+  x1 = std::min(x1, p.maxX);
+  y1 = std::min(y1, p.maxY);
+  std::size_t count = 0;
+  const float w[1] = {1.0f};
+  const Vertex* v[1] = {&p.v};
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      ++count;
+      fragments.shadeFragment<1>(s, x, y, p.z, v, w, p.v.front, p.v.frontSecondary, false);
     }
   }
   return count;

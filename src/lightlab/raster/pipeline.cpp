@@ -110,24 +110,45 @@ struct Pipeline::Impl final : Flusher {
   // Pipeline::triangle's working storage for the user clip planes.
   std::vector<Vertex> userClipPolygon, userClipScratch;
 
-  void line(const Vertex& v1, const Vertex& v2) {
+  // The stipple counter of the strip being drawn (setupLine), and its pieces' scratch.
+  unsigned stippleCounter = 0;
+  std::vector<Line> linePieces;
+
+  void line(const Vertex& v1, const Vertex& v2, bool continueStipple) {
     ++stats.linesIn;
-    std::optional<Line> l = setupLine(frame.fb.height, frame.current(), v1, v2);
-    if (!l) return;
-    l->state = frame.currentIndex();
+    linePieces.clear();
+    setupLine(frame.fb.height, frame.current(), v1, v2, continueStipple, stippleCounter,
+              linePieces);
+    if (linePieces.empty()) return;
+    const std::uint32_t state = frame.currentIndex();
+    for (Line& l : linePieces) {
+      l.state = state;
+      binLine(l);
+    }
+  }
+
+  void binLine(const Line& l) {
     const auto index = std::uint32_t(frame.lines.size());
-    frame.lines.push_back(*l);
-    binner.binRect(index | (kLine << kKindShift), l->minX, l->minY, l->maxX, l->maxY);
+    frame.lines.push_back(l);
+    binner.binRect(index | (kLine << kKindShift), l.minX, l.minY, l.maxX, l.maxY);
   }
 
   void point(const Vertex& v) {
     ++stats.pointsIn;
-    std::optional<Point> p = setupPoint(frame.fb.height, frame.current(), v);
+    const PipelineState& s = frame.current();
+    if (s.pointSmooth) {
+      std::optional<Line> l = setupSmoothPoint(frame.fb.height, s, v);
+      if (!l) return;
+      l->state = frame.currentIndex();
+      binLine(*l);
+      return;
+    }
+    std::optional<Point> p = setupPoint(frame.fb.height, s, v);
     if (!p) return;
     p->state = frame.currentIndex();
     const auto index = std::uint32_t(frame.points.size());
     frame.points.push_back(*p);
-    binner.binRect(index | (kPoint << kKindShift), p->x, p->y, p->x, p->y);
+    binner.binRect(index | (kPoint << kKindShift), p->minX, p->minY, p->maxX, p->maxY);
   }
 };
 
@@ -248,19 +269,20 @@ void Pipeline::parallelFor(std::size_t count, std::size_t grain,
       std::max<std::size_t>(grain, 1));
 }
 
-void Pipeline::line(const PipelineVertex& v0, const PipelineVertex& v1) {
+void Pipeline::line(const PipelineVertex& v0, const PipelineVertex& v1, bool continueStipple) {
   const PipelineState& s = impl_->frame.current();
   if (s.clipPlaneMask != 0) [[unlikely]] {
     Vertex a = v0, b = v1;
     if (s.shadeMode == ShadeMode::Flat) copyFlatColours(b, a);  // the second vertex provokes
     if (!clipSegmentToUserPlanes(a, b, s.clipPlaneMask, s.clipPlanes.data())) {
       ++impl_->stats.linesIn;
+      if (!continueStipple) impl_->stippleCounter = 0;
       return;
     }
-    impl_->line(a, b);
+    impl_->line(a, b, continueStipple);
     return;
   }
-  impl_->line(v0, v1);
+  impl_->line(v0, v1, continueStipple);
 }
 
 void Pipeline::point(const PipelineVertex& v) {

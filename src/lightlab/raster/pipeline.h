@@ -203,6 +203,18 @@ struct PipelineState {
   /// batched draws (drawStored, drawBatch) ignore them.
   std::uint8_t clipPlaneMask = 0;
   std::array<glm::vec4, kMaxClipPlanes> clipPlanes{};
+  /// Lines and points (GL 2.1 §3.3–§3.4), drawn as Mesa 22.3's llvmpipe and draw module draw
+  /// them (lines.h). lineWidth in [1, 255] pixels: aliased lines are round(lineWidth) pixels
+  /// across the minor axis, smooth ones lineWidth. pointSize in (0, 255]: aliased points are
+  /// squares of size max(1, round(pointSize)) (.5 rounds down), smooth ones discs.
+  float lineWidth = 1.0f;
+  float pointSize = 1.0f;
+  bool lineSmooth = false;   ///< GL_LINE_SMOOTH: coverage multiplies the fragment's alpha
+  bool pointSmooth = false;  ///< GL_POINT_SMOOTH: likewise
+  /// GL_LINE_STIPPLE: factor in [1, 256], 0 = off; bit (c / factor) mod 16 of the pattern
+  /// decides the pixel c pixels along (GL 2.1 §3.4.2).
+  std::uint16_t lineStippleFactor = 0;
+  std::uint16_t lineStipplePattern = 0xffff;
 
   bool operator==(const PipelineState&) const = default;
 };
@@ -369,12 +381,16 @@ class Pipeline {
   }
   void parallelFor(std::size_t count, std::size_t grain,
                    void (*f)(void* context, std::size_t begin, std::size_t end), void* context);
-  /// A 1-pixel-wide line segment (GL_LINES; strips and loops split by the caller), rasterized as
-  /// Mesa llvmpipe does; clipped to the view volume, never culled. Colours, texture coordinates
-  /// and depth interpolate along it; flat shading takes v1's (the segment's second vertex).
-  void line(const PipelineVertex& v0, const PipelineVertex& v1);
-  /// A 1-pixel point (GL_POINTS, size 1): the pixel containing the window position, if the
-  /// position is inside the view volume (GL 2.1 §2.12: points are clipped as positions).
+  /// A line segment (GL_LINES; strips and loops split by the caller), rasterized as Mesa
+  /// llvmpipe does under the state's width, stipple and smoothing (lines.h); clipped to the view
+  /// volume, never culled. Colours, texture coordinates and depth interpolate along it; flat
+  /// shading takes v1's (the segment's second vertex). The stipple counter restarts at the
+  /// segment's (clipped) start unless `continueStipple`: the segments after the first of a strip
+  /// or loop, or of a polygon's outline, continue it (Mesa's DRAW_PIPE_RESET_STIPPLE).
+  void line(const PipelineVertex& v0, const PipelineVertex& v1, bool continueStipple = false);
+  /// A point (GL_POINTS) of the state's size and smoothing, if its position is inside the view
+  /// volume (GL 2.1 §2.12: points are clipped as positions); a wide one covers pixels about it
+  /// (inside the viewport and scissor box).
   void point(const PipelineVertex& v);
 
   /// Pixel fragments (PixelFragments) through the fragment stage under the current state, in

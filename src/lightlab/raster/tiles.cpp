@@ -240,15 +240,8 @@ void TileLoop::rasterizeTile(int tile, TriangleRasterizer& tr) {
       case kPixels:
         count += rasterizePixels(tr, *frame.pixelRectangles[index].fragments, s, x0, y0, x1, y1);
         break;
-      default: {
-        const Point& p = points[index];
-        if (p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1) {
-          ++count;
-          const float w[1] = {1.0f};
-          const Vertex* v[1] = {&p.v};
-          tr.shadeFragment<1>(s, p.x, p.y, p.z, v, w, p.v.front, p.v.frontSecondary, false);
-        }
-      }
+      default:
+        count += rasterizePoint(tr, points[index], s, x0, y0, x1, y1);
     }
   }
   if (small.n != 0) count += tr.drawSmall(small);
