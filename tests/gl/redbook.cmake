@@ -109,3 +109,16 @@ gl_program(texgen REDBOOK EVENTS "key e" "key s")
 # points as Mesa's draw module does (raster/lines.h).
 gl_program(lines REDBOOK)
 gl_program(model REDBOOK)
+# aargb: the two crossing smooth lines of width 1.5 (hw 1.25), drawn and after two presses of r
+# (rotated by 20 and 40 degrees): 2 pixels 2 levels off where they cross (the coverage here is
+# computed from the pixel centre, llvmpipe's interpolated over the aaline quad's triangles).
+gl_program(aargb REDBOOK EVENTS "key r" "key r" MAX_OVER 2
+           REASON "2 crossing pixels 2 levels off: coverage from the pixel centre, not llvmpipe's interpolation")
+# anti: glutWireIcosahedron draws every edge twice (a line loop per face, so each edge once each
+# way) under GL_LESS and blending: where the second copy's depth rounds below the first's it
+# blends again. Which pixels do depends on the last bit of the depth interpolation (llvmpipe's
+# triangle plane equations over the aaline quad; here the fraction along the line), so 1.3 %
+# of the pixels differ, up to 64 levels; a single smooth line, perspective included, agrees
+# (smooth_random; the coverage is interpolated with 1/w as llvmpipe does).
+gl_program(anti REDBOOK MIN_EXACT 0.98 MAX_OVER 1250
+           REASON "each edge drawn twice under GL_LESS: the second copy z-fights the first, pixel by pixel as its depth rounds")

@@ -122,9 +122,8 @@ TEST(GlQuery, EveryGlGetTypeAnswersEveryTableRow) {
   glMatrixMode(GL_PROJECTION);
   glRotatef(30.0f, 1.0f, 2.0f, 3.0f);
   for (const QueryEntry& row : Context::queryTable()) check(row.pname, row.count);
-  // Not a state variable, a state variable lightlab does not keep, an enum outside GL.
-  for (GLenum unknown : {GLenum{0}, GLenum{GL_LINE_STIPPLE_PATTERN},
-                         GLenum{GL_NORMAL_ARRAY_POINTER}, GLenum{0xFFFF}}) {
+  // Not a state variable, a pointer (glGetPointerv's), an enum outside GL.
+  for (GLenum unknown : {GLenum{0}, GLenum{GL_NORMAL_ARRAY_POINTER}, GLenum{0xFFFF}}) {
     check(unknown, 0);
   }
   OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
@@ -137,9 +136,10 @@ TEST(GlQuery, EveryGlGetTypeAnswersEveryTableRow) {
 TEST(GlQuery, EveryCapabilityIsOneRowForEnableIsEnabledAndGet) {
   const std::vector<CapabilityEntry>& caps = Context::capabilityTable();
   // 11 switches (GL_FOG and GL_TEXTURE_1D among them), 4 client arrays, the 4 fragment
-  // operations' (context_fragments.cpp), texgen's 4, the lights, the inert ones, the
-  // evaluators' 2 × 9 maps and GL_AUTO_NORMAL, and the user clip planes.
-  ASSERT_EQ(caps.size(), 11u + 4u + 4u + 4u + static_cast<std::size_t>(kMaxLights) +
+  // operations' (context_fragments.cpp), texgen's 4, the line stipple and the two smoothing
+  // switches (context_lines.cpp), the lights, the inert ones, the evaluators' 2 × 9 maps and
+  // GL_AUTO_NORMAL, and the user clip planes.
+  ASSERT_EQ(caps.size(), 11u + 4u + 4u + 4u + 3u + static_cast<std::size_t>(kMaxLights) +
                              std::size(kInertCaps) + 2u * kEvalAttribs + 1u +
                              static_cast<std::size_t>(kMaxClipPlanes));
   Context c;
@@ -172,7 +172,7 @@ TEST(GlQuery, EveryCapabilityIsOneRowForEnableIsEnabledAndGet) {
 }
 
 // glPointSize and glLineWidth are reported as set (they used to read 1 whatever was set); what
-// is drawn is one pixel wide, so the supported ranges are [1, 1].
+// is drawn is clamped to the supported ranges, Mesa's [1, 255].
 TEST(GlQuery, PointAndLineSizesAreTheStateAndTheRangesWhatIsDrawn) {
   Context c;
   QueryValue q;
@@ -187,7 +187,7 @@ TEST(GlQuery, PointAndLineSizesAreTheStateAndTheRangesWhatIsDrawn) {
     ASSERT_TRUE(c.query(range, q)) << std::hex << range;
     EXPECT_EQ(q.count, 2);
     EXPECT_EQ(q.v[0], 1.0);
-    EXPECT_EQ(q.v[1], 1.0);
+    EXPECT_EQ(q.v[1], 255.0);  // llvmpipe's, aliased and smooth alike
   }
   for (GLenum granularity : {GL_POINT_SIZE_GRANULARITY, GL_LINE_WIDTH_GRANULARITY}) {
     ASSERT_TRUE(c.query(granularity, q)) << std::hex << granularity;

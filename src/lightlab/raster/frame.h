@@ -156,7 +156,8 @@ struct Line {
   float z[2];
   float invW[2];
   // Smooth: the quad's centre, unit direction along it (y down), and the coverage's half width
-  // and half length (aaline's generic attribute); SmoothPoint: its centre, radius and k.
+  // and half length (aaline's generic attribute); SmoothPoint: the planes of its attribute
+  // (s = centre.x + along.x·X, t = centre.y + along.y·Y) and its radius (halfWidth).
   glm::vec2 centre, along;
   float halfWidth, halfLength, length;
   std::uint32_t state;

@@ -341,6 +341,33 @@ void stipple(const PipelineState& s, const End& a, const End& b, unsigned& count
   counter += unsigned(n);
 }
 
+// The aaline attribute's coverage at (u, g) (rasterizeLine), perspective-correct over the
+// stage's two triangles (v2, v1, v0) and (v3, v1, v2) — llvmpipe interpolates the generic
+// attribute with 1/w, which the quad's corners take from the segment's ends: with (u, g) of
+// the corners v0 (0, 1), v1 (0, −1), v2 (1, 1), v3 (1, −1), the attribute's x is −hw·g and its
+// z the distance from the middle only where both ends have the same w.
+float smoothLineCoverage(const Line& l, float u, float g) {
+  const float qa = l.invW[0], qb = l.invW[1];
+  const float hw = l.halfWidth, hl = l.halfLength;
+  float x = 0.0f, z = 0.0f;
+  if (g >= 2.0f * u - 1.0f) {
+    // (v2, v1, v0): barycentrics λ0 = (1 + g − 2u)/2, λ1 = (1 − g)/2, λ2 = u.
+    const float l0 = 0.5f * (1.0f + g - 2.0f * u), l1 = 0.5f * (1.0f - g), l2 = u;
+    const float d = qa * (l0 + l1) + qb * l2;
+    x = hw * (qa * (l1 - l0) - qb * l2) / d;
+    z = hl * (qb * l2 - qa * (l0 + l1)) / d;
+  } else {
+    // (v3, v1, v2): λ1 = 1 − u, λ2 = (1 + g)/2, λ3 = (2u − 1 − g)/2.
+    const float l1 = 1.0f - u, l2 = 0.5f * (1.0f + g), l3 = 0.5f * (2.0f * u - 1.0f - g);
+    const float d = qa * l1 + qb * (l2 + l3);
+    x = hw * (qa * l1 - qb * l2 + qb * l3) / d;
+    z = hl * (qb * (l2 + l3) - qa * l1) / d;
+  }
+  const float w = std::clamp(hw - std::abs(x), 0.0f, 1.0f);
+  const float h = std::clamp(hl - std::abs(z), 0.0f, 1.0f);
+  return w * std::min(h, l.length);
+}
+
 }  // namespace
 
 void setupLine(int fbHeight, const PipelineState& s, Vertex v1, Vertex v2, bool continueStipple,
@@ -444,8 +471,16 @@ std::optional<Line> setupSmoothPoint(int fbHeight, const PipelineState& s, const
   setEnds(l, e, e);
   l.xMajor = true;
   l.major[0] = l.major[1] = 0.0f;
-  l.centre = {w.x, w.y};
-  l.along = {1.0f, 0.0f};
+  // The generic attribute (s, t) runs from −1 to 1 across the quad; llvmpipe's setup gives it
+  // the plane a0 + dadx·X (s) and a0 + dady·Y (t) at pixel (X, Y), in float from the corners as
+  // lp_state_setup.c computes it (both triangles give the same planes), so that a pixel centre
+  // on the circle's edge (d = 1 exactly in reals) falls as Mesa's does.
+  const float x0 = w.x - r, x1 = w.x + r, y0 = w.y - r, y2 = w.y + r;
+  const float dx01 = x0 - x1, dy20 = y2 - y0;
+  const float ooa = 1.0f / (dx01 * dy20);
+  const float dsdx = (-2.0f * dy20) * ooa, dtdy = (dx01 * 2.0f) * ooa;
+  l.centre = {-1.0f - dsdx * (x0 - 0.5f), -1.0f - dtdy * (y0 - 0.5f)};
+  l.along = {dsdx, dtdy};
   l.halfWidth = r;
   l.halfLength = l.length = 0.0f;
   std::int64_t x[4], y[4];
@@ -495,16 +530,19 @@ std::size_t rasterizeLine(Fragments& fragments, const Line& l, const PipelineSta
           break;
         }
         case Line::Kind::Smooth: {
+          // (u, g): the pixel centre along the quad (0 at its start, 1 at its end) and across
+          // it (±1 at its sides, +1 on the side of v0 and v2).
           const float along = d.x * l.along.x + d.y * l.along.y;
           const float across = d.y * l.along.x - d.x * l.along.y;
-          const float w = std::clamp(l.halfWidth - std::abs(across), 0.0f, 1.0f);
-          const float h = std::clamp(l.halfLength - std::abs(along), 0.0f, 1.0f);
-          coverage = w * std::min(h, l.length);
-          f = (along + l.halfLength) / (2.0f * l.halfLength);
+          const float u = (along + l.halfLength) / (2.0f * l.halfLength);
+          const float g = across / l.halfWidth;
+          f = u;
+          coverage = smoothLineCoverage(l, u, g);
           break;
         }
         case Line::Kind::SmoothPoint: {
-          const glm::vec2 st = d / l.halfWidth;
+          const glm::vec2 st(l.centre.x + l.along.x * float(x),
+                             l.centre.y + l.along.y * float(yDown));
           const float dist = st.x * st.x + st.y * st.y;
           if (1.0f < dist) continue;  // killed
           // Mesa 22.3's NIR lowering selects (1 − d)/(1 − k) where d ≤ k and 1 outside: no
