@@ -167,19 +167,24 @@ void yMajorCorners(glm::vec2 p1, glm::vec2 p2, float x1diff, float y1diff, float
 }
 
 // The edges (with the bottom-left fill convention of llvmpipe's y-down frame: left and bottom
-// edges own their pixels) and GL pixel bounds of the convex quad x[k], y[k] (fixed point), in
-// either orientation: inside is where every edge function is positive, as lp_setup_line.c and
-// lp_setup_tri.c orient their planes.
-void setEdges(Line& l, int fbHeight, std::int64_t (&x)[4], std::int64_t (&y)[4]) {
-  // Twice the signed area, in the orientation the edge functions below call positive.
-  std::int64_t area = 0;
-  for (int k = 0; k < 4; ++k) {
-    const int n = (k + 1) % 4;
-    area += (y[k] - y[n]) * (x[k] + x[n]);
-  }
-  if (area < 0) {
-    std::swap(x[1], x[3]);
-    std::swap(y[1], y[3]);
+// edges own their pixels) and GL pixel bounds of the quad x[k], y[k] (fixed point): inside is
+// where every edge function is positive, as lp_setup_line.c and lp_setup_tri.c orient their
+// planes. With `orient`, a quad of the other orientation (a smooth one's corners) is reversed
+// first; a line's parallelogram is taken as built (an end moved past the other leaves it
+// inverted, covering nothing, as in llvmpipe).
+void setEdges(Line& l, int fbHeight, std::int64_t (&x)[4], std::int64_t (&y)[4],
+              bool orient = false) {
+  if (orient) {
+    // Twice the signed area, in the orientation the edge functions below call positive.
+    std::int64_t area = 0;
+    for (int k = 0; k < 4; ++k) {
+      const int n = (k + 1) % 4;
+      area += (y[k] - y[n]) * (x[k] + x[n]);
+    }
+    if (area < 0) {
+      std::swap(x[1], x[3]);
+      std::swap(y[1], y[3]);
+    }
   }
   for (int k = 0; k < 4; ++k) {
     const int n = (k + 1) % 4;
@@ -306,7 +311,7 @@ std::optional<Line> smoothLine(int fbHeight, const PipelineState& s, const End& 
     x[k] = toFixed(corner[k].x - 0.5f);
     y[k] = toFixed(corner[k].y - 0.5f);
   }
-  setEdges(l, fbHeight, x, y);
+  setEdges(l, fbHeight, x, y, true);
   return l;
 }
 
@@ -490,7 +495,7 @@ std::optional<Line> setupSmoothPoint(int fbHeight, const PipelineState& s, const
     x[k] = toFixed(cx[k] - 0.5f);
     y[k] = toFixed(cy[k] - 0.5f);
   }
-  setEdges(l, fbHeight, x, y);
+  setEdges(l, fbHeight, x, y, true);
   return l;
 }
 
