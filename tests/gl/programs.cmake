@@ -139,3 +139,9 @@ gl_program(texture_texgen)
 # attrib: glPushAttrib/glPopAttrib and the client stack on random state, every group queried
 # and drawn (issue 28)
 gl_program(attrib_random)
+
+# lines: line and point state, widths, sizes, stipple and smoothing against Mesa (issue 28).
+gl_program(lines_state)
+gl_program(lines_random)
+gl_program(points_random)
+gl_program(smooth_random MIN_EXACT 0.998 MAX_OVER 10 REASON "coverage from the pixel centre's distances, where llvmpipe interpolates the aaline/aapoint quad's attribute over two triangles: 17 pixels within 7 levels")

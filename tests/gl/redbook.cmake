@@ -81,7 +81,7 @@ gl_program(stencil REDBOOK)
 
 # eval: the evaluators' programs, and GLU's NURBS (Mesa's libGLU draws them with glMap2f and
 # glEvalMesh2, which went to GLVND's do-nothing libGL before liblightlab-gl had them).
-gl_program(bezcurve REDBOOK MAX_OVER 96 REASON "its four control points are drawn with glPointSize(5.0): points are 1 pixel wide here (4 x 24 pixels); the curve itself agrees")
+gl_program(bezcurve REDBOOK)
 gl_program(bezmesh REDBOOK)
 gl_program(texturesurf REDBOOK MAX_OVER 1 REASON "GL_NEAREST: one pixel on a texel edge (as checker)")
 gl_program(nurbs REDBOOK MIN_EXACT 0.985 REASON "rounding ties: the unlit side's constant colour is 76.5 levels, Mesa's noise rounds it to 77 or 76 (1.2 % of pixels, all within 1 level)")
@@ -114,3 +114,20 @@ gl_program(font REDBOOK)
 gl_program(varray REDBOOK MIN_EXACT 0.994 EVENTS shot "mouse right down 10 10" shot
            "mouse right down 10 10" shot "mouse left down 10 10" shot "mouse right down 10 10" shot
            "mouse right down 10 10" REASON "smooth colours over 350-pixel triangles: 0.5 % one level off (the pipeline's interpolation rounding, as without glInterleavedArrays)")
+# lines: glLineStipple, glLineWidth and glPointSize as llvmpipe draws them, smooth lines and
+# points as Mesa's draw module does (raster/lines.h).
+gl_program(lines REDBOOK)
+gl_program(model REDBOOK)
+# aargb: the two crossing smooth lines of width 1.5 (hw 1.25), drawn and after two presses of r
+# (rotated by 20 and 40 degrees): 2 pixels 2 levels off where they cross (the coverage here is
+# computed from the pixel centre, llvmpipe's interpolated over the aaline quad's triangles).
+gl_program(aargb REDBOOK EVENTS "key r" "key r" MAX_OVER 2
+           REASON "2 crossing pixels 2 levels off: coverage from the pixel centre, not llvmpipe's interpolation")
+# anti: glutWireIcosahedron draws every edge twice (a line loop per face, so each edge once each
+# way) under GL_LESS and blending: where the second copy's depth rounds below the first's it
+# blends again. Which pixels do depends on the last bit of the depth interpolation (llvmpipe's
+# triangle plane equations over the aaline quad; here the fraction along the line), so 1.3 %
+# of the pixels differ, up to 64 levels; a single smooth line, perspective included, agrees
+# (smooth_random; the coverage is interpolated with 1/w as llvmpipe does).
+gl_program(anti REDBOOK MIN_EXACT 0.98 MAX_OVER 1250
+           REASON "each edge drawn twice under GL_LESS: the second copy z-fights the first, pixel by pixel as its depth rounds")
