@@ -97,8 +97,10 @@ struct AttribStacks {
   FIELD(GL_FOG_BIT, fogEnd, fog.end)                                                            \
   FIELD(GL_FOG_BIT, fogIndex, fog.index)                                                        \
   FIELD(GL_FOG_BIT, fogMode, fog.mode)                                                          \
-  /* GL_HINT_BIT (the other hints are not stored: glHint only checks its enums) */              \
+  /* GL_HINT_BIT (fog, line and point smooth; the others glHint only checks) */                 \
   FIELD(GL_HINT_BIT, fogHint, fog.hint)                                                         \
+  FIELD(GL_HINT_BIT, lineSmoothHint, lines.lineSmoothHint)                                      \
+  FIELD(GL_HINT_BIT, pointSmoothHint, lines.pointSmoothHint)                                    \
   /* GL_LIGHTING_BIT: lights (with their switches), materials, the light model, colour */       \
   /* material (with GL_COLOR_MATERIAL), GL_LIGHTING, the shade model; lightlab's variant and */ \
   /* shadow parameters */                                                                       \
@@ -112,6 +114,8 @@ struct AttribStacks {
   CAP(GL_LINE_BIT, GL_LINE_SMOOTH)                                                              \
   CAP(GL_LINE_BIT, GL_LINE_STIPPLE)                                                             \
   FIELD(GL_LINE_BIT, lineWidth, raster_.lineWidth)                                              \
+  FIELD(GL_LINE_BIT, lineStippleRepeat, lines.stippleRepeat)                                    \
+  FIELD(GL_LINE_BIT, lineStipplePattern, lines.stipplePattern)                                  \
   /* GL_LIST_BIT */                                                                             \
   FIELD(GL_LIST_BIT, listBase, lists_.base)                                                     \
   /* GL_PIXEL_MODE_BIT: zoom and transfer (not the pixel maps, as Mesa) */                      \
