@@ -136,3 +136,9 @@ gl_program(texture_mipmaps)
 gl_program(texture_queries)
 gl_program(texture_images)
 gl_program(texture_texgen)
+# query: every glGet pname, capability and object query of GL 1.1 against Mesa, in the initial
+# state and after random state changes (programs/get_all.c, state_dump.h)
+gl_program(get_all)
+# query: GL 1.1 §5.4 — every kind of state-changing command compiled, the immediate ones run at
+# once, the whole state compared with Mesa after compile, call and compile-and-execute
+gl_program(list_commands)

@@ -367,6 +367,76 @@ void GLAPIENTRY glTexCoord3f(GLfloat s, GLfloat t, GLfloat r) {
 void GLAPIENTRY glTexCoord4f(GLfloat s, GLfloat t, GLfloat r, GLfloat q) {
   texCoord(s, t, r, q);
 }
+// The other forms (GL 2.1 §2.7: texture coordinates are not normalized).
+void GLAPIENTRY glTexCoord1d(GLdouble s) {
+  texCoord(f(s), 0.0f, 0.0f, 1.0f);
+}
+void GLAPIENTRY glTexCoord1i(GLint s) {
+  texCoord(f(s), 0.0f, 0.0f, 1.0f);
+}
+void GLAPIENTRY glTexCoord1s(GLshort s) {
+  texCoord(s, 0.0f, 0.0f, 1.0f);
+}
+void GLAPIENTRY glTexCoord1fv(const GLfloat* v) {
+  if (v) texCoord(v[0], 0.0f, 0.0f, 1.0f);
+}
+void GLAPIENTRY glTexCoord1dv(const GLdouble* v) {
+  if (v) texCoord(f(v[0]), 0.0f, 0.0f, 1.0f);
+}
+void GLAPIENTRY glTexCoord1iv(const GLint* v) {
+  if (v) texCoord(f(v[0]), 0.0f, 0.0f, 1.0f);
+}
+void GLAPIENTRY glTexCoord1sv(const GLshort* v) {
+  if (v) texCoord(v[0], 0.0f, 0.0f, 1.0f);
+}
+void GLAPIENTRY glTexCoord2s(GLshort s, GLshort t) {
+  texCoord(s, t, 0.0f, 1.0f);
+}
+void GLAPIENTRY glTexCoord2sv(const GLshort* v) {
+  if (v) texCoord(v[0], v[1], 0.0f, 1.0f);
+}
+void GLAPIENTRY glTexCoord3d(GLdouble s, GLdouble t, GLdouble r) {
+  texCoord(f(s), f(t), f(r), 1.0f);
+}
+void GLAPIENTRY glTexCoord3i(GLint s, GLint t, GLint r) {
+  texCoord(f(s), f(t), f(r), 1.0f);
+}
+void GLAPIENTRY glTexCoord3s(GLshort s, GLshort t, GLshort r) {
+  texCoord(s, t, r, 1.0f);
+}
+void GLAPIENTRY glTexCoord3fv(const GLfloat* v) {
+  if (v) texCoord(v[0], v[1], v[2], 1.0f);
+}
+void GLAPIENTRY glTexCoord3dv(const GLdouble* v) {
+  if (v) texCoord(f(v[0]), f(v[1]), f(v[2]), 1.0f);
+}
+void GLAPIENTRY glTexCoord3iv(const GLint* v) {
+  if (v) texCoord(f(v[0]), f(v[1]), f(v[2]), 1.0f);
+}
+void GLAPIENTRY glTexCoord3sv(const GLshort* v) {
+  if (v) texCoord(v[0], v[1], v[2], 1.0f);
+}
+void GLAPIENTRY glTexCoord4d(GLdouble s, GLdouble t, GLdouble r, GLdouble q) {
+  texCoord(f(s), f(t), f(r), f(q));
+}
+void GLAPIENTRY glTexCoord4i(GLint s, GLint t, GLint r, GLint q) {
+  texCoord(f(s), f(t), f(r), f(q));
+}
+void GLAPIENTRY glTexCoord4s(GLshort s, GLshort t, GLshort r, GLshort q) {
+  texCoord(s, t, r, q);
+}
+void GLAPIENTRY glTexCoord4fv(const GLfloat* v) {
+  if (v) texCoord(v[0], v[1], v[2], v[3]);
+}
+void GLAPIENTRY glTexCoord4dv(const GLdouble* v) {
+  if (v) texCoord(f(v[0]), f(v[1]), f(v[2]), f(v[3]));
+}
+void GLAPIENTRY glTexCoord4iv(const GLint* v) {
+  if (v) texCoord(f(v[0]), f(v[1]), f(v[2]), f(v[3]));
+}
+void GLAPIENTRY glTexCoord4sv(const GLshort* v) {
+  if (v) texCoord(v[0], v[1], v[2], v[3]);
+}
 
 // Vertex arrays (client state: never compiled; the draws compile the elements they read) ------
 

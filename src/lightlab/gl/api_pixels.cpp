@@ -64,16 +64,7 @@ void GLAPIENTRY glClearDepth(GLclampd depth) {
 void GLAPIENTRY glClear(GLbitfield mask) {
   record([=](Context& c) { c.clear(mask); });
 }
-void GLAPIENTRY glHint(GLenum target, GLenum mode) {
-  // Hints change nothing here; GL only asks that the enums be valid. GL_FOG_HINT is reported.
-  record([=](Context& c) {
-    const bool targetOk = target == GL_PERSPECTIVE_CORRECTION_HINT ||
-                          target == GL_POINT_SMOOTH_HINT || target == GL_LINE_SMOOTH_HINT ||
-                          target == GL_POLYGON_SMOOTH_HINT || target == GL_FOG_HINT;
-    const bool modeOk = mode == GL_FASTEST || mode == GL_NICEST || mode == GL_DONT_CARE;
-    if (!c.refuses(!targetOk || !modeOk) && target == GL_FOG_HINT) c.fog.hint = mode;
-  });
-}
+// glHint: api_small.cpp.
 
 void GLAPIENTRY glPixelStorei(GLenum pname, GLint param) {
   guarded([&](Context& c) { c.pixelStore(pname, param); });

@@ -38,7 +38,7 @@ Context::Context(int depthBits, std::shared_ptr<SharedObjects> shared)
   for (int i = 0; i < kMaxLights; ++i)
     lighting_.state.edit().lights[static_cast<std::size_t>(i)] = Light::makeDefault(i);
   shared_->textures.try_emplace(0);
-  for (GLenum cap : kInertCaps) inertCaps_[cap] = cap == GL_DITHER;
+  for (GLenum cap : kInertCaps) inertCaps_[cap] = cap == GL_DITHER || cap == GL_MULTISAMPLE;
 }
 
 Context::~Context() {
@@ -112,7 +112,8 @@ raster::PipelineState Context::pipelineState(bool forDraw) {
   s.depthTest = raster_.depthTest && depthBits_ > 0;
   s.depthFunc = toDepthFunc(raster_.depthFunc);
   s.depthMask = raster_.depthMask;
-  s.colorMask = raster_.colorMask;
+  // glDrawBuffer(GL_NONE): no colour buffer is written (GL 2.1 §4.2.1).
+  s.colorMask = small.drawBuffer == GL_NONE ? glm::bvec4(false) : raster_.colorMask;
   s.ops = fragmentOps(fragment_, stencilBits_);
   if (raster_.scissorTest) s.scissor = raster_.scissor;
   if (forDraw) {

@@ -30,6 +30,7 @@
 #include "lightlab/gl/fragment_state.h"
 #include "lightlab/gl/pixel_state.h"
 #include "lightlab/gl/select.h"
+#include "lightlab/gl/small_state.h"
 #include "lightlab/lighting/lighting_state.h"
 #include "lightlab/lighting/normals.h"
 #include "lightlab/raster/pipeline.h"
@@ -133,7 +134,10 @@ struct ArrayVertex {
   glm::vec4 color{1.0f};
   glm::vec4 texcoord{0.0f, 0.0f, 0.0f, 1.0f};
   glm::vec3 normal{0.0f, 0.0f, 1.0f};
+  float index = 1.0f;            ///< the index array's (small_state.h)
+  GLboolean edgeFlag = GL_TRUE;  ///< the edge-flag array's
   bool hasPosition = false, hasColor = false, hasTexcoord = false, hasNormal = false;
+  bool hasIndex = false, hasEdgeFlag = false;
 };
 
 /// A glGet value before conversion to the caller's type (GL 2.1 §6.1.2).
@@ -153,8 +157,9 @@ struct QueryEntry {
 };
 
 /// One row of the capability table (Context::capabilityTable): a switch that glIsEnabled and
-/// glGet read through `get`, and glEnable/glDisable set through `set` — null for the client
-/// arrays, which only glEnableClientState sets (glEnable(GL_VERTEX_ARRAY) is GL_INVALID_ENUM).
+/// glGet read through `get`, and glEnable/glDisable set through `set` (null: glEnable refuses it
+/// with GL_INVALID_ENUM). The client arrays' setters are glEnableClientState's: Mesa's
+/// compatibility context takes glEnable(GL_VERTEX_ARRAY) too.
 struct CapabilityEntry {
   GLenum cap;
   bool (*get)(const Context& c, GLenum cap);
@@ -162,8 +167,12 @@ struct CapabilityEntry {
 };
 
 /// Capabilities glEnable accepts and glIsEnabled and glGet report but that draw no differently
-/// here. GL_DITHER starts enabled, the others disabled (GL 2.1 table 6.21 etc.).
-inline constexpr GLenum kInertCaps[] = {GL_LINE_SMOOTH,
+/// here. GL_DITHER and GL_MULTISAMPLE start enabled (GL 2.1 tables 6.17, 6.21), the others
+/// disabled.
+inline constexpr GLenum kInertCaps[] = {GL_SAMPLE_ALPHA_TO_COVERAGE,
+                                        GL_SAMPLE_ALPHA_TO_ONE,
+                                        GL_SAMPLE_COVERAGE,
+                                        GL_LINE_SMOOTH,
                                         GL_POINT_SMOOTH,
                                         GL_POLYGON_SMOOTH,
                                         GL_POLYGON_OFFSET_FILL,
@@ -212,6 +221,9 @@ GLenum fromFace(Face face);                            // context_lighting.cpp
 std::size_t rowStride(GLsizei width, int bytesPerPixel, GLint alignment);  // context_pixels.cpp
 /// Components of a pixel format (GL_RGBA 4 ... GL_RED 1); 0 for an unsupported format.
 int formatComponents(GLenum format);  // context_pixels.cpp
+/// small_state.h's rows of the glGet and capability tables (context_small.cpp).
+void smallQueries(std::vector<QueryEntry>& t);
+void smallCapabilities(std::vector<CapabilityEntry>& t);
 
 class Context {
  public:
@@ -237,6 +249,8 @@ class Context {
 
   /// Fog (context_fog.h; glFog, GL_FOG, GL_FOG_HINT).
   FogAttrib fog;
+  /// Colour index and edge-flag state, the draw/read buffers, hints (small_state.h).
+  SmallState small;
 
   // Errors (context.cpp).
   /// Records `e` unless an error is already pending (GL keeps the first until glGetError).

@@ -11,6 +11,7 @@ namespace lightlab::gl {
 const std::vector<CapabilityEntry>& Context::capabilityTable() {
   using C = const Context&;
   static const std::vector<CapabilityEntry> table = [] {
+    const auto clientSet = [](Context& c, GLenum cap, bool on) { c.clientState(cap, on); };
     std::vector<CapabilityEntry> t = {
         {GL_LIGHTING, [](C c, GLenum) { return c.lighting_.enabled; },
          [](Context& c, GLenum, bool on) { c.lighting_.enabled = on; }},
@@ -48,11 +49,12 @@ const std::vector<CapabilityEntry>& Context::capabilityTable() {
            if (!on) c.drawShadowed();
            c.shadows_.enabled = on;
          }},
-        // The client arrays: glEnableClientState's (context_vertex.cpp), read here.
-        {GL_VERTEX_ARRAY, [](C c, GLenum) { return c.client_.vertex.enabled; }, nullptr},
-        {GL_NORMAL_ARRAY, [](C c, GLenum) { return c.client_.normal.enabled; }, nullptr},
-        {GL_COLOR_ARRAY, [](C c, GLenum) { return c.client_.color.enabled; }, nullptr},
-        {GL_TEXTURE_COORD_ARRAY, [](C c, GLenum) { return c.client_.texcoord.enabled; }, nullptr},
+        // The client arrays: glEnableClientState's (context_vertex.cpp), read here; glEnable
+        // sets them too, as in Mesa's compatibility context.
+        {GL_VERTEX_ARRAY, [](C c, GLenum) { return c.client_.vertex.enabled; }, clientSet},
+        {GL_NORMAL_ARRAY, [](C c, GLenum) { return c.client_.normal.enabled; }, clientSet},
+        {GL_COLOR_ARRAY, [](C c, GLenum) { return c.client_.color.enabled; }, clientSet},
+        {GL_TEXTURE_COORD_ARRAY, [](C c, GLenum) { return c.client_.texcoord.enabled; }, clientSet},
     };
     for (int i = 0; i < kMaxLights; ++i) {
       t.push_back({static_cast<GLenum>(GL_LIGHT0 + i),
@@ -64,6 +66,7 @@ const std::vector<CapabilityEntry>& Context::capabilityTable() {
                    }});
     }
     fragmentCapabilities(t);
+    smallCapabilities(t);
     for (const CapabilityEntry& e : evalCapabilities()) t.push_back(e);
     for (const CapabilityEntry& e : clipCapabilities()) t.push_back(e);
     for (GLenum cap : {GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q}) {

@@ -156,7 +156,11 @@ bool Context::isFace(GLenum face) {
 
 void Context::material(GLenum face, GLenum pname, const GLfloat* p) {
   if (reject(!isFace(face) || materialParamCount(pname) == 0, GL_INVALID_ENUM)) return;
-  if (pname == GL_COLOR_INDEXES) return;  // colour-index mode only
+  if (pname == GL_COLOR_INDEXES) {  // kept and reported; they light nothing in RGBA
+    if (face != GL_BACK) small.colorIndexes[0] = glm::vec3(p[0], p[1], p[2]);
+    if (face != GL_FRONT) small.colorIndexes[1] = glm::vec3(p[0], p[1], p[2]);
+    return;
+  }
   unsigned bits = materialBits(pname);
   const ColorMaterial& cm = lighting_.state.get().colorMaterial;
   const glm::vec4 c = pname == GL_SHININESS ? glm::vec4(0.0f) : glm::vec4(p[0], p[1], p[2], p[3]);
@@ -387,8 +391,7 @@ bool Context::getMaterial(GLenum face, GLenum pname, GLfloat* p) {
       p[0] = m.shininess();
       break;
     case GL_COLOR_INDEXES:
-      p[0] = 0.0f;
-      p[1] = p[2] = 1.0f;
+      for (int k = 0; k < 3; ++k) p[k] = small.colorIndexes[face == GL_FRONT ? 0 : 1][k];
       break;
     default:
       break;

@@ -281,6 +281,7 @@ const std::vector<QueryEntry>& Context::queryTable() {
         {GL_DOUBLEBUFFER, kBool, 1, [](C, GLenum, double* v) { v[0] = 0; }},
     };
     fragmentQueries(t);
+    smallQueries(t);
     for (const QueryEntry& q : evalQueries()) t.push_back(q);
     // Every capability (GL_LIGHTING, GL_LIGHTi, the client arrays, the inert switches ...).
     for (const CapabilityEntry& cap : capabilityTable()) {
@@ -321,6 +322,12 @@ bool Context::pointer(GLenum pname, void*& out) {
       return true;
     case GL_TEXTURE_COORD_ARRAY_POINTER:
       out = const_cast<void*>(client_.texcoord.pointer);
+      return true;
+    case GL_INDEX_ARRAY_POINTER:
+      out = const_cast<void*>(small.indexArray.pointer);
+      return true;
+    case GL_EDGE_FLAG_ARRAY_POINTER:
+      out = const_cast<void*>(small.edgeFlagArray.pointer);
       return true;
     case GL_SELECTION_BUFFER_POINTER:
       out = select_.selectBuffer;

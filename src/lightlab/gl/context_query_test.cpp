@@ -47,7 +47,8 @@ TEST(GlQuery, TableRowsAreSortedAndReadTheirCount) {
   }
   // The capabilities glIsEnabled knows all have a row.
   for (GLenum cap : kInertCaps) {
-    EXPECT_EQ(enabled(c, cap), cap == GL_DITHER ? 1 : 0) << std::hex << cap;
+    EXPECT_EQ(enabled(c, cap), cap == GL_DITHER || cap == GL_MULTISAMPLE ? 1 : 0)
+        << std::hex << cap;
   }
   for (GLenum cap : {GL_LIGHT0, GL_LIGHT7, GL_LIGHTING, GL_VERTEX_ARRAY, GL_SCISSOR_TEST}) {
     EXPECT_EQ(enabled(c, cap), c.isEnabled(cap) ? 1 : 0) << std::hex << cap;

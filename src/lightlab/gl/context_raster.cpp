@@ -233,7 +233,10 @@ void Context::rasterPos(const glm::vec4& pObject) {
     r.color = current_.color;  // unclamped, as Mesa keeps it (the fragments clamp)
     r.secondary = glm::vec4(0.0f);
   }
-  r.texcoord = textureMatrix() * current_.texcoord;
+  // Texgen applies to the raster position as to a vertex (GL 2.1 §2.13; Mesa's rastpos.c).
+  r.texcoord = textureMatrix() * (texturing_.anyGen()
+                                      ? generatedTexcoord(pObject, modelview() * pObject, v.nEye)
+                                      : current_.texcoord);
   r.valid = true;
 }
 

@@ -251,6 +251,12 @@ void Context::clientState(GLenum array, bool on) {
     case GL_TEXTURE_COORD_ARRAY:
       client_.texcoord.enabled = on;
       return;
+    case GL_INDEX_ARRAY:
+      small.indexArray.enabled = on;
+      return;
+    case GL_EDGE_FLAG_ARRAY:
+      small.edgeFlagArray.enabled = on;
+      return;
     default:
       error(GL_INVALID_ENUM);
       return;
@@ -270,6 +276,18 @@ ArrayVertex Context::fetch(GLint i) const {
   if (client_.texcoord.enabled && client_.texcoord.pointer) {
     v.texcoord = readArray(client_.texcoord, i, false, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
     v.hasTexcoord = true;
+  }
+  if (small.indexArray.enabled && small.indexArray.pointer) {
+    const ClientArray a{1, small.indexArray.type, small.indexArray.stride, small.indexArray.pointer,
+                        true};
+    v.index = readArray(a, i, false, glm::vec4(1.0f)).x;
+    v.hasIndex = true;
+  }
+  if (small.edgeFlagArray.enabled && small.edgeFlagArray.pointer) {
+    const GLsizei stride = small.edgeFlagArray.stride != 0 ? small.edgeFlagArray.stride : 1;
+    v.edgeFlag = static_cast<const GLboolean*>(
+        small.edgeFlagArray.pointer)[static_cast<std::ptrdiff_t>(i) * stride];
+    v.hasEdgeFlag = true;
   }
   if (client_.vertex.enabled && client_.vertex.pointer) {
     v.position = readArray(client_.vertex, i, false, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
@@ -315,6 +333,8 @@ void Context::arrayElement(const ArrayVertex& v) {
   if (v.hasNormal) normal(v.normal);
   if (v.hasColor) color(v.color);
   if (v.hasTexcoord) texCoord(v.texcoord);
+  if (v.hasIndex) small.index = v.index;
+  if (v.hasEdgeFlag) small.edgeFlag = v.edgeFlag;
   if (v.hasPosition) vertex(v.position);
 }
 
@@ -324,6 +344,8 @@ void Context::drawElements(GLenum mode, const std::vector<ArrayVertex>& vertices
   // indeterminate afterwards); so do we, including the material colour material tracks.
   const glm::vec4 savedColor = current_.color, savedTexcoord = current_.texcoord;
   const glm::vec3 savedNormal = current_.normal;
+  const float savedIndex = small.index;
+  const GLboolean savedEdgeFlag = small.edgeFlag;
   begin(mode);
   for (const ArrayVertex& v : vertices) arrayElement(v);
   indexedDraw_ = indexed;
@@ -331,6 +353,8 @@ void Context::drawElements(GLenum mode, const std::vector<ArrayVertex>& vertices
   indexedDraw_ = false;
   current_.normal = savedNormal;
   current_.texcoord = savedTexcoord;
+  small.index = savedIndex;
+  small.edgeFlag = savedEdgeFlag;
   color(savedColor);
 }
 

@@ -103,8 +103,9 @@ std::string withoutPointerTest(const std::string& first) {
 // noThrow() (entry.h), a helper of api*.cpp that is itself guarded, or another entry point —
 // optionally behind a NULL test (`if (v) ...` or `if (!v) return;`).
 TEST(GlEntryPoints, EveryEntryPointRunsThroughTheGuard) {
-  const std::string guardedHelpers[] = {"record",    "vertex", "color", "normal",   "texCoord",
-                                        "getValues", "rect",   "rectv", "clipPlane"};
+  const std::string guardedHelpers[] = {
+      "record", "vertex",    "color", "normal",        "texCoord", "getValues",         "rect",
+      "rectv",  "clipPlane", "index", "multiTexCoord", "imaging",  "unsupportedTexture"};
   std::set<std::string> names;
   int entryPoints = 0;
   // api.cpp and the api_*.cpp beside it (api_common.h: the helpers they share).
