@@ -142,3 +142,9 @@ gl_program(get_all)
 # query: GL 1.1 §5.4 — every kind of state-changing command compiled, the immediate ones run at
 # once, the whole state compared with Mesa after compile, call and compile-and-execute
 gl_program(list_commands)
+# query: the small entry points' errors and values against Mesa (buffers, indices, edge flags,
+# glDrawRangeElements, transpose matrices, GL 1.3's unit, the imaging subset, Begin/End)
+gl_program(small_entry)
+# query: OSMesa's GL_UNSIGNED_SHORT and GL_FLOAT colour buffers (rendered at 8 bits here, at 16
+# bits and in floats by Mesa), OSMESA_COLOR_INDEX, OSMesaGetIntegerv/OSMesaPixelStore's answers
+gl_program(osmesa_types MIN_EXACT 0.35 REASON "Mesa renders GL_UNSIGNED_SHORT and GL_FLOAT buffers at 16 bits and in floats, liblightlab-gl at 8 bits widened (k*257, k/255): every channel within one 8-bit level, the rounding of Mesa's wider values to 8 bits differs from the 8-bit pipeline's at about 60 % of the pixels")

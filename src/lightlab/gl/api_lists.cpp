@@ -30,8 +30,10 @@ void GLAPIENTRY glDeleteLists(GLuint list, GLsizei range) {
   guarded([&](Context& c) { c.deleteLists(list, range); });
 }
 GLboolean GLAPIENTRY glIsList(GLuint list) {
-  return guarded(GLboolean{GL_FALSE},
-                 [&](Context& c) -> GLboolean { return c.isList(list) ? GL_TRUE : GL_FALSE; });
+  return guarded(GLboolean{GL_FALSE}, [&](Context& c) -> GLboolean {
+    if (c.refuses()) return GL_FALSE;
+    return c.isList(list) ? GL_TRUE : GL_FALSE;
+  });
 }
 
 }  // extern "C"

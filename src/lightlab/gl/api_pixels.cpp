@@ -74,7 +74,14 @@ void GLAPIENTRY glPixelStoref(GLenum pname, GLfloat param) {
 }
 void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format,
                              GLenum type, GLvoid* pixels) {
-  guarded([&](Context& c) { c.readPixels(x, y, width, height, format, type, pixels); });
+  guarded([&](Context& c) {
+    // glReadBuffer(GL_NONE): nothing to read from (Mesa: GL_INVALID_OPERATION, after the size).
+    if (c.small.readBuffer == GL_NONE && !c.insideBeginEnd() && width >= 0 && height >= 0) {
+      c.error(GL_INVALID_OPERATION);
+      return;
+    }
+    c.readPixels(x, y, width, height, format, type, pixels);
+  });
 }
 void GLAPIENTRY glFlush(void) {
   guarded([&](Context& c) { c.finish(); });

@@ -29,22 +29,22 @@ GLint truncatedIndex(float c) {
   return static_cast<GLint>(static_cast<std::uint32_t>(static_cast<std::int64_t>(c)));
 }
 
-// Which glDrawBuffer/glReadBuffer names Mesa's single-buffered OSMesa context accepts: the
-// front (left) buffer and the names that include it; the back, right and aux buffers do not
-// exist (GL_INVALID_OPERATION); any other name is GL_INVALID_ENUM.
-GLenum bufferError(GLenum buffer, bool draw) {
+// Which glDrawBuffer/glReadBuffer names Mesa's OSMesa context accepts (measured): its one
+// colour buffer answers to the left front and back names — GL_BACK draws and reads the same
+// pixels as GL_FRONT, though GL_DOUBLEBUFFER is false —, the right, aux and attachment buffers
+// do not exist (GL_INVALID_OPERATION), any other name is GL_INVALID_ENUM.
+GLenum bufferError(GLenum buffer) {
   switch (buffer) {
     case GL_NONE:
     case GL_FRONT_LEFT:
-    case GL_FRONT:
-    case GL_LEFT:
-      return GL_NO_ERROR;
-    case GL_FRONT_AND_BACK:
-      return draw ? GL_NO_ERROR : GL_INVALID_OPERATION;
-    case GL_FRONT_RIGHT:
     case GL_BACK_LEFT:
-    case GL_BACK_RIGHT:
+    case GL_FRONT:
     case GL_BACK:
+    case GL_LEFT:
+    case GL_FRONT_AND_BACK:
+      return GL_NO_ERROR;
+    case GL_FRONT_RIGHT:
+    case GL_BACK_RIGHT:
     case GL_RIGHT:
       return GL_INVALID_OPERATION;
     default:
@@ -135,12 +135,10 @@ void GLAPIENTRY glIndexMask(GLuint mask) {
 }
 void GLAPIENTRY glIndexPointer(GLenum type, GLsizei stride, const GLvoid* ptr) {
   guarded([&](Context& c) {
-    // Mesa's answers: GL_BYTE is GL_INVALID_OPERATION, another type GL_INVALID_ENUM, before
-    // the stride (GL 2.1 names GL_INVALID_ENUM for both).
+    // GL 2.1 §2.8: the type, then the stride.
     const bool legal = type == GL_UNSIGNED_BYTE || type == GL_SHORT || type == GL_INT ||
                        type == GL_FLOAT || type == GL_DOUBLE;
-    if (c.reject(type == GL_BYTE, GL_INVALID_OPERATION)) return;
-    if (c.reject(!legal, GL_INVALID_ENUM)) return;
+    if (c.refuses(!legal)) return;
     if (c.reject(stride < 0, GL_INVALID_VALUE)) return;
     c.small.indexArray = {type, stride, ptr, c.small.indexArray.enabled};
   });
@@ -156,7 +154,7 @@ void GLAPIENTRY glEdgeFlagv(const GLboolean* flag) {
 }
 void GLAPIENTRY glEdgeFlagPointer(GLsizei stride, const GLvoid* ptr) {
   guarded([&](Context& c) {
-    if (c.reject(stride < 0, GL_INVALID_VALUE)) return;
+    if (c.refuses(stride < 0, GL_INVALID_VALUE)) return;
     c.small.edgeFlagArray = {stride, ptr, c.small.edgeFlagArray.enabled};
   });
 }
@@ -166,7 +164,7 @@ void GLAPIENTRY glEdgeFlagPointer(GLsizei stride, const GLvoid* ptr) {
 void GLAPIENTRY glDrawBuffer(GLenum mode) {
   record([=](Context& c) {
     if (c.refuses()) return;
-    const GLenum e = bufferError(mode, true);
+    const GLenum e = bufferError(mode);
     if (c.reject(e != GL_NO_ERROR, e)) return;
     c.small.drawBuffer = mode;
   });
@@ -174,7 +172,7 @@ void GLAPIENTRY glDrawBuffer(GLenum mode) {
 void GLAPIENTRY glReadBuffer(GLenum mode) {
   record([=](Context& c) {
     if (c.refuses()) return;
-    const GLenum e = bufferError(mode, false);
+    const GLenum e = bufferError(mode);
     if (c.reject(e != GL_NO_ERROR, e)) return;
     c.small.readBuffer = mode;
   });
@@ -241,7 +239,7 @@ void GLAPIENTRY glActiveTexture(GLenum texture) {
   record([=](Context& c) { c.refuses(texture != GL_TEXTURE0); });
 }
 void GLAPIENTRY glClientActiveTexture(GLenum texture) {
-  guarded([&](Context& c) { c.reject(texture != GL_TEXTURE0, GL_INVALID_ENUM); });
+  guarded([&](Context& c) { c.refuses(texture != GL_TEXTURE0); });
 }
 void GLAPIENTRY glSampleCoverage(GLclampf value, GLboolean invert) {
   record([=](Context& c) {

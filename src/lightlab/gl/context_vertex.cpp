@@ -206,8 +206,10 @@ void Context::color(const glm::vec4& c) {
   applyColorMaterial();
 }
 
+// The pointer and client-state commands are not allowed between Begin and End (GL 2.1 §2.6.3;
+// Mesa: GL_INVALID_OPERATION).
 void Context::vertexPointer(GLint size, GLenum type, GLsizei stride, const void* p) {
-  if (reject(size < 2 || size > 4 || stride < 0, GL_INVALID_VALUE)) return;
+  if (refuses(size < 2 || size > 4 || stride < 0, GL_INVALID_VALUE)) return;
   if (reject(type != GL_SHORT && type != GL_INT && type != GL_FLOAT && type != GL_DOUBLE,
              GL_INVALID_ENUM))
     return;
@@ -215,7 +217,7 @@ void Context::vertexPointer(GLint size, GLenum type, GLsizei stride, const void*
 }
 
 void Context::normalPointer(GLenum type, GLsizei stride, const void* p) {
-  if (reject(stride < 0, GL_INVALID_VALUE)) return;
+  if (refuses(stride < 0, GL_INVALID_VALUE)) return;
   if (reject(type != GL_BYTE && type != GL_SHORT && type != GL_INT && type != GL_FLOAT &&
                  type != GL_DOUBLE,
              GL_INVALID_ENUM))
@@ -224,13 +226,13 @@ void Context::normalPointer(GLenum type, GLsizei stride, const void* p) {
 }
 
 void Context::colorPointer(GLint size, GLenum type, GLsizei stride, const void* p) {
-  if (reject(size < 3 || size > 4 || stride < 0, GL_INVALID_VALUE)) return;
+  if (refuses(size < 3 || size > 4 || stride < 0, GL_INVALID_VALUE)) return;
   if (reject(typeSize(type) == 0, GL_INVALID_ENUM)) return;
   client_.color = {size, type, stride, p, client_.color.enabled};
 }
 
 void Context::texCoordPointer(GLint size, GLenum type, GLsizei stride, const void* p) {
-  if (reject(size < 1 || size > 4 || stride < 0, GL_INVALID_VALUE)) return;
+  if (refuses(size < 1 || size > 4 || stride < 0, GL_INVALID_VALUE)) return;
   if (reject(type != GL_SHORT && type != GL_INT && type != GL_FLOAT && type != GL_DOUBLE,
              GL_INVALID_ENUM))
     return;
@@ -238,6 +240,7 @@ void Context::texCoordPointer(GLint size, GLenum type, GLsizei stride, const voi
 }
 
 void Context::clientState(GLenum array, bool on) {
+  if (refuses()) return;
   switch (array) {
     case GL_VERTEX_ARRAY:
       client_.vertex.enabled = on;

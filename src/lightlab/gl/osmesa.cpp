@@ -38,19 +38,59 @@ namespace {
 
 thread_local osmesa_context* current = nullptr;
 
-int bytesPerPixel(GLenum format) {
+// The formats OSMesaCreateContext takes: the RGB ones, and OSMESA_COLOR_INDEX, which gallium's
+// OSMesa creates but never makes current (no colour-index visual).
+bool knownFormat(GLenum format) {
   switch (format) {
     case OSMESA_RGBA:
     case OSMESA_BGRA:
     case OSMESA_ARGB:
-      return 4;
     case OSMESA_RGB:
     case OSMESA_BGR:
-      return 3;
     case OSMESA_RGB_565:
-      return 2;
+    case OSMESA_COLOR_INDEX:
+      return true;
+    default:
+      return false;
+  }
+}
+
+// The bytes per pixel of the caller's buffer for a format and OSMesaMakeCurrent's type, 0 for a
+// pair gallium's OSMesa refuses (as measured with Mesa 22.3): RGBA, BGRA and ARGB take
+// GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT and GL_FLOAT, RGB the same three, RGB_565 only
+// GL_UNSIGNED_SHORT_5_6_5; BGR only GL_UNSIGNED_BYTE (Mesa refuses it with every type).
+int bytesPerPixel(GLenum format, GLenum type) {
+  const int components = format == OSMESA_RGB || format == OSMESA_BGR ? 3 : 4;
+  switch (format) {
+    case OSMESA_RGBA:
+    case OSMESA_BGRA:
+    case OSMESA_ARGB:
+    case OSMESA_RGB:
+      if (type == GL_UNSIGNED_BYTE) return components;
+      if (type == GL_UNSIGNED_SHORT) return components * 2;
+      if (type == GL_FLOAT) return components * 4;
+      return 0;
+    case OSMESA_BGR:
+      return type == GL_UNSIGNED_BYTE ? 3 : 0;
+    case OSMESA_RGB_565:
+      return type == GL_UNSIGNED_SHORT_5_6_5 ? 2 : 0;
     default:
       return 0;
+  }
+}
+
+// A pixel of 16-bit or float channels, R, G, B (A) in that order whatever the format — gallium's
+// OSMesa gives RGBA, BGRA and ARGB with GL_UNSIGNED_SHORT or GL_FLOAT the one R16G16B16A16 or
+// R32G32B32A32 layout. The framebuffer's 8-bit levels widened exactly: k·257, k/255.
+void storeWide(unsigned char* dst, const glm::u8vec4& p, int components, GLenum type) {
+  for (int k = 0; k < components; ++k) {
+    if (type == GL_UNSIGNED_SHORT) {
+      const auto v = static_cast<std::uint16_t>(p[k] * 257u);
+      std::memcpy(dst + k * 2, &v, sizeof(v));
+    } else {
+      const float v = static_cast<float>(p[k]) / 255.0f;
+      std::memcpy(dst + k * 4, &v, sizeof(v));
+    }
   }
 }
 
@@ -66,7 +106,8 @@ void copyOut(osmesa_context& c) {
   const lightlab::raster::Framebuffer* fb = c.gl.framebuffer();
   if (!fb) return;
   c.copiedWrites = c.gl.framebufferWrites();
-  const int bpp = bytesPerPixel(c.format);
+  const int bpp = bytesPerPixel(c.format, c.type);
+  const bool wide = c.type == GL_UNSIGNED_SHORT || c.type == GL_FLOAT;
   const std::size_t rowBytes = static_cast<std::size_t>(c.rowLength > 0 ? c.rowLength : c.width) *
                                static_cast<std::size_t>(bpp);
   auto* out = static_cast<unsigned char*>(c.buffer);
@@ -77,6 +118,10 @@ void copyOut(osmesa_context& c) {
         fb->color.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(fb->width);
     for (int x = 0; x < fb->width; ++x, dst += bpp) {
       const glm::u8vec4 p = src[x];
+      if (wide) {
+        storeWide(dst, p, c.format == OSMESA_RGB ? 3 : 4, c.type);
+        continue;
+      }
       switch (c.format) {
         case OSMESA_RGBA:
           dst[0] = p.r, dst[1] = p.g, dst[2] = p.b, dst[3] = p.a;
@@ -142,7 +187,7 @@ extern "C" {
 OSMesaContext GLAPIENTRY OSMesaCreateContextExt(GLenum format, GLint depthBits, GLint stencilBits,
                                                 GLint accumBits, OSMesaContext sharelist) {
   return lightlab::gl::noThrow(OSMesaContext{nullptr}, [&]() -> OSMesaContext {
-    if (bytesPerPixel(format) == 0) return nullptr;  // colour index and unknown formats
+    if (!knownFormat(format)) return nullptr;
     auto shared = sharelist ? sharelist->gl.sharedObjects() : nullptr;
     auto* c = new osmesa_context(format, roundDepthBits(depthBits), std::move(shared));
     c->gl.setThreads(threadsFromEnvironment());
@@ -217,10 +262,8 @@ GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext ctx, void* buffer, GLenum t
         height > lightlab::gl::kMaxViewport) {
       return GL_FALSE;
     }
-    const GLenum wanted = ctx->format == OSMESA_RGB_565
-                              ? static_cast<GLenum>(GL_UNSIGNED_SHORT_5_6_5)
-                              : static_cast<GLenum>(GL_UNSIGNED_BYTE);
-    if (type != wanted) return GL_FALSE;
+    // An unsupported format/type pair (and every type for OSMESA_COLOR_INDEX): refused.
+    if (bytesPerPixel(ctx->format, type) == 0) return GL_FALSE;
     // Whatever was drawn for the previous binding and not yet flushed reaches its buffer first.
     if (current) copyOutIfStale(*current);
     // The surface first: if it cannot be allocated, the context keeps its old buffer (and draws
@@ -245,18 +288,15 @@ void GLAPIENTRY OSMesaPixelStore(GLint pname, GLint value) {
   lightlab::gl::noThrow([&] {
     if (!current) return;
     switch (pname) {
+      // Mesa records no GL error for a negative length or an unknown pname (it has no context
+      // to record one in) and keeps the negative length; copies then use the width.
       case OSMESA_ROW_LENGTH:
-        if (value < 0) {
-          current->gl.error(GL_INVALID_VALUE);
-          return;
-        }
         current->rowLength = value;
         return;
       case OSMESA_Y_UP:
         current->yUp = value != 0;
         return;
       default:
-        current->gl.error(GL_INVALID_ENUM);
         return;
     }
   });
@@ -288,8 +328,7 @@ void GLAPIENTRY OSMesaGetIntegerv(GLint pname, GLint* value) {
       case OSMESA_MAX_HEIGHT:
         *value = lightlab::gl::kMaxViewport;
         return;
-      default:
-        if (current) current->gl.error(GL_INVALID_ENUM);
+      default:  // as Mesa: the value untouched, no GL error
         return;
     }
   });

@@ -21,6 +21,9 @@ static void compileEverything(void) {
   static const GLfloat amb[4] = {0.25f, 0.5f, 0.75f, 1.0f};
   static const GLfloat pos[4] = {1.0f, 2.0f, 3.0f, 0.0f};
   static const GLfloat m[16] = {1, 0, 0, 0, 0, 2, 0, 0, 0, 0, 1, 0, 0.5f, 0, 0, 1};
+  /* row-major: a translation, so the texture matrix stays affine (projective texture
+   * coordinates are interpolated differently here: docs/gl.md, Texturing) */
+  static const GLfloat mt[16] = {1, 0, 0, 0.25f, 0, 1, 0, 0.5f, 0, 0, 1, 0, 0, 0, 0, 1};
   static const GLdouble plane[4] = {1.0, -1.0, 0.5, 0.25};
   static const GLubyte texels[16] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 9, 9, 9, 9};
   static const GLuint prio[1] = {3};
@@ -89,7 +92,7 @@ static void compileEverything(void) {
   glFrustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0);
   glMatrixMode(GL_TEXTURE);
   glLoadMatrixf(m);
-  glMultTransposeMatrixf(m);
+  glMultTransposeMatrixf(mt);
   glMatrixMode(GL_MODELVIEW);
   glPushMatrix();
   glRotatef(30.0f, 0.0f, 0.0f, 1.0f);
@@ -97,10 +100,6 @@ static void compileEverything(void) {
   glScalef(1.0f, 2.0f, 1.0f);
   glClipPlane(GL_CLIP_PLANE2, plane);
   glEnable(GL_CLIP_PLANE2);
-  /* pixels */
-  glPixelTransferf(GL_RED_SCALE, 0.5f);
-  glPixelTransferi(GL_MAP_COLOR, GL_TRUE);
-  glPixelZoom(2.0f, -1.0f);
   /* texturing */
   glBindTexture(GL_TEXTURE_2D, 7);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
@@ -113,6 +112,11 @@ static void compileEverything(void) {
   glEnable(GL_TEXTURE_2D);
   glActiveTexture(GL_TEXTURE0);
   glMultiTexCoord2f(GL_TEXTURE0, 0.75f, 0.5f);
+  /* pixels (after the texture: GL applies pixel transfer to glTexImage when the list runs,
+   * which liblightlab-gl does not yet — texpix's part of issue 28) */
+  glPixelTransferf(GL_RED_SCALE, 0.5f);
+  glPixelTransferi(GL_MAP_COLOR, GL_TRUE);
+  glPixelZoom(2.0f, -1.0f);
   /* evaluators, lists, names */
   glMapGrid1f(7, 0.0f, 2.0f);
   glMapGrid2f(3, 0.0f, 1.0f, 4, -1.0f, 1.0f);
