@@ -2,7 +2,7 @@
  * declared here because GL/glut.h also declares the window API that neither build offers
  * headless. Mesa side: freeglut 3.4 (needs glutInit, hence an X display; the harness opens
  * it). lightlab side: liblightlab-gl, which exports the same functions (the
- * nine solids and eight of their wire frames: not the wire teapot). */
+ * nine solids and their nine wire frames). */
 #ifndef LIGHTLAB_TESTS_GL_GLUT_SOLIDS_H
 #define LIGHTLAB_TESTS_GL_GLUT_SOLIDS_H
 
@@ -25,6 +25,7 @@ void glutWireTetrahedron(void);
 void glutWireOctahedron(void);
 void glutWireDodecahedron(void);
 void glutWireIcosahedron(void);
+void glutWireTeapot(double size);
 
 #if defined(HARNESS_FREEGLUT)
 /* freeglut's solids refuse to run before glutInit (they print an error and exit). */

@@ -148,3 +148,6 @@ gl_program(small_entry)
 # query: OSMesa's GL_UNSIGNED_SHORT and GL_FLOAT colour buffers (rendered at 8 bits here, at 16
 # bits and in floats by Mesa), OSMESA_COLOR_INDEX, OSMesaGetIntegerv/OSMesaPixelStore's answers
 gl_program(osmesa_types MIN_EXACT 0.35 REASON "Mesa renders GL_UNSIGNED_SHORT and GL_FLOAT buffers at 16 bits and in floats, liblightlab-gl at 8 bits widened (k*257, k/255): every channel within one 8-bit level, the rounding of Mesa's wider values to 8 bits differs from the 8-bit pipeline's at about 60 % of the pixels")
+# query: the GLUT wire teapot, freeglut 3.4's strips
+gl_program(glut_wire_teapot GLUT MIN_EXACT 0.965 REASON
+           "lit lines, as glut_wire: 277 of the 9216 pixels (3 %), all on lines, one level apart; none over")

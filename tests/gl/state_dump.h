@@ -368,6 +368,50 @@ static void dumpPointers(const char* when, const void* const* expected) {
   }
 }
 
+/* every map's order, domain and control points (glGetMap), the clip planes (glGetClipPlane) */
+static void dumpMapsPlanes(const char* when) {
+  static const struct {
+    GLenum target;
+    int dims, components;
+  } maps[18] = {{GL_MAP1_COLOR_4, 1, 4},         {GL_MAP1_INDEX, 1, 1},
+                {GL_MAP1_NORMAL, 1, 3},          {GL_MAP1_TEXTURE_COORD_1, 1, 1},
+                {GL_MAP1_TEXTURE_COORD_2, 1, 2}, {GL_MAP1_TEXTURE_COORD_3, 1, 3},
+                {GL_MAP1_TEXTURE_COORD_4, 1, 4}, {GL_MAP1_VERTEX_3, 1, 3},
+                {GL_MAP1_VERTEX_4, 1, 4},        {GL_MAP2_COLOR_4, 2, 4},
+                {GL_MAP2_INDEX, 2, 1},           {GL_MAP2_NORMAL, 2, 3},
+                {GL_MAP2_TEXTURE_COORD_1, 2, 1}, {GL_MAP2_TEXTURE_COORD_2, 2, 2},
+                {GL_MAP2_TEXTURE_COORD_3, 2, 3}, {GL_MAP2_TEXTURE_COORD_4, 2, 4},
+                {GL_MAP2_VERTEX_3, 2, 3},        {GL_MAP2_VERTEX_4, 2, 4}};
+  char label[128];
+  int k;
+  for (k = 0; k < 18; ++k) {
+    GLint order[2] = {0, 0};
+    GLfloat domain[4];
+    GLdouble coeff[4 * 64];
+    int n;
+    glGetMapiv(maps[k].target, GL_ORDER, order);
+    glGetMapfv(maps[k].target, GL_DOMAIN, domain);
+    snprintf(label, sizeof label, "%s map 0x%x order", when, maps[k].target);
+    logInts(label, maps[k].dims, order);
+    snprintf(label, sizeof label, "%s map 0x%x domain", when, maps[k].target);
+    logFloats(label, 2 * maps[k].dims, domain);
+    n = order[0] * (maps[k].dims == 2 ? order[1] : 1) * maps[k].components;
+    if (n > 0 && n <= 4 * 64) {
+      glGetMapdv(maps[k].target, GL_COEFF, coeff);
+      snprintf(label, sizeof label, "%s map 0x%x coefficients", when, maps[k].target);
+      logDoubles(label, n, coeff);
+    }
+  }
+  for (k = 0; k < 6; ++k) {
+    GLdouble eq[4];
+    glGetClipPlane(GL_CLIP_PLANE0 + (GLenum)k, eq);
+    snprintf(label, sizeof label, "%s clip plane %d", when, k);
+    logDoubles(label, 4, eq);
+  }
+  snprintf(label, sizeof label, "%s map and plane queries' error", when);
+  logError(label);
+}
+
 /* everything above */
 static void dumpState(const char* when, const void* const* pointers) {
   int k;
@@ -376,6 +420,7 @@ static void dumpState(const char* when, const void* const* pointers) {
   dumpLightsMaterials(when);
   dumpTextureState(when);
   dumpPointers(when, pointers);
+  dumpMapsPlanes(when);
 }
 
 #endif

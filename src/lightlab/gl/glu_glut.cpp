@@ -543,6 +543,16 @@ void FGAPIENTRY glutSolidTeapot(double size) {
   });
 }
 
+void FGAPIENTRY glutWireTeapot(double size) {
+  guarded([&](Context&) {
+    const lightlab::gl::TeapotGeometry t =
+        lightlab::gl::freeglutTeapot(static_cast<float>(size), true);
+    const Geometry g{t.positions, t.normals};
+    const std::vector<unsigned> indices(t.indices.begin(), t.indices.end());
+    drawParts(g, indices, 10, GL_LINE_STRIP);  // GLUT_WIRE_N_SUBDIV vertices per strip
+  });
+}
+
 #pragma GCC visibility pop
 
 }  // extern "C"

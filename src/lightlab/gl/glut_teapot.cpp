@@ -11,7 +11,9 @@ namespace lightlab::gl {
 
 namespace {
 
-constexpr int kSubdivisions = 8;  // GLUT_SOLID_N_SUBDIV
+constexpr int kSolidSubdivisions = 8;  // GLUT_SOLID_N_SUBDIV
+constexpr int kWireSubdivisions = 10;  // GLUT_WIRE_N_SUBDIV
+constexpr int kMaxSubdivisions = 10;
 constexpr float kZOffset = 1.575f;
 
 // The teapot's control points (x, y, z), z up, one quadrant (y ≤ 0) where rotated.
@@ -105,8 +107,8 @@ void bernstein3(int i, float x, float& r0, float& r1) {
 
 /// Copies patch values [first, first + n) to the 3 rotated quadrants (flag 4) or to one mirrored
 /// copy with reversed rows (flag 2), appending them (fg_teapot.c's rotOrReflect).
-void rotOrReflect(int flag, std::vector<glm::vec3>& v, std::size_t first) {
-  const std::size_t n = kSubdivisions * kSubdivisions;
+void rotOrReflect(int flag, std::vector<glm::vec3>& v, std::size_t first, int kSubdivisions) {
+  const auto n = static_cast<std::size_t>(kSubdivisions * kSubdivisions);
   if (flag == 4) {
     for (int q = 1; q < 4; ++q) {
       for (std::size_t k = 0; k < n; ++k) {
@@ -120,7 +122,7 @@ void rotOrReflect(int flag, std::vector<glm::vec3>& v, std::size_t first) {
     for (int u = 0; u < kSubdivisions; ++u) {
       const std::size_t row =
           first + static_cast<std::size_t>(kSubdivisions - u - 1) * kSubdivisions;
-      for (std::size_t c = 0; c < kSubdivisions; ++c) {
+      for (std::size_t c = 0; c < static_cast<std::size_t>(kSubdivisions); ++c) {
         const glm::vec3 p = v[row + c];
         v.push_back({p.x, p.y, -p.z});
       }
@@ -130,10 +132,11 @@ void rotOrReflect(int flag, std::vector<glm::vec3>& v, std::size_t first) {
 
 }  // namespace
 
-TeapotGeometry freeglutTeapot(float scale) {
-  float bern0[kSubdivisions][4], bern1[kSubdivisions][4];
+TeapotGeometry freeglutTeapot(float scale, bool wire) {
+  const int kSubdivisions = wire ? kWireSubdivisions : kSolidSubdivisions;
+  float bern0[kMaxSubdivisions][4], bern1[kMaxSubdivisions][4];
   for (int s = 0; s < kSubdivisions; ++s) {
-    const float x = static_cast<float>(s) / (kSubdivisions - 1.0f);
+    const float x = static_cast<float>(s) / (static_cast<float>(kSubdivisions) - 1.0f);
     for (int i = 0; i < 4; ++i) bernstein3(i, x, bern0[s][i], bern1[s][i]);
   }
   TeapotGeometry g;
@@ -177,21 +180,36 @@ TeapotGeometry freeglutTeapot(float scale) {
         g.normals.push_back(n);
       }
     }
-    rotOrReflect(flag, g.positions, first);
-    rotOrReflect(flag, g.normals, first);
+    rotOrReflect(flag, g.positions, first, kSubdivisions);
+    rotOrReflect(flag, g.normals, first, kSubdivisions);
   }
-  const std::size_t patches = g.positions.size() / (kSubdivisions * kSubdivisions);
+  const auto n = static_cast<std::uint32_t>(kSubdivisions);
+  const std::size_t patches = g.positions.size() / (n * n);
+  if (wire) {
+    // Line strips of n vertices: every patch's columns (along u), then every patch's rows.
+    for (std::size_t p = 0; p < patches; ++p) {
+      const auto base = static_cast<std::uint32_t>(p * n * n);
+      for (std::uint32_t c = 0; c < n; ++c) {
+        for (std::uint32_t r = 0; r < n; ++r) g.indices.push_back(base + r * n + c);
+      }
+    }
+    for (std::size_t p = 0; p < patches; ++p) {
+      const auto base = static_cast<std::uint32_t>(p * n * n);
+      for (std::uint32_t i = 0; i < n * n; ++i) g.indices.push_back(base + i);
+    }
+    return g;
+  }
   for (std::size_t p = 0; p < patches; ++p) {
     for (int r = 0; r < kSubdivisions; ++r) {
       for (int c = 0; c < kSubdivisions; ++c) {
-        g.texcoords.push_back({static_cast<float>(r) / (kSubdivisions - 1.0f),
-                               static_cast<float>(c) / (kSubdivisions - 1.0f)});
+        g.texcoords.push_back({static_cast<float>(r) / (static_cast<float>(kSubdivisions) - 1.0f),
+                               static_cast<float>(c) / (static_cast<float>(kSubdivisions) - 1.0f)});
       }
     }
-    const auto base = static_cast<std::uint32_t>(p * kSubdivisions * kSubdivisions);
-    for (std::uint32_t r = 0; r + 1 < kSubdivisions; ++r) {
-      for (std::uint32_t c = 0; c + 1 < kSubdivisions; ++c) {
-        const std::uint32_t row1 = base + r * kSubdivisions + c, row2 = row1 + kSubdivisions;
+    const auto base = static_cast<std::uint32_t>(p * n * n);
+    for (std::uint32_t r = 0; r + 1 < n; ++r) {
+      for (std::uint32_t c = 0; c + 1 < n; ++c) {
+        const std::uint32_t row1 = base + r * n + c, row2 = row1 + n;
         g.indices.insert(g.indices.end(), {row1, row2, row2 + 1, row1, row2 + 1, row1 + 1});
       }
     }

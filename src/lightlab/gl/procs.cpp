@@ -445,6 +445,7 @@ const Proc kProcs[] = {
     {"glutWireIcosahedron", proc(&glutWireIcosahedron)},
     {"glutWireOctahedron", proc(&glutWireOctahedron)},
     {"glutWireSphere", proc(&glutWireSphere)},
+    {"glutWireTeapot", proc(&glutWireTeapot)},
     {"glutWireTetrahedron", proc(&glutWireTetrahedron)},
     {"glutWireTorus", proc(&glutWireTorus)},
 };

@@ -50,7 +50,7 @@ static const GLenum kTransfer[12] = {GL_RED_SCALE,  GL_RED_BIAS,   GL_GREEN_SCAL
 
 /* one random state change through a GL 1.1 setter */
 static int randomChange(void) {
-  const int which = (int)rnd(40);
+  const int which = (int)rnd(41);
   switch (which) {
     case 0:
       glColor4f(rndf(-1, 2), rndf(0, 1), rndf(0, 1), rndf(0, 1));
@@ -335,6 +335,18 @@ static int randomChange(void) {
         glLoadTransposeMatrixf(m);
       else
         glMultTransposeMatrixf(m);
+      break;
+    }
+    case 39: {
+      GLfloat pts[4 * 3 * 4];
+      int k;
+      for (k = 0; k < 48; ++k) pts[k] = rndf(-2, 2);
+      if (rnd(2))
+        glMap1f(rnd(2) ? GL_MAP1_VERTEX_3 : GL_MAP1_COLOR_4, rndf(-1, 0), rndf(1, 2), 4,
+                2 + (GLint)rnd(3), pts);
+      else
+        glMap2f(rnd(2) ? GL_MAP2_NORMAL : GL_MAP2_TEXTURE_COORD_2, 0.0f, 1.0f, 3, 2, rndf(-1, 0),
+                rndf(1, 2), 6, 2, pts);
       break;
     }
     default:
