@@ -133,14 +133,15 @@ TEST(GlQuery, EveryGlGetTypeAnswersEveryTableRow) {
 }
 
 // One capability table answers glEnable, glIsEnabled and glGet: every row toggles through
-// glEnable/glDisable (the client arrays through glEnableClientState only) and reads the same
-// through both queries; a cap without a row is GL_INVALID_ENUM for all three.
+// glEnable/glDisable (the client arrays too, as in Mesa's compatibility context) and reads the
+// same through both queries; a cap without a row is GL_INVALID_ENUM for all three.
 TEST(GlQuery, EveryCapabilityIsOneRowForEnableIsEnabledAndGet) {
   const std::vector<CapabilityEntry>& caps = Context::capabilityTable();
-  // 11 switches (GL_FOG and GL_TEXTURE_1D among them), 4 client arrays, the 4 fragment
-  // operations' (context_fragments.cpp), texgen's 4, the lights, the inert ones, the
-  // evaluators' 2 × 9 maps and GL_AUTO_NORMAL, and the user clip planes.
-  ASSERT_EQ(caps.size(), 11u + 4u + 4u + 4u + static_cast<std::size_t>(kMaxLights) +
+  // 11 switches (GL_FOG and GL_TEXTURE_1D among them), 4 + 2 client arrays (the index and
+  // edge-flag arrays: context_small.cpp), the 4 fragment operations' (context_fragments.cpp),
+  // texgen's 4, the lights, the inert ones, the evaluators' 2 × 9 maps and GL_AUTO_NORMAL,
+  // and the user clip planes.
+  ASSERT_EQ(caps.size(), 11u + 6u + 4u + 4u + static_cast<std::size_t>(kMaxLights) +
                              std::size(kInertCaps) + 2u * kEvalAttribs + 1u +
                              static_cast<std::size_t>(kMaxClipPlanes));
   Context c;
@@ -151,11 +152,8 @@ TEST(GlQuery, EveryCapabilityIsOneRowForEnableIsEnabledAndGet) {
     }
     const bool initial = c.isEnabled(cap);
     EXPECT_EQ(enabled(c, cap), initial ? 1 : 0) << std::hex << cap;
+    ASSERT_NE(caps[i].set, nullptr) << std::hex << cap;
     c.enable(cap, !initial);
-    if (caps[i].set == nullptr) {
-      EXPECT_EQ(c.getError(), static_cast<GLenum>(GL_INVALID_ENUM)) << std::hex << cap;
-      c.clientState(cap, !initial);
-    }
     EXPECT_EQ(c.isEnabled(cap), !initial) << std::hex << cap;
     EXPECT_EQ(enabled(c, cap), initial ? 0 : 1) << std::hex << cap;
     EXPECT_EQ(c.getError(), kNoError) << std::hex << cap;
