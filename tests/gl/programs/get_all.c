@@ -25,14 +25,16 @@ static GLfloat indexArray[16];
 static GLboolean edgeArray[16];
 static GLuint selectBuf[64];
 static GLfloat feedbackBuf[64];
-static const void* pointers[8] = {vertexArray, normalArray, colorArray, indexArray,
+static const void* pointers[8] = {vertexArray, normalArray, colorArray,  indexArray,
                                   texArray,    edgeArray,   feedbackBuf, selectBuf};
 
-static const GLenum kFuncs[8] = {GL_NEVER, GL_LESS,    GL_EQUAL,  GL_LEQUAL,
+static const GLenum kFuncs[8] = {GL_NEVER,   GL_LESS,     GL_EQUAL,  GL_LEQUAL,
                                  GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS};
-static const GLenum kBlend[9] = {GL_ZERO,          GL_ONE,       GL_SRC_COLOR,
-                                 GL_ONE_MINUS_SRC_COLOR, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA,
-                                 GL_DST_ALPHA,     GL_ONE_MINUS_DST_ALPHA, GL_DST_COLOR};
+static const GLenum kBlend[9] = {GL_ZERO,      GL_ONE,
+                                 GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR,
+                                 GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA,
+                                 GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA,
+                                 GL_DST_COLOR};
 static const GLenum kStencilOps[6] = {GL_KEEP, GL_ZERO, GL_REPLACE, GL_INCR, GL_DECR, GL_INVERT};
 static const GLenum kHints[5] = {GL_PERSPECTIVE_CORRECTION_HINT, GL_POINT_SMOOTH_HINT,
                                  GL_LINE_SMOOTH_HINT, GL_POLYGON_SMOOTH_HINT, GL_FOG_HINT};
@@ -41,12 +43,12 @@ static const GLenum kTypes[4] = {GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE};
 static const GLenum kArrays[6] = {GL_VERTEX_ARRAY, GL_NORMAL_ARRAY,        GL_COLOR_ARRAY,
                                   GL_INDEX_ARRAY,  GL_TEXTURE_COORD_ARRAY, GL_EDGE_FLAG_ARRAY};
 static const GLenum kPixelStore[12] = {
-    GL_PACK_ALIGNMENT,   GL_PACK_ROW_LENGTH,    GL_PACK_SKIP_PIXELS,   GL_PACK_SKIP_ROWS,
-    GL_PACK_SWAP_BYTES,  GL_PACK_LSB_FIRST,     GL_UNPACK_ALIGNMENT,   GL_UNPACK_ROW_LENGTH,
+    GL_PACK_ALIGNMENT,   GL_PACK_ROW_LENGTH,    GL_PACK_SKIP_PIXELS,  GL_PACK_SKIP_ROWS,
+    GL_PACK_SWAP_BYTES,  GL_PACK_LSB_FIRST,     GL_UNPACK_ALIGNMENT,  GL_UNPACK_ROW_LENGTH,
     GL_UNPACK_SKIP_ROWS, GL_UNPACK_SKIP_PIXELS, GL_UNPACK_SWAP_BYTES, GL_UNPACK_LSB_FIRST};
-static const GLenum kTransfer[12] = {GL_RED_SCALE,  GL_RED_BIAS,   GL_GREEN_SCALE, GL_GREEN_BIAS,
-                                     GL_BLUE_SCALE, GL_BLUE_BIAS,  GL_ALPHA_SCALE, GL_ALPHA_BIAS,
-                                     GL_DEPTH_SCALE, GL_DEPTH_BIAS, GL_INDEX_SHIFT, GL_INDEX_OFFSET};
+static const GLenum kTransfer[12] = {
+    GL_RED_SCALE,   GL_RED_BIAS,   GL_GREEN_SCALE, GL_GREEN_BIAS, GL_BLUE_SCALE,  GL_BLUE_BIAS,
+    GL_ALPHA_SCALE, GL_ALPHA_BIAS, GL_DEPTH_SCALE, GL_DEPTH_BIAS, GL_INDEX_SHIFT, GL_INDEX_OFFSET};
 
 /* one random state change through a GL 1.1 setter */
 static int randomChange(void) {

@@ -14,7 +14,7 @@ static GLfloat normalArray[16], colorArray[16], texArray[16], indexArray[8];
 static GLboolean edgeArray[8];
 static GLuint selectBuf[32];
 static GLfloat feedbackBuf[32];
-static const void* pointers[8] = {vertexArray, normalArray, colorArray, indexArray,
+static const void* pointers[8] = {vertexArray, normalArray, colorArray,  indexArray,
                                   texArray,    edgeArray,   feedbackBuf, selectBuf};
 
 static void compileEverything(void) {
@@ -141,8 +141,8 @@ static void compileEverything(void) {
   glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
   logText("glIsList(list being compiled)", glIsList(1) ? "GL_TRUE" : "GL_FALSE");
   logText("glIsTexture(7) while compiling", glIsTexture(7) ? "GL_TRUE" : "GL_FALSE");
-  logText("glIsEnabled(GL_LIGHTING) while compiling", glIsEnabled(GL_LIGHTING) ? "GL_TRUE"
-                                                                               : "GL_FALSE");
+  logText("glIsEnabled(GL_LIGHTING) while compiling",
+          glIsEnabled(GL_LIGHTING) ? "GL_TRUE" : "GL_FALSE");
   logError("error while compiling");
   glNewList(2, GL_COMPILE);
   logError("glNewList inside glNewList");

@@ -24,10 +24,14 @@ static void logFloat(const char* label, GLenum pname) {
 }
 
 static void buffers(void) {
-  static const GLenum names[] = {GL_NONE,     GL_FRONT_LEFT, GL_FRONT_RIGHT,    GL_BACK_LEFT,
-                                 GL_BACK_RIGHT, GL_FRONT,    GL_BACK,           GL_LEFT,
-                                 GL_RIGHT,    GL_FRONT_AND_BACK, GL_AUX0,       GL_AUX3,
-                                 GL_AUX3 + 1, 0x8CE0 /* GL_COLOR_ATTACHMENT0 */, 0x1234};
+  static const GLenum names[] = {GL_NONE,        GL_FRONT_LEFT,
+                                 GL_FRONT_RIGHT, GL_BACK_LEFT,
+                                 GL_BACK_RIGHT,  GL_FRONT,
+                                 GL_BACK,        GL_LEFT,
+                                 GL_RIGHT,       GL_FRONT_AND_BACK,
+                                 GL_AUX0,        GL_AUX3,
+                                 GL_AUX3 + 1,    0x8CE0 /* GL_COLOR_ATTACHMENT0 */,
+                                 0x1234};
   char label[64];
   unsigned k;
   for (k = 0; k < sizeof names / sizeof names[0]; ++k) {
