@@ -67,20 +67,7 @@ void GLAPIENTRY glClearDepth(GLclampd depth) {
 void GLAPIENTRY glClear(GLbitfield mask) {
   record([=](Context& c) { c.clear(mask); });
 }
-void GLAPIENTRY glHint(GLenum target, GLenum mode) {
-  // Hints change nothing here (nor in llvmpipe); GL only asks that the enums be valid. The fog,
-  // line and point smoothing hints are reported.
-  record([=](Context& c) {
-    const bool targetOk = target == GL_PERSPECTIVE_CORRECTION_HINT ||
-                          target == GL_POINT_SMOOTH_HINT || target == GL_LINE_SMOOTH_HINT ||
-                          target == GL_POLYGON_SMOOTH_HINT || target == GL_FOG_HINT;
-    const bool modeOk = mode == GL_FASTEST || mode == GL_NICEST || mode == GL_DONT_CARE;
-    if (c.refuses(!targetOk || !modeOk)) return;
-    if (target == GL_FOG_HINT) c.fog.hint = mode;
-    if (target == GL_LINE_SMOOTH_HINT) c.lines.lineSmoothHint = mode;
-    if (target == GL_POINT_SMOOTH_HINT) c.lines.pointSmoothHint = mode;
-  });
-}
+// glHint: api_small.cpp.
 
 void GLAPIENTRY glPixelStorei(GLenum pname, GLint param) {
   guarded([&](Context& c) { c.pixelStore(pname, param); });
@@ -90,7 +77,14 @@ void GLAPIENTRY glPixelStoref(GLenum pname, GLfloat param) {
 }
 void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format,
                              GLenum type, GLvoid* pixels) {
-  guarded([&](Context& c) { c.readPixels(x, y, width, height, format, type, pixels); });
+  guarded([&](Context& c) {
+    // glReadBuffer(GL_NONE): nothing to read from (Mesa: GL_INVALID_OPERATION, after the size).
+    if (c.small.readBuffer == GL_NONE && !c.insideBeginEnd() && width >= 0 && height >= 0) {
+      c.error(GL_INVALID_OPERATION);
+      return;
+    }
+    c.readPixels(x, y, width, height, format, type, pixels);
+  });
 }
 void GLAPIENTRY glFlush(void) {
   guarded([&](Context& c) { c.finish(); });

@@ -99,8 +99,8 @@ struct AttribStacks {
   FIELD(GL_FOG_BIT, fogMode, fog.mode)                                                          \
   /* GL_HINT_BIT (fog, line and point smooth; the others glHint only checks) */                 \
   FIELD(GL_HINT_BIT, fogHint, fog.hint)                                                         \
-  FIELD(GL_HINT_BIT, lineSmoothHint, lines.lineSmoothHint)                                      \
-  FIELD(GL_HINT_BIT, pointSmoothHint, lines.pointSmoothHint)                                    \
+  FIELD(GL_HINT_BIT, lineSmoothHint, small.lineSmoothHint)                                      \
+  FIELD(GL_HINT_BIT, pointSmoothHint, small.pointSmoothHint)                                    \
   /* GL_LIGHTING_BIT: lights (with their switches), materials, the light model, colour */       \
   /* material (with GL_COLOR_MATERIAL), GL_LIGHTING, the shade model; lightlab's variant and */ \
   /* shadow parameters */                                                                       \

@@ -1,4 +1,4 @@
-// glLineStipple, the line and point switches and hints (context_lines.h).
+// glLineStipple, the line and point switches (context_lines.h).
 #include "lightlab/gl/context_lines.h"
 
 #include <algorithm>
@@ -37,10 +37,6 @@ std::vector<QueryEntry> LineAttrib::queries() {
        [](C c, GLenum, double* v) { v[0] = c.lines.stipplePattern; }},
       {GL_LINE_STIPPLE_REPEAT, Kind::Integer, 1,
        [](C c, GLenum, double* v) { v[0] = c.lines.stippleRepeat; }},
-      {GL_LINE_SMOOTH_HINT, Kind::Enum, 1,
-       [](C c, GLenum, double* v) { v[0] = double(c.lines.lineSmoothHint); }},
-      {GL_POINT_SMOOTH_HINT, Kind::Enum, 1,
-       [](C c, GLenum, double* v) { v[0] = double(c.lines.pointSmoothHint); }},
   };
 }
 

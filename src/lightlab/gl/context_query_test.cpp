@@ -47,7 +47,8 @@ TEST(GlQuery, TableRowsAreSortedAndReadTheirCount) {
   }
   // The capabilities glIsEnabled knows all have a row.
   for (GLenum cap : kInertCaps) {
-    EXPECT_EQ(enabled(c, cap), cap == GL_DITHER ? 1 : 0) << std::hex << cap;
+    EXPECT_EQ(enabled(c, cap), cap == GL_DITHER || cap == GL_MULTISAMPLE ? 1 : 0)
+        << std::hex << cap;
   }
   for (GLenum cap : {GL_LIGHT0, GL_LIGHT7, GL_LIGHTING, GL_VERTEX_ARRAY, GL_SCISSOR_TEST}) {
     EXPECT_EQ(enabled(c, cap), c.isEnabled(cap) ? 1 : 0) << std::hex << cap;
@@ -131,15 +132,15 @@ TEST(GlQuery, EveryGlGetTypeAnswersEveryTableRow) {
 }
 
 // One capability table answers glEnable, glIsEnabled and glGet: every row toggles through
-// glEnable/glDisable (the client arrays through glEnableClientState only) and reads the same
-// through both queries; a cap without a row is GL_INVALID_ENUM for all three.
+// glEnable/glDisable (the client arrays too, as in Mesa's compatibility context) and reads the
+// same through both queries; a cap without a row is GL_INVALID_ENUM for all three.
 TEST(GlQuery, EveryCapabilityIsOneRowForEnableIsEnabledAndGet) {
   const std::vector<CapabilityEntry>& caps = Context::capabilityTable();
-  // 11 switches (GL_FOG and GL_TEXTURE_1D among them), 4 client arrays, the 4 fragment
-  // operations' (context_fragments.cpp), texgen's 4, the line stipple and the two smoothing
-  // switches (context_lines.cpp), the lights, the inert ones, the evaluators' 2 × 9 maps and
-  // GL_AUTO_NORMAL, and the user clip planes.
-  ASSERT_EQ(caps.size(), 11u + 4u + 4u + 4u + 3u + static_cast<std::size_t>(kMaxLights) +
+  // 11 switches (GL_FOG and GL_TEXTURE_1D among them), 4 + 2 client arrays (the index and
+  // edge-flag arrays: context_small.cpp), the 4 fragment operations' (context_fragments.cpp),
+  // texgen's 4, the line stipple and the two smoothing switches (context_lines.cpp), the lights,
+  // the inert ones, the evaluators' 2 × 9 maps and GL_AUTO_NORMAL, and the user clip planes.
+  ASSERT_EQ(caps.size(), 11u + 6u + 4u + 4u + 3u + static_cast<std::size_t>(kMaxLights) +
                              std::size(kInertCaps) + 2u * kEvalAttribs + 1u +
                              static_cast<std::size_t>(kMaxClipPlanes));
   Context c;
@@ -150,11 +151,8 @@ TEST(GlQuery, EveryCapabilityIsOneRowForEnableIsEnabledAndGet) {
     }
     const bool initial = c.isEnabled(cap);
     EXPECT_EQ(enabled(c, cap), initial ? 1 : 0) << std::hex << cap;
+    ASSERT_NE(caps[i].set, nullptr) << std::hex << cap;
     c.enable(cap, !initial);
-    if (caps[i].set == nullptr) {
-      EXPECT_EQ(c.getError(), static_cast<GLenum>(GL_INVALID_ENUM)) << std::hex << cap;
-      c.clientState(cap, !initial);
-    }
     EXPECT_EQ(c.isEnabled(cap), !initial) << std::hex << cap;
     EXPECT_EQ(enabled(c, cap), initial ? 0 : 1) << std::hex << cap;
     EXPECT_EQ(c.getError(), kNoError) << std::hex << cap;

@@ -215,8 +215,10 @@ void Context::color(const glm::vec4& c) {
   applyColorMaterial();
 }
 
+// The pointer and client-state commands are not allowed between Begin and End (GL 2.1 §2.6.3;
+// Mesa: GL_INVALID_OPERATION).
 void Context::vertexPointer(GLint size, GLenum type, GLsizei stride, const void* p) {
-  if (reject(size < 2 || size > 4 || stride < 0, GL_INVALID_VALUE)) return;
+  if (refuses(size < 2 || size > 4 || stride < 0, GL_INVALID_VALUE)) return;
   if (reject(type != GL_SHORT && type != GL_INT && type != GL_FLOAT && type != GL_DOUBLE,
              GL_INVALID_ENUM))
     return;
@@ -224,7 +226,7 @@ void Context::vertexPointer(GLint size, GLenum type, GLsizei stride, const void*
 }
 
 void Context::normalPointer(GLenum type, GLsizei stride, const void* p) {
-  if (reject(stride < 0, GL_INVALID_VALUE)) return;
+  if (refuses(stride < 0, GL_INVALID_VALUE)) return;
   if (reject(type != GL_BYTE && type != GL_SHORT && type != GL_INT && type != GL_FLOAT &&
                  type != GL_DOUBLE,
              GL_INVALID_ENUM))
@@ -233,13 +235,13 @@ void Context::normalPointer(GLenum type, GLsizei stride, const void* p) {
 }
 
 void Context::colorPointer(GLint size, GLenum type, GLsizei stride, const void* p) {
-  if (reject(size < 3 || size > 4 || stride < 0, GL_INVALID_VALUE)) return;
+  if (refuses(size < 3 || size > 4 || stride < 0, GL_INVALID_VALUE)) return;
   if (reject(typeSize(type) == 0, GL_INVALID_ENUM)) return;
   client_.color = {size, type, stride, p, client_.color.enabled};
 }
 
 void Context::texCoordPointer(GLint size, GLenum type, GLsizei stride, const void* p) {
-  if (reject(size < 1 || size > 4 || stride < 0, GL_INVALID_VALUE)) return;
+  if (refuses(size < 1 || size > 4 || stride < 0, GL_INVALID_VALUE)) return;
   if (reject(type != GL_SHORT && type != GL_INT && type != GL_FLOAT && type != GL_DOUBLE,
              GL_INVALID_ENUM))
     return;
@@ -247,6 +249,7 @@ void Context::texCoordPointer(GLint size, GLenum type, GLsizei stride, const voi
 }
 
 void Context::clientState(GLenum array, bool on) {
+  if (refuses()) return;
   switch (array) {
     case GL_VERTEX_ARRAY:
       client_.vertex.enabled = on;
@@ -259,6 +262,12 @@ void Context::clientState(GLenum array, bool on) {
       return;
     case GL_TEXTURE_COORD_ARRAY:
       client_.texcoord.enabled = on;
+      return;
+    case GL_INDEX_ARRAY:
+      small.indexArray.enabled = on;
+      return;
+    case GL_EDGE_FLAG_ARRAY:
+      small.edgeFlagArray.enabled = on;
       return;
     default:
       error(GL_INVALID_ENUM);
@@ -279,6 +288,18 @@ ArrayVertex Context::fetch(GLint i) const {
   if (client_.texcoord.enabled && client_.texcoord.pointer) {
     v.texcoord = readArray(client_.texcoord, i, false, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
     v.hasTexcoord = true;
+  }
+  if (small.indexArray.enabled && small.indexArray.pointer) {
+    const ClientArray a{1, small.indexArray.type, small.indexArray.stride, small.indexArray.pointer,
+                        true};
+    v.index = readArray(a, i, false, glm::vec4(1.0f)).x;
+    v.hasIndex = true;
+  }
+  if (small.edgeFlagArray.enabled && small.edgeFlagArray.pointer) {
+    const GLsizei stride = small.edgeFlagArray.stride != 0 ? small.edgeFlagArray.stride : 1;
+    v.edgeFlag = static_cast<const GLboolean*>(
+        small.edgeFlagArray.pointer)[static_cast<std::ptrdiff_t>(i) * stride];
+    v.hasEdgeFlag = true;
   }
   if (client_.vertex.enabled && client_.vertex.pointer) {
     v.position = readArray(client_.vertex, i, false, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
@@ -324,6 +345,8 @@ void Context::arrayElement(const ArrayVertex& v) {
   if (v.hasNormal) normal(v.normal);
   if (v.hasColor) color(v.color);
   if (v.hasTexcoord) texCoord(v.texcoord);
+  if (v.hasIndex) small.index = v.index;
+  if (v.hasEdgeFlag) small.edgeFlag = v.edgeFlag;
   if (v.hasPosition) vertex(v.position);
 }
 
@@ -333,6 +356,8 @@ void Context::drawElements(GLenum mode, const std::vector<ArrayVertex>& vertices
   // indeterminate afterwards); so do we, including the material colour material tracks.
   const glm::vec4 savedColor = current_.color, savedTexcoord = current_.texcoord;
   const glm::vec3 savedNormal = current_.normal;
+  const float savedIndex = small.index;
+  const GLboolean savedEdgeFlag = small.edgeFlag;
   begin(mode);
   for (const ArrayVertex& v : vertices) arrayElement(v);
   indexedDraw_ = indexed;
@@ -340,6 +365,8 @@ void Context::drawElements(GLenum mode, const std::vector<ArrayVertex>& vertices
   indexedDraw_ = false;
   current_.normal = savedNormal;
   current_.texcoord = savedTexcoord;
+  small.index = savedIndex;
+  small.edgeFlag = savedEdgeFlag;
   color(savedColor);
 }
 
