@@ -136,3 +136,7 @@ gl_program(texture_mipmaps)
 gl_program(texture_queries)
 gl_program(texture_images)
 gl_program(texture_texgen)
+
+# poly: glPolygonMode, glPolygonOffset, glPolygonStipple and edge flags on random state.
+gl_program(polygon_random MAX_OVER 24 REASON
+           "18 pixels in 4 of 64 cells (measured): where an outline or a fill meets a sliver of a folded quad strip or a non-convex polygon; the cause is not found (the offsets, read back as depths, agree with Mesa's to 1e-7)")

@@ -104,3 +104,7 @@ gl_program(mipmap REDBOOK)
 gl_program(texsub REDBOOK EVENTS "key s")
 gl_program(texprox REDBOOK)
 gl_program(texgen REDBOOK EVENTS "key e" "key s")
+
+# poly: polygon mode, offset and stipple.
+gl_program(polyoff REDBOOK EVENTS "key t" "key F" "key U" "mouse left down 10 10")
+gl_program(polys REDBOOK)

@@ -9,10 +9,10 @@ set_property(TARGET lightlab_lighting lightlab_geometry lightlab_image lightlab_
 
 add_library(lightlab_gl_objects OBJECT
   api.cpp api_clip.cpp api_eval.cpp api_fog.cpp api_fragments.cpp api_lighting.cpp api_lists.cpp
-  api_matrices.cpp api_pixels.cpp api_query.cpp api_raster.cpp api_textures.cpp assembly.cpp
+  api_matrices.cpp api_pixels.cpp api_polygon.cpp api_query.cpp api_raster.cpp api_textures.cpp assembly.cpp
   context.cpp context_accum.cpp context_caps.cpp context_clip.cpp context_eval.cpp
   context_fog.cpp context_fragments.cpp context_lighting.cpp context_lists.cpp
-  context_matrices.cpp context_pixels.cpp context_query.cpp context_raster.cpp
+  context_matrices.cpp context_pixels.cpp context_polygon.cpp context_query.cpp context_raster.cpp
   context_shadows.cpp context_textures.cpp context_vertex.cpp eval.cpp glu_glut.cpp
   glut_teapot.cpp osmesa.cpp pixel_store.cpp procs.cpp)
 # Mesa's evaluator arithmetic, operation for operation: no fused multiply-adds.

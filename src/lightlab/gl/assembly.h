@@ -20,6 +20,11 @@ struct Primitive {
   int count = 0;
   int provoking = 0;
   std::uint32_t flatFrom = 0;
+  /// A triangle's boundary edges, as Mesa's draw module flags them (DRAW_PIPE_EDGE_FLAG_i):
+  /// bit i for the edge from index[i] to index[(i + 1) % 3] when it is an edge of the glBegin
+  /// primitive, not a diagonal that splitting a quad or polygon made. glPolygonMode draws only
+  /// these (and of them only those whose first vertex's edge flag is set).
+  std::uint8_t edges = 0b111;
 };
 
 /// True for the ten glBegin modes (GL_POINTS … GL_POLYGON).

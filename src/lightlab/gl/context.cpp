@@ -151,6 +151,15 @@ raster::PipelineState Context::pipelineState(bool forDraw) {
   s.texEnv = texEnvMode();
   s.texEnvColor = texturing_.envColor;
   s.fog = fog.forDraw();
+  if (forDraw) {
+    // llvmpipe offsets only when factor or units is non-zero (lp_state_setup.c).
+    if (polygon_.offsetFill && (polygon_.offsetFactor != 0.0f || polygon_.offsetUnits != 0.0f)) {
+      s.polygonOffset = raster::PolygonOffset{
+          polygon_.offsetFactor,
+          float(double(polygon_.offsetUnits) * raster::polygonOffsetUnitScale(depthBits_))};
+    }
+    if (polygon_.stippleEnabled) s.polygonStipple = polygon_.stipple;
+  }
   return s;
 }
 

@@ -29,6 +29,7 @@
 #include "lightlab/gl/eval.h"
 #include "lightlab/gl/fragment_state.h"
 #include "lightlab/gl/pixel_state.h"
+#include "lightlab/gl/polygon_state.h"
 #include "lightlab/gl/select.h"
 #include "lightlab/lighting/lighting_state.h"
 #include "lightlab/lighting/normals.h"
@@ -163,18 +164,9 @@ struct CapabilityEntry {
 
 /// Capabilities glEnable accepts and glIsEnabled and glGet report but that draw no differently
 /// here. GL_DITHER starts enabled, the others disabled (GL 2.1 table 6.21 etc.).
-inline constexpr GLenum kInertCaps[] = {GL_LINE_SMOOTH,
-                                        GL_POINT_SMOOTH,
-                                        GL_POLYGON_SMOOTH,
-                                        GL_POLYGON_OFFSET_FILL,
-                                        GL_POLYGON_OFFSET_LINE,
-                                        GL_POLYGON_OFFSET_POINT,
-                                        GL_LINE_STIPPLE,
-                                        GL_POLYGON_STIPPLE,
-                                        GL_INDEX_LOGIC_OP,
-                                        GL_COLOR_SUM,
-                                        GL_MULTISAMPLE,
-                                        GL_DITHER};
+inline constexpr GLenum kInertCaps[] = {GL_LINE_SMOOTH,  GL_POINT_SMOOTH,   GL_POLYGON_SMOOTH,
+                                        GL_LINE_STIPPLE, GL_INDEX_LOGIC_OP, GL_COLOR_SUM,
+                                        GL_MULTISAMPLE,  GL_DITHER};
 
 inline constexpr int kMaxLights = 8;
 inline constexpr int kMaxModelviewDepth = 32;   // Mesa's MAX_MODELVIEW_STACK_DEPTH
@@ -325,6 +317,16 @@ class Context {
   void clearColor(const glm::vec4& c);
   void clearDepth(double d);
   void clear(GLbitfield mask);
+
+  // Polygon mode, offset and stipple, edge flags (context_polygon.cpp).
+  void polygonMode(GLenum face, GLenum mode);
+  void polygonOffset(float factor, float units);
+  /// glPolygonStipple's pattern, unpacked by the caller (32 × 32 values 0 or 1, row 0 first).
+  void polygonStipple(const std::vector<float>& bits);
+  /// glGetPolygonStipple: the pattern packed under the pack modes into `pattern` (non-null).
+  void getPolygonStipple(GLubyte* pattern);
+  void edgeFlag(bool flag) { edgeFlags_.current = flag; }
+  const PolygonAttrib& polygon() const { return polygon_; }
 
   // The alpha test, stencil, blending and the logical operation (context_fragments.cpp).
   void alphaFunc(GLenum func, float ref);
@@ -747,6 +749,15 @@ class Context {
   EvalState eval_;
   /// User clip planes in eye space and their switches (clip_planes.h).
   ClipPlaneState clipPlanes_;
+  /// Polygon mode, offset and stipple (polygon_state.h); the edge flags.
+  PolygonAttrib polygon_;
+  EdgeFlagState edgeFlags_;
+  /// The unfilled stage (context_polygon.cpp): one triangle of the batch as Mesa's draw module
+  /// draws it under glPolygonMode — culled, then filled, its edges as lines or its vertices as
+  /// points. edges: bit i for the edge from index[i] to index[(i + 1) % 3].
+  void drawUnfilled(PrimitiveSink& out, const raster::PipelineState& state,
+                    const raster::PipelineVertex* const (&v)[3], unsigned edges,
+                    const bool (&edgeFlag)[3]);
 
   /// Capabilities glEnable accepts and glIsEnabled reports but that draw no differently here.
   std::map<GLenum, bool> inertCaps_;

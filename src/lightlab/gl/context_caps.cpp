@@ -42,6 +42,15 @@ const std::vector<CapabilityEntry>& Context::capabilityTable() {
          [](Context& c, GLenum, bool on) { c.texturing_.enabled1D = on; }},
         {GL_SCISSOR_TEST, [](C c, GLenum) { return c.raster_.scissorTest; },
          [](Context& c, GLenum, bool on) { c.raster_.scissorTest = on; }},
+        // Polygon offset and stipple (context_polygon.cpp).
+        {GL_POLYGON_OFFSET_FILL, [](C c, GLenum) { return c.polygon_.offsetFill; },
+         [](Context& c, GLenum, bool on) { c.polygon_.offsetFill = on; }},
+        {GL_POLYGON_OFFSET_LINE, [](C c, GLenum) { return c.polygon_.offsetLine; },
+         [](Context& c, GLenum, bool on) { c.polygon_.offsetLine = on; }},
+        {GL_POLYGON_OFFSET_POINT, [](C c, GLenum) { return c.polygon_.offsetPoint; },
+         [](Context& c, GLenum, bool on) { c.polygon_.offsetPoint = on; }},
+        {GL_POLYGON_STIPPLE, [](C c, GLenum) { return c.polygon_.stippleEnabled; },
+         [](Context& c, GLenum, bool on) { c.polygon_.stippleEnabled = on; }},
         // lightlab's: shadow maps for the lit triangles; disabling draws what was recorded.
         {GL_SHADOWS_LIGHTLAB, [](C c, GLenum) { return c.shadows_.enabled; },
          [](Context& c, GLenum, bool on) {

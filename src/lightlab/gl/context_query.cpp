@@ -169,9 +169,17 @@ const std::vector<QueryEntry>& Context::queryTable() {
         {GL_FOG_END, kFloat, 1, [](C c, GLenum, double* v) { v[0] = c.fog.end; }},
         {GL_FOG_MODE, kEnum, 1, [](C c, GLenum, double* v) { v[0] = e(c.fog.mode); }},
         {GL_FOG_HINT, kEnum, 1, [](C c, GLenum, double* v) { v[0] = e(c.fog.hint); }},
-        // glPolygonMode is not provided: both faces are always filled (GLU's NURBS ask).
+        // Polygon mode and offset (table 6.13), the current edge flag (table 6.5).
         {GL_POLYGON_MODE, kEnum, 2,
-         [](C, GLenum, double* v) { v[0] = v[1] = e(GL_FILL); }},
+         [](C c, GLenum, double* v) {
+           v[0] = e(c.polygon_.frontMode);
+           v[1] = e(c.polygon_.backMode);
+         }},
+        {GL_POLYGON_OFFSET_FACTOR, kFloat, 1,
+         [](C c, GLenum, double* v) { v[0] = c.polygon_.offsetFactor; }},
+        {GL_POLYGON_OFFSET_UNITS, kFloat, 1,
+         [](C c, GLenum, double* v) { v[0] = c.polygon_.offsetUnits; }},
+        {GL_EDGE_FLAG, kBool, 1, [](C c, GLenum, double* v) { v[0] = b(c.edgeFlags_.current); }},
         // Texturing.
         {GL_TEXTURE_BINDING_2D, kInt, 1, [](C c, GLenum, double* v) { v[0] = c.texturing_.bound; }},
         {GL_TEXTURE_BINDING_1D, kInt, 1,

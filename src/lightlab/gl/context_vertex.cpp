@@ -92,6 +92,7 @@ void Context::begin(GLenum mode) {
   inBegin_ = true;
   beginMode_ = mode;
   batch_.clear();
+  edgeFlags_.batch.clear();
   select_.texcoords.clear();
 }
 
@@ -107,11 +108,16 @@ void Context::end() {
     batch_.clear();
     return;
   }
-  const raster::PipelineState state = pipelineState(true);
+  raster::PipelineState state = pipelineState(true);
   // Mesa decomposes a clipped batch's quads and quad strips its own way (assembly.h): one with a
   // vertex outside the view volume (llvmpipe clips x and y without a guard band) or an enabled
-  // user clip plane.
-  bool clipped = false;
+  // user clip plane. So it does every batch under glPolygonMode other than GL_FILL: its draw
+  // module's pipeline then takes every triangle.
+  // llvmpipe hands a draw with unfilled polygons or the polygon stipple to its draw module's
+  // pipeline (llvmpipe_create_rasterizer_state), which then also offsets, in its own arithmetic.
+  const bool unfilled = polygon_.unfilled() || polygon_.stippleEnabled;
+  if (unfilled) state.polygonOffset.reset();
+  bool clipped = unfilled;
   if (beginMode_ == GL_QUADS || beginMode_ == GL_QUAD_STRIP) {
     for (const raster::PipelineVertex& v : batch_) {
       const glm::vec4& c = v.clip;
@@ -130,6 +136,14 @@ void Context::end() {
     out.setState(state);
     const auto& v = batch_;
     for (const Primitive& p : primitives) {
+      if (unfilled && p.count == 3) {
+        const raster::PipelineVertex* t[3] = {&v[p.index[0]], &v[p.index[1]], &v[p.index[2]]};
+        const auto& flags = edgeFlags_.batch;
+        auto flag = [&](std::uint32_t i) { return i >= flags.size() || flags[i]; };
+        const bool edgeFlag[3] = {flag(p.index[0]), flag(p.index[1]), flag(p.index[2])};
+        drawUnfilled(out, state, t, p.edges, edgeFlag);
+        continue;
+      }
       if (p.count == 3 && p.flatFrom != p.index[p.provoking] &&
           state.shadeMode == raster::ShadeMode::Flat) {
         // The colours flat shading shows belong to a vertex outside this triangle (a quad's
@@ -159,12 +173,14 @@ void Context::end() {
     }
   }
   batch_.clear();
+  edgeFlags_.batch.clear();
 }
 
 void Context::vertex(const glm::vec4& pObject) {
   // Outside Begin/End a vertex draws nothing (GL leaves it undefined; Mesa ignores it).
   if (!inBegin_) return;
   batch_.push_back(vertexStage(pObject));
+  edgeFlags_.batch.push_back(edgeFlags_.current);
   if (select_.mode == GL_FEEDBACK) select_.texcoords.push_back(feedbackTexcoord());
 }
 

@@ -165,6 +165,21 @@ void copyFlatColours(const Vertex& from, Vertex& to) {
 void Pipeline::triangle(const PipelineVertex& v0, const PipelineVertex& v1,
                         const PipelineVertex& v2, int provoking) {
   const PipelineState& s = impl_->frame.current();
+  if (s.polygonOffset) [[unlikely]] {
+    // The offset of the whole triangle, before any clipping (its pieces share its plane), on
+    // copies of its vertices (the caller's may be another triangle's too).
+    const float dz = polygonOffsetDepth(s, *s.polygonOffset, v0.clip, v1.clip, v2.clip);
+    Vertex u[3] = {v0, v1, v2};
+    for (Vertex& v : u) offsetClipDepth(s, v.clip, dz);
+    submitTriangle(u[0], u[1], u[2], provoking);
+    return;
+  }
+  submitTriangle(v0, v1, v2, provoking);
+}
+
+void Pipeline::submitTriangle(const PipelineVertex& v0, const PipelineVertex& v1,
+                              const PipelineVertex& v2, int provoking) {
+  const PipelineState& s = impl_->frame.current();
   if (s.clipPlaneMask != 0) [[unlikely]] {
     // The user clip planes first, then the pieces — a fan, each drawn as a triangle — as any.
     std::vector<Vertex>& poly = impl_->userClipPolygon;
@@ -191,7 +206,8 @@ void Pipeline::triangle(const PipelineVertex& v0, const PipelineVertex& v1,
 void Pipeline::triangles(std::span<const PipelineVertex> vertices,
                          std::span<const std::uint32_t> indices, int provoking) {
   impl_->draws.checkIndices(indices, vertices.size());
-  if (impl_->frame.current().clipPlaneMask != 0) [[unlikely]] {
+  if (impl_->frame.current().clipPlaneMask != 0 || impl_->frame.current().polygonOffset)
+      [[unlikely]] {
     for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
       triangle(vertices[indices[t]], vertices[indices[t + 1]], vertices[indices[t + 2]], provoking);
     }

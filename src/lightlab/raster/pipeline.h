@@ -28,6 +28,7 @@
 #include "lightlab/image/image.h"
 #include "lightlab/lighting/lighting_state.h"
 #include "lightlab/raster/clusters.h"
+#include "lightlab/raster/polygon.h"
 
 namespace lightlab::raster {
 
@@ -203,6 +204,14 @@ struct PipelineState {
   /// batched draws (drawStored, drawBatch) ignore them.
   std::uint8_t clipPlaneMask = 0;
   std::array<glm::vec4, kMaxClipPlanes> clipPlanes{};
+  /// Polygon offset of filled triangles (GL_POLYGON_OFFSET_FILL, polygon.h): each triangle's
+  /// depth moves by polygonOffsetDepth, clamped to [0, 1] per vertex. Applied by triangle() and
+  /// triangles(); the stored and batched draws ignore it. nullopt: off.
+  std::optional<PolygonOffset> polygonOffset;
+  /// The polygon stipple (GL_POLYGON_STIPPLE, polygon.h): a triangle's fragments are drawn only
+  /// where the pattern's bit for their window position is set (lines and points are not
+  /// stippled; nor is PerPixel shading). Null: off.
+  std::shared_ptr<const PolygonStipple> polygonStipple;
 
   bool operator==(const PipelineState&) const = default;
 };
@@ -405,6 +414,9 @@ class Pipeline {
   PipelineStats stats() const;
 
  private:
+  // triangle() after the polygon offset.
+  void submitTriangle(const PipelineVertex& v0, const PipelineVertex& v1, const PipelineVertex& v2,
+                      int provoking);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

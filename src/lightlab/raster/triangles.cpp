@@ -260,6 +260,7 @@ std::size_t TriangleRasterizer::rasterizeTriangle(const Triangle& t, const Pipel
   const Vertex* v[3] = {&vertexPool[t.v[0]], &vertexPool[t.v[1]], &vertexPool[t.v[2]]};
   const bool lod = s.texture && s.texture->needsLod();
   TexCoordField field;  // set up with the planes when lod (read only then)
+  const PolygonStipple* const stipple = s.polygonStipple.get();
   forEachCoveredRow(t.fixed, x0, y0, x1, y1, [&](int y, int first, int last) {
     if (!ready) {
       ready = true;
@@ -271,6 +272,8 @@ std::size_t TriangleRasterizer::rasterizeTriangle(const Triangle& t, const Pipel
     count += std::size_t(last - first + 1);
     const std::size_t row = std::size_t(y) * std::size_t(fb.width);
     for (int x = first; x <= last; ++x) {
+      // (Stippled triangles take this path: spanWrites.)
+      if (stipple != nullptr && !stippleCovers(*stipple, x, y)) continue;
       const std::size_t p = row + std::size_t(x);
       const float z = depthAt(depth, x, y);
       if (!depthTest(s, p, z)) continue;
@@ -297,6 +300,14 @@ std::size_t TriangleRasterizer::rasterizeTriangle(const Triangle& t, const Pipel
 
 std::size_t TriangleRasterizer::rasterizeNarrow(const Triangle& t, const PipelineState& s, int x0,
                                                 int y0, int x1, int y1) {
+  if (s.polygonStipple) [[unlikely]]
+    return rasterizeNarrowPixels<true>(t, s, x0, y0, x1, y1);
+  return rasterizeNarrowPixels<false>(t, s, x0, y0, x1, y1);
+}
+
+template <bool kStipple>
+std::size_t TriangleRasterizer::rasterizeNarrowPixels(const Triangle& t, const PipelineState& s,
+                                                      int x0, int y0, int x1, int y1) {
   std::size_t count = 0;
   const Vertex* v[3] = {&vertexPool[t.v[0]], &vertexPool[t.v[1]], &vertexPool[t.v[2]]};
   const RasterVertex* r[3] = {&rasterVertices[t.v[0]], &rasterVertices[t.v[1]],
@@ -339,6 +350,9 @@ std::size_t TriangleRasterizer::rasterizeNarrow(const Triangle& t, const Pipelin
       if (!smooth && plainColor) flatBytes = colorBytes(s, flatPrimary, flatSecondary);
     }
     ++count;
+    if constexpr (kStipple) {
+      if (!stippleCovers(*s.polygonStipple, x, y)) return;
+    }
     const std::size_t p = std::size_t(y) * std::size_t(fb.width) + std::size_t(x);
     const float depth = (float(e0) * z[0] + float(e1) * z[1] + float(e2) * z[2]) * invArea2;
     if (!depthTest(s, p, depth)) return;
@@ -367,8 +381,7 @@ std::size_t TriangleRasterizer::rasterizeNarrow(const Triangle& t, const Pipelin
     }
     writeColor(s, p, depth, primary, secondary,
                s.texture ? interp<3>(v, w.b, &Vertex::st) : glm::vec2(0.0f),
-               s.fog ? fogFactor(*s.fog, fogCoordinate<3>(v, w.b)) : 1.0f,
-               lod ? &field : nullptr);
+               s.fog ? fogFactor(*s.fog, fogCoordinate<3>(v, w.b)) : 1.0f, lod ? &field : nullptr);
   };
   // Staging found the coverage of a triangle with small bounds.
   if (t.hasMask()) {

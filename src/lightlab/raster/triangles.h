@@ -66,7 +66,7 @@ class TriangleRasterizer : public Fragments {
   }
   // The state's part of it.
   static bool takesSmallPath(const PipelineState& s) {
-    return !s.texture && plainWrite(s) &&
+    return !s.texture && plainWrite(s) && !s.polygonStipple &&
            ((s.shadeMode == ShadeMode::Flat && !s.fog) ||
             (s.shadeMode == ShadeMode::Smooth && !s.colorSum));
   }
@@ -108,13 +108,14 @@ class TriangleRasterizer : public Fragments {
   // (depth.cpp). No colour, texture or lighting is computed.
   // (Under the alpha or stencil test the colours decide the depth and stencil writes.)
   static bool depthOnly(const PipelineState& s) {
-    return !glm::any(s.colorMask) && !s.ops.beforeDepth();
+    return !glm::any(s.colorMask) && !s.ops.beforeDepth() && !s.polygonStipple;
   }
   // Whether the span kernel draws the state's colours: no channel masked, no alpha or stencil
   // test (blending and the logical operation it applies itself, but not after fog: its fog
   // kernel writes plainly, so fog with an operation takes the one-pixel path).
   static bool spanWrites(const PipelineState& s) {
-    return glm::all(s.colorMask) && !s.ops.beforeDepth() && !(s.fog && !s.ops.none());
+    return glm::all(s.colorMask) && !s.ops.beforeDepth() && !(s.fog && !s.ops.none()) &&
+           !s.polygonStipple;
   }
   std::size_t rasterizeDepth(const Triangle& t, const PipelineState& s, int x0, int y0, int x1,
                              int y1);
@@ -242,6 +243,11 @@ class TriangleRasterizer : public Fragments {
   // perspective weights of edgePlanesOf (the same quantities in another order of operations).
   std::size_t rasterizeNarrow(const Triangle& t, const PipelineState& s, int x0, int y0, int x1,
                               int y1);
+  // Its body; kStipple: the polygon stipple masks the pixels (a path of its own, so that the
+  // unstippled one is the code it was).
+  template <bool kStipple>
+  std::size_t rasterizeNarrowPixels(const Triangle& t, const PipelineState& s, int x0, int y0,
+                                    int x1, int y1);
 
   const Vertex* vertexPool;
   const RasterVertex* rasterVertices;
