@@ -137,9 +137,10 @@ TEST(GlQuery, EveryGlGetTypeAnswersEveryTableRow) {
 TEST(GlQuery, EveryCapabilityIsOneRowForEnableIsEnabledAndGet) {
   const std::vector<CapabilityEntry>& caps = Context::capabilityTable();
   // 11 switches (GL_FOG and GL_TEXTURE_1D among them), 4 client arrays, the 4 fragment
-  // operations' (context_fragments.cpp), texgen's 4, the lights, the inert ones, the
-  // evaluators' 2 × 9 maps and GL_AUTO_NORMAL, and the user clip planes.
-  ASSERT_EQ(caps.size(), 11u + 4u + 4u + 4u + static_cast<std::size_t>(kMaxLights) +
+  // operations' (context_fragments.cpp), texgen's 4, the polygon offset and stipple switches
+  // (context_polygon.cpp), the lights, the inert ones, the evaluators' 2 × 9 maps and
+  // GL_AUTO_NORMAL, and the user clip planes.
+  ASSERT_EQ(caps.size(), 11u + 4u + 4u + 4u + 4u + static_cast<std::size_t>(kMaxLights) +
                              std::size(kInertCaps) + 2u * kEvalAttribs + 1u +
                              static_cast<std::size_t>(kMaxClipPlanes));
   Context c;

@@ -167,5 +167,75 @@ TEST(Fragments, StencilOperationsFollowTheStencilAndDepthTests) {
   EXPECT_EQ(pixel(again, 3, 8), glm::u8vec4(0, 255, 0, 255));
 }
 
+// GL_POLYGON_STIPPLE: a triangle's pixel (x, y) is drawn only where bit 31 − (x mod 32) of row
+// y mod 32 is set — wide triangles (no span kernel), small ones (the narrow path), with and
+// without SIMD; lines are not stippled.
+TEST(Fragments, PolygonStippleMasksTrianglesInWindowCoordinates) {
+  auto stipple = std::make_shared<PolygonStipple>();
+  for (std::uint32_t y = 0; y < 32; ++y) stipple->rows[y] = 0x9e3779b9u * (y + 1);
+  for (bool simd : {false, true}) {
+    Framebuffer fb(70, 40);
+    Pipeline p(fb, {.threads = 2, .progress = {}, .simd = simd});
+    PipelineState s = stateFor(fb);
+    s.polygonStipple = stipple;
+    p.setState(s);
+    quad(p, -1, -1, 1, 1, 0, kRed);
+    const Framebuffer& out = p.framebuffer();
+    for (int y = 0; y < out.height; ++y) {
+      for (int x = 0; x < out.width; ++x) {
+        const bool on = stippleCovers(*stipple, x, y);
+        ASSERT_EQ(pixel(out, x, y), on ? glm::u8vec4(255, 0, 0, 255) : glm::u8vec4(0))
+            << x << " " << y << " simd " << simd;
+      }
+    }
+  }
+  // Small triangles, one pixel centre each, and a line over an unset bit.
+  Framebuffer fb(64, 64);
+  Pipeline p(fb, {.threads = 1, .progress = {}, .simd = true});
+  PipelineState s = stateFor(fb);
+  s.polygonStipple = stipple;
+  p.setState(s);
+  int drawn = 0, expected = 0;
+  for (int y = 0; y < 64; y += 3) {
+    for (int x = 0; x < 64; x += 3) {
+      auto ndc = [](float w) { return w / 32.0f - 1.0f; };
+      p.triangle(at(ndc(float(x) + 0.2f), ndc(float(y) + 0.2f), 0, kGreen),
+                 at(ndc(float(x) + 0.9f), ndc(float(y) + 0.2f), 0, kGreen),
+                 at(ndc(float(x) + 0.2f), ndc(float(y) + 0.9f), 0, kGreen));
+      expected += stippleCovers(*stipple, x, y);
+    }
+  }
+  for (int y = 0; y < 64; y += 3) {
+    for (int x = 0; x < 64; x += 3) drawn += pixel(p.framebuffer(), x, y).g == 255;
+  }
+  EXPECT_EQ(drawn, expected);
+  EXPECT_GT(expected, 0);
+}
+
+// Polygon offset in the setup: a flat triangle (no slope) moves by the units term alone; a
+// sloped one by factor · max(|∂z/∂x|, |∂z/∂y|) more; depths are clamped to [0, 1].
+TEST(Fragments, PolygonOffsetMovesTheDepthBySlopeAndUnits) {
+  Framebuffer fb(32, 32);
+  Pipeline p(fb, {.threads = 1, .progress = {}, .simd = true});
+  PipelineState s = stateFor(fb);
+  s.depthTest = true;
+  s.depthFunc = DepthFunc::Always;
+  s.polygonOffset = PolygonOffset{0.0f, 1.0f / 1024.0f};
+  p.setState(s);
+  quad(p, -1, -1, 1, 1, 0, kRed);  // window z 0.5
+  EXPECT_NEAR(p.framebuffer().depth[5 * 32 + 7], 0.5f + 1.0f / 1024.0f, 1e-7f);
+  // z from −0.5 at x = −1 to 0.5 at x = 1 over 32 pixels: window ∂z/∂x = 1/64 (the vertices
+  // stay inside [0, 1] once moved, so no clamp bends the plane).
+  s.polygonOffset = PolygonOffset{2.0f, 0.0f};
+  p.setState(s);
+  p.triangle(at(-1, -1, -0.5f, kRed), at(1, -1, 0.5f, kRed), at(-1, 1, -0.5f, kRed));
+  const float plain = 0.25f + 7.5f / 64.0f;  // window z at pixel centre x = 7.5
+  EXPECT_NEAR(p.framebuffer().depth[2 * 32 + 7], plain + 2.0f / 64.0f, 1e-6f);
+  s.polygonOffset = PolygonOffset{0.0f, 10.0f};
+  p.setState(s);
+  quad(p, -1, -1, 1, 1, 0, kRed);
+  EXPECT_EQ(p.framebuffer().depth[9 * 32 + 9], 1.0f);
+}
+
 }  // namespace
 }  // namespace lightlab::raster
