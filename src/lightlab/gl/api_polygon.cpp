@@ -37,9 +37,11 @@ void GLAPIENTRY glEdgeFlag(GLboolean flag) {
   record([=](Context& c) { c.edgeFlag(flag != GL_FALSE); });
 }
 void GLAPIENTRY glEdgeFlagv(const GLboolean* flag) {
-  if (flag == nullptr) return;
-  const GLboolean f = *flag;
-  record([=](Context& c) { c.edgeFlag(f != GL_FALSE); });
+  guarded([&](Context& c) {
+    if (flag == nullptr) return;
+    const GLboolean f = *flag;
+    c.dispatch([=](Context& k) { k.edgeFlag(f != GL_FALSE); });
+  });
 }
 
 }  // extern "C"
