@@ -161,3 +161,8 @@ gl_program(osmesa_types MIN_EXACT 0.35 REASON "Mesa renders GL_UNSIGNED_SHORT an
 # query: the GLUT wire teapot, freeglut 3.4's strips
 gl_program(glut_wire_teapot GLUT MIN_EXACT 0.965 REASON
            "lit lines, as glut_wire: 277 of the 9216 pixels (3 %), all on lines, one level apart; none over")
+
+
+# poly: glPolygonMode, glPolygonOffset, glPolygonStipple and edge flags on random state.
+gl_program(polygon_random MAX_OVER 24 REASON
+           "18 pixels in 4 of 64 cells (measured): where an outline or a fill meets a sliver of a folded quad strip or a non-convex polygon; the cause is not found (the offsets, read back as depths, agree with Mesa's to 1e-7)")

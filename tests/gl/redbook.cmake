@@ -131,3 +131,7 @@ gl_program(aargb REDBOOK EVENTS "key r" "key r" MAX_OVER 2
 # (smooth_random; the coverage is interpolated with 1/w as llvmpipe does).
 gl_program(anti REDBOOK MIN_EXACT 0.98 MAX_OVER 1250
            REASON "each edge drawn twice under GL_LESS: the second copy z-fights the first, pixel by pixel as its depth rounds")
+
+# poly: polygon mode, offset and stipple.
+gl_program(polyoff REDBOOK EVENTS "key t" "key F" "key U" "mouse left down 10 10")
+gl_program(polys REDBOOK)

@@ -63,9 +63,14 @@ struct AttribStacks {
   CAP(GL_COLOR_BUFFER_BIT, GL_COLOR_LOGIC_OP)                                                   \
   CAP(GL_COLOR_BUFFER_BIT, GL_INDEX_LOGIC_OP)                                                   \
   CAP(GL_COLOR_BUFFER_BIT, GL_DITHER)                                                           \
+  FIELD(GL_COLOR_BUFFER_BIT, clearIndex, small.clearIndex)                                      \
+  FIELD(GL_COLOR_BUFFER_BIT, indexMask, small.indexMask)                                        \
+  FIELD(GL_COLOR_BUFFER_BIT, drawBuffer, small.drawBuffer)                                      \
   /* GL_CURRENT_BIT: the current colour, normal, texture coordinates; the raster position */    \
   PROP(GL_CURRENT_BIT, current, c.current_, (c.current_ = v, c.applyColorMaterial()))           \
   FIELD(GL_CURRENT_BIT, rasterPosition, pixels_.raster)                                         \
+  FIELD(GL_CURRENT_BIT, currentIndex, small.index)                                              \
+  FIELD(GL_CURRENT_BIT, edgeFlag, small.edgeFlag)                                               \
   /* GL_DEPTH_BUFFER_BIT */                                                                     \
   FIELD(GL_DEPTH_BUFFER_BIT, depthFunc, raster_.depthFunc)                                      \
   FIELD(GL_DEPTH_BUFFER_BIT, clearDepth, raster_.clearDepth)                                    \
@@ -101,6 +106,9 @@ struct AttribStacks {
   FIELD(GL_HINT_BIT, fogHint, fog.hint)                                                         \
   FIELD(GL_HINT_BIT, lineSmoothHint, small.lineSmoothHint)                                      \
   FIELD(GL_HINT_BIT, pointSmoothHint, small.pointSmoothHint)                                    \
+  FIELD(GL_HINT_BIT, perspectiveHint, small.perspectiveHint)                                    \
+  FIELD(GL_HINT_BIT, polygonSmoothHint, small.polygonSmoothHint)                                \
+  FIELD(GL_HINT_BIT, textureCompressionHint, small.textureCompressionHint)                      \
   /* GL_LIGHTING_BIT: lights (with their switches), materials, the light model, colour */       \
   /* material (with GL_COLOR_MATERIAL), GL_LIGHTING, the shade model; lightlab's variant and */ \
   /* shadow parameters */                                                                       \
@@ -110,6 +118,7 @@ struct AttribStacks {
   FIELD(GL_LIGHTING_BIT, lightingVariant, lighting_.variant)                                    \
   FIELD(GL_LIGHTING_BIT, shadowLights, shadows_.lights)                                         \
   FIELD(GL_LIGHTING_BIT, shadowPcfSize, shadows_.pcfSize)                                       \
+  FIELD(GL_LIGHTING_BIT, colorIndexes, small.colorIndexes)                                      \
   /* GL_LINE_BIT */                                                                             \
   CAP(GL_LINE_BIT, GL_LINE_SMOOTH)                                                              \
   CAP(GL_LINE_BIT, GL_LINE_STIPPLE)                                                             \
@@ -122,19 +131,25 @@ struct AttribStacks {
   FIELD(GL_PIXEL_MODE_BIT, zoomX, pixels_.zoomX)                                                \
   FIELD(GL_PIXEL_MODE_BIT, zoomY, pixels_.zoomY)                                                \
   FIELD(GL_PIXEL_MODE_BIT, pixelTransfer, pixels_.transfer)                                     \
+  FIELD(GL_PIXEL_MODE_BIT, readBuffer, small.readBuffer)                                        \
   /* GL_POINT_BIT */                                                                            \
   FIELD(GL_POINT_BIT, pointSize, raster_.pointSize)                                             \
   CAP(GL_POINT_BIT, GL_POINT_SMOOTH)                                                            \
   /* GL_POLYGON_BIT */                                                                          \
   FIELD(GL_POLYGON_BIT, cullFaceMode, raster_.cullFaceMode)                                     \
   FIELD(GL_POLYGON_BIT, frontFace, raster_.frontFace)                                           \
+  FIELD(GL_POLYGON_BIT, polygonFrontMode, polygon_.frontMode)                                   \
+  FIELD(GL_POLYGON_BIT, polygonBackMode, polygon_.backMode)                                     \
+  FIELD(GL_POLYGON_BIT, polygonOffsetFactor, polygon_.offsetFactor)                             \
+  FIELD(GL_POLYGON_BIT, polygonOffsetUnits, polygon_.offsetUnits)                               \
   CAP(GL_POLYGON_BIT, GL_POLYGON_SMOOTH)                                                        \
   CAP(GL_POLYGON_BIT, GL_POLYGON_STIPPLE)                                                       \
   CAP(GL_POLYGON_BIT, GL_CULL_FACE)                                                             \
   CAP(GL_POLYGON_BIT, GL_POLYGON_OFFSET_POINT)                                                  \
   CAP(GL_POLYGON_BIT, GL_POLYGON_OFFSET_LINE)                                                   \
   CAP(GL_POLYGON_BIT, GL_POLYGON_OFFSET_FILL)                                                   \
-  /* GL_POLYGON_STIPPLE_BIT: the stipple pattern (none stored yet) */                           \
+  /* GL_POLYGON_STIPPLE_BIT: the stipple pattern */                                             \
+  FIELD(GL_POLYGON_STIPPLE_BIT, polygonStipple, polygon_.stipple)                               \
   /* GL_SCISSOR_BIT */                                                                          \
   FIELD(GL_SCISSOR_BIT, scissorBox, raster_.scissor)                                            \
   CAP(GL_SCISSOR_BIT, GL_SCISSOR_TEST)                                                          \
@@ -182,6 +197,8 @@ struct AttribStacks {
   FIELD(GL_CLIENT_PIXEL_STORE_BIT, pack, pixels_.pack)                   \
   FIELD(GL_CLIENT_PIXEL_STORE_BIT, unpack, pixels_.unpack)               \
   /* GL_CLIENT_VERTEX_ARRAY_BIT: every array, enabled or not, pointer */ \
-  FIELD(GL_CLIENT_VERTEX_ARRAY_BIT, arrays, client_)
+  FIELD(GL_CLIENT_VERTEX_ARRAY_BIT, arrays, client_)                     \
+  FIELD(GL_CLIENT_VERTEX_ARRAY_BIT, indexArray, small.indexArray)        \
+  FIELD(GL_CLIENT_VERTEX_ARRAY_BIT, edgeFlagArray, small.edgeFlagArray)
 
 }  // namespace lightlab::gl

@@ -138,9 +138,10 @@ TEST(GlQuery, EveryCapabilityIsOneRowForEnableIsEnabledAndGet) {
   const std::vector<CapabilityEntry>& caps = Context::capabilityTable();
   // 11 switches (GL_FOG and GL_TEXTURE_1D among them), 4 + 2 client arrays (the index and
   // edge-flag arrays: context_small.cpp), the 4 fragment operations' (context_fragments.cpp),
-  // texgen's 4, the line stipple and the two smoothing switches (context_lines.cpp), the lights,
-  // the inert ones, the evaluators' 2 × 9 maps and GL_AUTO_NORMAL, and the user clip planes.
-  ASSERT_EQ(caps.size(), 11u + 6u + 4u + 4u + 3u + static_cast<std::size_t>(kMaxLights) +
+  // texgen's 4, the line stipple and the two smoothing switches (context_lines.cpp), the polygon
+  // offset and stipple switches (context_polygon.cpp), the lights, the inert ones, the
+  // evaluators' 2 × 9 maps and GL_AUTO_NORMAL, and the user clip planes.
+  ASSERT_EQ(caps.size(), 11u + 6u + 4u + 4u + 3u + 4u + static_cast<std::size_t>(kMaxLights) +
                              std::size(kInertCaps) + 2u * kEvalAttribs + 1u +
                              static_cast<std::size_t>(kMaxClipPlanes));
   Context c;
