@@ -136,3 +136,9 @@ gl_program(texture_mipmaps)
 gl_program(texture_queries)
 gl_program(texture_images)
 gl_program(texture_texgen)
+# texpix: texture borders, glGetTexImage, pixel maps, stencil pixels, the pixel commands'
+# selection and feedback, fogged and textured pixel fragments, sized internal formats.
+gl_program(texture_borders)
+gl_program(get_tex_image)
+gl_program(stencil_pixels)
+gl_program(pixel_feedback)

@@ -5,12 +5,56 @@
 // that a display list keeps the pixels (GL 2.1 §5.4), and validate the rest when they run.
 #include <GL/gl.h>
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <vector>
 
 #include "lightlab/gl/api_common.h"
 
 using namespace lightlab::gl::api;
+
+namespace {
+
+template <class T>
+void pixelMap(GLenum map, GLsizei size, const T* values, double max) {
+  std::vector<float> v;
+  if (values != nullptr && size >= 1 && size <= lightlab::gl::kMaxPixelMapTable) {
+    const bool index = map == GL_PIXEL_MAP_I_TO_I || map == GL_PIXEL_MAP_S_TO_S;
+    v.resize(std::size_t(size));
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      // In float, as Mesa's UINT_TO_FLOAT and USHORT_TO_FLOAT.
+      v[i] = max == 0.0 || index ? static_cast<float>(values[i])
+                                 : static_cast<float>(values[i]) * (1.0f / static_cast<float>(max));
+    }
+  }
+  record([=](Context& c) { c.pixelMap(map, size, v.empty() ? nullptr : v.data()); });
+}
+// glGetPixelMap*: the table's values into out (GL 2.1 §6.1.3): floats as stored; the integer
+// forms' colour tables as Mesa converts them (FLOAT_TO_UINT; to shorts rounded), index tables
+// the integers (clamped to the type).
+template <class T>
+void getPixelMap(GLenum map, T* out, double max) {
+  guarded([&](Context& c) {
+    const std::vector<float>* t = c.pixelMapTable(map);
+    if (t == nullptr || out == nullptr) return;
+    const bool index = map == GL_PIXEL_MAP_I_TO_I || map == GL_PIXEL_MAP_S_TO_S;
+    for (std::size_t i = 0; i < t->size(); ++i) {
+      const double v = (*t)[i];
+      if (max == 0.0) {
+        out[i] = static_cast<T>(v);
+      } else if (index) {
+        out[i] = static_cast<T>(std::clamp(v, 0.0, max));
+      } else if (max == 65535.0) {
+        out[i] = static_cast<T>(std::nearbyint(float(std::clamp(v, 0.0, 1.0)) * 65535.0f));
+      } else {
+        out[i] = static_cast<T>(std::clamp(v, 0.0, 1.0) * max);
+      }
+    }
+  });
+}
+
+}  // namespace
 
 extern "C" {
 
@@ -173,6 +217,28 @@ void GLAPIENTRY glPixelTransferf(GLenum pname, GLfloat param) {
 }
 void GLAPIENTRY glPixelTransferi(GLenum pname, GLint param) {
   glPixelTransferf(pname, static_cast<GLfloat>(param));
+}
+// glPixelMap*: compiled with the values (GL 2.1 §5.4), as floats: the integer forms' colour
+// tables normalized (Mesa's UINT_TO_FLOAT, USHORT_TO_FLOAT), their index tables the integers.
+// Only a size glPixelMap takes is read; another is the command's error.
+
+void GLAPIENTRY glPixelMapfv(GLenum map, GLsizei mapsize, const GLfloat* values) {
+  pixelMap(map, mapsize, values, 0.0);
+}
+void GLAPIENTRY glPixelMapuiv(GLenum map, GLsizei mapsize, const GLuint* values) {
+  pixelMap(map, mapsize, values, 4294967295.0);
+}
+void GLAPIENTRY glPixelMapusv(GLenum map, GLsizei mapsize, const GLushort* values) {
+  pixelMap(map, mapsize, values, 65535.0);
+}
+void GLAPIENTRY glGetPixelMapfv(GLenum map, GLfloat* values) {
+  getPixelMap(map, values, 0.0);
+}
+void GLAPIENTRY glGetPixelMapuiv(GLenum map, GLuint* values) {
+  getPixelMap(map, values, 4294967295.0);
+}
+void GLAPIENTRY glGetPixelMapusv(GLenum map, GLushort* values) {
+  getPixelMap(map, values, 65535.0);
 }
 void GLAPIENTRY glAccum(GLenum op, GLfloat value) {
   record([=](Context& c) { c.accum(op, value); });

@@ -181,6 +181,11 @@ void GLAPIENTRY glGetTexLevelParameterfv(GLenum target, GLint level, GLenum pnam
 void GLAPIENTRY glGetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint* params) {
   guarded([&](Context& c) { answer(c.getTexLevelParameter(target, level, pname), params); });
 }
+// glGetTexImage runs at once, compiling or not (GL 2.1 §5.4: a query).
+void GLAPIENTRY glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type,
+                              GLvoid* pixels) {
+  guarded([&](Context& c) { c.getTexImage(target, level, format, type, pixels); });
+}
 void GLAPIENTRY glGetTexEnvfv(GLenum target, GLenum pname, GLfloat* params) {
   guarded([&](Context& c) { answer(c.getTexEnv(target, pname), params); });
 }

@@ -59,6 +59,9 @@ struct TextureImage {
   int height = 0;
   GLint internalFormat = 1;         ///< as given (glGetTexLevelParameter's answer)
   std::vector<glm::u8vec4> texels;  ///< row 0 at t = 0, in the base format (TextureFormat)
+  /// GL_TEXTURE_BORDER: 1 only for a proxy given a border (a texture's border texels are
+  /// stripped as Mesa's gallium drivers strip them, StripTextureBorder: width and height less 2).
+  int border = 0;
 };
 
 /// A texture object (glBindTexture): its levels plus its parameters.
@@ -163,18 +166,11 @@ struct CapabilityEntry {
 
 /// Capabilities glEnable accepts and glIsEnabled and glGet report but that draw no differently
 /// here. GL_DITHER starts enabled, the others disabled (GL 2.1 table 6.21 etc.).
-inline constexpr GLenum kInertCaps[] = {GL_LINE_SMOOTH,
-                                        GL_POINT_SMOOTH,
-                                        GL_POLYGON_SMOOTH,
-                                        GL_POLYGON_OFFSET_FILL,
-                                        GL_POLYGON_OFFSET_LINE,
-                                        GL_POLYGON_OFFSET_POINT,
-                                        GL_LINE_STIPPLE,
-                                        GL_POLYGON_STIPPLE,
-                                        GL_INDEX_LOGIC_OP,
-                                        GL_COLOR_SUM,
-                                        GL_MULTISAMPLE,
-                                        GL_DITHER};
+inline constexpr GLenum kInertCaps[] = {
+    GL_LINE_SMOOTH,         GL_POINT_SMOOTH,        GL_POLYGON_SMOOTH,
+    GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT,
+    GL_LINE_STIPPLE,        GL_POLYGON_STIPPLE,     GL_INDEX_LOGIC_OP,
+    GL_COLOR_SUM,           GL_MULTISAMPLE,         GL_DITHER};
 
 inline constexpr int kMaxLights = 8;
 inline constexpr int kMaxModelviewDepth = 32;   // Mesa's MAX_MODELVIEW_STACK_DEPTH
@@ -210,8 +206,6 @@ GLenum fromColorMaterialMode(ColorMaterialMode mode);  // context_lighting.cpp
 GLenum fromFace(Face face);                            // context_lighting.cpp
 /// Bytes from one row of width pixels to the next under a pack/unpack alignment.
 std::size_t rowStride(GLsizei width, int bytesPerPixel, GLint alignment);  // context_pixels.cpp
-/// Components of a pixel format (GL_RGBA 4 ... GL_RED 1); 0 for an unsupported format.
-int formatComponents(GLenum format);  // context_pixels.cpp
 
 class Context {
  public:
@@ -405,12 +399,13 @@ class Context {
   void texImage(const TexImage& image);
   /// The error glTexImage's arguments give whatever the state, checked in Mesa's order:
   /// GL_INVALID_ENUM for the target (GL_TEXTURE_1D/2D or their proxies, as dims says);
-  /// GL_INVALID_VALUE for the level (outside [0, 13]), the border (not 0: no border texels
-  /// here) or a negative size; GL_INVALID_ENUM for the format or type; GL_INVALID_VALUE for the
+  /// GL_INVALID_VALUE for the level (outside [0, 13]), the border (not 0 or 1) or a negative
+  /// size; GL_INVALID_ENUM for the format or type; GL_INVALID_VALUE for the
   /// internal format. GL_NO_ERROR when valid. The size is texImageSizeLegal's.
   static GLenum texImageError(const TexImage& image);
-  /// Whether the size fits: width and height at most kMaxTextureSize >> level (a 1D image's
-  /// height 1). Over it glTexImage records GL_INVALID_VALUE, a proxy is cleared.
+  /// Whether the size fits: width and height (each less twice the border, at least 0) at most
+  /// kMaxTextureSize >> level (a 1D image's height 1). Over it glTexImage records
+  /// GL_INVALID_VALUE, a proxy is cleared.
   static bool texImageSizeLegal(const TexImage& image);
   /// Whether pixels are read for this image: valid, of legal size, not a proxy.
   static bool texImageReadsPixels(const TexImage& image);
@@ -478,6 +473,14 @@ class Context {
   void pixelStore(GLenum pname, GLint value);
   const PixelStoreModes& unpackModes() const { return pixels_.unpack; }
   void pixelZoom(float x, float y);
+  /// glPixelMap{fv,uiv,usv} with the values as floats (the integer forms' colour tables
+  /// normalized, GL 2.1 table 2.9; their index tables the integers): GL_INVALID_ENUM for another
+  /// map, GL_INVALID_VALUE for a size outside [1, GL_MAX_PIXEL_MAP_TABLE] or, for the I_TO_*
+  /// and S_TO_S tables, not a power of two (Mesa's order).
+  void pixelMap(GLenum map, GLsizei size, const float* values);
+  /// glGetPixelMap*: the table of `map`, or null with GL_INVALID_ENUM recorded (or
+  /// GL_INVALID_OPERATION between Begin and End).
+  const std::vector<float>* pixelMapTable(GLenum map);
   /// glPixelTransfer's scales and biases, GL_INDEX_SHIFT/OFFSET and GL_MAP_COLOR/STENCIL (with
   /// GL_MAP_COLOR the initial maps apply: glPixelMap is not provided); GL_INVALID_ENUM otherwise.
   void pixelTransfer(GLenum pname, float value);
@@ -500,6 +503,14 @@ class Context {
   void copyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type);
   void readPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,
                   void* pixels);
+  /// glGetTexImage (GL 2.1 §6.1.4) of GL_TEXTURE_1D or GL_TEXTURE_2D: the level's texels as
+  /// `format`/`type` under the pack modes, without pixel transfer, as Mesa answers: the base
+  /// format's components as R, G, B, A (L and I as R, with G = B = 0; what the format lacks 0,
+  /// alpha 1), luminance read back as R. Errors in Mesa's order: GL_INVALID_ENUM target,
+  /// GL_INVALID_VALUE level (outside [0, 13]), GL_INVALID_ENUM format or type (GL_BITMAP too),
+  /// GL_INVALID_OPERATION for GL_DEPTH_COMPONENT or GL_STENCIL_INDEX (colour textures only) and
+  /// between Begin and End. An undefined level, a null pointer or GL_COLOR_INDEX writes nothing.
+  void getTexImage(GLenum target, GLint level, GLenum format, GLenum type, void* pixels);
   /// The accumulation buffer: 16 bits per channel when accumBits > 0 (Mesa's OSMesa), none
   /// otherwise (glAccum is then GL_INVALID_OPERATION).
   void setAccumBits(int accumBits);
@@ -598,6 +609,9 @@ class Context {
   /// glVertex's vertex stage: pObject transformed, lit (with lighting on) and given the texture
   /// coordinates; glRasterPos runs it too.
   raster::PipelineVertex vertexStage(const glm::vec4& pObject);
+  /// glDrawPixels(GL_STENCIL_INDEX) and glCopyPixels(GL_STENCIL): width × height indices at the
+  /// raster position into the stencil buffer (context_raster.cpp).
+  void drawStencil(GLsizei width, GLsizei height, const std::vector<float>& indices);
   /// The pixel fragments of a rectangle (zoomed source pixels) to the pipeline.
   void drawPixelFragments(std::shared_ptr<raster::PixelFragments> fragments);
   /// glClear(GL_ACCUM_BUFFER_BIT) within the scissor box.

@@ -25,25 +25,6 @@ std::size_t rowStride(GLsizei width, int bytesPerPixel, GLint alignment) {
   return (row + a - 1) / a * a;
 }
 
-int formatComponents(GLenum format) {
-  switch (format) {
-    case GL_RGBA:
-    case GL_BGRA:
-      return 4;
-    case GL_RGB:
-    case GL_BGR:
-      return 3;
-    case GL_LUMINANCE_ALPHA:
-      return 2;
-    case GL_LUMINANCE:
-    case GL_ALPHA:
-    case GL_RED:
-      return 1;
-    default:
-      return 0;
-  }
-}
-
 void Context::frontFace(GLenum mode) {
   if (refuses(mode != GL_CW && mode != GL_CCW)) return;
   raster_.frontFace = mode;

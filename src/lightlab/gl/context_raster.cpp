@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "lightlab/gl/context.h"
+#include "lightlab/raster/fog.h"
 
 namespace lightlab::gl {
 
@@ -37,32 +38,6 @@ int zoomedSource(int c, int origin, float zoom, int n) {
 
 // A colour from n unpacked components of `format` (GL 2.1 §3.6.4's conversion to RGBA: a
 // missing colour component 0, a missing alpha 1; luminance into R, G and B).
-glm::vec4 toRgba(GLenum format, const float* c) {
-  switch (format) {
-    case GL_RGBA:
-      return {c[0], c[1], c[2], c[3]};
-    case GL_BGRA:
-      return {c[2], c[1], c[0], c[3]};
-    case GL_RGB:
-      return {c[0], c[1], c[2], 1.0f};
-    case GL_BGR:
-      return {c[2], c[1], c[0], 1.0f};
-    case GL_LUMINANCE_ALPHA:
-      return {c[0], c[0], c[0], c[1]};
-    case GL_LUMINANCE:
-      return {c[0], c[0], c[0], 1.0f};
-    case GL_ALPHA:
-      return {0.0f, 0.0f, 0.0f, c[0]};
-    case GL_RED:
-      return {c[0], 0.0f, 0.0f, 1.0f};
-    case GL_GREEN:
-      return {0.0f, c[0], 0.0f, 1.0f};
-    case GL_BLUE:
-      return {0.0f, 0.0f, c[0], 1.0f};
-    default:  // GL_COLOR_INDEX: through the initial index-to-RGBA maps (one entry, 0)
-      return glm::vec4(0.0f);
-  }
-}
 
 // v as an int (lround, or floor), first clamped far outside any framebuffer (NaN: 0): glBitmap's
 // moves can take the raster position anywhere, and a float beyond int's range would not convert.
@@ -205,6 +180,27 @@ void Context::pixelTransfer(GLenum pname, float value) {
   }
 }
 
+void Context::pixelMap(GLenum map, GLsizei size, const float* values) {
+  if (refuses(map < GL_PIXEL_MAP_I_TO_I || map > GL_PIXEL_MAP_A_TO_A)) return;
+  // Mesa's _mesa_PixelMapfv: the size, then a power of two for the index tables.
+  if (reject(size < 1 || size > kMaxPixelMapTable, GL_INVALID_VALUE)) return;
+  if (reject(map <= GL_PIXEL_MAP_I_TO_A && (size & (size - 1)) != 0, GL_INVALID_VALUE)) return;
+  if (values == nullptr) return;
+  std::vector<float>& table = pixels_.maps.tables[std::size_t(map - GL_PIXEL_MAP_I_TO_I)];
+  table.assign(values, values + size);
+  // store_pixelmap: S_TO_S rounded, I_TO_I as given, the colour tables clamped to [0, 1].
+  if (map == GL_PIXEL_MAP_S_TO_S) {
+    for (float& v : table) v = std::round(v);
+  } else if (map != GL_PIXEL_MAP_I_TO_I) {
+    for (float& v : table) v = std::clamp(v, 0.0f, 1.0f);
+  }
+}
+
+const std::vector<float>* Context::pixelMapTable(GLenum map) {
+  if (refuses(map < GL_PIXEL_MAP_I_TO_I || map > GL_PIXEL_MAP_A_TO_A)) return nullptr;
+  return &pixels_.maps[map];
+}
+
 void Context::rasterPos(const glm::vec4& pObject) {
   if (refuses()) return;
   RasterPosition& r = pixels_.raster;
@@ -235,6 +231,8 @@ void Context::rasterPos(const glm::vec4& pObject) {
   }
   r.texcoord = textureMatrix() * current_.texcoord;
   r.valid = true;
+  // In GL_SELECT a valid raster position is a hit at its window z (Mesa's _mesa_RasterPos).
+  selectRasterPosition(r.window.z);
 }
 
 void Context::drawPixelFragments(std::shared_ptr<raster::PixelFragments> fragments) {
@@ -242,11 +240,15 @@ void Context::drawPixelFragments(std::shared_ptr<raster::PixelFragments> fragmen
   drawShadowed();  // what was recorded comes first
   ++framebufferWrites_;
   // The draw's per-fragment state, but not clipped to the viewport (only the raster position
-  // is), untextured and unlit.
+  // is) and unlit. Texturing and fog take the raster position's texture coordinates (s/q, t/q
+  // as a vertex's) and its eye distance (GL 2.1 §3.6.5, §3.7).
   raster::PipelineState s = pipelineState(true);
   s.scissor =
       raster_.scissorTest ? std::optional<raster::PixelRect>(raster_.scissor) : std::nullopt;
-  s.texture = nullptr;
+  const RasterPosition& r = pixels_.raster;
+  const float q = r.texcoord.q;
+  fragments->st = q != 0.0f && q != 1.0f ? glm::vec2(r.texcoord) / q : glm::vec2(r.texcoord);
+  fragments->fog = s.fog ? raster::fogFactor(*s.fog, r.distance) : 1.0f;
   s.shadeMode = raster::ShadeMode::Smooth;
   s.lighting = nullptr;
   s.shadows = nullptr;
@@ -263,8 +265,9 @@ GLenum Context::drawPixelsError(GLenum format, GLenum type) const {
   if (type == GL_BITMAP && format != GL_COLOR_INDEX && format != GL_STENCIL_INDEX)
     return GL_INVALID_ENUM;
   if (n == 0) return GL_INVALID_ENUM;
-  // There is no stencil buffer (GL_STENCIL_BITS 0); DEPTH_COMPONENT needs the depth buffer.
-  if (format == GL_STENCIL_INDEX || (format == GL_DEPTH_COMPONENT && depthBits_ == 0))
+  // STENCIL_INDEX needs a stencil buffer, DEPTH_COMPONENT the depth buffer.
+  if ((format == GL_STENCIL_INDEX && stencilBits_ == 0) ||
+      (format == GL_DEPTH_COMPONENT && depthBits_ == 0))
     return GL_INVALID_OPERATION;
   return GL_NO_ERROR;
 }
@@ -280,8 +283,18 @@ void Context::drawPixels(GLsizei width, GLsizei height, GLenum format, GLenum ty
   const int n = pixelComponents(format);
   // (A list compiled where the arguments were invalid holds no pixels: nothing to draw.)
   if (values.size() < std::size_t(width) * std::size_t(height) * std::size_t(n)) return;
-  if (!r.valid || width == 0 || height == 0 || !pipeline_) return;  // no-op, not an error
+  if (!r.valid) return;  // no-op, not an error
+  // Outside GL_RENDER: a feedback token and the raster position, nothing drawn (Mesa).
+  if (select_.mode != GL_RENDER) {
+    feedbackRasterPosition(GL_DRAW_PIXEL_TOKEN, r.window, r.color, r.texcoord);
+    return;
+  }
+  if (width == 0 || height == 0 || !pipeline_) return;
   const PixelTransfer& t = pixels_.transfer;
+  if (format == GL_STENCIL_INDEX) {
+    drawStencil(width, height, values);
+    return;
+  }
   const bool depth = format == GL_DEPTH_COMPONENT;
   // Mesa rounds the raster position to the rectangle's origin.
   const int x0 = roundedCoordinate(r.window.x), y0 = roundedCoordinate(r.window.y);
@@ -312,9 +325,15 @@ void Context::drawPixels(GLsizei width, GLsizei height, GLenum format, GLenum ty
         // GL 2.1 §3.6.4: scaled and biased, then clamped to [0, 1].
         out->depths[at] = std::clamp(p[0] * t.depthScale + t.depthBias, 0.0f, 1.0f);
       } else {
-        glm::vec4 rgba = toRgba(format, p);
-        if (format != GL_COLOR_INDEX) rgba = rgba * t.scale + t.bias;
-        if (t.mapColor) rgba = glm::vec4(0.0f);  // the initial maps: one entry, 0
+        glm::vec4 rgba;
+        if (format == GL_COLOR_INDEX) {
+          // Shifted and offset, then to RGBA by the I_TO_* maps; no scale, bias or
+          // GL_MAP_COLOR after (Mesa's _mesa_unpack_color_span_float).
+          rgba = pixels_.maps.indexToRgba(shiftedIndex(t, std::int64_t(p[0])));
+        } else {
+          rgba = pixelToRgba(format, p) * t.scale + t.bias;
+          if (t.mapColor) rgba = pixels_.maps.mapColor(rgba);
+        }
         out->colors[at] = clamp01(rgba);
       }
     }
@@ -328,7 +347,10 @@ void Context::bitmap(GLsizei width, GLsizei height, float xorig, float yorig, fl
   RasterPosition& r = pixels_.raster;
   // An invalid raster position: nothing drawn and no advance (GL 2.1 §3.7, Mesa).
   if (!r.valid) return;
-  if (width > 0 && height > 0 && pipeline_ &&
+  // GL_FEEDBACK: the token and the raster position; GL_SELECT: nothing (GL 2.1 §5.2). Both
+  // still move the raster position.
+  feedbackRasterPosition(GL_BITMAP_TOKEN, r.window, r.color, r.texcoord);
+  if (select_.mode == GL_RENDER && width > 0 && height > 0 && pipeline_ &&
       bits.size() >= std::size_t(width) * std::size_t(height)) {
     // Mesa's origin: ⌊x_r − x_o⌋ with an epsilon of 1e-4 (GL 2.1 §3.7 has no epsilon).
     const int x = flooredCoordinate(r.window.x + 0.0001f - xorig);
@@ -361,10 +383,33 @@ void Context::bitmap(GLsizei width, GLsizei height, float xorig, float yorig, fl
 void Context::copyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type) {
   if (refuses(width < 0 || height < 0, GL_INVALID_VALUE)) return;
   if (reject(type != GL_COLOR && type != GL_DEPTH && type != GL_STENCIL, GL_INVALID_ENUM)) return;
-  if (reject(type == GL_STENCIL || (type == GL_DEPTH && depthBits_ == 0), GL_INVALID_OPERATION))
+  if (reject((type == GL_STENCIL && stencilBits_ == 0) || (type == GL_DEPTH && depthBits_ == 0),
+             GL_INVALID_OPERATION))
     return;
-  if (!pixels_.raster.valid || width == 0 || height == 0 || !pipeline_) return;
+  if (!pixels_.raster.valid) return;
+  if (select_.mode != GL_RENDER) {
+    const RasterPosition& r = pixels_.raster;
+    feedbackRasterPosition(GL_COPY_PIXEL_TOKEN, r.window, r.color, r.texcoord);
+    return;
+  }
+  if (width == 0 || height == 0 || !pipeline_) return;
   raster::Framebuffer* fb = framebuffer();
+  if (type == GL_STENCIL) {
+    // The stencil indices as glDrawPixels(GL_STENCIL_INDEX) takes them (outside: 0).
+    std::vector<float> indices(std::size_t(width) * std::size_t(height), 0.0f);
+    for (GLsizei j = 0; j < height; ++j) {
+      const std::int64_t sy = std::int64_t{y} + j;
+      if (sy < 0 || sy >= fb->height) continue;
+      for (GLsizei i = 0; i < width; ++i) {
+        const std::int64_t sx = std::int64_t{x} + i;
+        if (sx < 0 || sx >= fb->width) continue;
+        indices[std::size_t(j) * std::size_t(width) + std::size_t(i)] =
+            fb->stencil[std::size_t(sy) * std::size_t(fb->width) + std::size_t(sx)];
+      }
+    }
+    drawStencil(width, height, indices);
+    return;
+  }
   const bool depth = type == GL_DEPTH;
   // The source as glDrawPixels would take it: RGBA8 as c/255 (Mesa's unpacking), depth quantized
   // to the buffer's bits. Source pixels outside the framebuffer (undefined in GL) are (0, 0, 0, 0)
@@ -392,6 +437,28 @@ void Context::copyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum
 }
 
 namespace {
+
+// An index (stencil) as `type` in memory: the low bits of its unsigned value for the integer
+// types, the value for GL_FLOAT.
+double indexAs(std::int64_t index, GLenum type) {
+  const auto u = static_cast<std::uint32_t>(index);
+  switch (type) {
+    case GL_UNSIGNED_BYTE:
+      return std::uint8_t(u);
+    case GL_BYTE:
+      return std::int8_t(u & 0x7fu);  // Mesa's _mesa_pack_stencil_span: the low 7 bits
+    case GL_UNSIGNED_SHORT:
+      return std::uint16_t(u);
+    case GL_SHORT:
+      return std::int16_t(std::uint16_t(u));
+    case GL_UNSIGNED_INT:
+      return u;
+    case GL_INT:
+      return std::int32_t(u);
+    default:
+      return double(u);
+  }
+}
 
 // What Mesa's glReadPixels stores for an 8-bit unorm component x as `type` without pixel transfer
 // (util/format_utils.h's integer conversions: bit replication up, rounding division down).
@@ -489,13 +556,15 @@ void Context::readPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum
   const int n = pixelComponents(format);
   // Mesa reports an unknown format with a valid type as GL_INVALID_OPERATION (GL:
   // GL_INVALID_ENUM); colour indices need colour-index mode, stencil a stencil buffer.
-  if (reject(n == 0 || format == GL_COLOR_INDEX || format == GL_STENCIL_INDEX ||
+  if (reject(n == 0 || format == GL_COLOR_INDEX ||
+                 (format == GL_STENCIL_INDEX && stencilBits_ == 0) ||
                  (format == GL_DEPTH_COMPONENT && depthBits_ == 0),
              GL_INVALID_OPERATION))
     return;
   raster::Framebuffer* fb = framebuffer();
   if (!fb || pixels == nullptr || width == 0 || height == 0) return;
   const bool depth = format == GL_DEPTH_COMPONENT;
+  const bool stencil = format == GL_STENCIL_INDEX;
   const auto w = std::size_t(width), h = std::size_t(height);
   std::vector<double> values(w * h * std::size_t(n), 0.0);
   std::vector<bool> present(w * h, false);
@@ -521,6 +590,15 @@ void Context::readPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum
       const std::size_t at = (std::size_t(y) + j) * std::size_t(fb->width) + std::size_t(x) + i;
       double* v = &values[(j * w + i) * std::size_t(n)];
       present[j * w + i] = true;
+      if (stencil) {
+        // Shifted, offset and mapped (GL_MAP_STENCIL), then stored in the type (Mesa's
+        // _mesa_pack_stencil_span: an 8-bit value, its low 7 bits for GL_BYTE).
+        // (Mesa's _mesa_apply_stencil_transfer_ops works on the 8-bit values: each step wraps.)
+        std::int64_t sv = shiftedIndex(t, fb->stencil[at]) & 0xff;
+        if (t.mapStencil) sv = pixels_.maps.mapStencil(sv) & 0xff;
+        v[0] = indexAs(sv, type);
+        continue;
+      }
       if (depth) {
         // The buffer's integer as Mesa's depth buffer stores it, read back as a float.
         const double zb = std::round(static_cast<double>(fb->depth[at]) * depthMax);
@@ -559,7 +637,10 @@ void Context::readPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum
       glm::vec4 c = glm::vec4(c8) * (1.0f / 255.0f);
       // Mesa converts the transferred colour unclamped to the integer types (which clamp), and
       // clamped to GL_FLOAT and for luminance.
-      if (!t.identity()) c = t.mapColor ? glm::vec4(0.0f) : c * t.scale + t.bias;
+      if (!t.identity()) {
+        c = c * t.scale + t.bias;
+        if (t.mapColor) c = pixels_.maps.mapColor(c);
+      }
       if (type == GL_FLOAT || luminance) c = clamp01(c);
       float f[4] = {c[order[0]], c[order[1]], c[order[2]], c[order[3]]};
       if (luminance) f[0] = std::min(c.r + c.g + c.b, 1.0f);
@@ -567,6 +648,152 @@ void Context::readPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum
     }
   }
   packImage(pixels_.pack, width, height, format, type, values, present, pixels);
+}
+
+void Context::drawStencil(GLsizei width, GLsizei height, const std::vector<float>& indices) {
+  // GL 2.1 §3.6.4, §4.3.1: each index shifted and offset, mapped by S_TO_S under
+  // GL_MAP_STENCIL, its low 8 bits written to the stencil buffer at the zoomed rectangle,
+  // under the scissor test and the stencil write mask (no other fragment operation).
+  drawShadowed();
+  raster::Framebuffer* fb = framebuffer();
+  if (fb == nullptr || fb->stencil.empty()) return;
+  ++framebufferWrites_;
+  const RasterPosition& r = pixels_.raster;
+  const PixelTransfer& t = pixels_.transfer;
+  const int x0 = roundedCoordinate(r.window.x), y0 = roundedCoordinate(r.window.y);
+  auto [c0, c1] = zoomedSpan(x0, width, pixels_.zoomX, fb->width);
+  auto [r0, r1] = zoomedSpan(y0, height, pixels_.zoomY, fb->height);
+  if (raster_.scissorTest) {
+    const raster::PixelRect& b = raster_.scissor;
+    c0 = std::max(c0, b.x), r0 = std::max(r0, b.y);
+    c1 = int(std::min<std::int64_t>(c1, std::int64_t{b.x} + b.width));
+    r1 = int(std::min<std::int64_t>(r1, std::int64_t{b.y} + b.height));
+  }
+  const auto mask = static_cast<std::uint8_t>(fragment_.stencilWriteMask & 0xffu);
+  for (int row = r0; row < r1; ++row) {
+    const int j = zoomedSource(row, y0, pixels_.zoomY, height);
+    for (int c = c0; c < c1; ++c) {
+      const int i = zoomedSource(c, x0, pixels_.zoomX, width);
+      std::int64_t sv = shiftedIndex(
+          t, std::int64_t(indices[std::size_t(j) * std::size_t(width) + std::size_t(i)]));
+      if (t.mapStencil) sv = pixels_.maps.mapStencil(sv);
+      std::uint8_t& d = fb->stencil[std::size_t(row) * std::size_t(fb->width) + std::size_t(c)];
+      d = static_cast<std::uint8_t>((d & ~mask) | (static_cast<std::uint8_t>(sv) & mask));
+    }
+  }
+}
+
+void Context::getTexImage(GLenum target, GLint level, GLenum format, GLenum type, void* pixels) {
+  if (refuses(target != GL_TEXTURE_1D && target != GL_TEXTURE_2D)) return;
+  if (reject(level < 0 || level >= kMaxTextureLevels, GL_INVALID_VALUE)) return;
+  const int n = pixelComponents(format);
+  if (reject(n == 0 || pixelTypeSize(type) <= 0, GL_INVALID_ENUM)) return;
+  if (reject(format == GL_DEPTH_COMPONENT || format == GL_STENCIL_INDEX, GL_INVALID_OPERATION)) {
+    return;
+  }
+  const TextureObject& t = *boundTextureObject(target);
+  const auto k = static_cast<std::size_t>(level);
+  if (k >= t.levels.size() || t.levels[k].width == 0 || pixels == nullptr ||
+      format == GL_COLOR_INDEX)
+    return;
+  const TextureImage& l = t.levels[k];
+  const auto w = std::size_t(l.width), h = std::size_t(l.height);
+  // The texels as Mesa's texture formats hold them, rebased to RGBA (GL 3.0 table 3.19's
+  // texture-to-pixel mapping): L and I are red, alpha 1 where the base has none.
+  GLint base = GL_RGBA;
+  switch (l.internalFormat) {
+    case 1:
+    case GL_LUMINANCE:
+    case GL_LUMINANCE4:
+    case GL_LUMINANCE8:
+    case GL_LUMINANCE12:
+    case GL_LUMINANCE16:
+      base = GL_LUMINANCE;
+      break;
+    case 2:
+    case GL_LUMINANCE_ALPHA:
+    case GL_LUMINANCE4_ALPHA4:
+    case GL_LUMINANCE6_ALPHA2:
+    case GL_LUMINANCE8_ALPHA8:
+    case GL_LUMINANCE12_ALPHA4:
+    case GL_LUMINANCE12_ALPHA12:
+    case GL_LUMINANCE16_ALPHA16:
+      base = GL_LUMINANCE_ALPHA;
+      break;
+    case GL_INTENSITY:
+    case GL_INTENSITY4:
+    case GL_INTENSITY8:
+    case GL_INTENSITY12:
+    case GL_INTENSITY16:
+      base = GL_INTENSITY;
+      break;
+    case GL_ALPHA:
+    case GL_ALPHA4:
+    case GL_ALPHA8:
+    case GL_ALPHA12:
+    case GL_ALPHA16:
+      base = GL_ALPHA;
+      break;
+    case 3:
+    case GL_RGB:
+    case GL_R3_G3_B2:
+    case GL_RGB4:
+    case GL_RGB5:
+    case GL_RGB8:
+    case GL_RGB10:
+    case GL_RGB12:
+    case GL_RGB16:
+      base = GL_RGB;
+      break;
+    default:
+      break;
+  }
+  int order[4] = {0, 1, 2, 3};
+  switch (format) {
+    case GL_BGRA:
+    case GL_BGR:
+      order[0] = 2, order[2] = 0;
+      break;
+    case GL_GREEN:
+      order[0] = 1;
+      break;
+    case GL_BLUE:
+      order[0] = 2;
+      break;
+    case GL_ALPHA:
+      order[0] = 3;
+      break;
+    case GL_LUMINANCE_ALPHA:
+      order[1] = 3;
+      break;
+    default:
+      break;
+  }
+  std::vector<double> values(w * h * std::size_t(n));
+  const std::vector<bool> present(w * h, true);
+  for (std::size_t at = 0; at < w * h; ++at) {
+    glm::u8vec4 c = l.texels[at];
+    switch (base) {
+      case GL_LUMINANCE:
+      case GL_INTENSITY:
+        c = {c.r, 0, 0, 255};
+        break;
+      case GL_LUMINANCE_ALPHA:
+        c = {c.r, 0, 0, c.a};
+        break;
+      case GL_ALPHA:
+        c = {0, 0, 0, c.a};
+        break;
+      case GL_RGB:
+        c.a = 255;
+        break;
+      default:
+        break;
+    }
+    for (int q = 0; q < n; ++q)
+      values[at * std::size_t(n) + std::size_t(q)] = fromUnorm8(c[order[q]], type);
+  }
+  packImage(pixels_.pack, l.width, l.height, format, type, values, present, pixels);
 }
 
 }  // namespace lightlab::gl

@@ -86,7 +86,7 @@ TextureObject* Context::boundTextureObject(GLenum target) {
 std::vector<glm::u8vec4> Context::unpackTexImage(GLsizei width, GLsizei height, GLenum format,
                                                  const void* pixels,
                                                  const PixelStoreModes* modes) const {
-  const int n = formatComponents(format);
+  const int n = pixelComponents(format);
   std::vector<glm::u8vec4> texels(
       static_cast<std::size_t>(width) * static_cast<std::size_t>(height), glm::u8vec4(0));
   if (pixels == nullptr) return texels;
@@ -123,6 +123,12 @@ std::vector<glm::u8vec4> Context::unpackTexImage(GLsizei width, GLsizei height, 
         case GL_RED:
           t = {p[0], 0, 0, 255};
           break;
+        case GL_GREEN:
+          t = {0, p[0], 0, 255};
+          break;
+        case GL_BLUE:
+          t = {0, 0, p[0], 255};
+          break;
         default:
           break;
       }
@@ -135,6 +141,33 @@ std::vector<glm::u8vec4> Context::unpackTexImage(GLsizei width, GLsizei height, 
 
 std::vector<glm::u8vec4> Context::unpackTexImage(GLsizei width, GLsizei height, GLenum format,
                                                  GLenum type, const void* pixels) const {
+  const PixelTransfer& transfer = pixels_.transfer;
+  if (format == GL_COLOR_INDEX || !transfer.identity()) {
+    // Through floats, with pixel transfer (Mesa's texstore: _mesa_make_temp_float_image under
+    // the image transfer state): colour indices shifted, offset and converted by the I_TO_*
+    // maps; colours scaled, biased and mapped (GL_MAP_COLOR); then clamped and rounded to
+    // 8 bits half to even (_mesa_float_to_unorm). Null pixels: zero texels.
+    const std::size_t count = std::size_t(width) * std::size_t(height);
+    std::vector<glm::u8vec4> texels(count, glm::u8vec4(0));
+    if (pixels == nullptr) return texels;
+    const std::vector<float> v = unpackImage(pixels_.unpack, width, height, format, type, pixels);
+    const auto n = std::size_t(pixelComponents(format));
+    for (std::size_t k = 0; k < count; ++k) {
+      const float* p = &v[k * n];
+      glm::vec4 c;
+      if (format == GL_COLOR_INDEX) {
+        c = pixels_.maps.indexToRgba(shiftedIndex(transfer, std::int64_t(p[0])));
+      } else {
+        c = pixelToRgba(format, p) * transfer.scale + transfer.bias;
+        if (transfer.mapColor) c = pixels_.maps.mapColor(c);
+      }
+      for (int q = 0; q < 4; ++q) {
+        texels[k][q] =
+            static_cast<unsigned char>(std::nearbyint(std::clamp(c[q], 0.0f, 1.0f) * 255.0f));
+      }
+    }
+    return texels;
+  }
   if (type == GL_UNSIGNED_BYTE || pixels == nullptr) {
     return unpackTexImage(width, height, format, pixels);
   }
@@ -143,7 +176,7 @@ std::vector<glm::u8vec4> Context::unpackTexImage(GLsizei width, GLsizei height, 
   // floats clamped and rounded to even (_mesa_float_to_unorm); rows padded to the unpack
   // alignment. The bytes are then unpacked as GL_UNSIGNED_BYTE's. (An unsized internal format
   // with 16-bit pixels is stored at 16 bits by Mesa, at 8 here.)
-  const int n = formatComponents(format);
+  const int n = pixelComponents(format);
   std::size_t size = 1;
   switch (type) {
     case GL_BYTE:
@@ -277,6 +310,7 @@ bool isInternalFormat(GLint internalFormat) {
 
 bool isPixelType(GLenum type) {
   switch (type) {
+    case GL_BITMAP:  // colour indices only (formatTypeError)
     case GL_UNSIGNED_BYTE:
     case GL_BYTE:
     case GL_UNSIGNED_SHORT:
@@ -290,6 +324,21 @@ bool isPixelType(GLenum type) {
   }
 }
 
+// The error of a format and type pair for glTexImage/glTexSubImage (Mesa's
+// _mesa_error_check_format_and_type): GL_INVALID_ENUM for a format or type pixels do not
+// take, or GL_BITMAP with a format other than GL_COLOR_INDEX.
+GLenum formatTypeError(GLenum format, GLenum type) {
+  if (pixelComponents(format) == 0 || !isPixelType(type)) return GL_INVALID_ENUM;
+  if (type == GL_BITMAP && format != GL_COLOR_INDEX) return GL_INVALID_ENUM;
+  return GL_NO_ERROR;
+}
+
+// texture_formats_agree: every internal format here is a colour one, which takes colour and
+// colour-index pixels (converted by the I_TO_* maps), not depth or stencil ones.
+bool formatsAgree(GLenum format) {
+  return format != GL_DEPTH_COMPONENT && format != GL_STENCIL_INDEX;
+}
+
 }  // namespace
 
 GLenum Context::texImageError(const TexImage& m) {
@@ -299,17 +348,20 @@ GLenum Context::texImageError(const TexImage& m) {
   const bool target2D = m.target == GL_TEXTURE_2D || m.target == GL_PROXY_TEXTURE_2D;
   if (!(m.dims == 1 ? target1D : target2D)) return GL_INVALID_ENUM;
   if (m.level < 0 || m.level >= kMaxTextureLevels) return GL_INVALID_VALUE;
-  if (m.border != 0) return GL_INVALID_VALUE;
+  if (m.border != 0 && m.border != 1) return GL_INVALID_VALUE;
   if (m.width < 0 || m.height < 0) return GL_INVALID_VALUE;
-  if (formatComponents(m.format) == 0 || !isPixelType(m.type)) return GL_INVALID_ENUM;
+  if (const GLenum e = formatTypeError(m.format, m.type); e != GL_NO_ERROR) return e;
   if (!isInternalFormat(m.internalFormat)) return GL_INVALID_VALUE;
+  if (!formatsAgree(m.format)) return GL_INVALID_OPERATION;
   return GL_NO_ERROR;
 }
 
 bool Context::texImageSizeLegal(const TexImage& m) {
-  // _mesa_legal_texture_dimensions
-  const int maxSize = kMaxTextureSize >> m.level;
-  return m.width <= maxSize && m.height <= (m.dims == 1 ? 1 : maxSize);
+  // _mesa_legal_texture_dimensions (non-power-of-two sizes allowed, as Mesa's): each size less
+  // twice the border in [0, max]; a 1D image's height is 1.
+  const std::int64_t maxSize = kMaxTextureSize >> m.level, b = 2 * m.border;
+  auto fits = [&](std::int64_t size) { return size >= b && size - b <= maxSize; };
+  return fits(m.width) && (m.dims == 1 ? m.height == 1 : fits(m.height));
 }
 
 bool Context::texImageReadsPixels(const TexImage& m) {
@@ -410,15 +462,38 @@ void Context::texImage(const TexImage& image) {
   }
   TextureImage& level = t.levels[static_cast<std::size_t>(image.level)];
   if (proxy) {
-    // A proxy holds the image's state only, cleared when it would not fit (GL 2.1 §3.8.1).
-    level =
-        legal ? TextureImage{image.width, image.height, image.internalFormat, {}} : TextureImage{};
+    // A proxy holds the image's state only, cleared when it would not fit (GL 2.1 §3.8.1); its
+    // border is kept (Mesa strips borders only from images it stores).
+    level = legal ? TextureImage{image.width, image.height, image.internalFormat, {}, image.border}
+                  : TextureImage{};
     return;
   }
-  level.width = image.width;
-  level.height = image.height;
+  // A border is stripped, as Mesa's gallium drivers do (teximage's strip_texture_border): the
+  // image is the inner (width − 2) × (height − 2) texels, GL_TEXTURE_BORDER 0, and GL_CLAMP
+  // samples the border colour (llvmpipe has no border texels). A 2-wide image so becomes empty.
+  const int b = image.border;
+  level.width = image.width - 2 * b;
+  level.height = image.dims == 1 ? 1 : image.height - 2 * b;
+  if (level.width == 0 || level.height == 0) level.width = level.height = 0;
   level.internalFormat = image.internalFormat;
-  level.texels = image.texels;
+  level.border = 0;
+  if (b == 0) {
+    level.texels = image.texels;
+  } else {
+    level.texels.assign(static_cast<std::size_t>(level.width) * std::size_t(level.height),
+                        glm::u8vec4(0));
+    const int rowOffset = image.dims == 1 ? 0 : b;
+    for (int j = 0; j < level.height; ++j) {
+      for (int i = 0; i < level.width; ++i) {
+        const std::size_t from =
+            std::size_t(j + rowOffset) * std::size_t(image.width) + std::size_t(i + b);
+        if (from < image.texels.size()) {
+          level.texels[std::size_t(j) * std::size_t(level.width) + std::size_t(i)] =
+              image.texels[from];
+        }
+      }
+    }
+  }
   const TextureFormat base = baseFormatOf(image.internalFormat);
   for (glm::u8vec4& c : level.texels) c = inFormat(base, c);
   t.dirty = true;
@@ -428,7 +503,8 @@ GLenum Context::texSubImageError(const TexSubImage& m) {
   if (m.target != (m.dims == 1 ? GL_TEXTURE_1D : GL_TEXTURE_2D)) return GL_INVALID_ENUM;
   if (m.level < 0 || m.level >= kMaxTextureLevels) return GL_INVALID_VALUE;
   if (m.width < 0 || m.height < 0) return GL_INVALID_VALUE;
-  if (formatComponents(m.format) == 0 || !isPixelType(m.type)) return GL_INVALID_ENUM;
+  if (const GLenum e = formatTypeError(m.format, m.type); e != GL_NO_ERROR) return e;
+  if (!formatsAgree(m.format)) return GL_INVALID_OPERATION;
   return GL_NO_ERROR;
 }
 
@@ -802,7 +878,7 @@ std::optional<TexQuery> Context::getTexLevelParameter(GLenum target, GLint level
     case GL_TEXTURE_HEIGHT:
       return enumAnswer(static_cast<GLenum>(l.height));
     case GL_TEXTURE_BORDER:
-      return enumAnswer(0);
+      return enumAnswer(static_cast<GLenum>(l.border));
     case GL_TEXTURE_INTERNAL_FORMAT:
       return enumAnswer(defined ? static_cast<GLenum>(l.internalFormat) : GL_RGBA);
     case GL_TEXTURE_RED_SIZE:

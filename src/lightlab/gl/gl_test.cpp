@@ -815,3 +815,35 @@ TEST(GlPixels, HostileRasterPositionsAndZoomsDrawNothingOutside) {
 
 }  // namespace
 }  // namespace lightlab::gl
+
+namespace lightlab::gl {
+namespace {
+
+// GL 2.1 §3.6.5, §3.7: pixel fragments take the raster position's eye distance as their fog
+// coordinate. (Mesa 22.3 fogs them as at coordinate 0 whatever the distance: docs/gl.md.)
+TEST(GlPixels, FragmentsAreFoggedByTheRasterDistance) {
+  Context c;
+  c.bindSurface(8, 8);
+  c.ortho(0.0, 8.0, 0.0, 8.0, -20.0, 20.0);
+  c.enable(GL_FOG, true);
+  const GLfloat linear = GL_LINEAR, start = 0.0f, end = 10.0f;
+  const GLfloat black[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+  FogAttrib::set(c, GL_FOG_MODE, &linear);
+  FogAttrib::set(c, GL_FOG_START, &start);
+  FogAttrib::set(c, GL_FOG_END, &end);
+  FogAttrib::set(c, GL_FOG_COLOR, black);
+  // Eye (3, 4, 0): distance 5, factor (10 − 5)/10 = ½ of white over black.
+  c.rasterPos({3.0f, 4.0f, 0.0f, 1.0f});
+  c.drawPixels(1, 1, GL_RGBA, GL_FLOAT, {1.0f, 1.0f, 1.0f, 1.0f});
+  const std::vector<float> bits(1, 1.0f);
+  // Eye (0, 0, −8): distance 8, factor 0.2 of the current colour (white).
+  c.rasterPos({0.0f, 0.0f, -8.0f, 1.0f});
+  c.bitmap(1, 1, 0.0f, 0.0f, 0.0f, 0.0f, bits);
+  EXPECT_EQ(c.getError(), static_cast<GLenum>(GL_NO_ERROR));
+  const raster::Framebuffer* fb = c.framebuffer();
+  EXPECT_EQ(fb->color[4 * 8 + 3], glm::u8vec4(128, 128, 128, 255));
+  EXPECT_EQ(fb->color[0], glm::u8vec4(51, 51, 51, 255));
+}
+
+}  // namespace
+}  // namespace lightlab::gl

@@ -6,6 +6,7 @@
 
 #include <GL/gl.h>
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -37,13 +38,36 @@ struct RasterPosition {
   float distance = 0.0f;  ///< |eye position| (Mesa's GL_CURRENT_RASTER_DISTANCE)
 };
 
-/// glPixelTransfer's scales and biases (the maps are not provided: GL_MAP_COLOR stays false).
+/// GL_MAX_PIXEL_MAP_TABLE (Mesa's MAX_PIXEL_MAP_TABLE).
+inline constexpr int kMaxPixelMapTable = 256;
+
+/// glPixelMap's ten tables (GL 2.1 §3.6.3, table 6.20), GL_PIXEL_MAP_I_TO_I to
+/// GL_PIXEL_MAP_A_TO_A: each 1 to kMaxPixelMapTable values, initially one 0. Stored as Mesa's
+/// store_pixelmap stores them: colour tables clamped to [0, 1], S_TO_S rounded, I_TO_I as given.
+struct PixelMaps {
+  std::array<std::vector<float>, 10> tables{
+      {{0.0f}, {0.0f}, {0.0f}, {0.0f}, {0.0f}, {0.0f}, {0.0f}, {0.0f}, {0.0f}, {0.0f}}};
+  /// The table of `map` (GL_PIXEL_MAP_I_TO_I ... GL_PIXEL_MAP_A_TO_A).
+  const std::vector<float>& operator[](GLenum map) const {
+    return tables[static_cast<std::size_t>(map - GL_PIXEL_MAP_I_TO_I)];
+  }
+  /// GL_MAP_COLOR's lookup of an RGBA colour: each component clamped to [0, 1], times the size
+  /// of its table less 1, rounded (Mesa's _mesa_map_rgba).
+  glm::vec4 mapColor(const glm::vec4& c) const;
+  /// A colour index to RGBA through I_TO_R ... I_TO_A, the index masked by the size less 1
+  /// (GL 2.1 §3.6.5, Mesa's _mesa_map_ci_to_rgba): in RGBA mode whatever GL_MAP_COLOR says.
+  glm::vec4 indexToRgba(std::int64_t index) const;
+  /// GL_MAP_STENCIL's lookup: S_TO_S at the index masked by the size less 1.
+  std::int64_t mapStencil(std::int64_t index) const;
+};
+
+/// glPixelTransfer's scales and biases, index shift and offset, GL_MAP_COLOR and GL_MAP_STENCIL.
 struct PixelTransfer {
   glm::vec4 scale{1.0f}, bias{0.0f};
   float depthScale = 1.0f, depthBias = 0.0f;
   GLint indexShift = 0, indexOffset = 0;
-  /// GL_MAP_COLOR: colours through the pixel maps — their initial ones (one entry, 0), as
-  /// glPixelMap is not provided.
+  /// GL_MAP_COLOR: colours through the R_TO_R ... A_TO_A maps; GL_MAP_STENCIL: stencil
+  /// indices through S_TO_S.
   bool mapColor = false, mapStencil = false;
   bool identity() const {
     return scale == glm::vec4(1.0f) && bias == glm::vec4(0.0f) && depthScale == 1.0f &&
@@ -67,11 +91,22 @@ struct PixelAttrib {
   PixelTransfer transfer;
   RasterPosition raster;
   AccumBuffer accum;
+  PixelMaps maps;  ///< in no attribute group (GL 2.1 table 6.20), as in Mesa
 };
 
-/// Components per pixel of a format glDrawPixels/glReadPixels take (GL_RGBA 4 ... GL_ALPHA,
-/// GL_RED, GL_GREEN, GL_BLUE, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX 1), 0 for any other.
+/// An index (colour or stencil) after GL_INDEX_SHIFT and GL_INDEX_OFFSET (GL 2.1 §3.6.5: a
+/// shift left, or right when negative, then the offset added), as Mesa's integer arithmetic.
+std::int64_t shiftedIndex(const PixelTransfer& t, std::int64_t index);
+
+/// Components per pixel of a format glDrawPixels, glReadPixels, glTexImage and glGetTexImage
+/// take (GL_RGBA 4 ... GL_ALPHA, GL_RED, GL_GREEN, GL_BLUE, GL_DEPTH_COMPONENT,
+/// GL_STENCIL_INDEX, GL_COLOR_INDEX 1), 0 for any other (each command then refuses the
+/// formats it does not take, as Mesa's _mesa_error_check_format_and_type and its callers).
 int pixelComponents(GLenum format);
+/// A colour group of `format` (pixelComponents(format) floats at c) expanded to RGBA (GL 2.1
+/// §3.6.5: L to R = G = B, missing colour 0, missing alpha 1); GL_COLOR_INDEX gives 0 (its
+/// maps convert it: PixelMaps::indexToRgba).
+glm::vec4 pixelToRgba(GLenum format, const float* c);
 /// Bytes of one component of `type` (GL_BITMAP: 0), or −1 for a type pixels do not take.
 int pixelTypeSize(GLenum type);
 

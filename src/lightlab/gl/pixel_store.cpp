@@ -33,6 +33,76 @@ int pixelComponents(GLenum format) {
   }
 }
 
+glm::vec4 pixelToRgba(GLenum format, const float* c) {
+  switch (format) {
+    case GL_RGBA:
+      return {c[0], c[1], c[2], c[3]};
+    case GL_BGRA:
+      return {c[2], c[1], c[0], c[3]};
+    case GL_RGB:
+      return {c[0], c[1], c[2], 1.0f};
+    case GL_BGR:
+      return {c[2], c[1], c[0], 1.0f};
+    case GL_LUMINANCE_ALPHA:
+      return {c[0], c[0], c[0], c[1]};
+    case GL_LUMINANCE:
+      return {c[0], c[0], c[0], 1.0f};
+    case GL_ALPHA:
+      return {0.0f, 0.0f, 0.0f, c[0]};
+    case GL_RED:
+      return {c[0], 0.0f, 0.0f, 1.0f};
+    case GL_GREEN:
+      return {0.0f, c[0], 0.0f, 1.0f};
+    case GL_BLUE:
+      return {0.0f, 0.0f, c[0], 1.0f};
+    default:  // GL_COLOR_INDEX: drawPixels maps it (PixelMaps::indexToRgba)
+      return glm::vec4(0.0f);
+  }
+}
+
+namespace {
+
+// Table entry of an index: masked by the table's size less 1 (a power of two for the index
+// tables; Mesa's `index & mask`).
+float entry(const std::vector<float>& table, std::int64_t index) {
+  return table[static_cast<std::size_t>(static_cast<std::uint64_t>(index) & (table.size() - 1))];
+}
+
+// A colour component through its table: clamped, times size − 1, rounded half to even
+// (Mesa's _mesa_map_rgba, _mesa_lroundevenf).
+float lookup(const std::vector<float>& table, float c) {
+  const float scale = static_cast<float>(table.size() - 1);
+  const float x = std::clamp(c, 0.0f, 1.0f) * scale;
+  return table[static_cast<std::size_t>(std::nearbyint(x))];
+}
+
+}  // namespace
+
+glm::vec4 PixelMaps::mapColor(const glm::vec4& c) const {
+  return {lookup(tables[6], c.r), lookup(tables[7], c.g), lookup(tables[8], c.b),
+          lookup(tables[9], c.a)};
+}
+
+glm::vec4 PixelMaps::indexToRgba(std::int64_t index) const {
+  return {entry(tables[2], index), entry(tables[3], index), entry(tables[4], index),
+          entry(tables[5], index)};
+}
+
+std::int64_t PixelMaps::mapStencil(std::int64_t index) const {
+  return static_cast<std::int64_t>(entry(tables[1], index));
+}
+
+std::int64_t shiftedIndex(const PixelTransfer& t, std::int64_t index) {
+  // Mesa's _mesa_shift_and_offset_ci, on GLuint indices.
+  auto i = static_cast<std::uint32_t>(index);
+  if (t.indexShift > 0) {
+    i = t.indexShift >= 32 ? 0u : i << t.indexShift;
+  } else if (t.indexShift < 0) {
+    i = t.indexShift <= -32 ? 0u : i >> -t.indexShift;
+  }
+  return static_cast<std::uint32_t>(i + static_cast<std::uint32_t>(t.indexOffset));
+}
+
 int pixelTypeSize(GLenum type) {
   switch (type) {
     case GL_BITMAP:

@@ -142,6 +142,11 @@ struct PixelFragments {
   std::vector<float> depths;
   float z = 0.0f;
   std::vector<std::uint8_t> covered;
+  /// Every fragment's texture coordinates and fog factor: the raster position's (GL 2.1
+  /// §3.6.5, §3.7: its texture coordinates, its eye distance as the fog coordinate), used when
+  /// the state textures or fogs.
+  glm::vec2 st{0.0f};
+  float fog = 1.0f;
 };
 
 /// How fragments get their primary and secondary colours.

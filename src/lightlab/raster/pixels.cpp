@@ -19,9 +19,10 @@ std::size_t rasterizePixels(Fragments& fragments, const PixelFragments& r, const
       const std::size_t p = std::size_t(r.y + j) * std::size_t(fb.width) + std::size_t(r.x + i);
       const float z = r.depths.empty() ? r.z : r.depths[at];
       if (!fragments.depthTest(s, p, z)) continue;
-      // Pixel fragments have no secondary colour and are not textured here (the state says so).
+      // Pixel fragments have no secondary colour; they take the raster position's texture
+      // coordinates and fog factor (sampled as magnified: no level of detail without a field).
       fragments.writeColor(s, p, z, r.colors.empty() ? r.color : r.colors[at], glm::vec3(0.0f),
-                           glm::vec2(0.0f));
+                           r.st, r.fog);
     }
   }
   return count;
