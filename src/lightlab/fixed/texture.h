@@ -52,6 +52,9 @@ struct Texture {
   glm::vec4 border{0.0f};
   TextureFormat format = TextureFormat::Rgba;  ///< the texture function reads it
   bool oneDimensional = false;  ///< a GL_TEXTURE_1D texture (height 1; t is not used)
+  /// Sampled on llvmpipe's float path whatever the wraps (liblightlab-gl: an internal format
+  /// wider than 8 bits a component, e.g. GL_RGBA16).
+  bool floatPath = false;
 
   /// Whether sampling depends on the level of detail (so on the coordinates' derivatives).
   bool needsLod() const {

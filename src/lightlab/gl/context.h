@@ -481,19 +481,21 @@ class Context {
   /// glGetPixelMap*: the table of `map`, or null with GL_INVALID_ENUM recorded (or
   /// GL_INVALID_OPERATION between Begin and End).
   const std::vector<float>* pixelMapTable(GLenum map);
-  /// glPixelTransfer's scales and biases, GL_INDEX_SHIFT/OFFSET and GL_MAP_COLOR/STENCIL (with
-  /// GL_MAP_COLOR the initial maps apply: glPixelMap is not provided); GL_INVALID_ENUM otherwise.
+  /// glPixelTransfer's scales and biases, GL_INDEX_SHIFT/OFFSET and GL_MAP_COLOR/STENCIL (the
+  /// maps are pixelMap's); GL_INVALID_ENUM otherwise.
   void pixelTransfer(GLenum pname, float value);
   /// glRasterPos (GL 2.1 §2.13): pObject through the vertex stage glVertex uses (transform,
   /// lighting, texture matrix), clipped against the view volume as a point.
   void rasterPos(const glm::vec4& pObject);
   /// The error glDrawPixels's format and type give (GL_NO_ERROR when valid), in Mesa's order:
   /// GL_INVALID_ENUM for an unknown type, GL_BITMAP with a format other than an index, or an
-  /// unknown format; GL_INVALID_OPERATION for GL_STENCIL_INDEX (no stencil buffer) and for
-  /// GL_DEPTH_COMPONENT without a depth buffer.
+  /// unknown format; GL_INVALID_OPERATION for GL_STENCIL_INDEX without a stencil buffer and
+  /// for GL_DEPTH_COMPONENT without a depth buffer.
   GLenum drawPixelsError(GLenum format, GLenum type) const;
   /// glDrawPixels with the client's pixels already unpacked (unpackImage under unpackModes(),
   /// as display lists store them): values holds pixelComponents(format) floats per pixel.
+  /// Outside GL_RENDER it writes GL_DRAW_PIXEL_TOKEN (GL_FEEDBACK) or nothing, and draws
+  /// nothing; GL_STENCIL_INDEX goes to the stencil buffer (drawStencil).
   void drawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type,
                   const std::vector<float>& values);
   /// glBitmap with the bitmap already unpacked (unpackImage of GL_COLOR_INDEX/GL_BITMAP: 0 or

@@ -374,26 +374,139 @@ namespace {
 TextureFormat baseFormatOf(GLint internalFormat) {
   switch (internalFormat) {
     case GL_ALPHA:
+    case GL_ALPHA4:
     case GL_ALPHA8:
+    case GL_ALPHA12:
+    case GL_ALPHA16:
       return TextureFormat::Alpha;
     case 1:
     case GL_LUMINANCE:
+    case GL_LUMINANCE4:
     case GL_LUMINANCE8:
+    case GL_LUMINANCE12:
+    case GL_LUMINANCE16:
       return TextureFormat::Luminance;
     case 2:
     case GL_LUMINANCE_ALPHA:
+    case GL_LUMINANCE4_ALPHA4:
+    case GL_LUMINANCE6_ALPHA2:
     case GL_LUMINANCE8_ALPHA8:
+    case GL_LUMINANCE12_ALPHA4:
+    case GL_LUMINANCE12_ALPHA12:
+    case GL_LUMINANCE16_ALPHA16:
       return TextureFormat::LuminanceAlpha;
     case GL_INTENSITY:
+    case GL_INTENSITY4:
+    case GL_INTENSITY8:
+    case GL_INTENSITY12:
+    case GL_INTENSITY16:
       return TextureFormat::Intensity;
     case 3:
     case GL_RGB:
-    case GL_RGB8:
+    case GL_R3_G3_B2:
+    case GL_RGB4:
     case GL_RGB5:
+    case GL_RGB8:
+    case GL_RGB10:
+    case GL_RGB12:
+    case GL_RGB16:
       return TextureFormat::Rgb;
     default:
       return TextureFormat::Rgba;
   }
+}
+
+// The bits per component (R, G, B, A; L and I in R) of the format llvmpipe stores an internal
+// format in (Mesa's st_choose_format for llvmpipe, read back through GL_TEXTURE_*_SIZE: e.g.
+// GL_RGBA4 and GL_RGBA2 B4G4R4A4, GL_RGB5_A1 B5G5R5A1, GL_R3_G3_B2 B2G3R3, GL_RGB4 B4G4R4X4,
+// GL_RGB5 B5G5R5X1, GL_LUMINANCE4_ALPHA4 L4A4, GL_RGB10(_A2) R10G10B10(A2), the 12- and 16-bit
+// ones 16 bits; GL_ALPHA4, GL_LUMINANCE4, GL_INTENSITY4 and GL_LUMINANCE6_ALPHA2 8 bits). 0:
+// a component the base format lacks.
+glm::ivec4 storedBits(GLint internalFormat) {
+  switch (internalFormat) {
+    case GL_RGBA2:
+    case GL_RGBA4:
+      return {4, 4, 4, 4};
+    case GL_RGB5_A1:
+      return {5, 5, 5, 1};
+    case GL_R3_G3_B2:
+      return {3, 3, 2, 0};
+    case GL_RGB4:
+      return {4, 4, 4, 0};
+    case GL_RGB5:
+      return {5, 5, 5, 0};
+    case GL_LUMINANCE4_ALPHA4:
+      return {4, 0, 0, 4};
+    case GL_RGB10:
+      return {10, 10, 10, 0};
+    case GL_RGB10_A2:
+      return {10, 10, 10, 2};
+    case GL_RGB12:
+    case GL_RGB16:
+      return {16, 16, 16, 0};
+    case GL_RGBA12:
+    case GL_RGBA16:
+      return {16, 16, 16, 16};
+    case GL_ALPHA12:
+    case GL_ALPHA16:
+      return {0, 0, 0, 16};
+    case GL_LUMINANCE12:
+    case GL_LUMINANCE16:
+    case GL_INTENSITY12:
+    case GL_INTENSITY16:
+      return {16, 0, 0, 0};
+    case GL_LUMINANCE12_ALPHA4:
+    case GL_LUMINANCE12_ALPHA12:
+    case GL_LUMINANCE16_ALPHA16:
+      return {16, 0, 0, 16};
+    default:
+      break;
+  }
+  switch (baseFormatOf(internalFormat)) {
+    case TextureFormat::Alpha:
+      return {0, 0, 0, 8};
+    case TextureFormat::Luminance:
+    case TextureFormat::Intensity:
+      return {8, 0, 0, 0};
+    case TextureFormat::LuminanceAlpha:
+      return {8, 0, 0, 8};
+    case TextureFormat::Rgb:
+      return {8, 8, 8, 0};
+    case TextureFormat::Rgba:
+      break;
+  }
+  return {8, 8, 8, 8};
+}
+
+// Whether llvmpipe samples the format on its float path: a component wider than 8 bits
+// (util_format_fits_8unorm fails: lp_bld_sample_soa.c rather than the 8-bit AoS path).
+bool sampledInFloat(GLint internalFormat) {
+  const glm::ivec4 b = storedBits(internalFormat);
+  return b.r > 8 || b.g > 8 || b.b > 8 || b.a > 8;
+}
+
+// An 8-bit texel as the stored format keeps it, back in 8 bits: each component of fewer bits n
+// rounded to n bits as Mesa's texstore does (_mesa_unorm_to_unorm: (x·(2^n − 1) + 127) / 255),
+// then expanded to 8 bits by repeating its bits, as Mesa reads them back (measured: 5-bit 28 is
+// 231, 3-bit 1 is 36); L and I in R, G and B (I in A too) as inFormat stores them.
+glm::u8vec4 quantized(GLint internalFormat, glm::u8vec4 c) {
+  const glm::ivec4 bits = storedBits(internalFormat);
+  const TextureFormat f = baseFormatOf(internalFormat);
+  auto q = [](unsigned x, int n) {
+    if (n <= 0 || n >= 8) return static_cast<unsigned char>(x);
+    const unsigned max = (1u << n) - 1u;
+    const unsigned v = (x * max + 127u) / 255u;
+    // The n bits repeated down to 8 (bit replication: 5 bits abcde to abcdeabc).
+    unsigned r = 0;
+    for (int shift = 8 - n; shift > -n; shift -= n) r |= shift >= 0 ? v << shift : v >> -shift;
+    return static_cast<unsigned char>(r & 0xffu);
+  };
+  if (f == TextureFormat::Luminance || f == TextureFormat::LuminanceAlpha ||
+      f == TextureFormat::Intensity) {
+    const unsigned char l = q(c.r, bits.r);
+    return {l, l, l, f == TextureFormat::Intensity ? l : q(c.a, bits.a)};
+  }
+  return {q(c.r, bits.r), q(c.g, bits.g), q(c.b, bits.b), q(c.a, bits.a)};
 }
 
 // An RGBA colour as a texture of base format f holds it (GL 2.1 §3.8.1: L and I take R; the
@@ -495,7 +608,7 @@ void Context::texImage(const TexImage& image) {
     }
   }
   const TextureFormat base = baseFormatOf(image.internalFormat);
-  for (glm::u8vec4& c : level.texels) c = inFormat(base, c);
+  for (glm::u8vec4& c : level.texels) c = quantized(image.internalFormat, inFormat(base, c));
   t.dirty = true;
 }
 
@@ -543,7 +656,9 @@ void Context::texSubImage(const TexSubImage& m) {
                                static_cast<std::size_t>(i);
       const std::size_t to = static_cast<std::size_t>(m.y + j) * static_cast<std::size_t>(l.width) +
                              static_cast<std::size_t>(m.x + i);
-      if (from < m.texels.size()) l.texels[to] = inFormat(base, m.texels[from]);
+      if (from < m.texels.size()) {
+        l.texels[to] = quantized(l.internalFormat, inFormat(base, m.texels[from]));
+      }
     }
   }
   t.dirty = true;
@@ -724,6 +839,7 @@ std::shared_ptr<const Texture> Context::sampledTexture(TextureObject& t, bool on
   tex->height = base.height;
   tex->texels = base.texels;
   tex->format = baseFormatOf(base.internalFormat);
+  tex->floatPath = sampledInFloat(base.internalFormat);
   tex->filter = t.magFilter == GL_NEAREST ? TextureFilter::Nearest : TextureFilter::Linear;
   const bool minNearest = t.minFilter == GL_NEAREST || t.minFilter == GL_NEAREST_MIPMAP_NEAREST ||
                           t.minFilter == GL_NEAREST_MIPMAP_LINEAR;
@@ -868,7 +984,9 @@ std::optional<TexQuery> Context::getTexLevelParameter(GLenum target, GLint level
   // Mesa's get_tex_level_parameter_image: an undefined image answers 0, its internal format
   // GL_RGBA.
   const TextureFormat base = baseFormatOf(l.internalFormat);
-  auto bits = [&](bool has) { return enumAnswer(defined && has ? 8 : 0); };
+  // The stored format's bits (storedBits), as Mesa answers for llvmpipe's choice.
+  const glm::ivec4 stored = storedBits(l.internalFormat);
+  auto bits = [&](bool has, int n) { return enumAnswer(defined && has ? GLenum(n) : 0); };
   const bool color = base == TextureFormat::Rgb || base == TextureFormat::Rgba;
   const bool alpha = base == TextureFormat::Alpha || base == TextureFormat::LuminanceAlpha ||
                      base == TextureFormat::Rgba;
@@ -882,15 +1000,18 @@ std::optional<TexQuery> Context::getTexLevelParameter(GLenum target, GLint level
     case GL_TEXTURE_INTERNAL_FORMAT:
       return enumAnswer(defined ? static_cast<GLenum>(l.internalFormat) : GL_RGBA);
     case GL_TEXTURE_RED_SIZE:
+      return bits(color, stored.r);
     case GL_TEXTURE_GREEN_SIZE:
+      return bits(color, stored.g);
     case GL_TEXTURE_BLUE_SIZE:
-      return bits(color);
+      return bits(color, stored.b);
     case GL_TEXTURE_ALPHA_SIZE:
-      return bits(alpha);
+      return bits(alpha, stored.a);
     case GL_TEXTURE_LUMINANCE_SIZE:
-      return bits(base == TextureFormat::Luminance || base == TextureFormat::LuminanceAlpha);
+      return bits(base == TextureFormat::Luminance || base == TextureFormat::LuminanceAlpha,
+                  stored.r);
     case GL_TEXTURE_INTENSITY_SIZE:
-      return bits(base == TextureFormat::Intensity);
+      return bits(base == TextureFormat::Intensity, stored.r);
     default:
       error(GL_INVALID_ENUM);
       return std::nullopt;

@@ -37,9 +37,10 @@ TextureLod textureLod(const Texture& texture, glm::vec2 ddx, glm::vec2 ddy);
 glm::vec4 sampleTexture(const Texture& texture, glm::vec2 st, const TextureLod& lod, bool minified);
 
 /// Whether llvmpipe samples the texture in 8-bit fixed point (lp_bld_sample_aos.c: both wraps
-/// REPEAT or CLAMP_TO_EDGE), not in floats (lp_bld_sample_soa.c: GL_CLAMP).
+/// REPEAT or CLAMP_TO_EDGE, a format of at most 8 bits a component), not in floats
+/// (lp_bld_sample_soa.c: GL_CLAMP, or Texture::floatPath).
 inline bool sampledInFixedPoint(const Texture& t) {
-  return t.wrapS != TextureWrap::Clamp && t.wrapT != TextureWrap::Clamp;
+  return t.wrapS != TextureWrap::Clamp && t.wrapT != TextureWrap::Clamp && !t.floatPath;
 }
 
 /// The level of detail and the sample at pixel (x, y) of a framebuffer `height` rows high,
