@@ -17,7 +17,7 @@ using namespace lightlab::gl::api;
 namespace {
 
 template <class T>
-void pixelMap(GLenum map, GLsizei size, const T* values, double max) {
+void pixelMap(Context& c, GLenum map, GLsizei size, const T* values, double max) {
   std::vector<float> v;
   if (values != nullptr && size >= 1 && size <= lightlab::gl::kMaxPixelMapTable) {
     const bool index = map == GL_PIXEL_MAP_I_TO_I || map == GL_PIXEL_MAP_S_TO_S;
@@ -28,14 +28,14 @@ void pixelMap(GLenum map, GLsizei size, const T* values, double max) {
                                  : static_cast<float>(values[i]) * (1.0f / static_cast<float>(max));
     }
   }
-  record([=](Context& c) { c.pixelMap(map, size, v.empty() ? nullptr : v.data()); });
+  c.dispatch([=](Context& k) { k.pixelMap(map, size, v.empty() ? nullptr : v.data()); });
 }
 // glGetPixelMap*: the table's values into out (GL 2.1 §6.1.3): floats as stored; the integer
 // forms' colour tables as Mesa converts them (FLOAT_TO_UINT; to shorts rounded), index tables
 // the integers (clamped to the type).
 template <class T>
-void getPixelMap(GLenum map, T* out, double max) {
-  guarded([&](Context& c) {
+void getPixelMap(Context& c, GLenum map, T* out, double max) {
+  {
     const std::vector<float>* t = c.pixelMapTable(map);
     if (t == nullptr || out == nullptr) return;
     const bool index = map == GL_PIXEL_MAP_I_TO_I || map == GL_PIXEL_MAP_S_TO_S;
@@ -51,7 +51,7 @@ void getPixelMap(GLenum map, T* out, double max) {
         out[i] = static_cast<T>(std::clamp(v, 0.0, 1.0) * max);
       }
     }
-  });
+  }
 }
 
 }  // namespace
@@ -223,22 +223,22 @@ void GLAPIENTRY glPixelTransferi(GLenum pname, GLint param) {
 // Only a size glPixelMap takes is read; another is the command's error.
 
 void GLAPIENTRY glPixelMapfv(GLenum map, GLsizei mapsize, const GLfloat* values) {
-  pixelMap(map, mapsize, values, 0.0);
+  guarded([&](Context& c) { pixelMap(c, map, mapsize, values, 0.0); });
 }
 void GLAPIENTRY glPixelMapuiv(GLenum map, GLsizei mapsize, const GLuint* values) {
-  pixelMap(map, mapsize, values, 4294967295.0);
+  guarded([&](Context& c) { pixelMap(c, map, mapsize, values, 4294967295.0); });
 }
 void GLAPIENTRY glPixelMapusv(GLenum map, GLsizei mapsize, const GLushort* values) {
-  pixelMap(map, mapsize, values, 65535.0);
+  guarded([&](Context& c) { pixelMap(c, map, mapsize, values, 65535.0); });
 }
 void GLAPIENTRY glGetPixelMapfv(GLenum map, GLfloat* values) {
-  getPixelMap(map, values, 0.0);
+  guarded([&](Context& c) { getPixelMap(c, map, values, 0.0); });
 }
 void GLAPIENTRY glGetPixelMapuiv(GLenum map, GLuint* values) {
-  getPixelMap(map, values, 4294967295.0);
+  guarded([&](Context& c) { getPixelMap(c, map, values, 4294967295.0); });
 }
 void GLAPIENTRY glGetPixelMapusv(GLenum map, GLushort* values) {
-  getPixelMap(map, values, 65535.0);
+  guarded([&](Context& c) { getPixelMap(c, map, values, 65535.0); });
 }
 void GLAPIENTRY glAccum(GLenum op, GLfloat value) {
   record([=](Context& c) { c.accum(op, value); });

@@ -824,7 +824,9 @@ namespace {
 TEST(GlPixels, FragmentsAreFoggedByTheRasterDistance) {
   Context c;
   c.bindSurface(8, 8);
+  c.matrixMode(GL_PROJECTION);
   c.ortho(0.0, 8.0, 0.0, 8.0, -20.0, 20.0);
+  c.matrixMode(GL_MODELVIEW);
   c.enable(GL_FOG, true);
   const GLfloat linear = GL_LINEAR, start = 0.0f, end = 10.0f;
   const GLfloat black[4] = {0.0f, 0.0f, 0.0f, 0.0f};
@@ -843,6 +845,43 @@ TEST(GlPixels, FragmentsAreFoggedByTheRasterDistance) {
   const raster::Framebuffer* fb = c.framebuffer();
   EXPECT_EQ(fb->color[4 * 8 + 3], glm::u8vec4(128, 128, 128, 255));
   EXPECT_EQ(fb->color[0], glm::u8vec4(51, 51, 51, 255));
+}
+
+}  // namespace
+}  // namespace lightlab::gl
+
+namespace lightlab::gl {
+namespace {
+
+// GL 2.1 §3.6.5: GL_MAP_COLOR maps each of R, G, B and A through its table at
+// round(c·(size − 1)), and colour indices go through I_TO_* after the shift and offset.
+// (Mesa 22.3's glDrawPixels maps R and G only and ignores the shift: docs/gl.md.)
+TEST(GlPixels, DrawPixelsMapsEveryComponentAndShiftsIndices) {
+  Context c;
+  c.bindSurface(4, 4);
+  c.ortho(0.0, 4.0, 0.0, 4.0, -1.0, 1.0);
+  const float r[2] = {0.0f, 1.0f}, g[3] = {0.2f, 0.4f, 0.6f}, b[1] = {0.8f}, a[4] = {0, 0, 0.5f, 1};
+  c.pixelMap(GL_PIXEL_MAP_R_TO_R, 2, r);
+  c.pixelMap(GL_PIXEL_MAP_G_TO_G, 3, g);
+  c.pixelMap(GL_PIXEL_MAP_B_TO_B, 1, b);
+  c.pixelMap(GL_PIXEL_MAP_A_TO_A, 4, a);
+  c.pixelTransfer(GL_MAP_COLOR, 1.0f);
+  c.rasterPos({0.25f, 0.25f, 0.0f, 1.0f});
+  // (0.6, 0.6, 0.6, 0.6): R entry 1 of 0..1, G entry 1 of 0..2, B entry 0, A entry 2 of 0..3.
+  c.drawPixels(1, 1, GL_RGBA, GL_FLOAT, {0.6f, 0.6f, 0.6f, 0.6f});
+  const float ir[4] = {0.0f, 0.25f, 0.5f, 0.75f};
+  for (GLenum m :
+       {GL_PIXEL_MAP_I_TO_R, GL_PIXEL_MAP_I_TO_G, GL_PIXEL_MAP_I_TO_B, GL_PIXEL_MAP_I_TO_A}) {
+    c.pixelMap(m, 4, ir);
+  }
+  c.pixelTransfer(GL_INDEX_SHIFT, 1.0f);
+  c.pixelTransfer(GL_INDEX_OFFSET, 1.0f);
+  c.rasterPos({1.25f, 0.25f, 0.0f, 1.0f});
+  c.drawPixels(1, 1, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, {1.0f});  // (1 << 1) + 1 = 3: 0.75
+  EXPECT_EQ(c.getError(), static_cast<GLenum>(GL_NO_ERROR));
+  const raster::Framebuffer* fb = c.framebuffer();
+  EXPECT_EQ(fb->color[0], glm::u8vec4(255, 102, 204, 128));
+  EXPECT_EQ(fb->color[1], glm::u8vec4(191, 191, 191, 191));
 }
 
 }  // namespace
