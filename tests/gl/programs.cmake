@@ -166,3 +166,13 @@ gl_program(glut_wire_teapot GLUT MIN_EXACT 0.965 REASON
 # poly: glPolygonMode, glPolygonOffset, glPolygonStipple and edge flags on random state.
 gl_program(polygon_random MAX_OVER 24 REASON
            "18 pixels in 4 of 64 cells (measured): where an outline or a fill meets a sliver of a folded quad strip or a non-convex polygon; the cause is not found (the offsets, read back as depths, agree with Mesa's to 1e-7)")
+
+# texpix: texture borders, glGetTexImage, pixel maps, stencil pixels, the pixel commands'
+# selection and feedback, fogged and textured pixel fragments, sized internal formats.
+gl_program(texture_borders)
+gl_program(get_tex_image)
+gl_program(stencil_pixels)
+gl_program(pixel_feedback)
+gl_program(pixel_fog_texture)
+gl_program(pixel_maps)
+gl_program(texture_formats MIN_EXACT 0.988 REASON "GL_RGB10 and GL_RGB10_A2 kept at 8 bits (llvmpipe: 10), and GL_RGB5_A1 and GL_R3_G3_B2 filtered 1 level off on some pixels (cause not found): 98.9 % exact, no pixel over 1 level; the texels read back equal")

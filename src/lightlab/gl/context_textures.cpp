@@ -86,7 +86,7 @@ TextureObject* Context::boundTextureObject(GLenum target) {
 std::vector<glm::u8vec4> Context::unpackTexImage(GLsizei width, GLsizei height, GLenum format,
                                                  const void* pixels,
                                                  const PixelStoreModes* modes) const {
-  const int n = formatComponents(format);
+  const int n = pixelComponents(format);
   std::vector<glm::u8vec4> texels(
       static_cast<std::size_t>(width) * static_cast<std::size_t>(height), glm::u8vec4(0));
   if (pixels == nullptr) return texels;
@@ -123,6 +123,12 @@ std::vector<glm::u8vec4> Context::unpackTexImage(GLsizei width, GLsizei height, 
         case GL_RED:
           t = {p[0], 0, 0, 255};
           break;
+        case GL_GREEN:
+          t = {0, p[0], 0, 255};
+          break;
+        case GL_BLUE:
+          t = {0, 0, p[0], 255};
+          break;
         default:
           break;
       }
@@ -135,6 +141,33 @@ std::vector<glm::u8vec4> Context::unpackTexImage(GLsizei width, GLsizei height, 
 
 std::vector<glm::u8vec4> Context::unpackTexImage(GLsizei width, GLsizei height, GLenum format,
                                                  GLenum type, const void* pixels) const {
+  const PixelTransfer& transfer = pixels_.transfer;
+  if (format == GL_COLOR_INDEX || !transfer.identity()) {
+    // Through floats, with pixel transfer (Mesa's texstore: _mesa_make_temp_float_image under
+    // the image transfer state): colour indices shifted, offset and converted by the I_TO_*
+    // maps; colours scaled, biased and mapped (GL_MAP_COLOR); then clamped and rounded to
+    // 8 bits half to even (_mesa_float_to_unorm). Null pixels: zero texels.
+    const std::size_t count = std::size_t(width) * std::size_t(height);
+    std::vector<glm::u8vec4> texels(count, glm::u8vec4(0));
+    if (pixels == nullptr) return texels;
+    const std::vector<float> v = unpackImage(pixels_.unpack, width, height, format, type, pixels);
+    const auto n = std::size_t(pixelComponents(format));
+    for (std::size_t k = 0; k < count; ++k) {
+      const float* p = &v[k * n];
+      glm::vec4 c;
+      if (format == GL_COLOR_INDEX) {
+        c = pixels_.maps.indexToRgba(shiftedIndex(transfer, std::int64_t(p[0])));
+      } else {
+        c = pixelToRgba(format, p) * transfer.scale + transfer.bias;
+        if (transfer.mapColor) c = pixels_.maps.mapColor(c);
+      }
+      for (int q = 0; q < 4; ++q) {
+        texels[k][q] =
+            static_cast<unsigned char>(std::nearbyint(std::clamp(c[q], 0.0f, 1.0f) * 255.0f));
+      }
+    }
+    return texels;
+  }
   if (type == GL_UNSIGNED_BYTE || pixels == nullptr) {
     return unpackTexImage(width, height, format, pixels);
   }
@@ -143,7 +176,7 @@ std::vector<glm::u8vec4> Context::unpackTexImage(GLsizei width, GLsizei height, 
   // floats clamped and rounded to even (_mesa_float_to_unorm); rows padded to the unpack
   // alignment. The bytes are then unpacked as GL_UNSIGNED_BYTE's. (An unsized internal format
   // with 16-bit pixels is stored at 16 bits by Mesa, at 8 here.)
-  const int n = formatComponents(format);
+  const int n = pixelComponents(format);
   std::size_t size = 1;
   switch (type) {
     case GL_BYTE:
@@ -277,6 +310,7 @@ bool isInternalFormat(GLint internalFormat) {
 
 bool isPixelType(GLenum type) {
   switch (type) {
+    case GL_BITMAP:  // colour indices only (formatTypeError)
     case GL_UNSIGNED_BYTE:
     case GL_BYTE:
     case GL_UNSIGNED_SHORT:
@@ -290,6 +324,21 @@ bool isPixelType(GLenum type) {
   }
 }
 
+// The error of a format and type pair for glTexImage/glTexSubImage (Mesa's
+// _mesa_error_check_format_and_type): GL_INVALID_ENUM for a format or type pixels do not
+// take, or GL_BITMAP with a format other than GL_COLOR_INDEX.
+GLenum formatTypeError(GLenum format, GLenum type) {
+  if (pixelComponents(format) == 0 || !isPixelType(type)) return GL_INVALID_ENUM;
+  if (type == GL_BITMAP && format != GL_COLOR_INDEX) return GL_INVALID_ENUM;
+  return GL_NO_ERROR;
+}
+
+// texture_formats_agree: every internal format here is a colour one, which takes colour and
+// colour-index pixels (converted by the I_TO_* maps), not depth or stencil ones.
+bool formatsAgree(GLenum format) {
+  return format != GL_DEPTH_COMPONENT && format != GL_STENCIL_INDEX;
+}
+
 }  // namespace
 
 GLenum Context::texImageError(const TexImage& m) {
@@ -299,17 +348,20 @@ GLenum Context::texImageError(const TexImage& m) {
   const bool target2D = m.target == GL_TEXTURE_2D || m.target == GL_PROXY_TEXTURE_2D;
   if (!(m.dims == 1 ? target1D : target2D)) return GL_INVALID_ENUM;
   if (m.level < 0 || m.level >= kMaxTextureLevels) return GL_INVALID_VALUE;
-  if (m.border != 0) return GL_INVALID_VALUE;
+  if (m.border != 0 && m.border != 1) return GL_INVALID_VALUE;
   if (m.width < 0 || m.height < 0) return GL_INVALID_VALUE;
-  if (formatComponents(m.format) == 0 || !isPixelType(m.type)) return GL_INVALID_ENUM;
+  if (const GLenum e = formatTypeError(m.format, m.type); e != GL_NO_ERROR) return e;
   if (!isInternalFormat(m.internalFormat)) return GL_INVALID_VALUE;
+  if (!formatsAgree(m.format)) return GL_INVALID_OPERATION;
   return GL_NO_ERROR;
 }
 
 bool Context::texImageSizeLegal(const TexImage& m) {
-  // _mesa_legal_texture_dimensions
-  const int maxSize = kMaxTextureSize >> m.level;
-  return m.width <= maxSize && m.height <= (m.dims == 1 ? 1 : maxSize);
+  // _mesa_legal_texture_dimensions (non-power-of-two sizes allowed, as Mesa's): each size less
+  // twice the border in [0, max]; a 1D image's height is 1.
+  const std::int64_t maxSize = kMaxTextureSize >> m.level, b = 2 * m.border;
+  auto fits = [&](std::int64_t size) { return size >= b && size - b <= maxSize; };
+  return fits(m.width) && (m.dims == 1 ? m.height == 1 : fits(m.height));
 }
 
 bool Context::texImageReadsPixels(const TexImage& m) {
@@ -322,26 +374,139 @@ namespace {
 TextureFormat baseFormatOf(GLint internalFormat) {
   switch (internalFormat) {
     case GL_ALPHA:
+    case GL_ALPHA4:
     case GL_ALPHA8:
+    case GL_ALPHA12:
+    case GL_ALPHA16:
       return TextureFormat::Alpha;
     case 1:
     case GL_LUMINANCE:
+    case GL_LUMINANCE4:
     case GL_LUMINANCE8:
+    case GL_LUMINANCE12:
+    case GL_LUMINANCE16:
       return TextureFormat::Luminance;
     case 2:
     case GL_LUMINANCE_ALPHA:
+    case GL_LUMINANCE4_ALPHA4:
+    case GL_LUMINANCE6_ALPHA2:
     case GL_LUMINANCE8_ALPHA8:
+    case GL_LUMINANCE12_ALPHA4:
+    case GL_LUMINANCE12_ALPHA12:
+    case GL_LUMINANCE16_ALPHA16:
       return TextureFormat::LuminanceAlpha;
     case GL_INTENSITY:
+    case GL_INTENSITY4:
+    case GL_INTENSITY8:
+    case GL_INTENSITY12:
+    case GL_INTENSITY16:
       return TextureFormat::Intensity;
     case 3:
     case GL_RGB:
-    case GL_RGB8:
+    case GL_R3_G3_B2:
+    case GL_RGB4:
     case GL_RGB5:
+    case GL_RGB8:
+    case GL_RGB10:
+    case GL_RGB12:
+    case GL_RGB16:
       return TextureFormat::Rgb;
     default:
       return TextureFormat::Rgba;
   }
+}
+
+// The bits per component (R, G, B, A; L and I in R) of the format llvmpipe stores an internal
+// format in (Mesa's st_choose_format for llvmpipe, read back through GL_TEXTURE_*_SIZE: e.g.
+// GL_RGBA4 and GL_RGBA2 B4G4R4A4, GL_RGB5_A1 B5G5R5A1, GL_R3_G3_B2 B2G3R3, GL_RGB4 B4G4R4X4,
+// GL_RGB5 B5G5R5X1, GL_LUMINANCE4_ALPHA4 L4A4, GL_RGB10(_A2) R10G10B10(A2), the 12- and 16-bit
+// ones 16 bits; GL_ALPHA4, GL_LUMINANCE4, GL_INTENSITY4 and GL_LUMINANCE6_ALPHA2 8 bits). 0:
+// a component the base format lacks.
+glm::ivec4 storedBits(GLint internalFormat) {
+  switch (internalFormat) {
+    case GL_RGBA2:
+    case GL_RGBA4:
+      return {4, 4, 4, 4};
+    case GL_RGB5_A1:
+      return {5, 5, 5, 1};
+    case GL_R3_G3_B2:
+      return {3, 3, 2, 0};
+    case GL_RGB4:
+      return {4, 4, 4, 0};
+    case GL_RGB5:
+      return {5, 5, 5, 0};
+    case GL_LUMINANCE4_ALPHA4:
+      return {4, 0, 0, 4};
+    case GL_RGB10:
+      return {10, 10, 10, 0};
+    case GL_RGB10_A2:
+      return {10, 10, 10, 2};
+    case GL_RGB12:
+    case GL_RGB16:
+      return {16, 16, 16, 0};
+    case GL_RGBA12:
+    case GL_RGBA16:
+      return {16, 16, 16, 16};
+    case GL_ALPHA12:
+    case GL_ALPHA16:
+      return {0, 0, 0, 16};
+    case GL_LUMINANCE12:
+    case GL_LUMINANCE16:
+    case GL_INTENSITY12:
+    case GL_INTENSITY16:
+      return {16, 0, 0, 0};
+    case GL_LUMINANCE12_ALPHA4:
+    case GL_LUMINANCE12_ALPHA12:
+    case GL_LUMINANCE16_ALPHA16:
+      return {16, 0, 0, 16};
+    default:
+      break;
+  }
+  switch (baseFormatOf(internalFormat)) {
+    case TextureFormat::Alpha:
+      return {0, 0, 0, 8};
+    case TextureFormat::Luminance:
+    case TextureFormat::Intensity:
+      return {8, 0, 0, 0};
+    case TextureFormat::LuminanceAlpha:
+      return {8, 0, 0, 8};
+    case TextureFormat::Rgb:
+      return {8, 8, 8, 0};
+    case TextureFormat::Rgba:
+      break;
+  }
+  return {8, 8, 8, 8};
+}
+
+// Whether llvmpipe samples the format on its float path: a component wider than 8 bits
+// (util_format_fits_8unorm fails: lp_bld_sample_soa.c rather than the 8-bit AoS path).
+bool sampledInFloat(GLint internalFormat) {
+  const glm::ivec4 b = storedBits(internalFormat);
+  return b.r > 8 || b.g > 8 || b.b > 8 || b.a > 8;
+}
+
+// An 8-bit texel as the stored format keeps it, back in 8 bits: each component of fewer bits n
+// rounded to n bits as Mesa's texstore does (_mesa_unorm_to_unorm: (x·(2^n − 1) + 127) / 255),
+// then expanded to 8 bits by repeating its bits, as Mesa reads them back (measured: 5-bit 28 is
+// 231, 3-bit 1 is 36); L and I in R, G and B (I in A too) as inFormat stores them.
+glm::u8vec4 quantized(GLint internalFormat, glm::u8vec4 c) {
+  const glm::ivec4 bits = storedBits(internalFormat);
+  const TextureFormat f = baseFormatOf(internalFormat);
+  auto q = [](unsigned x, int n) {
+    if (n <= 0 || n >= 8) return static_cast<unsigned char>(x);
+    const unsigned max = (1u << n) - 1u;
+    const unsigned v = (x * max + 127u) / 255u;
+    // The n bits repeated down to 8 (bit replication: 5 bits abcde to abcdeabc).
+    unsigned r = 0;
+    for (int shift = 8 - n; shift > -n; shift -= n) r |= shift >= 0 ? v << shift : v >> -shift;
+    return static_cast<unsigned char>(r & 0xffu);
+  };
+  if (f == TextureFormat::Luminance || f == TextureFormat::LuminanceAlpha ||
+      f == TextureFormat::Intensity) {
+    const unsigned char l = q(c.r, bits.r);
+    return {l, l, l, f == TextureFormat::Intensity ? l : q(c.a, bits.a)};
+  }
+  return {q(c.r, bits.r), q(c.g, bits.g), q(c.b, bits.b), q(c.a, bits.a)};
 }
 
 // An RGBA colour as a texture of base format f holds it (GL 2.1 §3.8.1: L and I take R; the
@@ -410,17 +575,40 @@ void Context::texImage(const TexImage& image) {
   }
   TextureImage& level = t.levels[static_cast<std::size_t>(image.level)];
   if (proxy) {
-    // A proxy holds the image's state only, cleared when it would not fit (GL 2.1 §3.8.1).
-    level =
-        legal ? TextureImage{image.width, image.height, image.internalFormat, {}} : TextureImage{};
+    // A proxy holds the image's state only, cleared when it would not fit (GL 2.1 §3.8.1); its
+    // border is kept (Mesa strips borders only from images it stores).
+    level = legal ? TextureImage{image.width, image.height, image.internalFormat, {}, image.border}
+                  : TextureImage{};
     return;
   }
-  level.width = image.width;
-  level.height = image.height;
+  // A border is stripped, as Mesa's gallium drivers do (teximage's strip_texture_border): the
+  // image is the inner (width − 2) × (height − 2) texels, GL_TEXTURE_BORDER 0, and GL_CLAMP
+  // samples the border colour (llvmpipe has no border texels). A 2-wide image so becomes empty.
+  const int b = image.border;
+  level.width = image.width - 2 * b;
+  level.height = image.dims == 1 ? 1 : image.height - 2 * b;
+  if (level.width == 0 || level.height == 0) level.width = level.height = 0;
   level.internalFormat = image.internalFormat;
-  level.texels = image.texels;
+  level.border = 0;
+  if (b == 0) {
+    level.texels = image.texels;
+  } else {
+    level.texels.assign(static_cast<std::size_t>(level.width) * std::size_t(level.height),
+                        glm::u8vec4(0));
+    const int rowOffset = image.dims == 1 ? 0 : b;
+    for (int j = 0; j < level.height; ++j) {
+      for (int i = 0; i < level.width; ++i) {
+        const std::size_t from =
+            std::size_t(j + rowOffset) * std::size_t(image.width) + std::size_t(i + b);
+        if (from < image.texels.size()) {
+          level.texels[std::size_t(j) * std::size_t(level.width) + std::size_t(i)] =
+              image.texels[from];
+        }
+      }
+    }
+  }
   const TextureFormat base = baseFormatOf(image.internalFormat);
-  for (glm::u8vec4& c : level.texels) c = inFormat(base, c);
+  for (glm::u8vec4& c : level.texels) c = quantized(image.internalFormat, inFormat(base, c));
   t.dirty = true;
 }
 
@@ -428,7 +616,8 @@ GLenum Context::texSubImageError(const TexSubImage& m) {
   if (m.target != (m.dims == 1 ? GL_TEXTURE_1D : GL_TEXTURE_2D)) return GL_INVALID_ENUM;
   if (m.level < 0 || m.level >= kMaxTextureLevels) return GL_INVALID_VALUE;
   if (m.width < 0 || m.height < 0) return GL_INVALID_VALUE;
-  if (formatComponents(m.format) == 0 || !isPixelType(m.type)) return GL_INVALID_ENUM;
+  if (const GLenum e = formatTypeError(m.format, m.type); e != GL_NO_ERROR) return e;
+  if (!formatsAgree(m.format)) return GL_INVALID_OPERATION;
   return GL_NO_ERROR;
 }
 
@@ -467,7 +656,9 @@ void Context::texSubImage(const TexSubImage& m) {
                                static_cast<std::size_t>(i);
       const std::size_t to = static_cast<std::size_t>(m.y + j) * static_cast<std::size_t>(l.width) +
                              static_cast<std::size_t>(m.x + i);
-      if (from < m.texels.size()) l.texels[to] = inFormat(base, m.texels[from]);
+      if (from < m.texels.size()) {
+        l.texels[to] = quantized(l.internalFormat, inFormat(base, m.texels[from]));
+      }
     }
   }
   t.dirty = true;
@@ -648,6 +839,7 @@ std::shared_ptr<const Texture> Context::sampledTexture(TextureObject& t, bool on
   tex->height = base.height;
   tex->texels = base.texels;
   tex->format = baseFormatOf(base.internalFormat);
+  tex->floatPath = sampledInFloat(base.internalFormat);
   tex->filter = t.magFilter == GL_NEAREST ? TextureFilter::Nearest : TextureFilter::Linear;
   const bool minNearest = t.minFilter == GL_NEAREST || t.minFilter == GL_NEAREST_MIPMAP_NEAREST ||
                           t.minFilter == GL_NEAREST_MIPMAP_LINEAR;
@@ -792,7 +984,9 @@ std::optional<TexQuery> Context::getTexLevelParameter(GLenum target, GLint level
   // Mesa's get_tex_level_parameter_image: an undefined image answers 0, its internal format
   // GL_RGBA.
   const TextureFormat base = baseFormatOf(l.internalFormat);
-  auto bits = [&](bool has) { return enumAnswer(defined && has ? 8 : 0); };
+  // The stored format's bits (storedBits), as Mesa answers for llvmpipe's choice.
+  const glm::ivec4 stored = storedBits(l.internalFormat);
+  auto bits = [&](bool has, int n) { return enumAnswer(defined && has ? GLenum(n) : 0); };
   const bool color = base == TextureFormat::Rgb || base == TextureFormat::Rgba;
   const bool alpha = base == TextureFormat::Alpha || base == TextureFormat::LuminanceAlpha ||
                      base == TextureFormat::Rgba;
@@ -802,19 +996,22 @@ std::optional<TexQuery> Context::getTexLevelParameter(GLenum target, GLint level
     case GL_TEXTURE_HEIGHT:
       return enumAnswer(static_cast<GLenum>(l.height));
     case GL_TEXTURE_BORDER:
-      return enumAnswer(0);
+      return enumAnswer(static_cast<GLenum>(l.border));
     case GL_TEXTURE_INTERNAL_FORMAT:
       return enumAnswer(defined ? static_cast<GLenum>(l.internalFormat) : GL_RGBA);
     case GL_TEXTURE_RED_SIZE:
+      return bits(color, stored.r);
     case GL_TEXTURE_GREEN_SIZE:
+      return bits(color, stored.g);
     case GL_TEXTURE_BLUE_SIZE:
-      return bits(color);
+      return bits(color, stored.b);
     case GL_TEXTURE_ALPHA_SIZE:
-      return bits(alpha);
+      return bits(alpha, stored.a);
     case GL_TEXTURE_LUMINANCE_SIZE:
-      return bits(base == TextureFormat::Luminance || base == TextureFormat::LuminanceAlpha);
+      return bits(base == TextureFormat::Luminance || base == TextureFormat::LuminanceAlpha,
+                  stored.r);
     case GL_TEXTURE_INTENSITY_SIZE:
-      return bits(base == TextureFormat::Intensity);
+      return bits(base == TextureFormat::Intensity, stored.r);
     default:
       error(GL_INVALID_ENUM);
       return std::nullopt;
