@@ -208,16 +208,27 @@ Run runInChild(const BenchScene& b, Engine engine, int threads, const Options& o
   return run;
 }
 
+// The CPU time this process got so far (getrusage: all its threads, not its children such as
+// POV-Ray), which the shared machine's load disturbs far less than wall time.
+double processCpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 /// lightlab's ray tracer for the ray-traced rows: renders `scene` on `threads` threads, timed
-/// by itself.
+/// by itself (wall and CPU time).
 TraceRun traceWithLightlab(const Scene& scene, int threads) {
   trace::TraceOptions options;
   options.threads = threads;
   trace::TraceStats stats;
+  const double cpu0 = processCpuSeconds();
   const auto t0 = std::chrono::steady_clock::now();
   TraceRun run;
   run.image = trace::render(scene, options, &stats);
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  run.cpuSeconds = processCpuSeconds() - cpu0;
   run.primaryRays = stats.primaryRays;
   run.shadowRays = stats.shadowRays;
   run.secondaryRays = stats.secondaryRays;
@@ -300,9 +311,11 @@ std::vector<TraceResult> runTraced(const Options& o, const std::string& povVersi
         tr.lightlab.push_back(ts.interactive
                                   ? traceInteractive(scene, o.threads, o.warmup, o.frames)
                                   : traceWithLightlab(scene, o.threads));
-        std::fprintf(stderr, "  %-9s round %d/%d  lightlab %d thread%s %9.3f s\n", b.name.c_str(),
-                     round + 1, o.rounds, o.threads, o.threads == 1 ? " " : "s",
-                     tr.lightlab.back().seconds);
+        const TraceRun& r = tr.lightlab.back();
+        std::fprintf(stderr, "  %-9s round %d/%d  lightlab %d thread%s %9.3f s", b.name.c_str(),
+                     round + 1, o.rounds, o.threads, o.threads == 1 ? " " : "s", r.seconds);
+        if (r.cpuSeconds > 0.0) std::fprintf(stderr, " (cpu %.3f s)", r.cpuSeconds);
+        std::fprintf(stderr, "\n");
       }
     }
     if (!o.images.empty()) {
@@ -333,19 +346,13 @@ void runPathTrace(const Options& o) {
   settings.samples = o.quick ? 4 : 16;
   // The machine is shared: beside the wall-clock rate, the rate per second of CPU time the
   // process got (getrusage, all its threads), which load disturbs far less.
-  auto cpuSeconds = [] {
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-           1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-  };
   std::vector<double> rates, cpuRates;
   global::PathTraceStats stats;
   for (int round = 0; round < o.rounds; ++round) {
     global::PathTracer tracer(scene, settings, {.threads = o.threads});
-    const double cpu0 = cpuSeconds();
+    const double cpu0 = processCpuSeconds();
     tracer.addSamples(settings.samples);
-    const double cpu = cpuSeconds() - cpu0;
+    const double cpu = processCpuSeconds() - cpu0;
     stats = tracer.stats();
     rates.push_back(stats.raysPerSecond());
     cpuRates.push_back(cpu > 0.0 ? double(stats.rays()) / cpu : 0.0);

@@ -127,6 +127,8 @@ struct SceneResult {
 // installed) and by lightlab's ray tracer (trace::render).
 struct TraceRun {
   double seconds = 0.0;  ///< wall time of one frame (interactive: the median frame)
+  /// CPU time of that frame, every thread of the process (not interactive: 0)
+  double cpuSeconds = 0.0;
   std::uint64_t primaryRays = 0, shadowRays = 0, secondaryRays = 0;
   bool bvhKept = true;  ///< interactive: every timed frame kept the BVH
   Image image{1, 1};
