@@ -1,7 +1,7 @@
 // The SIMD targets lightlab's kernels (lighting/shade.cpp, raster/span.cpp) are compiled for, the
 // one chosen at run time, and a way to force one (tests check that every target gives the same
 // bits; the benchmark prints which one ran).
-// Private to lighting/ and raster/, whose kernels it selects (not installed).
+// Private to lighting/, raster/ and trace/, whose kernels it selects (not installed).
 #pragma once
 
 #include <cstdint>

@@ -1,3 +1,10 @@
+// The per-target part of this file (between HWY_BEFORE_NAMESPACE and HWY_AFTER_NAMESPACE, the
+// Tracer and the tiles, where a frame's time goes) is compiled once for each Highway target:
+// hwy/foreach_target.h includes this file again for each, under GCC's target pragma (AVX-512,
+// AVX2 with BMI2 and FMA, or no pragma: the baseline x86-64), in its own namespace, so that no
+// inline function of a header is compiled for a target the CPU may lack. The module builds with
+// -ffp-contract=off, so no target fuses a multiply and an add: every one gives the same bits
+// (TraceRenderer.SameBitsOnEverySimdTargetAndForAnyThreadCount).
 #include "lightlab/trace/trace.h"
 
 #include <algorithm>
@@ -21,19 +28,17 @@
 #include "lightlab/lighting/shade_viewer.h"
 #include "lightlab/raster/texture.h"
 #include "lightlab/trace/frame.h"
+#include "lightlab/trace/tiles.h"
 
-namespace lightlab::trace {
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "lightlab/trace/trace.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+HWY_BEFORE_NAMESPACE();
+namespace lightlab::trace::detail {
+namespace HWY_NAMESPACE {
 namespace {
-
-using detail::Frame;
-using detail::kSeenMask;
-using detail::ObjectData;
-using detail::ObjectOptics;
-using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 // Pixels per tile side: a tile is one task, its rays go to Embree as streams (RayStream).
 constexpr int kTile = 32;
@@ -53,12 +58,19 @@ std::uint8_t toUnorm8(float c) {
 // a0 + (a1 − a0)·b1 + (a2 − a0)·b2, in the rasterizer's order (Fragments::interp): b1, b2 are
 // Embree's u, v — barycentrics on the eye-space triangle, which are exactly the
 // perspective-correct weights the rasterizer interpolates with (GL 2.1 eq. 3.7).
+// (Forced inline, as unit(): under the AVX2 and AVX-512 targets' pragma GCC left both out of line,
+// called from every per-hit loop.)
 template <class T>
-T interp(const T& a0, const T& a1, const T& a2, float b1, float b2) {
+[[gnu::always_inline]] inline T interp(const T& a0, const T& a1, const T& a2, float b1, float b2) {
   T r = a0;
   r = r + (a1 - a0) * b1;
   r = r + (a2 - a0) * b2;
   return r;
+}
+
+// glm::normalize's arithmetic, v·(1/√(v·v)) (so the same bits), forced inline.
+[[gnu::always_inline]] inline glm::vec3 unit(const glm::vec3& v) {
+  return v * (1.0f / std::sqrt(glm::dot(v, v)));
 }
 
 // One hit of the depth test in draw order.
@@ -302,13 +314,13 @@ class Tracer {
       const ObjectOptics& optics = g_.optics[std::size_t(h.object)];
       const ObjectData& o = f_.objects[std::size_t(h.object)];
       const glm::vec3 p = points_[i];
-      const glm::vec3 d = glm::normalize(dirs_[i]);
+      const glm::vec3 d = unit(dirs_[i]);
       glm::vec3 ng = o.faceUnit[h.prim];
       glm::vec3 ns = ng;
       if (s_.shading == Shading::Gouraud || s_.shading == Shading::Phong) {
         const glm::vec3 n = interp(o.nEye[o.attribute(h.prim, 0)], o.nEye[o.attribute(h.prim, 1)],
                                    o.nEye[o.attribute(h.prim, 2)], h.u, h.v);
-        if (glm::length(n) > 0.0f) ns = glm::normalize(n);
+        if (glm::length(n) > 0.0f) ns = unit(n);
       }
       // Front faces are the outside (counter-clockwise ones, or clockwise ones under
       // glFrontFace(GL_CW)): a ray against one enters the object.
@@ -852,7 +864,7 @@ class Tracer {
       // glass's point): its viewer is back along the ray, −d̂, whatever GL's viewer model (which
       // places the viewer at the eye, or at infinity along +z, for what the eye sees directly).
       for (int i = 0; i < n; ++i) {
-        const glm::vec3 v = -glm::normalize(viewerDirs_[index[i]]);
+        const glm::vec3 v = -unit(viewerDirs_[index[i]]);
         viewer_[0][i] = v.x, viewer_[1][i] = v.y, viewer_[2][i] = v.z;
       }
       shadeBatchFromViewers(o.lighting, vb, {viewer_[0], viewer_[1], viewer_[2]}, shaded,
@@ -920,83 +932,12 @@ float maxDifference(const glm::vec4& a, const glm::vec4& b) {
   return std::max({d.r, d.g, d.b, d.a});
 }
 
-}  // namespace
-
-double TraceStats::raysPerSecond() const {
-  const double rays = double(primaryRays + shadowRays + secondaryRays);
-  return traceSeconds > 0.0 ? rays / traceSeconds : 0.0;
-}
-
-struct Renderer::Impl {
-  explicit Impl(const TraceOptions& o)
-      : options(o),
-        arena(o.threads > 0 ? std::min(o.threads, tbb::info::default_concurrency())
-                            : tbb::task_arena::automatic) {}
-
-  TraceOptions options;
-  tbb::task_arena arena;
-  detail::Device device;
-  Frame frame;
-  Image image{1, 1};
-  // Antialiasing: the sum of the clamped colours of the grid passes done, per pixel (window
-  // rows, bottom first), and how many; the next pass.
-  std::vector<glm::vec4> sum;
-  int gridPasses = 0;
-  int nextPass = 0;  // 0: pixel centres; 1 … n²: grid position pass − 1; n² + 1: done
-  bool adaptiveDone = false;
-
-  int gridSize() const { return std::max(1, frame.globals.samples); }
-  bool antialiased() const { return frame.globals.adaptive || gridSize() > 1; }
-  bool converged() const {
-    if (nextPass == 0) return false;
-    if (!antialiased()) return true;
-    return frame.globals.adaptive ? adaptiveDone : nextPass > gridSize() * gridSize();
-  }
-
-  void start(const Scene& scene, TraceStats& st) {
-    validateScene(scene);
-    const Clock::time_point t = Clock::now();
-    frame.build(device, scene);
-    st.buildSeconds = secondsSince(t);
-    st.bvhReused = frame.bvhReused;
-    if (image.width() != scene.width || image.height() != scene.height) {
-      image = Image::unset(scene.width, scene.height);  // every pass writes every pixel
-    }
-    sum.clear();  // allocated by the first grid pass
-    gridPasses = 0;
-    nextPass = 0;
-    adaptiveDone = false;
-  }
-
-  enum class Pass { Centres, Grid, Adaptive };
-
-  // One pass over every tile (on the arena's threads; tiles write disjoint pixels).
-  void run(Pass pass, int gridIndex, TraceStats& st) {
-    const Scene& scene = *frame.scene;
-    const Clock::time_point t = Clock::now();
-    const int tilesX = (scene.width + kTile - 1) / kTile;
-    const int tilesY = (scene.height + kTile - 1) / kTile;
-    const int n = gridSize();
-    // One Tracer per thread, its scratch buffers reused from tile to tile.
-    tbb::enumerable_thread_specific<Tracer> tracers([&] { return Tracer(frame); });
-    arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY, 1),
-                        [&](const tbb::blocked_range<int>& r) {
-                          Tracer& tracer = tracers.local();
-                          for (int i = r.begin(); i < r.end(); ++i) {
-                            const int x0 = (i % tilesX) * kTile, y0 = (i / tilesX) * kTile;
-                            tile(tracer, pass, gridIndex, n, x0, y0);
-                          }
-                        });
-    });
-    device.check("tracing");
-    st.traceSeconds += secondsSince(t);
-    for (const Tracer& tracer : tracers) {
-      st.primaryRays += tracer.primaryRays;
-      st.secondaryRays += tracer.secondaryRays;
-      st.shadowRays += tracer.shadowRays;
-    }
-  }
+// One pass's tiles: each writes its own pixels of the picture (and of the grid's sums).
+struct Tiles {
+  const Frame& frame;
+  Image& image;
+  std::vector<glm::vec4>& sum;
+  int gridPasses;
 
   void tile(Tracer& tracer, Pass pass, int gridIndex, int n, int x0, int y0) {
     const Scene& scene = *frame.scene;
@@ -1077,6 +1018,123 @@ struct Renderer::Impl {
             subdivide(tracer, p + glm::dvec2(hs, hs), hs, m, right, top, c11, depth + 1)) *
            0.25f;
   }
+};
+
+}  // namespace
+
+RayCounts TraceTiles(const TileJob& job) {
+  const Frame& frame = *job.frame;
+  const Scene& scene = *frame.scene;
+  const int tilesX = (scene.width + kTile - 1) / kTile;
+  const int tilesY = (scene.height + kTile - 1) / kTile;
+  const int n = std::max(1, frame.globals.samples);
+  Tiles tiles{frame, *job.image, *job.sum, job.gridPasses};
+  // One Tracer per thread, its scratch buffers reused from tile to tile.
+  tbb::enumerable_thread_specific<Tracer> tracers([&] { return Tracer(frame); });
+  job.arena->execute([&] {
+    tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY, 1),
+                      [&](const tbb::blocked_range<int>& r) {
+                        Tracer& tracer = tracers.local();
+                        for (int i = r.begin(); i < r.end(); ++i) {
+                          const int x0 = (i % tilesX) * kTile, y0 = (i / tilesX) * kTile;
+                          tiles.tile(tracer, job.pass, job.gridIndex, n, x0, y0);
+                        }
+                      });
+  });
+  RayCounts counts;
+  for (const Tracer& tracer : tracers) {
+    counts.primary += tracer.primaryRays;
+    counts.secondary += tracer.secondaryRays;
+    counts.shadow += tracer.shadowRays;
+  }
+  return counts;
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace lightlab::trace::detail
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace lightlab::trace {
+namespace detail {
+
+HWY_EXPORT(TraceTiles);
+
+RayCounts traceTiles(const TileJob& job) {
+  return HWY_DYNAMIC_DISPATCH(TraceTiles)(job);
+}
+
+}  // namespace detail
+
+namespace {
+
+using detail::Frame;
+using detail::Pass;
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+}  // namespace
+
+double TraceStats::raysPerSecond() const {
+  const double rays = double(primaryRays + shadowRays + secondaryRays);
+  return traceSeconds > 0.0 ? rays / traceSeconds : 0.0;
+}
+
+struct Renderer::Impl {
+  explicit Impl(const TraceOptions& o)
+      : options(o),
+        arena(o.threads > 0 ? std::min(o.threads, tbb::info::default_concurrency())
+                            : tbb::task_arena::automatic) {}
+
+  TraceOptions options;
+  tbb::task_arena arena;
+  detail::Device device;
+  Frame frame;
+  Image image{1, 1};
+  // Antialiasing: the sum of the clamped colours of the grid passes done, per pixel (window
+  // rows, bottom first), and how many; the next pass.
+  std::vector<glm::vec4> sum;
+  int gridPasses = 0;
+  int nextPass = 0;  // 0: pixel centres; 1 … n²: grid position pass − 1; n² + 1: done
+  bool adaptiveDone = false;
+
+  int gridSize() const { return std::max(1, frame.globals.samples); }
+  bool antialiased() const { return frame.globals.adaptive || gridSize() > 1; }
+  bool converged() const {
+    if (nextPass == 0) return false;
+    if (!antialiased()) return true;
+    return frame.globals.adaptive ? adaptiveDone : nextPass > gridSize() * gridSize();
+  }
+
+  void start(const Scene& scene, TraceStats& st) {
+    validateScene(scene);
+    const Clock::time_point t = Clock::now();
+    frame.build(device, scene);
+    st.buildSeconds = secondsSince(t);
+    st.bvhReused = frame.bvhReused;
+    if (image.width() != scene.width || image.height() != scene.height) {
+      image = Image::unset(scene.width, scene.height);  // every pass writes every pixel
+    }
+    sum.clear();  // allocated by the first grid pass
+    gridPasses = 0;
+    nextPass = 0;
+    adaptiveDone = false;
+  }
+
+  // One pass over every tile (on the arena's threads; tiles write disjoint pixels).
+  void run(Pass pass, int gridIndex, TraceStats& st) {
+    const Clock::time_point t = Clock::now();
+    const detail::RayCounts rays =
+        detail::traceTiles({&frame, &arena, &image, &sum, gridPasses, pass, gridIndex});
+    device.check("tracing");
+    st.traceSeconds += secondsSince(t);
+    st.primaryRays += rays.primary;
+    st.secondaryRays += rays.secondary;
+    st.shadowRays += rays.shadow;
+  }
 
   // The next pass; false when converged (nothing done).
   bool step(TraceStats& st, bool skipCentres) {
@@ -1142,3 +1200,4 @@ Image render(const Scene& scene, const TraceOptions& options, TraceStats* stats)
 }
 
 }  // namespace lightlab::trace
+#endif  // HWY_ONCE

@@ -14,6 +14,7 @@
 #include "differential_scenes.h"
 #include "lightlab/image/diff.h"
 #include "lightlab/image/png.h"
+#include "lightlab/lighting/simd.h"
 #include "lightlab/render/render.h"
 #include "lightlab/render/test_shapes.h"
 #include "lightlab/scene/camera_rays.h"
@@ -174,6 +175,39 @@ TEST(TraceRenderer, GivesTheSameImageForAnyThreadCount) {
   const Image one = render(s, {.threads = 1});
   EXPECT_EQ(render(s, {.threads = 2}), one);
   EXPECT_EQ(render(s, {.threads = 3}), one);
+}
+
+TEST(TraceRenderer, SameBitsOnEverySimdTargetAndForAnyThreadCount) {
+  // The tiles are compiled for each SIMD target (trace.cpp): the default scene with ray-traced
+  // shadows (light 0 a sphere light, sampled), a mirror floor and a glass sphere (Fresnel), two
+  // bounces, under each shading model, must give one picture on every target for 1 and 3 threads.
+  for (const Shading shading :
+       {Shading::Phong, Shading::Gouraud, Shading::Interpolated, Shading::Flat}) {
+    Scene s = loadDefaultScene();
+    s.width = 96;
+    s.height = 72;
+    s.shading = shading;
+    s.shadows.mode = ShadowMode::Ray;
+    s.lightShadows.resize(1);
+    s.lightShadows[0].radius = 0.2f;
+    s.lightShadows[0].samples = 4;
+    s.trace.maxDepth = 2;
+    for (Object& o : s.objects) {
+      if (o.name == "floor") o.optics.reflectance = glm::vec3(0.25f);
+      if (o.name == "specular sphere") {
+        o.optics.transmittance = glm::vec3(0.8f);
+        o.optics.fresnel = true;
+      }
+    }
+    const Image reference = render(s, {.threads = 2});
+    for (const std::int64_t target : simd::targets()) {
+      const simd::ForceTarget force(target);
+      for (const int threads : {1, 3}) {
+        EXPECT_EQ(render(s, {.threads = threads}), reference)
+            << simd::targetName(target) << ", " << threads << " threads, shading " << int(shading);
+      }
+    }
+  }
 }
 
 TEST(TraceRenderer, CountsOnePrimaryRayPerPixel) {
