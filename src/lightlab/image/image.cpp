@@ -1,6 +1,9 @@
 #include "lightlab/image/image.h"
 
+#include <sys/mman.h>
+
 #include <cstring>
+#include <new>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -20,7 +23,33 @@ int validated(const char* parameter, int value) {
   return value;
 }
 
+// A transparent huge page (x86-64, and the size the kernel's THP uses on most other targets).
+constexpr std::size_t kHugePage = std::size_t(2) << 20;
+
+std::size_t hugeSize(std::size_t bytes) {
+  return (bytes + kHugePage - 1) / kHugePage * kHugePage;
+}
+
 }  // namespace
+
+void* Image::allocateTexels(std::size_t bytes) {
+  if (bytes < kHugePage) return ::operator new(bytes);
+  const std::size_t size = hugeSize(bytes);
+  void* p = ::operator new(size, std::align_val_t(kHugePage));
+#ifdef MADV_HUGEPAGE
+  // Advice: where THP is off (or madvise fails) the memory is the same, in small pages.
+  ::madvise(p, size, MADV_HUGEPAGE);
+#endif
+  return p;
+}
+
+void Image::freeTexels(void* p, std::size_t bytes) noexcept {
+  if (bytes < kHugePage) {
+    ::operator delete(p, bytes);
+  } else {
+    ::operator delete(p, hugeSize(bytes), std::align_val_t(kHugePage));
+  }
+}
 
 Image::Image(int width, int height, glm::u8vec4 fill)
     : width_(validated("width", width)),

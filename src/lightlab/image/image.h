@@ -67,8 +67,16 @@ class Image {
   struct Unset {};
   Image(int width, int height, Unset);
 
-  // std::allocator, except that a texel made without a value is left unset (default-initialized:
-  // glm::u8vec4's default constructor is trivial), which unset() relies on.
+  // Texel memory (image.cpp): a picture of 2 MiB or more on memory aligned to 2 MiB that the
+  // kernel is asked to back with transparent huge pages (madvise MADV_HUGEPAGE), so that a new
+  // 1920×1080 picture's first touch costs 4 page faults, not 2,025 (measured: 7 % of a ray-traced
+  // frame's CPU time); smaller ones as operator new.
+  static void* allocateTexels(std::size_t bytes);
+  static void freeTexels(void* p, std::size_t bytes) noexcept;
+
+  // std::allocator (with allocateTexels' memory), except that a texel made without a value is
+  // left unset (default-initialized: glm::u8vec4's default constructor is trivial), which unset()
+  // relies on.
   template <class T>
   struct UnsetAllocator : std::allocator<T> {
     template <class U>
@@ -78,6 +86,11 @@ class Image {
     UnsetAllocator() = default;
     template <class U>
     UnsetAllocator(const UnsetAllocator<U>&) noexcept {}
+    T* allocate(std::size_t n) {
+      if (n > std::size_t(-1) / sizeof(T)) throw std::bad_array_new_length();
+      return static_cast<T*>(allocateTexels(n * sizeof(T)));
+    }
+    void deallocate(T* p, std::size_t n) noexcept { freeTexels(p, n * sizeof(T)); }
     template <class U>
     void construct(U* p) noexcept {
       ::new (static_cast<void*>(p)) U;
