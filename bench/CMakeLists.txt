@@ -31,7 +31,7 @@ target_compile_definitions(lightlab-bench PRIVATE LIGHTLAB_EXAMPLES_DIR="${PROJE
 
 add_executable(lightlab-microbench microbench.cpp)
 target_link_libraries(lightlab-microbench PRIVATE lightlab_bench_scenes lightlab::render
-                      lightlab::lighting lightlab::scene lightlab::geometry benchmark::benchmark
+                      lightlab::trace lightlab::lighting lightlab::scene lightlab::geometry benchmark::benchmark
                       lightlab_warnings)
 
 add_test(NAME bench_smoke COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:lightlab-bench>

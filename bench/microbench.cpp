@@ -16,8 +16,10 @@
 
 #include "bench_scenes.h"
 #include "lightlab/lighting/shade.h"
+#include "lightlab/lighting/simd.h"
 #include "lightlab/raster/pipeline.h"
 #include "lightlab/render/render.h"
+#include "lightlab/trace/trace.h"
 
 namespace lightlab::bench {
 namespace {
@@ -249,6 +251,34 @@ void BM_ShadowsCost(benchmark::State& state) {
   state.SetLabel(b.name);
 }
 BENCHMARK(BM_ShadowsCost)->DenseRange(5, 6)->Unit(benchmark::kMillisecond);
+
+// lightlab-bench's `raytrace` frame (1920×1080, ray-traced shadows of 3 lights, a 0.25 mirror
+// floor, 2 bounces, one ray per pixel) as the bench times it: trace::render on 2 threads, each
+// frame's picture kept (new memory every frame), in CPU time of all the process's threads (robust
+// to other work sharing the machine). range(0): 0 the SIMD target chosen, i > 0 the i-th of
+// simd::targets() forced. Interleave the arguments on a loaded machine:
+// --benchmark_filter=TraceFrame --benchmark_repetitions=5 --benchmark_enable_random_interleaving.
+void BM_TraceFrame(benchmark::State& state) {
+  const std::vector<std::int64_t> targets = simd::targets();
+  const std::size_t which = std::size_t(state.range(0));
+  if (which > targets.size()) {
+    state.SkipWithError("no such SIMD target on this CPU");
+    return;
+  }
+  std::unique_ptr<simd::ForceTarget> force;
+  if (which > 0) force = std::make_unique<simd::ForceTarget>(targets[which - 1]);
+  const Scene scene = raytraceScene(SceneOptions{});
+  std::vector<Image> kept;
+  kept.push_back(trace::render(scene, {.threads = 2}));  // warm-up: Embree's device, the pool
+  for (auto _ : state) kept.push_back(trace::render(scene, {.threads = 2}));
+  state.SetLabel(which == 0 ? "chosen " + simd::targetName(simd::chosenTarget())
+                            : simd::targetName(targets[which - 1]));
+}
+BENCHMARK(BM_TraceFrame)
+    ->DenseRange(0, 3)
+    ->Iterations(6)
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace lightlab::bench
