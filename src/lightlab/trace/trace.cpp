@@ -13,8 +13,10 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include <oneapi/tbb/blocked_range.h>
@@ -72,6 +74,30 @@ template <class T>
 [[gnu::always_inline]] inline glm::vec3 unit(const glm::vec3& v) {
   return v * (1.0f / std::sqrt(glm::dot(v, v)));
 }
+
+// std::allocator, except that an element made without a value is default-initialized (left
+// unset for the trivial types here: glm's vectors, floats, indices), so that a scratch buffer
+// that grows back to a batch's size is not first zeroed (each is written before it is read).
+template <class T>
+struct UnsetAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = UnsetAllocator<U>;
+  };
+  UnsetAllocator() = default;
+  template <class U>
+  UnsetAllocator(const UnsetAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+template <class T>
+using Scratch = std::vector<T, UnsetAllocator<T>>;
 
 // One hit of the depth test in draw order.
 struct HitRecord {
@@ -133,8 +159,8 @@ void contextFilter(const RTCFilterFunctionNArguments* args) {
 // native width (coherent: the camera's rays along a tile's rows, a mirror's reflections, one
 // light's shadow rays from neighbouring hits).
 struct RayStream {
-  std::vector<float> orgX, orgY, orgZ, tnear, dirX, dirY, dirZ, time, tfar, ngX, ngY, ngZ, u, v;
-  std::vector<unsigned> mask, id, flags, primID, geomID, instID;
+  Scratch<float> orgX, orgY, orgZ, tnear, dirX, dirY, dirZ, time, tfar, ngX, ngY, ngZ, u, v;
+  Scratch<unsigned> mask, id, flags, primID, geomID, instID;
 
   // Every ray of one stream has the same mask (`rayMask`, fixed for the stream's life).
   void resize(std::size_t n, unsigned rayMask) {
@@ -189,10 +215,11 @@ struct PixelHit {
 };
 
 // A ray of a reflection/refraction wave: which sample it adds to, with what weight.
+// (Trivial, as a Scratch element: every one is made with its three values.)
 struct Path {
-  int sample = 0;
-  glm::vec3 weight{1.0f};
-  int depth = 0;
+  int sample;
+  glm::vec3 weight;
+  int depth;
 };
 
 float maxAbs(const glm::vec3& p) {
@@ -380,7 +407,8 @@ class Tracer {
 
   // The eye-space point of a hit: its triangle's corners interpolated (the one computation of
   // it; points_ keeps it per hit for the shadow rays, Phong's inputs and the next wave).
-  static glm::vec3 pointOf(const ObjectData& o, unsigned prim, float u, float v) {
+  [[gnu::always_inline]] static glm::vec3 pointOf(const ObjectData& o, unsigned prim, float u,
+                                                  float v) {
     return interp(o.pEye[o.vertex(prim, 0)], o.pEye[o.vertex(prim, 1)], o.pEye[o.vertex(prim, 2)],
                   u, v);
   }
@@ -886,13 +914,13 @@ class Tracer {
   std::vector<unsigned char> hasOptics_;  // per object: ObjectOptics::any()
   std::vector<HitRecord> scratch_;
   std::vector<PixelHit> hits_;
-  std::vector<glm::vec3> points_;  // per hit of hits_: its eye-space point (pointOf)
-  std::vector<glm::vec3> orgs_, dirs_, nextOrgs_, nextDirs_;
-  std::vector<Path> paths_, nextPaths_;
-  std::vector<glm::vec4> local_, primary_;
-  std::vector<glm::vec3> secondary_;
-  std::vector<glm::vec2> st_;
-  std::vector<std::uint32_t> order_;
+  Scratch<glm::vec3> points_;  // per hit of hits_: its eye-space point (pointOf)
+  Scratch<glm::vec3> orgs_, dirs_, nextOrgs_, nextDirs_;
+  Scratch<Path> paths_, nextPaths_;
+  Scratch<glm::vec4> local_, primary_;
+  Scratch<glm::vec3> secondary_;
+  Scratch<glm::vec2> st_;
+  Scratch<std::uint32_t> order_;
   std::vector<std::size_t> groupStart_;
   // Shadows: visibility per hit and light, the shadow rays of a batch, Phong's planes, shares.
   struct Slot {
@@ -901,7 +929,7 @@ class Tracer {
   };
   std::vector<float> vis_, visPlanes_, visOfHit_;
   std::size_t visCount_ = 0;  // the hits vis_ has planes of
-  std::vector<glm::vec3> hitN_, hitOrg_;
+  Scratch<glm::vec3> hitN_, hitOrg_;
   std::vector<std::uint32_t> lit_;
   RayStream stream_, shadowStream_;
   // Phong: lightMatters_[(object·2 + back)·lights + l] (lightCanMatter).
@@ -912,7 +940,7 @@ class Tracer {
   float viewer_[3][kBatch];
   std::size_t lightCount_ = 0;
   std::vector<const float*> visPointers_;
-  std::vector<Slot> shadowSlot_;
+  Scratch<Slot> shadowSlot_;
   PointShares shares_;
 };
 
