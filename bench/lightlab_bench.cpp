@@ -302,10 +302,10 @@ std::vector<TraceResult> runTraced(const Options& o, const std::string& povVersi
         tr.pov.push_back(runPovray(scene, o.threads));
         const PovRun& r = tr.pov.back();
         std::fprintf(stderr,
-                     "  %-9s round %d/%d  POV-Ray  %d thread%s %9.3f s trace (parse %.3f s, wall "
-                     "%.3f s)\n",
+                     "  %-9s round %d/%d  POV-Ray  %d thread%s %9.3f s trace (cpu %.3f s; parse "
+                     "%.3f s, wall %.3f s)\n",
                      b.name.c_str(), round + 1, o.rounds, o.threads, o.threads == 1 ? " " : "s",
-                     r.traceSeconds, r.parseSeconds, r.wallSeconds);
+                     r.traceSeconds, r.traceCpuSeconds, r.parseSeconds, r.wallSeconds);
       }
       {
         tr.lightlab.push_back(ts.interactive

@@ -43,6 +43,20 @@ double statistic(const std::string& log, const std::string& label, bool parenthe
   return std::strtod(line.c_str(), nullptr);
 }
 
+// The CPU-seconds on the line after `label`'s ("Trace Time: … (1.148 seconds)\n  using 2
+// thread(s) with 2.281 CPU-seconds total"); 0 where there is none.
+double cpuSecondsAfter(const std::string& log, const std::string& label) {
+  const std::size_t at = log.find(label);
+  if (at == std::string::npos) return 0.0;
+  const std::size_t next = log.find('\n', at);
+  if (next == std::string::npos) return 0.0;
+  const std::size_t end = log.find('\n', next + 1);
+  const std::string line = log.substr(next + 1, end == std::string::npos ? end : end - next - 1);
+  const std::size_t with = line.find(" with ");
+  if (with == std::string::npos || line.find("CPU-seconds") == std::string::npos) return 0.0;
+  return std::strtod(line.c_str() + with + 6, nullptr);
+}
+
 std::string tail(const std::string& text, std::size_t lines) {
   std::size_t at = text.size();
   for (std::size_t n = 0; n <= lines && at > 0; ++n) at = text.rfind('\n', at - 1);
@@ -91,6 +105,7 @@ PovRun runPovray(const Scene& scene, int threads, const codegen::PovOptions& opt
     run.parseSeconds = statistic(log, "Parse Time:", true);
     run.boundingSeconds = statistic(log, "Bounding Time:", true);
     run.traceSeconds = statistic(log, "Trace Time:", true);
+    run.traceCpuSeconds = cpuSecondsAfter(log, "Trace Time:");
     if (options.radiosity) run.radiositySeconds = statistic(log, "Radiosity Time:", true);
     run.rays = std::uint64_t(statistic(log, "\nRays:", false));
     run.shadowRays = std::uint64_t(statistic(log, "Shadow Ray Tests:", false));

@@ -21,6 +21,7 @@ struct PovRun {
   double parseSeconds = 0.0;        ///< POV-Ray's "Parse Time" (reading the scene)
   double boundingSeconds = 0.0;     ///< its "Bounding Time" (building its bounding hierarchy)
   double traceSeconds = 0.0;        ///< its "Trace Time": the rendering itself
+  double traceCpuSeconds = 0.0;     ///< the CPU-seconds its threads spent in that trace
   double radiositySeconds = 0.0;    ///< its "Radiosity Time" (the pretrace; 0 without radiosity)
   std::uint64_t rays = 0;           ///< "Rays": camera, reflected and refracted rays
   std::uint64_t shadowRays = 0;     ///< "Shadow Ray Tests"
