@@ -1,8 +1,8 @@
 // lightlab-microbench: Google Benchmark microbenchmarks of the renderer's stages, each reporting
 // items per second — vertex lighting (shadeBatch, per light type), triangle submission
 // (Pipeline::triangle: clipping, setup, binning), rasterization with fragment shading
-// (Pipeline::flush of a prepared batch), cluster culling (cullClusters) and whole frames
-// (Renderer::render, quick scenes).
+// (Pipeline::flush of a prepared batch), cluster culling (cullClusters), whole frames
+// (Renderer::render, quick scenes) and the ray tracer's bench frame in CPU time (trace::render).
 // Run with e.g. --benchmark_min_time=0.01 for a quick pass.
 #include <benchmark/benchmark.h>
 
