@@ -1,3 +1,10 @@
+// The per-target part of this file (between HWY_BEFORE_NAMESPACE and HWY_AFTER_NAMESPACE, the
+// Tracer and the tiles, where a frame's time goes) is compiled once for each Highway target:
+// hwy/foreach_target.h includes this file again for each, under GCC's target pragma (AVX-512,
+// AVX2 with BMI2 and FMA, or no pragma: the baseline x86-64), in its own namespace, so that no
+// inline function of a header is compiled for a target the CPU may lack. The module builds with
+// -ffp-contract=off, so no target fuses a multiply and an add: every one gives the same bits
+// (TraceRenderer.SameBitsOnEverySimdTargetAndForAnyThreadCount).
 #include "lightlab/trace/trace.h"
 
 #include <algorithm>
@@ -6,8 +13,10 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include <oneapi/tbb/blocked_range.h>
@@ -21,19 +30,17 @@
 #include "lightlab/lighting/shade_viewer.h"
 #include "lightlab/raster/texture.h"
 #include "lightlab/trace/frame.h"
+#include "lightlab/trace/tiles.h"
 
-namespace lightlab::trace {
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "lightlab/trace/trace.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+HWY_BEFORE_NAMESPACE();
+namespace lightlab::trace::detail {
+namespace HWY_NAMESPACE {
 namespace {
-
-using detail::Frame;
-using detail::kSeenMask;
-using detail::ObjectData;
-using detail::ObjectOptics;
-using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 // Pixels per tile side: a tile is one task, its rays go to Embree as streams (RayStream).
 constexpr int kTile = 32;
@@ -53,13 +60,44 @@ std::uint8_t toUnorm8(float c) {
 // a0 + (a1 − a0)·b1 + (a2 − a0)·b2, in the rasterizer's order (Fragments::interp): b1, b2 are
 // Embree's u, v — barycentrics on the eye-space triangle, which are exactly the
 // perspective-correct weights the rasterizer interpolates with (GL 2.1 eq. 3.7).
+// (Forced inline, as unit(): under the AVX2 and AVX-512 targets' pragma GCC left both out of line,
+// called from every per-hit loop.)
 template <class T>
-T interp(const T& a0, const T& a1, const T& a2, float b1, float b2) {
+[[gnu::always_inline]] inline T interp(const T& a0, const T& a1, const T& a2, float b1, float b2) {
   T r = a0;
   r = r + (a1 - a0) * b1;
   r = r + (a2 - a0) * b2;
   return r;
 }
+
+// glm::normalize's arithmetic, v·(1/√(v·v)) (so the same bits), forced inline.
+[[gnu::always_inline]] inline glm::vec3 unit(const glm::vec3& v) {
+  return v * (1.0f / std::sqrt(glm::dot(v, v)));
+}
+
+// std::allocator, except that an element made without a value is default-initialized (left
+// unset for the trivial types here: glm's vectors, floats, indices), so that a scratch buffer
+// that grows back to a batch's size is not first zeroed (each is written before it is read).
+template <class T>
+struct UnsetAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = UnsetAllocator<U>;
+  };
+  UnsetAllocator() = default;
+  template <class U>
+  UnsetAllocator(const UnsetAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+template <class T>
+using Scratch = std::vector<T, UnsetAllocator<T>>;
 
 // One hit of the depth test in draw order.
 struct HitRecord {
@@ -121,8 +159,8 @@ void contextFilter(const RTCFilterFunctionNArguments* args) {
 // native width (coherent: the camera's rays along a tile's rows, a mirror's reflections, one
 // light's shadow rays from neighbouring hits).
 struct RayStream {
-  std::vector<float> orgX, orgY, orgZ, tnear, dirX, dirY, dirZ, time, tfar, ngX, ngY, ngZ, u, v;
-  std::vector<unsigned> mask, id, flags, primID, geomID, instID;
+  Scratch<float> orgX, orgY, orgZ, tnear, dirX, dirY, dirZ, time, tfar, ngX, ngY, ngZ, u, v;
+  Scratch<unsigned> mask, id, flags, primID, geomID, instID;
 
   // Every ray of one stream has the same mask (`rayMask`, fixed for the stream's life).
   void resize(std::size_t n, unsigned rayMask) {
@@ -177,10 +215,11 @@ struct PixelHit {
 };
 
 // A ray of a reflection/refraction wave: which sample it adds to, with what weight.
+// (Trivial, as a Scratch element: every one is made with its three values.)
 struct Path {
-  int sample = 0;
-  glm::vec3 weight{1.0f};
-  int depth = 0;
+  int sample;
+  glm::vec3 weight;
+  int depth;
 };
 
 float maxAbs(const glm::vec3& p) {
@@ -302,13 +341,13 @@ class Tracer {
       const ObjectOptics& optics = g_.optics[std::size_t(h.object)];
       const ObjectData& o = f_.objects[std::size_t(h.object)];
       const glm::vec3 p = points_[i];
-      const glm::vec3 d = glm::normalize(dirs_[i]);
+      const glm::vec3 d = unit(dirs_[i]);
       glm::vec3 ng = o.faceUnit[h.prim];
       glm::vec3 ns = ng;
       if (s_.shading == Shading::Gouraud || s_.shading == Shading::Phong) {
         const glm::vec3 n = interp(o.nEye[o.attribute(h.prim, 0)], o.nEye[o.attribute(h.prim, 1)],
                                    o.nEye[o.attribute(h.prim, 2)], h.u, h.v);
-        if (glm::length(n) > 0.0f) ns = glm::normalize(n);
+        if (glm::length(n) > 0.0f) ns = unit(n);
       }
       // Front faces are the outside (counter-clockwise ones, or clockwise ones under
       // glFrontFace(GL_CW)): a ray against one enters the object.
@@ -368,7 +407,8 @@ class Tracer {
 
   // The eye-space point of a hit: its triangle's corners interpolated (the one computation of
   // it; points_ keeps it per hit for the shadow rays, Phong's inputs and the next wave).
-  static glm::vec3 pointOf(const ObjectData& o, unsigned prim, float u, float v) {
+  [[gnu::always_inline]] static glm::vec3 pointOf(const ObjectData& o, unsigned prim, float u,
+                                                  float v) {
     return interp(o.pEye[o.vertex(prim, 0)], o.pEye[o.vertex(prim, 1)], o.pEye[o.vertex(prim, 2)],
                   u, v);
   }
@@ -852,7 +892,7 @@ class Tracer {
       // glass's point): its viewer is back along the ray, −d̂, whatever GL's viewer model (which
       // places the viewer at the eye, or at infinity along +z, for what the eye sees directly).
       for (int i = 0; i < n; ++i) {
-        const glm::vec3 v = -glm::normalize(viewerDirs_[index[i]]);
+        const glm::vec3 v = -unit(viewerDirs_[index[i]]);
         viewer_[0][i] = v.x, viewer_[1][i] = v.y, viewer_[2][i] = v.z;
       }
       shadeBatchFromViewers(o.lighting, vb, {viewer_[0], viewer_[1], viewer_[2]}, shaded,
@@ -874,13 +914,13 @@ class Tracer {
   std::vector<unsigned char> hasOptics_;  // per object: ObjectOptics::any()
   std::vector<HitRecord> scratch_;
   std::vector<PixelHit> hits_;
-  std::vector<glm::vec3> points_;  // per hit of hits_: its eye-space point (pointOf)
-  std::vector<glm::vec3> orgs_, dirs_, nextOrgs_, nextDirs_;
-  std::vector<Path> paths_, nextPaths_;
-  std::vector<glm::vec4> local_, primary_;
-  std::vector<glm::vec3> secondary_;
-  std::vector<glm::vec2> st_;
-  std::vector<std::uint32_t> order_;
+  Scratch<glm::vec3> points_;  // per hit of hits_: its eye-space point (pointOf)
+  Scratch<glm::vec3> orgs_, dirs_, nextOrgs_, nextDirs_;
+  Scratch<Path> paths_, nextPaths_;
+  Scratch<glm::vec4> local_, primary_;
+  Scratch<glm::vec3> secondary_;
+  Scratch<glm::vec2> st_;
+  Scratch<std::uint32_t> order_;
   std::vector<std::size_t> groupStart_;
   // Shadows: visibility per hit and light, the shadow rays of a batch, Phong's planes, shares.
   struct Slot {
@@ -889,7 +929,7 @@ class Tracer {
   };
   std::vector<float> vis_, visPlanes_, visOfHit_;
   std::size_t visCount_ = 0;  // the hits vis_ has planes of
-  std::vector<glm::vec3> hitN_, hitOrg_;
+  Scratch<glm::vec3> hitN_, hitOrg_;
   std::vector<std::uint32_t> lit_;
   RayStream stream_, shadowStream_;
   // Phong: lightMatters_[(object·2 + back)·lights + l] (lightCanMatter).
@@ -900,7 +940,7 @@ class Tracer {
   float viewer_[3][kBatch];
   std::size_t lightCount_ = 0;
   std::vector<const float*> visPointers_;
-  std::vector<Slot> shadowSlot_;
+  Scratch<Slot> shadowSlot_;
   PointShares shares_;
 };
 
@@ -920,83 +960,12 @@ float maxDifference(const glm::vec4& a, const glm::vec4& b) {
   return std::max({d.r, d.g, d.b, d.a});
 }
 
-}  // namespace
-
-double TraceStats::raysPerSecond() const {
-  const double rays = double(primaryRays + shadowRays + secondaryRays);
-  return traceSeconds > 0.0 ? rays / traceSeconds : 0.0;
-}
-
-struct Renderer::Impl {
-  explicit Impl(const TraceOptions& o)
-      : options(o),
-        arena(o.threads > 0 ? std::min(o.threads, tbb::info::default_concurrency())
-                            : tbb::task_arena::automatic) {}
-
-  TraceOptions options;
-  tbb::task_arena arena;
-  detail::Device device;
-  Frame frame;
-  Image image{1, 1};
-  // Antialiasing: the sum of the clamped colours of the grid passes done, per pixel (window
-  // rows, bottom first), and how many; the next pass.
-  std::vector<glm::vec4> sum;
-  int gridPasses = 0;
-  int nextPass = 0;  // 0: pixel centres; 1 … n²: grid position pass − 1; n² + 1: done
-  bool adaptiveDone = false;
-
-  int gridSize() const { return std::max(1, frame.globals.samples); }
-  bool antialiased() const { return frame.globals.adaptive || gridSize() > 1; }
-  bool converged() const {
-    if (nextPass == 0) return false;
-    if (!antialiased()) return true;
-    return frame.globals.adaptive ? adaptiveDone : nextPass > gridSize() * gridSize();
-  }
-
-  void start(const Scene& scene, TraceStats& st) {
-    validateScene(scene);
-    const Clock::time_point t = Clock::now();
-    frame.build(device, scene);
-    st.buildSeconds = secondsSince(t);
-    st.bvhReused = frame.bvhReused;
-    if (image.width() != scene.width || image.height() != scene.height) {
-      image = Image::unset(scene.width, scene.height);  // every pass writes every pixel
-    }
-    sum.clear();  // allocated by the first grid pass
-    gridPasses = 0;
-    nextPass = 0;
-    adaptiveDone = false;
-  }
-
-  enum class Pass { Centres, Grid, Adaptive };
-
-  // One pass over every tile (on the arena's threads; tiles write disjoint pixels).
-  void run(Pass pass, int gridIndex, TraceStats& st) {
-    const Scene& scene = *frame.scene;
-    const Clock::time_point t = Clock::now();
-    const int tilesX = (scene.width + kTile - 1) / kTile;
-    const int tilesY = (scene.height + kTile - 1) / kTile;
-    const int n = gridSize();
-    // One Tracer per thread, its scratch buffers reused from tile to tile.
-    tbb::enumerable_thread_specific<Tracer> tracers([&] { return Tracer(frame); });
-    arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY, 1),
-                        [&](const tbb::blocked_range<int>& r) {
-                          Tracer& tracer = tracers.local();
-                          for (int i = r.begin(); i < r.end(); ++i) {
-                            const int x0 = (i % tilesX) * kTile, y0 = (i / tilesX) * kTile;
-                            tile(tracer, pass, gridIndex, n, x0, y0);
-                          }
-                        });
-    });
-    device.check("tracing");
-    st.traceSeconds += secondsSince(t);
-    for (const Tracer& tracer : tracers) {
-      st.primaryRays += tracer.primaryRays;
-      st.secondaryRays += tracer.secondaryRays;
-      st.shadowRays += tracer.shadowRays;
-    }
-  }
+// One pass's tiles: each writes its own pixels of the picture (and of the grid's sums).
+struct Tiles {
+  const Frame& frame;
+  Image& image;
+  std::vector<glm::vec4>& sum;
+  int gridPasses;
 
   void tile(Tracer& tracer, Pass pass, int gridIndex, int n, int x0, int y0) {
     const Scene& scene = *frame.scene;
@@ -1077,6 +1046,123 @@ struct Renderer::Impl {
             subdivide(tracer, p + glm::dvec2(hs, hs), hs, m, right, top, c11, depth + 1)) *
            0.25f;
   }
+};
+
+}  // namespace
+
+RayCounts TraceTiles(const TileJob& job) {
+  const Frame& frame = *job.frame;
+  const Scene& scene = *frame.scene;
+  const int tilesX = (scene.width + kTile - 1) / kTile;
+  const int tilesY = (scene.height + kTile - 1) / kTile;
+  const int n = std::max(1, frame.globals.samples);
+  Tiles tiles{frame, *job.image, *job.sum, job.gridPasses};
+  // One Tracer per thread, its scratch buffers reused from tile to tile.
+  tbb::enumerable_thread_specific<Tracer> tracers([&] { return Tracer(frame); });
+  job.arena->execute([&] {
+    tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY, 1),
+                      [&](const tbb::blocked_range<int>& r) {
+                        Tracer& tracer = tracers.local();
+                        for (int i = r.begin(); i < r.end(); ++i) {
+                          const int x0 = (i % tilesX) * kTile, y0 = (i / tilesX) * kTile;
+                          tiles.tile(tracer, job.pass, job.gridIndex, n, x0, y0);
+                        }
+                      });
+  });
+  RayCounts counts;
+  for (const Tracer& tracer : tracers) {
+    counts.primary += tracer.primaryRays;
+    counts.secondary += tracer.secondaryRays;
+    counts.shadow += tracer.shadowRays;
+  }
+  return counts;
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace lightlab::trace::detail
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace lightlab::trace {
+namespace detail {
+
+HWY_EXPORT(TraceTiles);
+
+RayCounts traceTiles(const TileJob& job) {
+  return HWY_DYNAMIC_DISPATCH(TraceTiles)(job);
+}
+
+}  // namespace detail
+
+namespace {
+
+using detail::Frame;
+using detail::Pass;
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+}  // namespace
+
+double TraceStats::raysPerSecond() const {
+  const double rays = double(primaryRays + shadowRays + secondaryRays);
+  return traceSeconds > 0.0 ? rays / traceSeconds : 0.0;
+}
+
+struct Renderer::Impl {
+  explicit Impl(const TraceOptions& o)
+      : options(o),
+        arena(o.threads > 0 ? std::min(o.threads, tbb::info::default_concurrency())
+                            : tbb::task_arena::automatic) {}
+
+  TraceOptions options;
+  tbb::task_arena arena;
+  detail::Device device;
+  Frame frame;
+  Image image{1, 1};
+  // Antialiasing: the sum of the clamped colours of the grid passes done, per pixel (window
+  // rows, bottom first), and how many; the next pass.
+  std::vector<glm::vec4> sum;
+  int gridPasses = 0;
+  int nextPass = 0;  // 0: pixel centres; 1 … n²: grid position pass − 1; n² + 1: done
+  bool adaptiveDone = false;
+
+  int gridSize() const { return std::max(1, frame.globals.samples); }
+  bool antialiased() const { return frame.globals.adaptive || gridSize() > 1; }
+  bool converged() const {
+    if (nextPass == 0) return false;
+    if (!antialiased()) return true;
+    return frame.globals.adaptive ? adaptiveDone : nextPass > gridSize() * gridSize();
+  }
+
+  void start(const Scene& scene, TraceStats& st) {
+    validateScene(scene);
+    const Clock::time_point t = Clock::now();
+    frame.build(device, scene);
+    st.buildSeconds = secondsSince(t);
+    st.bvhReused = frame.bvhReused;
+    if (image.width() != scene.width || image.height() != scene.height) {
+      image = Image::unset(scene.width, scene.height);  // every pass writes every pixel
+    }
+    sum.clear();  // allocated by the first grid pass
+    gridPasses = 0;
+    nextPass = 0;
+    adaptiveDone = false;
+  }
+
+  // One pass over every tile (on the arena's threads; tiles write disjoint pixels).
+  void run(Pass pass, int gridIndex, TraceStats& st) {
+    const Clock::time_point t = Clock::now();
+    const detail::RayCounts rays =
+        detail::traceTiles({&frame, &arena, &image, &sum, gridPasses, pass, gridIndex});
+    device.check("tracing");
+    st.traceSeconds += secondsSince(t);
+    st.primaryRays += rays.primary;
+    st.secondaryRays += rays.secondary;
+    st.shadowRays += rays.shadow;
+  }
 
   // The next pass; false when converged (nothing done).
   bool step(TraceStats& st, bool skipCentres) {
@@ -1142,3 +1228,4 @@ Image render(const Scene& scene, const TraceOptions& options, TraceStats* stats)
 }
 
 }  // namespace lightlab::trace
+#endif  // HWY_ONCE
