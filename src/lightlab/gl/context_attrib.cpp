@@ -11,6 +11,24 @@
 
 namespace lightlab::gl {
 
+namespace {
+// GL_ENABLE_BIT: every switch glEnable sets except the client arrays, which glEnable also takes
+// (as Mesa's compatibility context does) but which are client state: glPushClientAttrib's.
+bool inEnableGroup(const CapabilityEntry& e) {
+  switch (e.cap) {
+    case GL_VERTEX_ARRAY:
+    case GL_NORMAL_ARRAY:
+    case GL_COLOR_ARRAY:
+    case GL_TEXTURE_COORD_ARRAY:
+    case GL_INDEX_ARRAY:
+    case GL_EDGE_FLAG_ARRAY:
+      return false;
+    default:
+      return e.set != nullptr;
+  }
+}
+}  // namespace
+
 /// The parameters GL_TEXTURE_BIT saves of one texture object: a TextureObject with only the
 /// parameters of LIGHTLAB_GL_TEXTURE_PARAMS set (no images).
 struct SavedTextures {
@@ -111,7 +129,7 @@ struct AttribNode {
 #define LIGHTLAB_CAPS(bit)                                               \
   if (mask & (bit)) {                                                    \
     for (const CapabilityEntry& e : Context::capabilityTable()) {        \
-      if (e.set != nullptr) n.caps.emplace_back(e.cap, e.get(c, e.cap)); \
+      if (inEnableGroup(e)) n.caps.emplace_back(e.cap, e.get(c, e.cap)); \
     }                                                                    \
   }
     LIGHTLAB_GL_ATTRIB_GROUPS(LIGHTLAB_FIELD, LIGHTLAB_PROP, LIGHTLAB_CAP, LIGHTLAB_CAPS)
@@ -138,7 +156,7 @@ struct AttribNode {
 #define LIGHTLAB_CAPS(bit)                                        \
   if (n.mask & (bit)) {                                           \
     for (const CapabilityEntry& e : Context::capabilityTable()) { \
-      if (e.set == nullptr) continue;                             \
+      if (!inEnableGroup(e)) continue;                            \
       setCapability(c, e.cap, n.caps[k].second);                  \
       ++k;                                                        \
     }                                                             \
