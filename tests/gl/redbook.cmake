@@ -4,18 +4,11 @@
 # left at exit and what the program printed, equal). Arguments: see gl_program() in
 # CMakeLists.txt. Each program is drawn as it first appears, then after its EVENTS.
 #
-# Issue 28 is to run every RGBA program. December 2026 (session 36): 53 of the 63 agree with
-# Mesa, below (a few within a stated relaxation, with its reason). The other 10 are not
-# registered (a failing program would be a known-red test), each with its reason;
-# `scripts/redbook-gaps.sh` lists the missing entry points again from the library.
-#
-# Call entry points liblightlab-gl lacks (the program cannot load), 6:
-#   font (glPushAttrib/glPopAttrib); lines model (glLineStipple); polyoff (glPolygonMode,
-#   glPolygonOffset); polys (glPolygonStipple); varray (glInterleavedArrays).
-# Colour-index mode (GLUT_INDEX), which Mesa's OSMesa does not run either: aaindex, fogindex.
-# Load, but draw differently from Mesa:
-#   aargb anti: GL_LINE_SMOOTH at glLineWidth(1.5): llvmpipe draws antialiased wide lines
-#     (coverage in alpha); ours are aliased and 1 pixel wide (1.0 % and 4.6 % of pixels over).
+# Issue 28 is to run every RGBA program. December 2026 (session 37): 61 of the 63 agree with
+# Mesa, below (a few within a stated relaxation, with its reason): every RGBA program. The other
+# 2 are not registered: they are colour-index (GLUT_INDEX), which Mesa's OSMesa does not run
+# either: aaindex, fogindex. `scripts/redbook-gaps.sh` lists any missing entry points again
+# from the library (none for the 61).
 
 gl_program(cube REDBOOK)
 gl_program(double REDBOOK)

@@ -10,6 +10,7 @@
 
 #include "lightlab/gl/attrib.h"
 #include "lightlab/gl/context.h"
+#include "lightlab/gl/context_lines.h"
 
 namespace lightlab::gl {
 namespace {
@@ -238,6 +239,64 @@ TEST(GlAttrib, ServerPushesCompileClientPushesRunAtOnce) {
   EXPECT_EQ(value(c, GL_CLIENT_ATTRIB_STACK_DEPTH), 1);
   c.callList(1);
   EXPECT_EQ(value(c, GL_ATTRIB_STACK_DEPTH), 1);
+  EXPECT_EQ(c.getError(), kNoError);
+}
+
+// The state added after the stacks (line stipple; polygon mode, offset and stipple; the index,
+// edge-flag, buffer and hint state of the small entry points) is in its groups: set, pushed,
+// changed, popped, read back; a push of another group leaves it changed.
+TEST(GlAttrib, TheLaterGroupsFieldsComeBack) {
+  Context c;
+  auto set = [](Context& k, int v) {
+    LineAttrib::setStipple(k, 3 + v, static_cast<GLushort>(0x0f0f + v));
+    k.polygonMode(GL_FRONT, v ? GL_POINT : GL_LINE);
+    k.polygonOffset(1.5f + float(v), 2.0f + float(v));
+    k.polygonStipple(std::vector<float>(32 * 32, v ? 0.0f : 1.0f));
+    k.small.index = 4.0f + float(v);
+    k.small.edgeFlag = v ? GL_TRUE : GL_FALSE;
+    k.small.clearIndex = 5 + v;
+    k.small.indexMask = 0xf0u + unsigned(v);
+    k.small.perspectiveHint = v ? GL_FASTEST : GL_NICEST;
+    k.small.lineSmoothHint = v ? GL_NICEST : GL_FASTEST;
+  };
+  struct Probe {
+    GLbitfield bit;
+    GLenum pname;
+  };
+  const Probe probes[] = {{GL_LINE_BIT, GL_LINE_STIPPLE_PATTERN},
+                          {GL_LINE_BIT, GL_LINE_STIPPLE_REPEAT},
+                          {GL_POLYGON_BIT, GL_POLYGON_MODE},
+                          {GL_POLYGON_BIT, GL_POLYGON_OFFSET_FACTOR},
+                          {GL_POLYGON_BIT, GL_POLYGON_OFFSET_UNITS},
+                          {GL_CURRENT_BIT, GL_CURRENT_INDEX},
+                          {GL_CURRENT_BIT, GL_EDGE_FLAG},
+                          {GL_COLOR_BUFFER_BIT, GL_INDEX_CLEAR_VALUE},
+                          {GL_COLOR_BUFFER_BIT, GL_INDEX_WRITEMASK},
+                          {GL_HINT_BIT, GL_PERSPECTIVE_CORRECTION_HINT},
+                          {GL_HINT_BIT, GL_LINE_SMOOTH_HINT}};
+  auto stipple = [](Context& k) {
+    GLubyte bytes[128];
+    k.getPolygonStipple(bytes);
+    return int(bytes[0]);
+  };
+  for (const Probe& p : probes) {
+    set(c, 0);
+    const double before = value(c, p.pname);
+    const int stippleBefore = stipple(c);
+    c.pushAttrib(p.bit | GL_POLYGON_STIPPLE_BIT);
+    set(c, 1);
+    EXPECT_NE(value(c, p.pname), before) << std::hex << p.pname;
+    EXPECT_NE(stipple(c), stippleBefore);
+    c.popAttrib();
+    EXPECT_EQ(value(c, p.pname), before) << std::hex << p.pname;
+    EXPECT_EQ(stipple(c), stippleBefore);
+    // Another group's push and pop leaves it as changed.
+    const GLbitfield other = p.bit == GL_SCISSOR_BIT ? GL_FOG_BIT : GL_SCISSOR_BIT;
+    c.pushAttrib(other);
+    set(c, 1);
+    c.popAttrib();
+    EXPECT_NE(value(c, p.pname), before) << std::hex << p.pname;
+  }
   EXPECT_EQ(c.getError(), kNoError);
 }
 
