@@ -19,7 +19,12 @@ namespace {
 template <class T>
 void pixelMap(Context& c, GLenum map, GLsizei size, const T* values, double max) {
   std::vector<float> v;
-  if (values != nullptr && size >= 1 && size <= lightlab::gl::kMaxPixelMapTable) {
+  // Read only what Context::pixelMap will take: a known table, a size in range, a power of two
+  // for the index tables (so that an erroneous size never reads past the caller's array).
+  const bool known = map >= GL_PIXEL_MAP_I_TO_I && map <= GL_PIXEL_MAP_A_TO_A;
+  const bool sizeOk = size >= 1 && size <= lightlab::gl::kMaxPixelMapTable &&
+                      (map > GL_PIXEL_MAP_I_TO_A || (size & (size - 1)) == 0);
+  if (values != nullptr && known && sizeOk) {
     const bool index = map == GL_PIXEL_MAP_I_TO_I || map == GL_PIXEL_MAP_S_TO_S;
     v.resize(std::size_t(size));
     for (std::size_t i = 0; i < v.size(); ++i) {

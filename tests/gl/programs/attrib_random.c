@@ -515,7 +515,7 @@ static GLbitfield randomMask(void) {
 }
 
 static void logOne(const char* frame, const char* what, int n, const GLfloat* v) {
-  char label[96];
+  char label[512];
   snprintf(label, sizeof label, "%s %s", frame, what);
   logFloats(label, n, v);
 }
@@ -526,7 +526,7 @@ static void getF(const char* frame, const char* what, GLenum pname, int n) {
 }
 static void getI(const char* frame, const char* what, GLenum pname, int n) {
   GLint v[16];
-  char label[96];
+  char label[512];
   glGetIntegerv(pname, v);
   snprintf(label, sizeof label, "%s %s", frame, what);
   logInts(label, n, v);
@@ -557,7 +557,7 @@ static void logAll(const char* frame) {
   GLboolean on[NCAPS];
   GLint i32[4];
   GLdouble plane[4];
-  char what[64];
+  char what[192];
   unsigned k, p;
   void* ptr;
   GETF(GL_CURRENT_COLOR, 4);
@@ -908,7 +908,7 @@ static void interleavedFormats(void) {
   for (f = 0; f < 14; ++f) {
     for (pass = 0; pass < 2; ++pass) {
       GLint v[11 + 4 + 4];
-      char label[64];
+      char label[128];
       void* ptr;
       glVertexPointer(4, GL_FLOAT, 4, buffer + 200);
       glNormalPointer(GL_FLOAT, 8, buffer + 210);
@@ -987,7 +987,7 @@ static void draw(void) {
   glEnable(GL_LIGHT2);
   glEnable(GL_LIGHT5);
   for (frame = 0; frame < 64; ++frame) {
-    char label[64];
+    char label[128];
     const int steps = 4 + (int)(next() % 8u);
     const GLboolean compiled = next() % 6u == 0;
     if (compiled) glNewList(list, GL_COMPILE);

@@ -43,7 +43,9 @@ typedef struct {
 static Op ops[OPS];
 static GLfloat feedback[4096];
 static GLuint hits[1024];
-static const GLubyte kBits[8] = {0xff, 0x81, 0x81, 0xff, 0x18, 0x18, 0x3c, 0xff};
+/* 8 rows of 8 bits, each row padded to GL_UNPACK_ALIGNMENT's default 4 bytes (GL reads 32). */
+static const GLubyte kBits[8 * 4] = {0xff, 0, 0, 0, 0x81, 0, 0, 0, 0x81, 0, 0, 0, 0xff, 0, 0, 0,
+                                     0x18, 0, 0, 0, 0x18, 0, 0, 0, 0x3c, 0, 0, 0, 0xff, 0, 0, 0};
 static const GLubyte kPixels[4 * 4 * 4] = {0};
 
 static void setup(void) {
