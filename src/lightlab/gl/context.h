@@ -220,6 +220,11 @@ GLenum fromColorMaterialMode(ColorMaterialMode mode);  // context_lighting.cpp
 GLenum fromFace(Face face);                            // context_lighting.cpp
 /// Bytes from one row of width pixels to the next under a pack/unpack alignment.
 std::size_t rowStride(GLsizei width, int bytesPerPixel, GLint alignment);  // context_pixels.cpp
+/// GL 2.1 table 3.15: the base internal format of an internal format (context_textures.cpp).
+TextureFormat baseFormatOf(GLint internalFormat);
+/// Which of R, G, B, A (0..3) a pixel format's components are, in its order (GL_BGRA: 2, 1, 0,
+/// 3; GL_ALPHA: 3; GL_LUMINANCE_ALPHA: 0, 3 ...) (context_raster.cpp).
+std::array<int, 4> componentOrder(GLenum format);
 /// small_state.h's rows of the glGet and capability tables (context_small.cpp).
 void smallQueries(std::vector<QueryEntry>& t);
 void smallCapabilities(std::vector<CapabilityEntry>& t);

@@ -15,6 +15,24 @@
 
 namespace lightlab::gl {
 
+std::array<int, 4> componentOrder(GLenum format) {
+  switch (format) {
+    case GL_BGRA:
+    case GL_BGR:
+      return {2, 1, 0, 3};
+    case GL_GREEN:
+      return {1, 1, 2, 3};
+    case GL_BLUE:
+      return {2, 1, 2, 3};
+    case GL_ALPHA:
+      return {3, 1, 2, 3};
+    case GL_LUMINANCE_ALPHA:
+      return {0, 3, 2, 3};
+    default:
+      return {0, 1, 2, 3};
+  }
+}
+
 namespace {
 
 // The destination pixels [begin, end) of a zoomed row or column: those whose centre lies in
@@ -578,6 +596,7 @@ void Context::readPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum
   // GL 2.1 §4.3.2), else straight from the 8-bit buffer.
   const bool luminance = format == GL_LUMINANCE || format == GL_LUMINANCE_ALPHA;
   const bool viaFloat = !t.identity() || luminance;
+  const std::array<int, 4> order = componentOrder(format);
   // Rows go out bottom first (GL 2.1 §4.3.2); pixels outside the framebuffer are left as they are
   // (their values are undefined in GL), and not visited: the loops run over the rectangle's part
   // inside the framebuffer only, whatever its size.
@@ -612,27 +631,6 @@ void Context::readPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum
       }
       const glm::u8vec4 c8 = fb->color[at];
       // The components in the format's order, as 8-bit values or as floats.
-      int order[4] = {0, 1, 2, 3};
-      switch (format) {
-        case GL_BGRA:
-        case GL_BGR:
-          order[0] = 2, order[2] = 0;
-          break;
-        case GL_GREEN:
-          order[0] = 1;
-          break;
-        case GL_BLUE:
-          order[0] = 2;
-          break;
-        case GL_ALPHA:
-          order[0] = 3;
-          break;
-        case GL_LUMINANCE_ALPHA:
-          order[1] = 3;
-          break;
-        default:
-          break;
-      }
       if (!viaFloat) {
         for (int k = 0; k < n; ++k) v[k] = fromUnorm8(c8[order[k]], type);
         continue;
@@ -703,94 +701,27 @@ void Context::getTexImage(GLenum target, GLint level, GLenum format, GLenum type
   const auto w = std::size_t(l.width), h = std::size_t(l.height);
   // The texels as Mesa's texture formats hold them, rebased to RGBA (GL 3.0 table 3.19's
   // texture-to-pixel mapping): L and I are red, alpha 1 where the base has none.
-  GLint base = GL_RGBA;
-  switch (l.internalFormat) {
-    case 1:
-    case GL_LUMINANCE:
-    case GL_LUMINANCE4:
-    case GL_LUMINANCE8:
-    case GL_LUMINANCE12:
-    case GL_LUMINANCE16:
-      base = GL_LUMINANCE;
-      break;
-    case 2:
-    case GL_LUMINANCE_ALPHA:
-    case GL_LUMINANCE4_ALPHA4:
-    case GL_LUMINANCE6_ALPHA2:
-    case GL_LUMINANCE8_ALPHA8:
-    case GL_LUMINANCE12_ALPHA4:
-    case GL_LUMINANCE12_ALPHA12:
-    case GL_LUMINANCE16_ALPHA16:
-      base = GL_LUMINANCE_ALPHA;
-      break;
-    case GL_INTENSITY:
-    case GL_INTENSITY4:
-    case GL_INTENSITY8:
-    case GL_INTENSITY12:
-    case GL_INTENSITY16:
-      base = GL_INTENSITY;
-      break;
-    case GL_ALPHA:
-    case GL_ALPHA4:
-    case GL_ALPHA8:
-    case GL_ALPHA12:
-    case GL_ALPHA16:
-      base = GL_ALPHA;
-      break;
-    case 3:
-    case GL_RGB:
-    case GL_R3_G3_B2:
-    case GL_RGB4:
-    case GL_RGB5:
-    case GL_RGB8:
-    case GL_RGB10:
-    case GL_RGB12:
-    case GL_RGB16:
-      base = GL_RGB;
-      break;
-    default:
-      break;
-  }
-  int order[4] = {0, 1, 2, 3};
-  switch (format) {
-    case GL_BGRA:
-    case GL_BGR:
-      order[0] = 2, order[2] = 0;
-      break;
-    case GL_GREEN:
-      order[0] = 1;
-      break;
-    case GL_BLUE:
-      order[0] = 2;
-      break;
-    case GL_ALPHA:
-      order[0] = 3;
-      break;
-    case GL_LUMINANCE_ALPHA:
-      order[1] = 3;
-      break;
-    default:
-      break;
-  }
+  const TextureFormat base = baseFormatOf(l.internalFormat);
+  const std::array<int, 4> order = componentOrder(format);
   std::vector<double> values(w * h * std::size_t(n));
   const std::vector<bool> present(w * h, true);
   for (std::size_t at = 0; at < w * h; ++at) {
     glm::u8vec4 c = l.texels[at];
     switch (base) {
-      case GL_LUMINANCE:
-      case GL_INTENSITY:
+      case TextureFormat::Luminance:
+      case TextureFormat::Intensity:
         c = {c.r, 0, 0, 255};
         break;
-      case GL_LUMINANCE_ALPHA:
+      case TextureFormat::LuminanceAlpha:
         c = {c.r, 0, 0, c.a};
         break;
-      case GL_ALPHA:
+      case TextureFormat::Alpha:
         c = {0, 0, 0, c.a};
         break;
-      case GL_RGB:
+      case TextureFormat::Rgb:
         c.a = 255;
         break;
-      default:
+      case TextureFormat::Rgba:
         break;
     }
     for (int q = 0; q < n; ++q)

@@ -368,8 +368,6 @@ bool Context::texImageReadsPixels(const TexImage& m) {
   return texImageError(m) == GL_NO_ERROR && texImageSizeLegal(m) && !isProxy(m.target);
 }
 
-namespace {
-
 // GL 2.1 table 3.15: the base internal format of an internal format (isInternalFormat's).
 TextureFormat baseFormatOf(GLint internalFormat) {
   switch (internalFormat) {
@@ -415,6 +413,8 @@ TextureFormat baseFormatOf(GLint internalFormat) {
       return TextureFormat::Rgba;
   }
 }
+
+namespace {
 
 // The bits per component (R, G, B, A; L and I in R) of the format llvmpipe stores an internal
 // format in (Mesa's st_choose_format for llvmpipe, read back through GL_TEXTURE_*_SIZE: e.g.
