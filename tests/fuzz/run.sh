@@ -42,7 +42,7 @@ done
 # frame of the sanitizer's stack that is lightlab's or libassimp's is libassimp's), or time out
 # or run out of memory, and lightlab's import in a child process must turn it into an InputError.
 replay_imports() {
-  local bin=$build/tests/fuzz/fuzz_model_import found=0 a
+  local bin=$build/tests/fuzz/fuzz_model_import found=0 a frame
   for a in "$build/artifacts/fuzz_model_import-"{crash,leak,timeout,oom,slow-unit}-*; do
     [ -e "$a" ] || continue
     case "$a" in *.log) continue ;; esac
@@ -51,7 +51,10 @@ replay_imports() {
       *-crash-* | *-leak-*)
         if "$bin" "$a" >"$a.log" 2>&1; then
           echo "fuzz: fuzz_model_import: $a did not crash again (not reproducible)"
-        elif ! grep -E '^ +#[0-9]+ ' "$a.log" | grep -m1 -E 'lightlab::|libassimp|Assimp::' | grep -qv 'lightlab::'; then
+        # The first frame that names lightlab or Assimp, found by one awk that reads to the end (a
+        # grep -m1 in a pipe could SIGPIPE its writer, which pipefail would count as a failure).
+        elif frame=$(awk '/^ +#[0-9]+ / && /lightlab::|libassimp|Assimp::/ && f == "" { f = $0 }
+                          END { print f }' "$a.log") && [[ -z $frame || $frame == *lightlab::* ]]; then
           echo "fuzz: fuzz_model_import: $a fails in lightlab's code; its log ends:" >&2
           tail -n 40 "$a.log" >&2
           return 1
