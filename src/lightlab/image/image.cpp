@@ -43,11 +43,13 @@ void* Image::allocateTexels(std::size_t bytes) {
   return p;
 }
 
+// The unsized forms: clang (the fuzz build) declares the sized ones only with
+// -fsized-deallocation.
 void Image::freeTexels(void* p, std::size_t bytes) noexcept {
   if (bytes < kHugePage) {
-    ::operator delete(p, bytes);
+    ::operator delete(p);
   } else {
-    ::operator delete(p, hugeSize(bytes), std::align_val_t(kHugePage));
+    ::operator delete(p, std::align_val_t(kHugePage));
   }
 }
 
