@@ -74,6 +74,8 @@ gl_program(errors_invalid_value)
 gl_program(errors_begin_end)
 gl_program(errors_stack)
 gl_program(errors_limits)
+# texture size limits: GL_MAX_TEXTURE_SIZE, proxies at llvmpipe's 1 GiB, GL_OUT_OF_MEMORY
+gl_program(texture_limits)
 gl_program(osmesa_api)
 
 # GLUT solids

@@ -7,7 +7,7 @@
  * The rows marked OWNED are state that another part of issue 28 adds (polygon mode, offset
  * and stipple, line stipple, wide and smooth lines and points, the attribute stacks, pixel
  * maps): recorded as '#' info lines, not compared, until their work lands; DIFFERS rows are a
- * difference from Mesa that docs/gl.md lists (GL_MAX_TEXTURE_SIZE). */
+ * difference from Mesa that docs/gl.md lists (none now: GL_MAX_TEXTURE_SIZE is Mesa's 16384). */
 #ifndef LIGHTLAB_TESTS_GL_STATE_DUMP_H
 #define LIGHTLAB_TESTS_GL_STATE_DUMP_H
 
@@ -177,7 +177,7 @@ static const DumpPname kDumpPnames[] = {
     P(GL_MAX_NAME_STACK_DEPTH, 1),
     OWNED(GL_MAX_PIXEL_MAP_TABLE, 1),
     P(GL_MAX_PROJECTION_STACK_DEPTH, 1),
-    DIFFERS(GL_MAX_TEXTURE_SIZE, 1),
+    P(GL_MAX_TEXTURE_SIZE, 1),
     P(GL_MAX_TEXTURE_STACK_DEPTH, 1),
     P(GL_MAX_VIEWPORT_DIMS, 2),
     P(GL_MODELVIEW_MATRIX, 16),

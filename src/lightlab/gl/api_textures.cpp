@@ -70,18 +70,19 @@ void GLAPIENTRY glBindTexture(GLenum target, GLuint texture) {
   record([=](Context& c) { c.bindTexture(target, texture); });
 }
 // glTexImage1D/2D: the pixels unpacked now, under the unpack state in force (GL 2.1 §5.4: lists
-// keep the pixel values), and only once the arguments are valid: a call GL rejects allocates
-// nothing, and its error is the command's, recorded in a list as the command would run. A proxy
-// target runs at once, compiling or not (§5.4).
+// keep the pixel values), and only once the arguments are valid and the image fits: a call GL
+// rejects allocates nothing, and its error is the command's, recorded in a list as the command
+// would run. A proxy target runs at once, compiling or not (§5.4); outside a list the command
+// runs at once too, taking the unpacked texels rather than copying them.
 void GLAPIENTRY glTexImage1D(GLenum target, GLint level, GLint internalFormat, GLsizei width,
                              GLint border, GLenum format, GLenum type, const GLvoid* pixels) {
   guarded([&](Context& c) {
     TexImage image{target, level, internalFormat, width, 1, border, format, type, {}, 1};
-    if (Context::texImageReadsPixels(image)) {
+    if (c.texImageReadsPixels(image, pixels)) {
       image.texels = c.unpackTexImage(width, 1, format, type, pixels);
     }
-    if (target == GL_PROXY_TEXTURE_1D) {
-      c.texImage(image);
+    if (target == GL_PROXY_TEXTURE_1D || !c.compilingList()) {
+      c.texImage(std::move(image));
       return;
     }
     c.dispatch([image = std::move(image)](Context& k) { k.texImage(image); });
@@ -92,11 +93,11 @@ void GLAPIENTRY glTexImage2D(GLenum target, GLint level, GLint internalFormat, G
                              const GLvoid* pixels) {
   guarded([&](Context& c) {
     TexImage image{target, level, internalFormat, width, height, border, format, type, {}, 2};
-    if (Context::texImageReadsPixels(image)) {
+    if (c.texImageReadsPixels(image, pixels)) {
       image.texels = c.unpackTexImage(width, height, format, type, pixels);
     }
-    if (target == GL_PROXY_TEXTURE_2D) {
-      c.texImage(image);
+    if (target == GL_PROXY_TEXTURE_2D || !c.compilingList()) {
+      c.texImage(std::move(image));
       return;
     }
     c.dispatch([image = std::move(image)](Context& k) { k.texImage(image); });

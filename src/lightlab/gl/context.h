@@ -191,10 +191,18 @@ inline constexpr int kMaxModelviewDepth = 32;   // Mesa's MAX_MODELVIEW_STACK_DE
 inline constexpr int kMaxProjectionDepth = 32;  // Mesa's MAX_PROJECTION_STACK_DEPTH
 inline constexpr int kMaxTextureDepth = 10;     // Mesa's MAX_TEXTURE_STACK_DEPTH
 inline constexpr int kMaxListNesting = 64;      // GL_MAX_LIST_NESTING (Mesa)
-inline constexpr int kMaxTextureSize = 8192;
-/// Levels 0 to 13: level k is at most kMaxTextureSize >> k wide and high (Mesa's
+/// llvmpipe's PIPE_CAP_MAX_TEXTURE_2D_SIZE, 1 << (LP_MAX_TEXTURE_2D_LEVELS − 1) (Mesa 22.3).
+inline constexpr int kMaxTextureSize = 16384;
+/// Levels 0 to 14: level k is at most kMaxTextureSize >> k wide and high (Mesa's
 /// _mesa_legal_texture_dimensions).
-inline constexpr int kMaxTextureLevels = 14;
+inline constexpr int kMaxTextureLevels = 15;
+/// GL_MAX_3D_TEXTURE_SIZE and GL_MAX_CUBE_MAP_TEXTURE_SIZE, llvmpipe's answers (its 3D and cube
+/// levels, 12 and 15); reported only: 3D and cube-map textures are not provided.
+inline constexpr int kMax3DTextureSize = 2048;
+inline constexpr int kMaxCubeMapTextureSize = 16384;
+/// The largest texture resource llvmpipe 22.3 creates, mipmaps included: 2 GiB (measured
+/// through proxies: 16384 × 12284 GL_RGBA16 with its chain fits, 16384 × 12285 does not).
+inline constexpr std::uint64_t kMaxTextureBytes = std::uint64_t{1} << 31;
 static_assert(1 << (kMaxTextureLevels - 1) == kMaxTextureSize);
 inline constexpr int kMaxViewport = 16384;
 
@@ -430,9 +438,16 @@ class Context {
   void deleteTextures(GLsizei n, const GLuint* names);
   void bindTexture(GLenum target, GLuint name);
   /// glTexImage1D/2D after the pixels were unpacked (unpackTexImage): records
-  /// GL_INVALID_OPERATION between Begin and End, else texImageError's error, else defines the
-  /// image's level — or, for a proxy target, the proxy's (cleared when the image is too large).
+  /// GL_INVALID_OPERATION between Begin and End, else texImageError's error, else
+  /// GL_INVALID_VALUE over the size (texImageSizeLegal), else GL_OUT_OF_MEMORY over llvmpipe's
+  /// storage (texImageFits), else defines the image's level — or, for a proxy target, the
+  /// proxy's (cleared when the image is too large or does not fit). An error, or an allocation
+  /// that fails (GL_OUT_OF_MEMORY through the entry point's guard), leaves the texture as it was.
+  /// The rvalue form takes the texels rather than copying them.
   void texImage(const TexImage& image);
+  void texImage(TexImage&& image);
+  /// Whether a display list is being compiled now (a command is recorded, not only run).
+  bool compilingList() const { return lists_.compiling != 0 && lists_.replayDepth == 0; }
   /// The error glTexImage's arguments give whatever the state, checked in Mesa's order:
   /// GL_INVALID_ENUM for the target (GL_TEXTURE_1D/2D or their proxies, as dims says);
   /// GL_INVALID_VALUE for the level (outside [0, 13]), the border (not 0 or 1) or a negative
@@ -443,8 +458,18 @@ class Context {
   /// kMaxTextureSize >> level (a 1D image's height 1). Over it glTexImage records
   /// GL_INVALID_VALUE, a proxy is cleared.
   static bool texImageSizeLegal(const TexImage& image);
-  /// Whether pixels are read for this image: valid, of legal size, not a proxy.
-  static bool texImageReadsPixels(const TexImage& image);
+  /// Whether the image fits llvmpipe's storage, as Mesa asks it (st_TestProxyTexImage): the
+  /// resource of the image's width × height (its border included) in the format llvmpipe
+  /// stores the internal format in, with its whole mipmap chain from that size unless the level
+  /// is 0 and the target's texture object minifies without mipmaps (GL_NEAREST, GL_LINEAR; a
+  /// proxy's never does), laid out as llvmpipe_texture_layout does, at most kMaxTextureBytes.
+  /// An empty image always fits. Over it glTexImage records GL_OUT_OF_MEMORY, a proxy is
+  /// cleared, before anything is allocated.
+  bool texImageFits(const TexImage& image);
+  /// Whether `pixels` are read for this image now: not NULL (NULL pixels are zeros, made when
+  /// the image is stored), valid, of legal size, not a proxy, and fitting (texImageFits) — or,
+  /// while a list is compiled, whatever the state at its call will be.
+  bool texImageReadsPixels(const TexImage& image, const void* pixels);
   /// glTexSubImage1D/2D (GL 2.1 §3.8.2): the error of its arguments (GL_INVALID_ENUM target,
   /// GL_INVALID_VALUE level, GL_INVALID_OPERATION for an undefined level, GL_INVALID_VALUE for
   /// a region outside it, GL_INVALID_ENUM format or type), as texSubImageError says, else
@@ -691,6 +716,7 @@ class Context {
                               const glm::vec3& nEye) const;
   std::shared_ptr<const Texture> sampledTexture();
   std::shared_ptr<const Texture> sampledTexture(TextureObject& t, bool oneDimensional);
+  std::shared_ptr<const Texture> makeSampledTexture(TextureObject& t, bool oneDimensional);
   TexEnvMode texEnvMode() const;
   void applyColorMaterial();
   /// Validates face: true for GL_FRONT, GL_BACK, GL_FRONT_AND_BACK.

@@ -185,6 +185,10 @@ const std::vector<QueryEntry>& Context::queryTable() {
         {GL_TEXTURE_BINDING_1D, kInt, 1,
          [](C c, GLenum, double* v) { v[0] = c.texturing_.bound1D; }},
         {GL_MAX_TEXTURE_SIZE, kInt, 1, [](C, GLenum, double* v) { v[0] = kMaxTextureSize; }},
+        // GL 1.2's and 1.3's limits, as llvmpipe answers (no 3D or cube-map texture here).
+        {GL_MAX_3D_TEXTURE_SIZE, kInt, 1, [](C, GLenum, double* v) { v[0] = kMax3DTextureSize; }},
+        {GL_MAX_CUBE_MAP_TEXTURE_SIZE, kInt, 1,
+         [](C, GLenum, double* v) { v[0] = kMaxCubeMapTextureSize; }},
         // Display lists and the pixel store.
         {GL_LIST_INDEX, kInt, 1, [](C c, GLenum, double* v) { v[0] = c.lists_.compiling; }},
         {GL_LIST_MODE, kEnum, 1, [](C c, GLenum, double* v) { v[0] = e(c.lists_.mode); }},

@@ -5,7 +5,9 @@
 #include "lightlab/gl/context.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <optional>
 
@@ -364,8 +366,13 @@ bool Context::texImageSizeLegal(const TexImage& m) {
   return fits(m.width) && (m.dims == 1 ? m.height == 1 : fits(m.height));
 }
 
-bool Context::texImageReadsPixels(const TexImage& m) {
-  return texImageError(m) == GL_NO_ERROR && texImageSizeLegal(m) && !isProxy(m.target);
+bool Context::texImageReadsPixels(const TexImage& m, const void* pixels) {
+  // NULL pixels are zeros, made when the image is stored (texImage): nothing to read.
+  if (pixels == nullptr) return false;
+  if (texImageError(m) != GL_NO_ERROR || !texImageSizeLegal(m) || isProxy(m.target)) return false;
+  // A list keeps the pixels whatever the filter will be when it is called (Mesa's save_TexImage
+  // unpacks them too); run now, an image that will not fit reads none.
+  return compilingList() || texImageFits(m);
 }
 
 // GL 2.1 table 3.15: the base internal format of an internal format (isInternalFormat's).
@@ -560,7 +567,64 @@ GLint enumParam(GLfloat v) {
 
 }  // namespace
 
+namespace {
+
+// The bytes a texel takes in the format llvmpipe stores an internal format in (storedBits'
+// components, padded as its formats are: RGB8 as R8G8B8X8, RGB16 as R16G16B16X16, RGB10 as
+// R10G10B10X2, L4A4 in one byte).
+std::uint64_t storedBytesPerTexel(GLint internalFormat) {
+  const glm::ivec4 b = storedBits(internalFormat);
+  const int bytes = (b.r + b.g + b.b + b.a + 7) / 8;
+  return bytes <= 1 ? 1 : bytes <= 2 ? 2 : bytes <= 4 ? 4 : 8;
+}
+
+// llvmpipe_texture_layout's size of a resource width0 × height0 with levels 0 to lastLevel:
+// each level's rows aligned to 4 texels (1D: one row) and 64 bytes, its image to 64 bytes;
+// false once the running total passes kMaxTextureBytes (lp_texture.c's llvmpipe_texture_layout,
+// llvmpipe_can_create_resource).
+bool llvmpipeResourceFits(std::uint64_t bytesPerTexel, std::uint64_t width, std::uint64_t height,
+                          bool oneDimensional, int lastLevel) {
+  auto align = [](std::uint64_t v, std::uint64_t a) { return (v + a - 1) / a * a; };
+  std::uint64_t total = 0;
+  for (int k = 0; k <= lastLevel; ++k) {
+    const std::uint64_t rowBytes = align(align(width, 4) * bytesPerTexel, 64);
+    const std::uint64_t rows = oneDimensional ? height : align(height, 4);
+    total += align(rowBytes * rows, 64);
+    if (total > kMaxTextureBytes) return false;
+    width = std::max<std::uint64_t>(width / 2, 1);
+    height = std::max<std::uint64_t>(height / 2, 1);
+  }
+  return true;
+}
+
+}  // namespace
+
+bool Context::texImageFits(const TexImage& m) {
+  if (m.width <= 0 || m.height <= 0) return true;  // st_TestProxyTexImage: empty ones always fit
+  const TextureObject* t = boundTextureObject(m.target);
+  const bool oneLevel = m.level == 0 && t != nullptr && !isProxy(m.target) &&
+                        (t->minFilter == GL_NEAREST || t->minFilter == GL_LINEAR);
+  // Otherwise "a full set of mipmaps": util_logbase2 of the larger size, from this size down.
+  const auto larger = static_cast<std::uint32_t>(std::max(m.width, m.height));
+  const int lastLevel = oneLevel ? 0 : std::bit_width(larger) - 1;
+  return llvmpipeResourceFits(storedBytesPerTexel(m.internalFormat),
+                              static_cast<std::uint64_t>(m.width),
+                              static_cast<std::uint64_t>(m.height), m.dims == 1, lastLevel);
+}
+
 void Context::texImage(const TexImage& image) {
+  // A list's image, replayed: its texels are copied only for an image that is stored (one
+  // rejected costs no allocation).
+  TexImage copy{image.target, image.level,  image.internalFormat, image.width, image.height,
+                image.border, image.format, image.type,           {},          image.dims};
+  if (texImageError(copy) == GL_NO_ERROR && texImageSizeLegal(copy) && !isProxy(copy.target) &&
+      texImageFits(copy)) {
+    copy.texels = image.texels;
+  }
+  texImage(std::move(copy));
+}
+
+void Context::texImage(TexImage&& image) {
   if (refuses()) return;
   if (const GLenum e = texImageError(image); e != GL_NO_ERROR) {
     error(e);
@@ -569,18 +633,24 @@ void Context::texImage(const TexImage& image) {
   const bool proxy = isProxy(image.target);
   const bool legal = texImageSizeLegal(image);
   if (reject(!legal && !proxy, GL_INVALID_VALUE)) return;
+  // Mesa's teximage: the size against the driver's storage before anything is stored
+  // (GL_OUT_OF_MEMORY for a real target, "image too large").
+  const bool fits = legal && texImageFits(image);
+  if (reject(!fits && !proxy, GL_OUT_OF_MEMORY)) return;
   TextureObject& t = *boundTextureObject(image.target);
-  if (t.levels.size() <= static_cast<std::size_t>(image.level)) {
-    t.levels.resize(static_cast<std::size_t>(image.level) + 1);
-  }
-  TextureImage& level = t.levels[static_cast<std::size_t>(image.level)];
+  const auto k = static_cast<std::size_t>(image.level);
   if (proxy) {
     // A proxy holds the image's state only, cleared when it would not fit (GL 2.1 §3.8.1); its
     // border is kept (Mesa strips borders only from images it stores).
-    level = legal ? TextureImage{image.width, image.height, image.internalFormat, {}, image.border}
-                  : TextureImage{};
+    if (t.levels.size() <= k) t.levels.resize(k + 1);
+    t.levels[k] =
+        fits ? TextureImage{image.width, image.height, image.internalFormat, {}, image.border}
+             : TextureImage{};
     return;
   }
+  // The new image is made whole before the texture changes: an allocation that fails on the
+  // way (std::bad_alloc, GL_OUT_OF_MEMORY at the entry point) leaves the texture as it was.
+  TextureImage level;
   // A border is stripped, as Mesa's gallium drivers do (teximage's strip_texture_border): the
   // image is the inner (width − 2) × (height − 2) texels, GL_TEXTURE_BORDER 0, and GL_CLAMP
   // samples the border colour (llvmpipe has no border texels). A 2-wide image so becomes empty.
@@ -590,8 +660,12 @@ void Context::texImage(const TexImage& image) {
   if (level.width == 0 || level.height == 0) level.width = level.height = 0;
   level.internalFormat = image.internalFormat;
   level.border = 0;
+  // NULL pixels (no texels read): an image of zeros, as unpackTexImage makes them.
+  const std::size_t count =
+      std::size_t(image.width) * std::size_t(image.dims == 1 ? 1 : image.height);
+  if (image.texels.size() != count) image.texels.assign(count, glm::u8vec4(0));
   if (b == 0) {
-    level.texels = image.texels;
+    level.texels = std::move(image.texels);
   } else {
     level.texels.assign(static_cast<std::size_t>(level.width) * std::size_t(level.height),
                         glm::u8vec4(0));
@@ -609,6 +683,8 @@ void Context::texImage(const TexImage& image) {
   }
   const TextureFormat base = baseFormatOf(image.internalFormat);
   for (glm::u8vec4& c : level.texels) c = quantized(image.internalFormat, inFormat(base, c));
+  if (t.levels.size() <= k) t.levels.resize(k + 1);
+  t.levels[k] = std::move(level);
   t.dirty = true;
 }
 
@@ -702,8 +778,9 @@ void Context::copyTexImage(GLenum target, GLint level, GLint internalFormat, GLi
     return;
   }
   if (reject(!texImageSizeLegal(image), GL_INVALID_VALUE)) return;
+  if (reject(!texImageFits(image), GL_OUT_OF_MEMORY)) return;
   image.texels = readRect(framebuffer(), x, y, width, height);
-  texImage(image);
+  texImage(std::move(image));
 }
 
 void Context::copyTexSubImage(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x,
@@ -814,6 +891,18 @@ std::shared_ptr<const Texture> Context::sampledTexture() {
 
 std::shared_ptr<const Texture> Context::sampledTexture(TextureObject& t, bool oneDimensional) {
   if (!t.dirty) return t.sampled;
+  // An allocation that fails (a copy of a large image: GL_OUT_OF_MEMORY from the draw) leaves
+  // the texture to be made on the next draw, not silently untextured from then on.
+  try {
+    return makeSampledTexture(t, oneDimensional);
+  } catch (...) {
+    t.sampled.reset();
+    t.dirty = true;
+    throw;
+  }
+}
+
+std::shared_ptr<const Texture> Context::makeSampledTexture(TextureObject& t, bool oneDimensional) {
   t.dirty = false;
   t.sampled.reset();
   if (t.levels.empty() || t.levels[0].width <= 0 || t.levels[0].height <= 0) return nullptr;

@@ -1,6 +1,7 @@
 // The C ABI as hostile callers use it: every exported entry point runs through entry.h's guard
 // (read from the sources), an exception inside a command becomes a GL error, glTexImage2D
-// rejects sizes over GL_MAX_TEXTURE_SIZE before allocating anything, NULL pointers get what
+// rejects sizes over GL_MAX_TEXTURE_SIZE and over llvmpipe's storage before allocating anything
+// and leaves the texture as it was when an allocation fails, NULL pointers get what
 // Mesa gives them (or are ignored where Mesa would read through them), and glDeleteLists is
 // bounded by the lists there are. Calls that crashed run in a child process (gtest's death
 // tests), so that a crash fails that test, not the test program.
@@ -11,6 +12,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <climits>
 #include <cstdlib>
@@ -265,23 +267,84 @@ bool errorIs(GLenum want) {
   return glGetError() == want;
 }
 
+// A 2 x 2 texture whose level 0 reads back as `texels` (8 values: the first two texels).
+bool levelZeroIs(const std::vector<GLubyte>& texels) {
+  GLint w = 0, h = 0;
+  glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
+  glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_HEIGHT, &h);
+  std::vector<GLubyte> got(16, 0);
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, got.data());
+  return w == 2 && h == 2 && std::equal(texels.begin(), texels.end(), got.begin());
+}
+
+const std::vector<GLubyte> kTwoByTwo = {10, 20,  30,  40,  50,  60,  70,  80,
+                                        90, 100, 110, 120, 130, 140, 150, 160};
+
 TEST(GlEntryPoints, TexImageRejectsSizesOverTheMaximumBeforeAllocating) {
+  // Nothing here allocates more than a few bytes (so the sanitizer builds run it too): sizes
+  // over GL_MAX_TEXTURE_SIZE are GL_INVALID_VALUE, and sizes llvmpipe cannot store (over 2 GiB
+  // with the mipmap chain a mipmapping filter needs) GL_OUT_OF_MEMORY, both before anything is
+  // read or allocated; proxies answer as Mesa's.
   expectSurvives([] {
     GLint max = 0;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max);
-    if (max != kMaxTextureSize) return false;
+    if (max != 16384) return false;
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, kTwoByTwo.data());
     // 1048576² RGBA8 is 4 TiB: std::bad_alloc reached the caller as std::terminate (SIGABRT).
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1 << 20, 1 << 20, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                  nullptr);
-    return errorIs(GL_INVALID_VALUE);
+    if (!errorIs(GL_INVALID_VALUE)) return false;
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 16385, 16384, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    if (!errorIs(GL_INVALID_VALUE)) return false;
+    glTexImage2D(GL_TEXTURE_2D, 1, GL_RGBA, 8193, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    if (!errorIs(GL_INVALID_VALUE)) return false;
+    // 16384² GL_RGBA16 with its chain is 2.7 GiB: GL_OUT_OF_MEMORY, the pixels never read (a
+    // 16-byte array stands for them).
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16, 16384, 16384, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 kTwoByTwo.data());
+    if (!errorIs(GL_OUT_OF_MEMORY)) return false;
+    glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16, 0, 0, 16384, 16384, 0);
+    if (!errorIs(GL_OUT_OF_MEMORY) || !levelZeroIs(kTwoByTwo)) return false;
+    // Proxies: legal and fitting, or cleared.
+    GLint w = -1;
+    glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA8, 16384, 16384, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 nullptr);
+    glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
+    if (w != 16384) return false;
+    glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA16, 16384, 12285, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 nullptr);
+    glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
+    if (w != 0) return false;
+    glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA16, 16384, 12284, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 nullptr);
+    glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
+    return w == 16384 && errorIs(GL_NO_ERROR);
   });
-  if (kSanitized) GTEST_SKIP() << "address-space limits and the sanitizers' shadow memory";
-  // Under 256 MiB of address space more than the process has: 16384² (1 GiB of texels, and 5 s
-  // of filling them before GL_INVALID_VALUE) must fail without allocating.
+}
+
+TEST(GlEntryPoints, ATextureWhoseAllocationFailsIsOutOfMemoryAndUnchanged) {
+  if (kSanitized) GTEST_SKIP() << "the sanitizers' allocator aborts on a failed allocation";
+  // Under 256 MiB of address space more than the process has: 16384² GL_RGBA8 fits llvmpipe
+  // (1 GiB) but not the process: std::bad_alloc becomes GL_OUT_OF_MEMORY and the 2 × 2 image
+  // stays, under GL_LINEAR and under the default mipmapping filter, and from a display list.
   expectSurvives([] {
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, kTwoByTwo.data());
     if (!limitAddressSpace(rlim_t{256} << 20)) return false;
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 16384, 16384, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-    return errorIs(GL_INVALID_VALUE);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 16384, 16384, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    if (!errorIs(GL_OUT_OF_MEMORY) || !levelZeroIs(kTwoByTwo)) return false;
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 0, 0, 16384, 16384, 0);
+    if (!errorIs(GL_OUT_OF_MEMORY) || !levelZeroIs(kTwoByTwo)) return false;
+    const GLuint list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 16384, 16384, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glEndList();
+    if (!errorIs(GL_NO_ERROR)) return false;
+    glCallList(list);
+    if (!errorIs(GL_OUT_OF_MEMORY) || !levelZeroIs(kTwoByTwo)) return false;
+    // The texture still draws, and a small image can still be defined.
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, kTwoByTwo.data());
+    return errorIs(GL_NO_ERROR);
   });
 }
 

@@ -3,9 +3,8 @@
  * (4 TiB of texels) and GL_MAX_TEXTURE_SIZE + 1 are GL_INVALID_VALUE at once, and so is the
  * maximum at level 1 (level k is at most max >> k wide); NULL pixels define a texture.
  * glLoadMatrix/glMultMatrix ignore a NULL matrix and glGenTextures/glDeleteTextures NULL names
- * (Mesa's matrix.c and texobj.c), after checking n. The two builds have their own
- * GL_MAX_TEXTURE_SIZE (lightlab 8192, llvmpipe 16384): it is recorded, not compared, and every
- * size below is relative to it. */
+ * (Mesa's matrix.c and texobj.c), after checking n. GL_MAX_TEXTURE_SIZE is llvmpipe's 16384 in
+ * both builds; every size below is relative to it. */
 #include "harness.h"
 
 #include <stddef.h>
@@ -20,7 +19,7 @@ static void draw(void) {
   GLint max = 0;
   GLfloat m[16];
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max);
-  logInfoInts("MAX_TEXTURE_SIZE", 1, &max);
+  logInts("MAX_TEXTURE_SIZE", 1, &max);
 
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1 << 20, 1 << 20, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
   expectError("glTexImage2D 1048576 x 1048576", GL_INVALID_VALUE);
