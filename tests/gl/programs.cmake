@@ -113,6 +113,7 @@ gl_program(fog)
 # pixels: the raster position, glBitmap, glDrawPixels, glCopyPixels, glReadPixels, the pixel
 # store, zoom and transfer, the accumulation buffer
 gl_program(raster_pos)
+gl_program(raster_clip_planes)
 gl_program(bitmap)
 gl_program(draw_pixels)
 gl_program(copy_pixels)

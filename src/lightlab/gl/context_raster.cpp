@@ -232,6 +232,20 @@ void Context::rasterPos(const glm::vec4& pObject) {
     r.valid = false;
     return;
   }
+  // And against the enabled user clip planes (GL 2.1 §2.13, §2.12; Mesa's userclip_point: the
+  // clip position against each plane in clip space, a negative distance outside).
+  if (clipPlanes_.enabled != 0) {
+    raster::PipelineState planes;
+    toClipSpace(clipPlanes_, projection(), planes);
+    for (int i = 0; i < kMaxClipPlanes; ++i) {
+      if ((clipPlanes_.enabled & (1u << i)) == 0) continue;
+      const glm::vec4& p = planes.clipPlanes[static_cast<std::size_t>(i)];
+      if (clip.x * p.x + clip.y * p.y + clip.z * p.z + clip.w * p.w < 0.0f) {
+        r.valid = false;
+        return;
+      }
+    }
+  }
   const float d = clip.w == 0.0f ? 1.0f : 1.0f / clip.w;
   const raster::PixelRect& vp = viewport_.box;
   const float sx = float(vp.width) / 2.0f, sy = float(vp.height) / 2.0f;
