@@ -132,6 +132,8 @@ gl_program(clip_random MAX_OVER 1 REASON "one pixel where a clipped quad strip f
 # select: selection and feedback (GL 1.1 §5.2, §5.3)
 gl_program(select_feedback)
 gl_program(select_errors)
+# selection and feedback of unfilled polygons: the draw module's clip, then unfilled stage
+gl_program(select_unfilled)
 # tex: texture sampling on random state (filters x wraps x borders x formats x environments),
 # and mipmaps in perspective with every minification filter.
 gl_program(texture_states)

@@ -35,10 +35,24 @@ float planeDistance(const glm::vec4& c, int p) {
   }
 }
 
-unsigned clipMaskOf(const glm::vec4& c) {
+// A user clip plane's distance (draw_pipe_clip.c's getclipdist, dot4 of the clip position and
+// the plane in clip space).
+float userDistance(const glm::vec4& c, const glm::vec4& plane) {
+  return c.x * plane.x + c.y * plane.y + c.z * plane.z + c.w * plane.w;
+}
+
+// Plane p's distance: the view volume's 0 to 5, then user plane p − 6.
+float distanceTo(const glm::vec4& c, int p, const FeedbackRaster& r) {
+  return p < 6 ? planeDistance(c, p) : userDistance(c, r.userPlanes[std::size_t(p - 6)]);
+}
+
+unsigned clipMaskOf(const glm::vec4& c, const glm::vec4* userPlanes, unsigned userMask) {
   unsigned mask = 0;
   for (int p = 0; p < 6; ++p) {
     if (planeDistance(c, p) < 0.0f) mask |= 1u << p;
+  }
+  for (int i = 0; i < 8; ++i) {
+    if ((userMask >> i) & 1u && userDistance(c, userPlanes[i]) < 0.0f) mask |= 1u << (6 + i);
   }
   return mask;
 }
@@ -63,6 +77,7 @@ FeedbackVertex interpolate(float t, const FeedbackVertex& out, const FeedbackVer
   v.back = r.flat ? provoking.back : lerpFromOutside(t, out.back, in.back);
   v.texcoord = lerpFromOutside(t, out.texcoord, in.texcoord);
   v.clipMask = 0;
+  v.edgeFlag = in.edgeFlag;
   return v;
 }
 
@@ -73,20 +88,51 @@ bool differentSigns(float x, float y) {
 
 // The culling and two-sided colour stages (draw_pipe_cull.c, draw_pipe_twoside.c) on one
 // triangle in the draw module's window coordinates (y down): det < 0 is counter-clockwise as GL
-// sees the window (y up).
+// sees the window (y up). Then, under an unfilled mode, the flatshade and unfilled stages
+// (draw_pipe_flatshade.c, draw_pipe_unfilled.c): the provoking vertex's colours on all three
+// (flat), the face's colours, and the edges (v2, v0), (v0, v1), (v1, v2) flagged in `edges`
+// whose first vertex's edge flag is set, or those vertices, to the output.
 void cullAndEmit(const FeedbackVertex& v0, const FeedbackVertex& v1, const FeedbackVertex& v2,
-                 const FeedbackRaster& r, FeedbackOutput& out) {
+                 const FeedbackRaster& r, FeedbackOutput& out, unsigned edges = 0b111,
+                 bool resetsStipple = false) {
   const float ex = v0.window.x - v2.window.x, ey = v0.window.y - v2.window.y;
   const float fx = v1.window.x - v2.window.x, fy = v1.window.y - v2.window.y;
   const float det = ex * fy - ey * fx;
   const bool front = (det < 0.0f) == r.frontCcw;
-  if (r.cull) {
-    // The cull stage drops a triangle without area (or with a NaN or infinite one) outright.
+  const bool unfilled = r.fillFront != GL_FILL || r.fillBack != GL_FILL;
+  // The cull stage runs whenever culling or an unfilled mode needs the facing: it drops a
+  // triangle without area (or with a NaN or infinite one) outright.
+  if (r.cull || unfilled) {
     if (det == 0.0f || !std::isfinite(det)) return;
+  }
+  if (r.cull) {
     if (r.cullFace == GL_FRONT_AND_BACK) return;
     if ((r.cullFace == GL_FRONT) == front) return;
   }
-  out.triangle(v0, v1, v2, r.twoSide && det != 0.0f && !front);
+  const bool back = r.twoSide && det != 0.0f && !front;
+  const GLenum mode = front ? r.fillFront : r.fillBack;
+  if (mode == GL_FILL) {
+    out.triangle(v0, v1, v2, back);
+    return;
+  }
+  FeedbackVertex u[3] = {v0, v1, v2};
+  for (FeedbackVertex& w : u) {
+    if (r.flat) {
+      w.front = v2.front;
+      w.back = v2.back;
+    }
+    if (back) w.front = w.back;  // the lines and points show the front colours
+  }
+  if (mode == GL_LINE) {
+    if (resetsStipple) out.resetStipple();
+    for (int i : {2, 0, 1}) {
+      if ((edges >> i) & 1u && u[i].edgeFlag) out.line(u[i], u[(i + 1) % 3]);
+    }
+    return;
+  }
+  for (int i = 0; i < 3; ++i) {
+    if ((edges >> i) & 1u && u[i].edgeFlag) out.point(u[i]);
+  }
 }
 
 }  // namespace
@@ -103,12 +149,13 @@ std::vector<Primitive> assembleForFeedback(GLenum mode, std::size_t vertexCount)
   return assemble(mode, vertexCount, false, true);
 }
 
-void projectFeedbackVertex(FeedbackVertex& v, const FeedbackViewport& vp) {
+void projectFeedbackVertex(FeedbackVertex& v, const FeedbackViewport& vp,
+                           const glm::vec4* userPlanes, unsigned userMask) {
   // draw_llvm.c's generate_viewport: x·(1/w), then a multiply-add, which the JIT fuses.
   const float oow = 1.0f / v.clip.w;
   for (int i = 0; i < 3; ++i) v.window[i] = std::fma(v.clip[i] * oow, vp.scale[i], vp.translate[i]);
   v.window.w = oow;
-  v.clipMask = clipMaskOf(v.clip);
+  v.clipMask = clipMaskOf(v.clip, userPlanes, userPlanes ? userMask : 0u);
 }
 
 void clipPoint(const FeedbackVertex& v, FeedbackOutput& out) {
@@ -130,7 +177,7 @@ void clipLine(const FeedbackVertex& v0, const FeedbackVertex& v1, const Feedback
   while (mask != 0) {
     const int p = std::countr_zero(mask);
     mask &= mask - 1;
-    const float dp0 = planeDistance(v0.clip, p), dp1 = planeDistance(v1.clip, p);
+    const float dp0 = distanceTo(v0.clip, p, r), dp1 = distanceTo(v1.clip, p, r);
     if (!std::isfinite(dp0) || !std::isfinite(dp1)) return;
     if (dp1 < 0.0f) t1 = std::max(t1, dp1 / (dp1 - dp0));
     if (dp0 < 0.0f) t0 = std::max(t0, dp0 / (dp0 - dp1));
@@ -143,48 +190,70 @@ void clipLine(const FeedbackVertex& v0, const FeedbackVertex& v1, const Feedback
 }
 
 void clipTriangle(const FeedbackVertex& v0, const FeedbackVertex& v1, const FeedbackVertex& v2,
-                  const FeedbackRaster& r, FeedbackOutput& out) {
+                  const FeedbackRaster& r, FeedbackOutput& out, unsigned edges,
+                  bool resetsStipple) {
   unsigned mask = v0.clipMask | v1.clipMask | v2.clipMask;
   if (mask == 0) {
-    cullAndEmit(v0, v1, v2, r, out);
+    cullAndEmit(v0, v1, v2, r, out, edges, resetsStipple);
     return;
   }
   if ((v0.clipMask & v1.clipMask & v2.clipMask) != 0) return;
   // draw_pipe_clip.c's do_clip_tri: Sutherland–Hodgman plane by plane in the order of the mask's
-  // bits, each pass starting at the polygon's first vertex.
-  constexpr int kMax = 3 + 6 + 1;
-  std::array<FeedbackVertex, 6 * 2 + 2> made;
+  // bits, each pass starting at the polygon's first vertex. Beside each vertex, whether the
+  // polygon's edge from it is a boundary edge (the primitive's flags, then the clipper's).
+  constexpr int kMax = 3 + 6 + 8 + 1;
+  std::array<FeedbackVertex, (6 + 8) * 2 + 2> made;
   std::size_t madeCount = 0;
   std::array<const FeedbackVertex*, kMax + 1> a{&v0, &v1, &v2}, b{};
+  std::array<bool, kMax + 1> aEdges{(edges & 1u) != 0, (edges & 2u) != 0, (edges & 4u) != 0},
+      bEdges{};
   const FeedbackVertex** in = a.data();
   const FeedbackVertex** outList = b.data();
+  bool* inEdges = aEdges.data();
+  bool* outEdges = bEdges.data();
   int n = 3;
   while (mask != 0 && n >= 3) {
     const int p = std::countr_zero(mask);
     mask &= mask - 1;
+    const bool userPlane = p >= 6;
     const FeedbackVertex* prev = in[0];
-    float dpPrev = planeDistance(prev->clip, p);
+    bool prevEdge = inEdges[0];
+    float dpPrev = distanceTo(prev->clip, p, r);
     int count = 0;
     in[n] = in[0];
+    inEdges[n] = inEdges[0];
     for (int i = 1; i <= n; ++i) {
       const FeedbackVertex* v = in[i];
-      const float dp = planeDistance(v->clip, p);
+      const float dp = distanceTo(v->clip, p, r);
       if (!(dpPrev < 0.0f)) {
         if (count >= kMax) return;
+        outEdges[count] = prevEdge;
         outList[count++] = prev;
       }
       if (!std::isfinite(dp)) return;
       if (differentSigns(dp, dpPrev)) {
         if (count >= kMax || madeCount >= made.size()) return;
-        // Interpolated from the vertex outside toward the one inside.
-        made[madeCount] = dp < 0.0f ? interpolate(dp / (dp - dpPrev), *v, *prev, v2, r)
-                                    : interpolate(dpPrev / (dpPrev - dp), *prev, *v, v2, r);
-        outList[count++] = &made[madeCount++];
+        FeedbackVertex& m = made[madeCount++];
+        if (dp < 0.0f) {
+          // Going out, interpolated from the vertex outside toward the one inside. The edge
+          // from it runs along the plane: drawn for a user plane, not for the view volume's.
+          m = interpolate(dp / (dp - dpPrev), *v, *prev, v2, r);
+          m.edgeFlag = userPlane;
+          outEdges[count] = userPlane || prevEdge;
+        } else {
+          // Coming back in: the rest of the edge that was cut, as its first vertex had it.
+          m = interpolate(dpPrev / (dpPrev - dp), *prev, *v, v2, r);
+          m.edgeFlag = prev->edgeFlag;
+          outEdges[count] = prevEdge;
+        }
+        outList[count++] = &m;
       }
       prev = v;
+      prevEdge = inEdges[i];
       dpPrev = dp;
     }
     std::swap(in, outList);
+    std::swap(inEdges, outEdges);
     n = count;
   }
   if (n < 3) return;
@@ -197,7 +266,17 @@ void clipTriangle(const FeedbackVertex& v0, const FeedbackVertex& v1, const Feed
     first.back = v2.back;
     in[0] = &first;
   }
-  for (int i = 2; i < n; ++i) cullAndEmit(*in[i - 1], *in[i], *in[0], r, out);
+  // emit_poly, the last vertex provoking: piece i is (in[i−1], in[i], in[0]); its edge 2
+  // (in[0], in[1]) is the polygon's first edge on the first piece only, edge 0 (in[i−1], in[i])
+  // the polygon's edge i − 1, edge 1 (in[i], in[0]) the closing edge on the last piece only.
+  for (int i = 2; i < n; ++i) {
+    unsigned pieceEdges = 0;
+    if (i == 2 && inEdges[0]) pieceEdges |= 0b100;
+    if (inEdges[i - 1]) pieceEdges |= 0b001;
+    if (i == n - 1 && inEdges[i]) pieceEdges |= 0b010;
+    // The first piece restarts the stipple, whatever the triangle did (emit_poly's flags).
+    cullAndEmit(*in[i - 1], *in[i], *in[0], r, out, pieceEdges, i == 2);
+  }
 }
 
 GLuint hitDepth(float z) {
@@ -267,12 +346,16 @@ struct FeedbackTokens final : FeedbackOutput {
     vertex(v, false);
   }
   void line(const FeedbackVertex& v0, const FeedbackVertex& v1) override {
-    // Mesa 22.3 never writes GL_LINE_RESET_TOKEN (its stage's stipple reset is never called):
-    // every segment is a GL_LINE_TOKEN, which the Red Book's feedback.c prints.
-    token(static_cast<float>(GL_LINE_TOKEN));
+    // Mesa 22.3's stage writes GL_LINE_RESET_TOKEN only for the first line after a stipple
+    // reset, which only its unfilled stage makes (a polygon's first piece under GL_LINE, even
+    // when it draws no edge): the segments of lines, strips and loops are GL_LINE_TOKENs, which
+    // the Red Book's feedback.c prints.
+    token(static_cast<float>(select.lineReset ? GL_LINE_RESET_TOKEN : GL_LINE_TOKEN));
+    select.lineReset = false;
     vertex(v0, false);
     vertex(v1, false);
   }
+  void resetStipple() override { select.lineReset = true; }
   void triangle(const FeedbackVertex& v0, const FeedbackVertex& v1, const FeedbackVertex& v2,
                 bool back) override {
     token(static_cast<float>(GL_POLYGON_TOKEN));
@@ -308,6 +391,12 @@ FeedbackRaster Context::feedbackRaster() {
   r.cullFace = raster_.cullFaceMode;
   r.frontCcw = raster_.frontFace == GL_CCW;
   r.twoSide = lighting_.enabled && lighting_.state.get().model.twoSide;
+  r.fillFront = polygon_.frontMode;
+  r.fillBack = polygon_.backMode;
+  raster::PipelineState planes;
+  toClipSpace(clipPlanes_, projection(), planes);
+  r.userMask = planes.clipPlaneMask;
+  for (std::size_t i = 0; i < r.userPlanes.size(); ++i) r.userPlanes[i] = planes.clipPlanes[i];
   return r;
 }
 
@@ -328,21 +417,28 @@ void Context::selectPrimitives() {
     v.front = batch_[i].front;
     v.back = batch_[i].back;
     if (feedback && i < select_.texcoords.size()) v.texcoord = select_.texcoords[i];
-    projectFeedbackVertex(v, r.viewport);
+    v.edgeFlag = i >= edgeFlags_.batch.size() || edgeFlags_.batch[i];
+    projectFeedbackVertex(v, r.viewport, r.userPlanes.data(), r.userMask);
   }
   select_.texcoords.clear();
   SelectOutput selectOut(select_);
   FeedbackTokens feedbackOut(select_);
   feedbackOut.height = r.viewport.height;
   FeedbackOutput& out = feedback ? static_cast<FeedbackOutput&>(feedbackOut) : selectOut;
-  for (const Primitive& p : assembleForFeedback(beginMode_, vertices.size())) {
+  const std::vector<Primitive> primitives = assembleForFeedback(beginMode_, vertices.size());
+  for (std::size_t k = 0; k < primitives.size(); ++k) {
+    const Primitive& p = primitives[k];
     const FeedbackVertex& v0 = vertices[p.index[0]];
     if (p.count == 1) {
       clipPoint(v0, out);
     } else if (p.count == 2) {
       clipLine(v0, vertices[p.index[1]], r, out);
     } else {
-      clipTriangle(v0, vertices[p.index[1]], vertices[p.index[2]], r, out);
+      // draw_decompose_tmp.h's DRAW_PIPE_RESET_STIPPLE: every separate triangle, strip and fan
+      // triangle; a quad's or a quad strip's first triangle of each pair; a polygon's first.
+      const bool pairs = beginMode_ == GL_QUADS || beginMode_ == GL_QUAD_STRIP;
+      const bool resets = beginMode_ == GL_POLYGON ? k == 0 : !pairs || k % 2 == 0;
+      clipTriangle(v0, vertices[p.index[1]], vertices[p.index[2]], r, out, p.edges, resets);
     }
   }
 }

@@ -32,8 +32,12 @@ struct FeedbackVertex {
   glm::vec4 front{1.0f};
   glm::vec4 back{1.0f};
   glm::vec4 texcoord{0.0f, 0.0f, 0.0f, 1.0f};
-  /// Bit p: outside view-volume plane p (right, left, top, bottom, near, far).
+  /// Bit p: outside view-volume plane p (right, left, top, bottom, near, far), bit 6 + i:
+  /// outside enabled user clip plane i.
   unsigned clipMask = 0;
+  /// glEdgeFlag at this vertex: whether an unfilled polygon draws the edge starting here (or,
+  /// as GL_POINT, the vertex). The clipper sets it on the vertices it makes.
+  bool edgeFlag = true;
 };
 
 /// How the draw module maps clip to window coordinates: glViewport and glDepthRange as
@@ -65,6 +69,8 @@ struct SelectAttrib {
   GLsizei feedbackSize = 0;
   std::size_t feedbackCount = 0;
   GLenum feedbackType = GL_2D;
+  /// The feedback stage's stipple reset, pending until its next line (GL_LINE_RESET_TOKEN).
+  bool lineReset = false;
   /// (s, t, r, q) of each vertex of the open glBegin/glEnd, kept in GL_FEEDBACK mode only (the
   /// pipeline's vertices carry (s/q, t/q)).
   std::vector<glm::vec4> texcoords;
@@ -79,8 +85,11 @@ bool isFeedbackType(GLenum type);
 std::vector<Primitive> assembleForFeedback(GLenum mode, std::size_t vertexCount);
 
 /// The viewport transform's window position of clip position c (unclipped vertices: the
-/// draw module's generated code, whose multiply-add is fused) and its clip mask.
-void projectFeedbackVertex(FeedbackVertex& v, const FeedbackViewport& viewport);
+/// draw module's generated code, whose multiply-add is fused) and its clip mask (the view
+/// volume's planes; userPlanes are the enabled user clip planes in clip space, bit i of
+/// userMask plane i).
+void projectFeedbackVertex(FeedbackVertex& v, const FeedbackViewport& viewport,
+                           const glm::vec4* userPlanes = nullptr, unsigned userMask = 0);
 
 /// Where a primitive's clipped, culled pieces go.
 class FeedbackOutput {
@@ -92,6 +101,9 @@ class FeedbackOutput {
   /// colours it shows.
   virtual void triangle(const FeedbackVertex& v0, const FeedbackVertex& v1,
                         const FeedbackVertex& v2, bool back) = 0;
+  /// An unfilled polygon's piece that restarts the line stipple (the draw module's
+  /// reset_stipple_counter): feedback's next line is a GL_LINE_RESET_TOKEN.
+  virtual void resetStipple() {}
 };
 
 /// What decides how a primitive reaches the output besides its vertices.
@@ -105,18 +117,29 @@ struct FeedbackRaster {
   GLenum cullFace = GL_BACK;
   bool frontCcw = true;  ///< glFrontFace(GL_CCW)
   bool twoSide = false;  ///< two-sided lighting: back-facing triangles show the back colours
+  /// glPolygonMode of front and back faces: GL_LINE and GL_POINT reach the output as the
+  /// flagged edges or vertices of each clipped piece (draw_pipe_unfilled.c).
+  GLenum fillFront = GL_FILL, fillBack = GL_FILL;
+  /// The enabled user clip planes in clip space (bit i of userMask: plane i).
+  std::array<glm::vec4, 8> userPlanes{};
+  unsigned userMask = 0;
 };
 
 /// Clips a point, line or triangle of projected vertices (projectFeedbackVertex) to the view
 /// volume as draw_pipe_clip.c does (Sutherland–Hodgman, plane by plane, a polygon emitted as a
 /// fan about its first vertex with that vertex last), culls and picks the face of each piece
 /// (draw_pipe_cull.c, draw_pipe_twoside.c), and hands the pieces to `out`. Triangles: v2 is the
-/// provoking vertex (GL's last).
+/// provoking vertex (GL's last); `edges` its boundary edges (Primitive::edges: bit i the edge
+/// from vi), `resetsStipple` whether its decomposition restarts the stipple there
+/// (DRAW_PIPE_RESET_STIPPLE). Under an unfilled polygon mode the clipper keeps the draw
+/// module's edge flags: an edge the view volume cut off is not drawn, one a user plane cut off
+/// is.
 void clipPoint(const FeedbackVertex& v, FeedbackOutput& out);
 void clipLine(const FeedbackVertex& v0, const FeedbackVertex& v1, const FeedbackRaster& raster,
               FeedbackOutput& out);
 void clipTriangle(const FeedbackVertex& v0, const FeedbackVertex& v1, const FeedbackVertex& v2,
-                  const FeedbackRaster& raster, FeedbackOutput& out);
+                  const FeedbackRaster& raster, FeedbackOutput& out, unsigned edges = 0b111,
+                  bool resetsStipple = true);
 
 /// Mesa's conversion of a hit's window z in [0, 1] to the hit record's unsigned integer:
 /// (GLuint)((GLfloat)0xffffffff · z) in float, converted as x86-64 converts (through a 64-bit

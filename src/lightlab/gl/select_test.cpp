@@ -1,11 +1,16 @@
 // Selection and feedback (select.h, context_select.cpp) by hand: the hit depth's conversion, the
 // clipper on cases with closed-form answers, and the raster position's hooks (no command calls
-// them yet). tests/gl's select_feedback and select_errors hold the rest against Mesa.
+// them yet), unfilled polygons' tokens and edge flags. tests/gl's select_feedback,
+// select_unfilled and select_errors hold the rest against Mesa.
 #include <GL/gl.h>
 
+#include <algorithm>
+#include <cmath>
+#include <sstream>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <glm/vec2.hpp>
 
 #include "lightlab/gl/context.h"
 #include "lightlab/gl/select.h"
@@ -161,6 +166,103 @@ TEST(GlSelect, TheRasterPositionHooksWriteAHitAndAToken) {
   EXPECT_EQ(c.renderMode(GL_RENDER), 8);
   const GLfloat want[8] = {GL_BITMAP_TOKEN, 3.0f, 4.0f, 0.5f, 0.1f, 0.2f, 0.3f, 0.4f};
   for (int i = 0; i < 8; ++i) EXPECT_FLOAT_EQ(values[i], want[i]) << i;
+  EXPECT_EQ(c.getError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+// Feedback of a glBegin/glEnd of 2D vertices with a per-vertex edge flag (the current one when
+// flags is empty) on a 64 × 64 surface, GL_2D values.
+std::vector<GLfloat> feedback2D(Context& c, GLenum mode, const std::vector<glm::vec2>& vertices,
+                                const std::vector<bool>& flags = {}) {
+  std::vector<GLfloat> values(256, -1.0f);
+  c.feedbackBuffer(256, GL_2D, values.data());
+  c.renderMode(GL_FEEDBACK);
+  c.begin(mode);
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    if (!flags.empty()) c.small.edgeFlag = flags[i] ? GL_TRUE : GL_FALSE;
+    c.vertex({vertices[i], 0.0f, 1.0f});
+  }
+  c.end();
+  values.resize(static_cast<std::size_t>(std::max(c.renderMode(GL_RENDER), 0)));
+  return values;
+}
+
+constexpr GLfloat kReset = GL_LINE_RESET_TOKEN, kLine = GL_LINE_TOKEN, kPoint = GL_POINT_TOKEN;
+
+// The same values, within float rounding (a clipped vertex's window position).
+testing::AssertionResult sameValues(const std::vector<GLfloat>& got,
+                                    const std::vector<GLfloat>& want) {
+  bool same = got.size() == want.size();
+  for (std::size_t i = 0; same && i < got.size(); ++i) same = std::abs(got[i] - want[i]) < 1e-4f;
+  if (same) return testing::AssertionSuccess();
+  std::ostringstream text;
+  text << "got";
+  for (GLfloat x : got) text << ' ' << x;
+  text << "\nwant";
+  for (GLfloat x : want) text << ' ' << x;
+  return testing::AssertionFailure() << text.str();
+}
+
+TEST(GlSelect, UnfilledPolygonsWriteTheirEdgesAsLinesAndPointsAsMesaDoes) {
+  // Measured from Mesa 22.3 (OSMesa 64 × 64): a counter-clockwise triangle under GL_LINE is its
+  // edges (v2, v0), (v0, v1), (v1, v2), the first a GL_LINE_RESET_TOKEN; under GL_POINT its
+  // vertices; a back face under its own mode.
+  Context c;
+  c.bindSurface(64, 64);
+  const std::vector<glm::vec2> ccw = {{-0.5f, -0.5f}, {0.5f, -0.5f}, {0.0f, 0.5f}};
+  c.polygonMode(GL_FRONT, GL_LINE);
+  c.polygonMode(GL_BACK, GL_POINT);
+  EXPECT_EQ(
+      feedback2D(c, GL_TRIANGLES, ccw),
+      (std::vector<GLfloat>{kReset, 32, 48, 16, 16, kLine, 16, 16, 48, 16, kLine, 48, 16, 32, 48}));
+  const std::vector<glm::vec2> cw = {ccw[0], ccw[2], ccw[1]};
+  EXPECT_TRUE(sameValues(feedback2D(c, GL_TRIANGLES, cw),
+                         {kPoint, 16, 16, kPoint, 32, 48, kPoint, 48, 16}));
+  // The view volume's cut (x = 1) draws no edge, a user plane's (x = 0.25) does (Mesa's
+  // clipper, measured).
+  EXPECT_TRUE(
+      sameValues(feedback2D(c, GL_TRIANGLES, {{-0.5f, -0.5f}, {1.5f, -0.5f}, {0.0f, 0.5f}}),
+                 {kReset, 16, 16, 64, 16, kLine, 64, 80.0f / 3.0f, 32, 48, kLine, 32, 48, 16, 16}));
+  c.clipPlane(GL_CLIP_PLANE0, {-1.0f, 0.0f, 0.0f, 0.25f});
+  c.enable(GL_CLIP_PLANE0, true);
+  EXPECT_TRUE(sameValues(feedback2D(c, GL_TRIANGLES, ccw),
+                         {kReset, 16, 16, 40, 16, kLine, 40, 16, 40, 32,
+                          kLine,  40, 32, 32, 48, kLine, 32, 48, 16, 16}));
+  EXPECT_EQ(c.getError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+TEST(GlSelect, UnfilledPolygonsHonourEachVertexsEdgeFlag) {
+  // GL 2.1 §3.5.4 and §2.6.2: an edge is drawn when the flag of the vertex it starts at is
+  // set, in GL_POINT a vertex when its own is. (Mesa 22.3 loses every edge and vertex in
+  // feedback and selection once glEdgeFlag is called inside glBegin/glEnd: docs/gl.md.)
+  Context c;
+  c.bindSurface(64, 64);
+  const std::vector<glm::vec2> ccw = {{-0.5f, -0.5f}, {0.5f, -0.5f}, {0.0f, 0.5f}};
+  c.polygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  EXPECT_TRUE(sameValues(feedback2D(c, GL_TRIANGLES, ccw, {true, false, true}),
+                         {kReset, 32, 48, 16, 16, kLine, 16, 16, 48, 16}));
+  // A quad's diagonal is never drawn; its edges from v1 and v3 are flagged off here.
+  const std::vector<glm::vec2> quad = {{-0.5f, -0.5f}, {0.5f, -0.5f}, {0.5f, 0.5f}, {-0.5f, 0.5f}};
+  EXPECT_TRUE(sameValues(feedback2D(c, GL_QUADS, quad, {true, false, true, false}),
+                         {kReset, 16, 16, 48, 16, kLine, 48, 48, 16, 48}));
+  c.polygonMode(GL_FRONT_AND_BACK, GL_POINT);
+  EXPECT_TRUE(sameValues(feedback2D(c, GL_TRIANGLES, ccw, {false, true, true}),
+                         {kPoint, 48, 16, kPoint, 32, 48}));
+  // All flags off: nothing, and no hit in selection either.
+  EXPECT_TRUE(feedback2D(c, GL_TRIANGLES, ccw, {false, false, false}).empty());
+  GLuint hits[8] = {};
+  c.selectBuffer(8, hits);
+  c.renderMode(GL_SELECT);
+  c.pushName(7);
+  c.small.edgeFlag = GL_FALSE;
+  c.begin(GL_TRIANGLES);
+  for (const glm::vec2& v : ccw) c.vertex({v, 0.0f, 1.0f});
+  c.end();
+  c.small.edgeFlag = GL_TRUE;
+  c.begin(GL_TRIANGLES);
+  for (const glm::vec2& v : ccw) c.vertex({v, 0.5f, 1.0f});
+  c.end();
+  EXPECT_EQ(c.renderMode(GL_RENDER), 1);
+  EXPECT_EQ(hits[3], 7u);
   EXPECT_EQ(c.getError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
