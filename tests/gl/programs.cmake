@@ -170,7 +170,7 @@ gl_program(glut_wire_teapot GLUT MIN_EXACT 0.965 REASON
 
 # poly: glPolygonMode, glPolygonOffset, glPolygonStipple and edge flags on random state.
 gl_program(polygon_random MAX_OVER 24 REASON
-           "18 pixels in 4 of 64 cells (measured): where an outline or a fill meets a sliver of a folded quad strip or a non-convex polygon; the cause is not found (the offsets, read back as depths, agree with Mesa's to 1e-7)")
+           "18 pixels in 4 of 64 cells (measured), Mesa's draw module departing from GL 2.1, the spec kept (docs/gl.md): 15 from its polygon offset decided by a batch's first triangle's mode (offset_first_tri) rather than each polygon's, 2 from its polygon stipple applied to the unfilled faces' points in a batch with a filled triangle, 1 with the offsets not pinned further")
 
 # texpix: texture borders, glGetTexImage, pixel maps, stencil pixels, the pixel commands'
 # selection and feedback, fogged and textured pixel fragments, sized internal formats.
