@@ -74,6 +74,8 @@ gl_program(errors_invalid_value)
 gl_program(errors_begin_end)
 gl_program(errors_stack)
 gl_program(errors_limits)
+# texture size limits: GL_MAX_TEXTURE_SIZE, proxies at llvmpipe's 1 GiB, GL_OUT_OF_MEMORY
+gl_program(texture_limits)
 gl_program(osmesa_api)
 
 # GLUT solids
@@ -111,6 +113,7 @@ gl_program(fog)
 # pixels: the raster position, glBitmap, glDrawPixels, glCopyPixels, glReadPixels, the pixel
 # store, zoom and transfer, the accumulation buffer
 gl_program(raster_pos)
+gl_program(raster_clip_planes)
 gl_program(bitmap)
 gl_program(draw_pixels)
 gl_program(copy_pixels)
@@ -129,6 +132,8 @@ gl_program(clip_random MAX_OVER 1 REASON "one pixel where a clipped quad strip f
 # select: selection and feedback (GL 1.1 §5.2, §5.3)
 gl_program(select_feedback)
 gl_program(select_errors)
+# selection and feedback of unfilled polygons: the draw module's clip, then unfilled stage
+gl_program(select_unfilled)
 # tex: texture sampling on random state (filters x wraps x borders x formats x environments),
 # and mipmaps in perspective with every minification filter.
 gl_program(texture_states)
@@ -165,7 +170,7 @@ gl_program(glut_wire_teapot GLUT MIN_EXACT 0.965 REASON
 
 # poly: glPolygonMode, glPolygonOffset, glPolygonStipple and edge flags on random state.
 gl_program(polygon_random MAX_OVER 24 REASON
-           "18 pixels in 4 of 64 cells (measured): where an outline or a fill meets a sliver of a folded quad strip or a non-convex polygon; the cause is not found (the offsets, read back as depths, agree with Mesa's to 1e-7)")
+           "18 pixels in 4 of 64 cells (measured), Mesa's draw module departing from GL 2.1, the spec kept (docs/gl.md): 15 from its polygon offset decided by a batch's first triangle's mode (offset_first_tri) rather than each polygon's, 2 from its polygon stipple applied to the unfilled faces' points in a batch with a filled triangle, 1 with the offsets not pinned further")
 
 # texpix: texture borders, glGetTexImage, pixel maps, stencil pixels, the pixel commands'
 # selection and feedback, fogged and textured pixel fragments, sized internal formats.
