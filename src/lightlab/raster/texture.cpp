@@ -257,9 +257,56 @@ glm::vec4 applyTexEnv(TexEnvMode mode, const glm::vec4& cf, const glm::vec4& ct)
   return cf;
 }
 
+namespace {
+
+// sampleFixed's nearest texel (the 8-bit path's GL_NEAREST), forced inline into the loop below.
+[[gnu::always_inline]] inline glm::u8vec4 nearestTexel(const Image& m, TextureWrap wrapS,
+                                                       TextureWrap wrapT, glm::vec2 st) {
+  const float u = scaled(st.x, m.width, wrapS), v = scaled(st.y, m.height, wrapT);
+  return m.at(wrapIndex(int(floorOf(u)), m.width, wrapS),
+              wrapIndex(int(floorOf(v)), m.height, wrapT));
+}
+
+// textureInPlace for a texture sampled in 8-bit fixed point under GL_NEAREST (the ray tracer's
+// common case: a checker floor), its tests on the texture's state and the texture function made
+// once, not per hit: the texel as sampleTexture converts it (k / 255, looked up), then
+// applyTexEnv's MODULATE (cf·ct) or REPLACE (ct).
+template <TexEnvMode kMode, TextureWrap kWrapS, TextureWrap kWrapT>
+void nearestInPlace(const Image& m, const glm::vec2* st, glm::vec4* colour,
+                    const std::uint32_t* index, std::size_t n) {
+  for (std::size_t k = 0; k < n; ++k) {
+    glm::vec4& c = colour[index[k]];
+    const glm::vec4 ct = toFloat(nearestTexel(m, kWrapS, kWrapT, st[index[k]]));
+    c = kMode == TexEnvMode::Modulate ? c * ct : ct;
+  }
+}
+
+template <TexEnvMode kMode>
+void nearestInPlace(const Texture& t, const glm::vec2* st, glm::vec4* colour,
+                    const std::uint32_t* index, std::size_t n) {
+  const Image m = levelOf(t, 0);
+  const bool repeatS = t.wrapS == TextureWrap::Repeat, repeatT = t.wrapT == TextureWrap::Repeat;
+  constexpr TextureWrap kR = TextureWrap::Repeat, kE = TextureWrap::ClampToEdge;
+  if (repeatS && repeatT) return nearestInPlace<kMode, kR, kR>(m, st, colour, index, n);
+  if (repeatS) return nearestInPlace<kMode, kR, kE>(m, st, colour, index, n);
+  if (repeatT) return nearestInPlace<kMode, kE, kR>(m, st, colour, index, n);
+  nearestInPlace<kMode, kE, kE>(m, st, colour, index, n);
+}
+
+}  // namespace
+
 // (flatten: both calls inlined into the loop, so that no vec4 goes through memory between them.)
 [[gnu::flatten]] void textureInPlace(const Texture& texture, TexEnvMode mode, const glm::vec2* st,
                                      glm::vec4* colour, const std::uint32_t* index, std::size_t n) {
+  // (sampledInFixedPoint: both wraps Repeat or ClampToEdge.)
+  if (sampledInFixedPoint(texture) && texture.filter == TextureFilter::Nearest) {
+    if (mode == TexEnvMode::Modulate) {
+      return nearestInPlace<TexEnvMode::Modulate>(texture, st, colour, index, n);
+    }
+    if (mode == TexEnvMode::Replace) {
+      return nearestInPlace<TexEnvMode::Replace>(texture, st, colour, index, n);
+    }
+  }
   for (std::size_t k = 0; k < n; ++k) {
     glm::vec4& c = colour[index[k]];
     c = applyTexEnv(mode, c, sampleTexture(texture, st[index[k]]));
