@@ -30,42 +30,7 @@ void CameraRays::ray(double xw, double yw, glm::vec3& org, glm::vec3& dir) const
 }
 
 void CameraRays::rays(const glm::dvec2* pos, std::size_t n, glm::vec3* org, glm::vec3* dir) const {
-  // ray()'s operations in the same order: the sums into planes, then the divisions plane by
-  // plane (vectorizable), then the conversions.
-  constexpr std::size_t kChunk = 16;
-  double nearP[4][kChunk], farP[4][kChunk];
-  for (std::size_t first = 0; first < n; first += kChunk) {
-    const std::size_t m = std::min(kChunk, n - first);
-    bool haveY = false;
-    double lastY = 0.0;
-    glm::dvec4 yTerm{0.0};
-    for (std::size_t i = 0; i < m; ++i) {
-      const glm::dvec2& p = pos[first + i];
-      const double xNdc = 2.0 * p.x / double(width) - 1.0;
-      if (!haveY || p.y != lastY) {
-        const double yNdc = 2.0 * p.y / double(height) - 1.0;
-        yTerm = viewFromClip[1] * yNdc;
-        lastY = p.y;
-        haveY = true;
-      }
-      const glm::dvec4 xy = viewFromClip[0] * xNdc + yTerm;
-      const glm::dvec4 nearClip = xy + nearZw;
-      const glm::dvec4 farClip = xy + farZw;
-      for (int k = 0; k < 4; ++k) nearP[k][i] = nearClip[k], farP[k][i] = farClip[k];
-    }
-    for (int k = 0; k < 3; ++k) {
-      for (std::size_t i = 0; i < m; ++i) {
-        nearP[k][i] /= nearP[3][i];
-        farP[k][i] /= farP[3][i];
-      }
-    }
-    for (std::size_t i = 0; i < m; ++i) {
-      const glm::dvec3 pNear(nearP[0][i], nearP[1][i], nearP[2][i]);
-      const glm::dvec3 pFar(farP[0][i], farP[1][i], farP[2][i]);
-      org[first + i] = glm::vec3(pNear);
-      dir[first + i] = glm::vec3(pFar - pNear);
-    }
-  }
+  raysInline(pos, n, org, dir);
 }
 
 }  // namespace lightlab

@@ -293,7 +293,7 @@ class Tracer {
     points_.resize(n);
     orgs_.resize(n);
     dirs_.resize(n);
-    f_.camera.rays(pos, n, orgs_.data(), dirs_.data());
+    f_.camera.raysInline(pos, n, orgs_.data(), dirs_.data());
     primaryRays += n;
     if (mode_ != DepthMode::Nothing) {
       tracePrimary(orgs_.data(), dirs_.data(), n, hits_.data());
