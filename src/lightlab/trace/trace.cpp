@@ -11,6 +11,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <memory>
@@ -41,6 +42,13 @@ HWY_BEFORE_NAMESPACE();
 namespace lightlab::trace::detail {
 namespace HWY_NAMESPACE {
 namespace {
+
+namespace hn = hwy::HWY_NAMESPACE;
+using DF = hn::ScalableTag<float>;
+using DI = hn::RebindToSigned<DF>;
+using VF = hn::Vec<DF>;
+using VI = hn::Vec<DI>;
+using MF = hn::Mask<DF>;
 
 // Pixels per tile side: a tile is one task, its rays go to Embree as streams (RayStream).
 constexpr int kTile = 32;
@@ -262,6 +270,14 @@ class Tracer {
           lightMatters_[(i * 2 + std::size_t(side)) * lightCount_ + l] = lightCanMatter(
               f_.objects[i].lighting, side == 1 ? Face::Back : Face::Front, l, g_.scalesAmbient);
         }
+      }
+    }
+    // The same, light-major as int32 for the lanes of phongRays.
+    const std::size_t keys = f_.objects.size() * 2;
+    mattersByLight_.resize(lightCount_ * keys);
+    for (std::size_t l = 0; l < lightCount_; ++l) {
+      for (std::size_t k = 0; k < keys; ++k) {
+        mattersByLight_[l * keys + k] = lightMatters_[k * lightCount_ + l] ? -1 : 0;
       }
     }
     for (const ObjectOptics& o : g_.optics) {
@@ -531,9 +547,12 @@ class Tracer {
         most += g_.shadows[l].radius > 0.0f ? std::size_t(g_.shadows[l].samples) : 1;
       sampled = sampled || (g_.shadows[l].on && g_.shadows[l].radius > 0.0f);
     }
-    shadowStream_.resize(n * most, detail::kShadowMask);
-    shadowSlot_.resize(n * most);  // written by index, as the stream
+    // (phongRays' compressed stores may write a vector's lanes past the last ray.)
+    const std::size_t slack = hn::Lanes(DF());
+    shadowStream_.resize(n * most + slack, detail::kShadowMask);
+    slotIndex_.resize(n * most + slack), slotWeight_.resize(n * most + slack);  // as the stream
     std::size_t m = 0;
+    const bool phong = s_.shading == Shading::Phong;
     // Each hit's unit geometric normal on the side its ray came from (zero: none), and the
     // origin of its shadow rays: off the surface by a self-intersection epsilon, along that
     // normal (then `bias` along the ray to the light is skipped, tnear, as the shadow maps' bias
@@ -555,7 +574,7 @@ class Tracer {
       hitOrg_[i] = p + hitN_[i] * epsilon;
       lit_.push_back(std::uint32_t(i));
     }
-    const bool phong = s_.shading == Shading::Phong;
+    if (phong) litPlanes(hits);
     for (std::size_t l = 0; l < lightCount; ++l) {
       const detail::LightRays& rays = g_.shadows[l];
       if (!rays.on) continue;
@@ -576,6 +595,10 @@ class Tracer {
         // otherwise), so that facing and cone tests that change from pixel to pixel cost no
         // mispredictions.
         const float far = directional ? std::numeric_limits<float>::infinity() : 0.9999f;
+        if (phong) {
+          m = phongRays(l, n, centre, directional, far, directionalNear, rays.bias, m);
+          continue;
+        }
         for (const std::uint32_t i : lit_) {
           const glm::vec3& p = points_[i];
           const glm::vec3 toLight = directional ? centre : centre - p;
@@ -585,7 +608,7 @@ class Tracer {
           const glm::vec3& org = hitOrg_[i];
           const glm::vec3 dir = directional ? centre : centre - org;
           shadowStream_.setRay(m, org, dir, far, directional ? directionalNear : nearOf(dir));
-          shadowSlot_[m] = {std::uint32_t(l * n + i), 1.0f};
+          slotIndex_[m] = std::int32_t(l * n + i), slotWeight_[m] = 1.0f;
           vis[i] = needed ? 0.0f : 1.0f;
           m += needed ? 1 : 0;
         }
@@ -615,7 +638,7 @@ class Tracer {
           target += rays.radius * glm::vec3(r * std::cos(phi), r * std::sin(phi), z);
           // Toward a point of the light: up to just short of it.
           const glm::vec3 dir = target - org;
-          shadowSlot_[m] = {std::uint32_t(l * n + i), 1.0f / float(count)};
+          slotIndex_[m] = std::int32_t(l * n + i), slotWeight_[m] = 1.0f / float(count);
           shadowStream_.setRay(m++, org, dir, 0.9999f, nearOf(dir));
         }
       }
@@ -628,11 +651,116 @@ class Tracer {
     }
     // rtcOccluded sets tfar to −∞ for a ray that hit something (adding 0 changes no value).
     for (std::size_t j = 0; j < m; ++j) {
-      vis_[shadowSlot_[j].index] += shadowStream_.tfar[j] >= 0.0f ? shadowSlot_[j].weight : 0.0f;
+      vis_[slotIndex_[j]] += shadowStream_.tfar[j] >= 0.0f ? slotWeight_[j] : 0.0f;
     }
     if (sampled) {
       for (float& v : vis_) v = std::min(v, 1.0f);  // 16 × 1/16 may round above 1
     }
+  }
+
+  // Phong's lit hits as planes for phongRays (lit_ order, padded to whole vectors with hits of
+  // key 0 — object 0's front, a valid table index — that no lane uses).
+  void litPlanes(const PixelHit* hits) {
+    const std::size_t count = lit_.size(), lanes = hn::Lanes(DF());
+    const std::size_t padded = (count + lanes - 1) / lanes * lanes;
+    for (auto* plane : {&litP_[0], &litP_[1], &litP_[2], &litN_[0], &litN_[1], &litN_[2], &litO_[0],
+                        &litO_[1], &litO_[2]}) {
+      plane->resize(padded);
+    }
+    litKey_.resize(padded), litIndex_.resize(padded);
+    for (std::size_t j = 0; j < count; ++j) {
+      const std::uint32_t i = lit_[j];
+      const PixelHit& h = hits[i];
+      for (int k = 0; k < 3; ++k) {
+        litP_[k][j] = points_[i][k], litN_[k][j] = hitN_[i][k], litO_[k][j] = hitOrg_[i][k];
+      }
+      litKey_[j] = h.object * 2 + (h.back ? 1 : 0);
+      litIndex_[j] = std::int32_t(i);
+    }
+    for (std::size_t j = count; j < padded; ++j) {
+      for (auto* plane : {&litP_[0], &litP_[1], &litP_[2], &litN_[0], &litN_[1], &litN_[2],
+                          &litO_[0], &litO_[1], &litO_[2]}) {
+        (*plane)[j] = 0.0f;
+      }
+      litKey_[j] = 0, litIndex_[j] = 0;
+    }
+  }
+
+  // The shadow rays of light l (a point, or a direction, without radius) from Phong's lit hits,
+  // a vector of hits at a time: the scalar loop of visibility() (phongContributes' tests, the
+  // same operations in the same order, so the same rays), the rays needed compressed into the
+  // stream from m on. Sets vis_ to 0 where a ray is cast; returns the stream's new end.
+  std::size_t phongRays(std::size_t l, std::size_t n, const glm::vec3& centre, bool directional,
+                        float far, float directionalNear, float bias, std::size_t m) {
+    const DF df;
+    const DI di;
+    const std::size_t lanes = hn::Lanes(df), count = lit_.size();
+    const std::size_t start = m;
+    auto dot = [](VF ax, VF ay, VF az, VF bx, VF by, VF bz) {
+      return hn::Add(hn::Add(hn::Mul(ax, bx), hn::Mul(ay, by)), hn::Mul(az, bz));
+    };
+    const VF zero = hn::Zero(df);
+    const VF cx = hn::Set(df, centre.x), cy = hn::Set(df, centre.y), cz = hn::Set(df, centre.z);
+    const SpotTest& spot = spots_[l];
+    const VF sx = hn::Set(df, spot.point.x), sy = hn::Set(df, spot.point.y),
+             sz = hn::Set(df, spot.point.z);
+    const VF ax = hn::Set(df, spot.axis.x), ay = hn::Set(df, spot.axis.y),
+             az = hn::Set(df, spot.axis.z);
+    const VF cc = hn::Set(df, spot.cut * spot.cut);  // c·c·vv is (c·c)·vv
+    const VF biasV = hn::Set(df, bias), nearDir = hn::Set(df, directionalNear);
+    const VF farV = hn::Set(df, far), one = hn::Set(df, 1.0f);
+    const VI slotBase = hn::Set(di, std::int32_t(l * n));
+    const std::int32_t* matters = &mattersByLight_[l * f_.objects.size() * 2];
+    RayStream& st = shadowStream_;
+    for (std::size_t j = 0; j < count; j += lanes) {
+      const VF px = hn::LoadU(df, &litP_[0][j]), py = hn::LoadU(df, &litP_[1][j]),
+               pz = hn::LoadU(df, &litP_[2][j]);
+      const VF tx = directional ? cx : hn::Sub(cx, px), ty = directional ? cy : hn::Sub(cy, py),
+               tz = directional ? cz : hn::Sub(cz, pz);
+      const MF facing = hn::Gt(dot(tx, ty, tz, hn::LoadU(df, &litN_[0][j]),
+                                   hn::LoadU(df, &litN_[1][j]), hn::LoadU(df, &litN_[2][j])),
+                               zero);
+      MF needed = hn::And(
+          facing,
+          hn::RebindMask(
+              df, hn::Ne(hn::GatherIndex(di, matters, hn::LoadU(di, &litKey_[j])), hn::Zero(di))));
+      if (spot.on) {
+        const VF vx = spot.directional ? sx : hn::Sub(sx, px),
+                 vy = spot.directional ? sy : hn::Sub(sy, py),
+                 vz = spot.directional ? sz : hn::Sub(sz, pz);
+        const VF d = hn::Neg(dot(vx, vy, vz, ax, ay, az)), vv = dot(vx, vy, vz, vx, vy, vz);
+        const VF dd = hn::Mul(d, d), ccvv = hn::Mul(cc, vv);
+        const MF outside = spot.cut > 0.0f ? hn::Or(hn::Le(d, zero), hn::Lt(dd, ccvv))
+                                           : hn::And(hn::Lt(d, zero), hn::Gt(dd, ccvv));
+        needed = hn::AndNot(hn::And(hn::Gt(vv, zero), outside), needed);
+      }
+      needed = hn::And(needed, hn::FirstN(df, count - j));
+      const VF ox = hn::LoadU(df, &litO_[0][j]), oy = hn::LoadU(df, &litO_[1][j]),
+               oz = hn::LoadU(df, &litO_[2][j]);
+      const VF dx = directional ? cx : hn::Sub(cx, ox), dy = directional ? cy : hn::Sub(cy, oy),
+               dz = directional ? cz : hn::Sub(cz, oz);
+      VF nearV = nearDir;
+      if (!directional) {
+        const VF length = hn::Sqrt(dot(dx, dy, dz, dx, dy, dz));
+        nearV = hn::IfThenElseZero(hn::Gt(length, zero), hn::Div(biasV, length));
+      }
+      const std::size_t k = hn::CountTrue(df, needed);
+      if (k == 0) continue;
+      hn::CompressStore(ox, needed, df, &st.orgX[m]);
+      hn::CompressStore(oy, needed, df, &st.orgY[m]);
+      hn::CompressStore(oz, needed, df, &st.orgZ[m]);
+      hn::CompressStore(dx, needed, df, &st.dirX[m]);
+      hn::CompressStore(dy, needed, df, &st.dirY[m]);
+      hn::CompressStore(dz, needed, df, &st.dirZ[m]);
+      hn::CompressStore(nearV, needed, df, &st.tnear[m]);
+      hn::CompressStore(farV, needed, df, &st.tfar[m]);
+      hn::CompressStore(one, needed, df, &slotWeight_[m]);
+      hn::CompressStore(hn::Add(slotBase, hn::LoadU(di, &litIndex_[j])), hn::RebindMask(di, needed),
+                        di, &slotIndex_[m]);
+      m += k;
+    }
+    for (std::size_t k = start; k < m; ++k) vis_[slotIndex_[k]] = 0.0f;
+    return m;
   }
 
   // Whether light l's terms at hit h (at eye position p) can be anything but zero, so that its
@@ -923,10 +1051,6 @@ class Tracer {
   Scratch<std::uint32_t> order_;
   std::vector<std::size_t> groupStart_;
   // Shadows: visibility per hit and light, the shadow rays of a batch, Phong's planes, shares.
-  struct Slot {
-    std::uint32_t index;
-    float weight;
-  };
   std::vector<float> vis_, visPlanes_, visOfHit_;
   std::size_t visCount_ = 0;  // the hits vis_ has planes of
   Scratch<glm::vec3> hitN_, hitOrg_;
@@ -934,13 +1058,21 @@ class Tracer {
   RayStream stream_, shadowStream_;
   // Phong: lightMatters_[(object·2 + back)·lights + l] (lightCanMatter).
   std::vector<unsigned char> lightMatters_;
+  // The same per light: mattersByLight_[l·objects·2 + object·2 + back], −1 or 0.
+  Scratch<std::int32_t> mattersByLight_;
+  // Phong's lit hits for phongRays (litPlanes): point, normal, shadow-ray origin, (object·2 +
+  // back) and hit index, per lit_ entry.
+  Scratch<float> litP_[3], litN_[3], litO_[3];
+  Scratch<std::int32_t> litKey_, litIndex_;
   std::vector<SpotTest> spots_;
   // shadeHits' rays under `secondary` (else null), and Phong's viewer planes for them.
   const glm::vec3* viewerDirs_ = nullptr;
   float viewer_[3][kBatch];
   std::size_t lightCount_ = 0;
   std::vector<const float*> visPointers_;
-  Scratch<Slot> shadowSlot_;
+  // Per shadow ray: the vis_ entry it adds to and its weight.
+  Scratch<std::int32_t> slotIndex_;
+  Scratch<float> slotWeight_;
   PointShares shares_;
 };
 
