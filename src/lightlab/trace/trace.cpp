@@ -1087,6 +1087,25 @@ glm::u8vec4 toBytes(const glm::vec4& c) {
   return {toUnorm8(c.r), toUnorm8(c.g), toUnorm8(c.b), toUnorm8(c.a)};
 }
 
+// toBytes of pixels c[0 … n) into out[0 … n), a vector of channels at a time: toUnorm8's
+// operations (0 unless c > 0, min(c, 1)·255 rounded by ± 2²³), so the same bytes.
+void toBytes(const glm::vec4* c, std::size_t n, glm::u8vec4* out) {
+  const DF df;
+  const hn::Rebind<std::uint8_t, DF> d8;
+  const std::size_t lanes = hn::Lanes(df), count = 4 * n;
+  const float* in = &c[0].r;
+  std::uint8_t* bytes = &out[0].r;
+  const VF one = hn::Set(df, 1.0f), scale = hn::Set(df, 255.0f), shift = hn::Set(df, 8388608.0f);
+  std::size_t i = 0;
+  for (; i + lanes <= count; i += lanes) {
+    const VF v = hn::LoadU(df, in + i);
+    const VF x = hn::Mul(hn::Min(v, one), scale);
+    const VF r = hn::IfThenElseZero(hn::Gt(v, hn::Zero(df)), hn::Sub(hn::Add(x, shift), shift));
+    hn::StoreU(hn::DemoteTo(d8, hn::ConvertTo(DI(), r)), d8, bytes + i);
+  }
+  for (; i < count; ++i) bytes[i] = toUnorm8(in[i]);
+}
+
 float maxDifference(const glm::vec4& a, const glm::vec4& b) {
   const glm::vec4 d = glm::abs(a - b);
   return std::max({d.r, d.g, d.b, d.a});
@@ -1116,13 +1135,15 @@ struct Tiles {
         for (int x = 0; x < w; ++x) pos[y * w + x] = {double(x0 + x) + ox, double(y0 + y) + oy};
       }
       tracer.samples(pos, std::size_t(w * h), colour);
+      if (pass == Pass::Centres) {
+        for (int y = 0; y < h; ++y) {
+          toBytes(colour + y * w, std::size_t(w), &image.at(x0, scene.height - 1 - (y0 + y)));
+        }
+        return;
+      }
       for (int y = 0; y < h; ++y) {
         for (int x = 0; x < w; ++x) {
           const glm::vec4& c = colour[y * w + x];
-          if (pass == Pass::Centres) {
-            put(x0 + x, y0 + y, c);
-            continue;
-          }
           glm::vec4& total =
               sum[std::size_t(y0 + y) * std::size_t(scene.width) + std::size_t(x0 + x)];
           total += clamp01(c);
