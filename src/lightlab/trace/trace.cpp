@@ -453,7 +453,26 @@ class Tracer {
   void intersect(const glm::vec3* org, const glm::vec3* dir, std::size_t n, float tfar,
                  CullMode cull) {
     stream_.resize(n, kSeenMask);
-    for (std::size_t i = 0; i < n; ++i) stream_.set(i, org[i], dir[i], tfar);
+    // RayStream::set, a vector of rays at a time.
+    const DF df;
+    const hn::RebindToUnsigned<DF> du;
+    const std::size_t lanes = hn::Lanes(df);
+    const VF zero = hn::Zero(df), far = hn::Set(df, tfar);
+    const auto invalid = hn::Set(du, RTC_INVALID_GEOMETRY_ID);
+    RayStream& st = stream_;
+    std::size_t i = 0;
+    for (; i + lanes <= n; i += lanes) {
+      VF x, y, z;
+      hn::LoadInterleaved3(df, &org[i].x, x, y, z);
+      hn::StoreU(x, df, &st.orgX[i]), hn::StoreU(y, df, &st.orgY[i]),
+          hn::StoreU(z, df, &st.orgZ[i]);
+      hn::LoadInterleaved3(df, &dir[i].x, x, y, z);
+      hn::StoreU(x, df, &st.dirX[i]), hn::StoreU(y, df, &st.dirY[i]),
+          hn::StoreU(z, df, &st.dirZ[i]);
+      hn::StoreU(zero, df, &st.tnear[i]), hn::StoreU(far, df, &st.tfar[i]);
+      hn::StoreU(invalid, du, &st.geomID[i]), hn::StoreU(invalid, du, &st.instID[i]);
+    }
+    for (; i < n; ++i) stream_.set(i, org[i], dir[i], tfar);
     RayContext c = context(nullptr, cull, true);
     const RTCRayHitNp rh = stream_.rayHits();
     rtcIntersectNp(f_.rtc, &c, &rh, unsigned(n));
@@ -513,15 +532,56 @@ class Tracer {
       return;
     }
     intersect(org, dir, n, 1.0f, s_.raster.cull);
+    // The hits' points, then GL's depth test against the clear depth for all of them (a vector
+    // at a time), then the hits that pass.
     for (std::size_t k = 0; k < n; ++k) {
+      points_[k] = glm::vec3(0.0f);
       if (stream_.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
-      const unsigned object = stream_.geomID[k], prim = stream_.primID[k];
-      const float u = stream_.u[k], v = stream_.v[k];
-      const glm::vec3 p = pointOf(f_.objects[object], prim, u, v);
-      if (!depthPasses(s_.raster.depthFunc, windowDepth(p), clearDepth)) continue;
-      resolve(out[k], object, prim, u, v, dir[k]);
-      points_[k] = p;
+      points_[k] =
+          pointOf(f_.objects[stream_.geomID[k]], stream_.primID[k], stream_.u[k], stream_.v[k]);
     }
+    passes_.resize(n);
+    depthTests(n, clearDepth);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (stream_.geomID[k] == RTC_INVALID_GEOMETRY_ID || passes_[k] == 0.0f) continue;
+      resolve(out[k], stream_.geomID[k], stream_.primID[k], stream_.u[k], stream_.v[k], dir[k]);
+    }
+  }
+
+  // passes_[k] = depthPasses(func, windowDepth(points_[k]), stored) ? 1 : 0 for k < n, a vector
+  // at a time for the functions DepthMode::Nearest uses (windowDepth's operations in its order:
+  // glm's M·v is (M[0]·x + M[1]·y) + (M[2]·z + M[3]·w)); the others one by one.
+  void depthTests(std::size_t n, float stored) {
+    const DepthFunc func = s_.raster.depthFunc;
+    const DF df;
+    const std::size_t lanes = hn::Lanes(df);
+    std::size_t k = 0;
+    if (func == DepthFunc::Less || func == DepthFunc::LessEqual || func == DepthFunc::Greater ||
+        func == DepthFunc::GreaterEqual) {
+      const glm::mat4& m = f_.camera.clipFromView;
+      const float dn = std::clamp(s_.raster.depthNear, 0.0f, 1.0f);
+      const float df_ = std::clamp(s_.raster.depthFar, 0.0f, 1.0f);
+      const VF z0 = hn::Set(df, m[0].z), z1 = hn::Set(df, m[1].z), z2 = hn::Set(df, m[2].z),
+               z3 = hn::Set(df, m[3].z);
+      const VF w0 = hn::Set(df, m[0].w), w1 = hn::Set(df, m[1].w), w2 = hn::Set(df, m[2].w),
+               w3 = hn::Set(df, m[3].w);
+      const VF nearV = hn::Set(df, dn), range = hn::Set(df, df_ - dn);
+      const VF one = hn::Set(df, 1.0f), half = hn::Set(df, 0.5f), storedV = hn::Set(df, stored);
+      for (; k + lanes <= n; k += lanes) {
+        VF x, y, z;
+        hn::LoadInterleaved3(df, &points_[k].x, x, y, z);
+        const VF cz = hn::Add(hn::Add(hn::Mul(z0, x), hn::Mul(z1, y)), hn::Add(hn::Mul(z2, z), z3));
+        const VF cw = hn::Add(hn::Add(hn::Mul(w0, x), hn::Mul(w1, y)), hn::Add(hn::Mul(w2, z), w3));
+        const VF zw = hn::Add(nearV, hn::Mul(hn::Mul(range, hn::Add(hn::Div(cz, cw), one)), half));
+        const MF pass = func == DepthFunc::Less        ? hn::Lt(zw, storedV)
+                        : func == DepthFunc::LessEqual ? hn::Le(zw, storedV)
+                        : func == DepthFunc::Greater   ? hn::Gt(zw, storedV)
+                                                       : hn::Ge(zw, storedV);
+        hn::StoreU(hn::IfThenElseZero(pass, one), df, &passes_[k]);
+      }
+    }
+    for (; k < n; ++k)
+      passes_[k] = depthPasses(func, windowDepth(points_[k]), stored) ? 1.0f : 0.0f;
   }
 
   // Each light's visibility from each hit (vis_[l·n + i], a plane per light), by shadow rays
@@ -1043,6 +1103,7 @@ class Tracer {
   std::vector<HitRecord> scratch_;
   std::vector<PixelHit> hits_;
   Scratch<glm::vec3> points_;  // per hit of hits_: its eye-space point (pointOf)
+  Scratch<float> passes_;      // tracePrimary: per hit 1 where it passes the depth test, else 0
   Scratch<glm::vec3> orgs_, dirs_, nextOrgs_, nextDirs_;
   Scratch<Path> paths_, nextPaths_;
   Scratch<glm::vec4> local_, primary_;
