@@ -270,7 +270,14 @@ void BM_TraceFrame(benchmark::State& state) {
   const Scene scene = raytraceScene(SceneOptions{});
   std::vector<Image> kept;
   kept.push_back(trace::render(scene, {.threads = 2}));  // warm-up: Embree's device, the pool
-  for (auto _ : state) kept.push_back(trace::render(scene, {.threads = 2}));
+  double build = 0.0, traced = 0.0;
+  for (auto _ : state) {
+    trace::TraceStats stats;
+    kept.push_back(trace::render(scene, {.threads = 2}, &stats));
+    build += stats.buildSeconds, traced += stats.traceSeconds;
+  }
+  state.counters["build_ms"] = benchmark::Counter(1e3 * build / double(state.iterations()));
+  state.counters["trace_ms"] = benchmark::Counter(1e3 * traced / double(state.iterations()));
   state.SetLabel(which == 0 ? "chosen " + simd::targetName(simd::chosenTarget())
                             : simd::targetName(targets[which - 1]));
 }
