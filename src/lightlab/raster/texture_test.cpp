@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
+#include <vector>
 
 namespace lightlab::raster {
 namespace {
@@ -90,6 +92,65 @@ TEST(Texture, NearestTakesTheFloorsTexelAtEveryBoundary) {
       EXPECT_EQ(sampleTexture(t, {s, 0.5f}).r, float(i) / 255.0f) << "s = " << s;
     }
   }
+}
+
+// textureInPlace (the ray tracer's: a group's hits at once, with its own loop for the 8-bit
+// GL_NEAREST path under MODULATE and REPLACE) gives each colour the value of
+// applyTexEnv(mode, colour, sampleTexture(texture, st)), bit for bit: every mode, both filters,
+// each pair of wraps, the float path, coordinates on and off the texels' edges, outside [0, 1],
+// huge and non-finite, and an index list that skips and repeats nothing in order.
+TEST(Texture, InPlaceIsTheSampleThenTheEnvironmentBitForBit) {
+  Texture t;
+  t.width = 5;
+  t.height = 3;
+  for (int i = 0; i < t.width * t.height; ++i) {
+    t.texels.push_back({std::uint8_t(17 * i), std::uint8_t(255 - 13 * i), std::uint8_t(7 * i + 1),
+                        std::uint8_t(200 - 9 * i)});
+  }
+  const float inf = std::numeric_limits<float>::infinity();
+  std::vector<glm::vec2> st;
+  const float edges[] = {0.0f, -0.0f,  0.2f,          0.2f - 1e-7f, 0.4f,     0.5f,  1.0f,
+                         1.3f, -0.35f, -2.0f,         7.99f,        1e6f,     -1e9f, 3e38f,
+                         inf,  -inf,   std::nanf(""), 0.6666667f,   0.999999f};
+  for (const float s : edges) {
+    for (const float r : edges) st.push_back({s, r});
+  }
+  const std::size_t n = st.size();
+  std::vector<std::uint32_t> index(n);
+  for (std::size_t i = 0; i < n; ++i)
+    index[i] = std::uint32_t((i * 7) % n);  // 7 ∤ n: a permutation
+  ASSERT_NE(n % 7, 0u);
+  std::vector<glm::vec4> before(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    before[i] = {0.1f + 0.003f * float(i % 97), 0.9f - 0.002f * float(i % 89), 0.5f, 0.75f};
+  }
+  const TexEnvMode modes[] = {TexEnvMode::Modulate, TexEnvMode::Replace, TexEnvMode::Decal,
+                              TexEnvMode::Blend, TexEnvMode::Add};
+  const TextureWrap wraps[] = {TextureWrap::Repeat, TextureWrap::ClampToEdge, TextureWrap::Clamp};
+  int cases = 0;
+  for (const TextureFilter filter : {TextureFilter::Nearest, TextureFilter::Linear}) {
+    for (const TextureWrap ws : wraps) {
+      for (const TextureWrap wt : wraps) {
+        for (const bool floatPath : {false, true}) {
+          for (const TexEnvMode mode : modes) {
+            t.filter = filter, t.wrapS = ws, t.wrapT = wt, t.floatPath = floatPath;
+            std::vector<glm::vec4> got = before;
+            textureInPlace(t, mode, st.data(), got.data(), index.data(), n);
+            for (std::size_t i = 0; i < n; ++i) {
+              const glm::vec4 want = applyTexEnv(mode, before[i], sampleTexture(t, st[i]));
+              ASSERT_EQ(std::memcmp(&got[i], &want, sizeof want), 0)
+                  << "case " << cases << " st (" << st[i].x << ", " << st[i].y << ") got ("
+                  << got[i].r << ", " << got[i].g << ", " << got[i].b << ", " << got[i].a
+                  << ") want (" << want.r << ", " << want.g << ", " << want.b << ", " << want.a
+                  << ")";
+            }
+            ++cases;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(cases, 2 * 3 * 3 * 2 * 5);
 }
 
 TEST(Texture, EnvironmentModes) {
