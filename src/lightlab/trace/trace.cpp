@@ -11,7 +11,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <memory>
@@ -560,12 +559,12 @@ class Tracer {
         func == DepthFunc::GreaterEqual) {
       const glm::mat4& m = f_.camera.clipFromView;
       const float dn = std::clamp(s_.raster.depthNear, 0.0f, 1.0f);
-      const float df_ = std::clamp(s_.raster.depthFar, 0.0f, 1.0f);
+      const float fa = std::clamp(s_.raster.depthFar, 0.0f, 1.0f);
       const VF z0 = hn::Set(df, m[0].z), z1 = hn::Set(df, m[1].z), z2 = hn::Set(df, m[2].z),
                z3 = hn::Set(df, m[3].z);
       const VF w0 = hn::Set(df, m[0].w), w1 = hn::Set(df, m[1].w), w2 = hn::Set(df, m[2].w),
                w3 = hn::Set(df, m[3].w);
-      const VF nearV = hn::Set(df, dn), range = hn::Set(df, df_ - dn);
+      const VF nearV = hn::Set(df, dn), range = hn::Set(df, fa - dn);
       const VF one = hn::Set(df, 1.0f), half = hn::Set(df, 0.5f), storedV = hn::Set(df, stored);
       for (; k + lanes <= n; k += lanes) {
         VF x, y, z;
