@@ -42,6 +42,13 @@ namespace lightlab::trace::detail {
 namespace HWY_NAMESPACE {
 namespace {
 
+namespace hn = hwy::HWY_NAMESPACE;
+using DF = hn::ScalableTag<float>;
+using DI = hn::RebindToSigned<DF>;
+using VF = hn::Vec<DF>;
+using VI = hn::Vec<DI>;
+using MF = hn::Mask<DF>;
+
 // Pixels per tile side: a tile is one task, its rays go to Embree as streams (RayStream).
 constexpr int kTile = 32;
 constexpr int kTilePixels = kTile * kTile;
@@ -264,6 +271,14 @@ class Tracer {
         }
       }
     }
+    // The same, light-major as int32 for the lanes of phongRays.
+    const std::size_t keys = f_.objects.size() * 2;
+    mattersByLight_.resize(lightCount_ * keys);
+    for (std::size_t l = 0; l < lightCount_; ++l) {
+      for (std::size_t k = 0; k < keys; ++k) {
+        mattersByLight_[l * keys + k] = lightMatters_[k * lightCount_ + l] ? -1 : 0;
+      }
+    }
     for (const ObjectOptics& o : g_.optics) {
       optics_ = optics_ || o.any();
       hasOptics_.push_back(o.any() ? 1 : 0);
@@ -293,7 +308,7 @@ class Tracer {
     points_.resize(n);
     orgs_.resize(n);
     dirs_.resize(n);
-    f_.camera.rays(pos, n, orgs_.data(), dirs_.data());
+    f_.camera.raysInline(pos, n, orgs_.data(), dirs_.data());
     primaryRays += n;
     if (mode_ != DepthMode::Nothing) {
       tracePrimary(orgs_.data(), dirs_.data(), n, hits_.data());
@@ -437,7 +452,26 @@ class Tracer {
   void intersect(const glm::vec3* org, const glm::vec3* dir, std::size_t n, float tfar,
                  CullMode cull) {
     stream_.resize(n, kSeenMask);
-    for (std::size_t i = 0; i < n; ++i) stream_.set(i, org[i], dir[i], tfar);
+    // RayStream::set, a vector of rays at a time.
+    const DF df;
+    const hn::RebindToUnsigned<DF> du;
+    const std::size_t lanes = hn::Lanes(df);
+    const VF zero = hn::Zero(df), far = hn::Set(df, tfar);
+    const auto invalid = hn::Set(du, RTC_INVALID_GEOMETRY_ID);
+    RayStream& st = stream_;
+    std::size_t i = 0;
+    for (; i + lanes <= n; i += lanes) {
+      VF x, y, z;
+      hn::LoadInterleaved3(df, &org[i].x, x, y, z);
+      hn::StoreU(x, df, &st.orgX[i]), hn::StoreU(y, df, &st.orgY[i]),
+          hn::StoreU(z, df, &st.orgZ[i]);
+      hn::LoadInterleaved3(df, &dir[i].x, x, y, z);
+      hn::StoreU(x, df, &st.dirX[i]), hn::StoreU(y, df, &st.dirY[i]),
+          hn::StoreU(z, df, &st.dirZ[i]);
+      hn::StoreU(zero, df, &st.tnear[i]), hn::StoreU(far, df, &st.tfar[i]);
+      hn::StoreU(invalid, du, &st.geomID[i]), hn::StoreU(invalid, du, &st.instID[i]);
+    }
+    for (; i < n; ++i) stream_.set(i, org[i], dir[i], tfar);
     RayContext c = context(nullptr, cull, true);
     const RTCRayHitNp rh = stream_.rayHits();
     rtcIntersectNp(f_.rtc, &c, &rh, unsigned(n));
@@ -497,15 +531,56 @@ class Tracer {
       return;
     }
     intersect(org, dir, n, 1.0f, s_.raster.cull);
+    // The hits' points, then GL's depth test against the clear depth for all of them (a vector
+    // at a time), then the hits that pass.
     for (std::size_t k = 0; k < n; ++k) {
+      points_[k] = glm::vec3(0.0f);
       if (stream_.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
-      const unsigned object = stream_.geomID[k], prim = stream_.primID[k];
-      const float u = stream_.u[k], v = stream_.v[k];
-      const glm::vec3 p = pointOf(f_.objects[object], prim, u, v);
-      if (!depthPasses(s_.raster.depthFunc, windowDepth(p), clearDepth)) continue;
-      resolve(out[k], object, prim, u, v, dir[k]);
-      points_[k] = p;
+      points_[k] =
+          pointOf(f_.objects[stream_.geomID[k]], stream_.primID[k], stream_.u[k], stream_.v[k]);
     }
+    passes_.resize(n);
+    depthTests(n, clearDepth);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (stream_.geomID[k] == RTC_INVALID_GEOMETRY_ID || passes_[k] == 0.0f) continue;
+      resolve(out[k], stream_.geomID[k], stream_.primID[k], stream_.u[k], stream_.v[k], dir[k]);
+    }
+  }
+
+  // passes_[k] = depthPasses(func, windowDepth(points_[k]), stored) ? 1 : 0 for k < n, a vector
+  // at a time for the functions DepthMode::Nearest uses (windowDepth's operations in its order:
+  // glm's M·v is (M[0]·x + M[1]·y) + (M[2]·z + M[3]·w)); the others one by one.
+  void depthTests(std::size_t n, float stored) {
+    const DepthFunc func = s_.raster.depthFunc;
+    const DF df;
+    const std::size_t lanes = hn::Lanes(df);
+    std::size_t k = 0;
+    if (func == DepthFunc::Less || func == DepthFunc::LessEqual || func == DepthFunc::Greater ||
+        func == DepthFunc::GreaterEqual) {
+      const glm::mat4& m = f_.camera.clipFromView;
+      const float dn = std::clamp(s_.raster.depthNear, 0.0f, 1.0f);
+      const float fa = std::clamp(s_.raster.depthFar, 0.0f, 1.0f);
+      const VF z0 = hn::Set(df, m[0].z), z1 = hn::Set(df, m[1].z), z2 = hn::Set(df, m[2].z),
+               z3 = hn::Set(df, m[3].z);
+      const VF w0 = hn::Set(df, m[0].w), w1 = hn::Set(df, m[1].w), w2 = hn::Set(df, m[2].w),
+               w3 = hn::Set(df, m[3].w);
+      const VF nearV = hn::Set(df, dn), range = hn::Set(df, fa - dn);
+      const VF one = hn::Set(df, 1.0f), half = hn::Set(df, 0.5f), storedV = hn::Set(df, stored);
+      for (; k + lanes <= n; k += lanes) {
+        VF x, y, z;
+        hn::LoadInterleaved3(df, &points_[k].x, x, y, z);
+        const VF cz = hn::Add(hn::Add(hn::Mul(z0, x), hn::Mul(z1, y)), hn::Add(hn::Mul(z2, z), z3));
+        const VF cw = hn::Add(hn::Add(hn::Mul(w0, x), hn::Mul(w1, y)), hn::Add(hn::Mul(w2, z), w3));
+        const VF zw = hn::Add(nearV, hn::Mul(hn::Mul(range, hn::Add(hn::Div(cz, cw), one)), half));
+        const MF pass = func == DepthFunc::Less        ? hn::Lt(zw, storedV)
+                        : func == DepthFunc::LessEqual ? hn::Le(zw, storedV)
+                        : func == DepthFunc::Greater   ? hn::Gt(zw, storedV)
+                                                       : hn::Ge(zw, storedV);
+        hn::StoreU(hn::IfThenElseZero(pass, one), df, &passes_[k]);
+      }
+    }
+    for (; k < n; ++k)
+      passes_[k] = depthPasses(func, windowDepth(points_[k]), stored) ? 1.0f : 0.0f;
   }
 
   // Each light's visibility from each hit (vis_[l·n + i], a plane per light), by shadow rays
@@ -531,9 +606,12 @@ class Tracer {
         most += g_.shadows[l].radius > 0.0f ? std::size_t(g_.shadows[l].samples) : 1;
       sampled = sampled || (g_.shadows[l].on && g_.shadows[l].radius > 0.0f);
     }
-    shadowStream_.resize(n * most, detail::kShadowMask);
-    shadowSlot_.resize(n * most);  // written by index, as the stream
+    // (phongRays' compressed stores may write a vector's lanes past the last ray.)
+    const std::size_t slack = hn::Lanes(DF());
+    shadowStream_.resize(n * most + slack, detail::kShadowMask);
+    slotIndex_.resize(n * most + slack), slotWeight_.resize(n * most + slack);  // as the stream
     std::size_t m = 0;
+    const bool phong = s_.shading == Shading::Phong;
     // Each hit's unit geometric normal on the side its ray came from (zero: none), and the
     // origin of its shadow rays: off the surface by a self-intersection epsilon, along that
     // normal (then `bias` along the ray to the light is skipped, tnear, as the shadow maps' bias
@@ -555,7 +633,7 @@ class Tracer {
       hitOrg_[i] = p + hitN_[i] * epsilon;
       lit_.push_back(std::uint32_t(i));
     }
-    const bool phong = s_.shading == Shading::Phong;
+    if (phong) litPlanes(hits);
     for (std::size_t l = 0; l < lightCount; ++l) {
       const detail::LightRays& rays = g_.shadows[l];
       if (!rays.on) continue;
@@ -576,6 +654,10 @@ class Tracer {
         // otherwise), so that facing and cone tests that change from pixel to pixel cost no
         // mispredictions.
         const float far = directional ? std::numeric_limits<float>::infinity() : 0.9999f;
+        if (phong) {
+          m = phongRays(l, n, centre, directional, far, directionalNear, rays.bias, m);
+          continue;
+        }
         for (const std::uint32_t i : lit_) {
           const glm::vec3& p = points_[i];
           const glm::vec3 toLight = directional ? centre : centre - p;
@@ -585,7 +667,7 @@ class Tracer {
           const glm::vec3& org = hitOrg_[i];
           const glm::vec3 dir = directional ? centre : centre - org;
           shadowStream_.setRay(m, org, dir, far, directional ? directionalNear : nearOf(dir));
-          shadowSlot_[m] = {std::uint32_t(l * n + i), 1.0f};
+          slotIndex_[m] = std::int32_t(l * n + i), slotWeight_[m] = 1.0f;
           vis[i] = needed ? 0.0f : 1.0f;
           m += needed ? 1 : 0;
         }
@@ -615,7 +697,7 @@ class Tracer {
           target += rays.radius * glm::vec3(r * std::cos(phi), r * std::sin(phi), z);
           // Toward a point of the light: up to just short of it.
           const glm::vec3 dir = target - org;
-          shadowSlot_[m] = {std::uint32_t(l * n + i), 1.0f / float(count)};
+          slotIndex_[m] = std::int32_t(l * n + i), slotWeight_[m] = 1.0f / float(count);
           shadowStream_.setRay(m++, org, dir, 0.9999f, nearOf(dir));
         }
       }
@@ -628,11 +710,116 @@ class Tracer {
     }
     // rtcOccluded sets tfar to −∞ for a ray that hit something (adding 0 changes no value).
     for (std::size_t j = 0; j < m; ++j) {
-      vis_[shadowSlot_[j].index] += shadowStream_.tfar[j] >= 0.0f ? shadowSlot_[j].weight : 0.0f;
+      vis_[slotIndex_[j]] += shadowStream_.tfar[j] >= 0.0f ? slotWeight_[j] : 0.0f;
     }
     if (sampled) {
       for (float& v : vis_) v = std::min(v, 1.0f);  // 16 × 1/16 may round above 1
     }
+  }
+
+  // Phong's lit hits as planes for phongRays (lit_ order, padded to whole vectors with hits of
+  // key 0 — object 0's front, a valid table index — that no lane uses).
+  void litPlanes(const PixelHit* hits) {
+    const std::size_t count = lit_.size(), lanes = hn::Lanes(DF());
+    const std::size_t padded = (count + lanes - 1) / lanes * lanes;
+    for (auto* plane : {&litP_[0], &litP_[1], &litP_[2], &litN_[0], &litN_[1], &litN_[2], &litO_[0],
+                        &litO_[1], &litO_[2]}) {
+      plane->resize(padded);
+    }
+    litKey_.resize(padded), litIndex_.resize(padded);
+    for (std::size_t j = 0; j < count; ++j) {
+      const std::uint32_t i = lit_[j];
+      const PixelHit& h = hits[i];
+      for (int k = 0; k < 3; ++k) {
+        litP_[k][j] = points_[i][k], litN_[k][j] = hitN_[i][k], litO_[k][j] = hitOrg_[i][k];
+      }
+      litKey_[j] = h.object * 2 + (h.back ? 1 : 0);
+      litIndex_[j] = std::int32_t(i);
+    }
+    for (std::size_t j = count; j < padded; ++j) {
+      for (auto* plane : {&litP_[0], &litP_[1], &litP_[2], &litN_[0], &litN_[1], &litN_[2],
+                          &litO_[0], &litO_[1], &litO_[2]}) {
+        (*plane)[j] = 0.0f;
+      }
+      litKey_[j] = 0, litIndex_[j] = 0;
+    }
+  }
+
+  // The shadow rays of light l (a point, or a direction, without radius) from Phong's lit hits,
+  // a vector of hits at a time: the scalar loop of visibility() (phongContributes' tests, the
+  // same operations in the same order, so the same rays), the rays needed compressed into the
+  // stream from m on. Sets vis_ to 0 where a ray is cast; returns the stream's new end.
+  std::size_t phongRays(std::size_t l, std::size_t n, const glm::vec3& centre, bool directional,
+                        float far, float directionalNear, float bias, std::size_t m) {
+    const DF df;
+    const DI di;
+    const std::size_t lanes = hn::Lanes(df), count = lit_.size();
+    const std::size_t start = m;
+    auto dot = [](VF ax, VF ay, VF az, VF bx, VF by, VF bz) {
+      return hn::Add(hn::Add(hn::Mul(ax, bx), hn::Mul(ay, by)), hn::Mul(az, bz));
+    };
+    const VF zero = hn::Zero(df);
+    const VF cx = hn::Set(df, centre.x), cy = hn::Set(df, centre.y), cz = hn::Set(df, centre.z);
+    const SpotTest& spot = spots_[l];
+    const VF sx = hn::Set(df, spot.point.x), sy = hn::Set(df, spot.point.y),
+             sz = hn::Set(df, spot.point.z);
+    const VF ax = hn::Set(df, spot.axis.x), ay = hn::Set(df, spot.axis.y),
+             az = hn::Set(df, spot.axis.z);
+    const VF cc = hn::Set(df, spot.cut * spot.cut);  // c·c·vv is (c·c)·vv
+    const VF biasV = hn::Set(df, bias), nearDir = hn::Set(df, directionalNear);
+    const VF farV = hn::Set(df, far), one = hn::Set(df, 1.0f);
+    const VI slotBase = hn::Set(di, std::int32_t(l * n));
+    const std::int32_t* matters = &mattersByLight_[l * f_.objects.size() * 2];
+    RayStream& st = shadowStream_;
+    for (std::size_t j = 0; j < count; j += lanes) {
+      const VF px = hn::LoadU(df, &litP_[0][j]), py = hn::LoadU(df, &litP_[1][j]),
+               pz = hn::LoadU(df, &litP_[2][j]);
+      const VF tx = directional ? cx : hn::Sub(cx, px), ty = directional ? cy : hn::Sub(cy, py),
+               tz = directional ? cz : hn::Sub(cz, pz);
+      const MF facing = hn::Gt(dot(tx, ty, tz, hn::LoadU(df, &litN_[0][j]),
+                                   hn::LoadU(df, &litN_[1][j]), hn::LoadU(df, &litN_[2][j])),
+                               zero);
+      MF needed = hn::And(
+          facing,
+          hn::RebindMask(
+              df, hn::Ne(hn::GatherIndex(di, matters, hn::LoadU(di, &litKey_[j])), hn::Zero(di))));
+      if (spot.on) {
+        const VF vx = spot.directional ? sx : hn::Sub(sx, px),
+                 vy = spot.directional ? sy : hn::Sub(sy, py),
+                 vz = spot.directional ? sz : hn::Sub(sz, pz);
+        const VF d = hn::Neg(dot(vx, vy, vz, ax, ay, az)), vv = dot(vx, vy, vz, vx, vy, vz);
+        const VF dd = hn::Mul(d, d), ccvv = hn::Mul(cc, vv);
+        const MF outside = spot.cut > 0.0f ? hn::Or(hn::Le(d, zero), hn::Lt(dd, ccvv))
+                                           : hn::And(hn::Lt(d, zero), hn::Gt(dd, ccvv));
+        needed = hn::AndNot(hn::And(hn::Gt(vv, zero), outside), needed);
+      }
+      needed = hn::And(needed, hn::FirstN(df, count - j));
+      const VF ox = hn::LoadU(df, &litO_[0][j]), oy = hn::LoadU(df, &litO_[1][j]),
+               oz = hn::LoadU(df, &litO_[2][j]);
+      const VF dx = directional ? cx : hn::Sub(cx, ox), dy = directional ? cy : hn::Sub(cy, oy),
+               dz = directional ? cz : hn::Sub(cz, oz);
+      VF nearV = nearDir;
+      if (!directional) {
+        const VF length = hn::Sqrt(dot(dx, dy, dz, dx, dy, dz));
+        nearV = hn::IfThenElseZero(hn::Gt(length, zero), hn::Div(biasV, length));
+      }
+      const std::size_t k = hn::CountTrue(df, needed);
+      if (k == 0) continue;
+      hn::CompressStore(ox, needed, df, &st.orgX[m]);
+      hn::CompressStore(oy, needed, df, &st.orgY[m]);
+      hn::CompressStore(oz, needed, df, &st.orgZ[m]);
+      hn::CompressStore(dx, needed, df, &st.dirX[m]);
+      hn::CompressStore(dy, needed, df, &st.dirY[m]);
+      hn::CompressStore(dz, needed, df, &st.dirZ[m]);
+      hn::CompressStore(nearV, needed, df, &st.tnear[m]);
+      hn::CompressStore(farV, needed, df, &st.tfar[m]);
+      hn::CompressStore(one, needed, df, &slotWeight_[m]);
+      hn::CompressStore(hn::Add(slotBase, hn::LoadU(di, &litIndex_[j])), hn::RebindMask(di, needed),
+                        di, &slotIndex_[m]);
+      m += k;
+    }
+    for (std::size_t k = start; k < m; ++k) vis_[slotIndex_[k]] = 0.0f;
+    return m;
   }
 
   // Whether light l's terms at hit h (at eye position p) can be anything but zero, so that its
@@ -915,6 +1102,7 @@ class Tracer {
   std::vector<HitRecord> scratch_;
   std::vector<PixelHit> hits_;
   Scratch<glm::vec3> points_;  // per hit of hits_: its eye-space point (pointOf)
+  Scratch<float> passes_;      // tracePrimary: per hit 1 where it passes the depth test, else 0
   Scratch<glm::vec3> orgs_, dirs_, nextOrgs_, nextDirs_;
   Scratch<Path> paths_, nextPaths_;
   Scratch<glm::vec4> local_, primary_;
@@ -923,10 +1111,6 @@ class Tracer {
   Scratch<std::uint32_t> order_;
   std::vector<std::size_t> groupStart_;
   // Shadows: visibility per hit and light, the shadow rays of a batch, Phong's planes, shares.
-  struct Slot {
-    std::uint32_t index;
-    float weight;
-  };
   std::vector<float> vis_, visPlanes_, visOfHit_;
   std::size_t visCount_ = 0;  // the hits vis_ has planes of
   Scratch<glm::vec3> hitN_, hitOrg_;
@@ -934,13 +1118,21 @@ class Tracer {
   RayStream stream_, shadowStream_;
   // Phong: lightMatters_[(object·2 + back)·lights + l] (lightCanMatter).
   std::vector<unsigned char> lightMatters_;
+  // The same per light: mattersByLight_[l·objects·2 + object·2 + back], −1 or 0.
+  Scratch<std::int32_t> mattersByLight_;
+  // Phong's lit hits for phongRays (litPlanes): point, normal, shadow-ray origin, (object·2 +
+  // back) and hit index, per lit_ entry.
+  Scratch<float> litP_[3], litN_[3], litO_[3];
+  Scratch<std::int32_t> litKey_, litIndex_;
   std::vector<SpotTest> spots_;
   // shadeHits' rays under `secondary` (else null), and Phong's viewer planes for them.
   const glm::vec3* viewerDirs_ = nullptr;
   float viewer_[3][kBatch];
   std::size_t lightCount_ = 0;
   std::vector<const float*> visPointers_;
-  Scratch<Slot> shadowSlot_;
+  // Per shadow ray: the vis_ entry it adds to and its weight.
+  Scratch<std::int32_t> slotIndex_;
+  Scratch<float> slotWeight_;
   PointShares shares_;
 };
 
@@ -953,6 +1145,25 @@ glm::vec4 clamp01(const glm::vec4& c) {
 
 glm::u8vec4 toBytes(const glm::vec4& c) {
   return {toUnorm8(c.r), toUnorm8(c.g), toUnorm8(c.b), toUnorm8(c.a)};
+}
+
+// toBytes of pixels c[0 … n) into out[0 … n), a vector of channels at a time: toUnorm8's
+// operations (0 unless c > 0, min(c, 1)·255 rounded by ± 2²³), so the same bytes.
+void toBytes(const glm::vec4* c, std::size_t n, glm::u8vec4* out) {
+  const DF df;
+  const hn::Rebind<std::uint8_t, DF> d8;
+  const std::size_t lanes = hn::Lanes(df), count = 4 * n;
+  const float* in = &c[0].r;
+  std::uint8_t* bytes = &out[0].r;
+  const VF one = hn::Set(df, 1.0f), scale = hn::Set(df, 255.0f), shift = hn::Set(df, 8388608.0f);
+  std::size_t i = 0;
+  for (; i + lanes <= count; i += lanes) {
+    const VF v = hn::LoadU(df, in + i);
+    const VF x = hn::Mul(hn::Min(v, one), scale);
+    const VF r = hn::IfThenElseZero(hn::Gt(v, hn::Zero(df)), hn::Sub(hn::Add(x, shift), shift));
+    hn::StoreU(hn::DemoteTo(d8, hn::ConvertTo(DI(), r)), d8, bytes + i);
+  }
+  for (; i < count; ++i) bytes[i] = toUnorm8(in[i]);
 }
 
 float maxDifference(const glm::vec4& a, const glm::vec4& b) {
@@ -984,13 +1195,15 @@ struct Tiles {
         for (int x = 0; x < w; ++x) pos[y * w + x] = {double(x0 + x) + ox, double(y0 + y) + oy};
       }
       tracer.samples(pos, std::size_t(w * h), colour);
+      if (pass == Pass::Centres) {
+        for (int y = 0; y < h; ++y) {
+          toBytes(colour + y * w, std::size_t(w), &image.at(x0, scene.height - 1 - (y0 + y)));
+        }
+        return;
+      }
       for (int y = 0; y < h; ++y) {
         for (int x = 0; x < w; ++x) {
           const glm::vec4& c = colour[y * w + x];
-          if (pass == Pass::Centres) {
-            put(x0 + x, y0 + y, c);
-            continue;
-          }
           glm::vec4& total =
               sum[std::size_t(y0 + y) * std::size_t(scene.width) + std::size_t(x0 + x)];
           total += clamp01(c);
