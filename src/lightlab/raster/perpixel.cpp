@@ -215,6 +215,14 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
       sink.count = 0;
       return;
     }
+    if (plainWrite(s)) {
+      for (std::size_t i = 0; i < n; ++i) {
+        writePlain(s, sink.pixel[i], {out[0][i], out[1][i], out[2][i], out[3][i]},
+                   {out[4][i], out[5][i], out[6][i]}, {sink.st[0][i], sink.st[1][i]}, field);
+      }
+      sink.count = 0;
+      return;
+    }
     for (std::size_t i = 0; i < n; ++i) {
       writeColor(s, sink.pixel[i], late ? sink.z[i] : 0.0f,
                  {out[0][i], out[1][i], out[2][i], out[3][i]}, {out[4][i], out[5][i], out[6][i]},

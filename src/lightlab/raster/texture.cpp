@@ -38,12 +38,12 @@ const ByteFractions kByteFractions;
 struct Image {
   int width, height;
   const glm::u8vec4* texels;
-  glm::u8vec4 at(int i, int j) const {
+  [[gnu::always_inline]] glm::u8vec4 at(int i, int j) const {
     return texels[std::size_t(j) * std::size_t(width) + std::size_t(i)];
   }
 };
 
-Image levelOf(const Texture& t, int level) {
+[[gnu::always_inline]] inline Image levelOf(const Texture& t, int level) {
   if (level <= 0 || t.mipmaps.empty()) return {t.width, t.height, t.texels.data()};
   const TextureLevel& l = t.mipmaps[std::size_t(std::min<int>(level, int(t.mipmaps.size())) - 1)];
   return {l.width, l.height, l.texels.data()};
@@ -62,7 +62,8 @@ float scaled(float c, int size, TextureWrap wrap) {
   return std::clamp(c, -1.0f, 2.0f) * float(size);
 }
 
-glm::ivec4 sampleFixed(const Image& m, const Texture& t, TextureFilter filter, glm::vec2 st) {
+[[gnu::always_inline]] inline glm::ivec4 sampleFixed(const Image& m, const Texture& t,
+                                                     TextureFilter filter, glm::vec2 st) {
   const float u = scaled(st.x, m.width, t.wrapS), v = scaled(st.y, m.height, t.wrapT);
   if (filter == TextureFilter::Nearest) {
     return glm::ivec4(m.at(wrapIndex(int(floorOf(u)), m.width, t.wrapS),
