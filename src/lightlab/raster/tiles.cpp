@@ -103,13 +103,36 @@ void TileLoop::run() {
     for (int tile : jobs) ownJobs[fill[ownerOf(tile)]++] = tile;
   }
   for (int tile : jobs) std::fill_n(&frame.tileVotes[std::size_t(tile) * kOwners], kOwners, 0u);
-  std::atomic<int> cursor[kOwners];
-  for (int k = 0; k < owners; ++k) cursor[k].store(ownJobStart[std::size_t(k)]);
+  // Each owner's tiles are a range taken from both ends: its own threads from the front, the
+  // others, once theirs are done, from the back. Two cores drawing neighbouring tiles at once
+  // (a shared cursor handed them out in turn: the same rows of memory, 256 bytes each, written
+  // side by side) each took twice the time per tile: `overdraw`, whose 16 triangles one thread
+  // stages, so that every tile has the same owner, ran no faster on 2 threads than on 1
+  // (docs/performance.md, session 38). From the back, the thief's tiles lie at the far end.
+  struct alignas(64) Ends {
+    std::atomic<std::uint64_t> packed;  // front | back << 32: the range [front, back) is left
+  };
+  Ends ends[kOwners];
+  for (int k = 0; k < owners; ++k) {
+    ends[k].packed.store(std::uint64_t(std::uint32_t(ownJobStart[std::size_t(k)])) |
+                             std::uint64_t(std::uint32_t(ownJobStart[std::size_t(k) + 1])) << 32,
+                         std::memory_order_relaxed);
+  }
+  auto take = [&](int owner, bool front) {
+    std::uint64_t e = ends[owner].packed.load(std::memory_order_relaxed);
+    for (;;) {
+      const auto first = std::uint32_t(e), last = std::uint32_t(e >> 32);
+      if (first >= last) return -1;
+      const std::uint64_t next = front ? e + 1 : e - (std::uint64_t{1} << 32);
+      if (ends[owner].packed.compare_exchange_weak(e, next, std::memory_order_relaxed))
+        return int(front ? first : last - 1);
+    }
+  };
   TriangleRasterizer tr(frame.fb, frame, simd);
   auto worker = [&](int thread) {
     for (int k = 0; k < owners; ++k) {
       const int owner = (thread + k) % owners;
-      for (int j; (j = cursor[owner].fetch_add(1)) < ownJobStart[std::size_t(owner) + 1];) {
+      for (int j; (j = take(owner, k == 0)) >= 0;) {
         rasterizeTile(ownJobs[std::size_t(j)], tr);
         const int finished = ++done;
         if (progress) {
