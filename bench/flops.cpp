@@ -3,8 +3,11 @@
 #include <immintrin.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <thread>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -100,6 +103,62 @@ PeakFlops measurePeakFlops(double seconds) {
   }
   if (p.isa.empty()) consider("scalar", measure(fmaScalar, 1, seconds));
   return p;
+}
+
+namespace {
+
+// One pass of `threads` threads over their own buffers at once (reading or writing each whole);
+// the wall time from a common start to the last thread's end.
+double bandwidthPass(std::vector<std::vector<std::uint64_t>>& buffers, int threads, bool write,
+                     std::uint64_t pattern) {
+  std::atomic<int> ready{0};
+  std::atomic<bool> go{false};
+  std::vector<std::thread> pool;
+  std::vector<Clock::time_point> ends(static_cast<std::size_t>(threads));
+  Clock::time_point start;
+  auto body = [&](int t) {
+    std::vector<std::uint64_t>& b = buffers[std::size_t(t)];
+    ready.fetch_add(1);
+    while (!go.load(std::memory_order_acquire)) {
+    }
+    if (write) {
+      std::fill(b.begin(), b.end(), pattern + std::uint64_t(t));
+    } else {
+      std::uint64_t s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+      for (std::size_t i = 0; i + 4 <= b.size(); i += 4) {
+        s0 += b[i], s1 += b[i + 1], s2 += b[i + 2], s3 += b[i + 3];
+      }
+      gSink = gSink + float(s0 + s1 + s2 + s3 == 42);
+    }
+    ends[std::size_t(t)] = Clock::now();
+  };
+  for (int t = 1; t < threads; ++t) pool.emplace_back(body, t);
+  while (ready.load() != threads - 1) {
+  }
+  start = Clock::now();
+  go.store(true, std::memory_order_release);
+  body(0);
+  for (std::thread& th : pool) th.join();
+  const Clock::time_point end = *std::max_element(ends.begin(), ends.end());
+  return double(threads) * double(buffers[0].size() * sizeof(std::uint64_t)) /
+         std::chrono::duration<double>(end - start).count() / 1e9;
+}
+
+}  // namespace
+
+Bandwidth measureBandwidth(int threads, int passes) {
+  Bandwidth r;
+  r.threads = std::max(1, threads);
+  constexpr std::size_t kWords = (std::size_t{64} << 20) / sizeof(std::uint64_t);
+  std::vector<std::vector<std::uint64_t>> buffers(std::size_t(r.threads));
+  for (auto& b : buffers) b.assign(kWords, 1);  // (the pages faulted in before the timing)
+  for (int p = 0; p < passes; ++p) {
+    r.read1 = std::max(r.read1, bandwidthPass(buffers, 1, false, 0));
+    r.write1 = std::max(r.write1, bandwidthPass(buffers, 1, true, std::uint64_t(p) + 2));
+    r.readN = std::max(r.readN, bandwidthPass(buffers, r.threads, false, 0));
+    r.writeN = std::max(r.writeN, bandwidthPass(buffers, r.threads, true, std::uint64_t(p) + 2));
+  }
+  return r;
 }
 
 double lightFlops(const Light& l) {

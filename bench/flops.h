@@ -22,6 +22,17 @@ struct PeakFlops {
 /// fastest.
 PeakFlops measurePeakFlops(double seconds);
 
+/// Main-memory bandwidth in GB/s (10⁹ bytes), the best of `passes` passes over 64 MiB buffers
+/// (well beyond the caches), on one thread and on `threads` threads at once (each its own
+/// buffer): reading (a sum of 64-bit words) and writing (plain, not streaming, stores of a
+/// pattern, as the renderer's stores into cold lines are).
+struct Bandwidth {
+  int threads = 1;
+  double read1 = 0.0, write1 = 0.0;  ///< one thread
+  double readN = 0.0, writeN = 0.0;  ///< `threads` threads together
+};
+Bandwidth measureBandwidth(int threads, int passes);
+
 /// The FLOP model (FMA = 2, add/mul/compare/min/max = 1, div/sqrt/rsqrt/pow = 1 each):
 ///   vertex, fixed: 2 mat4·vec4 (eye, clip) 56 + normal mat3·vec3 15 + normalize 9 + emission and
 ///     global ambient 6 + clamp 8 = 94, plus 9 for a local viewer's normalize(−p)

@@ -485,6 +485,7 @@ int run(const Options& o) {
   RunInfo info;
   info.loadBefore = printPreamble(o);
   info.peak = measurePeakFlops(o.quick ? 0.05 : 0.3);
+  info.bandwidth = measureBandwidth(n, o.quick ? 1 : 5);
   std::vector<int> threadCounts = {n};
   if (o.scaling && n != 1) threadCounts.insert(threadCounts.begin(), 1);
   info.scaling = threadCounts.size() > 1;
@@ -509,7 +510,7 @@ int run(const Options& o) {
   std::printf("\n");
   if (!results.empty()) printSpeedTable(results, n);
   if (!results.empty() && info.scaling) printScalingTable(results, n);
-  if (!results.empty()) printStageTable(results, n, info.peak);
+  if (!results.empty()) printStageTable(results, n, info.peak, info.bandwidth);
   if (!traced.empty()) printTraceTable(traced, info.povVersion, n);
   if (radiosity) printRadiosityTable(*radiosity, info.povVersion, n);
   if (o.photon) runPhoton(o);

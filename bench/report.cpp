@@ -295,7 +295,8 @@ void printScalingTable(const std::vector<SceneResult>& results, int n) {
 }
 
 // lightlab's stage times at n threads and the GFLOP/s they reach against peak.
-void printStageTable(const std::vector<SceneResult>& results, int n, const PeakFlops& peak) {
+void printStageTable(const std::vector<SceneResult>& results, int n, const PeakFlops& peak,
+                     const Bandwidth& bandwidth) {
   const std::string tn = fmt::format("{}t", n);
   std::vector<std::vector<std::string>> rows;
   const double peakG = peak.gflops();
@@ -321,6 +322,10 @@ void printStageTable(const std::vector<SceneResult>& results, int n, const PeakF
       "peak: %d cores x %.1f GFLOP/s per core (FMA loop, %s, 12 independent chains, "
       "single precision) = %.1f GFLOP/s\n",
       peak.cores, peak.gflopsPerCore, peak.isa.c_str(), peakG);
+  std::printf(
+      "memory: read %.1f GB/s, write %.1f GB/s on 1 thread; read %.1f, write %.1f GB/s on %d "
+      "threads together (64 MiB a thread, best pass; plain stores)\n",
+      bandwidth.read1, bandwidth.write1, bandwidth.readN, bandwidth.writeN, bandwidth.threads);
   std::printf("%s\n", describeFlopModel().c_str());
 }
 
@@ -412,6 +417,11 @@ void writeJson(const Options& o, const RunInfo& info, const std::vector<SceneRes
                {"cores", info.peak.cores},
                {"gflops_per_core", info.peak.gflopsPerCore},
                {"gflops", info.peak.gflops()}};
+  j["memory_gbps"] = {{"threads", info.bandwidth.threads},
+                      {"read_1_thread", info.bandwidth.read1},
+                      {"write_1_thread", info.bandwidth.write1},
+                      {"read", info.bandwidth.readN},
+                      {"write", info.bandwidth.writeN}};
   j["flop_model"] = describeFlopModel();
   for (const SceneResult& s : results) j["scenes"].push_back(sceneJson(s, info.scaling, n));
   for (const TraceResult& t : traced) j["raytrace"].push_back(traceJson(t, info.povVersion));

@@ -149,6 +149,7 @@ struct RunInfo {
   double loadBefore = 0, loadAfter = 0;
   std::string glRenderer, glVersion, povVersion;
   PeakFlops peak;
+  Bandwidth bandwidth;  ///< measured with the peak (its line under the stage table)
   bool scaling = false;
 };
 
@@ -167,7 +168,8 @@ void printSpeedTable(const std::vector<SceneResult>& results, int n);
 void printScalingTable(const std::vector<SceneResult>& results, int n);
 
 /// lightlab's stage times at n threads and the GFLOP/s they reach against peak.
-void printStageTable(const std::vector<SceneResult>& results, int n, const PeakFlops& peak);
+void printStageTable(const std::vector<SceneResult>& results, int n, const PeakFlops& peak,
+                     const Bandwidth& bandwidth);
 
 /// The ray-tracing table (lightlab's trace::render beside POV-Ray where povVersion is not empty).
 void printTraceTable(const std::vector<TraceResult>& traced, const std::string& povVersion, int n);
