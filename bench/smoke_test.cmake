@@ -18,6 +18,10 @@ foreach(name vertex perpixel flat lights32 overdraw blended fog default shadows)
     message(FATAL_ERROR "lightlab-bench --quick printed no row for ${name}")
   endif()
 endforeach()
+# The memory bandwidth under the peak line (issue 29).
+if(NOT out MATCHES "\nmemory: read [0-9.]+ GB/s, write [0-9.]+ GB/s on 1 thread; read [0-9.]+, write [0-9.]+ GB/s on [0-9]+ threads")
+  message(FATAL_ERROR "lightlab-bench --quick printed no memory bandwidth line")
+endif()
 # The ray-traced row: POV-Ray's columns, or the line saying povray is missing.
 if(NOT out MATCHES "Ray tracing" OR NOT (out MATCHES "\nraytrace +[0-9]+x[0-9]+ +[0-9]+ +[0-9.]+ "
                                          OR out MATCHES "POV-Ray is not installed"))
