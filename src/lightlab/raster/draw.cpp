@@ -423,9 +423,13 @@ void DrawStage::drawBatch(std::span<const Pipeline::BatchDraw> draws, Pipeline::
       if (vertices + v > kMaxPoolVertices || count + t > kMaxBufferedTriangles) break;
       vertices += v, count += t, largest = std::max(largest, t);
     }
-    // Whole draws per thread pay when each thread gets several and none outweighs the rest.
+    // Whole draws per thread pay when each thread gets several and none outweighs the rest, or
+    // when every draw is too small for its staging to be spread (fewer than kParallelTriangles:
+    // spread, it would stage on the calling thread alone while the others wait; the default
+    // scene's floor and spheres).
     const auto parts = std::size_t(workers.threads());
-    if (parts > 1 && j - i >= 4 * parts && largest * 4 * parts <= count) {
+    if (parts > 1 && ((j - i >= 4 * parts && largest * 4 * parts <= count) ||
+                      (j - i >= parts && largest < kParallelTriangles))) {
       drawWhole(draws, i, j, fill, context, vertices, count);
       i = j;
     } else {
