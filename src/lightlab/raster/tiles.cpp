@@ -89,12 +89,23 @@ void TileLoop::run() {
   const int owners = std::min(workers.threads(), int(kOwners));
   ownJobStart.assign(std::size_t(owners) + 1, 0);
   ownJobs.resize(jobs.size());
+  if (lastOwner.size() != std::size_t(totalTiles)) lastOwner.assign(std::size_t(totalTiles), 0);
   auto ownerOf = [&](int tile) {
-    std::uint32_t* v = &frame.tileVotes[std::size_t(tile) * kOwners];
+    const std::uint32_t* v = &frame.tileVotes[std::size_t(tile) * kOwners];
     int best = 0;
     for (int k = 1; k < owners; ++k) best = v[k] > v[best] ? k : best;
-    return best;
+    // No votes (only the pending clear): the tile's last owner, not thread 0 (which then
+    // cleared every tile of the frame in its first flush, a quarter of them for the other
+    // thread to fetch back when it drew there: `vertex`).
+    return v[best] == 0 && lastOwner[std::size_t(tile)] < owners ? int(lastOwner[std::size_t(tile)])
+                                                                 : best;
   };
+  for (int tile : jobs) {
+    const std::uint32_t* v = &frame.tileVotes[std::size_t(tile) * kOwners];
+    if (std::any_of(v, v + owners, [](std::uint32_t c) { return c != 0; })) {
+      lastOwner[std::size_t(tile)] = std::uint8_t(ownerOf(tile));
+    }
+  }
   for (int tile : jobs) ++ownJobStart[std::size_t(ownerOf(tile)) + 1];
   for (int k = 0; k < owners; ++k) ownJobStart[std::size_t(k) + 1] += ownJobStart[std::size_t(k)];
   {

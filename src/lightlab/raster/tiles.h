@@ -43,6 +43,10 @@ class TileLoop {
   std::vector<int> jobs;
   std::vector<int> ownJobs;      // busy tiles, grouped by owner
   std::vector<int> ownJobStart;  // owner k's tiles: ownJobs[ownJobStart[k], ownJobStart[k + 1])
+  // Per tile, the owner its votes last chose (kept from flush to flush and frame to frame): a
+  // tile with no triangles in this flush (a pending clear alone) goes to it, so that the thread
+  // that clears a tile is the one that later draws there.
+  std::vector<std::uint8_t> lastOwner;
 };
 
 }  // namespace lightlab::raster
