@@ -105,6 +105,45 @@ PeakFlops measurePeakFlops(double seconds) {
   return p;
 }
 
+void measurePeakTogether(PeakFlops& peak, int threads, int passes) {
+  peak.threadsTogether = std::max(1, threads);
+  float (*loop)(long) = fmaScalar;
+  int lanes = 1;
+  if (peak.isa == "avx512") {
+    loop = fmaAvx512, lanes = 16;
+  } else if (peak.isa == "avx2+fma") {
+    loop = fmaAvx2, lanes = 8;
+  }
+  // About 0.1 s of one thread's work each.
+  const double flopsPerIteration = double(kChains) * lanes * 2.0;
+  const long iterations =
+      std::max(1L << 14, long(0.1 * std::max(peak.gflopsPerCore, 1.0) * 1e9 / flopsPerIteration));
+  for (int pass = 0; pass < std::max(1, passes); ++pass) {
+    std::atomic<int> ready{0};
+    std::atomic<bool> go{false};
+    std::vector<Clock::time_point> ends(static_cast<std::size_t>(peak.threadsTogether));
+    auto body = [&](int t) {
+      ready.fetch_add(1);
+      while (!go.load(std::memory_order_acquire)) {
+      }
+      gSink = gSink + loop(iterations);
+      ends[std::size_t(t)] = Clock::now();
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < peak.threadsTogether; ++t) pool.emplace_back(body, t);
+    while (ready.load() != peak.threadsTogether - 1) {
+    }
+    const Clock::time_point start = Clock::now();
+    go.store(true, std::memory_order_release);
+    body(0);
+    for (std::thread& th : pool) th.join();
+    const Clock::time_point end = *std::max_element(ends.begin(), ends.end());
+    const double dt = std::chrono::duration<double>(end - start).count();
+    const double g = double(iterations) * flopsPerIteration * peak.threadsTogether / dt / 1e9;
+    peak.gflopsTogether = std::max(peak.gflopsTogether, g);
+  }
+}
+
 namespace {
 
 // One pass of `threads` threads over their own buffers at once (reading or writing each whole);

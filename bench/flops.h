@@ -16,11 +16,24 @@ struct PeakFlops {
   double gflopsPerCore = 0.0;  ///< one thread, FMA counted as 2 FLOPs
   int cores = 1;               ///< std::thread::hardware_concurrency()
   double gflops() const { return gflopsPerCore * cores; }
+  /// The same loop on `threadsTogether` threads at once, all their FLOPs over the wall time: below
+  /// gflopsPerCore × threads where hardware threads share a core's vector units (SMT siblings,
+  /// or a host that schedules two vCPUs on one core), which then caps every renderer's scaling.
+  int threadsTogether = 1;
+  double gflopsTogether = 0.0;
+  /// gflopsTogether over one thread's: how many cores' worth of FMA the threads get.
+  double togetherSpeedup() const {
+    return gflopsPerCore > 0.0 ? gflopsTogether / gflopsPerCore : 0.0;
+  }
 };
 
 /// Runs each FMA loop the CPU supports on the calling thread for about `seconds` and keeps the
 /// fastest.
 PeakFlops measurePeakFlops(double seconds);
+
+/// Fills `peak`'s threadsTogether and gflopsTogether: the ISA measurePeakFlops chose, on `threads`
+/// threads started together, the best of `passes` passes (each about 0.1 s for one thread).
+void measurePeakTogether(PeakFlops& peak, int threads, int passes);
 
 /// Main-memory bandwidth in GB/s (10⁹ bytes), the best of `passes` passes over 64 MiB buffers
 /// (well beyond the caches), on one thread and on `threads` threads at once (each its own

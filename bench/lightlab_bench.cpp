@@ -485,6 +485,7 @@ int run(const Options& o) {
   RunInfo info;
   info.loadBefore = printPreamble(o);
   info.peak = measurePeakFlops(o.quick ? 0.05 : 0.3);
+  measurePeakTogether(info.peak, n, o.quick ? 1 : 3);
   info.bandwidth = measureBandwidth(n, o.quick ? 1 : 5);
   std::vector<int> threadCounts = {n};
   if (o.scaling && n != 1) threadCounts.insert(threadCounts.begin(), 1);

@@ -322,6 +322,13 @@ void printStageTable(const std::vector<SceneResult>& results, int n, const PeakF
       "peak: %d cores x %.1f GFLOP/s per core (FMA loop, %s, 12 independent chains, "
       "single precision) = %.1f GFLOP/s\n",
       peak.cores, peak.gflopsPerCore, peak.isa.c_str(), peakG);
+  // What the threads really get together: two vCPUs on one core's vector units reach about 1x,
+  // and then no renderer's 2-thread speed-up can pass it (the scaling table says so).
+  std::printf("peak measured on %d threads together: %.1f GFLOP/s, %.2fx one thread%s\n",
+              peak.threadsTogether, peak.gflopsTogether, peak.togetherSpeedup(),
+              peak.threadsTogether > 1 && peak.togetherSpeedup() < 0.8 * peak.threadsTogether
+                  ? " (the hardware threads share vector units: thread scaling is capped near it)"
+                  : "");
   std::printf(
       "memory: read %.1f GB/s, write %.1f GB/s on 1 thread; read %.1f, write %.1f GB/s on %d "
       "threads together (64 MiB a thread, best pass; plain stores)\n",
@@ -416,7 +423,9 @@ void writeJson(const Options& o, const RunInfo& info, const std::vector<SceneRes
   j["peak"] = {{"isa", info.peak.isa},
                {"cores", info.peak.cores},
                {"gflops_per_core", info.peak.gflopsPerCore},
-               {"gflops", info.peak.gflops()}};
+               {"gflops", info.peak.gflops()},
+               {"threads_together", info.peak.threadsTogether},
+               {"gflops_together", info.peak.gflopsTogether}};
   j["memory_gbps"] = {{"threads", info.bandwidth.threads},
                       {"read_1_thread", info.bandwidth.read1},
                       {"write_1_thread", info.bandwidth.write1},

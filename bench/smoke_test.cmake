@@ -22,6 +22,10 @@ endforeach()
 if(NOT out MATCHES "\nmemory: read [0-9.]+ GB/s, write [0-9.]+ GB/s on 1 thread; read [0-9.]+, write [0-9.]+ GB/s on [0-9]+ threads")
   message(FATAL_ERROR "lightlab-bench --quick printed no memory bandwidth line")
 endif()
+# The FMA peak with every thread at once: what the threads really get together (a number > 0).
+if(NOT out MATCHES "\npeak measured on [0-9]+ threads together: [0-9]*[1-9][0-9.]* GFLOP/s, [0-9.]+x one thread")
+  message(FATAL_ERROR "lightlab-bench --quick printed no peak-together line")
+endif()
 # The ray-traced row: POV-Ray's columns, or the line saying povray is missing.
 if(NOT out MATCHES "Ray tracing" OR NOT (out MATCHES "\nraytrace +[0-9]+x[0-9]+ +[0-9]+ +[0-9.]+ "
                                          OR out MATCHES "POV-Ray is not installed"))
