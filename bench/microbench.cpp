@@ -238,7 +238,7 @@ void BM_Frame(benchmark::State& state) {
 }
 BENCHMARK(BM_Frame)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The shadow maps' cost: `default` against `shadows` (benchScenes()[5] and [6]) at 1920×1080 on
+// The shadow maps' cost: `default` against `shadows` (benchScenes()[7] and [8]) at 1920×1080 on
 // one thread, in CPU time (robust to other work sharing the machine); the maps are drawn in the
 // warm-up frame and kept, so each timed frame pays for the lookups.
 void BM_ShadowsCost(benchmark::State& state) {
@@ -250,7 +250,21 @@ void BM_ShadowsCost(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(&renderer.render(scene, &stats));
   state.SetLabel(b.name);
 }
-BENCHMARK(BM_ShadowsCost)->DenseRange(5, 6)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ShadowsCost)->DenseRange(7, 8)->Unit(benchmark::kMillisecond);
+
+// lightlab-bench's `default` frame at its own size (512×384: the textured floor, the teapot, the
+// spheres, lit per pixel) on one thread, in CPU time: the number to judge its per-fragment work
+// by on a machine whose vCPUs share a core (docs/performance.md, session 38).
+void BM_DefaultFrame(benchmark::State& state) {
+  const BenchScene& b = benchScenes()[7];
+  const Scene scene = b.make(SceneOptions{0, 0, false});
+  raster::Renderer renderer(raster::RenderOptions{.threads = 1, .progress = {}});
+  raster::RenderStats stats;
+  renderer.render(scene, &stats);
+  for (auto _ : state) benchmark::DoNotOptimize(&renderer.render(scene, &stats));
+  state.SetLabel(b.name);
+}
+BENCHMARK(BM_DefaultFrame)->Unit(benchmark::kMillisecond);
 
 // lightlab-bench's `raytrace` frame (1920×1080, ray-traced shadows of 3 lights, a 0.25 mirror
 // floor, 2 bounces, one ray per pixel) as the bench times it: trace::render on 2 threads, each
