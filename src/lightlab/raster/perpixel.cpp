@@ -216,9 +216,16 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
       return;
     }
     if (plainWrite(s)) {
+      // The batch's texels and texture function in SIMD lanes where the texture allows (the
+      // same bits as textured() fragment by fragment).
+      const bool lanes = s.texture && texturesInLanes(*s.texture, s.texEnv);
+      if (lanes) {
+        float* const primary[4] = {out[0], out[1], out[2], out[3]};
+        textureLanes(*s.texture, s.texEnv, sink.st[0], sink.st[1], primary, n);
+      }
       for (std::size_t i = 0; i < n; ++i) {
         writePlain(s, sink.pixel[i], {out[0][i], out[1][i], out[2][i], out[3][i]},
-                   {out[4][i], out[5][i], out[6][i]}, {sink.st[0][i], sink.st[1][i]}, field);
+                   {out[4][i], out[5][i], out[6][i]}, {sink.st[0][i], sink.st[1][i]}, field, lanes);
       }
       sink.count = 0;
       return;

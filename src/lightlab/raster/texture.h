@@ -72,6 +72,17 @@ glm::vec4 applyTexEnv(TexEnvMode mode, const glm::vec4& cf, const glm::vec4& ct)
 void textureInPlace(const Texture& texture, TexEnvMode mode, const glm::vec2* st, glm::vec4* colour,
                     const std::uint32_t* index, std::size_t n);
 
+/// Whether textureLanes can texture fragments under `texture` and texture function `mode`: the
+/// 8-bit fixed-point path (sampledInFixedPoint) without a level of detail (not needsLod), and
+/// MODULATE, REPLACE or DECAL.
+bool texturesInLanes(const Texture& texture, TexEnvMode mode);
+
+/// For each fragment i < n: (rgba[0][i], … rgba[3][i]) = applyTexEnv(mode, texture.format, that
+/// colour, sampleTexture(texture, {s[i], t[i]}), ·), in SIMD lanes with the same bits (the
+/// per-pixel fragment loops' textured batches). Only where texturesInLanes(texture, mode).
+void textureLanes(const Texture& texture, TexEnvMode mode, const float* s, const float* t,
+                  float* const rgba[4], std::size_t n);
+
 /// The texture function (GL 2.1 table 3.22, GL_ADD from GL 1.3) for a texture of base format
 /// `format`: cf the fragment's primary colour, ct the texel, cc GL_TEXTURE_ENV_COLOR (BLEND).
 /// DECAL, undefined for formats other than RGB and RGBA, leaves cf as Mesa does; ADD's sum is

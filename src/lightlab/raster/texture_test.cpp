@@ -9,6 +9,8 @@
 #include <limits>
 #include <vector>
 
+#include "lightlab/lighting/simd.h"
+
 namespace lightlab::raster {
 namespace {
 
@@ -151,6 +153,101 @@ TEST(Texture, InPlaceIsTheSampleThenTheEnvironmentBitForBit) {
     }
   }
   EXPECT_EQ(cases, 2 * 3 * 3 * 2 * 5);
+}
+
+// textureLanes (the per-pixel loops' textured batches in SIMD lanes) gives each fragment the
+// value of applyTexEnv(mode, format, colour, sampleTexture(texture, st)), bit for bit, on every
+// SIMD target: both filters, each pair of the fixed-point path's wraps, MODULATE, REPLACE and
+// DECAL, every base format, textures of one texel and of odd sizes, coordinates on and off the
+// texels' edges, outside [0, 1], huge and non-finite, and a count that is no multiple of a vector
+// (the last vector's lanes past it are neither read nor written: the planes end there).
+TEST(Texture, LanesAreTheSampleThenTheEnvironmentBitForBitOnEveryTarget) {
+  std::vector<Texture> textures(3);
+  const int sizes[3][2] = {{5, 3}, {1, 1}, {8, 7}};
+  for (std::size_t k = 0; k < textures.size(); ++k) {
+    Texture& t = textures[k];
+    t.width = sizes[k][0];
+    t.height = sizes[k][1];
+    for (int i = 0; i < t.width * t.height; ++i) {
+      t.texels.push_back({std::uint8_t(17 * i + 3), std::uint8_t(255 - 13 * i),
+                          std::uint8_t(7 * i + 1), std::uint8_t(200 - 9 * i)});
+    }
+  }
+  const float inf = std::numeric_limits<float>::infinity();
+  const float edges[] = {0.0f, -0.0f,  0.2f,          0.2f - 1e-7f, 0.4f,      0.5f,   1.0f,
+                         1.3f, -0.35f, -2.0f,         7.99f,        1e6f,      -1e9f,  3e38f,
+                         inf,  -inf,   std::nanf(""), 0.6666667f,   0.999999f, -1e-9f, 0.0625f};
+  std::vector<float> s, r;
+  for (const float a : edges) {
+    for (const float b : edges) s.push_back(a), r.push_back(b);
+  }
+  for (int i = 0; i < 200; ++i) {  // the texels' edges and centres of the sizes above, ±
+    s.push_back(float(i) / 40.0f - 1.3f);
+    r.push_back(float(i % 17) / 14.0f - 0.2f);
+  }
+  const std::size_t n = s.size();
+  ASSERT_NE(n % 16, 0u);
+  std::vector<float> before[4];
+  for (std::size_t i = 0; i < n; ++i) {
+    before[0].push_back(0.1f + 0.003f * float(i % 97));
+    before[1].push_back(0.9f - 0.002f * float(i % 89));
+    before[2].push_back(0.5f);
+    before[3].push_back(0.25f + 0.001f * float(i % 83));
+  }
+  const TextureFormat formats[] = {
+      TextureFormat::Alpha,     TextureFormat::Luminance, TextureFormat::LuminanceAlpha,
+      TextureFormat::Intensity, TextureFormat::Rgb,       TextureFormat::Rgba};
+  const TextureWrap wraps[] = {TextureWrap::Repeat, TextureWrap::ClampToEdge};
+  const std::vector<std::int64_t> targets = simd::targets();
+  ASSERT_FALSE(targets.empty());
+  int cases = 0;
+  for (const std::int64_t target : targets) {
+    const simd::ForceTarget force(target);
+    for (Texture& t : textures) {
+      for (const TextureFilter filter : {TextureFilter::Nearest, TextureFilter::Linear}) {
+        for (const TextureWrap ws : wraps) {
+          for (const TextureWrap wt : wraps) {
+            for (const TextureFormat format : formats) {
+              for (const TexEnvMode mode :
+                   {TexEnvMode::Modulate, TexEnvMode::Replace, TexEnvMode::Decal}) {
+                t.filter = filter, t.wrapS = ws, t.wrapT = wt, t.format = format;
+                ASSERT_TRUE(texturesInLanes(t, mode));
+                std::vector<float> got[4] = {before[0], before[1], before[2], before[3]};
+                float* const planes[4] = {got[0].data(), got[1].data(), got[2].data(),
+                                          got[3].data()};
+                textureLanes(t, mode, s.data(), r.data(), planes, n);
+                for (std::size_t i = 0; i < n; ++i) {
+                  const glm::vec4 cf(before[0][i], before[1][i], before[2][i], before[3][i]);
+                  const glm::vec4 want =
+                      applyTexEnv(mode, format, cf, sampleTexture(t, {s[i], r[i]}), glm::vec4(0));
+                  const glm::vec4 have(got[0][i], got[1][i], got[2][i], got[3][i]);
+                  ASSERT_EQ(std::memcmp(&have, &want, sizeof want), 0)
+                      << simd::targetName(target) << " case " << cases << " " << t.width << "x"
+                      << t.height << " st (" << s[i] << ", " << r[i] << ") got (" << have.r << ", "
+                      << have.g << ", " << have.b << ", " << have.a << ") want (" << want.r << ", "
+                      << want.g << ", " << want.b << ", " << want.a << ")";
+                }
+                ++cases;
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(cases, int(targets.size()) * 3 * 2 * 2 * 2 * 6 * 3);
+  // What it does not take: GL_CLAMP, the float path, a level of detail, BLEND and ADD.
+  Texture t = textures[0];
+  EXPECT_FALSE(texturesInLanes(t, TexEnvMode::Blend));
+  EXPECT_FALSE(texturesInLanes(t, TexEnvMode::Add));
+  t.wrapT = TextureWrap::Clamp;
+  EXPECT_FALSE(texturesInLanes(t, TexEnvMode::Modulate));
+  t = textures[0];
+  t.floatPath = true;
+  EXPECT_FALSE(texturesInLanes(t, TexEnvMode::Modulate));
+  t = textures[0];
+  t.mipmap = MipmapFilter::Nearest;
+  EXPECT_FALSE(texturesInLanes(t, TexEnvMode::Modulate));
 }
 
 TEST(Texture, EnvironmentModes) {
