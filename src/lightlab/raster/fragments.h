@@ -126,11 +126,10 @@ struct Fragments {
   // the per-pixel write loops' common case. writeColor itself has grown too large for GCC to
   // inline it (fog, fragment operations, coverage), and a call per fragment cost the `perpixel`
   // bench row 14 % and `default` 17 % of a frame (docs/performance.md, session 38).
-  // pretextured: the batch's primary colours are textured already (textureLanes).
   [[gnu::always_inline]] void writePlain(const PipelineState& s, std::size_t p, glm::vec4 primary,
                                          const glm::vec3& secondary, const glm::vec2& st,
-                                         const TexCoordField* field, bool pretextured = false) {
-    if (s.texture && !pretextured) primary = textured(s, p, primary, st, field);
+                                         const TexCoordField* field) {
+    if (s.texture) primary = textured(s, p, primary, st, field);
     fb.color[p] = colorBytes(s, primary, secondary);
   }
 

@@ -216,16 +216,22 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
       return;
     }
     if (plainWrite(s)) {
-      // The batch's texels and texture function in SIMD lanes where the texture allows (the
-      // same bits as textured() fragment by fragment).
-      const bool lanes = s.texture && texturesInLanes(*s.texture, s.texEnv);
-      if (lanes) {
+      // writePlain in SIMD lanes (unless the pipeline runs without) where the texture allows
+      // (none, or textureLanes'): the batch's texels and texture function, the colour sum and
+      // the bytes, the same bits as writePlain fragment by fragment.
+      if (simd && (!s.texture || texturesInLanes(*s.texture, s.texEnv))) {
         float* const primary[4] = {out[0], out[1], out[2], out[3]};
-        textureLanes(*s.texture, s.texEnv, sink.st[0], sink.st[1], primary, n);
+        if (s.texture) textureLanes(*s.texture, s.texEnv, sink.st[0], sink.st[1], primary, n);
+        const float* const rgba[4] = {out[0], out[1], out[2], out[3]};
+        const float* const secondary[3] = {out[4], out[5], out[6]};
+        detail::writePlainSpan(rgba, secondary, s.colorSum, sink.pixel, n,
+                               reinterpret_cast<std::uint32_t*>(fb.color.data()));
+        sink.count = 0;
+        return;
       }
       for (std::size_t i = 0; i < n; ++i) {
         writePlain(s, sink.pixel[i], {out[0][i], out[1][i], out[2][i], out[3][i]},
-                   {out[4][i], out[5][i], out[6][i]}, {sink.st[0][i], sink.st[1][i]}, field, lanes);
+                   {out[4][i], out[5][i], out[6][i]}, {sink.st[0][i], sink.st[1][i]}, field);
       }
       sink.count = 0;
       return;

@@ -112,6 +112,93 @@ TEST(Pipeline, SimdSpansEqualTheOnePixelPath) {
   }
 }
 
+// Per-pixel lit triangles written a batch at a time (textureLanes, writePlainSpan) under every
+// texture the lanes take — nearest and bilinear, both fixed-point wraps, MODULATE, REPLACE and
+// DECAL, RGB and RGBA — one they do not (GL_CLAMP) and none, with the separate specular colour
+// summed or not: the same bits as the one-pixel path, on every SIMD target.
+TEST(Pipeline, PerPixelBatchesWriteWhatTheOnePixelPathWrites) {
+  Texture texture;
+  texture.width = 5;
+  texture.height = 3;
+  for (int i = 0; i < 15; ++i) {
+    texture.texels.push_back({std::uint8_t(17 * i + 3), std::uint8_t(255 - 13 * i),
+                              std::uint8_t(7 * i + 1), std::uint8_t(200 - 9 * i)});
+  }
+  struct Case {
+    bool textured;
+    TextureFilter filter;
+    TextureWrap wrap;
+    TexEnvMode mode;
+    TextureFormat format;
+  };
+  std::vector<Case> cases = {{false, {}, {}, {}, {}}};
+  for (const TextureFilter f : {TextureFilter::Nearest, TextureFilter::Linear}) {
+    for (const TextureWrap w :
+         {TextureWrap::Repeat, TextureWrap::ClampToEdge, TextureWrap::Clamp}) {
+      for (const TexEnvMode m : {TexEnvMode::Modulate, TexEnvMode::Replace, TexEnvMode::Decal}) {
+        for (const TextureFormat t : {TextureFormat::Rgb, TextureFormat::Rgba})
+          cases.push_back({true, f, w, m, t});
+      }
+    }
+  }
+  auto draw = [&](bool simd, const Case& k, bool colorSum) {
+    Framebuffer fb(97, 73);
+    Pipeline p(fb, {.threads = 1, .progress = {}, .simd = simd});
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> u(-1.2f, 1.2f), c(0.0f, 1.0f), w(0.5f, 2.0f);
+    auto lighting = std::make_shared<LightingState>();
+    lighting->lights[0].setEnabled(true);
+    lighting->lights[1].setEnabled(true);
+    lighting->lights[1].setPosition({1, 2, 0, 1});
+    lighting->model.colorControl = ColorControl::SeparateSpecularColor;
+    lighting->front.setSpecular({0.9f, 0.8f, 0.7f, 1.0f});
+    lighting->front.setShininess(8.0f);
+    lighting->colorMaterial.enabled = true;
+    auto t = std::make_shared<Texture>(texture);
+    t->filter = k.filter;
+    t->wrapS = t->wrapT = k.wrap;
+    t->format = k.format;
+    PipelineState s = stateFor(fb);
+    s.shadeMode = ShadeMode::PerPixel;
+    s.lighting = lighting;
+    s.depthTest = true;
+    s.colorSum = colorSum;
+    if (k.textured) s.texture = t;
+    s.texEnv = k.mode;
+    p.setState(s);
+    for (int i = 0; i < 40; ++i) {
+      PipelineVertex v[3];
+      for (PipelineVertex& x : v) {
+        const float ww = w(rng);
+        x.clip = {u(rng) * ww, u(rng) * ww, u(rng) * 0.9f * ww, ww};
+        x.pEye = {u(rng), u(rng), u(rng) - 4.0f};
+        x.nEye = {u(rng), u(rng), 1.0f};
+        x.color = {c(rng), c(rng), c(rng), c(rng)};
+        x.st = {3.0f * u(rng), 3.0f * u(rng)};
+      }
+      p.triangle(v[0], v[1], v[2]);
+    }
+    p.flush();
+    return std::pair(p.framebuffer().color, p.framebuffer().depth);
+  };
+  // (The specular colour adds to the picture: the sum is exercised.)
+  EXPECT_NE(draw(false, cases[0], true).first, draw(false, cases[0], false).first);
+  for (const Case& k : cases) {
+    for (const bool colorSum : {false, true}) {
+      const auto reference = draw(false, k, colorSum);
+      for (const std::int64_t target : simd::targets()) {
+        const simd::ForceTarget force(target);
+        const auto batched = draw(true, k, colorSum);
+        const std::string what = fmt::format(
+            "{} textured {} filter {} wrap {} mode {} format {} sum {}", simd::targetName(target),
+            k.textured, int(k.filter), int(k.wrap), int(k.mode), int(k.format), colorSum);
+        EXPECT_EQ(batched.first, reference.first) << what;
+        EXPECT_EQ(batched.second, reference.second) << what;
+      }
+    }
+  }
+}
+
 // Per-pixel triangles with shadow maps take visible-only shading (a depth pre-pass marks each
 // pixel's last passing fragment, TileOwners, and only those are lit): random overlapping
 // triangles, many drawn twice in other colours at the same depths (ties), under every depth

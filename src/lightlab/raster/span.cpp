@@ -464,6 +464,26 @@ std::size_t PerPixelSpanKernel(const PerPixelJob& job, FragmentSink& sink) {
   return forEachGroup<DepthMode::Any, true>(j.span, shade);
 }
 
+void WritePlainKernel(const float* const primary[4], const float* const secondary[3], bool colorSum,
+                      const std::uint32_t* pixel, std::size_t n, std::uint32_t* color) {
+  const DF df;
+  const DU du;
+  const std::size_t lanes = hn::Lanes(df);
+  HWY_ALIGN std::uint32_t words[FragmentSink::kCapacity + FragmentSink::kPadding];
+  for (std::size_t i = 0; i < n; i += lanes) {
+    // (The planes end at n: the last vector's lanes past it read 0.)
+    const MF m = hn::FirstN(df, n - i);
+    VF c[4];
+    for (int k = 0; k < 4; ++k) c[k] = hn::MaskedLoad(m, df, primary[k] + i);
+    if (colorSum) {  // colorBytes: primary + (secondary, 0)
+      for (int k = 0; k < 3; ++k) c[k] = hn::Add(c[k], hn::MaskedLoad(m, df, secondary[k] + i));
+      c[3] = hn::Add(c[3], hn::Zero(df));
+    }
+    hn::Store(packRgba8(df, c[0], c[1], c[2], c[3]), du, words + i);
+  }
+  for (std::size_t i = 0; i < n; ++i) color[pixel[i]] = words[i];
+}
+
 }  // namespace HWY_NAMESPACE
 }  // namespace lightlab::raster::detail
 HWY_AFTER_NAMESPACE();
@@ -473,6 +493,12 @@ namespace lightlab::raster::detail {
 HWY_EXPORT(SpanKernel);
 HWY_EXPORT(PerPixelSpanKernel);
 HWY_EXPORT(OwnerKernel);
+HWY_EXPORT(WritePlainKernel);
+
+void writePlainSpan(const float* const primary[4], const float* const secondary[3], bool colorSum,
+                    const std::uint32_t* pixel, std::size_t n, std::uint32_t* color) {
+  HWY_DYNAMIC_DISPATCH(WritePlainKernel)(primary, secondary, colorSum, pixel, n, color);
+}
 
 std::size_t markOwnersSpan(const SpanJob& job) {
   return HWY_DYNAMIC_DISPATCH(OwnerKernel)(job);

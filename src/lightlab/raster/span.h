@@ -121,4 +121,11 @@ struct PerPixelJob {
 };
 std::size_t rasterizePerPixelSpan(const PerPixelJob& job, FragmentSink& sink);
 
+/// The plain write of n ≤ FragmentSink::kCapacity fragments (Fragments::writePlain of an
+/// untextured, or already textured, colour): color[pixel[i]] = the RGBA8 word of primary's
+/// planes (r, g, b, a) plus, under colorSum, secondary's (r, g, b), converted as toUnorm8 does,
+/// in SIMD lanes with the same bytes.
+void writePlainSpan(const float* const primary[4], const float* const secondary[3], bool colorSum,
+                    const std::uint32_t* pixel, std::size_t n, std::uint32_t* color);
+
 }  // namespace lightlab::raster::detail
