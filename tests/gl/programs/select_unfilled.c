@@ -1,15 +1,16 @@
 /* Selection and feedback of unfilled polygons (GL 1.1 §5.2, §5.3 with §3.5.4): 48 random scenes
  * of triangles, strips, fans, quads, quad strips and polygons (with a GL_LINES primitive among
  * them), many crossing the view volume and some a user clip plane, under random front and back
- * polygon modes (GL_POINT, GL_LINE, GL_FILL), with random projections, viewports, depth ranges, lighting (one- and two-sided), shade models and culling. Mesa's draw
- * module clips each triangle first, then its unfilled stage writes the flagged edges of each
- * piece as GL_LINE_TOKEN or GL_LINE_RESET_TOKEN (the first line after a primitive that resets
- * the stipple) and its flagged vertices as GL_POINT_TOKEN; an edge made by the view volume is
- * not drawn, one made by a user plane is. Logged: every feedback value (each feedback type in
- * turn) and each hit's names and depths (z = depth / 2^32). The edge flag stays GL_TRUE: Mesa
- * 22.3's feedback and selection lose every edge and vertex once glEdgeFlag is called between
- * glBegin and glEnd, and apply a glEdgeFlag made outside them late (docs/gl.md); gl_test's
- * GlSelect tests hold the edge flags to the spec instead. */
+ * polygon modes (GL_POINT, GL_LINE, GL_FILL), with random projections, viewports, depth ranges,
+ * lighting (one- and two-sided), shade models and culling. Mesa's draw module clips each triangle
+ * first, then its unfilled stage writes the flagged edges of each piece as GL_LINE_TOKEN or
+ * GL_LINE_RESET_TOKEN (the first line after a primitive that resets the stipple) and its flagged
+ * vertices as GL_POINT_TOKEN; an edge made by the view volume is not drawn, one made by a user
+ * plane is. Logged: every feedback value (each feedback type in turn) and each hit's names and
+ * depths (z = depth / 2^32). The edge flag stays GL_TRUE: Mesa 22.3's feedback and selection lose
+ * every edge and vertex once glEdgeFlag is called between glBegin and glEnd, and apply a glEdgeFlag
+ * made outside them late (docs/gl.md); gl_test's GlSelect tests hold the edge flags to the spec
+ * instead. */
 #include <stdio.h>
 
 #include "harness.h"
@@ -30,7 +31,7 @@ static int pick(int n) {
   return (int)(rnd() * (float)n) % n;
 }
 
-static const GLenum kModes[] = {GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS,
+static const GLenum kModes[] = {GL_TRIANGLES,  GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS,
                                 GL_QUAD_STRIP, GL_POLYGON,        GL_LINES};
 static const GLenum kFills[] = {GL_POINT, GL_LINE, GL_FILL};
 static const GLenum kTypes[] = {GL_2D, GL_3D, GL_3D_COLOR, GL_3D_COLOR_TEXTURE,
@@ -247,8 +248,8 @@ static void draw(void) {
       facts[6] = (GLint)scene.frontFace;
       facts[7] = (GLint)kTypes[s % 5];
       for (i = 0; i < PRIMS; ++i) facts[8 + i] = (GLint)scene.prims[i].mode;
-      logInfoInts("perspective lighting twoSide flat cull cullFace frontFace type modes",
-                  PRIMS + 8, facts);
+      logInfoInts("perspective lighting twoSide flat cull cullFace frontFace type modes", PRIMS + 8,
+                  facts);
       facts[0] = (GLint)scene.fillFront;
       facts[1] = (GLint)scene.fillBack;
       facts[2] = scene.userPlane;

@@ -68,8 +68,8 @@ static GLint proxyWidth(GLenum target, GLint level, GLint internalFormat, GLsize
   return got;
 }
 
-static void logProxy(const char* label, GLenum target, GLint level, GLint internalFormat,
-                     GLsizei w, GLsizei h, GLint border) {
+static void logProxy(const char* label, GLenum target, GLint level, GLint internalFormat, GLsizei w,
+                     GLsizei h, GLint border) {
   GLint v[3];
   v[0] = proxyWidth(target, level, internalFormat, w, h, border);
   glGetTexLevelParameteriv(target, level, GL_TEXTURE_HEIGHT, v + 1);
@@ -111,7 +111,7 @@ static void logLevel0(const char* label) {
 }
 
 static void draw(void) {
-  static const GLubyte kTexels[16] = {10, 20, 30, 40, 50, 60, 70, 80,
+  static const GLubyte kTexels[16] = {10, 20,  30,  40,  50,  60,  70,  80,
                                       90, 100, 110, 120, 130, 140, 150, 160};
   GLint v[4];
   char label[96];
@@ -130,8 +130,8 @@ static void draw(void) {
   logProxy("proxy 2D 16384 x 16384 RGBA8", GL_PROXY_TEXTURE_2D, 0, GL_RGBA8, 16384, 16384, 0);
   logProxy("proxy 2D 16384 x 8192 RGBA8", GL_PROXY_TEXTURE_2D, 0, GL_RGBA8, 16384, 8192, 0);
   logProxy("proxy 2D 16384 x 8192 RGBA16", GL_PROXY_TEXTURE_2D, 0, GL_RGBA16, 16384, 8192, 0);
-  logProxy("proxy 2D 16384 x 16384 LUMINANCE8", GL_PROXY_TEXTURE_2D, 0, GL_LUMINANCE8, 16384,
-           16384, 0);
+  logProxy("proxy 2D 16384 x 16384 LUMINANCE8", GL_PROXY_TEXTURE_2D, 0, GL_LUMINANCE8, 16384, 16384,
+           0);
   logProxy("proxy 2D 16385 x 1", GL_PROXY_TEXTURE_2D, 0, GL_RGBA8, 16385, 1, 0);
   logProxy("proxy 2D 16384 x 1", GL_PROXY_TEXTURE_2D, 0, GL_RGBA8, 16384, 1, 0);
   logProxy("proxy 2D 16386 x 4 border 1", GL_PROXY_TEXTURE_2D, 0, GL_RGBA8, 16386, 4, 1);
