@@ -266,6 +266,24 @@ void BM_DefaultFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_DefaultFrame)->Unit(benchmark::kMillisecond);
 
+// lightlab-bench's frames at their own size (the rasterizer's scenes, benchScenes()[0..7]) on
+// range(1) threads, in wall time: one process to profile (`perf record`) a scene at 1 or 2
+// threads without llvmpipe's runs beside it. Items are triangles.
+void BM_BenchFrame(benchmark::State& state) {
+  const BenchScene& b = benchScenes()[std::size_t(state.range(0))];
+  const Scene scene = b.make(SceneOptions{0, 0, false});
+  raster::Renderer renderer(raster::RenderOptions{.threads = int(state.range(1)), .progress = {}});
+  raster::RenderStats stats;
+  renderer.render(scene, &stats);
+  for (auto _ : state) benchmark::DoNotOptimize(&renderer.render(scene, &stats));
+  state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(stats.trianglesIn));
+  state.SetLabel(b.name);
+}
+BENCHMARK(BM_BenchFrame)
+    ->ArgsProduct({benchmark::CreateDenseRange(0, 7, 1), {1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 // lightlab-bench's `raytrace` frame (1920×1080, ray-traced shadows of 3 lights, a 0.25 mirror
 // floor, 2 bounces, one ray per pixel) as the bench times it: trace::render on 2 threads, each
 // frame's picture kept (new memory every frame), in CPU time of all the process's threads (robust

@@ -423,12 +423,14 @@ void DrawStage::drawBatch(std::span<const Pipeline::BatchDraw> draws, Pipeline::
       if (vertices + v > kMaxPoolVertices || count + t > kMaxBufferedTriangles) break;
       vertices += v, count += t, largest = std::max(largest, t);
     }
-    // Whole draws per thread pay when each thread gets several and none outweighs the rest, or
-    // when every draw is too small for its staging to be spread (fewer than kParallelTriangles:
-    // spread, it would stage on the calling thread alone while the others wait; the default
-    // scene's floor and spheres).
+    // Whole draws per thread pay when each thread gets two or more and none outweighs the rest
+    // (a thread then stages, lights and mostly draws its own draws' triangles, which stay in its
+    // cache; `vertex`'s 8 spheres a flush, the last 4 of a frame too: 17.5 → 14.6 ms on 2
+    // threads), or when every draw is too small for its staging to be spread (fewer than
+    // kParallelTriangles: spread, it would stage on the calling thread alone while the others
+    // wait; the default scene's floor and spheres).
     const auto parts = std::size_t(workers.threads());
-    if (parts > 1 && ((j - i >= 4 * parts && largest * 4 * parts <= count) ||
+    if (parts > 1 && ((j - i >= 2 * parts && largest * 2 * parts <= count) ||
                       (j - i >= parts && largest < kParallelTriangles))) {
       drawWhole(draws, i, j, fill, context, vertices, count);
       i = j;

@@ -40,9 +40,14 @@ constexpr float kGuardBand = kClipGuardBand;
 constexpr int kMaxViewportSize = 16384;
 constexpr int kMaxViewportOffset = 32768;
 
-// Buffered work is rasterized before it would pass these (bounded memory at any scene size).
-constexpr std::size_t kMaxBufferedTriangles = std::size_t{1} << 19;
-constexpr std::size_t kMaxPoolVertices = std::size_t{1} << 18;
+// Buffered work is rasterized before it would pass these: bounded memory at any scene size, and
+// a flush's working set — 8 MiB of triangle records, 1 MiB of tile rectangles, 23 MiB of pool
+// vertices and their projected and raster records at the most — near the size of a last-level
+// cache, so that the tiles read back what staging wrote while it is still there. (At 2^19 and
+// 2^18, 80 MiB, the `vertex` bench scene's frame took 29.4 ms on one thread against 28.0, and
+// its whole-draw groups were 31 spheres and then a spread tail; docs/performance.md, session 39.)
+constexpr std::size_t kMaxBufferedTriangles = std::size_t{1} << 17;
+constexpr std::size_t kMaxPoolVertices = std::size_t{1} << 17;
 // Below these counts the submitting thread works alone.
 constexpr std::size_t kParallelVertices = 4096;
 constexpr std::size_t kParallelTriangles = 4096;
