@@ -63,6 +63,56 @@ HWY_INLINE void applyColorMaterial(const ColorMaterial& cm, Face side, const Col
       break;
   }
 }
+
+// What every batch of a state shares, in scalars (ShadePlan; the kernels splat it).
+// Unit vector along v, or zero for a zero (or non-finite-length) vector.
+inline glm::vec3 unitOrZero(const glm::vec3& v) {
+  const float length = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+  return length > 0.0f ? v * (1.0f / length) : glm::vec3(0.0f);
+}
+
+// base^exponent's plan (see power()).
+inline ShadePlan::Power planPower(float exponent) {
+  ShadePlan::Power p;
+  p.exponent = exponent;
+  if (exponent == 0.0f) return p;
+  if (exponent == std::floor(exponent) && exponent <= 128.0f) {
+    const auto e = static_cast<unsigned>(exponent);
+    p.kind = ShadePlan::Power::kWhole;
+    p.trailing = unsigned(std::countr_zero(e));
+    p.rest = e >> (p.trailing + 1);
+    return p;
+  }
+  p.kind = ShadePlan::Power::kFractional;
+  return p;
+}
+
+inline ShadePlan::Light planLight(const Light& light, std::size_t index) {
+  ShadePlan::Light l;
+  const glm::vec4& lp = light.position();
+  l.index = index;
+  l.directional = light.isDirectional();
+  l.spot = light.isSpot();
+  if (l.directional) {
+    l.direction = unitOrZero(glm::vec3(lp));
+  } else {
+    l.point = glm::vec3(lp) / lp.w;
+  }
+  l.spotDirection = unitOrZero(light.spotDirection());
+  l.constant = light.constantAttenuation();
+  l.linear = light.linearAttenuation();
+  l.quadratic = light.quadraticAttenuation();
+  l.cosCutoff = light.cosSpotCutoff();
+  l.ambient = glm::vec3(light.ambient());
+  l.diffuse = glm::vec3(light.diffuse());
+  l.specular = glm::vec3(light.specular());
+  l.spotExponent = planPower(light.spotExponent());
+  return l;
+}
+
+inline ShadePlan::Material planMaterial(const Material& mat) {
+  return {mat.ambient(), mat.diffuse(), mat.specular(), mat.emission(), planPower(mat.shininess())};
+}
 }  // namespace lightlab
 #endif
 
@@ -196,29 +246,8 @@ HWY_INLINE V exp2(V z) {
 // A whole exponent (the usual shininess and spot exponent) by repeated squaring: a few
 // multiplications, each rounded once (at most 7 of them for exponents up to 128, and for 40 a
 // relative error of a few float ulps against the ~1e-7·|exponent·log2 base| of exp2(log2)).
-// The exponent's case is decided once per kernel call (PowerPlan), not at every power.
-struct PowerPlan {
-  enum Kind : unsigned char { kOne, kWhole, kFractional };
-  Kind kind = kOne;
-  unsigned trailing = 0;  // kWhole: the exponent's trailing zero bits (squarings before the first)
-  unsigned rest = 0;      // kWhole: its bits above the lowest set one
-  float exponent = 0.0f;
-};
-
-PowerPlan planPower(float exponent) {
-  PowerPlan p;
-  p.exponent = exponent;
-  if (exponent == 0.0f) return p;
-  if (exponent == std::floor(exponent) && exponent <= 128.0f) {
-    const auto e = static_cast<unsigned>(exponent);
-    p.kind = PowerPlan::kWhole;
-    p.trailing = unsigned(std::countr_zero(e));
-    p.rest = e >> (p.trailing + 1);
-    return p;
-  }
-  p.kind = PowerPlan::kFractional;
-  return p;
-}
+// The exponent's case is decided once per kernel call or plan (planPower), not at every power.
+using PowerPlan = ShadePlan::Power;
 
 HWY_INLINE V power(const V& base, const PowerPlan& plan) {
   if (plan.kind == PowerPlan::kOne) return splat(1.0f);
@@ -246,10 +275,13 @@ struct MaterialV {
   PowerPlan shininess;
 };
 
+MaterialV splatMaterial(const ShadePlan::Material& p) {
+  return {splat4(p.ambient), splat4(p.diffuse), splat4(p.specular), splat4(p.emission),
+          p.shininess};
+}
+
 MaterialV materialFor(const LightingState& s, Face side, const V4& color) {
-  const Material& mat = s.material(side);
-  MaterialV m{splat4(mat.ambient()), splat4(mat.diffuse()), splat4(mat.specular()),
-              splat4(mat.emission()), planPower(mat.shininess())};
+  MaterialV m = splatMaterial(planMaterial(s.material(side)));
   applyColorMaterial(s.colorMaterial, side, color, m);
   return m;
 }
@@ -268,34 +300,25 @@ struct LightPrep {
   PowerPlan spotExponent;
 };
 
-glm::vec3 safeNormalize(const glm::vec3& v) {
-  const float length = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
-  return length > 0.0f ? v * (1.0f / length) : glm::vec3(0.0f);
+LightPrep splatLight(const ShadePlan::Light& l) {
+  return {l.index,
+          l.directional,
+          l.spot,
+          splat3(l.point),
+          splat3(l.direction),
+          splat3(l.spotDirection),
+          splat(l.constant),
+          splat(l.linear),
+          splat(l.quadratic),
+          splat(l.cosCutoff),
+          splat3(l.ambient),
+          splat3(l.diffuse),
+          splat3(l.specular),
+          l.spotExponent};
 }
 
 LightPrep prepare(const Light& light, std::size_t index) {
-  const glm::vec3 zero(0.0f);
-  glm::vec3 point = zero, direction = zero;
-  const glm::vec4& lp = light.position();
-  if (light.isDirectional()) {
-    direction = safeNormalize(glm::vec3(lp));
-  } else {
-    point = glm::vec3(lp) / lp.w;
-  }
-  return {index,
-          light.isDirectional(),
-          light.isSpot(),
-          splat3(point),
-          splat3(direction),
-          splat3(safeNormalize(light.spotDirection())),
-          splat(light.constantAttenuation()),
-          splat(light.linearAttenuation()),
-          splat(light.quadraticAttenuation()),
-          splat(light.cosSpotCutoff()),
-          splat3(glm::vec3(light.ambient())),
-          splat3(glm::vec3(light.diffuse())),
-          splat3(glm::vec3(light.specular())),
-          planPower(light.spotExponent())};
+  return splatLight(planLight(light, index));
 }
 
 // One light's factors and terms, every lane.
@@ -442,6 +465,14 @@ struct PreparedLights {
       first[count++] = prepare(s.lights[i], i);
     }
   }
+  // From a plan of s: its lights splatted (no square root or division per batch).
+  PreparedLights(const LightingState& s, const ShadePlan& plan) {
+    rest = s.lights.size();
+    count = std::min(plan.lights.size(), kPrepared);
+    for (std::size_t k = 0; k < count; ++k) first[k] = splatLight(plan.lights[k]);
+    planned = std::span(plan.lights).subspan(count);
+  }
+  std::span<const ShadePlan::Light> planned;  // a plan's lights after the first kPrepared
 };
 
 // What the production kernel passes: no term is kept, so evaluateLight may skip unused ones.
@@ -486,6 +517,7 @@ HWY_INLINE SideV evaluateSide(const LightingState& s, const PreparedLights& ligh
     }
   };
   for (std::size_t k = 0; k < lights.count; ++k) one(lights.first[k]);
+  for (const ShadePlan::Light& l : lights.planned) one(splatLight(l));
   for (std::size_t i = lights.rest; i < s.lights.size(); ++i) {
     if (s.lights[i].enabled()) one(prepare(s.lights[i], i));
   }
@@ -521,10 +553,12 @@ HWY_INLINE Inputs loadInputs(const VertexBatch& in, std::size_t i) {
        loadPlane(in.r ? in.b : nullptr, c.b, i, n), loadPlane(in.r ? in.a : nullptr, c.a, i, n)}};
 }
 
-void ShadeBatchKernel(const LightingState& s, const VertexBatch& in, const ViewerPlanes& viewers,
-                      const ShadedBatch& out, LightingVariant variant) {
+// `plan`: a ShadePlan of s, or null to work its constants out here.
+void ShadeBatchKernel(const LightingState& s, const ShadePlan* plan, const VertexBatch& in,
+                      const ViewerPlanes& viewers, const ShadedBatch& out,
+                      LightingVariant variant) {
   const std::size_t lanes = hn::Lanes(D());
-  const PreparedLights lights(s);
+  const PreparedLights lights = plan != nullptr ? PreparedLights(s, *plan) : PreparedLights(s);
   const bool wantBack = out.back.r != nullptr || out.backSecondary.r != nullptr;
   const bool backSide = s.model.twoSide && wantBack;
   // OpenGL colours back-facing polygons with the front colour when two-side is off.
@@ -536,8 +570,14 @@ void ShadeBatchKernel(const LightingState& s, const VertexBatch& in, const Viewe
   const bool backTracked = tracksSide(s.colorMaterial, Face::Back);
   const V zero = hn::Zero(D());
   const V4 unused{zero, zero, zero, zero};
-  const MaterialV frontFixed = materialFor(s, Face::Front, unused);
-  const MaterialV backFixed = materialFor(s, Face::Back, unused);
+  auto fixedFor = [&](Face side) {
+    if (plan == nullptr) return materialFor(s, side, unused);
+    MaterialV m = splatMaterial(side == Face::Front ? plan->front : plan->back);
+    applyColorMaterial(s.colorMaterial, side, unused, m);
+    return m;
+  };
+  const MaterialV frontFixed = fixedFor(Face::Front);
+  const MaterialV backFixed = fixedFor(Face::Back);
   MaterialV frontTracking, backTracking;  // set before use where tracked
   for (std::size_t i = 0; i < in.count; i += lanes) {
     const Inputs x = loadInputs(in, i);
@@ -735,7 +775,7 @@ ShadeResult shade(const LightingState& state, const glm::vec3& pEye, const glm::
   float out[16];
   auto planes = [&](int k) { return ColorPlanes{&out[k], &out[k + 1], &out[k + 2], &out[k + 3]}; };
   HWY_DYNAMIC_DISPATCH(ShadeBatchKernel)
-  (state, batch, ViewerPlanes{}, {planes(0), planes(4), planes(8), planes(12)}, variant);
+  (state, nullptr, batch, ViewerPlanes{}, {planes(0), planes(4), planes(8), planes(12)}, variant);
   auto color4 = [&](int k) { return glm::vec4(out[k], out[k + 1], out[k + 2], out[k + 3]); };
   return {{color4(0), color4(8)}, {color4(4), color4(12)}};
 }
@@ -755,14 +795,29 @@ ShadeBreakdown explainShade(const LightingState& state, const glm::vec3& pEye,
 void shadeBatch(const LightingState& state, const VertexBatch& in, const ShadedBatch& out,
                 LightingVariant variant) {
   if (in.count == 0) return;
-  HWY_DYNAMIC_DISPATCH(ShadeBatchKernel)(state, in, ViewerPlanes{}, out, variant);
+  HWY_DYNAMIC_DISPATCH(ShadeBatchKernel)(state, nullptr, in, ViewerPlanes{}, out, variant);
+}
+
+void ShadePlan::rebuild(const LightingState& state) {
+  lights.clear();
+  for (std::size_t i = 0; i < state.lights.size(); ++i) {
+    if (state.lights[i].enabled()) lights.push_back(planLight(state.lights[i], i));
+  }
+  front = planMaterial(state.material(Face::Front));
+  back = planMaterial(state.material(Face::Back));
+}
+
+void shadeBatch(const LightingState& state, const ShadePlan& plan, const VertexBatch& in,
+                const ShadedBatch& out, LightingVariant variant) {
+  if (in.count == 0) return;
+  HWY_DYNAMIC_DISPATCH(ShadeBatchKernel)(state, &plan, in, ViewerPlanes{}, out, variant);
 }
 
 void shadeBatchFromViewers(const LightingState& state, const VertexBatch& in,
                            const ViewerPlanes& viewers, const ShadedBatch& out,
                            LightingVariant variant) {
   if (in.count == 0) return;
-  HWY_DYNAMIC_DISPATCH(ShadeBatchKernel)(state, in, viewers, out, variant);
+  HWY_DYNAMIC_DISPATCH(ShadeBatchKernel)(state, nullptr, in, viewers, out, variant);
 }
 
 void shadeShares(const LightingState& state, const VertexBatch& in, Face side, bool scalesAmbient,

@@ -133,6 +133,52 @@ struct ShadedBatch {
 void shadeBatch(const LightingState& state, const VertexBatch& in, const ShadedBatch& out,
                 LightingVariant variant = LightingVariant::OpenGL);
 
+/// What shadeBatch works out from the state before its first vertex, worked out once for many
+/// batches of one state (the per-pixel rasterizer's batches of at most 64 fragments, where it
+/// was a tenth of the default scene's frame): each enabled light's point or unit direction, unit
+/// spot direction, attenuation, cut-off, colours and the plan of its spot power, and both sides'
+/// fixed materials. A plan holds copies: after the state changes, rebuild it.
+struct ShadePlan {
+  /// How base^exponent is computed (an exponent in [0, 128]): 1, repeated squaring of a whole
+  /// exponent (`trailing` squarings before its lowest set bit, then the bits of `rest`), or
+  /// exp2(exponent · log2 base).
+  struct Power {
+    enum Kind : unsigned char { kOne, kWhole, kFractional };
+    Kind kind = kOne;
+    unsigned trailing = 0;
+    unsigned rest = 0;
+    float exponent = 0.0f;
+  };
+  struct Light {
+    std::size_t index = 0;  ///< in LightingState::lights
+    bool directional = false, spot = false;
+    glm::vec3 point{0.0f};          ///< positional: (x, y, z)/w
+    glm::vec3 direction{0.0f};      ///< directional: unit VP
+    glm::vec3 spotDirection{0.0f};  ///< unit
+    float constant = 1.0f, linear = 0.0f, quadratic = 0.0f, cosCutoff = -1.0f;
+    glm::vec3 ambient{0.0f}, diffuse{0.0f}, specular{0.0f};
+    Power spotExponent;
+  };
+  struct Material {
+    glm::vec4 ambient{0.0f}, diffuse{0.0f}, specular{0.0f}, emission{0.0f};
+    Power shininess;
+  };
+
+  ShadePlan() = default;
+  explicit ShadePlan(const LightingState& state) { rebuild(state); }
+  /// Plans for `state`, in the memory this plan already has (no allocation once it has held as
+  /// many enabled lights).
+  void rebuild(const LightingState& state);
+
+  std::vector<Light> lights;  ///< the enabled lights, in order
+  Material front, back;       ///< the materials before colour material
+};
+
+/// shadeBatch(state, in, out, variant) with the constants of `plan` (a plan of `state`): the
+/// same bits.
+void shadeBatch(const LightingState& state, const ShadePlan& plan, const VertexBatch& in,
+                const ShadedBatch& out, LightingVariant variant = LightingVariant::OpenGL);
+
 // Shares: shadows with visibility per fragment and colours per vertex (Gouraud, flat and
 // interpolated shading). A shadow's edge inside a triangle cannot be lit at the triangle's
 // vertices, so, as the classic multi-pass shadowed OpenGL does (one pass per light, added), each

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <random>
 
@@ -431,7 +432,7 @@ struct BatchCase {
   }
 
   // The 16 output planes: front/back primary, front/back secondary, RGBA each.
-  std::vector<std::vector<float>> shadeBatch() const {
+  std::vector<std::vector<float>> shadeBatch(const ShadePlan* plan = nullptr) const {
     std::vector<std::vector<float>> out(16, std::vector<float>(n));
     const VertexBatch batch{n,
                             in[0].data(),
@@ -447,10 +448,56 @@ struct BatchCase {
     auto planes = [&](int k) {
       return ColorPlanes{out[k].data(), out[k + 1].data(), out[k + 2].data(), out[k + 3].data()};
     };
-    lightlab::shadeBatch(state, batch, {planes(0), planes(4), planes(8), planes(12)});
+    const ShadedBatch planesOut{planes(0), planes(4), planes(8), planes(12)};
+    if (plan != nullptr) {
+      lightlab::shadeBatch(state, *plan, batch, planesOut);
+    } else {
+      lightlab::shadeBatch(state, batch, planesOut);
+    }
     return out;
   }
 };
+
+// A ShadePlan (the per-pixel rasterizer's constants, once per state) gives the bits of
+// shadeBatch without one: every branch of BatchCase, lights past the 64 prepared ones with
+// fractional spot exponents and shininess, and a plan rebuilt after the state changed.
+TEST(Shade, APlanGivesTheBitsOfShadeBatchWithoutOne) {
+  BatchCase b;
+  EXPECT_EQ(b.shadeBatch(), b.shadeBatch(std::make_unique<ShadePlan>(b.state).get()));
+
+  BatchCase many;
+  LightingState& s = many.state;
+  s = LightingState(100);
+  s.model.twoSide = true;
+  s.front.setSpecular(glm::vec4(0.5f));
+  s.front.setShininess(12.5f);
+  s.back.setShininess(3.0f);
+  for (std::size_t i = 0; i < s.lights.size(); ++i) {
+    Light& l = s.lights[i];
+    l.setEnabled(i % 4 != 1);
+    l.setPosition(i % 3 == 0 ? glm::vec4(0.3f, 1, 0.5f, 0)
+                             : glm::vec4(float(i % 7) - 3.0f, 2, 1, 0.5f + float(i % 2)));
+    l.setDiffuse(glm::vec4(0.004f * float(i % 5), 0.003f, 0.002f * float(i % 3), 1));
+    l.setSpecular(glm::vec4(0.01f));
+    if (i % 5 == 0) {
+      l.setSpotCutoff(70.0f);
+      l.setSpotExponent(2.5f + float(i % 3));
+      l.setSpotDirection(glm::vec3(0, -1, -0.5f));
+    }
+    l.setQuadraticAttenuation(0.01f * float(i % 4));
+  }
+  ShadePlan plan(s);
+  ASSERT_GT(plan.lights.size(), 64u);
+  const auto expected = many.shadeBatch();
+  EXPECT_EQ(expected, many.shadeBatch(&plan));
+  // A change the plan does not know of shows (plans hold copies), and rebuilding catches up.
+  s.lights[0].setDiffuse(glm::vec4(1, 0, 0, 1));
+  const auto changed = many.shadeBatch();
+  ASSERT_NE(changed, expected);
+  EXPECT_EQ(many.shadeBatch(&plan), expected);
+  plan.rebuild(s);
+  EXPECT_EQ(many.shadeBatch(&plan), changed);
+}
 
 TEST(Shade, BatchEqualsScalarBitForBit) {
   const BatchCase b;

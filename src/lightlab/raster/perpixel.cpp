@@ -16,6 +16,7 @@ namespace {
 
 constexpr std::size_t kCapacity = detail::FragmentSink::kCapacity;
 static_assert(kCapacity % 16 == 0, "the shadow lookup reads the sink's planes in whole vectors");
+constexpr std::size_t kMaxLanes = 16;  // floats in the widest SIMD target's vector (AVX-512)
 
 // Scratch of one thread's shadowed fragments: per light a visibility plane, and a triangle's
 // shares.
@@ -43,13 +44,82 @@ glm::vec3 planeNormal(const Vertex* const* v) {
 
 }  // namespace
 
+void TriangleRasterizer::shadeFragments(detail::FragmentSink& sink, const PipelineState& s,
+                                        const LightingState& lighting, const ShadePlan* plan,
+                                        bool back, bool late, const TexCoordField* field,
+                                        const float* const* visibility, bool scalesAmbient) {
+  float out[8][kCapacity];  // primary RGBA, secondary RGBA
+  const std::size_t n = sink.count;
+  sink.count = 0;
+  VertexBatch vb{n,          sink.in[0], sink.in[1], sink.in[2], sink.in[3], sink.in[4],
+                 sink.in[5], sink.in[6], sink.in[7], sink.in[8], sink.in[9]};
+  if (visibility != nullptr) {
+    vb.visibility = visibility;
+    vb.visibilityScalesAmbient = scalesAmbient;
+  }
+  ShadedBatch shaded;
+  (back ? shaded.back : shaded.front) = {out[0], out[1], out[2], out[3]};
+  (back ? shaded.backSecondary : shaded.frontSecondary) = {out[4], out[5], out[6], out[7]};
+  if (plan != nullptr) {
+    shadeBatch(lighting, *plan, vb, shaded, s.variant);
+  } else {
+    shadeBatch(lighting, vb, shaded, s.variant);
+  }
+  if (s.fog) {
+    // The fragments' fog factors in SIMD lanes, from their eye-space z (fog.h).
+    alignas(64) float fog[kCapacity + detail::FragmentSink::kPadding];
+    fogFactors(FogConstants(*s.fog), sink.in[2], n, fog);
+    for (std::size_t i = 0; i < n; ++i) {
+      writeColor(s, sink.pixel[i], late ? sink.z[i] : 0.0f,
+                 {out[0][i], out[1][i], out[2][i], out[3][i]}, {out[4][i], out[5][i], out[6][i]},
+                 {sink.st[0][i], sink.st[1][i]}, fog[i], field);
+    }
+    return;
+  }
+  if (plainWrite(s)) {
+    // writePlain in SIMD lanes (unless the pipeline runs without) where the texture allows
+    // (none, or textureLanes'): the batch's texels and texture function, the colour sum and
+    // the bytes, the same bits as writePlain fragment by fragment.
+    if (simd && (!s.texture || texturesInLanes(*s.texture, s.texEnv))) {
+      float* const primary[4] = {out[0], out[1], out[2], out[3]};
+      if (s.texture) textureLanes(*s.texture, s.texEnv, sink.st[0], sink.st[1], primary, n);
+      const float* const rgba[4] = {out[0], out[1], out[2], out[3]};
+      const float* const secondary[3] = {out[4], out[5], out[6]};
+      detail::writePlainSpan(rgba, secondary, s.colorSum, sink.pixel, n,
+                             reinterpret_cast<std::uint32_t*>(fb.color.data()));
+      return;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      writePlain(s, sink.pixel[i], {out[0][i], out[1][i], out[2][i], out[3][i]},
+                 {out[4][i], out[5][i], out[6][i]}, {sink.st[0][i], sink.st[1][i]}, field);
+    }
+    return;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    writeColor(s, sink.pixel[i], late ? sink.z[i] : 0.0f,
+               {out[0][i], out[1][i], out[2][i], out[3][i]}, {out[4][i], out[5][i], out[6][i]},
+               {sink.st[0][i], sink.st[1][i]}, 1.0f, field);
+  }
+}
+
+void TriangleRasterizer::flushCarry(PerPixelCarry& c) {
+  if (c.sink.count == 0) return;
+  static const LightingState kDefaultLighting;
+  const PipelineState& s = *c.state;
+  shadeFragments(c.sink, s, s.lighting ? *s.lighting : kDefaultLighting, c.plan, c.back, false,
+                 nullptr, nullptr, false);
+}
+
 std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const PipelineState& s, int x0,
                                                   int y0, int x1, int y1, const TileOwners* owners,
-                                                  std::uint32_t ownerId) {
+                                                  std::uint32_t ownerId, PerPixelCarry* carry) {
   static const LightingState kDefaultLighting;
   const LightingState& lighting = s.lighting ? *s.lighting : kDefaultLighting;
-  detail::FragmentSink sink;
-  float out[8][kCapacity];  // primary RGBA, secondary RGBA
+  const ShadePlan* const plan =
+      shadePlans != nullptr && s.lighting && s.shadeMode == ShadeMode::PerPixel
+          ? &shadePlans[t.state()]
+          : nullptr;
+  detail::FragmentSink local;
   const Vertex* v[3] = {&vertexPool[t.v[0]], &vertexPool[t.v[1]], &vertexPool[t.v[2]]};
   // A mipmapped texture's level of detail reads the coordinates at each fragment's quad.
   TexCoordField stField;  // set below when the level of detail needs it (read only then)
@@ -72,6 +142,24 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
   // Under the alpha or stencil test the fragment stage tests the depth (sink.z) after the colour:
   // the one-pixel path alone records it.
   const bool late = s.ops.beforeDepth() && owners == nullptr;
+  // A run's fragments go on in its sink, after the earlier triangles' (shaded and written in
+  // their order), unless this one needs what only it has: shadow lookups, the late depth test,
+  // a level of detail, visible-only shading.
+  const bool carried =
+      carry != nullptr && shadows == nullptr && !late && field == nullptr && owners == nullptr;
+  detail::FragmentSink& sink = carried ? carry->sink : local;
+  if (carried) {
+    // (The span kernel adds a vector of fragments before it checks for room: up to 16 lanes.)
+    if (carry->state != &s || carry->back != t.backFacing() ||
+        carry->sink.count + kMaxLanes > kCapacity) {
+      flushCarry(*carry);
+    }
+    carry->state = &s;
+    carry->plan = plan;
+    carry->back = t.backFacing();
+  } else if (carry != nullptr) {
+    flushCarry(*carry);
+  }
   if (shadows != nullptr) {
     sc = &scratch();
     sc->visibility.resize(lightCount * kCapacity);
@@ -192,56 +280,9 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
       sink.count = 0;
       return;
     }
-    VertexBatch vb{n,          sink.in[0], sink.in[1], sink.in[2], sink.in[3], sink.in[4],
-                   sink.in[5], sink.in[6], sink.in[7], sink.in[8], sink.in[9]};
-    if (shadows != nullptr) {
-      vb.visibility = sc->planes.data();
-      vb.visibilityScalesAmbient = shadows->scalesAmbient;
-    }
-    ShadedBatch shaded;
-    (t.backFacing() ? shaded.back : shaded.front) = {out[0], out[1], out[2], out[3]};
-    (t.backFacing() ? shaded.backSecondary : shaded.frontSecondary) = {out[4], out[5], out[6],
-                                                                       out[7]};
-    shadeBatch(lighting, vb, shaded, s.variant);
-    if (s.fog) {
-      // The fragments' fog factors in SIMD lanes, from their eye-space z (fog.h).
-      alignas(64) float fog[kCapacity + detail::FragmentSink::kPadding];
-      fogFactors(FogConstants(*s.fog), sink.in[2], n, fog);
-      for (std::size_t i = 0; i < n; ++i) {
-        writeColor(s, sink.pixel[i], late ? sink.z[i] : 0.0f,
-                   {out[0][i], out[1][i], out[2][i], out[3][i]}, {out[4][i], out[5][i], out[6][i]},
-                   {sink.st[0][i], sink.st[1][i]}, fog[i], field);
-      }
-      sink.count = 0;
-      return;
-    }
-    if (plainWrite(s)) {
-      // writePlain in SIMD lanes (unless the pipeline runs without) where the texture allows
-      // (none, or textureLanes'): the batch's texels and texture function, the colour sum and
-      // the bytes, the same bits as writePlain fragment by fragment.
-      if (simd && (!s.texture || texturesInLanes(*s.texture, s.texEnv))) {
-        float* const primary[4] = {out[0], out[1], out[2], out[3]};
-        if (s.texture) textureLanes(*s.texture, s.texEnv, sink.st[0], sink.st[1], primary, n);
-        const float* const rgba[4] = {out[0], out[1], out[2], out[3]};
-        const float* const secondary[3] = {out[4], out[5], out[6]};
-        detail::writePlainSpan(rgba, secondary, s.colorSum, sink.pixel, n,
-                               reinterpret_cast<std::uint32_t*>(fb.color.data()));
-        sink.count = 0;
-        return;
-      }
-      for (std::size_t i = 0; i < n; ++i) {
-        writePlain(s, sink.pixel[i], {out[0][i], out[1][i], out[2][i], out[3][i]},
-                   {out[4][i], out[5][i], out[6][i]}, {sink.st[0][i], sink.st[1][i]}, field);
-      }
-      sink.count = 0;
-      return;
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-      writeColor(s, sink.pixel[i], late ? sink.z[i] : 0.0f,
-                 {out[0][i], out[1][i], out[2][i], out[3][i]}, {out[4][i], out[5][i], out[6][i]},
-                 {sink.st[0][i], sink.st[1][i]}, 1.0f, field);
-    }
-    sink.count = 0;
+    shadeFragments(sink, s, lighting, plan, t.backFacing(), late, field,
+                   shadows != nullptr ? sc->planes.data() : nullptr,
+                   shadows != nullptr && shadows->scalesAmbient);
   };
   sink.full = [](void* context) { (*static_cast<decltype(shadeSink)*>(context))(); };
   sink.context = &shadeSink;
@@ -304,7 +345,7 @@ std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const Pipel
       }
     });
   }
-  if (sink.count > 0) shadeSink();
+  if (sink.count > 0 && !carried) shadeSink();
   return count;
 }
 

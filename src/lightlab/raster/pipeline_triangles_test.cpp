@@ -199,6 +199,69 @@ TEST(Pipeline, PerPixelBatchesWriteWhatTheOnePixelPathWrites) {
   }
 }
 
+// A tile's run of per-pixel triangles shares its batches of fragments (TriangleRasterizer::
+// PerPixelCarry): many tiny and some wide triangles, overlapping, of both facings under two-sided
+// lighting, some translucent (blending makes the order of the writes show), in runs of several
+// states, give the pixels and depths of the same triangles each drawn in a flush of its own
+// (which no fragment outlives) — with and without SIMD, on 1 and 2 threads.
+TEST(Pipeline, PerPixelRunsShareBatchesAndKeepTheOrderOfTheWrites) {
+  auto draw = [](bool flushEach, bool simd, int threads) {
+    Framebuffer fb(131, 97);
+    Pipeline p(fb, {.threads = threads, .progress = {}, .simd = simd});
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f), c(0.0f, 1.0f);
+    auto lighting = std::make_shared<LightingState>();
+    lighting->lights[0].setEnabled(true);
+    lighting->lights[1].setEnabled(true);
+    lighting->lights[1].setPosition({1, 2, 0, 1});
+    lighting->lights[1].setDiffuse({0.5f, 0.4f, 0.9f, 1});
+    lighting->model.twoSide = true;
+    lighting->back.setDiffuse({0.1f, 0.9f, 0.3f, 1});
+    lighting->front.setSpecular({0.6f, 0.6f, 0.6f, 1});
+    lighting->front.setShininess(10.0f);
+    PipelineState s = stateFor(fb);
+    s.shadeMode = ShadeMode::PerPixel;
+    s.lighting = lighting;
+    s.depthTest = true;
+    s.depthFunc = DepthFunc::LessEqual;
+    s.twoSide = true;
+    for (int i = 0; i < 3000; ++i) {
+      if (i % 500 == 0) {
+        s.ops.blend.enabled = i % 1000 == 500;
+        s.ops.blend.src = BlendFactor::SrcAlpha;
+        s.ops.blend.dst = BlendFactor::OneMinusSrcAlpha;
+        p.setState(s);
+      }
+      // Mostly a few pixels across (the span kernel's and the one-pixel path's sizes), one in
+      // 50 across much of the frame.
+      const float size = i % 50 == 0 ? 0.8f : 0.03f + 0.05f * c(rng);
+      const glm::vec2 at{u(rng), u(rng)};
+      PipelineVertex v[3];
+      for (PipelineVertex& x : v) {
+        x.clip = {at.x + size * u(rng), at.y + size * u(rng), 0.8f * u(rng), 1.0f};
+        x.pEye = {u(rng), u(rng), u(rng) - 4.0f};
+        x.nEye = {u(rng), u(rng), 1.0f};
+        x.color = {c(rng), c(rng), c(rng), 0.3f + 0.5f * c(rng)};
+      }
+      p.triangle(v[0], v[1], v[2]);
+      if (flushEach) p.flush();
+    }
+    p.flush();
+    return std::pair(p.framebuffer().color, p.framebuffer().depth);
+  };
+  for (const bool simd : {false, true}) {
+    const auto reference = draw(true, simd, 1);
+    std::size_t drawn = 0;
+    for (const glm::u8vec4& px : reference.first) drawn += px != glm::u8vec4(0);
+    EXPECT_GT(drawn, reference.first.size() / 2);  // (the triangles cover most of the frame)
+    for (const int threads : {1, 2}) {
+      const auto runs = draw(false, simd, threads);
+      EXPECT_EQ(runs.first, reference.first) << "simd " << simd << " threads " << threads;
+      EXPECT_EQ(runs.second, reference.second) << "simd " << simd << " threads " << threads;
+    }
+  }
+}
+
 // Per-pixel triangles with shadow maps take visible-only shading (a depth pre-pass marks each
 // pixel's last passing fragment, TileOwners, and only those are lit): random overlapping
 // triangles, many drawn twice in other colours at the same depths (ties), under every depth

@@ -140,6 +140,14 @@ void TileLoop::run() {
     }
   };
   TriangleRasterizer tr(frame.fb, frame, simd);
+  // The constants of per-pixel lighting, once per state instead of once per batch of fragments
+  // (a tenth of `default`'s frame on one thread).
+  if (shadePlans.size() < frame.states.size()) shadePlans.resize(frame.states.size());
+  for (std::size_t k = 0; k < frame.states.size(); ++k) {
+    const PipelineState& s = frame.states[k];
+    if (s.lighting && s.shadeMode == ShadeMode::PerPixel) shadePlans[k].rebuild(*s.lighting);
+  }
+  tr.shadePlans = shadePlans.data();
   auto worker = [&](int thread) {
     for (int k = 0; k < owners; ++k) {
       const int owner = (thread + k) % owners;
@@ -222,6 +230,7 @@ void TileLoop::rasterizeTile(int tile, TriangleRasterizer& tr) {
     }
   }
   TriangleRasterizer::SmallQueue small;
+  TriangleRasterizer::PerPixelCarry carry;  // a run of per-pixel triangles' pending fragments
   // What the last entry's state decided (consecutive entries mostly share one): its rectangle
   // within the tile (empty: x0 > x1) and whether its small triangles go to the batches.
   std::uint32_t lastState = std::numeric_limits<std::uint32_t>::max();
@@ -253,6 +262,8 @@ void TileLoop::rasterizeTile(int tile, TriangleRasterizer& tr) {
       }
       continue;
     }
+    const bool perPixel = kind == kTriangle && !depthOnly && s.shadeMode == ShadeMode::PerPixel;
+    if (carry.sink.count != 0 && !perPixel) tr.flushCarry(carry);
     if (kind == kTriangle && batches && triangles[index].hasMask()) {
       b = (s.shadeMode == ShadeMode::Smooth
                ? tr.queueSmallRun<true>(small, bin, b, stateIndex, s, x0, y0, x1, y1, count)
@@ -264,8 +275,8 @@ void TileLoop::rasterizeTile(int tile, TriangleRasterizer& tr) {
     switch (kind) {
       case kTriangle:
         count += depthOnly ? tr.rasterizeDepth(triangles[index], s, x0, y0, x1, y1)
-                 : s.shadeMode == ShadeMode::PerPixel
-                     ? tr.rasterizePerPixel(triangles[index], s, x0, y0, x1, y1)
+                 : perPixel
+                     ? tr.rasterizePerPixel(triangles[index], s, x0, y0, x1, y1, nullptr, 0, &carry)
                      : tr.rasterizeTriangle(triangles[index], s, x0, y0, x1, y1);
         break;
       case kLine:
@@ -279,6 +290,7 @@ void TileLoop::rasterizeTile(int tile, TriangleRasterizer& tr) {
     }
   }
   if (small.n != 0) count += tr.drawSmall(small);
+  tr.flushCarry(carry);
   fragments += count;
 }
 

@@ -47,6 +47,8 @@ class TileLoop {
   // tile with no triangles in this flush (a pending clear alone) goes to it, so that the thread
   // that clears a tile is the one that later draws there.
   std::vector<std::uint8_t> lastOwner;
+  // Per state index, the per-pixel states' ShadePlans (only grows: a plan keeps its memory).
+  std::vector<ShadePlan> shadePlans;
 };
 
 }  // namespace lightlab::raster

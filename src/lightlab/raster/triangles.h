@@ -15,6 +15,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "lightlab/lighting/shade.h"
 #include "lightlab/raster/fragments.h"
 #include "lightlab/raster/frame.h"
 #include "lightlab/raster/setup.h"
@@ -92,9 +93,23 @@ class TriangleRasterizer : public Fragments {
   // the SIMD span kernel finds and interpolates them where the triangle is a few pixels wide.
   // With `owners`, the fragments owners marks as ownerId's are lit and written (no depth test
   // or write: markOwners made them).
+  // A tile's run of per-pixel triangles shades their fragments in shared batches (the lighting
+  // kernel's per-batch constants and its partly filled vectors were a fifth of `default`'s frame
+  // with batches of one triangle's, 23 fragments on average): rasterizePerPixel with a carry
+  // leaves its fragments pending there (unless it needs shadow lookups, the late depth test, a
+  // level of detail or visible-only shading), after shading those of another state or facing.
+  // flushCarry shades and writes them; the caller does so before anything else draws in the
+  // tile. The same pixels in the same order as one triangle at a time.
+  struct PerPixelCarry {
+    detail::FragmentSink sink;
+    const PipelineState* state = nullptr;
+    const ShadePlan* plan = nullptr;
+    bool back = false;
+  };
   std::size_t rasterizePerPixel(const Triangle& t, const PipelineState& s, int x0, int y0, int x1,
                                 int y1, const TileOwners* owners = nullptr,
-                                std::uint32_t ownerId = 0);
+                                std::uint32_t ownerId = 0, PerPixelCarry* carry = nullptr);
+  void flushCarry(PerPixelCarry& c);
 
   // The depth pre-pass of visible-only shading: t's depth test and write over the tile's pixels
   // in [x0, x1] × [y0, y1], with the depths rasterizePerPixel computes (its depth plane), and
@@ -249,10 +264,22 @@ class TriangleRasterizer : public Fragments {
   std::size_t rasterizeNarrowPixels(const Triangle& t, const PipelineState& s, int x0, int y0,
                                     int x1, int y1);
 
+  // The sink's fragments (of a triangle of state s facing `back`) lit and written, with the
+  // shadow visibility planes when given.
+  void shadeFragments(detail::FragmentSink& sink, const PipelineState& s,
+                      const LightingState& lighting, const ShadePlan* plan, bool back, bool late,
+                      const TexCoordField* field, const float* const* visibility,
+                      bool scalesAmbient);
+
   const Vertex* vertexPool;
   const RasterVertex* rasterVertices;
   const Triangle* triangles;
   bool simd;
+
+ public:
+  // Per state index, the ShadePlan of each per-pixel state with its own lighting (the tile loop
+  // plans them once per flush), or null: rasterizePerPixel then shades without one.
+  const ShadePlan* shadePlans = nullptr;
 };
 
 }  // namespace lightlab::raster
