@@ -334,8 +334,24 @@ struct LightTerms {
 // kAllTerms computes every factor regardless, for explainShade.
 // Returns false, leaving the terms unset, when no lane is lit (never with kAllTerms): the caller
 // then adds zero instead of them.
-template <bool kAllTerms>
-HWY_INLINE bool evaluateLight(const LightPrep& prep, const MaterialV& m, const V3& p, const V3& n,
+// A light's constant in lanes: a LightPrep's vectors as they are, a ShadePlan::Light's scalars
+// broadcast where they are used (an operand of the instruction that reads it under AVX-512, one
+// load under AVX2: no batch then stores 21 vectors a light first).
+HWY_INLINE const V& lanes(const V& v) {
+  return v;
+}
+HWY_INLINE V lanes(float f) {
+  return splat(f);
+}
+HWY_INLINE const V3& lanes(const V3& v) {
+  return v;
+}
+HWY_INLINE V3 lanes(const glm::vec3& v) {
+  return splat3(v);
+}
+
+template <bool kAllTerms, class Prep>  // Prep: LightPrep or ShadePlan::Light
+HWY_INLINE bool evaluateLight(const Prep& prep, const MaterialV& m, const V3& p, const V3& n,
                               const V3& toEye, LightingVariant variant, LightTerms& c) {
   const V zero = hn::Zero(D());
   c.distance = zero;
@@ -346,12 +362,12 @@ HWY_INLINE bool evaluateLight(const LightPrep& prep, const MaterialV& m, const V
   // with w ≠ 0 is the point (x/w, y/w, z/w); with w = 0 it is the direction (x, y, z)).
   V3 vp;
   if (prep.directional) {
-    vp = prep.direction;
+    vp = lanes(prep.direction);
   } else {
-    const V3 toLight = sub(prep.point, p);
+    const V3 toLight = sub(lanes(prep.point), p);
     vp = safeNormalize(toLight, c.distance);
     const V d = c.distance;
-    const V denom = prep.constant + prep.linear * d + prep.quadratic * d * d;
+    const V denom = lanes(prep.constant) + lanes(prep.linear) * d + lanes(prep.quadratic) * d * d;
     c.attenuation = splat(1.0f) / denom;
     if (variant == LightingVariant::Textbook) {
       c.attenuation = hn::IfThenElse(splat(1.0f) < c.attenuation, splat(1.0f), c.attenuation);
@@ -360,8 +376,8 @@ HWY_INLINE bool evaluateLight(const LightPrep& prep, const MaterialV& m, const V
 
   if (prep.spot) {
     // The spot applies to directional lights too (GL 2.1 §2.14.1: P_pli·V is then −VP).
-    const V cosAngle = dot(neg(vp), prep.spotDirection);
-    const M inCone = cosAngle >= prep.cosCutoff;
+    const V cosAngle = dot(neg(vp), lanes(prep.spotDirection));
+    const M inCone = cosAngle >= lanes(prep.cosCutoff);
     c.spot = kAllTerms || !hn::AllFalse(D(), inCone)
                  ? hn::IfThenElseZero(inCone, power(max0(cosAngle), prep.spotExponent))
                  : zero;
@@ -388,9 +404,9 @@ HWY_INLINE bool evaluateLight(const LightPrep& prep, const MaterialV& m, const V
     c.specularFactor = hn::IfThenElseZero(facing, power(c.specularDot, m.shininess));
   }
 
-  c.ambient = mul(scale(s, rgb(m.ambient)), prep.ambient);
-  c.diffuse = mul(scale(s * c.nDotL, rgb(m.diffuse)), prep.diffuse);
-  c.specular = mul(scale(s * c.specularFactor, rgb(m.specular)), prep.specular);
+  c.ambient = mul(scale(s, rgb(m.ambient)), lanes(prep.ambient));
+  c.diffuse = mul(scale(s * c.nDotL, rgb(m.diffuse)), lanes(prep.diffuse));
+  c.specular = mul(scale(s * c.specularFactor, rgb(m.specular)), lanes(prep.specular));
   // (Where every lane is lit, the masks would change nothing.)
   if (kAllTerms || !hn::AllTrue(D(), lit)) {
     c.ambient = zeroUnless(lit, c.ambient);
@@ -465,14 +481,11 @@ struct PreparedLights {
       first[count++] = prepare(s.lights[i], i);
     }
   }
-  // From a plan of s: its lights splatted (no square root or division per batch).
-  PreparedLights(const LightingState& s, const ShadePlan& plan) {
-    rest = s.lights.size();
-    count = std::min(plan.lights.size(), kPrepared);
-    for (std::size_t k = 0; k < count; ++k) first[k] = splatLight(plan.lights[k]);
-    planned = std::span(plan.lights).subspan(count);
-  }
-  std::span<const ShadePlan::Light> planned;  // a plan's lights after the first kPrepared
+  // From a plan of s: its lights as they are (no square root or division per batch, nor a
+  // store of their vectors: evaluateLight broadcasts the plan's scalars).
+  PreparedLights(const LightingState& s, const ShadePlan& plan)
+      : rest(s.lights.size()), planned(plan.lights) {}
+  std::span<const ShadePlan::Light> planned;  // a plan's lights
 };
 
 // What the production kernel passes: no term is kept, so evaluateLight may skip unused ones.
@@ -497,7 +510,7 @@ HWY_INLINE SideV evaluateSide(const LightingState& s, const PreparedLights& ligh
                                          : V3{zero, zero, splat(1.0f)};
   // Inlined: called, it kept the sums in memory (the closure) and reread p, n and the material
   // through references at every light.
-  auto one = [&](const LightPrep& prep) LIGHTLAB_KERNEL_INLINE {
+  auto one = [&](const auto& prep) LIGHTLAB_KERNEL_INLINE {
     constexpr bool kAllTerms = !std::is_same_v<std::decay_t<Sink>, NoSink>;
     LightTerms c;
     if (evaluateLight<kAllTerms>(prep, m, p, n, toEye, variant, c)) {
@@ -517,7 +530,7 @@ HWY_INLINE SideV evaluateSide(const LightingState& s, const PreparedLights& ligh
     }
   };
   for (std::size_t k = 0; k < lights.count; ++k) one(lights.first[k]);
-  for (const ShadePlan::Light& l : lights.planned) one(splatLight(l));
+  for (const ShadePlan::Light& l : lights.planned) one(l);
   for (std::size_t i = lights.rest; i < s.lights.size(); ++i) {
     if (s.lights[i].enabled()) one(prepare(s.lights[i], i));
   }
