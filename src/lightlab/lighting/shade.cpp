@@ -286,41 +286,6 @@ MaterialV materialFor(const LightingState& s, Face side, const V4& color) {
   return m;
 }
 
-// What a light contributes that is the same at every vertex, computed once per batch. Its
-// constants are kept as vectors (every lane the same), so that the per-vertex arithmetic reads
-// them as memory operands instead of broadcasting them at every use (docs/performance.md).
-struct LightPrep {
-  std::size_t index;  // in LightingState::lights
-  bool directional, spot;
-  V3 point;          // positional: the light's point (x, y, z)/w
-  V3 direction;      // directional: unit VP
-  V3 spotDirection;  // unit spot direction
-  V constant, linear, quadratic, cosCutoff;
-  V3 ambient, diffuse, specular;
-  PowerPlan spotExponent;
-};
-
-LightPrep splatLight(const ShadePlan::Light& l) {
-  return {l.index,
-          l.directional,
-          l.spot,
-          splat3(l.point),
-          splat3(l.direction),
-          splat3(l.spotDirection),
-          splat(l.constant),
-          splat(l.linear),
-          splat(l.quadratic),
-          splat(l.cosCutoff),
-          splat3(l.ambient),
-          splat3(l.diffuse),
-          splat3(l.specular),
-          l.spotExponent};
-}
-
-LightPrep prepare(const Light& light, std::size_t index) {
-  return splatLight(planLight(light, index));
-}
-
 // One light's factors and terms, every lane.
 struct LightTerms {
   V distance, attenuation, spot, nDotL, specularDot, specularFactor;
@@ -334,25 +299,21 @@ struct LightTerms {
 // kAllTerms computes every factor regardless, for explainShade.
 // Returns false, leaving the terms unset, when no lane is lit (never with kAllTerms): the caller
 // then adds zero instead of them.
-// A light's constant in lanes: a LightPrep's vectors as they are, a ShadePlan::Light's scalars
-// broadcast where they are used (an operand of the instruction that reads it under AVX-512, one
-// load under AVX2: no batch then stores 21 vectors a light first).
-HWY_INLINE const V& lanes(const V& v) {
-  return v;
-}
+// A light's constant in lanes: its scalar (ShadePlan::Light) broadcast where it is used — an
+// operand of the instruction that reads it under AVX-512, one load under AVX2. (Kept as vectors
+// instead, 21 a light, every batch first stored them all: for the per-pixel rasterizer's
+// batches of at most 64 fragments, 40 % of lights32's frame; session 39, docs/performance.md.)
 HWY_INLINE V lanes(float f) {
   return splat(f);
-}
-HWY_INLINE const V3& lanes(const V3& v) {
-  return v;
 }
 HWY_INLINE V3 lanes(const glm::vec3& v) {
   return splat3(v);
 }
 
-template <bool kAllTerms, class Prep>  // Prep: LightPrep or ShadePlan::Light
-HWY_INLINE bool evaluateLight(const Prep& prep, const MaterialV& m, const V3& p, const V3& n,
-                              const V3& toEye, LightingVariant variant, LightTerms& c) {
+template <bool kAllTerms>
+HWY_INLINE bool evaluateLight(const ShadePlan::Light& prep, const MaterialV& m, const V3& p,
+                              const V3& n, const V3& toEye, LightingVariant variant,
+                              LightTerms& c) {
   const V zero = hn::Zero(D());
   c.distance = zero;
   c.attenuation = splat(1.0f);
@@ -467,9 +428,15 @@ struct SideV {
 // The enabled lights, prepared (the first kPrepared of them; the rest on the fly).
 struct PreparedLights {
   static constexpr std::size_t kPrepared = 64;
-  LightPrep first[kPrepared];
-  std::size_t count = 0;  // prepared (at most kPrepared)
-  std::size_t rest = 0;   // where the lights after them start in LightingState::lights
+  // (Storage a batch does not initialize: only the enabled lights' slots are written.)
+  union Slot {
+    Slot() {}
+    ShadePlan::Light light;
+  };
+  Slot slots[kPrepared];
+  const ShadePlan::Light* lights = nullptr;  // a plan's, or the first `count` slots
+  std::size_t count = 0;
+  std::size_t rest = 0;  // where the lights after them start in LightingState::lights
   explicit PreparedLights(const LightingState& s) {
     rest = s.lights.size();
     for (std::size_t i = 0; i < s.lights.size(); ++i) {
@@ -478,14 +445,14 @@ struct PreparedLights {
         rest = i;
         break;
       }
-      first[count++] = prepare(s.lights[i], i);
+      slots[count++].light = planLight(s.lights[i], i);
     }
+    lights = &slots[0].light;
   }
-  // From a plan of s: its lights as they are (no square root or division per batch, nor a
-  // store of their vectors: evaluateLight broadcasts the plan's scalars).
+  // From a plan of s: its lights as they are (no square root or division per batch, nor a copy).
   PreparedLights(const LightingState& s, const ShadePlan& plan)
-      : rest(s.lights.size()), planned(plan.lights) {}
-  std::span<const ShadePlan::Light> planned;  // a plan's lights
+      : lights(plan.lights.data()), count(plan.lights.size()), rest(s.lights.size()) {}
+  PreparedLights(const PreparedLights&) = delete;
 };
 
 // What the production kernel passes: no term is kept, so evaluateLight may skip unused ones.
@@ -510,7 +477,7 @@ HWY_INLINE SideV evaluateSide(const LightingState& s, const PreparedLights& ligh
                                          : V3{zero, zero, splat(1.0f)};
   // Inlined: called, it kept the sums in memory (the closure) and reread p, n and the material
   // through references at every light.
-  auto one = [&](const auto& prep) LIGHTLAB_KERNEL_INLINE {
+  auto one = [&](const ShadePlan::Light& prep) LIGHTLAB_KERNEL_INLINE {
     constexpr bool kAllTerms = !std::is_same_v<std::decay_t<Sink>, NoSink>;
     LightTerms c;
     if (evaluateLight<kAllTerms>(prep, m, p, n, toEye, variant, c)) {
@@ -529,10 +496,9 @@ HWY_INLINE SideV evaluateSide(const LightingState& s, const PreparedLights& ligh
       if (separate) e.sumSecondary = add(e.sumSecondary, none);
     }
   };
-  for (std::size_t k = 0; k < lights.count; ++k) one(lights.first[k]);
-  for (const ShadePlan::Light& l : lights.planned) one(l);
+  for (std::size_t k = 0; k < lights.count; ++k) one(lights.lights[k]);
   for (std::size_t i = lights.rest; i < s.lights.size(); ++i) {
-    if (s.lights[i].enabled()) one(prepare(s.lights[i], i));
+    if (s.lights[i].enabled()) one(planLight(s.lights[i], i));
   }
   e.primary = {clamp01(e.sumPrimary.x), clamp01(e.sumPrimary.y), clamp01(e.sumPrimary.z),
                clamp01(m.diffuse.w)};
@@ -648,7 +614,7 @@ void SharesKernel(const LightingState& s, const VertexBatch& in, Face side, bool
     const V3 n = back ? neg(x.n) : x.n;
     const V3 toEye = s.model.localViewer ? safeNormalize(neg(x.p)) : V3{zero, zero, splat(1.0f)};
     V3 base = add(rgb(m.emission), mul(rgb(m.ambient), globalAmbient));
-    auto one = [&](const LightPrep& prep) {
+    auto one = [&](const ShadePlan::Light& prep) {
       LightTerms c;
       V3 share = none, secondary = none;
       if (evaluateLight<false>(prep, m, x.p, n, toEye, variant, c)) {
@@ -667,9 +633,9 @@ void SharesKernel(const LightingState& s, const VertexBatch& in, Face side, bool
       store3(out.light, prep.index, share, i);
       if (separate) store3(out.lightSecondary, prep.index, secondary, i);
     };
-    for (std::size_t k = 0; k < lights.count; ++k) one(lights.first[k]);
+    for (std::size_t k = 0; k < lights.count; ++k) one(lights.lights[k]);
     for (std::size_t k = lights.rest; k < s.lights.size(); ++k) {
-      if (s.lights[k].enabled()) one(prepare(s.lights[k], k));
+      if (s.lights[k].enabled()) one(planLight(s.lights[k], k));
     }
     storePlane(out.base.r, base.x, i, in.count);
     storePlane(out.base.g, base.y, i, in.count);
