@@ -275,7 +275,7 @@ struct MaterialV {
   PowerPlan shininess;
 };
 
-MaterialV splatMaterial(const ShadePlan::Material& p) {
+HWY_INLINE MaterialV splatMaterial(const ShadePlan::Material& p) {
   return {splat4(p.ambient), splat4(p.diffuse), splat4(p.specular), splat4(p.emission),
           p.shininess};
 }
@@ -549,14 +549,16 @@ void ShadeBatchKernel(const LightingState& s, const ShadePlan* plan, const Verte
   const bool backTracked = tracksSide(s.colorMaterial, Face::Back);
   const V zero = hn::Zero(D());
   const V4 unused{zero, zero, zero, zero};
-  auto fixedFor = [&](Face side) {
-    if (plan == nullptr) return materialFor(s, side, unused);
-    MaterialV m = splatMaterial(side == Face::Front ? plan->front : plan->back);
-    applyColorMaterial(s.colorMaterial, side, unused, m);
-    return m;
-  };
-  const MaterialV frontFixed = fixedFor(Face::Front);
-  const MaterialV backFixed = fixedFor(Face::Back);
+  // (Built in place: a lambda returning either copied the kilobyte of vectors, 4 % of a
+  // per-pixel batch.)
+  MaterialV frontFixed =
+      plan != nullptr ? splatMaterial(plan->front) : materialFor(s, Face::Front, unused);
+  MaterialV backFixed =
+      plan != nullptr ? splatMaterial(plan->back) : materialFor(s, Face::Back, unused);
+  if (plan != nullptr) {
+    applyColorMaterial(s.colorMaterial, Face::Front, unused, frontFixed);
+    applyColorMaterial(s.colorMaterial, Face::Back, unused, backFixed);
+  }
   MaterialV frontTracking, backTracking;  // set before use where tracked
   for (std::size_t i = 0; i < in.count; i += lanes) {
     const Inputs x = loadInputs(in, i);
