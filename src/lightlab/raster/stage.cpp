@@ -74,6 +74,35 @@ HWY_INLINE void corner(const std::int64_t* projected, const VI& v, VI& fx, VI& f
   fy = hn::BitCast(di, hn::InterleaveUpper(dq, ab, cd));
   wx = hn::BitCast(di, hn::InterleaveLower(dq, abw, cdw));
   wy = hn::BitCast(di, hn::InterleaveUpper(dq, abw, cdw));
+#elif HWY_TARGET == HWY_AVX3
+  // 16 lanes: the same loads and transpose, four records to a vector (lane k's in block k/4 of
+  // vector k%4), instead of twelve 64-bit gathers of 8 (on Zen 4 and 5 the gathers cost more
+  // than these loads, inserts and interleaves).
+  static_assert(kProjectedWords == 2);
+  const DI di;
+  const DU du;
+  alignas(64) std::uint32_t at[16];
+  hn::Store(hn::BitCast(du, hn::ShiftLeft<1>(v)), du, at);
+  const hn::Full128<std::int32_t> d4;
+  const hn::Full256<std::int32_t> d8;
+  const auto* words = reinterpret_cast<const std::int64_t*>(projected);
+  auto record = [&](int lane) {
+    return hn::LoadU(d4, reinterpret_cast<const std::int32_t*>(words + at[lane]));
+  };
+  auto blocks = [&](int k) {  // lanes k, k + 4, k + 8, k + 12
+    return hn::Combine(di, hn::Combine(d8, record(k + 12), record(k + 8)),
+                       hn::Combine(d8, record(k + 4), record(k)));
+  };
+  const VI a = blocks(0), b = blocks(1), c = blocks(2), d = blocks(3);
+  const hn::Repartition<std::int64_t, DI> dq;
+  const auto ab = hn::BitCast(dq, hn::InterleaveLower(di, a, b));
+  const auto cd = hn::BitCast(dq, hn::InterleaveLower(di, c, d));
+  const auto abw = hn::BitCast(dq, hn::InterleaveUpper(di, a, b));
+  const auto cdw = hn::BitCast(dq, hn::InterleaveUpper(di, c, d));
+  fx = hn::BitCast(di, hn::InterleaveLower(dq, ab, cd));
+  fy = hn::BitCast(di, hn::InterleaveUpper(dq, ab, cd));
+  wx = hn::BitCast(di, hn::InterleaveLower(dq, abw, cdw));
+  wy = hn::BitCast(di, hn::InterleaveUpper(dq, abw, cdw));
 #else
   recordPair(projected, v, 0, fx, fy);
   recordPair(projected, v, 1, wx, wy);
