@@ -13,6 +13,8 @@
 
 #include <glm/ext/vector_uint4_sized.hpp>
 
+#include "lightlab/image/unset_allocator.h"
+
 namespace lightlab {
 
 class Image {
@@ -74,36 +76,27 @@ class Image {
   static void* allocateTexels(std::size_t bytes);
   static void freeTexels(void* p, std::size_t bytes) noexcept;
 
-  // std::allocator (with allocateTexels' memory), except that a texel made without a value is
-  // left unset (default-initialized: glm::u8vec4's default constructor is trivial), which unset()
-  // relies on.
+  // UnsetAllocator with allocateTexels' memory: a texel made without a value is left unset
+  // (glm::u8vec4's default constructor is trivial), which unset() relies on.
   template <class T>
-  struct UnsetAllocator : std::allocator<T> {
+  struct TexelAllocator : UnsetAllocator<T> {
     template <class U>
     struct rebind {
-      using other = UnsetAllocator<U>;
+      using other = TexelAllocator<U>;
     };
-    UnsetAllocator() = default;
+    TexelAllocator() = default;
     template <class U>
-    UnsetAllocator(const UnsetAllocator<U>&) noexcept {}
+    TexelAllocator(const TexelAllocator<U>&) noexcept {}
     T* allocate(std::size_t n) {
       if (n > std::size_t(-1) / sizeof(T)) throw std::bad_array_new_length();
       return static_cast<T*>(allocateTexels(n * sizeof(T)));
     }
     void deallocate(T* p, std::size_t n) noexcept { freeTexels(p, n * sizeof(T)); }
-    template <class U>
-    void construct(U* p) noexcept {
-      ::new (static_cast<void*>(p)) U;
-    }
-    template <class U, class... Args>
-    void construct(U* p, Args&&... args) {
-      ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
-    }
   };
 
   int width_;
   int height_;
-  std::vector<glm::u8vec4, UnsetAllocator<glm::u8vec4>> pixels_;
+  std::vector<glm::u8vec4, TexelAllocator<glm::u8vec4>> pixels_;
 };
 
 // The byte layout data() promises: four unsigned bytes per texel, no padding.

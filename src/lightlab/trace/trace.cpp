@@ -26,6 +26,7 @@
 #include <oneapi/tbb/task_arena.h>
 #include <glm/geometric.hpp>
 
+#include "lightlab/image/unset_allocator.h"
 #include "lightlab/lighting/shade.h"
 #include "lightlab/lighting/shade_viewer.h"
 #include "lightlab/raster/texture.h"
@@ -82,27 +83,8 @@ template <class T>
   return v * (1.0f / std::sqrt(glm::dot(v, v)));
 }
 
-// std::allocator, except that an element made without a value is default-initialized (left
-// unset for the trivial types here: glm's vectors, floats, indices), so that a scratch buffer
-// that grows back to a batch's size is not first zeroed (each is written before it is read).
-template <class T>
-struct UnsetAllocator : std::allocator<T> {
-  template <class U>
-  struct rebind {
-    using other = UnsetAllocator<U>;
-  };
-  UnsetAllocator() = default;
-  template <class U>
-  UnsetAllocator(const UnsetAllocator<U>&) noexcept {}
-  template <class U>
-  void construct(U* p) noexcept {
-    ::new (static_cast<void*>(p)) U;
-  }
-  template <class U, class... Args>
-  void construct(U* p, Args&&... args) {
-    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
-  }
-};
+// A scratch buffer that grows back to a batch's size is not first zeroed (each element is
+// written before it is read: glm's vectors, floats, indices).
 template <class T>
 using Scratch = std::vector<T, UnsetAllocator<T>>;
 
