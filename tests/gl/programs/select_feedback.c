@@ -9,197 +9,14 @@
  * (glRenderMode returns -1) and what the context reports in each mode. */
 #include <stdio.h>
 
-#include "harness.h"
+#define SELECT_SEED 12345u
+#include "select_scene.h"
 
-static unsigned state = 12345u;
-
-/* A little LCG: the same numbers in both builds. */
-static float rnd(void) {
-  state = state * 1664525u + 1013904223u;
-  return (float)(state >> 8) / 16777216.0f;
-}
-
-static float range(float lo, float hi) {
-  return lo + (hi - lo) * rnd();
-}
-
-static int pick(int n) {
-  return (int)(rnd() * (float)n) % n;
-}
-
-static const GLenum kModes[] = {GL_POINTS,         GL_LINES,          GL_LINE_STRIP, GL_LINE_LOOP,
-                                GL_TRIANGLES,      GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN,
-                                GL_QUADS,          GL_QUAD_STRIP,     GL_POLYGON};
-static const GLenum kTypes[] = {GL_2D, GL_3D, GL_3D_COLOR, GL_3D_COLOR_TEXTURE,
-                                GL_4D_COLOR_TEXTURE};
-
-#define PRIMS 6
-#define MAXV 8
-
-typedef struct {
-  GLenum mode;
-  int count;
-  float p[MAXV][4], c[MAXV][4], n[MAXV][3], t[MAXV][4];
-} Prim;
-
-typedef struct {
-  int perspective;
-  double l, r, b, t, n, f;
-  float angle, axis[3], move[3];
-  GLint viewport[4];
-  double depthNear, depthFar;
-  int lighting, twoSide, flat, cull;
-  GLenum cullFace, frontFace;
-  float lightDir[4], back[4];
-  Prim prims[PRIMS];
-} Scene;
-
-static void makeScene(Scene* s) {
-  int i, k, j;
-  s->perspective = pick(2);
-  if (s->perspective) {
-    s->l = range(-1.2f, -0.6f);
-    s->r = range(0.6f, 1.2f);
-    s->b = range(-1.2f, -0.6f);
-    s->t = range(0.6f, 1.2f);
-    s->n = range(0.5f, 1.5f);
-    s->f = range(4.0f, 8.0f);
-    s->move[2] = range(-4.0f, -2.5f);
-  } else {
-    s->l = -range(1.0f, 2.0f);
-    s->r = range(1.0f, 2.0f);
-    s->b = -range(1.0f, 2.0f);
-    s->t = range(1.0f, 2.0f);
-    s->n = -range(0.5f, 2.0f);
-    s->f = range(0.5f, 2.0f);
-    s->move[2] = range(-0.3f, 0.3f);
-  }
-  s->move[0] = range(-0.3f, 0.3f);
-  s->move[1] = range(-0.3f, 0.3f);
-  s->angle = range(0.0f, 180.0f);
-  s->axis[0] = range(-1.0f, 1.0f);
-  s->axis[1] = range(-1.0f, 1.0f);
-  s->axis[2] = range(0.1f, 1.0f);
-  s->viewport[0] = pick(3) == 0 ? -pick(20) : pick(20);
-  s->viewport[1] = pick(3) == 0 ? -pick(20) : pick(20);
-  s->viewport[2] = 20 + pick(60);
-  s->viewport[3] = 20 + pick(60);
-  s->depthNear = pick(2) ? 0.0 : range(0.0f, 0.4f);
-  s->depthFar = pick(2) ? 1.0 : range(0.6f, 1.0f);
-  if (pick(5) == 0) { /* reversed depth range */
-    const double d = s->depthNear;
-    s->depthNear = s->depthFar;
-    s->depthFar = d;
-  }
-  s->lighting = pick(2);
-  s->twoSide = pick(2);
-  s->flat = pick(3) == 0;
-  s->cull = pick(3) == 0;
-  s->cullFace = pick(3) == 0 ? GL_FRONT : (pick(4) == 0 ? GL_FRONT_AND_BACK : GL_BACK);
-  s->frontFace = pick(2) ? GL_CCW : GL_CW;
-  s->lightDir[0] = range(-1.0f, 1.0f);
-  s->lightDir[1] = range(-1.0f, 1.0f);
-  s->lightDir[2] = range(0.2f, 1.0f);
-  s->lightDir[3] = 0.0f;
-  s->back[0] = range(0.0f, 1.0f);
-  s->back[1] = range(0.0f, 1.0f);
-  s->back[2] = range(0.0f, 1.0f);
-  s->back[3] = 1.0f;
-  for (i = 0; i < PRIMS; ++i) {
-    Prim* p = &s->prims[i];
-    p->mode = kModes[pick(10)];
-    p->count = 1 + pick(MAXV);
-    for (k = 0; k < p->count; ++k) {
-      const float spread = s->perspective ? 1.6f : 2.4f;
-      for (j = 0; j < 3; ++j) p->p[k][j] = range(-spread, spread);
-      p->p[k][3] = pick(4) == 0 ? range(0.5f, 2.0f) : 1.0f;
-      for (j = 0; j < 4; ++j) p->c[k][j] = pick(6) == 0 ? range(-0.5f, 1.5f) : rnd();
-      for (j = 0; j < 3; ++j) p->n[k][j] = range(-1.0f, 1.0f);
-      /* Away from 0, where the comparison's 1e-6 absolute tolerance would hold a clipped
-       * vertex's interpolated coordinate to more than float's ulps of its parameter. */
-      for (j = 0; j < 4; ++j) p->t[k][j] = range(1.0f, 3.0f);
-    }
-  }
-}
-
-static void setState(const Scene* s) {
-  glViewport(s->viewport[0], s->viewport[1], s->viewport[2], s->viewport[3]);
-  glDepthRange(s->depthNear, s->depthFar);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  if (s->perspective) {
-    glFrustum(s->l, s->r, s->b, s->t, s->n, s->f);
-  } else {
-    glOrtho(s->l, s->r, s->b, s->t, s->n, s->f);
-  }
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  glLightfv(GL_LIGHT0, GL_POSITION, s->lightDir);
-  glTranslatef(s->move[0], s->move[1], s->move[2]);
-  glRotatef(s->angle, s->axis[0], s->axis[1], s->axis[2]);
-  if (s->lighting) {
-    glEnable(GL_LIGHTING);
-  } else {
-    glDisable(GL_LIGHTING);
-  }
-  glEnable(GL_LIGHT0);
-  glEnable(GL_COLOR_MATERIAL);
-  glColorMaterial(GL_FRONT, GL_AMBIENT_AND_DIFFUSE);
-  glMaterialfv(GL_BACK, GL_AMBIENT_AND_DIFFUSE, s->back);
-  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, s->twoSide);
-  glShadeModel(s->flat ? GL_FLAT : GL_SMOOTH);
-  if (s->cull) {
-    glEnable(GL_CULL_FACE);
-  } else {
-    glDisable(GL_CULL_FACE);
-  }
-  glCullFace(s->cullFace);
-  glFrontFace(s->frontFace);
-}
-
-static void drawPrim(const Prim* p) {
-  int k;
-  glBegin(p->mode);
-  for (k = 0; k < p->count; ++k) {
-    glColor4fv(p->c[k]);
-    glNormal3fv(p->n[k]);
-    glTexCoord4f(p->t[k][0], p->t[k][1], p->t[k][2], p->t[k][3]);
-    glVertex4fv(p->p[k]);
-  }
-  glEnd();
-}
-
-static GLfloat feedback[16384];
-static GLuint hits[8192];
-
-static void logFeedback(const char* label, GLint n) {
-  char name[96];
-  GLint at;
-  logInts(label, 1, &n);
-  for (at = 0; at < n && at < 16384; at += 8) {
-    const int len = n - at < 8 ? n - at : 8;
-    sprintf(name, "  %s[%d]", label, at);
-    logFloats(name, len, feedback + at);
-  }
-}
-
-static void logHits(const char* label, GLint n) {
-  GLint h, at = 0;
-  logInts(label, 1, &n);
-  for (h = 0; h < n; ++h) {
-    GLint names[80];
-    GLdouble z[2];
-    const GLint count = (GLint)hits[at];
-    GLint k;
-    names[0] = count;
-    for (k = 0; k < count && k < 70; ++k) names[k + 1] = (GLint)hits[at + 3 + k];
-    z[0] = hits[at + 1] / 4294967296.0;
-    z[1] = hits[at + 2] / 4294967296.0;
-    logInts("  hit names", count + 1, names);
-    logDoubles("  hit z min max", 2, z);
-    at += 3 + count;
-  }
-}
+static const GLenum kModes[] = {GL_POINTS,     GL_LINES,          GL_LINE_STRIP,   GL_LINE_LOOP,
+                                GL_TRIANGLES,  GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS,
+                                GL_QUAD_STRIP, GL_POLYGON};
+/* Every mode; viewports anywhere, some past the window's lower left corner. */
+static const SceneKind kKind = {kModes, 10, 10, 0, 0};
 
 static void draw(void) {
   int s, i;
@@ -211,7 +28,7 @@ static void draw(void) {
 
   for (s = 0; s < 48; ++s) {
     char label[64];
-    makeScene(&scene);
+    makeScene(&scene, &kKind);
     /* Flat shading's colours where clipping made a vertex are Mesa's leftovers (docs/gl.md):
      * flat scenes report no colours. */
     if (s % 5 >= 2) scene.flat = 0;
@@ -227,8 +44,8 @@ static void draw(void) {
       facts[6] = (GLint)scene.frontFace;
       facts[7] = (GLint)kTypes[s % 5];
       for (i = 0; i < PRIMS; ++i) facts[8 + i] = (GLint)scene.prims[i].mode;
-      logInfoInts("perspective lighting twoSide flat cull cullFace frontFace type modes",
-                  PRIMS + 8, facts);
+      logInfoInts("perspective lighting twoSide flat cull cullFace frontFace type modes", PRIMS + 8,
+                  facts);
     }
     glFeedbackBuffer(16384, kTypes[s % 5], feedback);
     glRenderMode(GL_FEEDBACK);
@@ -258,7 +75,7 @@ static void draw(void) {
 
   /* A display list: the name commands and glPassThrough are compiled, glRenderMode and the
    * buffers' commands are not. */
-  makeScene(&scene);
+  makeScene(&scene, &kKind);
   scene.cull = 0;
   setState(&scene);
   list = glGenLists(1);
