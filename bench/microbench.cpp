@@ -222,19 +222,26 @@ void BM_ClusterCull(benchmark::State& state) {
 }
 BENCHMARK(BM_ClusterCull)->Unit(benchmark::kMillisecond);
 
+// Renders `scene` once on `threads` threads (the warm-up: buffers grown, shadow maps drawn), then
+// once per iteration, labelled with the bench scene's name; returns the last frame's stats.
+raster::RenderStats renderFrames(benchmark::State& state, const BenchScene& b, const Scene& scene,
+                                 int threads) {
+  raster::Renderer renderer(raster::RenderOptions{.threads = threads, .progress = {}});
+  raster::RenderStats stats;
+  renderer.render(scene, &stats);
+  for (auto _ : state) benchmark::DoNotOptimize(&renderer.render(scene, &stats));
+  state.SetLabel(b.name);
+  return stats;
+}
+
 // Whole frames of the bench scenes at --quick size (320×180, coarse meshes); items are
 // triangles. range(0) indexes benchScenes().
 void BM_Frame(benchmark::State& state) {
   const BenchScene& b = benchScenes()[std::size_t(state.range(0))];
-  const Scene scene = b.make(SceneOptions{0, 0, true});
-  raster::Renderer renderer(raster::RenderOptions{.threads = 2, .progress = {}});
-  raster::RenderStats stats;
-  renderer.render(scene, &stats);
-  for (auto _ : state) benchmark::DoNotOptimize(&renderer.render(scene, &stats));
+  const raster::RenderStats stats = renderFrames(state, b, b.make(SceneOptions{0, 0, true}), 2);
   state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(stats.trianglesIn));
   state.counters["pixels/s"] = benchmark::Counter(
       double(stats.fragmentsShaded) * double(state.iterations()), benchmark::Counter::kIsRate);
-  state.SetLabel(b.name);
 }
 BENCHMARK(BM_Frame)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -243,12 +250,7 @@ BENCHMARK(BM_Frame)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->UseRealTim
 // warm-up frame and kept, so each timed frame pays for the lookups.
 void BM_ShadowsCost(benchmark::State& state) {
   const BenchScene& b = benchScenes()[std::size_t(state.range(0))];
-  const Scene scene = b.make(SceneOptions{1920, 1080, false});
-  raster::Renderer renderer(raster::RenderOptions{.threads = 1, .progress = {}});
-  raster::RenderStats stats;
-  renderer.render(scene, &stats);
-  for (auto _ : state) benchmark::DoNotOptimize(&renderer.render(scene, &stats));
-  state.SetLabel(b.name);
+  renderFrames(state, b, b.make(SceneOptions{1920, 1080, false}), 1);
 }
 BENCHMARK(BM_ShadowsCost)->DenseRange(7, 8)->Unit(benchmark::kMillisecond);
 
@@ -257,12 +259,7 @@ BENCHMARK(BM_ShadowsCost)->DenseRange(7, 8)->Unit(benchmark::kMillisecond);
 // by on a machine whose vCPUs share a core (docs/performance.md, session 38).
 void BM_DefaultFrame(benchmark::State& state) {
   const BenchScene& b = benchScenes()[7];
-  const Scene scene = b.make(SceneOptions{0, 0, false});
-  raster::Renderer renderer(raster::RenderOptions{.threads = 1, .progress = {}});
-  raster::RenderStats stats;
-  renderer.render(scene, &stats);
-  for (auto _ : state) benchmark::DoNotOptimize(&renderer.render(scene, &stats));
-  state.SetLabel(b.name);
+  renderFrames(state, b, b.make(SceneOptions{0, 0, false}), 1);
 }
 BENCHMARK(BM_DefaultFrame)->Unit(benchmark::kMillisecond);
 
@@ -271,13 +268,9 @@ BENCHMARK(BM_DefaultFrame)->Unit(benchmark::kMillisecond);
 // threads without llvmpipe's runs beside it. Items are triangles.
 void BM_BenchFrame(benchmark::State& state) {
   const BenchScene& b = benchScenes()[std::size_t(state.range(0))];
-  const Scene scene = b.make(SceneOptions{0, 0, false});
-  raster::Renderer renderer(raster::RenderOptions{.threads = int(state.range(1)), .progress = {}});
-  raster::RenderStats stats;
-  renderer.render(scene, &stats);
-  for (auto _ : state) benchmark::DoNotOptimize(&renderer.render(scene, &stats));
+  const raster::RenderStats stats =
+      renderFrames(state, b, b.make(SceneOptions{0, 0, false}), int(state.range(1)));
   state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(stats.trianglesIn));
-  state.SetLabel(b.name);
 }
 BENCHMARK(BM_BenchFrame)
     ->ArgsProduct({benchmark::CreateDenseRange(0, 7, 1), {1, 2}})

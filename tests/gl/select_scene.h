@@ -238,4 +238,62 @@ static void logHits(const char* label, GLint n) {
   }
 }
 
+/* Scene s of a program's 48: its facts, then drawn once in GL_FEEDBACK (feedback type s % 5,
+ * a glPassThrough before each primitive) and once in GL_SELECT (names pushed, loaded and
+ * popped), both logged. */
+static void runScene(int s, const SceneKind* kind) {
+  int i;
+  char label[64];
+  Scene scene;
+  makeScene(&scene, kind);
+  /* Flat shading's colours where clipping made a vertex are Mesa's leftovers (docs/gl.md):
+   * flat scenes report no colours. */
+  if (s % 5 >= 2) scene.flat = 0;
+  setState(&scene);
+  {
+    GLint facts[PRIMS + 8];
+    facts[0] = scene.perspective;
+    facts[1] = scene.lighting;
+    facts[2] = scene.twoSide;
+    facts[3] = scene.flat;
+    facts[4] = scene.cull;
+    facts[5] = (GLint)scene.cullFace;
+    facts[6] = (GLint)scene.frontFace;
+    facts[7] = (GLint)kTypes[s % 5];
+    for (i = 0; i < PRIMS; ++i) facts[8 + i] = (GLint)scene.prims[i].mode;
+    logInfoInts("perspective lighting twoSide flat cull cullFace frontFace type modes", PRIMS + 8,
+                facts);
+    if (scene.unfilled) {
+      facts[0] = (GLint)scene.fillFront;
+      facts[1] = (GLint)scene.fillBack;
+      facts[2] = scene.userPlane;
+      logInfoInts("fill front, back; user plane", 3, facts);
+    }
+  }
+  glFeedbackBuffer(16384, kTypes[s % 5], feedback);
+  glRenderMode(GL_FEEDBACK);
+  for (i = 0; i < PRIMS; ++i) {
+    glPassThrough((GLfloat)i);
+    drawPrim(&scene.prims[i]);
+  }
+  sprintf(label, "scene %d feedback", s);
+  logFeedback(label, glRenderMode(GL_RENDER));
+
+  glSelectBuffer(8192, hits);
+  glRenderMode(GL_SELECT);
+  glInitNames();
+  glPushName(1000u + (GLuint)s);
+  glPushName(0);
+  for (i = 0; i < PRIMS; ++i) {
+    if (i == 3) {
+      glPushName(77);
+    }
+    glLoadName((GLuint)i);
+    drawPrim(&scene.prims[i]);
+    if (i == 4) glPopName();
+  }
+  sprintf(label, "scene %d hits", s);
+  logHits(label, glRenderMode(GL_RENDER));
+}
+
 #endif

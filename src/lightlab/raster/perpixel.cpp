@@ -35,6 +35,12 @@ ShadowScratch& scratch() {
   return s;
 }
 
+// The state's lighting, or OpenGL's defaults without one.
+const LightingState& lightingOf(const PipelineState& s) {
+  static const LightingState kDefaultLighting;
+  return s.lighting ? *s.lighting : kDefaultLighting;
+}
+
 // The unit normal of the triangle's plane in eye space (zero when degenerate).
 glm::vec3 planeNormal(const Vertex* const* v) {
   const glm::vec3 n = glm::cross(v[1]->pEye - v[0]->pEye, v[2]->pEye - v[0]->pEye);
@@ -104,17 +110,14 @@ void TriangleRasterizer::shadeFragments(detail::FragmentSink& sink, const Pipeli
 
 void TriangleRasterizer::flushCarry(PerPixelCarry& c) {
   if (c.sink.count == 0) return;
-  static const LightingState kDefaultLighting;
   const PipelineState& s = *c.state;
-  shadeFragments(c.sink, s, s.lighting ? *s.lighting : kDefaultLighting, c.plan, c.back, false,
-                 nullptr, nullptr, false);
+  shadeFragments(c.sink, s, lightingOf(s), c.plan, c.back, false, nullptr, nullptr, false);
 }
 
 std::size_t TriangleRasterizer::rasterizePerPixel(const Triangle& t, const PipelineState& s, int x0,
                                                   int y0, int x1, int y1, const TileOwners* owners,
                                                   std::uint32_t ownerId, PerPixelCarry* carry) {
-  static const LightingState kDefaultLighting;
-  const LightingState& lighting = s.lighting ? *s.lighting : kDefaultLighting;
+  const LightingState& lighting = lightingOf(s);
   const ShadePlan* const plan =
       shadePlans != nullptr && s.lighting && s.shadeMode == ShadeMode::PerPixel
           ? &shadePlans[t.state()]

@@ -45,55 +45,37 @@ HWY_INLINE void recordPair(const std::int64_t* projected, const VI& v, int k, VI
 #endif
 }
 
-// A vertex's whole record (fx, fy, wx, wy) for each lane (v: the vertex of each lane). With 8
-// lanes of AVX2: one 128-bit load per vertex and a transpose (Zen 2/3 run the 64-bit gathers
-// slowly); elsewhere the gathers.
+// A vertex's whole record (fx, fy, wx, wy) for each lane (v: the vertex of each lane). With
+// AVX2's 8 lanes and AVX-512's 16: one 128-bit load per lane and a transpose, four records to a
+// 128-bit block (Zen 2/3 run the 64-bit gathers slowly, and on Zen 4 and 5 twelve gathers of 8
+// cost more than these loads, inserts and interleaves); elsewhere the gathers.
 HWY_INLINE void corner(const std::int64_t* projected, const VI& v, VI& fx, VI& fy, VI& wx, VI& wy) {
-#if HWY_TARGET == HWY_AVX2
+#if HWY_TARGET == HWY_AVX2 || HWY_TARGET == HWY_AVX3
   static_assert(kProjectedWords == 2);
   const DI di;
   const DU du;
+  constexpr int kLanes = HWY_TARGET == HWY_AVX2 ? 8 : 16;
   // Each lane's record at projected + 16·v bytes: the lanes hold 2·v, unsigned, so that the
   // load's address is base + 8·lane (x86's largest scale) with no sign extension or shift.
-  alignas(32) std::uint32_t at[8];
+  alignas(64) std::uint32_t at[kLanes];
   hn::Store(hn::BitCast(du, hn::ShiftLeft<1>(v)), du, at);
   const hn::Full128<std::int32_t> d4;
   const auto* words = reinterpret_cast<const std::int64_t*>(projected);
   auto record = [&](int lane) {
     return hn::LoadU(d4, reinterpret_cast<const std::int32_t*>(words + at[lane]));
   };
-  const VI a = hn::Combine(di, record(4), record(0)), b = hn::Combine(di, record(5), record(1));
-  const VI c = hn::Combine(di, record(6), record(2)), d = hn::Combine(di, record(7), record(3));
-  // Per 128-bit half: (fx fx fy fy) of lanes k, k + 1 and (wx wx wy wy), then 64-bit pairs.
-  const hn::Repartition<std::int64_t, DI> dq;
-  const auto ab = hn::BitCast(dq, hn::InterleaveLower(di, a, b));
-  const auto cd = hn::BitCast(dq, hn::InterleaveLower(di, c, d));
-  const auto abw = hn::BitCast(dq, hn::InterleaveUpper(di, a, b));
-  const auto cdw = hn::BitCast(dq, hn::InterleaveUpper(di, c, d));
-  fx = hn::BitCast(di, hn::InterleaveLower(dq, ab, cd));
-  fy = hn::BitCast(di, hn::InterleaveUpper(dq, ab, cd));
-  wx = hn::BitCast(di, hn::InterleaveLower(dq, abw, cdw));
-  wy = hn::BitCast(di, hn::InterleaveUpper(dq, abw, cdw));
-#elif HWY_TARGET == HWY_AVX3
-  // 16 lanes: the same loads and transpose, four records to a vector (lane k's in block k/4 of
-  // vector k%4), instead of twelve 64-bit gathers of 8 (on Zen 4 and 5 the gathers cost more
-  // than these loads, inserts and interleaves).
-  static_assert(kProjectedWords == 2);
-  const DI di;
-  const DU du;
-  alignas(64) std::uint32_t at[16];
-  hn::Store(hn::BitCast(du, hn::ShiftLeft<1>(v)), du, at);
-  const hn::Full128<std::int32_t> d4;
-  const hn::Full256<std::int32_t> d8;
-  const auto* words = reinterpret_cast<const std::int64_t*>(projected);
-  auto record = [&](int lane) {
-    return hn::LoadU(d4, reinterpret_cast<const std::int32_t*>(words + at[lane]));
-  };
-  auto blocks = [&](int k) {  // lanes k, k + 4, k + 8, k + 12
+  // Vector k holds the records of lanes k, k + 4 (and k + 8, k + 12), one to a 128-bit block.
+  auto blocks = [&](int k) {
+#if HWY_TARGET == HWY_AVX2
+    return hn::Combine(di, record(k + 4), record(k));
+#else
+    const hn::Full256<std::int32_t> d8;
     return hn::Combine(di, hn::Combine(d8, record(k + 12), record(k + 8)),
                        hn::Combine(d8, record(k + 4), record(k)));
+#endif
   };
   const VI a = blocks(0), b = blocks(1), c = blocks(2), d = blocks(3);
+  // Per 128-bit block: (fx fx fy fy) of lanes k, k + 1 and (wx wx wy wy), then 64-bit pairs.
   const hn::Repartition<std::int64_t, DI> dq;
   const auto ab = hn::BitCast(dq, hn::InterleaveLower(di, a, b));
   const auto cd = hn::BitCast(dq, hn::InterleaveLower(di, c, d));

@@ -23,61 +23,11 @@ static const GLenum kModes[] = {GL_TRIANGLES,  GL_TRIANGLE_STRIP, GL_TRIANGLE_FA
 static const SceneKind kKind = {kModes, 6, 7, 1, 1};
 
 static void draw(void) {
-  int s, i;
-  Scene scene;
+  int s;
   glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
   glClear(GL_COLOR_BUFFER_BIT);
 
-  for (s = 0; s < 48; ++s) {
-    char label[64];
-    makeScene(&scene, &kKind);
-    /* Flat shading's colours where clipping made a vertex are Mesa's leftovers (docs/gl.md):
-     * flat scenes report no colours. */
-    if (s % 5 >= 2) scene.flat = 0;
-    setState(&scene);
-    {
-      GLint facts[PRIMS + 8];
-      facts[0] = scene.perspective;
-      facts[1] = scene.lighting;
-      facts[2] = scene.twoSide;
-      facts[3] = scene.flat;
-      facts[4] = scene.cull;
-      facts[5] = (GLint)scene.cullFace;
-      facts[6] = (GLint)scene.frontFace;
-      facts[7] = (GLint)kTypes[s % 5];
-      for (i = 0; i < PRIMS; ++i) facts[8 + i] = (GLint)scene.prims[i].mode;
-      logInfoInts("perspective lighting twoSide flat cull cullFace frontFace type modes", PRIMS + 8,
-                  facts);
-      facts[0] = (GLint)scene.fillFront;
-      facts[1] = (GLint)scene.fillBack;
-      facts[2] = scene.userPlane;
-      logInfoInts("fill front, back; user plane", 3, facts);
-    }
-    glFeedbackBuffer(16384, kTypes[s % 5], feedback);
-    glRenderMode(GL_FEEDBACK);
-    for (i = 0; i < PRIMS; ++i) {
-      glPassThrough((GLfloat)i);
-      drawPrim(&scene.prims[i]);
-    }
-    sprintf(label, "scene %d feedback", s);
-    logFeedback(label, glRenderMode(GL_RENDER));
-
-    glSelectBuffer(8192, hits);
-    glRenderMode(GL_SELECT);
-    glInitNames();
-    glPushName(1000u + (GLuint)s);
-    glPushName(0);
-    for (i = 0; i < PRIMS; ++i) {
-      if (i == 3) {
-        glPushName(77);
-      }
-      glLoadName((GLuint)i);
-      drawPrim(&scene.prims[i]);
-      if (i == 4) glPopName();
-    }
-    sprintf(label, "scene %d hits", s);
-    logHits(label, glRenderMode(GL_RENDER));
-  }
+  for (s = 0; s < 48; ++s) runScene(s, &kKind);
 
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   glDisable(GL_CLIP_PLANE0);
