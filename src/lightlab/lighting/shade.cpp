@@ -95,6 +95,9 @@ inline ShadePlan::Light planLight(const Light& light, std::size_t index) {
   l.spot = light.isSpot();
   if (l.directional) {
     l.direction = unitOrZero(glm::vec3(lp));
+    // As evaluateLight's safeNormalize(add(vp, toEye)) with toEye = (0, 0, 1): x + 0 as the
+    // lanes add it (−0 becomes +0), the same dot, square root, reciprocal and products.
+    l.halfInfinite = unitOrZero(l.direction + glm::vec3(0.0f, 0.0f, 1.0f));
   } else {
     l.point = glm::vec3(lp) / lp.w;
   }
@@ -310,10 +313,15 @@ HWY_INLINE V3 lanes(const glm::vec3& v) {
   return splat3(v);
 }
 
-template <bool kAllTerms>
+// `eyeAtInfinity`: toEye is (0, 0, 1) in every lane (OpenGL's infinite viewer), so a
+// directional light's half vector is the plan's (halfInfinite), not worked out per vertex.
+// kUnscaled: the light is directional without a spot (the caller checks), so its attenuation
+// and spot are 1 and so is their product s in every lane; 1·x = x exactly (−0, ∞ and NaN
+// included), so the products by s are left out and every lane is lit: the same bits.
+template <bool kAllTerms, bool kUnscaled = false>
 HWY_INLINE bool evaluateLight(const ShadePlan::Light& prep, const MaterialV& m, const V3& p,
-                              const V3& n, const V3& toEye, LightingVariant variant,
-                              LightTerms& c) {
+                              const V3& n, const V3& toEye, bool eyeAtInfinity,
+                              LightingVariant variant, LightTerms& c) {
   const V zero = hn::Zero(D());
   c.distance = zero;
   c.attenuation = splat(1.0f);
@@ -322,7 +330,7 @@ HWY_INLINE bool evaluateLight(const ShadePlan::Light& prep, const MaterialV& m, 
   // VP: unit vector from the vertex to the light (GL 2.1 §2.14.1, homogeneous points: a light
   // with w ≠ 0 is the point (x/w, y/w, z/w); with w = 0 it is the direction (x, y, z)).
   V3 vp;
-  if (prep.directional) {
+  if (kUnscaled || prep.directional) {
     vp = lanes(prep.direction);
   } else {
     const V3 toLight = sub(lanes(prep.point), p);
@@ -335,7 +343,7 @@ HWY_INLINE bool evaluateLight(const ShadePlan::Light& prep, const MaterialV& m, 
     }
   }
 
-  if (prep.spot) {
+  if (!kUnscaled && prep.spot) {
     // The spot applies to directional lights too (GL 2.1 §2.14.1: P_pli·V is then −VP).
     const V cosAngle = dot(neg(vp), lanes(prep.spotDirection));
     const M inCone = cosAngle >= lanes(prep.cosCutoff);
@@ -346,9 +354,9 @@ HWY_INLINE bool evaluateLight(const ShadePlan::Light& prep, const MaterialV& m, 
 
   // A light outside its cone contributes nothing, even where an unnormalized normal makes
   // (n·ĥ)^s overflow to infinity (0·∞ would otherwise be NaN).
-  const V s = c.attenuation * c.spot;
+  const V s = kUnscaled ? splat(1.0f) : c.attenuation * c.spot;
   const M lit = s != zero;
-  if (!kAllTerms && hn::AllFalse(D(), lit)) return false;
+  if (!kUnscaled && !kAllTerms && hn::AllFalse(D(), lit)) return false;
 
   const V nDotVP = dot(n, vp);
   c.nDotL = max0(nDotVP);
@@ -356,7 +364,9 @@ HWY_INLINE bool evaluateLight(const ShadePlan::Light& prep, const MaterialV& m, 
   c.specularDot = c.specularFactor = zero;
   if (kAllTerms || !hn::AllFalse(D(), facing)) {
     if (variant == LightingVariant::OpenGL) {
-      const V3 h = safeNormalize(add(vp, toEye));  // Blinn's half vector ĥ
+      // Blinn's half vector ĥ
+      const V3 h = prep.directional && eyeAtInfinity ? lanes(prep.halfInfinite)
+                                                     : safeNormalize(add(vp, toEye));
       c.specularDot = max0(dot(n, h));
     } else {
       const V3 r = sub(scale(splat(2.0f) * nDotVP, n), vp);  // Phong's reflection vector R
@@ -365,6 +375,12 @@ HWY_INLINE bool evaluateLight(const ShadePlan::Light& prep, const MaterialV& m, 
     c.specularFactor = hn::IfThenElseZero(facing, power(c.specularDot, m.shininess));
   }
 
+  if constexpr (kUnscaled) {
+    c.ambient = mul(rgb(m.ambient), lanes(prep.ambient));
+    c.diffuse = mul(scale(c.nDotL, rgb(m.diffuse)), lanes(prep.diffuse));
+    c.specular = mul(scale(c.specularFactor, rgb(m.specular)), lanes(prep.specular));
+    return true;
+  }
   c.ambient = mul(scale(s, rgb(m.ambient)), lanes(prep.ambient));
   c.diffuse = mul(scale(s * c.nDotL, rgb(m.diffuse)), lanes(prep.diffuse));
   c.specular = mul(scale(s * c.specularFactor, rgb(m.specular)), lanes(prep.specular));
@@ -379,14 +395,21 @@ HWY_INLINE bool evaluateLight(const ShadePlan::Light& prep, const MaterialV& m, 
 
 // Loads lanes [i, i + N) of a plane; past `count` the last element repeats (the lanes are
 // computed and discarded).
+// (The partial vector out of line: inlined, its 16 clamped indices were worked out at every
+// vector, a tenth of a one-light batch.)
+HWY_NOINLINE V loadTail(const float* plane, std::size_t i, std::size_t count) {
+  const D d;
+  HWY_ALIGN float buffer[hn::MaxLanes(d)];
+  for (std::size_t k = 0; k < hn::Lanes(d); ++k) buffer[k] = plane[std::min(i + k, count - 1)];
+  return hn::Load(d, buffer);
+}
 HWY_INLINE V loadPlane(const float* plane, float fallback, std::size_t i, std::size_t count) {
   const D d;
   const std::size_t lanes = hn::Lanes(d);
   if (plane == nullptr) return hn::Set(d, fallback);
-  if (i + lanes <= count) return hn::LoadU(d, plane + i);
-  HWY_ALIGN float buffer[hn::MaxLanes(d)];
-  for (std::size_t k = 0; k < lanes; ++k) buffer[k] = plane[std::min(i + k, count - 1)];
-  return hn::Load(d, buffer);
+  if (i + lanes <= count) [[likely]]
+    return hn::LoadU(d, plane + i);
+  return loadTail(plane, i, count);
 }
 
 HWY_INLINE void storePlane(float* plane, const V& v, std::size_t i, std::size_t count) {
@@ -475,12 +498,17 @@ HWY_INLINE SideV evaluateSide(const LightingState& s, const PreparedLights& ligh
   const V3 toEye = viewer != nullptr     ? *viewer
                    : s.model.localViewer ? safeNormalize(neg(p))
                                          : V3{zero, zero, splat(1.0f)};
+  const bool eyeAtInfinity = viewer == nullptr && !s.model.localViewer;
   // Inlined: called, it kept the sums in memory (the closure) and reread p, n and the material
   // through references at every light.
   auto one = [&](const ShadePlan::Light& prep) LIGHTLAB_KERNEL_INLINE {
     constexpr bool kAllTerms = !std::is_same_v<std::decay_t<Sink>, NoSink>;
     LightTerms c;
-    if (evaluateLight<kAllTerms>(prep, m, p, n, toEye, variant, c)) {
+    const bool contributes =
+        prep.directional && !prep.spot
+            ? evaluateLight<kAllTerms, true>(prep, m, p, n, toEye, eyeAtInfinity, variant, c)
+            : evaluateLight<kAllTerms>(prep, m, p, n, toEye, eyeAtInfinity, variant, c);
+    if (contributes) {
       visibility.apply(prep.index, c);
       e.sumPrimary = add(e.sumPrimary, add(c.ambient, c.diffuse));
       if (separate) {
@@ -619,7 +647,7 @@ void SharesKernel(const LightingState& s, const VertexBatch& in, Face side, bool
     auto one = [&](const ShadePlan::Light& prep) {
       LightTerms c;
       V3 share = none, secondary = none;
-      if (evaluateLight<false>(prep, m, x.p, n, toEye, variant, c)) {
+      if (evaluateLight<false>(prep, m, x.p, n, toEye, !s.model.localViewer, variant, c)) {
         if (scalesAmbient) {
           share = add(c.ambient, c.diffuse);
         } else {

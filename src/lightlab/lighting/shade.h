@@ -152,8 +152,11 @@ struct ShadePlan {
   struct Light {
     std::size_t index = 0;  ///< in LightingState::lights
     bool directional = false, spot = false;
-    glm::vec3 point{0.0f};          ///< positional: (x, y, z)/w
-    glm::vec3 direction{0.0f};      ///< directional: unit VP
+    glm::vec3 point{0.0f};      ///< positional: (x, y, z)/w
+    glm::vec3 direction{0.0f};  ///< directional: unit VP
+    /// directional: the half vector ĥ for the viewer at infinity (unit VP + (0, 0, 1), made
+    /// unit), the same for every vertex; worked out as the kernel would (the same bits)
+    glm::vec3 halfInfinite{0.0f};
     glm::vec3 spotDirection{0.0f};  ///< unit
     float constant = 1.0f, linear = 0.0f, quadratic = 0.0f, cosCutoff = -1.0f;
     glm::vec3 ambient{0.0f}, diffuse{0.0f}, specular{0.0f};

@@ -422,6 +422,17 @@ struct BatchCase {
     s.lights[1].setSpotCutoff(60.0f);
     s.lights[1].setSpotDirection(glm::vec3(0, -1, -1));
     s.lights[1].setLinearAttenuation(0.2f);
+    // Directional: oblique (its x −0: the half vector's x + 0 gives +0), and one with a spot
+    // (its attenuation stays 1, its spot does not).
+    s.lights[2].setEnabled(true);
+    s.lights[2].setPosition(glm::vec4(-0.0f, 0.6f, 0.3f, 0));
+    s.lights[2].setSpecular(glm::vec4(0.8f, 0.9f, 1, 1));
+    s.lights[3].setEnabled(true);
+    s.lights[3].setPosition(glm::vec4(0.5f, -0.4f, 1, 0));
+    s.lights[3].setSpotCutoff(80.0f);
+    s.lights[3].setSpotDirection(glm::vec3(-0.5f, 0.4f, -1));
+    s.lights[3].setSpotExponent(3.0f);
+    s.lights[3].setSpecular(glm::vec4(0.6f));
     std::mt19937 rng(7);
     std::uniform_real_distribution<float> u(-1, 1);
     for (auto& v : in) v.resize(n);
@@ -518,7 +529,9 @@ TEST(Shade, BatchEqualsScalarBitForBit) {
 }
 
 // shadeBatchFromViewers: given OpenGL's own viewer (−p̂ under the local viewer, (0, 0, 1) under
-// the infinite one) it gives shadeBatch's bits; another viewer moves only the highlights.
+// the infinite one) it gives shadeBatch's bits; another viewer moves only the highlights. (Under
+// the infinite viewer shadeBatch takes a directional light's half vector from its plan,
+// halfInfinite; with viewer planes it is worked out at every vertex.)
 TEST(Shade, ViewerPlanesGiveShadeBatchForGLsViewerAndMoveOnlyHighlights) {
   BatchCase b;
   auto withViewers = [&](const ViewerPlanes& viewers) {
