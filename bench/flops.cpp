@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <memory>
 #include <thread>
 #include <vector>
 
@@ -198,6 +199,42 @@ Bandwidth measureBandwidth(int threads, int passes) {
     r.writeN = std::max(r.writeN, bandwidthPass(buffers, r.threads, true, std::uint64_t(p) + 2));
   }
   return r;
+}
+
+double measureRoundTripNs(int passes) {
+  if (std::thread::hardware_concurrency() < 2) return 0.0;
+  constexpr int kTrips = 20000;
+  double best = 0.0;
+  for (int p = 0; p < std::max(1, passes); ++p) {
+    // The flag alone on its line: odd values from this thread, even ones back from the other.
+    struct alignas(64) Line {
+      std::atomic<int> value{0};
+    };
+    const auto line = std::make_unique<Line>();
+    std::atomic<int>& flag = line->value;
+    std::thread other([&] {
+      for (int i = 0; i < kTrips; ++i) {
+        while (flag.load(std::memory_order_acquire) != 2 * i + 1) {
+        }
+        flag.store(2 * i + 2, std::memory_order_release);
+      }
+    });
+    // (The first trip waits for the thread to start: the timing begins after it.)
+    flag.store(1, std::memory_order_release);
+    while (flag.load(std::memory_order_acquire) != 2) {
+    }
+    const Clock::time_point start = Clock::now();
+    for (int i = 1; i < kTrips; ++i) {
+      flag.store(2 * i + 1, std::memory_order_release);
+      while (flag.load(std::memory_order_acquire) != 2 * i + 2) {
+      }
+    }
+    const double ns =
+        std::chrono::duration<double, std::nano>(Clock::now() - start).count() / (kTrips - 1);
+    other.join();
+    best = p == 0 ? ns : std::min(best, ns);
+  }
+  return best;
 }
 
 double lightFlops(const Light& l) {

@@ -46,6 +46,14 @@ struct Bandwidth {
 };
 Bandwidth measureBandwidth(int threads, int passes);
 
+/// The time for a cache line to go from one thread to another and back (a flag passed by two
+/// spinning threads, 20000 times a pass; the best of `passes`), in ns; 0 on one hardware thread.
+/// On a virtual machine it changes with where the host puts the vCPUs: about 100 ns on cores
+/// that share a last-level cache, 250–300 ns across dies. Every cache line one thread writes and
+/// the other then reads or writes (the staged triangles, the vertex pool, the bins) waits about
+/// that long, so 2-thread times, lightlab's and llvmpipe's, grow with it (docs/performance.md).
+double measureRoundTripNs(int passes);
+
 /// The FLOP model (FMA = 2, add/mul/compare/min/max = 1, div/sqrt/rsqrt/pow = 1 each):
 ///   vertex, fixed: 2 mat4·vec4 (eye, clip) 56 + normal mat3·vec3 15 + normalize 9 + emission and
 ///     global ambient 6 + clamp 8 = 94, plus 9 for a local viewer's normalize(−p)

@@ -487,6 +487,7 @@ int run(const Options& o) {
   info.peak = measurePeakFlops(o.quick ? 0.05 : 0.3);
   measurePeakTogether(info.peak, n, o.quick ? 1 : 3);
   info.bandwidth = measureBandwidth(n, o.quick ? 1 : 5);
+  if (n > 1) info.roundTripBefore = measureRoundTripNs(o.quick ? 1 : 5);
   std::vector<int> threadCounts = {n};
   if (o.scaling && n != 1) threadCounts.insert(threadCounts.begin(), 1);
   info.scaling = threadCounts.size() > 1;
@@ -505,13 +506,14 @@ int run(const Options& o) {
 
   info.loadAfter = loadAverage();
   std::printf("load average after: %.2f\n", info.loadAfter);
+  if (n > 1) info.roundTripAfter = measureRoundTripNs(o.quick ? 1 : 5);
   if (!results.empty()) {
     std::printf("\nMesa: %s, %s\n", info.glRenderer.c_str(), info.glVersion.c_str());
   }
   std::printf("\n");
   if (!results.empty()) printSpeedTable(results, n);
   if (!results.empty() && info.scaling) printScalingTable(results, n);
-  if (!results.empty()) printStageTable(results, n, info.peak, info.bandwidth);
+  if (!results.empty()) printStageTable(results, n, info);
   if (!traced.empty()) printTraceTable(traced, info.povVersion, n);
   if (radiosity) printRadiosityTable(*radiosity, info.povVersion, n);
   if (o.photon) runPhoton(o);

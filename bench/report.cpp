@@ -295,8 +295,9 @@ void printScalingTable(const std::vector<SceneResult>& results, int n) {
 }
 
 // lightlab's stage times at n threads and the GFLOP/s they reach against peak.
-void printStageTable(const std::vector<SceneResult>& results, int n, const PeakFlops& peak,
-                     const Bandwidth& bandwidth) {
+void printStageTable(const std::vector<SceneResult>& results, int n, const RunInfo& info) {
+  const PeakFlops& peak = info.peak;
+  const Bandwidth& bandwidth = info.bandwidth;
   const std::string tn = fmt::format("{}t", n);
   std::vector<std::vector<std::string>> rows;
   const double peakG = peak.gflops();
@@ -333,6 +334,17 @@ void printStageTable(const std::vector<SceneResult>& results, int n, const PeakF
       "memory: read %.1f GB/s, write %.1f GB/s on 1 thread; read %.1f, write %.1f GB/s on %d "
       "threads together (64 MiB a thread, best pass; plain stores)\n",
       bandwidth.read1, bandwidth.write1, bandwidth.readN, bandwidth.writeN, bandwidth.threads);
+  if (info.roundTripBefore > 0.0) {
+    // Where the host put the vCPUs: far apart, every line that passes between the threads waits
+    // longer, and the 2-thread times grow (docs/performance.md, session 40).
+    const double worst = std::max(info.roundTripBefore, info.roundTripAfter);
+    std::printf(
+        "between the threads: a cache line's round trip %.0f ns before the scenes, %.0f ns "
+        "after%s\n",
+        info.roundTripBefore, info.roundTripAfter,
+        worst > 200.0 ? " (far apart, as across dies: 2-thread times run longer than with ~100 ns)"
+                      : "");
+  }
   std::printf("%s\n", describeFlopModel().c_str());
 }
 
@@ -431,6 +443,7 @@ void writeJson(const Options& o, const RunInfo& info, const std::vector<SceneRes
                       {"write_1_thread", info.bandwidth.write1},
                       {"read", info.bandwidth.readN},
                       {"write", info.bandwidth.writeN}};
+  j["round_trip_ns"] = {{"before", info.roundTripBefore}, {"after", info.roundTripAfter}};
   j["flop_model"] = describeFlopModel();
   for (const SceneResult& s : results) j["scenes"].push_back(sceneJson(s, info.scaling, n));
   for (const TraceResult& t : traced) j["raytrace"].push_back(traceJson(t, info.povVersion));

@@ -150,6 +150,8 @@ struct RunInfo {
   std::string glRenderer, glVersion, povVersion;
   PeakFlops peak;
   Bandwidth bandwidth;  ///< measured with the peak (its line under the stage table)
+  /// measureRoundTripNs before the scenes and after them (0: one thread, not measured)
+  double roundTripBefore = 0, roundTripAfter = 0;
   bool scaling = false;
 };
 
@@ -168,8 +170,7 @@ void printSpeedTable(const std::vector<SceneResult>& results, int n);
 void printScalingTable(const std::vector<SceneResult>& results, int n);
 
 /// lightlab's stage times at n threads and the GFLOP/s they reach against peak.
-void printStageTable(const std::vector<SceneResult>& results, int n, const PeakFlops& peak,
-                     const Bandwidth& bandwidth);
+void printStageTable(const std::vector<SceneResult>& results, int n, const RunInfo& info);
 
 /// The ray-tracing table (lightlab's trace::render beside POV-Ray where povVersion is not empty).
 void printTraceTable(const std::vector<TraceResult>& traced, const std::string& povVersion, int n);

@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "lightlab/raster/x86.h"
+
 namespace lightlab::raster {
 
 void DrawStage::checkIndices(std::span<const std::uint32_t> indices, std::size_t n) {
@@ -170,8 +172,21 @@ void DrawStage::stageBlocks(StageJob& job, RangeState& r, std::size_t from, std:
                 offsetof(FixedTriangle, area2) == 40 && offsetof(Triangle, v) == 48 &&
                 offsetof(Triangle, bits) == 60);
   const auto* projectedWords = reinterpret_cast<const std::int64_t*>(frame.projected.data());
+  // With other threads, the slots a block will fill were read by another core (binning,
+  // rasterizing the last flush): each store then waited for that core to give up its copy, and
+  // the store buffer filled (across dies, 4 of vertex's 17 ms; session 40, docs/performance.md).
+  // Their ownership is asked for first, while the block is staged. (One thread owns them.)
+  const bool claim = workers.threads() > 1 && x86::hasPrefetchWrite();
   for (std::size_t i = from; i < to;) {
     const std::size_t m = std::min(kBlock, to - i);
+    if (claim) {
+      const auto* record = reinterpret_cast<const unsigned char*>(frame.triangles.data() + r.kept);
+      for (std::size_t b = 0; b < m; ++b) x86::prefetchWrite(record + sizeof(Triangle) * b);
+      const auto* rect = reinterpret_cast<const unsigned char*>(frame.tileRects.data() + r.kept);
+      // (Every line the rectangles touch: the first and the last may be partly another's.)
+      for (std::size_t b = 0; b < m * sizeof(TileRect); b += 64) x86::prefetchWrite(rect + b);
+      x86::prefetchWrite(rect + m * sizeof(TileRect) - 1);
+    }
     std::size_t listed = 0;
     const std::size_t decided = detail::stageSmall(job.params, projectedWords, job.indices + 3 * i,
                                                    m, planes, listed, r.rowMin, r.rowMax);

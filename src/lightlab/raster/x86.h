@@ -16,8 +16,36 @@
 #include <emmintrin.h>
 #include <xmmintrin.h>
 #endif
+#if defined(__x86_64__) || defined(__i386__)
+#include <cpuid.h>
+#endif
 
 namespace lightlab::raster::x86 {
+
+/// Whether the CPU has PREFETCHW (CPUID 0x80000001, ECX bit 8: AMD since K8, Intel since
+/// Broadwell).
+inline bool hasPrefetchWrite() {
+#if defined(__x86_64__) || defined(__i386__)
+  static const bool has = [] {
+    unsigned a = 0, b = 0, c = 0, d = 0;
+    return __get_cpuid(0x80000001u, &a, &b, &c, &d) != 0 && (c & (1u << 8)) != 0;
+  }();
+  return has;
+#else
+  return false;
+#endif
+}
+
+/// Asks for the cache line at p in the state a write needs (owned, other cores' copies
+/// invalidated) without waiting: PREFETCHW, where hasPrefetchWrite() (the caller checks).
+/// Never faults.
+inline void prefetchWrite(const void* p) {
+#if defined(__x86_64__) || defined(__i386__)
+  asm volatile("prefetchw %0" ::"m"(*static_cast<const char*>(p)));
+#else
+  __builtin_prefetch(p, 1);
+#endif
+}
 
 /// x rounded to the nearest integer, ties to even (lrint in the default rounding mode).
 inline std::int32_t roundNearest(float x) {
