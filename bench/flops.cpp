@@ -212,11 +212,15 @@ double measureRoundTripNs(int passes) {
     };
     const auto line = std::make_unique<Line>();
     std::atomic<int>& flag = line->value;
+    // −1: stop (a pass gives up after 0.2 s, as when other work keeps a thread off its core).
+    // The answer is a compare-exchange, so that a stop stored meanwhile is never overwritten.
     std::thread other([&] {
       for (int i = 0; i < kTrips; ++i) {
-        while (flag.load(std::memory_order_acquire) != 2 * i + 1) {
+        int v;
+        while ((v = flag.load(std::memory_order_acquire)) != 2 * i + 1) {
+          if (v == -1) return;
         }
-        flag.store(2 * i + 2, std::memory_order_release);
+        if (!flag.compare_exchange_strong(v, 2 * i + 2, std::memory_order_acq_rel)) return;
       }
     });
     // (The first trip waits for the thread to start: the timing begins after it.)
@@ -224,15 +228,29 @@ double measureRoundTripNs(int passes) {
     while (flag.load(std::memory_order_acquire) != 2) {
     }
     const Clock::time_point start = Clock::now();
+    const Clock::time_point giveUp = start + std::chrono::milliseconds(200);
+    int done = 0;  // trips timed
     for (int i = 1; i < kTrips; ++i) {
       flag.store(2 * i + 1, std::memory_order_release);
-      while (flag.load(std::memory_order_acquire) != 2 * i + 2) {
+      bool late = false;
+      for (long spins = 1; flag.load(std::memory_order_acquire) != 2 * i + 2; ++spins) {
+        if ((spins & 0xffff) == 0 && Clock::now() > giveUp) {
+          late = true;
+          break;
+        }
       }
+      if (late) break;
+      ++done;
+      if ((i & 0xff) == 0 && Clock::now() > giveUp) break;
     }
     const double ns =
-        std::chrono::duration<double, std::nano>(Clock::now() - start).count() / (kTrips - 1);
+        done == 0 ? 0.0
+                  : std::chrono::duration<double, std::nano>(Clock::now() - start).count() / done;
+    flag.store(-1, std::memory_order_release);
     other.join();
-    best = p == 0 ? ns : std::min(best, ns);
+    // Only a whole pass counts: one cut short had a thread off its core, not a line in flight.
+    if (done != kTrips - 1) continue;
+    best = best == 0.0 ? ns : std::min(best, ns);
   }
   return best;
 }

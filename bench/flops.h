@@ -47,7 +47,8 @@ struct Bandwidth {
 Bandwidth measureBandwidth(int threads, int passes);
 
 /// The time for a cache line to go from one thread to another and back (a flag passed by two
-/// spinning threads, 20000 times a pass; the best of `passes`), in ns; 0 on one hardware thread.
+/// spinning threads, 20000 times a pass; the best of `passes`), in ns; 0 on one hardware thread
+/// or where no pass finished within 0.2 s (other work kept a thread off its core).
 /// On a virtual machine it changes with where the host puts the vCPUs: about 100 ns on cores
 /// that share a last-level cache, 250–300 ns across dies. Every cache line one thread writes and
 /// the other then reads or writes (the staged triangles, the vertex pool, the bins) waits about

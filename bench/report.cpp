@@ -334,16 +334,19 @@ void printStageTable(const std::vector<SceneResult>& results, int n, const RunIn
       "memory: read %.1f GB/s, write %.1f GB/s on 1 thread; read %.1f, write %.1f GB/s on %d "
       "threads together (64 MiB a thread, best pass; plain stores)\n",
       bandwidth.read1, bandwidth.write1, bandwidth.readN, bandwidth.writeN, bandwidth.threads);
-  if (info.roundTripBefore > 0.0) {
+  if (bandwidth.threads > 1) {
     // Where the host put the vCPUs: far apart, every line that passes between the threads waits
     // longer, and the 2-thread times grow (docs/performance.md, session 40).
+    auto trip = [](double ns) {
+      return ns > 0.0 ? fmt::format("{:.0f} ns", ns)
+                      : std::string("not measured (the threads did not run at once)");
+    };
     const double worst = std::max(info.roundTripBefore, info.roundTripAfter);
-    std::printf(
-        "between the threads: a cache line's round trip %.0f ns before the scenes, %.0f ns "
-        "after%s\n",
-        info.roundTripBefore, info.roundTripAfter,
-        worst > 200.0 ? " (far apart, as across dies: 2-thread times run longer than with ~100 ns)"
-                      : "");
+    std::printf("between the threads: a cache line's round trip %s before the scenes, %s after%s\n",
+                trip(info.roundTripBefore).c_str(), trip(info.roundTripAfter).c_str(),
+                worst > 200.0
+                    ? " (far apart, as across dies: 2-thread times run longer than with ~100 ns)"
+                    : "");
   }
   std::printf("%s\n", describeFlopModel().c_str());
 }
