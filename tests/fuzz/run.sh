@@ -74,9 +74,16 @@ for i in "${!targets[@]}"; do
   t=${targets[$i]}
   rc=0
   wait "${pids[$i]}" || rc=$?
-  # In fork mode libFuzzer exits with its error code (77) once any job crashed, ignored or not:
-  # the model importer's crashes are judged by the replay below instead.
-  if [ "$t" = fuzz_model_import ] && [ "$rc" = 77 ]; then rc=0; fi
+  # In fork mode libFuzzer's parent exits with the exit code of the last job it merged, ignored
+  # or not: 77 when that job crashed, 70 when it timed out (a job busy in a slow libassimp input
+  # when the time is up), 71 when it ran out of memory. The parent then prints "INFO: exiting: <rc>"
+  # as its last word; with that line the model importer's inputs are judged by the replay below
+  # instead. Any other code, or one without that line, is the parent's own failure.
+  if [ "$t" = fuzz_model_import ] && [[ $rc =~ ^(70|71|77)$ ]] &&
+    grep -q "^INFO: exiting: $rc time: " "$work/$t.log"; then
+    echo "fuzz: $t: the last fork-mode job ended with $rc (ignored crash, timeout or OOM; replayed below)"
+    rc=0
+  fi
   if [ "$rc" = 0 ]; then
     runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$work/$t.log" | grep -o '[0-9]*$' ||
       grep -o '^#[0-9]*' "$work/$t.log" | tail -n 1 | tr -d '#')
