@@ -1,7 +1,7 @@
 find_package(hwy REQUIRED)
 
 lightlab_add_module(raster
-  SOURCES bins.cpp clip.cpp clusters.cpp depth.cpp draw.cpp fog.cpp framebuffer.cpp lines.cpp perpixel.cpp pipeline.cpp pixels.cpp polygon.cpp
+  SOURCES bins.cpp clip.cpp cluster_lanes.cpp clusters.cpp depth.cpp draw.cpp fog.cpp framebuffer.cpp lines.cpp perpixel.cpp pipeline.cpp pixels.cpp polygon.cpp
           project.cpp shadow_lookup.cpp shadow_map.cpp shadow_plan.cpp small.cpp span.cpp stage.cpp texture.cpp texture_lanes.cpp tiles.cpp transform.cpp
           triangle_setup.cpp triangles.cpp vertex.cpp workers.cpp
   DEPS lightlab::fixed lightlab::lighting lightlab::geometry lightlab::image fmt::fmt Threads::Threads hwy::hwy

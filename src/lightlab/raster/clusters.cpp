@@ -6,11 +6,14 @@
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 
+#include "lightlab/raster/cluster_lanes.h"
+
 namespace lightlab::raster {
 namespace {
 
-// float's unit roundoff: |fl(x) − x| ≤ u·|x|.
-constexpr double kU = 0x1p-24;
+using detail::ClusterFrame;
+using detail::kU;
+using detail::Verdict;
 
 glm::dvec4 row(const glm::dmat4& m, int k) {
   return {m[0][k], m[1][k], m[2][k], m[3][k]};
@@ -97,31 +100,11 @@ ClusterBounds boundsOf(std::span<const glm::vec3> positions, std::span<const std
   return c;
 }
 
-// What cullClusters computes once per mesh and frame.
-struct Frame {
-  glm::dvec4 rx, ry, rz, rw;  // rows x, y, z, w of projection · modelview
-  double lx, ly, lw;          // lengths of the x, y, w rows' x, y, z parts
-  double planeLength[6];      // and of the outcode planes' (w ± z, G·w ± x, G·w ± y)
-  glm::dmat4 absolute;        // |projection| · |modelview|: what rounding scales with
-  glm::dvec3 uBar;            // the centre of projection (ū, u₃)
-  double u3;
-  double tau;   // the sign of the area the pipeline culls
-  bool facing;  // facing culling on
-  double W, H, G, vx, vy;
-};
+}  // namespace
 
-enum class Verdict : std::uint8_t {
-  kOutside,  // every corner outside one clip plane
-  kCulled,   // inside, and every triangle culled by its facing
-  kKeepAll,  // inside, and no subset can be culled by its facing
-  kInside,   // inside, undecided
-  kStraddle  // neither inside nor outside
-};
-
-// `knownInside`: a group holding these bounds was inside (no plane test needed). The cheap
-// decisions come first: half of a closed mesh faces the eye and is rejected after a few
-// products.
-Verdict test(const Frame& f, const ClusterBounds& c, bool knownInside) {
+// The cheap decisions come first: half of a closed mesh faces the eye and is rejected after a
+// few products. (The lanes' version, cluster_lanes.cpp, follows it operation for operation.)
+Verdict detail::clusterVerdict(const ClusterFrame& f, const ClusterBounds& c, bool knownInside) {
   const glm::dvec3& o = c.center;
   const double r = c.radius;
   const double x = at(f.rx, o), y = at(f.ry, o), w = at(f.rw, o);
@@ -190,6 +173,8 @@ Verdict test(const Frame& f, const ClusterBounds& c, bool knownInside) {
   if (lower > margin * wMax * wMax * wMax && std::isfinite(lower)) return Verdict::kCulled;
   return Verdict::kInside;
 }
+
+namespace {
 
 // Splits a cluster's vertex indices where they leave the widest gap.
 void vertexRangesOf(std::span<const std::uint32_t> indices, std::size_t first, std::size_t last,
@@ -272,12 +257,10 @@ MeshClusters buildClusters(std::span<const glm::vec3> positions,
   return m;
 }
 
-namespace {
-
-// The frame's rows, lengths and centre of projection that test() reads, for the object's
+// The frame's rows, lengths and centre of projection that the test reads, for the object's
 // modelview and projection in q.
-Frame frameOf(const ClusterCullParams& q) {
-  Frame f;
+ClusterFrame detail::clusterFrameOf(const ClusterCullParams& q) {
+  ClusterFrame f;
   const glm::dmat4 modelview(q.viewFromObject), projection(q.clipFromView);
   const glm::dmat4 mvp = projection * modelview;
   f.absolute = absolute(projection) * absolute(modelview);
@@ -305,6 +288,8 @@ Frame frameOf(const ClusterCullParams& q) {
   f.vx = std::abs(double(q.viewportX)), f.vy = std::abs(double(q.viewportY));
   return f;
 }
+
+namespace {
 
 // Adds the non-empty range v to vertices, a sorted list of disjoint, non-touching ranges,
 // merging it with those it touches. The clusters' ranges come nearly in order (a few steps back
@@ -357,22 +342,46 @@ void keepCluster(const TriangleCluster& c, std::vector<IndexRange>& triangles,
 }
 
 // Each cluster's verdict into verdicts (one per cluster of m), by its group's test where that
-// decides; stats counts the tests.
-void clusterVerdicts(const MeshClusters& m, const Frame& f, Verdict* verdicts,
-                     ClusterCullStats& stats) {
-  for (const ClusterGroup& g : m.groups) {
-    const Verdict group = test(f, g.bounds, false);
-    ++stats.tests;
-    for (std::uint32_t k = g.firstMember; k < g.endMember; ++k) {
+// decides (groupVerdicts: one per group); stats counts the tests. The groups are tested all at
+// once, then the members their verdicts leave undecided, many at a time.
+void clusterVerdicts(const MeshClusters& m, const ClusterFrame& f, Verdict* verdicts,
+                     Verdict* groupVerdicts, ClusterCullStats& stats) {
+  static_assert(sizeof(ClusterGroup) % sizeof(double) == 0 &&
+                sizeof(TriangleCluster) % sizeof(double) == 0);
+  if (m.groups.empty()) return;
+  detail::clusterVerdicts(
+      f,
+      {reinterpret_cast<const double*>(&m.groups[0].bounds), sizeof(ClusterGroup) / sizeof(double)},
+      nullptr, nullptr, m.groups.size(), groupVerdicts);
+  stats.tests += m.groups.size();
+  const detail::BoundsTable clusters{reinterpret_cast<const double*>(&m.clusters[0].bounds),
+                                     sizeof(TriangleCluster) / sizeof(double)};
+  constexpr std::size_t kPending = 256;
+  std::uint32_t pending[kPending];
+  bool knownInside[kPending];
+  Verdict found[kPending];
+  std::size_t count = 0;
+  auto testPending = [&] {
+    detail::clusterVerdicts(f, clusters, pending, knownInside, count, found);
+    for (std::size_t j = 0; j < count; ++j) verdicts[pending[j]] = found[j];
+    stats.tests += count;
+    count = 0;
+  };
+  for (std::size_t g = 0; g < m.groups.size(); ++g) {
+    const Verdict group = groupVerdicts[g];
+    const bool undecided = group == Verdict::kInside || group == Verdict::kStraddle;
+    for (std::uint32_t k = m.groups[g].firstMember; k < m.groups[g].endMember; ++k) {
       const std::uint32_t i = m.members[k];
-      Verdict v = group;
-      if (group == Verdict::kInside || group == Verdict::kStraddle) {
-        v = test(f, m.clusters[i].bounds, group == Verdict::kInside);
-        ++stats.tests;
+      if (!undecided) {
+        verdicts[i] = group;
+        continue;
       }
-      verdicts[i] = v;
+      pending[count] = i;
+      knownInside[count] = group == Verdict::kInside;
+      if (++count == kPending) testPending();
     }
   }
+  if (count != 0) testPending();
 }
 
 }  // namespace
@@ -383,12 +392,12 @@ ClusterCullStats cullClusters(const MeshClusters& m, const ClusterCullParams& q,
   triangles.clear();
   vertices.clear();
   ClusterCullStats stats;
-  const Frame f = frameOf(q);
-  // Each cluster's verdict, then the clusters kept in order.
-  scratch.resize(m.clusters.size());
+  const ClusterFrame f = detail::clusterFrameOf(q);
+  // Each cluster's verdict (and each group's, after them), then the clusters kept in order.
+  scratch.resize(m.clusters.size() + m.groups.size());
   auto* verdicts = reinterpret_cast<Verdict*>(scratch.data());
   static_assert(sizeof(Verdict) == 1);
-  clusterVerdicts(m, f, verdicts, stats);
+  clusterVerdicts(m, f, verdicts, verdicts + m.clusters.size(), stats);
   for (std::size_t i = 0; i < m.clusters.size(); ++i) {
     const TriangleCluster& c = m.clusters[i];
     const std::size_t n = c.triangles.end - c.triangles.begin;

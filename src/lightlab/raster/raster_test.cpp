@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
+#include <memory>
 #include <random>
 #include <string_view>
 #include <tuple>
@@ -17,10 +18,12 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "lightlab/geometry/shapes.h"
 #include "lightlab/image/diff.h"
 #include "lightlab/image/png.h"
 #include "lightlab/lighting/normals.h"
 #include "lightlab/lighting/simd.h"
+#include "lightlab/raster/cluster_lanes.h"
 #include "lightlab/raster/clusters.h"
 #include "lightlab/raster/project.h"
 #include "lightlab/raster/setup.h"
@@ -88,6 +91,97 @@ TEST(Clusters, VertexRangesAreTheMergedUnionOfTheKeptClusters) {
     ASSERT_EQ(triangles.size(), 1u);
     EXPECT_EQ(triangles[0], (IndexRange{0, std::uint32_t(n)}));
   }
+}
+
+// The lanes' cluster test against the one-at-a-time reference, verdict for verdict, on every
+// SIMD target: the clusters and groups of a UV sphere and a flat grid under random views
+// (perspective and orthographic, viewports off the origin, every culling mode and winding), and
+// random bounds with odd values (zero and NaN fields, no cone, huge radii), with and without a
+// group's "inside"; counts that leave partial vectors. Each verdict has to turn up, so that the
+// comparison covers every branch.
+TEST(Clusters, LanesGiveTheReferenceVerdicts) {
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), p(0.0, 1.0);
+  const Mesh sphere = uvSphere(1.0f, 48, 24);
+  const Mesh grid = planeGrid(4.0f, 4.0f, 24, 24);
+  const MeshClusters meshes[2] = {buildClusters(sphere.positions, sphere.indices, 16),
+                                  buildClusters(grid.positions, grid.indices, 16)};
+  std::vector<ClusterBounds> bounds;
+  for (const MeshClusters& m : meshes) {
+    for (const TriangleCluster& c : m.clusters) bounds.push_back(c.bounds);
+    for (const ClusterGroup& g : m.groups) bounds.push_back(g.bounds);
+  }
+  const std::size_t fromMeshes = bounds.size();
+  for (int k = 0; k < 600; ++k) {
+    ClusterBounds b;
+    b.center = {3.0 * u(rng), 3.0 * u(rng), 3.0 * u(rng)};
+    b.radius = k % 50 == 0 ? 1e300 : std::pow(10.0, 2.0 * u(rng) - 1.0);
+    const glm::dvec3 a(u(rng), u(rng), u(rng));
+    b.axis = k % 17 == 0 ? glm::dvec3(0.0) : glm::normalize(a);
+    b.cosCone = k % 13 == 0 ? 0.0 : 1.2 * p(rng) - 0.1;
+    b.sinCone = std::sqrt(std::max(0.0, 1.0 - b.cosCone * b.cosCone));
+    b.minNormal = k % 11 == 0 ? 0.0 : 0.1 * p(rng);
+    b.thickness = 0.1 * p(rng);
+    b.maxEdge = 0.5 * p(rng);
+    if (k % 37 == 0) b.center.y = std::numeric_limits<double>::quiet_NaN();
+    if (k % 41 == 0) b.thickness = std::numeric_limits<double>::infinity();
+    bounds.push_back(b);
+  }
+  // The bounds as groups' records are laid out, one after another.
+  std::vector<ClusterGroup> table(bounds.size());
+  for (std::size_t i = 0; i < bounds.size(); ++i) table[i].bounds = bounds[i];
+  std::size_t seen[5] = {};
+  std::size_t mismatches = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    ClusterCullParams q;
+    const glm::dvec3 eye(8.0 * u(rng), 8.0 * u(rng), 3.0 + 8.0 * p(rng));
+    q.viewFromObject = glm::lookAt(glm::vec3(eye), glm::vec3(float(u(rng)), float(u(rng)), 0.0f),
+                                   glm::vec3(0.0f, 1.0f, 0.0f));
+    q.clipFromView = trial % 5 == 4 ? glm::ortho(-4.0f, 4.0f, -3.0f, 3.0f, 0.5f, 40.0f)
+                                    : glm::perspective(float(0.3 + p(rng)), 1.5f, 0.5f, 40.0f);
+    q.viewportX = trial % 3 == 0 ? float(200.0 * p(rng)) : 0.0f;
+    q.viewportY = trial % 3 == 0 ? float(-100.0 * p(rng)) : 0.0f;
+    q.viewportWidth = float(64 + rng() % 1920);
+    q.viewportHeight = float(64 + rng() % 1080);
+    q.guardBand = trial % 4 == 0 ? 1.0f : 8.0f;
+    q.cullBack = trial % 4 != 1;
+    q.cullFront = trial % 4 == 2;
+    q.ccwFront = trial % 2 == 0;
+    const detail::ClusterFrame f = detail::clusterFrameOf(q);
+    for (const bool knownInside : {false, true}) {
+      std::vector<detail::Verdict> expected(bounds.size());
+      for (std::size_t i = 0; i < bounds.size(); ++i) {
+        expected[i] = detail::clusterVerdict(f, bounds[i], knownInside);
+        ++seen[int(expected[i])];
+      }
+      // Every item, then every third (by index) and a count a vector does not divide.
+      std::vector<std::uint32_t> every3;
+      for (std::uint32_t i = 0; i < bounds.size(); i += 3) every3.push_back(i);
+      const std::unique_ptr<bool[]> known(new bool[bounds.size()]);
+      for (std::size_t i = 0; i < bounds.size(); ++i) known[i] = knownInside;
+      for (const std::int64_t t : simd::targets()) {
+        const simd::ForceTarget force(t);
+        const detail::BoundsTable at{reinterpret_cast<const double*>(&table[0].bounds),
+                                     sizeof(ClusterGroup) / sizeof(double)};
+        std::vector<detail::Verdict> all(bounds.size()), some(every3.size());
+        detail::clusterVerdicts(f, at, nullptr, knownInside ? known.get() : nullptr, bounds.size(),
+                                all.data());
+        detail::clusterVerdicts(f, at, every3.data(), known.get(), every3.size() - 1, some.data());
+        for (std::size_t i = 0; i < bounds.size(); ++i) {
+          if (all[i] != expected[i] && ++mismatches <= 10) {
+            ADD_FAILURE() << simd::targetName(t) << " trial " << trial << " bounds " << i
+                          << (i < fromMeshes ? " (a mesh's)" : "") << ": " << int(all[i]) << " for "
+                          << int(expected[i]) << (knownInside ? " (known inside)" : "");
+          }
+        }
+        for (std::size_t j = 0; j + 1 < every3.size(); ++j) {
+          if (some[j] != expected[every3[j]]) ++mismatches;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(mismatches, 0u);
+  for (int v = 0; v < 5; ++v) EXPECT_GT(seen[v], 50u) << "verdict " << v << " never came up";
 }
 
 // The SIMD vertex transform against glm's matrix products and transformNormal, bit for bit, on
