@@ -348,7 +348,7 @@ void clusterVerdicts(const MeshClusters& m, const ClusterFrame& f, Verdict* verd
                      Verdict* groupVerdicts, ClusterCullStats& stats) {
   static_assert(sizeof(ClusterGroup) % sizeof(double) == 0 &&
                 sizeof(TriangleCluster) % sizeof(double) == 0);
-  if (m.groups.empty()) return;
+  if (m.groups.empty() || m.clusters.empty()) return;
   detail::clusterVerdicts(
       f,
       {reinterpret_cast<const double*>(&m.groups[0].bounds), sizeof(ClusterGroup) / sizeof(double)},
