@@ -296,12 +296,6 @@ struct LightTerms {
   V3 ambient, diffuse, specular;
 };
 
-// One light's contribution at eye-space points p with normals n (already negated for the back).
-// Powers and the half vector are skipped where no lane would use them (outside the spot cone,
-// unlit, facing away): their lanes are zeroed by a mask anyway, so the bits are the same.
-// kAllTerms computes every factor regardless, for explainShade.
-// Returns false, leaving the terms unset, when no lane is lit (never with kAllTerms): the caller
-// then adds zero instead of them.
 // A light's constant in lanes: its scalar (ShadePlan::Light) broadcast where it is used — an
 // operand of the instruction that reads it under AVX-512, one load under AVX2. (Kept as vectors
 // instead, 21 a light, every batch first stored them all: for the per-pixel rasterizer's
@@ -313,19 +307,34 @@ HWY_INLINE V3 lanes(const glm::vec3& v) {
   return splat3(v);
 }
 
+// What a light's first part (lightHead) leaves for its second (lightTail).
+struct LightHead {
+  V s;             // attenuation × spot (1 in every lane where unscaled)
+  M lit, facing;   // s ≠ 0; n⊙VP ≠ 0
+  bool anyFacing;  // whether the specular power is computed (some lane faces, or kAllTerms)
+};
+
 // `eyeAtInfinity`: toEye is (0, 0, 1) in every lane (OpenGL's infinite viewer), so a
 // directional light's half vector is the plan's (halfInfinite), not worked out per vertex.
 // kUnscaled: the light is directional without a spot (the caller checks), so its attenuation
 // and spot are 1 and so is their product s in every lane; 1·x = x exactly (−0, ∞ and NaN
 // included), so the products by s are left out and every lane is lit: the same bits.
+// A light is evaluated in two parts: lightHead, up to n⊙ĥ, and lightTail, the specular power
+// and the terms. evaluateSide runs the heads of several lights and then their tails, so that
+// the powers' chains of squarings (latency, each product waits for the last) of different
+// lights are next to each other in the program and overlap (session 42, docs/performance.md);
+// evaluateLight runs one light's two. Either way each lane sees the same operations.
 template <bool kAllTerms, bool kUnscaled = false>
-HWY_INLINE bool evaluateLight(const ShadePlan::Light& prep, const MaterialV& m, const V3& p,
-                              const V3& n, const V3& toEye, bool eyeAtInfinity,
-                              LightingVariant variant, LightTerms& c) {
+HWY_INLINE bool lightHead(const ShadePlan::Light& prep, const V3& p, const V3& n, const V3& toEye,
+                          bool eyeAtInfinity, LightingVariant variant, LightTerms& c,
+                          LightHead& h) {
   const V zero = hn::Zero(D());
   c.distance = zero;
   c.attenuation = splat(1.0f);
   c.spot = splat(1.0f);
+  // (Set on every path: a head that returns false leaves its slot unread, which GCC cannot see.)
+  c.nDotL = c.specularDot = c.specularFactor = zero;
+  h.anyFacing = false;
 
   // VP: unit vector from the vertex to the light (GL 2.1 §2.14.1, homogeneous points: a light
   // with w ≠ 0 is the point (x/w, y/w, z/w); with w = 0 it is the direction (x, y, z)).
@@ -354,42 +363,66 @@ HWY_INLINE bool evaluateLight(const ShadePlan::Light& prep, const MaterialV& m, 
 
   // A light outside its cone contributes nothing, even where an unnormalized normal makes
   // (n·ĥ)^s overflow to infinity (0·∞ would otherwise be NaN).
-  const V s = kUnscaled ? splat(1.0f) : c.attenuation * c.spot;
-  const M lit = s != zero;
-  if (!kUnscaled && !kAllTerms && hn::AllFalse(D(), lit)) return false;
+  h.s = kUnscaled ? splat(1.0f) : c.attenuation * c.spot;
+  h.lit = h.s != zero;
+  h.facing = h.lit;
+  if (!kUnscaled && !kAllTerms && hn::AllFalse(D(), h.lit)) return false;
 
   const V nDotVP = dot(n, vp);
   c.nDotL = max0(nDotVP);
-  const M facing = c.nDotL != zero;
-  c.specularDot = c.specularFactor = zero;
-  if (kAllTerms || !hn::AllFalse(D(), facing)) {
+  h.facing = c.nDotL != zero;
+  h.anyFacing = kAllTerms || !hn::AllFalse(D(), h.facing);
+  if (h.anyFacing) {
     if (variant == LightingVariant::OpenGL) {
       // Blinn's half vector ĥ
-      const V3 h = prep.directional && eyeAtInfinity ? lanes(prep.halfInfinite)
-                                                     : safeNormalize(add(vp, toEye));
-      c.specularDot = max0(dot(n, h));
+      const V3 hv = prep.directional && eyeAtInfinity ? lanes(prep.halfInfinite)
+                                                      : safeNormalize(add(vp, toEye));
+      c.specularDot = max0(dot(n, hv));
     } else {
       const V3 r = sub(scale(splat(2.0f) * nDotVP, n), vp);  // Phong's reflection vector R
       c.specularDot = max0(dot(r, toEye));
     }
-    c.specularFactor = hn::IfThenElseZero(facing, power(c.specularDot, m.shininess));
   }
+  return true;
+}
 
+// The rest of a light that lightHead found contributing: its terms.
+template <bool kAllTerms, bool kUnscaled = false>
+HWY_INLINE void lightTail(const ShadePlan::Light& prep, const MaterialV& m, const LightHead& h,
+                          LightTerms& c) {
+  if (h.anyFacing)
+    c.specularFactor = hn::IfThenElseZero(h.facing, power(c.specularDot, m.shininess));
   if constexpr (kUnscaled) {
     c.ambient = mul(rgb(m.ambient), lanes(prep.ambient));
     c.diffuse = mul(scale(c.nDotL, rgb(m.diffuse)), lanes(prep.diffuse));
     c.specular = mul(scale(c.specularFactor, rgb(m.specular)), lanes(prep.specular));
-    return true;
+    return;
   }
-  c.ambient = mul(scale(s, rgb(m.ambient)), lanes(prep.ambient));
-  c.diffuse = mul(scale(s * c.nDotL, rgb(m.diffuse)), lanes(prep.diffuse));
-  c.specular = mul(scale(s * c.specularFactor, rgb(m.specular)), lanes(prep.specular));
+  c.ambient = mul(scale(h.s, rgb(m.ambient)), lanes(prep.ambient));
+  c.diffuse = mul(scale(h.s * c.nDotL, rgb(m.diffuse)), lanes(prep.diffuse));
+  c.specular = mul(scale(h.s * c.specularFactor, rgb(m.specular)), lanes(prep.specular));
   // (Where every lane is lit, the masks would change nothing.)
-  if (kAllTerms || !hn::AllTrue(D(), lit)) {
-    c.ambient = zeroUnless(lit, c.ambient);
-    c.diffuse = zeroUnless(lit, c.diffuse);
-    c.specular = zeroUnless(lit, c.specular);
+  if (kAllTerms || !hn::AllTrue(D(), h.lit)) {
+    c.ambient = zeroUnless(h.lit, c.ambient);
+    c.diffuse = zeroUnless(h.lit, c.diffuse);
+    c.specular = zeroUnless(h.lit, c.specular);
   }
+}
+
+// One light's contribution at eye-space points p with normals n (already negated for the back).
+// Powers and the half vector are skipped where no lane would use them (outside the spot cone,
+// unlit, facing away): their lanes are zeroed by a mask anyway, so the bits are the same.
+// kAllTerms computes every factor regardless, for explainShade.
+// Returns false, leaving the terms unset, when no lane is lit (never with kAllTerms): the caller
+// then adds zero instead of them.
+template <bool kAllTerms, bool kUnscaled = false>
+HWY_INLINE bool evaluateLight(const ShadePlan::Light& prep, const MaterialV& m, const V3& p,
+                              const V3& n, const V3& toEye, bool eyeAtInfinity,
+                              LightingVariant variant, LightTerms& c) {
+  LightHead h;
+  if (!lightHead<kAllTerms, kUnscaled>(prep, p, n, toEye, eyeAtInfinity, variant, c, h))
+    return false;
+  lightTail<kAllTerms, kUnscaled>(prep, m, h, c);
   return true;
 }
 
@@ -478,6 +511,9 @@ struct PreparedLights {
   PreparedLights(const PreparedLights&) = delete;
 };
 
+// How many lights evaluateSide takes through their heads before their tails.
+constexpr std::size_t kLightGroup = 4;
+
 // What the production kernel passes: no term is kept, so evaluateLight may skip unused ones.
 struct NoSink {
   void operator()(std::size_t, const LightTerms&) const {}
@@ -501,14 +537,28 @@ HWY_INLINE SideV evaluateSide(const LightingState& s, const PreparedLights& ligh
   const bool eyeAtInfinity = viewer == nullptr && !s.model.localViewer;
   // Inlined: called, it kept the sums in memory (the closure) and reread p, n and the material
   // through references at every light.
-  auto one = [&](const ShadePlan::Light& prep) LIGHTLAB_KERNEL_INLINE {
-    constexpr bool kAllTerms = !std::is_same_v<std::decay_t<Sink>, NoSink>;
+  // Lights [0, count) of `group`: every head, then every tail in order, each added to the sums
+  // as it is done (the order of the sums is the lights').
+  constexpr bool kAllTerms = !std::is_same_v<std::decay_t<Sink>, NoSink>;
+  struct Slot {
     LightTerms c;
-    const bool contributes =
-        prep.directional && !prep.spot
-            ? evaluateLight<kAllTerms, true>(prep, m, p, n, toEye, eyeAtInfinity, variant, c)
-            : evaluateLight<kAllTerms>(prep, m, p, n, toEye, eyeAtInfinity, variant, c);
-    if (contributes) {
+    LightHead h;
+    bool unscaled, contributes;
+  };
+  auto head = [&](const ShadePlan::Light& prep, Slot& l) LIGHTLAB_KERNEL_INLINE {
+    l.unscaled = prep.directional && !prep.spot;
+    l.contributes =
+        l.unscaled ? lightHead<kAllTerms, true>(prep, p, n, toEye, eyeAtInfinity, variant, l.c, l.h)
+                   : lightHead<kAllTerms>(prep, p, n, toEye, eyeAtInfinity, variant, l.c, l.h);
+  };
+  auto tail = [&](const ShadePlan::Light& prep, Slot& l) LIGHTLAB_KERNEL_INLINE {
+    if (l.contributes) {
+      LightTerms& c = l.c;
+      if (l.unscaled) {
+        lightTail<kAllTerms, true>(prep, m, l.h, c);
+      } else {
+        lightTail<kAllTerms>(prep, m, l.h, c);
+      }
       visibility.apply(prep.index, c);
       e.sumPrimary = add(e.sumPrimary, add(c.ambient, c.diffuse));
       if (separate) {
@@ -524,9 +574,26 @@ HWY_INLINE SideV evaluateSide(const LightingState& s, const PreparedLights& ligh
       if (separate) e.sumSecondary = add(e.sumSecondary, none);
     }
   };
-  for (std::size_t k = 0; k < lights.count; ++k) one(lights.lights[k]);
+  // kLightGroup lights at a time, then what is left one at a time.
+  std::size_t k = 0;
+  for (; k + kLightGroup <= lights.count; k += kLightGroup) {
+    Slot l[kLightGroup];
+#pragma GCC unroll 16
+    for (std::size_t j = 0; j < kLightGroup; ++j) head(lights.lights[k + j], l[j]);
+#pragma GCC unroll 16
+    for (std::size_t j = 0; j < kLightGroup; ++j) tail(lights.lights[k + j], l[j]);
+  }
+  for (; k < lights.count; ++k) {
+    Slot l0;
+    head(lights.lights[k], l0);
+    tail(lights.lights[k], l0);
+  }
   for (std::size_t i = lights.rest; i < s.lights.size(); ++i) {
-    if (s.lights[i].enabled()) one(planLight(s.lights[i], i));
+    if (!s.lights[i].enabled()) continue;
+    const ShadePlan::Light prep = planLight(s.lights[i], i);
+    Slot l0;
+    head(prep, l0);
+    tail(prep, l0);
   }
   e.primary = {clamp01(e.sumPrimary.x), clamp01(e.sumPrimary.y), clamp01(e.sumPrimary.z),
                clamp01(m.diffuse.w)};
