@@ -58,7 +58,7 @@ void DrawStage::prepareJob(StageJob& job, const PipelineState& s, std::uint32_t 
                            std::span<const IndexRange> ranges, bool whole) {
   job.s = &s;
   job.state = state;
-  job.clipFilled = false;
+  job.clipSource = {};
   job.indices = indices + 3 * first;
   job.n = n;
   job.ranged = ranged;
@@ -268,8 +268,13 @@ void DrawStage::finishJob(StageJob& job) {
       if (!frame.toClip(i)) continue;
       const Triangle& t = frame.triangles[i];
       const std::uint32_t idx[3] = {t.v[0], t.v[1], t.v[2]};
-      if (job.clipFilled) {
-        for (std::uint32_t v : idx) frame.vertexPool[v].clip = frame.clipStore[v];
+      if (const ClipSource& from = job.clipSource; from.fill != nullptr) {
+        for (std::uint32_t v : idx) {
+          float x, y, z, w;
+          const std::size_t k = v - job.base;
+          from.fill(from.context, from.draw, k, k + 1, &x, &y, &z, &w);
+          frame.vertexPool[v].clip = {x, y, z, w};
+        }
       }
       if (job.mark) {  // (DeferredLighting::lightFront left the lit front colour there only)
         for (std::uint32_t v : idx) frame.vertexPool[v].front = frame.rasterVertices[v].front;
@@ -298,7 +303,7 @@ void DrawStage::drawPooled(std::size_t poolBase, std::size_t vertexCount,
                            const std::uint32_t* indices, std::size_t indexCount, int provokingIndex,
                            bool preProjected, const Pipeline::DeferredLighting* deferred,
                            bool checked, bool ranged, std::span<const IndexRange> ranges,
-                           bool clipFilled) {
+                           const ClipSource& clipSource) {
   const std::size_t count = indexCount / 3;
   const bool drawable = count > 0 && validViewport(frame.current().viewport);
   const bool checkWhileStaging = !checked && drawable && indexCount % 3 == 0 &&
@@ -322,7 +327,7 @@ void DrawStage::drawPooled(std::size_t poolBase, std::size_t vertexCount,
     StageJob job;
     prepareJob(job, s, state, indices, first, n, base, vertexCount, pv, checkWhileStaging,
                deferred != nullptr, ranged, ranges);
-    job.clipFilled = clipFilled;
+    job.clipSource = clipSource;
     // Thread k starts on the k-th part of the chunks (parallelFor): its tiles' likely owner.
     const std::size_t parts = std::size_t(workers.threads());
     auto ownerOf = [&](std::size_t begin) {
@@ -379,13 +384,13 @@ void DrawStage::fillAndProject(const Pipeline::BatchDraw& d, Pipeline::FillVerti
         const std::size_t m = std::min(kBlock, end - first);
         d.fillClip(context, draw, first, first + m, in[0], in[1], in[2], in[3]);
         const auto start = std::chrono::steady_clock::now();
-        glm::vec4* kept = frame.clipStore.data() + base + first;
         if (simd) {
-          vertex.projectBlock(params, base + first, m, in, true, kept);
+          vertex.projectBlock(params, base + first, m, in, true);
         } else {
-          for (std::size_t i = 0; i < m; ++i) kept[i] = {in[0][i], in[1][i], in[2][i], in[3][i]};
-          for (std::size_t i = 0; i < m; ++i)
-            vertex.store(base + first + i, vertex.project(s, kept[i], false), true);
+          for (std::size_t i = 0; i < m; ++i) {
+            const glm::vec4 clip{in[0][i], in[1][i], in[2][i], in[3][i]};
+            vertex.store(base + first + i, vertex.project(s, clip, false), true);
+          }
         }
         ns += (std::chrono::steady_clock::now() - start).count();
       }
@@ -474,7 +479,8 @@ void DrawStage::drawSpread(std::span<const Pipeline::BatchDraw> draws, std::size
   stats.projectionSeconds += double(projectionNs.load()) * 1e-9 / double(workers.threads());
   try {
     drawPooled(base, n, d.indices.data(), d.indices.size(), d.provoking, true, d.lighting, false,
-               d.ranged, d.triangles, d.fillClip != nullptr);
+               d.ranged, d.triangles,
+               d.fillClip != nullptr ? ClipSource{d.fillClip, context, k} : ClipSource{});
   } catch (const std::invalid_argument&) {
     frame.poolUsed = base;  // the stored vertices are dropped with the draw
     throw;
@@ -510,7 +516,7 @@ void DrawStage::drawWhole(std::span<const Pipeline::BatchDraw> draws, std::size_
     prepareJob(groupJobs[k], s, groupJobs[k].state, d.indices.data(), 0, n,
                std::uint32_t(groupBases[k]), d.vertexCount, std::clamp(d.provoking, 0, 2), true,
                d.lighting != nullptr, d.ranged && n > 0, d.triangles, true);
-    groupJobs[k].clipFilled = d.fillClip != nullptr;
+    if (d.fillClip != nullptr) groupJobs[k].clipSource = {d.fillClip, context, i + k};
     stats.trianglesIn += d.indices.size() / 3;
   }
   std::atomic<std::size_t> lit{0};

@@ -60,10 +60,20 @@ class DrawStage {
   // draw that fits the triangle buffer checks its indices while it stages them (one pass less)
   // and, finding a bad one, throws as checkIndices does, leaving nothing drawn; any other draw
   // is checked first.
+  // Where a draw given by BatchDraw::fillClip gets its vertices' clip positions back (their pool
+  // records hold none): `fill`(context, draw, v, v + 1, …) for vertex v, the same bits as its
+  // fill gave (the kernel's lanes are independent). Only clipping asks (session 42: keeping every
+  // vertex's position instead wrote 16 bytes a vertex that a frame of `vertex` never read).
+  // (No member initializers: a default argument of this class uses it. {} makes it empty.)
+  struct ClipSource {
+    Pipeline::FillClip fill;
+    void* context;
+    std::size_t draw;
+  };
   void drawPooled(std::size_t poolBase, std::size_t vertexCount, const std::uint32_t* indices,
                   std::size_t indexCount, int provokingIndex, bool preProjected,
                   const Pipeline::DeferredLighting* deferred, bool checked, bool ranged = false,
-                  std::span<const IndexRange> ranges = {}, bool clipFilled = false);
+                  std::span<const IndexRange> ranges = {}, const ClipSource& clipSource = {});
 
   // Throws std::invalid_argument unless indices are whole triangles, each index below n (checked
   // on every thread; the first bad one is reported).
@@ -85,7 +95,7 @@ class DrawStage {
     std::size_t vertexCount = 0;
     int pv = 2;
     bool flat = false, checkWhileStaging = false, mark = false;
-    bool clipFilled = false;  // the draw's clip positions are in clipStore (BatchDraw::fillClip)
+    ClipSource clipSource{};  // set for a draw given by BatchDraw::fillClip
     // Ranged: only the triangles in `ranges` (of the draw, whose triangle `offset` is this job's
     // first); a whole draw's job stages them into one chunk, as many slots as they are.
     bool ranged = false, whole = false;

@@ -242,9 +242,6 @@ struct Frame {
 
   // The vertex pool: the vertices of buffered primitives, the first poolUsed of each vector.
   std::vector<Vertex, BufferAllocator<Vertex>> vertexPool;
-  // The clip positions of the pool vertices of draws given by BatchDraw::fillClip (their pool
-  // records' are not written; clipping copies them in where it needs them).
-  std::vector<glm::vec4, BufferAllocator<glm::vec4>> clipStore;
   std::size_t poolUsed = 0;
   std::vector<Projected, BufferAllocator<Projected>> projected;             // per vertex
   std::vector<std::uint8_t, BufferAllocator<std::uint8_t>> outcodes;        // per vertex

@@ -129,7 +129,6 @@ std::size_t Frame::growPool(std::size_t n) {
   const std::size_t base = poolUsed;
   poolUsed += n;
   if (vertexPool.size() < poolUsed) vertexPool.resize(poolUsed);
-  if (clipStore.size() < poolUsed) clipStore.resize(poolUsed);
   if (projected.size() < poolUsed) projected.resize(poolUsed);
   if (outcodes.size() < poolUsed) outcodes.resize(poolUsed);
   if (rasterVertices.size() < poolUsed) rasterVertices.resize(poolUsed);

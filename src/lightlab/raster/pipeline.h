@@ -357,7 +357,9 @@ class Pipeline {
   /// draw's stored vertices are given by their clip positions alone: fillClip(context, draw,
   /// begin, end, x, y, z, w) writes those of stored vertices [begin, end) (end − begin ≤
   /// kClipBlock) into four arrays, and fill is not called for the draw. The pipeline projects
-  /// them from there, and keeps them for clipping; the other members of these stored vertices
+  /// them from there, and asks again, a vertex at a time, for those of a triangle it clips (so
+  /// fillClip must give the same positions every time it is asked for a vertex during the
+  /// draw); the other members of these stored vertices
   /// hold whatever they held (lighting must compute the colours without reading them, and
   /// nothing else reads them under such a state). Saves writing and reading the 120-byte records
   /// where a vertex needs only its position. A draw that breaks the conditions throws

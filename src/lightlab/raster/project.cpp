@@ -150,7 +150,6 @@ void ProjectRecordsKernel(const ProjectParams& q, const ProjectPlanes& p, std::s
   const std::size_t lanes = hn::Lanes(df);
   const VI outsideFx = hn::Set(di, kOutsideFx);
   auto* const raster = reinterpret_cast<std::int32_t*>(out.raster);
-  auto* const clip = reinterpret_cast<std::int32_t*>(out.clip);
   for (std::size_t i = 0; i < count; i += lanes) {
     const std::size_t n = std::min(lanes, count - i);
     const VF x = hn::LoadU(df, p.cx + i), y = hn::LoadU(df, p.cy + i);
@@ -161,10 +160,6 @@ void ProjectRecordsKernel(const ProjectParams& q, const ProjectPlanes& p, std::s
                  n);
     storeRecords(hn::BitCast(di, r.wx), hn::BitCast(di, r.wy), hn::BitCast(di, r.wz),
                  hn::BitCast(di, r.invW), raster + i * out.rasterStride, out.rasterStride, n);
-    if (clip != nullptr) {
-      storeRecords(hn::BitCast(di, x), hn::BitCast(di, y), hn::BitCast(di, z), hn::BitCast(di, w),
-                   clip + 4 * i, 4, n);
-    }
     alignas(64) std::int32_t codes[hn::MaxLanes(di)];
     hn::Store(r.code, di, codes);
     for (std::size_t k = 0; k < n; ++k) out.outcodes[i + k] = std::uint8_t(codes[k]);

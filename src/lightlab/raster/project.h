@@ -37,14 +37,12 @@ void projectPlanes(const ProjectParams& params, const ProjectPlanes& planes, std
 ///  - `projected`: 16-byte records fx (kOutsideFx where the outcode is not 0), fy, then wx, wy as
 ///    float bits (stage.h's layout);
 ///  - `raster`: window x, y, z and 1/w at raster + k · rasterStride floats;
-///  - `outcodes`: one byte a vertex;
-///  - `clip` (unless null): 16-byte records of the clip position x, y, z, w itself.
+///  - `outcodes`: one byte a vertex.
 struct ProjectRecords {
   std::int32_t* projected;
   float* raster;
   std::size_t rasterStride;
   std::uint8_t* outcodes;
-  float* clip;
 };
 void projectRecords(const ProjectParams& params, const ProjectPlanes& planes, std::size_t count,
                     const ProjectRecords& records);

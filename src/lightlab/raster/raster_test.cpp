@@ -266,13 +266,13 @@ TEST(Raster, ProjectionRecordsHoldThePlanes) {
         kPadded);
     constexpr std::size_t kStride = 8;  // as RasterVertex's 32 bytes
     std::vector<std::int32_t> projected(4 * (kCount + 1), 7);
-    std::vector<float> raster(kStride * (kCount + 1), 7.0f), clip(4 * (kCount + 1), 7.0f);
+    std::vector<float> raster(kStride * (kCount + 1), 7.0f);
     std::vector<std::uint8_t> codes(kCount + 1, 7);
     const detail::ProjectPlanes planes{in[0].data(), in[1].data(), in[2].data(), in[3].data(),
                                        nullptr,      nullptr,      nullptr,      nullptr,
                                        nullptr,      nullptr,      nullptr};
     detail::projectRecords(params, planes, kCount,
-                           {projected.data(), raster.data(), kStride, codes.data(), clip.data()});
+                           {projected.data(), raster.data(), kStride, codes.data()});
     std::size_t outside = 0, mismatches = 0;
     auto bits = [](float f) { return std::bit_cast<std::uint32_t>(f); };
     for (std::size_t i = 0; i < kCount; ++i) {
@@ -285,7 +285,6 @@ TEST(Raster, ProjectionRecordsHoldThePlanes) {
       mismatches += std::uint32_t(projected[4 * i + 3]) != bits(out[1][i]);
       for (int k = 0; k < 4; ++k) {
         mismatches += bits(raster[kStride * i + std::size_t(k)]) != bits(out[k][i]);
-        mismatches += bits(clip[4 * i + std::size_t(k)]) != bits(in[k][i]);
       }
       for (std::size_t k = 4; k < kStride; ++k) mismatches += raster[kStride * i + k] != 7.0f;
     }
@@ -294,7 +293,6 @@ TEST(Raster, ProjectionRecordsHoldThePlanes) {
     EXPECT_EQ(codes[kCount], 7);  // past the count: untouched
     EXPECT_EQ(projected[4 * kCount], 7);
     EXPECT_EQ(raster[kStride * kCount], 7.0f);
-    EXPECT_EQ(clip[4 * kCount], 7.0f);
   }
 }
 

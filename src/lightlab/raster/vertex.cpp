@@ -130,8 +130,7 @@ detail::ProjectParams VertexStage::projectParams(const PipelineState& s) {
 }
 
 void VertexStage::projectBlock(const detail::ProjectParams& params, std::size_t first,
-                               std::size_t m, float (&in)[4][Pipeline::kClipBlock], bool litLater,
-                               glm::vec4* clip) {
+                               std::size_t m, float (&in)[4][Pipeline::kClipBlock], bool litLater) {
   constexpr std::size_t kBlock = Pipeline::kClipBlock;
   const std::size_t padded = (m + 15) / 16 * 16;
   for (std::size_t i = m; i < padded; ++i) in[0][i] = in[1][i] = in[2][i] = 0.0f, in[3][i] = 1.0f;
@@ -141,12 +140,8 @@ void VertexStage::projectBlock(const detail::ProjectParams& params, std::size_t 
                                        nullptr, nullptr, nullptr, nullptr, nullptr};
     detail::projectRecords(params, planes, m,
                            {&frame.projected[first].fx, &frame.rasterVertices[first].window.x,
-                            sizeof(RasterVertex) / sizeof(float), &frame.outcodes[first],
-                            clip != nullptr ? &clip->x : nullptr});
+                            sizeof(RasterVertex) / sizeof(float), &frame.outcodes[first]});
     return;
-  }
-  if (clip != nullptr) {
-    for (std::size_t i = 0; i < m; ++i) clip[i] = {in[0][i], in[1][i], in[2][i], in[3][i]};
   }
   alignas(64) float out[4][kBlock];
   alignas(64) std::int32_t fixed[2][kBlock], codes[kBlock];

@@ -50,9 +50,8 @@ class VertexStage {
 
   // The SIMD projection of pool vertices [first, first + m) (m ≤ kClipBlock) from their clip
   // positions' planes `in` (room for kClipBlock each; padded here).
-  // With `clip`, the positions are also stored there as records (clipStore's).
   void projectBlock(const detail::ProjectParams& params, std::size_t first, std::size_t m,
-                    float (&in)[4][Pipeline::kClipBlock], bool litLater, glm::vec4* clip = nullptr);
+                    float (&in)[4][Pipeline::kClipBlock], bool litLater);
 
   // Lights the vertices marked kNeeded among [poolBase + begin, poolBase + end) of a draw's
   // stored vertices [poolBase, poolBase + n), in batches; returns how many it lit.
