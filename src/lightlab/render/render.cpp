@@ -34,6 +34,10 @@ double secondsSince(Clock::time_point start) {
 struct VertexLighting {
   const LightingState* state;
   LightingVariant variant;
+  // A plan of *state (its lights' and materials' constants, worked out once a frame), or null.
+  // (Without one, every batch of at most 256 vertices worked its 8 lights out again: `vertex`
+  // lights ~3300 batches a frame.)
+  const ShadePlan* plan = nullptr;
   // Non-null for a draw whose fill stored clip positions only (ObjectDraw::lean): the lit
   // vertices' eye-space positions and normals are transformed here from the mesh (storage index =
   // mesh vertex), by the same kernel and so to the same bits, and their colour is the mesh's or,
@@ -99,7 +103,11 @@ struct VertexLighting {
       const VertexBatch batch{n,      in[Px], in[Py], in[Pz],
                               in[Nx], in[Ny], in[Nz], withColors ? in[R] : nullptr,
                               in[G],  in[B],  in[A]};
-      shadeBatch(*job.state, batch, shaded, job.variant);
+      if (job.plan != nullptr) {
+        shadeBatch(*job.state, *job.plan, batch, shaded, job.variant);
+      } else {
+        shadeBatch(*job.state, batch, shaded, job.variant);
+      }
       std::size_t i = 0;
       // Only the front colours, into an array: four vertices at a time.
       if (front != nullptr && !separate && !twoSide) {
@@ -176,6 +184,7 @@ struct Renderer::Impl {
     // never the eye-space inputs or texture coordinates).
     bool lean = false;
     VertexLighting lighting{};
+    ShadePlan plan;  // of the object's lighting state, for `lighting` (memory kept)
     Pipeline::DeferredLighting deferred{};
     // Cluster culling: the mesh's clusters (null: not culled), the triangles and vertices left
     // (capacity kept from frame to frame) and the number of triangles skipped.
@@ -330,6 +339,10 @@ struct Renderer::Impl {
     d.simdTransform = options.simd && !d.perCorner;
     d.lean = d.simdTransform && d.perVertexLighting && !obj.texture && !scene.fog;
     d.lighting = {&state, scene.variant};
+    if (d.perVertexLighting) {
+      d.plan.rebuild(state);
+      d.lighting.plan = &d.plan;
+    }
     if (d.lean) {
       d.lighting.transform = &d.transform;
       d.lighting.positions = mesh.positions.data();
