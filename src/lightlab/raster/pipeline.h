@@ -359,11 +359,12 @@ class Pipeline {
   /// kClipBlock) into four arrays, and fill is not called for the draw. The pipeline projects
   /// them from there, and asks again, a vertex at a time, for those of a triangle it clips (so
   /// fillClip must give the same positions every time it is asked for a vertex during the
-  /// draw); the other members of these stored vertices
-  /// hold whatever they held (lighting must compute the colours without reading them, and
-  /// nothing else reads them under such a state). Saves writing and reading the 120-byte records
-  /// where a vertex needs only its position. A draw that breaks the conditions throws
-  /// std::invalid_argument.
+  /// draw); the other members of these stored vertices hold whatever they held (lighting must
+  /// compute the colours without reading them, and nothing else reads them under such a state),
+  /// except under fog (PipelineState::fog): there lighting must also store each vertex's pEye.z,
+  /// its fog coordinate, and every corner of a triangle is lit, a flat one's too. Saves writing
+  /// and reading the 120-byte records where a vertex needs only its position. A draw that breaks
+  /// the conditions throws std::invalid_argument.
   using FillClip = void (*)(void* context, std::size_t draw, std::size_t begin, std::size_t end,
                             float* x, float* y, float* z, float* w);
   static constexpr std::size_t kClipBlock = 256;

@@ -47,6 +47,9 @@ struct VertexLighting {
   const glm::vec3* normals = nullptr;
   const glm::vec4* colors = nullptr;
   glm::vec4 color{1.0f};
+  // Under fog (such a draw's only other input): the lit vertices' eye-space z, their fog
+  // coordinate, goes into their stored records' pEye.z (the pipeline lights every corner then).
+  bool fogZ = false;
 
   static void light(void* context, std::span<PipelineVertex> storage,
                     std::span<const std::uint32_t> vertices) {
@@ -98,6 +101,9 @@ struct VertexLighting {
                                          v.nEye.z, v.color.r, v.color.g, v.color.b, v.color.a};
           for (int k = 0; k < kInputs; ++k) in[k][i] = values[k];
         }
+      }
+      if (job.fogZ) {
+        for (std::size_t i = 0; i < n; ++i) storage[vertices[first + i]].pEye.z = in[Pz][i];
       }
       const bool withColors = colors || job.transform == nullptr;
       const VertexBatch batch{n,      in[Px], in[Py], in[Pz],
@@ -181,7 +187,8 @@ struct Renderer::Impl {
     // The draw's vertices are given by their clip positions alone (Pipeline::BatchDraw::fillClip):
     // everything else of a stored vertex that its state reads, the colours, deferred lighting
     // computes from the mesh (Gouraud or flat, untextured: the rasterizer reads the lit colours,
-    // never the eye-space inputs or texture coordinates).
+    // never the eye-space inputs or texture coordinates, except under fog each corner's eye z,
+    // which the lighting stores: VertexLighting::fogZ).
     bool lean = false;
     VertexLighting lighting{};
     ShadePlan plan;  // of the object's lighting state, for `lighting` (memory kept)
@@ -316,7 +323,7 @@ struct Renderer::Impl {
     // The secondary colour is zero unless the light model separates the specular term: its sum
     // would add exactly zero, so the rasterizer need not read it.
     ps.colorSum = scene.lighting.model.colorControl == ColorControl::SeparateSpecularColor;
-    ps.fog = scene.fog;  // (its fog coordinate is the vertices' pEye: no lean draws below)
+    ps.fog = scene.fog;  // (its fog coordinate is the vertices' pEye.z: VertexLighting::fogZ)
 
     ObjectDraw& d = objectDraws[objectIndex];
     d.obj = &obj;
@@ -337,7 +344,7 @@ struct Renderer::Impl {
     d.transform.rescale = d.nt.rescale;
     d.transform.normalize = d.nt.normalize;
     d.simdTransform = options.simd && !d.perCorner;
-    d.lean = d.simdTransform && d.perVertexLighting && !obj.texture && !scene.fog;
+    d.lean = d.simdTransform && d.perVertexLighting && !obj.texture;
     d.lighting = {&state, scene.variant};
     if (d.perVertexLighting) {
       d.plan.rebuild(state);
@@ -349,6 +356,7 @@ struct Renderer::Impl {
       d.lighting.normals = mesh.normals.data();
       d.lighting.colors = mesh.colors.empty() ? nullptr : mesh.colors.data();
       d.lighting.color = obj.color;
+      d.lighting.fogZ = scene.fog.has_value();
     }
     d.deferred = {&VertexLighting::light, &d.lighting, &VertexLighting::lightInto};
 

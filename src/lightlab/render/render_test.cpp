@@ -318,6 +318,39 @@ TEST(Raster, NearPlaneClippingKeepsVisiblePixels) {
   EXPECT_EQ(img.at(32, 0), glm::u8vec4(0, 0, 0, 255)) << "sky stays clear";
 }
 
+// Under fog, per-vertex lit draws are given by their clip positions alone (lean draws: the fog
+// coordinate, each corner's eye z, comes with the lighting): a sphere and a floor through the
+// near plane (clipped), back faces culled, flat and Gouraud, one and two threads, draw what the
+// full vertex records draw (the SIMD transform off), and the fog shows. Each renderer first
+// draws the scene per pixel from farther away, so that its stored vertices hold other eye-space
+// positions: a corner whose fog coordinate the lighting did not store would show.
+TEST(Raster, FoggedLeanDrawsEqualFullOnes) {
+  for (const Shading shading : {Shading::Flat, Shading::Gouraud}) {
+    Scene s = sphereScene(shading, 96);
+    // (Back faces culled: at the sphere's outline a flat triangle's other corners are then the
+    // provoking vertex of no drawn triangle.)
+    s.raster.cull = CullMode::Back;
+    Object floor;
+    floor.mesh = testing::grid(20.0f, 24);
+    floor.worldFromObject =
+        glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, -1.0f, 0.0f)) *
+        glm::rotate(glm::mat4(1.0f), -glm::half_pi<float>(), glm::vec3(1, 0, 0));
+    s.objects.push_back(floor);
+    const Image clear = render(s, {.threads = 1, .progress = {}});
+    s.fog = Fog{FogMode::Linear, 1.0f, 1.5f, 5.0f, glm::vec4(0.6f, 0.7f, 0.8f, 1.0f)};
+    const Image full = render(s, {.threads = 1, .progress = {}, .simd = false});
+    EXPECT_GT(compareImages(full, clear, 0).differingPixels, 96 * 96 / 4) << "the fog shows";
+    Scene before = s;
+    before.shading = Shading::Phong;
+    before.camera.viewFromWorld = glm::lookAt(glm::vec3(0, 0, 9), glm::vec3(0), glm::vec3(0, 1, 0));
+    for (const int threads : {1, 2}) {
+      Renderer r({.threads = threads, .progress = {}, .cullClusters = false});
+      r.render(before);
+      EXPECT_EQ(r.render(s).toImage(), full) << int(shading) << ", " << threads << " threads";
+    }
+  }
+}
+
 TEST(Raster, BadInputIsRejectedOrDefined) {
   Scene s = sphereScene(Shading::Gouraud, 32);
   s.width = 0;
