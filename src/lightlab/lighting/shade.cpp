@@ -535,10 +535,10 @@ HWY_INLINE SideV evaluateSide(const LightingState& s, const PreparedLights& ligh
                    : s.model.localViewer ? safeNormalize(neg(p))
                                          : V3{zero, zero, splat(1.0f)};
   const bool eyeAtInfinity = viewer == nullptr && !s.model.localViewer;
-  // Inlined: called, it kept the sums in memory (the closure) and reread p, n and the material
-  // through references at every light.
-  // Lights [0, count) of `group`: every head, then every tail in order, each added to the sums
-  // as it is done (the order of the sums is the lights').
+  // The lights go through lightHead and lightTail in groups: the group's every head, then its
+  // every tail in order, each added to the sums as it is done (the sums' order is the lights').
+  // (head and tail inlined: called, `one` — a light's whole evaluation before session 42 — kept
+  // the sums in memory, the closure, and reread p, n and the material through references.)
   constexpr bool kAllTerms = !std::is_same_v<std::decay_t<Sink>, NoSink>;
   struct Slot {
     LightTerms c;
