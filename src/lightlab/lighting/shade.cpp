@@ -430,11 +430,19 @@ HWY_INLINE bool evaluateLight(const ShadePlan::Light& prep, const MaterialV& m, 
 // computed and discarded).
 // (The partial vector out of line: inlined, its 16 clamped indices were worked out at every
 // vector, a tenth of a one-light batch.)
+// On AVX2 and AVX-512 a masked load (which reads no lane past the mask) and the last element
+// broadcast: the scalar loop's 16 stores, then a vector load of them, waited for the stores
+// (session 42).
 HWY_NOINLINE V loadTail(const float* plane, std::size_t i, std::size_t count) {
   const D d;
+#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX2
+  const M valid = hn::FirstN(d, count - i);
+  return hn::IfThenElse(valid, hn::MaskedLoad(valid, d, plane + i), hn::Set(d, plane[count - 1]));
+#else
   HWY_ALIGN float buffer[hn::MaxLanes(d)];
   for (std::size_t k = 0; k < hn::Lanes(d); ++k) buffer[k] = plane[std::min(i + k, count - 1)];
   return hn::Load(d, buffer);
+#endif
 }
 HWY_INLINE V loadPlane(const float* plane, float fallback, std::size_t i, std::size_t count) {
   const D d;
@@ -452,9 +460,13 @@ HWY_INLINE void storePlane(float* plane, const V& v, std::size_t i, std::size_t 
     hn::StoreU(v, d, plane + i);
     return;
   }
+#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX2  // (a masked store writes no lane past the mask)
+  hn::BlendedStore(v, hn::FirstN(d, count - i), d, plane + i);
+#else
   HWY_ALIGN float buffer[hn::MaxLanes(d)];
   hn::Store(v, d, buffer);
   for (std::size_t k = 0; i + k < count; ++k) plane[i + k] = buffer[k];
+#endif
 }
 
 // The lights' visibility at lanes [i, i + N) (shadows): VertexBatch::visibility.

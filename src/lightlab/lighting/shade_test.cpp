@@ -595,6 +595,44 @@ TEST(Shade, SameBitsOnEveryTarget) {
   }
 }
 
+// A batch of any count (every tail a vector leaves, on every target) reads its inputs and writes
+// its outputs for its vertices only: planes longer than the count keep what was past it, and the
+// vertices get the bits that batch of 37 gives them.
+TEST(Shade, BatchesWriteNothingPastTheirCount) {
+  const BatchCase b;
+  const std::vector<std::vector<float>> whole = b.shadeBatch();
+  constexpr float kSentinel = 7.0f;
+  for (const std::int64_t t : simd::targets()) {
+    const simd::ForceTarget force(t);
+    for (std::size_t n = 1; n <= BatchCase::n; ++n) {
+      std::vector<std::vector<float>> in(10), out(16, std::vector<float>(n + 16, kSentinel));
+      for (int k = 0; k < 10; ++k) in[k].assign(b.in[k].begin(), b.in[k].begin() + n);
+      const VertexBatch batch{n,
+                              in[0].data(),
+                              in[1].data(),
+                              in[2].data(),
+                              in[3].data(),
+                              in[4].data(),
+                              in[5].data(),
+                              in[6].data(),
+                              in[7].data(),
+                              in[8].data(),
+                              in[9].data()};
+      auto planes = [&](int k) {
+        return ColorPlanes{out[k].data(), out[k + 1].data(), out[k + 2].data(), out[k + 3].data()};
+      };
+      lightlab::shadeBatch(b.state, batch, {planes(0), planes(4), planes(8), planes(12)});
+      std::size_t wrong = 0, overwritten = 0;
+      for (int k = 0; k < 16; ++k) {
+        for (std::size_t i = 0; i < n; ++i) wrong += out[k][i] != whole[k][i];
+        for (std::size_t i = n; i < n + 16; ++i) overwritten += out[k][i] != kSentinel;
+      }
+      EXPECT_EQ(wrong, 0u) << simd::targetName(t) << ", " << n << " vertices";
+      EXPECT_EQ(overwritten, 0u) << simd::targetName(t) << ", " << n << " vertices";
+    }
+  }
+}
+
 // The batch kernel skips a light's powers and half vector where no lane of a batch would use them
 // (all outside the spot cone, or all facing away); explainShade computes every term. Groups of 16
 // vertices (a whole batch on every target) that are all out of the cone, all facing away, all
