@@ -15,8 +15,11 @@
 
 namespace lightlab::raster::detail {
 
-inline constexpr std::size_t kSmallBatch = 16;  ///< triangles per batch (at most)
-inline constexpr int kSmallPixels = 16;         ///< pixels per triangle (at most)
+/// Triangles per batch (at most): 16 a vector on AVX-512. Batches of 64 rather than 16 drew
+/// `vertex` and `flat` 1.5–2.5 % faster (session 42: fewer calls, and the batch's records are
+/// stored well before the kernel reads them back); 128 gained no more.
+inline constexpr std::size_t kSmallBatch = 64;
+inline constexpr int kSmallPixels = 16;  ///< pixels per triangle (at most)
 
 /// A batch of triangles as the pipeline fills it: four 32-bit words per triangle in each
 /// array (triangle i at [4·i, 4·i + 4)), copied whole from the pipeline's records.
