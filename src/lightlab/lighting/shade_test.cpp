@@ -445,17 +445,17 @@ struct BatchCase {
   // The 16 output planes: front/back primary, front/back secondary, RGBA each.
   std::vector<std::vector<float>> shadeBatch(const ShadePlan* plan = nullptr) const {
     std::vector<std::vector<float>> out(16, std::vector<float>(n));
-    const VertexBatch batch{n,
-                            in[0].data(),
-                            in[1].data(),
-                            in[2].data(),
-                            in[3].data(),
-                            in[4].data(),
-                            in[5].data(),
-                            in[6].data(),
-                            in[7].data(),
-                            in[8].data(),
-                            in[9].data()};
+    shadeInto(state, in, n, out, plan);
+    return out;
+  }
+
+  // shadeBatch of `state` over the first `count` vertices of ten input planes (`in`: px, py, pz,
+  // nx, ny, nz, RGBA) into the 16 planes of `out`.
+  static void shadeInto(const LightingState& state, const std::vector<float>* in, std::size_t count,
+                        std::vector<std::vector<float>>& out, const ShadePlan* plan = nullptr) {
+    const VertexBatch batch{count,        in[0].data(), in[1].data(), in[2].data(),
+                            in[3].data(), in[4].data(), in[5].data(), in[6].data(),
+                            in[7].data(), in[8].data(), in[9].data()};
     auto planes = [&](int k) {
       return ColorPlanes{out[k].data(), out[k + 1].data(), out[k + 2].data(), out[k + 3].data()};
     };
@@ -465,7 +465,6 @@ struct BatchCase {
     } else {
       lightlab::shadeBatch(state, batch, planesOut);
     }
-    return out;
   }
 };
 
@@ -607,21 +606,7 @@ TEST(Shade, BatchesWriteNothingPastTheirCount) {
     for (std::size_t n = 1; n <= BatchCase::n; ++n) {
       std::vector<std::vector<float>> in(10), out(16, std::vector<float>(n + 16, kSentinel));
       for (int k = 0; k < 10; ++k) in[k].assign(b.in[k].begin(), b.in[k].begin() + n);
-      const VertexBatch batch{n,
-                              in[0].data(),
-                              in[1].data(),
-                              in[2].data(),
-                              in[3].data(),
-                              in[4].data(),
-                              in[5].data(),
-                              in[6].data(),
-                              in[7].data(),
-                              in[8].data(),
-                              in[9].data()};
-      auto planes = [&](int k) {
-        return ColorPlanes{out[k].data(), out[k + 1].data(), out[k + 2].data(), out[k + 3].data()};
-      };
-      lightlab::shadeBatch(b.state, batch, {planes(0), planes(4), planes(8), planes(12)});
+      BatchCase::shadeInto(b.state, in.data(), n, out);
       std::size_t wrong = 0, overwritten = 0;
       for (int k = 0; k < 16; ++k) {
         for (std::size_t i = 0; i < n; ++i) wrong += out[k][i] != whole[k][i];

@@ -327,8 +327,7 @@ void DrawStage::drawPooled(std::size_t poolBase, std::size_t vertexCount,
     StageJob job;
     prepareJob(job, s, state, indices, first, n, base, vertexCount, pv, checkWhileStaging,
                deferred != nullptr, ranged, ranges);
-    job.clipSource = clipSource;
-    if (clipSource.fill != nullptr && s.fog) job.flat = false;  // (see drawWhole)
+    job.giveClipSource(clipSource);
     // Thread k starts on the k-th part of the chunks (parallelFor): its tiles' likely owner.
     const std::size_t parts = std::size_t(workers.threads());
     auto ownerOf = [&](std::size_t begin) {
@@ -517,12 +516,7 @@ void DrawStage::drawWhole(std::span<const Pipeline::BatchDraw> draws, std::size_
     prepareJob(groupJobs[k], s, groupJobs[k].state, d.indices.data(), 0, n,
                std::uint32_t(groupBases[k]), d.vertexCount, std::clamp(d.provoking, 0, 2), true,
                d.lighting != nullptr, d.ranged && n > 0, d.triangles, true);
-    if (d.fillClip != nullptr) {
-      groupJobs[k].clipSource = {d.fillClip, context, i + k};
-      // Fog reads every corner's eye z, which only deferred lighting gives such a draw: its
-      // flat triangles light all three corners too.
-      if (s.fog) groupJobs[k].flat = false;
-    }
+    if (d.fillClip != nullptr) groupJobs[k].giveClipSource({d.fillClip, context, i + k});
     stats.trianglesIn += d.indices.size() / 3;
   }
   std::atomic<std::size_t> lit{0};

@@ -95,7 +95,7 @@ class DrawStage {
     std::size_t vertexCount = 0;
     int pv = 2;
     bool flat = false, checkWhileStaging = false, mark = false;
-    ClipSource clipSource{};  // set for a draw given by BatchDraw::fillClip
+    ClipSource clipSource{};  // set for a draw given by BatchDraw::fillClip (giveClipSource)
     // Ranged: only the triangles in `ranges` (of the draw, whose triangle `offset` is this job's
     // first); a whole draw's job stages them into one chunk, as many slots as they are.
     bool ranged = false, whole = false;
@@ -103,6 +103,14 @@ class DrawStage {
     std::span<const IndexRange> ranges;
     detail::StageParams params{};
     std::atomic<std::size_t> ready{0}, needsClipping{0}, firstBad{0};
+
+    // A draw given by BatchDraw::fillClip (after prepareJob). Under fog its triangles read every
+    // corner's eye z, which only deferred lighting gives such a draw: flat ones light all three
+    // corners too.
+    void giveClipSource(const ClipSource& from) {
+      clipSource = from;
+      if (from.fill != nullptr && s->fog) flat = false;
+    }
   };
 
   // f(a, b) for each non-empty [a, b) = [begin, end) ∩ a range of `ranges` (ascending), in order.
