@@ -297,11 +297,29 @@ struct Frame {
             std::int16_t(unsigned(std::min(maxY, fb.height - 1)) >> kTileShift)};
   }
   // Per tile, its bin: the entries (index | kind << kKindShift) of the primitives that touch it,
-  // in submission order; busyTiles lists the tiles with a non-empty bin in first-use order.
+  // in submission order; busyTiles lists the tiles with a non-empty bin in first-use order
+  // (listBusy; `listed` marks them).
   std::vector<std::vector<std::uint32_t>> bins;
   std::vector<int> busyTiles;
-  // Per tile, kOwners counts: the triangles binned there that each thread staged.
+  std::vector<std::uint8_t> listed;
+  // Parallel binning's later parts (Binner::binPending): while binSets > 1, tile t's entries are
+  // bins[t], then laterBins[(s − 1) · tiles + t] for s = 1 … binSets − 1, in submission order.
+  std::vector<std::vector<std::uint32_t>> laterBins;
+  int binSets = 1;
+  // Per bin set, per tile, kOwners counts: the triangles binned there that each thread staged
+  // (set s at s · tiles · kOwners; the sets are summed into set 0 by mergeVotes).
   std::vector<std::uint32_t> tileVotes;
+
+  int tileCount() const { return tilesX * tilesY; }
+  void listBusy(int tile) {
+    if (listed[std::size_t(tile)] == 0) listed[std::size_t(tile)] = 1, busyTiles.push_back(tile);
+  }
+  // Appends tile's later bins to its bin (one thread per tile at a time).
+  void mergeBins(int tile);
+  // Adds tile's later sets' votes to set 0's.
+  void mergeVotes(int tile);
+  // Merges every busy tile's later bins and votes: binSets is 1 after.
+  void mergeAllBins();
 
   PendingClear pendingClear;
 };

@@ -122,7 +122,32 @@ Frame::Frame(Framebuffer& framebuffer)
       tilesY((framebuffer.height + kTileSize - 1) / kTileSize) {
   states.push_back(PipelineState{});
   bins.resize(std::size_t(tilesX) * std::size_t(tilesY));
+  listed.assign(bins.size(), 0);
   tileVotes.assign(bins.size() * kOwners, 0);
+}
+
+void Frame::mergeBins(int tile) {
+  std::vector<std::uint32_t>& bin = bins[std::size_t(tile)];
+  for (int s = 1; s < binSets; ++s) {
+    std::vector<std::uint32_t>& later =
+        laterBins[std::size_t(s - 1) * bins.size() + std::size_t(tile)];
+    bin.insert(bin.end(), later.begin(), later.end());
+    later.clear();
+  }
+}
+
+void Frame::mergeVotes(int tile) {
+  std::uint32_t* const first = &tileVotes[std::size_t(tile) * kOwners];
+  for (int s = 1; s < binSets; ++s) {
+    std::uint32_t* const v = first + std::size_t(s) * bins.size() * kOwners;
+    for (std::uint32_t k = 0; k < kOwners; ++k) first[k] += v[k], v[k] = 0;
+  }
+}
+
+void Frame::mergeAllBins() {
+  if (binSets == 1) return;
+  for (int tile : busyTiles) mergeBins(tile), mergeVotes(tile);
+  binSets = 1;
 }
 
 std::size_t Frame::growPool(std::size_t n) {

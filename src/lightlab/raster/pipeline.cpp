@@ -89,7 +89,11 @@ struct Pipeline::Impl final : Flusher {
   // Forgets the rasterized primitives (and, unless keepVertices, the pool) and every state but
   // the current one.
   void forget(bool keepVertices) {
-    for (int tile : frame.busyTiles) frame.bins[std::size_t(tile)].clear();
+    frame.mergeAllBins();  // (every busy tile was drawn, its later bins merged: only in case)
+    for (int tile : frame.busyTiles) {
+      frame.bins[std::size_t(tile)].clear();
+      frame.listed[std::size_t(tile)] = 0;
+    }
     frame.busyTiles.clear();
     frame.triangleCount = 0;
     frame.lines.clear();

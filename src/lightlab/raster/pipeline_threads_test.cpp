@@ -104,5 +104,53 @@ TEST(Pipeline, LargeDrawsAreIdenticalForAnyThreadCount) {
   EXPECT_EQ(draw(3), one);
 }
 
+// Binning on every thread, each thread's part into a bin set of its own (bins.cpp): the sets
+// join in submission order, also when lines and points (binned at once) come between two large
+// draws in one flush. Blended, without the depth test: every change of order shows.
+TEST(Pipeline, BinSetsKeepSubmissionOrder) {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<float> u(-1.1f, 1.1f), size(0.01f, 0.08f), c(0.0f, 1.0f);
+  auto mesh = [&](std::size_t count) {
+    std::vector<PipelineVertex> v;
+    for (std::size_t i = 0; i < count; ++i) {
+      // Every 50th triangle spans many tiles; every 200th reaches in front of the near plane.
+      const float x = u(rng), y = u(rng), r = i % 50 == 0 ? 0.9f : size(rng);
+      const float z = i % 200 == 0 ? -1.6f : 0.0f;
+      const glm::vec4 colour{c(rng), c(rng), c(rng), 0.5f};
+      for (const glm::vec2 d : {glm::vec2{0, 0}, glm::vec2{r, 0}, glm::vec2{0, r}}) {
+        PipelineVertex p;
+        p.clip = {x + d.x, y + d.y, z + d.x, 1.0f};
+        p.front = colour;
+        v.push_back(p);
+      }
+    }
+    return v;
+  };
+  const std::vector<PipelineVertex> first = mesh(9000), second = mesh(7000);
+  std::vector<std::uint32_t> indices(first.size());
+  for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = std::uint32_t(i);
+  auto draw = [&](int threads) {
+    Framebuffer fb(200, 150);  // 4 × 3 tiles
+    Pipeline p(fb, {.threads = threads, .progress = {}});
+    PipelineState s = stateFor(fb);
+    s.ops.blend.enabled = true;
+    s.ops.blend.src = BlendFactor::SrcAlpha;
+    s.ops.blend.dst = BlendFactor::OneMinusSrcAlpha;
+    s.lineWidth = 3.0f;
+    s.pointSize = 5.0f;
+    p.setState(s);
+    p.triangles(first, indices);
+    p.line(at(-1, -0.9f, 0, {1, 1, 1, 0.5f}), at(1, 0.8f, 0, {0, 0, 1, 0.5f}));
+    p.point(at(0.1f, 0.2f, 0, {1, 0, 0, 0.5f}));
+    p.triangles(second, std::span(indices).first(second.size()));
+    p.triangles(first, indices);
+    p.flush();
+    EXPECT_GT(p.stats().trianglesDrawn, 20000u);  // of 25000
+    return p.framebuffer().color;
+  };
+  const Framebuffer::ColorBuffer one = draw(1);
+  for (int threads : {2, 3, 4}) EXPECT_EQ(draw(threads), one) << threads << " threads";
+}
+
 }  // namespace
 }  // namespace lightlab::raster

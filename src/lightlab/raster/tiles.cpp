@@ -90,6 +90,9 @@ void TileLoop::run() {
   ownJobStart.assign(std::size_t(owners) + 1, 0);
   ownJobs.resize(jobs.size());
   if (lastOwner.size() != std::size_t(totalTiles)) lastOwner.assign(std::size_t(totalTiles), 0);
+  if (frame.binSets > 1) {
+    for (int tile : jobs) frame.mergeVotes(tile);  // (and each tile its bins, when drawn)
+  }
   auto ownerOf = [&](int tile) {
     const std::uint32_t* v = &frame.tileVotes[std::size_t(tile) * kOwners];
     int best = 0;
@@ -179,6 +182,7 @@ void TileLoop::rasterizeTile(int tile, TriangleRasterizer& tr) {
   const int tileX1 = std::min(tileX0 + kTileSize, fb.width) - 1;
   const int tileY1 = std::min(tileY0 + kTileSize, fb.height) - 1;
   std::size_t count = 0;
+  if (frame.binSets > 1) frame.mergeBins(tile);
   const std::vector<std::uint32_t>& bin = frame.bins[std::size_t(tile)];
   prepareRows(fb, frame.pendingClear, tileX0, tileY0, tileX1, tileY1);
   // Visible-only shading (TileOwners): a depth pre-pass marks each pixel's last passing fragment,
