@@ -205,8 +205,8 @@ struct PendingClear {
 };
 
 // A chunk of staged triangles not binned yet: binning waits for the flush (or for a line or
-// point), so that it runs once over many draws, in bands of tile rows that skip the chunks
-// outside them.
+// point), so that it runs once over many draws, in one run of chunks per thread (each into a
+// bin set of its own: Frame::laterBins).
 struct StagedChunk {
   std::uint32_t first;          // its first slot in `triangles`
   std::uint32_t kept;           // the slots it kept, from `first`
