@@ -521,9 +521,11 @@ void DrawStage::drawWhole(std::span<const Pipeline::BatchDraw> draws, std::size_
   }
   std::atomic<std::size_t> lit{0};
   std::atomic<std::int64_t> lightingNs{0}, projectionNs{0};
+  for (std::size_t k = 0; k < g; ++k) groupJobs[k].lightNext.store(kLightPending);
   // Thread t starts on the t-th part of the draws, then helps with the others' rest (as
   // parallelFor): the same draws, pool slots and screen region stay with the same thread from
-  // frame to frame.
+  // frame to frame. Whole draws are too coarse to end together (`vertex`: 106–131 µs each, and
+  // the threads' four differ by ~30 µs), so the last ones' lighting is shared.
   const auto parts = std::size_t(workers.threads());
   workers.resetCursors();
   auto worker = [&](int thread) {
@@ -534,6 +536,7 @@ void DrawStage::drawWhole(std::span<const Pipeline::BatchDraw> draws, std::size_
         drawOneWhole(draws, i, partBegin + c, fill, context, thread, lit, lightingNs, projectionNs);
       }
     }
+    helpLighting(draws, i, g, lit, lightingNs);
   };
   workers.run(worker);
   finishWhole(draws, i, g, firstTriangle, firstChunk, lit, lightingNs, projectionNs);
@@ -551,10 +554,43 @@ void DrawStage::drawOneWhole(std::span<const Pipeline::BatchDraw> draws, std::si
   if (job.mark) frame.clearLightMarks(base, n);
   if (job.n > 0) stageRange(job, 0, job.n, std::uint32_t(thread));
   if (d.lighting != nullptr && job.firstBad.load() == job.n) {
-    const auto start = std::chrono::steady_clock::now();
-    lit.fetch_add(vertex.lightRange(*d.lighting, base, n, 0, n), std::memory_order_relaxed);
-    lightingNs.fetch_add((std::chrono::steady_clock::now() - start).count(),
-                         std::memory_order_relaxed);
+    job.lightNext.store(0, std::memory_order_release);  // (after the marks staging set)
+    lightClaimed(d, k, lit, lightingNs);
+  } else {
+    job.lightNext.store(n, std::memory_order_release);
+  }
+}
+
+void DrawStage::lightClaimed(const Pipeline::BatchDraw& d, std::size_t k,
+                             std::atomic<std::size_t>& lit, std::atomic<std::int64_t>& lightingNs) {
+  StageJob& job = groupJobs[k];
+  const std::size_t base = groupBases[k], n = d.vertexCount;
+  const auto start = std::chrono::steady_clock::now();
+  std::size_t count = 0;
+  for (std::size_t b; (b = job.lightNext.fetch_add(kLightBlock, std::memory_order_acq_rel)) < n;) {
+    count += vertex.lightRange(*d.lighting, base, n, b, std::min(n, b + kLightBlock));
+  }
+  lit.fetch_add(count, std::memory_order_relaxed);
+  lightingNs.fetch_add((std::chrono::steady_clock::now() - start).count(),
+                       std::memory_order_relaxed);
+}
+
+void DrawStage::helpLighting(std::span<const Pipeline::BatchDraw> draws, std::size_t i,
+                             std::size_t g, std::atomic<std::size_t>& lit,
+                             std::atomic<std::int64_t>& lightingNs) {
+  // Every draw is taken (by this thread or another, which sets its lightNext before it ends):
+  // this waits for those still staging, as the end of the step would.
+  for (bool pending = true; pending;) {
+    pending = false;
+    for (std::size_t k = 0; k < g; ++k) {
+      const std::size_t next = groupJobs[k].lightNext.load(std::memory_order_acquire);
+      if (next == kLightPending) {
+        pending = true;
+      } else if (next < draws[i + k].vertexCount) {
+        lightClaimed(draws[i + k], k, lit, lightingNs);
+      }
+    }
+    if (pending) x86::pause();
   }
 }
 

@@ -103,6 +103,10 @@ class DrawStage {
     std::span<const IndexRange> ranges;
     detail::StageParams params{};
     std::atomic<std::size_t> ready{0}, needsClipping{0}, firstBad{0};
+    // A whole draw's deferred lighting, shared out in blocks (drawWhole): the first vertex not
+    // claimed yet; kLightPending until its staging is done, ≥ the draw's vertex count when
+    // nothing is left to claim (or nothing is lit).
+    std::atomic<std::size_t> lightNext{0};
 
     // A draw given by BatchDraw::fillClip (after prepareJob). Under fog its triangles read every
     // corner's eye z, which only deferred lighting gives such a draw: flat ones light all three
@@ -193,6 +197,15 @@ class DrawStage {
                     Pipeline::FillVertices fill, void* context, int thread,
                     std::atomic<std::size_t>& lit, std::atomic<std::int64_t>& lightingNs,
                     std::atomic<std::int64_t>& projectionNs);
+  // Lights blocks of whole draw k's vertices while its lightNext has some left.
+  void lightClaimed(const Pipeline::BatchDraw& d, std::size_t k, std::atomic<std::size_t>& lit,
+                    std::atomic<std::int64_t>& lightingNs);
+  // Once every draw of the group is taken: lights blocks of the draws still lighting, until
+  // none is staging or has blocks left (the draws' last blocks then end together).
+  void helpLighting(std::span<const Pipeline::BatchDraw> draws, std::size_t i, std::size_t g,
+                    std::atomic<std::size_t>& lit, std::atomic<std::int64_t>& lightingNs);
+  static constexpr std::size_t kLightPending = ~std::size_t{0};
+  static constexpr std::size_t kLightBlock = 1024;  // vertices
 
   // After a group of whole draws (on the submitting thread): bad indices, clipping in order,
   // the statistics.

@@ -1,9 +1,9 @@
 // The few SSE2 instructions the rasterizer's scalar paths use, behind named helpers: conversions
 // that round as the default rounding mode does (to nearest, ties to even) without a library call,
-// four colour channels to 8 bits at once, a 64-byte fill, a 16-byte mark scan and a rectangle
-// test. Each has a portable fallback with the same results. The SIMD kernels are Highway's
-// (transform, project, stage, small, span); this header is for what stays scalar around them.
-// Private to raster/ (not installed).
+// four colour channels to 8 bits at once, a 64-byte fill, a 16-byte mark scan, a rectangle
+// test and a spin-wait's pause. Each has a portable fallback with the same results. The SIMD
+// kernels are Highway's (transform, project, stage, small, span); this header is for what stays
+// scalar around them. Private to raster/ (not installed).
 #pragma once
 
 #include <bit>
@@ -33,6 +33,13 @@ inline bool hasPrefetchWrite() {
   return has;
 #else
   return false;
+#endif
+}
+
+/// A spin-wait's pause (PAUSE; nothing elsewhere).
+inline void pause() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
 #endif
 }
 
