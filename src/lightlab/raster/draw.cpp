@@ -379,11 +379,9 @@ void DrawStage::fillAndProject(const Pipeline::BatchDraw& d, Pipeline::FillVerti
       const detail::ProjectParams params = vertex.projectParams(s);
       constexpr std::size_t kBlock = Pipeline::kClipBlock;
       alignas(64) float in[4][kBlock];
-      std::int64_t ns = 0;
       for (std::size_t first = begin; first < end; first += kBlock) {
         const std::size_t m = std::min(kBlock, end - first);
         d.fillClip(context, draw, first, first + m, in[0], in[1], in[2], in[3]);
-        const auto start = std::chrono::steady_clock::now();
         if (simd) {
           vertex.projectBlock(params, base + first, m, in, true);
         } else {
@@ -392,9 +390,7 @@ void DrawStage::fillAndProject(const Pipeline::BatchDraw& d, Pipeline::FillVerti
             vertex.store(base + first + i, vertex.project(s, clip, false), true);
           }
         }
-        ns += (std::chrono::steady_clock::now() - start).count();
       }
-      projectionNs.fetch_add(ns, std::memory_order_relaxed);
       return;
     }
     fill(context, draw, begin, end, storage);
@@ -403,10 +399,17 @@ void DrawStage::fillAndProject(const Pipeline::BatchDraw& d, Pipeline::FillVerti
     projectionNs.fetch_add((std::chrono::steady_clock::now() - start).count(),
                            std::memory_order_relaxed);
   };
+  // A lean draw's fill and projection timed together (per block, the clock reads and a shared
+  // counter cost ~1 % of `vertex`: a block of a cluster's vertices is a few hundred ns).
+  const auto start = std::chrono::steady_clock::now();
   if (d.ranged) {
     forEachIn(d.vertices, from, to, vertices);
   } else {
     vertices(from, to);
+  }
+  if (d.fillClip != nullptr) {
+    projectionNs.fetch_add((std::chrono::steady_clock::now() - start).count(),
+                           std::memory_order_relaxed);
   }
 }
 

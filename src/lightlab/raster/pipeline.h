@@ -260,8 +260,10 @@ struct PipelineStats {
   std::size_t fragmentsShaded = 0;  ///< pixels that passed coverage (before the depth test)
   std::size_t verticesLit = 0;      ///< stored vertices given to DeferredLighting
   double lightingSeconds = 0.0;     ///< wall-clock seconds in DeferredLighting calls
-  /// Wall-clock seconds projecting drawBatch's vertices (with whole draws per thread, and for
-  /// lightingSeconds there too: thread seconds over the threads).
+  /// Wall-clock seconds projecting drawBatch's vertices, and for a draw given by its clip
+  /// positions (BatchDraw::fillClip) filling them too: fill and projection alternate a block at
+  /// a time, timed together (with whole draws per thread, and for lightingSeconds there too:
+  /// thread seconds over the threads).
   double projectionSeconds = 0.0;
   /// Wall-clock seconds spent binning, rasterizing and shading buffered primitives (flushes,
   /// including those a large draw makes on its own to bound its memory).

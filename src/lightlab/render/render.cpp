@@ -426,16 +426,16 @@ struct Renderer::Impl {
   }
 
   // Pipeline::FillClip: the clip positions alone of a lean draw's vertices [begin, end).
+  // (Not timed here: the pipeline times a lean draw's fill with its projection, as vertex work;
+  // PipelineStats::projectionSeconds.)
   static void fillClip(void* context, std::size_t draw, std::size_t begin, std::size_t end,
                        float* x, float* y, float* z, float* w) {
-    Impl& self = *static_cast<Impl*>(context);
-    const auto start = Clock::now();
+    const Impl& self = *static_cast<const Impl*>(context);
     const ObjectDraw& d = self.objectDraws[draw];
     const detail::TransformPlanes clipOnly{nullptr, nullptr, nullptr, nullptr, nullptr,
                                            nullptr, x,       y,       z,       w};
     detail::transformVertices(d.transform, &d.mesh->positions[begin].x, nullptr, end - begin,
                               clipOnly);
-    self.fillNanoseconds.fetch_add((Clock::now() - start).count(), std::memory_order_relaxed);
   }
 
   const Framebuffer& render(const Scene& scene, RenderStats* stats) {
