@@ -471,9 +471,7 @@ struct Renderer::Impl {
     if (objectDraws.size() < objects) objectDraws.resize(objects);  // only grow
     if (batch.size() < objects) batch.resize(objects);
     ++frameNumber;
-    for (std::size_t o = 0; o < objects; ++o) {
-      prepareObject(scene, o);
-      frame.verticesIn += batch[o].vertexCount;
+    for (std::size_t o = 0; o < objects; ++o) {  // (the cache is one thread's)
       const std::shared_ptr<const Mesh>& mesh = scene.objects[o].mesh;
       objectDraws[o].clusters =
           options.cullClusters && mesh->indices.size() / 3 >= kMinClusteredTriangles
@@ -482,11 +480,18 @@ struct Renderer::Impl {
     }
     // Clusters of meshes gone.
     std::erase_if(clusterCache, [](const auto& entry) { return entry.second.mesh.expired(); });
-    // Cluster culling, on every thread.
+    // Each object's state and draw, then its cluster culling, on every thread (each object's
+    // own: `vertex`'s 100 took 0.1 ms on the calling thread alone, the other waiting).
     pipeline->parallelFor(objects, 4, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t o = begin; o < end; ++o) objectDraws[o].skipped = cullObject(o);
+      for (std::size_t o = begin; o < end; ++o) {
+        prepareObject(scene, o);
+        objectDraws[o].skipped = cullObject(o);
+      }
     });
-    for (std::size_t o = 0; o < objects; ++o) frame.trianglesSkipped += objectDraws[o].skipped;
+    for (std::size_t o = 0; o < objects; ++o) {
+      frame.verticesIn += batch[o].vertexCount;
+      frame.trianglesSkipped += objectDraws[o].skipped;
+    }
     fillNanoseconds = 0;
     const Clock::time_point start = Clock::now();
     pipeline->drawBatch({batch.data(), objects}, &Impl::fill, this);
