@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "lightlab/raster/compress-inl.h"
 #include "lightlab/raster/project.h"
 #include "lightlab/raster/setup.h"
 #include "lightlab/raster/stage.h"
@@ -166,6 +167,30 @@ void ProjectRecordsKernel(const ProjectParams& q, const ProjectPlanes& p, std::s
   }
 }
 
+// A vector of marks a step, as 32-bit lanes: the picked vertices' indices compressed out.
+std::size_t TakeMarkedKernel(const std::uint8_t* marks, std::uint8_t* done, std::size_t first,
+                             std::size_t n, std::uint8_t want, std::uint32_t* out) {
+  const hn::ScalableTag<std::uint32_t> du;
+  const hn::Rebind<std::uint8_t, decltype(du)> d8;
+  const std::size_t lanes = hn::Lanes(du);  // (16 divides by it)
+  const auto wanted = hn::Set(du, want), zero = hn::Zero(du);
+  std::size_t count = 0;
+  const auto wanted8 = hn::Set(d8, want), zero8 = hn::Zero(d8), one8 = hn::Set(d8, 1);
+  for (std::size_t v = first; v < first + n; v += lanes) {
+    const auto m8 = hn::LoadU(d8, marks + v), d8v = hn::LoadU(d8, done + v);
+    // (The same test on the bytes, for their store, and on 32-bit lanes, for the indices.)
+    const auto hit =
+        hn::And(hn::Eq(hn::PromoteTo(du, m8), wanted), hn::Eq(hn::PromoteTo(du, d8v), zero));
+    if (hn::AllFalse(du, hit)) continue;
+    const auto hit8 = hn::And(hn::Eq(m8, wanted8), hn::Eq(d8v, zero8));
+    hn::StoreU(hn::IfThenElse(hit8, one8, d8v), d8, done + v);
+    const CompressLanes<decltype(du)> picked(du, hit);
+    picked.store(du, hn::Iota(du, std::uint32_t(v)), out + count);
+    count += picked.count();
+  }
+  return count;
+}
+
 }  // namespace HWY_NAMESPACE
 }  // namespace lightlab::raster::detail
 HWY_AFTER_NAMESPACE();
@@ -174,6 +199,12 @@ HWY_AFTER_NAMESPACE();
 namespace lightlab::raster::detail {
 HWY_EXPORT(ProjectKernel);
 HWY_EXPORT(ProjectRecordsKernel);
+HWY_EXPORT(TakeMarkedKernel);
+
+std::size_t takeMarked(const std::uint8_t* marks, std::uint8_t* done, std::size_t first,
+                       std::size_t n, std::uint8_t want, std::uint32_t* out) {
+  return HWY_DYNAMIC_DISPATCH(TakeMarkedKernel)(marks, done, first, n, want, out);
+}
 
 void projectPlanes(const ProjectParams& params, const ProjectPlanes& planes, std::size_t count) {
   HWY_DYNAMIC_DISPATCH(ProjectKernel)(params, planes, count);

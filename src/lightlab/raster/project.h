@@ -47,4 +47,10 @@ struct ProjectRecords {
 void projectRecords(const ProjectParams& params, const ProjectPlanes& planes, std::size_t count,
                     const ProjectRecords& records);
 
+/// Deferred lighting's pick: of the vertices [first, first + n) (n a multiple of 16), those
+/// with marks[v] == want and done[v] == 0, ascending into `out` (room for n); done[v] becomes 1
+/// there. Returns how many. (Bytes of [first, first + n) only are read and written.)
+std::size_t takeMarked(const std::uint8_t* marks, std::uint8_t* done, std::size_t first,
+                       std::size_t n, std::uint8_t want, std::uint32_t* out);
+
 }  // namespace lightlab::raster::detail

@@ -166,19 +166,13 @@ std::size_t VertexStage::lightRange(const Pipeline::DeferredLighting& deferred,
   std::size_t lit = 0;
   for (std::size_t first = begin; first < end; first += kChunk) {
     std::uint32_t marked[kChunk];
-    std::size_t count = 0;
     const std::size_t last = std::min(end, first + kChunk);
     std::uint8_t* const marks = frame.lightMarks.data() + poolBase;
     std::uint8_t* const done = frame.lightDone.data() + poolBase;
-    std::size_t v = first;
-    // Sixteen marks at a time: the needed ones not lit yet, by a bit mask.
-    for (; v + 16 <= last; v += 16) {
-      for (std::uint32_t bits = x86::takeMarked16(marks + v, done + v, kNeeded); bits != 0;
-           bits &= bits - 1) {
-        marked[count++] = std::uint32_t(v) + std::uint32_t(std::countr_zero(bits));
-      }
-    }
-    for (; v < last; ++v) {
+    // The needed ones not lit yet: whole vectors of marks in SIMD lanes, the rest one at a time.
+    const std::size_t whole = (last - first) / 16 * 16;
+    std::size_t count = detail::takeMarked(marks, done, first, whole, kNeeded, marked);
+    for (std::size_t v = first + whole; v < last; ++v) {
       if (marks[v] != kNeeded || done[v] != 0) continue;
       marked[count++] = std::uint32_t(v);
       done[v] = 1;

@@ -1,7 +1,7 @@
 // The few SSE2 instructions the rasterizer's scalar paths use, behind named helpers: conversions
 // that round as the default rounding mode does (to nearest, ties to even) without a library call,
-// four colour channels to 8 bits at once, a 64-byte fill, a 16-byte mark scan, a rectangle
-// test and a spin-wait's pause. Each has a portable fallback with the same results. The SIMD
+// four colour channels to 8 bits at once, a 64-byte fill, a rectangle test and a
+// spin-wait's pause. Each has a portable fallback with the same results. The SIMD
 // kernels are Highway's (transform, project, stage, small, span); this header is for what stays
 // scalar around them. Private to raster/ (not installed).
 #pragma once
@@ -136,32 +136,6 @@ inline void fillWords(std::uint32_t* p, std::size_t n, std::uint32_t word) {
   }
 #endif
   for (; i < n; ++i) p[i] = word;
-}
-
-/// Of 16 bytes, those with marks[i] == want and done[i] == 0, as bit i of the result; done[i]
-/// becomes 1 there.
-inline std::uint32_t takeMarked16(const std::uint8_t* marks, std::uint8_t* done,
-                                  std::uint8_t want) {
-#if defined(__SSE2__)
-  const __m128i m = _mm_loadu_si128(reinterpret_cast<const __m128i*>(marks));
-  const __m128i d = _mm_loadu_si128(reinterpret_cast<const __m128i*>(done));
-  const __m128i hit = _mm_and_si128(_mm_cmpeq_epi8(m, _mm_set1_epi8(char(want))),
-                                    _mm_cmpeq_epi8(d, _mm_setzero_si128()));
-  const auto bits = std::uint32_t(_mm_movemask_epi8(hit));
-  if (bits != 0) {
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(done),
-                     _mm_or_si128(d, _mm_and_si128(hit, _mm_set1_epi8(1))));
-  }
-  return bits;
-#else
-  std::uint32_t bits = 0;
-  for (int i = 0; i < 16; ++i) {
-    if (marks[i] != want || done[i] != 0) continue;
-    bits |= std::uint32_t{1} << i;
-    done[i] = 1;
-  }
-  return bits;
-#endif
 }
 
 /// Four RGBA colours from four planes (r[0..3], g[0..3], b[0..3], a[0..3]) into 16 floats,
