@@ -22,11 +22,51 @@
 #include "lightlab/lighting/simd.h"
 
 #include "lightlab/raster/pipeline_test.h"
+#include "lightlab/raster/project.h"
 
 namespace lightlab::raster {
 namespace {
 
 using namespace pipeline_test;
+
+// Deferred lighting's pick of the marked vertices not lit yet (project.cpp, takeMarked), on every
+// target, against one byte at a time: the same indices in order, the same bytes of `done`, and
+// nothing outside the range touched.
+TEST(Pipeline, TakeMarkedPicksTheNeededVerticesOnce) {
+  std::mt19937 rng(29);
+  std::uniform_int_distribution<int> mark(0, 3), runs(0, 9);
+  for (const std::int64_t target : simd::targets()) {
+    const simd::ForceTarget force(target);
+    for (const std::size_t n : {std::size_t{16}, std::size_t{64}, std::size_t{256}}) {
+      for (const std::size_t first : {std::size_t{0}, std::size_t{3}, std::size_t{16}}) {
+        // Runs of the same mark, as a mesh's visible and hidden vertices come; 2 stands for any
+        // other value than kNeeded (1).
+        std::vector<std::uint8_t> marks(first + n + 32), done(marks.size());
+        for (std::size_t v = 0; v < marks.size();) {
+          const auto m = std::uint8_t(mark(rng) == 0 ? 2 : mark(rng) % 2);
+          for (int k = runs(rng); k >= 0 && v < marks.size(); --k) {
+            marks[v] = m, done[v] = std::uint8_t(mark(rng) == 0), ++v;
+          }
+        }
+        std::vector<std::uint8_t> expectDone = done;
+        std::vector<std::uint32_t> expect;
+        for (std::size_t v = first; v < first + n; ++v) {
+          if (marks[v] != 1 || done[v] != 0) continue;
+          expect.push_back(std::uint32_t(v));
+          expectDone[v] = 1;
+        }
+        std::vector<std::uint32_t> out(n + 16, 0xdeadbeefu);
+        const std::size_t count =
+            detail::takeMarked(marks.data(), done.data(), first, n, 1, out.data());
+        const auto what = fmt::format("{}, first {}, n {}", simd::targetName(target), first, n);
+        ASSERT_EQ(count, expect.size()) << what;
+        EXPECT_TRUE(std::equal(expect.begin(), expect.end(), out.begin())) << what;
+        EXPECT_EQ(done, expectDone) << what;
+        EXPECT_EQ(out[n], 0xdeadbeefu) << what;  // (room for n; nothing past it)
+      }
+    }
+  }
+}
 
 // The SIMD projection (pool vertices several at a time) gives what the one-vertex projection
 // gives, hostile coordinates included: the same triangles survive and the same pixels result.
