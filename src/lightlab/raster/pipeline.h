@@ -325,15 +325,16 @@ class Pipeline {
   /// are the back colours without `twoSide` or the secondary colours without `colorSum`.
   ///
   /// With `lightFront` set, it is called instead of `light`, to do the same except that each
-  /// vertex's front primary colour goes to front[i] (i: its place in `vertices`), not into
-  /// storage: the rasterizer's copy is taken from there, and the stored vertex's record is not
+  /// vertex v's front primary colour (RGBA) goes to the four floats at front + v · stride, not
+  /// into storage: straight into the rasterizer's copy, and the stored vertex's record is not
   /// touched for it (its other colours still go into storage).
   struct DeferredLighting {
     void (*light)(void* context, std::span<PipelineVertex> storage,
                   std::span<const std::uint32_t> vertices);
     void* context;
     void (*lightFront)(void* context, std::span<PipelineVertex> storage,
-                       std::span<const std::uint32_t> vertices, glm::vec4* front) = nullptr;
+                       std::span<const std::uint32_t> vertices, float* front,
+                       std::size_t stride) = nullptr;
   };
   void drawStored(std::span<const std::uint32_t> indices, int provoking = 2,
                   const DeferredLighting* lighting = nullptr);

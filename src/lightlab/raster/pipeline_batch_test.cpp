@@ -261,12 +261,13 @@ TEST(Pipeline, ClipOnlyDrawsEqualFilledDraws) {
   };
   // The same with the front colours into `front` (DeferredLighting::lightFront).
   auto lightFront = [](void* context, std::span<PipelineVertex> storage,
-                       std::span<const std::uint32_t> vertices, glm::vec4* front) {
+                       std::span<const std::uint32_t> vertices, float* front, std::size_t stride) {
     const Mesh& mesh = *static_cast<const Mesh*>(context);
-    for (std::size_t i = 0; i < vertices.size(); ++i) {
-      const glm::vec3 n = mesh.vertices[vertices[i]].nEye * 0.5f + 0.5f;
-      front[i] = {n, 1.0f};
-      storage[vertices[i]].back = {1.0f - n, 1.0f};
+    for (const std::uint32_t v : vertices) {
+      const glm::vec3 n = mesh.vertices[v].nEye * 0.5f + 0.5f;
+      float* const to = front + v * stride;
+      to[0] = n.x, to[1] = n.y, to[2] = n.z, to[3] = 1.0f;
+      storage[v].back = {1.0f - n, 1.0f};
     }
   };
   std::vector<Pipeline::DeferredLighting> lighting, lightingFront;

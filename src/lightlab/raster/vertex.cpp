@@ -179,10 +179,10 @@ std::size_t VertexStage::lightRange(const Pipeline::DeferredLighting& deferred,
     }
     if (count == 0) continue;
     if (deferred.lightFront != nullptr) {
-      glm::vec4 front[kChunk];
-      deferred.lightFront(deferred.context, storage, {marked, count}, front);
-      for (std::size_t i = 0; i < count; ++i)
-        frame.rasterVertices[poolBase + marked[i]].front = front[i];
+      static_assert(sizeof(RasterVertex) % sizeof(float) == 0);
+      deferred.lightFront(deferred.context, storage, {marked, count},
+                          &frame.rasterVertices[poolBase].front.x,
+                          sizeof(RasterVertex) / sizeof(float));
     } else {
       deferred.light(deferred.context, storage, {marked, count});
       for (std::size_t i = 0; i < count; ++i) {

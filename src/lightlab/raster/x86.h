@@ -140,16 +140,16 @@ inline void fillWords(std::uint32_t* p, std::size_t n, std::uint32_t word) {
 
 /// Four RGBA colours from four planes (r[0..3], g[0..3], b[0..3], a[0..3]) into 16 floats,
 /// colour by colour (a 4×4 transpose).
-inline void interleave4(const float* r, const float* g, const float* b, const float* a, float* to) {
+inline void interleave4(const float* r, const float* g, const float* b, const float* a, float* to0,
+                        float* to1, float* to2, float* to3) {
 #if defined(__SSE2__)
   __m128 vr = _mm_loadu_ps(r), vg = _mm_loadu_ps(g), vb = _mm_loadu_ps(b), va = _mm_loadu_ps(a);
   _MM_TRANSPOSE4_PS(vr, vg, vb, va);
-  _mm_storeu_ps(to, vr), _mm_storeu_ps(to + 4, vg);
-  _mm_storeu_ps(to + 8, vb), _mm_storeu_ps(to + 12, va);
+  _mm_storeu_ps(to0, vr), _mm_storeu_ps(to1, vg);
+  _mm_storeu_ps(to2, vb), _mm_storeu_ps(to3, va);
 #else
-  for (int k = 0; k < 4; ++k) {
-    to[4 * k] = r[k], to[4 * k + 1] = g[k], to[4 * k + 2] = b[k], to[4 * k + 3] = a[k];
-  }
+  float* const to[4] = {to0, to1, to2, to3};
+  for (int k = 0; k < 4; ++k) to[k][0] = r[k], to[k][1] = g[k], to[k][2] = b[k], to[k][3] = a[k];
 #endif
 }
 

@@ -53,12 +53,12 @@ struct VertexLighting {
 
   static void light(void* context, std::span<PipelineVertex> storage,
                     std::span<const std::uint32_t> vertices) {
-    lightInto(context, storage, vertices, nullptr);
+    lightInto(context, storage, vertices, nullptr, 0);
   }
-  // DeferredLighting::lightFront: the front colours into `front` (the pool records untouched
-  // unless two-sided or separate-specular colours go there).
+  // DeferredLighting::lightFront: vertex v's front colour into front + v · stride (the pool records
+  // untouched unless two-sided or separate-specular colours go there).
   static void lightInto(void* context, std::span<PipelineVertex> storage,
-                        std::span<const std::uint32_t> vertices, glm::vec4* front) {
+                        std::span<const std::uint32_t> vertices, float* front, std::size_t stride) {
     const VertexLighting& job = *static_cast<const VertexLighting*>(context);
     const bool twoSide = job.state->model.twoSide;
     constexpr std::size_t kBlock = 256;
@@ -118,8 +118,11 @@ struct VertexLighting {
       // Only the front colours, into an array: four vertices at a time.
       if (front != nullptr && !separate && !twoSide) {
         static_assert(sizeof(glm::vec4) == 4 * sizeof(float));
+        const std::uint32_t* const v = vertices.data() + first;
         for (; i + 4 <= n; i += 4) {
-          x86::interleave4(out[0] + i, out[1] + i, out[2] + i, out[3] + i, &front[first + i].x);
+          x86::interleave4(out[0] + i, out[1] + i, out[2] + i, out[3] + i, front + v[i] * stride,
+                           front + v[i + 1] * stride, front + v[i + 2] * stride,
+                           front + v[i + 3] * stride);
         }
       }
       for (; i < n; ++i) {
@@ -129,7 +132,8 @@ struct VertexLighting {
                            out[4 * side + 3][i]);
         };
         if (front != nullptr) {
-          front[first + i] = color(0);
+          float* const to = front + vertices[first + i] * stride;
+          to[0] = out[0][i], to[1] = out[1][i], to[2] = out[2][i], to[3] = out[3][i];
         } else {
           v.front = color(0);
         }
