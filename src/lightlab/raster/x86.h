@@ -1,9 +1,9 @@
 // The few SSE2 instructions the rasterizer's scalar paths use, behind named helpers: conversions
 // that round as the default rounding mode does (to nearest, ties to even) without a library call,
-// four colour channels to 8 bits at once, a 64-byte fill, a rectangle test and a
-// spin-wait's pause. Each has a portable fallback with the same results. The SIMD
-// kernels are Highway's (transform, project, stage, small, span); this header is for what stays
-// scalar around them. Private to raster/ (not installed).
+// four colour channels to 8 bits at once, a 64-byte fill, a rectangle test and a spin-wait's
+// pause. Each has a portable fallback with the same results. The SIMD kernels are Highway's
+// (transform, project, stage, small, span); this header is for what stays scalar around them.
+// Private to raster/ (not installed).
 #pragma once
 
 #include <bit>
