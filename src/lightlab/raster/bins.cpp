@@ -100,8 +100,8 @@ void Binner::binPending() {
                                      ? std::min<std::size_t>(std::size_t(workers.threads()), chunks)
                                      : 1);
   const auto tiles = std::size_t(frame.tileCount());
+  if (partBusy.size() < parts) partBusy.resize(parts);  // only grows (each keeps its memory)
   if (parts == 1) {
-    partBusy.resize(1);
     partBusy[0].clear();
     binPart({frame.bins.data(), frame.tileVotes.data()}, 0, chunks, partBusy[0]);
   } else {
@@ -111,7 +111,6 @@ void Binner::binPending() {
     if (frame.tileVotes.size() < parts * tiles * kOwners) {
       frame.tileVotes.resize(parts * tiles * kOwners, 0);
     }
-    if (partBusy.size() < parts) partBusy.resize(parts);  // only grows
     partChunks.assign(parts + 1, chunks);
     partChunks[0] = 0;
     std::size_t sum = 0, part = 1;

@@ -2,13 +2,10 @@
 
 #include <algorithm>
 #include <atomic>
-#include <bit>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <span>
-
-#include "lightlab/raster/x86.h"
 
 namespace lightlab::raster {
 
