@@ -115,9 +115,8 @@ struct VertexLighting {
         shadeBatch(*job.state, batch, shaded, job.variant);
       }
       std::size_t i = 0;
-      // Only the front colours, into an array: four vertices at a time.
+      // Only the front colours, into the rasterizer's records: four vertices a transpose.
       if (front != nullptr && !separate && !twoSide) {
-        static_assert(sizeof(glm::vec4) == 4 * sizeof(float));
         const std::uint32_t* const v = vertices.data() + first;
         for (; i + 4 <= n; i += 4) {
           x86::interleave4(out[0] + i, out[1] + i, out[2] + i, out[3] + i, front + v[i] * stride,
