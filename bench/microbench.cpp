@@ -5,6 +5,7 @@
 // (Renderer::render, quick scenes) and the ray tracer's bench frame in CPU time (trace::render).
 // Run with e.g. --benchmark_min_time=0.01 for a quick pass.
 #include <benchmark/benchmark.h>
+#include <algorithm>
 
 #include <cmath>
 #include <cstddef>
@@ -229,7 +230,16 @@ raster::RenderStats renderFrames(benchmark::State& state, const BenchScene& b, c
   raster::Renderer renderer(raster::RenderOptions{.threads = threads, .progress = {}});
   raster::RenderStats stats;
   renderer.render(scene, &stats);
-  for (auto _ : state) benchmark::DoNotOptimize(&renderer.render(scene, &stats));
+  double vertex = 0.0, setup = 0.0, raster = 0.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(&renderer.render(scene, &stats));
+    vertex += stats.vertexSeconds, setup += stats.setupSeconds, raster += stats.rasterSeconds;
+  }
+  // The stages' wall-clock milliseconds a frame (RenderStats), as lightlab-bench's stage table.
+  const double frames = double(std::max<benchmark::IterationCount>(state.iterations(), 1));
+  state.counters["vertex_ms"] = 1e3 * vertex / frames;
+  state.counters["setup_ms"] = 1e3 * setup / frames;
+  state.counters["raster_ms"] = 1e3 * raster / frames;
   state.SetLabel(b.name);
   return stats;
 }

@@ -161,9 +161,17 @@ void ProjectRecordsKernel(const ProjectParams& q, const ProjectPlanes& p, std::s
                  n);
     storeRecords(hn::BitCast(di, r.wx), hn::BitCast(di, r.wy), hn::BitCast(di, r.wz),
                  hn::BitCast(di, r.invW), raster + i * out.rasterStride, out.rasterStride, n);
-    alignas(64) std::int32_t codes[hn::MaxLanes(di)];
-    hn::Store(r.code, di, codes);
-    for (std::size_t k = 0; k < n; ++k) out.outcodes[i + k] = std::uint8_t(codes[k]);
+    // The codes fit a byte (ProjectParams' bits and `unusable`): truncated, a vector a store.
+    const hn::RebindToUnsigned<DI> du;
+    const hn::Rebind<std::uint8_t, DI> d8;
+    const auto codes = hn::TruncateTo(d8, hn::BitCast(du, r.code));
+    if (n == lanes) {
+      hn::StoreU(codes, d8, out.outcodes + i);
+    } else {
+      alignas(64) std::uint8_t tail[hn::MaxLanes(d8)];
+      hn::Store(codes, d8, tail);
+      std::memcpy(out.outcodes + i, tail, n);
+    }
   }
 }
 
