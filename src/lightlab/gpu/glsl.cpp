@@ -213,9 +213,9 @@ std::string lightLoop(const ShaderKey& key, LoopTerms terms) {
   if (terms == LoopTerms::Shares) {
     // shadeShares (shade.cpp's SharesKernel): the light's terms kept apart, unclamped. A light
     // without a map (visibility 1) goes into the base: it needs no varyings of its own.
-    s += "    vec3 ambientTerm = scale * m.ambient.rgb * lights[i].ambient.rgb;\n"
-         "    vec3 diffuseTerm = scale * nDotL * m.diffuse.rgb * lights[i].diffuse.rgb;\n"
-         "    vec3 specularTerm = scale * f * m.specular.rgb * lights[i].specular.rgb;\n";
+    s += "    vec3 ambientTerm = scale * (m.ambient.rgb * lights[i].ambient.rgb);\n"
+         "    vec3 diffuseTerm = scale * nDotL * (m.diffuse.rgb * lights[i].diffuse.rgb);\n"
+         "    vec3 specularTerm = scale * f * (m.specular.rgb * lights[i].specular.rgb);\n";
     s += key.shadowScalesAmbient ? "    vec3 share = ambientTerm + diffuseTerm;\n"
                                  : "    primary += ambientTerm;\n    vec3 share = diffuseTerm;\n";
     if (!key.separateSpecular) s += "    share = share + specularTerm;\n";
@@ -234,20 +234,20 @@ std::string lightLoop(const ShaderKey& key, LoopTerms terms) {
     // ambient term under scalesAmbient: shade.cpp's VisibilityIn::apply, v · term.
     s += "    float v = lightVisibility[i];\n";
     s += key.shadowScalesAmbient
-             ? "    primary += v * (scale * m.ambient.rgb * lights[i].ambient.rgb);\n"
-             : "    primary += scale * m.ambient.rgb * lights[i].ambient.rgb;\n";
-    s += "    primary += v * (scale * nDotL * m.diffuse.rgb * lights[i].diffuse.rgb);\n";
+             ? "    primary += v * (scale * (m.ambient.rgb * lights[i].ambient.rgb));\n"
+             : "    primary += scale * (m.ambient.rgb * lights[i].ambient.rgb);\n";
+    s += "    primary += v * (scale * nDotL * (m.diffuse.rgb * lights[i].diffuse.rgb));\n";
     s += key.separateSpecular
-             ? "    secondary += v * (scale * f * m.specular.rgb * lights[i].specular.rgb);\n"
-             : "    primary += v * (scale * f * m.specular.rgb * lights[i].specular.rgb);\n";
+             ? "    secondary += v * (scale * f * (m.specular.rgb * lights[i].specular.rgb));\n"
+             : "    primary += v * (scale * f * (m.specular.rgb * lights[i].specular.rgb));\n";
     s += "  }\n";
     return s;
   }
-  s += "    primary += scale * m.ambient.rgb * lights[i].ambient.rgb;\n"
-       "    primary += scale * nDotL * m.diffuse.rgb * lights[i].diffuse.rgb;\n";
+  s += "    primary += scale * (m.ambient.rgb * lights[i].ambient.rgb);\n"
+       "    primary += scale * nDotL * (m.diffuse.rgb * lights[i].diffuse.rgb);\n";
   s += key.separateSpecular
-           ? "    secondary += scale * f * m.specular.rgb * lights[i].specular.rgb;\n"
-           : "    primary += scale * f * m.specular.rgb * lights[i].specular.rgb;\n";
+           ? "    secondary += scale * f * (m.specular.rgb * lights[i].specular.rgb);\n"
+           : "    primary += scale * f * (m.specular.rgb * lights[i].specular.rgb);\n";
   s += "  }\n";
   return s;
 }

@@ -116,6 +116,12 @@ inline ShadePlan::Light planLight(const Light& light, std::size_t index) {
 inline ShadePlan::Material planMaterial(const Material& mat) {
   return {mat.ambient(), mat.diffuse(), mat.specular(), mat.emission(), planPower(mat.shininess())};
 }
+
+// (Float products, as the lanes form them where a material tracks the vertex colours.)
+inline ShadePlan::Products planProducts(const ShadePlan::Material& m, const ShadePlan::Light& l) {
+  return {glm::vec3(m.ambient) * l.ambient, glm::vec3(m.diffuse) * l.diffuse,
+          glm::vec3(m.specular) * l.specular};
+}
 }  // namespace lightlab
 #endif
 
@@ -386,21 +392,35 @@ HWY_INLINE bool lightHead(const ShadePlan::Light& prep, const V3& p, const V3& n
   return true;
 }
 
-// The rest of a light that lightHead found contributing: its terms.
-template <bool kAllTerms, bool kUnscaled = false>
-HWY_INLINE void lightTail(const ShadePlan::Light& prep, const MaterialV& m, const LightHead& h,
-                          LightTerms& c) {
+// The rest of a light that lightHead found contributing: its terms, the light's products with
+// the material times the vertex's factors (GL 2.1 §2.14.1's a_cm·a_cli etc. formed first, as
+// Mesa's light products). `products`: the light's with this side's material, or null where the
+// material tracks the vertex colours (then formed here, lane by lane: the same bits).
+// (kTracked, a template argument: chosen per vertex, the choice cost more than it saved.)
+template <bool kAllTerms, bool kUnscaled, bool kTracked>
+HWY_INLINE void lightTail(const ShadePlan::Light& prep, const MaterialV& m,
+                          const ShadePlan::Products* products, const LightHead& h, LightTerms& c) {
   if (h.anyFacing)
     c.specularFactor = hn::IfThenElseZero(h.facing, power(c.specularDot, m.shininess));
+  V3 ambient, diffuse, specular;
+  if constexpr (kTracked) {
+    ambient = mul(rgb(m.ambient), lanes(prep.ambient));
+    diffuse = mul(rgb(m.diffuse), lanes(prep.diffuse));
+    specular = mul(rgb(m.specular), lanes(prep.specular));
+  } else {
+    ambient = lanes(products->ambient);
+    diffuse = lanes(products->diffuse);
+    specular = lanes(products->specular);
+  }
   if constexpr (kUnscaled) {
-    c.ambient = mul(rgb(m.ambient), lanes(prep.ambient));
-    c.diffuse = mul(scale(c.nDotL, rgb(m.diffuse)), lanes(prep.diffuse));
-    c.specular = mul(scale(c.specularFactor, rgb(m.specular)), lanes(prep.specular));
+    c.ambient = ambient;
+    c.diffuse = scale(c.nDotL, diffuse);
+    c.specular = scale(c.specularFactor, specular);
     return;
   }
-  c.ambient = mul(scale(h.s, rgb(m.ambient)), lanes(prep.ambient));
-  c.diffuse = mul(scale(h.s * c.nDotL, rgb(m.diffuse)), lanes(prep.diffuse));
-  c.specular = mul(scale(h.s * c.specularFactor, rgb(m.specular)), lanes(prep.specular));
+  c.ambient = scale(h.s, ambient);
+  c.diffuse = scale(h.s * c.nDotL, diffuse);
+  c.specular = scale(h.s * c.specularFactor, specular);
   // (Where every lane is lit, the masks would change nothing.)
   if (kAllTerms || !hn::AllTrue(D(), h.lit)) {
     c.ambient = zeroUnless(h.lit, c.ambient);
@@ -415,14 +435,18 @@ HWY_INLINE void lightTail(const ShadePlan::Light& prep, const MaterialV& m, cons
 // kAllTerms computes every factor regardless, for explainShade.
 // Returns false, leaving the terms unset, when no lane is lit (never with kAllTerms): the caller
 // then adds zero instead of them.
-template <bool kAllTerms, bool kUnscaled = false>
-HWY_INLINE bool evaluateLight(const ShadePlan::Light& prep, const MaterialV& m, const V3& p,
-                              const V3& n, const V3& toEye, bool eyeAtInfinity,
-                              LightingVariant variant, LightTerms& c) {
+template <bool kAllTerms>
+HWY_INLINE bool evaluateLight(const ShadePlan::Light& prep, const MaterialV& m,
+                              const ShadePlan::Products* products, const V3& p, const V3& n,
+                              const V3& toEye, bool eyeAtInfinity, LightingVariant variant,
+                              LightTerms& c) {
   LightHead h;
-  if (!lightHead<kAllTerms, kUnscaled>(prep, p, n, toEye, eyeAtInfinity, variant, c, h))
-    return false;
-  lightTail<kAllTerms, kUnscaled>(prep, m, h, c);
+  if (!lightHead<kAllTerms>(prep, p, n, toEye, eyeAtInfinity, variant, c, h)) return false;
+  if (products != nullptr) {
+    lightTail<kAllTerms, false, false>(prep, m, products, h, c);
+  } else {
+    lightTail<kAllTerms, false, true>(prep, m, nullptr, h, c);
+  }
   return true;
 }
 
@@ -501,26 +525,51 @@ struct PreparedLights {
     Slot() {}
     ShadePlan::Light light;
   };
+  union ProductSlot {
+    ProductSlot() {}
+    ShadePlan::Products products;
+  };
   Slot slots[kPrepared];
+  ProductSlot frontSlots[kPrepared], backSlots[kPrepared];
   const ShadePlan::Light* lights = nullptr;  // a plan's, or the first `count` slots
+  // Each light's products with the front and the back material (before colour material).
+  const ShadePlan::Products* frontProducts = nullptr;
+  const ShadePlan::Products* backProducts = nullptr;
   std::size_t count = 0;
   std::size_t rest = 0;  // where the lights after them start in LightingState::lights
   explicit PreparedLights(const LightingState& s) {
     rest = s.lights.size();
+    const ShadePlan::Material front = planMaterial(s.material(Face::Front));
+    const ShadePlan::Material back = planMaterial(s.material(Face::Back));
     for (std::size_t i = 0; i < s.lights.size(); ++i) {
       if (!s.lights[i].enabled()) continue;
       if (count == kPrepared) {
         rest = i;
         break;
       }
-      slots[count++].light = planLight(s.lights[i], i);
+      slots[count].light = planLight(s.lights[i], i);
+      frontSlots[count].products = planProducts(front, slots[count].light);
+      backSlots[count].products = planProducts(back, slots[count].light);
+      ++count;
     }
     lights = &slots[0].light;
+    frontProducts = &frontSlots[0].products;
+    backProducts = &backSlots[0].products;
   }
   // From a plan of s: its lights as they are (no square root or division per batch, nor a copy).
   PreparedLights(const LightingState& s, const ShadePlan& plan)
-      : lights(plan.lights.data()), count(plan.lights.size()), rest(s.lights.size()) {}
+      : lights(plan.lights.data()),
+        frontProducts(plan.frontProducts.data()),
+        backProducts(plan.backProducts.data()),
+        count(plan.lights.size()),
+        rest(s.lights.size()) {}
   PreparedLights(const PreparedLights&) = delete;
+  // The products of `side`'s material, or null where the colour material tracks it (the
+  // kernels then form them from the vertex colours).
+  const ShadePlan::Products* products(const LightingState& s, Face side) const {
+    if (tracksSide(s.colorMaterial, side)) return nullptr;
+    return side == Face::Back ? backProducts : frontProducts;
+  }
 };
 
 // How many lights evaluateSide takes through their heads before their tails.
@@ -532,10 +581,13 @@ struct NoSink {
 };
 
 // `viewer`: the unit direction toward each lane's viewer, or null for OpenGL's.
-template <class Sink>
+// `products`: PreparedLights::products of the side (null where its colours are tracked, and
+// then kTracked).
+template <bool kTracked, class Sink>
 HWY_INLINE SideV evaluateSide(const LightingState& s, const PreparedLights& lights,
-                              const MaterialV& m, const V3& p, const V3& n, LightingVariant variant,
-                              const VisibilityIn& visibility, const V3* viewer, Sink&& sink) {
+                              const MaterialV& m, const ShadePlan::Products* products, const V3& p,
+                              const V3& n, LightingVariant variant, const VisibilityIn& visibility,
+                              const V3* viewer, Sink&& sink) {
   const V zero = hn::Zero(D());
   SideV e;
   const bool separate = s.model.colorControl == ColorControl::SeparateSpecularColor;
@@ -563,13 +615,16 @@ HWY_INLINE SideV evaluateSide(const LightingState& s, const PreparedLights& ligh
         l.unscaled ? lightHead<kAllTerms, true>(prep, p, n, toEye, eyeAtInfinity, variant, l.c, l.h)
                    : lightHead<kAllTerms>(prep, p, n, toEye, eyeAtInfinity, variant, l.c, l.h);
   };
-  auto tail = [&](const ShadePlan::Light& prep, Slot& l) LIGHTLAB_KERNEL_INLINE {
+  // `formed`: std::true_type where the products are formed in the lanes (from m).
+  auto tail = [&](const ShadePlan::Light& prep, const ShadePlan::Products* product, Slot& l,
+                  auto formed) LIGHTLAB_KERNEL_INLINE {
+    constexpr bool kFormed = decltype(formed)::value;
     if (l.contributes) {
       LightTerms& c = l.c;
       if (l.unscaled) {
-        lightTail<kAllTerms, true>(prep, m, l.h, c);
+        lightTail<kAllTerms, true, kFormed>(prep, m, product, l.h, c);
       } else {
-        lightTail<kAllTerms>(prep, m, l.h, c);
+        lightTail<kAllTerms, false, kFormed>(prep, m, product, l.h, c);
       }
       visibility.apply(prep.index, c);
       e.sumPrimary = add(e.sumPrimary, add(c.ambient, c.diffuse));
@@ -593,19 +648,24 @@ HWY_INLINE SideV evaluateSide(const LightingState& s, const PreparedLights& ligh
 #pragma GCC unroll 16
     for (std::size_t j = 0; j < kLightGroup; ++j) head(lights.lights[k + j], l[j]);
 #pragma GCC unroll 16
-    for (std::size_t j = 0; j < kLightGroup; ++j) tail(lights.lights[k + j], l[j]);
+    for (std::size_t j = 0; j < kLightGroup; ++j) {
+      tail(lights.lights[k + j], kTracked ? nullptr : products + k + j, l[j],
+           std::bool_constant<kTracked>{});
+    }
   }
   for (; k < lights.count; ++k) {
     Slot l0;
     head(lights.lights[k], l0);
-    tail(lights.lights[k], l0);
+    tail(lights.lights[k], kTracked ? nullptr : products + k, l0, std::bool_constant<kTracked>{});
   }
+  // The lights past PreparedLights::kPrepared: their products formed in the lanes (from the
+  // splatted material where it is not tracked: the same bits as the plan's).
   for (std::size_t i = lights.rest; i < s.lights.size(); ++i) {
     if (!s.lights[i].enabled()) continue;
     const ShadePlan::Light prep = planLight(s.lights[i], i);
     Slot l0;
     head(prep, l0);
-    tail(prep, l0);
+    tail(prep, nullptr, l0, std::true_type{});
   }
   e.primary = {clamp01(e.sumPrimary.x), clamp01(e.sumPrimary.y), clamp01(e.sumPrimary.z),
                clamp01(m.diffuse.w)};
@@ -667,6 +727,8 @@ void ShadeBatchKernel(const LightingState& s, const ShadePlan* plan, const Verte
     applyColorMaterial(s.colorMaterial, Face::Back, unused, backFixed);
   }
   MaterialV frontTracking, backTracking;  // set before use where tracked
+  const ShadePlan::Products* const frontProducts = lights.products(s, Face::Front);
+  const ShadePlan::Products* const backProducts = lights.products(s, Face::Back);
   for (std::size_t i = 0; i < in.count; i += lanes) {
     const Inputs x = loadInputs(in, i);
     const VisibilityIn visibility{in.visibility, i, in.count, in.visibilityScalesAmbient};
@@ -680,8 +742,11 @@ void ShadeBatchKernel(const LightingState& s, const ShadePlan* plan, const Verte
     }
     if (frontSide) {
       if (frontTracked) frontTracking = materialFor(s, Face::Front, x.color);
-      const SideV front = evaluateSide(s, lights, frontTracked ? frontTracking : frontFixed, x.p,
-                                       x.n, variant, visibility, viewer, NoSink{});
+      const SideV front = frontTracked
+                              ? evaluateSide<true>(s, lights, frontTracking, nullptr, x.p, x.n,
+                                                   variant, visibility, viewer, NoSink{})
+                              : evaluateSide<false>(s, lights, frontFixed, frontProducts, x.p, x.n,
+                                                    variant, visibility, viewer, NoSink{});
       storeColors(out.front, front.primary, i, in.count);
       storeColors(out.frontSecondary, front.secondary, i, in.count);
       if (!backSide) {
@@ -691,8 +756,11 @@ void ShadeBatchKernel(const LightingState& s, const ShadePlan* plan, const Verte
     }
     if (backSide) {
       if (backTracked) backTracking = materialFor(s, Face::Back, x.color);
-      const SideV back = evaluateSide(s, lights, backTracked ? backTracking : backFixed, x.p,
-                                      neg(x.n), variant, visibility, viewer, NoSink{});
+      const SideV back = backTracked
+                             ? evaluateSide<true>(s, lights, backTracking, nullptr, x.p, neg(x.n),
+                                                  variant, visibility, viewer, NoSink{})
+                             : evaluateSide<false>(s, lights, backFixed, backProducts, x.p,
+                                                   neg(x.n), variant, visibility, viewer, NoSink{});
       storeColors(out.back, back.primary, i, in.count);
       storeColors(out.backSecondary, back.secondary, i, in.count);
     }
@@ -712,6 +780,7 @@ void SharesKernel(const LightingState& s, const VertexBatch& in, Face side, bool
   const MaterialV fixed = materialFor(s, lit, V4{zero, zero, zero, zero});
   const V3 globalAmbient = splat3(glm::vec3(s.model.ambient()));
   const PreparedLights lights(s);
+  const ShadePlan::Products* const products = lights.products(s, lit);
   auto store3 = [&](std::span<float* const> planes, std::size_t light, const V3& c, std::size_t i) {
     storePlane(planes[3 * light], c.x, i, in.count);
     storePlane(planes[3 * light + 1], c.y, i, in.count);
@@ -723,10 +792,10 @@ void SharesKernel(const LightingState& s, const VertexBatch& in, Face side, bool
     const V3 n = back ? neg(x.n) : x.n;
     const V3 toEye = s.model.localViewer ? safeNormalize(neg(x.p)) : V3{zero, zero, splat(1.0f)};
     V3 base = add(rgb(m.emission), mul(rgb(m.ambient), globalAmbient));
-    auto one = [&](const ShadePlan::Light& prep) {
+    auto one = [&](const ShadePlan::Light& prep, const ShadePlan::Products* product) {
       LightTerms c;
       V3 share = none, secondary = none;
-      if (evaluateLight<false>(prep, m, x.p, n, toEye, !s.model.localViewer, variant, c)) {
+      if (evaluateLight<false>(prep, m, product, x.p, n, toEye, !s.model.localViewer, variant, c)) {
         if (scalesAmbient) {
           share = add(c.ambient, c.diffuse);
         } else {
@@ -742,9 +811,11 @@ void SharesKernel(const LightingState& s, const VertexBatch& in, Face side, bool
       store3(out.light, prep.index, share, i);
       if (separate) store3(out.lightSecondary, prep.index, secondary, i);
     };
-    for (std::size_t k = 0; k < lights.count; ++k) one(lights.lights[k]);
+    for (std::size_t k = 0; k < lights.count; ++k) {
+      one(lights.lights[k], products != nullptr ? products + k : nullptr);
+    }
     for (std::size_t k = lights.rest; k < s.lights.size(); ++k) {
-      if (s.lights[k].enabled()) one(planLight(s.lights[k], k));
+      if (s.lights[k].enabled()) one(planLight(s.lights[k], k), nullptr);
     }
     storePlane(out.base.r, base.x, i, in.count);
     storePlane(out.base.g, base.y, i, in.count);
@@ -775,23 +846,27 @@ void ExplainKernel(const LightingState& s, const VertexBatch& in, LightingVarian
     const MaterialV m = materialFor(s, side, x.color);
     b.emission = lane0(rgb(m.emission));
     b.globalAmbient = lane0(mul(rgb(m.ambient), splat3(glm::vec3(s.model.ambient()))));
-    const SideV e = evaluateSide(s, lights, m, x.p, n, variant, visibility, nullptr,
-                                 [&](std::size_t i, const LightTerms& c) {
-                                   LightContribution l;
-                                   l.index = i;
-                                   l.directional = s.lights[i].isDirectional();
-                                   l.distance = hn::GetLane(c.distance);
-                                   l.attenuation = hn::GetLane(c.attenuation);
-                                   l.spot = hn::GetLane(c.spot);
-                                   l.nDotL = hn::GetLane(c.nDotL);
-                                   l.specularDot = hn::GetLane(c.specularDot);
-                                   l.specularFactor = hn::GetLane(c.specularFactor);
-                                   l.visibility = hn::GetLane(c.visibility);
-                                   l.ambient = lane0(c.ambient);
-                                   l.diffuse = lane0(c.diffuse);
-                                   l.specular = lane0(c.specular);
-                                   b.lights.push_back(l);
-                                 });
+    auto sink = [&](std::size_t i, const LightTerms& c) {
+      LightContribution l;
+      l.index = i;
+      l.directional = s.lights[i].isDirectional();
+      l.distance = hn::GetLane(c.distance);
+      l.attenuation = hn::GetLane(c.attenuation);
+      l.spot = hn::GetLane(c.spot);
+      l.nDotL = hn::GetLane(c.nDotL);
+      l.specularDot = hn::GetLane(c.specularDot);
+      l.specularFactor = hn::GetLane(c.specularFactor);
+      l.visibility = hn::GetLane(c.visibility);
+      l.ambient = lane0(c.ambient);
+      l.diffuse = lane0(c.diffuse);
+      l.specular = lane0(c.specular);
+      b.lights.push_back(l);
+    };
+    const ShadePlan::Products* const products = lights.products(s, side);
+    const SideV e = products == nullptr ? evaluateSide<true>(s, lights, m, nullptr, x.p, n, variant,
+                                                             visibility, nullptr, sink)
+                                        : evaluateSide<false>(s, lights, m, products, x.p, n,
+                                                              variant, visibility, nullptr, sink);
     b.sumPrimary = lane0(e.sumPrimary);
     b.sumSecondary = lane0(e.sumSecondary);
     b.colors.primary = lane0(e.primary);
@@ -893,6 +968,12 @@ void ShadePlan::rebuild(const LightingState& state) {
   }
   front = planMaterial(state.material(Face::Front));
   back = planMaterial(state.material(Face::Back));
+  frontProducts.clear();
+  backProducts.clear();
+  for (const Light& l : lights) {
+    frontProducts.push_back(planProducts(front, l));
+    backProducts.push_back(planProducts(back, l));
+  }
 }
 
 void shadeBatch(const LightingState& state, const ShadePlan& plan, const VertexBatch& in,

@@ -68,9 +68,10 @@ struct LightContribution {
   float specularDot = 0.0f;  ///< max(n·ĥ, 0) (OpenGL) or max(R·V, 0) (textbook)
   float specularFactor = 0.0f;  ///< specularDot^shininess if n·L > 0, else 0 (0^0 = 1)
   float visibility = 1.0f;      ///< the light's visibility (LightVisibility), 1 without shadows
-  glm::vec3 ambient{0.0f};      ///< att·spot·a_cm·a_cl (× visibility if it scales ambient)
-  glm::vec3 diffuse{0.0f};      ///< vis·att·spot·nDotL·d_cm·d_cl
-  glm::vec3 specular{0.0f};     ///< vis·att·spot·specularFactor·s_cm·s_cl
+  /// The terms, each the light product (a_cm·a_cl etc., ShadePlan::Products) times the factors:
+  glm::vec3 ambient{0.0f};   ///< (att·spot)·(a_cm·a_cl) (× visibility if it scales ambient)
+  glm::vec3 diffuse{0.0f};   ///< vis·((att·spot·nDotL)·(d_cm·d_cl))
+  glm::vec3 specular{0.0f};  ///< vis·((att·spot·specularFactor)·(s_cm·s_cl))
 };
 
 struct SideBreakdown {
@@ -166,6 +167,12 @@ struct ShadePlan {
     glm::vec4 ambient{0.0f}, diffuse{0.0f}, specular{0.0f}, emission{0.0f};
     Power shininess;
   };
+  /// A light's colours times a material's, a_cm·a_cli, d_cm·d_cli and s_cm·s_cli (each product
+  /// rounded once, in float): the light's terms are these times the vertex's factors, as in
+  /// Mesa's fixed-function vertex program (its light products, STATE_LIGHTPROD).
+  struct Products {
+    glm::vec3 ambient{0.0f}, diffuse{0.0f}, specular{0.0f};
+  };
 
   ShadePlan() = default;
   explicit ShadePlan(const LightingState& state) { rebuild(state); }
@@ -175,6 +182,9 @@ struct ShadePlan {
 
   std::vector<Light> lights;  ///< the enabled lights, in order
   Material front, back;       ///< the materials before colour material
+  /// Per entry of `lights`: its products with the front and the back material (before colour
+  /// material; where it tracks a side's colours, the kernels form that side's per vertex).
+  std::vector<Products> frontProducts, backProducts;
 };
 
 /// shadeBatch(state, in, out, variant) with the constants of `plan` (a plan of `state`): the

@@ -509,6 +509,94 @@ TEST(Shade, APlanGivesTheBitsOfShadeBatchWithoutOne) {
   EXPECT_EQ(many.shadeBatch(&plan), changed);
 }
 
+// A light's terms are its products with the material (a_cm·a_cli, d_cm·d_cli, s_cm·s_cli, as
+// Mesa's light products) times the vertex's factors, each rounded as written: the order of the
+// products shows in the bits (the test first checks these inputs tell the two orders apart).
+TEST(Shade, TermsAreTheLightProductsTimesTheFactors) {
+  LightingState s;
+  s.front.setAmbient(glm::vec4(0.37f, 0.61f, 0.29f, 1));
+  s.front.setDiffuse(glm::vec4(0.83f, 0.47f, 0.71f, 1));
+  s.front.setSpecular(glm::vec4(0.53f, 0.91f, 0.67f, 1));
+  s.front.setShininess(7.0f);
+  Light& l = s.lights[0];
+  l.setEnabled(true);
+  l.setPosition(glm::vec4(0.7f, 1.3f, 0.4f, 1));
+  l.setAmbient(glm::vec4(0.73f, 0.19f, 0.43f, 1));
+  l.setDiffuse(glm::vec4(0.31f, 0.87f, 0.59f, 1));
+  l.setSpecular(glm::vec4(0.97f, 0.23f, 0.79f, 1));
+  l.setLinearAttenuation(0.37f);
+  l.setSpotDirection(glm::vec3(-0.3f, -1, -0.6f));
+  l.setSpotCutoff(70.0f);
+  l.setSpotExponent(3.0f);
+  // Colour material off, then tracking every material colour of the front with the colour the
+  // material has: the plan's products and those formed per vertex must agree.
+  for (const bool tracked : {false, true}) {
+    s.colorMaterial = {tracked, Face::Front, ColorMaterialMode::AmbientAndDiffuse};
+    const glm::vec4 color = s.front.diffuse();
+    if (tracked) s.front.setAmbient(color);
+    const ShadeBreakdown b =
+        explainShade(s, glm::vec3(0.1f, -0.2f, -2), glm::vec3(0.3f, 0.8f, 0.52f), color);
+    ASSERT_EQ(b.front.lights.size(), 1u);
+    const LightContribution& c = b.front.lights[0];
+    ASSERT_GT(c.spot, 0.0f);
+    ASSERT_GT(c.nDotL, 0.0f);
+    ASSERT_GT(c.specularFactor, 0.0f);
+    const float scale = c.attenuation * c.spot;
+    const glm::vec3 ma(s.front.ambient()), md(s.front.diffuse()), ms(s.front.specular());
+    const glm::vec3 la(l.ambient()), ld(l.diffuse()), ls(l.specular());
+    const glm::vec3 ambient = scale * (ma * la);
+    const glm::vec3 diffuse = (scale * c.nDotL) * (md * ld);
+    const glm::vec3 specular = (scale * c.specularFactor) * (ms * ls);
+    // The other order, the material first scaled by the factor, differs in some channel here.
+    ASSERT_TRUE(ambient != (scale * ma) * la || diffuse != ((scale * c.nDotL) * md) * ld ||
+                specular != ((scale * c.specularFactor) * ms) * ls);
+    EXPECT_EQ(c.ambient, ambient) << tracked;
+    EXPECT_EQ(c.diffuse, diffuse) << tracked;
+    EXPECT_EQ(c.specular, specular) << tracked;
+  }
+}
+
+// The colour material's products, formed lane by lane from the vertex colours, are the plan's:
+// tracking a colour equal to the material's gives the bits of not tracking it, past the 64
+// prepared lights too, with and without a plan.
+TEST(Shade, TrackedColoursFormTheProductsThePlanHolds) {
+  BatchCase b;
+  LightingState& s = b.state;
+  s = LightingState(70);
+  s.model.twoSide = true;
+  s.model.colorControl = ColorControl::SeparateSpecularColor;
+  s.front.setAmbient(glm::vec4(0.37f, 0.61f, 0.29f, 1));
+  s.front.setSpecular(glm::vec4(0.53f, 0.91f, 0.67f, 1));
+  s.front.setShininess(9.0f);
+  for (std::size_t i = 0; i < s.lights.size(); ++i) {
+    Light& l = s.lights[i];
+    l.setEnabled(true);
+    l.setPosition(glm::vec4(float(i % 5) - 2.0f, 1.5f, 0.5f, float(i % 2)));
+    l.setAmbient(glm::vec4(0.011f * float(i % 7), 0.007f, 0.013f, 1));
+    l.setDiffuse(glm::vec4(0.017f, 0.009f * float(i % 3), 0.019f, 1));
+    l.setSpecular(glm::vec4(0.023f, 0.029f, 0.003f * float(i % 4), 1));
+  }
+  const ColorMaterialMode modes[] = {ColorMaterialMode::Ambient, ColorMaterialMode::Specular,
+                                     ColorMaterialMode::AmbientAndDiffuse};
+  for (const ColorMaterialMode mode : modes) {
+    // The vertex colours: the material's colours that the mode tracks (AmbientAndDiffuse: the
+    // front's ambient set to its diffuse).
+    s.front.setDiffuse(glm::vec4(0.83f, 0.47f, 0.71f, 1));
+    if (mode == ColorMaterialMode::AmbientAndDiffuse) s.front.setAmbient(s.front.diffuse());
+    const glm::vec4 tracked =
+        mode == ColorMaterialMode::Specular ? s.front.specular() : s.front.ambient();
+    for (std::size_t i = 0; i < b.n; ++i) {
+      for (int k = 0; k < 4; ++k) b.in[6 + k][i] = tracked[k];
+    }
+    s.colorMaterial = {false, Face::Front, mode};
+    const auto expected = b.shadeBatch();
+    s.colorMaterial.enabled = true;
+    EXPECT_EQ(b.shadeBatch(), expected) << int(mode);
+    const ShadePlan plan(s);
+    EXPECT_EQ(b.shadeBatch(&plan), expected) << int(mode);
+  }
+}
+
 TEST(Shade, BatchEqualsScalarBitForBit) {
   const BatchCase b;
   const std::vector<std::vector<float>> out = b.shadeBatch();
