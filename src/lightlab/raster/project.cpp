@@ -123,6 +123,23 @@ HWY_INLINE void storeRecords(const VI& v0, const VI& v1, const VI& v2, const VI&
                      hn::BitCast(di, hn::InterleaveLower(dw, v10U, v32U)),
                      hn::BitCast(di, hn::InterleaveUpper(dw, v10U, v32U))};
     if (n == kLanes) {
+#if HWY_TARGET == HWY_AVX3
+      if (stride == 4) {
+        // Records next to each other: t[k] holds records k, k + 4, k + 8, k + 12, one to a
+        // 128-bit block. A 4×4 transpose of the blocks (8 shuffles) gives records 4j … 4j + 3
+        // in vector j: 4 whole stores instead of 12 extracts and 16 block stores.
+        const __m512i a = _mm512_shuffle_i32x4(t[0].raw, t[1].raw, _MM_SHUFFLE(2, 0, 2, 0));
+        const __m512i b = _mm512_shuffle_i32x4(t[2].raw, t[3].raw, _MM_SHUFFLE(2, 0, 2, 0));
+        const __m512i c = _mm512_shuffle_i32x4(t[0].raw, t[1].raw, _MM_SHUFFLE(3, 1, 3, 1));
+        const __m512i e = _mm512_shuffle_i32x4(t[2].raw, t[3].raw, _MM_SHUFFLE(3, 1, 3, 1));
+        auto* const at = reinterpret_cast<__m512i*>(out);
+        _mm512_storeu_si512(at, _mm512_shuffle_i32x4(a, b, _MM_SHUFFLE(2, 0, 2, 0)));
+        _mm512_storeu_si512(at + 1, _mm512_shuffle_i32x4(c, e, _MM_SHUFFLE(2, 0, 2, 0)));
+        _mm512_storeu_si512(at + 2, _mm512_shuffle_i32x4(a, b, _MM_SHUFFLE(3, 1, 3, 1)));
+        _mm512_storeu_si512(at + 3, _mm512_shuffle_i32x4(c, e, _MM_SHUFFLE(3, 1, 3, 1)));
+        return;
+      }
+#endif
       for (std::size_t k = 0; k < 4; ++k) storeBlocks(di, t[k], out + k * stride, stride);
       return;
     }
