@@ -101,7 +101,7 @@ inline ShadePlan::Light planLight(const Light& light, std::size_t index) {
   } else {
     l.point = glm::vec3(lp) / lp.w;
   }
-  l.spotDirection = unitOrZero(light.spotDirection());
+  l.minusSpotDirection = -unitOrZero(light.spotDirection());
   l.constant = light.constantAttenuation();
   l.linear = light.linearAttenuation();
   l.quadratic = light.quadraticAttenuation();
@@ -177,8 +177,15 @@ HWY_INLINE V3 zeroUnless(const M& m, const V3& a) {
   return {hn::IfThenElseZero(m, a.x), hn::IfThenElseZero(m, a.y), hn::IfThenElseZero(m, a.z)};
 }
 // max(a, 0) as std::max(a, 0.0f) computes it: (a < 0) ? 0 : a (NaN stays NaN).
+// On x86 one instruction: MAXPS(0, a) is (0 > a) ? 0 : a, the same lanes (NaN, −0 kept).
 HWY_INLINE V max0(const V& a) {
+#if HWY_TARGET == HWY_AVX3
+  return V{_mm512_max_ps(_mm512_setzero_ps(), a.raw)};
+#elif HWY_TARGET == HWY_AVX2
+  return V{_mm256_max_ps(_mm256_setzero_ps(), a.raw)};
+#else
   return hn::IfThenZeroElse(a < hn::Zero(D()), a);
+#endif
 }
 // Clamps to [0,1]; NaN becomes 0 so a degenerate input never yields a NaN colour.
 HWY_INLINE V clamp01(const V& v) {
@@ -360,7 +367,7 @@ HWY_INLINE bool lightHead(const ShadePlan::Light& prep, const V3& p, const V3& n
 
   if (!kUnscaled && prep.spot) {
     // The spot applies to directional lights too (GL 2.1 §2.14.1: P_pli·V is then −VP).
-    const V cosAngle = dot(neg(vp), lanes(prep.spotDirection));
+    const V cosAngle = dot(vp, lanes(prep.minusSpotDirection));
     const M inCone = cosAngle >= lanes(prep.cosCutoff);
     c.spot = kAllTerms || !hn::AllFalse(D(), inCone)
                  ? hn::IfThenElseZero(inCone, power(max0(cosAngle), prep.spotExponent))
@@ -369,7 +376,8 @@ HWY_INLINE bool lightHead(const ShadePlan::Light& prep, const V3& p, const V3& n
 
   // A light outside its cone contributes nothing, even where an unnormalized normal makes
   // (n·ĥ)^s overflow to infinity (0·∞ would otherwise be NaN).
-  h.s = kUnscaled ? splat(1.0f) : c.attenuation * c.spot;
+  // (Without a spot, spot is 1 and attenuation · 1 is the attenuation, NaN included.)
+  h.s = kUnscaled ? splat(1.0f) : prep.spot ? c.attenuation * c.spot : c.attenuation;
   h.lit = h.s != zero;
   h.facing = h.lit;
   if (!kUnscaled && !kAllTerms && hn::AllFalse(D(), h.lit)) return false;

@@ -158,7 +158,9 @@ struct ShadePlan {
     /// directional: the half vector ĥ for the viewer at infinity (unit VP + (0, 0, 1), made
     /// unit), the same for every vertex; worked out as the kernel would (the same bits)
     glm::vec3 halfInfinite{0.0f};
-    glm::vec3 spotDirection{0.0f};  ///< unit
+    /// −(unit spot direction): the kernel's cosine is VP · this, the products of −VP · (unit
+    /// direction) with their signs (the same bits, without negating VP in every lane)
+    glm::vec3 minusSpotDirection{0.0f};
     float constant = 1.0f, linear = 0.0f, quadratic = 0.0f, cosCutoff = -1.0f;
     glm::vec3 ambient{0.0f}, diffuse{0.0f}, specular{0.0f};
     Power spotExponent;
