@@ -37,7 +37,8 @@ TEST(Pipeline, TakeMarkedPicksTheNeededVerticesOnce) {
   std::uniform_int_distribution<int> mark(0, 3), runs(0, 9);
   for (const std::int64_t target : simd::targets()) {
     const simd::ForceTarget force(target);
-    for (const std::size_t n : {std::size_t{16}, std::size_t{64}, std::size_t{256}}) {
+    for (const std::size_t n :
+         {std::size_t{16}, std::size_t{64}, std::size_t{208}, std::size_t{256}}) {
       for (const std::size_t first : {std::size_t{0}, std::size_t{3}, std::size_t{16}}) {
         // Runs of the same mark, as a mesh's visible and hidden vertices come; 2 stands for any
         // other value than kNeeded (1).

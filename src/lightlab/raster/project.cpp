@@ -200,8 +200,35 @@ std::size_t TakeMarkedKernel(const std::uint8_t* marks, std::uint8_t* done, std:
   const std::size_t lanes = hn::Lanes(du);  // (16 divides by it)
   const auto wanted = hn::Set(du, want), zero = hn::Zero(du);
   std::size_t count = 0;
+  std::size_t v = first;
+  // Where the byte vectors are four of the index vectors wide (AVX2, AVX-512), the marks are
+  // tested and the done bytes set a whole byte vector at a time, and only the parts with hits
+  // are compressed (a fifth of the vertex scene's pick before, per 16 marks, was widening them).
+#if HWY_TARGET == HWY_AVX2 || HWY_TARGET == HWY_AVX3
+  {
+    const hn::ScalableTag<std::uint8_t> dw;
+    const std::size_t wide = hn::Lanes(dw);
+    static_assert(hn::MaxLanes(dw) == 4 * hn::MaxLanes(du));
+    const auto wantedW = hn::Set(dw, want), zeroW = hn::Zero(dw), oneW = hn::Set(dw, 1);
+    for (; v + wide <= first + n; v += wide) {
+      const auto m = hn::LoadU(dw, marks + v), dv = hn::LoadU(dw, done + v);
+      const auto hit = hn::And(hn::Eq(m, wantedW), hn::Eq(dv, zeroW));
+      if (hn::AllFalse(dw, hit)) continue;
+      hn::StoreU(hn::IfThenElse(hit, oneW, dv), dw, done + v);
+      alignas(8) std::uint8_t bits[hn::MaxLanes(dw) / 8];
+      hn::StoreMaskBits(dw, hit, bits);
+      for (std::size_t part = 0; part < 4; ++part) {
+        const auto picks = hn::LoadMaskBits(du, bits + part * lanes / 8);
+        if (hn::AllFalse(du, picks)) continue;
+        const CompressLanes<decltype(du)> picked(du, picks);
+        picked.store(du, hn::Iota(du, std::uint32_t(v + part * lanes)), out + count);
+        count += picked.count();
+      }
+    }
+  }
+#endif
   const auto wanted8 = hn::Set(d8, want), zero8 = hn::Zero(d8), one8 = hn::Set(d8, 1);
-  for (std::size_t v = first; v < first + n; v += lanes) {
+  for (; v < first + n; v += lanes) {
     const auto m8 = hn::LoadU(d8, marks + v), d8v = hn::LoadU(d8, done + v);
     // (The same test on the bytes, for their store, and on 32-bit lanes, for the indices.)
     const auto hit =
