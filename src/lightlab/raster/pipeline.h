@@ -320,9 +320,9 @@ class Pipeline {
   /// corners of a smooth triangle, the provoking vertex of a flat one; all three of a triangle
   /// that needs clipping (it is culled after clipping) — each vertex once, before any of those
   /// triangles is rasterized. `vertices` are indices into `storage` (the stored vertices, which
-  /// the callback may only update: their colours); calls come from any thread, several at once,
-  /// and may be several per draw. The colours of the other stored vertices are never read, nor
-  /// are the back colours without `twoSide` or the secondary colours without `colorSum`.
+  /// the callback may only update: their colours), ascending; calls come from any thread, several
+  /// at once, and may be several per draw. The colours of the other stored vertices are never read,
+  /// nor are the back colours without `twoSide` or the secondary colours without `colorSum`.
   ///
   /// With `lightFront` set, it is called instead of `light`, to do the same except that each
   /// vertex v's front primary colour (RGBA) goes to the four floats at front + v · stride, not

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstring>
 #include <memory>
 #include <optional>
 #include <span>
@@ -80,9 +81,25 @@ struct VertexLighting {
       const std::size_t n = std::min(kBlock, vertices.size() - first);
       if (job.transform != nullptr) {
         alignas(64) glm::vec3 p[kBlock], nrm[kBlock];
-        for (std::size_t i = 0; i < n; ++i) {
-          const std::uint32_t v = vertices[first + i];
-          p[i] = job.positions[v], nrm[i] = job.normals[v];
+        // The marked vertices come in runs (a mesh's visible rows): 16 consecutive ones are
+        // copied as one 192-byte block each of positions and normals, the others one by one.
+        constexpr std::size_t kRun = 16;
+        std::size_t at = 0;
+        for (; at + kRun <= n; at += kRun) {
+          const std::uint32_t v = vertices[first + at];
+          if (vertices[first + at + kRun - 1] - v == kRun - 1) {  // (ascending, each once)
+            std::memcpy(&p[at], &job.positions[v], kRun * sizeof(glm::vec3));
+            std::memcpy(&nrm[at], &job.normals[v], kRun * sizeof(glm::vec3));
+            continue;
+          }
+          for (std::size_t k = at; k < at + kRun; ++k) {
+            const std::uint32_t u = vertices[first + k];
+            p[k] = job.positions[u], nrm[k] = job.normals[u];
+          }
+        }
+        for (; at < n; ++at) {
+          const std::uint32_t v = vertices[first + at];
+          p[at] = job.positions[v], nrm[at] = job.normals[v];
         }
         if (colors) {
           for (std::size_t i = 0; i < n; ++i) {
