@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cassert>
 #include <cmath>
 #include <cstddef>
 #include <span>
@@ -570,7 +571,10 @@ struct PreparedLights {
         frontProducts(plan.frontProducts.data()),
         backProducts(plan.backProducts.data()),
         count(plan.lights.size()),
-        rest(s.lights.size()) {}
+        rest(s.lights.size()) {
+    // (rebuild keeps them in step; a plan edited by hand might not.)
+    assert(plan.frontProducts.size() == count && plan.backProducts.size() == count);
+  }
   PreparedLights(const PreparedLights&) = delete;
   // The products of `side`'s material, or null where the colour material tracks it (the
   // kernels then form them from the vertex colours).

@@ -136,9 +136,10 @@ void shadeBatch(const LightingState& state, const VertexBatch& in, const ShadedB
 
 /// What shadeBatch works out from the state before its first vertex, worked out once for many
 /// batches of one state (the per-pixel rasterizer's batches of at most 64 fragments, where it
-/// was a tenth of the default scene's frame): each enabled light's point or unit direction, unit
-/// spot direction, attenuation, cut-off, colours and the plan of its spot power, and both sides'
-/// fixed materials. A plan holds copies: after the state changes, rebuild it.
+/// was a tenth of the default scene's frame): each enabled light's point or unit direction, its
+/// negated unit spot direction, attenuation, cut-off, colours and the plan of its spot power,
+/// both sides' fixed materials, and each light's products with them (Products). A plan holds
+/// copies: after the state changes, rebuild it.
 struct ShadePlan {
   /// How base^exponent is computed (an exponent in [0, 128]): 1, repeated squaring of a whole
   /// exponent (`trailing` squarings before its lowest set bit, then the bits of `rest`), or

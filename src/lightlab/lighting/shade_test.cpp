@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <random>
@@ -597,6 +598,49 @@ TEST(Shade, TrackedColoursFormTheProductsThePlanHolds) {
   }
 }
 
+// Every entry point forms a tracked side's products from the vertex colour, whichever side the
+// colour material tracks: explainShade gives shade()'s bits, and the shares combine to its
+// colours (up to the sum's order), for a vertex colour unlike either material. (A side whose
+// fixed products were used although tracked would be off by far more.)
+TEST(Shade, EveryEntryPointTracksTheVertexColour) {
+  LightingState s;
+  s.model.twoSide = true;
+  s.front.setAmbient(glm::vec4(0.2f, 0.3f, 0.1f, 1));
+  s.front.setDiffuse(glm::vec4(0.3f, 0.2f, 0.4f, 1));
+  s.front.setSpecular(glm::vec4(0.4f, 0.4f, 0.3f, 1));
+  s.front.setShininess(12.0f);
+  s.back.setDiffuse(glm::vec4(0.1f, 0.5f, 0.2f, 1));
+  s.back.setSpecular(glm::vec4(0.3f, 0.1f, 0.2f, 1));
+  s.lights[0].setEnabled(true);  // directional, along +z
+  s.lights[1].setEnabled(true);
+  s.lights[1].setPosition(glm::vec4(0.5f, -2.0f, 1.0f, 1));
+  s.lights[1].setDiffuse(glm::vec4(0.6f, 0.7f, 0.5f, 1));
+  s.lights[1].setSpecular(glm::vec4(0.8f, 0.6f, 0.9f, 1));
+  s.lights[1].setLinearAttenuation(0.3f);
+  const glm::vec4 color(0.9f, 0.05f, 0.6f, 1.0f);
+  const glm::vec3 p(0.2f, -0.4f, -2.0f);
+  const ColorMaterialMode modes[] = {ColorMaterialMode::AmbientAndDiffuse,
+                                     ColorMaterialMode::Specular};
+  for (const Face face : {Face::Front, Face::Back, Face::FrontAndBack}) {
+    for (const ColorMaterialMode mode : modes) {
+      s.colorMaterial = {true, face, mode};
+      for (const glm::vec3& n : {glm::vec3(0.1f, -0.6f, 0.79f), glm::vec3(-0.2f, 0.7f, -0.68f)}) {
+        const ShadeResult r = shade(s, p, n, color);
+        const ShadeBreakdown e = explainShade(s, p, n, color);
+        const auto what = ::testing::Message() << int(face) << " " << int(mode) << " n.z " << n.z;
+        EXPECT_EQ(e.front.colors.primary, r.front.primary) << what;
+        ASSERT_TRUE(e.back.has_value());
+        EXPECT_EQ(e.back->colors.primary, r.back.primary) << what;
+        for (const Face side : {Face::Front, Face::Back}) {
+          const SideColors c = combineShares(shadeShares(s, p, n, color, side, false), {}, false);
+          const SideColors& expected = side == Face::Front ? r.front : r.back;
+          for (int k = 0; k < 4; ++k) EXPECT_NEAR(c.primary[k], expected.primary[k], 2e-6f) << what;
+        }
+      }
+    }
+  }
+}
+
 TEST(Shade, BatchEqualsScalarBitForBit) {
   const BatchCase b;
   const std::vector<std::vector<float>> out = b.shadeBatch();
@@ -667,7 +711,12 @@ TEST(Shade, ViewerPlanesGiveShadeBatchForGLsViewerAndMoveOnlyHighlights) {
 // Every SIMD target this build runs here (AVX-512, AVX2, the portable scalar one) gives the bits
 // the portable one gives: the kernel uses only correctly rounded operations, no fused multiply-add.
 TEST(Shade, SameBitsOnEveryTarget) {
-  const BatchCase b;
+  BatchCase b;
+  // Degenerate normals too: a NaN component (max(n·VP, 0) keeps the NaN, and its channel then
+  // clamps to 0, on every target alike) and signed zeros.
+  b.in[3][5] = std::numeric_limits<float>::quiet_NaN();
+  b.in[4][6] = -0.0f, b.in[3][6] = -0.0f;
+  b.in[5][7] = -0.0f;
   const std::vector<std::int64_t> targets = simd::targets();
   ASSERT_FALSE(targets.empty());
   std::vector<std::vector<float>> reference;

@@ -215,7 +215,8 @@ std::size_t TakeMarkedKernel(const std::uint8_t* marks, std::uint8_t* done, std:
       const auto hit = hn::And(hn::Eq(m, wantedW), hn::Eq(dv, zeroW));
       if (hn::AllFalse(dw, hit)) continue;
       hn::StoreU(hn::IfThenElse(hit, oneW, dv), dw, done + v);
-      alignas(8) std::uint8_t bits[hn::MaxLanes(dw) / 8];
+      // (StoreMaskBits may write, and LoadMaskBits read, 8 bytes from where they start.)
+      alignas(16) std::uint8_t bits[hn::MaxLanes(dw) / 8 + 8] = {};
       hn::StoreMaskBits(dw, hit, bits);
       for (std::size_t part = 0; part < 4; ++part) {
         const auto picks = hn::LoadMaskBits(du, bits + part * lanes / 8);
