@@ -752,6 +752,8 @@ void ShadeBatchKernel(const LightingState& s, const ShadePlan* plan, const Verte
                      loadPlane(viewers.z, 1.0f, i, in.count)};
       viewer = &viewerLanes;
     }
+    // (evaluateSide<kTracked> chosen at each call: a helper returning either one, inlined,
+    // made 8 mixed lights 22 → 26 µs.)
     if (frontSide) {
       if (frontTracked) frontTracking = materialFor(s, Face::Front, x.color);
       const SideV front = frontTracked
