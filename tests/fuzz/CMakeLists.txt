@@ -14,6 +14,12 @@ foreach(lib lightlab_lighting lightlab_geometry lightlab_image lightlab_fixed li
   endif()
 endforeach()
 
+# No fuzzer reaches the shading kernel (they parse JSON and models): it is linked, not run, and
+# at -O0 Clang compiles it in 3 s instead of 118 s at -O3 (three SIMD targets, EMU128's the most).
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/lightlab/lighting/shade.cpp
+                            DIRECTORY ${PROJECT_SOURCE_DIR}/src/lightlab/lighting
+                            PROPERTIES COMPILE_OPTIONS -O0)
+
 foreach(target fuzz_model_import fuzz_lighting_json fuzz_scene_json)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE lightlab::scene lightlab_warnings)
