@@ -367,6 +367,14 @@ TEST(Raster, CoveredRowsAreThePixelsTheEdgeTestCovers) {
       for (int px = first; px <= last; ++px) byRow.emplace_back(px, py);
     });
     ASSERT_EQ(byRow, byPixel) << "triangle " << i;
+    // coveredRuns (the SIMD kernels' form) stores the same runs, in the same order.
+    std::vector<CoveredRun> runs(std::size_t(y1 - y0 + 1));
+    const int n = coveredRuns(t, x0, y0, x1, y1, runs.data());
+    std::vector<std::pair<int, int>> byRun;
+    for (int r = 0; r < n; ++r) {
+      for (int px = runs[r].first; px <= runs[r].last; ++px) byRun.emplace_back(px, runs[r].y);
+    }
+    ASSERT_EQ(byRun, byRow) << "triangle " << i;
     covered += int(byPixel.size());
   }
   EXPECT_GT(covered, 100000);  // the rectangles do cut the triangles

@@ -307,6 +307,26 @@ void forEachCoveredRow(const FixedTriangle& t, int x0, int y0, int x1, int y1, F
   }
 }
 
+/// A row's covered pixels: [first, last] of row y.
+struct CoveredRun {
+  int y, first, last;
+};
+
+/// forEachCoveredRow's runs of the rows [y0, y1], stored in `runs` (room for y1 − y0 + 1 of
+/// them) in row order; returns their count. For the SIMD kernels, which are compiled for other
+/// targets than this header: a lambda of theirs, called by forEachCoveredRow (baseline code),
+/// cannot be inlined and costs a call per row; this one is, and costs a call per block of rows.
+[[gnu::flatten]] inline int coveredRuns(const FixedTriangle& t, int x0, int y0, int x1, int y1,
+                                        CoveredRun* runs) {
+  // (Flattened, and a pointer stepped rather than a count: else the compiler reloads and stores
+  // the lambda's state at every row.)
+  CoveredRun* end = runs;
+  forEachCoveredRow(t, x0, y0, x1, y1, [&end](int y, int first, int last) {
+    *end++ = {y, first, last};
+  });
+  return int(end - runs);
+}
+
 /// Depth over the pixel centres of a triangle: the plane through its snapped vertices (the edge
 /// functions' barycentrics, computed in double relative to vertex 0, so a constant depth comes
 /// out exactly), evaluated in float from the reference pixel (refX, refY):

@@ -179,18 +179,12 @@ template <DepthMode kMode, bool kWeighted, class Shade>
 HWY_INLINE std::size_t forEachGroup(const SpanJob& j, Shade& shade) {
   std::size_t count = 0;
   // The rows' covered runs, 64 rows at a time, then each row here: forEachCoveredRow is compiled
-  // for the baseline target, which cannot inline the row's SIMD body (docs/performance.md).
-  struct Run {
-    int y, first, last;
-  };
+  // for the baseline target, which cannot inline the row's SIMD body (docs/performance.md), and
+  // coveredRuns collects them without a call per row.
   constexpr int kRows = 64;
-  Run runs[kRows];
+  CoveredRun runs[kRows];
   for (int y0 = j.y0; y0 <= j.y1; y0 += kRows) {
-    int n = 0;
-    forEachCoveredRow(*j.triangle, j.x0, y0, j.x1, std::min(j.y1, y0 + kRows - 1),
-                      [&runs, &n](int y, int first, int last) {
-                        runs[n++] = {y, first, last};
-                      });
+    const int n = coveredRuns(*j.triangle, j.x0, y0, j.x1, std::min(j.y1, y0 + kRows - 1), runs);
     for (int r = 0; r < n; ++r) {
       groupsOfRow<kMode, kWeighted>(&j, &shade, runs[r].y, runs[r].first, runs[r].last, count);
     }
