@@ -27,6 +27,7 @@
 #include "lightlab/raster/clusters.h"
 #include "lightlab/raster/project.h"
 #include "lightlab/raster/setup.h"
+#include "lightlab/raster/span.h"
 #include "lightlab/raster/stage.h"
 #include "lightlab/raster/texture.h"
 #include "lightlab/raster/transform.h"
@@ -341,7 +342,9 @@ TEST(Raster, SharedEdgesCoverEachPixelExactlyOnce) {
 TEST(Raster, CoveredRowsAreThePixelsTheEdgeTestCovers) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-  int covered = 0;
+  int covered = 0, narrow = 0, wide = 0;
+  const std::vector<std::int64_t> targets = simd::targets();
+  ASSERT_FALSE(targets.empty());
   for (int i = 0; i < 3000; ++i) {
     const float scale = i % 3 == 0 ? 6.0f : i % 3 == 1 ? 70.0f : 3000.0f;
     std::int64_t x[3], y[3];
@@ -375,9 +378,25 @@ TEST(Raster, CoveredRowsAreThePixelsTheEdgeTestCovers) {
       for (int px = runs[r].first; px <= runs[r].last; ++px) byRun.emplace_back(px, runs[r].y);
     }
     ASSERT_EQ(byRun, byRow) << "triangle " << i;
+    // And the span kernels' own form, on every SIMD target.
+    for (const std::int64_t target : targets) {
+      const simd::ForceTarget force(target);
+      std::vector<CoveredRun> kernel(runs.size());
+      ASSERT_EQ(detail::kernelCoveredRuns(t, x0, y0, x1, y1, kernel.data()), n)
+          << simd::targetName(target) << " triangle " << i;
+      for (int r = 0; r < n; ++r) {
+        ASSERT_EQ(std::tie(kernel[r].y, kernel[r].first, kernel[r].last),
+                  std::tie(runs[r].y, runs[r].first, runs[r].last))
+            << simd::targetName(target) << " triangle " << i << " run " << r;
+      }
+    }
+    int bx0 = x0, by0 = y0, bx1 = x1, by1 = y1;
+    if (n > 0 && clampToBounds(t, bx0, by0, bx1, by1)) ++(bx1 - bx0 < 8 ? narrow : wide);
     covered += int(byPixel.size());
   }
   EXPECT_GT(covered, 100000);  // the rectangles do cut the triangles
+  EXPECT_GT(narrow, 300);      // both of the kernel's ways
+  EXPECT_GT(wide, 300);
 }
 
 // The narrow walk (coverage as bits, four rows at a time) visits exactly the pixels of the

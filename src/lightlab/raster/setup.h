@@ -234,21 +234,24 @@ void forEachMaskedPixel(const FixedTriangle& t, std::uint32_t mask, int x0, int 
   }
 }
 
-/// Calls f(y, xFirst, xLast) for every row of [x0, x1] × [y0, y1] with covered pixels: exactly
-/// the pixels forEachCoveredPixel visits (a triangle is convex: one run per row), found per row
-/// with one exact integer division for each edge that crosses the rectangle (stepping along the
-/// row where the rectangle is narrow).
-template <class F>
-void forEachCoveredRow(const FixedTriangle& t, int x0, int y0, int x1, int y1, F&& f) {
-  if (!clampToBounds(t, x0, y0, x1, y1)) return;
+/// The edges of a triangle over a rectangle, as forEachCoveredRow walks them: the rectangle
+/// clamped to the triangle's bounds, and the `active` edges whose sign changes inside it (an edge
+/// that passes at all four corners passes everywhere), each as its value + bias at (x0, y0) and
+/// its steps per pixel right (stepX) and per row up (stepY). The entries past `active` are 0.
+struct RowEdges {
+  int x0, y0, x1, y1;
+  int active = 0;
+  std::int64_t value[3] = {}, stepX[3] = {}, stepY[3] = {};
+};
+
+/// RowEdges of triangle t over [x0, x1] × [y0, y1]; false when it covers no pixel there.
+inline bool rowEdgesOf(const FixedTriangle& t, int x0, int y0, int x1, int y1, RowEdges& r) {
+  if (!clampToBounds(t, x0, y0, x1, y1)) return false;
+  r.x0 = x0, r.y0 = y0, r.x1 = x1, r.y1 = y1;
   const std::int64_t half = kSubpixelOne / 2;
   const std::int64_t px = (std::int64_t{x0} << kSubpixelBits) + half;
   const std::int64_t py = (std::int64_t{y0} << kSubpixelBits) + half;
   const std::int64_t width = x1 - x0, height = y1 - y0;
-  // The edges whose sign changes inside the rectangle: value + bias at (x0, y0), per pixel right
-  // (stepX) and per row up (stepY). An edge passing at all four corners passes everywhere.
-  std::int64_t value[3] = {}, stepX[3] = {}, stepY[3] = {};
-  int active = 0;
   for (int k = 0; k < 3; ++k) {
     const int j = (k + 1) % 3, l = (k + 2) % 3;
     const std::int64_t v = edgeValue(t, k, px, py) + t.bias(k);
@@ -259,23 +262,31 @@ void forEachCoveredRow(const FixedTriangle& t, int x0, int y0, int x1, int y1, F
     const std::int64_t hi =
         v + std::max<std::int64_t>(0, sx * width) + std::max<std::int64_t>(0, sy * height);
     if (lo >= 0) continue;
-    if (hi < 0) return;
-    value[active] = v;
-    stepX[active] = sx;
-    stepY[active] = sy;
-    ++active;
+    if (hi < 0) return false;
+    r.value[r.active] = v;
+    r.stepX[r.active] = sx;
+    r.stepY[r.active] = sy;
+    ++r.active;
   }
-  if (width < 8) {
-    // Narrow (most triangles of a dense mesh): stepping the edges along the row is cheaper than
-    // dividing.
-    for (int y = y0; y <= y1; ++y) {
+  return true;
+}
+
+/// forEachCoveredRow over RowEdges: f(y, first, last) for each row with covered pixels. Where the
+/// rectangle is narrow (x1 − x0 < 8, most triangles of a dense mesh) the edges are stepped along
+/// the row, cheaper than dividing; elsewhere each row's ends come from one exact integer division
+/// for each active edge.
+template <class F>
+void forEachCoveredRowOf(RowEdges r, F&& f) {
+  const int x0 = r.x0, x1 = r.x1;
+  if (x1 - x0 < 8) {
+    for (int y = r.y0; y <= r.y1; ++y) {
       int first = x1 + 1, last = x0 - 1;
-      std::int64_t e[3] = {value[0], value[1], value[2]};
+      std::int64_t e[3] = {r.value[0], r.value[1], r.value[2]};
       for (int x = x0; x <= x1; ++x) {
         bool in = true;
-        for (int k = 0; k < active; ++k) {
+        for (int k = 0; k < r.active; ++k) {
           in = in && e[k] >= 0;
-          e[k] += stepX[k];
+          e[k] += r.stepX[k];
         }
         if (in) {
           first = std::min(first, x);
@@ -284,16 +295,16 @@ void forEachCoveredRow(const FixedTriangle& t, int x0, int y0, int x1, int y1, F
           break;  // past the run: a triangle covers one run per row
         }
       }
-      for (int k = 0; k < active; ++k) value[k] += stepY[k];
+      for (int k = 0; k < r.active; ++k) r.value[k] += r.stepY[k];
       if (first <= last) f(y, first, last);
     }
     return;
   }
-  for (int y = y0; y <= y1; ++y) {
+  for (int y = r.y0; y <= r.y1; ++y) {
     std::int64_t first = x0, last = x1;
-    for (int k = 0; k < active; ++k) {
-      const std::int64_t v = value[k], sx = stepX[k];
-      value[k] += stepY[k];
+    for (int k = 0; k < r.active; ++k) {
+      const std::int64_t v = r.value[k], sx = r.stepX[k];
+      r.value[k] += r.stepY[k];
       // Covered where v + sx·(x − x0) ≥ 0.
       if (sx > 0) {
         if (v < 0) first = std::max(first, x0 + (-v + sx - 1) / sx);
@@ -307,24 +318,37 @@ void forEachCoveredRow(const FixedTriangle& t, int x0, int y0, int x1, int y1, F
   }
 }
 
+/// Calls f(y, xFirst, xLast) for every row of [x0, x1] × [y0, y1] with covered pixels: exactly
+/// the pixels forEachCoveredPixel visits (a triangle is convex: one run per row), found per row
+/// with one exact integer division for each edge that crosses the rectangle (stepping along the
+/// row where the rectangle is narrow).
+template <class F>
+void forEachCoveredRow(const FixedTriangle& t, int x0, int y0, int x1, int y1, F&& f) {
+  RowEdges r;
+  if (rowEdgesOf(t, x0, y0, x1, y1, r)) forEachCoveredRowOf(r, f);
+}
+
 /// A row's covered pixels: [first, last] of row y.
 struct CoveredRun {
   int y, first, last;
 };
 
-/// forEachCoveredRow's runs of the rows [y0, y1], stored in `runs` (room for y1 − y0 + 1 of
-/// them) in row order; returns their count. For the SIMD kernels, which are compiled for other
-/// targets than this header: a lambda of theirs, called by forEachCoveredRow (baseline code),
-/// cannot be inlined and costs a call per row; this one is, and costs a call per block of rows.
-[[gnu::flatten]] inline int coveredRuns(const FixedTriangle& t, int x0, int y0, int x1, int y1,
-                                        CoveredRun* runs) {
+/// forEachCoveredRowOf's runs, stored in `runs` (room for y1 − y0 + 1 of them) in row order;
+/// returns their count. For the SIMD kernels, which are compiled for other targets than this
+/// header: a lambda of theirs, called by forEachCoveredRow (baseline code), cannot be inlined
+/// and costs a call per row; this one is, and costs a call per block of rows.
+[[gnu::flatten]] inline int coveredRunsOf(const RowEdges& r, CoveredRun* runs) {
   // (Flattened, and a pointer stepped rather than a count: else the compiler reloads and stores
   // the lambda's state at every row.)
   CoveredRun* end = runs;
-  forEachCoveredRow(t, x0, y0, x1, y1, [&end](int y, int first, int last) {
-    *end++ = {y, first, last};
-  });
+  forEachCoveredRowOf(r, [&end](int y, int first, int last) { *end++ = {y, first, last}; });
   return int(end - runs);
+}
+
+/// coveredRunsOf the triangle's RowEdges over [x0, x1] × [y0, y1].
+inline int coveredRuns(const FixedTriangle& t, int x0, int y0, int x1, int y1, CoveredRun* runs) {
+  RowEdges r;
+  return rowEdgesOf(t, x0, y0, x1, y1, r) ? coveredRunsOf(r, runs) : 0;
 }
 
 /// Depth over the pixel centres of a triangle: the plane through its snapped vertices (the edge

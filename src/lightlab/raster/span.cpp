@@ -4,6 +4,8 @@
 #include <hwy/highway.h>
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 
 #include "lightlab/lighting/simd.h"
 #include "lightlab/raster/blend-inl.h"
@@ -173,6 +175,48 @@ LIGHTLAB_KERNEL_INLINE inline void groupsOfRow(const SpanJob* job, Shade* shadeP
   if (x <= last) group(x, false);
 }
 
+// coveredRuns for the kernels, the same runs: where the rectangle is at most 8 pixels wide,
+// each row's coverage comes as 8 bits from its edge values in 64-bit lanes (the value at pixel
+// c is value + c·stepX, stepped by stepY per row, as the scalar walk adds them), without a
+// branch per pixel (whether a small triangle covers a pixel centre is as good as random: a
+// branch on it is mispredicted often); wider ones by setup.h's divisions. An inactive edge is 0
+// and never negative. (A triangle is convex: the covered bits of a row are one run.)
+HWY_INLINE int CoveredRunsKernel(const FixedTriangle& t, int x0, int y0, int x1, int y1,
+                                 CoveredRun* runs) {
+  RowEdges r;
+  if (!rowEdgesOf(t, x0, y0, x1, y1, r)) return 0;
+  if (r.x1 - r.x0 >= 8) return coveredRunsOf(r, runs);
+  const hn::CappedTag<std::int64_t, 8> d;
+  using V = hn::Vec<decltype(d)>;
+  constexpr std::size_t kLanes = hn::MaxLanes(d), kVectors = (8 + kLanes - 1) / kLanes;
+  V e[3][kVectors], dy[3];
+  for (int k = 0; k < 3; ++k) {
+    HWY_ALIGN std::int64_t lane[kVectors * kLanes];
+    for (std::size_t c = 0; c < kVectors * kLanes; ++c) {
+      lane[c] = r.value[k] + std::int64_t(c) * r.stepX[k];
+    }
+    for (std::size_t v = 0; v < kVectors; ++v) e[k][v] = hn::Load(d, lane + v * kLanes);
+    dy[k] = hn::Set(d, r.stepY[k]);
+  }
+  const std::uint32_t columns = (2u << (r.x1 - r.x0)) - 1;
+  const V zero = hn::Zero(d);
+  CoveredRun* end = runs;
+  for (int y = r.y0; y <= r.y1; ++y) {
+    std::uint32_t outside = 0;
+    for (std::size_t v = 0; v < kVectors; ++v) {
+      std::uint8_t bits[8];  // (StoreMaskBits may write up to 8 bytes)
+      hn::StoreMaskBits(d, hn::Lt(hn::Or(hn::Or(e[0][v], e[1][v]), e[2][v]), zero), bits);
+      outside |= std::uint32_t(bits[0]) << (v * kLanes);
+      for (int k = 0; k < 3; ++k) e[k][v] = hn::Add(e[k][v], dy[k]);
+    }
+    const std::uint32_t in = ~outside & columns;
+    if (in != 0) {
+      *end++ = {y, r.x0 + std::countr_zero(in), r.x0 + 31 - std::countl_zero(in)};
+    }
+  }
+  return int(end - runs);
+}
+
 // The group loop shared by both kernels: groupsOfRow for each row of the job's covered runs.
 // Returns the number of covered pixels.
 template <DepthMode kMode, bool kWeighted, class Shade>
@@ -184,7 +228,8 @@ HWY_INLINE std::size_t forEachGroup(const SpanJob& j, Shade& shade) {
   constexpr int kRows = 64;
   CoveredRun runs[kRows];
   for (int y0 = j.y0; y0 <= j.y1; y0 += kRows) {
-    const int n = coveredRuns(*j.triangle, j.x0, y0, j.x1, std::min(j.y1, y0 + kRows - 1), runs);
+    const int n =
+        CoveredRunsKernel(*j.triangle, j.x0, y0, j.x1, std::min(j.y1, y0 + kRows - 1), runs);
     for (int r = 0; r < n; ++r) {
       groupsOfRow<kMode, kWeighted>(&j, &shade, runs[r].y, runs[r].first, runs[r].last, count);
     }
@@ -496,6 +541,12 @@ void writePlainSpan(const float* const primary[4], const float* const secondary[
 
 std::size_t markOwnersSpan(const SpanJob& job) {
   return HWY_DYNAMIC_DISPATCH(OwnerKernel)(job);
+}
+
+HWY_EXPORT(CoveredRunsKernel);
+
+int kernelCoveredRuns(const FixedTriangle& t, int x0, int y0, int x1, int y1, CoveredRun* runs) {
+  return HWY_DYNAMIC_DISPATCH(CoveredRunsKernel)(t, x0, y0, x1, y1, runs);
 }
 
 std::size_t rasterizeSpan(const SpanJob& job) {

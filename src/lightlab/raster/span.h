@@ -91,6 +91,10 @@ struct SpanJob {
 /// Draws the job; returns the number of covered pixels (before the depth test).
 std::size_t rasterizeSpan(const SpanJob& job);
 
+/// coveredRuns as the span kernels find them (their own, vectorized form): the same runs on
+/// every SIMD target (tests hold them equal).
+int kernelCoveredRuns(const FixedTriangle& t, int x0, int y0, int x1, int y1, CoveredRun* runs);
+
 /// The depth test and write of the job, and its ownerId at owner's entry of each pixel that
 /// passed (owner must be set; no colour is written). Returns the covered pixels.
 std::size_t markOwnersSpan(const SpanJob& job);
