@@ -113,10 +113,16 @@ void Binner::binPending() {
     }
     partChunks.assign(parts + 1, chunks);
     partChunks[0] = 0;
+    // Boundary p at the chunk edge nearest p parts of the slots (the first edge at or past it
+    // split `vertex`'s groups of 8 draws, a chunk each, 5 to 3 a third of the time).
     std::size_t sum = 0, part = 1;
     for (std::size_t k = 0; k < chunks && part < parts; ++k) {
-      sum += frame.stagedChunks[k].kept;
-      while (part < parts && sum * parts >= slots * part) partChunks[part++] = k + 1;
+      const std::size_t next = sum + frame.stagedChunks[k].kept;
+      for (; part < parts && next * parts >= slots * part; ++part) {
+        // (sum · parts < slots · part here: the boundary lies in chunk k, nearer one of its ends.)
+        partChunks[part] = slots * part - sum * parts < next * parts - slots * part ? k : k + 1;
+      }
+      sum = next;
     }
     frame.binSets = int(parts);
     workers.parallelFor(
