@@ -23,6 +23,23 @@
 namespace lightlab::raster {
 namespace {
 
+// The hash lanes of Renderer's mesh check over count 32-bit words: lane k takes words k, k + 16,
+// …, each (lane ^ word) · an odd constant, a bijection of the lane, so that any one word changed
+// changes the hash. Sixteen lanes the compiler vectorizes, also compiled for AVX2 (picked when
+// the program loads): 4 µs for `default`'s meshes, serial before the threads start, against 14
+// with four 64-bit lanes.
+[[gnu::target_clones("avx2", "default")]] void hashWords(const std::uint32_t* w, std::size_t count,
+                                                         std::uint32_t (&lanes)[16]) {
+  std::uint32_t h[16];  // (locals: the words could alias `lanes` as far as the compiler knows)
+  std::copy(lanes, lanes + 16, h);
+  std::size_t i = 0;
+  for (; i + 16 <= count; i += 16) {
+    for (std::size_t k = 0; k < 16; ++k) h[k] = (h[k] ^ w[i + k]) * 0x9e3779b1u;
+  }
+  for (std::size_t k = 0; i < count; ++i, ++k) h[k] = (h[k] ^ w[i]) * 0x9e3779b1u;
+  std::copy(h, h + 16, lanes);
+}
+
 using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) {
@@ -235,20 +252,16 @@ struct Renderer::Impl {
   std::uint64_t frameNumber = 0;
 
   static std::uint64_t hashOf(const Mesh& mesh) {
-    // Four independent multiply–xor lanes over the 32-bit words of positions and indices.
-    std::uint64_t h[4] = {0x243f6a8885a308d3, 0x13198a2e03707344, 0xa4093822299f31d0,
-                          0x082efa98ec4e6c89};
-    auto words = [&](const void* data, std::size_t count) {
-      const auto* w = static_cast<const std::uint32_t*>(data);
-      std::size_t i = 0;
-      for (; i + 4 <= count; i += 4) {
-        for (int k = 0; k < 4; ++k) h[k] = (h[k] ^ w[i + std::size_t(k)]) * 0x9e3779b97f4a7c15;
-      }
-      for (; i < count; ++i) h[0] = (h[0] ^ w[i]) * 0x9e3779b97f4a7c15;
-    };
-    words(mesh.positions.data(), 3 * mesh.positions.size());
-    words(mesh.indices.data(), mesh.indices.size());
-    return (h[0] ^ (h[1] >> 1) ^ (h[2] >> 2) ^ (h[3] >> 3)) + mesh.positions.size();
+    std::uint32_t lanes[16];
+    for (std::uint32_t k = 0; k < 16; ++k) lanes[k] = 0x243f6a88u + 0x85a308d3u * k;
+    static_assert(sizeof(glm::vec3) == 3 * sizeof(float));
+    hashWords(reinterpret_cast<const std::uint32_t*>(mesh.positions.data()),
+              3 * mesh.positions.size(), lanes);
+    hashWords(mesh.indices.data(), mesh.indices.size(), lanes);
+    // The lanes folded, each step a bijection of the sum as of each lane.
+    std::uint64_t h = mesh.positions.size();
+    for (const std::uint32_t lane : lanes) h = (h ^ lane) * 0x9e3779b97f4a7c15;
+    return h;
   }
 
   const MeshClusters& clustersOf(const std::shared_ptr<const Mesh>& mesh) {

@@ -8,6 +8,20 @@
 
 namespace lightlab {
 
+namespace {
+
+// The largest of n indices (0 for none), in a loop the compiler vectorizes; also compiled for
+// AVX2, picked when the program loads (baseline x86-64 has no unsigned 32-bit max: its loop
+// took 21 µs of `default`'s frame, serial, before the threads start; 3 with AVX2).
+[[gnu::target_clones("avx2", "default")]] std::uint32_t largestIndex(const std::uint32_t* p,
+                                                                     std::size_t n) {
+  std::uint32_t largest = 0;
+  for (std::size_t i = 0; i < n; ++i) largest = std::max(largest, p[i]);
+  return largest;
+}
+
+}  // namespace
+
 glm::mat4 Camera::clipFromView(float aspect) const {
   if (projection == Projection::Orthographic) {
     const float h = orthoHalfHeight, w = orthoHalfHeight * aspect;
@@ -62,9 +76,7 @@ void validateScene(const Scene& scene) {
     }
     if (&m == checked) continue;
     // The largest index first (a loop the compiler vectorizes), the culprit only if it is bad.
-    std::uint32_t largest = 0;
-    for (const std::uint32_t i : m.indices) largest = std::max(largest, i);
-    if (largest >= n) {
+    if (largestIndex(m.indices.data(), m.indices.size()) >= n) {
       for (std::size_t i = 0; i < m.indices.size(); ++i) {
         if (m.indices[i] >= n) {
           throw std::invalid_argument(fmt::format(
