@@ -446,14 +446,17 @@ void DrawStage::drawBatch(std::span<const Pipeline::BatchDraw> draws, Pipeline::
       if (vertices + v > kMaxPoolVertices || count + t > kMaxBufferedTriangles) break;
       vertices += v, count += t, largest = std::max(largest, t);
     }
-    // Whole draws per thread pay when each thread gets two or more and none outweighs the rest
-    // (a thread then stages, lights and mostly draws its own draws' triangles, which stay in its
-    // cache; `vertex`'s 8 spheres a flush, the last 4 of a frame too: 17.5 → 14.6 ms on 2
-    // threads), or when every draw is too small for its staging to be spread (fewer than
-    // kParallelTriangles: spread, it would stage on the calling thread alone while the others
-    // wait; the default scene's floor and spheres).
+    // Whole draws per thread pay when each thread gets two or more and none outweighs a thread's
+    // share by more than 30 % (a thread then stages, lights and mostly draws its own draws'
+    // triangles, which stay in its cache; `vertex`'s 8 spheres a flush, the last 4 of a frame
+    // too: 17.5 → 14.6 ms on 2 threads; the default scene, whose teapot is 6,320 of its 10,352
+    // triangles, 1.95 → 1.82 ms with the vCPUs far apart, against spreading the teapot's fill
+    // and staging over both: the staging waits a little longer for the teapot's thread, and the
+    // tiles read less from the other core), or when every draw is too small for its staging to
+    // be spread (fewer than kParallelTriangles: spread, it would stage on the calling thread
+    // alone while the others wait; the default scene's floor and spheres).
     const auto parts = std::size_t(workers.threads());
-    if (parts > 1 && ((j - i >= 2 * parts && largest * 2 * parts <= count) ||
+    if (parts > 1 && ((j - i >= 2 * parts && 10 * largest * parts <= 13 * count) ||
                       (j - i >= parts && largest < kParallelTriangles))) {
       drawWhole(draws, i, j, fill, context, vertices, count);
       i = j;
