@@ -222,9 +222,8 @@ HWY_INLINE int CoveredRunsKernel(const FixedTriangle& t, int x0, int y0, int x1,
 template <DepthMode kMode, bool kWeighted, class Shade>
 HWY_INLINE std::size_t forEachGroup(const SpanJob& j, Shade& shade) {
   std::size_t count = 0;
-  // The rows' covered runs, 64 rows at a time, then each row here: forEachCoveredRow is compiled
-  // for the baseline target, which cannot inline the row's SIMD body (docs/performance.md), and
-  // coveredRuns collects them without a call per row.
+  // The rows' covered runs, 64 rows at a time (CoveredRunsKernel), then each row here: setup.h's
+  // row walk is baseline code, which cannot inline the row's SIMD body (docs/performance.md).
   constexpr int kRows = 64;
   CoveredRun runs[kRows];
   for (int y0 = j.y0; y0 <= j.y1; y0 += kRows) {
