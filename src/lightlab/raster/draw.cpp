@@ -450,7 +450,7 @@ void DrawStage::drawBatch(std::span<const Pipeline::BatchDraw> draws, Pipeline::
     // share by more than 30 % (a thread then stages, lights and mostly draws its own draws'
     // triangles, which stay in its cache; `vertex`'s 8 spheres a flush, the last 4 of a frame
     // too: 17.5 → 14.6 ms on 2 threads; the default scene, whose teapot is 6,320 of its 10,352
-    // triangles, 1.95 → 1.82 ms with the vCPUs far apart, against spreading the teapot's fill
+    // triangles, 1.97 → 1.80 ms with the vCPUs far apart, against spreading the teapot's fill
     // and staging over both: the staging waits a little longer for the teapot's thread, and the
     // tiles read less from the other core), or when every draw is too small for its staging to
     // be spread (fewer than kParallelTriangles: spread, it would stage on the calling thread

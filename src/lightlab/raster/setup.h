@@ -333,7 +333,7 @@ struct CoveredRun {
   int y, first, last;
 };
 
-/// forEachCoveredRowOf's runs, stored in `runs` (room for y1 − y0 + 1 of them) in row order;
+/// forEachCoveredRowOf's runs, stored in `runs` (room for r.y1 − r.y0 + 1 of them) in row order;
 /// returns their count. For the SIMD kernels, which are compiled for other targets than this
 /// header: a lambda of theirs, called by forEachCoveredRow (baseline code), cannot be inlined
 /// and costs a call per row; this one is, and costs a call per block of rows.

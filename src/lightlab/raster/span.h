@@ -53,7 +53,7 @@ struct SmoothColors {
 
 struct SpanJob {
   int x0, y0, x1, y1;             ///< the pixels to visit (inclusive)
-  const FixedTriangle* triangle;  ///< coverage (forEachCoveredRow)
+  const FixedTriangle* triangle;  ///< coverage (its covered runs: CoveredRunsKernel)
   DepthPlane depthPlane;
   /// Perspective-correct weights b_k = (plane_k · (x + ½, y + ½, 1)) · invW_k, renormalized
   /// (per-pixel lighting and fog only).

@@ -258,7 +258,7 @@ struct Renderer::Impl {
     hashWords(reinterpret_cast<const std::uint32_t*>(mesh.positions.data()),
               3 * mesh.positions.size(), lanes);
     hashWords(mesh.indices.data(), mesh.indices.size(), lanes);
-    // The lanes folded, each step a bijection of the sum as of each lane.
+    // The lanes folded, each step one-to-one in its lane: any one lane changed changes the hash.
     std::uint64_t h = mesh.positions.size();
     for (const std::uint32_t lane : lanes) h = (h ^ lane) * 0x9e3779b97f4a7c15;
     return h;
